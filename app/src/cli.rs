@@ -1,0 +1,104 @@
+//! The command-line contract of DESIGN.md §4, as clap types.
+
+use std::path::PathBuf;
+
+use clap::{Args, Parser, Subcommand, ValueEnum};
+
+#[derive(Debug, Parser)]
+#[command(name = "ubershade", version, about = "A material editor on a deferred renderer")]
+#[command(args_conflicts_with_subcommands = true)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Option<Command>,
+    /// Built-in scene to open the editor on.
+    #[arg(long)]
+    pub scene: Option<String>,
+    /// An OBJ model or a RON scene to open.
+    pub file: Option<PathBuf>,
+}
+
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Render a scene to a PNG.
+    Render(RenderArgs),
+    /// Evaluate a BRDF for JSON lines of directions read from stdin.
+    Brdf(BrdfArgs),
+    /// Compute per-vertex tangents of an OBJ and write them as CSV.
+    Tangents(TangentArgs),
+    /// Benchmark speed against accuracy.
+    Bench(BenchArgs),
+    /// Print the adapter, backend, limits, features and g-buffer layout.
+    Info,
+}
+
+#[derive(Debug, Args)]
+pub struct RenderArgs {
+    /// A built-in scene name or a .ron scene file.
+    #[arg(long)]
+    pub scene: Option<String>,
+    /// An OBJ model to place in the scene (replacing its objects).
+    #[arg(long)]
+    pub obj: Option<PathBuf>,
+    /// What to show.
+    #[arg(long, default_value = "final")]
+    pub view: String,
+    /// Overlay the wireframe.
+    #[arg(long)]
+    pub wireframe: bool,
+    /// Output size, WIDTHxHEIGHT.
+    #[arg(long, default_value = "1280x720")]
+    pub size: String,
+    /// Replace the lights with a seeded random cloud of N lights.
+    #[arg(long)]
+    pub lights: Option<u32>,
+    /// Unit-vector encoding of the g-buffer.
+    #[arg(long)]
+    pub encoding: Option<String>,
+    /// G-buffer precision.
+    #[arg(long)]
+    pub precision: Option<String>,
+    /// Light culling strategy.
+    #[arg(long)]
+    pub culling: Option<String>,
+    /// Output file (.png).
+    #[arg(long)]
+    pub out: PathBuf,
+}
+
+#[derive(Debug, Clone, Copy, ValueEnum)]
+pub enum BrdfBackend {
+    Cpu,
+    Gpu,
+}
+
+#[derive(Debug, Args)]
+pub struct BrdfArgs {
+    /// unshaded, lambertian, blinn-phong, cook-torrance, ward, ward-aniso.
+    #[arg(long)]
+    pub material: String,
+    /// NAME=VALUE, repeatable (diffuse=r,g,b, exponent=64, variant=bounded, ...).
+    #[arg(long = "param")]
+    pub params: Vec<String>,
+    #[arg(long, value_enum, default_value = "cpu")]
+    pub backend: BrdfBackend,
+}
+
+#[derive(Debug, Args)]
+pub struct TangentArgs {
+    pub file: PathBuf,
+    /// seed or mikktspace.
+    #[arg(long, default_value = "seed")]
+    pub method: String,
+    #[arg(long)]
+    pub out: PathBuf,
+}
+
+#[derive(Debug, Args)]
+pub struct BenchArgs {
+    #[arg(long)]
+    pub quick: bool,
+    #[arg(long, default_value = "1280x720")]
+    pub size: String,
+    #[arg(long)]
+    pub out: PathBuf,
+}

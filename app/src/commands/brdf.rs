@@ -1,0 +1,3 @@
+use anyhow::Result;
+use crate::cli::BrdfArgs;
+pub fn run(_args: &BrdfArgs) -> Result<()> { anyhow::bail!("temporarily unavailable") }

@@ -1,0 +1,71 @@
+//! Dispatch of the subcommands, and the scene resolution they share.
+
+mod brdf;
+mod info;
+mod render;
+mod tangents;
+
+use std::path::Path;
+
+use anyhow::{Context, Result, bail};
+use ubershade_renderer::builtin;
+use ubershade_renderer::scene::Scene;
+use ubershade_renderer::scene_file::load_scene;
+
+use crate::cli::{Cli, Command};
+
+pub fn run(cli: Cli) -> Result<()> {
+    match cli.command {
+        Some(Command::Render(args)) => render::run(&args),
+        Some(Command::Brdf(args)) => brdf::run(&args),
+        Some(Command::Tangents(args)) => tangents::run(&args),
+        Some(Command::Info) => info::run(),
+        Some(Command::Bench(_)) => bail!("ubershade bench is not yet supported"),
+        None => {
+            let scene = match (&cli.file, &cli.scene) {
+                (Some(file), _) => open_file(file)?,
+                (None, scene) => builtin::builtin_scene(scene.as_deref().unwrap_or("default"))?,
+            };
+            crate::viewer::run(scene)
+        }
+    }
+}
+
+/// Opens an OBJ (into the studio scene) or a RON scene, by extension.
+pub fn open_file(path: &Path) -> Result<Scene> {
+    let extension = path.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase);
+    match extension.as_deref() {
+        Some("obj") => {
+            let (scene, warnings) = builtin::obj_scene(path)?;
+            for warning in warnings {
+                eprintln!("ubershade: warning: {warning}");
+            }
+            Ok(scene)
+        }
+        Some("ron") => Ok(load_scene(path)?),
+        _ => bail!("{}: not an .obj model or a .ron scene", path.display()),
+    }
+}
+
+/// `--scene NAME|FILE.ron`: a built-in name, or a scene file.
+pub fn resolve_scene(scene: Option<&str>) -> Result<Scene> {
+    match scene {
+        None => Ok(builtin::builtin_scene("default")?),
+        Some(name) if name.ends_with(".ron") || Path::new(name).is_file() => {
+            load_scene(Path::new(name)).with_context(|| format!("loading scene {name}"))
+        }
+        Some(name) => Ok(builtin::builtin_scene(name)?),
+    }
+}
+
+/// Parses `WIDTHxHEIGHT`.
+pub fn parse_size(text: &str) -> Result<(u32, u32)> {
+    let parse = || -> Option<(u32, u32)> {
+        let (w, h) = text.split_once(['x', 'X'])?;
+        Some((w.trim().parse().ok()?, h.trim().parse().ok()?))
+    };
+    match parse() {
+        Some((w, h)) if (1..=16384).contains(&w) && (1..=16384).contains(&h) => Ok((w, h)),
+        _ => bail!("--size {text:?}: expected WIDTHxHEIGHT with each side in 1..=16384"),
+    }
+}

@@ -1,0 +1,63 @@
+//! `ubershade render`: one frame of a scene to a PNG, headless.
+
+use anyhow::{Context, Result, bail};
+use ubershade_renderer::builtin::place_obj;
+use ubershade_renderer::gpu::GpuContext;
+use ubershade_renderer::scene::{Culling, NormalEncoding, Precision, ViewMode};
+use ubershade_renderer::{Renderer, RendererConfig, RendererError};
+
+use super::{parse_size, resolve_scene};
+use crate::cli::RenderArgs;
+
+/// Parses a setting by its command-line name, listing the choices on error.
+fn parse_choice<T: Copy>(flag: &str, value: &str, all: &[T], name: impl Fn(T) -> &'static str) -> Result<T> {
+    all.iter().copied().find(|v| name(*v) == value).ok_or_else(|| {
+        let names: Vec<&str> = all.iter().map(|v| name(*v)).collect();
+        anyhow::anyhow!("{flag} {value:?}: expected one of {}", names.join(", "))
+    })
+}
+
+pub fn run(args: &RenderArgs) -> Result<()> {
+    let extension = args.out.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase);
+    match extension.as_deref() {
+        Some("png") => {}
+        Some("exr") => return Err(RendererError::NotYetSupported("EXR output".into()).into()),
+        _ => bail!("{}: the output must be a .png file", args.out.display()),
+    }
+    let (width, height) = parse_size(&args.size)?;
+    let mut scene = resolve_scene(args.scene.as_deref())?;
+    if let Some(obj) = &args.obj {
+        for warning in place_obj(&mut scene, obj)? {
+            eprintln!("ubershade: warning: {warning}");
+        }
+    }
+    if let Some(count) = args.lights {
+        scene.lights.clear();
+        let mut cloud = scene.light_cloud.unwrap_or_default();
+        cloud.count = count;
+        scene.light_cloud = Some(cloud);
+    }
+    let mut view = scene.view;
+    view.mode = parse_choice("--view", &args.view, &ViewMode::ALL, ViewMode::cli_name)?;
+    view.wireframe |= args.wireframe;
+    if let Some(e) = &args.encoding {
+        view.encoding = parse_choice("--encoding", e, &NormalEncoding::ALL, NormalEncoding::cli_name)?;
+    }
+    if let Some(p) = &args.precision {
+        view.precision = parse_choice("--precision", p, &Precision::ALL, Precision::cli_name)?;
+    }
+    if let Some(c) = &args.culling {
+        view.culling = parse_choice("--culling", c, &Culling::ALL, Culling::cli_name)?;
+    }
+    ubershade_renderer::renderer::check_supported(&view)?;
+
+    let gpu = GpuContext::headless_from_env()?;
+    let mut renderer = Renderer::new(gpu.device.clone(), gpu.queue.clone(), RendererConfig { width, height, view })?;
+    renderer.upload(&scene)?;
+    renderer.render(&scene.camera, &view)?;
+    let image = renderer.read_output()?;
+    let rgba = image::RgbaImage::from_raw(image.width, image.height, image.bytes)
+        .context("read-back size does not match the image")?;
+    rgba.save(&args.out).with_context(|| format!("{}: cannot write the PNG", args.out.display()))?;
+    Ok(())
+}

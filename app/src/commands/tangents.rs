@@ -1,0 +1,38 @@
+//! `ubershade tangents`: per-vertex tangents of an OBJ as CSV, by the
+//! seed's method or MikkTSpace, one row per vertex of the loaded mesh(es)
+//! in load order.
+
+use std::io::Write;
+
+use anyhow::{Context, Result, bail};
+use ubershade_renderer::loading::load_obj;
+use ubershade_renderer::scene::MeshData;
+use ubershade_renderer::tangents::{self, TangentMethod};
+
+use crate::cli::TangentArgs;
+
+pub fn run(args: &TangentArgs) -> Result<()> {
+    let method = match args.method.as_str() {
+        "seed" => TangentMethod::Seed,
+        "mikktspace" => TangentMethod::Mikktspace,
+        other => bail!("--method {other:?}: expected seed or mikktspace"),
+    };
+    let model = load_obj(&args.file)?;
+    // All meshes of the file, concatenated in load order, form "the loaded mesh".
+    let mut merged = MeshData::default();
+    for mesh in &model.meshes {
+        let base = merged.positions.len() as u32;
+        merged.positions.extend(&mesh.positions);
+        merged.normals.extend(&mesh.normals);
+        merged.uvs.extend(&mesh.uvs);
+        merged.has_uvs |= mesh.has_uvs;
+        merged.indices.extend(mesh.indices.iter().map(|i| i + base));
+    }
+    tangents::compute(&mut merged, method).with_context(|| format!("{}: tangent computation", args.file.display()))?;
+    let file = std::fs::File::create(&args.out).with_context(|| format!("{}: cannot create", args.out.display()))?;
+    let mut out = std::io::BufWriter::new(file);
+    tangents::write_csv(&merged, &mut out)
+        .and_then(|()| out.flush())
+        .with_context(|| format!("{}: cannot write", args.out.display()))?;
+    Ok(())
+}

@@ -1,0 +1,259 @@
+//! Tests of the GPU BRDF evaluator: the program validates with naga, its
+//! WGSL layouts and bindings match the Rust side, and on a real adapter it
+//! equals the f64 reference (run with `WGPU_BACKEND=vulkan` and `=gl`).
+
+use std::mem::offset_of;
+
+use super::*;
+use crate::brdf_params::BrdfParams;
+use crate::gpu::GpuContext;
+use crate::reference::test_support::SplitMix64;
+use crate::scene::{MaterialModel, WardVariant};
+
+type TestResult = std::result::Result<(), Box<dyn std::error::Error>>;
+
+fn parse_and_validate(source: &str) -> std::result::Result<naga::Module, String> {
+    let module = naga::front::wgsl::parse_str(source).map_err(|e| e.emit_to_string(source))?;
+    naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::all())
+        .validate(&module)
+        .map_err(|e| e.emit_to_string(source))?;
+    Ok(module)
+}
+
+#[test]
+fn evaluator_program_parses_and_validates() {
+    if let Err(message) = parse_and_validate(&program_source()) {
+        panic!("brdf_eval program is invalid:\n{message}");
+    }
+    // brdf.wgsl + lighting.wgsl alone (no entry point), as the ubershader uses them.
+    let lighting = crate::shaders::prelude() + BRDF_WGSL + "\n" + crate::shaders::LIGHTING_WGSL;
+    if let Err(message) = parse_and_validate(&lighting) {
+        panic!("brdf.wgsl + lighting.wgsl are invalid:\n{message}");
+    }
+}
+
+/// `(name, offset)` of every member of the WGSL struct `name`, and its size.
+fn wgsl_struct(module: &naga::Module, name: &str) -> Option<(Vec<(String, u32)>, u32)> {
+    module.types.iter().find_map(|(_, ty)| match (&ty.name, &ty.inner) {
+        (Some(n), naga::TypeInner::Struct { members, span }) if n == name => Some((
+            members
+                .iter()
+                .map(|m| (m.name.clone().unwrap_or_default(), m.offset))
+                .collect(),
+            *span,
+        )),
+        _ => None,
+    })
+}
+
+#[test]
+fn wgsl_struct_layouts_match_rust() -> TestResult {
+    let module = parse_and_validate(&program_source())?;
+    let (members, span) = wgsl_struct(&module, "BrdfParams").ok_or("no struct BrdfParams")?;
+    let rust = [
+        ("diffuse", offset_of!(GpuBrdfParams, diffuse)),
+        ("model", offset_of!(GpuBrdfParams, model)),
+        ("specular", offset_of!(GpuBrdfParams, specular)),
+        ("variant", offset_of!(GpuBrdfParams, variant)),
+        ("color", offset_of!(GpuBrdfParams, color)),
+        ("exponent", offset_of!(GpuBrdfParams, exponent)),
+        ("m", offset_of!(GpuBrdfParams, m)),
+        ("n", offset_of!(GpuBrdfParams, n)),
+        ("alpha", offset_of!(GpuBrdfParams, alpha)),
+        ("alpha_x", offset_of!(GpuBrdfParams, alpha_x)),
+        ("alpha_y", offset_of!(GpuBrdfParams, alpha_y)),
+    ];
+    let rust: Vec<(String, u32)> = rust.iter().map(|&(n, o)| (n.to_owned(), o as u32)).collect();
+    assert_eq!(members, rust, "BrdfParams members differ between WGSL and Rust");
+    assert_eq!(span as usize, size_of::<GpuBrdfParams>());
+
+    let (members, span) = wgsl_struct(&module, "EvalUniforms").ok_or("no struct EvalUniforms")?;
+    assert_eq!(
+        members,
+        vec![
+            ("params".to_owned(), offset_of!(EvalUniforms, params) as u32),
+            ("count".to_owned(), offset_of!(EvalUniforms, count) as u32),
+        ]
+    );
+    assert_eq!(span as usize, size_of::<EvalUniforms>());
+
+    // PointLight: 32 bytes, like a #[repr(C)] ([f32; 3], f32, [f32; 3], f32).
+    let source = crate::shaders::prelude() + BRDF_WGSL + "\n" + crate::shaders::LIGHTING_WGSL;
+    let module = parse_and_validate(&source)?;
+    let (members, span) = wgsl_struct(&module, "PointLight").ok_or("no struct PointLight")?;
+    let offsets: Vec<u32> = members.iter().map(|m| m.1).collect();
+    assert_eq!(offsets, vec![0, 12, 16, 28]);
+    assert_eq!(span, 32);
+    Ok(())
+}
+
+#[test]
+fn wgsl_bindings_match_rust_constants() -> TestResult {
+    let module = parse_and_validate(&program_source())?;
+    for (name, binding) in [
+        ("uniforms", BINDING_UNIFORMS),
+        ("directions", BINDING_DIRECTIONS),
+        ("results", BINDING_RESULTS),
+    ] {
+        let global = module
+            .global_variables
+            .iter()
+            .find(|(_, g)| g.name.as_deref() == Some(name))
+            .ok_or_else(|| format!("no global `{name}` in brdf_eval.wgsl"))?
+            .1;
+        let rb = global.binding.as_ref().ok_or_else(|| format!("`{name}` has no binding"))?;
+        assert_eq!((rb.group, rb.binding), (0, binding), "binding of `{name}`");
+    }
+    Ok(())
+}
+
+#[test]
+fn cpu_evaluation_normalizes_directions() {
+    let p = BrdfParams::defaults(MaterialModel::BlinnPhong);
+    let pairs = [
+        ([0.3, 0.1, 0.9], [-0.2, 0.4, 0.7]),
+        ([0.0, 0.0, 0.0], [0.0, 0.0, 1.0]),
+        ([f64::NAN, 0.0, 1.0], [0.0, 0.0, 1.0]),
+    ];
+    let scaled: Vec<_> = pairs.iter().map(|&(l, v)| (l.map(|x| 5.0 * x), v.map(|x| 0.1 * x))).collect();
+    let a = evaluate_cpu(&p, &pairs);
+    let b = evaluate_cpu(&p, &scaled);
+    assert!((0..3).all(|c| (a[0][c] - b[0][c]).abs() <= 1e-12 * a[0][c]) && a[0][0] > 0.0);
+    assert_eq!(a[1], [0.0; 3], "a zero l lights nothing");
+    assert_eq!(a[2], [0.0; 3], "a NaN l lights nothing");
+}
+
+/// The test device, or `None` (with a note) where no adapter exists.
+fn test_device() -> Option<GpuContext> {
+    match GpuContext::headless_from_env() {
+        Ok(context) => {
+            eprintln!("BRDF GPU test on {}", context.describe());
+            Some(context)
+        }
+        Err(e) => {
+            eprintln!("NOTE: skipping a GPU BRDF test, no usable adapter: {e}");
+            None
+        }
+    }
+}
+
+/// 10,000 (l, v) pairs: 80% with n·l, n·v > 0 (uniform over the upper
+/// hemisphere), 20% anywhere on the sphere (the guards must agree too).
+fn random_pairs(seed: u64, count: usize) -> Vec<([f64; 3], [f64; 3])> {
+    let mut rng = SplitMix64(seed);
+    (0..count)
+        .map(|i| {
+            let (l, v) = if i % 5 == 4 {
+                (rng.sphere(), rng.sphere())
+            } else {
+                (rng.sphere_above(glam::DVec3::Z, 0.0), rng.sphere_above(glam::DVec3::Z, 0.0))
+            };
+            (l.to_array(), v.to_array())
+        })
+        .collect()
+}
+
+/// Parameter sets in the typical range of each model: Blinn-Phong e ≤ 200
+/// (pow multiplies the f32 error of n·h by e), Beckmann m ≥ 0.1 and Ward
+/// α ≥ 0.1 (the exponent tan²θh/α² grows as 1/α², and with it its f32 error).
+/// kd has a zero blue channel, so blue checks the specular lobe alone.
+fn test_param_sets() -> Vec<BrdfParams> {
+    let base = |model| BrdfParams {
+        diffuse: [0.5, 0.2, 0.0],
+        specular: [0.3, 0.6, 1.0],
+        ..BrdfParams::defaults(model)
+    };
+    let mut sets = vec![base(MaterialModel::Unshaded), base(MaterialModel::Lambertian)];
+    for exponent in [1.0, 16.0, 64.0, 200.0] {
+        sets.push(BrdfParams { exponent, ..base(MaterialModel::BlinnPhong) });
+    }
+    for (m, n) in [(0.1, 1.5), (0.3, 1.5), (0.6, 2.5), (1.0, 1.1)] {
+        sets.push(BrdfParams { m, n, ..base(MaterialModel::CookTorrance) });
+    }
+    for variant in [WardVariant::Ward1992, WardVariant::Bounded] {
+        for alpha in [0.1, 0.25, 0.6] {
+            sets.push(BrdfParams { alpha, variant, ..base(MaterialModel::Ward) });
+        }
+        for (alpha_x, alpha_y) in [(0.1, 0.4), (0.3, 0.15), (0.5, 0.5)] {
+            sets.push(BrdfParams { alpha_x, alpha_y, variant, ..base(MaterialModel::WardAniso) });
+        }
+    }
+    sets
+}
+
+/// Relative tolerance of f32 against f64 over these parameter ranges.
+const RELATIVE_TOLERANCE: f64 = 1e-4;
+/// Absolute floor of the comparison. Where exp(−x) of a lobe falls towards
+/// the f32 underflow threshold (x ≳ 87, f ≲ 1e-36 · normalization), f32 has
+/// few or no significant bits left and the GPU may flush to 0; any f that
+/// small is 0 for every image. 1e-30 is far above that and far below any
+/// value that matters (kd/π ≈ 0.1 here).
+const ABSOLUTE_FLOOR: f64 = 1e-30;
+
+#[test]
+fn gpu_matches_cpu_reference() -> TestResult {
+    let Some(context) = test_device() else { return Ok(()) };
+    let evaluator = GpuBrdfEvaluator::new(&context.device)?;
+    let pairs = random_pairs(0xB4DF_00D5, 10_000);
+    let mut failures = Vec::new();
+    for (set, params) in test_param_sets().iter().enumerate() {
+        let gpu = evaluator.evaluate(&context.device, &context.queue, params, &pairs)?;
+        let cpu = evaluate_cpu(params, &pairs);
+        assert_eq!(gpu.len(), pairs.len());
+        let mut worst = (0.0_f64, 0usize);
+        let mut lit = 0usize;
+        for (i, (g, c)) in gpu.iter().zip(&cpu).enumerate() {
+            for k in 0..3 {
+                let (g, c) = (g[k], c[k]);
+                let error = (g - c).abs();
+                if !g.is_finite() || error > RELATIVE_TOLERANCE * c.abs() + ABSOLUTE_FLOOR {
+                    failures.push(format!(
+                        "set {set} {:?}/{:?}: pair {i} {:?} channel {k}: gpu {g:e} cpu {c:e} (rel {:e})",
+                        params.model,
+                        params.variant,
+                        pairs[i],
+                        error / c.abs()
+                    ));
+                }
+                if c > ABSOLUTE_FLOOR && error / c > worst.0 {
+                    worst = (error / c, i);
+                }
+            }
+            lit += usize::from(c[2] > 1e-6);
+        }
+        eprintln!(
+            "set {set} {:?}/{:?}: worst relative error {:.2e} (pair {}), {lit} pairs with a visible lobe",
+            params.model, params.variant, worst.0, worst.1
+        );
+        if !matches!(params.model, MaterialModel::Unshaded | MaterialModel::Lambertian) {
+            assert!(lit > 500, "set {set}: only {lit} pairs exercise the specular lobe");
+        }
+    }
+    let shown: Vec<_> = failures.iter().take(20).cloned().collect();
+    assert!(failures.is_empty(), "{} mismatches, first ones:\n{}", failures.len(), shown.join("\n"));
+    Ok(())
+}
+
+#[test]
+fn gpu_handles_empty_and_chunked_batches() -> TestResult {
+    let Some(context) = test_device() else { return Ok(()) };
+    let (device, queue) = (&context.device, &context.queue);
+    let params = BrdfParams::defaults(MaterialModel::CookTorrance);
+    assert!(evaluate_gpu(device, queue, &params, &[])?.is_empty());
+
+    let evaluator = GpuBrdfEvaluator::new(device)?;
+    assert!(evaluator.max_chunk() >= 1);
+    let pairs = random_pairs(3, 5_003);
+    let whole = evaluator.evaluate(device, queue, &params, &pairs)?;
+    // Chunks of 777 (the last one partial), of 1, and of a whole workgroup:
+    // the same numbers as one dispatch, in the same order.
+    for chunk in [777, 64, 1] {
+        let part = if chunk == 1 { &pairs[..50] } else { &pairs[..] };
+        let chunked = evaluator.evaluate_in_chunks(device, queue, &params, part, chunk)?;
+        assert_eq!(chunked, whole[..part.len()], "chunks of {chunk} differ from one dispatch");
+    }
+    // A single pair through the one-shot API.
+    let one = evaluate_gpu(device, queue, &params, &pairs[..1])?;
+    assert_eq!(one, whole[..1]);
+    Ok(())
+}

@@ -1,0 +1,144 @@
+//! Adapter and device creation, and the hardware requirement check of the
+//! seed: four colour attachments, enough sampled textures, storage buffers in
+//! fragment shaders, compute, and the attachment-bytes limit the chosen
+//! g-buffer precision needs. A missing capability is one clear error, never a
+//! wgpu validation panic.
+
+use crate::error::{RendererError, Result};
+use crate::gbuffer::GbufferLayout;
+use crate::scene::Precision;
+
+/// Colour attachments the geometry pass writes at once (g-buffer 1–4).
+pub const REQUIRED_COLOR_ATTACHMENTS: u32 = 4;
+/// Sampled textures one shader stage reads at most (the view pass reads the
+/// whole g-buffer: six textures, plus depth).
+pub const REQUIRED_SAMPLED_TEXTURES: u32 = 7;
+/// Storage buffers one fragment stage reads (the light list).
+pub const REQUIRED_FRAGMENT_STORAGE_BUFFERS: u32 = 1;
+
+/// A device the renderer can use, with what it was created from.
+pub struct GpuContext {
+    pub instance: wgpu::Instance,
+    pub adapter: wgpu::Adapter,
+    pub device: wgpu::Device,
+    pub queue: wgpu::Queue,
+}
+
+impl GpuContext {
+    /// Creates a headless device on the first adapter of `backends` that
+    /// meets the renderer's requirements for every precision it supports.
+    /// `WGPU_ADAPTER_NAME` and the other wgpu environment variables apply.
+    pub fn headless(backends: wgpu::Backends) -> Result<GpuContext> {
+        let mut descriptor = wgpu::InstanceDescriptor::new_without_display_handle_from_env();
+        descriptor.backends = backends;
+        descriptor.flags = instance_flags(descriptor.flags);
+        let instance = wgpu::Instance::new(descriptor);
+        let adapter = pollster::block_on(instance.request_adapter(&wgpu::RequestAdapterOptions {
+            power_preference: wgpu::PowerPreference::HighPerformance,
+            force_fallback_adapter: false,
+            compatible_surface: None,
+            apply_limit_buckets: false,
+        }))
+        .map_err(|e| RendererError::Gpu(format!("no adapter for backends {backends:?}: {e}")))?;
+        let limits = required_limits(&adapter)?;
+        let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
+            label: Some("ubershade"),
+            required_features: wgpu::Features::empty(),
+            required_limits: limits,
+            experimental_features: wgpu::ExperimentalFeatures::disabled(),
+            memory_hints: wgpu::MemoryHints::Performance,
+            trace: wgpu::Trace::Off,
+        }))
+        .map_err(|e| RendererError::Gpu(format!("cannot create a device: {e}")))?;
+        Ok(GpuContext {
+            instance,
+            adapter,
+            device,
+            queue,
+        })
+    }
+
+    /// Backends from `WGPU_BACKEND` (e.g. `vulkan`, `gl`), or all of them.
+    pub fn headless_from_env() -> Result<GpuContext> {
+        GpuContext::headless(wgpu::Backends::from_env().unwrap_or(wgpu::Backends::all()))
+    }
+
+    /// `"<adapter name> (<backend>)"`.
+    pub fn describe(&self) -> String {
+        let info = self.adapter.get_info();
+        format!("{} ({:?})", info.name, info.backend)
+    }
+}
+
+/// Instance flags with Vulkan debug labels off unless `WGPU_DEBUG` asks for
+/// them: Mesa 22.3's lavapipe (Debian 12) segfaults in
+/// `vkCmdBeginDebugUtilsLabelEXT`, which wgpu calls for every debug group
+/// and labelled pass when `InstanceFlags::DEBUG` is set (the default in
+/// debug builds). The renderer still pushes its debug groups; they reach
+/// capture tools whenever the flag is on.
+pub fn instance_flags(flags: wgpu::InstanceFlags) -> wgpu::InstanceFlags {
+    if std::env::var_os("WGPU_DEBUG").is_some() {
+        flags
+    } else {
+        flags - wgpu::InstanceFlags::DEBUG
+    }
+}
+
+/// Checks the adapter against the renderer's needs and returns the limits to
+/// request: downlevel defaults raised to exactly what the renderer uses.
+///
+/// Every precision the renderer implements must fit, so a precision switch
+/// at run time never needs a new device.
+pub fn required_limits(adapter: &wgpu::Adapter) -> Result<wgpu::Limits> {
+    let available = adapter.limits();
+    let downlevel = adapter.get_downlevel_capabilities();
+    let info = adapter.get_info();
+    let name = format!("{} ({:?})", info.name, info.backend);
+    let missing = |what: String| RendererError::MissingCapability(format!("{name}: {what}"));
+
+    if !downlevel.flags.contains(wgpu::DownlevelFlags::COMPUTE_SHADERS) {
+        return Err(missing("compute shaders are not supported".into()));
+    }
+    if available.max_color_attachments < REQUIRED_COLOR_ATTACHMENTS {
+        return Err(missing(format!(
+            "{REQUIRED_COLOR_ATTACHMENTS} colour attachments are needed, the adapter has {}",
+            available.max_color_attachments
+        )));
+    }
+    if available.max_sampled_textures_per_shader_stage < REQUIRED_SAMPLED_TEXTURES {
+        return Err(missing(format!(
+            "{REQUIRED_SAMPLED_TEXTURES} sampled textures per shader stage are needed, the adapter has {}",
+            available.max_sampled_textures_per_shader_stage
+        )));
+    }
+    if available.max_storage_buffers_per_shader_stage < REQUIRED_FRAGMENT_STORAGE_BUFFERS
+        || !downlevel
+            .flags
+            .contains(wgpu::DownlevelFlags::FRAGMENT_STORAGE)
+    {
+        return Err(missing(
+            "storage buffers in fragment shaders (the light list) are not supported".into(),
+        ));
+    }
+    let needed_bytes = Precision::ALL
+        .into_iter()
+        .filter(|p| p.is_supported())
+        .map(|p| GbufferLayout::classic(p).geometry_attachment_bytes_per_sample())
+        .max()
+        .unwrap_or(0);
+    if available.max_color_attachment_bytes_per_sample < needed_bytes {
+        return Err(missing(format!(
+            "the g-buffer needs {needed_bytes} colour-attachment bytes per sample, the adapter allows {}",
+            available.max_color_attachment_bytes_per_sample
+        )));
+    }
+
+    let mut limits = wgpu::Limits::downlevel_defaults().using_resolution(available.clone());
+    limits.max_color_attachments = REQUIRED_COLOR_ATTACHMENTS.max(limits.max_color_attachments);
+    limits.max_color_attachment_bytes_per_sample = needed_bytes.max(limits.max_color_attachment_bytes_per_sample);
+    limits.max_sampled_textures_per_shader_stage = REQUIRED_SAMPLED_TEXTURES.max(limits.max_sampled_textures_per_shader_stage);
+    limits.max_storage_buffers_per_shader_stage = available.max_storage_buffers_per_shader_stage.min(8);
+    limits.max_storage_buffer_binding_size = available.max_storage_buffer_binding_size;
+    limits.max_buffer_size = available.max_buffer_size;
+    Ok(limits)
+}

@@ -1,0 +1,301 @@
+//! A scene's GPU resources: vertex streams, index and edge buffers per mesh,
+//! textures with mipmaps, and the material table (one buffer, one aligned
+//! entry per material). Editing a material rewrites its entry; it never
+//! rebuilds a pipeline or re-uploads a mesh.
+
+use std::collections::{BTreeSet, HashMap};
+
+use wgpu::util::DeviceExt;
+
+use crate::error::Result;
+use crate::loading::mip_chain;
+use crate::scene::{Material, MeshData, Scene, ScalarSlot, TextureId, TextureImage};
+use crate::shaders::slots;
+use crate::uniforms::{MaterialUniform, align_up};
+
+/// One mesh on the GPU. Each vertex attribute is its own stream.
+pub struct GpuMesh {
+    pub positions: wgpu::Buffer,
+    pub normals: wgpu::Buffer,
+    pub uvs: wgpu::Buffer,
+    pub tangents: wgpu::Buffer,
+    pub indices: wgpu::Buffer,
+    pub index_count: u32,
+    /// Unique triangle edges as a line list, for the wireframe overlay.
+    pub edges: wgpu::Buffer,
+    pub edge_index_count: u32,
+}
+
+fn stream<T: bytemuck::Pod>(device: &wgpu::Device, label: &str, data: &[T], usage: wgpu::BufferUsages) -> wgpu::Buffer {
+    // A zero-sized vertex buffer is invalid; pad empty streams with one element.
+    let bytes: &[u8] = bytemuck::cast_slice(data);
+    let padded = [0u8; 16];
+    device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+        label: Some(label),
+        contents: if bytes.is_empty() { &padded } else { bytes },
+        usage,
+    })
+}
+
+/// Unique undirected edges of a triangle list.
+pub fn triangle_edges(indices: &[u32]) -> Vec<u32> {
+    let mut edges = BTreeSet::new();
+    for triangle in indices.chunks_exact(3) {
+        for (a, b) in [(triangle[0], triangle[1]), (triangle[1], triangle[2]), (triangle[2], triangle[0])] {
+            edges.insert((a.min(b), a.max(b)));
+        }
+    }
+    edges.into_iter().flat_map(|(a, b)| [a, b]).collect()
+}
+
+impl GpuMesh {
+    pub fn new(device: &wgpu::Device, mesh: &MeshData) -> Self {
+        let vertex = wgpu::BufferUsages::VERTEX;
+        let count = mesh.vertex_count();
+        // Streams a mesh lacks are filled so every stream has one entry per vertex.
+        let normals: Vec<[f32; 3]> = if mesh.normals.len() == count {
+            mesh.normals.iter().map(|n| n.to_array()).collect()
+        } else {
+            vec![[0.0, 1.0, 0.0]; count]
+        };
+        let uvs: Vec<[f32; 2]> = if mesh.uvs.len() == count {
+            mesh.uvs.iter().map(|u| u.to_array()).collect()
+        } else {
+            vec![[0.0; 2]; count]
+        };
+        let tangents: Vec<[f32; 4]> = if mesh.tangents.len() == count {
+            mesh.tangents.iter().map(|t| t.to_array()).collect()
+        } else {
+            vec![[0.0; 4]; count]
+        };
+        let positions: Vec<[f32; 3]> = mesh.positions.iter().map(|p| p.to_array()).collect();
+        let edges = triangle_edges(&mesh.indices);
+        GpuMesh {
+            positions: stream(device, "positions", &positions, vertex),
+            normals: stream(device, "normals", &normals, vertex),
+            uvs: stream(device, "uvs", &uvs, vertex),
+            tangents: stream(device, "tangents", &tangents, vertex),
+            indices: stream(device, "indices", &mesh.indices, wgpu::BufferUsages::INDEX),
+            index_count: mesh.indices.len() as u32,
+            edges: stream(device, "edges", &edges, wgpu::BufferUsages::INDEX),
+            edge_index_count: edges.len() as u32,
+        }
+    }
+}
+
+/// Uploads a texture with its full mip chain, as sRGB or linear.
+pub fn upload_texture(device: &wgpu::Device, queue: &wgpu::Queue, image: &TextureImage, srgb: bool) -> wgpu::TextureView {
+    let levels = mip_chain(image, srgb);
+    let format = if srgb {
+        wgpu::TextureFormat::Rgba8UnormSrgb
+    } else {
+        wgpu::TextureFormat::Rgba8Unorm
+    };
+    let texture = device.create_texture(&wgpu::TextureDescriptor {
+        label: Some(&image.source.to_string()),
+        size: wgpu::Extent3d {
+            width: image.width.max(1),
+            height: image.height.max(1),
+            depth_or_array_layers: 1,
+        },
+        mip_level_count: levels.len().max(1) as u32,
+        sample_count: 1,
+        dimension: wgpu::TextureDimension::D2,
+        format,
+        usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
+        view_formats: &[],
+    });
+    for (level, mip) in levels.iter().enumerate() {
+        queue.write_texture(
+            wgpu::TexelCopyTextureInfo {
+                texture: &texture,
+                mip_level: level as u32,
+                origin: wgpu::Origin3d::ZERO,
+                aspect: wgpu::TextureAspect::All,
+            },
+            &mip.rgba8,
+            wgpu::TexelCopyBufferLayout {
+                offset: 0,
+                bytes_per_row: Some(4 * mip.width),
+                rows_per_image: Some(mip.height),
+            },
+            wgpu::Extent3d {
+                width: mip.width,
+                height: mip.height,
+                depth_or_array_layers: 1,
+            },
+        );
+    }
+    texture.create_view(&wgpu::TextureViewDescriptor::default())
+}
+
+/// The material table and each material's bind group.
+pub struct GpuMaterials {
+    pub buffer: wgpu::Buffer,
+    /// Byte stride between entries (the device's uniform offset alignment).
+    pub stride: u64,
+    pub bind_groups: Vec<wgpu::BindGroup>,
+    /// What each entry holds now, to skip redundant writes.
+    pub uniforms: Vec<MaterialUniform>,
+    /// The texture ids each bind group was built with.
+    bound_textures: Vec<[Option<TextureId>; 4]>,
+    /// Uploaded textures by (texture id, sRGB).
+    texture_views: HashMap<(TextureId, bool), wgpu::TextureView>,
+    /// 1×1 white, bound to empty slots.
+    white: wgpu::TextureView,
+    sampler: wgpu::Sampler,
+}
+
+/// The texture of each of a material's four bound slots (diffuse, specular,
+/// scalar 0, scalar 1) and whether it is sampled as sRGB.
+fn slot_textures(material: &Material) -> [Option<TextureId>; 4] {
+    let [s0, s1] = material.model.scalar_slots();
+    let scalar = |slot: Option<ScalarSlot>| slot.and_then(|s| material.scalar_texture(s));
+    [material.diffuse_texture, material.specular_texture, scalar(s0), scalar(s1)]
+}
+
+const SLOT_IS_SRGB: [bool; 4] = [true, true, false, false];
+const SLOT_BINDINGS: [u32; 4] = [
+    slots::MATERIAL_BINDING_DIFFUSE,
+    slots::MATERIAL_BINDING_SPECULAR,
+    slots::MATERIAL_BINDING_SCALAR0,
+    slots::MATERIAL_BINDING_SCALAR1,
+];
+
+impl GpuMaterials {
+    pub fn new(device: &wgpu::Device, queue: &wgpu::Queue, layout: &wgpu::BindGroupLayout, scene: &Scene) -> Result<Self> {
+        let stride = align_up(
+            std::mem::size_of::<MaterialUniform>() as u64,
+            u64::from(device.limits().min_uniform_buffer_offset_alignment),
+        );
+        let count = scene.materials.len().max(1) as u64;
+        let buffer = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("material table"),
+            size: stride * count,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let white_image = TextureImage {
+            source: crate::scene::TextureSource::Builtin("white".into()),
+            width: 1,
+            height: 1,
+            rgba8: vec![255; 4],
+        };
+        let white = upload_texture(device, queue, &white_image, false);
+        let sampler = device.create_sampler(&wgpu::SamplerDescriptor {
+            label: Some("material sampler"),
+            address_mode_u: wgpu::AddressMode::Repeat,
+            address_mode_v: wgpu::AddressMode::Repeat,
+            address_mode_w: wgpu::AddressMode::Repeat,
+            mag_filter: wgpu::FilterMode::Linear,
+            min_filter: wgpu::FilterMode::Linear,
+            mipmap_filter: wgpu::MipmapFilterMode::Linear,
+            anisotropy_clamp: 1,
+            ..Default::default()
+        });
+        let mut materials = GpuMaterials {
+            buffer,
+            stride,
+            bind_groups: Vec::new(),
+            uniforms: Vec::new(),
+            bound_textures: Vec::new(),
+            texture_views: HashMap::new(),
+            white,
+            sampler,
+        };
+        for (index, material) in scene.materials.iter().enumerate() {
+            let uniform = MaterialUniform::new(material);
+            queue.write_buffer(&materials.buffer, index as u64 * stride, bytemuck::bytes_of(&uniform));
+            let textures = slot_textures(material);
+            let bind_group = materials.bind_group(device, queue, layout, index, textures, &scene.textures);
+            materials.uniforms.push(uniform);
+            materials.bound_textures.push(textures);
+            materials.bind_groups.push(bind_group);
+        }
+        Ok(materials)
+    }
+
+    fn view(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, id: Option<TextureId>, srgb: bool, images: &[TextureImage]) -> wgpu::TextureView {
+        let Some(id) = id else { return self.white.clone() };
+        let Some(image) = images.get(id) else { return self.white.clone() };
+        self.texture_views
+            .entry((id, srgb))
+            .or_insert_with(|| upload_texture(device, queue, image, srgb))
+            .clone()
+    }
+
+    fn bind_group(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        layout: &wgpu::BindGroupLayout,
+        index: usize,
+        textures: [Option<TextureId>; 4],
+        images: &[TextureImage],
+    ) -> wgpu::BindGroup {
+        let views: Vec<wgpu::TextureView> = (0..4)
+            .map(|slot| self.view(device, queue, textures[slot], SLOT_IS_SRGB[slot], images))
+            .collect();
+        let mut entries = vec![
+            wgpu::BindGroupEntry {
+                binding: slots::MATERIAL_BINDING_UNIFORM,
+                resource: wgpu::BindingResource::Buffer(wgpu::BufferBinding {
+                    buffer: &self.buffer,
+                    offset: index as u64 * self.stride,
+                    size: wgpu::BufferSize::new(std::mem::size_of::<MaterialUniform>() as u64),
+                }),
+            },
+            wgpu::BindGroupEntry {
+                binding: slots::MATERIAL_BINDING_SAMPLER,
+                resource: wgpu::BindingResource::Sampler(&self.sampler),
+            },
+        ];
+        for (slot, view) in views.iter().enumerate() {
+            entries.push(wgpu::BindGroupEntry {
+                binding: SLOT_BINDINGS[slot],
+                resource: wgpu::BindingResource::TextureView(view),
+            });
+        }
+        device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("material"),
+            layout,
+            entries: &entries,
+        })
+    }
+
+    /// Writes a material's new values. Rebuilds only its bind group, and only
+    /// when the set of bound textures changed.
+    pub fn update(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        layout: &wgpu::BindGroupLayout,
+        index: usize,
+        material: &Material,
+        images: &[TextureImage],
+    ) {
+        if index >= self.uniforms.len() {
+            return;
+        }
+        let uniform = MaterialUniform::new(material);
+        if uniform != self.uniforms[index] {
+            queue.write_buffer(&self.buffer, index as u64 * self.stride, bytemuck::bytes_of(&uniform));
+            self.uniforms[index] = uniform;
+        }
+        let textures = slot_textures(material);
+        if textures != self.bound_textures[index] {
+            self.bind_groups[index] = self.bind_group(device, queue, layout, index, textures, images);
+            self.bound_textures[index] = textures;
+        }
+    }
+
+    /// Forgets an uploaded texture (its image changed).
+    pub fn invalidate_texture(&mut self, id: TextureId) {
+        self.texture_views.retain(|(texture, _), _| *texture != id);
+        for bound in &mut self.bound_textures {
+            if bound.contains(&Some(id)) {
+                *bound = [None; 4];
+            }
+        }
+    }
+}

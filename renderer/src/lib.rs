@@ -1,0 +1,29 @@
+//! ubershade's renderer: scenes, loading, tangent frames, the deferred GPU
+//! passes and the CPU f64 reference. It knows nothing of egui or winit: the
+//! app hands it a `wgpu::Device` and reads back or displays its output texture.
+
+pub mod brdf_gpu;
+pub mod brdf_guards;
+pub mod brdf_params;
+pub mod builtin;
+pub mod scene_file;
+pub mod error;
+pub mod loading;
+pub mod primitives;
+pub mod procedural;
+pub mod reference;
+pub mod scene;
+pub mod tangents;
+
+pub use error::{RendererError, Result};
+pub mod gbuffer;
+pub mod gpu;
+pub mod gpu_scene;
+pub mod passes;
+pub mod readback;
+pub mod renderer;
+pub mod shaders;
+pub mod targets;
+pub mod uniforms;
+
+pub use renderer::{Edit, Renderer, RendererConfig, RendererStats};

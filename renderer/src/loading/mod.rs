@@ -1,0 +1,330 @@
+//! Model and texture loading: OBJ (+ MTL + textures) → [`LoadedModel`], image
+//! files → [`TextureImage`], and mip chains for upload.
+//!
+//! # OBJ rules
+//! - tobj parses with `triangulate` and `single_index`. Each tobj model becomes
+//!   one [`MeshData`] with positions, normals and UVs; tangents are left empty
+//!   (the caller fills them with [`crate::tangents`]).
+//! - **UV v is flipped**: OBJ's v axis points up, our textures are stored top row
+//!   first, so `uv.y = 1 − v`.
+//! - A mesh without normals, or whose normal array does not match its vertex
+//!   count, gets smooth area-weighted normals ([`smooth_normals`]); single zero or
+//!   non-finite normals are replaced by the smooth ones. A UV array of the wrong
+//!   length, or with non-finite values, is dropped (`has_uvs = false`). Both cases
+//!   produce a warning, never an out-of-bounds index.
+//! - **NaN/Inf positions refuse the whole file** with an error naming it: such a
+//!   vertex has no meaningful place, and silently dropping it would change the
+//!   mesh's topology behind the user's back.
+//! - A face index out of range is an error naming the file.
+//! - Degenerate triangles (a repeated index or zero area, including tobj's
+//!   triangles made from `l` lines and points) are skipped with a warning count;
+//!   vertices no kept triangle uses are removed. A mesh with no triangle left is
+//!   dropped with a warning; a file with none at all is the error `no triangles`.
+//! - Text must be UTF-8; otherwise tobj's cause is reported, with the reason
+//!   (invalid byte offset, BOM, UTF-16) added.
+//!
+//! # Materials and textures
+//! Material libraries are resolved like textures (inside the OBJ's folder) and
+//! only regular files are opened, so an `mtllib` naming a folder, a device or
+//! the OBJ itself is a warning and the meshes get a default Lambertian material.
+//! The MTL mapping is documented in `loading/mtl.rs`; texture names and
+//! their lookup in [`texture_file_name`] and [`texture_candidates`]. A missing
+//! or undecodable texture is a warning and leaves its slot empty. Textures used
+//! by several materials are decoded once.
+
+mod mtl;
+mod normals;
+mod obj;
+mod texture;
+
+#[cfg(test)]
+mod corpus_tests;
+
+pub use mtl::{texture_candidates, texture_file_name};
+pub use normals::{FALLBACK_NORMAL, smooth_normals};
+pub use obj::load_obj;
+pub use texture::{
+    MAX_TEXTURE_ALLOC, MAX_TEXTURE_DIMENSION, MipLevel, decode_texture, load_texture, mip_chain,
+};
+
+use crate::scene::{Material, MeshData, TextureImage};
+
+/// A model loaded from an OBJ (+ MTL + textures), ready to become scene objects.
+#[derive(Clone, Debug)]
+pub struct LoadedModel {
+    /// One mesh per tobj model that kept at least one triangle.
+    pub meshes: Vec<MeshData>,
+    /// The MTL materials, plus one default Lambertian when a mesh has none.
+    pub materials: Vec<Material>,
+    /// Decoded textures; the materials' texture ids index into this.
+    pub textures: Vec<TextureImage>,
+    /// For each mesh, its index into [`LoadedModel::materials`].
+    pub mesh_materials: Vec<usize>,
+    /// Non-fatal problems; each names the file and the cause.
+    pub warnings: Vec<String>,
+}
+
+#[cfg(test)]
+mod tests {
+    use std::path::{Path, PathBuf};
+
+    use super::*;
+    use crate::scene::{MaterialModel, ScalarSlot};
+
+    type TestResult = Result<(), Box<dyn std::error::Error>>;
+
+    /// A fresh folder under the system temp dir, removed on drop.
+    struct TempDir(PathBuf);
+
+    impl TempDir {
+        fn new(tag: &str) -> std::io::Result<TempDir> {
+            use std::sync::atomic::{AtomicUsize, Ordering};
+            static COUNTER: AtomicUsize = AtomicUsize::new(0);
+            let unique = format!(
+                "ubershade-loading-{tag}-{}-{}",
+                std::process::id(),
+                COUNTER.fetch_add(1, Ordering::Relaxed)
+            );
+            let dir = std::env::temp_dir().join(unique);
+            std::fs::create_dir_all(&dir)?;
+            Ok(TempDir(dir))
+        }
+
+        fn write(&self, name: &str, text: &str) -> std::io::Result<PathBuf> {
+            let path = self.0.join(name);
+            if let Some(parent) = path.parent() {
+                std::fs::create_dir_all(parent)?;
+            }
+            std::fs::write(&path, text)?;
+            Ok(path)
+        }
+    }
+
+    impl Drop for TempDir {
+        fn drop(&mut self) {
+            let _ = std::fs::remove_dir_all(&self.0);
+        }
+    }
+
+    const QUAD: &str = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n";
+
+    #[test]
+    fn obj_without_normals_or_uvs_gets_smooth_normals() -> TestResult {
+        let dir = TempDir::new("plain")?;
+        let path = dir.write("quad.obj", &format!("{QUAD}f 1 2 3 4\n"))?;
+        let model = load_obj(&path)?;
+        assert_eq!(model.meshes.len(), 1);
+        let mesh = &model.meshes[0];
+        assert_eq!(mesh.triangle_count(), 2);
+        assert!(!mesh.has_uvs);
+        assert_eq!(mesh.uvs.len(), 4);
+        assert!(mesh.tangents.is_empty());
+        for n in &mesh.normals {
+            assert!((*n - glam::Vec3::Z).length() < 1e-6, "{n}");
+        }
+        assert_eq!(model.materials.len(), 1);
+        assert_eq!(model.materials[0].model, MaterialModel::Lambertian);
+        assert_eq!(model.mesh_materials, vec![0]);
+        assert!(model.warnings.is_empty(), "{:?}", model.warnings);
+        Ok(())
+    }
+
+    #[test]
+    fn obj_with_normals_and_uvs_flips_v() -> TestResult {
+        let dir = TempDir::new("full")?;
+        let text = format!("{QUAD}vt 0 0\nvt 1 0\nvt 1 0.25\nvn 0 0 2\nf 1/1/1 2/2/1 3/3/1\n");
+        let model = load_obj(&dir.write("tri.obj", &text)?)?;
+        let mesh = &model.meshes[0];
+        assert!(mesh.has_uvs);
+        assert_eq!(mesh.vertex_count(), 3);
+        let third = mesh
+            .positions
+            .iter()
+            .position(|p| *p == glam::Vec3::new(1.0, 1.0, 0.0))
+            .ok_or("vertex")?;
+        assert_eq!(mesh.uvs[third], glam::Vec2::new(1.0, 0.75));
+        // The given normal is used (normalized), not regenerated.
+        assert!(mesh.normals.iter().all(|n| *n == glam::Vec3::Z));
+        Ok(())
+    }
+
+    #[test]
+    fn mixed_attributes_and_degenerates_warn() -> TestResult {
+        let dir = TempDir::new("mixed")?;
+        let text = format!("{QUAD}vt 0 0\nvn 0 0 1\nf 1/1/1 2//1 3\nf 1 1 2\nf 1 2 3 4\n");
+        let model = load_obj(&dir.write("mixed.obj", &text)?)?;
+        let mesh = &model.meshes[0];
+        assert_eq!(mesh.normals.len(), mesh.vertex_count());
+        assert_eq!(mesh.uvs.len(), mesh.vertex_count());
+        assert!(
+            mesh.indices
+                .iter()
+                .all(|&i| (i as usize) < mesh.vertex_count())
+        );
+        assert!(mesh.normals.iter().all(|n| n.is_finite()));
+        assert!(
+            model
+                .warnings
+                .iter()
+                .any(|w| w.contains("mixed.obj") && w.contains("degenerate")),
+            "{:?}",
+            model.warnings
+        );
+        Ok(())
+    }
+
+    #[test]
+    fn bad_files_are_errors_naming_the_file() -> TestResult {
+        let dir = TempDir::new("bad")?;
+        let cases = [
+            ("nan.obj", "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n"),
+            ("oob.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n"),
+            ("lines.obj", "v 0 0 0\nv 1 0 0\nl 1 2\n"),
+            ("empty.obj", "# nothing\n"),
+        ];
+        for (name, text) in cases {
+            match load_obj(&dir.write(name, text)?) {
+                Ok(m) => panic!("{name} loaded: {:?}", m.warnings),
+                Err(e) => assert!(e.to_string().contains(name), "{name}: {e}"),
+            }
+        }
+        match load_obj(&dir.0) {
+            Ok(_) => panic!("a folder loaded"),
+            Err(e) => assert!(e.to_string().contains("not a regular file"), "{e}"),
+        }
+        Ok(())
+    }
+
+    #[test]
+    fn missing_mtl_is_a_warning() -> TestResult {
+        let dir = TempDir::new("nomtl")?;
+        std::fs::create_dir_all(dir.0.join("folder.mtl"))?;
+        let text = format!("mtllib missing.mtl\nmtllib folder.mtl\nusemtl red\n{QUAD}f 1 2 3\n");
+        let model = load_obj(&dir.write("m.obj", &text)?)?;
+        assert_eq!(model.materials.len(), 1);
+        assert_eq!(model.materials[0].model, MaterialModel::Lambertian);
+        assert_eq!(model.warnings.len(), 2, "{:?}", model.warnings);
+        assert!(model.warnings.iter().all(|w| w.contains("m.obj")));
+        Ok(())
+    }
+
+    fn load_with_mtl(dir: &TempDir, mtl: &str) -> Result<LoadedModel, Box<dyn std::error::Error>> {
+        dir.write("m.mtl", mtl)?;
+        let text = format!("mtllib m.mtl\n{QUAD}usemtl a\nf 1 2 3\nusemtl b\nf 1 3 4\n");
+        Ok(load_obj(&dir.write("m.obj", &text)?)?)
+    }
+
+    fn material<'a>(model: &'a LoadedModel, name: &str) -> Result<&'a Material, String> {
+        model
+            .materials
+            .iter()
+            .find(|m| m.name == name)
+            .ok_or(format!("no material {name}"))
+    }
+
+    #[test]
+    fn mtl_illum_maps_to_lambertian_and_blinn_phong() -> TestResult {
+        let dir = TempDir::new("illum")?;
+        let model = load_with_mtl(
+            &dir,
+            "newmtl a\nillum 1\nKd 0.2 0.4 0.6\nKs 1 1 1\nNs 30\n\nnewmtl b\nillum 2\nKd 0.5 0.5 0.5\nKs 0.3 0.2 0.1\nNs 120\n",
+        )?;
+        let a = material(&model, "a")?;
+        assert_eq!(a.model, MaterialModel::Lambertian);
+        assert_eq!(a.diffuse, [0.2, 0.4, 0.6]);
+        let b = material(&model, "b")?;
+        assert_eq!(b.model, MaterialModel::BlinnPhong);
+        assert_eq!(b.specular, [0.3, 0.2, 0.1]);
+        assert_eq!(b.exponent, 120.0);
+        assert_eq!(model.meshes.len(), 2);
+        let names: Vec<&str> = model
+            .mesh_materials
+            .iter()
+            .map(|&i| model.materials[i].name.as_str())
+            .collect();
+        assert_eq!(names, vec!["a", "b"]);
+        Ok(())
+    }
+
+    #[test]
+    fn mtl_without_illum_uses_ks_and_ns() -> TestResult {
+        let dir = TempDir::new("noillum")?;
+        let model = load_with_mtl(
+            &dir,
+            "newmtl a\nKs 0.5 0.5 0.5\nNs 10\nnewmtl b\nKs 0 0 0\nNs 10\n",
+        )?;
+        assert_eq!(material(&model, "a")?.model, MaterialModel::BlinnPhong);
+        assert_eq!(material(&model, "b")?.model, MaterialModel::Lambertian);
+        Ok(())
+    }
+
+    #[test]
+    fn mtl_pbr_extension_maps_to_cook_torrance_and_ward() -> TestResult {
+        let dir = TempDir::new("pbr")?;
+        let model = load_with_mtl(
+            &dir,
+            "newmtl a\nillum 2\nPr 0.0001\nNi 1.8\nnewmtl b\nPr 0.3\naniso 0.8\n",
+        )?;
+        let a = material(&model, "a")?;
+        assert_eq!(a.model, MaterialModel::CookTorrance);
+        assert_eq!(
+            a.m,
+            crate::brdf_guards::M_RANGE.0 as f32,
+            "m is clamped into its range"
+        );
+        assert_eq!(a.n, 1.8);
+        let b = material(&model, "b")?;
+        assert_eq!(b.model, MaterialModel::WardAniso);
+        let aspect = (1.0f32 - 0.9 * 0.8).sqrt();
+        assert!(
+            (b.alpha_x - 0.3 / aspect).abs() < 1e-6 && (b.alpha_y - 0.3 * aspect).abs() < 1e-6,
+            "{b:?}"
+        );
+        Ok(())
+    }
+
+    fn write_png(path: &Path, rgb: [u8; 3]) -> TestResult {
+        if let Some(parent) = path.parent() {
+            std::fs::create_dir_all(parent)?;
+        }
+        image::RgbImage::from_pixel(2, 2, image::Rgb(rgb)).save(path)?;
+        Ok(())
+    }
+
+    #[test]
+    fn mtl_texture_with_options_and_backslashes_resolves() -> TestResult {
+        let dir = TempDir::new("tex")?;
+        write_png(&dir.0.join("tex/diffuse map.png"), [255, 0, 0])?;
+        write_png(&dir.0.join("gloss.png"), [9, 9, 9])?;
+        let mtl = "newmtl a\nillum 2\nmap_Kd -bm 0.5 -s 1 1 1 tex\\diffuse map.png\nmap_Ks C:\\art\\gloss.png\n\
+                   map_Ns -clamp on gloss.png\nnewmtl b\nmap_Kd tex\\diffuse map.png\nmap_Ks missing.png\n";
+        let model = load_with_mtl(&dir, mtl)?;
+        let a = material(&model, "a")?;
+        let b = material(&model, "b")?;
+        let kd = a.diffuse_texture.ok_or("map_Kd not bound")?;
+        assert_eq!(model.textures[kd].rgba8[..4], [255, 0, 0, 255]);
+        assert_eq!(b.diffuse_texture, Some(kd), "shared texture decoded once");
+        let ks = a.specular_texture.ok_or("map_Ks not bound")?;
+        assert_eq!(a.scalar_texture(ScalarSlot::Exponent), Some(ks));
+        assert_eq!(a.scalar_scale(ScalarSlot::Exponent), 255.0);
+        assert_eq!(model.textures.len(), 2);
+        assert_eq!(b.specular_texture, None);
+        assert_eq!(model.warnings.len(), 1, "{:?}", model.warnings);
+        assert!(model.warnings[0].contains("m.mtl") && model.warnings[0].contains("missing.png"));
+        Ok(())
+    }
+
+    #[test]
+    fn undecodable_texture_is_a_warning() -> TestResult {
+        let dir = TempDir::new("badtex")?;
+        dir.write("junk.png", "this is not a png")?;
+        let model = load_with_mtl(&dir, "newmtl a\nmap_Kd junk.png\nnewmtl b\n")?;
+        assert_eq!(material(&model, "a")?.diffuse_texture, None);
+        assert!(
+            model.warnings.iter().any(|w| w.contains("junk.png")),
+            "{:?}",
+            model.warnings
+        );
+        Ok(())
+    }
+}

@@ -1,0 +1,447 @@
+//! MTL → [`Material`] mapping (DESIGN.md §3.3) and texture references.
+//!
+//! # Model choice, first match wins
+//! 1. `aniso` > 0 (PBR extension) → anisotropic Ward.
+//! 2. `Pr` present → Cook-Torrance with `m = Pr` clamped into [`M_RANGE`].
+//! 3. `illum` 0 or 1 → Lambertian; `illum` ≥ 2 → Blinn-Phong (the ray-traced
+//!    parts of illum 3–10 are dropped).
+//! 4. No `illum`: Blinn-Phong when `Ks` has a component > 0 and `Ns` is given,
+//!    otherwise Lambertian.
+//!
+//! # Values
+//! `Kd` → diffuse (and the unshaded colour), `Ks` → specular, as the linear
+//! floats written (negative components are clamped to 0, non-finite ones keep
+//! the default, both with a warning). `Ns` → exponent, clamped into
+//! [`EXPONENT_RANGE`]; `Ni` → Cook-Torrance `n`, clamped into [`N_RANGE`].
+//! Roughness `r` is `Pr`, or, without `Pr`, derived from `Ns` by the Beckmann ↔
+//! Phong correspondence `r = sqrt(2 / (Ns + 2))` (Walter et al. 2007). It fills
+//! `m` and `alpha` too, so switching the model in the editor keeps the look.
+//! Anisotropic Ward uses the aspect mapping of Burley 2012 on `r` itself:
+//! `aspect = sqrt(1 − 0.9·aniso)`, `alpha_x = r / aspect`, `alpha_y = r · aspect`,
+//! both clamped into [`ALPHA_RANGE`]. `anisor` (rotation, in turns) can only be
+//! honoured in quarter turns, since the tangent comes from the mesh UVs: an odd
+//! number of quarter turns swaps `alpha_x` and `alpha_y`; other values are rounded
+//! to the nearest quarter turn with a warning.
+//!
+//! # Textures
+//! `map_Kd` → diffuse slot, `map_Ks` → specular slot, `map_Ns` → exponent slot
+//! (scale stays 255), `map_Pr` → the `m` slot of a Cook-Torrance material. Bump,
+//! normal, ambient and dissolve maps have no slot and are ignored. Texture
+//! names lose their option flags ([`texture_file_name`]); see
+//! [`TextureCache`] for how they are found.
+
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+
+use crate::brdf_guards::{ALPHA_RANGE, EXPONENT_RANGE, M_RANGE, N_RANGE};
+use crate::scene::{Material, MaterialModel, ScalarSlot, TextureId, TextureImage};
+
+use super::texture::load_texture;
+
+/// Option flags of MTL texture statements and how many arguments each takes
+/// (`(min, max)`; numeric arguments beyond `min` are taken while they parse).
+fn option_arity(flag: &str) -> Option<(usize, usize)> {
+    Some(match flag {
+        "-blendu" | "-blendv" | "-bm" | "-boost" | "-cc" | "-clamp" | "-imfchan" | "-texres"
+        | "-type" | "-colorspace" => (1, 1),
+        "-mm" => (2, 2),
+        "-o" | "-s" | "-t" => (1, 3),
+        _ => return None,
+    })
+}
+
+/// Splits off the first whitespace-separated token: `(token, rest)`.
+fn next_token(s: &str) -> Option<(&str, &str)> {
+    let s = s.trim_start();
+    if s.is_empty() {
+        return None;
+    }
+    let end = s.find(char::is_whitespace).unwrap_or(s.len());
+    Some((&s[..end], &s[end..]))
+}
+
+/// The file name of an MTL texture statement: option flags before it (`-bm 0.5`,
+/// `-s 1 1 1`, `-clamp on`, unknown `-flag value`) and known flags after it are
+/// removed; inner spaces of the name are kept.
+pub fn texture_file_name(raw: &str) -> &str {
+    let mut rest = raw.trim();
+    while let Some((token, after)) = next_token(rest) {
+        let is_flag = token.len() > 1
+            && token.starts_with('-')
+            && token[1..].starts_with(|c: char| c.is_ascii_alphabetic());
+        if !is_flag {
+            break;
+        }
+        let (min, max) = option_arity(token).unwrap_or((0, 1));
+        let mut remaining = after;
+        for taken in 0..max {
+            let Some((arg, next)) = next_token(remaining) else {
+                break;
+            };
+            let numeric = arg.parse::<f32>().is_ok();
+            let switch = matches!(arg, "on" | "off");
+            // Required arguments are taken as they are; optional ones only when numeric
+            // (or on/off for unknown flags), so a name right after a flag is never eaten.
+            if taken >= min && !(numeric || (option_arity(token).is_none() && switch)) {
+                break;
+            }
+            remaining = next;
+        }
+        rest = remaining.trim_start();
+    }
+    // A known flag after the name (`bump.jpg -bm 1.5`) ends it.
+    let mut end = rest.len();
+    let mut offset = 0;
+    let mut first = true;
+    while let Some((token, after)) = next_token(&rest[offset..]) {
+        let start = rest.len() - after.len() - token.len();
+        if !first && option_arity(token).is_some() {
+            end = start;
+            break;
+        }
+        first = false;
+        offset = rest.len() - after.len();
+    }
+    rest[..end].trim()
+}
+
+/// Whether a texture name is absolute on some system: `/x`, `C:\x`, `\\server`, `file://`.
+fn is_foreign_absolute(name: &str) -> bool {
+    let bytes = name.as_bytes();
+    name.starts_with('/')
+        || name.starts_with("file:")
+        || (bytes.len() >= 2 && bytes[0].is_ascii_alphabetic() && bytes[1] == b':')
+}
+
+/// Candidate paths for a texture name, in the order they are tried.
+///
+/// Backslashes count as separators. A relative name is joined onto the OBJ's
+/// folder (then the MTL's folder, when different); an absolute or Windows path
+/// is not opened as written but replaced by its file name inside those folders,
+/// which is also the last resort for a relative name that is not found.
+pub fn texture_candidates(name: &str, obj_dir: &Path, mtl_dir: &Path) -> Vec<PathBuf> {
+    let name = name.replace('\\', "/");
+    let file_name = name.rsplit('/').next().unwrap_or_default();
+    let mut candidates = Vec::new();
+    let dirs = [obj_dir, mtl_dir];
+    if !is_foreign_absolute(&name) {
+        candidates.extend(dirs.iter().map(|d| d.join(&name)));
+    }
+    if !file_name.is_empty() && file_name != ".." && file_name != "." {
+        candidates.extend(dirs.iter().map(|d| d.join(file_name)));
+    }
+    let mut unique = Vec::new();
+    for c in candidates {
+        if !unique.contains(&c) {
+            unique.push(c);
+        }
+    }
+    unique
+}
+
+/// Decoded textures of one model, deduplicated by resolved path.
+pub(super) struct TextureCache {
+    obj_dir: PathBuf,
+    pub(super) textures: Vec<TextureImage>,
+    by_path: HashMap<PathBuf, Option<TextureId>>,
+    /// Names already reported as not found, so each is warned about once.
+    missing: std::collections::HashSet<String>,
+}
+
+impl TextureCache {
+    pub(super) fn new(obj_dir: &Path) -> Self {
+        TextureCache {
+            obj_dir: obj_dir.to_path_buf(),
+            textures: Vec::new(),
+            by_path: HashMap::new(),
+            missing: Default::default(),
+        }
+    }
+
+    /// Resolves and decodes the texture a statement names; a failure is pushed
+    /// to `warnings` (naming the MTL file, the material, the statement and the
+    /// cause; once per texture) and leaves the slot empty. `material` is the
+    /// `"<mtl>: material '<name>'"` label.
+    fn get(
+        &mut self,
+        raw: &str,
+        what: &str,
+        mtl: &Path,
+        material: &str,
+        warnings: &mut Vec<String>,
+    ) -> Option<TextureId> {
+        let name = texture_file_name(raw);
+        let label = format!("{material}: {what} '{name}'");
+        if name.is_empty() {
+            warnings.push(format!("{label}: no file name"));
+            return None;
+        }
+        let mtl_dir = mtl.parent().unwrap_or(Path::new(""));
+        let candidates = texture_candidates(name, &self.obj_dir, mtl_dir);
+        let Some(path) = candidates.iter().find(|p| p.is_file()) else {
+            if !self.missing.insert(name.to_owned()) {
+                return None;
+            }
+            let tried: Vec<String> = candidates.iter().map(|p| p.display().to_string()).collect();
+            warnings.push(format!(
+                "{label}: texture not found (tried {})",
+                tried.join(", ")
+            ));
+            return None;
+        };
+        if let Some(known) = self.by_path.get(path) {
+            return *known;
+        }
+        let id = match load_texture(path) {
+            Ok(image) => {
+                self.textures.push(image);
+                Some(self.textures.len() - 1)
+            }
+            Err(e) => {
+                warnings.push(format!("{label}: cannot load {e}"));
+                None
+            }
+        };
+        self.by_path.insert(path.clone(), id);
+        id
+    }
+}
+
+/// A finite number from the first token of an `unknown_param` value.
+fn param(src: &tobj::Material, key: &str, label: &str, warnings: &mut Vec<String>) -> Option<f32> {
+    let raw = src.unknown_param.get(key)?;
+    match raw.split_whitespace().next().map(str::parse::<f32>) {
+        Some(Ok(v)) if v.is_finite() => Some(v),
+        _ => {
+            warnings.push(format!(
+                "{label}: {key} '{raw}' is not a finite number; ignored"
+            ));
+            None
+        }
+    }
+}
+
+fn colour(
+    value: Option<[f32; 3]>,
+    default: [f32; 3],
+    key: &str,
+    label: &str,
+    warnings: &mut Vec<String>,
+) -> [f32; 3] {
+    let Some(value) = value else {
+        return default;
+    };
+    let mut out = default;
+    for (i, (o, v)) in out.iter_mut().zip(value).enumerate() {
+        if !v.is_finite() {
+            warnings.push(format!("{label}: {key} component {i} is {v}; default kept"));
+        } else if v < 0.0 {
+            warnings.push(format!("{label}: {key} component {i} is {v}; clamped to 0"));
+            *o = 0.0;
+        } else {
+            *o = v;
+        }
+    }
+    out
+}
+
+fn clamp_range(v: f32, range: (f64, f64)) -> f32 {
+    v.clamp(range.0 as f32, range.1 as f32)
+}
+
+/// Maps one MTL material (read from file `mtl`) to a [`Material`], loading
+/// its textures into `textures`.
+pub(super) fn map_material(
+    src: &tobj::Material,
+    mtl: &Path,
+    textures: &mut TextureCache,
+    warnings: &mut Vec<String>,
+) -> Material {
+    let label = format!("{}: material '{}'", mtl.display(), src.name);
+    let mut m = Material::new(src.name.clone(), MaterialModel::Lambertian);
+    m.diffuse = colour(src.diffuse, m.diffuse, "Kd", &label, warnings);
+    m.color = m.diffuse;
+    m.specular = colour(src.specular, m.specular, "Ks", &label, warnings);
+    let ns = match src.shininess {
+        Some(v) if v.is_finite() => Some(v),
+        Some(v) => {
+            warnings.push(format!("{label}: Ns is {v}; ignored"));
+            None
+        }
+        None => None,
+    };
+    if let Some(ns) = ns {
+        m.exponent = clamp_range(ns, EXPONENT_RANGE);
+    }
+    match src.optical_density {
+        Some(ni) if ni.is_finite() => m.n = clamp_range(ni, N_RANGE),
+        Some(ni) => warnings.push(format!("{label}: Ni is {ni}; ignored")),
+        None => {}
+    }
+    let pr = param(src, "Pr", &label, warnings);
+    let aniso = param(src, "aniso", &label, warnings).filter(|a| *a > 0.0);
+    let roughness = pr.or_else(|| ns.map(|ns| (2.0 / (ns.max(0.0) + 2.0)).sqrt()));
+    if let Some(r) = roughness {
+        m.m = clamp_range(r, M_RANGE);
+        m.alpha = clamp_range(r, ALPHA_RANGE);
+        m.alpha_x = m.alpha;
+        m.alpha_y = m.alpha;
+    }
+    m.model = if let Some(aniso) = aniso {
+        let r = roughness.unwrap_or(m.alpha);
+        let aspect = (1.0 - 0.9 * aniso.min(1.0)).sqrt();
+        let (mut ax, mut ay) = (r / aspect, r * aspect);
+        if let Some(rot) = param(src, "anisor", &label, warnings) {
+            let quarters = (rot * 4.0).round();
+            if (rot * 4.0 - quarters).abs() > 1e-3 {
+                warnings.push(format!(
+                    "{label}: anisor {rot} is not a multiple of a quarter turn; rounded to {}",
+                    quarters / 4.0
+                ));
+            }
+            if quarters.rem_euclid(2.0) == 1.0 {
+                std::mem::swap(&mut ax, &mut ay);
+            }
+        }
+        m.alpha_x = clamp_range(ax, ALPHA_RANGE);
+        m.alpha_y = clamp_range(ay, ALPHA_RANGE);
+        MaterialModel::WardAniso
+    } else if let Some(pr) = pr {
+        m.m = clamp_range(pr, M_RANGE);
+        MaterialModel::CookTorrance
+    } else {
+        match src.illumination_model {
+            Some(0 | 1) => MaterialModel::Lambertian,
+            Some(_) => MaterialModel::BlinnPhong,
+            None if ns.is_some() && m.specular.iter().any(|c| *c > 0.0) => {
+                MaterialModel::BlinnPhong
+            }
+            None => MaterialModel::Lambertian,
+        }
+    };
+
+    if let Some(raw) = &src.diffuse_texture {
+        m.diffuse_texture = textures.get(raw, "map_Kd", mtl, &label, warnings);
+    }
+    if let Some(raw) = &src.specular_texture {
+        m.specular_texture = textures.get(raw, "map_Ks", mtl, &label, warnings);
+    }
+    if let Some(raw) = &src.shininess_texture {
+        let id = textures.get(raw, "map_Ns", mtl, &label, warnings);
+        m.set_scalar_texture(ScalarSlot::Exponent, id);
+    }
+    if m.model == MaterialModel::CookTorrance
+        && let Some(raw) = src.unknown_param.get("map_Pr")
+    {
+        let id = textures.get(raw, "map_Pr", mtl, &label, warnings);
+        m.set_scalar_texture(ScalarSlot::M, id);
+    }
+    m
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn texture_options_are_stripped() {
+        let cases = [
+            ("diffuse.jpg", "diffuse.jpg"),
+            (
+                "-bm 0.5 -s 1 1 1 normal map with spaces.png",
+                "normal map with spaces.png",
+            ),
+            ("-clamp on ambient.jpg", "ambient.jpg"),
+            ("-o 0.1 diffuse.jpg", "diffuse.jpg"),
+            ("-s 0.1 0.2 specular.jpg", "specular.jpg"),
+            (
+                "-t 0.1 0.2 0.3 specular_highlight.jpg",
+                "specular_highlight.jpg",
+            ),
+            (
+                "-mm 0.1 0.3 specular_highlight.jpg",
+                "specular_highlight.jpg",
+            ),
+            ("-imfchan r bumpmap2.jpg -bm 1.5", "bumpmap2.jpg"),
+            ("-type cube_top specular.jpg", "specular.jpg"),
+            ("-colorspace sRGB -o 0.1 diffuse.jpg", "diffuse.jpg"),
+            ("-texres 512 input.jpg", "input.jpg"),
+            ("-unknown 3 x.png", "x.png"),
+            ("texture 01.png", "texture 01.png"),
+            ("-bm 2 bump 01.png", "bump 01.png"),
+            ("  C:\\tex\\a b.png  ", "C:\\tex\\a b.png"),
+        ];
+        for (raw, want) in cases {
+            assert_eq!(texture_file_name(raw), want, "raw: {raw}");
+        }
+    }
+
+    #[test]
+    fn foreign_paths_fall_back_to_the_file_name() {
+        let obj = Path::new("/models/a");
+        let c = texture_candidates("C:\\Users\\x\\wood.png", obj, obj);
+        assert_eq!(c, vec![PathBuf::from("/models/a/wood.png")]);
+        let c = texture_candidates("/etc/shadow", obj, obj);
+        assert_eq!(c, vec![PathBuf::from("/models/a/shadow")]);
+        let c = texture_candidates("tex\\wood.png", obj, Path::new("/models/a/mtl"));
+        assert_eq!(c[0], PathBuf::from("/models/a/tex/wood.png"));
+        assert_eq!(c[1], PathBuf::from("/models/a/mtl/tex/wood.png"));
+        assert!(c.contains(&PathBuf::from("/models/a/wood.png")));
+    }
+
+    fn mapped(src: &tobj::Material) -> (Material, Vec<String>) {
+        let mut cache = TextureCache::new(Path::new("/nonexistent"));
+        let mut warnings = Vec::new();
+        let m = map_material(
+            src,
+            Path::new("/nonexistent/t.mtl"),
+            &mut cache,
+            &mut warnings,
+        );
+        (m, warnings)
+    }
+
+    #[test]
+    fn anisor_quarter_turn_swaps_the_axes() {
+        let mut src = tobj::Material {
+            name: "brushed".to_owned(),
+            ..Default::default()
+        };
+        src.unknown_param.insert("Pr".to_owned(), "0.2".to_owned());
+        src.unknown_param
+            .insert("aniso".to_owned(), "0.5".to_owned());
+        let (plain, _) = mapped(&src);
+        assert_eq!(plain.model, MaterialModel::WardAniso);
+        assert!(plain.alpha_x > plain.alpha_y);
+        src.unknown_param
+            .insert("anisor".to_owned(), "0.25".to_owned());
+        let (turned, warnings) = mapped(&src);
+        assert!(warnings.is_empty(), "{warnings:?}");
+        assert_eq!(
+            (turned.alpha_x, turned.alpha_y),
+            (plain.alpha_y, plain.alpha_x)
+        );
+    }
+
+    #[test]
+    fn non_finite_values_keep_defaults_with_warnings() {
+        let src = tobj::Material {
+            name: "evil".to_owned(),
+            diffuse: Some([f32::NAN, 0.5, -1.0]),
+            shininess: Some(f32::NAN),
+            optical_density: Some(f32::INFINITY),
+            ..Default::default()
+        };
+        let (m, warnings) = mapped(&src);
+        let default = Material::default();
+        assert_eq!(m.diffuse, [default.diffuse[0], 0.5, 0.0]);
+        assert_eq!(m.exponent, default.exponent);
+        assert_eq!(m.n, default.n);
+        assert_eq!(warnings.len(), 4, "{warnings:?}");
+        assert!(
+            warnings
+                .iter()
+                .all(|w| w.contains("t.mtl") && w.contains("evil"))
+        );
+    }
+}

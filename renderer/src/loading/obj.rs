@@ -1,0 +1,390 @@
+//! Wavefront OBJ loading through tobj (`triangulate`, `single_index`), with the
+//! checks tobj leaves to its caller. See the [module docs](super) for the rules.
+
+use std::cell::RefCell;
+use std::path::{Path, PathBuf};
+
+use glam::{Vec2, Vec3};
+
+use crate::error::{RendererError, Result};
+use crate::scene::{Material, MaterialModel, MeshData};
+
+use super::LoadedModel;
+use super::mtl::{TextureCache, map_material, texture_candidates};
+use super::normals::smooth_normals;
+
+/// Largest MTL file read, in bytes; larger ones are skipped with a warning.
+const MAX_MTL_BYTES: u64 = 64 * 1024 * 1024;
+
+const LOAD_OPTIONS: tobj::LoadOptions = tobj::LoadOptions {
+    triangulate: true,
+    single_index: true,
+    ignore_points: false,
+    ignore_lines: false,
+};
+
+/// Loads an OBJ, its material libraries and their textures.
+///
+/// Errors (naming the file): unreadable file, tobj parse failure, a face index
+/// out of range, a NaN/Inf vertex position, or no triangle left at all.
+/// Everything else that is wrong becomes an entry of [`LoadedModel::warnings`].
+pub fn load_obj(path: &Path) -> Result<LoadedModel> {
+    let meta = std::fs::metadata(path)
+        .map_err(|e| RendererError::load(path, format!("cannot open: {e}")))?;
+    if !meta.is_file() {
+        return Err(RendererError::load(path, "not a regular file"));
+    }
+    let bytes =
+        std::fs::read(path).map_err(|e| RendererError::load(path, format!("cannot read: {e}")))?;
+    let obj_dir = path.parent().unwrap_or(Path::new("")).to_path_buf();
+
+    let mtl_log = MtlLog::default();
+    let parsed = tobj::load_obj_buf(&mut &bytes[..], &LOAD_OPTIONS, |name| {
+        mtl_log.load(path, &obj_dir, name)
+    });
+    let (models, tobj_materials) =
+        parsed.map_err(|e| RendererError::load(path, parse_cause(&bytes, e)))?;
+    let MtlLog { warnings, loaded } = mtl_log;
+    let mut warnings = warnings.into_inner();
+    let loaded = loaded.into_inner();
+
+    // Materials, each with the MTL file it came from (tobj appends every
+    // successfully loaded library in order, so `loaded` gives the ranges).
+    let tobj_materials = tobj_materials.unwrap_or_default();
+    let mut sources = loaded
+        .iter()
+        .flat_map(|(file, count)| std::iter::repeat_n(file.as_path(), *count));
+    let mut cache = TextureCache::new(&obj_dir);
+    let mut materials: Vec<Material> = tobj_materials
+        .iter()
+        .map(|src| {
+            let mtl = sources.next().unwrap_or(path);
+            map_material(src, mtl, &mut cache, &mut warnings)
+        })
+        .collect();
+
+    let mut meshes = Vec::new();
+    let mut mesh_materials = Vec::new();
+    let mut default_material = None;
+    for (i, model) in models.iter().enumerate() {
+        let Some(mesh) = convert_mesh(path, model, i, &mut warnings)? else {
+            continue;
+        };
+        let material = match model.mesh.material_id {
+            Some(id) if id < materials.len() => id,
+            _ => *default_material.get_or_insert_with(|| {
+                materials.push(Material::new("default", MaterialModel::Lambertian));
+                materials.len() - 1
+            }),
+        };
+        meshes.push(mesh);
+        mesh_materials.push(material);
+    }
+    if meshes.is_empty() {
+        return Err(RendererError::load(path, "no triangles"));
+    }
+    Ok(LoadedModel {
+        meshes,
+        materials,
+        textures: cache.textures,
+        mesh_materials,
+        warnings,
+    })
+}
+
+/// tobj's cause, made specific for text that is not UTF-8 (which tobj rejects).
+fn parse_cause(bytes: &[u8], e: tobj::LoadError) -> String {
+    if bytes.starts_with(&[0xFF, 0xFE]) || bytes.starts_with(&[0xFE, 0xFF]) {
+        return format!(
+            "cannot parse OBJ ({e}): the file looks like UTF-16 text, only UTF-8 is supported"
+        );
+    }
+    if bytes.starts_with("\u{feff}".as_bytes()) {
+        return format!("cannot parse OBJ ({e}): the file starts with a UTF-8 byte-order mark");
+    }
+    match std::str::from_utf8(bytes) {
+        Err(bad) => format!(
+            "cannot parse OBJ ({e}): invalid UTF-8 at byte {}",
+            bad.valid_up_to()
+        ),
+        Ok(_) => format!("cannot parse OBJ: {e}"),
+    }
+}
+
+/// The material-library loader handed to tobj: it records warnings and which
+/// libraries loaded (with their material counts), and only opens regular files.
+#[derive(Default)]
+struct MtlLog {
+    warnings: RefCell<Vec<String>>,
+    loaded: RefCell<Vec<(PathBuf, usize)>>,
+}
+
+impl MtlLog {
+    fn load(&self, obj: &Path, obj_dir: &Path, name: &Path) -> tobj::MTLLoadResult {
+        let name = name.to_string_lossy();
+        let parts = split_mtllib(&name);
+        match self.open_one(obj, obj_dir, &unescape_spaces(&name)) {
+            Some(result) => result,
+            // `mtllib a.mtl b\ c.mtl` names several libraries (tobj reads it as one name).
+            None if parts.len() > 1 => {
+                // Accumulate into the first library's map (tobj's own map type).
+                let mut merged: Option<(Vec<tobj::Material>, _)> = None;
+                for part in &parts {
+                    match self.open_one(obj, obj_dir, part) {
+                        Some(Ok((mats, names))) => match &mut merged {
+                            None => merged = Some((mats, names)),
+                            Some((all, map)) => {
+                                let offset = all.len();
+                                map.extend(names.into_iter().map(|(k, v)| (k, v + offset)));
+                                all.extend(mats);
+                            }
+                        },
+                        Some(Err(_)) => {}
+                        None => self.warn(obj, part, "material library not found"),
+                    }
+                }
+                merged.ok_or(tobj::LoadError::OpenFileFailed)
+            }
+            None => {
+                self.warn(obj, &name, "material library not found");
+                Err(tobj::LoadError::OpenFileFailed)
+            }
+        }
+    }
+
+    fn warn(&self, obj: &Path, name: &str, cause: &str) {
+        self.warnings.borrow_mut().push(format!(
+            "{}: mtllib '{name}': {cause}; skipped",
+            obj.display()
+        ));
+    }
+
+    /// `None` when no candidate file exists; otherwise the load result (failures warned).
+    fn open_one(&self, obj: &Path, obj_dir: &Path, name: &str) -> Option<tobj::MTLLoadResult> {
+        let candidates = texture_candidates(name, obj_dir, obj_dir);
+        let file = candidates.into_iter().find(|p| p.exists())?;
+        let fail = |cause: String| {
+            self.warn(obj, name, &format!("{}: {cause}", file.display()));
+            Some(Err(tobj::LoadError::OpenFileFailed))
+        };
+        let meta = match std::fs::metadata(&file) {
+            Ok(meta) => meta,
+            Err(e) => return fail(format!("cannot open: {e}")),
+        };
+        if !meta.is_file() {
+            return fail("not a regular file".to_owned());
+        }
+        if meta.len() > MAX_MTL_BYTES {
+            return fail(format!(
+                "{} bytes, more than the {MAX_MTL_BYTES}-byte limit",
+                meta.len()
+            ));
+        }
+        let same = |a: &Path, b: &Path| matches!((a.canonicalize(), b.canonicalize()), (Ok(a), Ok(b)) if a == b);
+        if same(&file, obj) {
+            return fail("names the OBJ file itself".to_owned());
+        }
+        match tobj::load_mtl(&file) {
+            Ok((mats, names)) => {
+                self.loaded.borrow_mut().push((file, mats.len()));
+                Some(Ok((mats, names)))
+            }
+            Err(e) => fail(format!("cannot parse MTL: {e}")),
+        }
+    }
+}
+
+/// `"\\ "` (backslash, space) is an escaped space in an `mtllib` name.
+fn unescape_spaces(name: &str) -> String {
+    name.replace("\\ ", " ")
+}
+
+/// The library names of an `mtllib` statement: split at unescaped whitespace.
+fn split_mtllib(line: &str) -> Vec<String> {
+    let mut parts = Vec::new();
+    let mut current = String::new();
+    let mut chars = line.chars().peekable();
+    while let Some(c) = chars.next() {
+        match c {
+            '\\' if chars.peek().is_some_and(|n| n.is_whitespace()) => {
+                current.extend(chars.next());
+            }
+            c if c.is_whitespace() => {
+                if !current.is_empty() {
+                    parts.push(std::mem::take(&mut current));
+                }
+            }
+            c => current.push(c),
+        }
+    }
+    if !current.is_empty() {
+        parts.push(current);
+    }
+    parts
+}
+
+/// Turns one tobj model into a [`MeshData`], or `None` (with a warning) when
+/// no triangle is left.
+fn convert_mesh(
+    path: &Path,
+    model: &tobj::Model,
+    index: usize,
+    warnings: &mut Vec<String>,
+) -> Result<Option<MeshData>> {
+    let name = if model.name.trim().is_empty() {
+        format!("mesh{index}")
+    } else {
+        model.name.clone()
+    };
+    let label = format!("{}: mesh '{name}'", path.display());
+    let src = &model.mesh;
+    let positions: Vec<Vec3> = src
+        .positions
+        .chunks_exact(3)
+        .map(Vec3::from_slice)
+        .collect();
+    let n = positions.len();
+    if let Some(bad) = positions.iter().position(|p| !p.is_finite()) {
+        return Err(RendererError::load(
+            path,
+            format!(
+                "mesh '{name}': vertex {bad} has a NaN or infinite coordinate ({})",
+                positions[bad]
+            ),
+        ));
+    }
+    if let Some(&bad) = src.indices.iter().find(|&&i| i as usize >= n) {
+        return Err(RendererError::load(
+            path,
+            format!("mesh '{name}': face index {bad} is out of range ({n} vertices)"),
+        ));
+    }
+    if !src.indices.len().is_multiple_of(3) {
+        warnings.push(format!(
+            "{label}: index count {} is not a multiple of 3; the rest is ignored",
+            src.indices.len()
+        ));
+    }
+
+    let mut normals: Option<Vec<Vec3>> = None;
+    if src.normals.len() == 3 * n {
+        normals = Some(src.normals.chunks_exact(3).map(Vec3::from_slice).collect());
+    } else if !src.normals.is_empty() {
+        warnings.push(format!(
+            "{label}: {} normal values for {n} vertices; normals regenerated",
+            src.normals.len()
+        ));
+    }
+    let mut uvs: Option<Vec<Vec2>> = None;
+    if src.texcoords.len() == 2 * n {
+        // OBJ's v axis points up; our textures are stored top row first.
+        let flipped: Vec<Vec2> = src
+            .texcoords
+            .chunks_exact(2)
+            .map(|t| Vec2::new(t[0], 1.0 - t[1]))
+            .collect();
+        if flipped.iter().all(|t| t.is_finite()) {
+            uvs = Some(flipped);
+        } else {
+            warnings.push(format!(
+                "{label}: non-finite texture coordinates; UVs dropped"
+            ));
+        }
+    } else if !src.texcoords.is_empty() {
+        warnings.push(format!(
+            "{label}: {} texture coordinate values for {n} vertices; UVs dropped",
+            src.texcoords.len()
+        ));
+    }
+
+    // Drop degenerate triangles (repeated index or zero area).
+    let mut indices = Vec::with_capacity(src.indices.len());
+    let mut degenerate = 0usize;
+    for tri in src.indices.chunks_exact(3) {
+        let (a, b, c) = (tri[0], tri[1], tri[2]);
+        let area = (positions[b as usize] - positions[a as usize])
+            .cross(positions[c as usize] - positions[a as usize]);
+        if a == b || b == c || a == c || area.length_squared() == 0.0 {
+            degenerate += 1;
+        } else {
+            indices.extend_from_slice(tri);
+        }
+    }
+    if degenerate > 0 {
+        warnings.push(format!(
+            "{label}: skipped {degenerate} degenerate triangle(s)"
+        ));
+    }
+    if indices.is_empty() {
+        warnings.push(format!("{label}: no triangles; mesh dropped"));
+        return Ok(None);
+    }
+
+    // Keep only the vertices the remaining triangles use, in their original order.
+    let mut remap = vec![u32::MAX; n];
+    let mut kept = Vec::new();
+    for &i in &indices {
+        if remap[i as usize] == u32::MAX {
+            kept.push(i as usize);
+        }
+        remap[i as usize] = 0;
+    }
+    kept.sort_unstable();
+    for (new, &old) in kept.iter().enumerate() {
+        remap[old] = new as u32;
+    }
+    let indices: Vec<u32> = indices.iter().map(|&i| remap[i as usize]).collect();
+    let positions: Vec<Vec3> = kept.iter().map(|&i| positions[i]).collect();
+    let pick = |v: &Vec<Vec3>| kept.iter().map(|&i| v[i]).collect::<Vec<_>>();
+
+    let smooth = smooth_normals(&positions, &indices);
+    let normals = match normals.as_ref().map(pick) {
+        None => smooth,
+        Some(given) => {
+            let mut replaced = 0usize;
+            let fixed = given
+                .iter()
+                .zip(&smooth)
+                .map(|(g, s)| {
+                    g.try_normalize().unwrap_or_else(|| {
+                        replaced += 1;
+                        *s
+                    })
+                })
+                .collect();
+            if replaced > 0 {
+                warnings.push(format!(
+                    "{label}: {replaced} zero or non-finite normal(s) replaced by smooth ones"
+                ));
+            }
+            fixed
+        }
+    };
+    let has_uvs = uvs.is_some();
+    let uvs = match uvs {
+        Some(uvs) => kept.iter().map(|&i| uvs[i]).collect(),
+        None => vec![Vec2::ZERO; positions.len()],
+    };
+    Ok(Some(MeshData {
+        name,
+        positions,
+        normals,
+        uvs,
+        has_uvs,
+        tangents: Vec::new(),
+        tangent_flags: Vec::new(),
+        indices,
+    }))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn mtllib_names_split_at_unescaped_spaces() {
+        assert_eq!(split_mtllib("a.mtl  b\\ c.mtl"), vec!["a.mtl", "b c.mtl"]);
+        assert_eq!(split_mtllib("dir\\x.mtl"), vec!["dir\\x.mtl"]);
+        assert_eq!(unescape_spaces("my\\ lib.mtl"), "my lib.mtl");
+    }
+}

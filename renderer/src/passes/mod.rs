@@ -1,0 +1,124 @@
+//! The render passes, one file and one struct each. A pass owns its
+//! pipeline, bind group layouts and bind groups, and offers `new`, `resize`
+//! and `encode`. [`crate::renderer::Renderer::render`] calls them in order.
+
+pub mod geometry;
+pub mod ubershader;
+pub mod view;
+pub mod wireframe;
+
+use crate::error::{RendererError, Result};
+use crate::gbuffer::GbufferLayout;
+use crate::shaders::Program;
+
+/// Compiles one WGSL program, turning a validation error into a
+/// [`RendererError`] instead of wgpu's default panic.
+pub fn create_shader(
+    device: &wgpu::Device,
+    program: Program,
+    layout: &GbufferLayout,
+) -> Result<wgpu::ShaderModule> {
+    let source = program.source(layout);
+    let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
+    let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+        label: Some(&format!("{program:?}")),
+        source: wgpu::ShaderSource::Wgsl(source.into()),
+    });
+    match pollster::block_on(scope.pop()) {
+        None => Ok(module),
+        Some(error) => Err(RendererError::Gpu(format!(
+            "shader {program:?} failed to compile: {error}"
+        ))),
+    }
+}
+
+/// Runs `build` inside a validation error scope: a pipeline the adapter
+/// rejects becomes an error naming `what`.
+pub fn checked<T>(device: &wgpu::Device, what: &str, build: impl FnOnce() -> T) -> Result<T> {
+    let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
+    let value = build();
+    match pollster::block_on(scope.pop()) {
+        None => Ok(value),
+        Some(error) => Err(RendererError::Gpu(format!("{what}: {error}"))),
+    }
+}
+
+/// A bind group layout entry for a non-filterable 2-D texture read with
+/// `textureLoad` in fragment shaders.
+pub fn gbuffer_texture_entry(binding: u32, sample_type: wgpu::TextureSampleType) -> wgpu::BindGroupLayoutEntry {
+    wgpu::BindGroupLayoutEntry {
+        binding,
+        visibility: wgpu::ShaderStages::FRAGMENT,
+        ty: wgpu::BindingType::Texture {
+            sample_type,
+            view_dimension: wgpu::TextureViewDimension::D2,
+            multisampled: false,
+        },
+        count: None,
+    }
+}
+
+/// The sample type of g-buffer data textures in `layout`.
+pub fn gbuffer_sample_type(layout: &GbufferLayout) -> wgpu::TextureSampleType {
+    if layout.stores_bits() {
+        wgpu::TextureSampleType::Uint
+    } else {
+        wgpu::TextureSampleType::Float { filterable: false }
+    }
+}
+
+/// A uniform-buffer layout entry.
+pub fn uniform_entry(binding: u32, visibility: wgpu::ShaderStages, dynamic: bool) -> wgpu::BindGroupLayoutEntry {
+    wgpu::BindGroupLayoutEntry {
+        binding,
+        visibility,
+        ty: wgpu::BindingType::Buffer {
+            ty: wgpu::BufferBindingType::Uniform,
+            has_dynamic_offset: dynamic,
+            min_binding_size: None,
+        },
+        count: None,
+    }
+}
+
+/// A fullscreen-triangle pipeline (vertex `vs_fullscreen`, fragment `fs_main`).
+pub fn fullscreen_pipeline(
+    device: &wgpu::Device,
+    label: &str,
+    shader: &wgpu::ShaderModule,
+    bind_group_layout: &wgpu::BindGroupLayout,
+    target: wgpu::TextureFormat,
+) -> Result<wgpu::RenderPipeline> {
+    checked(device, label, || {
+        let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some(label),
+            bind_group_layouts: &[Some(bind_group_layout)],
+            immediate_size: 0,
+        });
+        device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some(label),
+            layout: Some(&layout),
+            vertex: wgpu::VertexState {
+                module: shader,
+                entry_point: Some("vs_fullscreen"),
+                compilation_options: Default::default(),
+                buffers: &[],
+            },
+            primitive: wgpu::PrimitiveState::default(),
+            depth_stencil: None,
+            multisample: wgpu::MultisampleState::default(),
+            fragment: Some(wgpu::FragmentState {
+                module: shader,
+                entry_point: Some("fs_main"),
+                compilation_options: Default::default(),
+                targets: &[Some(wgpu::ColorTargetState {
+                    format: target,
+                    blend: None,
+                    write_mask: wgpu::ColorWrites::ALL,
+                })],
+            }),
+            multiview_mask: None,
+            cache: None,
+        })
+    })
+}

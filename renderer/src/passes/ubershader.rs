@@ -1,0 +1,144 @@
+//! The ubershader pass: a fullscreen triangle that reads g-buffer 1–4 at
+//! each pixel, shades it with every light of the light storage buffer (no
+//! fixed maximum) through `shaders/brdf.wgsl`, and writes linear radiance
+//! into g-buffer 6 (`shaders/ubershader.wgsl`).
+
+use crate::error::Result;
+use crate::gbuffer::{GbufferLayout, GbufferSlot};
+use crate::passes::{create_shader, fullscreen_pipeline, gbuffer_sample_type, gbuffer_texture_entry, uniform_entry};
+use crate::shaders::{Program, slots};
+use crate::targets::RenderTargets;
+use crate::uniforms::{GpuLight, ShadingUniform};
+
+/// The g-buffer slots the ubershader reads.
+const INPUTS: [GbufferSlot; 4] = [
+    GbufferSlot::Diffuse,
+    GbufferSlot::Position,
+    GbufferSlot::Material1,
+    GbufferSlot::Material2,
+];
+
+pub struct UbershaderPass {
+    pipeline: wgpu::RenderPipeline,
+    bind_group_layout: wgpu::BindGroupLayout,
+    bind_group: Option<wgpu::BindGroup>,
+    uniform: wgpu::Buffer,
+    lights: wgpu::Buffer,
+    light_capacity: usize,
+}
+
+impl UbershaderPass {
+    pub fn new(device: &wgpu::Device, layout: &GbufferLayout) -> Result<Self> {
+        let shader = create_shader(device, Program::Ubershader, layout)?;
+        let sample_type = gbuffer_sample_type(layout);
+        let mut entries: Vec<wgpu::BindGroupLayoutEntry> =
+            INPUTS.iter().map(|s| gbuffer_texture_entry(s.index(), sample_type)).collect();
+        entries.push(wgpu::BindGroupLayoutEntry {
+            binding: slots::SHADING_BINDING_LIGHTS,
+            visibility: wgpu::ShaderStages::FRAGMENT,
+            ty: wgpu::BindingType::Buffer {
+                ty: wgpu::BufferBindingType::Storage { read_only: true },
+                has_dynamic_offset: false,
+                min_binding_size: None,
+            },
+            count: None,
+        });
+        entries.push(uniform_entry(slots::SHADING_BINDING_UNIFORM, wgpu::ShaderStages::FRAGMENT, false));
+        let bind_group_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("ubershader"),
+            entries: &entries,
+        });
+        let pipeline = fullscreen_pipeline(device, "ubershader", &shader, &bind_group_layout, layout.format(GbufferSlot::Final))?;
+        let uniform = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("shading uniform"),
+            size: std::mem::size_of::<ShadingUniform>() as u64,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let light_capacity = 1;
+        Ok(UbershaderPass {
+            pipeline,
+            bind_group_layout,
+            bind_group: None,
+            uniform,
+            lights: Self::light_buffer(device, light_capacity),
+            light_capacity,
+        })
+    }
+
+    fn light_buffer(device: &wgpu::Device, capacity: usize) -> wgpu::Buffer {
+        device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("lights"),
+            size: (capacity.max(1) * std::mem::size_of::<GpuLight>()) as u64,
+            usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        })
+    }
+
+    /// Rebuilds the bind group for new targets (after a resize).
+    pub fn resize(&mut self, device: &wgpu::Device, targets: &RenderTargets) {
+        let mut entries: Vec<wgpu::BindGroupEntry> = INPUTS
+            .iter()
+            .map(|s| wgpu::BindGroupEntry {
+                binding: s.index(),
+                resource: wgpu::BindingResource::TextureView(targets.view(*s)),
+            })
+            .collect();
+        entries.push(wgpu::BindGroupEntry {
+            binding: slots::SHADING_BINDING_LIGHTS,
+            resource: self.lights.as_entire_binding(),
+        });
+        entries.push(wgpu::BindGroupEntry {
+            binding: slots::SHADING_BINDING_UNIFORM,
+            resource: self.uniform.as_entire_binding(),
+        });
+        self.bind_group = Some(device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("ubershader"),
+            layout: &self.bind_group_layout,
+            entries: &entries,
+        }));
+    }
+
+    /// Writes the frame's eye-space lights and shading constants; grows the
+    /// light buffer (and rebinds) when the count exceeds its capacity.
+    pub fn write(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, targets: &RenderTargets, lights: &[GpuLight], ambient: [f32; 3], background: [f32; 3]) {
+        if lights.len() > self.light_capacity {
+            self.light_capacity = lights.len().next_power_of_two();
+            self.lights = Self::light_buffer(device, self.light_capacity);
+            self.resize(device, targets);
+        }
+        if !lights.is_empty() {
+            queue.write_buffer(&self.lights, 0, bytemuck::cast_slice(lights));
+        }
+        let uniform = ShadingUniform {
+            ambient: [ambient[0], ambient[1], ambient[2], 0.0],
+            background: [background[0], background[1], background[2], 0.0],
+            light_count: lights.len() as u32,
+            _pad: [0; 3],
+        };
+        queue.write_buffer(&self.uniform, 0, bytemuck::bytes_of(&uniform));
+    }
+
+    pub fn encode(&self, encoder: &mut wgpu::CommandEncoder, targets: &RenderTargets) {
+        let Some(bind_group) = &self.bind_group else { return };
+        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("ubershader"),
+            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                view: targets.view(GbufferSlot::Final),
+                depth_slice: None,
+                resolve_target: None,
+                ops: wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT),
+                    store: wgpu::StoreOp::Store,
+                },
+            })],
+            depth_stencil_attachment: None,
+            timestamp_writes: None,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        });
+        pass.set_pipeline(&self.pipeline);
+        pass.set_bind_group(0, bind_group, &[]);
+        pass.draw(0..3, 0..1);
+    }
+}

@@ -1,0 +1,121 @@
+//! The wireframe overlay: draws every mesh's unique edges as a line list
+//! over the output texture, depth-tested against the geometry pass's depth
+//! (`shaders/wireframe.wgsl`). Line lists work on every backend, unlike
+//! POLYGON_MODE_LINE.
+
+use crate::error::Result;
+use crate::gbuffer::{DEPTH_FORMAT, GbufferLayout, OUTPUT_FORMAT};
+use crate::gpu_scene::GpuMesh;
+use crate::passes::{checked, create_shader};
+use crate::passes::geometry::TransformBindings;
+use crate::scene::SceneObject;
+use crate::shaders::{Program, slots};
+use crate::targets::RenderTargets;
+
+pub struct WireframePass {
+    pipeline: wgpu::RenderPipeline,
+}
+
+impl WireframePass {
+    pub fn new(device: &wgpu::Device, layout: &GbufferLayout, transforms: &TransformBindings) -> Result<Self> {
+        let shader = create_shader(device, Program::Wireframe, layout)?;
+        let mut groups: [Option<&wgpu::BindGroupLayout>; 2] = [None; 2];
+        groups[slots::GEOMETRY_GROUP_FRAME as usize] = Some(&transforms.frame_layout);
+        groups[slots::GEOMETRY_GROUP_OBJECT as usize] = Some(&transforms.object_layout);
+        let pipeline = checked(device, "wireframe pipeline", || {
+            let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+                label: Some("wireframe"),
+                bind_group_layouts: &groups,
+                immediate_size: 0,
+            });
+            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                label: Some("wireframe"),
+                layout: Some(&pipeline_layout),
+                vertex: wgpu::VertexState {
+                    module: &shader,
+                    entry_point: Some("vs_main"),
+                    compilation_options: Default::default(),
+                    buffers: &[Some(wgpu::VertexBufferLayout {
+                        array_stride: 12,
+                        step_mode: wgpu::VertexStepMode::Vertex,
+                        attributes: &[wgpu::VertexAttribute {
+                            format: wgpu::VertexFormat::Float32x3,
+                            offset: 0,
+                            shader_location: slots::VERTEX_LOCATION_POSITION,
+                        }],
+                    })],
+                },
+                primitive: wgpu::PrimitiveState {
+                    topology: wgpu::PrimitiveTopology::LineList,
+                    ..Default::default()
+                },
+                depth_stencil: Some(wgpu::DepthStencilState {
+                    format: DEPTH_FORMAT,
+                    depth_write_enabled: Some(false),
+                    depth_compare: Some(wgpu::CompareFunction::LessEqual),
+                    stencil: Default::default(),
+                    bias: Default::default(),
+                }),
+                multisample: wgpu::MultisampleState::default(),
+                fragment: Some(wgpu::FragmentState {
+                    module: &shader,
+                    entry_point: Some("fs_main"),
+                    compilation_options: Default::default(),
+                    targets: &[Some(wgpu::ColorTargetState {
+                        format: OUTPUT_FORMAT,
+                        blend: None,
+                        write_mask: wgpu::ColorWrites::ALL,
+                    })],
+                }),
+                multiview_mask: None,
+                cache: None,
+            })
+        })?;
+        Ok(WireframePass { pipeline })
+    }
+
+    pub fn encode(
+        &self,
+        encoder: &mut wgpu::CommandEncoder,
+        targets: &RenderTargets,
+        transforms: &TransformBindings,
+        objects: &[SceneObject],
+        meshes: &[GpuMesh],
+    ) {
+        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("wireframe"),
+            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                view: &targets.output.1,
+                depth_slice: None,
+                resolve_target: None,
+                ops: wgpu::Operations {
+                    load: wgpu::LoadOp::Load,
+                    store: wgpu::StoreOp::Store,
+                },
+            })],
+            depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                view: &targets.depth.1,
+                depth_ops: Some(wgpu::Operations {
+                    load: wgpu::LoadOp::Load,
+                    store: wgpu::StoreOp::Store,
+                }),
+                stencil_ops: None,
+            }),
+            timestamp_writes: None,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        });
+        pass.set_pipeline(&self.pipeline);
+        pass.set_bind_group(slots::GEOMETRY_GROUP_FRAME, &transforms.frame_bind_group, &[]);
+        for (index, object) in objects.iter().enumerate() {
+            let Some(mesh) = meshes.get(object.mesh) else { continue };
+            if mesh.edge_index_count == 0 {
+                continue;
+            }
+            pass.set_bind_group(slots::GEOMETRY_GROUP_OBJECT, &transforms.object_bind_group, &[transforms.object_offset(index)]);
+            pass.set_vertex_buffer(0, mesh.positions.slice(..));
+            pass.set_index_buffer(mesh.edges.slice(..), wgpu::IndexFormat::Uint32);
+            pass.draw_indexed(0..mesh.edge_index_count, 0, 0..1);
+        }
+    }
+}

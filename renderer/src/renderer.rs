@@ -1,0 +1,389 @@
+//! The renderer: owns the passes and targets, takes a [`Scene`] once with
+//! [`Renderer::upload`], small [`Edit`]s with [`Renderer::apply`], and
+//! renders a frame with a plain ordered list of passes inside debug groups:
+//! geometry → silhouette clear → ubershader → view → wireframe.
+
+use std::sync::{Arc, Mutex};
+
+use glam::Mat4;
+
+use crate::error::{RendererError, Result};
+use crate::gbuffer::{GbufferLayout, GbufferSlot};
+use crate::gpu_scene::{GpuMaterials, GpuMesh};
+use crate::passes::geometry::GeometryPass;
+use crate::passes::ubershader::UbershaderPass;
+use crate::passes::view::{ViewPass, mode_number};
+use crate::passes::wireframe::WireframePass;
+use crate::readback::{ReadbackImage, read_texture};
+use crate::scene::{Light, LightCloud, Material, OrbitCamera, Scene, SceneObject, TextureId, TextureImage, ViewMode, ViewSettings};
+use crate::targets::RenderTargets;
+use crate::uniforms::{FrameUniform, GpuLight, ObjectUniform, ViewUniform, eye_space_lights};
+
+/// How the renderer starts.
+#[derive(Clone, Copy, Debug)]
+pub struct RendererConfig {
+    pub width: u32,
+    pub height: u32,
+    pub view: ViewSettings,
+}
+
+/// A small change to an uploaded scene.
+#[derive(Clone, Debug)]
+pub enum Edit {
+    /// Replace material `index`'s values (writes its table entry).
+    Material { index: usize, material: Material },
+    /// Add or replace a texture image (then point a material at it).
+    Texture { id: TextureId, image: TextureImage },
+    /// Replace the explicit lights.
+    Lights(Vec<Light>),
+    /// Replace the light cloud.
+    LightCloud(Option<LightCloud>),
+    /// Ambient radiance.
+    Ambient([f32; 3]),
+    /// Move an object.
+    Transform { object: usize, transform: Mat4 },
+}
+
+/// What the renderer keeps of the uploaded scene.
+struct UploadedScene {
+    objects: Vec<SceneObject>,
+    meshes: Vec<GpuMesh>,
+    materials: GpuMaterials,
+    material_values: Vec<Material>,
+    textures: Vec<TextureImage>,
+    lights: Vec<Light>,
+    light_cloud: Option<LightCloud>,
+    /// Explicit lights followed by the cloud's (cached; rebuilt on edits).
+    all_lights: Vec<Light>,
+    ambient: [f32; 3],
+    background: [f32; 3],
+    /// Scene radius, for the position view.
+    radius: f32,
+}
+
+/// Counters a UI or test can watch.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct RendererStats {
+    /// Render/compute pipelines created since start (edits must not add any).
+    pub pipeline_creations: u32,
+    /// Frames rendered.
+    pub frames: u64,
+}
+
+/// The set of passes built for one g-buffer layout.
+struct Passes {
+    layout: GbufferLayout,
+    geometry: GeometryPass,
+    ubershader: UbershaderPass,
+    view: ViewPass,
+    wireframe: WireframePass,
+}
+
+/// Pipelines each [`Passes`] creates (geometry, ubershader, view, wireframe).
+const PIPELINES_PER_LAYOUT: u32 = 4;
+
+impl Passes {
+    fn new(device: &wgpu::Device, layout: GbufferLayout, targets: &RenderTargets) -> Result<Self> {
+        let geometry = GeometryPass::new(device, &layout)?;
+        let mut ubershader = UbershaderPass::new(device, &layout)?;
+        let mut view = ViewPass::new(device, &layout)?;
+        let wireframe = WireframePass::new(device, &layout, &geometry.transforms)?;
+        ubershader.resize(device, targets);
+        view.resize(device, targets);
+        Ok(Passes {
+            layout,
+            geometry,
+            ubershader,
+            view,
+            wireframe,
+        })
+    }
+}
+
+/// The deferred renderer.
+pub struct Renderer {
+    device: wgpu::Device,
+    queue: wgpu::Queue,
+    targets: RenderTargets,
+    passes: Passes,
+    scene: Option<UploadedScene>,
+    stats: RendererStats,
+    /// The first uncaptured wgpu error since the last frame.
+    device_error: Arc<Mutex<Option<String>>>,
+}
+
+/// Checks that a build of the renderer implements the settings.
+pub fn check_supported(view: &ViewSettings) -> Result<()> {
+    if !view.encoding.is_supported() {
+        return Err(RendererError::NotYetSupported(format!("--encoding {}", view.encoding.cli_name())));
+    }
+    if !view.precision.is_supported() {
+        return Err(RendererError::NotYetSupported(format!("--precision {}", view.precision.cli_name())));
+    }
+    if !view.culling.is_supported() {
+        return Err(RendererError::NotYetSupported(format!("--culling {}", view.culling.cli_name())));
+    }
+    if view.mode == ViewMode::Stability {
+        return Err(RendererError::NotYetSupported("the stability view".into()));
+    }
+    Ok(())
+}
+
+impl Renderer {
+    /// Builds every pass for the configured layout. The device must have been
+    /// created with [`crate::gpu::required_limits`].
+    pub fn new(device: wgpu::Device, queue: wgpu::Queue, config: RendererConfig) -> Result<Self> {
+        check_supported(&config.view)?;
+        let device_error = Arc::new(Mutex::new(None));
+        let sink = device_error.clone();
+        device.on_uncaptured_error(Arc::new(move |error: wgpu::Error| {
+            log::error!("wgpu: {error}");
+            if let Ok(mut slot) = sink.lock() {
+                slot.get_or_insert_with(|| error.to_string());
+            }
+        }));
+        let layout = GbufferLayout {
+            precision: config.view.precision,
+            encoding: config.view.encoding,
+        };
+        let targets = RenderTargets::new(&device, layout, config.width, config.height);
+        let passes = Passes::new(&device, layout, &targets)?;
+        Ok(Renderer {
+            device,
+            queue,
+            targets,
+            passes,
+            scene: None,
+            stats: RendererStats {
+                pipeline_creations: PIPELINES_PER_LAYOUT,
+                frames: 0,
+            },
+            device_error,
+        })
+    }
+
+    pub fn device(&self) -> &wgpu::Device {
+        &self.device
+    }
+
+    pub fn queue(&self) -> &wgpu::Queue {
+        &self.queue
+    }
+
+    pub fn stats(&self) -> RendererStats {
+        self.stats
+    }
+
+    /// The g-buffer layout in use.
+    pub fn layout(&self) -> GbufferLayout {
+        self.passes.layout
+    }
+
+    /// Current target size.
+    pub fn size(&self) -> (u32, u32) {
+        (self.targets.width, self.targets.height)
+    }
+
+    /// Uploads a whole scene: meshes, textures, the material table, lights.
+    pub fn upload(&mut self, scene: &Scene) -> Result<()> {
+        let meshes = scene.meshes.iter().map(|m| GpuMesh::new(&self.device, m)).collect();
+        let materials = GpuMaterials::new(&self.device, &self.queue, &self.passes.geometry.material_layout, scene)?;
+        let radius = scene
+            .bounds()
+            .map_or(1.0, |(lo, hi)| ((hi - lo).length() * 0.5).max(1e-3));
+        self.scene = Some(UploadedScene {
+            objects: scene.objects.clone(),
+            meshes,
+            materials,
+            material_values: scene.materials.clone(),
+            textures: scene.textures.clone(),
+            lights: scene.lights.clone(),
+            light_cloud: scene.light_cloud,
+            all_lights: scene.all_lights(),
+            ambient: scene.ambient,
+            background: scene.background,
+            radius,
+        });
+        Ok(())
+    }
+
+    /// Applies a small edit. Never creates a pipeline or re-uploads a mesh.
+    pub fn apply(&mut self, edit: Edit) -> Result<()> {
+        let Some(scene) = self.scene.as_mut() else {
+            return Err(RendererError::InvalidParameter("no scene uploaded".into()));
+        };
+        match edit {
+            Edit::Material { index, material } => {
+                if index >= scene.material_values.len() {
+                    return Err(RendererError::InvalidParameter(format!("no material {index}")));
+                }
+                scene.materials.update(&self.device, &self.queue, &self.passes.geometry.material_layout, index, &material, &scene.textures);
+                scene.material_values[index] = material;
+            }
+            Edit::Texture { id, image } => {
+                if id < scene.textures.len() {
+                    scene.textures[id] = image;
+                    scene.materials.invalidate_texture(id);
+                } else if id == scene.textures.len() {
+                    scene.textures.push(image);
+                } else {
+                    return Err(RendererError::InvalidParameter(format!("texture id {id} skips ids")));
+                }
+            }
+            Edit::Lights(lights) => {
+                scene.lights = lights;
+                scene.all_lights = Self::combined_lights(&scene.lights, &scene.light_cloud);
+            }
+            Edit::LightCloud(cloud) => {
+                scene.light_cloud = cloud;
+                scene.all_lights = Self::combined_lights(&scene.lights, &scene.light_cloud);
+            }
+            Edit::Ambient(ambient) => scene.ambient = ambient,
+            Edit::Transform { object, transform } => {
+                if let Some(o) = scene.objects.get_mut(object) {
+                    o.transform = transform;
+                }
+            }
+        }
+        Ok(())
+    }
+
+    fn combined_lights(lights: &[Light], cloud: &Option<LightCloud>) -> Vec<Light> {
+        let mut all = lights.to_vec();
+        if let Some(cloud) = cloud {
+            all.extend(cloud.lights());
+        }
+        all
+    }
+
+    /// Reallocates the targets at a new size (no pipeline is rebuilt).
+    pub fn resize(&mut self, width: u32, height: u32) {
+        let (width, height) = (width.max(1), height.max(1));
+        if (width, height) == self.size() {
+            return;
+        }
+        self.targets = RenderTargets::new(&self.device, self.passes.layout, width, height);
+        self.passes.ubershader.resize(&self.device, &self.targets);
+        self.passes.view.resize(&self.device, &self.targets);
+    }
+
+    /// Rebuilds the passes if the view asks for another g-buffer layout.
+    fn ensure_layout(&mut self, view: &ViewSettings) -> Result<()> {
+        let layout = GbufferLayout {
+            precision: view.precision,
+            encoding: view.encoding,
+        };
+        if layout != self.passes.layout {
+            self.targets = RenderTargets::new(&self.device, layout, self.targets.width, self.targets.height);
+            self.passes = Passes::new(&self.device, layout, &self.targets)?;
+            self.stats.pipeline_creations += PIPELINES_PER_LAYOUT;
+        }
+        Ok(())
+    }
+
+    /// The eye-space lights a frame from `camera` shades with.
+    pub fn eye_space_lights(&self, camera: &OrbitCamera) -> Vec<GpuLight> {
+        self.scene
+            .as_ref()
+            .map(|s| eye_space_lights(&s.all_lights, camera.view_matrix()))
+            .unwrap_or_default()
+    }
+
+    /// Ambient and background radiance of the uploaded scene.
+    pub fn ambient_and_background(&self) -> ([f32; 3], [f32; 3]) {
+        self.scene.as_ref().map_or(([0.0; 3], [0.0; 3]), |s| (s.ambient, s.background))
+    }
+
+    /// Renders one frame and returns the sRGB output texture.
+    pub fn render(&mut self, camera: &OrbitCamera, view: &ViewSettings) -> Result<&wgpu::Texture> {
+        check_supported(view)?;
+        self.ensure_layout(view)?;
+        let view_matrix = camera.view_matrix();
+        let frame = FrameUniform {
+            projection: camera.projection_matrix(self.targets.aspect()).to_cols_array_2d(),
+        };
+        let empty = Vec::new();
+        let (objects, lights, radius) = match &self.scene {
+            Some(scene) => (
+                scene
+                    .objects
+                    .iter()
+                    .map(|o| ObjectUniform::new(view_matrix * o.transform))
+                    .collect(),
+                eye_space_lights(&scene.all_lights, view_matrix),
+                scene.radius,
+            ),
+            None => (Vec::new(), Vec::new(), 1.0),
+        };
+        let (ambient, background) = self.ambient_and_background();
+        let passes = &mut self.passes;
+        passes.geometry.transforms.write(&self.device, &self.queue, &frame, &objects);
+        passes.ubershader.write(&self.device, &self.queue, &self.targets, &lights, ambient, background);
+        passes.view.write(
+            &self.queue,
+            &ViewUniform {
+                mode: mode_number(view.mode),
+                exposure: view.exposure,
+                position_scale: radius * 2.0 + camera.distance,
+                _pad: 0,
+            },
+        );
+
+        let mut encoder = self.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("frame") });
+        let (scene_objects, meshes) = match &self.scene {
+            Some(s) => (&s.objects, &s.meshes),
+            None => (&empty, &Vec::new()),
+        };
+        encoder.push_debug_group("geometry");
+        if let Some(scene) = &self.scene {
+            passes.geometry.encode(&mut encoder, &self.targets, &scene.objects, &scene.meshes, &scene.materials);
+        }
+        passes.geometry.clear_silhouette(&mut encoder, &self.targets);
+        encoder.pop_debug_group();
+        encoder.push_debug_group("ubershader");
+        passes.ubershader.encode(&mut encoder, &self.targets);
+        encoder.pop_debug_group();
+        encoder.push_debug_group("view");
+        passes.view.encode(&mut encoder, &self.targets);
+        encoder.pop_debug_group();
+        if view.wireframe {
+            encoder.push_debug_group("wireframe");
+            passes.wireframe.encode(&mut encoder, &self.targets, &passes.geometry.transforms, scene_objects, meshes);
+            encoder.pop_debug_group();
+        }
+        self.queue.submit([encoder.finish()]);
+        self.stats.frames += 1;
+        if let Some(error) = self.device_error.lock().ok().and_then(|mut e| e.take()) {
+            return Err(RendererError::Gpu(error));
+        }
+        Ok(&self.targets.output.0)
+    }
+
+    /// Waits for the GPU to finish submitted work.
+    pub fn wait_idle(&self) -> Result<()> {
+        self.device
+            .poll(wgpu::PollType::wait_indefinitely())
+            .map(|_| ())
+            .map_err(|e| RendererError::Gpu(format!("waiting for the GPU failed: {e}")))
+    }
+
+    /// The output texture of the last frame.
+    pub fn output_texture(&self) -> &wgpu::Texture {
+        &self.targets.output.0
+    }
+
+    /// A view of the output texture (for display).
+    pub fn output_view(&self) -> &wgpu::TextureView {
+        &self.targets.output.1
+    }
+
+    /// Reads back the sRGB output.
+    pub fn read_output(&self) -> Result<ReadbackImage> {
+        read_texture(&self.device, &self.queue, &self.targets.output.0)
+    }
+
+    /// Reads back one g-buffer texture.
+    pub fn read_gbuffer(&self, slot: GbufferSlot) -> Result<ReadbackImage> {
+        read_texture(&self.device, &self.queue, &self.targets.slot(slot).0)
+    }
+}

@@ -1,0 +1,226 @@
+//! What the renderer shows and how it stores the g-buffer: the view mode
+//! (keys 0–9), wireframe, and the encoding / precision / culling seams.
+
+use serde::{Deserialize, Serialize};
+
+/// What the view pass writes to the output texture (DESIGN.md §3.6).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub enum ViewMode {
+    /// Key 0: the lit image.
+    #[default]
+    Final,
+    /// Key 1: g-buffer texture 1.
+    Diffuse,
+    /// Key 2: g-buffer texture 2.
+    Position,
+    /// Key 3: g-buffer texture 3.
+    Material1,
+    /// Key 4: g-buffer texture 4.
+    Material2,
+    /// Key 5: g-buffer texture 5 (black in the classic layout).
+    Silhouette,
+    /// Key 6: g-buffer texture 6, the ubershader's raw linear output.
+    FinalBuffer,
+    /// Key 7.
+    Normals,
+    /// Key 8.
+    Tangents,
+    /// Key 9.
+    Bitangents,
+    /// Numerical stability view (a later issue).
+    Stability,
+}
+
+impl ViewMode {
+    pub const ALL: [ViewMode; 11] = [
+        ViewMode::Final,
+        ViewMode::Diffuse,
+        ViewMode::Position,
+        ViewMode::Material1,
+        ViewMode::Material2,
+        ViewMode::Silhouette,
+        ViewMode::FinalBuffer,
+        ViewMode::Normals,
+        ViewMode::Tangents,
+        ViewMode::Bitangents,
+        ViewMode::Stability,
+    ];
+
+    /// Command-line name (`--view`).
+    pub const fn cli_name(self) -> &'static str {
+        match self {
+            ViewMode::Final => "final",
+            ViewMode::Diffuse => "diffuse",
+            ViewMode::Position => "position",
+            ViewMode::Material1 => "material1",
+            ViewMode::Material2 => "material2",
+            ViewMode::Silhouette => "silhouette",
+            ViewMode::FinalBuffer => "final-buffer",
+            ViewMode::Normals => "normals",
+            ViewMode::Tangents => "tangents",
+            ViewMode::Bitangents => "bitangents",
+            ViewMode::Stability => "stability",
+        }
+    }
+
+    /// Parses a command-line view name.
+    pub fn from_cli_name(name: &str) -> Option<ViewMode> {
+        ViewMode::ALL.into_iter().find(|m| m.cli_name() == name)
+    }
+
+    /// The seed's key for this mode (`'0'..='9'`), if it has one.
+    pub const fn key(self) -> Option<char> {
+        match self {
+            ViewMode::Final => Some('0'),
+            ViewMode::Diffuse => Some('1'),
+            ViewMode::Position => Some('2'),
+            ViewMode::Material1 => Some('3'),
+            ViewMode::Material2 => Some('4'),
+            ViewMode::Silhouette => Some('5'),
+            ViewMode::FinalBuffer => Some('6'),
+            ViewMode::Normals => Some('7'),
+            ViewMode::Tangents => Some('8'),
+            ViewMode::Bitangents => Some('9'),
+            ViewMode::Stability => None,
+        }
+    }
+
+    /// The mode a key selects.
+    pub fn from_key(key: char) -> Option<ViewMode> {
+        ViewMode::ALL.into_iter().find(|m| m.key() == Some(key))
+    }
+
+    /// Name for UI display.
+    pub const fn display_name(self) -> &'static str {
+        match self {
+            ViewMode::Final => "Final image",
+            ViewMode::Diffuse => "1 Diffuse",
+            ViewMode::Position => "2 Position",
+            ViewMode::Material1 => "3 Material 1",
+            ViewMode::Material2 => "4 Material 2",
+            ViewMode::Silhouette => "5 Silhouette",
+            ViewMode::FinalBuffer => "6 Final buffer",
+            ViewMode::Normals => "7 Normals",
+            ViewMode::Tangents => "8 Tangents",
+            ViewMode::Bitangents => "9 Bitangents",
+            ViewMode::Stability => "Stability",
+        }
+    }
+}
+
+/// How unit vectors are stored in two g-buffer channels (DESIGN.md §3.2).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub enum NormalEncoding {
+    /// Cigolle et al., JCGT 2014.
+    #[default]
+    Octahedral,
+    /// Lambert azimuthal equal-area.
+    Spheremap,
+    /// Store x, y; rebuild z ≥ 0 (fails for back-facing eye-space normals).
+    ReconstructZ,
+}
+
+impl NormalEncoding {
+    pub const ALL: [NormalEncoding; 3] = [
+        NormalEncoding::Octahedral,
+        NormalEncoding::Spheremap,
+        NormalEncoding::ReconstructZ,
+    ];
+
+    pub const fn cli_name(self) -> &'static str {
+        match self {
+            NormalEncoding::Octahedral => "octahedral",
+            NormalEncoding::Spheremap => "spheremap",
+            NormalEncoding::ReconstructZ => "reconstruct-z",
+        }
+    }
+
+    /// Whether this build of the renderer implements it.
+    pub const fn is_supported(self) -> bool {
+        matches!(self, NormalEncoding::Octahedral)
+    }
+}
+
+/// Storage precision of the g-buffer (DESIGN.md §3.2).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub enum Precision {
+    /// 32-bit floats, stored as bits in `Rgba32Uint`.
+    #[default]
+    F32,
+    /// `Rgba16Float`.
+    F16,
+    /// No position texture (rebuilt from reversed-Z depth), 16-bit normals.
+    Compact,
+}
+
+impl Precision {
+    pub const ALL: [Precision; 3] = [Precision::F32, Precision::F16, Precision::Compact];
+
+    pub const fn cli_name(self) -> &'static str {
+        match self {
+            Precision::F32 => "f32",
+            Precision::F16 => "f16",
+            Precision::Compact => "compact",
+        }
+    }
+
+    /// Whether this build of the renderer implements it.
+    pub const fn is_supported(self) -> bool {
+        matches!(self, Precision::F32)
+    }
+}
+
+/// Light loop strategy.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub enum Culling {
+    /// Every pixel loops over every light.
+    #[default]
+    Naive,
+    /// 16×16 tiles with per-tile light lists.
+    Tiled,
+    /// Picks one by light count.
+    Auto,
+}
+
+impl Culling {
+    pub const ALL: [Culling; 3] = [Culling::Naive, Culling::Tiled, Culling::Auto];
+
+    pub const fn cli_name(self) -> &'static str {
+        match self {
+            Culling::Naive => "naive",
+            Culling::Tiled => "tiled",
+            Culling::Auto => "auto",
+        }
+    }
+
+    /// Whether this build of the renderer implements it.
+    pub const fn is_supported(self) -> bool {
+        matches!(self, Culling::Naive | Culling::Auto)
+    }
+}
+
+/// Everything about *how* a frame is shown, separate from the scene content.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct ViewSettings {
+    pub mode: ViewMode,
+    pub wireframe: bool,
+    pub encoding: NormalEncoding,
+    pub precision: Precision,
+    pub culling: Culling,
+    /// Linear multiplier applied to radiance before sRGB output.
+    pub exposure: f32,
+}
+
+impl Default for ViewSettings {
+    fn default() -> Self {
+        ViewSettings {
+            mode: ViewMode::Final,
+            wireframe: false,
+            encoding: NormalEncoding::Octahedral,
+            precision: Precision::F32,
+            culling: Culling::Naive,
+            exposure: 1.0,
+        }
+    }
+}

@@ -1,0 +1,323 @@
+//! The RON scene format: meshes (primitives or OBJ meshes), materials with
+//! texture paths, objects, lights, camera and view settings. The built-in
+//! scenes are files of this format too (`assets/scenes/*.ron`).
+//!
+//! Texture references are `"builtin:NAME"` (see [`crate::procedural`]) or a
+//! path relative to the scene file's folder.
+
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+
+use glam::{EulerRot, Mat4, Quat, Vec3};
+use serde::{Deserialize, Serialize};
+
+use crate::error::{RendererError, Result};
+use crate::loading;
+use crate::primitives;
+use crate::procedural;
+use crate::scene::{
+    Light, LightCloud, Material, MaterialModel, MeshData, OrbitCamera, ScalarSlot, Scene, SceneObject,
+    TextureId, TextureImage, ViewSettings, WardVariant,
+};
+use crate::tangents;
+
+/// Where a mesh comes from.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub enum MeshSource {
+    Sphere { radius: f32, segments: u32, rings: u32 },
+    Torus { major: f32, minor: f32, segments: u32, sides: u32 },
+    Plane { size_x: f32, size_z: f32, subdivisions: u32 },
+    Cylinder { radius: f32, height: f32, segments: u32 },
+    Disc { radius: f32, segments: u32, rings: u32 },
+    Cube { size: f32 },
+    /// A plane whose right half has mirrored u, so the bitangent sign flips.
+    MirroredUvPlane { size: f32 },
+    /// Mesh `index` of an OBJ file (path relative to the scene file).
+    Obj { path: String, index: usize },
+}
+
+/// Texture paths of a material's slots (`None` = no texture).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct TextureFiles {
+    pub diffuse: Option<String>,
+    pub specular: Option<String>,
+    pub exponent: Option<String>,
+    pub m: Option<String>,
+    pub n: Option<String>,
+    pub alpha: Option<String>,
+    pub alpha_x: Option<String>,
+    pub alpha_y: Option<String>,
+}
+
+impl TextureFiles {
+    fn scalar(&self, slot: ScalarSlot) -> &Option<String> {
+        match slot {
+            ScalarSlot::Exponent => &self.exponent,
+            ScalarSlot::M => &self.m,
+            ScalarSlot::N => &self.n,
+            ScalarSlot::Alpha => &self.alpha,
+            ScalarSlot::AlphaX => &self.alpha_x,
+            ScalarSlot::AlphaY => &self.alpha_y,
+        }
+    }
+}
+
+/// A material as written in a scene file. Missing fields take the defaults
+/// of [`Material::default`]; scales default per slot (exponent, n: 255).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct MaterialFile {
+    pub name: String,
+    pub model: MaterialModel,
+    pub color: [f32; 3],
+    pub diffuse: [f32; 3],
+    pub specular: [f32; 3],
+    pub exponent: f32,
+    pub m: f32,
+    pub n: f32,
+    pub alpha: f32,
+    pub alpha_x: f32,
+    pub alpha_y: f32,
+    pub variant: WardVariant,
+    pub textures: TextureFiles,
+    /// Scale per scalar slot name (`exponent`, `m`, `n`, `alpha`, `alpha_x`, `alpha_y`).
+    pub scales: HashMap<String, f32>,
+}
+
+impl Default for MaterialFile {
+    fn default() -> Self {
+        let m = Material::default();
+        MaterialFile {
+            name: m.name,
+            model: m.model,
+            color: m.color,
+            diffuse: m.diffuse,
+            specular: m.specular,
+            exponent: m.exponent,
+            m: m.m,
+            n: m.n,
+            alpha: m.alpha,
+            alpha_x: m.alpha_x,
+            alpha_y: m.alpha_y,
+            variant: m.variant,
+            textures: TextureFiles::default(),
+            scales: HashMap::new(),
+        }
+    }
+}
+
+/// An object: mesh and material indices plus a transform.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct ObjectFile {
+    pub name: String,
+    pub mesh: usize,
+    pub material: usize,
+    pub translation: [f32; 3],
+    /// Euler angles in degrees, applied Y, then X, then Z.
+    pub rotation_degrees: [f32; 3],
+    pub scale: [f32; 3],
+}
+
+impl Default for ObjectFile {
+    fn default() -> Self {
+        ObjectFile {
+            name: "object".into(),
+            mesh: 0,
+            material: 0,
+            translation: [0.0; 3],
+            rotation_degrees: [0.0; 3],
+            scale: [1.0; 3],
+        }
+    }
+}
+
+impl ObjectFile {
+    fn transform(&self) -> Mat4 {
+        let [x, y, z] = self.rotation_degrees.map(f32::to_radians);
+        Mat4::from_scale_rotation_translation(
+            Vec3::from(self.scale),
+            Quat::from_euler(EulerRot::YXZ, y, x, z),
+            Vec3::from(self.translation),
+        )
+    }
+}
+
+/// A whole scene file.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct SceneFile {
+    pub name: String,
+    pub meshes: Vec<MeshSource>,
+    pub materials: Vec<MaterialFile>,
+    pub objects: Vec<ObjectFile>,
+    pub lights: Vec<Light>,
+    pub light_cloud: Option<LightCloud>,
+    pub camera: OrbitCamera,
+    pub ambient: [f32; 3],
+    pub background: [f32; 3],
+    pub view: ViewSettings,
+}
+
+impl Default for SceneFile {
+    fn default() -> Self {
+        SceneFile {
+            name: "scene".into(),
+            meshes: Vec::new(),
+            materials: Vec::new(),
+            objects: Vec::new(),
+            lights: Vec::new(),
+            light_cloud: None,
+            camera: OrbitCamera::default(),
+            ambient: [0.03, 0.03, 0.035],
+            background: [0.02, 0.022, 0.03],
+            view: ViewSettings::default(),
+        }
+    }
+}
+
+/// Builds a primitive mesh (tangents included).
+pub fn primitive_mesh(source: &MeshSource) -> Option<MeshData> {
+    let mesh = match *source {
+        MeshSource::Sphere { radius, segments, rings } => primitives::uv_sphere(radius, segments, rings),
+        MeshSource::Torus { major, minor, segments, sides } => primitives::torus(major, minor, segments, sides),
+        MeshSource::Plane { size_x, size_z, subdivisions } => primitives::plane(size_x, size_z, subdivisions),
+        MeshSource::Cylinder { radius, height, segments } => primitives::cylinder(radius, height, segments),
+        MeshSource::Disc { radius, segments, rings } => primitives::disc(radius, segments, rings),
+        MeshSource::Cube { size } => primitives::cube(size),
+        MeshSource::MirroredUvPlane { size } => primitives::mirrored_uv_quad_pair(size),
+        MeshSource::Obj { .. } => return None,
+    };
+    Some(mesh)
+}
+
+/// Resolves texture references to decoded images, each decoded once.
+struct TextureTable<'a> {
+    base: &'a Path,
+    images: Vec<TextureImage>,
+    by_reference: HashMap<String, TextureId>,
+}
+
+impl TextureTable<'_> {
+    fn resolve(&mut self, reference: &Option<String>) -> Result<Option<TextureId>> {
+        let Some(reference) = reference else { return Ok(None) };
+        if let Some(id) = self.by_reference.get(reference) {
+            return Ok(Some(*id));
+        }
+        let image = match reference.strip_prefix("builtin:") {
+            Some(name) => procedural::builtin_texture(name).ok_or_else(|| RendererError::Texture {
+                path: reference.clone(),
+                reason: format!("no built-in texture named {name:?} (known: {})", procedural::BUILTIN_TEXTURES.join(", ")),
+            })?,
+            None => loading::load_texture(&self.base.join(reference))?,
+        };
+        let id = self.images.len();
+        self.images.push(image);
+        self.by_reference.insert(reference.clone(), id);
+        Ok(Some(id))
+    }
+}
+
+impl SceneFile {
+    /// Parses RON text; `origin` names the file in errors.
+    pub fn parse(text: &str, origin: &Path) -> Result<SceneFile> {
+        ron::from_str(text).map_err(|e| RendererError::load(origin, format!("invalid scene file: {e}")))
+    }
+
+    /// Builds the runtime scene; relative paths resolve against `base`.
+    pub fn build(&self, base: &Path, origin: &Path) -> Result<Scene> {
+        let mut meshes = Vec::with_capacity(self.meshes.len());
+        let mut obj_cache: HashMap<PathBuf, Vec<MeshData>> = HashMap::new();
+        for source in &self.meshes {
+            let mesh = match source {
+                MeshSource::Obj { path, index } => {
+                    let full = base.join(path);
+                    if !obj_cache.contains_key(&full) {
+                        let model = loading::load_obj(&full)?;
+                        let mut model_meshes = model.meshes;
+                        for mesh in &mut model_meshes {
+                            tangents::compute_seed(mesh);
+                        }
+                        obj_cache.insert(full.clone(), model_meshes);
+                    }
+                    obj_cache
+                        .get(&full)
+                        .and_then(|m| m.get(*index))
+                        .cloned()
+                        .ok_or_else(|| RendererError::load(&full, format!("has no mesh {index}")))?
+                }
+                primitive => primitive_mesh(primitive).ok_or_else(|| RendererError::load(origin, "unknown mesh source"))?,
+            };
+            meshes.push(mesh);
+        }
+        let mut textures = TextureTable {
+            base,
+            images: Vec::new(),
+            by_reference: HashMap::new(),
+        };
+        let mut materials = Vec::with_capacity(self.materials.len());
+        for file in &self.materials {
+            let mut material = Material {
+                name: file.name.clone(),
+                model: file.model,
+                color: file.color,
+                diffuse: file.diffuse,
+                specular: file.specular,
+                exponent: file.exponent,
+                m: file.m,
+                n: file.n,
+                alpha: file.alpha,
+                alpha_x: file.alpha_x,
+                alpha_y: file.alpha_y,
+                variant: file.variant,
+                ..Material::default()
+            };
+            material.diffuse_texture = textures.resolve(&file.textures.diffuse)?;
+            material.specular_texture = textures.resolve(&file.textures.specular)?;
+            for slot in ScalarSlot::ALL {
+                let texture = textures.resolve(file.textures.scalar(slot))?;
+                material.set_scalar_texture(slot, texture);
+                if let Some(scale) = file.scales.get(slot.name()) {
+                    material.set_scalar_scale(slot, *scale);
+                }
+            }
+            materials.push(material);
+        }
+        let mut objects = Vec::with_capacity(self.objects.len());
+        for object in &self.objects {
+            if object.mesh >= meshes.len() || object.material >= materials.len() {
+                return Err(RendererError::load(
+                    origin,
+                    format!("object {:?} names mesh {} / material {}, which do not exist", object.name, object.mesh, object.material),
+                ));
+            }
+            objects.push(SceneObject {
+                name: object.name.clone(),
+                mesh: object.mesh,
+                material: object.material,
+                transform: object.transform(),
+            });
+        }
+        Ok(Scene {
+            name: self.name.clone(),
+            meshes,
+            materials,
+            textures: textures.images,
+            objects,
+            lights: self.lights.clone(),
+            light_cloud: self.light_cloud,
+            camera: self.camera,
+            ambient: self.ambient,
+            background: self.background,
+            view: self.view,
+        })
+    }
+}
+
+/// Loads a `.ron` scene file.
+pub fn load_scene(path: &Path) -> Result<Scene> {
+    let text = std::fs::read_to_string(path).map_err(|e| RendererError::load(path, e))?;
+    let base = path.parent().unwrap_or(Path::new("."));
+    SceneFile::parse(&text, path)?.build(base, path)
+}

@@ -1,0 +1,148 @@
+//! The GPU-side structs the renderer writes into uniform and storage
+//! buffers, each `#[repr(C)]` to the byte layout of its WGSL twin (named in
+//! its doc), plus the conversions from scene types.
+
+use bytemuck::{Pod, Zeroable};
+use glam::{Mat3, Mat4};
+
+use crate::scene::{Light, Material, MaterialModel, ScalarSlot, WardVariant};
+use crate::shaders::{
+    TEXTURE_FLAG_DIFFUSE, TEXTURE_FLAG_SCALAR0, TEXTURE_FLAG_SCALAR1, TEXTURE_FLAG_SPECULAR,
+};
+
+/// `FrameUniform` of geometry.wgsl / wireframe.wgsl.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Pod, Zeroable)]
+pub struct FrameUniform {
+    pub projection: [[f32; 4]; 4],
+}
+
+/// `ObjectUniform` of geometry.wgsl / wireframe.wgsl.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Pod, Zeroable)]
+pub struct ObjectUniform {
+    pub model_view: [[f32; 4]; 4],
+    pub normal_matrix: [[f32; 4]; 4],
+}
+
+impl ObjectUniform {
+    /// From object → eye.
+    pub fn new(model_view: Mat4) -> Self {
+        let normal = Mat3::from_mat4(model_view).inverse().transpose();
+        let normal = if normal.is_finite() { normal } else { Mat3::IDENTITY };
+        ObjectUniform {
+            model_view: model_view.to_cols_array_2d(),
+            normal_matrix: Mat4::from_mat3(normal).to_cols_array_2d(),
+        }
+    }
+}
+
+/// `MaterialUniform` of geometry.wgsl.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
+pub struct MaterialUniform {
+    pub diffuse: [f32; 4],
+    pub specular: [f32; 4],
+    /// x, y: the model's scalar 0/1 uniforms; z, w: their texture scales.
+    pub scalars: [f32; 4],
+    pub model_id: i32,
+    pub variant: u32,
+    pub texture_flags: u32,
+    pub _pad: u32,
+}
+
+impl MaterialUniform {
+    /// What the geometry pass needs of a material: only its model's values.
+    pub fn new(material: &Material) -> Self {
+        let model = material.model;
+        let diffuse = if model == MaterialModel::Unshaded {
+            material.color
+        } else {
+            material.diffuse
+        };
+        let [slot0, slot1] = model.scalar_slots();
+        let value = |slot: Option<ScalarSlot>| slot.map_or(0.0, |s| material.scalar_value(s));
+        let scale = |slot: Option<ScalarSlot>| slot.map_or(1.0, |s| material.scalar_scale(s));
+        let bound = |slot: Option<ScalarSlot>| slot.is_some_and(|s| material.scalar_texture(s).is_some());
+        let uses_specular = !matches!(model, MaterialModel::Unshaded | MaterialModel::Lambertian);
+        let mut flags = 0;
+        if material.diffuse_texture.is_some() {
+            flags |= TEXTURE_FLAG_DIFFUSE;
+        }
+        if uses_specular && material.specular_texture.is_some() {
+            flags |= TEXTURE_FLAG_SPECULAR;
+        }
+        if bound(slot0) {
+            flags |= TEXTURE_FLAG_SCALAR0;
+        }
+        if bound(slot1) {
+            flags |= TEXTURE_FLAG_SCALAR1;
+        }
+        MaterialUniform {
+            diffuse: [diffuse[0], diffuse[1], diffuse[2], 1.0],
+            specular: if uses_specular {
+                [material.specular[0], material.specular[1], material.specular[2], 1.0]
+            } else {
+                [0.0; 4]
+            },
+            scalars: [value(slot0), value(slot1), scale(slot0), scale(slot1)],
+            model_id: model.id(),
+            variant: match material.variant {
+                WardVariant::Ward1992 => WardVariant::Ward1992 as u32,
+                WardVariant::Bounded => WardVariant::Bounded as u32,
+            },
+            texture_flags: flags,
+            _pad: 0,
+        }
+    }
+}
+
+/// `ShadingUniform` of ubershader.wgsl.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Pod, Zeroable)]
+pub struct ShadingUniform {
+    pub ambient: [f32; 4],
+    pub background: [f32; 4],
+    pub light_count: u32,
+    pub _pad: [u32; 3],
+}
+
+/// `ViewUniform` of view.wgsl.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Pod, Zeroable)]
+pub struct ViewUniform {
+    pub mode: u32,
+    pub exposure: f32,
+    pub position_scale: f32,
+    pub _pad: u32,
+}
+
+/// `PointLight` of lighting.wgsl: an eye-space light.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
+pub struct GpuLight {
+    pub position: [f32; 3],
+    pub range: f32,
+    pub color: [f32; 3],
+    pub intensity: f32,
+}
+
+/// The lights in eye space, exactly as the ubershader receives them (the
+/// CPU reference shades with these same values).
+pub fn eye_space_lights(lights: &[Light], view: Mat4) -> Vec<GpuLight> {
+    lights
+        .iter()
+        .map(|light| GpuLight {
+            position: view.transform_point3(light.position).to_array(),
+            range: light.range,
+            color: light.color,
+            intensity: light.intensity,
+        })
+        .collect()
+}
+
+/// Rounds `size` up to a multiple of `alignment` (a power of two or any > 0).
+pub fn align_up(size: u64, alignment: u64) -> u64 {
+    let alignment = alignment.max(1);
+    size.div_ceil(alignment) * alignment
+}

@@ -1,0 +1,156 @@
+// gbuffer.wgsl — every pack/unpack pair of the g-buffer, in one place.
+//
+// Slot numbers, the storage type (`GbufferTexel`) and `gbuffer_store` /
+// `gbuffer_fetch` come from the generated prelude (renderer/src/gbuffer.rs).
+//
+// Channel layout (classic, DESIGN.md §3.2):
+//   1 diffuse    rgb = diffuse colour after textures   a = encoded normal .x
+//   2 position   rgb = eye-space position              a = encoded normal .y
+//   3 material1  r = material id × bitangent sign s    gba = specular colour after textures
+//   4 material2  model-specific, after textures, scalar values clamped to their BRDF range:
+//                  Blinn-Phong       (exponent, 0, 0, 0)
+//                  Cook-Torrance     (m, n, 0, 0)
+//                  isotropic Ward    (±alpha, 0, 0, 0)
+//                  anisotropic Ward  (encoded tangent .x, .y, alpha_x, ±alpha_y)
+//                the sign of the last Ward scalar carries the variant: negative = bounded.
+//                Clamping to ≥ BRDF_ALPHA_MIN before the sign keeps it unambiguous.
+//   5 silhouette unused: cleared to black
+//   6 final      rgb = linear radiance (ubershader output)
+
+// Returns ±1, never 0, so an encoding never collapses a zero component.
+fn sign_not_zero(v: vec2<f32>) -> vec2<f32> {
+    return select(vec2<f32>(-1.0), vec2<f32>(1.0), v >= vec2<f32>(0.0));
+}
+
+// Octahedral encoding: Cigolle, Donow, Evangelakos, Mara, McGuire, Meyer,
+// "A Survey of Efficient Representations for Independent Unit Vectors",
+// JCGT 3(2), 2014. Output in [-1, 1]².
+fn octahedral_encode(n: vec3<f32>) -> vec2<f32> {
+    let p = n.xy / max(abs(n.x) + abs(n.y) + abs(n.z), 1e-30);
+    if n.z < 0.0 {
+        return (vec2<f32>(1.0) - abs(p.yx)) * sign_not_zero(p);
+    }
+    return p;
+}
+
+fn octahedral_decode(e: vec2<f32>) -> vec3<f32> {
+    var v = vec3<f32>(e.x, e.y, 1.0 - abs(e.x) - abs(e.y));
+    if v.z < 0.0 {
+        let folded = (vec2<f32>(1.0) - abs(v.yx)) * sign_not_zero(v.xy);
+        v = vec3<f32>(folded.x, folded.y, v.z);
+    }
+    return normalize(v);
+}
+
+// Lambert azimuthal equal-area projection ("spheremap"), in [-1, 1]².
+fn spheremap_encode(n: vec3<f32>) -> vec2<f32> {
+    let f = sqrt(max(8.0 * n.z + 8.0, 1e-12));
+    return n.xy / f * 2.0;
+}
+
+fn spheremap_decode(e: vec2<f32>) -> vec3<f32> {
+    let fenc = e * 2.0;
+    let f = dot(fenc, fenc);
+    let g = sqrt(max(1.0 - f / 4.0, 0.0));
+    return normalize(vec3<f32>(fenc * g, 1.0 - f / 2.0));
+}
+
+// Stores x, y and rebuilds z ≥ 0. Wrong for back-facing eye-space normals
+// (kept on purpose, to show that failure).
+fn reconstruct_z_encode(n: vec3<f32>) -> vec2<f32> {
+    return n.xy;
+}
+
+fn reconstruct_z_decode(e: vec2<f32>) -> vec3<f32> {
+    return normalize(vec3<f32>(e, sqrt(max(1.0 - dot(e, e), 0.0))));
+}
+
+fn encode_unit_vector(n: vec3<f32>) -> vec2<f32> {
+    switch NORMAL_ENCODING {
+        case NORMAL_ENCODING_SPHEREMAP: { return spheremap_encode(n); }
+        case NORMAL_ENCODING_RECONSTRUCT_Z: { return reconstruct_z_encode(n); }
+        default: { return octahedral_encode(n); }
+    }
+}
+
+fn decode_unit_vector(e: vec2<f32>) -> vec3<f32> {
+    switch NORMAL_ENCODING {
+        case NORMAL_ENCODING_SPHEREMAP: { return spheremap_decode(e); }
+        case NORMAL_ENCODING_RECONSTRUCT_Z: { return reconstruct_z_decode(e); }
+        default: { return octahedral_decode(e); }
+    }
+}
+
+// One g-buffer pixel, unpacked.
+struct GbufferSurface {
+    // Signed: |id| is the model, the sign is the bitangent sign s (aniso Ward).
+    material_id: i32,
+    diffuse: vec3<f32>,
+    position: vec3<f32>,
+    normal: vec3<f32>,
+    specular: vec3<f32>,
+    // Raw material 2 (see the layout above).
+    data: vec4<f32>,
+}
+
+// The geometry pass's colour outputs.
+struct GbufferOutput {
+    @location(GBUFFER_LOCATION_DIFFUSE) diffuse: GbufferTexel,
+    @location(GBUFFER_LOCATION_POSITION) position: GbufferTexel,
+    @location(GBUFFER_LOCATION_MATERIAL1) material1: GbufferTexel,
+    @location(GBUFFER_LOCATION_MATERIAL2) material2: GbufferTexel,
+}
+
+fn gbuffer_pack(s: GbufferSurface) -> GbufferOutput {
+    let n = encode_unit_vector(s.normal);
+    var out: GbufferOutput;
+    out.diffuse = gbuffer_store(vec4<f32>(s.diffuse, n.x));
+    out.position = gbuffer_store(vec4<f32>(s.position, n.y));
+    out.material1 = gbuffer_store(vec4<f32>(f32(s.material_id), s.specular));
+    out.material2 = gbuffer_store(s.data);
+    return out;
+}
+
+fn gbuffer_unpack(diffuse: vec4<f32>, position: vec4<f32>, material1: vec4<f32>, material2: vec4<f32>) -> GbufferSurface {
+    var s: GbufferSurface;
+    s.material_id = i32(round(material1.r));
+    s.diffuse = diffuse.rgb;
+    s.position = position.rgb;
+    s.normal = decode_unit_vector(vec2<f32>(diffuse.a, position.a));
+    s.specular = material1.gba;
+    s.data = material2;
+    return s;
+}
+
+// Material 2 for a model, from its (texture-resolved) scalars.
+fn material2_pack(model: i32, scalar0: f32, scalar1: f32, tangent: vec3<f32>, bounded: bool) -> vec4<f32> {
+    let variant_sign = select(1.0, -1.0, bounded);
+    switch model {
+        case MATERIAL_BLINN_PHONG: { return vec4<f32>(scalar0, 0.0, 0.0, 0.0); }
+        case MATERIAL_COOK_TORRANCE: { return vec4<f32>(scalar0, scalar1, 0.0, 0.0); }
+        case MATERIAL_WARD: {
+            return vec4<f32>(variant_sign * clamp(scalar0, BRDF_ALPHA_MIN, BRDF_ALPHA_MAX), 0.0, 0.0, 0.0);
+        }
+        case MATERIAL_WARD_ANISO: {
+            let t = encode_unit_vector(tangent);
+            return vec4<f32>(t.x, t.y, clamp(scalar0, BRDF_ALPHA_MIN, BRDF_ALPHA_MAX),
+                             variant_sign * clamp(scalar1, BRDF_ALPHA_MIN, BRDF_ALPHA_MAX));
+        }
+        default: { return vec4<f32>(0.0); }
+    }
+}
+
+// Whether the pixel stores a tangent (only anisotropic Ward has room for one).
+fn surface_has_tangent(s: GbufferSurface) -> bool {
+    return abs(s.material_id) == MATERIAL_WARD_ANISO;
+}
+
+fn surface_tangent(s: GbufferSurface) -> vec3<f32> {
+    return decode_unit_vector(s.data.xy);
+}
+
+// b = s · cross(n, t), with s the sign stored in the material id.
+fn surface_bitangent(s: GbufferSurface) -> vec3<f32> {
+    let sign_s = select(1.0, -1.0, s.material_id < 0);
+    return sign_s * cross(s.normal, surface_tangent(s));
+}

@@ -1,0 +1,91 @@
+// ubershader.wgsl — the fullscreen lighting pass. Reads g-buffer 1–4 at the
+// pixel (textureLoad at frag_coord, the wgpu form of the seed's
+// texture2DRect(gl_FragCoord.xy)), dispatches on the material id, loops over
+// every light of the storage buffer (no fixed maximum) and writes linear
+// radiance to g-buffer 6:  L = ambient · kd + Σ f(l, v) · E · max(n·l, 0).
+
+struct ShadingUniform {
+    ambient: vec4<f32>,
+    background: vec4<f32>,
+    light_count: u32,
+    _pad0: u32,
+    _pad1: u32,
+    _pad2: u32,
+}
+
+@group(0) @binding(GBUFFER_BINDING_DIFFUSE) var gbuffer_diffuse: texture_2d<GbufferScalar>;
+@group(0) @binding(GBUFFER_BINDING_POSITION) var gbuffer_position: texture_2d<GbufferScalar>;
+@group(0) @binding(GBUFFER_BINDING_MATERIAL1) var gbuffer_material1: texture_2d<GbufferScalar>;
+@group(0) @binding(GBUFFER_BINDING_MATERIAL2) var gbuffer_material2: texture_2d<GbufferScalar>;
+@group(0) @binding(SHADING_BINDING_LIGHTS) var<storage, read> lights: array<PointLight>;
+@group(0) @binding(SHADING_BINDING_UNIFORM) var<uniform> shading: ShadingUniform;
+
+@vertex
+fn vs_fullscreen(@builtin(vertex_index) index: u32) -> @builtin(position) vec4<f32> {
+    // One triangle covering the viewport.
+    let uv = vec2<f32>(f32((index << 1u) & 2u), f32(index & 2u));
+    return vec4<f32>(uv * 2.0 - 1.0, 0.0, 1.0);
+}
+
+// The BRDF parameters stored at a pixel. Scalars a model does not use stay 0;
+// brdf_eval clamps whatever it reads into range.
+fn surface_brdf_params(s: GbufferSurface) -> BrdfParams {
+    let model = abs(s.material_id);
+    var p: BrdfParams;
+    p.model = model;
+    p.diffuse = s.diffuse;
+    p.specular = s.specular;
+    p.color = s.diffuse;
+    p.variant = WARD_VARIANT_1992;
+    switch model {
+        case MATERIAL_BLINN_PHONG: { p.exponent = s.data.x; }
+        case MATERIAL_COOK_TORRANCE: { p.m = s.data.x; p.n = s.data.y; }
+        case MATERIAL_WARD: {
+            p.alpha = abs(s.data.x);
+            p.variant = select(WARD_VARIANT_1992, WARD_VARIANT_BOUNDED, s.data.x < 0.0);
+        }
+        case MATERIAL_WARD_ANISO: {
+            p.alpha_x = s.data.z;
+            p.alpha_y = abs(s.data.w);
+            p.variant = select(WARD_VARIANT_1992, WARD_VARIANT_BOUNDED, s.data.w < 0.0);
+        }
+        default: {}
+    }
+    return p;
+}
+
+fn shade_surface(s: GbufferSurface) -> vec3<f32> {
+    let model = abs(s.material_id);
+    if model == MATERIAL_UNSHADED {
+        return s.diffuse;
+    }
+    let n = s.normal;
+    let v = normalize(-s.position);
+    var t = vec3<f32>(0.0);
+    var b = vec3<f32>(0.0);
+    if surface_has_tangent(s) {
+        t = surface_tangent(s);
+        b = surface_bitangent(s);
+    }
+    let p = surface_brdf_params(s);
+    var radiance = shading.ambient.rgb * s.diffuse;
+    for (var i = 0u; i < shading.light_count; i++) {
+        radiance += light_contribution(p, lights[i], s.position, n, t, b, v);
+    }
+    return radiance;
+}
+
+@fragment
+fn fs_main(@builtin(position) frag_coord: vec4<f32>) -> @location(0) GbufferTexel {
+    let pixel = vec2<i32>(frag_coord.xy);
+    let s = gbuffer_unpack(
+        gbuffer_fetch(textureLoad(gbuffer_diffuse, pixel, 0)),
+        gbuffer_fetch(textureLoad(gbuffer_position, pixel, 0)),
+        gbuffer_fetch(textureLoad(gbuffer_material1, pixel, 0)),
+        gbuffer_fetch(textureLoad(gbuffer_material2, pixel, 0)),
+    );
+    if s.material_id == MATERIAL_BACKGROUND {
+        return gbuffer_store(vec4<f32>(shading.background.rgb, 1.0));
+    }
+    return gbuffer_store(vec4<f32>(shade_surface(s), 1.0));
+}
