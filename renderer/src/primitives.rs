@@ -37,7 +37,11 @@ pub fn uv_sphere(radius: f32, segments: u32, rings: u32) -> MeshData {
     let mut m = Builder::default();
     let dir = |u: f32, v: f32| {
         let (theta, phi) = (v * std::f32::consts::PI, u * TAU);
-        Vec3::new(theta.sin() * phi.sin(), theta.cos(), theta.sin() * phi.cos())
+        Vec3::new(
+            theta.sin() * phi.sin(),
+            theta.cos(),
+            theta.sin() * phi.cos(),
+        )
     };
     let north = m.pole_row(segs, Vec3::Y * radius, Vec3::Y, 0.0);
     let first = m.len();
@@ -112,7 +116,11 @@ pub fn cylinder(radius: f32, height: f32, segments: u32) -> MeshData {
         for i in 0..=segs {
             let u = i as f32 / segs as f32;
             let (s, c) = (u * TAU).sin_cos();
-            m.push(Vec3::new(s * r, y, c * r), Vec3::new(s, 0.0, c), Vec2::new(u, v));
+            m.push(
+                Vec3::new(s * r, y, c * r),
+                Vec3::new(s, 0.0, c),
+                Vec2::new(u, v),
+            );
         }
     }
     m.grid(0, segs, 1);
@@ -152,7 +160,11 @@ pub fn disc(radius: f32, segments: u32, rings: u32) -> MeshData {
         for i in 0..=segs {
             let u = i as f32 / segs as f32;
             let (s, c) = (u * TAU).sin_cos();
-            m.push(Vec3::new(s, 0.0, c) * (v * radius), Vec3::Y, Vec2::new(u, v));
+            m.push(
+                Vec3::new(s, 0.0, c) * (v * radius),
+                Vec3::Y,
+                Vec2::new(u, v),
+            );
         }
     }
     m.fan_down(centre, first, segs);

@@ -116,8 +116,12 @@ fn scale(c: [f32; 3], s: f32) -> [f32; 3] {
 /// pixels, so their edges fall on pixel borders and need no smoothing.
 fn checker(u: f32, v: f32) -> [f32; 3] {
     const SQUARES: f32 = 8.0;
-    let parity = ((u * SQUARES).floor() + (v * SQUARES).floor()) as u32 % 2;
-    if parity == 0 { [0.80, 0.80, 0.78] } else { [0.36, 0.37, 0.39] }
+    let parity = ((u * SQUARES).floor() + (v * SQUARES).floor()).rem_euclid(2.0);
+    if parity == 0.0 {
+        [0.80, 0.80, 0.78]
+    } else {
+        [0.36, 0.37, 0.39]
+    }
 }
 
 /// Running-bond bricks: 4 per row, 8 rows, mortar joints, per-brick hue.
@@ -148,32 +152,57 @@ fn bricks(u: f32, v: f32) -> [f32; 3] {
     mix(mortar, brick, in_brick)
 }
 
-/// Flat-sawn wood: growth rings as warped stripes along `v`, with fine fibres.
+/// Flat-sawn wood: growth rings as gently warped lines along `v`, each a
+/// light early-wood band ending in a thin dark late-wood line, with fine
+/// fibres and pores running along the grain.
 fn wood(u: f32, v: f32) -> [f32; 3] {
-    const RINGS: f32 = 7.0;
-    let warp = fbm(u, v, 3, 2, 4, 21) - 0.5;
-    let r = u * RINGS + 1.6 * warp + 0.25 * (v * std::f32::consts::TAU).sin();
+    const RINGS: f32 = 11.0;
+    let warp = 0.9 * (fbm(u, v, 2, 1, 3, 21) - 0.5) + 0.12 * (noise(u, v, 8, 3, 25) - 0.5);
+    let r = u * RINGS + 2.5 * warp + 2.0 * fbm(u, 0.0, 3, 1, 2, 28);
     let t = r - r.floor();
-    // Early wood lightens across the ring; late wood is a darker band.
-    let late = smoothstep(0.55, 0.92, t) * (1.0 - smoothstep(0.96, 1.0, t));
-    let fibre = noise(u, v, 192, 6, 22) * 0.6 + noise(u, v, 384, 12, 23) * 0.4;
+    // Early wood darkens slowly across the ring; late wood is a thin band.
+    let late = smoothstep(0.72, 0.9, t) * (1.0 - smoothstep(0.93, 1.0, t));
+    let fibre = 0.6 * noise(u, v, 256, 6, 22) + 0.4 * noise(u, v, 512, 16, 23);
+    let pores = smoothstep(0.78, 0.9, noise(u, v, 384, 48, 26)) * (0.4 + 0.6 * late);
     let ring_tone = hash01(r.floor().rem_euclid(RINGS) as u32, 0, 24);
-    let light = mix([0.82, 0.62, 0.40], [0.76, 0.55, 0.34], ring_tone);
-    let dark = [0.50, 0.30, 0.15];
-    scale(mix(light, dark, 0.85 * late + 0.15 * fibre), 0.92 + 0.12 * fibre)
+    let light = mix([0.84, 0.64, 0.42], [0.78, 0.57, 0.36], ring_tone);
+    let dark = [0.54, 0.33, 0.18];
+    let tone = (0.25 * t + 0.75 * late + 0.12 * fibre).min(1.0);
+    let c = mix(light, dark, tone);
+    let c = mix(c, [0.40, 0.24, 0.13], 0.5 * pores);
+    scale(c, 0.93 + 0.1 * fbm(u, v, 4, 2, 3, 27))
 }
 
-/// White marble with soft clouds and thin, branching grey-green veins.
+/// White marble: soft grey clouds and turbulent grey-green veins, with
+/// fainter secondary veins that fade in and out.
 fn marble(u: f32, v: f32) -> [f32; 3] {
-    let turbulence = fbm(u, v, 4, 4, 6, 31);
-    let phase = (2.0 * u + 1.0 * v) * std::f32::consts::TAU + 9.0 * turbulence;
-    let vein = (1.0 - phase.sin().abs()).powf(10.0);
-    let fine_phase = (3.0 * u - 2.0 * v) * std::f32::consts::TAU + 12.0 * fbm(u, v, 8, 8, 5, 32);
-    let fine = (1.0 - fine_phase.sin().abs()).powf(28.0);
-    let cloud = fbm(u, v, 6, 6, 4, 33);
-    let base = mix([0.86, 0.85, 0.82], [0.95, 0.94, 0.92], cloud);
-    let veined = mix(base, [0.36, 0.40, 0.40], 0.85 * vein);
-    mix(veined, [0.52, 0.55, 0.55], 0.6 * fine)
+    let turb = turbulence(u, v, 2, 6, 31);
+    let phase = (2.0 * u + v) * std::f32::consts::TAU + 3.2 * turb;
+    let vein = (1.0 - phase.sin().abs()).powf(9.0);
+    let phase2 = (u - 3.0 * v) * std::f32::consts::TAU + 4.0 * turbulence(u, v, 3, 6, 32);
+    let mask = smoothstep(0.45, 0.75, fbm(u, v, 3, 3, 3, 34));
+    let vein2 = (1.0 - phase2.sin().abs()).powf(16.0) * mask;
+    let cloud = fbm(u, v, 4, 4, 5, 33);
+    let base = mix(
+        [0.83, 0.83, 0.81],
+        [0.96, 0.95, 0.93],
+        smoothstep(0.25, 0.75, cloud),
+    );
+    let c = mix(base, [0.34, 0.38, 0.38], 0.8 * vein);
+    mix(c, [0.55, 0.58, 0.58], 0.55 * vein2)
+}
+
+/// Sum of `octaves` layers of `|2·noise − 1|` (Perlin's "turbulence"), in
+/// `[0, 1]`: creases where the noise crosses ½ give marble its veins.
+fn turbulence(u: f32, v: f32, cells: u32, octaves: u32, seed: u32) -> f32 {
+    let (mut sum, mut total) = (0.0, 0.0);
+    for o in 0..octaves {
+        let amplitude = 0.5_f32.powi(o as i32);
+        let c = cells << o;
+        sum += amplitude * (2.0 * noise(u, v, c, c, seed + o) - 1.0).abs();
+        total += amplitude;
+    }
+    sum / total
 }
 
 /// Brushed metal: fine streaks running along `u` (sRGB grey, 0.45–0.8).
@@ -190,7 +219,7 @@ fn brushed(u: f32, v: f32) -> f32 {
 fn roughness_stripes(u: f32) -> f32 {
     const LEVELS: [f32; 8] = [0.05, 0.1, 0.2, 0.35, 0.6, 0.45, 0.3, 0.15];
     let x = u * LEVELS.len() as f32;
-    let band = x.floor() as usize % LEVELS.len();
+    let band = x.floor().rem_euclid(LEVELS.len() as f32) as usize % LEVELS.len();
     let next = (band + 1) % LEVELS.len();
     // Blend over the last 6% of each band into the next one.
     let t = smoothstep(0.94, 1.0, x - x.floor());
@@ -200,12 +229,12 @@ fn roughness_stripes(u: f32) -> f32 {
 /// 0.05 → 1 → 0.05 across `u`, geometric (even steps in log exponent),
 /// so the Blinn-Phong exponent (×255) spans about 13 to 255.
 fn exponent_ramp(u: f32) -> f32 {
-    let t = 1.0 - (2.0 * u - 1.0).abs();
+    let t = 1.0 - (2.0 * (u - u.floor()) - 1.0).abs();
     0.05 * 20.0_f32.powf(t)
 }
 
 /// Bands of n = 2, 3, 4, 5, 4, 3 across `u`, stored as n / 255.
 fn ior_ramp(u: f32) -> f32 {
     const N: [f32; 6] = [2.0, 3.0, 4.0, 5.0, 4.0, 3.0];
-    N[(u * N.len() as f32) as usize % N.len()] / 255.0
+    N[(u * N.len() as f32).floor().rem_euclid(N.len() as f32) as usize % N.len()] / 255.0
 }

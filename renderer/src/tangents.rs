@@ -101,9 +101,8 @@ pub fn compute(mesh: &mut MeshData, method: TangentMethod) -> Result<()> {
 /// Checks the [`MeshData`] invariants the tangent code relies on.
 fn validate(mesh: &MeshData) -> Result<()> {
     let n = mesh.vertex_count();
-    let fail = |what: String| {
-        RendererError::InvalidParameter(format!("mesh '{}': {what}", mesh.name))
-    };
+    let fail =
+        |what: String| RendererError::InvalidParameter(format!("mesh '{}': {what}", mesh.name));
     if mesh.normals.len() != n || mesh.uvs.len() != n {
         return Err(fail(format!(
             "{} normals and {} uvs for {n} vertices",
@@ -139,15 +138,17 @@ fn validate(mesh: &MeshData) -> Result<()> {
 ///
 /// Vertices are not welded: a mesh that repeats bit-identical vertices per
 /// face gets per-face tangents at them (MikkTSpace welds such vertices
-/// first). The loader's single-index OBJ import already merges vertices with
-/// equal position, normal and UV indices.
+/// first). An OBJ read with tobj's `single_index` already shares one vertex
+/// between faces that use the same position, normal and UV indices.
 ///
 /// Never panics and never writes NaN: missing or non-finite normals or UVs
 /// count as unusable data.
 pub fn compute_seed(mesh: &mut MeshData) {
     let n = mesh.vertex_count();
     let normals: Vec<Vec3> = (0..n).map(|i| unit_normal(mesh, i)).collect();
-    let uvs: Vec<Vec2> = (0..n).map(|i| mesh.uvs.get(i).copied().unwrap_or(Vec2::ZERO)).collect();
+    let uvs: Vec<Vec2> = (0..n)
+        .map(|i| mesh.uvs.get(i).copied().unwrap_or(Vec2::ZERO))
+        .collect();
     // Per vertex and UV orientation (0: positive UV area, 1: negative).
     let mut own = vec![[Sums::default(); 2]; n];
 
@@ -195,11 +196,14 @@ struct Sums {
     weight: f32,
 }
 
-
 /// The unit normal of vertex `i`, or zero when it is missing or unusable.
 fn unit_normal(mesh: &MeshData, i: usize) -> Vec3 {
     let n = mesh.normals.get(i).copied().unwrap_or(Vec3::ZERO);
-    if n.is_finite() { n.normalize_or_zero() } else { Vec3::ZERO }
+    if n.is_finite() {
+        n.normalize_or_zero()
+    } else {
+        Vec3::ZERO
+    }
 }
 
 /// `(∂P/∂u, ∂P/∂v, mirrored)` of one triangle, where `mirrored` means a
@@ -210,10 +214,10 @@ fn triangle_gradients(p: [Vec3; 3], uv: [Vec2; 3]) -> Option<(Vec3, Vec3, bool)>
     let (d1, d2) = (uv[1] - uv[0], uv[2] - uv[0]);
     let area2 = e1.cross(e2).length();
     let det = d1.perp_dot(d2);
-    // Written as `!(x > limit)` so NaN fails the test too.
-    if !(area2 > DEGENERATE_SINE * e1.length() * e2.length())
-        || !(det.abs() > DEGENERATE_SINE * d1.length() * d2.length())
-    {
+    // Both tests are false for NaN, so non-finite triangles are skipped too.
+    let has_area = area2 > DEGENERATE_SINE * e1.length() * e2.length();
+    let has_uv_area = det.abs() > DEGENERATE_SINE * d1.length() * d2.length();
+    if !(has_area && has_uv_area) {
         return None;
     }
     // e1 = T d1.x + B d1.y and e2 = T d2.x + B d2.y, solved for T and B.
@@ -226,19 +230,23 @@ fn triangle_gradients(p: [Vec3; 3], uv: [Vec2; 3]) -> Option<(Vec3, Vec3, bool)>
 /// The final tangent of one vertex from its accumulated sums, or `None` when
 /// it has no usable tangent.
 fn finish_vertex(n: Vec3, sums: &Sums) -> Option<Vec4> {
-    if n == Vec3::ZERO || !(sums.weight > 0.0) {
-        return None;
-    }
     let t = sums.t - n * n.dot(sums.t);
     let len = t.length();
-    if !(len > MIN_TANGENT_COHERENCE * sums.weight) {
+    // False for NaN, for a zero weight (nothing accumulated), and for a
+    // tangent that cancelled out or ran along N.
+    let coherent = sums.weight > 0.0 && len > MIN_TANGENT_COHERENCE * sums.weight;
+    if n == Vec3::ZERO || !coherent {
         return None;
     }
     let t = t / len;
     if !t.is_finite() {
         return None;
     }
-    let w = if n.cross(t).dot(sums.b) < 0.0 { -1.0 } else { 1.0 };
+    let w = if n.cross(t).dot(sums.b) < 0.0 {
+        -1.0
+    } else {
+        1.0
+    };
     Some(t.extend(w))
 }
 

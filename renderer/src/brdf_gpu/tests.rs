@@ -183,11 +183,13 @@ fn test_param_sets() -> Vec<BrdfParams> {
 
 /// Relative tolerance of f32 against f64 over these parameter ranges.
 const RELATIVE_TOLERANCE: f64 = 1e-4;
-/// Absolute floor of the comparison. Where exp(−x) of a lobe falls towards
-/// the f32 underflow threshold (x ≳ 87, f ≲ 1e-36 · normalization), f32 has
-/// few or no significant bits left and the GPU may flush to 0; any f that
-/// small is 0 for every image. 1e-30 is far above that and far below any
-/// value that matters (kd/π ≈ 0.1 here).
+/// Absolute floor of the comparison: f32 underflow. The GPU forms exp(−x)
+/// before multiplying by the normalization (up to ~1e4 here), so once
+/// exp(−x) drops below f32's normal range (1.2e-38; software rasterizers flush
+/// denormals to 0) the GPU returns 0 or a few-bit value where f64 keeps
+/// N·exp(−x) ≲ 1e-34. Above the floor the measured worst error is ~4e-5,
+/// reached in the far tails (f ~ 1e-30, x ~ 65) where exp amplifies the f32
+/// rounding of its argument by x. 1e-30 is 27 orders below kd/π ≈ 0.1.
 const ABSOLUTE_FLOOR: f64 = 1e-30;
 
 #[test]
@@ -252,6 +254,12 @@ fn gpu_handles_empty_and_chunked_batches() -> TestResult {
         let chunked = evaluator.evaluate_in_chunks(device, queue, &params, part, chunk)?;
         assert_eq!(chunked, whole[..part.len()], "chunks of {chunk} differ from one dispatch");
     }
+    // More pairs than one dispatch of the real chunk size holds.
+    let many = random_pairs(5, MAX_CHUNK_PAIRS + 1_001);
+    let chunked = evaluator.evaluate(device, queue, &params, &many)?;
+    let halves = evaluator.evaluate_in_chunks(device, queue, &params, &many, many.len() / 2 + 1)?;
+    assert_eq!(chunked.len(), many.len());
+    assert!(chunked == halves, "automatic chunks differ from two halves");
     // A single pair through the one-shot API.
     let one = evaluate_gpu(device, queue, &params, &pairs[..1])?;
     assert_eq!(one, whole[..1]);

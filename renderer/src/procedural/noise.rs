@@ -57,7 +57,14 @@ pub(super) fn fbm(u: f32, v: f32, cells_u: u32, cells_v: u32, octaves: u32, seed
     let (mut sum, mut amplitude, mut total) = (0.0, 1.0, 0.0);
     for o in 0..octaves.max(1) {
         let scale = 1u32 << o.min(16);
-        sum += amplitude * noise(u, v, cells_u.saturating_mul(scale), cells_v.saturating_mul(scale), seed.wrapping_add(o));
+        sum += amplitude
+            * noise(
+                u,
+                v,
+                cells_u.saturating_mul(scale),
+                cells_v.saturating_mul(scale),
+                seed.wrapping_add(o),
+            );
         total += amplitude;
         amplitude *= 0.5;
     }

@@ -21,11 +21,28 @@ fn red(t: &TextureImage, x: u32, y: u32) -> u8 {
 #[test]
 fn every_listed_texture_exists_with_its_size() -> TestResult {
     for t in all()? {
-        assert_eq!((t.width, t.height), (TEXTURE_SIZE, TEXTURE_SIZE), "{}", t.source);
-        assert_eq!(t.rgba8.len(), (TEXTURE_SIZE * TEXTURE_SIZE * 4) as usize, "{}", t.source);
-        assert!(t.rgba8.chunks_exact(4).all(|p| p[3] == 255), "{}: opaque", t.source);
+        assert_eq!(
+            (t.width, t.height),
+            (TEXTURE_SIZE, TEXTURE_SIZE),
+            "{}",
+            t.source
+        );
+        assert_eq!(
+            t.rgba8.len(),
+            (TEXTURE_SIZE * TEXTURE_SIZE * 4) as usize,
+            "{}",
+            t.source
+        );
+        assert!(
+            t.rgba8.chunks_exact(4).all(|p| p[3] == 255),
+            "{}: opaque",
+            t.source
+        );
         // Not a flat image: the pattern must vary.
-        let (lo, hi) = t.rgba8.iter().fold((255, 0), |(lo, hi), b| (lo.min(*b), hi.max(*b)));
+        let (lo, hi) = t
+            .rgba8
+            .iter()
+            .fold((255, 0), |(lo, hi), b| (lo.min(*b), hi.max(*b)));
         assert!(hi > lo, "{}: constant", t.source);
     }
     assert!(builtin_texture("no-such-texture").is_none());
@@ -47,18 +64,32 @@ fn textures_are_deterministic_and_named() {
 fn scalar_textures_stay_in_their_ranges() -> TestResult {
     let range = |name: &str| -> std::result::Result<(u8, u8), String> {
         let t = builtin_texture(name).ok_or(name.to_owned())?;
-        assert!(t.rgba8.chunks_exact(4).all(|p| p[0] == p[1] && p[1] == p[2]), "{name}: grey");
-        Ok(t.rgba8.iter().step_by(4).fold((255, 0), |(lo, hi), b| (lo.min(*b), hi.max(*b))))
+        assert!(
+            t.rgba8
+                .chunks_exact(4)
+                .all(|p| p[0] == p[1] && p[1] == p[2]),
+            "{name}: grey"
+        );
+        Ok(t.rgba8
+            .iter()
+            .step_by(4)
+            .fold((255, 0), |(lo, hi), b| (lo.min(*b), hi.max(*b))))
     };
     // Ward α / Cook-Torrance m: 0.05..0.6 → bytes 13..153.
     assert_eq!(range("roughness-stripes")?, (13, 153));
     // Blinn-Phong exponent / 255: 0.05..1.
     let (lo, hi) = range("exponent-ramp")?;
-    assert!((13..=14).contains(&lo) && hi >= 250, "exponent-ramp {lo}..{hi}");
+    assert!(
+        (13..=14).contains(&lo) && hi >= 250,
+        "exponent-ramp {lo}..{hi}"
+    );
     // Cook-Torrance n / 255: whole n from 2 to 5.
     assert_eq!(range("ior-ramp")?, (2, 5));
     for name in BUILTIN_TEXTURES {
-        assert_eq!(is_scalar_texture(name), name.ends_with("-stripes") || name.ends_with("-ramp"));
+        assert_eq!(
+            is_scalar_texture(name),
+            name.ends_with("-stripes") || name.ends_with("-ramp")
+        );
     }
     Ok(())
 }
@@ -81,7 +112,10 @@ fn patterns_are_periodic_so_textures_tile() -> TestResult {
                 }
             }
         }
-        assert!(mismatched <= 4, "{name}: {mismatched} of 16000 samples break the period");
+        assert!(
+            mismatched <= 4,
+            "{name}: {mismatched} of 16000 samples break the period"
+        );
     }
     Ok(())
 }
@@ -92,7 +126,10 @@ fn brushed_streaks_run_along_u() -> TestResult {
     let along_u = (1..t.width).map(|x| red(&t, x, 100).abs_diff(red(&t, x - 1, 100)) as u32);
     let along_v = (1..t.height).map(|y| red(&t, 100, y).abs_diff(red(&t, 100, y - 1)) as u32);
     let (du, dv): (u32, u32) = (along_u.sum(), along_v.sum());
-    assert!(dv > 4 * du, "streaks should vary across v ({dv}) far more than along u ({du})");
+    assert!(
+        dv > 4 * du,
+        "streaks should vary across v ({dv}) far more than along u ({du})"
+    );
     Ok(())
 }
 
@@ -104,7 +141,9 @@ fn dump_textures_when_asked() -> TestResult {
         return Ok(());
     }
     for t in all()? {
-        let TextureSource::Builtin(name) = &t.source else { continue };
+        let TextureSource::Builtin(name) = &t.source else {
+            continue;
+        };
         let dir = std::env::temp_dir();
         let (w, h) = (t.width, t.height);
         image::save_buffer(
@@ -119,7 +158,10 @@ fn dump_textures_when_asked() -> TestResult {
             image::Rgba([t.rgba8[i], t.rgba8[i + 1], t.rgba8[i + 2], 255])
         });
         tiled.save(dir.join(format!("ubershade-{name}-tiled.png")))?;
-        println!("wrote {}", dir.join(format!("ubershade-{name}.png")).display());
+        println!(
+            "wrote {}",
+            dir.join(format!("ubershade-{name}.png")).display()
+        );
     }
     Ok(())
 }

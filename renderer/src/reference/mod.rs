@@ -7,6 +7,7 @@
 //! number. Vectors are [`glam::DVec3`].
 
 pub mod brdf;
+pub mod deferred;
 pub mod lighting;
 
 #[cfg(test)]

@@ -78,7 +78,10 @@ fn mirrored_uvs_flip_handedness() -> TestResult {
         assert!(left.iter().all(|w| *w == -1.0), "{method}: left {left:?}");
         assert!(right.iter().all(|w| *w == 1.0), "{method}: right {right:?}");
         // Both halves have T along ∓x: the flip is in the sign only.
-        assert!(mesh.tangents[0].x > 0.999 && mesh.tangents[4].x < -0.999, "{method}");
+        assert!(
+            mesh.tangents[0].x > 0.999 && mesh.tangents[4].x < -0.999,
+            "{method}"
+        );
         assert_eq!(mesh.flagged_tangent_count(), 0, "{method}");
     }
     Ok(())
@@ -92,8 +95,14 @@ fn equal_uvs_flag_every_vertex_without_nan() -> TestResult {
         compute(&mut mesh, method)?;
         for (i, t) in mesh.tangents.iter().enumerate() {
             assert!(t.is_finite(), "{method}: vertex {i}: {t}");
-            assert!((t.truncate().length() - 1.0).abs() < 1e-5, "{method}: vertex {i}");
-            assert!(t.truncate().dot(mesh.normals[i]).abs() < 1e-5, "{method}: vertex {i}");
+            assert!(
+                (t.truncate().length() - 1.0).abs() < 1e-5,
+                "{method}: vertex {i}"
+            );
+            assert!(
+                t.truncate().dot(mesh.normals[i]).abs() < 1e-5,
+                "{method}: vertex {i}"
+            );
         }
         if method == TangentMethod::Seed {
             assert_eq!(mesh.flagged_tangent_count(), mesh.vertex_count());
@@ -151,8 +160,14 @@ fn shared_mirror_seam_vertex_does_not_cancel() -> TestResult {
     compute(&mut mesh, TangentMethod::Seed)?;
     for i in [1, 3] {
         let t = mesh.tangents[i];
-        assert!(!mesh.tangent_flags[i] && t.is_finite(), "seam vertex {i}: {t}");
-        assert!(t.x.abs() > 0.999, "seam vertex {i} keeps a side's tangent: {t}");
+        assert!(
+            !mesh.tangent_flags[i] && t.is_finite(),
+            "seam vertex {i}: {t}"
+        );
+        assert!(
+            t.x.abs() > 0.999,
+            "seam vertex {i} keeps a side's tangent: {t}"
+        );
     }
     Ok(())
 }
@@ -162,10 +177,17 @@ fn degenerate_triangles_are_skipped() -> TestResult {
     let mut mesh = mesh_with_degenerate_triangles();
     compute(&mut mesh, TangentMethod::Seed)?;
     for i in 0..3 {
-        assert!(angle_deg(mesh.tangents[i].truncate(), Vec3::X) < 1e-4, "vertex {i}");
+        assert!(
+            angle_deg(mesh.tangents[i].truncate(), Vec3::X) < 1e-4,
+            "vertex {i}"
+        );
         assert!(!mesh.tangent_flags[i], "vertex {i}");
     }
-    assert_eq!(mesh.tangent_flags[3..], [true; 4], "only-degenerate vertices are flagged");
+    assert_eq!(
+        mesh.tangent_flags[3..],
+        [true; 4],
+        "only-degenerate vertices are flagged"
+    );
     assert!(mesh.tangents.iter().all(|t| t.is_finite()));
     Ok(())
 }
@@ -181,7 +203,10 @@ fn nan_and_missing_data_never_give_nan() {
     compute_seed(&mut mesh);
     assert_eq!(mesh.tangents.len(), 7);
     assert!(mesh.tangents.iter().all(|t| t.is_finite()));
-    assert!(compute(&mut mesh, TangentMethod::Mikktspace).is_err(), "bad streams rejected");
+    assert!(
+        compute(&mut mesh, TangentMethod::Mikktspace).is_err(),
+        "bad streams rejected"
+    );
     mesh.uvs.push(Vec2::ZERO);
     mesh.indices.truncate(9);
     assert!(compute(&mut mesh, TangentMethod::Mikktspace).is_ok());
@@ -198,8 +223,14 @@ fn orthonormal_basis_is_right_handed_everywhere() {
     normals.push(Vec3::new(1e-20, 0.0, -1.0).normalize());
     for n in normals {
         let (t, b) = orthonormal_basis(n);
-        assert!((t.length() - 1.0).abs() < 1e-5 && (b.length() - 1.0).abs() < 1e-5, "{n}");
-        assert!(t.dot(n).abs() < 1e-5 && b.dot(n).abs() < 1e-5 && t.dot(b).abs() < 1e-5, "{n}");
+        assert!(
+            (t.length() - 1.0).abs() < 1e-5 && (b.length() - 1.0).abs() < 1e-5,
+            "{n}"
+        );
+        assert!(
+            t.dot(n).abs() < 1e-5 && b.dot(n).abs() < 1e-5 && t.dot(b).abs() < 1e-5,
+            "{n}"
+        );
         assert!(t.cross(b).dot(n) > 0.9999, "{n}");
     }
     for bad in [Vec3::ZERO, Vec3::NAN, Vec3::INFINITY] {
@@ -217,9 +248,17 @@ fn stress_dir() -> PathBuf {
 
 /// Loads an OBJ as one single-index mesh (the loader module is not used here).
 fn load_obj(path: &std::path::Path) -> std::result::Result<MeshData, Box<dyn std::error::Error>> {
-    let options = tobj::LoadOptions { triangulate: true, single_index: true, ..Default::default() };
+    let options = tobj::LoadOptions {
+        triangulate: true,
+        single_index: true,
+        ..Default::default()
+    };
     let (models, _) = tobj::load_obj(path, &options)?;
-    let mut mesh = MeshData { name: path.display().to_string(), has_uvs: true, ..MeshData::default() };
+    let mut mesh = MeshData {
+        name: path.display().to_string(),
+        has_uvs: true,
+        ..MeshData::default()
+    };
     for model in models {
         let m = model.mesh;
         let base = mesh.positions.len() as u32;
@@ -228,7 +267,9 @@ fn load_obj(path: &std::path::Path) -> std::result::Result<MeshData, Box<dyn std
             let at3 = |v: &[f32]| Vec3::from_slice(v.get(3 * i..3 * i + 3).unwrap_or(&[0.0; 3]));
             mesh.positions.push(at3(&m.positions));
             mesh.normals.push(at3(&m.normals));
-            mesh.uvs.push(Vec2::from_slice(m.texcoords.get(2 * i..2 * i + 2).unwrap_or(&[0.0; 2])));
+            mesh.uvs.push(Vec2::from_slice(
+                m.texcoords.get(2 * i..2 * i + 2).unwrap_or(&[0.0; 2]),
+            ));
         }
         mesh.indices.extend(m.indices.iter().map(|i| i + base));
     }
@@ -244,8 +285,10 @@ fn seed_vs_mikktspace(mesh: &mut MeshData) -> std::result::Result<(f32, usize), 
     let both: Vec<usize> = (0..mesh.vertex_count())
         .filter(|&i| !seed_flags[i] && !mesh.tangent_flags[i])
         .collect();
-    let sum: f32 =
-        both.iter().map(|&i| angle_deg(seed[i].truncate(), mesh.tangents[i].truncate())).sum();
+    let sum: f32 = both
+        .iter()
+        .map(|&i| angle_deg(seed[i].truncate(), mesh.tangents[i].truncate()))
+        .sum();
     Ok((sum / both.len().max(1) as f32, both.len()))
 }
 
@@ -264,7 +307,10 @@ fn seed_matches_mikktspace_on_stress_cube() -> TestResult {
     let mikktspace_flags = cube.tangent_flags.clone();
     compute(&mut cube, TangentMethod::Seed)?;
     for (i, flag) in mikktspace_flags.iter().enumerate() {
-        assert!(!flag || cube.tangent_flags[i], "vertex {i}: flagged by MikkTSpace only");
+        assert!(
+            !flag || cube.tangent_flags[i],
+            "vertex {i}: flagged by MikkTSpace only"
+        );
     }
     assert_eq!(count, 20);
     assert!(mean < 1.0, "mean difference {mean}°");
@@ -273,7 +319,12 @@ fn seed_matches_mikktspace_on_stress_cube() -> TestResult {
 
 #[test]
 fn stress_meshes_never_give_nan() -> TestResult {
-    for name in ["doomcone.obj", "doomcone_smooth.obj", "rancid_geometry.obj", "obliterated.obj"] {
+    for name in [
+        "doomcone.obj",
+        "doomcone_smooth.obj",
+        "rancid_geometry.obj",
+        "obliterated.obj",
+    ] {
         let mut mesh = load_obj(&stress_dir().join(name))?;
         let (mean, count) = seed_vs_mikktspace(&mut mesh)?;
         println!(
@@ -283,7 +334,12 @@ fn stress_meshes_never_give_nan() -> TestResult {
         );
         for method in TangentMethod::ALL {
             compute(&mut mesh, method)?;
-            assert!(mesh.tangents.iter().all(|t| t.is_finite() && t.w.abs() == 1.0), "{name}");
+            assert!(
+                mesh.tangents
+                    .iter()
+                    .all(|t| t.is_finite() && t.w.abs() == 1.0),
+                "{name}"
+            );
         }
     }
     Ok(())
@@ -303,7 +359,10 @@ fn csv_has_header_and_one_row_per_vertex() -> TestResult {
         assert_eq!(cols.len(), 6, "row {i}: {line}");
         assert_eq!(cols[0].parse::<usize>()?, i);
         let t = mesh.tangents[i];
-        let parsed: Vec<f32> = cols[1..5].iter().map(|c| c.parse()).collect::<Result<_, _>>()?;
+        let parsed: Vec<f32> = cols[1..5]
+            .iter()
+            .map(|c| c.parse())
+            .collect::<Result<_, _>>()?;
         assert_eq!(parsed, t.to_array().to_vec(), "row {i} round-trips");
         assert_eq!(cols[5], if mesh.tangent_flags[i] { "1" } else { "0" });
     }
@@ -318,5 +377,3 @@ fn method_names_parse() -> TestResult {
     assert!("lengyel".parse::<TangentMethod>().is_err());
     Ok(())
 }
-
-

@@ -1,0 +1,195 @@
+//! The command line as tests and benchmarks call it (DESIGN.md §4): exit
+//! codes, one-line errors that name the file and the cause, and the images
+//! `render` writes.
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output, Stdio};
+
+use anyhow::{Context, Result, ensure};
+use ubershade_tests::{corpus_dir, ubershade_bin};
+
+fn run(args: &[&str]) -> Result<Output> {
+    Ok(Command::new(ubershade_bin()?).args(args).stdin(Stdio::null()).output()?)
+}
+
+fn run_with_stdin(args: &[&str], input: &str) -> Result<Output> {
+    let mut child = Command::new(ubershade_bin()?)
+        .args(args)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()?;
+    child.stdin.take().context("stdin")?.write_all(input.as_bytes())?;
+    Ok(child.wait_with_output()?)
+}
+
+fn stderr(output: &Output) -> String {
+    String::from_utf8_lossy(&output.stderr).into_owned()
+}
+
+/// A failure must be a non-zero exit with an error line naming `needle`, and never a panic.
+fn assert_clean_failure(output: &Output, needle: &str) -> Result<()> {
+    let text = stderr(output);
+    ensure!(!output.status.success(), "expected failure, got success; stderr: {text}");
+    ensure!(!text.contains("panicked") && !text.contains("RUST_BACKTRACE"), "panic output: {text}");
+    let error_lines: Vec<&str> = text.lines().filter(|l| l.starts_with("ubershade: error")).collect();
+    ensure!(error_lines.len() == 1, "expected one error line, got: {text}");
+    ensure!(error_lines[0].contains(needle), "error line {:?} does not name {needle:?}", error_lines[0]);
+    Ok(())
+}
+
+fn temp_path(name: &str) -> PathBuf {
+    std::env::temp_dir().join(format!("ubershade-cli-{}-{name}", std::process::id()))
+}
+
+const VIEWS: [&str; 9] = ["final", "diffuse", "position", "material1", "material2", "silhouette", "normals", "tangents", "bitangents"];
+
+#[test]
+fn render_writes_every_view_of_every_scene() -> Result<()> {
+    for scene in ["default", "many-lights", "material-test"] {
+        for view in VIEWS {
+            let out = temp_path(&format!("{scene}-{view}.png"));
+            let output = run(&["render", "--scene", scene, "--view", view, "--size", "160x90", "--out", out.to_str().context("path")?])?;
+            ensure!(output.status.success(), "{scene} {view}: {}", stderr(&output));
+            let image = image::open(&out)?.to_rgba8();
+            ensure!(image.dimensions() == (160, 90), "{scene} {view}: size {:?}", image.dimensions());
+            if view == "silhouette" {
+                ensure!(image.pixels().all(|p| p.0[..3] == [0, 0, 0]), "{scene}: silhouette is not black");
+            } else {
+                ensure!(image.pixels().any(|p| p.0[..3] != [0, 0, 0]), "{scene} {view}: image is black");
+            }
+            std::fs::remove_file(&out)?;
+        }
+    }
+    Ok(())
+}
+
+#[test]
+fn normals_view_at_the_centre_of_a_facing_sphere_is_plus_z() -> Result<()> {
+    let scene = temp_path("sphere.ron");
+    std::fs::write(
+        &scene,
+        r#"(
+            meshes: [Sphere(radius: 1.0, segments: 128, rings: 64)],
+            materials: [(name: "white", model: Lambertian)],
+            objects: [(name: "sphere", mesh: 0, material: 0)],
+            lights: [(position: (0.0, 0.0, 5.0))],
+            camera: (target: (0.0, 0.0, 0.0), distance: 4.0, yaw: 0.0, pitch: 0.0),
+        )"#,
+    )?;
+    let out = temp_path("sphere-normals.png");
+    let output = run(&["render", "--scene", scene.to_str().context("path")?, "--view", "normals", "--size", "101x101", "--out", out.to_str().context("path")?])?;
+    ensure!(output.status.success(), "{}", stderr(&output));
+    let image = image::open(&out)?.to_rgba8();
+    let centre = image.get_pixel(50, 50).0;
+    // 0.5 + 0.5·(0, 0, 1) = (0.5, 0.5, 1.0), i.e. about (128, 128, 255) in 8 bits.
+    ensure!(
+        (i32::from(centre[0]) - 128).abs() <= 2 && (i32::from(centre[1]) - 128).abs() <= 2 && centre[2] >= 253,
+        "centre normal colour {centre:?}, expected ≈ (128, 128, 255)"
+    );
+    Ok(())
+}
+
+fn obj_files(folder: &Path) -> Result<Vec<PathBuf>> {
+    let mut files: Vec<PathBuf> = std::fs::read_dir(folder)
+        .with_context(|| format!("{}", folder.display()))?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|e| e == "obj"))
+        .collect();
+    files.sort();
+    Ok(files)
+}
+
+#[test]
+fn render_obj_works_for_real_and_tangent_stress_meshes() -> Result<()> {
+    let corpus = corpus_dir();
+    if !corpus.is_dir() {
+        ensure!(std::env::var_os("UBERSHADE_CORPUS").is_none(), "UBERSHADE_CORPUS={} is missing", corpus.display());
+        eprintln!("note: no corpus at {}; skipped", corpus.display());
+        return Ok(());
+    }
+    let mut files = obj_files(&corpus.join("meshes/real"))?;
+    files.extend(obj_files(&corpus.join("meshes/tangent-stress"))?);
+    ensure!(files.len() >= 8, "expected the real and tangent-stress meshes, found {files:?}");
+    for file in files {
+        for view in ["final", "tangents"] {
+            let out = temp_path("obj.png");
+            let output = run(&["render", "--obj", file.to_str().context("path")?, "--view", view, "--size", "128x96", "--out", out.to_str().context("path")?])?;
+            ensure!(output.status.success(), "{} {view}: {}", file.display(), stderr(&output));
+            let image = image::open(&out)?.to_rgba8();
+            ensure!(image.pixels().any(|p| p.0 != image.get_pixel(0, 0).0), "{} {view}: the model is not visible", file.display());
+        }
+    }
+    Ok(())
+}
+
+#[test]
+fn bad_input_fails_with_one_line_naming_the_cause() -> Result<()> {
+    let out = temp_path("x.png");
+    let out = out.to_str().context("path")?;
+    assert_clean_failure(&run(&["render", "--scene", "no-such-scene", "--out", out])?, "no-such-scene")?;
+    assert_clean_failure(&run(&["render", "--obj", "/nonexistent/model.obj", "--out", out])?, "/nonexistent/model.obj")?;
+    assert_clean_failure(&run(&["render", "--precision", "f16", "--out", out])?, "not yet supported")?;
+    assert_clean_failure(&run(&["render", "--encoding", "spheremap", "--out", out])?, "not yet supported")?;
+    assert_clean_failure(&run(&["render", "--culling", "tiled", "--out", out])?, "not yet supported")?;
+    assert_clean_failure(&run(&["render", "--view", "stability", "--out", out])?, "not yet supported")?;
+    assert_clean_failure(&run(&["render", "--out", "/tmp/ubershade-x.exr"])?, "not yet supported")?;
+    assert_clean_failure(&run(&["render", "--view", "sideways", "--out", out])?, "sideways")?;
+    assert_clean_failure(&run(&["render", "--size", "0x10", "--out", out])?, "--size")?;
+    assert_clean_failure(&run(&["render", "--out", "/nonexistent-dir/x.png"])?, "/nonexistent-dir/x.png")?;
+    assert_clean_failure(&run(&["brdf", "--material", "glass"])?, "glass")?;
+    assert_clean_failure(&run_with_stdin(&["brdf", "--material", "ward", "--param", "alpha=abc"], "")?, "alpha")?;
+    assert_clean_failure(&run_with_stdin(&["brdf", "--material", "ward"], "{\"l\":[0,0,1]}\n")?, "stdin line 1")?;
+    let bad_scene = temp_path("bad.ron");
+    std::fs::write(&bad_scene, "( meshes: [Teapot] )")?;
+    assert_clean_failure(&run(&["render", "--scene", bad_scene.to_str().context("path")?, "--out", out])?, "bad.ron")?;
+    Ok(())
+}
+
+#[test]
+fn brdf_cpu_and_gpu_backends_agree_through_the_cli() -> Result<()> {
+    let mut input = String::new();
+    for i in 0..200 {
+        let a = i as f64 * 0.7;
+        let l = [0.3 * a.cos(), 0.3 * a.sin(), 0.95];
+        let v = [0.5 * (a * 1.3).sin(), -0.4 * (a * 0.7).cos(), 0.77];
+        input += &serde_json::json!({ "l": l, "v": v }).to_string();
+        input.push('\n');
+    }
+    for (material, params) in [
+        ("lambertian", vec!["diffuse=0.5,0.4,0.3"]),
+        ("blinn-phong", vec!["exponent=50", "specular=0.5,0.5,0.5"]),
+        ("cook-torrance", vec!["m=0.3", "n=1.8"]),
+        ("ward", vec!["alpha=0.2"]),
+        ("ward-aniso", vec!["alpha_x=0.1", "alpha_y=0.4", "variant=bounded"]),
+    ] {
+        let mut args = vec!["brdf", "--material", material];
+        for p in &params {
+            args.extend(["--param", p]);
+        }
+        let cpu = run_with_stdin(&[args.as_slice(), &["--backend", "cpu"]].concat(), &input)?;
+        ensure!(cpu.status.success(), "{material} cpu: {}", stderr(&cpu));
+        let gpu = run_with_stdin(&[args.as_slice(), &["--backend", "gpu"]].concat(), &input)?;
+        ensure!(gpu.status.success(), "{material} gpu: {}", stderr(&gpu));
+        let parse = |o: &Output| -> Result<Vec<[f64; 3]>> {
+            String::from_utf8_lossy(&o.stdout)
+                .lines()
+                .map(|l| {
+                    let value: serde_json::Value = serde_json::from_str(l)?;
+                    let f = value["f"].as_array().context("no f")?;
+                    let c = |i: usize| f.get(i).and_then(serde_json::Value::as_f64).context("component");
+                    Ok([c(0)?, c(1)?, c(2)?])
+                })
+                .collect()
+        };
+        let (cpu, gpu) = (parse(&cpu)?, parse(&gpu)?);
+        ensure!(cpu.len() == 200 && gpu.len() == 200, "{material}: {} / {} output lines", cpu.len(), gpu.len());
+        for (i, (c, g)) in cpu.iter().zip(&gpu).enumerate() {
+            for k in 0..3 {
+                ensure!((c[k] - g[k]).abs() <= 1e-4 * c[k].abs().max(1e-2), "{material} line {i}: cpu {c:?} gpu {g:?}");
+            }
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,111 @@
+//! Every view of every built-in scene against golden images made on
+//! lavapipe, compared perceptually with FLIP (nv-flip). A missing golden
+//! fails; `UBERSHADE_BLESS=1` writes the goldens from the first backend.
+//!
+//! Bounds are per view family, each with its reason:
+//! - g-buffer data views (diffuse, position, material 1/2, silhouette,
+//!   vectors) are exact functions of rasterized attributes: lavapipe and
+//!   llvmpipe share one rasterizer, so only edge pixels may differ. Mean
+//!   ≤ 0.002, 99th percentile ≤ 0.05.
+//! - final images add texture filtering and specular highlights, where a
+//!   one-ulp difference in n·h is visible in a sharp lobe: mean ≤ 0.005,
+//!   99th percentile ≤ 0.1.
+//! - the wireframe overlay is one-pixel lines, where a rasterization
+//!   difference moves whole lines: mean ≤ 0.01, 99th percentile ≤ 0.5.
+
+use std::path::PathBuf;
+
+use anyhow::{Context, Result, bail, ensure};
+use ubershade_renderer::builtin::builtin_scene;
+use ubershade_renderer::scene::ViewMode;
+use ubershade_tests::{flip, for_each_backend, output_image, project_root, render};
+
+const WIDTH: u32 = 400;
+const HEIGHT: u32 = 225;
+
+/// The views with goldens: every view the CLI offers except stability (not yet).
+const VIEWS: [ViewMode; 9] = [
+    ViewMode::Final,
+    ViewMode::Diffuse,
+    ViewMode::Position,
+    ViewMode::Material1,
+    ViewMode::Material2,
+    ViewMode::Silhouette,
+    ViewMode::Normals,
+    ViewMode::Tangents,
+    ViewMode::Bitangents,
+];
+
+/// (mean, p99) FLIP bounds for a view (see the module doc).
+fn bounds(view: ViewMode, wireframe: bool) -> (f32, f32) {
+    match (view, wireframe) {
+        (_, true) => (0.01, 0.5),
+        (ViewMode::Final, false) => (0.005, 0.1),
+        _ => (0.002, 0.05),
+    }
+}
+
+fn golden_path(scene: &str, view: ViewMode, wireframe: bool) -> PathBuf {
+    let suffix = if wireframe { "-wireframe" } else { "" };
+    project_root().join("tests/goldens").join(format!("{scene}-{}{suffix}.png", view.cli_name()))
+}
+
+fn check_scene(name: &str) -> Result<()> {
+    let scene = builtin_scene(name)?;
+    let bless = std::env::var("UBERSHADE_BLESS").is_ok_and(|v| v == "1");
+    let mut blessed = false;
+    let mut cases: Vec<(ViewMode, bool)> = VIEWS.iter().map(|v| (*v, false)).collect();
+    cases.push((ViewMode::Final, true));
+    for_each_backend(|backend, context| {
+        let mut failures = Vec::new();
+        for (view_mode, wireframe) in &cases {
+            let mut view = scene.view;
+            view.mode = *view_mode;
+            view.wireframe = *wireframe;
+            let image = output_image(&render(context, &scene, view, WIDTH, HEIGHT)?)?;
+            let path = golden_path(name, *view_mode, *wireframe);
+            if bless && !blessed {
+                image.save(&path).with_context(|| format!("writing {}", path.display()))?;
+                continue;
+            }
+            if !path.is_file() {
+                failures.push(format!("{}: golden is missing (run with UBERSHADE_BLESS=1 on lavapipe)", path.display()));
+                continue;
+            }
+            let golden = image::open(&path).with_context(|| format!("reading {}", path.display()))?.to_rgba8();
+            let stats = flip(&golden, &image)?;
+            let (mean_bound, p99_bound) = bounds(*view_mode, *wireframe);
+            eprintln!("{backend} {}: FLIP mean {:.5} p99 {:.4} max {:.4}", path.display(), stats.mean, stats.p99, stats.max);
+            if stats.mean > mean_bound || stats.p99 > p99_bound {
+                let failed = std::env::temp_dir().join(format!("ubershade-failed-{backend}-{}", path.file_name().map(|f| f.to_string_lossy().into_owned()).unwrap_or_default()));
+                let _ = image.save(&failed);
+                failures.push(format!(
+                    "{}: FLIP mean {:.5} (≤ {mean_bound}), p99 {:.4} (≤ {p99_bound}); this render is at {}",
+                    path.display(), stats.mean, stats.p99, failed.display()
+                ));
+            }
+        }
+        blessed = blessed || bless;
+        if !failures.is_empty() {
+            bail!("{}", failures.join("\n"));
+        }
+        Ok(())
+    })?;
+    ensure!(!bless || blessed, "UBERSHADE_BLESS=1 but no backend could render");
+    Ok(())
+}
+
+#[test]
+fn golden_default() -> Result<()> {
+    check_scene("default")
+}
+
+#[test]
+fn golden_many_lights() -> Result<()> {
+    check_scene("many-lights")
+}
+
+#[test]
+fn golden_material_test() -> Result<()> {
+    check_scene("material-test")
+}

@@ -1,0 +1,6 @@
+//! ubershade's integration tests, in one test binary (one link of wgpu).
+
+mod cli;
+mod goldens;
+mod gpu_vs_cpu;
+mod texture_semantics;

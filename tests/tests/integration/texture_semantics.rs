@@ -1,0 +1,147 @@
+//! The texture semantics of DESIGN.md §3.3, read back from the g-buffer:
+//! colour textures (sRGB) multiply their uniform; a scalar texture's red
+//! channel (linear) times the slot's scale replaces the uniform; an empty
+//! slot leaves the uniform as it is.
+
+use anyhow::{Result, ensure};
+use glam::{Mat4, Vec3};
+use ubershade_renderer::gbuffer::GbufferSlot;
+use ubershade_renderer::primitives::plane;
+use ubershade_renderer::scene::{
+    Material, MaterialModel, OrbitCamera, ScalarSlot, Scene, SceneObject, TextureImage, TextureSource,
+};
+use ubershade_tests::{for_each_backend, render, texels};
+
+fn constant_texture(name: &str, rgba: [u8; 4]) -> TextureImage {
+    TextureImage {
+        source: TextureSource::Builtin(name.into()),
+        width: 4,
+        height: 4,
+        rgba8: rgba.repeat(16),
+    }
+}
+
+/// The IEC 61966-2-1 decode, as the *Srgb texture formats apply it.
+fn srgb_to_linear(byte: u8) -> f32 {
+    let c = f32::from(byte) / 255.0;
+    if c <= 0.04045 { c / 12.92 } else { ((c + 0.055) / 1.055).powf(2.4) }
+}
+
+/// A quad filling the view, with one material.
+fn quad_scene(material: Material, textures: Vec<TextureImage>) -> Scene {
+    Scene {
+        name: "texture semantics".into(),
+        meshes: vec![plane(4.0, 4.0, 1)],
+        materials: vec![material],
+        textures,
+        objects: vec![SceneObject {
+            name: "quad".into(),
+            mesh: 0,
+            material: 0,
+            transform: Mat4::from_rotation_x(std::f32::consts::FRAC_PI_2),
+        }],
+        camera: OrbitCamera { target: Vec3::ZERO, distance: 3.0, yaw: 0.0, pitch: 0.0, ..OrbitCamera::default() },
+        ..Scene::default()
+    }
+}
+
+/// G-buffer texels 1–4 at the centre pixel.
+fn centre_texels(scene: &Scene, context: &ubershade_renderer::gpu::GpuContext) -> Result<[[f32; 4]; 4]> {
+    let (w, h) = (64, 48);
+    let renderer = render(context, scene, scene.view, w, h)?;
+    let layout = renderer.layout();
+    let centre = (h / 2 * w + w / 2) as usize;
+    let mut out = [[0.0; 4]; 4];
+    for (i, slot) in [GbufferSlot::Diffuse, GbufferSlot::Position, GbufferSlot::Material1, GbufferSlot::Material2].into_iter().enumerate() {
+        out[i] = texels(&layout, &renderer.read_gbuffer(slot)?)[centre];
+    }
+    Ok(out)
+}
+
+fn close(got: f32, want: f32, what: &str) -> Result<()> {
+    // 8-bit texels decode exactly; only f32 rounding and the sRGB table
+    // of the driver differ (≤ 1e-4 relative on lavapipe/llvmpipe).
+    ensure!((got - want).abs() <= 1e-3 * want.abs().max(1.0), "{what}: got {got}, want {want}");
+    Ok(())
+}
+
+const COLOUR: [u8; 4] = [200, 100, 50, 255];
+const SCALAR: [u8; 4] = [128, 7, 3, 255];
+
+#[test]
+fn colour_textures_multiply_and_scalar_textures_replace_times_scale() -> Result<()> {
+    let mut phong = Material::new("phong", MaterialModel::BlinnPhong);
+    phong.diffuse = [0.5, 0.8, 1.0];
+    phong.specular = [0.25, 0.5, 1.0];
+    phong.exponent = 64.0;
+    phong.diffuse_texture = Some(0);
+    phong.specular_texture = Some(0);
+    phong.set_scalar_texture(ScalarSlot::Exponent, Some(1));
+    let textures = vec![constant_texture("colour", COLOUR), constant_texture("scalar", SCALAR)];
+    let textured = quad_scene(phong.clone(), textures.clone());
+
+    let mut scaled = phong.clone();
+    scaled.set_scalar_scale(ScalarSlot::Exponent, 100.0);
+    let scaled = quad_scene(scaled, textures.clone());
+
+    let mut plain = phong.clone();
+    plain.diffuse_texture = None;
+    plain.specular_texture = None;
+    plain.set_scalar_texture(ScalarSlot::Exponent, None);
+    let plain = quad_scene(plain, textures.clone());
+
+    let mut cook = Material::new("cook", MaterialModel::CookTorrance);
+    cook.set_scalar_texture(ScalarSlot::M, Some(1));
+    cook.set_scalar_texture(ScalarSlot::N, Some(2));
+    let cook = quad_scene(cook, vec![constant_texture("colour", COLOUR), constant_texture("m", SCALAR), constant_texture("n", [3, 0, 0, 255])]);
+
+    let mut aniso = Material::new("aniso", MaterialModel::WardAniso);
+    aniso.alpha_x = 0.3;
+    aniso.set_scalar_texture(ScalarSlot::AlphaY, Some(1));
+    let aniso = quad_scene(aniso, textures.clone());
+
+    let mut unshaded = Material::new("unshaded", MaterialModel::Unshaded);
+    unshaded.color = [1.0, 0.5, 0.25];
+    unshaded.diffuse_texture = Some(0);
+    let unshaded = quad_scene(unshaded, textures);
+
+    let texture_colour = [srgb_to_linear(COLOUR[0]), srgb_to_linear(COLOUR[1]), srgb_to_linear(COLOUR[2])];
+    let scalar_value = f32::from(SCALAR[0]) / 255.0;
+
+    for_each_backend(|_, context| {
+        let [diffuse, _, material1, material2] = centre_texels(&textured, context)?;
+        ensure!(material1[0] == MaterialModel::BlinnPhong.id() as f32, "material id {}", material1[0]);
+        for c in 0..3 {
+            close(diffuse[c], phong.diffuse[c] * texture_colour[c], "diffuse = uniform × sRGB texture")?;
+            close(material1[1 + c], phong.specular[c] * texture_colour[c], "specular = uniform × sRGB texture")?;
+        }
+        close(material2[0], scalar_value * 255.0, "exponent = texture × 255")?;
+
+        let [_, _, _, material2] = centre_texels(&scaled, context)?;
+        close(material2[0], scalar_value * 100.0, "exponent = texture × custom scale 100")?;
+
+        let [diffuse, _, material1, material2] = centre_texels(&plain, context)?;
+        for c in 0..3 {
+            close(diffuse[c], phong.diffuse[c], "untextured diffuse = uniform")?;
+            close(material1[1 + c], phong.specular[c], "untextured specular = uniform")?;
+        }
+        close(material2[0], 64.0, "untextured exponent = uniform")?;
+
+        let [_, _, material1, material2] = centre_texels(&cook, context)?;
+        ensure!(material1[0] == MaterialModel::CookTorrance.id() as f32, "material id {}", material1[0]);
+        close(material2[0], scalar_value, "m = texture × 1")?;
+        close(material2[1], 3.0, "n = texture × 255")?;
+
+        let [_, _, material1, material2] = centre_texels(&aniso, context)?;
+        ensure!(material1[0].abs() == MaterialModel::WardAniso.id() as f32, "material id {}", material1[0]);
+        close(material2[2], 0.3, "untextured alpha_x = uniform")?;
+        close(material2[3], scalar_value, "alpha_y = texture × 1")?;
+
+        let [diffuse, _, material1, _] = centre_texels(&unshaded, context)?;
+        ensure!(material1[0] == MaterialModel::Unshaded.id() as f32, "material id {}", material1[0]);
+        for c in 0..3 {
+            close(diffuse[c], unshaded.materials[0].color[c] * texture_colour[c], "unshaded colour × sRGB texture")?;
+        }
+        Ok(())
+    })
+}
