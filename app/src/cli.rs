@@ -5,7 +5,11 @@ use std::path::PathBuf;
 use clap::{Args, Parser, Subcommand, ValueEnum};
 
 #[derive(Debug, Parser)]
-#[command(name = "ubershade", version, about = "A material editor on a deferred renderer")]
+#[command(
+    name = "ubershade",
+    version,
+    about = "A material editor on a deferred renderer"
+)]
 #[command(args_conflicts_with_subcommands = true)]
 pub struct Cli {
     #[command(subcommand)]

@@ -15,7 +15,8 @@ use ubershade_renderer::{Renderer, RendererConfig};
 pub fn run(scene: Scene) -> Result<()> {
     let mut wgpu_options = egui_wgpu::WgpuConfiguration::default();
     if let egui_wgpu::WgpuSetup::CreateNew(create) = &mut wgpu_options.wgpu_setup {
-        create.instance_descriptor.flags = ubershade_renderer::gpu::instance_flags(create.instance_descriptor.flags);
+        create.instance_descriptor.flags =
+            ubershade_renderer::gpu::instance_flags(create.instance_descriptor.flags);
         create.device_descriptor = Arc::new(|adapter: &wgpu::Adapter| wgpu::DeviceDescriptor {
             label: Some("ubershade editor"),
             required_features: wgpu::Features::empty(),
@@ -116,42 +117,65 @@ impl eframe::App for Viewer {
         let ctx = &ctx;
         egui::Panel::bottom("status").show(ui, |ui| {
             let mode = self.scene.view.mode.display_name();
-            let layout = self.renderer.as_ref().map(|r| r.layout().describe()).unwrap_or_default();
-            ui.label(format!("{} · view: {mode} · keys 0–9 views, w wireframe · {layout}", self.scene.name));
+            let layout = self
+                .renderer
+                .as_ref()
+                .map(|r| r.layout().describe())
+                .unwrap_or_default();
+            ui.label(format!(
+                "{} · view: {mode} · keys 0–9 views, w wireframe · {layout}",
+                self.scene.name
+            ));
         });
-        egui::CentralPanel::default().frame(egui::Frame::NONE).show(ui, |ui| {
-            if let Some(error) = &self.error {
-                ui.colored_label(egui::Color32::LIGHT_RED, error);
-                return;
-            }
-            let size = ui.available_size();
-            let pixels_per_point = ctx.pixels_per_point();
-            let (width, height) = (((size.x * pixels_per_point) as u32).max(1), ((size.y * pixels_per_point) as u32).max(1));
-            let response = ui.allocate_rect(ui.max_rect(), egui::Sense::click_and_drag());
-            self.handle_input(ctx, &response);
-            let (Some(renderer), Some(state)) = (self.renderer.as_mut(), frame.wgpu_render_state()) else {
-                return;
-            };
-            renderer.resize(width, height);
-            if let Err(e) = renderer.render(&self.scene.camera, &self.scene.view) {
-                self.error = Some(e.to_string());
-                return;
-            }
-            let mut egui_renderer = state.renderer.write();
-            let id = match self.texture {
-                Some(id) => {
-                    egui_renderer.update_egui_texture_from_wgpu_texture(&state.device, renderer.output_view(), wgpu::FilterMode::Linear, id);
-                    id
+        egui::CentralPanel::default()
+            .frame(egui::Frame::NONE)
+            .show(ui, |ui| {
+                if let Some(error) = &self.error {
+                    ui.colored_label(egui::Color32::LIGHT_RED, error);
+                    return;
                 }
-                None => egui_renderer.register_native_texture(&state.device, renderer.output_view(), wgpu::FilterMode::Linear),
-            };
-            self.texture = Some(id);
-            ui.painter().image(
-                id,
-                response.rect,
-                egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0)),
-                egui::Color32::WHITE,
-            );
-        });
+                let size = ui.available_size();
+                let pixels_per_point = ctx.pixels_per_point();
+                let (width, height) = (
+                    ((size.x * pixels_per_point) as u32).max(1),
+                    ((size.y * pixels_per_point) as u32).max(1),
+                );
+                let response = ui.allocate_rect(ui.max_rect(), egui::Sense::click_and_drag());
+                self.handle_input(ctx, &response);
+                let (Some(renderer), Some(state)) =
+                    (self.renderer.as_mut(), frame.wgpu_render_state())
+                else {
+                    return;
+                };
+                renderer.resize(width, height);
+                if let Err(e) = renderer.render(&self.scene.camera, &self.scene.view) {
+                    self.error = Some(e.to_string());
+                    return;
+                }
+                let mut egui_renderer = state.renderer.write();
+                let id = match self.texture {
+                    Some(id) => {
+                        egui_renderer.update_egui_texture_from_wgpu_texture(
+                            &state.device,
+                            renderer.output_view(),
+                            wgpu::FilterMode::Linear,
+                            id,
+                        );
+                        id
+                    }
+                    None => egui_renderer.register_native_texture(
+                        &state.device,
+                        renderer.output_view(),
+                        wgpu::FilterMode::Linear,
+                    ),
+                };
+                self.texture = Some(id);
+                ui.painter().image(
+                    id,
+                    response.rect,
+                    egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0)),
+                    egui::Color32::WHITE,
+                );
+            });
     }
 }

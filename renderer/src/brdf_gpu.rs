@@ -106,10 +106,15 @@ impl GpuBrdfEvaluator {
             || Ok(Self::build(device)),
         )?;
         let limits = device.limits();
-        let by_dispatch = u64::from(limits.max_compute_workgroups_per_dimension) * u64::from(WORKGROUP_SIZE);
+        let by_dispatch =
+            u64::from(limits.max_compute_workgroups_per_dimension) * u64::from(WORKGROUP_SIZE);
         let by_binding = limits.max_storage_buffer_binding_size / DIRECTION_BYTES;
         let by_buffer = limits.max_buffer_size / DIRECTION_BYTES;
-        let max_chunk = (MAX_CHUNK_PAIRS as u64).min(by_dispatch).min(by_binding).min(by_buffer).max(1);
+        let max_chunk = (MAX_CHUNK_PAIRS as u64)
+            .min(by_dispatch)
+            .min(by_binding)
+            .min(by_buffer)
+            .max(1);
         Ok(GpuBrdfEvaluator {
             pipeline,
             layout,
@@ -222,8 +227,9 @@ impl GpuBrdfEvaluator {
         params: &BrdfParams,
         part: &[([f64; 3], [f64; 3])],
     ) -> Result<Vec<[f64; 3]>> {
-        let count = u32::try_from(part.len())
-            .map_err(|_| RendererError::Gpu(format!("chunk of {} pairs is too large", part.len())))?;
+        let count = u32::try_from(part.len()).map_err(|_| {
+            RendererError::Gpu(format!("chunk of {} pairs is too large", part.len()))
+        })?;
         let uniforms = EvalUniforms {
             params: params.to_gpu(),
             count,
@@ -261,7 +267,9 @@ impl GpuBrdfEvaluator {
         });
         device
             .poll(wgpu::PollType::wait_indefinitely())
-            .map_err(|e| RendererError::Gpu(format!("waiting for the BRDF evaluator failed: {e}")))?;
+            .map_err(|e| {
+                RendererError::Gpu(format!("waiting for the BRDF evaluator failed: {e}"))
+            })?;
         receiver
             .recv()
             .map_err(|e| RendererError::Gpu(format!("BRDF read-back never completed: {e}")))?
@@ -284,7 +292,11 @@ impl GpuBrdfEvaluator {
 /// Runs `f` inside validation and out-of-memory error scopes, so a wgpu
 /// error becomes a [`RendererError::Gpu`] starting with `what` instead of
 /// reaching the uncaptured-error handler (which panics).
-fn with_error_scopes<T>(device: &wgpu::Device, what: &str, f: impl FnOnce() -> Result<T>) -> Result<T> {
+fn with_error_scopes<T>(
+    device: &wgpu::Device,
+    what: &str,
+    f: impl FnOnce() -> Result<T>,
+) -> Result<T> {
     let validation = device.push_error_scope(wgpu::ErrorFilter::Validation);
     let memory = device.push_error_scope(wgpu::ErrorFilter::OutOfMemory);
     let result = f();
@@ -321,9 +333,21 @@ impl ChunkBuffers {
             size_of::<EvalUniforms>() as u64,
             U::UNIFORM | U::COPY_DST,
         );
-        let directions = buffer("brdf_eval directions", capacity * DIRECTION_BYTES, U::STORAGE | U::COPY_DST);
-        let results = buffer("brdf_eval results", capacity * RESULT_BYTES, U::STORAGE | U::COPY_SRC);
-        let staging = buffer("brdf_eval staging", capacity * RESULT_BYTES, U::MAP_READ | U::COPY_DST);
+        let directions = buffer(
+            "brdf_eval directions",
+            capacity * DIRECTION_BYTES,
+            U::STORAGE | U::COPY_DST,
+        );
+        let results = buffer(
+            "brdf_eval results",
+            capacity * RESULT_BYTES,
+            U::STORAGE | U::COPY_SRC,
+        );
+        let staging = buffer(
+            "brdf_eval staging",
+            capacity * RESULT_BYTES,
+            U::MAP_READ | U::COPY_DST,
+        );
         let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("brdf_eval"),
             layout,

@@ -34,6 +34,9 @@ pub fn wgsl_constants() -> Vec<(&'static str, f64)> {
         ("BRDF_ALPHA_MIN", ALPHA_RANGE.0),
         ("BRDF_ALPHA_MAX", ALPHA_RANGE.1),
         ("BRDF_MIN_LIGHT_COSINE", MIN_LIGHT_COSINE),
-        ("BRDF_MIN_HALF_LENGTH_SQUARED", MIN_HALF_VECTOR_LENGTH_SQUARED),
+        (
+            "BRDF_MIN_HALF_LENGTH_SQUARED",
+            MIN_HALF_VECTOR_LENGTH_SQUARED,
+        ),
     ]
 }

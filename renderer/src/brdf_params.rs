@@ -90,9 +90,8 @@ impl BrdfParams {
             "alpha_x" => self.alpha_x = parse_scalar(name, value)?,
             "alpha_y" => self.alpha_y = parse_scalar(name, value)?,
             "variant" => {
-                self.variant = WardVariant::from_cli_name(value.trim()).ok_or_else(|| {
-                    invalid(name, value, "expected `ward1992` or `bounded`")
-                })?;
+                self.variant = WardVariant::from_cli_name(value.trim())
+                    .ok_or_else(|| invalid(name, value, "expected `ward1992` or `bounded`"))?;
             }
             _ => {
                 return Err(RendererError::InvalidParameter(format!(
@@ -175,7 +174,11 @@ fn parse_number(name: &str, value: &str, text: &str) -> Result<f64> {
         .parse()
         .map_err(|_| invalid(name, value, format!("`{}` is not a number", text.trim())))?;
     if !x.is_finite() {
-        return Err(invalid(name, value, format!("`{}` is not finite", text.trim())));
+        return Err(invalid(
+            name,
+            value,
+            format!("`{}` is not finite", text.trim()),
+        ));
     }
     Ok(x)
 }
@@ -190,7 +193,10 @@ fn parse_rgb(name: &str, value: &str) -> Result<[f64; 3]> {
         return Err(invalid(
             name,
             value,
-            format!("expected 3 comma-separated components r,g,b, got {}", parts.len()),
+            format!(
+                "expected 3 comma-separated components r,g,b, got {}",
+                parts.len()
+            ),
         ));
     }
     let mut rgb = [0.0; 3];

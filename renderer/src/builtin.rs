@@ -15,8 +15,14 @@ use crate::tangents;
 /// `(name, RON source)` of every built-in scene.
 pub const BUILTIN_SCENES: [(&str, &str); 3] = [
     ("default", include_str!("../../assets/scenes/default.ron")),
-    ("many-lights", include_str!("../../assets/scenes/many-lights.ron")),
-    ("material-test", include_str!("../../assets/scenes/material-test.ron")),
+    (
+        "many-lights",
+        include_str!("../../assets/scenes/many-lights.ron"),
+    ),
+    (
+        "material-test",
+        include_str!("../../assets/scenes/material-test.ron"),
+    ),
 ];
 
 /// Names of the built-in scenes.
@@ -39,9 +45,24 @@ pub fn builtin_scene(name: &str) -> Result<Scene> {
 /// A neutral studio: a key, a fill and a rim light around the origin.
 fn studio_lights() -> Vec<Light> {
     vec![
-        Light { position: glam::Vec3::new(3.0, 4.0, 4.0), color: [1.0, 0.95, 0.9], intensity: 40.0, range: 60.0 },
-        Light { position: glam::Vec3::new(-4.0, 2.0, 2.0), color: [0.6, 0.7, 1.0], intensity: 12.0, range: 60.0 },
-        Light { position: glam::Vec3::new(0.0, 3.0, -5.0), color: [1.0, 1.0, 1.0], intensity: 18.0, range: 60.0 },
+        Light {
+            position: glam::Vec3::new(3.0, 4.0, 4.0),
+            color: [1.0, 0.95, 0.9],
+            intensity: 40.0,
+            range: 60.0,
+        },
+        Light {
+            position: glam::Vec3::new(-4.0, 2.0, 2.0),
+            color: [0.6, 0.7, 1.0],
+            intensity: 12.0,
+            range: 60.0,
+        },
+        Light {
+            position: glam::Vec3::new(0.0, 3.0, -5.0),
+            color: [1.0, 1.0, 1.0],
+            intensity: 18.0,
+            range: 60.0,
+        },
     ]
 }
 
@@ -63,7 +84,8 @@ pub fn place_obj(scene: &mut Scene, path: &Path) -> Result<Vec<String>> {
     }
     let (lo, hi) = bounds.ok_or_else(|| RendererError::load(path, "no vertices"))?;
     let radius = ((hi - lo).length() * 0.5).max(1e-6);
-    let fit = Mat4::from_scale(glam::Vec3::splat(1.5 / radius)) * Mat4::from_translation(-(lo + hi) * 0.5);
+    let fit = Mat4::from_scale(glam::Vec3::splat(1.5 / radius))
+        * Mat4::from_translation(-(lo + hi) * 0.5);
     scene.objects = meshes
         .iter()
         .enumerate()
@@ -83,7 +105,9 @@ pub fn place_obj(scene: &mut Scene, path: &Path) -> Result<Vec<String>> {
     if let Some((lo, hi)) = scene.bounds() {
         scene.camera.frame_bounds(lo, hi);
     }
-    scene.name = path.file_name().map_or_else(|| "model".into(), |n| n.to_string_lossy().into_owned());
+    scene.name = path
+        .file_name()
+        .map_or_else(|| "model".into(), |n| n.to_string_lossy().into_owned());
     Ok(model.warnings)
 }
 

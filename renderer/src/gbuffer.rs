@@ -188,7 +188,9 @@ impl GbufferLayout {
             NormalEncoding::ReconstructZ => 2,
         };
         out += &format!("const NORMAL_ENCODING: u32 = {encoding}u;\n");
-        out += &format!("const NORMAL_ENCODING_OCTAHEDRAL: u32 = 0u;\nconst NORMAL_ENCODING_SPHEREMAP: u32 = 1u;\nconst NORMAL_ENCODING_RECONSTRUCT_Z: u32 = 2u;\n");
+        out += &format!(
+            "const NORMAL_ENCODING_OCTAHEDRAL: u32 = 0u;\nconst NORMAL_ENCODING_SPHEREMAP: u32 = 1u;\nconst NORMAL_ENCODING_RECONSTRUCT_Z: u32 = 2u;\n"
+        );
         if self.stores_bits() {
             out += "alias GbufferTexel = vec4<u32>;\n\
                     alias GbufferScalar = u32;\n\

@@ -96,7 +96,10 @@ pub fn required_limits(adapter: &wgpu::Adapter) -> Result<wgpu::Limits> {
     let name = format!("{} ({:?})", info.name, info.backend);
     let missing = |what: String| RendererError::MissingCapability(format!("{name}: {what}"));
 
-    if !downlevel.flags.contains(wgpu::DownlevelFlags::COMPUTE_SHADERS) {
+    if !downlevel
+        .flags
+        .contains(wgpu::DownlevelFlags::COMPUTE_SHADERS)
+    {
         return Err(missing("compute shaders are not supported".into()));
     }
     if available.max_color_attachments < REQUIRED_COLOR_ATTACHMENTS {
@@ -135,9 +138,12 @@ pub fn required_limits(adapter: &wgpu::Adapter) -> Result<wgpu::Limits> {
 
     let mut limits = wgpu::Limits::downlevel_defaults().using_resolution(available.clone());
     limits.max_color_attachments = REQUIRED_COLOR_ATTACHMENTS.max(limits.max_color_attachments);
-    limits.max_color_attachment_bytes_per_sample = needed_bytes.max(limits.max_color_attachment_bytes_per_sample);
-    limits.max_sampled_textures_per_shader_stage = REQUIRED_SAMPLED_TEXTURES.max(limits.max_sampled_textures_per_shader_stage);
-    limits.max_storage_buffers_per_shader_stage = available.max_storage_buffers_per_shader_stage.min(8);
+    limits.max_color_attachment_bytes_per_sample =
+        needed_bytes.max(limits.max_color_attachment_bytes_per_sample);
+    limits.max_sampled_textures_per_shader_stage =
+        REQUIRED_SAMPLED_TEXTURES.max(limits.max_sampled_textures_per_shader_stage);
+    limits.max_storage_buffers_per_shader_stage =
+        available.max_storage_buffers_per_shader_stage.min(8);
     limits.max_storage_buffer_binding_size = available.max_storage_buffer_binding_size;
     limits.max_buffer_size = available.max_buffer_size;
     Ok(limits)

@@ -9,7 +9,7 @@ use wgpu::util::DeviceExt;
 
 use crate::error::Result;
 use crate::loading::mip_chain;
-use crate::scene::{Material, MeshData, Scene, ScalarSlot, TextureId, TextureImage};
+use crate::scene::{Material, MeshData, ScalarSlot, Scene, TextureId, TextureImage};
 use crate::shaders::slots;
 use crate::uniforms::{MaterialUniform, align_up};
 
@@ -26,7 +26,12 @@ pub struct GpuMesh {
     pub edge_index_count: u32,
 }
 
-fn stream<T: bytemuck::Pod>(device: &wgpu::Device, label: &str, data: &[T], usage: wgpu::BufferUsages) -> wgpu::Buffer {
+fn stream<T: bytemuck::Pod>(
+    device: &wgpu::Device,
+    label: &str,
+    data: &[T],
+    usage: wgpu::BufferUsages,
+) -> wgpu::Buffer {
     // A zero-sized vertex buffer is invalid; pad empty streams with one element.
     let bytes: &[u8] = bytemuck::cast_slice(data);
     let padded = [0u8; 16];
@@ -41,7 +46,11 @@ fn stream<T: bytemuck::Pod>(device: &wgpu::Device, label: &str, data: &[T], usag
 pub fn triangle_edges(indices: &[u32]) -> Vec<u32> {
     let mut edges = BTreeSet::new();
     for triangle in indices.chunks_exact(3) {
-        for (a, b) in [(triangle[0], triangle[1]), (triangle[1], triangle[2]), (triangle[2], triangle[0])] {
+        for (a, b) in [
+            (triangle[0], triangle[1]),
+            (triangle[1], triangle[2]),
+            (triangle[2], triangle[0]),
+        ] {
             edges.insert((a.min(b), a.max(b)));
         }
     }
@@ -84,7 +93,12 @@ impl GpuMesh {
 }
 
 /// Uploads a texture with its full mip chain, as sRGB or linear.
-pub fn upload_texture(device: &wgpu::Device, queue: &wgpu::Queue, image: &TextureImage, srgb: bool) -> wgpu::TextureView {
+pub fn upload_texture(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    image: &TextureImage,
+    srgb: bool,
+) -> wgpu::TextureView {
     let levels = mip_chain(image, srgb);
     let format = if srgb {
         wgpu::TextureFormat::Rgba8UnormSrgb
@@ -151,7 +165,12 @@ pub struct GpuMaterials {
 fn slot_textures(material: &Material) -> [Option<TextureId>; 4] {
     let [s0, s1] = material.model.scalar_slots();
     let scalar = |slot: Option<ScalarSlot>| slot.and_then(|s| material.scalar_texture(s));
-    [material.diffuse_texture, material.specular_texture, scalar(s0), scalar(s1)]
+    [
+        material.diffuse_texture,
+        material.specular_texture,
+        scalar(s0),
+        scalar(s1),
+    ]
 }
 
 const SLOT_IS_SRGB: [bool; 4] = [true, true, false, false];
@@ -163,7 +182,12 @@ const SLOT_BINDINGS: [u32; 4] = [
 ];
 
 impl GpuMaterials {
-    pub fn new(device: &wgpu::Device, queue: &wgpu::Queue, layout: &wgpu::BindGroupLayout, scene: &Scene) -> Result<Self> {
+    pub fn new(
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        layout: &wgpu::BindGroupLayout,
+        scene: &Scene,
+    ) -> Result<Self> {
         let stride = align_up(
             std::mem::size_of::<MaterialUniform>() as u64,
             u64::from(device.limits().min_uniform_buffer_offset_alignment),
@@ -205,9 +229,14 @@ impl GpuMaterials {
         };
         for (index, material) in scene.materials.iter().enumerate() {
             let uniform = MaterialUniform::new(material);
-            queue.write_buffer(&materials.buffer, index as u64 * stride, bytemuck::bytes_of(&uniform));
+            queue.write_buffer(
+                &materials.buffer,
+                index as u64 * stride,
+                bytemuck::bytes_of(&uniform),
+            );
             let textures = slot_textures(material);
-            let bind_group = materials.bind_group(device, queue, layout, index, textures, &scene.textures);
+            let bind_group =
+                materials.bind_group(device, queue, layout, index, textures, &scene.textures);
             materials.uniforms.push(uniform);
             materials.bound_textures.push(textures);
             materials.bind_groups.push(bind_group);
@@ -215,9 +244,20 @@ impl GpuMaterials {
         Ok(materials)
     }
 
-    fn view(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, id: Option<TextureId>, srgb: bool, images: &[TextureImage]) -> wgpu::TextureView {
-        let Some(id) = id else { return self.white.clone() };
-        let Some(image) = images.get(id) else { return self.white.clone() };
+    fn view(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        id: Option<TextureId>,
+        srgb: bool,
+        images: &[TextureImage],
+    ) -> wgpu::TextureView {
+        let Some(id) = id else {
+            return self.white.clone();
+        };
+        let Some(image) = images.get(id) else {
+            return self.white.clone();
+        };
         self.texture_views
             .entry((id, srgb))
             .or_insert_with(|| upload_texture(device, queue, image, srgb))
@@ -279,12 +319,17 @@ impl GpuMaterials {
         }
         let uniform = MaterialUniform::new(material);
         if uniform != self.uniforms[index] {
-            queue.write_buffer(&self.buffer, index as u64 * self.stride, bytemuck::bytes_of(&uniform));
+            queue.write_buffer(
+                &self.buffer,
+                index as u64 * self.stride,
+                bytemuck::bytes_of(&uniform),
+            );
             self.uniforms[index] = uniform;
         }
         let textures = slot_textures(material);
         if textures != self.bound_textures[index] {
-            self.bind_groups[index] = self.bind_group(device, queue, layout, index, textures, images);
+            self.bind_groups[index] =
+                self.bind_group(device, queue, layout, index, textures, images);
             self.bound_textures[index] = textures;
         }
     }

@@ -6,13 +6,13 @@ pub mod brdf_gpu;
 pub mod brdf_guards;
 pub mod brdf_params;
 pub mod builtin;
-pub mod scene_file;
 pub mod error;
 pub mod loading;
 pub mod primitives;
 pub mod procedural;
 pub mod reference;
 pub mod scene;
+pub mod scene_file;
 pub mod tangents;
 
 pub use error::{RendererError, Result};

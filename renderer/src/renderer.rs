@@ -15,7 +15,10 @@ use crate::passes::ubershader::UbershaderPass;
 use crate::passes::view::{ViewPass, mode_number};
 use crate::passes::wireframe::WireframePass;
 use crate::readback::{ReadbackImage, read_texture};
-use crate::scene::{Light, LightCloud, Material, OrbitCamera, Scene, SceneObject, TextureId, TextureImage, ViewMode, ViewSettings};
+use crate::scene::{
+    Light, LightCloud, Material, OrbitCamera, Scene, SceneObject, TextureId, TextureImage,
+    ViewMode, ViewSettings,
+};
 use crate::targets::RenderTargets;
 use crate::uniforms::{FrameUniform, GpuLight, ObjectUniform, ViewUniform, eye_space_lights};
 
@@ -115,13 +118,22 @@ pub struct Renderer {
 /// Checks that a build of the renderer implements the settings.
 pub fn check_supported(view: &ViewSettings) -> Result<()> {
     if !view.encoding.is_supported() {
-        return Err(RendererError::NotYetSupported(format!("--encoding {}", view.encoding.cli_name())));
+        return Err(RendererError::NotYetSupported(format!(
+            "--encoding {}",
+            view.encoding.cli_name()
+        )));
     }
     if !view.precision.is_supported() {
-        return Err(RendererError::NotYetSupported(format!("--precision {}", view.precision.cli_name())));
+        return Err(RendererError::NotYetSupported(format!(
+            "--precision {}",
+            view.precision.cli_name()
+        )));
     }
     if !view.culling.is_supported() {
-        return Err(RendererError::NotYetSupported(format!("--culling {}", view.culling.cli_name())));
+        return Err(RendererError::NotYetSupported(format!(
+            "--culling {}",
+            view.culling.cli_name()
+        )));
     }
     if view.mode == ViewMode::Stability {
         return Err(RendererError::NotYetSupported("the stability view".into()));
@@ -186,8 +198,17 @@ impl Renderer {
 
     /// Uploads a whole scene: meshes, textures, the material table, lights.
     pub fn upload(&mut self, scene: &Scene) -> Result<()> {
-        let meshes = scene.meshes.iter().map(|m| GpuMesh::new(&self.device, m)).collect();
-        let materials = GpuMaterials::new(&self.device, &self.queue, &self.passes.geometry.material_layout, scene)?;
+        let meshes = scene
+            .meshes
+            .iter()
+            .map(|m| GpuMesh::new(&self.device, m))
+            .collect();
+        let materials = GpuMaterials::new(
+            &self.device,
+            &self.queue,
+            &self.passes.geometry.material_layout,
+            scene,
+        )?;
         let radius = scene
             .bounds()
             .map_or(1.0, |(lo, hi)| ((hi - lo).length() * 0.5).max(1e-3));
@@ -215,9 +236,18 @@ impl Renderer {
         match edit {
             Edit::Material { index, material } => {
                 if index >= scene.material_values.len() {
-                    return Err(RendererError::InvalidParameter(format!("no material {index}")));
+                    return Err(RendererError::InvalidParameter(format!(
+                        "no material {index}"
+                    )));
                 }
-                scene.materials.update(&self.device, &self.queue, &self.passes.geometry.material_layout, index, &material, &scene.textures);
+                scene.materials.update(
+                    &self.device,
+                    &self.queue,
+                    &self.passes.geometry.material_layout,
+                    index,
+                    &material,
+                    &scene.textures,
+                );
                 scene.material_values[index] = material;
             }
             Edit::Texture { id, image } => {
@@ -227,7 +257,9 @@ impl Renderer {
                 } else if id == scene.textures.len() {
                     scene.textures.push(image);
                 } else {
-                    return Err(RendererError::InvalidParameter(format!("texture id {id} skips ids")));
+                    return Err(RendererError::InvalidParameter(format!(
+                        "texture id {id} skips ids"
+                    )));
                 }
             }
             Edit::Lights(lights) => {
@@ -274,7 +306,12 @@ impl Renderer {
             encoding: view.encoding,
         };
         if layout != self.passes.layout {
-            self.targets = RenderTargets::new(&self.device, layout, self.targets.width, self.targets.height);
+            self.targets = RenderTargets::new(
+                &self.device,
+                layout,
+                self.targets.width,
+                self.targets.height,
+            );
             self.passes = Passes::new(&self.device, layout, &self.targets)?;
             self.stats.pipeline_creations += PIPELINES_PER_LAYOUT;
         }
@@ -291,7 +328,9 @@ impl Renderer {
 
     /// Ambient and background radiance of the uploaded scene.
     pub fn ambient_and_background(&self) -> ([f32; 3], [f32; 3]) {
-        self.scene.as_ref().map_or(([0.0; 3], [0.0; 3]), |s| (s.ambient, s.background))
+        self.scene
+            .as_ref()
+            .map_or(([0.0; 3], [0.0; 3]), |s| (s.ambient, s.background))
     }
 
     /// Renders one frame and returns the sRGB output texture.
@@ -300,7 +339,9 @@ impl Renderer {
         self.ensure_layout(view)?;
         let view_matrix = camera.view_matrix();
         let frame = FrameUniform {
-            projection: camera.projection_matrix(self.targets.aspect()).to_cols_array_2d(),
+            projection: camera
+                .projection_matrix(self.targets.aspect())
+                .to_cols_array_2d(),
         };
         let empty = Vec::new();
         let (objects, lights, radius) = match &self.scene {
@@ -317,8 +358,18 @@ impl Renderer {
         };
         let (ambient, background) = self.ambient_and_background();
         let passes = &mut self.passes;
-        passes.geometry.transforms.write(&self.device, &self.queue, &frame, &objects);
-        passes.ubershader.write(&self.device, &self.queue, &self.targets, &lights, ambient, background);
+        passes
+            .geometry
+            .transforms
+            .write(&self.device, &self.queue, &frame, &objects);
+        passes.ubershader.write(
+            &self.device,
+            &self.queue,
+            &self.targets,
+            &lights,
+            ambient,
+            background,
+        );
         passes.view.write(
             &self.queue,
             &ViewUniform {
@@ -329,16 +380,28 @@ impl Renderer {
             },
         );
 
-        let mut encoder = self.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("frame") });
+        let mut encoder = self
+            .device
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                label: Some("frame"),
+            });
         let (scene_objects, meshes) = match &self.scene {
             Some(s) => (&s.objects, &s.meshes),
             None => (&empty, &Vec::new()),
         };
         encoder.push_debug_group("geometry");
         if let Some(scene) = &self.scene {
-            passes.geometry.encode(&mut encoder, &self.targets, &scene.objects, &scene.meshes, &scene.materials);
+            passes.geometry.encode(
+                &mut encoder,
+                &self.targets,
+                &scene.objects,
+                &scene.meshes,
+                &scene.materials,
+            );
         }
-        passes.geometry.clear_silhouette(&mut encoder, &self.targets);
+        passes
+            .geometry
+            .clear_silhouette(&mut encoder, &self.targets);
         encoder.pop_debug_group();
         encoder.push_debug_group("ubershader");
         passes.ubershader.encode(&mut encoder, &self.targets);
@@ -348,7 +411,13 @@ impl Renderer {
         encoder.pop_debug_group();
         if view.wireframe {
             encoder.push_debug_group("wireframe");
-            passes.wireframe.encode(&mut encoder, &self.targets, &passes.geometry.transforms, scene_objects, meshes);
+            passes.wireframe.encode(
+                &mut encoder,
+                &self.targets,
+                &passes.geometry.transforms,
+                scene_objects,
+                meshes,
+            );
             encoder.pop_debug_group();
         }
         self.queue.submit([encoder.finish()]);

@@ -16,24 +16,52 @@ use crate::loading;
 use crate::primitives;
 use crate::procedural;
 use crate::scene::{
-    Light, LightCloud, Material, MaterialModel, MeshData, OrbitCamera, ScalarSlot, Scene, SceneObject,
-    TextureId, TextureImage, ViewSettings, WardVariant,
+    Light, LightCloud, Material, MaterialModel, MeshData, OrbitCamera, ScalarSlot, Scene,
+    SceneObject, TextureId, TextureImage, ViewSettings, WardVariant,
 };
 use crate::tangents;
 
 /// Where a mesh comes from.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub enum MeshSource {
-    Sphere { radius: f32, segments: u32, rings: u32 },
-    Torus { major: f32, minor: f32, segments: u32, sides: u32 },
-    Plane { size_x: f32, size_z: f32, subdivisions: u32 },
-    Cylinder { radius: f32, height: f32, segments: u32 },
-    Disc { radius: f32, segments: u32, rings: u32 },
-    Cube { size: f32 },
+    Sphere {
+        radius: f32,
+        segments: u32,
+        rings: u32,
+    },
+    Torus {
+        major: f32,
+        minor: f32,
+        segments: u32,
+        sides: u32,
+    },
+    Plane {
+        size_x: f32,
+        size_z: f32,
+        subdivisions: u32,
+    },
+    Cylinder {
+        radius: f32,
+        height: f32,
+        segments: u32,
+    },
+    Disc {
+        radius: f32,
+        segments: u32,
+        rings: u32,
+    },
+    Cube {
+        size: f32,
+    },
     /// A plane whose right half has mirrored u, so the bitangent sign flips.
-    MirroredUvPlane { size: f32 },
+    MirroredUvPlane {
+        size: f32,
+    },
     /// Mesh `index` of an OBJ file (path relative to the scene file).
-    Obj { path: String, index: usize },
+    Obj {
+        path: String,
+        index: usize,
+    },
 }
 
 /// Texture paths of a material's slots (`None` = no texture).
@@ -180,11 +208,32 @@ impl Default for SceneFile {
 /// Builds a primitive mesh (tangents included).
 pub fn primitive_mesh(source: &MeshSource) -> Option<MeshData> {
     let mesh = match *source {
-        MeshSource::Sphere { radius, segments, rings } => primitives::uv_sphere(radius, segments, rings),
-        MeshSource::Torus { major, minor, segments, sides } => primitives::torus(major, minor, segments, sides),
-        MeshSource::Plane { size_x, size_z, subdivisions } => primitives::plane(size_x, size_z, subdivisions),
-        MeshSource::Cylinder { radius, height, segments } => primitives::cylinder(radius, height, segments),
-        MeshSource::Disc { radius, segments, rings } => primitives::disc(radius, segments, rings),
+        MeshSource::Sphere {
+            radius,
+            segments,
+            rings,
+        } => primitives::uv_sphere(radius, segments, rings),
+        MeshSource::Torus {
+            major,
+            minor,
+            segments,
+            sides,
+        } => primitives::torus(major, minor, segments, sides),
+        MeshSource::Plane {
+            size_x,
+            size_z,
+            subdivisions,
+        } => primitives::plane(size_x, size_z, subdivisions),
+        MeshSource::Cylinder {
+            radius,
+            height,
+            segments,
+        } => primitives::cylinder(radius, height, segments),
+        MeshSource::Disc {
+            radius,
+            segments,
+            rings,
+        } => primitives::disc(radius, segments, rings),
         MeshSource::Cube { size } => primitives::cube(size),
         MeshSource::MirroredUvPlane { size } => primitives::mirrored_uv_quad_pair(size),
         MeshSource::Obj { .. } => return None,
@@ -201,15 +250,22 @@ struct TextureTable<'a> {
 
 impl TextureTable<'_> {
     fn resolve(&mut self, reference: &Option<String>) -> Result<Option<TextureId>> {
-        let Some(reference) = reference else { return Ok(None) };
+        let Some(reference) = reference else {
+            return Ok(None);
+        };
         if let Some(id) = self.by_reference.get(reference) {
             return Ok(Some(*id));
         }
         let image = match reference.strip_prefix("builtin:") {
-            Some(name) => procedural::builtin_texture(name).ok_or_else(|| RendererError::Texture {
-                path: reference.clone(),
-                reason: format!("no built-in texture named {name:?} (known: {})", procedural::BUILTIN_TEXTURES.join(", ")),
-            })?,
+            Some(name) => {
+                procedural::builtin_texture(name).ok_or_else(|| RendererError::Texture {
+                    path: reference.clone(),
+                    reason: format!(
+                        "no built-in texture named {name:?} (known: {})",
+                        procedural::BUILTIN_TEXTURES.join(", ")
+                    ),
+                })?
+            }
             None => loading::load_texture(&self.base.join(reference))?,
         };
         let id = self.images.len();
@@ -222,7 +278,8 @@ impl TextureTable<'_> {
 impl SceneFile {
     /// Parses RON text; `origin` names the file in errors.
     pub fn parse(text: &str, origin: &Path) -> Result<SceneFile> {
-        ron::from_str(text).map_err(|e| RendererError::load(origin, format!("invalid scene file: {e}")))
+        ron::from_str(text)
+            .map_err(|e| RendererError::load(origin, format!("invalid scene file: {e}")))
     }
 
     /// Builds the runtime scene; relative paths resolve against `base`.
@@ -247,7 +304,8 @@ impl SceneFile {
                         .cloned()
                         .ok_or_else(|| RendererError::load(&full, format!("has no mesh {index}")))?
                 }
-                primitive => primitive_mesh(primitive).ok_or_else(|| RendererError::load(origin, "unknown mesh source"))?,
+                primitive => primitive_mesh(primitive)
+                    .ok_or_else(|| RendererError::load(origin, "unknown mesh source"))?,
             };
             meshes.push(mesh);
         }
@@ -289,7 +347,10 @@ impl SceneFile {
             if object.mesh >= meshes.len() || object.material >= materials.len() {
                 return Err(RendererError::load(
                     origin,
-                    format!("object {:?} names mesh {} / material {}, which do not exist", object.name, object.mesh, object.material),
+                    format!(
+                        "object {:?} names mesh {} / material {}, which do not exist",
+                        object.name, object.mesh, object.material
+                    ),
                 ));
             }
             objects.push(SceneObject {

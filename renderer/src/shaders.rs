@@ -14,7 +14,7 @@
 //! | `brdf_eval.wgsl` | the compute BRDF evaluator behind `ubershade brdf --backend gpu` |
 
 use crate::gbuffer::GbufferLayout;
-use crate::scene::{MaterialModel, NormalEncoding, Precision, WardVariant, BACKGROUND_ID};
+use crate::scene::{BACKGROUND_ID, MaterialModel, NormalEncoding, Precision, WardVariant};
 
 pub const GBUFFER_WGSL: &str = include_str!("../../shaders/gbuffer.wgsl");
 pub const BRDF_WGSL: &str = include_str!("../../shaders/brdf.wgsl");
@@ -126,7 +126,10 @@ pub fn prelude() -> String {
     for (name, value) in VIEW_MODES.into_iter().chain(slots::ALL) {
         out += &format!("const {name}: u32 = {value}u;\n");
     }
-    out += &format!("const WIREFRAME_DEPTH_PULL: f32 = {};\n", wgsl_float(f64::from(WIREFRAME_DEPTH_PULL)));
+    out += &format!(
+        "const WIREFRAME_DEPTH_PULL: f32 = {};\n",
+        wgsl_float(f64::from(WIREFRAME_DEPTH_PULL))
+    );
     let [r, g, b] = WIREFRAME_COLOUR.map(|c| wgsl_float(f64::from(c)));
     out += &format!("const WIREFRAME_COLOUR: vec3<f32> = vec3<f32>({r}, {g}, {b});\n");
     out += "// ---- end of generated prelude ----\n";
@@ -192,7 +195,13 @@ pub fn all_variants() -> Vec<(Program, GbufferLayout)> {
     for program in Program::ALL {
         for precision in Precision::ALL {
             for encoding in NormalEncoding::ALL {
-                out.push((program, GbufferLayout { precision, encoding }));
+                out.push((
+                    program,
+                    GbufferLayout {
+                        precision,
+                        encoding,
+                    },
+                ));
             }
         }
     }
@@ -233,7 +242,10 @@ mod tests {
         let prelude = prelude();
         for model in MaterialModel::ALL {
             let name = model.cli_name().to_uppercase().replace('-', "_");
-            assert_eq!(prelude.matches(&format!("const MATERIAL_{name}:")).count(), 1);
+            assert_eq!(
+                prelude.matches(&format!("const MATERIAL_{name}:")).count(),
+                1
+            );
         }
     }
 }

@@ -29,7 +29,11 @@ impl ObjectUniform {
     /// From object → eye.
     pub fn new(model_view: Mat4) -> Self {
         let normal = Mat3::from_mat4(model_view).inverse().transpose();
-        let normal = if normal.is_finite() { normal } else { Mat3::IDENTITY };
+        let normal = if normal.is_finite() {
+            normal
+        } else {
+            Mat3::IDENTITY
+        };
         ObjectUniform {
             model_view: model_view.to_cols_array_2d(),
             normal_matrix: Mat4::from_mat3(normal).to_cols_array_2d(),
@@ -63,7 +67,8 @@ impl MaterialUniform {
         let [slot0, slot1] = model.scalar_slots();
         let value = |slot: Option<ScalarSlot>| slot.map_or(0.0, |s| material.scalar_value(s));
         let scale = |slot: Option<ScalarSlot>| slot.map_or(1.0, |s| material.scalar_scale(s));
-        let bound = |slot: Option<ScalarSlot>| slot.is_some_and(|s| material.scalar_texture(s).is_some());
+        let bound =
+            |slot: Option<ScalarSlot>| slot.is_some_and(|s| material.scalar_texture(s).is_some());
         let uses_specular = !matches!(model, MaterialModel::Unshaded | MaterialModel::Lambertian);
         let mut flags = 0;
         if material.diffuse_texture.is_some() {
@@ -81,7 +86,12 @@ impl MaterialUniform {
         MaterialUniform {
             diffuse: [diffuse[0], diffuse[1], diffuse[2], 1.0],
             specular: if uses_specular {
-                [material.specular[0], material.specular[1], material.specular[2], 1.0]
+                [
+                    material.specular[0],
+                    material.specular[1],
+                    material.specular[2],
+                    1.0,
+                ]
             } else {
                 [0.0; 4]
             },

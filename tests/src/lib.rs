@@ -36,7 +36,9 @@ fn require_backends() -> bool {
 
 /// Runs `test` once per backend under test, each with a fresh device.
 pub fn for_each_backend(mut test: impl FnMut(&str, &GpuContext) -> Result<()>) -> Result<()> {
-    let _guard = GPU_LOCK.lock().unwrap_or_else(|poisoned| poisoned.into_inner());
+    let _guard = GPU_LOCK
+        .lock()
+        .unwrap_or_else(|poisoned| poisoned.into_inner());
     let mut ran = 0;
     for (name, backends) in backends_under_test() {
         let context = match GpuContext::headless(backends) {
@@ -48,7 +50,8 @@ pub fn for_each_backend(mut test: impl FnMut(&str, &GpuContext) -> Result<()>) -
             Err(error) => bail!("backend {name} is required but unavailable: {error}"),
         };
         eprintln!("backend {name}: {}", context.describe());
-        test(&name, &context).with_context(|| format!("on backend {name} ({})", context.describe()))?;
+        test(&name, &context)
+            .with_context(|| format!("on backend {name} ({})", context.describe()))?;
         ran += 1;
     }
     if ran == 0 {
@@ -58,15 +61,32 @@ pub fn for_each_backend(mut test: impl FnMut(&str, &GpuContext) -> Result<()>) -
 }
 
 /// A renderer with `scene` uploaded and one frame rendered.
-pub fn render(context: &GpuContext, scene: &Scene, view: ViewSettings, width: u32, height: u32) -> Result<Renderer> {
-    let mut renderer = Renderer::new(context.device.clone(), context.queue.clone(), RendererConfig { width, height, view })?;
+pub fn render(
+    context: &GpuContext,
+    scene: &Scene,
+    view: ViewSettings,
+    width: u32,
+    height: u32,
+) -> Result<Renderer> {
+    let mut renderer = Renderer::new(
+        context.device.clone(),
+        context.queue.clone(),
+        RendererConfig {
+            width,
+            height,
+            view,
+        },
+    )?;
     renderer.upload(scene)?;
     renderer.render(&scene.camera, &view)?;
     Ok(renderer)
 }
 
 /// A read-back data texture as f32 RGBA texels (f32 bits or halves).
-pub fn texels(layout: &ubershade_renderer::gbuffer::GbufferLayout, image: &ReadbackImage) -> Vec<[f32; 4]> {
+pub fn texels(
+    layout: &ubershade_renderer::gbuffer::GbufferLayout,
+    image: &ReadbackImage,
+) -> Vec<[f32; 4]> {
     let bytes_per_texel = ubershade_renderer::gbuffer::texel_bytes(image.format) as usize;
     image
         .bytes
@@ -83,7 +103,9 @@ pub fn output_image(renderer: &Renderer) -> Result<image::RgbaImage> {
 
 /// The project root (parent of `tests/`).
 pub fn project_root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).parent().map_or_else(|| PathBuf::from(".."), Path::to_path_buf)
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .map_or_else(|| PathBuf::from(".."), Path::to_path_buf)
 }
 
 /// The test corpus: `UBERSHADE_CORPUS`, else `../shared/testdata`.
@@ -102,7 +124,10 @@ pub fn ubershade_bin() -> Result<PathBuf> {
         .context("test executable has no profile folder")?;
     let bin = profile_dir.join(format!("ubershade{}", std::env::consts::EXE_SUFFIX));
     if !bin.is_file() {
-        bail!("{} is missing: build it first (cargo test --workspace builds it)", bin.display());
+        bail!(
+            "{} is missing: build it first (cargo test --workspace builds it)",
+            bin.display()
+        );
     }
     Ok(bin)
 }
@@ -118,9 +143,17 @@ pub struct FlipStats {
 /// Mean, 99th percentile and max of the FLIP error map.
 pub fn flip(reference: &image::RgbaImage, test: &image::RgbaImage) -> Result<FlipStats> {
     if reference.dimensions() != test.dimensions() {
-        bail!("size {:?} differs from the golden's {:?}", test.dimensions(), reference.dimensions());
+        bail!(
+            "size {:?} differs from the golden's {:?}",
+            test.dimensions(),
+            reference.dimensions()
+        );
     }
-    let rgb = |img: &image::RgbaImage| image::DynamicImage::ImageRgba8(img.clone()).to_rgb8().into_raw();
+    let rgb = |img: &image::RgbaImage| {
+        image::DynamicImage::ImageRgba8(img.clone())
+            .to_rgb8()
+            .into_raw()
+    };
     let (w, h) = reference.dimensions();
     let error = nv_flip::flip(
         nv_flip::FlipImageRgb8::with_data(w, h, &rgb(reference)),

@@ -22,7 +22,11 @@ struct Directions {
 pub fn run(args: &BrdfArgs) -> Result<()> {
     let model = MaterialModel::from_cli_name(&args.material).ok_or_else(|| {
         let names: Vec<&str> = MaterialModel::ALL.iter().map(|m| m.cli_name()).collect();
-        anyhow!("--material {:?}: expected one of {}", args.material, names.join(", "))
+        anyhow!(
+            "--material {:?}: expected one of {}",
+            args.material,
+            names.join(", ")
+        )
     })?;
     let mut params = BrdfParams::defaults(model);
     for param in &args.params {
@@ -38,7 +42,12 @@ pub fn run(args: &BrdfArgs) -> Result<()> {
         if line.trim().is_empty() {
             continue;
         }
-        let d: Directions = serde_json::from_str(&line).with_context(|| format!("stdin line {}: expected {{\"l\":[x,y,z],\"v\":[x,y,z]}}", number + 1))?;
+        let d: Directions = serde_json::from_str(&line).with_context(|| {
+            format!(
+                "stdin line {}: expected {{\"l\":[x,y,z],\"v\":[x,y,z]}}",
+                number + 1
+            )
+        })?;
         if d.l.iter().chain(&d.v).any(|c| !c.is_finite()) {
             bail!("stdin line {}: directions must be finite", number + 1);
         }

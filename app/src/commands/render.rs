@@ -10,15 +10,27 @@ use super::{parse_size, resolve_scene};
 use crate::cli::RenderArgs;
 
 /// Parses a setting by its command-line name, listing the choices on error.
-fn parse_choice<T: Copy>(flag: &str, value: &str, all: &[T], name: impl Fn(T) -> &'static str) -> Result<T> {
-    all.iter().copied().find(|v| name(*v) == value).ok_or_else(|| {
-        let names: Vec<&str> = all.iter().map(|v| name(*v)).collect();
-        anyhow::anyhow!("{flag} {value:?}: expected one of {}", names.join(", "))
-    })
+fn parse_choice<T: Copy>(
+    flag: &str,
+    value: &str,
+    all: &[T],
+    name: impl Fn(T) -> &'static str,
+) -> Result<T> {
+    all.iter()
+        .copied()
+        .find(|v| name(*v) == value)
+        .ok_or_else(|| {
+            let names: Vec<&str> = all.iter().map(|v| name(*v)).collect();
+            anyhow::anyhow!("{flag} {value:?}: expected one of {}", names.join(", "))
+        })
 }
 
 pub fn run(args: &RenderArgs) -> Result<()> {
-    let extension = args.out.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase);
+    let extension = args
+        .out
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(str::to_ascii_lowercase);
     match extension.as_deref() {
         Some("png") => {}
         Some("exr") => return Err(RendererError::NotYetSupported("EXR output".into()).into()),
@@ -41,7 +53,12 @@ pub fn run(args: &RenderArgs) -> Result<()> {
     view.mode = parse_choice("--view", &args.view, &ViewMode::ALL, ViewMode::cli_name)?;
     view.wireframe |= args.wireframe;
     if let Some(e) = &args.encoding {
-        view.encoding = parse_choice("--encoding", e, &NormalEncoding::ALL, NormalEncoding::cli_name)?;
+        view.encoding = parse_choice(
+            "--encoding",
+            e,
+            &NormalEncoding::ALL,
+            NormalEncoding::cli_name,
+        )?;
     }
     if let Some(p) = &args.precision {
         view.precision = parse_choice("--precision", p, &Precision::ALL, Precision::cli_name)?;
@@ -52,12 +69,21 @@ pub fn run(args: &RenderArgs) -> Result<()> {
     ubershade_renderer::renderer::check_supported(&view)?;
 
     let gpu = GpuContext::headless_from_env()?;
-    let mut renderer = Renderer::new(gpu.device.clone(), gpu.queue.clone(), RendererConfig { width, height, view })?;
+    let mut renderer = Renderer::new(
+        gpu.device.clone(),
+        gpu.queue.clone(),
+        RendererConfig {
+            width,
+            height,
+            view,
+        },
+    )?;
     renderer.upload(&scene)?;
     renderer.render(&scene.camera, &view)?;
     let image = renderer.read_output()?;
     let rgba = image::RgbaImage::from_raw(image.width, image.height, image.bytes)
         .context("read-back size does not match the image")?;
-    rgba.save(&args.out).with_context(|| format!("{}: cannot write the PNG", args.out.display()))?;
+    rgba.save(&args.out)
+        .with_context(|| format!("{}: cannot write the PNG", args.out.display()))?;
     Ok(())
 }

@@ -28,8 +28,10 @@ pub fn run(args: &TangentArgs) -> Result<()> {
         merged.has_uvs |= mesh.has_uvs;
         merged.indices.extend(mesh.indices.iter().map(|i| i + base));
     }
-    tangents::compute(&mut merged, method).with_context(|| format!("{}: tangent computation", args.file.display()))?;
-    let file = std::fs::File::create(&args.out).with_context(|| format!("{}: cannot create", args.out.display()))?;
+    tangents::compute(&mut merged, method)
+        .with_context(|| format!("{}: tangent computation", args.file.display()))?;
+    let file = std::fs::File::create(&args.out)
+        .with_context(|| format!("{}: cannot create", args.out.display()))?;
     let mut out = std::io::BufWriter::new(file);
     tangents::write_csv(&merged, &mut out)
         .and_then(|()| out.flush())

@@ -14,9 +14,12 @@ type TestResult = std::result::Result<(), Box<dyn std::error::Error>>;
 
 fn parse_and_validate(source: &str) -> std::result::Result<naga::Module, String> {
     let module = naga::front::wgsl::parse_str(source).map_err(|e| e.emit_to_string(source))?;
-    naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::all())
-        .validate(&module)
-        .map_err(|e| e.emit_to_string(source))?;
+    naga::valid::Validator::new(
+        naga::valid::ValidationFlags::all(),
+        naga::valid::Capabilities::all(),
+    )
+    .validate(&module)
+    .map_err(|e| e.emit_to_string(source))?;
     Ok(module)
 }
 
@@ -34,16 +37,19 @@ fn evaluator_program_parses_and_validates() {
 
 /// `(name, offset)` of every member of the WGSL struct `name`, and its size.
 fn wgsl_struct(module: &naga::Module, name: &str) -> Option<(Vec<(String, u32)>, u32)> {
-    module.types.iter().find_map(|(_, ty)| match (&ty.name, &ty.inner) {
-        (Some(n), naga::TypeInner::Struct { members, span }) if n == name => Some((
-            members
-                .iter()
-                .map(|m| (m.name.clone().unwrap_or_default(), m.offset))
-                .collect(),
-            *span,
-        )),
-        _ => None,
-    })
+    module
+        .types
+        .iter()
+        .find_map(|(_, ty)| match (&ty.name, &ty.inner) {
+            (Some(n), naga::TypeInner::Struct { members, span }) if n == name => Some((
+                members
+                    .iter()
+                    .map(|m| (m.name.clone().unwrap_or_default(), m.offset))
+                    .collect(),
+                *span,
+            )),
+            _ => None,
+        })
 }
 
 #[test]
@@ -63,8 +69,14 @@ fn wgsl_struct_layouts_match_rust() -> TestResult {
         ("alpha_x", offset_of!(GpuBrdfParams, alpha_x)),
         ("alpha_y", offset_of!(GpuBrdfParams, alpha_y)),
     ];
-    let rust: Vec<(String, u32)> = rust.iter().map(|&(n, o)| (n.to_owned(), o as u32)).collect();
-    assert_eq!(members, rust, "BrdfParams members differ between WGSL and Rust");
+    let rust: Vec<(String, u32)> = rust
+        .iter()
+        .map(|&(n, o)| (n.to_owned(), o as u32))
+        .collect();
+    assert_eq!(
+        members, rust,
+        "BrdfParams members differ between WGSL and Rust"
+    );
     assert_eq!(span as usize, size_of::<GpuBrdfParams>());
 
     let (members, span) = wgsl_struct(&module, "EvalUniforms").ok_or("no struct EvalUniforms")?;
@@ -101,7 +113,10 @@ fn wgsl_bindings_match_rust_constants() -> TestResult {
             .find(|(_, g)| g.name.as_deref() == Some(name))
             .ok_or_else(|| format!("no global `{name}` in brdf_eval.wgsl"))?
             .1;
-        let rb = global.binding.as_ref().ok_or_else(|| format!("`{name}` has no binding"))?;
+        let rb = global
+            .binding
+            .as_ref()
+            .ok_or_else(|| format!("`{name}` has no binding"))?;
         assert_eq!((rb.group, rb.binding), (0, binding), "binding of `{name}`");
     }
     Ok(())
@@ -115,7 +130,10 @@ fn cpu_evaluation_normalizes_directions() {
         ([0.0, 0.0, 0.0], [0.0, 0.0, 1.0]),
         ([f64::NAN, 0.0, 1.0], [0.0, 0.0, 1.0]),
     ];
-    let scaled: Vec<_> = pairs.iter().map(|&(l, v)| (l.map(|x| 5.0 * x), v.map(|x| 0.1 * x))).collect();
+    let scaled: Vec<_> = pairs
+        .iter()
+        .map(|&(l, v)| (l.map(|x| 5.0 * x), v.map(|x| 0.1 * x)))
+        .collect();
     let a = evaluate_cpu(&p, &pairs);
     let b = evaluate_cpu(&p, &scaled);
     assert!((0..3).all(|c| (a[0][c] - b[0][c]).abs() <= 1e-12 * a[0][c]) && a[0][0] > 0.0);
@@ -146,7 +164,10 @@ fn random_pairs(seed: u64, count: usize) -> Vec<([f64; 3], [f64; 3])> {
             let (l, v) = if i % 5 == 4 {
                 (rng.sphere(), rng.sphere())
             } else {
-                (rng.sphere_above(glam::DVec3::Z, 0.0), rng.sphere_above(glam::DVec3::Z, 0.0))
+                (
+                    rng.sphere_above(glam::DVec3::Z, 0.0),
+                    rng.sphere_above(glam::DVec3::Z, 0.0),
+                )
             };
             (l.to_array(), v.to_array())
         })
@@ -163,19 +184,38 @@ fn test_param_sets() -> Vec<BrdfParams> {
         specular: [0.3, 0.6, 1.0],
         ..BrdfParams::defaults(model)
     };
-    let mut sets = vec![base(MaterialModel::Unshaded), base(MaterialModel::Lambertian)];
+    let mut sets = vec![
+        base(MaterialModel::Unshaded),
+        base(MaterialModel::Lambertian),
+    ];
     for exponent in [1.0, 16.0, 64.0, 200.0] {
-        sets.push(BrdfParams { exponent, ..base(MaterialModel::BlinnPhong) });
+        sets.push(BrdfParams {
+            exponent,
+            ..base(MaterialModel::BlinnPhong)
+        });
     }
     for (m, n) in [(0.1, 1.5), (0.3, 1.5), (0.6, 2.5), (1.0, 1.1)] {
-        sets.push(BrdfParams { m, n, ..base(MaterialModel::CookTorrance) });
+        sets.push(BrdfParams {
+            m,
+            n,
+            ..base(MaterialModel::CookTorrance)
+        });
     }
     for variant in [WardVariant::Ward1992, WardVariant::Bounded] {
         for alpha in [0.1, 0.25, 0.6] {
-            sets.push(BrdfParams { alpha, variant, ..base(MaterialModel::Ward) });
+            sets.push(BrdfParams {
+                alpha,
+                variant,
+                ..base(MaterialModel::Ward)
+            });
         }
         for (alpha_x, alpha_y) in [(0.1, 0.4), (0.3, 0.15), (0.5, 0.5)] {
-            sets.push(BrdfParams { alpha_x, alpha_y, variant, ..base(MaterialModel::WardAniso) });
+            sets.push(BrdfParams {
+                alpha_x,
+                alpha_y,
+                variant,
+                ..base(MaterialModel::WardAniso)
+            });
         }
     }
     sets
@@ -194,7 +234,9 @@ const ABSOLUTE_FLOOR: f64 = 1e-30;
 
 #[test]
 fn gpu_matches_cpu_reference() -> TestResult {
-    let Some(context) = test_device() else { return Ok(()) };
+    let Some(context) = test_device() else {
+        return Ok(());
+    };
     let evaluator = GpuBrdfEvaluator::new(&context.device)?;
     let pairs = random_pairs(0xB4DF_00D5, 10_000);
     let mut failures = Vec::new();
@@ -227,18 +269,31 @@ fn gpu_matches_cpu_reference() -> TestResult {
             "set {set} {:?}/{:?}: worst relative error {:.2e} (pair {}), {lit} pairs with a visible lobe",
             params.model, params.variant, worst.0, worst.1
         );
-        if !matches!(params.model, MaterialModel::Unshaded | MaterialModel::Lambertian) {
-            assert!(lit > 500, "set {set}: only {lit} pairs exercise the specular lobe");
+        if !matches!(
+            params.model,
+            MaterialModel::Unshaded | MaterialModel::Lambertian
+        ) {
+            assert!(
+                lit > 500,
+                "set {set}: only {lit} pairs exercise the specular lobe"
+            );
         }
     }
     let shown: Vec<_> = failures.iter().take(20).cloned().collect();
-    assert!(failures.is_empty(), "{} mismatches, first ones:\n{}", failures.len(), shown.join("\n"));
+    assert!(
+        failures.is_empty(),
+        "{} mismatches, first ones:\n{}",
+        failures.len(),
+        shown.join("\n")
+    );
     Ok(())
 }
 
 #[test]
 fn gpu_handles_empty_and_chunked_batches() -> TestResult {
-    let Some(context) = test_device() else { return Ok(()) };
+    let Some(context) = test_device() else {
+        return Ok(());
+    };
     let (device, queue) = (&context.device, &context.queue);
     let params = BrdfParams::defaults(MaterialModel::CookTorrance);
     assert!(evaluate_gpu(device, queue, &params, &[])?.is_empty());
@@ -252,7 +307,11 @@ fn gpu_handles_empty_and_chunked_batches() -> TestResult {
     for chunk in [777, 64, 1] {
         let part = if chunk == 1 { &pairs[..50] } else { &pairs[..] };
         let chunked = evaluator.evaluate_in_chunks(device, queue, &params, part, chunk)?;
-        assert_eq!(chunked, whole[..part.len()], "chunks of {chunk} differ from one dispatch");
+        assert_eq!(
+            chunked,
+            whole[..part.len()],
+            "chunks of {chunk} differ from one dispatch"
+        );
     }
     // More pairs than one dispatch of the real chunk size holds.
     let many = random_pairs(5, MAX_CHUNK_PAIRS + 1_001);

@@ -42,7 +42,12 @@ fn vertex_layouts() -> [Option<wgpu::VertexBufferLayout<'static>>; 4] {
             attributes,
         })
     };
-    [layout(12, &POSITION), layout(12, &NORMAL), layout(8, &UV), layout(16, &TANGENT)]
+    [
+        layout(12, &POSITION),
+        layout(12, &NORMAL),
+        layout(8, &UV),
+        layout(16, &TANGENT),
+    ]
 }
 
 /// The frame and per-object uniforms, shared with the wireframe pass.
@@ -87,7 +92,8 @@ impl TransformBindings {
             std::mem::size_of::<ObjectUniform>() as u64,
             u64::from(device.limits().min_uniform_buffer_offset_alignment),
         );
-        let (object_buffer, object_bind_group) = Self::object_storage(device, &object_layout, object_stride, 1);
+        let (object_buffer, object_bind_group) =
+            Self::object_storage(device, &object_layout, object_stride, 1);
         TransformBindings {
             frame_layout,
             object_layout,
@@ -100,7 +106,12 @@ impl TransformBindings {
         }
     }
 
-    fn object_storage(device: &wgpu::Device, layout: &wgpu::BindGroupLayout, stride: u64, capacity: usize) -> (wgpu::Buffer, wgpu::BindGroup) {
+    fn object_storage(
+        device: &wgpu::Device,
+        layout: &wgpu::BindGroupLayout,
+        stride: u64,
+        capacity: usize,
+    ) -> (wgpu::Buffer, wgpu::BindGroup) {
         let buffer = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("object uniforms"),
             size: stride * capacity.max(1) as u64,
@@ -123,7 +134,13 @@ impl TransformBindings {
     }
 
     /// Writes this frame's projection and per-object transforms.
-    pub fn write(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, frame: &FrameUniform, objects: &[ObjectUniform]) {
+    pub fn write(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        frame: &FrameUniform,
+        objects: &[ObjectUniform],
+    ) {
         queue.write_buffer(&self.frame_buffer, 0, bytemuck::bytes_of(frame));
         if objects.len() > self.object_capacity {
             let capacity = objects.len().next_power_of_two();
@@ -134,7 +151,8 @@ impl TransformBindings {
         let mut bytes = vec![0u8; self.object_stride as usize * objects.len()];
         for (i, object) in objects.iter().enumerate() {
             let start = i * self.object_stride as usize;
-            bytes[start..start + std::mem::size_of::<ObjectUniform>()].copy_from_slice(bytemuck::bytes_of(object));
+            bytes[start..start + std::mem::size_of::<ObjectUniform>()]
+                .copy_from_slice(bytemuck::bytes_of(object));
         }
         if !bytes.is_empty() {
             queue.write_buffer(&self.object_buffer, 0, &bytes);
@@ -171,7 +189,11 @@ impl GeometryPass {
         let material_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("material"),
             entries: &[
-                uniform_entry(slots::MATERIAL_BINDING_UNIFORM, wgpu::ShaderStages::FRAGMENT, false),
+                uniform_entry(
+                    slots::MATERIAL_BINDING_UNIFORM,
+                    wgpu::ShaderStages::FRAGMENT,
+                    false,
+                ),
                 texture(slots::MATERIAL_BINDING_DIFFUSE),
                 texture(slots::MATERIAL_BINDING_SPECULAR),
                 texture(slots::MATERIAL_BINDING_SCALAR0),
@@ -285,9 +307,16 @@ impl GeometryPass {
             multiview_mask: None,
         });
         pass.set_pipeline(&self.pipeline);
-        pass.set_bind_group(slots::GEOMETRY_GROUP_FRAME, &self.transforms.frame_bind_group, &[]);
+        pass.set_bind_group(
+            slots::GEOMETRY_GROUP_FRAME,
+            &self.transforms.frame_bind_group,
+            &[],
+        );
         for (index, object) in objects.iter().enumerate() {
-            let (Some(mesh), Some(material)) = (meshes.get(object.mesh), materials.bind_groups.get(object.material)) else {
+            let (Some(mesh), Some(material)) = (
+                meshes.get(object.mesh),
+                materials.bind_groups.get(object.material),
+            ) else {
                 continue;
             };
             if mesh.index_count == 0 {

@@ -45,7 +45,10 @@ pub fn checked<T>(device: &wgpu::Device, what: &str, build: impl FnOnce() -> T) 
 
 /// A bind group layout entry for a non-filterable 2-D texture read with
 /// `textureLoad` in fragment shaders.
-pub fn gbuffer_texture_entry(binding: u32, sample_type: wgpu::TextureSampleType) -> wgpu::BindGroupLayoutEntry {
+pub fn gbuffer_texture_entry(
+    binding: u32,
+    sample_type: wgpu::TextureSampleType,
+) -> wgpu::BindGroupLayoutEntry {
     wgpu::BindGroupLayoutEntry {
         binding,
         visibility: wgpu::ShaderStages::FRAGMENT,
@@ -68,7 +71,11 @@ pub fn gbuffer_sample_type(layout: &GbufferLayout) -> wgpu::TextureSampleType {
 }
 
 /// A uniform-buffer layout entry.
-pub fn uniform_entry(binding: u32, visibility: wgpu::ShaderStages, dynamic: bool) -> wgpu::BindGroupLayoutEntry {
+pub fn uniform_entry(
+    binding: u32,
+    visibility: wgpu::ShaderStages,
+    dynamic: bool,
+) -> wgpu::BindGroupLayoutEntry {
     wgpu::BindGroupLayoutEntry {
         binding,
         visibility,

@@ -5,7 +5,9 @@
 
 use crate::error::Result;
 use crate::gbuffer::{GbufferLayout, GbufferSlot};
-use crate::passes::{create_shader, fullscreen_pipeline, gbuffer_sample_type, gbuffer_texture_entry, uniform_entry};
+use crate::passes::{
+    create_shader, fullscreen_pipeline, gbuffer_sample_type, gbuffer_texture_entry, uniform_entry,
+};
 use crate::shaders::{Program, slots};
 use crate::targets::RenderTargets;
 use crate::uniforms::{GpuLight, ShadingUniform};
@@ -31,8 +33,10 @@ impl UbershaderPass {
     pub fn new(device: &wgpu::Device, layout: &GbufferLayout) -> Result<Self> {
         let shader = create_shader(device, Program::Ubershader, layout)?;
         let sample_type = gbuffer_sample_type(layout);
-        let mut entries: Vec<wgpu::BindGroupLayoutEntry> =
-            INPUTS.iter().map(|s| gbuffer_texture_entry(s.index(), sample_type)).collect();
+        let mut entries: Vec<wgpu::BindGroupLayoutEntry> = INPUTS
+            .iter()
+            .map(|s| gbuffer_texture_entry(s.index(), sample_type))
+            .collect();
         entries.push(wgpu::BindGroupLayoutEntry {
             binding: slots::SHADING_BINDING_LIGHTS,
             visibility: wgpu::ShaderStages::FRAGMENT,
@@ -43,12 +47,22 @@ impl UbershaderPass {
             },
             count: None,
         });
-        entries.push(uniform_entry(slots::SHADING_BINDING_UNIFORM, wgpu::ShaderStages::FRAGMENT, false));
+        entries.push(uniform_entry(
+            slots::SHADING_BINDING_UNIFORM,
+            wgpu::ShaderStages::FRAGMENT,
+            false,
+        ));
         let bind_group_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("ubershader"),
             entries: &entries,
         });
-        let pipeline = fullscreen_pipeline(device, "ubershader", &shader, &bind_group_layout, layout.format(GbufferSlot::Final))?;
+        let pipeline = fullscreen_pipeline(
+            device,
+            "ubershader",
+            &shader,
+            &bind_group_layout,
+            layout.format(GbufferSlot::Final),
+        )?;
         let uniform = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("shading uniform"),
             size: std::mem::size_of::<ShadingUniform>() as u64,
@@ -101,7 +115,15 @@ impl UbershaderPass {
 
     /// Writes the frame's eye-space lights and shading constants; grows the
     /// light buffer (and rebinds) when the count exceeds its capacity.
-    pub fn write(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, targets: &RenderTargets, lights: &[GpuLight], ambient: [f32; 3], background: [f32; 3]) {
+    pub fn write(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        targets: &RenderTargets,
+        lights: &[GpuLight],
+        ambient: [f32; 3],
+        background: [f32; 3],
+    ) {
         if lights.len() > self.light_capacity {
             self.light_capacity = lights.len().next_power_of_two();
             self.lights = Self::light_buffer(device, self.light_capacity);
@@ -120,7 +142,9 @@ impl UbershaderPass {
     }
 
     pub fn encode(&self, encoder: &mut wgpu::CommandEncoder, targets: &RenderTargets) {
-        let Some(bind_group) = &self.bind_group else { return };
+        let Some(bind_group) = &self.bind_group else {
+            return;
+        };
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
             label: Some("ubershader"),
             color_attachments: &[Some(wgpu::RenderPassColorAttachment {

@@ -4,7 +4,9 @@
 
 use crate::error::Result;
 use crate::gbuffer::{GbufferLayout, GbufferSlot, OUTPUT_FORMAT};
-use crate::passes::{create_shader, fullscreen_pipeline, gbuffer_sample_type, gbuffer_texture_entry, uniform_entry};
+use crate::passes::{
+    create_shader, fullscreen_pipeline, gbuffer_sample_type, gbuffer_texture_entry, uniform_entry,
+};
 use crate::scene::ViewMode;
 use crate::shaders::{Program, VIEW_MODES, slots};
 use crate::targets::RenderTargets;
@@ -38,12 +40,17 @@ impl ViewPass {
                 gbuffer_texture_entry(s.index(), sample_type)
             })
             .collect();
-        entries.push(uniform_entry(slots::VIEW_BINDING_UNIFORM, wgpu::ShaderStages::FRAGMENT, false));
+        entries.push(uniform_entry(
+            slots::VIEW_BINDING_UNIFORM,
+            wgpu::ShaderStages::FRAGMENT,
+            false,
+        ));
         let bind_group_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("view"),
             entries: &entries,
         });
-        let pipeline = fullscreen_pipeline(device, "view", &shader, &bind_group_layout, OUTPUT_FORMAT)?;
+        let pipeline =
+            fullscreen_pipeline(device, "view", &shader, &bind_group_layout, OUTPUT_FORMAT)?;
         let uniform = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("view uniform"),
             size: std::mem::size_of::<ViewUniform>() as u64,
@@ -83,7 +90,9 @@ impl ViewPass {
     }
 
     pub fn encode(&self, encoder: &mut wgpu::CommandEncoder, targets: &RenderTargets) {
-        let Some(bind_group) = &self.bind_group else { return };
+        let Some(bind_group) = &self.bind_group else {
+            return;
+        };
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
             label: Some("view"),
             color_attachments: &[Some(wgpu::RenderPassColorAttachment {

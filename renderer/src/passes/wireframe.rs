@@ -6,8 +6,8 @@
 use crate::error::Result;
 use crate::gbuffer::{DEPTH_FORMAT, GbufferLayout, OUTPUT_FORMAT};
 use crate::gpu_scene::GpuMesh;
-use crate::passes::{checked, create_shader};
 use crate::passes::geometry::TransformBindings;
+use crate::passes::{checked, create_shader};
 use crate::scene::SceneObject;
 use crate::shaders::{Program, slots};
 use crate::targets::RenderTargets;
@@ -17,7 +17,11 @@ pub struct WireframePass {
 }
 
 impl WireframePass {
-    pub fn new(device: &wgpu::Device, layout: &GbufferLayout, transforms: &TransformBindings) -> Result<Self> {
+    pub fn new(
+        device: &wgpu::Device,
+        layout: &GbufferLayout,
+        transforms: &TransformBindings,
+    ) -> Result<Self> {
         let shader = create_shader(device, Program::Wireframe, layout)?;
         let mut groups: [Option<&wgpu::BindGroupLayout>; 2] = [None; 2];
         groups[slots::GEOMETRY_GROUP_FRAME as usize] = Some(&transforms.frame_layout);
@@ -106,13 +110,23 @@ impl WireframePass {
             multiview_mask: None,
         });
         pass.set_pipeline(&self.pipeline);
-        pass.set_bind_group(slots::GEOMETRY_GROUP_FRAME, &transforms.frame_bind_group, &[]);
+        pass.set_bind_group(
+            slots::GEOMETRY_GROUP_FRAME,
+            &transforms.frame_bind_group,
+            &[],
+        );
         for (index, object) in objects.iter().enumerate() {
-            let Some(mesh) = meshes.get(object.mesh) else { continue };
+            let Some(mesh) = meshes.get(object.mesh) else {
+                continue;
+            };
             if mesh.edge_index_count == 0 {
                 continue;
             }
-            pass.set_bind_group(slots::GEOMETRY_GROUP_OBJECT, &transforms.object_bind_group, &[transforms.object_offset(index)]);
+            pass.set_bind_group(
+                slots::GEOMETRY_GROUP_OBJECT,
+                &transforms.object_bind_group,
+                &[transforms.object_offset(index)],
+            );
             pass.set_vertex_buffer(0, mesh.positions.slice(..));
             pass.set_index_buffer(mesh.edges.slice(..), wgpu::IndexFormat::Uint32);
             pass.draw_indexed(0..mesh.edge_index_count, 0, 0..1);

@@ -40,14 +40,22 @@ pub fn octahedral_decode(e: DVec2) -> DVec3 {
 pub fn octahedral_encode(n: DVec3) -> DVec2 {
     let p = DVec2::new(n.x, n.y) / (n.x.abs() + n.y.abs() + n.z.abs()).max(1e-30);
     if n.z < 0.0 {
-        DVec2::new((1.0 - p.y.abs()) * sign_not_zero(p.x), (1.0 - p.x.abs()) * sign_not_zero(p.y))
+        DVec2::new(
+            (1.0 - p.y.abs()) * sign_not_zero(p.x),
+            (1.0 - p.x.abs()) * sign_not_zero(p.y),
+        )
     } else {
         p
     }
 }
 
 /// Mirror of `gbuffer_unpack` (octahedral encoding).
-pub fn unpack(diffuse: [f32; 4], position: [f32; 4], material1: [f32; 4], material2: [f32; 4]) -> Surface {
+pub fn unpack(
+    diffuse: [f32; 4],
+    position: [f32; 4],
+    material1: [f32; 4],
+    material2: [f32; 4],
+) -> Surface {
     let d = |a: [f32; 4], i: usize| f64::from(a[i]);
     Surface {
         material_id: d(material1, 0).round() as i32,
@@ -75,7 +83,13 @@ pub fn surface_brdf_params(s: &Surface) -> BrdfParams {
         alpha_y: 0.0,
         variant: WardVariant::Ward1992,
     };
-    let variant = |x: f64| if x < 0.0 { WardVariant::Bounded } else { WardVariant::Ward1992 };
+    let variant = |x: f64| {
+        if x < 0.0 {
+            WardVariant::Bounded
+        } else {
+            WardVariant::Ward1992
+        }
+    };
     match model {
         MaterialModel::BlinnPhong => p.exponent = s.data[0],
         MaterialModel::CookTorrance => {
@@ -119,7 +133,11 @@ pub fn shade(s: &Surface, lights: &[GpuLight], ambient: [f32; 3], background: [f
     let mut radiance = rgb(ambient) * s.diffuse;
     for light in lights {
         let light = PointLight {
-            position: DVec3::new(light.position[0].into(), light.position[1].into(), light.position[2].into()),
+            position: DVec3::new(
+                light.position[0].into(),
+                light.position[1].into(),
+                light.position[2].into(),
+            ),
             range: light.range.into(),
             color: rgb(light.color),
             intensity: light.intensity.into(),

@@ -55,20 +55,47 @@ fn degenerate_params(model: MaterialModel, variant: WardVariant) -> Vec<BrdfPara
     ];
     let mut out = vec![base];
     for &x in &specials {
-        out.push(BrdfParams { exponent: x, ..base });
+        out.push(BrdfParams {
+            exponent: x,
+            ..base
+        });
         out.push(BrdfParams { m: x, ..base });
         out.push(BrdfParams { n: x, ..base });
         out.push(BrdfParams { alpha: x, ..base });
         out.push(BrdfParams { alpha_x: x, ..base });
         out.push(BrdfParams { alpha_y: x, ..base });
-        out.push(BrdfParams { alpha_x: x, alpha_y: x, ..base });
+        out.push(BrdfParams {
+            alpha_x: x,
+            alpha_y: x,
+            ..base
+        });
         out.push(BrdfParams { m: x, n: x, ..base });
     }
     // Everything at its lower / upper clamp at once.
-    out.push(BrdfParams { exponent: 0.0, m: 0.01, n: 1.0, alpha: 0.005, alpha_x: 0.005, alpha_y: 0.005, ..base });
-    out.push(BrdfParams { exponent: 1e4, m: 1.0, n: 255.0, alpha: 1.0, alpha_x: 1.0, alpha_y: 1.0, ..base });
+    out.push(BrdfParams {
+        exponent: 0.0,
+        m: 0.01,
+        n: 1.0,
+        alpha: 0.005,
+        alpha_x: 0.005,
+        alpha_y: 0.005,
+        ..base
+    });
+    out.push(BrdfParams {
+        exponent: 1e4,
+        m: 1.0,
+        n: 255.0,
+        alpha: 1.0,
+        alpha_x: 1.0,
+        alpha_y: 1.0,
+        ..base
+    });
     // Negative reflectances are clamped to 0.
-    out.push(BrdfParams { diffuse: [-1.0; 3], specular: [-1.0; 3], ..base });
+    out.push(BrdfParams {
+        diffuse: [-1.0; 3],
+        specular: [-1.0; 3],
+        ..base
+    });
     out
 }
 
@@ -85,7 +112,9 @@ fn degenerate_frames() -> Vec<(DVec3, DVec3, DVec3)> {
 /// (l, v) pairs with n·l, n·v in {1, .., 1e-4, 1e-7, 0, −…} at several
 /// azimuths, plus l = −v, h ⟂ n, l = v in the tangent plane.
 fn degenerate_directions() -> Vec<(DVec3, DVec3)> {
-    let cosines = [1.0, 0.5, 1e-2, 1e-4, 1e-7, 1e-12, 0.0, -1e-12, -1e-7, -1e-4, -0.5, -1.0];
+    let cosines = [
+        1.0, 0.5, 1e-2, 1e-4, 1e-7, 1e-12, 0.0, -1e-12, -1e-7, -1e-4, -0.5, -1.0,
+    ];
     let azimuths = [0.0, 1e-7, 0.5 * PI, PI - 1e-7, PI, 1.5 * PI];
     let mut out = Vec::new();
     for &cl in &cosines {
@@ -236,7 +265,10 @@ fn reference_matches_plain_transcription() {
             }
         }
         if model != MaterialModel::Unshaded {
-            assert!(nonzero > 10_000, "{model:?}/{variant:?}: only {nonzero} non-negligible values");
+            assert!(
+                nonzero > 10_000,
+                "{model:?}/{variant:?}: only {nonzero} non-negligible values"
+            );
         }
     }
 }
@@ -306,11 +338,21 @@ fn light_contribution_is_brdf_times_irradiance_times_cosine() {
     assert!(want.min_element() > 0.0);
     assert!((got - want).abs().max_element() <= 1e-12 * want.max_element());
     // Behind the surface, in its plane, or at the point itself: nothing.
-    for position in [DVec3::new(0.0, 0.0, -1.0), DVec3::new(3.0, 0.0, 0.0), DVec3::ZERO] {
+    for position in [
+        DVec3::new(0.0, 0.0, -1.0),
+        DVec3::new(3.0, 0.0, 0.0),
+        DVec3::ZERO,
+    ] {
         let l2 = PointLight { position, ..light };
-        assert_eq!(light_contribution(&p, &l2, DVec3::ZERO, n, t, b, v), DVec3::ZERO);
+        assert_eq!(
+            light_contribution(&p, &l2, DVec3::ZERO, n, t, b, v),
+            DVec3::ZERO
+        );
     }
     // Unshaded is not lit.
     let u = BrdfParams::defaults(MaterialModel::Unshaded);
-    assert_eq!(light_contribution(&u, &light, DVec3::ZERO, n, t, b, v), DVec3::ZERO);
+    assert_eq!(
+        light_contribution(&u, &light, DVec3::ZERO, n, t, b, v),
+        DVec3::ZERO
+    );
 }

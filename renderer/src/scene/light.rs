@@ -95,11 +95,8 @@ impl LightCloud {
                 let phi = std::f32::consts::TAU * rng.next_f32();
                 let (x, z) = (r * phi.cos(), r * phi.sin());
                 let y = self.height * rng.next_f32();
-                let rotated = Vec3::new(
-                    cos_spin * x + sin_spin * z,
-                    y,
-                    -sin_spin * x + cos_spin * z,
-                );
+                let rotated =
+                    Vec3::new(cos_spin * x + sin_spin * z, y, -sin_spin * x + cos_spin * z);
                 let hue = rng.next_f32();
                 Light {
                     position: self.center + rotated,

@@ -64,7 +64,9 @@ impl MaterialModel {
 
     /// Parses a command-line model name.
     pub fn from_cli_name(name: &str) -> Option<MaterialModel> {
-        MaterialModel::ALL.into_iter().find(|m| m.cli_name() == name)
+        MaterialModel::ALL
+            .into_iter()
+            .find(|m| m.cli_name() == name)
     }
 
     /// Name for UI display.

@@ -9,9 +9,7 @@ mod view;
 
 pub use camera::OrbitCamera;
 pub use light::{Light, LightCloud};
-pub use material::{
-    BACKGROUND_ID, Material, MaterialModel, ScalarSlot, TextureId, WardVariant,
-};
+pub use material::{BACKGROUND_ID, Material, MaterialModel, ScalarSlot, TextureId, WardVariant};
 pub use mesh::MeshData;
 pub use view::{Culling, NormalEncoding, Precision, ViewMode, ViewSettings};
 
@@ -100,19 +98,23 @@ impl Scene {
                         if i & 4 == 0 { lo.z } else { hi.z },
                     )
                 });
-                corners
-                    .map(|c| object.transform.transform_point3(c))
-                    .fold(None, |acc: Option<(Vec3, Vec3)>, p| match acc {
+                corners.map(|c| object.transform.transform_point3(c)).fold(
+                    None,
+                    |acc: Option<(Vec3, Vec3)>, p| match acc {
                         None => Some((p, p)),
                         Some((a, b)) => Some((a.min(p), b.max(p))),
-                    })
+                    },
+                )
             })
             .reduce(|(a, b), (c, d)| (a.min(c), b.max(d)))
     }
 
     /// Number of vertices, over all meshes, whose tangent is a fallback.
     pub fn flagged_tangent_count(&self) -> usize {
-        self.meshes.iter().map(MeshData::flagged_tangent_count).sum()
+        self.meshes
+            .iter()
+            .map(MeshData::flagged_tangent_count)
+            .sum()
     }
 
     /// The set of material models the scene's objects use.

@@ -10,8 +10,11 @@
 //! - final images add texture filtering and specular highlights, where a
 //!   one-ulp difference in n·h is visible in a sharp lobe: mean ≤ 0.005,
 //!   99th percentile ≤ 0.1.
-//! - the wireframe overlay is one-pixel lines, where a rasterization
-//!   difference moves whole lines: mean ≤ 0.01, 99th percentile ≤ 0.5.
+//! - the wireframe overlay is one-pixel aliased lines over dense meshes. GL
+//!   and Vulkan rasterize lines by different rules (Bresenham-like versus
+//!   diamond-exit), so llvmpipe's lines land a pixel away from lavapipe's
+//!   (measured: mean 0.032 on default). Mean ≤ 0.06 still fails when the
+//!   overlay is missing or misplaced (≈ 0.2); no percentile bound.
 
 use std::path::PathBuf;
 
@@ -39,7 +42,7 @@ const VIEWS: [ViewMode; 9] = [
 /// (mean, p99) FLIP bounds for a view (see the module doc).
 fn bounds(view: ViewMode, wireframe: bool) -> (f32, f32) {
     match (view, wireframe) {
-        (_, true) => (0.01, 0.5),
+        (_, true) => (0.06, 1.0),
         (ViewMode::Final, false) => (0.005, 0.1),
         _ => (0.002, 0.05),
     }
@@ -47,7 +50,9 @@ fn bounds(view: ViewMode, wireframe: bool) -> (f32, f32) {
 
 fn golden_path(scene: &str, view: ViewMode, wireframe: bool) -> PathBuf {
     let suffix = if wireframe { "-wireframe" } else { "" };
-    project_root().join("tests/goldens").join(format!("{scene}-{}{suffix}.png", view.cli_name()))
+    project_root()
+        .join("tests/goldens")
+        .join(format!("{scene}-{}{suffix}.png", view.cli_name()))
 }
 
 fn check_scene(name: &str) -> Result<()> {
@@ -65,19 +70,37 @@ fn check_scene(name: &str) -> Result<()> {
             let image = output_image(&render(context, &scene, view, WIDTH, HEIGHT)?)?;
             let path = golden_path(name, *view_mode, *wireframe);
             if bless && !blessed {
-                image.save(&path).with_context(|| format!("writing {}", path.display()))?;
+                image
+                    .save(&path)
+                    .with_context(|| format!("writing {}", path.display()))?;
                 continue;
             }
             if !path.is_file() {
-                failures.push(format!("{}: golden is missing (run with UBERSHADE_BLESS=1 on lavapipe)", path.display()));
+                failures.push(format!(
+                    "{}: golden is missing (run with UBERSHADE_BLESS=1 on lavapipe)",
+                    path.display()
+                ));
                 continue;
             }
-            let golden = image::open(&path).with_context(|| format!("reading {}", path.display()))?.to_rgba8();
+            let golden = image::open(&path)
+                .with_context(|| format!("reading {}", path.display()))?
+                .to_rgba8();
             let stats = flip(&golden, &image)?;
             let (mean_bound, p99_bound) = bounds(*view_mode, *wireframe);
-            eprintln!("{backend} {}: FLIP mean {:.5} p99 {:.4} max {:.4}", path.display(), stats.mean, stats.p99, stats.max);
+            eprintln!(
+                "{backend} {}: FLIP mean {:.5} p99 {:.4} max {:.4}",
+                path.display(),
+                stats.mean,
+                stats.p99,
+                stats.max
+            );
             if stats.mean > mean_bound || stats.p99 > p99_bound {
-                let failed = std::env::temp_dir().join(format!("ubershade-failed-{backend}-{}", path.file_name().map(|f| f.to_string_lossy().into_owned()).unwrap_or_default()));
+                let failed = std::env::temp_dir().join(format!(
+                    "ubershade-failed-{backend}-{}",
+                    path.file_name()
+                        .map(|f| f.to_string_lossy().into_owned())
+                        .unwrap_or_default()
+                ));
                 let _ = image.save(&failed);
                 failures.push(format!(
                     "{}: FLIP mean {:.5} (≤ {mean_bound}), p99 {:.4} (≤ {p99_bound}); this render is at {}",
@@ -91,7 +114,10 @@ fn check_scene(name: &str) -> Result<()> {
         }
         Ok(())
     })?;
-    ensure!(!bless || blessed, "UBERSHADE_BLESS=1 but no backend could render");
+    ensure!(
+        !bless || blessed,
+        "UBERSHADE_BLESS=1 but no backend could render"
+    );
     Ok(())
 }
 

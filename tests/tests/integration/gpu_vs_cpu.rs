@@ -26,7 +26,8 @@ fn ubershader_matches_cpu_reference_on_material_test() -> Result<()> {
     for_each_backend(|_, context| {
         let renderer = render(context, &scene, scene.view, 480, 270)?;
         let layout = renderer.layout();
-        let read = |slot| -> Result<Vec<[f32; 4]>> { Ok(texels(&layout, &renderer.read_gbuffer(slot)?)) };
+        let read =
+            |slot| -> Result<Vec<[f32; 4]>> { Ok(texels(&layout, &renderer.read_gbuffer(slot)?)) };
         let diffuse = read(GbufferSlot::Diffuse)?;
         let position = read(GbufferSlot::Position)?;
         let material1 = read(GbufferSlot::Material1)?;
@@ -34,7 +35,8 @@ fn ubershader_matches_cpu_reference_on_material_test() -> Result<()> {
         let fin = read(GbufferSlot::Final)?;
         let lights = renderer.eye_space_lights(&scene.camera);
         let (ambient, background) = renderer.ambient_and_background();
-        let (mut worst, mut compared, mut models_seen) = (0.0f64, 0usize, std::collections::BTreeSet::new());
+        let (mut worst, mut compared, mut models_seen) =
+            (0.0f64, 0usize, std::collections::BTreeSet::new());
         for i in 0..fin.len() {
             let surface = unpack(diffuse[i], position[i], material1[i], material2[i]);
             models_seen.insert(surface.material_id.abs());
@@ -51,14 +53,22 @@ fn ubershader_matches_cpu_reference_on_material_test() -> Result<()> {
                     ensure!(
                         relative <= RELATIVE_BOUND,
                         "pixel {} ({}, {}) channel {c}: gpu {got} vs cpu {want} (relative {relative:e}), material id {}",
-                        i, i % 480, i / 480, surface.material_id
+                        i,
+                        i % 480,
+                        i / 480,
+                        surface.material_id
                     );
                     compared += 1;
                 }
             }
         }
-        eprintln!("compared {compared} channel values, max relative error {worst:e}, material ids {models_seen:?}");
-        ensure!(models_seen.len() == 7, "material-test must show the background and all six models, saw {models_seen:?}");
+        eprintln!(
+            "compared {compared} channel values, max relative error {worst:e}, material ids {models_seen:?}"
+        );
+        ensure!(
+            models_seen.len() == 7,
+            "material-test must show the background and all six models, saw {models_seen:?}"
+        );
         ensure!(compared > 100_000, "too few pixels compared: {compared}");
         Ok(())
     })

@@ -8,7 +8,8 @@ use glam::{Mat4, Vec3};
 use ubershade_renderer::gbuffer::GbufferSlot;
 use ubershade_renderer::primitives::plane;
 use ubershade_renderer::scene::{
-    Material, MaterialModel, OrbitCamera, ScalarSlot, Scene, SceneObject, TextureImage, TextureSource,
+    Material, MaterialModel, OrbitCamera, ScalarSlot, Scene, SceneObject, TextureImage,
+    TextureSource,
 };
 use ubershade_tests::{for_each_backend, render, texels};
 
@@ -24,7 +25,11 @@ fn constant_texture(name: &str, rgba: [u8; 4]) -> TextureImage {
 /// The IEC 61966-2-1 decode, as the *Srgb texture formats apply it.
 fn srgb_to_linear(byte: u8) -> f32 {
     let c = f32::from(byte) / 255.0;
-    if c <= 0.04045 { c / 12.92 } else { ((c + 0.055) / 1.055).powf(2.4) }
+    if c <= 0.04045 {
+        c / 12.92
+    } else {
+        ((c + 0.055) / 1.055).powf(2.4)
+    }
 }
 
 /// A quad filling the view, with one material.
@@ -40,28 +45,51 @@ fn quad_scene(material: Material, textures: Vec<TextureImage>) -> Scene {
             material: 0,
             transform: Mat4::from_rotation_x(std::f32::consts::FRAC_PI_2),
         }],
-        camera: OrbitCamera { target: Vec3::ZERO, distance: 3.0, yaw: 0.0, pitch: 0.0, ..OrbitCamera::default() },
+        camera: OrbitCamera {
+            target: Vec3::ZERO,
+            distance: 3.0,
+            yaw: 0.0,
+            pitch: 0.0,
+            ..OrbitCamera::default()
+        },
         ..Scene::default()
     }
 }
 
 /// G-buffer texels 1–4 at the centre pixel.
-fn centre_texels(scene: &Scene, context: &ubershade_renderer::gpu::GpuContext) -> Result<[[f32; 4]; 4]> {
+fn centre_texels(
+    scene: &Scene,
+    context: &ubershade_renderer::gpu::GpuContext,
+) -> Result<[[f32; 4]; 4]> {
     let (w, h) = (64, 48);
     let renderer = render(context, scene, scene.view, w, h)?;
     let layout = renderer.layout();
     let centre = (h / 2 * w + w / 2) as usize;
     let mut out = [[0.0; 4]; 4];
-    for (i, slot) in [GbufferSlot::Diffuse, GbufferSlot::Position, GbufferSlot::Material1, GbufferSlot::Material2].into_iter().enumerate() {
+    for (i, slot) in [
+        GbufferSlot::Diffuse,
+        GbufferSlot::Position,
+        GbufferSlot::Material1,
+        GbufferSlot::Material2,
+    ]
+    .into_iter()
+    .enumerate()
+    {
         out[i] = texels(&layout, &renderer.read_gbuffer(slot)?)[centre];
     }
     Ok(out)
 }
 
 fn close(got: f32, want: f32, what: &str) -> Result<()> {
-    // 8-bit texels decode exactly; only f32 rounding and the sRGB table
-    // of the driver differ (≤ 1e-4 relative on lavapipe/llvmpipe).
-    ensure!((got - want).abs() <= 1e-3 * want.abs().max(1.0), "{what}: got {got}, want {want}");
+    // llvmpipe decodes sRGB texels with an approximation (measured: 0.57658
+    // for byte 200, exactly 0.57758; 0.1283 for byte 100, exactly 0.1274):
+    // up to 0.7 %, a third of an 8-bit step. 1 % allows that and still fails
+    // any wrong semantics (a missing sRGB decode, a missing ×, a wrong scale
+    // are all ≥ 20 % off).
+    ensure!(
+        (got - want).abs() <= 1e-2 * want.abs().max(1e-3),
+        "{what}: got {got}, want {want}"
+    );
     Ok(())
 }
 
@@ -77,7 +105,10 @@ fn colour_textures_multiply_and_scalar_textures_replace_times_scale() -> Result<
     phong.diffuse_texture = Some(0);
     phong.specular_texture = Some(0);
     phong.set_scalar_texture(ScalarSlot::Exponent, Some(1));
-    let textures = vec![constant_texture("colour", COLOUR), constant_texture("scalar", SCALAR)];
+    let textures = vec![
+        constant_texture("colour", COLOUR),
+        constant_texture("scalar", SCALAR),
+    ];
     let textured = quad_scene(phong.clone(), textures.clone());
 
     let mut scaled = phong.clone();
@@ -93,7 +124,14 @@ fn colour_textures_multiply_and_scalar_textures_replace_times_scale() -> Result<
     let mut cook = Material::new("cook", MaterialModel::CookTorrance);
     cook.set_scalar_texture(ScalarSlot::M, Some(1));
     cook.set_scalar_texture(ScalarSlot::N, Some(2));
-    let cook = quad_scene(cook, vec![constant_texture("colour", COLOUR), constant_texture("m", SCALAR), constant_texture("n", [3, 0, 0, 255])]);
+    let cook = quad_scene(
+        cook,
+        vec![
+            constant_texture("colour", COLOUR),
+            constant_texture("m", SCALAR),
+            constant_texture("n", [3, 0, 0, 255]),
+        ],
+    );
 
     let mut aniso = Material::new("aniso", MaterialModel::WardAniso);
     aniso.alpha_x = 0.3;
@@ -105,42 +143,86 @@ fn colour_textures_multiply_and_scalar_textures_replace_times_scale() -> Result<
     unshaded.diffuse_texture = Some(0);
     let unshaded = quad_scene(unshaded, textures);
 
-    let texture_colour = [srgb_to_linear(COLOUR[0]), srgb_to_linear(COLOUR[1]), srgb_to_linear(COLOUR[2])];
+    let texture_colour = [
+        srgb_to_linear(COLOUR[0]),
+        srgb_to_linear(COLOUR[1]),
+        srgb_to_linear(COLOUR[2]),
+    ];
     let scalar_value = f32::from(SCALAR[0]) / 255.0;
 
     for_each_backend(|_, context| {
         let [diffuse, _, material1, material2] = centre_texels(&textured, context)?;
-        ensure!(material1[0] == MaterialModel::BlinnPhong.id() as f32, "material id {}", material1[0]);
+        ensure!(
+            material1[0] == MaterialModel::BlinnPhong.id() as f32,
+            "material id {}",
+            material1[0]
+        );
         for c in 0..3 {
-            close(diffuse[c], phong.diffuse[c] * texture_colour[c], "diffuse = uniform × sRGB texture")?;
-            close(material1[1 + c], phong.specular[c] * texture_colour[c], "specular = uniform × sRGB texture")?;
+            close(
+                diffuse[c],
+                phong.diffuse[c] * texture_colour[c],
+                "diffuse = uniform × sRGB texture",
+            )?;
+            close(
+                material1[1 + c],
+                phong.specular[c] * texture_colour[c],
+                "specular = uniform × sRGB texture",
+            )?;
         }
-        close(material2[0], scalar_value * 255.0, "exponent = texture × 255")?;
+        close(
+            material2[0],
+            scalar_value * 255.0,
+            "exponent = texture × 255",
+        )?;
 
         let [_, _, _, material2] = centre_texels(&scaled, context)?;
-        close(material2[0], scalar_value * 100.0, "exponent = texture × custom scale 100")?;
+        close(
+            material2[0],
+            scalar_value * 100.0,
+            "exponent = texture × custom scale 100",
+        )?;
 
         let [diffuse, _, material1, material2] = centre_texels(&plain, context)?;
         for c in 0..3 {
             close(diffuse[c], phong.diffuse[c], "untextured diffuse = uniform")?;
-            close(material1[1 + c], phong.specular[c], "untextured specular = uniform")?;
+            close(
+                material1[1 + c],
+                phong.specular[c],
+                "untextured specular = uniform",
+            )?;
         }
         close(material2[0], 64.0, "untextured exponent = uniform")?;
 
         let [_, _, material1, material2] = centre_texels(&cook, context)?;
-        ensure!(material1[0] == MaterialModel::CookTorrance.id() as f32, "material id {}", material1[0]);
+        ensure!(
+            material1[0] == MaterialModel::CookTorrance.id() as f32,
+            "material id {}",
+            material1[0]
+        );
         close(material2[0], scalar_value, "m = texture × 1")?;
         close(material2[1], 3.0, "n = texture × 255")?;
 
         let [_, _, material1, material2] = centre_texels(&aniso, context)?;
-        ensure!(material1[0].abs() == MaterialModel::WardAniso.id() as f32, "material id {}", material1[0]);
+        ensure!(
+            material1[0].abs() == MaterialModel::WardAniso.id() as f32,
+            "material id {}",
+            material1[0]
+        );
         close(material2[2], 0.3, "untextured alpha_x = uniform")?;
         close(material2[3], scalar_value, "alpha_y = texture × 1")?;
 
         let [diffuse, _, material1, _] = centre_texels(&unshaded, context)?;
-        ensure!(material1[0] == MaterialModel::Unshaded.id() as f32, "material id {}", material1[0]);
+        ensure!(
+            material1[0] == MaterialModel::Unshaded.id() as f32,
+            "material id {}",
+            material1[0]
+        );
         for c in 0..3 {
-            close(diffuse[c], unshaded.materials[0].color[c] * texture_colour[c], "unshaded colour × sRGB texture")?;
+            close(
+                diffuse[c],
+                unshaded.materials[0].color[c] * texture_colour[c],
+                "unshaded colour × sRGB texture",
+            )?;
         }
         Ok(())
     })
