@@ -7,7 +7,8 @@
 //   1 diffuse    rgb = diffuse colour after textures   a = encoded normal .x
 //   2 position   rgb = eye-space position              a = encoded normal .y
 //   3 material1  r = material id × bitangent sign s    gba = specular colour after textures
-//   4 material2  model-specific, after textures, scalar values clamped to their BRDF range:
+//   4 material2  model-specific, after textures (the BRDF clamps them; Ward alphas are
+//                clamped here already, for the sign below):
 //                  Blinn-Phong       (exponent, 0, 0, 0)
 //                  Cook-Torrance     (m, n, 0, 0)
 //                  isotropic Ward    (±alpha, 0, 0, 0)
@@ -26,7 +27,7 @@ fn sign_not_zero(v: vec2<f32>) -> vec2<f32> {
 // "A Survey of Efficient Representations for Independent Unit Vectors",
 // JCGT 3(2), 2014. Output in [-1, 1]².
 fn octahedral_encode(n: vec3<f32>) -> vec2<f32> {
-    let p = n.xy / max(abs(n.x) + abs(n.y) + abs(n.z), 1e-30);
+    let p = n.xy / max(abs(n.x) + abs(n.y) + abs(n.z), OCTAHEDRAL_MIN_L1_NORM);
     if n.z < 0.0 {
         return (vec2<f32>(1.0) - abs(p.yx)) * sign_not_zero(p);
     }

@@ -4,18 +4,6 @@
 // their uniform (sRGB views, so the sample is linear); a scalar texture's red
 // channel times the slot's scale replaces the uniform.
 
-struct FrameUniform {
-    // Eye → clip.
-    projection: mat4x4<f32>,
-}
-
-struct ObjectUniform {
-    // Object → eye.
-    model_view: mat4x4<f32>,
-    // Inverse transpose of model_view's upper 3×3 (columns padded to vec4).
-    normal_matrix: mat4x4<f32>,
-}
-
 struct MaterialUniform {
     // rgb: diffuse reflectance (the colour, for Unshaded).
     diffuse: vec4<f32>,
@@ -29,8 +17,6 @@ struct MaterialUniform {
     _pad: u32,
 }
 
-@group(GEOMETRY_GROUP_FRAME) @binding(0) var<uniform> frame: FrameUniform;
-@group(GEOMETRY_GROUP_OBJECT) @binding(0) var<uniform> object: ObjectUniform;
 @group(GEOMETRY_GROUP_MATERIAL) @binding(MATERIAL_BINDING_UNIFORM) var<uniform> material: MaterialUniform;
 @group(GEOMETRY_GROUP_MATERIAL) @binding(MATERIAL_BINDING_DIFFUSE) var diffuse_texture: texture_2d<f32>;
 @group(GEOMETRY_GROUP_MATERIAL) @binding(MATERIAL_BINDING_SPECULAR) var specular_texture: texture_2d<f32>;
@@ -92,10 +78,11 @@ fn fs_main(in: VertexOutput, @builtin(front_facing) front_facing: bool) -> Gbuff
     let scalar0_sample = textureSample(scalar0_texture, material_sampler, in.uv).r;
     let scalar1_sample = textureSample(scalar1_texture, material_sampler, in.uv).r;
 
-    // Two-sided: a back face is shaded with the flipped normal.
+    // Two-sided: a back face is shaded with the flipped normal. A mirroring
+    // transform makes outside faces clockwise, so it swaps the test.
     let normal_length = length(in.eye_normal);
     var n = select(vec3<f32>(0.0, 0.0, 1.0), in.eye_normal / normal_length, normal_length > 1e-20);
-    if !front_facing {
+    if front_facing != (object.winding.x > 0.0) {
         n = -n;
     }
 

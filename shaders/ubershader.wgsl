@@ -13,19 +13,12 @@ struct ShadingUniform {
     _pad2: u32,
 }
 
-@group(0) @binding(GBUFFER_BINDING_DIFFUSE) var gbuffer_diffuse: texture_2d<GbufferScalar>;
-@group(0) @binding(GBUFFER_BINDING_POSITION) var gbuffer_position: texture_2d<GbufferScalar>;
-@group(0) @binding(GBUFFER_BINDING_MATERIAL1) var gbuffer_material1: texture_2d<GbufferScalar>;
-@group(0) @binding(GBUFFER_BINDING_MATERIAL2) var gbuffer_material2: texture_2d<GbufferScalar>;
-@group(0) @binding(SHADING_BINDING_LIGHTS) var<storage, read> lights: array<PointLight>;
-@group(0) @binding(SHADING_BINDING_UNIFORM) var<uniform> shading: ShadingUniform;
-
-@vertex
-fn vs_fullscreen(@builtin(vertex_index) index: u32) -> @builtin(position) vec4<f32> {
-    // One triangle covering the viewport.
-    let uv = vec2<f32>(f32((index << 1u) & 2u), f32(index & 2u));
-    return vec4<f32>(uv * 2.0 - 1.0, 0.0, 1.0);
-}
+@group(FULLSCREEN_GROUP) @binding(GBUFFER_BINDING_DIFFUSE) var gbuffer_diffuse: texture_2d<GbufferScalar>;
+@group(FULLSCREEN_GROUP) @binding(GBUFFER_BINDING_POSITION) var gbuffer_position: texture_2d<GbufferScalar>;
+@group(FULLSCREEN_GROUP) @binding(GBUFFER_BINDING_MATERIAL1) var gbuffer_material1: texture_2d<GbufferScalar>;
+@group(FULLSCREEN_GROUP) @binding(GBUFFER_BINDING_MATERIAL2) var gbuffer_material2: texture_2d<GbufferScalar>;
+@group(FULLSCREEN_GROUP) @binding(SHADING_BINDING_LIGHTS) var<storage, read> lights: array<PointLight>;
+@group(FULLSCREEN_GROUP) @binding(SHADING_BINDING_UNIFORM) var<uniform> shading: ShadingUniform;
 
 // The BRDF parameters stored at a pixel. Scalars a model does not use stay 0;
 // brdf_eval clamps whatever it reads into range.

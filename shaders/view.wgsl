@@ -1,6 +1,6 @@
 // view.wgsl — the view pass: turns the final buffer or any g-buffer channel
-// into the sRGB output texture (the render target is *Srgb, so the hardware
-// encodes). Vector views map every unit vector v to a distinct colour
+// into the output texture. Radiance and colour views are sRGB-encoded
+// (color.wgsl); data and vector views write their value as it is. Vector views map every unit vector v to a distinct colour
 // 0.5 + 0.5·v; pixels without the vector get a neutral grey checker, which
 // no unit vector can produce (it would need v ≈ 0).
 
@@ -13,19 +13,13 @@ struct ViewUniform {
     _pad: u32,
 }
 
-@group(0) @binding(GBUFFER_BINDING_DIFFUSE) var gbuffer_diffuse: texture_2d<GbufferScalar>;
-@group(0) @binding(GBUFFER_BINDING_POSITION) var gbuffer_position: texture_2d<GbufferScalar>;
-@group(0) @binding(GBUFFER_BINDING_MATERIAL1) var gbuffer_material1: texture_2d<GbufferScalar>;
-@group(0) @binding(GBUFFER_BINDING_MATERIAL2) var gbuffer_material2: texture_2d<GbufferScalar>;
-@group(0) @binding(GBUFFER_BINDING_SILHOUETTE) var gbuffer_silhouette: texture_2d<f32>;
-@group(0) @binding(GBUFFER_BINDING_FINAL) var gbuffer_final: texture_2d<GbufferScalar>;
-@group(0) @binding(VIEW_BINDING_UNIFORM) var<uniform> view: ViewUniform;
-
-@vertex
-fn vs_fullscreen(@builtin(vertex_index) index: u32) -> @builtin(position) vec4<f32> {
-    let uv = vec2<f32>(f32((index << 1u) & 2u), f32(index & 2u));
-    return vec4<f32>(uv * 2.0 - 1.0, 0.0, 1.0);
-}
+@group(FULLSCREEN_GROUP) @binding(GBUFFER_BINDING_DIFFUSE) var gbuffer_diffuse: texture_2d<GbufferScalar>;
+@group(FULLSCREEN_GROUP) @binding(GBUFFER_BINDING_POSITION) var gbuffer_position: texture_2d<GbufferScalar>;
+@group(FULLSCREEN_GROUP) @binding(GBUFFER_BINDING_MATERIAL1) var gbuffer_material1: texture_2d<GbufferScalar>;
+@group(FULLSCREEN_GROUP) @binding(GBUFFER_BINDING_MATERIAL2) var gbuffer_material2: texture_2d<GbufferScalar>;
+@group(FULLSCREEN_GROUP) @binding(GBUFFER_BINDING_SILHOUETTE) var gbuffer_silhouette: texture_2d<f32>;
+@group(FULLSCREEN_GROUP) @binding(GBUFFER_BINDING_FINAL) var gbuffer_final: texture_2d<GbufferScalar>;
+@group(FULLSCREEN_GROUP) @binding(VIEW_BINDING_UNIFORM) var<uniform> view: ViewUniform;
 
 // Grey checker for "no data here" (8-pixel cells).
 fn neutral_pattern(pixel: vec2<i32>) -> vec3<f32> {
@@ -35,13 +29,6 @@ fn neutral_pattern(pixel: vec2<i32>) -> vec3<f32> {
 
 fn vector_colour(v: vec3<f32>) -> vec3<f32> {
     return 0.5 + 0.5 * v;
-}
-
-// Output colours are linear; the *Srgb target encodes them. Vector and data
-// views want their raw value on screen, so they are decoded first.
-fn srgb_to_linear(c: vec3<f32>) -> vec3<f32> {
-    let x = clamp(c, vec3<f32>(0.0), vec3<f32>(1.0));
-    return select(pow((x + 0.055) / 1.055, vec3<f32>(2.4)), x / 12.92, x <= vec3<f32>(0.04045));
 }
 
 fn load(t: texture_2d<GbufferScalar>, pixel: vec2<i32>) -> vec4<f32> {
@@ -61,32 +48,32 @@ fn fs_main(@builtin(position) frag_coord: vec4<f32>) -> @location(0) vec4<f32> {
     var colour = vec3<f32>(0.0);
     switch view.mode {
         case VIEW_FINAL: {
-            colour = load(gbuffer_final, pixel).rgb * view.exposure;
+            colour = linear_to_srgb(load(gbuffer_final, pixel).rgb * view.exposure);
         }
         case VIEW_FINAL_BUFFER: {
-            colour = load(gbuffer_final, pixel).rgb;
+            colour = linear_to_srgb(load(gbuffer_final, pixel).rgb);
         }
-        // Colour data is linear already: show it as colour.
-        case VIEW_DIFFUSE: { colour = diffuse.rgb; }
+        // Diffuse is a linear colour: show it as that colour.
+        case VIEW_DIFFUSE: { colour = linear_to_srgb(diffuse.rgb); }
         case VIEW_POSITION: {
-            colour = srgb_to_linear(select(0.5 + 0.5 * position.rgb / view.position_scale, vec3<f32>(0.0), background));
+            colour = (select(0.5 + 0.5 * position.rgb / view.position_scale, vec3<f32>(0.0), background));
         }
         // Red shows |id| / MATERIAL_ID_MAX so every model is distinguishable.
         case VIEW_MATERIAL1: {
-            colour = srgb_to_linear(vec3<f32>(f32(abs(s.material_id)) / f32(MATERIAL_ID_MAX), material1.g, material1.b));
+            colour = (vec3<f32>(f32(abs(s.material_id)) / f32(MATERIAL_ID_MAX), material1.g, material1.b));
         }
-        case VIEW_MATERIAL2: { colour = srgb_to_linear(abs(material2.rgb)); }
+        case VIEW_MATERIAL2: { colour = (abs(material2.rgb)); }
         case VIEW_SILHOUETTE: { colour = textureLoad(gbuffer_silhouette, pixel, 0).rgb; }
         case VIEW_NORMALS: {
-            colour = srgb_to_linear(select(vector_colour(s.normal), neutral_pattern(pixel), background));
+            colour = (select(vector_colour(s.normal), neutral_pattern(pixel), background));
         }
         case VIEW_TANGENTS: {
-            colour = srgb_to_linear(select(neutral_pattern(pixel), vector_colour(surface_tangent(s)), surface_has_tangent(s)));
+            colour = (select(neutral_pattern(pixel), vector_colour(surface_tangent(s)), surface_has_tangent(s)));
         }
         case VIEW_BITANGENTS: {
-            colour = srgb_to_linear(select(neutral_pattern(pixel), vector_colour(surface_bitangent(s)), surface_has_tangent(s)));
+            colour = (select(neutral_pattern(pixel), vector_colour(surface_bitangent(s)), surface_has_tangent(s)));
         }
         default: { colour = neutral_pattern(pixel); }
     }
-    return vec4<f32>(colour, 1.0);
+    return vec4<f32>(clamp(colour, vec3<f32>(0.0), vec3<f32>(1.0)), 1.0);
 }

@@ -3,18 +3,6 @@
 // against the geometry pass's depth and pulled slightly towards the eye so
 // visible edges win over their own faces.
 
-struct FrameUniform {
-    projection: mat4x4<f32>,
-}
-
-struct ObjectUniform {
-    model_view: mat4x4<f32>,
-    normal_matrix: mat4x4<f32>,
-}
-
-@group(GEOMETRY_GROUP_FRAME) @binding(0) var<uniform> frame: FrameUniform;
-@group(GEOMETRY_GROUP_OBJECT) @binding(0) var<uniform> object: ObjectUniform;
-
 @vertex
 fn vs_main(@location(VERTEX_LOCATION_POSITION) position: vec3<f32>) -> @builtin(position) vec4<f32> {
     var clip = frame.projection * object.model_view * vec4<f32>(position, 1.0);
@@ -24,5 +12,5 @@ fn vs_main(@location(VERTEX_LOCATION_POSITION) position: vec3<f32>) -> @builtin(
 
 @fragment
 fn fs_main() -> @location(0) vec4<f32> {
-    return vec4<f32>(WIREFRAME_COLOUR, 1.0);
+    return vec4<f32>(linear_to_srgb(WIREFRAME_COLOUR), 1.0);
 }

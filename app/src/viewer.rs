@@ -45,7 +45,8 @@ pub fn run(scene: Scene) -> Result<()> {
 struct Viewer {
     scene: Scene,
     renderer: Option<Renderer>,
-    texture: Option<egui::TextureId>,
+    /// The egui texture showing the output, and the size it was made for.
+    texture: Option<(egui::TextureId, (u32, u32))>,
     error: Option<String>,
 }
 
@@ -152,12 +153,15 @@ impl eframe::App for Viewer {
                     self.error = Some(e.to_string());
                     return;
                 }
+                // The output texture is reallocated only on resize: re-register then.
+                let size = renderer.size();
                 let mut egui_renderer = state.renderer.write();
                 let id = match self.texture {
-                    Some(id) => {
+                    Some((id, registered)) if registered == size => id,
+                    Some((id, _)) => {
                         egui_renderer.update_egui_texture_from_wgpu_texture(
                             &state.device,
-                            renderer.output_view(),
+                            renderer.display_view(),
                             wgpu::FilterMode::Linear,
                             id,
                         );
@@ -165,11 +169,11 @@ impl eframe::App for Viewer {
                     }
                     None => egui_renderer.register_native_texture(
                         &state.device,
-                        renderer.output_view(),
+                        renderer.display_view(),
                         wgpu::FilterMode::Linear,
                     ),
                 };
-                self.texture = Some(id);
+                self.texture = Some((id, size));
                 ui.painter().image(
                     id,
                     response.rect,

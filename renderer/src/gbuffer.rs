@@ -81,10 +81,15 @@ impl GbufferSlot {
     }
 }
 
+/// Floor of |x| + |y| + |z| in the octahedral encode (a zero vector).
+pub const OCTAHEDRAL_MIN_L1_NORM: f64 = 1e-30;
+
 /// Depth format of the geometry pass.
 pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
-/// Format of the view pass's output (what egui shows and PNGs hold).
-pub const OUTPUT_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
+/// Format of the view pass's output (what egui shows and PNGs hold). It
+/// holds sRGB-encoded values, encoded by `shaders/color.wgsl`: an *Srgb
+/// format would need a Unorm view for egui, which GL cannot create.
+pub const OUTPUT_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 /// Format of the silhouette texture (unused in the classic layout).
 pub const SILHOUETTE_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 /// Full-precision storage: f32 bits in an integer texture. wgpu 30's GL
@@ -182,15 +187,14 @@ impl GbufferLayout {
                 );
             }
         }
-        let encoding = match self.encoding {
-            NormalEncoding::Octahedral => 0,
-            NormalEncoding::Spheremap => 1,
-            NormalEncoding::ReconstructZ => 2,
-        };
-        out += &format!("const NORMAL_ENCODING: u32 = {encoding}u;\n");
-        out += &format!(
-            "const NORMAL_ENCODING_OCTAHEDRAL: u32 = 0u;\nconst NORMAL_ENCODING_SPHEREMAP: u32 = 1u;\nconst NORMAL_ENCODING_RECONSTRUCT_Z: u32 = 2u;\n"
-        );
+        for encoding in NormalEncoding::ALL {
+            let name = encoding.cli_name().to_uppercase().replace('-', "_");
+            out += &format!(
+                "const NORMAL_ENCODING_{name}: u32 = {}u;\n",
+                encoding as u32
+            );
+        }
+        out += &format!("const NORMAL_ENCODING: u32 = {}u;\n", self.encoding as u32);
         if self.stores_bits() {
             out += "alias GbufferTexel = vec4<u32>;\n\
                     alias GbufferScalar = u32;\n\

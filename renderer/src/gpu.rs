@@ -11,8 +11,8 @@ use crate::scene::Precision;
 /// Colour attachments the geometry pass writes at once (g-buffer 1–4).
 pub const REQUIRED_COLOR_ATTACHMENTS: u32 = 4;
 /// Sampled textures one shader stage reads at most (the view pass reads the
-/// whole g-buffer: six textures, plus depth).
-pub const REQUIRED_SAMPLED_TEXTURES: u32 = 7;
+/// whole g-buffer: six textures).
+pub const REQUIRED_SAMPLED_TEXTURES: u32 = 6;
 /// Storage buffers one fragment stage reads (the light list).
 pub const REQUIRED_FRAGMENT_STORAGE_BUFFERS: u32 = 1;
 

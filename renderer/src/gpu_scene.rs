@@ -7,7 +7,7 @@ use std::collections::{BTreeSet, HashMap};
 
 use wgpu::util::DeviceExt;
 
-use crate::error::Result;
+use crate::error::{RendererError, Result};
 use crate::loading::mip_chain;
 use crate::scene::{Material, MeshData, ScalarSlot, Scene, TextureId, TextureImage};
 use crate::shaders::slots;
@@ -57,8 +57,37 @@ pub fn triangle_edges(indices: &[u32]) -> Vec<u32> {
     edges.into_iter().flat_map(|(a, b)| [a, b]).collect()
 }
 
+/// Checks that a mesh fits the device: every stream within
+/// `max_buffer_size`, and indices addressable as u32.
+fn check_mesh_fits(device: &wgpu::Device, mesh: &MeshData) -> Result<()> {
+    let limit = device.limits().max_buffer_size;
+    let largest = (mesh.vertex_count() * size_of::<[f32; 4]>())
+        .max(mesh.indices.len() * 2 * size_of::<u32>());
+    if largest as u64 > limit || u32::try_from(mesh.indices.len() * 2).is_err() {
+        return Err(RendererError::InvalidParameter(format!(
+            "mesh {:?} ({} vertices, {} triangles) exceeds the GPU's buffer size limit of {limit} bytes",
+            mesh.name,
+            mesh.vertex_count(),
+            mesh.triangle_count()
+        )));
+    }
+    if let Some(bad) = mesh
+        .indices
+        .iter()
+        .find(|i| **i as usize >= mesh.vertex_count())
+    {
+        return Err(RendererError::InvalidParameter(format!(
+            "mesh {:?} has index {bad} but only {} vertices",
+            mesh.name,
+            mesh.vertex_count()
+        )));
+    }
+    Ok(())
+}
+
 impl GpuMesh {
-    pub fn new(device: &wgpu::Device, mesh: &MeshData) -> Self {
+    pub fn new(device: &wgpu::Device, mesh: &MeshData) -> Result<Self> {
+        check_mesh_fits(device, mesh)?;
         let vertex = wgpu::BufferUsages::VERTEX;
         let count = mesh.vertex_count();
         // Streams a mesh lacks are filled so every stream has one entry per vertex.
@@ -79,7 +108,7 @@ impl GpuMesh {
         };
         let positions: Vec<[f32; 3]> = mesh.positions.iter().map(|p| p.to_array()).collect();
         let edges = triangle_edges(&mesh.indices);
-        GpuMesh {
+        Ok(GpuMesh {
             positions: stream(device, "positions", &positions, vertex),
             normals: stream(device, "normals", &normals, vertex),
             uvs: stream(device, "uvs", &uvs, vertex),
@@ -88,7 +117,7 @@ impl GpuMesh {
             index_count: mesh.indices.len() as u32,
             edges: stream(device, "edges", &edges, wgpu::BufferUsages::INDEX),
             edge_index_count: edges.len() as u32,
-        }
+        })
     }
 }
 
@@ -206,6 +235,20 @@ impl GpuMaterials {
             rgba8: vec![255; 4],
         };
         let white = upload_texture(device, queue, &white_image, false);
+        let max_dimension = device.limits().max_texture_dimension_2d;
+        if let Some(big) = scene
+            .textures
+            .iter()
+            .find(|t| t.width > max_dimension || t.height > max_dimension)
+        {
+            return Err(RendererError::Texture {
+                path: big.source.to_string(),
+                reason: format!(
+                    "{}×{} exceeds the GPU's maximum texture size {max_dimension}",
+                    big.width, big.height
+                ),
+            });
+        }
         let sampler = device.create_sampler(&wgpu::SamplerDescriptor {
             label: Some("material sampler"),
             address_mode_u: wgpu::AddressMode::Repeat,
@@ -334,12 +377,22 @@ impl GpuMaterials {
         }
     }
 
-    /// Forgets an uploaded texture (its image changed).
-    pub fn invalidate_texture(&mut self, id: TextureId) {
+    /// A texture's image changed: drops its uploads and rebuilds the bind
+    /// group of every material that binds it.
+    pub fn replace_texture(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        layout: &wgpu::BindGroupLayout,
+        id: TextureId,
+        images: &[TextureImage],
+    ) {
         self.texture_views.retain(|(texture, _), _| *texture != id);
-        for bound in &mut self.bound_textures {
-            if bound.contains(&Some(id)) {
-                *bound = [None; 4];
+        for index in 0..self.bound_textures.len() {
+            let textures = self.bound_textures[index];
+            if textures.contains(&Some(id)) {
+                self.bind_groups[index] =
+                    self.bind_group(device, queue, layout, index, textures, images);
             }
         }
     }

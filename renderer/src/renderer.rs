@@ -12,12 +12,12 @@ use crate::gbuffer::{GbufferLayout, GbufferSlot};
 use crate::gpu_scene::{GpuMaterials, GpuMesh};
 use crate::passes::geometry::GeometryPass;
 use crate::passes::ubershader::UbershaderPass;
-use crate::passes::view::{ViewPass, mode_number};
+use crate::passes::view::ViewPass;
 use crate::passes::wireframe::WireframePass;
 use crate::readback::{ReadbackImage, read_texture};
 use crate::scene::{
-    Light, LightCloud, Material, OrbitCamera, Scene, SceneObject, TextureId, TextureImage,
-    ViewMode, ViewSettings,
+    Light, LightCloud, MAX_LIGHTS, Material, OrbitCamera, Scene, SceneObject, TextureId,
+    TextureImage, ViewMode, ViewSettings,
 };
 use crate::targets::RenderTargets;
 use crate::uniforms::{FrameUniform, GpuLight, ObjectUniform, ViewUniform, eye_space_lights};
@@ -115,6 +115,16 @@ pub struct Renderer {
     device_error: Arc<Mutex<Option<String>>>,
 }
 
+/// Refuses more than [`MAX_LIGHTS`] lights.
+fn check_light_count(count: usize) -> Result<()> {
+    if count > MAX_LIGHTS as usize {
+        return Err(RendererError::InvalidParameter(format!(
+            "{count} lights exceed the maximum of {MAX_LIGHTS}"
+        )));
+    }
+    Ok(())
+}
+
 /// Checks that a build of the renderer implements the settings.
 pub fn check_supported(view: &ViewSettings) -> Result<()> {
     if !view.encoding.is_supported() {
@@ -146,6 +156,13 @@ impl Renderer {
     /// created with [`crate::gpu::required_limits`].
     pub fn new(device: wgpu::Device, queue: wgpu::Queue, config: RendererConfig) -> Result<Self> {
         check_supported(&config.view)?;
+        let max = device.limits().max_texture_dimension_2d;
+        if config.width == 0 || config.height == 0 || config.width > max || config.height > max {
+            return Err(RendererError::InvalidParameter(format!(
+                "size {}x{}: each side must be in 1..={max} on this GPU",
+                config.width, config.height
+            )));
+        }
         let device_error = Arc::new(Mutex::new(None));
         let sink = device_error.clone();
         device.on_uncaptured_error(Arc::new(move |error: wgpu::Error| {
@@ -198,11 +215,20 @@ impl Renderer {
 
     /// Uploads a whole scene: meshes, textures, the material table, lights.
     pub fn upload(&mut self, scene: &Scene) -> Result<()> {
+        for object in &scene.objects {
+            if object.mesh >= scene.meshes.len() || object.material >= scene.materials.len() {
+                return Err(RendererError::InvalidParameter(format!(
+                    "object {:?} refers to mesh {} / material {}, which the scene does not have",
+                    object.name, object.mesh, object.material
+                )));
+            }
+        }
+        check_light_count(scene.all_lights().len())?;
         let meshes = scene
             .meshes
             .iter()
             .map(|m| GpuMesh::new(&self.device, m))
-            .collect();
+            .collect::<Result<Vec<_>>>()?;
         let materials = GpuMaterials::new(
             &self.device,
             &self.queue,
@@ -251,9 +277,25 @@ impl Renderer {
                 scene.material_values[index] = material;
             }
             Edit::Texture { id, image } => {
+                let max = self.device.limits().max_texture_dimension_2d;
+                if image.width > max || image.height > max {
+                    return Err(RendererError::Texture {
+                        path: image.source.to_string(),
+                        reason: format!(
+                            "{}×{} exceeds the GPU's maximum texture size {max}",
+                            image.width, image.height
+                        ),
+                    });
+                }
                 if id < scene.textures.len() {
                     scene.textures[id] = image;
-                    scene.materials.invalidate_texture(id);
+                    scene.materials.replace_texture(
+                        &self.device,
+                        &self.queue,
+                        &self.passes.geometry.material_layout,
+                        id,
+                        &scene.textures,
+                    );
                 } else if id == scene.textures.len() {
                     scene.textures.push(image);
                 } else {
@@ -263,10 +305,14 @@ impl Renderer {
                 }
             }
             Edit::Lights(lights) => {
+                check_light_count(
+                    lights.len() + scene.light_cloud.map_or(0, |c| c.count as usize),
+                )?;
                 scene.lights = lights;
                 scene.all_lights = Self::combined_lights(&scene.lights, &scene.light_cloud);
             }
             Edit::LightCloud(cloud) => {
+                check_light_count(scene.lights.len() + cloud.map_or(0, |c| c.count as usize))?;
                 scene.light_cloud = cloud;
                 scene.all_lights = Self::combined_lights(&scene.lights, &scene.light_cloud);
             }
@@ -288,9 +334,11 @@ impl Renderer {
         all
     }
 
-    /// Reallocates the targets at a new size (no pipeline is rebuilt).
+    /// Reallocates the targets at a new size (no pipeline is rebuilt). Each
+    /// side is clamped into 1..=the GPU's maximum texture size.
     pub fn resize(&mut self, width: u32, height: u32) {
-        let (width, height) = (width.max(1), height.max(1));
+        let max = self.device.limits().max_texture_dimension_2d;
+        let (width, height) = (width.clamp(1, max), height.clamp(1, max));
         if (width, height) == self.size() {
             return;
         }
@@ -373,7 +421,7 @@ impl Renderer {
         passes.view.write(
             &self.queue,
             &ViewUniform {
-                mode: mode_number(view.mode),
+                mode: crate::shaders::view_mode_number(view.mode),
                 exposure: view.exposure,
                 position_scale: radius * 2.0 + camera.distance,
                 _pad: 0,
@@ -441,8 +489,8 @@ impl Renderer {
         &self.targets.output.0
     }
 
-    /// A view of the output texture (for display).
-    pub fn output_view(&self) -> &wgpu::TextureView {
+    /// A view of the output texture (sRGB-encoded bytes, what egui expects).
+    pub fn display_view(&self) -> &wgpu::TextureView {
         &self.targets.output.1
     }
 

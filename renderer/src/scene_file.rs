@@ -15,6 +15,7 @@ use crate::error::{RendererError, Result};
 use crate::loading;
 use crate::primitives;
 use crate::procedural;
+use crate::scene::MAX_LIGHTS;
 use crate::scene::{
     Light, LightCloud, Material, MaterialModel, MeshData, OrbitCamera, ScalarSlot, Scene,
     SceneObject, TextureId, TextureImage, ViewSettings, WardVariant,
@@ -284,6 +285,20 @@ impl SceneFile {
 
     /// Builds the runtime scene; relative paths resolve against `base`.
     pub fn build(&self, base: &Path, origin: &Path) -> Result<Scene> {
+        self.camera
+            .validate()
+            .map_err(|e| RendererError::load(origin, e))?;
+        if let Some(cloud) = &self.light_cloud {
+            if cloud.count > MAX_LIGHTS {
+                return Err(RendererError::load(
+                    origin,
+                    format!(
+                        "light_cloud.count {} exceeds the maximum of {MAX_LIGHTS}",
+                        cloud.count
+                    ),
+                ));
+            }
+        }
         let mut meshes = Vec::with_capacity(self.meshes.len());
         let mut obj_cache: HashMap<PathBuf, Vec<MeshData>> = HashMap::new();
         for source in &self.meshes {

@@ -7,20 +7,28 @@
 //! | `gbuffer.wgsl` | pack/unpack of every g-buffer channel and the normal encodings |
 //! | `brdf.wgsl` | the BRDFs of DESIGN.md §3.4 and their guards |
 //! | `lighting.wgsl` | point lights and their finite-range falloff |
+//! | `transforms.wgsl` | frame and object transforms of the mesh passes |
+//! | `fullscreen.wgsl` | the fullscreen triangle of the screen-space passes |
 //! | `geometry.wgsl` | the geometry pass (writes the g-buffer) |
 //! | `ubershader.wgsl` | the fullscreen lighting pass |
+//! | `color.wgsl` | sRGB encoding of the output texture |
 //! | `view.wgsl` | the view pass (final image, g-buffer and vector views) |
 //! | `wireframe.wgsl` | the line overlay |
 //! | `brdf_eval.wgsl` | the compute BRDF evaluator behind `ubershade brdf --backend gpu` |
 
 use crate::gbuffer::GbufferLayout;
-use crate::scene::{BACKGROUND_ID, MaterialModel, NormalEncoding, Precision, WardVariant};
+use crate::scene::{
+    BACKGROUND_ID, MaterialModel, NormalEncoding, Precision, ViewMode, WardVariant,
+};
 
 pub const GBUFFER_WGSL: &str = include_str!("../../shaders/gbuffer.wgsl");
 pub const BRDF_WGSL: &str = include_str!("../../shaders/brdf.wgsl");
 pub const LIGHTING_WGSL: &str = include_str!("../../shaders/lighting.wgsl");
+pub const TRANSFORMS_WGSL: &str = include_str!("../../shaders/transforms.wgsl");
+pub const FULLSCREEN_WGSL: &str = include_str!("../../shaders/fullscreen.wgsl");
 pub const GEOMETRY_WGSL: &str = include_str!("../../shaders/geometry.wgsl");
 pub const UBERSHADER_WGSL: &str = include_str!("../../shaders/ubershader.wgsl");
+pub const COLOR_WGSL: &str = include_str!("../../shaders/color.wgsl");
 pub const VIEW_WGSL: &str = include_str!("../../shaders/view.wgsl");
 pub const WIREFRAME_WGSL: &str = include_str!("../../shaders/wireframe.wgsl");
 pub const BRDF_EVAL_WGSL: &str = include_str!("../../shaders/brdf_eval.wgsl");
@@ -37,6 +45,10 @@ pub mod slots {
     pub const GEOMETRY_GROUP_FRAME: u32 = 0;
     pub const GEOMETRY_GROUP_OBJECT: u32 = 1;
     pub const GEOMETRY_GROUP_MATERIAL: u32 = 2;
+    pub const FRAME_BINDING_UNIFORM: u32 = 0;
+    pub const OBJECT_BINDING_UNIFORM: u32 = 0;
+    /// The one bind group of the fullscreen passes (ubershader, view).
+    pub const FULLSCREEN_GROUP: u32 = 0;
     pub const MATERIAL_BINDING_UNIFORM: u32 = 0;
     pub const MATERIAL_BINDING_DIFFUSE: u32 = 1;
     pub const MATERIAL_BINDING_SPECULAR: u32 = 2;
@@ -53,10 +65,13 @@ pub mod slots {
     pub const VIEW_BINDING_UNIFORM: u32 = 6;
 
     /// `(WGSL name, value)` of every slot above.
-    pub const ALL: [(&str, u32); 16] = [
+    pub const ALL: [(&str, u32); 19] = [
         ("GEOMETRY_GROUP_FRAME", GEOMETRY_GROUP_FRAME),
         ("GEOMETRY_GROUP_OBJECT", GEOMETRY_GROUP_OBJECT),
         ("GEOMETRY_GROUP_MATERIAL", GEOMETRY_GROUP_MATERIAL),
+        ("FRAME_BINDING_UNIFORM", FRAME_BINDING_UNIFORM),
+        ("OBJECT_BINDING_UNIFORM", OBJECT_BINDING_UNIFORM),
+        ("FULLSCREEN_GROUP", FULLSCREEN_GROUP),
         ("MATERIAL_BINDING_UNIFORM", MATERIAL_BINDING_UNIFORM),
         ("MATERIAL_BINDING_DIFFUSE", MATERIAL_BINDING_DIFFUSE),
         ("MATERIAL_BINDING_SPECULAR", MATERIAL_BINDING_SPECULAR),
@@ -78,20 +93,10 @@ pub const WIREFRAME_DEPTH_PULL: f32 = 2e-4;
 /// Linear colour of wireframe lines.
 pub const WIREFRAME_COLOUR: [f32; 3] = [1.0, 0.55, 0.08];
 
-/// View-pass mode numbers shared with `view.wgsl`.
-pub const VIEW_MODES: [(&str, u32); 11] = [
-    ("VIEW_FINAL", 0),
-    ("VIEW_DIFFUSE", 1),
-    ("VIEW_POSITION", 2),
-    ("VIEW_MATERIAL1", 3),
-    ("VIEW_MATERIAL2", 4),
-    ("VIEW_SILHOUETTE", 5),
-    ("VIEW_FINAL_BUFFER", 6),
-    ("VIEW_NORMALS", 7),
-    ("VIEW_TANGENTS", 8),
-    ("VIEW_BITANGENTS", 9),
-    ("VIEW_STABILITY", 10),
-];
+/// The view.wgsl number of a view mode (`VIEW_<NAME>` in WGSL).
+pub const fn view_mode_number(mode: ViewMode) -> u32 {
+    mode as u32
+}
 
 /// Constants every program sees: π, material ids, Ward variants, the BRDF
 /// guards, and texture flag bits.
@@ -123,9 +128,17 @@ pub fn prelude() -> String {
     ] {
         out += &format!("const {name}: u32 = {value}u;\n");
     }
-    for (name, value) in VIEW_MODES.into_iter().chain(slots::ALL) {
+    for mode in ViewMode::ALL {
+        let name = mode.cli_name().to_uppercase().replace('-', "_");
+        out += &format!("const VIEW_{name}: u32 = {}u;\n", view_mode_number(mode));
+    }
+    for (name, value) in slots::ALL {
         out += &format!("const {name}: u32 = {value}u;\n");
     }
+    out += &format!(
+        "const OCTAHEDRAL_MIN_L1_NORM: f32 = {};\n",
+        wgsl_float(crate::gbuffer::OCTAHEDRAL_MIN_L1_NORM)
+    );
     out += &format!(
         "const WIREFRAME_DEPTH_PULL: f32 = {};\n",
         wgsl_float(f64::from(WIREFRAME_DEPTH_PULL))
@@ -169,10 +182,16 @@ impl Program {
     /// The modules after the prelude, in order.
     fn modules(self) -> &'static [&'static str] {
         match self {
-            Program::Geometry => &[GBUFFER_WGSL, GEOMETRY_WGSL],
-            Program::Ubershader => &[GBUFFER_WGSL, BRDF_WGSL, LIGHTING_WGSL, UBERSHADER_WGSL],
-            Program::View => &[GBUFFER_WGSL, VIEW_WGSL],
-            Program::Wireframe => &[WIREFRAME_WGSL],
+            Program::Geometry => &[GBUFFER_WGSL, TRANSFORMS_WGSL, GEOMETRY_WGSL],
+            Program::Ubershader => &[
+                GBUFFER_WGSL,
+                BRDF_WGSL,
+                LIGHTING_WGSL,
+                FULLSCREEN_WGSL,
+                UBERSHADER_WGSL,
+            ],
+            Program::View => &[GBUFFER_WGSL, COLOR_WGSL, FULLSCREEN_WGSL, VIEW_WGSL],
+            Program::Wireframe => &[COLOR_WGSL, TRANSFORMS_WGSL, WIREFRAME_WGSL],
             Program::BrdfEval => &[BRDF_WGSL, BRDF_EVAL_WGSL],
         }
     }

@@ -57,13 +57,14 @@ impl RenderTargets {
                 )
             })
             .collect();
+        let output = target(device, "output", OUTPUT_FORMAT, width, height);
         RenderTargets {
             width,
             height,
             layout,
             gbuffer,
             depth: target(device, "depth", DEPTH_FORMAT, width, height),
-            output: target(device, "output", OUTPUT_FORMAT, width, height),
+            output,
         }
     }
 

@@ -23,6 +23,8 @@ pub struct FrameUniform {
 pub struct ObjectUniform {
     pub model_view: [[f32; 4]; 4],
     pub normal_matrix: [[f32; 4]; 4],
+    /// x: sign of det(model_view) (−1 for a mirroring transform).
+    pub winding: [f32; 4],
 }
 
 impl ObjectUniform {
@@ -34,9 +36,15 @@ impl ObjectUniform {
         } else {
             Mat3::IDENTITY
         };
+        let winding = if Mat3::from_mat4(model_view).determinant() < 0.0 {
+            -1.0
+        } else {
+            1.0
+        };
         ObjectUniform {
             model_view: model_view.to_cols_array_2d(),
             normal_matrix: Mat4::from_mat3(normal).to_cols_array_2d(),
+            winding: [winding, 0.0, 0.0, 0.0],
         }
     }
 }

@@ -68,7 +68,7 @@ pub fn parse_size(text: &str) -> Result<(u32, u32)> {
         Some((w.trim().parse().ok()?, h.trim().parse().ok()?))
     };
     match parse() {
-        Some((w, h)) if (1..=16384).contains(&w) && (1..=16384).contains(&h) => Ok((w, h)),
-        _ => bail!("--size {text:?}: expected WIDTHxHEIGHT with each side in 1..=16384"),
+        Some((w, h)) if w > 0 && h > 0 => Ok((w, h)),
+        _ => bail!("--size {text:?}: expected WIDTHxHEIGHT with positive sides"),
     }
 }

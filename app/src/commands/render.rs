@@ -44,6 +44,12 @@ pub fn run(args: &RenderArgs) -> Result<()> {
         }
     }
     if let Some(count) = args.lights {
+        if count > ubershade_renderer::scene::MAX_LIGHTS {
+            bail!(
+                "--lights {count}: at most {} lights",
+                ubershade_renderer::scene::MAX_LIGHTS
+            );
+        }
         scene.lights.clear();
         let mut cloud = scene.light_cloud.unwrap_or_default();
         cloud.count = count;

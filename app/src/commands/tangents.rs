@@ -21,7 +21,9 @@ pub fn run(args: &TangentArgs) -> Result<()> {
     // All meshes of the file, concatenated in load order, form "the loaded mesh".
     let mut merged = MeshData::default();
     for mesh in &model.meshes {
-        let base = merged.positions.len() as u32;
+        let too_many = || anyhow::anyhow!("{}: more than 2^32 vertices", args.file.display());
+        let base = u32::try_from(merged.positions.len()).map_err(|_| too_many())?;
+        u32::try_from(merged.positions.len() + mesh.positions.len()).map_err(|_| too_many())?;
         merged.positions.extend(&mesh.positions);
         merged.normals.extend(&mesh.normals);
         merged.uvs.extend(&mesh.uvs);

@@ -141,18 +141,24 @@ fn cpu_evaluation_normalizes_directions() {
     assert_eq!(a[2], [0.0; 3], "a NaN l lights nothing");
 }
 
-/// The test device, or `None` (with a note) where no adapter exists.
-fn test_device() -> Option<GpuContext> {
-    match GpuContext::headless_from_env() {
-        Ok(context) => {
-            eprintln!("BRDF GPU test on {}", context.describe());
-            Some(context)
-        }
-        Err(e) => {
-            eprintln!("NOTE: skipping a GPU BRDF test, no usable adapter: {e}");
-            None
+/// A device per backend under test (`UBERSHADE_TEST_BACKENDS`, default
+/// `vulkan,gl`). A backend without an adapter is skipped with a note, or
+/// fails when `UBERSHADE_REQUIRE_BACKENDS=1` (as in CI).
+fn test_devices() -> Result<Vec<GpuContext>, String> {
+    let names = std::env::var("UBERSHADE_TEST_BACKENDS").unwrap_or_else(|_| "vulkan,gl".into());
+    let require = std::env::var("UBERSHADE_REQUIRE_BACKENDS").is_ok_and(|v| v == "1");
+    let mut devices = Vec::new();
+    for name in names.split(',').map(str::trim).filter(|n| !n.is_empty()) {
+        match GpuContext::headless(wgpu::Backends::from_comma_list(name)) {
+            Ok(context) => {
+                eprintln!("BRDF GPU test on {}", context.describe());
+                devices.push(context);
+            }
+            Err(e) if require => return Err(format!("backend {name} is required: {e}")),
+            Err(e) => eprintln!("NOTE: skipping a GPU BRDF test on {name}, no usable adapter: {e}"),
         }
     }
+    Ok(devices)
 }
 
 /// 10,000 (l, v) pairs: 80% with n·l, n·v > 0 (uniform over the upper
@@ -234,9 +240,13 @@ const ABSOLUTE_FLOOR: f64 = 1e-30;
 
 #[test]
 fn gpu_matches_cpu_reference() -> TestResult {
-    let Some(context) = test_device() else {
-        return Ok(());
-    };
+    for context in test_devices()? {
+        gpu_matches_cpu_reference_on(&context)?;
+    }
+    Ok(())
+}
+
+fn gpu_matches_cpu_reference_on(context: &GpuContext) -> TestResult {
     let evaluator = GpuBrdfEvaluator::new(&context.device)?;
     let pairs = random_pairs(0xB4DF_00D5, 10_000);
     let mut failures = Vec::new();
@@ -291,9 +301,13 @@ fn gpu_matches_cpu_reference() -> TestResult {
 
 #[test]
 fn gpu_handles_empty_and_chunked_batches() -> TestResult {
-    let Some(context) = test_device() else {
-        return Ok(());
-    };
+    for context in test_devices()? {
+        gpu_handles_empty_and_chunked_batches_on(&context)?;
+    }
+    Ok(())
+}
+
+fn gpu_handles_empty_and_chunked_batches_on(context: &GpuContext) -> TestResult {
     let (device, queue) = (&context.device, &context.queue);
     let params = BrdfParams::defaults(MaterialModel::CookTorrance);
     assert!(evaluate_gpu(device, queue, &params, &[])?.is_empty());

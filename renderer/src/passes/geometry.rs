@@ -13,7 +13,13 @@ use crate::shaders::{Program, slots};
 use crate::targets::RenderTargets;
 use crate::uniforms::{FrameUniform, ObjectUniform, align_up};
 
-/// The vertex stream layouts, one buffer per attribute.
+/// Vertex buffer slots, in the order of [`vertex_layouts`].
+const STREAM_POSITION: u32 = 0;
+const STREAM_NORMAL: u32 = 1;
+const STREAM_UV: u32 = 2;
+const STREAM_TANGENT: u32 = 3;
+
+/// The vertex stream layouts, one buffer per attribute, in stream-slot order.
 fn vertex_layouts() -> [Option<wgpu::VertexBufferLayout<'static>>; 4] {
     const POSITION: [wgpu::VertexAttribute; 1] = [wgpu::VertexAttribute {
         format: wgpu::VertexFormat::Float32x3,
@@ -43,10 +49,10 @@ fn vertex_layouts() -> [Option<wgpu::VertexBufferLayout<'static>>; 4] {
         })
     };
     [
-        layout(12, &POSITION),
-        layout(12, &NORMAL),
-        layout(8, &UV),
-        layout(16, &TANGENT),
+        layout(size_of::<[f32; 3]>() as u64, &POSITION),
+        layout(size_of::<[f32; 3]>() as u64, &NORMAL),
+        layout(size_of::<[f32; 2]>() as u64, &UV),
+        layout(size_of::<[f32; 4]>() as u64, &TANGENT),
     ]
 }
 
@@ -68,11 +74,15 @@ impl TransformBindings {
         let vertex = wgpu::ShaderStages::VERTEX;
         let frame_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("frame"),
-            entries: &[uniform_entry(0, vertex, false)],
+            entries: &[uniform_entry(slots::FRAME_BINDING_UNIFORM, vertex, false)],
         });
         let object_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("object"),
-            entries: &[uniform_entry(0, vertex, true)],
+            entries: &[uniform_entry(
+                slots::OBJECT_BINDING_UNIFORM,
+                vertex | wgpu::ShaderStages::FRAGMENT,
+                true,
+            )],
         });
         let frame_buffer = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("frame uniform"),
@@ -84,7 +94,7 @@ impl TransformBindings {
             label: Some("frame"),
             layout: &frame_layout,
             entries: &[wgpu::BindGroupEntry {
-                binding: 0,
+                binding: slots::FRAME_BINDING_UNIFORM,
                 resource: frame_buffer.as_entire_binding(),
             }],
         });
@@ -122,7 +132,7 @@ impl TransformBindings {
             label: Some("object"),
             layout,
             entries: &[wgpu::BindGroupEntry {
-                binding: 0,
+                binding: slots::OBJECT_BINDING_UNIFORM,
                 resource: wgpu::BindingResource::Buffer(wgpu::BufferBinding {
                     buffer: &buffer,
                     offset: 0,
@@ -275,6 +285,8 @@ impl GeometryPass {
         meshes: &[GpuMesh],
         materials: &GpuMaterials,
     ) {
+        // Clearing to zero writes material id 0: the background.
+        const _: () = assert!(crate::scene::BACKGROUND_ID == 0);
         let clear = wgpu::Operations {
             load: wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT),
             store: wgpu::StoreOp::Store,
@@ -328,10 +340,10 @@ impl GeometryPass {
                 &[self.transforms.object_offset(index)],
             );
             pass.set_bind_group(slots::GEOMETRY_GROUP_MATERIAL, material, &[]);
-            pass.set_vertex_buffer(0, mesh.positions.slice(..));
-            pass.set_vertex_buffer(1, mesh.normals.slice(..));
-            pass.set_vertex_buffer(2, mesh.uvs.slice(..));
-            pass.set_vertex_buffer(3, mesh.tangents.slice(..));
+            pass.set_vertex_buffer(STREAM_POSITION, mesh.positions.slice(..));
+            pass.set_vertex_buffer(STREAM_NORMAL, mesh.normals.slice(..));
+            pass.set_vertex_buffer(STREAM_UV, mesh.uvs.slice(..));
+            pass.set_vertex_buffer(STREAM_TANGENT, mesh.tangents.slice(..));
             pass.set_index_buffer(mesh.indices.slice(..), wgpu::IndexFormat::Uint32);
             pass.draw_indexed(0..mesh.index_count, 0, 0..1);
         }

@@ -162,7 +162,7 @@ impl UbershaderPass {
             multiview_mask: None,
         });
         pass.set_pipeline(&self.pipeline);
-        pass.set_bind_group(0, bind_group, &[]);
+        pass.set_bind_group(slots::FULLSCREEN_GROUP, bind_group, &[]);
         pass.draw(0..3, 0..1);
     }
 }

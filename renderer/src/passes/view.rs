@@ -7,16 +7,9 @@ use crate::gbuffer::{GbufferLayout, GbufferSlot, OUTPUT_FORMAT};
 use crate::passes::{
     create_shader, fullscreen_pipeline, gbuffer_sample_type, gbuffer_texture_entry, uniform_entry,
 };
-use crate::scene::ViewMode;
-use crate::shaders::{Program, VIEW_MODES, slots};
+use crate::shaders::{Program, slots};
 use crate::targets::RenderTargets;
 use crate::uniforms::ViewUniform;
-
-/// The view.wgsl mode number of a view mode.
-pub fn mode_number(mode: ViewMode) -> u32 {
-    let index = ViewMode::ALL.iter().position(|m| *m == mode).unwrap_or(0);
-    VIEW_MODES[index].1
-}
 
 pub struct ViewPass {
     pipeline: wgpu::RenderPipeline,
@@ -110,7 +103,7 @@ impl ViewPass {
             multiview_mask: None,
         });
         pass.set_pipeline(&self.pipeline);
-        pass.set_bind_group(0, bind_group, &[]);
+        pass.set_bind_group(slots::FULLSCREEN_GROUP, bind_group, &[]);
         pass.draw(0..3, 0..1);
     }
 }

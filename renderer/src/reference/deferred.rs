@@ -38,7 +38,8 @@ pub fn octahedral_decode(e: DVec2) -> DVec3 {
 
 /// Mirror of `octahedral_encode` (for tests of the round trip).
 pub fn octahedral_encode(n: DVec3) -> DVec2 {
-    let p = DVec2::new(n.x, n.y) / (n.x.abs() + n.y.abs() + n.z.abs()).max(1e-30);
+    let p = DVec2::new(n.x, n.y)
+        / (n.x.abs() + n.y.abs() + n.z.abs()).max(crate::gbuffer::OCTAHEDRAL_MIN_L1_NORM);
     if n.z < 0.0 {
         DVec2::new(
             (1.0 - p.y.abs()) * sign_not_zero(p.x),

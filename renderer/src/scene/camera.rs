@@ -61,6 +61,43 @@ impl OrbitCamera {
         )
     }
 
+    /// Why the camera cannot be used, if it cannot.
+    pub fn validate(&self) -> Result<(), String> {
+        let finite = [
+            self.distance,
+            self.yaw,
+            self.pitch,
+            self.fov_y_degrees,
+            self.near,
+            self.far,
+        ]
+        .iter()
+        .all(|v| v.is_finite())
+            && self.target.is_finite();
+        if !finite {
+            return Err("camera values must be finite".into());
+        }
+        if !(self.near > 0.0 && self.far > self.near) {
+            return Err(format!(
+                "camera needs 0 < near < far (near {}, far {})",
+                self.near, self.far
+            ));
+        }
+        if !(self.distance > 0.0) {
+            return Err(format!(
+                "camera distance must be > 0 (got {})",
+                self.distance
+            ));
+        }
+        if !(1.0..=179.0).contains(&self.fov_y_degrees) {
+            return Err(format!(
+                "camera fov_y_degrees must be in [1, 179] (got {})",
+                self.fov_y_degrees
+            ));
+        }
+        Ok(())
+    }
+
     /// Orbits by the given angles (radians), clamping the pitch.
     pub fn orbit(&mut self, delta_yaw: f32, delta_pitch: f32) {
         self.yaw += delta_yaw;
@@ -70,7 +107,11 @@ impl OrbitCamera {
     /// Zooms by a factor (> 1 moves away), keeping the distance positive.
     pub fn zoom(&mut self, factor: f32) {
         if factor.is_finite() && factor > 0.0 {
-            self.distance = (self.distance * factor).clamp(self.near * 2.0, self.far * 0.5);
+            // max/min rather than clamp: a camera from a file may have
+            // near * 2 > far / 2, where clamp would panic.
+            self.distance = (self.distance * factor)
+                .min(self.far * 0.5)
+                .max(self.near * 2.0);
         }
     }
 

@@ -29,6 +29,10 @@ impl Default for Light {
     }
 }
 
+/// Most lights a scene may hold (explicit plus cloud): 64 Ki lights are 2 MiB
+/// of light buffer, far past what the naive loop can shade interactively.
+pub const MAX_LIGHTS: u32 = 65_536;
+
 /// Settings of a random light cloud (the `many-lights` scene).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default)]

@@ -8,7 +8,7 @@ mod mesh;
 mod view;
 
 pub use camera::OrbitCamera;
-pub use light::{Light, LightCloud};
+pub use light::{Light, LightCloud, MAX_LIGHTS};
 pub use material::{BACKGROUND_ID, Material, MaterialModel, ScalarSlot, TextureId, WardVariant};
 pub use mesh::MeshData;
 pub use view::{Culling, NormalEncoding, Precision, ViewMode, ViewSettings};
