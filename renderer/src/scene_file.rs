@@ -288,16 +288,14 @@ impl SceneFile {
         self.camera
             .validate()
             .map_err(|e| RendererError::load(origin, e))?;
-        if let Some(cloud) = &self.light_cloud {
-            if cloud.count > MAX_LIGHTS {
-                return Err(RendererError::load(
-                    origin,
-                    format!(
-                        "light_cloud.count {} exceeds the maximum of {MAX_LIGHTS}",
-                        cloud.count
-                    ),
-                ));
-            }
+        if let Some(cloud) = self.light_cloud.filter(|c| c.count > MAX_LIGHTS) {
+            return Err(RendererError::load(
+                origin,
+                format!(
+                    "light_cloud.count {} exceeds the maximum of {MAX_LIGHTS}",
+                    cloud.count
+                ),
+            ));
         }
         let mut meshes = Vec::with_capacity(self.meshes.len());
         let mut obj_cache: HashMap<PathBuf, Vec<MeshData>> = HashMap::new();

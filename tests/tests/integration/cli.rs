@@ -125,39 +125,48 @@ fn render_writes_every_view_of_every_scene() -> Result<()> {
 
 #[test]
 fn normals_view_at_the_centre_of_a_facing_sphere_is_plus_z() -> Result<()> {
-    let scene = temp_path("sphere.ron");
-    std::fs::write(
-        &scene,
-        r#"(
-            meshes: [Sphere(radius: 1.0, segments: 128, rings: 64)],
-            materials: [(name: "white", model: Lambertian)],
-            objects: [(name: "sphere", mesh: 0, material: 0)],
-            lights: [(position: (0.0, 0.0, 5.0))],
-            camera: (target: (0.0, 0.0, 0.0), distance: 4.0, yaw: 0.0, pitch: 0.0),
-        )"#,
-    )?;
-    let out = temp_path("sphere-normals.png");
-    let output = run(&[
-        "render",
-        "--scene",
-        scene.to_str().context("path")?,
-        "--view",
-        "normals",
-        "--size",
-        "101x101",
-        "--out",
-        out.to_str().context("path")?,
-    ])?;
-    ensure!(output.status.success(), "{}", stderr(&output));
-    let image = image::open(&out)?.to_rgba8();
-    let centre = image.get_pixel(50, 50).0;
-    // 0.5 + 0.5·(0, 0, 1) = (0.5, 0.5, 1.0), i.e. about (128, 128, 255) in 8 bits.
-    ensure!(
-        (i32::from(centre[0]) - 128).abs() <= 2
-            && (i32::from(centre[1]) - 128).abs() <= 2
-            && centre[2] >= 253,
-        "centre normal colour {centre:?}, expected ≈ (128, 128, 255)"
-    );
+    // The mirrored case (scale x = −1) turns outside faces clockwise; the
+    // two-sided flip must still give the outward normal.
+    for (name, scale) in [
+        ("plain", "(1.0, 1.0, 1.0)"),
+        ("mirrored", "(-1.0, 1.0, 1.0)"),
+    ] {
+        let scene = temp_path(&format!("sphere-{name}.ron"));
+        std::fs::write(
+            &scene,
+            format!(
+                r#"(
+                    meshes: [Sphere(radius: 1.0, segments: 128, rings: 64)],
+                    materials: [(name: "white", model: Lambertian)],
+                    objects: [(name: "sphere", mesh: 0, material: 0, scale: {scale})],
+                    lights: [(position: (0.0, 0.0, 5.0))],
+                    camera: (target: (0.0, 0.0, 0.0), distance: 4.0, yaw: 0.0, pitch: 0.0),
+                )"#
+            ),
+        )?;
+        let out = temp_path(&format!("sphere-{name}-normals.png"));
+        let output = run(&[
+            "render",
+            "--scene",
+            scene.to_str().context("path")?,
+            "--view",
+            "normals",
+            "--size",
+            "101x101",
+            "--out",
+            out.to_str().context("path")?,
+        ])?;
+        ensure!(output.status.success(), "{name}: {}", stderr(&output));
+        let image = image::open(&out)?.to_rgba8();
+        let centre = image.get_pixel(50, 50).0;
+        // 0.5 + 0.5·(0, 0, 1) = (0.5, 0.5, 1.0), i.e. about (128, 128, 255) in 8 bits.
+        ensure!(
+            (i32::from(centre[0]) - 128).abs() <= 2
+                && (i32::from(centre[1]) - 128).abs() <= 2
+                && centre[2] >= 253,
+            "{name}: centre normal colour {centre:?}, expected ≈ (128, 128, 255)"
+        );
+    }
     Ok(())
 }
 
