@@ -123,8 +123,10 @@ impl eframe::App for Viewer {
                 .as_ref()
                 .map(|r| r.layout().describe())
                 .unwrap_or_default();
+            let lights = self.scene.lights.len() + self.scene.light_cloud.map_or(0, |c| c.count as usize);
+            let flagged = self.scene.flagged_tangent_count();
             ui.label(format!(
-                "{} · view: {mode} · keys 0–9 views, w wireframe · {layout}",
+                "{} · view: {mode} · {lights} lights · {flagged} flagged tangents · keys 0–9 views, w wireframe · {layout}",
                 self.scene.name
             ));
         });

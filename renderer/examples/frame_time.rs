@@ -7,9 +7,9 @@
 
 use std::time::Instant;
 
+use ubershade_renderer::Renderer;
 use ubershade_renderer::builtin::builtin_scene;
 use ubershade_renderer::gpu::GpuContext;
-use ubershade_renderer::{Renderer, RendererConfig};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -24,22 +24,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
 
     let mut scene = builtin_scene(scene_name)?;
     if lights > 0 {
-        scene.lights.clear();
-        let mut cloud = scene.light_cloud.unwrap_or_default();
-        cloud.count = lights;
-        scene.light_cloud = Some(cloud);
+        scene.set_light_cloud_count(lights);
     }
     let gpu = GpuContext::headless_from_env()?;
-    let mut renderer = Renderer::new(
-        gpu.device.clone(),
-        gpu.queue.clone(),
-        RendererConfig {
-            width,
-            height,
-            view: scene.view,
-        },
-    )?;
-    renderer.upload(&scene)?;
+    let mut renderer = Renderer::for_scene(&gpu, &scene, scene.view, width, height)?;
     for _ in 0..3 {
         renderer.render(&scene.camera, &scene.view)?;
         renderer.wait_idle()?;

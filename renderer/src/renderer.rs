@@ -191,6 +191,25 @@ impl Renderer {
         })
     }
 
+    /// A `width × height` renderer for `view`, with `scene` uploaded: the
+    /// usual start of a headless render.
+    pub fn for_scene(
+        context: &crate::gpu::GpuContext,
+        scene: &Scene,
+        view: ViewSettings,
+        width: u32,
+        height: u32,
+    ) -> Result<Self> {
+        let config = RendererConfig {
+            width,
+            height,
+            view,
+        };
+        let mut renderer = Renderer::new(context.device.clone(), context.queue.clone(), config)?;
+        renderer.upload(scene)?;
+        Ok(renderer)
+    }
+
     pub fn device(&self) -> &wgpu::Device {
         &self.device
     }

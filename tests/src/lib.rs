@@ -10,10 +10,10 @@ use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 
 use anyhow::{Context, Result, bail};
+use ubershade_renderer::Renderer;
 use ubershade_renderer::gpu::GpuContext;
 use ubershade_renderer::readback::ReadbackImage;
 use ubershade_renderer::scene::{Scene, ViewSettings};
-use ubershade_renderer::{Renderer, RendererConfig};
 
 /// One GPU test at a time: software rasterizers already use every core,
 /// and GL contexts are happier not created concurrently.
@@ -68,16 +68,7 @@ pub fn render(
     width: u32,
     height: u32,
 ) -> Result<Renderer> {
-    let mut renderer = Renderer::new(
-        context.device.clone(),
-        context.queue.clone(),
-        RendererConfig {
-            width,
-            height,
-            view,
-        },
-    )?;
-    renderer.upload(scene)?;
+    let mut renderer = Renderer::for_scene(context, scene, view, width, height)?;
     renderer.render(&scene.camera, &view)?;
     Ok(renderer)
 }

@@ -4,7 +4,7 @@ use anyhow::{Context, Result, bail};
 use ubershade_renderer::builtin::place_obj;
 use ubershade_renderer::gpu::GpuContext;
 use ubershade_renderer::scene::{Culling, NormalEncoding, Precision, ViewMode};
-use ubershade_renderer::{Renderer, RendererConfig, RendererError};
+use ubershade_renderer::{Renderer, RendererError};
 
 use super::{parse_size, resolve_scene};
 use crate::cli::RenderArgs;
@@ -50,10 +50,7 @@ pub fn run(args: &RenderArgs) -> Result<()> {
                 ubershade_renderer::scene::MAX_LIGHTS
             );
         }
-        scene.lights.clear();
-        let mut cloud = scene.light_cloud.unwrap_or_default();
-        cloud.count = count;
-        scene.light_cloud = Some(cloud);
+        scene.set_light_cloud_count(count);
     }
     let mut view = scene.view;
     view.mode = parse_choice("--view", &args.view, &ViewMode::ALL, ViewMode::cli_name)?;
@@ -75,16 +72,7 @@ pub fn run(args: &RenderArgs) -> Result<()> {
     ubershade_renderer::renderer::check_supported(&view)?;
 
     let gpu = GpuContext::headless_from_env()?;
-    let mut renderer = Renderer::new(
-        gpu.device.clone(),
-        gpu.queue.clone(),
-        RendererConfig {
-            width,
-            height,
-            view,
-        },
-    )?;
-    renderer.upload(&scene)?;
+    let mut renderer = Renderer::for_scene(&gpu, &scene, view, width, height)?;
     renderer.render(&scene.camera, &view)?;
     let image = renderer.read_output()?;
     let rgba = image::RgbaImage::from_raw(image.width, image.height, image.bytes)

@@ -85,6 +85,15 @@ impl Scene {
         lights
     }
 
+    /// Replaces every light with a seeded random cloud of `count` lights (the
+    /// scene's cloud settings, or the defaults, with the new count).
+    pub fn set_light_cloud_count(&mut self, count: u32) {
+        self.lights.clear();
+        let mut cloud = self.light_cloud.unwrap_or_default();
+        cloud.count = count;
+        self.light_cloud = Some(cloud);
+    }
+
     /// World-space bounds of all objects.
     pub fn bounds(&self) -> Option<(Vec3, Vec3)> {
         self.objects
