@@ -6,5 +6,6 @@
 // IEC 61966-2-1 encode of a linear value, clamped to [0, 1].
 fn linear_to_srgb(linear: vec3<f32>) -> vec3<f32> {
     let x = clamp(linear, vec3<f32>(0.0), vec3<f32>(1.0));
-    return select(1.055 * pow(x, vec3<f32>(1.0 / 2.4)) - 0.055, x * 12.92, x <= vec3<f32>(0.0031308));
+    let power = (1.0 + SRGB_OFFSET) * pow(x, vec3<f32>(1.0 / SRGB_GAMMA)) - SRGB_OFFSET;
+    return select(power, x * SRGB_LINEAR_SLOPE, x <= vec3<f32>(SRGB_ENCODE_THRESHOLD));
 }

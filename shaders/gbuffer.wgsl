@@ -141,6 +141,30 @@ fn material2_pack(model: i32, scalar0: f32, scalar1: f32, tangent: vec3<f32>, bo
     }
 }
 
+// Material 2, unpacked: the inverse of material2_pack. Scalars a model does
+// not store are 0 (brdf_eval clamps whatever it reads).
+struct Material2 {
+    exponent: f32,
+    m: f32,
+    n: f32,
+    alpha: f32,
+    alpha_x: f32,
+    alpha_y: f32,
+    bounded: bool,
+}
+
+fn material2_unpack(model: i32, data: vec4<f32>) -> Material2 {
+    var out = Material2(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, false);
+    switch model {
+        case MATERIAL_BLINN_PHONG: { out.exponent = data.x; }
+        case MATERIAL_COOK_TORRANCE: { out.m = data.x; out.n = data.y; }
+        case MATERIAL_WARD: { out.alpha = abs(data.x); out.bounded = data.x < 0.0; }
+        case MATERIAL_WARD_ANISO: { out.alpha_x = data.z; out.alpha_y = abs(data.w); out.bounded = data.w < 0.0; }
+        default: {}
+    }
+    return out;
+}
+
 // Whether the pixel stores a tangent (only anisotropic Ward has room for one).
 fn surface_has_tangent(s: GbufferSurface) -> bool {
     return abs(s.material_id) == MATERIAL_WARD_ANISO;

@@ -20,30 +20,22 @@ struct ShadingUniform {
 @group(FULLSCREEN_GROUP) @binding(SHADING_BINDING_LIGHTS) var<storage, read> lights: array<PointLight>;
 @group(FULLSCREEN_GROUP) @binding(SHADING_BINDING_UNIFORM) var<uniform> shading: ShadingUniform;
 
-// The BRDF parameters stored at a pixel. Scalars a model does not use stay 0;
-// brdf_eval clamps whatever it reads into range.
+// The BRDF parameters stored at a pixel.
 fn surface_brdf_params(s: GbufferSurface) -> BrdfParams {
     let model = abs(s.material_id);
+    let scalars = material2_unpack(model, s.data);
     var p: BrdfParams;
     p.model = model;
     p.diffuse = s.diffuse;
     p.specular = s.specular;
     p.color = s.diffuse;
-    p.variant = WARD_VARIANT_1992;
-    switch model {
-        case MATERIAL_BLINN_PHONG: { p.exponent = s.data.x; }
-        case MATERIAL_COOK_TORRANCE: { p.m = s.data.x; p.n = s.data.y; }
-        case MATERIAL_WARD: {
-            p.alpha = abs(s.data.x);
-            p.variant = select(WARD_VARIANT_1992, WARD_VARIANT_BOUNDED, s.data.x < 0.0);
-        }
-        case MATERIAL_WARD_ANISO: {
-            p.alpha_x = s.data.z;
-            p.alpha_y = abs(s.data.w);
-            p.variant = select(WARD_VARIANT_1992, WARD_VARIANT_BOUNDED, s.data.w < 0.0);
-        }
-        default: {}
-    }
+    p.exponent = scalars.exponent;
+    p.m = scalars.m;
+    p.n = scalars.n;
+    p.alpha = scalars.alpha;
+    p.alpha_x = scalars.alpha_x;
+    p.alpha_y = scalars.alpha_y;
+    p.variant = select(WARD_VARIANT_1992, WARD_VARIANT_BOUNDED, scalars.bounded);
     return p;
 }
 

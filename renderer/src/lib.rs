@@ -6,6 +6,7 @@ pub mod brdf_gpu;
 pub mod brdf_guards;
 pub mod brdf_params;
 pub mod builtin;
+pub mod color;
 pub mod error;
 pub mod loading;
 pub mod primitives;

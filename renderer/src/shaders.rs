@@ -132,6 +132,9 @@ pub fn prelude() -> String {
         let name = mode.cli_name().to_uppercase().replace('-', "_");
         out += &format!("const VIEW_{name}: u32 = {}u;\n", view_mode_number(mode));
     }
+    for (name, value) in crate::color::wgsl_constants() {
+        out += &format!("const {name}: f32 = {};\n", wgsl_float(f64::from(value)));
+    }
     for (name, value) in slots::ALL {
         out += &format!("const {name}: u32 = {value}u;\n");
     }

@@ -130,23 +130,7 @@ fn decode_limited<R: BufRead + Seek>(mut reader: ImageReader<R>) -> Result<Dynam
     DynamicImage::from_decoder(decoder).map_err(|e| e.to_string())
 }
 
-/// sRGB transfer function, decode: encoded [0, 1] → linear [0, 1].
-fn srgb_to_linear(c: f32) -> f32 {
-    if c <= 0.04045 {
-        c / 12.92
-    } else {
-        ((c + 0.055) / 1.055).powf(2.4)
-    }
-}
-
-/// sRGB transfer function, encode: linear [0, 1] → encoded [0, 1].
-fn linear_to_srgb(c: f32) -> f32 {
-    if c <= 0.003_130_8 {
-        c * 12.92
-    } else {
-        1.055 * c.powf(1.0 / 2.4) - 0.055
-    }
-}
+use crate::color::{linear_to_srgb, srgb_to_linear};
 
 fn quantize(c: f32) -> u8 {
     // Clamped to [0, 255] first, so the cast never saturates unexpectedly.

@@ -68,7 +68,7 @@ pub fn unpack(
     }
 }
 
-/// Mirror of `surface_brdf_params`.
+/// Mirror of `material2_unpack` and `surface_brdf_params`.
 pub fn surface_brdf_params(s: &Surface) -> BrdfParams {
     let model = MaterialModel::from_id(s.material_id).unwrap_or(MaterialModel::Lambertian);
     let mut p = BrdfParams {
