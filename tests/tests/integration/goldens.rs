@@ -26,14 +26,15 @@ use ubershade_tests::{flip, for_each_backend, output_image, project_root, render
 const WIDTH: u32 = 400;
 const HEIGHT: u32 = 225;
 
-/// The views with goldens: every view the CLI offers except stability (not yet).
-const VIEWS: [ViewMode; 9] = [
+/// The views with goldens: every view except stability (a later issue).
+const VIEWS: [ViewMode; 10] = [
     ViewMode::Final,
     ViewMode::Diffuse,
     ViewMode::Position,
     ViewMode::Material1,
     ViewMode::Material2,
     ViewMode::Silhouette,
+    ViewMode::FinalBuffer,
     ViewMode::Normals,
     ViewMode::Tangents,
     ViewMode::Bitangents,
