@@ -2,13 +2,10 @@
 //! Every failure ends as one line naming the file and the cause, and a
 //! non-zero exit code.
 
-mod cli;
-mod commands;
-mod viewer;
-
 use std::process::ExitCode;
 
 use clap::Parser;
+use ubershade::{cli, commands};
 
 fn main() -> ExitCode {
     env_logger::Builder::from_env(

@@ -8,7 +8,7 @@ use glam::Mat4;
 
 use crate::error::{RendererError, Result};
 use crate::loading;
-use crate::scene::{Light, Scene, SceneObject};
+use crate::scene::{Light, MeshSource, Scene, SceneObject};
 use crate::scene_file::SceneFile;
 use crate::tangents;
 
@@ -94,6 +94,12 @@ pub fn place_obj(scene: &mut Scene, path: &Path) -> Result<Vec<String>> {
             mesh: i,
             material: model.mesh_materials.get(i).copied().unwrap_or(0),
             transform: fit,
+        })
+        .collect();
+    scene.mesh_sources = (0..meshes.len())
+        .map(|index| MeshSource::Obj {
+            path: path.to_string_lossy().into_owned(),
+            index,
         })
         .collect();
     scene.meshes = meshes;

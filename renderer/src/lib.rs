@@ -10,6 +10,7 @@ pub mod color;
 pub mod error;
 pub mod loading;
 pub mod primitives;
+pub mod probe;
 pub mod procedural;
 pub mod reference;
 pub mod scene;

@@ -4,6 +4,9 @@
 //!
 //! Texture references are `"builtin:NAME"` (see [`crate::procedural`]) or a
 //! path relative to the scene file's folder.
+//!
+//! Loading is here; saving ([`SceneFile::from_scene`], [`save_scene`]) is in
+//! `scene_file/save.rs`.
 
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
@@ -22,48 +25,10 @@ use crate::scene::{
 };
 use crate::tangents;
 
-/// Where a mesh comes from.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub enum MeshSource {
-    Sphere {
-        radius: f32,
-        segments: u32,
-        rings: u32,
-    },
-    Torus {
-        major: f32,
-        minor: f32,
-        segments: u32,
-        sides: u32,
-    },
-    Plane {
-        size_x: f32,
-        size_z: f32,
-        subdivisions: u32,
-    },
-    Cylinder {
-        radius: f32,
-        height: f32,
-        segments: u32,
-    },
-    Disc {
-        radius: f32,
-        segments: u32,
-        rings: u32,
-    },
-    Cube {
-        size: f32,
-    },
-    /// A plane whose right half has mirrored u, so the bitangent sign flips.
-    MirroredUvPlane {
-        size: f32,
-    },
-    /// Mesh `index` of an OBJ file (path relative to the scene file).
-    Obj {
-        path: String,
-        index: usize,
-    },
-}
+pub use crate::scene::MeshSource;
+
+mod save;
+pub use save::{relative_path, save_scene, write_atomic};
 
 /// Texture paths of a material's slots (`None` = no texture).
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -376,6 +341,7 @@ impl SceneFile {
         Ok(Scene {
             name: self.name.clone(),
             meshes,
+            mesh_sources: self.meshes.clone(),
             materials,
             textures: textures.images,
             objects,

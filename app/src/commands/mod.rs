@@ -26,7 +26,7 @@ pub fn run(cli: Cli) -> Result<()> {
                 (Some(file), _) => open_file(file)?,
                 (None, scene) => builtin::builtin_scene(scene.as_deref().unwrap_or("default"))?,
             };
-            crate::viewer::run(scene)
+            crate::editor::run(scene)
         }
     }
 }

@@ -104,6 +104,18 @@ impl OrbitCamera {
         self.pitch = (self.pitch + delta_pitch).clamp(-MAX_PITCH, MAX_PITCH);
     }
 
+    /// Pans the target in the view plane by a fraction of the distance
+    /// (`dx` right, `dy` up, in units of the distance).
+    pub fn pan(&mut self, dx: f32, dy: f32) {
+        let view = self.view_matrix();
+        let right = Vec3::new(view.x_axis.x, view.y_axis.x, view.z_axis.x);
+        let up = Vec3::new(view.x_axis.y, view.y_axis.y, view.z_axis.y);
+        let offset = (right * dx + up * dy) * self.distance;
+        if offset.is_finite() {
+            self.target += offset;
+        }
+    }
+
     /// Zooms by a factor (> 1 moves away), keeping the distance positive.
     pub fn zoom(&mut self, factor: f32) {
         if factor.is_finite() && factor > 0.0 {

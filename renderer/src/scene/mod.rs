@@ -14,6 +14,50 @@ pub use mesh::MeshData;
 pub use view::{Culling, NormalEncoding, Precision, ViewMode, ViewSettings};
 
 use glam::{Mat4, Vec3};
+use serde::{Deserialize, Serialize};
+
+/// Where a mesh comes from.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub enum MeshSource {
+    Sphere {
+        radius: f32,
+        segments: u32,
+        rings: u32,
+    },
+    Torus {
+        major: f32,
+        minor: f32,
+        segments: u32,
+        sides: u32,
+    },
+    Plane {
+        size_x: f32,
+        size_z: f32,
+        subdivisions: u32,
+    },
+    Cylinder {
+        radius: f32,
+        height: f32,
+        segments: u32,
+    },
+    Disc {
+        radius: f32,
+        segments: u32,
+        rings: u32,
+    },
+    Cube {
+        size: f32,
+    },
+    /// A plane whose right half has mirrored u, so the bitangent sign flips.
+    MirroredUvPlane {
+        size: f32,
+    },
+    /// Mesh `index` of an OBJ file (path relative to the scene file).
+    Obj {
+        path: String,
+        index: usize,
+    },
+}
 
 /// Where a texture came from; kept so a scene can be saved again.
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
@@ -60,6 +104,8 @@ pub struct SceneObject {
 pub struct Scene {
     pub name: String,
     pub meshes: Vec<MeshData>,
+    /// Where each mesh came from (same length as `meshes`), so the scene can be saved.
+    pub mesh_sources: Vec<MeshSource>,
     pub materials: Vec<Material>,
     pub textures: Vec<TextureImage>,
     pub objects: Vec<SceneObject>,

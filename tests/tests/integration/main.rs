@@ -4,3 +4,4 @@ mod cli;
 mod goldens;
 mod gpu_vs_cpu;
 mod texture_semantics;
+mod window;

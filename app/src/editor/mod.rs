@@ -1,0 +1,410 @@
+//! The editor: an eframe shell around the deferred viewport. Menu bar on
+//! top, the scene outline on the left, the inspector on the right, a status
+//! bar at the bottom, and the viewport in the middle.
+
+pub mod actions;
+pub mod inspector;
+pub mod loading;
+pub mod lobe_plot;
+pub mod outline;
+pub mod probe;
+pub mod screenshot;
+pub mod state;
+pub mod viewport;
+
+use std::sync::Arc;
+
+use anyhow::{Result, anyhow};
+use eframe::egui;
+use eframe::egui_wgpu::{self, wgpu};
+use ubershade_renderer::gpu::{instance_flags, required_limits};
+use ubershade_renderer::scene::{Scene, ViewMode};
+
+use state::{EditorState, Selection};
+use viewport::Viewport;
+
+/// eframe storage key of the recent-files list.
+const RECENT_KEY: &str = "ubershade.recent";
+
+/// How long a toast stays, seconds.
+const TOAST_SECONDS: f64 = 4.0;
+
+/// Opens the editor window on `scene`.
+pub fn run(scene: Scene) -> Result<()> {
+    let mut wgpu_options = egui_wgpu::WgpuConfiguration::default();
+    if let egui_wgpu::WgpuSetup::CreateNew(create) = &mut wgpu_options.wgpu_setup {
+        create.instance_descriptor.flags = instance_flags(create.instance_descriptor.flags);
+        create.device_descriptor = Arc::new(|adapter: &wgpu::Adapter| wgpu::DeviceDescriptor {
+            label: Some("ubershade editor"),
+            required_features: wgpu::Features::empty(),
+            // If the adapter misses something, ask for what it has; the
+            // viewport then shows which capability is missing.
+            required_limits: required_limits(adapter).unwrap_or_else(|_| adapter.limits()),
+            ..Default::default()
+        });
+    }
+    let options = eframe::NativeOptions {
+        viewport: egui::ViewportBuilder::default()
+            .with_title("ubershade")
+            .with_inner_size([1400.0, 860.0])
+            .with_drag_and_drop(true),
+        renderer: eframe::Renderer::Wgpu,
+        wgpu_options,
+        ..Default::default()
+    };
+    eframe::run_native(
+        "ubershade",
+        options,
+        Box::new(move |cc| Ok(Box::new(EditorApp::new(cc, scene)))),
+    )
+    .map_err(|e| anyhow!("cannot open the window: {e}"))
+}
+
+/// The editor application.
+pub struct EditorApp {
+    pub state: EditorState,
+    pub viewport: Viewport,
+    thumbnails: inspector::Thumbnails,
+    files: actions::Files,
+    lobe: lobe_plot::LobePlotState,
+    probe: Option<ubershade_renderer::probe::PixelProbe>,
+    show_help: bool,
+    show_about: bool,
+}
+
+impl EditorApp {
+    fn new(cc: &eframe::CreationContext<'_>, scene: Scene) -> Self {
+        let mut state = EditorState::new(scene);
+        if let Some(recent) = cc
+            .storage
+            .and_then(|s| eframe::get_value::<Vec<std::path::PathBuf>>(s, RECENT_KEY))
+        {
+            state.recent = recent;
+        }
+        let viewport = Viewport::new(cc.wgpu_render_state.as_ref(), &state);
+        EditorApp::with_viewport(state, viewport)
+    }
+
+    /// An editor around a given viewport (tests build one headless).
+    pub fn with_viewport(state: EditorState, viewport: Viewport) -> Self {
+        EditorApp {
+            state,
+            viewport,
+            thumbnails: inspector::Thumbnails::new(),
+            files: actions::Files::default(),
+            lobe: lobe_plot::LobePlotState::default(),
+            probe: None,
+            show_help: false,
+            show_about: false,
+        }
+    }
+
+    fn menu_bar(&mut self, ui: &mut egui::Ui) {
+        let now = ui.input(|i| i.time);
+        egui::MenuBar::new().ui(ui, |ui| {
+            ui.menu_button("File", |ui| self.file_menu(ui, now));
+            ui.menu_button("View", |ui| {
+                for mode in ViewMode::ALL
+                    .into_iter()
+                    .filter(|m| *m != ViewMode::Stability)
+                {
+                    ui.radio_value(&mut self.state.scene.view.mode, mode, mode.display_name());
+                }
+                ui.separator();
+                ui.checkbox(&mut self.state.scene.view.wireframe, "Wireframe (w)");
+                ui.add(
+                    egui::Slider::new(&mut self.state.scene.view.exposure, 0.05..=20.0)
+                        .logarithmic(true)
+                        .text("Exposure"),
+                );
+            });
+            ui.menu_button("Scene", |ui| {
+                for name in ubershade_renderer::builtin::builtin_names() {
+                    if ui.button(name).clicked() {
+                        self.files.open_builtin(name, &mut self.state);
+                    }
+                }
+            });
+            ui.menu_button("Help", |ui| {
+                if ui.button("Keys").clicked() {
+                    self.show_help = true;
+                }
+                if ui.button("About").clicked() {
+                    self.show_about = true;
+                }
+            });
+        });
+    }
+
+    fn file_menu(&mut self, ui: &mut egui::Ui, now: f64) {
+        use actions::PathPurpose;
+        let (state, viewport) = (&mut self.state, &mut self.viewport);
+        if ui.button("Open model…").clicked() {
+            self.files.ask(PathPurpose::OpenModel, state, viewport, now);
+        }
+        if ui.button("Open scene…").clicked() {
+            self.files.ask(PathPurpose::OpenScene, state, viewport, now);
+        }
+        if ui.button("Save scene").clicked() {
+            self.files.save_or_ask(state, viewport, now);
+        }
+        if ui.button("Save scene as…").clicked() {
+            self.files.ask(PathPurpose::SaveScene, state, viewport, now);
+        }
+        ui.separator();
+        if ui.button("Export screenshot… (F12)").clicked() {
+            self.files
+                .ask(PathPurpose::Screenshot, state, viewport, now);
+        }
+        ui.horizontal(|ui| {
+            let mut custom = self.files.screenshot_size.is_some();
+            ui.checkbox(&mut custom, "at");
+            let (mut w, mut h) = self
+                .files
+                .screenshot_size
+                .unwrap_or_else(|| viewport.renderer().map_or((1920, 1080), |r| r.size()));
+            ui.add_enabled(
+                custom,
+                egui::DragValue::new(&mut w).range(1..=16384).suffix(" px"),
+            );
+            ui.label("×");
+            ui.add_enabled(
+                custom,
+                egui::DragValue::new(&mut h).range(1..=16384).suffix(" px"),
+            );
+            self.files.screenshot_size = custom.then_some((w, h));
+        });
+        ui.separator();
+        ui.menu_button("Recent", |ui| {
+            if state.recent.is_empty() {
+                ui.label("(none)");
+            }
+            for path in state.recent.clone() {
+                if ui.button(path.display().to_string()).clicked() {
+                    self.files.open_path(path, state, now);
+                }
+            }
+        });
+        ui.separator();
+        if ui.button("Quit").clicked() {
+            ui.ctx().send_viewport_cmd(egui::ViewportCommand::Close);
+        }
+    }
+
+    /// Answers a Ctrl+click with the decoded g-buffer at that pixel.
+    fn probe_pixel(&mut self, now: f64) {
+        let Some((x, y)) = self.viewport.probe_request.take() else {
+            return;
+        };
+        let Some(renderer) = self.viewport.renderer() else {
+            return;
+        };
+        let (width, height) = renderer.size();
+        match ubershade_renderer::probe::probe_pixel(renderer, x.min(width - 1), y.min(height - 1))
+        {
+            Ok(probe) => self.probe = Some(probe),
+            Err(e) => self.state.toast(now, e.to_string(), true),
+        }
+    }
+
+    /// Keyboard shortcuts, dropped files and the close request.
+    fn global_input(&mut self, ctx: &egui::Context) {
+        let now = ctx.input(|i| i.time);
+        if ctx.input(|i| i.key_pressed(egui::Key::F12)) {
+            self.files.ask(
+                actions::PathPurpose::Screenshot,
+                &mut self.state,
+                &mut self.viewport,
+                now,
+            );
+        }
+        let dropped: Vec<std::path::PathBuf> = ctx.input(|i| {
+            i.raw
+                .dropped_files
+                .iter()
+                .map(|f| f.path().to_path_buf())
+                .filter(|p| !p.as_os_str().is_empty())
+                .collect()
+        });
+        for path in dropped {
+            self.files.open_path(path, &mut self.state, now);
+        }
+        if ctx.input(|i| i.viewport().close_requested()) && !self.files.may_close(&mut self.state) {
+            ctx.send_viewport_cmd(egui::ViewportCommand::CancelClose);
+        }
+    }
+
+    /// The right panel: the inspector of the selection.
+    fn inspector(&mut self, ui: &mut egui::Ui) {
+        ui.heading("Inspector");
+        let state = &mut self.state;
+        match state.selection {
+            Selection::None => {
+                ui.label("Select an object, material, light or the camera in the outline.");
+            }
+            Selection::Object(_) | Selection::Material(_) => {
+                let Some(index) = state.selected_material() else {
+                    return;
+                };
+                if let Selection::Object(object) = state.selection
+                    && let Some(object) = state.scene.objects.get(object)
+                {
+                    ui.label(format!("Object: {}", object.name));
+                }
+                let mut material = state.scene.materials[index].clone();
+                let response = ui
+                    .push_id(("material", index), |ui| {
+                        inspector::material_inspector(
+                            ui,
+                            &mut material,
+                            &state.scene.textures,
+                            &mut self.thumbnails,
+                        )
+                    })
+                    .inner;
+                egui::CollapsingHeader::new("BRDF lobe")
+                    .default_open(true)
+                    .show(ui, |ui| {
+                        lobe_plot::lobe_plot(ui, &material, &mut self.lobe);
+                    });
+                if response.changed {
+                    state.set_material(index, material);
+                }
+                if let Some(slot) = response.load_texture {
+                    let now = ui.input(|i| i.time);
+                    let purpose = actions::PathPurpose::Texture {
+                        material: index,
+                        slot,
+                    };
+                    self.files
+                        .ask(purpose, &mut self.state, &mut self.viewport, now);
+                }
+            }
+            Selection::Light(index) => {
+                if let Some(light) = state.scene.lights.get_mut(index)
+                    && inspector::light_inspector(ui, light)
+                {
+                    state.lights_changed();
+                }
+            }
+            Selection::LightCloud => {
+                if let Some(cloud) = state.scene.light_cloud.as_mut()
+                    && inspector::light_cloud_inspector(ui, cloud)
+                {
+                    state.lights_changed();
+                }
+            }
+            Selection::Camera => {
+                if inspector::camera_inspector(ui, &mut state.scene.camera) {
+                    state.dirty = true;
+                }
+                if ui.button("Reset camera").clicked() {
+                    state.scene.camera = state.home_camera;
+                }
+                if ui.button("Frame selection").clicked() {
+                    viewport::frame_selection(state);
+                }
+            }
+        }
+    }
+
+    fn status_bar(&mut self, ui: &mut egui::Ui) {
+        let scene = &self.state.scene;
+        let lights = scene.lights.len() + scene.light_cloud.map_or(0, |c| c.count as usize);
+        let (size, layout) = self
+            .viewport
+            .renderer()
+            .map(|r| (r.size(), r.layout()))
+            .map_or(((0, 0), String::new()), |(s, l)| {
+                (s, format!("{} B/px", l.bytes_per_pixel()))
+            });
+        ui.horizontal(|ui| {
+            ui.label(format!("{:.1} ms (CPU)", self.viewport.frame_ms));
+            ui.separator();
+            ui.label(format!("{}×{}", size.0, size.1));
+            ui.separator();
+            ui.label(&self.viewport.adapter);
+            ui.separator();
+            ui.label(format!("{lights} lights"));
+            ui.separator();
+            ui.label(format!("g-buffer {layout}"));
+            ui.separator();
+            ui.label(format!(
+                "{} flagged tangents",
+                scene.flagged_tangent_count()
+            ));
+            ui.separator();
+            ui.label(scene.view.mode.display_name());
+            if self.state.dirty {
+                ui.separator();
+                ui.label("unsaved changes");
+            }
+            ui.separator();
+            self.files.busy_indicator(ui);
+        });
+    }
+
+    fn windows(&mut self, ctx: &egui::Context) {
+        egui::Window::new("Keys").open(&mut self.show_help).show(ctx, |ui| {
+            ui.label("1–6  g-buffer textures 1–6\n7 8 9  normals, tangents, bitangents\n0  final image\nw  wireframe\nleft drag  orbit · middle drag  pan · wheel  zoom\nright drag  spin the light cloud · double click  frame selection\nCtrl+click  pixel probe · F12  export screenshot");
+        });
+        egui::Window::new("About ubershade").open(&mut self.show_about).show(ctx, |ui| {
+            ui.label("A material editor on a deferred renderer, after Cornell CS5625's Shading Models.");
+        });
+        let now = ctx.input(|i| i.time);
+        self.state
+            .toasts
+            .retain(|t| now - t.shown_at < TOAST_SECONDS);
+        if !self.state.toasts.is_empty() {
+            egui::Area::new(egui::Id::unique("toasts"))
+                .anchor(egui::Align2::RIGHT_BOTTOM, egui::vec2(-12.0, -36.0))
+                .show(ctx, |ui| {
+                    for toast in &self.state.toasts {
+                        let colour = if toast.is_error {
+                            egui::Color32::LIGHT_RED
+                        } else {
+                            egui::Color32::LIGHT_GREEN
+                        };
+                        egui::Frame::popup(ui.style()).show(ui, |ui| {
+                            ui.colored_label(colour, &toast.text);
+                        });
+                    }
+                });
+        }
+    }
+}
+
+impl eframe::App for EditorApp {
+    fn save(&mut self, storage: &mut dyn eframe::Storage) {
+        eframe::set_value(storage, RECENT_KEY, &self.state.recent);
+    }
+
+    fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
+        let ctx = ui.ctx().clone();
+        let now = ctx.input(|i| i.time);
+        self.files.poll(&mut self.state, now);
+        self.global_input(&ctx);
+        Viewport::handle_keys(&ctx, &mut self.state);
+        egui::Panel::top("menu").show(ui, |ui| self.menu_bar(ui));
+        egui::Panel::bottom("status").show(ui, |ui| self.status_bar(ui));
+        egui::Panel::left("outline")
+            .default_size(220.0)
+            .show(ui, |ui| outline::outline(ui, &mut self.state));
+        egui::Panel::right("inspector")
+            .default_size(330.0)
+            .show(ui, |ui| {
+                egui::ScrollArea::vertical().show(ui, |ui| self.inspector(ui));
+            });
+        egui::CentralPanel::default()
+            .frame(egui::Frame::NONE)
+            .show(ui, |ui| {
+                self.viewport
+                    .ui(ui, &mut self.state, frame.wgpu_render_state());
+            });
+        self.windows(&ctx);
+        self.files
+            .windows(&ctx, &mut self.state, &mut self.viewport);
+        self.probe_pixel(now);
+        probe::probe_window(&ctx, &mut self.probe);
+    }
+}

@@ -1,0 +1,127 @@
+//! The editor's document state: the scene being edited, where it lives on
+//! disk, what is selected, and the queue of renderer edits the panels
+//! produce. Panels mutate the scene through [`EditorState`] so the
+//! renderer sees exactly one [`Edit`] per change.
+
+use std::path::PathBuf;
+
+use ubershade_renderer::Edit;
+use ubershade_renderer::scene::{Material, OrbitCamera, Scene};
+
+/// What the inspector shows.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Selection {
+    #[default]
+    None,
+    /// An object (index into `scene.objects`); the inspector shows its material.
+    Object(usize),
+    /// A material (index into `scene.materials`).
+    Material(usize),
+    /// An explicit light (index into `scene.lights`).
+    Light(usize),
+    /// The light cloud settings.
+    LightCloud,
+    Camera,
+}
+
+/// A short message shown at the bottom right for a few seconds.
+#[derive(Clone, Debug)]
+pub struct Toast {
+    pub text: String,
+    pub is_error: bool,
+    pub shown_at: f64,
+}
+
+/// The editor's document.
+pub struct EditorState {
+    pub scene: Scene,
+    /// The `.ron` file the scene was loaded from or saved to.
+    pub scene_path: Option<PathBuf>,
+    /// Unsaved changes since the last load or save.
+    pub dirty: bool,
+    pub selection: Selection,
+    /// The camera as loaded (Reset camera returns to it).
+    pub home_camera: OrbitCamera,
+    /// Renderer edits not yet applied.
+    pub pending_edits: Vec<Edit>,
+    /// The whole scene must be re-uploaded (after a load).
+    pub needs_upload: bool,
+    pub toasts: Vec<Toast>,
+    /// Recently opened files, newest first.
+    pub recent: Vec<PathBuf>,
+}
+
+/// How many recent files are kept.
+pub const RECENT_LIMIT: usize = 8;
+
+impl EditorState {
+    pub fn new(scene: Scene) -> Self {
+        EditorState {
+            home_camera: scene.camera,
+            scene,
+            scene_path: None,
+            dirty: false,
+            selection: Selection::None,
+            pending_edits: Vec::new(),
+            needs_upload: true,
+            toasts: Vec::new(),
+            recent: Vec::new(),
+        }
+    }
+
+    /// Replaces the document (after a successful load).
+    pub fn replace_scene(&mut self, scene: Scene, path: Option<PathBuf>) {
+        self.home_camera = scene.camera;
+        self.scene = scene;
+        self.scene_path = path;
+        self.dirty = false;
+        self.selection = Selection::None;
+        self.pending_edits.clear();
+        self.needs_upload = true;
+    }
+
+    /// Writes material `index` and queues its renderer edit.
+    pub fn set_material(&mut self, index: usize, material: Material) {
+        if let Some(slot) = self.scene.materials.get_mut(index)
+            && *slot != material
+        {
+            *slot = material.clone();
+            self.pending_edits.push(Edit::Material { index, material });
+            self.dirty = true;
+        }
+    }
+
+    /// Queues the lights (explicit and cloud) after a change.
+    pub fn lights_changed(&mut self) {
+        self.pending_edits
+            .push(Edit::Lights(self.scene.lights.clone()));
+        self.pending_edits
+            .push(Edit::LightCloud(self.scene.light_cloud));
+        self.dirty = true;
+    }
+
+    /// The material the selection refers to, if any.
+    pub fn selected_material(&self) -> Option<usize> {
+        match self.selection {
+            Selection::Object(o) => self.scene.objects.get(o).map(|o| o.material),
+            Selection::Material(m) if m < self.scene.materials.len() => Some(m),
+            _ => None,
+        }
+    }
+
+    /// Remembers a file in the recent list.
+    pub fn remember(&mut self, path: PathBuf) {
+        self.recent.retain(|p| *p != path);
+        self.recent.insert(0, path);
+        self.recent.truncate(RECENT_LIMIT);
+    }
+
+    /// Shows a toast.
+    pub fn toast(&mut self, now: f64, text: impl Into<String>, is_error: bool) {
+        self.toasts.push(Toast {
+            text: text.into(),
+            is_error,
+            shown_at: now,
+        });
+    }
+}

@@ -1,0 +1,307 @@
+//! The pixel probe: reads the g-buffer back at one pixel and decodes it the
+//! way the ubershader reads it (`shaders/gbuffer.wgsl`, mirrored by
+//! [`crate::reference::deferred`]): material id and model, diffuse colour,
+//! eye-space position, normal, tangent and bitangent sign, the BRDF
+//! parameters the ubershader shades with, and the final linear radiance.
+//!
+//! The editor shows a [`PixelProbe`] on Ctrl+click. Each probe reads the
+//! whole of five g-buffer textures back (one click, not a frame loop), so it
+//! also sees exactly the bytes a read-back test sees.
+
+use glam::{DVec2, DVec3};
+
+use crate::brdf_params::BrdfParams;
+use crate::error::{RendererError, Result};
+use crate::gbuffer::{GbufferLayout, GbufferSlot, decode_texel, texel_bytes};
+use crate::readback::ReadbackImage;
+use crate::reference::deferred::{Surface, octahedral_decode, surface_brdf_params, unpack};
+use crate::renderer::Renderer;
+use crate::scene::{BACKGROUND_ID, MaterialModel};
+
+/// One decoded g-buffer pixel and its final radiance.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PixelProbe {
+    /// Pixel column, 0 at the left.
+    pub x: u32,
+    /// Pixel row, 0 at the top.
+    pub y: u32,
+    /// The signed material id of material 1 (0: background; ±6: anisotropic
+    /// Ward with its bitangent sign).
+    pub material_id: i32,
+    /// The model of `|material_id|`; `None` for the background.
+    pub model: Option<MaterialModel>,
+    /// Diffuse colour after textures (linear RGB).
+    pub diffuse: [f32; 3],
+    /// Eye-space position.
+    pub position: [f32; 3],
+    /// Decoded eye-space normal (unit length).
+    pub normal: [f32; 3],
+    /// Decoded eye-space tangent, where the pixel stores one (anisotropic Ward).
+    pub tangent: Option<[f32; 3]>,
+    /// The bitangent sign s of b = s · cross(n, t) (±1) where `tangent` is
+    /// set; 0 elsewhere.
+    pub bitangent_sign: f32,
+    /// The BRDF parameters the ubershader shades this pixel with (textures
+    /// applied); `None` for the background.
+    pub params: Option<BrdfParams>,
+    /// The ubershader's output at this pixel: linear radiance.
+    pub final_radiance: [f32; 3],
+    /// The decoded surface itself, for reshading with
+    /// [`crate::reference::deferred::shade`].
+    pub surface: Surface,
+}
+
+impl PixelProbe {
+    /// The rebuilt bitangent s · cross(n, t), where the pixel has a tangent.
+    pub fn bitangent(&self) -> Option<[f32; 3]> {
+        self.tangent.map(|t| {
+            let n = glam::Vec3::from_array(self.normal);
+            (self.bitangent_sign * n.cross(glam::Vec3::from_array(t))).to_array()
+        })
+    }
+
+    /// Whether nothing was drawn at this pixel.
+    pub fn is_background(&self) -> bool {
+        self.material_id == BACKGROUND_ID
+    }
+}
+
+/// Probes pixel (`x`, `y`) of the last frame `renderer` rendered.
+///
+/// # Errors
+/// [`RendererError::InvalidParameter`] when the pixel lies outside the
+/// render targets; [`RendererError::Gpu`] when a read-back fails.
+pub fn probe_pixel(renderer: &Renderer, x: u32, y: u32) -> Result<PixelProbe> {
+    let (width, height) = renderer.size();
+    if x >= width || y >= height {
+        return Err(RendererError::InvalidParameter(format!(
+            "pixel probe at ({x}, {y}) lies outside the {width}x{height} viewport"
+        )));
+    }
+    let layout = renderer.layout();
+    let read = |slot: GbufferSlot| -> Result<[f32; 4]> {
+        texel_at(&layout, slot, &renderer.read_gbuffer(slot)?, x, y)
+    };
+    let diffuse = read(GbufferSlot::Diffuse)?;
+    let position = read(GbufferSlot::Position)?;
+    let material1 = read(GbufferSlot::Material1)?;
+    let material2 = read(GbufferSlot::Material2)?;
+    let final_texel = read(GbufferSlot::Final)?;
+    Ok(decode(
+        x,
+        y,
+        unpack(diffuse, position, material1, material2),
+        final_texel,
+    ))
+}
+
+/// The decoded texel (`x`, `y`) of a read-back data slot.
+fn texel_at(
+    layout: &GbufferLayout,
+    slot: GbufferSlot,
+    image: &ReadbackImage,
+    x: u32,
+    y: u32,
+) -> Result<[f32; 4]> {
+    let bytes = texel_bytes(image.format) as usize;
+    let start = (y as usize * image.width as usize + x as usize) * bytes;
+    let texel = image.bytes.get(start..start + bytes).ok_or_else(|| {
+        RendererError::Gpu(format!(
+            "read-back of g-buffer {} holds {} bytes, too few for pixel ({x}, {y}) of {}x{}",
+            slot.name(),
+            image.bytes.len(),
+            image.width,
+            image.height
+        ))
+    })?;
+    Ok(decode_texel(layout, texel))
+}
+
+/// Builds the probe of a decoded surface, as the ubershader interprets it.
+fn decode(x: u32, y: u32, surface: Surface, final_texel: [f32; 4]) -> PixelProbe {
+    let f32x3 = |v: DVec3| v.as_vec3().to_array();
+    let model = if surface.material_id == BACKGROUND_ID {
+        None
+    } else {
+        MaterialModel::from_id(surface.material_id)
+    };
+    let (tangent, bitangent_sign) = match model {
+        Some(m) if m.needs_tangent() => {
+            let t = octahedral_decode(DVec2::new(surface.data[0], surface.data[1]));
+            let sign = if surface.material_id < 0 { -1.0 } else { 1.0 };
+            (Some(f32x3(t)), sign)
+        }
+        _ => (None, 0.0),
+    };
+    PixelProbe {
+        x,
+        y,
+        material_id: surface.material_id,
+        model,
+        diffuse: f32x3(surface.diffuse),
+        position: f32x3(surface.position),
+        normal: f32x3(surface.normal),
+        tangent,
+        bitangent_sign,
+        params: model.map(|_| surface_brdf_params(&surface)),
+        final_radiance: [final_texel[0], final_texel[1], final_texel[2]],
+        surface,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::builtin::builtin_scene;
+    use crate::gpu::GpuContext;
+    use crate::reference::deferred::shade;
+
+    type TestResult = std::result::Result<(), Box<dyn std::error::Error>>;
+
+    /// GPU work against ±1e-3 relative (see tests/tests/integration/gpu_vs_cpu.rs
+    /// for why f32 shading stays within it).
+    const RELATIVE_BOUND: f64 = 1e-3;
+    /// Below this the comparison is absolute (darker than one 8-bit step).
+    const VALUE_FLOOR: f64 = 1e-3;
+
+    #[test]
+    fn decode_of_a_background_surface_has_no_model_and_no_tangent() {
+        let surface = unpack([0.0; 4], [0.0; 4], [0.0; 4], [0.0; 4]);
+        let probe = decode(3, 4, surface, [0.1, 0.2, 0.3, 1.0]);
+        assert!(probe.is_background());
+        assert_eq!(
+            (probe.model, probe.params, probe.tangent),
+            (None, None, None)
+        );
+        assert_eq!(probe.bitangent_sign, 0.0);
+        assert_eq!(probe.final_radiance, [0.1, 0.2, 0.3]);
+        assert_eq!(probe.bitangent(), None);
+    }
+
+    #[test]
+    fn decode_of_mirrored_aniso_ward_flips_the_bitangent() -> TestResult {
+        // Tangent +x (octahedral (1, 0)), normal +z (octahedral (0, 0)).
+        let surface = unpack(
+            [0.5, 0.5, 0.5, 0.0],
+            [0.0, 0.0, -3.0, 0.0],
+            [-6.0, 0.1, 0.1, 0.1],
+            [1.0, 0.0, 0.1, -0.3],
+        );
+        let probe = decode(0, 0, surface, [0.0; 4]);
+        assert_eq!(probe.model, Some(MaterialModel::WardAniso));
+        assert_eq!(probe.tangent, Some([1.0, 0.0, 0.0]));
+        assert_eq!(probe.bitangent_sign, -1.0);
+        assert_eq!(probe.bitangent(), Some([0.0, -1.0, 0.0]));
+        let p = probe.params.ok_or("aniso Ward must have params")?;
+        assert_eq!(
+            (p.alpha_x, p.alpha_y),
+            (f64::from(0.1f32), f64::from(0.3f32))
+        );
+        assert_eq!(p.variant, crate::scene::WardVariant::Bounded);
+        Ok(())
+    }
+
+    /// A device per backend under test (`UBERSHADE_TEST_BACKENDS`, default
+    /// `vulkan`); skipped with a note, or failed with
+    /// `UBERSHADE_REQUIRE_BACKENDS=1`.
+    fn test_devices() -> std::result::Result<Vec<GpuContext>, String> {
+        let names = std::env::var("UBERSHADE_TEST_BACKENDS").unwrap_or_else(|_| "vulkan".into());
+        let require = std::env::var("UBERSHADE_REQUIRE_BACKENDS").is_ok_and(|v| v == "1");
+        let mut devices = Vec::new();
+        for name in names.split(',').map(str::trim).filter(|n| !n.is_empty()) {
+            match GpuContext::headless(wgpu::Backends::from_comma_list(name)) {
+                Ok(context) => devices.push(context),
+                Err(e) if require => return Err(format!("backend {name} is required: {e}")),
+                Err(e) => eprintln!("NOTE: skipping the pixel probe test on {name}: {e}"),
+            }
+        }
+        Ok(devices)
+    }
+
+    fn assert_matches_reference(
+        renderer: &Renderer,
+        camera: &crate::scene::OrbitCamera,
+        probe: &PixelProbe,
+    ) -> TestResult {
+        let lights = renderer.eye_space_lights(camera);
+        let (ambient, background) = renderer.ambient_and_background();
+        let expected = shade(&probe.surface, &lights, ambient, background);
+        for c in 0..3 {
+            let (got, want) = (f64::from(probe.final_radiance[c]), expected[c]);
+            let error = (got - want).abs() / want.abs().max(VALUE_FLOOR);
+            if error > RELATIVE_BOUND {
+                return Err(format!(
+                    "pixel ({}, {}) channel {c}: probe {got} vs reference {want} (error {error:e})",
+                    probe.x, probe.y
+                )
+                .into());
+            }
+        }
+        Ok(())
+    }
+
+    #[test]
+    fn probe_decodes_material_test_like_the_ubershader() -> TestResult {
+        let scene = builtin_scene("material-test")?;
+        let (width, height) = (320, 180);
+        for context in test_devices()? {
+            let mut renderer = Renderer::for_scene(&context, &scene, scene.view, width, height)?;
+            renderer.render(&scene.camera, &scene.view)?;
+            renderer.wait_idle()?;
+
+            let centre = probe_pixel(&renderer, width / 2, height / 2)?;
+            assert_eq!((centre.x, centre.y), (width / 2, height / 2));
+            assert!(
+                !centre.is_background(),
+                "the centre of material-test shows an object"
+            );
+            assert!(centre.model.is_some() && centre.params.is_some());
+            let n = glam::Vec3::from_array(centre.normal);
+            assert!(
+                (n.length() - 1.0).abs() < 1e-5,
+                "normal {n} is not unit length"
+            );
+            assert!(centre.final_radiance.iter().all(|c| c.is_finite()));
+            assert_matches_reference(&renderer, &scene.camera, &centre)?;
+
+            let corner = probe_pixel(&renderer, 0, 0)?;
+            assert_eq!(
+                corner.material_id, BACKGROUND_ID,
+                "the corner is background"
+            );
+            assert_eq!((corner.model, corner.params), (None, None));
+            let n = glam::Vec3::from_array(corner.normal);
+            assert!(
+                (n.length() - 1.0).abs() < 1e-5,
+                "normal {n} is not unit length"
+            );
+            assert_matches_reference(&renderer, &scene.camera, &corner)?;
+
+            // A grid of probes agrees with the reference on every model it hits.
+            let mut ids = std::collections::BTreeSet::new();
+            for y in (5..height).step_by(20) {
+                for x in (5..width).step_by(20) {
+                    let probe = probe_pixel(&renderer, x, y)?;
+                    ids.insert(probe.material_id);
+                    assert_matches_reference(&renderer, &scene.camera, &probe)?;
+                }
+            }
+            eprintln!("pixel probe grid saw material ids {ids:?}");
+            let hit = |id: i32| ids.contains(&id) || ids.contains(&-id);
+            assert!(
+                hit(BACKGROUND_ID) && MaterialModel::ALL.iter().all(|m| hit(m.id())),
+                "the probe grid must hit the background and every model, hit {ids:?}"
+            );
+
+            for (x, y) in [(width, 0), (0, height), (u32::MAX, u32::MAX)] {
+                match probe_pixel(&renderer, x, y) {
+                    Err(RendererError::InvalidParameter(message)) => {
+                        assert!(message.contains(&format!("({x}, {y})")), "{message}");
+                    }
+                    other => return Err(format!("({x}, {y}) gave {other:?}").into()),
+                }
+            }
+        }
+        Ok(())
+    }
+}
