@@ -210,6 +210,11 @@ impl Renderer {
         Ok(renderer)
     }
 
+    /// The values the material table holds for material `index`.
+    pub fn material(&self, index: usize) -> Option<&Material> {
+        self.scene.as_ref()?.material_values.get(index)
+    }
+
     pub fn device(&self) -> &wgpu::Device {
         &self.device
     }

@@ -66,6 +66,9 @@ pub struct Files {
     pub screenshot_size: Option<(u32, u32)>,
     /// The user confirmed quitting with unsaved changes.
     quit_confirmed: bool,
+    /// Skip native dialogs and always offer the path field
+    /// (`UBERSHADE_NO_DIALOG=1`, and UI tests).
+    pub no_dialogs: bool,
 }
 
 impl Default for Files {
@@ -76,6 +79,7 @@ impl Default for Files {
             confirm: None,
             screenshot_size: None,
             quit_confirmed: false,
+            no_dialogs: std::env::var("UBERSHADE_NO_DIALOG").is_ok_and(|v| v == "1"),
         }
     }
 }
@@ -107,6 +111,9 @@ impl Files {
                 |n| n.to_string_lossy().into_owned(),
             );
         let result = match purpose {
+            _ if self.no_dialogs => {
+                DialogResult::Unavailable("native dialogs are turned off".into())
+            }
             PathPurpose::OpenModel => loading::pick_model(),
             PathPurpose::OpenScene => loading::pick_scene(),
             PathPurpose::Texture { .. } => loading::pick_texture(),

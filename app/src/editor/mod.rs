@@ -12,6 +12,9 @@ pub mod screenshot;
 pub mod state;
 pub mod viewport;
 
+#[cfg(test)]
+mod tests;
+
 use std::sync::Arc;
 
 use anyhow::{Result, anyhow};
@@ -380,6 +383,14 @@ impl eframe::App for EditorApp {
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
+        self.show(ui, frame.wgpu_render_state());
+    }
+}
+
+impl EditorApp {
+    /// One frame of the whole editor. `render_state` is eframe's; without it
+    /// (UI tests) the viewport still renders but shows nothing in egui.
+    pub fn show(&mut self, ui: &mut egui::Ui, render_state: Option<&egui_wgpu::RenderState>) {
         let ctx = ui.ctx().clone();
         let now = ctx.input(|i| i.time);
         self.files.poll(&mut self.state, now);
@@ -398,8 +409,7 @@ impl eframe::App for EditorApp {
         egui::CentralPanel::default()
             .frame(egui::Frame::NONE)
             .show(ui, |ui| {
-                self.viewport
-                    .ui(ui, &mut self.state, frame.wgpu_render_state());
+                self.viewport.ui(ui, &mut self.state, render_state);
             });
         self.windows(&ctx);
         self.files

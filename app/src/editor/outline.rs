@@ -53,7 +53,7 @@ pub fn outline(ui: &mut egui::Ui, state: &mut EditorState) {
                             state.selection = Selection::Light(index);
                         }
                         if ui
-                            .small_button("✖")
+                            .small_button("Remove")
                             .on_hover_text("Remove this light")
                             .clicked()
                         {

@@ -1,0 +1,273 @@
+//! egui_kittest tests that drive the real editor: its outline, inspector,
+//! menus and viewport keys, with a headless renderer (lavapipe or llvmpipe
+//! where there is no GPU) behind the viewport.
+
+use std::path::PathBuf;
+use std::time::{Duration, Instant};
+
+use eframe::egui;
+use egui::accesskit::Role;
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable as _;
+use ubershade_renderer::builtin::builtin_scene;
+use ubershade_renderer::gpu::GpuContext;
+use ubershade_renderer::scene::{MaterialModel, ViewMode};
+use ubershade_renderer::{Renderer, RendererConfig};
+
+use super::EditorApp;
+use super::state::EditorState;
+use super::viewport::Viewport;
+
+/// An editor on `scene_name` with a headless renderer, or `None` (with a
+/// note) where no adapter exists; fails when UBERSHADE_REQUIRE_BACKENDS=1.
+fn editor(scene_name: &str) -> Option<Harness<'static, EditorApp>> {
+    let backend = std::env::var("UBERSHADE_TEST_BACKENDS").unwrap_or_else(|_| "vulkan".into());
+    let first = backend
+        .split(',')
+        .next()
+        .unwrap_or("vulkan")
+        .trim()
+        .to_owned();
+    let context =
+        match GpuContext::headless(eframe::egui_wgpu::wgpu::Backends::from_comma_list(&first)) {
+            Ok(context) => context,
+            Err(e) => {
+                assert!(
+                    std::env::var("UBERSHADE_REQUIRE_BACKENDS").ok().as_deref() != Some("1"),
+                    "backend {first} is required: {e}"
+                );
+                eprintln!("note: editor UI test skipped, no {first} adapter: {e}");
+                return None;
+            }
+        };
+    let scene = builtin_scene(scene_name).ok()?;
+    let renderer = Renderer::new(
+        context.device.clone(),
+        context.queue.clone(),
+        RendererConfig {
+            width: 320,
+            height: 240,
+            view: scene.view,
+        },
+    )
+    .ok()?;
+    let viewport = Viewport::with_renderer(renderer, context.describe());
+    let mut app = EditorApp::with_viewport(EditorState::new(scene), viewport);
+    app.files.no_dialogs = true;
+    Some(
+        Harness::builder()
+            .with_size(egui::vec2(1100.0, 760.0))
+            .build_ui_state(|ui, app: &mut EditorApp| app.show(ui, None), app),
+    )
+}
+
+fn output(harness: &Harness<'_, EditorApp>) -> Vec<u8> {
+    harness
+        .state()
+        .viewport
+        .renderer()
+        .and_then(|r| r.read_output().ok())
+        .map(|image| image.bytes)
+        .unwrap_or_default()
+}
+
+/// Steps until `done` holds (loads finish on another thread).
+fn step_until(harness: &mut Harness<'_, EditorApp>, what: &str, done: impl Fn(&EditorApp) -> bool) {
+    let start = Instant::now();
+    while !done(harness.state()) {
+        assert!(
+            start.elapsed() < Duration::from_secs(60),
+            "timed out waiting for {what}"
+        );
+        harness.step();
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    harness.step();
+}
+
+#[test]
+fn model_switch_and_alpha_drag_reach_the_renderer_without_pipelines() {
+    let Some(mut harness) = editor("default") else {
+        return;
+    };
+    harness.run();
+    let before = output(&harness);
+    let pipelines = harness
+        .state()
+        .viewport
+        .renderer()
+        .map(|r| r.stats().pipeline_creations);
+
+    harness.get_by_label("satin sphere · blue satin").click();
+    harness.run();
+    let material = harness
+        .state()
+        .state
+        .selected_material()
+        .unwrap_or(usize::MAX);
+    harness.get_by_role(Role::ComboBox).click();
+    harness.run();
+    harness.get_by_label("Anisotropic Ward").click();
+    harness.run();
+
+    let rect = harness
+        .get_by_role_and_label(Role::Slider, "alpha_x")
+        .rect();
+    let (start, end) = (rect.center(), rect.right_center() - egui::vec2(2.0, 0.0));
+    harness.drag_at(start);
+    harness.step();
+    for t in 1..=4 {
+        harness.hover_at(start.lerp(end, t as f32 / 4.0));
+        harness.step();
+        let stats = harness
+            .state()
+            .viewport
+            .renderer()
+            .map(|r| r.stats().pipeline_creations);
+        assert_eq!(stats, pipelines, "a slider drag must not create pipelines");
+    }
+    harness.drop_at(end);
+    harness.run();
+
+    let app = harness.state();
+    let in_renderer = app
+        .viewport
+        .renderer()
+        .and_then(|r| r.material(material))
+        .cloned();
+    let Some(in_renderer) = in_renderer else {
+        panic!("the renderer has no material {material}");
+    };
+    assert_eq!(
+        in_renderer.model,
+        MaterialModel::WardAniso,
+        "the model switch reached the renderer"
+    );
+    assert_eq!(
+        in_renderer, app.state.scene.materials[material],
+        "the renderer holds the edited material"
+    );
+    assert!(
+        in_renderer.alpha_x > 0.5,
+        "alpha_x was dragged up: {}",
+        in_renderer.alpha_x
+    );
+    assert_eq!(
+        app.viewport
+            .renderer()
+            .map(|r| r.stats().pipeline_creations),
+        pipelines,
+        "no pipeline was created"
+    );
+    assert!(app.state.dirty, "the edit marks the scene unsaved");
+    assert_ne!(output(&harness), before, "the viewport image changed");
+}
+
+#[test]
+fn views_switch_by_key_and_by_selector_but_not_while_typing() {
+    let Some(mut harness) = editor("material-test") else {
+        return;
+    };
+    harness.run();
+    harness.event(egui::Event::Text("7".into()));
+    harness.run();
+    assert_eq!(harness.state().state.scene.view.mode, ViewMode::Normals);
+    harness.event(egui::Event::Text("w".into()));
+    harness.run();
+    assert!(harness.state().state.scene.view.wireframe);
+
+    harness.get_by_label("View").click();
+    harness.run();
+    harness
+        .get_by_label(ViewMode::Diffuse.display_name())
+        .click();
+    harness.run();
+    assert_eq!(harness.state().state.scene.view.mode, ViewMode::Diffuse);
+
+    // With a text field focused, digits are text, not view keys.
+    harness.get_by_label("lambertian · lambert bricks").click();
+    harness.run();
+    harness
+        .get_by_role_and_label(Role::TextInput, "Name")
+        .focus();
+    harness.run();
+    harness.event(egui::Event::Text("3".into()));
+    harness.run();
+    assert_eq!(
+        harness.state().state.scene.view.mode,
+        ViewMode::Diffuse,
+        "typing did not switch the view"
+    );
+}
+
+fn corpus_file(relative: &str) -> PathBuf {
+    std::env::var_os("UBERSHADE_CORPUS")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../shared/testdata"))
+        .join(relative)
+}
+
+/// File → Open model…, typed into the path field (no native dialog here).
+fn open_model_by_path(harness: &mut Harness<'_, EditorApp>, path: &str) {
+    harness.get_by_label("File").click();
+    harness.run();
+    harness.get_by_label("Open model…").click();
+    harness.run();
+    harness.get_by_role(Role::TextInput).focus();
+    harness.run();
+    harness.get_by_role(Role::TextInput).type_text(path);
+    harness.run();
+    harness.get_by_label("Open").click();
+    harness.run();
+}
+
+#[test]
+fn an_obj_opens_by_path() {
+    let bunny = corpus_file("meshes/real/bunny.obj");
+    if !bunny.is_file() {
+        eprintln!("note: no corpus at {}; skipped", bunny.display());
+        return;
+    }
+    let Some(mut harness) = editor("default") else {
+        return;
+    };
+    harness.run();
+    open_model_by_path(&mut harness, &bunny.to_string_lossy());
+    step_until(&mut harness, "the bunny to load", |app| {
+        app.state.scene.name == "bunny.obj"
+    });
+    let app = harness.state();
+    assert_eq!(app.state.scene.meshes.len(), 1);
+    assert!(
+        !app.state.needs_upload,
+        "the loaded scene reached the renderer"
+    );
+    assert!(app.viewport.error.is_none(), "{:?}", app.viewport.error);
+}
+
+#[test]
+fn a_failed_load_keeps_the_scene_and_names_the_file() {
+    let Some(mut harness) = editor("default") else {
+        return;
+    };
+    harness.run();
+    let objects = harness.state().state.scene.objects.len();
+    open_model_by_path(&mut harness, "/nonexistent/missing-model.obj");
+    step_until(&mut harness, "the error", |app| {
+        app.state.toasts.iter().any(|t| t.is_error)
+    });
+    let app = harness.state();
+    assert_eq!(app.state.scene.name, "default", "the scene is untouched");
+    assert_eq!(app.state.scene.objects.len(), objects);
+    let error = app
+        .state
+        .toasts
+        .iter()
+        .find(|t| t.is_error)
+        .map(|t| t.text.clone())
+        .unwrap_or_default();
+    assert!(
+        error.contains("missing-model.obj"),
+        "the error names the file: {error}"
+    );
+}
