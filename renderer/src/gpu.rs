@@ -43,7 +43,7 @@ impl GpuContext {
         let limits = required_limits(&adapter)?;
         let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
             label: Some("ubershade"),
-            required_features: wgpu::Features::empty(),
+            required_features: optional_features(&adapter),
             required_limits: limits,
             experimental_features: wgpu::ExperimentalFeatures::disabled(),
             memory_hints: wgpu::MemoryHints::Performance,
@@ -68,6 +68,12 @@ impl GpuContext {
         let info = self.adapter.get_info();
         format!("{} ({:?})", info.name, info.backend)
     }
+}
+
+/// Features the renderer uses when the adapter has them (timestamps for
+/// the GPU frame time).
+pub fn optional_features(adapter: &wgpu::Adapter) -> wgpu::Features {
+    adapter.features() & wgpu::Features::TIMESTAMP_QUERY
 }
 
 /// Instance flags with Vulkan debug labels off unless `WGPU_DEBUG` asks for

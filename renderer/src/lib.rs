@@ -26,6 +26,7 @@ pub mod readback;
 pub mod renderer;
 pub mod shaders;
 pub mod targets;
+pub mod timing;
 pub mod uniforms;
 
 pub use renderer::{Edit, Renderer, RendererConfig, RendererStats};

@@ -20,6 +20,7 @@ use crate::scene::{
     TextureImage, ViewMode, ViewSettings,
 };
 use crate::targets::RenderTargets;
+use crate::timing::GpuTimer;
 use crate::uniforms::{FrameUniform, GpuLight, ObjectUniform, ViewUniform, eye_space_lights};
 
 /// How the renderer starts.
@@ -113,6 +114,8 @@ pub struct Renderer {
     stats: RendererStats,
     /// The first uncaptured wgpu error since the last frame.
     device_error: Arc<Mutex<Option<String>>>,
+    /// GPU frame timing, where the device has timestamp queries.
+    timer: Option<GpuTimer>,
 }
 
 /// Refuses more than [`MAX_LIGHTS`] lights.
@@ -177,6 +180,7 @@ impl Renderer {
         };
         let targets = RenderTargets::new(&device, layout, config.width, config.height);
         let passes = Passes::new(&device, layout, &targets)?;
+        let timer = GpuTimer::new(&device, &queue);
         Ok(Renderer {
             device,
             queue,
@@ -188,6 +192,7 @@ impl Renderer {
                 frames: 0,
             },
             device_error,
+            timer,
         })
     }
 
@@ -208,6 +213,11 @@ impl Renderer {
         let mut renderer = Renderer::new(context.device.clone(), context.queue.clone(), config)?;
         renderer.upload(scene)?;
         Ok(renderer)
+    }
+
+    /// GPU time of a recent frame in ms, where the device has timestamp queries.
+    pub fn gpu_frame_ms(&self) -> Option<f32> {
+        self.timer.as_ref().and_then(|t| t.last_ms)
     }
 
     /// The values the material table holds for material `index`.
@@ -461,6 +471,10 @@ impl Renderer {
             Some(s) => (&s.objects, &s.meshes),
             None => (&empty, &Vec::new()),
         };
+        if let Some(timer) = &mut self.timer {
+            timer.collect(&self.device);
+            timer.start(&mut encoder);
+        }
         encoder.push_debug_group("geometry");
         if let Some(scene) = &self.scene {
             passes.geometry.encode(
@@ -492,7 +506,11 @@ impl Renderer {
             );
             encoder.pop_debug_group();
         }
+        let timed = self.timer.as_ref().is_some_and(|t| t.end(&mut encoder));
         self.queue.submit([encoder.finish()]);
+        if let Some(timer) = &mut self.timer {
+            timer.after_submit(timed);
+        }
         self.stats.frames += 1;
         if let Some(error) = self.device_error.lock().ok().and_then(|mut e| e.take()) {
             return Err(RendererError::Gpu(error));

@@ -39,7 +39,7 @@ pub fn run(scene: Scene) -> Result<()> {
         create.instance_descriptor.flags = instance_flags(create.instance_descriptor.flags);
         create.device_descriptor = Arc::new(|adapter: &wgpu::Adapter| wgpu::DeviceDescriptor {
             label: Some("ubershade editor"),
-            required_features: wgpu::Features::empty(),
+            required_features: ubershade_renderer::gpu::optional_features(adapter),
             // If the adapter misses something, ask for what it has; the
             // viewport then shows which capability is missing.
             required_limits: required_limits(adapter).unwrap_or_else(|_| adapter.limits()),
@@ -322,7 +322,16 @@ impl EditorApp {
                 (s, format!("{} B/px", l.bytes_per_pixel()))
             });
         ui.horizontal(|ui| {
-            ui.label(format!("{:.1} ms (CPU)", self.viewport.frame_ms));
+            match self.viewport.renderer().and_then(|r| r.gpu_frame_ms()) {
+                Some(gpu) => ui.label(format!(
+                    "{gpu:.1} ms GPU · {:.1} ms CPU",
+                    self.viewport.frame_ms
+                )),
+                None => ui.label(format!(
+                    "{:.1} ms CPU (no GPU timestamps)",
+                    self.viewport.frame_ms
+                )),
+            };
             ui.separator();
             ui.label(format!("{}×{}", size.0, size.1));
             ui.separator();
