@@ -47,6 +47,8 @@ struct PathPrompt {
     purpose: PathPurpose,
     text: String,
     reason: String,
+    /// Focus the field on its first frame, so the user can type at once.
+    just_opened: bool,
 }
 
 /// An action that would discard unsaved changes.
@@ -128,6 +130,7 @@ impl Files {
                     purpose,
                     text: String::new(),
                     reason,
+                    just_opened: true,
                 })
             }
         }
@@ -321,7 +324,8 @@ impl Files {
                 .collapsible(false)
                 .show(ctx, |ui| {
                     ui.label(format!("No native file dialog: {}", prompt.reason));
-                    chosen = loading::path_field(ui, "Path:", &mut prompt.text);
+                    chosen = loading::path_field(ui, "Path:", &mut prompt.text, prompt.just_opened);
+                    prompt.just_opened = false;
                 });
             let purpose = prompt.purpose;
             if let Some(path) = chosen {

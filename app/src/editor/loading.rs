@@ -459,8 +459,14 @@ pub fn parse_path_text(text: &str) -> Option<PathBuf> {
 
 /// The fallback for [`DialogResult::Unavailable`]: `label`, a text field and
 /// an Open button. Gives the path when Open is clicked or Enter is pressed
-/// in a non-empty field.
-pub fn path_field(ui: &mut egui::Ui, label: &str, text: &mut String) -> Option<PathBuf> {
+/// in a non-empty field. `take_focus` gives the field the keyboard (on the
+/// prompt's first frame, so the user can type at once).
+pub fn path_field(
+    ui: &mut egui::Ui,
+    label: &str,
+    text: &mut String,
+    take_focus: bool,
+) -> Option<PathBuf> {
     ui.horizontal(|ui| {
         ui.label(label);
         let field = ui.add(
@@ -468,6 +474,9 @@ pub fn path_field(ui: &mut egui::Ui, label: &str, text: &mut String) -> Option<P
                 .hint_text("path to a file")
                 .desired_width(280.0),
         );
+        if take_focus {
+            field.request_focus();
+        }
         let entered = field.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
         let clicked = ui.button("Open").clicked();
         if entered || clicked {
