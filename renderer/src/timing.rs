@@ -119,10 +119,10 @@ impl GpuTimer {
                 .chunks_exact(8)
                 .map(|c| u64::from_le_bytes([c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7]]))
                 .collect();
-            if let [start, end] = ticks[..] {
-                if end >= start {
-                    self.last_ms = Some((end - start) as f32 * self.period / 1e6);
-                }
+            if let [start, end] = ticks[..]
+                && end >= start
+            {
+                self.last_ms = Some((end - start) as f32 * self.period / 1e6);
             }
         }
         self.readback.unmap();
