@@ -462,6 +462,9 @@ impl Renderer {
             },
         );
 
+        // The frame's own validation errors are caught here, whoever owns the
+        // device's uncaptured-error handler (eframe's device is shared).
+        let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
         let mut encoder = self
             .device
             .create_command_encoder(&wgpu::CommandEncoderDescriptor {
@@ -512,6 +515,9 @@ impl Renderer {
             timer.after_submit(timed);
         }
         self.stats.frames += 1;
+        if let Some(error) = pollster::block_on(scope.pop()) {
+            return Err(RendererError::Gpu(error.to_string()));
+        }
         if let Some(error) = self.device_error.lock().ok().and_then(|mut e| e.take()) {
             return Err(RendererError::Gpu(error));
         }

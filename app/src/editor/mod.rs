@@ -115,6 +115,12 @@ impl EditorApp {
                 }
                 ui.separator();
                 ui.checkbox(&mut self.state.scene.view.wireframe, "Wireframe (w)");
+                if ui.button("Reset camera").clicked() {
+                    self.state.scene.camera = self.state.home_camera;
+                }
+                if ui.button("Frame selection").clicked() {
+                    viewport::frame_selection(&mut self.state);
+                }
                 ui.add(
                     egui::Slider::new(&mut self.state.scene.view.exposure, 0.05..=20.0)
                         .logarithmic(true)
