@@ -21,7 +21,7 @@ use anyhow::{Result, anyhow};
 use eframe::egui;
 use eframe::egui_wgpu::{self, wgpu};
 use ubershade_renderer::gpu::{instance_flags, required_limits};
-use ubershade_renderer::scene::{Scene, ViewMode};
+use ubershade_renderer::scene::{NormalEncoding, Precision, Scene, ViewMode};
 
 use state::{EditorState, Selection};
 use viewport::Viewport;
@@ -115,6 +115,22 @@ impl EditorApp {
                 }
                 ui.separator();
                 ui.checkbox(&mut self.state.scene.view.wireframe, "Wireframe (w)");
+                ui.separator();
+                ui.label("G-buffer");
+                let view = &mut self.state.scene.view;
+                for encoding in NormalEncoding::ALL {
+                    ui.add_enabled_ui(encoding.is_supported(), |ui| {
+                        ui.radio_value(&mut view.encoding, encoding, encoding.cli_name())
+                            .on_disabled_hover_text("not yet supported");
+                    });
+                }
+                for precision in Precision::ALL {
+                    ui.add_enabled_ui(precision.is_supported(), |ui| {
+                        ui.radio_value(&mut view.precision, precision, precision.cli_name())
+                            .on_disabled_hover_text("not yet supported");
+                    });
+                }
+                ui.separator();
                 if ui.button("Reset camera").clicked() {
                     self.state.scene.camera = self.state.home_camera;
                 }
