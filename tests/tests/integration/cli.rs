@@ -296,23 +296,36 @@ fn bad_input_fails_with_one_line_naming_the_cause() -> Result<()> {
 
 #[test]
 fn brdf_cpu_and_gpu_backends_agree_through_the_cli() -> Result<()> {
+    // 10,000 deterministic direction pairs over the upper hemisphere
+    // (SplitMix64), as the issue asks, through the real binary.
+    const PAIRS: usize = 10_000;
+    let mut state = 0x5EED_u64;
+    let mut next = move || {
+        state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = state;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let mut hemisphere = move || {
+        let z: f64 = next().max(1e-3);
+        let phi = std::f64::consts::TAU * next();
+        let r = (1.0 - z * z).max(0.0).sqrt();
+        [r * phi.cos(), r * phi.sin(), z]
+    };
     let mut input = String::new();
-    for i in 0..200 {
-        let a = i as f64 * 0.7;
-        let l = [0.3 * a.cos(), 0.3 * a.sin(), 0.95];
-        let v = [0.5 * (a * 1.3).sin(), -0.4 * (a * 0.7).cos(), 0.77];
+    for _ in 0..PAIRS {
+        let (l, v) = (hemisphere(), hemisphere());
         input += &serde_json::json!({ "l": l, "v": v }).to_string();
         input.push('\n');
     }
     for (material, params) in [
+        ("unshaded", vec!["color=0.5,0.4,0.3"]),
         ("lambertian", vec!["diffuse=0.5,0.4,0.3"]),
         ("blinn-phong", vec!["exponent=50", "specular=0.5,0.5,0.5"]),
         ("cook-torrance", vec!["m=0.3", "n=1.8"]),
         ("ward", vec!["alpha=0.2"]),
-        (
-            "ward-aniso",
-            vec!["alpha_x=0.1", "alpha_y=0.4", "variant=bounded"],
-        ),
+        ("ward-aniso", vec!["alpha_x=0.1", "alpha_y=0.4", "variant=bounded"]),
     ] {
         let mut args = vec!["brdf", "--material", material];
         for p in &params {
@@ -328,26 +341,19 @@ fn brdf_cpu_and_gpu_backends_agree_through_the_cli() -> Result<()> {
                 .map(|l| {
                     let value: serde_json::Value = serde_json::from_str(l)?;
                     let f = value["f"].as_array().context("no f")?;
-                    let c = |i: usize| {
-                        f.get(i)
-                            .and_then(serde_json::Value::as_f64)
-                            .context("component")
-                    };
+                    let c = |i: usize| f.get(i).and_then(serde_json::Value::as_f64).context("component");
                     Ok([c(0)?, c(1)?, c(2)?])
                 })
                 .collect()
         };
         let (cpu, gpu) = (parse(&cpu)?, parse(&gpu)?);
-        ensure!(
-            cpu.len() == 200 && gpu.len() == 200,
-            "{material}: {} / {} output lines",
-            cpu.len(),
-            gpu.len()
-        );
+        ensure!(cpu.len() == PAIRS && gpu.len() == PAIRS, "{material}: {} / {} output lines", cpu.len(), gpu.len());
         for (i, (c, g)) in cpu.iter().zip(&gpu).enumerate() {
             for k in 0..3 {
+                // 1e-4 relative (the issue's bound); the 1e-9 absolute term only
+                // covers f32 underflow of exp() in far lobe tails.
                 ensure!(
-                    (c[k] - g[k]).abs() <= 1e-4 * c[k].abs().max(1e-2),
+                    (c[k] - g[k]).abs() <= 1e-4 * c[k].abs() + 1e-9,
                     "{material} line {i}: cpu {c:?} gpu {g:?}"
                 );
             }
