@@ -45,7 +45,7 @@ fn octahedral_decode(e: vec2<f32>) -> vec3<f32> {
 
 // Lambert azimuthal equal-area projection ("spheremap"), in [-1, 1]².
 fn spheremap_encode(n: vec3<f32>) -> vec2<f32> {
-    let f = sqrt(max(8.0 * n.z + 8.0, 1e-12));
+    let f = sqrt(max(8.0 * n.z + 8.0, SPHEREMAP_MIN_DENOMINATOR));
     return n.xy / f * 2.0;
 }
 

@@ -1,106 +1,19 @@
 // geometry.wgsl — the geometry pass: rasterizes every object and writes
 // g-buffer textures 1–4 (diffuse, position, material 1, material 2) + depth.
-// Texture semantics (DESIGN.md §3.3): diffuse and specular textures multiply
-// their uniform (sRGB views, so the sample is linear); a scalar texture's red
-// channel times the slot's scale replaces the uniform.
-
-struct MaterialUniform {
-    // rgb: diffuse reflectance (the colour, for Unshaded).
-    diffuse: vec4<f32>,
-    // rgb: specular reflectance.
-    specular: vec4<f32>,
-    // x, y: scalar 0 and 1 uniforms (model-specific); z, w: their texture scales.
-    scalars: vec4<f32>,
-    model_id: i32,
-    variant: u32,
-    texture_flags: u32,
-    _pad: u32,
-}
-
-@group(GEOMETRY_GROUP_MATERIAL) @binding(MATERIAL_BINDING_UNIFORM) var<uniform> material: MaterialUniform;
-@group(GEOMETRY_GROUP_MATERIAL) @binding(MATERIAL_BINDING_DIFFUSE) var diffuse_texture: texture_2d<f32>;
-@group(GEOMETRY_GROUP_MATERIAL) @binding(MATERIAL_BINDING_SPECULAR) var specular_texture: texture_2d<f32>;
-@group(GEOMETRY_GROUP_MATERIAL) @binding(MATERIAL_BINDING_SCALAR0) var scalar0_texture: texture_2d<f32>;
-@group(GEOMETRY_GROUP_MATERIAL) @binding(MATERIAL_BINDING_SCALAR1) var scalar1_texture: texture_2d<f32>;
-@group(GEOMETRY_GROUP_MATERIAL) @binding(MATERIAL_BINDING_SAMPLER) var material_sampler: sampler;
-
-struct VertexInput {
-    @location(VERTEX_LOCATION_POSITION) position: vec3<f32>,
-    @location(VERTEX_LOCATION_NORMAL) normal: vec3<f32>,
-    @location(VERTEX_LOCATION_UV) uv: vec2<f32>,
-    // xyz: tangent, w: handedness ±1.
-    @location(VERTEX_LOCATION_TANGENT) tangent: vec4<f32>,
-}
-
-struct VertexOutput {
-    @builtin(position) clip_position: vec4<f32>,
-    @location(0) eye_position: vec3<f32>,
-    @location(1) eye_normal: vec3<f32>,
-    @location(2) uv: vec2<f32>,
-    @location(3) eye_tangent: vec3<f32>,
-    @location(4) eye_bitangent: vec3<f32>,
-}
-
-@vertex
-fn vs_main(in: VertexInput) -> VertexOutput {
-    let eye = object.model_view * vec4<f32>(in.position, 1.0);
-    let normal_matrix = mat3x3<f32>(object.normal_matrix[0].xyz, object.normal_matrix[1].xyz, object.normal_matrix[2].xyz);
-    let model_view = mat3x3<f32>(object.model_view[0].xyz, object.model_view[1].xyz, object.model_view[2].xyz);
-    var out: VertexOutput;
-    out.clip_position = frame.projection * eye;
-    out.eye_position = eye.xyz;
-    out.eye_normal = normal_matrix * in.normal;
-    out.uv = in.uv;
-    // Tangent and bitangent are surface directions: they transform with model_view.
-    out.eye_tangent = model_view * in.tangent.xyz;
-    out.eye_bitangent = model_view * (in.tangent.w * cross(in.normal, in.tangent.xyz));
-    return out;
-}
-
-// A unit vector perpendicular to n (Duff et al. 2017), for degenerate tangents.
-fn any_perpendicular(n: vec3<f32>) -> vec3<f32> {
-    let s = select(-1.0, 1.0, n.z >= 0.0);
-    let a = -1.0 / (s + n.z);
-    let b = n.x * n.y * a;
-    return vec3<f32>(1.0 + s * n.x * n.x * a, s * b, -s * n.x);
-}
-
-fn has_texture(flag: u32) -> bool {
-    return (material.texture_flags & flag) != 0u;
-}
+// The vertex stage and the texture resolve live in surface.wgsl (shared with
+// the forward reference pass); this file only packs the resolved surface.
 
 @fragment
 fn fs_main(in: VertexOutput, @builtin(front_facing) front_facing: bool) -> GbufferOutput {
-    // Sample every slot unconditionally (unbound slots hold a 1×1 white
-    // texture) so sampling stays in uniform control flow.
-    let diffuse_sample = textureSample(diffuse_texture, material_sampler, in.uv).rgb;
-    let specular_sample = textureSample(specular_texture, material_sampler, in.uv).rgb;
-    let scalar0_sample = textureSample(scalar0_texture, material_sampler, in.uv).r;
-    let scalar1_sample = textureSample(scalar1_texture, material_sampler, in.uv).r;
-
-    // Two-sided: a back face is shaded with the flipped normal. A mirroring
-    // transform makes outside faces clockwise, so it swaps the test.
-    let normal_length = length(in.eye_normal);
-    var n = select(vec3<f32>(0.0, 0.0, 1.0), in.eye_normal / normal_length, normal_length > 1e-20);
-    if front_facing != (object.winding.x > 0.0) {
-        n = -n;
-    }
-
+    let r = resolve_surface(in, front_facing);
     var s: GbufferSurface;
-    s.position = in.eye_position;
-    s.normal = n;
-    s.diffuse = material.diffuse.rgb * select(vec3<f32>(1.0), diffuse_sample, has_texture(TEXTURE_FLAG_DIFFUSE));
-    s.specular = material.specular.rgb * select(vec3<f32>(1.0), specular_sample, has_texture(TEXTURE_FLAG_SPECULAR));
-    let scalar0 = select(material.scalars.x, scalar0_sample * material.scalars.z, has_texture(TEXTURE_FLAG_SCALAR0));
-    let scalar1 = select(material.scalars.y, scalar1_sample * material.scalars.w, has_texture(TEXTURE_FLAG_SCALAR1));
-
-    // Gram-Schmidt the interpolated tangent against the shading normal.
-    let t_raw = in.eye_tangent - n * dot(n, in.eye_tangent);
-    let t_length = length(t_raw);
-    let t = select(any_perpendicular(n), t_raw / t_length, t_length > 1e-12);
-    // Bitangent sign s = sign(dot(cross(n, t), b)), folded into the id.
-    let bitangent_sign = select(-1, 1, dot(cross(n, t), in.eye_bitangent) >= 0.0);
-    s.material_id = select(material.model_id, material.model_id * bitangent_sign, material.model_id == MATERIAL_WARD_ANISO);
-    s.data = material2_pack(material.model_id, scalar0, scalar1, t, material.variant == WARD_VARIANT_BOUNDED);
+    s.position = r.position;
+    s.normal = r.normal;
+    s.diffuse = r.diffuse;
+    s.specular = r.specular;
+    // The bitangent sign is folded into the id (anisotropic Ward only).
+    let bitangent_sign = i32(r.bitangent_sign);
+    s.material_id = select(r.model_id, r.model_id * bitangent_sign, r.model_id == MATERIAL_WARD_ANISO);
+    s.data = material2_pack(r.model_id, r.scalar0, r.scalar1, r.tangent, r.bounded);
     return gbuffer_pack(s);
 }

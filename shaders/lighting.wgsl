@@ -49,3 +49,4 @@ fn light_contribution(p: BrdfParams, light: PointLight, position: vec3<f32>, n: 
     let nl = max(dot(n, l), 0.0);
     return brdf_eval(p, n, t, b, l, v) * light_irradiance(light, position) * nl;
 }
+

@@ -4,15 +4,6 @@
 // every light of the storage buffer (no fixed maximum) and writes linear
 // radiance to g-buffer 6:  L = ambient · kd + Σ f(l, v) · E · max(n·l, 0).
 
-struct ShadingUniform {
-    ambient: vec4<f32>,
-    background: vec4<f32>,
-    light_count: u32,
-    _pad0: u32,
-    _pad1: u32,
-    _pad2: u32,
-}
-
 @group(FULLSCREEN_GROUP) @binding(GBUFFER_BINDING_DIFFUSE) var gbuffer_diffuse: texture_2d<GbufferScalar>;
 @group(FULLSCREEN_GROUP) @binding(GBUFFER_BINDING_POSITION) var gbuffer_position: texture_2d<GbufferScalar>;
 @group(FULLSCREEN_GROUP) @binding(GBUFFER_BINDING_MATERIAL1) var gbuffer_material1: texture_2d<GbufferScalar>;
@@ -44,20 +35,13 @@ fn shade_surface(s: GbufferSurface) -> vec3<f32> {
     if model == MATERIAL_UNSHADED {
         return s.diffuse;
     }
-    let n = s.normal;
-    let v = normalize(-s.position);
     var t = vec3<f32>(0.0);
     var b = vec3<f32>(0.0);
     if surface_has_tangent(s) {
         t = surface_tangent(s);
         b = surface_bitangent(s);
     }
-    let p = surface_brdf_params(s);
-    var radiance = shading.ambient.rgb * s.diffuse;
-    for (var i = 0u; i < shading.light_count; i++) {
-        radiance += light_contribution(p, lights[i], s.position, n, t, b, v);
-    }
-    return radiance;
+    return shade_lit(surface_brdf_params(s), s.diffuse, s.position, s.normal, t, b);
 }
 
 @fragment

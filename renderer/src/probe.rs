@@ -8,13 +8,13 @@
 //! whole of five g-buffer textures back (one click, not a frame loop), so it
 //! also sees exactly the bytes a read-back test sees.
 
-use glam::{DVec2, DVec3};
+use glam::DVec3;
 
 use crate::brdf_params::BrdfParams;
 use crate::error::{RendererError, Result};
 use crate::gbuffer::{GbufferLayout, GbufferSlot, decode_texel, texel_bytes};
 use crate::readback::ReadbackImage;
-use crate::reference::deferred::{Surface, octahedral_decode, surface_brdf_params, unpack};
+use crate::reference::deferred::{Surface, surface_brdf_params, unpack_with};
 use crate::renderer::Renderer;
 use crate::scene::{BACKGROUND_ID, MaterialModel};
 
@@ -90,7 +90,7 @@ pub fn probe_pixel(renderer: &Renderer, x: u32, y: u32) -> Result<PixelProbe> {
     Ok(decode(
         x,
         y,
-        unpack(diffuse, position, material1, material2),
+        unpack_with(layout.encoding, diffuse, position, material1, material2),
         final_texel,
     ))
 }
@@ -127,7 +127,7 @@ fn decode(x: u32, y: u32, surface: Surface, final_texel: [f32; 4]) -> PixelProbe
     };
     let (tangent, bitangent_sign) = match model {
         Some(m) if m.needs_tangent() => {
-            let t = octahedral_decode(DVec2::new(surface.data[0], surface.data[1]));
+            let t = surface.tangent();
             let sign = if surface.material_id < 0 { -1.0 } else { 1.0 };
             (Some(f32x3(t)), sign)
         }
@@ -154,7 +154,7 @@ mod tests {
     use super::*;
     use crate::builtin::builtin_scene;
     use crate::gpu::GpuContext;
-    use crate::reference::deferred::shade;
+    use crate::reference::deferred::{shade, unpack};
 
     type TestResult = std::result::Result<(), Box<dyn std::error::Error>>;
 

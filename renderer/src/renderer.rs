@@ -2,6 +2,8 @@
 //! [`Renderer::upload`], small [`Edit`]s with [`Renderer::apply`], and
 //! renders a frame with a plain ordered list of passes inside debug groups:
 //! geometry → silhouette clear → ubershader → view → wireframe.
+//! [`Renderer::render_forward`] renders the same scene through the forward
+//! f32 reference pass instead (no g-buffer), the accuracy reference.
 
 use std::sync::{Arc, Mutex};
 
@@ -10,6 +12,7 @@ use glam::Mat4;
 use crate::error::{RendererError, Result};
 use crate::gbuffer::{GbufferLayout, GbufferSlot};
 use crate::gpu_scene::{GpuMaterials, GpuMesh};
+use crate::passes::forward::{FORWARD_PIPELINES, ForwardPass};
 use crate::passes::geometry::GeometryPass;
 use crate::passes::ubershader::UbershaderPass;
 use crate::passes::view::ViewPass;
@@ -81,6 +84,9 @@ struct Passes {
     ubershader: UbershaderPass,
     view: ViewPass,
     wireframe: WireframePass,
+    /// The forward f32 reference pass, built on first
+    /// [`Renderer::render_forward`] (its pipeline counts then).
+    forward: Option<ForwardPass>,
 }
 
 /// Pipelines each [`Passes`] creates (geometry, ubershader, view, wireframe).
@@ -100,6 +106,7 @@ impl Passes {
             ubershader,
             view,
             wireframe,
+            forward: None,
         })
     }
 }
@@ -522,6 +529,94 @@ impl Renderer {
             return Err(RendererError::Gpu(error));
         }
         Ok(&self.targets.output.0)
+    }
+
+    /// Renders the uploaded scene from `camera` with the forward f32
+    /// reference pass ([`ForwardPass`]): straight to a linear f32 radiance
+    /// target (f32 bits in `Rgba32Uint`, as the f32 g-buffer; alpha 1 where
+    /// covered, 0 on the background) with its own depth, and reads it back
+    /// at the renderer's size. Shares the deferred path's transforms, scene
+    /// resources, lights and BRDFs, but no g-buffer. Builds the pass's
+    /// pipeline on first call (counted in [`RendererStats::pipeline_creations`]).
+    pub fn render_forward(&mut self, camera: &OrbitCamera) -> Result<ReadbackImage> {
+        if self.passes.forward.is_none() {
+            let forward =
+                ForwardPass::new(&self.device, &self.passes.layout, &self.passes.geometry)?;
+            self.passes.forward = Some(forward);
+            self.stats.pipeline_creations += FORWARD_PIPELINES;
+        }
+        let view_matrix = camera.view_matrix();
+        let frame = FrameUniform {
+            projection: camera
+                .projection_matrix(self.targets.aspect())
+                .to_cols_array_2d(),
+        };
+        let (objects, lights): (Vec<ObjectUniform>, Vec<GpuLight>) = match &self.scene {
+            Some(scene) => (
+                scene
+                    .objects
+                    .iter()
+                    .map(|o| ObjectUniform::new(view_matrix * o.transform))
+                    .collect(),
+                eye_space_lights(&scene.all_lights, view_matrix),
+            ),
+            None => (Vec::new(), Vec::new()),
+        };
+        let (ambient, background) = self.ambient_and_background();
+        let size = self.size();
+        let passes = &mut self.passes;
+        passes
+            .geometry
+            .transforms
+            .write(&self.device, &self.queue, &frame, &objects);
+        passes.ubershader.write(
+            &self.device,
+            &self.queue,
+            &self.targets,
+            &lights,
+            ambient,
+            background,
+        );
+        let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let mut encoder = self
+            .device
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                label: Some("forward frame"),
+            });
+        let Some(forward) = passes.forward.as_mut() else {
+            return Err(RendererError::Gpu("the forward pass was not built".into()));
+        };
+        let empty = Vec::new();
+        let (scene_objects, meshes) = match &self.scene {
+            Some(s) => (&s.objects, &s.meshes),
+            None => (&empty, &Vec::new()),
+        };
+        encoder.push_debug_group("forward");
+        if let Some(scene) = &self.scene {
+            forward.encode(
+                &self.device,
+                &mut encoder,
+                size,
+                &passes.geometry,
+                &passes.ubershader,
+                background,
+                scene_objects,
+                meshes,
+                &scene.materials,
+            );
+        }
+        encoder.pop_debug_group();
+        self.queue.submit([encoder.finish()]);
+        if let Some(error) = pollster::block_on(scope.pop()) {
+            return Err(RendererError::Gpu(error.to_string()));
+        }
+        if let Some(error) = self.device_error.lock().ok().and_then(|mut e| e.take()) {
+            return Err(RendererError::Gpu(error));
+        }
+        match forward.colour_texture() {
+            Some(texture) => read_texture(&self.device, &self.queue, texture),
+            None => Err(RendererError::InvalidParameter("no scene uploaded".into())),
+        }
     }
 
     /// Waits for the GPU to finish submitted work.

@@ -6,10 +6,13 @@
 //! |---|---|
 //! | `gbuffer.wgsl` | pack/unpack of every g-buffer channel and the normal encodings |
 //! | `brdf.wgsl` | the BRDFs of DESIGN.md §3.4 and their guards |
+//! | `shading.wgsl` | the light loop over a program's light bindings |
 //! | `lighting.wgsl` | point lights and their finite-range falloff |
 //! | `transforms.wgsl` | frame and object transforms of the mesh passes |
 //! | `fullscreen.wgsl` | the fullscreen triangle of the screen-space passes |
+//! | `surface.wgsl` | material bindings, the mesh vertex stage and the texture resolve (geometry, forward) |
 //! | `geometry.wgsl` | the geometry pass (writes the g-buffer) |
+//! | `forward.wgsl` | the forward f32 reference pass (shades without a g-buffer) |
 //! | `ubershader.wgsl` | the fullscreen lighting pass |
 //! | `color.wgsl` | sRGB encoding of the output texture |
 //! | `view.wgsl` | the view pass (final image, g-buffer and vector views) |
@@ -24,9 +27,12 @@ use crate::scene::{
 pub const GBUFFER_WGSL: &str = include_str!("../../shaders/gbuffer.wgsl");
 pub const BRDF_WGSL: &str = include_str!("../../shaders/brdf.wgsl");
 pub const LIGHTING_WGSL: &str = include_str!("../../shaders/lighting.wgsl");
+pub const SHADING_WGSL: &str = include_str!("../../shaders/shading.wgsl");
 pub const TRANSFORMS_WGSL: &str = include_str!("../../shaders/transforms.wgsl");
 pub const FULLSCREEN_WGSL: &str = include_str!("../../shaders/fullscreen.wgsl");
+pub const SURFACE_WGSL: &str = include_str!("../../shaders/surface.wgsl");
 pub const GEOMETRY_WGSL: &str = include_str!("../../shaders/geometry.wgsl");
+pub const FORWARD_WGSL: &str = include_str!("../../shaders/forward.wgsl");
 pub const UBERSHADER_WGSL: &str = include_str!("../../shaders/ubershader.wgsl");
 pub const COLOR_WGSL: &str = include_str!("../../shaders/color.wgsl");
 pub const VIEW_WGSL: &str = include_str!("../../shaders/view.wgsl");
@@ -63,9 +69,12 @@ pub mod slots {
     pub const SHADING_BINDING_LIGHTS: u32 = 6;
     pub const SHADING_BINDING_UNIFORM: u32 = 7;
     pub const VIEW_BINDING_UNIFORM: u32 = 6;
+    /// The forward pass's lights and shading constants (after the three
+    /// geometry groups), at `SHADING_BINDING_LIGHTS` / `SHADING_BINDING_UNIFORM`.
+    pub const FORWARD_GROUP_SHADING: u32 = 3;
 
     /// `(WGSL name, value)` of every slot above.
-    pub const ALL: [(&str, u32); 19] = [
+    pub const ALL: [(&str, u32); 20] = [
         ("GEOMETRY_GROUP_FRAME", GEOMETRY_GROUP_FRAME),
         ("GEOMETRY_GROUP_OBJECT", GEOMETRY_GROUP_OBJECT),
         ("GEOMETRY_GROUP_MATERIAL", GEOMETRY_GROUP_MATERIAL),
@@ -85,6 +94,7 @@ pub mod slots {
         ("SHADING_BINDING_LIGHTS", SHADING_BINDING_LIGHTS),
         ("SHADING_BINDING_UNIFORM", SHADING_BINDING_UNIFORM),
         ("VIEW_BINDING_UNIFORM", VIEW_BINDING_UNIFORM),
+        ("FORWARD_GROUP_SHADING", FORWARD_GROUP_SHADING),
     ];
 }
 
@@ -143,6 +153,10 @@ pub fn prelude() -> String {
         wgsl_float(crate::gbuffer::OCTAHEDRAL_MIN_L1_NORM)
     );
     out += &format!(
+        "const SPHEREMAP_MIN_DENOMINATOR: f32 = {};\n",
+        wgsl_float(crate::reference::encoding::SPHEREMAP_MIN_DENOMINATOR)
+    );
+    out += &format!(
         "const WIREFRAME_DEPTH_PULL: f32 = {};\n",
         wgsl_float(f64::from(WIREFRAME_DEPTH_PULL))
     );
@@ -171,31 +185,43 @@ pub enum Program {
     View,
     Wireframe,
     BrdfEval,
+    /// The forward f32 reference pass.
+    Forward,
 }
 
 impl Program {
-    pub const ALL: [Program; 5] = [
+    pub const ALL: [Program; 6] = [
         Program::Geometry,
         Program::Ubershader,
         Program::View,
         Program::Wireframe,
         Program::BrdfEval,
+        Program::Forward,
     ];
 
     /// The modules after the prelude, in order.
     fn modules(self) -> &'static [&'static str] {
         match self {
-            Program::Geometry => &[GBUFFER_WGSL, TRANSFORMS_WGSL, GEOMETRY_WGSL],
+            Program::Geometry => &[GBUFFER_WGSL, TRANSFORMS_WGSL, SURFACE_WGSL, GEOMETRY_WGSL],
             Program::Ubershader => &[
                 GBUFFER_WGSL,
                 BRDF_WGSL,
                 LIGHTING_WGSL,
+                SHADING_WGSL,
                 FULLSCREEN_WGSL,
                 UBERSHADER_WGSL,
             ],
             Program::View => &[GBUFFER_WGSL, COLOR_WGSL, FULLSCREEN_WGSL, VIEW_WGSL],
             Program::Wireframe => &[COLOR_WGSL, TRANSFORMS_WGSL, WIREFRAME_WGSL],
             Program::BrdfEval => &[BRDF_WGSL, BRDF_EVAL_WGSL],
+            Program::Forward => &[
+                BRDF_WGSL,
+                LIGHTING_WGSL,
+                SHADING_WGSL,
+                TRANSFORMS_WGSL,
+                SURFACE_WGSL,
+                FORWARD_WGSL,
+            ],
         }
     }
 

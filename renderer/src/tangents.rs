@@ -18,6 +18,8 @@
 //!   unusable. It gets [`fallback_tangent`] with `w = +1`.
 //!   Nothing here ever writes NaN or Inf.
 
+#[cfg(test)]
+mod corpus_compare;
 mod mikktspace;
 #[cfg(test)]
 mod tests;

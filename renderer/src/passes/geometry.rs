@@ -14,13 +14,13 @@ use crate::targets::RenderTargets;
 use crate::uniforms::{FrameUniform, ObjectUniform, align_up};
 
 /// Vertex buffer slots, in the order of [`vertex_layouts`].
-const STREAM_POSITION: u32 = 0;
-const STREAM_NORMAL: u32 = 1;
-const STREAM_UV: u32 = 2;
-const STREAM_TANGENT: u32 = 3;
+pub(crate) const STREAM_POSITION: u32 = 0;
+pub(crate) const STREAM_NORMAL: u32 = 1;
+pub(crate) const STREAM_UV: u32 = 2;
+pub(crate) const STREAM_TANGENT: u32 = 3;
 
 /// The vertex stream layouts, one buffer per attribute, in stream-slot order.
-fn vertex_layouts() -> [Option<wgpu::VertexBufferLayout<'static>>; 4] {
+pub(crate) fn vertex_layouts() -> [Option<wgpu::VertexBufferLayout<'static>>; 4] {
     const POSITION: [wgpu::VertexAttribute; 1] = [wgpu::VertexAttribute {
         format: wgpu::VertexFormat::Float32x3,
         offset: 0,

@@ -2,6 +2,7 @@
 //! pipeline, bind group layouts and bind groups, and offers `new`, `resize`
 //! and `encode`. [`crate::renderer::Renderer::render`] calls them in order.
 
+pub mod forward;
 pub mod geometry;
 pub mod ubershader;
 pub mod view;

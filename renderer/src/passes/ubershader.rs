@@ -80,6 +80,13 @@ impl UbershaderPass {
         })
     }
 
+    /// The light storage buffer and the shading uniform, as last written by
+    /// [`UbershaderPass::write`] (the forward pass binds the same two). The
+    /// light buffer is replaced when it grows: bind it after `write`.
+    pub fn shading_buffers(&self) -> (&wgpu::Buffer, &wgpu::Buffer) {
+        (&self.lights, &self.uniform)
+    }
+
     fn light_buffer(device: &wgpu::Device, capacity: usize) -> wgpu::Buffer {
         device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("lights"),

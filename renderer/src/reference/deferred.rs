@@ -5,9 +5,10 @@
 
 use glam::{DVec2, DVec3};
 
+use super::encoding::decode;
 use super::lighting::{PointLight, light_contribution};
 use crate::brdf_params::BrdfParams;
-use crate::scene::{BACKGROUND_ID, MaterialModel, WardVariant};
+use crate::scene::{BACKGROUND_ID, MaterialModel, NormalEncoding, WardVariant};
 use crate::uniforms::GpuLight;
 
 /// One g-buffer pixel, decoded (mirror of WGSL `GbufferSurface`).
@@ -19,39 +20,33 @@ pub struct Surface {
     pub normal: DVec3,
     pub specular: DVec3,
     pub data: [f64; 4],
+    /// The encoding the normal and tangent were stored with.
+    pub encoding: NormalEncoding,
 }
 
-fn sign_not_zero(v: f64) -> f64 {
-    if v >= 0.0 { 1.0 } else { -1.0 }
-}
+pub use super::encoding::{octahedral_decode, octahedral_encode};
 
-/// Mirror of `octahedral_decode`.
-pub fn octahedral_decode(e: DVec2) -> DVec3 {
-    let mut v = DVec3::new(e.x, e.y, 1.0 - e.x.abs() - e.y.abs());
-    if v.z < 0.0 {
-        let x = (1.0 - v.y.abs()) * sign_not_zero(v.x);
-        let y = (1.0 - v.x.abs()) * sign_not_zero(v.y);
-        v = DVec3::new(x, y, v.z);
-    }
-    v.normalize()
-}
-
-/// Mirror of `octahedral_encode` (for tests of the round trip).
-pub fn octahedral_encode(n: DVec3) -> DVec2 {
-    let p = DVec2::new(n.x, n.y)
-        / (n.x.abs() + n.y.abs() + n.z.abs()).max(crate::gbuffer::OCTAHEDRAL_MIN_L1_NORM);
-    if n.z < 0.0 {
-        DVec2::new(
-            (1.0 - p.y.abs()) * sign_not_zero(p.x),
-            (1.0 - p.x.abs()) * sign_not_zero(p.y),
-        )
-    } else {
-        p
-    }
-}
-
-/// Mirror of `gbuffer_unpack` (octahedral encoding).
+/// Mirror of `gbuffer_unpack` with the default (octahedral) encoding.
 pub fn unpack(
+    diffuse: [f32; 4],
+    position: [f32; 4],
+    material1: [f32; 4],
+    material2: [f32; 4],
+) -> Surface {
+    unpack_with(
+        NormalEncoding::Octahedral,
+        diffuse,
+        position,
+        material1,
+        material2,
+    )
+}
+
+/// Mirror of `gbuffer_unpack` for a g-buffer written with `encoding`: the
+/// normal is decoded with the matching mirror of
+/// [`super::encoding::decode`].
+pub fn unpack_with(
+    encoding: NormalEncoding,
     diffuse: [f32; 4],
     position: [f32; 4],
     material1: [f32; 4],
@@ -62,9 +57,18 @@ pub fn unpack(
         material_id: d(material1, 0).round() as i32,
         diffuse: DVec3::new(d(diffuse, 0), d(diffuse, 1), d(diffuse, 2)),
         position: DVec3::new(d(position, 0), d(position, 1), d(position, 2)),
-        normal: octahedral_decode(DVec2::new(d(diffuse, 3), d(position, 3))),
+        normal: decode(encoding, DVec2::new(d(diffuse, 3), d(position, 3))),
         specular: DVec3::new(d(material1, 1), d(material1, 2), d(material1, 3)),
         data: material2.map(f64::from),
+        encoding,
+    }
+}
+
+impl Surface {
+    /// Mirror of `surface_tangent`: the tangent stored in material 2 (only
+    /// meaningful for anisotropic Ward).
+    pub fn tangent(&self) -> DVec3 {
+        decode(self.encoding, DVec2::new(self.data[0], self.data[1]))
     }
 }
 
@@ -124,7 +128,7 @@ pub fn shade(s: &Surface, lights: &[GpuLight], ambient: [f32; 3], background: [f
     let n = s.normal;
     let v = (-s.position).normalize();
     let (t, b) = if model == Some(MaterialModel::WardAniso) {
-        let t = octahedral_decode(DVec2::new(s.data[0], s.data[1]));
+        let t = s.tangent();
         let sign = if s.material_id < 0 { -1.0 } else { 1.0 };
         (t, sign * n.cross(t))
     } else {

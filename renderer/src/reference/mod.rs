@@ -1,6 +1,8 @@
 //! The CPU reference of the renderer's shading, in f64: every BRDF
 //! ([`brdf`], mirroring `shaders/brdf.wgsl`) and the point-light model
-//! ([`lighting`], mirroring `shaders/lighting.wgsl`).
+//! ([`lighting`], mirroring `shaders/lighting.wgsl`), the g-buffer's
+//! unit-vector encodings and storage quantizers ([`encoding`], mirroring
+//! `shaders/gbuffer.wgsl`).
 //!
 //! Each function has the name, the guards (in the same order) and the clamps
 //! of its WGSL twin, so a GPU result can be checked against it number by
@@ -8,8 +10,12 @@
 
 pub mod brdf;
 pub mod deferred;
+pub mod encoding;
+pub mod energy;
 pub mod lighting;
 
+#[cfg(test)]
+mod failure_modes;
 #[cfg(test)]
 pub(crate) mod test_support;
 #[cfg(test)]

@@ -137,7 +137,10 @@ impl NormalEncoding {
 
     /// Whether this build of the renderer implements it.
     pub const fn is_supported(self) -> bool {
-        matches!(self, NormalEncoding::Octahedral)
+        matches!(
+            self,
+            NormalEncoding::Octahedral | NormalEncoding::Spheremap | NormalEncoding::ReconstructZ
+        )
     }
 }
 
@@ -166,7 +169,7 @@ impl Precision {
 
     /// Whether this build of the renderer implements it.
     pub const fn is_supported(self) -> bool {
-        matches!(self, Precision::F32)
+        matches!(self, Precision::F32 | Precision::F16)
     }
 }
 

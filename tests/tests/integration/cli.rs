@@ -242,11 +242,7 @@ fn bad_input_fails_with_one_line_naming_the_cause() -> Result<()> {
         "/nonexistent/model.obj",
     )?;
     assert_clean_failure(
-        &run(&["render", "--precision", "f16", "--out", out])?,
-        "not yet supported",
-    )?;
-    assert_clean_failure(
-        &run(&["render", "--encoding", "spheremap", "--out", out])?,
+        &run(&["render", "--precision", "compact", "--out", out])?,
         "not yet supported",
     )?;
     assert_clean_failure(
@@ -325,7 +321,10 @@ fn brdf_cpu_and_gpu_backends_agree_through_the_cli() -> Result<()> {
         ("blinn-phong", vec!["exponent=50", "specular=0.5,0.5,0.5"]),
         ("cook-torrance", vec!["m=0.3", "n=1.8"]),
         ("ward", vec!["alpha=0.2"]),
-        ("ward-aniso", vec!["alpha_x=0.1", "alpha_y=0.4", "variant=bounded"]),
+        (
+            "ward-aniso",
+            vec!["alpha_x=0.1", "alpha_y=0.4", "variant=bounded"],
+        ),
     ] {
         let mut args = vec!["brdf", "--material", material];
         for p in &params {
@@ -341,13 +340,22 @@ fn brdf_cpu_and_gpu_backends_agree_through_the_cli() -> Result<()> {
                 .map(|l| {
                     let value: serde_json::Value = serde_json::from_str(l)?;
                     let f = value["f"].as_array().context("no f")?;
-                    let c = |i: usize| f.get(i).and_then(serde_json::Value::as_f64).context("component");
+                    let c = |i: usize| {
+                        f.get(i)
+                            .and_then(serde_json::Value::as_f64)
+                            .context("component")
+                    };
                     Ok([c(0)?, c(1)?, c(2)?])
                 })
                 .collect()
         };
         let (cpu, gpu) = (parse(&cpu)?, parse(&gpu)?);
-        ensure!(cpu.len() == PAIRS && gpu.len() == PAIRS, "{material}: {} / {} output lines", cpu.len(), gpu.len());
+        ensure!(
+            cpu.len() == PAIRS && gpu.len() == PAIRS,
+            "{material}: {} / {} output lines",
+            cpu.len(),
+            gpu.len()
+        );
         for (i, (c, g)) in cpu.iter().zip(&gpu).enumerate() {
             for k in 0..3 {
                 // 1e-4 relative (the bound); the 1e-9 absolute term only

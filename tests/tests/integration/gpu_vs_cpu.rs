@@ -14,7 +14,7 @@
 use anyhow::{Result, ensure};
 use ubershade_renderer::builtin::builtin_scene;
 use ubershade_renderer::gbuffer::GbufferSlot;
-use ubershade_renderer::reference::deferred::{shade, unpack};
+use ubershade_renderer::reference::deferred::{shade, unpack_with};
 use ubershade_tests::{for_each_backend, render, texels};
 
 const RELATIVE_BOUND: f64 = 1e-3;
@@ -38,7 +38,13 @@ fn ubershader_matches_cpu_reference_on_material_test() -> Result<()> {
         let (mut worst, mut compared, mut models_seen) =
             (0.0f64, 0usize, std::collections::BTreeSet::new());
         for i in 0..fin.len() {
-            let surface = unpack(diffuse[i], position[i], material1[i], material2[i]);
+            let surface = unpack_with(
+                layout.encoding,
+                diffuse[i],
+                position[i],
+                material1[i],
+                material2[i],
+            );
             models_seen.insert(surface.material_id.abs());
             let expected = shade(&surface, &lights, ambient, background);
             for c in 0..3 {

@@ -1,6 +1,8 @@
 //! ubershade's integration tests, in one test binary (one link of wgpu).
 
 mod cli;
+mod encodings;
+mod forward;
 mod goldens;
 mod gpu_vs_cpu;
 mod texture_semantics;

@@ -1,0 +1,272 @@
+//! The forward f32 reference pass (issue 4, item 2): rasterizes every
+//! object straight into a linear radiance target and shades each fragment
+//! with the ubershader's BRDFs and lights on the un-quantized interpolated
+//! surface: no g-buffer encode or decode (`shaders/forward.wgsl`).
+//!
+//! It is the accuracy reference of every deferred configuration. Everything
+//! that could differ from the deferred path is shared with it instead: the
+//! vertex stage and texture resolve (`shaders/surface.wgsl`, also used by the
+//! geometry pass), the frame/object/material bind group layouts and bind
+//! groups of [`GeometryPass`], the scene's vertex buffers, and the
+//! ubershader's light storage buffer and shading uniform
+//! ([`UbershaderPass::shading_buffers`]).
+//!
+//! Reads: vertex streams, the material table, frame and object uniforms, the
+//! lights. Writes: its own colour target (f32 bits in
+//! [`F32_STORAGE_FORMAT`], alpha 1 where covered, the background with alpha
+//! 0 elsewhere) and its own depth.
+
+use crate::error::Result;
+use crate::gbuffer::{DEPTH_FORMAT, F32_STORAGE_FORMAT, GbufferLayout};
+use crate::gpu_scene::{GpuMaterials, GpuMesh};
+use crate::passes::geometry::{
+    GeometryPass, STREAM_NORMAL, STREAM_POSITION, STREAM_TANGENT, STREAM_UV, vertex_layouts,
+};
+use crate::passes::ubershader::UbershaderPass;
+use crate::passes::{checked, create_shader};
+use crate::scene::SceneObject;
+use crate::shaders::{Program, slots};
+
+/// The forward pass's colour and depth targets at one size.
+struct ForwardTargets {
+    width: u32,
+    height: u32,
+    colour: (wgpu::Texture, wgpu::TextureView),
+    depth: (wgpu::Texture, wgpu::TextureView),
+}
+
+impl ForwardTargets {
+    fn new(device: &wgpu::Device, width: u32, height: u32) -> Self {
+        let texture = |label: &str, format: wgpu::TextureFormat| {
+            let texture = device.create_texture(&wgpu::TextureDescriptor {
+                label: Some(label),
+                size: wgpu::Extent3d {
+                    width,
+                    height,
+                    depth_or_array_layers: 1,
+                },
+                mip_level_count: 1,
+                sample_count: 1,
+                dimension: wgpu::TextureDimension::D2,
+                format,
+                usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+                view_formats: &[],
+            });
+            let view = texture.create_view(&wgpu::TextureViewDescriptor::default());
+            (texture, view)
+        };
+        ForwardTargets {
+            width,
+            height,
+            colour: texture("forward colour", F32_STORAGE_FORMAT),
+            depth: texture("forward depth", DEPTH_FORMAT),
+        }
+    }
+}
+
+/// The forward f32 reference pass.
+pub struct ForwardPass {
+    pipeline: wgpu::RenderPipeline,
+    shading_layout: wgpu::BindGroupLayout,
+    targets: Option<ForwardTargets>,
+}
+
+/// Render pipelines [`ForwardPass::new`] creates.
+pub const FORWARD_PIPELINES: u32 = 1;
+
+impl ForwardPass {
+    /// Builds the pipeline on `geometry`'s frame, object and material
+    /// layouts (the targets are allocated on first use).
+    pub fn new(
+        device: &wgpu::Device,
+        layout: &GbufferLayout,
+        geometry: &GeometryPass,
+    ) -> Result<Self> {
+        let shader = create_shader(device, Program::Forward, layout)?;
+        let storage = wgpu::BindGroupLayoutEntry {
+            binding: slots::SHADING_BINDING_LIGHTS,
+            visibility: wgpu::ShaderStages::FRAGMENT,
+            ty: wgpu::BindingType::Buffer {
+                ty: wgpu::BufferBindingType::Storage { read_only: true },
+                has_dynamic_offset: false,
+                min_binding_size: None,
+            },
+            count: None,
+        };
+        let shading_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("forward shading"),
+            entries: &[
+                storage,
+                crate::passes::uniform_entry(
+                    slots::SHADING_BINDING_UNIFORM,
+                    wgpu::ShaderStages::FRAGMENT,
+                    false,
+                ),
+            ],
+        });
+        let mut groups: [Option<&wgpu::BindGroupLayout>; 4] = [None; 4];
+        groups[slots::GEOMETRY_GROUP_FRAME as usize] = Some(&geometry.transforms.frame_layout);
+        groups[slots::GEOMETRY_GROUP_OBJECT as usize] = Some(&geometry.transforms.object_layout);
+        groups[slots::GEOMETRY_GROUP_MATERIAL as usize] = Some(&geometry.material_layout);
+        groups[slots::FORWARD_GROUP_SHADING as usize] = Some(&shading_layout);
+        let pipeline = checked(device, "forward pipeline", || {
+            let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+                label: Some("forward"),
+                bind_group_layouts: &groups,
+                immediate_size: 0,
+            });
+            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                label: Some("forward"),
+                layout: Some(&pipeline_layout),
+                vertex: wgpu::VertexState {
+                    module: &shader,
+                    entry_point: Some("vs_main"),
+                    compilation_options: Default::default(),
+                    buffers: &vertex_layouts(),
+                },
+                // As the geometry pass: two-sided, depth Less, written.
+                primitive: wgpu::PrimitiveState {
+                    cull_mode: None,
+                    ..Default::default()
+                },
+                depth_stencil: Some(wgpu::DepthStencilState {
+                    format: DEPTH_FORMAT,
+                    depth_write_enabled: Some(true),
+                    depth_compare: Some(wgpu::CompareFunction::Less),
+                    stencil: Default::default(),
+                    bias: Default::default(),
+                }),
+                multisample: wgpu::MultisampleState::default(),
+                fragment: Some(wgpu::FragmentState {
+                    module: &shader,
+                    entry_point: Some("fs_forward"),
+                    compilation_options: Default::default(),
+                    targets: &[Some(wgpu::ColorTargetState {
+                        format: F32_STORAGE_FORMAT,
+                        blend: None,
+                        write_mask: wgpu::ColorWrites::ALL,
+                    })],
+                }),
+                multiview_mask: None,
+                cache: None,
+            })
+        })?;
+        Ok(ForwardPass {
+            pipeline,
+            shading_layout,
+            targets: None,
+        })
+    }
+
+    /// The colour target of the last [`ForwardPass::encode`], if any.
+    pub fn colour_texture(&self) -> Option<&wgpu::Texture> {
+        self.targets.as_ref().map(|t| &t.colour.0)
+    }
+
+    /// Clears its `width × height` targets (reallocated when the size
+    /// changes) and draws every object. The geometry pass's transforms and
+    /// the ubershader's lights must have been written for this frame.
+    #[allow(clippy::too_many_arguments)]
+    pub fn encode(
+        &mut self,
+        device: &wgpu::Device,
+        encoder: &mut wgpu::CommandEncoder,
+        (width, height): (u32, u32),
+        geometry: &GeometryPass,
+        ubershader: &UbershaderPass,
+        background: [f32; 3],
+        objects: &[SceneObject],
+        meshes: &[GpuMesh],
+        materials: &GpuMaterials,
+    ) {
+        if self
+            .targets
+            .as_ref()
+            .is_none_or(|t| (t.width, t.height) != (width, height))
+        {
+            self.targets = Some(ForwardTargets::new(device, width, height));
+        }
+        let Some(targets) = &self.targets else {
+            return;
+        };
+        // The light buffer may have been replaced by this frame's write, so
+        // the bind group is made per frame (a bind group, not a pipeline).
+        let (lights, uniform) = ubershader.shading_buffers();
+        let shading = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("forward shading"),
+            layout: &self.shading_layout,
+            entries: &[
+                wgpu::BindGroupEntry {
+                    binding: slots::SHADING_BINDING_LIGHTS,
+                    resource: lights.as_entire_binding(),
+                },
+                wgpu::BindGroupEntry {
+                    binding: slots::SHADING_BINDING_UNIFORM,
+                    resource: uniform.as_entire_binding(),
+                },
+            ],
+        });
+        // An integer target clears to integer values: the f32 bits of the
+        // background (exact in f64), alpha 0 = not covered.
+        let bits = |v: f32| f64::from(v.to_bits());
+        let clear = wgpu::Color {
+            r: bits(background[0]),
+            g: bits(background[1]),
+            b: bits(background[2]),
+            a: 0.0,
+        };
+        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("forward"),
+            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                view: &targets.colour.1,
+                depth_slice: None,
+                resolve_target: None,
+                ops: wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(clear),
+                    store: wgpu::StoreOp::Store,
+                },
+            })],
+            depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                view: &targets.depth.1,
+                depth_ops: Some(wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(1.0),
+                    store: wgpu::StoreOp::Store,
+                }),
+                stencil_ops: None,
+            }),
+            timestamp_writes: None,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        });
+        pass.set_pipeline(&self.pipeline);
+        pass.set_bind_group(
+            slots::GEOMETRY_GROUP_FRAME,
+            &geometry.transforms.frame_bind_group,
+            &[],
+        );
+        pass.set_bind_group(slots::FORWARD_GROUP_SHADING, &shading, &[]);
+        for (index, object) in objects.iter().enumerate() {
+            let (Some(mesh), Some(material)) = (
+                meshes.get(object.mesh),
+                materials.bind_groups.get(object.material),
+            ) else {
+                continue;
+            };
+            if mesh.index_count == 0 {
+                continue;
+            }
+            pass.set_bind_group(
+                slots::GEOMETRY_GROUP_OBJECT,
+                &geometry.transforms.object_bind_group,
+                &[geometry.transforms.object_offset(index)],
+            );
+            pass.set_bind_group(slots::GEOMETRY_GROUP_MATERIAL, material, &[]);
+            pass.set_vertex_buffer(STREAM_POSITION, mesh.positions.slice(..));
+            pass.set_vertex_buffer(STREAM_NORMAL, mesh.normals.slice(..));
+            pass.set_vertex_buffer(STREAM_UV, mesh.uvs.slice(..));
+            pass.set_vertex_buffer(STREAM_TANGENT, mesh.tangents.slice(..));
+            pass.set_index_buffer(mesh.indices.slice(..), wgpu::IndexFormat::Uint32);
+            pass.draw_indexed(0..mesh.index_count, 0, 0..1);
+        }
+    }
+}

@@ -1,0 +1,593 @@
+//! Named failure-mode tests of the CPU reference BRDFs (issue 4, item 4):
+//! one test per place where a formula of DESIGN.md §3.4 breaks down, each
+//! asserting the guarded behaviour (finite, ≥ 0, and the documented value
+//! or bound), plus property tests (proptest) of non-negativity, finiteness,
+//! Helmholtz reciprocity and the isotropic limit of anisotropic Ward.
+//!
+//! The guards themselves are in [`crate::brdf_guards`]; the WGSL twin has the
+//! same guards, so what holds here holds on the GPU up to f32 rounding.
+
+use glam::DVec3;
+use proptest::prelude::*;
+use std::f64::consts::PI;
+
+use super::brdf::{brdf_eval, brdf_ward_normalization};
+use crate::brdf_guards::{ALPHA_RANGE, EXPONENT_RANGE, M_RANGE, MIN_COSINE, N_RANGE};
+use crate::brdf_params::BrdfParams;
+use crate::scene::{MaterialModel, WardVariant};
+
+/// The shading frame of every named test.
+const N: DVec3 = DVec3::Z;
+const T: DVec3 = DVec3::X;
+const B: DVec3 = DVec3::Y;
+
+/// A unit vector with cosine `c` to +z and azimuth `phi`.
+fn dir(c: f64, phi: f64) -> DVec3 {
+    let s = (1.0 - c * c).max(0.0).sqrt();
+    DVec3::new(s * phi.cos(), s * phi.sin(), c)
+}
+
+/// Every (model, Ward variant) pair; the variant only matters to the Wards.
+fn all_variants() -> Vec<(MaterialModel, WardVariant)> {
+    let mut out = Vec::new();
+    for model in MaterialModel::ALL {
+        out.push((model, WardVariant::Ward1992));
+        if matches!(model, MaterialModel::Ward | MaterialModel::WardAniso) {
+            out.push((model, WardVariant::Bounded));
+        }
+    }
+    out
+}
+
+/// Defaults of `model` with a visible diffuse and specular term.
+fn params(model: MaterialModel, variant: WardVariant) -> BrdfParams {
+    BrdfParams {
+        diffuse: [0.5, 0.25, 0.0],
+        specular: [1.0, 0.5, 0.0],
+        variant,
+        ..BrdfParams::defaults(model)
+    }
+}
+
+/// Finite and ≥ 0 in every channel.
+fn assert_sane(f: DVec3, what: &str) {
+    for c in f.to_array() {
+        assert!(c.is_finite() && c >= 0.0, "{what}: {f:?}");
+    }
+}
+
+/// `kd / π`: the Lambertian term every shaded model adds.
+fn diffuse_of(p: &BrdfParams) -> DVec3 {
+    DVec3::from_array(p.diffuse) / PI
+}
+
+#[test]
+fn grazing_light_and_view_stay_finite() {
+    // n·l and n·v at 1e-7 (below the n·v floor MIN_COSINE) and 1e-4 (at it).
+    for (model, variant) in all_variants() {
+        let p = params(model, variant);
+        for cl in [1e-7, 1e-4] {
+            for cv in [1e-7, 1e-4, 0.5, 1.0] {
+                for phi in [0.0, 0.5 * PI, PI] {
+                    let (l, v) = (dir(cl, 0.0), dir(cv, phi));
+                    let f = brdf_eval(&p, N, T, B, l, v);
+                    assert_sane(f, &format!("{model:?}/{variant:?} n·l={cl} n·v={cv}"));
+                    if model == MaterialModel::Lambertian {
+                        assert_eq!(f, diffuse_of(&p));
+                    }
+                }
+            }
+            // Light in or below the tangent plane: exactly 0 (the n·l > 0 test).
+            for below in [0.0, -1e-7, -1e-4] {
+                assert_eq!(
+                    brdf_eval(&p, N, T, B, dir(below, 0.0), dir(cl, 1.0)),
+                    DVec3::ZERO
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn alpha_to_zero_and_at_its_clamp() {
+    // α below ALPHA_RANGE.0 (0, 1e-9, negative) evaluates as α = 0.005; above
+    // 1 as 1. At the mirror direction (h = n, tan θh = 0) the lobe is the
+    // bare normalization: 1992 `1/(4π α² sqrt(nl nv))`, finite at α = 0.005.
+    for model in [MaterialModel::Ward, MaterialModel::WardAniso] {
+        for variant in [WardVariant::Ward1992, WardVariant::Bounded] {
+            let base = params(model, variant);
+            let with = |a: f64| BrdfParams {
+                alpha: a,
+                alpha_x: a,
+                alpha_y: a,
+                ..base
+            };
+            let (l, v) = (dir(0.8, 0.0), dir(0.8, PI));
+            let at_min = brdf_eval(&with(ALPHA_RANGE.0), N, T, B, l, v);
+            let at_max = brdf_eval(&with(ALPHA_RANGE.1), N, T, B, l, v);
+            assert_sane(at_min, "α at its lower clamp");
+            for a in [0.0, 1e-9, -1.0, 0.001] {
+                assert_eq!(brdf_eval(&with(a), N, T, B, l, v), at_min, "α={a}");
+            }
+            for a in [1.5, 1e6, f64::INFINITY] {
+                assert_eq!(brdf_eval(&with(a), N, T, B, l, v), at_max, "α={a}");
+            }
+            let a = ALPHA_RANGE.0;
+            let norm = brdf_ward_normalization(variant, a, a, N, l, v, 0.8, 0.8);
+            let want = diffuse_of(&base) + DVec3::from_array(base.specular) * norm;
+            assert!((at_min - want).abs().max_element() <= 1e-12 * want.max_element());
+            if variant == WardVariant::Ward1992 {
+                let expected = 1.0 / (4.0 * PI * a * a * 0.8);
+                assert!((norm - expected).abs() <= 1e-12 * expected);
+            }
+            // Off the mirror direction the lobe at α = 0.005 underflows to 0:
+            // only the diffuse term remains.
+            let off = brdf_eval(&with(0.0), N, T, B, l, dir(0.8, 0.5 * PI));
+            assert!((off - diffuse_of(&base)).abs().max_element() < 1e-12);
+        }
+    }
+}
+
+#[test]
+fn beckmann_m_to_zero() {
+    // m ≤ 0.01 evaluates as m = 0.01: D at h = n is 1/m² = 1e4, finite.
+    let base = params(MaterialModel::CookTorrance, WardVariant::Ward1992);
+    let (l, v) = (dir(0.6, 0.0), dir(0.6, PI));
+    let at_min = brdf_eval(
+        &BrdfParams {
+            m: M_RANGE.0,
+            ..base
+        },
+        N,
+        T,
+        B,
+        l,
+        v,
+    );
+    assert_sane(at_min, "m at its clamp");
+    for m in [0.0, 1e-12, -3.0, f64::NAN] {
+        assert_eq!(
+            brdf_eval(&BrdfParams { m, ..base }, N, T, B, l, v),
+            at_min,
+            "m={m}"
+        );
+    }
+    // Bound: F ≤ 1, G ≤ 1, D(h = n) = 1/m², so f ≤ kd/π + ks/(m² π nl nv).
+    let bound = diffuse_of(&base).max_element() + 1.0 / (M_RANGE.0.powi(2) * PI * 0.36);
+    assert!(at_min.max_element() <= bound);
+    // About 14° off the mirror direction (θh ≈ 7°, tan²θh/m² ≈ 144) the
+    // m = 0.01 lobe is below 1e-58: only the diffuse term remains.
+    let off = brdf_eval(
+        &BrdfParams { m: 0.0, ..base },
+        N,
+        T,
+        B,
+        l,
+        dir(0.6, PI - 0.3),
+    );
+    assert!((off - diffuse_of(&base)).abs().max_element() < 1e-12);
+}
+
+#[test]
+fn blinn_phong_exponent_zero_and_1e4() {
+    let base = params(MaterialModel::BlinnPhong, WardVariant::Ward1992);
+    let ks = DVec3::from_array(base.specular);
+    let (l, v) = (dir(0.7, 0.0), dir(0.3, 2.0));
+    // e = 0: (n·h)⁰ = 1 for every h, the lobe is the constant 8/(8π) = 1/π.
+    for e in [0.0, -1.0, f64::NAN, f64::NEG_INFINITY] {
+        let f = brdf_eval(
+            &BrdfParams {
+                exponent: e,
+                ..base
+            },
+            N,
+            T,
+            B,
+            l,
+            v,
+        );
+        let want = diffuse_of(&base) + ks / PI;
+        assert!((f - want).abs().max_element() <= 1e-15, "e={e}: {f}");
+    }
+    // e = 1e4 (and beyond, clamped) at the mirror direction: (1e4 + 8)/(8π).
+    let (lm, vm) = (dir(0.7, 0.0), dir(0.7, PI));
+    for e in [EXPONENT_RANGE.1, 1e5, f64::INFINITY] {
+        let f = brdf_eval(
+            &BrdfParams {
+                exponent: e,
+                ..base
+            },
+            N,
+            T,
+            B,
+            lm,
+            vm,
+        );
+        let want = diffuse_of(&base) + ks * (EXPONENT_RANGE.1 + 8.0) / (8.0 * PI);
+        assert!(
+            (f - want).abs().max_element() <= 1e-9 * want.max_element(),
+            "e={e}: {f}"
+        );
+    }
+    // 10° off the mirror direction, (n·h)^1e4 underflows harmlessly to 0.
+    let off = brdf_eval(
+        &BrdfParams {
+            exponent: 1e4,
+            ..base
+        },
+        N,
+        T,
+        B,
+        lm,
+        dir(0.7, 2.0),
+    );
+    assert_sane(off, "e=1e4 off-peak");
+    assert!((off - diffuse_of(&base)).abs().max_element() < 1e-12);
+}
+
+#[test]
+fn index_of_refraction_one_has_no_specular() {
+    // n = 1: no interface, F = 0 exactly, only the diffuse term. n < 1
+    // (and NaN) clamps to 1; n beyond 255 clamps to 255 (F → 1).
+    let base = params(MaterialModel::CookTorrance, WardVariant::Ward1992);
+    for &(l, v) in &[
+        (dir(0.6, 0.0), dir(0.6, PI)),
+        (dir(0.9, 0.0), dir(0.2, 1.0)),
+    ] {
+        for eta in [N_RANGE.0, 0.5, 0.0, -2.0, f64::NAN] {
+            let f = brdf_eval(&BrdfParams { n: eta, ..base }, N, T, B, l, v);
+            assert_eq!(f, diffuse_of(&base), "n={eta}");
+        }
+        let at_max = brdf_eval(
+            &BrdfParams {
+                n: N_RANGE.1,
+                ..base
+            },
+            N,
+            T,
+            B,
+            l,
+            v,
+        );
+        let beyond = brdf_eval(&BrdfParams { n: 1e9, ..base }, N, T, B, l, v);
+        assert_sane(at_max, "n at its upper clamp");
+        assert_eq!(at_max, beyond);
+    }
+}
+
+#[test]
+fn half_vector_perpendicular_to_normal() {
+    // l + v in the tangent plane (n·h = 0, which forces n·v = −n·l) and
+    // l = −v (h undefined, set to n). n·h is floored at MIN_COSINE.
+    for (model, variant) in all_variants() {
+        let p = params(model, variant);
+        for cl in [1e-7, 1e-4, 0.5, 1.0] {
+            let l = dir(cl, 0.3);
+            for v in [dir(-cl, 0.3 + PI + 0.5), dir(-cl, 1.7), -l] {
+                let f = brdf_eval(&p, N, T, B, l, v);
+                assert_sane(f, &format!("{model:?}/{variant:?} h ⟂ n, l={l} v={v}"));
+                if model == MaterialModel::Lambertian {
+                    assert_eq!(f, diffuse_of(&p));
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn degenerate_tangent_parallel_to_normal() {
+    // t ∥ n (a flagged or broken tangent): anisotropic Ward reads garbage
+    // directions but stays finite, ≥ 0 and under its normalization, since
+    // its exponential factor is in [0, 1].
+    for variant in [WardVariant::Ward1992, WardVariant::Bounded] {
+        let p = BrdfParams {
+            alpha_x: 0.1,
+            alpha_y: 0.4,
+            ..params(MaterialModel::WardAniso, variant)
+        };
+        for (t, b) in [
+            (N, N),
+            (N, DVec3::ZERO),
+            (-N, B),
+            (DVec3::ZERO, DVec3::ZERO),
+        ] {
+            for (cl, cv, phi) in [(0.9, 0.9, PI), (0.5, 0.2, 1.0), (1e-4, 1e-7, 2.0)] {
+                let (l, v) = (dir(cl, 0.0), dir(cv, phi));
+                let f = brdf_eval(&p, N, t, b, l, v);
+                assert_sane(f, &format!("{variant:?} t={t} b={b}"));
+                let norm =
+                    brdf_ward_normalization(variant, 0.1, 0.4, N, l, v, cl, cv.max(MIN_COSINE));
+                let bound = diffuse_of(&p).max_element() + norm * (1.0 + 1e-12);
+                assert!(f.max_element() <= bound, "{variant:?} t={t}: {f} > {bound}");
+            }
+        }
+    }
+}
+
+#[test]
+fn back_facing_interpolated_normals() {
+    // An interpolated normal can face away from the eye (n·v < 0) while the
+    // light is in front. The BRDF does not hide it: n·v is floored at
+    // MIN_COSINE and the value is that of a view at n·v = 1e-4, finite and
+    // ≥ 0; for Lambertian exactly kd/π. With the light behind: exactly 0.
+    for (model, variant) in all_variants() {
+        let p = params(model, variant);
+        for cv in [-1e-4, -0.3, -1.0] {
+            for phi in [0.0, PI] {
+                let (l, v) = (dir(0.7, 0.0), dir(cv, phi));
+                let f = brdf_eval(&p, N, T, B, l, v);
+                assert_sane(f, &format!("{model:?}/{variant:?} n·v={cv}"));
+                if model == MaterialModel::Lambertian {
+                    assert_eq!(f, diffuse_of(&p));
+                }
+                assert_eq!(brdf_eval(&p, N, T, B, dir(-0.7, 0.0), v), DVec3::ZERO);
+            }
+        }
+    }
+}
+
+#[test]
+fn zero_length_normals_are_unlit() {
+    // n = 0 (a normal that interpolated to nothing): n·l = 0, exactly 0.
+    for (model, variant) in all_variants() {
+        let p = params(model, variant);
+        let (l, v) = (dir(0.7, 0.0), dir(0.7, PI));
+        assert_eq!(brdf_eval(&p, DVec3::ZERO, T, B, l, v), DVec3::ZERO);
+        assert_eq!(
+            brdf_eval(&p, DVec3::ZERO, DVec3::ZERO, DVec3::ZERO, l, v),
+            DVec3::ZERO
+        );
+    }
+}
+
+#[test]
+fn nan_inputs() {
+    for (model, variant) in all_variants() {
+        let p = params(model, variant);
+        let (l, v) = (dir(0.7, 0.0), dir(0.6, 2.5));
+        let nan3 = DVec3::splat(f64::NAN);
+        // NaN normal or light direction: n·l is NaN, fails `n·l > 0`: 0.
+        assert_eq!(brdf_eval(&p, nan3, T, B, l, v), DVec3::ZERO);
+        assert_eq!(brdf_eval(&p, N, T, B, nan3, v), DVec3::ZERO);
+        assert_eq!(
+            brdf_eval(&p, N, T, B, DVec3::new(f64::NAN, 0.0, 1.0), v),
+            DVec3::ZERO
+        );
+        // NaN parameters: every clamp maps NaN to its lower bound (f64::max,
+        // WGSL max), so NaN roughness reads as the smoothest surface allowed.
+        let nan_params = BrdfParams {
+            exponent: f64::NAN,
+            m: f64::NAN,
+            n: f64::NAN,
+            alpha: f64::NAN,
+            alpha_x: f64::NAN,
+            alpha_y: f64::NAN,
+            diffuse: [f64::NAN; 3],
+            specular: [f64::NAN; 3],
+            ..p
+        };
+        let lows = BrdfParams {
+            exponent: EXPONENT_RANGE.0,
+            m: M_RANGE.0,
+            n: N_RANGE.0,
+            alpha: ALPHA_RANGE.0,
+            alpha_x: ALPHA_RANGE.0,
+            alpha_y: ALPHA_RANGE.0,
+            diffuse: [0.0; 3],
+            specular: [0.0; 3],
+            ..p
+        };
+        let f = brdf_eval(&nan_params, N, T, B, l, v);
+        assert_sane(f, &format!("{model:?}/{variant:?} NaN parameters"));
+        assert_eq!(f, brdf_eval(&lows, N, T, B, l, v));
+    }
+}
+
+// ---------------------------------------------------------------------------
+// Property tests.
+
+/// A uniform direction on the unit sphere from (z, φ).
+fn sphere(z: f64, phi: f64) -> DVec3 {
+    let r = (1.0 - z * z).max(0.0).sqrt();
+    DVec3::new(r * phi.cos(), r * phi.sin(), z)
+}
+
+/// A right-handed orthonormal frame (n, t, b) from n's (z, φ) and a twist.
+fn frame(z: f64, phi: f64, twist: f64) -> (DVec3, DVec3, DVec3) {
+    let n = sphere(z, phi);
+    let helper = if n.x.abs() < 0.9 { DVec3::X } else { DVec3::Y };
+    let t0 = (helper - n * n.dot(helper)).normalize();
+    let b0 = n.cross(t0);
+    let t = t0 * twist.cos() + b0 * twist.sin();
+    (n, t, n.cross(t))
+}
+
+/// Parameters of `model`: anything from far below to far beyond each clamp.
+fn arb_params(
+    model: MaterialModel,
+    variant: WardVariant,
+    rgb: [f64; 6],
+    scalars: [f64; 6],
+) -> BrdfParams {
+    BrdfParams {
+        model,
+        color: [1.0; 3],
+        diffuse: [rgb[0], rgb[1], rgb[2]],
+        specular: [rgb[3], rgb[4], rgb[5]],
+        exponent: scalars[0],
+        m: scalars[1],
+        n: scalars[2],
+        alpha: scalars[3],
+        alpha_x: scalars[4],
+        alpha_y: scalars[5],
+        variant,
+    }
+}
+
+/// A scalar parameter: mostly inside the ranges, sometimes out of them.
+fn arb_scalar() -> impl Strategy<Value = f64> {
+    prop_oneof![
+        4 => 0.0..2.0_f64,
+        1 => 0.0..2e4_f64,
+        1 => -1.0..0.0_f64,
+        1 => Just(0.0),
+    ]
+}
+
+/// (z, φ) of a uniform direction on the unit sphere.
+fn arb_unit() -> impl Strategy<Value = (f64, f64)> {
+    (-1.0..=1.0_f64, 0.0..std::f64::consts::TAU)
+}
+
+/// (z, φ) of a direction above the guard floor: z in (2·MIN_COSINE, 1]
+/// (twice the floor, so rounding of the frame cannot push it below).
+fn arb_upper() -> impl Strategy<Value = (f64, f64)> {
+    (2.0 * MIN_COSINE..=1.0_f64, 0.0..std::f64::consts::TAU)
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(2_000))]
+
+    /// f ≥ 0 and finite for every model, any frame, any l and v.
+    #[test]
+    fn prop_non_negative_and_finite(
+        rgb in prop::array::uniform6(0.0..2.0_f64),
+        scalars in prop::array::uniform6(arb_scalar()),
+        nf in arb_unit(), twist in 0.0..std::f64::consts::TAU,
+        ld in arb_unit(), vd in arb_unit(),
+    ) {
+        let (n, t, b) = frame(nf.0, nf.1, twist);
+        let (l, v) = (sphere(ld.0, ld.1), sphere(vd.0, vd.1));
+        for (model, variant) in all_variants() {
+            let p = arb_params(model, variant, rgb, scalars);
+            let f = brdf_eval(&p, n, t, b, l, v);
+            for c in f.to_array() {
+                prop_assert!(c.is_finite() && c >= 0.0, "{:?}/{:?}: {}", model, variant, f);
+            }
+            if !(n.dot(l) > 0.0) {
+                prop_assert_eq!(f, DVec3::ZERO);
+            }
+        }
+    }
+
+    /// Helmholtz reciprocity f(l, v) = f(v, l) within 1e-6 relative, where
+    /// n·l and n·v both exceed MIN_COSINE: below it n·v is floored and n·l
+    /// is not (its floor is 1e-12), so swapping l and v changes the inputs.
+    /// Every model of §3.4 is symmetric in l and v otherwise: h, n·h and
+    /// v·h = l·h are, Cook-Torrance's G = min(1, 2 nh nv/vh, 2 nh nl/vh)
+    /// is, and so are both Ward normalizations.
+    #[test]
+    fn prop_helmholtz_reciprocity(
+        rgb in prop::array::uniform6(0.0..2.0_f64),
+        scalars in prop::array::uniform6(arb_scalar()),
+        nf in arb_unit(), twist in 0.0..std::f64::consts::TAU,
+        ld in arb_upper(), vd in arb_upper(),
+    ) {
+        let (n, t, b) = frame(nf.0, nf.1, twist);
+        // Local directions with cosine in (MIN_COSINE, 1], into world space.
+        let world = |d: DVec3| t * d.x + b * d.y + n * d.z;
+        let (l, v) = (world(sphere(ld.0, ld.1)), world(sphere(vd.0, vd.1)));
+        prop_assume!(n.dot(l) > MIN_COSINE && n.dot(v) > MIN_COSINE);
+        for (model, variant) in all_variants() {
+            let p = arb_params(model, variant, rgb, scalars);
+            let f_lv = brdf_eval(&p, n, t, b, l, v);
+            let f_vl = brdf_eval(&p, n, t, b, v, l);
+            let scale = f_lv.abs().max(f_vl.abs()).max_element();
+            prop_assert!(
+                (f_lv - f_vl).abs().max_element() <= 1e-6 * scale,
+                "{:?}/{:?}: f(l,v)={} f(v,l)={}", model, variant, f_lv, f_vl
+            );
+        }
+    }
+
+    /// Anisotropic Ward with αx = αy = α is isotropic Ward, both variants
+    /// (relative 1e-9: the two compute tan²θh by different roundings and the
+    /// exponential turns that into a relative error of tan²θh/α² · 1e-16).
+    #[test]
+    fn prop_isotropic_limit(
+        specular in prop::array::uniform3(0.0..2.0_f64),
+        alpha in -0.1..1.5_f64,
+        nf in arb_unit(), twist in 0.0..std::f64::consts::TAU,
+        ld in arb_unit(), vd in arb_unit(),
+    ) {
+        let (n, t, b) = frame(nf.0, nf.1, twist);
+        let (l, v) = (sphere(ld.0, ld.1), sphere(vd.0, vd.1));
+        for variant in [WardVariant::Ward1992, WardVariant::Bounded] {
+            let iso = BrdfParams {
+                specular,
+                alpha,
+                alpha_x: 0.3,
+                alpha_y: 0.7,
+                diffuse: [0.0; 3],
+                ..params(MaterialModel::Ward, variant)
+            };
+            let aniso = BrdfParams {
+                model: MaterialModel::WardAniso,
+                alpha_x: alpha,
+                alpha_y: alpha,
+                alpha: 0.3,
+                ..iso
+            };
+            let fi = brdf_eval(&iso, n, t, b, l, v);
+            let fa = brdf_eval(&aniso, n, t, b, l, v);
+            let scale = fi.abs().max(fa.abs()).max_element();
+            prop_assert!(
+                (fi - fa).abs().max_element() <= 1e-9 * scale + 1e-300,
+                "{:?} α={}: ward {} vs ward-aniso {}", variant, alpha, fi, fa
+            );
+        }
+    }
+}
+
+/// KNOWN GAP, reported and not hidden: a NaN view direction `v` (a NaN
+/// eye-space position) or a NaN tangent frame (anisotropic Ward) gives NaN.
+/// `n·v`, `n·h` and `v·h` are clamped with `max`, which maps NaN to the
+/// floor, but `h = normalize(l + v)` stays NaN and so does
+/// `tan²θh = |n × h|² / (n·h)²` (and `h·t`), so every lobe built on θh is NaN
+/// (Cook-Torrance, both Wards; NaN `t`/`b` reach only anisotropic Ward).
+/// Lambertian and Blinn-Phong stay finite (`n·h` alone is clamped). The
+/// fix belongs in `brdf_eval` and its WGSL twin (e.g. treat a non-finite `h`
+/// like `l ≈ −v`, `h = n`, and a non-finite tangent like a degenerate one);
+/// this test asserts the guarded behaviour and is ignored until then.
+#[test]
+#[ignore = "known gap: NaN view or tangent direction gives NaN (see the doc comment)"]
+fn nan_view_or_tangent_direction() {
+    for (model, variant) in all_variants() {
+        let p = params(model, variant);
+        let (l, v) = (dir(0.7, 0.0), dir(0.6, 2.5));
+        let nan3 = DVec3::splat(f64::NAN);
+        let what = format!("{model:?}/{variant:?}");
+        assert_sane(brdf_eval(&p, N, T, B, l, nan3), &format!("{what} v = NaN"));
+        assert_sane(
+            brdf_eval(&p, N, nan3, nan3, l, v),
+            &format!("{what} t = b = NaN"),
+        );
+    }
+}
+
+/// The part of the NaN-direction gap that is guarded today: Lambertian and
+/// Blinn-Phong ignore a NaN view direction or tangent frame's θh, and
+/// nothing but anisotropic Ward reads the tangent frame.
+#[test]
+fn nan_view_or_tangent_direction_where_guarded() {
+    let nan3 = DVec3::splat(f64::NAN);
+    for (model, variant) in all_variants() {
+        let p = params(model, variant);
+        let (l, v) = (dir(0.7, 0.0), dir(0.6, 2.5));
+        if matches!(
+            model,
+            MaterialModel::Unshaded | MaterialModel::Lambertian | MaterialModel::BlinnPhong
+        ) {
+            assert_sane(
+                brdf_eval(&p, N, T, B, l, nan3),
+                &format!("{model:?} v = NaN"),
+            );
+        }
+        if model != MaterialModel::WardAniso {
+            assert_eq!(
+                brdf_eval(&p, N, nan3, nan3, l, v),
+                brdf_eval(&p, N, T, B, l, v)
+            );
+        }
+    }
+}

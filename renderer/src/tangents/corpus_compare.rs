@@ -1,0 +1,262 @@
+//! The seed's tangents against MikkTSpace on every mesh of the shared corpus
+//! (`meshes/tangent-stress` and `meshes/real`, issue 4 item 7), loaded with
+//! the real loader ([`crate::loading::load_obj`]): the mean and max angular
+//! difference per mesh (the table of `docs/accuracy-tangents.md`), the mean
+//! ≤ 1° bound on the meshes with clean UVs, and no NaN anywhere. Plus the
+//! equal-UV triangle: a flagged, stable frame, never NaN.
+//!
+//! The corpus folder is `$UBERSHADE_CORPUS`, or `../shared/testdata` beside
+//! the workspace. When the variable is set and a mesh is missing the test
+//! fails; without it a missing default folder is reported and skipped.
+
+use std::path::{Path, PathBuf};
+
+use glam::{Vec2, Vec3, Vec4};
+
+use super::{TangentMethod, compute, fallback_tangent};
+use crate::loading::load_obj;
+use crate::scene::MeshData;
+
+type TestResult = std::result::Result<(), Box<dyn std::error::Error>>;
+
+/// The corpus folder, or `None` when the default one is absent.
+fn corpus_dir() -> Result<Option<PathBuf>, String> {
+    if let Some(dir) = std::env::var_os("UBERSHADE_CORPUS") {
+        let dir = PathBuf::from(dir);
+        return if dir.is_dir() {
+            Ok(Some(dir))
+        } else {
+            Err(format!(
+                "UBERSHADE_CORPUS={} is not a folder",
+                dir.display()
+            ))
+        };
+    }
+    let manifest = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let default = manifest
+        .parent()
+        .unwrap_or(manifest)
+        .join("../shared/testdata");
+    Ok(default.is_dir().then_some(default))
+}
+
+/// Angle between two vectors in degrees (atan2: accurate near 0°).
+fn angle_deg(a: Vec3, b: Vec3) -> f32 {
+    a.cross(b).length().atan2(a.dot(b)).to_degrees()
+}
+
+/// Seed vs MikkTSpace on one mesh file.
+#[derive(Debug, Default)]
+struct Comparison {
+    vertices: usize,
+    /// Vertices neither method flagged (the ones compared).
+    compared: usize,
+    seed_flagged: usize,
+    mikktspace_flagged: usize,
+    /// Sum and max of the angle between the two tangents, degrees.
+    sum_deg: f64,
+    max_deg: f32,
+    /// Compared vertices whose handedness w differs.
+    w_differs: usize,
+    /// Non-finite tangents, or |w| ≠ 1, of either method.
+    bad: usize,
+}
+
+impl Comparison {
+    fn mean_deg(&self) -> f64 {
+        self.sum_deg / self.compared.max(1) as f64
+    }
+
+    /// Adds one mesh: both methods on clones of `mesh`.
+    fn add(&mut self, mesh: &MeshData) -> TestResult {
+        let mut seed = mesh.clone();
+        compute(&mut seed, TangentMethod::Seed)?;
+        let mut mikk = mesh.clone();
+        compute(&mut mikk, TangentMethod::Mikktspace)?;
+        let ok = |t: &Vec4| t.is_finite() && t.w.abs() == 1.0;
+        self.vertices += mesh.vertex_count();
+        self.bad += seed.tangents.iter().filter(|t| !ok(t)).count();
+        self.bad += mikk.tangents.iter().filter(|t| !ok(t)).count();
+        self.bad += 2 * mesh.vertex_count() - seed.tangents.len() - mikk.tangents.len();
+        self.seed_flagged += seed.flagged_tangent_count();
+        self.mikktspace_flagged += mikk.flagged_tangent_count();
+        for i in 0..mesh.vertex_count() {
+            if seed.tangent_flags[i] || mikk.tangent_flags[i] {
+                continue;
+            }
+            let (s, m) = (seed.tangents[i], mikk.tangents[i]);
+            let a = angle_deg(s.truncate(), m.truncate());
+            self.compared += 1;
+            self.sum_deg += f64::from(a);
+            self.max_deg = self.max_deg.max(a);
+            self.w_differs += usize::from(s.w != m.w);
+        }
+        Ok(())
+    }
+}
+
+/// Every mesh file of the two corpus folders, sorted by path.
+fn corpus_meshes(dir: &Path) -> Vec<PathBuf> {
+    let mut out = Vec::new();
+    for sub in ["meshes/tangent-stress", "meshes/real"] {
+        let Ok(entries) = std::fs::read_dir(dir.join(sub)) else {
+            continue;
+        };
+        out.extend(
+            entries
+                .flatten()
+                .map(|e| e.path())
+                .filter(|p| p.extension().is_some_and(|e| e.eq_ignore_ascii_case("obj"))),
+        );
+    }
+    out.sort();
+    out
+}
+
+/// Meshes with clean, unmirrored-per-vertex UVs where the two methods must
+/// agree to a mean of 1° (issue 4): their only differences are the welding
+/// of bit-identical vertices and rounding.
+const MEAN_BOUND_MESHES: [&str; 3] = ["cube.obj", "doomcone_smooth.obj", "tangeract.obj"];
+/// The issue's bound on the mean difference, degrees.
+const MEAN_BOUND_DEG: f64 = 1.0;
+
+#[test]
+fn seed_vs_mikktspace_on_the_corpus() -> TestResult {
+    let Some(dir) = corpus_dir()? else {
+        println!("no corpus folder: skipped");
+        return Ok(());
+    };
+    let files = corpus_meshes(&dir);
+    let names: Vec<String> = files
+        .iter()
+        .filter_map(|p| p.file_name().map(|n| n.to_string_lossy().into_owned()))
+        .collect();
+    for want in MEAN_BOUND_MESHES.iter().chain(&["bunny.obj"]) {
+        assert!(
+            names.iter().any(|n| n == want),
+            "{want} missing from {}",
+            dir.display()
+        );
+    }
+    println!(
+        "| mesh | UVs | vertices | compared | flagged seed / mikktspace | mean ° | max ° | w differs |"
+    );
+    println!("|---|---|---:|---:|---:|---:|---:|---:|");
+    for (path, name) in files.iter().zip(&names) {
+        let model = load_obj(path)?;
+        let mut c = Comparison::default();
+        for mesh in &model.meshes {
+            c.add(mesh)?;
+        }
+        let uvs = model.meshes.iter().filter(|m| m.has_uvs).count();
+        println!(
+            "| {name} | {uvs} of {} meshes | {} | {} | {} / {} | {:.3} | {:.2} | {} |",
+            model.meshes.len(),
+            c.vertices,
+            c.compared,
+            c.seed_flagged,
+            c.mikktspace_flagged,
+            c.mean_deg(),
+            c.max_deg,
+            c.w_differs
+        );
+        for w in &model.warnings {
+            println!("    {name}: loader warning: {w}");
+        }
+        assert_eq!(c.bad, 0, "{name}: non-finite tangents or |w| ≠ 1");
+        if MEAN_BOUND_MESHES.contains(&name.as_str()) {
+            assert!(c.compared > 0, "{name}: no vertex compared");
+            assert!(
+                c.mean_deg() <= MEAN_BOUND_DEG,
+                "{name}: mean difference {:.3}° > {MEAN_BOUND_DEG}°",
+                c.mean_deg()
+            );
+        }
+        if name == "bunny.obj" {
+            // No UVs: every vertex has no tangent and gets the fallback.
+            assert_eq!(c.seed_flagged, c.vertices, "bunny: seed flags every vertex");
+        }
+    }
+    Ok(())
+}
+
+/// Triangle 0-1-2 with all three UVs equal (no UV gradient), beside a
+/// well-mapped triangle 3-4-5 that shares no vertex with it.
+fn equal_uv_mesh(normal: Vec3) -> MeshData {
+    let positions = vec![
+        Vec3::new(0.0, 0.0, 0.0),
+        Vec3::new(1.0, 0.0, 0.0),
+        Vec3::new(0.0, 1.0, 0.0),
+        Vec3::new(2.0, 0.0, 0.0),
+        Vec3::new(3.0, 0.0, 0.0),
+        Vec3::new(2.0, 1.0, 0.0),
+    ];
+    let uvs = vec![
+        Vec2::splat(0.5),
+        Vec2::splat(0.5),
+        Vec2::splat(0.5),
+        Vec2::new(0.0, 0.0),
+        Vec2::new(1.0, 0.0),
+        Vec2::new(0.0, 1.0),
+    ];
+    MeshData {
+        name: "equal-uv".into(),
+        positions,
+        normals: vec![normal.normalize(); 6],
+        uvs,
+        has_uvs: true,
+        indices: vec![0, 1, 2, 3, 4, 5],
+        ..MeshData::default()
+    }
+}
+
+#[test]
+fn equal_uv_triangle_gets_a_flagged_stable_frame() -> TestResult {
+    let n = Vec3::Z;
+    for method in TangentMethod::ALL {
+        let mut mesh = equal_uv_mesh(n);
+        compute(&mut mesh, method)?;
+        for (i, t) in mesh.tangents.iter().enumerate() {
+            assert!(
+                t.is_finite() && t.w.abs() == 1.0,
+                "{method}: vertex {i}: {t}"
+            );
+            assert!(
+                (t.truncate().length() - 1.0).abs() < 1e-6,
+                "{method}: vertex {i}"
+            );
+            assert!(t.truncate().dot(n).abs() < 1e-6, "{method}: vertex {i}");
+        }
+        // The mapped triangle has its tangent +u = +x and is not flagged.
+        for i in 3..6 {
+            assert!(!mesh.tangent_flags[i], "{method}: vertex {i} flagged");
+            assert!(
+                angle_deg(mesh.tangents[i].truncate(), Vec3::X) < 1e-3,
+                "{method}"
+            );
+        }
+        // The equal-UV triangle: flagged, with the documented fallback frame.
+        for i in 0..3 {
+            assert!(mesh.tangent_flags[i], "{method}: vertex {i} not flagged");
+            assert_eq!(
+                mesh.tangents[i],
+                fallback_tangent(n),
+                "{method}: vertex {i}"
+            );
+        }
+        // Stable: the same input gives bit-identical output, and a normal
+        // tilted by 0.01° moves the fallback tangent by no more than about
+        // that much (the fallback basis is continuous away from n.z = 0).
+        let mut again = equal_uv_mesh(n);
+        compute(&mut again, method)?;
+        assert_eq!(again.tangents, mesh.tangents, "{method}: not deterministic");
+        let tilted = Vec3::new(1.7e-4, 0.0, 1.0);
+        let mut moved = equal_uv_mesh(tilted);
+        compute(&mut moved, method)?;
+        for i in 0..3 {
+            let d = angle_deg(moved.tangents[i].truncate(), mesh.tangents[i].truncate());
+            assert!(d < 0.05, "{method}: vertex {i} moved {d}° for a 0.01° tilt");
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,132 @@
+// surface.wgsl — the mesh-surface front end shared by the geometry pass
+// (geometry.wgsl, which packs the result into the g-buffer) and the forward
+// reference pass (forward.wgsl, which shades it directly): the material
+// table's bindings, the vertex stage, and `resolve_surface`, which applies a
+// material's textures to the interpolated surface. Both passes therefore draw
+// the same triangles with the same transforms and see the same surface.
+//
+// Texture semantics (DESIGN.md §3.3): diffuse and specular textures multiply
+// their uniform (sRGB views, so the sample is linear); a scalar texture's red
+// channel times the slot's scale replaces the uniform.
+//
+// Needs the generated prelude and transforms.wgsl (frame, object) before it.
+
+struct MaterialUniform {
+    // rgb: diffuse reflectance (the colour, for Unshaded).
+    diffuse: vec4<f32>,
+    // rgb: specular reflectance.
+    specular: vec4<f32>,
+    // x, y: scalar 0 and 1 uniforms (model-specific); z, w: their texture scales.
+    scalars: vec4<f32>,
+    model_id: i32,
+    variant: u32,
+    texture_flags: u32,
+    _pad: u32,
+}
+
+@group(GEOMETRY_GROUP_MATERIAL) @binding(MATERIAL_BINDING_UNIFORM) var<uniform> material: MaterialUniform;
+@group(GEOMETRY_GROUP_MATERIAL) @binding(MATERIAL_BINDING_DIFFUSE) var diffuse_texture: texture_2d<f32>;
+@group(GEOMETRY_GROUP_MATERIAL) @binding(MATERIAL_BINDING_SPECULAR) var specular_texture: texture_2d<f32>;
+@group(GEOMETRY_GROUP_MATERIAL) @binding(MATERIAL_BINDING_SCALAR0) var scalar0_texture: texture_2d<f32>;
+@group(GEOMETRY_GROUP_MATERIAL) @binding(MATERIAL_BINDING_SCALAR1) var scalar1_texture: texture_2d<f32>;
+@group(GEOMETRY_GROUP_MATERIAL) @binding(MATERIAL_BINDING_SAMPLER) var material_sampler: sampler;
+
+struct VertexInput {
+    @location(VERTEX_LOCATION_POSITION) position: vec3<f32>,
+    @location(VERTEX_LOCATION_NORMAL) normal: vec3<f32>,
+    @location(VERTEX_LOCATION_UV) uv: vec2<f32>,
+    // xyz: tangent, w: handedness ±1.
+    @location(VERTEX_LOCATION_TANGENT) tangent: vec4<f32>,
+}
+
+struct VertexOutput {
+    @builtin(position) clip_position: vec4<f32>,
+    @location(0) eye_position: vec3<f32>,
+    @location(1) eye_normal: vec3<f32>,
+    @location(2) uv: vec2<f32>,
+    @location(3) eye_tangent: vec3<f32>,
+    @location(4) eye_bitangent: vec3<f32>,
+}
+
+@vertex
+fn vs_main(in: VertexInput) -> VertexOutput {
+    let eye = object.model_view * vec4<f32>(in.position, 1.0);
+    let normal_matrix = mat3x3<f32>(object.normal_matrix[0].xyz, object.normal_matrix[1].xyz, object.normal_matrix[2].xyz);
+    let model_view = mat3x3<f32>(object.model_view[0].xyz, object.model_view[1].xyz, object.model_view[2].xyz);
+    var out: VertexOutput;
+    out.clip_position = frame.projection * eye;
+    out.eye_position = eye.xyz;
+    out.eye_normal = normal_matrix * in.normal;
+    out.uv = in.uv;
+    // Tangent and bitangent are surface directions: they transform with model_view.
+    out.eye_tangent = model_view * in.tangent.xyz;
+    out.eye_bitangent = model_view * (in.tangent.w * cross(in.normal, in.tangent.xyz));
+    return out;
+}
+
+// A unit vector perpendicular to n (Duff et al. 2017), for degenerate tangents.
+fn any_perpendicular(n: vec3<f32>) -> vec3<f32> {
+    let s = select(-1.0, 1.0, n.z >= 0.0);
+    let a = -1.0 / (s + n.z);
+    let b = n.x * n.y * a;
+    return vec3<f32>(1.0 + s * n.x * n.x * a, s * b, -s * n.x);
+}
+
+fn has_texture(flag: u32) -> bool {
+    return (material.texture_flags & flag) != 0u;
+}
+
+// The surface at one fragment after the material's textures, in eye space.
+struct ResolvedSurface {
+    position: vec3<f32>,
+    // Unit shading normal, flipped towards the viewer on back faces.
+    normal: vec3<f32>,
+    diffuse: vec3<f32>,
+    specular: vec3<f32>,
+    // MATERIAL_* id of the model (positive).
+    model_id: i32,
+    // Model-specific scalars (see MaterialUniform::scalars), after textures.
+    scalar0: f32,
+    scalar1: f32,
+    // Unit tangent, Gram-Schmidt orthogonalized against `normal`.
+    tangent: vec3<f32>,
+    // ±1: sign(dot(cross(n, t), b)) of the interpolated bitangent.
+    bitangent_sign: f32,
+    bounded: bool,
+}
+
+// Applies the bound material to the interpolated vertex outputs. Must be
+// called from uniform control flow (it samples with implicit derivatives).
+fn resolve_surface(in: VertexOutput, front_facing: bool) -> ResolvedSurface {
+    // Sample every slot unconditionally (unbound slots hold a 1×1 white
+    // texture) so sampling stays in uniform control flow.
+    let diffuse_sample = textureSample(diffuse_texture, material_sampler, in.uv).rgb;
+    let specular_sample = textureSample(specular_texture, material_sampler, in.uv).rgb;
+    let scalar0_sample = textureSample(scalar0_texture, material_sampler, in.uv).r;
+    let scalar1_sample = textureSample(scalar1_texture, material_sampler, in.uv).r;
+
+    // Two-sided: a back face is shaded with the flipped normal. A mirroring
+    // transform makes outside faces clockwise, so it swaps the test.
+    let normal_length = length(in.eye_normal);
+    var n = select(vec3<f32>(0.0, 0.0, 1.0), in.eye_normal / normal_length, normal_length > 1e-20);
+    if front_facing != (object.winding.x > 0.0) {
+        n = -n;
+    }
+
+    var s: ResolvedSurface;
+    s.position = in.eye_position;
+    s.normal = n;
+    s.diffuse = material.diffuse.rgb * select(vec3<f32>(1.0), diffuse_sample, has_texture(TEXTURE_FLAG_DIFFUSE));
+    s.specular = material.specular.rgb * select(vec3<f32>(1.0), specular_sample, has_texture(TEXTURE_FLAG_SPECULAR));
+    s.model_id = material.model_id;
+    s.scalar0 = select(material.scalars.x, scalar0_sample * material.scalars.z, has_texture(TEXTURE_FLAG_SCALAR0));
+    s.scalar1 = select(material.scalars.y, scalar1_sample * material.scalars.w, has_texture(TEXTURE_FLAG_SCALAR1));
+
+    // Gram-Schmidt the interpolated tangent against the shading normal.
+    let t_raw = in.eye_tangent - n * dot(n, in.eye_tangent);
+    let t_length = length(t_raw);
+    s.tangent = select(any_perpendicular(n), t_raw / t_length, t_length > 1e-12);
+    s.bitangent_sign = select(-1.0, 1.0, dot(cross(n, s.tangent), in.eye_bitangent) >= 0.0);
+    s.bounded = material.variant == WARD_VARIANT_BOUNDED;
+    return s;
+}
