@@ -112,7 +112,13 @@ impl GpuMesh {
             positions: stream(device, "positions", &positions, vertex),
             normals: stream(device, "normals", &normals, vertex),
             uvs: stream(device, "uvs", &uvs, vertex),
-            tangents: stream(device, "tangents", &tangents, vertex),
+            // Rewritable: the editor can switch a mesh's tangent method.
+            tangents: stream(
+                device,
+                "tangents",
+                &tangents,
+                vertex | wgpu::BufferUsages::COPY_DST,
+            ),
             indices: stream(device, "indices", &mesh.indices, wgpu::BufferUsages::INDEX),
             index_count: mesh.indices.len() as u32,
             edges: stream(device, "edges", &edges, wgpu::BufferUsages::INDEX),

@@ -49,6 +49,12 @@ pub enum Edit {
     Ambient([f32; 3]),
     /// Move an object.
     Transform { object: usize, transform: Mat4 },
+    /// Replace a mesh's tangent stream (one xyz + w per vertex), e.g. after
+    /// switching its tangent method. Rewrites the buffer; no re-upload.
+    MeshTangents {
+        mesh: usize,
+        tangents: Vec<glam::Vec4>,
+    },
 }
 
 /// What the renderer keeps of the uploaded scene.
@@ -362,6 +368,21 @@ impl Renderer {
                 if let Some(o) = scene.objects.get_mut(object) {
                     o.transform = transform;
                 }
+            }
+            Edit::MeshTangents { mesh, tangents } => {
+                let Some(gpu_mesh) = scene.meshes.get(mesh) else {
+                    return Err(RendererError::InvalidParameter(format!("no mesh {mesh}")));
+                };
+                let bytes: Vec<[f32; 4]> = tangents.iter().map(|t| t.to_array()).collect();
+                let bytes: &[u8] = bytemuck::cast_slice(&bytes);
+                if bytes.len() as u64 != gpu_mesh.tangents.size() {
+                    return Err(RendererError::InvalidParameter(format!(
+                        "mesh {mesh}: {} tangents for a stream of {} bytes",
+                        tangents.len(),
+                        gpu_mesh.tangents.size()
+                    )));
+                }
+                self.queue.write_buffer(&gpu_mesh.tangents, 0, bytes);
             }
         }
         Ok(())

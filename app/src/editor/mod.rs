@@ -22,6 +22,7 @@ use eframe::egui;
 use eframe::egui_wgpu::{self, wgpu};
 use ubershade_renderer::gpu::{instance_flags, required_limits};
 use ubershade_renderer::scene::{NormalEncoding, Precision, Scene, ViewMode};
+use ubershade_renderer::tangents::TangentMethod;
 
 use state::{EditorState, Selection};
 use viewport::Viewport;
@@ -275,6 +276,26 @@ impl EditorApp {
                     && let Some(object) = state.scene.objects.get(object)
                 {
                     ui.label(format!("Object: {}", object.name));
+                    let mesh = object.mesh;
+                    let flagged = state
+                        .scene
+                        .meshes
+                        .get(mesh)
+                        .map_or(0, |m| m.flagged_tangent_count());
+                    let mut method = state.tangent_method(mesh);
+                    ui.horizontal(|ui| {
+                        ui.label("Tangents");
+                        for choice in TangentMethod::ALL {
+                            ui.radio_value(&mut method, choice, choice.name());
+                        }
+                        ui.label(format!("({flagged} flagged)"));
+                    });
+                    if method != state.tangent_method(mesh)
+                        && let Err(e) = state.set_tangent_method(mesh, method)
+                    {
+                        let now = ui.input(|i| i.time);
+                        state.toast(now, e, true);
+                    }
                 }
                 let mut material = state.scene.materials[index].clone();
                 let response = ui

@@ -7,6 +7,7 @@ use std::path::PathBuf;
 
 use ubershade_renderer::Edit;
 use ubershade_renderer::scene::{Material, OrbitCamera, Scene};
+use ubershade_renderer::tangents::{self, TangentMethod};
 
 /// What the inspector shows.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -49,6 +50,8 @@ pub struct EditorState {
     pub toasts: Vec<Toast>,
     /// Recently opened files, newest first.
     pub recent: Vec<PathBuf>,
+    /// The tangent method of each mesh (loaders use the seed's).
+    pub tangent_methods: Vec<TangentMethod>,
 }
 
 /// How many recent files are kept.
@@ -66,6 +69,7 @@ impl EditorState {
             needs_upload: true,
             toasts: Vec::new(),
             recent: Vec::new(),
+            tangent_methods: Vec::new(),
         }
     }
 
@@ -78,6 +82,35 @@ impl EditorState {
         self.selection = Selection::None;
         self.pending_edits.clear();
         self.needs_upload = true;
+        self.tangent_methods.clear();
+    }
+
+    /// The tangent method of mesh `mesh`.
+    pub fn tangent_method(&self, mesh: usize) -> TangentMethod {
+        self.tangent_methods
+            .get(mesh)
+            .copied()
+            .unwrap_or(TangentMethod::Seed)
+    }
+
+    /// Recomputes mesh `mesh`'s tangents with `method` and queues the
+    /// stream rewrite. Errors name the mesh and the cause.
+    pub fn set_tangent_method(&mut self, mesh: usize, method: TangentMethod) -> Result<(), String> {
+        let Some(current) = self.scene.meshes.get(mesh) else {
+            return Err(format!("no mesh {mesh}"));
+        };
+        let mut updated = current.clone();
+        tangents::compute(&mut updated, method).map_err(|e| e.to_string())?;
+        self.pending_edits.push(Edit::MeshTangents {
+            mesh,
+            tangents: updated.tangents.clone(),
+        });
+        self.scene.meshes[mesh] = updated;
+        if self.tangent_methods.len() <= mesh {
+            self.tangent_methods.resize(mesh + 1, TangentMethod::Seed);
+        }
+        self.tangent_methods[mesh] = method;
+        Ok(())
     }
 
     /// Writes material `index` and queues its renderer edit.

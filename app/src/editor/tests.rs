@@ -271,3 +271,43 @@ fn a_failed_load_keeps_the_scene_and_names_the_file() {
         "the error names the file: {error}"
     );
 }
+
+#[test]
+fn the_tangent_method_switches_per_mesh() {
+    let Some(mut harness) = editor("material-test") else {
+        return;
+    };
+    harness.run();
+    harness.get_by_label("brushed disc · aniso brushed").click();
+    harness.run();
+    let object = match harness.state().state.selection {
+        super::state::Selection::Object(object) => object,
+        other => panic!("selection is {other:?}"),
+    };
+    let mesh = harness.state().state.scene.objects[object].mesh;
+    let before = harness.state().state.scene.meshes[mesh].tangents.clone();
+    let pipelines = harness
+        .state()
+        .viewport
+        .renderer()
+        .map(|r| r.stats().pipeline_creations);
+    harness.get_by_label("mikktspace").click();
+    harness.run();
+    let app = harness.state();
+    assert_eq!(
+        app.state.tangent_method(mesh),
+        ubershade_renderer::tangents::TangentMethod::Mikktspace
+    );
+    assert_eq!(app.state.scene.meshes[mesh].tangents.len(), before.len());
+    assert!(app.viewport.error.is_none(), "{:?}", app.viewport.error);
+    assert!(
+        app.state.pending_edits.is_empty(),
+        "the tangent stream reached the renderer"
+    );
+    assert_eq!(
+        app.viewport
+            .renderer()
+            .map(|r| r.stats().pipeline_creations),
+        pipelines
+    );
+}
