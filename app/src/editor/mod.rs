@@ -3,6 +3,7 @@
 //! bar at the bottom, and the viewport in the middle.
 
 pub mod actions;
+pub mod albedo_plot;
 pub mod inspector;
 pub mod loading;
 pub mod lobe_plot;
@@ -71,6 +72,7 @@ pub struct EditorApp {
     thumbnails: inspector::Thumbnails,
     files: actions::Files,
     lobe: lobe_plot::LobePlotState,
+    albedo: albedo_plot::AlbedoPlotState,
     probe: Option<ubershade_renderer::probe::PixelProbe>,
     show_help: bool,
     show_about: bool,
@@ -97,6 +99,7 @@ impl EditorApp {
             thumbnails: inspector::Thumbnails::new(),
             files: actions::Files::default(),
             lobe: lobe_plot::LobePlotState::default(),
+            albedo: albedo_plot::AlbedoPlotState::default(),
             probe: None,
             show_help: false,
             show_about: false,
@@ -312,6 +315,11 @@ impl EditorApp {
                     .default_open(true)
                     .show(ui, |ui| {
                         lobe_plot::lobe_plot(ui, &material, &mut self.lobe);
+                    });
+                egui::CollapsingHeader::new("Directional albedo")
+                    .default_open(false)
+                    .show(ui, |ui| {
+                        albedo_plot::albedo_plot(ui, &material, &mut self.albedo)
                     });
                 if response.changed {
                     state.set_material(index, material);

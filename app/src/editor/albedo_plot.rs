@@ -1,0 +1,427 @@
+//! The directional-albedo plot of the inspector (issue 4, item 5): the
+//! luminance of `A(θi) = ∫ f(l, v) cos θv dω_v` of the selected material for
+//! θi from 0° to [`MAX_THETA_I_DEGREES`], with a horizontal line at 1, the
+//! energy-conserving limit, and a caption when the curve goes above it.
+//!
+//! The values come from the CPU f64 reference
+//! ([`ubershade_renderer::reference::energy::directional_albedo`]) on
+//! [`BrdfParams::from_material`] (uniform values; textures are not sampled).
+//! The curve costs [`THETA_SAMPLES`] albedos of `2·QUADRATURE²` BRDF
+//! evaluations each, so it is cached in [`AlbedoPlotState`] and recomputed
+//! only when the material's [`BrdfParams`] change (e.g. while a slider is
+//! dragged). Measured in a debug build on the 2-core dev machine: see
+//! [`QUADRATURE`].
+
+use eframe::egui;
+use egui_plot::{HLine, Line, LineStyle, Plot};
+use glam::DVec3;
+use ubershade_renderer::brdf_params::BrdfParams;
+use ubershade_renderer::reference::energy::directional_albedo;
+use ubershade_renderer::scene::{Material, MaterialModel, WardVariant};
+
+use super::lobe_plot::luminance;
+
+/// The largest θi of the curve, degrees (issue 4: "0° to 89.5°"; at 90° no
+/// light arrives).
+pub const MAX_THETA_I_DEGREES: f64 = 89.5;
+
+/// θi samples of the plotted curve, evenly spaced over [0°, 89.5°].
+pub const THETA_SAMPLES: usize = 32;
+
+/// Polar nodes of each albedo quadrature (`2·QUADRATURE²` BRDF evaluations).
+///
+/// Chosen for responsiveness: the whole curve (32 θi × 2·40² = 102 400 BRDF
+/// evaluations) measured 8–11 ms per model in the workspace's dev profile
+/// (`opt-level = 1`, what `cargo run` builds) on the 2-core dev machine
+/// (test `curve_cost_fits_a_slider_drag`, `--nocapture`), under the ~20 ms
+/// budget of a slider drag; at `opt-level = 0` it is 44–52 ms. 24 nodes cost
+/// 5–6.5 ms (16–22 ms at `opt-level = 0`) but were off by up to 3.5 % on
+/// the sharpest lobes (bounded Ward α = 0.005 plotted at 1.035), enough to
+/// report a false violation. At 40 nodes every albedo is within
+/// [`ACCURACY`] of the 256-node reference, the sharpest lobes included.
+pub const QUADRATURE: usize = 40;
+
+/// How far above 1 the plotted albedo must go before the caption reports a
+/// violation: the quadrature's error bound, so that a model proven ≤ 1
+/// (bounded Ward, kd = 0, ks = 1: worst plotted 1.00014, test
+/// `bounded_ward_curve_stays_at_most_one`) is never reported.
+pub const EXCEED_TOLERANCE: f64 = ACCURACY;
+
+/// Bound on the relative error (against max(A, 1)) of one albedo at
+/// [`QUADRATURE`] nodes versus the 256-node reference: the worst measured
+/// over the sharpest lobes the clamps allow and θi ∈ [0°, 89.5°] is 2.1e-3
+/// (bounded Ward at 89.5°, test
+/// `coarse_quadrature_error_on_the_sharpest_lobes`), times ~2.5.
+pub const ACCURACY: f64 = 5e-3;
+
+/// Height of the plot in points.
+const PLOT_HEIGHT: f32 = 200.0;
+
+/// Legend name of the line at albedo 1.
+pub const LIMIT_LABEL: &str = "energy conserving limit";
+
+/// The cached curve and the parameters it was computed for; kept by the
+/// caller between frames (one per inspector).
+#[derive(Clone, Debug, Default)]
+pub struct AlbedoPlotState {
+    /// The parameters of `curve`; `None` before the first computation.
+    params: Option<BrdfParams>,
+    /// `(θi degrees, luminance of A(θi))` for `params`.
+    curve: Vec<[f64; 2]>,
+    /// How many times the curve was computed (for tests and diagnostics).
+    recomputations: u64,
+}
+
+impl AlbedoPlotState {
+    /// The curve of `params`, recomputed only when `params` differs from the
+    /// parameters of the cached curve.
+    pub fn curve_for(&mut self, params: &BrdfParams) -> &[[f64; 2]] {
+        if self.params.as_ref() != Some(params) {
+            self.curve = albedo_curve(params, THETA_SAMPLES, QUADRATURE);
+            self.params = Some(*params);
+            self.recomputations += 1;
+        }
+        &self.curve
+    }
+
+    /// How many times the curve has been computed since `default()`.
+    pub fn recomputations(&self) -> u64 {
+        self.recomputations
+    }
+}
+
+/// `(θi in degrees, luminance of the directional albedo at θi)` for
+/// `samples_theta` values of θi evenly spaced over
+/// [0°, [`MAX_THETA_I_DEGREES`]] (at least 2), each a
+/// [`directional_albedo`] of `quadrature` polar nodes.
+pub fn albedo_curve(params: &BrdfParams, samples_theta: usize, quadrature: usize) -> Vec<[f64; 2]> {
+    let samples_theta = samples_theta.max(2);
+    (0..samples_theta)
+        .map(|i| {
+            let degrees = MAX_THETA_I_DEGREES * i as f64 / (samples_theta - 1) as f64;
+            let rgb = directional_albedo(params, degrees.to_radians(), quadrature);
+            [degrees, luminance(DVec3::from_array(rgb))]
+        })
+        .collect()
+}
+
+/// The point of largest albedo `[θi degrees, A]`, or `None` for an empty or
+/// non-finite curve.
+pub fn curve_peak(curve: &[[f64; 2]]) -> Option<[f64; 2]> {
+    curve
+        .iter()
+        .copied()
+        .filter(|p| p[1].is_finite())
+        .max_by(|a, b| a[1].total_cmp(&b[1]))
+}
+
+/// Why `params` is known to exceed 1 (DESIGN.md §3.4 and
+/// `docs/accuracy-brdf.md`): the model's own cause, plus kd + ks above 1.
+fn violation_reason(params: &BrdfParams) -> String {
+    let reflectance = (0..3)
+        .map(|c| params.diffuse[c] + params.specular[c])
+        .fold(0.0f64, f64::max);
+    let model = model_violation(params);
+    match (model, reflectance > 1.0) {
+        (Some(model), true) => format!("{model}; kd + ks is above 1"),
+        (Some(model), false) => model.to_owned(),
+        (None, true) => "kd + ks is above 1".to_owned(),
+        (None, false) => "not a known violation of this model".to_owned(),
+    }
+}
+
+/// The known cause of `params`'s model exceeding 1, if it has one.
+fn model_violation(params: &BrdfParams) -> Option<&'static str> {
+    Some(match (params.model, params.variant) {
+        (MaterialModel::Ward | MaterialModel::WardAniso, WardVariant::Ward1992) => {
+            "1992 Ward's 1/√(cos θi cos θo) grows without bound near grazing"
+        }
+        (MaterialModel::BlinnPhong, _) => {
+            "normalized Blinn-Phong's (e+8)/8π exceeds 1 near normal incidence"
+        }
+        (MaterialModel::CookTorrance, _) => {
+            "Cook-Torrance as written in DESIGN §3.4 (1/π instead of 1/4) is ≈4× the energy-conserving microfacet form"
+        }
+        _ => return None,
+    })
+}
+
+/// The caption of a curve: its peak and, above `1 + EXCEED_TOLERANCE`, the
+/// violation and its known cause.
+pub fn caption(params: &BrdfParams, curve: &[[f64; 2]]) -> String {
+    match curve_peak(curve) {
+        None => "no albedo".to_owned(),
+        Some([deg, a]) if a > 1.0 + EXCEED_TOLERANCE => format!(
+            "exceeds the energy conserving limit: A = {a:.3} at θi = {deg:.1}° ({})",
+            violation_reason(params)
+        ),
+        Some([deg, a]) => format!("max A = {a:.3} at θi = {deg:.1}° (≤ 1: conserves energy)"),
+    }
+}
+
+/// Draws the albedo-versus-θi plot of `material`'s uniform values, from the
+/// curve cached in `state`.
+pub fn albedo_plot(ui: &mut egui::Ui, material: &Material, state: &mut AlbedoPlotState) {
+    if material.model == MaterialModel::Unshaded {
+        ui.label("Unshaded emits its colour: it has no albedo to plot.");
+        return;
+    }
+    let params = BrdfParams::from_material(material);
+    let curve = state.curve_for(&params).to_vec();
+    ui.label(format!("directional albedo: {}", caption(&params, &curve)));
+    ui.weak(format!(
+        "luminance of ∫ f cos θo dω, {THETA_SAMPLES} θi × {QUADRATURE}-node quadrature (±{:.1}%)",
+        ACCURACY * 100.0
+    ));
+    let top = curve_peak(&curve).map_or(1.0, |p| p[1]).max(1.0) * 1.1;
+    Plot::new("brdf_albedo_plot")
+        .height(PLOT_HEIGHT)
+        .allow_scroll(false)
+        .allow_zoom(false)
+        .allow_drag(false)
+        .include_x(0.0)
+        .include_x(90.0)
+        .include_y(0.0)
+        .include_y(top)
+        .x_axis_label("θi (°)")
+        .y_axis_label("albedo")
+        .legend(egui_plot::Legend::default().position(egui_plot::Corner::LeftBottom))
+        .show(ui, |plot| {
+            plot.hline(
+                HLine::new(LIMIT_LABEL, 1.0)
+                    .color(egui::Color32::GRAY)
+                    .style(LineStyle::dashed_dense())
+                    .width(1.0),
+            );
+            plot.line(
+                Line::new("A(θi)", curve)
+                    .color(egui::Color32::from_rgb(230, 140, 40))
+                    .width(2.0),
+            );
+        });
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn params(model: MaterialModel) -> BrdfParams {
+        BrdfParams::from_material(&Material::new("test", model))
+    }
+
+    #[test]
+    fn lambertian_white_is_flat_at_one() {
+        let p = BrdfParams {
+            diffuse: [1.0; 3],
+            ..params(MaterialModel::Lambertian)
+        };
+        let curve = albedo_curve(&p, THETA_SAMPLES, QUADRATURE);
+        assert_eq!(curve.len(), THETA_SAMPLES);
+        assert_eq!(curve[0][0], 0.0);
+        assert!((curve[THETA_SAMPLES - 1][0] - MAX_THETA_I_DEGREES).abs() < 1e-12);
+        for [deg, a] in curve {
+            // ACCURACY: the quadrature's own error (1.0e-3 measured at 89.5°).
+            assert!((a - 1.0).abs() < ACCURACY, "θi = {deg}°: {a}");
+        }
+    }
+
+    #[test]
+    fn bounded_ward_curve_stays_at_most_one() {
+        // Bounded Ward (kd = 0, ks = 1) is proven ≤ 1; the coarse quadrature
+        // may overshoot by its own error, which EXCEED_TOLERANCE must cover.
+        let mut worst = 0.0f64;
+        for a in [0.005, 0.01, 0.05, 0.1, 0.2, 0.5, 1.0] {
+            for model in [MaterialModel::Ward, MaterialModel::WardAniso] {
+                let p = BrdfParams {
+                    diffuse: [0.0; 3],
+                    specular: [1.0; 3],
+                    variant: WardVariant::Bounded,
+                    alpha: a,
+                    alpha_x: a,
+                    alpha_y: (a * 4.0).min(1.0),
+                    ..params(model)
+                };
+                let curve = albedo_curve(&p, THETA_SAMPLES, QUADRATURE);
+                let peak = curve_peak(&curve).map_or(f64::NAN, |p| p[1]);
+                worst = worst.max(peak);
+                assert!(peak <= 1.0 + EXCEED_TOLERANCE, "{model:?} α = {a}: {peak}");
+                assert!(
+                    !caption(&p, &curve).contains("exceeds"),
+                    "{model:?} α = {a}"
+                );
+            }
+        }
+        println!("bounded Ward: worst plotted albedo {worst:.5}");
+    }
+
+    #[test]
+    fn caption_reports_the_known_violations() {
+        let over = |p: BrdfParams| caption(&p, &albedo_curve(&p, THETA_SAMPLES, QUADRATURE));
+        // §3.4 Cook-Torrance: A ≈ 4F near normal incidence with n = 255.
+        let ct = BrdfParams {
+            diffuse: [0.0; 3],
+            specular: [1.0; 3],
+            m: 0.3,
+            n: 255.0,
+            ..params(MaterialModel::CookTorrance)
+        };
+        let text = over(ct);
+        assert!(
+            text.contains("exceeds") && text.contains("Cook-Torrance"),
+            "{text}"
+        );
+        let blinn = BrdfParams {
+            diffuse: [0.0; 3],
+            specular: [1.0; 3],
+            exponent: 10.0,
+            ..params(MaterialModel::BlinnPhong)
+        };
+        let text = over(blinn);
+        let bright = BrdfParams {
+            diffuse: [1.2; 3],
+            ..params(MaterialModel::Lambertian)
+        };
+        let bright_text = over(bright);
+        assert!(bright_text.contains("kd + ks is above 1"), "{bright_text}");
+        assert!(
+            text.contains("exceeds") && text.contains("Blinn-Phong"),
+            "{text}"
+        );
+    }
+
+    #[test]
+    fn coarse_quadrature_error_on_the_sharpest_lobes() {
+        // The error behind ACCURACY: QUADRATURE nodes against the 256-node
+        // reference (itself within 1e-4, renderer/src/reference/energy.rs)
+        // on the narrowest lobes the clamps allow and on Lambertian.
+        let specular = |model| BrdfParams {
+            diffuse: [0.0; 3],
+            specular: [1.0; 3],
+            ..params(model)
+        };
+        let cases = [
+            (
+                "lambertian kd=1",
+                BrdfParams {
+                    diffuse: [1.0; 3],
+                    ..params(MaterialModel::Lambertian)
+                },
+            ),
+            (
+                "bounded ward α=0.005",
+                BrdfParams {
+                    alpha: 0.005,
+                    variant: WardVariant::Bounded,
+                    ..specular(MaterialModel::Ward)
+                },
+            ),
+            (
+                "ward1992 α=0.005",
+                BrdfParams {
+                    alpha: 0.005,
+                    variant: WardVariant::Ward1992,
+                    ..specular(MaterialModel::Ward)
+                },
+            ),
+            (
+                "blinn-phong e=1e4",
+                BrdfParams {
+                    exponent: 1e4,
+                    ..specular(MaterialModel::BlinnPhong)
+                },
+            ),
+            (
+                "cook-torrance m=0.01",
+                BrdfParams {
+                    m: 0.01,
+                    ..specular(MaterialModel::CookTorrance)
+                },
+            ),
+            (
+                "bounded ward α=0.2",
+                BrdfParams {
+                    alpha: 0.2,
+                    variant: WardVariant::Bounded,
+                    ..specular(MaterialModel::Ward)
+                },
+            ),
+        ];
+        let mut worst = 0.0f64;
+        for (label, p) in cases {
+            for deg in [0.0, 45.0, 80.0, MAX_THETA_I_DEGREES] {
+                let coarse = directional_albedo(&p, f64::to_radians(deg), QUADRATURE)[0];
+                let fine = directional_albedo(&p, f64::to_radians(deg), 256)[0];
+                let error = (coarse - fine).abs() / fine.max(1.0);
+                worst = worst.max(error);
+                println!("{label} θi={deg}°: {coarse:.5} vs {fine:.5} (rel. {error:.1e})");
+                assert!(error <= ACCURACY, "{label} θi={deg}°: {coarse} vs {fine}");
+            }
+        }
+        println!("worst relative error at {QUADRATURE} nodes: {worst:.2e}");
+    }
+
+    #[test]
+    fn the_cache_recomputes_only_when_params_change() {
+        let mut state = AlbedoPlotState::default();
+        let mut p = params(MaterialModel::Ward);
+        assert_eq!(state.recomputations(), 0);
+        let first = state.curve_for(&p).to_vec();
+        assert_eq!(state.recomputations(), 1);
+        for _ in 0..5 {
+            assert_eq!(state.curve_for(&p), first.as_slice());
+        }
+        assert_eq!(state.recomputations(), 1, "unchanged params recomputed");
+        p.alpha *= 0.5;
+        let second = state.curve_for(&p).to_vec();
+        assert_eq!(state.recomputations(), 2);
+        assert_ne!(first, second);
+        state.curve_for(&p);
+        assert_eq!(state.recomputations(), 2);
+    }
+
+    #[test]
+    fn curve_cost_fits_a_slider_drag() {
+        // Report-only timing (not asserted: shared CI machines vary). The
+        // brief's budget is ~20 ms per curve in a debug build.
+        for model in [
+            MaterialModel::Lambertian,
+            MaterialModel::BlinnPhong,
+            MaterialModel::CookTorrance,
+            MaterialModel::Ward,
+            MaterialModel::WardAniso,
+        ] {
+            let p = params(model);
+            let start = std::time::Instant::now();
+            let curve = albedo_curve(&p, THETA_SAMPLES, QUADRATURE);
+            let ms = start.elapsed().as_secs_f64() * 1e3;
+            println!("{model:?}: {THETA_SAMPLES} θi × {QUADRATURE} nodes in {ms:.1} ms");
+            assert!(curve.iter().all(|p| p[1].is_finite() && p[1] >= 0.0));
+        }
+    }
+
+    #[test]
+    fn the_plot_draws_every_model() {
+        use egui_kittest::kittest::Queryable as _;
+        for model in MaterialModel::ALL {
+            let mut harness = egui_kittest::Harness::new_ui_state(
+                |ui, (material, state): &mut (Material, AlbedoPlotState)| {
+                    albedo_plot(ui, material, state);
+                },
+                (Material::new("m", model), AlbedoPlotState::default()),
+            );
+            harness.run();
+            if model == MaterialModel::Unshaded {
+                harness.get_by_label_contains("no albedo to plot");
+                assert_eq!(harness.state().1.recomputations(), 0);
+                continue;
+            }
+            harness.get_by_label_contains("directional albedo:");
+            assert!(
+                harness.query_all_by_label_contains(LIMIT_LABEL).count() > 0,
+                "{model:?}: no limit line in the legend"
+            );
+            // Several frames, one computation: the cache holds across frames.
+            assert_eq!(harness.state().1.recomputations(), 1, "{model:?}");
+        }
+    }
+}
