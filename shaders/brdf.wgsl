@@ -49,20 +49,59 @@ struct BrdfParams {
 // value from a texture, a scene file or the command line can make a formula
 // divide by zero or overflow: m and α are bounded away from 0 (they divide),
 // n ≥ 1 keeps g = sqrt(n² + c² − 1) real, exponent ≤ 1e4 keeps the Blinn-Phong
-// normalization finite. Reflectances are kept ≥ 0 so f is never negative.
-// min(max(..)) rather than clamp(): the CPU mirror maps a NaN to the lower bound
-// the same way f64::max does.
+// normalization finite. Reflectances are kept in [0, BRDF_MAX_REFLECTANCE] so
+// f is never negative nor infinite.
+// NaN guard: the clamps never use max/min/clamp, whose result for a NaN WGSL
+// leaves implementation-defined, nor a float comparison alone: WGSL lets an
+// implementation assume no NaN, and through the GL backend (GLSL, which
+// promises nothing about NaN) llvmpipe was measured to get these comparisons
+// wrong (4838 of 17094 cases of brdf_gpu's NaN/∞ sweep; lavapipe on Vulkan
+// got them right). A NaN is detected from its bits (brdf_is_nan: exponent all ones,
+// mantissa non-zero, integer operations that no float optimization touches)
+// and replaced by the lower bound; the clamps then compare values that are
+// finite or ±∞: +∞ becomes the upper bound, −∞ the lower bound. The CPU
+// mirror does the same with f64::is_nan. For finite values the result is
+// exactly min(max(x, lo), hi).
+fn brdf_is_nan(x: f32) -> bool {
+    return (bitcast<u32>(x) & 0x7fffffffu) > 0x7f800000u;
+}
+
+fn brdf_clamp_scalar(x: f32, lo: f32, hi: f32) -> f32 {
+    let y = select(x, lo, brdf_is_nan(x));
+    let above = select(lo, y, y > lo);
+    return select(hi, above, above < hi);
+}
+
+fn brdf_clamp_rgb(c: vec3<f32>) -> vec3<f32> {
+    return vec3<f32>(
+        brdf_clamp_scalar(c.x, 0.0, BRDF_MAX_REFLECTANCE),
+        brdf_clamp_scalar(c.y, 0.0, BRDF_MAX_REFLECTANCE),
+        brdf_clamp_scalar(c.z, 0.0, BRDF_MAX_REFLECTANCE),
+    );
+}
+
 fn brdf_clamp_params(p: BrdfParams) -> BrdfParams {
     var q = p;
-    q.diffuse = max(p.diffuse, vec3<f32>(0.0));
-    q.specular = max(p.specular, vec3<f32>(0.0));
-    q.exponent = min(max(p.exponent, BRDF_EXPONENT_MIN), BRDF_EXPONENT_MAX);
-    q.m = min(max(p.m, BRDF_M_MIN), BRDF_M_MAX);
-    q.n = min(max(p.n, BRDF_N_MIN), BRDF_N_MAX);
-    q.alpha = min(max(p.alpha, BRDF_ALPHA_MIN), BRDF_ALPHA_MAX);
-    q.alpha_x = min(max(p.alpha_x, BRDF_ALPHA_MIN), BRDF_ALPHA_MAX);
-    q.alpha_y = min(max(p.alpha_y, BRDF_ALPHA_MIN), BRDF_ALPHA_MAX);
+    q.diffuse = brdf_clamp_rgb(p.diffuse);
+    q.specular = brdf_clamp_rgb(p.specular);
+    q.exponent = brdf_clamp_scalar(p.exponent, BRDF_EXPONENT_MIN, BRDF_EXPONENT_MAX);
+    q.m = brdf_clamp_scalar(p.m, BRDF_M_MIN, BRDF_M_MAX);
+    q.n = brdf_clamp_scalar(p.n, BRDF_N_MIN, BRDF_N_MAX);
+    q.alpha = brdf_clamp_scalar(p.alpha, BRDF_ALPHA_MIN, BRDF_ALPHA_MAX);
+    q.alpha_x = brdf_clamp_scalar(p.alpha_x, BRDF_ALPHA_MIN, BRDF_ALPHA_MAX);
+    q.alpha_y = brdf_clamp_scalar(p.alpha_y, BRDF_ALPHA_MIN, BRDF_ALPHA_MAX);
     return q;
+}
+
+// True when d is usable as a direction: no component is NaN or ±∞ (tested on
+// the bits, exponent not all ones, for the reason given above) and every
+// |component| ≤ BRDF_MAX_DIRECTION_COMPONENT (compared once finite).
+fn brdf_direction_is_finite(d: vec3<f32>) -> bool {
+    let exponent = bitcast<vec3<u32>>(d) & vec3<u32>(0x7f800000u);
+    if any(exponent == vec3<u32>(0x7f800000u)) {
+        return false;
+    }
+    return all(abs(d) <= vec3<f32>(BRDF_MAX_DIRECTION_COMPONENT));
 }
 
 // h = normalize(l + v). When l ≈ −v, |l + v| is ~0 and the normalization would
@@ -174,9 +213,25 @@ fn brdf_ward_aniso_lobe(variant: u32, ax: f32, ay: f32, nh: f32, h: vec3<f32>, n
 // h = n when l ≈ −v; n·h clamped into [BRDF_MIN_COSINE, 1] (pow(0, 0) and the
 // 1/(n·h) of tan²θh; ≤ 1 because rounding can push it past 1); v·h clamped
 // ≥ BRDF_MIN_COSINE (it divides G and feeds the Fresnel term).
+// Non-finite inputs (NaN or ±∞, see brdf_direction_is_finite), tested right
+// after the n·l test, before any other arithmetic:
+//   - a non-finite n, l or v makes f = 0 for every model (h = normalize(l + v)
+//     would be NaN and no later clamp could be trusted with it);
+//   - a non-finite t or b makes f = 0 for MATERIAL_WARD_ANISO, the only model
+//     that reads them; every other model ignores t and b.
+//   - a NaN parameter evaluates as its lower bound, +∞ as its upper bound
+//     (brdf_clamp_params).
+// After these, every intermediate is finite, so the remaining max/min clamps
+// only ever see finite values. The CPU reference applies the same rules.
 fn brdf_eval(p_in: BrdfParams, n: vec3<f32>, t: vec3<f32>, b: vec3<f32>, l: vec3<f32>, v: vec3<f32>) -> vec3<f32> {
     let nl_raw = dot(n, l);
     if !(nl_raw > 0.0) || p_in.model == MATERIAL_UNSHADED {
+        return vec3<f32>(0.0);
+    }
+    if !brdf_direction_is_finite(n) || !brdf_direction_is_finite(l) || !brdf_direction_is_finite(v) {
+        return vec3<f32>(0.0);
+    }
+    if p_in.model == MATERIAL_WARD_ANISO && !(brdf_direction_is_finite(t) && brdf_direction_is_finite(b)) {
         return vec3<f32>(0.0);
     }
     let p = brdf_clamp_params(p_in);

@@ -7,6 +7,8 @@
 //   L = ambient · kd + Σ f(l, v) · E · max(n·l, 0),
 // with t and b given to anisotropic Ward only, as the g-buffer stores them.
 // Alpha is 1 on covered pixels; the pass clears it to 0 elsewhere.
+// A second target (FORWARD_LOCATION_NORMAL) gets the resolved eye-space
+// normal as f32 bits, alpha 1: the quantization-error view's reference.
 
 @group(FORWARD_GROUP_SHADING) @binding(SHADING_BINDING_LIGHTS) var<storage, read> lights: array<PointLight>;
 @group(FORWARD_GROUP_SHADING) @binding(SHADING_BINDING_UNIFORM) var<uniform> shading: ShadingUniform;
@@ -43,8 +45,16 @@ fn forward_shade(s: ResolvedSurface) -> vec3<f32> {
     return shade_lit(forward_brdf_params(s), s.diffuse, s.position, s.normal, t, b);
 }
 
+struct ForwardOutput {
+    @location(0) radiance: vec4<u32>,
+    @location(FORWARD_LOCATION_NORMAL) normal: vec4<u32>,
+}
+
 @fragment
-fn fs_forward(in: VertexOutput, @builtin(front_facing) front_facing: bool) -> @location(0) vec4<u32> {
+fn fs_forward(in: VertexOutput, @builtin(front_facing) front_facing: bool) -> ForwardOutput {
     let s = resolve_surface(in, front_facing);
-    return bitcast<vec4<u32>>(vec4<f32>(forward_shade(s), 1.0));
+    var out: ForwardOutput;
+    out.radiance = bitcast<vec4<u32>>(vec4<f32>(forward_shade(s), 1.0));
+    out.normal = bitcast<vec4<u32>>(vec4<f32>(s.normal, 1.0));
+    return out;
 }

@@ -3,6 +3,36 @@
 // (color.wgsl); data and vector views write their value as it is. Vector views map every unit vector v to a distinct colour
 // 0.5 + 0.5·v; pixels without the vector get a neutral grey checker, which
 // no unit vector can produce (it would need v ≈ 0).
+//
+// Stability view (VIEW_STABILITY): a per-pixel heat map of where the
+// shading's guards engage, from the g-buffer alone. Each covered pixel shows
+// the colour of the first category that applies (STABILITY_COLOUR_*, in the
+// order of renderer/src/shaders.rs STABILITY_CATEGORIES), else a dim grey
+// that brightens with n·v; the background is black. The rules:
+//   NDOTV      n·v < BRDF_MIN_COSINE, v = normalize(−position): brdf.wgsl
+//              clamps n·v there (includes back-facing interpolated normals).
+//   ENCODING   the decoded normal, re-encoded (and rounded to f16 where the
+//              g-buffer stores halves) and decoded again, moves by more than
+//              STABILITY_ENCODING_ERROR_DEG; for reconstruct-z also a decoded
+//              z ≤ STABILITY_RECONSTRUCT_Z_CLAMP (z rebuilt at its clamp: the
+//              true normal's sign of z cannot be known from the g-buffer).
+//   PARAMETER  a stored material-2 scalar outside its BRDF range
+//              (BRDF_EXPONENT_*, BRDF_M_*, BRDF_N_*; Ward alphas are clamped
+//              when packed, so only a NaN shows there).
+//   ALBEDO     an analytic estimate of directional albedo > 1
+//              (docs/accuracy-brdf.md): unbounded 1992 Ward where
+//              n·v < STABILITY_WARD_GRAZING_COSINE; normalized Blinn-Phong
+//              with e > 0 where n·v > STABILITY_BLINN_PHONG_NORMAL_COSINE;
+//              Cook-Torrance where STABILITY_COOK_TORRANCE_ALBEDO_FACTOR ·
+//              F(n·v) > 1.
+// Flagged tangents are not in the g-buffer, so they have no category.
+// A legend of one box per category (same order) fills the top-left corner.
+//
+// Quantization-error view (VIEW_QUANTIZATION_ERROR): the angle between the
+// decoded g-buffer normal and the forward pass's f32 normal of the same
+// frame (reference_normal, f32 bits), 0° black → red → yellow → white at
+// QUANTIZATION_ERROR_MAX_DEG and above; pixels either pass leaves uncovered
+// get the neutral checker. The legend is the ramp from 0° to the threshold.
 
 struct ViewUniform {
     mode: u32,
@@ -20,6 +50,7 @@ struct ViewUniform {
 @group(FULLSCREEN_GROUP) @binding(GBUFFER_BINDING_SILHOUETTE) var gbuffer_silhouette: texture_2d<f32>;
 @group(FULLSCREEN_GROUP) @binding(GBUFFER_BINDING_FINAL) var gbuffer_final: texture_2d<GbufferScalar>;
 @group(FULLSCREEN_GROUP) @binding(VIEW_BINDING_UNIFORM) var<uniform> view: ViewUniform;
+@group(FULLSCREEN_GROUP) @binding(VIEW_BINDING_REFERENCE_NORMAL) var reference_normal: texture_2d<u32>;
 
 // Grey checker for "no data here" (8-pixel cells).
 fn neutral_pattern(pixel: vec2<i32>) -> vec3<f32> {
@@ -33,6 +64,112 @@ fn vector_colour(v: vec3<f32>) -> vec3<f32> {
 
 fn load(t: texture_2d<GbufferScalar>, pixel: vec2<i32>) -> vec4<f32> {
     return gbuffer_fetch(textureLoad(t, pixel, 0));
+}
+
+// Angle between two unit vectors in degrees (atan2: accurate near 0°).
+fn angle_deg(a: vec3<f32>, b: vec3<f32>) -> f32 {
+    return degrees(atan2(length(cross(a, b)), dot(a, b)));
+}
+
+// 0 → black, 1/3 → red, 2/3 → yellow, 1 → white.
+fn heat(t: f32) -> vec3<f32> {
+    let x = 3.0 * clamp(t, 0.0, 1.0);
+    return clamp(vec3<f32>(x, x - 1.0, x - 2.0), vec3<f32>(0.0), vec3<f32>(1.0));
+}
+
+fn in_range(x: f32, lo: f32, hi: f32) -> bool {
+    return x >= lo && x <= hi;
+}
+
+// The encoding-error rule of the stability view (see the header).
+fn stability_encoding_error(n: vec3<f32>) -> bool {
+    var e = encode_unit_vector(n);
+    if GBUFFER_STORES_F16 {
+        e = unpack2x16float(pack2x16float(e));
+    }
+    let moved = angle_deg(n, decode_unit_vector(e)) > STABILITY_ENCODING_ERROR_DEG;
+    let z_clamped = NORMAL_ENCODING == NORMAL_ENCODING_RECONSTRUCT_Z && n.z <= STABILITY_RECONSTRUCT_Z_CLAMP;
+    return moved || z_clamped;
+}
+
+// The parameter-clamp rule of the stability view.
+fn stability_parameter_clamped(model: i32, m2: Material2) -> bool {
+    switch model {
+        case MATERIAL_BLINN_PHONG: { return !in_range(m2.exponent, BRDF_EXPONENT_MIN, BRDF_EXPONENT_MAX); }
+        case MATERIAL_COOK_TORRANCE: {
+            return !in_range(m2.m, BRDF_M_MIN, BRDF_M_MAX) || !in_range(m2.n, BRDF_N_MIN, BRDF_N_MAX);
+        }
+        case MATERIAL_WARD: { return !in_range(m2.alpha, BRDF_ALPHA_MIN, BRDF_ALPHA_MAX); }
+        case MATERIAL_WARD_ANISO: {
+            return !in_range(m2.alpha_x, BRDF_ALPHA_MIN, BRDF_ALPHA_MAX) || !in_range(m2.alpha_y, BRDF_ALPHA_MIN, BRDF_ALPHA_MAX);
+        }
+        default: { return false; }
+    }
+}
+
+// The albedo > 1 rule of the stability view (analytic, see the header).
+fn stability_albedo_above_one(model: i32, m2: Material2, nv: f32) -> bool {
+    switch model {
+        case MATERIAL_BLINN_PHONG: { return m2.exponent > 0.0 && nv > STABILITY_BLINN_PHONG_NORMAL_COSINE; }
+        case MATERIAL_COOK_TORRANCE: {
+            let eta = clamp(m2.n, BRDF_N_MIN, BRDF_N_MAX);
+            return STABILITY_COOK_TORRANCE_ALBEDO_FACTOR * brdf_fresnel_dielectric(max(nv, BRDF_MIN_COSINE), eta) > 1.0;
+        }
+        case MATERIAL_WARD, MATERIAL_WARD_ANISO: { return !m2.bounded && nv < STABILITY_WARD_GRAZING_COSINE; }
+        default: { return false; }
+    }
+}
+
+fn stability_colour(s: GbufferSurface) -> vec3<f32> {
+    if s.material_id == MATERIAL_BACKGROUND {
+        return vec3<f32>(0.0);
+    }
+    let model = abs(s.material_id);
+    let nv = dot(s.normal, normalize(-s.position));
+    let m2 = material2_unpack(model, s.data);
+    let shaded = model != MATERIAL_UNSHADED;
+    if shaded && !(nv >= BRDF_MIN_COSINE) {
+        return STABILITY_COLOUR_NDOTV;
+    }
+    if stability_encoding_error(s.normal) {
+        return STABILITY_COLOUR_ENCODING;
+    }
+    if stability_parameter_clamped(model, m2) {
+        return STABILITY_COLOUR_PARAMETER;
+    }
+    if stability_albedo_above_one(model, m2, nv) {
+        return STABILITY_COLOUR_ALBEDO;
+    }
+    return vec3<f32>(0.1 + 0.3 * clamp(nv, 0.0, 1.0));
+}
+
+// The legend's colour at `pixel`, or a negative red outside the legend.
+fn legend_colour(pixel: vec2<i32>) -> vec3<f32> {
+    if pixel.x >= VIEW_LEGEND_WIDTH_PX || pixel.y >= VIEW_LEGEND_HEIGHT_PX {
+        return vec3<f32>(-1.0);
+    }
+    let p = pixel - vec2<i32>(VIEW_LEGEND_MARGIN_PX);
+    if p.x < 0 || p.y < 0 || p.y >= VIEW_LEGEND_BOX_PX {
+        return vec3<f32>(0.0);
+    }
+    if view.mode == VIEW_QUANTIZATION_ERROR {
+        let ramp = VIEW_LEGEND_WIDTH_PX - 2 * VIEW_LEGEND_MARGIN_PX;
+        if p.x >= ramp {
+            return vec3<f32>(0.0);
+        }
+        return heat((f32(p.x) + 0.5) / f32(ramp));
+    }
+    let step = VIEW_LEGEND_BOX_PX + VIEW_LEGEND_GAP_PX;
+    if p.x % step >= VIEW_LEGEND_BOX_PX {
+        return vec3<f32>(0.0);
+    }
+    switch p.x / step {
+        case 0: { return STABILITY_COLOUR_NDOTV; }
+        case 1: { return STABILITY_COLOUR_ENCODING; }
+        case 2: { return STABILITY_COLOUR_PARAMETER; }
+        case 3: { return STABILITY_COLOUR_ALBEDO; }
+        default: { return vec3<f32>(0.0); }
+    }
 }
 
 @fragment
@@ -72,6 +209,18 @@ fn fs_main(@builtin(position) frag_coord: vec4<f32>) -> @location(0) vec4<f32> {
         }
         case VIEW_BITANGENTS: {
             colour = (select(neutral_pattern(pixel), vector_colour(surface_bitangent(s)), surface_has_tangent(s)));
+        }
+        case VIEW_STABILITY: {
+            colour = stability_colour(s);
+            let legend = legend_colour(pixel);
+            if legend.r >= 0.0 { colour = legend; }
+        }
+        case VIEW_QUANTIZATION_ERROR: {
+            let reference = bitcast<vec4<f32>>(textureLoad(reference_normal, pixel, 0));
+            let covered = reference.a > 0.5 && !background;
+            colour = select(neutral_pattern(pixel), heat(angle_deg(s.normal, reference.xyz) / QUANTIZATION_ERROR_MAX_DEG), covered);
+            let legend = legend_colour(pixel);
+            if legend.r >= 0.0 { colour = legend; }
         }
         default: { colour = neutral_pattern(pixel); }
     }

@@ -20,6 +20,16 @@ pub const MIN_LIGHT_COSINE: f64 = 1e-12;
 /// Below this |l + v|², l ≈ −v and h = normalize(l + v) is undefined: h = n.
 pub const MIN_HALF_VECTOR_LENGTH_SQUARED: f64 = 1e-12;
 
+/// Upper bound of the reflectances kd and ks (lower bound 0). Far above any
+/// physical reflectance (≤ 1); it only keeps an infinite kd or ks from making
+/// f infinite, or NaN where it multiplies a lobe of 0.
+pub const MAX_REFLECTANCE: f64 = 1e6;
+/// A direction (n, t, b, l, v) is usable only when every component is finite
+/// (not NaN, not ±∞) and `|x| ≤ MAX_DIRECTION_COMPONENT`. Directions are unit
+/// vectors, so this never rejects a real one; it keeps non-directions (and the
+/// f32 products that would overflow on them) out of the formulas.
+pub const MAX_DIRECTION_COMPONENT: f64 = 1e6;
+
 /// `(name, value)` of every guard, as injected into WGSL as `const NAME: f32`.
 pub fn wgsl_constants() -> Vec<(&'static str, f64)> {
     vec![
@@ -38,5 +48,7 @@ pub fn wgsl_constants() -> Vec<(&'static str, f64)> {
             "BRDF_MIN_HALF_LENGTH_SQUARED",
             MIN_HALF_VECTOR_LENGTH_SQUARED,
         ),
+        ("BRDF_MAX_REFLECTANCE", MAX_REFLECTANCE),
+        ("BRDF_MAX_DIRECTION_COMPONENT", MAX_DIRECTION_COMPONENT),
     ]
 }

@@ -3,7 +3,9 @@
 //! renders a frame with a plain ordered list of passes inside debug groups:
 //! geometry → silhouette clear → ubershader → view → wireframe.
 //! [`Renderer::render_forward`] renders the same scene through the forward
-//! f32 reference pass instead (no g-buffer), the accuracy reference.
+//! f32 reference pass instead (no g-buffer), the accuracy reference. The
+//! quantization-error view runs the forward pass in the same frame, after
+//! the ubershader, and the view pass compares its normals.
 
 use std::sync::{Arc, Mutex};
 
@@ -161,8 +163,11 @@ pub fn check_supported(view: &ViewSettings) -> Result<()> {
             view.culling.cli_name()
         )));
     }
-    if view.mode == ViewMode::Stability {
-        return Err(RendererError::NotYetSupported("the stability view".into()));
+    if !view.mode.is_supported() {
+        return Err(RendererError::NotYetSupported(format!(
+            "--view {}",
+            view.mode.cli_name()
+        )));
     }
     Ok(())
 }
@@ -443,10 +448,28 @@ impl Renderer {
             .map_or(([0.0; 3], [0.0; 3]), |s| (s.ambient, s.background))
     }
 
-    /// Renders one frame and returns the sRGB output texture.
+    /// Builds the forward pass on first use (its pipeline counts then).
+    fn ensure_forward(&mut self) -> Result<()> {
+        if self.passes.forward.is_none() {
+            let forward =
+                ForwardPass::new(&self.device, &self.passes.layout, &self.passes.geometry)?;
+            self.passes.forward = Some(forward);
+            self.stats.pipeline_creations += FORWARD_PIPELINES;
+        }
+        Ok(())
+    }
+
+    /// Renders one frame and returns the sRGB output texture. The
+    /// quantization-error view also runs the forward pass (built on first
+    /// use, counted in [`RendererStats::pipeline_creations`]).
     pub fn render(&mut self, camera: &OrbitCamera, view: &ViewSettings) -> Result<&wgpu::Texture> {
         check_supported(view)?;
         self.ensure_layout(view)?;
+        let quantization = view.mode == ViewMode::QuantizationError;
+        if quantization {
+            self.ensure_forward()?;
+        }
+        let size = self.size();
         let view_matrix = camera.view_matrix();
         let frame = FrameUniform {
             projection: camera
@@ -523,6 +546,27 @@ impl Renderer {
         encoder.push_debug_group("ubershader");
         passes.ubershader.encode(&mut encoder, &self.targets);
         encoder.pop_debug_group();
+        if quantization && let (Some(forward), Some(scene)) = (passes.forward.as_mut(), &self.scene)
+        {
+            encoder.push_debug_group("forward");
+            forward.encode(
+                &self.device,
+                &mut encoder,
+                size,
+                &passes.geometry,
+                &passes.ubershader,
+                scene.background,
+                &scene.objects,
+                &scene.meshes,
+                &scene.materials,
+            );
+            encoder.pop_debug_group();
+            if let Some(normal) = forward.normal_view() {
+                passes
+                    .view
+                    .bind_reference_normal(&self.device, &self.targets, normal);
+            }
+        }
         encoder.push_debug_group("view");
         passes.view.encode(&mut encoder, &self.targets);
         encoder.pop_debug_group();
@@ -560,12 +604,7 @@ impl Renderer {
     /// resources, lights and BRDFs, but no g-buffer. Builds the pass's
     /// pipeline on first call (counted in [`RendererStats::pipeline_creations`]).
     pub fn render_forward(&mut self, camera: &OrbitCamera) -> Result<ReadbackImage> {
-        if self.passes.forward.is_none() {
-            let forward =
-                ForwardPass::new(&self.device, &self.passes.layout, &self.passes.geometry)?;
-            self.passes.forward = Some(forward);
-            self.stats.pipeline_creations += FORWARD_PIPELINES;
-        }
+        self.ensure_forward()?;
         let view_matrix = camera.view_matrix();
         let frame = FrameUniform {
             projection: camera

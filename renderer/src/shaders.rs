@@ -72,9 +72,13 @@ pub mod slots {
     /// The forward pass's lights and shading constants (after the three
     /// geometry groups), at `SHADING_BINDING_LIGHTS` / `SHADING_BINDING_UNIFORM`.
     pub const FORWARD_GROUP_SHADING: u32 = 3;
+    /// The view pass's forward-normal texture (quantization-error view).
+    pub const VIEW_BINDING_REFERENCE_NORMAL: u32 = 7;
+    /// The forward pass's second colour target: the eye-space normal.
+    pub const FORWARD_LOCATION_NORMAL: u32 = 1;
 
     /// `(WGSL name, value)` of every slot above.
-    pub const ALL: [(&str, u32); 20] = [
+    pub const ALL: [(&str, u32); 22] = [
         ("GEOMETRY_GROUP_FRAME", GEOMETRY_GROUP_FRAME),
         ("GEOMETRY_GROUP_OBJECT", GEOMETRY_GROUP_OBJECT),
         ("GEOMETRY_GROUP_MATERIAL", GEOMETRY_GROUP_MATERIAL),
@@ -95,6 +99,11 @@ pub mod slots {
         ("SHADING_BINDING_UNIFORM", SHADING_BINDING_UNIFORM),
         ("VIEW_BINDING_UNIFORM", VIEW_BINDING_UNIFORM),
         ("FORWARD_GROUP_SHADING", FORWARD_GROUP_SHADING),
+        (
+            "VIEW_BINDING_REFERENCE_NORMAL",
+            VIEW_BINDING_REFERENCE_NORMAL,
+        ),
+        ("FORWARD_LOCATION_NORMAL", FORWARD_LOCATION_NORMAL),
     ];
 }
 
@@ -102,6 +111,78 @@ pub mod slots {
 pub const WIREFRAME_DEPTH_PULL: f32 = 2e-4;
 /// Linear colour of wireframe lines.
 pub const WIREFRAME_COLOUR: [f32; 3] = [1.0, 0.55, 0.08];
+
+/// One category of the stability view (`VIEW_STABILITY` in view.wgsl).
+/// Where several apply, the pixel shows the first of
+/// [`STABILITY_CATEGORIES`] (that order is also the legend's, left to right).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StabilityCategory {
+    /// WGSL name of its colour constant (`STABILITY_COLOUR_<name>`).
+    pub wgsl_name: &'static str,
+    /// Label for the editor's legend.
+    pub label: &'static str,
+    /// The colour the view writes, as is (not sRGB-encoded): 0–1 per channel.
+    pub colour: [f32; 3],
+}
+
+/// The stability view's categories, in priority (and legend) order. The
+/// rules are documented in view.wgsl and docs/accuracy-stability.md.
+pub const STABILITY_CATEGORIES: [StabilityCategory; 4] = [
+    StabilityCategory {
+        wgsl_name: "NDOTV",
+        label: "n·v clamp (n·v < BRDF_MIN_COSINE)",
+        colour: [1.0, 0.1, 0.1],
+    },
+    StabilityCategory {
+        wgsl_name: "ENCODING",
+        label: "encoding error above threshold",
+        colour: [0.0, 0.9, 1.0],
+    },
+    StabilityCategory {
+        wgsl_name: "PARAMETER",
+        label: "parameter clamp",
+        colour: [1.0, 0.85, 0.0],
+    },
+    StabilityCategory {
+        wgsl_name: "ALBEDO",
+        label: "albedo > 1 (analytic estimate)",
+        colour: [1.0, 0.2, 1.0],
+    },
+];
+
+/// Stability view: a re-encode of the decoded normal (quantized as the
+/// storage quantizes) that moves it by more than this many degrees flags an
+/// encoding error. 0.1° is above octahedral f16's measured max (0.06°).
+pub const STABILITY_ENCODING_ERROR_DEG: f32 = 0.1;
+/// Stability view, `reconstruct-z` only: a decoded z at or below this is
+/// "at the clamp" (|xy| ≥ 1 within rounding, the sign of z is lost there).
+pub const STABILITY_RECONSTRUCT_Z_CLAMP: f32 = 1e-3;
+/// Stability view, albedo > 1: unbounded 1992 Ward (isotropic and
+/// anisotropic) is flagged where n·v < cos 89.9°, where accuracy-brdf.md
+/// measures directional albedo 1.48–2.02 (α ≥ 0.5) and above.
+pub const STABILITY_WARD_GRAZING_COSINE: f32 = 1.745_328_4e-3;
+/// Stability view, albedo > 1: normalized Blinn-Phong with exponent e > 0 is
+/// flagged where n·v > cos 10°; accuracy-brdf.md measures A(0°) > 1 for
+/// every e in (0, 1e4], falling below 1 by θ ≈ 10°–30°.
+pub const STABILITY_BLINN_PHONG_NORMAL_COSINE: f32 = 0.984_807_7;
+/// Stability view, albedo > 1: Cook-Torrance's f is 4× the energy-conserving
+/// microfacet form (accuracy-brdf.md), so A(θ) ≈ 4·F(θ); flagged where
+/// this factor × F(n·v) > 1.
+pub const STABILITY_COOK_TORRANCE_ALBEDO_FACTOR: f32 = 4.0;
+/// Quantization-error view: this angular error (degrees) and above is white
+/// (0° black, the ramp black → red → yellow → white in between).
+pub const QUANTIZATION_ERROR_MAX_DEG: f32 = 1.0;
+/// The view pass's legend (stability and quantization-error views) fills
+/// the top-left `VIEW_LEGEND_WIDTH_PX × VIEW_LEGEND_HEIGHT_PX` pixels.
+pub const VIEW_LEGEND_WIDTH_PX: u32 = 160;
+/// See [`VIEW_LEGEND_WIDTH_PX`].
+pub const VIEW_LEGEND_HEIGHT_PX: u32 = 32;
+/// Inset of the legend's boxes (or ramp) from the legend's edges.
+pub const VIEW_LEGEND_MARGIN_PX: u32 = 8;
+/// Side of one legend box (and height of the ramp).
+pub const VIEW_LEGEND_BOX_PX: u32 = 16;
+/// Gap between legend boxes.
+pub const VIEW_LEGEND_GAP_PX: u32 = 4;
 
 /// The view.wgsl number of a view mode (`VIEW_<NAME>` in WGSL).
 pub const fn view_mode_number(mode: ViewMode) -> u32 {
@@ -162,6 +243,44 @@ pub fn prelude() -> String {
     );
     let [r, g, b] = WIREFRAME_COLOUR.map(|c| wgsl_float(f64::from(c)));
     out += &format!("const WIREFRAME_COLOUR: vec3<f32> = vec3<f32>({r}, {g}, {b});\n");
+    for category in STABILITY_CATEGORIES {
+        let [r, g, b] = category.colour.map(|c| wgsl_float(f64::from(c)));
+        out += &format!(
+            "const STABILITY_COLOUR_{}: vec3<f32> = vec3<f32>({r}, {g}, {b});\n",
+            category.wgsl_name
+        );
+    }
+    for (name, value) in [
+        ("STABILITY_ENCODING_ERROR_DEG", STABILITY_ENCODING_ERROR_DEG),
+        (
+            "STABILITY_RECONSTRUCT_Z_CLAMP",
+            STABILITY_RECONSTRUCT_Z_CLAMP,
+        ),
+        (
+            "STABILITY_WARD_GRAZING_COSINE",
+            STABILITY_WARD_GRAZING_COSINE,
+        ),
+        (
+            "STABILITY_BLINN_PHONG_NORMAL_COSINE",
+            STABILITY_BLINN_PHONG_NORMAL_COSINE,
+        ),
+        (
+            "STABILITY_COOK_TORRANCE_ALBEDO_FACTOR",
+            STABILITY_COOK_TORRANCE_ALBEDO_FACTOR,
+        ),
+        ("QUANTIZATION_ERROR_MAX_DEG", QUANTIZATION_ERROR_MAX_DEG),
+    ] {
+        out += &format!("const {name}: f32 = {};\n", wgsl_float(f64::from(value)));
+    }
+    for (name, value) in [
+        ("VIEW_LEGEND_WIDTH_PX", VIEW_LEGEND_WIDTH_PX),
+        ("VIEW_LEGEND_HEIGHT_PX", VIEW_LEGEND_HEIGHT_PX),
+        ("VIEW_LEGEND_MARGIN_PX", VIEW_LEGEND_MARGIN_PX),
+        ("VIEW_LEGEND_BOX_PX", VIEW_LEGEND_BOX_PX),
+        ("VIEW_LEGEND_GAP_PX", VIEW_LEGEND_GAP_PX),
+    ] {
+        out += &format!("const {name}: i32 = {value};\n");
+    }
     out += "// ---- end of generated prelude ----\n";
     out
 }
@@ -211,7 +330,13 @@ impl Program {
                 FULLSCREEN_WGSL,
                 UBERSHADER_WGSL,
             ],
-            Program::View => &[GBUFFER_WGSL, COLOR_WGSL, FULLSCREEN_WGSL, VIEW_WGSL],
+            Program::View => &[
+                GBUFFER_WGSL,
+                BRDF_WGSL,
+                COLOR_WGSL,
+                FULLSCREEN_WGSL,
+                VIEW_WGSL,
+            ],
             Program::Wireframe => &[COLOR_WGSL, TRANSFORMS_WGSL, WIREFRAME_WGSL],
             Program::BrdfEval => &[BRDF_WGSL, BRDF_EVAL_WGSL],
             Program::Forward => &[
@@ -229,6 +354,12 @@ impl Program {
     pub fn source(self, layout: &GbufferLayout) -> String {
         let mut out = prelude();
         out += &layout.wgsl_constants();
+        // Whether normals are stored as halves (the stability view
+        // re-quantizes a re-encoded normal the same way).
+        out += &format!(
+            "const GBUFFER_STORES_F16: bool = {};\n",
+            layout.precision == Precision::F16
+        );
         for module in self.modules() {
             out += module;
             out.push('\n');

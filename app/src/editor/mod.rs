@@ -10,6 +10,7 @@ pub mod lobe_plot;
 pub mod outline;
 pub mod probe;
 pub mod screenshot;
+pub mod stability;
 pub mod state;
 pub mod viewport;
 
@@ -111,10 +112,7 @@ impl EditorApp {
         egui::MenuBar::new().ui(ui, |ui| {
             ui.menu_button("File", |ui| self.file_menu(ui, now));
             ui.menu_button("View", |ui| {
-                for mode in ViewMode::ALL
-                    .into_iter()
-                    .filter(|m| *m != ViewMode::Stability)
-                {
+                for mode in ViewMode::ALL {
                     ui.radio_value(&mut self.state.scene.view.mode, mode, mode.display_name());
                 }
                 ui.separator();
@@ -218,6 +216,22 @@ impl EditorApp {
         if ui.button("Quit").clicked() {
             ui.ctx().send_viewport_cmd(egui::ViewportCommand::Close);
         }
+    }
+
+    /// The legend of the stability and quantization-error views.
+    fn legend(&self, ctx: &egui::Context) {
+        let mode = self.state.scene.view.mode;
+        if !matches!(mode, ViewMode::Stability | ViewMode::QuantizationError) {
+            return;
+        }
+        egui::Window::new("Legend")
+            .anchor(egui::Align2::LEFT_BOTTOM, egui::vec2(240.0, -40.0))
+            .collapsible(true)
+            .resizable(false)
+            .show(ctx, |ui| match mode {
+                ViewMode::Stability => stability::stability_legend(ui),
+                _ => stability::quantization_error_legend(ui),
+            });
     }
 
     /// Answers a Ctrl+click with the decoded g-buffer at that pixel.
@@ -472,6 +486,7 @@ impl EditorApp {
                 self.viewport.ui(ui, &mut self.state, render_state);
             });
         self.windows(&ctx);
+        self.legend(&ctx);
         self.files
             .windows(&ctx, &mut self.state, &mut self.viewport);
         self.probe_pixel(now);

@@ -338,3 +338,214 @@ fn gpu_handles_empty_and_chunked_batches_on(context: &GpuContext) -> TestResult 
     assert_eq!(one, whole[..1]);
     Ok(())
 }
+
+/// The NaN/∞ sweep's entry point, after the prelude and brdf.wgsl: unlike
+/// `brdf_eval.wgsl` (whose host normalizes l and v, mapping NaN to 0, and
+/// fixes the frame) it passes raw n, t, b, l, v and one parameter set per
+/// case straight to `brdf_eval`, so the shader's own guards are exercised.
+const SWEEP_WGSL: &str = "
+struct SweepCase { n: vec4<f32>, t: vec4<f32>, b: vec4<f32>, l: vec4<f32>, v: vec4<f32> }
+@group(0) @binding(0) var<storage, read> sweep_params: array<BrdfParams>;
+@group(0) @binding(1) var<storage, read> sweep_cases: array<SweepCase>;
+@group(0) @binding(2) var<storage, read_write> sweep_out: array<vec4<f32>>;
+@compute @workgroup_size(64)
+fn sweep_main(@builtin(global_invocation_id) id: vec3<u32>) {
+    let i = id.x;
+    if i >= arrayLength(&sweep_out) {
+        return;
+    }
+    let c = sweep_cases[i];
+    sweep_out[i] = vec4<f32>(brdf_eval(sweep_params[i], c.n.xyz, c.t.xyz, c.b.xyz, c.l.xyz, c.v.xyz), 0.0);
+}
+";
+
+/// One sweep case: parameters and (n, t, b, l, v), each already an f32 value.
+type SweepCase = (BrdfParams, [[f32; 3]; 5]);
+
+/// Runs `brdf_eval` on the GPU for every case, raw (see [`SWEEP_WGSL`]).
+fn run_sweep(context: &GpuContext, cases: &[SweepCase]) -> Result<Vec<[f64; 3]>, String> {
+    use wgpu::util::DeviceExt;
+    let device = &context.device;
+    let source = crate::shaders::prelude() + BRDF_WGSL + SWEEP_WGSL;
+    parse_and_validate(&source)?;
+    let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+        label: Some("brdf nan sweep"),
+        source: wgpu::ShaderSource::Wgsl(source.into()),
+    });
+    let pipeline = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+        label: Some("brdf nan sweep"),
+        layout: None,
+        module: &module,
+        entry_point: Some("sweep_main"),
+        compilation_options: Default::default(),
+        cache: None,
+    });
+    let params: Vec<GpuBrdfParams> = cases.iter().map(|(p, _)| p.to_gpu()).collect();
+    let dirs: Vec<f32> = cases
+        .iter()
+        .flat_map(|(_, d)| d.iter().flat_map(|v| [v[0], v[1], v[2], 0.0]))
+        .collect();
+    let storage = |label, contents: &[u8]| {
+        device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some(label),
+            contents,
+            usage: wgpu::BufferUsages::STORAGE,
+        })
+    };
+    let params_buffer = storage("sweep params", bytemuck::cast_slice(&params));
+    let dirs_buffer = storage("sweep directions", bytemuck::cast_slice(&dirs));
+    let size = (cases.len() * 16) as u64;
+    let out = device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("sweep out"),
+        size,
+        usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC,
+        mapped_at_creation: false,
+    });
+    let staging = device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("sweep staging"),
+        size,
+        usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    });
+    let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+        label: Some("sweep"),
+        layout: &pipeline.get_bind_group_layout(0),
+        entries: &[
+            wgpu::BindGroupEntry {
+                binding: 0,
+                resource: params_buffer.as_entire_binding(),
+            },
+            wgpu::BindGroupEntry {
+                binding: 1,
+                resource: dirs_buffer.as_entire_binding(),
+            },
+            wgpu::BindGroupEntry {
+                binding: 2,
+                resource: out.as_entire_binding(),
+            },
+        ],
+    });
+    let mut encoder = device.create_command_encoder(&Default::default());
+    {
+        let mut pass = encoder.begin_compute_pass(&Default::default());
+        pass.set_pipeline(&pipeline);
+        pass.set_bind_group(0, &bind_group, &[]);
+        pass.dispatch_workgroups((cases.len() as u32).div_ceil(64), 1, 1);
+    }
+    encoder.copy_buffer_to_buffer(&out, 0, &staging, 0, size);
+    context.queue.submit([encoder.finish()]);
+    let slice = staging.slice(..);
+    slice.map_async(wgpu::MapMode::Read, |_| {});
+    device
+        .poll(wgpu::PollType::wait_indefinitely())
+        .map_err(|e| e.to_string())?;
+    let mapped = slice.get_mapped_range().map_err(|e| e.to_string())?;
+    let floats: &[f32] = bytemuck::cast_slice(&mapped);
+    Ok(floats
+        .chunks_exact(4)
+        .map(|f| [f64::from(f[0]), f64::from(f[1]), f64::from(f[2])])
+        .collect())
+}
+
+/// Every parameter set of [`test_param_sets`], and each of them with one
+/// field (each reflectance channel, e, m, n, α, αx, αy) set to NaN, +∞, −∞.
+fn sweep_param_sets() -> Vec<BrdfParams> {
+    let mut sets = Vec::new();
+    for base in test_param_sets() {
+        sets.push(base);
+        for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+            for field in 0..12 {
+                let mut p = base;
+                match field {
+                    0..3 => p.diffuse[field] = bad,
+                    3..6 => p.specular[field - 3] = bad,
+                    6 => p.exponent = bad,
+                    7 => p.m = bad,
+                    8 => p.n = bad,
+                    9 => p.alpha = bad,
+                    10 => p.alpha_x = bad,
+                    _ => p.alpha_y = bad,
+                }
+                sets.push(p);
+            }
+        }
+    }
+    sets
+}
+
+/// Direction tuples (n, t, b, l, v): a lit finite one, then each of the five
+/// directions in turn replaced by all-NaN, one NaN component, (+∞, 0, 1) and
+/// (−∞, 0, 1).
+fn sweep_directions() -> Vec<[[f32; 3]; 5]> {
+    let good = [
+        [0.0, 0.0, 1.0],
+        [1.0, 0.0, 0.0],
+        [0.0, 1.0, 0.0],
+        [0.6, 0.0, 0.8],
+        [-0.3, 0.2, 0.932_738],
+    ];
+    let bads = [
+        [f32::NAN; 3],
+        [0.0, f32::NAN, 1.0],
+        [f32::INFINITY, 0.0, 1.0],
+        [f32::NEG_INFINITY, 0.0, 1.0],
+    ];
+    let mut out = vec![good];
+    for which in 0..5 {
+        for bad in bads {
+            let mut d = good;
+            d[which] = bad;
+            out.push(d);
+        }
+    }
+    out
+}
+
+#[test]
+fn gpu_nan_and_infinity_sweep_matches_cpu_guards() -> TestResult {
+    let mut cases: Vec<SweepCase> = Vec::new();
+    for p in sweep_param_sets() {
+        for d in sweep_directions() {
+            cases.push((p, d));
+        }
+    }
+    for context in test_devices()? {
+        let gpu = run_sweep(&context, &cases)?;
+        let mut failures = Vec::new();
+        let mut zeros = 0usize;
+        for ((p, d), g) in cases.iter().zip(&gpu) {
+            let [n, t, b, l, v] = d.map(|x| glam::Vec3::from_array(x).as_dvec3());
+            let c = crate::reference::brdf::brdf_eval(p, n, t, b, l, v).to_array();
+            zeros += usize::from(c == [0.0; 3]);
+            for k in 0..3 {
+                // Same bound as gpu_matches_cpu_reference (f32 against f64);
+                // the guarded zeros must match exactly (the bound is 0 there
+                // but for ABSOLUTE_FLOOR, and the GPU returns exactly 0).
+                let ok = g[k].is_finite()
+                    && c[k].is_finite()
+                    && (g[k] - c[k]).abs() <= RELATIVE_TOLERANCE * c[k].abs() + ABSOLUTE_FLOOR
+                    && (c[k] != 0.0 || g[k] == 0.0);
+                if !ok {
+                    failures.push(format!(
+                        "{:?}/{:?} {p:?} dirs {d:?}: channel {k} gpu {:e} cpu {:e}",
+                        p.model, p.variant, g[k], c[k]
+                    ));
+                }
+            }
+        }
+        eprintln!(
+            "{}: {} NaN/inf sweep cases, {zeros} guarded to 0, {} mismatches",
+            context.describe(),
+            cases.len(),
+            failures.len()
+        );
+        let shown: Vec<_> = failures.iter().take(10).cloned().collect();
+        assert!(
+            failures.is_empty(),
+            "{} mismatches, first ones:\n{}",
+            failures.len(),
+            shown.join("\n")
+        );
+    }
+    Ok(())
+}

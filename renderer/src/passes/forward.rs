@@ -14,7 +14,9 @@
 //! Reads: vertex streams, the material table, frame and object uniforms, the
 //! lights. Writes: its own colour target (f32 bits in
 //! [`F32_STORAGE_FORMAT`], alpha 1 where covered, the background with alpha
-//! 0 elsewhere) and its own depth.
+//! 0 elsewhere), a second target with the resolved eye-space normal (f32
+//! bits, alpha 1 where covered: the quantization-error view's reference,
+//! [`ForwardPass::normal_view`]) and its own depth.
 
 use crate::error::Result;
 use crate::gbuffer::{DEPTH_FORMAT, F32_STORAGE_FORMAT, GbufferLayout};
@@ -32,6 +34,7 @@ struct ForwardTargets {
     width: u32,
     height: u32,
     colour: (wgpu::Texture, wgpu::TextureView),
+    normal: (wgpu::Texture, wgpu::TextureView),
     depth: (wgpu::Texture, wgpu::TextureView),
 }
 
@@ -49,7 +52,9 @@ impl ForwardTargets {
                 sample_count: 1,
                 dimension: wgpu::TextureDimension::D2,
                 format,
-                usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+                usage: wgpu::TextureUsages::RENDER_ATTACHMENT
+                    | wgpu::TextureUsages::COPY_SRC
+                    | wgpu::TextureUsages::TEXTURE_BINDING,
                 view_formats: &[],
             });
             let view = texture.create_view(&wgpu::TextureViewDescriptor::default());
@@ -59,6 +64,7 @@ impl ForwardTargets {
             width,
             height,
             colour: texture("forward colour", F32_STORAGE_FORMAT),
+            normal: texture("forward normal", F32_STORAGE_FORMAT),
             depth: texture("forward depth", DEPTH_FORMAT),
         }
     }
@@ -141,11 +147,20 @@ impl ForwardPass {
                     module: &shader,
                     entry_point: Some("fs_forward"),
                     compilation_options: Default::default(),
-                    targets: &[Some(wgpu::ColorTargetState {
-                        format: F32_STORAGE_FORMAT,
-                        blend: None,
-                        write_mask: wgpu::ColorWrites::ALL,
-                    })],
+                    // Radiance at location 0, the normal at
+                    // slots::FORWARD_LOCATION_NORMAL (= 1, its index here).
+                    targets: &[
+                        Some(wgpu::ColorTargetState {
+                            format: F32_STORAGE_FORMAT,
+                            blend: None,
+                            write_mask: wgpu::ColorWrites::ALL,
+                        }),
+                        Some(wgpu::ColorTargetState {
+                            format: F32_STORAGE_FORMAT,
+                            blend: None,
+                            write_mask: wgpu::ColorWrites::ALL,
+                        }),
+                    ],
                 }),
                 multiview_mask: None,
                 cache: None,
@@ -161,6 +176,12 @@ impl ForwardPass {
     /// The colour target of the last [`ForwardPass::encode`], if any.
     pub fn colour_texture(&self) -> Option<&wgpu::Texture> {
         self.targets.as_ref().map(|t| &t.colour.0)
+    }
+
+    /// The normal target of the last [`ForwardPass::encode`] (eye-space
+    /// normal as f32 bits, alpha 1 where covered, 0 elsewhere), if any.
+    pub fn normal_view(&self) -> Option<&wgpu::TextureView> {
+        self.targets.as_ref().map(|t| &t.normal.1)
     }
 
     /// Clears its `width × height` targets (reallocated when the size
@@ -217,15 +238,26 @@ impl ForwardPass {
         };
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
             label: Some("forward"),
-            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                view: &targets.colour.1,
-                depth_slice: None,
-                resolve_target: None,
-                ops: wgpu::Operations {
-                    load: wgpu::LoadOp::Clear(clear),
-                    store: wgpu::StoreOp::Store,
-                },
-            })],
+            color_attachments: &[
+                Some(wgpu::RenderPassColorAttachment {
+                    view: &targets.colour.1,
+                    depth_slice: None,
+                    resolve_target: None,
+                    ops: wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(clear),
+                        store: wgpu::StoreOp::Store,
+                    },
+                }),
+                Some(wgpu::RenderPassColorAttachment {
+                    view: &targets.normal.1,
+                    depth_slice: None,
+                    resolve_target: None,
+                    ops: wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT),
+                        store: wgpu::StoreOp::Store,
+                    },
+                }),
+            ],
             depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
                 view: &targets.depth.1,
                 depth_ops: Some(wgpu::Operations {

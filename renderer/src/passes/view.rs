@@ -1,9 +1,12 @@
 //! The view pass: turns the final buffer (with exposure) or any g-buffer
 //! channel, normals, tangents or bitangents into the sRGB output texture
-//! (`shaders/view.wgsl`). Reads: all six g-buffer textures. Writes: output.
+//! (`shaders/view.wgsl`), and the stability and quantization-error views.
+//! Reads: all six g-buffer textures and, for the quantization-error view,
+//! the forward pass's normal target (a 1×1 placeholder otherwise). Writes:
+//! output.
 
 use crate::error::Result;
-use crate::gbuffer::{GbufferLayout, GbufferSlot, OUTPUT_FORMAT};
+use crate::gbuffer::{F32_STORAGE_FORMAT, GbufferLayout, GbufferSlot, OUTPUT_FORMAT};
 use crate::passes::{
     create_shader, fullscreen_pipeline, gbuffer_sample_type, gbuffer_texture_entry, uniform_entry,
 };
@@ -16,6 +19,8 @@ pub struct ViewPass {
     bind_group_layout: wgpu::BindGroupLayout,
     bind_group: Option<wgpu::BindGroup>,
     uniform: wgpu::Buffer,
+    /// Bound as the reference normal until the forward pass provides one.
+    placeholder: (wgpu::Texture, wgpu::TextureView),
 }
 
 impl ViewPass {
@@ -38,6 +43,10 @@ impl ViewPass {
             wgpu::ShaderStages::FRAGMENT,
             false,
         ));
+        entries.push(gbuffer_texture_entry(
+            slots::VIEW_BINDING_REFERENCE_NORMAL,
+            wgpu::TextureSampleType::Uint,
+        ));
         let bind_group_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("view"),
             entries: &entries,
@@ -50,16 +59,54 @@ impl ViewPass {
             usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
         });
+        let texture = device.create_texture(&wgpu::TextureDescriptor {
+            label: Some("view reference normal placeholder"),
+            size: wgpu::Extent3d {
+                width: 1,
+                height: 1,
+                depth_or_array_layers: 1,
+            },
+            mip_level_count: 1,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format: F32_STORAGE_FORMAT,
+            usage: wgpu::TextureUsages::TEXTURE_BINDING,
+            view_formats: &[],
+        });
+        let view = texture.create_view(&wgpu::TextureViewDescriptor::default());
         Ok(ViewPass {
             pipeline,
             bind_group_layout,
             bind_group: None,
             uniform,
+            placeholder: (texture, view),
         })
     }
 
-    /// Rebuilds the bind group for new targets.
+    /// Rebuilds the bind group for new targets (with the placeholder as
+    /// the reference normal).
     pub fn resize(&mut self, device: &wgpu::Device, targets: &RenderTargets) {
+        self.bind(device, targets, None);
+    }
+
+    /// Rebuilds the bind group with `reference` (the forward pass's normal
+    /// target, at the targets' size) as the quantization-error view's
+    /// reference normal.
+    pub fn bind_reference_normal(
+        &mut self,
+        device: &wgpu::Device,
+        targets: &RenderTargets,
+        reference: &wgpu::TextureView,
+    ) {
+        self.bind(device, targets, Some(reference));
+    }
+
+    fn bind(
+        &mut self,
+        device: &wgpu::Device,
+        targets: &RenderTargets,
+        reference: Option<&wgpu::TextureView>,
+    ) {
         let mut entries: Vec<wgpu::BindGroupEntry> = GbufferSlot::ALL
             .iter()
             .map(|s| wgpu::BindGroupEntry {
@@ -70,6 +117,10 @@ impl ViewPass {
         entries.push(wgpu::BindGroupEntry {
             binding: slots::VIEW_BINDING_UNIFORM,
             resource: self.uniform.as_entire_binding(),
+        });
+        entries.push(wgpu::BindGroupEntry {
+            binding: slots::VIEW_BINDING_REFERENCE_NORMAL,
+            resource: wgpu::BindingResource::TextureView(reference.unwrap_or(&self.placeholder.1)),
         });
         self.bind_group = Some(device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("view"),

@@ -10,30 +10,44 @@ use glam::DVec3;
 use std::f64::consts::PI;
 
 use crate::brdf_guards::{
-    ALPHA_RANGE, EXPONENT_RANGE, M_RANGE, MIN_COSINE, MIN_HALF_VECTOR_LENGTH_SQUARED,
-    MIN_LIGHT_COSINE, N_RANGE,
+    ALPHA_RANGE, EXPONENT_RANGE, M_RANGE, MAX_DIRECTION_COMPONENT, MAX_REFLECTANCE, MIN_COSINE,
+    MIN_HALF_VECTOR_LENGTH_SQUARED, MIN_LIGHT_COSINE, N_RANGE,
 };
 use crate::brdf_params::BrdfParams;
 use crate::scene::{MaterialModel, WardVariant};
 
-/// WGSL `min(max(x, lo), hi)`. `f64::max` maps a NaN to `lo`.
-fn clamp_range(x: f64, (lo, hi): (f64, f64)) -> f64 {
-    x.max(lo).min(hi)
+/// WGSL `brdf_clamp_scalar`: `min(max(x, lo), hi)` for finite x; a NaN maps
+/// to `lo` (tested explicitly, as the WGSL tests its bits), +∞ to `hi`, −∞ to
+/// `lo`.
+pub fn brdf_clamp_scalar(x: f64, (lo, hi): (f64, f64)) -> f64 {
+    let y = if x.is_nan() { lo } else { x };
+    let above = if y > lo { y } else { lo };
+    if above < hi { above } else { hi }
 }
 
-/// Clamps every parameter into its documented range; reflectances to ≥ 0.
+/// Clamps every parameter into its documented range; reflectances into
+/// [0, [`MAX_REFLECTANCE`]].
 pub fn brdf_clamp_params(p: &BrdfParams) -> BrdfParams {
+    let rgb = |c: [f64; 3]| c.map(|x| brdf_clamp_scalar(x, (0.0, MAX_REFLECTANCE)));
     BrdfParams {
-        diffuse: p.diffuse.map(|c| c.max(0.0)),
-        specular: p.specular.map(|c| c.max(0.0)),
-        exponent: clamp_range(p.exponent, EXPONENT_RANGE),
-        m: clamp_range(p.m, M_RANGE),
-        n: clamp_range(p.n, N_RANGE),
-        alpha: clamp_range(p.alpha, ALPHA_RANGE),
-        alpha_x: clamp_range(p.alpha_x, ALPHA_RANGE),
-        alpha_y: clamp_range(p.alpha_y, ALPHA_RANGE),
+        diffuse: rgb(p.diffuse),
+        specular: rgb(p.specular),
+        exponent: brdf_clamp_scalar(p.exponent, EXPONENT_RANGE),
+        m: brdf_clamp_scalar(p.m, M_RANGE),
+        n: brdf_clamp_scalar(p.n, N_RANGE),
+        alpha: brdf_clamp_scalar(p.alpha, ALPHA_RANGE),
+        alpha_x: brdf_clamp_scalar(p.alpha_x, ALPHA_RANGE),
+        alpha_y: brdf_clamp_scalar(p.alpha_y, ALPHA_RANGE),
         ..*p
     }
+}
+
+/// WGSL `brdf_direction_is_finite`: no component NaN or ±∞, and every
+/// |component| ≤ [`MAX_DIRECTION_COMPONENT`].
+pub fn brdf_direction_is_finite(d: DVec3) -> bool {
+    d.to_array()
+        .iter()
+        .all(|c| c.is_finite() && c.abs() <= MAX_DIRECTION_COMPONENT)
 }
 
 /// h = normalize(l + v), or n when |l + v|² ≤ the guard (l ≈ −v).
@@ -163,10 +177,21 @@ pub fn brdf_ward_aniso_lobe(
 }
 
 /// f(l, v) of `p_in`: 0 where n·l ≤ 0 (or NaN) and for
-/// [`MaterialModel::Unshaded`]; finite and ≥ 0 everywhere else.
+/// [`MaterialModel::Unshaded`]; 0 when n, l or v is non-finite (NaN or ±∞),
+/// and for anisotropic Ward when t or b is; finite and ≥ 0 everywhere else,
+/// whatever the parameters (NaN → lower bound, ±∞ → bound).
 pub fn brdf_eval(p_in: &BrdfParams, n: DVec3, t: DVec3, b: DVec3, l: DVec3, v: DVec3) -> DVec3 {
     let nl_raw = n.dot(l);
     if !(nl_raw > 0.0) || p_in.model == MaterialModel::Unshaded {
+        return DVec3::ZERO;
+    }
+    if !brdf_direction_is_finite(n) || !brdf_direction_is_finite(l) || !brdf_direction_is_finite(v)
+    {
+        return DVec3::ZERO;
+    }
+    if p_in.model == MaterialModel::WardAniso
+        && !(brdf_direction_is_finite(t) && brdf_direction_is_finite(b))
+    {
         return DVec3::ZERO;
     }
     let p = brdf_clamp_params(p_in);

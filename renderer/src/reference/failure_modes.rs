@@ -539,18 +539,14 @@ proptest! {
     }
 }
 
-/// KNOWN GAP, reported and not hidden: a NaN view direction `v` (a NaN
-/// eye-space position) or a NaN tangent frame (anisotropic Ward) gives NaN.
-/// `n·v`, `n·h` and `v·h` are clamped with `max`, which maps NaN to the
-/// floor, but `h = normalize(l + v)` stays NaN and so does
-/// `tan²θh = |n × h|² / (n·h)²` (and `h·t`), so every lobe built on θh is NaN
-/// (Cook-Torrance, both Wards; NaN `t`/`b` reach only anisotropic Ward).
-/// Lambertian and Blinn-Phong stay finite (`n·h` alone is clamped). The
-/// fix belongs in `brdf_eval` and its WGSL twin (e.g. treat a non-finite `h`
-/// like `l ≈ −v`, `h = n`, and a non-finite tangent like a degenerate one);
-/// this test asserts the guarded behaviour and is ignored until then.
+/// Guarded (formerly a known gap): a NaN view direction `v` (a NaN eye-space
+/// position) or a NaN tangent frame used to give NaN, because
+/// `h = normalize(l + v)` stayed NaN through the `max` clamps. `brdf_eval`
+/// and its WGSL twin now test every direction with `|x| ≤
+/// MAX_DIRECTION_COMPONENT` (false for NaN and ±∞): a non-finite n, l or v
+/// gives f = 0 for every model, a non-finite t or b gives f = 0 for
+/// anisotropic Ward (the only model reading them). This asserts exactly 0.
 #[test]
-#[ignore = "known gap: NaN view or tangent direction gives NaN (see the doc comment)"]
 fn nan_view_or_tangent_direction() {
     for (model, variant) in all_variants() {
         let p = params(model, variant);
@@ -562,6 +558,31 @@ fn nan_view_or_tangent_direction() {
             brdf_eval(&p, N, nan3, nan3, l, v),
             &format!("{what} t = b = NaN"),
         );
+        // The documented guarded values.
+        let inf3 = DVec3::new(f64::INFINITY, 0.0, 1.0);
+        for bad in [nan3, inf3, -inf3] {
+            assert_eq!(
+                brdf_eval(&p, N, T, B, l, bad),
+                DVec3::ZERO,
+                "{what} v = {bad}"
+            );
+            assert_eq!(
+                brdf_eval(&p, N, T, B, bad, v),
+                DVec3::ZERO,
+                "{what} l = {bad}"
+            );
+            assert_eq!(
+                brdf_eval(&p, bad, T, B, l, v),
+                DVec3::ZERO,
+                "{what} n = {bad}"
+            );
+            let tb = brdf_eval(&p, N, bad, B, l, v);
+            if model == MaterialModel::WardAniso {
+                assert_eq!(tb, DVec3::ZERO, "{what} t = {bad}");
+            } else {
+                assert_eq!(tb, brdf_eval(&p, N, T, B, l, v), "{what} t = {bad}");
+            }
+        }
     }
 }
 

@@ -27,12 +27,16 @@ pub enum ViewMode {
     Tangents,
     /// Key 9.
     Bitangents,
-    /// Numerical stability view (a later issue).
+    /// Numerical stability view: where the shading's guards engage
+    /// (shaders/view.wgsl `VIEW_STABILITY`), with a legend.
     Stability,
+    /// Per-pixel angular error of the decoded g-buffer normal against the
+    /// forward pass's f32 normal of the same frame (no key).
+    QuantizationError,
 }
 
 impl ViewMode {
-    pub const ALL: [ViewMode; 11] = [
+    pub const ALL: [ViewMode; 12] = [
         ViewMode::Final,
         ViewMode::Diffuse,
         ViewMode::Position,
@@ -44,6 +48,7 @@ impl ViewMode {
         ViewMode::Tangents,
         ViewMode::Bitangents,
         ViewMode::Stability,
+        ViewMode::QuantizationError,
     ];
 
     /// Command-line name (`--view`).
@@ -60,6 +65,7 @@ impl ViewMode {
             ViewMode::Tangents => "tangents",
             ViewMode::Bitangents => "bitangents",
             ViewMode::Stability => "stability",
+            ViewMode::QuantizationError => "quantization-error",
         }
     }
 
@@ -81,13 +87,18 @@ impl ViewMode {
             ViewMode::Normals => Some('7'),
             ViewMode::Tangents => Some('8'),
             ViewMode::Bitangents => Some('9'),
-            ViewMode::Stability => None,
+            ViewMode::Stability | ViewMode::QuantizationError => None,
         }
     }
 
     /// The mode a key selects.
     pub fn from_key(key: char) -> Option<ViewMode> {
         ViewMode::ALL.into_iter().find(|m| m.key() == Some(key))
+    }
+
+    /// Whether this build of the renderer implements it (every mode does).
+    pub const fn is_supported(self) -> bool {
+        true
     }
 
     /// Name for UI display.
@@ -104,6 +115,7 @@ impl ViewMode {
             ViewMode::Tangents => "8 Tangents",
             ViewMode::Bitangents => "9 Bitangents",
             ViewMode::Stability => "Stability",
+            ViewMode::QuantizationError => "Quantization error",
         }
     }
 }

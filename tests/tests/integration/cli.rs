@@ -250,10 +250,6 @@ fn bad_input_fails_with_one_line_naming_the_cause() -> Result<()> {
         "not yet supported",
     )?;
     assert_clean_failure(
-        &run(&["render", "--view", "stability", "--out", out])?,
-        "not yet supported",
-    )?;
-    assert_clean_failure(
         &run(&["render", "--out", "/tmp/ubershade-x.exr"])?,
         "not yet supported",
     )?;

@@ -5,5 +5,6 @@ mod encodings;
 mod forward;
 mod goldens;
 mod gpu_vs_cpu;
+mod stability;
 mod texture_semantics;
 mod window;

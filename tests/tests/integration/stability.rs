@@ -1,0 +1,238 @@
+//! The stability and quantization-error views (issue 4, item 6).
+//!
+//! Both render material-test with every vertex normal replaced by one
+//! eye-space direction, n = normalize(0.8, 0, −0.2) (flipped on back faces by
+//! the two-sided resolve): with p = c·(q, ·, −1), n·v ∝ −0.8 q − 0.2, so a
+//! front face shows n·v > 0 only where q < −0.25 (the left of the frame)
+//! and n·v < 0 elsewhere, and every front-face normal points away from the
+//! eye (n.z < 0), which `reconstruct-z` cannot store.
+//!
+//! - The stability view shows its n·v category exactly where the decoded
+//!   g-buffer (octahedral f32, decoded on the CPU in f64) has
+//!   n·v < `BRDF_MIN_COSINE`, and nowhere else.
+//! - The quantization-error view is ≈ 0 for octahedral f32 (max < 0.01°)
+//!   and saturates (≥ `QUANTIZATION_ERROR_MAX_DEG`) on the back-facing
+//!   visible normals of `reconstruct-z`; the forward pass it needs is
+//!   built once and counted in `pipeline_creations`.
+
+use anyhow::{Context, Result, ensure};
+use glam::{Mat3, Vec3};
+use ubershade_renderer::brdf_guards::MIN_COSINE;
+use ubershade_renderer::builtin::builtin_scene;
+use ubershade_renderer::gbuffer::{GbufferLayout, GbufferSlot};
+use ubershade_renderer::reference::deferred::unpack_with;
+use ubershade_renderer::scene::{
+    BACKGROUND_ID, MaterialModel, NormalEncoding, Scene, ViewMode, ViewSettings,
+};
+use ubershade_renderer::shaders::{
+    QUANTIZATION_ERROR_MAX_DEG, STABILITY_CATEGORIES, VIEW_LEGEND_HEIGHT_PX, VIEW_LEGEND_WIDTH_PX,
+};
+use ubershade_tests::{for_each_backend, output_image, render, texels};
+
+/// Small frames: software rasterizers.
+const WIDTH: u32 = 320;
+const HEIGHT: u32 = 180;
+
+/// material-test with every normal set to one eye-space direction (each
+/// object gets its own copy of its mesh, normals in its object space).
+fn constant_normal_scene() -> Result<Scene> {
+    let mut scene = builtin_scene("material-test")?;
+    let n_eye = Vec3::new(0.8, 0.0, -0.2);
+    let view = scene.camera.view_matrix();
+    let mut meshes = Vec::new();
+    for object in &mut scene.objects {
+        let mut mesh = scene
+            .meshes
+            .get(object.mesh)
+            .context("object without mesh")?
+            .clone();
+        // n_eye ∝ (M⁻¹)ᵀ n_object, so n_object ∝ Mᵀ n_eye.
+        let m = Mat3::from_mat4(view * object.transform);
+        let n_object = (m.transpose() * n_eye).normalize();
+        mesh.normals = vec![n_object; mesh.normals.len()];
+        object.mesh = meshes.len();
+        meshes.push(mesh);
+    }
+    scene.meshes = meshes;
+    Ok(scene)
+}
+
+fn in_legend(x: u32, y: u32) -> bool {
+    x < VIEW_LEGEND_WIDTH_PX && y < VIEW_LEGEND_HEIGHT_PX
+}
+
+/// The byte the view writes for a colour channel (written as is, unorm8).
+fn byte(c: f32) -> i32 {
+    (c * 255.0).round() as i32
+}
+
+#[test]
+fn stability_view_flags_n_dot_v_exactly_where_it_is_below_the_clamp() -> Result<()> {
+    let scene = constant_normal_scene()?;
+    let view = ViewSettings {
+        mode: ViewMode::Stability,
+        ..ViewSettings::default()
+    };
+    let layout = GbufferLayout {
+        precision: view.precision,
+        encoding: view.encoding,
+    };
+    let ndotv = STABILITY_CATEGORIES[0].colour.map(byte);
+    ensure!(
+        STABILITY_CATEGORIES[0].wgsl_name == "NDOTV",
+        "first category is n·v"
+    );
+    for_each_backend(|backend, context| {
+        let renderer = render(context, &scene, view, WIDTH, HEIGHT)?;
+        let image = output_image(&renderer)?;
+        let read =
+            |slot| -> Result<Vec<[f32; 4]>> { Ok(texels(&layout, &renderer.read_gbuffer(slot)?)) };
+        let diffuse = read(GbufferSlot::Diffuse)?;
+        let position = read(GbufferSlot::Position)?;
+        let material1 = read(GbufferSlot::Material1)?;
+        let material2 = read(GbufferSlot::Material2)?;
+        let (mut flagged, mut clear) = (0, 0);
+        for (x, y, pixel) in image.enumerate_pixels() {
+            if in_legend(x, y) {
+                continue;
+            }
+            let i = (y * WIDTH + x) as usize;
+            let s = unpack_with(
+                layout.encoding,
+                diffuse[i],
+                position[i],
+                material1[i],
+                material2[i],
+            );
+            let id = s.material_id.abs();
+            if s.material_id == BACKGROUND_ID || id == MaterialModel::Unshaded.id() {
+                continue;
+            }
+            let nv = s.normal.dot(-s.position.normalize());
+            let shown = (0..3).all(|c| (i32::from(pixel[c]) - ndotv[c]).abs() <= 1);
+            // 1e-6: the GPU computes n·v in f32 from the same stored bits;
+            // pixels that close to the clamp could go either way.
+            if (nv - MIN_COSINE).abs() < 1e-6 {
+                continue;
+            }
+            if nv < MIN_COSINE {
+                ensure!(
+                    shown,
+                    "{backend} ({x}, {y}): n·v = {nv} but shows {pixel:?}"
+                );
+                flagged += 1;
+            } else {
+                ensure!(
+                    !shown,
+                    "{backend} ({x}, {y}): n·v = {nv} but shows the n·v colour"
+                );
+                clear += 1;
+            }
+        }
+        eprintln!("{backend}: {flagged} pixels with n·v < {MIN_COSINE}, {clear} above");
+        // The scene is built so that both occur widely.
+        ensure!(
+            flagged > 1000 && clear > 1000,
+            "flagged {flagged}, clear {clear}"
+        );
+        Ok(())
+    })
+}
+
+/// Per covered, non-legend pixel of a quantization-error frame: the red
+/// byte, or None on the neutral background checker.
+fn heat_reds(image: &image::RgbaImage) -> Vec<(u8, bool)> {
+    image
+        .enumerate_pixels()
+        .filter(|(x, y, _)| !in_legend(*x, *y))
+        // The checker is grey ≥ 0.42; the ramp has r ≥ g ≥ b, never a grey
+        // but black and white.
+        .filter(|(_, _, p)| !(p[0] == p[1] && p[1] == p[2] && p[0] > 64 && p[0] < 192))
+        .map(|(_, _, p)| (p[0], p[0] == 255 && p[1] == 255 && p[2] == 255))
+        .collect()
+}
+
+#[test]
+fn quantization_error_is_zero_for_octahedral_f32_and_large_for_reconstruct_z() -> Result<()> {
+    let scene = constant_normal_scene()?;
+    for_each_backend(|backend, context| {
+        for encoding in [NormalEncoding::Octahedral, NormalEncoding::ReconstructZ] {
+            let view = ViewSettings {
+                mode: ViewMode::QuantizationError,
+                encoding,
+                ..ViewSettings::default()
+            };
+            let mut renderer = render(context, &scene, view, WIDTH, HEIGHT)?;
+            let after_first = renderer.stats().pipeline_creations;
+            // Four deferred pipelines plus the forward pass's one.
+            ensure!(
+                after_first == 5,
+                "{after_first} pipelines after the first frame"
+            );
+            renderer.render(&scene.camera, &view)?;
+            ensure!(
+                renderer.stats().pipeline_creations == after_first,
+                "a second frame created pipelines"
+            );
+            let reds = heat_reds(&output_image(&renderer)?);
+            ensure!(
+                reds.len() > 10_000,
+                "{backend}: {} covered pixels",
+                reds.len()
+            );
+            let max_red = reds.iter().map(|r| r.0).max().unwrap_or(0);
+            let saturated = reds.iter().filter(|r| r.1).count();
+            // Below a third of the ramp, red byte r means an angle under
+            // (r + 0.5) / 765 of the threshold.
+            let bound_deg =
+                (f64::from(max_red) + 0.5) / (3.0 * 255.0) * f64::from(QUANTIZATION_ERROR_MAX_DEG);
+            eprintln!(
+                "{backend} {}: max red byte {max_red} (< {bound_deg:.4}° if below a third of the ramp), \
+                 {saturated} of {} pixels ≥ {QUANTIZATION_ERROR_MAX_DEG}°",
+                encoding.cli_name(),
+                reds.len()
+            );
+            match encoding {
+                // Red byte ≤ 7 ⇔ angle < 7.5 / 765 of the 1° ramp < 0.01°.
+                NormalEncoding::Octahedral => {
+                    ensure!(max_red <= 7, "{backend}: octahedral f32 red byte {max_red}")
+                }
+                // Front-face normals (n.z < 0) decode 2·asin(0.243) ≈ 28°
+                // away: a large share of the frame saturates.
+                _ => ensure!(
+                    saturated * 5 > reds.len(),
+                    "{backend}: only {saturated} of {} pixels saturated",
+                    reds.len()
+                ),
+            }
+        }
+        Ok(())
+    })
+}
+
+/// Both views render on material-test as it is (no NaN, no device error),
+/// in every supported g-buffer layout, on every backend.
+#[test]
+fn both_views_render_material_test_in_every_layout() -> Result<()> {
+    let scene = builtin_scene("material-test")?;
+    for_each_backend(|_, context| {
+        for encoding in NormalEncoding::ALL {
+            for precision in ubershade_renderer::scene::Precision::ALL
+                .into_iter()
+                .filter(|p| p.is_supported())
+            {
+                for mode in [ViewMode::Stability, ViewMode::QuantizationError] {
+                    let view = ViewSettings {
+                        mode,
+                        encoding,
+                        precision,
+                        ..ViewSettings::default()
+                    };
+                    let renderer = render(context, &scene, view, WIDTH, HEIGHT)?;
+                    output_image(&renderer)?;
+                }
+            }
+        }
+        Ok(())
+    })
+}
