@@ -459,25 +459,17 @@ impl Renderer {
         Ok(())
     }
 
-    /// Renders one frame and returns the sRGB output texture. The
-    /// quantization-error view also runs the forward pass (built on first
-    /// use, counted in [`RendererStats::pipeline_creations`]).
-    pub fn render(&mut self, camera: &OrbitCamera, view: &ViewSettings) -> Result<&wgpu::Texture> {
-        check_supported(view)?;
-        self.ensure_layout(view)?;
-        let quantization = view.mode == ViewMode::QuantizationError;
-        if quantization {
-            self.ensure_forward()?;
-        }
-        let size = self.size();
+    /// Writes the frame's projection, per-object transforms, eye-space lights
+    /// and shading constants; returns the scene radius (for the position view).
+    fn write_frame_uniforms(&mut self, camera: &OrbitCamera) -> f32 {
         let view_matrix = camera.view_matrix();
         let frame = FrameUniform {
             projection: camera
                 .projection_matrix(self.targets.aspect())
                 .to_cols_array_2d(),
         };
-        let empty = Vec::new();
-        let (objects, lights, radius) = match &self.scene {
+        let (objects, lights, radius): (Vec<ObjectUniform>, Vec<GpuLight>, f32) = match &self.scene
+        {
             Some(scene) => (
                 scene
                     .objects
@@ -490,12 +482,11 @@ impl Renderer {
             None => (Vec::new(), Vec::new(), 1.0),
         };
         let (ambient, background) = self.ambient_and_background();
-        let passes = &mut self.passes;
-        passes
+        self.passes
             .geometry
             .transforms
             .write(&self.device, &self.queue, &frame, &objects);
-        passes.ubershader.write(
+        self.passes.ubershader.write(
             &self.device,
             &self.queue,
             &self.targets,
@@ -503,6 +494,22 @@ impl Renderer {
             ambient,
             background,
         );
+        radius
+    }
+
+    /// Renders one frame and returns the sRGB output texture. The
+    /// quantization-error view also runs the forward pass (built on first
+    /// use, counted in [`RendererStats::pipeline_creations`]).
+    pub fn render(&mut self, camera: &OrbitCamera, view: &ViewSettings) -> Result<&wgpu::Texture> {
+        check_supported(view)?;
+        self.ensure_layout(view)?;
+        let quantization = view.mode == ViewMode::QuantizationError;
+        if quantization {
+            self.ensure_forward()?;
+        }
+        let size = self.size();
+        let radius = self.write_frame_uniforms(camera);
+        let passes = &mut self.passes;
         passes.view.write(
             &self.queue,
             &ViewUniform {
@@ -521,6 +528,7 @@ impl Renderer {
             .create_command_encoder(&wgpu::CommandEncoderDescriptor {
                 label: Some("frame"),
             });
+        let empty = Vec::new();
         let (scene_objects, meshes) = match &self.scene {
             Some(s) => (&s.objects, &s.meshes),
             None => (&empty, &Vec::new()),
@@ -605,38 +613,10 @@ impl Renderer {
     /// pipeline on first call (counted in [`RendererStats::pipeline_creations`]).
     pub fn render_forward(&mut self, camera: &OrbitCamera) -> Result<ReadbackImage> {
         self.ensure_forward()?;
-        let view_matrix = camera.view_matrix();
-        let frame = FrameUniform {
-            projection: camera
-                .projection_matrix(self.targets.aspect())
-                .to_cols_array_2d(),
-        };
-        let (objects, lights): (Vec<ObjectUniform>, Vec<GpuLight>) = match &self.scene {
-            Some(scene) => (
-                scene
-                    .objects
-                    .iter()
-                    .map(|o| ObjectUniform::new(view_matrix * o.transform))
-                    .collect(),
-                eye_space_lights(&scene.all_lights, view_matrix),
-            ),
-            None => (Vec::new(), Vec::new()),
-        };
-        let (ambient, background) = self.ambient_and_background();
+        self.write_frame_uniforms(camera);
+        let (_, background) = self.ambient_and_background();
         let size = self.size();
         let passes = &mut self.passes;
-        passes
-            .geometry
-            .transforms
-            .write(&self.device, &self.queue, &frame, &objects);
-        passes.ubershader.write(
-            &self.device,
-            &self.queue,
-            &self.targets,
-            &lights,
-            ambient,
-            background,
-        );
         let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
         let mut encoder = self
             .device

@@ -14,7 +14,8 @@ pub struct RenderTargets {
     pub output: (wgpu::Texture, wgpu::TextureView),
 }
 
-fn target(
+/// A sampled, copyable render target of one mip level.
+pub(crate) fn render_target(
     device: &wgpu::Device,
     label: &str,
     format: wgpu::TextureFormat,
@@ -48,7 +49,7 @@ impl RenderTargets {
         let gbuffer = GbufferSlot::ALL
             .into_iter()
             .map(|slot| {
-                target(
+                render_target(
                     device,
                     &format!("gbuffer {}", slot.name()),
                     layout.format(slot),
@@ -57,13 +58,13 @@ impl RenderTargets {
                 )
             })
             .collect();
-        let output = target(device, "output", OUTPUT_FORMAT, width, height);
+        let output = render_target(device, "output", OUTPUT_FORMAT, width, height);
         RenderTargets {
             width,
             height,
             layout,
             gbuffer,
-            depth: target(device, "depth", DEPTH_FORMAT, width, height),
+            depth: render_target(device, "depth", DEPTH_FORMAT, width, height),
             output,
         }
     }

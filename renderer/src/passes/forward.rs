@@ -40,25 +40,8 @@ struct ForwardTargets {
 
 impl ForwardTargets {
     fn new(device: &wgpu::Device, width: u32, height: u32) -> Self {
-        let texture = |label: &str, format: wgpu::TextureFormat| {
-            let texture = device.create_texture(&wgpu::TextureDescriptor {
-                label: Some(label),
-                size: wgpu::Extent3d {
-                    width,
-                    height,
-                    depth_or_array_layers: 1,
-                },
-                mip_level_count: 1,
-                sample_count: 1,
-                dimension: wgpu::TextureDimension::D2,
-                format,
-                usage: wgpu::TextureUsages::RENDER_ATTACHMENT
-                    | wgpu::TextureUsages::COPY_SRC
-                    | wgpu::TextureUsages::TEXTURE_BINDING,
-                view_formats: &[],
-            });
-            let view = texture.create_view(&wgpu::TextureViewDescriptor::default());
-            (texture, view)
+        let texture = |label: &str, format| {
+            crate::targets::render_target(device, label, format, width, height)
         };
         ForwardTargets {
             width,
