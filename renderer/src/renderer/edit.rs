@@ -1,0 +1,129 @@
+//! Small edits to an uploaded scene ([`Edit`]) and how the renderer applies
+//! them: each rewrites a buffer entry or a bind group, never a pipeline or
+//! a mesh upload.
+
+use glam::Mat4;
+
+use super::{Renderer, check_light_count};
+use crate::error::{RendererError, Result};
+use crate::scene::{Light, LightCloud, Material, TextureId, TextureImage};
+
+/// A small change to an uploaded scene.
+#[derive(Clone, Debug)]
+pub enum Edit {
+    /// Replace material `index`'s values (writes its table entry).
+    Material { index: usize, material: Material },
+    /// Add or replace a texture image (then point a material at it).
+    Texture { id: TextureId, image: TextureImage },
+    /// Replace the explicit lights.
+    Lights(Vec<Light>),
+    /// Replace the light cloud.
+    LightCloud(Option<LightCloud>),
+    /// Ambient radiance.
+    Ambient([f32; 3]),
+    /// Move an object.
+    Transform { object: usize, transform: Mat4 },
+    /// Replace a mesh's tangent stream (one xyz + w per vertex), e.g. after
+    /// switching its tangent method. Rewrites the buffer; no re-upload.
+    MeshTangents {
+        mesh: usize,
+        tangents: Vec<glam::Vec4>,
+    },
+}
+
+impl Renderer {
+    /// Applies a small edit. Never creates a pipeline or re-uploads a mesh.
+    pub fn apply(&mut self, edit: Edit) -> Result<()> {
+        let Some(scene) = self.scene.as_mut() else {
+            return Err(RendererError::InvalidParameter("no scene uploaded".into()));
+        };
+        match edit {
+            Edit::Material { index, material } => {
+                if index >= scene.material_values.len() {
+                    return Err(RendererError::InvalidParameter(format!(
+                        "no material {index}"
+                    )));
+                }
+                scene.materials.update(
+                    &self.device,
+                    &self.queue,
+                    &self.passes.geometry.material_layout,
+                    index,
+                    &material,
+                    &scene.textures,
+                );
+                scene.material_values[index] = material;
+            }
+            Edit::Texture { id, image } => {
+                let max = self.device.limits().max_texture_dimension_2d;
+                if image.width > max || image.height > max {
+                    return Err(RendererError::Texture {
+                        path: image.source.to_string(),
+                        reason: format!(
+                            "{}×{} exceeds the GPU's maximum texture size {max}",
+                            image.width, image.height
+                        ),
+                    });
+                }
+                if id < scene.textures.len() {
+                    scene.textures[id] = image;
+                    scene.materials.replace_texture(
+                        &self.device,
+                        &self.queue,
+                        &self.passes.geometry.material_layout,
+                        id,
+                        &scene.textures,
+                    );
+                } else if id == scene.textures.len() {
+                    scene.textures.push(image);
+                } else {
+                    return Err(RendererError::InvalidParameter(format!(
+                        "texture id {id} skips ids"
+                    )));
+                }
+            }
+            Edit::Lights(lights) => {
+                check_light_count(
+                    lights.len() + scene.light_cloud.map_or(0, |c| c.count as usize),
+                )?;
+                scene.lights = lights;
+                scene.all_lights = Self::combined_lights(&scene.lights, &scene.light_cloud);
+            }
+            Edit::LightCloud(cloud) => {
+                check_light_count(scene.lights.len() + cloud.map_or(0, |c| c.count as usize))?;
+                scene.light_cloud = cloud;
+                scene.all_lights = Self::combined_lights(&scene.lights, &scene.light_cloud);
+            }
+            Edit::Ambient(ambient) => scene.ambient = ambient,
+            Edit::Transform { object, transform } => {
+                if let Some(o) = scene.objects.get_mut(object) {
+                    o.transform = transform;
+                }
+            }
+            Edit::MeshTangents { mesh, tangents } => {
+                let Some(gpu_mesh) = scene.meshes.get(mesh) else {
+                    return Err(RendererError::InvalidParameter(format!("no mesh {mesh}")));
+                };
+                let bytes: Vec<[f32; 4]> = tangents.iter().map(|t| t.to_array()).collect();
+                let bytes: &[u8] = bytemuck::cast_slice(&bytes);
+                if bytes.len() as u64 != gpu_mesh.tangents.size() {
+                    return Err(RendererError::InvalidParameter(format!(
+                        "mesh {mesh}: {} tangents for a stream of {} bytes",
+                        tangents.len(),
+                        gpu_mesh.tangents.size()
+                    )));
+                }
+                self.queue.write_buffer(&gpu_mesh.tangents, 0, bytes);
+            }
+        }
+        Ok(())
+    }
+
+    fn combined_lights(lights: &[Light], cloud: &Option<LightCloud>) -> Vec<Light> {
+        let mut all = lights.to_vec();
+        if let Some(cloud) = cloud {
+            all.extend(cloud.lights());
+        }
+        all
+    }
+}
