@@ -21,11 +21,11 @@
 use crate::error::Result;
 use crate::gbuffer::{DEPTH_FORMAT, F32_STORAGE_FORMAT, GbufferLayout};
 use crate::gpu_scene::{GpuMaterials, GpuMesh};
+use crate::passes::create_shader;
 use crate::passes::geometry::{
-    GeometryPass, STREAM_NORMAL, STREAM_POSITION, STREAM_TANGENT, STREAM_UV, vertex_layouts,
+    GeometryPass, STREAM_NORMAL, STREAM_POSITION, STREAM_TANGENT, STREAM_UV, surface_pipeline,
 };
 use crate::passes::ubershader::UbershaderPass;
-use crate::passes::{checked, create_shader};
 use crate::scene::SceneObject;
 use crate::shaders::{Program, slots};
 
@@ -98,57 +98,22 @@ impl ForwardPass {
         groups[slots::GEOMETRY_GROUP_OBJECT as usize] = Some(&geometry.transforms.object_layout);
         groups[slots::GEOMETRY_GROUP_MATERIAL as usize] = Some(&geometry.material_layout);
         groups[slots::FORWARD_GROUP_SHADING as usize] = Some(&shading_layout);
-        let pipeline = checked(device, "forward pipeline", || {
-            let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-                label: Some("forward"),
-                bind_group_layouts: &groups,
-                immediate_size: 0,
-            });
-            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-                label: Some("forward"),
-                layout: Some(&pipeline_layout),
-                vertex: wgpu::VertexState {
-                    module: &shader,
-                    entry_point: Some("vs_main"),
-                    compilation_options: Default::default(),
-                    buffers: &vertex_layouts(),
-                },
-                // As the geometry pass: two-sided, depth Less, written.
-                primitive: wgpu::PrimitiveState {
-                    cull_mode: None,
-                    ..Default::default()
-                },
-                depth_stencil: Some(wgpu::DepthStencilState {
-                    format: DEPTH_FORMAT,
-                    depth_write_enabled: Some(true),
-                    depth_compare: Some(wgpu::CompareFunction::Less),
-                    stencil: Default::default(),
-                    bias: Default::default(),
-                }),
-                multisample: wgpu::MultisampleState::default(),
-                fragment: Some(wgpu::FragmentState {
-                    module: &shader,
-                    entry_point: Some("fs_forward"),
-                    compilation_options: Default::default(),
-                    // Radiance at location 0, the normal at
-                    // slots::FORWARD_LOCATION_NORMAL (= 1, its index here).
-                    targets: &[
-                        Some(wgpu::ColorTargetState {
-                            format: F32_STORAGE_FORMAT,
-                            blend: None,
-                            write_mask: wgpu::ColorWrites::ALL,
-                        }),
-                        Some(wgpu::ColorTargetState {
-                            format: F32_STORAGE_FORMAT,
-                            blend: None,
-                            write_mask: wgpu::ColorWrites::ALL,
-                        }),
-                    ],
-                }),
-                multiview_mask: None,
-                cache: None,
-            })
-        })?;
+        // Radiance at location 0, the normal at
+        // slots::FORWARD_LOCATION_NORMAL (= 1, its index here).
+        let targets = [
+            Some(wgpu::ColorTargetState {
+                format: F32_STORAGE_FORMAT,
+                blend: None,
+                write_mask: wgpu::ColorWrites::ALL,
+            }),
+            Some(wgpu::ColorTargetState {
+                format: F32_STORAGE_FORMAT,
+                blend: None,
+                write_mask: wgpu::ColorWrites::ALL,
+            }),
+        ];
+        let pipeline =
+            surface_pipeline(device, "forward", &shader, &groups, "fs_forward", &targets)?;
         Ok(ForwardPass {
             pipeline,
             shading_layout,
