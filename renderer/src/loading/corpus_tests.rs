@@ -10,30 +10,10 @@ use std::path::{Path, PathBuf};
 use std::sync::mpsc;
 use std::time::{Duration, Instant};
 
-use super::{load_obj, load_texture};
+use super::{corpus_dir, load_obj, load_texture};
 
 /// Longest time one file may take to load or fail.
 const TIME_LIMIT: Duration = Duration::from_secs(10);
-
-fn corpus_dir() -> Result<Option<PathBuf>, String> {
-    if let Some(dir) = std::env::var_os("UBERSHADE_CORPUS") {
-        let dir = PathBuf::from(dir);
-        return if dir.is_dir() {
-            Ok(Some(dir))
-        } else {
-            Err(format!(
-                "UBERSHADE_CORPUS={} is not a folder",
-                dir.display()
-            ))
-        };
-    }
-    let manifest = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let default = manifest
-        .parent()
-        .unwrap_or(manifest)
-        .join("../shared/testdata");
-    Ok(default.is_dir().then_some(default))
-}
 
 /// Every file under `dir` (recursively) accepted by `keep`, sorted.
 fn files_under(dir: &Path, keep: &dyn Fn(&Path) -> bool) -> Vec<PathBuf> {

@@ -22,9 +22,7 @@ use crate::error::Result;
 use crate::gbuffer::{DEPTH_FORMAT, F32_STORAGE_FORMAT, GbufferLayout};
 use crate::gpu_scene::{GpuMaterials, GpuMesh};
 use crate::passes::create_shader;
-use crate::passes::geometry::{
-    GeometryPass, STREAM_NORMAL, STREAM_POSITION, STREAM_TANGENT, STREAM_UV, surface_pipeline,
-};
+use crate::passes::geometry::{GeometryPass, draw_surfaces, surface_pipeline};
 use crate::passes::ubershader::UbershaderPass;
 use crate::scene::SceneObject;
 use crate::shaders::{Program, slots};
@@ -225,28 +223,6 @@ impl ForwardPass {
             &[],
         );
         pass.set_bind_group(slots::FORWARD_GROUP_SHADING, &shading, &[]);
-        for (index, object) in objects.iter().enumerate() {
-            let (Some(mesh), Some(material)) = (
-                meshes.get(object.mesh),
-                materials.bind_groups.get(object.material),
-            ) else {
-                continue;
-            };
-            if mesh.index_count == 0 {
-                continue;
-            }
-            pass.set_bind_group(
-                slots::GEOMETRY_GROUP_OBJECT,
-                &geometry.transforms.object_bind_group,
-                &[geometry.transforms.object_offset(index)],
-            );
-            pass.set_bind_group(slots::GEOMETRY_GROUP_MATERIAL, material, &[]);
-            pass.set_vertex_buffer(STREAM_POSITION, mesh.positions.slice(..));
-            pass.set_vertex_buffer(STREAM_NORMAL, mesh.normals.slice(..));
-            pass.set_vertex_buffer(STREAM_UV, mesh.uvs.slice(..));
-            pass.set_vertex_buffer(STREAM_TANGENT, mesh.tangents.slice(..));
-            pass.set_index_buffer(mesh.indices.slice(..), wgpu::IndexFormat::Uint32);
-            pass.draw_indexed(0..mesh.index_count, 0, 0..1);
-        }
+        draw_surfaces(&mut pass, &geometry.transforms, objects, meshes, materials);
     }
 }

@@ -227,6 +227,42 @@ pub(crate) fn surface_pipeline(
     })
 }
 
+/// Draws every object with its transform and material: the mesh draw of
+/// the geometry pass and the forward pass (the same streams, bind groups and
+/// order, so both cover the same fragments). Objects whose mesh or material
+/// is missing, or whose mesh is empty, are skipped.
+pub(crate) fn draw_surfaces(
+    pass: &mut wgpu::RenderPass<'_>,
+    transforms: &TransformBindings,
+    objects: &[SceneObject],
+    meshes: &[GpuMesh],
+    materials: &GpuMaterials,
+) {
+    for (index, object) in objects.iter().enumerate() {
+        let (Some(mesh), Some(material)) = (
+            meshes.get(object.mesh),
+            materials.bind_groups.get(object.material),
+        ) else {
+            continue;
+        };
+        if mesh.index_count == 0 {
+            continue;
+        }
+        pass.set_bind_group(
+            slots::GEOMETRY_GROUP_OBJECT,
+            &transforms.object_bind_group,
+            &[transforms.object_offset(index)],
+        );
+        pass.set_bind_group(slots::GEOMETRY_GROUP_MATERIAL, material, &[]);
+        pass.set_vertex_buffer(STREAM_POSITION, mesh.positions.slice(..));
+        pass.set_vertex_buffer(STREAM_NORMAL, mesh.normals.slice(..));
+        pass.set_vertex_buffer(STREAM_UV, mesh.uvs.slice(..));
+        pass.set_vertex_buffer(STREAM_TANGENT, mesh.tangents.slice(..));
+        pass.set_index_buffer(mesh.indices.slice(..), wgpu::IndexFormat::Uint32);
+        pass.draw_indexed(0..mesh.index_count, 0, 0..1);
+    }
+}
+
 /// The geometry pass.
 pub struct GeometryPass {
     pipeline: wgpu::RenderPipeline,
@@ -339,29 +375,7 @@ impl GeometryPass {
             &self.transforms.frame_bind_group,
             &[],
         );
-        for (index, object) in objects.iter().enumerate() {
-            let (Some(mesh), Some(material)) = (
-                meshes.get(object.mesh),
-                materials.bind_groups.get(object.material),
-            ) else {
-                continue;
-            };
-            if mesh.index_count == 0 {
-                continue;
-            }
-            pass.set_bind_group(
-                slots::GEOMETRY_GROUP_OBJECT,
-                &self.transforms.object_bind_group,
-                &[self.transforms.object_offset(index)],
-            );
-            pass.set_bind_group(slots::GEOMETRY_GROUP_MATERIAL, material, &[]);
-            pass.set_vertex_buffer(STREAM_POSITION, mesh.positions.slice(..));
-            pass.set_vertex_buffer(STREAM_NORMAL, mesh.normals.slice(..));
-            pass.set_vertex_buffer(STREAM_UV, mesh.uvs.slice(..));
-            pass.set_vertex_buffer(STREAM_TANGENT, mesh.tangents.slice(..));
-            pass.set_index_buffer(mesh.indices.slice(..), wgpu::IndexFormat::Uint32);
-            pass.draw_indexed(0..mesh.index_count, 0, 0..1);
-        }
+        draw_surfaces(&mut pass, &self.transforms, objects, meshes, materials);
     }
 
     /// Clears the silhouette texture (unused in the classic layout) to black.

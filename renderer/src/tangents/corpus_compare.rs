@@ -14,31 +14,10 @@ use std::path::{Path, PathBuf};
 use glam::{Vec2, Vec3, Vec4};
 
 use super::{TangentMethod, compute, fallback_tangent};
-use crate::loading::load_obj;
+use crate::loading::{corpus_dir, load_obj};
 use crate::scene::MeshData;
 
 type TestResult = std::result::Result<(), Box<dyn std::error::Error>>;
-
-/// The corpus folder, or `None` when the default one is absent.
-fn corpus_dir() -> Result<Option<PathBuf>, String> {
-    if let Some(dir) = std::env::var_os("UBERSHADE_CORPUS") {
-        let dir = PathBuf::from(dir);
-        return if dir.is_dir() {
-            Ok(Some(dir))
-        } else {
-            Err(format!(
-                "UBERSHADE_CORPUS={} is not a folder",
-                dir.display()
-            ))
-        };
-    }
-    let manifest = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let default = manifest
-        .parent()
-        .unwrap_or(manifest)
-        .join("../shared/testdata");
-    Ok(default.is_dir().then_some(default))
-}
 
 /// Angle between two vectors in degrees (atan2: accurate near 0°).
 fn angle_deg(a: Vec3, b: Vec3) -> f32 {
