@@ -1,12 +1,16 @@
 // gbuffer.wgsl — every pack/unpack pair of the g-buffer, in one place.
 //
-// Slot numbers, the storage type (`GbufferTexel`) and `gbuffer_store` /
-// `gbuffer_fetch` come from the generated prelude (renderer/src/gbuffer.rs).
+// Slot numbers, the storage types (`GbufferTexel`, `GbufferPositionTexel`),
+// `gbuffer_store` / `gbuffer_fetch` and their position-slot twins come from
+// the generated prelude (renderer/src/gbuffer.rs).
 //
 // Channel layout (classic, DESIGN.md §3.2):
 //   1 diffuse    rgb = diffuse colour after textures   a = encoded normal .x
 //   2 position   rgb = eye-space position              a = encoded normal .y
-//   3 material1  r = material id × bitangent sign s    gba = specular colour after textures
+//   3 material1  r = s · (material id + MATERIAL_ID_TANGENT_FLAGGED if the
+//                tangent frame is a fallback), s the bitangent sign (both
+//                anisotropic Ward only; other models store the plain id)
+//                gba = specular colour after textures
 //   4 material2  model-specific, after textures (the BRDF clamps them; Ward alphas are
 //                clamped here already, for the sign below):
 //                  Blinn-Phong       (exponent, 0, 0, 0)
@@ -17,6 +21,11 @@
 //                Clamping to ≥ BRDF_ALPHA_MIN before the sign keeps it unambiguous.
 //   5 silhouette unused: cleared to black
 //   6 final      rgb = linear radiance (ubershader output)
+//
+// Compact layout (GBUFFER_POSITION_FROM_DEPTH): slots 1, 3, 4, 6 as above in
+// f16 except that diffuse.a is unused (0); slot 2 holds the encoded normal
+// as two 16-bit unorms (pack2x16unorm); position is rebuilt from the
+// reversed-Z depth buffer (gbuffer_read.wgsl, `reconstruct_position`).
 
 // Returns ±1, never 0, so an encoding never collapses a zero component.
 fn sign_not_zero(v: vec2<f32>) -> vec2<f32> {
@@ -74,6 +83,16 @@ fn encode_unit_vector(n: vec3<f32>) -> vec2<f32> {
     }
 }
 
+// What storing an encoded vector's two components does to them (the
+// stability view re-quantizes a re-encoded normal the same way).
+fn normal_storage_roundtrip(e: vec2<f32>) -> vec2<f32> {
+    switch GBUFFER_NORMAL_STORAGE {
+        case NORMAL_STORAGE_F16: { return unpack2x16float(pack2x16float(e)); }
+        case NORMAL_STORAGE_UNORM16: { return unpack2x16unorm(pack2x16unorm(e * 0.5 + 0.5)) * 2.0 - 1.0; }
+        default: { return e; }
+    }
+}
+
 fn decode_unit_vector(e: vec2<f32>) -> vec3<f32> {
     switch NORMAL_ENCODING {
         case NORMAL_ENCODING_SPHEREMAP: { return spheremap_decode(e); }
@@ -86,6 +105,8 @@ fn decode_unit_vector(e: vec2<f32>) -> vec3<f32> {
 struct GbufferSurface {
     // Signed: |id| is the model, the sign is the bitangent sign s (aniso Ward).
     material_id: i32,
+    // The tangent frame is a fallback (anisotropic Ward only).
+    tangent_flagged: bool,
     diffuse: vec3<f32>,
     position: vec3<f32>,
     normal: vec3<f32>,
@@ -97,27 +118,53 @@ struct GbufferSurface {
 // The geometry pass's colour outputs.
 struct GbufferOutput {
     @location(GBUFFER_LOCATION_DIFFUSE) diffuse: GbufferTexel,
-    @location(GBUFFER_LOCATION_POSITION) position: GbufferTexel,
+    @location(GBUFFER_LOCATION_POSITION) position: GbufferPositionTexel,
     @location(GBUFFER_LOCATION_MATERIAL1) material1: GbufferTexel,
     @location(GBUFFER_LOCATION_MATERIAL2) material2: GbufferTexel,
+}
+
+// Material 1's red channel: the id with the tangent flag and bitangent sign.
+fn material1_id_pack(s: GbufferSurface) -> f32 {
+    let model = abs(s.material_id);
+    let flagged = select(0, MATERIAL_ID_TANGENT_FLAGGED, s.tangent_flagged && model == MATERIAL_WARD_ANISO);
+    let sign_s = select(1, -1, s.material_id < 0);
+    return f32(sign_s * (model + flagged));
 }
 
 fn gbuffer_pack(s: GbufferSurface) -> GbufferOutput {
     let n = encode_unit_vector(s.normal);
     var out: GbufferOutput;
-    out.diffuse = gbuffer_store(vec4<f32>(s.diffuse, n.x));
-    out.position = gbuffer_store(vec4<f32>(s.position, n.y));
-    out.material1 = gbuffer_store(vec4<f32>(f32(s.material_id), s.specular));
+    if GBUFFER_POSITION_FROM_DEPTH {
+        out.diffuse = gbuffer_store(vec4<f32>(s.diffuse, 0.0));
+        out.position = gbuffer_store_position(vec4<f32>(n, 0.0, 0.0));
+    } else {
+        out.diffuse = gbuffer_store(vec4<f32>(s.diffuse, n.x));
+        out.position = gbuffer_store_position(vec4<f32>(s.position, n.y));
+    }
+    out.material1 = gbuffer_store(vec4<f32>(material1_id_pack(s), s.specular));
     out.material2 = gbuffer_store(s.data);
     return out;
 }
 
-fn gbuffer_unpack(diffuse: vec4<f32>, position: vec4<f32>, material1: vec4<f32>, material2: vec4<f32>) -> GbufferSurface {
+// The inverse of gbuffer_pack. `position_slot` is gbuffer_fetch_position of
+// slot 2; `depth_position` is the position rebuilt from depth (used only by
+// the compact layout).
+fn gbuffer_unpack(diffuse: vec4<f32>, position_slot: vec4<f32>, material1: vec4<f32>, material2: vec4<f32>,
+                  depth_position: vec3<f32>) -> GbufferSurface {
     var s: GbufferSurface;
-    s.material_id = i32(round(material1.r));
+    let raw_id = i32(round(material1.r));
+    let flagged = abs(raw_id) >= MATERIAL_ID_TANGENT_FLAGGED;
+    let sign_s = select(1, -1, raw_id < 0);
+    s.material_id = sign_s * (abs(raw_id) - select(0, MATERIAL_ID_TANGENT_FLAGGED, flagged));
+    s.tangent_flagged = flagged;
     s.diffuse = diffuse.rgb;
-    s.position = position.rgb;
-    s.normal = decode_unit_vector(vec2<f32>(diffuse.a, position.a));
+    if GBUFFER_POSITION_FROM_DEPTH {
+        s.position = depth_position;
+        s.normal = decode_unit_vector(position_slot.xy);
+    } else {
+        s.position = position_slot.rgb;
+        s.normal = decode_unit_vector(vec2<f32>(diffuse.a, position_slot.a));
+    }
     s.specular = material1.gba;
     s.data = material2;
     return s;

@@ -14,6 +14,7 @@ fn fs_main(in: VertexOutput, @builtin(front_facing) front_facing: bool) -> Gbuff
     // The bitangent sign is folded into the id (anisotropic Ward only).
     let bitangent_sign = i32(r.bitangent_sign);
     s.material_id = select(r.model_id, r.model_id * bitangent_sign, r.model_id == MATERIAL_WARD_ANISO);
+    s.tangent_flagged = r.tangent_flagged;
     s.data = material2_pack(r.model_id, r.scalar0, r.scalar1, r.tangent, r.bounded);
     return gbuffer_pack(s);
 }

@@ -35,7 +35,8 @@ struct VertexInput {
     @location(VERTEX_LOCATION_POSITION) position: vec3<f32>,
     @location(VERTEX_LOCATION_NORMAL) normal: vec3<f32>,
     @location(VERTEX_LOCATION_UV) uv: vec2<f32>,
-    // xyz: tangent, w: handedness ±1.
+    // xyz: tangent, w: handedness ±1, or ±TANGENT_FLAGGED_W where the
+    // vertex's tangent frame is a fallback (renderer/src/gpu_scene.rs).
     @location(VERTEX_LOCATION_TANGENT) tangent: vec4<f32>,
 }
 
@@ -46,6 +47,8 @@ struct VertexOutput {
     @location(2) uv: vec2<f32>,
     @location(3) eye_tangent: vec3<f32>,
     @location(4) eye_bitangent: vec3<f32>,
+    // 1 at a flagged vertex, 0 elsewhere: > 0 inside any triangle with one.
+    @location(5) tangent_flag: f32,
 }
 
 @vertex
@@ -60,7 +63,9 @@ fn vs_main(in: VertexInput) -> VertexOutput {
     out.uv = in.uv;
     // Tangent and bitangent are surface directions: they transform with model_view.
     out.eye_tangent = model_view * in.tangent.xyz;
-    out.eye_bitangent = model_view * (in.tangent.w * cross(in.normal, in.tangent.xyz));
+    let handedness = select(-1.0, 1.0, in.tangent.w >= 0.0);
+    out.eye_bitangent = model_view * (handedness * cross(in.normal, in.tangent.xyz));
+    out.tangent_flag = select(0.0, 1.0, abs(in.tangent.w) >= TANGENT_FLAGGED_W);
     return out;
 }
 
@@ -92,6 +97,9 @@ struct ResolvedSurface {
     tangent: vec3<f32>,
     // ±1: sign(dot(cross(n, t), b)) of the interpolated bitangent.
     bitangent_sign: f32,
+    // The tangent frame is a fallback: a flagged vertex, or an interpolated
+    // tangent parallel to the normal (replaced by any_perpendicular).
+    tangent_flagged: bool,
     bounded: bool,
 }
 
@@ -125,8 +133,10 @@ fn resolve_surface(in: VertexOutput, front_facing: bool) -> ResolvedSurface {
     // Gram-Schmidt the interpolated tangent against the shading normal.
     let t_raw = in.eye_tangent - n * dot(n, in.eye_tangent);
     let t_length = length(t_raw);
-    s.tangent = select(any_perpendicular(n), t_raw / t_length, t_length > 1e-12);
+    let degenerate_tangent = !(t_length > 1e-12);
+    s.tangent = select(t_raw / t_length, any_perpendicular(n), degenerate_tangent);
     s.bitangent_sign = select(-1.0, 1.0, dot(cross(n, s.tangent), in.eye_bitangent) >= 0.0);
+    s.tangent_flagged = in.tangent_flag > 0.0 || degenerate_tangent;
     s.bounded = material.variant == WARD_VARIANT_BOUNDED;
     return s;
 }

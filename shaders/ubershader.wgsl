@@ -1,13 +1,9 @@
 // ubershader.wgsl — the fullscreen lighting pass. Reads g-buffer 1–4 at the
-// pixel (textureLoad at frag_coord, the wgpu form of the seed's
-// texture2DRect(gl_FragCoord.xy)), dispatches on the material id, loops over
+// pixel (gbuffer_read.wgsl: textureLoad at frag_coord, the wgpu form of the
+// seed's texture2DRect(gl_FragCoord.xy)), dispatches on the material id, loops over
 // every light of the storage buffer (no fixed maximum) and writes linear
 // radiance to g-buffer 6:  L = ambient · kd + Σ f(l, v) · E · max(n·l, 0).
 
-@group(FULLSCREEN_GROUP) @binding(GBUFFER_BINDING_DIFFUSE) var gbuffer_diffuse: texture_2d<GbufferScalar>;
-@group(FULLSCREEN_GROUP) @binding(GBUFFER_BINDING_POSITION) var gbuffer_position: texture_2d<GbufferScalar>;
-@group(FULLSCREEN_GROUP) @binding(GBUFFER_BINDING_MATERIAL1) var gbuffer_material1: texture_2d<GbufferScalar>;
-@group(FULLSCREEN_GROUP) @binding(GBUFFER_BINDING_MATERIAL2) var gbuffer_material2: texture_2d<GbufferScalar>;
 @group(FULLSCREEN_GROUP) @binding(SHADING_BINDING_LIGHTS) var<storage, read> lights: array<PointLight>;
 @group(FULLSCREEN_GROUP) @binding(SHADING_BINDING_UNIFORM) var<uniform> shading: ShadingUniform;
 
@@ -46,13 +42,7 @@ fn shade_surface(s: GbufferSurface) -> vec3<f32> {
 
 @fragment
 fn fs_main(@builtin(position) frag_coord: vec4<f32>) -> @location(0) GbufferTexel {
-    let pixel = vec2<i32>(frag_coord.xy);
-    let s = gbuffer_unpack(
-        gbuffer_fetch(textureLoad(gbuffer_diffuse, pixel, 0)),
-        gbuffer_fetch(textureLoad(gbuffer_position, pixel, 0)),
-        gbuffer_fetch(textureLoad(gbuffer_material1, pixel, 0)),
-        gbuffer_fetch(textureLoad(gbuffer_material2, pixel, 0)),
-    );
+    let s = gbuffer_load(vec2<i32>(frag_coord.xy));
     if s.material_id == MATERIAL_BACKGROUND {
         return gbuffer_store(vec4<f32>(shading.background.rgb, 1.0));
     }

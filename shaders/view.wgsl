@@ -25,7 +25,10 @@
 //              with e > 0 where n·v > STABILITY_BLINN_PHONG_NORMAL_COSINE;
 //              Cook-Torrance where STABILITY_COOK_TORRANCE_ALBEDO_FACTOR ·
 //              F(n·v) > 1.
-// Flagged tangents are not in the g-buffer, so they have no category.
+//   TANGENT    an anisotropic Ward pixel whose tangent frame is a fallback:
+//              a vertex of its triangle was flagged by tangent generation
+//              (degenerate UVs; renderer/src/tangents.rs), carried in the
+//              material id (gbuffer.wgsl, MATERIAL_ID_TANGENT_FLAGGED).
 // A legend of one box per category (same order) fills the top-left corner.
 //
 // Quantization-error view (VIEW_QUANTIZATION_ERROR): the angle between the
@@ -43,10 +46,6 @@ struct ViewUniform {
     _pad: u32,
 }
 
-@group(FULLSCREEN_GROUP) @binding(GBUFFER_BINDING_DIFFUSE) var gbuffer_diffuse: texture_2d<GbufferScalar>;
-@group(FULLSCREEN_GROUP) @binding(GBUFFER_BINDING_POSITION) var gbuffer_position: texture_2d<GbufferScalar>;
-@group(FULLSCREEN_GROUP) @binding(GBUFFER_BINDING_MATERIAL1) var gbuffer_material1: texture_2d<GbufferScalar>;
-@group(FULLSCREEN_GROUP) @binding(GBUFFER_BINDING_MATERIAL2) var gbuffer_material2: texture_2d<GbufferScalar>;
 @group(FULLSCREEN_GROUP) @binding(GBUFFER_BINDING_SILHOUETTE) var gbuffer_silhouette: texture_2d<f32>;
 @group(FULLSCREEN_GROUP) @binding(GBUFFER_BINDING_FINAL) var gbuffer_final: texture_2d<GbufferScalar>;
 @group(FULLSCREEN_GROUP) @binding(VIEW_BINDING_UNIFORM) var<uniform> view: ViewUniform;
@@ -83,10 +82,7 @@ fn in_range(x: f32, lo: f32, hi: f32) -> bool {
 
 // The encoding-error rule of the stability view (see the header).
 fn stability_encoding_error(n: vec3<f32>) -> bool {
-    var e = encode_unit_vector(n);
-    if GBUFFER_STORES_F16 {
-        e = unpack2x16float(pack2x16float(e));
-    }
+    let e = normal_storage_roundtrip(encode_unit_vector(n));
     let moved = angle_deg(n, decode_unit_vector(e)) > STABILITY_ENCODING_ERROR_DEG;
     let z_clamped = NORMAL_ENCODING == NORMAL_ENCODING_RECONSTRUCT_Z && n.z <= STABILITY_RECONSTRUCT_Z_CLAMP;
     return moved || z_clamped;
@@ -137,6 +133,9 @@ fn stability_colour(s: GbufferSurface) -> vec3<f32> {
     if stability_parameter_clamped(model, m2) {
         return STABILITY_COLOUR_PARAMETER;
     }
+    if s.tangent_flagged {
+        return STABILITY_COLOUR_TANGENT;
+    }
     if stability_albedo_above_one(model, m2, nv) {
         return STABILITY_COLOUR_ALBEDO;
     }
@@ -167,7 +166,8 @@ fn legend_colour(pixel: vec2<i32>) -> vec3<f32> {
         case 0: { return STABILITY_COLOUR_NDOTV; }
         case 1: { return STABILITY_COLOUR_ENCODING; }
         case 2: { return STABILITY_COLOUR_PARAMETER; }
-        case 3: { return STABILITY_COLOUR_ALBEDO; }
+        case 3: { return STABILITY_COLOUR_TANGENT; }
+        case 4: { return STABILITY_COLOUR_ALBEDO; }
         default: { return vec3<f32>(0.0); }
     }
 }
@@ -175,11 +175,7 @@ fn legend_colour(pixel: vec2<i32>) -> vec3<f32> {
 @fragment
 fn fs_main(@builtin(position) frag_coord: vec4<f32>) -> @location(0) vec4<f32> {
     let pixel = vec2<i32>(frag_coord.xy);
-    let diffuse = load(gbuffer_diffuse, pixel);
-    let position = load(gbuffer_position, pixel);
-    let material1 = load(gbuffer_material1, pixel);
-    let material2 = load(gbuffer_material2, pixel);
-    let s = gbuffer_unpack(diffuse, position, material1, material2);
+    let s = gbuffer_load(pixel);
     let background = s.material_id == MATERIAL_BACKGROUND;
 
     var colour = vec3<f32>(0.0);
@@ -191,15 +187,16 @@ fn fs_main(@builtin(position) frag_coord: vec4<f32>) -> @location(0) vec4<f32> {
             colour = linear_to_srgb(load(gbuffer_final, pixel).rgb);
         }
         // Diffuse is a linear colour: show it as that colour.
-        case VIEW_DIFFUSE: { colour = linear_to_srgb(diffuse.rgb); }
+        case VIEW_DIFFUSE: { colour = linear_to_srgb(s.diffuse); }
         case VIEW_POSITION: {
-            colour = (select(0.5 + 0.5 * position.rgb / view.position_scale, vec3<f32>(0.0), background));
+            colour = (select(0.5 + 0.5 * s.position / view.position_scale, vec3<f32>(0.0), background));
         }
-        // Red shows |id| / MATERIAL_ID_MAX so every model is distinguishable.
+        // Red shows |id| / MATERIAL_ID_MAX so every model is distinguishable;
+        // green and blue are material 1's g and b (specular red and green).
         case VIEW_MATERIAL1: {
-            colour = (vec3<f32>(f32(abs(s.material_id)) / f32(MATERIAL_ID_MAX), material1.g, material1.b));
+            colour = (vec3<f32>(f32(abs(s.material_id)) / f32(MATERIAL_ID_MAX), s.specular.r, s.specular.g));
         }
-        case VIEW_MATERIAL2: { colour = (abs(material2.rgb)); }
+        case VIEW_MATERIAL2: { colour = (abs(s.data.rgb)); }
         case VIEW_SILHOUETTE: { colour = textureLoad(gbuffer_silhouette, pixel, 0).rgb; }
         case VIEW_NORMALS: {
             colour = (select(vector_colour(s.normal), neutral_pattern(pixel), background));

@@ -6,7 +6,8 @@
 @vertex
 fn vs_main(@location(VERTEX_LOCATION_POSITION) position: vec3<f32>) -> @builtin(position) vec4<f32> {
     var clip = frame.projection * object.model_view * vec4<f32>(position, 1.0);
-    clip.z = clip.z - WIREFRAME_DEPTH_PULL * clip.w;
+    // Reversed-Z: nearer is larger.
+    clip.z = clip.z + WIREFRAME_DEPTH_PULL * clip.w;
     return clip;
 }
 

@@ -12,7 +12,9 @@ use crate::scene::{NormalEncoding, Precision};
 pub enum GbufferSlot {
     /// rgb = diffuse colour after textures; a = encoded normal, component 1.
     Diffuse,
-    /// rgb = eye-space position; a = encoded normal, component 2.
+    /// rgb = eye-space position; a = encoded normal, component 2. In the
+    /// `compact` layout: the encoded normal as two 16-bit unorms packed in
+    /// one u32 (position is rebuilt from depth).
     Position,
     /// r = signed material id; gba = specular colour.
     Material1,
@@ -86,6 +88,18 @@ pub const OCTAHEDRAL_MIN_L1_NORM: f64 = 1e-30;
 
 /// Depth format of the geometry pass.
 pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
+/// Depth is reversed-Z (near = 1, far = 0, see
+/// [`crate::scene::OrbitCamera::projection_matrix`]): D32F's float spacing
+/// then matches perspective's 1/z, so depth alone rebuilds position to
+/// about 1e-7 relative (the `compact` layout relies on it).
+pub const DEPTH_CLEAR: f32 = 0.0;
+/// The depth test of every pass that rasterizes meshes (reversed-Z).
+pub const DEPTH_COMPARE: wgpu::CompareFunction = wgpu::CompareFunction::Greater;
+/// The `compact` layout's normal texture: the encoded normal's two
+/// components as 16-bit unorms of (e + 1) / 2, packed by `pack2x16unorm`
+/// into one u32 (a 32-bit integer format renders on every backend, where
+/// the 16-bit unorm formats need an optional feature).
+pub const COMPACT_NORMAL_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::R32Uint;
 /// Format of the view pass's output (what egui shows and PNGs hold). It
 /// holds sRGB-encoded values, encoded by `shaders/color.wgsl`: an *Srgb
 /// format would need a Unorm view for egui, which GL cannot create.
@@ -128,11 +142,46 @@ impl GbufferLayout {
         matches!(self.precision, Precision::F32)
     }
 
+    /// Whether position is rebuilt from depth (and the position slot holds
+    /// the packed normal instead): the `compact` precision.
+    pub const fn position_from_depth(&self) -> bool {
+        matches!(self.precision, Precision::Compact)
+    }
+
+    /// How the normal's encoded components are stored.
+    pub const fn normal_storage(&self) -> NormalStorage {
+        match self.precision {
+            Precision::F32 => NormalStorage::F32,
+            Precision::F16 => NormalStorage::F16,
+            Precision::Compact => NormalStorage::Unorm16,
+        }
+    }
+
     /// Format of a slot's texture.
     pub const fn format(&self, slot: GbufferSlot) -> wgpu::TextureFormat {
         match slot {
             GbufferSlot::Silhouette => SILHOUETTE_FORMAT,
+            GbufferSlot::Position if self.position_from_depth() => COMPACT_NORMAL_FORMAT,
             _ => self.data_format(),
+        }
+    }
+
+    /// What a slot holds in this layout, for labels: its name, except the
+    /// compact layout's slot 2, which holds the packed normal.
+    pub const fn slot_label(&self, slot: GbufferSlot) -> &'static str {
+        match slot {
+            GbufferSlot::Position if self.position_from_depth() => "normal (2×unorm16)",
+            _ => slot.name(),
+        }
+    }
+
+    /// Whether a slot's texture holds unsigned integers (f32 bits or the
+    /// packed compact normal) rather than floats.
+    pub const fn slot_is_uint(&self, slot: GbufferSlot) -> bool {
+        match slot {
+            GbufferSlot::Silhouette => false,
+            GbufferSlot::Position if self.position_from_depth() => true,
+            _ => self.stores_bits(),
         }
     }
 
@@ -158,11 +207,16 @@ impl GbufferLayout {
     pub fn describe(&self) -> String {
         let slots: Vec<String> = GbufferSlot::ALL
             .into_iter()
-            .map(|s| format!("{} {:?}", s.name(), self.format(s)))
+            .map(|s| format!("{} {:?}", self.slot_label(s), self.format(s)))
             .chain(std::iter::once(format!("depth {DEPTH_FORMAT:?}")))
             .collect();
+        let name = if self.position_from_depth() {
+            "compact (slot 2 holds the normal; position from reversed-Z depth)"
+        } else {
+            "classic"
+        };
         format!(
-            "classic, {} encoding, {} precision: {} B/pixel [{}]",
+            "{name}, {} encoding, {} precision: {} B/pixel [{}]",
             self.encoding.cli_name(),
             self.precision.cli_name(),
             self.bytes_per_pixel(),
@@ -195,6 +249,23 @@ impl GbufferLayout {
             );
         }
         out += &format!("const NORMAL_ENCODING: u32 = {}u;\n", self.encoding as u32);
+        for storage in NormalStorage::ALL {
+            out += &format!(
+                "const NORMAL_STORAGE_{}: u32 = {}u;\n",
+                storage.wgsl_name(),
+                storage as u32
+            );
+        }
+        out += &format!(
+            "const GBUFFER_NORMAL_STORAGE: u32 = {}u;\n",
+            self.normal_storage() as u32
+        );
+        out += &format!(
+            "const GBUFFER_POSITION_FROM_DEPTH: bool = {};\n",
+            self.position_from_depth()
+        );
+        out +=
+            &format!("const MATERIAL_ID_TANGENT_FLAGGED: i32 = {MATERIAL_ID_TANGENT_FLAGGED};\n");
         if self.stores_bits() {
             out += "alias GbufferTexel = vec4<u32>;\n\
                     alias GbufferScalar = u32;\n\
@@ -206,7 +277,52 @@ impl GbufferLayout {
                     fn gbuffer_store(v: vec4<f32>) -> GbufferTexel { return v; }\n\
                     fn gbuffer_fetch(v: GbufferTexel) -> vec4<f32> { return v; }\n";
         }
+        // The position slot: the data texel, or the compact packed normal
+        // (its .xy is the encoded normal in [-1, 1]).
+        if self.position_from_depth() {
+            out += "alias GbufferPositionTexel = vec4<u32>;\n\
+                    alias GbufferPositionScalar = u32;\n\
+                    fn gbuffer_store_position(v: vec4<f32>) -> GbufferPositionTexel { return vec4<u32>(pack2x16unorm(v.xy * 0.5 + 0.5), 0u, 0u, 0u); }\n\
+                    fn gbuffer_fetch_position(v: GbufferPositionTexel) -> vec4<f32> { return vec4<f32>(unpack2x16unorm(v.x) * 2.0 - 1.0, 0.0, 0.0); }\n";
+        } else {
+            out += "alias GbufferPositionTexel = GbufferTexel;\n\
+                    alias GbufferPositionScalar = GbufferScalar;\n\
+                    fn gbuffer_store_position(v: vec4<f32>) -> GbufferPositionTexel { return gbuffer_store(v); }\n\
+                    fn gbuffer_fetch_position(v: GbufferPositionTexel) -> vec4<f32> { return gbuffer_fetch(v); }\n";
+        }
         out
+    }
+}
+
+/// The material-1 id of an anisotropic Ward pixel whose tangent frame is a
+/// fallback (a flagged vertex, see [`crate::tangents`]) is stored as
+/// s · (id + this), s the bitangent sign. Small integers are exact in f16.
+pub const MATERIAL_ID_TANGENT_FLAGGED: i32 = 8;
+
+/// How the g-buffer stores the two components of an encoded normal.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum NormalStorage {
+    /// f32 bits.
+    F32,
+    /// IEEE half floats.
+    F16,
+    /// 16-bit unorms of (e + 1) / 2 (the `compact` layout).
+    Unorm16,
+}
+
+impl NormalStorage {
+    pub const ALL: [NormalStorage; 3] = [
+        NormalStorage::F32,
+        NormalStorage::F16,
+        NormalStorage::Unorm16,
+    ];
+
+    const fn wgsl_name(self) -> &'static str {
+        match self {
+            NormalStorage::F32 => "F32",
+            NormalStorage::F16 => "F16",
+            NormalStorage::Unorm16 => "UNORM16",
+        }
     }
 }
 
@@ -215,10 +331,21 @@ pub fn texel_bytes(format: wgpu::TextureFormat) -> u32 {
     format.block_copy_size(None).unwrap_or(4)
 }
 
-/// Decodes one texel of a read-back data slot into f32s (bits or halves).
-pub fn decode_texel(layout: &GbufferLayout, bytes: &[u8]) -> [f32; 4] {
+/// Decodes one texel of a read-back slot into f32s (bits or halves; for
+/// the compact position slot, the encoded normal in .xy, as
+/// `gbuffer_fetch_position` reads it).
+pub fn decode_texel(layout: &GbufferLayout, slot: GbufferSlot, bytes: &[u8]) -> [f32; 4] {
     let mut out = [0.0f32; 4];
-    if layout.stores_bits() {
+    if slot == GbufferSlot::Position && layout.position_from_depth() {
+        for (i, chunk) in bytes.chunks_exact(2).take(2).enumerate() {
+            let unorm = f32::from(u16::from_le_bytes([chunk[0], chunk[1]])) / f32::from(u16::MAX);
+            out[i] = unorm * 2.0 - 1.0;
+        }
+    } else if slot == GbufferSlot::Silhouette {
+        for (i, byte) in bytes.iter().take(4).enumerate() {
+            out[i] = f32::from(*byte) / 255.0;
+        }
+    } else if layout.stores_bits() {
         for (i, chunk) in bytes.chunks_exact(4).take(4).enumerate() {
             out[i] = f32::from_le_bytes([chunk[0], chunk[1], chunk[2], chunk[3]]);
         }

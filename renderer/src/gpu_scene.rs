@@ -10,7 +10,7 @@ use wgpu::util::DeviceExt;
 use crate::error::{RendererError, Result};
 use crate::loading::mip_chain;
 use crate::scene::{Material, MeshData, ScalarSlot, Scene, TextureId, TextureImage};
-use crate::shaders::slots;
+use crate::shaders::{TANGENT_FLAGGED_W, slots};
 use crate::uniforms::{MaterialUniform, align_up};
 
 /// One mesh on the GPU. Each vertex attribute is its own stream.
@@ -102,7 +102,7 @@ impl GpuMesh {
             vec![[0.0; 2]; count]
         };
         let tangents: Vec<[f32; 4]> = if mesh.tangents.len() == count {
-            mesh.tangents.iter().map(|t| t.to_array()).collect()
+            tangent_stream(&mesh.tangents, &mesh.tangent_flags)
         } else {
             vec![[0.0; 4]; count]
         };
@@ -402,4 +402,23 @@ impl GpuMaterials {
             }
         }
     }
+}
+
+/// The GPU tangent stream of a mesh: xyz the tangent, w its handedness ±1,
+/// scaled to ±[`TANGENT_FLAGGED_W`] where the vertex's frame is a fallback
+/// (`flags`, see [`crate::tangents`]; a missing flag counts as unflagged).
+/// surface.wgsl reads the flag back as |w| ≥ `TANGENT_FLAGGED_W`.
+pub fn tangent_stream(tangents: &[glam::Vec4], flags: &[bool]) -> Vec<[f32; 4]> {
+    tangents
+        .iter()
+        .enumerate()
+        .map(|(i, t)| {
+            let scale = if flags.get(i).copied().unwrap_or(false) {
+                TANGENT_FLAGGED_W
+            } else {
+                1.0
+            };
+            [t.x, t.y, t.z, t.w * scale]
+        })
+        .collect()
 }

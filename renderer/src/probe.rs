@@ -5,16 +5,14 @@
 //! parameters the ubershader shades with, and the final linear radiance.
 //!
 //! The editor shows a [`PixelProbe`] on Ctrl+click. Each probe reads the
-//! whole of five g-buffer textures back (one click, not a frame loop), so it
+//! whole of five g-buffer textures (and depth, in the compact layout) back (one click, not a frame loop), so it
 //! also sees exactly the bytes a read-back test sees.
 
 use glam::DVec3;
 
 use crate::brdf_params::BrdfParams;
 use crate::error::{RendererError, Result};
-use crate::gbuffer::{GbufferLayout, GbufferSlot, decode_texel, texel_bytes};
-use crate::readback::ReadbackImage;
-use crate::reference::deferred::{Surface, surface_brdf_params, unpack_with};
+use crate::reference::deferred::{Surface, surface_brdf_params};
 use crate::renderer::Renderer;
 use crate::scene::{BACKGROUND_ID, MaterialModel};
 
@@ -78,43 +76,15 @@ pub fn probe_pixel(renderer: &Renderer, x: u32, y: u32) -> Result<PixelProbe> {
             "pixel probe at ({x}, {y}) lies outside the {width}x{height} viewport"
         )));
     }
-    let layout = renderer.layout();
-    let read = |slot: GbufferSlot| -> Result<[f32; 4]> {
-        texel_at(&layout, slot, &renderer.read_gbuffer(slot)?, x, y)
-    };
-    let diffuse = read(GbufferSlot::Diffuse)?;
-    let position = read(GbufferSlot::Position)?;
-    let material1 = read(GbufferSlot::Material1)?;
-    let material2 = read(GbufferSlot::Material2)?;
-    let final_texel = read(GbufferSlot::Final)?;
-    Ok(decode(
-        x,
-        y,
-        unpack_with(layout.encoding, diffuse, position, material1, material2),
-        final_texel,
-    ))
-}
-
-/// The decoded texel (`x`, `y`) of a read-back data slot.
-fn texel_at(
-    layout: &GbufferLayout,
-    slot: GbufferSlot,
-    image: &ReadbackImage,
-    x: u32,
-    y: u32,
-) -> Result<[f32; 4]> {
-    let bytes = texel_bytes(image.format) as usize;
-    let start = (y as usize * image.width as usize + x as usize) * bytes;
-    let texel = image.bytes.get(start..start + bytes).ok_or_else(|| {
-        RendererError::Gpu(format!(
-            "read-back of g-buffer {} holds {} bytes, too few for pixel ({x}, {y}) of {}x{}",
-            slot.name(),
-            image.bytes.len(),
-            image.width,
-            image.height
-        ))
-    })?;
-    Ok(decode_texel(layout, texel))
+    let gbuffer = renderer.read_gbuffer_all()?;
+    let i = y as usize * gbuffer.width as usize + x as usize;
+    if i >= gbuffer.len() {
+        return Err(RendererError::Gpu(format!(
+            "the g-buffer read-back holds {} pixels, too few for pixel ({x}, {y})",
+            gbuffer.len()
+        )));
+    }
+    Ok(decode(x, y, gbuffer.surface(i), gbuffer.final_radiance[i]))
 }
 
 /// Builds the probe of a decoded surface, as the ubershader interprets it.

@@ -1,8 +1,13 @@
 //! Copying a texture back to the CPU: padded rows (256-byte aligned) are
-//! copied into a mappable buffer, then unpadded.
+//! copied into a mappable buffer, then unpadded; and [`GbufferReadback`],
+//! a whole g-buffer read back and decoded per pixel by the CPU mirror.
+
+use glam::DVec3;
 
 use crate::error::{RendererError, Result};
-use crate::gbuffer::texel_bytes;
+use crate::gbuffer::{GbufferLayout, GbufferSlot, decode_texel, texel_bytes};
+use crate::reference::deferred::{Surface, reconstruct_position, unpack_layout};
+use crate::uniforms::ReconstructUniform;
 
 /// A read-back texture: tightly packed rows, top row first.
 pub struct ReadbackImage {
@@ -83,4 +88,85 @@ pub fn read_texture(
         format,
         bytes,
     })
+}
+
+/// A whole g-buffer read back: slots 1–4 and final as f32 texels (each
+/// decoded by [`decode_texel`]), depth where the layout rebuilds position
+/// from it, and the frame's reconstruction constants. Pixel `i` is row
+/// `i / width`, column `i % width`.
+#[derive(Clone, Debug)]
+pub struct GbufferReadback {
+    pub layout: GbufferLayout,
+    pub width: u32,
+    pub height: u32,
+    pub diffuse: Vec<[f32; 4]>,
+    /// Slot 2: position and normal .y (classic) or the encoded normal in .xy
+    /// (compact).
+    pub position: Vec<[f32; 4]>,
+    pub material1: Vec<[f32; 4]>,
+    pub material2: Vec<[f32; 4]>,
+    pub final_radiance: Vec<[f32; 4]>,
+    /// Reversed-Z depth per pixel; empty unless `layout.position_from_depth()`.
+    pub depth: Vec<f32>,
+    pub reconstruct: ReconstructUniform,
+}
+
+impl GbufferReadback {
+    /// Every texel of a read-back slot, decoded.
+    pub fn texels(
+        layout: &GbufferLayout,
+        slot: GbufferSlot,
+        image: &ReadbackImage,
+    ) -> Result<Vec<[f32; 4]>> {
+        let bytes = texel_bytes(image.format) as usize;
+        let expected = image.width as usize * image.height as usize * bytes;
+        if image.bytes.len() != expected {
+            return Err(RendererError::Gpu(format!(
+                "read-back of g-buffer {} holds {} bytes, expected {expected}",
+                slot.name(),
+                image.bytes.len()
+            )));
+        }
+        Ok(image
+            .bytes
+            .chunks_exact(bytes)
+            .map(|t| decode_texel(layout, slot, t))
+            .collect())
+    }
+
+    /// Number of pixels.
+    pub fn len(&self) -> usize {
+        self.final_radiance.len()
+    }
+
+    /// Whether the read-back holds no pixel.
+    pub fn is_empty(&self) -> bool {
+        self.final_radiance.is_empty()
+    }
+
+    /// The eye-space position the GPU rebuilt at pixel `i` (compact), or
+    /// the stored one (classic), in f64 as the CPU mirror computes it.
+    pub fn position_at(&self, i: usize) -> DVec3 {
+        self.surface(i).position
+    }
+
+    /// Pixel `i` decoded as the fullscreen passes decode it
+    /// (`gbuffer_load`).
+    pub fn surface(&self, i: usize) -> Surface {
+        let depth_position = match self.depth.get(i) {
+            Some(&d) => {
+                let (x, y) = (i as u32 % self.width, i as u32 / self.width);
+                reconstruct_position(x, y, d, &self.reconstruct)
+            }
+            None => DVec3::ZERO,
+        };
+        unpack_layout(
+            &self.layout,
+            self.diffuse[i],
+            self.position[i],
+            self.material1[i],
+            self.material2[i],
+            depth_position,
+        )
+    }
 }

@@ -5,6 +5,7 @@
 //! | module | concern |
 //! |---|---|
 //! | `gbuffer.wgsl` | pack/unpack of every g-buffer channel and the normal encodings |
+//! | `gbuffer_read.wgsl` | the fullscreen passes' g-buffer bindings, `gbuffer_load`, position from depth |
 //! | `brdf.wgsl` | the BRDFs of DESIGN.md §3.4 and their guards |
 //! | `shading.wgsl` | the light loop over a program's light bindings |
 //! | `lighting.wgsl` | point lights and their finite-range falloff |
@@ -17,6 +18,7 @@
 //! | `color.wgsl` | sRGB encoding of the output texture |
 //! | `view.wgsl` | the view pass (final image, g-buffer and vector views) |
 //! | `wireframe.wgsl` | the line overlay |
+//! | `depth_copy.wgsl` | depth → R32Uint bits, for depth read-backs |
 //! | `brdf_eval.wgsl` | the compute BRDF evaluator behind `ubershade brdf --backend gpu` |
 
 use crate::gbuffer::GbufferLayout;
@@ -35,9 +37,11 @@ pub const GEOMETRY_WGSL: &str = include_str!("../../shaders/geometry.wgsl");
 pub const FORWARD_WGSL: &str = include_str!("../../shaders/forward.wgsl");
 pub const UBERSHADER_WGSL: &str = include_str!("../../shaders/ubershader.wgsl");
 pub const COLOR_WGSL: &str = include_str!("../../shaders/color.wgsl");
+pub const GBUFFER_READ_WGSL: &str = include_str!("../../shaders/gbuffer_read.wgsl");
 pub const VIEW_WGSL: &str = include_str!("../../shaders/view.wgsl");
 pub const WIREFRAME_WGSL: &str = include_str!("../../shaders/wireframe.wgsl");
 pub const BRDF_EVAL_WGSL: &str = include_str!("../../shaders/brdf_eval.wgsl");
+pub const DEPTH_COPY_WGSL: &str = include_str!("../../shaders/depth_copy.wgsl");
 
 /// Bits of `MaterialUniform::texture_flags`: a slot's `has_texture` flag.
 pub const TEXTURE_FLAG_DIFFUSE: u32 = 1;
@@ -74,11 +78,15 @@ pub mod slots {
     pub const FORWARD_GROUP_SHADING: u32 = 3;
     /// The view pass's forward-normal texture (quantization-error view).
     pub const VIEW_BINDING_REFERENCE_NORMAL: u32 = 7;
+    /// The fullscreen passes' depth texture and reconstruction constants
+    /// (gbuffer_read.wgsl), after every pass-specific binding.
+    pub const GBUFFER_BINDING_DEPTH: u32 = 8;
+    pub const GBUFFER_BINDING_RECONSTRUCT: u32 = 9;
     /// The forward pass's second colour target: the eye-space normal.
     pub const FORWARD_LOCATION_NORMAL: u32 = 1;
 
     /// `(WGSL name, value)` of every slot above.
-    pub const ALL: [(&str, u32); 22] = [
+    pub const ALL: [(&str, u32); 24] = [
         ("GEOMETRY_GROUP_FRAME", GEOMETRY_GROUP_FRAME),
         ("GEOMETRY_GROUP_OBJECT", GEOMETRY_GROUP_OBJECT),
         ("GEOMETRY_GROUP_MATERIAL", GEOMETRY_GROUP_MATERIAL),
@@ -104,8 +112,14 @@ pub mod slots {
             VIEW_BINDING_REFERENCE_NORMAL,
         ),
         ("FORWARD_LOCATION_NORMAL", FORWARD_LOCATION_NORMAL),
+        ("GBUFFER_BINDING_DEPTH", GBUFFER_BINDING_DEPTH),
+        ("GBUFFER_BINDING_RECONSTRUCT", GBUFFER_BINDING_RECONSTRUCT),
     ];
 }
+
+/// |w| of a vertex in the GPU tangent stream whose tangent frame is a
+/// fallback (handedness ±1 otherwise; `gpu_scene::tangent_stream`).
+pub const TANGENT_FLAGGED_W: f32 = 2.0;
 
 /// How far (in clip-space z per w) wireframe lines are pulled towards the eye.
 pub const WIREFRAME_DEPTH_PULL: f32 = 2e-4;
@@ -127,7 +141,7 @@ pub struct StabilityCategory {
 
 /// The stability view's categories, in priority (and legend) order. The
 /// rules are documented in view.wgsl and docs/accuracy-stability.md.
-pub const STABILITY_CATEGORIES: [StabilityCategory; 4] = [
+pub const STABILITY_CATEGORIES: [StabilityCategory; 5] = [
     StabilityCategory {
         wgsl_name: "NDOTV",
         label: "n·v clamp (n·v < BRDF_MIN_COSINE)",
@@ -142,6 +156,11 @@ pub const STABILITY_CATEGORIES: [StabilityCategory; 4] = [
         wgsl_name: "PARAMETER",
         label: "parameter clamp",
         colour: [1.0, 0.85, 0.0],
+    },
+    StabilityCategory {
+        wgsl_name: "TANGENT",
+        label: "flagged tangent (fallback frame, anisotropic Ward)",
+        colour: [0.2, 1.0, 0.2],
     },
     StabilityCategory {
         wgsl_name: "ALBEDO",
@@ -238,6 +257,10 @@ pub fn prelude() -> String {
         wgsl_float(crate::reference::encoding::SPHEREMAP_MIN_DENOMINATOR)
     );
     out += &format!(
+        "const TANGENT_FLAGGED_W: f32 = {};\n",
+        wgsl_float(f64::from(TANGENT_FLAGGED_W))
+    );
+    out += &format!(
         "const WIREFRAME_DEPTH_PULL: f32 = {};\n",
         wgsl_float(f64::from(WIREFRAME_DEPTH_PULL))
     );
@@ -306,16 +329,19 @@ pub enum Program {
     BrdfEval,
     /// The forward f32 reference pass.
     Forward,
+    /// Depth → R32Uint, for read-backs.
+    DepthCopy,
 }
 
 impl Program {
-    pub const ALL: [Program; 6] = [
+    pub const ALL: [Program; 7] = [
         Program::Geometry,
         Program::Ubershader,
         Program::View,
         Program::Wireframe,
         Program::BrdfEval,
         Program::Forward,
+        Program::DepthCopy,
     ];
 
     /// The modules after the prelude, in order.
@@ -324,6 +350,7 @@ impl Program {
             Program::Geometry => &[GBUFFER_WGSL, TRANSFORMS_WGSL, SURFACE_WGSL, GEOMETRY_WGSL],
             Program::Ubershader => &[
                 GBUFFER_WGSL,
+                GBUFFER_READ_WGSL,
                 BRDF_WGSL,
                 LIGHTING_WGSL,
                 SHADING_WGSL,
@@ -332,6 +359,7 @@ impl Program {
             ],
             Program::View => &[
                 GBUFFER_WGSL,
+                GBUFFER_READ_WGSL,
                 BRDF_WGSL,
                 COLOR_WGSL,
                 FULLSCREEN_WGSL,
@@ -339,6 +367,7 @@ impl Program {
             ],
             Program::Wireframe => &[COLOR_WGSL, TRANSFORMS_WGSL, WIREFRAME_WGSL],
             Program::BrdfEval => &[BRDF_WGSL, BRDF_EVAL_WGSL],
+            Program::DepthCopy => &[FULLSCREEN_WGSL, DEPTH_COPY_WGSL],
             Program::Forward => &[
                 BRDF_WGSL,
                 LIGHTING_WGSL,
@@ -354,12 +383,6 @@ impl Program {
     pub fn source(self, layout: &GbufferLayout) -> String {
         let mut out = prelude();
         out += &layout.wgsl_constants();
-        // Whether normals are stored as halves (the stability view
-        // re-quantizes a re-encoded normal the same way).
-        out += &format!(
-            "const GBUFFER_STORES_F16: bool = {};\n",
-            layout.precision == Precision::F16
-        );
         for module in self.modules() {
             out += module;
             out.push('\n');

@@ -164,3 +164,29 @@ pub fn align_up(size: u64, alignment: u64) -> u64 {
     let alignment = alignment.max(1);
     size.div_ceil(alignment) * alignment
 }
+
+/// `ReconstructUniform` of gbuffer_read.wgsl: what rebuilding eye-space
+/// position from reversed-Z depth needs (the compact layout).
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
+pub struct ReconstructUniform {
+    /// Projection entries (P[0][0], P[1][1], P[2][2], P[3][2]), column-major.
+    pub unproject: [f32; 4],
+    /// xy: viewport size in pixels.
+    pub viewport: [f32; 4],
+}
+
+impl ReconstructUniform {
+    /// From an eye → clip perspective projection (w = −z) and the viewport.
+    pub fn new(projection: Mat4, width: u32, height: u32) -> Self {
+        ReconstructUniform {
+            unproject: [
+                projection.x_axis.x,
+                projection.y_axis.y,
+                projection.z_axis.z,
+                projection.w_axis.z,
+            ],
+            viewport: [width as f32, height as f32, 0.0, 0.0],
+        }
+    }
+}

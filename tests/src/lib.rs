@@ -73,17 +73,16 @@ pub fn render(
     Ok(renderer)
 }
 
-/// A read-back data texture as f32 RGBA texels (f32 bits or halves).
+/// A read-back g-buffer slot (or the forward target, read as `Final`) as
+/// f32 RGBA texels (f32 bits or halves).
 pub fn texels(
     layout: &ubershade_renderer::gbuffer::GbufferLayout,
+    slot: ubershade_renderer::gbuffer::GbufferSlot,
     image: &ReadbackImage,
-) -> Vec<[f32; 4]> {
-    let bytes_per_texel = ubershade_renderer::gbuffer::texel_bytes(image.format) as usize;
-    image
-        .bytes
-        .chunks_exact(bytes_per_texel)
-        .map(|t| ubershade_renderer::gbuffer::decode_texel(layout, t))
-        .collect()
+) -> Result<Vec<[f32; 4]>> {
+    Ok(ubershade_renderer::readback::GbufferReadback::texels(
+        layout, slot, image,
+    )?)
 }
 
 /// The read-back sRGB output as an image.

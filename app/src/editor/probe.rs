@@ -141,6 +141,12 @@ pub fn probe_rows(probe: &PixelProbe) -> Vec<ProbeRow> {
             };
             rows.push(ProbeRow::text("bitangent sign s", sign));
             rows.push(ProbeRow::text("bitangent s·(n×t)", vector(b)));
+            let frame = if probe.surface.tangent_flagged {
+                "fallback (flagged: degenerate UVs or t ∥ n)"
+            } else {
+                "from UVs"
+            };
+            rows.push(ProbeRow::text("tangent frame", frame));
         }
         _ => {
             rows.push(ProbeRow::text(

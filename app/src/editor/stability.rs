@@ -34,7 +34,6 @@ pub fn stability_legend(ui: &mut egui::Ui) {
         });
     }
     ui.label("grey: no guard engaged (brighter = larger n·v); black: background");
-    ui.label("flagged tangents are not in the g-buffer and are not shown");
 }
 
 /// The quantization-error view's legend: the ramp from 0° (black) to

@@ -104,6 +104,7 @@ impl EditorState {
         self.pending_edits.push(Edit::MeshTangents {
             mesh,
             tangents: updated.tangents.clone(),
+            flags: updated.tangent_flags.clone(),
         });
         self.scene.meshes[mesh] = updated;
         if self.tangent_methods.len() <= mesh {

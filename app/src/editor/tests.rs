@@ -11,7 +11,7 @@ use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
 use ubershade_renderer::builtin::builtin_scene;
 use ubershade_renderer::gpu::GpuContext;
-use ubershade_renderer::scene::{MaterialModel, ViewMode};
+use ubershade_renderer::scene::{MaterialModel, NormalEncoding, Precision, ViewMode};
 use ubershade_renderer::{Renderer, RendererConfig};
 
 use super::EditorApp;
@@ -309,5 +309,54 @@ fn the_tangent_method_switches_per_mesh() {
             .renderer()
             .map(|r| r.stats().pipeline_creations),
         pipelines
+    );
+}
+
+#[test]
+fn the_gbuffer_layout_switches_from_the_view_menu() {
+    let Some(mut harness) = editor("material-test") else {
+        return;
+    };
+    harness.run();
+    let before = output(&harness);
+    for (label, precision, encoding) in [
+        ("compact", Precision::Compact, NormalEncoding::Octahedral),
+        ("spheremap", Precision::Compact, NormalEncoding::Spheremap),
+        ("f16", Precision::F16, NormalEncoding::Spheremap),
+    ] {
+        harness.get_by_label("View").click();
+        harness.run();
+        harness.get_by_label(label).click();
+        harness.run();
+        let app = harness.state();
+        assert_eq!(
+            (
+                app.state.scene.view.precision,
+                app.state.scene.view.encoding
+            ),
+            (precision, encoding)
+        );
+        let layout = app.viewport.renderer().map(|r| r.layout());
+        assert_eq!(
+            layout.map(|l| (l.precision, l.encoding)),
+            Some((precision, encoding)),
+            "the renderer rebuilt its passes for {label}"
+        );
+        assert!(
+            !output(&harness).is_empty(),
+            "{label}: the viewport renders"
+        );
+    }
+    // The lit image is the same scene in every layout: close to the first.
+    let after = output(&harness);
+    let differing = before
+        .iter()
+        .zip(&after)
+        .filter(|(a, b)| a.abs_diff(**b) > 8)
+        .count();
+    assert!(
+        differing * 100 < before.len(),
+        "{differing} of {} bytes differ after the layout switches",
+        before.len()
     );
 }

@@ -19,7 +19,7 @@
 //! [`ForwardPass::normal_view`]) and its own depth.
 
 use crate::error::Result;
-use crate::gbuffer::{DEPTH_FORMAT, F32_STORAGE_FORMAT, GbufferLayout};
+use crate::gbuffer::{DEPTH_CLEAR, DEPTH_FORMAT, F32_STORAGE_FORMAT, GbufferLayout};
 use crate::gpu_scene::{GpuMaterials, GpuMesh};
 use crate::passes::create_shader;
 use crate::passes::geometry::{GeometryPass, draw_surfaces, surface_pipeline};
@@ -207,7 +207,7 @@ impl ForwardPass {
             depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
                 view: &targets.depth.1,
                 depth_ops: Some(wgpu::Operations {
-                    load: wgpu::LoadOp::Clear(1.0),
+                    load: wgpu::LoadOp::Clear(DEPTH_CLEAR),
                     store: wgpu::StoreOp::Store,
                 }),
                 stencil_ops: None,

@@ -2,14 +2,16 @@
 //! pipeline, bind group layouts and bind groups, and offers `new`, `resize`
 //! and `encode`. [`crate::renderer::Renderer::render`] calls them in order.
 
+pub mod depth_copy;
 pub mod forward;
+pub mod gbuffer_read;
 pub mod geometry;
 pub mod ubershader;
 pub mod view;
 pub mod wireframe;
 
 use crate::error::{RendererError, Result};
-use crate::gbuffer::GbufferLayout;
+use crate::gbuffer::{GbufferLayout, GbufferSlot};
 use crate::shaders::Program;
 
 /// Compiles one WGSL program, turning a validation error into a
@@ -62,9 +64,9 @@ pub fn gbuffer_texture_entry(
     }
 }
 
-/// The sample type of g-buffer data textures in `layout`.
-pub fn gbuffer_sample_type(layout: &GbufferLayout) -> wgpu::TextureSampleType {
-    if layout.stores_bits() {
+/// The sample type of a g-buffer slot's texture in `layout`.
+pub fn gbuffer_sample_type(layout: &GbufferLayout, slot: GbufferSlot) -> wgpu::TextureSampleType {
+    if layout.slot_is_uint(slot) {
         wgpu::TextureSampleType::Uint
     } else {
         wgpu::TextureSampleType::Float { filterable: false }

@@ -5,22 +5,15 @@
 
 use crate::error::Result;
 use crate::gbuffer::{GbufferLayout, GbufferSlot};
-use crate::passes::{
-    create_shader, fullscreen_pipeline, gbuffer_sample_type, gbuffer_texture_entry, uniform_entry,
-};
+use crate::passes::gbuffer_read::GbufferRead;
+use crate::passes::{create_shader, fullscreen_pipeline, uniform_entry};
 use crate::shaders::{Program, slots};
 use crate::targets::RenderTargets;
 use crate::uniforms::{GpuLight, ShadingUniform};
 
-/// The g-buffer slots the ubershader reads.
-const INPUTS: [GbufferSlot; 4] = [
-    GbufferSlot::Diffuse,
-    GbufferSlot::Position,
-    GbufferSlot::Material1,
-    GbufferSlot::Material2,
-];
-
 pub struct UbershaderPass {
+    /// The g-buffer inputs (slots 1–4, depth, reconstruction constants).
+    pub gbuffer: GbufferRead,
     pipeline: wgpu::RenderPipeline,
     bind_group_layout: wgpu::BindGroupLayout,
     bind_group: Option<wgpu::BindGroup>,
@@ -32,11 +25,8 @@ pub struct UbershaderPass {
 impl UbershaderPass {
     pub fn new(device: &wgpu::Device, layout: &GbufferLayout) -> Result<Self> {
         let shader = create_shader(device, Program::Ubershader, layout)?;
-        let sample_type = gbuffer_sample_type(layout);
-        let mut entries: Vec<wgpu::BindGroupLayoutEntry> = INPUTS
-            .iter()
-            .map(|s| gbuffer_texture_entry(s.index(), sample_type))
-            .collect();
+        let gbuffer = GbufferRead::new(device, layout);
+        let mut entries = gbuffer.layout_entries();
         entries.push(wgpu::BindGroupLayoutEntry {
             binding: slots::SHADING_BINDING_LIGHTS,
             visibility: wgpu::ShaderStages::FRAGMENT,
@@ -71,6 +61,7 @@ impl UbershaderPass {
         });
         let light_capacity = 1;
         Ok(UbershaderPass {
+            gbuffer,
             pipeline,
             bind_group_layout,
             bind_group: None,
@@ -98,13 +89,7 @@ impl UbershaderPass {
 
     /// Rebuilds the bind group for new targets (after a resize).
     pub fn resize(&mut self, device: &wgpu::Device, targets: &RenderTargets) {
-        let mut entries: Vec<wgpu::BindGroupEntry> = INPUTS
-            .iter()
-            .map(|s| wgpu::BindGroupEntry {
-                binding: s.index(),
-                resource: wgpu::BindingResource::TextureView(targets.view(*s)),
-            })
-            .collect();
+        let mut entries = self.gbuffer.bind_entries(targets);
         entries.push(wgpu::BindGroupEntry {
             binding: slots::SHADING_BINDING_LIGHTS,
             resource: self.lights.as_entire_binding(),

@@ -1,12 +1,13 @@
 //! The view pass: turns the final buffer (with exposure) or any g-buffer
 //! channel, normals, tangents or bitangents into the sRGB output texture
 //! (`shaders/view.wgsl`), and the stability and quantization-error views.
-//! Reads: all six g-buffer textures and, for the quantization-error view,
+//! Reads: all six g-buffer textures, depth (compact layout) and, for the quantization-error view,
 //! the forward pass's normal target (a 1×1 placeholder otherwise). Writes:
 //! output.
 
 use crate::error::Result;
 use crate::gbuffer::{F32_STORAGE_FORMAT, GbufferLayout, GbufferSlot, OUTPUT_FORMAT};
+use crate::passes::gbuffer_read::GbufferRead;
 use crate::passes::{
     create_shader, fullscreen_pipeline, gbuffer_sample_type, gbuffer_texture_entry, uniform_entry,
 };
@@ -14,7 +15,12 @@ use crate::shaders::{Program, slots};
 use crate::targets::RenderTargets;
 use crate::uniforms::ViewUniform;
 
+/// The slots the view pass binds itself (the rest come from [`GbufferRead`]).
+const OWN_SLOTS: [GbufferSlot; 2] = [GbufferSlot::Silhouette, GbufferSlot::Final];
+
 pub struct ViewPass {
+    /// The g-buffer inputs (slots 1–4, depth, reconstruction constants).
+    pub gbuffer: GbufferRead,
     pipeline: wgpu::RenderPipeline,
     bind_group_layout: wgpu::BindGroupLayout,
     bind_group: Option<wgpu::BindGroup>,
@@ -26,18 +32,13 @@ pub struct ViewPass {
 impl ViewPass {
     pub fn new(device: &wgpu::Device, layout: &GbufferLayout) -> Result<Self> {
         let shader = create_shader(device, Program::View, layout)?;
-        let data = gbuffer_sample_type(layout);
-        let mut entries: Vec<wgpu::BindGroupLayoutEntry> = GbufferSlot::ALL
-            .iter()
-            .map(|s| {
-                let sample_type = if *s == GbufferSlot::Silhouette {
-                    wgpu::TextureSampleType::Float { filterable: false }
-                } else {
-                    data
-                };
-                gbuffer_texture_entry(s.index(), sample_type)
-            })
-            .collect();
+        let gbuffer = GbufferRead::new(device, layout);
+        let mut entries = gbuffer.layout_entries();
+        entries.extend(
+            OWN_SLOTS
+                .iter()
+                .map(|s| gbuffer_texture_entry(s.index(), gbuffer_sample_type(layout, *s))),
+        );
         entries.push(uniform_entry(
             slots::VIEW_BINDING_UNIFORM,
             wgpu::ShaderStages::FRAGMENT,
@@ -75,6 +76,7 @@ impl ViewPass {
         });
         let view = texture.create_view(&wgpu::TextureViewDescriptor::default());
         Ok(ViewPass {
+            gbuffer,
             pipeline,
             bind_group_layout,
             bind_group: None,
@@ -107,13 +109,11 @@ impl ViewPass {
         targets: &RenderTargets,
         reference: Option<&wgpu::TextureView>,
     ) {
-        let mut entries: Vec<wgpu::BindGroupEntry> = GbufferSlot::ALL
-            .iter()
-            .map(|s| wgpu::BindGroupEntry {
-                binding: s.index(),
-                resource: wgpu::BindingResource::TextureView(targets.view(*s)),
-            })
-            .collect();
+        let mut entries = self.gbuffer.bind_entries(targets);
+        entries.extend(OWN_SLOTS.iter().map(|s| wgpu::BindGroupEntry {
+            binding: s.index(),
+            resource: wgpu::BindingResource::TextureView(targets.view(*s)),
+        }));
         entries.push(wgpu::BindGroupEntry {
             binding: slots::VIEW_BINDING_UNIFORM,
             resource: self.uniform.as_entire_binding(),

@@ -1,20 +1,25 @@
 //! The CPU reference of the deferred path: decodes g-buffer texels exactly
-//! as `shaders/gbuffer.wgsl` does and shades them as `shaders/ubershader.wgsl`
-//! does, in f64. A test reads the g-buffer back, shades it here and compares
-//! with the ubershader's final buffer.
+//! as `shaders/gbuffer.wgsl` does (and rebuilds compact positions from depth
+//! as `shaders/gbuffer_read.wgsl` does) and shades them as
+//! `shaders/ubershader.wgsl` does, in f64. A test reads the g-buffer back,
+//! shades it here and compares with the ubershader's final buffer.
 
 use glam::{DVec2, DVec3};
 
 use super::encoding::decode;
 use super::lighting::{PointLight, light_contribution};
 use crate::brdf_params::BrdfParams;
+use crate::gbuffer::{GbufferLayout, MATERIAL_ID_TANGENT_FLAGGED};
 use crate::scene::{BACKGROUND_ID, MaterialModel, NormalEncoding, WardVariant};
 use crate::uniforms::GpuLight;
+use crate::uniforms::ReconstructUniform;
 
 /// One g-buffer pixel, decoded (mirror of WGSL `GbufferSurface`).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Surface {
     pub material_id: i32,
+    /// The tangent frame is a fallback (anisotropic Ward only).
+    pub tangent_flagged: bool,
     pub diffuse: DVec3,
     pub position: DVec3,
     pub normal: DVec3,
@@ -42,8 +47,8 @@ pub fn unpack(
     )
 }
 
-/// Mirror of `gbuffer_unpack` for a g-buffer written with `encoding`: the
-/// normal is decoded with the matching mirror of
+/// Mirror of `gbuffer_unpack` for a classic g-buffer written with
+/// `encoding`: the normal is decoded with the matching mirror of
 /// [`super::encoding::decode`].
 pub fn unpack_with(
     encoding: NormalEncoding,
@@ -52,16 +57,77 @@ pub fn unpack_with(
     material1: [f32; 4],
     material2: [f32; 4],
 ) -> Surface {
+    let classic = GbufferLayout {
+        precision: crate::scene::Precision::F32,
+        encoding,
+    };
+    unpack_layout(
+        &classic,
+        diffuse,
+        position,
+        material1,
+        material2,
+        DVec3::ZERO,
+    )
+}
+
+/// Mirror of `gbuffer_unpack` for `layout`. `position_slot` is slot 2 as
+/// [`crate::gbuffer::decode_texel`] reads it; `depth_position` is the
+/// position rebuilt from depth ([`reconstruct_position`]), used only by the
+/// compact layout.
+pub fn unpack_layout(
+    layout: &GbufferLayout,
+    diffuse: [f32; 4],
+    position_slot: [f32; 4],
+    material1: [f32; 4],
+    material2: [f32; 4],
+    depth_position: DVec3,
+) -> Surface {
     let d = |a: [f32; 4], i: usize| f64::from(a[i]);
+    let raw_id = d(material1, 0).round() as i32;
+    let tangent_flagged = raw_id.abs() >= MATERIAL_ID_TANGENT_FLAGGED;
+    let unflagged = raw_id.abs()
+        - if tangent_flagged {
+            MATERIAL_ID_TANGENT_FLAGGED
+        } else {
+            0
+        };
+    let (position, encoded_normal) = if layout.position_from_depth() {
+        (
+            depth_position,
+            DVec2::new(d(position_slot, 0), d(position_slot, 1)),
+        )
+    } else {
+        (
+            DVec3::new(
+                d(position_slot, 0),
+                d(position_slot, 1),
+                d(position_slot, 2),
+            ),
+            DVec2::new(d(diffuse, 3), d(position_slot, 3)),
+        )
+    };
     Surface {
-        material_id: d(material1, 0).round() as i32,
+        material_id: if raw_id < 0 { -unflagged } else { unflagged },
+        tangent_flagged,
         diffuse: DVec3::new(d(diffuse, 0), d(diffuse, 1), d(diffuse, 2)),
-        position: DVec3::new(d(position, 0), d(position, 1), d(position, 2)),
-        normal: decode(encoding, DVec2::new(d(diffuse, 3), d(position, 3))),
+        position,
+        normal: decode(layout.encoding, encoded_normal),
         specular: DVec3::new(d(material1, 1), d(material1, 2), d(material1, 3)),
         data: material2.map(f64::from),
-        encoding,
+        encoding: layout.encoding,
     }
+}
+
+/// Mirror of `reconstruct_position` (in f64): the eye-space point seen at
+/// the centre of pixel (`x`, `y`) at reversed-Z depth `depth`.
+pub fn reconstruct_position(x: u32, y: u32, depth: f32, r: &ReconstructUniform) -> DVec3 {
+    let [p00, p11, p22, p32] = r.unproject.map(f64::from);
+    let (width, height) = (f64::from(r.viewport[0]), f64::from(r.viewport[1]));
+    let ndc_x = (f64::from(x) + 0.5) / width * 2.0 - 1.0;
+    let ndc_y = 1.0 - (f64::from(y) + 0.5) / height * 2.0;
+    let z = -p32 / (f64::from(depth) + p22);
+    DVec3::new(ndc_x * -z / p00, ndc_y * -z / p11, z)
 }
 
 impl Surface {

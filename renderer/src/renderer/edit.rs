@@ -6,6 +6,7 @@ use glam::Mat4;
 
 use super::{Renderer, check_light_count};
 use crate::error::{RendererError, Result};
+use crate::gpu_scene::tangent_stream;
 use crate::scene::{Light, LightCloud, Material, TextureId, TextureImage};
 
 /// A small change to an uploaded scene.
@@ -23,11 +24,13 @@ pub enum Edit {
     Ambient([f32; 3]),
     /// Move an object.
     Transform { object: usize, transform: Mat4 },
-    /// Replace a mesh's tangent stream (one xyz + w per vertex), e.g. after
-    /// switching its tangent method. Rewrites the buffer; no re-upload.
+    /// Replace a mesh's tangent stream (one xyz + w per vertex, and whether
+    /// each vertex's frame is a fallback), e.g. after switching its tangent
+    /// method. Rewrites the buffer; no re-upload.
     MeshTangents {
         mesh: usize,
         tangents: Vec<glam::Vec4>,
+        flags: Vec<bool>,
     },
 }
 
@@ -100,12 +103,16 @@ impl Renderer {
                     o.transform = transform;
                 }
             }
-            Edit::MeshTangents { mesh, tangents } => {
+            Edit::MeshTangents {
+                mesh,
+                tangents,
+                flags,
+            } => {
                 let Some(gpu_mesh) = scene.meshes.get(mesh) else {
                     return Err(RendererError::InvalidParameter(format!("no mesh {mesh}")));
                 };
-                let bytes: Vec<[f32; 4]> = tangents.iter().map(|t| t.to_array()).collect();
-                let bytes: &[u8] = bytemuck::cast_slice(&bytes);
+                let stream = tangent_stream(&tangents, &flags);
+                let bytes: &[u8] = bytemuck::cast_slice(&stream);
                 if bytes.len() as u64 != gpu_mesh.tangents.size() {
                     return Err(RendererError::InvalidParameter(format!(
                         "mesh {mesh}: {} tangents for a stream of {} bytes",

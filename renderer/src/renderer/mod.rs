@@ -9,15 +9,18 @@
 
 use std::sync::{Arc, Mutex};
 
+use bytemuck::Zeroable;
+
 use crate::error::{RendererError, Result};
 use crate::gbuffer::{GbufferLayout, GbufferSlot};
 use crate::gpu_scene::{GpuMaterials, GpuMesh};
+use crate::passes::depth_copy::DepthCopyPass;
 use crate::passes::forward::{FORWARD_PIPELINES, ForwardPass};
 use crate::passes::geometry::GeometryPass;
 use crate::passes::ubershader::UbershaderPass;
 use crate::passes::view::ViewPass;
 use crate::passes::wireframe::WireframePass;
-use crate::readback::{ReadbackImage, read_texture};
+use crate::readback::{GbufferReadback, ReadbackImage, read_texture};
 use crate::scene::{
     Light, LightCloud, MAX_LIGHTS, Material, OrbitCamera, Scene, SceneObject, TextureImage,
     ViewMode, ViewSettings,
@@ -26,7 +29,9 @@ use crate::targets::RenderTargets;
 
 mod edit;
 use crate::timing::GpuTimer;
-use crate::uniforms::{FrameUniform, GpuLight, ObjectUniform, ViewUniform, eye_space_lights};
+use crate::uniforms::{
+    FrameUniform, GpuLight, ObjectUniform, ReconstructUniform, ViewUniform, eye_space_lights,
+};
 pub use edit::Edit;
 
 /// How the renderer starts.
@@ -73,10 +78,16 @@ struct Passes {
     /// The forward f32 reference pass, built on first
     /// [`Renderer::render_forward`] (its pipeline counts then).
     forward: Option<ForwardPass>,
+    /// Depth read-backs; built only for layouts that rebuild position from
+    /// depth (the CPU needs the depth to decode them).
+    depth_copy: Option<DepthCopyPass>,
 }
 
-/// Pipelines each [`Passes`] creates (geometry, ubershader, view, wireframe).
-const PIPELINES_PER_LAYOUT: u32 = 4;
+/// Pipelines each [`Passes`] creates for `layout` (geometry, ubershader,
+/// view, wireframe, and the depth copy where position comes from depth).
+const fn pipelines_per_layout(layout: &GbufferLayout) -> u32 {
+    if layout.position_from_depth() { 5 } else { 4 }
+}
 
 impl Passes {
     fn new(device: &wgpu::Device, layout: GbufferLayout, targets: &RenderTargets) -> Result<Self> {
@@ -86,6 +97,11 @@ impl Passes {
         let wireframe = WireframePass::new(device, &layout, &geometry.transforms)?;
         ubershader.resize(device, targets);
         view.resize(device, targets);
+        let depth_copy = if layout.position_from_depth() {
+            Some(DepthCopyPass::new(device, &layout)?)
+        } else {
+            None
+        };
         Ok(Passes {
             layout,
             geometry,
@@ -93,6 +109,7 @@ impl Passes {
             view,
             wireframe,
             forward: None,
+            depth_copy,
         })
     }
 }
@@ -109,6 +126,8 @@ pub struct Renderer {
     device_error: Arc<Mutex<Option<String>>>,
     /// GPU frame timing, where the device has timestamp queries.
     timer: Option<GpuTimer>,
+    /// The last frame's position-from-depth constants (for read-backs).
+    reconstruct: ReconstructUniform,
 }
 
 /// Refuses more than [`MAX_LIGHTS`] lights.
@@ -184,11 +203,12 @@ impl Renderer {
             passes,
             scene: None,
             stats: RendererStats {
-                pipeline_creations: PIPELINES_PER_LAYOUT,
+                pipeline_creations: pipelines_per_layout(&layout),
                 frames: 0,
             },
             device_error,
             timer,
+            reconstruct: ReconstructUniform::zeroed(),
         })
     }
 
@@ -311,7 +331,7 @@ impl Renderer {
                 self.targets.height,
             );
             self.passes = Passes::new(&self.device, layout, &self.targets)?;
-            self.stats.pipeline_creations += PIPELINES_PER_LAYOUT;
+            self.stats.pipeline_creations += pipelines_per_layout(&layout);
         }
         Ok(())
     }
@@ -346,11 +366,18 @@ impl Renderer {
     /// and shading constants; returns the scene radius (for the position view).
     fn write_frame_uniforms(&mut self, camera: &OrbitCamera) -> f32 {
         let view_matrix = camera.view_matrix();
+        let projection = camera.projection_matrix(self.targets.aspect());
         let frame = FrameUniform {
-            projection: camera
-                .projection_matrix(self.targets.aspect())
-                .to_cols_array_2d(),
+            projection: projection.to_cols_array_2d(),
         };
+        let reconstruct =
+            ReconstructUniform::new(projection, self.targets.width, self.targets.height);
+        self.passes
+            .ubershader
+            .gbuffer
+            .write(&self.queue, &reconstruct);
+        self.passes.view.gbuffer.write(&self.queue, &reconstruct);
+        self.reconstruct = reconstruct;
         let (objects, lights, radius): (Vec<ObjectUniform>, Vec<GpuLight>, f32) = match &self.scene
         {
             Some(scene) => (
@@ -568,5 +595,48 @@ impl Renderer {
     /// Reads back one g-buffer texture.
     pub fn read_gbuffer(&self, slot: GbufferSlot) -> Result<ReadbackImage> {
         read_texture(&self.device, &self.queue, &self.targets.slot(slot).0)
+    }
+
+    /// Reads back the depth buffer's values (through the depth-copy pass;
+    /// only layouts that rebuild position from depth have one).
+    pub fn read_depth(&self) -> Result<Vec<f32>> {
+        let Some(copy) = &self.passes.depth_copy else {
+            return Err(RendererError::InvalidParameter(format!(
+                "the {} layout keeps positions and reads no depth back",
+                self.passes.layout.precision.cli_name()
+            )));
+        };
+        let texture = copy.copy(&self.device, &self.queue, &self.targets);
+        let image = read_texture(&self.device, &self.queue, &texture)?;
+        Ok(image
+            .bytes
+            .chunks_exact(4)
+            .map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]]))
+            .collect())
+    }
+
+    /// Reads back the whole g-buffer of the last frame (slots 1–4, final,
+    /// and depth where the layout rebuilds position from it), ready to be
+    /// decoded pixel by pixel on the CPU.
+    pub fn read_gbuffer_all(&self) -> Result<GbufferReadback> {
+        let layout = self.passes.layout;
+        let read = |slot| GbufferReadback::texels(&layout, slot, &self.read_gbuffer(slot)?);
+        let depth = if layout.position_from_depth() {
+            self.read_depth()?
+        } else {
+            Vec::new()
+        };
+        Ok(GbufferReadback {
+            layout,
+            width: self.targets.width,
+            height: self.targets.height,
+            diffuse: read(GbufferSlot::Diffuse)?,
+            position: read(GbufferSlot::Position)?,
+            material1: read(GbufferSlot::Material1)?,
+            material2: read(GbufferSlot::Material2)?,
+            final_radiance: read(GbufferSlot::Final)?,
+            depth,
+            reconstruct: self.reconstruct,
+        })
     }
 }

@@ -51,13 +51,15 @@ impl OrbitCamera {
         Mat4::look_at_rh(self.eye(), self.target, Vec3::Y)
     }
 
-    /// Eye → clip transform (wgpu depth range 0..1).
+    /// Eye → clip transform, reversed-Z: depth 1 at `near`, 0 at `far`
+    /// (see [`crate::gbuffer::DEPTH_COMPARE`]). glam's right-handed
+    /// perspective with the planes swapped is exactly that mapping.
     pub fn projection_matrix(&self, aspect: f32) -> Mat4 {
         Mat4::perspective_rh(
             self.fov_y_degrees.to_radians(),
             aspect.max(1e-3),
-            self.near,
             self.far,
+            self.near,
         )
     }
 

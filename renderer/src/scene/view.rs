@@ -181,7 +181,7 @@ impl Precision {
 
     /// Whether this build of the renderer implements it.
     pub const fn is_supported(self) -> bool {
-        matches!(self, Precision::F32 | Precision::F16)
+        matches!(self, Precision::F32 | Precision::F16 | Precision::Compact)
     }
 }
 

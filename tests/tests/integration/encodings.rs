@@ -15,7 +15,7 @@ use anyhow::{Result, ensure};
 use glam::DVec3;
 use ubershade_renderer::builtin::builtin_scene;
 use ubershade_renderer::gbuffer::GbufferSlot;
-use ubershade_renderer::reference::deferred::{shade, unpack_with};
+use ubershade_renderer::reference::deferred::shade;
 use ubershade_renderer::reference::encoding::{
     ErrorStats, Storage, angle_between, fibonacci_sphere, lowest_visible_z, measure, quantize_f16,
     quantize_f16_toward_zero, round_trip,
@@ -190,8 +190,9 @@ fn supported_configs() -> Vec<(Precision, NormalEncoding)> {
 /// measured); 1e-3 + 2^-10 rounded up to 2e-3.
 fn relative_bound(precision: Precision) -> f64 {
     match precision {
-        Precision::F16 => 2e-3,
-        Precision::F32 | Precision::Compact => 1e-3,
+        // Both store the final buffer as f16 (see docs/accuracy-encodings.md).
+        Precision::F16 | Precision::Compact => 2e-3,
+        Precision::F32 => 1e-3,
     }
 }
 /// Values below this are darker than one 8-bit output step and skipped.
@@ -214,31 +215,19 @@ fn every_supported_encoding_and_precision_matches_its_cpu_decode() -> Result<()>
                 (layout.precision, layout.encoding) == (precision, encoding),
                 "renderer built {layout:?}"
             );
-            let read = |slot| -> Result<Vec<[f32; 4]>> {
-                Ok(texels(&layout, &renderer.read_gbuffer(slot)?))
-            };
-            let diffuse = read(GbufferSlot::Diffuse)?;
-            let position = read(GbufferSlot::Position)?;
-            let material1 = read(GbufferSlot::Material1)?;
-            let material2 = read(GbufferSlot::Material2)?;
-            let fin = read(GbufferSlot::Final)?;
+            let gbuffer = renderer.read_gbuffer_all()?;
+            let fin = &gbuffer.final_radiance;
             let lights = renderer.eye_space_lights(&scene.camera);
             let (ambient, background) = renderer.ambient_and_background();
             let bound = relative_bound(precision);
             let (mut worst, mut compared) = (0.0f64, 0usize);
             let mut models = std::collections::BTreeSet::new();
-            for i in 0..fin.len() {
-                let surface = unpack_with(
-                    encoding,
-                    diffuse[i],
-                    position[i],
-                    material1[i],
-                    material2[i],
-                );
+            for (i, texel) in fin.iter().enumerate() {
+                let surface = gbuffer.surface(i);
                 models.insert(surface.material_id.abs());
                 let expected = shade(&surface, &lights, ambient, background);
                 for c in 0..3 {
-                    let (want, got) = (expected[c], f64::from(fin[i][c]));
+                    let (want, got) = (expected[c], f64::from(texel[c]));
                     ensure!(got.is_finite(), "pixel {i}: non-finite {got}");
                     if want >= VALUE_FLOOR {
                         let relative = (got - want).abs() / want;
@@ -265,11 +254,8 @@ fn every_supported_encoding_and_precision_matches_its_cpu_decode() -> Result<()>
                 "all six models and background: {models:?}"
             );
             ensure!(compared > 100_000, "too few values compared: {compared}");
-            // Every view mode but the (unsupported) stability view renders.
-            for mode in ViewMode::ALL
-                .into_iter()
-                .filter(|m| *m != ViewMode::Stability)
-            {
+            // Every view mode renders in every layout.
+            for mode in ViewMode::ALL {
                 let view = ViewSettings { mode, ..view };
                 renderer.render(&scene.camera, &view)?;
             }
@@ -298,8 +284,16 @@ fn f16_positions_are_within_half_rounding_of_f32() -> Result<()> {
             let renderer = render(context, &scene, view, 480, 270)?;
             let layout = renderer.layout();
             Ok((
-                texels(&layout, &renderer.read_gbuffer(GbufferSlot::Position)?),
-                texels(&layout, &renderer.read_gbuffer(GbufferSlot::Material1)?),
+                texels(
+                    &layout,
+                    GbufferSlot::Position,
+                    &renderer.read_gbuffer(GbufferSlot::Position)?,
+                )?,
+                texels(
+                    &layout,
+                    GbufferSlot::Material1,
+                    &renderer.read_gbuffer(GbufferSlot::Material1)?,
+                )?,
             ))
         };
         let (p32, m32) = positions(Precision::F32)?;

@@ -60,10 +60,22 @@ fn deferred_f32_octahedral_equals_forward_on_every_builtin_scene() -> Result<()>
             let mut renderer = render(context, &scene, view, WIDTH, HEIGHT)?;
             let layout = renderer.layout();
             ensure!(layout == GbufferLayout::classic(Precision::F32));
-            let deferred = texels(&layout, &renderer.read_gbuffer(GbufferSlot::Final)?);
-            let material1 = texels(&layout, &renderer.read_gbuffer(GbufferSlot::Material1)?);
+            let deferred = texels(
+                &layout,
+                GbufferSlot::Final,
+                &renderer.read_gbuffer(GbufferSlot::Final)?,
+            )?;
+            let material1 = texels(
+                &layout,
+                GbufferSlot::Material1,
+                &renderer.read_gbuffer(GbufferSlot::Material1)?,
+            )?;
             let before = renderer.stats().pipeline_creations;
-            let forward = texels(&layout, &renderer.render_forward(&scene.camera)?);
+            let forward = texels(
+                &layout,
+                GbufferSlot::Final,
+                &renderer.render_forward(&scene.camera)?,
+            )?;
             ensure!(
                 renderer.stats().pipeline_creations == before + 1,
                 "the forward pipeline is counted once"

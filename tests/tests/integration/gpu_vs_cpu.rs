@@ -13,9 +13,8 @@
 
 use anyhow::{Result, ensure};
 use ubershade_renderer::builtin::builtin_scene;
-use ubershade_renderer::gbuffer::GbufferSlot;
-use ubershade_renderer::reference::deferred::{shade, unpack_with};
-use ubershade_tests::{for_each_backend, render, texels};
+use ubershade_renderer::reference::deferred::shade;
+use ubershade_tests::{for_each_backend, render};
 
 const RELATIVE_BOUND: f64 = 1e-3;
 const VALUE_FLOOR: f64 = 1e-3;
@@ -25,31 +24,19 @@ fn ubershader_matches_cpu_reference_on_material_test() -> Result<()> {
     let scene = builtin_scene("material-test")?;
     for_each_backend(|_, context| {
         let renderer = render(context, &scene, scene.view, 480, 270)?;
-        let layout = renderer.layout();
-        let read =
-            |slot| -> Result<Vec<[f32; 4]>> { Ok(texels(&layout, &renderer.read_gbuffer(slot)?)) };
-        let diffuse = read(GbufferSlot::Diffuse)?;
-        let position = read(GbufferSlot::Position)?;
-        let material1 = read(GbufferSlot::Material1)?;
-        let material2 = read(GbufferSlot::Material2)?;
-        let fin = read(GbufferSlot::Final)?;
+        let gbuffer = renderer.read_gbuffer_all()?;
+        let fin = &gbuffer.final_radiance;
         let lights = renderer.eye_space_lights(&scene.camera);
         let (ambient, background) = renderer.ambient_and_background();
         let (mut worst, mut compared, mut models_seen) =
             (0.0f64, 0usize, std::collections::BTreeSet::new());
-        for i in 0..fin.len() {
-            let surface = unpack_with(
-                layout.encoding,
-                diffuse[i],
-                position[i],
-                material1[i],
-                material2[i],
-            );
+        for (i, texel) in fin.iter().enumerate() {
+            let surface = gbuffer.surface(i);
             models_seen.insert(surface.material_id.abs());
             let expected = shade(&surface, &lights, ambient, background);
             for c in 0..3 {
                 let want = expected[c];
-                let got = f64::from(fin[i][c]);
+                let got = f64::from(texel[c]);
                 ensure!(got.is_finite(), "pixel {i}: non-finite output {got}");
                 if want >= VALUE_FLOOR {
                     let relative = (got - want).abs() / want;

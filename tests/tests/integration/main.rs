@@ -1,6 +1,7 @@
 //! ubershade's integration tests, in one test binary (one link of wgpu).
 
 mod cli;
+mod compact;
 mod encodings;
 mod forward;
 mod goldens;

@@ -19,15 +19,15 @@ use anyhow::{Context, Result, ensure};
 use glam::{Mat3, Vec3};
 use ubershade_renderer::brdf_guards::MIN_COSINE;
 use ubershade_renderer::builtin::builtin_scene;
-use ubershade_renderer::gbuffer::{GbufferLayout, GbufferSlot};
-use ubershade_renderer::reference::deferred::unpack_with;
+use ubershade_renderer::gbuffer::GbufferLayout;
 use ubershade_renderer::scene::{
-    BACKGROUND_ID, MaterialModel, NormalEncoding, Scene, ViewMode, ViewSettings,
+    BACKGROUND_ID, MaterialModel, NormalEncoding, Precision, Scene, ViewMode, ViewSettings,
 };
 use ubershade_renderer::shaders::{
     QUANTIZATION_ERROR_MAX_DEG, STABILITY_CATEGORIES, VIEW_LEGEND_HEIGHT_PX, VIEW_LEGEND_WIDTH_PX,
 };
-use ubershade_tests::{for_each_backend, output_image, render, texels};
+use ubershade_renderer::tangents::{self, TangentMethod};
+use ubershade_tests::{for_each_backend, output_image, render};
 
 /// Small frames: software rasterizers.
 const WIDTH: u32 = 320;
@@ -85,25 +85,19 @@ fn stability_view_flags_n_dot_v_exactly_where_it_is_below_the_clamp() -> Result<
     for_each_backend(|backend, context| {
         let renderer = render(context, &scene, view, WIDTH, HEIGHT)?;
         let image = output_image(&renderer)?;
-        let read =
-            |slot| -> Result<Vec<[f32; 4]>> { Ok(texels(&layout, &renderer.read_gbuffer(slot)?)) };
-        let diffuse = read(GbufferSlot::Diffuse)?;
-        let position = read(GbufferSlot::Position)?;
-        let material1 = read(GbufferSlot::Material1)?;
-        let material2 = read(GbufferSlot::Material2)?;
+        let gbuffer = renderer.read_gbuffer_all()?;
+        ensure!(
+            gbuffer.layout == layout,
+            "renderer built {:?}",
+            gbuffer.layout
+        );
         let (mut flagged, mut clear) = (0, 0);
         for (x, y, pixel) in image.enumerate_pixels() {
             if in_legend(x, y) {
                 continue;
             }
             let i = (y * WIDTH + x) as usize;
-            let s = unpack_with(
-                layout.encoding,
-                diffuse[i],
-                position[i],
-                material1[i],
-                material2[i],
-            );
+            let s = gbuffer.surface(i);
             let id = s.material_id.abs();
             if s.material_id == BACKGROUND_ID || id == MaterialModel::Unshaded.id() {
                 continue;
@@ -233,6 +227,127 @@ fn both_views_render_material_test_in_every_layout() -> Result<()> {
                 }
             }
         }
+        Ok(())
+    })
+}
+
+/// material-test with the anisotropic Ward objects' UVs collapsed to one
+/// point: tangent generation flags every vertex of their meshes (a
+/// fallback frame, no NaN), and nothing else changes.
+fn flagged_tangent_scene() -> Result<(Scene, Vec<usize>)> {
+    let mut scene = builtin_scene("material-test")?;
+    let mut flagged_meshes = Vec::new();
+    for object in &mut scene.objects {
+        let material = scene
+            .materials
+            .get(object.material)
+            .context("object without material")?;
+        if material.model != MaterialModel::WardAniso {
+            continue;
+        }
+        let mut mesh = scene
+            .meshes
+            .get(object.mesh)
+            .context("object without mesh")?
+            .clone();
+        mesh.uvs = vec![glam::Vec2::splat(0.5); mesh.uvs.len()];
+        tangents::compute(&mut mesh, TangentMethod::Seed)?;
+        ensure!(
+            mesh.flagged_tangent_count() == mesh.vertex_count(),
+            "collapsed UVs flag every vertex"
+        );
+        object.mesh = scene.meshes.len();
+        flagged_meshes.push(object.mesh);
+        scene.meshes.push(mesh);
+    }
+    ensure!(
+        !flagged_meshes.is_empty(),
+        "material-test has anisotropic Ward"
+    );
+    Ok((scene, flagged_meshes))
+}
+
+/// The flagged-tangent category: the flag travels vertex stream → material
+/// id → decode, so the read-back g-buffer marks exactly the anisotropic
+/// Ward pixels of the collapsed-UV meshes, and the stability view shows the
+/// category on them (where no earlier category wins) and nowhere else. The
+/// untouched material-test, whose UV-mapped meshes have no flagged vertex,
+/// shows it nowhere.
+#[test]
+fn stability_view_shows_flagged_tangents_where_the_frame_is_a_fallback() -> Result<()> {
+    let (scene, _) = flagged_tangent_scene()?;
+    let plain = builtin_scene("material-test")?;
+    ensure!(
+        plain.flagged_tangent_count() == 0,
+        "material-test has no flagged vertex"
+    );
+    let tangent = STABILITY_CATEGORIES
+        .iter()
+        .position(|c| c.wgsl_name == "TANGENT")
+        .context("a TANGENT category")?;
+    let colour = STABILITY_CATEGORIES[tangent].colour.map(byte);
+    let shows = |p: &image::Rgba<u8>| (0..3).all(|c| (i32::from(p[c]) - colour[c]).abs() <= 1);
+    for_each_backend(|backend, context| {
+        for precision in Precision::ALL {
+            let view = ViewSettings {
+                mode: ViewMode::Stability,
+                precision,
+                ..ViewSettings::default()
+            };
+            let renderer = render(context, &scene, view, WIDTH, HEIGHT)?;
+            let image = output_image(&renderer)?;
+            let gbuffer = renderer.read_gbuffer_all()?;
+            let (mut flagged, mut shown) = (0usize, 0usize);
+            for (x, y, pixel) in image.enumerate_pixels() {
+                if in_legend(x, y) {
+                    continue;
+                }
+                let s = gbuffer.surface((y * WIDTH + x) as usize);
+                let aniso = s.material_id.abs() == MaterialModel::WardAniso.id();
+                ensure!(
+                    s.tangent_flagged == aniso,
+                    "{backend} {precision:?} ({x}, {y}): id {} flagged {}",
+                    s.material_id,
+                    s.tangent_flagged
+                );
+                flagged += usize::from(s.tangent_flagged);
+                if shows(pixel) {
+                    ensure!(
+                        s.tangent_flagged,
+                        "{backend} ({x}, {y}): shown but not flagged"
+                    );
+                    shown += 1;
+                }
+            }
+            eprintln!(
+                "{backend} {}: {flagged} flagged pixels, {shown} show the flagged-tangent colour",
+                precision.cli_name()
+            );
+            ensure!(flagged > 500, "{backend}: only {flagged} flagged pixels");
+            ensure!(
+                shown * 2 > flagged,
+                "{backend}: the category shows on {shown} of {flagged} flagged pixels"
+            );
+        }
+        let renderer = render(
+            context,
+            &plain,
+            ViewSettings {
+                mode: ViewMode::Stability,
+                ..ViewSettings::default()
+            },
+            WIDTH,
+            HEIGHT,
+        )?;
+        let image = output_image(&renderer)?;
+        let stray = image
+            .enumerate_pixels()
+            .filter(|(x, y, p)| !in_legend(*x, *y) && shows(p))
+            .count();
+        ensure!(
+            stray == 0,
+            "{backend}: {stray} flagged-tangent pixels on material-test"
+        );
         Ok(())
     })
 }

@@ -75,7 +75,7 @@ fn centre_texels(
     .into_iter()
     .enumerate()
     {
-        out[i] = texels(&layout, &renderer.read_gbuffer(slot)?)[centre];
+        out[i] = texels(&layout, slot, &renderer.read_gbuffer(slot)?)?[centre];
     }
     Ok(out)
 }

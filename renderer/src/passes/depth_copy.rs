@@ -1,0 +1,95 @@
+//! The depth-copy pass: a fullscreen triangle that writes the depth
+//! buffer's f32 values, as bits, into an R32Uint texture
+//! (`shaders/depth_copy.wgsl`). wgpu's GL backend cannot copy a depth
+//! texture to a buffer (no `DEPTH_TEXTURE_AND_BUFFER_COPIES`), so every
+//! depth read-back goes through this pass, on every backend alike. It runs
+//! for read-backs (tests, the pixel probe), never in the frame loop.
+
+use crate::error::Result;
+use crate::gbuffer::GbufferLayout;
+use crate::passes::{create_shader, fullscreen_pipeline, gbuffer_texture_entry};
+use crate::shaders::{Program, slots};
+use crate::targets::{RenderTargets, render_target};
+
+/// The copy's format: depth bits.
+pub const DEPTH_COPY_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::R32Uint;
+
+pub struct DepthCopyPass {
+    pipeline: wgpu::RenderPipeline,
+    bind_group_layout: wgpu::BindGroupLayout,
+}
+
+impl DepthCopyPass {
+    pub fn new(device: &wgpu::Device, layout: &GbufferLayout) -> Result<Self> {
+        let shader = create_shader(device, Program::DepthCopy, layout)?;
+        let bind_group_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("depth copy"),
+            entries: &[gbuffer_texture_entry(
+                slots::GBUFFER_BINDING_DEPTH,
+                // Unfilterable float, not Depth: see gbuffer_read.wgsl.
+                wgpu::TextureSampleType::Float { filterable: false },
+            )],
+        });
+        let pipeline = fullscreen_pipeline(
+            device,
+            "depth copy",
+            &shader,
+            &bind_group_layout,
+            DEPTH_COPY_FORMAT,
+        )?;
+        Ok(DepthCopyPass {
+            pipeline,
+            bind_group_layout,
+        })
+    }
+
+    /// Copies `targets`' depth into a new R32Uint texture and submits.
+    pub fn copy(
+        &self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        targets: &RenderTargets,
+    ) -> wgpu::Texture {
+        let (texture, view) = render_target(
+            device,
+            "depth copy",
+            DEPTH_COPY_FORMAT,
+            targets.width,
+            targets.height,
+        );
+        let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("depth copy"),
+            layout: &self.bind_group_layout,
+            entries: &[wgpu::BindGroupEntry {
+                binding: slots::GBUFFER_BINDING_DEPTH,
+                resource: wgpu::BindingResource::TextureView(&targets.depth.1),
+            }],
+        });
+        let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
+            label: Some("depth copy"),
+        });
+        {
+            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("depth copy"),
+                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                    view: &view,
+                    depth_slice: None,
+                    resolve_target: None,
+                    ops: wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT),
+                        store: wgpu::StoreOp::Store,
+                    },
+                })],
+                depth_stencil_attachment: None,
+                timestamp_writes: None,
+                occlusion_query_set: None,
+                multiview_mask: None,
+            });
+            pass.set_pipeline(&self.pipeline);
+            pass.set_bind_group(slots::FULLSCREEN_GROUP, &bind_group, &[]);
+            pass.draw(0..3, 0..1);
+        }
+        queue.submit([encoder.finish()]);
+        texture
+    }
+}
