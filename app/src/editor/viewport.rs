@@ -22,8 +22,9 @@ const ZOOM_SPEED: f32 = 0.002;
 /// The editor's viewport.
 pub struct Viewport {
     renderer: Option<Renderer>,
-    /// The egui texture showing the output, and the size it was made for.
-    texture: Option<(egui::TextureId, (u32, u32))>,
+    /// The egui texture showing the output, and the renderer's
+    /// `output_generation` it was registered for.
+    texture: Option<(egui::TextureId, u64)>,
     /// Why the viewport cannot render (shown in its place).
     pub error: Option<String>,
     /// CPU time of the last frame's render call (submit included), ms.
@@ -213,11 +214,12 @@ impl Viewport {
         let Some(render_state) = render_state else {
             return;
         };
-        // The output texture is reallocated only on resize: re-register then.
-        let size = renderer.size();
+        // The output texture is reallocated on a resize and on a g-buffer
+        // layout switch: re-register it then.
+        let generation = renderer.output_generation();
         let mut egui_renderer = render_state.renderer.write();
         let id = match self.texture {
-            Some((id, registered)) if registered == size => id,
+            Some((id, registered)) if registered == generation => id,
             Some((id, _)) => {
                 egui_renderer.update_egui_texture_from_wgpu_texture(
                     &render_state.device,
@@ -233,7 +235,7 @@ impl Viewport {
                 wgpu::FilterMode::Linear,
             ),
         };
-        self.texture = Some((id, size));
+        self.texture = Some((id, generation));
         ui.painter().image(
             id,
             response.rect,

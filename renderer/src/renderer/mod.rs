@@ -128,6 +128,8 @@ pub struct Renderer {
     timer: Option<GpuTimer>,
     /// The last frame's position-from-depth constants (for read-backs).
     reconstruct: ReconstructUniform,
+    /// See [`Renderer::output_generation`].
+    output_generation: u64,
 }
 
 /// Refuses more than [`MAX_LIGHTS`] lights.
@@ -209,6 +211,7 @@ impl Renderer {
             device_error,
             timer,
             reconstruct: ReconstructUniform::zeroed(),
+            output_generation: 0,
         })
     }
 
@@ -315,6 +318,14 @@ impl Renderer {
         self.targets = RenderTargets::new(&self.device, self.passes.layout, width, height);
         self.passes.ubershader.resize(&self.device, &self.targets);
         self.passes.view.resize(&self.device, &self.targets);
+        self.output_generation += 1;
+    }
+
+    /// Changes whenever the output texture is reallocated (a resize or a
+    /// g-buffer layout switch): whoever registered [`Renderer::display_view`]
+    /// elsewhere (the editor's egui texture) must register it again.
+    pub fn output_generation(&self) -> u64 {
+        self.output_generation
     }
 
     /// Rebuilds the passes if the view asks for another g-buffer layout.
@@ -324,13 +335,17 @@ impl Renderer {
             encoding: view.encoding,
         };
         if layout != self.passes.layout {
-            self.targets = RenderTargets::new(
+            // Both are replaced only once both exist: a failed build keeps
+            // the current layout working.
+            let targets = RenderTargets::new(
                 &self.device,
                 layout,
                 self.targets.width,
                 self.targets.height,
             );
-            self.passes = Passes::new(&self.device, layout, &self.targets)?;
+            self.passes = Passes::new(&self.device, layout, &targets)?;
+            self.targets = targets;
+            self.output_generation += 1;
             self.stats.pipeline_creations += pipelines_per_layout(&layout);
         }
         Ok(())

@@ -145,3 +145,54 @@ fn compact_positions_from_depth_beat_stored_f16_positions() -> Result<()> {
         Ok(())
     })
 }
+
+/// Switching to the compact layout (or resizing) reallocates the output
+/// texture and bumps `output_generation`, so the editor re-registers its
+/// egui texture; a plain frame does not. The pixel probe decodes a compact
+/// pixel to the f32 layout's position and normal.
+#[test]
+fn a_layout_switch_is_announced_and_the_probe_reads_compact_pixels() -> Result<()> {
+    let scene = builtin_scene("material-test")?;
+    for_each_backend(|backend, context| {
+        let mut renderer = render(context, &scene, scene.view, WIDTH, HEIGHT)?;
+        let generation = renderer.output_generation();
+        renderer.render(&scene.camera, &scene.view)?;
+        ensure!(
+            renderer.output_generation() == generation,
+            "a frame keeps the output"
+        );
+        let f32_probe = ubershade_renderer::probe::probe_pixel(&renderer, WIDTH / 2, HEIGHT / 2)?;
+        let compact = ViewSettings {
+            precision: Precision::Compact,
+            ..scene.view
+        };
+        renderer.render(&scene.camera, &compact)?;
+        ensure!(
+            renderer.output_generation() != generation,
+            "{backend}: the layout switch reallocated the output without saying so"
+        );
+        let compact_probe =
+            ubershade_renderer::probe::probe_pixel(&renderer, WIDTH / 2, HEIGHT / 2)?;
+        ensure!(
+            !compact_probe.is_background(),
+            "the centre pixel is covered"
+        );
+        ensure!(compact_probe.material_id == f32_probe.material_id);
+        let distance = glam::Vec3::from_array(compact_probe.position)
+            .distance(glam::Vec3::from_array(f32_probe.position));
+        let length = glam::Vec3::from_array(f32_probe.position).length();
+        ensure!(
+            distance <= COMPACT_POSITION_RELATIVE_MAX as f32 * length,
+            "{backend}: probe position {:?} vs f32 {:?}",
+            compact_probe.position,
+            f32_probe.position
+        );
+        let before = renderer.output_generation();
+        renderer.resize(WIDTH / 2, HEIGHT / 2);
+        ensure!(
+            renderer.output_generation() != before,
+            "a resize is announced"
+        );
+        Ok(())
+    })
+}
