@@ -13,6 +13,15 @@
 @group(FORWARD_GROUP_SHADING) @binding(SHADING_BINDING_LIGHTS) var<storage, read> lights: array<PointLight>;
 @group(FORWARD_GROUP_SHADING) @binding(SHADING_BINDING_UNIFORM) var<uniform> shading: ShadingUniform;
 
+// The reference loops over every light, culled or not (shading.wgsl).
+fn light_loop_count() -> u32 {
+    return shading.light_count;
+}
+
+fn light_loop_index(k: u32) -> u32 {
+    return k;
+}
+
 // The BRDF parameters of a resolved surface. brdf_eval reads only the
 // fields of the surface's model and clamps them (as material2_pack's Ward
 // clamp, which it repeats), so the unused assignments are harmless.

@@ -2,19 +2,11 @@
 // g-buffer pixel: the bindings of slots 1–4, the depth buffer and the
 // reconstruction constants, and `gbuffer_load`, which fetches and unpacks a
 // pixel (gbuffer.wgsl). The compact layout rebuilds position from the
-// reversed-Z depth here; the classic layouts bind depth but do not read it.
+// reversed-Z depth here (depth.wgsl); the classic layouts bind depth but do
+// not read it.
 //
 // Mirrored on the CPU by renderer/src/reference/deferred.rs
 // (`reconstruct_position`).
-
-// Eye-space position from depth (ReconstructUniform in renderer/src/uniforms.rs).
-struct ReconstructUniform {
-    // Projection entries (P[0][0], P[1][1], P[2][2], P[3][2]), column-major:
-    // depth d = (P22·z + P32) / −z, so z = −P32 / (d + P22).
-    unproject: vec4<f32>,
-    // xy: viewport size in pixels.
-    viewport: vec4<f32>,
-}
 
 @group(FULLSCREEN_GROUP) @binding(GBUFFER_BINDING_DIFFUSE) var gbuffer_diffuse: texture_2d<GbufferScalar>;
 @group(FULLSCREEN_GROUP) @binding(GBUFFER_BINDING_POSITION) var gbuffer_position: texture_2d<GbufferPositionScalar>;
@@ -27,12 +19,8 @@ struct ReconstructUniform {
 
 // The eye-space point seen at the centre of `pixel` at reversed-Z depth `d`.
 fn reconstruct_position(pixel: vec2<i32>, d: f32) -> vec3<f32> {
-    let ndc = vec2<f32>(
-        (f32(pixel.x) + 0.5) / reconstruct.viewport.x * 2.0 - 1.0,
-        1.0 - (f32(pixel.y) + 0.5) / reconstruct.viewport.y * 2.0,
-    );
-    let z = -reconstruct.unproject.w / (d + reconstruct.unproject.z);
-    return vec3<f32>(ndc.x * -z / reconstruct.unproject.x, ndc.y * -z / reconstruct.unproject.y, z);
+    let ndc = ndc_from_pixel(reconstruct, vec2<f32>(pixel) + 0.5);
+    return eye_from_ndc(reconstruct, ndc, eye_z_from_depth(reconstruct, d));
 }
 
 fn gbuffer_load(pixel: vec2<i32>) -> GbufferSurface {

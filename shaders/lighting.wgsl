@@ -4,6 +4,19 @@
 // (BrdfParams, brdf_eval) before it. Declares no bindings and no entry points.
 // The CPU reference (renderer/src/reference/lighting.rs) mirrors it in f64.
 
+// The frame's shading constants (Rust: uniforms::ShadingUniform).
+struct ShadingUniform {
+    ambient: vec4<f32>,
+    background: vec4<f32>,
+    light_count: u32,
+    // 1: the ubershader loops over its tile's list (light_culling.wgsl).
+    tiled: u32,
+    // Tiles per row (TILE_SIZE_PX tiles over the viewport width).
+    tiles_x: u32,
+    // Light indices each tile's list has room for.
+    tile_capacity: u32,
+}
+
 // A point light with finite range, in eye space.
 //
 // Layout (32 bytes, align 16; Rust: #[repr(C)] { [f32; 3], f32, [f32; 3], f32 }):

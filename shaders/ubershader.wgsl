@@ -1,11 +1,51 @@
 // ubershader.wgsl — the fullscreen lighting pass. Reads g-buffer 1–4 at the
 // pixel (gbuffer_read.wgsl: textureLoad at frag_coord, the wgpu form of the
 // seed's texture2DRect(gl_FragCoord.xy)), dispatches on the material id, loops over
-// every light of the storage buffer (no fixed maximum) and writes linear
-// radiance to g-buffer 6:  L = ambient · kd + Σ f(l, v) · E · max(n·l, 0).
+// every light of the storage buffer (no fixed maximum), or with tiled culling
+// over its 16×16 tile's list, and writes linear radiance to g-buffer 6:
+//   L = ambient · kd + Σ f(l, v) · E · max(n·l, 0).
 
 @group(FULLSCREEN_GROUP) @binding(SHADING_BINDING_LIGHTS) var<storage, read> lights: array<PointLight>;
 @group(FULLSCREEN_GROUP) @binding(SHADING_BINDING_UNIFORM) var<uniform> shading: ShadingUniform;
+// The tiled light lists of light_culling.wgsl: per-tile counts, then each
+// tile's indices (read only when shading.tiled is 1).
+@group(FULLSCREEN_GROUP) @binding(SHADING_BINDING_TILE_LIGHTS) var<storage, read> tile_lights: array<u32>;
+
+// The pixel's light list (shading.wgsl's light_loop_count / light_loop_index):
+// every light, or its tile's list; a tile whose list overflowed
+// (TILE_LIGHTS_OVERFLOW) loops over every light, so tiled stays exact.
+var<private> pixel_light_count: u32;
+var<private> pixel_light_base: u32;
+var<private> pixel_lights_listed: bool;
+
+fn select_pixel_lights(pixel: vec2<i32>) {
+    pixel_light_count = shading.light_count;
+    pixel_lights_listed = false;
+    if shading.tiled == 0u {
+        return;
+    }
+    let tile = vec2<u32>(pixel) / TILE_SIZE_PX;
+    let tiles_y = (u32(reconstruct.viewport.y) + TILE_SIZE_PX - 1u) / TILE_SIZE_PX;
+    let tile_index = tile.y * shading.tiles_x + tile.x;
+    let count = tile_lights[tile_index];
+    if count == TILE_LIGHTS_OVERFLOW {
+        return;
+    }
+    pixel_light_count = count;
+    pixel_light_base = shading.tiles_x * tiles_y + tile_index * shading.tile_capacity;
+    pixel_lights_listed = true;
+}
+
+fn light_loop_count() -> u32 {
+    return pixel_light_count;
+}
+
+fn light_loop_index(k: u32) -> u32 {
+    if pixel_lights_listed {
+        return tile_lights[pixel_light_base + k];
+    }
+    return k;
+}
 
 // The BRDF parameters stored at a pixel.
 fn surface_brdf_params(s: GbufferSurface) -> BrdfParams {
@@ -42,7 +82,9 @@ fn shade_surface(s: GbufferSurface) -> vec3<f32> {
 
 @fragment
 fn fs_main(@builtin(position) frag_coord: vec4<f32>) -> @location(0) GbufferTexel {
-    let s = gbuffer_load(vec2<i32>(frag_coord.xy));
+    let pixel = vec2<i32>(frag_coord.xy);
+    let s = gbuffer_load(pixel);
+    select_pixel_lights(pixel);
     if s.material_id == MATERIAL_BACKGROUND {
         return gbuffer_store(vec4<f32>(shading.background.rgb, 1.0));
     }

@@ -59,6 +59,44 @@ pub fn read_texture(
         },
     );
     queue.submit([encoder.finish()]);
+    let padded = map_and_copy(device, &buffer, (padded_row * height) as usize)?;
+    let mut bytes = Vec::with_capacity((unpadded_row * height) as usize);
+    for row in padded.chunks(padded_row as usize).take(height as usize) {
+        bytes.extend_from_slice(&row[..unpadded_row as usize]);
+    }
+    Ok(ReadbackImage {
+        width,
+        height,
+        format,
+        bytes,
+    })
+}
+
+/// Reads the first `size` bytes of a buffer (which must have `COPY_SRC`).
+pub fn read_buffer(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    source: &wgpu::Buffer,
+    size: u64,
+) -> Result<Vec<u8>> {
+    let size = size.min(source.size()) & !(wgpu::COPY_BUFFER_ALIGNMENT - 1);
+    let buffer = device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("buffer read-back"),
+        size: size.max(wgpu::COPY_BUFFER_ALIGNMENT),
+        usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+        mapped_at_creation: false,
+    });
+    let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
+        label: Some("buffer read-back"),
+    });
+    encoder.copy_buffer_to_buffer(source, 0, &buffer, 0, size);
+    queue.submit([encoder.finish()]);
+    map_and_copy(device, &buffer, size as usize)
+}
+
+/// Maps a `MAP_READ` buffer after the submitted copy into it and returns
+/// its first `len` bytes.
+fn map_and_copy(device: &wgpu::Device, buffer: &wgpu::Buffer, len: usize) -> Result<Vec<u8>> {
     let (sender, receiver) = std::sync::mpsc::channel();
     buffer
         .slice(..)
@@ -76,18 +114,10 @@ pub fn read_texture(
         .slice(..)
         .get_mapped_range()
         .map_err(|e| RendererError::Gpu(format!("read-back range: {e}")))?;
-    let mut bytes = Vec::with_capacity((unpadded_row * height) as usize);
-    for row in mapped.chunks(padded_row as usize).take(height as usize) {
-        bytes.extend_from_slice(&row[..unpadded_row as usize]);
-    }
+    let bytes = mapped[..len.min(mapped.len())].to_vec();
     drop(mapped);
     buffer.unmap();
-    Ok(ReadbackImage {
-        width,
-        height,
-        format,
-        bytes,
-    })
+    Ok(bytes)
 }
 
 /// A whole g-buffer read back: slots 1–4 and final as f32 texels (each

@@ -5,6 +5,8 @@
 //! | module | concern |
 //! |---|---|
 //! | `gbuffer.wgsl` | pack/unpack of every g-buffer channel and the normal encodings |
+//! | `depth.wgsl` | reversed-Z depth ↔ eye space (`ReconstructUniform`) |
+//! | `light_culling.wgsl` | tiled light culling (compute): per-tile light lists |
 //! | `gbuffer_read.wgsl` | the fullscreen passes' g-buffer bindings, `gbuffer_load`, position from depth |
 //! | `brdf.wgsl` | the BRDFs of DESIGN.md §3.4 and their guards |
 //! | `shading.wgsl` | the light loop over a program's light bindings |
@@ -37,6 +39,8 @@ pub const GEOMETRY_WGSL: &str = include_str!("../../shaders/geometry.wgsl");
 pub const FORWARD_WGSL: &str = include_str!("../../shaders/forward.wgsl");
 pub const UBERSHADER_WGSL: &str = include_str!("../../shaders/ubershader.wgsl");
 pub const COLOR_WGSL: &str = include_str!("../../shaders/color.wgsl");
+pub const DEPTH_WGSL: &str = include_str!("../../shaders/depth.wgsl");
+pub const LIGHT_CULLING_WGSL: &str = include_str!("../../shaders/light_culling.wgsl");
 pub const GBUFFER_READ_WGSL: &str = include_str!("../../shaders/gbuffer_read.wgsl");
 pub const VIEW_WGSL: &str = include_str!("../../shaders/view.wgsl");
 pub const WIREFRAME_WGSL: &str = include_str!("../../shaders/wireframe.wgsl");
@@ -82,11 +86,20 @@ pub mod slots {
     /// (gbuffer_read.wgsl), after every pass-specific binding.
     pub const GBUFFER_BINDING_DEPTH: u32 = 8;
     pub const GBUFFER_BINDING_RECONSTRUCT: u32 = 9;
+    /// The ubershader's tiled light lists (light_culling.wgsl's output).
+    pub const SHADING_BINDING_TILE_LIGHTS: u32 = 10;
+    /// The light-culling compute pass's one bind group and its bindings.
+    pub const CULLING_GROUP: u32 = 0;
+    pub const CULLING_BINDING_DEPTH: u32 = 0;
+    pub const CULLING_BINDING_LIGHTS: u32 = 1;
+    pub const CULLING_BINDING_SHADING: u32 = 2;
+    pub const CULLING_BINDING_RECONSTRUCT: u32 = 3;
+    pub const CULLING_BINDING_TILE_LIGHTS: u32 = 4;
     /// The forward pass's second colour target: the eye-space normal.
     pub const FORWARD_LOCATION_NORMAL: u32 = 1;
 
     /// `(WGSL name, value)` of every slot above.
-    pub const ALL: [(&str, u32); 24] = [
+    pub const ALL: [(&str, u32); 31] = [
         ("GEOMETRY_GROUP_FRAME", GEOMETRY_GROUP_FRAME),
         ("GEOMETRY_GROUP_OBJECT", GEOMETRY_GROUP_OBJECT),
         ("GEOMETRY_GROUP_MATERIAL", GEOMETRY_GROUP_MATERIAL),
@@ -114,6 +127,13 @@ pub mod slots {
         ("FORWARD_LOCATION_NORMAL", FORWARD_LOCATION_NORMAL),
         ("GBUFFER_BINDING_DEPTH", GBUFFER_BINDING_DEPTH),
         ("GBUFFER_BINDING_RECONSTRUCT", GBUFFER_BINDING_RECONSTRUCT),
+        ("SHADING_BINDING_TILE_LIGHTS", SHADING_BINDING_TILE_LIGHTS),
+        ("CULLING_GROUP", CULLING_GROUP),
+        ("CULLING_BINDING_DEPTH", CULLING_BINDING_DEPTH),
+        ("CULLING_BINDING_LIGHTS", CULLING_BINDING_LIGHTS),
+        ("CULLING_BINDING_SHADING", CULLING_BINDING_SHADING),
+        ("CULLING_BINDING_RECONSTRUCT", CULLING_BINDING_RECONSTRUCT),
+        ("CULLING_BINDING_TILE_LIGHTS", CULLING_BINDING_TILE_LIGHTS),
     ];
 }
 
@@ -257,6 +277,18 @@ pub fn prelude() -> String {
         wgsl_float(crate::reference::encoding::SPHEREMAP_MIN_DENOMINATOR)
     );
     out += &format!(
+        "const TILE_SIZE_PX: u32 = {}u;\nconst TILE_LIGHTS_OVERFLOW: u32 = {}u;\n",
+        crate::passes::light_culling::TILE_SIZE_PX,
+        crate::passes::light_culling::TILE_LIGHTS_OVERFLOW
+    );
+    out += &format!(
+        "const TILED_CULLING_POSITION_SLACK: f32 = {};\nconst DEPTH_CLEAR: f32 = {};\n",
+        wgsl_float(f64::from(
+            crate::passes::light_culling::TILED_CULLING_POSITION_SLACK
+        )),
+        wgsl_float(f64::from(crate::gbuffer::DEPTH_CLEAR))
+    );
+    out += &format!(
         "const TANGENT_FLAGGED_W: f32 = {};\n",
         wgsl_float(f64::from(TANGENT_FLAGGED_W))
     );
@@ -331,10 +363,12 @@ pub enum Program {
     Forward,
     /// Depth → R32Uint, for read-backs.
     DepthCopy,
+    /// Tiled light culling (compute).
+    LightCulling,
 }
 
 impl Program {
-    pub const ALL: [Program; 7] = [
+    pub const ALL: [Program; 8] = [
         Program::Geometry,
         Program::Ubershader,
         Program::View,
@@ -342,6 +376,7 @@ impl Program {
         Program::BrdfEval,
         Program::Forward,
         Program::DepthCopy,
+        Program::LightCulling,
     ];
 
     /// The modules after the prelude, in order.
@@ -350,6 +385,7 @@ impl Program {
             Program::Geometry => &[GBUFFER_WGSL, TRANSFORMS_WGSL, SURFACE_WGSL, GEOMETRY_WGSL],
             Program::Ubershader => &[
                 GBUFFER_WGSL,
+                DEPTH_WGSL,
                 GBUFFER_READ_WGSL,
                 BRDF_WGSL,
                 LIGHTING_WGSL,
@@ -359,6 +395,7 @@ impl Program {
             ],
             Program::View => &[
                 GBUFFER_WGSL,
+                DEPTH_WGSL,
                 GBUFFER_READ_WGSL,
                 BRDF_WGSL,
                 COLOR_WGSL,
@@ -368,6 +405,7 @@ impl Program {
             Program::Wireframe => &[COLOR_WGSL, TRANSFORMS_WGSL, WIREFRAME_WGSL],
             Program::BrdfEval => &[BRDF_WGSL, BRDF_EVAL_WGSL],
             Program::DepthCopy => &[FULLSCREEN_WGSL, DEPTH_COPY_WGSL],
+            Program::LightCulling => &[BRDF_WGSL, LIGHTING_WGSL, DEPTH_WGSL, LIGHT_CULLING_WGSL],
             Program::Forward => &[
                 BRDF_WGSL,
                 LIGHTING_WGSL,

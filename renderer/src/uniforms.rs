@@ -115,14 +115,19 @@ impl MaterialUniform {
     }
 }
 
-/// `ShadingUniform` of ubershader.wgsl.
+/// `ShadingUniform` of lighting.wgsl (ubershader, forward, light culling).
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Pod, Zeroable)]
 pub struct ShadingUniform {
     pub ambient: [f32; 4],
     pub background: [f32; 4],
     pub light_count: u32,
-    pub _pad: [u32; 3],
+    /// 1 when the ubershader loops over its tile's light list.
+    pub tiled: u32,
+    /// Tiles per row of the viewport.
+    pub tiles_x: u32,
+    /// Light indices each tile's list has room for.
+    pub tile_capacity: u32,
 }
 
 /// `ViewUniform` of view.wgsl.

@@ -23,7 +23,7 @@ use anyhow::{Result, anyhow};
 use eframe::egui;
 use eframe::egui_wgpu::{self, wgpu};
 use ubershade_renderer::gpu::{instance_flags, required_limits};
-use ubershade_renderer::scene::{NormalEncoding, Precision, Scene, ViewMode};
+use ubershade_renderer::scene::{Culling, NormalEncoding, Precision, Scene, ViewMode};
 use ubershade_renderer::tangents::TangentMethod;
 
 use state::{EditorState, Selection};
@@ -129,6 +129,13 @@ impl EditorApp {
                 for precision in Precision::ALL {
                     ui.add_enabled_ui(precision.is_supported(), |ui| {
                         ui.radio_value(&mut view.precision, precision, precision.cli_name())
+                            .on_disabled_hover_text("not yet supported");
+                    });
+                }
+                ui.label("Light culling");
+                for culling in Culling::ALL {
+                    ui.add_enabled_ui(culling.is_supported(), |ui| {
+                        ui.radio_value(&mut view.culling, culling, culling.cli_name())
                             .on_disabled_hover_text("not yet supported");
                     });
                 }

@@ -75,6 +75,11 @@ impl GbufferRead {
         entries
     }
 
+    /// The reconstruction constants' buffer (the light culling binds it too).
+    pub fn uniform(&self) -> &wgpu::Buffer {
+        &self.uniform
+    }
+
     /// Writes the frame's reconstruction constants.
     pub fn write(&self, queue: &wgpu::Queue, uniform: &ReconstructUniform) {
         queue.write_buffer(&self.uniform, 0, bytemuck::bytes_of(uniform));

@@ -6,6 +6,7 @@ pub mod depth_copy;
 pub mod forward;
 pub mod gbuffer_read;
 pub mod geometry;
+pub mod light_culling;
 pub mod ubershader;
 pub mod view;
 pub mod wireframe;

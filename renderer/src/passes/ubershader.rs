@@ -1,7 +1,9 @@
 //! The ubershader pass: a fullscreen triangle that reads g-buffer 1–4 at
 //! each pixel, shades it with every light of the light storage buffer (no
-//! fixed maximum) through `shaders/brdf.wgsl`, and writes linear radiance
-//! into g-buffer 6 (`shaders/ubershader.wgsl`).
+//! fixed maximum), or only its tile's lights when the frame is culled in
+//! tiles (`passes/light_culling.rs`), through `shaders/brdf.wgsl`, and
+//! writes linear radiance into g-buffer 6 (`shaders/ubershader.wgsl`).
+//! Owns the light buffer and the shading uniform.
 
 use crate::error::Result;
 use crate::gbuffer::{GbufferLayout, GbufferSlot};
@@ -10,6 +12,17 @@ use crate::passes::{create_shader, fullscreen_pipeline, uniform_entry};
 use crate::shaders::{Program, slots};
 use crate::targets::RenderTargets;
 use crate::uniforms::{GpuLight, ShadingUniform};
+
+/// How a frame's lights are culled, as the shading uniform carries it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct TileSettings {
+    /// Loop over the tile's list (else over every light).
+    pub tiled: bool,
+    /// Tiles per row.
+    pub tiles_x: u32,
+    /// Indices per tile list.
+    pub capacity: u32,
+}
 
 pub struct UbershaderPass {
     /// The g-buffer inputs (slots 1–4, depth, reconstruction constants).
@@ -42,6 +55,16 @@ impl UbershaderPass {
             wgpu::ShaderStages::FRAGMENT,
             false,
         ));
+        entries.push(wgpu::BindGroupLayoutEntry {
+            binding: slots::SHADING_BINDING_TILE_LIGHTS,
+            visibility: wgpu::ShaderStages::FRAGMENT,
+            ty: wgpu::BindingType::Buffer {
+                ty: wgpu::BufferBindingType::Storage { read_only: true },
+                has_dynamic_offset: false,
+                min_binding_size: None,
+            },
+            count: None,
+        });
         let bind_group_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("ubershader"),
             entries: &entries,
@@ -72,8 +95,9 @@ impl UbershaderPass {
     }
 
     /// The light storage buffer and the shading uniform, as last written by
-    /// [`UbershaderPass::write`] (the forward pass binds the same two). The
-    /// light buffer is replaced when it grows: bind it after `write`.
+    /// [`UbershaderPass::write`] (the forward and light-culling passes bind
+    /// the same two). The light buffer is replaced when it grows: bind it
+    /// after `write`.
     pub fn shading_buffers(&self) -> (&wgpu::Buffer, &wgpu::Buffer) {
         (&self.lights, &self.uniform)
     }
@@ -87,8 +111,15 @@ impl UbershaderPass {
         })
     }
 
-    /// Rebuilds the bind group for new targets (after a resize).
-    pub fn resize(&mut self, device: &wgpu::Device, targets: &RenderTargets) {
+    /// Rebuilds the bind group for new targets (after a resize), a new
+    /// light buffer or new tile lists (`tile_lights`, the light-culling
+    /// pass's).
+    pub fn bind(
+        &mut self,
+        device: &wgpu::Device,
+        targets: &RenderTargets,
+        tile_lights: &wgpu::Buffer,
+    ) {
         let mut entries = self.gbuffer.bind_entries(targets);
         entries.push(wgpu::BindGroupEntry {
             binding: slots::SHADING_BINDING_LIGHTS,
@@ -98,6 +129,10 @@ impl UbershaderPass {
             binding: slots::SHADING_BINDING_UNIFORM,
             resource: self.uniform.as_entire_binding(),
         });
+        entries.push(wgpu::BindGroupEntry {
+            binding: slots::SHADING_BINDING_TILE_LIGHTS,
+            resource: tile_lights.as_entire_binding(),
+        });
         self.bind_group = Some(device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("ubershader"),
             layout: &self.bind_group_layout,
@@ -105,21 +140,25 @@ impl UbershaderPass {
         }));
     }
 
-    /// Writes the frame's eye-space lights and shading constants; grows the
-    /// light buffer (and rebinds) when the count exceeds its capacity.
+    /// Writes the frame's eye-space lights and shading constants (`tiles`:
+    /// the frame's tiling, see [`TileSettings`]). The light buffer is sized
+    /// to the scene: it grows when the count exceeds its capacity, and then
+    /// this returns true — every bind group holding it must be rebuilt
+    /// (this pass's with [`UbershaderPass::bind`]).
     pub fn write(
         &mut self,
         device: &wgpu::Device,
         queue: &wgpu::Queue,
-        targets: &RenderTargets,
         lights: &[GpuLight],
         ambient: [f32; 3],
         background: [f32; 3],
-    ) {
-        if lights.len() > self.light_capacity {
-            self.light_capacity = lights.len().next_power_of_two();
+        tiles: TileSettings,
+    ) -> bool {
+        let grown = lights.len() > self.light_capacity;
+        if grown {
+            self.light_capacity = lights.len();
             self.lights = Self::light_buffer(device, self.light_capacity);
-            self.resize(device, targets);
+            self.bind_group = None;
         }
         if !lights.is_empty() {
             queue.write_buffer(&self.lights, 0, bytemuck::cast_slice(lights));
@@ -128,9 +167,12 @@ impl UbershaderPass {
             ambient: [ambient[0], ambient[1], ambient[2], 0.0],
             background: [background[0], background[1], background[2], 0.0],
             light_count: lights.len() as u32,
-            _pad: [0; 3],
+            tiled: u32::from(tiles.tiled),
+            tiles_x: tiles.tiles_x,
+            tile_capacity: tiles.capacity,
         };
         queue.write_buffer(&self.uniform, 0, bytemuck::bytes_of(&uniform));
+        grown
     }
 
     pub fn encode(&self, encoder: &mut wgpu::CommandEncoder, targets: &RenderTargets) {

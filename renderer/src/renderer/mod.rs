@@ -17,13 +17,14 @@ use crate::gpu_scene::{GpuMaterials, GpuMesh};
 use crate::passes::depth_copy::DepthCopyPass;
 use crate::passes::forward::{FORWARD_PIPELINES, ForwardPass};
 use crate::passes::geometry::GeometryPass;
-use crate::passes::ubershader::UbershaderPass;
+use crate::passes::light_culling::{LightCullingPass, tile_capacity, tile_grid, uses_tiles};
+use crate::passes::ubershader::{TileSettings, UbershaderPass};
 use crate::passes::view::ViewPass;
 use crate::passes::wireframe::WireframePass;
-use crate::readback::{GbufferReadback, ReadbackImage, read_texture};
+use crate::readback::{GbufferReadback, ReadbackImage, read_buffer, read_texture};
 use crate::scene::{
-    Light, LightCloud, MAX_LIGHTS, Material, OrbitCamera, Scene, SceneObject, TextureImage,
-    ViewMode, ViewSettings,
+    Culling, Light, LightCloud, MAX_LIGHTS, Material, OrbitCamera, Scene, SceneObject,
+    TextureImage, ViewMode, ViewSettings,
 };
 use crate::targets::RenderTargets;
 
@@ -75,6 +76,7 @@ struct Passes {
     ubershader: UbershaderPass,
     view: ViewPass,
     wireframe: WireframePass,
+    light_culling: LightCullingPass,
     /// The forward f32 reference pass, built on first
     /// [`Renderer::render_forward`] (its pipeline counts then).
     forward: Option<ForwardPass>,
@@ -84,33 +86,53 @@ struct Passes {
 }
 
 /// Pipelines each [`Passes`] creates for `layout` (geometry, ubershader,
-/// view, wireframe, and the depth copy where position comes from depth).
+/// view, wireframe, light culling, and the depth copy where position comes
+/// from depth).
 const fn pipelines_per_layout(layout: &GbufferLayout) -> u32 {
-    if layout.position_from_depth() { 5 } else { 4 }
+    if layout.position_from_depth() { 6 } else { 5 }
 }
 
 impl Passes {
     fn new(device: &wgpu::Device, layout: GbufferLayout, targets: &RenderTargets) -> Result<Self> {
         let geometry = GeometryPass::new(device, &layout)?;
-        let mut ubershader = UbershaderPass::new(device, &layout)?;
+        let ubershader = UbershaderPass::new(device, &layout)?;
         let mut view = ViewPass::new(device, &layout)?;
         let wireframe = WireframePass::new(device, &layout, &geometry.transforms)?;
-        ubershader.resize(device, targets);
+        let light_culling = LightCullingPass::new(device, &layout)?;
         view.resize(device, targets);
         let depth_copy = if layout.position_from_depth() {
             Some(DepthCopyPass::new(device, &layout)?)
         } else {
             None
         };
-        Ok(Passes {
+        let mut passes = Passes {
             layout,
             geometry,
             ubershader,
             view,
             wireframe,
+            light_culling,
             forward: None,
             depth_copy,
-        })
+        };
+        passes.bind_lighting(device, targets);
+        Ok(passes)
+    }
+
+    /// Rebuilds the bind groups that hold the light buffer, the shading
+    /// uniform and the tile lists (ubershader, light culling): after new
+    /// targets, a grown light buffer or resized tile lists.
+    fn bind_lighting(&mut self, device: &wgpu::Device, targets: &RenderTargets) {
+        self.ubershader
+            .bind(device, targets, self.light_culling.tile_lights());
+        let (lights, shading) = self.ubershader.shading_buffers();
+        self.light_culling.bind(
+            device,
+            targets,
+            lights,
+            shading,
+            self.ubershader.gbuffer.uniform(),
+        );
     }
 }
 
@@ -130,6 +152,8 @@ pub struct Renderer {
     reconstruct: ReconstructUniform,
     /// See [`Renderer::output_generation`].
     output_generation: u64,
+    /// See [`Renderer::frame_tiled`].
+    frame_tiled: bool,
 }
 
 /// Refuses more than [`MAX_LIGHTS`] lights.
@@ -212,6 +236,7 @@ impl Renderer {
             timer,
             reconstruct: ReconstructUniform::zeroed(),
             output_generation: 0,
+            frame_tiled: false,
         })
     }
 
@@ -316,7 +341,7 @@ impl Renderer {
             return;
         }
         self.targets = RenderTargets::new(&self.device, self.passes.layout, width, height);
-        self.passes.ubershader.resize(&self.device, &self.targets);
+        self.passes.bind_lighting(&self.device, &self.targets);
         self.passes.view.resize(&self.device, &self.targets);
         self.output_generation += 1;
     }
@@ -378,8 +403,10 @@ impl Renderer {
     }
 
     /// Writes the frame's projection, per-object transforms, eye-space lights
-    /// and shading constants; returns the scene radius (for the position view).
-    fn write_frame_uniforms(&mut self, camera: &OrbitCamera) -> f32 {
+    /// and shading constants, and decides whether `culling` culls this
+    /// frame in tiles ([`Renderer::frame_tiled`]); returns the scene radius
+    /// (for the position view).
+    fn write_frame_uniforms(&mut self, camera: &OrbitCamera, culling: Culling) -> f32 {
         let view_matrix = camera.view_matrix();
         let projection = camera.projection_matrix(self.targets.aspect());
         let frame = FrameUniform {
@@ -411,15 +438,36 @@ impl Renderer {
             .geometry
             .transforms
             .write(&self.device, &self.queue, &frame, &objects);
-        self.passes.ubershader.write(
+        let tiled = uses_tiles(culling, lights.len());
+        let capacity = tile_capacity(tiled, lights.len());
+        let tiles_x = tile_grid(self.targets.width, self.targets.height).0;
+        let lists_replaced =
+            self.passes
+                .light_culling
+                .ensure_capacity(&self.device, &self.targets, capacity);
+        let lights_replaced = self.passes.ubershader.write(
             &self.device,
             &self.queue,
-            &self.targets,
             &lights,
             ambient,
             background,
+            TileSettings {
+                tiled,
+                tiles_x,
+                capacity,
+            },
         );
+        if lists_replaced || lights_replaced {
+            self.passes.bind_lighting(&self.device, &self.targets);
+        }
+        self.frame_tiled = tiled;
         radius
+    }
+
+    /// Whether the last frame was culled in tiles (`--culling tiled`, or
+    /// `auto` with enough lights).
+    pub fn frame_tiled(&self) -> bool {
+        self.frame_tiled
     }
 
     /// Renders one frame and returns the sRGB output texture. The
@@ -433,7 +481,7 @@ impl Renderer {
             self.ensure_forward()?;
         }
         let size = self.size();
-        let radius = self.write_frame_uniforms(camera);
+        let radius = self.write_frame_uniforms(camera, view.culling);
         let passes = &mut self.passes;
         passes.view.write(
             &self.queue,
@@ -476,6 +524,11 @@ impl Renderer {
             .geometry
             .clear_silhouette(&mut encoder, &self.targets);
         encoder.pop_debug_group();
+        if self.frame_tiled {
+            encoder.push_debug_group("light culling");
+            passes.light_culling.encode(&mut encoder, &self.targets);
+            encoder.pop_debug_group();
+        }
         encoder.push_debug_group("ubershader");
         passes.ubershader.encode(&mut encoder, &self.targets);
         encoder.pop_debug_group();
@@ -538,7 +591,8 @@ impl Renderer {
     /// pipeline on first call (counted in [`RendererStats::pipeline_creations`]).
     pub fn render_forward(&mut self, camera: &OrbitCamera) -> Result<ReadbackImage> {
         self.ensure_forward()?;
-        self.write_frame_uniforms(camera);
+        // The reference loops over every light.
+        self.write_frame_uniforms(camera, Culling::Naive);
         let (_, background) = self.ambient_and_background();
         let size = self.size();
         let passes = &mut self.passes;
@@ -610,6 +664,24 @@ impl Renderer {
     /// Reads back one g-buffer texture.
     pub fn read_gbuffer(&self, slot: GbufferSlot) -> Result<ReadbackImage> {
         read_texture(&self.device, &self.queue, &self.targets.slot(slot).0)
+    }
+
+    /// Reads back the light count of every tile of the last tiled frame
+    /// (row by row; [`crate::passes::light_culling::TILE_LIGHTS_OVERFLOW`]
+    /// where a list overflowed). Meaningful only when
+    /// [`Renderer::frame_tiled`] is true.
+    pub fn read_tile_light_counts(&self) -> Result<Vec<u32>> {
+        let (x, y) = self.passes.light_culling.tiles();
+        let bytes = read_buffer(
+            &self.device,
+            &self.queue,
+            self.passes.light_culling.tile_lights(),
+            u64::from(x) * u64::from(y) * 4,
+        )?;
+        Ok(bytes
+            .chunks_exact(4)
+            .map(|b| u32::from_le_bytes([b[0], b[1], b[2], b[3]]))
+            .collect())
     }
 
     /// Reads back the depth buffer's values (through the depth-copy pass;

@@ -210,7 +210,7 @@ impl Culling {
 
     /// Whether this build of the renderer implements it.
     pub const fn is_supported(self) -> bool {
-        matches!(self, Culling::Naive | Culling::Auto)
+        matches!(self, Culling::Naive | Culling::Tiled | Culling::Auto)
     }
 }
 

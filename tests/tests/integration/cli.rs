@@ -242,10 +242,6 @@ fn bad_input_fails_with_one_line_naming_the_cause() -> Result<()> {
         "/nonexistent/model.obj",
     )?;
     assert_clean_failure(
-        &run(&["render", "--culling", "tiled", "--out", out])?,
-        "not yet supported",
-    )?;
-    assert_clean_failure(
         &run(&["render", "--out", "/tmp/ubershade-x.exr"])?,
         "not yet supported",
     )?;

@@ -2,6 +2,7 @@
 
 mod cli;
 mod compact;
+mod culling;
 mod encodings;
 mod forward;
 mod goldens;

@@ -158,9 +158,10 @@ fn quantization_error_is_zero_for_octahedral_f32_and_large_for_reconstruct_z() -
             };
             let mut renderer = render(context, &scene, view, WIDTH, HEIGHT)?;
             let after_first = renderer.stats().pipeline_creations;
-            // Four deferred pipelines plus the forward pass's one.
+            // Five deferred pipelines (light culling included) plus the
+            // forward pass's one.
             ensure!(
-                after_first == 5,
+                after_first == 6,
                 "{after_first} pipelines after the first frame"
             );
             renderer.render(&scene.camera, &view)?;

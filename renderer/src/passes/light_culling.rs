@@ -1,0 +1,219 @@
+//! The light-culling pass: exact tiled culling in compute
+//! (`shaders/light_culling.wgsl`). One workgroup per
+//! [`TILE_SIZE_PX`]² tile reads the depth buffer for the tile's depth
+//! bounds and writes the tile's list of lights whose finite range reaches
+//! the tile; the ubershader then loops over its tile's list only.
+//!
+//! Owns the tile-list buffer ([`LightCullingPass::tile_lights`], bound by
+//! the ubershader too): per-tile counts, then per-tile index lists of
+//! `tile_capacity` entries. The capacity follows the light count, up to
+//! [`MAX_LIGHTS_PER_TILE`]; a tile with more lights than that is marked
+//! [`TILE_LIGHTS_OVERFLOW`] and shaded with every light, so the image stays
+//! exact whatever the scene.
+
+use crate::error::Result;
+use crate::gbuffer::GbufferLayout;
+use crate::passes::{checked, create_shader, gbuffer_texture_entry, uniform_entry};
+use crate::scene::Culling;
+use crate::shaders::{Program, slots};
+use crate::targets::RenderTargets;
+
+/// Side of a culling tile in pixels (the workgroup is this square).
+pub const TILE_SIZE_PX: u32 = 16;
+/// Most light indices one tile's list holds.
+pub const MAX_LIGHTS_PER_TILE: u32 = 1024;
+/// A tile's count when its list overflowed: shade with every light.
+pub const TILE_LIGHTS_OVERFLOW: u32 = u32::MAX;
+/// Light spheres are inflated by this × the tile's largest |p| (see
+/// light_culling.wgsl): 2× the f16 layout's 2^-10 relative position error.
+pub const TILED_CULLING_POSITION_SLACK: f32 = 2e-3;
+/// `--culling auto` culls in tiles from this many lights on (measured by
+/// `ubershade bench`, see README.md).
+pub const AUTO_TILED_MIN_LIGHTS: usize = 16;
+
+/// Whether a frame with `light_count` lights is culled in tiles.
+pub fn uses_tiles(culling: Culling, light_count: usize) -> bool {
+    match culling {
+        Culling::Naive => false,
+        Culling::Tiled => true,
+        Culling::Auto => light_count >= AUTO_TILED_MIN_LIGHTS,
+    }
+}
+
+/// Tiles across and down a `width × height` viewport.
+pub fn tile_grid(width: u32, height: u32) -> (u32, u32) {
+    (width.div_ceil(TILE_SIZE_PX), height.div_ceil(TILE_SIZE_PX))
+}
+
+/// Per-tile list capacity for a frame: the light count (capped), or 1 when
+/// the frame is not tiled (the buffer is then a placeholder).
+pub fn tile_capacity(tiled: bool, light_count: usize) -> u32 {
+    if tiled {
+        (light_count as u32).clamp(1, MAX_LIGHTS_PER_TILE)
+    } else {
+        1
+    }
+}
+
+pub struct LightCullingPass {
+    pipeline: wgpu::ComputePipeline,
+    bind_group_layout: wgpu::BindGroupLayout,
+    bind_group: Option<wgpu::BindGroup>,
+    tile_lights: wgpu::Buffer,
+    /// (tiles x, tiles y, capacity) the buffer was sized for.
+    sized_for: (u32, u32, u32),
+}
+
+impl LightCullingPass {
+    pub fn new(device: &wgpu::Device, layout: &GbufferLayout) -> Result<Self> {
+        let shader = create_shader(device, Program::LightCulling, layout)?;
+        let compute = wgpu::ShaderStages::COMPUTE;
+        let storage = |binding, read_only| wgpu::BindGroupLayoutEntry {
+            binding,
+            visibility: compute,
+            ty: wgpu::BindingType::Buffer {
+                ty: wgpu::BufferBindingType::Storage { read_only },
+                has_dynamic_offset: false,
+                min_binding_size: None,
+            },
+            count: None,
+        };
+        let mut depth = gbuffer_texture_entry(
+            slots::CULLING_BINDING_DEPTH,
+            // Unfilterable float, not Depth: see gbuffer_read.wgsl.
+            wgpu::TextureSampleType::Float { filterable: false },
+        );
+        depth.visibility = compute;
+        let bind_group_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("light culling"),
+            entries: &[
+                depth,
+                storage(slots::CULLING_BINDING_LIGHTS, true),
+                uniform_entry(slots::CULLING_BINDING_SHADING, compute, false),
+                uniform_entry(slots::CULLING_BINDING_RECONSTRUCT, compute, false),
+                storage(slots::CULLING_BINDING_TILE_LIGHTS, false),
+            ],
+        });
+        let pipeline = checked(device, "light culling", || {
+            let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+                label: Some("light culling"),
+                bind_group_layouts: &[Some(&bind_group_layout)],
+                immediate_size: 0,
+            });
+            device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+                label: Some("light culling"),
+                layout: Some(&pipeline_layout),
+                module: &shader,
+                entry_point: Some("cs_main"),
+                compilation_options: Default::default(),
+                cache: None,
+            })
+        })?;
+        Ok(LightCullingPass {
+            pipeline,
+            bind_group_layout,
+            bind_group: None,
+            tile_lights: Self::tile_buffer(device, 1, 1, 1),
+            sized_for: (1, 1, 1),
+        })
+    }
+
+    fn tile_buffer(
+        device: &wgpu::Device,
+        tiles_x: u32,
+        tiles_y: u32,
+        capacity: u32,
+    ) -> wgpu::Buffer {
+        let tiles = u64::from(tiles_x) * u64::from(tiles_y);
+        device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("tile lights"),
+            size: tiles * (1 + u64::from(capacity)) * std::mem::size_of::<u32>() as u64,
+            // COPY_SRC: read-backs of the per-tile counts (tests, the editor).
+            usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC,
+            mapped_at_creation: false,
+        })
+    }
+
+    /// Tiles the lists are sized for (x, y).
+    pub fn tiles(&self) -> (u32, u32) {
+        (self.sized_for.0, self.sized_for.1)
+    }
+
+    /// The tile lists (the ubershader binds them read-only).
+    pub fn tile_lights(&self) -> &wgpu::Buffer {
+        &self.tile_lights
+    }
+
+    /// Sizes the tile lists for `targets` and `capacity`; returns whether the
+    /// buffer was replaced (every bind group holding it must be rebuilt).
+    pub fn ensure_capacity(
+        &mut self,
+        device: &wgpu::Device,
+        targets: &RenderTargets,
+        capacity: u32,
+    ) -> bool {
+        let (tiles_x, tiles_y) = tile_grid(targets.width, targets.height);
+        if self.sized_for == (tiles_x, tiles_y, capacity) {
+            return false;
+        }
+        self.tile_lights = Self::tile_buffer(device, tiles_x, tiles_y, capacity);
+        self.sized_for = (tiles_x, tiles_y, capacity);
+        self.bind_group = None;
+        true
+    }
+
+    /// Rebuilds the bind group: `lights` and `shading` are the ubershader's
+    /// light buffer and shading uniform, `reconstruct` the frame's
+    /// position-from-depth constants.
+    pub fn bind(
+        &mut self,
+        device: &wgpu::Device,
+        targets: &RenderTargets,
+        lights: &wgpu::Buffer,
+        shading: &wgpu::Buffer,
+        reconstruct: &wgpu::Buffer,
+    ) {
+        self.bind_group = Some(device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("light culling"),
+            layout: &self.bind_group_layout,
+            entries: &[
+                wgpu::BindGroupEntry {
+                    binding: slots::CULLING_BINDING_DEPTH,
+                    resource: wgpu::BindingResource::TextureView(&targets.depth.1),
+                },
+                wgpu::BindGroupEntry {
+                    binding: slots::CULLING_BINDING_LIGHTS,
+                    resource: lights.as_entire_binding(),
+                },
+                wgpu::BindGroupEntry {
+                    binding: slots::CULLING_BINDING_SHADING,
+                    resource: shading.as_entire_binding(),
+                },
+                wgpu::BindGroupEntry {
+                    binding: slots::CULLING_BINDING_RECONSTRUCT,
+                    resource: reconstruct.as_entire_binding(),
+                },
+                wgpu::BindGroupEntry {
+                    binding: slots::CULLING_BINDING_TILE_LIGHTS,
+                    resource: self.tile_lights.as_entire_binding(),
+                },
+            ],
+        }));
+    }
+
+    /// Culls the frame's lights into the tile lists (after the geometry
+    /// pass, before the ubershader).
+    pub fn encode(&self, encoder: &mut wgpu::CommandEncoder, targets: &RenderTargets) {
+        let Some(bind_group) = &self.bind_group else {
+            return;
+        };
+        let (tiles_x, tiles_y) = tile_grid(targets.width, targets.height);
+        let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
+            label: Some("light culling"),
+            timestamp_writes: None,
+        });
+        pass.set_pipeline(&self.pipeline);
+        pass.set_bind_group(slots::CULLING_GROUP, bind_group, &[]);
+        pass.dispatch_workgroups(tiles_x, tiles_y, 1);
+    }
+}

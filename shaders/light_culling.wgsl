@@ -1,0 +1,112 @@
+// light_culling.wgsl — exact tiled light culling (compute). One workgroup
+// per TILE_SIZE_PX × TILE_SIZE_PX tile of the viewport:
+//   1. every invocation reads its pixel's reversed-Z depth; the tile's
+//      depth bounds are the min and max over covered pixels (depth above
+//      the clear value), found with workgroup atomics on the depth bits
+//      (non-negative floats order like their bits);
+//   2. the invocations share the lights and test each light's sphere of
+//      influence (range r, inflated by the position slack below) against
+//      the tile's frustum: four side planes through the eye and the tile's
+//      pixel edges, and the depth bounds;
+//   3. hits are appended to the tile's list. The list layout in
+//      `tile_lights`: [tile count × u32 counts][tile count × capacity
+//      indices]; a tile with more hits than capacity stores
+//      TILE_LIGHTS_OVERFLOW and the ubershader loops over every light there.
+// A light contributes nothing at distance ≥ r (lighting.wgsl), so a
+// conservative test makes the tiled image equal the naive loop's.
+//
+// Position slack: the ubershader shades the position the g-buffer stores
+// (f16 in the f16 layout: < 2^-10 relative per component), while the bounds
+// come from depth. Inflating r by TILED_CULLING_POSITION_SLACK × the largest
+// |p| in the tile covers that difference with a 2× margin.
+
+@group(CULLING_GROUP) @binding(CULLING_BINDING_DEPTH) var depth_buffer: texture_2d<f32>;
+@group(CULLING_GROUP) @binding(CULLING_BINDING_LIGHTS) var<storage, read> lights: array<PointLight>;
+@group(CULLING_GROUP) @binding(CULLING_BINDING_SHADING) var<uniform> shading: ShadingUniform;
+@group(CULLING_GROUP) @binding(CULLING_BINDING_RECONSTRUCT) var<uniform> reconstruct: ReconstructUniform;
+@group(CULLING_GROUP) @binding(CULLING_BINDING_TILE_LIGHTS) var<storage, read_write> tile_lights: array<u32>;
+
+var<workgroup> depth_min_bits: atomic<u32>;
+var<workgroup> depth_max_bits: atomic<u32>;
+var<workgroup> hit_count: atomic<u32>;
+
+// A plane through the eye with inward unit normal `n`.
+fn sphere_inside_plane(n: vec3<f32>, centre: vec3<f32>, radius: f32) -> bool {
+    return dot(normalize(n), centre) >= -radius;
+}
+
+@compute @workgroup_size(TILE_SIZE_PX, TILE_SIZE_PX, 1)
+fn cs_main(
+    @builtin(workgroup_id) tile: vec3<u32>,
+    @builtin(local_invocation_id) local: vec3<u32>,
+    @builtin(local_invocation_index) local_index: u32,
+) {
+    if local_index == 0u {
+        atomicStore(&depth_min_bits, 0xffffffffu);
+        atomicStore(&depth_max_bits, 0u);
+        atomicStore(&hit_count, 0u);
+    }
+    workgroupBarrier();
+
+    let size = vec2<u32>(reconstruct.viewport.xy);
+    let pixel = tile.xy * TILE_SIZE_PX + local.xy;
+    if all(pixel < size) {
+        let d = textureLoad(depth_buffer, vec2<i32>(pixel), 0).r;
+        if d > DEPTH_CLEAR {
+            atomicMin(&depth_min_bits, bitcast<u32>(d));
+            atomicMax(&depth_max_bits, bitcast<u32>(d));
+        }
+    }
+    workgroupBarrier();
+
+    let d_min_bits = atomicLoad(&depth_min_bits);
+    let d_max_bits = atomicLoad(&depth_max_bits);
+    let covered = d_min_bits <= d_max_bits;
+    // Reversed-Z: the largest depth is the nearest surface.
+    let z_near = eye_z_from_depth(reconstruct, bitcast<f32>(d_max_bits));
+    let z_far = eye_z_from_depth(reconstruct, bitcast<f32>(d_min_bits));
+
+    // The tile's pixel edges in NDC, then as eye-space slopes x/−z, y/−z.
+    let lo = vec2<f32>(tile.xy * TILE_SIZE_PX);
+    let hi = vec2<f32>(min((tile.xy + 1u) * TILE_SIZE_PX, size));
+    let ndc_lo = ndc_from_pixel(reconstruct, lo);
+    let ndc_hi = ndc_from_pixel(reconstruct, hi);
+    let x_left = ndc_lo.x / reconstruct.unproject.x;
+    let x_right = ndc_hi.x / reconstruct.unproject.x;
+    let y_top = ndc_lo.y / reconstruct.unproject.y;
+    let y_bottom = ndc_hi.y / reconstruct.unproject.y;
+    let left = vec3<f32>(1.0, 0.0, x_left);
+    let right = vec3<f32>(-1.0, 0.0, -x_right);
+    let bottom = vec3<f32>(0.0, 1.0, y_bottom);
+    let top = vec3<f32>(0.0, -1.0, -y_top);
+    let widest = vec3<f32>(max(abs(x_left), abs(x_right)), max(abs(y_top), abs(y_bottom)), 1.0);
+    let slack = TILED_CULLING_POSITION_SLACK * abs(z_far) * length(widest);
+
+    let capacity = shading.tile_capacity;
+    let tiles_y = (size.y + TILE_SIZE_PX - 1u) / TILE_SIZE_PX;
+    let tile_index = tile.y * shading.tiles_x + tile.x;
+    let list_base = shading.tiles_x * tiles_y + tile_index * capacity;
+    let invocations = TILE_SIZE_PX * TILE_SIZE_PX;
+    for (var i = local_index; covered && i < shading.light_count; i += invocations) {
+        let light = lights[i];
+        if !(light.range > 0.0) {
+            continue;
+        }
+        let c = light.position;
+        let r = light.range + slack;
+        let hit = c.z - r <= z_near && c.z + r >= z_far
+            && sphere_inside_plane(left, c, r) && sphere_inside_plane(right, c, r)
+            && sphere_inside_plane(bottom, c, r) && sphere_inside_plane(top, c, r);
+        if hit {
+            let slot = atomicAdd(&hit_count, 1u);
+            if slot < capacity {
+                tile_lights[list_base + slot] = i;
+            }
+        }
+    }
+    workgroupBarrier();
+    if local_index == 0u {
+        let hits = atomicLoad(&hit_count);
+        tile_lights[tile_index] = select(hits, TILE_LIGHTS_OVERFLOW, hits > capacity);
+    }
+}
