@@ -23,6 +23,8 @@ pub struct GpuTimer {
     mapped: Arc<AtomicBool>,
     /// The last measured frame, milliseconds.
     pub last_ms: Option<f32>,
+    /// How many frames have been measured.
+    measured: u64,
 }
 
 impl GpuTimer {
@@ -58,6 +60,7 @@ impl GpuTimer {
             in_flight: false,
             mapped: Arc::new(AtomicBool::new(false)),
             last_ms: None,
+            measured: 0,
         })
     }
 
@@ -105,6 +108,11 @@ impl GpuTimer {
             });
     }
 
+    /// How many frames have been measured so far.
+    pub fn frames_measured(&self) -> u64 {
+        self.measured
+    }
+
     /// Reads a finished measurement, if the map completed.
     pub fn collect(&mut self, device: &wgpu::Device) {
         if !self.in_flight {
@@ -123,6 +131,7 @@ impl GpuTimer {
                 && end >= start
             {
                 self.last_ms = Some((end - start) as f32 * self.period / 1e6);
+                self.measured += 1;
             }
         }
         self.readback.unmap();

@@ -590,6 +590,22 @@ impl Renderer {
     /// resources, lights and BRDFs, but no g-buffer. Builds the pass's
     /// pipeline on first call (counted in [`RendererStats::pipeline_creations`]).
     pub fn render_forward(&mut self, camera: &OrbitCamera) -> Result<ReadbackImage> {
+        self.render_forward_frame(camera)?;
+        match self
+            .passes
+            .forward
+            .as_ref()
+            .and_then(|f| f.colour_texture())
+        {
+            Some(texture) => read_texture(&self.device, &self.queue, texture),
+            None => Err(RendererError::InvalidParameter("no scene uploaded".into())),
+        }
+    }
+
+    /// Submits one forward reference frame (as [`Renderer::render_forward`],
+    /// without the read-back), timed like a deferred frame: the speed
+    /// baseline of `ubershade bench`.
+    pub fn render_forward_frame(&mut self, camera: &OrbitCamera) -> Result<()> {
         self.ensure_forward()?;
         // The reference loops over every light.
         self.write_frame_uniforms(camera, Culling::Naive);
@@ -605,6 +621,10 @@ impl Renderer {
         let Some(forward) = passes.forward.as_mut() else {
             return Err(RendererError::Gpu("the forward pass was not built".into()));
         };
+        if let Some(timer) = &mut self.timer {
+            timer.collect(&self.device);
+            timer.start(&mut encoder);
+        }
         let empty = Vec::new();
         let (scene_objects, meshes) = match &self.scene {
             Some(s) => (&s.objects, &s.meshes),
@@ -625,17 +645,32 @@ impl Renderer {
             );
         }
         encoder.pop_debug_group();
+        let timed = self.timer.as_ref().is_some_and(|t| t.end(&mut encoder));
         self.queue.submit([encoder.finish()]);
+        if let Some(timer) = &mut self.timer {
+            timer.after_submit(timed);
+        }
         if let Some(error) = pollster::block_on(scope.pop()) {
             return Err(RendererError::Gpu(error.to_string()));
         }
         if let Some(error) = self.device_error.lock().ok().and_then(|mut e| e.take()) {
             return Err(RendererError::Gpu(error));
         }
-        match forward.colour_texture() {
-            Some(texture) => read_texture(&self.device, &self.queue, texture),
-            None => Err(RendererError::InvalidParameter("no scene uploaded".into())),
-        }
+        Ok(())
+    }
+
+    /// Waits for the last submitted frame (deferred or forward) and returns
+    /// its GPU time from timestamp queries, where the device has them
+    /// (blocking: for benchmarks; the status bar uses [`Renderer::gpu_frame_ms`]).
+    pub fn finish_frame_gpu_ms(&mut self) -> Result<Option<f32>> {
+        self.wait_idle()?;
+        Ok(self.timer.as_mut().and_then(|timer| {
+            let before = timer.frames_measured();
+            timer.collect(&self.device);
+            (timer.frames_measured() > before)
+                .then_some(timer.last_ms)
+                .flatten()
+        }))
     }
 
     /// Waits for the GPU to finish submitted work.

@@ -1,0 +1,312 @@
+//! The measuring loop of `ubershade bench` (DESIGN.md §6): for each scene
+//! and light count, one forward f32 reference frame (the accuracy reference
+//! and the speed baseline), then every culling × precision × encoding of
+//! the deferred renderer, each timed over `frames` frames after warm-up and
+//! compared with the reference.
+//!
+//! Timing: GPU timestamps where the adapter has them
+//! (`Renderer::finish_frame_gpu_ms`), otherwise CPU time around submit and
+//! poll(wait). Error: RMSE and max abs over the linear RGB of pixels both
+//! paths cover, and the mean FLIP of the sRGB images.
+
+use std::time::Instant;
+
+use anyhow::{Context, Result, bail};
+use ubershade_renderer::Renderer;
+use ubershade_renderer::builtin::builtin_scene;
+use ubershade_renderer::color::linear_to_srgb;
+use ubershade_renderer::gbuffer::{GbufferLayout, GbufferSlot};
+use ubershade_renderer::gpu::GpuContext;
+use ubershade_renderer::readback::GbufferReadback;
+use ubershade_renderer::scene::{Culling, NormalEncoding, Precision, Scene, ViewSettings};
+
+use super::record::{BenchRecord, BenchReport};
+
+/// The forward reference's row in bench.json: culling "forward".
+pub const FORWARD_CULLING: &str = "forward";
+/// The forward reference's encoding (it stores no normals).
+pub const FORWARD_ENCODING: &str = "none";
+/// Timing source names (`BenchReport::timing`).
+pub const TIMING_GPU: &str = "gpu-timestamps";
+pub const TIMING_CPU: &str = "cpu-submit-poll";
+
+/// What one `ubershade bench` run measures.
+#[derive(Clone, Debug)]
+pub struct Sweep {
+    pub scenes: Vec<String>,
+    pub lights: Vec<u32>,
+    pub cullings: Vec<Culling>,
+    pub precisions: Vec<Precision>,
+    pub encodings: Vec<NormalEncoding>,
+    /// Timed frames per configuration.
+    pub frames: usize,
+    /// Untimed frames first (layout rebuild, tile lists, caches).
+    pub warmup: usize,
+    pub width: u32,
+    pub height: u32,
+}
+
+/// The bench's own scenes: many-lights (DESIGN.md §6) and stacked-panels,
+/// whose depth complexity of 6 is where deferred shading beats forward.
+pub const BENCH_SCENES: [&str; 2] = ["many-lights", "stacked-panels"];
+
+impl Sweep {
+    /// The full sweep of DESIGN.md §6, plus auto culling and the
+    /// stacked-panels scene.
+    pub fn full(width: u32, height: u32) -> Self {
+        Sweep {
+            scenes: BENCH_SCENES.iter().map(|s| s.to_string()).collect(),
+            lights: vec![1, 16, 64, 256, 1024, 4096],
+            cullings: Culling::ALL.to_vec(),
+            precisions: Precision::ALL.to_vec(),
+            encodings: NormalEncoding::ALL.to_vec(),
+            frames: 20,
+            warmup: 3,
+            width,
+            height,
+        }
+    }
+
+    /// `--quick` (issue 5): lights {1, 256, 1024} × {naive, tiled} ×
+    /// {f32, compact}, octahedral, 5 frames, many-lights only.
+    pub fn quick(width: u32, height: u32) -> Self {
+        Sweep {
+            scenes: vec!["many-lights".into()],
+            lights: vec![1, 256, 1024],
+            cullings: vec![Culling::Naive, Culling::Tiled],
+            precisions: vec![Precision::F32, Precision::Compact],
+            encodings: vec![NormalEncoding::Octahedral],
+            frames: 5,
+            warmup: 2,
+            width,
+            height,
+        }
+    }
+
+    /// Configurations per (scene, light count), forward reference included.
+    pub fn configurations(&self) -> usize {
+        1 + self.cullings.len() * self.precisions.len() * self.encodings.len()
+    }
+}
+
+/// Median, min and max of frame times, ms.
+fn summarize(mut times: Vec<f64>) -> (f64, f64, f64) {
+    times.sort_by(f64::total_cmp);
+    match (times.first(), times.last()) {
+        (Some(&min), Some(&max)) => (times[times.len() / 2], min, max),
+        _ => (f64::NAN, f64::NAN, f64::NAN),
+    }
+}
+
+/// One frame's time: GPU where measured, else the CPU time of the call.
+fn timed(renderer: &mut Renderer, gpu_times: &mut bool, frame: impl FnOnce(&mut Renderer) -> Result<()>) -> Result<f64> {
+    let start = Instant::now();
+    frame(renderer)?;
+    let gpu = renderer.finish_frame_gpu_ms()?;
+    let cpu = start.elapsed().as_secs_f64() * 1e3;
+    match gpu {
+        Some(ms) if *gpu_times => Ok(f64::from(ms)),
+        _ => {
+            *gpu_times = false;
+            Ok(cpu)
+        }
+    }
+}
+
+/// Error of a deferred final buffer against the forward reference.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ImageError {
+    pub rmse: f64,
+    pub max_abs: f64,
+    pub flip_mean: f64,
+}
+
+/// RMSE and max abs over the linear RGB of pixels the reference covers
+/// (alpha 1), and the mean FLIP of both images sRGB-encoded.
+pub fn image_error(reference: &[[f32; 4]], test: &[[f32; 4]], width: u32, height: u32) -> Result<ImageError> {
+    if reference.len() != test.len() || reference.len() != (width * height) as usize {
+        bail!(
+            "image sizes differ: reference {} pixels, test {}, expected {width}x{height}",
+            reference.len(),
+            test.len()
+        );
+    }
+    let (mut sum, mut max_abs, mut count) = (0.0f64, 0.0f64, 0usize);
+    for (r, t) in reference.iter().zip(test) {
+        if r[3] < 0.5 {
+            continue;
+        }
+        for c in 0..3 {
+            let d = f64::from(t[c]) - f64::from(r[c]);
+            sum += d * d;
+            max_abs = max_abs.max(d.abs());
+            count += 1;
+        }
+    }
+    let rmse = if count == 0 { 0.0 } else { (sum / count as f64).sqrt() };
+    let srgb = |image: &[[f32; 4]]| -> Vec<u8> {
+        image
+            .iter()
+            .flat_map(|p| [p[0], p[1], p[2]])
+            .map(|c| (linear_to_srgb(c.clamp(0.0, 1.0)) * 255.0).round() as u8)
+            .collect()
+    };
+    let flip = nv_flip::flip(
+        nv_flip::FlipImageRgb8::with_data(width, height, &srgb(reference)),
+        nv_flip::FlipImageRgb8::with_data(width, height, &srgb(test)),
+        nv_flip::DEFAULT_PIXELS_PER_DEGREE,
+    );
+    let values = flip.to_vec();
+    let flip_mean = values.iter().map(|v| f64::from(*v)).sum::<f64>() / values.len().max(1) as f64;
+    Ok(ImageError {
+        rmse,
+        max_abs,
+        flip_mean,
+    })
+}
+
+/// A bench scene with `lights` lights (its light cloud resized; a scene
+/// without a cloud gets one).
+pub fn bench_scene(name: &str, lights: u32) -> Result<Scene> {
+    let mut scene = builtin_scene(name).with_context(|| format!("bench scene {name}"))?;
+    scene.set_light_cloud_count(lights);
+    Ok(scene)
+}
+
+/// Runs `sweep`, reporting progress lines through `progress`.
+pub fn run(gpu: &GpuContext, sweep: &Sweep, mut progress: impl FnMut(&str)) -> Result<BenchReport> {
+    let (width, height) = (sweep.width, sweep.height);
+    let mut records = Vec::new();
+    let mut gpu_times = true;
+    for scene_name in &sweep.scenes {
+        for &lights in &sweep.lights {
+            let scene = bench_scene(scene_name, lights)?;
+            let mut renderer = Renderer::for_scene(gpu, &scene, scene.view, width, height)?;
+            // The forward f32 reference: the image every row is compared with.
+            let reference_image = renderer.render_forward(&scene.camera)?;
+            let reference = GbufferReadback::texels(
+                &GbufferLayout::classic(Precision::F32),
+                GbufferSlot::Final,
+                &reference_image,
+            )?;
+            let mut times = Vec::with_capacity(sweep.frames);
+            for i in 0..sweep.warmup + sweep.frames {
+                let ms = timed(&mut renderer, &mut gpu_times, |r| Ok(r.render_forward_frame(&scene.camera)?))?;
+                if i >= sweep.warmup {
+                    times.push(ms);
+                }
+            }
+            let (median, min, max) = summarize(times);
+            progress(&format!("{scene_name} {lights} lights forward: {median:.2} ms"));
+            records.push(BenchRecord {
+                scene: scene_name.clone(),
+                lights,
+                culling: FORWARD_CULLING.into(),
+                precision: Precision::F32.cli_name().into(),
+                encoding: FORWARD_ENCODING.into(),
+                frames: sweep.frames as u32,
+                ms_median: median,
+                ms_min: min,
+                ms_max: max,
+                rmse: 0.0,
+                max_abs: 0.0,
+                flip_mean: 0.0,
+            });
+            for &precision in &sweep.precisions {
+                for &encoding in &sweep.encodings {
+                    for &culling in &sweep.cullings {
+                        let view = ViewSettings {
+                            precision,
+                            encoding,
+                            culling,
+                            ..ViewSettings::default()
+                        };
+                        let mut times = Vec::with_capacity(sweep.frames);
+                        for i in 0..sweep.warmup + sweep.frames {
+                            let ms = timed(&mut renderer, &mut gpu_times, |r| {
+                                r.render(&scene.camera, &view)?;
+                                Ok(())
+                            })?;
+                            if i >= sweep.warmup {
+                                times.push(ms);
+                            }
+                        }
+                        let layout = renderer.layout();
+                        let image = renderer.read_gbuffer(GbufferSlot::Final)?;
+                        let test = GbufferReadback::texels(&layout, GbufferSlot::Final, &image)?;
+                        let error = image_error(&reference, &test, width, height)?;
+                        let (median, min, max) = summarize(times);
+                        progress(&format!(
+                            "{scene_name} {lights} lights {}/{}/{}: {median:.2} ms, rmse {:.2e}, FLIP {:.4}",
+                            culling.cli_name(),
+                            precision.cli_name(),
+                            encoding.cli_name(),
+                            error.rmse,
+                            error.flip_mean
+                        ));
+                        records.push(BenchRecord {
+                            scene: scene_name.clone(),
+                            lights,
+                            culling: culling.cli_name().into(),
+                            precision: precision.cli_name().into(),
+                            encoding: encoding.cli_name().into(),
+                            frames: sweep.frames as u32,
+                            ms_median: median,
+                            ms_min: min,
+                            ms_max: max,
+                            rmse: error.rmse,
+                            max_abs: error.max_abs,
+                            flip_mean: error.flip_mean,
+                        });
+                    }
+                }
+            }
+        }
+    }
+    let info = gpu.adapter.get_info();
+    Ok(BenchReport {
+        adapter: info.name,
+        backend: format!("{:?}", info.backend),
+        size: [width, height],
+        records,
+        timing: if gpu_times { TIMING_GPU } else { TIMING_CPU }.into(),
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn image_error_is_zero_for_equal_images_and_measures_a_difference() -> Result<()> {
+        let (w, h) = (8, 8);
+        let reference = vec![[0.25f32, 0.5, 0.75, 1.0]; (w * h) as usize];
+        let same = image_error(&reference, &reference, w, h)?;
+        assert_eq!((same.rmse, same.max_abs, same.flip_mean), (0.0, 0.0, 0.0));
+        let mut test = reference.clone();
+        test[0][1] += 0.3;
+        let e = image_error(&reference, &test, w, h)?;
+        assert!((e.max_abs - 0.3).abs() < 1e-6, "{e:?}");
+        let expected_rmse = (0.3f64.powi(2) / (3 * w * h) as f64).sqrt();
+        assert!((e.rmse - expected_rmse).abs() < 1e-6, "{e:?}");
+        assert!(e.flip_mean > 0.0);
+        // Pixels the reference does not cover are not compared.
+        let mut uncovered = reference.clone();
+        uncovered[0][3] = 0.0;
+        assert_eq!(image_error(&uncovered, &test, w, h)?.max_abs, 0.0);
+        Ok(())
+    }
+
+    #[test]
+    fn the_quick_sweep_is_the_issue_s_subset() {
+        let quick = Sweep::quick(1280, 720);
+        assert_eq!(quick.lights, [1, 256, 1024]);
+        assert_eq!(quick.cullings, [Culling::Naive, Culling::Tiled]);
+        assert_eq!(quick.precisions, [Precision::F32, Precision::Compact]);
+        assert_eq!(quick.encodings, [NormalEncoding::Octahedral]);
+        assert!(quick.frames >= 5);
+        let full = Sweep::full(1280, 720);
+        assert_eq!(full.lights, [1, 16, 64, 256, 1024, 4096]);
+        assert!(full.frames >= 20);
+    }
+}
