@@ -128,6 +128,23 @@ impl GpuMesh {
 }
 
 /// Uploads a texture with its full mip chain, as sRGB or linear.
+/// Bytes [`upload_texture`] writes for `image`: RGBA8 over its mip chain.
+fn mip_chain_bytes(image: &TextureImage) -> u64 {
+    let (mut w, mut h, mut total) = (
+        u64::from(image.width.max(1)),
+        u64::from(image.height.max(1)),
+        0,
+    );
+    loop {
+        total += 4 * w * h;
+        if w == 1 && h == 1 {
+            return total;
+        }
+        w = (w / 2).max(1);
+        h = (h / 2).max(1);
+    }
+}
+
 pub fn upload_texture(
     device: &wgpu::Device,
     queue: &wgpu::Queue,
@@ -193,6 +210,9 @@ pub struct GpuMaterials {
     /// 1×1 white, bound to empty slots.
     white: wgpu::TextureView,
     sampler: wgpu::Sampler,
+    /// Bytes written to the GPU since creation by material updates and the
+    /// texture uploads they caused (edits are measured against it).
+    pub uploaded_bytes: u64,
 }
 
 /// The texture of each of a material's four bound slots (diffuse, specular,
@@ -275,6 +295,7 @@ impl GpuMaterials {
             texture_views: HashMap::new(),
             white,
             sampler,
+            uploaded_bytes: 0,
         };
         for (index, material) in scene.materials.iter().enumerate() {
             let uniform = MaterialUniform::new(material);
@@ -307,9 +328,13 @@ impl GpuMaterials {
         let Some(image) = images.get(id) else {
             return self.white.clone();
         };
+        let uploaded = &mut self.uploaded_bytes;
         self.texture_views
             .entry((id, srgb))
-            .or_insert_with(|| upload_texture(device, queue, image, srgb))
+            .or_insert_with(|| {
+                *uploaded += mip_chain_bytes(image);
+                upload_texture(device, queue, image, srgb)
+            })
             .clone()
     }
 
@@ -373,6 +398,7 @@ impl GpuMaterials {
                 index as u64 * self.stride,
                 bytemuck::bytes_of(&uniform),
             );
+            self.uploaded_bytes += std::mem::size_of::<MaterialUniform>() as u64;
             self.uniforms[index] = uniform;
         }
         let textures = slot_textures(material);

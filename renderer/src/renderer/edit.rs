@@ -35,11 +35,29 @@ pub enum Edit {
 }
 
 impl Renderer {
-    /// Applies a small edit. Never creates a pipeline or re-uploads a mesh.
+    /// Applies a small edit. Never creates a pipeline or re-uploads a mesh;
+    /// the bytes it writes to the GPU add to
+    /// [`super::RendererStats::edit_upload_bytes`].
     pub fn apply(&mut self, edit: Edit) -> Result<()> {
+        let Some(scene) = self.scene.as_ref() else {
+            return Err(RendererError::InvalidParameter("no scene uploaded".into()));
+        };
+        let before = scene.materials.uploaded_bytes;
+        let written = self.apply_edit(edit);
+        if let Some(scene) = self.scene.as_ref() {
+            self.stats.edit_upload_bytes += scene.materials.uploaded_bytes.saturating_sub(before);
+        }
+        self.stats.edit_upload_bytes += written?;
+        Ok(())
+    }
+
+    /// [`Renderer::apply`]; returns the bytes written outside the material
+    /// table (the tangent stream).
+    fn apply_edit(&mut self, edit: Edit) -> Result<u64> {
         let Some(scene) = self.scene.as_mut() else {
             return Err(RendererError::InvalidParameter("no scene uploaded".into()));
         };
+        let mut written = 0;
         match edit {
             Edit::Material { index, material } => {
                 if index >= scene.material_values.len() {
@@ -121,9 +139,10 @@ impl Renderer {
                     )));
                 }
                 self.queue.write_buffer(&gpu_mesh.tangents, 0, bytes);
+                written += bytes.len() as u64;
             }
         }
-        Ok(())
+        Ok(written)
     }
 
     fn combined_lights(lights: &[Light], cloud: &Option<LightCloud>) -> Vec<Light> {

@@ -67,6 +67,11 @@ pub struct RendererStats {
     pub pipeline_creations: u32,
     /// Frames rendered.
     pub frames: u64,
+    /// Bytes written to the GPU by [`Renderer::apply`] (edits), in total:
+    /// a material value edit writes one table entry.
+    pub edit_upload_bytes: u64,
+    /// Times the size-dependent targets were (re)allocated.
+    pub target_allocations: u32,
 }
 
 /// The set of passes built for one g-buffer layout.
@@ -231,6 +236,8 @@ impl Renderer {
             stats: RendererStats {
                 pipeline_creations: pipelines_per_layout(&layout),
                 frames: 0,
+                edit_upload_bytes: 0,
+                target_allocations: 1,
             },
             device_error,
             timer,
@@ -341,6 +348,7 @@ impl Renderer {
             return;
         }
         self.targets = RenderTargets::new(&self.device, self.passes.layout, width, height);
+        self.stats.target_allocations += 1;
         self.passes.bind_lighting(&self.device, &self.targets);
         self.passes.view.resize(&self.device, &self.targets);
         self.output_generation += 1;
@@ -370,6 +378,7 @@ impl Renderer {
             );
             self.passes = Passes::new(&self.device, layout, &targets)?;
             self.targets = targets;
+            self.stats.target_allocations += 1;
             self.output_generation += 1;
             self.stats.pipeline_creations += pipelines_per_layout(&layout);
         }

@@ -3,6 +3,7 @@
 mod cli;
 mod compact;
 mod culling;
+mod editing;
 mod encodings;
 mod forward;
 mod goldens;
