@@ -245,18 +245,24 @@ fn brdf_eval(p_in: BrdfParams, n: vec3<f32>, t: vec3<f32>, b: vec3<f32>, l: vec3
         case MATERIAL_LAMBERTIAN: {
             return diffuse;
         }
+        // A program specialized to a scene (MODEL_PRESENT_* from the
+        // layout's model set) compiles only the lobes of its models.
         case MATERIAL_BLINN_PHONG: {
+            if !MODEL_PRESENT_BLINN_PHONG { return vec3<f32>(0.0); }
             return diffuse + p.specular * brdf_blinn_phong_lobe(nh, p.exponent);
         }
         case MATERIAL_COOK_TORRANCE: {
+            if !MODEL_PRESENT_COOK_TORRANCE { return vec3<f32>(0.0); }
             let tan2 = brdf_tan2_half(n, h, nh);
             return diffuse + p.specular * brdf_cook_torrance_lobe(nh, nv, nl, vh, tan2, p.m, p.n);
         }
         case MATERIAL_WARD: {
+            if !MODEL_PRESENT_WARD { return vec3<f32>(0.0); }
             let tan2 = brdf_tan2_half(n, h, nh);
             return diffuse + p.specular * brdf_ward_lobe(p.variant, p.alpha, tan2, n, l, v, nl, nv);
         }
         case MATERIAL_WARD_ANISO: {
+            if !MODEL_PRESENT_WARD_ANISO { return vec3<f32>(0.0); }
             return diffuse + p.specular * brdf_ward_aniso_lobe(p.variant, p.alpha_x, p.alpha_y, nh, h, n, t, b, l, v, nl, nv);
         }
         default: {

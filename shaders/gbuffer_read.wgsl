@@ -23,6 +23,15 @@ fn reconstruct_position(pixel: vec2<i32>, d: f32) -> vec3<f32> {
     return eye_from_ndc(reconstruct, ndc, eye_z_from_depth(reconstruct, d));
 }
 
+// Material 2, or zero where the layout has no material-2 texture (no
+// model of the scene stores material data; the binding is a placeholder).
+fn gbuffer_load_material2(pixel: vec2<i32>) -> vec4<f32> {
+    if GBUFFER_HAS_MATERIAL2 {
+        return gbuffer_fetch(textureLoad(gbuffer_material2, pixel, 0));
+    }
+    return vec4<f32>(0.0);
+}
+
 fn gbuffer_load(pixel: vec2<i32>) -> GbufferSurface {
     var depth_position = vec3<f32>(0.0);
     if GBUFFER_POSITION_FROM_DEPTH {
@@ -32,7 +41,7 @@ fn gbuffer_load(pixel: vec2<i32>) -> GbufferSurface {
         gbuffer_fetch(textureLoad(gbuffer_diffuse, pixel, 0)),
         gbuffer_fetch_position(textureLoad(gbuffer_position, pixel, 0)),
         gbuffer_fetch(textureLoad(gbuffer_material1, pixel, 0)),
-        gbuffer_fetch(textureLoad(gbuffer_material2, pixel, 0)),
+        gbuffer_load_material2(pixel),
         depth_position,
     );
 }

@@ -31,14 +31,11 @@ struct MaterialUniform {
 @group(GEOMETRY_GROUP_MATERIAL) @binding(MATERIAL_BINDING_SCALAR1) var scalar1_texture: texture_2d<f32>;
 @group(GEOMETRY_GROUP_MATERIAL) @binding(MATERIAL_BINDING_SAMPLER) var material_sampler: sampler;
 
-struct VertexInput {
-    @location(VERTEX_LOCATION_POSITION) position: vec3<f32>,
-    @location(VERTEX_LOCATION_NORMAL) normal: vec3<f32>,
-    @location(VERTEX_LOCATION_UV) uv: vec2<f32>,
-    // xyz: tangent, w: handedness ±1, or ±TANGENT_FLAGGED_W where the
-    // vertex's tangent frame is a fallback (renderer/src/gpu_scene.rs).
-    @location(VERTEX_LOCATION_TANGENT) tangent: vec4<f32>,
-}
+// `VertexInput` and `vertex_tangent(in)` come from the layout's prelude
+// (renderer/src/gbuffer.rs): the tangent stream exists only where a model
+// needs it (anisotropic Ward); elsewhere vertex_tangent is 0. Its xyz is
+// the tangent, w the handedness ±1, or ±TANGENT_FLAGGED_W where the
+// vertex's tangent frame is a fallback (renderer/src/gpu_scene.rs).
 
 struct VertexOutput {
     @builtin(position) clip_position: vec4<f32>,
@@ -62,10 +59,11 @@ fn vs_main(in: VertexInput) -> VertexOutput {
     out.eye_normal = normal_matrix * in.normal;
     out.uv = in.uv;
     // Tangent and bitangent are surface directions: they transform with model_view.
-    out.eye_tangent = model_view * in.tangent.xyz;
-    let handedness = select(-1.0, 1.0, in.tangent.w >= 0.0);
-    out.eye_bitangent = model_view * (handedness * cross(in.normal, in.tangent.xyz));
-    out.tangent_flag = select(0.0, 1.0, abs(in.tangent.w) >= TANGENT_FLAGGED_W);
+    let tangent = vertex_tangent(in);
+    out.eye_tangent = model_view * tangent.xyz;
+    let handedness = select(-1.0, 1.0, tangent.w >= 0.0);
+    out.eye_bitangent = model_view * (handedness * cross(in.normal, tangent.xyz));
+    out.tangent_flag = select(0.0, 1.0, abs(tangent.w) >= TANGENT_FLAGGED_W);
     return out;
 }
 

@@ -1,11 +1,81 @@
 //! The g-buffer layout (DESIGN.md §3.2): which textures exist, their formats,
 //! their binding and attachment slots, and the bytes they cost per pixel.
+//! The layout is scene-adaptive ("model no more than a scene needs"): it
+//! carries the set of material models the scene uses ([`ModelSet`]), and
+//! drops the material-2 texture when no model stores material data and the
+//! tangent vertex stream when no material is anisotropic Ward; the shaders
+//! are specialized to the models present (`MODEL_PRESENT_*` constants).
 //!
 //! This is the one place the slot layout is written. [`crate::shaders`]
 //! injects [`GbufferLayout::wgsl_constants`] into every WGSL program, so a
 //! shader never repeats a slot number or a format choice.
 
-use crate::scene::{NormalEncoding, Precision};
+use crate::scene::{Material, MaterialModel, NormalEncoding, Precision};
+
+/// A set of material models (the models a scene's materials use).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct ModelSet(u8);
+
+impl ModelSet {
+    /// Every model: what a renderer without a scene, and the BRDF
+    /// evaluator, are built for.
+    pub const ALL: ModelSet = ModelSet((1 << MaterialModel::ALL.len()) - 1);
+    pub const EMPTY: ModelSet = ModelSet(0);
+
+    const fn bit(model: MaterialModel) -> u8 {
+        1 << (model.id() - 1)
+    }
+
+    pub fn from_models(models: impl IntoIterator<Item = MaterialModel>) -> Self {
+        ModelSet(models.into_iter().fold(0, |bits, m| bits | Self::bit(m)))
+    }
+
+    /// The models of `materials`.
+    pub fn of_materials<'a>(materials: impl IntoIterator<Item = &'a Material>) -> Self {
+        Self::from_models(materials.into_iter().map(|m| m.model))
+    }
+
+    /// Every model of either set.
+    pub const fn union(self, other: ModelSet) -> ModelSet {
+        ModelSet(self.0 | other.0)
+    }
+
+    pub const fn contains(self, model: MaterialModel) -> bool {
+        self.0 & Self::bit(model) != 0
+    }
+
+    /// Whether any model stores data in material 2 (every model but
+    /// Unshaded and Lambertian).
+    pub const fn needs_material2(self) -> bool {
+        self.contains(MaterialModel::BlinnPhong)
+            || self.contains(MaterialModel::CookTorrance)
+            || self.contains(MaterialModel::Ward)
+            || self.contains(MaterialModel::WardAniso)
+    }
+
+    /// Whether any model needs the tangent stream (anisotropic Ward).
+    pub const fn needs_tangents(self) -> bool {
+        self.contains(MaterialModel::WardAniso)
+    }
+
+    /// The models, in id order.
+    pub fn models(self) -> Vec<MaterialModel> {
+        MaterialModel::ALL
+            .into_iter()
+            .filter(|m| self.contains(*m))
+            .collect()
+    }
+
+    /// "lambertian, ward-aniso" style.
+    pub fn describe(self) -> String {
+        let names: Vec<&str> = self.models().iter().map(|m| m.cli_name()).collect();
+        if names.is_empty() {
+            "no models".into()
+        } else {
+            names.join(", ")
+        }
+    }
+}
 
 /// The six g-buffer textures of the seed, in key order (key k shows slot k).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -113,20 +183,42 @@ pub const F32_STORAGE_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba32U
 /// Half-precision storage.
 pub const F16_STORAGE_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba16Float;
 
-/// Which textures exist and in which format, for one precision and encoding.
+/// Which textures exist and in which format, for one precision, encoding
+/// and set of material models.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct GbufferLayout {
     pub precision: Precision,
     pub encoding: NormalEncoding,
+    /// The material models the layout (and its shaders) serve.
+    pub models: ModelSet,
 }
 
 impl GbufferLayout {
-    /// The seed's six-texture layout with octahedral normals.
-    pub const fn classic(precision: Precision) -> Self {
+    pub const fn new(precision: Precision, encoding: NormalEncoding, models: ModelSet) -> Self {
         GbufferLayout {
             precision,
-            encoding: NormalEncoding::Octahedral,
+            encoding,
+            models,
         }
+    }
+
+    /// The seed's six-texture layout with octahedral normals, every model.
+    pub const fn classic(precision: Precision) -> Self {
+        Self::new(precision, NormalEncoding::Octahedral, ModelSet::ALL)
+    }
+
+    /// Whether the layout allocates `slot`'s texture (material 2 only when
+    /// a model stores data there; absent slots get a 1×1 placeholder).
+    pub const fn allocates(&self, slot: GbufferSlot) -> bool {
+        match slot {
+            GbufferSlot::Material2 => self.models.needs_material2(),
+            _ => true,
+        }
+    }
+
+    /// Whether meshes carry the tangent vertex stream.
+    pub const fn has_tangents(&self) -> bool {
+        self.models.needs_tangents()
     }
 
     /// Storage format of the float data slots (1–4 and final).
@@ -189,7 +281,7 @@ impl GbufferLayout {
     pub fn geometry_attachment_bytes_per_sample(&self) -> u32 {
         GbufferSlot::ALL
             .into_iter()
-            .filter(|s| s.geometry_location().is_some())
+            .filter(|s| s.geometry_location().is_some() && self.allocates(*s))
             .map(|s| texel_bytes(self.format(s)))
             .sum()
     }
@@ -198,6 +290,7 @@ impl GbufferLayout {
     pub fn bytes_per_pixel(&self) -> u32 {
         GbufferSlot::ALL
             .into_iter()
+            .filter(|s| self.allocates(*s))
             .map(|s| texel_bytes(self.format(s)))
             .sum::<u32>()
             + texel_bytes(DEPTH_FORMAT)
@@ -207,7 +300,13 @@ impl GbufferLayout {
     pub fn describe(&self) -> String {
         let slots: Vec<String> = GbufferSlot::ALL
             .into_iter()
-            .map(|s| format!("{} {:?}", self.slot_label(s), self.format(s)))
+            .map(|s| {
+                if self.allocates(s) {
+                    format!("{} {:?}", self.slot_label(s), self.format(s))
+                } else {
+                    format!("{} (not allocated)", self.slot_label(s))
+                }
+            })
             .chain(std::iter::once(format!("depth {DEPTH_FORMAT:?}")))
             .collect();
         let name = if self.position_from_depth() {
@@ -216,11 +315,13 @@ impl GbufferLayout {
             "classic"
         };
         format!(
-            "{name}, {} encoding, {} precision: {} B/pixel [{}]",
+            "{name}, {} encoding, {} precision: {} B/pixel [{}]; models: {}; tangent stream: {}",
             self.encoding.cli_name(),
             self.precision.cli_name(),
             self.bytes_per_pixel(),
-            slots.join(", ")
+            slots.join(", "),
+            self.models.describe(),
+            if self.has_tangents() { "yes" } else { "no" }
         )
     }
 
@@ -266,6 +367,24 @@ impl GbufferLayout {
         );
         out +=
             &format!("const MATERIAL_ID_TANGENT_FLAGGED: i32 = {MATERIAL_ID_TANGENT_FLAGGED};\n");
+        out += &format!(
+            "const GBUFFER_HAS_MATERIAL2: bool = {};\n",
+            self.allocates(GbufferSlot::Material2)
+        );
+        // The mesh vertex input: the tangent stream only where a model
+        // needs it (surface.wgsl reads it through `vertex_tangent`).
+        out += "struct VertexInput {\n\
+                @location(VERTEX_LOCATION_POSITION) position: vec3<f32>,\n\
+                @location(VERTEX_LOCATION_NORMAL) normal: vec3<f32>,\n\
+                @location(VERTEX_LOCATION_UV) uv: vec2<f32>,\n";
+        if self.has_tangents() {
+            out += "@location(VERTEX_LOCATION_TANGENT) tangent: vec4<f32>,\n\
+                    }\n\
+                    fn vertex_tangent(in: VertexInput) -> vec4<f32> { return in.tangent; }\n";
+        } else {
+            out += "}\n\
+                    fn vertex_tangent(in: VertexInput) -> vec4<f32> { return vec4<f32>(0.0); }\n";
+        }
         if self.stores_bits() {
             out += "alias GbufferTexel = vec4<u32>;\n\
                     alias GbufferScalar = u32;\n\

@@ -18,7 +18,12 @@ pub struct GpuMesh {
     pub positions: wgpu::Buffer,
     pub normals: wgpu::Buffer,
     pub uvs: wgpu::Buffer,
-    pub tangents: wgpu::Buffer,
+    /// The tangent stream, allocated only while the layout needs tangents
+    /// (a scene with anisotropic Ward): see [`GpuMesh::ensure_tangents`].
+    pub tangents: Option<wgpu::Buffer>,
+    /// The tangent stream's data, kept on the CPU so that the stream can be
+    /// created when a material switches to anisotropic Ward.
+    pub tangent_data: Vec<[f32; 4]>,
     pub indices: wgpu::Buffer,
     pub index_count: u32,
     /// Unique triangle edges as a line list, for the wireframe overlay.
@@ -86,7 +91,8 @@ fn check_mesh_fits(device: &wgpu::Device, mesh: &MeshData) -> Result<()> {
 }
 
 impl GpuMesh {
-    pub fn new(device: &wgpu::Device, mesh: &MeshData) -> Result<Self> {
+    /// Uploads `mesh`; its tangent stream only when `with_tangents`.
+    pub fn new(device: &wgpu::Device, mesh: &MeshData, with_tangents: bool) -> Result<Self> {
         check_mesh_fits(device, mesh)?;
         let vertex = wgpu::BufferUsages::VERTEX;
         let count = mesh.vertex_count();
@@ -112,13 +118,8 @@ impl GpuMesh {
             positions: stream(device, "positions", &positions, vertex),
             normals: stream(device, "normals", &normals, vertex),
             uvs: stream(device, "uvs", &uvs, vertex),
-            // Rewritable: the editor can switch a mesh's tangent method.
-            tangents: stream(
-                device,
-                "tangents",
-                &tangents,
-                vertex | wgpu::BufferUsages::COPY_DST,
-            ),
+            tangents: with_tangents.then(|| tangent_buffer(device, &tangents)),
+            tangent_data: tangents,
             indices: stream(device, "indices", &mesh.indices, wgpu::BufferUsages::INDEX),
             index_count: mesh.indices.len() as u32,
             edges: stream(device, "edges", &edges, wgpu::BufferUsages::INDEX),
@@ -127,7 +128,35 @@ impl GpuMesh {
     }
 }
 
-/// Uploads a texture with its full mip chain, as sRGB or linear.
+impl GpuMesh {
+    /// Creates or drops the tangent stream to match `with_tangents`;
+    /// returns the bytes uploaded.
+    pub fn ensure_tangents(&mut self, device: &wgpu::Device, with_tangents: bool) -> u64 {
+        match (&self.tangents, with_tangents) {
+            (None, true) => {
+                self.tangents = Some(tangent_buffer(device, &self.tangent_data));
+                std::mem::size_of_val(self.tangent_data.as_slice()) as u64
+            }
+            (Some(_), false) => {
+                self.tangents = None;
+                0
+            }
+            _ => 0,
+        }
+    }
+}
+
+/// A tangent stream buffer (rewritable: the editor can switch a mesh's
+/// tangent method).
+fn tangent_buffer(device: &wgpu::Device, tangents: &[[f32; 4]]) -> wgpu::Buffer {
+    stream(
+        device,
+        "tangents",
+        tangents,
+        wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
+    )
+}
+
 /// Bytes [`upload_texture`] writes for `image`: RGBA8 over its mip chain.
 fn mip_chain_bytes(image: &TextureImage) -> u64 {
     let (mut w, mut h, mut total) = (
@@ -145,6 +174,7 @@ fn mip_chain_bytes(image: &TextureImage) -> u64 {
     }
 }
 
+/// Uploads a texture with its full mip chain, as sRGB or linear.
 pub fn upload_texture(
     device: &wgpu::Device,
     queue: &wgpu::Queue,

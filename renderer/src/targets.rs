@@ -49,12 +49,19 @@ impl RenderTargets {
         let gbuffer = GbufferSlot::ALL
             .into_iter()
             .map(|slot| {
+                // A slot the layout does not allocate is a 1×1 placeholder
+                // (bind groups still need a view; nothing reads it).
+                let (w, h) = if layout.allocates(slot) {
+                    (width, height)
+                } else {
+                    (1, 1)
+                };
                 render_target(
                     device,
                     &format!("gbuffer {}", slot.name()),
                     layout.format(slot),
-                    width,
-                    height,
+                    w,
+                    h,
                 )
             })
             .collect();

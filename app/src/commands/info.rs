@@ -2,7 +2,8 @@
 //! layout (bytes per pixel).
 
 use anyhow::Result;
-use ubershade_renderer::gbuffer::GbufferLayout;
+use ubershade_renderer::builtin::{builtin_names, builtin_scene};
+use ubershade_renderer::gbuffer::{GbufferLayout, ModelSet};
 use ubershade_renderer::gpu::{GpuContext, required_limits};
 use ubershade_renderer::scene::Precision;
 
@@ -47,12 +48,27 @@ pub fn run() -> Result<()> {
     }
     for precision in Precision::ALL {
         let layout = GbufferLayout::classic(precision);
-        let status = if precision.is_supported() {
-            ""
-        } else {
-            " (not yet supported)"
-        };
-        println!("g-buffer: {}{status}", layout.describe());
+        println!("g-buffer (every model): {}", describe(precision, &layout));
+    }
+    // The layout is scene-adaptive: what each built-in scene allocates.
+    for name in builtin_names() {
+        let scene = builtin_scene(name)?;
+        let layout = GbufferLayout::new(
+            scene.view.precision,
+            scene.view.encoding,
+            ModelSet::of_materials(&scene.materials),
+        );
+        println!("g-buffer for scene {name}: {}", layout.describe());
     }
     Ok(())
+}
+
+/// A layout's line, marked when this build does not implement its precision.
+fn describe(precision: Precision, layout: &GbufferLayout) -> String {
+    let status = if precision.is_supported() {
+        ""
+    } else {
+        " (not yet supported)"
+    };
+    format!("{}{status}", layout.describe())
 }

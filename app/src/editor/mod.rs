@@ -386,12 +386,12 @@ impl EditorApp {
     fn status_bar(&mut self, ui: &mut egui::Ui) {
         let scene = &self.state.scene;
         let lights = scene.lights.len() + scene.light_cloud.map_or(0, |c| c.count as usize);
-        let (size, layout) = self
+        let (size, layout, layout_details) = self
             .viewport
             .renderer()
             .map(|r| (r.size(), r.layout()))
-            .map_or(((0, 0), String::new()), |(s, l)| {
-                (s, format!("{} B/px", l.bytes_per_pixel()))
+            .map_or(((0, 0), String::new(), String::new()), |(s, l)| {
+                (s, format!("{} B/px", l.bytes_per_pixel()), l.describe())
             });
         ui.horizontal(|ui| {
             match self.viewport.renderer().and_then(|r| r.gpu_frame_ms()) {
@@ -411,7 +411,8 @@ impl EditorApp {
             ui.separator();
             ui.label(format!("{lights} lights"));
             ui.separator();
-            ui.label(format!("g-buffer {layout}"));
+            ui.label(format!("g-buffer {layout}"))
+                .on_hover_text(layout_details);
             ui.separator();
             ui.label(format!(
                 "{} flagged tangents",

@@ -110,8 +110,15 @@ impl ForwardPass {
                 write_mask: wgpu::ColorWrites::ALL,
             }),
         ];
-        let pipeline =
-            surface_pipeline(device, "forward", &shader, &groups, "fs_forward", &targets)?;
+        let pipeline = surface_pipeline(
+            device,
+            layout,
+            "forward",
+            &shader,
+            &groups,
+            "fs_forward",
+            &targets,
+        )?;
         Ok(ForwardPass {
             pipeline,
             shading_layout,

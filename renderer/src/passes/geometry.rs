@@ -19,8 +19,11 @@ pub(crate) const STREAM_NORMAL: u32 = 1;
 pub(crate) const STREAM_UV: u32 = 2;
 pub(crate) const STREAM_TANGENT: u32 = 3;
 
-/// The vertex stream layouts, one buffer per attribute, in stream-slot order.
-pub(crate) fn vertex_layouts() -> [Option<wgpu::VertexBufferLayout<'static>>; 4] {
+/// The vertex stream layouts, one buffer per attribute, in stream-slot
+/// order; the tangent stream only where `layout` has tangents.
+pub(crate) fn vertex_layouts(
+    layout: &GbufferLayout,
+) -> Vec<Option<wgpu::VertexBufferLayout<'static>>> {
     const POSITION: [wgpu::VertexAttribute; 1] = [wgpu::VertexAttribute {
         format: wgpu::VertexFormat::Float32x3,
         offset: 0,
@@ -41,19 +44,22 @@ pub(crate) fn vertex_layouts() -> [Option<wgpu::VertexBufferLayout<'static>>; 4]
         offset: 0,
         shader_location: slots::VERTEX_LOCATION_TANGENT,
     }];
-    let layout = |stride: u64, attributes: &'static [wgpu::VertexAttribute]| {
+    let stream = |stride: u64, attributes: &'static [wgpu::VertexAttribute]| {
         Some(wgpu::VertexBufferLayout {
             array_stride: stride,
             step_mode: wgpu::VertexStepMode::Vertex,
             attributes,
         })
     };
-    [
-        layout(size_of::<[f32; 3]>() as u64, &POSITION),
-        layout(size_of::<[f32; 3]>() as u64, &NORMAL),
-        layout(size_of::<[f32; 2]>() as u64, &UV),
-        layout(size_of::<[f32; 4]>() as u64, &TANGENT),
-    ]
+    let mut streams = vec![
+        stream(size_of::<[f32; 3]>() as u64, &POSITION),
+        stream(size_of::<[f32; 3]>() as u64, &NORMAL),
+        stream(size_of::<[f32; 2]>() as u64, &UV),
+    ];
+    if layout.has_tangents() {
+        streams.push(stream(size_of::<[f32; 4]>() as u64, &TANGENT));
+    }
+    streams
 }
 
 /// The frame and per-object uniforms, shared with the wireframe pass.
@@ -181,6 +187,7 @@ impl TransformBindings {
 /// forward pass uses it too, so both passes cover exactly the same fragments.
 pub(crate) fn surface_pipeline(
     device: &wgpu::Device,
+    layout: &GbufferLayout,
     label: &str,
     shader: &wgpu::ShaderModule,
     groups: &[Option<&wgpu::BindGroupLayout>],
@@ -200,7 +207,7 @@ pub(crate) fn surface_pipeline(
                 module: shader,
                 entry_point: Some("vs_main"),
                 compilation_options: Default::default(),
-                buffers: &vertex_layouts(),
+                buffers: &vertex_layouts(layout),
             },
             // Two-sided: back faces are shaded with the flipped normal.
             primitive: wgpu::PrimitiveState {
@@ -257,7 +264,10 @@ pub(crate) fn draw_surfaces(
         pass.set_vertex_buffer(STREAM_POSITION, mesh.positions.slice(..));
         pass.set_vertex_buffer(STREAM_NORMAL, mesh.normals.slice(..));
         pass.set_vertex_buffer(STREAM_UV, mesh.uvs.slice(..));
-        pass.set_vertex_buffer(STREAM_TANGENT, mesh.tangents.slice(..));
+        // Present exactly when the layout has tangents (Renderer::ensure_layout).
+        if let Some(tangents) = &mesh.tangents {
+            pass.set_vertex_buffer(STREAM_TANGENT, tangents.slice(..));
+        }
         pass.set_index_buffer(mesh.indices.slice(..), wgpu::IndexFormat::Uint32);
         pass.draw_indexed(0..mesh.index_count, 0, 0..1);
     }
@@ -312,14 +322,18 @@ impl GeometryPass {
             .into_iter()
             .filter(|s| s.geometry_location().is_some())
             .map(|s| {
-                Some(wgpu::ColorTargetState {
+                // A slot the layout does not allocate gets no target: the
+                // shader's output there is discarded.
+                layout.allocates(s).then_some(wgpu::ColorTargetState {
                     format: layout.format(s),
                     blend: None,
                     write_mask: wgpu::ColorWrites::ALL,
                 })
             })
             .collect();
-        let pipeline = surface_pipeline(device, "geometry", &shader, &groups, "fs_main", &targets)?;
+        let pipeline = surface_pipeline(
+            device, layout, "geometry", &shader, &groups, "fs_main", &targets,
+        )?;
         Ok(GeometryPass {
             pipeline,
             material_layout,
@@ -346,12 +360,15 @@ impl GeometryPass {
             .into_iter()
             .filter(|s| s.geometry_location().is_some())
             .map(|s| {
-                Some(wgpu::RenderPassColorAttachment {
-                    view: targets.view(s),
-                    depth_slice: None,
-                    resolve_target: None,
-                    ops: clear,
-                })
+                targets
+                    .layout
+                    .allocates(s)
+                    .then_some(wgpu::RenderPassColorAttachment {
+                        view: targets.view(s),
+                        depth_slice: None,
+                        resolve_target: None,
+                        ops: clear,
+                    })
             })
             .collect();
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {

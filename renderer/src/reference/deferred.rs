@@ -57,10 +57,11 @@ pub fn unpack_with(
     material1: [f32; 4],
     material2: [f32; 4],
 ) -> Surface {
-    let classic = GbufferLayout {
-        precision: crate::scene::Precision::F32,
+    let classic = GbufferLayout::new(
+        crate::scene::Precision::F32,
         encoding,
-    };
+        crate::gbuffer::ModelSet::ALL,
+    );
     unpack_layout(
         &classic,
         diffuse,

@@ -6,6 +6,7 @@ use glam::Mat4;
 
 use super::{Renderer, check_light_count};
 use crate::error::{RendererError, Result};
+use crate::gbuffer::ModelSet;
 use crate::gpu_scene::tangent_stream;
 use crate::scene::{Light, LightCloud, Material, TextureId, TextureImage};
 
@@ -74,6 +75,13 @@ impl Renderer {
                     &scene.textures,
                 );
                 scene.material_values[index] = material;
+                // A model the layout does not serve yet re-specializes it
+                // once, at the next frame (Renderer::ensure_layout). The set
+                // only grows while editing, so switching a model back and
+                // forth rebuilds nothing; the next upload specializes anew.
+                scene.models = scene
+                    .models
+                    .union(ModelSet::of_materials(&scene.material_values));
             }
             Edit::Texture { id, image } => {
                 let max = self.device.limits().max_texture_dimension_2d;
@@ -130,16 +138,22 @@ impl Renderer {
                     return Err(RendererError::InvalidParameter(format!("no mesh {mesh}")));
                 };
                 let stream = tangent_stream(&tangents, &flags);
-                let bytes: &[u8] = bytemuck::cast_slice(&stream);
-                if bytes.len() as u64 != gpu_mesh.tangents.size() {
+                if stream.len() != gpu_mesh.tangent_data.len() {
                     return Err(RendererError::InvalidParameter(format!(
-                        "mesh {mesh}: {} tangents for a stream of {} bytes",
+                        "mesh {mesh}: {} tangents for a mesh of {} vertices",
                         tangents.len(),
-                        gpu_mesh.tangents.size()
+                        gpu_mesh.tangent_data.len()
                     )));
                 }
-                self.queue.write_buffer(&gpu_mesh.tangents, 0, bytes);
-                written += bytes.len() as u64;
+                // The GPU stream exists only while the layout has tangents.
+                if let Some(buffer) = &gpu_mesh.tangents {
+                    let bytes: &[u8] = bytemuck::cast_slice(&stream);
+                    self.queue.write_buffer(buffer, 0, bytes);
+                    written += bytes.len() as u64;
+                }
+                if let Some(gpu_mesh) = scene.meshes.get_mut(mesh) {
+                    gpu_mesh.tangent_data = stream;
+                }
             }
         }
         Ok(written)

@@ -12,7 +12,7 @@ use std::sync::{Arc, Mutex};
 use bytemuck::Zeroable;
 
 use crate::error::{RendererError, Result};
-use crate::gbuffer::{GbufferLayout, GbufferSlot};
+use crate::gbuffer::{GbufferLayout, GbufferSlot, ModelSet};
 use crate::gpu_scene::{GpuMaterials, GpuMesh};
 use crate::passes::depth_copy::DepthCopyPass;
 use crate::passes::forward::{FORWARD_PIPELINES, ForwardPass};
@@ -58,6 +58,8 @@ struct UploadedScene {
     background: [f32; 3],
     /// Scene radius, for the position view.
     radius: f32,
+    /// The models of `material_values`: what the layout is specialized to.
+    models: ModelSet,
 }
 
 /// Counters a UI or test can watch.
@@ -204,6 +206,18 @@ impl Renderer {
     /// Builds every pass for the configured layout. The device must have been
     /// created with [`crate::gpu::required_limits`].
     pub fn new(device: wgpu::Device, queue: wgpu::Queue, config: RendererConfig) -> Result<Self> {
+        Self::with_models(device, queue, config, ModelSet::ALL)
+    }
+
+    /// [`Renderer::new`] with passes specialized to `models` from the
+    /// start (a scene uploaded later with other models re-specializes them
+    /// at its first frame).
+    pub fn with_models(
+        device: wgpu::Device,
+        queue: wgpu::Queue,
+        config: RendererConfig,
+        models: ModelSet,
+    ) -> Result<Self> {
         check_supported(&config.view)?;
         let max = device.limits().max_texture_dimension_2d;
         if config.width == 0 || config.height == 0 || config.width > max || config.height > max {
@@ -220,10 +234,7 @@ impl Renderer {
                 slot.get_or_insert_with(|| error.to_string());
             }
         }));
-        let layout = GbufferLayout {
-            precision: config.view.precision,
-            encoding: config.view.encoding,
-        };
+        let layout = GbufferLayout::new(config.view.precision, config.view.encoding, models);
         let targets = RenderTargets::new(&device, layout, config.width, config.height);
         let passes = Passes::new(&device, layout, &targets)?;
         let timer = GpuTimer::new(&device, &queue);
@@ -261,7 +272,12 @@ impl Renderer {
             height,
             view,
         };
-        let mut renderer = Renderer::new(context.device.clone(), context.queue.clone(), config)?;
+        let mut renderer = Renderer::with_models(
+            context.device.clone(),
+            context.queue.clone(),
+            config,
+            ModelSet::of_materials(&scene.materials),
+        )?;
         renderer.upload(scene)?;
         Ok(renderer)
     }
@@ -309,10 +325,11 @@ impl Renderer {
             }
         }
         check_light_count(scene.all_lights().len())?;
+        let models = ModelSet::of_materials(&scene.materials);
         let meshes = scene
             .meshes
             .iter()
-            .map(|m| GpuMesh::new(&self.device, m))
+            .map(|m| GpuMesh::new(&self.device, m, models.needs_tangents()))
             .collect::<Result<Vec<_>>>()?;
         let materials = GpuMaterials::new(
             &self.device,
@@ -335,6 +352,7 @@ impl Renderer {
             ambient: scene.ambient,
             background: scene.background,
             radius,
+            models,
         });
         Ok(())
     }
@@ -361,12 +379,24 @@ impl Renderer {
         self.output_generation
     }
 
-    /// Rebuilds the passes if the view asks for another g-buffer layout.
+    /// The layout a frame with `view` needs: its precision and encoding,
+    /// specialized to the uploaded scene's models (every model without one).
+    pub fn layout_for(&self, view: &ViewSettings) -> GbufferLayout {
+        let models = self.scene.as_ref().map_or(ModelSet::ALL, |s| s.models);
+        GbufferLayout::new(view.precision, view.encoding, models)
+    }
+
+    /// Rebuilds the passes if the view or the scene's models ask for
+    /// another g-buffer layout (once per change, never per frame), and
+    /// gives the meshes a tangent stream exactly when it has tangents.
     fn ensure_layout(&mut self, view: &ViewSettings) -> Result<()> {
-        let layout = GbufferLayout {
-            precision: view.precision,
-            encoding: view.encoding,
-        };
+        let layout = self.layout_for(view);
+        if let Some(scene) = &mut self.scene {
+            for mesh in &mut scene.meshes {
+                self.stats.edit_upload_bytes +=
+                    mesh.ensure_tangents(&self.device, layout.has_tangents());
+            }
+        }
         if layout != self.passes.layout {
             // Both are replaced only once both exist: a failed build keeps
             // the current layout working.

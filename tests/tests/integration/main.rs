@@ -1,5 +1,6 @@
 //! ubershade's integration tests, in one test binary (one link of wgpu).
 
+mod adaptive;
 mod cli;
 mod compact;
 mod culling;

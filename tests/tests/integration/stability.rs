@@ -73,10 +73,11 @@ fn stability_view_flags_n_dot_v_exactly_where_it_is_below_the_clamp() -> Result<
         mode: ViewMode::Stability,
         ..ViewSettings::default()
     };
-    let layout = GbufferLayout {
-        precision: view.precision,
-        encoding: view.encoding,
-    };
+    let layout = GbufferLayout::new(
+        view.precision,
+        view.encoding,
+        ubershade_renderer::gbuffer::ModelSet::of_materials(&scene.materials),
+    );
     let ndotv = STABILITY_CATEGORIES[0].colour.map(byte);
     ensure!(
         STABILITY_CATEGORIES[0].wgsl_name == "NDOTV",
