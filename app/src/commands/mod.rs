@@ -1,5 +1,6 @@
 //! Dispatch of the subcommands, and the scene resolution they share.
 
+pub mod bench;
 mod brdf;
 mod info;
 mod render;
