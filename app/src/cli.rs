@@ -99,10 +99,30 @@ pub struct TangentArgs {
 
 #[derive(Debug, Args)]
 pub struct BenchArgs {
+    /// The short sweep: lights 1,256,1024 × naive,tiled × f32,compact, octahedral, 5 frames.
     #[arg(long)]
     pub quick: bool,
     #[arg(long, default_value = "1280x720")]
     pub size: String,
+    /// Output folder: bench.json, speed-vs-accuracy.png, lights-scaling.png.
     #[arg(long)]
     pub out: PathBuf,
+    /// Narrow the sweep: comma-separated light counts.
+    #[arg(long)]
+    pub lights: Option<String>,
+    /// Narrow the sweep: comma-separated culling strategies (naive, tiled, auto).
+    #[arg(long)]
+    pub culling: Option<String>,
+    /// Narrow the sweep: comma-separated precisions (f32, f16, compact).
+    #[arg(long)]
+    pub precision: Option<String>,
+    /// Narrow the sweep: comma-separated encodings.
+    #[arg(long)]
+    pub encoding: Option<String>,
+    /// Narrow the sweep: comma-separated scenes (many-lights, stacked-panels).
+    #[arg(long)]
+    pub scenes: Option<String>,
+    /// Timed frames per configuration (at least 1; the sweeps' default is 20, 5 with --quick).
+    #[arg(long)]
+    pub frames: Option<usize>,
 }

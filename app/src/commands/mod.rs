@@ -21,7 +21,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Some(Command::Brdf(args)) => brdf::run(&args),
         Some(Command::Tangents(args)) => tangents::run(&args),
         Some(Command::Info) => info::run(),
-        Some(Command::Bench(_)) => bail!("ubershade bench is not yet supported"),
+        Some(Command::Bench(args)) => bench::run(&args),
         None => {
             let scene = match (&cli.file, &cli.scene) {
                 (Some(file), _) => open_file(file)?,

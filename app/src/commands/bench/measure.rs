@@ -99,7 +99,11 @@ fn summarize(mut times: Vec<f64>) -> (f64, f64, f64) {
 }
 
 /// One frame's time: GPU where measured, else the CPU time of the call.
-fn timed(renderer: &mut Renderer, gpu_times: &mut bool, frame: impl FnOnce(&mut Renderer) -> Result<()>) -> Result<f64> {
+fn timed(
+    renderer: &mut Renderer,
+    gpu_times: &mut bool,
+    frame: impl FnOnce(&mut Renderer) -> Result<()>,
+) -> Result<f64> {
     let start = Instant::now();
     frame(renderer)?;
     let gpu = renderer.finish_frame_gpu_ms()?;
@@ -123,7 +127,12 @@ pub struct ImageError {
 
 /// RMSE and max abs over the linear RGB of pixels the reference covers
 /// (alpha 1), and the mean FLIP of both images sRGB-encoded.
-pub fn image_error(reference: &[[f32; 4]], test: &[[f32; 4]], width: u32, height: u32) -> Result<ImageError> {
+pub fn image_error(
+    reference: &[[f32; 4]],
+    test: &[[f32; 4]],
+    width: u32,
+    height: u32,
+) -> Result<ImageError> {
     if reference.len() != test.len() || reference.len() != (width * height) as usize {
         bail!(
             "image sizes differ: reference {} pixels, test {}, expected {width}x{height}",
@@ -143,7 +152,11 @@ pub fn image_error(reference: &[[f32; 4]], test: &[[f32; 4]], width: u32, height
             count += 1;
         }
     }
-    let rmse = if count == 0 { 0.0 } else { (sum / count as f64).sqrt() };
+    let rmse = if count == 0 {
+        0.0
+    } else {
+        (sum / count as f64).sqrt()
+    };
     let srgb = |image: &[[f32; 4]]| -> Vec<u8> {
         image
             .iter()
@@ -191,13 +204,17 @@ pub fn run(gpu: &GpuContext, sweep: &Sweep, mut progress: impl FnMut(&str)) -> R
             )?;
             let mut times = Vec::with_capacity(sweep.frames);
             for i in 0..sweep.warmup + sweep.frames {
-                let ms = timed(&mut renderer, &mut gpu_times, |r| Ok(r.render_forward_frame(&scene.camera)?))?;
+                let ms = timed(&mut renderer, &mut gpu_times, |r| {
+                    Ok(r.render_forward_frame(&scene.camera)?)
+                })?;
                 if i >= sweep.warmup {
                     times.push(ms);
                 }
             }
             let (median, min, max) = summarize(times);
-            progress(&format!("{scene_name} {lights} lights forward: {median:.2} ms"));
+            progress(&format!(
+                "{scene_name} {lights} lights forward: {median:.2} ms"
+            ));
             records.push(BenchRecord {
                 scene: scene_name.clone(),
                 lights,
