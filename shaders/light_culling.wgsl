@@ -1,6 +1,8 @@
 // light_culling.wgsl — exact tiled light culling (compute). One workgroup
-// per TILE_SIZE_PX × TILE_SIZE_PX tile of the viewport:
-//   1. every invocation reads its pixel's reversed-Z depth; the tile's
+// of CULLING_GROUP_SIDE² invocations per TILE_SIZE_PX × TILE_SIZE_PX tile
+// of the viewport (each invocation covers a square of pixels: fewer
+// invocations per barrier, which software rasterizers pay for):
+//   1. every invocation reads its pixels' reversed-Z depth; the tile's
 //      depth bounds are the min and max over covered pixels (depth above
 //      the clear value), found with workgroup atomics on the depth bits
 //      (non-negative floats order like their bits);
@@ -35,7 +37,7 @@ fn sphere_inside_plane(n: vec3<f32>, centre: vec3<f32>, radius: f32) -> bool {
     return dot(normalize(n), centre) >= -radius;
 }
 
-@compute @workgroup_size(TILE_SIZE_PX, TILE_SIZE_PX, 1)
+@compute @workgroup_size(CULLING_GROUP_SIDE, CULLING_GROUP_SIDE, 1)
 fn cs_main(
     @builtin(workgroup_id) tile: vec3<u32>,
     @builtin(local_invocation_id) local: vec3<u32>,
@@ -49,13 +51,24 @@ fn cs_main(
     workgroupBarrier();
 
     let size = vec2<u32>(reconstruct.viewport.xy);
-    let pixel = tile.xy * TILE_SIZE_PX + local.xy;
-    if all(pixel < size) {
-        let d = textureLoad(depth_buffer, vec2<i32>(pixel), 0).r;
-        if d > DEPTH_CLEAR {
-            atomicMin(&depth_min_bits, bitcast<u32>(d));
-            atomicMax(&depth_max_bits, bitcast<u32>(d));
+    let per_side = TILE_SIZE_PX / CULLING_GROUP_SIDE;
+    var d_lo = 0xffffffffu;
+    var d_hi = 0u;
+    for (var dy = 0u; dy < per_side; dy++) {
+        for (var dx = 0u; dx < per_side; dx++) {
+            let pixel = tile.xy * TILE_SIZE_PX + local.xy * per_side + vec2<u32>(dx, dy);
+            if all(pixel < size) {
+                let d = textureLoad(depth_buffer, vec2<i32>(pixel), 0).r;
+                if d > DEPTH_CLEAR {
+                    d_lo = min(d_lo, bitcast<u32>(d));
+                    d_hi = max(d_hi, bitcast<u32>(d));
+                }
+            }
         }
+    }
+    if d_lo <= d_hi {
+        atomicMin(&depth_min_bits, d_lo);
+        atomicMax(&depth_max_bits, d_hi);
     }
     workgroupBarrier();
 
@@ -86,7 +99,7 @@ fn cs_main(
     let tiles_y = (size.y + TILE_SIZE_PX - 1u) / TILE_SIZE_PX;
     let tile_index = tile.y * shading.tiles_x + tile.x;
     let list_base = shading.tiles_x * tiles_y + tile_index * capacity;
-    let invocations = TILE_SIZE_PX * TILE_SIZE_PX;
+    let invocations = CULLING_GROUP_SIDE * CULLING_GROUP_SIDE;
     for (var i = local_index; covered && i < shading.light_count; i += invocations) {
         let light = lights[i];
         if !(light.range > 0.0) {

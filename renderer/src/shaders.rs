@@ -288,8 +288,9 @@ pub fn prelude_for(models: ModelSet) -> String {
         wgsl_float(crate::reference::encoding::SPHEREMAP_MIN_DENOMINATOR)
     );
     out += &format!(
-        "const TILE_SIZE_PX: u32 = {}u;\nconst TILE_LIGHTS_OVERFLOW: u32 = {}u;\n",
+        "const TILE_SIZE_PX: u32 = {}u;\nconst CULLING_GROUP_SIDE: u32 = {}u;\nconst TILE_LIGHTS_OVERFLOW: u32 = {}u;\n",
         crate::passes::light_culling::TILE_SIZE_PX,
+        crate::passes::light_culling::CULLING_GROUP_SIDE,
         crate::passes::light_culling::TILE_LIGHTS_OVERFLOW
     );
     out += &format!(

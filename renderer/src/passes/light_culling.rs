@@ -1,6 +1,6 @@
 //! The light-culling pass: exact tiled culling in compute
-//! (`shaders/light_culling.wgsl`). One workgroup per
-//! [`TILE_SIZE_PX`]² tile reads the depth buffer for the tile's depth
+//! (`shaders/light_culling.wgsl`). One workgroup of [`CULLING_GROUP_SIDE`]²
+//! invocations per [`TILE_SIZE_PX`]² tile reads the depth buffer for the tile's depth
 //! bounds and writes the tile's list of lights whose finite range reaches
 //! the tile; the ubershader then loops over its tile's list only.
 //!
@@ -18,8 +18,12 @@ use crate::scene::Culling;
 use crate::shaders::{Program, slots};
 use crate::targets::RenderTargets;
 
-/// Side of a culling tile in pixels (the workgroup is this square).
+/// Side of a culling tile in pixels.
 pub const TILE_SIZE_PX: u32 = 16;
+/// Side of the culling workgroup in invocations (each covers a
+/// `TILE_SIZE_PX / CULLING_GROUP_SIDE` square of pixels).
+pub const CULLING_GROUP_SIDE: u32 = 8;
+const _: () = assert!(TILE_SIZE_PX % CULLING_GROUP_SIDE == 0);
 /// Most light indices one tile's list holds.
 pub const MAX_LIGHTS_PER_TILE: u32 = 1024;
 /// A tile's count when its list overflowed: shade with every light.

@@ -12,13 +12,14 @@
 use std::time::Instant;
 
 use anyhow::{Context, Result, bail};
-use ubershade_renderer::Renderer;
 use ubershade_renderer::builtin::builtin_scene;
 use ubershade_renderer::color::linear_to_srgb;
+use ubershade_renderer::gbuffer::ModelSet;
 use ubershade_renderer::gbuffer::{GbufferLayout, GbufferSlot};
 use ubershade_renderer::gpu::GpuContext;
 use ubershade_renderer::readback::GbufferReadback;
 use ubershade_renderer::scene::{Culling, NormalEncoding, Precision, Scene, ViewSettings};
+use ubershade_renderer::{Renderer, RendererConfig};
 
 use super::record::{BenchRecord, BenchReport};
 
@@ -178,115 +179,203 @@ pub fn image_error(
     })
 }
 
-/// A bench scene with `lights` lights (its light cloud resized; a scene
-/// without a cloud gets one).
+/// A bench scene with `lights` lights: its light cloud resized, and each
+/// light's range scaled by √(scene's count / lights), so that the lights'
+/// combined footprint (count × range²) and the image's brightness stay
+/// those of the scene as authored. This is the usual many-lights setup:
+/// at the authored range, 1024 lights would each still reach a fifth of
+/// the frame, and no culling could separate them. A scene without a cloud
+/// gets the default one.
 pub fn bench_scene(name: &str, lights: u32) -> Result<Scene> {
     let mut scene = builtin_scene(name).with_context(|| format!("bench scene {name}"))?;
+    let authored = scene.light_cloud.map(|c| c.count.max(1));
     scene.set_light_cloud_count(lights);
+    if let (Some(authored), Some(cloud)) = (authored, scene.light_cloud.as_mut()) {
+        cloud.light_range *= (authored as f32 / lights.max(1) as f32).sqrt();
+    }
     Ok(scene)
+}
+
+/// The configurations measured on each scene: every culling × precision ×
+/// encoding, `frames` timed frames after `warmup`.
+#[derive(Clone, Debug)]
+pub struct Configurations {
+    pub cullings: Vec<Culling>,
+    pub precisions: Vec<Precision>,
+    pub encodings: Vec<NormalEncoding>,
+    pub frames: usize,
+    pub warmup: usize,
+}
+
+/// Where timing came from so far (GPU timestamps until a frame lacks one).
+pub struct Timing {
+    gpu: bool,
+}
+
+impl Default for Timing {
+    fn default() -> Self {
+        Timing { gpu: true }
+    }
+}
+
+impl Timing {
+    /// `bench.json`'s timing name.
+    pub fn name(&self) -> &'static str {
+        if self.gpu { TIMING_GPU } else { TIMING_CPU }
+    }
+}
+
+/// Measures one scene (`name` in the records; its lights as they are) at
+/// `width × height`: the forward f32 reference frame, then every
+/// configuration. Appends one record each; `progress` gets a line per
+/// record, and `cancelled` is checked between configurations.
+#[allow(clippy::too_many_arguments)]
+pub fn measure_scene(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    (name, scene): (&str, &Scene),
+    (width, height): (u32, u32),
+    configurations: &Configurations,
+    timing: &mut Timing,
+    records: &mut Vec<BenchRecord>,
+    progress: &mut dyn FnMut(&str),
+    cancelled: &dyn Fn() -> bool,
+) -> Result<()> {
+    let config = RendererConfig {
+        width,
+        height,
+        view: scene.view,
+    };
+    let mut renderer = Renderer::with_models(
+        device.clone(),
+        queue.clone(),
+        config,
+        ModelSet::of_materials(&scene.materials),
+    )?;
+    renderer.upload(scene)?;
+    let lights = scene.all_lights().len() as u32;
+    let frames = configurations.frames.max(1);
+    // The forward f32 reference: the image every row is compared with.
+    let reference_image = renderer.render_forward(&scene.camera)?;
+    let reference = GbufferReadback::texels(
+        &GbufferLayout::classic(Precision::F32),
+        GbufferSlot::Final,
+        &reference_image,
+    )?;
+    let mut times = Vec::with_capacity(frames);
+    for i in 0..configurations.warmup + frames {
+        let ms = timed(&mut renderer, &mut timing.gpu, |r| {
+            Ok(r.render_forward_frame(&scene.camera)?)
+        })?;
+        if i >= configurations.warmup {
+            times.push(ms);
+        }
+    }
+    let (median, min, max) = summarize(times);
+    progress(&format!("{name} {lights} lights forward: {median:.2} ms"));
+    records.push(BenchRecord {
+        scene: name.into(),
+        lights,
+        culling: FORWARD_CULLING.into(),
+        precision: Precision::F32.cli_name().into(),
+        encoding: FORWARD_ENCODING.into(),
+        frames: frames as u32,
+        ms_median: median,
+        ms_min: min,
+        ms_max: max,
+        rmse: 0.0,
+        max_abs: 0.0,
+        flip_mean: 0.0,
+    });
+    for &precision in &configurations.precisions {
+        for &encoding in &configurations.encodings {
+            for &culling in &configurations.cullings {
+                if cancelled() {
+                    bail!("the measurement was cancelled");
+                }
+                let view = ViewSettings {
+                    precision,
+                    encoding,
+                    culling,
+                    ..ViewSettings::default()
+                };
+                let mut times = Vec::with_capacity(frames);
+                for i in 0..configurations.warmup + frames {
+                    let ms = timed(&mut renderer, &mut timing.gpu, |r| {
+                        r.render(&scene.camera, &view)?;
+                        Ok(())
+                    })?;
+                    if i >= configurations.warmup {
+                        times.push(ms);
+                    }
+                }
+                let layout = renderer.layout();
+                let image = renderer.read_gbuffer(GbufferSlot::Final)?;
+                let test = GbufferReadback::texels(&layout, GbufferSlot::Final, &image)?;
+                let error = image_error(&reference, &test, width, height)?;
+                let (median, min, max) = summarize(times);
+                progress(&format!(
+                    "{name} {lights} lights {}/{}/{}: {median:.2} ms, rmse {:.2e}, FLIP {:.4}",
+                    culling.cli_name(),
+                    precision.cli_name(),
+                    encoding.cli_name(),
+                    error.rmse,
+                    error.flip_mean
+                ));
+                records.push(BenchRecord {
+                    scene: name.into(),
+                    lights,
+                    culling: culling.cli_name().into(),
+                    precision: precision.cli_name().into(),
+                    encoding: encoding.cli_name().into(),
+                    frames: frames as u32,
+                    ms_median: median,
+                    ms_min: min,
+                    ms_max: max,
+                    rmse: error.rmse,
+                    max_abs: error.max_abs,
+                    flip_mean: error.flip_mean,
+                });
+            }
+        }
+    }
+    Ok(())
 }
 
 /// Runs `sweep`, reporting progress lines through `progress`.
 pub fn run(gpu: &GpuContext, sweep: &Sweep, mut progress: impl FnMut(&str)) -> Result<BenchReport> {
-    let (width, height) = (sweep.width, sweep.height);
+    let configurations = Configurations {
+        cullings: sweep.cullings.clone(),
+        precisions: sweep.precisions.clone(),
+        encodings: sweep.encodings.clone(),
+        frames: sweep.frames,
+        warmup: sweep.warmup,
+    };
     let mut records = Vec::new();
-    let mut gpu_times = true;
+    let mut timing = Timing::default();
     for scene_name in &sweep.scenes {
         for &lights in &sweep.lights {
             let scene = bench_scene(scene_name, lights)?;
-            let mut renderer = Renderer::for_scene(gpu, &scene, scene.view, width, height)?;
-            // The forward f32 reference: the image every row is compared with.
-            let reference_image = renderer.render_forward(&scene.camera)?;
-            let reference = GbufferReadback::texels(
-                &GbufferLayout::classic(Precision::F32),
-                GbufferSlot::Final,
-                &reference_image,
+            measure_scene(
+                &gpu.device,
+                &gpu.queue,
+                (scene_name, &scene),
+                (sweep.width, sweep.height),
+                &configurations,
+                &mut timing,
+                &mut records,
+                &mut progress,
+                &|| false,
             )?;
-            let mut times = Vec::with_capacity(sweep.frames);
-            for i in 0..sweep.warmup + sweep.frames {
-                let ms = timed(&mut renderer, &mut gpu_times, |r| {
-                    Ok(r.render_forward_frame(&scene.camera)?)
-                })?;
-                if i >= sweep.warmup {
-                    times.push(ms);
-                }
-            }
-            let (median, min, max) = summarize(times);
-            progress(&format!(
-                "{scene_name} {lights} lights forward: {median:.2} ms"
-            ));
-            records.push(BenchRecord {
-                scene: scene_name.clone(),
-                lights,
-                culling: FORWARD_CULLING.into(),
-                precision: Precision::F32.cli_name().into(),
-                encoding: FORWARD_ENCODING.into(),
-                frames: sweep.frames as u32,
-                ms_median: median,
-                ms_min: min,
-                ms_max: max,
-                rmse: 0.0,
-                max_abs: 0.0,
-                flip_mean: 0.0,
-            });
-            for &precision in &sweep.precisions {
-                for &encoding in &sweep.encodings {
-                    for &culling in &sweep.cullings {
-                        let view = ViewSettings {
-                            precision,
-                            encoding,
-                            culling,
-                            ..ViewSettings::default()
-                        };
-                        let mut times = Vec::with_capacity(sweep.frames);
-                        for i in 0..sweep.warmup + sweep.frames {
-                            let ms = timed(&mut renderer, &mut gpu_times, |r| {
-                                r.render(&scene.camera, &view)?;
-                                Ok(())
-                            })?;
-                            if i >= sweep.warmup {
-                                times.push(ms);
-                            }
-                        }
-                        let layout = renderer.layout();
-                        let image = renderer.read_gbuffer(GbufferSlot::Final)?;
-                        let test = GbufferReadback::texels(&layout, GbufferSlot::Final, &image)?;
-                        let error = image_error(&reference, &test, width, height)?;
-                        let (median, min, max) = summarize(times);
-                        progress(&format!(
-                            "{scene_name} {lights} lights {}/{}/{}: {median:.2} ms, rmse {:.2e}, FLIP {:.4}",
-                            culling.cli_name(),
-                            precision.cli_name(),
-                            encoding.cli_name(),
-                            error.rmse,
-                            error.flip_mean
-                        ));
-                        records.push(BenchRecord {
-                            scene: scene_name.clone(),
-                            lights,
-                            culling: culling.cli_name().into(),
-                            precision: precision.cli_name().into(),
-                            encoding: encoding.cli_name().into(),
-                            frames: sweep.frames as u32,
-                            ms_median: median,
-                            ms_min: min,
-                            ms_max: max,
-                            rmse: error.rmse,
-                            max_abs: error.max_abs,
-                            flip_mean: error.flip_mean,
-                        });
-                    }
-                }
-            }
         }
     }
     let info = gpu.adapter.get_info();
     Ok(BenchReport {
         adapter: info.name,
         backend: format!("{:?}", info.backend),
-        size: [width, height],
+        size: [sweep.width, sweep.height],
         records,
-        timing: if gpu_times { TIMING_GPU } else { TIMING_CPU }.into(),
+        timing: timing.name().into(),
     })
 }
 
