@@ -7,6 +7,7 @@ pub mod albedo_plot;
 pub mod inspector;
 pub mod loading;
 pub mod lobe_plot;
+pub mod performance;
 pub mod outline;
 pub mod probe;
 pub mod screenshot;
@@ -75,6 +76,8 @@ pub struct EditorApp {
     lobe: lobe_plot::LobePlotState,
     albedo: albedo_plot::AlbedoPlotState,
     probe: Option<ubershade_renderer::probe::PixelProbe>,
+    /// The Performance panel (View → Performance…).
+    pub performance: performance::PerformancePanel,
     show_help: bool,
     show_about: bool,
 }
@@ -102,6 +105,7 @@ impl EditorApp {
             lobe: lobe_plot::LobePlotState::default(),
             albedo: albedo_plot::AlbedoPlotState::default(),
             probe: None,
+            performance: performance::PerformancePanel::default(),
             show_help: false,
             show_about: false,
         }
@@ -140,6 +144,9 @@ impl EditorApp {
                     });
                 }
                 ui.separator();
+                if ui.button("Performance…").clicked() {
+                    self.performance.open = true;
+                }
                 if ui.button("Reset camera").clicked() {
                     self.state.scene.camera = self.state.home_camera;
                 }
@@ -499,5 +506,9 @@ impl EditorApp {
             .windows(&ctx, &mut self.state, &mut self.viewport);
         self.probe_pixel(now);
         probe::probe_window(&ctx, &mut self.probe);
+        if self.performance.open || self.performance.running() {
+            self.performance
+                .window(&ctx, self.viewport.renderer(), &self.state.scene);
+        }
     }
 }
