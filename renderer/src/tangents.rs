@@ -163,11 +163,10 @@ pub fn compute_seed(mesh: &mut MeshData) {
         let Some((t_face, b_face, mirrored)) = triangle_gradients(p, v.map(|i| uvs[i])) else {
             continue;
         };
+        let angles = corner_angles(p);
         for k in 0..3 {
             let i = v[k];
-            let e1 = p[(k + 1) % 3] - p[k];
-            let e2 = p[(k + 2) % 3] - p[k];
-            let angle = e1.cross(e2).length().atan2(e1.dot(e2));
+            let angle = angles[k];
             if !(angle.is_finite() && angle > 0.0) {
                 continue;
             }
@@ -227,6 +226,34 @@ fn triangle_gradients(p: [Vec3; 3], uv: [Vec2; 3]) -> Option<(Vec3, Vec3, bool)>
     let t = (e1 * d2.y - e2 * d1.y) * r;
     let b = (e2 * d1.x - e1 * d2.x) * r;
     (t.is_finite() && b.is_finite()).then_some((t, b, det < 0.0))
+}
+
+/// The interior angle at each corner of triangle `p`, in radians.
+///
+/// The two corners beside the longest edge get `atan2(|e1 × e2|, e1 · e2)`,
+/// accurate at any angle. The corner opposite the longest edge has the
+/// largest angle (at least 60°) and gets `π` minus the other two: at such an
+/// angle the subtraction stays within a few ulp of what `atan2` gives, and it
+/// saves a third `atan2`, the costliest step of [`compute_seed`].
+fn corner_angles(p: [Vec3; 3]) -> [f32; 3] {
+    let opposite = [0, 1, 2].map(|k| (p[(k + 2) % 3] - p[(k + 1) % 3]).length_squared());
+    let widest = if opposite[0] >= opposite[1] && opposite[0] >= opposite[2] {
+        0
+    } else if opposite[1] >= opposite[2] {
+        1
+    } else {
+        2
+    };
+    let mut angles = [0.0; 3];
+    let mut others = 0.0;
+    for k in (0..3).filter(|&k| k != widest) {
+        let e1 = p[(k + 1) % 3] - p[k];
+        let e2 = p[(k + 2) % 3] - p[k];
+        angles[k] = e1.cross(e2).length().atan2(e1.dot(e2));
+        others += angles[k];
+    }
+    angles[widest] = std::f32::consts::PI - others;
+    angles
 }
 
 /// The final tangent of one vertex from its accumulated sums, or `None` when

@@ -192,6 +192,52 @@ fn degenerate_triangles_are_skipped() -> TestResult {
     Ok(())
 }
 
+/// Relative error allowed on a corner angle: a few f32 ulp (2⁻²³ ≈ 1.2e-7).
+const CORNER_ANGLE_RELATIVE_ERROR: f64 = 4.0 * f32::EPSILON as f64;
+
+#[test]
+fn corner_angles_match_f64_atan2_at_every_corner() {
+    let triangles = [
+        // Right, obtuse (widest corner in each position), near-equilateral, sliver.
+        [Vec3::ZERO, Vec3::X, Vec3::Y],
+        [
+            Vec3::ZERO,
+            Vec3::new(2.0, 0.0, 0.0),
+            Vec3::new(1.0, 0.1, 0.0),
+        ],
+        [
+            Vec3::new(1.0, 0.1, 0.0),
+            Vec3::ZERO,
+            Vec3::new(2.0, 0.0, 0.0),
+        ],
+        [
+            Vec3::new(2.0, 0.0, 0.0),
+            Vec3::new(1.0, 0.1, 0.0),
+            Vec3::ZERO,
+        ],
+        [Vec3::ZERO, Vec3::X, Vec3::new(0.5, 0.866, 0.01)],
+        [
+            Vec3::ZERO,
+            Vec3::new(1.0, 0.0, 0.0),
+            Vec3::new(1e3, 1e-2, 3.0),
+        ],
+    ];
+    for p in triangles {
+        let angles = corner_angles(p);
+        for k in 0..3 {
+            let e1 = (p[(k + 1) % 3] - p[k]).as_dvec3();
+            let e2 = (p[(k + 2) % 3] - p[k]).as_dvec3();
+            let exact = e1.cross(e2).length().atan2(e1.dot(e2));
+            let error = (f64::from(angles[k]) - exact).abs() / exact;
+            assert!(
+                error < CORNER_ANGLE_RELATIVE_ERROR,
+                "{p:?} corner {k}: {} vs {exact} (relative error {error:e})",
+                angles[k]
+            );
+        }
+    }
+}
+
 #[test]
 fn nan_and_missing_data_never_give_nan() {
     let mut mesh = mesh_with_degenerate_triangles();
