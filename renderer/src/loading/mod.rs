@@ -42,7 +42,7 @@ mod corpus_tests;
 
 pub use mtl::{texture_candidates, texture_file_name};
 pub use normals::{FALLBACK_NORMAL, smooth_normals};
-pub use obj::load_obj;
+pub use obj::{OBJ_LOAD_OPTIONS, load_obj};
 pub use texture::{
     MAX_TEXTURE_ALLOC, MAX_TEXTURE_DIMENSION, MipLevel, decode_texture, load_texture, mip_chain,
 };

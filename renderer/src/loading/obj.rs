@@ -16,7 +16,10 @@ use super::normals::smooth_normals;
 /// Largest MTL file read, in bytes; larger ones are skipped with a warning.
 const MAX_MTL_BYTES: u64 = 64 * 1024 * 1024;
 
-const LOAD_OPTIONS: tobj::LoadOptions = tobj::LoadOptions {
+/// The tobj options [`load_obj`] parses with: faces triangulated, one index
+/// per vertex; points and lines are kept so their degenerate triangles are
+/// counted in the warnings.
+pub const OBJ_LOAD_OPTIONS: tobj::LoadOptions = tobj::LoadOptions {
     triangulate: true,
     single_index: true,
     ignore_points: false,
@@ -39,7 +42,7 @@ pub fn load_obj(path: &Path) -> Result<LoadedModel> {
     let obj_dir = path.parent().unwrap_or(Path::new("")).to_path_buf();
 
     let mtl_log = MtlLog::default();
-    let parsed = tobj::load_obj_buf(&mut &bytes[..], &LOAD_OPTIONS, |name| {
+    let parsed = tobj::load_obj_buf(&mut &bytes[..], &OBJ_LOAD_OPTIONS, |name| {
         mtl_log.load(path, &obj_dir, name)
     });
     let (models, tobj_materials) =
