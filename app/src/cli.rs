@@ -110,7 +110,8 @@ pub struct BenchArgs {
     /// Narrow the sweep: comma-separated light counts.
     #[arg(long)]
     pub lights: Option<String>,
-    /// Narrow the sweep: comma-separated culling strategies (naive, tiled, auto).
+    /// Narrow the sweep: comma-separated culling strategies (naive, tiled, auto;
+    /// forward times the forward reference too).
     #[arg(long)]
     pub culling: Option<String>,
     /// Narrow the sweep: comma-separated precisions (f32, f16, compact).
@@ -125,4 +126,11 @@ pub struct BenchArgs {
     /// Timed frames per configuration (at least 1; the sweeps' default is 20, 5 with --quick).
     #[arg(long)]
     pub frames: Option<usize>,
+    /// Add to the bench.json already in --out (same adapter and size): the
+    /// charts and summary then cover every run.
+    #[arg(long)]
+    pub append: bool,
+    /// Measure nothing: redraw the charts and summary from DIR/bench.json.
+    #[arg(long)]
+    pub replot: bool,
 }

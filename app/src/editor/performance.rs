@@ -51,6 +51,7 @@ pub fn configurations(scene: &Scene) -> Configurations {
         cullings: Culling::ALL.to_vec(),
         precisions: Precision::ALL.to_vec(),
         encodings: vec![scene.view.encoding],
+        time_forward: true,
         frames: FRAMES,
         warmup: WARMUP_FRAMES,
     }
@@ -192,22 +193,32 @@ impl PerformancePanel {
         }
         ui.label(format!("Measured on {}", self.measured));
         chart(ui, &self.records);
-        egui::Grid::new("performance_table").striped(true).show(ui, |ui| {
-            for heading in ["culling", "precision", "median ms", "min", "max", "RMSE", "FLIP"] {
-                ui.strong(heading);
-            }
-            ui.end_row();
-            for r in &self.records {
-                ui.label(&r.culling);
-                ui.label(&r.precision);
-                ui.label(format!("{:.1}", r.ms_median));
-                ui.label(format!("{:.1}", r.ms_min));
-                ui.label(format!("{:.1}", r.ms_max));
-                ui.label(format!("{:.2e}", r.rmse));
-                ui.label(format!("{:.4}", r.flip_mean));
+        egui::Grid::new("performance_table")
+            .striped(true)
+            .show(ui, |ui| {
+                for heading in [
+                    "culling",
+                    "precision",
+                    "median ms",
+                    "min",
+                    "max",
+                    "RMSE",
+                    "FLIP",
+                ] {
+                    ui.strong(heading);
+                }
                 ui.end_row();
-            }
-        });
+                for r in &self.records {
+                    ui.label(&r.culling);
+                    ui.label(&r.precision);
+                    ui.label(format!("{:.1}", r.ms_median));
+                    ui.label(format!("{:.1}", r.ms_min));
+                    ui.label(format!("{:.1}", r.ms_max));
+                    ui.label(format!("{:.2e}", r.rmse));
+                    ui.label(format!("{:.4}", r.flip_mean));
+                    ui.end_row();
+                }
+            });
     }
 }
 

@@ -374,18 +374,35 @@ fn the_performance_panel_measures_the_current_scene() {
     assert!(harness.state().performance.open);
     harness.get_by_label("Measure this scene").click();
     harness.run();
-    assert!(harness.state().performance.running(), "the measurement started");
+    assert!(
+        harness.state().performance.running(),
+        "the measurement started"
+    );
     harness.state_mut().performance.wait();
     harness.run();
     let records = harness.state().performance.records().to_vec();
     // The forward reference plus every culling × precision.
     assert_eq!(records.len(), 1 + 3 * 3, "{records:?}");
-    assert!(records.iter().all(|r| r.ms_median.is_finite() && r.ms_median > 0.0));
-    assert!(records.iter().all(|r| r.rmse.is_finite() && r.rmse < 1e-2), "{records:?}");
+    assert!(
+        records
+            .iter()
+            .all(|r| r.ms_median.is_finite() && r.ms_median > 0.0)
+    );
+    assert!(
+        records.iter().all(|r| r.rmse.is_finite() && r.rmse < 1e-2),
+        "{records:?}"
+    );
     let lights = harness.state().state.scene.all_lights().len() as u32;
-    assert!(records.iter().all(|r| r.lights == lights && r.scene == "many-lights"));
+    assert!(
+        records
+            .iter()
+            .all(|r| r.lights == lights && r.scene == "many-lights")
+    );
     let measured = harness.state().performance.measured().to_string();
-    assert!(measured.starts_with("many-lights, 64 lights, "), "{measured}");
+    assert!(
+        measured.starts_with("many-lights, 64 lights, "),
+        "{measured}"
+    );
     // The results are on screen (chart and table).
     harness.get_by_label(&format!("Measured on {measured}"));
 }

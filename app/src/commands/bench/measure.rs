@@ -39,6 +39,9 @@ pub struct Sweep {
     pub cullings: Vec<Culling>,
     pub precisions: Vec<Precision>,
     pub encodings: Vec<NormalEncoding>,
+    /// Whether the forward reference is timed too (its image is always
+    /// rendered, once, as the error reference).
+    pub time_forward: bool,
     /// Timed frames per configuration.
     pub frames: usize,
     /// Untimed frames first (layout rebuild, tile lists, caches).
@@ -61,6 +64,7 @@ impl Sweep {
             cullings: Culling::ALL.to_vec(),
             precisions: Precision::ALL.to_vec(),
             encodings: NormalEncoding::ALL.to_vec(),
+            time_forward: true,
             frames: 20,
             warmup: 3,
             width,
@@ -77,6 +81,7 @@ impl Sweep {
             cullings: vec![Culling::Naive, Culling::Tiled],
             precisions: vec![Precision::F32, Precision::Compact],
             encodings: vec![NormalEncoding::Octahedral],
+            time_forward: true,
             frames: 5,
             warmup: 2,
             width,
@@ -86,7 +91,8 @@ impl Sweep {
 
     /// Configurations per (scene, light count), forward reference included.
     pub fn configurations(&self) -> usize {
-        1 + self.cullings.len() * self.precisions.len() * self.encodings.len()
+        usize::from(self.time_forward)
+            + self.cullings.len() * self.precisions.len() * self.encodings.len()
     }
 }
 
@@ -203,6 +209,8 @@ pub struct Configurations {
     pub cullings: Vec<Culling>,
     pub precisions: Vec<Precision>,
     pub encodings: Vec<NormalEncoding>,
+    /// Time the forward reference (and record it) too.
+    pub time_forward: bool,
     pub frames: usize,
     pub warmup: usize,
 }
@@ -262,31 +270,33 @@ pub fn measure_scene(
         GbufferSlot::Final,
         &reference_image,
     )?;
-    let mut times = Vec::with_capacity(frames);
-    for i in 0..configurations.warmup + frames {
-        let ms = timed(&mut renderer, &mut timing.gpu, |r| {
-            Ok(r.render_forward_frame(&scene.camera)?)
-        })?;
-        if i >= configurations.warmup {
-            times.push(ms);
+    if configurations.time_forward {
+        let mut times = Vec::with_capacity(frames);
+        for i in 0..configurations.warmup + frames {
+            let ms = timed(&mut renderer, &mut timing.gpu, |r| {
+                Ok(r.render_forward_frame(&scene.camera)?)
+            })?;
+            if i >= configurations.warmup {
+                times.push(ms);
+            }
         }
+        let (median, min, max) = summarize(times);
+        progress(&format!("{name} {lights} lights forward: {median:.2} ms"));
+        records.push(BenchRecord {
+            scene: name.into(),
+            lights,
+            culling: FORWARD_CULLING.into(),
+            precision: Precision::F32.cli_name().into(),
+            encoding: FORWARD_ENCODING.into(),
+            frames: frames as u32,
+            ms_median: median,
+            ms_min: min,
+            ms_max: max,
+            rmse: 0.0,
+            max_abs: 0.0,
+            flip_mean: 0.0,
+        });
     }
-    let (median, min, max) = summarize(times);
-    progress(&format!("{name} {lights} lights forward: {median:.2} ms"));
-    records.push(BenchRecord {
-        scene: name.into(),
-        lights,
-        culling: FORWARD_CULLING.into(),
-        precision: Precision::F32.cli_name().into(),
-        encoding: FORWARD_ENCODING.into(),
-        frames: frames as u32,
-        ms_median: median,
-        ms_min: min,
-        ms_max: max,
-        rmse: 0.0,
-        max_abs: 0.0,
-        flip_mean: 0.0,
-    });
     for &precision in &configurations.precisions {
         for &encoding in &configurations.encodings {
             for &culling in &configurations.cullings {
@@ -348,6 +358,7 @@ pub fn run(gpu: &GpuContext, sweep: &Sweep, mut progress: impl FnMut(&str)) -> R
         cullings: sweep.cullings.clone(),
         precisions: sweep.precisions.clone(),
         encodings: sweep.encodings.clone(),
+        time_forward: sweep.time_forward,
         frames: sweep.frames,
         warmup: sweep.warmup,
     };

@@ -1,10 +1,12 @@
 //! `ubershade bench` (DESIGN.md §6): the sweep and its measurements
-//! ([`measure`]), the report it writes (`bench.json`, [`record`]) and the
-//! charts drawn from it ([`charts`]).
+//! ([`measure`]), the report it writes (`bench.json`, [`record`]), the
+//! charts drawn from it ([`charts`]) and `summary.md`, the table and the
+//! targets as ratios ([`summary`]).
 
 pub mod charts;
 pub mod measure;
 pub mod record;
+pub mod summary;
 
 use std::str::FromStr;
 
@@ -15,6 +17,7 @@ use ubershade_renderer::scene::{Culling, NormalEncoding, Precision};
 use super::parse_size;
 use crate::cli::BenchArgs;
 use measure::Sweep;
+use record::{BenchRecord, BenchReport};
 
 /// Parses a comma-separated list with `parse`, naming the option on error.
 fn parse_list<T>(option: &str, text: &str, parse: impl Fn(&str) -> Option<T>) -> Result<Vec<T>> {
@@ -56,7 +59,25 @@ pub fn sweep(args: &BenchArgs) -> Result<Sweep> {
         }
     }
     if let Some(text) = &args.culling {
-        sweep.cullings = parse_list("--culling", text, by_name(&Culling::ALL, Culling::cli_name))?;
+        // "forward" times the forward reference; the rest are deferred cullings.
+        let names: Vec<&str> = text.split(',').map(str::trim).collect();
+        sweep.time_forward = names.contains(&measure::FORWARD_CULLING);
+        let deferred: Vec<&str> = names
+            .into_iter()
+            .filter(|n| *n != measure::FORWARD_CULLING && !n.is_empty())
+            .collect();
+        sweep.cullings = if deferred.is_empty() {
+            Vec::new()
+        } else {
+            parse_list(
+                "--culling",
+                &deferred.join(","),
+                by_name(&Culling::ALL, Culling::cli_name),
+            )?
+        };
+        if sweep.cullings.is_empty() && !sweep.time_forward {
+            bail!("--culling: empty list");
+        }
     }
     if let Some(text) = &args.precision {
         sweep.precisions = parse_list(
@@ -86,7 +107,66 @@ pub fn sweep(args: &BenchArgs) -> Result<Sweep> {
     Ok(sweep)
 }
 
+/// `earlier`'s records with `newer`'s added; a configuration measured in
+/// both keeps the newer record.
+pub fn append(earlier: BenchReport, newer: BenchReport) -> Result<BenchReport> {
+    if (&earlier.adapter, &earlier.backend, earlier.size)
+        != (&newer.adapter, &newer.backend, newer.size)
+    {
+        bail!(
+            "it holds {} ({}) at {}x{}, this run is {} ({}) at {}x{}",
+            earlier.adapter,
+            earlier.backend,
+            earlier.size[0],
+            earlier.size[1],
+            newer.adapter,
+            newer.backend,
+            newer.size[0],
+            newer.size[1]
+        );
+    }
+    let key = |r: &BenchRecord| {
+        (
+            r.scene.clone(),
+            r.lights,
+            r.culling.clone(),
+            r.precision.clone(),
+            r.encoding.clone(),
+        )
+    };
+    let mut records: Vec<BenchRecord> = earlier
+        .records
+        .into_iter()
+        .filter(|old| !newer.records.iter().any(|new| key(new) == key(old)))
+        .collect();
+    records.extend(newer.records);
+    let timing = if earlier.timing == newer.timing {
+        newer.timing
+    } else {
+        format!("{} and {}", earlier.timing, newer.timing)
+    };
+    Ok(BenchReport {
+        records,
+        timing,
+        ..newer
+    })
+}
+
+/// Writes the charts and the summary of `report` into `out`.
+fn write_outputs(report: &BenchReport, out: &std::path::Path) -> Result<()> {
+    charts::write_speed_vs_accuracy(report, &out.join("speed-vs-accuracy.png"))?;
+    charts::write_lights_scaling(report, &out.join("lights-scaling.png"))?;
+    let summary = out.join("summary.md");
+    ubershade_renderer::scene_file::write_atomic(&summary, summary::markdown(report).as_bytes())
+        .with_context(|| format!("{}: cannot write the summary", summary.display()))?;
+    Ok(())
+}
+
 pub fn run(args: &BenchArgs) -> Result<()> {
+    if args.replot {
+        let report = BenchReport::read(&args.out.join("bench.json"))?;
+        return write_outputs(&report, &args.out);
+    }
     let sweep = sweep(args)?;
     std::fs::create_dir_all(&args.out)
         .with_context(|| format!("{}: cannot create the output folder", args.out.display()))?;
@@ -100,14 +180,17 @@ pub fn run(args: &BenchArgs) -> Result<()> {
         sweep.frames
     );
     let mut done = 0;
-    let report = measure::run(&gpu, &sweep, |line| {
+    let mut report = measure::run(&gpu, &sweep, |line| {
         done += 1;
         eprintln!("[{done}/{total}] {line}");
     })?;
     let json = args.out.join("bench.json");
+    if args.append && json.exists() {
+        report = append(BenchReport::read(&json)?, report)
+            .with_context(|| format!("{}: cannot append to it", json.display()))?;
+    }
     report.write(&json)?;
-    charts::write_speed_vs_accuracy(&report, &args.out.join("speed-vs-accuracy.png"))?;
-    charts::write_lights_scaling(&report, &args.out.join("lights-scaling.png"))?;
+    write_outputs(&report, &args.out)?;
     println!("{}", json.display());
     Ok(())
 }

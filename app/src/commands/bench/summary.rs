@@ -1,0 +1,236 @@
+//! The bench's summary (`summary.md` beside bench.json): the table of every
+//! record, and issue 5's targets as ratios computed from the same run, each
+//! marked met or not ("not in this run" where the sweep lacks the
+//! configurations a target compares).
+
+use std::fmt::Write as _;
+
+use super::measure::FORWARD_CULLING;
+use super::record::{BenchRecord, BenchReport};
+
+/// One target: what it compares, the measured ratio, the bound, and the
+/// direction of the bound.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TargetCheck {
+    pub name: String,
+    pub measured: Option<f64>,
+    pub bound: f64,
+    /// true: measured ≥ bound passes; false: measured ≤ bound passes.
+    pub at_least: bool,
+}
+
+impl TargetCheck {
+    pub fn met(&self) -> Option<bool> {
+        self.measured.map(|m| {
+            if self.at_least {
+                m >= self.bound
+            } else {
+                m <= self.bound
+            }
+        })
+    }
+}
+
+fn find<'a>(
+    records: &'a [BenchRecord],
+    scene: &str,
+    lights: u32,
+    culling: &str,
+    precision: &str,
+) -> Option<&'a BenchRecord> {
+    records.iter().find(|r| {
+        r.scene == scene
+            && r.lights == lights
+            && r.culling == culling
+            && r.precision == precision
+            && (r.encoding == "octahedral" || r.culling == FORWARD_CULLING)
+    })
+}
+
+/// Issue 5's targets, from `report`.
+pub fn targets(report: &BenchReport) -> Vec<TargetCheck> {
+    let r = &report.records;
+    let speedup = |scene: &str, lights: u32, slow: &str, fast: &str, precision: &str| {
+        let slow = find(r, scene, lights, slow, precision)?;
+        let fast = find(r, scene, lights, fast, precision)?;
+        Some(slow.ms_median / fast.ms_median)
+    };
+    let mut out = vec![
+        TargetCheck {
+            name: "tiled vs naive, many-lights, 1024 lights, f32 (speed-up)".into(),
+            measured: speedup("many-lights", 1024, "naive", "tiled", "f32"),
+            bound: 50.0,
+            at_least: true,
+        },
+        TargetCheck {
+            name: "tiled vs naive, many-lights, 256 lights, f32 (speed-up)".into(),
+            measured: speedup("many-lights", 256, "naive", "tiled", "f32"),
+            bound: 20.0,
+            at_least: true,
+        },
+    ];
+    // auto against the faster of naive and tiled, at every light count.
+    let mut worst_auto: Option<f64> = None;
+    for auto in r.iter().filter(|x| x.culling == "auto") {
+        let naive = find(r, &auto.scene, auto.lights, "naive", &auto.precision);
+        let tiled = find(r, &auto.scene, auto.lights, "tiled", &auto.precision);
+        if let (Some(n), Some(t)) = (naive, tiled) {
+            let ratio = auto.ms_median / n.ms_median.min(t.ms_median);
+            worst_auto = Some(worst_auto.map_or(ratio, |w: f64| w.max(ratio)));
+        }
+    }
+    out.push(TargetCheck {
+        name: "auto vs the faster of naive and tiled, worst light count (time ratio)".into(),
+        measured: worst_auto,
+        bound: 1.10,
+        at_least: false,
+    });
+    // compact against f32 classic (naive: the shading cost is the same, the
+    // g-buffer traffic differs), at the largest light count measured.
+    let compact_speedup = r
+        .iter()
+        .filter(|x| x.scene == "many-lights" && x.precision == "compact" && x.culling == "naive")
+        .max_by_key(|x| x.lights)
+        .and_then(|c| {
+            find(r, &c.scene, c.lights, "naive", "f32").map(|f| f.ms_median / c.ms_median)
+        });
+    out.push(TargetCheck {
+        name: "compact vs f32 classic, naive, most lights measured (speed-up)".into(),
+        measured: compact_speedup,
+        bound: 1.3,
+        at_least: true,
+    });
+    let worst_error_ratio = r
+        .iter()
+        .filter(|x| x.precision == "compact" && x.culling != FORWARD_CULLING)
+        .filter_map(|c| {
+            let f16 = find(r, &c.scene, c.lights, &c.culling, "f16")?;
+            Some(c.rmse / f16.rmse.max(1e-30))
+        })
+        .fold(None, |acc: Option<f64>, v| {
+            Some(acc.map_or(v, |a| a.max(v)))
+        });
+    out.push(TargetCheck {
+        name: "compact RMSE / f16 classic RMSE, worst configuration".into(),
+        measured: worst_error_ratio,
+        bound: 1.0,
+        at_least: false,
+    });
+    out.push(TargetCheck {
+        name: "deferred (naive, f32) vs forward, stacked-panels (depth complexity 6), 256 lights (speed-up)".into(),
+        measured: speedup("stacked-panels", 256, FORWARD_CULLING, "naive", "f32"),
+        bound: 2.0,
+        at_least: true,
+    });
+    out
+}
+
+/// The summary as Markdown.
+pub fn markdown(report: &BenchReport) -> String {
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "Adapter: {} ({}), {}×{}, timing: {}.\n",
+        report.adapter, report.backend, report.size[0], report.size[1], report.timing
+    );
+    out += "| target | measured | bound | met |\n|---|---:|---:|---|\n";
+    for t in targets(report) {
+        let (measured, met) = match (t.measured, t.met()) {
+            (Some(m), Some(met)) => (format!("{m:.2}"), if met { "yes" } else { "**no**" }),
+            _ => ("—".into(), "not in this run"),
+        };
+        let bound = format!("{} {}", if t.at_least { "≥" } else { "≤" }, t.bound);
+        let _ = writeln!(out, "| {} | {measured} | {bound} | {met} |", t.name);
+    }
+    out += "\n| scene | lights | culling | precision | encoding | frames | median ms | min | max | RMSE | max abs | mean FLIP |\n";
+    out += "|---|---:|---|---|---|---:|---:|---:|---:|---:|---:|---:|\n";
+    for r in &report.records {
+        let _ = writeln!(
+            out,
+            "| {} | {} | {} | {} | {} | {} | {:.1} | {:.1} | {:.1} | {:.2e} | {:.2e} | {:.4} |",
+            r.scene,
+            r.lights,
+            r.culling,
+            r.precision,
+            r.encoding,
+            r.frames,
+            r.ms_median,
+            r.ms_min,
+            r.ms_max,
+            r.rmse,
+            r.max_abs,
+            r.flip_mean
+        );
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn record(
+        scene: &str,
+        lights: u32,
+        culling: &str,
+        precision: &str,
+        ms: f64,
+        rmse: f64,
+    ) -> BenchRecord {
+        BenchRecord {
+            scene: scene.into(),
+            lights,
+            culling: culling.into(),
+            precision: precision.into(),
+            encoding: if culling == FORWARD_CULLING {
+                "none"
+            } else {
+                "octahedral"
+            }
+            .into(),
+            frames: 20,
+            ms_median: ms,
+            ms_min: ms,
+            ms_max: ms,
+            rmse,
+            max_abs: rmse,
+            flip_mean: 0.0,
+        }
+    }
+
+    #[test]
+    fn targets_are_ratios_of_the_run_s_own_records() {
+        let report = BenchReport {
+            adapter: "test".into(),
+            backend: "Vulkan".into(),
+            size: [1280, 720],
+            timing: "gpu-timestamps".into(),
+            records: vec![
+                record("many-lights", 1024, "naive", "f32", 1000.0, 1e-7),
+                record("many-lights", 1024, "tiled", "f32", 10.0, 1e-7),
+                record("many-lights", 1024, "auto", "f32", 10.5, 1e-7),
+                record("many-lights", 1024, "naive", "compact", 500.0, 1e-4),
+                record("many-lights", 1024, "naive", "f16", 600.0, 1e-3),
+                record("many-lights", 256, "naive", "f32", 100.0, 1e-7),
+                record("many-lights", 256, "tiled", "f32", 10.0, 1e-7),
+            ],
+        };
+        let checks = targets(&report);
+        let by = |prefix: &str| checks.iter().find(|c| c.name.starts_with(prefix)).cloned();
+        let t1024 = by("tiled vs naive, many-lights, 1024").unwrap_or_else(|| panic!("{checks:?}"));
+        assert_eq!((t1024.measured, t1024.met()), (Some(100.0), Some(true)));
+        let t256 = by("tiled vs naive, many-lights, 256").unwrap_or_else(|| panic!("{checks:?}"));
+        assert_eq!((t256.measured, t256.met()), (Some(10.0), Some(false)));
+        let auto = by("auto").unwrap_or_else(|| panic!("{checks:?}"));
+        assert_eq!(auto.met(), Some(true));
+        let compact = by("compact vs f32").unwrap_or_else(|| panic!("{checks:?}"));
+        assert_eq!(compact.measured, Some(2.0));
+        let error = by("compact RMSE").unwrap_or_else(|| panic!("{checks:?}"));
+        assert_eq!(error.met(), Some(true));
+        let forward = by("deferred").unwrap_or_else(|| panic!("{checks:?}"));
+        assert_eq!(forward.met(), None, "no stacked-panels records");
+        let text = markdown(&report);
+        assert!(text.contains("| many-lights | 1024 | tiled | f32 | octahedral | 20 | 10.0 |"));
+        assert!(text.contains("not in this run"));
+    }
+}
