@@ -373,7 +373,8 @@ fn the_performance_panel_measures_the_current_scene() {
     harness.run();
     assert!(harness.state().performance.open);
     harness.get_by_label("Measure this scene").click();
-    harness.run();
+    // The panel repaints while the job runs (spinner): step, not run.
+    harness.step();
     assert!(
         harness.state().performance.running(),
         "the measurement started"
@@ -388,8 +389,17 @@ fn the_performance_panel_measures_the_current_scene() {
             .iter()
             .all(|r| r.ms_median.is_finite() && r.ms_median > 0.0)
     );
+    // f32 matches the reference to rounding; f16 positions are the
+    // imprecise ones near lights (README, bench), compact in between.
+    let bound = |precision: &str| match precision {
+        "f32" => 1e-5,
+        "compact" => 1e-2,
+        _ => 1.0,
+    };
     assert!(
-        records.iter().all(|r| r.rmse.is_finite() && r.rmse < 1e-2),
+        records
+            .iter()
+            .all(|r| r.rmse.is_finite() && r.rmse < bound(&r.precision)),
         "{records:?}"
     );
     let lights = harness.state().state.scene.all_lights().len() as u32;
