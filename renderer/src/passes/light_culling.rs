@@ -23,7 +23,7 @@ pub const TILE_SIZE_PX: u32 = 16;
 /// Side of the culling workgroup in invocations (each covers a
 /// `TILE_SIZE_PX / CULLING_GROUP_SIDE` square of pixels).
 pub const CULLING_GROUP_SIDE: u32 = 8;
-const _: () = assert!(TILE_SIZE_PX % CULLING_GROUP_SIDE == 0);
+const _: () = assert!(TILE_SIZE_PX.is_multiple_of(CULLING_GROUP_SIDE));
 /// Most light indices one tile's list holds.
 pub const MAX_LIGHTS_PER_TILE: u32 = 1024;
 /// A tile's count when its list overflowed: shade with every light.

@@ -794,7 +794,13 @@ impl Renderer {
             diffuse: read(GbufferSlot::Diffuse)?,
             position: read(GbufferSlot::Position)?,
             material1: read(GbufferSlot::Material1)?,
-            material2: read(GbufferSlot::Material2)?,
+            // A layout without material 2 (a 1×1 placeholder) reads zeros,
+            // as gbuffer_read.wgsl does.
+            material2: if layout.allocates(GbufferSlot::Material2) {
+                read(GbufferSlot::Material2)?
+            } else {
+                vec![[0.0; 4]; (self.targets.width * self.targets.height) as usize]
+            },
             final_radiance: read(GbufferSlot::Final)?,
             depth,
             reconstruct: self.reconstruct,

@@ -47,6 +47,13 @@ fn a_lambert_only_scene_has_no_material2_texture_and_no_tangent_stream() -> Resu
             material2.width,
             material2.height
         );
+        // Read-backs and the pixel probe decode it (material 2 reads zeros).
+        let probe = ubershade_renderer::probe::probe_pixel(&renderer, 80, 60)?;
+        ensure!(
+            !probe.is_background(),
+            "{backend}: the probed pixel is covered"
+        );
+        ensure!(probe.model == Some(MaterialModel::Lambertian));
         eprintln!("{backend}: {}", layout.describe());
         Ok(())
     })

@@ -38,7 +38,7 @@
 
 use anyhow::{Result, ensure};
 use ubershade_renderer::builtin::{builtin_names, builtin_scene};
-use ubershade_renderer::gbuffer::{GbufferLayout, GbufferSlot};
+use ubershade_renderer::gbuffer::GbufferSlot;
 use ubershade_renderer::scene::{NormalEncoding, Precision, ViewSettings};
 use ubershade_tests::{for_each_backend, render, texels};
 
@@ -59,7 +59,9 @@ fn deferred_f32_octahedral_equals_forward_on_every_builtin_scene() -> Result<()>
             let scene = builtin_scene(name)?;
             let mut renderer = render(context, &scene, view, WIDTH, HEIGHT)?;
             let layout = renderer.layout();
-            ensure!(layout == GbufferLayout::classic(Precision::F32));
+            ensure!(
+                (layout.precision, layout.encoding) == (Precision::F32, NormalEncoding::Octahedral)
+            );
             let deferred = texels(
                 &layout,
                 GbufferSlot::Final,

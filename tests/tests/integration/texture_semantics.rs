@@ -3,15 +3,14 @@
 //! channel (linear) times the slot's scale replaces the uniform; an empty
 //! slot leaves the uniform as it is.
 
-use anyhow::{Result, ensure};
+use anyhow::{Context, Result, ensure};
 use glam::{Mat4, Vec3};
-use ubershade_renderer::gbuffer::GbufferSlot;
 use ubershade_renderer::primitives::plane;
 use ubershade_renderer::scene::{
     Material, MaterialModel, OrbitCamera, ScalarSlot, Scene, SceneObject, TextureImage,
     TextureSource,
 };
-use ubershade_tests::{for_each_backend, render, texels};
+use ubershade_tests::{for_each_backend, render};
 
 fn constant_texture(name: &str, rgba: [u8; 4]) -> TextureImage {
     TextureImage {
@@ -63,21 +62,15 @@ fn centre_texels(
 ) -> Result<[[f32; 4]; 4]> {
     let (w, h) = (64, 48);
     let renderer = render(context, scene, scene.view, w, h)?;
-    let layout = renderer.layout();
     let centre = (h / 2 * w + w / 2) as usize;
-    let mut out = [[0.0; 4]; 4];
-    for (i, slot) in [
-        GbufferSlot::Diffuse,
-        GbufferSlot::Position,
-        GbufferSlot::Material1,
-        GbufferSlot::Material2,
-    ]
-    .into_iter()
-    .enumerate()
-    {
-        out[i] = texels(&layout, slot, &renderer.read_gbuffer(slot)?)?[centre];
-    }
-    Ok(out)
+    let gbuffer = renderer.read_gbuffer_all()?;
+    let at = |slot: &[[f32; 4]]| slot.get(centre).copied().context("centre pixel read back");
+    Ok([
+        at(&gbuffer.diffuse)?,
+        at(&gbuffer.position)?,
+        at(&gbuffer.material1)?,
+        at(&gbuffer.material2)?,
+    ])
 }
 
 fn close(got: f32, want: f32, what: &str) -> Result<()> {
