@@ -12,16 +12,15 @@ use std::sync::{Arc, Mutex};
 use bytemuck::Zeroable;
 
 use crate::error::{RendererError, Result};
-use crate::gbuffer::{GbufferLayout, GbufferSlot, ModelSet};
+use crate::gbuffer::{GbufferLayout, ModelSet};
 use crate::gpu_scene::{GpuMaterials, GpuMesh};
 use crate::passes::depth_copy::DepthCopyPass;
-use crate::passes::forward::{FORWARD_PIPELINES, ForwardPass};
+use crate::passes::forward::ForwardPass;
 use crate::passes::geometry::GeometryPass;
 use crate::passes::light_culling::{LightCullingPass, tile_capacity, tile_grid, uses_tiles};
 use crate::passes::ubershader::{TileSettings, UbershaderPass};
 use crate::passes::view::ViewPass;
 use crate::passes::wireframe::WireframePass;
-use crate::readback::{GbufferReadback, ReadbackImage, read_buffer, read_texture};
 use crate::scene::{
     Culling, Light, LightCloud, MAX_LIGHTS, Material, OrbitCamera, Scene, SceneObject,
     TextureImage, ViewMode, ViewSettings,
@@ -29,6 +28,8 @@ use crate::scene::{
 use crate::targets::RenderTargets;
 
 mod edit;
+mod forward_frame;
+mod readback;
 use crate::timing::GpuTimer;
 use crate::uniforms::{
     FrameUniform, GpuLight, ObjectUniform, ReconstructUniform, ViewUniform, eye_space_lights,
@@ -430,17 +431,6 @@ impl Renderer {
             .map_or(([0.0; 3], [0.0; 3]), |s| (s.ambient, s.background))
     }
 
-    /// Builds the forward pass on first use (its pipeline counts then).
-    fn ensure_forward(&mut self) -> Result<()> {
-        if self.passes.forward.is_none() {
-            let forward =
-                ForwardPass::new(&self.device, &self.passes.layout, &self.passes.geometry)?;
-            self.passes.forward = Some(forward);
-            self.stats.pipeline_creations += FORWARD_PIPELINES;
-        }
-        Ok(())
-    }
-
     /// Writes the frame's projection, per-object transforms, eye-space lights
     /// and shading constants, and decides whether `culling` culls this
     /// frame in tiles ([`Renderer::frame_tiled`]); returns the scene radius
@@ -621,83 +611,6 @@ impl Renderer {
         Ok(&self.targets.output.0)
     }
 
-    /// Renders the uploaded scene from `camera` with the forward f32
-    /// reference pass ([`ForwardPass`]): straight to a linear f32 radiance
-    /// target (f32 bits in `Rgba32Uint`, as the f32 g-buffer; alpha 1 where
-    /// covered, 0 on the background) with its own depth, and reads it back
-    /// at the renderer's size. Shares the deferred path's transforms, scene
-    /// resources, lights and BRDFs, but no g-buffer. Builds the pass's
-    /// pipeline on first call (counted in [`RendererStats::pipeline_creations`]).
-    pub fn render_forward(&mut self, camera: &OrbitCamera) -> Result<ReadbackImage> {
-        self.render_forward_frame(camera)?;
-        match self
-            .passes
-            .forward
-            .as_ref()
-            .and_then(|f| f.colour_texture())
-        {
-            Some(texture) => read_texture(&self.device, &self.queue, texture),
-            None => Err(RendererError::InvalidParameter("no scene uploaded".into())),
-        }
-    }
-
-    /// Submits one forward reference frame (as [`Renderer::render_forward`],
-    /// without the read-back), timed like a deferred frame: the speed
-    /// baseline of `ubershade bench`.
-    pub fn render_forward_frame(&mut self, camera: &OrbitCamera) -> Result<()> {
-        self.ensure_forward()?;
-        // The reference loops over every light.
-        self.write_frame_uniforms(camera, Culling::Naive);
-        let (_, background) = self.ambient_and_background();
-        let size = self.size();
-        let passes = &mut self.passes;
-        let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
-        let mut encoder = self
-            .device
-            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
-                label: Some("forward frame"),
-            });
-        let Some(forward) = passes.forward.as_mut() else {
-            return Err(RendererError::Gpu("the forward pass was not built".into()));
-        };
-        if let Some(timer) = &mut self.timer {
-            timer.collect(&self.device);
-            timer.start(&mut encoder);
-        }
-        let empty = Vec::new();
-        let (scene_objects, meshes) = match &self.scene {
-            Some(s) => (&s.objects, &s.meshes),
-            None => (&empty, &Vec::new()),
-        };
-        encoder.push_debug_group("forward");
-        if let Some(scene) = &self.scene {
-            forward.encode(
-                &self.device,
-                &mut encoder,
-                size,
-                &passes.geometry,
-                &passes.ubershader,
-                background,
-                scene_objects,
-                meshes,
-                &scene.materials,
-            );
-        }
-        encoder.pop_debug_group();
-        let timed = self.timer.as_ref().is_some_and(|t| t.end(&mut encoder));
-        self.queue.submit([encoder.finish()]);
-        if let Some(timer) = &mut self.timer {
-            timer.after_submit(timed);
-        }
-        if let Some(error) = pollster::block_on(scope.pop()) {
-            return Err(RendererError::Gpu(error.to_string()));
-        }
-        if let Some(error) = self.device_error.lock().ok().and_then(|mut e| e.take()) {
-            return Err(RendererError::Gpu(error));
-        }
-        Ok(())
-    }
-
     /// Waits for the last submitted frame (deferred or forward) and returns
     /// its GPU time from timestamp queries, where the device has them
     /// (blocking: for benchmarks; the status bar uses [`Renderer::gpu_frame_ms`]).
@@ -728,82 +641,5 @@ impl Renderer {
     /// A view of the output texture (sRGB-encoded bytes, what egui expects).
     pub fn display_view(&self) -> &wgpu::TextureView {
         &self.targets.output.1
-    }
-
-    /// Reads back the sRGB output.
-    pub fn read_output(&self) -> Result<ReadbackImage> {
-        read_texture(&self.device, &self.queue, &self.targets.output.0)
-    }
-
-    /// Reads back one g-buffer texture.
-    pub fn read_gbuffer(&self, slot: GbufferSlot) -> Result<ReadbackImage> {
-        read_texture(&self.device, &self.queue, &self.targets.slot(slot).0)
-    }
-
-    /// Reads back the light count of every tile of the last tiled frame
-    /// (row by row; [`crate::passes::light_culling::TILE_LIGHTS_OVERFLOW`]
-    /// where a list overflowed). Meaningful only when
-    /// [`Renderer::frame_tiled`] is true.
-    pub fn read_tile_light_counts(&self) -> Result<Vec<u32>> {
-        let (x, y) = self.passes.light_culling.tiles();
-        let bytes = read_buffer(
-            &self.device,
-            &self.queue,
-            self.passes.light_culling.tile_lights(),
-            u64::from(x) * u64::from(y) * 4,
-        )?;
-        Ok(bytes
-            .chunks_exact(4)
-            .map(|b| u32::from_le_bytes([b[0], b[1], b[2], b[3]]))
-            .collect())
-    }
-
-    /// Reads back the depth buffer's values (through the depth-copy pass;
-    /// only layouts that rebuild position from depth have one).
-    pub fn read_depth(&self) -> Result<Vec<f32>> {
-        let Some(copy) = &self.passes.depth_copy else {
-            return Err(RendererError::InvalidParameter(format!(
-                "the {} layout keeps positions and reads no depth back",
-                self.passes.layout.precision.cli_name()
-            )));
-        };
-        let texture = copy.copy(&self.device, &self.queue, &self.targets);
-        let image = read_texture(&self.device, &self.queue, &texture)?;
-        Ok(image
-            .bytes
-            .chunks_exact(4)
-            .map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]]))
-            .collect())
-    }
-
-    /// Reads back the whole g-buffer of the last frame (slots 1–4, final,
-    /// and depth where the layout rebuilds position from it), ready to be
-    /// decoded pixel by pixel on the CPU.
-    pub fn read_gbuffer_all(&self) -> Result<GbufferReadback> {
-        let layout = self.passes.layout;
-        let read = |slot| GbufferReadback::texels(&layout, slot, &self.read_gbuffer(slot)?);
-        let depth = if layout.position_from_depth() {
-            self.read_depth()?
-        } else {
-            Vec::new()
-        };
-        Ok(GbufferReadback {
-            layout,
-            width: self.targets.width,
-            height: self.targets.height,
-            diffuse: read(GbufferSlot::Diffuse)?,
-            position: read(GbufferSlot::Position)?,
-            material1: read(GbufferSlot::Material1)?,
-            // A layout without material 2 (a 1×1 placeholder) reads zeros,
-            // as gbuffer_read.wgsl does.
-            material2: if layout.allocates(GbufferSlot::Material2) {
-                read(GbufferSlot::Material2)?
-            } else {
-                vec![[0.0; 4]; (self.targets.width * self.targets.height) as usize]
-            },
-            final_radiance: read(GbufferSlot::Final)?,
-            depth,
-            reconstruct: self.reconstruct,
-        })
     }
 }

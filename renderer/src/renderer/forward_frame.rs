@@ -1,0 +1,99 @@
+//! The forward f32 reference frame (the accuracy reference and the
+//! bench's speed baseline): building the forward pass on first use,
+//! submitting a timed forward frame, and reading its radiance back.
+
+use super::Renderer;
+use crate::error::{RendererError, Result};
+use crate::passes::forward::{FORWARD_PIPELINES, ForwardPass};
+use crate::readback::{ReadbackImage, read_texture};
+use crate::scene::{Culling, OrbitCamera};
+
+impl Renderer {
+    /// Builds the forward pass on first use (its pipeline counts then).
+    pub(super) fn ensure_forward(&mut self) -> Result<()> {
+        if self.passes.forward.is_none() {
+            let forward =
+                ForwardPass::new(&self.device, &self.passes.layout, &self.passes.geometry)?;
+            self.passes.forward = Some(forward);
+            self.stats.pipeline_creations += FORWARD_PIPELINES;
+        }
+        Ok(())
+    }
+
+    /// Renders the uploaded scene from `camera` with the forward f32
+    /// reference pass ([`ForwardPass`]): straight to a linear f32 radiance
+    /// target (f32 bits in `Rgba32Uint`, as the f32 g-buffer; alpha 1 where
+    /// covered, 0 on the background) with its own depth, and reads it back
+    /// at the renderer's size. Shares the deferred path's transforms, scene
+    /// resources, lights and BRDFs, but no g-buffer. Builds the pass's
+    /// pipeline on first call (counted in [`RendererStats::pipeline_creations`]).
+    pub fn render_forward(&mut self, camera: &OrbitCamera) -> Result<ReadbackImage> {
+        self.render_forward_frame(camera)?;
+        match self
+            .passes
+            .forward
+            .as_ref()
+            .and_then(|f| f.colour_texture())
+        {
+            Some(texture) => read_texture(&self.device, &self.queue, texture),
+            None => Err(RendererError::InvalidParameter("no scene uploaded".into())),
+        }
+    }
+
+    /// Submits one forward reference frame (as [`Renderer::render_forward`],
+    /// without the read-back), timed like a deferred frame: the speed
+    /// baseline of `ubershade bench`.
+    pub fn render_forward_frame(&mut self, camera: &OrbitCamera) -> Result<()> {
+        self.ensure_forward()?;
+        // The reference loops over every light.
+        self.write_frame_uniforms(camera, Culling::Naive);
+        let (_, background) = self.ambient_and_background();
+        let size = self.size();
+        let passes = &mut self.passes;
+        let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let mut encoder = self
+            .device
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                label: Some("forward frame"),
+            });
+        let Some(forward) = passes.forward.as_mut() else {
+            return Err(RendererError::Gpu("the forward pass was not built".into()));
+        };
+        if let Some(timer) = &mut self.timer {
+            timer.collect(&self.device);
+            timer.start(&mut encoder);
+        }
+        let empty = Vec::new();
+        let (scene_objects, meshes) = match &self.scene {
+            Some(s) => (&s.objects, &s.meshes),
+            None => (&empty, &Vec::new()),
+        };
+        encoder.push_debug_group("forward");
+        if let Some(scene) = &self.scene {
+            forward.encode(
+                &self.device,
+                &mut encoder,
+                size,
+                &passes.geometry,
+                &passes.ubershader,
+                background,
+                scene_objects,
+                meshes,
+                &scene.materials,
+            );
+        }
+        encoder.pop_debug_group();
+        let timed = self.timer.as_ref().is_some_and(|t| t.end(&mut encoder));
+        self.queue.submit([encoder.finish()]);
+        if let Some(timer) = &mut self.timer {
+            timer.after_submit(timed);
+        }
+        if let Some(error) = pollster::block_on(scope.pop()) {
+            return Err(RendererError::Gpu(error.to_string()));
+        }
+        if let Some(error) = self.device_error.lock().ok().and_then(|mut e| e.take()) {
+            return Err(RendererError::Gpu(error));
+        }
+        Ok(())
+    }
+}
