@@ -70,16 +70,11 @@ impl ForwardPass {
         geometry: &GeometryPass,
     ) -> Result<Self> {
         let shader = create_shader(device, Program::Forward, layout)?;
-        let storage = wgpu::BindGroupLayoutEntry {
-            binding: slots::SHADING_BINDING_LIGHTS,
-            visibility: wgpu::ShaderStages::FRAGMENT,
-            ty: wgpu::BindingType::Buffer {
-                ty: wgpu::BufferBindingType::Storage { read_only: true },
-                has_dynamic_offset: false,
-                min_binding_size: None,
-            },
-            count: None,
-        };
+        let storage = crate::passes::storage_entry(
+            slots::SHADING_BINDING_LIGHTS,
+            wgpu::ShaderStages::FRAGMENT,
+            true,
+        );
         let shading_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("forward shading"),
             entries: &[

@@ -13,7 +13,7 @@
 
 use crate::error::Result;
 use crate::gbuffer::GbufferLayout;
-use crate::passes::{checked, create_shader, gbuffer_texture_entry, uniform_entry};
+use crate::passes::{checked, create_shader, gbuffer_texture_entry, storage_entry, uniform_entry};
 use crate::scene::Culling;
 use crate::shaders::{Program, slots};
 use crate::targets::RenderTargets;
@@ -72,16 +72,7 @@ impl LightCullingPass {
     pub fn new(device: &wgpu::Device, layout: &GbufferLayout) -> Result<Self> {
         let shader = create_shader(device, Program::LightCulling, layout)?;
         let compute = wgpu::ShaderStages::COMPUTE;
-        let storage = |binding, read_only| wgpu::BindGroupLayoutEntry {
-            binding,
-            visibility: compute,
-            ty: wgpu::BindingType::Buffer {
-                ty: wgpu::BufferBindingType::Storage { read_only },
-                has_dynamic_offset: false,
-                min_binding_size: None,
-            },
-            count: None,
-        };
+        let storage = |binding, read_only| storage_entry(binding, compute, read_only);
         let mut depth = gbuffer_texture_entry(
             slots::CULLING_BINDING_DEPTH,
             // Unfilterable float, not Depth: see gbuffer_read.wgsl.

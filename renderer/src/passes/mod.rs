@@ -74,6 +74,24 @@ pub fn gbuffer_sample_type(layout: &GbufferLayout, slot: GbufferSlot) -> wgpu::T
     }
 }
 
+/// A storage-buffer layout entry.
+pub fn storage_entry(
+    binding: u32,
+    visibility: wgpu::ShaderStages,
+    read_only: bool,
+) -> wgpu::BindGroupLayoutEntry {
+    wgpu::BindGroupLayoutEntry {
+        binding,
+        visibility,
+        ty: wgpu::BindingType::Buffer {
+            ty: wgpu::BufferBindingType::Storage { read_only },
+            has_dynamic_offset: false,
+            min_binding_size: None,
+        },
+        count: None,
+    }
+}
+
 /// A uniform-buffer layout entry.
 pub fn uniform_entry(
     binding: u32,

@@ -8,7 +8,7 @@
 use crate::error::Result;
 use crate::gbuffer::{GbufferLayout, GbufferSlot};
 use crate::passes::gbuffer_read::GbufferRead;
-use crate::passes::{create_shader, fullscreen_pipeline, uniform_entry};
+use crate::passes::{create_shader, fullscreen_pipeline, storage_entry, uniform_entry};
 use crate::shaders::{Program, slots};
 use crate::targets::RenderTargets;
 use crate::uniforms::{GpuLight, ShadingUniform};
@@ -40,31 +40,21 @@ impl UbershaderPass {
         let shader = create_shader(device, Program::Ubershader, layout)?;
         let gbuffer = GbufferRead::new(device, layout);
         let mut entries = gbuffer.layout_entries();
-        entries.push(wgpu::BindGroupLayoutEntry {
-            binding: slots::SHADING_BINDING_LIGHTS,
-            visibility: wgpu::ShaderStages::FRAGMENT,
-            ty: wgpu::BindingType::Buffer {
-                ty: wgpu::BufferBindingType::Storage { read_only: true },
-                has_dynamic_offset: false,
-                min_binding_size: None,
-            },
-            count: None,
-        });
+        entries.push(storage_entry(
+            slots::SHADING_BINDING_LIGHTS,
+            wgpu::ShaderStages::FRAGMENT,
+            true,
+        ));
         entries.push(uniform_entry(
             slots::SHADING_BINDING_UNIFORM,
             wgpu::ShaderStages::FRAGMENT,
             false,
         ));
-        entries.push(wgpu::BindGroupLayoutEntry {
-            binding: slots::SHADING_BINDING_TILE_LIGHTS,
-            visibility: wgpu::ShaderStages::FRAGMENT,
-            ty: wgpu::BindingType::Buffer {
-                ty: wgpu::BufferBindingType::Storage { read_only: true },
-                has_dynamic_offset: false,
-                min_binding_size: None,
-            },
-            count: None,
-        });
+        entries.push(storage_entry(
+            slots::SHADING_BINDING_TILE_LIGHTS,
+            wgpu::ShaderStages::FRAGMENT,
+            true,
+        ));
         let bind_group_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("ubershader"),
             entries: &entries,
