@@ -75,7 +75,16 @@ fn studio_lights() -> Vec<Light> {
 /// the studio lights if it has none), and frames the camera on the model.
 /// The model is scaled to a radius of 1.5 and centred, so lights fit any OBJ.
 pub fn place_obj(scene: &mut Scene, path: &Path) -> Result<Vec<String>> {
-    let model = loading::load_obj(path)?;
+    place_obj_with(scene, path, &loading::TextureLimits::default())
+}
+
+/// [`place_obj`] with textures decoded within `limits` (the GPU's).
+pub fn place_obj_with(
+    scene: &mut Scene,
+    path: &Path,
+    limits: &loading::TextureLimits,
+) -> Result<Vec<String>> {
+    let model = loading::load_obj_with(path, limits)?;
     let mut meshes = model.meshes;
     for mesh in &mut meshes {
         tangents::compute_seed(mesh);
@@ -124,13 +133,21 @@ pub fn place_obj(scene: &mut Scene, path: &Path) -> Result<Vec<String>> {
 
 /// A studio scene holding one OBJ.
 pub fn obj_scene(path: &Path) -> Result<(Scene, Vec<String>)> {
+    obj_scene_with(path, &loading::TextureLimits::default())
+}
+
+/// [`obj_scene`] with textures decoded within `limits` (the GPU's).
+pub fn obj_scene_with(
+    path: &Path,
+    limits: &loading::TextureLimits,
+) -> Result<(Scene, Vec<String>)> {
     let mut scene = Scene {
         name: "studio".into(),
         ambient: [0.03, 0.03, 0.035],
         background: [0.045, 0.05, 0.065],
         ..Scene::default()
     };
-    let warnings = place_obj(&mut scene, path)?;
+    let warnings = place_obj_with(&mut scene, path, limits)?;
     Ok((scene, warnings))
 }
 

@@ -15,7 +15,7 @@ use glam::{EulerRot, Mat4, Quat, Vec3};
 use serde::{Deserialize, Serialize};
 
 use crate::error::{RendererError, Result};
-use crate::loading;
+use crate::loading::{self, TextureLimits};
 use crate::primitives;
 use crate::procedural;
 use crate::scene::MAX_LIGHTS;
@@ -207,11 +207,21 @@ pub fn primitive_mesh(source: &MeshSource) -> Option<MeshData> {
     Some(mesh)
 }
 
+/// Largest scene file read, in bytes.
+pub const MAX_SCENE_FILE_BYTES: u64 = 64 * 1024 * 1024;
+/// Most vertices all meshes of a scene file may have together (the budget of
+/// one OBJ, [`loading::MAX_OBJ_VERTICES`]); building stops past it.
+pub const MAX_SCENE_VERTICES: usize = loading::MAX_OBJ_VERTICES;
+/// Most meshes, materials or objects a scene file may list.
+pub const MAX_SCENE_MESHES: usize = 65_536;
+
 /// Resolves texture references to decoded images, each decoded once.
 struct TextureTable<'a> {
     base: &'a Path,
     images: Vec<TextureImage>,
     by_reference: HashMap<String, TextureId>,
+    limits: TextureLimits,
+    warnings: Vec<String>,
 }
 
 impl TextureTable<'_> {
@@ -232,7 +242,9 @@ impl TextureTable<'_> {
                     ),
                 })?
             }
-            None => loading::load_texture(&self.base.join(reference))?,
+            None => {
+                loading::load_texture(&self.base.join(reference), &self.limits, &mut self.warnings)?
+            }
         };
         let id = self.images.len();
         self.images.push(image);
@@ -249,7 +261,21 @@ impl SceneFile {
     }
 
     /// Builds the runtime scene; relative paths resolve against `base`.
+    /// Textures and OBJs load with the default [`TextureLimits`]; their
+    /// warnings are dropped (see [`SceneFile::build_with`]).
     pub fn build(&self, base: &Path, origin: &Path) -> Result<Scene> {
+        self.build_with(base, origin, &TextureLimits::default())
+            .map(|(scene, _)| scene)
+    }
+
+    /// [`SceneFile::build`] within `limits`, with the warnings of the OBJ
+    /// and texture loads (each naming its file).
+    pub fn build_with(
+        &self,
+        base: &Path,
+        origin: &Path,
+        limits: &TextureLimits,
+    ) -> Result<(Scene, Vec<String>)> {
         self.camera
             .validate()
             .map_err(|e| RendererError::load(origin, e))?;
@@ -262,14 +288,38 @@ impl SceneFile {
                 ),
             ));
         }
+        for (what, count) in [
+            ("objects", self.objects.len()),
+            ("materials", self.materials.len()),
+            ("meshes", self.meshes.len()),
+        ] {
+            if count > MAX_SCENE_MESHES {
+                return Err(RendererError::load(
+                    origin,
+                    format!("{count} {what}, more than the limit of {MAX_SCENE_MESHES}"),
+                ));
+            }
+        }
+        if self.lights.len() > MAX_LIGHTS as usize {
+            return Err(RendererError::load(
+                origin,
+                format!(
+                    "{} lights, more than the maximum of {MAX_LIGHTS}",
+                    self.lights.len()
+                ),
+            ));
+        }
         let mut meshes = Vec::with_capacity(self.meshes.len());
         let mut obj_cache: HashMap<PathBuf, Vec<MeshData>> = HashMap::new();
+        let mut warnings = Vec::new();
+        let mut vertices = 0usize;
         for source in &self.meshes {
             let mesh = match source {
                 MeshSource::Obj { path, index } => {
                     let full = base.join(path);
                     if !obj_cache.contains_key(&full) {
-                        let model = loading::load_obj(&full)?;
+                        let model = loading::load_obj_with(&full, limits)?;
+                        warnings.extend(model.warnings);
                         let mut model_meshes = model.meshes;
                         for mesh in &mut model_meshes {
                             tangents::compute_seed(mesh);
@@ -285,12 +335,23 @@ impl SceneFile {
                 primitive => primitive_mesh(primitive)
                     .ok_or_else(|| RendererError::load(origin, "unknown mesh source"))?,
             };
+            vertices += mesh.vertex_count();
+            if vertices > MAX_SCENE_VERTICES {
+                return Err(RendererError::load(
+                    origin,
+                    format!(
+                        "the scene's meshes have more than {MAX_SCENE_VERTICES} vertices, the limit"
+                    ),
+                ));
+            }
             meshes.push(mesh);
         }
         let mut textures = TextureTable {
             base,
             images: Vec::new(),
             by_reference: HashMap::new(),
+            limits: *limits,
+            warnings: Vec::new(),
         };
         let mut materials = Vec::with_capacity(self.materials.len());
         for file in &self.materials {
@@ -338,7 +399,8 @@ impl SceneFile {
                 transform: object.transform(),
             });
         }
-        Ok(Scene {
+        warnings.append(&mut textures.warnings);
+        let scene = Scene {
             name: self.name.clone(),
             meshes,
             mesh_sources: self.meshes.clone(),
@@ -351,13 +413,36 @@ impl SceneFile {
             ambient: self.ambient,
             background: self.background,
             view: self.view,
-        })
+        };
+        Ok((scene, warnings))
     }
 }
 
-/// Loads a `.ron` scene file.
+/// Loads a `.ron` scene file with the default [`TextureLimits`]; warnings
+/// are dropped (see [`load_scene_with`]).
 pub fn load_scene(path: &Path) -> Result<Scene> {
+    load_scene_with(path, &TextureLimits::default()).map(|(scene, _)| scene)
+}
+
+/// Loads a `.ron` scene file, its OBJs and textures within `limits`, with
+/// the loads' warnings. Only a regular file of at most
+/// [`MAX_SCENE_FILE_BYTES`] is read; text that is not UTF-8 is an error.
+pub fn load_scene_with(path: &Path, limits: &TextureLimits) -> Result<(Scene, Vec<String>)> {
+    let meta = std::fs::metadata(path)
+        .map_err(|e| RendererError::load(path, format!("cannot open: {e}")))?;
+    if !meta.is_file() {
+        return Err(RendererError::load(path, "not a regular file"));
+    }
+    if meta.len() > MAX_SCENE_FILE_BYTES {
+        return Err(RendererError::load(
+            path,
+            format!(
+                "the file is {} bytes, more than the {MAX_SCENE_FILE_BYTES}-byte limit",
+                meta.len()
+            ),
+        ));
+    }
     let text = std::fs::read_to_string(path).map_err(|e| RendererError::load(path, e))?;
     let base = path.parent().unwrap_or(Path::new("."));
-    SceneFile::parse(&text, path)?.build(base, path)
+    SceneFile::parse(&text, path)?.build_with(base, path, limits)
 }

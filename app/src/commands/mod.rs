@@ -10,8 +10,9 @@ use std::path::Path;
 
 use anyhow::{Context, Result, bail};
 use ubershade_renderer::builtin;
+use ubershade_renderer::loading::TextureLimits;
 use ubershade_renderer::scene::Scene;
-use ubershade_renderer::scene_file::load_scene;
+use ubershade_renderer::scene_file::load_scene_with;
 
 use crate::cli::{Cli, Command};
 
@@ -46,9 +47,18 @@ pub fn open_file(path: &Path) -> Result<Scene> {
             }
             Ok(scene)
         }
-        Some("ron") => Ok(load_scene(path)?),
+        Some("ron") => load_scene_printing_warnings(path),
         _ => bail!("{}: not an .obj model or a .ron scene", path.display()),
     }
+}
+
+/// Loads a `.ron` scene, printing its warnings to stderr.
+fn load_scene_printing_warnings(path: &Path) -> Result<Scene> {
+    let (scene, warnings) = load_scene_with(path, &TextureLimits::default())?;
+    for warning in warnings {
+        eprintln!("ubershade: warning: {warning}");
+    }
+    Ok(scene)
 }
 
 /// `--scene NAME|FILE.ron`: a built-in name, or a scene file.
@@ -56,7 +66,8 @@ pub fn resolve_scene(scene: Option<&str>) -> Result<Scene> {
     match scene {
         None => Ok(builtin::builtin_scene("default")?),
         Some(name) if name.ends_with(".ron") || Path::new(name).is_file() => {
-            load_scene(Path::new(name)).with_context(|| format!("loading scene {name}"))
+            load_scene_printing_warnings(Path::new(name))
+                .with_context(|| format!("loading scene {name}"))
         }
         Some(name) => Ok(builtin::builtin_scene(name)?),
     }

@@ -1,8 +1,9 @@
 //! `ubershade render`: one frame of a scene to a PNG, headless.
 
 use anyhow::{Context, Result, bail};
-use ubershade_renderer::builtin::place_obj;
+use ubershade_renderer::builtin::place_obj_with;
 use ubershade_renderer::gpu::GpuContext;
+use ubershade_renderer::loading::TextureLimits;
 use ubershade_renderer::scene::{Culling, NormalEncoding, Precision, ViewMode};
 use ubershade_renderer::{Renderer, RendererError};
 
@@ -38,8 +39,11 @@ pub fn run(args: &RenderArgs) -> Result<()> {
     }
     let (width, height) = parse_size(&args.size)?;
     let mut scene = resolve_scene(args.scene.as_deref())?;
+    // The device comes first, so the OBJ's textures are decoded to its limits.
+    let gpu = GpuContext::headless_from_env()?;
     if let Some(obj) = &args.obj {
-        for warning in place_obj(&mut scene, obj)? {
+        let limits = TextureLimits::for_device(&gpu.device.limits());
+        for warning in place_obj_with(&mut scene, obj, &limits)? {
             eprintln!("ubershade: warning: {warning}");
         }
     }
@@ -71,7 +75,6 @@ pub fn run(args: &RenderArgs) -> Result<()> {
     }
     ubershade_renderer::renderer::check_supported(&view)?;
 
-    let gpu = GpuContext::headless_from_env()?;
     let mut renderer = Renderer::for_scene(&gpu, &scene, view, width, height)?;
     renderer.render(&scene.camera, &view)?;
     let image = renderer.read_output()?;

@@ -287,7 +287,11 @@ impl Files {
                 material,
                 slot,
                 path,
+                warnings,
             } => {
+                for warning in warnings {
+                    state.toast(now, warning, true);
+                }
                 let Some(mut updated) = state.scene.materials.get(material).cloned() else {
                     state.toast(
                         now,

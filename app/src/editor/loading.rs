@@ -23,6 +23,7 @@ use std::sync::mpsc::{self, Receiver, TryRecvError};
 use std::time::{Duration, Instant};
 
 use eframe::egui;
+use ubershade_renderer::loading::TextureLimits;
 use ubershade_renderer::scene::{MeshSource, Scene, TextureImage};
 
 use super::inspector::TextureSlotRef;
@@ -81,6 +82,8 @@ pub enum LoadOutcome {
         material: usize,
         slot: TextureSlotRef,
         path: PathBuf,
+        /// Non-fatal problems (downscaled, truncated), each naming the file.
+        warnings: Vec<String>,
     },
     /// The load failed; `error` names the file and the cause.
     Failed { path: PathBuf, error: String },
@@ -103,6 +106,9 @@ struct Job {
 /// job's thread runs to its end in the background and its result is dropped.
 #[derive(Default)]
 pub struct Loader {
+    /// What textures are decoded within: the editor sets the GPU's limits
+    /// once its renderer exists (see [`TextureLimits::for_device`]).
+    pub limits: TextureLimits,
     job: Option<Job>,
     /// An outcome to hand out on the next [`Loader::poll`] (cancel, spawn failure).
     pending: Option<LoadOutcome>,
@@ -118,7 +124,8 @@ impl Loader {
     pub fn start(&mut self, request: LoadRequest) {
         let label = request.label();
         let path = request.path().to_path_buf();
-        self.start_job(label, path, move || run_request(request));
+        let limits = self.limits;
+        self.start_job(label, path, move || run_request(request, &limits));
     }
 
     /// Starts `work` on a thread; a panic in it becomes [`LoadOutcome::Failed`].
@@ -216,49 +223,58 @@ impl Loader {
     }
 }
 
-/// The work of one request, on the loader thread.
-fn run_request(request: LoadRequest) -> LoadOutcome {
+/// The work of one request: what the loader thread runs (the corpus test
+/// calls it directly, so the editor path is the one tested).
+pub fn run_request(request: LoadRequest, limits: &TextureLimits) -> LoadOutcome {
     let failed = |path: PathBuf, error: ubershade_renderer::RendererError| LoadOutcome::Failed {
         path,
         error: error.to_string(),
     };
     match request {
-        LoadRequest::Model(path) => match ubershade_renderer::builtin::obj_scene(&path) {
-            Ok((mut scene, warnings)) => {
-                absolutize_mesh_sources(&mut scene, Path::new("."));
-                LoadOutcome::Scene {
-                    scene,
-                    path,
-                    warnings,
+        LoadRequest::Model(path) => {
+            match ubershade_renderer::builtin::obj_scene_with(&path, limits) {
+                Ok((mut scene, warnings)) => {
+                    absolutize_mesh_sources(&mut scene, Path::new("."));
+                    LoadOutcome::Scene {
+                        scene,
+                        path,
+                        warnings,
+                    }
                 }
+                Err(e) => failed(path, e),
             }
-            Err(e) => failed(path, e),
-        },
-        LoadRequest::Scene(path) => match ubershade_renderer::scene_file::load_scene(&path) {
-            Ok(mut scene) => {
-                let base = path.parent().unwrap_or(Path::new("."));
-                absolutize_mesh_sources(&mut scene, base);
-                LoadOutcome::Scene {
-                    scene,
-                    path,
-                    warnings: Vec::new(),
+        }
+        LoadRequest::Scene(path) => {
+            match ubershade_renderer::scene_file::load_scene_with(&path, limits) {
+                Ok((mut scene, warnings)) => {
+                    let base = path.parent().unwrap_or(Path::new("."));
+                    absolutize_mesh_sources(&mut scene, base);
+                    LoadOutcome::Scene {
+                        scene,
+                        path,
+                        warnings,
+                    }
                 }
+                Err(e) => failed(path, e),
             }
-            Err(e) => failed(path, e),
-        },
+        }
         LoadRequest::Texture {
             path,
             material,
             slot,
-        } => match ubershade_renderer::loading::load_texture(&path) {
-            Ok(image) => LoadOutcome::Texture {
-                image,
-                material,
-                slot,
-                path,
-            },
-            Err(e) => failed(path, e),
-        },
+        } => {
+            let mut warnings = Vec::new();
+            match ubershade_renderer::loading::load_texture(&path, limits, &mut warnings) {
+                Ok(image) => LoadOutcome::Texture {
+                    image,
+                    material,
+                    slot,
+                    path,
+                    warnings,
+                },
+                Err(e) => failed(path, e),
+            }
+        }
     }
 }
 

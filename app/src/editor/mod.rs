@@ -97,11 +97,17 @@ impl EditorApp {
 
     /// An editor around a given viewport (tests build one headless).
     pub fn with_viewport(state: EditorState, viewport: Viewport) -> Self {
+        let mut files = actions::Files::default();
+        if let Some(renderer) = viewport.renderer() {
+            // Textures are decoded (and downscaled) to what this GPU takes.
+            files.loader.limits =
+                ubershade_renderer::loading::TextureLimits::for_device(&renderer.device().limits());
+        }
         EditorApp {
             state,
             viewport,
             thumbnails: inspector::Thumbnails::new(),
-            files: actions::Files::default(),
+            files,
             lobe: lobe_plot::LobePlotState::default(),
             albedo: albedo_plot::AlbedoPlotState::default(),
             probe: None,

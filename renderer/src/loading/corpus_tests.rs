@@ -10,7 +10,7 @@ use std::path::{Path, PathBuf};
 use std::sync::mpsc;
 use std::time::{Duration, Instant};
 
-use super::{corpus_dir, load_obj, load_texture};
+use super::{TextureLimits, corpus_dir, load_obj, load_texture};
 
 /// Longest time one file may take to load or fail.
 const TIME_LIMIT: Duration = Duration::from_secs(10);
@@ -107,8 +107,9 @@ fn obj_outcome(path: &Path) -> Outcome {
 }
 
 fn texture_outcome(path: &Path) -> Outcome {
-    match load_texture(path) {
-        Ok(t) => Outcome::Loaded(format!("{}×{}", t.width, t.height)),
+    let mut warnings = Vec::new();
+    match load_texture(path, &TextureLimits::default(), &mut warnings) {
+        Ok(t) => Outcome::Loaded(format!("{}×{} {warnings:?}", t.width, t.height)),
         Err(e) => Outcome::Failed(e.to_string()),
     }
 }

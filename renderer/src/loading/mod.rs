@@ -20,31 +20,48 @@
 //!   triangles made from `l` lines and points) are skipped with a warning count;
 //!   vertices no kept triangle uses are removed. A mesh with no triangle left is
 //!   dropped with a warning; a file with none at all is the error `no triangles`.
-//! - Text must be UTF-8; otherwise tobj's cause is reported, with the reason
-//!   (invalid byte offset, BOM, UTF-16) added.
+//! - Text is decoded by `loading/text.rs`: a UTF-8 BOM is stripped, invalid
+//!   UTF-8 is decoded lossily and NUL bytes removed (each with a warning),
+//!   UTF-16 is an error saying so. MTL files are decoded the same way.
+//! - **Size limits**, checked before anything is allocated for the mesh: the
+//!   file at most [`MAX_OBJ_BYTES`], at most [`MAX_OBJ_VERTICES`] `v` records
+//!   and [`MAX_OBJ_TRIANGLES`] triangles (counted from the face statements
+//!   before tobj parses). Larger models are refused with an error naming the
+//!   limit. At the limits a load stays well under 2 GiB of memory.
 //!
 //! # Materials and textures
-//! Material libraries are resolved like textures (inside the OBJ's folder) and
-//! only regular files are opened, so an `mtllib` naming a folder, a device or
-//! the OBJ itself is a warning and the meshes get a default Lambertian material.
-//! The MTL mapping is documented in `loading/mtl.rs`; texture names and
-//! their lookup in [`texture_file_name`] and [`texture_candidates`]. A missing
-//! or undecodable texture is a warning and leaves its slot empty. Textures used
-//! by several materials are decoded once.
+//! Material libraries and textures are resolved **inside the OBJ's folder**
+//! (`loading/paths.rs`: backslashes accepted, absolute and Windows paths
+//! replaced by their file name in that folder, `..` and symbolic links that
+//! leave it refused) and only regular files are opened, so an `mtllib`
+//! naming a folder, a device, a file outside or the OBJ itself is a warning
+//! and the meshes get a default Lambertian material. The MTL mapping is
+//! documented in `loading/mtl.rs`; texture names lose their option flags
+//! ([`texture_file_name`]). A missing, refused or undecodable texture is a
+//! warning and leaves its slot empty. Textures are decoded within
+//! [`TextureLimits`] (`loading/texture.rs`: the GPU's largest side, larger
+//! images downscaled with a warning, absurd ones and decompression bombs
+//! refused). Textures used by several materials are decoded once.
 
 mod mtl;
 mod normals;
 mod obj;
+mod paths;
+mod text;
 mod texture;
 
 #[cfg(test)]
 mod corpus_tests;
 
-pub use mtl::{texture_candidates, texture_file_name};
+pub use mtl::texture_file_name;
 pub use normals::{FALLBACK_NORMAL, smooth_normals};
-pub use obj::{OBJ_LOAD_OPTIONS, load_obj};
+pub use obj::{
+    MAX_OBJ_BYTES, MAX_OBJ_TRIANGLES, MAX_OBJ_VERTICES, OBJ_LOAD_OPTIONS, load_obj, load_obj_with,
+};
+pub use paths::{Resolved, resolve_inside, texture_candidates};
 pub use texture::{
-    MAX_TEXTURE_ALLOC, MAX_TEXTURE_DIMENSION, MipLevel, decode_texture, load_texture, mip_chain,
+    MAX_DOWNSCALE_FACTOR, MAX_TEXTURE_ALLOC, MipLevel, TextureLimits, decode_texture, load_texture,
+    mip_chain,
 };
 
 use crate::scene::{Material, MeshData, TextureImage};
@@ -336,6 +353,93 @@ mod tests {
         assert_eq!(b.specular_texture, None);
         assert_eq!(model.warnings.len(), 1, "{:?}", model.warnings);
         assert!(model.warnings[0].contains("m.mtl") && model.warnings[0].contains("missing.png"));
+        Ok(())
+    }
+
+    #[test]
+    fn lossy_utf8_bom_and_nul_load_with_warnings() -> TestResult {
+        let dir = TempDir::new("text")?;
+        let mut bytes = b"\xEF\xBB\xBFo caf\xE9\n".to_vec();
+        bytes.extend_from_slice(QUAD.as_bytes());
+        bytes.extend_from_slice(b"f 1 2 3\0\n");
+        let path = dir.0.join("latin1.obj");
+        std::fs::write(&path, &bytes)?;
+        let model = load_obj(&path)?;
+        assert_eq!(model.meshes[0].triangle_count(), 1);
+        assert_eq!(model.warnings.len(), 2, "{:?}", model.warnings);
+        assert!(model.warnings[0].contains("latin1.obj") && model.warnings[0].contains("UTF-8"));
+        assert!(model.warnings[1].contains("NUL"));
+        let utf16: Vec<u8> = format!("{QUAD}f 1 2 3\n")
+            .encode_utf16()
+            .flat_map(u16::to_le_bytes)
+            .collect();
+        let path = dir.0.join("wide.obj");
+        std::fs::write(&path, utf16)?;
+        match load_obj(&path) {
+            Ok(_) => panic!("UTF-16 loaded"),
+            Err(e) => {
+                assert!(e.to_string().contains("wide.obj") && e.to_string().contains("UTF-16"))
+            }
+        }
+        Ok(())
+    }
+
+    #[test]
+    fn too_many_vertices_are_refused_before_parsing() -> TestResult {
+        let dir = TempDir::new("huge")?;
+        let text = "v 0 0 0\n".repeat(MAX_OBJ_VERTICES + 1);
+        let path = dir.write("huge.obj", &text)?;
+        match load_obj(&path) {
+            Ok(_) => panic!("a model over the vertex limit loaded"),
+            Err(e) => {
+                let e = e.to_string();
+                assert!(
+                    e.contains("huge.obj") && e.contains(&MAX_OBJ_VERTICES.to_string()),
+                    "{e}"
+                );
+            }
+        }
+        Ok(())
+    }
+
+    #[test]
+    fn references_outside_the_model_folder_are_refused() -> TestResult {
+        let dir = TempDir::new("confine")?;
+        write_png(&dir.0.join("outside.png"), [1, 2, 3])?;
+        dir.write("outside.mtl", "newmtl a\nKd 1 0 0\n")?;
+        let model_dir = dir.0.join("model");
+        write_png(&model_dir.join("ok.png"), [9, 9, 9])?;
+        std::fs::write(
+            model_dir.join("m.mtl"),
+            "newmtl a\nmap_Kd ../outside.png\nmap_Ks /etc/shadow\nmap_Ns ..\\model\\ok.png\n",
+        )?;
+        let obj = model_dir.join("m.obj");
+        std::fs::write(
+            &obj,
+            format!("mtllib ../outside.mtl\nmtllib m.mtl\nusemtl a\n{QUAD}f 1 2 3\n"),
+        )?;
+        let model = load_obj(&obj)?;
+        let a = material(&model, "a")?;
+        assert_eq!(a.diffuse_texture, None, "../outside.png must not be read");
+        assert_eq!(a.specular_texture, None);
+        let ns = a
+            .scalar_texture(ScalarSlot::Exponent)
+            .ok_or("map_Ns inside the folder")?;
+        assert_eq!(model.textures[ns].rgba8[..3], [9, 9, 9]);
+        assert_eq!(model.textures.len(), 1);
+        let joined = model.warnings.join("\n");
+        assert!(
+            joined.contains("outside.mtl") && joined.contains("outside the model"),
+            "{joined}"
+        );
+        assert!(
+            joined.contains("outside.png") && joined.contains("refused"),
+            "{joined}"
+        );
+        assert!(
+            joined.contains("shadow") && joined.contains("not found"),
+            "{joined}"
+        );
         Ok(())
     }
 

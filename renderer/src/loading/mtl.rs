@@ -36,7 +36,8 @@ use std::path::{Path, PathBuf};
 use crate::brdf_guards::{ALPHA_RANGE, EXPONENT_RANGE, M_RANGE, N_RANGE};
 use crate::scene::{Material, MaterialModel, ScalarSlot, TextureId, TextureImage};
 
-use super::texture::load_texture;
+use super::paths::{Resolved, resolve_inside, texture_candidates};
+use super::texture::{TextureLimits, load_texture};
 
 /// Option flags of MTL texture statements and how many arguments each takes
 /// (`(min, max)`; numeric arguments beyond `min` are taken while they parse).
@@ -105,43 +106,10 @@ pub fn texture_file_name(raw: &str) -> &str {
     rest[..end].trim()
 }
 
-/// Whether a texture name is absolute on some system: `/x`, `C:\x`, `\\server`, `file://`.
-fn is_foreign_absolute(name: &str) -> bool {
-    let bytes = name.as_bytes();
-    name.starts_with('/')
-        || name.starts_with("file:")
-        || (bytes.len() >= 2 && bytes[0].is_ascii_alphabetic() && bytes[1] == b':')
-}
-
-/// Candidate paths for a texture name, in the order they are tried.
-///
-/// Backslashes count as separators. A relative name is joined onto the OBJ's
-/// folder (then the MTL's folder, when different); an absolute or Windows path
-/// is not opened as written but replaced by its file name inside those folders,
-/// which is also the last resort for a relative name that is not found.
-pub fn texture_candidates(name: &str, obj_dir: &Path, mtl_dir: &Path) -> Vec<PathBuf> {
-    let name = name.replace('\\', "/");
-    let file_name = name.rsplit('/').next().unwrap_or_default();
-    let mut candidates = Vec::new();
-    let dirs = [obj_dir, mtl_dir];
-    if !is_foreign_absolute(&name) {
-        candidates.extend(dirs.iter().map(|d| d.join(&name)));
-    }
-    if !file_name.is_empty() && file_name != ".." && file_name != "." {
-        candidates.extend(dirs.iter().map(|d| d.join(file_name)));
-    }
-    let mut unique = Vec::new();
-    for c in candidates {
-        if !unique.contains(&c) {
-            unique.push(c);
-        }
-    }
-    unique
-}
-
 /// Decoded textures of one model, deduplicated by resolved path.
 pub(super) struct TextureCache {
     obj_dir: PathBuf,
+    limits: TextureLimits,
     pub(super) textures: Vec<TextureImage>,
     by_path: HashMap<PathBuf, Option<TextureId>>,
     /// Names already reported as not found, so each is warned about once.
@@ -149,9 +117,10 @@ pub(super) struct TextureCache {
 }
 
 impl TextureCache {
-    pub(super) fn new(obj_dir: &Path) -> Self {
+    pub(super) fn new(obj_dir: &Path, limits: TextureLimits) -> Self {
         TextureCache {
             obj_dir: obj_dir.to_path_buf(),
+            limits,
             textures: Vec::new(),
             by_path: HashMap::new(),
             missing: Default::default(),
@@ -178,21 +147,28 @@ impl TextureCache {
         }
         let mtl_dir = mtl.parent().unwrap_or(Path::new(""));
         let candidates = texture_candidates(name, &self.obj_dir, mtl_dir);
-        let Some(path) = candidates.iter().find(|p| p.is_file()) else {
-            if !self.missing.insert(name.to_owned()) {
+        let path = match resolve_inside(&candidates, &self.obj_dir) {
+            Resolved::File(path) => path,
+            outcome => {
+                if !self.missing.insert(name.to_owned()) {
+                    return None;
+                }
+                let cause = match outcome {
+                    Resolved::Refused(reasons) => format!("refused ({})", reasons.join("; ")),
+                    _ => {
+                        let tried: Vec<String> =
+                            candidates.iter().map(|p| p.display().to_string()).collect();
+                        format!("texture not found (tried {})", tried.join(", "))
+                    }
+                };
+                warnings.push(format!("{label}: {cause}"));
                 return None;
             }
-            let tried: Vec<String> = candidates.iter().map(|p| p.display().to_string()).collect();
-            warnings.push(format!(
-                "{label}: texture not found (tried {})",
-                tried.join(", ")
-            ));
-            return None;
         };
-        if let Some(known) = self.by_path.get(path) {
+        if let Some(known) = self.by_path.get(&path) {
             return *known;
         }
-        let id = match load_texture(path) {
+        let id = match load_texture(&path, &self.limits, warnings) {
             Ok(image) => {
                 self.textures.push(image);
                 Some(self.textures.len() - 1)
@@ -202,7 +178,7 @@ impl TextureCache {
                 None
             }
         };
-        self.by_path.insert(path.clone(), id);
+        self.by_path.insert(path, id);
         id
     }
 }
@@ -376,21 +352,8 @@ mod tests {
         }
     }
 
-    #[test]
-    fn foreign_paths_fall_back_to_the_file_name() {
-        let obj = Path::new("/models/a");
-        let c = texture_candidates("C:\\Users\\x\\wood.png", obj, obj);
-        assert_eq!(c, vec![PathBuf::from("/models/a/wood.png")]);
-        let c = texture_candidates("/etc/shadow", obj, obj);
-        assert_eq!(c, vec![PathBuf::from("/models/a/shadow")]);
-        let c = texture_candidates("tex\\wood.png", obj, Path::new("/models/a/mtl"));
-        assert_eq!(c[0], PathBuf::from("/models/a/tex/wood.png"));
-        assert_eq!(c[1], PathBuf::from("/models/a/mtl/tex/wood.png"));
-        assert!(c.contains(&PathBuf::from("/models/a/wood.png")));
-    }
-
     fn mapped(src: &tobj::Material) -> (Material, Vec<String>) {
-        let mut cache = TextureCache::new(Path::new("/nonexistent"));
+        let mut cache = TextureCache::new(Path::new("/nonexistent"), TextureLimits::default());
         let mut warnings = Vec::new();
         let m = map_material(
             src,

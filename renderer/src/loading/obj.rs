@@ -10,11 +10,22 @@ use crate::error::{RendererError, Result};
 use crate::scene::{Material, MaterialModel, MeshData};
 
 use super::LoadedModel;
-use super::mtl::{TextureCache, map_material, texture_candidates};
+use super::mtl::{TextureCache, map_material};
 use super::normals::smooth_normals;
+use super::paths::{Resolved, resolve_inside, texture_candidates};
+use super::text::decode_text;
+use super::texture::TextureLimits;
 
 /// Largest MTL file read, in bytes; larger ones are skipped with a warning.
 const MAX_MTL_BYTES: u64 = 64 * 1024 * 1024;
+
+/// Largest OBJ file read, in bytes; larger ones are refused before reading.
+pub const MAX_OBJ_BYTES: u64 = 512 * 1024 * 1024;
+/// Most `v` records an OBJ may have; more are refused before parsing.
+pub const MAX_OBJ_VERTICES: usize = 4_000_000;
+/// Most triangles the faces and lines of an OBJ may make (a face of `k`
+/// corners makes `k − 2`); more are refused before parsing.
+pub const MAX_OBJ_TRIANGLES: usize = 8_000_000;
 
 /// The tobj options [`load_obj`] parses with: faces triangulated, one index
 /// per vertex; points and lines are kept so their degenerate triangles are
@@ -26,29 +37,58 @@ pub const OBJ_LOAD_OPTIONS: tobj::LoadOptions = tobj::LoadOptions {
     ignore_lines: false,
 };
 
-/// Loads an OBJ, its material libraries and their textures.
-///
-/// Errors (naming the file): unreadable file, tobj parse failure, a face index
-/// out of range, a NaN/Inf vertex position, or no triangle left at all.
-/// Everything else that is wrong becomes an entry of [`LoadedModel::warnings`].
+/// Loads an OBJ, its material libraries and their textures with the default
+/// [`TextureLimits`]; see [`load_obj_with`].
 pub fn load_obj(path: &Path) -> Result<LoadedModel> {
+    load_obj_with(path, &TextureLimits::default())
+}
+
+/// Loads an OBJ, its material libraries and their textures; textures are
+/// decoded within `limits` (the GPU's, where known).
+///
+/// Errors (naming the file): unreadable file, a file or mesh over the size
+/// limits ([`MAX_OBJ_BYTES`], [`MAX_OBJ_VERTICES`], [`MAX_OBJ_TRIANGLES`]),
+/// UTF-16 text, tobj parse failure, a face index out of range, a NaN/Inf
+/// vertex position, or no triangle left at all. Everything else that is
+/// wrong becomes an entry of [`LoadedModel::warnings`].
+pub fn load_obj_with(path: &Path, limits: &TextureLimits) -> Result<LoadedModel> {
     let meta = std::fs::metadata(path)
         .map_err(|e| RendererError::load(path, format!("cannot open: {e}")))?;
     if !meta.is_file() {
         return Err(RendererError::load(path, "not a regular file"));
     }
+    if meta.len() > MAX_OBJ_BYTES {
+        return Err(RendererError::load(
+            path,
+            format!(
+                "the file is {} bytes, more than the {MAX_OBJ_BYTES}-byte limit",
+                meta.len()
+            ),
+        ));
+    }
     let bytes =
         std::fs::read(path).map_err(|e| RendererError::load(path, format!("cannot read: {e}")))?;
+    let decoded = decode_text(&bytes).map_err(|cause| RendererError::load(path, cause))?;
+    let mut warnings: Vec<String> = decoded
+        .repairs
+        .iter()
+        .map(|repair| format!("{}: {repair}", path.display()))
+        .collect();
+    let text = decoded.text;
+    check_size(&text).map_err(|cause| RendererError::load(path, cause))?;
     let obj_dir = path.parent().unwrap_or(Path::new("")).to_path_buf();
 
     let mtl_log = MtlLog::default();
-    let parsed = tobj::load_obj_buf(&mut &bytes[..], &OBJ_LOAD_OPTIONS, |name| {
+    let parsed = tobj::load_obj_buf(&mut text.as_bytes(), &OBJ_LOAD_OPTIONS, |name| {
         mtl_log.load(path, &obj_dir, name)
     });
     let (models, tobj_materials) =
-        parsed.map_err(|e| RendererError::load(path, parse_cause(&bytes, e)))?;
-    let MtlLog { warnings, loaded } = mtl_log;
-    let mut warnings = warnings.into_inner();
+        parsed.map_err(|e| RendererError::load(path, format!("cannot parse OBJ: {e}")))?;
+    let MtlLog {
+        warnings: mtl_warnings,
+        loaded,
+    } = mtl_log;
+    warnings.extend(mtl_warnings.into_inner());
     let loaded = loaded.into_inner();
 
     // Materials, each with the MTL file it came from (tobj appends every
@@ -57,7 +97,7 @@ pub fn load_obj(path: &Path) -> Result<LoadedModel> {
     let mut sources = loaded
         .iter()
         .flat_map(|(file, count)| std::iter::repeat_n(file.as_path(), *count));
-    let mut cache = TextureCache::new(&obj_dir);
+    let mut cache = TextureCache::new(&obj_dir, *limits);
     let mut materials: Vec<Material> = tobj_materials
         .iter()
         .map(|src| {
@@ -95,23 +135,29 @@ pub fn load_obj(path: &Path) -> Result<LoadedModel> {
     })
 }
 
-/// tobj's cause, made specific for text that is not UTF-8 (which tobj rejects).
-fn parse_cause(bytes: &[u8], e: tobj::LoadError) -> String {
-    if bytes.starts_with(&[0xFF, 0xFE]) || bytes.starts_with(&[0xFE, 0xFF]) {
-        return format!(
-            "cannot parse OBJ ({e}): the file looks like UTF-16 text, only UTF-8 is supported"
-        );
+/// Counts vertices and triangles before tobj allocates for them; `Err`
+/// names the limit passed.
+fn check_size(text: &str) -> Result<(), String> {
+    let (mut vertices, mut triangles) = (0usize, 0usize);
+    for line in text.lines() {
+        let mut tokens = line.split_whitespace();
+        match tokens.next() {
+            Some("v") => vertices += 1,
+            Some("f" | "l") => triangles += tokens.count().saturating_sub(2).max(1),
+            _ => continue,
+        }
+        if vertices > MAX_OBJ_VERTICES {
+            return Err(format!(
+                "more than {MAX_OBJ_VERTICES} vertices, the limit for one model"
+            ));
+        }
+        if triangles > MAX_OBJ_TRIANGLES {
+            return Err(format!(
+                "more than {MAX_OBJ_TRIANGLES} triangles, the limit for one model"
+            ));
+        }
     }
-    if bytes.starts_with("\u{feff}".as_bytes()) {
-        return format!("cannot parse OBJ ({e}): the file starts with a UTF-8 byte-order mark");
-    }
-    match std::str::from_utf8(bytes) {
-        Err(bad) => format!(
-            "cannot parse OBJ ({e}): invalid UTF-8 at byte {}",
-            bad.valid_up_to()
-        ),
-        Ok(_) => format!("cannot parse OBJ: {e}"),
-    }
+    Ok(())
 }
 
 /// The material-library loader handed to tobj: it records warnings and which
@@ -162,32 +208,44 @@ impl MtlLog {
         ));
     }
 
-    /// `None` when no candidate file exists; otherwise the load result (failures warned).
+    /// `None` when no candidate file exists; otherwise the load result
+    /// (failures warned). Only regular files inside the OBJ's folder are
+    /// read, never the OBJ itself.
     fn open_one(&self, obj: &Path, obj_dir: &Path, name: &str) -> Option<tobj::MTLLoadResult> {
         let candidates = texture_candidates(name, obj_dir, obj_dir);
-        let file = candidates.into_iter().find(|p| p.exists())?;
         let fail = |cause: String| {
-            self.warn(obj, name, &format!("{}: {cause}", file.display()));
+            self.warn(obj, name, &cause);
             Some(Err(tobj::LoadError::OpenFileFailed))
         };
-        let meta = match std::fs::metadata(&file) {
-            Ok(meta) => meta,
-            Err(e) => return fail(format!("cannot open: {e}")),
+        let file = match resolve_inside(&candidates, obj_dir) {
+            Resolved::File(file) => file,
+            Resolved::NotFound => return None,
+            Resolved::Refused(reasons) => return fail(format!("refused ({})", reasons.join("; "))),
         };
-        if !meta.is_file() {
-            return fail("not a regular file".to_owned());
-        }
-        if meta.len() > MAX_MTL_BYTES {
-            return fail(format!(
-                "{} bytes, more than the {MAX_MTL_BYTES}-byte limit",
-                meta.len()
-            ));
-        }
-        let same = |a: &Path, b: &Path| matches!((a.canonicalize(), b.canonicalize()), (Ok(a), Ok(b)) if a == b);
-        if same(&file, obj) {
+        let fail = |cause: String| fail(format!("{}: {cause}", file.display()));
+        if obj.canonicalize().is_ok_and(|obj| obj == file) {
             return fail("names the OBJ file itself".to_owned());
         }
-        match tobj::load_mtl(&file) {
+        let size = std::fs::metadata(&file).map(|m| m.len()).unwrap_or(0);
+        if size > MAX_MTL_BYTES {
+            return fail(format!(
+                "{size} bytes, more than the {MAX_MTL_BYTES}-byte limit"
+            ));
+        }
+        let bytes = match std::fs::read(&file) {
+            Ok(bytes) => bytes,
+            Err(e) => return fail(format!("cannot read: {e}")),
+        };
+        let decoded = match decode_text(&bytes) {
+            Ok(decoded) => decoded,
+            Err(cause) => return fail(cause),
+        };
+        for repair in &decoded.repairs {
+            self.warnings
+                .borrow_mut()
+                .push(format!("{}: {repair}", file.display()));
+        }
+        match tobj::load_mtl_buf(&mut decoded.text.as_bytes()) {
             Ok((mats, names)) => {
                 self.loaded.borrow_mut().push((file, mats.len()));
                 Some(Ok((mats, names)))

@@ -1,17 +1,29 @@
 //! Texture decoding and mip-map generation.
 //!
+//! # Decoding
 //! Decoding goes through [`image::ImageReader`] with explicit [`image::Limits`]
-//! (at most [`MAX_TEXTURE_DIMENSION`] pixels a side, [`MAX_TEXTURE_ALLOC`] bytes
-//! of decoder allocations), and the RGBA8 result must fit the same budget, so
-//! decompression bombs and absurd headers fail with an error instead of
-//! exhausting memory. Every format the `image` build supports is accepted and
-//! converted to 8-bit RGBA; 16-bit and float images are quantized (HDR values
-//! are clamped to [0, 1]). A 0×0 image is an error.
+//! set from [`TextureLimits`]: the GPU's largest texture side
+//! (`max_texture_dimension_2d`) and a memory cap. The format is guessed from
+//! the content (a PNG named `.jpg` loads), the extension is only a fallback.
+//! - An image with a side over the GPU's limit but at most
+//!   [`MAX_DOWNSCALE_FACTOR`] times it, and within the memory cap, is
+//!   downscaled (area average) to fit, with a warning.
+//! - Anything larger, an image whose decoder buffer or RGBA8 copy would pass
+//!   the memory cap (decompression bombs, absurd headers), a 0×0 image, an
+//!   empty, unreadable or truncated-beyond-decoding file is an error naming
+//!   the file. A JPEG without its end-of-image marker decodes (the missing
+//!   rows are grey) with a warning that the file is truncated.
+//! - Every format of the `image` build is accepted and converted to 8-bit
+//!   RGBA: 16-bit channels are rounded to 8 bits, grey (1- to 16-bit) is
+//!   replicated to RGB with opaque alpha, float (HDR) values are clamped to
+//!   [0, 1].
 //!
+//! # Mips
 //! [`mip_chain`] builds the full mip chain down to 1×1 with an exact box filter
 //! (odd sizes are handled by fractional pixel coverage, so 5×3 → 2×1 → 1×1). For
 //! sRGB textures the filter runs in linear light; alpha is always linear and
-//! colours are not premultiplied.
+//! colours are not premultiplied. The first level is filtered straight from the
+//! 8-bit image, so no float copy of a full-size image is ever made.
 
 use std::io::{BufRead, Cursor, Seek};
 use std::path::Path;
@@ -21,10 +33,52 @@ use image::{DynamicImage, ImageDecoder, ImageFormat, ImageReader, Limits};
 use crate::error::{RendererError, Result};
 use crate::scene::{TextureImage, TextureSource};
 
-/// Largest accepted texture width or height, in pixels.
-pub const MAX_TEXTURE_DIMENSION: u32 = 16384;
 /// Largest accepted decoder allocation (and decoded RGBA8 size), in bytes.
 pub const MAX_TEXTURE_ALLOC: u64 = 512 * 1024 * 1024;
+
+/// How many times the GPU's largest texture side an image side may be and
+/// still be downscaled to fit; larger ones are refused as absurd.
+pub const MAX_DOWNSCALE_FACTOR: u32 = 4;
+
+/// What texture decoding accepts.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct TextureLimits {
+    /// The largest texture side the GPU takes; larger images are downscaled.
+    pub max_dimension: u32,
+    /// Cap on decoder allocations and on the decoded RGBA8 image, in bytes.
+    pub max_alloc: u64,
+}
+
+impl TextureLimits {
+    /// The limits of a device created with `limits`.
+    pub fn for_device(limits: &wgpu::Limits) -> Self {
+        TextureLimits {
+            max_dimension: limits.max_texture_dimension_2d.max(1),
+            max_alloc: MAX_TEXTURE_ALLOC,
+        }
+    }
+
+    /// The largest image side decoded at all (then downscaled).
+    pub fn max_decoded_dimension(&self) -> u32 {
+        self.max_dimension.saturating_mul(MAX_DOWNSCALE_FACTOR)
+    }
+
+    fn decoder_limits(&self) -> Limits {
+        let mut limits = Limits::default();
+        limits.max_image_width = Some(self.max_decoded_dimension());
+        limits.max_image_height = Some(self.max_decoded_dimension());
+        limits.max_alloc = Some(self.max_alloc);
+        limits
+    }
+}
+
+impl Default for TextureLimits {
+    /// wgpu's default limits, which every adapter the renderer accepts meets
+    /// (8192 a side); the editor and CLI use [`TextureLimits::for_device`].
+    fn default() -> Self {
+        TextureLimits::for_device(&wgpu::Limits::default())
+    }
+}
 
 /// One level of a mip chain: `width * height * 4` RGBA8 bytes, top row first.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -41,49 +95,54 @@ fn texture_error(source: &TextureSource, reason: impl std::fmt::Display) -> Rend
     }
 }
 
-fn limits() -> Limits {
-    let mut limits = Limits::default();
-    limits.max_image_width = Some(MAX_TEXTURE_DIMENSION);
-    limits.max_image_height = Some(MAX_TEXTURE_DIMENSION);
-    limits.max_alloc = Some(MAX_TEXTURE_ALLOC);
-    limits
-}
-
 /// Decodes an in-memory image (format guessed from its content) to RGBA8.
 ///
-/// `source` is recorded in the result and named in errors.
-pub fn decode_texture(bytes: &[u8], source: TextureSource) -> Result<TextureImage> {
-    decode_with_hint(bytes, source, None)
+/// `source` is recorded in the result and named in errors and in the
+/// warnings pushed to `warnings` (downscaled, truncated).
+pub fn decode_texture(
+    bytes: &[u8],
+    source: TextureSource,
+    limits: &TextureLimits,
+    warnings: &mut Vec<String>,
+) -> Result<TextureImage> {
+    decode_with_hint(bytes, source, None, limits, warnings)
 }
 
-/// Reads and decodes an image file to RGBA8. The format is guessed from the
-/// content first, then from the file extension.
-pub fn load_texture(path: &Path) -> Result<TextureImage> {
+/// Reads and decodes an image file to RGBA8 (see [`decode_texture`]). The
+/// format is guessed from the content first, then from the file extension.
+pub fn load_texture(
+    path: &Path,
+    limits: &TextureLimits,
+    warnings: &mut Vec<String>,
+) -> Result<TextureImage> {
     let source = TextureSource::File(path.to_path_buf());
     let meta =
         std::fs::metadata(path).map_err(|e| texture_error(&source, format!("cannot open: {e}")))?;
     if !meta.is_file() {
         return Err(texture_error(&source, "not a regular file"));
     }
-    if meta.len() > MAX_TEXTURE_ALLOC {
+    if meta.len() > limits.max_alloc {
         return Err(texture_error(
             &source,
             format!(
-                "file is {} bytes, more than the {MAX_TEXTURE_ALLOC}-byte limit",
-                meta.len()
+                "file is {} bytes, more than the {}-byte limit",
+                meta.len(),
+                limits.max_alloc
             ),
         ));
     }
     let bytes =
         std::fs::read(path).map_err(|e| texture_error(&source, format!("cannot read: {e}")))?;
     let hint = ImageFormat::from_path(path).ok();
-    decode_with_hint(&bytes, source, hint)
+    decode_with_hint(&bytes, source, hint, limits, warnings)
 }
 
 fn decode_with_hint(
     bytes: &[u8],
     source: TextureSource,
     hint: Option<ImageFormat>,
+    limits: &TextureLimits,
+    warnings: &mut Vec<String>,
 ) -> Result<TextureImage> {
     if bytes.is_empty() {
         return Err(texture_error(&source, "empty file"));
@@ -97,34 +156,76 @@ fn decode_with_hint(
             None => return Err(texture_error(&source, "unrecognized image format")),
         }
     }
-    let image = decode_limited(reader)
+    let format = reader.format();
+    let mut image = decode_limited(reader, limits)
         .map_err(|e| texture_error(&source, format!("cannot decode: {e}")))?;
+    if format == Some(ImageFormat::Jpeg) && !jpeg_has_end_marker(bytes) {
+        warnings.push(format!(
+            "{source}: truncated JPEG (no end-of-image marker); the missing part decodes grey"
+        ));
+    }
     let (width, height) = (image.width(), image.height());
-    if width == 0 || height == 0 {
-        return Err(texture_error(&source, format!("image is {width}×{height}")));
+    let max = limits.max_dimension;
+    if width > max || height > max {
+        let scale = f64::from(max) / f64::from(width.max(height));
+        let fit = |side: u32| ((f64::from(side) * scale).floor() as u32).clamp(1, max);
+        let (new_width, new_height) = (fit(width), fit(height));
+        image = image.thumbnail_exact(new_width, new_height);
+        warnings.push(format!(
+            "{source}: {width}×{height} is larger than the GPU's {max}-pixel limit; downscaled to {new_width}×{new_height}"
+        ));
     }
     Ok(TextureImage {
         source,
-        width,
-        height,
+        width: image.width(),
+        height: image.height(),
         rgba8: image.into_rgba8().into_raw(),
     })
 }
 
-/// Decodes with [`limits`], and checks both the decoder's buffer and the
-/// RGBA8 copy against the allocation budget before anything is allocated.
-fn decode_limited<R: BufRead + Seek>(mut reader: ImageReader<R>) -> Result<DynamicImage, String> {
-    reader.limits(limits());
-    let decoder = reader.into_decoder().map_err(|e| e.to_string())?;
+/// Whether JPEG data ends with its end-of-image marker (`FF D9`), allowing
+/// for trailing padding bytes some writers append.
+fn jpeg_has_end_marker(bytes: &[u8]) -> bool {
+    let end = bytes
+        .iter()
+        .rposition(|b| !matches!(b, 0x00 | b'\n' | b'\r' | b' '))
+        .map_or(0, |i| i + 1);
+    bytes[..end].ends_with(&[0xFF, 0xD9])
+}
+
+/// Decodes with the decoder limits of `limits`, and checks both the
+/// decoder's buffer and the RGBA8 copy against the memory cap before
+/// anything is allocated.
+fn decode_limited<R: BufRead + Seek>(
+    mut reader: ImageReader<R>,
+    limits: &TextureLimits,
+) -> Result<DynamicImage, String> {
+    reader.limits(limits.decoder_limits());
+    let decoder = reader.into_decoder().map_err(|e| match e {
+        image::ImageError::Limits(_) => format!(
+            "the image's header asks for more than the limits ({} pixels a side, {} bytes)",
+            limits.max_decoded_dimension(),
+            limits.max_alloc
+        ),
+        e => e.to_string(),
+    })?;
     let (width, height) = decoder.dimensions();
     if width == 0 || height == 0 {
         return Err(format!("image is {width}×{height}"));
     }
+    let largest = limits.max_decoded_dimension();
+    if width > largest || height > largest {
+        return Err(format!(
+            "{width}×{height} is absurd: more than {MAX_DOWNSCALE_FACTOR}× the GPU's {}-pixel limit",
+            limits.max_dimension
+        ));
+    }
     let rgba8_bytes = u64::from(width) * u64::from(height) * 4;
     let needed = decoder.total_bytes().max(rgba8_bytes);
-    if needed > MAX_TEXTURE_ALLOC {
+    if needed > limits.max_alloc {
         return Err(format!(
-            "{width}×{height} image needs {needed} bytes, more than the {MAX_TEXTURE_ALLOC}-byte limit"
+            "{width}×{height} image needs {needed} bytes, more than the {}-byte limit",
+            limits.max_alloc
         ));
     }
     DynamicImage::from_decoder(decoder).map_err(|e| e.to_string())
@@ -157,8 +258,15 @@ fn box_weights(src: u32, dst: u32) -> Vec<Vec<(usize, f32)>> {
         .collect()
 }
 
-/// Box-filters a linear RGBA f32 image of `w`×`h` down to `nw`×`nh`.
-fn downsample(src: &[[f32; 4]], w: u32, h: u32, nw: u32, nh: u32) -> Vec<[f32; 4]> {
+/// Box-filters a `w`×`h` image, read pixel by pixel (linear RGBA) through
+/// `pixel(index)`, down to `nw`×`nh`.
+fn downsample(
+    pixel: impl Fn(usize) -> Option<[f32; 4]>,
+    w: u32,
+    h: u32,
+    nw: u32,
+    nh: u32,
+) -> Vec<[f32; 4]> {
     let wx = box_weights(w, nw);
     let wy = box_weights(h, nh);
     let mut out = Vec::with_capacity(nw as usize * nh as usize);
@@ -167,7 +275,7 @@ fn downsample(src: &[[f32; 4]], w: u32, h: u32, nw: u32, nh: u32) -> Vec<[f32; 4
             let mut acc = [0.0f32; 4];
             for &(sy, fy) in row {
                 for &(sx, fx) in col {
-                    if let Some(p) = src.get(sy * w as usize + sx) {
+                    if let Some(p) = pixel(sy * w as usize + sx) {
                         for (a, v) in acc.iter_mut().zip(p) {
                             *a += v * fx * fy;
                         }
@@ -206,21 +314,24 @@ pub fn mip_chain(image: &TextureImage, srgb: bool) -> Vec<MipLevel> {
         })
         .collect();
     let alpha = |v: u8| f32::from(v) / 255.0;
-    let mut current: Vec<[f32; 4]> = image
-        .rgba8
-        .chunks_exact(4)
-        .map(|p| {
-            [
-                lut[p[0] as usize],
-                lut[p[1] as usize],
-                lut[p[2] as usize],
-                alpha(p[3]),
-            ]
-        })
-        .collect();
+    // Level 1 reads the 8-bit image directly; later levels the float one.
+    let from_rgba8 = |i: usize| {
+        let p = image.rgba8.get(4 * i..4 * i + 4)?;
+        Some([
+            lut[p[0] as usize],
+            lut[p[1] as usize],
+            lut[p[2] as usize],
+            alpha(p[3]),
+        ])
+    };
+    let mut current: Vec<[f32; 4]> = Vec::new();
     while w > 1 || h > 1 {
         let (nw, nh) = ((w / 2).max(1), (h / 2).max(1));
-        current = downsample(&current, w, h, nw, nh);
+        current = if levels.len() == 1 {
+            downsample(&from_rgba8, w, h, nw, nh)
+        } else {
+            downsample(|i| current.get(i).copied(), w, h, nw, nh)
+        };
         let encode = |c: f32| {
             if srgb {
                 linear_to_srgb(c.clamp(0.0, 1.0))
@@ -314,11 +425,23 @@ mod tests {
         image::RgbImage::from_raw(2, 1, vec![255, 0, 0, 0, 0, 255])
             .ok_or("bad buffer")?
             .write_to(&mut Cursor::new(&mut png), ImageFormat::Png)?;
-        let tex = decode_texture(&png, TextureSource::Builtin("mem".to_owned()))?;
+        let limits = TextureLimits::default();
+        let mut warnings = Vec::new();
+        let tex = decode_texture(
+            &png,
+            TextureSource::Builtin("mem".to_owned()),
+            &limits,
+            &mut warnings,
+        )?;
         assert_eq!((tex.width, tex.height), (2, 1));
         assert_eq!(tex.rgba8, vec![255, 0, 0, 255, 0, 0, 255, 255]);
 
-        let err = decode_texture(b"not an image", TextureSource::Builtin("junk".to_owned()));
+        let err = decode_texture(
+            b"not an image",
+            TextureSource::Builtin("junk".to_owned()),
+            &limits,
+            &mut warnings,
+        );
         assert!(
             matches!(&err, Err(e) if e.to_string().contains("junk")),
             "{err:?}"
@@ -326,15 +449,151 @@ mod tests {
         let err = decode_texture(
             &png[..png.len() / 2],
             TextureSource::Builtin("half".to_owned()),
+            &limits,
+            &mut warnings,
         );
         assert!(err.is_err());
+        Ok(())
+    }
+
+    fn encode(image: &DynamicImage, format: ImageFormat) -> Result<Vec<u8>, image::ImageError> {
+        let mut bytes = Vec::new();
+        image.write_to(&mut Cursor::new(&mut bytes), format)?;
+        Ok(bytes)
+    }
+
+    fn source(name: &str) -> TextureSource {
+        TextureSource::Builtin(name.to_owned())
+    }
+
+    #[test]
+    fn sixteen_bit_and_grey_convert_to_rgba8() -> Result<(), Box<dyn std::error::Error>> {
+        let limits = TextureLimits::default();
+        let rgba16 = image::ImageBuffer::<image::Rgba<u16>, _>::from_raw(
+            2,
+            1,
+            vec![65535, 32896, 0, 65535, 257, 0, 0, 0],
+        )
+        .ok_or("buffer")?;
+        let png16 = encode(&DynamicImage::ImageRgba16(rgba16), ImageFormat::Png)?;
+        let tex = decode_texture(&png16, source("rgba16"), &limits, &mut Vec::new())?;
+        assert_eq!(tex.rgba8, vec![255, 128, 0, 255, 1, 0, 0, 0]);
+
+        let grey16 = image::ImageBuffer::<image::Luma<u16>, _>::from_raw(1, 1, vec![65535u16])
+            .ok_or("buffer")?;
+        let png = encode(&DynamicImage::ImageLuma16(grey16), ImageFormat::Png)?;
+        let tex = decode_texture(&png, source("grey16"), &limits, &mut Vec::new())?;
+        assert_eq!(tex.rgba8, vec![255, 255, 255, 255]);
+
+        let grey8 = image::GrayImage::from_raw(2, 1, vec![10, 200]).ok_or("buffer")?;
+        let png = encode(&DynamicImage::ImageLuma8(grey8), ImageFormat::Png)?;
+        let tex = decode_texture(&png, source("grey8"), &limits, &mut Vec::new())?;
+        assert_eq!(tex.rgba8, vec![10, 10, 10, 255, 200, 200, 200, 255]);
+        Ok(())
+    }
+
+    #[test]
+    fn format_comes_from_the_content_not_the_extension() -> Result<(), Box<dyn std::error::Error>> {
+        let png = encode(
+            &DynamicImage::ImageRgb8(image::RgbImage::from_pixel(3, 2, image::Rgb([1, 2, 3]))),
+            ImageFormat::Png,
+        )?;
+        let path =
+            std::env::temp_dir().join(format!("ubershade-png-named-{}.jpg", std::process::id()));
+        std::fs::write(&path, &png)?;
+        let loaded = load_texture(&path, &TextureLimits::default(), &mut Vec::new());
+        std::fs::remove_file(&path)?;
+        let tex = loaded?;
+        assert_eq!((tex.width, tex.height), (3, 2));
+        assert_eq!(tex.rgba8[..4], [1, 2, 3, 255]);
+        Ok(())
+    }
+
+    #[test]
+    fn oversize_is_downscaled_and_absurd_refused() -> Result<(), Box<dyn std::error::Error>> {
+        let limits = TextureLimits {
+            max_dimension: 4,
+            max_alloc: MAX_TEXTURE_ALLOC,
+        };
+        let wide = DynamicImage::ImageRgba8(image::RgbaImage::from_pixel(
+            10,
+            6,
+            image::Rgba([50, 100, 150, 255]),
+        ));
+        let mut warnings = Vec::new();
+        let tex = decode_texture(
+            &encode(&wide, ImageFormat::Png)?,
+            source("wide"),
+            &limits,
+            &mut warnings,
+        )?;
+        assert_eq!((tex.width, tex.height), (4, 2));
+        assert_eq!(tex.rgba8.len(), 4 * 2 * 4);
+        assert_eq!(
+            tex.rgba8[..4],
+            [50, 100, 150, 255],
+            "area average of a flat image"
+        );
+        assert_eq!(warnings.len(), 1, "{warnings:?}");
+        assert!(warnings[0].contains("wide") && warnings[0].contains("downscaled to 4×2"));
+
+        let absurd =
+            DynamicImage::ImageRgba8(image::RgbaImage::new(4 * MAX_DOWNSCALE_FACTOR + 1, 1));
+        let err = decode_texture(
+            &encode(&absurd, ImageFormat::Png)?,
+            source("absurd"),
+            &limits,
+            &mut Vec::new(),
+        );
+        assert!(
+            matches!(&err, Err(e) if e.to_string().contains("absurd")),
+            "{err:?}"
+        );
+
+        let tight = TextureLimits {
+            max_dimension: 4096,
+            max_alloc: 1000,
+        };
+        let big = DynamicImage::ImageRgba8(image::RgbaImage::new(20, 20));
+        let err = decode_texture(
+            &encode(&big, ImageFormat::Png)?,
+            source("bomb"),
+            &tight,
+            &mut Vec::new(),
+        );
+        assert!(
+            matches!(&err, Err(e) if e.to_string().contains("bomb") && e.to_string().contains("1000")),
+            "{err:?}"
+        );
+        Ok(())
+    }
+
+    #[test]
+    fn truncated_jpeg_decodes_with_a_warning() -> Result<(), Box<dyn std::error::Error>> {
+        let gradient =
+            image::RgbImage::from_fn(64, 64, |x, y| image::Rgb([x as u8 * 4, y as u8 * 4, 90]));
+        let jpeg = encode(&DynamicImage::ImageRgb8(gradient), ImageFormat::Jpeg)?;
+        let limits = TextureLimits::default();
+        let mut warnings = Vec::new();
+        decode_texture(&jpeg, source("whole"), &limits, &mut warnings)?;
+        assert!(warnings.is_empty(), "{warnings:?}");
+        let half = &jpeg[..jpeg.len() * 6 / 10];
+        match decode_texture(half, source("half.jpg"), &limits, &mut warnings) {
+            Ok(_) => assert!(
+                warnings
+                    .iter()
+                    .any(|w| w.contains("half.jpg") && w.contains("truncated")),
+                "{warnings:?}"
+            ),
+            Err(e) => assert!(e.to_string().contains("half.jpg"), "{e}"),
+        }
         Ok(())
     }
 
     #[test]
     fn missing_texture_file_names_the_file() {
         let path = std::env::temp_dir().join("ubershade-no-such-texture-9f3a.png");
-        match load_texture(&path) {
+        match load_texture(&path, &TextureLimits::default(), &mut Vec::new()) {
             Ok(_) => panic!("missing file decoded"),
             Err(e) => assert!(
                 e.to_string().contains("ubershade-no-such-texture-9f3a.png"),
