@@ -2,6 +2,8 @@
 //! checks tobj leaves to its caller. See the [module docs](super) for the rules.
 
 use std::cell::RefCell;
+use std::collections::HashMap;
+use std::collections::hash_map::Entry;
 use std::path::{Path, PathBuf};
 
 use glam::{Vec2, Vec3};
@@ -106,9 +108,13 @@ pub fn load_obj_with(path: &Path, limits: &TextureLimits) -> Result<LoadedModel>
         })
         .collect();
 
-    let mut meshes = Vec::new();
+    let mut meshes: Vec<MeshData> = Vec::new();
     let mut mesh_materials = Vec::new();
     let mut default_material = None;
+    // tobj starts a new model at every `usemtl`; the parts of one object
+    // with the same material become one mesh again (a file switching
+    // materials per face would otherwise make one object per face).
+    let mut by_name_and_material: HashMap<(String, usize), usize> = HashMap::new();
     for (i, model) in models.iter().enumerate() {
         let Some(mesh) = convert_mesh(path, model, i, &mut warnings)? else {
             continue;
@@ -120,8 +126,14 @@ pub fn load_obj_with(path: &Path, limits: &TextureLimits) -> Result<LoadedModel>
                 materials.len() - 1
             }),
         };
-        meshes.push(mesh);
-        mesh_materials.push(material);
+        match by_name_and_material.entry((mesh.name.clone(), material)) {
+            Entry::Occupied(slot) => append_mesh(&mut meshes[*slot.get()], mesh),
+            Entry::Vacant(slot) => {
+                slot.insert(meshes.len());
+                meshes.push(mesh);
+                mesh_materials.push(material);
+            }
+        }
     }
     if meshes.is_empty() {
         return Err(RendererError::load(path, "no triangles"));
@@ -131,8 +143,41 @@ pub fn load_obj_with(path: &Path, limits: &TextureLimits) -> Result<LoadedModel>
         materials,
         textures: cache.textures,
         mesh_materials,
-        warnings,
+        warnings: collapse_repeats(warnings),
     })
+}
+
+/// Appends `part`'s vertices and triangles to `mesh` (same object, same
+/// material). The result has UVs only when both had them.
+fn append_mesh(mesh: &mut MeshData, part: MeshData) {
+    let offset = mesh.positions.len() as u32;
+    mesh.positions.extend(part.positions);
+    mesh.normals.extend(part.normals);
+    mesh.uvs.extend(part.uvs);
+    mesh.has_uvs &= part.has_uvs;
+    mesh.indices
+        .extend(part.indices.into_iter().map(|i| i + offset));
+}
+
+/// Identical warnings (the same problem in many parts of one object) are
+/// reported once, with their count.
+fn collapse_repeats(warnings: Vec<String>) -> Vec<String> {
+    let mut counts: HashMap<String, usize> = HashMap::new();
+    let mut order = Vec::new();
+    for warning in warnings {
+        let count = counts.entry(warning.clone()).or_insert(0);
+        if *count == 0 {
+            order.push(warning);
+        }
+        *count += 1;
+    }
+    order
+        .into_iter()
+        .map(|w| match counts.get(&w) {
+            Some(&n) if n > 1 => format!("{w} (×{n})"),
+            _ => w,
+        })
+        .collect()
 }
 
 /// Counts vertices and triangles before tobj allocates for them; `Err`

@@ -328,7 +328,7 @@ pub fn mip_chain(image: &TextureImage, srgb: bool) -> Vec<MipLevel> {
     while w > 1 || h > 1 {
         let (nw, nh) = ((w / 2).max(1), (h / 2).max(1));
         current = if levels.len() == 1 {
-            downsample(&from_rgba8, w, h, nw, nh)
+            downsample(from_rgba8, w, h, nw, nh)
         } else {
             downsample(|i| current.get(i).copied(), w, h, nw, nh)
         };

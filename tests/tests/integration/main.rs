@@ -3,6 +3,7 @@
 mod adaptive;
 mod cli;
 mod compact;
+mod corpus;
 mod culling;
 mod editing;
 mod encodings;

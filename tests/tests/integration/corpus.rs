@@ -1,0 +1,439 @@
+//! The hostile-file corpus (issue 6): every OBJ under `meshes/` and every
+//! image under `images/` (wrapped in an OBJ + MTL that references it) goes
+//! through `ubershade render --obj` and through the editor's loader
+//! ([`ubershade::editor::loading::run_request`]).
+//!
+//! Each one must either load (exit 0, every warning line naming a file) or
+//! fail with exactly one error line naming the file; never a panic, never
+//! longer than [`TIME_LIMIT`], and the `render` process's peak resident
+//! memory (VmHWM, sampled every [`MEMORY_SAMPLE`]) at most [`MEMORY_LIMIT`].
+//!
+//! The corpus is `$UBERSHADE_CORPUS` (set by `.ci/run`); when it is set and
+//! the folder is missing, the test fails. The outcome table is written to
+//! `target/corpus/corpus.md` (docs/reliability-corpus.md is a copy of it).
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+use std::sync::mpsc;
+use std::time::{Duration, Instant};
+
+use anyhow::{Context, Result, bail, ensure};
+use ubershade::editor::loading::{LoadOutcome, LoadRequest, run_request};
+use ubershade_renderer::loading::TextureLimits;
+use ubershade_tests::{corpus_dir, project_root, ubershade_bin};
+
+/// Longest a file may take to load or fail, in either path.
+const TIME_LIMIT: Duration = Duration::from_secs(10);
+/// Largest peak resident memory of one `render` process.
+const MEMORY_LIMIT_BYTES: u64 = 2 << 30;
+/// How often the child's peak memory is read.
+const MEMORY_SAMPLE: Duration = Duration::from_millis(10);
+/// The render size: the point is loading, not shading.
+const RENDER_SIZE: &str = "64x48";
+
+/// One corpus input: the file of the corpus and the OBJ that is opened.
+struct Case {
+    /// Path relative to the corpus folder (the table's first column).
+    name: String,
+    /// The corpus file itself (named in errors).
+    file: PathBuf,
+    /// The OBJ given to the loaders (the file itself, or a wrapper).
+    obj: PathBuf,
+    /// Whether the case must load (real and tangent-stress meshes).
+    must_load: bool,
+}
+
+/// Every file under `dir`, recursively, sorted.
+fn files_under(dir: &Path) -> Result<Vec<PathBuf>> {
+    let mut out = Vec::new();
+    let mut stack = vec![dir.to_path_buf()];
+    while let Some(d) = stack.pop() {
+        for entry in std::fs::read_dir(&d).with_context(|| d.display().to_string())? {
+            let path = entry?.path();
+            if path.is_dir() {
+                stack.push(path);
+            } else {
+                out.push(path);
+            }
+        }
+    }
+    out.sort();
+    Ok(out)
+}
+
+/// A folder for the image wrappers, emptied first.
+fn scratch_dir() -> Result<PathBuf> {
+    let dir = project_root()
+        .join("target/corpus")
+        .join(format!("wrappers-{}", std::process::id()));
+    if dir.exists() {
+        std::fs::remove_dir_all(&dir)?;
+    }
+    std::fs::create_dir_all(&dir)?;
+    Ok(dir)
+}
+
+/// An OBJ quad with UVs whose material's diffuse map is a copy of `image`,
+/// in its own folder (textures must lie inside the model's folder).
+fn wrap_image(image: &Path, scratch: &Path, index: usize) -> Result<PathBuf> {
+    let name = image
+        .file_name()
+        .context("image without a file name")?
+        .to_string_lossy()
+        .into_owned();
+    let dir = scratch.join(format!("image{index}"));
+    std::fs::create_dir_all(&dir)?;
+    std::fs::copy(image, dir.join(&name))?;
+    std::fs::write(
+        dir.join("wrap.mtl"),
+        format!("newmtl wrapped\nKd 1 1 1\nmap_Kd {name}\n"),
+    )?;
+    let obj = dir.join(format!("{name}.obj"));
+    std::fs::write(
+        &obj,
+        "mtllib wrap.mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\n\
+         vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nusemtl wrapped\nf 1/1 2/2 3/3 4/4\n",
+    )?;
+    Ok(obj)
+}
+
+fn cases(corpus: &Path, scratch: &Path) -> Result<Vec<Case>> {
+    let relative = |path: &Path| {
+        path.strip_prefix(corpus)
+            .unwrap_or(path)
+            .to_string_lossy()
+            .replace('\\', "/")
+    };
+    let mut cases = Vec::new();
+    for file in files_under(&corpus.join("meshes"))? {
+        if !file
+            .extension()
+            .is_some_and(|e| e.eq_ignore_ascii_case("obj"))
+        {
+            continue;
+        }
+        let name = relative(&file);
+        let must_load =
+            name.starts_with("meshes/real/") || name.starts_with("meshes/tangent-stress/");
+        cases.push(Case {
+            name,
+            obj: file.clone(),
+            file,
+            must_load,
+        });
+    }
+    for (index, file) in files_under(&corpus.join("images"))?.into_iter().enumerate() {
+        cases.push(Case {
+            name: relative(&file),
+            obj: wrap_image(&file, scratch, index)?,
+            file,
+            must_load: false,
+        });
+    }
+    Ok(cases)
+}
+
+/// What one path made of a case.
+struct Outcome {
+    /// "loaded", "loaded, N warnings" or the error line.
+    summary: String,
+    /// The first warning (for the table), if any.
+    first_warning: Option<String>,
+    loaded: bool,
+    elapsed: Duration,
+}
+
+/// The file name a message must contain: the corpus file's name, or for
+/// wrapped images the image's name.
+fn names_file(message: &str, file: &Path) -> bool {
+    file.file_name()
+        .is_some_and(|n| message.contains(&*n.to_string_lossy()))
+        || message.contains(".mtl")
+        || message.contains(".obj")
+}
+
+/// The peak resident memory of process `pid` so far (VmHWM), in bytes.
+fn peak_memory(pid: u32) -> Option<u64> {
+    let status = std::fs::read_to_string(format!("/proc/{pid}/status")).ok()?;
+    let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
+    let kib: u64 = line.split_whitespace().nth(1)?.parse().ok()?;
+    Some(kib * 1024)
+}
+
+/// `ubershade render --obj` on `case`; returns the outcome and the peak memory.
+fn render_cli(case: &Case, out: &Path) -> Result<(Outcome, u64)> {
+    let start = Instant::now();
+    let mut child = Command::new(ubershade_bin()?)
+        .args(["render", "--obj"])
+        .arg(&case.obj)
+        .args(["--size", RENDER_SIZE, "--out"])
+        .arg(out)
+        .stdin(Stdio::null())
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()?;
+    let pid = child.id();
+    // stderr is read on a thread so a chatty child never blocks on the pipe.
+    let mut pipe = child.stderr.take().context("stderr")?;
+    let reader = std::thread::spawn(move || {
+        let mut text = String::new();
+        let _ = std::io::Read::read_to_string(&mut pipe, &mut text);
+        text
+    });
+    let mut peak = 0u64;
+    let status = loop {
+        if let Some(bytes) = peak_memory(pid) {
+            peak = peak.max(bytes);
+        }
+        if let Some(status) = child.try_wait()? {
+            break status;
+        }
+        if start.elapsed() > TIME_LIMIT {
+            let _ = child.kill();
+            let _ = child.wait();
+            bail!("{}: render took longer than {TIME_LIMIT:?}", case.name);
+        }
+        std::thread::sleep(MEMORY_SAMPLE);
+    };
+    let elapsed = start.elapsed();
+    let stderr = reader.join().unwrap_or_default();
+    ensure!(
+        !stderr.contains("panicked") && !stderr.contains("RUST_BACKTRACE"),
+        "{}: render panicked: {stderr}",
+        case.name
+    );
+    ensure!(
+        status.code().is_some(),
+        "{}: render was killed by a signal ({status}); stderr: {stderr}",
+        case.name
+    );
+    let errors: Vec<&str> = stderr
+        .lines()
+        .filter(|l| l.starts_with("ubershade: error"))
+        .collect();
+    let warnings: Vec<&str> = stderr
+        .lines()
+        .filter(|l| l.starts_with("ubershade: warning"))
+        .collect();
+    for warning in &warnings {
+        ensure!(
+            names_file(warning, &case.file),
+            "{}: warning names no file: {warning}",
+            case.name
+        );
+    }
+    let outcome = if status.success() {
+        ensure!(
+            errors.is_empty(),
+            "{}: exit 0 with errors: {stderr}",
+            case.name
+        );
+        let image = image::open(out).with_context(|| format!("{}: no image written", case.name))?;
+        ensure!(image.width() > 0, "{}: empty image", case.name);
+        Outcome {
+            summary: loaded_summary(warnings.len()),
+            first_warning: warnings
+                .first()
+                .map(|w| w.trim_start_matches("ubershade: warning: ").to_owned()),
+            loaded: true,
+            elapsed,
+        }
+    } else {
+        ensure!(
+            errors.len() == 1,
+            "{}: expected one error line, got: {stderr}",
+            case.name
+        );
+        ensure!(
+            names_file(errors[0], &case.file),
+            "{}: the error does not name the file: {}",
+            case.name,
+            errors[0]
+        );
+        Outcome {
+            summary: errors[0]
+                .trim_start_matches("ubershade: error: ")
+                .to_owned(),
+            first_warning: None,
+            loaded: false,
+            elapsed,
+        }
+    };
+    Ok((outcome, peak))
+}
+
+fn loaded_summary(warnings: usize) -> String {
+    match warnings {
+        0 => "loaded".to_owned(),
+        n => format!("loaded, {n} warning(s)"),
+    }
+}
+
+/// The editor's loader on `case`, on its own thread; a panic or timeout fails.
+fn editor_load(case: &Case) -> Result<Outcome> {
+    let (sender, receiver) = mpsc::channel();
+    let obj = case.obj.clone();
+    let start = Instant::now();
+    std::thread::spawn(move || {
+        let result = std::panic::catch_unwind(|| {
+            run_request(LoadRequest::Model(obj), &TextureLimits::default())
+        });
+        let _ = sender.send(result);
+    });
+    let outcome = match receiver.recv_timeout(TIME_LIMIT) {
+        Ok(Ok(outcome)) => outcome,
+        Ok(Err(_)) => bail!("{}: the editor's loader panicked", case.name),
+        Err(_) => bail!(
+            "{}: the editor's loader took longer than {TIME_LIMIT:?}",
+            case.name
+        ),
+    };
+    let elapsed = start.elapsed();
+    match outcome {
+        LoadOutcome::Scene {
+            scene, warnings, ..
+        } => {
+            ensure!(
+                !scene.objects.is_empty(),
+                "{}: a scene without objects",
+                case.name
+            );
+            for warning in &warnings {
+                ensure!(
+                    names_file(warning, &case.file),
+                    "{}: editor warning names no file: {warning}",
+                    case.name
+                );
+            }
+            Ok(Outcome {
+                summary: loaded_summary(warnings.len()),
+                first_warning: warnings.first().cloned(),
+                loaded: true,
+                elapsed,
+            })
+        }
+        LoadOutcome::Failed { error, .. } => {
+            ensure!(
+                names_file(&error, &case.file) && !error.contains('\n'),
+                "{}: the editor's error is not one line naming the file: {error}",
+                case.name
+            );
+            Ok(Outcome {
+                summary: error,
+                first_warning: None,
+                loaded: false,
+                elapsed,
+            })
+        }
+        other => bail!("{}: unexpected editor outcome {other:?}", case.name),
+    }
+}
+
+/// A table cell: the corpus folder removed from paths, pipes escaped.
+fn cell(text: &str, corpus: &Path) -> String {
+    let root = corpus.to_string_lossy();
+    text.replace(&*root, "…")
+        .replace('|', "\\|")
+        .chars()
+        .take(220)
+        .collect()
+}
+
+#[test]
+fn every_corpus_file_loads_or_fails_cleanly() -> Result<()> {
+    let corpus = corpus_dir();
+    if !corpus.is_dir() {
+        ensure!(
+            std::env::var_os("UBERSHADE_CORPUS").is_none(),
+            "UBERSHADE_CORPUS={} is not a folder",
+            corpus.display()
+        );
+        eprintln!("note: no corpus at {}; skipped", corpus.display());
+        return Ok(());
+    }
+    let scratch = scratch_dir()?;
+    let cases = cases(&corpus, &scratch)?;
+    ensure!(
+        cases.iter().any(|c| c.name.starts_with("meshes/bad/"))
+            && cases.iter().any(|c| c.name.starts_with("images/")),
+        "the corpus at {} has no meshes/bad or images",
+        corpus.display()
+    );
+
+    let mut table = String::from(
+        "| file | `render --obj` | editor loader | ms (render / editor) | peak MiB | first warning |\n\
+         |---|---|---|---|---|---|\n",
+    );
+    let mut failures = Vec::new();
+    let mut worst_peak = 0u64;
+    let mut slowest = Duration::ZERO;
+    for (index, case) in cases.iter().enumerate() {
+        let out = scratch.join(format!("out{index}.png"));
+        let checked = render_cli(case, &out).and_then(|(cli, peak)| {
+            let editor = editor_load(case)?;
+            ensure!(
+                cli.loaded == editor.loaded,
+                "{}: the CLI and the editor disagree: {} / {}",
+                case.name,
+                cli.summary,
+                editor.summary
+            );
+            ensure!(
+                !case.must_load || cli.loaded,
+                "{} must load: {}",
+                case.name,
+                cli.summary
+            );
+            ensure!(
+                peak <= MEMORY_LIMIT_BYTES,
+                "{}: peak memory {} MiB is over the limit",
+                case.name,
+                peak >> 20
+            );
+            Ok((cli, editor, peak))
+        });
+        match checked {
+            Ok((cli, editor, peak)) => {
+                worst_peak = worst_peak.max(peak);
+                slowest = slowest.max(cli.elapsed).max(editor.elapsed);
+                println!(
+                    "{:>6.0} ms {:>5} MiB  {}  {}",
+                    cli.elapsed.as_secs_f64() * 1e3,
+                    peak >> 20,
+                    case.name,
+                    cli.summary
+                );
+                let _ = writeln!(
+                    table,
+                    "| {} | {} | {} | {:.0} / {:.0} | {} | {} |",
+                    case.name,
+                    cell(&cli.summary, &corpus),
+                    cell(&editor.summary, &corpus),
+                    cli.elapsed.as_secs_f64() * 1e3,
+                    editor.elapsed.as_secs_f64() * 1e3,
+                    peak >> 20,
+                    cell(cli.first_warning.as_deref().unwrap_or(""), &corpus),
+                );
+            }
+            Err(e) => failures.push(format!("{e:#}")),
+        }
+    }
+    let _ = writeln!(
+        table,
+        "\n{} files; slowest {:.0} ms; largest peak resident memory {} MiB.",
+        cases.len(),
+        slowest.as_secs_f64() * 1e3,
+        worst_peak >> 20
+    );
+    let table_path = project_root().join("target/corpus/corpus.md");
+    std::fs::write(&table_path, &table)?;
+    println!("table: {}", table_path.display());
+    let _ = std::fs::remove_dir_all(&scratch);
+    ensure!(
+        failures.is_empty(),
+        "corpus failures:\n{}",
+        failures.join("\n")
+    );
+    Ok(())
+}
