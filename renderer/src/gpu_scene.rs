@@ -8,7 +8,7 @@ use std::collections::{BTreeSet, HashMap};
 use wgpu::util::DeviceExt;
 
 use crate::error::{RendererError, Result};
-use crate::loading::mip_chain;
+use crate::loading::mip_levels_below;
 use crate::scene::{Material, MeshData, ScalarSlot, Scene, TextureId, TextureImage};
 use crate::shaders::{TANGENT_FLAGGED_W, slots};
 use crate::uniforms::{MaterialUniform, align_up};
@@ -181,7 +181,7 @@ pub fn upload_texture(
     image: &TextureImage,
     srgb: bool,
 ) -> wgpu::TextureView {
-    let levels = mip_chain(image, srgb);
+    let below = mip_levels_below(image, srgb);
     let format = if srgb {
         wgpu::TextureFormat::Rgba8UnormSrgb
     } else {
@@ -194,14 +194,20 @@ pub fn upload_texture(
             height: image.height.max(1),
             depth_or_array_layers: 1,
         },
-        mip_level_count: levels.len().max(1) as u32,
+        mip_level_count: below.len() as u32 + 1,
         sample_count: 1,
         dimension: wgpu::TextureDimension::D2,
         format,
         usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
         view_formats: &[],
     });
-    for (level, mip) in levels.iter().enumerate() {
+    // Level 0 is the image itself, uploaded without a copy.
+    let levels = std::iter::once((image.width, image.height, image.rgba8.as_slice())).chain(
+        below
+            .iter()
+            .map(|m| (m.width, m.height, m.rgba8.as_slice())),
+    );
+    for (level, (width, height, rgba8)) in levels.enumerate() {
         queue.write_texture(
             wgpu::TexelCopyTextureInfo {
                 texture: &texture,
@@ -209,15 +215,15 @@ pub fn upload_texture(
                 origin: wgpu::Origin3d::ZERO,
                 aspect: wgpu::TextureAspect::All,
             },
-            &mip.rgba8,
+            rgba8,
             wgpu::TexelCopyBufferLayout {
                 offset: 0,
-                bytes_per_row: Some(4 * mip.width),
-                rows_per_image: Some(mip.height),
+                bytes_per_row: Some(4 * width),
+                rows_per_image: Some(height),
             },
             wgpu::Extent3d {
-                width: mip.width,
-                height: mip.height,
+                width,
+                height,
                 depth_or_array_layers: 1,
             },
         );

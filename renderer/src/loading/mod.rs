@@ -60,8 +60,8 @@ pub use obj::{
 };
 pub use paths::{Resolved, resolve_inside, texture_candidates};
 pub use texture::{
-    MAX_DOWNSCALE_FACTOR, MAX_TEXTURE_ALLOC, MipLevel, TextureLimits, decode_texture, load_texture,
-    mip_chain,
+    MAX_DOWNSCALE_FACTOR, MAX_TEXTURE_ALLOC, MAX_TEXTURE_TEXELS, MipLevel, TextureLimits,
+    decode_texture, load_texture, mip_chain, mip_levels_below,
 };
 
 use crate::scene::{Material, MeshData, TextureImage};

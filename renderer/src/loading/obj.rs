@@ -78,7 +78,12 @@ pub fn load_obj_with(path: &Path, limits: &TextureLimits) -> Result<LoadedModel>
         .collect();
     let text = decoded.text;
     check_size(&text).map_err(|cause| RendererError::load(path, cause))?;
-    let obj_dir = path.parent().unwrap_or(Path::new("")).to_path_buf();
+    // A bare file name's folder is the current one.
+    let obj_dir = path
+        .parent()
+        .filter(|dir| !dir.as_os_str().is_empty())
+        .unwrap_or(Path::new("."))
+        .to_path_buf();
 
     let mtl_log = MtlLog::default();
     let parsed = tobj::load_obj_buf(&mut text.as_bytes(), &OBJ_LOAD_OPTIONS, |name| {

@@ -76,6 +76,11 @@ pub enum Resolved {
 /// The first of `candidates` that exists, lies inside `root` (after
 /// resolving `..` and symbolic links) and is a regular file.
 pub fn resolve_inside(candidates: &[PathBuf], root: &Path) -> Resolved {
+    let root = if root.as_os_str().is_empty() {
+        Path::new(".")
+    } else {
+        root
+    };
     let root = match root.canonicalize() {
         Ok(root) => root,
         // The model's own folder cannot be resolved: nothing inside it can.

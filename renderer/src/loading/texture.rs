@@ -5,9 +5,10 @@
 //! set from [`TextureLimits`]: the GPU's largest texture side
 //! (`max_texture_dimension_2d`) and a memory cap. The format is guessed from
 //! the content (a PNG named `.jpg` loads), the extension is only a fallback.
-//! - An image with a side over the GPU's limit but at most
-//!   [`MAX_DOWNSCALE_FACTOR`] times it, and within the memory cap, is
-//!   downscaled (area average) to fit, with a warning.
+//! - An image with a side over the GPU's limit (but at most
+//!   [`MAX_DOWNSCALE_FACTOR`] times it), or with more than
+//!   [`MAX_TEXTURE_TEXELS`] texels, and within the memory cap, is downscaled
+//!   (area average) to fit, with a warning.
 //! - Anything larger, an image whose decoder buffer or RGBA8 copy would pass
 //!   the memory cap (decompression bombs, absurd headers), a 0×0 image, an
 //!   empty, unreadable or truncated-beyond-decoding file is an error naming
@@ -35,6 +36,11 @@ use crate::scene::{TextureImage, TextureSource};
 
 /// Largest accepted decoder allocation (and decoded RGBA8 size), in bytes.
 pub const MAX_TEXTURE_ALLOC: u64 = 512 * 1024 * 1024;
+
+/// Most texels a texture keeps (8192², 256 MiB in RGBA8): larger images are
+/// downscaled to fit, which bounds the memory of the upload (the image, its
+/// mips and the driver's copies) well under 2 GiB.
+pub const MAX_TEXTURE_TEXELS: u64 = 8192 * 8192;
 
 /// How many times the GPU's largest texture side an image side may be and
 /// still be downscaled to fit; larger ones are refused as absurd.
@@ -166,13 +172,17 @@ fn decode_with_hint(
     }
     let (width, height) = (image.width(), image.height());
     let max = limits.max_dimension;
-    if width > max || height > max {
-        let scale = f64::from(max) / f64::from(width.max(height));
+    let texels = u64::from(width) * u64::from(height);
+    if width > max || height > max || texels > MAX_TEXTURE_TEXELS {
+        let scale = (f64::from(max) / f64::from(width.max(height)))
+            .min((MAX_TEXTURE_TEXELS as f64 / texels as f64).sqrt())
+            .min(1.0);
         let fit = |side: u32| ((f64::from(side) * scale).floor() as u32).clamp(1, max);
         let (new_width, new_height) = (fit(width), fit(height));
         image = image.thumbnail_exact(new_width, new_height);
         warnings.push(format!(
-            "{source}: {width}×{height} is larger than the GPU's {max}-pixel limit; downscaled to {new_width}×{new_height}"
+            "{source}: {width}×{height} is larger than the GPU's {max}-pixel side or the \
+             {MAX_TEXTURE_TEXELS}-texel budget; downscaled to {new_width}×{new_height}"
         ));
     }
     Ok(TextureImage {
@@ -297,12 +307,20 @@ fn downsample(
 /// precision from level to level and quantizes each level once. An image whose
 /// byte length does not match its size yields level 0 only.
 pub fn mip_chain(image: &TextureImage, srgb: bool) -> Vec<MipLevel> {
-    let (mut w, mut h) = (image.width, image.height);
     let mut levels = vec![MipLevel {
-        width: w,
-        height: h,
+        width: image.width,
+        height: image.height,
         rgba8: image.rgba8.clone(),
     }];
+    levels.extend(mip_levels_below(image, srgb));
+    levels
+}
+
+/// [`mip_chain`] without level 0 (the image itself, which the upload takes
+/// from `image` without a copy).
+pub fn mip_levels_below(image: &TextureImage, srgb: bool) -> Vec<MipLevel> {
+    let (mut w, mut h) = (image.width, image.height);
+    let mut levels = Vec::new();
     let expected = w as usize * h as usize * 4;
     if w == 0 || h == 0 || image.rgba8.len() != expected {
         return levels;
@@ -327,7 +345,7 @@ pub fn mip_chain(image: &TextureImage, srgb: bool) -> Vec<MipLevel> {
     let mut current: Vec<[f32; 4]> = Vec::new();
     while w > 1 || h > 1 {
         let (nw, nh) = ((w / 2).max(1), (h / 2).max(1));
-        current = if levels.len() == 1 {
+        current = if levels.is_empty() {
             downsample(from_rgba8, w, h, nw, nh)
         } else {
             downsample(|i| current.get(i).copied(), w, h, nw, nh)
