@@ -77,7 +77,7 @@ pub fn load_obj_with(path: &Path, limits: &TextureLimits) -> Result<LoadedModel>
         .map(|repair| format!("{}: {repair}", path.display()))
         .collect();
     let text = decoded.text;
-    check_size(&text).map_err(|cause| RendererError::load(path, cause))?;
+    prescan(&text).map_err(|cause| RendererError::load(path, cause))?;
     // A bare file name's folder is the current one.
     let obj_dir = path
         .parent()
@@ -185,15 +185,64 @@ fn collapse_repeats(warnings: Vec<String>) -> Vec<String> {
         .collect()
 }
 
-/// Counts vertices and triangles before tobj allocates for them; `Err`
-/// names the limit passed.
-fn check_size(text: &str) -> Result<(), String> {
+/// The attribute an index of a face corner refers to (`v/vt/vn`).
+const CORNER_ATTRIBUTES: [&str; 3] = ["vertex", "texture coordinate", "normal"];
+
+/// Checks the file before tobj parses it: the size limits (vertices and
+/// triangles counted from the statements) and every face, line and point
+/// index. tobj turns an index outside the attribute arrays into arithmetic
+/// that overflows (`f 1/-9/1` with three `vt`), so each index must be `1..=n`
+/// (against the file's total `n`) or `-n..=-1` (relative, against the count
+/// so far). `Err` names the limit or the line.
+fn prescan(text: &str) -> Result<(), String> {
     let (mut vertices, mut triangles) = (0usize, 0usize);
-    for line in text.lines() {
+    // Counts of v, vt, vn so far, and the largest positive index of each.
+    let mut counts = [0usize; 3];
+    let mut largest = [(0usize, 0usize); 3];
+    for (number, line) in text.lines().enumerate() {
         let mut tokens = line.split_whitespace();
-        match tokens.next() {
-            Some("v") => vertices += 1,
-            Some("f" | "l") => triangles += tokens.count().saturating_sub(2).max(1),
+        let keyword = tokens.next();
+        match keyword {
+            Some("v") => {
+                vertices += 1;
+                counts[0] += 1;
+            }
+            Some("vt") => counts[1] += 1,
+            Some("vn") => counts[2] += 1,
+            Some("f" | "l" | "p") => {
+                let mut corners = 0usize;
+                for corner in tokens {
+                    corners += 1;
+                    for (slot, part) in corner.split('/').take(3).enumerate() {
+                        // Not an integer: tobj reports the parse error itself.
+                        let Ok(index) = part.parse::<i64>() else {
+                            continue;
+                        };
+                        let line_number = number + 1;
+                        let what = CORNER_ATTRIBUTES[slot];
+                        if index == 0 {
+                            return Err(format!(
+                                "line {line_number}: {what} index 0 (OBJ indices start at 1)"
+                            ));
+                        }
+                        if index < 0 && index.unsigned_abs() > counts[slot] as u64 {
+                            return Err(format!(
+                                "line {line_number}: relative {what} index {index} is out of range ({} defined so far)",
+                                counts[slot]
+                            ));
+                        }
+                        if index > 0 {
+                            let index = usize::try_from(index).unwrap_or(usize::MAX);
+                            if index > largest[slot].0 {
+                                largest[slot] = (index, line_number);
+                            }
+                        }
+                    }
+                }
+                if keyword == Some("f") || keyword == Some("l") {
+                    triangles += corners.saturating_sub(2).max(1);
+                }
+            }
             _ => continue,
         }
         if vertices > MAX_OBJ_VERTICES {
@@ -204,6 +253,14 @@ fn check_size(text: &str) -> Result<(), String> {
         if triangles > MAX_OBJ_TRIANGLES {
             return Err(format!(
                 "more than {MAX_OBJ_TRIANGLES} triangles, the limit for one model"
+            ));
+        }
+    }
+    for (slot, &(index, line_number)) in largest.iter().enumerate() {
+        if index > counts[slot] {
+            return Err(format!(
+                "line {line_number}: {} index {index} is out of range ({} in the file)",
+                CORNER_ATTRIBUTES[slot], counts[slot]
             ));
         }
     }
@@ -491,6 +548,33 @@ fn convert_mesh(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn prescan_rejects_indices_tobj_would_overflow_on() {
+        let base = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\n";
+        assert_eq!(prescan(&format!("{base}f 1 2 3\nf -1 -2 -3\n")), Ok(()));
+        for (face, needle) in [
+            ("f 1/-9 2/1 3/1", "relative texture coordinate index -9"),
+            (
+                "f 1/9223372036854775807 2 3",
+                "texture coordinate index 9223372036854775807",
+            ),
+            ("f 1 2 0", "vertex index 0"),
+            ("f 1 2 4", "vertex index 4 is out of range (3 in the file)"),
+            (
+                "f 1//2 2//1 3//1",
+                "normal index 2 is out of range (0 in the file)",
+            ),
+            ("f -4 1 2", "relative vertex index -4"),
+        ] {
+            match prescan(&format!("{base}{face}\n")) {
+                Ok(()) => panic!("{face} accepted"),
+                Err(e) => assert!(e.contains(needle) && e.contains("line 5"), "{face}: {e}"),
+            }
+        }
+        // A forward reference to a vertex defined later is allowed (tobj resolves it).
+        assert_eq!(prescan("f 1 2 3\nv 0 0 0\nv 1 0 0\nv 0 1 0\n"), Ok(()));
+    }
 
     #[test]
     fn mtllib_names_split_at_unescaped_spaces() {
