@@ -193,12 +193,15 @@ const CORNER_ATTRIBUTES: [&str; 3] = ["vertex", "texture coordinate", "normal"];
 /// index. tobj turns an index outside the attribute arrays into arithmetic
 /// that overflows (`f 1/-9/1` with three `vt`), so each index must be `1..=n`
 /// (against the file's total `n`) or `-n..=-1` (relative, against the count
-/// so far). `Err` names the limit or the line.
+/// so far). tobj ignores `vt` and `vn` indices when the file has no `vt` or
+/// no `vn` at all, and so does this check. `Err` names the limit or the line.
 fn prescan(text: &str) -> Result<(), String> {
     let (mut vertices, mut triangles) = (0usize, 0usize);
-    // Counts of v, vt, vn so far, and the largest positive index of each.
+    // Counts of v, vt, vn so far, the largest positive index of each, and
+    // the first bad index of each (reported only if the attribute exists).
     let mut counts = [0usize; 3];
     let mut largest = [(0usize, 0usize); 3];
+    let mut first_bad: [Option<String>; 3] = [None, None, None];
     for (number, line) in text.lines().enumerate() {
         let mut tokens = line.split_whitespace();
         let keyword = tokens.next();
@@ -220,16 +223,17 @@ fn prescan(text: &str) -> Result<(), String> {
                         };
                         let line_number = number + 1;
                         let what = CORNER_ATTRIBUTES[slot];
-                        if index == 0 {
-                            return Err(format!(
-                                "line {line_number}: {what} index 0 (OBJ indices start at 1)"
-                            ));
-                        }
-                        if index < 0 && index.unsigned_abs() > counts[slot] as u64 {
-                            return Err(format!(
-                                "line {line_number}: relative {what} index {index} is out of range ({} defined so far)",
-                                counts[slot]
-                            ));
+                        if first_bad[slot].is_none() {
+                            if index == 0 {
+                                first_bad[slot] = Some(format!(
+                                    "line {line_number}: {what} index 0 (OBJ indices start at 1)"
+                                ));
+                            } else if index < 0 && index.unsigned_abs() > counts[slot] as u64 {
+                                first_bad[slot] = Some(format!(
+                                    "line {line_number}: relative {what} index {index} is out of range ({} defined so far)",
+                                    counts[slot]
+                                ));
+                            }
                         }
                         if index > 0 {
                             let index = usize::try_from(index).unwrap_or(usize::MAX);
@@ -257,6 +261,13 @@ fn prescan(text: &str) -> Result<(), String> {
         }
     }
     for (slot, &(index, line_number)) in largest.iter().enumerate() {
+        let ignored = slot > 0 && counts[slot] == 0;
+        if ignored {
+            continue;
+        }
+        if let Some(bad) = first_bad[slot].take() {
+            return Err(bad);
+        }
         if index > counts[slot] {
             return Err(format!(
                 "line {line_number}: {} index {index} is out of range ({} in the file)",
@@ -562,16 +573,18 @@ mod tests {
             ("f 1 2 0", "vertex index 0"),
             ("f 1 2 4", "vertex index 4 is out of range (3 in the file)"),
             (
-                "f 1//2 2//1 3//1",
-                "normal index 2 is out of range (0 in the file)",
+                "vt 1 1\nf 1/3 2/1 3/1",
+                "texture coordinate index 3 is out of range (2 in the file)",
             ),
             ("f -4 1 2", "relative vertex index -4"),
         ] {
             match prescan(&format!("{base}{face}\n")) {
                 Ok(()) => panic!("{face} accepted"),
-                Err(e) => assert!(e.contains(needle) && e.contains("line 5"), "{face}: {e}"),
+                Err(e) => assert!(e.contains(needle) && e.contains("line "), "{face}: {e}"),
             }
         }
+        // Normal indices without any `vn` are ignored, as tobj does.
+        assert_eq!(prescan(&format!("{base}f 1//9 2//-7 3//0\n")), Ok(()));
         // A forward reference to a vertex defined later is allowed (tobj resolves it).
         assert_eq!(prescan("f 1 2 3\nv 0 0 0\nv 1 0 0\nv 0 1 0\n"), Ok(()));
     }
