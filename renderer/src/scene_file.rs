@@ -253,6 +253,26 @@ impl TextureTable<'_> {
     }
 }
 
+/// A texture error of scene file `origin`: names the scene file and the
+/// reference as written (`{:?}`, so control characters are escaped).
+fn texture_in_scene(origin: &Path, reference: &Option<String>, e: RendererError) -> RendererError {
+    let reference = reference.as_deref().unwrap_or_default();
+    RendererError::load(
+        origin,
+        format!("texture {reference:?}: {}", without_control_characters(&e)),
+    )
+}
+
+/// `error`'s text with control characters (a NUL in a path, a newline)
+/// replaced, so it stays one printable line.
+fn without_control_characters(error: &RendererError) -> String {
+    error
+        .to_string()
+        .chars()
+        .map(|c| if c.is_control() { '\u{FFFD}' } else { c })
+        .collect()
+}
+
 impl SceneFile {
     /// Parses RON text; `origin` names the file in errors.
     pub fn parse(text: &str, origin: &Path) -> Result<SceneFile> {
@@ -318,7 +338,12 @@ impl SceneFile {
                 MeshSource::Obj { path, index } => {
                     let full = base.join(path);
                     if !obj_cache.contains_key(&full) {
-                        let model = loading::load_obj_with(&full, limits)?;
+                        let model = loading::load_obj_with(&full, limits).map_err(|e| {
+                            RendererError::load(
+                                origin,
+                                format!("mesh source {path:?}: {}", without_control_characters(&e)),
+                            )
+                        })?;
                         warnings.extend(model.warnings);
                         let mut model_meshes = model.meshes;
                         for mesh in &mut model_meshes {
@@ -370,10 +395,17 @@ impl SceneFile {
                 variant: file.variant,
                 ..Material::default()
             };
-            material.diffuse_texture = textures.resolve(&file.textures.diffuse)?;
-            material.specular_texture = textures.resolve(&file.textures.specular)?;
+            material.diffuse_texture = textures
+                .resolve(&file.textures.diffuse)
+                .map_err(|e| texture_in_scene(origin, &file.textures.diffuse, e))?;
+            material.specular_texture = textures
+                .resolve(&file.textures.specular)
+                .map_err(|e| texture_in_scene(origin, &file.textures.specular, e))?;
             for slot in ScalarSlot::ALL {
-                let texture = textures.resolve(file.textures.scalar(slot))?;
+                let reference = file.textures.scalar(slot);
+                let texture = textures
+                    .resolve(reference)
+                    .map_err(|e| texture_in_scene(origin, reference, e))?;
                 material.set_scalar_texture(slot, texture);
                 if let Some(scale) = file.scales.get(slot.name()) {
                     material.set_scalar_scale(slot, *scale);
