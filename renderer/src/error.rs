@@ -33,11 +33,20 @@ pub enum RendererError {
 pub type Result<T, E = RendererError> = std::result::Result<T, E>;
 
 impl RendererError {
-    /// A [`RendererError::Load`] for `path`.
+    /// A [`RendererError::Load`] for `path`. Control characters of the
+    /// reason (a NUL or an escape sequence from a hostile file's names, a
+    /// newline) become U+FFFD, so the message stays one printable line.
     pub fn load(path: impl Into<PathBuf>, reason: impl std::fmt::Display) -> Self {
         RendererError::Load {
             path: path.into(),
-            reason: reason.to_string(),
+            reason: printable(&reason.to_string()),
         }
     }
+}
+
+/// `text` with every control character replaced by U+FFFD.
+pub fn printable(text: &str) -> String {
+    text.chars()
+        .map(|c| if c.is_control() { '\u{FFFD}' } else { c })
+        .collect()
 }

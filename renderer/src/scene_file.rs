@@ -257,20 +257,7 @@ impl TextureTable<'_> {
 /// reference as written (`{:?}`, so control characters are escaped).
 fn texture_in_scene(origin: &Path, reference: &Option<String>, e: RendererError) -> RendererError {
     let reference = reference.as_deref().unwrap_or_default();
-    RendererError::load(
-        origin,
-        format!("texture {reference:?}: {}", without_control_characters(&e)),
-    )
-}
-
-/// `error`'s text with control characters (a NUL in a path, a newline)
-/// replaced, so it stays one printable line.
-fn without_control_characters(error: &RendererError) -> String {
-    error
-        .to_string()
-        .chars()
-        .map(|c| if c.is_control() { '\u{FFFD}' } else { c })
-        .collect()
+    RendererError::load(origin, format!("texture {reference:?}: {e}"))
 }
 
 impl SceneFile {
@@ -339,10 +326,7 @@ impl SceneFile {
                     let full = base.join(path);
                     if !obj_cache.contains_key(&full) {
                         let model = loading::load_obj_with(&full, limits).map_err(|e| {
-                            RendererError::load(
-                                origin,
-                                format!("mesh source {path:?}: {}", without_control_characters(&e)),
-                            )
+                            RendererError::load(origin, format!("mesh source {path:?}: {}", e))
                         })?;
                         warnings.extend(model.warnings);
                         let mut model_meshes = model.meshes;

@@ -361,7 +361,10 @@ fn load_and_check(obj: &Path) -> Result<(), TestCaseError> {
                 text.contains(&name) || text.contains(".mtl"),
                 "error names no file: {text}"
             );
-            prop_assert!(!text.contains('\n'), "multi-line error: {text}");
+            prop_assert!(
+                !text.chars().any(char::is_control),
+                "error with control characters (one printable line expected): {text:?}"
+            );
             Ok(())
         }
         Ok(Ok((scene, warnings))) => {
@@ -659,9 +662,10 @@ fn fuzz_scene_files() {
                 Err(_) => Err(TestCaseError::fail(format!("panicked on:\n{text}"))),
                 Ok(Err(e)) => {
                     let e = e.to_string();
+                    prop_assert!(e.contains("fuzzed.ron"), "error names no file: {e}");
                     prop_assert!(
-                        e.contains("fuzzed.ron") || e.contains(".png") || e.contains(".obj"),
-                        "error names no file: {e}"
+                        !e.chars().any(char::is_control),
+                        "error with control characters (one printable line expected): {e:?}"
                     );
                     Ok(())
                 }

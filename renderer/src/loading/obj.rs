@@ -165,11 +165,13 @@ fn append_mesh(mesh: &mut MeshData, part: MeshData) {
 }
 
 /// Identical warnings (the same problem in many parts of one object) are
-/// reported once, with their count.
+/// reported once, with their count; control characters (from names in the
+/// file) are replaced, so each warning is one printable line.
 fn collapse_repeats(warnings: Vec<String>) -> Vec<String> {
     let mut counts: HashMap<String, usize> = HashMap::new();
     let mut order = Vec::new();
     for warning in warnings {
+        let warning = crate::error::printable(&warning);
         let count = counts.entry(warning.clone()).or_insert(0);
         if *count == 0 {
             order.push(warning);
