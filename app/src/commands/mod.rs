@@ -46,7 +46,14 @@ pub fn open_file(path: &Path) -> Result<Scene> {
             }
             Ok(scene)
         }
-        Some("ron") => Ok(load_scene(path)?),
+        Some("ron") => {
+            let mut scene = load_scene(path)?;
+            // OBJ paths relative to the scene's folder become absolute, so
+            // the editor can save and autosave the scene anywhere.
+            let base = path.parent().unwrap_or(Path::new("."));
+            crate::editor::loading::absolutize_mesh_sources(&mut scene, base);
+            Ok(scene)
+        }
         _ => bail!("{}: not an .obj model or a .ron scene", path.display()),
     }
 }

@@ -1,6 +1,7 @@
-//! `ubershade render`: one frame of a scene to a PNG, headless.
+//! `ubershade render`: one frame of a scene to a PNG, headless, written
+//! atomically (encoded in memory, then temporary file and rename).
 
-use anyhow::{Context, Result, bail};
+use anyhow::{Result, bail};
 use ubershade_renderer::builtin::place_obj;
 use ubershade_renderer::gpu::GpuContext;
 use ubershade_renderer::scene::{Culling, NormalEncoding, Precision, ViewMode};
@@ -8,6 +9,7 @@ use ubershade_renderer::{Renderer, RendererError};
 
 use super::{parse_size, resolve_scene};
 use crate::cli::RenderArgs;
+use crate::editor::screenshot::write_png;
 
 /// Parses a setting by its command-line name, listing the choices on error.
 fn parse_choice<T: Copy>(
@@ -75,9 +77,5 @@ pub fn run(args: &RenderArgs) -> Result<()> {
     let mut renderer = Renderer::for_scene(&gpu, &scene, view, width, height)?;
     renderer.render(&scene.camera, &view)?;
     let image = renderer.read_output()?;
-    let rgba = image::RgbaImage::from_raw(image.width, image.height, image.bytes)
-        .context("read-back size does not match the image")?;
-    rgba.save(&args.out)
-        .with_context(|| format!("{}: cannot write the PNG", args.out.display()))?;
-    Ok(())
+    write_png(&image, &args.out)
 }

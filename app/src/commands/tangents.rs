@@ -1,12 +1,12 @@
 //! `ubershade tangents`: per-vertex tangents of an OBJ as CSV, by the
 //! seed's method or MikkTSpace, one row per vertex of the loaded mesh(es)
-//! in load order.
-
-use std::io::Write;
+//! in load order. The CSV is built in memory (about 60 bytes a vertex) and
+//! written atomically, so `--out` never holds half a table.
 
 use anyhow::{Context, Result, bail};
 use ubershade_renderer::loading::load_obj;
 use ubershade_renderer::scene::MeshData;
+use ubershade_renderer::scene_file::write_atomic;
 use ubershade_renderer::tangents::{self, TangentMethod};
 
 use crate::cli::TangentArgs;
@@ -32,11 +32,9 @@ pub fn run(args: &TangentArgs) -> Result<()> {
     }
     tangents::compute(&mut merged, method)
         .with_context(|| format!("{}: tangent computation", args.file.display()))?;
-    let file = std::fs::File::create(&args.out)
-        .with_context(|| format!("{}: cannot create", args.out.display()))?;
-    let mut out = std::io::BufWriter::new(file);
-    tangents::write_csv(&merged, &mut out)
-        .and_then(|()| out.flush())
-        .with_context(|| format!("{}: cannot write", args.out.display()))?;
+    let mut csv = Vec::new();
+    tangents::write_csv(&merged, &mut csv)
+        .with_context(|| format!("{}: cannot format the CSV", args.out.display()))?;
+    write_atomic(&args.out, &csv)?;
     Ok(())
 }

@@ -1,7 +1,8 @@
 //! File actions of the editor: open (dialog, path field, drag and drop,
 //! recent files) through the background [`Loader`], save and save-as,
-//! screenshot export, and the unsaved-changes prompt that guards opening
-//! another scene and quitting. A failed load leaves the scene untouched.
+//! screenshot export, the unsaved-changes prompt that guards opening
+//! another scene and quitting, and the autosave with its recovery prompt
+//! ([`Recovery`]). A failed load leaves the scene untouched.
 
 use std::path::PathBuf;
 
@@ -13,6 +14,7 @@ use ubershade_renderer::scene_file::save_scene;
 
 use super::inspector::TextureSlotRef;
 use super::loading::{self, DialogResult, LoadOutcome, LoadRequest, Loader};
+use super::recovery::{Answer, Recovery};
 use super::screenshot::export_png;
 use super::state::EditorState;
 use super::viewport::Viewport;
@@ -71,6 +73,8 @@ pub struct Files {
     /// Skip native dialogs and always offer the path field
     /// (`UBERSHADE_NO_DIALOG=1`, and UI tests).
     pub no_dialogs: bool,
+    /// The autosave and recovery prompt; `None` = no autosave.
+    pub recovery: Option<Recovery>,
 }
 
 impl Default for Files {
@@ -82,6 +86,7 @@ impl Default for Files {
             screenshot_size: None,
             quit_confirmed: false,
             no_dialogs: std::env::var("UBERSHADE_NO_DIALOG").is_ok_and(|v| v == "1"),
+            recovery: None,
         }
     }
 }
@@ -248,24 +253,41 @@ impl Files {
                 Ok(scene) => state.replace_scene(scene, None),
                 Err(e) => state.toast(0.0, e.to_string(), true),
             },
-            Guarded::Quit => self.quit_confirmed = true,
+            Guarded::Quit => {
+                self.quit_confirmed = true;
+                // The user discarded the changes: nothing is left to recover.
+                if let Some(recovery) = &mut self.recovery {
+                    recovery.remove(state, 0.0);
+                }
+            }
         }
     }
 
-    /// Whether closing the window may go ahead (asks when there are unsaved changes).
-    pub fn may_close(&mut self, state: &mut EditorState) -> bool {
+    /// Whether closing the window may go ahead (asks when there are unsaved
+    /// changes). Going ahead is a clean exit: this session's recovery file
+    /// is removed.
+    pub fn may_close(&mut self, state: &mut EditorState, now: f64) -> bool {
         if self.quit_confirmed || !state.dirty {
+            if let Some(recovery) = &mut self.recovery {
+                recovery.remove(state, now);
+            }
             return true;
         }
         self.confirm = Some(Guarded::Quit);
         false
     }
 
-    /// Applies what the loader finished.
+    /// Applies what the loader finished, then lets the autosave run.
     pub fn poll(&mut self, state: &mut EditorState, now: f64) {
-        let Some(outcome) = self.loader.poll() else {
-            return;
-        };
+        if let Some(outcome) = self.loader.poll() {
+            self.apply(outcome, state, now);
+        }
+        if let Some(recovery) = &mut self.recovery {
+            recovery.tick(state, now);
+        }
+    }
+
+    fn apply(&mut self, outcome: LoadOutcome, state: &mut EditorState, now: f64) {
         match outcome {
             LoadOutcome::Scene {
                 scene,
@@ -303,8 +325,32 @@ impl Files {
                 state.set_material(material, updated);
                 state.toast(now, format!("Loaded {}", path.display()), false);
             }
-            LoadOutcome::Failed { path: _, error } => state.toast(now, error, true),
-            LoadOutcome::Cancelled => state.toast(now, "Loading cancelled", false),
+            LoadOutcome::Recovered {
+                scene, scene_path, ..
+            } => {
+                let name = scene.name.clone();
+                state.replace_scene(scene, scene_path);
+                state.dirty = true;
+                if let Some(recovery) = &mut self.recovery {
+                    recovery.recovered();
+                }
+                state.toast(now, format!("Recovered {name} (not saved yet)"), false);
+            }
+            LoadOutcome::Failed { path, error } => {
+                if let Some(recovery) = &mut self.recovery
+                    && recovery.is_offering()
+                    && recovery.file() == path
+                {
+                    recovery.recovery_failed(error.clone());
+                }
+                state.toast(now, error, true)
+            }
+            LoadOutcome::Cancelled => {
+                if let Some(recovery) = self.recovery.as_mut().filter(|r| r.is_offering()) {
+                    recovery.recovery_failed("loading was cancelled".into());
+                }
+                state.toast(now, "Loading cancelled", false)
+            }
         }
     }
 
@@ -316,6 +362,18 @@ impl Files {
         viewport: &mut Viewport,
     ) {
         let now = ctx.input(|i| i.time);
+        if let Some(recovery) = &mut self.recovery
+            && let Some(answer) = recovery.prompt(ctx)
+        {
+            match answer {
+                Answer::Recover => {
+                    self.loader
+                        .start(LoadRequest::Recovery(recovery.file().to_path_buf()));
+                    recovery.recovering();
+                }
+                Answer::Discard => recovery.discard_found(state, now),
+            }
+        }
         if let Some(prompt) = self.prompt.as_mut() {
             let mut open = true;
             let mut chosen = None;

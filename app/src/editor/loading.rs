@@ -34,6 +34,8 @@ pub enum LoadRequest {
     Model(PathBuf),
     /// A `.ron` scene file.
     Scene(PathBuf),
+    /// The autosave in a recovery file ([`super::recovery`]).
+    Recovery(PathBuf),
     /// An image for one texture slot of material `material`.
     Texture {
         path: PathBuf,
@@ -46,7 +48,9 @@ impl LoadRequest {
     /// The file the request reads.
     pub fn path(&self) -> &Path {
         match self {
-            LoadRequest::Model(path) | LoadRequest::Scene(path) => path,
+            LoadRequest::Model(path) | LoadRequest::Scene(path) | LoadRequest::Recovery(path) => {
+                path
+            }
             LoadRequest::Texture { path, .. } => path,
         }
     }
@@ -57,6 +61,7 @@ impl LoadRequest {
         match self {
             LoadRequest::Model(_) => format!("Loading model {name}"),
             LoadRequest::Scene(_) => format!("Loading scene {name}"),
+            LoadRequest::Recovery(_) => format!("Recovering from {name}"),
             LoadRequest::Texture { .. } => format!("Loading texture {name}"),
         }
     }
@@ -74,6 +79,13 @@ pub enum LoadOutcome {
         path: PathBuf,
         /// Non-fatal problems (missing textures, …), each naming its file.
         warnings: Vec<String>,
+    },
+    /// The scene of a recovery file (`path`), with its OBJ paths absolute;
+    /// `scene_path` is the `.ron` file it belongs to.
+    Recovered {
+        scene: Scene,
+        scene_path: Option<PathBuf>,
+        path: PathBuf,
     },
     /// A decoded texture for `slot` of material `material`.
     Texture {
@@ -246,6 +258,14 @@ fn run_request(request: LoadRequest) -> LoadOutcome {
             }
             Err(e) => failed(path, e),
         },
+        LoadRequest::Recovery(path) => match super::recovery::load(&path) {
+            Ok((scene, scene_path)) => LoadOutcome::Recovered {
+                scene,
+                scene_path,
+                path,
+            },
+            Err(error) => LoadOutcome::Failed { path, error },
+        },
         LoadRequest::Texture {
             path,
             material,
@@ -262,12 +282,17 @@ fn run_request(request: LoadRequest) -> LoadOutcome {
     }
 }
 
-/// Rewrites relative OBJ paths (relative to `base`) as absolute ones.
-fn absolutize_mesh_sources(scene: &mut Scene, base: &Path) {
+/// Rewrites relative OBJ paths (relative to `base`) as absolute ones, so
+/// the scene can be saved (or autosaved) anywhere. The file was just read,
+/// so its canonical path (no `..`) is used; where that fails, the plain
+/// absolute one.
+pub fn absolutize_mesh_sources(scene: &mut Scene, base: &Path) {
     for source in &mut scene.mesh_sources {
-        if let MeshSource::Obj { path, .. } = source
-            && let Ok(full) = std::path::absolute(base.join(&*path))
-        {
+        let MeshSource::Obj { path, .. } = source else {
+            continue;
+        };
+        let joined = base.join(&*path);
+        if let Ok(full) = std::fs::canonicalize(&joined).or_else(|_| std::path::absolute(&joined)) {
             *path = full.to_string_lossy().into_owned();
         }
     }

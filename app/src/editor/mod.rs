@@ -10,6 +10,7 @@ pub mod lobe_plot;
 pub mod outline;
 pub mod performance;
 pub mod probe;
+pub mod recovery;
 pub mod screenshot;
 pub mod stability;
 pub mod state;
@@ -92,10 +93,13 @@ impl EditorApp {
             state.recent = recent;
         }
         let viewport = Viewport::new(cc.wgpu_render_state.as_ref(), &state);
-        EditorApp::with_viewport(state, viewport)
+        let mut app = EditorApp::with_viewport(state, viewport);
+        app.files.recovery = recovery::Recovery::from_environment();
+        app
     }
 
-    /// An editor around a given viewport (tests build one headless).
+    /// An editor around a given viewport (tests build one headless), with
+    /// no autosave: tests give it a recovery folder of their own.
     pub fn with_viewport(state: EditorState, viewport: Viewport) -> Self {
         EditorApp {
             state,
@@ -286,7 +290,9 @@ impl EditorApp {
         for path in dropped {
             self.files.open_path(path, &mut self.state, now);
         }
-        if ctx.input(|i| i.viewport().close_requested()) && !self.files.may_close(&mut self.state) {
+        if ctx.input(|i| i.viewport().close_requested())
+            && !self.files.may_close(&mut self.state, now)
+        {
             ctx.send_viewport_cmd(egui::ViewportCommand::CancelClose);
         }
     }
@@ -483,6 +489,10 @@ impl EditorApp {
         let ctx = ui.ctx().clone();
         let now = ctx.input(|i| i.time);
         self.files.poll(&mut self.state, now);
+        // egui sleeps without input: wake up for the next autosave.
+        if let Some(seconds) = self.files.recovery.as_ref().and_then(|r| r.due_in(now)) {
+            ctx.request_repaint_after_secs(seconds as f32);
+        }
         self.global_input(&ctx);
         Viewport::handle_keys(&ctx, &mut self.state);
         egui::Panel::top("menu").show(ui, |ui| self.menu_bar(ui));

@@ -3,7 +3,7 @@
 //! a chosen size, written atomically (temporary file, then rename).
 //!
 //! EXR (the linear final buffer) is refused with a clear error until the
-//! renderer can write it.
+//! renderer can write it. [`write_png`] is shared with `ubershade render`.
 
 use std::path::{Path, PathBuf};
 
@@ -39,9 +39,16 @@ pub fn export_png(
             })?
         }
     };
-    let png = encode_png(&image).with_context(|| format!("{}: cannot encode", path.display()))?;
-    write_atomic(&path, &png)?;
+    write_png(&image, &path)?;
     Ok(std::path::absolute(&path).unwrap_or(path))
+}
+
+/// Encodes an RGBA8 read-back as PNG in memory, then writes it to `path`
+/// atomically: a reader sees the old file or the whole new one.
+pub fn write_png(image: &ReadbackImage, path: &Path) -> Result<()> {
+    let png = encode_png(image).with_context(|| format!("{}: cannot encode", path.display()))?;
+    write_atomic(path, &png)?;
+    Ok(())
 }
 
 /// The path to write: `.png` added when there is no extension; EXR and

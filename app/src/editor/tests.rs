@@ -1,8 +1,8 @@
 //! egui_kittest tests that drive the real editor: its outline, inspector,
-//! menus and viewport keys, with a headless renderer (lavapipe or llvmpipe
-//! where there is no GPU) behind the viewport.
+//! menus, viewport keys and crash recovery, with a headless renderer
+//! (lavapipe or llvmpipe where there is no GPU) behind the viewport.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
 use eframe::egui;
@@ -15,12 +15,24 @@ use ubershade_renderer::scene::{MaterialModel, NormalEncoding, Precision, ViewMo
 use ubershade_renderer::{Renderer, RendererConfig};
 
 use super::EditorApp;
+use super::recovery::Recovery;
 use super::state::EditorState;
+
+mod recovery;
 use super::viewport::Viewport;
 
-/// An editor on `scene_name` with a headless renderer, or `None` (with a
-/// note) where no adapter exists; fails when UBERSHADE_REQUIRE_BACKENDS=1.
+/// An editor on `scene_name` with a headless renderer and no autosave, or
+/// `None` (with a note) where no adapter exists; fails when
+/// UBERSHADE_REQUIRE_BACKENDS=1.
 fn editor(scene_name: &str) -> Option<Harness<'static, EditorApp>> {
+    editor_with(scene_name, None)
+}
+
+/// [`editor`], autosaving to (and recovering from) `recovery_dir`.
+fn editor_with(
+    scene_name: &str,
+    recovery_dir: Option<&Path>,
+) -> Option<Harness<'static, EditorApp>> {
     let backend = std::env::var("UBERSHADE_TEST_BACKENDS").unwrap_or_else(|_| "vulkan".into());
     let first = backend
         .split(',')
@@ -54,6 +66,7 @@ fn editor(scene_name: &str) -> Option<Harness<'static, EditorApp>> {
     let viewport = Viewport::with_renderer(renderer, context.describe());
     let mut app = EditorApp::with_viewport(EditorState::new(scene), viewport);
     app.files.no_dialogs = true;
+    app.files.recovery = recovery_dir.map(Recovery::in_dir);
     Some(
         Harness::builder()
             .with_size(egui::vec2(1100.0, 760.0))

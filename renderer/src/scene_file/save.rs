@@ -2,6 +2,16 @@
 //! [`SceneFile`] ([`SceneFile::from_scene`]) and to RON on disk
 //! ([`save_scene`]), written atomically ([`write_atomic`]).
 //!
+//! # Nothing lost
+//! [`write_atomic`] (in `save/atomic.rs`) writes a temporary file beside
+//! the target, syncs it and renames it over the target, so the target is
+//! always either the old or the new content, never a mix. [`save_scene`]
+//! also keeps one backup: the file it replaces becomes `<name>.bak`
+//! (`scene.ron.bak`), written the same way, after the new content is safely
+//! in its temporary file and before that file is renamed. At every moment
+//! of a save `<name>` exists with the previous or the new content; a
+//! failure leaves it as it was.
+//!
 //! # Paths
 //! Texture and OBJ references are written relative to the scene file's
 //! folder when the two share at least one folder below the root (`..` steps
@@ -16,14 +26,17 @@
 //! exists relative to the new scene's folder, else resolved against the
 //! current directory when it exists there, else kept as written.
 
-use std::io::Write;
 use std::path::{Component, Path, PathBuf};
 
 use glam::EulerRot;
 
 use super::{MaterialFile, ObjectFile, SceneFile, TextureFiles};
 use crate::error::{RendererError, Result};
+
+mod atomic;
 use crate::scene::{Material, MeshSource, ScalarSlot, Scene, TextureId, TextureSource};
+pub use atomic::write_atomic;
+use atomic::{output_error, replace_keeping_backup};
 
 /// Largest element difference allowed between an object's transform and its
 /// translation / rotation / scale decomposition (shear cannot be written).
@@ -45,50 +58,19 @@ impl SceneFile {
     }
 }
 
-/// Writes `scene` as pretty RON to `path`, atomically.
+/// Writes `scene` as pretty RON to `path`, atomically. When `path` already
+/// holds something else, that previous version becomes `<name>.bak`
+/// (replacing an older backup); see the module docs for the order of steps.
 pub fn save_scene(scene: &Scene, path: &Path) -> Result<()> {
     let base = path
         .parent()
         .filter(|p| !p.as_os_str().is_empty())
         .unwrap_or(Path::new("."));
-    let output = |reason: String| RendererError::Output {
-        path: path.to_path_buf(),
-        reason,
-    };
-    let file = scene_file_of(scene, base).map_err(|r| output(format!("cannot save: {r}")))?;
+    let file =
+        scene_file_of(scene, base).map_err(|r| output_error(path, format!("cannot save: {r}")))?;
     let text = ron::ser::to_string_pretty(&file, ron::ser::PrettyConfig::default())
-        .map_err(|e| output(format!("cannot serialize the scene: {e}")))?;
-    write_atomic(path, text.as_bytes())
-}
-
-/// Writes `bytes` to `<name>.tmp-<pid>` beside `path`, flushes it, then
-/// renames it over `path`, so a reader never sees a half-written file. The
-/// temporary file is removed when anything fails.
-pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
-    let error = |reason: String| RendererError::Output {
-        path: path.to_path_buf(),
-        reason,
-    };
-    let name = path
-        .file_name()
-        .ok_or_else(|| error("not a file name".into()))?;
-    let mut temp_name = name.to_os_string();
-    temp_name.push(format!(".tmp-{}", std::process::id()));
-    let temp = path.with_file_name(temp_name);
-    let written = std::fs::File::create(&temp)
-        .and_then(|mut file| {
-            file.write_all(bytes)?;
-            file.sync_all()
-        })
-        .map_err(|e| error(format!("cannot write {}: {e}", temp.display())))
-        .and_then(|()| {
-            std::fs::rename(&temp, path)
-                .map_err(|e| error(format!("cannot rename {} to it: {e}", temp.display())))
-        });
-    if written.is_err() {
-        let _ = std::fs::remove_file(&temp);
-    }
-    written
+        .map_err(|e| output_error(path, format!("cannot serialize the scene: {e}")))?;
+    replace_keeping_backup(path, text.as_bytes())
 }
 
 /// `path` relative to the folder `base` when they share a folder below the
@@ -487,17 +469,94 @@ mod tests {
         Ok(())
     }
 
+    /// The names in `dir`, sorted.
+    fn names_in(dir: &Path) -> std::io::Result<Vec<String>> {
+        let mut names = std::fs::read_dir(dir)?
+            .map(|e| e.map(|e| e.file_name().to_string_lossy().into_owned()))
+            .collect::<std::io::Result<Vec<_>>>()?;
+        names.sort();
+        Ok(names)
+    }
+
+    /// The default scene with its first material renamed to `name`, so each
+    /// version saves to different text.
+    fn version(name: &str) -> std::result::Result<Scene, Box<dyn std::error::Error>> {
+        let mut scene = builtin_scene("default")?;
+        scene.materials[0].name = name.into();
+        Ok(scene)
+    }
+
     #[test]
-    fn write_atomic_replaces_the_file_and_names_it_on_failure() -> TestResult {
-        let dir = TempDir::new("atomic")?;
-        let path = dir.0.join("out.txt");
-        write_atomic(&path, b"first")?;
-        write_atomic(&path, b"second")?;
-        assert_eq!(std::fs::read(&path)?, b"second");
-        assert_eq!(std::fs::read_dir(&dir.0)?.count(), 1);
-        let missing = dir.0.join("no such folder").join("out.txt");
-        let error = write_atomic(&missing, b"x").err().ok_or("must fail")?;
-        assert!(error.to_string().contains("no such folder"), "{error}");
+    fn saving_over_a_scene_keeps_the_previous_version_as_bak() -> TestResult {
+        let dir = TempDir::new("bak")?;
+        let path = dir.0.join("scene.ron");
+        let bak = dir.0.join("scene.ron.bak");
+
+        save_scene(&version("first")?, &path)?;
+        assert!(!bak.exists(), "a first save has nothing to back up");
+        let first = std::fs::read_to_string(&path)?;
+
+        save_scene(&version("second")?, &path)?;
+        let second = std::fs::read_to_string(&path)?;
+        assert!(second.contains("\"second\""), "{second}");
+        assert_eq!(
+            std::fs::read_to_string(&bak)?,
+            first,
+            "the bak is the first save"
+        );
+
+        save_scene(&version("third")?, &path)?;
+        assert!(std::fs::read_to_string(&path)?.contains("\"third\""));
+        assert_eq!(std::fs::read_to_string(&bak)?, second, "the bak rotated");
+
+        // Saving unchanged content keeps the backup of the version before.
+        save_scene(&version("third")?, &path)?;
+        assert_eq!(std::fs::read_to_string(&bak)?, second);
+        assert_eq!(names_in(&dir.0)?, ["scene.ron", "scene.ron.bak"]);
+        // The backup is itself a scene file.
+        assert_eq!(load_scene(&bak)?.materials[0].name, "second");
+        Ok(())
+    }
+
+    #[test]
+    fn a_failed_save_leaves_the_file_and_its_backup_as_they_were() -> TestResult {
+        let dir = TempDir::new("failed-save")?;
+        let path = dir.0.join("scene.ron");
+        let bak = dir.0.join("scene.ron.bak");
+        save_scene(&version("first")?, &path)?;
+        save_scene(&version("second")?, &path)?;
+        let (current, backup) = (std::fs::read(&path)?, std::fs::read(&bak)?);
+
+        // The temporary file cannot be created: a folder holds its name.
+        let temp = dir.0.join(format!("scene.ron.tmp-{}", std::process::id()));
+        std::fs::create_dir(&temp)?;
+        let error = save_scene(&version("third")?, &path)
+            .err()
+            .ok_or("a save whose temporary file cannot be written must fail")?;
+        assert!(error.to_string().contains("scene.ron"), "{error}");
+        assert_eq!(std::fs::read(&path)?, current, "the scene is untouched");
+        assert_eq!(std::fs::read(&bak)?, backup, "the backup is untouched");
+        std::fs::remove_dir(&temp)?;
+
+        // The backup cannot be written: a folder holds its name. The new
+        // content is already in its temporary file; it must not replace
+        // the scene without a backup, and must not be left behind.
+        std::fs::remove_file(&bak)?;
+        std::fs::create_dir(&bak)?;
+        let error = save_scene(&version("third")?, &path)
+            .err()
+            .ok_or("a save whose backup cannot be written must fail")?;
+        assert!(error.to_string().contains("backup"), "{error}");
+        assert_eq!(std::fs::read(&path)?, current, "the scene is untouched");
+        assert_eq!(names_in(&dir.0)?, ["scene.ron", "scene.ron.bak"]);
+        std::fs::remove_dir(&bak)?;
+
+        // A scene that cannot be written changes nothing either.
+        let mut unsaveable = version("third")?;
+        unsaveable.mesh_sources.pop();
+        assert!(save_scene(&unsaveable, &path).is_err());
+        assert_eq!(std::fs::read(&path)?, current);
+        assert_eq!(names_in(&dir.0)?, ["scene.ron"]);
         Ok(())
     }
 }
