@@ -661,6 +661,7 @@ fn fuzz_scene_files() {
             match outcome {
                 Err(_) => Err(TestCaseError::fail(format!("panicked on:\n{text}"))),
                 Ok(Err(e)) => {
+                    count(&FAILED);
                     let e = e.to_string();
                     prop_assert!(e.contains("fuzzed.ron"), "error names no file: {e}");
                     prop_assert!(
