@@ -77,8 +77,15 @@ fn wait_for(
 }
 
 fn check_scene(scene: &str, out: &Path) -> Result<()> {
+    // A recovery file of an earlier run would open the Recover prompt over
+    // the viewport: each editor gets an empty recovery folder of its own.
+    let recovery = project_root()
+        .join("target/window-test/recovery")
+        .join(scene);
+    let _ = std::fs::remove_dir_all(&recovery);
     let child = Command::new(ubershade_bin()?)
         .args(["--scene", scene])
+        .env("UBERSHADE_RECOVERY_DIR", &recovery)
         .stdout(Stdio::null())
         .stderr(Stdio::null())
         .spawn()
