@@ -106,6 +106,45 @@ pub fn texture_file_name(raw: &str) -> &str {
     rest[..end].trim()
 }
 
+/// How many numbers tobj reads after a colour key (`Kd r g b`).
+const COLOUR_COMPONENTS: usize = 3;
+
+/// Drops the MTL statements tobj cannot take: a colour key (`Ka Kd Ks Ke`)
+/// without three numbers (tobj 4.0.5 panics on `Kd 1 2`, found by fuzzing),
+/// a scalar key (`Ns Ni d`) without a number, a texture key without a name
+/// (either would fail the whole library). Returns the text to parse and one
+/// repair per dropped line (line number and statement).
+pub(super) fn drop_malformed_statements(text: &str) -> (String, Vec<String>) {
+    let numbers_at_start = |tokens: &[&str], n: usize| {
+        tokens.len() >= n && tokens[..n].iter().all(|t| t.parse::<f32>().is_ok())
+    };
+    let mut kept = String::with_capacity(text.len());
+    let mut repairs = Vec::new();
+    for (number, line) in text.lines().enumerate() {
+        let tokens: Vec<&str> = line.split_whitespace().collect();
+        let malformed = match tokens.first().copied() {
+            Some("Ka" | "Kd" | "Ks" | "Ke") => !numbers_at_start(&tokens[1..], COLOUR_COMPONENTS),
+            Some("Ns" | "Ni" | "d") => !numbers_at_start(&tokens[1..], 1),
+            Some(
+                "map_Ka" | "map_Kd" | "map_Ks" | "map_Bump" | "map_bump" | "map_Ns" | "map_ns"
+                | "map_NS" | "bump" | "map_d",
+            ) => tokens.len() < 2,
+            _ => false,
+        };
+        if malformed {
+            let shown: String = line.trim().chars().take(60).collect();
+            repairs.push(format!(
+                "line {}: malformed statement '{shown}'; ignored",
+                number + 1
+            ));
+        } else {
+            kept.push_str(line);
+            kept.push('\n');
+        }
+    }
+    (kept, repairs)
+}
+
 /// Decoded textures of one model, deduplicated by resolved path.
 pub(super) struct TextureCache {
     obj_dir: PathBuf,
@@ -350,6 +389,18 @@ mod tests {
         for (raw, want) in cases {
             assert_eq!(texture_file_name(raw), want, "raw: {raw}");
         }
+    }
+
+    #[test]
+    fn malformed_statements_are_dropped_before_tobj() {
+        let text = "newmtl a\nKd 1 2\nKs 0.5 0.5 0.5\nNs x\nmap_Kd\nd 0.5\n";
+        let (kept, repairs) = drop_malformed_statements(text);
+        assert_eq!(kept, "newmtl a\nKs 0.5 0.5 0.5\nd 0.5\n");
+        assert_eq!(repairs.len(), 3, "{repairs:?}");
+        assert!(repairs[0].starts_with("line 2:") && repairs[0].contains("Kd 1 2"));
+        // tobj takes the rest without failing or panicking.
+        let parsed = tobj::load_mtl_buf(&mut kept.as_bytes());
+        assert!(parsed.is_ok(), "{parsed:?}");
     }
 
     fn mapped(src: &tobj::Material) -> (Material, Vec<String>) {

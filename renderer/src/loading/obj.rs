@@ -12,7 +12,7 @@ use crate::error::{RendererError, Result};
 use crate::scene::{Material, MaterialModel, MeshData};
 
 use super::LoadedModel;
-use super::mtl::{TextureCache, map_material};
+use super::mtl::{TextureCache, drop_malformed_statements, map_material};
 use super::normals::smooth_normals;
 use super::paths::{Resolved, resolve_inside, texture_candidates};
 use super::text::decode_text;
@@ -360,12 +360,13 @@ impl MtlLog {
             Ok(decoded) => decoded,
             Err(cause) => return fail(cause),
         };
-        for repair in &decoded.repairs {
+        let (text, dropped) = drop_malformed_statements(&decoded.text);
+        for repair in decoded.repairs.iter().chain(&dropped) {
             self.warnings
                 .borrow_mut()
                 .push(format!("{}: {repair}", file.display()));
         }
-        match tobj::load_mtl_buf(&mut decoded.text.as_bytes()) {
+        match tobj::load_mtl_buf(&mut text.as_bytes()) {
             Ok((mats, names)) => {
                 self.loaded.borrow_mut().push((file, mats.len()));
                 Some(Ok((mats, names)))
