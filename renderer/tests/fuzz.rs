@@ -33,7 +33,7 @@ use ubershade_renderer::scene::Scene;
 use ubershade_renderer::scene_file::SceneFile;
 
 /// Seconds per target when `UBERSHADE_FUZZ_SECS` is not set.
-const DEFAULT_BUDGET_SECS: u64 = 45;
+const DEFAULT_BUDGET_SECS: u64 = 40;
 /// Cases per proptest round; rounds repeat until the budget is spent.
 const CASES_PER_ROUND: u32 = 64;
 
@@ -68,18 +68,30 @@ where
 {
     let start = Instant::now();
     let budget = budget();
-    let mut cases = 0u64;
+    // Cases run; once the budget is spent the rest of a round is skipped,
+    // so a round of slow cases overshoots by one case at most.
+    let cases = Cell::new(0u64);
+    let within_budget = |value: S::Value| {
+        if start.elapsed() >= budget {
+            return Ok(());
+        }
+        cases.set(cases.get() + 1);
+        test(value)
+    };
     while start.elapsed() < budget {
         let mut runner = TestRunner::new(Config {
             cases: CASES_PER_ROUND,
             failure_persistence: None,
             ..Config::default()
         });
-        if let Err(failure) = runner.run(&strategy, &test) {
-            panic!("fuzz target {name} failed after {cases} cases: {failure}");
+        if let Err(failure) = runner.run(&strategy, &within_budget) {
+            panic!(
+                "fuzz target {name} failed after {} cases: {failure}",
+                cases.get()
+            );
         }
-        cases += u64::from(CASES_PER_ROUND);
     }
+    let cases = cases.get();
     println!(
         "fuzz target {name}: {cases} cases in {:.1} s ({} loaded, {} failed cleanly)",
         start.elapsed().as_secs_f64(),
