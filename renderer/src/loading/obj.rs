@@ -219,12 +219,18 @@ fn prescan(text: &str) -> Result<(), String> {
                 for corner in tokens {
                     corners += 1;
                     for (slot, part) in corner.split('/').take(3).enumerate() {
-                        // Not an integer: tobj reports the parse error itself.
-                        let Ok(index) = part.parse::<i64>() else {
-                            continue;
-                        };
                         let line_number = number + 1;
                         let what = CORNER_ATTRIBUTES[slot];
+                        let Ok(index) = part.parse::<i64>() else {
+                            let digits = part.strip_prefix('-').unwrap_or(part);
+                            if !digits.is_empty() && digits.bytes().all(|b| b.is_ascii_digit()) {
+                                return Err(format!(
+                                    "line {line_number}: {what} index {part} is too large"
+                                ));
+                            }
+                            // Not an integer: tobj reports the parse error itself.
+                            continue;
+                        };
                         if first_bad[slot].is_none() {
                             if index == 0 {
                                 first_bad[slot] = Some(format!(
@@ -580,6 +586,10 @@ mod tests {
                 "texture coordinate index 3 is out of range (2 in the file)",
             ),
             ("f -4 1 2", "relative vertex index -4"),
+            (
+                "f 1 2 99999999999999999999",
+                "vertex index 99999999999999999999 is too large",
+            ),
         ] {
             match prescan(&format!("{base}{face}\n")) {
                 Ok(()) => panic!("{face} accepted"),

@@ -330,10 +330,11 @@ fn editor_load(case: &Case) -> Result<Outcome> {
     }
 }
 
-/// A table cell: the corpus folder removed from paths, pipes escaped.
-fn cell(text: &str, corpus: &Path) -> String {
+/// A table cell: the corpus and wrapper folders shortened, pipes escaped.
+fn cell(text: &str, corpus: &Path, scratch: &Path) -> String {
     let root = corpus.to_string_lossy();
-    text.replace(&*root, "…")
+    text.replace(&*scratch.to_string_lossy(), "(wrapper)")
+        .replace(&*root, "…")
         .replace('|', "\\|")
         .chars()
         .take(220)
@@ -408,12 +409,16 @@ fn every_corpus_file_loads_or_fails_cleanly() -> Result<()> {
                     table,
                     "| {} | {} | {} | {:.0} / {:.0} | {} | {} |",
                     case.name,
-                    cell(&cli.summary, &corpus),
-                    cell(&editor.summary, &corpus),
+                    cell(&cli.summary, &corpus, &scratch),
+                    cell(&editor.summary, &corpus, &scratch),
                     cli.elapsed.as_secs_f64() * 1e3,
                     editor.elapsed.as_secs_f64() * 1e3,
                     peak >> 20,
-                    cell(cli.first_warning.as_deref().unwrap_or(""), &corpus),
+                    cell(
+                        cli.first_warning.as_deref().unwrap_or(""),
+                        &corpus,
+                        &scratch
+                    ),
                 );
             }
             Err(e) => failures.push(format!("{e:#}")),
