@@ -444,21 +444,10 @@ pub fn load_scene(path: &Path) -> Result<Scene> {
 /// the loads' warnings. Only a regular file of at most
 /// [`MAX_SCENE_FILE_BYTES`] is read; text that is not UTF-8 is an error.
 pub fn load_scene_with(path: &Path, limits: &TextureLimits) -> Result<(Scene, Vec<String>)> {
-    let meta = std::fs::metadata(path)
-        .map_err(|e| RendererError::load(path, format!("cannot open: {e}")))?;
-    if !meta.is_file() {
-        return Err(RendererError::load(path, "not a regular file"));
-    }
-    if meta.len() > MAX_SCENE_FILE_BYTES {
-        return Err(RendererError::load(
-            path,
-            format!(
-                "the file is {} bytes, more than the {MAX_SCENE_FILE_BYTES}-byte limit",
-                meta.len()
-            ),
-        ));
-    }
-    let text = std::fs::read_to_string(path).map_err(|e| RendererError::load(path, e))?;
+    let bytes = loading::read_limited(path, MAX_SCENE_FILE_BYTES)
+        .map_err(|cause| RendererError::load(path, cause))?;
+    let text = String::from_utf8(bytes)
+        .map_err(|e| RendererError::load(path, format!("not UTF-8 text: {e}")))?;
     let base = path.parent().unwrap_or(Path::new("."));
     SceneFile::parse(&text, path)?.build_with(base, path, limits)
 }

@@ -84,7 +84,7 @@ where
             failure_persistence: None,
             ..Config::default()
         });
-        if let Err(failure) = runner.run(&strategy, &within_budget) {
+        if let Err(failure) = runner.run(&strategy, within_budget) {
             panic!(
                 "fuzz target {name} failed after {} cases: {failure}",
                 cases.get()

@@ -66,6 +66,22 @@ pub use texture::{
 
 use crate::scene::{Material, MeshData, TextureImage};
 
+/// Reads a whole file that must be a regular file of at most `max_bytes`
+/// (checked before reading); `Err` is the cause, without the file name.
+pub fn read_limited(path: &std::path::Path, max_bytes: u64) -> Result<Vec<u8>, String> {
+    let meta = std::fs::metadata(path).map_err(|e| format!("cannot open: {e}"))?;
+    if !meta.is_file() {
+        return Err("not a regular file".to_owned());
+    }
+    if meta.len() > max_bytes {
+        return Err(format!(
+            "the file is {} bytes, more than the {max_bytes}-byte limit",
+            meta.len()
+        ));
+    }
+    std::fs::read(path).map_err(|e| format!("cannot read: {e}"))
+}
+
 /// A model loaded from an OBJ (+ MTL + textures), ready to become scene objects.
 #[derive(Clone, Debug)]
 pub struct LoadedModel {

@@ -11,12 +11,12 @@ use glam::{Vec2, Vec3};
 use crate::error::{RendererError, Result};
 use crate::scene::{Material, MaterialModel, MeshData};
 
-use super::LoadedModel;
 use super::mtl::{TextureCache, drop_malformed_statements, map_material};
 use super::normals::smooth_normals;
 use super::paths::{Resolved, resolve_inside, texture_candidates};
 use super::text::decode_text;
 use super::texture::TextureLimits;
+use super::{LoadedModel, read_limited};
 
 /// Largest MTL file read, in bytes; larger ones are skipped with a warning.
 const MAX_MTL_BYTES: u64 = 64 * 1024 * 1024;
@@ -54,22 +54,8 @@ pub fn load_obj(path: &Path) -> Result<LoadedModel> {
 /// vertex position, or no triangle left at all. Everything else that is
 /// wrong becomes an entry of [`LoadedModel::warnings`].
 pub fn load_obj_with(path: &Path, limits: &TextureLimits) -> Result<LoadedModel> {
-    let meta = std::fs::metadata(path)
-        .map_err(|e| RendererError::load(path, format!("cannot open: {e}")))?;
-    if !meta.is_file() {
-        return Err(RendererError::load(path, "not a regular file"));
-    }
-    if meta.len() > MAX_OBJ_BYTES {
-        return Err(RendererError::load(
-            path,
-            format!(
-                "the file is {} bytes, more than the {MAX_OBJ_BYTES}-byte limit",
-                meta.len()
-            ),
-        ));
-    }
     let bytes =
-        std::fs::read(path).map_err(|e| RendererError::load(path, format!("cannot read: {e}")))?;
+        read_limited(path, MAX_OBJ_BYTES).map_err(|cause| RendererError::load(path, cause))?;
     let decoded = decode_text(&bytes).map_err(|cause| RendererError::load(path, cause))?;
     let mut warnings: Vec<String> = decoded
         .repairs

@@ -122,23 +122,8 @@ pub fn load_texture(
     warnings: &mut Vec<String>,
 ) -> Result<TextureImage> {
     let source = TextureSource::File(path.to_path_buf());
-    let meta =
-        std::fs::metadata(path).map_err(|e| texture_error(&source, format!("cannot open: {e}")))?;
-    if !meta.is_file() {
-        return Err(texture_error(&source, "not a regular file"));
-    }
-    if meta.len() > limits.max_alloc {
-        return Err(texture_error(
-            &source,
-            format!(
-                "file is {} bytes, more than the {}-byte limit",
-                meta.len(),
-                limits.max_alloc
-            ),
-        ));
-    }
-    let bytes =
-        std::fs::read(path).map_err(|e| texture_error(&source, format!("cannot read: {e}")))?;
+    let bytes = super::read_limited(path, limits.max_alloc)
+        .map_err(|cause| texture_error(&source, cause))?;
     let hint = ImageFormat::from_path(path).ok();
     decode_with_hint(&bytes, source, hint, limits, warnings)
 }
