@@ -338,15 +338,9 @@ impl MtlLog {
         if obj.canonicalize().is_ok_and(|obj| obj == file) {
             return fail("names the OBJ file itself".to_owned());
         }
-        let size = std::fs::metadata(&file).map(|m| m.len()).unwrap_or(0);
-        if size > MAX_MTL_BYTES {
-            return fail(format!(
-                "{size} bytes, more than the {MAX_MTL_BYTES}-byte limit"
-            ));
-        }
-        let bytes = match std::fs::read(&file) {
+        let bytes = match read_limited(&file, MAX_MTL_BYTES) {
             Ok(bytes) => bytes,
-            Err(e) => return fail(format!("cannot read: {e}")),
+            Err(cause) => return fail(cause),
         };
         let decoded = match decode_text(&bytes) {
             Ok(decoded) => decoded,
