@@ -11,7 +11,8 @@
 // normal as f32 bits, alpha 1: the quantization-error view's reference.
 
 @group(FORWARD_GROUP_SHADING) @binding(SHADING_BINDING_LIGHTS) var<storage, read> lights: array<PointLight>;
-@group(FORWARD_GROUP_SHADING) @binding(SHADING_BINDING_UNIFORM) var<uniform> shading: ShadingUniform;
+// Storage, not uniform: see ubershader.wgsl (the lavapipe leak).
+@group(FORWARD_GROUP_SHADING) @binding(SHADING_BINDING_UNIFORM) var<storage, read> shading: ShadingUniform;
 
 // The reference loops over every light, culled or not (shading.wgsl).
 fn light_loop_count() -> u32 {

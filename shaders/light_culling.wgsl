@@ -24,7 +24,8 @@
 
 @group(CULLING_GROUP) @binding(CULLING_BINDING_DEPTH) var depth_buffer: texture_2d<f32>;
 @group(CULLING_GROUP) @binding(CULLING_BINDING_LIGHTS) var<storage, read> lights: array<PointLight>;
-@group(CULLING_GROUP) @binding(CULLING_BINDING_SHADING) var<uniform> shading: ShadingUniform;
+// Storage, not uniform: see ubershader.wgsl (the lavapipe leak).
+@group(CULLING_GROUP) @binding(CULLING_BINDING_SHADING) var<storage, read> shading: ShadingUniform;
 @group(CULLING_GROUP) @binding(CULLING_BINDING_RECONSTRUCT) var<uniform> reconstruct: ReconstructUniform;
 @group(CULLING_GROUP) @binding(CULLING_BINDING_TILE_LIGHTS) var<storage, read_write> tile_lights: array<u32>;
 

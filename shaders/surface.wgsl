@@ -24,7 +24,8 @@ struct MaterialUniform {
     _pad: u32,
 }
 
-@group(GEOMETRY_GROUP_MATERIAL) @binding(MATERIAL_BINDING_UNIFORM) var<uniform> material: MaterialUniform;
+// Storage, not uniform: see ubershader.wgsl (the lavapipe leak).
+@group(GEOMETRY_GROUP_MATERIAL) @binding(MATERIAL_BINDING_UNIFORM) var<storage, read> material: MaterialUniform;
 @group(GEOMETRY_GROUP_MATERIAL) @binding(MATERIAL_BINDING_DIFFUSE) var diffuse_texture: texture_2d<f32>;
 @group(GEOMETRY_GROUP_MATERIAL) @binding(MATERIAL_BINDING_SPECULAR) var specular_texture: texture_2d<f32>;
 @group(GEOMETRY_GROUP_MATERIAL) @binding(MATERIAL_BINDING_SCALAR0) var scalar0_texture: texture_2d<f32>;

@@ -6,7 +6,10 @@
 //   L = ambient · kd + Σ f(l, v) · E · max(n·l, 0).
 
 @group(FULLSCREEN_GROUP) @binding(SHADING_BINDING_LIGHTS) var<storage, read> lights: array<PointLight>;
-@group(FULLSCREEN_GROUP) @binding(SHADING_BINDING_UNIFORM) var<uniform> shading: ShadingUniform;
+// A read-only storage buffer, not a uniform: lavapipe (Mesa 22.3) inlines
+// uniform values that steer control flow into a shader it recompiles on every
+// bind and never frees (docs/reliability-gpu.md, "The lavapipe leak").
+@group(FULLSCREEN_GROUP) @binding(SHADING_BINDING_UNIFORM) var<storage, read> shading: ShadingUniform;
 // The tiled light lists of light_culling.wgsl: per-tile counts, then each
 // tile's indices (read only when shading.tiled is 1).
 @group(FULLSCREEN_GROUP) @binding(SHADING_BINDING_TILE_LIGHTS) var<storage, read> tile_lights: array<u32>;

@@ -48,7 +48,10 @@ struct ViewUniform {
 
 @group(FULLSCREEN_GROUP) @binding(GBUFFER_BINDING_SILHOUETTE) var gbuffer_silhouette: texture_2d<f32>;
 @group(FULLSCREEN_GROUP) @binding(GBUFFER_BINDING_FINAL) var gbuffer_final: texture_2d<GbufferScalar>;
-@group(FULLSCREEN_GROUP) @binding(VIEW_BINDING_UNIFORM) var<uniform> view: ViewUniform;
+// A read-only storage buffer, not a uniform: lavapipe (Mesa 22.3) inlines
+// uniform values that steer control flow into a shader it recompiles on every
+// bind and never frees (docs/reliability-gpu.md, "The lavapipe leak").
+@group(FULLSCREEN_GROUP) @binding(VIEW_BINDING_UNIFORM) var<storage, read> view: ViewUniform;
 @group(FULLSCREEN_GROUP) @binding(VIEW_BINDING_REFERENCE_NORMAL) var reference_normal: texture_2d<u32>;
 
 // Grey checker for "no data here" (8-pixel cells).

@@ -13,6 +13,7 @@ use glam::DVec3;
 
 use crate::brdf_params::{BrdfParams, GpuBrdfParams};
 use crate::error::{RendererError, Result};
+use crate::gpu_faults::error_scoped;
 use crate::reference::brdf::brdf_eval;
 use crate::shaders::{BRDF_EVAL_WGSL, BRDF_WGSL};
 
@@ -289,23 +290,15 @@ impl GpuBrdfEvaluator {
     }
 }
 
-/// Runs `f` inside validation and out-of-memory error scopes, so a wgpu
-/// error becomes a [`RendererError::Gpu`] starting with `what` instead of
+/// Runs `f` inside error scopes ([`error_scoped`]), so a wgpu error
+/// becomes a [`RendererError::Gpu`] starting with `what` instead of
 /// reaching the uncaptured-error handler (which panics).
 fn with_error_scopes<T>(
     device: &wgpu::Device,
     what: &str,
     f: impl FnOnce() -> Result<T>,
 ) -> Result<T> {
-    let validation = device.push_error_scope(wgpu::ErrorFilter::Validation);
-    let memory = device.push_error_scope(wgpu::ErrorFilter::OutOfMemory);
-    let result = f();
-    let memory_error = pollster::block_on(memory.pop());
-    let validation_error = pollster::block_on(validation.pop());
-    if let Some(error) = validation_error.or(memory_error) {
-        return Err(RendererError::Gpu(format!("{what}: {error}")));
-    }
-    result
+    error_scoped(device, what, f)?
 }
 
 /// The buffers of one evaluation, sized for `capacity` pairs.

@@ -4,8 +4,11 @@
 //! g-buffer precision needs. A missing capability is one clear error, never a
 //! wgpu validation panic.
 
+use std::sync::Arc;
+
 use crate::error::{RendererError, Result};
 use crate::gbuffer::GbufferLayout;
+use crate::gpu_faults::{DeviceWatch, RenderDevice};
 use crate::scene::Precision;
 
 /// Colour attachments the geometry pass writes at once (g-buffer 1–4).
@@ -13,8 +16,10 @@ pub const REQUIRED_COLOR_ATTACHMENTS: u32 = 4;
 /// Sampled textures one shader stage reads at most (the view pass reads the
 /// whole g-buffer: six textures).
 pub const REQUIRED_SAMPLED_TEXTURES: u32 = 6;
-/// Storage buffers one fragment stage reads (the light list).
-pub const REQUIRED_FRAGMENT_STORAGE_BUFFERS: u32 = 1;
+/// Storage buffers one stage reads at most: the ubershader's light list,
+/// tile lists and shading constants; the forward pass's lights, shading
+/// constants and material; light culling's three.
+pub const REQUIRED_FRAGMENT_STORAGE_BUFFERS: u32 = 3;
 
 /// A device the renderer can use, with what it was created from.
 pub struct GpuContext {
@@ -22,6 +27,8 @@ pub struct GpuContext {
     pub adapter: wgpu::Adapter,
     pub device: wgpu::Device,
     pub queue: wgpu::Queue,
+    /// The device's fault watch, shared by every renderer built on it.
+    pub watch: Arc<DeviceWatch>,
 }
 
 impl GpuContext {
@@ -50,17 +57,28 @@ impl GpuContext {
             trace: wgpu::Trace::Off,
         }))
         .map_err(|e| RendererError::Gpu(format!("cannot create a device: {e}")))?;
+        let watch = DeviceWatch::install(&device);
         Ok(GpuContext {
             instance,
             adapter,
             device,
             queue,
+            watch,
         })
     }
 
     /// Backends from `WGPU_BACKEND` (e.g. `vulkan`, `gl`), or all of them.
     pub fn headless_from_env() -> Result<GpuContext> {
         GpuContext::headless(wgpu::Backends::from_env().unwrap_or(wgpu::Backends::all()))
+    }
+
+    /// The device, queue and watch, for [`crate::Renderer::on_device`].
+    pub fn render_device(&self) -> RenderDevice {
+        RenderDevice {
+            device: self.device.clone(),
+            queue: self.queue.clone(),
+            watch: self.watch.clone(),
+        }
     }
 
     /// `"<adapter name> (<backend>)"`.
@@ -153,4 +171,26 @@ pub fn required_limits(adapter: &wgpu::Adapter) -> Result<wgpu::Limits> {
     limits.max_storage_buffer_binding_size = available.max_storage_buffer_binding_size;
     limits.max_buffer_size = available.max_buffer_size;
     Ok(limits)
+}
+
+/// A device per backend under test (`UBERSHADE_TEST_BACKENDS`, default
+/// `vulkan,gl`), for the crate's GPU unit tests. A backend without an
+/// adapter is skipped with a note naming `what`, or fails when
+/// `UBERSHADE_REQUIRE_BACKENDS=1` (as in CI).
+#[cfg(test)]
+pub(crate) fn test_contexts(what: &str) -> std::result::Result<Vec<(String, GpuContext)>, String> {
+    let names = std::env::var("UBERSHADE_TEST_BACKENDS").unwrap_or_else(|_| "vulkan,gl".into());
+    let require = std::env::var("UBERSHADE_REQUIRE_BACKENDS").is_ok_and(|v| v == "1");
+    let mut contexts = Vec::new();
+    for name in names.split(',').map(str::trim).filter(|n| !n.is_empty()) {
+        match GpuContext::headless(wgpu::Backends::from_comma_list(name)) {
+            Ok(context) => {
+                eprintln!("{what} on {}", context.describe());
+                contexts.push((name.to_owned(), context));
+            }
+            Err(e) if require => return Err(format!("backend {name} is required: {e}")),
+            Err(e) => eprintln!("NOTE: {what} skipped on {name}, no usable adapter: {e}"),
+        }
+    }
+    Ok(contexts)
 }

@@ -234,7 +234,7 @@ pub fn upload_texture(
 /// The material table and each material's bind group.
 pub struct GpuMaterials {
     pub buffer: wgpu::Buffer,
-    /// Byte stride between entries (the device's uniform offset alignment).
+    /// Byte stride between entries (the device's storage offset alignment).
     pub stride: u64,
     pub bind_groups: Vec<wgpu::BindGroup>,
     /// What each entry holds now, to skip redundant writes.
@@ -279,15 +279,16 @@ impl GpuMaterials {
         layout: &wgpu::BindGroupLayout,
         scene: &Scene,
     ) -> Result<Self> {
+        // Bound as read-only storage (`passes::CONTROL_FLOW_CONSTANTS_USAGE`).
         let stride = align_up(
             std::mem::size_of::<MaterialUniform>() as u64,
-            u64::from(device.limits().min_uniform_buffer_offset_alignment),
+            u64::from(device.limits().min_storage_buffer_offset_alignment),
         );
         let count = scene.materials.len().max(1) as u64;
         let buffer = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("material table"),
             size: stride * count,
-            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            usage: crate::passes::CONTROL_FLOW_CONSTANTS_USAGE,
             mapped_at_creation: false,
         });
         let white_image = TextureImage {

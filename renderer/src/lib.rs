@@ -20,6 +20,7 @@ pub mod tangents;
 pub use error::{RendererError, Result};
 pub mod gbuffer;
 pub mod gpu;
+pub mod gpu_faults;
 pub mod gpu_scene;
 pub mod passes;
 pub mod readback;

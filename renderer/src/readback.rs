@@ -1,13 +1,26 @@
 //! Copying a texture back to the CPU: padded rows (256-byte aligned) are
 //! copied into a mappable buffer, then unpadded; and [`GbufferReadback`],
 //! a whole g-buffer read back and decoded per pixel by the CPU mirror.
+//!
+//! Every failure is a [`RendererError`]: a copy the device rejects (caught
+//! by error scopes), a failed or lost wait, a map request that fails, is
+//! dropped (a lost device) or never completes. Nothing here panics or
+//! waits forever.
+
+use std::sync::mpsc::RecvTimeoutError;
+use std::time::Duration;
 
 use glam::DVec3;
 
 use crate::error::{RendererError, Result};
 use crate::gbuffer::{GbufferLayout, GbufferSlot, decode_texel, texel_bytes};
+use crate::gpu_faults::{error_scoped, poll};
 use crate::reference::deferred::{Surface, reconstruct_position, unpack_layout};
 use crate::uniforms::ReconstructUniform;
+
+/// How long a read-back waits for its map callback after the GPU went
+/// idle: another thread's poll may be running it.
+const MAP_CALLBACK_TIMEOUT: Duration = Duration::from_secs(10);
 
 /// A read-back texture: tightly packed rows, top row first.
 pub struct ReadbackImage {
@@ -28,37 +41,16 @@ pub fn read_texture(
     let unpadded_row = width * bytes_per_pixel;
     let padded_row = unpadded_row.div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT)
         * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
-    let buffer = device.create_buffer(&wgpu::BufferDescriptor {
-        label: Some("readback"),
-        size: u64::from(padded_row) * u64::from(height),
-        usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
-        mapped_at_creation: false,
-    });
-    let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
-        label: Some("readback"),
-    });
-    encoder.copy_texture_to_buffer(
-        wgpu::TexelCopyTextureInfo {
-            texture,
-            mip_level: 0,
-            origin: wgpu::Origin3d::ZERO,
-            aspect: wgpu::TextureAspect::All,
-        },
-        wgpu::TexelCopyBufferInfo {
-            buffer: &buffer,
-            layout: wgpu::TexelCopyBufferLayout {
-                offset: 0,
-                bytes_per_row: Some(padded_row),
-                rows_per_image: Some(height),
-            },
-        },
-        wgpu::Extent3d {
-            width,
-            height,
-            depth_or_array_layers: 1,
-        },
-    );
-    queue.submit([encoder.finish()]);
+    let buffer = error_scoped(device, "read-back of a texture", || {
+        let buffer = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("readback"),
+            size: u64::from(padded_row) * u64::from(height),
+            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+            mapped_at_creation: false,
+        });
+        copy_texture(device, queue, texture, &buffer, padded_row);
+        buffer
+    })?;
     let padded = map_and_copy(device, &buffer, (padded_row * height) as usize)?;
     let mut bytes = Vec::with_capacity((unpadded_row * height) as usize);
     for row in padded.chunks(padded_row as usize).take(height as usize) {
@@ -72,6 +64,43 @@ pub fn read_texture(
     })
 }
 
+/// Records and submits the copy of mip 0 of `texture` into `buffer`, rows
+/// `padded_row` bytes apart.
+fn copy_texture(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    texture: &wgpu::Texture,
+    buffer: &wgpu::Buffer,
+    padded_row: u32,
+) {
+    let (width, height) = (texture.width(), texture.height());
+    let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
+        label: Some("readback"),
+    });
+    encoder.copy_texture_to_buffer(
+        wgpu::TexelCopyTextureInfo {
+            texture,
+            mip_level: 0,
+            origin: wgpu::Origin3d::ZERO,
+            aspect: wgpu::TextureAspect::All,
+        },
+        wgpu::TexelCopyBufferInfo {
+            buffer,
+            layout: wgpu::TexelCopyBufferLayout {
+                offset: 0,
+                bytes_per_row: Some(padded_row),
+                rows_per_image: Some(height),
+            },
+        },
+        wgpu::Extent3d {
+            width,
+            height,
+            depth_or_array_layers: 1,
+        },
+    );
+    queue.submit([encoder.finish()]);
+}
+
 /// Reads the first `size` bytes of a buffer (which must have `COPY_SRC`).
 pub fn read_buffer(
     device: &wgpu::Device,
@@ -80,17 +109,20 @@ pub fn read_buffer(
     size: u64,
 ) -> Result<Vec<u8>> {
     let size = size.min(source.size()) & !(wgpu::COPY_BUFFER_ALIGNMENT - 1);
-    let buffer = device.create_buffer(&wgpu::BufferDescriptor {
-        label: Some("buffer read-back"),
-        size: size.max(wgpu::COPY_BUFFER_ALIGNMENT),
-        usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
-        mapped_at_creation: false,
-    });
-    let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
-        label: Some("buffer read-back"),
-    });
-    encoder.copy_buffer_to_buffer(source, 0, &buffer, 0, size);
-    queue.submit([encoder.finish()]);
+    let buffer = error_scoped(device, "read-back of a buffer", || {
+        let buffer = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("buffer read-back"),
+            size: size.max(wgpu::COPY_BUFFER_ALIGNMENT),
+            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+            mapped_at_creation: false,
+        });
+        let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
+            label: Some("buffer read-back"),
+        });
+        encoder.copy_buffer_to_buffer(source, 0, &buffer, 0, size);
+        queue.submit([encoder.finish()]);
+        buffer
+    })?;
     map_and_copy(device, &buffer, size as usize)
 }
 
@@ -103,12 +135,25 @@ fn map_and_copy(device: &wgpu::Device, buffer: &wgpu::Buffer, len: usize) -> Res
         .map_async(wgpu::MapMode::Read, move |result| {
             let _ = sender.send(result);
         });
-    device
-        .poll(wgpu::PollType::wait_indefinitely())
-        .map_err(|e| RendererError::Gpu(format!("waiting for the read-back failed: {e}")))?;
+    poll(
+        device,
+        wgpu::PollType::wait_indefinitely(),
+        "waiting for the read-back failed",
+    )?;
+    // After the wait the callback has run, or runs now on a thread whose
+    // poll picked it up, or was dropped with the request (a lost device).
+    // Wait for it, but never forever.
     receiver
-        .recv()
-        .map_err(|e| RendererError::Gpu(format!("read-back never completed: {e}")))?
+        .recv_timeout(MAP_CALLBACK_TIMEOUT)
+        .map_err(|e| match e {
+            RecvTimeoutError::Timeout => RendererError::Gpu(format!(
+                "the read-back's map request did not complete within {} s",
+                MAP_CALLBACK_TIMEOUT.as_secs()
+            )),
+            RecvTimeoutError::Disconnected => {
+                RendererError::Gpu("the read-back's map request was dropped".into())
+            }
+        })?
         .map_err(|e| RendererError::Gpu(format!("mapping the read-back failed: {e}")))?;
     let mapped = buffer
         .slice(..)

@@ -17,6 +17,8 @@ pub mod state;
 pub mod viewport;
 
 #[cfg(test)]
+mod gpu_fault_tests;
+#[cfg(test)]
 mod tests;
 
 use std::sync::Arc;
@@ -427,6 +429,18 @@ impl EditorApp {
             ui.label(format!("{}×{}", size.0, size.1));
             ui.separator();
             ui.label(&self.viewport.adapter);
+            if let Some(notice) = &self.viewport.device_notice {
+                ui.colored_label(egui::Color32::LIGHT_RED, "device lost, rebuilt")
+                    .on_hover_text(notice);
+            }
+            if let Some(fault) = self.viewport.renderer().and_then(|r| r.layout_fault()) {
+                ui.separator();
+                ui.colored_label(
+                    egui::Color32::LIGHT_RED,
+                    "g-buffer layout failed: previous in use",
+                )
+                .on_hover_text(fault);
+            }
             ui.separator();
             ui.label(format!("{lights} lights"));
             ui.separator();

@@ -78,7 +78,8 @@ impl PerformancePanel {
         if self.running() {
             return;
         }
-        let (device, queue) = (renderer.device().clone(), renderer.queue().clone());
+        // The viewport's device, sharing its fault watch.
+        let gpu = renderer.render_device();
         let scene = scene.clone();
         let progress = Arc::new(Mutex::new(Vec::new()));
         let cancel = Arc::new(AtomicBool::new(false));
@@ -100,8 +101,7 @@ impl PerformancePanel {
                 }
             };
             measure_scene(
-                &device,
-                &queue,
+                &gpu,
                 (&scene.name, &scene),
                 size,
                 &configurations(&scene),

@@ -9,6 +9,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, anyhow, bail};
 use image::ImageEncoder;
+use ubershade_renderer::gbuffer::ModelSet;
 use ubershade_renderer::readback::ReadbackImage;
 use ubershade_renderer::scene::Scene;
 use ubershade_renderer::scene_file::write_atomic;
@@ -86,7 +87,9 @@ fn render_offscreen(
         height,
         view: scene.view,
     };
-    let mut offscreen = Renderer::new(renderer.device().clone(), renderer.queue().clone(), config)?;
+    // The viewport's device, sharing its fault watch.
+    let models = ModelSet::of_materials(&scene.materials);
+    let mut offscreen = Renderer::on_device(&renderer.render_device(), config, models)?;
     offscreen.upload(scene)?;
     offscreen.render(&scene.camera, &scene.view)?;
     Ok(offscreen.read_output()?)

@@ -24,7 +24,7 @@ use super::viewport::Viewport;
 /// An editor on `scene_name` with a headless renderer and no autosave, or
 /// `None` (with a note) where no adapter exists; fails when
 /// UBERSHADE_REQUIRE_BACKENDS=1.
-fn editor(scene_name: &str) -> Option<Harness<'static, EditorApp>> {
+pub(super) fn editor(scene_name: &str) -> Option<Harness<'static, EditorApp>> {
     editor_with(scene_name, None)
 }
 
@@ -74,7 +74,7 @@ fn editor_with(
     )
 }
 
-fn output(harness: &Harness<'_, EditorApp>) -> Vec<u8> {
+pub(super) fn output(harness: &Harness<'_, EditorApp>) -> Vec<u8> {
     harness
         .state()
         .viewport
@@ -85,7 +85,11 @@ fn output(harness: &Harness<'_, EditorApp>) -> Vec<u8> {
 }
 
 /// Steps until `done` holds (loads finish on another thread).
-fn step_until(harness: &mut Harness<'_, EditorApp>, what: &str, done: impl Fn(&EditorApp) -> bool) {
+pub(super) fn step_until(
+    harness: &mut Harness<'_, EditorApp>,
+    what: &str,
+    done: impl Fn(&EditorApp) -> bool,
+) {
     let start = Instant::now();
     while !done(harness.state()) {
         assert!(

@@ -3,12 +3,27 @@
 //! viewport's input — keys 0–9 and w (only while no text field has focus),
 //! left drag orbit, middle drag pan, wheel zoom, right drag spins the light
 //! cloud, double click frames the selection.
+//!
+//! GPU faults (docs/reliability-gpu.md):
+//! - A panel less than a pixel wide or high (a window minimized to 0×0, a
+//!   panel squeezed out) renders nothing; the renderer keeps its size.
+//! - A g-buffer layout switch that fails to build is a toast and a status
+//!   bar note; the previous layout keeps rendering.
+//! - A lost device is noticed every frame ([`Renderer::device_lost`]), said
+//!   in a toast, the status bar (and the window title when eframe's own
+//!   device is gone), and the renderer is rebuilt from the scene the
+//!   editor keeps in memory, every edit included: on eframe's device if it
+//!   still works, else on a fresh device from [`GpuContext::headless`],
+//!   whose image reaches egui as a CPU-uploaded texture.
 
 use std::time::Instant;
 
 use eframe::egui;
 use eframe::egui_wgpu::{self, wgpu};
-use ubershade_renderer::gpu::required_limits;
+use ubershade_renderer::gbuffer::ModelSet;
+use ubershade_renderer::gpu::{GpuContext, required_limits};
+use ubershade_renderer::gpu_faults::RenderDevice;
+use ubershade_renderer::readback::ReadbackImage;
 use ubershade_renderer::scene::ViewMode;
 use ubershade_renderer::{Renderer, RendererConfig};
 
@@ -18,15 +33,35 @@ use super::state::{EditorState, Selection};
 const ORBIT_SPEED: f32 = 0.01;
 /// Zoom factor exponent per point of scroll.
 const ZOOM_SPEED: f32 = 0.002;
+/// Device losses the viewport recovers from before it gives up (a GPU
+/// that keeps failing would otherwise be retried every frame).
+pub const MAX_DEVICE_RECOVERIES: u32 = 3;
+/// The renderer's size before the panel has one.
+const INITIAL_SIZE: (u32, u32) = (640, 480);
+
+/// How the renderer's output reaches egui.
+enum Display {
+    /// The renderer runs on eframe's device: its output texture is
+    /// registered with egui (the id, and the renderer's
+    /// `output_generation` it was registered for).
+    Native(Option<(egui::TextureId, u64)>),
+    /// The renderer runs on a device egui does not own (rebuilt after a
+    /// device loss): the output is read back and uploaded every frame.
+    Cpu(Option<egui::TextureHandle>),
+}
 
 /// The editor's viewport.
 pub struct Viewport {
     renderer: Option<Renderer>,
-    /// The egui texture showing the output, and the renderer's
-    /// `output_generation` it was registered for.
-    texture: Option<(egui::TextureId, u64)>,
+    /// eframe's device and its fault watch (none in headless tests).
+    eframe_gpu: Option<RenderDevice>,
+    display: Display,
     /// Why the viewport cannot render (shown in its place).
     pub error: Option<String>,
+    /// The last device loss and what the viewport did about it (status bar).
+    pub device_notice: Option<String>,
+    /// Device losses recovered from so far.
+    device_recoveries: u32,
     /// CPU time of the last frame's render call (submit included), ms.
     pub frame_ms: f32,
     /// `"<adapter> (<backend>)"`.
@@ -45,21 +80,15 @@ impl Viewport {
         };
         let info = render_state.adapter.get_info();
         viewport.adapter = format!("{} ({:?})", info.name, info.backend);
+        let gpu = RenderDevice::new(render_state.device.clone(), render_state.queue.clone());
         let renderer = required_limits(&render_state.adapter).and_then(|_| {
-            Renderer::new(
-                render_state.device.clone(),
-                render_state.queue.clone(),
-                RendererConfig {
-                    width: 640,
-                    height: 480,
-                    view: state.scene.view,
-                },
-            )
+            Renderer::on_device(&gpu, renderer_config(INITIAL_SIZE, state), models(state))
         });
         match renderer {
             Ok(renderer) => viewport.renderer = Some(renderer),
             Err(e) => viewport.error = Some(e.to_string()),
         }
+        viewport.eframe_gpu = Some(gpu);
         viewport
     }
 
@@ -75,8 +104,11 @@ impl Viewport {
     fn empty() -> Self {
         Viewport {
             renderer: None,
-            texture: None,
+            eframe_gpu: None,
+            display: Display::Native(None),
             error: None,
+            device_notice: None,
+            device_recoveries: 0,
             frame_ms: 0.0,
             adapter: String::new(),
             probe_request: None,
@@ -89,6 +121,110 @@ impl Viewport {
 
     pub fn renderer_mut(&mut self) -> Option<&mut Renderer> {
         self.renderer.as_mut()
+    }
+
+    /// Device losses the viewport has recovered from.
+    pub fn device_recoveries(&self) -> u32 {
+        self.device_recoveries
+    }
+
+    /// Rebuilds the renderer if its device was lost (see the module docs).
+    fn check_device(
+        &mut self,
+        ctx: &egui::Context,
+        state: &mut EditorState,
+        render_state: Option<&egui_wgpu::RenderState>,
+    ) {
+        let Some(reason) = self.renderer.as_ref().and_then(Renderer::device_lost) else {
+            return;
+        };
+        let now = ctx.input(|i| i.time);
+        let (size, backend) = self.renderer.take().map_or((INITIAL_SIZE, None), |old| {
+            (old.size(), Some(old.device().adapter_info().backend))
+        });
+        self.release_texture(render_state);
+        let eframe_lost = self
+            .eframe_gpu
+            .as_ref()
+            .is_some_and(|gpu| gpu.watch.lost().is_some());
+        if eframe_lost {
+            // egui draws nothing on a lost device; the title bar is the
+            // window manager's and still says it.
+            ctx.send_viewport_cmd(egui::ViewportCommand::Title(format!(
+                "ubershade — GPU device lost ({reason}); save the scene and restart"
+            )));
+        }
+        if self.device_recoveries >= MAX_DEVICE_RECOVERIES {
+            self.error = Some(format!(
+                "The GPU device was lost again ({reason}) after {MAX_DEVICE_RECOVERIES} recoveries. \
+                 The scene is safe in memory: save it (File → Save scene) and restart."
+            ));
+            return;
+        }
+        self.device_recoveries += 1;
+        match self.rebuild(state, size, backend) {
+            Ok(on) => {
+                let notice = format!("GPU device lost ({reason}); viewport rebuilt on {on}");
+                log::warn!("{notice}");
+                state.toast(now, notice.clone(), true);
+                self.device_notice = Some(notice);
+                ctx.request_repaint();
+            }
+            Err(e) => {
+                self.error = Some(format!(
+                    "The GPU device was lost ({reason}) and no new renderer could be built: {e}. \
+                     The scene is safe in memory: save it (File → Save scene)."
+                ));
+            }
+        }
+    }
+
+    /// A new renderer for the scene in memory: on eframe's device unless
+    /// that one is lost, else on a fresh device of the lost one's backend
+    /// (or any). Returns the adapter it runs on.
+    fn rebuild(
+        &mut self,
+        state: &mut EditorState,
+        size: (u32, u32),
+        backend: Option<wgpu::Backend>,
+    ) -> ubershade_renderer::Result<String> {
+        let config = renderer_config(size, state);
+        let eframe_gpu = self
+            .eframe_gpu
+            .as_ref()
+            .filter(|gpu| gpu.watch.lost().is_none());
+        let (renderer, display) = match eframe_gpu {
+            Some(gpu) => (
+                Renderer::on_device(gpu, config, models(state))?,
+                Display::Native(None),
+            ),
+            None => {
+                let context = match backend {
+                    Some(backend) => GpuContext::headless(wgpu::Backends::from(backend))
+                        .or_else(|_| GpuContext::headless_from_env()),
+                    None => GpuContext::headless_from_env(),
+                }?;
+                self.adapter = context.describe();
+                (
+                    Renderer::on_device(&context.render_device(), config, models(state))?,
+                    Display::Cpu(None),
+                )
+            }
+        };
+        self.renderer = Some(renderer);
+        self.display = display;
+        // The document holds every edit: upload it whole.
+        state.needs_upload = true;
+        Ok(self.adapter.clone())
+    }
+
+    /// Forgets the egui texture of the current renderer's output.
+    fn release_texture(&mut self, render_state: Option<&egui_wgpu::RenderState>) {
+        if let (Display::Native(Some((id, _))), Some(render_state)) = (&self.display, render_state)
+        {
+            render_state.renderer.write().free_texture(id);
+        }
+        self.display = Display::Native(None);
     }
 
     /// Sends the document's pending changes to the renderer.
@@ -197,51 +333,133 @@ impl Viewport {
         }
         let ctx = ui.ctx().clone();
         self.handle_pointer(&ctx, &response, state);
+        self.check_device(&ctx, state, render_state);
         self.sync(state);
-        let pixels_per_point = ctx.pixels_per_point();
-        let width = ((response.rect.width() * pixels_per_point) as u32).max(1);
-        let height = ((response.rect.height() * pixels_per_point) as u32).max(1);
+        // Nothing to render into a panel without pixels.
+        let Some((width, height)) = render_size(response.rect.size(), ctx.pixels_per_point())
+        else {
+            return;
+        };
         let Some(renderer) = self.renderer.as_mut() else {
             return;
         };
         renderer.resize(width, height);
         let start = Instant::now();
         if let Err(e) = renderer.render(&state.scene.camera, &state.scene.view) {
-            self.error = Some(e.to_string());
-            return;
+            if renderer.layout_fault().is_some() {
+                // Reported once; the previous layout renders from the next frame.
+                state.toast(ctx.input(|i| i.time), e.to_string(), true);
+                ctx.request_repaint();
+            } else if renderer.device_lost().is_some() {
+                // The next frame rebuilds (check_device).
+                ctx.request_repaint();
+                return;
+            } else {
+                self.error = Some(e.to_string());
+                return;
+            }
         }
         self.frame_ms = start.elapsed().as_secs_f32() * 1e3;
         let Some(render_state) = render_state else {
             return;
         };
-        // The output texture is reallocated on a resize and on a g-buffer
-        // layout switch: re-register it then.
-        let generation = renderer.output_generation();
-        let mut egui_renderer = render_state.renderer.write();
-        let id = match self.texture {
-            Some((id, registered)) if registered == generation => id,
-            Some((id, _)) => {
-                egui_renderer.update_egui_texture_from_wgpu_texture(
-                    &render_state.device,
-                    renderer.display_view(),
-                    wgpu::FilterMode::Linear,
-                    id,
-                );
-                id
-            }
-            None => egui_renderer.register_native_texture(
-                &render_state.device,
-                renderer.display_view(),
-                wgpu::FilterMode::Linear,
-            ),
+        let id = match &mut self.display {
+            Display::Native(texture) => native_texture(render_state, renderer, texture),
+            Display::Cpu(texture) => match renderer.read_output() {
+                Ok(image) => cpu_texture(&ctx, texture, &image),
+                Err(e) => {
+                    self.error = Some(e.to_string());
+                    return;
+                }
+            },
         };
-        self.texture = Some((id, generation));
         ui.painter().image(
             id,
             response.rect,
             egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0)),
             egui::Color32::WHITE,
         );
+    }
+}
+
+/// The renderer's configuration for the document at `size`.
+fn renderer_config((width, height): (u32, u32), state: &EditorState) -> RendererConfig {
+    RendererConfig {
+        width,
+        height,
+        view: state.scene.view,
+    }
+}
+
+/// The material models the document's passes are specialized to.
+fn models(state: &EditorState) -> ModelSet {
+    ModelSet::of_materials(&state.scene.materials)
+}
+
+/// The renderer's size for a panel of `size` points: physical pixels, or
+/// `None` while the panel is less than a pixel wide or high. eframe never
+/// resizes its surface to 0×0 (it skips zero-sized resizes and minimized
+/// windows), but the central panel can still be squeezed to nothing; the
+/// renderer is then left at its size instead of being resized to 0.
+pub fn render_size(size: egui::Vec2, pixels_per_point: f32) -> Option<(u32, u32)> {
+    let (width, height) = (
+        (size.x * pixels_per_point).floor(),
+        (size.y * pixels_per_point).floor(),
+    );
+    // `>=` is false for NaN too.
+    (width >= 1.0 && height >= 1.0).then_some((width as u32, height as u32))
+}
+
+/// The egui id of the renderer's output texture on eframe's device,
+/// registered again whenever the output was reallocated (a resize or a
+/// g-buffer layout switch).
+fn native_texture(
+    render_state: &egui_wgpu::RenderState,
+    renderer: &Renderer,
+    texture: &mut Option<(egui::TextureId, u64)>,
+) -> egui::TextureId {
+    let generation = renderer.output_generation();
+    let mut egui_renderer = render_state.renderer.write();
+    let id = match *texture {
+        Some((id, registered)) if registered == generation => id,
+        Some((id, _)) => {
+            egui_renderer.update_egui_texture_from_wgpu_texture(
+                &render_state.device,
+                renderer.display_view(),
+                wgpu::FilterMode::Linear,
+                id,
+            );
+            id
+        }
+        None => egui_renderer.register_native_texture(
+            &render_state.device,
+            renderer.display_view(),
+            wgpu::FilterMode::Linear,
+        ),
+    };
+    *texture = Some((id, generation));
+    id
+}
+
+/// The egui id of a CPU copy of the output (`image`, sRGB RGBA8), for a
+/// renderer on a device egui does not own.
+fn cpu_texture(
+    ctx: &egui::Context,
+    texture: &mut Option<egui::TextureHandle>,
+    image: &ReadbackImage,
+) -> egui::TextureId {
+    let pixels = egui::ColorImage::from_rgba_unmultiplied(
+        [image.width as usize, image.height as usize],
+        &image.bytes,
+    );
+    match texture {
+        Some(handle) => {
+            handle.set(pixels, egui::TextureOptions::LINEAR);
+            handle.id()
+        }
+        None => texture
+            .insert(ctx.load_texture("viewport (CPU copy)", pixels, egui::TextureOptions::LINEAR))
+            .id(),
     }
 }
 

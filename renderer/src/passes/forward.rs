@@ -79,10 +79,9 @@ impl ForwardPass {
             label: Some("forward shading"),
             entries: &[
                 storage,
-                crate::passes::uniform_entry(
+                crate::passes::constants_entry(
                     slots::SHADING_BINDING_UNIFORM,
                     wgpu::ShaderStages::FRAGMENT,
-                    false,
                 ),
             ],
         });

@@ -7,7 +7,7 @@
 use crate::error::Result;
 use crate::gbuffer::{DEPTH_CLEAR, DEPTH_COMPARE, DEPTH_FORMAT, GbufferLayout, GbufferSlot};
 use crate::gpu_scene::{GpuMaterials, GpuMesh};
-use crate::passes::{checked, create_shader, uniform_entry};
+use crate::passes::{checked, constants_entry, create_shader, uniform_entry};
 use crate::scene::SceneObject;
 use crate::shaders::{Program, slots};
 use crate::targets::RenderTargets;
@@ -297,10 +297,9 @@ impl GeometryPass {
         let material_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("material"),
             entries: &[
-                uniform_entry(
+                constants_entry(
                     slots::MATERIAL_BINDING_UNIFORM,
                     wgpu::ShaderStages::FRAGMENT,
-                    false,
                 ),
                 texture(slots::MATERIAL_BINDING_DIFFUSE),
                 texture(slots::MATERIAL_BINDING_SPECULAR),

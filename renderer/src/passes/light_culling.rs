@@ -13,7 +13,9 @@
 
 use crate::error::Result;
 use crate::gbuffer::GbufferLayout;
-use crate::passes::{checked, create_shader, gbuffer_texture_entry, storage_entry, uniform_entry};
+use crate::passes::{
+    checked, constants_entry, create_shader, gbuffer_texture_entry, storage_entry, uniform_entry,
+};
 use crate::scene::Culling;
 use crate::shaders::{Program, slots};
 use crate::targets::RenderTargets;
@@ -84,7 +86,7 @@ impl LightCullingPass {
             entries: &[
                 depth,
                 storage(slots::CULLING_BINDING_LIGHTS, true),
-                uniform_entry(slots::CULLING_BINDING_SHADING, compute, false),
+                constants_entry(slots::CULLING_BINDING_SHADING, compute),
                 uniform_entry(slots::CULLING_BINDING_RECONSTRUCT, compute, false),
                 storage(slots::CULLING_BINDING_TILE_LIGHTS, false),
             ],

@@ -11,40 +11,58 @@ pub mod ubershader;
 pub mod view;
 pub mod wireframe;
 
-use crate::error::{RendererError, Result};
+#[cfg(test)]
+pub(crate) mod fault_injection;
+
+use crate::error::Result;
 use crate::gbuffer::{GbufferLayout, GbufferSlot};
+use crate::gpu_faults::error_scoped;
 use crate::shaders::Program;
 
-/// Compiles one WGSL program, turning a validation error into a
-/// [`RendererError`] instead of wgpu's default panic.
+/// Compiles one WGSL program inside error scopes
+/// ([`crate::gpu_faults::error_scoped`]), turning a rejected shader into a
+/// [`crate::RendererError`] naming the program, instead of wgpu's default panic.
 pub fn create_shader(
     device: &wgpu::Device,
     program: Program,
     layout: &GbufferLayout,
 ) -> Result<wgpu::ShaderModule> {
     let source = program.source(layout);
-    let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
-    let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-        label: Some(&format!("{program:?}")),
-        source: wgpu::ShaderSource::Wgsl(source.into()),
-    });
-    match pollster::block_on(scope.pop()) {
-        None => Ok(module),
-        Some(error) => Err(RendererError::Gpu(format!(
-            "shader {program:?} failed to compile: {error}"
-        ))),
-    }
+    #[cfg(test)]
+    let source = fault_injection::apply(program, source);
+    error_scoped(
+        device,
+        &format!("shader {program:?} failed to compile"),
+        || {
+            device.create_shader_module(wgpu::ShaderModuleDescriptor {
+                label: Some(&format!("{program:?}")),
+                source: wgpu::ShaderSource::Wgsl(source.into()),
+            })
+        },
+    )
 }
 
-/// Runs `build` inside a validation error scope: a pipeline the adapter
-/// rejects becomes an error naming `what`.
+/// Runs `build` inside error scopes: a pipeline the adapter rejects
+/// (a validation error, or on GL an internal GLSL translation or link
+/// failure) becomes an error naming `what`.
 pub fn checked<T>(device: &wgpu::Device, what: &str, build: impl FnOnce() -> T) -> Result<T> {
-    let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
-    let value = build();
-    match pollster::block_on(scope.pop()) {
-        None => Ok(value),
-        Some(error) => Err(RendererError::Gpu(format!("{what}: {error}"))),
-    }
+    error_scoped(device, what, build)
+}
+
+/// Usage of the constants whose values steer a shader's control flow (the
+/// ubershader's, light culling's and forward pass's light count and tiling,
+/// the view pass's mode, a material's model, variant and texture flags):
+/// they are read-only *storage* buffers ([`constants_entry`]), not uniforms.
+/// Mesa 22.3's lavapipe inlines uniform values used in branches and loop
+/// bounds into a shader variant it recompiles at every bind and never
+/// frees: 2–6 MB and several ms per frame at 64×48, found by the soak test
+/// (docs/reliability-gpu.md). Storage loads are never inlined.
+pub const CONTROL_FLOW_CONSTANTS_USAGE: wgpu::BufferUsages =
+    wgpu::BufferUsages::STORAGE.union(wgpu::BufferUsages::COPY_DST);
+
+/// The layout entry of a [`CONTROL_FLOW_CONSTANTS_USAGE`] buffer.
+pub fn constants_entry(binding: u32, visibility: wgpu::ShaderStages) -> wgpu::BindGroupLayoutEntry {
+    storage_entry(binding, visibility, true)
 }
 
 /// A bind group layout entry for a non-filterable 2-D texture read with
@@ -118,7 +136,7 @@ pub fn fullscreen_pipeline(
     bind_group_layout: &wgpu::BindGroupLayout,
     target: wgpu::TextureFormat,
 ) -> Result<wgpu::RenderPipeline> {
-    checked(device, label, || {
+    checked(device, &format!("{label} pipeline"), || {
         let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some(label),
             bind_group_layouts: &[Some(bind_group_layout)],

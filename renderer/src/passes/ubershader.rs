@@ -8,7 +8,10 @@
 use crate::error::Result;
 use crate::gbuffer::{GbufferLayout, GbufferSlot};
 use crate::passes::gbuffer_read::GbufferRead;
-use crate::passes::{create_shader, fullscreen_pipeline, storage_entry, uniform_entry};
+use crate::passes::{
+    CONTROL_FLOW_CONSTANTS_USAGE, constants_entry, create_shader, fullscreen_pipeline,
+    storage_entry,
+};
 use crate::shaders::{Program, slots};
 use crate::targets::RenderTargets;
 use crate::uniforms::{GpuLight, ShadingUniform};
@@ -45,10 +48,9 @@ impl UbershaderPass {
             wgpu::ShaderStages::FRAGMENT,
             true,
         ));
-        entries.push(uniform_entry(
+        entries.push(constants_entry(
             slots::SHADING_BINDING_UNIFORM,
             wgpu::ShaderStages::FRAGMENT,
-            false,
         ));
         entries.push(storage_entry(
             slots::SHADING_BINDING_TILE_LIGHTS,
@@ -69,7 +71,7 @@ impl UbershaderPass {
         let uniform = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("shading uniform"),
             size: std::mem::size_of::<ShadingUniform>() as u64,
-            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            usage: CONTROL_FLOW_CONSTANTS_USAGE,
             mapped_at_creation: false,
         });
         let light_capacity = 1;

@@ -9,7 +9,8 @@ use crate::error::Result;
 use crate::gbuffer::{F32_STORAGE_FORMAT, GbufferLayout, GbufferSlot, OUTPUT_FORMAT};
 use crate::passes::gbuffer_read::GbufferRead;
 use crate::passes::{
-    create_shader, fullscreen_pipeline, gbuffer_sample_type, gbuffer_texture_entry, uniform_entry,
+    CONTROL_FLOW_CONSTANTS_USAGE, constants_entry, create_shader, fullscreen_pipeline,
+    gbuffer_sample_type, gbuffer_texture_entry,
 };
 use crate::shaders::{Program, slots};
 use crate::targets::RenderTargets;
@@ -39,10 +40,9 @@ impl ViewPass {
                 .iter()
                 .map(|s| gbuffer_texture_entry(s.index(), gbuffer_sample_type(layout, *s))),
         );
-        entries.push(uniform_entry(
+        entries.push(constants_entry(
             slots::VIEW_BINDING_UNIFORM,
             wgpu::ShaderStages::FRAGMENT,
-            false,
         ));
         entries.push(gbuffer_texture_entry(
             slots::VIEW_BINDING_REFERENCE_NORMAL,
@@ -57,7 +57,7 @@ impl ViewPass {
         let uniform = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("view uniform"),
             size: std::mem::size_of::<ViewUniform>() as u64,
-            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            usage: CONTROL_FLOW_CONSTANTS_USAGE,
             mapped_at_creation: false,
         });
         let texture = device.create_texture(&wgpu::TextureDescriptor {

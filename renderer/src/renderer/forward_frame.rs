@@ -91,7 +91,8 @@ impl Renderer {
         if let Some(error) = pollster::block_on(scope.pop()) {
             return Err(RendererError::Gpu(error.to_string()));
         }
-        if let Some(error) = self.device_error.lock().ok().and_then(|mut e| e.take()) {
+        self.watch.check_lost("rendering the forward reference")?;
+        if let Some(error) = self.watch.take_error() {
             return Err(RendererError::Gpu(error));
         }
         Ok(())

@@ -7,12 +7,13 @@
 //! quantization-error view runs the forward pass in the same frame, after
 //! the ubershader, and the view pass compares its normals.
 
-use std::sync::{Arc, Mutex};
+use std::sync::Arc;
 
 use bytemuck::Zeroable;
 
 use crate::error::{RendererError, Result};
 use crate::gbuffer::{GbufferLayout, ModelSet};
+use crate::gpu_faults::{DeviceWatch, RenderDevice, error_scoped, poll};
 use crate::gpu_scene::{GpuMaterials, GpuMesh};
 use crate::passes::depth_copy::DepthCopyPass;
 use crate::passes::forward::ForwardPass;
@@ -28,7 +29,10 @@ use crate::scene::{
 use crate::targets::RenderTargets;
 
 mod edit;
+#[cfg(test)]
+mod fault_tests;
 mod forward_frame;
+mod layout;
 mod readback;
 use crate::timing::GpuTimer;
 use crate::uniforms::{
@@ -152,8 +156,12 @@ pub struct Renderer {
     passes: Passes,
     scene: Option<UploadedScene>,
     stats: RendererStats,
-    /// The first uncaptured wgpu error since the last frame.
-    device_error: Arc<Mutex<Option<String>>>,
+    /// The device's lost flag and uncaptured errors (shared with every
+    /// renderer on the device).
+    watch: Arc<DeviceWatch>,
+    /// The last layout switch that failed, while the previous passes stay
+    /// in use (see [`Renderer::layout_fault`]).
+    layout_fault: Option<layout::LayoutFault>,
     /// GPU frame timing, where the device has timestamp queries.
     timer: Option<GpuTimer>,
     /// The last frame's position-from-depth constants (for read-backs).
@@ -205,7 +213,10 @@ pub fn check_supported(view: &ViewSettings) -> Result<()> {
 
 impl Renderer {
     /// Builds every pass for the configured layout. The device must have been
-    /// created with [`crate::gpu::required_limits`].
+    /// created with [`crate::gpu::required_limits`]. Installs a new
+    /// [`DeviceWatch`] on the device: build further renderers on the same
+    /// device with [`Renderer::on_device`] and [`Renderer::render_device`]
+    /// so that they share it.
     pub fn new(device: wgpu::Device, queue: wgpu::Queue, config: RendererConfig) -> Result<Self> {
         Self::with_models(device, queue, config, ModelSet::ALL)
     }
@@ -219,6 +230,13 @@ impl Renderer {
         config: RendererConfig,
         models: ModelSet,
     ) -> Result<Self> {
+        Self::on_device(&RenderDevice::new(device, queue), config, models)
+    }
+
+    /// [`Renderer::with_models`] on a device whose watch is already
+    /// installed (shared with the other renderers on it).
+    pub fn on_device(gpu: &RenderDevice, config: RendererConfig, models: ModelSet) -> Result<Self> {
+        let (device, queue, watch) = (gpu.device.clone(), gpu.queue.clone(), gpu.watch.clone());
         check_supported(&config.view)?;
         let max = device.limits().max_texture_dimension_2d;
         if config.width == 0 || config.height == 0 || config.width > max || config.height > max {
@@ -227,16 +245,11 @@ impl Renderer {
                 config.width, config.height
             )));
         }
-        let device_error = Arc::new(Mutex::new(None));
-        let sink = device_error.clone();
-        device.on_uncaptured_error(Arc::new(move |error: wgpu::Error| {
-            log::error!("wgpu: {error}");
-            if let Ok(mut slot) = sink.lock() {
-                slot.get_or_insert_with(|| error.to_string());
-            }
-        }));
+        watch.check_lost("creating the renderer")?;
         let layout = GbufferLayout::new(config.view.precision, config.view.encoding, models);
-        let targets = RenderTargets::new(&device, layout, config.width, config.height);
+        let targets = error_scoped(&device, "allocating the g-buffer", || {
+            RenderTargets::new(&device, layout, config.width, config.height)
+        })?;
         let passes = Passes::new(&device, layout, &targets)?;
         let timer = GpuTimer::new(&device, &queue);
         Ok(Renderer {
@@ -251,7 +264,8 @@ impl Renderer {
                 edit_upload_bytes: 0,
                 target_allocations: 1,
             },
-            device_error,
+            watch,
+            layout_fault: None,
             timer,
             reconstruct: ReconstructUniform::zeroed(),
             output_generation: 0,
@@ -273,9 +287,8 @@ impl Renderer {
             height,
             view,
         };
-        let mut renderer = Renderer::with_models(
-            context.device.clone(),
-            context.queue.clone(),
+        let mut renderer = Renderer::on_device(
+            &context.render_device(),
             config,
             ModelSet::of_materials(&scene.materials),
         )?;
@@ -295,6 +308,16 @@ impl Renderer {
 
     pub fn device(&self) -> &wgpu::Device {
         &self.device
+    }
+
+    /// The device, queue and watch, to build another renderer on the same
+    /// device ([`Renderer::on_device`]).
+    pub fn render_device(&self) -> RenderDevice {
+        RenderDevice {
+            device: self.device.clone(),
+            queue: self.queue.clone(),
+            watch: self.watch.clone(),
+        }
     }
 
     pub fn queue(&self) -> &wgpu::Queue {
@@ -341,6 +364,8 @@ impl Renderer {
         let radius = scene
             .bounds()
             .map_or(1.0, |(lo, hi)| ((hi - lo).length() * 0.5).max(1e-3));
+        // A new scene may retry a layout that failed before.
+        self.layout_fault = None;
         self.scene = Some(UploadedScene {
             objects: scene.objects.clone(),
             meshes,
@@ -380,40 +405,30 @@ impl Renderer {
         self.output_generation
     }
 
-    /// The layout a frame with `view` needs: its precision and encoding,
-    /// specialized to the uploaded scene's models (every model without one).
-    pub fn layout_for(&self, view: &ViewSettings) -> GbufferLayout {
-        let models = self.scene.as_ref().map_or(ModelSet::ALL, |s| s.models);
-        GbufferLayout::new(view.precision, view.encoding, models)
+    /// Why the renderer's device was lost, once it was. A lost device
+    /// cannot be used again: rebuild the renderer on a new device (the
+    /// editor does, from the scene it keeps).
+    pub fn device_lost(&self) -> Option<String> {
+        // The device-lost callback runs from a poll; a poll that fails is
+        // itself a sign of a lost device.
+        let polled = poll(&self.device, wgpu::PollType::Poll, "polling the GPU");
+        self.watch
+            .lost()
+            .or_else(|| polled.err().map(|e| e.to_string()))
     }
 
-    /// Rebuilds the passes if the view or the scene's models ask for
-    /// another g-buffer layout (once per change, never per frame), and
-    /// gives the meshes a tangent stream exactly when it has tangents.
-    fn ensure_layout(&mut self, view: &ViewSettings) -> Result<()> {
-        let layout = self.layout_for(view);
-        if let Some(scene) = &mut self.scene {
-            for mesh in &mut scene.meshes {
-                self.stats.edit_upload_bytes +=
-                    mesh.ensure_tangents(&self.device, layout.has_tangents());
-            }
-        }
-        if layout != self.passes.layout {
-            // Both are replaced only once both exist: a failed build keeps
-            // the current layout working.
-            let targets = RenderTargets::new(
-                &self.device,
-                layout,
-                self.targets.width,
-                self.targets.height,
-            );
-            self.passes = Passes::new(&self.device, layout, &targets)?;
-            self.targets = targets;
-            self.stats.target_allocations += 1;
-            self.output_generation += 1;
-            self.stats.pipeline_creations += pipelines_per_layout(&layout);
-        }
-        Ok(())
+    /// Polls the device (which runs its device-lost callback) and fails,
+    /// naming `doing`, if it was lost.
+    fn check_device(&self, doing: &str) -> Result<()> {
+        poll(&self.device, wgpu::PollType::Poll, doing)?;
+        self.watch.check_lost(doing)
+    }
+
+    /// How many uncaptured wgpu errors (outside the renderer's error
+    /// scopes) the device has reported since its watch was installed: 0 in
+    /// a healthy run.
+    pub fn uncaptured_error_count(&self) -> u64 {
+        self.watch.error_count()
     }
 
     /// The eye-space lights a frame from `camera` shades with.
@@ -504,6 +519,7 @@ impl Renderer {
     /// use, counted in [`RendererStats::pipeline_creations`]).
     pub fn render(&mut self, camera: &OrbitCamera, view: &ViewSettings) -> Result<&wgpu::Texture> {
         check_supported(view)?;
+        self.check_device("rendering a frame")?;
         self.ensure_layout(view)?;
         let quantization = view.mode == ViewMode::QuantizationError;
         if quantization {
@@ -605,7 +621,9 @@ impl Renderer {
         if let Some(error) = pollster::block_on(scope.pop()) {
             return Err(RendererError::Gpu(error.to_string()));
         }
-        if let Some(error) = self.device_error.lock().ok().and_then(|mut e| e.take()) {
+        // A lost device drops its errors: only the watch knows.
+        self.watch.check_lost("rendering a frame")?;
+        if let Some(error) = self.watch.take_error() {
             return Err(RendererError::Gpu(error));
         }
         Ok(&self.targets.output.0)
@@ -627,10 +645,12 @@ impl Renderer {
 
     /// Waits for the GPU to finish submitted work.
     pub fn wait_idle(&self) -> Result<()> {
-        self.device
-            .poll(wgpu::PollType::wait_indefinitely())
-            .map(|_| ())
-            .map_err(|e| RendererError::Gpu(format!("waiting for the GPU failed: {e}")))
+        self.watch.check_lost("waiting for the GPU")?;
+        poll(
+            &self.device,
+            wgpu::PollType::wait_indefinitely(),
+            "waiting for the GPU failed",
+        )
     }
 
     /// The output texture of the last frame.

@@ -7,17 +7,35 @@
 use super::Renderer;
 use crate::error::{RendererError, Result};
 use crate::gbuffer::GbufferSlot;
+use crate::gpu_faults::error_scoped;
 use crate::readback::{GbufferReadback, ReadbackImage, read_buffer, read_texture};
 
 impl Renderer {
     /// Reads back the sRGB output.
     pub fn read_output(&self) -> Result<ReadbackImage> {
-        read_texture(&self.device, &self.queue, &self.targets.output.0)
+        self.checked_read("reading back the output", || {
+            read_texture(&self.device, &self.queue, &self.targets.output.0)
+        })
     }
 
     /// Reads back one g-buffer texture.
     pub fn read_gbuffer(&self, slot: GbufferSlot) -> Result<ReadbackImage> {
-        read_texture(&self.device, &self.queue, &self.targets.slot(slot).0)
+        self.checked_read(&format!("reading back g-buffer {}", slot.name()), || {
+            read_texture(&self.device, &self.queue, &self.targets.slot(slot).0)
+        })
+    }
+
+    /// Runs a read-back, refusing it on a lost device and reporting a loss
+    /// during it (whatever the read-back saw then, e.g. a dropped mapping,
+    /// the loss is the cause worth naming).
+    fn checked_read<T>(&self, doing: &str, read: impl FnOnce() -> Result<T>) -> Result<T> {
+        self.watch.check_lost(doing)?;
+        let result = read();
+        self.watch.check_lost(doing)?;
+        result.map_err(|e| match e {
+            RendererError::Gpu(message) => RendererError::Gpu(format!("{doing}: {message}")),
+            other => other,
+        })
     }
 
     /// Reads back the light count of every tile of the last tiled frame
@@ -26,12 +44,14 @@ impl Renderer {
     /// [`Renderer::frame_tiled`] is true.
     pub fn read_tile_light_counts(&self) -> Result<Vec<u32>> {
         let (x, y) = self.passes.light_culling.tiles();
-        let bytes = read_buffer(
-            &self.device,
-            &self.queue,
-            self.passes.light_culling.tile_lights(),
-            u64::from(x) * u64::from(y) * 4,
-        )?;
+        let bytes = self.checked_read("reading back the tile light counts", || {
+            read_buffer(
+                &self.device,
+                &self.queue,
+                self.passes.light_culling.tile_lights(),
+                u64::from(x) * u64::from(y) * 4,
+            )
+        })?;
         Ok(bytes
             .chunks_exact(4)
             .map(|b| u32::from_le_bytes([b[0], b[1], b[2], b[3]]))
@@ -47,8 +67,12 @@ impl Renderer {
                 self.passes.layout.precision.cli_name()
             )));
         };
-        let texture = copy.copy(&self.device, &self.queue, &self.targets);
-        let image = read_texture(&self.device, &self.queue, &texture)?;
+        let image = self.checked_read("reading back depth", || {
+            let texture = error_scoped(&self.device, "copying depth", || {
+                copy.copy(&self.device, &self.queue, &self.targets)
+            })?;
+            read_texture(&self.device, &self.queue, &texture)
+        })?;
         Ok(image
             .bytes
             .chunks_exact(4)

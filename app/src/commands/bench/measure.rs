@@ -17,6 +17,7 @@ use ubershade_renderer::color::linear_to_srgb;
 use ubershade_renderer::gbuffer::ModelSet;
 use ubershade_renderer::gbuffer::{GbufferLayout, GbufferSlot};
 use ubershade_renderer::gpu::GpuContext;
+use ubershade_renderer::gpu_faults::RenderDevice;
 use ubershade_renderer::readback::GbufferReadback;
 use ubershade_renderer::scene::{Culling, NormalEncoding, Precision, Scene, ViewSettings};
 use ubershade_renderer::{Renderer, RendererConfig};
@@ -239,8 +240,7 @@ impl Timing {
 /// record, and `cancelled` is checked between configurations.
 #[allow(clippy::too_many_arguments)]
 pub fn measure_scene(
-    device: &wgpu::Device,
-    queue: &wgpu::Queue,
+    gpu: &RenderDevice,
     (name, scene): (&str, &Scene),
     (width, height): (u32, u32),
     configurations: &Configurations,
@@ -254,12 +254,7 @@ pub fn measure_scene(
         height,
         view: scene.view,
     };
-    let mut renderer = Renderer::with_models(
-        device.clone(),
-        queue.clone(),
-        config,
-        ModelSet::of_materials(&scene.materials),
-    )?;
+    let mut renderer = Renderer::on_device(gpu, config, ModelSet::of_materials(&scene.materials))?;
     renderer.upload(scene)?;
     let lights = scene.all_lights().len() as u32;
     let frames = configurations.frames.max(1);
@@ -368,8 +363,7 @@ pub fn run(gpu: &GpuContext, sweep: &Sweep, mut progress: impl FnMut(&str)) -> R
         for &lights in &sweep.lights {
             let scene = bench_scene(scene_name, lights)?;
             measure_scene(
-                &gpu.device,
-                &gpu.queue,
+                &gpu.render_device(),
                 (scene_name, &scene),
                 (sweep.width, sweep.height),
                 &configurations,

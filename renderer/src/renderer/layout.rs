@@ -1,0 +1,119 @@
+//! The g-buffer layout in use and how it changes: a frame asking for
+//! another precision, encoding or set of material models re-specializes the
+//! passes once, and a layout whose passes fail to build is reported while
+//! the last good passes stay in use.
+
+use super::{Passes, Renderer, pipelines_per_layout};
+use crate::error::{RendererError, Result};
+use crate::gbuffer::{GbufferLayout, ModelSet};
+use crate::gpu_faults::error_scoped;
+use crate::scene::ViewSettings;
+use crate::targets::RenderTargets;
+
+/// A g-buffer layout whose passes failed to build: the renderer keeps the
+/// last good passes and does not retry this layout until another one is
+/// asked for.
+#[derive(Clone, Debug)]
+pub(super) struct LayoutFault {
+    layout: GbufferLayout,
+    message: String,
+}
+
+/// "f16 octahedral (lambertian, ward)": a layout in a message.
+fn layout_name(layout: &GbufferLayout) -> String {
+    format!(
+        "{} {} ({})",
+        layout.precision.cli_name(),
+        layout.encoding.cli_name(),
+        layout.models.describe()
+    )
+}
+
+impl Renderer {
+    /// The layout a frame with `view` needs: its precision and encoding,
+    /// specialized to the uploaded scene's models (every model without one).
+    pub fn layout_for(&self, view: &ViewSettings) -> GbufferLayout {
+        let models = self.scene.as_ref().map_or(ModelSet::ALL, |s| s.models);
+        GbufferLayout::new(view.precision, view.encoding, models)
+    }
+
+    /// Rebuilds the passes if the view or the scene's models ask for
+    /// another g-buffer layout (once per change, never per frame), and
+    /// gives the meshes a tangent stream exactly when the layout in use has
+    /// tangents.
+    ///
+    /// A layout whose passes fail to build is reported once (the error
+    /// names the layout and the program or pipeline) and remembered in
+    /// [`Renderer::layout_fault`]; the previous passes and targets stay in
+    /// use, and later frames asking for the same layout render with them
+    /// without retrying.
+    pub(super) fn ensure_layout(&mut self, view: &ViewSettings) -> Result<()> {
+        let wanted = self.layout_for(view);
+        let result = if wanted == self.passes.layout {
+            self.layout_fault = None;
+            Ok(())
+        } else if self
+            .layout_fault
+            .as_ref()
+            .is_some_and(|fault| fault.layout == wanted)
+        {
+            Ok(())
+        } else {
+            self.switch_layout(wanted)
+        };
+        let has_tangents = self.passes.layout.has_tangents();
+        if let Some(scene) = &mut self.scene {
+            for mesh in &mut scene.meshes {
+                self.stats.edit_upload_bytes += mesh.ensure_tangents(&self.device, has_tangents);
+            }
+        }
+        result
+    }
+
+    /// Builds targets and passes for `layout` and replaces the current ones
+    /// only once both exist: a failed build keeps the current layout working.
+    fn switch_layout(&mut self, layout: GbufferLayout) -> Result<()> {
+        let (width, height) = self.size();
+        let built = error_scoped(&self.device, "allocating the g-buffer", || {
+            RenderTargets::new(&self.device, layout, width, height)
+        })
+        .and_then(|targets| Ok((Passes::new(&self.device, layout, &targets)?, targets)));
+        match built {
+            Ok((passes, targets)) => {
+                self.passes = passes;
+                self.targets = targets;
+                self.layout_fault = None;
+                self.stats.target_allocations += 1;
+                self.output_generation += 1;
+                self.stats.pipeline_creations += pipelines_per_layout(&layout);
+                Ok(())
+            }
+            Err(error) => {
+                let cause = match error {
+                    RendererError::Gpu(message) => message,
+                    other => other.to_string(),
+                };
+                let message = format!(
+                    "the g-buffer layout {} failed to build ({cause}); the previous layout {} stays in use",
+                    layout_name(&layout),
+                    layout_name(&self.passes.layout)
+                );
+                log::error!("{message}");
+                self.layout_fault = Some(LayoutFault {
+                    layout,
+                    message: message.clone(),
+                });
+                Err(RendererError::Gpu(message))
+            }
+        }
+    }
+
+    /// Why the last g-buffer layout switch failed, while the renderer keeps
+    /// rendering with the previous layout's passes. Cleared when a later
+    /// switch succeeds or the previous layout is asked for again.
+    pub fn layout_fault(&self) -> Option<&str> {
+        self.layout_fault
+            .as_ref()
+            .map(|fault| fault.message.as_str())
+    }
+}
