@@ -104,15 +104,16 @@ fn mib(bytes: u64) -> f64 {
     bytes as f64 / f64::from(1 << 20)
 }
 
-/// The OBJ the soak loads: the corpus bunny, or a generated torus.
-fn soak_obj() -> Result<PathBuf> {
+/// The OBJ the soak loads: the corpus bunny (read only, never removed), or
+/// a torus generated into the temp folder (`true`: the soak removes it).
+fn soak_obj() -> Result<(PathBuf, bool)> {
     let bunny = corpus_dir().join("meshes/real/bunny.obj");
     if bunny.is_file() {
-        return Ok(bunny);
+        return Ok((bunny, false));
     }
     let path = std::env::temp_dir().join(format!("ubershade-soak-{}.obj", std::process::id()));
     write_obj(&path)?;
-    Ok(path)
+    Ok((path, true))
 }
 
 /// A torus as OBJ text (positions, UVs, normals, faces), for machines
@@ -302,7 +303,7 @@ fn soak(backend: &str, context: &GpuContext, sources: &[SceneSource]) -> Result<
 
 #[test]
 fn ten_thousand_frames_of_random_edits_views_and_loads_stay_within_memory() -> Result<()> {
-    let obj = soak_obj()?;
+    let (obj, generated) = soak_obj()?;
     let sources = [
         SceneSource::Builtin("default"),
         SceneSource::Builtin("material-test"),
@@ -310,7 +311,9 @@ fn ten_thousand_frames_of_random_edits_views_and_loads_stay_within_memory() -> R
         SceneSource::Obj(obj.clone()),
     ];
     let result = for_each_backend(|backend, context| soak(backend, context, &sources));
-    if obj.starts_with(std::env::temp_dir()) {
+    // Only the generated torus is removed, never a corpus file (the corpus
+    // itself may lie under the temp folder, as it does in CI's clone).
+    if generated {
         // Best effort: a leftover file in the temp folder harms nothing.
         let _ = std::fs::remove_file(&obj);
     }
