@@ -10,12 +10,17 @@
 //      influence (range r, inflated by the position slack below) against
 //      the tile's frustum: four side planes through the eye and the tile's
 //      pixel edges, and the depth bounds;
-//   3. hits are appended to the tile's list. The list layout in
-//      `tile_lights`: [tile count × u32 counts][tile count × capacity
-//      indices]; a tile with more hits than capacity stores
+//   3. a hit sets the light's bit in the workgroup's hit mask; then each
+//      invocation counts the hits of its share of the mask's words, the
+//      shares' prefix sums give each invocation its first slot, and it
+//      writes its lights in ascending index order. The list is thus in
+//      the naive loop's order whatever order the invocations ran in. The
+//      list layout in `tile_lights`: [tile count × u32 counts][tile count ×
+//      capacity indices]; a tile with more hits than capacity stores
 //      TILE_LIGHTS_OVERFLOW and the ubershader loops over every light there.
-// A light contributes nothing at distance ≥ r (lighting.wgsl), so a
-// conservative test makes the tiled image equal the naive loop's.
+// A light contributes exactly nothing at distance ≥ r (lighting.wgsl), so a
+// conservative test and the same order make the tiled image equal the
+// naive loop's bit for bit.
 //
 // Position slack: the ubershader shades the position the g-buffer stores
 // (f16 in the f16 layout: < 2^-10 relative per component), while the bounds
@@ -31,7 +36,10 @@
 
 var<workgroup> depth_min_bits: atomic<u32>;
 var<workgroup> depth_max_bits: atomic<u32>;
-var<workgroup> hit_count: atomic<u32>;
+// Bit i % 32 of word i / 32: light i reaches the tile.
+var<workgroup> hit_mask: array<atomic<u32>, CULLING_HIT_WORDS>;
+// Hits in each invocation's share of `hit_mask`.
+var<workgroup> share_hits: array<u32, CULLING_GROUP_SIDE * CULLING_GROUP_SIDE>;
 
 // A plane through the eye with inward unit normal `n`.
 fn sphere_inside_plane(n: vec3<f32>, centre: vec3<f32>, radius: f32) -> bool {
@@ -44,10 +52,14 @@ fn cs_main(
     @builtin(local_invocation_id) local: vec3<u32>,
     @builtin(local_invocation_index) local_index: u32,
 ) {
+    let invocations = CULLING_GROUP_SIDE * CULLING_GROUP_SIDE;
+    let words = min((shading.light_count + 31u) / 32u, CULLING_HIT_WORDS);
     if local_index == 0u {
         atomicStore(&depth_min_bits, 0xffffffffu);
         atomicStore(&depth_max_bits, 0u);
-        atomicStore(&hit_count, 0u);
+    }
+    for (var w = local_index; w < words; w += invocations) {
+        atomicStore(&hit_mask[w], 0u);
     }
     workgroupBarrier();
 
@@ -100,8 +112,10 @@ fn cs_main(
     let tiles_y = (size.y + TILE_SIZE_PX - 1u) / TILE_SIZE_PX;
     let tile_index = tile.y * shading.tiles_x + tile.x;
     let list_base = shading.tiles_x * tiles_y + tile_index * capacity;
-    let invocations = CULLING_GROUP_SIDE * CULLING_GROUP_SIDE;
-    for (var i = local_index; covered && i < shading.light_count; i += invocations) {
+    // Lights past the mask's end (more than the largest scene has) are
+    // never culled: such a tile is marked as overflowed below.
+    let culled = min(shading.light_count, CULLING_HIT_WORDS * 32u);
+    for (var i = local_index; covered && i < culled; i += invocations) {
         let light = lights[i];
         if !(light.range > 0.0) {
             continue;
@@ -112,15 +126,39 @@ fn cs_main(
             && sphere_inside_plane(left, c, r) && sphere_inside_plane(right, c, r)
             && sphere_inside_plane(bottom, c, r) && sphere_inside_plane(top, c, r);
         if hit {
-            let slot = atomicAdd(&hit_count, 1u);
-            if slot < capacity {
-                tile_lights[list_base + slot] = i;
-            }
+            atomicOr(&hit_mask[i / 32u], 1u << (i % 32u));
         }
     }
     workgroupBarrier();
-    if local_index == 0u {
-        let hits = atomicLoad(&hit_count);
-        tile_lights[tile_index] = select(hits, TILE_LIGHTS_OVERFLOW, hits > capacity);
+
+    // This invocation's share: words [first, last) of the mask.
+    let per_share = (words + invocations - 1u) / invocations;
+    let first = min(local_index * per_share, words);
+    let last = min(first + per_share, words);
+    var mine = 0u;
+    for (var w = first; w < last; w++) {
+        mine += countOneBits(atomicLoad(&hit_mask[w]));
+    }
+    share_hits[local_index] = mine;
+    workgroupBarrier();
+
+    var slot = 0u;
+    for (var j = 0u; j < local_index; j++) {
+        slot += share_hits[j];
+    }
+    for (var w = first; w < last; w++) {
+        var bits = atomicLoad(&hit_mask[w]);
+        while bits != 0u {
+            if slot < capacity {
+                tile_lights[list_base + slot] = w * 32u + firstTrailingBit(bits);
+            }
+            slot++;
+            bits &= bits - 1u;
+        }
+    }
+    // The last invocation's end is the tile's hit count.
+    if local_index == invocations - 1u {
+        let overflow = slot > capacity || culled < shading.light_count;
+        tile_lights[tile_index] = select(slot, TILE_LIGHTS_OVERFLOW, overflow);
     }
 }

@@ -64,7 +64,8 @@ pub struct RenderArgs {
     /// Light culling strategy.
     #[arg(long)]
     pub culling: Option<String>,
-    /// Output file (.png).
+    /// Output file: .png (what the screen shows) or .exr (linear radiance,
+    /// 32-bit float RGBA, before exposure and tone mapping).
     #[arg(long)]
     pub out: PathBuf,
 }

@@ -9,6 +9,7 @@
 //! non-finite direction becomes the zero vector (and so gives f = 0 when it
 //! is l). The GPU path reads f32 and returns f32 results widened to f64.
 
+use crate::pipelines::PipelineFactory;
 use glam::DVec3;
 
 use crate::brdf_params::{BrdfParams, GpuBrdfParams};
@@ -162,7 +163,7 @@ impl GpuBrdfEvaluator {
             bind_group_layouts: &[Some(&layout)],
             immediate_size: 0,
         });
-        let pipeline = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+        let pipeline = PipelineFactory::new(device).compute(&wgpu::ComputePipelineDescriptor {
             label: Some("brdf_eval"),
             layout: Some(&pipeline_layout),
             module: &module,

@@ -18,9 +18,6 @@ pub enum RendererError {
     /// The adapter misses a capability the renderer needs.
     #[error("unsupported GPU: {0}")]
     MissingCapability(String),
-    /// A setting this build does not implement yet.
-    #[error("{0} is not yet supported")]
-    NotYetSupported(String),
     /// A parameter value is out of its domain.
     #[error("invalid parameter: {0}")]
     InvalidParameter(String),

@@ -149,7 +149,6 @@ pub fn required_limits(adapter: &wgpu::Adapter) -> Result<wgpu::Limits> {
     }
     let needed_bytes = Precision::ALL
         .into_iter()
-        .filter(|p| p.is_supported())
         .map(|p| GbufferLayout::classic(p).geometry_attachment_bytes_per_sample())
         .max()
         .unwrap_or(0);
@@ -173,22 +172,41 @@ pub fn required_limits(adapter: &wgpu::Adapter) -> Result<wgpu::Limits> {
     Ok(limits)
 }
 
-/// A device per backend under test (`UBERSHADE_TEST_BACKENDS`, default
-/// `vulkan,gl`), for the crate's GPU unit tests. A backend without an
-/// adapter is skipped with a note naming `what`, or fails when
-/// `UBERSHADE_REQUIRE_BACKENDS=1` (as in CI).
-#[cfg(test)]
-pub(crate) fn test_contexts(what: &str) -> std::result::Result<Vec<(String, GpuContext)>, String> {
-    let names = std::env::var("UBERSHADE_TEST_BACKENDS").unwrap_or_else(|_| "vulkan,gl".into());
-    let require = std::env::var("UBERSHADE_REQUIRE_BACKENDS").is_ok_and(|v| v == "1");
+/// The backends every GPU test runs on: the names in
+/// `UBERSHADE_TEST_BACKENDS` (comma-separated wgpu backend names; default
+/// `vulkan,gl`, Mesa lavapipe and llvmpipe on a machine without a GPU).
+pub fn backend_names_under_test() -> Vec<String> {
+    std::env::var("UBERSHADE_TEST_BACKENDS")
+        .unwrap_or_else(|_| "vulkan,gl".into())
+        .split(',')
+        .map(str::trim)
+        .filter(|n| !n.is_empty())
+        .map(str::to_owned)
+        .collect()
+}
+
+/// Whether a GPU test must fail, rather than skip with a note, when a
+/// backend under test has no adapter or its renderer cannot be built:
+/// `UBERSHADE_REQUIRE_BACKENDS=1` (set by `.ci/run`).
+pub fn backends_required() -> bool {
+    std::env::var("UBERSHADE_REQUIRE_BACKENDS").is_ok_and(|v| v == "1")
+}
+
+/// A device per backend under test ([`backend_names_under_test`]), for the
+/// GPU tests of every crate of the workspace. A backend without an adapter
+/// is skipped with a note naming `what`, or is an error when
+/// [`backends_required`].
+pub fn test_contexts(what: &str) -> std::result::Result<Vec<(String, GpuContext)>, String> {
     let mut contexts = Vec::new();
-    for name in names.split(',').map(str::trim).filter(|n| !n.is_empty()) {
-        match GpuContext::headless(wgpu::Backends::from_comma_list(name)) {
+    for name in backend_names_under_test() {
+        match GpuContext::headless(wgpu::Backends::from_comma_list(&name)) {
             Ok(context) => {
-                eprintln!("{what} on {}", context.describe());
-                contexts.push((name.to_owned(), context));
+                eprintln!("{what} on {name}: {}", context.describe());
+                contexts.push((name, context));
             }
-            Err(e) if require => return Err(format!("backend {name} is required: {e}")),
+            Err(e) if backends_required() => {
+                return Err(format!("{what}: backend {name} is required: {e}"));
+            }
             Err(e) => eprintln!("NOTE: {what} skipped on {name}, no usable adapter: {e}"),
         }
     }

@@ -23,6 +23,7 @@ pub mod gpu;
 pub mod gpu_faults;
 pub mod gpu_scene;
 pub mod passes;
+pub mod pipelines;
 pub mod readback;
 pub mod renderer;
 pub mod shaders;

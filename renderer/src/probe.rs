@@ -171,21 +171,12 @@ mod tests {
         Ok(())
     }
 
-    /// A device per backend under test (`UBERSHADE_TEST_BACKENDS`, default
-    /// `vulkan`); skipped with a note, or failed with
-    /// `UBERSHADE_REQUIRE_BACKENDS=1`.
+    /// A device per backend under test ([`crate::gpu::test_contexts`]).
     fn test_devices() -> std::result::Result<Vec<GpuContext>, String> {
-        let names = std::env::var("UBERSHADE_TEST_BACKENDS").unwrap_or_else(|_| "vulkan".into());
-        let require = std::env::var("UBERSHADE_REQUIRE_BACKENDS").is_ok_and(|v| v == "1");
-        let mut devices = Vec::new();
-        for name in names.split(',').map(str::trim).filter(|n| !n.is_empty()) {
-            match GpuContext::headless(wgpu::Backends::from_comma_list(name)) {
-                Ok(context) => devices.push(context),
-                Err(e) if require => return Err(format!("backend {name} is required: {e}")),
-                Err(e) => eprintln!("NOTE: skipping the pixel probe test on {name}: {e}"),
-            }
-        }
-        Ok(devices)
+        Ok(crate::gpu::test_contexts("the pixel probe test")?
+            .into_iter()
+            .map(|(_, context)| context)
+            .collect())
     }
 
     fn assert_matches_reference(

@@ -22,6 +22,16 @@ use crate::uniforms::ReconstructUniform;
 /// idle: another thread's poll may be running it.
 const MAP_CALLBACK_TIMEOUT: Duration = Duration::from_secs(10);
 
+/// The final buffer's linear radiance (g-buffer 6: before exposure, tone
+/// mapping and the sRGB encode), decoded to f32 RGBA, top row first; alpha
+/// is what the ubershader stores (1 on every pixel).
+#[derive(Clone, Debug, PartialEq)]
+pub struct RadianceImage {
+    pub width: u32,
+    pub height: u32,
+    pub rgba: Vec<[f32; 4]>,
+}
+
 /// A read-back texture: tightly packed rows, top row first.
 pub struct ReadbackImage {
     pub width: u32,

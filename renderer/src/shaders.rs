@@ -288,10 +288,11 @@ pub fn prelude_for(models: ModelSet) -> String {
         wgsl_float(crate::reference::encoding::SPHEREMAP_MIN_DENOMINATOR)
     );
     out += &format!(
-        "const TILE_SIZE_PX: u32 = {}u;\nconst CULLING_GROUP_SIDE: u32 = {}u;\nconst TILE_LIGHTS_OVERFLOW: u32 = {}u;\n",
+        "const TILE_SIZE_PX: u32 = {}u;\nconst CULLING_GROUP_SIDE: u32 = {}u;\nconst TILE_LIGHTS_OVERFLOW: u32 = {}u;\nconst CULLING_HIT_WORDS: u32 = {}u;\n",
         crate::passes::light_culling::TILE_SIZE_PX,
         crate::passes::light_culling::CULLING_GROUP_SIDE,
-        crate::passes::light_culling::TILE_LIGHTS_OVERFLOW
+        crate::passes::light_culling::TILE_LIGHTS_OVERFLOW,
+        crate::passes::light_culling::CULLING_HIT_WORDS
     );
     out += &format!(
         "const TILED_CULLING_POSITION_SLACK: f32 = {};\nconst DEPTH_CLEAR: f32 = {};\n",

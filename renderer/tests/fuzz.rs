@@ -3,7 +3,7 @@
 //!   loader knows, with hostile values: NaN, Inf, 1e39, zero / negative /
 //!   huge indices, names climbing out of the folder, option flags, BOMs, NUL
 //!   and invalid UTF-8 bytes, garbage lines), and byte-level mutations of the
-//!   corpus OBJs when `UBERSHADE_CORPUS` is set, through
+//!   corpus OBJs (`UBERSHADE_CORPUS`, else `../shared/testdata`), through
 //!   [`builtin::obj_scene`] (parse, repair, tangents);
 //! - **scene files**: the RON of every built-in scene with its numbers
 //!   replaced by hostile ones and bytes mutated, through
@@ -16,9 +16,10 @@
 //! `cargo fuzz` needs a nightly toolchain (libFuzzer's sanitizer flags), so
 //! these targets use proptest on stable. The budget is
 //! `UBERSHADE_FUZZ_SECS` seconds per target (default
-//! [`DEFAULT_BUDGET_SECS`]; `.ci/run` uses the default), in rounds of
-//! [`CASES_PER_ROUND`] cases with fresh random seeds; the count of cases run is
-//! printed. Failures are shrunk and printed by proptest; no regression files
+//! [`DEFAULT_BUDGET_SECS`], so a plain `cargo test` stays short; `.ci/run`
+//! sets 40), in rounds of [`CASES_PER_ROUND`] cases with fresh random
+//! seeds; the count of cases run is printed, and a target that ran no case
+//! fails. Failures are shrunk and printed by proptest; no regression files
 //! are written.
 
 use std::cell::Cell;
@@ -39,7 +40,7 @@ use generators::{
 };
 
 /// Seconds per target when `UBERSHADE_FUZZ_SECS` is not set.
-const DEFAULT_BUDGET_SECS: u64 = 40;
+const DEFAULT_BUDGET_SECS: u64 = 10;
 /// Cases per proptest round; rounds repeat until the budget is spent.
 const CASES_PER_ROUND: u32 = 64;
 
@@ -98,6 +99,11 @@ where
         }
     }
     let cases = cases.get();
+    assert!(
+        cases > 0,
+        "fuzz target {name} ran no case in its budget of {} s (UBERSHADE_FUZZ_SECS)",
+        budget.as_secs_f64()
+    );
     println!(
         "fuzz target {name}: {cases} cases in {:.1} s ({} loaded, {} failed cleanly)",
         start.elapsed().as_secs_f64(),
@@ -248,11 +254,17 @@ fn fuzz_obj_and_mtl_to_scene() {
     });
 }
 
-/// The corpus OBJs (empty without a corpus).
+/// The corpus: `UBERSHADE_CORPUS`, else `../shared/testdata` beside the
+/// project (where CI has it too).
+fn corpus_dir() -> PathBuf {
+    std::env::var_os("UBERSHADE_CORPUS")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shared/testdata"))
+}
+
+/// The corpus OBJs under 256 KiB.
 fn corpus_objs() -> Vec<(PathBuf, Vec<u8>)> {
-    let Some(dir) = std::env::var_os("UBERSHADE_CORPUS").map(PathBuf::from) else {
-        return Vec::new();
-    };
+    let dir = corpus_dir();
     let mut out = Vec::new();
     let mut stack = vec![dir.join("meshes")];
     while let Some(d) = stack.pop() {
@@ -278,10 +290,11 @@ fn corpus_objs() -> Vec<(PathBuf, Vec<u8>)> {
 #[test]
 fn fuzz_mutated_corpus_objs() {
     let corpus = corpus_objs();
-    if corpus.is_empty() {
-        println!("no UBERSHADE_CORPUS: the mutation target has nothing to mutate; skipped");
-        return;
-    }
+    assert!(
+        !corpus.is_empty(),
+        "no corpus OBJ to mutate under {} (set UBERSHADE_CORPUS)",
+        corpus_dir().display()
+    );
     let strategy = (any::<prop::sample::Index>(), mutations());
     fuzz("mutated corpus OBJs", strategy, |(pick, edits)| {
         let (source, bytes) = &corpus[pick.index(corpus.len())];

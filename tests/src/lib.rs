@@ -5,6 +5,9 @@
 //! (default `vulkan,gl`: Mesa lavapipe and llvmpipe on a machine without a
 //! GPU). A backend with no adapter is skipped with a note, unless
 //! `UBERSHADE_REQUIRE_BACKENDS=1` (set by `.ci/run`), which makes it fail.
+//! The backend list and the rule are the renderer's
+//! ([`ubershade_renderer::gpu::test_contexts`]), shared with the editor's
+//! and the renderer's own tests.
 
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
@@ -19,31 +22,19 @@ use ubershade_renderer::scene::{Scene, ViewSettings};
 /// and GL contexts are happier not created concurrently.
 static GPU_LOCK: Mutex<()> = Mutex::new(());
 
-/// `(name, backends)` of every backend under test.
-pub fn backends_under_test() -> Vec<(String, wgpu::Backends)> {
-    let names = std::env::var("UBERSHADE_TEST_BACKENDS").unwrap_or_else(|_| "vulkan,gl".into());
-    names
-        .split(',')
-        .map(str::trim)
-        .filter(|n| !n.is_empty())
-        .map(|n| (n.to_owned(), wgpu::Backends::from_comma_list(n)))
-        .collect()
-}
-
-fn require_backends() -> bool {
-    std::env::var("UBERSHADE_REQUIRE_BACKENDS").is_ok_and(|v| v == "1")
-}
-
-/// Runs `test` once per backend under test, each with a fresh device.
+/// Runs `test` once per backend under test
+/// ([`ubershade_renderer::gpu::test_contexts`]: `UBERSHADE_TEST_BACKENDS`,
+/// required with `UBERSHADE_REQUIRE_BACKENDS=1`), each with a fresh device.
 pub fn for_each_backend(mut test: impl FnMut(&str, &GpuContext) -> Result<()>) -> Result<()> {
     let _guard = GPU_LOCK
         .lock()
         .unwrap_or_else(|poisoned| poisoned.into_inner());
     let mut ran = 0;
-    for (name, backends) in backends_under_test() {
-        let context = match GpuContext::headless(backends) {
+    for name in ubershade_renderer::gpu::backend_names_under_test() {
+        // One device at a time: a context per backend, dropped before the next.
+        let context = match GpuContext::headless(wgpu::Backends::from_comma_list(&name)) {
             Ok(context) => context,
-            Err(error) if !require_backends() => {
+            Err(error) if !ubershade_renderer::gpu::backends_required() => {
                 eprintln!("note: skipping backend {name}: {error}");
                 continue;
             }
@@ -156,4 +147,123 @@ pub fn flip(reference: &image::RgbaImage, test: &image::RgbaImage) -> Result<Fli
     let p99 = values.get(values.len() * 99 / 100).copied().unwrap_or(0.0);
     let max = values.last().copied().unwrap_or(0.0);
     Ok(FlipStats { mean, p99, max })
+}
+
+/// The absolute floor of [`ChannelComparison`]'s relative error: where
+/// both values are below it, a difference counts relative to the floor,
+/// not to the (tiny) values, so f32 rounding on a nearly black pixel is not
+/// magnified without bound. With the tests' bound of 1e-3 this allows an
+/// absolute 1e-6 on a black pixel, while light the GPU wrongly adds to it
+/// (0.01, or even 1e-4: well under one 8-bit step) fails by orders of
+/// magnitude.
+pub const RELATIVE_ERROR_FLOOR: f64 = 1e-3;
+
+/// The symmetric relative error `|a − b| / max(|a|, |b|, floor)`: a pixel
+/// where only one side is dark is compared as strictly as a bright one.
+pub fn relative_error(a: f64, b: f64, floor: f64) -> f64 {
+    (a - b).abs() / a.abs().max(b.abs()).max(floor)
+}
+
+/// Every channel of every pixel of a GPU image against a reference, with
+/// the symmetric relative error of [`relative_error`]: nothing is skipped,
+/// dark pixels included. Non-finite values fail at once.
+#[derive(Clone, Debug)]
+pub struct ChannelComparison {
+    /// Image width, to name a pixel by (x, y).
+    width: usize,
+    floor: f64,
+    /// Values compared.
+    pub compared: usize,
+    /// The largest relative error, and where: (pixel, channel, got, want).
+    pub worst: f64,
+    worst_at: Option<(usize, usize, f64, f64)>,
+    /// The largest absolute difference.
+    pub max_abs: f64,
+    sum: f64,
+}
+
+impl ChannelComparison {
+    /// A comparison of an image `width` pixels wide, with error floor `floor`.
+    pub fn new(width: usize, floor: f64) -> Self {
+        ChannelComparison {
+            width: width.max(1),
+            floor,
+            compared: 0,
+            worst: 0.0,
+            worst_at: None,
+            max_abs: 0.0,
+            sum: 0.0,
+        }
+    }
+
+    /// Adds channel `channel` of pixel `pixel`: `got` (the image under test)
+    /// against `want` (the reference).
+    pub fn add(&mut self, pixel: usize, channel: usize, got: f64, want: f64) -> Result<()> {
+        if !(got.is_finite() && want.is_finite()) {
+            bail!(
+                "pixel {} channel {channel}: non-finite value: got {got}, reference {want}",
+                self.pixel_name(pixel)
+            );
+        }
+        let error = relative_error(got, want, self.floor);
+        self.compared += 1;
+        self.sum += error;
+        self.max_abs = self.max_abs.max((got - want).abs());
+        if error > self.worst || self.worst_at.is_none() {
+            self.worst = error;
+            self.worst_at = Some((pixel, channel, got, want));
+        }
+        Ok(())
+    }
+
+    /// Mean relative error over every value compared.
+    pub fn mean(&self) -> f64 {
+        self.sum / self.compared.max(1) as f64
+    }
+
+    fn pixel_name(&self, pixel: usize) -> String {
+        format!("{pixel} ({}, {})", pixel % self.width, pixel / self.width)
+    }
+
+    /// Where the worst error is, for a message.
+    pub fn worst_place(&self) -> String {
+        match self.worst_at {
+            Some((pixel, channel, got, want)) => format!(
+                "pixel {} channel {channel}: {got} vs reference {want}",
+                self.pixel_name(pixel)
+            ),
+            None => "nothing compared".into(),
+        }
+    }
+
+    /// Fails unless the worst relative error is at most `bound`, naming the
+    /// worst pixel, the values and the count compared.
+    pub fn check(&self, what: &str, bound: f64) -> Result<()> {
+        if self.compared == 0 {
+            bail!("{what}: no value compared");
+        }
+        if self.worst > bound {
+            bail!(
+                "{what}: relative error {:e} > {bound:e} (floor {:e}) at {}; {} values compared, max abs {:e}",
+                self.worst,
+                self.floor,
+                self.worst_place(),
+                self.compared,
+                self.max_abs
+            );
+        }
+        Ok(())
+    }
+
+    /// One line for the log: the count compared and the errors.
+    pub fn summary(&self) -> String {
+        format!(
+            "{} values compared (floor {:e}): max relative {:e}, mean {:e}, max abs {:e}",
+            self.compared,
+            self.floor,
+            self.worst,
+            self.mean(),
+            self.max_abs
+        )
+    }
 }

@@ -48,7 +48,7 @@ pub fn run() -> Result<()> {
     }
     for precision in Precision::ALL {
         let layout = GbufferLayout::classic(precision);
-        println!("g-buffer (every model): {}", describe(precision, &layout));
+        println!("g-buffer (every model): {}", layout.describe());
     }
     // The layout is scene-adaptive: what each built-in scene allocates.
     for name in builtin_names() {
@@ -61,14 +61,4 @@ pub fn run() -> Result<()> {
         println!("g-buffer for scene {name}: {}", layout.describe());
     }
     Ok(())
-}
-
-/// A layout's line, marked when this build does not implement its precision.
-fn describe(precision: Precision, layout: &GbufferLayout) -> String {
-    let status = if precision.is_supported() {
-        ""
-    } else {
-        " (not yet supported)"
-    };
-    format!("{}{status}", layout.describe())
 }

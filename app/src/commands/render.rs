@@ -1,16 +1,18 @@
-//! `ubershade render`: one frame of a scene to a PNG, headless, written
-//! atomically (encoded in memory, then temporary file and rename).
+//! `ubershade render`: one frame of a scene, headless, to a PNG (what the
+//! screen shows) or an EXR (the final buffer's linear radiance as 32-bit
+//! float RGBA, before exposure and tone mapping), written atomically
+//! (encoded in memory, then temporary file and rename).
 
 use anyhow::{Result, bail};
+use ubershade_renderer::Renderer;
 use ubershade_renderer::builtin::place_obj_with;
 use ubershade_renderer::gpu::GpuContext;
 use ubershade_renderer::loading::TextureLimits;
 use ubershade_renderer::scene::{Culling, NormalEncoding, Precision, ViewMode};
-use ubershade_renderer::{Renderer, RendererError};
 
 use super::{parse_size, resolve_scene};
 use crate::cli::RenderArgs;
-use crate::editor::screenshot::write_png;
+use crate::editor::screenshot::{ImageFormat, write_exr, write_png};
 
 /// Parses a setting by its command-line name, listing the choices on error.
 fn parse_choice<T: Copy>(
@@ -29,16 +31,13 @@ fn parse_choice<T: Copy>(
 }
 
 pub fn run(args: &RenderArgs) -> Result<()> {
-    let extension = args
-        .out
-        .extension()
-        .and_then(|e| e.to_str())
-        .map(str::to_ascii_lowercase);
-    match extension.as_deref() {
-        Some("png") => {}
-        Some("exr") => return Err(RendererError::NotYetSupported("EXR output".into()).into()),
-        _ => bail!("{}: the output must be a .png file", args.out.display()),
+    if args.out.extension().is_none() {
+        bail!(
+            "{}: the output must be a .png or .exr file",
+            args.out.display()
+        );
     }
+    let format = ImageFormat::of_path(&args.out)?;
     let (width, height) = parse_size(&args.size)?;
     let mut scene = resolve_scene(args.scene.as_deref())?;
     // The device comes first, so the OBJ's textures are decoded to its limits.
@@ -75,10 +74,11 @@ pub fn run(args: &RenderArgs) -> Result<()> {
     if let Some(c) = &args.culling {
         view.culling = parse_choice("--culling", c, &Culling::ALL, Culling::cli_name)?;
     }
-    ubershade_renderer::renderer::check_supported(&view)?;
 
     let mut renderer = Renderer::for_scene(&gpu, &scene, view, width, height)?;
     renderer.render(&scene.camera, &view)?;
-    let image = renderer.read_output()?;
-    write_png(&image, &args.out)
+    match format {
+        ImageFormat::Png => write_png(&renderer.read_output()?, &args.out),
+        ImageFormat::Exr => write_exr(&renderer.read_final_radiance()?, &args.out),
+    }
 }

@@ -15,7 +15,7 @@ use ubershade_renderer::scene_file::save_scene;
 use super::inspector::TextureSlotRef;
 use super::loading::{self, DialogResult, LoadOutcome, LoadRequest, Loader};
 use super::recovery::{Answer, Recovery};
-use super::screenshot::export_png;
+use super::screenshot::export_screenshot;
 use super::state::EditorState;
 use super::viewport::Viewport;
 
@@ -227,7 +227,7 @@ impl Files {
             state.toast(now, "No renderer: nothing to export", true);
             return;
         };
-        match export_png(renderer, &state.scene, self.screenshot_size, &path) {
+        match export_screenshot(renderer, &state.scene, self.screenshot_size, &path) {
             Ok(written) => state.toast(
                 now,
                 format!("Screenshot saved to {}", written.display()),

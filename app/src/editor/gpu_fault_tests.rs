@@ -5,118 +5,118 @@
 
 use eframe::egui;
 
-use super::tests::{editor, output, step_until};
+use super::tests::{TestResult, for_each_editor, output, step_until};
 use super::viewport::render_size;
 
 #[test]
-fn a_lost_device_is_noticed_and_the_viewport_is_rebuilt_from_the_scene() {
-    let Some(mut harness) = editor("material-test") else {
-        return;
-    };
-    harness.run();
-    // An edit the renderer has applied: it must survive the rebuild.
-    let mut material = harness.state().state.scene.materials[0].clone();
-    material.diffuse = [0.9, 0.2, 0.1];
-    harness.state_mut().state.set_material(0, material);
-    harness.run();
-    let materials = harness.state().state.scene.materials.clone();
-    let before = output(&harness);
-    assert!(!before.is_empty(), "the viewport renders before the loss");
+fn a_lost_device_is_noticed_and_the_viewport_is_rebuilt_from_the_scene() -> TestResult {
+    for_each_editor("material-test", |mut harness| {
+        harness.run();
+        // An edit the renderer has applied: it must survive the rebuild.
+        let mut material = harness.state().state.scene.materials[0].clone();
+        material.diffuse = [0.9, 0.2, 0.1];
+        harness.state_mut().state.set_material(0, material);
+        harness.run();
+        let materials = harness.state().state.scene.materials.clone();
+        let before = output(&harness);
+        assert!(!before.is_empty(), "the viewport renders before the loss");
 
-    let Some(device) = harness
-        .state()
-        .viewport
-        .renderer()
-        .map(|r| r.device().clone())
-    else {
-        panic!("the viewport has no renderer");
-    };
-    device.destroy();
-    step_until(&mut harness, "the viewport to rebuild", |app| {
-        app.viewport.device_recoveries() == 1
-    });
-
-    let app = harness.state();
-    assert!(app.viewport.error.is_none(), "{:?}", app.viewport.error);
-    let Some(renderer) = app.viewport.renderer() else {
-        panic!("no renderer after the rebuild");
-    };
-    assert_eq!(renderer.device_lost(), None, "the new device works");
-    let notice = app.viewport.device_notice.clone().unwrap_or_default();
-    assert!(notice.contains("lost"), "the status bar says so: {notice}");
-    assert!(
-        app.state
-            .toasts
-            .iter()
-            .any(|t| t.is_error && t.text.contains("device lost")),
-        "a toast says so"
-    );
-    assert_eq!(
-        app.state.scene.materials, materials,
-        "the document is unchanged"
-    );
-    for (index, material) in materials.iter().enumerate() {
-        assert_eq!(
-            renderer.material(index),
-            Some(material),
-            "material {index} reached the new renderer with its edit"
-        );
-    }
-    let after = output(&harness);
-    assert_eq!(after.len(), before.len(), "same size after the rebuild");
-    // The same scene on the same kind of adapter: the same image.
-    let differing = before
-        .iter()
-        .zip(&after)
-        .filter(|(a, b)| a.abs_diff(**b) > 2)
-        .count();
-    assert!(
-        differing * 1000 < before.len(),
-        "{differing} of {} bytes differ after the rebuild",
-        before.len()
-    );
-    // Not one flat colour (the background where nothing was drawn).
-    let corner = after.get(..4).unwrap_or_default();
-    assert!(
-        after.chunks_exact(4).any(|p| p != corner),
-        "the rebuilt image is not blank"
-    );
-}
-
-#[test]
-fn a_panel_without_pixels_renders_nothing_and_keeps_the_renderer_size() {
-    let Some(mut harness) = editor("default") else {
-        return;
-    };
-    // A window minimized to 0×0 (eframe still runs the UI then).
-    harness.set_size(egui::vec2(0.0, 0.0));
-    harness.run();
-    let stats = |harness: &egui_kittest::Harness<'_, super::EditorApp>| {
-        harness
+        let Some(device) = harness
             .state()
             .viewport
             .renderer()
-            .map(|r| (r.stats().frames, r.size()))
-    };
-    let squeezed = stats(&harness);
-    for _ in 0..5 {
-        harness.step();
-    }
-    assert_eq!(stats(&harness), squeezed, "no frame rendered, no resize");
-    assert!(
-        squeezed.is_some_and(|(_, (w, h))| w >= 1 && h >= 1),
-        "never 0"
-    );
-    assert!(harness.state().viewport.error.is_none());
+            .map(|r| r.device().clone())
+        else {
+            panic!("the viewport has no renderer");
+        };
+        device.destroy();
+        step_until(&mut harness, "the viewport to rebuild", |app| {
+            app.viewport.device_recoveries() == 1
+        });
 
-    harness.set_size(egui::vec2(1100.0, 760.0));
-    harness.run();
-    let renderer = harness.state().viewport.renderer();
-    assert!(
-        renderer.is_some_and(|r| r.stats().frames > 0),
-        "renders again"
-    );
-    assert!(renderer.is_some_and(|r| r.size().0 > 1 && r.size().1 > 1));
+        let app = harness.state();
+        assert!(app.viewport.error.is_none(), "{:?}", app.viewport.error);
+        let Some(renderer) = app.viewport.renderer() else {
+            panic!("no renderer after the rebuild");
+        };
+        assert_eq!(renderer.device_lost(), None, "the new device works");
+        let notice = app.viewport.device_notice.clone().unwrap_or_default();
+        assert!(notice.contains("lost"), "the status bar says so: {notice}");
+        assert!(
+            app.state
+                .toasts
+                .iter()
+                .any(|t| t.is_error && t.text.contains("device lost")),
+            "a toast says so"
+        );
+        assert_eq!(
+            app.state.scene.materials, materials,
+            "the document is unchanged"
+        );
+        for (index, material) in materials.iter().enumerate() {
+            assert_eq!(
+                renderer.material(index),
+                Some(material),
+                "material {index} reached the new renderer with its edit"
+            );
+        }
+        let after = output(&harness);
+        assert_eq!(after.len(), before.len(), "same size after the rebuild");
+        // The same scene on the same kind of adapter: the same image.
+        let differing = before
+            .iter()
+            .zip(&after)
+            .filter(|(a, b)| a.abs_diff(**b) > 2)
+            .count();
+        assert!(
+            differing * 1000 < before.len(),
+            "{differing} of {} bytes differ after the rebuild",
+            before.len()
+        );
+        // Not one flat colour (the background where nothing was drawn).
+        let corner = after.get(..4).unwrap_or_default();
+        assert!(
+            after.chunks_exact(4).any(|p| p != corner),
+            "the rebuilt image is not blank"
+        );
+        Ok(())
+    })
+}
+
+#[test]
+fn a_panel_without_pixels_renders_nothing_and_keeps_the_renderer_size() -> TestResult {
+    for_each_editor("default", |mut harness| {
+        // A window minimized to 0×0 (eframe still runs the UI then).
+        harness.set_size(egui::vec2(0.0, 0.0));
+        harness.run();
+        let stats = |harness: &egui_kittest::Harness<'_, super::EditorApp>| {
+            harness
+                .state()
+                .viewport
+                .renderer()
+                .map(|r| (r.stats().frames, r.size()))
+        };
+        let squeezed = stats(&harness);
+        for _ in 0..5 {
+            harness.step();
+        }
+        assert_eq!(stats(&harness), squeezed, "no frame rendered, no resize");
+        assert!(
+            squeezed.is_some_and(|(_, (w, h))| w >= 1 && h >= 1),
+            "never 0"
+        );
+        assert!(harness.state().viewport.error.is_none());
+
+        harness.set_size(egui::vec2(1100.0, 760.0));
+        harness.run();
+        let renderer = harness.state().viewport.renderer();
+        assert!(
+            renderer.is_some_and(|r| r.stats().frames > 0),
+            "renders again"
+        );
+        assert!(renderer.is_some_and(|r| r.size().0 > 1 && r.size().1 > 1));
+        Ok(())
+    })
 }
 
 #[test]

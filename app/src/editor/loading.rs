@@ -473,11 +473,13 @@ pub fn pick_save_scene(default_name: &str) -> DialogResult {
     with_extension(result, "ron")
 }
 
-/// Export screenshot…: a `.png` path (the extension is added when missing).
+/// Export screenshot…: a `.png` (as shown) or `.exr` (linear radiance)
+/// path; `.png` is added when the extension is missing.
 pub fn pick_save_screenshot() -> DialogResult {
     let result = run_dialog(|| {
         dialog("Export screenshot")
-            .add_filter("PNG image", &["png"])
+            .add_filter("PNG image (as shown)", &["png"])
+            .add_filter("OpenEXR (linear radiance, 32-bit float)", &["exr"])
             .set_file_name("screenshot.png")
             .save_file()
     });

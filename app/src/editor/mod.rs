@@ -14,6 +14,7 @@ pub mod recovery;
 pub mod screenshot;
 pub mod stability;
 pub mod state;
+pub mod ui_report;
 pub mod viewport;
 
 #[cfg(test)]
@@ -83,6 +84,9 @@ pub struct EditorApp {
     pub performance: performance::PerformancePanel,
     show_help: bool,
     show_about: bool,
+    /// The viewport rectangle and view label for the window test (off
+    /// unless `UBERSHADE_UI_REPORT` is set).
+    ui_report: ui_report::UiReport,
 }
 
 impl EditorApp {
@@ -97,6 +101,7 @@ impl EditorApp {
         let viewport = Viewport::new(cc.wgpu_render_state.as_ref(), &state);
         let mut app = EditorApp::with_viewport(state, viewport);
         app.files.recovery = recovery::Recovery::from_environment();
+        app.ui_report = ui_report::UiReport::from_environment();
         app
     }
 
@@ -120,6 +125,7 @@ impl EditorApp {
             performance: performance::PerformancePanel::default(),
             show_help: false,
             show_about: false,
+            ui_report: ui_report::UiReport::default(),
         }
     }
 
@@ -137,23 +143,14 @@ impl EditorApp {
                 ui.label("G-buffer");
                 let view = &mut self.state.scene.view;
                 for encoding in NormalEncoding::ALL {
-                    ui.add_enabled_ui(encoding.is_supported(), |ui| {
-                        ui.radio_value(&mut view.encoding, encoding, encoding.cli_name())
-                            .on_disabled_hover_text("not yet supported");
-                    });
+                    ui.radio_value(&mut view.encoding, encoding, encoding.cli_name());
                 }
                 for precision in Precision::ALL {
-                    ui.add_enabled_ui(precision.is_supported(), |ui| {
-                        ui.radio_value(&mut view.precision, precision, precision.cli_name())
-                            .on_disabled_hover_text("not yet supported");
-                    });
+                    ui.radio_value(&mut view.precision, precision, precision.cli_name());
                 }
                 ui.label("Light culling");
                 for culling in Culling::ALL {
-                    ui.add_enabled_ui(culling.is_supported(), |ui| {
-                        ui.radio_value(&mut view.culling, culling, culling.cli_name())
-                            .on_disabled_hover_text("not yet supported");
-                    });
+                    ui.radio_value(&mut view.culling, culling, culling.cli_name());
                 }
                 ui.separator();
                 if ui.button("Performance…").clicked() {
@@ -452,7 +449,7 @@ impl EditorApp {
                 scene.flagged_tangent_count()
             ));
             ui.separator();
-            ui.label(scene.view.mode.display_name());
+            ui.label(ui_report::view_label(&scene.view));
             if self.state.dirty {
                 ui.separator();
                 ui.label("unsaved changes");
@@ -530,6 +527,11 @@ impl EditorApp {
             .show(ui, |ui| {
                 self.viewport.ui(ui, &mut self.state, render_state);
             });
+        self.ui_report.record(
+            self.viewport.shown_rect,
+            ctx.pixels_per_point(),
+            &ui_report::view_label(&self.state.scene.view),
+        );
         self.windows(&ctx);
         self.legend(&ctx);
         self.files

@@ -3,6 +3,7 @@
 //! (lavapipe or llvmpipe where there is no GPU) behind the viewport.
 
 use std::path::{Path, PathBuf};
+use std::sync::Mutex;
 use std::time::{Duration, Instant};
 
 use eframe::egui;
@@ -10,7 +11,7 @@ use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
 use ubershade_renderer::builtin::builtin_scene;
-use ubershade_renderer::gpu::GpuContext;
+use ubershade_renderer::gpu::{GpuContext, backends_required, test_contexts};
 use ubershade_renderer::scene::{MaterialModel, NormalEncoding, Precision, ViewMode};
 use ubershade_renderer::{Renderer, RendererConfig};
 
@@ -21,57 +22,85 @@ use super::state::EditorState;
 mod recovery;
 use super::viewport::Viewport;
 
-/// An editor on `scene_name` with a headless renderer and no autosave, or
-/// `None` (with a note) where no adapter exists; fails when
-/// UBERSHADE_REQUIRE_BACKENDS=1.
-pub(super) fn editor(scene_name: &str) -> Option<Harness<'static, EditorApp>> {
-    editor_with(scene_name, None)
+/// A test's result: `?` works on any error, and a failure names it.
+pub(super) type TestResult = Result<(), Box<dyn std::error::Error>>;
+
+/// One GPU editor test at a time: the software rasterizers already use
+/// every core, and GL contexts are happier not created concurrently.
+static GPU_LOCK: Mutex<()> = Mutex::new(());
+
+/// Runs `test` once per backend under test (`UBERSHADE_TEST_BACKENDS`,
+/// default `vulkan,gl`), each on a fresh headless device. A backend without
+/// an adapter is skipped with a note, or fails the test when
+/// `UBERSHADE_REQUIRE_BACKENDS=1`; a failure names the backend.
+pub(super) fn for_each_backend(
+    what: &str,
+    mut test: impl FnMut(&str, &GpuContext) -> TestResult,
+) -> TestResult {
+    let _guard = GPU_LOCK
+        .lock()
+        .unwrap_or_else(|poisoned| poisoned.into_inner());
+    for (backend, context) in test_contexts(what)? {
+        test(&backend, &context)
+            .map_err(|e| format!("{what} on {backend} ({}): {e}", context.describe()))?;
+    }
+    Ok(())
 }
 
-/// [`editor`], autosaving to (and recovering from) `recovery_dir`.
-fn editor_with(
+/// Runs `test` with an editor on `scene_name` (headless renderer, no
+/// autosave) once per backend under test, as [`for_each_backend`].
+pub(super) fn for_each_editor(
     scene_name: &str,
-    recovery_dir: Option<&Path>,
-) -> Option<Harness<'static, EditorApp>> {
-    let backend = std::env::var("UBERSHADE_TEST_BACKENDS").unwrap_or_else(|_| "vulkan".into());
-    let first = backend
-        .split(',')
-        .next()
-        .unwrap_or("vulkan")
-        .trim()
-        .to_owned();
-    let context =
-        match GpuContext::headless(eframe::egui_wgpu::wgpu::Backends::from_comma_list(&first)) {
-            Ok(context) => context,
-            Err(e) => {
-                assert!(
-                    std::env::var("UBERSHADE_REQUIRE_BACKENDS").ok().as_deref() != Some("1"),
-                    "backend {first} is required: {e}"
-                );
-                eprintln!("note: editor UI test skipped, no {first} adapter: {e}");
-                return None;
-            }
-        };
-    let scene = builtin_scene(scene_name).ok()?;
-    let renderer = Renderer::new(
-        context.device.clone(),
-        context.queue.clone(),
-        RendererConfig {
-            width: 320,
-            height: 240,
-            view: scene.view,
+    mut test: impl FnMut(Harness<'static, EditorApp>) -> TestResult,
+) -> TestResult {
+    for_each_backend(
+        &format!("the editor on {scene_name}"),
+        |_, context| match editor_on(context, scene_name, None)? {
+            Some(harness) => test(harness),
+            None => Ok(()),
         },
     )
-    .ok()?;
+}
+
+/// An editor on `scene_name` with a 320×240 headless renderer on `context`,
+/// autosaving to (and recovering from) `recovery_dir` if given. A scene that
+/// does not build is an error; a renderer that does not build on this
+/// adapter is an error when `UBERSHADE_REQUIRE_BACKENDS=1`, else `None`
+/// with a note.
+fn editor_on(
+    context: &GpuContext,
+    scene_name: &str,
+    recovery_dir: Option<&Path>,
+) -> Result<Option<Harness<'static, EditorApp>>, Box<dyn std::error::Error>> {
+    let scene =
+        builtin_scene(scene_name).map_err(|e| format!("the scene {scene_name} must build: {e}"))?;
+    let config = RendererConfig {
+        width: 320,
+        height: 240,
+        view: scene.view,
+    };
+    let renderer = match Renderer::new(context.device.clone(), context.queue.clone(), config) {
+        Ok(renderer) => renderer,
+        Err(e) if backends_required() => {
+            return Err(format!("the renderer must build on {}: {e}", context.describe()).into());
+        }
+        Err(e) => {
+            eprintln!(
+                "note: editor test skipped, no renderer on {}: {e}",
+                context.describe()
+            );
+            return Ok(None);
+        }
+    };
     let viewport = Viewport::with_renderer(renderer, context.describe());
     let mut app = EditorApp::with_viewport(EditorState::new(scene), viewport);
     app.files.no_dialogs = true;
     app.files.recovery = recovery_dir.map(Recovery::in_dir);
-    Some(
+    Ok(Some(
         Harness::builder()
             .with_size(egui::vec2(1100.0, 760.0))
             .build_ui_state(|ui, app: &mut EditorApp| app.show(ui, None), app),
-    )
+    ))
 }
 
 pub(super) fn output(harness: &Harness<'_, EditorApp>) -> Vec<u8> {
@@ -103,118 +132,118 @@ pub(super) fn step_until(
 }
 
 #[test]
-fn model_switch_and_alpha_drag_reach_the_renderer_without_pipelines() {
-    let Some(mut harness) = editor("default") else {
-        return;
-    };
-    harness.run();
-    let before = output(&harness);
-    let pipelines = harness
-        .state()
-        .viewport
-        .renderer()
-        .map(|r| r.stats().pipeline_creations);
-
-    harness.get_by_label("satin sphere · blue satin").click();
-    harness.run();
-    let material = harness
-        .state()
-        .state
-        .selected_material()
-        .unwrap_or(usize::MAX);
-    harness.get_by_role(Role::ComboBox).click();
-    harness.run();
-    harness.get_by_label("Anisotropic Ward").click();
-    harness.run();
-
-    let rect = harness
-        .get_by_role_and_label(Role::Slider, "alpha_x")
-        .rect();
-    let (start, end) = (rect.center(), rect.right_center() - egui::vec2(2.0, 0.0));
-    harness.drag_at(start);
-    harness.step();
-    for t in 1..=4 {
-        harness.hover_at(start.lerp(end, t as f32 / 4.0));
-        harness.step();
-        let stats = harness
+fn model_switch_and_alpha_drag_reach_the_renderer_without_pipelines() -> TestResult {
+    for_each_editor("default", |mut harness| {
+        harness.run();
+        let before = output(&harness);
+        let pipelines = harness
             .state()
             .viewport
             .renderer()
             .map(|r| r.stats().pipeline_creations);
-        assert_eq!(stats, pipelines, "a slider drag must not create pipelines");
-    }
-    harness.drop_at(end);
-    harness.run();
 
-    let app = harness.state();
-    let in_renderer = app
-        .viewport
-        .renderer()
-        .and_then(|r| r.material(material))
-        .cloned();
-    let Some(in_renderer) = in_renderer else {
-        panic!("the renderer has no material {material}");
-    };
-    assert_eq!(
-        in_renderer.model,
-        MaterialModel::WardAniso,
-        "the model switch reached the renderer"
-    );
-    assert_eq!(
-        in_renderer, app.state.scene.materials[material],
-        "the renderer holds the edited material"
-    );
-    assert!(
-        in_renderer.alpha_x > 0.5,
-        "alpha_x was dragged up: {}",
-        in_renderer.alpha_x
-    );
-    assert_eq!(
-        app.viewport
+        harness.get_by_label("satin sphere · blue satin").click();
+        harness.run();
+        let material = harness
+            .state()
+            .state
+            .selected_material()
+            .unwrap_or(usize::MAX);
+        harness.get_by_role(Role::ComboBox).click();
+        harness.run();
+        harness.get_by_label("Anisotropic Ward").click();
+        harness.run();
+
+        let rect = harness
+            .get_by_role_and_label(Role::Slider, "alpha_x")
+            .rect();
+        let (start, end) = (rect.center(), rect.right_center() - egui::vec2(2.0, 0.0));
+        harness.drag_at(start);
+        harness.step();
+        for t in 1..=4 {
+            harness.hover_at(start.lerp(end, t as f32 / 4.0));
+            harness.step();
+            let stats = harness
+                .state()
+                .viewport
+                .renderer()
+                .map(|r| r.stats().pipeline_creations);
+            assert_eq!(stats, pipelines, "a slider drag must not create pipelines");
+        }
+        harness.drop_at(end);
+        harness.run();
+
+        let app = harness.state();
+        let in_renderer = app
+            .viewport
             .renderer()
-            .map(|r| r.stats().pipeline_creations),
-        pipelines,
-        "no pipeline was created"
-    );
-    assert!(app.state.dirty, "the edit marks the scene unsaved");
-    assert_ne!(output(&harness), before, "the viewport image changed");
+            .and_then(|r| r.material(material))
+            .cloned();
+        let Some(in_renderer) = in_renderer else {
+            panic!("the renderer has no material {material}");
+        };
+        assert_eq!(
+            in_renderer.model,
+            MaterialModel::WardAniso,
+            "the model switch reached the renderer"
+        );
+        assert_eq!(
+            in_renderer, app.state.scene.materials[material],
+            "the renderer holds the edited material"
+        );
+        assert!(
+            in_renderer.alpha_x > 0.5,
+            "alpha_x was dragged up: {}",
+            in_renderer.alpha_x
+        );
+        assert_eq!(
+            app.viewport
+                .renderer()
+                .map(|r| r.stats().pipeline_creations),
+            pipelines,
+            "no pipeline was created"
+        );
+        assert!(app.state.dirty, "the edit marks the scene unsaved");
+        assert_ne!(output(&harness), before, "the viewport image changed");
+        Ok(())
+    })
 }
 
 #[test]
-fn views_switch_by_key_and_by_selector_but_not_while_typing() {
-    let Some(mut harness) = editor("material-test") else {
-        return;
-    };
-    harness.run();
-    harness.event(egui::Event::Text("7".into()));
-    harness.run();
-    assert_eq!(harness.state().state.scene.view.mode, ViewMode::Normals);
-    harness.event(egui::Event::Text("w".into()));
-    harness.run();
-    assert!(harness.state().state.scene.view.wireframe);
+fn views_switch_by_key_and_by_selector_but_not_while_typing() -> TestResult {
+    for_each_editor("material-test", |mut harness| {
+        harness.run();
+        harness.event(egui::Event::Text("7".into()));
+        harness.run();
+        assert_eq!(harness.state().state.scene.view.mode, ViewMode::Normals);
+        harness.event(egui::Event::Text("w".into()));
+        harness.run();
+        assert!(harness.state().state.scene.view.wireframe);
 
-    harness.get_by_label("View").click();
-    harness.run();
-    harness
-        .get_by_label(ViewMode::Diffuse.display_name())
-        .click();
-    harness.run();
-    assert_eq!(harness.state().state.scene.view.mode, ViewMode::Diffuse);
+        harness.get_by_label("View").click();
+        harness.run();
+        harness
+            .get_by_label(ViewMode::Diffuse.display_name())
+            .click();
+        harness.run();
+        assert_eq!(harness.state().state.scene.view.mode, ViewMode::Diffuse);
 
-    // With a text field focused, digits are text, not view keys.
-    harness.get_by_label("lambertian · lambert bricks").click();
-    harness.run();
-    harness
-        .get_by_role_and_label(Role::TextInput, "Name")
-        .focus();
-    harness.run();
-    harness.event(egui::Event::Text("3".into()));
-    harness.run();
-    assert_eq!(
-        harness.state().state.scene.view.mode,
-        ViewMode::Diffuse,
-        "typing did not switch the view"
-    );
+        // With a text field focused, digits are text, not view keys.
+        harness.get_by_label("lambertian · lambert bricks").click();
+        harness.run();
+        harness
+            .get_by_role_and_label(Role::TextInput, "Name")
+            .focus();
+        harness.run();
+        harness.event(egui::Event::Text("3".into()));
+        harness.run();
+        assert_eq!(
+            harness.state().state.scene.view.mode,
+            ViewMode::Diffuse,
+            "typing did not switch the view"
+        );
+        Ok(())
+    })
 }
 
 fn corpus_file(relative: &str) -> PathBuf {
@@ -239,197 +268,197 @@ fn open_model_by_path(harness: &mut Harness<'_, EditorApp>, path: &str) {
 }
 
 #[test]
-fn an_obj_opens_by_path() {
+fn an_obj_opens_by_path() -> TestResult {
     let bunny = corpus_file("meshes/real/bunny.obj");
     if !bunny.is_file() {
         eprintln!("note: no corpus at {}; skipped", bunny.display());
-        return;
+        return Ok(());
     }
-    let Some(mut harness) = editor("default") else {
-        return;
-    };
-    harness.run();
-    open_model_by_path(&mut harness, &bunny.to_string_lossy());
-    step_until(&mut harness, "the bunny to load", |app| {
-        app.state.scene.name == "bunny.obj"
-    });
-    let app = harness.state();
-    assert_eq!(app.state.scene.meshes.len(), 1);
-    assert!(
-        !app.state.needs_upload,
-        "the loaded scene reached the renderer"
-    );
-    assert!(app.viewport.error.is_none(), "{:?}", app.viewport.error);
-}
-
-#[test]
-fn a_failed_load_keeps_the_scene_and_names_the_file() {
-    let Some(mut harness) = editor("default") else {
-        return;
-    };
-    harness.run();
-    let objects = harness.state().state.scene.objects.len();
-    open_model_by_path(&mut harness, "/nonexistent/missing-model.obj");
-    step_until(&mut harness, "the error", |app| {
-        app.state.toasts.iter().any(|t| t.is_error)
-    });
-    let app = harness.state();
-    assert_eq!(app.state.scene.name, "default", "the scene is untouched");
-    assert_eq!(app.state.scene.objects.len(), objects);
-    let error = app
-        .state
-        .toasts
-        .iter()
-        .find(|t| t.is_error)
-        .map(|t| t.text.clone())
-        .unwrap_or_default();
-    assert!(
-        error.contains("missing-model.obj"),
-        "the error names the file: {error}"
-    );
-}
-
-#[test]
-fn the_tangent_method_switches_per_mesh() {
-    let Some(mut harness) = editor("material-test") else {
-        return;
-    };
-    harness.run();
-    harness.get_by_label("brushed disc · aniso brushed").click();
-    harness.run();
-    let object = match harness.state().state.selection {
-        super::state::Selection::Object(object) => object,
-        other => panic!("selection is {other:?}"),
-    };
-    let mesh = harness.state().state.scene.objects[object].mesh;
-    let before = harness.state().state.scene.meshes[mesh].tangents.clone();
-    let pipelines = harness
-        .state()
-        .viewport
-        .renderer()
-        .map(|r| r.stats().pipeline_creations);
-    harness.get_by_label("mikktspace").click();
-    harness.run();
-    let app = harness.state();
-    assert_eq!(
-        app.state.tangent_method(mesh),
-        ubershade_renderer::tangents::TangentMethod::Mikktspace
-    );
-    assert_eq!(app.state.scene.meshes[mesh].tangents.len(), before.len());
-    assert!(app.viewport.error.is_none(), "{:?}", app.viewport.error);
-    assert!(
-        app.state.pending_edits.is_empty(),
-        "the tangent stream reached the renderer"
-    );
-    assert_eq!(
-        app.viewport
-            .renderer()
-            .map(|r| r.stats().pipeline_creations),
-        pipelines
-    );
-}
-
-#[test]
-fn the_gbuffer_layout_switches_from_the_view_menu() {
-    let Some(mut harness) = editor("material-test") else {
-        return;
-    };
-    harness.run();
-    let before = output(&harness);
-    for (label, precision, encoding) in [
-        ("compact", Precision::Compact, NormalEncoding::Octahedral),
-        ("spheremap", Precision::Compact, NormalEncoding::Spheremap),
-        ("f16", Precision::F16, NormalEncoding::Spheremap),
-    ] {
-        harness.get_by_label("View").click();
+    for_each_editor("default", |mut harness| {
         harness.run();
-        harness.get_by_label(label).click();
+        open_model_by_path(&mut harness, &bunny.to_string_lossy());
+        step_until(&mut harness, "the bunny to load", |app| {
+            app.state.scene.name == "bunny.obj"
+        });
+        let app = harness.state();
+        assert_eq!(app.state.scene.meshes.len(), 1);
+        assert!(
+            !app.state.needs_upload,
+            "the loaded scene reached the renderer"
+        );
+        assert!(app.viewport.error.is_none(), "{:?}", app.viewport.error);
+        Ok(())
+    })
+}
+
+#[test]
+fn a_failed_load_keeps_the_scene_and_names_the_file() -> TestResult {
+    for_each_editor("default", |mut harness| {
+        harness.run();
+        let objects = harness.state().state.scene.objects.len();
+        open_model_by_path(&mut harness, "/nonexistent/missing-model.obj");
+        step_until(&mut harness, "the error", |app| {
+            app.state.toasts.iter().any(|t| t.is_error)
+        });
+        let app = harness.state();
+        assert_eq!(app.state.scene.name, "default", "the scene is untouched");
+        assert_eq!(app.state.scene.objects.len(), objects);
+        let error = app
+            .state
+            .toasts
+            .iter()
+            .find(|t| t.is_error)
+            .map(|t| t.text.clone())
+            .unwrap_or_default();
+        assert!(
+            error.contains("missing-model.obj"),
+            "the error names the file: {error}"
+        );
+        Ok(())
+    })
+}
+
+#[test]
+fn the_tangent_method_switches_per_mesh() -> TestResult {
+    for_each_editor("material-test", |mut harness| {
+        harness.run();
+        harness.get_by_label("brushed disc · aniso brushed").click();
+        harness.run();
+        let object = match harness.state().state.selection {
+            super::state::Selection::Object(object) => object,
+            other => panic!("selection is {other:?}"),
+        };
+        let mesh = harness.state().state.scene.objects[object].mesh;
+        let before = harness.state().state.scene.meshes[mesh].tangents.clone();
+        let pipelines = harness
+            .state()
+            .viewport
+            .renderer()
+            .map(|r| r.stats().pipeline_creations);
+        harness.get_by_label("mikktspace").click();
         harness.run();
         let app = harness.state();
         assert_eq!(
-            (
-                app.state.scene.view.precision,
-                app.state.scene.view.encoding
-            ),
-            (precision, encoding)
+            app.state.tangent_method(mesh),
+            ubershade_renderer::tangents::TangentMethod::Mikktspace
         );
-        let layout = app.viewport.renderer().map(|r| r.layout());
-        assert_eq!(
-            layout.map(|l| (l.precision, l.encoding)),
-            Some((precision, encoding)),
-            "the renderer rebuilt its passes for {label}"
-        );
+        assert_eq!(app.state.scene.meshes[mesh].tangents.len(), before.len());
+        assert!(app.viewport.error.is_none(), "{:?}", app.viewport.error);
         assert!(
-            !output(&harness).is_empty(),
-            "{label}: the viewport renders"
+            app.state.pending_edits.is_empty(),
+            "the tangent stream reached the renderer"
         );
-    }
-    // The lit image is the same scene in every layout: close to the first.
-    let after = output(&harness);
-    let differing = before
-        .iter()
-        .zip(&after)
-        .filter(|(a, b)| a.abs_diff(**b) > 8)
-        .count();
-    assert!(
-        differing * 100 < before.len(),
-        "{differing} of {} bytes differ after the layout switches",
-        before.len()
-    );
+        assert_eq!(
+            app.viewport
+                .renderer()
+                .map(|r| r.stats().pipeline_creations),
+            pipelines
+        );
+        Ok(())
+    })
 }
 
 #[test]
-fn the_performance_panel_measures_the_current_scene() {
-    let Some(mut harness) = editor("many-lights") else {
-        return;
-    };
-    harness.run();
-    harness.get_by_label("View").click();
-    harness.run();
-    harness.get_by_label("Performance…").click();
-    harness.run();
-    assert!(harness.state().performance.open);
-    harness.get_by_label("Measure this scene").click();
-    // The panel repaints while the job runs (spinner): step, not run.
-    harness.step();
-    assert!(
-        harness.state().performance.running(),
-        "the measurement started"
-    );
-    harness.state_mut().performance.wait();
-    harness.run();
-    let records = harness.state().performance.records().to_vec();
-    // The forward reference plus every culling × precision.
-    assert_eq!(records.len(), 1 + 3 * 3, "{records:?}");
-    assert!(
-        records
+fn the_gbuffer_layout_switches_from_the_view_menu() -> TestResult {
+    for_each_editor("material-test", |mut harness| {
+        harness.run();
+        let before = output(&harness);
+        for (label, precision, encoding) in [
+            ("compact", Precision::Compact, NormalEncoding::Octahedral),
+            ("spheremap", Precision::Compact, NormalEncoding::Spheremap),
+            ("f16", Precision::F16, NormalEncoding::Spheremap),
+        ] {
+            harness.get_by_label("View").click();
+            harness.run();
+            harness.get_by_label(label).click();
+            harness.run();
+            let app = harness.state();
+            assert_eq!(
+                (
+                    app.state.scene.view.precision,
+                    app.state.scene.view.encoding
+                ),
+                (precision, encoding)
+            );
+            let layout = app.viewport.renderer().map(|r| r.layout());
+            assert_eq!(
+                layout.map(|l| (l.precision, l.encoding)),
+                Some((precision, encoding)),
+                "the renderer rebuilt its passes for {label}"
+            );
+            assert!(
+                !output(&harness).is_empty(),
+                "{label}: the viewport renders"
+            );
+        }
+        // The lit image is the same scene in every layout: close to the first.
+        let after = output(&harness);
+        let differing = before
             .iter()
-            .all(|r| r.ms_median.is_finite() && r.ms_median > 0.0)
-    );
-    // f32 matches the reference to rounding; f16 positions are the
-    // imprecise ones near lights (README, bench), compact in between.
-    let bound = |precision: &str| match precision {
-        "f32" => 1e-5,
-        "compact" => 1e-2,
-        _ => 1.0,
-    };
-    assert!(
-        records
-            .iter()
-            .all(|r| r.rmse.is_finite() && r.rmse < bound(&r.precision)),
-        "{records:?}"
-    );
-    let lights = harness.state().state.scene.all_lights().len() as u32;
-    assert!(
-        records
-            .iter()
-            .all(|r| r.lights == lights && r.scene == "many-lights")
-    );
-    let measured = harness.state().performance.measured().to_string();
-    assert!(
-        measured.starts_with("many-lights, 64 lights, "),
-        "{measured}"
-    );
-    // The results are on screen (chart and table).
-    harness.get_by_label(&format!("Measured on {measured}"));
+            .zip(&after)
+            .filter(|(a, b)| a.abs_diff(**b) > 8)
+            .count();
+        assert!(
+            differing * 100 < before.len(),
+            "{differing} of {} bytes differ after the layout switches",
+            before.len()
+        );
+        Ok(())
+    })
+}
+
+#[test]
+fn the_performance_panel_measures_the_current_scene() -> TestResult {
+    for_each_editor("many-lights", |mut harness| {
+        harness.run();
+        harness.get_by_label("View").click();
+        harness.run();
+        harness.get_by_label("Performance…").click();
+        harness.run();
+        assert!(harness.state().performance.open);
+        harness.get_by_label("Measure this scene").click();
+        // The panel repaints while the job runs (spinner): step, not run.
+        harness.step();
+        assert!(
+            harness.state().performance.running(),
+            "the measurement started"
+        );
+        harness.state_mut().performance.wait();
+        harness.run();
+        let records = harness.state().performance.records().to_vec();
+        // The forward reference plus every culling × precision.
+        assert_eq!(records.len(), 1 + 3 * 3, "{records:?}");
+        assert!(
+            records
+                .iter()
+                .all(|r| r.ms_median.is_finite() && r.ms_median > 0.0)
+        );
+        // f32 matches the reference to rounding; f16 positions are the
+        // imprecise ones near lights (README, bench), compact in between.
+        let bound = |precision: &str| match precision {
+            "f32" => 1e-5,
+            "compact" => 1e-2,
+            _ => 1.0,
+        };
+        assert!(
+            records
+                .iter()
+                .all(|r| r.rmse.is_finite() && r.rmse < bound(&r.precision)),
+            "{records:?}"
+        );
+        let lights = harness.state().state.scene.all_lights().len() as u32;
+        assert!(
+            records
+                .iter()
+                .all(|r| r.lights == lights && r.scene == "many-lights")
+        );
+        let measured = harness.state().performance.measured().to_string();
+        assert!(
+            measured.starts_with("many-lights, 64 lights, "),
+            "{measured}"
+        );
+        // The results are on screen (chart and table).
+        harness.get_by_label(&format!("Measured on {measured}"));
+        Ok(())
+    })
 }

@@ -68,6 +68,8 @@ pub struct Viewport {
     pub adapter: String,
     /// A Ctrl+click at this physical pixel, for the pixel probe.
     pub probe_request: Option<(u32, u32)>,
+    /// Where the viewport was laid out in the last frame, in points.
+    pub shown_rect: Option<egui::Rect>,
 }
 
 impl Viewport {
@@ -112,6 +114,7 @@ impl Viewport {
             frame_ms: 0.0,
             adapter: String::new(),
             probe_request: None,
+            shown_rect: None,
         }
     }
 
@@ -321,6 +324,7 @@ impl Viewport {
         render_state: Option<&egui_wgpu::RenderState>,
     ) {
         let response = ui.allocate_rect(ui.max_rect(), egui::Sense::click_and_drag());
+        self.shown_rect = Some(response.rect);
         if let Some(error) = &self.error {
             ui.painter().text(
                 response.rect.center(),

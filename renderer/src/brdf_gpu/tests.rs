@@ -141,24 +141,12 @@ fn cpu_evaluation_normalizes_directions() {
     assert_eq!(a[2], [0.0; 3], "a NaN l lights nothing");
 }
 
-/// A device per backend under test (`UBERSHADE_TEST_BACKENDS`, default
-/// `vulkan,gl`). A backend without an adapter is skipped with a note, or
-/// fails when `UBERSHADE_REQUIRE_BACKENDS=1` (as in CI).
+/// A device per backend under test ([`crate::gpu::test_contexts`]).
 fn test_devices() -> Result<Vec<GpuContext>, String> {
-    let names = std::env::var("UBERSHADE_TEST_BACKENDS").unwrap_or_else(|_| "vulkan,gl".into());
-    let require = std::env::var("UBERSHADE_REQUIRE_BACKENDS").is_ok_and(|v| v == "1");
-    let mut devices = Vec::new();
-    for name in names.split(',').map(str::trim).filter(|n| !n.is_empty()) {
-        match GpuContext::headless(wgpu::Backends::from_comma_list(name)) {
-            Ok(context) => {
-                eprintln!("BRDF GPU test on {}", context.describe());
-                devices.push(context);
-            }
-            Err(e) if require => return Err(format!("backend {name} is required: {e}")),
-            Err(e) => eprintln!("NOTE: skipping a GPU BRDF test on {name}, no usable adapter: {e}"),
-        }
-    }
-    Ok(devices)
+    Ok(crate::gpu::test_contexts("BRDF GPU test")?
+        .into_iter()
+        .map(|(_, context)| context)
+        .collect())
 }
 
 /// 10,000 (l, v) pairs: 80% with n·l, n·v > 0 (uniform over the upper
@@ -372,14 +360,15 @@ fn run_sweep(context: &GpuContext, cases: &[SweepCase]) -> Result<Vec<[f64; 3]>,
         label: Some("brdf nan sweep"),
         source: wgpu::ShaderSource::Wgsl(source.into()),
     });
-    let pipeline = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
-        label: Some("brdf nan sweep"),
-        layout: None,
-        module: &module,
-        entry_point: Some("sweep_main"),
-        compilation_options: Default::default(),
-        cache: None,
-    });
+    let pipeline =
+        crate::pipelines::PipelineFactory::new(device).compute(&wgpu::ComputePipelineDescriptor {
+            label: Some("brdf nan sweep"),
+            layout: None,
+            module: &module,
+            entry_point: Some("sweep_main"),
+            compilation_options: Default::default(),
+            cache: None,
+        });
     let params: Vec<GpuBrdfParams> = cases.iter().map(|(p, _)| p.to_gpu()).collect();
     let dirs: Vec<f32> = cases
         .iter()

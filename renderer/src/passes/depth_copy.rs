@@ -8,6 +8,7 @@
 use crate::error::Result;
 use crate::gbuffer::GbufferLayout;
 use crate::passes::{create_shader, fullscreen_pipeline, gbuffer_texture_entry};
+use crate::pipelines::PipelineFactory;
 use crate::shaders::{Program, slots};
 use crate::targets::{RenderTargets, render_target};
 
@@ -20,7 +21,8 @@ pub struct DepthCopyPass {
 }
 
 impl DepthCopyPass {
-    pub fn new(device: &wgpu::Device, layout: &GbufferLayout) -> Result<Self> {
+    pub fn new(pipelines: &PipelineFactory<'_>, layout: &GbufferLayout) -> Result<Self> {
+        let device = pipelines.device();
         let shader = create_shader(device, Program::DepthCopy, layout)?;
         let bind_group_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("depth copy"),
@@ -31,7 +33,7 @@ impl DepthCopyPass {
             )],
         });
         let pipeline = fullscreen_pipeline(
-            device,
+            pipelines,
             "depth copy",
             &shader,
             &bind_group_layout,

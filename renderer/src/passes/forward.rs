@@ -24,6 +24,7 @@ use crate::gpu_scene::{GpuMaterials, GpuMesh};
 use crate::passes::create_shader;
 use crate::passes::geometry::{GeometryPass, draw_surfaces, surface_pipeline};
 use crate::passes::ubershader::UbershaderPass;
+use crate::pipelines::PipelineFactory;
 use crate::scene::SceneObject;
 use crate::shaders::{Program, slots};
 
@@ -58,17 +59,15 @@ pub struct ForwardPass {
     targets: Option<ForwardTargets>,
 }
 
-/// Render pipelines [`ForwardPass::new`] creates.
-pub const FORWARD_PIPELINES: u32 = 1;
-
 impl ForwardPass {
     /// Builds the pipeline on `geometry`'s frame, object and material
     /// layouts (the targets are allocated on first use).
     pub fn new(
-        device: &wgpu::Device,
+        pipelines: &PipelineFactory<'_>,
         layout: &GbufferLayout,
         geometry: &GeometryPass,
     ) -> Result<Self> {
+        let device = pipelines.device();
         let shader = create_shader(device, Program::Forward, layout)?;
         let storage = crate::passes::storage_entry(
             slots::SHADING_BINDING_LIGHTS,
@@ -105,7 +104,7 @@ impl ForwardPass {
             }),
         ];
         let pipeline = surface_pipeline(
-            device,
+            pipelines,
             layout,
             "forward",
             &shader,

@@ -8,6 +8,7 @@ use crate::error::Result;
 use crate::gbuffer::{DEPTH_CLEAR, DEPTH_COMPARE, DEPTH_FORMAT, GbufferLayout, GbufferSlot};
 use crate::gpu_scene::{GpuMaterials, GpuMesh};
 use crate::passes::{checked, constants_entry, create_shader, uniform_entry};
+use crate::pipelines::PipelineFactory;
 use crate::scene::SceneObject;
 use crate::shaders::{Program, slots};
 use crate::targets::RenderTargets;
@@ -186,7 +187,7 @@ impl TransformBindings {
 /// `Less` and written — with its own fragment entry point and targets. The
 /// forward pass uses it too, so both passes cover exactly the same fragments.
 pub(crate) fn surface_pipeline(
-    device: &wgpu::Device,
+    pipelines: &PipelineFactory<'_>,
     layout: &GbufferLayout,
     label: &str,
     shader: &wgpu::ShaderModule,
@@ -194,13 +195,14 @@ pub(crate) fn surface_pipeline(
     fragment_entry: &str,
     targets: &[Option<wgpu::ColorTargetState>],
 ) -> Result<wgpu::RenderPipeline> {
+    let device = pipelines.device();
     checked(device, &format!("{label} pipeline"), || {
         let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some(label),
             bind_group_layouts: groups,
             immediate_size: 0,
         });
-        device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+        pipelines.render(&wgpu::RenderPipelineDescriptor {
             label: Some(label),
             layout: Some(&pipeline_layout),
             vertex: wgpu::VertexState {
@@ -281,7 +283,8 @@ pub struct GeometryPass {
 }
 
 impl GeometryPass {
-    pub fn new(device: &wgpu::Device, layout: &GbufferLayout) -> Result<Self> {
+    pub fn new(pipelines: &PipelineFactory<'_>, layout: &GbufferLayout) -> Result<Self> {
+        let device = pipelines.device();
         let shader = create_shader(device, Program::Geometry, layout)?;
         let transforms = TransformBindings::new(device);
         let texture = |binding: u32| wgpu::BindGroupLayoutEntry {
@@ -331,7 +334,7 @@ impl GeometryPass {
             })
             .collect();
         let pipeline = surface_pipeline(
-            device, layout, "geometry", &shader, &groups, "fs_main", &targets,
+            pipelines, layout, "geometry", &shader, &groups, "fs_main", &targets,
         )?;
         Ok(GeometryPass {
             pipeline,

@@ -16,6 +16,7 @@ use crate::gbuffer::GbufferLayout;
 use crate::passes::{
     checked, constants_entry, create_shader, gbuffer_texture_entry, storage_entry, uniform_entry,
 };
+use crate::pipelines::PipelineFactory;
 use crate::scene::Culling;
 use crate::shaders::{Program, slots};
 use crate::targets::RenderTargets;
@@ -30,6 +31,10 @@ const _: () = assert!(TILE_SIZE_PX.is_multiple_of(CULLING_GROUP_SIDE));
 pub const MAX_LIGHTS_PER_TILE: u32 = 1024;
 /// A tile's count when its list overflowed: shade with every light.
 pub const TILE_LIGHTS_OVERFLOW: u32 = u32::MAX;
+/// Words of the culling workgroup's hit mask: one bit per light of the
+/// largest scene, so a tile's list is written in ascending light index
+/// (the naive loop's order: the tiled sums are the same sums, bit for bit).
+pub const CULLING_HIT_WORDS: u32 = crate::scene::MAX_LIGHTS.div_ceil(32);
 /// Light spheres are inflated by this × the tile's largest |p| (see
 /// light_culling.wgsl): 2× the f16 layout's 2^-10 relative position error.
 pub const TILED_CULLING_POSITION_SLACK: f32 = 2e-3;
@@ -71,7 +76,8 @@ pub struct LightCullingPass {
 }
 
 impl LightCullingPass {
-    pub fn new(device: &wgpu::Device, layout: &GbufferLayout) -> Result<Self> {
+    pub fn new(pipelines: &PipelineFactory<'_>, layout: &GbufferLayout) -> Result<Self> {
+        let device = pipelines.device();
         let shader = create_shader(device, Program::LightCulling, layout)?;
         let compute = wgpu::ShaderStages::COMPUTE;
         let storage = |binding, read_only| storage_entry(binding, compute, read_only);
@@ -97,7 +103,7 @@ impl LightCullingPass {
                 bind_group_layouts: &[Some(&bind_group_layout)],
                 immediate_size: 0,
             });
-            device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+            pipelines.compute(&wgpu::ComputePipelineDescriptor {
                 label: Some("light culling"),
                 layout: Some(&pipeline_layout),
                 module: &shader,

@@ -17,6 +17,7 @@ pub(crate) mod fault_injection;
 use crate::error::Result;
 use crate::gbuffer::{GbufferLayout, GbufferSlot};
 use crate::gpu_faults::error_scoped;
+use crate::pipelines::PipelineFactory;
 use crate::shaders::Program;
 
 /// Compiles one WGSL program inside error scopes
@@ -130,19 +131,20 @@ pub fn uniform_entry(
 
 /// A fullscreen-triangle pipeline (vertex `vs_fullscreen`, fragment `fs_main`).
 pub fn fullscreen_pipeline(
-    device: &wgpu::Device,
+    pipelines: &PipelineFactory<'_>,
     label: &str,
     shader: &wgpu::ShaderModule,
     bind_group_layout: &wgpu::BindGroupLayout,
     target: wgpu::TextureFormat,
 ) -> Result<wgpu::RenderPipeline> {
+    let device = pipelines.device();
     checked(device, &format!("{label} pipeline"), || {
         let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some(label),
             bind_group_layouts: &[Some(bind_group_layout)],
             immediate_size: 0,
         });
-        device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+        pipelines.render(&wgpu::RenderPipelineDescriptor {
             label: Some(label),
             layout: Some(&layout),
             vertex: wgpu::VertexState {

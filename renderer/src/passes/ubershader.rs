@@ -12,6 +12,7 @@ use crate::passes::{
     CONTROL_FLOW_CONSTANTS_USAGE, constants_entry, create_shader, fullscreen_pipeline,
     storage_entry,
 };
+use crate::pipelines::PipelineFactory;
 use crate::shaders::{Program, slots};
 use crate::targets::RenderTargets;
 use crate::uniforms::{GpuLight, ShadingUniform};
@@ -39,7 +40,8 @@ pub struct UbershaderPass {
 }
 
 impl UbershaderPass {
-    pub fn new(device: &wgpu::Device, layout: &GbufferLayout) -> Result<Self> {
+    pub fn new(pipelines: &PipelineFactory<'_>, layout: &GbufferLayout) -> Result<Self> {
+        let device = pipelines.device();
         let shader = create_shader(device, Program::Ubershader, layout)?;
         let gbuffer = GbufferRead::new(device, layout);
         let mut entries = gbuffer.layout_entries();
@@ -62,7 +64,7 @@ impl UbershaderPass {
             entries: &entries,
         });
         let pipeline = fullscreen_pipeline(
-            device,
+            pipelines,
             "ubershader",
             &shader,
             &bind_group_layout,

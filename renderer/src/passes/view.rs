@@ -12,6 +12,7 @@ use crate::passes::{
     CONTROL_FLOW_CONSTANTS_USAGE, constants_entry, create_shader, fullscreen_pipeline,
     gbuffer_sample_type, gbuffer_texture_entry,
 };
+use crate::pipelines::PipelineFactory;
 use crate::shaders::{Program, slots};
 use crate::targets::RenderTargets;
 use crate::uniforms::ViewUniform;
@@ -31,7 +32,8 @@ pub struct ViewPass {
 }
 
 impl ViewPass {
-    pub fn new(device: &wgpu::Device, layout: &GbufferLayout) -> Result<Self> {
+    pub fn new(pipelines: &PipelineFactory<'_>, layout: &GbufferLayout) -> Result<Self> {
+        let device = pipelines.device();
         let shader = create_shader(device, Program::View, layout)?;
         let gbuffer = GbufferRead::new(device, layout);
         let mut entries = gbuffer.layout_entries();
@@ -52,8 +54,13 @@ impl ViewPass {
             label: Some("view"),
             entries: &entries,
         });
-        let pipeline =
-            fullscreen_pipeline(device, "view", &shader, &bind_group_layout, OUTPUT_FORMAT)?;
+        let pipeline = fullscreen_pipeline(
+            pipelines,
+            "view",
+            &shader,
+            &bind_group_layout,
+            OUTPUT_FORMAT,
+        )?;
         let uniform = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("view uniform"),
             size: std::mem::size_of::<ViewUniform>() as u64,

@@ -8,6 +8,7 @@ use crate::gbuffer::{DEPTH_FORMAT, GbufferLayout, OUTPUT_FORMAT};
 use crate::gpu_scene::GpuMesh;
 use crate::passes::geometry::TransformBindings;
 use crate::passes::{checked, create_shader};
+use crate::pipelines::PipelineFactory;
 use crate::scene::SceneObject;
 use crate::shaders::{Program, slots};
 use crate::targets::RenderTargets;
@@ -18,10 +19,11 @@ pub struct WireframePass {
 
 impl WireframePass {
     pub fn new(
-        device: &wgpu::Device,
+        pipelines: &PipelineFactory<'_>,
         layout: &GbufferLayout,
         transforms: &TransformBindings,
     ) -> Result<Self> {
+        let device = pipelines.device();
         let shader = create_shader(device, Program::Wireframe, layout)?;
         let mut groups: [Option<&wgpu::BindGroupLayout>; 2] = [None; 2];
         groups[slots::GEOMETRY_GROUP_FRAME as usize] = Some(&transforms.frame_layout);
@@ -32,7 +34,7 @@ impl WireframePass {
                 bind_group_layouts: &groups,
                 immediate_size: 0,
             });
-            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            pipelines.render(&wgpu::RenderPipelineDescriptor {
                 label: Some("wireframe"),
                 layout: Some(&pipeline_layout),
                 vertex: wgpu::VertexState {

@@ -4,7 +4,8 @@
 
 use super::Renderer;
 use crate::error::{RendererError, Result};
-use crate::passes::forward::{FORWARD_PIPELINES, ForwardPass};
+use crate::passes::forward::ForwardPass;
+use crate::pipelines::PipelineFactory;
 use crate::readback::{ReadbackImage, read_texture};
 use crate::scene::{Culling, OrbitCamera};
 
@@ -12,10 +13,10 @@ impl Renderer {
     /// Builds the forward pass on first use (its pipeline counts then).
     pub(super) fn ensure_forward(&mut self) -> Result<()> {
         if self.passes.forward.is_none() {
-            let forward =
-                ForwardPass::new(&self.device, &self.passes.layout, &self.passes.geometry)?;
-            self.passes.forward = Some(forward);
-            self.stats.pipeline_creations += FORWARD_PIPELINES;
+            let pipelines = PipelineFactory::new(&self.device);
+            let forward = ForwardPass::new(&pipelines, &self.passes.layout, &self.passes.geometry);
+            self.stats.pipeline_creations += pipelines.created();
+            self.passes.forward = Some(forward?);
         }
         Ok(())
     }

@@ -3,10 +3,11 @@
 //! passes once, and a layout whose passes fail to build is reported while
 //! the last good passes stay in use.
 
-use super::{Passes, Renderer, pipelines_per_layout};
+use super::{Passes, Renderer};
 use crate::error::{RendererError, Result};
 use crate::gbuffer::{GbufferLayout, ModelSet};
 use crate::gpu_faults::error_scoped;
+use crate::pipelines::PipelineFactory;
 use crate::scene::ViewSettings;
 use crate::targets::RenderTargets;
 
@@ -74,10 +75,14 @@ impl Renderer {
     /// only once both exist: a failed build keeps the current layout working.
     fn switch_layout(&mut self, layout: GbufferLayout) -> Result<()> {
         let (width, height) = self.size();
+        let pipelines = PipelineFactory::new(&self.device);
         let built = error_scoped(&self.device, "allocating the g-buffer", || {
             RenderTargets::new(&self.device, layout, width, height)
         })
-        .and_then(|targets| Ok((Passes::new(&self.device, layout, &targets)?, targets)));
+        .and_then(|targets| Ok((Passes::new(&pipelines, layout, &targets)?, targets)));
+        // What was created counts, also the pipelines of a build that
+        // failed part-way (they were made, then dropped).
+        self.stats.pipeline_creations += pipelines.created();
         match built {
             Ok((passes, targets)) => {
                 self.passes = passes;
@@ -85,7 +90,6 @@ impl Renderer {
                 self.layout_fault = None;
                 self.stats.target_allocations += 1;
                 self.output_generation += 1;
-                self.stats.pipeline_creations += pipelines_per_layout(&layout);
                 Ok(())
             }
             Err(error) => {

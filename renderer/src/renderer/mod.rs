@@ -7,6 +7,7 @@
 //! quantization-error view runs the forward pass in the same frame, after
 //! the ubershader, and the view pass compares its normals.
 
+use crate::pipelines::PipelineFactory;
 use std::sync::Arc;
 
 use bytemuck::Zeroable;
@@ -97,23 +98,23 @@ struct Passes {
     depth_copy: Option<DepthCopyPass>,
 }
 
-/// Pipelines each [`Passes`] creates for `layout` (geometry, ubershader,
-/// view, wireframe, light culling, and the depth copy where position comes
-/// from depth).
-const fn pipelines_per_layout(layout: &GbufferLayout) -> u32 {
-    if layout.position_from_depth() { 6 } else { 5 }
-}
-
 impl Passes {
-    fn new(device: &wgpu::Device, layout: GbufferLayout, targets: &RenderTargets) -> Result<Self> {
-        let geometry = GeometryPass::new(device, &layout)?;
-        let ubershader = UbershaderPass::new(device, &layout)?;
-        let mut view = ViewPass::new(device, &layout)?;
-        let wireframe = WireframePass::new(device, &layout, &geometry.transforms)?;
-        let light_culling = LightCullingPass::new(device, &layout)?;
+    /// Builds every pass of `layout`; the pipelines go through
+    /// `pipelines` (counted there, also when a later pass fails).
+    fn new(
+        pipelines: &PipelineFactory<'_>,
+        layout: GbufferLayout,
+        targets: &RenderTargets,
+    ) -> Result<Self> {
+        let device = pipelines.device();
+        let geometry = GeometryPass::new(pipelines, &layout)?;
+        let ubershader = UbershaderPass::new(pipelines, &layout)?;
+        let mut view = ViewPass::new(pipelines, &layout)?;
+        let wireframe = WireframePass::new(pipelines, &layout, &geometry.transforms)?;
+        let light_culling = LightCullingPass::new(pipelines, &layout)?;
         view.resize(device, targets);
         let depth_copy = if layout.position_from_depth() {
-            Some(DepthCopyPass::new(device, &layout)?)
+            Some(DepthCopyPass::new(pipelines, &layout)?)
         } else {
             None
         };
@@ -182,35 +183,6 @@ fn check_light_count(count: usize) -> Result<()> {
     Ok(())
 }
 
-/// Checks that a build of the renderer implements the settings.
-pub fn check_supported(view: &ViewSettings) -> Result<()> {
-    if !view.encoding.is_supported() {
-        return Err(RendererError::NotYetSupported(format!(
-            "--encoding {}",
-            view.encoding.cli_name()
-        )));
-    }
-    if !view.precision.is_supported() {
-        return Err(RendererError::NotYetSupported(format!(
-            "--precision {}",
-            view.precision.cli_name()
-        )));
-    }
-    if !view.culling.is_supported() {
-        return Err(RendererError::NotYetSupported(format!(
-            "--culling {}",
-            view.culling.cli_name()
-        )));
-    }
-    if !view.mode.is_supported() {
-        return Err(RendererError::NotYetSupported(format!(
-            "--view {}",
-            view.mode.cli_name()
-        )));
-    }
-    Ok(())
-}
-
 impl Renderer {
     /// Builds every pass for the configured layout. The device must have been
     /// created with [`crate::gpu::required_limits`]. Installs a new
@@ -237,7 +209,6 @@ impl Renderer {
     /// installed (shared with the other renderers on it).
     pub fn on_device(gpu: &RenderDevice, config: RendererConfig, models: ModelSet) -> Result<Self> {
         let (device, queue, watch) = (gpu.device.clone(), gpu.queue.clone(), gpu.watch.clone());
-        check_supported(&config.view)?;
         let max = device.limits().max_texture_dimension_2d;
         if config.width == 0 || config.height == 0 || config.width > max || config.height > max {
             return Err(RendererError::InvalidParameter(format!(
@@ -250,7 +221,9 @@ impl Renderer {
         let targets = error_scoped(&device, "allocating the g-buffer", || {
             RenderTargets::new(&device, layout, config.width, config.height)
         })?;
-        let passes = Passes::new(&device, layout, &targets)?;
+        let pipelines = PipelineFactory::new(&device);
+        let passes = Passes::new(&pipelines, layout, &targets)?;
+        let pipeline_creations = pipelines.created();
         let timer = GpuTimer::new(&device, &queue);
         Ok(Renderer {
             device,
@@ -259,7 +232,7 @@ impl Renderer {
             passes,
             scene: None,
             stats: RendererStats {
-                pipeline_creations: pipelines_per_layout(&layout),
+                pipeline_creations,
                 frames: 0,
                 edit_upload_bytes: 0,
                 target_allocations: 1,
@@ -518,7 +491,6 @@ impl Renderer {
     /// quantization-error view also runs the forward pass (built on first
     /// use, counted in [`RendererStats::pipeline_creations`]).
     pub fn render(&mut self, camera: &OrbitCamera, view: &ViewSettings) -> Result<&wgpu::Texture> {
-        check_supported(view)?;
         self.check_device("rendering a frame")?;
         self.ensure_layout(view)?;
         let quantization = view.mode == ViewMode::QuantizationError;

@@ -8,7 +8,7 @@ use super::Renderer;
 use crate::error::{RendererError, Result};
 use crate::gbuffer::GbufferSlot;
 use crate::gpu_faults::error_scoped;
-use crate::readback::{GbufferReadback, ReadbackImage, read_buffer, read_texture};
+use crate::readback::{GbufferReadback, RadianceImage, ReadbackImage, read_buffer, read_texture};
 
 impl Renderer {
     /// Reads back the sRGB output.
@@ -22,6 +22,19 @@ impl Renderer {
     pub fn read_gbuffer(&self, slot: GbufferSlot) -> Result<ReadbackImage> {
         self.checked_read(&format!("reading back g-buffer {}", slot.name()), || {
             read_texture(&self.device, &self.queue, &self.targets.slot(slot).0)
+        })
+    }
+
+    /// Reads back the last frame's linear radiance (the final buffer, in
+    /// the layout's precision: f32, or halves for f16 and compact) as f32
+    /// RGBA: what an EXR export writes.
+    pub fn read_final_radiance(&self) -> Result<RadianceImage> {
+        let image = self.read_gbuffer(GbufferSlot::Final)?;
+        let rgba = GbufferReadback::texels(&self.passes.layout, GbufferSlot::Final, &image)?;
+        Ok(RadianceImage {
+            width: image.width,
+            height: image.height,
+            rgba,
         })
     }
 

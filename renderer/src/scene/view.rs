@@ -96,11 +96,6 @@ impl ViewMode {
         ViewMode::ALL.into_iter().find(|m| m.key() == Some(key))
     }
 
-    /// Whether this build of the renderer implements it (every mode does).
-    pub const fn is_supported(self) -> bool {
-        true
-    }
-
     /// Name for UI display.
     pub const fn display_name(self) -> &'static str {
         match self {
@@ -146,14 +141,6 @@ impl NormalEncoding {
             NormalEncoding::ReconstructZ => "reconstruct-z",
         }
     }
-
-    /// Whether this build of the renderer implements it.
-    pub const fn is_supported(self) -> bool {
-        matches!(
-            self,
-            NormalEncoding::Octahedral | NormalEncoding::Spheremap | NormalEncoding::ReconstructZ
-        )
-    }
 }
 
 /// Storage precision of the g-buffer (DESIGN.md §3.2).
@@ -178,11 +165,6 @@ impl Precision {
             Precision::Compact => "compact",
         }
     }
-
-    /// Whether this build of the renderer implements it.
-    pub const fn is_supported(self) -> bool {
-        matches!(self, Precision::F32 | Precision::F16 | Precision::Compact)
-    }
 }
 
 /// Light loop strategy.
@@ -206,11 +188,6 @@ impl Culling {
             Culling::Tiled => "tiled",
             Culling::Auto => "auto",
         }
-    }
-
-    /// Whether this build of the renderer implements it.
-    pub const fn is_supported(self) -> bool {
-        matches!(self, Culling::Naive | Culling::Tiled | Culling::Auto)
     }
 }
 

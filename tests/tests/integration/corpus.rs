@@ -144,13 +144,41 @@ struct Outcome {
     elapsed: Duration,
 }
 
-/// The file name a message must contain: the corpus file's name, or for
-/// wrapped images the image's name.
-fn names_file(message: &str, file: &Path) -> bool {
-    file.file_name()
-        .is_some_and(|n| message.contains(&*n.to_string_lossy()))
-        || message.contains(".mtl")
-        || message.contains(".obj")
+/// The names a message about `case` may name as the bad input: for a
+/// wrapped image, the image's file name alone (the wrapper OBJ and MTL are
+/// ours); for an OBJ, its own file name and the material libraries its
+/// `mtllib` lines name (a bad material or texture reference is the MTL's).
+fn bad_input_names(case: &Case) -> Vec<String> {
+    let file_name = |path: &str| {
+        path.replace('\\', "/")
+            .rsplit('/')
+            .next()
+            .filter(|n| !n.is_empty() && *n != "." && *n != "..")
+            .map(str::to_owned)
+    };
+    let mut names: Vec<String> = case
+        .file
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .into_iter()
+        .collect();
+    if case.obj == case.file {
+        let text = std::fs::read(&case.file).unwrap_or_default();
+        for line in String::from_utf8_lossy(&text).lines() {
+            if let Some(rest) = line.trim_start().strip_prefix("mtllib") {
+                names.extend(rest.split_whitespace().filter_map(file_name));
+            }
+        }
+    }
+    names
+}
+
+/// Whether `message` names one of [`bad_input_names`]: the file at fault,
+/// not merely some `.obj` or `.mtl`.
+fn names_file(message: &str, case: &Case) -> bool {
+    bad_input_names(case)
+        .iter()
+        .any(|name| message.contains(name.as_str()))
 }
 
 /// The peak resident memory of process `pid` so far (VmHWM), in bytes.
@@ -218,9 +246,10 @@ fn render_cli(case: &Case, out: &Path) -> Result<(Outcome, u64)> {
         .collect();
     for warning in &warnings {
         ensure!(
-            names_file(warning, &case.file),
-            "{}: warning names no file: {warning}",
-            case.name
+            names_file(warning, case),
+            "{}: the warning names none of {:?}: {warning}",
+            case.name,
+            bad_input_names(case)
         );
     }
     let outcome = if status.success() {
@@ -246,9 +275,10 @@ fn render_cli(case: &Case, out: &Path) -> Result<(Outcome, u64)> {
             case.name
         );
         ensure!(
-            names_file(errors[0], &case.file),
-            "{}: the error does not name the file: {}",
+            names_file(errors[0], case),
+            "{}: the error names none of {:?}: {}",
             case.name,
+            bad_input_names(case),
             errors[0]
         );
         Outcome {
@@ -301,9 +331,10 @@ fn editor_load(case: &Case) -> Result<Outcome> {
             );
             for warning in &warnings {
                 ensure!(
-                    names_file(warning, &case.file),
-                    "{}: editor warning names no file: {warning}",
-                    case.name
+                    names_file(warning, case),
+                    "{}: the editor's warning names none of {:?}: {warning}",
+                    case.name,
+                    bad_input_names(case)
                 );
             }
             Ok(Outcome {
@@ -315,9 +346,10 @@ fn editor_load(case: &Case) -> Result<Outcome> {
         }
         LoadOutcome::Failed { error, .. } => {
             ensure!(
-                names_file(&error, &case.file) && !error.contains('\n'),
-                "{}: the editor's error is not one line naming the file: {error}",
-                case.name
+                names_file(&error, case) && !error.contains('\n'),
+                "{}: the editor's error is not one line naming one of {:?}: {error}",
+                case.name,
+                bad_input_names(case)
             );
             Ok(Outcome {
                 summary: error,

@@ -3,14 +3,18 @@
 //!
 //! many-lights is rendered with naive and tiled culling, same camera and
 //! light cloud, in every precision, on both backends; the final buffers
-//! must agree within 1e-3 relative (f32) wherever the naive value is
-//! ≥ 1e-3. f16 and compact store the final buffer as halves, so a
-//! reordered sum can round to the neighbouring half: 2^-10 more. The tile
-//! counts must show real culling (tiles see a small share of the lights),
-//! and a light cloud whose every light reaches every tile overflows the
-//! lists and still matches.
+//! must be bit-equal on every channel (alpha included) of every pixel, dark
+//! ones included. A light outside a tile contributes exactly zero there
+//! (the range window is 0 beyond the range), and light_culling.wgsl writes
+//! each tile's list in ascending light index, the naive loop's order,
+//! whatever order its invocations ran in: the sums are the same sums.
+//! (Before the lists were ordered, lights were appended in the order of
+//! atomics: 67,846 of 230,400 f32 values differed by up to 7.6e-6, one
+//! ulp at radiance 83.) The tile counts must show real culling (tiles see
+//! a small share of the lights), and a light cloud whose every light
+//! reaches every tile overflows the lists and still matches.
 
-use anyhow::{Result, ensure};
+use anyhow::{Result, bail, ensure};
 use ubershade_renderer::builtin::builtin_scene;
 use ubershade_renderer::gbuffer::GbufferSlot;
 use ubershade_renderer::passes::light_culling::{MAX_LIGHTS_PER_TILE, TILE_LIGHTS_OVERFLOW};
@@ -19,14 +23,6 @@ use ubershade_tests::{for_each_backend, render, texels};
 
 const WIDTH: u32 = 320;
 const HEIGHT: u32 = 180;
-const VALUE_FLOOR: f64 = 1e-3;
-
-fn bound(precision: Precision) -> f64 {
-    match precision {
-        Precision::F32 => 1e-3,
-        Precision::F16 | Precision::Compact => 1e-3 + 2f64.powi(-10),
-    }
-}
 
 /// The final buffer of `scene` with `culling`, and whether the frame was
 /// tiled, and its per-tile light counts when it was.
@@ -56,21 +52,67 @@ fn final_buffer(
     ))
 }
 
-/// Max relative difference over values ≥ VALUE_FLOOR, and how many.
-fn compare(naive: &[[f32; 4]], tiled: &[[f32; 4]]) -> Result<(f64, usize)> {
-    ensure!(naive.len() == tiled.len(), "size mismatch");
-    let (mut worst, mut compared) = (0.0f64, 0usize);
-    for (a, b) in naive.iter().zip(tiled) {
-        for c in 0..3 {
-            let (want, got) = (f64::from(a[c]), f64::from(b[c]));
-            ensure!(got.is_finite(), "non-finite tiled value {got}");
-            if want >= VALUE_FLOOR {
-                worst = worst.max((got - want).abs() / want);
-                compared += 1;
+/// Tiled against naive on every channel of every pixel: the largest
+/// absolute difference (and where), and how many values differ at all.
+struct Difference {
+    max_abs: f64,
+    at: Option<(usize, usize, f32, f32)>,
+    differing: usize,
+    compared: usize,
+}
+
+impl Difference {
+    fn of(naive: &[[f32; 4]], tiled: &[[f32; 4]]) -> Result<Difference> {
+        ensure!(naive.len() == tiled.len(), "size mismatch");
+        let mut difference = Difference {
+            max_abs: 0.0,
+            at: None,
+            differing: 0,
+            compared: 0,
+        };
+        for (pixel, (a, b)) in naive.iter().zip(tiled).enumerate() {
+            for c in 0..4 {
+                ensure!(
+                    a[c].is_finite() && b[c].is_finite(),
+                    "pixel {pixel} channel {c}: non-finite naive {} / tiled {}",
+                    a[c],
+                    b[c]
+                );
+                let abs = (f64::from(a[c]) - f64::from(b[c])).abs();
+                difference.compared += 1;
+                difference.differing += usize::from(a[c].to_bits() != b[c].to_bits());
+                if abs > difference.max_abs {
+                    difference.max_abs = abs;
+                    difference.at = Some((pixel, c, a[c], b[c]));
+                }
             }
         }
+        Ok(difference)
     }
-    Ok((worst, compared))
+
+    fn check(&self, what: &str) -> Result<()> {
+        ensure!(
+            self.compared == WIDTH as usize * HEIGHT as usize * 4,
+            "{what}: {} values compared, expected every channel of every pixel",
+            self.compared
+        );
+        match self.at {
+            Some((pixel, c, naive, tiled)) if self.differing > 0 => bail!(
+                "{what}: tiled is not bit-equal to naive: {} of {} values differ, by up to {:e} \
+                 (pixel ({}, {}) channel {c}: naive {naive} vs tiled {tiled})",
+                self.differing,
+                self.compared,
+                self.max_abs,
+                pixel % WIDTH as usize,
+                pixel / WIDTH as usize,
+            ),
+            _ if self.differing > 0 => bail!(
+                "{what}: {} values differ only in their bits (NaN or signed zero)",
+                self.differing
+            ),
+            _ => Ok(()),
+        }
+    }
 }
 
 #[test]
@@ -88,7 +130,7 @@ fn tiled_culling_equals_the_naive_loop() -> Result<()> {
                 !naive_tiled && tiled_tiled,
                 "culling modes were not applied"
             );
-            let (worst, compared) = compare(&naive, &tiled)?;
+            let difference = Difference::of(&naive, &tiled)?;
             let listed: Vec<u32> = counts
                 .iter()
                 .copied()
@@ -98,16 +140,15 @@ fn tiled_culling_equals_the_naive_loop() -> Result<()> {
                 listed.iter().map(|c| f64::from(*c)).sum::<f64>() / listed.len().max(1) as f64;
             let max = listed.iter().copied().max().unwrap_or(0);
             eprintln!(
-                "{backend} {}: {compared} values, max relative difference {worst:e}; \
+                "{backend} {}: {} values, {} differ, max abs difference {:e}; \
                  lights per tile mean {mean:.1}, max {max} of {light_count} ({} tiles)",
                 precision.cli_name(),
+                difference.compared,
+                difference.differing,
+                difference.max_abs,
                 counts.len()
             );
-            ensure!(compared > 50_000, "too few lit values: {compared}");
-            ensure!(
-                worst <= bound(precision),
-                "{backend} {precision:?}: tiled differs from naive by {worst:e}"
-            );
+            difference.check(&format!("{backend} {}", precision.cli_name()))?;
             ensure!(
                 listed.len() == counts.len(),
                 "no tile should overflow at 256 lights"
@@ -139,13 +180,16 @@ fn overflowing_tiles_fall_back_to_every_light_and_stay_exact() -> Result<()> {
             .iter()
             .filter(|c| **c == TILE_LIGHTS_OVERFLOW)
             .count();
-        let (worst, compared) = compare(&naive, &tiled)?;
+        let difference = Difference::of(&naive, &tiled)?;
         eprintln!(
-            "{backend}: {overflowed} of {} tiles overflowed; {compared} values, max relative difference {worst:e}",
-            counts.len()
+            "{backend}: {overflowed} of {} tiles overflowed; {} values, {} differ, max abs difference {:e}",
+            counts.len(),
+            difference.compared,
+            difference.differing,
+            difference.max_abs
         );
         ensure!(overflowed > 0, "no tile overflowed");
-        ensure!(worst <= bound(Precision::F32), "{backend}: {worst:e}");
+        difference.check(&format!("{backend} overflowing tiles"))?;
         Ok(())
     })
 }

@@ -21,7 +21,7 @@ use ubershade_renderer::reference::encoding::{
     quantize_f16_toward_zero, round_trip,
 };
 use ubershade_renderer::scene::{NormalEncoding, Precision, ViewMode, ViewSettings};
-use ubershade_tests::{for_each_backend, render, texels};
+use ubershade_tests::{ChannelComparison, RELATIVE_ERROR_FLOOR, for_each_backend, render, texels};
 
 /// Points of the Fibonacci sphere the tables use.
 const SPHERE_POINTS: usize = 1_000_000;
@@ -171,11 +171,11 @@ fn reconstruct_z_fails_for_back_facing_visible_normals() -> Result<()> {
     Ok(())
 }
 
-/// Every supported (precision, encoding) pair.
+/// Every (precision, encoding) pair.
 fn supported_configs() -> Vec<(Precision, NormalEncoding)> {
     let mut out = Vec::new();
-    for precision in Precision::ALL.into_iter().filter(|p| p.is_supported()) {
-        for encoding in NormalEncoding::ALL.into_iter().filter(|e| e.is_supported()) {
+    for precision in Precision::ALL {
+        for encoding in NormalEncoding::ALL {
             out.push((precision, encoding));
         }
     }
@@ -195,8 +195,6 @@ fn relative_bound(precision: Precision) -> f64 {
         Precision::F32 => 1e-3,
     }
 }
-/// Values below this are darker than one 8-bit output step and skipped.
-const VALUE_FLOOR: f64 = 1e-3;
 
 #[test]
 fn every_supported_encoding_and_precision_matches_its_cpu_decode() -> Result<()> {
@@ -220,40 +218,29 @@ fn every_supported_encoding_and_precision_matches_its_cpu_decode() -> Result<()>
             let lights = renderer.eye_space_lights(&scene.camera);
             let (ambient, background) = renderer.ambient_and_background();
             let bound = relative_bound(precision);
-            let (mut worst, mut compared) = (0.0f64, 0usize);
+            let mut comparison = ChannelComparison::new(width as usize, RELATIVE_ERROR_FLOOR);
             let mut models = std::collections::BTreeSet::new();
             for (i, texel) in fin.iter().enumerate() {
                 let surface = gbuffer.surface(i);
                 models.insert(surface.material_id.abs());
                 let expected = shade(&surface, &lights, ambient, background);
                 for c in 0..3 {
-                    let (want, got) = (expected[c], f64::from(texel[c]));
-                    ensure!(got.is_finite(), "pixel {i}: non-finite {got}");
-                    if want >= VALUE_FLOOR {
-                        let relative = (got - want).abs() / want;
-                        worst = worst.max(relative);
-                        ensure!(
-                            relative <= bound,
-                            "{precision:?}/{encoding:?} pixel ({}, {}) channel {c}: gpu {got} vs cpu {want} \
-                             (relative {relative:e}), material id {}",
-                            i % width as usize,
-                            i / width as usize,
-                            surface.material_id
-                        );
-                        compared += 1;
-                    }
+                    comparison.add(i, c, f64::from(texel[c]), expected[c])?;
                 }
             }
-            eprintln!(
-                "{}/{}: {compared} values, max relative error {worst:e}",
-                precision.cli_name(),
-                encoding.cli_name()
-            );
+            let what = format!("{}/{}", precision.cli_name(), encoding.cli_name());
+            eprintln!("{what}: {}", comparison.summary());
+            comparison.check(&what, bound)?;
             ensure!(
                 models.len() == 7,
                 "all six models and background: {models:?}"
             );
-            ensure!(compared > 100_000, "too few values compared: {compared}");
+            ensure!(
+                comparison.compared == fin.len() * 3,
+                "{what}: {} values compared, expected every channel of {} pixels",
+                comparison.compared,
+                fin.len()
+            );
             // Every view mode renders in every layout.
             for mode in ViewMode::ALL {
                 let view = ViewSettings { mode, ..view };

@@ -2,8 +2,9 @@
 //! normals equals the forward f32 reference path
 //! ([`Renderer::render_forward`]) on every built-in scene, on every backend.
 //!
-//! Bound: max relative error ≤ 1e-3 per channel wherever the forward value
-//! is ≥ 1e-3. Why it holds:
+//! Bound: max relative error ≤ 1e-3 over every colour channel of every
+//! pixel (dark and background pixels included), with the symmetric error
+//! `|deferred − forward| / max(|deferred|, |forward|, 1e-3)`. Why it holds:
 //! - The f32 g-buffer stores f32 bits (`Rgba32Uint`), so diffuse, specular,
 //!   eye-space position, the material id and the model's scalars arrive at
 //!   the ubershader exactly as the geometry pass computed them.
@@ -27,8 +28,8 @@
 //!
 //! 1e-3 thus leaves a margin of over 30× over the expected error while any
 //! real divergence (a different normal, a dropped texture, a missing
-//! light) shows up as ≥ 1e-2. Values below 1e-3 are
-//! darker than one 8-bit output step and are skipped.
+//! light) shows up as ≥ 1e-2; below the 1e-3 floor an absolute 1e-6 is
+//! allowed, so light added to a dark pixel fails too.
 //!
 //! Measured (320×180, lavapipe / llvmpipe GL, Mesa llvmpipe LLVM 15): max
 //! relative error 1.6e-5 / 1.5e-5 on `default`, 1.4e-6 / 1.3e-6 on
@@ -40,10 +41,9 @@ use anyhow::{Result, ensure};
 use ubershade_renderer::builtin::{builtin_names, builtin_scene};
 use ubershade_renderer::gbuffer::GbufferSlot;
 use ubershade_renderer::scene::{NormalEncoding, Precision, ViewSettings};
-use ubershade_tests::{for_each_backend, render, texels};
+use ubershade_tests::{ChannelComparison, RELATIVE_ERROR_FLOOR, for_each_backend, render, texels};
 
 const RELATIVE_BOUND: f64 = 1e-3;
-const VALUE_FLOOR: f64 = 1e-3;
 const WIDTH: u32 = 320;
 const HEIGHT: u32 = 180;
 
@@ -88,7 +88,8 @@ fn deferred_f32_octahedral_equals_forward_on_every_builtin_scene() -> Result<()>
                 "a second forward frame builds no pipeline"
             );
             ensure!(deferred.len() == forward.len(), "size mismatch");
-            let (mut worst, mut sum, mut compared, mut covered) = (0.0f64, 0.0f64, 0usize, 0usize);
+            let mut comparison = ChannelComparison::new(WIDTH as usize, RELATIVE_ERROR_FLOOR);
+            let mut covered = 0usize;
             for (i, (d, f)) in deferred.iter().zip(&forward).enumerate() {
                 let (x, y) = (i as u32 % WIDTH, i as u32 / WIDTH);
                 let background = material1[i][0] == 0.0;
@@ -97,39 +98,25 @@ fn deferred_f32_octahedral_equals_forward_on_every_builtin_scene() -> Result<()>
                     "{name}: pixel ({x}, {y}) deferred background {background} but forward alpha {}",
                     f[3]
                 );
-                if background {
-                    ensure!(
-                        d[..3] == f[..3],
-                        "{name}: background pixel ({x}, {y}): deferred {d:?} vs forward {f:?}"
-                    );
-                    continue;
-                }
-                covered += 1;
+                ensure!(
+                    !background || d[..3] == f[..3],
+                    "{name}: background pixel ({x}, {y}): deferred {d:?} vs forward {f:?}"
+                );
+                covered += usize::from(!background);
                 for c in 0..3 {
-                    let (got, want) = (f64::from(d[c]), f64::from(f[c]));
-                    ensure!(
-                        got.is_finite() && want.is_finite(),
-                        "{name}: pixel ({x}, {y}) non-finite: deferred {got}, forward {want}"
-                    );
-                    if want >= VALUE_FLOOR {
-                        let relative = (got - want).abs() / want;
-                        worst = worst.max(relative);
-                        sum += relative;
-                        compared += 1;
-                        ensure!(
-                            relative <= RELATIVE_BOUND,
-                            "{name}: pixel ({x}, {y}) channel {c}: deferred {got} vs forward {want} \
-                             (relative {relative:e}), material id {}",
-                            material1[i][0]
-                        );
-                    }
+                    comparison.add(i, c, f64::from(d[c]), f64::from(f[c]))?;
                 }
             }
-            ensure!(compared > 0, "{name}: no lit pixel compared");
             eprintln!(
-                "{backend} {name}: {covered} covered pixels, {compared} lit channels, \
-                 max relative {worst:.3e}, mean {:.3e}",
-                sum / compared as f64
+                "{backend} {name}: {covered} covered pixels; {}",
+                comparison.summary()
+            );
+            comparison.check(&format!("{name}: deferred vs forward"), RELATIVE_BOUND)?;
+            ensure!(
+                comparison.compared == deferred.len() * 3,
+                "{name}: {} values compared, expected every channel of {} pixels",
+                comparison.compared,
+                deferred.len()
             );
         }
         Ok(())

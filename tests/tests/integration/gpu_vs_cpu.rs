@@ -2,22 +2,23 @@
 //! back g-buffer 1–4, shade every pixel on the CPU from exactly those
 //! values, and compare with the ubershader's final buffer.
 //!
-//! Bound: max relative error ≤ 1e-3 wherever the reference is ≥ 1e-3. The
+//! Bound: max relative error ≤ 1e-3 over every colour channel of every
+//! pixel, background and dark pixels included, with the symmetric error
+//! `|gpu − cpu| / max(|gpu|, |cpu|, 1e-3)` ([`RELATIVE_ERROR_FLOOR`]). The
 //! GPU works in f32 (relative rounding ~6e-8 per operation); the largest
 //! amplification is exp(−x) in Ward and Beckmann lobes (error ≈ x · ε with
 //! x ≲ 40 before the lobe is negligible) and pow(n·h, e) in Blinn-Phong
 //! (error ≈ e · ε with e ≤ 255 from the exponent texture): both stay below
 //! 1e-4, so 1e-3 leaves a tenfold margin while still catching any formula,
 //! guard or g-buffer layout mismatch (those show up as errors ≥ 1e-2).
-//! Values below 1e-3 are darker than one 8-bit output step and are skipped.
+//! Alpha is not radiance (the CPU reference has none) and is not compared.
 
 use anyhow::{Result, ensure};
 use ubershade_renderer::builtin::builtin_scene;
 use ubershade_renderer::reference::deferred::shade;
-use ubershade_tests::{for_each_backend, render};
+use ubershade_tests::{ChannelComparison, RELATIVE_ERROR_FLOOR, for_each_backend, render};
 
 const RELATIVE_BOUND: f64 = 1e-3;
-const VALUE_FLOOR: f64 = 1e-3;
 
 #[test]
 fn ubershader_matches_cpu_reference_on_material_test() -> Result<()> {
@@ -28,41 +29,28 @@ fn ubershader_matches_cpu_reference_on_material_test() -> Result<()> {
         let fin = &gbuffer.final_radiance;
         let lights = renderer.eye_space_lights(&scene.camera);
         let (ambient, background) = renderer.ambient_and_background();
-        let (mut worst, mut compared, mut models_seen) =
-            (0.0f64, 0usize, std::collections::BTreeSet::new());
+        let mut comparison = ChannelComparison::new(480, RELATIVE_ERROR_FLOOR);
+        let mut models_seen = std::collections::BTreeSet::new();
         for (i, texel) in fin.iter().enumerate() {
             let surface = gbuffer.surface(i);
             models_seen.insert(surface.material_id.abs());
             let expected = shade(&surface, &lights, ambient, background);
             for c in 0..3 {
-                let want = expected[c];
-                let got = f64::from(texel[c]);
-                ensure!(got.is_finite(), "pixel {i}: non-finite output {got}");
-                if want >= VALUE_FLOOR {
-                    let relative = (got - want).abs() / want;
-                    if relative > worst {
-                        worst = relative;
-                    }
-                    ensure!(
-                        relative <= RELATIVE_BOUND,
-                        "pixel {} ({}, {}) channel {c}: gpu {got} vs cpu {want} (relative {relative:e}), material id {}",
-                        i,
-                        i % 480,
-                        i / 480,
-                        surface.material_id
-                    );
-                    compared += 1;
-                }
+                comparison.add(i, c, f64::from(texel[c]), expected[c])?;
             }
         }
-        eprintln!(
-            "compared {compared} channel values, max relative error {worst:e}, material ids {models_seen:?}"
-        );
+        eprintln!("{}, material ids {models_seen:?}", comparison.summary());
+        comparison.check("ubershader vs CPU reference", RELATIVE_BOUND)?;
         ensure!(
             models_seen.len() == 7,
             "material-test must show the background and all six models, saw {models_seen:?}"
         );
-        ensure!(compared > 100_000, "too few pixels compared: {compared}");
+        ensure!(
+            comparison.compared == fin.len() * 3,
+            "{} values compared, expected every channel of {} pixels",
+            comparison.compared,
+            fin.len()
+        );
         Ok(())
     })
 }

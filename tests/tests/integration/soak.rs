@@ -1,9 +1,13 @@
-//! Soak (issue 6, item 8): 10,000 frames on a small target while a seeded
+//! Soak (issue 6, item 8): [`frames`] frames (2,000 by default,
+//! `UBERSHADE_SOAK_FRAMES`; `.ci/run` sets 10,000) on a small target while a seeded
 //! random schedule edits every material model's parameters through the
 //! renderer's edit path (Ward's alpha_x / alpha_y included), switches
 //! between every view (wireframe on and off), and loads and unloads models:
 //! the built-in scenes and an OBJ read from disk (the corpus bunny where
 //! `UBERSHADE_CORPUS` has one, else a generated torus written as OBJ).
+//!
+//! Every [`FRAMES_PER_READBACK`] frames the final image is rendered and
+//! read back, and must not be blank (one flat colour).
 //!
 //! It asserts that no frame, edit or read-back fails, that the device
 //! reported no uncaptured (validation) error and was not lost, and that the
@@ -18,12 +22,26 @@ use anyhow::{Context, Result, bail, ensure};
 use ubershade_renderer::builtin::{builtin_scene, obj_scene};
 use ubershade_renderer::gpu::GpuContext;
 use ubershade_renderer::primitives::torus;
-use ubershade_renderer::scene::{Material, MaterialModel, Scene, ViewMode, WardVariant};
+use ubershade_renderer::scene::{
+    Material, MaterialModel, Scene, ViewMode, ViewSettings, WardVariant,
+};
 use ubershade_renderer::{Edit, Renderer};
 use ubershade_tests::{corpus_dir, for_each_backend};
 
-/// Frames per backend (the issue's figure; not lowered for CI).
-const FRAMES: u64 = 10_000;
+/// Frames per backend when `UBERSHADE_SOAK_FRAMES` is not set: a default
+/// `cargo test` stays short; `.ci/run` runs the issue's 10,000.
+const DEFAULT_FRAMES: u64 = 2_000;
+
+/// Frames per backend: `UBERSHADE_SOAK_FRAMES`, else [`DEFAULT_FRAMES`];
+/// never fewer than twice the warm-up, so the growth is measured over as
+/// many frames as the warm-up at least.
+fn frames() -> u64 {
+    std::env::var("UBERSHADE_SOAK_FRAMES")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(DEFAULT_FRAMES)
+        .max(2 * WARM_UP_FRAMES)
+}
 /// RSS is first sampled after this many frames: the allocator pools and
 /// driver caches the schedule reaches exist by then.
 const WARM_UP_FRAMES: u64 = 500;
@@ -34,17 +52,18 @@ const HEIGHT: u32 = 48;
 const FRAMES_PER_SCENE: u64 = 100;
 /// The view mode or wireframe changes this often.
 const FRAMES_PER_VIEW: u64 = 7;
-/// The output is read back (and checked not to be blank) this often.
+/// The final image is read back (and checked not to be blank) this often.
 const FRAMES_PER_READBACK: u64 = 250;
 /// Seed of the schedule: a failure replays exactly.
 const SEED: u64 = 0x5eed_2024_0006;
 /// Allowed VmRSS growth from the warm-up sample to the last one, in bytes.
 /// Both samples are taken in the same state (the first scene just loaded,
 /// its default view rendered), so scene sizes do not enter. Measured growth
-/// is below 1 MiB on both software backends (docs/reliability-gpu.md); the
-/// bound catches a leak of 1.8 KiB per frame, 170 KiB per scene load or
-/// 11 KiB per pipeline over the measured part of the run. Before the
-/// storage-buffer fix lavapipe leaked 2–6 MB per frame.
+/// is below 1 MiB on both software backends (docs/reliability-gpu.md); over
+/// the measured 9,500 frames of CI's 10,000 the bound catches a leak of
+/// 1.8 KiB per frame, 170 KiB per scene load or 11 KiB per pipeline (over
+/// the default run's 1,500: 11 KiB per frame, 1.1 MiB per load). Before
+/// the storage-buffer fix lavapipe leaked 2–6 MB per frame.
 const RSS_GROWTH_BOUND: u64 = 16 << 20;
 
 /// SplitMix64 (Steele et al. 2014): a tiny seeded generator, enough for a
@@ -207,7 +226,8 @@ fn soak(backend: &str, context: &GpuContext, sources: &[SceneSource]) -> Result<
     counts.loads += 1;
     let mut warm_rss = None;
     let start = Instant::now();
-    for frame in 0..FRAMES {
+    let frames = frames();
+    for frame in 0..frames {
         if frame > 0 && frame % FRAMES_PER_SCENE == 0 {
             scene = sources[rng.index(sources.len())].load()?;
             renderer.upload(&scene)?;
@@ -241,11 +261,26 @@ fn soak(backend: &str, context: &GpuContext, sources: &[SceneSource]) -> Result<
         // so does the soak, or submissions would queue without bound.
         renderer.wait_idle()?;
         if frame % FRAMES_PER_READBACK == 0 {
+            // The final image, whatever view the schedule is on: some views
+            // are one flat colour by design (the silhouette, material 2 of
+            // a scene without material-2 data).
+            let final_view = ViewSettings {
+                mode: ViewMode::Final,
+                wireframe: false,
+                ..view
+            };
+            renderer.render(&scene.camera, &final_view)?;
             let out = renderer.read_output()?;
             ensure!(
                 out.bytes.len() == (WIDTH * HEIGHT * 4) as usize,
                 "frame {frame}: read-back of {} bytes",
                 out.bytes.len()
+            );
+            let first = out.bytes.get(..4).unwrap_or_default();
+            ensure!(
+                out.bytes.chunks_exact(4).any(|pixel| pixel != first),
+                "frame {frame} ({}): the final image read back is blank: every pixel is {first:?}",
+                scene.name
             );
             counts.readbacks += 1;
         }
@@ -263,13 +298,13 @@ fn soak(backend: &str, context: &GpuContext, sources: &[SceneSource]) -> Result<
     let warm_rss = warm_rss.context("the warm-up frame was never reached")?;
     let growth = end_rss.saturating_sub(warm_rss);
     println!(
-        "soak {backend} ({}): {FRAMES} frames at {WIDTH}x{HEIGHT} in {:.1} s ({:.2} ms/frame); \
+        "soak {backend} ({}): {frames} frames at {WIDTH}x{HEIGHT} in {:.1} s ({:.2} ms/frame); \
          RSS {:.1} MiB at frame {WARM_UP_FRAMES}, {:.1} MiB at the end, growth {:.2} MiB \
          (bound {:.0} MiB, process peak {:.1} MiB); {} loads, {} unloads, {} material edits, \
          {} view changes, {} read-backs; {} pipelines created; {} uncaptured errors",
         context.describe(),
         wall.as_secs_f64(),
-        wall.as_secs_f64() * 1e3 / FRAMES as f64,
+        wall.as_secs_f64() * 1e3 / frames as f64,
         mib(warm_rss),
         mib(end_rss),
         mib(growth),
@@ -295,14 +330,14 @@ fn soak(backend: &str, context: &GpuContext, sources: &[SceneSource]) -> Result<
         growth <= RSS_GROWTH_BOUND,
         "{backend}: RSS grew by {:.1} MiB over {} frames (bound {:.0} MiB)",
         mib(growth),
-        FRAMES - WARM_UP_FRAMES,
+        frames - WARM_UP_FRAMES,
         mib(RSS_GROWTH_BOUND)
     );
     Ok(())
 }
 
 #[test]
-fn ten_thousand_frames_of_random_edits_views_and_loads_stay_within_memory() -> Result<()> {
+fn thousands_of_frames_of_random_edits_views_and_loads_stay_within_memory() -> Result<()> {
     let (obj, generated) = soak_obj()?;
     let sources = [
         SceneSource::Builtin("default"),

@@ -62,6 +62,33 @@ fn in_legend(x: u32, y: u32) -> bool {
 }
 
 /// The byte the view writes for a colour channel (written as is, unorm8).
+/// Fails unless every channel of every pixel of `renderer`'s final buffer
+/// (the linear radiance read back) is finite: no NaN, no Inf.
+fn assert_final_is_finite(renderer: &ubershade_renderer::Renderer, what: &str) -> Result<()> {
+    let radiance = renderer.read_final_radiance()?;
+    ensure!(
+        radiance.rgba.len() == (radiance.width * radiance.height) as usize,
+        "{what}: read back {} pixels",
+        radiance.rgba.len()
+    );
+    let bad = radiance
+        .rgba
+        .iter()
+        .enumerate()
+        .flat_map(|(i, texel)| texel.iter().enumerate().map(move |(c, v)| (i, c, *v)))
+        .filter(|(_, _, v)| !v.is_finite())
+        .collect::<Vec<_>>();
+    if let Some((i, c, v)) = bad.first() {
+        anyhow::bail!(
+            "{what}: {} non-finite values in the final image; first at pixel ({}, {}) channel {c}: {v}",
+            bad.len(),
+            *i as u32 % radiance.width,
+            *i as u32 / radiance.width
+        );
+    }
+    Ok(())
+}
+
 fn byte(c: f32) -> i32 {
     (c * 255.0).round() as i32
 }
@@ -213,10 +240,7 @@ fn both_views_render_material_test_in_every_layout() -> Result<()> {
     let scene = builtin_scene("material-test")?;
     for_each_backend(|_, context| {
         for encoding in NormalEncoding::ALL {
-            for precision in ubershade_renderer::scene::Precision::ALL
-                .into_iter()
-                .filter(|p| p.is_supported())
-            {
+            for precision in ubershade_renderer::scene::Precision::ALL {
                 for mode in [ViewMode::Stability, ViewMode::QuantizationError] {
                     let view = ViewSettings {
                         mode,
@@ -226,6 +250,10 @@ fn both_views_render_material_test_in_every_layout() -> Result<()> {
                     };
                     let renderer = render(context, &scene, view, WIDTH, HEIGHT)?;
                     output_image(&renderer)?;
+                    assert_final_is_finite(
+                        &renderer,
+                        &format!("{mode:?} {} {}", precision.cli_name(), encoding.cli_name()),
+                    )?;
                 }
             }
         }
@@ -297,6 +325,10 @@ fn stability_view_shows_flagged_tangents_where_the_frame_is_a_fallback() -> Resu
                 ..ViewSettings::default()
             };
             let renderer = render(context, &scene, view, WIDTH, HEIGHT)?;
+            assert_final_is_finite(
+                &renderer,
+                &format!("{backend} {} flagged tangents", precision.cli_name()),
+            )?;
             let image = output_image(&renderer)?;
             let gbuffer = renderer.read_gbuffer_all()?;
             let (mut flagged, mut shown) = (0usize, 0usize);

@@ -1,18 +1,53 @@
 //! The real editor binary in a real window: for each built-in scene, start
-//! `ubershade --scene S` on the X display, send keys 1–9, 0 and w with
-//! xdotool, capture the screen with ImageMagick's `import`, and check that
-//! the viewport is not blank and that every key changes what is shown.
+//! `ubershade --scene S` on the X display, give its window the keyboard
+//! focus, type the view keys through XTEST (`xdotool key`, as a keyboard
+//! does: winit ignores the synthetic `XSendEvent` keys of `--window`),
+//! capture the screen with ImageMagick's `import`, and check for each key
+//! that
+//! - the status bar names the view the key selects, and
+//! - the viewport's pixels changed.
 //!
-//! Runs when `UBERSHADE_WINDOW_TEST=1` and `DISPLAY` is set (`.ci/run`
-//! starts Xvfb for it); otherwise it prints a note and passes. Screenshots
-//! are kept in `target/window-test/` to look at.
+//! Only the viewport's rectangle is compared: the status bar shows the
+//! frame time, so a whole-window comparison changes every frame whatever a
+//! key did. The editor writes its viewport rectangle and the status bar's
+//! view label to the file `UBERSHADE_UI_REPORT` names
+//! (`app/src/editor/ui_report.rs`); the crop stays [`CROP_MARGIN`] pixels
+//! inside it.
+//!
+//! Runs when `UBERSHADE_WINDOW_TEST=1` (`.ci/run` starts Xvfb for it and
+//! sets it); with `UBERSHADE_WINDOW_TEST=1` but no `DISPLAY` it fails.
+//! Without the variable it prints a note and passes. Screenshots are kept
+//! in `target/window-test/` to look at.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
 
 use anyhow::{Context, Result, bail, ensure};
 use ubershade_tests::{project_root, ubershade_bin};
+
+/// Pixels left out on each side of the viewport's rectangle.
+const CROP_MARGIN: u32 = 4;
+
+/// The keys in the order they are sent, and the status bar label each one
+/// must show. The order keeps views that can look alike apart, so every
+/// key must change the viewport in every built-in scene: 4 and 5 are both
+/// black where no material writes material 2; 8 and 9 both show the
+/// neutral no-tangent pattern in a scene without anisotropic Ward; 6 and 0
+/// are equal at exposure 0 EV.
+const KEYS: [(&str, &str); 11] = [
+    ("1", "1 Diffuse"),
+    ("4", "4 Material 2"),
+    ("2", "2 Position"),
+    ("5", "5 Silhouette"),
+    ("3", "3 Material 1"),
+    ("6", "6 Final buffer"),
+    ("8", "8 Tangents"),
+    ("7", "7 Normals"),
+    ("9", "9 Bitangents"),
+    ("0", "Final image"),
+    ("w", "Final image + wireframe"),
+];
 
 /// Kills the editor when the test ends, however it ends.
 struct Editor(Child);
@@ -29,6 +64,11 @@ fn xdotool(args: &[&str]) -> Result<String> {
         .args(args)
         .output()
         .context("running xdotool")?;
+    ensure!(
+        output.status.success(),
+        "xdotool {args:?} failed: {}",
+        String::from_utf8_lossy(&output.stderr).trim()
+    );
     Ok(String::from_utf8_lossy(&output.stdout).trim().to_owned())
 }
 
@@ -45,10 +85,66 @@ fn screenshot() -> Result<image::RgbaImage> {
     Ok(image::load_from_memory(&output.stdout)?.to_rgba8())
 }
 
-/// The central part of the window, where the viewport is.
-fn viewport_region(image: &image::RgbaImage) -> image::RgbaImage {
-    let (w, h) = image.dimensions();
-    image::imageops::crop_imm(image, w * 3 / 10, h / 5, w * 2 / 5, h * 3 / 5).to_image()
+/// A rectangle on the screen, in pixels.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+struct Rect {
+    x: u32,
+    y: u32,
+    width: u32,
+    height: u32,
+}
+
+/// The editor's last report line: the viewport rectangle inside the window
+/// and the status bar's view label.
+#[derive(Clone, Debug, PartialEq, Eq)]
+struct Report {
+    viewport: Rect,
+    label: String,
+}
+
+fn parse_report_line(line: &str) -> Option<Report> {
+    let (rect, label) = line.strip_prefix("viewport ")?.split_once(" | view ")?;
+    let numbers: Vec<u32> = rect
+        .split_whitespace()
+        .map(str::parse)
+        .collect::<std::result::Result<_, _>>()
+        .ok()?;
+    let [x, y, width, height] = numbers[..] else {
+        return None;
+    };
+    Some(Report {
+        viewport: Rect {
+            x,
+            y,
+            width,
+            height,
+        },
+        label: label.to_owned(),
+    })
+}
+
+fn last_report(path: &Path) -> Option<Report> {
+    let text = std::fs::read_to_string(path).ok()?;
+    text.lines().rev().find_map(parse_report_line)
+}
+
+/// The window's position on the screen (`xdotool getwindowgeometry`).
+fn window_origin(window: &str) -> Result<(u32, u32)> {
+    let shell = xdotool(&["getwindowgeometry", "--shell", window])?;
+    let value = |key: &str| -> Result<u32> {
+        shell
+            .lines()
+            .find_map(|l| l.strip_prefix(key))
+            .and_then(|v| v.trim().parse::<i64>().ok())
+            .map(|v| v.max(0) as u32)
+            .with_context(|| format!("no {key} in xdotool's geometry: {shell}"))
+    };
+    Ok((value("X=")?, value("Y=")?))
+}
+
+/// The viewport's pixels on the screen, [`CROP_MARGIN`] inside its edges.
+fn crop(shot: &image::RgbaImage, area: Rect) -> image::RgbaImage {
+    image::imageops::crop_imm(shot, area.x, area.y, area.width, area.height).to_image()
 }
 
 fn is_blank(image: &image::RgbaImage) -> bool {
@@ -56,36 +152,47 @@ fn is_blank(image: &image::RgbaImage) -> bool {
     image.pixels().all(|p| p == first)
 }
 
-/// Polls the screen until `accept` holds for the region `crop` takes, or
-/// returns the last capture after `timeout`.
+/// Polls the viewport until `accept` holds for its pixels, or returns the
+/// last capture after `timeout`.
 fn wait_for(
     timeout: Duration,
-    crop: impl Fn(&image::RgbaImage) -> image::RgbaImage,
+    area: Rect,
     mut accept: impl FnMut(&image::RgbaImage) -> bool,
 ) -> Result<image::RgbaImage> {
     let start = Instant::now();
     loop {
-        let shot = crop(&screenshot()?);
-        if accept(&shot) {
-            return Ok(shot);
-        }
-        if start.elapsed() > timeout {
+        let shot = crop(&screenshot()?, area);
+        if accept(&shot) || start.elapsed() > timeout {
             return Ok(shot);
         }
         std::thread::sleep(Duration::from_millis(250));
     }
 }
 
+/// Waits until the editor reports `label` in its status bar (or returns the
+/// last report after `timeout`).
+fn wait_for_label(report_file: &Path, label: &str, timeout: Duration) -> Option<Report> {
+    let start = Instant::now();
+    loop {
+        let report = last_report(report_file);
+        if report.as_ref().is_some_and(|r| r.label == label) || start.elapsed() > timeout {
+            return report;
+        }
+        std::thread::sleep(Duration::from_millis(100));
+    }
+}
+
 fn check_scene(scene: &str, out: &Path) -> Result<()> {
     // A recovery file of an earlier run would open the Recover prompt over
     // the viewport: each editor gets an empty recovery folder of its own.
-    let recovery = project_root()
-        .join("target/window-test/recovery")
-        .join(scene);
-    let _ = std::fs::remove_dir_all(&recovery);
+    let scratch = out.join(scene);
+    let _ = std::fs::remove_dir_all(&scratch);
+    std::fs::create_dir_all(&scratch)?;
+    let report_file: PathBuf = scratch.join("ui-report.txt");
     let child = Command::new(ubershade_bin()?)
         .args(["--scene", scene])
-        .env("UBERSHADE_RECOVERY_DIR", &recovery)
+        .env("UBERSHADE_RECOVERY_DIR", scratch.join("recovery"))
+        .env("UBERSHADE_UI_REPORT", &report_file)
         .stdout(Stdio::null())
         .stderr(Stdio::null())
         .spawn()
@@ -93,7 +200,7 @@ fn check_scene(scene: &str, out: &Path) -> Result<()> {
     let _editor = Editor(child);
     let start = Instant::now();
     let window = loop {
-        let found = xdotool(&["search", "--name", "^ubershade$"])?;
+        let found = xdotool(&["search", "--name", "^ubershade$"]).unwrap_or_default();
         if let Some(id) = found.lines().next() {
             break id.to_owned();
         }
@@ -102,26 +209,57 @@ fn check_scene(scene: &str, out: &Path) -> Result<()> {
         }
         std::thread::sleep(Duration::from_millis(250));
     };
-    xdotool(&["windowfocus", &window])?;
-    let first = wait_for(Duration::from_secs(60), viewport_region, |shot| {
-        !is_blank(shot)
-    })?;
+    // No window manager: the window gets the keyboard focus from us, and
+    // the keys then arrive through XTEST like a keyboard's.
+    xdotool(&["windowfocus", "--sync", &window])?;
+    let report = wait_for_label(&report_file, "Final image", Duration::from_secs(60))
+        .with_context(|| format!("{scene}: the editor wrote no UI report"))?;
+    ensure!(
+        report.label == "Final image",
+        "{scene}: the editor starts on {:?}, not the final image",
+        report.label
+    );
+    let (origin_x, origin_y) = window_origin(&window)?;
+    let viewport = report.viewport;
+    ensure!(
+        viewport.width > 4 * CROP_MARGIN && viewport.height > 4 * CROP_MARGIN,
+        "{scene}: the viewport is {viewport:?}"
+    );
+    let area = Rect {
+        x: origin_x + viewport.x + CROP_MARGIN,
+        y: origin_y + viewport.y + CROP_MARGIN,
+        width: viewport.width - 2 * CROP_MARGIN,
+        height: viewport.height - 2 * CROP_MARGIN,
+    };
+    let (screen_w, screen_h) = screenshot()?.dimensions();
+    ensure!(
+        area.x + area.width <= screen_w && area.y + area.height <= screen_h,
+        "{scene}: the viewport {area:?} is not on the {screen_w}×{screen_h} screen"
+    );
+    let first = wait_for(Duration::from_secs(60), area, |shot| !is_blank(shot))?;
     ensure!(!is_blank(&first), "{scene}: the viewport stayed blank");
-    // Change is checked on the whole window: in an all-Lambertian scene
-    // material 2 and the silhouette are both black by design, and only the
-    // status line (which names the view) tells them apart.
-    let mut previous = screenshot()?;
+    // Wait for the first frame to settle (two captures in a row agree).
+    let mut last = first;
+    let mut previous = wait_for(Duration::from_secs(20), area, |shot| {
+        let settled = *shot == last;
+        last = shot.clone();
+        settled
+    })?;
     previous.save(out.join(format!("{scene}-start.png")))?;
-    for key in ["1", "2", "3", "4", "5", "6", "7", "8", "9", "0", "w"] {
-        xdotool(&["windowfocus", &window])?;
+    for (key, label) in KEYS {
+        xdotool(&["windowfocus", "--sync", &window])?;
         xdotool(&["key", key])?;
-        let changed = wait_for(Duration::from_secs(20), image::RgbaImage::clone, |shot| {
-            *shot != previous
-        })?;
-        // A capture can land between the status line and the viewport
-        // updating: wait until two captures in a row agree.
+        let report = wait_for_label(&report_file, label, Duration::from_secs(20));
+        let shown = report.as_ref().map(|r| r.label.as_str());
+        ensure!(
+            shown == Some(label),
+            "{scene}: after key {key} the status bar shows {shown:?}, not {label:?}"
+        );
+        let changed = wait_for(Duration::from_secs(20), area, |shot| *shot != previous)?;
+        // A capture can land while the viewport is being redrawn: wait until
+        // two captures in a row agree.
         let mut last = changed;
-        let shot = wait_for(Duration::from_secs(20), image::RgbaImage::clone, |shot| {
+        let shot = wait_for(Duration::from_secs(20), area, |shot| {
             let settled = *shot == last;
             last = shot.clone();
             settled
@@ -129,7 +267,7 @@ fn check_scene(scene: &str, out: &Path) -> Result<()> {
         shot.save(out.join(format!("{scene}-key-{key}.png")))?;
         ensure!(
             shot != previous,
-            "{scene}: key {key} did not change the viewport"
+            "{scene}: key {key} ({label}) did not change the viewport's pixels"
         );
         previous = shot;
     }
@@ -138,18 +276,38 @@ fn check_scene(scene: &str, out: &Path) -> Result<()> {
 
 #[test]
 fn editor_window_responds_to_every_view_key() -> Result<()> {
-    if std::env::var("UBERSHADE_WINDOW_TEST").ok().as_deref() != Some("1")
-        || std::env::var_os("DISPLAY").is_none()
-    {
+    if std::env::var("UBERSHADE_WINDOW_TEST").ok().as_deref() != Some("1") {
         eprintln!(
             "note: window test skipped (set UBERSHADE_WINDOW_TEST=1 and DISPLAY, as .ci/run does)"
         );
         return Ok(());
     }
+    ensure!(
+        std::env::var_os("DISPLAY").is_some_and(|d| !d.is_empty()),
+        "UBERSHADE_WINDOW_TEST=1 but DISPLAY is not set: start an X server (Xvfb :99) and set DISPLAY"
+    );
     let out = project_root().join("target/window-test");
     std::fs::create_dir_all(&out)?;
     for scene in ["default", "many-lights", "material-test"] {
         check_scene(scene, &out)?;
     }
     Ok(())
+}
+
+#[test]
+fn report_lines_parse() {
+    assert_eq!(
+        parse_report_line("viewport 220 24 850 812 | view 7 Normals + wireframe"),
+        Some(Report {
+            viewport: Rect {
+                x: 220,
+                y: 24,
+                width: 850,
+                height: 812
+            },
+            label: "7 Normals + wireframe".into()
+        })
+    );
+    assert_eq!(parse_report_line("viewport 1 2 3 | view x"), None);
+    assert_eq!(parse_report_line("garbage"), None);
 }
