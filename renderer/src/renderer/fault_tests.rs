@@ -58,6 +58,14 @@ fn a_broken_variant_is_reported_and_the_last_good_passes_keep_rendering() -> Tes
                 "{backend}: the error names the program and the layout: {error}"
             );
             assert_eq!(renderer.layout(), layout, "{backend}: the layout in use");
+            // Passes are built in order: the geometry pipeline was created
+            // (and counted) before the ubershader's program failed.
+            let after_failure = renderer.stats().pipeline_creations;
+            assert_eq!(
+                after_failure - pipelines,
+                1,
+                "{backend}: the failed switch counts the one pipeline it created"
+            );
             assert!(
                 renderer
                     .layout_fault()
@@ -69,7 +77,11 @@ fn a_broken_variant_is_reported_and_the_last_good_passes_keep_rendering() -> Tes
             // last good passes, without retrying the build.
             let kept = frame(&mut renderer, &scene, &switched)?;
             assert!(kept == good, "{backend}: the previous image is rendered");
-            assert_eq!(renderer.stats().pipeline_creations, pipelines);
+            assert_eq!(
+                renderer.stats().pipeline_creations,
+                after_failure,
+                "{backend}: later frames do not retry the broken layout"
+            );
         }
         assert_eq!(
             renderer.uncaptured_error_count(),

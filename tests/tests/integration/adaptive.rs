@@ -89,7 +89,14 @@ fn switching_to_a_new_model_re_specializes_once() -> Result<()> {
             "{backend}: the layout was not re-specialized: {}",
             layout.describe()
         );
-        ensure!(after_switch > before, "{backend}: no pipeline was rebuilt");
+        // Re-specializing builds the layout's passes once: geometry,
+        // ubershader, view, wireframe and light culling (many-lights is
+        // f32: no depth-copy pass). PipelineFactory counts what was created.
+        ensure!(
+            after_switch - before == 5,
+            "{backend}: the switch to anisotropic Ward created {} pipelines, expected 5",
+            after_switch - before
+        );
         // Further frames and value edits within the new model set build nothing.
         for step in 0..5 {
             material.alpha_x = 0.1 + 0.1 * step as f32;

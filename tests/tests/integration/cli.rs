@@ -7,7 +7,8 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Output, Stdio};
 
 use anyhow::{Context, Result, ensure};
-use ubershade_tests::{corpus_dir, ubershade_bin};
+use ubershade_renderer::builtin::builtin_scene;
+use ubershade_tests::{corpus_dir, for_each_backend, render, ubershade_bin};
 
 fn run(args: &[&str]) -> Result<Output> {
     Ok(Command::new(ubershade_bin()?)
@@ -242,8 +243,8 @@ fn bad_input_fails_with_one_line_naming_the_cause() -> Result<()> {
         "/nonexistent/model.obj",
     )?;
     assert_clean_failure(
-        &run(&["render", "--out", "/tmp/ubershade-x.exr"])?,
-        "not yet supported",
+        &run(&["render", "--out", "/tmp/ubershade-x.jpg"])?,
+        "ubershade-x.jpg",
     )?;
     assert_clean_failure(
         &run(&["render", "--view", "sideways", "--out", out])?,
@@ -356,4 +357,54 @@ fn brdf_cpu_and_gpu_backends_agree_through_the_cli() -> Result<()> {
         }
     }
     Ok(())
+}
+
+/// `render --out x.exr` (DESIGN.md §4): the final image's linear radiance
+/// as 32-bit float RGBA, before exposure and tone mapping. The file read
+/// back equals the final buffer an in-process renderer reads back from the
+/// same scene and size, on every backend, within 1e-6 relative (f32 in,
+/// f32 out: measured exact).
+#[test]
+fn render_writes_the_final_radiance_as_float_exr() -> Result<()> {
+    let (width, height) = (240u32, 135u32);
+    let scene = builtin_scene("material-test")?;
+    for_each_backend(|backend, context| {
+        let out = temp_path(&format!("material-test-{backend}.exr"));
+        let output = Command::new(ubershade_bin()?)
+            .args(["render", "--scene", "material-test", "--size", "240x135", "--out"])
+            .arg(&out)
+            .env("WGPU_BACKEND", backend)
+            .stdin(Stdio::null())
+            .output()?;
+        ensure!(output.status.success(), "render failed: {}", stderr(&output));
+        let decoded = image::open(&out).with_context(|| format!("reading {}", out.display()))?;
+        let _ = std::fs::remove_file(&out);
+        ensure!(
+            matches!(decoded, image::DynamicImage::ImageRgba32F(_)),
+            "the EXR holds {:?}, not 32-bit float RGBA",
+            decoded.color()
+        );
+        let decoded = decoded.to_rgba32f();
+        ensure!(decoded.dimensions() == (width, height), "size {:?}", decoded.dimensions());
+        let renderer = render(context, &scene, scene.view, width, height)?;
+        let expected = renderer.read_final_radiance()?;
+        let (mut worst, mut compared, mut above_one) = (0.0f64, 0usize, 0usize);
+        for (got, want) in decoded.as_raw().iter().zip(expected.rgba.iter().flatten()) {
+            let (got, want) = (f64::from(*got), f64::from(*want));
+            let relative = (got - want).abs() / got.abs().max(want.abs()).max(1e-6);
+            worst = worst.max(relative);
+            compared += 1;
+            above_one += usize::from(want > 1.0);
+        }
+        eprintln!(
+            "{backend}: EXR {width}x{height}: {compared} values vs the final buffer, max relative \
+             difference {worst:e}; {above_one} values above 1 (linear HDR, not clamped)"
+        );
+        ensure!(compared == (width * height * 4) as usize, "{compared} values compared");
+        ensure!(
+            worst <= 1e-6,
+            "the EXR differs from the final buffer by {worst:e} relative"
+        );
+        Ok(())
+    })
 }

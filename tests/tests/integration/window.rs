@@ -182,6 +182,21 @@ fn wait_for_label(report_file: &Path, label: &str, timeout: Duration) -> Option<
     }
 }
 
+/// Gives `window` the keyboard focus, retrying while X refuses it (a
+/// window being mapped answers BadMatch for a moment).
+fn focus(window: &str, scene: &str) -> Result<()> {
+    let start = Instant::now();
+    loop {
+        match xdotool(&["windowfocus", "--sync", window]) {
+            Ok(_) => return Ok(()),
+            Err(e) if start.elapsed() > Duration::from_secs(20) => {
+                return Err(e.context(format!("{scene}: the window never took the focus")));
+            }
+            Err(_) => std::thread::sleep(Duration::from_millis(250)),
+        }
+    }
+}
+
 fn check_scene(scene: &str, out: &Path) -> Result<()> {
     // A recovery file of an earlier run would open the Recover prompt over
     // the viewport: each editor gets an empty recovery folder of its own.
@@ -200,7 +215,9 @@ fn check_scene(scene: &str, out: &Path) -> Result<()> {
     let _editor = Editor(child);
     let start = Instant::now();
     let window = loop {
-        let found = xdotool(&["search", "--name", "^ubershade$"]).unwrap_or_default();
+        // Only a mapped (viewable) window can take the focus.
+        let found = xdotool(&["search", "--onlyvisible", "--name", "^ubershade$"])
+            .unwrap_or_default();
         if let Some(id) = found.lines().next() {
             break id.to_owned();
         }
@@ -211,7 +228,7 @@ fn check_scene(scene: &str, out: &Path) -> Result<()> {
     };
     // No window manager: the window gets the keyboard focus from us, and
     // the keys then arrive through XTEST like a keyboard's.
-    xdotool(&["windowfocus", "--sync", &window])?;
+    focus(&window, scene)?;
     let report = wait_for_label(&report_file, "Final image", Duration::from_secs(60))
         .with_context(|| format!("{scene}: the editor wrote no UI report"))?;
     ensure!(
@@ -220,40 +237,58 @@ fn check_scene(scene: &str, out: &Path) -> Result<()> {
         report.label
     );
     let (origin_x, origin_y) = window_origin(&window)?;
-    let viewport = report.viewport;
-    ensure!(
-        viewport.width > 4 * CROP_MARGIN && viewport.height > 4 * CROP_MARGIN,
-        "{scene}: the viewport is {viewport:?}"
-    );
-    let area = Rect {
-        x: origin_x + viewport.x + CROP_MARGIN,
-        y: origin_y + viewport.y + CROP_MARGIN,
-        width: viewport.width - 2 * CROP_MARGIN,
-        height: viewport.height - 2 * CROP_MARGIN,
-    };
     let (screen_w, screen_h) = screenshot()?.dimensions();
-    ensure!(
-        area.x + area.width <= screen_w && area.y + area.height <= screen_h,
-        "{scene}: the viewport {area:?} is not on the {screen_w}×{screen_h} screen"
-    );
-    let first = wait_for(Duration::from_secs(60), area, |shot| !is_blank(shot))?;
+    let area_of = |viewport: Rect| -> Result<Rect> {
+        ensure!(
+            viewport.width > 4 * CROP_MARGIN && viewport.height > 4 * CROP_MARGIN,
+            "{scene}: the viewport is {viewport:?}"
+        );
+        let area = Rect {
+            x: origin_x + viewport.x + CROP_MARGIN,
+            y: origin_y + viewport.y + CROP_MARGIN,
+            width: viewport.width - 2 * CROP_MARGIN,
+            height: viewport.height - 2 * CROP_MARGIN,
+        };
+        ensure!(
+            area.x + area.width <= screen_w && area.y + area.height <= screen_h,
+            "{scene}: the viewport {area:?} is not on the {screen_w}×{screen_h} screen"
+        );
+        Ok(area)
+    };
+    let first = wait_for(
+        Duration::from_secs(60),
+        area_of(report.viewport)?,
+        |shot| !is_blank(shot),
+    )?;
     ensure!(!is_blank(&first), "{scene}: the viewport stayed blank");
-    // Wait for the first frame to settle (two captures in a row agree).
+    // The panels settle in the first frames (the viewport's rectangle moves
+    // by a few pixels): wait for two captures in a row to agree, then take
+    // the rectangle the editor reports now, and keep it.
     let mut last = first;
-    let mut previous = wait_for(Duration::from_secs(20), area, |shot| {
+    wait_for(Duration::from_secs(20), area_of(report.viewport)?, |shot| {
         let settled = *shot == last;
         last = shot.clone();
         settled
     })?;
+    let viewport = last_report(&report_file)
+        .with_context(|| format!("{scene}: no UI report"))?
+        .viewport;
+    let area = area_of(viewport)?;
+    let mut previous = crop(&screenshot()?, area);
     previous.save(out.join(format!("{scene}-start.png")))?;
     for (key, label) in KEYS {
-        xdotool(&["windowfocus", "--sync", &window])?;
+        focus(&window, scene)?;
         xdotool(&["key", key])?;
         let report = wait_for_label(&report_file, label, Duration::from_secs(20));
         let shown = report.as_ref().map(|r| r.label.as_str());
         ensure!(
             shown == Some(label),
             "{scene}: after key {key} the status bar shows {shown:?}, not {label:?}"
+        );
+        let moved = report.as_ref().map(|r| r.viewport);
+        ensure!(
+            moved == Some(viewport),
+            "{scene}: after key {key} the viewport moved from {viewport:?} to {moved:?}"
         );
         let changed = wait_for(Duration::from_secs(20), area, |shot| *shot != previous)?;
         // A capture can land while the viewport is being redrawn: wait until
