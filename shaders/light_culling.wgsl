@@ -10,13 +10,15 @@
 //      influence (range r, inflated by the position slack below) against
 //      the tile's frustum: four side planes through the eye and the tile's
 //      pixel edges, and the depth bounds;
-//   3. a hit sets the light's bit in the workgroup's hit mask; then each
-//      invocation counts the hits of its share of the mask's words, the
-//      shares' prefix sums give each invocation its first slot, and it
-//      writes its lights in ascending index order. The list is thus in
-//      the naive loop's order whatever order the invocations ran in. The
-//      list layout in `tile_lights`: [tile count × u32 counts][tile count ×
-//      capacity indices]; a tile with more hits than capacity stores
+//   3. a hit sets the light's bit in the workgroup's hit mask; then one
+//      invocation walks the mask and writes the tile's lights in ascending
+//      index order: the naive loop's order, whatever order the invocations
+//      ran in. (Appending with atomicAdd, as a first version did, orders
+//      the lights by who got there first; the sums then differ from naive
+//      in the last bit. Measured on lavapipe: the ordered list is no
+//      slower, the ubershader reads the lights in order.) The list layout
+//      in `tile_lights`: [tile count × u32 counts][tile count × capacity
+//      indices]; a tile with more hits than capacity stores
 //      TILE_LIGHTS_OVERFLOW and the ubershader loops over every light there.
 // A light contributes exactly nothing at distance ≥ r (lighting.wgsl), so a
 // conservative test and the same order make the tiled image equal the
@@ -38,8 +40,6 @@ var<workgroup> depth_min_bits: atomic<u32>;
 var<workgroup> depth_max_bits: atomic<u32>;
 // Bit i % 32 of word i / 32: light i reaches the tile.
 var<workgroup> hit_mask: array<atomic<u32>, CULLING_HIT_WORDS>;
-// Hits in each invocation's share of `hit_mask`.
-var<workgroup> share_hits: array<u32, CULLING_GROUP_SIDE * CULLING_GROUP_SIDE>;
 
 // A plane through the eye with inward unit normal `n`.
 fn sphere_inside_plane(n: vec3<f32>, centre: vec3<f32>, radius: f32) -> bool {
@@ -131,33 +131,21 @@ fn cs_main(
     }
     workgroupBarrier();
 
-    // This invocation's share: words [first, last) of the mask.
-    let per_share = (words + invocations - 1u) / invocations;
-    let first = min(local_index * per_share, words);
-    let last = min(first + per_share, words);
-    var mine = 0u;
-    for (var w = first; w < last; w++) {
-        mine += countOneBits(atomicLoad(&hit_mask[w]));
-    }
-    share_hits[local_index] = mine;
-    workgroupBarrier();
-
-    var slot = 0u;
-    for (var j = 0u; j < local_index; j++) {
-        slot += share_hits[j];
-    }
-    for (var w = first; w < last; w++) {
-        var bits = atomicLoad(&hit_mask[w]);
-        while bits != 0u {
-            if slot < capacity {
-                tile_lights[list_base + slot] = w * 32u + firstTrailingBit(bits);
+    // One invocation walks the mask in order and writes the list: no
+    // prefix sums, no further barrier (which the software rasterizers pay
+    // for per tile); the mask holds a few words for the usual light counts.
+    if local_index == 0u {
+        var slot = 0u;
+        for (var w = 0u; w < words; w++) {
+            var bits = atomicLoad(&hit_mask[w]);
+            while bits != 0u {
+                if slot < capacity {
+                    tile_lights[list_base + slot] = w * 32u + firstTrailingBit(bits);
+                }
+                slot++;
+                bits &= bits - 1u;
             }
-            slot++;
-            bits &= bits - 1u;
         }
-    }
-    // The last invocation's end is the tile's hit count.
-    if local_index == invocations - 1u {
         let overflow = slot > capacity || culled < shading.light_count;
         tile_lights[tile_index] = select(slot, TILE_LIGHTS_OVERFLOW, overflow);
     }

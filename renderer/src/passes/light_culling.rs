@@ -2,7 +2,9 @@
 //! (`shaders/light_culling.wgsl`). One workgroup of [`CULLING_GROUP_SIDE`]²
 //! invocations per [`TILE_SIZE_PX`]² tile reads the depth buffer for the tile's depth
 //! bounds and writes the tile's list of lights whose finite range reaches
-//! the tile; the ubershader then loops over its tile's list only.
+//! the tile, in ascending light index (the naive loop's order, so the tiled
+//! image is bit-equal to the naive one); the ubershader then loops over its
+//! tile's list only.
 //!
 //! Owns the tile-list buffer ([`LightCullingPass::tile_lights`], bound by
 //! the ubershader too): per-tile counts, then per-tile index lists of

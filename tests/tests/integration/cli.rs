@@ -371,12 +371,23 @@ fn render_writes_the_final_radiance_as_float_exr() -> Result<()> {
     for_each_backend(|backend, context| {
         let out = temp_path(&format!("material-test-{backend}.exr"));
         let output = Command::new(ubershade_bin()?)
-            .args(["render", "--scene", "material-test", "--size", "240x135", "--out"])
+            .args([
+                "render",
+                "--scene",
+                "material-test",
+                "--size",
+                "240x135",
+                "--out",
+            ])
             .arg(&out)
             .env("WGPU_BACKEND", backend)
             .stdin(Stdio::null())
             .output()?;
-        ensure!(output.status.success(), "render failed: {}", stderr(&output));
+        ensure!(
+            output.status.success(),
+            "render failed: {}",
+            stderr(&output)
+        );
         let decoded = image::open(&out).with_context(|| format!("reading {}", out.display()))?;
         let _ = std::fs::remove_file(&out);
         ensure!(
@@ -385,7 +396,11 @@ fn render_writes_the_final_radiance_as_float_exr() -> Result<()> {
             decoded.color()
         );
         let decoded = decoded.to_rgba32f();
-        ensure!(decoded.dimensions() == (width, height), "size {:?}", decoded.dimensions());
+        ensure!(
+            decoded.dimensions() == (width, height),
+            "size {:?}",
+            decoded.dimensions()
+        );
         let renderer = render(context, &scene, scene.view, width, height)?;
         let expected = renderer.read_final_radiance()?;
         let (mut worst, mut compared, mut above_one) = (0.0f64, 0usize, 0usize);
@@ -400,7 +415,10 @@ fn render_writes_the_final_radiance_as_float_exr() -> Result<()> {
             "{backend}: EXR {width}x{height}: {compared} values vs the final buffer, max relative \
              difference {worst:e}; {above_one} values above 1 (linear HDR, not clamped)"
         );
-        ensure!(compared == (width * height * 4) as usize, "{compared} values compared");
+        ensure!(
+            compared == (width * height * 4) as usize,
+            "{compared} values compared"
+        );
         ensure!(
             worst <= 1e-6,
             "the EXR differs from the final buffer by {worst:e} relative"

@@ -216,8 +216,8 @@ fn check_scene(scene: &str, out: &Path) -> Result<()> {
     let start = Instant::now();
     let window = loop {
         // Only a mapped (viewable) window can take the focus.
-        let found = xdotool(&["search", "--onlyvisible", "--name", "^ubershade$"])
-            .unwrap_or_default();
+        let found =
+            xdotool(&["search", "--onlyvisible", "--name", "^ubershade$"]).unwrap_or_default();
         if let Some(id) = found.lines().next() {
             break id.to_owned();
         }
@@ -255,11 +255,9 @@ fn check_scene(scene: &str, out: &Path) -> Result<()> {
         );
         Ok(area)
     };
-    let first = wait_for(
-        Duration::from_secs(60),
-        area_of(report.viewport)?,
-        |shot| !is_blank(shot),
-    )?;
+    let first = wait_for(Duration::from_secs(60), area_of(report.viewport)?, |shot| {
+        !is_blank(shot)
+    })?;
     ensure!(!is_blank(&first), "{scene}: the viewport stayed blank");
     // The panels settle in the first frames (the viewport's rectangle moves
     // by a few pixels): wait for two captures in a row to agree, then take
