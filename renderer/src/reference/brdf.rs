@@ -198,6 +198,9 @@ pub fn brdf_eval(p_in: &BrdfParams, n: DVec3, t: DVec3, b: DVec3, l: DVec3, v: D
     let nl = nl_raw.max(MIN_LIGHT_COSINE);
     let nv = n.dot(v).max(MIN_COSINE);
     let h = brdf_half_vector(n, l, v);
+    // WGSL's `min(max(dot(n, h), BRDF_MIN_COSINE), 1.0)`, line for line (the
+    // directions are finite here, so no NaN reaches it either way).
+    #[allow(clippy::manual_clamp)]
     let nh = n.dot(h).max(MIN_COSINE).min(1.0);
     let vh = v.dot(h).max(MIN_COSINE);
     let kd = DVec3::from_array(p.diffuse);
