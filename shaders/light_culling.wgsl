@@ -10,10 +10,10 @@
 //      influence (range r, inflated by the position slack below) against
 //      the tile's frustum: four side planes through the eye and the tile's
 //      pixel edges, and the depth bounds;
-//   3. a hit sets the light's bit in the workgroup's hit mask; then one
-//      invocation walks the mask and writes the tile's lights in ascending
-//      index order: the naive loop's order, whatever order the invocations
-//      ran in. (Appending with atomicAdd, as a first version did, orders
+//   3. in chunks of CULLING_HIT_WORDS × 32 lights: a hit sets the light's
+//      bit in the workgroup's hit mask; then one invocation walks the mask,
+//      appends the chunk's lights in ascending index order and clears it:
+//      the naive loop's order, whatever order the invocations ran in. (Appending with atomicAdd, as a first version did, orders
 //      the lights by who got there first; the sums then differ from naive
 //      in the last bit. Measured on lavapipe: the ordered list is no
 //      slower, the ubershader reads the lights in order.) The list layout
@@ -53,12 +53,11 @@ fn cs_main(
     @builtin(local_invocation_index) local_index: u32,
 ) {
     let invocations = CULLING_GROUP_SIDE * CULLING_GROUP_SIDE;
-    let words = min((shading.light_count + 31u) / 32u, CULLING_HIT_WORDS);
     if local_index == 0u {
         atomicStore(&depth_min_bits, 0xffffffffu);
         atomicStore(&depth_max_bits, 0u);
     }
-    for (var w = local_index; w < words; w += invocations) {
+    for (var w = local_index; w < CULLING_HIT_WORDS; w += invocations) {
         atomicStore(&hit_mask[w], 0u);
     }
     workgroupBarrier();
@@ -112,41 +111,48 @@ fn cs_main(
     let tiles_y = (size.y + TILE_SIZE_PX - 1u) / TILE_SIZE_PX;
     let tile_index = tile.y * shading.tiles_x + tile.x;
     let list_base = shading.tiles_x * tiles_y + tile_index * capacity;
-    // Lights past the mask's end (more than the largest scene has) are
-    // never culled: such a tile is marked as overflowed below.
-    let culled = min(shading.light_count, CULLING_HIT_WORDS * 32u);
-    for (var i = local_index; covered && i < culled; i += invocations) {
-        let light = lights[i];
-        if !(light.range > 0.0) {
-            continue;
-        }
-        let c = light.position;
-        let r = light.range + slack;
-        let hit = c.z - r <= z_near && c.z + r >= z_far
-            && sphere_inside_plane(left, c, r) && sphere_inside_plane(right, c, r)
-            && sphere_inside_plane(bottom, c, r) && sphere_inside_plane(top, c, r);
-        if hit {
-            atomicOr(&hit_mask[i / 32u], 1u << (i % 32u));
-        }
-    }
-    workgroupBarrier();
-
-    // One invocation walks the mask in order and writes the list: no
-    // prefix sums, no further barrier (which the software rasterizers pay
-    // for per tile); the mask holds a few words for the usual light counts.
-    if local_index == 0u {
-        var slot = 0u;
-        for (var w = 0u; w < words; w++) {
-            var bits = atomicLoad(&hit_mask[w]);
-            while bits != 0u {
-                if slot < capacity {
-                    tile_lights[list_base + slot] = w * 32u + firstTrailingBit(bits);
-                }
-                slot++;
-                bits &= bits - 1u;
+    // The lights in chunks of the mask's size: test a chunk (bits set),
+    // then one invocation walks its bits in order, appends the lights and
+    // clears the words for the next chunk.
+    let chunk_lights = CULLING_HIT_WORDS * 32u;
+    let chunks = (shading.light_count + chunk_lights - 1u) / chunk_lights;
+    var slot = 0u;
+    for (var chunk = 0u; chunk < chunks; chunk++) {
+        let first = chunk * chunk_lights;
+        let count = min(shading.light_count - first, chunk_lights);
+        for (var k = local_index; covered && k < count; k += invocations) {
+            let light = lights[first + k];
+            if !(light.range > 0.0) {
+                continue;
+            }
+            let c = light.position;
+            let r = light.range + slack;
+            let hit = c.z - r <= z_near && c.z + r >= z_far
+                && sphere_inside_plane(left, c, r) && sphere_inside_plane(right, c, r)
+                && sphere_inside_plane(bottom, c, r) && sphere_inside_plane(top, c, r);
+            if hit {
+                atomicOr(&hit_mask[k / 32u], 1u << (k % 32u));
             }
         }
-        let overflow = slot > capacity || culled < shading.light_count;
-        tile_lights[tile_index] = select(slot, TILE_LIGHTS_OVERFLOW, overflow);
+        workgroupBarrier();
+        if local_index == 0u {
+            for (var w = 0u; w < (count + 31u) / 32u; w++) {
+                var bits = atomicExchange(&hit_mask[w], 0u);
+                while bits != 0u {
+                    if slot < capacity {
+                        tile_lights[list_base + slot] = first + w * 32u + firstTrailingBit(bits);
+                    }
+                    slot++;
+                    bits &= bits - 1u;
+                }
+            }
+        }
+        // The next chunk reuses the (cleared) mask.
+        if chunk + 1u < chunks {
+            workgroupBarrier();
+        }
+    }
+    if local_index == 0u {
+        tile_lights[tile_index] = select(slot, TILE_LIGHTS_OVERFLOW, slot > capacity);
     }
 }

@@ -33,10 +33,14 @@ const _: () = assert!(TILE_SIZE_PX.is_multiple_of(CULLING_GROUP_SIDE));
 pub const MAX_LIGHTS_PER_TILE: u32 = 1024;
 /// A tile's count when its list overflowed: shade with every light.
 pub const TILE_LIGHTS_OVERFLOW: u32 = u32::MAX;
-/// Words of the culling workgroup's hit mask: one bit per light of the
-/// largest scene, so a tile's list is written in ascending light index
-/// (the naive loop's order: the tiled sums are the same sums, bit for bit).
-pub const CULLING_HIT_WORDS: u32 = crate::scene::MAX_LIGHTS.div_ceil(32);
+/// Words of the culling workgroup's hit mask: one bit per light of a chunk
+/// of 2,048 lights (scenes with more are culled chunk by chunk), so a
+/// tile's list is written in ascending light index (the naive loop's order:
+/// the tiled sums are the same sums, bit for bit). Small on purpose: a mask
+/// for all of `MAX_LIGHTS` (8 KiB of workgroup memory) made Mesa 22.3's
+/// lavapipe grow by about 18 KB per frame that culled (the soak: 44 MiB
+/// over 10,000 frames); 256 bytes does not.
+pub const CULLING_HIT_WORDS: u32 = 64;
 /// Light spheres are inflated by this × the tile's largest |p| (see
 /// light_culling.wgsl): 2× the f16 layout's 2^-10 relative position error.
 pub const TILED_CULLING_POSITION_SLACK: f32 = 2e-3;

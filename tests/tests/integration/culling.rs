@@ -213,3 +213,46 @@ fn auto_culls_in_tiles_only_with_many_lights() -> Result<()> {
         Ok(())
     })
 }
+
+/// More lights than one hit-mask chunk (`CULLING_HIT_WORDS` × 32 = 2,048):
+/// the tile lists are built chunk by chunk and stay in index order, so
+/// 4,096 lights are still bit-equal to naive, without overflowing.
+#[test]
+fn lights_beyond_one_mask_chunk_stay_bit_equal() -> Result<()> {
+    let mut scene = builtin_scene("many-lights")?;
+    let count = 4096u32;
+    ensure!(
+        count > ubershade_renderer::passes::light_culling::CULLING_HIT_WORDS * 32,
+        "the scene must span two chunks"
+    );
+    if let Some(cloud) = &mut scene.light_cloud {
+        // As the bench does: ranges shrink with √(64 / N), so tiles still
+        // see a share of the lights.
+        cloud.light_range *= (64.0f32 / count as f32).sqrt();
+    }
+    scene.set_light_cloud_count(count);
+    for_each_backend(|backend, context| {
+        let (naive, _, _) = final_buffer(context, &scene, Precision::F32, Culling::Naive)?;
+        let (tiled, tiled_frame, counts) =
+            final_buffer(context, &scene, Precision::F32, Culling::Tiled)?;
+        ensure!(tiled_frame, "the frame was not tiled");
+        let overflowed = counts
+            .iter()
+            .filter(|c| **c == TILE_LIGHTS_OVERFLOW)
+            .count();
+        let difference = Difference::of(&naive, &tiled)?;
+        eprintln!(
+            "{backend}: {count} lights, {overflowed} of {} tiles overflowed, max {} lights in a tile; {} values, {} differ",
+            counts.len(),
+            counts
+                .iter()
+                .filter(|c| **c != TILE_LIGHTS_OVERFLOW)
+                .max()
+                .unwrap_or(&0),
+            difference.compared,
+            difference.differing
+        );
+        ensure!(overflowed == 0, "{overflowed} tiles overflowed");
+        difference.check(&format!("{backend} {count} lights"))
+    })
+}
