@@ -115,6 +115,26 @@ impl Difference {
     }
 }
 
+/// `scene` in f32 with naive and with tiled culling: their difference, the
+/// tiled frame's per-tile light counts, and whether it was tiled.
+fn naive_against_tiled_f32(
+    context: &ubershade_renderer::gpu::GpuContext,
+    scene: &Scene,
+) -> Result<(Difference, Vec<u32>, bool)> {
+    let (naive, _, _) = final_buffer(context, scene, Precision::F32, Culling::Naive)?;
+    let (tiled, tiled_frame, counts) =
+        final_buffer(context, scene, Precision::F32, Culling::Tiled)?;
+    Ok((Difference::of(&naive, &tiled)?, counts, tiled_frame))
+}
+
+/// Tiles whose list overflowed.
+fn overflowed_tiles(counts: &[u32]) -> usize {
+    counts
+        .iter()
+        .filter(|c| **c == TILE_LIGHTS_OVERFLOW)
+        .count()
+}
+
 #[test]
 fn tiled_culling_equals_the_naive_loop() -> Result<()> {
     let mut scene = builtin_scene("many-lights")?;
@@ -174,13 +194,8 @@ fn overflowing_tiles_fall_back_to_every_light_and_stay_exact() -> Result<()> {
     }
     scene.set_light_cloud_count(count as u32);
     for_each_backend(|backend, context| {
-        let (naive, _, _) = final_buffer(context, &scene, Precision::F32, Culling::Naive)?;
-        let (tiled, _, counts) = final_buffer(context, &scene, Precision::F32, Culling::Tiled)?;
-        let overflowed = counts
-            .iter()
-            .filter(|c| **c == TILE_LIGHTS_OVERFLOW)
-            .count();
-        let difference = Difference::of(&naive, &tiled)?;
+        let (difference, counts, _) = naive_against_tiled_f32(context, &scene)?;
+        let overflowed = overflowed_tiles(&counts);
         eprintln!(
             "{backend}: {overflowed} of {} tiles overflowed; {} values, {} differ, max abs difference {:e}",
             counts.len(),
@@ -232,15 +247,9 @@ fn lights_beyond_one_mask_chunk_stay_bit_equal() -> Result<()> {
     }
     scene.set_light_cloud_count(count);
     for_each_backend(|backend, context| {
-        let (naive, _, _) = final_buffer(context, &scene, Precision::F32, Culling::Naive)?;
-        let (tiled, tiled_frame, counts) =
-            final_buffer(context, &scene, Precision::F32, Culling::Tiled)?;
+        let (difference, counts, tiled_frame) = naive_against_tiled_f32(context, &scene)?;
         ensure!(tiled_frame, "the frame was not tiled");
-        let overflowed = counts
-            .iter()
-            .filter(|c| **c == TILE_LIGHTS_OVERFLOW)
-            .count();
-        let difference = Difference::of(&naive, &tiled)?;
+        let overflowed = overflowed_tiles(&counts);
         eprintln!(
             "{backend}: {count} lights, {overflowed} of {} tiles overflowed, max {} lights in a tile; {} values, {} differ",
             counts.len(),
