@@ -1,3 +1,4 @@
+// import: brdf_params
 // brdf.wgsl — every BRDF of DESIGN.md §3.4, in one module.
 //
 // Used by the ubershader, the forward pass and the GPU BRDF evaluator. It
@@ -11,41 +12,15 @@
 // the same clamps. Change both together.
 //
 // Conventions: n, t, b, l, v are unit vectors in eye space; n is the normal,
-// t and b the tangent and bitangent (only anisotropic Ward reads them), l
+// t and b the tangent and bitangent (only the tangent models read them), l
 // points to the light, v to the eye, h = normalize(l + v).
 
-// The parameters of one BRDF evaluation.
-//
-// Layout (identical in uniform and storage buffers; Rust: brdf_params::GpuBrdfParams):
-//   offset  0  diffuse  vec3<f32>   kd, linear RGB
-//   offset 12  model    i32         material id (MATERIAL_*), positive
-//   offset 16  specular vec3<f32>   ks, linear RGB
-//   offset 28  variant  u32         WARD_VARIANT_*
-//   offset 32  color    vec3<f32>   unshaded colour (not read by brdf_eval)
-//   offset 44  exponent f32         Blinn-Phong e
-//   offset 48  m        f32         Cook-Torrance Beckmann roughness
-//   offset 52  n        f32         Cook-Torrance index of refraction
-//   offset 56  alpha    f32         isotropic Ward α
-//   offset 60  alpha_x  f32         anisotropic Ward αx (along t)
-//   offset 64  alpha_y  f32         anisotropic Ward αy (along b)
-//   size 80, align 16 (the struct is padded from 68 to 80 bytes: a vec3 member
-//   makes its alignment 16). Each vec3 is followed by a 4-byte scalar, so no
-//   member straddles a 16-byte row, as uniform buffers require.
-struct BrdfParams {
-    diffuse: vec3<f32>,
-    model: i32,
-    specular: vec3<f32>,
-    variant: u32,
-    color: vec3<f32>,
-    exponent: f32,
-    m: f32,
-    n: f32,
-    alpha: f32,
-    alpha_x: f32,
-    alpha_y: f32,
-}
+// `struct BrdfParams` (one field per parameter of the material-model
+// table), `brdf_clamp_params` and `brdf_params_at` are generated from the
+// table (renderer/src/material_models/wgsl.rs, module `brdf_params`).
 
-// Clamps every parameter into its documented range (DESIGN.md §3.4), so no
+// The clamps of every parameter into its documented range (DESIGN.md §3.4;
+// generated brdf_clamp_params calls brdf_clamp_scalar), so no
 // value from a texture, a scene file or the command line can make a formula
 // divide by zero or overflow: m and α are bounded away from 0 (they divide),
 // n ≥ 1 keeps g = sqrt(n² + c² − 1) real, exponent ≤ 1e4 keeps the Blinn-Phong
@@ -70,27 +45,6 @@ fn brdf_clamp_scalar(x: f32, lo: f32, hi: f32) -> f32 {
     let y = select(x, lo, brdf_is_nan(x));
     let above = select(lo, y, y > lo);
     return select(hi, above, above < hi);
-}
-
-fn brdf_clamp_rgb(c: vec3<f32>) -> vec3<f32> {
-    return vec3<f32>(
-        brdf_clamp_scalar(c.x, 0.0, BRDF_MAX_REFLECTANCE),
-        brdf_clamp_scalar(c.y, 0.0, BRDF_MAX_REFLECTANCE),
-        brdf_clamp_scalar(c.z, 0.0, BRDF_MAX_REFLECTANCE),
-    );
-}
-
-fn brdf_clamp_params(p: BrdfParams) -> BrdfParams {
-    var q = p;
-    q.diffuse = brdf_clamp_rgb(p.diffuse);
-    q.specular = brdf_clamp_rgb(p.specular);
-    q.exponent = brdf_clamp_scalar(p.exponent, BRDF_EXPONENT_MIN, BRDF_EXPONENT_MAX);
-    q.m = brdf_clamp_scalar(p.m, BRDF_M_MIN, BRDF_M_MAX);
-    q.n = brdf_clamp_scalar(p.n, BRDF_N_MIN, BRDF_N_MAX);
-    q.alpha = brdf_clamp_scalar(p.alpha, BRDF_ALPHA_MIN, BRDF_ALPHA_MAX);
-    q.alpha_x = brdf_clamp_scalar(p.alpha_x, BRDF_ALPHA_MIN, BRDF_ALPHA_MAX);
-    q.alpha_y = brdf_clamp_scalar(p.alpha_y, BRDF_ALPHA_MIN, BRDF_ALPHA_MAX);
-    return q;
 }
 
 // True when d is usable as a direction: no component is NaN or ±∞ (tested on
@@ -217,8 +171,8 @@ fn brdf_ward_aniso_lobe(variant: u32, ax: f32, ay: f32, nh: f32, h: vec3<f32>, n
 // after the n·l test, before any other arithmetic:
 //   - a non-finite n, l or v makes f = 0 for every model (h = normalize(l + v)
 //     would be NaN and no later clamp could be trusted with it);
-//   - a non-finite t or b makes f = 0 for MATERIAL_WARD_ANISO, the only model
-//     that reads them; every other model ignores t and b.
+//   - a non-finite t or b makes f = 0 for a tangent model (model_needs_tangent:
+//     anisotropic Ward), the only ones that read them; the others ignore t and b.
 //   - a NaN parameter evaluates as its lower bound, +∞ as its upper bound
 //     (brdf_clamp_params).
 // After these, every intermediate is finite, so the remaining max/min clamps
@@ -231,7 +185,7 @@ fn brdf_eval(p_in: BrdfParams, n: vec3<f32>, t: vec3<f32>, b: vec3<f32>, l: vec3
     if !brdf_direction_is_finite(n) || !brdf_direction_is_finite(l) || !brdf_direction_is_finite(v) {
         return vec3<f32>(0.0);
     }
-    if p_in.model == MATERIAL_WARD_ANISO && !(brdf_direction_is_finite(t) && brdf_direction_is_finite(b)) {
+    if model_needs_tangent(p_in.model) && !(brdf_direction_is_finite(t) && brdf_direction_is_finite(b)) {
         return vec3<f32>(0.0);
     }
     let p = brdf_clamp_params(p_in);

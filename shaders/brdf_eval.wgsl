@@ -1,3 +1,4 @@
+// import: brdf
 // brdf_eval.wgsl — the GPU BRDF evaluator behind `ubershade brdf --backend gpu`
 // (renderer/src/brdf_gpu.rs). Follows the prelude and brdf.wgsl.
 //

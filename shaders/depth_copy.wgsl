@@ -1,3 +1,4 @@
+// import: fullscreen
 // depth_copy.wgsl — copies the depth buffer into an R32Uint texture (the
 // f32 bits), so it can be read back on adapters that cannot copy depth
 // textures to buffers (wgpu's GL backend). Used by read-backs, not frames.

@@ -1,3 +1,4 @@
+// import: surface, shading
 // forward.wgsl — the forward f32 reference pass: shades each fragment of
 // the resolved surface (surface.wgsl) directly, with no g-buffer encode or
 // decode, and writes linear radiance as f32 bits (Rgba32Uint: wgpu's GL
@@ -5,7 +6,7 @@
 // (ubershader.wgsl `shade_surface`): the same brdf.wgsl and lighting.wgsl,
 // the same light storage buffer and shading constants,
 //   L = ambient · kd + Σ f(l, v) · E · max(n·l, 0),
-// with t and b given to anisotropic Ward only, as the g-buffer stores them.
+// with t and b given to the tangent models only, as the g-buffer stores them.
 // Alpha is 1 on covered pixels; the pass clears it to 0 elsewhere.
 // A second target (FORWARD_LOCATION_NORMAL) gets the resolved eye-space
 // normal as f32 bits, alpha 1: the quantization-error view's reference.
@@ -23,36 +24,18 @@ fn light_loop_index(k: u32) -> u32 {
     return k;
 }
 
-// The BRDF parameters of a resolved surface. brdf_eval reads only the
-// fields of the surface's model and clamps them (as material2_pack's Ward
-// clamp, which it repeats), so the unused assignments are harmless.
-fn forward_brdf_params(s: ResolvedSurface) -> BrdfParams {
-    var p: BrdfParams;
-    p.model = s.model_id;
-    p.diffuse = s.diffuse;
-    p.specular = s.specular;
-    p.color = s.diffuse;
-    p.exponent = s.scalar0;
-    p.m = s.scalar0;
-    p.n = s.scalar1;
-    p.alpha = s.scalar0;
-    p.alpha_x = s.scalar0;
-    p.alpha_y = s.scalar1;
-    p.variant = select(WARD_VARIANT_1992, WARD_VARIANT_BOUNDED, s.bounded);
-    return p;
-}
-
 fn forward_shade(s: ResolvedSurface) -> vec3<f32> {
     if s.model_id == MATERIAL_UNSHADED {
         return s.diffuse;
     }
     var t = vec3<f32>(0.0);
     var b = vec3<f32>(0.0);
-    if s.model_id == MATERIAL_WARD_ANISO {
+    if model_needs_tangent(s.model_id) {
         t = s.tangent;
         b = s.bitangent_sign * cross(s.normal, t);
     }
-    return shade_lit(forward_brdf_params(s), s.diffuse, s.position, s.normal, t, b);
+    let p = brdf_params_at(s.model_id, s.diffuse, s.specular, vec2<f32>(s.scalar0, s.scalar1), s.bounded);
+    return shade_lit(p, s.diffuse, s.position, s.normal, t, b);
 }
 
 struct ForwardOutput {

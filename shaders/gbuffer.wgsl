@@ -1,3 +1,4 @@
+// import: material2
 // gbuffer.wgsl — every pack/unpack pair of the g-buffer, in one place.
 //
 // Slot numbers, the storage types (`GbufferTexel`, `GbufferPositionTexel`),
@@ -9,16 +10,13 @@
 //   2 position   rgb = eye-space position              a = encoded normal .y
 //   3 material1  r = s · (material id + MATERIAL_ID_TANGENT_FLAGGED if the
 //                tangent frame is a fallback), s the bitangent sign (both
-//                anisotropic Ward only; other models store the plain id)
+//                for the tangent models, model_needs_tangent; other models
+//                store the plain id)
 //                gba = specular colour after textures
-//   4 material2  model-specific, after textures (the BRDF clamps them; Ward alphas are
-//                clamped here already, for the sign below):
-//                  Blinn-Phong       (exponent, 0, 0, 0)
-//                  Cook-Torrance     (m, n, 0, 0)
-//                  isotropic Ward    (±alpha, 0, 0, 0)
-//                  anisotropic Ward  (encoded tangent .x, .y, alpha_x, ±alpha_y)
-//                the sign of the last Ward scalar carries the variant: negative = bounded.
-//                Clamping to ≥ BRDF_ALPHA_MIN before the sign keeps it unambiguous.
+//   4 material2  model-specific, after textures: generated from the
+//                material-model table (module `material2`,
+//                renderer/src/material_models.rs `MaterialModelSpec::material2`;
+//                docs/materials.md lists each model's channels)
 //   5 silhouette unused: cleared to black
 //   6 final      rgb = linear radiance (ubershader output)
 //
@@ -103,9 +101,9 @@ fn decode_unit_vector(e: vec2<f32>) -> vec3<f32> {
 
 // One g-buffer pixel, unpacked.
 struct GbufferSurface {
-    // Signed: |id| is the model, the sign is the bitangent sign s (aniso Ward).
+    // Signed: |id| is the model, the sign is the bitangent sign s (tangent models).
     material_id: i32,
-    // The tangent frame is a fallback (anisotropic Ward only).
+    // The tangent frame is a fallback (tangent models only).
     tangent_flagged: bool,
     diffuse: vec3<f32>,
     position: vec3<f32>,
@@ -126,7 +124,7 @@ struct GbufferOutput {
 // Material 1's red channel: the id with the tangent flag and bitangent sign.
 fn material1_id_pack(s: GbufferSurface) -> f32 {
     let model = abs(s.material_id);
-    let flagged = select(0, MATERIAL_ID_TANGENT_FLAGGED, s.tangent_flagged && model == MATERIAL_WARD_ANISO);
+    let flagged = select(0, MATERIAL_ID_TANGENT_FLAGGED, s.tangent_flagged && model_needs_tangent(model));
     let sign_s = select(1, -1, s.material_id < 0);
     return f32(sign_s * (model + flagged));
 }
@@ -170,55 +168,13 @@ fn gbuffer_unpack(diffuse: vec4<f32>, position_slot: vec4<f32>, material1: vec4<
     return s;
 }
 
-// Material 2 for a model, from its (texture-resolved) scalars.
-fn material2_pack(model: i32, scalar0: f32, scalar1: f32, tangent: vec3<f32>, bounded: bool) -> vec4<f32> {
-    let variant_sign = select(1.0, -1.0, bounded);
-    switch model {
-        case MATERIAL_BLINN_PHONG: { return vec4<f32>(scalar0, 0.0, 0.0, 0.0); }
-        case MATERIAL_COOK_TORRANCE: { return vec4<f32>(scalar0, scalar1, 0.0, 0.0); }
-        case MATERIAL_WARD: {
-            return vec4<f32>(variant_sign * clamp(scalar0, BRDF_ALPHA_MIN, BRDF_ALPHA_MAX), 0.0, 0.0, 0.0);
-        }
-        case MATERIAL_WARD_ANISO: {
-            let t = encode_unit_vector(tangent);
-            return vec4<f32>(t.x, t.y, clamp(scalar0, BRDF_ALPHA_MIN, BRDF_ALPHA_MAX),
-                             variant_sign * clamp(scalar1, BRDF_ALPHA_MIN, BRDF_ALPHA_MAX));
-        }
-        default: { return vec4<f32>(0.0); }
-    }
-}
-
-// Material 2, unpacked: the inverse of material2_pack. Scalars a model does
-// not store are 0 (brdf_eval clamps whatever it reads).
-struct Material2 {
-    exponent: f32,
-    m: f32,
-    n: f32,
-    alpha: f32,
-    alpha_x: f32,
-    alpha_y: f32,
-    bounded: bool,
-}
-
-fn material2_unpack(model: i32, data: vec4<f32>) -> Material2 {
-    var out = Material2(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, false);
-    switch model {
-        case MATERIAL_BLINN_PHONG: { out.exponent = data.x; }
-        case MATERIAL_COOK_TORRANCE: { out.m = data.x; out.n = data.y; }
-        case MATERIAL_WARD: { out.alpha = abs(data.x); out.bounded = data.x < 0.0; }
-        case MATERIAL_WARD_ANISO: { out.alpha_x = data.z; out.alpha_y = abs(data.w); out.bounded = data.w < 0.0; }
-        default: {}
-    }
-    return out;
-}
-
-// Whether the pixel stores a tangent (only anisotropic Ward has room for one).
+// Whether the pixel stores a tangent (the tangent models: model_needs_tangent).
 fn surface_has_tangent(s: GbufferSurface) -> bool {
-    return abs(s.material_id) == MATERIAL_WARD_ANISO;
+    return model_needs_tangent(abs(s.material_id));
 }
 
 fn surface_tangent(s: GbufferSurface) -> vec3<f32> {
-    return decode_unit_vector(s.data.xy);
+    return decode_unit_vector(material2_encoded_tangent(abs(s.material_id), s.data));
 }
 
 // b = s · cross(n, t), with s the sign stored in the material id.

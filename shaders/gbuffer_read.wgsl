@@ -1,3 +1,4 @@
+// import: gbuffer, depth
 // gbuffer_read.wgsl — how the fullscreen passes (ubershader, view) read one
 // g-buffer pixel: the bindings of slots 1–4, the depth buffer and the
 // reconstruction constants, and `gbuffer_load`, which fetches and unpacks a

@@ -1,3 +1,4 @@
+// import: gbuffer, surface
 // geometry.wgsl — the geometry pass: rasterizes every object and writes
 // g-buffer textures 1–4 (diffuse, position, material 1, material 2) + depth.
 // The vertex stage and the texture resolve live in surface.wgsl (shared with
@@ -11,10 +12,10 @@ fn fs_main(in: VertexOutput, @builtin(front_facing) front_facing: bool) -> Gbuff
     s.normal = r.normal;
     s.diffuse = r.diffuse;
     s.specular = r.specular;
-    // The bitangent sign is folded into the id (anisotropic Ward only).
+    // The bitangent sign is folded into the id (tangent models only).
     let bitangent_sign = i32(r.bitangent_sign);
-    s.material_id = select(r.model_id, r.model_id * bitangent_sign, r.model_id == MATERIAL_WARD_ANISO);
+    s.material_id = select(r.model_id, r.model_id * bitangent_sign, model_needs_tangent(r.model_id));
     s.tangent_flagged = r.tangent_flagged;
-    s.data = material2_pack(r.model_id, r.scalar0, r.scalar1, r.tangent, r.bounded);
+    s.data = material2_pack(r.model_id, vec2<f32>(r.scalar0, r.scalar1), r.tangent, r.bounded);
     return gbuffer_pack(s);
 }

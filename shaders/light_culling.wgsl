@@ -1,3 +1,4 @@
+// import: lighting, depth
 // light_culling.wgsl — exact tiled light culling (compute). One workgroup
 // of CULLING_GROUP_SIDE² invocations per TILE_SIZE_PX × TILE_SIZE_PX tile
 // of the viewport (each invocation covers a square of pixels: fewer

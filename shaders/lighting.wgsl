@@ -1,3 +1,4 @@
+// import: brdf
 // lighting.wgsl — the point-light model of DESIGN.md §3.4.
 //
 // Needs the generated prelude (LIGHT_MIN_DISTANCE_SQUARED) and brdf.wgsl

@@ -1,3 +1,4 @@
+// import: lighting
 // shading.wgsl — the light loop shared by the ubershader and the forward
 // pass. It reads the program's `lights` (storage) and `shading` (uniform)
 // bindings, which each of those programs declares in its own bind group, and

@@ -1,3 +1,4 @@
+// import: transforms
 // surface.wgsl — the mesh-surface front end shared by the geometry pass
 // (geometry.wgsl, which packs the result into the g-buffer) and the forward
 // reference pass (forward.wgsl, which shades it directly): the material

@@ -1,3 +1,4 @@
+// import: gbuffer_read, shading, fullscreen
 // ubershader.wgsl — the fullscreen lighting pass. Reads g-buffer 1–4 at the
 // pixel (gbuffer_read.wgsl: textureLoad at frag_coord, the wgpu form of the
 // seed's texture2DRect(gl_FragCoord.xy)), dispatches on the material id, loops over
@@ -50,23 +51,12 @@ fn light_loop_index(k: u32) -> u32 {
     return k;
 }
 
-// The BRDF parameters stored at a pixel.
+// The BRDF parameters stored at a pixel (brdf_params_at and material2_unpack
+// are generated from the material-model table).
 fn surface_brdf_params(s: GbufferSurface) -> BrdfParams {
     let model = abs(s.material_id);
-    let scalars = material2_unpack(model, s.data);
-    var p: BrdfParams;
-    p.model = model;
-    p.diffuse = s.diffuse;
-    p.specular = s.specular;
-    p.color = s.diffuse;
-    p.exponent = scalars.exponent;
-    p.m = scalars.m;
-    p.n = scalars.n;
-    p.alpha = scalars.alpha;
-    p.alpha_x = scalars.alpha_x;
-    p.alpha_y = scalars.alpha_y;
-    p.variant = select(WARD_VARIANT_1992, WARD_VARIANT_BOUNDED, scalars.bounded);
-    return p;
+    let m2 = material2_unpack(model, s.data);
+    return brdf_params_at(model, s.diffuse, s.specular, m2.scalars, m2.bounded);
 }
 
 fn shade_surface(s: GbufferSurface) -> vec3<f32> {

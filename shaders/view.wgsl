@@ -1,3 +1,4 @@
+// import: gbuffer_read, brdf, color, fullscreen
 // view.wgsl — the view pass: turns the final buffer or any g-buffer channel
 // into the output texture. Radiance and colour views are sRGB-encoded
 // (color.wgsl); data and vector views write their value as it is. Vector views map every unit vector v to a distinct colour
@@ -16,16 +17,17 @@
 //              STABILITY_ENCODING_ERROR_DEG; for reconstruct-z also a decoded
 //              z ≤ STABILITY_RECONSTRUCT_Z_CLAMP (z rebuilt at its clamp: the
 //              true normal's sign of z cannot be known from the g-buffer).
-//   PARAMETER  a stored material-2 scalar outside its BRDF range
-//              (BRDF_EXPONENT_*, BRDF_M_*, BRDF_N_*; Ward alphas are clamped
-//              when packed, so only a NaN shows there).
-//   ALBEDO     an analytic estimate of directional albedo > 1
-//              (docs/accuracy-brdf.md): unbounded 1992 Ward where
+//   PARAMETER  a stored material-2 scalar outside its range (generated
+//              model_scalars_in_range; Ward alphas are clamped when packed,
+//              so only a NaN shows there).
+//   ALBEDO     an analytic estimate of directional albedo > 1, by the
+//              model's albedo rule (material-model table, `AlbedoRule`;
+//              docs/accuracy-brdf.md): unbounded 1992 Ward where
 //              n·v < STABILITY_WARD_GRAZING_COSINE; normalized Blinn-Phong
 //              with e > 0 where n·v > STABILITY_BLINN_PHONG_NORMAL_COSINE;
 //              Cook-Torrance where STABILITY_COOK_TORRANCE_ALBEDO_FACTOR ·
 //              F(n·v) > 1.
-//   TANGENT    an anisotropic Ward pixel whose tangent frame is a fallback:
+//   TANGENT    a tangent-model pixel whose tangent frame is a fallback:
 //              a vertex of its triangle was flagged by tangent generation
 //              (degenerate UVs; renderer/src/tangents.rs), carried in the
 //              material id (gbuffer.wgsl, MATERIAL_ID_TANGENT_FLAGGED).
@@ -79,10 +81,6 @@ fn heat(t: f32) -> vec3<f32> {
     return clamp(vec3<f32>(x, x - 1.0, x - 2.0), vec3<f32>(0.0), vec3<f32>(1.0));
 }
 
-fn in_range(x: f32, lo: f32, hi: f32) -> bool {
-    return x >= lo && x <= hi;
-}
-
 // The encoding-error rule of the stability view (see the header).
 fn stability_encoding_error(n: vec3<f32>) -> bool {
     let e = normal_storage_roundtrip(encode_unit_vector(n));
@@ -91,30 +89,20 @@ fn stability_encoding_error(n: vec3<f32>) -> bool {
     return moved || z_clamped;
 }
 
-// The parameter-clamp rule of the stability view.
-fn stability_parameter_clamped(model: i32, m2: Material2) -> bool {
-    switch model {
-        case MATERIAL_BLINN_PHONG: { return !in_range(m2.exponent, BRDF_EXPONENT_MIN, BRDF_EXPONENT_MAX); }
-        case MATERIAL_COOK_TORRANCE: {
-            return !in_range(m2.m, BRDF_M_MIN, BRDF_M_MAX) || !in_range(m2.n, BRDF_N_MIN, BRDF_N_MAX);
+// The albedo > 1 rule of the stability view: the model's rule
+// (model_albedo_rule, from the material-model table) at n·v.
+fn stability_albedo_above_one(p: BrdfParams, nv: f32) -> bool {
+    switch model_albedo_rule(p.model) {
+        case ALBEDO_RULE_BLINN_PHONG_NEAR_NORMAL: {
+            return p.exponent > 0.0 && nv > STABILITY_BLINN_PHONG_NORMAL_COSINE;
         }
-        case MATERIAL_WARD: { return !in_range(m2.alpha, BRDF_ALPHA_MIN, BRDF_ALPHA_MAX); }
-        case MATERIAL_WARD_ANISO: {
-            return !in_range(m2.alpha_x, BRDF_ALPHA_MIN, BRDF_ALPHA_MAX) || !in_range(m2.alpha_y, BRDF_ALPHA_MIN, BRDF_ALPHA_MAX);
-        }
-        default: { return false; }
-    }
-}
-
-// The albedo > 1 rule of the stability view (analytic, see the header).
-fn stability_albedo_above_one(model: i32, m2: Material2, nv: f32) -> bool {
-    switch model {
-        case MATERIAL_BLINN_PHONG: { return m2.exponent > 0.0 && nv > STABILITY_BLINN_PHONG_NORMAL_COSINE; }
-        case MATERIAL_COOK_TORRANCE: {
-            let eta = clamp(m2.n, BRDF_N_MIN, BRDF_N_MAX);
+        case ALBEDO_RULE_COOK_TORRANCE_FRESNEL: {
+            let eta = clamp(p.n, BRDF_N_MIN, BRDF_N_MAX);
             return STABILITY_COOK_TORRANCE_ALBEDO_FACTOR * brdf_fresnel_dielectric(max(nv, BRDF_MIN_COSINE), eta) > 1.0;
         }
-        case MATERIAL_WARD, MATERIAL_WARD_ANISO: { return !m2.bounded && nv < STABILITY_WARD_GRAZING_COSINE; }
+        case ALBEDO_RULE_WARD_1992_GRAZING: {
+            return p.variant != WARD_VARIANT_BOUNDED && nv < STABILITY_WARD_GRAZING_COSINE;
+        }
         default: { return false; }
     }
 }
@@ -126,6 +114,7 @@ fn stability_colour(s: GbufferSurface) -> vec3<f32> {
     let model = abs(s.material_id);
     let nv = dot(s.normal, normalize(-s.position));
     let m2 = material2_unpack(model, s.data);
+    let p = brdf_params_at(model, s.diffuse, s.specular, m2.scalars, m2.bounded);
     let shaded = model != MATERIAL_UNSHADED;
     if shaded && !(nv >= BRDF_MIN_COSINE) {
         return STABILITY_COLOUR_NDOTV;
@@ -133,13 +122,13 @@ fn stability_colour(s: GbufferSurface) -> vec3<f32> {
     if stability_encoding_error(s.normal) {
         return STABILITY_COLOUR_ENCODING;
     }
-    if stability_parameter_clamped(model, m2) {
+    if !model_scalars_in_range(model, m2.scalars) {
         return STABILITY_COLOUR_PARAMETER;
     }
     if s.tangent_flagged {
         return STABILITY_COLOUR_TANGENT;
     }
-    if stability_albedo_above_one(model, m2, nv) {
+    if stability_albedo_above_one(p, nv) {
         return STABILITY_COLOUR_ALBEDO;
     }
     return vec3<f32>(0.1 + 0.3 * clamp(nv, 0.0, 1.0));

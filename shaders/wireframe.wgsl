@@ -1,3 +1,4 @@
+// import: color, transforms
 // wireframe.wgsl — the wireframe overlay: every triangle edge as a line
 // list (no POLYGON_MODE_LINE, so it works on every backend), depth-tested
 // against the geometry pass's depth and pulled slightly towards the eye so

@@ -77,11 +77,12 @@ pub enum BrdfBackend {
 }
 
 #[derive(Debug, Args)]
+#[command(after_help = ubershade_renderer::material_models::cli_help())]
 pub struct BrdfArgs {
-    /// unshaded, lambertian, blinn-phong, cook-torrance, ward, ward-aniso.
+    /// A material model's CLI name (listed below).
     #[arg(long)]
     pub material: String,
-    /// NAME=VALUE, repeatable (diffuse=r,g,b, exponent=64, variant=bounded, ...).
+    /// NAME=VALUE, repeatable (parameters listed below).
     #[arg(long = "param")]
     pub params: Vec<String>,
     #[arg(long, value_enum, default_value = "cpu")]

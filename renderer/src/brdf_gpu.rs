@@ -14,9 +14,10 @@ use glam::DVec3;
 
 use crate::brdf_params::{BrdfParams, GpuBrdfParams};
 use crate::error::{RendererError, Result};
+use crate::gbuffer::ModelSet;
 use crate::gpu_faults::error_scoped;
 use crate::reference::brdf::brdf_eval;
-use crate::shaders::{BRDF_EVAL_WGSL, BRDF_WGSL};
+use crate::shaders::Program;
 
 /// Invocations per workgroup of the evaluator (the WGSL override
 /// `BRDF_EVAL_WORKGROUP_SIZE` is set from it at pipeline creation).
@@ -47,11 +48,7 @@ pub(crate) struct EvalUniforms {
 
 /// The full WGSL program of the evaluator: prelude, BRDFs, entry point.
 pub fn program_source() -> String {
-    let mut source = crate::shaders::prelude();
-    source += BRDF_WGSL;
-    source.push('\n');
-    source += BRDF_EVAL_WGSL;
-    source
+    crate::shaders::compose(ModelSet::ALL, &[Program::BrdfEval.entry_module()])
 }
 
 /// The unit direction of `d`, or zero when `d` has no direction.

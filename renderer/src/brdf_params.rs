@@ -8,65 +8,79 @@
 //! applied where the BRDF is evaluated, identically on the CPU and the GPU.
 
 use crate::error::{RendererError, Result};
+use crate::impl_param_access;
+use crate::material_models::wgsl::{GPU_BRDF_PARAMS_WORDS, gpu_word_offset};
+use crate::material_models::{Param, ParamKind};
 use crate::scene::{Material, MaterialModel, WardVariant};
 
-/// Everything a BRDF evaluation reads, in f64.
-///
-/// Only the fields of [`BrdfParams::model`] matter to the result; the others
-/// are kept so that switching the model keeps what was set.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct BrdfParams {
-    /// The reflectance model.
-    pub model: MaterialModel,
-    /// Unshaded colour (linear RGB). Not a BRDF input: the ubershader emits it.
-    pub color: [f64; 3],
-    /// Diffuse reflectance kd (linear RGB).
-    pub diffuse: [f64; 3],
-    /// Specular reflectance ks (linear RGB).
-    pub specular: [f64; 3],
-    /// Blinn-Phong exponent e, clamped into [0, 1e4] at evaluation.
-    pub exponent: f64,
-    /// Cook-Torrance Beckmann roughness m, clamped into [0.01, 1].
-    pub m: f64,
-    /// Cook-Torrance index of refraction n, clamped into [1, 255].
-    pub n: f64,
-    /// Isotropic Ward α, clamped into [0.005, 1].
-    pub alpha: f64,
-    /// Anisotropic Ward αx (along the tangent), clamped into [0.005, 1].
-    pub alpha_x: f64,
-    /// Anisotropic Ward αy (along the bitangent), clamped into [0.005, 1].
-    pub alpha_y: f64,
-    /// Ward normalization (both Ward models).
-    pub variant: WardVariant,
+macro_rules! define_brdf_params {
+    ([] $( { $variant:ident, $field:ident, $kind:ident, $spec:expr } ),* $(,)?) => {
+        /// Everything a BRDF evaluation reads, in f64: one field per row of
+        /// the material-model table, as given (clamped at evaluation).
+        ///
+        /// Only the fields of [`BrdfParams::model`] matter to the result; the
+        /// others are kept so that switching the model keeps what was set.
+        #[derive(Clone, Copy, Debug, PartialEq)]
+        pub struct BrdfParams {
+            /// The reflectance model.
+            pub model: MaterialModel,
+            $(
+                /// A parameter (see its [`Param`] row).
+                pub $field: $crate::param_field_type!($kind, f64),
+            )*
+            /// Ward normalization (both Ward models).
+            pub variant: WardVariant,
+        }
+
+        impl BrdfParams {
+            /// All parameters 0 (what a g-buffer surface leaves unset).
+            pub fn zero(model: MaterialModel) -> Self {
+                BrdfParams {
+                    model,
+                    $( $field: Default::default(), )*
+                    variant: WardVariant::Ward1992,
+                }
+            }
+        }
+    };
 }
 
-/// The parameter names [`BrdfParams::set_cli_param`] accepts (DESIGN.md §4).
-pub const CLI_PARAM_NAMES: [&str; 10] = [
-    "diffuse", "specular", "color", "exponent", "m", "n", "alpha", "alpha_x", "alpha_y", "variant",
-];
+crate::for_each_param!(define_brdf_params);
+crate::for_each_param!(impl_param_access(BrdfParams, f64));
+
+/// What `--param` accepts besides the table's parameters.
+pub const VARIANT_PARAM: &str = "variant";
+
+/// The parameter names [`BrdfParams::set_cli_param`] accepts (DESIGN.md §4):
+/// every parameter of the table, then `variant`.
+pub fn cli_param_names() -> Vec<&'static str> {
+    Param::ALL
+        .iter()
+        .map(|p| p.name())
+        .chain([VARIANT_PARAM])
+        .collect()
+}
 
 impl BrdfParams {
     /// The uniform values of `material` (textures are not sampled here).
     pub fn from_material(material: &Material) -> Self {
-        let rgb = |c: [f32; 3]| c.map(f64::from);
-        BrdfParams {
-            model: material.model,
-            color: rgb(material.color),
-            diffuse: rgb(material.diffuse),
-            specular: rgb(material.specular),
-            exponent: f64::from(material.exponent),
-            m: f64::from(material.m),
-            n: f64::from(material.n),
-            alpha: f64::from(material.alpha),
-            alpha_x: f64::from(material.alpha_x),
-            alpha_y: f64::from(material.alpha_y),
-            variant: material.variant,
+        let mut p = BrdfParams::zero(material.model);
+        for param in Param::ALL {
+            p.set(param, material.get(param).map(f64::from));
         }
+        p.variant = material.variant;
+        p
     }
 
     /// The defaults of [`Material::new`] for `model`.
     pub fn defaults(model: MaterialModel) -> Self {
         BrdfParams::from_material(&Material::new(model.cli_name(), model))
+    }
+
+    /// A copy with `param` set to `value` (a scalar from element 0).
+    pub fn with(mut self, param: Param, value: [f64; 3]) -> Self {
+        self.set(param, value);
+        self
     }
 
     /// Sets one parameter from its command-line form `NAME=VALUE`, already
@@ -79,89 +93,59 @@ impl BrdfParams {
     /// an unknown name, a value that is not a number, not finite, negative
     /// (colours), or a colour without exactly three components.
     pub fn set_cli_param(&mut self, name: &str, value: &str) -> Result<()> {
-        match name {
-            "diffuse" => self.diffuse = parse_rgb(name, value)?,
-            "specular" => self.specular = parse_rgb(name, value)?,
-            "color" => self.color = parse_rgb(name, value)?,
-            "exponent" => self.exponent = parse_scalar(name, value)?,
-            "m" => self.m = parse_scalar(name, value)?,
-            "n" => self.n = parse_scalar(name, value)?,
-            "alpha" => self.alpha = parse_scalar(name, value)?,
-            "alpha_x" => self.alpha_x = parse_scalar(name, value)?,
-            "alpha_y" => self.alpha_y = parse_scalar(name, value)?,
-            "variant" => {
-                self.variant = WardVariant::from_cli_name(value.trim())
-                    .ok_or_else(|| invalid(name, value, "expected `ward1992` or `bounded`"))?;
-            }
-            _ => {
-                return Err(RendererError::InvalidParameter(format!(
-                    "unknown parameter `{name}` (known: {})",
-                    CLI_PARAM_NAMES.join(", ")
-                )));
-            }
+        if name == VARIANT_PARAM {
+            self.variant = WardVariant::from_cli_name(value.trim())
+                .ok_or_else(|| invalid(name, value, "expected `ward1992` or `bounded`"))?;
+            return Ok(());
         }
+        let Some(param) = Param::from_name(name) else {
+            return Err(RendererError::InvalidParameter(format!(
+                "unknown parameter `{name}` (known: {})",
+                cli_param_names().join(", ")
+            )));
+        };
+        let parsed = match param.spec().kind {
+            ParamKind::Colour => parse_rgb(name, value)?,
+            ParamKind::Scalar => [parse_scalar(name, value)?, 0.0, 0.0],
+        };
+        self.set(param, parsed);
         Ok(())
     }
 
     /// The GPU image of these parameters (f32; not clamped: the shader clamps).
     pub fn to_gpu(&self) -> GpuBrdfParams {
-        let rgb = |c: [f64; 3]| c.map(|x| x as f32);
-        GpuBrdfParams {
-            diffuse: rgb(self.diffuse),
-            model: self.model.id(),
-            specular: rgb(self.specular),
-            variant: ward_variant_id(self.variant),
-            color: rgb(self.color),
-            exponent: self.exponent as f32,
-            m: self.m as f32,
-            n: self.n as f32,
-            alpha: self.alpha as f32,
-            alpha_x: self.alpha_x as f32,
-            alpha_y: self.alpha_y as f32,
-            padding: [0; 3],
+        let mut words = [0u32; GPU_BRDF_PARAMS_WORDS];
+        words[0] = self.model.id() as u32;
+        words[1] = self.variant.wgsl_id();
+        for param in Param::ALL {
+            let at = gpu_word_offset(param);
+            let value = self.get(param);
+            let channels = if param.is_colour() { 3 } else { 1 };
+            for (c, x) in value.iter().take(channels).enumerate() {
+                words[at + c] = (*x as f32).to_bits();
+            }
         }
+        GpuBrdfParams { words }
     }
 }
 
-/// The WGSL id of a Ward variant (`WARD_VARIANT_1992 = 0u`,
-/// `WARD_VARIANT_BOUNDED = 1u`): its declaration order in [`WardVariant`].
-pub const fn ward_variant_id(variant: WardVariant) -> u32 {
-    variant as u32
+/// The WGSL `struct BrdfParams` (generated from the material-model table,
+/// see [`crate::material_models::wgsl`]), word for word: model (i32),
+/// variant, two padding words, one 16-byte row per colour, one word per
+/// scalar, padded to a multiple of 16 bytes. Valid in uniform and storage
+/// buffers; a test checks the offsets against naga's layout of the WGSL.
+#[repr(C, align(16))]
+#[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
+pub struct GpuBrdfParams {
+    pub words: [u32; GPU_BRDF_PARAMS_WORDS],
 }
 
-/// The WGSL `struct BrdfParams` of `shaders/brdf.wgsl`, byte for byte.
-///
-/// 80 bytes, 16-byte aligned, valid in uniform and storage buffers: every
-/// `vec3<f32>` (offsets 0, 16, 32) is followed by a 4-byte scalar that fills
-/// its 16-byte row, and `padding` stands for the struct's tail padding
-/// (68 → 80, a multiple of its alignment 16).
-#[repr(C, align(16))]
-#[derive(Clone, Copy, Debug, Default, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
-pub struct GpuBrdfParams {
-    /// kd, offset 0.
-    pub diffuse: [f32; 3],
-    /// Material id ([`MaterialModel::id`]), offset 12.
-    pub model: i32,
-    /// ks, offset 16.
-    pub specular: [f32; 3],
-    /// [`ward_variant_id`], offset 28.
-    pub variant: u32,
-    /// Unshaded colour, offset 32.
-    pub color: [f32; 3],
-    /// Offset 44.
-    pub exponent: f32,
-    /// Offset 48.
-    pub m: f32,
-    /// Offset 52.
-    pub n: f32,
-    /// Offset 56.
-    pub alpha: f32,
-    /// Offset 60.
-    pub alpha_x: f32,
-    /// Offset 64.
-    pub alpha_y: f32,
-    /// Tail padding, offsets 68..80; always 0.
-    pub padding: [u32; 3],
+impl Default for GpuBrdfParams {
+    fn default() -> Self {
+        GpuBrdfParams {
+            words: [0; GPU_BRDF_PARAMS_WORDS],
+        }
+    }
 }
 
 fn invalid(name: &str, value: &str, cause: impl std::fmt::Display) -> RendererError {
@@ -215,13 +199,15 @@ mod tests {
     use super::*;
 
     #[test]
-    fn gpu_layout_is_80_bytes() {
-        assert_eq!(std::mem::size_of::<GpuBrdfParams>(), 80);
-        assert_eq!(std::mem::align_of::<GpuBrdfParams>(), 16);
-        assert_eq!(std::mem::offset_of!(GpuBrdfParams, model), 12);
-        assert_eq!(std::mem::offset_of!(GpuBrdfParams, variant), 28);
-        assert_eq!(std::mem::offset_of!(GpuBrdfParams, exponent), 44);
-        assert_eq!(std::mem::offset_of!(GpuBrdfParams, alpha_y), 64);
+    fn gpu_image_puts_each_parameter_at_its_offset() {
+        let p = BrdfParams::defaults(MaterialModel::CookTorrance).with(Param::N, [1.33, 0.0, 0.0]);
+        let gpu = p.to_gpu();
+        assert_eq!(gpu.words[0] as i32, MaterialModel::CookTorrance.id());
+        let at = gpu_word_offset(Param::N);
+        assert_eq!(f32::from_bits(gpu.words[at]), 1.33);
+        let at = gpu_word_offset(Param::Diffuse);
+        assert_eq!(f32::from_bits(gpu.words[at + 2]), 0.6);
+        assert_eq!(std::mem::size_of::<GpuBrdfParams>() % 16, 0);
     }
 
     #[test]

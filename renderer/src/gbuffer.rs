@@ -44,18 +44,34 @@ impl ModelSet {
         self.0 & Self::bit(model) != 0
     }
 
-    /// Whether any model stores data in material 2 (every model but
-    /// Unshaded and Lambertian).
-    pub const fn needs_material2(self) -> bool {
-        self.contains(MaterialModel::BlinnPhong)
-            || self.contains(MaterialModel::CookTorrance)
-            || self.contains(MaterialModel::Ward)
-            || self.contains(MaterialModel::WardAniso)
+    /// The models that store data in material 2 (`material2` true) or
+    /// need the tangent stream (false), from the material-model table.
+    const fn models_needing(material2: bool) -> ModelSet {
+        let mut bits = 0;
+        let mut i = 0;
+        while i < MaterialModel::ALL.len() {
+            let model = MaterialModel::ALL[i];
+            let needs = if material2 {
+                model.needs_material2()
+            } else {
+                model.needs_tangent()
+            };
+            if needs {
+                bits |= Self::bit(model);
+            }
+            i += 1;
+        }
+        ModelSet(bits)
     }
 
-    /// Whether any model needs the tangent stream (anisotropic Ward).
+    /// Whether any model stores data in material 2.
+    pub const fn needs_material2(self) -> bool {
+        self.0 & Self::models_needing(true).0 != 0
+    }
+
+    /// Whether any model needs the tangent stream.
     pub const fn needs_tangents(self) -> bool {
-        self.contains(MaterialModel::WardAniso)
+        self.0 & Self::models_needing(false).0 != 0
     }
 
     /// The models, in id order.
@@ -163,6 +179,19 @@ pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
 /// then matches perspective's 1/z, so depth alone rebuilds position to
 /// about 1e-7 relative (the `compact` layout relies on it).
 pub const DEPTH_CLEAR: f32 = 0.0;
+
+/// The layout-independent constants of the g-buffer and its encodings, as
+/// injected into WGSL (`const NAME: f32`).
+pub fn wgsl_constants() -> [(&'static str, f64); 3] {
+    [
+        ("OCTAHEDRAL_MIN_L1_NORM", OCTAHEDRAL_MIN_L1_NORM),
+        (
+            "SPHEREMAP_MIN_DENOMINATOR",
+            crate::reference::encoding::SPHEREMAP_MIN_DENOMINATOR,
+        ),
+        ("DEPTH_CLEAR", f64::from(DEPTH_CLEAR)),
+    ]
+}
 /// The depth test of every pass that rasterizes meshes (reversed-Z).
 pub const DEPTH_COMPARE: wgpu::CompareFunction = wgpu::CompareFunction::Greater;
 /// The `compact` layout's normal texture: the encoded normal's two
@@ -413,10 +442,11 @@ impl GbufferLayout {
     }
 }
 
-/// The material-1 id of an anisotropic Ward pixel whose tangent frame is a
+/// The material-1 id of a tangent-model pixel whose tangent frame is a
 /// fallback (a flagged vertex, see [`crate::tangents`]) is stored as
-/// s · (id + this), s the bitangent sign. Small integers are exact in f16.
-pub const MATERIAL_ID_TANGENT_FLAGGED: i32 = 8;
+/// s · (id + this), s the bitangent sign: the first value above every model
+/// id, so a flagged id never reads as a model. Small integers are exact in f16.
+pub const MATERIAL_ID_TANGENT_FLAGGED: i32 = crate::material_models::MODELS.len() as i32 + 1;
 
 /// How the g-buffer stores the two components of an encoded normal.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]

@@ -9,7 +9,8 @@ use wgpu::util::DeviceExt;
 
 use crate::error::{RendererError, Result};
 use crate::loading::mip_levels_below;
-use crate::scene::{Material, MeshData, ScalarSlot, Scene, TextureId, TextureImage};
+use crate::material_models::Place;
+use crate::scene::{Material, MeshData, Scene, TextureId, TextureImage};
 use crate::shaders::{TANGENT_FLAGGED_W, slots};
 use crate::uniforms::{MaterialUniform, align_up};
 
@@ -254,14 +255,18 @@ pub struct GpuMaterials {
 /// The texture of each of a material's four bound slots (diffuse, specular,
 /// scalar 0, scalar 1) and whether it is sampled as sRGB.
 fn slot_textures(material: &Material) -> [Option<TextureId>; 4] {
-    let [s0, s1] = material.model.scalar_slots();
-    let scalar = |slot: Option<ScalarSlot>| slot.and_then(|s| material.scalar_texture(s));
     [
-        material.diffuse_texture,
-        material.specular_texture,
-        scalar(s0),
-        scalar(s1),
+        Place::Diffuse,
+        Place::Specular,
+        Place::Scalar0,
+        Place::Scalar1,
     ]
+    .map(|place| {
+        material
+            .model
+            .param_at(place)
+            .and_then(|p| material.texture(p))
+    })
 }
 
 const SLOT_IS_SRGB: [bool; 4] = [true, true, false, false];

@@ -8,20 +8,23 @@
 //! Loading is here; saving ([`SceneFile::from_scene`], [`save_scene`]) is in
 //! `scene_file/save.rs`.
 
-use std::collections::HashMap;
+use std::collections::{BTreeMap, HashMap};
 use std::path::{Path, PathBuf};
+use std::sync::OnceLock;
 
 use glam::{EulerRot, Mat4, Quat, Vec3};
 use serde::{Deserialize, Serialize};
 
 use crate::error::{RendererError, Result};
+use crate::impl_param_access;
 use crate::loading::{self, TextureLimits};
+use crate::material_models::Param;
 use crate::primitives;
 use crate::procedural;
 use crate::scene::MAX_LIGHTS;
 use crate::scene::{
-    Light, LightCloud, Material, MaterialModel, MeshData, OrbitCamera, ScalarSlot, Scene,
-    SceneObject, TextureId, TextureImage, ViewSettings, WardVariant,
+    Light, LightCloud, Material, MaterialModel, MeshData, OrbitCamera, Scene, SceneObject,
+    TextureId, TextureImage, ViewSettings, WardVariant,
 };
 use crate::tangents;
 
@@ -30,76 +33,117 @@ pub use crate::scene::MeshSource;
 mod save;
 pub use save::{relative_path, save_scene, write_atomic};
 
-/// Texture paths of a material's slots (`None` = no texture).
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-#[serde(default)]
+/// Texture paths of a material's slots, keyed by the parameter that owns
+/// each slot ([`Param::texture_slots`]); in RON a struct of options,
+/// `textures: (diffuse: Some("builtin:checker"), alpha_x: Some("a.png"))`.
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct TextureFiles {
-    pub diffuse: Option<String>,
-    pub specular: Option<String>,
-    pub exponent: Option<String>,
-    pub m: Option<String>,
-    pub n: Option<String>,
-    pub alpha: Option<String>,
-    pub alpha_x: Option<String>,
-    pub alpha_y: Option<String>,
+    slots: BTreeMap<Param, String>,
 }
 
 impl TextureFiles {
-    fn scalar(&self, slot: ScalarSlot) -> &Option<String> {
-        match slot {
-            ScalarSlot::Exponent => &self.exponent,
-            ScalarSlot::M => &self.m,
-            ScalarSlot::N => &self.n,
-            ScalarSlot::Alpha => &self.alpha,
-            ScalarSlot::AlphaX => &self.alpha_x,
-            ScalarSlot::AlphaY => &self.alpha_y,
-        }
+    /// The path of `param`'s slot.
+    pub fn get(&self, param: Param) -> Option<&String> {
+        self.slots.get(&param.spec().texture)
+    }
+
+    /// Sets (or clears) the path of `param`'s slot.
+    pub fn set(&mut self, param: Param, path: Option<String>) {
+        let slot = param.spec().texture;
+        match path {
+            Some(path) => self.slots.insert(slot, path),
+            None => self.slots.remove(&slot),
+        };
     }
 }
 
-/// A material as written in a scene file. Missing fields take the defaults
-/// of [`Material::default`]; scales default per slot (exponent, n: 255).
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(default)]
-pub struct MaterialFile {
-    pub name: String,
-    pub model: MaterialModel,
-    pub color: [f32; 3],
-    pub diffuse: [f32; 3],
-    pub specular: [f32; 3],
-    pub exponent: f32,
-    pub m: f32,
-    pub n: f32,
-    pub alpha: f32,
-    pub alpha_x: f32,
-    pub alpha_y: f32,
-    pub variant: WardVariant,
-    pub textures: TextureFiles,
-    /// Scale per scalar slot name (`exponent`, `m`, `n`, `alpha`, `alpha_x`, `alpha_y`).
-    pub scales: HashMap<String, f32>,
+/// The slot names of [`TextureFiles`] (the texture-owning parameters).
+fn texture_slot_names() -> &'static [&'static str] {
+    static NAMES: OnceLock<Vec<&'static str>> = OnceLock::new();
+    NAMES.get_or_init(|| Param::texture_slots().map(Param::name).collect())
 }
 
-impl Default for MaterialFile {
-    fn default() -> Self {
-        let m = Material::default();
-        MaterialFile {
-            name: m.name,
-            model: m.model,
-            color: m.color,
-            diffuse: m.diffuse,
-            specular: m.specular,
-            exponent: m.exponent,
-            m: m.m,
-            n: m.n,
-            alpha: m.alpha,
-            alpha_x: m.alpha_x,
-            alpha_y: m.alpha_y,
-            variant: m.variant,
-            textures: TextureFiles::default(),
-            scales: HashMap::new(),
+impl Serialize for TextureFiles {
+    fn serialize<S: serde::Serializer>(
+        &self,
+        serializer: S,
+    ) -> std::result::Result<S::Ok, S::Error> {
+        use serde::ser::SerializeStruct;
+        let names = texture_slot_names();
+        let mut out = serializer.serialize_struct("TextureFiles", names.len())?;
+        for slot in Param::texture_slots() {
+            out.serialize_field(slot.name(), &self.slots.get(&slot))?;
         }
+        out.end()
     }
 }
+
+impl<'de> Deserialize<'de> for TextureFiles {
+    fn deserialize<D: serde::Deserializer<'de>>(
+        deserializer: D,
+    ) -> std::result::Result<Self, D::Error> {
+        struct SlotsVisitor;
+        impl<'de> serde::de::Visitor<'de> for SlotsVisitor {
+            type Value = TextureFiles;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                write!(f, "texture slots ({})", texture_slot_names().join(", "))
+            }
+            fn visit_map<A: serde::de::MapAccess<'de>>(
+                self,
+                mut map: A,
+            ) -> std::result::Result<TextureFiles, A::Error> {
+                let mut files = TextureFiles::default();
+                while let Some(key) = map.next_key::<String>()? {
+                    let slot = Param::from_name(&key)
+                        .filter(|p| p.spec().texture == *p)
+                        .ok_or_else(|| {
+                            serde::de::Error::unknown_field(&key, texture_slot_names())
+                        })?;
+                    let path: Option<String> = map.next_value()?;
+                    files.set(slot, path);
+                }
+                Ok(files)
+            }
+        }
+        deserializer.deserialize_struct("TextureFiles", texture_slot_names(), SlotsVisitor)
+    }
+}
+
+macro_rules! define_material_file {
+    ([] $( { $variant:ident, $field:ident, $kind:ident, $spec:expr } ),* $(,)?) => {
+        /// A material as written in a scene file: one field per row of the
+        /// material-model table. Missing fields take the defaults of
+        /// [`Material::default`]; scales default per slot (exponent, n: 255).
+        #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+        #[serde(default)]
+        pub struct MaterialFile {
+            pub name: String,
+            pub model: MaterialModel,
+            $( pub $field: $crate::param_field_type!($kind, f32), )*
+            pub variant: WardVariant,
+            pub textures: TextureFiles,
+            /// Scale per texture slot name (`exponent`, `m`, `n`, `alpha`, …).
+            pub scales: HashMap<String, f32>,
+        }
+
+        impl Default for MaterialFile {
+            fn default() -> Self {
+                let m = Material::default();
+                MaterialFile {
+                    name: m.name,
+                    model: m.model,
+                    $( $field: m.$field, )*
+                    variant: m.variant,
+                    textures: TextureFiles::default(),
+                    scales: HashMap::new(),
+                }
+            }
+        }
+    };
+}
+
+crate::for_each_param!(define_material_file);
+crate::for_each_param!(impl_param_access(MaterialFile, f32));
 
 /// An object: mesh and material indices plus a transform.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -367,32 +411,20 @@ impl SceneFile {
             let mut material = Material {
                 name: file.name.clone(),
                 model: file.model,
-                color: file.color,
-                diffuse: file.diffuse,
-                specular: file.specular,
-                exponent: file.exponent,
-                m: file.m,
-                n: file.n,
-                alpha: file.alpha,
-                alpha_x: file.alpha_x,
-                alpha_y: file.alpha_y,
                 variant: file.variant,
                 ..Material::default()
             };
-            material.diffuse_texture = textures
-                .resolve(&file.textures.diffuse)
-                .map_err(|e| texture_in_scene(origin, &file.textures.diffuse, e))?;
-            material.specular_texture = textures
-                .resolve(&file.textures.specular)
-                .map_err(|e| texture_in_scene(origin, &file.textures.specular, e))?;
-            for slot in ScalarSlot::ALL {
-                let reference = file.textures.scalar(slot);
+            for param in Param::ALL {
+                material.set(param, file.get(param));
+            }
+            for slot in Param::texture_slots() {
+                let reference = file.textures.get(slot).cloned();
                 let texture = textures
-                    .resolve(reference)
-                    .map_err(|e| texture_in_scene(origin, reference, e))?;
-                material.set_scalar_texture(slot, texture);
+                    .resolve(&reference)
+                    .map_err(|e| texture_in_scene(origin, &reference, e))?;
+                material.set_texture(slot, texture);
                 if let Some(scale) = file.scales.get(slot.name()) {
-                    material.set_scalar_scale(slot, *scale);
+                    material.set_scale(slot, *scale);
                 }
             }
             materials.push(material);

@@ -5,7 +5,8 @@
 use bytemuck::{Pod, Zeroable};
 use glam::{Mat3, Mat4};
 
-use crate::scene::{Light, Material, MaterialModel, ScalarSlot, WardVariant};
+use crate::material_models::Place;
+use crate::scene::{Light, Material};
 use crate::shaders::{
     TEXTURE_FLAG_DIFFUSE, TEXTURE_FLAG_SCALAR0, TEXTURE_FLAG_SCALAR1, TEXTURE_FLAG_SPECULAR,
 };
@@ -64,51 +65,41 @@ pub struct MaterialUniform {
 }
 
 impl MaterialUniform {
-    /// What the geometry pass needs of a material: only its model's values.
+    /// What the geometry pass needs of a material: only its model's values,
+    /// each at its place (material-model table, [`Place`]).
     pub fn new(material: &Material) -> Self {
         let model = material.model;
-        let diffuse = if model == MaterialModel::Unshaded {
-            material.color
-        } else {
-            material.diffuse
+        let at = |place: Place| model.param_at(place);
+        let colour = |place: Place| {
+            at(place).map_or([0.0; 4], |p| {
+                let [r, g, b] = material.get(p);
+                [r, g, b, 1.0]
+            })
         };
-        let [slot0, slot1] = model.scalar_slots();
-        let value = |slot: Option<ScalarSlot>| slot.map_or(0.0, |s| material.scalar_value(s));
-        let scale = |slot: Option<ScalarSlot>| slot.map_or(1.0, |s| material.scalar_scale(s));
-        let bound =
-            |slot: Option<ScalarSlot>| slot.is_some_and(|s| material.scalar_texture(s).is_some());
-        let uses_specular = !matches!(model, MaterialModel::Unshaded | MaterialModel::Lambertian);
+        let value = |place: Place| at(place).map_or(0.0, |p| material.scalar(p));
+        let scale = |place: Place| at(place).map_or(1.0, |p| material.scale(p));
         let mut flags = 0;
-        if material.diffuse_texture.is_some() {
-            flags |= TEXTURE_FLAG_DIFFUSE;
-        }
-        if uses_specular && material.specular_texture.is_some() {
-            flags |= TEXTURE_FLAG_SPECULAR;
-        }
-        if bound(slot0) {
-            flags |= TEXTURE_FLAG_SCALAR0;
-        }
-        if bound(slot1) {
-            flags |= TEXTURE_FLAG_SCALAR1;
+        for (place, flag) in [
+            (Place::Diffuse, TEXTURE_FLAG_DIFFUSE),
+            (Place::Specular, TEXTURE_FLAG_SPECULAR),
+            (Place::Scalar0, TEXTURE_FLAG_SCALAR0),
+            (Place::Scalar1, TEXTURE_FLAG_SCALAR1),
+        ] {
+            if at(place).is_some_and(|p| material.texture(p).is_some()) {
+                flags |= flag;
+            }
         }
         MaterialUniform {
-            diffuse: [diffuse[0], diffuse[1], diffuse[2], 1.0],
-            specular: if uses_specular {
-                [
-                    material.specular[0],
-                    material.specular[1],
-                    material.specular[2],
-                    1.0,
-                ]
-            } else {
-                [0.0; 4]
-            },
-            scalars: [value(slot0), value(slot1), scale(slot0), scale(slot1)],
+            diffuse: colour(Place::Diffuse),
+            specular: colour(Place::Specular),
+            scalars: [
+                value(Place::Scalar0),
+                value(Place::Scalar1),
+                scale(Place::Scalar0),
+                scale(Place::Scalar1),
+            ],
             model_id: model.id(),
-            variant: match material.variant {
-                WardVariant::Ward1992 => WardVariant::Ward1992 as u32,
-                WardVariant::Bounded => WardVariant::Bounded as u32,
-            },
+            variant: material.variant.wgsl_id(),
             texture_flags: flags,
             _pad: 0,
         }

@@ -30,7 +30,7 @@ use std::time::{Duration, Instant};
 use proptest::prelude::*;
 use proptest::test_runner::{Config, TestCaseError, TestRunner};
 use ubershade_renderer::builtin::{self, BUILTIN_SCENES};
-use ubershade_renderer::scene::Scene;
+use ubershade_renderer::scene::{Param, Scene};
 use ubershade_renderer::scene_file::SceneFile;
 
 #[path = "fuzz/generators.rs"]
@@ -185,9 +185,12 @@ fn check_scene(scene: &Scene, what: &str) -> Result<(), TestCaseError> {
         );
     }
     for material in &scene.materials {
-        for texture in [material.diffuse_texture, material.specular_texture]
-            .into_iter()
-            .flatten()
+        for texture in [
+            material.texture(Param::Diffuse),
+            material.texture(Param::Specular),
+        ]
+        .into_iter()
+        .flatten()
         {
             prop_assert!(texture < scene.textures.len(), "{what}: texture id");
         }

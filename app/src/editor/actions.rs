@@ -93,11 +93,7 @@ impl Default for Files {
 
 /// Binds `texture` to `slot` of `material`.
 fn bind_slot(material: &mut Material, slot: TextureSlotRef, texture: Option<TextureId>) {
-    match slot {
-        TextureSlotRef::Diffuse => material.diffuse_texture = texture,
-        TextureSlotRef::Specular => material.specular_texture = texture,
-        TextureSlotRef::Scalar(s) => material.set_scalar_texture(s, texture),
-    }
+    material.set_texture(slot, texture);
 }
 
 impl Files {

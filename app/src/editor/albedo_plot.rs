@@ -130,20 +130,11 @@ fn violation_reason(params: &BrdfParams) -> String {
     }
 }
 
-/// The known cause of `params`'s model exceeding 1, if it has one.
+/// The known cause of `params`'s model exceeding 1, if it has one: its
+/// albedo rule in the material-model table.
 fn model_violation(params: &BrdfParams) -> Option<&'static str> {
-    Some(match (params.model, params.variant) {
-        (MaterialModel::Ward | MaterialModel::WardAniso, WardVariant::Ward1992) => {
-            "1992 Ward's 1/√(cos θi cos θo) grows without bound near grazing"
-        }
-        (MaterialModel::BlinnPhong, _) => {
-            "normalized Blinn-Phong's (e+8)/8π exceeds 1 near normal incidence"
-        }
-        (MaterialModel::CookTorrance, _) => {
-            "Cook-Torrance as written in DESIGN §3.4 (1/π instead of 1/4) is ≈4× the energy-conserving microfacet form"
-        }
-        _ => return None,
-    })
+    let bounded = params.variant == WardVariant::Bounded;
+    params.model.spec().albedo_rule.explanation(bounded)
 }
 
 /// The caption of a curve: its peak and, above `1 + EXCEED_TOLERANCE`, the

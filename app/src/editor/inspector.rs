@@ -14,22 +14,15 @@ mod thumbnails;
 mod tests;
 
 use eframe::egui;
-use ubershade_renderer::scene::ScalarSlot;
+use ubershade_renderer::scene::Param;
 
 pub use material::{clear_slot, material_inspector, slots_of};
 pub use scene_items::{camera_inspector, light_cloud_inspector, light_inspector};
 pub use thumbnails::{THUMBNAIL_SIDE, Thumbnails, downscale_rgba8};
 
-/// Which texture slot of a material.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum TextureSlotRef {
-    /// The colour texture multiplying `diffuse` (`color` for Unshaded).
-    Diffuse,
-    /// The colour texture multiplying `specular`.
-    Specular,
-    /// A scalar texture replacing a uniform.
-    Scalar(ScalarSlot),
-}
+/// A texture slot of a material: the parameter that owns it (material-model
+/// table, `ParamSpec::texture`; the unshaded colour reads the diffuse slot).
+pub type TextureSlotRef = Param;
 
 /// What a material inspector frame asks of the editor.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]

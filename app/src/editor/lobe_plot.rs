@@ -114,7 +114,7 @@ pub fn lobe_peak(samples: &[(f64, f64)]) -> Option<(f64, f64)> {
 
 /// Whether `model` depends on the azimuth of the plane of incidence.
 fn is_anisotropic(model: MaterialModel) -> bool {
-    model == MaterialModel::WardAniso
+    model.needs_tangent()
 }
 
 /// Draws the θi slider and the lobe plot of `material`'s current values.
@@ -140,9 +140,7 @@ pub fn lobe_plot(ui: &mut egui::Ui, material: &Material, state: &mut LobePlotSta
             "also plot the plane at φ + 90°",
         );
     }
-    let has_textures = material.diffuse_texture.is_some()
-        || material.specular_texture.is_some()
-        || material.scalar_textures.iter().any(Option::is_some);
+    let has_textures = material.has_textures();
     if has_textures {
         ui.weak("Uniform values only: textures vary per pixel (Ctrl+click probes one).");
     }
@@ -367,7 +365,7 @@ mod tests {
             assert!(harness.query_all_by_label_contains("θi (light)").count() > 0);
             harness.get_by_label_contains("peak f·cos θo");
             let aniso = harness.query_all_by_label_contains("plane azimuth").count() > 0;
-            assert_eq!(aniso, model == MaterialModel::WardAniso, "{model:?}");
+            assert_eq!(aniso, model.needs_tangent(), "{model:?}");
         }
     }
 

@@ -7,6 +7,8 @@ use std::mem::offset_of;
 use super::*;
 use crate::brdf_params::BrdfParams;
 use crate::gpu::GpuContext;
+use crate::material_models::Param;
+use crate::material_models::wgsl::gpu_word_offset;
 use crate::reference::test_support::SplitMix64;
 use crate::scene::{MaterialModel, WardVariant};
 
@@ -29,7 +31,7 @@ fn evaluator_program_parses_and_validates() {
         panic!("brdf_eval program is invalid:\n{message}");
     }
     // brdf.wgsl + lighting.wgsl alone (no entry point), as the ubershader uses them.
-    let lighting = crate::shaders::prelude() + BRDF_WGSL + "\n" + crate::shaders::LIGHTING_WGSL;
+    let lighting = crate::shaders::compose(ModelSet::ALL, &["lighting"]);
     if let Err(message) = parse_and_validate(&lighting) {
         panic!("brdf.wgsl + lighting.wgsl are invalid:\n{message}");
     }
@@ -56,23 +58,18 @@ fn wgsl_struct(module: &naga::Module, name: &str) -> Option<(Vec<(String, u32)>,
 fn wgsl_struct_layouts_match_rust() -> TestResult {
     let module = parse_and_validate(&program_source())?;
     let (members, span) = wgsl_struct(&module, "BrdfParams").ok_or("no struct BrdfParams")?;
-    let rust = [
-        ("diffuse", offset_of!(GpuBrdfParams, diffuse)),
-        ("model", offset_of!(GpuBrdfParams, model)),
-        ("specular", offset_of!(GpuBrdfParams, specular)),
-        ("variant", offset_of!(GpuBrdfParams, variant)),
-        ("color", offset_of!(GpuBrdfParams, color)),
-        ("exponent", offset_of!(GpuBrdfParams, exponent)),
-        ("m", offset_of!(GpuBrdfParams, m)),
-        ("n", offset_of!(GpuBrdfParams, n)),
-        ("alpha", offset_of!(GpuBrdfParams, alpha)),
-        ("alpha_x", offset_of!(GpuBrdfParams, alpha_x)),
-        ("alpha_y", offset_of!(GpuBrdfParams, alpha_y)),
-    ];
-    let rust: Vec<(String, u32)> = rust
-        .iter()
-        .map(|&(n, o)| (n.to_owned(), o as u32))
+    let mut rust: Vec<(String, u32)> = vec![("model".to_owned(), 0), ("variant".to_owned(), 4)];
+    rust.extend(
+        Param::ALL
+            .iter()
+            .map(|p| (p.name().to_owned(), gpu_word_offset(*p) as u32 * 4)),
+    );
+    let mut members: Vec<(String, u32)> = members
+        .into_iter()
+        .filter(|(name, _)| !name.ends_with("_pad") && !name.starts_with("header_pad"))
         .collect();
+    members.sort_by_key(|(_, offset)| *offset);
+    rust.sort_by_key(|(_, offset)| *offset);
     assert_eq!(
         members, rust,
         "BrdfParams members differ between WGSL and Rust"
@@ -90,7 +87,7 @@ fn wgsl_struct_layouts_match_rust() -> TestResult {
     assert_eq!(span as usize, size_of::<EvalUniforms>());
 
     // PointLight: 32 bytes, like a #[repr(C)] ([f32; 3], f32, [f32; 3], f32).
-    let source = crate::shaders::prelude() + BRDF_WGSL + "\n" + crate::shaders::LIGHTING_WGSL;
+    let source = crate::shaders::compose(ModelSet::ALL, &["lighting"]);
     let module = parse_and_validate(&source)?;
     let (members, span) = wgsl_struct(&module, "PointLight").ok_or("no struct PointLight")?;
     let offsets: Vec<u32> = members.iter().map(|m| m.1).collect();
@@ -354,7 +351,7 @@ type SweepCase = (BrdfParams, [[f32; 3]; 5]);
 fn run_sweep(context: &GpuContext, cases: &[SweepCase]) -> Result<Vec<[f64; 3]>, String> {
     use wgpu::util::DeviceExt;
     let device = &context.device;
-    let source = crate::shaders::prelude() + BRDF_WGSL + SWEEP_WGSL;
+    let source = crate::shaders::compose(ModelSet::ALL, &["brdf"]) + SWEEP_WGSL;
     parse_and_validate(&source)?;
     let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
         label: Some("brdf nan sweep"),

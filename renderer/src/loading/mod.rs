@@ -127,7 +127,7 @@ mod tests {
     use std::path::{Path, PathBuf};
 
     use super::*;
-    use crate::scene::{MaterialModel, ScalarSlot};
+    use crate::scene::{MaterialModel, Param};
 
     type TestResult = Result<(), Box<dyn std::error::Error>>;
 
@@ -359,14 +359,18 @@ mod tests {
         let model = load_with_mtl(&dir, mtl)?;
         let a = material(&model, "a")?;
         let b = material(&model, "b")?;
-        let kd = a.diffuse_texture.ok_or("map_Kd not bound")?;
+        let kd = a.texture(Param::Diffuse).ok_or("map_Kd not bound")?;
         assert_eq!(model.textures[kd].rgba8[..4], [255, 0, 0, 255]);
-        assert_eq!(b.diffuse_texture, Some(kd), "shared texture decoded once");
-        let ks = a.specular_texture.ok_or("map_Ks not bound")?;
-        assert_eq!(a.scalar_texture(ScalarSlot::Exponent), Some(ks));
-        assert_eq!(a.scalar_scale(ScalarSlot::Exponent), 255.0);
+        assert_eq!(
+            b.texture(Param::Diffuse),
+            Some(kd),
+            "shared texture decoded once"
+        );
+        let ks = a.texture(Param::Specular).ok_or("map_Ks not bound")?;
+        assert_eq!(a.texture(Param::Exponent), Some(ks));
+        assert_eq!(a.scale(Param::Exponent), 255.0);
         assert_eq!(model.textures.len(), 2);
-        assert_eq!(b.specular_texture, None);
+        assert_eq!(b.texture(Param::Specular), None);
         assert_eq!(model.warnings.len(), 1, "{:?}", model.warnings);
         assert!(model.warnings[0].contains("m.mtl") && model.warnings[0].contains("missing.png"));
         Ok(())
@@ -436,10 +440,14 @@ mod tests {
         )?;
         let model = load_obj(&obj)?;
         let a = material(&model, "a")?;
-        assert_eq!(a.diffuse_texture, None, "../outside.png must not be read");
-        assert_eq!(a.specular_texture, None);
+        assert_eq!(
+            a.texture(Param::Diffuse),
+            None,
+            "../outside.png must not be read"
+        );
+        assert_eq!(a.texture(Param::Specular), None);
         let ns = a
-            .scalar_texture(ScalarSlot::Exponent)
+            .texture(Param::Exponent)
             .ok_or("map_Ns inside the folder")?;
         assert_eq!(model.textures[ns].rgba8[..3], [9, 9, 9]);
         assert_eq!(model.textures.len(), 1);
@@ -464,7 +472,7 @@ mod tests {
         let dir = TempDir::new("badtex")?;
         dir.write("junk.png", "this is not a png")?;
         let model = load_with_mtl(&dir, "newmtl a\nmap_Kd junk.png\nnewmtl b\n")?;
-        assert_eq!(material(&model, "a")?.diffuse_texture, None);
+        assert_eq!(material(&model, "a")?.texture(Param::Diffuse), None);
         assert!(
             model.warnings.iter().any(|w| w.contains("junk.png")),
             "{:?}",

@@ -2,7 +2,7 @@
 //!
 //! # Model choice, first match wins
 //! 1. `aniso` > 0 (PBR extension) → anisotropic Ward.
-//! 2. `Pr` present → Cook-Torrance with `m = Pr` clamped into [`M_RANGE`].
+//! 2. `Pr` present → Cook-Torrance with `m = Pr` clamped into its range.
 //! 3. `illum` 0 or 1 → Lambertian; `illum` ≥ 2 → Blinn-Phong (the ray-traced
 //!    parts of illum 3–10 are dropped).
 //! 4. No `illum`: Blinn-Phong when `Ks` has a component > 0 and `Ns` is given,
@@ -12,13 +12,13 @@
 //! `Kd` → diffuse (and the unshaded colour), `Ks` → specular, as the linear
 //! floats written (negative components are clamped to 0, non-finite ones keep
 //! the default, both with a warning). `Ns` → exponent, clamped into
-//! [`EXPONENT_RANGE`]; `Ni` → Cook-Torrance `n`, clamped into [`N_RANGE`].
+//! its range; `Ni` → Cook-Torrance `n`, clamped into its range.
 //! Roughness `r` is `Pr`, or, without `Pr`, derived from `Ns` by the Beckmann ↔
 //! Phong correspondence `r = sqrt(2 / (Ns + 2))` (Walter et al. 2007). It fills
 //! `m` and `alpha` too, so switching the model in the editor keeps the look.
 //! Anisotropic Ward uses the aspect mapping of Burley 2012 on `r` itself:
 //! `aspect = sqrt(1 − 0.9·aniso)`, `alpha_x = r / aspect`, `alpha_y = r · aspect`,
-//! both clamped into [`ALPHA_RANGE`]. `anisor` (rotation, in turns) can only be
+//! both clamped into their range (ranges: the material-model table). `anisor` (rotation, in turns) can only be
 //! honoured in quarter turns, since the tangent comes from the mesh UVs: an odd
 //! number of quarter turns swaps `alpha_x` and `alpha_y`; other values are rounded
 //! to the nearest quarter turn with a warning.
@@ -33,8 +33,7 @@
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
-use crate::brdf_guards::{ALPHA_RANGE, EXPONENT_RANGE, M_RANGE, N_RANGE};
-use crate::scene::{Material, MaterialModel, ScalarSlot, TextureId, TextureImage};
+use crate::scene::{Material, MaterialModel, Param, TextureId, TextureImage};
 
 use super::paths::{Resolved, resolve_inside, texture_candidates};
 use super::texture::{TextureLimits, load_texture};
@@ -260,8 +259,10 @@ fn colour(
     out
 }
 
-fn clamp_range(v: f32, range: (f64, f64)) -> f32 {
-    v.clamp(range.0 as f32, range.1 as f32)
+/// `v` clamped into `param`'s documented range (material-model table).
+fn clamped(param: Param, v: f32) -> f32 {
+    let (lo, hi) = param.spec().range;
+    v.clamp(lo as f32, hi as f32)
 }
 
 /// Maps one MTL material (read from file `mtl`) to a [`Material`], loading
@@ -286,10 +287,10 @@ pub(super) fn map_material(
         None => None,
     };
     if let Some(ns) = ns {
-        m.exponent = clamp_range(ns, EXPONENT_RANGE);
+        m.exponent = clamped(Param::Exponent, ns);
     }
     match src.optical_density {
-        Some(ni) if ni.is_finite() => m.n = clamp_range(ni, N_RANGE),
+        Some(ni) if ni.is_finite() => m.n = clamped(Param::N, ni),
         Some(ni) => warnings.push(format!("{label}: Ni is {ni}; ignored")),
         None => {}
     }
@@ -297,8 +298,8 @@ pub(super) fn map_material(
     let aniso = param(src, "aniso", &label, warnings).filter(|a| *a > 0.0);
     let roughness = pr.or_else(|| ns.map(|ns| (2.0 / (ns.max(0.0) + 2.0)).sqrt()));
     if let Some(r) = roughness {
-        m.m = clamp_range(r, M_RANGE);
-        m.alpha = clamp_range(r, ALPHA_RANGE);
+        m.m = clamped(Param::M, r);
+        m.alpha = clamped(Param::Alpha, r);
         m.alpha_x = m.alpha;
         m.alpha_y = m.alpha;
     }
@@ -318,11 +319,11 @@ pub(super) fn map_material(
                 std::mem::swap(&mut ax, &mut ay);
             }
         }
-        m.alpha_x = clamp_range(ax, ALPHA_RANGE);
-        m.alpha_y = clamp_range(ay, ALPHA_RANGE);
+        m.alpha_x = clamped(Param::AlphaX, ax);
+        m.alpha_y = clamped(Param::AlphaY, ay);
         MaterialModel::WardAniso
     } else if let Some(pr) = pr {
-        m.m = clamp_range(pr, M_RANGE);
+        m.m = clamped(Param::M, pr);
         MaterialModel::CookTorrance
     } else {
         match src.illumination_model {
@@ -336,20 +337,22 @@ pub(super) fn map_material(
     };
 
     if let Some(raw) = &src.diffuse_texture {
-        m.diffuse_texture = textures.get(raw, "map_Kd", mtl, &label, warnings);
+        let id = textures.get(raw, "map_Kd", mtl, &label, warnings);
+        m.set_texture(Param::Diffuse, id);
     }
     if let Some(raw) = &src.specular_texture {
-        m.specular_texture = textures.get(raw, "map_Ks", mtl, &label, warnings);
+        let id = textures.get(raw, "map_Ks", mtl, &label, warnings);
+        m.set_texture(Param::Specular, id);
     }
     if let Some(raw) = &src.shininess_texture {
         let id = textures.get(raw, "map_Ns", mtl, &label, warnings);
-        m.set_scalar_texture(ScalarSlot::Exponent, id);
+        m.set_texture(Param::Exponent, id);
     }
     if m.model == MaterialModel::CookTorrance
         && let Some(raw) = src.unknown_param.get("map_Pr")
     {
         let id = textures.get(raw, "map_Pr", mtl, &label, warnings);
-        m.set_scalar_texture(ScalarSlot::M, id);
+        m.set_texture(Param::M, id);
     }
     m
 }

@@ -23,30 +23,10 @@ use crate::scene::Culling;
 use crate::shaders::{Program, slots};
 use crate::targets::RenderTargets;
 
-/// Side of a culling tile in pixels.
-pub const TILE_SIZE_PX: u32 = 16;
-/// Side of the culling workgroup in invocations (each covers a
-/// `TILE_SIZE_PX / CULLING_GROUP_SIDE` square of pixels).
-pub const CULLING_GROUP_SIDE: u32 = 8;
-const _: () = assert!(TILE_SIZE_PX.is_multiple_of(CULLING_GROUP_SIDE));
-/// Most light indices one tile's list holds.
-pub const MAX_LIGHTS_PER_TILE: u32 = 1024;
-/// A tile's count when its list overflowed: shade with every light.
-pub const TILE_LIGHTS_OVERFLOW: u32 = u32::MAX;
-/// Words of the culling workgroup's hit mask: one bit per light of a chunk
-/// of 2,048 lights (scenes with more are culled chunk by chunk), so a
-/// tile's list is written in ascending light index (the naive loop's order:
-/// the tiled sums are the same sums, bit for bit). Small on purpose: a mask
-/// for all of `MAX_LIGHTS` (8 KiB of workgroup memory) made Mesa 22.3's
-/// lavapipe grow by about 18 KB per frame that culled (the soak: 44 MiB
-/// over 10,000 frames); 256 bytes does not.
-pub const CULLING_HIT_WORDS: u32 = 64;
-/// Light spheres are inflated by this × the tile's largest |p| (see
-/// light_culling.wgsl): 2× the f16 layout's 2^-10 relative position error.
-pub const TILED_CULLING_POSITION_SLACK: f32 = 2e-3;
-/// `--culling auto` culls in tiles from this many lights on (measured by
-/// `ubershade bench`, see README.md).
-pub const AUTO_TILED_MIN_LIGHTS: usize = 16;
+pub use crate::light_tiles::{
+    AUTO_TILED_MIN_LIGHTS, CULLING_GROUP_SIDE, CULLING_HIT_WORDS, MAX_LIGHTS_PER_TILE,
+    TILE_LIGHTS_OVERFLOW, TILE_SIZE_PX, TILED_CULLING_POSITION_SLACK,
+};
 
 /// Whether a frame with `light_count` lights is culled in tiles.
 pub fn uses_tiles(culling: Culling, light_count: usize) -> bool {

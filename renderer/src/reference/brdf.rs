@@ -4,16 +4,16 @@
 //! guard values come from [`crate::brdf_guards`] in both.
 //!
 //! n, t, b, l, v are unit vectors; n is the normal, t and b the tangent frame
-//! (only anisotropic Ward reads them), l points to the light, v to the eye.
+//! (only the tangent models, anisotropic Ward, read them), l points to the light, v to the eye.
 
 use glam::DVec3;
 use std::f64::consts::PI;
 
 use crate::brdf_guards::{
-    ALPHA_RANGE, EXPONENT_RANGE, M_RANGE, MAX_DIRECTION_COMPONENT, MAX_REFLECTANCE, MIN_COSINE,
-    MIN_HALF_VECTOR_LENGTH_SQUARED, MIN_LIGHT_COSINE, N_RANGE,
+    MAX_DIRECTION_COMPONENT, MIN_COSINE, MIN_HALF_VECTOR_LENGTH_SQUARED, MIN_LIGHT_COSINE,
 };
 use crate::brdf_params::BrdfParams;
+use crate::material_models::Param;
 use crate::scene::{MaterialModel, WardVariant};
 
 /// WGSL `brdf_clamp_scalar`: `min(max(x, lo), hi)` for finite x; a NaN maps
@@ -25,21 +25,15 @@ pub fn brdf_clamp_scalar(x: f64, (lo, hi): (f64, f64)) -> f64 {
     if above < hi { above } else { hi }
 }
 
-/// Clamps every parameter into its documented range; reflectances into
-/// [0, [`MAX_REFLECTANCE`]].
+/// Clamps every parameter into its documented range (material-model table;
+/// colours per channel): the mirror of the generated WGSL `brdf_clamp_params`.
 pub fn brdf_clamp_params(p: &BrdfParams) -> BrdfParams {
-    let rgb = |c: [f64; 3]| c.map(|x| brdf_clamp_scalar(x, (0.0, MAX_REFLECTANCE)));
-    BrdfParams {
-        diffuse: rgb(p.diffuse),
-        specular: rgb(p.specular),
-        exponent: brdf_clamp_scalar(p.exponent, EXPONENT_RANGE),
-        m: brdf_clamp_scalar(p.m, M_RANGE),
-        n: brdf_clamp_scalar(p.n, N_RANGE),
-        alpha: brdf_clamp_scalar(p.alpha, ALPHA_RANGE),
-        alpha_x: brdf_clamp_scalar(p.alpha_x, ALPHA_RANGE),
-        alpha_y: brdf_clamp_scalar(p.alpha_y, ALPHA_RANGE),
-        ..*p
+    let mut q = *p;
+    for param in Param::ALL {
+        let range = param.spec().range;
+        q.set(param, p.get(param).map(|x| brdf_clamp_scalar(x, range)));
     }
+    q
 }
 
 /// WGSL `brdf_direction_is_finite`: no component NaN or ±∞, and every
@@ -178,7 +172,7 @@ pub fn brdf_ward_aniso_lobe(
 
 /// f(l, v) of `p_in`: 0 where n·l ≤ 0 (or NaN) and for
 /// [`MaterialModel::Unshaded`]; 0 when n, l or v is non-finite (NaN or ±∞),
-/// and for anisotropic Ward when t or b is; finite and ≥ 0 everywhere else,
+/// and for a tangent model (anisotropic Ward) when t or b is; finite and ≥ 0 everywhere else,
 /// whatever the parameters (NaN → lower bound, ±∞ → bound).
 pub fn brdf_eval(p_in: &BrdfParams, n: DVec3, t: DVec3, b: DVec3, l: DVec3, v: DVec3) -> DVec3 {
     let nl_raw = n.dot(l);
@@ -189,9 +183,7 @@ pub fn brdf_eval(p_in: &BrdfParams, n: DVec3, t: DVec3, b: DVec3, l: DVec3, v: D
     {
         return DVec3::ZERO;
     }
-    if p_in.model == MaterialModel::WardAniso
-        && !(brdf_direction_is_finite(t) && brdf_direction_is_finite(b))
-    {
+    if p_in.model.needs_tangent() && !(brdf_direction_is_finite(t) && brdf_direction_is_finite(b)) {
         return DVec3::ZERO;
     }
     let p = brdf_clamp_params(p_in);

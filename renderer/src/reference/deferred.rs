@@ -10,6 +10,7 @@ use super::encoding::decode;
 use super::lighting::{PointLight, light_contribution};
 use crate::brdf_params::BrdfParams;
 use crate::gbuffer::{GbufferLayout, MATERIAL_ID_TANGENT_FLAGGED};
+use crate::material_models::{Material2Channel, Place};
 use crate::scene::{BACKGROUND_ID, MaterialModel, NormalEncoding, WardVariant};
 use crate::uniforms::GpuLight;
 use crate::uniforms::ReconstructUniform;
@@ -18,7 +19,7 @@ use crate::uniforms::ReconstructUniform;
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Surface {
     pub material_id: i32,
-    /// The tangent frame is a fallback (anisotropic Ward only).
+    /// The tangent frame is a fallback (tangent models only).
     pub tangent_flagged: bool,
     pub diffuse: DVec3,
     pub position: DVec3,
@@ -133,53 +134,77 @@ pub fn reconstruct_position(x: u32, y: u32, depth: f32, r: &ReconstructUniform) 
 
 impl Surface {
     /// Mirror of `surface_tangent`: the tangent stored in material 2 (only
-    /// meaningful for anisotropic Ward).
+    /// meaningful for the tangent models).
     pub fn tangent(&self) -> DVec3 {
-        decode(self.encoding, DVec2::new(self.data[0], self.data[1]))
+        let model = MaterialModel::from_id(self.material_id).unwrap_or(MaterialModel::Lambertian);
+        let channels = &model.spec().material2;
+        let at = |wanted| {
+            channels
+                .iter()
+                .position(|c| *c == wanted)
+                .map_or(0.0, |c| self.data[c])
+        };
+        decode(
+            self.encoding,
+            DVec2::new(
+                at(Material2Channel::TangentX),
+                at(Material2Channel::TangentY),
+            ),
+        )
     }
 }
 
-/// Mirror of `material2_unpack` and `surface_brdf_params`.
-pub fn surface_brdf_params(s: &Surface) -> BrdfParams {
-    let model = MaterialModel::from_id(s.material_id).unwrap_or(MaterialModel::Lambertian);
-    let mut p = BrdfParams {
-        model,
-        color: s.diffuse.to_array(),
-        diffuse: s.diffuse.to_array(),
-        specular: s.specular.to_array(),
-        exponent: 0.0,
-        m: 0.0,
-        n: 0.0,
-        alpha: 0.0,
-        alpha_x: 0.0,
-        alpha_y: 0.0,
-        variant: WardVariant::Ward1992,
+/// Mirror of the generated `material2_unpack` (material-model table): the
+/// model's two scalars and whether the Ward variant is bounded.
+pub fn material2_unpack(model: MaterialModel, data: [f64; 4]) -> ([f64; 2], bool) {
+    let mut scalars = [0.0; 2];
+    let mut bounded = false;
+    for (channel, x) in model.spec().material2.iter().zip(data) {
+        match *channel {
+            Material2Channel::Scalar(k) | Material2Channel::Clamped(k) => scalars[k] = x,
+            Material2Channel::VariantSigned(k) => {
+                scalars[k] = x.abs();
+                bounded = x < 0.0;
+            }
+            Material2Channel::Zero | Material2Channel::TangentX | Material2Channel::TangentY => {}
+        }
+    }
+    (scalars, bounded)
+}
+
+/// Mirror of the generated `brdf_params_at`: each parameter of `model` from
+/// its place; the others are 0.
+pub fn brdf_params_at(
+    model: MaterialModel,
+    diffuse: DVec3,
+    specular: DVec3,
+    scalars: [f64; 2],
+    bounded: bool,
+) -> BrdfParams {
+    let mut p = BrdfParams::zero(model);
+    p.variant = if bounded {
+        WardVariant::Bounded
+    } else {
+        WardVariant::Ward1992
     };
-    let variant = |x: f64| {
-        if x < 0.0 {
-            WardVariant::Bounded
-        } else {
-            WardVariant::Ward1992
-        }
-    };
-    match model {
-        MaterialModel::BlinnPhong => p.exponent = s.data[0],
-        MaterialModel::CookTorrance => {
-            p.m = s.data[0];
-            p.n = s.data[1];
-        }
-        MaterialModel::Ward => {
-            p.alpha = s.data[0].abs();
-            p.variant = variant(s.data[0]);
-        }
-        MaterialModel::WardAniso => {
-            p.alpha_x = s.data[2];
-            p.alpha_y = s.data[3].abs();
-            p.variant = variant(s.data[3]);
-        }
-        MaterialModel::Unshaded | MaterialModel::Lambertian => {}
+    for (param, place) in model.spec().params {
+        let value = match place {
+            Place::Diffuse => diffuse.to_array(),
+            Place::Specular => specular.to_array(),
+            Place::Scalar0 | Place::Scalar1 => {
+                [scalars[place.scalar_index().unwrap_or(0)], 0.0, 0.0]
+            }
+        };
+        p.set(*param, value);
     }
     p
+}
+
+/// Mirror of the ubershader's `surface_brdf_params`.
+pub fn surface_brdf_params(s: &Surface) -> BrdfParams {
+    let model = MaterialModel::from_id(s.material_id).unwrap_or(MaterialModel::Lambertian);
+    let (scalars, bounded) = material2_unpack(model, s.data);
+    brdf_params_at(model, s.diffuse, s.specular, scalars, bounded)
 }
 
 /// Mirror of `fs_main` of the ubershader: the final linear radiance.
@@ -194,7 +219,7 @@ pub fn shade(s: &Surface, lights: &[GpuLight], ambient: [f32; 3], background: [f
     }
     let n = s.normal;
     let v = (-s.position).normalize();
-    let (t, b) = if model == Some(MaterialModel::WardAniso) {
+    let (t, b) = if model.is_some_and(MaterialModel::needs_tangent) {
         let t = s.tangent();
         let sign = if s.material_id < 0 { -1.0 } else { 1.0 };
         (t, sign * n.cross(t))

@@ -32,7 +32,7 @@ fn all_variants() -> Vec<(MaterialModel, WardVariant)> {
     let mut out = Vec::new();
     for model in MaterialModel::ALL {
         out.push((model, WardVariant::Ward1992));
-        if matches!(model, MaterialModel::Ward | MaterialModel::WardAniso) {
+        if model.spec().ward_variant {
             out.push((model, WardVariant::Bounded));
         }
     }
@@ -274,6 +274,26 @@ fn half_vector_perpendicular_to_normal() {
     }
 }
 
+/// Degenerate tangent frames (t ∥ n, zero vectors) under lit geometries:
+/// `(t, b, n·l, n·v, l, v)`, from near-normal to grazing.
+fn degenerate_frames() -> Vec<(DVec3, DVec3, f64, f64, DVec3, DVec3)> {
+    let frames = [
+        (N, N),
+        (N, DVec3::ZERO),
+        (-N, B),
+        (DVec3::ZERO, DVec3::ZERO),
+    ];
+    let geometries = [(0.9, 0.9, PI), (0.5, 0.2, 1.0), (1e-4, 1e-7, 2.0)];
+    frames
+        .iter()
+        .flat_map(|&(t, b)| {
+            geometries
+                .iter()
+                .map(move |&(cl, cv, phi)| (t, b, cl, cv, dir(cl, 0.0), dir(cv, phi)))
+        })
+        .collect()
+}
+
 #[test]
 fn degenerate_tangent_parallel_to_normal() {
     // t ∥ n (a flagged or broken tangent): anisotropic Ward reads garbage
@@ -285,21 +305,12 @@ fn degenerate_tangent_parallel_to_normal() {
             alpha_y: 0.4,
             ..params(MaterialModel::WardAniso, variant)
         };
-        for (t, b) in [
-            (N, N),
-            (N, DVec3::ZERO),
-            (-N, B),
-            (DVec3::ZERO, DVec3::ZERO),
-        ] {
-            for (cl, cv, phi) in [(0.9, 0.9, PI), (0.5, 0.2, 1.0), (1e-4, 1e-7, 2.0)] {
-                let (l, v) = (dir(cl, 0.0), dir(cv, phi));
-                let f = brdf_eval(&p, N, t, b, l, v);
-                assert_sane(f, &format!("{variant:?} t={t} b={b}"));
-                let norm =
-                    brdf_ward_normalization(variant, 0.1, 0.4, N, l, v, cl, cv.max(MIN_COSINE));
-                let bound = diffuse_of(&p).max_element() + norm * (1.0 + 1e-12);
-                assert!(f.max_element() <= bound, "{variant:?} t={t}: {f} > {bound}");
-            }
+        for (t, b, cl, cv, l, v) in degenerate_frames() {
+            let f = brdf_eval(&p, N, t, b, l, v);
+            assert_sane(f, &format!("{variant:?} t={t} b={b}"));
+            let norm = brdf_ward_normalization(variant, 0.1, 0.4, N, l, v, cl, cv.max(MIN_COSINE));
+            let bound = diffuse_of(&p).max_element() + norm * (1.0 + 1e-12);
+            assert!(f.max_element() <= bound, "{variant:?} t={t}: {f} > {bound}");
         }
     }
 }
@@ -577,7 +588,7 @@ fn nan_view_or_tangent_direction() {
                 "{what} n = {bad}"
             );
             let tb = brdf_eval(&p, N, bad, B, l, v);
-            if model == MaterialModel::WardAniso {
+            if model.needs_tangent() {
                 assert_eq!(tb, DVec3::ZERO, "{what} t = {bad}");
             } else {
                 assert_eq!(tb, brdf_eval(&p, N, T, B, l, v), "{what} t = {bad}");
@@ -588,7 +599,7 @@ fn nan_view_or_tangent_direction() {
 
 /// The part of the NaN-direction gap that is guarded today: Lambertian and
 /// Blinn-Phong ignore a NaN view direction or tangent frame's θh, and
-/// nothing but anisotropic Ward reads the tangent frame.
+/// nothing but the tangent models (anisotropic Ward) reads the tangent frame.
 #[test]
 fn nan_view_or_tangent_direction_where_guarded() {
     let nan3 = DVec3::splat(f64::NAN);
@@ -604,7 +615,7 @@ fn nan_view_or_tangent_direction_where_guarded() {
                 &format!("{model:?} v = NaN"),
             );
         }
-        if model != MaterialModel::WardAniso {
+        if !model.needs_tangent() {
             assert_eq!(
                 brdf_eval(&p, N, nan3, nan3, l, v),
                 brdf_eval(&p, N, T, B, l, v)

@@ -21,7 +21,7 @@ fn all_variants() -> Vec<(MaterialModel, WardVariant)> {
     let mut out = Vec::new();
     for model in MaterialModel::ALL {
         out.push((model, WardVariant::Ward1992));
-        if matches!(model, MaterialModel::Ward | MaterialModel::WardAniso) {
+        if model.spec().ward_variant {
             out.push((model, WardVariant::Bounded));
         }
     }

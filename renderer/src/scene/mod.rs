@@ -9,7 +9,7 @@ mod view;
 
 pub use camera::OrbitCamera;
 pub use light::{Light, LightCloud, MAX_LIGHTS};
-pub use material::{BACKGROUND_ID, Material, MaterialModel, ScalarSlot, TextureId, WardVariant};
+pub use material::{BACKGROUND_ID, Material, MaterialModel, Param, TextureId, WardVariant};
 pub use mesh::MeshData;
 pub use view::{Culling, NormalEncoding, Precision, ViewMode, ViewSettings};
 

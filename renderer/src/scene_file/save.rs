@@ -30,11 +30,12 @@ use std::path::{Component, Path, PathBuf};
 
 use glam::EulerRot;
 
-use super::{MaterialFile, ObjectFile, SceneFile, TextureFiles};
+use super::{MaterialFile, ObjectFile, SceneFile};
 use crate::error::{RendererError, Result};
+use crate::material_models::Param;
 
 mod atomic;
-use crate::scene::{Material, MeshSource, ScalarSlot, Scene, TextureId, TextureSource};
+use crate::scene::{Material, MeshSource, Scene, TextureId, TextureSource};
 pub use atomic::write_atomic;
 use atomic::{output_error, replace_keeping_backup};
 
@@ -167,40 +168,24 @@ fn material_file(
     base: &Path,
     material: &Material,
 ) -> std::result::Result<MaterialFile, String> {
-    let reference = |id| texture_reference(scene, base, material, id);
-    let scalar = |slot| reference(material.scalar_texture(slot));
-    let textures = TextureFiles {
-        diffuse: reference(material.diffuse_texture)?,
-        specular: reference(material.specular_texture)?,
-        exponent: scalar(ScalarSlot::Exponent)?,
-        m: scalar(ScalarSlot::M)?,
-        n: scalar(ScalarSlot::N)?,
-        alpha: scalar(ScalarSlot::Alpha)?,
-        alpha_x: scalar(ScalarSlot::AlphaX)?,
-        alpha_y: scalar(ScalarSlot::AlphaY)?,
-    };
-    // Only scales that differ from the default, so files stay short.
-    let scales = ScalarSlot::ALL
-        .into_iter()
-        .filter(|slot| material.scalar_scale(*slot) != slot.default_scale())
-        .map(|slot| (slot.name().to_owned(), material.scalar_scale(slot)))
-        .collect();
-    Ok(MaterialFile {
+    let mut file = MaterialFile {
         name: material.name.clone(),
         model: material.model,
-        color: material.color,
-        diffuse: material.diffuse,
-        specular: material.specular,
-        exponent: material.exponent,
-        m: material.m,
-        n: material.n,
-        alpha: material.alpha,
-        alpha_x: material.alpha_x,
-        alpha_y: material.alpha_y,
         variant: material.variant,
-        textures,
-        scales,
-    })
+        ..MaterialFile::default()
+    };
+    for param in Param::ALL {
+        file.set(param, material.get(param));
+    }
+    for slot in Param::texture_slots() {
+        let path = texture_reference(scene, base, material, material.texture(slot))?;
+        file.textures.set(slot, path);
+        if material.scale(slot) != slot.spec().default_scale {
+            file.scales
+                .insert(slot.name().to_owned(), material.scale(slot));
+        }
+    }
+    Ok(file)
 }
 
 fn object_file(object: &crate::scene::SceneObject) -> std::result::Result<ObjectFile, String> {

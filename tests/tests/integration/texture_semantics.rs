@@ -7,8 +7,7 @@ use anyhow::{Context, Result, ensure};
 use glam::{Mat4, Vec3};
 use ubershade_renderer::primitives::plane;
 use ubershade_renderer::scene::{
-    Material, MaterialModel, OrbitCamera, ScalarSlot, Scene, SceneObject, TextureImage,
-    TextureSource,
+    Material, MaterialModel, OrbitCamera, Param, Scene, SceneObject, TextureImage, TextureSource,
 };
 use ubershade_tests::{for_each_backend, render};
 
@@ -95,9 +94,9 @@ fn colour_textures_multiply_and_scalar_textures_replace_times_scale() -> Result<
     phong.diffuse = [0.5, 0.8, 1.0];
     phong.specular = [0.25, 0.5, 1.0];
     phong.exponent = 64.0;
-    phong.diffuse_texture = Some(0);
-    phong.specular_texture = Some(0);
-    phong.set_scalar_texture(ScalarSlot::Exponent, Some(1));
+    phong.set_texture(Param::Diffuse, Some(0));
+    phong.set_texture(Param::Specular, Some(0));
+    phong.set_texture(Param::Exponent, Some(1));
     let textures = vec![
         constant_texture("colour", COLOUR),
         constant_texture("scalar", SCALAR),
@@ -105,18 +104,18 @@ fn colour_textures_multiply_and_scalar_textures_replace_times_scale() -> Result<
     let textured = quad_scene(phong.clone(), textures.clone());
 
     let mut scaled = phong.clone();
-    scaled.set_scalar_scale(ScalarSlot::Exponent, 100.0);
+    scaled.set_scale(Param::Exponent, 100.0);
     let scaled = quad_scene(scaled, textures.clone());
 
     let mut plain = phong.clone();
-    plain.diffuse_texture = None;
-    plain.specular_texture = None;
-    plain.set_scalar_texture(ScalarSlot::Exponent, None);
+    plain.set_texture(Param::Diffuse, None);
+    plain.set_texture(Param::Specular, None);
+    plain.set_texture(Param::Exponent, None);
     let plain = quad_scene(plain, textures.clone());
 
     let mut cook = Material::new("cook", MaterialModel::CookTorrance);
-    cook.set_scalar_texture(ScalarSlot::M, Some(1));
-    cook.set_scalar_texture(ScalarSlot::N, Some(2));
+    cook.set_texture(Param::M, Some(1));
+    cook.set_texture(Param::N, Some(2));
     let cook = quad_scene(
         cook,
         vec![
@@ -128,12 +127,12 @@ fn colour_textures_multiply_and_scalar_textures_replace_times_scale() -> Result<
 
     let mut aniso = Material::new("aniso", MaterialModel::WardAniso);
     aniso.alpha_x = 0.3;
-    aniso.set_scalar_texture(ScalarSlot::AlphaY, Some(1));
+    aniso.set_texture(Param::AlphaY, Some(1));
     let aniso = quad_scene(aniso, textures.clone());
 
     let mut unshaded = Material::new("unshaded", MaterialModel::Unshaded);
     unshaded.color = [1.0, 0.5, 0.25];
-    unshaded.diffuse_texture = Some(0);
+    unshaded.set_texture(Param::Diffuse, Some(0));
     let unshaded = quad_scene(unshaded, textures);
 
     let texture_colour = [

@@ -1,23 +1,19 @@
-//! The material inspector: name, model, one widget per uniform of the
-//! current model (ranges from DESIGN.md §3.4, via
-//! [`ubershade_renderer::brdf_guards`]), the Ward variant and isotropic lock,
-//! and every texture slot the model binds.
+//! The material inspector: name, model, one widget per parameter of the
+//! current model (names, ranges, sliders and slots from the material-model
+//! table, [`ubershade_renderer::material_models`]), the Ward variant and
+//! isotropic lock where the model has them, and every texture slot it binds.
 
 use std::ops::RangeInclusive;
 
 use eframe::egui;
 use egui::{RichText, Slider, SliderClamping};
-use ubershade_renderer::brdf_guards::{ALPHA_RANGE, EXPONENT_RANGE, M_RANGE, N_RANGE};
+use ubershade_renderer::material_models::{SliderScale, TextureSemantics};
 use ubershade_renderer::scene::{
-    Material, MaterialModel, ScalarSlot, TextureId, TextureImage, TextureSource, WardVariant,
+    Material, MaterialModel, Param, TextureId, TextureImage, TextureSource, WardVariant,
 };
 
 use super::thumbnails::{THUMBNAIL_SIDE, Thumbnails};
 use super::{MaterialResponse, TextureSlotRef, differs, labelled, linear_colour};
-
-/// Smallest positive exponent the logarithmic slider lands on (it still
-/// reaches 0 at its left end; the drag value accepts anything in range).
-const EXPONENT_SMALLEST_POSITIVE: f64 = 1.0;
 
 /// Salt of the per-material isotropic-lock flag in egui's temp data.
 const ISOTROPIC_LOCK_SALT: &str = "ward_isotropic_lock";
@@ -61,20 +57,9 @@ pub fn material_inspector(
     response
 }
 
-/// The texture slots `model` binds, in display order.
+/// The texture slots `model` binds, in display order (material-model table).
 pub fn slots_of(model: MaterialModel) -> Vec<TextureSlotRef> {
-    let mut slots = vec![TextureSlotRef::Diffuse];
-    if !matches!(model, MaterialModel::Unshaded | MaterialModel::Lambertian) {
-        slots.push(TextureSlotRef::Specular);
-    }
-    slots.extend(
-        model
-            .scalar_slots()
-            .into_iter()
-            .flatten()
-            .map(TextureSlotRef::Scalar),
-    );
-    slots
+    model.texture_slots().collect()
 }
 
 fn model_combo(ui: &mut egui::Ui, model: &mut MaterialModel) {
@@ -82,7 +67,8 @@ fn model_combo(ui: &mut egui::Ui, model: &mut MaterialModel) {
         .selected_text(model.display_name())
         .show_ui(ui, |ui| {
             for candidate in MaterialModel::ALL {
-                ui.selectable_value(model, candidate, candidate.display_name());
+                ui.selectable_value(model, candidate, candidate.display_name())
+                    .on_hover_text(candidate.spec().formula);
             }
         });
 }
@@ -92,104 +78,97 @@ fn range(bounds: (f64, f64)) -> RangeInclusive<f32> {
     bounds.0 as f32..=bounds.1 as f32
 }
 
-/// A slider over a §3.4 range. `Edits` clamping: what the user drags or
-/// types is clamped into range, while a value read from a file is left as it
-/// is (the renderer's guards clamp it), so showing a material never edits it.
-fn param_slider<'a>(value: &'a mut f32, bounds: (f64, f64), name: &str) -> Slider<'a> {
-    Slider::new(value, range(bounds))
-        .text(name)
-        .clamping(SliderClamping::Edits)
+/// A slider over a parameter's range (material-model table). `Edits`
+/// clamping: what the user drags or types is clamped into range, while a
+/// value read from a file is left as it is (the renderer's guards clamp it),
+/// so showing a material never edits it.
+fn param_slider(value: &mut f32, param: Param) -> Slider<'_> {
+    let spec = param.spec();
+    let slider = Slider::new(value, range(spec.range))
+        .text(spec.name)
+        .clamping(SliderClamping::Edits);
+    match spec.slider {
+        SliderScale::Linear => slider,
+        SliderScale::Logarithmic { smallest_positive } => slider
+            .logarithmic(true)
+            .smallest_positive(smallest_positive),
+    }
 }
 
-/// Notes on a uniform whose scalar slot has a texture bound.
-fn replaced_note(response: egui::Response, material: &Material, slot: ScalarSlot) {
-    if material.scalar_texture(slot).is_some() {
+/// Notes on a uniform whose slot has a texture that replaces it.
+fn replaced_note(response: egui::Response, material: &Material, param: Param) {
+    if param.spec().semantics == TextureSemantics::Replaces && material.texture(param).is_some() {
         response.on_hover_text(format!(
             "a texture is bound to the {} slot: its value × scale replaces this uniform",
-            slot.name()
+            param.name()
         ));
     }
 }
 
-fn colour_row(ui: &mut egui::Ui, label: &str, rgb: &mut [f32; 3]) {
-    linear_colour(ui, label, rgb);
-}
-
+/// One widget per parameter of the model, in its declaration order: a
+/// colour button for colours, a slider for scalars (the two of an isotropic
+/// lock together, with the lock), then the Ward variant where it applies.
 fn uniforms(ui: &mut egui::Ui, m: &mut Material) {
-    match m.model {
-        MaterialModel::Unshaded => colour_row(ui, "color", &mut m.color),
-        MaterialModel::Lambertian => colour_row(ui, "diffuse", &mut m.diffuse),
-        MaterialModel::BlinnPhong => {
-            colour_row(ui, "diffuse", &mut m.diffuse);
-            colour_row(ui, "specular", &mut m.specular);
-            let r = ui.add(
-                param_slider(&mut m.exponent, EXPONENT_RANGE, ScalarSlot::Exponent.name())
-                    .logarithmic(true)
-                    .smallest_positive(EXPONENT_SMALLEST_POSITIVE),
-            );
-            replaced_note(r, m, ScalarSlot::Exponent);
+    let spec = m.model.spec();
+    let locked_pair = spec.isotropic_lock;
+    for param in m.model.params() {
+        if locked_pair.is_some_and(|(_, second)| second == param) {
+            continue;
         }
-        MaterialModel::CookTorrance => {
-            colour_row(ui, "diffuse", &mut m.diffuse);
-            colour_row(ui, "specular", &mut m.specular);
-            let r = ui.add(param_slider(&mut m.m, M_RANGE, ScalarSlot::M.name()));
-            replaced_note(r, m, ScalarSlot::M);
-            let r = ui.add(param_slider(&mut m.n, N_RANGE, ScalarSlot::N.name()));
-            replaced_note(r, m, ScalarSlot::N);
+        if let Some((first, second)) = locked_pair.filter(|(first, _)| *first == param) {
+            locked_sliders(ui, m, first, second);
+            continue;
         }
-        MaterialModel::Ward => {
-            colour_row(ui, "diffuse", &mut m.diffuse);
-            colour_row(ui, "specular", &mut m.specular);
-            let r = ui.add(param_slider(
-                &mut m.alpha,
-                ALPHA_RANGE,
-                ScalarSlot::Alpha.name(),
-            ));
-            replaced_note(r, m, ScalarSlot::Alpha);
-            ward_variant(ui, &mut m.variant);
+        if param.is_colour() {
+            let mut rgb = m.get(param);
+            if linear_colour(ui, param.name(), &mut rgb).changed() {
+                m.set(param, rgb);
+            }
+        } else {
+            let mut value = m.scalar(param);
+            let r = ui.add(param_slider(&mut value, param));
+            if r.changed() {
+                m.set(param, [value, 0.0, 0.0]);
+            }
+            replaced_note(r, m, param);
         }
-        MaterialModel::WardAniso => {
-            colour_row(ui, "diffuse", &mut m.diffuse);
-            colour_row(ui, "specular", &mut m.specular);
-            anisotropic_alphas(ui, m);
-            ward_variant(ui, &mut m.variant);
-        }
+    }
+    if spec.ward_variant {
+        ward_variant(ui, &mut m.variant);
     }
 }
 
-/// alpha_x and alpha_y sliders with the isotropic lock: while locked, moving
-/// one moves the other, and locking copies alpha_x into alpha_y.
-fn anisotropic_alphas(ui: &mut egui::Ui, m: &mut Material) {
+/// The sliders of an isotropic lock's two parameters (alpha_x, alpha_y) and
+/// the lock: while locked, moving one moves the other, and locking copies
+/// the first into the second.
+fn locked_sliders(ui: &mut egui::Ui, m: &mut Material, first: Param, second: Param) {
     let lock_id = ui.make_persistent_id(ISOTROPIC_LOCK_SALT);
+    let (mut x, mut y) = (m.scalar(first), m.scalar(second));
     // A material shown for the first time starts locked when it is isotropic.
-    let mut locked = ui
-        .data(|d| d.get_temp::<bool>(lock_id))
-        .unwrap_or(m.alpha_x == m.alpha_y);
+    let mut locked = ui.data(|d| d.get_temp::<bool>(lock_id)).unwrap_or(x == y);
 
-    let rx = ui.add(param_slider(
-        &mut m.alpha_x,
-        ALPHA_RANGE,
-        ScalarSlot::AlphaX.name(),
-    ));
+    let rx = ui.add(param_slider(&mut x, first));
     let x_changed = rx.changed();
-    replaced_note(rx, m, ScalarSlot::AlphaX);
-    let ry = ui.add(param_slider(
-        &mut m.alpha_y,
-        ALPHA_RANGE,
-        ScalarSlot::AlphaY.name(),
-    ));
+    replaced_note(rx, m, first);
+    let ry = ui.add(param_slider(&mut y, second));
     let y_changed = ry.changed();
-    replaced_note(ry, m, ScalarSlot::AlphaY);
+    replaced_note(ry, m, second);
     let lock = ui
         .checkbox(&mut locked, "Isotropic lock")
-        .on_hover_text("keep alpha_y equal to alpha_x");
+        .on_hover_text(format!("keep {} equal to {}", second.name(), first.name()));
 
     if locked {
         if lock.changed() || x_changed {
-            m.alpha_y = m.alpha_x;
+            y = x;
         } else if y_changed {
-            m.alpha_x = m.alpha_y;
+            x = y;
         }
+    }
+    if x != m.scalar(first) {
+        m.set(first, [x, 0.0, 0.0]);
+    }
+    if y != m.scalar(second) {
+        m.set(second, [y, 0.0, 0.0]);
     }
     ui.data_mut(|d| d.insert_temp(lock_id, locked));
 }
@@ -213,41 +192,28 @@ fn ward_variant(ui: &mut egui::Ui, variant: &mut WardVariant) {
 }
 
 /// The slot's title, its texture id and how the texture is used.
-fn slot_info(
-    material: &Material,
-    slot: TextureSlotRef,
-) -> (String, Option<TextureId>, &'static str) {
-    match slot {
-        TextureSlotRef::Diffuse if material.model == MaterialModel::Unshaded => (
-            "color texture".to_owned(),
-            material.diffuse_texture,
-            "sRGB, multiplies color",
-        ),
-        TextureSlotRef::Diffuse => (
-            "diffuse texture".to_owned(),
-            material.diffuse_texture,
-            "sRGB, multiplies diffuse",
-        ),
-        TextureSlotRef::Specular => (
-            "specular texture".to_owned(),
-            material.specular_texture,
-            "sRGB, multiplies specular",
-        ),
-        TextureSlotRef::Scalar(s) => (
-            format!("{} texture", s.name()),
-            material.scalar_texture(s),
-            "linear, red channel × scale replaces the uniform",
-        ),
-    }
+fn slot_info(material: &Material, slot: TextureSlotRef) -> (String, Option<TextureId>, String) {
+    // The parameter of the model that reads this slot (the unshaded colour
+    // reads the diffuse slot) names the slot.
+    let reader = material
+        .model
+        .params()
+        .find(|p| p.spec().texture == slot)
+        .unwrap_or(slot);
+    let usage = match reader.spec().semantics {
+        TextureSemantics::Multiplies => format!("sRGB, multiplies {}", reader.name()),
+        TextureSemantics::Replaces => "linear, red channel × scale replaces the uniform".to_owned(),
+    };
+    (
+        format!("{} texture", reader.name()),
+        material.texture(slot),
+        usage,
+    )
 }
 
 /// Clears the texture of `slot`.
 pub fn clear_slot(material: &mut Material, slot: TextureSlotRef) {
-    match slot {
-        TextureSlotRef::Diffuse => material.diffuse_texture = None,
-        TextureSlotRef::Specular => material.specular_texture = None,
-        TextureSlotRef::Scalar(s) => material.set_scalar_texture(s, None),
-    }
+    material.set_texture(slot, None);
 }
 
 /// Short name of a texture's source (file name, or `builtin:NAME`).
@@ -320,24 +286,19 @@ fn texture_slot(
                     clear_slot(material, slot);
                 }
             });
-            if let TextureSlotRef::Scalar(s) = slot {
-                scale_row(ui, material, s);
+            if slot.spec().semantics == TextureSemantics::Replaces {
+                scale_row(ui, material, slot);
             }
         });
     });
     load
 }
 
-/// The scale of a scalar slot. Past the parameter's range maximum the
+/// The scale of a `Replaces` slot. Past the parameter's range maximum the
 /// guards clamp the product anyway, so that is the widget's upper bound.
-fn scale_row(ui: &mut egui::Ui, material: &mut Material, slot: ScalarSlot) {
-    let max = match slot {
-        ScalarSlot::Exponent => EXPONENT_RANGE.1,
-        ScalarSlot::M => M_RANGE.1,
-        ScalarSlot::N => N_RANGE.1,
-        ScalarSlot::Alpha | ScalarSlot::AlphaX | ScalarSlot::AlphaY => ALPHA_RANGE.1,
-    } as f32;
-    let mut scale = material.scalar_scale(slot);
+fn scale_row(ui: &mut egui::Ui, material: &mut Material, slot: Param) {
+    let max = slot.spec().range.1 as f32;
+    let mut scale = material.scale(slot);
     let r = labelled(
         ui,
         &format!("{} scale", slot.name()),
@@ -347,6 +308,6 @@ fn scale_row(ui: &mut egui::Ui, material: &mut Material, slot: ScalarSlot) {
             .speed(f64::from(max) * 1e-3),
     );
     if r.changed() {
-        material.set_scalar_scale(slot, scale);
+        material.set_scale(slot, scale);
     }
 }

@@ -9,8 +9,8 @@ use egui_kittest::kittest::Queryable as _;
 use glam::Vec3;
 use ubershade_renderer::brdf_guards::ALPHA_RANGE;
 use ubershade_renderer::scene::{
-    Light, LightCloud, Material, MaterialModel, OrbitCamera, ScalarSlot, TextureImage,
-    TextureSource, WardVariant,
+    Light, LightCloud, Material, MaterialModel, OrbitCamera, Param, TextureImage, TextureSource,
+    WardVariant,
 };
 
 use super::*;
@@ -72,10 +72,14 @@ fn material_harness(material: Material) -> Harness<'static, MaterialState> {
 }
 
 fn ward_aniso(alpha_x: f32, alpha_y: f32) -> Material {
+    anisotropic(MaterialModel::WardAniso, alpha_x, alpha_y)
+}
+
+fn anisotropic(model: MaterialModel, alpha_x: f32, alpha_y: f32) -> Material {
     Material {
         alpha_x,
         alpha_y,
-        ..Material::new("brushed", MaterialModel::WardAniso)
+        ..Material::new("brushed", model)
     }
 }
 
@@ -148,8 +152,8 @@ fn click_nth(harness: &Harness<'_, MaterialState>, label: &str, n: usize) {
 #[test]
 fn inspector_clear_and_load_texture_slots() {
     let mut material = ward_aniso(0.1, 0.4);
-    material.diffuse_texture = Some(0);
-    material.set_scalar_texture(ScalarSlot::AlphaY, Some(0));
+    material.set_texture(Param::Diffuse, Some(0));
+    material.set_texture(Param::AlphaY, Some(0));
     let mut harness = material_harness(material);
     harness.run();
     assert_eq!(harness.get_all_by_label("set: checker.png").count(), 2);
@@ -159,16 +163,13 @@ fn inspector_clear_and_load_texture_slots() {
 
     click_nth(&harness, "Clear", 3);
     harness.run();
-    assert_eq!(
-        harness.state().material.scalar_texture(ScalarSlot::AlphaY),
-        None
-    );
-    assert_eq!(harness.state().material.diffuse_texture, Some(0));
+    assert_eq!(harness.state().material.texture(Param::AlphaY), None);
+    assert_eq!(harness.state().material.texture(Param::Diffuse), Some(0));
     assert_eq!(harness.state().changes, 1);
 
     click_nth(&harness, "Clear", 0);
     harness.run();
-    assert_eq!(harness.state().material.diffuse_texture, None);
+    assert_eq!(harness.state().material.texture(Param::Diffuse), None);
     assert_eq!(harness.state().changes, 2);
     assert!(harness.query_by_label("set: checker.png").is_none());
 
@@ -183,13 +184,22 @@ fn inspector_scalar_scale_edits() {
     let mut harness = material_harness(Material::new("c", MaterialModel::CookTorrance));
     harness.get_by_label("n scale").set_value_accesskit(100.0);
     harness.run();
-    assert_eq!(harness.state().material.scalar_scale(ScalarSlot::N), 100.0);
+    assert_eq!(harness.state().material.scale(Param::N), 100.0);
     assert_eq!(harness.state().changes, 1);
 }
 
 #[test]
 fn inspector_isotropic_lock_moves_alpha_y() {
-    let mut harness = material_harness(ward_aniso(0.1, 0.4));
+    let locked_models = MaterialModel::ALL
+        .into_iter()
+        .filter(|m| m.spec().isotropic_lock.is_some());
+    for model in locked_models {
+        isotropic_lock_moves_alpha_y(model);
+    }
+}
+
+fn isotropic_lock_moves_alpha_y(model: MaterialModel) {
+    let mut harness = material_harness(anisotropic(model, 0.1, 0.4));
     // Unlocked: alpha_x moves alone.
     harness
         .get_by_role_and_label(Role::Slider, "alpha_x")
@@ -257,30 +267,20 @@ fn inspector_alpha_slider_drags_within_range() {
 
 #[test]
 fn inspector_slots_of_each_model() {
-    use TextureSlotRef::{Diffuse, Scalar, Specular};
+    use Param::{Diffuse, Specular};
     assert_eq!(slots_of(MaterialModel::Unshaded), [Diffuse]);
     assert_eq!(slots_of(MaterialModel::Lambertian), [Diffuse]);
     assert_eq!(
         slots_of(MaterialModel::BlinnPhong),
-        [Diffuse, Specular, Scalar(ScalarSlot::Exponent)]
+        [Diffuse, Specular, Param::Exponent]
     );
     assert_eq!(
         slots_of(MaterialModel::CookTorrance),
-        [
-            Diffuse,
-            Specular,
-            Scalar(ScalarSlot::M),
-            Scalar(ScalarSlot::N)
-        ]
+        [Diffuse, Specular, Param::M, Param::N]
     );
     assert_eq!(
         slots_of(MaterialModel::WardAniso),
-        [
-            Diffuse,
-            Specular,
-            Scalar(ScalarSlot::AlphaX),
-            Scalar(ScalarSlot::AlphaY)
-        ]
+        [Diffuse, Specular, Param::AlphaX, Param::AlphaY]
     );
 }
 

@@ -1,0 +1,394 @@
+//! The WGSL the material-model table generates, and the byte layout of the
+//! WGSL `struct BrdfParams` it shares with Rust ([`GPU_BRDF_PARAMS_WORDS`],
+//! [`gpu_word_offset`]). Three pieces:
+//!
+//! - [`prelude_constants`]: material ids, which models a program serves,
+//!   the Ward variants, the albedo rules and their thresholds, and the
+//!   per-model predicates `model_needs_tangent`, `model_albedo_rule` (only
+//!   constants: every program can take them);
+//! - [`BRDF_PARAMS_MODULE`] (`brdf_params`): `struct BrdfParams`,
+//!   `brdf_clamp_params`, `brdf_params_at` (a surface's places → the
+//!   parameters) and `model_scalars_in_range` (needs brdf.wgsl's clamp);
+//! - [`MATERIAL2_MODULE`] (`material2`): `struct Material2`,
+//!   `material2_pack` / `material2_unpack` / `material2_encoded_tangent`,
+//!   g-buffer material 2 per model (needs gbuffer.wgsl's encodings).
+
+use std::fmt::Write as _;
+
+use super::{
+    AlbedoRule, BACKGROUND_ID, BLINN_PHONG_NORMAL_COSINE, COOK_TORRANCE_ALBEDO_FACTOR, MODELS,
+    Material2Channel, MaterialModel, MaterialModelSpec, Param, ParamKind, Place,
+    WARD_GRAZING_COSINE, WardVariant, scalar_param,
+};
+
+/// Import name of the generated `BrdfParams` module.
+pub const BRDF_PARAMS_MODULE: &str = "brdf_params";
+/// Import name of the generated material-2 module.
+pub const MATERIAL2_MODULE: &str = "material2";
+
+/// Words (4 bytes) of the header of `BrdfParams`: model, variant, 2 padding.
+const HEADER_WORDS: usize = 4;
+
+const fn colour_count() -> usize {
+    let mut n = 0;
+    let mut i = 0;
+    while i < Param::COUNT {
+        if matches!(Param::ALL[i].spec().kind, ParamKind::Colour) {
+            n += 1;
+        }
+        i += 1;
+    }
+    n
+}
+
+/// Size of the WGSL `struct BrdfParams` in 4-byte words: the header, one
+/// 16-byte row per colour (vec3 + padding), one word per scalar, rounded up
+/// to the struct's alignment of 16 bytes.
+pub const GPU_BRDF_PARAMS_WORDS: usize = {
+    let words = HEADER_WORDS + 4 * colour_count() + (Param::COUNT - colour_count());
+    words.div_ceil(4) * 4
+};
+
+/// Word offset of `param` in `BrdfParams`: colours first (16 bytes each, in
+/// table order), then scalars (4 bytes each, in table order).
+pub fn gpu_word_offset(param: Param) -> usize {
+    let before = &Param::ALL[..param.index()];
+    let colours_before = before.iter().filter(|p| p.is_colour()).count();
+    if param.is_colour() {
+        HEADER_WORDS + 4 * colours_before
+    } else {
+        HEADER_WORDS + 4 * colour_count() + (before.len() - colours_before)
+    }
+}
+
+/// A WGSL f32 literal that round-trips the value (f32 precision).
+pub fn wgsl_float(value: f64) -> String {
+    let text = format!("{:e}", value as f32);
+    if text.contains('.') || text.contains('e') {
+        text
+    } else {
+        format!("{text}.0")
+    }
+}
+
+/// Constants and constant-only functions of the table, for every program.
+/// `present` says which models the program serves (`MODEL_PRESENT_*`).
+pub fn prelude_constants(present: impl Fn(MaterialModel) -> bool) -> String {
+    let mut out = format!("const MATERIAL_BACKGROUND: i32 = {BACKGROUND_ID};\n");
+    for model in MaterialModel::ALL {
+        let name = model.wgsl_name();
+        let _ = writeln!(out, "const MATERIAL_{name}: i32 = {};", model.id());
+        let _ = writeln!(
+            out,
+            "const MODEL_PRESENT_{name}: bool = {};",
+            present(model)
+        );
+    }
+    let max_id = MODELS.iter().map(|m| m.id).max().unwrap_or(0);
+    let _ = writeln!(out, "const MATERIAL_ID_MAX: i32 = {max_id};");
+    let _ = writeln!(
+        out,
+        "const WARD_VARIANT_1992: u32 = {}u;\nconst WARD_VARIANT_BOUNDED: u32 = {}u;",
+        WardVariant::Ward1992.wgsl_id(),
+        WardVariant::Bounded.wgsl_id()
+    );
+    for (i, rule) in AlbedoRule::ALL.iter().enumerate() {
+        let _ = writeln!(out, "const ALBEDO_RULE_{}: u32 = {i}u;", rule.wgsl_name());
+    }
+    for (name, value) in [
+        ("STABILITY_WARD_GRAZING_COSINE", WARD_GRAZING_COSINE),
+        (
+            "STABILITY_BLINN_PHONG_NORMAL_COSINE",
+            BLINN_PHONG_NORMAL_COSINE,
+        ),
+        (
+            "STABILITY_COOK_TORRANCE_ALBEDO_FACTOR",
+            COOK_TORRANCE_ALBEDO_FACTOR,
+        ),
+    ] {
+        let _ = writeln!(out, "const {name}: f32 = {};", wgsl_float(f64::from(value)));
+    }
+    let tangent_models: Vec<String> = MODELS
+        .iter()
+        .filter(|m| m.needs_tangent)
+        .map(|m| format!("model == MATERIAL_{}", m.model.wgsl_name()))
+        .collect();
+    let condition = if tangent_models.is_empty() {
+        "false".to_owned()
+    } else {
+        tangent_models.join(" || ")
+    };
+    let _ = writeln!(
+        out,
+        "// Whether the model reads a tangent frame (the g-buffer stores its tangent and bitangent sign).\nfn model_needs_tangent(model: i32) -> bool {{\n    return {condition};\n}}"
+    );
+    out += "// The model's albedo rule (ALBEDO_RULE_*), for the stability view.\nfn model_albedo_rule(model: i32) -> u32 {\n    switch model {\n";
+    for spec in MODELS {
+        let index = AlbedoRule::ALL
+            .iter()
+            .position(|r| *r == spec.albedo_rule)
+            .unwrap_or(0);
+        let _ = writeln!(
+            out,
+            "        case MATERIAL_{}: {{ return {index}u; }}",
+            spec.model.wgsl_name()
+        );
+    }
+    out += "        default: { return ALBEDO_RULE_NONE; }\n    }\n}\n";
+    out
+}
+
+/// The WGSL type of a parameter.
+fn wgsl_type(param: Param) -> &'static str {
+    if param.is_colour() {
+        "vec3<f32>"
+    } else {
+        "f32"
+    }
+}
+
+/// The component `k` (0 or 1) of a `vec2<f32>` named `name`.
+fn scalar_component(name: &str, k: usize) -> String {
+    format!("{name}.{}", ['x', 'y'][k.min(1)])
+}
+
+/// The `brdf_params` module (see the module docs).
+pub fn brdf_params_module() -> String {
+    let mut out = String::from(
+        "// brdf_params (generated by renderer/src/material_models/wgsl.rs from the material-model table)\n\
+         // The parameters of one BRDF evaluation. Colours take a 16-byte row each\n\
+         // (vec3 + padding), scalars 4 bytes; Rust: brdf_params::GpuBrdfParams.\n\
+         struct BrdfParams {\n    model: i32,\n    variant: u32,\n    header_pad0: u32,\n    header_pad1: u32,\n",
+    );
+    let colours = Param::ALL.iter().filter(|p| p.is_colour());
+    let scalars = Param::ALL.iter().filter(|p| !p.is_colour());
+    for p in colours {
+        let _ = writeln!(
+            out,
+            "    {}: vec3<f32>,\n    {}_pad: f32,",
+            p.name(),
+            p.name()
+        );
+    }
+    for p in scalars {
+        let _ = writeln!(out, "    {}: {},", p.name(), wgsl_type(*p));
+    }
+    out += "}\n\n";
+    out += "// Clamps every parameter into its documented range (brdf.wgsl explains\n// brdf_clamp_scalar's NaN handling).\nfn brdf_clamp_params(p: BrdfParams) -> BrdfParams {\n    var q = p;\n";
+    for p in Param::ALL {
+        let (lo, hi) = p.spec().range;
+        let (lo, hi) = (wgsl_float(lo), wgsl_float(hi));
+        let name = p.name();
+        if p.is_colour() {
+            let _ = writeln!(
+                out,
+                "    q.{name} = vec3<f32>(brdf_clamp_scalar(p.{name}.x, {lo}, {hi}), brdf_clamp_scalar(p.{name}.y, {lo}, {hi}), brdf_clamp_scalar(p.{name}.z, {lo}, {hi}));"
+            );
+        } else {
+            let _ = writeln!(
+                out,
+                "    q.{name} = brdf_clamp_scalar(p.{name}, {lo}, {hi});"
+            );
+        }
+    }
+    out += "    return q;\n}\n\n";
+    out += "// The parameters of a surface of `model` from its places: the colour of\n// g-buffer 1 (`diffuse`), material 1's (`specular`), the two scalars and the\n// Ward variant. Parameters the model does not read are 0.\nfn brdf_params_at(model: i32, diffuse: vec3<f32>, specular: vec3<f32>, scalars: vec2<f32>, bounded: bool) -> BrdfParams {\n    var p: BrdfParams;\n    p.model = model;\n    p.variant = select(WARD_VARIANT_1992, WARD_VARIANT_BOUNDED, bounded);\n    switch model {\n";
+    for spec in MODELS {
+        let mut body = String::new();
+        for (param, place) in spec.params {
+            let value = match place {
+                Place::Diffuse => "diffuse".to_owned(),
+                Place::Specular => "specular".to_owned(),
+                Place::Scalar0 | Place::Scalar1 => {
+                    scalar_component("scalars", place.scalar_index().unwrap_or(0))
+                }
+            };
+            let _ = write!(body, " p.{} = {value};", param.name());
+        }
+        let _ = writeln!(
+            out,
+            "        case MATERIAL_{}: {{{body} }}",
+            spec.model.wgsl_name()
+        );
+    }
+    out += "        default: {}\n    }\n    return p;\n}\n\n";
+    out += "// Whether both scalars of `model` lie inside their documented ranges\n// (the stability view's parameter-clamp rule; a NaN is out of range).\nfn model_scalars_in_range(model: i32, scalars: vec2<f32>) -> bool {\n    switch model {\n";
+    for spec in MODELS {
+        let tests: Vec<String> = (0..2)
+            .filter_map(|k| {
+                let p = scalar_param(&spec, k)?;
+                let (lo, hi) = p.spec().range;
+                let x = scalar_component("scalars", k);
+                Some(format!(
+                    "({x} >= {} && {x} <= {})",
+                    wgsl_float(lo),
+                    wgsl_float(hi)
+                ))
+            })
+            .collect();
+        if !tests.is_empty() {
+            let _ = writeln!(
+                out,
+                "        case MATERIAL_{}: {{ return {}; }}",
+                spec.model.wgsl_name(),
+                tests.join(" && ")
+            );
+        }
+    }
+    out += "        default: { return true; }\n    }\n}\n";
+    out
+}
+
+/// The pack expression of one material-2 channel.
+fn pack_channel(spec: &MaterialModelSpec, channel: Material2Channel) -> String {
+    let range = |k: usize| {
+        let (lo, hi) = scalar_param(spec, k).map_or((0.0, 0.0), |p| p.spec().range);
+        (wgsl_float(lo), wgsl_float(hi))
+    };
+    match channel {
+        Material2Channel::Zero => "0.0".to_owned(),
+        Material2Channel::Scalar(k) => scalar_component("scalars", k),
+        Material2Channel::Clamped(k) => {
+            let (lo, hi) = range(k);
+            format!("clamp({}, {lo}, {hi})", scalar_component("scalars", k))
+        }
+        Material2Channel::VariantSigned(k) => {
+            let (lo, hi) = range(k);
+            format!(
+                "variant_sign * clamp({}, {lo}, {hi})",
+                scalar_component("scalars", k)
+            )
+        }
+        Material2Channel::TangentX => "t.x".to_owned(),
+        Material2Channel::TangentY => "t.y".to_owned(),
+    }
+}
+
+const CHANNELS: [char; 4] = ['x', 'y', 'z', 'w'];
+
+/// The `material2` module (see the module docs).
+pub fn material2_module() -> String {
+    let mut out = String::from(
+        "// material2 (generated by renderer/src/material_models/wgsl.rs from the material-model table)\n\
+         // G-buffer material 2 per model. A model's two scalars are stored after\n\
+         // textures; a Ward model's last alpha carries the variant in its sign\n\
+         // (negative = bounded, clamped ≥ its range's lower bound > 0 first, so\n\
+         // the sign is unambiguous); tangent models store the encoded tangent.\n\
+         struct Material2 {\n    scalars: vec2<f32>,\n    bounded: bool,\n}\n\n\
+         fn material2_pack(model: i32, scalars: vec2<f32>, tangent: vec3<f32>, bounded: bool) -> vec4<f32> {\n    let variant_sign = select(1.0, -1.0, bounded);\n    switch model {\n",
+    );
+    for spec in MODELS.iter().filter(|m| m.model.needs_material2()) {
+        let channels: Vec<String> = spec
+            .material2
+            .iter()
+            .map(|c| pack_channel(spec, *c))
+            .collect();
+        let tangent = if spec.needs_tangent {
+            " let t = encode_unit_vector(tangent);"
+        } else {
+            ""
+        };
+        let _ = writeln!(
+            out,
+            "        case MATERIAL_{}: {{{tangent} return vec4<f32>({}); }}",
+            spec.model.wgsl_name(),
+            channels.join(", ")
+        );
+    }
+    out += "        default: { return vec4<f32>(0.0); }\n    }\n}\n\n";
+    out += "// The inverse of material2_pack (the tangent: material2_encoded_tangent).\nfn material2_unpack(model: i32, data: vec4<f32>) -> Material2 {\n    var out = Material2(vec2<f32>(0.0), false);\n    switch model {\n";
+    for spec in MODELS.iter().filter(|m| m.model.needs_material2()) {
+        let mut body = String::new();
+        for (c, channel) in spec.material2.iter().enumerate() {
+            let data = format!("data.{}", CHANNELS[c]);
+            match *channel {
+                Material2Channel::Scalar(k) | Material2Channel::Clamped(k) => {
+                    let _ = write!(body, " {} = {data};", scalar_component("out.scalars", k));
+                }
+                Material2Channel::VariantSigned(k) => {
+                    let _ = write!(
+                        body,
+                        " {} = abs({data}); out.bounded = {data} < 0.0;",
+                        scalar_component("out.scalars", k)
+                    );
+                }
+                _ => {}
+            }
+        }
+        let _ = writeln!(
+            out,
+            "        case MATERIAL_{}: {{{body} }}",
+            spec.model.wgsl_name()
+        );
+    }
+    out += "        default: {}\n    }\n    return out;\n}\n\n";
+    out += "// The encoded tangent a tangent model stores (0 for the others).\nfn material2_encoded_tangent(model: i32, data: vec4<f32>) -> vec2<f32> {\n    switch model {\n";
+    for spec in MODELS.iter().filter(|m| m.needs_tangent) {
+        let at = |wanted: Material2Channel| {
+            let c = spec
+                .material2
+                .iter()
+                .position(|c| *c == wanted)
+                .unwrap_or(0);
+            format!("data.{}", CHANNELS[c])
+        };
+        let _ = writeln!(
+            out,
+            "        case MATERIAL_{}: {{ return vec2<f32>({}, {}); }}",
+            spec.model.wgsl_name(),
+            at(Material2Channel::TangentX),
+            at(Material2Channel::TangentY)
+        );
+    }
+    out += "        default: { return vec2<f32>(0.0); }\n    }\n}\n";
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The WGSL struct's member offsets, measured by naga's layouter, equal
+    /// the Rust offsets that fill `GpuBrdfParams`.
+    #[test]
+    fn gpu_layout_matches_the_generated_struct() {
+        let source = format!(
+            "fn brdf_clamp_scalar(x: f32, lo: f32, hi: f32) -> f32 {{ return x; }}\n{}{}",
+            prelude_constants(|_| true),
+            brdf_params_module()
+        );
+        let module = match naga::front::wgsl::parse_str(&source) {
+            Ok(module) => module,
+            Err(e) => panic!("{}", e.emit_to_string(&source)),
+        };
+        let mut layouter = naga::proc::Layouter::default();
+        if let Err(e) = layouter.update(module.to_ctx()) {
+            panic!("layout: {e}");
+        }
+        let (handle, ty) = module
+            .types
+            .iter()
+            .find(|(_, t)| t.name.as_deref() == Some("BrdfParams"))
+            .expect("BrdfParams is generated");
+        let naga::TypeInner::Struct { members, .. } = &ty.inner else {
+            panic!("BrdfParams is not a struct");
+        };
+        assert_eq!(
+            layouter[handle].size as usize,
+            GPU_BRDF_PARAMS_WORDS * 4,
+            "struct size"
+        );
+        for p in Param::ALL {
+            let member = members
+                .iter()
+                .find(|m| m.name.as_deref() == Some(p.name()))
+                .unwrap_or_else(|| panic!("no member {}", p.name()));
+            assert_eq!(
+                member.offset as usize,
+                gpu_word_offset(p) * 4,
+                "offset of {}",
+                p.name()
+            );
+        }
+    }
+}
