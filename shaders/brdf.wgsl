@@ -158,6 +158,36 @@ fn brdf_ward_aniso_lobe(variant: u32, ax: f32, ay: f32, nh: f32, h: vec3<f32>, n
     return e * brdf_ward_normalization(variant, ax, ay, n, l, v, nl, nv);
 }
 
+// Smith Λ(ω) of anisotropic GGX (Heitz 2014), ω·n already clamped
+// (n·l ≥ BRDF_MIN_LIGHT_COSINE, n·v ≥ BRDF_MIN_COSINE), so the division is
+// finite: (−1 + sqrt(1 + (αx²(ω·t)² + αy²(ω·b)²)/(ω·n)²)) / 2.
+fn brdf_ggx_lambda(w: vec3<f32>, t: vec3<f32>, b: vec3<f32>, ax: f32, ay: f32, wn: f32) -> f32 {
+    let x = ax * dot(w, t);
+    let y = ay * dot(w, b);
+    return (-1.0 + sqrt(1.0 + (x * x + y * y) / (wn * wn))) * 0.5;
+}
+
+// Anisotropic GGX (Trowbridge-Reitz; Walter et al. 2007, Burley 2012):
+// F·D·G2 / (4 (n·l)(n·v)), D = 1 / (π αx αy ((h·t/αx)² + (h·b/αy)² + (h·n)²)²),
+// height-correlated Smith G2 = 1 / (1 + Λ(l) + Λ(v)), Schlick
+// F = ks + (1 − ks)(1 − v·h)⁵ per channel (ks is F0). The D denominator is
+// ≥ π αx αy (n·h)⁴ > 0 (αx, αy ≥ BRDF_ALPHA_MIN, n·h ≥ BRDF_MIN_COSINE);
+// 1 − v·h is clamped into [0, 1] (rounding can push v·h past 1, and a
+// negative base would make the power NaN) and the fifth power is multiplied
+// out. t and b are only dotted, so a degenerate frame (t ∥ n) stays finite.
+fn brdf_ggx_lobe(ks: vec3<f32>, ax: f32, ay: f32, nh: f32, h: vec3<f32>, t: vec3<f32>, b: vec3<f32>, l: vec3<f32>, v: vec3<f32>, nl: f32, nv: f32, vh: f32) -> vec3<f32> {
+    let x = dot(h, t) / ax;
+    let y = dot(h, b) / ay;
+    let q = x * x + y * y + nh * nh;
+    let d = 1.0 / (PI * ax * ay * q * q);
+    let g2 = 1.0 / (1.0 + brdf_ggx_lambda(l, t, b, ax, ay, nl) + brdf_ggx_lambda(v, t, b, ax, ay, nv));
+    let c = clamp(1.0 - vh, 0.0, 1.0);
+    let c2 = c * c;
+    let schlick = c2 * c2 * c;
+    let f = ks + (vec3<f32>(1.0) - ks) * schlick;
+    return f * (d * g2 / (4.0 * nl * nv));
+}
+
 // f(l, v) for the material p. Returns exactly 0 where n·l ≤ 0 (a light
 // contributes only where n·l > 0; the negated test also turns a NaN n·l into
 // 0) and for MATERIAL_UNSHADED (not a BRDF: its radiance is its colour).
@@ -172,7 +202,7 @@ fn brdf_ward_aniso_lobe(variant: u32, ax: f32, ay: f32, nh: f32, h: vec3<f32>, n
 //   - a non-finite n, l or v makes f = 0 for every model (h = normalize(l + v)
 //     would be NaN and no later clamp could be trusted with it);
 //   - a non-finite t or b makes f = 0 for a tangent model (model_needs_tangent:
-//     anisotropic Ward), the only ones that read them; the others ignore t and b.
+//     anisotropic Ward, GGX), the only ones that read them; the others ignore t and b.
 //   - a NaN parameter evaluates as its lower bound, +∞ as its upper bound
 //     (brdf_clamp_params).
 // After these, every intermediate is finite, so the remaining max/min clamps
@@ -218,6 +248,10 @@ fn brdf_eval(p_in: BrdfParams, n: vec3<f32>, t: vec3<f32>, b: vec3<f32>, l: vec3
         case MATERIAL_WARD_ANISO: {
             if !MODEL_PRESENT_WARD_ANISO { return vec3<f32>(0.0); }
             return diffuse + p.specular * brdf_ward_aniso_lobe(p.variant, p.alpha_x, p.alpha_y, nh, h, n, t, b, l, v, nl, nv);
+        }
+        case MATERIAL_GGX: {
+            if !MODEL_PRESENT_GGX { return vec3<f32>(0.0); }
+            return diffuse + brdf_ggx_lobe(p.specular, p.alpha_x, p.alpha_y, nh, h, t, b, l, v, nl, nv, vh);
         }
         default: {
             return vec3<f32>(0.0);

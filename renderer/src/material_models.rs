@@ -43,7 +43,7 @@ macro_rules! for_each_param {
                 [0.6, 0.6, 0.6], $crate::material_models::Param::Diffuse,
             ) },
             { Specular, specular, Colour, $crate::material_models::ParamSpec::colour(
-                "specular", "specular ks", "specular reflectance ks (linear RGB)",
+                "specular", "specular ks", "specular reflectance ks (linear RGB; F0 for GGX)",
                 [0.04, 0.04, 0.04], $crate::material_models::Param::Specular,
             ) },
             { Exponent, exponent, Scalar, $crate::material_models::ParamSpec::scalar(
@@ -63,11 +63,11 @@ macro_rules! for_each_param {
                 0.2, $crate::brdf_guards::ALPHA_RANGE, $crate::material_models::Param::Alpha, 1.0,
             ) },
             { AlphaX, alpha_x, Scalar, $crate::material_models::ParamSpec::scalar(
-                "alpha_x", "alpha_x (t)", "anisotropic roughness αx, along the tangent (anisotropic Ward)",
+                "alpha_x", "alpha_x (t)", "anisotropic roughness αx, along the tangent (anisotropic Ward, GGX)",
                 0.1, $crate::brdf_guards::ALPHA_RANGE, $crate::material_models::Param::AlphaX, 1.0,
             ) },
             { AlphaY, alpha_y, Scalar, $crate::material_models::ParamSpec::scalar(
-                "alpha_y", "alpha_y (b)", "anisotropic roughness αy, along the bitangent (anisotropic Ward)",
+                "alpha_y", "alpha_y (b)", "anisotropic roughness αy, along the bitangent (anisotropic Ward, GGX)",
                 0.4, $crate::brdf_guards::ALPHA_RANGE, $crate::material_models::Param::AlphaY, 1.0,
             ) }
         }
@@ -318,7 +318,7 @@ macro_rules! impl_param_access {
 }
 
 /// The reflectance model of a material; what the g-buffer stores is its
-/// [`MaterialModelSpec::id`]. Scene files name the variant (`model: WardAniso`).
+/// [`MaterialModelSpec::id`]. Scene files name the variant (`model: Ggx`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
 pub enum MaterialModel {
     Unshaded,
@@ -327,6 +327,7 @@ pub enum MaterialModel {
     CookTorrance,
     Ward,
     WardAniso,
+    Ggx,
 }
 
 /// Where a model's parameter lives after the geometry pass: the four places
@@ -477,7 +478,7 @@ pub struct MaterialModelSpec {
 use Material2Channel::{Clamped, Scalar, TangentX, TangentY, VariantSigned, Zero};
 
 /// Every model, in id order (index = id − 1).
-pub const MODELS: [MaterialModelSpec; 6] = [
+pub const MODELS: [MaterialModelSpec; 7] = [
     MaterialModelSpec {
         model: MaterialModel::Unshaded,
         id: 1,
@@ -573,6 +574,24 @@ pub const MODELS: [MaterialModelSpec; 6] = [
         material2: [TangentX, TangentY, Clamped(0), VariantSigned(1)],
         isotropic_lock: Some((Param::AlphaX, Param::AlphaY)),
         albedo_rule: AlbedoRule::Ward1992Grazing,
+    },
+    MaterialModelSpec {
+        model: MaterialModel::Ggx,
+        id: 7,
+        cli_name: "ggx",
+        display_name: "GGX (anisotropic)",
+        formula: "f = kd/π + F D G2 / (4 (n·l)(n·v)), Trowbridge-Reitz D, height-correlated Smith G2, Schlick F (F0 = ks)",
+        params: &[
+            (Param::Diffuse, Place::Diffuse),
+            (Param::Specular, Place::Specular),
+            (Param::AlphaX, Place::Scalar0),
+            (Param::AlphaY, Place::Scalar1),
+        ],
+        ward_variant: false,
+        needs_tangent: true,
+        material2: [TangentX, TangentY, Scalar(0), Scalar(1)],
+        isotropic_lock: Some((Param::AlphaX, Param::AlphaY)),
+        albedo_rule: AlbedoRule::None,
     },
 ];
 

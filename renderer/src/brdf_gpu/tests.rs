@@ -209,6 +209,19 @@ fn test_param_sets() -> Vec<BrdfParams> {
             });
         }
     }
+    for (alpha_x, alpha_y) in [
+        (0.02, 0.02),
+        (0.1, 0.4),
+        (0.3, 0.15),
+        (1.0, 1.0),
+        (0.005, 1.0),
+    ] {
+        sets.push(BrdfParams {
+            alpha_x,
+            alpha_y,
+            ..base(MaterialModel::Ggx)
+        });
+    }
     sets
 }
 

@@ -4,7 +4,7 @@
 //! guard values come from [`crate::brdf_guards`] in both.
 //!
 //! n, t, b, l, v are unit vectors; n is the normal, t and b the tangent frame
-//! (only the tangent models, anisotropic Ward, read them), l points to the light, v to the eye.
+//! (only the tangent models, anisotropic Ward and GGX, read them), l points to the light, v to the eye.
 
 use glam::DVec3;
 use std::f64::consts::PI;
@@ -170,9 +170,47 @@ pub fn brdf_ward_aniso_lobe(
     e * brdf_ward_normalization(variant, ax, ay, n, l, v, nl, nv)
 }
 
+/// Smith Λ(ω) of anisotropic GGX, `wn` = ω·n already clamped:
+/// (−1 + sqrt(1 + (αx²(ω·t)² + αy²(ω·b)²)/(ω·n)²)) / 2.
+pub fn brdf_ggx_lambda(w: DVec3, t: DVec3, b: DVec3, ax: f64, ay: f64, wn: f64) -> f64 {
+    let x = ax * w.dot(t);
+    let y = ay * w.dot(b);
+    (-1.0 + (1.0 + (x * x + y * y) / (wn * wn)).sqrt()) * 0.5
+}
+
+/// Anisotropic GGX specular F·D·G2 / (4 (n·l)(n·v)) with Trowbridge-Reitz D,
+/// height-correlated Smith G2 and Schlick F (F0 = ks, per channel).
+#[allow(clippy::too_many_arguments, reason = "mirrors the WGSL signature")]
+pub fn brdf_ggx_lobe(
+    ks: DVec3,
+    ax: f64,
+    ay: f64,
+    nh: f64,
+    h: DVec3,
+    t: DVec3,
+    b: DVec3,
+    l: DVec3,
+    v: DVec3,
+    nl: f64,
+    nv: f64,
+    vh: f64,
+) -> DVec3 {
+    let x = h.dot(t) / ax;
+    let y = h.dot(b) / ay;
+    let q = x * x + y * y + nh * nh;
+    let d = 1.0 / (PI * ax * ay * q * q);
+    let g2 =
+        1.0 / (1.0 + brdf_ggx_lambda(l, t, b, ax, ay, nl) + brdf_ggx_lambda(v, t, b, ax, ay, nv));
+    let c = (1.0 - vh).clamp(0.0, 1.0);
+    let c2 = c * c;
+    let schlick = c2 * c2 * c;
+    let f = ks + (DVec3::ONE - ks) * schlick;
+    f * (d * g2 / (4.0 * nl * nv))
+}
+
 /// f(l, v) of `p_in`: 0 where n·l ≤ 0 (or NaN) and for
 /// [`MaterialModel::Unshaded`]; 0 when n, l or v is non-finite (NaN or ±∞),
-/// and for a tangent model (anisotropic Ward) when t or b is; finite and ≥ 0 everywhere else,
+/// and for a tangent model (anisotropic Ward, GGX) when t or b is; finite and ≥ 0 everywhere else,
 /// whatever the parameters (NaN → lower bound, ±∞ → bound).
 pub fn brdf_eval(p_in: &BrdfParams, n: DVec3, t: DVec3, b: DVec3, l: DVec3, v: DVec3) -> DVec3 {
     let nl_raw = n.dot(l);
@@ -215,6 +253,9 @@ pub fn brdf_eval(p_in: &BrdfParams, n: DVec3, t: DVec3, b: DVec3, l: DVec3, v: D
                 p.variant, p.alpha_x, p.alpha_y, nh, h, n, t, b, l, v, nl, nv,
             );
             diffuse + ks * lobe
+        }
+        MaterialModel::Ggx => {
+            diffuse + brdf_ggx_lobe(ks, p.alpha_x, p.alpha_y, nh, h, t, b, l, v, nl, nv, vh)
         }
     }
 }

@@ -201,8 +201,33 @@ mod tests {
                 ));
             }
         }
+        for (ax, ay) in GGX_ALPHAS {
+            let p = specular_only(MaterialModel::Ggx, WardVariant::Ward1992);
+            out.push((
+                format!("ggx αx={ax} αy={ay}"),
+                BrdfParams {
+                    alpha_x: ax,
+                    alpha_y: ay,
+                    ..p
+                },
+            ));
+        }
         out
     }
+
+    /// GGX roughness pairs of the grid: isotropic across the range, and
+    /// anisotropic both ways.
+    const GGX_ALPHAS: [(f64, f64); 9] = [
+        (0.005, 0.005),
+        (0.05, 0.05),
+        (0.2, 0.2),
+        (0.5, 0.5),
+        (1.0, 1.0),
+        (0.005, 1.0),
+        (1.0, 0.005),
+        (0.05, 0.5),
+        (0.5, 0.05),
+    ];
 
     /// The largest channel-0 albedo over the θi grid, and the θi (degrees).
     fn max_over_theta(p: &BrdfParams, samples: usize) -> (f64, f64) {
@@ -236,6 +261,11 @@ mod tests {
             BrdfParams {
                 m: 0.01,
                 ..specular_only(MaterialModel::CookTorrance, WardVariant::Ward1992)
+            },
+            BrdfParams {
+                alpha_x: 0.005,
+                alpha_y: 0.005,
+                ..specular_only(MaterialModel::Ggx, WardVariant::Ward1992)
             },
         ];
         for p in &sharp {
@@ -283,6 +313,65 @@ mod tests {
         }
         println!(
             "bounded Ward: max albedo {:.5} ({}, θi = {}°)",
+            worst.0, worst.1, worst.2
+        );
+    }
+
+    #[test]
+    fn ggx_white_furnace_is_one_minus_ln2_at_alpha_one() {
+        // kd = 0, ks = F0 = 1 (F = 1), α = 1, n·v = 1: D = 1/π, Λ(v) = 0 and
+        // G2 = 2μ/(1 + μ) for the other direction's cosine μ, so
+        // A = ∫₀¹ μ/(1 + μ) dμ = 1 − ln 2 (DESIGN §3.4): single scattering
+        // loses the rest.
+        let p = BrdfParams {
+            alpha_x: 1.0,
+            alpha_y: 1.0,
+            ..specular_only(MaterialModel::Ggx, WardVariant::Ward1992)
+        };
+        let a = directional_albedo(&p, 0.0, SAMPLES)[0];
+        let want = 1.0 - std::f64::consts::LN_2;
+        println!("GGX α=1, θi=0°: albedo {a:.6}, 1 − ln 2 = {want:.6}");
+        assert!(
+            (a - want).abs() <= 1e-3,
+            "GGX α=1 furnace: {a} vs 1 − ln 2 = {want}"
+        );
+    }
+
+    #[test]
+    fn ggx_albedo_never_exceeds_one() {
+        // Height-correlated Smith GGX conserves energy (single scattering
+        // only loses it): A ≤ 1 for kd = 0, ks = 1 at every α and θi. The
+        // half-vector quadrature converges slowly on strongly anisotropic
+        // lobes at grazing (αx = 0.005, αy = 1 at 89.99°: 1.028 at 256 nodes,
+        // 0.908 at 2048), so each albedo is taken at N and 2N nodes and must
+        // stay ≤ 1 within max(QUADRATURE_TOLERANCE, |A(N) − A(2N)|).
+        let mut worst = (0.0, String::new(), 0.0);
+        for (label, p) in grid() {
+            if p.model != MaterialModel::Ggx {
+                continue;
+            }
+            let anisotropic = p.alpha_x.max(p.alpha_y) >= 10.0 * p.alpha_x.min(p.alpha_y);
+            let (n, thetas): (usize, &[f64]) = if anisotropic {
+                (1024, &[0.0, 45.0, 75.0, 89.5, 89.9, 89.99])
+            } else {
+                (SAMPLES, &[0.0, 30.0, 60.0, 80.0, 89.0, 89.5, 89.9, 89.99])
+            };
+            for &deg in thetas {
+                let coarse = directional_albedo(&p, deg.to_radians(), n)[0];
+                let fine = directional_albedo(&p, deg.to_radians(), 2 * n)[0];
+                let error = (coarse - fine).abs().max(QUADRATURE_TOLERANCE);
+                if fine > worst.0 {
+                    worst = (fine, label.clone(), deg);
+                }
+                assert!(
+                    fine <= 1.0 + error,
+                    "{label}: albedo {fine} at θi = {deg}° ({} nodes; {coarse} at {n})",
+                    2 * n
+                );
+            }
+        }
+        println!(
+            "GGX: max albedo {:.5} ({}, θi = {}°)",
             worst.0, worst.1, worst.2
         );
     }

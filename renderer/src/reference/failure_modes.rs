@@ -129,6 +129,48 @@ fn alpha_to_zero_and_at_its_clamp() {
 }
 
 #[test]
+fn ggx_alpha_to_zero_and_at_its_clamp() {
+    // GGX clamps αx, αy into ALPHA_RANGE like Ward. At the mirror direction
+    // (h = n) D = 1/(π αx αy): at α = 0.005 a sharp but finite peak, checked
+    // here against §3.4 written out for this geometry.
+    let base = params(MaterialModel::Ggx, WardVariant::Ward1992);
+    let with = |a: f64| BrdfParams {
+        alpha_x: a,
+        alpha_y: a,
+        ..base
+    };
+    let (l, v) = (dir(0.8, 0.0), dir(0.8, PI));
+    let at_min = brdf_eval(&with(ALPHA_RANGE.0), N, T, B, l, v);
+    let at_max = brdf_eval(&with(ALPHA_RANGE.1), N, T, B, l, v);
+    assert_sane(at_min, "GGX α at its lower clamp");
+    assert_sane(at_max, "GGX α at its upper clamp");
+    for a in [0.0, 1e-9, -1.0, 0.001, f64::NEG_INFINITY] {
+        assert_eq!(brdf_eval(&with(a), N, T, B, l, v), at_min, "GGX α={a}");
+    }
+    for a in [1.5, 1e6, f64::INFINITY] {
+        assert_eq!(brdf_eval(&with(a), N, T, B, l, v), at_max, "GGX α={a}");
+    }
+    for (a, got) in [(ALPHA_RANGE.0, at_min), (ALPHA_RANGE.1, at_max)] {
+        let tan2 = (1.0 - 0.64) / 0.64;
+        let lambda = (-1.0 + (1.0 + a * a * tan2).sqrt()) / 2.0;
+        let g2 = 1.0 / (1.0 + 2.0 * lambda);
+        let d = 1.0 / (PI * a * a);
+        let ks = DVec3::from_array(base.specular);
+        let f = ks + (DVec3::ONE - ks) * 0.2_f64.powi(5);
+        let want = diffuse_of(&base) + f * d * g2 / (4.0 * 0.8 * 0.8);
+        assert!(
+            (got - want).abs().max_element() <= 1e-12 * want.max_element(),
+            "GGX α={a}: {got} ≠ {want}"
+        );
+    }
+    // Off the mirror direction the α = 0.005 lobe is tiny but finite
+    // (GGX's tail is a power law, not Ward's exponential).
+    let off = brdf_eval(&with(0.0), N, T, B, l, dir(0.8, 0.5 * PI));
+    assert_sane(off, "GGX α=0 off the mirror direction");
+    assert!((off - diffuse_of(&base)).abs().max_element() < 1e-3);
+}
+
+#[test]
 fn beckmann_m_to_zero() {
     // m ≤ 0.01 evaluates as m = 0.01: D at h = n is 1/m² = 1e4, finite.
     let base = params(MaterialModel::CookTorrance, WardVariant::Ward1992);
@@ -312,6 +354,30 @@ fn degenerate_tangent_parallel_to_normal() {
             let bound = diffuse_of(&p).max_element() + norm * (1.0 + 1e-12);
             assert!(f.max_element() <= bound, "{variant:?} t={t}: {f} > {bound}");
         }
+    }
+}
+
+#[test]
+fn ggx_degenerate_tangent_parallel_to_normal() {
+    // t ∥ n (or zero): GGX dots garbage directions into D and Λ, but D's
+    // denominator keeps (h·n)⁴ ≥ BRDF_MIN_COSINE⁴ and Λ ≥ 0, so f stays
+    // finite, ≥ 0 and below kd/π + D_max / (4 (n·l)(n·v)) with
+    // D_max = 1/(π αx αy (n·h)⁴) and F ≤ 1.
+    let p = BrdfParams {
+        alpha_x: 0.1,
+        alpha_y: 0.4,
+        specular: [0.9, 0.5, 0.04],
+        ..params(MaterialModel::Ggx, WardVariant::Ward1992)
+    };
+    for (t, b, cl, cv, l, v) in degenerate_frames() {
+        let f = brdf_eval(&p, N, t, b, l, v);
+        assert_sane(f, &format!("GGX t={t} b={b}"));
+        let h = (l + v).normalize();
+        let nh = N.dot(h).max(MIN_COSINE);
+        let d_max = 1.0 / (PI * 0.1 * 0.4 * nh.powi(4));
+        let bound =
+            diffuse_of(&p).max_element() + d_max / (4.0 * cl * cv.max(MIN_COSINE)) * (1.0 + 1e-12);
+        assert!(f.max_element() <= bound, "GGX t={t}: {f} > {bound}");
     }
 }
 
@@ -599,7 +665,7 @@ fn nan_view_or_tangent_direction() {
 
 /// The part of the NaN-direction gap that is guarded today: Lambertian and
 /// Blinn-Phong ignore a NaN view direction or tangent frame's θh, and
-/// nothing but the tangent models (anisotropic Ward) reads the tangent frame.
+/// nothing but the tangent models (anisotropic Ward, GGX) reads the tangent frame.
 #[test]
 fn nan_view_or_tangent_direction_where_guarded() {
     let nan3 = DVec3::splat(f64::NAN);

@@ -205,6 +205,18 @@ fn transcription(p: &BrdfParams, n: DVec3, t: DVec3, b: DVec3, l: DVec3, v: DVec
             let expo = -((hx / ax).powi(2) + (hy / ay).powi(2)) / (hz * hz);
             kd / PI + ks * expo.exp() * ward_norm(ax, ay)
         }
+        MaterialModel::Ggx => {
+            let (ax, ay) = (p.alpha_x, p.alpha_y);
+            let d =
+                1.0 / (PI * ax * ay * ((hx / ax).powi(2) + (hy / ay).powi(2) + hz * hz).powi(2));
+            let lambda = |w: DVec3| {
+                let (wx, wy, wz) = (w.dot(t), w.dot(b), w.dot(n));
+                (-1.0 + (1.0 + (ax * ax * wx * wx + ay * ay * wy * wy) / (wz * wz)).sqrt()) / 2.0
+            };
+            let g2 = 1.0 / (1.0 + lambda(l) + lambda(v));
+            let f = ks + (DVec3::ONE - ks) * (1.0 - v.dot(h)).powi(5);
+            kd / PI + f * d * g2 / (4.0 * nl * nv)
+        }
     }
 }
 

@@ -314,6 +314,11 @@ fn brdf_cpu_and_gpu_backends_agree_through_the_cli() -> Result<()> {
             "ward-aniso",
             vec!["alpha_x=0.1", "alpha_y=0.4", "variant=bounded"],
         ),
+        (
+            "ggx",
+            vec!["alpha_x=0.1", "alpha_y=0.4", "specular=0.9,0.5,0.04"],
+        ),
+        ("ggx", vec!["alpha_x=0.02", "alpha_y=0.02"]),
     ] {
         let mut args = vec!["brdf", "--material", material];
         for p in &params {

@@ -189,10 +189,32 @@ fn inspector_scalar_scale_edits() {
 }
 
 #[test]
+fn inspector_offers_ggx_with_the_anisotropic_sliders() {
+    let mut harness = material_harness(Material::new("m", MaterialModel::Lambertian));
+    harness.get_by_role(Role::ComboBox).click();
+    harness.run();
+    harness
+        .get_by_label(MaterialModel::Ggx.display_name())
+        .click();
+    harness.run();
+    assert_eq!(harness.state().material.model, MaterialModel::Ggx);
+    harness.get_by_role_and_label(Role::Slider, "alpha_x");
+    harness.get_by_role_and_label(Role::Slider, "alpha_y");
+    harness.get_by_label("Isotropic lock");
+    assert!(
+        harness
+            .query_by_label(WardVariant::Bounded.cli_name())
+            .is_none(),
+        "GGX has no Ward variant"
+    );
+}
+
+#[test]
 fn inspector_isotropic_lock_moves_alpha_y() {
     let locked_models = MaterialModel::ALL
         .into_iter()
         .filter(|m| m.spec().isotropic_lock.is_some());
+    assert_eq!(locked_models.clone().count(), 2, "anisotropic Ward and GGX");
     for model in locked_models {
         isotropic_lock_moves_alpha_y(model);
     }
@@ -281,6 +303,11 @@ fn inspector_slots_of_each_model() {
     assert_eq!(
         slots_of(MaterialModel::WardAniso),
         [Diffuse, Specular, Param::AlphaX, Param::AlphaY]
+    );
+    assert_eq!(
+        slots_of(MaterialModel::Ggx),
+        slots_of(MaterialModel::WardAniso),
+        "GGX binds the anisotropic Ward slots"
     );
 }
 
