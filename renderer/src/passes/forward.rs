@@ -5,11 +5,11 @@
 //!
 //! It is the accuracy reference of every deferred configuration. Everything
 //! that could differ from the deferred path is shared with it instead: the
-//! vertex stage and texture resolve (`shaders/surface.wgsl`, also used by the
-//! geometry pass), the frame/object/material bind group layouts and bind
-//! groups of [`GeometryPass`], the scene's vertex buffers, and the
-//! ubershader's light storage buffer and shading uniform
-//! ([`UbershaderPass::shading_buffers`]).
+//! vertex stage, texture resolve and mesh draw (`shaders/surface.wgsl` and
+//! `geometry.rs`'s `surface_pipeline` / `draw_surfaces`, also used by the
+//! geometry pass), the scene's vertex buffers, and the frame's transforms,
+//! material layout, light storage buffer and shading constants
+//! ([`FrameResources`]).
 //!
 //! Reads: vertex streams, the material table, frame and object uniforms, the
 //! lights. Writes: its own colour target (f32 bits in
@@ -22,8 +22,8 @@ use crate::error::Result;
 use crate::gbuffer::{DEPTH_CLEAR, DEPTH_FORMAT, F32_STORAGE_FORMAT, GbufferLayout};
 use crate::gpu_scene::{GpuMaterials, GpuMesh};
 use crate::passes::create_shader;
-use crate::passes::geometry::{GeometryPass, draw_surfaces, surface_pipeline};
-use crate::passes::ubershader::UbershaderPass;
+use crate::passes::frame_resources::FrameResources;
+use crate::passes::geometry::{draw_surfaces, surface_groups, surface_pipeline};
 use crate::pipelines::PipelineFactory;
 use crate::scene::SceneObject;
 use crate::shaders::{Program, slots};
@@ -56,16 +56,19 @@ impl ForwardTargets {
 pub struct ForwardPass {
     pipeline: wgpu::RenderPipeline,
     shading_layout: wgpu::BindGroupLayout,
+    /// The lights and shading constants, and the [`FrameResources::generation`]
+    /// it was built at.
+    shading: Option<(u64, wgpu::BindGroup)>,
     targets: Option<ForwardTargets>,
 }
 
 impl ForwardPass {
-    /// Builds the pipeline on `geometry`'s frame, object and material
-    /// layouts (the targets are allocated on first use).
+    /// Builds the pipeline on `frame`'s transform and material layouts (the
+    /// targets are allocated on first use).
     pub fn new(
         pipelines: &PipelineFactory<'_>,
         layout: &GbufferLayout,
-        geometry: &GeometryPass,
+        frame: &FrameResources,
     ) -> Result<Self> {
         let device = pipelines.device();
         let shader = create_shader(device, Program::Forward, layout)?;
@@ -85,9 +88,7 @@ impl ForwardPass {
             ],
         });
         let mut groups: [Option<&wgpu::BindGroupLayout>; 4] = [None; 4];
-        groups[slots::GEOMETRY_GROUP_FRAME as usize] = Some(&geometry.transforms.frame_layout);
-        groups[slots::GEOMETRY_GROUP_OBJECT as usize] = Some(&geometry.transforms.object_layout);
-        groups[slots::GEOMETRY_GROUP_MATERIAL as usize] = Some(&geometry.material_layout);
+        groups[..3].copy_from_slice(&surface_groups(frame));
         groups[slots::FORWARD_GROUP_SHADING as usize] = Some(&shading_layout);
         // Radiance at location 0, the normal at
         // slots::FORWARD_LOCATION_NORMAL (= 1, its index here).
@@ -115,6 +116,7 @@ impl ForwardPass {
         Ok(ForwardPass {
             pipeline,
             shading_layout,
+            shading: None,
             targets: None,
         })
     }
@@ -131,16 +133,15 @@ impl ForwardPass {
     }
 
     /// Clears its `width × height` targets (reallocated when the size
-    /// changes) and draws every object. The geometry pass's transforms and
-    /// the ubershader's lights must have been written for this frame.
+    /// changes) and draws every object. `frame`'s transforms and lights must
+    /// have been written for this frame.
     #[allow(clippy::too_many_arguments)]
     pub fn encode(
         &mut self,
         device: &wgpu::Device,
         encoder: &mut wgpu::CommandEncoder,
         (width, height): (u32, u32),
-        geometry: &GeometryPass,
-        ubershader: &UbershaderPass,
+        frame: &FrameResources,
         background: [f32; 3],
         objects: &[SceneObject],
         meshes: &[GpuMesh],
@@ -153,26 +154,31 @@ impl ForwardPass {
         {
             self.targets = Some(ForwardTargets::new(device, width, height));
         }
-        let Some(targets) = &self.targets else {
+        // Rebuilt when the frame's light buffer was replaced.
+        if self
+            .shading
+            .as_ref()
+            .is_none_or(|(generation, _)| *generation != frame.generation())
+        {
+            let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+                label: Some("forward shading"),
+                layout: &self.shading_layout,
+                entries: &[
+                    wgpu::BindGroupEntry {
+                        binding: slots::SHADING_BINDING_LIGHTS,
+                        resource: frame.lights().as_entire_binding(),
+                    },
+                    wgpu::BindGroupEntry {
+                        binding: slots::SHADING_BINDING_UNIFORM,
+                        resource: frame.shading().as_entire_binding(),
+                    },
+                ],
+            });
+            self.shading = Some((frame.generation(), bind_group));
+        }
+        let (Some(targets), Some((_, shading))) = (&self.targets, &self.shading) else {
             return;
         };
-        // The light buffer may have been replaced by this frame's write, so
-        // the bind group is made per frame (a bind group, not a pipeline).
-        let (lights, uniform) = ubershader.shading_buffers();
-        let shading = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("forward shading"),
-            layout: &self.shading_layout,
-            entries: &[
-                wgpu::BindGroupEntry {
-                    binding: slots::SHADING_BINDING_LIGHTS,
-                    resource: lights.as_entire_binding(),
-                },
-                wgpu::BindGroupEntry {
-                    binding: slots::SHADING_BINDING_UNIFORM,
-                    resource: uniform.as_entire_binding(),
-                },
-            ],
-        });
         // An integer target clears to integer values: the f32 bits of the
         // background (exact in f64), alpha 0 = not covered.
         let bits = |v: f32| f64::from(v.to_bits());
@@ -217,12 +223,7 @@ impl ForwardPass {
             multiview_mask: None,
         });
         pass.set_pipeline(&self.pipeline);
-        pass.set_bind_group(
-            slots::GEOMETRY_GROUP_FRAME,
-            &geometry.transforms.frame_bind_group,
-            &[],
-        );
-        pass.set_bind_group(slots::FORWARD_GROUP_SHADING, &shading, &[]);
-        draw_surfaces(&mut pass, &geometry.transforms, objects, meshes, materials);
+        pass.set_bind_group(slots::FORWARD_GROUP_SHADING, shading, &[]);
+        draw_surfaces(&mut pass, &frame.transforms, objects, meshes, materials);
     }
 }

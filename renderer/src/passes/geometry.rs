@@ -7,12 +7,12 @@
 use crate::error::Result;
 use crate::gbuffer::{DEPTH_CLEAR, DEPTH_COMPARE, DEPTH_FORMAT, GbufferLayout, GbufferSlot};
 use crate::gpu_scene::{GpuMaterials, GpuMesh};
-use crate::passes::{checked, constants_entry, create_shader, uniform_entry};
+use crate::passes::frame_resources::{FrameResources, TransformBindings};
+use crate::passes::{checked, create_shader};
 use crate::pipelines::PipelineFactory;
 use crate::scene::SceneObject;
 use crate::shaders::{Program, slots};
 use crate::targets::RenderTargets;
-use crate::uniforms::{FrameUniform, ObjectUniform, align_up};
 
 /// Vertex buffer slots, in the order of [`vertex_layouts`].
 pub(crate) const STREAM_POSITION: u32 = 0;
@@ -61,125 +61,6 @@ pub(crate) fn vertex_layouts(
         streams.push(stream(size_of::<[f32; 4]>() as u64, &TANGENT));
     }
     streams
-}
-
-/// The frame and per-object uniforms, shared with the wireframe pass.
-pub struct TransformBindings {
-    pub frame_layout: wgpu::BindGroupLayout,
-    pub object_layout: wgpu::BindGroupLayout,
-    pub frame_buffer: wgpu::Buffer,
-    pub frame_bind_group: wgpu::BindGroup,
-    pub object_buffer: wgpu::Buffer,
-    pub object_bind_group: wgpu::BindGroup,
-    /// Byte stride between object entries (dynamic offsets).
-    pub object_stride: u64,
-    pub object_capacity: usize,
-}
-
-impl TransformBindings {
-    fn new(device: &wgpu::Device) -> Self {
-        let vertex = wgpu::ShaderStages::VERTEX;
-        let frame_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("frame"),
-            entries: &[uniform_entry(slots::FRAME_BINDING_UNIFORM, vertex, false)],
-        });
-        let object_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("object"),
-            entries: &[uniform_entry(
-                slots::OBJECT_BINDING_UNIFORM,
-                vertex | wgpu::ShaderStages::FRAGMENT,
-                true,
-            )],
-        });
-        let frame_buffer = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("frame uniform"),
-            size: std::mem::size_of::<FrameUniform>() as u64,
-            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        });
-        let frame_bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("frame"),
-            layout: &frame_layout,
-            entries: &[wgpu::BindGroupEntry {
-                binding: slots::FRAME_BINDING_UNIFORM,
-                resource: frame_buffer.as_entire_binding(),
-            }],
-        });
-        let object_stride = align_up(
-            std::mem::size_of::<ObjectUniform>() as u64,
-            u64::from(device.limits().min_uniform_buffer_offset_alignment),
-        );
-        let (object_buffer, object_bind_group) =
-            Self::object_storage(device, &object_layout, object_stride, 1);
-        TransformBindings {
-            frame_layout,
-            object_layout,
-            frame_buffer,
-            frame_bind_group,
-            object_buffer,
-            object_bind_group,
-            object_stride,
-            object_capacity: 1,
-        }
-    }
-
-    fn object_storage(
-        device: &wgpu::Device,
-        layout: &wgpu::BindGroupLayout,
-        stride: u64,
-        capacity: usize,
-    ) -> (wgpu::Buffer, wgpu::BindGroup) {
-        let buffer = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("object uniforms"),
-            size: stride * capacity.max(1) as u64,
-            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        });
-        let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("object"),
-            layout,
-            entries: &[wgpu::BindGroupEntry {
-                binding: slots::OBJECT_BINDING_UNIFORM,
-                resource: wgpu::BindingResource::Buffer(wgpu::BufferBinding {
-                    buffer: &buffer,
-                    offset: 0,
-                    size: wgpu::BufferSize::new(std::mem::size_of::<ObjectUniform>() as u64),
-                }),
-            }],
-        });
-        (buffer, bind_group)
-    }
-
-    /// Writes this frame's projection and per-object transforms.
-    pub fn write(
-        &mut self,
-        device: &wgpu::Device,
-        queue: &wgpu::Queue,
-        frame: &FrameUniform,
-        objects: &[ObjectUniform],
-    ) {
-        queue.write_buffer(&self.frame_buffer, 0, bytemuck::bytes_of(frame));
-        if objects.len() > self.object_capacity {
-            let capacity = objects.len().next_power_of_two();
-            (self.object_buffer, self.object_bind_group) =
-                Self::object_storage(device, &self.object_layout, self.object_stride, capacity);
-            self.object_capacity = capacity;
-        }
-        let mut bytes = vec![0u8; self.object_stride as usize * objects.len()];
-        for (i, object) in objects.iter().enumerate() {
-            let start = i * self.object_stride as usize;
-            bytes[start..start + std::mem::size_of::<ObjectUniform>()]
-                .copy_from_slice(bytemuck::bytes_of(object));
-        }
-        if !bytes.is_empty() {
-            queue.write_buffer(&self.object_buffer, 0, &bytes);
-        }
-    }
-
-    /// Dynamic offset of object `index`.
-    pub fn object_offset(&self, index: usize) -> u32 {
-        (index as u64 * self.object_stride) as u32
-    }
 }
 
 /// A pipeline that rasterizes meshes as the geometry pass does — the
@@ -236,9 +117,19 @@ pub(crate) fn surface_pipeline(
     })
 }
 
-/// Draws every object with its transform and material: the mesh draw of
-/// the geometry pass and the forward pass (the same streams, bind groups and
-/// order, so both cover the same fragments). Objects whose mesh or material
+/// The frame, object and material layouts at their `GEOMETRY_GROUP_*`
+/// indices: the first bind groups of every [`surface_pipeline`].
+pub(crate) fn surface_groups(frame: &FrameResources) -> [Option<&wgpu::BindGroupLayout>; 3] {
+    let mut groups = [None; 3];
+    groups[slots::GEOMETRY_GROUP_FRAME as usize] = Some(&frame.transforms.frame_layout);
+    groups[slots::GEOMETRY_GROUP_OBJECT as usize] = Some(&frame.transforms.object_layout);
+    groups[slots::GEOMETRY_GROUP_MATERIAL as usize] = Some(&frame.material_layout);
+    groups
+}
+
+/// Binds the frame uniforms and draws every object with its transform and
+/// material: the mesh draw of the geometry pass and the forward pass (the
+/// same streams, bind groups and order, so both cover the same fragments). Objects whose mesh or material
 /// is missing, or whose mesh is empty, are skipped.
 pub(crate) fn draw_surfaces(
     pass: &mut wgpu::RenderPass<'_>,
@@ -247,6 +138,11 @@ pub(crate) fn draw_surfaces(
     meshes: &[GpuMesh],
     materials: &GpuMaterials,
 ) {
+    pass.set_bind_group(
+        slots::GEOMETRY_GROUP_FRAME,
+        &transforms.frame_bind_group,
+        &[],
+    );
     for (index, object) in objects.iter().enumerate() {
         let (Some(mesh), Some(material)) = (
             meshes.get(object.mesh),
@@ -278,48 +174,18 @@ pub(crate) fn draw_surfaces(
 /// The geometry pass.
 pub struct GeometryPass {
     pipeline: wgpu::RenderPipeline,
-    pub material_layout: wgpu::BindGroupLayout,
-    pub transforms: TransformBindings,
 }
 
 impl GeometryPass {
-    pub fn new(pipelines: &PipelineFactory<'_>, layout: &GbufferLayout) -> Result<Self> {
+    /// Builds the pipeline on `frame`'s transform and material layouts.
+    pub fn new(
+        pipelines: &PipelineFactory<'_>,
+        layout: &GbufferLayout,
+        frame: &FrameResources,
+    ) -> Result<Self> {
         let device = pipelines.device();
         let shader = create_shader(device, Program::Geometry, layout)?;
-        let transforms = TransformBindings::new(device);
-        let texture = |binding: u32| wgpu::BindGroupLayoutEntry {
-            binding,
-            visibility: wgpu::ShaderStages::FRAGMENT,
-            ty: wgpu::BindingType::Texture {
-                sample_type: wgpu::TextureSampleType::Float { filterable: true },
-                view_dimension: wgpu::TextureViewDimension::D2,
-                multisampled: false,
-            },
-            count: None,
-        };
-        let material_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("material"),
-            entries: &[
-                constants_entry(
-                    slots::MATERIAL_BINDING_UNIFORM,
-                    wgpu::ShaderStages::FRAGMENT,
-                ),
-                texture(slots::MATERIAL_BINDING_DIFFUSE),
-                texture(slots::MATERIAL_BINDING_SPECULAR),
-                texture(slots::MATERIAL_BINDING_SCALAR0),
-                texture(slots::MATERIAL_BINDING_SCALAR1),
-                wgpu::BindGroupLayoutEntry {
-                    binding: slots::MATERIAL_BINDING_SAMPLER,
-                    visibility: wgpu::ShaderStages::FRAGMENT,
-                    ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
-                    count: None,
-                },
-            ],
-        });
-        let mut groups: [Option<&wgpu::BindGroupLayout>; 3] = [None; 3];
-        groups[slots::GEOMETRY_GROUP_FRAME as usize] = Some(&transforms.frame_layout);
-        groups[slots::GEOMETRY_GROUP_OBJECT as usize] = Some(&transforms.object_layout);
-        groups[slots::GEOMETRY_GROUP_MATERIAL as usize] = Some(&material_layout);
+        let groups = surface_groups(frame);
         let targets: Vec<Option<wgpu::ColorTargetState>> = GbufferSlot::ALL
             .into_iter()
             .filter(|s| s.geometry_location().is_some())
@@ -336,11 +202,7 @@ impl GeometryPass {
         let pipeline = surface_pipeline(
             pipelines, layout, "geometry", &shader, &groups, "fs_main", &targets,
         )?;
-        Ok(GeometryPass {
-            pipeline,
-            material_layout,
-            transforms,
-        })
+        Ok(GeometryPass { pipeline })
     }
 
     /// Clears the g-buffer (material id 0 = background) and draws every object.
@@ -348,6 +210,7 @@ impl GeometryPass {
         &self,
         encoder: &mut wgpu::CommandEncoder,
         targets: &RenderTargets,
+        frame: &FrameResources,
         objects: &[SceneObject],
         meshes: &[GpuMesh],
         materials: &GpuMaterials,
@@ -389,12 +252,7 @@ impl GeometryPass {
             multiview_mask: None,
         });
         pass.set_pipeline(&self.pipeline);
-        pass.set_bind_group(
-            slots::GEOMETRY_GROUP_FRAME,
-            &self.transforms.frame_bind_group,
-            &[],
-        );
-        draw_surfaces(&mut pass, &self.transforms, objects, meshes, materials);
+        draw_surfaces(&mut pass, &frame.transforms, objects, meshes, materials);
     }
 
     /// Clears the silhouette texture (unused in the classic layout) to black.

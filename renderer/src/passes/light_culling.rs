@@ -6,7 +6,7 @@
 //! image is bit-equal to the naive one); the ubershader then loops over its
 //! tile's list only.
 //!
-//! Owns the tile-list buffer ([`LightCullingPass::tile_lights`], bound by
+//! Writes the frame's tile lists ([`FrameResources::tile_lights`], bound by
 //! the ubershader too): per-tile counts, then per-tile index lists of
 //! `tile_capacity` entries. The capacity follows the light count, up to
 //! [`MAX_LIGHTS_PER_TILE`]; a tile with more lights than that is marked
@@ -15,6 +15,7 @@
 
 use crate::error::Result;
 use crate::gbuffer::GbufferLayout;
+use crate::passes::frame_resources::FrameResources;
 use crate::passes::{
     checked, constants_entry, create_shader, gbuffer_texture_entry, storage_entry, uniform_entry,
 };
@@ -76,9 +77,6 @@ pub struct LightCullingPass {
     pipeline: wgpu::ComputePipeline,
     bind_group_layout: wgpu::BindGroupLayout,
     bind_group: Option<wgpu::BindGroup>,
-    tile_lights: wgpu::Buffer,
-    /// (tiles x, tiles y, capacity) the buffer was sized for.
-    sized_for: (u32, u32, u32),
 }
 
 impl LightCullingPass {
@@ -122,66 +120,12 @@ impl LightCullingPass {
             pipeline,
             bind_group_layout,
             bind_group: None,
-            tile_lights: Self::tile_buffer(device, 1, 1, 1),
-            sized_for: (1, 1, 1),
         })
     }
 
-    fn tile_buffer(
-        device: &wgpu::Device,
-        tiles_x: u32,
-        tiles_y: u32,
-        capacity: u32,
-    ) -> wgpu::Buffer {
-        let tiles = u64::from(tiles_x) * u64::from(tiles_y);
-        device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("tile lights"),
-            size: tiles * (1 + u64::from(capacity)) * std::mem::size_of::<u32>() as u64,
-            // COPY_SRC: read-backs of the per-tile counts (tests, the editor).
-            usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC,
-            mapped_at_creation: false,
-        })
-    }
-
-    /// Tiles the lists are sized for (x, y).
-    pub fn tiles(&self) -> (u32, u32) {
-        (self.sized_for.0, self.sized_for.1)
-    }
-
-    /// The tile lists (the ubershader binds them read-only).
-    pub fn tile_lights(&self) -> &wgpu::Buffer {
-        &self.tile_lights
-    }
-
-    /// Sizes the tile lists for `targets` and `capacity`; returns whether the
-    /// buffer was replaced (every bind group holding it must be rebuilt).
-    pub fn ensure_capacity(
-        &mut self,
-        device: &wgpu::Device,
-        targets: &RenderTargets,
-        capacity: u32,
-    ) -> bool {
-        let (tiles_x, tiles_y) = tile_grid(targets.width, targets.height);
-        if self.sized_for == (tiles_x, tiles_y, capacity) {
-            return false;
-        }
-        self.tile_lights = Self::tile_buffer(device, tiles_x, tiles_y, capacity);
-        self.sized_for = (tiles_x, tiles_y, capacity);
-        self.bind_group = None;
-        true
-    }
-
-    /// Rebuilds the bind group: `lights` and `shading` are the ubershader's
-    /// light buffer and shading uniform, `reconstruct` the frame's
-    /// position-from-depth constants.
-    pub fn bind(
-        &mut self,
-        device: &wgpu::Device,
-        targets: &RenderTargets,
-        lights: &wgpu::Buffer,
-        shading: &wgpu::Buffer,
-        reconstruct: &wgpu::Buffer,
-    ) {
+    /// Rebuilds the bind group for new targets (after a resize) or new
+    /// frame buffers (a new [`FrameResources::generation`]).
+    pub fn bind(&mut self, device: &wgpu::Device, targets: &RenderTargets, frame: &FrameResources) {
         self.bind_group = Some(device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("light culling"),
             layout: &self.bind_group_layout,
@@ -192,19 +136,19 @@ impl LightCullingPass {
                 },
                 wgpu::BindGroupEntry {
                     binding: slots::CULLING_BINDING_LIGHTS,
-                    resource: lights.as_entire_binding(),
+                    resource: frame.lights().as_entire_binding(),
                 },
                 wgpu::BindGroupEntry {
                     binding: slots::CULLING_BINDING_SHADING,
-                    resource: shading.as_entire_binding(),
+                    resource: frame.shading().as_entire_binding(),
                 },
                 wgpu::BindGroupEntry {
                     binding: slots::CULLING_BINDING_RECONSTRUCT,
-                    resource: reconstruct.as_entire_binding(),
+                    resource: frame.reconstruct_buffer().as_entire_binding(),
                 },
                 wgpu::BindGroupEntry {
                     binding: slots::CULLING_BINDING_TILE_LIGHTS,
-                    resource: self.tile_lights.as_entire_binding(),
+                    resource: frame.tile_lights().as_entire_binding(),
                 },
             ],
         }));

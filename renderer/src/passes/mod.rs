@@ -1,9 +1,12 @@
 //! The render passes, one file and one struct each. A pass owns its
 //! pipeline, bind group layouts and bind groups, and offers `new`, `resize`
-//! and `encode`. [`crate::renderer::Renderer::render`] calls them in order.
+//! and `encode`; the buffers more than one pass binds live in
+//! [`frame_resources::FrameResources`], which the passes take by reference.
+//! [`crate::renderer::Renderer::render`] calls them in order.
 
 pub mod depth_copy;
 pub mod forward;
+pub mod frame_resources;
 pub mod gbuffer_read;
 pub mod geometry;
 pub mod light_culling;

@@ -7,26 +7,24 @@
 
 use crate::error::Result;
 use crate::gbuffer::{F32_STORAGE_FORMAT, GbufferLayout, GbufferSlot, OUTPUT_FORMAT};
+use crate::passes::frame_resources::FrameResources;
 use crate::passes::gbuffer_read::GbufferRead;
 use crate::passes::{
-    CONTROL_FLOW_CONSTANTS_USAGE, constants_entry, create_shader, fullscreen_pipeline,
-    gbuffer_sample_type, gbuffer_texture_entry,
+    constants_entry, create_shader, fullscreen_pipeline, gbuffer_sample_type, gbuffer_texture_entry,
 };
 use crate::pipelines::PipelineFactory;
 use crate::shaders::{Program, slots};
 use crate::targets::RenderTargets;
-use crate::uniforms::ViewUniform;
 
 /// The slots the view pass binds itself (the rest come from [`GbufferRead`]).
 const OWN_SLOTS: [GbufferSlot; 2] = [GbufferSlot::Silhouette, GbufferSlot::Final];
 
 pub struct ViewPass {
     /// The g-buffer inputs (slots 1–4, depth, reconstruction constants).
-    pub gbuffer: GbufferRead,
+    gbuffer: GbufferRead,
     pipeline: wgpu::RenderPipeline,
     bind_group_layout: wgpu::BindGroupLayout,
     bind_group: Option<wgpu::BindGroup>,
-    uniform: wgpu::Buffer,
     /// Bound as the reference normal until the forward pass provides one.
     placeholder: (wgpu::Texture, wgpu::TextureView),
 }
@@ -35,7 +33,7 @@ impl ViewPass {
     pub fn new(pipelines: &PipelineFactory<'_>, layout: &GbufferLayout) -> Result<Self> {
         let device = pipelines.device();
         let shader = create_shader(device, Program::View, layout)?;
-        let gbuffer = GbufferRead::new(device, layout);
+        let gbuffer = GbufferRead::new(layout);
         let mut entries = gbuffer.layout_entries();
         entries.extend(
             OWN_SLOTS
@@ -61,12 +59,6 @@ impl ViewPass {
             &bind_group_layout,
             OUTPUT_FORMAT,
         )?;
-        let uniform = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("view uniform"),
-            size: std::mem::size_of::<ViewUniform>() as u64,
-            usage: CONTROL_FLOW_CONSTANTS_USAGE,
-            mapped_at_creation: false,
-        });
         let texture = device.create_texture(&wgpu::TextureDescriptor {
             label: Some("view reference normal placeholder"),
             size: wgpu::Extent3d {
@@ -87,15 +79,19 @@ impl ViewPass {
             pipeline,
             bind_group_layout,
             bind_group: None,
-            uniform,
             placeholder: (texture, view),
         })
     }
 
     /// Rebuilds the bind group for new targets (with the placeholder as
     /// the reference normal).
-    pub fn resize(&mut self, device: &wgpu::Device, targets: &RenderTargets) {
-        self.bind(device, targets, None);
+    pub fn resize(
+        &mut self,
+        device: &wgpu::Device,
+        targets: &RenderTargets,
+        frame: &FrameResources,
+    ) {
+        self.bind(device, targets, frame, None);
     }
 
     /// Rebuilds the bind group with `reference` (the forward pass's normal
@@ -105,25 +101,27 @@ impl ViewPass {
         &mut self,
         device: &wgpu::Device,
         targets: &RenderTargets,
+        frame: &FrameResources,
         reference: &wgpu::TextureView,
     ) {
-        self.bind(device, targets, Some(reference));
+        self.bind(device, targets, frame, Some(reference));
     }
 
     fn bind(
         &mut self,
         device: &wgpu::Device,
         targets: &RenderTargets,
+        frame: &FrameResources,
         reference: Option<&wgpu::TextureView>,
     ) {
-        let mut entries = self.gbuffer.bind_entries(targets);
+        let mut entries = self.gbuffer.bind_entries(targets, frame);
         entries.extend(OWN_SLOTS.iter().map(|s| wgpu::BindGroupEntry {
             binding: s.index(),
             resource: wgpu::BindingResource::TextureView(targets.view(*s)),
         }));
         entries.push(wgpu::BindGroupEntry {
             binding: slots::VIEW_BINDING_UNIFORM,
-            resource: self.uniform.as_entire_binding(),
+            resource: frame.view_uniform().as_entire_binding(),
         });
         entries.push(wgpu::BindGroupEntry {
             binding: slots::VIEW_BINDING_REFERENCE_NORMAL,
@@ -134,10 +132,6 @@ impl ViewPass {
             layout: &self.bind_group_layout,
             entries: &entries,
         }));
-    }
-
-    pub fn write(&self, queue: &wgpu::Queue, uniform: &ViewUniform) {
-        queue.write_buffer(&self.uniform, 0, bytemuck::bytes_of(uniform));
     }
 
     pub fn encode(&self, encoder: &mut wgpu::CommandEncoder, targets: &RenderTargets) {

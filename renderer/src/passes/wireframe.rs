@@ -6,7 +6,7 @@
 use crate::error::Result;
 use crate::gbuffer::{DEPTH_FORMAT, GbufferLayout, OUTPUT_FORMAT};
 use crate::gpu_scene::GpuMesh;
-use crate::passes::geometry::TransformBindings;
+use crate::passes::frame_resources::FrameResources;
 use crate::passes::{checked, create_shader};
 use crate::pipelines::PipelineFactory;
 use crate::scene::SceneObject;
@@ -21,8 +21,9 @@ impl WireframePass {
     pub fn new(
         pipelines: &PipelineFactory<'_>,
         layout: &GbufferLayout,
-        transforms: &TransformBindings,
+        frame: &FrameResources,
     ) -> Result<Self> {
+        let transforms = &frame.transforms;
         let device = pipelines.device();
         let shader = create_shader(device, Program::Wireframe, layout)?;
         let mut groups: [Option<&wgpu::BindGroupLayout>; 2] = [None; 2];
@@ -85,7 +86,7 @@ impl WireframePass {
         &self,
         encoder: &mut wgpu::CommandEncoder,
         targets: &RenderTargets,
-        transforms: &TransformBindings,
+        frame: &FrameResources,
         objects: &[SceneObject],
         meshes: &[GpuMesh],
     ) {
@@ -112,6 +113,7 @@ impl WireframePass {
             occlusion_query_set: None,
             multiview_mask: None,
         });
+        let transforms = &frame.transforms;
         pass.set_pipeline(&self.pipeline);
         pass.set_bind_group(
             slots::GEOMETRY_GROUP_FRAME,

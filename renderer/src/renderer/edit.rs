@@ -69,7 +69,7 @@ impl Renderer {
                 scene.materials.update(
                     &self.device,
                     &self.queue,
-                    &self.passes.geometry.material_layout,
+                    &self.frame.material_layout,
                     index,
                     &material,
                     &scene.textures,
@@ -99,7 +99,7 @@ impl Renderer {
                     scene.materials.replace_texture(
                         &self.device,
                         &self.queue,
-                        &self.passes.geometry.material_layout,
+                        &self.frame.material_layout,
                         id,
                         &scene.textures,
                     );

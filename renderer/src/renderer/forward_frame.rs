@@ -14,7 +14,7 @@ impl Renderer {
     pub(super) fn ensure_forward(&mut self) -> Result<()> {
         if self.passes.forward.is_none() {
             let pipelines = PipelineFactory::new(&self.device);
-            let forward = ForwardPass::new(&pipelines, &self.passes.layout, &self.passes.geometry);
+            let forward = ForwardPass::new(&pipelines, &self.passes.layout, &self.frame);
             self.stats.pipeline_creations += pipelines.created();
             self.passes.forward = Some(forward?);
         }
@@ -75,8 +75,7 @@ impl Renderer {
                 &self.device,
                 &mut encoder,
                 size,
-                &passes.geometry,
-                &passes.ubershader,
+                &self.frame,
                 background,
                 scene_objects,
                 meshes,

@@ -79,7 +79,12 @@ impl Renderer {
         let built = error_scoped(&self.device, "allocating the g-buffer", || {
             RenderTargets::new(&self.device, layout, width, height)
         })
-        .and_then(|targets| Ok((Passes::new(&pipelines, layout, &targets)?, targets)));
+        .and_then(|targets| {
+            Ok((
+                Passes::new(&pipelines, layout, &targets, &self.frame)?,
+                targets,
+            ))
+        });
         // What was created counts, also the pipelines of a build that
         // failed part-way (they were made, then dropped).
         self.stats.pipeline_creations += pipelines.created();

@@ -10,17 +10,16 @@
 use crate::pipelines::PipelineFactory;
 use std::sync::Arc;
 
-use bytemuck::Zeroable;
-
 use crate::error::{RendererError, Result};
 use crate::gbuffer::{GbufferLayout, ModelSet};
 use crate::gpu_faults::{DeviceWatch, RenderDevice, error_scoped, poll};
 use crate::gpu_scene::{GpuMaterials, GpuMesh};
 use crate::passes::depth_copy::DepthCopyPass;
 use crate::passes::forward::ForwardPass;
+use crate::passes::frame_resources::{FrameResources, TileSettings};
 use crate::passes::geometry::GeometryPass;
 use crate::passes::light_culling::{LightCullingPass, tile_capacity, tile_grid, uses_tiles};
-use crate::passes::ubershader::{TileSettings, UbershaderPass};
+use crate::passes::ubershader::UbershaderPass;
 use crate::passes::view::ViewPass;
 use crate::passes::wireframe::WireframePass;
 use crate::scene::{
@@ -96,6 +95,9 @@ struct Passes {
     /// Depth read-backs; built only for layouts that rebuild position from
     /// depth (the CPU needs the depth to decode them).
     depth_copy: Option<DepthCopyPass>,
+    /// The [`FrameResources::generation`] the ubershader's and light
+    /// culling's bind groups were built at.
+    bound_generation: u64,
 }
 
 impl Passes {
@@ -105,14 +107,15 @@ impl Passes {
         pipelines: &PipelineFactory<'_>,
         layout: GbufferLayout,
         targets: &RenderTargets,
+        frame: &FrameResources,
     ) -> Result<Self> {
         let device = pipelines.device();
-        let geometry = GeometryPass::new(pipelines, &layout)?;
+        let geometry = GeometryPass::new(pipelines, &layout, frame)?;
         let ubershader = UbershaderPass::new(pipelines, &layout)?;
         let mut view = ViewPass::new(pipelines, &layout)?;
-        let wireframe = WireframePass::new(pipelines, &layout, &geometry.transforms)?;
+        let wireframe = WireframePass::new(pipelines, &layout, frame)?;
         let light_culling = LightCullingPass::new(pipelines, &layout)?;
-        view.resize(device, targets);
+        view.resize(device, targets, frame);
         let depth_copy = if layout.position_from_depth() {
             Some(DepthCopyPass::new(pipelines, &layout)?)
         } else {
@@ -127,25 +130,24 @@ impl Passes {
             light_culling,
             forward: None,
             depth_copy,
+            bound_generation: frame.generation(),
         };
-        passes.bind_lighting(device, targets);
+        passes.bind_lighting(device, targets, frame);
         Ok(passes)
     }
 
-    /// Rebuilds the bind groups that hold the light buffer, the shading
-    /// uniform and the tile lists (ubershader, light culling): after new
-    /// targets, a grown light buffer or resized tile lists.
-    fn bind_lighting(&mut self, device: &wgpu::Device, targets: &RenderTargets) {
-        self.ubershader
-            .bind(device, targets, self.light_culling.tile_lights());
-        let (lights, shading) = self.ubershader.shading_buffers();
-        self.light_culling.bind(
-            device,
-            targets,
-            lights,
-            shading,
-            self.ubershader.gbuffer.uniform(),
-        );
+    /// Rebuilds the bind groups that hold the frame's light buffer, shading
+    /// constants and tile lists (ubershader, light culling): after new
+    /// targets, or when `frame` replaced a buffer (a new generation).
+    fn bind_lighting(
+        &mut self,
+        device: &wgpu::Device,
+        targets: &RenderTargets,
+        frame: &FrameResources,
+    ) {
+        self.ubershader.bind(device, targets, frame);
+        self.light_culling.bind(device, targets, frame);
+        self.bound_generation = frame.generation();
     }
 }
 
@@ -154,6 +156,8 @@ pub struct Renderer {
     device: wgpu::Device,
     queue: wgpu::Queue,
     targets: RenderTargets,
+    /// The buffers the passes share (kept across layout switches).
+    frame: FrameResources,
     passes: Passes,
     scene: Option<UploadedScene>,
     stats: RendererStats,
@@ -165,8 +169,6 @@ pub struct Renderer {
     layout_fault: Option<layout::LayoutFault>,
     /// GPU frame timing, where the device has timestamp queries.
     timer: Option<GpuTimer>,
-    /// The last frame's position-from-depth constants (for read-backs).
-    reconstruct: ReconstructUniform,
     /// See [`Renderer::output_generation`].
     output_generation: u64,
     /// See [`Renderer::frame_tiled`].
@@ -221,14 +223,16 @@ impl Renderer {
         let targets = error_scoped(&device, "allocating the g-buffer", || {
             RenderTargets::new(&device, layout, config.width, config.height)
         })?;
+        let frame = FrameResources::new(&device);
         let pipelines = PipelineFactory::new(&device);
-        let passes = Passes::new(&pipelines, layout, &targets)?;
+        let passes = Passes::new(&pipelines, layout, &targets, &frame)?;
         let pipeline_creations = pipelines.created();
         let timer = GpuTimer::new(&device, &queue);
         Ok(Renderer {
             device,
             queue,
             targets,
+            frame,
             passes,
             scene: None,
             stats: RendererStats {
@@ -240,7 +244,6 @@ impl Renderer {
             watch,
             layout_fault: None,
             timer,
-            reconstruct: ReconstructUniform::zeroed(),
             output_generation: 0,
             frame_tiled: false,
         })
@@ -331,7 +334,7 @@ impl Renderer {
         let materials = GpuMaterials::new(
             &self.device,
             &self.queue,
-            &self.passes.geometry.material_layout,
+            &self.frame.material_layout,
             scene,
         )?;
         let radius = scene
@@ -366,8 +369,11 @@ impl Renderer {
         }
         self.targets = RenderTargets::new(&self.device, self.passes.layout, width, height);
         self.stats.target_allocations += 1;
-        self.passes.bind_lighting(&self.device, &self.targets);
-        self.passes.view.resize(&self.device, &self.targets);
+        self.passes
+            .bind_lighting(&self.device, &self.targets, &self.frame);
+        self.passes
+            .view
+            .resize(&self.device, &self.targets, &self.frame);
         self.output_generation += 1;
     }
 
@@ -431,12 +437,7 @@ impl Renderer {
         };
         let reconstruct =
             ReconstructUniform::new(projection, self.targets.width, self.targets.height);
-        self.passes
-            .ubershader
-            .gbuffer
-            .write(&self.queue, &reconstruct);
-        self.passes.view.gbuffer.write(&self.queue, &reconstruct);
-        self.reconstruct = reconstruct;
+        self.frame.write_reconstruct(&self.queue, &reconstruct);
         let (objects, lights, radius): (Vec<ObjectUniform>, Vec<GpuLight>, f32) = match &self.scene
         {
             Some(scene) => (
@@ -451,18 +452,14 @@ impl Renderer {
             None => (Vec::new(), Vec::new(), 1.0),
         };
         let (ambient, background) = self.ambient_and_background();
-        self.passes
-            .geometry
+        self.frame
             .transforms
             .write(&self.device, &self.queue, &frame, &objects);
         let tiled = uses_tiles(culling, lights.len());
         let capacity = tile_capacity(tiled, lights.len());
-        let tiles_x = tile_grid(self.targets.width, self.targets.height).0;
-        let lists_replaced =
-            self.passes
-                .light_culling
-                .ensure_capacity(&self.device, &self.targets, capacity);
-        let lights_replaced = self.passes.ubershader.write(
+        let tiles = tile_grid(self.targets.width, self.targets.height);
+        self.frame.ensure_tile_lists(&self.device, tiles, capacity);
+        self.frame.write_lights(
             &self.device,
             &self.queue,
             &lights,
@@ -470,12 +467,13 @@ impl Renderer {
             background,
             TileSettings {
                 tiled,
-                tiles_x,
+                tiles_x: tiles.0,
                 capacity,
             },
         );
-        if lists_replaced || lights_replaced {
-            self.passes.bind_lighting(&self.device, &self.targets);
+        if self.passes.bound_generation != self.frame.generation() {
+            self.passes
+                .bind_lighting(&self.device, &self.targets, &self.frame);
         }
         self.frame_tiled = tiled;
         radius
@@ -500,7 +498,7 @@ impl Renderer {
         let size = self.size();
         let radius = self.write_frame_uniforms(camera, view.culling);
         let passes = &mut self.passes;
-        passes.view.write(
+        self.frame.write_view(
             &self.queue,
             &ViewUniform {
                 mode: crate::shaders::view_mode_number(view.mode),
@@ -532,6 +530,7 @@ impl Renderer {
             passes.geometry.encode(
                 &mut encoder,
                 &self.targets,
+                &self.frame,
                 &scene.objects,
                 &scene.meshes,
                 &scene.materials,
@@ -556,8 +555,7 @@ impl Renderer {
                 &self.device,
                 &mut encoder,
                 size,
-                &passes.geometry,
-                &passes.ubershader,
+                &self.frame,
                 scene.background,
                 &scene.objects,
                 &scene.meshes,
@@ -567,7 +565,7 @@ impl Renderer {
             if let Some(normal) = forward.normal_view() {
                 passes
                     .view
-                    .bind_reference_normal(&self.device, &self.targets, normal);
+                    .bind_reference_normal(&self.device, &self.targets, &self.frame, normal);
             }
         }
         encoder.push_debug_group("view");
@@ -578,7 +576,7 @@ impl Renderer {
             passes.wireframe.encode(
                 &mut encoder,
                 &self.targets,
-                &passes.geometry.transforms,
+                &self.frame,
                 scene_objects,
                 meshes,
             );

@@ -56,12 +56,12 @@ impl Renderer {
     /// where a list overflowed). Meaningful only when
     /// [`Renderer::frame_tiled`] is true.
     pub fn read_tile_light_counts(&self) -> Result<Vec<u32>> {
-        let (x, y) = self.passes.light_culling.tiles();
+        let (x, y) = self.frame.tiles();
         let bytes = self.checked_read("reading back the tile light counts", || {
             read_buffer(
                 &self.device,
                 &self.queue,
-                self.passes.light_culling.tile_lights(),
+                self.frame.tile_lights(),
                 u64::from(x) * u64::from(y) * 4,
             )
         })?;
@@ -120,7 +120,7 @@ impl Renderer {
             },
             final_radiance: read(GbufferSlot::Final)?,
             depth,
-            reconstruct: self.reconstruct,
+            reconstruct: self.frame.reconstruct(),
         })
     }
 }

@@ -1,0 +1,356 @@
+//! The frame's shared resources, in one owner (after rend3's
+//! `WholeFrameInterfaces`): everything more than one pass binds. That is the
+//! eye-space light storage buffer and the shading constants (ubershader,
+//! light culling, forward), the tile light lists (light culling writes them,
+//! the ubershader reads them), the depth-reconstruction constants
+//! (ubershader, view, light culling), the view constants, and the frame and
+//! per-object transforms with the material bind group layout (geometry,
+//! forward, wireframe).
+//!
+//! [`crate::renderer::Renderer`] owns one [`FrameResources`] for its whole
+//! life (a g-buffer layout switch keeps it) and writes it once per frame.
+//! The passes take `&FrameResources` and own only their pipelines and bind
+//! groups. A buffer that must grow (the lights, the tile lists) is replaced,
+//! and then [`FrameResources::generation`] moves on: a pass whose bind group
+//! holds one of them rebuilds it when the generation differs from the one
+//! it was built at. (The object uniforms grow too, but their bind group
+//! lives with them, in [`TransformBindings`].)
+
+use crate::passes::{CONTROL_FLOW_CONSTANTS_USAGE, constants_entry, uniform_entry};
+use crate::shaders::slots;
+use crate::uniforms::{
+    FrameUniform, GpuLight, ObjectUniform, ReconstructUniform, ShadingUniform, ViewUniform,
+    align_up,
+};
+
+/// How a frame's lights are culled, as the shading uniform carries it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct TileSettings {
+    /// Loop over the tile's list (else over every light).
+    pub tiled: bool,
+    /// Tiles per row.
+    pub tiles_x: u32,
+    /// Indices per tile list.
+    pub capacity: u32,
+}
+
+/// The frame and per-object uniforms (geometry, forward and wireframe
+/// passes), with their layouts and bind groups.
+pub struct TransformBindings {
+    pub frame_layout: wgpu::BindGroupLayout,
+    pub object_layout: wgpu::BindGroupLayout,
+    pub frame_buffer: wgpu::Buffer,
+    pub frame_bind_group: wgpu::BindGroup,
+    pub object_buffer: wgpu::Buffer,
+    pub object_bind_group: wgpu::BindGroup,
+    /// Byte stride between object entries (dynamic offsets).
+    pub object_stride: u64,
+    pub object_capacity: usize,
+}
+
+impl TransformBindings {
+    fn new(device: &wgpu::Device) -> Self {
+        let vertex = wgpu::ShaderStages::VERTEX;
+        let frame_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("frame"),
+            entries: &[uniform_entry(slots::FRAME_BINDING_UNIFORM, vertex, false)],
+        });
+        let object_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("object"),
+            entries: &[uniform_entry(
+                slots::OBJECT_BINDING_UNIFORM,
+                vertex | wgpu::ShaderStages::FRAGMENT,
+                true,
+            )],
+        });
+        let frame_buffer = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("frame uniform"),
+            size: std::mem::size_of::<FrameUniform>() as u64,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let frame_bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("frame"),
+            layout: &frame_layout,
+            entries: &[wgpu::BindGroupEntry {
+                binding: slots::FRAME_BINDING_UNIFORM,
+                resource: frame_buffer.as_entire_binding(),
+            }],
+        });
+        let object_stride = align_up(
+            std::mem::size_of::<ObjectUniform>() as u64,
+            u64::from(device.limits().min_uniform_buffer_offset_alignment),
+        );
+        let (object_buffer, object_bind_group) =
+            Self::object_storage(device, &object_layout, object_stride, 1);
+        TransformBindings {
+            frame_layout,
+            object_layout,
+            frame_buffer,
+            frame_bind_group,
+            object_buffer,
+            object_bind_group,
+            object_stride,
+            object_capacity: 1,
+        }
+    }
+
+    fn object_storage(
+        device: &wgpu::Device,
+        layout: &wgpu::BindGroupLayout,
+        stride: u64,
+        capacity: usize,
+    ) -> (wgpu::Buffer, wgpu::BindGroup) {
+        let buffer = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("object uniforms"),
+            size: stride * capacity.max(1) as u64,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("object"),
+            layout,
+            entries: &[wgpu::BindGroupEntry {
+                binding: slots::OBJECT_BINDING_UNIFORM,
+                resource: wgpu::BindingResource::Buffer(wgpu::BufferBinding {
+                    buffer: &buffer,
+                    offset: 0,
+                    size: wgpu::BufferSize::new(std::mem::size_of::<ObjectUniform>() as u64),
+                }),
+            }],
+        });
+        (buffer, bind_group)
+    }
+
+    /// Writes this frame's projection and per-object transforms.
+    pub fn write(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        frame: &FrameUniform,
+        objects: &[ObjectUniform],
+    ) {
+        queue.write_buffer(&self.frame_buffer, 0, bytemuck::bytes_of(frame));
+        if objects.len() > self.object_capacity {
+            let capacity = objects.len().next_power_of_two();
+            (self.object_buffer, self.object_bind_group) =
+                Self::object_storage(device, &self.object_layout, self.object_stride, capacity);
+            self.object_capacity = capacity;
+        }
+        let mut bytes = vec![0u8; self.object_stride as usize * objects.len()];
+        for (i, object) in objects.iter().enumerate() {
+            let start = i * self.object_stride as usize;
+            bytes[start..start + std::mem::size_of::<ObjectUniform>()]
+                .copy_from_slice(bytemuck::bytes_of(object));
+        }
+        if !bytes.is_empty() {
+            queue.write_buffer(&self.object_buffer, 0, &bytes);
+        }
+    }
+
+    /// Dynamic offset of object `index`.
+    pub fn object_offset(&self, index: usize) -> u32 {
+        (index as u64 * self.object_stride) as u32
+    }
+}
+
+/// The material bind group layout (geometry and forward passes; each
+/// material's bind group in [`crate::gpu_scene::GpuMaterials`] is made on it).
+fn material_layout(device: &wgpu::Device) -> wgpu::BindGroupLayout {
+    let texture = |binding: u32| wgpu::BindGroupLayoutEntry {
+        binding,
+        visibility: wgpu::ShaderStages::FRAGMENT,
+        ty: wgpu::BindingType::Texture {
+            sample_type: wgpu::TextureSampleType::Float { filterable: true },
+            view_dimension: wgpu::TextureViewDimension::D2,
+            multisampled: false,
+        },
+        count: None,
+    };
+    device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+        label: Some("material"),
+        entries: &[
+            constants_entry(
+                slots::MATERIAL_BINDING_UNIFORM,
+                wgpu::ShaderStages::FRAGMENT,
+            ),
+            texture(slots::MATERIAL_BINDING_DIFFUSE),
+            texture(slots::MATERIAL_BINDING_SPECULAR),
+            texture(slots::MATERIAL_BINDING_SCALAR0),
+            texture(slots::MATERIAL_BINDING_SCALAR1),
+            wgpu::BindGroupLayoutEntry {
+                binding: slots::MATERIAL_BINDING_SAMPLER,
+                visibility: wgpu::ShaderStages::FRAGMENT,
+                ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
+                count: None,
+            },
+        ],
+    })
+}
+
+/// The buffers and layouts the passes share, written once per frame.
+pub struct FrameResources {
+    /// Frame and per-object transforms.
+    pub transforms: TransformBindings,
+    /// The layout of every material's bind group.
+    pub material_layout: wgpu::BindGroupLayout,
+    lights: wgpu::Buffer,
+    light_capacity: usize,
+    shading: wgpu::Buffer,
+    tile_lights: wgpu::Buffer,
+    /// (tiles x, tiles y, capacity) the tile lists were sized for.
+    tiles_sized_for: (u32, u32, u32),
+    reconstruct: wgpu::Buffer,
+    /// The last frame's reconstruction constants (for read-backs).
+    reconstruct_values: ReconstructUniform,
+    view: wgpu::Buffer,
+    generation: u64,
+}
+
+impl FrameResources {
+    pub fn new(device: &wgpu::Device) -> Self {
+        let constants = |label: &str, size: usize| {
+            device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some(label),
+                size: size as u64,
+                usage: CONTROL_FLOW_CONSTANTS_USAGE,
+                mapped_at_creation: false,
+            })
+        };
+        FrameResources {
+            transforms: TransformBindings::new(device),
+            material_layout: material_layout(device),
+            lights: light_buffer(device, 1),
+            light_capacity: 1,
+            shading: constants("shading uniform", std::mem::size_of::<ShadingUniform>()),
+            tile_lights: tile_buffer(device, (1, 1, 1)),
+            tiles_sized_for: (1, 1, 1),
+            reconstruct: device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some("reconstruct uniform"),
+                size: std::mem::size_of::<ReconstructUniform>() as u64,
+                usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+                mapped_at_creation: false,
+            }),
+            reconstruct_values: bytemuck::Zeroable::zeroed(),
+            view: constants("view uniform", std::mem::size_of::<ViewUniform>()),
+            generation: 0,
+        }
+    }
+
+    /// Changes whenever a buffer is replaced (the lights or the tile lists
+    /// grew): a bind group built at another generation holds a stale buffer.
+    pub fn generation(&self) -> u64 {
+        self.generation
+    }
+
+    /// Writes the frame's eye-space lights and shading constants (`tiles`:
+    /// the frame's tiling, see [`TileSettings`]). The light buffer is sized
+    /// to the scene: it is replaced when the count exceeds its capacity.
+    pub fn write_lights(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        lights: &[GpuLight],
+        ambient: [f32; 3],
+        background: [f32; 3],
+        tiles: TileSettings,
+    ) {
+        if lights.len() > self.light_capacity {
+            self.light_capacity = lights.len();
+            self.lights = light_buffer(device, self.light_capacity);
+            self.generation += 1;
+        }
+        if !lights.is_empty() {
+            queue.write_buffer(&self.lights, 0, bytemuck::cast_slice(lights));
+        }
+        let uniform = ShadingUniform {
+            ambient: [ambient[0], ambient[1], ambient[2], 0.0],
+            background: [background[0], background[1], background[2], 0.0],
+            light_count: lights.len() as u32,
+            tiled: u32::from(tiles.tiled),
+            tiles_x: tiles.tiles_x,
+            tile_capacity: tiles.capacity,
+        };
+        queue.write_buffer(&self.shading, 0, bytemuck::bytes_of(&uniform));
+    }
+
+    /// Sizes the tile lists for `(tiles_x, tiles_y)` tiles of `capacity`
+    /// indices each, replacing them when that changes.
+    pub fn ensure_tile_lists(&mut self, device: &wgpu::Device, tiles: (u32, u32), capacity: u32) {
+        let wanted = (tiles.0, tiles.1, capacity);
+        if self.tiles_sized_for != wanted {
+            self.tile_lights = tile_buffer(device, wanted);
+            self.tiles_sized_for = wanted;
+            self.generation += 1;
+        }
+    }
+
+    /// Writes the frame's position-from-depth constants.
+    pub fn write_reconstruct(&mut self, queue: &wgpu::Queue, uniform: &ReconstructUniform) {
+        queue.write_buffer(&self.reconstruct, 0, bytemuck::bytes_of(uniform));
+        self.reconstruct_values = *uniform;
+    }
+
+    /// Writes the frame's view constants.
+    pub fn write_view(&self, queue: &wgpu::Queue, uniform: &ViewUniform) {
+        queue.write_buffer(&self.view, 0, bytemuck::bytes_of(uniform));
+    }
+
+    /// The eye-space light storage buffer.
+    pub fn lights(&self) -> &wgpu::Buffer {
+        &self.lights
+    }
+
+    /// The shading constants (`ShadingUniform`, read-only storage).
+    pub fn shading(&self) -> &wgpu::Buffer {
+        &self.shading
+    }
+
+    /// The tile lists: per-tile counts, then per-tile index lists.
+    pub fn tile_lights(&self) -> &wgpu::Buffer {
+        &self.tile_lights
+    }
+
+    /// Tiles the lists are sized for (x, y).
+    pub fn tiles(&self) -> (u32, u32) {
+        (self.tiles_sized_for.0, self.tiles_sized_for.1)
+    }
+
+    /// The position-from-depth constants' buffer.
+    pub fn reconstruct_buffer(&self) -> &wgpu::Buffer {
+        &self.reconstruct
+    }
+
+    /// The last frame's position-from-depth constants.
+    pub fn reconstruct(&self) -> ReconstructUniform {
+        self.reconstruct_values
+    }
+
+    /// The view constants (`ViewUniform`, read-only storage).
+    pub fn view_uniform(&self) -> &wgpu::Buffer {
+        &self.view
+    }
+}
+
+fn light_buffer(device: &wgpu::Device, capacity: usize) -> wgpu::Buffer {
+    device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("lights"),
+        size: (capacity.max(1) * std::mem::size_of::<GpuLight>()) as u64,
+        usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    })
+}
+
+fn tile_buffer(
+    device: &wgpu::Device,
+    (tiles_x, tiles_y, capacity): (u32, u32, u32),
+) -> wgpu::Buffer {
+    let tiles = u64::from(tiles_x) * u64::from(tiles_y);
+    device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("tile lights"),
+        size: tiles * (1 + u64::from(capacity)) * std::mem::size_of::<u32>() as u64,
+        // COPY_SRC: read-backs of the per-tile counts (tests, the editor).
+        usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC,
+        mapped_at_creation: false,
+    })
+}
