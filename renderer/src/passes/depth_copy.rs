@@ -7,7 +7,8 @@
 
 use crate::error::Result;
 use crate::gbuffer::GbufferLayout;
-use crate::passes::{create_shader, fullscreen_pipeline, gbuffer_texture_entry};
+use crate::passes::fullscreen::{draw_fullscreen, fullscreen_pipeline};
+use crate::passes::{create_shader, gbuffer_texture_entry};
 use crate::pipelines::PipelineFactory;
 use crate::shaders::{Program, slots};
 use crate::targets::{RenderTargets, render_target};
@@ -70,27 +71,14 @@ impl DepthCopyPass {
         let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
             label: Some("depth copy"),
         });
-        {
-            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-                label: Some("depth copy"),
-                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                    view: &view,
-                    depth_slice: None,
-                    resolve_target: None,
-                    ops: wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT),
-                        store: wgpu::StoreOp::Store,
-                    },
-                })],
-                depth_stencil_attachment: None,
-                timestamp_writes: None,
-                occlusion_query_set: None,
-                multiview_mask: None,
-            });
-            pass.set_pipeline(&self.pipeline);
-            pass.set_bind_group(slots::FULLSCREEN_GROUP, &bind_group, &[]);
-            pass.draw(0..3, 0..1);
-        }
+        draw_fullscreen(
+            &mut encoder,
+            "depth copy",
+            &view,
+            wgpu::Color::TRANSPARENT,
+            &self.pipeline,
+            &bind_group,
+        );
         queue.submit([encoder.finish()]);
         texture
     }

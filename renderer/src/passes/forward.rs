@@ -21,9 +21,9 @@
 use crate::error::Result;
 use crate::gbuffer::{DEPTH_CLEAR, DEPTH_FORMAT, F32_STORAGE_FORMAT, GbufferLayout};
 use crate::gpu_scene::{GpuMaterials, GpuMesh};
-use crate::passes::create_shader;
 use crate::passes::frame_resources::FrameResources;
 use crate::passes::geometry::{draw_surfaces, surface_groups, surface_pipeline};
+use crate::passes::{begin_render_pass, cleared_colour, create_shader, depth_attachment};
 use crate::pipelines::PipelineFactory;
 use crate::scene::SceneObject;
 use crate::shaders::{Program, slots};
@@ -188,40 +188,15 @@ impl ForwardPass {
             b: bits(background[2]),
             a: 0.0,
         };
-        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-            label: Some("forward"),
-            color_attachments: &[
-                Some(wgpu::RenderPassColorAttachment {
-                    view: &targets.colour.1,
-                    depth_slice: None,
-                    resolve_target: None,
-                    ops: wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(clear),
-                        store: wgpu::StoreOp::Store,
-                    },
-                }),
-                Some(wgpu::RenderPassColorAttachment {
-                    view: &targets.normal.1,
-                    depth_slice: None,
-                    resolve_target: None,
-                    ops: wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT),
-                        store: wgpu::StoreOp::Store,
-                    },
-                }),
+        let mut pass = begin_render_pass(
+            encoder,
+            "forward",
+            &[
+                cleared_colour(&targets.colour.1, clear),
+                cleared_colour(&targets.normal.1, wgpu::Color::TRANSPARENT),
             ],
-            depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
-                view: &targets.depth.1,
-                depth_ops: Some(wgpu::Operations {
-                    load: wgpu::LoadOp::Clear(DEPTH_CLEAR),
-                    store: wgpu::StoreOp::Store,
-                }),
-                stencil_ops: None,
-            }),
-            timestamp_writes: None,
-            occlusion_query_set: None,
-            multiview_mask: None,
-        });
+            depth_attachment(&targets.depth.1, wgpu::LoadOp::Clear(DEPTH_CLEAR)),
+        );
         pass.set_pipeline(&self.pipeline);
         pass.set_bind_group(slots::FORWARD_GROUP_SHADING, shading, &[]);
         draw_surfaces(&mut pass, &frame.transforms, objects, meshes, materials);

@@ -8,7 +8,7 @@ use crate::error::Result;
 use crate::gbuffer::{DEPTH_CLEAR, DEPTH_COMPARE, DEPTH_FORMAT, GbufferLayout, GbufferSlot};
 use crate::gpu_scene::{GpuMaterials, GpuMesh};
 use crate::passes::frame_resources::{FrameResources, TransformBindings};
-use crate::passes::{checked, create_shader};
+use crate::passes::{begin_render_pass, checked, cleared_colour, create_shader, depth_attachment};
 use crate::pipelines::PipelineFactory;
 use crate::scene::SceneObject;
 use crate::shaders::{Program, slots};
@@ -217,61 +217,38 @@ impl GeometryPass {
     ) {
         // Clearing to zero writes material id 0: the background.
         const _: () = assert!(crate::scene::BACKGROUND_ID == 0);
-        let clear = wgpu::Operations {
-            load: wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT),
-            store: wgpu::StoreOp::Store,
-        };
         let attachments: Vec<Option<wgpu::RenderPassColorAttachment>> = GbufferSlot::ALL
             .into_iter()
             .filter(|s| s.geometry_location().is_some())
             .map(|s| {
-                targets
-                    .layout
-                    .allocates(s)
-                    .then_some(wgpu::RenderPassColorAttachment {
-                        view: targets.view(s),
-                        depth_slice: None,
-                        resolve_target: None,
-                        ops: clear,
-                    })
+                // A slot the layout does not allocate gets no attachment.
+                if targets.layout.allocates(s) {
+                    cleared_colour(targets.view(s), wgpu::Color::TRANSPARENT)
+                } else {
+                    None
+                }
             })
             .collect();
-        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-            label: Some("geometry"),
-            color_attachments: &attachments,
-            depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
-                view: &targets.depth.1,
-                depth_ops: Some(wgpu::Operations {
-                    load: wgpu::LoadOp::Clear(DEPTH_CLEAR),
-                    store: wgpu::StoreOp::Store,
-                }),
-                stencil_ops: None,
-            }),
-            timestamp_writes: None,
-            occlusion_query_set: None,
-            multiview_mask: None,
-        });
+        let mut pass = begin_render_pass(
+            encoder,
+            "geometry",
+            &attachments,
+            depth_attachment(&targets.depth.1, wgpu::LoadOp::Clear(DEPTH_CLEAR)),
+        );
         pass.set_pipeline(&self.pipeline);
         draw_surfaces(&mut pass, &frame.transforms, objects, meshes, materials);
     }
 
     /// Clears the silhouette texture (unused in the classic layout) to black.
     pub fn clear_silhouette(&self, encoder: &mut wgpu::CommandEncoder, targets: &RenderTargets) {
-        let _pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-            label: Some("silhouette clear"),
-            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                view: targets.view(GbufferSlot::Silhouette),
-                depth_slice: None,
-                resolve_target: None,
-                ops: wgpu::Operations {
-                    load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
-                    store: wgpu::StoreOp::Store,
-                },
-            })],
-            depth_stencil_attachment: None,
-            timestamp_writes: None,
-            occlusion_query_set: None,
-            multiview_mask: None,
-        });
+        let _pass = begin_render_pass(
+            encoder,
+            "silhouette clear",
+            &[cleared_colour(
+                targets.view(GbufferSlot::Silhouette),
+                wgpu::Color::BLACK,
+            )],
+            None,
+        );
     }
 }

@@ -7,6 +7,7 @@
 pub mod depth_copy;
 pub mod forward;
 pub mod frame_resources;
+pub mod fullscreen;
 pub mod gbuffer_read;
 pub mod geometry;
 pub mod light_culling;
@@ -20,7 +21,6 @@ pub(crate) mod fault_injection;
 use crate::error::Result;
 use crate::gbuffer::{GbufferLayout, GbufferSlot};
 use crate::gpu_faults::error_scoped;
-use crate::pipelines::PipelineFactory;
 use crate::shaders::Program;
 
 /// Compiles one WGSL program inside error scopes
@@ -132,45 +132,61 @@ pub fn uniform_entry(
     }
 }
 
-/// A fullscreen-triangle pipeline (vertex `vs_fullscreen`, fragment `fs_main`).
-pub fn fullscreen_pipeline(
-    pipelines: &PipelineFactory<'_>,
+/// A colour attachment of `view`, loaded with `load` (a clear colour, or
+/// `Load` to draw over it) and stored.
+pub fn colour_attachment(
+    view: &wgpu::TextureView,
+    load: wgpu::LoadOp<wgpu::Color>,
+) -> Option<wgpu::RenderPassColorAttachment<'_>> {
+    Some(wgpu::RenderPassColorAttachment {
+        view,
+        depth_slice: None,
+        resolve_target: None,
+        ops: wgpu::Operations {
+            load,
+            store: wgpu::StoreOp::Store,
+        },
+    })
+}
+
+/// A colour attachment of `view` cleared to `colour` and stored.
+pub fn cleared_colour(
+    view: &wgpu::TextureView,
+    colour: wgpu::Color,
+) -> Option<wgpu::RenderPassColorAttachment<'_>> {
+    colour_attachment(view, wgpu::LoadOp::Clear(colour))
+}
+
+/// The depth attachment `view`, loaded with `load` (`Clear(DEPTH_CLEAR)` or
+/// `Load`) and stored; no stencil.
+pub fn depth_attachment(
+    view: &wgpu::TextureView,
+    load: wgpu::LoadOp<f32>,
+) -> Option<wgpu::RenderPassDepthStencilAttachment<'_>> {
+    Some(wgpu::RenderPassDepthStencilAttachment {
+        view,
+        depth_ops: Some(wgpu::Operations {
+            load,
+            store: wgpu::StoreOp::Store,
+        }),
+        stencil_ops: None,
+    })
+}
+
+/// Begins the render pass `label` on `colour` and `depth` (no timestamps,
+/// occlusion queries or multiview: no pass uses them).
+pub fn begin_render_pass<'e>(
+    encoder: &'e mut wgpu::CommandEncoder,
     label: &str,
-    shader: &wgpu::ShaderModule,
-    bind_group_layout: &wgpu::BindGroupLayout,
-    target: wgpu::TextureFormat,
-) -> Result<wgpu::RenderPipeline> {
-    let device = pipelines.device();
-    checked(device, &format!("{label} pipeline"), || {
-        let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-            label: Some(label),
-            bind_group_layouts: &[Some(bind_group_layout)],
-            immediate_size: 0,
-        });
-        pipelines.render(&wgpu::RenderPipelineDescriptor {
-            label: Some(label),
-            layout: Some(&layout),
-            vertex: wgpu::VertexState {
-                module: shader,
-                entry_point: Some("vs_fullscreen"),
-                compilation_options: Default::default(),
-                buffers: &[],
-            },
-            primitive: wgpu::PrimitiveState::default(),
-            depth_stencil: None,
-            multisample: wgpu::MultisampleState::default(),
-            fragment: Some(wgpu::FragmentState {
-                module: shader,
-                entry_point: Some("fs_main"),
-                compilation_options: Default::default(),
-                targets: &[Some(wgpu::ColorTargetState {
-                    format: target,
-                    blend: None,
-                    write_mask: wgpu::ColorWrites::ALL,
-                })],
-            }),
-            multiview_mask: None,
-            cache: None,
-        })
+    colour: &[Option<wgpu::RenderPassColorAttachment<'_>>],
+    depth: Option<wgpu::RenderPassDepthStencilAttachment<'_>>,
+) -> wgpu::RenderPass<'e> {
+    encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+        label: Some(label),
+        color_attachments: colour,
+        depth_stencil_attachment: depth,
+        timestamp_writes: None,
+        occlusion_query_set: None,
+        multiview_mask: None,
     })
 }

@@ -9,8 +9,9 @@
 use crate::error::Result;
 use crate::gbuffer::{GbufferLayout, GbufferSlot};
 use crate::passes::frame_resources::FrameResources;
+use crate::passes::fullscreen::{draw_fullscreen, fullscreen_pipeline};
 use crate::passes::gbuffer_read::GbufferRead;
-use crate::passes::{constants_entry, create_shader, fullscreen_pipeline, storage_entry};
+use crate::passes::{constants_entry, create_shader, storage_entry};
 use crate::pipelines::PipelineFactory;
 use crate::shaders::{Program, slots};
 use crate::targets::RenderTargets;
@@ -89,24 +90,13 @@ impl UbershaderPass {
         let Some(bind_group) = &self.bind_group else {
             return;
         };
-        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-            label: Some("ubershader"),
-            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                view: targets.view(GbufferSlot::Final),
-                depth_slice: None,
-                resolve_target: None,
-                ops: wgpu::Operations {
-                    load: wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT),
-                    store: wgpu::StoreOp::Store,
-                },
-            })],
-            depth_stencil_attachment: None,
-            timestamp_writes: None,
-            occlusion_query_set: None,
-            multiview_mask: None,
-        });
-        pass.set_pipeline(&self.pipeline);
-        pass.set_bind_group(slots::FULLSCREEN_GROUP, bind_group, &[]);
-        pass.draw(0..3, 0..1);
+        draw_fullscreen(
+            encoder,
+            "ubershader",
+            targets.view(GbufferSlot::Final),
+            wgpu::Color::TRANSPARENT,
+            &self.pipeline,
+            bind_group,
+        );
     }
 }

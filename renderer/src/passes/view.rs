@@ -8,10 +8,9 @@
 use crate::error::Result;
 use crate::gbuffer::{F32_STORAGE_FORMAT, GbufferLayout, GbufferSlot, OUTPUT_FORMAT};
 use crate::passes::frame_resources::FrameResources;
+use crate::passes::fullscreen::{draw_fullscreen, fullscreen_pipeline};
 use crate::passes::gbuffer_read::GbufferRead;
-use crate::passes::{
-    constants_entry, create_shader, fullscreen_pipeline, gbuffer_sample_type, gbuffer_texture_entry,
-};
+use crate::passes::{constants_entry, create_shader, gbuffer_sample_type, gbuffer_texture_entry};
 use crate::pipelines::PipelineFactory;
 use crate::shaders::{Program, slots};
 use crate::targets::RenderTargets;
@@ -138,24 +137,13 @@ impl ViewPass {
         let Some(bind_group) = &self.bind_group else {
             return;
         };
-        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-            label: Some("view"),
-            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                view: &targets.output.1,
-                depth_slice: None,
-                resolve_target: None,
-                ops: wgpu::Operations {
-                    load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
-                    store: wgpu::StoreOp::Store,
-                },
-            })],
-            depth_stencil_attachment: None,
-            timestamp_writes: None,
-            occlusion_query_set: None,
-            multiview_mask: None,
-        });
-        pass.set_pipeline(&self.pipeline);
-        pass.set_bind_group(slots::FULLSCREEN_GROUP, bind_group, &[]);
-        pass.draw(0..3, 0..1);
+        draw_fullscreen(
+            encoder,
+            "view",
+            &targets.output.1,
+            wgpu::Color::BLACK,
+            &self.pipeline,
+            bind_group,
+        );
     }
 }

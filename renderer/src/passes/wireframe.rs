@@ -7,7 +7,9 @@ use crate::error::Result;
 use crate::gbuffer::{DEPTH_FORMAT, GbufferLayout, OUTPUT_FORMAT};
 use crate::gpu_scene::GpuMesh;
 use crate::passes::frame_resources::FrameResources;
-use crate::passes::{checked, create_shader};
+use crate::passes::{
+    begin_render_pass, checked, colour_attachment, create_shader, depth_attachment,
+};
 use crate::pipelines::PipelineFactory;
 use crate::scene::SceneObject;
 use crate::shaders::{Program, slots};
@@ -90,29 +92,12 @@ impl WireframePass {
         objects: &[SceneObject],
         meshes: &[GpuMesh],
     ) {
-        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-            label: Some("wireframe"),
-            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                view: &targets.output.1,
-                depth_slice: None,
-                resolve_target: None,
-                ops: wgpu::Operations {
-                    load: wgpu::LoadOp::Load,
-                    store: wgpu::StoreOp::Store,
-                },
-            })],
-            depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
-                view: &targets.depth.1,
-                depth_ops: Some(wgpu::Operations {
-                    load: wgpu::LoadOp::Load,
-                    store: wgpu::StoreOp::Store,
-                }),
-                stencil_ops: None,
-            }),
-            timestamp_writes: None,
-            occlusion_query_set: None,
-            multiview_mask: None,
-        });
+        let mut pass = begin_render_pass(
+            encoder,
+            "wireframe",
+            &[colour_attachment(&targets.output.1, wgpu::LoadOp::Load)],
+            depth_attachment(&targets.depth.1, wgpu::LoadOp::Load),
+        );
         let transforms = &frame.transforms;
         pass.set_pipeline(&self.pipeline);
         pass.set_bind_group(
