@@ -52,7 +52,7 @@ pub fn open_file(path: &Path) -> Result<Scene> {
             // OBJ paths relative to the scene's folder become absolute, so
             // the editor can save and autosave the scene anywhere.
             let base = path.parent().unwrap_or(Path::new("."));
-            crate::editor::loading::absolutize_mesh_sources(&mut scene, base);
+            crate::scene_paths::absolutize_mesh_sources(&mut scene, base);
             Ok(scene)
         }
         _ => bail!("{}: not an .obj model or a .ron scene", path.display()),

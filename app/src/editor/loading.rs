@@ -24,9 +24,10 @@ use std::time::{Duration, Instant};
 
 use eframe::egui;
 use ubershade_renderer::loading::TextureLimits;
-use ubershade_renderer::scene::{MeshSource, Scene, TextureImage};
+use ubershade_renderer::scene::{Scene, TextureImage};
 
 use super::inspector::TextureSlotRef;
+use crate::scene_paths::absolutize_mesh_sources;
 
 /// What to load.
 #[derive(Clone, Debug, PartialEq)]
@@ -294,22 +295,6 @@ pub fn run_request(request: LoadRequest, limits: &TextureLimits) -> LoadOutcome 
                 },
                 Err(e) => failed(path, e),
             }
-        }
-    }
-}
-
-/// Rewrites relative OBJ paths (relative to `base`) as absolute ones, so
-/// the scene can be saved (or autosaved) anywhere. The file was just read,
-/// so its canonical path (no `..`) is used; where that fails, the plain
-/// absolute one.
-pub fn absolutize_mesh_sources(scene: &mut Scene, base: &Path) {
-    for source in &mut scene.mesh_sources {
-        let MeshSource::Obj { path, .. } = source else {
-            continue;
-        };
-        let joined = base.join(&*path);
-        if let Ok(full) = std::fs::canonicalize(&joined).or_else(|_| std::path::absolute(&joined)) {
-            *path = full.to_string_lossy().into_owned();
         }
     }
 }

@@ -2,6 +2,7 @@
 //! answer heuristics (the dialogs themselves need a desktop).
 
 use super::*;
+use ubershade_renderer::scene::MeshSource;
 
 type TestResult = Result<(), Box<dyn std::error::Error>>;
 

@@ -1,5 +1,5 @@
 //! The Performance panel (issue 5, item 3): runs `ubershade bench`'s
-//! measurement ([`crate::commands::bench::measure::measure_scene`]) on the
+//! measurement ([`crate::bench::measure::measure_scene`]) on the
 //! scene being edited, on the editor's own GPU device, off the UI thread,
 //! and charts frame time against error with egui_plot: one point per
 //! culling × precision, the forward f32 reference as the error-free
@@ -17,8 +17,8 @@ use egui_plot::{Legend, Line, MarkerShape, Plot, Points};
 use ubershade_renderer::Renderer;
 use ubershade_renderer::scene::{Culling, Precision, Scene};
 
-use crate::commands::bench::measure::{Configurations, Timing, measure_scene};
-use crate::commands::bench::record::{BenchRecord, pareto_front};
+use crate::bench::measure::{Configurations, Timing, measure_scene};
+use crate::bench::record::{BenchRecord, pareto_front};
 
 /// RMSE drawn for an exact 0.
 pub const ERROR_FLOOR: f64 = 1e-12;

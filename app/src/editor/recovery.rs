@@ -45,8 +45,8 @@ use serde::{Deserialize, Serialize};
 use ubershade_renderer::scene::Scene;
 use ubershade_renderer::scene_file::{SceneFile, write_atomic};
 
-use super::loading::absolutize_mesh_sources;
 use super::state::EditorState;
+use crate::scene_paths::absolutize_mesh_sources;
 
 /// Seconds between autosaves while there are unsaved changes.
 pub const AUTOSAVE_INTERVAL_S: f64 = 30.0;

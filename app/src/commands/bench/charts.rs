@@ -31,7 +31,7 @@ use plotters::style::{FontStyle, register_font};
 use plotters_backend::text_anchor::{HPos, Pos, VPos};
 use ubershade_renderer::scene_file::write_atomic;
 
-use super::record::BenchReport;
+use crate::bench::record::BenchReport;
 use marker::{MARKER_PX, Marker, MarkerElement};
 use plan::{ScalingPlot, SpeedPlot, log_ticks};
 

@@ -1,11 +1,10 @@
 //! `ubershade bench` (DESIGN.md §6): the sweep and its measurements
-//! ([`measure`]), the report it writes (`bench.json`, [`record`]), the
-//! charts drawn from it ([`charts`]) and `summary.md`, the table and the
-//! targets as ratios ([`summary`]).
+//! ([`crate::bench::measure`], shared with the editor), the report it writes
+//! (`bench.json`, [`crate::bench::record`]), the charts drawn from it
+//! ([`charts`]) and `summary.md`, the table and the targets as ratios
+//! ([`summary`]).
 
 pub mod charts;
-pub mod measure;
-pub mod record;
 pub mod summary;
 
 use std::str::FromStr;
@@ -15,6 +14,7 @@ use ubershade_renderer::gpu::GpuContext;
 use ubershade_renderer::scene::{Culling, NormalEncoding, Precision};
 
 use super::parse_size;
+use crate::bench::{measure, record};
 use crate::cli::BenchArgs;
 use measure::Sweep;
 use record::{BenchRecord, BenchReport};

@@ -5,8 +5,8 @@
 
 use std::fmt::Write as _;
 
-use super::measure::FORWARD_CULLING;
-use super::record::{BenchRecord, BenchReport};
+use crate::bench::measure::FORWARD_CULLING;
+use crate::bench::record::{BenchRecord, BenchReport};
 
 /// One target: what it compares, the measured ratio, the bound, and the
 /// direction of the bound.

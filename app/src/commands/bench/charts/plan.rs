@@ -8,7 +8,7 @@ use std::ops::Range;
 
 use anyhow::{Context, Result, bail, ensure};
 
-use crate::commands::bench::record::{BenchRecord, pareto_front};
+use crate::bench::record::{BenchRecord, pareto_front};
 
 /// The error axis is logarithmic when the errors span more than this many
 /// decades (the g-buffer precisions differ by orders of magnitude).

@@ -5,7 +5,7 @@ use std::path::PathBuf;
 
 use super::plan::{ZERO_FLOOR_FACTOR, log_ticks, ordered};
 use super::*;
-use crate::commands::bench::record::BenchRecord;
+use crate::bench::record::BenchRecord;
 
 type TestResult = std::result::Result<(), Box<dyn std::error::Error>>;
 
