@@ -120,7 +120,10 @@ impl EditorState {
             && *slot != material
         {
             *slot = material.clone();
-            self.pending_edits.push(Edit::Material { index, material });
+            self.pending_edits.push(Edit::Material {
+                index,
+                material: Box::new(material),
+            });
             self.dirty = true;
         }
     }

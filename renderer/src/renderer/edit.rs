@@ -14,7 +14,10 @@ use crate::scene::{Light, LightCloud, Material, TextureId, TextureImage};
 #[derive(Clone, Debug)]
 pub enum Edit {
     /// Replace material `index`'s values (writes its table entry).
-    Material { index: usize, material: Material },
+    Material {
+        index: usize,
+        material: Box<Material>,
+    },
     /// Add or replace a texture image (then point a material at it).
     Texture { id: TextureId, image: TextureImage },
     /// Replace the explicit lights.
@@ -74,7 +77,7 @@ impl Renderer {
                     &material,
                     &scene.textures,
                 );
-                scene.material_values[index] = material;
+                scene.material_values[index] = *material;
                 // A model the layout does not serve yet re-specializes it
                 // once, at the next frame (Renderer::ensure_layout). The set
                 // only grows while editing, so switching a model back and

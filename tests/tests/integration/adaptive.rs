@@ -79,7 +79,7 @@ fn switching_to_a_new_model_re_specializes_once() -> Result<()> {
         material.alpha_y = 0.5;
         renderer.apply(Edit::Material {
             index: target,
-            material: material.clone(),
+            material: Box::new(material.clone()),
         })?;
         renderer.render(&scene.camera, &scene.view)?;
         let after_switch = renderer.stats().pipeline_creations;
@@ -102,7 +102,7 @@ fn switching_to_a_new_model_re_specializes_once() -> Result<()> {
             material.alpha_x = 0.1 + 0.1 * step as f32;
             renderer.apply(Edit::Material {
                 index: target,
-                material: material.clone(),
+                material: Box::new(material.clone()),
             })?;
             renderer.render(&scene.camera, &scene.view)?;
         }

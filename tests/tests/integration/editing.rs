@@ -37,7 +37,7 @@ fn material_edits_write_at_most_a_kibibyte_and_build_no_pipeline() -> Result<()>
             let before = renderer.stats().edit_upload_bytes;
             renderer.apply(Edit::Material {
                 index,
-                material: edit,
+                material: Box::new(edit),
             })?;
             let written = renderer.stats().edit_upload_bytes - before;
             ensure!(

@@ -20,7 +20,7 @@ use ubershade_renderer::reference::encoding::{
     ErrorStats, Storage, angle_between, fibonacci_sphere, lowest_visible_z, measure, quantize_f16,
     quantize_f16_toward_zero, round_trip,
 };
-use ubershade_renderer::scene::{NormalEncoding, Precision, ViewMode, ViewSettings};
+use ubershade_renderer::scene::{MaterialModel, NormalEncoding, Precision, ViewMode, ViewSettings};
 use ubershade_tests::{ChannelComparison, RELATIVE_ERROR_FLOOR, for_each_backend, render, texels};
 
 /// Points of the Fibonacci sphere the tables use.
@@ -232,8 +232,8 @@ fn every_supported_encoding_and_precision_matches_its_cpu_decode() -> Result<()>
             eprintln!("{what}: {}", comparison.summary());
             comparison.check(&what, bound)?;
             ensure!(
-                models.len() == 7,
-                "all six models and background: {models:?}"
+                models.len() == MaterialModel::ALL.len() + 1,
+                "every model and the background: {models:?}"
             );
             ensure!(
                 comparison.compared == fin.len() * 3,

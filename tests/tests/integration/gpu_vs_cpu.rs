@@ -16,6 +16,7 @@
 use anyhow::{Result, ensure};
 use ubershade_renderer::builtin::builtin_scene;
 use ubershade_renderer::reference::deferred::shade;
+use ubershade_renderer::scene::MaterialModel;
 use ubershade_tests::{ChannelComparison, RELATIVE_ERROR_FLOOR, for_each_backend, render};
 
 const RELATIVE_BOUND: f64 = 1e-3;
@@ -42,8 +43,8 @@ fn ubershader_matches_cpu_reference_on_material_test() -> Result<()> {
         eprintln!("{}, material ids {models_seen:?}", comparison.summary());
         comparison.check("ubershader vs CPU reference", RELATIVE_BOUND)?;
         ensure!(
-            models_seen.len() == 7,
-            "material-test must show the background and all six models, saw {models_seen:?}"
+            models_seen.len() == MaterialModel::ALL.len() + 1,
+            "material-test must show the background and every model, saw {models_seen:?}"
         );
         ensure!(
             comparison.compared == fin.len() * 3,

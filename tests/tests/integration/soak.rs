@@ -250,7 +250,10 @@ fn soak(backend: &str, context: &GpuContext, sources: &[SceneSource]) -> Result<
             };
             let material = random_material(&mut rng, current, model);
             scene.materials[index] = material.clone();
-            renderer.apply(Edit::Material { index, material })?;
+            renderer.apply(Edit::Material {
+                index,
+                material: Box::new(material),
+            })?;
             counts.edits += 1;
         }
 
