@@ -29,20 +29,17 @@ pub const TILED_CULLING_POSITION_SLACK: f32 = 2e-3;
 /// `ubershade bench`, see README.md).
 pub const AUTO_TILED_MIN_LIGHTS: usize = 16;
 
-/// The WGSL constants of the tile grid.
-pub fn wgsl_constants() -> String {
-    let mut out = String::new();
-    for (name, value) in [
+/// The tile grid's integer constants, as injected into WGSL (`const NAME: u32`).
+pub fn wgsl_u32_constants() -> [(&'static str, u32); 4] {
+    [
         ("TILE_SIZE_PX", TILE_SIZE_PX),
         ("CULLING_GROUP_SIDE", CULLING_GROUP_SIDE),
         ("TILE_LIGHTS_OVERFLOW", TILE_LIGHTS_OVERFLOW),
         ("CULLING_HIT_WORDS", CULLING_HIT_WORDS),
-    ] {
-        out += &format!("const {name}: u32 = {value}u;\n");
-    }
-    out += &format!(
-        "const TILED_CULLING_POSITION_SLACK: f32 = {:e};\n",
-        TILED_CULLING_POSITION_SLACK
-    );
-    out
+    ]
+}
+
+/// The tile grid's float constants, as injected into WGSL (`const NAME: f32`).
+pub fn wgsl_f32_constants() -> [(&'static str, f32); 1] {
+    [("TILED_CULLING_POSITION_SLACK", TILED_CULLING_POSITION_SLACK)]
 }

@@ -290,7 +290,8 @@ pub fn prelude_for(models: ModelSet) -> String {
         f32_constants(&crate::color::wgsl_constants()),
         u32_constants(&slots::ALL),
         f32_constants(&crate::gbuffer::wgsl_constants()),
-        crate::light_tiles::wgsl_constants(),
+        u32_constants(&crate::light_tiles::wgsl_u32_constants()),
+        f32_constants(&crate::light_tiles::wgsl_f32_constants()),
         f32_constants(&[
             ("TANGENT_FLAGGED_W", TANGENT_FLAGGED_W),
             ("WIREFRAME_DEPTH_PULL", WIREFRAME_DEPTH_PULL),
