@@ -10,7 +10,6 @@ mod encodings;
 mod forward;
 mod goldens;
 mod gpu_vs_cpu;
-mod soak;
 mod stability;
 mod texture_semantics;
 mod window;

@@ -197,6 +197,75 @@ fn focus(window: &str, scene: &str) -> Result<()> {
     }
 }
 
+/// How many times [`check_scene`] starts the editor before it gives up on
+/// seeing its window.
+const EDITOR_STARTS: usize = 2;
+/// How long one start may take to map its window (about 2 s here, also
+/// with the soak running beside it).
+const WINDOW_TIMEOUT: Duration = Duration::from_secs(60);
+
+/// The last `lines` lines of `path`, for an error message.
+fn tail(path: &Path, lines: usize) -> String {
+    let text = std::fs::read_to_string(path).unwrap_or_default();
+    let all: Vec<&str> = text.lines().collect();
+    all[all.len().saturating_sub(lines)..].join("\n")
+}
+
+/// Starts `ubershade --scene scene` with its output in
+/// `scratch/editor-N.log` and waits for its mapped window. Fails, naming
+/// the exit status and the log's tail, when the editor exits first or maps
+/// no window in [`WINDOW_TIMEOUT`].
+fn start_editor(
+    scene: &str,
+    scratch: &Path,
+    report_file: &Path,
+    attempt: usize,
+) -> Result<(Editor, String)> {
+    let log_path = scratch.join(format!("editor-{attempt}.log"));
+    let log = std::fs::File::create(&log_path)
+        .with_context(|| format!("creating {}", log_path.display()))?;
+    let child = Command::new(ubershade_bin()?)
+        .args(["--scene", scene])
+        .env("UBERSHADE_RECOVERY_DIR", scratch.join("recovery"))
+        .env("UBERSHADE_UI_REPORT", report_file)
+        .stdout(Stdio::null())
+        .stderr(log)
+        .spawn()
+        .context("starting the editor")?;
+    let mut editor = Editor(child);
+    let start = Instant::now();
+    loop {
+        // Only a mapped (viewable) window can take the focus.
+        let found =
+            xdotool(&["search", "--onlyvisible", "--name", "^ubershade$"]).unwrap_or_default();
+        if let Some(id) = found.lines().next() {
+            return Ok((editor, id.to_owned()));
+        }
+        if let Ok(Some(status)) = editor.0.try_wait() {
+            bail!(
+                "the editor exited ({status}) after {:.1} s without a window; {} ends:\n{}",
+                start.elapsed().as_secs_f64(),
+                log_path.display(),
+                tail(&log_path, 20)
+            );
+        }
+        if start.elapsed() > WINDOW_TIMEOUT {
+            let _ = screenshot().and_then(|shot| {
+                let path = scratch.join(format!("no-window-{attempt}.png"));
+                shot.save(&path)
+                    .with_context(|| format!("saving {}", path.display()))
+            });
+            bail!(
+                "no editor window after {} s (the editor still runs); {} ends:\n{}",
+                WINDOW_TIMEOUT.as_secs(),
+                log_path.display(),
+                tail(&log_path, 20)
+            );
+        }
+        std::thread::sleep(Duration::from_millis(250));
+    }
+}
+
 fn check_scene(scene: &str, out: &Path) -> Result<()> {
     // A recovery file of an earlier run would open the Recover prompt over
     // the viewport: each editor gets an empty recovery folder of its own.
@@ -204,27 +273,24 @@ fn check_scene(scene: &str, out: &Path) -> Result<()> {
     let _ = std::fs::remove_dir_all(&scratch);
     std::fs::create_dir_all(&scratch)?;
     let report_file: PathBuf = scratch.join("ui-report.txt");
-    let child = Command::new(ubershade_bin()?)
-        .args(["--scene", scene])
-        .env("UBERSHADE_RECOVERY_DIR", scratch.join("recovery"))
-        .env("UBERSHADE_UI_REPORT", &report_file)
-        .stdout(Stdio::null())
-        .stderr(Stdio::null())
-        .spawn()
-        .context("starting the editor")?;
-    let _editor = Editor(child);
-    let start = Instant::now();
-    let window = loop {
-        // Only a mapped (viewable) window can take the focus.
-        let found =
-            xdotool(&["search", "--onlyvisible", "--name", "^ubershade$"]).unwrap_or_default();
-        if let Some(id) = found.lines().next() {
-            break id.to_owned();
+    // One more start if the first shows no window: a start that never maps
+    // its window was seen once in CI (the cause unrecorded, as the output
+    // went nowhere). Each attempt's output is kept and a failed attempt is
+    // reported on stdout with its tail, so the next one names its cause.
+    let mut failures = Vec::new();
+    let (_editor, window) = loop {
+        let attempt = failures.len() + 1;
+        match start_editor(scene, &scratch, &report_file, attempt) {
+            Ok(started) => break started,
+            Err(e) if attempt < EDITOR_STARTS => {
+                println!("{scene}: start {attempt} failed, starting again: {e:#}");
+                failures.push(format!("{e:#}"));
+            }
+            Err(e) => {
+                failures.push(format!("{e:#}"));
+                bail!("{scene}: the editor showed no window in {attempt} starts: {failures:#?}");
+            }
         }
-        if start.elapsed() > Duration::from_secs(60) {
-            bail!("{scene}: no editor window after 60 s");
-        }
-        std::thread::sleep(Duration::from_millis(250));
     };
     // No window manager: the window gets the keyboard focus from us, and
     // the keys then arrive through XTEST like a keyboard's.

@@ -14,6 +14,11 @@
 //! process's resident memory (VmRSS) grows by at most [`RSS_GROWTH_BOUND`]
 //! between the warm-up frame and the last one. It prints one summary line
 //! per backend; docs/reliability-gpu.md records the figures.
+//!
+//! A test binary of its own, with this one test: VmRSS is the process's,
+//! so a GPU test running beside it in the same process (the integration
+//! binary runs its tests on parallel threads) would count as growth. CI
+//! once failed that way: 20.6 MiB "grown" while the stability tests ran.
 
 use std::path::{Path, PathBuf};
 use std::time::Instant;
