@@ -1,4 +1,4 @@
-// import: gbuffer_read, brdf, color, fullscreen
+// import: gbuffer_read, brdf, color, tonemap, fullscreen
 // view.wgsl — the view pass: turns the final buffer or any g-buffer channel
 // into the output texture. Radiance and colour views are sRGB-encoded
 // (color.wgsl); data and vector views write their value as it is. Vector views map every unit vector v to a distinct colour
@@ -41,11 +41,12 @@
 
 struct ViewUniform {
     mode: u32,
-    // Linear multiplier on radiance (final views).
+    // Linear multiplier on radiance (the final view): 2^EV.
     exposure: f32,
     // The position view shows 0.5 + 0.5 · p / position_scale.
     position_scale: f32,
-    _pad: u32,
+    // TONEMAP_* of the final view (tonemap.wgsl), after exposure.
+    tonemap: u32,
 }
 
 @group(FULLSCREEN_GROUP) @binding(GBUFFER_BINDING_SILHOUETTE) var gbuffer_silhouette: texture_2d<f32>;
@@ -173,7 +174,7 @@ fn fs_main(@builtin(position) frag_coord: vec4<f32>) -> @location(0) vec4<f32> {
     var colour = vec3<f32>(0.0);
     switch view.mode {
         case VIEW_FINAL: {
-            colour = linear_to_srgb(load(gbuffer_final, pixel).rgb * view.exposure);
+            colour = linear_to_srgb(tonemap(load(gbuffer_final, pixel).rgb * view.exposure, view.tonemap));
         }
         case VIEW_FINAL_BUFFER: {
             colour = linear_to_srgb(load(gbuffer_final, pixel).rgb);

@@ -64,6 +64,14 @@ pub struct RenderArgs {
     /// Light culling strategy.
     #[arg(long)]
     pub culling: Option<String>,
+    /// Tone mapping of the final view, after exposure: clamp, reinhard or
+    /// aces (PNG output only; EXR holds the linear radiance).
+    #[arg(long)]
+    pub tonemap: Option<String>,
+    /// Exposure of the final view in stops (EV): radiance × 2^EV before
+    /// tone mapping, within ±20 EV.
+    #[arg(long, allow_negative_numbers = true)]
+    pub exposure: Option<f32>,
     /// Output file: .png (what the screen shows) or .exr (linear radiance,
     /// 32-bit float RGBA, before exposure and tone mapping).
     #[arg(long)]

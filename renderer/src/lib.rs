@@ -18,6 +18,7 @@ pub mod reference;
 pub mod scene;
 pub mod scene_file;
 pub mod tangents;
+pub mod tonemap;
 
 pub use error::{RendererError, Result};
 pub mod gbuffer;

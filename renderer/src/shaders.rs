@@ -49,6 +49,7 @@ pub const VIEW_WGSL: &str = include_str!("../../shaders/view.wgsl");
 pub const WIREFRAME_WGSL: &str = include_str!("../../shaders/wireframe.wgsl");
 pub const BRDF_EVAL_WGSL: &str = include_str!("../../shaders/brdf_eval.wgsl");
 pub const DEPTH_COPY_WGSL: &str = include_str!("../../shaders/depth_copy.wgsl");
+pub const TONEMAP_WGSL: &str = include_str!("../../shaders/tonemap.wgsl");
 
 /// Bits of `MaterialUniform::texture_flags`: a slot's `has_texture` flag.
 pub const TEXTURE_FLAG_DIFFUSE: u32 = 1;
@@ -275,6 +276,8 @@ pub fn prelude_for(models: ModelSet) -> String {
     .iter()
     .map(|(name, value)| format!("const {name}: i32 = {value};\n"))
     .collect();
+    let tonemap_ids = crate::tonemap::wgsl_u32_constants();
+    let tonemap_ids: Vec<(&str, u32)> = tonemap_ids.iter().map(|(n, v)| (n.as_str(), *v)).collect();
     let [r, g, b] = WIREFRAME_COLOUR.map(|c| wgsl_float(f64::from(c)));
     let sections = [
         f32_constants(&[("PI", std::f64::consts::PI)]),
@@ -288,6 +291,8 @@ pub fn prelude_for(models: ModelSet) -> String {
         ]),
         u32_constants(&view_modes),
         f32_constants(&crate::color::wgsl_constants()),
+        u32_constants(&tonemap_ids),
+        f32_constants(&crate::tonemap::wgsl_f32_constants()),
         u32_constants(&slots::ALL),
         f32_constants(&crate::gbuffer::wgsl_constants()),
         u32_constants(&crate::light_tiles::wgsl_u32_constants()),
@@ -371,7 +376,7 @@ impl Program {
 
 /// Every WGSL module of `shaders/`, by import name (the file name without
 /// `.wgsl`).
-pub const MODULES: [(&str, &str); 18] = [
+pub const MODULES: [(&str, &str); 19] = [
     ("gbuffer", GBUFFER_WGSL),
     ("brdf", BRDF_WGSL),
     ("lighting", LIGHTING_WGSL),
@@ -390,6 +395,7 @@ pub const MODULES: [(&str, &str); 18] = [
     ("wireframe", WIREFRAME_WGSL),
     ("brdf_eval", BRDF_EVAL_WGSL),
     ("depth_copy", DEPTH_COPY_WGSL),
+    ("tonemap", TONEMAP_WGSL),
 ];
 
 /// The source of module `name`: a file of `shaders/`, or one the

@@ -128,7 +128,8 @@ pub struct ViewUniform {
     pub mode: u32,
     pub exposure: f32,
     pub position_scale: f32,
-    pub _pad: u32,
+    /// [`crate::tonemap::ToneMap::id`] of the final view.
+    pub tonemap: u32,
 }
 
 /// `PointLight` of lighting.wgsl: an eye-space light.

@@ -8,7 +8,8 @@ use ubershade_renderer::Renderer;
 use ubershade_renderer::builtin::place_obj_with;
 use ubershade_renderer::gpu::GpuContext;
 use ubershade_renderer::loading::TextureLimits;
-use ubershade_renderer::scene::{Culling, NormalEncoding, Precision, ViewMode};
+use ubershade_renderer::scene::{Culling, NormalEncoding, Precision, ToneMap, ViewMode};
+use ubershade_renderer::tonemap::{MAX_EXPOSURE_EV, exposure_scale};
 
 use super::{parse_size, resolve_scene};
 use crate::cli::RenderArgs;
@@ -73,6 +74,15 @@ pub fn run(args: &RenderArgs) -> Result<()> {
     }
     if let Some(c) = &args.culling {
         view.culling = parse_choice("--culling", c, &Culling::ALL, Culling::cli_name)?;
+    }
+    if let Some(t) = &args.tonemap {
+        view.tonemap = parse_choice("--tonemap", t, &ToneMap::ALL, ToneMap::cli_name)?;
+    }
+    if let Some(ev) = args.exposure {
+        if !(ev.abs() <= MAX_EXPOSURE_EV) {
+            bail!("--exposure {ev}: an exposure in stops within ±{MAX_EXPOSURE_EV} EV");
+        }
+        view.exposure = exposure_scale(ev);
     }
 
     let mut renderer = Renderer::for_scene(&gpu, &scene, view, width, height)?;

@@ -162,11 +162,7 @@ impl EditorApp {
                 if ui.button("Frame selection").clicked() {
                     viewport::frame_selection(&mut self.state);
                 }
-                ui.add(
-                    egui::Slider::new(&mut self.state.scene.view.exposure, 0.05..=20.0)
-                        .logarithmic(true)
-                        .text("Exposure"),
-                );
+                exposure_controls(ui, &mut self.state.scene.view);
             });
             ui.menu_button("Scene", |ui| {
                 for name in ubershade_renderer::builtin::builtin_names() {
@@ -542,5 +538,27 @@ impl EditorApp {
             self.performance
                 .window(&ctx, self.viewport.renderer(), &self.state.scene);
         }
+    }
+}
+
+/// The final view's exposure, as an EV slider (the view keeps the linear
+/// scale 2^EV), and its tone-mapping operator.
+fn exposure_controls(ui: &mut egui::Ui, view: &mut ubershade_renderer::scene::ViewSettings) {
+    use ubershade_renderer::tonemap::{MAX_EXPOSURE_EV, ToneMap, exposure_scale};
+    let mut ev = if view.exposure > 0.0 {
+        view.exposure.log2()
+    } else {
+        0.0
+    };
+    let slider = egui::Slider::new(&mut ev, -MAX_EXPOSURE_EV..=MAX_EXPOSURE_EV)
+        .step_by(0.1)
+        .suffix(" EV")
+        .text("Exposure");
+    if ui.add(slider).changed() {
+        view.exposure = exposure_scale(ev);
+    }
+    ui.label("Tone mapping");
+    for op in ToneMap::ALL {
+        ui.radio_value(&mut view.tonemap, op, op.display_name());
     }
 }

@@ -13,7 +13,7 @@ use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
 use ubershade_renderer::builtin::builtin_scene;
 use ubershade_renderer::gpu::{GpuContext, backends_required, test_contexts};
-use ubershade_renderer::scene::{MaterialModel, NormalEncoding, Precision, ViewMode};
+use ubershade_renderer::scene::{MaterialModel, NormalEncoding, Precision, ToneMap, ViewMode};
 use ubershade_renderer::{Renderer, RendererConfig};
 
 use super::EditorApp;
@@ -242,6 +242,32 @@ fn views_switch_by_key_and_by_selector_but_not_while_typing() -> TestResult {
             harness.state().state.scene.view.mode,
             ViewMode::Diffuse,
             "typing did not switch the view"
+        );
+        Ok(())
+    })
+}
+
+#[test]
+fn the_view_menu_picks_the_tone_map() -> TestResult {
+    for_each_editor("material-test", |mut harness| {
+        harness.run();
+        let before = harness.state().state.scene.view;
+        assert_eq!(before.tonemap, ToneMap::Clamp);
+        harness.get_by_label("View").click();
+        harness.run();
+        harness
+            .get_by_label(ToneMap::Reinhard.display_name())
+            .click();
+        harness.run();
+        let after = harness.state().state.scene.view;
+        assert_eq!(
+            after.tonemap,
+            ToneMap::Reinhard,
+            "the View menu's radio button set the operator"
+        );
+        assert_eq!(
+            after.exposure, before.exposure,
+            "picking an operator left the exposure alone"
         );
         Ok(())
     })

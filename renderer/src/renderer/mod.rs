@@ -504,7 +504,7 @@ impl Renderer {
                 mode: crate::shaders::view_mode_number(view.mode),
                 exposure: view.exposure,
                 position_scale: radius * 2.0 + camera.distance,
-                _pad: 0,
+                tonemap: view.tonemap.id(),
             },
         );
 

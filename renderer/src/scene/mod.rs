@@ -7,6 +7,7 @@ mod material;
 mod mesh;
 mod view;
 
+pub use crate::tonemap::ToneMap;
 pub use camera::OrbitCamera;
 pub use light::{Light, LightCloud, MAX_LIGHTS};
 pub use material::{BACKGROUND_ID, Material, MaterialModel, Param, TextureId, WardVariant};

@@ -1,6 +1,7 @@
 //! What the renderer shows and how it stores the g-buffer: the view mode
 //! (keys 0–9), wireframe, and the encoding / precision / culling seams.
 
+use crate::tonemap::ToneMap;
 use serde::{Deserialize, Serialize};
 
 /// What the view pass writes to the output texture (DESIGN.md §3.6).
@@ -200,8 +201,11 @@ pub struct ViewSettings {
     pub encoding: NormalEncoding,
     pub precision: Precision,
     pub culling: Culling,
-    /// Linear multiplier applied to radiance before sRGB output.
+    /// Linear multiplier applied to radiance before tone mapping and sRGB
+    /// output: 2^EV (`--exposure EV`, the editor's EV slider).
     pub exposure: f32,
+    /// The final view's tone-mapping operator (after exposure).
+    pub tonemap: ToneMap,
 }
 
 impl Default for ViewSettings {
@@ -213,6 +217,7 @@ impl Default for ViewSettings {
             precision: Precision::F32,
             culling: Culling::Naive,
             exposure: 1.0,
+            tonemap: ToneMap::Clamp,
         }
     }
 }

@@ -252,6 +252,14 @@ fn bad_input_fails_with_one_line_naming_the_cause() -> Result<()> {
     )?;
     assert_clean_failure(&run(&["render", "--size", "0x10", "--out", out])?, "--size")?;
     assert_clean_failure(
+        &run(&["render", "--tonemap", "filmic", "--out", out])?,
+        "filmic",
+    )?;
+    assert_clean_failure(
+        &run(&["render", "--exposure", "-99", "--out", out])?,
+        "--exposure -99",
+    )?;
+    assert_clean_failure(
         &run(&["render", "--out", "/nonexistent-dir/x.png"])?,
         "/nonexistent-dir/x.png",
     )?;

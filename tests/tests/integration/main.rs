@@ -12,4 +12,5 @@ mod goldens;
 mod gpu_vs_cpu;
 mod stability;
 mod texture_semantics;
+mod tonemap;
 mod window;
