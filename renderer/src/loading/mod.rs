@@ -48,7 +48,7 @@ mod normals;
 mod obj;
 mod paths;
 mod text;
-mod texture;
+pub(crate) mod texture;
 
 #[cfg(test)]
 mod corpus_tests;

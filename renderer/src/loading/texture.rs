@@ -191,7 +191,7 @@ fn jpeg_has_end_marker(bytes: &[u8]) -> bool {
 /// Decodes with the decoder limits of `limits`, and checks both the
 /// decoder's buffer and the RGBA8 copy against the memory cap before
 /// anything is allocated.
-fn decode_limited<R: BufRead + Seek>(
+pub(crate) fn decode_limited<R: BufRead + Seek>(
     mut reader: ImageReader<R>,
     limits: &TextureLimits,
 ) -> Result<DynamicImage, String> {

@@ -12,6 +12,7 @@ pub mod brdf;
 pub mod deferred;
 pub mod encoding;
 pub mod energy;
+pub mod environment;
 pub mod lighting;
 
 #[cfg(test)]
