@@ -1,4 +1,4 @@
-// import: gbuffer_read, shading, fullscreen
+// import: gbuffer_read, surface_brdf, shading, fullscreen
 // ubershader.wgsl — the fullscreen lighting pass. Reads g-buffer 1–4 at the
 // pixel (gbuffer_read.wgsl: textureLoad at frag_coord, the wgpu form of the
 // seed's texture2DRect(gl_FragCoord.xy)), dispatches on the material id, loops over
@@ -49,14 +49,6 @@ fn light_loop_index(k: u32) -> u32 {
         return tile_lights[pixel_light_base + k];
     }
     return k;
-}
-
-// The BRDF parameters stored at a pixel (brdf_params_at and material2_unpack
-// are generated from the material-model table).
-fn surface_brdf_params(s: GbufferSurface) -> BrdfParams {
-    let model = abs(s.material_id);
-    let m2 = material2_unpack(model, s.data);
-    return brdf_params_at(model, s.diffuse, s.specular, m2.scalars, m2.bounded);
 }
 
 fn shade_surface(s: GbufferSurface) -> vec3<f32> {

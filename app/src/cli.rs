@@ -64,6 +64,24 @@ pub struct RenderArgs {
     /// Light culling strategy.
     #[arg(long)]
     pub culling: Option<String>,
+    /// Environment light: uniform[:R,G,B] (uniform alone: the white
+    /// furnace), sky (the built-in procedural HDR sky) or an
+    /// equirectangular .hdr / .exr file.
+    #[arg(long)]
+    pub environment: Option<String>,
+    /// Scale on the environment's radiance (0 to 10000; default 1).
+    #[arg(long)]
+    pub env_intensity: Option<f32>,
+    /// Yaw of the environment about +y, in degrees.
+    #[arg(long, allow_negative_numbers = true)]
+    pub env_rotation: Option<f32>,
+    /// How environment light is computed: reference (progressive Monte
+    /// Carlo, MIS between environment and BRDF sampling).
+    #[arg(long)]
+    pub ibl: Option<String>,
+    /// Samples per pixel of the reference path (1 to 65536; default 256).
+    #[arg(long)]
+    pub spp: Option<u32>,
     /// Tone mapping of the final view, after exposure: clamp, reinhard or
     /// aces (PNG output only; EXR holds the linear radiance).
     #[arg(long)]

@@ -220,6 +220,10 @@ pub struct GbufferLayout {
     pub encoding: NormalEncoding,
     /// The material models the layout (and its shaders) serve.
     pub models: ModelSet,
+    /// Whether the scene has an environment: then the passes include the
+    /// reference path and the environment ubershader (else neither is
+    /// compiled, and nothing of the environment is allocated).
+    pub environment: bool,
 }
 
 impl GbufferLayout {
@@ -228,7 +232,14 @@ impl GbufferLayout {
             precision,
             encoding,
             models,
+            environment: false,
         }
+    }
+
+    /// The same layout, serving a scene with (or without) an environment.
+    pub const fn with_environment(mut self, environment: bool) -> Self {
+        self.environment = environment;
+        self
     }
 
     /// The seed's six-texture layout with octahedral normals, every model.

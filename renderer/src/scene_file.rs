@@ -195,6 +195,7 @@ pub struct SceneFile {
     pub camera: OrbitCamera,
     pub ambient: [f32; 3],
     pub background: [f32; 3],
+    pub environment: Option<crate::environment::Environment>,
     pub view: ViewSettings,
 }
 
@@ -210,6 +211,7 @@ impl Default for SceneFile {
             camera: OrbitCamera::default(),
             ambient: [0.03, 0.03, 0.035],
             background: [0.02, 0.022, 0.03],
+            environment: None,
             view: ViewSettings::default(),
         }
     }
@@ -460,6 +462,7 @@ impl SceneFile {
             camera: self.camera,
             ambient: self.ambient,
             background: self.background,
+            environment: self.environment.clone(),
             view: self.view,
         };
         Ok((scene, warnings))

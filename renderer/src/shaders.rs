@@ -50,6 +50,12 @@ pub const WIREFRAME_WGSL: &str = include_str!("../../shaders/wireframe.wgsl");
 pub const BRDF_EVAL_WGSL: &str = include_str!("../../shaders/brdf_eval.wgsl");
 pub const DEPTH_COPY_WGSL: &str = include_str!("../../shaders/depth_copy.wgsl");
 pub const TONEMAP_WGSL: &str = include_str!("../../shaders/tonemap.wgsl");
+pub const SURFACE_BRDF_WGSL: &str = include_str!("../../shaders/surface_brdf.wgsl");
+pub const ENVIRONMENT_WGSL: &str = include_str!("../../shaders/environment.wgsl");
+pub const BRDF_SAMPLING_WGSL: &str = include_str!("../../shaders/brdf_sampling.wgsl");
+pub const IBL_REFERENCE_WGSL: &str = include_str!("../../shaders/ibl_reference.wgsl");
+pub const UBERSHADER_ENVIRONMENT_WGSL: &str =
+    include_str!("../../shaders/ubershader_environment.wgsl");
 
 /// Bits of `MaterialUniform::texture_flags`: a slot's `has_texture` flag.
 pub const TEXTURE_FLAG_DIFFUSE: u32 = 1;
@@ -99,11 +105,18 @@ pub mod slots {
     pub const CULLING_BINDING_SHADING: u32 = 2;
     pub const CULLING_BINDING_RECONSTRUCT: u32 = 3;
     pub const CULLING_BINDING_TILE_LIGHTS: u32 = 4;
+    /// The environment's bindings in the fullscreen group: the reference
+    /// path's per-pixel sums (also read by the environment ubershader), its
+    /// constants, the map's texels and its sampling tables.
+    pub const IBL_BINDING_ACCUMULATION: u32 = 11;
+    pub const IBL_BINDING_ENVIRONMENT: u32 = 12;
+    pub const IBL_BINDING_TEXELS: u32 = 13;
+    pub const IBL_BINDING_CDF: u32 = 14;
     /// The forward pass's second colour target: the eye-space normal.
     pub const FORWARD_LOCATION_NORMAL: u32 = 1;
 
     /// `(WGSL name, value)` of every slot above.
-    pub const ALL: [(&str, u32); 31] = [
+    pub const ALL: [(&str, u32); 35] = [
         ("GEOMETRY_GROUP_FRAME", GEOMETRY_GROUP_FRAME),
         ("GEOMETRY_GROUP_OBJECT", GEOMETRY_GROUP_OBJECT),
         ("GEOMETRY_GROUP_MATERIAL", GEOMETRY_GROUP_MATERIAL),
@@ -138,6 +151,10 @@ pub mod slots {
         ("CULLING_BINDING_SHADING", CULLING_BINDING_SHADING),
         ("CULLING_BINDING_RECONSTRUCT", CULLING_BINDING_RECONSTRUCT),
         ("CULLING_BINDING_TILE_LIGHTS", CULLING_BINDING_TILE_LIGHTS),
+        ("IBL_BINDING_ACCUMULATION", IBL_BINDING_ACCUMULATION),
+        ("IBL_BINDING_ENVIRONMENT", IBL_BINDING_ENVIRONMENT),
+        ("IBL_BINDING_TEXELS", IBL_BINDING_TEXELS),
+        ("IBL_BINDING_CDF", IBL_BINDING_CDF),
     ];
 }
 
@@ -296,6 +313,8 @@ pub fn prelude_for(models: ModelSet) -> String {
         u32_constants(&slots::ALL),
         f32_constants(&crate::gbuffer::wgsl_constants()),
         u32_constants(&crate::light_tiles::wgsl_u32_constants()),
+        u32_constants(&crate::passes::ibl_reference::wgsl_u32_constants()),
+        f32_constants(&crate::passes::ibl_reference::wgsl_f32_constants()),
         f32_constants(&crate::light_tiles::wgsl_f32_constants()),
         f32_constants(&[
             ("TANGENT_FLAGGED_W", TANGENT_FLAGGED_W),
@@ -337,10 +356,15 @@ pub enum Program {
     DepthCopy,
     /// Tiled light culling (compute).
     LightCulling,
+    /// The reference path of environment light (compute; scenes with an
+    /// environment only).
+    IblReference,
+    /// The ubershader plus the environment's mean (entry `fs_environment`).
+    UbershaderEnvironment,
 }
 
 impl Program {
-    pub const ALL: [Program; 8] = [
+    pub const ALL: [Program; 10] = [
         Program::Geometry,
         Program::Ubershader,
         Program::View,
@@ -349,6 +373,8 @@ impl Program {
         Program::Forward,
         Program::DepthCopy,
         Program::LightCulling,
+        Program::IblReference,
+        Program::UbershaderEnvironment,
     ];
 
     /// The module whose imports make up this program (after the prelude).
@@ -361,6 +387,8 @@ impl Program {
             Program::BrdfEval => "brdf_eval",
             Program::DepthCopy => "depth_copy",
             Program::LightCulling => "light_culling",
+            Program::IblReference => "ibl_reference",
+            Program::UbershaderEnvironment => "ubershader_environment",
             Program::Forward => "forward",
         }
     }
@@ -376,7 +404,7 @@ impl Program {
 
 /// Every WGSL module of `shaders/`, by import name (the file name without
 /// `.wgsl`).
-pub const MODULES: [(&str, &str); 19] = [
+pub const MODULES: [(&str, &str); 24] = [
     ("gbuffer", GBUFFER_WGSL),
     ("brdf", BRDF_WGSL),
     ("lighting", LIGHTING_WGSL),
@@ -396,6 +424,11 @@ pub const MODULES: [(&str, &str); 19] = [
     ("brdf_eval", BRDF_EVAL_WGSL),
     ("depth_copy", DEPTH_COPY_WGSL),
     ("tonemap", TONEMAP_WGSL),
+    ("surface_brdf", SURFACE_BRDF_WGSL),
+    ("environment", ENVIRONMENT_WGSL),
+    ("brdf_sampling", BRDF_SAMPLING_WGSL),
+    ("ibl_reference", IBL_REFERENCE_WGSL),
+    ("ubershader_environment", UBERSHADER_ENVIRONMENT_WGSL),
 ];
 
 /// The source of module `name`: a file of `shaders/`, or one the

@@ -6,9 +6,12 @@
 use anyhow::{Result, bail};
 use ubershade_renderer::Renderer;
 use ubershade_renderer::builtin::place_obj_with;
+use ubershade_renderer::environment::{Environment, EnvironmentSource, MAX_ENVIRONMENT_INTENSITY};
 use ubershade_renderer::gpu::GpuContext;
 use ubershade_renderer::loading::TextureLimits;
+use ubershade_renderer::renderer::MAX_SAMPLES_PER_FRAME;
 use ubershade_renderer::scene::{Culling, NormalEncoding, Precision, ToneMap, ViewMode};
+use ubershade_renderer::scene::{Scene, ViewSettings};
 use ubershade_renderer::tonemap::{MAX_EXPOSURE_EV, exposure_scale};
 
 use super::{parse_size, resolve_scene};
@@ -85,10 +88,80 @@ pub fn run(args: &RenderArgs) -> Result<()> {
         view.exposure = exposure_scale(ev);
     }
 
+    apply_environment_args(args, &mut scene, &mut view)?;
+
     let mut renderer = Renderer::for_scene(&gpu, &scene, view, width, height)?;
+    renderer.set_environment_samples_per_frame(MAX_SAMPLES_PER_FRAME);
     renderer.render(&scene.camera, &view)?;
+    // The reference path accumulates over frames up to --spp.
+    while renderer.environment_samples() < view.spp && scene.environment.is_some() {
+        renderer.render(&scene.camera, &view)?;
+    }
     match format {
         ImageFormat::Png => write_png(&renderer.read_output()?, &args.out),
         ImageFormat::Exr => write_exr(&renderer.read_final_radiance()?, &args.out),
     }
+}
+
+/// Samples per pixel of `render` with an environment when `--spp` is not
+/// given.
+pub const DEFAULT_RENDER_SPP: u32 = 256;
+/// Most samples per pixel `--spp` takes.
+pub const MAX_RENDER_SPP: u32 = 65_536;
+
+/// `--environment`, `--env-intensity`, `--env-rotation`, `--ibl` and `--spp`
+/// into the scene and view; each bad value is named.
+fn apply_environment_args(
+    args: &RenderArgs,
+    scene: &mut Scene,
+    view: &mut ViewSettings,
+) -> Result<()> {
+    if let Some(text) = &args.environment {
+        let source = EnvironmentSource::parse(text)?;
+        scene.environment = Some(Environment {
+            source,
+            ..scene.environment.clone().unwrap_or_default()
+        });
+    }
+    let needs = |flag: &str| {
+        anyhow::anyhow!("{flag} needs an environment (--environment, or a scene file with one)")
+    };
+    if let Some(intensity) = args.env_intensity {
+        let environment = scene
+            .environment
+            .as_mut()
+            .ok_or_else(|| needs("--env-intensity"))?;
+        if !(0.0..=MAX_ENVIRONMENT_INTENSITY).contains(&intensity) {
+            bail!("--env-intensity {intensity}: expected 0 to {MAX_ENVIRONMENT_INTENSITY}");
+        }
+        environment.intensity = intensity;
+    }
+    if let Some(rotation) = args.env_rotation {
+        let environment = scene
+            .environment
+            .as_mut()
+            .ok_or_else(|| needs("--env-rotation"))?;
+        if !rotation.is_finite() {
+            bail!("--env-rotation {rotation}: expected an angle in degrees");
+        }
+        environment.rotation_deg = rotation;
+    }
+    match args.ibl.as_deref() {
+        None | Some("reference") => {}
+        Some("prefiltered") => {
+            bail!("--ibl prefiltered: the prefiltered path is not built yet; use --ibl reference")
+        }
+        Some(other) => bail!("--ibl {other:?}: expected reference"),
+    }
+    if args.ibl.is_some() && scene.environment.is_none() {
+        return Err(needs("--ibl"));
+    }
+    match args.spp {
+        Some(spp) if !(1..=MAX_RENDER_SPP).contains(&spp) => {
+            bail!("--spp {spp}: expected 1 to {MAX_RENDER_SPP} samples per pixel")
+        }
+        Some(spp) => view.spp = spp,
+        None => view.spp = DEFAULT_RENDER_SPP,
+    }
+    Ok(())
 }

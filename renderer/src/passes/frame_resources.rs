@@ -23,6 +23,24 @@ use crate::uniforms::{
     align_up,
 };
 
+/// The frame's shading constants besides the lights.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ShadingConstants {
+    pub ambient: [f32; 3],
+    pub background: [f32; 3],
+    pub tiles: TileSettings,
+    pub environment: EnvironmentShading,
+}
+
+/// The environment as the shading uniform carries it (zero without one).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct EnvironmentShading {
+    /// Samples per pixel the reference path has accumulated.
+    pub samples: u32,
+    /// Background pixels show the environment.
+    pub background: bool,
+}
+
 /// How a frame's lights are culled, as the shading uniform carries it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct TileSettings {
@@ -251,10 +269,14 @@ impl FrameResources {
         device: &wgpu::Device,
         queue: &wgpu::Queue,
         lights: &[GpuLight],
-        ambient: [f32; 3],
-        background: [f32; 3],
-        tiles: TileSettings,
+        constants: ShadingConstants,
     ) {
+        let ShadingConstants {
+            ambient,
+            background,
+            tiles,
+            environment,
+        } = constants;
         if lights.len() > self.light_capacity {
             self.light_capacity = lights.len();
             self.lights = light_buffer(device, self.light_capacity);
@@ -270,6 +292,9 @@ impl FrameResources {
             tiled: u32::from(tiles.tiled),
             tiles_x: tiles.tiles_x,
             tile_capacity: tiles.capacity,
+            environment_samples: environment.samples,
+            environment_background: u32::from(environment.background),
+            _pad: [0; 2],
         };
         queue.write_buffer(&self.shading, 0, bytemuck::bytes_of(&uniform));
     }

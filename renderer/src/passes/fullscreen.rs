@@ -17,6 +17,25 @@ pub fn fullscreen_pipeline(
     bind_group_layout: &wgpu::BindGroupLayout,
     target: wgpu::TextureFormat,
 ) -> Result<wgpu::RenderPipeline> {
+    fullscreen_pipeline_with_entry(
+        pipelines,
+        label,
+        shader,
+        bind_group_layout,
+        target,
+        "fs_main",
+    )
+}
+
+/// [`fullscreen_pipeline`] with the fragment entry point `fragment_entry`.
+pub fn fullscreen_pipeline_with_entry(
+    pipelines: &PipelineFactory<'_>,
+    label: &str,
+    shader: &wgpu::ShaderModule,
+    bind_group_layout: &wgpu::BindGroupLayout,
+    target: wgpu::TextureFormat,
+    fragment_entry: &str,
+) -> Result<wgpu::RenderPipeline> {
     let device = pipelines.device();
     checked(device, &format!("{label} pipeline"), || {
         let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
@@ -38,7 +57,7 @@ pub fn fullscreen_pipeline(
             multisample: wgpu::MultisampleState::default(),
             fragment: Some(wgpu::FragmentState {
                 module: shader,
-                entry_point: Some("fs_main"),
+                entry_point: Some(fragment_entry),
                 compilation_options: Default::default(),
                 targets: &[Some(wgpu::ColorTargetState {
                     format: target,

@@ -9,7 +9,7 @@
 use crate::error::Result;
 use crate::gbuffer::{GbufferLayout, GbufferSlot};
 use crate::passes::frame_resources::FrameResources;
-use crate::passes::fullscreen::{draw_fullscreen, fullscreen_pipeline};
+use crate::passes::fullscreen::{draw_fullscreen, fullscreen_pipeline_with_entry};
 use crate::passes::gbuffer_read::GbufferRead;
 use crate::passes::{constants_entry, create_shader, storage_entry};
 use crate::pipelines::PipelineFactory;
@@ -19,6 +19,8 @@ use crate::targets::RenderTargets;
 pub struct UbershaderPass {
     /// The g-buffer inputs (slots 1–4, depth, reconstruction constants).
     gbuffer: GbufferRead,
+    /// Built as the environment variant (binds the reference path's sums).
+    environment: bool,
     pipeline: wgpu::RenderPipeline,
     bind_group_layout: wgpu::BindGroupLayout,
     bind_group: Option<wgpu::BindGroup>,
@@ -27,7 +29,14 @@ pub struct UbershaderPass {
 impl UbershaderPass {
     pub fn new(pipelines: &PipelineFactory<'_>, layout: &GbufferLayout) -> Result<Self> {
         let device = pipelines.device();
-        let shader = create_shader(device, Program::Ubershader, layout)?;
+        // A scene with an environment: the variant that adds the reference
+        // path's mean (shaders/ubershader_environment.wgsl).
+        let (program, entry) = if layout.environment {
+            (Program::UbershaderEnvironment, "fs_environment")
+        } else {
+            (Program::Ubershader, "fs_main")
+        };
+        let shader = create_shader(device, program, layout)?;
         let gbuffer = GbufferRead::new(layout);
         let mut entries = gbuffer.layout_entries();
         entries.push(storage_entry(
@@ -44,19 +53,28 @@ impl UbershaderPass {
             wgpu::ShaderStages::FRAGMENT,
             true,
         ));
+        if layout.environment {
+            entries.push(storage_entry(
+                slots::IBL_BINDING_ACCUMULATION,
+                wgpu::ShaderStages::FRAGMENT,
+                true,
+            ));
+        }
         let bind_group_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("ubershader"),
             entries: &entries,
         });
-        let pipeline = fullscreen_pipeline(
+        let pipeline = fullscreen_pipeline_with_entry(
             pipelines,
             "ubershader",
             &shader,
             &bind_group_layout,
             layout.format(GbufferSlot::Final),
+            entry,
         )?;
         Ok(UbershaderPass {
             gbuffer,
+            environment: layout.environment,
             pipeline,
             bind_group_layout,
             bind_group: None,
@@ -65,8 +83,24 @@ impl UbershaderPass {
 
     /// Rebuilds the bind group for new targets (after a resize) or new
     /// frame buffers (a new [`FrameResources::generation`]).
-    pub fn bind(&mut self, device: &wgpu::Device, targets: &RenderTargets, frame: &FrameResources) {
+    /// `environment_sums`: the reference path's sums, for the environment
+    /// variant (ignored by the plain one).
+    pub fn bind(
+        &mut self,
+        device: &wgpu::Device,
+        targets: &RenderTargets,
+        frame: &FrameResources,
+        environment_sums: Option<&wgpu::Buffer>,
+    ) {
         let mut entries = self.gbuffer.bind_entries(targets, frame);
+        if self.environment
+            && let Some(sums) = environment_sums
+        {
+            entries.push(wgpu::BindGroupEntry {
+                binding: slots::IBL_BINDING_ACCUMULATION,
+                resource: sums.as_entire_binding(),
+            });
+        }
         entries.push(wgpu::BindGroupEntry {
             binding: slots::SHADING_BINDING_LIGHTS,
             resource: frame.lights().as_entire_binding(),

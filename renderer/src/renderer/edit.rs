@@ -47,6 +47,8 @@ impl Renderer {
             return Err(RendererError::InvalidParameter("no scene uploaded".into()));
         };
         let before = scene.materials.uploaded_bytes;
+        // Any edit restarts the environment's accumulation.
+        self.environment_progress.epoch += 1;
         let written = self.apply_edit(edit);
         if let Some(scene) = self.scene.as_ref() {
             self.stats.edit_upload_bytes += scene.materials.uploaded_bytes.saturating_sub(before);

@@ -36,6 +36,7 @@ impl Renderer {
     pub fn layout_for(&self, view: &ViewSettings) -> GbufferLayout {
         let models = self.scene.as_ref().map_or(ModelSet::ALL, |s| s.models);
         GbufferLayout::new(view.precision, view.encoding, models)
+            .with_environment(self.environment.is_some())
     }
 
     /// Rebuilds the passes if the view or the scene's models ask for
@@ -81,7 +82,13 @@ impl Renderer {
         })
         .and_then(|targets| {
             Ok((
-                Passes::new(&pipelines, layout, &targets, &self.frame)?,
+                Passes::new(
+                    &pipelines,
+                    layout,
+                    &targets,
+                    &self.frame,
+                    self.environment.as_ref(),
+                )?,
                 targets,
             ))
         });

@@ -16,7 +16,7 @@ use crate::gpu_faults::{DeviceWatch, RenderDevice, error_scoped, poll};
 use crate::gpu_scene::{GpuMaterials, GpuMesh};
 use crate::passes::depth_copy::DepthCopyPass;
 use crate::passes::forward::ForwardPass;
-use crate::passes::frame_resources::{FrameResources, TileSettings};
+use crate::passes::frame_resources::{FrameResources, ShadingConstants, TileSettings};
 use crate::passes::geometry::GeometryPass;
 use crate::passes::light_culling::{LightCullingPass, tile_capacity, tile_grid, uses_tiles};
 use crate::passes::ubershader::UbershaderPass;
@@ -29,16 +29,19 @@ use crate::scene::{
 use crate::targets::RenderTargets;
 
 mod edit;
+mod environment_frame;
 #[cfg(test)]
 mod fault_tests;
 mod forward_frame;
 mod layout;
 mod readback;
+use crate::passes::ibl_reference::{EnvironmentBuffers, IblReferencePass};
 use crate::timing::GpuTimer;
 use crate::uniforms::{
     FrameUniform, GpuLight, ObjectUniform, ReconstructUniform, ViewUniform, eye_space_lights,
 };
 pub use edit::Edit;
+pub use environment_frame::{DEFAULT_SAMPLES_PER_FRAME, EnvironmentSums, MAX_SAMPLES_PER_FRAME};
 
 /// How the renderer starts.
 #[derive(Clone, Copy, Debug)]
@@ -89,6 +92,9 @@ struct Passes {
     view: ViewPass,
     wireframe: WireframePass,
     light_culling: LightCullingPass,
+    /// The environment's reference path (layouts of scenes with an
+    /// environment only).
+    ibl: Option<IblReferencePass>,
     /// The forward f32 reference pass, built on first
     /// [`Renderer::render_forward`] (its pipeline counts then).
     forward: Option<ForwardPass>,
@@ -98,6 +104,8 @@ struct Passes {
     /// The [`FrameResources::generation`] the ubershader's and light
     /// culling's bind groups were built at.
     bound_generation: u64,
+    /// The [`EnvironmentBuffers::generation`] they were built at.
+    bound_environment: Option<u64>,
 }
 
 impl Passes {
@@ -108,6 +116,7 @@ impl Passes {
         layout: GbufferLayout,
         targets: &RenderTargets,
         frame: &FrameResources,
+        environment: Option<&EnvironmentBuffers>,
     ) -> Result<Self> {
         let device = pipelines.device();
         let geometry = GeometryPass::new(pipelines, &layout, frame)?;
@@ -115,6 +124,11 @@ impl Passes {
         let mut view = ViewPass::new(pipelines, &layout)?;
         let wireframe = WireframePass::new(pipelines, &layout, frame)?;
         let light_culling = LightCullingPass::new(pipelines, &layout)?;
+        let ibl = if layout.environment {
+            Some(IblReferencePass::new(pipelines, &layout)?)
+        } else {
+            None
+        };
         view.resize(device, targets, frame);
         let depth_copy = if layout.position_from_depth() {
             Some(DepthCopyPass::new(pipelines, &layout)?)
@@ -128,11 +142,13 @@ impl Passes {
             view,
             wireframe,
             light_culling,
+            ibl,
             forward: None,
             depth_copy,
             bound_generation: frame.generation(),
+            bound_environment: None,
         };
-        passes.bind_lighting(device, targets, frame);
+        passes.bind_lighting(device, targets, frame, environment);
         Ok(passes)
     }
 
@@ -144,10 +160,20 @@ impl Passes {
         device: &wgpu::Device,
         targets: &RenderTargets,
         frame: &FrameResources,
+        environment: Option<&EnvironmentBuffers>,
     ) {
-        self.ubershader.bind(device, targets, frame);
+        self.ubershader.bind(
+            device,
+            targets,
+            frame,
+            environment.map(|e| e.accumulation()),
+        );
         self.light_culling.bind(device, targets, frame);
+        if let (Some(ibl), Some(environment)) = (&mut self.ibl, environment) {
+            ibl.bind(device, targets, frame, environment);
+        }
         self.bound_generation = frame.generation();
+        self.bound_environment = environment.map(EnvironmentBuffers::generation);
     }
 }
 
@@ -173,6 +199,9 @@ pub struct Renderer {
     output_generation: u64,
     /// See [`Renderer::frame_tiled`].
     frame_tiled: bool,
+    /// The scene's environment on the GPU (scenes with one only).
+    environment: Option<EnvironmentBuffers>,
+    environment_progress: environment_frame::EnvironmentProgress,
 }
 
 /// Refuses more than [`MAX_LIGHTS`] lights.
@@ -225,7 +254,7 @@ impl Renderer {
         })?;
         let frame = FrameResources::new(&device);
         let pipelines = PipelineFactory::new(&device);
-        let passes = Passes::new(&pipelines, layout, &targets, &frame)?;
+        let passes = Passes::new(&pipelines, layout, &targets, &frame, None)?;
         let pipeline_creations = pipelines.created();
         let timer = GpuTimer::new(&device, &queue);
         Ok(Renderer {
@@ -246,6 +275,11 @@ impl Renderer {
             timer,
             output_generation: 0,
             frame_tiled: false,
+            environment: None,
+            environment_progress: environment_frame::EnvironmentProgress {
+                samples_per_frame: DEFAULT_SAMPLES_PER_FRAME,
+                ..Default::default()
+            },
         })
     }
 
@@ -340,6 +374,20 @@ impl Renderer {
         let radius = scene
             .bounds()
             .map_or(1.0, |(lo, hi)| ((hi - lo).length() * 0.5).max(1e-3));
+        let environment = scene
+            .environment
+            .as_ref()
+            .map(|e| self.environment_buffers(e))
+            .transpose()?;
+        self.environment = environment;
+        self.environment_progress.epoch += 1;
+        // The passes' bind groups hold the previous environment's buffers.
+        self.passes.bind_lighting(
+            &self.device,
+            &self.targets,
+            &self.frame,
+            self.environment.as_ref(),
+        );
         // A new scene may retry a layout that failed before.
         self.layout_fault = None;
         self.scene = Some(UploadedScene {
@@ -369,8 +417,15 @@ impl Renderer {
         }
         self.targets = RenderTargets::new(&self.device, self.passes.layout, width, height);
         self.stats.target_allocations += 1;
-        self.passes
-            .bind_lighting(&self.device, &self.targets, &self.frame);
+        if let Some(environment) = &mut self.environment {
+            environment.ensure_size(&self.device, (width, height));
+        }
+        self.passes.bind_lighting(
+            &self.device,
+            &self.targets,
+            &self.frame,
+            self.environment.as_ref(),
+        );
         self.passes
             .view
             .resize(&self.device, &self.targets, &self.frame);
@@ -429,7 +484,7 @@ impl Renderer {
     /// and shading constants, and decides whether `culling` culls this
     /// frame in tiles ([`Renderer::frame_tiled`]); returns the scene radius
     /// (for the position view).
-    fn write_frame_uniforms(&mut self, camera: &OrbitCamera, culling: Culling) -> f32 {
+    fn write_frame_uniforms(&mut self, camera: &OrbitCamera, culling: Culling, spp: u32) -> f32 {
         let view_matrix = camera.view_matrix();
         let projection = camera.projection_matrix(self.targets.aspect());
         let frame = FrameUniform {
@@ -459,21 +514,35 @@ impl Renderer {
         let capacity = tile_capacity(tiled, lights.len());
         let tiles = tile_grid(self.targets.width, self.targets.height);
         self.frame.ensure_tile_lists(&self.device, tiles, capacity);
+        let environment = self.step_environment(camera, projection, spp);
         self.frame.write_lights(
             &self.device,
             &self.queue,
             &lights,
-            ambient,
-            background,
-            TileSettings {
-                tiled,
-                tiles_x: tiles.0,
-                capacity,
+            ShadingConstants {
+                ambient,
+                background,
+                tiles: TileSettings {
+                    tiled,
+                    tiles_x: tiles.0,
+                    capacity,
+                },
+                environment,
             },
         );
-        if self.passes.bound_generation != self.frame.generation() {
-            self.passes
-                .bind_lighting(&self.device, &self.targets, &self.frame);
+        if self.passes.bound_generation != self.frame.generation()
+            || self.passes.bound_environment
+                != self
+                    .environment
+                    .as_ref()
+                    .map(EnvironmentBuffers::generation)
+        {
+            self.passes.bind_lighting(
+                &self.device,
+                &self.targets,
+                &self.frame,
+                self.environment.as_ref(),
+            );
         }
         self.frame_tiled = tiled;
         radius
@@ -496,7 +565,7 @@ impl Renderer {
             self.ensure_forward()?;
         }
         let size = self.size();
-        let radius = self.write_frame_uniforms(camera, view.culling);
+        let radius = self.write_frame_uniforms(camera, view.culling, view.spp);
         let passes = &mut self.passes;
         self.frame.write_view(
             &self.queue,
@@ -543,6 +612,13 @@ impl Renderer {
         if self.frame_tiled {
             encoder.push_debug_group("light culling");
             passes.light_culling.encode(&mut encoder, &self.targets);
+            encoder.pop_debug_group();
+        }
+        if let Some(ibl) = &passes.ibl
+            && self.environment_progress.frame_samples > 0
+        {
+            encoder.push_debug_group("environment reference");
+            ibl.encode(&mut encoder, &self.targets);
             encoder.pop_debug_group();
         }
         encoder.push_debug_group("ubershader");

@@ -41,7 +41,11 @@ impl Renderer {
     /// Runs a read-back, refusing it on a lost device and reporting a loss
     /// during it (whatever the read-back saw then, e.g. a dropped mapping,
     /// the loss is the cause worth naming).
-    fn checked_read<T>(&self, doing: &str, read: impl FnOnce() -> Result<T>) -> Result<T> {
+    pub(super) fn checked_read<T>(
+        &self,
+        doing: &str,
+        read: impl FnOnce() -> Result<T>,
+    ) -> Result<T> {
         self.watch.check_lost(doing)?;
         let result = read();
         self.watch.check_lost(doing)?;

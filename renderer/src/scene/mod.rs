@@ -117,8 +117,10 @@ pub struct Scene {
     pub camera: OrbitCamera,
     /// Ambient radiance; `L = ambient · kd + Σ …`.
     pub ambient: [f32; 3],
-    /// Radiance of background pixels.
+    /// Radiance of background pixels (where no environment shows).
     pub background: [f32; 3],
+    /// Environment light, if any (DESIGN.md §3.8).
+    pub environment: Option<crate::environment::Environment>,
     pub view: ViewSettings,
 }
 

@@ -192,6 +192,9 @@ impl Culling {
     }
 }
 
+/// Samples per pixel the reference path accumulates to by default.
+pub const DEFAULT_SPP: u32 = 1024;
+
 /// Everything about *how* a frame is shown, separate from the scene content.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
@@ -206,6 +209,9 @@ pub struct ViewSettings {
     pub exposure: f32,
     /// The final view's tone-mapping operator (after exposure).
     pub tonemap: ToneMap,
+    /// Samples per pixel the environment's reference path accumulates to
+    /// (`--spp`); it stops adding samples there.
+    pub spp: u32,
 }
 
 impl Default for ViewSettings {
@@ -218,6 +224,7 @@ impl Default for ViewSettings {
             culling: Culling::Naive,
             exposure: 1.0,
             tonemap: ToneMap::Clamp,
+            spp: DEFAULT_SPP,
         }
     }
 }

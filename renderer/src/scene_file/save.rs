@@ -260,6 +260,7 @@ fn scene_file_of(scene: &Scene, base: &Path) -> std::result::Result<SceneFile, S
         camera: scene.camera,
         ambient: scene.ambient,
         background: scene.background,
+        environment: scene.environment.clone(),
         view: scene.view,
     })
 }

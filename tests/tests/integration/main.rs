@@ -7,6 +7,7 @@ mod corpus;
 mod culling;
 mod editing;
 mod encodings;
+mod environment;
 mod forward;
 mod goldens;
 mod gpu_vs_cpu;

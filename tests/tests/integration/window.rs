@@ -56,8 +56,17 @@ impl Drop for Editor {
     fn drop(&mut self) {
         let _ = self.0.kill();
         let _ = self.0.wait();
+        // Xvfb refuses a new connection for a moment after a client was
+        // killed (the next editor failed with winit's "Failed to open
+        // connection to X server" when started at once, in CI too): let
+        // the server settle before anything starts the next one.
+        std::thread::sleep(X_SETTLE);
     }
 }
+
+/// The pause after an editor is killed, and before a failed start is
+/// retried.
+const X_SETTLE: Duration = Duration::from_secs(1);
 
 fn xdotool(args: &[&str]) -> Result<String> {
     let output = Command::new("xdotool")
@@ -199,7 +208,7 @@ fn focus(window: &str, scene: &str) -> Result<()> {
 
 /// How many times [`check_scene`] starts the editor before it gives up on
 /// seeing its window.
-const EDITOR_STARTS: usize = 2;
+const EDITOR_STARTS: usize = 3;
 /// How long one start may take to map its window (about 2 s here, also
 /// with the soak running beside it).
 const WINDOW_TIMEOUT: Duration = Duration::from_secs(60);
@@ -273,10 +282,11 @@ fn check_scene(scene: &str, out: &Path) -> Result<()> {
     let _ = std::fs::remove_dir_all(&scratch);
     std::fs::create_dir_all(&scratch)?;
     let report_file: PathBuf = scratch.join("ui-report.txt");
-    // One more start if the first shows no window: a start that never maps
-    // its window was seen once in CI (the cause unrecorded, as the output
-    // went nowhere). Each attempt's output is kept and a failed attempt is
-    // reported on stdout with its tail, so the next one names its cause.
+    // Another start if one shows no window: a start right after the
+    // previous editor was killed was refused its X connection (seen in CI
+    // and here; `Editor`'s drop now waits for the server). Each attempt's
+    // output is kept, and a failed attempt is reported on stdout with its
+    // tail, naming its cause.
     let mut failures = Vec::new();
     let (_editor, window) = loop {
         let attempt = failures.len() + 1;
@@ -285,6 +295,7 @@ fn check_scene(scene: &str, out: &Path) -> Result<()> {
             Err(e) if attempt < EDITOR_STARTS => {
                 println!("{scene}: start {attempt} failed, starting again: {e:#}");
                 failures.push(format!("{e:#}"));
+                std::thread::sleep(2 * X_SETTLE);
             }
             Err(e) => {
                 failures.push(format!("{e:#}"));

@@ -1,0 +1,284 @@
+//! The reference path of environment light (DESIGN.md §3.8, issue 13
+//! item 2): a compute pass (`shaders/ibl_reference.wgsl`) that adds
+//! `samples` Monte Carlo samples per pixel of the environment's reflected
+//! radiance, MIS between environment sampling and BRDF sampling, to
+//! per-pixel sums kept across frames; the environment ubershader
+//! (`shaders/ubershader_environment.wgsl`) adds their mean to the point
+//! lights. [`EnvironmentBuffers`] holds the scene's map on the GPU (texels,
+//! sampling tables, constants) and the sums; only a scene with an
+//! environment creates either.
+
+use bytemuck::{Pod, Zeroable};
+
+use crate::environment::{Environment, EnvironmentDistribution, EnvironmentMap};
+use crate::error::Result;
+use crate::gbuffer::GbufferLayout;
+use crate::passes::frame_resources::FrameResources;
+use crate::passes::gbuffer_read::GbufferRead;
+use crate::passes::{CONTROL_FLOW_CONSTANTS_USAGE, checked, create_shader, storage_entry};
+use crate::pipelines::PipelineFactory;
+use crate::shaders::{Program, slots};
+use crate::targets::RenderTargets;
+
+/// Invocations per workgroup side (8 × 8 pixels per workgroup).
+pub const IBL_WORKGROUP_SIZE: u32 = 8;
+/// Roberts' R4 sequence: α_i = φ₄^−(i+1) (φ₄ = 1.16730397826, the
+/// positive root of x⁵ = x + 1) as 32-bit fixed-point fractions.
+pub const IBL_R4_ALPHA: [u32; 4] = [3_679_390_609, 3_152_041_523, 2_700_274_806, 2_313_257_605];
+/// Bytes of accumulated sums per pixel: Σ estimate and Σ estimate², each
+/// an RGBA f32 vector.
+pub const ACCUMULATION_BYTES_PER_PIXEL: u64 = 32;
+
+/// The least probability either lobe of the BRDF-sampling mixture gets
+/// when both exist (`shaders/brdf_sampling.wgsl`): a faint diffuse or
+/// specular term is still sampled now and then.
+pub const BRDF_SAMPLING_MIN_LOBE_PROBABILITY: f32 = 0.1;
+
+/// `(WGSL name, value)` of the f32 constants.
+pub fn wgsl_f32_constants() -> [(&'static str, f32); 1] {
+    [(
+        "BRDF_SAMPLING_MIN_LOBE_PROBABILITY",
+        BRDF_SAMPLING_MIN_LOBE_PROBABILITY,
+    )]
+}
+
+/// `(WGSL name, value)` of the u32 constants above.
+pub fn wgsl_u32_constants() -> [(&'static str, u32); 5] {
+    [
+        ("IBL_WORKGROUP_SIZE", IBL_WORKGROUP_SIZE),
+        ("IBL_R4_ALPHA_0", IBL_R4_ALPHA[0]),
+        ("IBL_R4_ALPHA_1", IBL_R4_ALPHA[1]),
+        ("IBL_R4_ALPHA_2", IBL_R4_ALPHA[2]),
+        ("IBL_R4_ALPHA_3", IBL_R4_ALPHA[3]),
+    ]
+}
+
+/// `EnvironmentUniform` of environment.wgsl.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Pod, Zeroable)]
+pub struct EnvironmentUniform {
+    pub eye_to_world: [[f32; 4]; 3],
+    pub width: u32,
+    pub height: u32,
+    pub sample_start: u32,
+    pub samples: u32,
+    pub intensity: f32,
+    pub rotation_cos: f32,
+    pub rotation_sin: f32,
+    pub pdf_floor: f32,
+    pub pdf_total: f32,
+    pub _pad: [u32; 3],
+}
+
+/// The scene's environment on the GPU, and the reference path's sums.
+pub struct EnvironmentBuffers {
+    pub settings: Environment,
+    map_size: (u32, u32),
+    floor: f32,
+    total: f32,
+    texels: wgpu::Buffer,
+    cdf: wgpu::Buffer,
+    uniform: wgpu::Buffer,
+    accumulation: wgpu::Buffer,
+    accumulation_pixels: (u32, u32),
+    /// Changes when a buffer is replaced (the sums after a resize).
+    generation: u64,
+}
+
+fn storage_buffer(device: &wgpu::Device, label: &str, bytes: &[u8]) -> wgpu::Buffer {
+    use wgpu::util::DeviceExt as _;
+    device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+        label: Some(label),
+        contents: bytes,
+        usage: wgpu::BufferUsages::STORAGE,
+    })
+}
+
+fn accumulation_buffer(device: &wgpu::Device, (width, height): (u32, u32)) -> wgpu::Buffer {
+    device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("environment sums"),
+        size: (u64::from(width) * u64::from(height) * ACCUMULATION_BYTES_PER_PIXEL).max(32),
+        usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC,
+        mapped_at_creation: false,
+    })
+}
+
+impl EnvironmentBuffers {
+    pub fn new(
+        device: &wgpu::Device,
+        settings: &Environment,
+        map: &EnvironmentMap,
+        size: (u32, u32),
+    ) -> Self {
+        let distribution = EnvironmentDistribution::new(map);
+        let texels: Vec<[f32; 4]> = map.texels.iter().map(|t| [t[0], t[1], t[2], 0.0]).collect();
+        let cdf: Vec<f32> = distribution
+            .row_cdf
+            .iter()
+            .chain(&distribution.column_cdf)
+            .map(|c| *c as f32)
+            .collect();
+        EnvironmentBuffers {
+            settings: settings.clone(),
+            map_size: (map.width, map.height),
+            floor: distribution.floor as f32,
+            total: distribution.total as f32,
+            texels: storage_buffer(device, "environment texels", bytemuck::cast_slice(&texels)),
+            cdf: storage_buffer(device, "environment tables", bytemuck::cast_slice(&cdf)),
+            uniform: device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some("environment constants"),
+                size: std::mem::size_of::<EnvironmentUniform>() as u64,
+                usage: CONTROL_FLOW_CONSTANTS_USAGE,
+                mapped_at_creation: false,
+            }),
+            accumulation: accumulation_buffer(device, size),
+            accumulation_pixels: size,
+            generation: 0,
+        }
+    }
+
+    /// Sizes the sums for a `size` viewport (replacing them on a change).
+    pub fn ensure_size(&mut self, device: &wgpu::Device, size: (u32, u32)) {
+        if self.accumulation_pixels != size {
+            self.accumulation = accumulation_buffer(device, size);
+            self.accumulation_pixels = size;
+            self.generation += 1;
+        }
+    }
+
+    pub fn generation(&self) -> u64 {
+        self.generation
+    }
+
+    /// The per-pixel sums (Σ, Σ² per pixel).
+    pub fn accumulation(&self) -> &wgpu::Buffer {
+        &self.accumulation
+    }
+
+    /// Writes this frame's constants: `samples` more per pixel starting at
+    /// sample `sample_start`, with the eye → world rotation `eye_to_world`
+    /// (columns).
+    pub fn write(
+        &self,
+        queue: &wgpu::Queue,
+        eye_to_world: [[f32; 3]; 3],
+        sample_start: u32,
+        samples: u32,
+    ) {
+        let (sin, cos) = self.settings.rotation_deg.to_radians().sin_cos();
+        let column = |c: [f32; 3]| [c[0], c[1], c[2], 0.0];
+        let uniform = EnvironmentUniform {
+            eye_to_world: eye_to_world.map(column),
+            width: self.map_size.0,
+            height: self.map_size.1,
+            sample_start,
+            samples,
+            intensity: self.settings.intensity,
+            rotation_cos: cos,
+            rotation_sin: sin,
+            pdf_floor: self.floor,
+            pdf_total: self.total,
+            _pad: [0; 3],
+        };
+        queue.write_buffer(&self.uniform, 0, bytemuck::bytes_of(&uniform));
+    }
+}
+
+pub struct IblReferencePass {
+    gbuffer: GbufferRead,
+    pipeline: wgpu::ComputePipeline,
+    bind_group_layout: wgpu::BindGroupLayout,
+    bind_group: Option<wgpu::BindGroup>,
+}
+
+impl IblReferencePass {
+    pub fn new(pipelines: &PipelineFactory<'_>, layout: &GbufferLayout) -> Result<Self> {
+        let device = pipelines.device();
+        let shader = create_shader(device, Program::IblReference, layout)?;
+        let compute = wgpu::ShaderStages::COMPUTE;
+        let gbuffer = GbufferRead::new(layout);
+        let mut entries = gbuffer.layout_entries();
+        for entry in &mut entries {
+            entry.visibility = compute;
+        }
+        entries.push(storage_entry(
+            slots::IBL_BINDING_ACCUMULATION,
+            compute,
+            false,
+        ));
+        entries.push(storage_entry(slots::IBL_BINDING_ENVIRONMENT, compute, true));
+        entries.push(storage_entry(slots::IBL_BINDING_TEXELS, compute, true));
+        entries.push(storage_entry(slots::IBL_BINDING_CDF, compute, true));
+        let bind_group_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("environment reference"),
+            entries: &entries,
+        });
+        let pipeline = checked(device, "environment reference", || {
+            let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+                label: Some("environment reference"),
+                bind_group_layouts: &[Some(&bind_group_layout)],
+                immediate_size: 0,
+            });
+            pipelines.compute(&wgpu::ComputePipelineDescriptor {
+                label: Some("environment reference"),
+                layout: Some(&pipeline_layout),
+                module: &shader,
+                entry_point: Some("ibl_main"),
+                compilation_options: Default::default(),
+                cache: None,
+            })
+        })?;
+        Ok(IblReferencePass {
+            gbuffer,
+            pipeline,
+            bind_group_layout,
+            bind_group: None,
+        })
+    }
+
+    /// Rebuilds the bind group (new targets, frame buffers or sums).
+    pub fn bind(
+        &mut self,
+        device: &wgpu::Device,
+        targets: &RenderTargets,
+        frame: &FrameResources,
+        environment: &EnvironmentBuffers,
+    ) {
+        let mut entries = self.gbuffer.bind_entries(targets, frame);
+        for (binding, buffer) in [
+            (slots::IBL_BINDING_ACCUMULATION, &environment.accumulation),
+            (slots::IBL_BINDING_ENVIRONMENT, &environment.uniform),
+            (slots::IBL_BINDING_TEXELS, &environment.texels),
+            (slots::IBL_BINDING_CDF, &environment.cdf),
+        ] {
+            entries.push(wgpu::BindGroupEntry {
+                binding,
+                resource: buffer.as_entire_binding(),
+            });
+        }
+        self.bind_group = Some(device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("environment reference"),
+            layout: &self.bind_group_layout,
+            entries: &entries,
+        }));
+    }
+
+    /// Adds this frame's samples to the sums (after the geometry pass,
+    /// before the ubershader).
+    pub fn encode(&self, encoder: &mut wgpu::CommandEncoder, targets: &RenderTargets) {
+        let Some(bind_group) = &self.bind_group else {
+            return;
+        };
+        let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
+            label: Some("environment reference"),
+            timestamp_writes: None,
+        });
+        pass.set_pipeline(&self.pipeline);
+        pass.set_bind_group(slots::FULLSCREEN_GROUP, bind_group, &[]);
+        pass.dispatch_workgroups(
+            targets.width.div_ceil(IBL_WORKGROUP_SIZE),
+            targets.height.div_ceil(IBL_WORKGROUP_SIZE),
+            1,
+        );
+    }
+}

@@ -1,0 +1,186 @@
+//! The renderer's side of environment light: the scene's map on the GPU
+//! ([`EnvironmentBuffers`], made at upload only for a scene with an
+//! environment), the reference path's progress (samples accumulated, and
+//! the state they were taken in: any edit, camera move, resize or layout
+//! change restarts it), and the read-back of its per-pixel sums.
+
+use glam::Mat3;
+
+use super::Renderer;
+use crate::environment::{Environment, EnvironmentMap};
+use crate::error::Result;
+use crate::loading::TextureLimits;
+use crate::passes::frame_resources::EnvironmentShading;
+use crate::passes::ibl_reference::{ACCUMULATION_BYTES_PER_PIXEL, EnvironmentBuffers};
+use crate::scene::OrbitCamera;
+
+/// Samples per pixel a frame adds by default (the editor's pace; the
+/// command line takes more per frame, [`Renderer::set_environment_samples_per_frame`]).
+pub const DEFAULT_SAMPLES_PER_FRAME: u32 = 4;
+/// Most samples per pixel one frame adds (one dispatch must stay short).
+pub const MAX_SAMPLES_PER_FRAME: u32 = 64;
+
+/// What the accumulated samples were taken under: a frame with another key
+/// restarts the accumulation.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) struct AccumulationKey {
+    view: [f32; 16],
+    projection: [f32; 16],
+    size: (u32, u32),
+    /// [`EnvironmentProgress::epoch`] when the samples started.
+    epoch: u64,
+    environment_layout: bool,
+}
+
+/// The reference path's progress.
+#[derive(Clone, Copy, Debug, Default)]
+pub(super) struct EnvironmentProgress {
+    /// Samples per pixel accumulated (after this frame's).
+    pub samples: u32,
+    /// Samples this frame adds (0: converged to the target, nothing to do).
+    pub frame_samples: u32,
+    pub key: Option<AccumulationKey>,
+    /// Bumped by every edit and upload.
+    pub epoch: u64,
+    pub samples_per_frame: u32,
+}
+
+/// The per-pixel statistics of the reference path, read back.
+#[derive(Clone, Debug, PartialEq)]
+pub struct EnvironmentSums {
+    pub width: u32,
+    pub height: u32,
+    /// Samples per pixel.
+    pub samples: u32,
+    /// Per pixel: Σ estimate (rgb) and Σ estimate² (rgb).
+    pub sums: Vec<([f32; 3], [f32; 3])>,
+}
+
+impl EnvironmentSums {
+    /// Mean radiance of pixel (x, y) and the standard error of that mean
+    /// per channel (√(sample variance / N)).
+    pub fn mean_and_error(&self, x: u32, y: u32) -> ([f64; 3], [f64; 3]) {
+        let (sum, sum_sq) = self.sums[(y * self.width + x) as usize];
+        let n = f64::from(self.samples.max(1));
+        let mean = sum.map(|s| f64::from(s) / n);
+        let error = [0, 1, 2].map(|c| {
+            let variance = (f64::from(sum_sq[c]) / n - mean[c] * mean[c]).max(0.0);
+            (variance / n).sqrt()
+        });
+        (mean, error)
+    }
+}
+
+impl Renderer {
+    /// The GPU buffers of `environment` for the current size (the map
+    /// loaded within the device's texture limits; warnings are logged).
+    pub(super) fn environment_buffers(
+        &self,
+        environment: &Environment,
+    ) -> Result<EnvironmentBuffers> {
+        environment.validate()?;
+        let limits = TextureLimits::for_device(&self.device.limits());
+        let mut warnings = Vec::new();
+        let map = EnvironmentMap::from_source(&environment.source, &limits, &mut warnings)?;
+        for warning in warnings {
+            log::warn!("{warning}");
+        }
+        Ok(EnvironmentBuffers::new(
+            &self.device,
+            environment,
+            &map,
+            self.size(),
+        ))
+    }
+
+    /// Samples per pixel each frame adds (clamped to 1..=[`MAX_SAMPLES_PER_FRAME`]).
+    pub fn set_environment_samples_per_frame(&mut self, samples: u32) {
+        self.environment_progress.samples_per_frame = samples.clamp(1, MAX_SAMPLES_PER_FRAME);
+    }
+
+    /// Samples per pixel the reference path has accumulated (0 without an
+    /// environment).
+    pub fn environment_samples(&self) -> u32 {
+        self.environment
+            .as_ref()
+            .map_or(0, |_| self.environment_progress.samples)
+    }
+
+    /// Advances the reference path for a frame from `camera` towards
+    /// `target_spp` samples per pixel and writes its constants; returns
+    /// what the shading constants carry.
+    pub(super) fn step_environment(
+        &mut self,
+        camera: &OrbitCamera,
+        projection: glam::Mat4,
+        target_spp: u32,
+    ) -> EnvironmentShading {
+        let Some(environment) = &self.environment else {
+            self.environment_progress.frame_samples = 0;
+            return EnvironmentShading::default();
+        };
+        let view = camera.view_matrix();
+        let progress = &mut self.environment_progress;
+        let key = AccumulationKey {
+            view: view.to_cols_array(),
+            projection: projection.to_cols_array(),
+            size: (self.targets.width, self.targets.height),
+            epoch: progress.epoch,
+            environment_layout: self.passes.layout.environment,
+        };
+        if progress.key != Some(key) {
+            progress.key = Some(key);
+            progress.samples = 0;
+        }
+        let per_frame = progress.samples_per_frame.max(1);
+        let samples = per_frame.min(target_spp.max(1).saturating_sub(progress.samples));
+        let eye_to_world = Mat3::from_mat4(view).transpose();
+        environment.write(
+            &self.queue,
+            [
+                eye_to_world.x_axis,
+                eye_to_world.y_axis,
+                eye_to_world.z_axis,
+            ]
+            .map(|c| c.to_array()),
+            progress.samples,
+            samples,
+        );
+        progress.frame_samples = samples;
+        progress.samples += samples;
+        EnvironmentShading {
+            samples: progress.samples,
+            background: environment.settings.background,
+        }
+    }
+
+    /// Reads back the reference path's per-pixel sums.
+    pub fn read_environment_sums(&self) -> Result<Option<EnvironmentSums>> {
+        let Some(environment) = &self.environment else {
+            return Ok(None);
+        };
+        let (width, height) = self.size();
+        let bytes = self.checked_read("reading back the environment sums", || {
+            crate::readback::read_buffer(
+                &self.device,
+                &self.queue,
+                environment.accumulation(),
+                u64::from(width) * u64::from(height) * ACCUMULATION_BYTES_PER_PIXEL,
+            )
+        })?;
+        let floats: Vec<f32> = bytes
+            .chunks_exact(4)
+            .map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]]))
+            .collect();
+        let sums = floats
+            .chunks_exact(8)
+            .map(|p| ([p[0], p[1], p[2]], [p[4], p[5], p[6]]))
+            .collect();
+        Ok(Some(EnvironmentSums {
+            width,
+            height,
+            samples: self.environment_progress.samples,
+            sums,
+        }))
+    }
+}

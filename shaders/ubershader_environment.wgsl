@@ -1,0 +1,29 @@
+// import: ubershader
+// ubershader_environment.wgsl — the ubershader of a scene with an
+// environment (entry point fs_environment): the point lights and ambient as
+// in ubershader.wgsl, plus the mean of the reference path's accumulated
+// samples (ibl_reference.wgsl) at the pixel, Σ / shading.environment_samples;
+// background pixels show the environment where shading.environment_background
+// is 1. A scene without an environment never compiles this module.
+
+@group(FULLSCREEN_GROUP) @binding(IBL_BINDING_ACCUMULATION) var<storage, read> environment_accumulation: array<vec4<f32>>;
+
+fn environment_mean(pixel: vec2<i32>) -> vec3<f32> {
+    let width = u32(reconstruct.viewport.x);
+    let index = 2u * (u32(pixel.y) * width + u32(pixel.x));
+    return environment_accumulation[index].rgb / f32(max(shading.environment_samples, 1u));
+}
+
+@fragment
+fn fs_environment(@builtin(position) frag_coord: vec4<f32>) -> @location(0) GbufferTexel {
+    let pixel = vec2<i32>(frag_coord.xy);
+    let s = gbuffer_load(pixel);
+    select_pixel_lights(pixel);
+    if s.material_id == MATERIAL_BACKGROUND {
+        if shading.environment_background != 0u {
+            return gbuffer_store(vec4<f32>(environment_mean(pixel), 1.0));
+        }
+        return gbuffer_store(vec4<f32>(shading.background.rgb, 1.0));
+    }
+    return gbuffer_store(vec4<f32>(shade_surface(s) + environment_mean(pixel), 1.0));
+}

@@ -1,0 +1,232 @@
+//! Environment light, the reference path (issue 13, items 2 and 4): the
+//! GPU's progressive Monte Carlo estimate of L_o = ∫ f L_env cos against the
+//! CPU f64 quadrature over the map's texels (`reference/environment.rs`),
+//! for pixels of every model of the material-test scene, with its point
+//! lights off and ambient 0, under the procedural sky and under the white
+//! furnace (uniform radiance 1, where L_o is the directional albedo).
+//!
+//! The estimate's standard error σ comes from the per-pixel sums the GPU
+//! keeps (Σ x and Σ x²); each channel must agree within 3σ + 1e-3.
+
+use anyhow::{Context, Result, ensure};
+use glam::{DMat3, DVec3};
+use ubershade_renderer::Renderer;
+use ubershade_renderer::builtin::builtin_scene;
+use ubershade_renderer::environment::{Environment, EnvironmentMap};
+use ubershade_renderer::loading::TextureLimits;
+use ubershade_renderer::reference::deferred::surface_brdf_params;
+use ubershade_renderer::reference::environment::{ShadingFrame, reflected_radiance};
+use ubershade_renderer::scene::{BACKGROUND_ID, MaterialModel, Scene, ViewSettings};
+use ubershade_tests::for_each_backend;
+
+const WIDTH: u32 = 96;
+const HEIGHT: u32 = 54;
+/// Samples per pixel of the GPU estimate.
+const SPP: u32 = 256;
+/// Pixels compared per model (spread over its pixels).
+const PIXELS_PER_MODEL: usize = 3;
+/// Quadrature cells per texel side (sky) and per side of the one-texel
+/// uniform map (the furnace).
+const SKY_SUBDIVISIONS: u32 = 3;
+const FURNACE_SUBDIVISIONS: u32 = 400;
+
+/// material-test lit by `environment` alone.
+fn environment_only(environment: Environment) -> Result<Scene> {
+    let mut scene = builtin_scene("material-test")?;
+    scene.lights.clear();
+    scene.light_cloud = None;
+    scene.ambient = [0.0; 3];
+    scene.environment = Some(environment);
+    Ok(scene)
+}
+
+/// Renders until the reference path holds `SPP` samples per pixel.
+fn converge(renderer: &mut Renderer, scene: &Scene, view: &ViewSettings) -> Result<()> {
+    renderer.set_environment_samples_per_frame(64);
+    while renderer.environment_samples() < view.spp {
+        renderer.render(&scene.camera, view)?;
+    }
+    Ok(())
+}
+
+fn check_against_quadrature(
+    context: &ubershade_renderer::gpu::GpuContext,
+    environment: Environment,
+    subdivisions: u32,
+) -> Result<()> {
+    let scene = environment_only(environment.clone())?;
+    let view = ViewSettings {
+        spp: SPP,
+        ..scene.view
+    };
+    let mut renderer = Renderer::for_scene(context, &scene, view, WIDTH, HEIGHT)?;
+    converge(&mut renderer, &scene, &view)?;
+    let gbuffer = renderer.read_gbuffer_all()?;
+    let sums = renderer
+        .read_environment_sums()?
+        .context("a scene with an environment has sums")?;
+    ensure!(
+        sums.samples == SPP,
+        "{} samples accumulated, not {SPP}",
+        sums.samples
+    );
+    let map = EnvironmentMap::from_source(
+        &environment.source,
+        &TextureLimits::default(),
+        &mut Vec::new(),
+    )?;
+    let eye_to_world = DMat3::from_mat4(scene.camera.view_matrix().as_dmat4()).transpose();
+    let mut rows = Vec::new();
+    let mut worst = 0.0f64;
+    for model in MaterialModel::ALL {
+        if model == MaterialModel::Unshaded {
+            continue;
+        }
+        let pixels: Vec<usize> = (0..gbuffer.final_radiance.len())
+            .filter(|&i| {
+                let s = gbuffer.surface(i);
+                s.material_id != BACKGROUND_ID
+                    && MaterialModel::from_id(s.material_id) == Some(model)
+            })
+            .collect();
+        ensure!(!pixels.is_empty(), "no pixel of {model:?} in the frame");
+        for k in 0..PIXELS_PER_MODEL {
+            let i = pixels[(2 * k + 1) * pixels.len() / (2 * PIXELS_PER_MODEL)];
+            let s = gbuffer.surface(i);
+            let (x, y) = (i as u32 % WIDTH, i as u32 / WIDTH);
+            let n = s.normal;
+            let (t, b) = if model.needs_tangent() {
+                let t = s.tangent();
+                let sign = if s.material_id < 0 { -1.0 } else { 1.0 };
+                (t, sign * n.cross(t))
+            } else {
+                (DVec3::ZERO, DVec3::ZERO)
+            };
+            let frame = ShadingFrame {
+                n: eye_to_world * n,
+                t: eye_to_world * t,
+                b: eye_to_world * b,
+                v: eye_to_world * (-s.position).normalize(),
+            };
+            let want = reflected_radiance(
+                &surface_brdf_params(&s),
+                frame,
+                &environment,
+                &map,
+                subdivisions,
+            );
+            let (got, error) = sums.mean_and_error(x, y);
+            let final_texel = gbuffer.final_radiance[i];
+            for c in 0..3 {
+                let bound = 3.0 * error[c] + 1e-3;
+                let off = (got[c] - want[c]).abs();
+                worst = worst.max(off / bound);
+                ensure!(
+                    off <= bound,
+                    "{model:?} pixel ({x}, {y}) channel {c}: GPU {:.5} ± {:.5} (σ), CPU quadrature {:.5}: off by {off:.5} > 3σ + 1e-3",
+                    got[c],
+                    error[c],
+                    want[c]
+                );
+                ensure!(
+                    (f64::from(final_texel[c]) - got[c]).abs() <= 1e-4 * got[c].abs().max(1.0),
+                    "{model:?} pixel ({x}, {y}): the final buffer holds {} but the sums' mean is {}",
+                    final_texel[c],
+                    got[c]
+                );
+            }
+            rows.push(format!(
+                "| {} | ({x}, {y}) | {:.4} | {:.4} ± {:.4} |",
+                model.spec().cli_name,
+                want[1],
+                got[1],
+                error[1]
+            ));
+        }
+    }
+    println!(
+        "{} at {SPP} spp, green channel (worst |GPU − CPU| / (3σ + 1e-3) = {worst:.2}):\n| model | pixel | CPU quadrature | GPU ± σ |\n|---|---|---|---|\n{}",
+        environment.source.describe(),
+        rows.join("\n")
+    );
+    Ok(())
+}
+
+#[test]
+fn reference_path_agrees_with_the_cpu_quadrature_under_the_sky() -> Result<()> {
+    for_each_backend(|_, context| {
+        check_against_quadrature(
+            context,
+            Environment {
+                background: false,
+                rotation_deg: 40.0,
+                ..Environment::default()
+            },
+            SKY_SUBDIVISIONS,
+        )
+    })
+}
+
+#[test]
+fn reference_path_under_the_white_furnace_is_the_directional_albedo() -> Result<()> {
+    for_each_backend(|_, context| {
+        check_against_quadrature(context, Environment::white_furnace(), FURNACE_SUBDIVISIONS)
+    })
+}
+
+/// The reference path restarts on a camera move and an edit, stops adding
+/// samples at the target, and a scene without an environment allocates no
+/// sums.
+#[test]
+fn accumulation_restarts_on_changes_and_stops_at_the_target() -> Result<()> {
+    for_each_backend(|_, context| {
+        let scene = environment_only(Environment::white_furnace())?;
+        let view = ViewSettings {
+            spp: 8,
+            ..scene.view
+        };
+        let mut renderer = Renderer::for_scene(context, &scene, view, 32, 24)?;
+        renderer.set_environment_samples_per_frame(3);
+        renderer.render(&scene.camera, &view)?;
+        ensure!(
+            renderer.environment_samples() == 3,
+            "first frame: {}",
+            renderer.environment_samples()
+        );
+        renderer.render(&scene.camera, &view)?;
+        renderer.render(&scene.camera, &view)?;
+        renderer.render(&scene.camera, &view)?;
+        ensure!(
+            renderer.environment_samples() == 8,
+            "stops at the target: {}",
+            renderer.environment_samples()
+        );
+        let mut moved = scene.camera;
+        moved.yaw += 0.1;
+        renderer.render(&moved, &view)?;
+        ensure!(
+            renderer.environment_samples() == 3,
+            "a camera move restarts: {}",
+            renderer.environment_samples()
+        );
+        renderer.apply(ubershade_renderer::Edit::Material {
+            index: 0,
+            material: Box::new(scene.materials[0].clone()),
+        })?;
+        renderer.render(&moved, &view)?;
+        ensure!(
+            renderer.environment_samples() == 3,
+            "an edit restarts: {}",
+            renderer.environment_samples()
+        );
+
+        let plain = builtin_scene("material-test")?;
+        let mut renderer = Renderer::for_scene(context, &plain, plain.view, 32, 24)?;
+        renderer.render(&plain.camera, &plain.view)?;
+        ensure!(
+            renderer.read_environment_sums()?.is_none() && !renderer.layout().environment,
+            "a scene without an environment has no sums and no environment passes"
+        );
+        Ok(())
+    })
+}
