@@ -70,7 +70,7 @@ pub struct RenderArgs {
     #[arg(long)]
     pub environment: Option<String>,
     /// Scale on the environment's radiance (0 to 10000; default 1).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub env_intensity: Option<f32>,
     /// Yaw of the environment about +y, in degrees.
     #[arg(long, allow_negative_numbers = true)]

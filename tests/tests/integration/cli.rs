@@ -255,6 +255,33 @@ fn bad_input_fails_with_one_line_naming_the_cause() -> Result<()> {
         &run(&["render", "--tonemap", "filmic", "--out", out])?,
         "filmic",
     )?;
+    for (args, named) in [
+        (&["--environment", "night"][..], "night"),
+        (&["--environment", "uniform:1,2"][..], "uniform:1,2"),
+        (
+            &["--environment", "/nonexistent/studio.hdr"][..],
+            "/nonexistent/studio.hdr",
+        ),
+        (&["--env-intensity", "2"][..], "--env-intensity"),
+        (
+            &["--environment", "sky", "--env-intensity", "-1"][..],
+            "--env-intensity -1",
+        ),
+        (&["--environment", "sky", "--spp", "0"][..], "--spp 0"),
+        (
+            &["--environment", "sky", "--ibl", "prefiltered"][..],
+            "prefiltered",
+        ),
+        (
+            &["--environment", "sky", "--ibl", "raytraced"][..],
+            "raytraced",
+        ),
+    ] {
+        let mut full = vec!["render", "--size", "32x24"];
+        full.extend_from_slice(args);
+        full.extend_from_slice(&["--out", out]);
+        assert_clean_failure(&run(&full)?, named)?;
+    }
     assert_clean_failure(
         &run(&["render", "--exposure", "-99", "--out", out])?,
         "--exposure -99",
