@@ -447,6 +447,15 @@ pub fn pick_texture() -> DialogResult {
     })
 }
 
+/// Environment → File…: an equirectangular `.hdr` or `.exr` file.
+pub fn pick_environment() -> DialogResult {
+    run_dialog(|| {
+        dialog("Open environment")
+            .add_filter("HDR environment", &["hdr", "HDR", "exr", "EXR"])
+            .pick_file()
+    })
+}
+
 /// Save scene as…: a `.ron` path (the extension is added when missing).
 pub fn pick_save_scene(default_name: &str) -> DialogResult {
     let result = run_dialog(|| {

@@ -4,6 +4,7 @@
 
 pub mod actions;
 pub mod albedo_plot;
+pub mod environment_panel;
 pub mod inspector;
 pub mod loading;
 pub mod lobe_plot;
@@ -82,6 +83,8 @@ pub struct EditorApp {
     probe: Option<ubershade_renderer::probe::PixelProbe>,
     /// The Performance panel (View → Performance…).
     pub performance: performance::PerformancePanel,
+    /// The Environment window (View → Environment…).
+    pub environment: environment_panel::EnvironmentPanel,
     show_help: bool,
     show_about: bool,
     /// The viewport rectangle and view label for the window test (off
@@ -123,6 +126,7 @@ impl EditorApp {
             albedo: albedo_plot::AlbedoPlotState::default(),
             probe: None,
             performance: performance::PerformancePanel::default(),
+            environment: environment_panel::EnvironmentPanel::default(),
             show_help: false,
             show_about: false,
             ui_report: ui_report::UiReport::default(),
@@ -155,6 +159,12 @@ impl EditorApp {
                 ui.separator();
                 if ui.button("Performance…").clicked() {
                     self.performance.open = true;
+                }
+                if ui.button("Environment…").clicked() {
+                    self.environment.open = true;
+                }
+                if ui.button("White furnace").clicked() {
+                    environment_panel::white_furnace(&mut self.state, now);
                 }
                 if ui.button("Reset camera").clicked() {
                     self.state.scene.camera = self.state.home_camera;
@@ -537,6 +547,18 @@ impl EditorApp {
         if self.performance.open || self.performance.running() {
             self.performance
                 .window(&ctx, self.viewport.renderer(), &self.state.scene);
+        }
+        if self.environment.open {
+            let samples = self
+                .viewport
+                .renderer()
+                .map_or(0, ubershade_renderer::Renderer::environment_samples);
+            let mut restart = false;
+            self.environment
+                .window(&ctx, &mut self.state, samples, &mut restart, now);
+            if restart && let Some(renderer) = self.viewport.renderer_mut() {
+                renderer.restart_environment();
+            }
         }
     }
 }

@@ -20,6 +20,7 @@ use super::EditorApp;
 use super::recovery::Recovery;
 use super::state::EditorState;
 
+mod environment;
 mod recovery;
 use super::viewport::Viewport;
 
@@ -273,6 +274,16 @@ fn the_view_menu_picks_the_tone_map() -> TestResult {
     })
 }
 
+/// The text of the editor's first error toast ("" without one).
+pub(super) fn first_error_toast(app: &EditorApp) -> String {
+    app.state
+        .toasts
+        .iter()
+        .find(|t| t.is_error)
+        .map(|t| t.text.clone())
+        .unwrap_or_default()
+}
+
 fn corpus_file(relative: &str) -> PathBuf {
     std::env::var_os("UBERSHADE_CORPUS")
         .map(PathBuf::from)
@@ -330,13 +341,7 @@ fn a_failed_load_keeps_the_scene_and_names_the_file() -> TestResult {
         let app = harness.state();
         assert_eq!(app.state.scene.name, "default", "the scene is untouched");
         assert_eq!(app.state.scene.objects.len(), objects);
-        let error = app
-            .state
-            .toasts
-            .iter()
-            .find(|t| t.is_error)
-            .map(|t| t.text.clone())
-            .unwrap_or_default();
+        let error = first_error_toast(app);
         assert!(
             error.contains("missing-model.obj"),
             "the error names the file: {error}"

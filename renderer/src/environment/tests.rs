@@ -33,6 +33,23 @@ fn radical_inverse(mut i: u64, base: u64) -> f64 {
     result
 }
 
+/// The procedural sky's map.
+fn sky() -> std::result::Result<EnvironmentMap, crate::error::RendererError> {
+    EnvironmentMap::from_source(
+        &EnvironmentSource::Sky,
+        &TextureLimits::default(),
+        &mut Vec::new(),
+    )
+}
+
+/// The direction through the centre of texel (column, row).
+fn texel_centre(map: &EnvironmentMap, column: u32, row: u32) -> [f64; 3] {
+    uv_to_direction(
+        (f64::from(column) + 0.5) / f64::from(map.width),
+        (f64::from(row) + 0.5) / f64::from(map.height),
+    )
+}
+
 #[test]
 fn the_equirectangular_mapping_follows_the_design_and_round_trips() -> TestResult {
     let close =
@@ -112,19 +129,12 @@ fn sources_parse_and_bad_values_name_themselves() -> TestResult {
 /// power) gets most samples.
 #[test]
 fn the_sampling_density_integrates_to_one_and_matches_the_draws() -> TestResult {
-    let map = EnvironmentMap::from_source(
-        &EnvironmentSource::Sky,
-        &TextureLimits::default(),
-        &mut Vec::new(),
-    )?;
+    let map = sky()?;
     let distribution = EnvironmentDistribution::new(&map);
     let mut integral = 0.0;
     for row in 0..map.height {
         for column in 0..map.width {
-            let centre = uv_to_direction(
-                (f64::from(column) + 0.5) / f64::from(map.width),
-                (f64::from(row) + 0.5) / f64::from(map.height),
-            );
+            let centre = texel_centre(&map, column, row);
             integral += distribution.pdf(&map, centre) * map.texel_solid_angle(row);
         }
     }
@@ -135,10 +145,7 @@ fn the_sampling_density_integrates_to_one_and_matches_the_draws() -> TestResult 
     let (mut in_sun, mut expected_sun) = (0usize, 0.0);
     for row in 0..map.height {
         for column in 0..map.width {
-            let centre = uv_to_direction(
-                (f64::from(column) + 0.5) / f64::from(map.width),
-                (f64::from(row) + 0.5) / f64::from(map.height),
-            );
+            let centre = texel_centre(&map, column, row);
             if dot(centre, SKY_SUN_DIRECTION) > sun_cos {
                 expected_sun += distribution.pdf(&map, centre) * map.texel_solid_angle(row);
             }
@@ -158,10 +165,7 @@ fn the_sampling_density_integrates_to_one_and_matches_the_draws() -> TestResult 
             sample.pdf
         );
         let (column, row) = map.texel_of(w);
-        let centre = uv_to_direction(
-            (f64::from(column) + 0.5) / f64::from(map.width),
-            (f64::from(row) + 0.5) / f64::from(map.height),
-        );
+        let centre = texel_centre(&map, column, row);
         in_sun += usize::from(dot(centre, SKY_SUN_DIRECTION) > sun_cos);
     }
     let observed = in_sun as f64 / draws as f64;
@@ -180,21 +184,14 @@ fn the_sampling_density_integrates_to_one_and_matches_the_draws() -> TestResult 
 /// 2 %: the rim is antialiased), and the map spans more than 2.5 decades.
 #[test]
 fn the_sky_has_its_sun_and_a_high_dynamic_range() -> TestResult {
-    let map = EnvironmentMap::from_source(
-        &EnvironmentSource::Sky,
-        &TextureLimits::default(),
-        &mut Vec::new(),
-    )?;
+    let map = sky()?;
     assert_eq!((map.width, map.height), (SKY_WIDTH, SKY_HEIGHT));
     let near_sun = (SKY_SUN_RADIUS_DEG + 1.5).to_radians().cos();
     let mut sun_power = 0.0;
     let (mut max, mut min_above) = (0.0f64, f64::MAX);
     for row in 0..map.height {
         for column in 0..map.width {
-            let centre = uv_to_direction(
-                (f64::from(column) + 0.5) / f64::from(map.width),
-                (f64::from(row) + 0.5) / f64::from(map.height),
-            );
+            let centre = texel_centre(&map, column, row);
             let l = luminance(map.texel(column, row));
             max = max.max(l);
             if centre[1] > 0.1 {

@@ -150,6 +150,11 @@ impl EnvironmentBuffers {
         self.generation
     }
 
+    /// Bytes of the map's texels and tables (what a new environment uploads).
+    pub fn uploaded_bytes(&self) -> u64 {
+        self.texels.size() + self.cdf.size()
+    }
+
     /// The per-pixel sums (Σ, Σ² per pixel).
     pub fn accumulation(&self) -> &wgpu::Buffer {
         &self.accumulation

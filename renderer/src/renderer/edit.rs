@@ -5,9 +5,11 @@
 use glam::Mat4;
 
 use super::{Renderer, check_light_count};
+use crate::environment::{Environment, EnvironmentMap};
 use crate::error::{RendererError, Result};
 use crate::gbuffer::ModelSet;
 use crate::gpu_scene::tangent_stream;
+use crate::passes::ibl_reference::EnvironmentBuffers;
 use crate::scene::{Light, LightCloud, Material, TextureId, TextureImage};
 
 /// A small change to an uploaded scene.
@@ -36,6 +38,14 @@ pub enum Edit {
         tangents: Vec<glam::Vec4>,
         flags: Vec<bool>,
     },
+    /// Replace the environment (its source changed): the map, loaded by the
+    /// caller (so a bad file fails before the document changes), is
+    /// uploaded; `None` removes the environment. The layout follows at the
+    /// next frame (environment passes built or dropped).
+    Environment(Option<Box<(Environment, EnvironmentMap)>>),
+    /// The same environment with other settings (intensity, rotation,
+    /// background; the source must be the uploaded one): no upload.
+    EnvironmentSettings(Box<Environment>),
 }
 
 impl Renderer {
@@ -60,6 +70,27 @@ impl Renderer {
     /// [`Renderer::apply`]; returns the bytes written outside the material
     /// table (the tangent stream).
     fn apply_edit(&mut self, edit: Edit) -> Result<u64> {
+        let edit = match edit {
+            Edit::Environment(replacement) => return self.replace_environment(replacement),
+            Edit::EnvironmentSettings(settings) => {
+                settings.validate()?;
+                let Some(environment) = self.environment.as_mut() else {
+                    return Err(RendererError::InvalidParameter(
+                        "no environment to change the settings of".into(),
+                    ));
+                };
+                if environment.settings.source != settings.source {
+                    return Err(RendererError::InvalidParameter(format!(
+                        "the environment's source is {}, not {}: replace it with Edit::Environment",
+                        environment.settings.source.describe(),
+                        settings.source.describe()
+                    )));
+                }
+                environment.settings = *settings;
+                return Ok(0);
+            }
+            other => other,
+        };
         let Some(scene) = self.scene.as_mut() else {
             return Err(RendererError::InvalidParameter("no scene uploaded".into()));
         };
@@ -160,7 +191,39 @@ impl Renderer {
                     gpu_mesh.tangent_data = stream;
                 }
             }
+            // Applied above, before the scene is borrowed.
+            Edit::Environment(_) | Edit::EnvironmentSettings(_) => {}
         }
+        Ok(written)
+    }
+
+    /// [`Edit::Environment`]: new buffers (or none) and the passes rebound.
+    fn replace_environment(
+        &mut self,
+        replacement: Option<Box<(Environment, EnvironmentMap)>>,
+    ) -> Result<u64> {
+        let buffers = match replacement.as_deref() {
+            Some((settings, map)) => {
+                settings.validate()?;
+                Some(EnvironmentBuffers::new(
+                    &self.device,
+                    settings,
+                    map,
+                    self.size(),
+                ))
+            }
+            None => None,
+        };
+        let written = buffers
+            .as_ref()
+            .map_or(0, EnvironmentBuffers::uploaded_bytes);
+        self.environment = buffers;
+        self.passes.bind_lighting(
+            &self.device,
+            &self.targets,
+            &self.frame,
+            self.environment.as_ref(),
+        );
         Ok(written)
     }
 

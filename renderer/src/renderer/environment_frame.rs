@@ -14,9 +14,10 @@ use crate::passes::frame_resources::EnvironmentShading;
 use crate::passes::ibl_reference::{ACCUMULATION_BYTES_PER_PIXEL, EnvironmentBuffers};
 use crate::scene::OrbitCamera;
 
-/// Samples per pixel a frame adds by default (the editor's pace; the
+/// Samples per pixel a frame adds by default (the editor's pace: on
+/// lavapipe a 900 × 800 viewport spends about 200 ms per sample; the
 /// command line takes more per frame, [`Renderer::set_environment_samples_per_frame`]).
-pub const DEFAULT_SAMPLES_PER_FRAME: u32 = 4;
+pub const DEFAULT_SAMPLES_PER_FRAME: u32 = 1;
 /// Most samples per pixel one frame adds (one dispatch must stay short).
 pub const MAX_SAMPLES_PER_FRAME: u32 = 64;
 
@@ -96,6 +97,11 @@ impl Renderer {
     /// Samples per pixel each frame adds (clamped to 1..=[`MAX_SAMPLES_PER_FRAME`]).
     pub fn set_environment_samples_per_frame(&mut self, samples: u32) {
         self.environment_progress.samples_per_frame = samples.clamp(1, MAX_SAMPLES_PER_FRAME);
+    }
+
+    /// Restarts the reference path's accumulation at the next frame.
+    pub fn restart_environment(&mut self) {
+        self.environment_progress.epoch += 1;
     }
 
     /// Samples per pixel the reference path has accumulated (0 without an

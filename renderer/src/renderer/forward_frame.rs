@@ -47,7 +47,14 @@ impl Renderer {
     pub fn render_forward_frame(&mut self, camera: &OrbitCamera) -> Result<()> {
         self.ensure_forward()?;
         // The reference loops over every light.
-        self.write_frame_uniforms(camera, Culling::Naive, 0);
+        self.write_frame_uniforms(
+            camera,
+            super::FrameOptions {
+                culling: Culling::Naive,
+                spp: 0,
+                environment_only: false,
+            },
+        );
         let (_, background) = self.ambient_and_background();
         let size = self.size();
         let passes = &mut self.passes;

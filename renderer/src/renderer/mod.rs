@@ -204,6 +204,16 @@ pub struct Renderer {
     environment_progress: environment_frame::EnvironmentProgress,
 }
 
+/// What a frame's uniforms depend on besides the camera.
+#[derive(Clone, Copy, Debug)]
+struct FrameOptions {
+    culling: Culling,
+    /// The reference path's target samples per pixel.
+    spp: u32,
+    /// Shade with the environment alone (no point lights, no ambient).
+    environment_only: bool,
+}
+
 /// Refuses more than [`MAX_LIGHTS`] lights.
 fn check_light_count(count: usize) -> Result<()> {
     if count > MAX_LIGHTS as usize {
@@ -484,7 +494,12 @@ impl Renderer {
     /// and shading constants, and decides whether `culling` culls this
     /// frame in tiles ([`Renderer::frame_tiled`]); returns the scene radius
     /// (for the position view).
-    fn write_frame_uniforms(&mut self, camera: &OrbitCamera, culling: Culling, spp: u32) -> f32 {
+    fn write_frame_uniforms(&mut self, camera: &OrbitCamera, frame: FrameOptions) -> f32 {
+        let FrameOptions {
+            culling,
+            spp,
+            environment_only,
+        } = frame;
         let view_matrix = camera.view_matrix();
         let projection = camera.projection_matrix(self.targets.aspect());
         let frame = FrameUniform {
@@ -507,6 +522,13 @@ impl Renderer {
             None => (Vec::new(), Vec::new(), 1.0),
         };
         let (ambient, background) = self.ambient_and_background();
+        // The environment alone (the white furnace view): no point light
+        // and no ambient this frame; the document keeps its lights.
+        let (lights, ambient) = if environment_only {
+            (Vec::new(), [0.0; 3])
+        } else {
+            (lights, ambient)
+        };
         self.frame
             .transforms
             .write(&self.device, &self.queue, &frame, &objects);
@@ -565,7 +587,14 @@ impl Renderer {
             self.ensure_forward()?;
         }
         let size = self.size();
-        let radius = self.write_frame_uniforms(camera, view.culling, view.spp);
+        let radius = self.write_frame_uniforms(
+            camera,
+            FrameOptions {
+                culling: view.culling,
+                spp: view.spp,
+                environment_only: view.environment_only,
+            },
+        );
         let passes = &mut self.passes;
         self.frame.write_view(
             &self.queue,

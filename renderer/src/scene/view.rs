@@ -212,6 +212,10 @@ pub struct ViewSettings {
     /// Samples per pixel the environment's reference path accumulates to
     /// (`--spp`); it stops adding samples there.
     pub spp: u32,
+    /// Shade with the environment alone: no point light and no ambient in
+    /// the frame (the document keeps them). With a uniform radiance-1
+    /// environment this is the white furnace.
+    pub environment_only: bool,
 }
 
 impl Default for ViewSettings {
@@ -225,6 +229,7 @@ impl Default for ViewSettings {
             exposure: 1.0,
             tonemap: ToneMap::Clamp,
             spp: DEFAULT_SPP,
+            environment_only: false,
         }
     }
 }

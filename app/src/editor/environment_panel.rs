@@ -1,0 +1,264 @@
+//! The Environment window (View → Environment…): the scene's environment
+//! light (DESIGN.md §3.8). Source None / Uniform / Sky / File (a dialog
+//! through rfd, or a typed path where no dialog exists), intensity,
+//! rotation, background; the white furnace in one click (uniform radiance
+//! 1, no background, and the view's `environment_only`: point lights and
+//! ambient off in the frame, the document keeps them); the path
+//! (reference; the prefiltered path is not built yet), the target and the
+//! accumulated sample count, and Reset (restart the accumulation).
+//!
+//! A new source is loaded here first (`EnvironmentMap::from_source`): a bad
+//! file is a toast naming it, and the document and the renderer keep the
+//! environment they had. Source changes go to the renderer as
+//! `Edit::Environment` (with the loaded map), setting changes as
+//! `Edit::EnvironmentSettings` (no upload).
+
+use std::path::PathBuf;
+
+use eframe::egui;
+use ubershade_renderer::Edit;
+use ubershade_renderer::environment::{
+    Environment, EnvironmentMap, EnvironmentSource, MAX_ENVIRONMENT_INTENSITY,
+};
+use ubershade_renderer::loading::TextureLimits;
+
+use super::loading::{DialogResult, pick_environment};
+use super::state::EditorState;
+
+/// The window's state between frames.
+#[derive(Default)]
+pub struct EnvironmentPanel {
+    pub open: bool,
+    /// The typed path of the File source (used where no dialog exists).
+    path_text: String,
+}
+
+/// Which kind of source the radio buttons show.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum SourceKind {
+    None,
+    Uniform,
+    Sky,
+    File,
+}
+
+fn kind_of(environment: Option<&Environment>) -> SourceKind {
+    match environment.map(|e| &e.source) {
+        None => SourceKind::None,
+        Some(EnvironmentSource::Uniform(_)) => SourceKind::Uniform,
+        Some(EnvironmentSource::Sky) => SourceKind::Sky,
+        Some(EnvironmentSource::File(_)) => SourceKind::File,
+    }
+}
+
+/// Sets the document's environment to `environment` (a new source: its map
+/// is loaded first; on failure a toast names the cause and nothing changes).
+pub fn replace_environment(state: &mut EditorState, environment: Option<Environment>, now: f64) {
+    let loaded = match environment {
+        None => None,
+        Some(environment) => {
+            let mut warnings = Vec::new();
+            match EnvironmentMap::from_source(
+                &environment.source,
+                &TextureLimits::default(),
+                &mut warnings,
+            ) {
+                Ok(map) => {
+                    for warning in warnings {
+                        state.toast(now, warning, false);
+                    }
+                    Some(Box::new((environment, map)))
+                }
+                Err(error) => {
+                    state.toast(now, error.to_string(), true);
+                    return;
+                }
+            }
+        }
+    };
+    state.scene.environment = loaded.as_ref().map(|l| l.0.clone());
+    state.pending_edits.push(Edit::Environment(loaded));
+    state.dirty = true;
+}
+
+/// Sets the white furnace: uniform radiance 1, no background, and the
+/// environment alone in the frame.
+pub fn white_furnace(state: &mut EditorState, now: f64) {
+    replace_environment(state, Some(Environment::white_furnace()), now);
+    state.scene.view.environment_only = true;
+}
+
+impl EnvironmentPanel {
+    pub fn window(
+        &mut self,
+        ctx: &egui::Context,
+        state: &mut EditorState,
+        samples: u32,
+        restart: &mut bool,
+        now: f64,
+    ) {
+        let mut open = self.open;
+        egui::Window::new("Environment")
+            .open(&mut open)
+            .resizable(false)
+            .show(ctx, |ui| self.contents(ui, state, samples, restart, now));
+        self.open = open;
+    }
+
+    fn contents(
+        &mut self,
+        ui: &mut egui::Ui,
+        state: &mut EditorState,
+        samples: u32,
+        restart: &mut bool,
+        now: f64,
+    ) {
+        let current = state.scene.environment.clone();
+        let kind = kind_of(current.as_ref());
+        let base = current.clone().unwrap_or_default();
+        ui.horizontal(|ui| {
+            ui.label("Source");
+            if ui.radio(kind == SourceKind::None, "None").clicked() && kind != SourceKind::None {
+                replace_environment(state, None, now);
+            }
+            for (wanted, label, source) in [
+                (
+                    SourceKind::Uniform,
+                    "Uniform",
+                    EnvironmentSource::Uniform([1.0; 3]),
+                ),
+                (SourceKind::Sky, "Sky", EnvironmentSource::Sky),
+            ] {
+                if ui.radio(kind == wanted, label).clicked() && kind != wanted {
+                    let environment = Environment {
+                        source,
+                        ..base.clone()
+                    };
+                    replace_environment(state, Some(environment), now);
+                }
+            }
+            if ui.radio(kind == SourceKind::File, "File…").clicked() {
+                match pick_environment() {
+                    DialogResult::Picked(path) => self.load_file(state, &base, path, now),
+                    DialogResult::Cancelled => {}
+                    DialogResult::Unavailable(reason) => {
+                        state.toast(now, format!("{reason}; type the file's path below"), false);
+                    }
+                }
+            }
+        });
+        ui.horizontal(|ui| {
+            let label = ui.label("Environment file");
+            ui.add(
+                egui::TextEdit::singleline(&mut self.path_text)
+                    .hint_text(".hdr or .exr")
+                    .desired_width(200.0),
+            )
+            .labelled_by(label.id);
+            if ui.button("Load").clicked() && !self.path_text.trim().is_empty() {
+                let path = PathBuf::from(self.path_text.trim());
+                self.load_file(state, &base, path, now);
+            }
+        });
+        if ui
+            .button("White furnace")
+            .on_hover_text("Uniform radiance 1, no background, point lights and ambient off in the frame: each pixel shows its material's directional albedo")
+            .clicked()
+        {
+            white_furnace(state, now);
+        }
+        ui.checkbox(
+            &mut state.scene.view.environment_only,
+            "Environment only (no point lights, no ambient)",
+        );
+        ui.separator();
+        if let Some(environment) = current {
+            self.settings(ui, state, environment);
+        } else {
+            ui.label("No environment: nothing of it is allocated or compiled.");
+        }
+        ui.separator();
+        ui.horizontal(|ui| {
+            ui.label("Lighting path");
+            let _ = ui.radio(true, "Reference (Monte Carlo)");
+            ui.add_enabled(false, egui::RadioButton::new(false, "Prefiltered"))
+                .on_disabled_hover_text("not built yet");
+        });
+        ui.horizontal(|ui| {
+            ui.label(format!("Samples {samples} of"));
+            let label = ui.label("target");
+            ui.add(
+                egui::DragValue::new(&mut state.scene.view.spp)
+                    .range(1..=65_536)
+                    .suffix(" spp"),
+            )
+            .labelled_by(label.id);
+            if ui.button("Reset").clicked() {
+                *restart = true;
+            }
+        });
+    }
+
+    /// Intensity, rotation and background of the current environment.
+    fn settings(
+        &mut self,
+        ui: &mut egui::Ui,
+        state: &mut EditorState,
+        mut environment: Environment,
+    ) {
+        let before = environment.clone();
+        if let EnvironmentSource::Uniform(rgb) = &mut environment.source {
+            ui.horizontal(|ui| {
+                ui.label("Radiance");
+                for (name, channel) in ["R", "G", "B"].into_iter().zip(rgb.iter_mut()) {
+                    let label = ui.label(name);
+                    ui.add(
+                        egui::DragValue::new(channel)
+                            .range(0.0..=1000.0)
+                            .speed(0.01),
+                    )
+                    .labelled_by(label.id);
+                }
+            });
+        }
+        ui.add(
+            egui::Slider::new(&mut environment.intensity, 0.0..=MAX_ENVIRONMENT_INTENSITY)
+                .logarithmic(true)
+                .text("Intensity"),
+        );
+        ui.add(
+            egui::Slider::new(&mut environment.rotation_deg, -180.0..=180.0)
+                .suffix("°")
+                .text("Rotation"),
+        );
+        ui.checkbox(&mut environment.background, "Show as background");
+        if environment == before {
+            return;
+        }
+        state.scene.environment = Some(environment.clone());
+        state.dirty = true;
+        if environment.source == before.source {
+            state
+                .pending_edits
+                .push(Edit::EnvironmentSettings(Box::new(environment)));
+        } else {
+            // A uniform radiance edit is a new (one-texel) map.
+            let map = match &environment.source {
+                EnvironmentSource::Uniform(rgb) => EnvironmentMap::uniform(*rgb),
+                _ => return,
+            };
+            state
+                .pending_edits
+                .push(Edit::Environment(Some(Box::new((environment, map)))));
+        }
+    }
+
+    fn load_file(&mut self, state: &mut EditorState, base: &Environment, path: PathBuf, now: f64) {
+        self.path_text = path.display().to_string();
+        let environment = Environment {
+            source: EnvironmentSource::File(path),
+            ..base.clone()
+        };
+        replace_environment(state, Some(environment), now);
+    }
+}

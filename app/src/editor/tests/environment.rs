@@ -1,0 +1,94 @@
+//! The Environment window through the real editor: Sky builds the
+//! environment passes and accumulates samples, a bad file is a toast that
+//! names it and keeps the environment, White furnace is one click, None
+//! drops the environment passes again.
+
+use super::*;
+use ubershade_renderer::environment::EnvironmentSource;
+
+fn renderer_of<'a>(harness: &'a Harness<'_, EditorApp>) -> &'a Renderer {
+    harness
+        .state()
+        .viewport
+        .renderer()
+        .unwrap_or_else(|| panic!("the editor has a renderer"))
+}
+
+#[test]
+fn the_environment_window_sets_sky_furnace_and_none() -> TestResult {
+    for_each_editor("material-test", |mut harness| {
+        harness.run();
+        assert!(!renderer_of(&harness).layout().environment);
+        harness.get_by_label("View").click();
+        harness.run();
+        harness.get_by_label("Environment…").click();
+        harness.run();
+        assert!(harness.state().environment.open);
+
+        harness.get_by_label("Sky").click();
+        harness.run();
+        let environment = harness.state().state.scene.environment.clone();
+        assert_eq!(
+            environment.map(|e| e.source),
+            Some(EnvironmentSource::Sky),
+            "Sky set the document's environment"
+        );
+        assert!(
+            harness.state().state.dirty,
+            "an environment change is unsaved"
+        );
+        step_until(&mut harness, "samples under the sky", |app| {
+            app.viewport
+                .renderer()
+                .is_some_and(|r| r.layout().environment && r.environment_samples() > 0)
+        });
+
+        // A missing file: a toast names it, the sky stays.
+        harness
+            .get_by_role_and_label(Role::TextInput, "Environment file")
+            .focus();
+        harness.run();
+        harness.event(egui::Event::Text("/nonexistent/studio.hdr".into()));
+        harness.run();
+        harness.get_by_label("Load").click();
+        harness.run();
+        let app = harness.state();
+        let error = first_error_toast(app);
+        assert!(
+            error.contains("/nonexistent/studio.hdr"),
+            "the error names the file: {error}"
+        );
+        assert_eq!(
+            app.state.scene.environment.as_ref().map(|e| &e.source),
+            Some(&EnvironmentSource::Sky),
+            "a failed load keeps the environment"
+        );
+
+        harness.get_by_label("White furnace").click();
+        harness.run();
+        let app = harness.state();
+        assert_eq!(
+            app.state
+                .scene
+                .environment
+                .as_ref()
+                .map(|e| (&e.source, e.background)),
+            Some((&EnvironmentSource::Uniform([1.0; 3]), false)),
+            "White furnace: uniform 1 without background"
+        );
+        assert!(
+            app.state.scene.view.environment_only,
+            "and the environment alone"
+        );
+
+        harness.get_by_label("None").click();
+        harness.run();
+        assert!(harness.state().state.scene.environment.is_none());
+        step_until(&mut harness, "the environment passes dropped", |app| {
+            app.viewport
+                .renderer()
+                .is_some_and(|r| !r.layout().environment && r.environment_samples() == 0)
+        });
+        Ok(())
+    })
+}
