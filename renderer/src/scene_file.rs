@@ -450,6 +450,11 @@ impl SceneFile {
             });
         }
         warnings.append(&mut textures.warnings);
+        let environment = self
+            .environment
+            .clone()
+            .map(|e| resolve_environment(e, base, origin, limits, &mut warnings))
+            .transpose()?;
         let scene = Scene {
             name: self.name.clone(),
             meshes,
@@ -462,11 +467,35 @@ impl SceneFile {
             camera: self.camera,
             ambient: self.ambient,
             background: self.background,
-            environment: self.environment.clone(),
+            environment,
             view: self.view,
         };
         Ok((scene, warnings))
     }
+}
+
+/// A scene file's environment, checked: its settings in range, a file
+/// source's relative path resolved against the scene's folder `base` (as
+/// textures and meshes are), and the file decoded once, so a bad one fails
+/// the scene's load naming that file (the renderer decodes it again at
+/// upload).
+fn resolve_environment(
+    mut environment: crate::environment::Environment,
+    base: &Path,
+    origin: &Path,
+    limits: &TextureLimits,
+    warnings: &mut Vec<String>,
+) -> Result<crate::environment::Environment> {
+    environment
+        .validate()
+        .map_err(|e| RendererError::load(origin, e))?;
+    if let crate::environment::EnvironmentSource::File(path) = &mut environment.source {
+        if path.is_relative() {
+            *path = base.join(&*path);
+        }
+        crate::environment::EnvironmentMap::load(path, limits, warnings)?;
+    }
+    Ok(environment)
 }
 
 /// Loads a `.ron` scene file with the default [`TextureLimits`]; warnings

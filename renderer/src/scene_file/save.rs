@@ -260,7 +260,12 @@ fn scene_file_of(scene: &Scene, base: &Path) -> std::result::Result<SceneFile, S
         camera: scene.camera,
         ambient: scene.ambient,
         background: scene.background,
-        environment: scene.environment.clone(),
+        environment: scene.environment.clone().map(|mut environment| {
+            if let crate::environment::EnvironmentSource::File(path) = &mut environment.source {
+                *path = relative_path(path, base);
+            }
+            environment
+        }),
         view: scene.view,
     })
 }
@@ -301,6 +306,7 @@ mod tests {
         assert_eq!(a.camera, b.camera, "{}: camera", a.name);
         assert_eq!((a.ambient, a.background), (b.ambient, b.background));
         assert_eq!(a.view, b.view, "{}: view", a.name);
+        assert_eq!(a.environment, b.environment, "{}: environment", a.name);
         assert_eq!(a.mesh_sources.len(), b.mesh_sources.len());
         let counts = |s: &Scene| {
             s.meshes
@@ -345,6 +351,45 @@ mod tests {
             let rebuilt = parsed.build(Path::new("."), origin)?;
             assert_same_scene(&scene, &rebuilt);
         }
+        Ok(())
+    }
+
+    /// An environment file next to the scene is saved relative to it and
+    /// loads from the scene's folder whatever the working directory; a
+    /// missing one fails the load naming that file.
+    #[test]
+    fn an_environment_file_round_trips_relative_to_the_scene() -> TestResult {
+        use crate::environment::{Environment, EnvironmentSource};
+        let dir = TempDir::new("environment")?;
+        let hdr = dir.0.join("studio.hdr");
+        let pixels = vec![image::Rgb([0.5f32, 1.0, 2.0]); 8];
+        image::codecs::hdr::HdrEncoder::new(std::fs::File::create(&hdr)?).encode(&pixels, 4, 2)?;
+        let mut scene = builtin_scene("default")?;
+        scene.environment = Some(Environment {
+            source: EnvironmentSource::File(hdr.clone()),
+            intensity: 2.5,
+            rotation_deg: 30.0,
+            background: false,
+        });
+        let path = dir.0.join("lit.ron");
+        save_scene(&scene, &path)?;
+        let text = std::fs::read_to_string(&path)?;
+        assert!(
+            text.contains("File(\"studio.hdr\")"),
+            "saved relative to the scene: {text}"
+        );
+        let loaded = load_scene(&path)?;
+        assert_same_scene(&scene, &loaded);
+
+        std::fs::remove_file(&hdr)?;
+        let error = match load_scene(&path) {
+            Ok(_) => return Err("a scene whose environment file is missing loaded".into()),
+            Err(e) => e.to_string(),
+        };
+        assert!(
+            error.contains("studio.hdr"),
+            "the error names the file: {error}"
+        );
         Ok(())
     }
 
