@@ -139,7 +139,8 @@ impl Renderer {
             progress.samples = 0;
         }
         let per_frame = progress.samples_per_frame.max(1);
-        let samples = per_frame.min(target_spp.max(1).saturating_sub(progress.samples));
+        // A target of 0 (the forward reference frame) adds no sample.
+        let samples = per_frame.min(target_spp.saturating_sub(progress.samples));
         let eye_to_world = Mat3::from_mat4(view).transpose();
         environment.write(
             &self.queue,

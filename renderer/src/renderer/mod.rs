@@ -591,7 +591,7 @@ impl Renderer {
             camera,
             FrameOptions {
                 culling: view.culling,
-                spp: view.spp,
+                spp: view.spp.max(1),
                 environment_only: view.environment_only,
             },
         );
