@@ -1,9 +1,11 @@
+// import: equirect
 // environment.wgsl — the environment map on the GPU (renderer/src/environment):
 // the radiance of a world direction (nearest texel, intensity and yaw applied),
 // importance sampling by the tables of environment/sampling.rs and its
 // density. Mirrors EnvironmentMap::radiance, Environment::source_direction
 // and EnvironmentDistribution::{sample, pdf} (f64 there). Declares the
-// environment's bindings; imported by the reference path only (ibl_reference.wgsl).
+// environment's bindings; imported by the reference path (ibl_reference.wgsl)
+// and the prefiltered path's shading (ibl_prefiltered.wgsl).
 
 // Rust: passes::ibl_reference::EnvironmentUniform.
 struct EnvironmentUniform {
@@ -61,10 +63,11 @@ fn environment_luminance(rgb: vec3<f32>) -> f32 {
     return dot(rgb, vec3<f32>(0.2126, 0.7152, 0.0722));
 }
 
-// Index of the texel holding source direction d (DESIGN.md §3.8 mapping).
+// Index of the texel holding source direction d.
 fn environment_texel_index(d: vec3<f32>) -> u32 {
-    let u = 0.5 + atan2(d.x, -d.z) / (2.0 * PI);
-    let v = acos(clamp(d.y, -1.0, 1.0)) / PI;
+    let uv = equirect_uv(d);
+    let u = uv.x;
+    let v = uv.y;
     let w = i32(environment.width);
     let h = i32(environment.height);
     let column = ((i32(floor(u * f32(w))) % w) + w) % w;

@@ -38,6 +38,11 @@
 // frame (reference_normal, f32 bits), 0° black → red → yellow → white at
 // QUANTIZATION_ERROR_MAX_DEG and above; pixels either pass leaves uncovered
 // get the neutral checker. The legend is the ramp from 0° to the threshold.
+//
+// IBL-error view (VIEW_IBL_ERROR): |prefiltered − reference| / reference in
+// luminance (ubershader_ibl_error.wgsl), the same ramp from 0 to
+// IBL_ERROR_MAX_RELATIVE (white); the reference's luminance is floored at
+// IBL_ERROR_REFERENCE_FLOOR so black surfaces do not divide by zero.
 
 struct ViewUniform {
     mode: u32,
@@ -47,6 +52,12 @@ struct ViewUniform {
     position_scale: f32,
     // TONEMAP_* of the final view (tonemap.wgsl), after exposure.
     tonemap: u32,
+    // 1 where the final texel holds the ibl-error view's terms (the
+    // Compare layout), else 0.
+    ibl_error_valid: u32,
+    _pad0: u32,
+    _pad1: u32,
+    _pad2: u32,
 }
 
 @group(FULLSCREEN_GROUP) @binding(GBUFFER_BINDING_SILHOUETTE) var gbuffer_silhouette: texture_2d<f32>;
@@ -144,7 +155,7 @@ fn legend_colour(pixel: vec2<i32>) -> vec3<f32> {
     if p.x < 0 || p.y < 0 || p.y >= VIEW_LEGEND_BOX_PX {
         return vec3<f32>(0.0);
     }
-    if view.mode == VIEW_QUANTIZATION_ERROR {
+    if view.mode == VIEW_QUANTIZATION_ERROR || view.mode == VIEW_IBL_ERROR {
         let ramp = VIEW_LEGEND_WIDTH_PX - 2 * VIEW_LEGEND_MARGIN_PX;
         if p.x >= ramp {
             return vec3<f32>(0.0);
@@ -209,6 +220,17 @@ fn fs_main(@builtin(position) frag_coord: vec4<f32>) -> @location(0) vec4<f32> {
             let reference = bitcast<vec4<f32>>(textureLoad(reference_normal, pixel, 0));
             let covered = reference.a > 0.5 && !background;
             colour = select(neutral_pattern(pixel), heat(angle_deg(s.normal, reference.xyz) / QUANTIZATION_ERROR_MAX_DEG), covered);
+            let legend = legend_colour(pixel);
+            if legend.r >= 0.0 { colour = legend; }
+        }
+        case VIEW_IBL_ERROR: {
+            // ubershader_ibl_error.wgsl wrote (|Δ| luminance, reference
+            // luminance, prefiltered luminance); without the Compare layout
+            // (no environment) the texel is the plain final image, whose
+            // reference channel means nothing: the checker shows instead.
+            let e = load(gbuffer_final, pixel);
+            let relative = e.r / max(e.g, IBL_ERROR_REFERENCE_FLOOR);
+            colour = select(neutral_pattern(pixel), heat(relative / IBL_ERROR_MAX_RELATIVE), !background && view.ibl_error_valid != 0u);
             let legend = legend_colour(pixel);
             if legend.r >= 0.0 { colour = legend; }
         }

@@ -10,7 +10,9 @@
 //! World directions have +y up. The mapping of DESIGN.md §3.8:
 //! u = 0.5 + atan2(ω.x, −ω.z) / 2π, v = acos(ω.y) / π; row 0 is the zenith.
 
+pub mod albedo_table;
 mod map;
+pub mod prefilter;
 mod sampling;
 mod sky;
 #[cfg(test)]
@@ -93,6 +95,32 @@ impl EnvironmentSource {
     }
 }
 
+/// How environment light is computed (DESIGN.md §3.8, `--ibl`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub enum IblPath {
+    /// Progressive Monte Carlo with MIS (`passes/ibl_reference.rs`).
+    #[default]
+    Reference,
+    /// Irradiance SH9 + prefiltered radiance × directional-albedo tables
+    /// (`passes/ibl_prefilter.rs`).
+    Prefiltered,
+}
+
+impl IblPath {
+    pub const ALL: [IblPath; 2] = [IblPath::Reference, IblPath::Prefiltered];
+
+    pub const fn cli_name(self) -> &'static str {
+        match self {
+            IblPath::Reference => "reference",
+            IblPath::Prefiltered => "prefiltered",
+        }
+    }
+
+    pub fn from_cli_name(name: &str) -> Option<Self> {
+        IblPath::ALL.into_iter().find(|p| p.cli_name() == name)
+    }
+}
+
 /// Largest intensity scale accepted (`--env-intensity`, the editor).
 pub const MAX_ENVIRONMENT_INTENSITY: f32 = 1.0e4;
 
@@ -109,6 +137,8 @@ pub struct Environment {
     /// Whether background pixels show the environment (else the scene's
     /// background colour).
     pub background: bool,
+    /// Reference (Monte Carlo) or prefiltered (split sum).
+    pub path: IblPath,
 }
 
 impl Default for Environment {
@@ -118,6 +148,7 @@ impl Default for Environment {
             intensity: 1.0,
             rotation_deg: 0.0,
             background: true,
+            path: IblPath::Reference,
         }
     }
 }

@@ -212,6 +212,45 @@ pub const F32_STORAGE_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba32U
 /// Half-precision storage.
 pub const F16_STORAGE_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba16Float;
 
+/// Which environment-light passes a layout builds (DESIGN.md §3.8). A
+/// scene without an environment gets [`EnvironmentLighting::None`]: no
+/// environment pass is compiled and nothing of it is allocated.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum EnvironmentLighting {
+    #[default]
+    None,
+    /// The Monte Carlo reference path (`--ibl reference`).
+    Reference,
+    /// The split-sum fast path (`--ibl prefiltered`).
+    Prefiltered,
+    /// Both, for the `ibl-error` view: the reference accumulates and the
+    /// ubershader writes the prefiltered path's difference from it.
+    Compare,
+}
+
+impl EnvironmentLighting {
+    /// Whether the reference path runs.
+    pub const fn reference(self) -> bool {
+        matches!(
+            self,
+            EnvironmentLighting::Reference | EnvironmentLighting::Compare
+        )
+    }
+
+    /// Whether the prefiltered path's resources are needed.
+    pub const fn prefiltered(self) -> bool {
+        matches!(
+            self,
+            EnvironmentLighting::Prefiltered | EnvironmentLighting::Compare
+        )
+    }
+
+    /// Whether the scene has an environment at all.
+    pub const fn any(self) -> bool {
+        !matches!(self, EnvironmentLighting::None)
+    }
+}
+
 /// Which textures exist and in which format, for one precision, encoding
 /// and set of material models.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -220,10 +259,8 @@ pub struct GbufferLayout {
     pub encoding: NormalEncoding,
     /// The material models the layout (and its shaders) serve.
     pub models: ModelSet,
-    /// Whether the scene has an environment: then the passes include the
-    /// reference path and the environment ubershader (else neither is
-    /// compiled, and nothing of the environment is allocated).
-    pub environment: bool,
+    /// The environment passes the scene needs (none without an environment).
+    pub environment: EnvironmentLighting,
 }
 
 impl GbufferLayout {
@@ -232,12 +269,12 @@ impl GbufferLayout {
             precision,
             encoding,
             models,
-            environment: false,
+            environment: EnvironmentLighting::None,
         }
     }
 
-    /// The same layout, serving a scene with (or without) an environment.
-    pub const fn with_environment(mut self, environment: bool) -> Self {
+    /// The same layout, serving a scene with `environment` lighting.
+    pub const fn with_environment(mut self, environment: EnvironmentLighting) -> Self {
         self.environment = environment;
         self
     }

@@ -25,6 +25,13 @@
 //! | `wireframe.wgsl` | the line overlay |
 //! | `depth_copy.wgsl` | depth → R32Uint bits, for depth read-backs |
 //! | `brdf_eval.wgsl` | the compute BRDF evaluator behind `ubershade brdf --backend gpu` |
+//! | `environment.wgsl` | the environment map: radiance, importance sampling (reference path) |
+//! | `equirect.wgsl` | the equirectangular direction ↔ (u, v) mapping |
+//! | `brdf_sampling.wgsl` | BRDF-side sampling of the reference path |
+//! | `ibl_reference.wgsl` | the reference path (compute): MIS samples into per-pixel sums |
+//! | `ibl_prefilter.wgsl` | the prefiltered path's radiance chain (once per environment) |
+//! | `ibl_prefiltered.wgsl` | the prefiltered path at a surface: SH9 irradiance, chain × albedo tables |
+//! | `ubershader_environment.wgsl`, `ubershader_prefiltered.wgsl`, `ubershader_ibl_error.wgsl` | the ubershader variants of scenes with an environment |
 //! | `brdf_params` (generated) | `struct BrdfParams`, its clamps, a surface's parameters (material-model table) |
 //! | `material2` (generated) | g-buffer material 2 pack/unpack per model (material-model table) |
 
@@ -56,6 +63,12 @@ pub const BRDF_SAMPLING_WGSL: &str = include_str!("../../shaders/brdf_sampling.w
 pub const IBL_REFERENCE_WGSL: &str = include_str!("../../shaders/ibl_reference.wgsl");
 pub const UBERSHADER_ENVIRONMENT_WGSL: &str =
     include_str!("../../shaders/ubershader_environment.wgsl");
+pub const EQUIRECT_WGSL: &str = include_str!("../../shaders/equirect.wgsl");
+pub const IBL_PREFILTER_WGSL: &str = include_str!("../../shaders/ibl_prefilter.wgsl");
+pub const IBL_PREFILTERED_WGSL: &str = include_str!("../../shaders/ibl_prefiltered.wgsl");
+pub const UBERSHADER_PREFILTERED_WGSL: &str =
+    include_str!("../../shaders/ubershader_prefiltered.wgsl");
+pub const UBERSHADER_IBL_ERROR_WGSL: &str = include_str!("../../shaders/ubershader_ibl_error.wgsl");
 
 /// Bits of `MaterialUniform::texture_flags`: a slot's `has_texture` flag.
 pub const TEXTURE_FLAG_DIFFUSE: u32 = 1;
@@ -112,11 +125,18 @@ pub mod slots {
     pub const IBL_BINDING_ENVIRONMENT: u32 = 12;
     pub const IBL_BINDING_TEXELS: u32 = 13;
     pub const IBL_BINDING_CDF: u32 = 14;
+    /// The prefiltered path's bindings in the fullscreen group: irradiance
+    /// SH coefficients, the radiance chain and its sampler, the
+    /// directional-albedo tables.
+    pub const IBL_BINDING_IRRADIANCE: u32 = 15;
+    pub const IBL_BINDING_PREFILTERED: u32 = 16;
+    pub const IBL_BINDING_PREFILTERED_SAMPLER: u32 = 17;
+    pub const IBL_BINDING_ALBEDO_TABLE: u32 = 18;
     /// The forward pass's second colour target: the eye-space normal.
     pub const FORWARD_LOCATION_NORMAL: u32 = 1;
 
     /// `(WGSL name, value)` of every slot above.
-    pub const ALL: [(&str, u32); 35] = [
+    pub const ALL: [(&str, u32); 39] = [
         ("GEOMETRY_GROUP_FRAME", GEOMETRY_GROUP_FRAME),
         ("GEOMETRY_GROUP_OBJECT", GEOMETRY_GROUP_OBJECT),
         ("GEOMETRY_GROUP_MATERIAL", GEOMETRY_GROUP_MATERIAL),
@@ -155,6 +175,13 @@ pub mod slots {
         ("IBL_BINDING_ENVIRONMENT", IBL_BINDING_ENVIRONMENT),
         ("IBL_BINDING_TEXELS", IBL_BINDING_TEXELS),
         ("IBL_BINDING_CDF", IBL_BINDING_CDF),
+        ("IBL_BINDING_IRRADIANCE", IBL_BINDING_IRRADIANCE),
+        ("IBL_BINDING_PREFILTERED", IBL_BINDING_PREFILTERED),
+        (
+            "IBL_BINDING_PREFILTERED_SAMPLER",
+            IBL_BINDING_PREFILTERED_SAMPLER,
+        ),
+        ("IBL_BINDING_ALBEDO_TABLE", IBL_BINDING_ALBEDO_TABLE),
     ];
 }
 
@@ -220,6 +247,11 @@ pub const STABILITY_RECONSTRUCT_Z_CLAMP: f32 = 1e-3;
 /// Quantization-error view: this angular error (degrees) and above is white
 /// (0° black, the ramp black → red → yellow → white in between).
 pub const QUANTIZATION_ERROR_MAX_DEG: f32 = 1.0;
+/// IBL-error view: this relative error (|prefiltered − reference| over the
+/// reference, in luminance) and above is white.
+pub const IBL_ERROR_MAX_RELATIVE: f32 = 0.5;
+/// IBL-error view: the least reference luminance divided by.
+pub const IBL_ERROR_REFERENCE_FLOOR: f32 = 1e-3;
 /// The view pass's legend (stability and quantization-error views) fills
 /// the top-left `VIEW_LEGEND_WIDTH_PX × VIEW_LEGEND_HEIGHT_PX` pixels.
 pub const VIEW_LEGEND_WIDTH_PX: u32 = 160;
@@ -315,6 +347,9 @@ pub fn prelude_for(models: ModelSet) -> String {
         u32_constants(&crate::light_tiles::wgsl_u32_constants()),
         u32_constants(&crate::passes::ibl_reference::wgsl_u32_constants()),
         f32_constants(&crate::passes::ibl_reference::wgsl_f32_constants()),
+        u32_constants(&crate::environment::albedo_table::wgsl_u32_constants()),
+        crate::environment::albedo_table::wgsl_f0_array(),
+        u32_constants(&crate::environment::prefilter::wgsl_u32_constants()),
         f32_constants(&crate::light_tiles::wgsl_f32_constants()),
         f32_constants(&[
             ("TANGENT_FLAGGED_W", TANGENT_FLAGGED_W),
@@ -329,6 +364,8 @@ pub fn prelude_for(models: ModelSet) -> String {
                 STABILITY_RECONSTRUCT_Z_CLAMP,
             ),
             ("QUANTIZATION_ERROR_MAX_DEG", QUANTIZATION_ERROR_MAX_DEG),
+            ("IBL_ERROR_MAX_RELATIVE", IBL_ERROR_MAX_RELATIVE),
+            ("IBL_ERROR_REFERENCE_FLOOR", IBL_ERROR_REFERENCE_FLOOR),
         ]),
         legend,
     ];
@@ -361,10 +398,18 @@ pub enum Program {
     IblReference,
     /// The ubershader plus the environment's mean (entry `fs_environment`).
     UbershaderEnvironment,
+    /// The prefiltered path's radiance chain, one draw per level (entry
+    /// `fs_prefilter`; once per environment).
+    IblPrefilter,
+    /// The ubershader plus the prefiltered path (entry `fs_prefiltered`).
+    UbershaderPrefiltered,
+    /// The `ibl-error` view's ubershader: prefiltered minus reference
+    /// (entry `fs_ibl_error`).
+    UbershaderIblError,
 }
 
 impl Program {
-    pub const ALL: [Program; 10] = [
+    pub const ALL: [Program; 13] = [
         Program::Geometry,
         Program::Ubershader,
         Program::View,
@@ -375,6 +420,9 @@ impl Program {
         Program::LightCulling,
         Program::IblReference,
         Program::UbershaderEnvironment,
+        Program::IblPrefilter,
+        Program::UbershaderPrefiltered,
+        Program::UbershaderIblError,
     ];
 
     /// The module whose imports make up this program (after the prelude).
@@ -389,6 +437,9 @@ impl Program {
             Program::LightCulling => "light_culling",
             Program::IblReference => "ibl_reference",
             Program::UbershaderEnvironment => "ubershader_environment",
+            Program::IblPrefilter => "ibl_prefilter",
+            Program::UbershaderPrefiltered => "ubershader_prefiltered",
+            Program::UbershaderIblError => "ubershader_ibl_error",
             Program::Forward => "forward",
         }
     }
@@ -404,7 +455,7 @@ impl Program {
 
 /// Every WGSL module of `shaders/`, by import name (the file name without
 /// `.wgsl`).
-pub const MODULES: [(&str, &str); 24] = [
+pub const MODULES: [(&str, &str); 29] = [
     ("gbuffer", GBUFFER_WGSL),
     ("brdf", BRDF_WGSL),
     ("lighting", LIGHTING_WGSL),
@@ -429,6 +480,11 @@ pub const MODULES: [(&str, &str); 24] = [
     ("brdf_sampling", BRDF_SAMPLING_WGSL),
     ("ibl_reference", IBL_REFERENCE_WGSL),
     ("ubershader_environment", UBERSHADER_ENVIRONMENT_WGSL),
+    ("equirect", EQUIRECT_WGSL),
+    ("ibl_prefilter", IBL_PREFILTER_WGSL),
+    ("ibl_prefiltered", IBL_PREFILTERED_WGSL),
+    ("ubershader_prefiltered", UBERSHADER_PREFILTERED_WGSL),
+    ("ubershader_ibl_error", UBERSHADER_IBL_ERROR_WGSL),
 ];
 
 /// The source of module `name`: a file of `shaders/`, or one the

@@ -136,6 +136,9 @@ pub struct ViewUniform {
     pub position_scale: f32,
     /// [`crate::tonemap::ToneMap::id`] of the final view.
     pub tonemap: u32,
+    /// 1 where g-buffer 6 holds the ibl-error view's terms.
+    pub ibl_error_valid: u32,
+    pub _pad: [u32; 3],
 }
 
 /// `PointLight` of lighting.wgsl: an eye-space light.

@@ -6,7 +6,9 @@
 use anyhow::{Result, bail};
 use ubershade_renderer::Renderer;
 use ubershade_renderer::builtin::place_obj_with;
-use ubershade_renderer::environment::{Environment, EnvironmentSource, MAX_ENVIRONMENT_INTENSITY};
+use ubershade_renderer::environment::{
+    Environment, EnvironmentSource, IblPath, MAX_ENVIRONMENT_INTENSITY,
+};
 use ubershade_renderer::gpu::GpuContext;
 use ubershade_renderer::loading::TextureLimits;
 use ubershade_renderer::renderer::MAX_SAMPLES_PER_FRAME;
@@ -94,7 +96,7 @@ pub fn run(args: &RenderArgs) -> Result<()> {
     renderer.set_environment_samples_per_frame(MAX_SAMPLES_PER_FRAME);
     renderer.render(&scene.camera, &view)?;
     // The reference path accumulates over frames up to --spp.
-    while renderer.environment_samples() < view.spp && scene.environment.is_some() {
+    while renderer.environment_needs_samples(&view) {
         renderer.render(&scene.camera, &view)?;
     }
     match format {
@@ -146,15 +148,14 @@ fn apply_environment_args(
         }
         environment.rotation_deg = rotation;
     }
-    match args.ibl.as_deref() {
-        None | Some("reference") => {}
-        Some("prefiltered") => {
-            bail!("--ibl prefiltered: the prefiltered path is not built yet; use --ibl reference")
-        }
-        Some(other) => bail!("--ibl {other:?}: expected reference"),
-    }
-    if args.ibl.is_some() && scene.environment.is_none() {
-        return Err(needs("--ibl"));
+    if let Some(name) = args.ibl.as_deref() {
+        let path = IblPath::from_cli_name(name)
+            .ok_or_else(|| anyhow::anyhow!("--ibl {name:?}: expected reference or prefiltered"))?;
+        scene
+            .environment
+            .as_mut()
+            .ok_or_else(|| needs("--ibl"))?
+            .path = path;
     }
     match args.spp {
         Some(spp) if !(1..=MAX_RENDER_SPP).contains(&spp) => {

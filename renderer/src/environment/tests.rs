@@ -348,6 +348,7 @@ fn quadrature_under_a_uniform_environment_is_the_directional_albedo() -> TestRes
         intensity: 0.5,
         rotation_deg: 30.0,
         background: false,
+        path: crate::environment::IblPath::Reference,
     };
     let map = EnvironmentMap::uniform([2.0; 3]);
     let theta: f64 = 0.6;

@@ -15,6 +15,7 @@ use crate::error::Result;
 use crate::gbuffer::GbufferLayout;
 use crate::passes::frame_resources::FrameResources;
 use crate::passes::gbuffer_read::GbufferRead;
+use crate::passes::ibl_prefilter::{IblPrefilterPass, PrefilteredEnvironment};
 use crate::passes::{CONTROL_FLOW_CONSTANTS_USAGE, checked, create_shader, storage_entry};
 use crate::pipelines::PipelineFactory;
 use crate::shaders::{Program, slots};
@@ -73,6 +74,11 @@ pub struct EnvironmentUniform {
 /// The scene's environment on the GPU, and the reference path's sums.
 pub struct EnvironmentBuffers {
     pub settings: Environment,
+    /// The map, kept to build the prefiltered path's resources when a
+    /// layout first asks for them.
+    map: EnvironmentMap,
+    /// The prefiltered path's resources, once a layout needed them.
+    prefiltered: Option<PrefilteredEnvironment>,
     map_size: (u32, u32),
     floor: f32,
     total: f32,
@@ -120,6 +126,8 @@ impl EnvironmentBuffers {
             .collect();
         EnvironmentBuffers {
             settings: settings.clone(),
+            map: map.clone(),
+            prefiltered: None,
             map_size: (map.width, map.height),
             floor: distribution.floor as f32,
             total: distribution.total as f32,
@@ -150,9 +158,43 @@ impl EnvironmentBuffers {
         self.generation
     }
 
+    /// The prefiltered path's resources, if built.
+    pub fn prefiltered(&self) -> Option<&PrefilteredEnvironment> {
+        self.prefiltered.as_ref()
+    }
+
+    /// Builds the prefiltered path's resources unless they exist (the
+    /// prefilter pipeline counts in `pipelines`); a new build bumps the
+    /// generation, so the passes bind them.
+    pub fn ensure_prefiltered(
+        &mut self,
+        pipelines: &PipelineFactory<'_>,
+        queue: &wgpu::Queue,
+        layout: &GbufferLayout,
+    ) -> Result<()> {
+        if self.prefiltered.is_some() {
+            return Ok(());
+        }
+        let device = pipelines.device();
+        let pass = IblPrefilterPass::new(pipelines, layout)?;
+        let built =
+            crate::gpu_faults::error_scoped(device, "prefiltering the environment", || {
+                pass.build(device, queue, &self.map)
+            })??;
+        self.prefiltered = Some(built);
+        self.generation += 1;
+        Ok(())
+    }
+
     /// Bytes of the map's texels and tables (what a new environment uploads).
     pub fn uploaded_bytes(&self) -> u64 {
         self.texels.size() + self.cdf.size()
+    }
+
+    /// The map's constants, texels and sampling tables (bound by the
+    /// prefiltered ubershader for the background and the rotation).
+    pub fn map_buffers(&self) -> (&wgpu::Buffer, &wgpu::Buffer, &wgpu::Buffer) {
+        (&self.uniform, &self.texels, &self.cdf)
     }
 
     /// The per-pixel sums (Σ, Σ² per pixel).

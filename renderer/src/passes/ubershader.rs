@@ -7,10 +7,11 @@
 //! ([`FrameResources`]).
 
 use crate::error::Result;
-use crate::gbuffer::{GbufferLayout, GbufferSlot};
+use crate::gbuffer::{EnvironmentLighting, GbufferLayout, GbufferSlot};
 use crate::passes::frame_resources::FrameResources;
 use crate::passes::fullscreen::{draw_fullscreen, fullscreen_pipeline_with_entry};
 use crate::passes::gbuffer_read::GbufferRead;
+use crate::passes::ibl_reference::EnvironmentBuffers;
 use crate::passes::{constants_entry, create_shader, storage_entry};
 use crate::pipelines::PipelineFactory;
 use crate::shaders::{Program, slots};
@@ -19,8 +20,9 @@ use crate::targets::RenderTargets;
 pub struct UbershaderPass {
     /// The g-buffer inputs (slots 1–4, depth, reconstruction constants).
     gbuffer: GbufferRead,
-    /// Built as the environment variant (binds the reference path's sums).
-    environment: bool,
+    /// The environment variant it was built as (which environment
+    /// resources it binds).
+    environment: EnvironmentLighting,
     pipeline: wgpu::RenderPipeline,
     bind_group_layout: wgpu::BindGroupLayout,
     bind_group: Option<wgpu::BindGroup>,
@@ -29,12 +31,14 @@ pub struct UbershaderPass {
 impl UbershaderPass {
     pub fn new(pipelines: &PipelineFactory<'_>, layout: &GbufferLayout) -> Result<Self> {
         let device = pipelines.device();
-        // A scene with an environment: the variant that adds the reference
-        // path's mean (shaders/ubershader_environment.wgsl).
-        let (program, entry) = if layout.environment {
-            (Program::UbershaderEnvironment, "fs_environment")
-        } else {
-            (Program::Ubershader, "fs_main")
+        // A scene with an environment: the variant of its path
+        // (shaders/ubershader_environment.wgsl, ubershader_prefiltered.wgsl,
+        // ubershader_ibl_error.wgsl).
+        let (program, entry) = match layout.environment {
+            EnvironmentLighting::None => (Program::Ubershader, "fs_main"),
+            EnvironmentLighting::Reference => (Program::UbershaderEnvironment, "fs_environment"),
+            EnvironmentLighting::Prefiltered => (Program::UbershaderPrefiltered, "fs_prefiltered"),
+            EnvironmentLighting::Compare => (Program::UbershaderIblError, "fs_ibl_error"),
         };
         let shader = create_shader(device, program, layout)?;
         let gbuffer = GbufferRead::new(layout);
@@ -53,12 +57,40 @@ impl UbershaderPass {
             wgpu::ShaderStages::FRAGMENT,
             true,
         ));
-        if layout.environment {
+        let fragment = wgpu::ShaderStages::FRAGMENT;
+        if layout.environment.reference() {
             entries.push(storage_entry(
                 slots::IBL_BINDING_ACCUMULATION,
-                wgpu::ShaderStages::FRAGMENT,
+                fragment,
                 true,
             ));
+        }
+        if layout.environment.prefiltered() {
+            for binding in [
+                slots::IBL_BINDING_ENVIRONMENT,
+                slots::IBL_BINDING_TEXELS,
+                slots::IBL_BINDING_CDF,
+                slots::IBL_BINDING_IRRADIANCE,
+                slots::IBL_BINDING_ALBEDO_TABLE,
+            ] {
+                entries.push(storage_entry(binding, fragment, true));
+            }
+            entries.push(wgpu::BindGroupLayoutEntry {
+                binding: slots::IBL_BINDING_PREFILTERED,
+                visibility: fragment,
+                ty: wgpu::BindingType::Texture {
+                    sample_type: wgpu::TextureSampleType::Float { filterable: true },
+                    view_dimension: wgpu::TextureViewDimension::D2,
+                    multisampled: false,
+                },
+                count: None,
+            });
+            entries.push(wgpu::BindGroupLayoutEntry {
+                binding: slots::IBL_BINDING_PREFILTERED_SAMPLER,
+                visibility: fragment,
+                ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
+                count: None,
+            });
         }
         let bind_group_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("ubershader"),
@@ -83,23 +115,54 @@ impl UbershaderPass {
 
     /// Rebuilds the bind group for new targets (after a resize) or new
     /// frame buffers (a new [`FrameResources::generation`]).
-    /// `environment_sums`: the reference path's sums, for the environment
-    /// variant (ignored by the plain one).
+    /// `environment`: the scene's environment, for the environment variants
+    /// (ignored by the plain one). A variant whose resources are missing
+    /// gets no bind group and draws nothing until they are bound.
     pub fn bind(
         &mut self,
         device: &wgpu::Device,
         targets: &RenderTargets,
         frame: &FrameResources,
-        environment_sums: Option<&wgpu::Buffer>,
+        environment: Option<&EnvironmentBuffers>,
     ) {
+        self.bind_group = None;
         let mut entries = self.gbuffer.bind_entries(targets, frame);
-        if self.environment
-            && let Some(sums) = environment_sums
-        {
-            entries.push(wgpu::BindGroupEntry {
-                binding: slots::IBL_BINDING_ACCUMULATION,
-                resource: sums.as_entire_binding(),
-            });
+        if self.environment.any() {
+            let Some(environment) = environment else {
+                return;
+            };
+            if self.environment.reference() {
+                entries.push(wgpu::BindGroupEntry {
+                    binding: slots::IBL_BINDING_ACCUMULATION,
+                    resource: environment.accumulation().as_entire_binding(),
+                });
+            }
+            if self.environment.prefiltered() {
+                let Some(prefiltered) = environment.prefiltered() else {
+                    return;
+                };
+                let (uniform, texels, cdf) = environment.map_buffers();
+                for (binding, buffer) in [
+                    (slots::IBL_BINDING_ENVIRONMENT, uniform),
+                    (slots::IBL_BINDING_TEXELS, texels),
+                    (slots::IBL_BINDING_CDF, cdf),
+                    (slots::IBL_BINDING_IRRADIANCE, &prefiltered.irradiance),
+                    (slots::IBL_BINDING_ALBEDO_TABLE, &prefiltered.albedo_table),
+                ] {
+                    entries.push(wgpu::BindGroupEntry {
+                        binding,
+                        resource: buffer.as_entire_binding(),
+                    });
+                }
+                entries.push(wgpu::BindGroupEntry {
+                    binding: slots::IBL_BINDING_PREFILTERED,
+                    resource: wgpu::BindingResource::TextureView(&prefiltered.radiance_view),
+                });
+                entries.push(wgpu::BindGroupEntry {
+                    binding: slots::IBL_BINDING_PREFILTERED_SAMPLER,
+                    resource: wgpu::BindingResource::Sampler(&prefiltered.sampler),
+                });
+            }
         }
         entries.push(wgpu::BindGroupEntry {
             binding: slots::SHADING_BINDING_LIGHTS,

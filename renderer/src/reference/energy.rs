@@ -67,7 +67,17 @@ fn horizon_theta(l: DVec3, phi: (f64, f64)) -> f64 {
 /// Returns zeros for `samples == 0` or a `theta_i` that leaves no light
 /// above the surface (n·l ≤ 0, NaN).
 pub fn directional_albedo(params: &BrdfParams, theta_i: f64, samples: usize) -> [f64; 3] {
-    let l = DVec3::new(theta_i.sin(), 0.0, theta_i.cos());
+    directional_albedo_towards(
+        params,
+        DVec3::new(theta_i.sin(), 0.0, theta_i.cos()),
+        samples,
+    )
+}
+
+/// [`directional_albedo`] for light from any unit direction `l` of the
+/// shading frame (n = +z, t = +x, b = +y): an anisotropic lobe's albedo
+/// depends on the azimuth of `l` too. Zeros where `l.z ≤ 0`.
+pub fn directional_albedo_towards(params: &BrdfParams, l: DVec3, samples: usize) -> [f64; 3] {
     if samples == 0 || !(l.z > 0.0) {
         return [0.0; 3];
     }

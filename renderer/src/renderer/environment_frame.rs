@@ -9,6 +9,7 @@ use glam::Mat3;
 use super::Renderer;
 use crate::environment::{Environment, EnvironmentMap};
 use crate::error::Result;
+use crate::gbuffer::EnvironmentLighting;
 use crate::loading::TextureLimits;
 use crate::passes::frame_resources::EnvironmentShading;
 use crate::passes::ibl_reference::{ACCUMULATION_BYTES_PER_PIXEL, EnvironmentBuffers};
@@ -30,7 +31,7 @@ pub(super) struct AccumulationKey {
     size: (u32, u32),
     /// [`EnvironmentProgress::epoch`] when the samples started.
     epoch: u64,
-    environment_layout: bool,
+    environment_layout: EnvironmentLighting,
 }
 
 /// The reference path's progress.
@@ -104,6 +105,25 @@ impl Renderer {
         self.environment_progress.epoch += 1;
     }
 
+    /// Whether a frame with `view` would add reference samples: the scene
+    /// has an environment, the layout `view` asks for runs the reference
+    /// path and fewer than `view.spp` samples are accumulated.
+    pub fn environment_needs_samples(&self, view: &crate::scene::ViewSettings) -> bool {
+        self.environment.is_some()
+            && self.layout_for(view).environment.reference()
+            && self.environment_progress.samples < view.spp
+    }
+
+    /// The prefiltered path's build times, once it was built.
+    pub fn environment_prefilter_times(
+        &self,
+    ) -> Option<crate::passes::ibl_prefilter::PrefilterTimes> {
+        self.environment
+            .as_ref()
+            .and_then(|e| e.prefiltered())
+            .map(|p| p.times)
+    }
+
     /// Samples per pixel the reference path has accumulated (0 without an
     /// environment).
     pub fn environment_samples(&self) -> u32 {
@@ -139,7 +159,13 @@ impl Renderer {
             progress.samples = 0;
         }
         let per_frame = progress.samples_per_frame.max(1);
-        // A target of 0 (the forward reference frame) adds no sample.
+        // A target of 0 (the forward reference frame) adds no sample, nor
+        // does a layout without the reference path.
+        let target_spp = if key.environment_layout.reference() {
+            target_spp
+        } else {
+            0
+        };
         let samples = per_frame.min(target_spp.saturating_sub(progress.samples));
         let eye_to_world = Mat3::from_mat4(view).transpose();
         environment.write(

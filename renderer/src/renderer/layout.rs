@@ -4,11 +4,12 @@
 //! the last good passes stay in use.
 
 use super::{Passes, Renderer};
+use crate::environment::IblPath;
 use crate::error::{RendererError, Result};
-use crate::gbuffer::{GbufferLayout, ModelSet};
+use crate::gbuffer::{EnvironmentLighting, GbufferLayout, ModelSet};
 use crate::gpu_faults::error_scoped;
 use crate::pipelines::PipelineFactory;
-use crate::scene::ViewSettings;
+use crate::scene::{ViewMode, ViewSettings};
 use crate::targets::RenderTargets;
 
 /// A g-buffer layout whose passes failed to build: the renderer keeps the
@@ -35,8 +36,33 @@ impl Renderer {
     /// specialized to the uploaded scene's models (every model without one).
     pub fn layout_for(&self, view: &ViewSettings) -> GbufferLayout {
         let models = self.scene.as_ref().map_or(ModelSet::ALL, |s| s.models);
-        GbufferLayout::new(view.precision, view.encoding, models)
-            .with_environment(self.environment.is_some())
+        let environment = match &self.environment {
+            None => EnvironmentLighting::None,
+            Some(_) if view.mode == ViewMode::IblError => EnvironmentLighting::Compare,
+            Some(e) => match e.settings.path {
+                IblPath::Reference => EnvironmentLighting::Reference,
+                IblPath::Prefiltered => EnvironmentLighting::Prefiltered,
+            },
+        };
+        GbufferLayout::new(view.precision, view.encoding, models).with_environment(environment)
+    }
+
+    /// Builds the prefiltered path's resources when `layout` reads them
+    /// and the environment lacks them (once per environment).
+    fn ensure_environment_resources(&mut self, layout: &GbufferLayout) -> Result<()> {
+        if !layout.environment.prefiltered() {
+            return Ok(());
+        }
+        let Some(environment) = &mut self.environment else {
+            return Ok(());
+        };
+        if environment.prefiltered().is_some() {
+            return Ok(());
+        }
+        let pipelines = PipelineFactory::new(&self.device);
+        let built = environment.ensure_prefiltered(&pipelines, &self.queue, layout);
+        self.stats.pipeline_creations += pipelines.created();
+        built
     }
 
     /// Rebuilds the passes if the view or the scene's models ask for
@@ -51,6 +77,7 @@ impl Renderer {
     /// without retrying.
     pub(super) fn ensure_layout(&mut self, view: &ViewSettings) -> Result<()> {
         let wanted = self.layout_for(view);
+        self.ensure_environment_resources(&wanted)?;
         let result = if wanted == self.passes.layout {
             self.layout_fault = None;
             Ok(())

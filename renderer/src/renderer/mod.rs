@@ -124,7 +124,7 @@ impl Passes {
         let mut view = ViewPass::new(pipelines, &layout)?;
         let wireframe = WireframePass::new(pipelines, &layout, frame)?;
         let light_culling = LightCullingPass::new(pipelines, &layout)?;
-        let ibl = if layout.environment {
+        let ibl = if layout.environment.reference() {
             Some(IblReferencePass::new(pipelines, &layout)?)
         } else {
             None
@@ -162,12 +162,7 @@ impl Passes {
         frame: &FrameResources,
         environment: Option<&EnvironmentBuffers>,
     ) {
-        self.ubershader.bind(
-            device,
-            targets,
-            frame,
-            environment.map(|e| e.accumulation()),
-        );
+        self.ubershader.bind(device, targets, frame, environment);
         self.light_culling.bind(device, targets, frame);
         if let (Some(ibl), Some(environment)) = (&mut self.ibl, environment) {
             ibl.bind(device, targets, frame, environment);
@@ -603,6 +598,10 @@ impl Renderer {
                 exposure: view.exposure,
                 position_scale: radius * 2.0 + camera.distance,
                 tonemap: view.tonemap.id(),
+                ibl_error_valid: u32::from(
+                    passes.layout.environment == crate::gbuffer::EnvironmentLighting::Compare,
+                ),
+                _pad: [0; 3],
             },
         );
 

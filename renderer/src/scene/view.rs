@@ -34,10 +34,15 @@ pub enum ViewMode {
     /// Per-pixel angular error of the decoded g-buffer normal against the
     /// forward pass's f32 normal of the same frame (no key).
     QuantizationError,
+    /// Where the prefiltered path departs from the reference path: the
+    /// luminance of their difference over the reference's, as a heat map
+    /// (scenes with an environment; meaningful once the reference has
+    /// converged; no key).
+    IblError,
 }
 
 impl ViewMode {
-    pub const ALL: [ViewMode; 12] = [
+    pub const ALL: [ViewMode; 13] = [
         ViewMode::Final,
         ViewMode::Diffuse,
         ViewMode::Position,
@@ -50,6 +55,7 @@ impl ViewMode {
         ViewMode::Bitangents,
         ViewMode::Stability,
         ViewMode::QuantizationError,
+        ViewMode::IblError,
     ];
 
     /// Command-line name (`--view`).
@@ -67,6 +73,7 @@ impl ViewMode {
             ViewMode::Bitangents => "bitangents",
             ViewMode::Stability => "stability",
             ViewMode::QuantizationError => "quantization-error",
+            ViewMode::IblError => "ibl-error",
         }
     }
 
@@ -88,7 +95,7 @@ impl ViewMode {
             ViewMode::Normals => Some('7'),
             ViewMode::Tangents => Some('8'),
             ViewMode::Bitangents => Some('9'),
-            ViewMode::Stability | ViewMode::QuantizationError => None,
+            ViewMode::Stability | ViewMode::QuantizationError | ViewMode::IblError => None,
         }
     }
 
@@ -112,6 +119,7 @@ impl ViewMode {
             ViewMode::Bitangents => "9 Bitangents",
             ViewMode::Stability => "Stability",
             ViewMode::QuantizationError => "Quantization error",
+            ViewMode::IblError => "IBL error (prefiltered vs reference)",
         }
     }
 }

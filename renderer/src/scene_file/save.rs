@@ -370,6 +370,8 @@ mod tests {
             intensity: 2.5,
             rotation_deg: 30.0,
             background: false,
+            // Saved and loaded like the other settings.
+            path: crate::environment::IblPath::Prefiltered,
         });
         let path = dir.0.join("lit.ron");
         save_scene(&scene, &path)?;

@@ -224,7 +224,7 @@ fn accumulation_restarts_on_changes_and_stops_at_the_target() -> Result<()> {
         let mut renderer = Renderer::for_scene(context, &plain, plain.view, 32, 24)?;
         renderer.render(&plain.camera, &plain.view)?;
         ensure!(
-            renderer.read_environment_sums()?.is_none() && !renderer.layout().environment,
+            renderer.read_environment_sums()?.is_none() && !renderer.layout().environment.any(),
             "a scene without an environment has no sums and no environment passes"
         );
         Ok(())

@@ -9,6 +9,7 @@ mod editing;
 mod encodings;
 mod environment;
 mod forward;
+mod furnace;
 mod goldens;
 mod gpu_vs_cpu;
 mod stability;

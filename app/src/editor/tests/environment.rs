@@ -18,7 +18,7 @@ fn renderer_of<'a>(harness: &'a Harness<'_, EditorApp>) -> &'a Renderer {
 fn the_environment_window_sets_sky_furnace_and_none() -> TestResult {
     for_each_editor("material-test", |mut harness| {
         harness.run();
-        assert!(!renderer_of(&harness).layout().environment);
+        assert!(!renderer_of(&harness).layout().environment.any());
         harness.get_by_label("View").click();
         harness.run();
         harness.get_by_label("Environment…").click();
@@ -40,7 +40,7 @@ fn the_environment_window_sets_sky_furnace_and_none() -> TestResult {
         step_until(&mut harness, "samples under the sky", |app| {
             app.viewport
                 .renderer()
-                .is_some_and(|r| r.layout().environment && r.environment_samples() > 0)
+                .is_some_and(|r| r.layout().environment.any() && r.environment_samples() > 0)
         });
 
         // A missing file: a toast names it, the sky stays.
@@ -87,7 +87,7 @@ fn the_environment_window_sets_sky_furnace_and_none() -> TestResult {
         step_until(&mut harness, "the environment passes dropped", |app| {
             app.viewport
                 .renderer()
-                .is_some_and(|r| !r.layout().environment && r.environment_samples() == 0)
+                .is_some_and(|r| !r.layout().environment.any() && r.environment_samples() == 0)
         });
         Ok(())
     })

@@ -1,0 +1,324 @@
+//! The prefiltered path of environment light (DESIGN.md §3.8, issue 13
+//! item 3): [`PrefilteredEnvironment`] holds what the split sum reads on
+//! the GPU — the irradiance SH9 coefficients, the GGX-prefiltered radiance
+//! chain (Rgba16Float, `PREFILTER_LEVELS` mips) with its sampler, and the
+//! directional-albedo tables — and builds them once per environment: the
+//! coefficients and the source's mips on the CPU
+//! (`environment/prefilter.rs`), the chain on the GPU by
+//! [`IblPrefilterPass`] (`shaders/ibl_prefilter.wgsl`, one draw per
+//! level), the tables once per process (`environment/albedo_table.rs`).
+//! The times of each are kept ([`PrefilterTimes`]). Intensity and rotation
+//! are applied when the chain is read, so changing them re-filters nothing.
+//! Only a layout with the prefiltered path creates any of this.
+
+use std::time::Instant;
+
+use bytemuck::{Pod, Zeroable};
+
+use crate::environment::EnvironmentMap;
+use crate::environment::albedo_table::AlbedoTable;
+use crate::environment::prefilter::{
+    IrradianceSh, PREFILTER_LEVELS, level_roughness, level_size, source_mips,
+};
+use crate::error::Result;
+use crate::gbuffer::GbufferLayout;
+use crate::passes::fullscreen::fullscreen_pipeline_with_entry;
+use crate::passes::{begin_render_pass, cleared_colour, create_shader};
+use crate::pipelines::PipelineFactory;
+use crate::shaders::Program;
+
+/// Format of the source pyramid and of the radiance chain (filterable on
+/// every backend).
+pub const PREFILTER_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba16Float;
+
+/// `IrradianceUniform` of ibl_prefiltered.wgsl.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Pod, Zeroable)]
+pub struct IrradianceUniform {
+    pub coefficients: [[f32; 4]; 9],
+}
+
+/// `PrefilterLevel` of ibl_prefilter.wgsl.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Pod, Zeroable)]
+struct PrefilterLevelUniform {
+    alpha: f32,
+    mirror_lod: f32,
+    source_texel_solid_angle: f32,
+    source_max_lod: f32,
+    width: f32,
+    height: f32,
+    _pad: [f32; 2],
+}
+
+/// How long building a [`PrefilteredEnvironment`] took, in milliseconds.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct PrefilterTimes {
+    /// SH9 projection and the source's mips (CPU).
+    pub cpu_ms: f64,
+    /// The chain's draws, from submit to the GPU being idle.
+    pub gpu_ms: f64,
+    /// The albedo tables (0 after the process's first environment).
+    pub table_ms: f64,
+}
+
+/// The prefiltered path's resources on the GPU.
+pub struct PrefilteredEnvironment {
+    pub irradiance: wgpu::Buffer,
+    pub radiance_view: wgpu::TextureView,
+    pub sampler: wgpu::Sampler,
+    pub albedo_table: wgpu::Buffer,
+    pub times: PrefilterTimes,
+    /// Bytes of the chain, the source pyramid (freed after the build) not counted.
+    pub bytes: u64,
+}
+
+fn f16_bits(texels: &[[f32; 4]]) -> Vec<u16> {
+    texels
+        .iter()
+        .flat_map(|t| t.map(|c| half::f16::from_f32(c).to_bits()))
+        .collect()
+}
+
+/// The sampler of the source and the chain: trilinear, wrapping in u
+/// (the equirect seam), clamped in v (the poles).
+fn equirect_sampler(device: &wgpu::Device) -> wgpu::Sampler {
+    device.create_sampler(&wgpu::SamplerDescriptor {
+        label: Some("environment chain"),
+        address_mode_u: wgpu::AddressMode::Repeat,
+        address_mode_v: wgpu::AddressMode::ClampToEdge,
+        mag_filter: wgpu::FilterMode::Linear,
+        min_filter: wgpu::FilterMode::Linear,
+        mipmap_filter: wgpu::MipmapFilterMode::Linear,
+        ..Default::default()
+    })
+}
+
+/// The pipeline that writes one chain level.
+pub struct IblPrefilterPass {
+    pipeline: wgpu::RenderPipeline,
+    bind_group_layout: wgpu::BindGroupLayout,
+}
+
+impl IblPrefilterPass {
+    pub fn new(pipelines: &PipelineFactory<'_>, layout: &GbufferLayout) -> Result<Self> {
+        let device = pipelines.device();
+        let shader = create_shader(device, Program::IblPrefilter, layout)?;
+        let fragment = wgpu::ShaderStages::FRAGMENT;
+        let bind_group_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("environment prefilter"),
+            entries: &[
+                wgpu::BindGroupLayoutEntry {
+                    binding: 0,
+                    visibility: fragment,
+                    ty: wgpu::BindingType::Texture {
+                        sample_type: wgpu::TextureSampleType::Float { filterable: true },
+                        view_dimension: wgpu::TextureViewDimension::D2,
+                        multisampled: false,
+                    },
+                    count: None,
+                },
+                wgpu::BindGroupLayoutEntry {
+                    binding: 1,
+                    visibility: fragment,
+                    ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
+                    count: None,
+                },
+                wgpu::BindGroupLayoutEntry {
+                    binding: 2,
+                    visibility: fragment,
+                    ty: wgpu::BindingType::Buffer {
+                        ty: wgpu::BufferBindingType::Uniform,
+                        has_dynamic_offset: false,
+                        min_binding_size: None,
+                    },
+                    count: None,
+                },
+            ],
+        });
+        let pipeline = fullscreen_pipeline_with_entry(
+            pipelines,
+            "environment prefilter",
+            &shader,
+            &bind_group_layout,
+            PREFILTER_FORMAT,
+            "fs_prefilter",
+        )?;
+        Ok(IblPrefilterPass {
+            pipeline,
+            bind_group_layout,
+        })
+    }
+
+    /// Builds the prefiltered resources of `map` (waits for the GPU, so
+    /// the time it reports is the chain's).
+    pub fn build(
+        &self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        map: &EnvironmentMap,
+    ) -> Result<PrefilteredEnvironment> {
+        use wgpu::util::DeviceExt as _;
+        let started = Instant::now();
+        let table = AlbedoTable::shared();
+        let table_ms = started.elapsed().as_secs_f64() * 1e3;
+
+        let started = Instant::now();
+        let sh = IrradianceSh::project(map);
+        let mips = source_mips(map);
+        let cpu_ms = started.elapsed().as_secs_f64() * 1e3;
+
+        let source = device.create_texture(&wgpu::TextureDescriptor {
+            label: Some("environment source"),
+            size: wgpu::Extent3d {
+                width: map.width,
+                height: map.height,
+                depth_or_array_layers: 1,
+            },
+            mip_level_count: mips.len() as u32,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format: PREFILTER_FORMAT,
+            usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
+            view_formats: &[],
+        });
+        for (level, mip) in mips.iter().enumerate() {
+            queue.write_texture(
+                wgpu::TexelCopyTextureInfo {
+                    texture: &source,
+                    mip_level: level as u32,
+                    origin: wgpu::Origin3d::ZERO,
+                    aspect: wgpu::TextureAspect::All,
+                },
+                bytemuck::cast_slice(&f16_bits(&mip.texels)),
+                wgpu::TexelCopyBufferLayout {
+                    offset: 0,
+                    bytes_per_row: Some(8 * mip.width),
+                    rows_per_image: Some(mip.height),
+                },
+                wgpu::Extent3d {
+                    width: mip.width,
+                    height: mip.height,
+                    depth_or_array_layers: 1,
+                },
+            );
+        }
+        let source_view = source.create_view(&wgpu::TextureViewDescriptor::default());
+        let (base_width, base_height) = level_size(0);
+        let chain = device.create_texture(&wgpu::TextureDescriptor {
+            label: Some("environment prefiltered radiance"),
+            size: wgpu::Extent3d {
+                width: base_width,
+                height: base_height,
+                depth_or_array_layers: 1,
+            },
+            mip_level_count: PREFILTER_LEVELS,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format: PREFILTER_FORMAT,
+            usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::RENDER_ATTACHMENT,
+            view_formats: &[],
+        });
+        let sampler = equirect_sampler(device);
+        let source_texel_solid_angle =
+            (4.0 * std::f64::consts::PI / (f64::from(map.width) * f64::from(map.height))) as f32;
+        let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
+            label: Some("environment prefilter"),
+        });
+        for level in 0..PREFILTER_LEVELS {
+            let (width, height) = level_size(level);
+            let roughness = level_roughness(level);
+            let uniform = PrefilterLevelUniform {
+                alpha: roughness * roughness,
+                mirror_lod: (map.width as f32 / width as f32).log2().max(0.0),
+                source_texel_solid_angle,
+                source_max_lod: (mips.len() - 1) as f32,
+                width: width as f32,
+                height: height as f32,
+                _pad: [0.0; 2],
+            };
+            let buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                label: Some("environment prefilter level"),
+                contents: bytemuck::bytes_of(&uniform),
+                usage: wgpu::BufferUsages::UNIFORM,
+            });
+            let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+                label: Some("environment prefilter"),
+                layout: &self.bind_group_layout,
+                entries: &[
+                    wgpu::BindGroupEntry {
+                        binding: 0,
+                        resource: wgpu::BindingResource::TextureView(&source_view),
+                    },
+                    wgpu::BindGroupEntry {
+                        binding: 1,
+                        resource: wgpu::BindingResource::Sampler(&sampler),
+                    },
+                    wgpu::BindGroupEntry {
+                        binding: 2,
+                        resource: buffer.as_entire_binding(),
+                    },
+                ],
+            });
+            let target = chain.create_view(&wgpu::TextureViewDescriptor {
+                label: Some("environment prefiltered level"),
+                base_mip_level: level,
+                mip_level_count: Some(1),
+                ..Default::default()
+            });
+            let mut pass = begin_render_pass(
+                &mut encoder,
+                "environment prefilter",
+                &[cleared_colour(&target, wgpu::Color::TRANSPARENT)],
+                None,
+            );
+            pass.set_pipeline(&self.pipeline);
+            pass.set_bind_group(0, &bind_group, &[]);
+            pass.draw(0..3, 0..1);
+        }
+        let started = Instant::now();
+        queue.submit([encoder.finish()]);
+        crate::gpu_faults::poll(
+            device,
+            wgpu::PollType::wait_indefinitely(),
+            "prefiltering the environment",
+        )?;
+        let gpu_ms = started.elapsed().as_secs_f64() * 1e3;
+
+        let irradiance = IrradianceUniform {
+            coefficients: sh
+                .coefficients
+                .map(|c| [c[0] as f32, c[1] as f32, c[2] as f32, 0.0]),
+        };
+        let bytes: u64 = (0..PREFILTER_LEVELS)
+            .map(|l| {
+                let (w, h) = level_size(l);
+                u64::from(w) * u64::from(h) * 8
+            })
+            .sum();
+        let times = PrefilterTimes {
+            cpu_ms,
+            gpu_ms,
+            table_ms,
+        };
+        log::info!(
+            "environment prefiltered: SH9 + source mips {cpu_ms:.1} ms (CPU), chain {gpu_ms:.1} ms (GPU), albedo tables {table_ms:.1} ms"
+        );
+        Ok(PrefilteredEnvironment {
+            irradiance: device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                label: Some("environment irradiance"),
+                contents: bytemuck::bytes_of(&irradiance),
+                usage: wgpu::BufferUsages::STORAGE,
+            }),
+            radiance_view: chain.create_view(&wgpu::TextureViewDescriptor::default()),
+            sampler,
+            albedo_table: device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                label: Some("environment albedo tables"),
+                contents: bytemuck::cast_slice(&table.entries),
+                usage: wgpu::BufferUsages::STORAGE,
+            }),
+            times,
+            bytes,
+        })
+    }
+}

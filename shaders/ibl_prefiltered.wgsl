@@ -1,0 +1,143 @@
+// import: gbuffer_read, surface_brdf, brdf_sampling, environment
+// ibl_prefiltered.wgsl — the prefiltered (split-sum) path of environment
+// light at a g-buffer surface (DESIGN.md §3.8; renderer/src/passes/ibl_prefilter.rs):
+//   L ≈ kd/π · E(n) + L_pre(R, r) · (ks · scale(n·v, r) + bias(n·v, r))
+// - E(n): irradiance from nine SH coefficients (environment/prefilter.rs);
+// - L_pre: the prefiltered radiance chain at roughness r = √α, trilinear,
+//   with α the model's lobe width as brdf_sampling_alpha maps it (the
+//   reference path's proxy too), the RMS √((αx² + αy²)/2) for the
+//   anisotropic models;
+// - R: the mirror of v about n, or, for an anisotropic lobe, about a normal
+//   bent towards the plane across the stretched direction (the bent
+//   reflection vector; strength |αx − αy| / (αx + αy), faded in below r = 0.2);
+// - (scale, bias): the directional-albedo tables (environment/albedo_table.rs).
+// Intensity and yaw are applied at lookup: changing them re-filters nothing.
+// Where this departs from the reference is measured (docs/environment.md).
+
+// Rust: passes::ibl_prefilter::IrradianceUniform.
+struct IrradianceUniform {
+    // E(d) = Σ c_k · poly_k(d): 1, y, z, x, xy, yz, 3z² − 1, xz, x² − y².
+    coefficients: array<vec4<f32>, 9>,
+}
+
+@group(FULLSCREEN_GROUP) @binding(IBL_BINDING_IRRADIANCE) var<storage, read> irradiance: IrradianceUniform;
+@group(FULLSCREEN_GROUP) @binding(IBL_BINDING_PREFILTERED) var prefiltered_radiance: texture_2d<f32>;
+@group(FULLSCREEN_GROUP) @binding(IBL_BINDING_PREFILTERED_SAMPLER) var prefiltered_sampler: sampler;
+@group(FULLSCREEN_GROUP) @binding(IBL_BINDING_ALBEDO_TABLE) var<storage, read> albedo_table: array<vec2<f32>>;
+
+// E(d) for a unit source-map direction d (before intensity).
+fn ibl_irradiance(d: vec3<f32>) -> vec3<f32> {
+    let c = irradiance.coefficients;
+    return c[0].rgb + c[1].rgb * d.y + c[2].rgb * d.z + c[3].rgb * d.x
+        + c[4].rgb * (d.x * d.y) + c[5].rgb * (d.y * d.z) + c[6].rgb * (3.0 * d.z * d.z - 1.0)
+        + c[7].rgb * (d.x * d.z) + c[8].rgb * (d.x * d.x - d.y * d.y);
+}
+
+fn ibl_albedo_entry(slice: u32, j: u32, i: u32) -> vec2<f32> {
+    return albedo_table[(slice * ALBEDO_TABLE_ROUGHNESSES + j) * ALBEDO_TABLE_COSINES + i];
+}
+
+// Bilinear lookup of one slice (mirror of AlbedoTable::lookup).
+fn ibl_albedo_slice(slice: u32, nv: f32, r: f32) -> vec2<f32> {
+    let x = clamp(nv * f32(ALBEDO_TABLE_COSINES) - 0.5, 0.0, f32(ALBEDO_TABLE_COSINES - 1u));
+    let y = clamp(r * f32(ALBEDO_TABLE_ROUGHNESSES - 1u), 0.0, f32(ALBEDO_TABLE_ROUGHNESSES - 1u));
+    let i0 = u32(x);
+    let j0 = u32(y);
+    let i1 = min(i0 + 1u, ALBEDO_TABLE_COSINES - 1u);
+    let j1 = min(j0 + 1u, ALBEDO_TABLE_ROUGHNESSES - 1u);
+    let fx = x - f32(i0);
+    let fy = y - f32(j0);
+    let low = mix(ibl_albedo_entry(slice, j0, i0), ibl_albedo_entry(slice, j0, i1), fx);
+    let high = mix(ibl_albedo_entry(slice, j1, i0), ibl_albedo_entry(slice, j1, i1), fx);
+    return mix(low, high, fy);
+}
+
+// The specular lobe's directional albedo at n·v and roughness r (clamped p).
+fn ibl_specular_albedo(p: BrdfParams, nv: f32, r: f32) -> vec3<f32> {
+    switch p.model {
+        case MATERIAL_BLINN_PHONG: {
+            return p.specular * ibl_albedo_slice(ALBEDO_SLICE_BLINN_PHONG, nv, r).x;
+        }
+        case MATERIAL_COOK_TORRANCE: {
+            // The slices around F0 (mirror of albedo_table::fresnel_position).
+            let root = (p.n - 1.0) / (p.n + 1.0);
+            let f0s = ALBEDO_TABLE_F0;
+            let last = ALBEDO_TABLE_FRESNEL_SLICES - 1u;
+            let f0 = clamp(root * root, f0s[0], f0s[last]);
+            var k = 0u;
+            for (var i = 1u; i < last; i++) {
+                if f0 >= f0s[i] { k = i; }
+            }
+            let w = (f0 - f0s[k]) / (f0s[k + 1u] - f0s[k]);
+            let scale = mix(ibl_albedo_slice(ALBEDO_SLICE_COOK_TORRANCE + k, nv, r).x,
+                ibl_albedo_slice(ALBEDO_SLICE_COOK_TORRANCE + k + 1u, nv, r).x, w);
+            return p.specular * scale;
+        }
+        case MATERIAL_WARD, MATERIAL_WARD_ANISO: {
+            let slice = select(ALBEDO_SLICE_WARD_1992, ALBEDO_SLICE_WARD_BOUNDED, p.variant == WARD_VARIANT_BOUNDED);
+            return p.specular * ibl_albedo_slice(slice, nv, r).x;
+        }
+        case MATERIAL_GGX: {
+            let e = ibl_albedo_slice(ALBEDO_SLICE_GGX, nv, r);
+            return p.specular * e.x + vec3<f32>(e.y);
+        }
+        default: { return vec3<f32>(0.0); }
+    }
+}
+
+// The reflection normal: n, bent for an anisotropic lobe (eye space).
+fn ibl_reflection_normal(n: vec3<f32>, t: vec3<f32>, b: vec3<f32>, v: vec3<f32>, alpha: vec2<f32>, r: f32) -> vec3<f32> {
+    let total = alpha.x + alpha.y;
+    if !(total > 0.0) || dot(t, t) < 0.5 || dot(b, b) < 0.5 {
+        return n;
+    }
+    let strength = abs(alpha.x - alpha.y) / total * min(5.0 * r, 1.0);
+    // The lobe is stretched along the rougher direction.
+    let stretched = select(b, t, alpha.x >= alpha.y);
+    let across = cross(stretched, v);
+    let bent = cross(across, stretched);
+    if dot(bent, bent) < 1e-12 {
+        return n;
+    }
+    return normalize(mix(n, normalize(bent), strength));
+}
+
+// Environment light at a surface (eye space; v towards the eye), intensity applied.
+fn ibl_prefiltered_surface(p_in: BrdfParams, n: vec3<f32>, t: vec3<f32>, b: vec3<f32>, v: vec3<f32>) -> vec3<f32> {
+    if p_in.model == MATERIAL_UNSHADED {
+        return vec3<f32>(0.0);
+    }
+    let p = brdf_clamp_params(p_in);
+    let diffuse = p.diffuse / PI * ibl_irradiance(environment_source_direction(eye_to_world(n)));
+    if p.model == MATERIAL_LAMBERTIAN {
+        return environment.intensity * diffuse;
+    }
+    let alpha = brdf_sampling_alpha(p);
+    // The RMS width (see albedo_table.rs); r = √α.
+    let r = clamp(sqrt(sqrt(0.5 * (alpha.x * alpha.x + alpha.y * alpha.y))), 0.0, 1.0);
+    let nv = max(dot(n, v), BRDF_MIN_COSINE);
+    let reflection_normal = ibl_reflection_normal(n, t, b, v, alpha, r);
+    let mirror = 2.0 * dot(v, reflection_normal) * reflection_normal - v;
+    let uv = equirect_uv(environment_source_direction(eye_to_world(mirror)));
+    let lod = r * f32(PREFILTER_LEVELS - 1u);
+    let specular = textureSampleLevel(prefiltered_radiance, prefiltered_sampler, uv, lod).rgb;
+    return environment.intensity * (diffuse + specular * ibl_specular_albedo(p, nv, r));
+}
+
+// The prefiltered environment light of g-buffer surface s.
+fn ibl_prefiltered_at(s: GbufferSurface) -> vec3<f32> {
+    var t = vec3<f32>(0.0);
+    var b = vec3<f32>(0.0);
+    if surface_has_tangent(s) {
+        t = surface_tangent(s);
+        b = surface_bitangent(s);
+    }
+    return ibl_prefiltered_surface(surface_brdf_params(s), s.normal, t, b, normalize(-s.position));
+}
+
+// The environment seen along pixel's view ray (the background).
+fn ibl_background(pixel: vec2<i32>) -> vec3<f32> {
+    let ndc = ndc_from_pixel(reconstruct, vec2<f32>(pixel) + 0.5);
+    let ray = normalize(eye_from_ndc(reconstruct, ndc, -1.0));
+    return environment_radiance(eye_to_world(ray));
+}

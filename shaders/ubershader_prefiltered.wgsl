@@ -1,0 +1,20 @@
+// import: ubershader, ibl_prefiltered
+// ubershader_prefiltered.wgsl — the ubershader of a scene lit by the
+// prefiltered path (entry point fs_prefiltered): the point lights and ambient
+// as in ubershader.wgsl plus ibl_prefiltered_at; background pixels show the
+// environment where shading.environment_background is 1. Compiled only for a
+// layout with EnvironmentLighting::Prefiltered.
+
+@fragment
+fn fs_prefiltered(@builtin(position) frag_coord: vec4<f32>) -> @location(0) GbufferTexel {
+    let pixel = vec2<i32>(frag_coord.xy);
+    let s = gbuffer_load(pixel);
+    select_pixel_lights(pixel);
+    if s.material_id == MATERIAL_BACKGROUND {
+        if shading.environment_background != 0u {
+            return gbuffer_store(vec4<f32>(ibl_background(pixel), 1.0));
+        }
+        return gbuffer_store(vec4<f32>(shading.background.rgb, 1.0));
+    }
+    return gbuffer_store(vec4<f32>(shade_surface(s) + ibl_prefiltered_at(s), 1.0));
+}

@@ -1,0 +1,390 @@
+//! The white furnace on spheres (issue 13, item 4): under uniform radiance
+//! 1 with no point light and ambient 0, a pixel of the reference path is
+//! the directional albedo of its material at its n·v. For every model at
+//! four roughnesses (kd = 0, ks = 1: the specular lobe alone; Lambertian
+//! with kd = 1), pixels at n·v from 0.95 down to 0.1 are compared with the
+//! CPU quadrature of `reference/energy.rs` (at the pixel's own view
+//! direction in its tangent frame, so anisotropic lobes are measured at
+//! their azimuth). The reference must agree within 1 % (+ 1e-3 absolute)
+//! at `FURNACE_SPP` samples per pixel. The prefiltered path's value at the
+//! same pixels is printed beside them: its error is a figure, bounded here
+//! only loosely so a broken fast path still fails.
+//!
+//! The table also asserts GGX's single-scattering loss at α = 1; 1992
+//! Ward's gain past 1 lies beyond θ = 89.5° (docs/accuracy-brdf.md), finer
+//! than a sphere's pixels, so a plane seen at grazing shows it
+//! (`ward_1992_gains_energy_at_grazing_and_bounded_ward_does_not`).
+
+use std::path::Path;
+
+use anyhow::{Context, Result, ensure};
+use glam::DVec3;
+use ubershade_renderer::Renderer;
+use ubershade_renderer::environment::{Environment, IblPath};
+use ubershade_renderer::reference::deferred::surface_brdf_params;
+use ubershade_renderer::reference::energy::directional_albedo_towards;
+use ubershade_renderer::scene::{BACKGROUND_ID, MaterialModel, Scene, ViewSettings};
+use ubershade_renderer::scene_file::SceneFile;
+use ubershade_tests::for_each_backend;
+
+const WIDTH: u32 = 288;
+const HEIGHT: u32 = 96;
+/// Samples per pixel of the reference path.
+const FURNACE_SPP: u32 = 1024;
+/// Sphere radius and centres (x) in world space; the camera looks down −z.
+const RADIUS: f64 = 0.75;
+const CENTRES_X: [f64; 4] = [-3.3, -1.1, 1.1, 3.3];
+/// The n·v each compared pixel is nearest to.
+const TARGET_COSINES: [f64; 5] = [0.95, 0.7, 0.45, 0.2, 0.1];
+/// The prefiltered path's largest furnace error (isotropic models, n·v ≥
+/// 0.2) a working fast path stays under: not a target, a tripwire.
+const PREFILTERED_SANITY_BOUND: f64 = 0.05;
+/// Polar nodes of the CPU quadrature.
+const QUADRATURE_NODES: usize = 256;
+
+/// One model's four spheres: (label, RON material fields).
+fn sweeps() -> Vec<(&'static str, Vec<String>)> {
+    let specular = "diffuse: (0.0, 0.0, 0.0), specular: (1.0, 1.0, 1.0)";
+    let four = |model: &str, fields: [&str; 4]| -> Vec<String> {
+        fields
+            .iter()
+            .map(|f| format!("model: {model}, {specular}, {f}"))
+            .collect()
+    };
+    vec![
+        (
+            "lambertian",
+            vec!["model: Lambertian, diffuse: (1.0, 1.0, 1.0)".to_owned()],
+        ),
+        (
+            "blinn-phong",
+            four(
+                "BlinnPhong",
+                [
+                    "exponent: 1000.0",
+                    "exponent: 100.0",
+                    "exponent: 10.0",
+                    "exponent: 1.0",
+                ],
+            ),
+        ),
+        (
+            "cook-torrance",
+            four(
+                "CookTorrance",
+                [
+                    "m: 0.05, n: 1.5",
+                    "m: 0.2, n: 1.5",
+                    "m: 0.5, n: 1.5",
+                    "m: 1.0, n: 1.5",
+                ],
+            ),
+        ),
+        (
+            "ward",
+            four(
+                "Ward",
+                ["alpha: 0.05", "alpha: 0.2", "alpha: 0.5", "alpha: 1.0"],
+            ),
+        ),
+        (
+            "ward bounded",
+            four(
+                "Ward",
+                [
+                    "alpha: 0.05, variant: Bounded",
+                    "alpha: 0.2, variant: Bounded",
+                    "alpha: 0.5, variant: Bounded",
+                    "alpha: 1.0, variant: Bounded",
+                ],
+            ),
+        ),
+        (
+            "ward-aniso",
+            four(
+                "WardAniso",
+                [
+                    "alpha_x: 0.05, alpha_y: 0.5",
+                    "alpha_x: 0.5, alpha_y: 0.05",
+                    "alpha_x: 0.2, alpha_y: 0.2",
+                    "alpha_x: 1.0, alpha_y: 0.3",
+                ],
+            ),
+        ),
+        (
+            "ggx",
+            four(
+                "Ggx",
+                [
+                    "alpha_x: 0.05, alpha_y: 0.05",
+                    "alpha_x: 0.2, alpha_y: 0.2",
+                    "alpha_x: 0.5, alpha_y: 0.5",
+                    "alpha_x: 1.0, alpha_y: 1.0",
+                ],
+            ),
+        ),
+    ]
+}
+
+/// The spheres of `materials` in a row under the white furnace.
+fn furnace_scene(materials: &[String], path: IblPath) -> Result<Scene> {
+    let materials_ron: String = materials
+        .iter()
+        .enumerate()
+        .map(|(i, m)| format!("(name: \"m{i}\", {m}),\n"))
+        .collect();
+    let objects: String = (0..materials.len())
+        .map(|i| {
+            format!(
+                "(name: \"s{i}\", mesh: 0, material: {i}, translation: ({}, 0.0, 0.0)),\n",
+                CENTRES_X[i]
+            )
+        })
+        .collect();
+    let text = format!(
+        "(name: \"furnace\", meshes: [Sphere(radius: {RADIUS}, segments: 128, rings: 64)],
+          materials: [{materials_ron}], objects: [{objects}], lights: [],
+          camera: (target: (0.0, 0.0, 0.0), distance: 11.0, yaw: 0.0, pitch: 0.0, fov_y_degrees: 26.0, near: 0.1, far: 100.0),
+          ambient: (0.0, 0.0, 0.0), background: (0.0, 0.0, 0.0))"
+    );
+    let origin = Path::new("furnace");
+    let mut scene = SceneFile::parse(&text, origin)?.build(Path::new("."), origin)?;
+    scene.environment = Some(Environment {
+        path,
+        ..Environment::white_furnace()
+    });
+    Ok(scene)
+}
+
+/// Per sphere, the pixel nearest each target n·v: (sphere, target, pixel index).
+fn furnace_pixels(
+    gbuffer: &ubershade_renderer::readback::GbufferReadback,
+    scene: &Scene,
+    spheres: usize,
+) -> Vec<(usize, f64, usize)> {
+    let view = scene.camera.view_matrix().as_dmat4();
+    let mut out = Vec::new();
+    for (k, x) in CENTRES_X.iter().take(spheres).enumerate() {
+        let centre = view.transform_point3(DVec3::new(*x, 0.0, 0.0));
+        for target in TARGET_COSINES {
+            let best = (0..gbuffer.final_radiance.len())
+                .filter_map(|i| {
+                    let s = gbuffer.surface(i);
+                    if s.material_id == BACKGROUND_ID
+                        || (s.position - centre).length() > RADIUS + 0.05
+                    {
+                        return None;
+                    }
+                    let nv = s.normal.dot((-s.position).normalize());
+                    Some(((nv - target).abs(), i))
+                })
+                .min_by(|a, b| a.0.total_cmp(&b.0));
+            if let Some((_, i)) = best {
+                out.push((k, target, i));
+            }
+        }
+    }
+    out
+}
+
+#[test]
+fn the_white_furnace_on_spheres_is_the_directional_albedo_of_every_model() -> Result<()> {
+    for_each_backend(|backend, context| {
+        let mut table = vec![
+            "| model | sphere | n·v | quadrature | reference ± σ | prefiltered | prefiltered error |"
+                .to_owned(),
+            "|---|---|---|---|---|---|---|".to_owned(),
+        ];
+        let mut ggx_rough_normal = f64::NAN;
+        let mut worst_reference = 0.0f64;
+        let mut worst_prefiltered = 0.0f64;
+        for (label, materials) in sweeps() {
+            let scene = furnace_scene(&materials, IblPath::Reference)?;
+            let view = ViewSettings {
+                spp: FURNACE_SPP,
+                environment_only: true,
+                ..scene.view
+            };
+            let mut renderer = Renderer::for_scene(context, &scene, view, WIDTH, HEIGHT)?;
+            renderer.set_environment_samples_per_frame(64);
+            while renderer.environment_needs_samples(&view) {
+                renderer.render(&scene.camera, &view)?;
+            }
+            let gbuffer = renderer.read_gbuffer_all()?;
+            let sums = renderer
+                .read_environment_sums()?
+                .context("the furnace has an environment")?;
+            ensure!(sums.samples == FURNACE_SPP, "{} samples", sums.samples);
+
+            let fast_scene = furnace_scene(&materials, IblPath::Prefiltered)?;
+            let mut fast = Renderer::for_scene(context, &fast_scene, view, WIDTH, HEIGHT)?;
+            fast.render(&fast_scene.camera, &view)?;
+            let fast_gbuffer = fast.read_gbuffer_all()?;
+
+            let pixels = furnace_pixels(&gbuffer, &scene, materials.len());
+            ensure!(
+                pixels.len() == materials.len() * TARGET_COSINES.len(),
+                "{label}: found {} of the furnace pixels",
+                pixels.len()
+            );
+            for (sphere, _target, i) in pixels {
+                let s = gbuffer.surface(i);
+                let (x, y) = (i as u32 % WIDTH, i as u32 / WIDTH);
+                let n = s.normal;
+                let v = (-s.position).normalize();
+                let nv = n.dot(v);
+                let params = surface_brdf_params(&s);
+                let model = MaterialModel::from_id(s.material_id).context("a model id")?;
+                let local = if model.needs_tangent() {
+                    let t = s.tangent();
+                    let sign = if s.material_id < 0 { -1.0 } else { 1.0 };
+                    let b = sign * n.cross(t);
+                    DVec3::new(v.dot(t), v.dot(b), nv)
+                } else {
+                    DVec3::new((1.0 - nv * nv).max(0.0).sqrt(), 0.0, nv)
+                };
+                let want = directional_albedo_towards(&params, local, QUADRATURE_NODES)[1];
+                let (mean, error) = sums.mean_and_error(x, y);
+                let got = mean[1];
+                let off = (got - want).abs();
+                let bound = 0.01 * want.abs() + 1e-3;
+                worst_reference = worst_reference.max(off / bound);
+                ensure!(
+                    off <= bound,
+                    "{backend} {label} sphere {sphere} pixel ({x}, {y}) n·v {nv:.3}: reference {got:.5} ± {:.5} vs quadrature {want:.5} (off {:.2} %, more than 1 %)",
+                    error[1],
+                    100.0 * off / want.abs().max(1e-9)
+                );
+                let prefiltered = f64::from(fast_gbuffer.final_radiance[i][1]);
+                let fast_error = (prefiltered - want) / want.abs().max(1e-9);
+                if nv >= 0.2 && label != "ward-aniso" {
+                    worst_prefiltered = worst_prefiltered.max(fast_error.abs());
+                }
+                if label == "ggx" && sphere == 3 && nv > 0.9 {
+                    ggx_rough_normal = got;
+                }
+                table.push(format!(
+                    "| {label} | {} | {nv:.3} | {want:.4} | {got:.4} ± {:.4} | {prefiltered:.4} | {:+.1} % |",
+                    materials[sphere]
+                        .split(", ")
+                        .filter(|f| !f.starts_with("model") && !f.starts_with("diffuse") && !f.starts_with("specular"))
+                        .collect::<Vec<_>>()
+                        .join(" "),
+                    error[1],
+                    100.0 * fast_error
+                ));
+            }
+        }
+        println!(
+            "{backend}: white furnace at {FURNACE_SPP} spp, green channel (worst reference |Δ| / (1 % + 1e-3) = {worst_reference:.2}; worst prefiltered error at n·v ≥ 0.2: {:.1} %)\n{}",
+            100.0 * worst_prefiltered,
+            table.join("\n")
+        );
+        ensure!(
+            ggx_rough_normal < 0.9,
+            "GGX at α = 1 kept {ggx_rough_normal:.4} of the energy at normal incidence: the single-scattering loss is missing"
+        );
+        // The fast path's error is a figure; only a broken path exceeds this
+        // (isotropic models; the anisotropic ones are approximations).
+        ensure!(
+            worst_prefiltered < PREFILTERED_SANITY_BOUND,
+            "the prefiltered path is off by {:.1} % under the furnace at n·v ≥ 0.2",
+            100.0 * worst_prefiltered
+        );
+        Ok(())
+    })
+}
+
+/// A large plane of `material` seen at grazing (camera 0.2 above it),
+/// under the white furnace.
+fn grazing_plane_scene(material: &str) -> Result<Scene> {
+    let text = format!(
+        "(name: \"grazing\", meshes: [Plane(size_x: 2000.0, size_z: 2000.0, subdivisions: 1)],
+          materials: [(name: \"m\", {material})], objects: [(name: \"plane\", mesh: 0, material: 0)], lights: [],
+          camera: (target: (0.0, 0.0, 0.0), distance: 10.0, yaw: 0.0, pitch: 0.02, fov_y_degrees: 20.0, near: 0.05, far: 5000.0),
+          ambient: (0.0, 0.0, 0.0), background: (0.0, 0.0, 0.0))"
+    );
+    let origin = Path::new("grazing");
+    let mut scene = SceneFile::parse(&text, origin)?.build(Path::new("."), origin)?;
+    scene.environment = Some(Environment::white_furnace());
+    Ok(scene)
+}
+
+/// The furnace value of the plane pixel nearest n·v = `target`:
+/// (n·v, quadrature, reference mean, σ).
+fn grazing_pixel(
+    context: &ubershade_renderer::gpu::GpuContext,
+    material: &str,
+    target: f64,
+) -> Result<(f64, f64, f64, f64)> {
+    let scene = grazing_plane_scene(material)?;
+    let view = ViewSettings {
+        spp: GRAZING_SPP,
+        environment_only: true,
+        ..scene.view
+    };
+    let mut renderer = Renderer::for_scene(context, &scene, view, 64, 256)?;
+    renderer.set_environment_samples_per_frame(64);
+    while renderer.environment_needs_samples(&view) {
+        renderer.render(&scene.camera, &view)?;
+    }
+    let gbuffer = renderer.read_gbuffer_all()?;
+    let sums = renderer
+        .read_environment_sums()?
+        .context("the furnace has an environment")?;
+    let (_, i) = (0..gbuffer.final_radiance.len())
+        .filter_map(|i| {
+            let s = gbuffer.surface(i);
+            if s.material_id == BACKGROUND_ID {
+                return None;
+            }
+            let nv = s.normal.dot((-s.position).normalize());
+            (nv > 0.0).then_some(((nv - target).abs(), i))
+        })
+        .min_by(|a, b| a.0.total_cmp(&b.0))
+        .context("no plane pixel")?;
+    let s = gbuffer.surface(i);
+    let nv = s.normal.dot((-s.position).normalize());
+    let want = directional_albedo_towards(
+        &surface_brdf_params(&s),
+        DVec3::new((1.0 - nv * nv).max(0.0).sqrt(), 0.0, nv),
+        QUADRATURE_NODES,
+    )[1];
+    let (mean, error) = sums.mean_and_error(i as u32 % 64, i as u32 / 64);
+    Ok((nv, want, mean[1], error[1]))
+}
+
+/// 1992 Ward (α = 0.5, kd = 0, ks = 1) reflects more than it receives at
+/// θ ≈ 89.9° (n·v ≈ 0.0015), on the GPU reference as in the quadrature;
+/// the bounded variant stays below 1 there.
+#[test]
+fn ward_1992_gains_energy_at_grazing_and_bounded_ward_does_not() -> Result<()> {
+    for_each_backend(|backend, context| {
+        let specular = "diffuse: (0.0, 0.0, 0.0), specular: (1.0, 1.0, 1.0), alpha: 0.5";
+        for (variant, above_one) in [("Ward1992", true), ("Bounded", false)] {
+            let material = format!("model: Ward, {specular}, variant: {variant}");
+            let (nv, want, got, sigma) = grazing_pixel(context, &material, GRAZING_COSINE)?;
+            println!(
+                "{backend}: {variant} α = 0.5 at n·v = {nv:.5}: quadrature {want:.4}, reference {got:.4} ± {sigma:.4}"
+            );
+            ensure!(
+                (got - want).abs() <= GRAZING_TOLERANCE * want,
+                "{backend} {variant} at n·v {nv:.5}: reference {got:.4} vs quadrature {want:.4}"
+            );
+            ensure!(
+                (got > 1.0) == above_one && (want > 1.0) == above_one,
+                "{backend} {variant} at n·v {nv:.5}: albedo {got:.4} (quadrature {want:.4}) should {} 1",
+                if above_one { "exceed" } else { "stay below" }
+            );
+        }
+        Ok(())
+    })
+}
+
+/// Samples per pixel at grazing (the integrand's 1/√(n·v) makes it the
+/// hardest place to converge).
+const GRAZING_SPP: u32 = 4096;
+/// The n·v of the grazing pixel: past cos 89.9°, where 1992 Ward passes 1.
+const GRAZING_COSINE: f64 = 1.2e-3;
+/// The reference's tolerance there.
+const GRAZING_TOLERANCE: f64 = 0.03;
