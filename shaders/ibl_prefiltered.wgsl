@@ -2,7 +2,7 @@
 // ibl_prefiltered.wgsl — the prefiltered (split-sum) path of environment
 // light at a g-buffer surface (DESIGN.md §3.8; renderer/src/passes/ibl_prefilter.rs):
 //   L ≈ kd/π · E(n) + L_pre(R, r) · (ks · scale(n·v, r) + bias(n·v, r))
-// - E(n): irradiance from nine SH coefficients (environment/prefilter.rs);
+// - E(n): the irradiance map (a direct cosine convolution, environment/prefilter.rs);
 // - L_pre: the prefiltered radiance chain at roughness r = √α, trilinear,
 //   with α the model's lobe width as brdf_sampling_alpha maps it (the
 //   reference path's proxy too), the RMS √((αx² + αy²)/2) for the
@@ -14,23 +14,20 @@
 // Intensity and yaw are applied at lookup: changing them re-filters nothing.
 // Where this departs from the reference is measured (docs/environment.md).
 
-// Rust: passes::ibl_prefilter::IrradianceUniform.
-struct IrradianceUniform {
-    // E(d) = Σ c_k · poly_k(d): 1, y, z, x, xy, yz, 3z² − 1, xz, x² − y².
-    coefficients: array<vec4<f32>, 9>,
-}
-
-@group(FULLSCREEN_GROUP) @binding(IBL_BINDING_IRRADIANCE) var<storage, read> irradiance: IrradianceUniform;
+// Irradiance E(d) on an equirectangular grid (environment/prefilter.rs).
+@group(FULLSCREEN_GROUP) @binding(IBL_BINDING_IRRADIANCE) var irradiance_map: texture_2d<f32>;
 @group(FULLSCREEN_GROUP) @binding(IBL_BINDING_PREFILTERED) var prefiltered_radiance: texture_2d<f32>;
 @group(FULLSCREEN_GROUP) @binding(IBL_BINDING_PREFILTERED_SAMPLER) var prefiltered_sampler: sampler;
 @group(FULLSCREEN_GROUP) @binding(IBL_BINDING_ALBEDO_TABLE) var<storage, read> albedo_table: array<vec2<f32>>;
 
-// E(d) for a unit source-map direction d (before intensity).
+// E(d) for a unit source-map direction d (before intensity), bilinear;
+// the map's rows sit at θ = π·row/(IRRADIANCE_HEIGHT − 1), poles included
+// (mirror of IrradianceMap::irradiance).
 fn ibl_irradiance(d: vec3<f32>) -> vec3<f32> {
-    let c = irradiance.coefficients;
-    return c[0].rgb + c[1].rgb * d.y + c[2].rgb * d.z + c[3].rgb * d.x
-        + c[4].rgb * (d.x * d.y) + c[5].rgb * (d.y * d.z) + c[6].rgb * (3.0 * d.z * d.z - 1.0)
-        + c[7].rgb * (d.x * d.z) + c[8].rgb * (d.x * d.x - d.y * d.y);
+    let uv = equirect_uv(d);
+    let rows = f32(IRRADIANCE_HEIGHT);
+    let v = (uv.y * (rows - 1.0) + 0.5) / rows;
+    return textureSampleLevel(irradiance_map, prefiltered_sampler, vec2<f32>(uv.x, v), 0.0).rgb;
 }
 
 fn ibl_albedo_entry(slice: u32, j: u32, i: u32) -> vec2<f32> {

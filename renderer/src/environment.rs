@@ -101,7 +101,7 @@ pub enum IblPath {
     /// Progressive Monte Carlo with MIS (`passes/ibl_reference.rs`).
     #[default]
     Reference,
-    /// Irradiance SH9 + prefiltered radiance × directional-albedo tables
+    /// Irradiance map + prefiltered radiance × directional-albedo tables
     /// (`passes/ibl_prefilter.rs`).
     Prefiltered,
 }

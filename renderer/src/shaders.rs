@@ -30,7 +30,7 @@
 //! | `brdf_sampling.wgsl` | BRDF-side sampling of the reference path |
 //! | `ibl_reference.wgsl` | the reference path (compute): MIS samples into per-pixel sums |
 //! | `ibl_prefilter.wgsl` | the prefiltered path's radiance chain (once per environment) |
-//! | `ibl_prefiltered.wgsl` | the prefiltered path at a surface: SH9 irradiance, chain × albedo tables |
+//! | `ibl_prefiltered.wgsl` | the prefiltered path at a surface: irradiance map, chain × albedo tables |
 //! | `ubershader_environment.wgsl`, `ubershader_prefiltered.wgsl`, `ubershader_ibl_error.wgsl` | the ubershader variants of scenes with an environment |
 //! | `brdf_params` (generated) | `struct BrdfParams`, its clamps, a surface's parameters (material-model table) |
 //! | `material2` (generated) | g-buffer material 2 pack/unpack per model (material-model table) |
@@ -125,8 +125,8 @@ pub mod slots {
     pub const IBL_BINDING_ENVIRONMENT: u32 = 12;
     pub const IBL_BINDING_TEXELS: u32 = 13;
     pub const IBL_BINDING_CDF: u32 = 14;
-    /// The prefiltered path's bindings in the fullscreen group: irradiance
-    /// SH coefficients, the radiance chain and its sampler, the
+    /// The prefiltered path's bindings in the fullscreen group: the irradiance
+    /// map, the radiance chain and its sampler, the
     /// directional-albedo tables.
     pub const IBL_BINDING_IRRADIANCE: u32 = 15;
     pub const IBL_BINDING_PREFILTERED: u32 = 16;

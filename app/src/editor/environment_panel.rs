@@ -4,8 +4,9 @@
 //! rotation, background; the white furnace in one click (uniform radiance
 //! 1, no background, and the view's `environment_only`: point lights and
 //! ambient off in the frame, the document keeps them); the path
-//! (reference; the prefiltered path is not built yet), the target and the
-//! accumulated sample count, and Reset (restart the accumulation).
+//! (reference or prefiltered, a setting of the environment, saved with the
+//! scene), the reference's target and accumulated sample count with Reset
+//! (restart the accumulation), or the prefiltered path's build times.
 //!
 //! A new source is loaded here first (`EnvironmentMap::from_source`): a bad
 //! file is a toast naming it, and the document and the renderer keep the
@@ -18,12 +19,22 @@ use std::path::PathBuf;
 use eframe::egui;
 use ubershade_renderer::Edit;
 use ubershade_renderer::environment::{
-    Environment, EnvironmentMap, EnvironmentSource, MAX_ENVIRONMENT_INTENSITY,
+    Environment, EnvironmentMap, EnvironmentSource, IblPath, MAX_ENVIRONMENT_INTENSITY,
 };
 use ubershade_renderer::loading::TextureLimits;
+use ubershade_renderer::passes::ibl_prefilter::PrefilterTimes;
 
 use super::loading::{DialogResult, pick_environment};
 use super::state::EditorState;
+
+/// What the renderer reports for the window.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct EnvironmentStatus {
+    /// Reference samples per pixel accumulated.
+    pub samples: u32,
+    /// The prefiltered path's build times, once built.
+    pub prefilter: Option<PrefilterTimes>,
+}
 
 /// The window's state between frames.
 #[derive(Default)]
@@ -93,7 +104,7 @@ impl EnvironmentPanel {
         &mut self,
         ctx: &egui::Context,
         state: &mut EditorState,
-        samples: u32,
+        status: EnvironmentStatus,
         restart: &mut bool,
         now: f64,
     ) {
@@ -101,7 +112,7 @@ impl EnvironmentPanel {
         egui::Window::new("Environment")
             .open(&mut open)
             .resizable(false)
-            .show(ctx, |ui| self.contents(ui, state, samples, restart, now));
+            .show(ctx, |ui| self.contents(ui, state, status, restart, now));
         self.open = open;
     }
 
@@ -109,7 +120,7 @@ impl EnvironmentPanel {
         &mut self,
         ui: &mut egui::Ui,
         state: &mut EditorState,
-        samples: u32,
+        status: EnvironmentStatus,
         restart: &mut bool,
         now: f64,
     ) {
@@ -177,26 +188,42 @@ impl EnvironmentPanel {
         } else {
             ui.label("No environment: nothing of it is allocated or compiled.");
         }
+        let Some(environment) = &state.scene.environment else {
+            return;
+        };
         ui.separator();
-        ui.horizontal(|ui| {
-            ui.label("Lighting path");
-            let _ = ui.radio(true, "Reference (Monte Carlo)");
-            ui.add_enabled(false, egui::RadioButton::new(false, "Prefiltered"))
-                .on_disabled_hover_text("not built yet");
-        });
-        ui.horizontal(|ui| {
-            ui.label(format!("Samples {samples} of"));
-            let label = ui.label("target");
-            ui.add(
-                egui::DragValue::new(&mut state.scene.view.spp)
-                    .range(1..=65_536)
-                    .suffix(" spp"),
-            )
-            .labelled_by(label.id);
-            if ui.button("Reset").clicked() {
-                *restart = true;
+        match environment.path {
+            IblPath::Reference => {
+                ui.horizontal(|ui| {
+                    ui.label(format!("Samples {} of", status.samples));
+                    let label = ui.label("target");
+                    ui.add(
+                        egui::DragValue::new(&mut state.scene.view.spp)
+                            .range(1..=65_536)
+                            .suffix(" spp"),
+                    )
+                    .labelled_by(label.id);
+                    if ui.button("Reset").clicked() {
+                        *restart = true;
+                    }
+                });
             }
-        });
+            IblPath::Prefiltered => {
+                ui.label(match status.prefilter {
+                    Some(times) => format!(
+                        "Prefiltered in {:.1} ms on the GPU (chain) + {:.1} ms on the CPU (irradiance, source mips){}",
+                        times.gpu_ms,
+                        times.cpu_ms,
+                        if times.table_ms > 0.5 {
+                            format!(", albedo tables {:.0} ms", times.table_ms)
+                        } else {
+                            String::new()
+                        }
+                    ),
+                    None => "Prefiltering at the next frame".to_owned(),
+                });
+            }
+        }
     }
 
     /// Intensity, rotation and background of the current environment.
@@ -232,6 +259,24 @@ impl EnvironmentPanel {
                 .text("Rotation"),
         );
         ui.checkbox(&mut environment.background, "Show as background");
+        ui.horizontal(|ui| {
+            ui.label("Lighting path");
+            for (path, label, hover) in [
+                (
+                    IblPath::Reference,
+                    "Reference (Monte Carlo)",
+                    "Progressive per-pixel Monte Carlo with MIS: exact in the limit",
+                ),
+                (
+                    IblPath::Prefiltered,
+                    "Prefiltered (split sum)",
+                    "Irradiance map + prefiltered radiance × directional-albedo tables: fast, approximate (View → IBL error shows where)",
+                ),
+            ] {
+                ui.radio_value(&mut environment.path, path, label)
+                    .on_hover_text(hover);
+            }
+        });
         if environment == before {
             return;
         }

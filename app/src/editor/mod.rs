@@ -549,13 +549,19 @@ impl EditorApp {
                 .window(&ctx, self.viewport.renderer(), &self.state.scene);
         }
         if self.environment.open {
-            let samples = self
-                .viewport
-                .renderer()
-                .map_or(0, ubershade_renderer::Renderer::environment_samples);
+            let status = environment_panel::EnvironmentStatus {
+                samples: self
+                    .viewport
+                    .renderer()
+                    .map_or(0, ubershade_renderer::Renderer::environment_samples),
+                prefilter: self
+                    .viewport
+                    .renderer()
+                    .and_then(ubershade_renderer::Renderer::environment_prefilter_times),
+            };
             let mut restart = false;
             self.environment
-                .window(&ctx, &mut self.state, samples, &mut restart, now);
+                .window(&ctx, &mut self.state, status, &mut restart, now);
             if restart && let Some(renderer) = self.viewport.renderer_mut() {
                 renderer.restart_environment();
             }

@@ -1,7 +1,6 @@
 //! The CPU half of the prefiltered path (DESIGN.md §3.8): the
-//! environment's irradiance as nine spherical-harmonic coefficients
-//! ([`IrradianceSh`], Ramamoorthi & Hanrahan 2001), and the box-filtered
-//! mip pyramid of the map ([`source_mips`]) that the GPU prefilter
+//! environment's irradiance as a small equirectangular map
+//! ([`IrradianceMap`]), and the box-filtered mip pyramid of the map ([`source_mips`]) that the GPU prefilter
 //! (`passes/ibl_prefilter.rs`) samples with filtered importance sampling.
 //! The prefiltered chain's shape (levels, sizes, roughness per level) is
 //! declared here and exported to WGSL.
@@ -22,10 +21,11 @@ pub const PREFILTER_SAMPLES: u32 = 128;
 pub const PREFILTER_MAX_RADIANCE: f32 = 65504.0;
 
 /// `(WGSL name, value)` of the chain's constants.
-pub fn wgsl_u32_constants() -> [(&'static str, u32); 2] {
+pub fn wgsl_u32_constants() -> [(&'static str, u32); 3] {
     [
         ("PREFILTER_LEVELS", PREFILTER_LEVELS),
         ("PREFILTER_SAMPLES", PREFILTER_SAMPLES),
+        ("IRRADIANCE_HEIGHT", IRRADIANCE_HEIGHT),
     ]
 }
 
@@ -42,103 +42,114 @@ pub fn level_size(level: u32) -> (u32, u32) {
     )
 }
 
-/// The real spherical harmonics Y_lm, l ≤ 2, without their normalization:
-/// 1, y, z, x, xy, yz, 3z² − 1, xz, x² − y² (the GPU evaluates these
-/// polynomials; the normalization is folded into the coefficients).
-fn sh_polynomials([x, y, z]: [f64; 3]) -> [f64; 9] {
-    [
-        1.0,
-        y,
-        z,
-        x,
-        x * y,
-        y * z,
-        3.0 * z * z - 1.0,
-        x * z,
-        x * x - y * y,
-    ]
+/// Width × height of the irradiance map (the cosine lobe is broad: this
+/// resolves it; bilinear lookups fill in between). Its rows sit at
+/// θ = π·row/(height − 1), poles included (a floor faces the zenith: a
+/// row half a texel off it was measured 3.7 % low there under the sky).
+pub const IRRADIANCE_WIDTH: u32 = 64;
+pub const IRRADIANCE_HEIGHT: u32 = 32;
+/// The irradiance convolution reads the source mip no wider than this
+/// (box-filtered, so a small sun keeps its power), and a coarser source is
+/// resampled up to [`IRRADIANCE_MIN_SOURCE`] so each texel is integrated
+/// over its area, not at its centre (the 1 × 1 uniform map).
+const IRRADIANCE_MAX_SOURCE_WIDTH: u32 = 256;
+const IRRADIANCE_MIN_SOURCE: (u32, u32) = (128, 64);
+
+/// Irradiance `E(n) = ∫ L(l) max(n·l, 0) dl` on an equirectangular grid of
+/// unit source-map directions n (before intensity and rotation), by direct
+/// summation over a box-filtered source: exact up to the source's texels.
+/// (SH9 was tried first: under the sky, whose sun carries half the power,
+/// its ringing was 20–35 % of a Lambertian sphere's reference radiance on
+/// the side away from the sun.)
+#[derive(Clone, Debug, PartialEq)]
+pub struct IrradianceMap {
+    pub width: u32,
+    pub height: u32,
+    /// RGBA (A = 1), row-major, top row first.
+    pub texels: Vec<[f32; 4]>,
 }
 
-/// The normalization constant of each Y_lm above.
-const SH_NORMALIZATION: [f64; 9] = [
-    0.282_094_791_773_878_1,
-    0.488_602_511_902_919_9,
-    0.488_602_511_902_919_9,
-    0.488_602_511_902_919_9,
-    1.092_548_430_592_079_3,
-    1.092_548_430_592_079_3,
-    0.315_391_565_252_52,
-    1.092_548_430_592_079_3,
-    0.546_274_215_296_039_6,
-];
-
-/// The cosine lobe's convolution per band: π, 2π/3, π/4.
-const SH_COSINE_BAND: [f64; 3] = [PI, 2.0 * PI / 3.0, PI / 4.0];
-
-fn band(index: usize) -> usize {
-    match index {
-        0 => 0,
-        1..=3 => 1,
-        _ => 2,
-    }
-}
-
-/// Irradiance `E(n) = ∫ L(l) max(n·l, 0) dl` in nine coefficients: `E(n) =
-/// Σ coefficient_k · polynomial_k(n)` for a unit source-map direction n
-/// (before intensity and rotation).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct IrradianceSh {
-    pub coefficients: [[f64; 3]; 9],
-}
-
-impl IrradianceSh {
-    /// Projects `map` onto the nine harmonics. Each texel is integrated by
-    /// a midpoint rule in (cos θ, φ) with enough nodes that a coarse map
-    /// (the 1 × 1 uniform one) is integrated over its area, not at its
-    /// centre.
-    pub fn project(map: &EnvironmentMap) -> Self {
-        let nodes = 64u32.div_ceil(map.height).max(1);
-        let mut projected = [[0.0f64; 3]; 9];
-        for row in 0..map.height {
-            let (top, bottom) = map.row_cosines(row);
-            let weight = map.texel_solid_angle(row) / f64::from(nodes * nodes);
-            for column in 0..map.width {
-                let radiance = map.texel(column, row);
-                for a in 0..nodes {
-                    let cos_theta = top + (bottom - top) * (f64::from(a) + 0.5) / f64::from(nodes);
-                    let v = cos_theta.clamp(-1.0, 1.0).acos() / PI;
-                    for b in 0..nodes {
-                        let u = (f64::from(column) + (f64::from(b) + 0.5) / f64::from(nodes))
-                            / f64::from(map.width);
-                        let y = sh_polynomials(uv_to_direction(u, v));
-                        for k in 0..9 {
-                            for c in 0..3 {
-                                projected[k][c] += radiance[c] * y[k] * weight;
-                            }
-                        }
-                    }
+impl IrradianceMap {
+    /// Convolves `map` with the clamped cosine.
+    pub fn convolve(map: &EnvironmentMap) -> Self {
+        let mips = source_mips(map);
+        let level = mips
+            .iter()
+            .find(|l| l.width <= IRRADIANCE_MAX_SOURCE_WIDTH)
+            .unwrap_or(&mips[mips.len() - 1]);
+        let (width, height) = (
+            level.width.max(IRRADIANCE_MIN_SOURCE.0),
+            level.height.max(IRRADIANCE_MIN_SOURCE.1),
+        );
+        // (direction, radiance × solid angle) of every source texel.
+        let mut sources = Vec::with_capacity((width * height) as usize);
+        for row in 0..height {
+            let top = (PI * f64::from(row) / f64::from(height)).cos();
+            let bottom = (PI * f64::from(row + 1) / f64::from(height)).cos();
+            let solid_angle = 2.0 * PI / f64::from(width) * (top - bottom);
+            let v = (f64::from(row) + 0.5) / f64::from(height);
+            let level_row = (row * level.height / height).min(level.height - 1);
+            for column in 0..width {
+                let u = (f64::from(column) + 0.5) / f64::from(width);
+                let level_column = (column * level.width / width).min(level.width - 1);
+                let texel = level.texels[(level_row * level.width + level_column) as usize];
+                let weight = [0, 1, 2].map(|c| f64::from(texel[c]) * solid_angle);
+                if weight.iter().any(|w| *w > 0.0) {
+                    sources.push((uv_to_direction(u, v), weight));
                 }
             }
         }
-        let mut coefficients = [[0.0; 3]; 9];
-        for k in 0..9 {
-            // L_lm = N_k ∫ L poly_k; E = Σ Â_l L_lm N_k poly_k.
-            let scale = SH_COSINE_BAND[band(k)] * SH_NORMALIZATION[k] * SH_NORMALIZATION[k];
-            coefficients[k] = projected[k].map(|p| p * scale);
+        let mut texels = Vec::with_capacity((IRRADIANCE_WIDTH * IRRADIANCE_HEIGHT) as usize);
+        for row in 0..IRRADIANCE_HEIGHT {
+            for column in 0..IRRADIANCE_WIDTH {
+                // Rows at θ = π·row/(H − 1): the first and last are the poles.
+                let n = uv_to_direction(
+                    (f64::from(column) + 0.5) / f64::from(IRRADIANCE_WIDTH),
+                    f64::from(row) / f64::from(IRRADIANCE_HEIGHT - 1),
+                );
+                let mut e = [0.0f64; 3];
+                for (l, weight) in &sources {
+                    let cosine = n[0] * l[0] + n[1] * l[1] + n[2] * l[2];
+                    if cosine > 0.0 {
+                        for c in 0..3 {
+                            e[c] += weight[c] * cosine;
+                        }
+                    }
+                }
+                let clamp = |v: f64| (v as f32).clamp(0.0, PREFILTER_MAX_RADIANCE);
+                texels.push([clamp(e[0]), clamp(e[1]), clamp(e[2]), 1.0]);
+            }
         }
-        IrradianceSh { coefficients }
+        IrradianceMap {
+            width: IRRADIANCE_WIDTH,
+            height: IRRADIANCE_HEIGHT,
+            texels,
+        }
     }
 
-    /// E(n) for a unit source-map direction n.
+    /// E(n) for a unit source-map direction n, bilinear (the mirror of
+    /// `ibl_irradiance` in ibl_prefiltered.wgsl): columns at their centres,
+    /// wrapping; rows at θ = π·row/(H − 1), so the poles are exact.
     pub fn irradiance(&self, n: [f64; 3]) -> [f64; 3] {
-        let y = sh_polynomials(n);
-        [0, 1, 2].map(|c| {
-            self.coefficients
-                .iter()
-                .zip(y)
-                .map(|(coefficient, poly)| coefficient[c] * poly)
-                .sum()
-        })
+        let (u, v) = super::map::direction_to_uv(n);
+        let x = u * f64::from(self.width) - 0.5;
+        let y = (v * f64::from(self.height - 1)).clamp(0.0, f64::from(self.height - 1));
+        let (x0, y0) = (x.floor(), y.floor());
+        let (fx, fy) = (x - x0, y - y0);
+        let w = i64::from(self.width);
+        let at = |column: i64, row: f64| {
+            let column = column.rem_euclid(w) as usize;
+            let row = (row as usize).min(self.height as usize - 1);
+            self.texels[row * self.width as usize + column].map(f64::from)
+        };
+        let (c0, c1) = (x0 as i64, x0 as i64 + 1);
+        let mut out = [0.0; 3];
+        for (c, value) in out.iter_mut().enumerate() {
+            let top = at(c0, y0)[c] * (1.0 - fx) + at(c1, y0)[c] * fx;
+            let bottom = at(c0, y0 + 1.0)[c] * (1.0 - fx) + at(c1, y0 + 1.0)[c] * fx;
+            *value = top * (1.0 - fy) + bottom * fy;
+        }
+        out
     }
 }
 
@@ -212,17 +223,17 @@ mod tests {
 
     #[test]
     fn uniform_radiance_has_irradiance_pi_in_every_direction() {
-        let sh = IrradianceSh::project(&EnvironmentMap::uniform([1.0, 0.5, 2.0]));
+        let e_map = IrradianceMap::convolve(&EnvironmentMap::uniform([1.0, 0.5, 2.0]));
         for n in [
             [0.0, 1.0, 0.0],
             [1.0, 0.0, 0.0],
             [0.0, 0.0, -1.0],
             [0.6, -0.8, 0.0],
         ] {
-            let e = sh.irradiance(n);
+            let e = e_map.irradiance(n);
             for (got, want) in e.iter().zip([1.0, 0.5, 2.0]) {
                 assert!(
-                    (got - PI * want).abs() < 1e-3 * PI * want,
+                    (got - PI * want).abs() < 2e-3 * PI * want,
                     "E({n:?}) = {got}, want π·{want}"
                 );
             }
@@ -232,8 +243,7 @@ mod tests {
     #[test]
     fn a_bright_upper_hemisphere_lights_up_facing_normals_more() {
         // L = 1 above the horizon, 0 below: E(up) = π, E(down) = 0 and
-        // E(horizontal) = π/2; SH9 rings near the step (the 9-term
-        // truncation), within 0.1 π of these.
+        // E(horizontal) = π/2 (to the texels' discretization, 1 %).
         let (w, h) = (64, 32);
         let texels = (0..h)
             .flat_map(|row| (0..w).map(move |_| if row < h / 2 { [1.0; 3] } else { [0.0; 3] }))
@@ -243,18 +253,43 @@ mod tests {
             height: h,
             texels,
         };
-        let sh = IrradianceSh::project(&map);
+        let e_map = IrradianceMap::convolve(&map);
         for (n, want) in [
             ([0.0, 1.0, 0.0], PI),
             ([0.0, -1.0, 0.0], 0.0),
             ([1.0, 0.0, 0.0], PI / 2.0),
         ] {
-            let got = sh.irradiance(n)[0];
+            let got = e_map.irradiance(n)[0];
             assert!(
-                (got - want).abs() < 0.1 * PI,
+                (got - want).abs() < 0.06 * PI,
                 "E({n:?}) = {got}, want {want}"
             );
         }
+    }
+
+    #[test]
+    fn a_small_bright_sun_keeps_its_power() {
+        // One hot texel of a 2048 × 1024 map: the box filter keeps its power,
+        // so E along its direction is L · Ω_texel.
+        let (w, h) = (2048u32, 1024u32);
+        let mut texels = vec![[0.0f32; 3]; (w * h) as usize];
+        let (column, row) = (w / 4, h / 4);
+        texels[(row * w + column) as usize] = [1.0e4; 3];
+        let map = EnvironmentMap {
+            width: w,
+            height: h,
+            texels,
+        };
+        let sun = uv_to_direction(
+            (f64::from(column) + 0.5) / f64::from(w),
+            (f64::from(row) + 0.5) / f64::from(h),
+        );
+        let want = 1.0e4 * map.texel_solid_angle(row);
+        let got = IrradianceMap::convolve(&map).irradiance(sun)[0];
+        assert!(
+            (got - want).abs() < 0.05 * want,
+            "E(sun) = {got}, want {want}"
+        );
     }
 
     #[test]
@@ -270,5 +305,46 @@ mod tests {
         let last = &levels[levels.len() - 1].texels[0];
         assert!((last[0] - 7.5).abs() < 1e-5, "mean {}", last[0]);
         assert_eq!(last[1], 1.0);
+    }
+}
+
+#[cfg(test)]
+mod sky_tests {
+    use super::*;
+    use crate::brdf_params::BrdfParams;
+    use crate::environment::Environment;
+    use crate::reference::environment::{ShadingFrame, reflected_radiance};
+    use crate::scene::MaterialModel;
+    use glam::DVec3;
+
+    /// Under the sky (sun included), the irradiance map's E(n) / π agrees
+    /// with the quadrature of a white Lambertian surface within 0.5 % for
+    /// normals up, sideways and down.
+    #[test]
+    fn the_irradiance_map_matches_the_quadrature_under_the_sky() {
+        let map = super::super::sky::sky_map();
+        let environment = Environment::default();
+        let e_map = IrradianceMap::convolve(&map);
+        let lambert = BrdfParams {
+            diffuse: [1.0; 3],
+            ..BrdfParams::defaults(MaterialModel::Lambertian)
+        };
+        for n in [
+            DVec3::Y,
+            DVec3::new(0.6, 0.8, 0.0),
+            DVec3::X,
+            DVec3::new(0.0, 0.3, -0.9539392014169456),
+            -DVec3::Y,
+        ] {
+            let (t, b) = n.any_orthonormal_pair();
+            let frame = ShadingFrame { n, t, b, v: n };
+            let want = reflected_radiance(&lambert, frame, &environment, &map, 2)[1];
+            let got = e_map.irradiance(n.to_array())[1] / PI;
+            println!("n = {n:?}: irradiance map {got:.5}, quadrature {want:.5}");
+            assert!(
+                (got - want).abs() < 0.005 * want,
+                "n = {n:?}: irradiance map E/π = {got:.5} vs quadrature {want:.5}"
+            );
+        }
     }
 }

@@ -1,12 +1,13 @@
 //! The prefiltered path of environment light (DESIGN.md §3.8, issue 13
 //! item 3): [`PrefilteredEnvironment`] holds what the split sum reads on
-//! the GPU — the irradiance SH9 coefficients, the GGX-prefiltered radiance
+//! the GPU — the irradiance map, the GGX-prefiltered radiance
 //! chain (Rgba16Float, `PREFILTER_LEVELS` mips) with its sampler, and the
 //! directional-albedo tables — and builds them once per environment: the
-//! coefficients and the source's mips on the CPU
+//! irradiance map and the source's mips on the CPU
 //! (`environment/prefilter.rs`), the chain on the GPU by
 //! [`IblPrefilterPass`] (`shaders/ibl_prefilter.wgsl`, one draw per
 //! level), the tables once per process (`environment/albedo_table.rs`).
+//! The irradiance map and the source's mips are computed on the CPU.
 //! The times of each are kept ([`PrefilterTimes`]). Intensity and rotation
 //! are applied when the chain is read, so changing them re-filters nothing.
 //! Only a layout with the prefiltered path creates any of this.
@@ -18,7 +19,7 @@ use bytemuck::{Pod, Zeroable};
 use crate::environment::EnvironmentMap;
 use crate::environment::albedo_table::AlbedoTable;
 use crate::environment::prefilter::{
-    IrradianceSh, PREFILTER_LEVELS, level_roughness, level_size, source_mips,
+    IrradianceMap, PREFILTER_LEVELS, level_roughness, level_size, source_mips,
 };
 use crate::error::Result;
 use crate::gbuffer::GbufferLayout;
@@ -30,13 +31,6 @@ use crate::shaders::Program;
 /// Format of the source pyramid and of the radiance chain (filterable on
 /// every backend).
 pub const PREFILTER_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba16Float;
-
-/// `IrradianceUniform` of ibl_prefiltered.wgsl.
-#[repr(C)]
-#[derive(Clone, Copy, Debug, Pod, Zeroable)]
-pub struct IrradianceUniform {
-    pub coefficients: [[f32; 4]; 9],
-}
 
 /// `PrefilterLevel` of ibl_prefilter.wgsl.
 #[repr(C)]
@@ -54,7 +48,7 @@ struct PrefilterLevelUniform {
 /// How long building a [`PrefilteredEnvironment`] took, in milliseconds.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct PrefilterTimes {
-    /// SH9 projection and the source's mips (CPU).
+    /// The irradiance map and the source's mips (CPU).
     pub cpu_ms: f64,
     /// The chain's draws, from submit to the GPU being idle.
     pub gpu_ms: f64,
@@ -64,7 +58,7 @@ pub struct PrefilterTimes {
 
 /// The prefiltered path's resources on the GPU.
 pub struct PrefilteredEnvironment {
-    pub irradiance: wgpu::Buffer,
+    pub irradiance_view: wgpu::TextureView,
     pub radiance_view: wgpu::TextureView,
     pub sampler: wgpu::Sampler,
     pub albedo_table: wgpu::Buffer,
@@ -78,6 +72,52 @@ fn f16_bits(texels: &[[f32; 4]]) -> Vec<u16> {
         .iter()
         .flat_map(|t| t.map(|c| half::f16::from_f32(c).to_bits()))
         .collect()
+}
+
+/// An Rgba16Float texture of `levels` (width, height, texels), one mip each.
+fn upload_texture(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    label: &str,
+    levels: &[(u32, u32, &[[f32; 4]])],
+) -> wgpu::Texture {
+    let (width, height) = levels.first().map_or((1, 1), |l| (l.0, l.1));
+    let texture = device.create_texture(&wgpu::TextureDescriptor {
+        label: Some(label),
+        size: wgpu::Extent3d {
+            width,
+            height,
+            depth_or_array_layers: 1,
+        },
+        mip_level_count: levels.len().max(1) as u32,
+        sample_count: 1,
+        dimension: wgpu::TextureDimension::D2,
+        format: PREFILTER_FORMAT,
+        usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
+        view_formats: &[],
+    });
+    for (level, (width, height, texels)) in levels.iter().enumerate() {
+        queue.write_texture(
+            wgpu::TexelCopyTextureInfo {
+                texture: &texture,
+                mip_level: level as u32,
+                origin: wgpu::Origin3d::ZERO,
+                aspect: wgpu::TextureAspect::All,
+            },
+            bytemuck::cast_slice(&f16_bits(texels)),
+            wgpu::TexelCopyBufferLayout {
+                offset: 0,
+                bytes_per_row: Some(8 * width),
+                rows_per_image: Some(*height),
+            },
+            wgpu::Extent3d {
+                width: *width,
+                height: *height,
+                depth_or_array_layers: 1,
+            },
+        );
+    }
+    texture
 }
 
 /// The sampler of the source and the chain: trilinear, wrapping in u
@@ -164,45 +204,15 @@ impl IblPrefilterPass {
         let table_ms = started.elapsed().as_secs_f64() * 1e3;
 
         let started = Instant::now();
-        let sh = IrradianceSh::project(map);
+        let irradiance_map = IrradianceMap::convolve(map);
         let mips = source_mips(map);
         let cpu_ms = started.elapsed().as_secs_f64() * 1e3;
 
-        let source = device.create_texture(&wgpu::TextureDescriptor {
-            label: Some("environment source"),
-            size: wgpu::Extent3d {
-                width: map.width,
-                height: map.height,
-                depth_or_array_layers: 1,
-            },
-            mip_level_count: mips.len() as u32,
-            sample_count: 1,
-            dimension: wgpu::TextureDimension::D2,
-            format: PREFILTER_FORMAT,
-            usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
-            view_formats: &[],
-        });
-        for (level, mip) in mips.iter().enumerate() {
-            queue.write_texture(
-                wgpu::TexelCopyTextureInfo {
-                    texture: &source,
-                    mip_level: level as u32,
-                    origin: wgpu::Origin3d::ZERO,
-                    aspect: wgpu::TextureAspect::All,
-                },
-                bytemuck::cast_slice(&f16_bits(&mip.texels)),
-                wgpu::TexelCopyBufferLayout {
-                    offset: 0,
-                    bytes_per_row: Some(8 * mip.width),
-                    rows_per_image: Some(mip.height),
-                },
-                wgpu::Extent3d {
-                    width: mip.width,
-                    height: mip.height,
-                    depth_or_array_layers: 1,
-                },
-            );
-        }
+        let levels: Vec<(u32, u32, &[[f32; 4]])> = mips
+            .iter()
+            .map(|m| (m.width, m.height, m.texels.as_slice()))
+            .collect();
+        let source = upload_texture(device, queue, "environment source", &levels);
         let source_view = source.create_view(&wgpu::TextureViewDescriptor::default());
         let (base_width, base_height) = level_size(0);
         let chain = device.create_texture(&wgpu::TextureDescriptor {
@@ -285,11 +295,6 @@ impl IblPrefilterPass {
         )?;
         let gpu_ms = started.elapsed().as_secs_f64() * 1e3;
 
-        let irradiance = IrradianceUniform {
-            coefficients: sh
-                .coefficients
-                .map(|c| [c[0] as f32, c[1] as f32, c[2] as f32, 0.0]),
-        };
         let bytes: u64 = (0..PREFILTER_LEVELS)
             .map(|l| {
                 let (w, h) = level_size(l);
@@ -302,14 +307,20 @@ impl IblPrefilterPass {
             table_ms,
         };
         log::info!(
-            "environment prefiltered: SH9 + source mips {cpu_ms:.1} ms (CPU), chain {gpu_ms:.1} ms (GPU), albedo tables {table_ms:.1} ms"
+            "environment prefiltered: irradiance map + source mips {cpu_ms:.1} ms (CPU), chain {gpu_ms:.1} ms (GPU), albedo tables {table_ms:.1} ms"
         );
         Ok(PrefilteredEnvironment {
-            irradiance: device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-                label: Some("environment irradiance"),
-                contents: bytemuck::bytes_of(&irradiance),
-                usage: wgpu::BufferUsages::STORAGE,
-            }),
+            irradiance_view: upload_texture(
+                device,
+                queue,
+                "environment irradiance",
+                &[(
+                    irradiance_map.width,
+                    irradiance_map.height,
+                    &irradiance_map.texels,
+                )],
+            )
+            .create_view(&wgpu::TextureViewDescriptor::default()),
             radiance_view: chain.create_view(&wgpu::TextureViewDescriptor::default()),
             sampler,
             albedo_table: device.create_buffer_init(&wgpu::util::BufferInitDescriptor {

@@ -70,21 +70,25 @@ impl UbershaderPass {
                 slots::IBL_BINDING_ENVIRONMENT,
                 slots::IBL_BINDING_TEXELS,
                 slots::IBL_BINDING_CDF,
-                slots::IBL_BINDING_IRRADIANCE,
                 slots::IBL_BINDING_ALBEDO_TABLE,
             ] {
                 entries.push(storage_entry(binding, fragment, true));
             }
-            entries.push(wgpu::BindGroupLayoutEntry {
-                binding: slots::IBL_BINDING_PREFILTERED,
-                visibility: fragment,
-                ty: wgpu::BindingType::Texture {
-                    sample_type: wgpu::TextureSampleType::Float { filterable: true },
-                    view_dimension: wgpu::TextureViewDimension::D2,
-                    multisampled: false,
-                },
-                count: None,
-            });
+            for binding in [
+                slots::IBL_BINDING_IRRADIANCE,
+                slots::IBL_BINDING_PREFILTERED,
+            ] {
+                entries.push(wgpu::BindGroupLayoutEntry {
+                    binding,
+                    visibility: fragment,
+                    ty: wgpu::BindingType::Texture {
+                        sample_type: wgpu::TextureSampleType::Float { filterable: true },
+                        view_dimension: wgpu::TextureViewDimension::D2,
+                        multisampled: false,
+                    },
+                    count: None,
+                });
+            }
             entries.push(wgpu::BindGroupLayoutEntry {
                 binding: slots::IBL_BINDING_PREFILTERED_SAMPLER,
                 visibility: fragment,
@@ -146,7 +150,6 @@ impl UbershaderPass {
                     (slots::IBL_BINDING_ENVIRONMENT, uniform),
                     (slots::IBL_BINDING_TEXELS, texels),
                     (slots::IBL_BINDING_CDF, cdf),
-                    (slots::IBL_BINDING_IRRADIANCE, &prefiltered.irradiance),
                     (slots::IBL_BINDING_ALBEDO_TABLE, &prefiltered.albedo_table),
                 ] {
                     entries.push(wgpu::BindGroupEntry {
@@ -157,6 +160,10 @@ impl UbershaderPass {
                 entries.push(wgpu::BindGroupEntry {
                     binding: slots::IBL_BINDING_PREFILTERED,
                     resource: wgpu::BindingResource::TextureView(&prefiltered.radiance_view),
+                });
+                entries.push(wgpu::BindGroupEntry {
+                    binding: slots::IBL_BINDING_IRRADIANCE,
+                    resource: wgpu::BindingResource::TextureView(&prefiltered.irradiance_view),
                 });
                 entries.push(wgpu::BindGroupEntry {
                     binding: slots::IBL_BINDING_PREFILTERED_SAMPLER,

@@ -1,10 +1,12 @@
 //! The Environment window through the real editor: Sky builds the
 //! environment passes and accumulates samples, a bad file is a toast that
-//! names it and keeps the environment, White furnace is one click, None
-//! drops the environment passes again.
+//! names it and keeps the environment, the prefiltered path is one click
+//! (and reports its build time), White furnace is one click, None drops the
+//! environment passes again.
 
 use super::*;
-use ubershade_renderer::environment::EnvironmentSource;
+use ubershade_renderer::environment::{EnvironmentSource, IblPath};
+use ubershade_renderer::gbuffer::EnvironmentLighting;
 
 fn renderer_of<'a>(harness: &'a Harness<'_, EditorApp>) -> &'a Renderer {
     harness
@@ -63,6 +65,38 @@ fn the_environment_window_sets_sky_furnace_and_none() -> TestResult {
             Some(&EnvironmentSource::Sky),
             "a failed load keeps the environment"
         );
+
+        // The prefiltered path: a setting of the environment, one click.
+        harness.get_by_label("Prefiltered (split sum)").click();
+        harness.run();
+        assert_eq!(
+            harness
+                .state()
+                .state
+                .scene
+                .environment
+                .as_ref()
+                .map(|e| e.path),
+            Some(IblPath::Prefiltered),
+            "the radio sets the document's path"
+        );
+        step_until(
+            &mut harness,
+            "the prefiltered layout and its build time",
+            |app| {
+                app.viewport.renderer().is_some_and(|r| {
+                    r.layout().environment == EnvironmentLighting::Prefiltered
+                        && r.environment_prefilter_times().is_some()
+                })
+            },
+        );
+        harness.run();
+        assert!(
+            harness.query_by_label_contains("Prefiltered in ").is_some(),
+            "the window reports the prefilter time"
+        );
+        harness.get_by_label("Reference (Monte Carlo)").click();
+        harness.run();
 
         harness.get_by_label("White furnace").click();
         harness.run();
