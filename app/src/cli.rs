@@ -161,4 +161,10 @@ pub struct BenchArgs {
     /// Measure nothing: redraw the charts and summary from DIR/bench.json.
     #[arg(long)]
     pub replot: bool,
+    /// What lights the frames: `point` (the point-light sweep, the default)
+    /// or `ibl` (the environment paths on material-test under the sky:
+    /// reference at 1/4/16/64/256 spp and prefiltered, against a converged
+    /// 4096-spp reference, and the one-point-light baseline).
+    #[arg(long, default_value = "point")]
+    pub lighting: String,
 }

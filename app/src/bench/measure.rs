@@ -98,7 +98,7 @@ impl Sweep {
 }
 
 /// Median, min and max of frame times, ms.
-fn summarize(mut times: Vec<f64>) -> (f64, f64, f64) {
+pub(super) fn summarize(mut times: Vec<f64>) -> (f64, f64, f64) {
     times.sort_by(f64::total_cmp);
     match (times.first(), times.last()) {
         (Some(&min), Some(&max)) => (times[times.len() / 2], min, max),
@@ -107,7 +107,7 @@ fn summarize(mut times: Vec<f64>) -> (f64, f64, f64) {
 }
 
 /// One frame's time: GPU where measured, else the CPU time of the call.
-fn timed(
+pub(super) fn timed(
     renderer: &mut Renderer,
     gpu_times: &mut bool,
     frame: impl FnOnce(&mut Renderer) -> Result<()>,
@@ -218,7 +218,7 @@ pub struct Configurations {
 
 /// Where timing came from so far (GPU timestamps until a frame lacks one).
 pub struct Timing {
-    gpu: bool,
+    pub(super) gpu: bool,
 }
 
 impl Default for Timing {
@@ -290,6 +290,8 @@ pub fn measure_scene(
             rmse: 0.0,
             max_abs: 0.0,
             flip_mean: 0.0,
+            lighting: crate::bench::record::LIGHTING_POINT.into(),
+            spp: None,
         });
     }
     for &precision in &configurations.precisions {
@@ -340,6 +342,8 @@ pub fn measure_scene(
                     rmse: error.rmse,
                     max_abs: error.max_abs,
                     flip_mean: error.flip_mean,
+                    lighting: crate::bench::record::LIGHTING_POINT.into(),
+                    spp: None,
                 });
             }
         }

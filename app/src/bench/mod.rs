@@ -1,7 +1,9 @@
 //! The measurement behind `ubershade bench` (`commands/bench/`) and the
 //! editor's Performance window (`editor/performance.rs`): the measuring
-//! loop ([`measure`]) and the report it fills (`bench.json`, [`record`]).
+//! loops ([`measure`]: point lights; [`ibl`]: environment light) and the
+//! report they fill (`bench.json`, [`record`]).
 //! Shared by both, so it imports from neither.
 
+pub mod ibl;
 pub mod measure;
 pub mod record;

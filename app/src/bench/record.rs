@@ -62,17 +62,51 @@ pub struct BenchRecord {
     /// Mean FLIP against the same reference.
     #[serde(with = "nan_as_null")]
     pub flip_mean: f64,
+    /// What lit the frame (DESIGN.md §6): [`LIGHTING_POINT`] (the point
+    /// lights: the default sweep), or environment light by the
+    /// [`LIGHTING_REFERENCE`] or [`LIGHTING_PREFILTERED`] path
+    /// (`--lighting ibl`, whose errors are against a converged reference
+    /// path, not the forward f32 one). Absent in older reports: point.
+    #[serde(default = "point_lighting")]
+    pub lighting: String,
+    /// Samples per pixel of a reference-path record.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub spp: Option<u32>,
+}
+
+/// [`BenchRecord::lighting`] values.
+pub const LIGHTING_POINT: &str = "point";
+pub const LIGHTING_REFERENCE: &str = "reference";
+pub const LIGHTING_PREFILTERED: &str = "prefiltered";
+
+fn point_lighting() -> String {
+    LIGHTING_POINT.into()
 }
 
 impl BenchRecord {
     /// The configuration in a few words, as a chart or a table shows it:
     /// `tiled/compact/octahedral, 256 lights`.
     pub fn config_label(&self) -> String {
+        match (self.lighting.as_str(), self.spp) {
+            (LIGHTING_REFERENCE, Some(spp)) => return format!("IBL reference, {spp} spp"),
+            (LIGHTING_PREFILTERED, _) => return "IBL prefiltered".into(),
+            _ => {}
+        }
         let noun = if self.lights == 1 { "light" } else { "lights" };
         format!(
             "{}/{}/{}, {} {noun}",
             self.culling, self.precision, self.encoding, self.lights
         )
+    }
+
+    /// What a chart series groups it by: the culling strategy of a
+    /// point-light record, the environment path of an IBL one.
+    pub fn method(&self) -> &str {
+        if self.lighting == LIGHTING_POINT {
+            &self.culling
+        } else {
+            &self.lighting
+        }
     }
 
     /// Whether this record is at least as fast and as accurate as `other`
@@ -176,6 +210,8 @@ mod tests {
             rmse,
             max_abs: rmse * 10.0,
             flip_mean: rmse * 2.0,
+            lighting: LIGHTING_POINT.into(),
+            spp: None,
         }
     }
 

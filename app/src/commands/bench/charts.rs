@@ -200,6 +200,26 @@ pub fn write_lights_scaling(report: &BenchReport, path: &Path) -> Result<()> {
     })
 }
 
+/// Whether the report measures environment light (`--lighting ibl`).
+fn is_ibl(report: &BenchReport) -> bool {
+    report
+        .records
+        .iter()
+        .any(|r| r.lighting != crate::bench::record::LIGHTING_POINT)
+}
+
+/// What the report's errors are measured against.
+fn error_reference(report: &BenchReport) -> String {
+    if is_ibl(report) {
+        format!(
+            "converged reference path ({} spp)",
+            crate::bench::ibl::IBL_CONVERGED_SPP
+        )
+    } else {
+        "forward f32 reference".into()
+    }
+}
+
 /// A log axis over `range` with the ticks of [`log_ticks`].
 fn log_spec(range: &Range<f64>) -> WithKeyPoints<LogCoord<f64>> {
     let (labelled, light) = log_ticks(range);
@@ -242,11 +262,17 @@ where
     chart
         .configure_mesh()
         .x_desc(format!(
-            "median frame time, ms ({})",
+            "{}, ms ({})",
+            if is_ibl(report) {
+                "median time to the image (reference path: from a restart to its spp)"
+            } else {
+                "median frame time"
+            },
             plot.x_axis.describe()
         ))
         .y_desc(format!(
-            "RMSE vs forward f32 reference ({})",
+            "RMSE vs {} ({})",
+            error_reference(report),
             plot.y_axis.describe()
         ))
         .x_label_formatter(&|v| format_tick(*v))

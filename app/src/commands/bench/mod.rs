@@ -132,6 +132,8 @@ pub fn append(earlier: BenchReport, newer: BenchReport) -> Result<BenchReport> {
             r.culling.clone(),
             r.precision.clone(),
             r.encoding.clone(),
+            r.lighting.clone(),
+            r.spp,
         )
     };
     let mut records: Vec<BenchRecord> = earlier
@@ -152,10 +154,17 @@ pub fn append(earlier: BenchReport, newer: BenchReport) -> Result<BenchReport> {
     })
 }
 
-/// Writes the charts and the summary of `report` into `out`.
+/// Writes the charts and the summary of `report` into `out` (no light
+/// scaling for a report of environment light alone).
 fn write_outputs(report: &BenchReport, out: &std::path::Path) -> Result<()> {
     charts::write_speed_vs_accuracy(report, &out.join("speed-vs-accuracy.png"))?;
-    charts::write_lights_scaling(report, &out.join("lights-scaling.png"))?;
+    if report
+        .records
+        .iter()
+        .any(|r| r.lighting == record::LIGHTING_POINT && r.scene != crate::bench::ibl::IBL_SCENE)
+    {
+        charts::write_lights_scaling(report, &out.join("lights-scaling.png"))?;
+    }
     let summary = out.join("summary.md");
     ubershade_renderer::scene_file::write_atomic(&summary, summary::markdown(report).as_bytes())
         .with_context(|| format!("{}: cannot write the summary", summary.display()))?;
@@ -167,10 +176,18 @@ pub fn run(args: &BenchArgs) -> Result<()> {
         let report = BenchReport::read(&args.out.join("bench.json"))?;
         return write_outputs(&report, &args.out);
     }
+    let ibl = match args.lighting.as_str() {
+        "point" => false,
+        "ibl" => true,
+        other => bail!("--lighting {other:?}: expected point or ibl"),
+    };
     let sweep = sweep(args)?;
     std::fs::create_dir_all(&args.out)
         .with_context(|| format!("{}: cannot create the output folder", args.out.display()))?;
     let gpu = GpuContext::headless_from_env()?;
+    if ibl {
+        return run_ibl(args, &sweep, &gpu);
+    }
     let total = sweep.scenes.len() * sweep.lights.len() * sweep.configurations();
     eprintln!(
         "ubershade bench: {} at {}x{}, {total} configurations × {} frames",
@@ -184,6 +201,54 @@ pub fn run(args: &BenchArgs) -> Result<()> {
         done += 1;
         eprintln!("[{done}/{total}] {line}");
     })?;
+    let json = args.out.join("bench.json");
+    if args.append && json.exists() {
+        report = append(BenchReport::read(&json)?, report)
+            .with_context(|| format!("{}: cannot append to it", json.display()))?;
+    }
+    report.write(&json)?;
+    write_outputs(&report, &args.out)?;
+    println!("{}", json.display());
+    Ok(())
+}
+
+/// `--lighting ibl`: the environment paths ([`crate::bench::ibl`]).
+fn run_ibl(args: &BenchArgs, sweep: &Sweep, gpu: &GpuContext) -> Result<()> {
+    use crate::bench::ibl::{IBL_REFERENCE_SPP, IblSweep, measure_ibl};
+    let ibl = IblSweep {
+        width: sweep.width,
+        height: sweep.height,
+        frames: sweep.frames,
+        warmup: sweep.warmup,
+    };
+    eprintln!(
+        "ubershade bench --lighting ibl: {} at {}x{}, {} records × {} frames",
+        gpu.describe(),
+        sweep.width,
+        sweep.height,
+        IBL_REFERENCE_SPP.len() + 2,
+        sweep.frames
+    );
+    let mut timing = measure::Timing::default();
+    let mut done = 0;
+    let records = measure_ibl(
+        &gpu.render_device(),
+        &ibl,
+        &mut timing,
+        &mut |line| {
+            done += 1;
+            eprintln!("[{done}] {line}");
+        },
+        &|| false,
+    )?;
+    let info = gpu.adapter.get_info();
+    let mut report = BenchReport {
+        adapter: info.name,
+        backend: format!("{:?}", info.backend),
+        size: [sweep.width, sweep.height],
+        records,
+        timing: timing.name().into(),
+    };
     let json = args.out.join("bench.json");
     if args.append && json.exists() {
         report = append(BenchReport::read(&json)?, report)

@@ -5,8 +5,11 @@
 
 use std::fmt::Write as _;
 
+use crate::bench::ibl::IBL_SCENE;
 use crate::bench::measure::FORWARD_CULLING;
-use crate::bench::record::{BenchRecord, BenchReport};
+use crate::bench::record::{
+    BenchRecord, BenchReport, LIGHTING_POINT, LIGHTING_PREFILTERED, LIGHTING_REFERENCE,
+};
 
 /// One target: what it compares, the measured ratio, the bound, and the
 /// direction of the bound.
@@ -122,7 +125,51 @@ pub fn targets(report: &BenchReport) -> Vec<TargetCheck> {
         bound: 2.0,
         at_least: true,
     });
+    // Issue 13: the environment paths against one point light.
+    let baseline = ibl_record(r, LIGHTING_POINT, None);
+    let ratio = |lighting: &str, spp: Option<u32>| {
+        Some(ibl_record(r, lighting, spp)?.ms_median / baseline?.ms_median)
+    };
+    out.push(TargetCheck {
+        name: "IBL prefiltered vs one point light, material-test (time ratio)".into(),
+        measured: ratio(LIGHTING_PREFILTERED, None),
+        bound: 1.3,
+        at_least: false,
+    });
+    out.push(TargetCheck {
+        name: "IBL reference at 1 spp vs one point light, material-test (time ratio)".into(),
+        measured: ratio(LIGHTING_REFERENCE, Some(1)),
+        bound: 3.0,
+        at_least: false,
+    });
     out
+}
+
+/// The IBL sweep's record of `lighting` (and `spp`).
+fn ibl_record<'a>(
+    records: &'a [BenchRecord],
+    lighting: &str,
+    spp: Option<u32>,
+) -> Option<&'a BenchRecord> {
+    records
+        .iter()
+        .find(|r| r.scene == IBL_SCENE && r.lighting == lighting && r.spp == spp)
+}
+
+/// The fewest samples per pixel at which the reference path's error (by
+/// `error`: RMSE or mean FLIP) is below the prefiltered path's, if the
+/// report has both.
+pub fn reference_beats_prefiltered_at(
+    report: &BenchReport,
+    error: impl Fn(&BenchRecord) -> f64,
+) -> Option<u32> {
+    let prefiltered = error(ibl_record(&report.records, LIGHTING_PREFILTERED, None)?);
+    report
+        .records
+        .iter()
+        .filter(|r| r.lighting == LIGHTING_REFERENCE && error(r) < prefiltered)
+        .filter_map(|r| r.spp)
+        .min()
 }
 
 /// The summary as Markdown.
@@ -142,14 +189,31 @@ pub fn markdown(report: &BenchReport) -> String {
         let bound = format!("{} {}", if t.at_least { "≥" } else { "≤" }, t.bound);
         let _ = writeln!(out, "| {} | {measured} | {bound} | {met} |", t.name);
     }
-    out += "\n| scene | lights | culling | precision | encoding | frames | median ms | min | max | RMSE | max abs | mean FLIP |\n";
-    out += "|---|---:|---|---|---|---:|---:|---:|---:|---:|---:|---:|\n";
+    if let Some(prefiltered) = ibl_record(&report.records, LIGHTING_PREFILTERED, None) {
+        let beats =
+            |error: fn(&BenchRecord) -> f64| match reference_beats_prefiltered_at(report, error) {
+                Some(spp) => format!("the reference path beats it from {spp} spp"),
+                None => "the reference path does not beat it at any spp measured".into(),
+            };
+        let _ = writeln!(
+            out,
+            "\nAgainst the converged reference, the prefiltered path's RMSE is {:.3e} ({}) and its mean FLIP {:.4} ({}).",
+            prefiltered.rmse,
+            beats(|r| r.rmse),
+            prefiltered.flip_mean,
+            beats(|r| r.flip_mean),
+        );
+    }
+    out += "\n| scene | lights | lighting | spp | culling | precision | encoding | frames | median ms | min | max | RMSE | max abs | mean FLIP |\n";
+    out += "|---|---:|---|---:|---|---|---|---:|---:|---:|---:|---:|---:|---:|\n";
     for r in &report.records {
         let _ = writeln!(
             out,
-            "| {} | {} | {} | {} | {} | {} | {:.1} | {:.1} | {:.1} | {:.2e} | {:.2e} | {:.4} |",
+            "| {} | {} | {} | {} | {} | {} | {} | {} | {:.1} | {:.1} | {:.1} | {:.2e} | {:.2e} | {:.4} |",
             r.scene,
             r.lights,
+            r.lighting,
+            r.spp.map_or_else(|| "—".to_string(), |s| s.to_string()),
             r.culling,
             r.precision,
             r.encoding,
@@ -195,6 +259,8 @@ mod tests {
             rmse,
             max_abs: rmse,
             flip_mean: 0.0,
+            lighting: crate::bench::record::LIGHTING_POINT.into(),
+            spp: None,
         }
     }
 

@@ -24,7 +24,7 @@ impl Marker {
         match culling {
             "naive" => Marker::Circle,
             "tiled" => Marker::Triangle,
-            "auto" => Marker::Square,
+            "auto" | "prefiltered" => Marker::Square,
             _ => Marker::Cross,
         }
     }

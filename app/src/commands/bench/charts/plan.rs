@@ -186,14 +186,14 @@ impl SpeedPlot {
         let y_axis = Axis::over(&errors, LOG_ERROR_MIN_DECADES, floor);
         let place = |r: &BenchRecord| (x_axis.place(r.ms_median), y_axis.place(r.rmse));
 
-        let cullings = ordered(drawn.iter().map(|r| r.culling.as_str()), &CULLING_ORDER);
+        let cullings = ordered(drawn.iter().map(|r| r.method()), &CULLING_ORDER);
         let precisions = ordered(drawn.iter().map(|r| r.precision.as_str()), &PRECISION_ORDER);
         let mut series = Vec::new();
         for (culling, _) in &cullings {
             for (precision, color) in &precisions {
                 let points: Vec<(f64, f64)> = drawn
                     .iter()
-                    .filter(|r| &r.culling == culling && &r.precision == precision)
+                    .filter(|r| r.method() == culling && &r.precision == precision)
                     .map(|r| place(r))
                     .collect();
                 if !points.is_empty() {

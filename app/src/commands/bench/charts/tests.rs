@@ -28,6 +28,8 @@ fn record(lights: u32, culling: &str, precision: &str, encoding: &str) -> BenchR
         rmse: 1e-3,
         max_abs: 1e-2,
         flip_mean: 1e-3,
+        lighting: crate::bench::record::LIGHTING_POINT.into(),
+        spp: None,
     }
 }
 
@@ -77,6 +79,8 @@ fn plausible_report() -> BenchReport {
                         rmse,
                         max_abs: rmse * 14.0,
                         flip_mean: rmse * 3.0,
+                        lighting: crate::bench::record::LIGHTING_POINT.into(),
+                        spp: None,
                         ..record(lights, culling, precision, encoding)
                     });
                 }

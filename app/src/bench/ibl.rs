@@ -1,0 +1,240 @@
+//! `ubershade bench --lighting ibl` (DESIGN.md §6, issue 13 item 5): the
+//! environment paths on `material-test` under the procedural sky, lit by
+//! the environment alone, against a converged reference path
+//! ([`IBL_CONVERGED_SPP`] samples per pixel):
+//! - the reference path at each of [`IBL_REFERENCE_SPP`]: its time is that
+//!   of reaching that many samples from a restart (1 spp: one frame), its
+//!   error that image's;
+//! - the prefiltered path: the time of one frame (the prefilter itself runs
+//!   once, in the warm-up, and is reported on its own line);
+//! - the baseline the targets divide by: the same scene with one point
+//!   light and no environment.
+//!
+//! Shared by the command and the editor's Performance window.
+
+use anyhow::{Context, Result, bail};
+use ubershade_renderer::builtin::builtin_scene;
+use ubershade_renderer::environment::{Environment, IblPath};
+use ubershade_renderer::gbuffer::{GbufferSlot, ModelSet};
+use ubershade_renderer::gpu_faults::RenderDevice;
+use ubershade_renderer::readback::GbufferReadback;
+use ubershade_renderer::renderer::MAX_SAMPLES_PER_FRAME;
+use ubershade_renderer::scene::{Precision, Scene, ViewSettings};
+use ubershade_renderer::{Renderer, RendererConfig};
+
+use super::measure::{Timing, image_error, summarize, timed};
+use super::record::{BenchRecord, LIGHTING_POINT, LIGHTING_PREFILTERED, LIGHTING_REFERENCE};
+
+/// The scene of the IBL sweep.
+pub const IBL_SCENE: &str = "material-test";
+/// Samples per pixel of the reference path's records.
+pub const IBL_REFERENCE_SPP: [u32; 5] = [1, 4, 16, 64, 256];
+/// Samples per pixel of the converged reference every record is compared with.
+pub const IBL_CONVERGED_SPP: u32 = 4096;
+/// Timed repeats of a reference record that takes many frames (≥ 16 spp):
+/// each repeat is already a sum of frames.
+const LONG_REPEATS: usize = 3;
+
+/// What one IBL measurement needs.
+#[derive(Clone, Debug)]
+pub struct IblSweep {
+    pub width: u32,
+    pub height: u32,
+    /// Timed frames per record (repeats of a long reference record: at
+    /// most [`LONG_REPEATS`]).
+    pub frames: usize,
+    pub warmup: usize,
+}
+
+/// `material-test` under the sky, lit by it alone, on `path`.
+pub fn ibl_scene(path: IblPath) -> Result<(Scene, ViewSettings)> {
+    let mut scene = builtin_scene(IBL_SCENE)?;
+    scene.environment = Some(Environment {
+        path,
+        ..Environment::default()
+    });
+    let view = ViewSettings {
+        environment_only: true,
+        ..scene.view
+    };
+    Ok((scene, view))
+}
+
+/// `material-test` with its first point light only and no environment.
+pub fn baseline_scene() -> Result<Scene> {
+    let mut scene = builtin_scene(IBL_SCENE)?;
+    scene.lights.truncate(1);
+    scene.light_cloud = None;
+    scene.environment = None;
+    Ok(scene)
+}
+
+fn record(lighting: &str, spp: Option<u32>, frames: usize, times: Vec<f64>) -> BenchRecord {
+    let (median, min, max) = summarize(times);
+    BenchRecord {
+        scene: IBL_SCENE.into(),
+        lights: u32::from(lighting == LIGHTING_POINT),
+        culling: "naive".into(),
+        precision: Precision::F32.cli_name().into(),
+        encoding: "octahedral".into(),
+        frames: frames as u32,
+        ms_median: median,
+        ms_min: min,
+        ms_max: max,
+        rmse: f64::NAN,
+        max_abs: f64::NAN,
+        flip_mean: f64::NAN,
+        lighting: lighting.into(),
+        spp,
+    }
+}
+
+fn final_texels(renderer: &Renderer) -> Result<Vec<[f32; 4]>> {
+    let image = renderer.read_gbuffer(GbufferSlot::Final)?;
+    Ok(GbufferReadback::texels(
+        &renderer.layout(),
+        GbufferSlot::Final,
+        &image,
+    )?)
+}
+
+/// Renders from a restart until `spp` samples per pixel; returns the time
+/// (sum of its frames).
+fn accumulate(
+    renderer: &mut Renderer,
+    scene: &Scene,
+    view: &ViewSettings,
+    spp: u32,
+    timing: &mut Timing,
+) -> Result<f64> {
+    let view = ViewSettings { spp, ..*view };
+    renderer.set_environment_samples_per_frame(spp.min(MAX_SAMPLES_PER_FRAME));
+    renderer.restart_environment();
+    let mut total = 0.0;
+    loop {
+        total += timed(renderer, &mut timing.gpu, |r| {
+            r.render(&scene.camera, &view)?;
+            Ok(())
+        })?;
+        if renderer.environment_samples() >= spp {
+            return Ok(total);
+        }
+    }
+}
+
+/// Measures the IBL records (baseline, reference at each spp, prefiltered)
+/// on `gpu`; `progress` gets a line per record, `cancelled` is checked
+/// between records.
+pub fn measure_ibl(
+    gpu: &RenderDevice,
+    sweep: &IblSweep,
+    timing: &mut Timing,
+    progress: &mut dyn FnMut(&str),
+    cancelled: &dyn Fn() -> bool,
+) -> Result<Vec<BenchRecord>> {
+    let (width, height) = (sweep.width, sweep.height);
+    let frames = sweep.frames.max(1);
+    let mut records = Vec::new();
+
+    // The baseline: one point light, no environment.
+    let baseline = baseline_scene()?;
+    let config = RendererConfig {
+        width,
+        height,
+        view: baseline.view,
+    };
+    let mut renderer =
+        Renderer::on_device(gpu, config, ModelSet::of_materials(&baseline.materials))?;
+    renderer.upload(&baseline)?;
+    let mut times = Vec::new();
+    for i in 0..sweep.warmup + frames {
+        let ms = timed(&mut renderer, &mut timing.gpu, |r| {
+            r.render(&baseline.camera, &baseline.view)?;
+            Ok(())
+        })?;
+        if i >= sweep.warmup {
+            times.push(ms);
+        }
+    }
+    let point = record(LIGHTING_POINT, None, frames, times);
+    progress(&format!(
+        "{IBL_SCENE} one point light: {:.2} ms",
+        point.ms_median
+    ));
+    records.push(point);
+
+    // The reference path: converged first, then each spp.
+    let (scene, view) = ibl_scene(IblPath::Reference)?;
+    let config = RendererConfig {
+        width,
+        height,
+        view,
+    };
+    let mut renderer = Renderer::on_device(gpu, config, ModelSet::of_materials(&scene.materials))?;
+    renderer.upload(&scene)?;
+    let converged_ms = accumulate(&mut renderer, &scene, &view, IBL_CONVERGED_SPP, timing)?;
+    let converged = final_texels(&renderer)?;
+    progress(&format!(
+        "{IBL_SCENE} under the sky: converged reference, {IBL_CONVERGED_SPP} spp in {converged_ms:.0} ms"
+    ));
+    for spp in IBL_REFERENCE_SPP {
+        if cancelled() {
+            bail!("the measurement was cancelled");
+        }
+        let repeats = if spp >= 16 {
+            frames.min(LONG_REPEATS)
+        } else {
+            frames
+        };
+        let mut times = Vec::new();
+        for i in 0..sweep.warmup.min(1) + repeats {
+            let ms = accumulate(&mut renderer, &scene, &view, spp, timing)?;
+            if i >= sweep.warmup.min(1) {
+                times.push(ms);
+            }
+        }
+        let error = image_error(&converged, &final_texels(&renderer)?, width, height)?;
+        let mut r = record(LIGHTING_REFERENCE, Some(spp), repeats, times);
+        (r.rmse, r.max_abs, r.flip_mean) = (error.rmse, error.max_abs, error.flip_mean);
+        progress(&format!(
+            "{IBL_SCENE} under the sky, reference {spp} spp: {:.2} ms, rmse {:.2e}, FLIP {:.4}",
+            r.ms_median, r.rmse, r.flip_mean
+        ));
+        records.push(r);
+    }
+
+    // The prefiltered path.
+    if cancelled() {
+        bail!("the measurement was cancelled");
+    }
+    let (scene, view) = ibl_scene(IblPath::Prefiltered)?;
+    let config = RendererConfig {
+        width,
+        height,
+        view,
+    };
+    let mut renderer = Renderer::on_device(gpu, config, ModelSet::of_materials(&scene.materials))?;
+    renderer.upload(&scene)?;
+    let mut times = Vec::new();
+    for i in 0..sweep.warmup.max(1) + frames {
+        let ms = timed(&mut renderer, &mut timing.gpu, |r| {
+            r.render(&scene.camera, &view)?;
+            Ok(())
+        })?;
+        if i >= sweep.warmup.max(1) {
+            times.push(ms);
+        }
+    }
+    let prefilter = renderer
+        .environment_prefilter_times()
+        .context("the prefiltered path was built")?;
+    let error = image_error(&converged, &final_texels(&renderer)?, width, height)?;
+    let mut r = record(LIGHTING_PREFILTERED, None, frames, times);
+    (r.rmse, r.max_abs, r.flip_mean) = (error.rmse, error.max_abs, error.flip_mean);
+    progress(&format!(
+        "{IBL_SCENE} under the sky, prefiltered: {:.2} ms, rmse {:.2e}, FLIP {:.4} (prefilter: chain {:.1} ms GPU, irradiance and mips {:.1} ms CPU, albedo tables {:.0} ms CPU)",
+        r.ms_median, r.rmse, r.flip_mean, prefilter.gpu_ms, prefilter.cpu_ms, prefilter.table_ms
+    ));
+    records.push(r);
+    Ok(records)
+}
