@@ -44,6 +44,9 @@ pub struct IblSweep {
     /// most [`LONG_REPEATS`]).
     pub frames: usize,
     pub warmup: usize,
+    /// Samples per pixel of the converged reference ([`IBL_CONVERGED_SPP`]
+    /// on the command line).
+    pub converged_spp: u32,
 }
 
 /// `material-test` under the sky, lit by it alone, on `path`.
@@ -172,10 +175,11 @@ pub fn measure_ibl(
     };
     let mut renderer = Renderer::on_device(gpu, config, ModelSet::of_materials(&scene.materials))?;
     renderer.upload(&scene)?;
-    let converged_ms = accumulate(&mut renderer, &scene, &view, IBL_CONVERGED_SPP, timing)?;
+    let converged_spp = sweep.converged_spp.max(1);
+    let converged_ms = accumulate(&mut renderer, &scene, &view, converged_spp, timing)?;
     let converged = final_texels(&renderer)?;
     progress(&format!(
-        "{IBL_SCENE} under the sky: converged reference, {IBL_CONVERGED_SPP} spp in {converged_ms:.0} ms"
+        "{IBL_SCENE} under the sky: converged reference, {converged_spp} spp in {converged_ms:.0} ms"
     ));
     for spp in IBL_REFERENCE_SPP {
         if cancelled() {

@@ -7,6 +7,11 @@
 //!
 //! Error is drawn as log10(RMSE) (egui_plot has no log axis), floored at
 //! [`ERROR_FLOOR`] so the reference's exact 0 stays on the chart.
+//!
+//! The IBL rows (issue 13): `bench --lighting ibl`'s measurement
+//! ([`crate::bench::ibl::measure_ibl`]) at [`IBL_PANEL_SIZE`], charted and
+//! tabled on their own, since their error is against a converged
+//! reference path, not the forward f32 one.
 
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex};
@@ -26,8 +31,21 @@ pub const ERROR_FLOOR: f64 = 1e-12;
 pub const FRAMES: usize = 5;
 pub const WARMUP_FRAMES: usize = 2;
 
+/// Size of the IBL rows' frames: small, so the converged reference
+/// ([`crate::bench::ibl::IBL_CONVERGED_SPP`]) takes about a minute on a
+/// software adapter.
+pub const IBL_PANEL_SIZE: (u32, u32) = (320, 180);
+
+/// Which measurement a job runs.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum JobKind {
+    Scene,
+    Ibl,
+}
+
 /// A measurement running on its own thread.
 struct Job {
+    kind: JobKind,
     handle: JoinHandle<anyhow::Result<Vec<BenchRecord>>>,
     progress: Arc<Mutex<Vec<String>>>,
     cancel: Arc<AtomicBool>,
@@ -39,6 +57,10 @@ pub struct PerformancePanel {
     pub open: bool,
     job: Option<Job>,
     records: Vec<BenchRecord>,
+    /// The last IBL rows.
+    ibl_records: Vec<BenchRecord>,
+    /// Converged reference samples of the IBL rows (tests lower it).
+    pub ibl_converged_spp: Option<u32>,
     error: Option<String>,
     /// What the results were measured on (scene name, lights, size).
     measured: String,
@@ -71,6 +93,48 @@ impl PerformancePanel {
     /// The last results (empty before the first measurement).
     pub fn records(&self) -> &[BenchRecord] {
         &self.records
+    }
+
+    /// The last IBL rows (empty before the first).
+    pub fn ibl_records(&self) -> &[BenchRecord] {
+        &self.ibl_records
+    }
+
+    /// Starts the IBL rows on `renderer`'s device.
+    pub fn start_ibl(&mut self, renderer: &Renderer) {
+        use crate::bench::ibl::{IBL_CONVERGED_SPP, IblSweep, measure_ibl};
+        if self.running() {
+            return;
+        }
+        let gpu = renderer.render_device();
+        let progress = Arc::new(Mutex::new(Vec::new()));
+        let cancel = Arc::new(AtomicBool::new(false));
+        let (thread_progress, thread_cancel) = (progress.clone(), cancel.clone());
+        let sweep = IblSweep {
+            width: IBL_PANEL_SIZE.0,
+            height: IBL_PANEL_SIZE.1,
+            frames: FRAMES,
+            warmup: WARMUP_FRAMES,
+            converged_spp: self.ibl_converged_spp.unwrap_or(IBL_CONVERGED_SPP),
+        };
+        self.error = None;
+        let handle = std::thread::spawn(move || {
+            let mut timing = Timing::default();
+            let mut report = |line: &str| {
+                if let Ok(mut lines) = thread_progress.lock() {
+                    lines.push(line.to_string());
+                }
+            };
+            measure_ibl(&gpu, &sweep, &mut timing, &mut report, &|| {
+                thread_cancel.load(Ordering::Relaxed)
+            })
+        });
+        self.job = Some(Job {
+            kind: JobKind::Ibl,
+            handle,
+            progress,
+            cancel,
+        });
     }
 
     /// Starts measuring `scene` at `size` on `renderer`'s device.
@@ -113,6 +177,7 @@ impl PerformancePanel {
             Ok(records)
         });
         self.job = Some(Job {
+            kind: JobKind::Scene,
             handle,
             progress,
             cancel,
@@ -128,6 +193,7 @@ impl PerformancePanel {
             return;
         };
         match job.handle.join() {
+            Ok(Ok(records)) if job.kind == JobKind::Ibl => self.ibl_records = records,
             Ok(Ok(records)) => self.records = records,
             Ok(Err(e)) => self.error = Some(format!("{e:#}")),
             Err(_) => self.error = Some("the measurement panicked".into()),
@@ -171,6 +237,20 @@ impl PerformancePanel {
             {
                 self.start(renderer, scene, renderer.size());
             }
+            let ibl = ui
+                .add_enabled(
+                    !self.running() && renderer.is_some(),
+                    egui::Button::new("Measure IBL paths"),
+                )
+                .on_hover_text(format!(
+                    "material-test under the sky at {}×{}: reference at 1–256 spp and prefiltered against a converged reference, and one point light as the baseline (about a minute on a software GPU)",
+                    IBL_PANEL_SIZE.0, IBL_PANEL_SIZE.1
+                ));
+            if ibl.clicked()
+                && let Some(renderer) = renderer
+            {
+                self.start_ibl(renderer);
+            }
             if let Some(job) = &self.job {
                 ui.spinner();
                 if ui.button("Cancel").clicked() {
@@ -187,6 +267,9 @@ impl PerformancePanel {
         });
         if let Some(error) = &self.error {
             ui.colored_label(egui::Color32::LIGHT_RED, error);
+        }
+        if !self.ibl_records.is_empty() {
+            ibl_rows(ui, &self.ibl_records);
         }
         if self.records.is_empty() {
             return;
@@ -266,6 +349,64 @@ fn chart(ui: &mut egui::Ui, records: &[BenchRecord]) {
             }
             if front.len() > 1 {
                 plot.line(Line::new("Pareto front", front));
+            }
+        });
+}
+
+/// The IBL rows: their chart (log10 RMSE against the converged reference)
+/// and table.
+fn ibl_rows(ui: &mut egui::Ui, records: &[BenchRecord]) {
+    use crate::bench::record::LIGHTING_POINT;
+    ui.label(format!(
+        "IBL rows: material-test under the sky, {}×{}, against a converged reference path",
+        IBL_PANEL_SIZE.0, IBL_PANEL_SIZE.1
+    ));
+    let points = |lighting: &str| -> Vec<[f64; 2]> {
+        records
+            .iter()
+            .filter(|r| r.lighting == lighting)
+            .filter_map(chart_point)
+            .collect()
+    };
+    Plot::new("performance_ibl_chart")
+        .height(180.0)
+        .x_axis_label("median time to the image (ms)")
+        .y_axis_label("log10 RMSE vs converged")
+        .legend(Legend::default())
+        .show(ui, |plot| {
+            plot.points(
+                Points::new("reference (1–256 spp)", points("reference"))
+                    .radius(5.0)
+                    .shape(MarkerShape::Cross),
+            );
+            plot.points(
+                Points::new("prefiltered", points("prefiltered"))
+                    .radius(5.0)
+                    .shape(MarkerShape::Square),
+            );
+        });
+    egui::Grid::new("performance_ibl_table")
+        .striped(true)
+        .show(ui, |ui| {
+            for heading in ["IBL row", "median ms", "RMSE", "FLIP", "× one point light"] {
+                ui.strong(heading);
+            }
+            ui.end_row();
+            let baseline = records
+                .iter()
+                .find(|r| r.lighting == LIGHTING_POINT)
+                .map(|r| r.ms_median);
+            for r in records {
+                ui.label(if r.lighting == LIGHTING_POINT {
+                    "one point light (baseline)".to_owned()
+                } else {
+                    r.config_label()
+                });
+                ui.label(format!("{:.1}", r.ms_median));
+                ui.label(format!("{:.2e}", r.rmse));
+                ui.label(format!("{:.4}", r.flip_mean));
+                ui.label(baseline.map_or("—".into(), |b| format!("{:.2}", r.ms_median / b)));
+                ui.end_row();
             }
         });
 }

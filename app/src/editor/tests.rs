@@ -517,6 +517,46 @@ fn performance_panel_measures(mut harness: Harness<'static, EditorApp>, gl: bool
         );
         // The results are on screen (chart and table).
         harness.get_by_label(&format!("Measured on {measured}"));
+
+        // The IBL rows (a 64-spp "converged" reference keeps the test short).
+        harness.state_mut().performance.ibl_converged_spp = Some(64);
+        harness.get_by_label("Measure IBL paths").click();
+        harness.step();
+        assert!(
+            harness.state().performance.running(),
+            "the IBL rows started"
+        );
+        harness.state_mut().performance.wait();
+        harness.run();
+        let ibl = harness.state().performance.ibl_records().to_vec();
+        let lightings: Vec<(&str, Option<u32>)> =
+            ibl.iter().map(|r| (r.lighting.as_str(), r.spp)).collect();
+        assert_eq!(
+            lightings,
+            [
+                ("point", None),
+                ("reference", Some(1)),
+                ("reference", Some(4)),
+                ("reference", Some(16)),
+                ("reference", Some(64)),
+                ("reference", Some(256)),
+                ("prefiltered", None),
+            ],
+            "the IBL rows"
+        );
+        assert!(
+            ibl.iter()
+                .all(|r| r.ms_median.is_finite() && r.ms_median > 0.0)
+        );
+        // More samples, less error (against a 64-spp reference, 64 spp is that image).
+        let rmse = |spp| {
+            ibl.iter()
+                .find(|r| r.spp == Some(spp))
+                .map_or(f64::NAN, |r| r.rmse)
+        };
+        assert!(rmse(1) > rmse(16) && rmse(64) < 1e-6, "{ibl:?}");
+        harness.get_by_label("IBL reference, 16 spp");
+        harness.get_by_label("IBL prefiltered");
         Ok(())
     }
 }

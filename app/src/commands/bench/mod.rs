@@ -214,12 +214,13 @@ pub fn run(args: &BenchArgs) -> Result<()> {
 
 /// `--lighting ibl`: the environment paths ([`crate::bench::ibl`]).
 fn run_ibl(args: &BenchArgs, sweep: &Sweep, gpu: &GpuContext) -> Result<()> {
-    use crate::bench::ibl::{IBL_REFERENCE_SPP, IblSweep, measure_ibl};
+    use crate::bench::ibl::{IBL_CONVERGED_SPP, IBL_REFERENCE_SPP, IblSweep, measure_ibl};
     let ibl = IblSweep {
         width: sweep.width,
         height: sweep.height,
         frames: sweep.frames,
         warmup: sweep.warmup,
+        converged_spp: IBL_CONVERGED_SPP,
     };
     eprintln!(
         "ubershade bench --lighting ibl: {} at {}x{}, {} records × {} frames",
