@@ -268,10 +268,7 @@ fn bad_input_fails_with_one_line_naming_the_cause() -> Result<()> {
             "--env-intensity -1",
         ),
         (&["--environment", "sky", "--spp", "0"][..], "--spp 0"),
-        (
-            &["--environment", "sky", "--ibl", "prefiltered"][..],
-            "prefiltered",
-        ),
+        (&["--ibl", "prefiltered"][..], "--ibl needs an environment"),
         (
             &["--environment", "sky", "--ibl", "raytraced"][..],
             "raytraced",
@@ -289,6 +286,16 @@ fn bad_input_fails_with_one_line_naming_the_cause() -> Result<()> {
     assert_clean_failure(
         &run(&["render", "--out", "/nonexistent-dir/x.png"])?,
         "/nonexistent-dir/x.png",
+    )?;
+    assert_clean_failure(
+        &run(&[
+            "bench",
+            "--lighting",
+            "candles",
+            "--out",
+            "/tmp/ubershade-bench-x",
+        ])?,
+        "candles",
     )?;
     assert_clean_failure(&run(&["brdf", "--material", "glass"])?, "glass")?;
     assert_clean_failure(
@@ -463,6 +470,78 @@ fn render_writes_the_final_radiance_as_float_exr() -> Result<()> {
             worst <= 1e-6,
             "the EXR differs from the final buffer by {worst:e} relative"
         );
+        Ok(())
+    })
+}
+
+/// Both environment paths and the ibl-error view through the real binary:
+/// the prefiltered image's mean luminance is the reference's within 10 %
+/// (material-test under the sky, lights on); the ibl-error view is black on
+/// the Lambertian floor (the irradiance map is accurate there) and red to
+/// white where the fast path fails (glossy and anisotropic lobes).
+#[test]
+fn render_takes_both_environment_paths_and_the_ibl_error_view() -> Result<()> {
+    for_each_backend(|backend, _| {
+        let render = |extra: &[&str], name: &str| -> Result<PathBuf> {
+            let out = temp_path(&format!("{backend}-{name}"));
+            let mut args = vec![
+                "render",
+                "--scene",
+                "material-test",
+                "--environment",
+                "sky",
+                "--size",
+                "160x90",
+            ];
+            args.extend_from_slice(extra);
+            args.extend_from_slice(&["--out", out.to_str().context("path")?]);
+            let output = Command::new(ubershade_bin()?)
+                .args(&args)
+                .env("WGPU_BACKEND", backend)
+                .stdin(Stdio::null())
+                .output()?;
+            ensure!(output.status.success(), "{args:?}: {}", stderr(&output));
+            Ok(out)
+        };
+        let mean_luminance = |path: &Path| -> Result<f64> {
+            let image = image::open(path)?.to_rgba32f();
+            let sum: f64 = image
+                .pixels()
+                .map(|p| {
+                    0.2126 * f64::from(p.0[0])
+                        + 0.7152 * f64::from(p.0[1])
+                        + 0.0722 * f64::from(p.0[2])
+                })
+                .sum();
+            Ok(sum / f64::from(image.width() * image.height()))
+        };
+        let reference = render(&["--ibl", "reference", "--spp", "256"], "reference.exr")?;
+        let prefiltered = render(&["--ibl", "prefiltered"], "prefiltered.exr")?;
+        let (want, got) = (mean_luminance(&reference)?, mean_luminance(&prefiltered)?);
+        eprintln!("{backend}: mean luminance reference {want:.4}, prefiltered {got:.4}");
+        ensure!(
+            (got - want).abs() <= 0.1 * want,
+            "prefiltered mean luminance {got:.4} vs reference {want:.4}"
+        );
+        let error = render(&["--view", "ibl-error", "--spp", "64"], "ibl-error.png")?;
+        let image = image::open(&error)?.to_rgb8();
+        // The floor, bottom centre.
+        let floor = image.get_pixel(80, 86).0;
+        ensure!(
+            floor.iter().all(|c| *c < 40),
+            "ibl-error on the Lambertian floor is {floor:?}, not near black"
+        );
+        let hot = image
+            .pixels()
+            .filter(|p| p.0[0] > 128 && p.0[2] < 100)
+            .count();
+        ensure!(
+            hot * 100 >= (160 * 90),
+            "ibl-error shows {hot} hot pixels: the glossy errors are missing"
+        );
+        for path in [reference, prefiltered, error] {
+            let _ = std::fs::remove_file(path);
+        }
         Ok(())
     })
 }

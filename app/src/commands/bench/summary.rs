@@ -265,6 +265,47 @@ mod tests {
     }
 
     #[test]
+    fn ibl_targets_divide_by_the_point_light_baseline() {
+        use crate::bench::record::{LIGHTING_PREFILTERED, LIGHTING_REFERENCE};
+        let ibl = |lighting: &str, spp: Option<u32>, ms: f64, rmse: f64| BenchRecord {
+            scene: IBL_SCENE.into(),
+            lighting: lighting.into(),
+            spp,
+            ms_median: ms,
+            rmse,
+            flip_mean: rmse,
+            ..record("many-lights", 1, "naive", "f32", ms, rmse)
+        };
+        let report = BenchReport {
+            adapter: "test".into(),
+            backend: "test".into(),
+            size: [1, 1],
+            timing: String::new(),
+            records: vec![
+                ibl(LIGHTING_POINT, None, 10.0, f64::NAN),
+                ibl(LIGHTING_REFERENCE, Some(1), 25.0, 0.5),
+                ibl(LIGHTING_REFERENCE, Some(4), 60.0, 0.2),
+                ibl(LIGHTING_REFERENCE, Some(16), 200.0, 0.05),
+                ibl(LIGHTING_PREFILTERED, None, 12.0, 0.1),
+            ],
+        };
+        let checks = targets(&report);
+        let get = |name: &str| {
+            checks
+                .iter()
+                .find(|t| t.name.starts_with(name))
+                .and_then(|t| t.measured)
+        };
+        assert_eq!(get("IBL prefiltered vs one point light"), Some(1.2));
+        assert_eq!(get("IBL reference at 1 spp"), Some(2.5));
+        assert_eq!(
+            reference_beats_prefiltered_at(&report, |r| r.rmse),
+            Some(16)
+        );
+        assert!(markdown(&report).contains("the reference path beats it from 16 spp"));
+    }
+
+    #[test]
     fn targets_are_ratios_of_the_run_s_own_records() {
         let report = BenchReport {
             adapter: "test".into(),
@@ -296,7 +337,11 @@ mod tests {
         let forward = by("deferred").unwrap_or_else(|| panic!("{checks:?}"));
         assert_eq!(forward.met(), None, "no stacked-panels records");
         let text = markdown(&report);
-        assert!(text.contains("| many-lights | 1024 | tiled | f32 | octahedral | 20 | 10.0 |"));
+        assert!(
+            text.contains(
+                "| many-lights | 1024 | point | — | tiled | f32 | octahedral | 20 | 10.0 |"
+            )
+        );
         assert!(text.contains("not in this run"));
     }
 }
