@@ -283,6 +283,8 @@ mod tests {
             "rmse",
             "max_abs",
             "flip_mean",
+            // DESIGN §6's `--lighting ibl` field (`spp` only on reference records).
+            "lighting",
         ];
         expected.sort();
         assert_eq!(keys(&json["records"][0]), expected);
@@ -297,6 +299,11 @@ mod tests {
              "ms_max": 2.0, "rmse": null, "max_abs": 0.0, "flip_mean": 0.0}]}"#;
         let report: BenchReport = serde_json::from_str(json)?;
         assert_eq!(report.timing, "");
+        assert_eq!(
+            report.records[0].lighting, LIGHTING_POINT,
+            "older reports are point lights"
+        );
+        assert_eq!(report.records[0].spp, None);
         assert_eq!(report.size, [64, 32]);
         assert!(report.records[0].rmse.is_nan());
         Ok(())
