@@ -531,9 +531,14 @@ fn render_takes_both_environment_paths_and_the_ibl_error_view() -> Result<()> {
             floor.iter().all(|c| *c < 40),
             "ibl-error on the Lambertian floor is {floor:?}, not near black"
         );
+        // Below the legend (whose ramp is hot by design).
         let hot = image
-            .pixels()
-            .filter(|p| p.0[0] > 128 && p.0[2] < 100)
+            .enumerate_pixels()
+            .filter(|(_, y, p)| {
+                *y >= ubershade_renderer::shaders::VIEW_LEGEND_HEIGHT_PX
+                    && p.0[0] > 128
+                    && p.0[2] < 100
+            })
             .count();
         ensure!(
             hot * 100 >= (160 * 90),
