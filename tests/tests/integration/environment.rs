@@ -230,3 +230,58 @@ fn accumulation_restarts_on_changes_and_stops_at_the_target() -> Result<()> {
         Ok(())
     })
 }
+
+/// Each path builds only what it reads: the reference path builds no
+/// prefiltered resources, the prefiltered path takes no samples, and the
+/// prefilter runs once per environment (switching back and forth rebuilds
+/// the passes, not the chain).
+#[test]
+fn each_environment_path_builds_only_its_own_resources() -> Result<()> {
+    use ubershade_renderer::environment::IblPath;
+    use ubershade_renderer::gbuffer::EnvironmentLighting;
+    for_each_backend(|_, context| {
+        let scene = environment_only(Environment::default())?;
+        let view = ViewSettings {
+            spp: 4,
+            ..scene.view
+        };
+        let mut renderer = Renderer::for_scene(context, &scene, view, 32, 24)?;
+        renderer.render(&scene.camera, &view)?;
+        ensure!(
+            renderer.layout().environment == EnvironmentLighting::Reference
+                && renderer.environment_prefilter_times().is_none(),
+            "the reference path built prefiltered resources"
+        );
+        let prefiltered = Environment {
+            path: IblPath::Prefiltered,
+            ..Environment::default()
+        };
+        renderer.apply(ubershade_renderer::Edit::EnvironmentSettings(Box::new(
+            prefiltered.clone(),
+        )))?;
+        renderer.render(&scene.camera, &view)?;
+        let times = renderer
+            .environment_prefilter_times()
+            .context("the prefiltered path was not built")?;
+        ensure!(
+            renderer.layout().environment == EnvironmentLighting::Prefiltered
+                && renderer.environment_samples() == 0
+                && !renderer.environment_needs_samples(&view),
+            "the prefiltered path takes reference samples ({})",
+            renderer.environment_samples()
+        );
+        renderer.apply(ubershade_renderer::Edit::EnvironmentSettings(Box::new(
+            Environment::default(),
+        )))?;
+        renderer.render(&scene.camera, &view)?;
+        renderer.apply(ubershade_renderer::Edit::EnvironmentSettings(Box::new(
+            prefiltered,
+        )))?;
+        renderer.render(&scene.camera, &view)?;
+        ensure!(
+            renderer.environment_prefilter_times() == Some(times),
+            "switching paths prefiltered the same environment again"
+        );
+        Ok(())
+    })
+}
