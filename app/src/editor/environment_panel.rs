@@ -8,6 +8,9 @@
 //! scene), the reference's target and accumulated sample count with Reset
 //! (restart the accumulation), or the prefiltered path's build times.
 //!
+//! A dropped .hdr / .exr file becomes the environment's source
+//! ([`drop_environment`]).
+//!
 //! A new source is loaded here first (`EnvironmentMap::from_source`): a bad
 //! file is a toast naming it, and the document and the renderer keep the
 //! environment they had. Source changes go to the renderer as
@@ -23,6 +26,7 @@ use ubershade_renderer::environment::{
 };
 use ubershade_renderer::loading::TextureLimits;
 use ubershade_renderer::passes::ibl_prefilter::PrefilterTimes;
+use ubershade_renderer::scene::ViewMode;
 
 use super::loading::{DialogResult, pick_environment};
 use super::state::EditorState;
@@ -60,6 +64,23 @@ fn kind_of(environment: Option<&Environment>) -> SourceKind {
         Some(EnvironmentSource::Sky) => SourceKind::Sky,
         Some(EnvironmentSource::File(_)) => SourceKind::File,
     }
+}
+
+/// Whether `path` names an environment file (.hdr or .exr, any case).
+pub fn is_environment_path(path: &std::path::Path) -> bool {
+    path.extension()
+        .and_then(|e| e.to_str())
+        .is_some_and(|e| e.eq_ignore_ascii_case("hdr") || e.eq_ignore_ascii_case("exr"))
+}
+
+/// A dropped .hdr / .exr: the environment's source becomes that file (its
+/// other settings kept), or a toast names why it could not.
+pub fn drop_environment(state: &mut EditorState, path: PathBuf, now: f64) {
+    let environment = Environment {
+        source: EnvironmentSource::File(path),
+        ..state.scene.environment.clone().unwrap_or_default()
+    };
+    replace_environment(state, Some(environment), now);
 }
 
 /// Sets the document's environment to `environment` (a new source: its map
@@ -192,37 +213,37 @@ impl EnvironmentPanel {
             return;
         };
         ui.separator();
-        match environment.path {
-            IblPath::Reference => {
-                ui.horizontal(|ui| {
-                    ui.label(format!("Samples {} of", status.samples));
-                    let label = ui.label("target");
-                    ui.add(
-                        egui::DragValue::new(&mut state.scene.view.spp)
-                            .range(1..=65_536)
-                            .suffix(" spp"),
-                    )
-                    .labelled_by(label.id);
-                    if ui.button("Reset").clicked() {
-                        *restart = true;
+        // The ibl-error view runs both paths.
+        let comparing = state.scene.view.mode == ViewMode::IblError;
+        if environment.path == IblPath::Reference || comparing {
+            ui.horizontal(|ui| {
+                ui.label(format!("Samples {} of", status.samples));
+                let label = ui.label("target");
+                ui.add(
+                    egui::DragValue::new(&mut state.scene.view.spp)
+                        .range(1..=65_536)
+                        .suffix(" spp"),
+                )
+                .labelled_by(label.id);
+                if ui.button("Reset").clicked() {
+                    *restart = true;
+                }
+            });
+        }
+        if environment.path == IblPath::Prefiltered || comparing {
+            ui.label(match status.prefilter {
+                Some(times) => format!(
+                    "Prefiltered in {:.1} ms on the GPU (chain) + {:.1} ms on the CPU (irradiance, source mips){}",
+                    times.gpu_ms,
+                    times.cpu_ms,
+                    if times.table_ms > 0.5 {
+                        format!(", albedo tables {:.0} ms", times.table_ms)
+                    } else {
+                        String::new()
                     }
-                });
-            }
-            IblPath::Prefiltered => {
-                ui.label(match status.prefilter {
-                    Some(times) => format!(
-                        "Prefiltered in {:.1} ms on the GPU (chain) + {:.1} ms on the CPU (irradiance, source mips){}",
-                        times.gpu_ms,
-                        times.cpu_ms,
-                        if times.table_ms > 0.5 {
-                            format!(", albedo tables {:.0} ms", times.table_ms)
-                        } else {
-                            String::new()
-                        }
-                    ),
-                    None => "Prefiltering at the next frame".to_owned(),
-                });
-            }
+                ),
+                None => "Prefiltering at the next frame".to_owned(),
+            });
         }
     }
 

@@ -94,6 +94,12 @@ pub struct EditorApp {
 
 impl EditorApp {
     fn new(cc: &eframe::CreationContext<'_>, scene: Scene) -> Self {
+        // The prefiltered path's albedo tables take about a second of CPU:
+        // compute them now, off the UI thread, so the first switch to that
+        // path does not stall a frame.
+        std::thread::spawn(|| {
+            ubershade_renderer::environment::albedo_table::AlbedoTable::shared();
+        });
         let mut state = EditorState::new(scene);
         if let Some(recent) = cc
             .storage
@@ -247,10 +253,13 @@ impl EditorApp {
         }
     }
 
-    /// The legend of the stability and quantization-error views.
+    /// The legend of the stability, quantization-error and IBL-error views.
     fn legend(&self, ctx: &egui::Context) {
         let mode = self.state.scene.view.mode;
-        if !matches!(mode, ViewMode::Stability | ViewMode::QuantizationError) {
+        if !matches!(
+            mode,
+            ViewMode::Stability | ViewMode::QuantizationError | ViewMode::IblError
+        ) {
             return;
         }
         egui::Window::new("Legend")
@@ -259,6 +268,13 @@ impl EditorApp {
             .resizable(false)
             .show(ctx, |ui| match mode {
                 ViewMode::Stability => stability::stability_legend(ui),
+                ViewMode::IblError => stability::ibl_error_legend(
+                    ui,
+                    self.viewport
+                        .renderer()
+                        .map_or(0, ubershade_renderer::Renderer::environment_samples),
+                    self.state.scene.environment.is_some(),
+                ),
                 _ => stability::quantization_error_legend(ui),
             });
     }
@@ -299,7 +315,14 @@ impl EditorApp {
                 .collect()
         });
         for path in dropped {
-            self.files.open_path(path, &mut self.state, now);
+            // An equirectangular .hdr / .exr is an environment (a texture
+            // takes an .hdr through the inspector's file dialog).
+            if environment_panel::is_environment_path(&path) {
+                environment_panel::drop_environment(&mut self.state, path, now);
+                self.environment.open = true;
+            } else {
+                self.files.open_path(path, &mut self.state, now);
+            }
         }
         if ctx.input(|i| i.viewport().close_requested())
             && !self.files.may_close(&mut self.state, now)

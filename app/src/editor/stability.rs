@@ -53,3 +53,28 @@ pub fn quantization_error_legend(ui: &mut egui::Ui) {
     });
     ui.label("checker: not covered by both passes");
 }
+
+/// The IBL-error view's legend: the ramp of |prefiltered − reference| over
+/// the reference (luminance), and how far the reference has converged.
+pub fn ibl_error_legend(ui: &mut egui::Ui, samples: u32, has_environment: bool) {
+    use ubershade_renderer::shaders::IBL_ERROR_MAX_RELATIVE;
+    if !has_environment {
+        ui.label("No environment: add one (View → Environment…) to compare its two paths.");
+        return;
+    }
+    ui.label("|prefiltered − reference| / reference, luminance of environment light:");
+    ui.horizontal(|ui| {
+        ui.label("0 %");
+        ui.spacing_mut().item_spacing.x = 0.0;
+        for step in 0..RAMP_STEPS {
+            let t = (step as f32 + 0.5) / RAMP_STEPS as f32;
+            let x = 3.0 * t;
+            swatch(ui, [x, x - 1.0, x - 2.0]);
+        }
+        ui.spacing_mut().item_spacing.x = 4.0;
+        ui.label(format!(" ≥ {:.0} %", 100.0 * IBL_ERROR_MAX_RELATIVE));
+    });
+    ui.label(format!(
+        "reference: {samples} spp so far; until it converges (≈1000 spp) its noise shows as error"
+    ));
+}

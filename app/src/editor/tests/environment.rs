@@ -126,3 +126,69 @@ fn the_environment_window_sets_sky_furnace_and_none() -> TestResult {
         Ok(())
     })
 }
+
+/// A file dropped on the window, as the integration hands it to egui.
+#[derive(Debug)]
+struct DroppedPath(std::path::PathBuf);
+
+impl eframe::egui::DroppedFile for DroppedPath {
+    fn path(&self) -> &std::path::Path {
+        &self.0
+    }
+
+    fn bytes(&self) -> Result<Vec<u8>, String> {
+        std::fs::read(&self.0).map_err(|e| e.to_string())
+    }
+}
+
+/// A dropped .exr becomes the environment (its settings kept); a dropped
+/// missing .hdr is a toast naming it, and the environment stays.
+#[test]
+fn dropping_an_hdr_or_exr_sets_the_environment() -> TestResult {
+    let dir = std::env::temp_dir().join(format!("ubershade-drop-{}", std::process::id()));
+    std::fs::create_dir_all(&dir)?;
+    let exr = dir.join("studio.exr");
+    image::Rgba32FImage::from_pixel(8, 4, image::Rgba([0.5, 1.0, 2.0, 1.0])).save(&exr)?;
+    let result = for_each_editor("material-test", |mut harness| {
+        harness.run();
+        let drop = |harness: &mut Harness<'_, EditorApp>, path: &std::path::Path| {
+            harness
+                .input_mut()
+                .dropped_files
+                .push(std::sync::Arc::new(DroppedPath(path.to_path_buf())));
+            harness.run();
+        };
+        drop(&mut harness, &exr);
+        assert_eq!(
+            harness
+                .state()
+                .state
+                .scene
+                .environment
+                .as_ref()
+                .map(|e| e.source.clone()),
+            Some(EnvironmentSource::File(exr.clone())),
+            "the dropped .exr is the environment"
+        );
+        assert!(
+            harness.state().environment.open,
+            "the Environment window opens"
+        );
+        drop(&mut harness, std::path::Path::new("/nonexistent/night.hdr"));
+        let app = harness.state();
+        let error = first_error_toast(app);
+        assert!(error.contains("/nonexistent/night.hdr"), "{error}");
+        assert_eq!(
+            app.state
+                .scene
+                .environment
+                .as_ref()
+                .map(|e| e.source.clone()),
+            Some(EnvironmentSource::File(exr.clone())),
+            "a bad drop keeps the environment"
+        );
+        Ok(())
+    });
+    let _ = std::fs::remove_dir_all(&dir);
+    result
+}
