@@ -270,9 +270,7 @@ fn each_environment_path_builds_only_its_own_resources() -> Result<()> {
             "the prefiltered path takes reference samples ({})",
             renderer.environment_samples()
         );
-        renderer.apply(ubershade_renderer::Edit::EnvironmentSettings(Box::new(
-            Environment::default(),
-        )))?;
+        renderer.apply(ubershade_renderer::Edit::EnvironmentSettings(Box::default()))?;
         renderer.render(&scene.camera, &view)?;
         renderer.apply(ubershade_renderer::Edit::EnvironmentSettings(Box::new(
             prefiltered,
