@@ -92,6 +92,44 @@ fn record(lighting: &str, spp: Option<u32>, frames: usize, times: Vec<f64>) -> B
     }
 }
 
+/// A renderer on `gpu` at `size` with `scene` uploaded.
+fn renderer_for(
+    gpu: &RenderDevice,
+    scene: &Scene,
+    view: ViewSettings,
+    (width, height): (u32, u32),
+) -> Result<Renderer> {
+    let config = RendererConfig {
+        width,
+        height,
+        view,
+    };
+    let mut renderer = Renderer::on_device(gpu, config, ModelSet::of_materials(&scene.materials))?;
+    renderer.upload(scene)?;
+    Ok(renderer)
+}
+
+/// `frames` timed frames of `scene` after `warmup` untimed ones, in ms.
+fn timed_frames(
+    renderer: &mut Renderer,
+    scene: &Scene,
+    view: &ViewSettings,
+    (warmup, frames): (usize, usize),
+    timing: &mut Timing,
+) -> Result<Vec<f64>> {
+    let mut times = Vec::with_capacity(frames);
+    for i in 0..warmup + frames {
+        let ms = timed(renderer, &mut timing.gpu, |r| {
+            r.render(&scene.camera, view)?;
+            Ok(())
+        })?;
+        if i >= warmup {
+            times.push(ms);
+        }
+    }
+    Ok(times)
+}
+
 fn final_texels(renderer: &Renderer) -> Result<Vec<[f32; 4]>> {
     let image = renderer.read_gbuffer(GbufferSlot::Final)?;
     Ok(GbufferReadback::texels(
@@ -141,24 +179,14 @@ pub fn measure_ibl(
 
     // The baseline: one point light, no environment.
     let baseline = baseline_scene()?;
-    let config = RendererConfig {
-        width,
-        height,
-        view: baseline.view,
-    };
-    let mut renderer =
-        Renderer::on_device(gpu, config, ModelSet::of_materials(&baseline.materials))?;
-    renderer.upload(&baseline)?;
-    let mut times = Vec::new();
-    for i in 0..sweep.warmup + frames {
-        let ms = timed(&mut renderer, &mut timing.gpu, |r| {
-            r.render(&baseline.camera, &baseline.view)?;
-            Ok(())
-        })?;
-        if i >= sweep.warmup {
-            times.push(ms);
-        }
-    }
+    let mut renderer = renderer_for(gpu, &baseline, baseline.view, (width, height))?;
+    let times = timed_frames(
+        &mut renderer,
+        &baseline,
+        &baseline.view,
+        (sweep.warmup, frames),
+        timing,
+    )?;
     let point = record(LIGHTING_POINT, None, frames, times);
     progress(&format!(
         "{IBL_SCENE} one point light: {:.2} ms",
@@ -168,13 +196,7 @@ pub fn measure_ibl(
 
     // The reference path: converged first, then each spp.
     let (scene, view) = ibl_scene(IblPath::Reference)?;
-    let config = RendererConfig {
-        width,
-        height,
-        view,
-    };
-    let mut renderer = Renderer::on_device(gpu, config, ModelSet::of_materials(&scene.materials))?;
-    renderer.upload(&scene)?;
+    let mut renderer = renderer_for(gpu, &scene, view, (width, height))?;
     let converged_spp = sweep.converged_spp.max(1);
     let converged_ms = accumulate(&mut renderer, &scene, &view, converged_spp, timing)?;
     let converged = final_texels(&renderer)?;
@@ -212,23 +234,15 @@ pub fn measure_ibl(
         bail!("the measurement was cancelled");
     }
     let (scene, view) = ibl_scene(IblPath::Prefiltered)?;
-    let config = RendererConfig {
-        width,
-        height,
-        view,
-    };
-    let mut renderer = Renderer::on_device(gpu, config, ModelSet::of_materials(&scene.materials))?;
-    renderer.upload(&scene)?;
-    let mut times = Vec::new();
-    for i in 0..sweep.warmup.max(1) + frames {
-        let ms = timed(&mut renderer, &mut timing.gpu, |r| {
-            r.render(&scene.camera, &view)?;
-            Ok(())
-        })?;
-        if i >= sweep.warmup.max(1) {
-            times.push(ms);
-        }
-    }
+    let mut renderer = renderer_for(gpu, &scene, view, (width, height))?;
+    // The first frame builds the prefiltered resources: never timed.
+    let times = timed_frames(
+        &mut renderer,
+        &scene,
+        &view,
+        (sweep.warmup.max(1), frames),
+        timing,
+    )?;
     let prefilter = renderer
         .environment_prefilter_times()
         .context("the prefiltered path was built")?;

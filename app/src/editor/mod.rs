@@ -150,18 +150,26 @@ impl EditorApp {
                 ui.separator();
                 ui.checkbox(&mut self.state.scene.view.wireframe, "Wireframe (w)");
                 ui.separator();
+                // One row per choice: the menu stays shorter than a
+                // 768-pixel screen.
                 ui.label("G-buffer");
                 let view = &mut self.state.scene.view;
-                for encoding in NormalEncoding::ALL {
-                    ui.radio_value(&mut view.encoding, encoding, encoding.cli_name());
-                }
-                for precision in Precision::ALL {
-                    ui.radio_value(&mut view.precision, precision, precision.cli_name());
-                }
+                ui.horizontal(|ui| {
+                    for encoding in NormalEncoding::ALL {
+                        ui.radio_value(&mut view.encoding, encoding, encoding.cli_name());
+                    }
+                });
+                ui.horizontal(|ui| {
+                    for precision in Precision::ALL {
+                        ui.radio_value(&mut view.precision, precision, precision.cli_name());
+                    }
+                });
                 ui.label("Light culling");
-                for culling in Culling::ALL {
-                    ui.radio_value(&mut view.culling, culling, culling.cli_name());
-                }
+                ui.horizontal(|ui| {
+                    for culling in Culling::ALL {
+                        ui.radio_value(&mut view.culling, culling, culling.cli_name());
+                    }
+                });
                 ui.separator();
                 if ui.button("Performance…").clicked() {
                     self.performance.open = true;

@@ -36,12 +36,10 @@ pub fn stability_legend(ui: &mut egui::Ui) {
     ui.label("grey: no guard engaged (brighter = larger n·v); black: background");
 }
 
-/// The quantization-error view's legend: the ramp from 0° (black) to
-/// [`QUANTIZATION_ERROR_MAX_DEG`] and above (white).
-pub fn quantization_error_legend(ui: &mut egui::Ui) {
-    ui.label("Angle of the decoded g-buffer normal to the forward f32 normal:");
+/// view.wgsl's heat ramp (black → red → yellow → white) between two labels.
+fn heat_ramp(ui: &mut egui::Ui, low: &str, high: &str) {
     ui.horizontal(|ui| {
-        ui.label("0°");
+        ui.label(low);
         ui.spacing_mut().item_spacing.x = 0.0;
         for step in 0..RAMP_STEPS {
             let t = (step as f32 + 0.5) / RAMP_STEPS as f32;
@@ -49,8 +47,15 @@ pub fn quantization_error_legend(ui: &mut egui::Ui) {
             swatch(ui, [x, x - 1.0, x - 2.0]);
         }
         ui.spacing_mut().item_spacing.x = 4.0;
-        ui.label(format!(" ≥ {QUANTIZATION_ERROR_MAX_DEG}°"));
+        ui.label(high);
     });
+}
+
+/// The quantization-error view's legend: the ramp from 0° (black) to
+/// [`QUANTIZATION_ERROR_MAX_DEG`] and above (white).
+pub fn quantization_error_legend(ui: &mut egui::Ui) {
+    ui.label("Angle of the decoded g-buffer normal to the forward f32 normal:");
+    heat_ramp(ui, "0°", &format!(" ≥ {QUANTIZATION_ERROR_MAX_DEG}°"));
     ui.label("checker: not covered by both passes");
 }
 
@@ -63,17 +68,11 @@ pub fn ibl_error_legend(ui: &mut egui::Ui, samples: u32, has_environment: bool) 
         return;
     }
     ui.label("|prefiltered − reference| / reference, luminance of environment light:");
-    ui.horizontal(|ui| {
-        ui.label("0 %");
-        ui.spacing_mut().item_spacing.x = 0.0;
-        for step in 0..RAMP_STEPS {
-            let t = (step as f32 + 0.5) / RAMP_STEPS as f32;
-            let x = 3.0 * t;
-            swatch(ui, [x, x - 1.0, x - 2.0]);
-        }
-        ui.spacing_mut().item_spacing.x = 4.0;
-        ui.label(format!(" ≥ {:.0} %", 100.0 * IBL_ERROR_MAX_RELATIVE));
-    });
+    heat_ramp(
+        ui,
+        "0 %",
+        &format!(" ≥ {:.0} %", 100.0 * IBL_ERROR_MAX_RELATIVE),
+    );
     ui.label(format!(
         "reference: {samples} spp so far; until it converges (≈1000 spp) its noise shows as error"
     ));

@@ -156,6 +156,35 @@ fn furnace_scene(materials: &[String], path: IblPath) -> Result<Scene> {
     Ok(scene)
 }
 
+/// Renders `scene` lit by its environment alone until the reference path
+/// holds `spp` samples per pixel; returns the view, the g-buffer and the sums.
+fn converge(
+    context: &ubershade_renderer::gpu::GpuContext,
+    scene: &Scene,
+    spp: u32,
+    (width, height): (u32, u32),
+) -> Result<(
+    ViewSettings,
+    ubershade_renderer::readback::GbufferReadback,
+    ubershade_renderer::renderer::EnvironmentSums,
+)> {
+    let view = ViewSettings {
+        spp,
+        environment_only: true,
+        ..scene.view
+    };
+    let mut renderer = Renderer::for_scene(context, scene, view, width, height)?;
+    renderer.set_environment_samples_per_frame(64);
+    while renderer.environment_needs_samples(&view) {
+        renderer.render(&scene.camera, &view)?;
+    }
+    let gbuffer = renderer.read_gbuffer_all()?;
+    let sums = renderer
+        .read_environment_sums()?
+        .context("the furnace has an environment")?;
+    Ok((view, gbuffer, sums))
+}
+
 /// Per sphere, the pixel nearest each target n·v: (sphere, target, pixel index).
 fn furnace_pixels(
     gbuffer: &ubershade_renderer::readback::GbufferReadback,
@@ -200,20 +229,7 @@ fn the_white_furnace_on_spheres_is_the_directional_albedo_of_every_model() -> Re
         let mut worst_prefiltered = 0.0f64;
         for (label, materials) in sweeps() {
             let scene = furnace_scene(&materials, IblPath::Reference)?;
-            let view = ViewSettings {
-                spp: FURNACE_SPP,
-                environment_only: true,
-                ..scene.view
-            };
-            let mut renderer = Renderer::for_scene(context, &scene, view, WIDTH, HEIGHT)?;
-            renderer.set_environment_samples_per_frame(64);
-            while renderer.environment_needs_samples(&view) {
-                renderer.render(&scene.camera, &view)?;
-            }
-            let gbuffer = renderer.read_gbuffer_all()?;
-            let sums = renderer
-                .read_environment_sums()?
-                .context("the furnace has an environment")?;
+            let (view, gbuffer, sums) = converge(context, &scene, FURNACE_SPP, (WIDTH, HEIGHT))?;
             ensure!(sums.samples == FURNACE_SPP, "{} samples", sums.samples);
 
             let fast_scene = furnace_scene(&materials, IblPath::Prefiltered)?;
@@ -318,20 +334,7 @@ fn grazing_pixel(
     target: f64,
 ) -> Result<(f64, f64, f64, f64)> {
     let scene = grazing_plane_scene(material)?;
-    let view = ViewSettings {
-        spp: GRAZING_SPP,
-        environment_only: true,
-        ..scene.view
-    };
-    let mut renderer = Renderer::for_scene(context, &scene, view, 64, 256)?;
-    renderer.set_environment_samples_per_frame(64);
-    while renderer.environment_needs_samples(&view) {
-        renderer.render(&scene.camera, &view)?;
-    }
-    let gbuffer = renderer.read_gbuffer_all()?;
-    let sums = renderer
-        .read_environment_sums()?
-        .context("the furnace has an environment")?;
+    let (_, gbuffer, sums) = converge(context, &scene, GRAZING_SPP, (64, 256))?;
     let (_, i) = (0..gbuffer.final_radiance.len())
         .filter_map(|i| {
             let s = gbuffer.surface(i);

@@ -197,10 +197,16 @@ pub fn run(args: &BenchArgs) -> Result<()> {
         sweep.frames
     );
     let mut done = 0;
-    let mut report = measure::run(&gpu, &sweep, |line| {
+    let report = measure::run(&gpu, &sweep, |line| {
         done += 1;
         eprintln!("[{done}/{total}] {line}");
     })?;
+    save_report(args, report)
+}
+
+/// Writes `report` (added to the one in `--out` with `--append`), its
+/// charts and summary, and prints bench.json's path.
+fn save_report(args: &BenchArgs, mut report: BenchReport) -> Result<()> {
     let json = args.out.join("bench.json");
     if args.append && json.exists() {
         report = append(BenchReport::read(&json)?, report)
@@ -243,20 +249,12 @@ fn run_ibl(args: &BenchArgs, sweep: &Sweep, gpu: &GpuContext) -> Result<()> {
         &|| false,
     )?;
     let info = gpu.adapter.get_info();
-    let mut report = BenchReport {
+    let report = BenchReport {
         adapter: info.name,
         backend: format!("{:?}", info.backend),
         size: [sweep.width, sweep.height],
         records,
         timing: timing.name().into(),
     };
-    let json = args.out.join("bench.json");
-    if args.append && json.exists() {
-        report = append(BenchReport::read(&json)?, report)
-            .with_context(|| format!("{}: cannot append to it", json.display()))?;
-    }
-    report.write(&json)?;
-    write_outputs(&report, &args.out)?;
-    println!("{}", json.display());
-    Ok(())
+    save_report(args, report)
 }
