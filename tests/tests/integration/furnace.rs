@@ -282,10 +282,8 @@ fn the_white_furnace_on_spheres_is_the_directional_albedo_of_every_model() -> Re
                 table.push(format!(
                     "| {label} | {} | {nv:.3} | {want:.4} | {got:.4} ± {:.4} | {prefiltered:.4} | {:+.1} % |",
                     materials[sphere]
-                        .split(", ")
-                        .filter(|f| !f.starts_with("model") && !f.starts_with("diffuse") && !f.starts_with("specular"))
-                        .collect::<Vec<_>>()
-                        .join(" "),
+                        .split_once("specular: (1.0, 1.0, 1.0), ")
+                        .map_or("kd = 1", |(_, roughness)| roughness),
                     error[1],
                     100.0 * fast_error
                 ));
