@@ -16,6 +16,7 @@ pub mod screenshot;
 pub mod stability;
 pub mod state;
 pub mod ui_report;
+mod view_menu;
 pub mod viewport;
 
 #[cfg(test)]
@@ -29,7 +30,7 @@ use anyhow::{Result, anyhow};
 use eframe::egui;
 use eframe::egui_wgpu::{self, wgpu};
 use ubershade_renderer::gpu::{instance_flags, required_limits};
-use ubershade_renderer::scene::{Culling, NormalEncoding, Precision, Scene, ViewMode};
+use ubershade_renderer::scene::{Scene, ViewMode};
 use ubershade_renderer::tangents::TangentMethod;
 
 use state::{EditorState, Selection};
@@ -143,51 +144,7 @@ impl EditorApp {
         let now = ui.input(|i| i.time);
         egui::MenuBar::new().ui(ui, |ui| {
             ui.menu_button("File", |ui| self.file_menu(ui, now));
-            ui.menu_button("View", |ui| {
-                for mode in ViewMode::ALL {
-                    ui.radio_value(&mut self.state.scene.view.mode, mode, mode.display_name());
-                }
-                ui.separator();
-                ui.checkbox(&mut self.state.scene.view.wireframe, "Wireframe (w)");
-                ui.separator();
-                // One row per choice: the menu stays shorter than a
-                // 768-pixel screen.
-                ui.label("G-buffer");
-                let view = &mut self.state.scene.view;
-                ui.horizontal(|ui| {
-                    for encoding in NormalEncoding::ALL {
-                        ui.radio_value(&mut view.encoding, encoding, encoding.cli_name());
-                    }
-                });
-                ui.horizontal(|ui| {
-                    for precision in Precision::ALL {
-                        ui.radio_value(&mut view.precision, precision, precision.cli_name());
-                    }
-                });
-                ui.label("Light culling");
-                ui.horizontal(|ui| {
-                    for culling in Culling::ALL {
-                        ui.radio_value(&mut view.culling, culling, culling.cli_name());
-                    }
-                });
-                ui.separator();
-                if ui.button("Performance…").clicked() {
-                    self.performance.open = true;
-                }
-                if ui.button("Environment…").clicked() {
-                    self.environment.open = true;
-                }
-                if ui.button("White furnace").clicked() {
-                    environment_panel::white_furnace(&mut self.state, now);
-                }
-                if ui.button("Reset camera").clicked() {
-                    self.state.scene.camera = self.state.home_camera;
-                }
-                if ui.button("Frame selection").clicked() {
-                    viewport::frame_selection(&mut self.state);
-                }
-                exposure_controls(ui, &mut self.state.scene.view);
-            });
+            ui.menu_button("View", |ui| view_menu::view_menu(self, ui, now));
             ui.menu_button("Scene", |ui| {
                 for name in ubershade_renderer::builtin::builtin_names() {
                     if ui.button(name).clicked() {
@@ -597,27 +554,5 @@ impl EditorApp {
                 renderer.restart_environment();
             }
         }
-    }
-}
-
-/// The final view's exposure, as an EV slider (the view keeps the linear
-/// scale 2^EV), and its tone-mapping operator.
-fn exposure_controls(ui: &mut egui::Ui, view: &mut ubershade_renderer::scene::ViewSettings) {
-    use ubershade_renderer::tonemap::{MAX_EXPOSURE_EV, ToneMap, exposure_scale};
-    let mut ev = if view.exposure > 0.0 {
-        view.exposure.log2()
-    } else {
-        0.0
-    };
-    let slider = egui::Slider::new(&mut ev, -MAX_EXPOSURE_EV..=MAX_EXPOSURE_EV)
-        .step_by(0.1)
-        .suffix(" EV")
-        .text("Exposure");
-    if ui.add(slider).changed() {
-        view.exposure = exposure_scale(ev);
-    }
-    ui.label("Tone mapping");
-    for op in ToneMap::ALL {
-        ui.radio_value(&mut view.tonemap, op, op.display_name());
     }
 }

@@ -24,7 +24,10 @@ use crate::environment::prefilter::{
 use crate::error::Result;
 use crate::gbuffer::GbufferLayout;
 use crate::passes::fullscreen::fullscreen_pipeline_with_entry;
-use crate::passes::{begin_render_pass, cleared_colour, create_shader};
+use crate::passes::{
+    begin_render_pass, cleared_colour, create_shader, filtering_sampler_entry,
+    sampled_texture_entry, uniform_entry,
+};
 use crate::pipelines::PipelineFactory;
 use crate::shaders::Program;
 
@@ -144,36 +147,12 @@ impl IblPrefilterPass {
     pub fn new(pipelines: &PipelineFactory<'_>, layout: &GbufferLayout) -> Result<Self> {
         let device = pipelines.device();
         let shader = create_shader(device, Program::IblPrefilter, layout)?;
-        let fragment = wgpu::ShaderStages::FRAGMENT;
         let bind_group_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("environment prefilter"),
             entries: &[
-                wgpu::BindGroupLayoutEntry {
-                    binding: 0,
-                    visibility: fragment,
-                    ty: wgpu::BindingType::Texture {
-                        sample_type: wgpu::TextureSampleType::Float { filterable: true },
-                        view_dimension: wgpu::TextureViewDimension::D2,
-                        multisampled: false,
-                    },
-                    count: None,
-                },
-                wgpu::BindGroupLayoutEntry {
-                    binding: 1,
-                    visibility: fragment,
-                    ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
-                    count: None,
-                },
-                wgpu::BindGroupLayoutEntry {
-                    binding: 2,
-                    visibility: fragment,
-                    ty: wgpu::BindingType::Buffer {
-                        ty: wgpu::BufferBindingType::Uniform,
-                        has_dynamic_offset: false,
-                        min_binding_size: None,
-                    },
-                    count: None,
-                },
+                sampled_texture_entry(0),
+                filtering_sampler_entry(1),
+                uniform_entry(2, wgpu::ShaderStages::FRAGMENT, false),
             ],
         });
         let pipeline = fullscreen_pipeline_with_entry(

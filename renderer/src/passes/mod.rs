@@ -89,6 +89,22 @@ pub fn gbuffer_texture_entry(
     }
 }
 
+/// A filterable 2-D float texture read by fragment shaders with a sampler
+/// (the prefiltered environment's maps).
+pub fn sampled_texture_entry(binding: u32) -> wgpu::BindGroupLayoutEntry {
+    gbuffer_texture_entry(binding, wgpu::TextureSampleType::Float { filterable: true })
+}
+
+/// A filtering sampler for fragment shaders.
+pub fn filtering_sampler_entry(binding: u32) -> wgpu::BindGroupLayoutEntry {
+    wgpu::BindGroupLayoutEntry {
+        binding,
+        visibility: wgpu::ShaderStages::FRAGMENT,
+        ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
+        count: None,
+    }
+}
+
 /// The sample type of a g-buffer slot's texture in `layout`.
 pub fn gbuffer_sample_type(layout: &GbufferLayout, slot: GbufferSlot) -> wgpu::TextureSampleType {
     if layout.slot_is_uint(slot) {

@@ -12,7 +12,9 @@ use crate::passes::frame_resources::FrameResources;
 use crate::passes::fullscreen::{draw_fullscreen, fullscreen_pipeline_with_entry};
 use crate::passes::gbuffer_read::GbufferRead;
 use crate::passes::ibl_reference::EnvironmentBuffers;
-use crate::passes::{constants_entry, create_shader, storage_entry};
+use crate::passes::{
+    constants_entry, create_shader, filtering_sampler_entry, sampled_texture_entry, storage_entry,
+};
 use crate::pipelines::PipelineFactory;
 use crate::shaders::{Program, slots};
 use crate::targets::RenderTargets;
@@ -74,27 +76,11 @@ impl UbershaderPass {
             ] {
                 entries.push(storage_entry(binding, fragment, true));
             }
-            for binding in [
-                slots::IBL_BINDING_IRRADIANCE,
-                slots::IBL_BINDING_PREFILTERED,
-            ] {
-                entries.push(wgpu::BindGroupLayoutEntry {
-                    binding,
-                    visibility: fragment,
-                    ty: wgpu::BindingType::Texture {
-                        sample_type: wgpu::TextureSampleType::Float { filterable: true },
-                        view_dimension: wgpu::TextureViewDimension::D2,
-                        multisampled: false,
-                    },
-                    count: None,
-                });
-            }
-            entries.push(wgpu::BindGroupLayoutEntry {
-                binding: slots::IBL_BINDING_PREFILTERED_SAMPLER,
-                visibility: fragment,
-                ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
-                count: None,
-            });
+            entries.push(sampled_texture_entry(slots::IBL_BINDING_IRRADIANCE));
+            entries.push(sampled_texture_entry(slots::IBL_BINDING_PREFILTERED));
+            entries.push(filtering_sampler_entry(
+                slots::IBL_BINDING_PREFILTERED_SAMPLER,
+            ));
         }
         let bind_group_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("ubershader"),
