@@ -205,7 +205,7 @@ impl Files {
             Ok(()) => {
                 state.toast(now, format!("Saved {}", path.display()), false);
                 state.scene_path = Some(path.clone());
-                state.dirty = false;
+                state.mark_saved(true);
                 state.remember(path);
             }
             Err(e) => state.toast(now, e.to_string(), true),
@@ -330,7 +330,7 @@ impl Files {
             } => {
                 let name = scene.name.clone();
                 state.replace_scene(scene, scene_path);
-                state.dirty = true;
+                state.mark_saved(false);
                 if let Some(recovery) = &mut self.recovery {
                     recovery.recovered();
                 }

@@ -5,6 +5,8 @@
 pub mod actions;
 pub mod albedo_plot;
 pub mod environment_panel;
+pub mod history;
+mod history_panel;
 pub mod inspector;
 pub mod loading;
 pub mod lobe_plot;
@@ -86,6 +88,8 @@ pub struct EditorApp {
     pub performance: performance::PerformancePanel,
     /// The Environment window (View → Environment…).
     pub environment: environment_panel::EnvironmentPanel,
+    /// The History window (Edit → History…).
+    pub history: history_panel::HistoryPanel,
     show_help: bool,
     show_about: bool,
     /// The viewport rectangle and view label for the window test (off
@@ -134,6 +138,7 @@ impl EditorApp {
             probe: None,
             performance: performance::PerformancePanel::default(),
             environment: environment_panel::EnvironmentPanel::default(),
+            history: history_panel::HistoryPanel::default(),
             show_help: false,
             show_about: false,
             ui_report: ui_report::UiReport::default(),
@@ -144,6 +149,9 @@ impl EditorApp {
         let now = ui.input(|i| i.time);
         egui::MenuBar::new().ui(ui, |ui| {
             ui.menu_button("File", |ui| self.file_menu(ui, now));
+            ui.menu_button("Edit", |ui| {
+                history_panel::edit_menu(ui, &mut self.state, &mut self.history)
+            });
             ui.menu_button("View", |ui| view_menu::view_menu(self, ui, now));
             ui.menu_button("Scene", |ui| {
                 for name in ubershade_renderer::builtin::builtin_names() {
@@ -505,6 +513,7 @@ impl EditorApp {
             ctx.request_repaint_after_secs(seconds as f32);
         }
         self.global_input(&ctx);
+        history_panel::undo_shortcuts(&ctx, &mut self.state);
         Viewport::handle_keys(&ctx, &mut self.state);
         egui::Panel::top("menu").show(ui, |ui| self.menu_bar(ui));
         egui::Panel::bottom("status").show(ui, |ui| self.status_bar(ui));
@@ -554,5 +563,13 @@ impl EditorApp {
                 renderer.restart_environment();
             }
         }
+        if self.history.open {
+            self.history.window(&ctx, &mut self.state);
+        }
+        // One undo step per change, once the interaction that makes it
+        // (a drag, a text field) is over.
+        let interacting =
+            ctx.input(|i| i.pointer.any_down()) || ctx.egui_wants_keyboard_input();
+        self.state.record_step(interacting);
     }
 }

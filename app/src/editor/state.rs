@@ -6,8 +6,12 @@
 use std::path::PathBuf;
 
 use ubershade_renderer::Edit;
+use ubershade_renderer::environment::EnvironmentMap;
+use ubershade_renderer::loading::TextureLimits;
 use ubershade_renderer::scene::{Material, OrbitCamera, Scene};
 use ubershade_renderer::tangents::{self, TangentMethod};
+
+use super::history::{Document, History};
 
 /// What the inspector shows.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -52,6 +56,8 @@ pub struct EditorState {
     pub recent: Vec<PathBuf>,
     /// The tangent method of each mesh (loaders use the seed's).
     pub tangent_methods: Vec<TangentMethod>,
+    /// Undo / redo of the document ([`EditorState::record_step`]).
+    pub history: History,
 }
 
 /// How many recent files are kept.
@@ -61,6 +67,7 @@ impl EditorState {
     pub fn new(scene: Scene) -> Self {
         EditorState {
             home_camera: scene.camera,
+            history: History::new(&scene, &[], true),
             scene,
             scene_path: None,
             dirty: false,
@@ -83,6 +90,140 @@ impl EditorState {
         self.pending_edits.clear();
         self.needs_upload = true;
         self.tangent_methods.clear();
+        self.history = History::new(&self.scene, &[], true);
+    }
+
+    /// Records the document as one undo step if it changed since the
+    /// current step, unless an interaction is still in progress (a drag
+    /// commits on release). Called once per frame, after the panels.
+    pub fn record_step(&mut self, interacting: bool) {
+        if !interacting {
+            self.history.record(&self.scene, &self.tangent_methods);
+        }
+    }
+
+    /// The document was saved (or recovered, `saved = false`): the unsaved
+    /// flag follows the history from here.
+    pub fn mark_saved(&mut self, saved: bool) {
+        self.record_step(false);
+        self.history.mark_saved(saved);
+        self.dirty = !saved;
+    }
+
+    /// Undoes the last step (a change not recorded yet is recorded first).
+    pub fn undo(&mut self, now: f64) {
+        self.record_step(false);
+        if let Some(position) = self.history.position().checked_sub(1) {
+            self.jump_to(position, now);
+        }
+    }
+
+    /// Redoes the next step.
+    pub fn redo(&mut self, now: f64) {
+        self.record_step(false);
+        self.jump_to(self.history.position() + 1, now);
+    }
+
+    /// Moves the document to history step `position` (History window).
+    pub fn jump_to(&mut self, position: usize, now: f64) {
+        self.record_step(false);
+        if let Some(document) = self.history.jump(position) {
+            self.restore(&document, now);
+            self.dirty = !self.history.at_saved();
+        }
+    }
+
+    /// Makes the scene `document`, queueing an edit for each part that
+    /// differs (so an undo of a value edit rewrites one table entry).
+    fn restore(&mut self, document: &Document, now: f64) {
+        let current = Document::of(&self.scene, &self.tangent_methods, Some(document));
+        let scene = &mut self.scene;
+        for (index, material) in document.materials.iter().enumerate() {
+            if current.materials.get(index) != Some(material)
+                && let Some(slot) = scene.materials.get_mut(index)
+            {
+                *slot = (**material).clone();
+                self.pending_edits.push(Edit::Material {
+                    index,
+                    material: Box::new(slot.clone()),
+                });
+            }
+        }
+        if current.objects != document.objects {
+            let same_shape = scene.objects.len() == document.objects.len()
+                && scene
+                    .objects
+                    .iter()
+                    .zip(document.objects.iter())
+                    .all(|(a, b)| a.mesh == b.mesh && a.material == b.material);
+            for (object, (now_at, then)) in
+                scene.objects.iter().zip(document.objects.iter()).enumerate()
+            {
+                if now_at.transform != then.transform {
+                    self.pending_edits.push(Edit::Transform {
+                        object,
+                        transform: then.transform,
+                    });
+                }
+            }
+            scene.objects = (*document.objects).clone();
+            // Only transforms have an edit; anything else is a re-upload.
+            self.needs_upload |= !same_shape;
+        }
+        if current.lights != document.lights || current.light_cloud != document.light_cloud {
+            scene.lights = (*document.lights).clone();
+            scene.light_cloud = document.light_cloud;
+            self.pending_edits.push(Edit::Lights(scene.lights.clone()));
+            self.pending_edits.push(Edit::LightCloud(scene.light_cloud));
+        }
+        if current.ambient != document.ambient {
+            scene.ambient = document.ambient;
+            self.pending_edits.push(Edit::Ambient(scene.ambient));
+        }
+        if current.environment != document.environment {
+            self.restore_environment(document, now);
+        }
+        for (mesh, &method) in document.tangent_methods.iter().enumerate() {
+            if current.tangent_methods.get(mesh) != Some(&method)
+                && let Err(e) = self.set_tangent_method(mesh, method)
+            {
+                self.toast(now, e, true);
+            }
+        }
+    }
+
+    /// The environment part of [`EditorState::restore`]: settings alone are
+    /// an edit without upload; another source is loaded again from its
+    /// source (steps keep no radiance maps), and a source that no longer
+    /// loads is a toast.
+    fn restore_environment(&mut self, document: &Document, now: f64) {
+        let target = document.environment.as_deref().cloned();
+        let same_source = match (&self.scene.environment, &target) {
+            (Some(a), Some(b)) => a.source == b.source,
+            _ => false,
+        };
+        let edit = match target.clone() {
+            None => Edit::Environment(None),
+            Some(environment) if same_source => {
+                Edit::EnvironmentSettings(Box::new(environment))
+            }
+            Some(environment) => {
+                let mut warnings = Vec::new();
+                match EnvironmentMap::from_source(
+                    &environment.source,
+                    &TextureLimits::default(),
+                    &mut warnings,
+                ) {
+                    Ok(map) => Edit::Environment(Some(Box::new((environment, map)))),
+                    Err(e) => {
+                        self.toast(now, format!("cannot restore the environment: {e}"), true);
+                        return;
+                    }
+                }
+            }
+        };
+        self.scene.environment = target;
+        self.pending_edits.push(edit);
     }
 
     /// The tangent method of mesh `mesh`.

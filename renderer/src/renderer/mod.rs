@@ -321,6 +321,11 @@ impl Renderer {
         self.scene.as_ref()?.material_values.get(index)
     }
 
+    /// Every light the renderer shines (explicit, then the cloud's).
+    pub fn lights(&self) -> Option<&[crate::scene::Light]> {
+        self.scene.as_ref().map(|s| s.all_lights.as_slice())
+    }
+
     pub fn device(&self) -> &wgpu::Device {
         &self.device
     }
