@@ -347,3 +347,80 @@ fn describe_material_change(before: &Material, after: &Material) -> String {
     }
     format!("{name}: {}", what.join(", "))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use ubershade_renderer::builtin::builtin_scene;
+
+    type TestResult = Result<(), Box<dyn std::error::Error>>;
+
+    /// One slider step shares everything but the edited material, and the
+    /// measured bytes per step stay small (printed for docs/undo.md).
+    #[test]
+    fn a_value_step_costs_one_material_and_the_limit_bounds_the_steps() -> TestResult {
+        for name in ["default", "material-test", "many-lights"] {
+            let mut scene = builtin_scene(name)?;
+            let mut history = History::new(&scene, &[], true);
+            if history.record(&scene, &[]).is_some() {
+                return Err(format!("{name}: an unchanged document made a step").into());
+            }
+            let opened = history.memory_bytes();
+            scene.materials[0].diffuse[0] *= 0.5;
+            history.record(&scene, &[]).ok_or("the edit made no step")?;
+            let value_step = history.memory_bytes() - opened;
+            let material_bytes = size_of::<Material>() + scene.materials[0].name.capacity();
+            let step_overhead = 64 + scene.materials.len() * size_of::<Arc<Material>>() + 64;
+            if value_step > material_bytes + step_overhead {
+                return Err(format!(
+                    "{name}: a value step takes {value_step} B, more than one material ({material_bytes} B) and the step's own {step_overhead} B"
+                )
+                .into());
+            }
+            scene.lights.push(Light::default());
+            history.record(&scene, &[]).ok_or("the light made no step")?;
+            let light_step = history.memory_bytes() - opened - value_step;
+            eprintln!(
+                "{name}: opened {opened} B, value step {value_step} B, light step {light_step} B ({} materials, {} lights)",
+                scene.materials.len(),
+                scene.lights.len()
+            );
+            if !history.at_saved() && history.position() == 0 {
+                return Err("position".into());
+            }
+            for i in 0..HISTORY_LIMIT + 20 {
+                scene.materials[0].diffuse[1] = i as f32 / 1000.0;
+                history.record(&scene, &[]);
+            }
+            if history.steps().len() != HISTORY_LIMIT {
+                return Err(format!(
+                    "{name}: {} steps kept, the limit is {HISTORY_LIMIT}",
+                    history.steps().len()
+                )
+                .into());
+            }
+        }
+        Ok(())
+    }
+
+    #[test]
+    fn the_saved_step_is_forgotten_when_its_branch_is_dropped() -> TestResult {
+        let mut scene = builtin_scene("default")?;
+        let mut history = History::new(&scene, &[], true);
+        scene.ambient = [0.5; 3];
+        history.record(&scene, &[]);
+        history.mark_saved(true);
+        history.jump(0).ok_or("no step 0")?;
+        if history.at_saved() {
+            return Err("step 0 is not the saved step any more".into());
+        }
+        scene.ambient = [0.25; 3];
+        history.record(&scene, &[]);
+        // The saved step was undone and replaced: no step is saved now.
+        history.jump(0).ok_or("no step 0")?;
+        if history.at_saved() || history.jump(1).is_none() || history.at_saved() {
+            return Err("a dropped step stayed the saved one".into());
+        }
+        Ok(())
+    }
+}
