@@ -141,6 +141,16 @@ pub fn image_error(
     width: u32,
     height: u32,
 ) -> Result<ImageError> {
+    image_difference(reference, test, width, height).map(|(error, _)| error)
+}
+
+/// [`image_error`] and the per-pixel FLIP map it averaged.
+pub fn image_difference(
+    reference: &[[f32; 4]],
+    test: &[[f32; 4]],
+    width: u32,
+    height: u32,
+) -> Result<(ImageError, nv_flip::FlipImageFloat)> {
     if reference.len() != test.len() || reference.len() != (width * height) as usize {
         bail!(
             "image sizes differ: reference {} pixels, test {}, expected {width}x{height}",
@@ -179,11 +189,14 @@ pub fn image_error(
     );
     let values = flip.to_vec();
     let flip_mean = values.iter().map(|v| f64::from(*v)).sum::<f64>() / values.len().max(1) as f64;
-    Ok(ImageError {
-        rmse,
-        max_abs,
-        flip_mean,
-    })
+    Ok((
+        ImageError {
+            rmse,
+            max_abs,
+            flip_mean,
+        },
+        flip,
+    ))
 }
 
 /// A bench scene with `lights` lights: its light cloud resized, and each

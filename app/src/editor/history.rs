@@ -50,12 +50,12 @@ impl Document {
             .materials
             .iter()
             .enumerate()
-            .map(|(i, material)| {
-                match previous.and_then(|p| p.materials.get(i)) {
+            .map(
+                |(i, material)| match previous.and_then(|p| p.materials.get(i)) {
                     Some(shared) if **shared == *material => shared.clone(),
                     _ => Arc::new(material.clone()),
-                }
-            })
+                },
+            )
             .collect();
         fn share<T: Clone + PartialEq>(value: &T, previous: Option<&Arc<T>>) -> Arc<T> {
             match previous {
@@ -70,10 +70,7 @@ impl Document {
             light_cloud: scene.light_cloud,
             ambient: scene.ambient,
             environment: scene.environment.as_ref().map(|environment| {
-                share(
-                    environment,
-                    previous.and_then(|p| p.environment.as_ref()),
-                )
+                share(environment, previous.and_then(|p| p.environment.as_ref()))
             }),
             tangent_methods: tangent_methods(scene, methods),
         }
@@ -94,9 +91,8 @@ impl Document {
             && self.ambient == scene.ambient
             && self.environment.as_deref() == scene.environment.as_ref()
             && self.tangent_methods.len() == scene.meshes.len()
-            && (0..scene.meshes.len()).all(|i| {
-                self.tangent_methods[i] == methods.get(i).copied().unwrap_or_default()
-            })
+            && (0..scene.meshes.len())
+                .all(|i| self.tangent_methods[i] == methods.get(i).copied().unwrap_or_default())
     }
 }
 
@@ -378,7 +374,9 @@ mod tests {
                 .into());
             }
             scene.lights.push(Light::default());
-            history.record(&scene, &[]).ok_or("the light made no step")?;
+            history
+                .record(&scene, &[])
+                .ok_or("the light made no step")?;
             let light_step = history.memory_bytes() - opened - value_step;
             eprintln!(
                 "{name}: opened {opened} B, value step {value_step} B, light step {light_step} B ({} materials, {} lights)",

@@ -30,9 +30,9 @@ pub fn undo_shortcuts(ctx: &egui::Context, state: &mut EditorState) {
     });
     if redo {
         state.redo(now);
-    } else if ctx.input_mut(|i| {
-        i.consume_shortcut(&egui::KeyboardShortcut::new(command, egui::Key::Z))
-    }) {
+    } else if ctx
+        .input_mut(|i| i.consume_shortcut(&egui::KeyboardShortcut::new(command, egui::Key::Z)))
+    {
         state.undo(now);
     }
 }

@@ -4,6 +4,9 @@
 
 pub mod actions;
 pub mod albedo_plot;
+pub mod compare;
+mod compare_window;
+pub mod difference;
 pub mod environment_panel;
 pub mod history;
 mod history_panel;
@@ -563,13 +566,15 @@ impl EditorApp {
                 renderer.restart_environment();
             }
         }
+        if self.viewport.compare.open {
+            compare_window::compare_window(&ctx, &mut self.viewport.compare, &self.state.scene);
+        }
         if self.history.open {
             self.history.window(&ctx, &mut self.state);
         }
         // One undo step per change, once the interaction that makes it
         // (a drag, a text field) is over.
-        let interacting =
-            ctx.input(|i| i.pointer.any_down()) || ctx.egui_wants_keyboard_input();
+        let interacting = ctx.input(|i| i.pointer.any_down()) || ctx.egui_wants_keyboard_input();
         self.state.record_step(interacting);
     }
 }

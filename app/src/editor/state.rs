@@ -156,8 +156,11 @@ impl EditorState {
                     .iter()
                     .zip(document.objects.iter())
                     .all(|(a, b)| a.mesh == b.mesh && a.material == b.material);
-            for (object, (now_at, then)) in
-                scene.objects.iter().zip(document.objects.iter()).enumerate()
+            for (object, (now_at, then)) in scene
+                .objects
+                .iter()
+                .zip(document.objects.iter())
+                .enumerate()
             {
                 if now_at.transform != then.transform {
                     self.pending_edits.push(Edit::Transform {
@@ -204,9 +207,7 @@ impl EditorState {
         };
         let edit = match target.clone() {
             None => Edit::Environment(None),
-            Some(environment) if same_source => {
-                Edit::EnvironmentSettings(Box::new(environment))
-            }
+            Some(environment) if same_source => Edit::EnvironmentSettings(Box::new(environment)),
             Some(environment) => {
                 let mut warnings = Vec::new();
                 match EnvironmentMap::from_source(

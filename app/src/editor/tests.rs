@@ -20,6 +20,7 @@ use super::EditorApp;
 use super::recovery::Recovery;
 use super::state::EditorState;
 
+mod compare;
 mod environment;
 mod history;
 mod recovery;

@@ -42,6 +42,9 @@ pub(super) fn view_menu(app: &mut EditorApp, ui: &mut egui::Ui, now: f64) {
     if ui.button("Environment…").clicked() {
         app.environment.open = true;
     }
+    if ui.button("Compare A/B…").clicked() {
+        app.viewport.compare.open = true;
+    }
     if ui.button("White furnace").clicked() {
         environment_panel::white_furnace(&mut app.state, now);
     }

@@ -27,6 +27,7 @@ use ubershade_renderer::readback::ReadbackImage;
 use ubershade_renderer::scene::ViewMode;
 use ubershade_renderer::{Renderer, RendererConfig};
 
+use super::compare::{Compare, CompareView};
 use super::state::{EditorState, Selection};
 
 /// Radians of orbit per point of drag.
@@ -70,6 +71,10 @@ pub struct Viewport {
     pub probe_request: Option<(u32, u32)>,
     /// Where the viewport was laid out in the last frame, in points.
     pub shown_rect: Option<egui::Rect>,
+    /// A/B compare: the held A side and how the two are shown.
+    pub compare: Compare,
+    /// Syncs that changed the renderer's scene (part of the compare key).
+    edits_applied: u64,
 }
 
 impl Viewport {
@@ -115,6 +120,8 @@ impl Viewport {
             adapter: String::new(),
             probe_request: None,
             shown_rect: None,
+            compare: Compare::default(),
+            edits_applied: 0,
         }
     }
 
@@ -235,6 +242,9 @@ impl Viewport {
         let Some(renderer) = self.renderer.as_mut() else {
             return;
         };
+        if state.needs_upload || !state.pending_edits.is_empty() {
+            self.edits_applied += 1;
+        }
         if state.needs_upload {
             state.needs_upload = false;
             state.pending_edits.clear();
@@ -364,6 +374,18 @@ impl Viewport {
             }
         }
         self.frame_ms = start.elapsed().as_secs_f32() * 1e3;
+        self.compare.free_textures(render_state);
+        self.compare.split_handle(ui, response.rect);
+        let native = matches!(self.display, Display::Native(_));
+        if self.compare.held().is_some() && native {
+            let (camera, view) = (&state.scene.camera, &state.scene.view);
+            self.compare
+                .render_a(renderer, (width, height), camera, view);
+            if self.compare.view == CompareView::Difference {
+                let key = self.compare.key(camera, view, self.edits_applied);
+                self.compare.update_difference(&ctx, renderer, key);
+            }
+        }
         let Some(render_state) = render_state else {
             return;
         };
@@ -377,12 +399,18 @@ impl Viewport {
                 }
             },
         };
-        ui.painter().image(
-            id,
-            response.rect,
-            egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0)),
-            egui::Color32::WHITE,
-        );
+        if !(native
+            && self
+                .compare
+                .paint(ui, response.rect, Some(render_state), id))
+        {
+            ui.painter().image(
+                id,
+                response.rect,
+                egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0)),
+                egui::Color32::WHITE,
+            );
+        }
     }
 }
 
@@ -417,7 +445,7 @@ pub fn render_size(size: egui::Vec2, pixels_per_point: f32) -> Option<(u32, u32)
 /// The egui id of the renderer's output texture on eframe's device,
 /// registered again whenever the output was reallocated (a resize or a
 /// g-buffer layout switch).
-fn native_texture(
+pub(super) fn native_texture(
     render_state: &egui_wgpu::RenderState,
     renderer: &Renderer,
     texture: &mut Option<(egui::TextureId, u64)>,

@@ -34,13 +34,19 @@ fn same_document(what: &str, got: &Document, want: &Document) -> TestResult {
         }
     }
     let fields: [(&str, bool); 7] = [
-        ("material count", got.materials.len() == want.materials.len()),
+        (
+            "material count",
+            got.materials.len() == want.materials.len(),
+        ),
         ("objects", got.objects == want.objects),
         ("lights", got.lights == want.lights),
         ("light cloud", got.light_cloud == want.light_cloud),
         ("ambient", got.ambient == want.ambient),
         ("environment", got.environment == want.environment),
-        ("tangent methods", got.tangent_methods == want.tangent_methods),
+        (
+            "tangent methods",
+            got.tangent_methods == want.tangent_methods,
+        ),
     ];
     match fields.iter().find(|(_, same)| !same) {
         Some((field, _)) => Err(format!("{what}: the documents' {field} differ").into()),
@@ -183,10 +189,12 @@ impl Change {
             Change::Tangents(mesh, method) => state.set_tangent_method(*mesh, *method)?,
             Change::Transform(object, transform) => {
                 state.scene.objects[*object].transform = *transform;
-                state.pending_edits.push(ubershade_renderer::Edit::Transform {
-                    object: *object,
-                    transform: *transform,
-                });
+                state
+                    .pending_edits
+                    .push(ubershade_renderer::Edit::Transform {
+                        object: *object,
+                        transform: *transform,
+                    });
             }
         }
         Ok(())

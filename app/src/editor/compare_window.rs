@@ -1,0 +1,181 @@
+//! The Compare window (View → Compare A/B…): Hold A / Release A, the
+//! compare view (swipe, side by side, difference), the difference metric
+//! with its legend, what differs between A and B, and the difference's
+//! numbers (RMSE, max abs, mean FLIP). The state is `compare.rs`.
+
+use eframe::egui;
+use ubershade_renderer::scene::{Scene, ViewSettings};
+
+use super::compare::{Compare, CompareView};
+use super::difference::{DifferenceMetric, heat_ramp};
+use super::history::Document;
+
+/// Swatches in a legend ramp.
+const LEGEND_STEPS: usize = 16;
+
+/// The render settings in which A and B differ ("precision f32 → f16").
+pub fn settings_differences(a: &ViewSettings, b: &ViewSettings) -> Vec<String> {
+    let mut differences = Vec::new();
+    let mut check = |name: &str, a: String, b: String| {
+        if a != b {
+            differences.push(format!("{name}: A {a}, B {b}"));
+        }
+    };
+    check(
+        "precision",
+        a.precision.cli_name().into(),
+        b.precision.cli_name().into(),
+    );
+    check(
+        "encoding",
+        a.encoding.cli_name().into(),
+        b.encoding.cli_name().into(),
+    );
+    check(
+        "culling",
+        a.culling.cli_name().into(),
+        b.culling.cli_name().into(),
+    );
+    check(
+        "tone map",
+        a.tonemap.cli_name().into(),
+        b.tonemap.cli_name().into(),
+    );
+    check(
+        "exposure",
+        format!("{:+.2} EV", a.exposure),
+        format!("{:+.2} EV", b.exposure),
+    );
+    check("samples", a.spp.to_string(), b.spp.to_string());
+    check(
+        "environment only",
+        a.environment_only.to_string(),
+        b.environment_only.to_string(),
+    );
+    differences
+}
+
+fn ramp(ui: &mut egui::Ui, low: &str, high: &str, colour: impl Fn(f32) -> [u8; 3]) {
+    ui.horizontal(|ui| {
+        ui.label(low);
+        ui.spacing_mut().item_spacing.x = 0.0;
+        let side = ui.spacing().interact_size.y * 0.8;
+        for step in 0..LEGEND_STEPS {
+            let [r, g, b] = colour((step as f32 + 0.5) / LEGEND_STEPS as f32);
+            let (rect, _) = ui.allocate_exact_size(egui::vec2(side, side), egui::Sense::hover());
+            ui.painter()
+                .rect_filled(rect, 0.0, egui::Color32::from_rgb(r, g, b));
+        }
+        ui.spacing_mut().item_spacing.x = 4.0;
+        ui.label(high);
+    });
+}
+
+/// The Compare window.
+pub fn compare_window(ctx: &egui::Context, compare: &mut Compare, scene: &Scene) {
+    let mut open = compare.open;
+    let mut hold = false;
+    let mut release = false;
+    egui::Window::new("Compare A/B")
+        .open(&mut open)
+        .default_width(300.0)
+        .show(ctx, |ui| {
+            let Some(held) = compare.held() else {
+                ui.label("Hold A keeps the scene and its render settings as they are now. Then edit (B) and compare.");
+                hold = ui.button("Hold A").clicked();
+                return;
+            };
+            ui.horizontal(|ui| {
+                hold = ui.button("Hold A again").on_hover_text("A becomes the scene as it is now").clicked();
+                release = ui.button("Release A").clicked();
+            });
+            if let Some(error) = &held.error {
+                ui.colored_label(egui::Color32::LIGHT_RED, error);
+            }
+            let changes = Document::of(&held.scene, &[], None) != Document::of(scene, &[], None);
+            let mut differences = settings_differences(&held.scene.view, &scene.view);
+            let path = |s: &Scene| s.environment.as_ref().map(|e| format!("{:?}", e.path));
+            if path(&held.scene) != path(scene) {
+                differences.push(format!(
+                    "environment light path: A {}, B {}",
+                    path(&held.scene).unwrap_or_else(|| "none".into()),
+                    path(scene).unwrap_or_else(|| "none".into())
+                ));
+            }
+            if changes {
+                differences.insert(0, "the document (materials, lights, …) was edited".into());
+            }
+            if differences.is_empty() {
+                ui.label("A and B are the same.");
+            }
+            for line in differences {
+                ui.label(format!("• {line}"));
+            }
+            ui.separator();
+            ui.horizontal(|ui| {
+                for view in CompareView::ALL {
+                    ui.radio_value(&mut compare.view, view, view.display_name());
+                }
+            });
+            if compare.view == CompareView::Swipe {
+                ui.add(egui::Slider::new(&mut compare.split, 0.0..=1.0).text("split (drag it in the viewport)"));
+            }
+            ui.horizontal(|ui| {
+                ui.label("Difference:");
+                for metric in DifferenceMetric::ALL {
+                    ui.radio_value(&mut compare.metric, metric, metric.display_name());
+                }
+            });
+            if compare.view != CompareView::Difference {
+                ui.label("(the numbers are computed in the Difference view)");
+                return;
+            }
+            match compare.difference() {
+                Some(difference) => {
+                    let error = difference.error;
+                    egui::Grid::new("difference numbers").show(ui, |ui| {
+                        ui.label("RMSE");
+                        ui.label(format!("{:.3e}", error.rmse));
+                        ui.end_row();
+                        ui.label("max abs");
+                        ui.label(format!("{:.3e}", error.max_abs));
+                        ui.end_row();
+                        ui.label("mean FLIP");
+                        ui.label(format!("{:.4}", error.flip_mean));
+                        ui.end_row();
+                    });
+                    match difference.metric {
+                        DifferenceMetric::Flip => {
+                            let lut = nv_flip::magma_lut().to_vec();
+                            let entries = (lut.len() / 3).max(1);
+                            ramp(ui, "0", "1", |t| {
+                                let i = ((t * entries as f32) as usize).min(entries - 1) * 3;
+                                [lut[i], lut[i + 1], lut[i + 2]]
+                            });
+                        }
+                        DifferenceMetric::Absolute => {
+                            ramp(ui, "0", &format!("{:.3e}", error.max_abs), |t| {
+                                heat_ramp(t).map(|c| (c * 255.0).round() as u8)
+                            });
+                            ui.label("largest channel's |A − B| of the linear radiance");
+                        }
+                    }
+                    ui.label("RMSE and max abs: linear radiance of pixels A covers; FLIP: the sRGB images");
+                }
+                None => {
+                    ui.spinner();
+                }
+            }
+            if let Some(error) = &compare.difference_error {
+                ui.colored_label(egui::Color32::LIGHT_RED, error);
+            }
+        });
+    compare.open = open;
+    if hold {
+        compare.hold(scene);
+        compare.open = true;
+    }
+    if release {
+        compare.release();
+    }
+}

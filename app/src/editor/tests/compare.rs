@@ -1,0 +1,171 @@
+//! A/B compare on the real editor (issue 14, part 2): A = B is a zero
+//! difference; a known change gives the RMSE the CPU reference computes
+//! from both sides' g-buffers; a configuration compare (f32 against f16)
+//! is listed and measured; the swipe's split follows a drag.
+
+use ubershade_renderer::reference::deferred::shade;
+use ubershade_renderer::scene::Precision;
+
+use super::*;
+use crate::editor::compare::CompareView;
+use crate::editor::difference::Difference;
+
+/// Opens the Compare window from the View menu and holds A.
+fn hold_a(harness: &mut Harness<'_, EditorApp>) {
+    harness.get_by_label("View").click();
+    harness.run();
+    harness.get_by_label("Compare A/B…").click();
+    harness.run();
+    harness.get_by_label("Hold A").click();
+    harness.run();
+}
+
+/// Steps until a difference satisfying `done` is shown, then returns it.
+fn difference_where(
+    harness: &mut Harness<'_, EditorApp>,
+    what: &str,
+    done: impl Fn(&Difference) -> bool,
+) -> Result<crate::bench::measure::ImageError, Box<dyn std::error::Error>> {
+    step_until(harness, what, |app| {
+        app.viewport.compare.difference().is_some_and(&done)
+            || app.viewport.compare.difference_error.is_some()
+    });
+    let compare = &harness.state().viewport.compare;
+    if let Some(error) = &compare.difference_error {
+        return Err(format!("{what}: {error}").into());
+    }
+    Ok(compare.difference().ok_or("no difference")?.error)
+}
+
+/// RMSE over the pixels A covers of the CPU reference's shading of A's and
+/// B's g-buffers (each with its own lights), from the last frame's camera.
+fn cpu_rmse(app: &EditorApp) -> Result<f64, Box<dyn std::error::Error>> {
+    let a = app
+        .viewport
+        .compare
+        .renderer_a()
+        .ok_or("A has no renderer")?;
+    let b = app.viewport.renderer().ok_or("no renderer")?;
+    let camera = &app.state.scene.camera;
+    let shade_all = |renderer: &Renderer| -> Result<Vec<glam::DVec3>, Box<dyn std::error::Error>> {
+        let gbuffer = renderer.read_gbuffer_all()?;
+        let lights = renderer.eye_space_lights(camera);
+        let (ambient, background) = renderer.ambient_and_background();
+        Ok((0..gbuffer.final_radiance.len())
+            .map(|i| shade(&gbuffer.surface(i), &lights, ambient, background))
+            .collect())
+    };
+    let covered = a.read_final_radiance()?.rgba;
+    let (a, b) = (shade_all(a)?, shade_all(b)?);
+    let (mut sum, mut count) = (0.0, 0usize);
+    for ((p, q), mask) in a.iter().zip(&b).zip(&covered) {
+        if mask[3] >= 0.5 {
+            sum += (*p - *q).length_squared();
+            count += 3;
+        }
+    }
+    Ok((sum / count.max(1) as f64).sqrt())
+}
+
+#[test]
+fn a_equal_to_b_is_no_difference_and_a_known_change_the_cpu_rmse() -> TestResult {
+    for_each_editor("material-test", |mut harness| {
+        harness.run();
+        hold_a(&mut harness);
+        harness
+            .get_by_label(CompareView::Difference.display_name())
+            .click();
+        harness.run();
+        let same = difference_where(&mut harness, "the A = B difference", |_| true)?;
+        if same.rmse != 0.0 || same.max_abs != 0.0 || same.flip_mean != 0.0 {
+            return Err(format!("A = B differs: {same:?}").into());
+        }
+        harness.get_by_label_contains("A and B are the same.");
+
+        // B's key light at twice its intensity.
+        let state = &mut harness.state_mut().state;
+        state.scene.lights[0].intensity *= 2.0;
+        state.lights_changed();
+        let changed = difference_where(&mut harness, "the changed difference", |d| {
+            d.error.rmse > 0.0
+        })?;
+        // Let any job started before the last frame land.
+        harness.run();
+        let changed = harness
+            .state()
+            .viewport
+            .compare
+            .difference()
+            .map_or(changed, |d| d.error);
+        let expected = cpu_rmse(harness.state())?;
+        let relative = (changed.rmse - expected).abs() / expected;
+        eprintln!(
+            "light ×2: RMSE {:.6e} (CPU {expected:.6e}, relative {relative:.2e}), max abs {:.4}, mean FLIP {:.4}",
+            changed.rmse, changed.max_abs, changed.flip_mean
+        );
+        if relative > 1e-3 {
+            return Err(format!(
+                "the compare's RMSE {:.6e} is not the CPU reference's {expected:.6e}",
+                changed.rmse
+            )
+            .into());
+        }
+        if changed.flip_mean <= 0.0 {
+            return Err("a visible change has zero mean FLIP".into());
+        }
+        harness.get_by_label_contains("the document (materials, lights, …) was edited");
+        Ok(())
+    })
+}
+
+#[test]
+fn a_precision_compare_is_listed_and_measured_and_the_split_follows_a_drag() -> TestResult {
+    for_each_editor("material-test", |mut harness| {
+        harness.run();
+        if harness.state().state.scene.view.precision != Precision::F32 {
+            return Err("material-test opens in f32".into());
+        }
+        hold_a(&mut harness);
+        harness.state_mut().state.scene.view.precision = Precision::F16;
+        harness.run();
+        harness.get_by_label_contains("precision: A f32, B f16");
+
+        // The swipe: drag the split from the middle to a quarter (with the
+        // Compare window closed: it would lie over the handle).
+        harness.state_mut().viewport.compare.open = false;
+        harness.run();
+        let rect = harness.state().viewport.shown_rect.ok_or("no viewport")?;
+        let split = harness.state().viewport.compare.split;
+        let start = egui::pos2(rect.left() + rect.width() * split, rect.center().y);
+        let end = start - egui::vec2(rect.width() / 4.0, 0.0);
+        harness.hover_at(start);
+        harness.step();
+        harness.drag_at(start);
+        harness.step();
+        harness.hover_at(start.lerp(end, 0.5));
+        harness.step();
+        harness.hover_at(end);
+        harness.step();
+        harness.drop_at(end);
+        harness.run();
+        let moved = harness.state().viewport.compare.split;
+        if (moved - 0.25).abs() > 0.02 {
+            return Err(format!("the split is at {moved}, dragged to 0.25").into());
+        }
+        if harness.state().state.scene.camera != harness.state().state.home_camera {
+            return Err("dragging the split orbited the camera".into());
+        }
+
+        harness.state_mut().viewport.compare.view = CompareView::Difference;
+        harness.run();
+        let error = difference_where(&mut harness, "f32 against f16", |_| true)?;
+        eprintln!(
+            "f32 (A) against f16 (B): RMSE {:.3e}, max abs {:.3e}, mean FLIP {:.4}",
+            error.rmse, error.max_abs, error.flip_mean
+        );
+        if !(error.rmse > 0.0 && error.rmse < 0.01) {
+            return Err(format!("f16 against f32: RMSE {:.3e}", error.rmse).into());
+        }
+        Ok(())
+    })
+}
