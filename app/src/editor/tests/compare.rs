@@ -103,7 +103,7 @@ fn a_equal_to_b_is_no_difference_and_a_known_change_the_cpu_rmse() -> TestResult
             "light ×2: RMSE {:.6e} (CPU {expected:.6e}, relative {relative:.2e}), max abs {:.4}, mean FLIP {:.4}",
             changed.rmse, changed.max_abs, changed.flip_mean
         );
-        if relative > 1e-3 {
+        if relative > 1e-5 {
             return Err(format!(
                 "the compare's RMSE {:.6e} is not the CPU reference's {expected:.6e}",
                 changed.rmse
