@@ -21,7 +21,34 @@ use ubershade_renderer::RendererConfig;
 use ubershade_renderer::gbuffer::ModelSet;
 use ubershade_renderer::scene::{OrbitCamera, Scene, ViewSettings};
 
+use ubershade_renderer::color::linear_to_srgb;
+use ubershade_renderer::gbuffer::{GbufferLayout, GbufferSlot};
+use ubershade_renderer::readback::{GbufferReadback, RadianceImage};
+use ubershade_renderer::scene::Precision;
+use ubershade_renderer::tonemap::exposure_scale;
+
 use super::difference::{Difference, DifferenceJob, DifferenceMetric};
+
+/// `radiance` as the view pass shows a final image: exposed, tone mapped,
+/// sRGB-encoded (the forward path has no view pass).
+fn displayed(radiance: &RadianceImage, view: &ViewSettings) -> egui::ColorImage {
+    let scale = f64::from(exposure_scale(view.exposure));
+    let pixels: Vec<u8> = radiance
+        .rgba
+        .iter()
+        .flat_map(|p| {
+            let [r, g, b] = [p[0], p[1], p[2]].map(|c| {
+                let mapped = view.tonemap.apply(f64::from(c) * scale) as f32;
+                (linear_to_srgb(mapped) * 255.0).round() as u8
+            });
+            [r, g, b, 255]
+        })
+        .collect();
+    egui::ColorImage::from_rgba_unmultiplied(
+        [radiance.width as usize, radiance.height as usize],
+        &pixels,
+    )
+}
 
 /// Width of the swipe's split handle, points.
 const SPLIT_HANDLE_WIDTH: f32 = 12.0;
@@ -54,6 +81,28 @@ impl CompareView {
     }
 }
 
+/// How A renders.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum APath {
+    /// The deferred path with A's g-buffer settings.
+    #[default]
+    Deferred,
+    /// The forward f32 reference path (the accuracy reference; final
+    /// image only).
+    Forward,
+}
+
+impl APath {
+    pub const ALL: [APath; 2] = [APath::Deferred, APath::Forward];
+
+    pub fn display_name(self) -> &'static str {
+        match self {
+            APath::Deferred => "deferred",
+            APath::Forward => "forward f32 reference",
+        }
+    }
+}
+
 /// The held A side.
 pub struct HeldA {
     /// The scene when A was held (document and render settings).
@@ -61,6 +110,10 @@ pub struct HeldA {
     renderer: Option<Renderer>,
     /// A's output registered with egui (id, the renderer's generation).
     texture: Option<(egui::TextureId, u64)>,
+    /// The forward path's last image (linear radiance) and its CPU copy
+    /// for egui (exposed, tone mapped, sRGB).
+    forward_image: Option<RadianceImage>,
+    forward_texture: Option<egui::TextureHandle>,
     /// Why A cannot render.
     pub error: Option<String>,
 }
@@ -71,6 +124,8 @@ pub struct Compare {
     held: Option<HeldA>,
     pub view: CompareView,
     pub metric: DifferenceMetric,
+    /// How A renders (its g-buffer settings or the forward reference).
+    pub a_path: APath,
     /// Where the swipe splits the viewport, 0 (all B) to 1 (all A).
     pub split: f32,
     /// Whether the Compare window is open.
@@ -95,6 +150,8 @@ impl Compare {
             scene: scene.clone(),
             renderer: None,
             texture: None,
+            forward_image: None,
+            forward_texture: None,
             error: None,
         });
         if self.split <= 0.0 || self.split >= 1.0 {
@@ -156,7 +213,7 @@ impl Compare {
     pub fn key(&self, camera: &OrbitCamera, live: &ViewSettings, b_edits: u64) -> u64 {
         let mut hasher = DefaultHasher::new();
         format!("{camera:?}{live:?}").hash(&mut hasher);
-        (self.holds, b_edits, self.metric as u8).hash(&mut hasher);
+        (self.holds, b_edits, self.metric as u8, self.a_path as u8).hash(&mut hasher);
         if let Some(size) = self.renderer_a().map(Renderer::size) {
             size.hash(&mut hasher);
         }
@@ -167,6 +224,7 @@ impl Compare {
     /// renderer on first use). Errors land in [`HeldA::error`].
     pub fn render_a(
         &mut self,
+        ctx: &egui::Context,
         b: &Renderer,
         size: (u32, u32),
         camera: &OrbitCamera,
@@ -193,12 +251,51 @@ impl Compare {
             }
         }
         let view = Self::view_a(held, live);
-        if let Some(renderer) = held.renderer.as_mut() {
-            renderer.resize(size.0, size.1);
-            if let Err(e) = renderer.render(camera, &view) {
-                held.error = Some(format!("A cannot render: {e}"));
-                held.renderer = None;
-            }
+        let Some(renderer) = held.renderer.as_mut() else {
+            return;
+        };
+        renderer.resize(size.0, size.1);
+        let rendered = match self.a_path {
+            APath::Deferred => renderer.render(camera, &view).map(|_| ()),
+            APath::Forward => renderer.render_forward(camera).and_then(|image| {
+                let rgba = GbufferReadback::texels(
+                    &GbufferLayout::classic(Precision::F32),
+                    GbufferSlot::Final,
+                    &image,
+                )?;
+                let radiance = RadianceImage {
+                    width: image.width,
+                    height: image.height,
+                    rgba,
+                };
+                let shown = displayed(&radiance, &view);
+                match &mut held.forward_texture {
+                    Some(handle) => handle.set(shown, egui::TextureOptions::LINEAR),
+                    None => {
+                        held.forward_texture = Some(ctx.load_texture(
+                            "A (forward)",
+                            shown,
+                            egui::TextureOptions::LINEAR,
+                        ))
+                    }
+                }
+                held.forward_image = Some(radiance);
+                Ok(())
+            }),
+        };
+        if let Err(e) = rendered {
+            held.error = Some(format!("A cannot render: {e}"));
+            held.renderer = None;
+        }
+    }
+
+    /// A's final image as linear radiance: the forward image, or the
+    /// deferred final buffer read back.
+    fn radiance_a(&self) -> Option<ubershade_renderer::Result<RadianceImage>> {
+        let held = self.held.as_ref()?;
+        match self.a_path {
+            APath::Forward => held.forward_image.clone().map(Ok),
+            APath::Deferred => held.renderer.as_ref().map(Renderer::read_final_radiance),
         }
     }
 
@@ -239,10 +336,10 @@ impl Compare {
         if !self.difference_stale(key) {
             return;
         }
-        let Some(a) = self.renderer_a() else {
+        let Some(a) = self.radiance_a() else {
             return;
         };
-        match (a.read_final_radiance(), b.read_final_radiance()) {
+        match (a, b.read_final_radiance()) {
             (Ok(a), Ok(b)) if (a.width, a.height) == (b.width, b.height) => {
                 self.job = Some(DifferenceJob::start(key, self.metric, a, b));
                 ctx.request_repaint();
@@ -291,7 +388,13 @@ impl Compare {
         let (Some(render_state), Some(renderer)) = (render_state, held.renderer.as_ref()) else {
             return false;
         };
-        let a_texture = super::viewport::native_texture(render_state, renderer, &mut held.texture);
+        let a_texture = match (self.a_path, &held.forward_texture) {
+            (APath::Forward, Some(texture)) => texture.id(),
+            (APath::Forward, None) => return false,
+            (APath::Deferred, _) => {
+                super::viewport::native_texture(render_state, renderer, &mut held.texture)
+            }
+        };
         let full = egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0));
         let painter = ui.painter_at(rect);
         let label = |pos: egui::Pos2, align, text: &str| {

@@ -6,7 +6,7 @@
 use eframe::egui;
 use ubershade_renderer::scene::{Scene, ViewSettings};
 
-use super::compare::{Compare, CompareView};
+use super::compare::{APath, Compare, CompareView};
 use super::difference::{DifferenceMetric, heat_ramp};
 use super::history::Document;
 
@@ -111,6 +111,12 @@ pub fn compare_window(ctx: &egui::Context, compare: &mut Compare, scene: &Scene)
             for line in differences {
                 ui.label(format!("• {line}"));
             }
+            ui.horizontal(|ui| {
+                ui.label("A renders with");
+                for path in APath::ALL {
+                    ui.radio_value(&mut compare.a_path, path, path.display_name());
+                }
+            });
             ui.separator();
             ui.horizontal(|ui| {
                 for view in CompareView::ALL {

@@ -380,7 +380,7 @@ impl Viewport {
         if self.compare.held().is_some() && native {
             let (camera, view) = (&state.scene.camera, &state.scene.view);
             self.compare
-                .render_a(renderer, (width, height), camera, view);
+                .render_a(&ctx, renderer, (width, height), camera, view);
             if self.compare.view == CompareView::Difference {
                 let key = self.compare.key(camera, view, self.edits_applied);
                 self.compare.update_difference(&ctx, renderer, key);

@@ -7,8 +7,11 @@ use ubershade_renderer::reference::deferred::shade;
 use ubershade_renderer::scene::Precision;
 
 use super::*;
-use crate::editor::compare::CompareView;
+use crate::bench::measure::image_error;
+use crate::editor::compare::{APath, CompareView};
 use crate::editor::difference::Difference;
+use ubershade_renderer::gbuffer::{GbufferLayout, GbufferSlot};
+use ubershade_renderer::readback::GbufferReadback;
 
 /// Opens the Compare window from the View menu and holds A.
 fn hold_a(harness: &mut Harness<'_, EditorApp>) {
@@ -165,6 +168,41 @@ fn a_precision_compare_is_listed_and_measured_and_the_split_follows_a_drag() -> 
         );
         if !(error.rmse > 0.0 && error.rmse < 0.01) {
             return Err(format!("f16 against f32: RMSE {:.3e}", error.rmse).into());
+        }
+
+        // A on the forward f32 reference path: the bench's comparison of
+        // the f16 frame with the forward frame, on B's own renderer.
+        harness.state_mut().viewport.compare.a_path = APath::Forward;
+        harness.run();
+        let before = error;
+        let forward = difference_where(&mut harness, "forward against f16", |d| d.error != before)?;
+        harness.run();
+        let app = harness.state_mut();
+        let forward = app
+            .viewport
+            .compare
+            .difference()
+            .map_or(forward, |d| d.error);
+        let camera = app.state.scene.camera;
+        let b = app.viewport.renderer_mut().ok_or("no renderer")?;
+        let deferred = b.read_final_radiance()?;
+        let reference = b.render_forward(&camera)?;
+        let reference = GbufferReadback::texels(
+            &GbufferLayout::classic(Precision::F32),
+            GbufferSlot::Final,
+            &reference,
+        )?;
+        let expected = image_error(&reference, &deferred.rgba, deferred.width, deferred.height)?;
+        eprintln!(
+            "forward (A) against f16 (B): RMSE {:.3e} (bench metric {:.3e}), mean FLIP {:.4}",
+            forward.rmse, expected.rmse, forward.flip_mean
+        );
+        if (forward.rmse - expected.rmse).abs() > 1e-9 * expected.rmse.max(1e-9) {
+            return Err(format!(
+                "forward A against B: RMSE {:.6e}, the bench's forward-reference RMSE {:.6e}",
+                forward.rmse, expected.rmse
+            )
+            .into());
         }
         Ok(())
     })
