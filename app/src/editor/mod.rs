@@ -6,6 +6,7 @@ pub mod actions;
 pub mod albedo_plot;
 pub mod environment_panel;
 pub mod inspector;
+pub mod library;
 pub mod loading;
 pub mod lobe_plot;
 pub mod outline;
@@ -86,6 +87,8 @@ pub struct EditorApp {
     pub performance: performance::PerformancePanel,
     /// The Environment window (View → Environment…).
     pub environment: environment_panel::EnvironmentPanel,
+    /// The Library window (View → Library…) and the material clipboard.
+    pub library: library::LibraryPanel,
     show_help: bool,
     show_about: bool,
     /// The viewport rectangle and view label for the window test (off
@@ -134,6 +137,7 @@ impl EditorApp {
             probe: None,
             performance: performance::PerformancePanel::default(),
             environment: environment_panel::EnvironmentPanel::default(),
+            library: library::LibraryPanel::new(library::library_dir()),
             show_help: false,
             show_about: false,
             ui_report: ui_report::UiReport::default(),
@@ -506,6 +510,13 @@ impl EditorApp {
         }
         self.global_input(&ctx);
         Viewport::handle_keys(&ctx, &mut self.state);
+        let limits = self.files.loader.limits;
+        library::clipboard::handle_events(
+            &ctx,
+            &mut self.state,
+            &mut self.library.clipboard,
+            &limits,
+        );
         egui::Panel::top("menu").show(ui, |ui| self.menu_bar(ui));
         egui::Panel::bottom("status").show(ui, |ui| self.status_bar(ui));
         egui::Panel::left("outline")
@@ -535,6 +546,10 @@ impl EditorApp {
         if self.performance.open || self.performance.running() {
             self.performance
                 .window(&ctx, self.viewport.renderer(), &self.state.scene);
+        }
+        if self.library.open {
+            self.library
+                .window(&ctx, &mut self.state, self.viewport.renderer(), &limits);
         }
         if self.environment.open {
             let status = environment_panel::EnvironmentStatus {

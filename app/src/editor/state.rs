@@ -6,7 +6,7 @@
 use std::path::PathBuf;
 
 use ubershade_renderer::Edit;
-use ubershade_renderer::scene::{Material, OrbitCamera, Scene};
+use ubershade_renderer::scene::{Material, OrbitCamera, Scene, TextureId, TextureImage};
 use ubershade_renderer::tangents::{self, TangentMethod};
 
 /// What the inspector shows.
@@ -126,6 +126,16 @@ impl EditorState {
             });
             self.dirty = true;
         }
+    }
+
+    /// Adds a decoded texture to the scene, queues its upload
+    /// (`Edit::Texture`) and returns its id (the next free one).
+    pub fn add_texture(&mut self, image: TextureImage) -> TextureId {
+        let id = self.scene.textures.len();
+        self.scene.textures.push(image.clone());
+        self.pending_edits.push(Edit::Texture { id, image });
+        self.dirty = true;
+        id
     }
 
     /// Queues the lights (explicit and cloud) after a change.

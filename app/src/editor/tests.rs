@@ -21,6 +21,7 @@ use super::recovery::Recovery;
 use super::state::EditorState;
 
 mod environment;
+mod library;
 mod recovery;
 use super::viewport::Viewport;
 

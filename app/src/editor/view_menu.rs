@@ -1,5 +1,5 @@
 //! The View menu: view modes, wireframe, g-buffer storage and light
-//! culling, the Performance and Environment windows, the white furnace,
+//! culling, the Performance, Environment and Library windows, the white furnace,
 //! camera resets, exposure and tone mapping.
 
 use eframe::egui;
@@ -41,6 +41,9 @@ pub(super) fn view_menu(app: &mut EditorApp, ui: &mut egui::Ui, now: f64) {
     }
     if ui.button("Environment…").clicked() {
         app.environment.open = true;
+    }
+    if ui.button("Library…").clicked() {
+        app.library.open = true;
     }
     if ui.button("White furnace").clicked() {
         environment_panel::white_furnace(&mut app.state, now);
