@@ -8,7 +8,6 @@
 use super::*;
 use crate::editor::library::preview::{Preview, Previews};
 use crate::editor::library::{Origin, stored_from_scene};
-use egui_kittest::kittest::NodeT as _;
 
 /// Opens View → Library… on the library folder `dir` and steps until
 /// every preview is rendered.
@@ -28,7 +27,7 @@ fn select(harness: &mut Harness<'_, EditorApp>, outline_label: &str) {
     harness.run();
 }
 
-fn pipelines(harness: &Harness<'_, EditorApp>) -> Option<u64> {
+fn pipelines(harness: &Harness<'_, EditorApp>) -> Option<u32> {
     harness
         .state()
         .viewport
@@ -72,6 +71,8 @@ fn apply_reaches_the_document_and_renderer_without_pipelines() -> TestResult {
             .ok_or("a material is selected")?;
         open_library(&mut harness, dir.path());
         let before = pipelines(&harness);
+        harness.get_by_label("polished copper").scroll_to_me();
+        harness.run();
         harness.get_by_label("polished copper").click();
         harness.run();
         harness.get_by_label("Apply").click();
@@ -106,16 +107,11 @@ fn save_selected_lists_the_entry_and_a_bad_file_is_one_line() -> TestResult {
         harness.run();
         select(&mut harness, "wooden cube · wood");
         open_library(&mut harness, dir.path());
-        let error = harness
-            .get_by_label_contains("bad.ron")
-            .accesskit_node()
-            .label()
-            .unwrap_or_default();
+        let shown = bad.display().to_string();
         assert!(
-            error.contains(&bad.display().to_string()),
-            "names the file: {error}"
+            harness.query_by_label_contains(&shown).is_some(),
+            "the window shows an error naming {shown}"
         );
-        assert!(!error.contains('\n'), "one line: {error}");
         harness
             .get_by_role_and_label(Role::TextInput, "Library name")
             .focus();
@@ -144,6 +140,11 @@ fn save_selected_lists_the_entry_and_a_bad_file_is_one_line() -> TestResult {
             1,
             "the bad file still errs: {:?}",
             library.errors
+        );
+        let error = &library.errors[0];
+        assert!(
+            error.starts_with(&shown) && !error.contains('\n'),
+            "one line naming the file: {error}"
         );
         let text = std::fs::read_to_string(dir.path().join("my-wood.ron"))?;
         assert!(
@@ -266,7 +267,7 @@ fn copy_and_paste_copy_a_material_between_objects() -> TestResult {
         );
 
         // Clicking the outline takes the keyboard from the field.
-        harness.get_by_label("wooden cube · wood").click();
+        harness.get_by_label_contains("wooden cube ·").click();
         harness.run();
         assert!(!harness.ctx.egui_wants_keyboard_input(), "the field let go");
         let textures = harness.state().state.scene.textures.len();
