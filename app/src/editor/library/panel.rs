@@ -90,7 +90,7 @@ impl LibraryPanel {
         let mut open = self.open;
         egui::Window::new("Library")
             .open(&mut open)
-            .default_width(470.0)
+            .default_size([470.0, 640.0])
             .show(ctx, |ui| self.contents(ui, state, device, limits));
         self.open = open;
     }
@@ -258,7 +258,7 @@ impl LibraryPanel {
         };
         let mut chosen = self.chosen;
         egui::ScrollArea::vertical()
-            .max_height(420.0)
+            .auto_shrink([false, false])
             .show(ui, |ui| {
                 egui::Grid::new("library grid")
                     .spacing(egui::vec2(8.0, 8.0))
