@@ -11,6 +11,7 @@ pub mod environment_panel;
 pub mod history;
 mod history_panel;
 pub mod inspector;
+pub mod library;
 pub mod loading;
 pub mod lobe_plot;
 pub mod outline;
@@ -93,6 +94,8 @@ pub struct EditorApp {
     pub environment: environment_panel::EnvironmentPanel,
     /// The History window (Edit → History…).
     pub history: history_panel::HistoryPanel,
+    /// The Library window (View → Library…) and the material clipboard.
+    pub library: library::LibraryPanel,
     show_help: bool,
     show_about: bool,
     /// The viewport rectangle and view label for the window test (off
@@ -142,6 +145,7 @@ impl EditorApp {
             performance: performance::PerformancePanel::default(),
             environment: environment_panel::EnvironmentPanel::default(),
             history: history_panel::HistoryPanel::default(),
+            library: library::LibraryPanel::new(library::library_dir()),
             show_help: false,
             show_about: false,
             ui_report: ui_report::UiReport::default(),
@@ -518,6 +522,13 @@ impl EditorApp {
         self.global_input(&ctx);
         history_panel::undo_shortcuts(&ctx, &mut self.state);
         Viewport::handle_keys(&ctx, &mut self.state);
+        let limits = self.files.loader.limits;
+        library::clipboard::handle_events(
+            &ctx,
+            &mut self.state,
+            &mut self.library.clipboard,
+            &limits,
+        );
         egui::Panel::top("menu").show(ui, |ui| self.menu_bar(ui));
         egui::Panel::bottom("status").show(ui, |ui| self.status_bar(ui));
         egui::Panel::left("outline")
@@ -547,6 +558,10 @@ impl EditorApp {
         if self.performance.open || self.performance.running() {
             self.performance
                 .window(&ctx, self.viewport.renderer(), &self.state.scene);
+        }
+        if self.library.open {
+            self.library
+                .window(&ctx, &mut self.state, self.viewport.renderer(), &limits);
         }
         if self.environment.open {
             let status = environment_panel::EnvironmentStatus {

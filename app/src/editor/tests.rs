@@ -23,6 +23,7 @@ use super::state::EditorState;
 mod compare;
 mod environment;
 mod history;
+mod library;
 mod recovery;
 use super::viewport::Viewport;
 

@@ -1,5 +1,5 @@
 //! The View menu: view modes, wireframe, g-buffer storage and light
-//! culling, the Performance and Environment windows, the white furnace,
+//! culling, the Performance, Environment and Library windows, the white furnace,
 //! camera resets, exposure and tone mapping.
 
 use eframe::egui;
@@ -44,6 +44,9 @@ pub(super) fn view_menu(app: &mut EditorApp, ui: &mut egui::Ui, now: f64) {
     }
     if ui.button("Compare A/B…").clicked() {
         app.viewport.compare.open = true;
+    }
+    if ui.button("Library…").clicked() {
+        app.library.open = true;
     }
     if ui.button("White furnace").clicked() {
         environment_panel::white_furnace(&mut app.state, now);
