@@ -321,7 +321,16 @@ pub fn describe_change(before: &Document, after: &Document, scene: &Scene) -> St
 /// "name: alpha_x, alpha_y", "name: model Anisotropic Ward", "Rename a → b".
 fn describe_material_change(before: &Material, after: &Material) -> String {
     if before.name != after.name {
-        return format!("Rename {} → {}", before.name, after.name);
+        let renamed = Material {
+            name: after.name.clone(),
+            ..before.clone()
+        };
+        return if renamed == *after {
+            format!("Rename {} → {}", before.name, after.name)
+        } else {
+            // A paste or a library material applied.
+            format!("Replace {} with {}", before.name, after.name)
+        };
     }
     let name = &after.name;
     if before.model != after.model {

@@ -285,6 +285,25 @@ fn copy_and_paste_copy_a_material_between_objects() -> TestResult {
             "the equal texture is reused"
         );
         assert_eq!(pipelines(&harness), before, "a paste creates no pipeline");
+
+        // The paste is one undoable step.
+        // (The wood's name took the text pasted into its field above.)
+        let label = harness.state().state.history.undo_label().unwrap_or("");
+        assert!(
+            label.starts_with("Replace wood") && label.ends_with("with brushed steel"),
+            "the paste's undo step: {label}"
+        );
+        harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
+        harness.run();
+        let (document, renderer) = document_and_renderer(&harness, target)?;
+        assert!(
+            document.name.starts_with("wood"),
+            "undo restores the pasted-over material: {}",
+            document.name
+        );
+        assert_eq!(document.model, MaterialModel::Lambertian);
+        assert_eq!(renderer, document, "and so does the renderer");
+        assert_eq!(pipelines(&harness), before, "the undo creates no pipeline");
         Ok(())
     })
 }
