@@ -124,6 +124,8 @@ pub struct Compare {
     held: Option<HeldA>,
     pub view: CompareView,
     pub metric: DifferenceMetric,
+    /// The |A − B| ramp's top in radiance (0: the pair's max abs).
+    pub abs_top: f32,
     /// How A renders (its g-buffer settings or the forward reference).
     pub a_path: APath,
     /// Where the swipe splits the viewport, 0 (all B) to 1 (all A).
@@ -214,6 +216,7 @@ impl Compare {
         let mut hasher = DefaultHasher::new();
         format!("{camera:?}{live:?}").hash(&mut hasher);
         (self.holds, b_edits, self.metric as u8, self.a_path as u8).hash(&mut hasher);
+        self.abs_top.to_bits().hash(&mut hasher);
         if let Some(size) = self.renderer_a().map(Renderer::size) {
             size.hash(&mut hasher);
         }
@@ -341,7 +344,7 @@ impl Compare {
         };
         match (a, b.read_final_radiance()) {
             (Ok(a), Ok(b)) if (a.width, a.height) == (b.width, b.height) => {
-                self.job = Some(DifferenceJob::start(key, self.metric, a, b));
+                self.job = Some(DifferenceJob::start(key, self.metric, self.abs_top, a, b));
                 ctx.request_repaint();
             }
             (Ok(_), Ok(_)) => {}

@@ -132,6 +132,24 @@ pub fn compare_window(ctx: &egui::Context, compare: &mut Compare, scene: &Scene)
                     ui.radio_value(&mut compare.metric, metric, metric.display_name());
                 }
             });
+            if compare.metric == DifferenceMetric::Absolute {
+                ui.horizontal(|ui| {
+                    let mut auto = compare.abs_top <= 0.0;
+                    ui.checkbox(&mut auto, "ramp to the max abs");
+                    if !auto {
+                        let mut top = if compare.abs_top > 0.0 { compare.abs_top } else { 0.01 };
+                        ui.add(
+                            egui::DragValue::new(&mut top)
+                                .range(1e-5..=1e3)
+                                .speed(0.001)
+                                .prefix("top "),
+                        );
+                        compare.abs_top = top;
+                    } else {
+                        compare.abs_top = 0.0;
+                    }
+                });
+            }
             if compare.view != CompareView::Difference {
                 ui.label("(the numbers are computed in the Difference view)");
                 return;
@@ -160,7 +178,7 @@ pub fn compare_window(ctx: &egui::Context, compare: &mut Compare, scene: &Scene)
                             });
                         }
                         DifferenceMetric::Absolute => {
-                            ramp(ui, "0", &format!("{:.3e}", error.max_abs), |t| {
+                            ramp(ui, "0", &format!("{:.3e}", difference.abs_top), |t| {
                                 heat_ramp(t).map(|c| (c * 255.0).round() as u8)
                             });
                             ui.label("largest channel's |A − B| of the linear radiance");

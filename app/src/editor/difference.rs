@@ -40,6 +40,8 @@ pub struct Difference {
     /// What it was computed for ([`super::compare::Compare`]'s key).
     pub key: u64,
     pub metric: DifferenceMetric,
+    /// The |A − B| ramp's top (radiance).
+    pub abs_top: f32,
     pub error: ImageError,
     pub width: u32,
     pub height: u32,
@@ -53,10 +55,12 @@ pub fn heat_ramp(t: f32) -> [f32; 3] {
     [x, x - 1.0, x - 2.0].map(|c| c.clamp(0.0, 1.0))
 }
 
-/// Computes the difference of `a` and `b` (the same size).
+/// Computes the difference of `a` and `b` (the same size). The |A − B|
+/// ramp tops out at `abs_top`, or at the pair's max abs when it is 0.
 pub fn compute(
     key: u64,
     metric: DifferenceMetric,
+    abs_top: f32,
     a: &RadianceImage,
     b: &RadianceImage,
 ) -> Result<Difference> {
@@ -65,11 +69,12 @@ pub fn compute(
     let heat_rgb = match metric {
         DifferenceMetric::Flip => flip.apply_color_lut(&nv_flip::magma_lut()).to_vec(),
         DifferenceMetric::Absolute => {
-            let scale = if error.max_abs > 0.0 {
-                1.0 / error.max_abs as f32
+            let top = if abs_top > 0.0 {
+                abs_top
             } else {
-                0.0
+                error.max_abs as f32
             };
+            let scale = if top > 0.0 { 1.0 / top } else { 0.0 };
             a.rgba
                 .iter()
                 .zip(&b.rgba)
@@ -80,9 +85,15 @@ pub fn compute(
                 .collect()
         }
     };
+    let abs_top = if abs_top > 0.0 {
+        abs_top
+    } else {
+        error.max_abs as f32
+    };
     Ok(Difference {
         key,
         metric,
+        abs_top,
         error,
         width,
         height,
@@ -98,11 +109,17 @@ pub struct DifferenceJob {
 
 impl DifferenceJob {
     /// Starts computing on a thread.
-    pub fn start(key: u64, metric: DifferenceMetric, a: RadianceImage, b: RadianceImage) -> Self {
+    pub fn start(
+        key: u64,
+        metric: DifferenceMetric,
+        abs_top: f32,
+        a: RadianceImage,
+        b: RadianceImage,
+    ) -> Self {
         let (sender, receiver) = mpsc::channel();
         std::thread::spawn(move || {
             // The receiver may be gone (A released): nothing to report then.
-            let _ = sender.send(compute(key, metric, &a, &b));
+            let _ = sender.send(compute(key, metric, abs_top, &a, &b));
         });
         DifferenceJob { key, receiver }
     }
