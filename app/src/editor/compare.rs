@@ -442,8 +442,8 @@ impl Compare {
                     painter.image(texture.id(), rect, full, egui::Color32::WHITE);
                     let text = format!("{} of A and B", self.metric.display_name());
                     label(
-                        rect.left_top() + egui::vec2(8.0, 8.0),
-                        egui::Align2::LEFT_TOP,
+                        rect.right_top() + egui::vec2(-8.0, 8.0),
+                        egui::Align2::RIGHT_TOP,
                         &text,
                     );
                 }
