@@ -470,7 +470,7 @@ impl EditorApp {
 
     fn windows(&mut self, ctx: &egui::Context) {
         egui::Window::new("Keys").open(&mut self.show_help).show(ctx, |ui| {
-            ui.label("1–6  g-buffer textures 1–6\n7 8 9  normals, tangents, bitangents\n0  final image\nw  wireframe\nleft drag  orbit · middle drag  pan · wheel  zoom\nright drag  spin the light cloud · double click  frame selection\nCtrl+click  pixel probe · F12  export screenshot");
+            ui.label("1–6  g-buffer textures 1–6\n7 8 9  normals, tangents, bitangents\n0  final image\nw  wireframe\nleft drag  orbit · middle drag  pan · wheel  zoom\nright drag  spin the light cloud · double click  frame selection\nCtrl+click  pixel probe · F12  export screenshot\nCtrl+Z  undo · Ctrl+Shift+Z or Ctrl+Y  redo\nCtrl+C / Ctrl+V  copy / paste the selected object's material");
         });
         egui::Window::new("About ubershade").open(&mut self.show_about).show(ctx, |ui| {
             ui.label("A material editor on a deferred renderer, after Cornell CS5625's Shading Models.");
