@@ -88,10 +88,12 @@ impl GpuContext {
     }
 }
 
-/// Features the renderer uses when the adapter has them (timestamps for
-/// the GPU frame time).
+/// Features the renderer uses when the adapter has them: timestamps for
+/// the GPU frame time, and between passes for the per-pass times
+/// (`pass_timing`).
 pub fn optional_features(adapter: &wgpu::Adapter) -> wgpu::Features {
-    adapter.features() & wgpu::Features::TIMESTAMP_QUERY
+    adapter.features()
+        & (wgpu::Features::TIMESTAMP_QUERY | wgpu::Features::TIMESTAMP_QUERY_INSIDE_ENCODERS)
 }
 
 /// Instance flags with Vulkan debug labels off unless `WGPU_DEBUG` asks for

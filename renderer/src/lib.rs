@@ -26,6 +26,7 @@ pub mod gbuffer;
 pub mod gpu;
 pub mod gpu_faults;
 pub mod gpu_scene;
+pub mod pass_timing;
 pub mod passes;
 pub mod pipelines;
 pub mod readback;

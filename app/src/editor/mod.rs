@@ -3,6 +3,7 @@
 //! bar at the bottom, and the viewport in the middle.
 
 pub mod actions;
+pub mod adaptive;
 pub mod albedo_plot;
 pub mod environment_panel;
 pub mod inspector;
@@ -15,6 +16,7 @@ pub mod recovery;
 pub mod screenshot;
 pub mod stability;
 pub mod state;
+pub mod timings;
 pub mod ui_report;
 mod view_menu;
 pub mod viewport;
@@ -86,6 +88,8 @@ pub struct EditorApp {
     pub performance: performance::PerformancePanel,
     /// The Environment window (View → Environment…).
     pub environment: environment_panel::EnvironmentPanel,
+    /// The Timings window (View → Timings…).
+    pub timings: timings::TimingsWindow,
     show_help: bool,
     show_about: bool,
     /// The viewport rectangle and view label for the window test (off
@@ -108,7 +112,13 @@ impl EditorApp {
         {
             state.recent = recent;
         }
-        let viewport = Viewport::new(cc.wgpu_render_state.as_ref(), &state);
+        let mut viewport = Viewport::new(cc.wgpu_render_state.as_ref(), &state);
+        if let Some(enabled) = cc
+            .storage
+            .and_then(|s| eframe::get_value::<bool>(s, adaptive::ADAPTIVE_KEY))
+        {
+            viewport.adaptive.enabled = enabled;
+        }
         let mut app = EditorApp::with_viewport(state, viewport);
         app.files.recovery = recovery::Recovery::from_environment();
         app.ui_report = ui_report::UiReport::from_environment();
@@ -134,6 +144,7 @@ impl EditorApp {
             probe: None,
             performance: performance::PerformancePanel::default(),
             environment: environment_panel::EnvironmentPanel::default(),
+            timings: timings::TimingsWindow::default(),
             show_help: false,
             show_about: false,
             ui_report: ui_report::UiReport::default(),
@@ -406,18 +417,15 @@ impl EditorApp {
                 (s, format!("{} B/px", l.bytes_per_pixel()), l.describe())
             });
         ui.horizontal(|ui| {
-            match self.viewport.renderer().and_then(|r| r.gpu_frame_ms()) {
-                Some(gpu) => ui.label(format!(
-                    "{gpu:.1} ms GPU · {:.1} ms CPU",
-                    self.viewport.frame_ms
-                )),
-                None => ui.label(format!(
-                    "{:.1} ms CPU (no GPU timestamps)",
-                    self.viewport.frame_ms
-                )),
-            };
+            if timings::status_label(ui, self.viewport.renderer(), self.viewport.frame_ms) {
+                self.timings.open = true;
+            }
             ui.separator();
             ui.label(format!("{}×{}", size.0, size.1));
+            if let Some(adaptive) = self.viewport.adaptive.status_label() {
+                ui.separator();
+                ui.label(adaptive);
+            }
             ui.separator();
             ui.label(&self.viewport.adapter);
             if let Some(notice) = &self.viewport.device_notice {
@@ -486,6 +494,11 @@ impl EditorApp {
 impl eframe::App for EditorApp {
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
         eframe::set_value(storage, RECENT_KEY, &self.state.recent);
+        eframe::set_value(
+            storage,
+            adaptive::ADAPTIVE_KEY,
+            &self.viewport.adaptive.enabled,
+        );
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
@@ -536,6 +549,8 @@ impl EditorApp {
             self.performance
                 .window(&ctx, self.viewport.renderer(), &self.state.scene);
         }
+        self.timings
+            .window(&ctx, self.viewport.renderer(), self.viewport.frame_ms);
         if self.environment.open {
             let status = environment_panel::EnvironmentStatus {
                 samples: self

@@ -1,6 +1,6 @@
 //! The View menu: view modes, wireframe, g-buffer storage and light
-//! culling, the Performance and Environment windows, the white furnace,
-//! camera resets, exposure and tone mapping.
+//! culling, the Performance, Timings and Environment windows, adaptive
+//! resolution, the white furnace, camera resets, exposure and tone mapping.
 
 use eframe::egui;
 use ubershade_renderer::scene::{Culling, NormalEncoding, Precision, ViewMode};
@@ -39,6 +39,14 @@ pub(super) fn view_menu(app: &mut EditorApp, ui: &mut egui::Ui, now: f64) {
     if ui.button("Performance…").clicked() {
         app.performance.open = true;
     }
+    if ui.button("Timings…").clicked() {
+        app.timings.open = true;
+    }
+    ui.checkbox(
+        &mut app.viewport.adaptive.enabled,
+        "Adaptive resolution while dragging",
+    )
+    .on_hover_text("Render at 1/2 or 1/4 size while a drag is slow");
     if ui.button("Environment…").clicked() {
         app.environment.open = true;
     }

@@ -2,7 +2,8 @@
 //! re-rendered every frame at the panel's size in physical pixels, and the
 //! viewport's input — keys 0–9 and w (only while no text field has focus),
 //! left drag orbit, middle drag pan, wheel zoom, right drag spins the light
-//! cloud, double click frames the selection.
+//! cloud, double click frames the selection. During a slow drag it renders
+//! at a fraction of that size ([`AdaptiveResolution`]).
 //!
 //! GPU faults (docs/reliability-gpu.md):
 //! - A panel less than a pixel wide or high (a window minimized to 0×0, a
@@ -27,6 +28,7 @@ use ubershade_renderer::readback::ReadbackImage;
 use ubershade_renderer::scene::ViewMode;
 use ubershade_renderer::{Renderer, RendererConfig};
 
+use super::adaptive::{AdaptiveResolution, FrameCost, Scale};
 use super::state::{EditorState, Selection};
 
 /// Radians of orbit per point of drag.
@@ -70,6 +72,8 @@ pub struct Viewport {
     pub probe_request: Option<(u32, u32)>,
     /// Where the viewport was laid out in the last frame, in points.
     pub shown_rect: Option<egui::Rect>,
+    /// Lower resolution during slow drags (`adaptive.rs`).
+    pub adaptive: AdaptiveResolution,
 }
 
 impl Viewport {
@@ -115,6 +119,7 @@ impl Viewport {
             adapter: String::new(),
             probe_request: None,
             shown_rect: None,
+            adaptive: AdaptiveResolution::default(),
         }
     }
 
@@ -347,6 +352,20 @@ impl Viewport {
         let Some(renderer) = self.renderer.as_mut() else {
             return;
         };
+        // The one hook of adaptive resolution: a smaller size during a slow
+        // drag (egui stretches the image over the panel).
+        let interacting = ctx.dragged_id().is_some() || response.is_pointer_button_down_on();
+        let last = FrameCost {
+            cpu_ms: self.frame_ms,
+            gpu_ms: renderer.gpu_frame_ms(),
+        };
+        let (width, height) = self
+            .adaptive
+            .render_size((width, height), interacting, last);
+        if self.adaptive.scale() != Scale::Full {
+            // The release must render full size even without more input.
+            ctx.request_repaint();
+        }
         renderer.resize(width, height);
         let start = Instant::now();
         if let Err(e) = renderer.render(&state.scene.camera, &state.scene.view) {

@@ -23,6 +23,7 @@ use crate::environment::prefilter::{
 };
 use crate::error::Result;
 use crate::gbuffer::GbufferLayout;
+use crate::pass_timing::{FramePass, PassProfiler};
 use crate::passes::fullscreen::fullscreen_pipeline_with_entry;
 use crate::passes::{
     begin_render_pass, cleared_colour, create_shader, filtering_sampler_entry,
@@ -170,11 +171,13 @@ impl IblPrefilterPass {
     }
 
     /// Builds the prefiltered resources of `map` (waits for the GPU, so
-    /// the time it reports is the chain's).
+    /// the time it reports is the chain's). The draws are one scope of
+    /// `profiler` (timestamps read back with the next frame's timings).
     pub fn build(
         &self,
         device: &wgpu::Device,
         queue: &wgpu::Queue,
+        profiler: &PassProfiler,
         map: &EnvironmentMap,
     ) -> Result<PrefilteredEnvironment> {
         use wgpu::util::DeviceExt as _;
@@ -211,9 +214,10 @@ impl IblPrefilterPass {
         let sampler = equirect_sampler(device);
         let source_texel_solid_angle =
             (4.0 * std::f64::consts::PI / (f64::from(map.width) * f64::from(map.height))) as f32;
-        let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
+        let mut frame_encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
             label: Some("environment prefilter"),
         });
+        let mut encoder = profiler.scope(FramePass::EnvironmentPrefilter, &mut frame_encoder);
         for level in 0..PREFILTER_LEVELS {
             let (width, height) = level_size(level);
             let roughness = level_roughness(level);
@@ -265,8 +269,9 @@ impl IblPrefilterPass {
             pass.set_bind_group(0, &bind_group, &[]);
             pass.draw(0..3, 0..1);
         }
+        drop(encoder);
         let started = Instant::now();
-        queue.submit([encoder.finish()]);
+        queue.submit([frame_encoder.finish()]);
         crate::gpu_faults::poll(
             device,
             wgpu::PollType::wait_indefinitely(),

@@ -170,6 +170,7 @@ impl EnvironmentBuffers {
         &mut self,
         pipelines: &PipelineFactory<'_>,
         queue: &wgpu::Queue,
+        profiler: &crate::pass_timing::PassProfiler,
         layout: &GbufferLayout,
     ) -> Result<()> {
         if self.prefiltered.is_some() {
@@ -179,7 +180,7 @@ impl EnvironmentBuffers {
         let pass = IblPrefilterPass::new(pipelines, layout)?;
         let built =
             crate::gpu_faults::error_scoped(device, "prefiltering the environment", || {
-                pass.build(device, queue, &self.map)
+                pass.build(device, queue, profiler, &self.map)
             })??;
         self.prefiltered = Some(built);
         self.generation += 1;

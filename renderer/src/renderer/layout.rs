@@ -60,7 +60,7 @@ impl Renderer {
             return Ok(());
         }
         let pipelines = PipelineFactory::new(&self.device);
-        let built = environment.ensure_prefiltered(&pipelines, &self.queue, layout);
+        let built = environment.ensure_prefiltered(&pipelines, &self.queue, &self.profiler, layout);
         self.stats.pipeline_creations += pipelines.created();
         built
     }

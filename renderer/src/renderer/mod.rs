@@ -1,7 +1,8 @@
 //! The renderer: owns the passes and targets, takes a [`Scene`] once with
 //! [`Renderer::upload`], small [`Edit`]s with [`Renderer::apply`], and
 //! renders a frame with a plain ordered list of passes inside debug groups:
-//! geometry → silhouette clear → ubershader → view → wireframe.
+//! geometry → silhouette clear → ubershader → view → wireframe (in
+//! `frame.rs`, each pass timed on its own: [`Renderer::pass_timings`]).
 //! [`Renderer::render_forward`] renders the same scene through the forward
 //! f32 reference pass instead (no g-buffer), the accuracy reference. The
 //! quantization-error view runs the forward pass in the same frame, after
@@ -24,7 +25,7 @@ use crate::passes::view::ViewPass;
 use crate::passes::wireframe::WireframePass;
 use crate::scene::{
     Culling, Light, LightCloud, MAX_LIGHTS, Material, OrbitCamera, Scene, SceneObject,
-    TextureImage, ViewMode, ViewSettings,
+    TextureImage, ViewSettings,
 };
 use crate::targets::RenderTargets;
 
@@ -33,12 +34,14 @@ mod environment_frame;
 #[cfg(test)]
 mod fault_tests;
 mod forward_frame;
+mod frame;
 mod layout;
 mod readback;
+use crate::pass_timing::PassProfiler;
 use crate::passes::ibl_reference::{EnvironmentBuffers, IblReferencePass};
 use crate::timing::GpuTimer;
 use crate::uniforms::{
-    FrameUniform, GpuLight, ObjectUniform, ReconstructUniform, ViewUniform, eye_space_lights,
+    FrameUniform, GpuLight, ObjectUniform, ReconstructUniform, eye_space_lights,
 };
 pub use edit::Edit;
 pub use environment_frame::{DEFAULT_SAMPLES_PER_FRAME, EnvironmentSums, MAX_SAMPLES_PER_FRAME};
@@ -190,6 +193,8 @@ pub struct Renderer {
     layout_fault: Option<layout::LayoutFault>,
     /// GPU frame timing, where the device has timestamp queries.
     timer: Option<GpuTimer>,
+    /// Per-pass scopes and their GPU times (`crate::pass_timing`).
+    profiler: PassProfiler,
     /// See [`Renderer::output_generation`].
     output_generation: u64,
     /// See [`Renderer::frame_tiled`].
@@ -262,6 +267,7 @@ impl Renderer {
         let passes = Passes::new(&pipelines, layout, &targets, &frame, None)?;
         let pipeline_creations = pipelines.created();
         let timer = GpuTimer::new(&device, &queue);
+        let profiler = PassProfiler::new(&device)?;
         Ok(Renderer {
             device,
             queue,
@@ -278,6 +284,7 @@ impl Renderer {
             watch,
             layout_fault: None,
             timer,
+            profiler,
             output_generation: 0,
             frame_tiled: false,
             environment: None,
@@ -309,11 +316,6 @@ impl Renderer {
         )?;
         renderer.upload(scene)?;
         Ok(renderer)
-    }
-
-    /// GPU time of a recent frame in ms, where the device has timestamp queries.
-    pub fn gpu_frame_ms(&self) -> Option<f32> {
-        self.timer.as_ref().and_then(|t| t.last_ms)
     }
 
     /// The values the material table holds for material `index`.
@@ -569,152 +571,6 @@ impl Renderer {
     /// `auto` with enough lights).
     pub fn frame_tiled(&self) -> bool {
         self.frame_tiled
-    }
-
-    /// Renders one frame and returns the sRGB output texture. The
-    /// quantization-error view also runs the forward pass (built on first
-    /// use, counted in [`RendererStats::pipeline_creations`]).
-    pub fn render(&mut self, camera: &OrbitCamera, view: &ViewSettings) -> Result<&wgpu::Texture> {
-        self.check_device("rendering a frame")?;
-        self.ensure_layout(view)?;
-        let quantization = view.mode == ViewMode::QuantizationError;
-        if quantization {
-            self.ensure_forward()?;
-        }
-        let size = self.size();
-        let radius = self.write_frame_uniforms(
-            camera,
-            FrameOptions {
-                culling: view.culling,
-                spp: view.spp.max(1),
-                environment_only: view.environment_only,
-            },
-        );
-        let passes = &mut self.passes;
-        self.frame.write_view(
-            &self.queue,
-            &ViewUniform {
-                mode: crate::shaders::view_mode_number(view.mode),
-                exposure: view.exposure,
-                position_scale: radius * 2.0 + camera.distance,
-                tonemap: view.tonemap.id(),
-                ibl_error_valid: u32::from(
-                    passes.layout.environment == crate::gbuffer::EnvironmentLighting::Compare,
-                ),
-                _pad: [0; 3],
-            },
-        );
-
-        // The frame's own validation errors are caught here, whoever owns the
-        // device's uncaptured-error handler (eframe's device is shared).
-        let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
-        let mut encoder = self
-            .device
-            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
-                label: Some("frame"),
-            });
-        let empty = Vec::new();
-        let (scene_objects, meshes) = match &self.scene {
-            Some(s) => (&s.objects, &s.meshes),
-            None => (&empty, &Vec::new()),
-        };
-        if let Some(timer) = &mut self.timer {
-            timer.collect(&self.device);
-            timer.start(&mut encoder);
-        }
-        encoder.push_debug_group("geometry");
-        if let Some(scene) = &self.scene {
-            passes.geometry.encode(
-                &mut encoder,
-                &self.targets,
-                &self.frame,
-                &scene.objects,
-                &scene.meshes,
-                &scene.materials,
-            );
-        }
-        passes
-            .geometry
-            .clear_silhouette(&mut encoder, &self.targets);
-        encoder.pop_debug_group();
-        if self.frame_tiled {
-            encoder.push_debug_group("light culling");
-            passes.light_culling.encode(&mut encoder, &self.targets);
-            encoder.pop_debug_group();
-        }
-        if let Some(ibl) = &passes.ibl
-            && self.environment_progress.frame_samples > 0
-        {
-            encoder.push_debug_group("environment reference");
-            ibl.encode(&mut encoder, &self.targets);
-            encoder.pop_debug_group();
-        }
-        encoder.push_debug_group("ubershader");
-        passes.ubershader.encode(&mut encoder, &self.targets);
-        encoder.pop_debug_group();
-        if quantization && let (Some(forward), Some(scene)) = (passes.forward.as_mut(), &self.scene)
-        {
-            encoder.push_debug_group("forward");
-            forward.encode(
-                &self.device,
-                &mut encoder,
-                size,
-                &self.frame,
-                scene.background,
-                &scene.objects,
-                &scene.meshes,
-                &scene.materials,
-            );
-            encoder.pop_debug_group();
-            if let Some(normal) = forward.normal_view() {
-                passes
-                    .view
-                    .bind_reference_normal(&self.device, &self.targets, &self.frame, normal);
-            }
-        }
-        encoder.push_debug_group("view");
-        passes.view.encode(&mut encoder, &self.targets);
-        encoder.pop_debug_group();
-        if view.wireframe {
-            encoder.push_debug_group("wireframe");
-            passes.wireframe.encode(
-                &mut encoder,
-                &self.targets,
-                &self.frame,
-                scene_objects,
-                meshes,
-            );
-            encoder.pop_debug_group();
-        }
-        let timed = self.timer.as_ref().is_some_and(|t| t.end(&mut encoder));
-        self.queue.submit([encoder.finish()]);
-        if let Some(timer) = &mut self.timer {
-            timer.after_submit(timed);
-        }
-        self.stats.frames += 1;
-        if let Some(error) = pollster::block_on(scope.pop()) {
-            return Err(RendererError::Gpu(error.to_string()));
-        }
-        // A lost device drops its errors: only the watch knows.
-        self.watch.check_lost("rendering a frame")?;
-        if let Some(error) = self.watch.take_error() {
-            return Err(RendererError::Gpu(error));
-        }
-        Ok(&self.targets.output.0)
-    }
-
-    /// Waits for the last submitted frame (deferred or forward) and returns
-    /// its GPU time from timestamp queries, where the device has them
-    /// (blocking: for benchmarks; the status bar uses [`Renderer::gpu_frame_ms`]).
-    pub fn finish_frame_gpu_ms(&mut self) -> Result<Option<f32>> {
-        self.wait_idle()?;
-        Ok(self.timer.as_mut().and_then(|timer| {
-            let before = timer.frames_measured();
-            timer.collect(&self.device);
-            (timer.frames_measured() > before)
-                .then_some(timer.last_ms)
-                .flatten()
-        }))
     }
 
     /// Waits for the GPU to finish submitted work.

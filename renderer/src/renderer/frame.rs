@@ -1,0 +1,187 @@
+//! [`Renderer::render`]: the frame, a plain ordered list of passes, each in
+//! its own profiler scope (a debug group, and timestamps where the device
+//! has them: `crate::pass_timing`), between the whole frame's two
+//! timestamps (`crate::timing::GpuTimer`); and the frame's times.
+
+use super::{FrameOptions, Renderer};
+use crate::error::{RendererError, Result};
+use crate::pass_timing::{FramePass, PassTiming};
+use crate::scene::{OrbitCamera, ViewMode, ViewSettings};
+use crate::uniforms::ViewUniform;
+
+impl Renderer {
+    /// Renders one frame and returns the sRGB output texture. The
+    /// quantization-error view also runs the forward pass (built on first
+    /// use, counted in [`RendererStats::pipeline_creations`]).
+    pub fn render(&mut self, camera: &OrbitCamera, view: &ViewSettings) -> Result<&wgpu::Texture> {
+        self.check_device("rendering a frame")?;
+        self.ensure_layout(view)?;
+        let quantization = view.mode == ViewMode::QuantizationError;
+        if quantization {
+            self.ensure_forward()?;
+        }
+        let size = self.size();
+        let radius = self.write_frame_uniforms(
+            camera,
+            FrameOptions {
+                culling: view.culling,
+                spp: view.spp.max(1),
+                environment_only: view.environment_only,
+            },
+        );
+        let passes = &mut self.passes;
+        self.frame.write_view(
+            &self.queue,
+            &ViewUniform {
+                mode: crate::shaders::view_mode_number(view.mode),
+                exposure: view.exposure,
+                position_scale: radius * 2.0 + camera.distance,
+                tonemap: view.tonemap.id(),
+                ibl_error_valid: u32::from(
+                    passes.layout.environment == crate::gbuffer::EnvironmentLighting::Compare,
+                ),
+                _pad: [0; 3],
+            },
+        );
+
+        // The frame's own validation errors are caught here, whoever owns the
+        // device's uncaptured-error handler (eframe's device is shared).
+        let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let mut encoder = self
+            .device
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                label: Some("frame"),
+            });
+        let empty = Vec::new();
+        let (scene_objects, meshes) = match &self.scene {
+            Some(s) => (&s.objects, &s.meshes),
+            None => (&empty, &Vec::new()),
+        };
+        if let Some(timer) = &mut self.timer {
+            timer.collect(&self.device);
+            timer.start(&mut encoder);
+        }
+        self.profiler.collect(self.queue.get_timestamp_period());
+        let profiler = &self.profiler;
+        {
+            let mut encoder = profiler.scope(FramePass::Geometry, &mut encoder);
+            if let Some(scene) = &self.scene {
+                passes.geometry.encode(
+                    &mut encoder,
+                    &self.targets,
+                    &self.frame,
+                    &scene.objects,
+                    &scene.meshes,
+                    &scene.materials,
+                );
+            }
+            passes
+                .geometry
+                .clear_silhouette(&mut encoder, &self.targets);
+        }
+        if self.frame_tiled {
+            let mut encoder = profiler.scope(FramePass::LightCulling, &mut encoder);
+            passes.light_culling.encode(&mut encoder, &self.targets);
+        }
+        if let Some(ibl) = &passes.ibl
+            && self.environment_progress.frame_samples > 0
+        {
+            let mut encoder = profiler.scope(FramePass::EnvironmentReference, &mut encoder);
+            ibl.encode(&mut encoder, &self.targets);
+        }
+        {
+            let mut encoder = profiler.scope(FramePass::Lighting, &mut encoder);
+            passes.ubershader.encode(&mut encoder, &self.targets);
+        }
+        if quantization && let (Some(forward), Some(scene)) = (passes.forward.as_mut(), &self.scene)
+        {
+            forward.encode(
+                &self.device,
+                &mut profiler.scope(FramePass::Forward, &mut encoder),
+                size,
+                &self.frame,
+                scene.background,
+                &scene.objects,
+                &scene.meshes,
+                &scene.materials,
+            );
+            if let Some(normal) = forward.normal_view() {
+                passes
+                    .view
+                    .bind_reference_normal(&self.device, &self.targets, &self.frame, normal);
+            }
+        }
+        {
+            let mut encoder = profiler.scope(FramePass::View, &mut encoder);
+            passes.view.encode(&mut encoder, &self.targets);
+        }
+        if view.wireframe {
+            passes.wireframe.encode(
+                &mut profiler.scope(FramePass::Wireframe, &mut encoder),
+                &self.targets,
+                &self.frame,
+                scene_objects,
+                meshes,
+            );
+        }
+        let timed = self.timer.as_ref().is_some_and(|t| t.end(&mut encoder));
+        self.profiler.resolve(&mut encoder);
+        self.queue.submit([encoder.finish()]);
+        self.profiler.end_frame();
+        if let Some(timer) = &mut self.timer {
+            timer.after_submit(timed);
+        }
+        self.stats.frames += 1;
+        if let Some(error) = pollster::block_on(scope.pop()) {
+            return Err(RendererError::Gpu(error.to_string()));
+        }
+        // A lost device drops its errors: only the watch knows.
+        self.watch.check_lost("rendering a frame")?;
+        if let Some(error) = self.watch.take_error() {
+            return Err(RendererError::Gpu(error));
+        }
+        Ok(&self.targets.output.0)
+    }
+
+    /// Waits for the last submitted frame (deferred or forward) and returns
+    /// its GPU time from timestamp queries, where the device has them
+    /// (blocking: for benchmarks; the status bar uses [`Renderer::gpu_frame_ms`]).
+    pub fn finish_frame_gpu_ms(&mut self) -> Result<Option<f32>> {
+        self.wait_idle()?;
+        // The wait ran the map callbacks: the pass timings are in too.
+        self.profiler.collect(self.queue.get_timestamp_period());
+        Ok(self.timer.as_mut().and_then(|timer| {
+            let before = timer.frames_measured();
+            timer.collect(&self.device);
+            (timer.frames_measured() > before)
+                .then_some(timer.last_ms)
+                .flatten()
+        }))
+    }
+
+    /// GPU time of a recent frame in ms, where the device has timestamp
+    /// queries (the whole frame, read back one or two frames late).
+    pub fn gpu_frame_ms(&self) -> Option<f32> {
+        self.timer.as_ref().and_then(|t| t.last_ms)
+    }
+
+    /// The GPU time of each pass of a recent frame ([`PassTiming`], in the
+    /// order they ran; one to three frames old, read back without
+    /// waiting), or `None` where the device has no timestamps between
+    /// passes (`TIMESTAMP_QUERY_INSIDE_ENCODERS`; llvmpipe's GL). Empty
+    /// until the first frame is read back.
+    pub fn pass_timings(&self) -> Option<&[PassTiming]> {
+        self.profiler.timings()
+    }
+
+    /// The GPU time of the last environment prefilter (which runs in one
+    /// frame only), where timestamps measured it.
+    pub fn last_prefilter_timing(&self) -> Option<PassTiming> {
+        self.profiler.last_prefilter()
+    }
+
+    /// Frames whose pass timings were read back so far.
+    pub fn pass_timing_frames(&self) -> u64 {
+        self.profiler.frames_measured()
+    }
+}
