@@ -20,6 +20,7 @@ use super::EditorApp;
 use super::recovery::Recovery;
 use super::state::EditorState;
 
+mod adaptive;
 mod environment;
 mod recovery;
 use super::viewport::Viewport;

@@ -11,6 +11,7 @@ mod environment;
 mod forward;
 mod furnace;
 mod goldens;
+mod pass_timings;
 mod gpu_vs_cpu;
 mod stability;
 mod texture_semantics;

@@ -1,0 +1,159 @@
+//! Per-pass GPU timings (issue 14, part 4): after a few frames,
+//! `Renderer::pass_timings` lists the passes the frame ran, each with a
+//! finite, non-negative time, where the device has timestamps between
+//! passes (lavapipe's Vulkan); on llvmpipe's GL, which has none, it says
+//! `None` and the frame renders as usual.
+
+use anyhow::{Context, Result, ensure};
+use ubershade_renderer::Renderer;
+use ubershade_renderer::builtin::builtin_scene;
+use ubershade_renderer::environment::{Environment, IblPath};
+use ubershade_renderer::gpu::GpuContext;
+use ubershade_renderer::pass_timing::{FramePass, PassTiming};
+use ubershade_renderer::scene::{Culling, Scene, ViewSettings};
+use ubershade_tests::for_each_backend;
+
+const WIDTH: u32 = 160;
+const HEIGHT: u32 = 90;
+/// Frames rendered before the timings are read: the read-back is up to
+/// three frames late.
+const FRAMES: usize = 4;
+
+/// Whether `context`'s device writes timestamps between passes.
+fn has_pass_timestamps(context: &GpuContext) -> bool {
+    context.device.features().contains(
+        wgpu::Features::TIMESTAMP_QUERY | wgpu::Features::TIMESTAMP_QUERY_INSIDE_ENCODERS,
+    )
+}
+
+/// Renders `FRAMES` frames without waiting, then waits for the GPU and
+/// renders one more, whose start reads the finished frames back (the
+/// editor's path: nothing waits for a timestamp).
+fn timings_after_frames(
+    context: &GpuContext,
+    scene: &Scene,
+    view: ViewSettings,
+) -> Result<(Renderer, Option<Vec<PassTiming>>)> {
+    let mut renderer = Renderer::for_scene(context, scene, view, WIDTH, HEIGHT)?;
+    for _ in 0..FRAMES {
+        renderer.render(&scene.camera, &view)?;
+    }
+    renderer.wait_idle()?;
+    renderer.render(&scene.camera, &view)?;
+    let timings = renderer.pass_timings().map(<[PassTiming]>::to_vec);
+    Ok((renderer, timings))
+}
+
+/// Checks that `timings` hold every pass of `expected` (in that order, and
+/// nothing else) with a finite time ≥ 0, on a device with timestamps; and
+/// that there are none without.
+fn check(
+    backend: &str,
+    context: &GpuContext,
+    timings: Option<Vec<PassTiming>>,
+    expected: &[FramePass],
+) -> Result<()> {
+    if !has_pass_timestamps(context) {
+        ensure!(
+            backend != "vulkan",
+            "lavapipe's Vulkan has timestamps between passes"
+        );
+        ensure!(
+            timings.is_none(),
+            "a device without timestamps reports no pass timings, got {timings:?}"
+        );
+        return Ok(());
+    }
+    let timings = timings.context("a device with timestamps reports pass timings")?;
+    let passes: Vec<FramePass> = timings.iter().map(|t| t.pass).collect();
+    ensure!(
+        passes == expected,
+        "the frame's timed passes are {passes:?}, expected {expected:?}"
+    );
+    for timing in &timings {
+        ensure!(
+            timing.ms.is_finite() && timing.ms >= 0.0,
+            "{:?} took {} ms: not a finite time ≥ 0",
+            timing.pass,
+            timing.ms
+        );
+    }
+    Ok(())
+}
+
+#[test]
+fn material_test_with_tiled_culling_times_every_pass_culling_included() -> Result<()> {
+    let scene = builtin_scene("material-test")?;
+    let view = ViewSettings {
+        culling: Culling::Tiled,
+        wireframe: true,
+        ..scene.view
+    };
+    for_each_backend(|backend, context| {
+        let (renderer, timings) = timings_after_frames(context, &scene, view)?;
+        ensure!(renderer.frame_tiled(), "the frame culled in tiles");
+        check(
+            backend,
+            context,
+            timings,
+            &[
+                FramePass::Geometry,
+                FramePass::LightCulling,
+                FramePass::Lighting,
+                FramePass::View,
+                FramePass::Wireframe,
+            ],
+        )
+    })
+}
+
+#[test]
+fn an_environment_scene_times_the_ibl_passes() -> Result<()> {
+    let mut scene = builtin_scene("material-test")?;
+    scene.environment = Some(Environment::default());
+    let view = ViewSettings {
+        culling: Culling::Naive,
+        ..scene.view
+    };
+    for_each_backend(|backend, context| {
+        // The reference path accumulates in every frame.
+        let (_, timings) = timings_after_frames(context, &scene, view)?;
+        check(
+            backend,
+            context,
+            timings,
+            &[
+                FramePass::Geometry,
+                FramePass::EnvironmentReference,
+                FramePass::Lighting,
+                FramePass::View,
+            ],
+        )?;
+
+        // The prefiltered path builds its chain once, in the first frame.
+        let mut prefiltered = scene.clone();
+        if let Some(environment) = &mut prefiltered.environment {
+            environment.path = IblPath::Prefiltered;
+        }
+        let (renderer, timings) = timings_after_frames(context, &prefiltered, view)?;
+        check(
+            backend,
+            context,
+            timings,
+            &[FramePass::Geometry, FramePass::Lighting, FramePass::View],
+        )?;
+        let prefilter = renderer.last_prefilter_timing();
+        if has_pass_timestamps(context) {
+            let prefilter = prefilter.context("the prefilter's build was timed")?;
+            ensure!(
+                prefilter.pass == FramePass::EnvironmentPrefilter
+                    && prefilter.ms.is_finite()
+                    && prefilter.ms >= 0.0,
+                "the prefilter's timing is {prefilter:?}"
+            );
+        } else {
+            ensure!(prefilter.is_none(), "no timestamps, no prefilter timing");
+        }
+        Ok(())
+    })
+}
