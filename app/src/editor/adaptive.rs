@@ -80,6 +80,8 @@ pub struct AdaptiveResolution {
     /// between two frames of a drag is what the user waits for; the time
     /// since an idle frame is not).
     previous_drag_frame: Option<Instant>,
+    /// The last [`AdaptiveResolution::render_size`] changed the scale.
+    changed: bool,
 }
 
 impl Default for AdaptiveResolution {
@@ -90,6 +92,7 @@ impl Default for AdaptiveResolution {
             scale: Scale::Full,
             frames_at_scale: 0,
             previous_drag_frame: None,
+            changed: false,
         }
     }
 }
@@ -107,6 +110,7 @@ impl AdaptiveResolution {
         last: FrameCost,
     ) -> (u32, u32) {
         let now = Instant::now();
+        let before = self.scale;
         if !self.enabled || !interacting {
             self.scale = Scale::Full;
             self.frames_at_scale = 0;
@@ -124,6 +128,7 @@ impl AdaptiveResolution {
             self.frames_at_scale += 1;
             self.previous_drag_frame = Some(now);
         }
+        self.changed = self.scale != before;
         let divisor = self.scale.divisor();
         ((full.0 / divisor).max(1), (full.1 / divisor).max(1))
     }
@@ -131,6 +136,14 @@ impl AdaptiveResolution {
     /// The scale of the last [`AdaptiveResolution::render_size`].
     pub fn scale(&self) -> Scale {
         self.scale
+    }
+
+    /// Whether egui must draw another frame without waiting for input:
+    /// while the scale is reduced (so that the release renders full size)
+    /// and after a change (the status bar, laid out before the viewport,
+    /// shows the scale one frame late).
+    pub fn needs_repaint(&self) -> bool {
+        self.changed || self.scale != Scale::Full
     }
 
     /// The status bar's note while the resolution is reduced

@@ -28,7 +28,7 @@ use ubershade_renderer::readback::ReadbackImage;
 use ubershade_renderer::scene::ViewMode;
 use ubershade_renderer::{Renderer, RendererConfig};
 
-use super::adaptive::{AdaptiveResolution, FrameCost, Scale};
+use super::adaptive::{AdaptiveResolution, FrameCost};
 use super::state::{EditorState, Selection};
 
 /// Radians of orbit per point of drag.
@@ -362,8 +362,7 @@ impl Viewport {
         let (width, height) = self
             .adaptive
             .render_size((width, height), interacting, last);
-        if self.adaptive.scale() != Scale::Full {
-            // The release must render full size even without more input.
+        if self.adaptive.needs_repaint() {
             ctx.request_repaint();
         }
         renderer.resize(width, height);

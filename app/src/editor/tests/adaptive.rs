@@ -70,8 +70,11 @@ fn a_slow_viewport_drag_renders_smaller_and_the_release_restores_the_size() -> T
             Some(quarter),
             "slow frames at half size stepped down to a quarter: {during:?}"
         );
-        for (size, label) in &during {
-            let expected = match *size {
+        // The status bar is laid out before the viewport renders: it names
+        // the scale of the frame before.
+        for pair in during.windows(2) {
+            let (size, label) = (pair[0].0, &pair[1].1);
+            let expected = match size {
                 s if s == half => Some("adaptive 1/2"),
                 s if s == quarter => Some("adaptive 1/4"),
                 _ => None,
