@@ -116,6 +116,8 @@ pub struct PassProfiler {
     profiler: GpuProfiler,
     /// The device writes timestamps between passes.
     timed: bool,
+    /// Timestamps are asked for (see [`PassProfiler::set_enabled`]).
+    enabled: bool,
     /// The newest read-back frame's passes, in the order they ran.
     latest: Vec<PassTiming>,
     /// The last prefilter build's time (it runs in one frame only).
@@ -130,20 +132,27 @@ impl PassProfiler {
         let timed = device.features().contains(
             wgpu::Features::TIMESTAMP_QUERY | wgpu::Features::TIMESTAMP_QUERY_INSIDE_ENCODERS,
         );
-        let settings = GpuProfilerSettings {
-            enable_timer_queries: timed,
-            enable_debug_groups: true,
-            max_num_pending_frames: PENDING_FRAMES,
-        };
-        let profiler = GpuProfiler::new(device, settings)
+        let profiler = GpuProfiler::new(device, settings(timed))
             .map_err(|e| RendererError::Gpu(format!("creating the pass profiler: {e}")))?;
         Ok(PassProfiler {
             profiler,
             timed,
+            enabled: true,
             latest: Vec::new(),
             last_prefilter: None,
             measured: 0,
         })
+    }
+
+    /// Turns the timestamps on or off (on by default; off, the scopes are
+    /// debug groups only and [`PassProfiler::timings`] says `None`): what
+    /// measuring their own cost needs.
+    pub fn set_enabled(&mut self, enabled: bool) -> Result<()> {
+        self.enabled = enabled;
+        self.latest.clear();
+        self.profiler
+            .change_settings(settings(self.timed && enabled))
+            .map_err(|e| RendererError::Gpu(format!("pass profiler settings: {e}")))
     }
 
     /// Opens `pass`'s scope on `encoder` (closed when the scope drops; it
@@ -189,9 +198,10 @@ impl PassProfiler {
     }
 
     /// The newest measured frame's passes, or `None` where the device has
-    /// no encoder timestamps (empty until the first read-back).
+    /// no encoder timestamps or they are off (empty until the first
+    /// read-back).
     pub fn timings(&self) -> Option<&[PassTiming]> {
-        self.timed.then_some(self.latest.as_slice())
+        (self.timed && self.enabled).then_some(self.latest.as_slice())
     }
 
     /// The last environment prefilter's GPU time, if one was measured.
@@ -202,6 +212,15 @@ impl PassProfiler {
     /// Frames read back so far.
     pub fn frames_measured(&self) -> u64 {
         self.measured
+    }
+}
+
+/// The profiler's settings, with timestamps or without.
+fn settings(timed: bool) -> GpuProfilerSettings {
+    GpuProfilerSettings {
+        enable_timer_queries: timed,
+        enable_debug_groups: true,
+        max_num_pending_frames: PENDING_FRAMES,
     }
 }
 

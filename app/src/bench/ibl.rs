@@ -105,6 +105,9 @@ fn renderer_for(
         view,
     };
     let mut renderer = Renderer::on_device(gpu, config, ModelSet::of_materials(&scene.materials))?;
+    // The frame's two timestamps only, as the bench has always measured:
+    // the per-pass ones cost lavapipe about 2 % (docs/performance-editor.md).
+    renderer.set_pass_timing(false)?;
     renderer.upload(scene)?;
     Ok(renderer)
 }

@@ -255,6 +255,9 @@ pub fn measure_scene(
         view: scene.view,
     };
     let mut renderer = Renderer::on_device(gpu, config, ModelSet::of_materials(&scene.materials))?;
+    // The frame's two timestamps only, as the bench has always measured:
+    // the per-pass ones cost lavapipe about 2 % (docs/performance-editor.md).
+    renderer.set_pass_timing(false)?;
     renderer.upload(scene)?;
     let lights = scene.all_lights().len() as u32;
     let frames = configurations.frames.max(1);

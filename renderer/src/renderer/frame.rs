@@ -174,6 +174,13 @@ impl Renderer {
         self.profiler.timings()
     }
 
+    /// Turns the per-pass timestamps on (the default) or off (the scopes
+    /// stay as debug groups; [`Renderer::pass_timings`] says `None`): to
+    /// measure what they cost (`examples/pass_timing_cost.rs`).
+    pub fn set_pass_timing(&mut self, enabled: bool) -> Result<()> {
+        self.profiler.set_enabled(enabled)
+    }
+
     /// The GPU time of the last environment prefilter (which runs in one
     /// frame only), where timestamps measured it.
     pub fn last_prefilter_timing(&self) -> Option<PassTiming> {

@@ -21,9 +21,10 @@ const FRAMES: usize = 4;
 
 /// Whether `context`'s device writes timestamps between passes.
 fn has_pass_timestamps(context: &GpuContext) -> bool {
-    context.device.features().contains(
-        wgpu::Features::TIMESTAMP_QUERY | wgpu::Features::TIMESTAMP_QUERY_INSIDE_ENCODERS,
-    )
+    context
+        .device
+        .features()
+        .contains(wgpu::Features::TIMESTAMP_QUERY | wgpu::Features::TIMESTAMP_QUERY_INSIDE_ENCODERS)
 }
 
 /// Renders `FRAMES` frames without waiting, then waits for the GPU and

@@ -115,7 +115,9 @@ fn with_adaptive_resolution_off_a_slow_drag_keeps_the_size() -> TestResult {
             .map(|r| r.stats().target_allocations);
         let (during, after) = drag_viewport(&mut harness)?;
         assert!(
-            during.iter().all(|(size, label)| *size == full && label.is_none()),
+            during
+                .iter()
+                .all(|(size, label)| *size == full && label.is_none()),
             "the size stayed {full:?} with no note: {during:?}"
         );
         assert_eq!(after, full);
@@ -233,7 +235,11 @@ fn measure_drag_frame_times() -> TestResult {
                         "{scene} {full:?} adaptive {}: {ms:.1} ms per drag frame, rendering {size:?}",
                         if adaptive { "on" } else { "off" }
                     );
-                    if adaptive { on.push(ms) } else { off.push(ms) };
+                    if adaptive {
+                        on.push(ms)
+                    } else {
+                        off.push(ms)
+                    };
                 }
             }
             let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
