@@ -67,6 +67,28 @@ impl GpuContext {
         })
     }
 
+    /// Another device on the same adapter, without the optional features
+    /// ([`optional_features`]): what an adapter without timestamps gives
+    /// (tests of the paths that must do without them).
+    pub fn without_optional_features(&self) -> Result<GpuContext> {
+        let (device, queue) =
+            pollster::block_on(self.adapter.request_device(&wgpu::DeviceDescriptor {
+                label: Some("ubershade (no optional features)"),
+                required_features: wgpu::Features::empty(),
+                required_limits: required_limits(&self.adapter)?,
+                ..Default::default()
+            }))
+            .map_err(|e| RendererError::Gpu(format!("cannot create a device: {e}")))?;
+        let watch = DeviceWatch::install(&device);
+        Ok(GpuContext {
+            instance: self.instance.clone(),
+            adapter: self.adapter.clone(),
+            device,
+            queue,
+            watch,
+        })
+    }
+
     /// Backends from `WGPU_BACKEND` (e.g. `vulkan`, `gl`), or all of them.
     pub fn headless_from_env() -> Result<GpuContext> {
         GpuContext::headless(wgpu::Backends::from_env().unwrap_or(wgpu::Backends::all()))

@@ -1,8 +1,10 @@
 //! Per-pass GPU timings (issue 14, part 4): after a few frames,
 //! `Renderer::pass_timings` lists the passes the frame ran, each with a
 //! finite, non-negative time, where the device has timestamps between
-//! passes (lavapipe's Vulkan); on llvmpipe's GL, which has none, it says
-//! `None` and the frame renders as usual.
+//! passes (lavapipe's Vulkan, and llvmpipe's GL on this machine image:
+//! Mesa 22.3 exposes GL timer queries); on a device without them (made
+//! without the optional features) it says `None` and the frame renders as
+//! usual.
 
 use anyhow::{Context, Result, ensure};
 use ubershade_renderer::Renderer;
@@ -54,11 +56,11 @@ fn check(
     timings: Option<Vec<PassTiming>>,
     expected: &[FramePass],
 ) -> Result<()> {
+    ensure!(
+        backend != "vulkan" || has_pass_timestamps(context),
+        "lavapipe's Vulkan has timestamps between passes"
+    );
     if !has_pass_timestamps(context) {
-        ensure!(
-            backend != "vulkan",
-            "lavapipe's Vulkan has timestamps between passes"
-        );
         ensure!(
             timings.is_none(),
             "a device without timestamps reports no pass timings, got {timings:?}"
@@ -155,6 +157,29 @@ fn an_environment_scene_times_the_ibl_passes() -> Result<()> {
         } else {
             ensure!(prefilter.is_none(), "no timestamps, no prefilter timing");
         }
+        Ok(())
+    })
+}
+
+#[test]
+fn a_device_without_timestamps_reports_no_pass_timings_and_renders() -> Result<()> {
+    let scene = builtin_scene("material-test")?;
+    for_each_backend(|backend, context| {
+        let bare = context.without_optional_features()?;
+        ensure!(
+            !has_pass_timestamps(&bare),
+            "the bare device has no timestamps"
+        );
+        let (renderer, timings) = timings_after_frames(&bare, &scene, scene.view)?;
+        ensure!(
+            timings.is_none(),
+            "on {backend} without timestamps the pass timings are None, got {timings:?}"
+        );
+        ensure!(
+            renderer.gpu_frame_ms().is_none() && renderer.last_prefilter_timing().is_none(),
+            "no timestamps, no GPU times"
+        );
+        ensure!(renderer.stats().frames > 0, "the frames rendered");
         Ok(())
     })
 }

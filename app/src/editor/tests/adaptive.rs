@@ -135,7 +135,7 @@ fn with_adaptive_resolution_off_a_slow_drag_keeps_the_size() -> TestResult {
 }
 
 #[test]
-fn the_timings_window_lists_the_passes_or_says_there_are_no_timestamps() -> TestResult {
+fn the_timings_window_lists_the_frames_passes() -> TestResult {
     for_each_editor("material-test", |mut harness| {
         harness.run();
         harness.get_by_label("View").click();
@@ -255,4 +255,23 @@ fn measure_drag_frame_times() -> TestResult {
         })?;
     }
     Ok(())
+}
+
+#[test]
+fn without_gpu_timestamps_the_timings_window_and_status_bar_say_so() -> TestResult {
+    for_each_backend("the editor without timestamps", |_, context| {
+        let bare = context.without_optional_features()?;
+        let Some(mut harness) = editor_on(&bare, "material-test", None)? else {
+            return Ok(());
+        };
+        harness.run();
+        harness.get_by_label_contains("ms CPU (no GPU timestamps)");
+        harness.get_by_label("View").click();
+        harness.run();
+        harness.get_by_label("Timings…").click();
+        harness.run();
+        harness.get_by_label(NO_TIMESTAMPS);
+        harness.get_by_label_contains("CPU (render call, submit included)");
+        Ok(())
+    })
 }
