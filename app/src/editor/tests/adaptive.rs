@@ -24,12 +24,21 @@ fn adaptive_label(harness: &Harness<'_, EditorApp>) -> Option<String> {
         .map(str::to_owned)
 }
 
+/// The renderer's size and the status bar's adaptive note at one drag frame.
+type DragFrame = ((u32, u32), Option<String>);
+
+/// What a drag across the viewport saw.
+struct Drag {
+    /// Each frame of the drag.
+    during: Vec<DragFrame>,
+    /// The renderer's size after the release.
+    after: (u32, u32),
+}
+
 /// Drags across the viewport's centre, a step per frame; returns the
 /// renderer's size and the status bar's adaptive note at each step, and
 /// the size after the release.
-fn drag_viewport(
-    harness: &mut Harness<'_, EditorApp>,
-) -> Result<(Vec<((u32, u32), Option<String>)>, (u32, u32)), Box<dyn std::error::Error>> {
+fn drag_viewport(harness: &mut Harness<'_, EditorApp>) -> Result<Drag, Box<dyn std::error::Error>> {
     let rect = harness
         .state()
         .viewport
@@ -48,7 +57,10 @@ fn drag_viewport(
     harness.drop_at(end);
     harness.step();
     harness.step();
-    Ok((during, renderer_size(harness)))
+    Ok(Drag {
+        during,
+        after: renderer_size(harness),
+    })
 }
 
 #[test]
@@ -58,7 +70,7 @@ fn a_slow_viewport_drag_renders_smaller_and_the_release_restores_the_size() -> T
         harness.run();
         let full = renderer_size(&harness);
         assert_eq!(adaptive_label(&harness), None, "no note before the drag");
-        let (during, after) = drag_viewport(&mut harness)?;
+        let Drag { during, after } = drag_viewport(&mut harness)?;
         let half = (full.0 / 2, full.1 / 2);
         let quarter = (full.0 / 4, full.1 / 4);
         assert!(
@@ -113,7 +125,7 @@ fn with_adaptive_resolution_off_a_slow_drag_keeps_the_size() -> TestResult {
             .viewport
             .renderer()
             .map(|r| r.stats().target_allocations);
-        let (during, after) = drag_viewport(&mut harness)?;
+        let Drag { during, after } = drag_viewport(&mut harness)?;
         assert!(
             during
                 .iter()
