@@ -67,6 +67,28 @@ impl GpuContext {
         })
     }
 
+    /// Another device on the same adapter, without the optional features
+    /// ([`optional_features`]): what an adapter without timestamps gives
+    /// (tests of the paths that must do without them).
+    pub fn without_optional_features(&self) -> Result<GpuContext> {
+        let (device, queue) =
+            pollster::block_on(self.adapter.request_device(&wgpu::DeviceDescriptor {
+                label: Some("ubershade (no optional features)"),
+                required_features: wgpu::Features::empty(),
+                required_limits: required_limits(&self.adapter)?,
+                ..Default::default()
+            }))
+            .map_err(|e| RendererError::Gpu(format!("cannot create a device: {e}")))?;
+        let watch = DeviceWatch::install(&device);
+        Ok(GpuContext {
+            instance: self.instance.clone(),
+            adapter: self.adapter.clone(),
+            device,
+            queue,
+            watch,
+        })
+    }
+
     /// Backends from `WGPU_BACKEND` (e.g. `vulkan`, `gl`), or all of them.
     pub fn headless_from_env() -> Result<GpuContext> {
         GpuContext::headless(wgpu::Backends::from_env().unwrap_or(wgpu::Backends::all()))
@@ -88,10 +110,12 @@ impl GpuContext {
     }
 }
 
-/// Features the renderer uses when the adapter has them (timestamps for
-/// the GPU frame time).
+/// Features the renderer uses when the adapter has them: timestamps for
+/// the GPU frame time, and between passes for the per-pass times
+/// (`pass_timing`).
 pub fn optional_features(adapter: &wgpu::Adapter) -> wgpu::Features {
-    adapter.features() & wgpu::Features::TIMESTAMP_QUERY
+    adapter.features()
+        & (wgpu::Features::TIMESTAMP_QUERY | wgpu::Features::TIMESTAMP_QUERY_INSIDE_ENCODERS)
 }
 
 /// Instance flags with Vulkan debug labels off unless `WGPU_DEBUG` asks for

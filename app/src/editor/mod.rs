@@ -3,6 +3,7 @@
 //! bar at the bottom, and the viewport in the middle.
 
 pub mod actions;
+pub mod adaptive;
 pub mod albedo_plot;
 pub mod compare;
 mod compare_window;
@@ -21,6 +22,7 @@ pub mod recovery;
 pub mod screenshot;
 pub mod stability;
 pub mod state;
+pub mod timings;
 pub mod ui_report;
 mod view_menu;
 pub mod viewport;
@@ -96,6 +98,8 @@ pub struct EditorApp {
     pub history: history_panel::HistoryPanel,
     /// The Library window (View → Library…) and the material clipboard.
     pub library: library::LibraryPanel,
+    /// The Timings window (View → Timings…).
+    pub timings: timings::TimingsWindow,
     show_help: bool,
     show_about: bool,
     /// The viewport rectangle and view label for the window test (off
@@ -118,7 +122,13 @@ impl EditorApp {
         {
             state.recent = recent;
         }
-        let viewport = Viewport::new(cc.wgpu_render_state.as_ref(), &state);
+        let mut viewport = Viewport::new(cc.wgpu_render_state.as_ref(), &state);
+        if let Some(enabled) = cc
+            .storage
+            .and_then(|s| eframe::get_value::<bool>(s, adaptive::ADAPTIVE_KEY))
+        {
+            viewport.adaptive.enabled = enabled;
+        }
         let mut app = EditorApp::with_viewport(state, viewport);
         app.files.recovery = recovery::Recovery::from_environment();
         app.ui_report = ui_report::UiReport::from_environment();
@@ -146,6 +156,7 @@ impl EditorApp {
             environment: environment_panel::EnvironmentPanel::default(),
             history: history_panel::HistoryPanel::default(),
             library: library::LibraryPanel::new(library::library_dir()),
+            timings: timings::TimingsWindow::default(),
             show_help: false,
             show_about: false,
             ui_report: ui_report::UiReport::default(),
@@ -421,18 +432,15 @@ impl EditorApp {
                 (s, format!("{} B/px", l.bytes_per_pixel()), l.describe())
             });
         ui.horizontal(|ui| {
-            match self.viewport.renderer().and_then(|r| r.gpu_frame_ms()) {
-                Some(gpu) => ui.label(format!(
-                    "{gpu:.1} ms GPU · {:.1} ms CPU",
-                    self.viewport.frame_ms
-                )),
-                None => ui.label(format!(
-                    "{:.1} ms CPU (no GPU timestamps)",
-                    self.viewport.frame_ms
-                )),
-            };
+            if timings::status_label(ui, self.viewport.renderer(), self.viewport.frame_ms) {
+                self.timings.open = true;
+            }
             ui.separator();
             ui.label(format!("{}×{}", size.0, size.1));
+            if let Some(adaptive) = self.viewport.adaptive.status_label() {
+                ui.separator();
+                ui.label(adaptive);
+            }
             ui.separator();
             ui.label(&self.viewport.adapter);
             if let Some(notice) = &self.viewport.device_notice {
@@ -501,6 +509,11 @@ impl EditorApp {
 impl eframe::App for EditorApp {
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
         eframe::set_value(storage, RECENT_KEY, &self.state.recent);
+        eframe::set_value(
+            storage,
+            adaptive::ADAPTIVE_KEY,
+            &self.viewport.adaptive.enabled,
+        );
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
@@ -563,6 +576,8 @@ impl EditorApp {
             self.library
                 .window(&ctx, &mut self.state, self.viewport.renderer(), &limits);
         }
+        self.timings
+            .window(&ctx, self.viewport.renderer(), self.viewport.frame_ms);
         if self.environment.open {
             let status = environment_panel::EnvironmentStatus {
                 samples: self

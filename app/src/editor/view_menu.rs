@@ -1,6 +1,7 @@
 //! The View menu: view modes, wireframe, g-buffer storage and light
-//! culling, the Performance, Environment and Library windows, the white furnace,
-//! camera resets, exposure and tone mapping.
+//! culling, the Performance, Timings, Environment, Compare A/B and Library
+//! windows, adaptive resolution, the white furnace, camera resets, exposure
+//! and tone mapping.
 
 use eframe::egui;
 use ubershade_renderer::scene::{Culling, NormalEncoding, Precision, ViewMode};
@@ -36,27 +37,43 @@ pub(super) fn view_menu(app: &mut EditorApp, ui: &mut egui::Ui, now: f64) {
         }
     });
     ui.separator();
-    if ui.button("Performance…").clicked() {
-        app.performance.open = true;
-    }
-    if ui.button("Environment…").clicked() {
-        app.environment.open = true;
-    }
-    if ui.button("Compare A/B…").clicked() {
-        app.viewport.compare.open = true;
-    }
-    if ui.button("Library…").clicked() {
-        app.library.open = true;
-    }
-    if ui.button("White furnace").clicked() {
-        environment_panel::white_furnace(&mut app.state, now);
-    }
-    if ui.button("Reset camera").clicked() {
-        app.state.scene.camera = app.state.home_camera;
-    }
-    if ui.button("Frame selection").clicked() {
-        viewport::frame_selection(&mut app.state);
-    }
+    // Windows and actions a few to a row: the menu must fit a 768-pixel
+    // screen (and the 760-point test window).
+    ui.horizontal(|ui| {
+        if ui.button("Performance…").clicked() {
+            app.performance.open = true;
+        }
+        if ui.button("Timings…").clicked() {
+            app.timings.open = true;
+        }
+        if ui.button("Environment…").clicked() {
+            app.environment.open = true;
+        }
+    });
+    ui.horizontal(|ui| {
+        if ui.button("Compare A/B…").clicked() {
+            app.viewport.compare.open = true;
+        }
+        if ui.button("Library…").clicked() {
+            app.library.open = true;
+        }
+        if ui.button("White furnace").clicked() {
+            environment_panel::white_furnace(&mut app.state, now);
+        }
+    });
+    ui.checkbox(
+        &mut app.viewport.adaptive.enabled,
+        "Adaptive resolution while dragging",
+    )
+    .on_hover_text("Render at 1/2 or 1/4 size while a drag is slow");
+    ui.horizontal(|ui| {
+        if ui.button("Reset camera").clicked() {
+            app.state.scene.camera = app.state.home_camera;
+        }
+        if ui.button("Frame selection").clicked() {
+            viewport::frame_selection(&mut app.state);
+        }
+    });
     exposure_controls(ui, &mut app.state.scene.view);
 }
 

@@ -2,7 +2,8 @@
 //! re-rendered every frame at the panel's size in physical pixels, and the
 //! viewport's input — keys 0–9 and w (only while no text field has focus),
 //! left drag orbit, middle drag pan, wheel zoom, right drag spins the light
-//! cloud, double click frames the selection.
+//! cloud, double click frames the selection. During a slow drag it renders
+//! at a fraction of that size ([`AdaptiveResolution`]).
 //!
 //! GPU faults (docs/reliability-gpu.md):
 //! - A panel less than a pixel wide or high (a window minimized to 0×0, a
@@ -27,6 +28,7 @@ use ubershade_renderer::readback::ReadbackImage;
 use ubershade_renderer::scene::ViewMode;
 use ubershade_renderer::{Renderer, RendererConfig};
 
+use super::adaptive::{AdaptiveResolution, FrameCost};
 use super::compare::{Compare, CompareView};
 use super::state::{EditorState, Selection};
 
@@ -75,6 +77,8 @@ pub struct Viewport {
     pub compare: Compare,
     /// Syncs that changed the renderer's scene (part of the compare key).
     edits_applied: u64,
+    /// Lower resolution during slow drags (`adaptive.rs`).
+    pub adaptive: AdaptiveResolution,
 }
 
 impl Viewport {
@@ -122,6 +126,7 @@ impl Viewport {
             shown_rect: None,
             compare: Compare::default(),
             edits_applied: 0,
+            adaptive: AdaptiveResolution::default(),
         }
     }
 
@@ -357,6 +362,19 @@ impl Viewport {
         let Some(renderer) = self.renderer.as_mut() else {
             return;
         };
+        // The one hook of adaptive resolution: a smaller size during a slow
+        // drag (egui stretches the image over the panel).
+        let interacting = ctx.dragged_id().is_some() || response.is_pointer_button_down_on();
+        let last = FrameCost {
+            cpu_ms: self.frame_ms,
+            gpu_ms: renderer.gpu_frame_ms(),
+        };
+        let (width, height) = self
+            .adaptive
+            .render_size((width, height), interacting, last);
+        if self.adaptive.needs_repaint() {
+            ctx.request_repaint();
+        }
         renderer.resize(width, height);
         let start = Instant::now();
         if let Err(e) = renderer.render(&state.scene.camera, &state.scene.view) {
@@ -373,7 +391,6 @@ impl Viewport {
                 return;
             }
         }
-        self.frame_ms = start.elapsed().as_secs_f32() * 1e3;
         self.compare.free_textures(render_state);
         self.compare.split_handle(ui, response.rect);
         let native = matches!(self.display, Display::Native(_));
@@ -386,6 +403,8 @@ impl Viewport {
                 self.compare.update_difference(&ctx, renderer, key);
             }
         }
+        // Both sides' cost while comparing (adaptive resolution reads it).
+        self.frame_ms = start.elapsed().as_secs_f32() * 1e3;
         let Some(render_state) = render_state else {
             return;
         };

@@ -60,7 +60,9 @@ impl Renderer {
             return Ok(());
         }
         let pipelines = PipelineFactory::new(&self.device);
-        let built = environment.ensure_prefiltered(&pipelines, &self.queue, layout);
+        // The build runs once: time it whatever the frame's number.
+        self.profiler.time_this_frame();
+        let built = environment.ensure_prefiltered(&pipelines, &self.queue, &self.profiler, layout);
         self.stats.pipeline_creations += pipelines.created();
         built
     }

@@ -12,6 +12,7 @@ mod forward;
 mod furnace;
 mod goldens;
 mod gpu_vs_cpu;
+mod pass_timings;
 mod stability;
 mod texture_semantics;
 mod tonemap;
