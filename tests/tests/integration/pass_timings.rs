@@ -17,9 +17,10 @@ use ubershade_tests::for_each_backend;
 
 const WIDTH: u32 = 160;
 const HEIGHT: u32 = 90;
-/// Frames rendered before the timings are read: the read-back is up to
-/// three frames late.
-const FRAMES: usize = 4;
+/// Frames rendered before the timings are read: one frame in
+/// `PASS_TIMING_INTERVAL` is timed, so two intervals hold a timed frame
+/// after the first (which builds what the scene needs).
+const FRAMES: usize = 2 * ubershade_renderer::pass_timing::PASS_TIMING_INTERVAL as usize;
 
 /// Whether `context`'s device writes timestamps between passes.
 fn has_pass_timestamps(context: &GpuContext) -> bool {
