@@ -24,7 +24,6 @@ use ubershade_renderer::Edit;
 use ubershade_renderer::environment::{
     Environment, EnvironmentMap, EnvironmentSource, IblPath, MAX_ENVIRONMENT_INTENSITY,
 };
-use ubershade_renderer::loading::TextureLimits;
 use ubershade_renderer::passes::ibl_prefilter::PrefilterTimes;
 use ubershade_renderer::scene::ViewMode;
 
@@ -88,25 +87,10 @@ pub fn drop_environment(state: &mut EditorState, path: PathBuf, now: f64) {
 pub fn replace_environment(state: &mut EditorState, environment: Option<Environment>, now: f64) {
     let loaded = match environment {
         None => None,
-        Some(environment) => {
-            let mut warnings = Vec::new();
-            match EnvironmentMap::from_source(
-                &environment.source,
-                &TextureLimits::default(),
-                &mut warnings,
-            ) {
-                Ok(map) => {
-                    for warning in warnings {
-                        state.toast(now, warning, false);
-                    }
-                    Some(Box::new((environment, map)))
-                }
-                Err(error) => {
-                    state.toast(now, error.to_string(), true);
-                    return;
-                }
-            }
-        }
+        Some(environment) => match state.load_environment_map(&environment, now) {
+            Some(map) => Some(Box::new((environment, map))),
+            None => return,
+        },
     };
     state.scene.environment = loaded.as_ref().map(|l| l.0.clone());
     state.pending_edits.push(Edit::Environment(loaded));

@@ -6,7 +6,7 @@
 use std::path::PathBuf;
 
 use ubershade_renderer::Edit;
-use ubershade_renderer::environment::EnvironmentMap;
+use ubershade_renderer::environment::{Environment, EnvironmentMap};
 use ubershade_renderer::loading::TextureLimits;
 use ubershade_renderer::scene::{Material, OrbitCamera, Scene, TextureId, TextureImage};
 use ubershade_renderer::tangents::{self, TangentMethod};
@@ -195,6 +195,32 @@ impl EditorState {
         }
     }
 
+    /// Loads `environment`'s radiance map; warnings are toasts, and so is a
+    /// failure (the error names the file and the cause; then `None`).
+    pub fn load_environment_map(
+        &mut self,
+        environment: &Environment,
+        now: f64,
+    ) -> Option<EnvironmentMap> {
+        let mut warnings = Vec::new();
+        match EnvironmentMap::from_source(
+            &environment.source,
+            &TextureLimits::default(),
+            &mut warnings,
+        ) {
+            Ok(map) => {
+                for warning in warnings {
+                    self.toast(now, warning, false);
+                }
+                Some(map)
+            }
+            Err(error) => {
+                self.toast(now, error.to_string(), true);
+                None
+            }
+        }
+    }
+
     /// The environment part of [`EditorState::restore`]: settings alone are
     /// an edit without upload; another source is loaded again from its
     /// source (steps keep no radiance maps), and a source that no longer
@@ -208,20 +234,10 @@ impl EditorState {
         let edit = match target.clone() {
             None => Edit::Environment(None),
             Some(environment) if same_source => Edit::EnvironmentSettings(Box::new(environment)),
-            Some(environment) => {
-                let mut warnings = Vec::new();
-                match EnvironmentMap::from_source(
-                    &environment.source,
-                    &TextureLimits::default(),
-                    &mut warnings,
-                ) {
-                    Ok(map) => Edit::Environment(Some(Box::new((environment, map)))),
-                    Err(e) => {
-                        self.toast(now, format!("cannot restore the environment: {e}"), true);
-                        return;
-                    }
-                }
-            }
+            Some(environment) => match self.load_environment_map(&environment, now) {
+                Some(map) => Edit::Environment(Some(Box::new((environment, map)))),
+                None => return,
+            },
         };
         self.scene.environment = target;
         self.pending_edits.push(edit);

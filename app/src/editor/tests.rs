@@ -109,6 +109,26 @@ fn editor_on(
     ))
 }
 
+/// Drags the slider labelled `label` from its middle to its right end in
+/// four steps, calling `each_step` after each, and releases it.
+pub(super) fn drag_slider(
+    harness: &mut Harness<'_, EditorApp>,
+    label: &str,
+    mut each_step: impl FnMut(&Harness<'_, EditorApp>),
+) {
+    let rect = harness.get_by_role_and_label(Role::Slider, label).rect();
+    let (start, end) = (rect.center(), rect.right_center() - egui::vec2(2.0, 0.0));
+    harness.drag_at(start);
+    harness.step();
+    for t in 1..=4 {
+        harness.hover_at(start.lerp(end, t as f32 / 4.0));
+        harness.step();
+        each_step(harness);
+    }
+    harness.drop_at(end);
+    harness.run();
+}
+
 pub(super) fn output(harness: &Harness<'_, EditorApp>) -> Vec<u8> {
     harness
         .state()
@@ -160,24 +180,14 @@ fn model_switch_and_alpha_drag_reach_the_renderer_without_pipelines() -> TestRes
         harness.get_by_label("Anisotropic Ward").click();
         harness.run();
 
-        let rect = harness
-            .get_by_role_and_label(Role::Slider, "alpha_x")
-            .rect();
-        let (start, end) = (rect.center(), rect.right_center() - egui::vec2(2.0, 0.0));
-        harness.drag_at(start);
-        harness.step();
-        for t in 1..=4 {
-            harness.hover_at(start.lerp(end, t as f32 / 4.0));
-            harness.step();
+        drag_slider(&mut harness, "alpha_x", |harness| {
             let stats = harness
                 .state()
                 .viewport
                 .renderer()
                 .map(|r| r.stats().pipeline_creations);
             assert_eq!(stats, pipelines, "a slider drag must not create pipelines");
-        }
-        harness.drop_at(end);
-        harness.run();
+        });
 
         let app = harness.state();
         let in_renderer = app

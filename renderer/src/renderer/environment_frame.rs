@@ -114,6 +114,11 @@ impl Renderer {
             && self.environment_progress.samples < view.spp
     }
 
+    /// The environment the renderer lights with (its settings), if any.
+    pub fn environment_settings(&self) -> Option<&crate::environment::Environment> {
+        self.environment.as_ref().map(|e| &e.settings)
+    }
+
     /// The prefiltered path's build times, once it was built.
     pub fn environment_prefilter_times(
         &self,

@@ -99,18 +99,7 @@ fn an_alpha_x_drag_is_one_step_that_undo_and_redo_restore_exactly() -> TestResul
         harness.get_by_label("brushed disc · brushed steel").click();
         harness.run();
         let before = document(&harness);
-        let rect = harness
-            .get_by_role_and_label(Role::Slider, "alpha_x")
-            .rect();
-        let (start, end) = (rect.center(), rect.right_center() - egui::vec2(2.0, 0.0));
-        harness.drag_at(start);
-        harness.step();
-        for t in 1..=4 {
-            harness.hover_at(start.lerp(end, t as f32 / 4.0));
-            harness.step();
-        }
-        harness.drop_at(end);
-        harness.run();
+        drag_slider(&mut harness, "alpha_x", |_| {});
         let after = document(&harness);
         let steps = harness.state().state.history.steps().len();
         if steps != 2 || after == before {
@@ -380,6 +369,77 @@ fn opening_another_scene_asks_then_clears_the_history() -> TestResult {
         }
         if state.history.undo_label().is_some() {
             return Err("an opened scene has nothing to undo".into());
+        }
+        Ok(())
+    })
+}
+
+#[test]
+fn environment_steps_undo_and_redo_through_the_renderer() -> TestResult {
+    use ubershade_renderer::environment::Environment;
+    for_each_editor("default", |mut harness| {
+        harness.run();
+        let state = &mut harness.state_mut().state;
+        crate::editor::environment_panel::replace_environment(
+            state,
+            Some(Environment::default()),
+            0.0,
+        );
+        harness.run();
+        let sky = harness.state().state.scene.environment.clone();
+        let brighter = Environment {
+            intensity: 2.5,
+            ..sky.clone().ok_or("no sky")?
+        };
+        let state = &mut harness.state_mut().state;
+        state.scene.environment = Some(brighter.clone());
+        state
+            .pending_edits
+            .push(ubershade_renderer::Edit::EnvironmentSettings(Box::new(
+                brighter.clone(),
+            )));
+        harness.run();
+        let labels: Vec<&str> = harness
+            .state()
+            .state
+            .history
+            .steps()
+            .iter()
+            .map(|s| s.label.as_str())
+            .collect();
+        if labels[1..] != ["Add the environment", "Environment settings"] {
+            return Err(format!("the environment's steps are {labels:?}").into());
+        }
+        let in_renderer = |harness: &Harness<'_, EditorApp>| {
+            harness
+                .state()
+                .viewport
+                .renderer()
+                .and_then(Renderer::environment_settings)
+                .cloned()
+        };
+        undo(&mut harness);
+        harness.run();
+        if harness.state().state.scene.environment != sky || in_renderer(&harness) != sky {
+            return Err(format!(
+                "undoing the intensity: document {:?}, renderer {:?}",
+                harness.state().state.scene.environment,
+                in_renderer(&harness)
+            )
+            .into());
+        }
+        undo(&mut harness);
+        harness.run();
+        if harness.state().state.scene.environment.is_some() || in_renderer(&harness).is_some() {
+            return Err("undoing the environment left one".into());
+        }
+        redo(&mut harness);
+        redo(&mut harness);
+        harness.run();
+        if in_renderer(&harness) != Some(brighter.clone())
+            || harness.state().state.scene.environment != Some(brighter)
+        {
+            return Err(format!("redoing both: renderer {:?}", in_renderer(&harness)).into());
         }
         Ok(())
     })
