@@ -78,6 +78,17 @@ fn editor_on(
     scene_name: &str,
     recovery_dir: Option<&Path>,
 ) -> Result<Option<Harness<'static, EditorApp>>, Box<dyn std::error::Error>> {
+    editor_of_size(context, scene_name, recovery_dir, egui::vec2(1100.0, 760.0))
+}
+
+/// [`editor_on`] in a window of `size` points (a test that clicks nothing
+/// may take a small one: the viewport, rendered every frame, is smaller).
+fn editor_of_size(
+    context: &GpuContext,
+    scene_name: &str,
+    recovery_dir: Option<&Path>,
+    size: egui::Vec2,
+) -> Result<Option<Harness<'static, EditorApp>>, Box<dyn std::error::Error>> {
     let scene =
         builtin_scene(scene_name).map_err(|e| format!("the scene {scene_name} must build: {e}"))?;
     let config = RendererConfig {
@@ -102,11 +113,10 @@ fn editor_on(
     let mut app = EditorApp::with_viewport(EditorState::new(scene), viewport);
     app.files.no_dialogs = true;
     app.files.recovery = recovery_dir.map(Recovery::in_dir);
-    Ok(Some(
-        Harness::builder()
-            .with_size(egui::vec2(1100.0, 760.0))
-            .build_ui_state(|ui, app: &mut EditorApp| app.show(ui, None), app),
-    ))
+    Ok(Some(Harness::builder().with_size(size).build_ui_state(
+        |ui, app: &mut EditorApp| app.show(ui, None),
+        app,
+    )))
 }
 
 /// Drags the slider labelled `label` from its middle to its right end in

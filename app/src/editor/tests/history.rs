@@ -274,9 +274,11 @@ fn random_change(random: &mut Random, state: &EditorState) -> Change {
 #[test]
 fn random_edits_undos_and_redos_end_equal_to_a_replay_of_the_surviving_steps() -> TestResult {
     for_each_backend("200 random edits, undos and redos", |_, context| {
+        // Nothing is clicked: a small window, so a small viewport.
+        let size = egui::vec2(760.0, 420.0);
         let (Some(mut harness), Some(mut replay)) = (
-            editor_on(context, "default", None)?,
-            editor_on(context, "default", None)?,
+            editor_of_size(context, "default", None, size)?,
+            editor_of_size(context, "default", None, size)?,
         ) else {
             return Ok(());
         };
