@@ -28,6 +28,7 @@ use ubershade_renderer::scene::Precision;
 use ubershade_renderer::tonemap::exposure_scale;
 
 use super::difference::{Difference, DifferenceJob, DifferenceMetric};
+use super::history::Document;
 
 /// `radiance` as the view pass shows a final image: exposed, tone mapped,
 /// sRGB-encoded (the forward path has no view pass).
@@ -107,6 +108,8 @@ impl APath {
 pub struct HeldA {
     /// The scene when A was held (document and render settings).
     pub scene: Scene,
+    /// Its document, to tell whether B's has been edited since.
+    pub document: Document,
     renderer: Option<Renderer>,
     /// A's output registered with egui (id, the renderer's generation).
     texture: Option<(egui::TextureId, u64)>,
@@ -149,6 +152,7 @@ impl Compare {
         self.release();
         self.holds += 1;
         self.held = Some(HeldA {
+            document: Document::of(scene, &[], None),
             scene: scene.clone(),
             renderer: None,
             texture: None,

@@ -8,7 +8,6 @@ use ubershade_renderer::scene::{Scene, ViewSettings};
 
 use super::compare::{APath, Compare, CompareView};
 use super::difference::{DifferenceMetric, heat_ramp};
-use super::history::Document;
 
 /// Swatches in a legend ramp.
 const LEGEND_STEPS: usize = 16;
@@ -92,7 +91,7 @@ pub fn compare_window(ctx: &egui::Context, compare: &mut Compare, scene: &Scene)
             if let Some(error) = &held.error {
                 ui.colored_label(egui::Color32::LIGHT_RED, error);
             }
-            let changes = Document::of(&held.scene, &[], None) != Document::of(scene, &[], None);
+            let changes = !held.document.matches(scene, &[]);
             let mut differences = settings_differences(&held.scene.view, &scene.view);
             let path = |s: &Scene| s.environment.as_ref().map(|e| format!("{:?}", e.path));
             if path(&held.scene) != path(scene) {
