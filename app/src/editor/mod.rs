@@ -25,6 +25,7 @@ pub mod state;
 mod status_bar;
 pub mod timings;
 pub mod ui_report;
+mod user_dirs;
 mod view_menu;
 pub mod viewport;
 

@@ -54,26 +54,13 @@ pub const AUTOSAVE_INTERVAL_S: f64 = 30.0;
 /// Overrides [`recovery_dir`].
 pub const RECOVERY_DIR_ENV: &str = "UBERSHADE_RECOVERY_DIR";
 
-/// The folder name under the per-user state folder (and eframe's app id).
-const APP_FOLDER: &str = "ubershade";
-
 /// The recovery file's name inside [`recovery_dir`].
 pub const RECOVERY_FILE_NAME: &str = "recovery.ron";
 
 /// The per-user folder of the recovery file (see the module docs), or
 /// `None` when the platform names none (no home folder).
 pub fn recovery_dir() -> Option<PathBuf> {
-    if let Some(dir) = std::env::var_os(RECOVERY_DIR_ENV).filter(|d| !d.is_empty()) {
-        return Some(PathBuf::from(dir));
-    }
-    if cfg!(all(unix, not(target_os = "macos"), not(target_os = "ios"))) {
-        return std::env::var_os("XDG_STATE_HOME")
-            .map(PathBuf::from)
-            .filter(|p| p.is_absolute())
-            .or_else(|| std::env::home_dir().map(|home| home.join(".local").join("state")))
-            .map(|state| state.join(APP_FOLDER));
-    }
-    eframe::storage_dir(APP_FOLDER)
+    super::user_dirs::user_dir(RECOVERY_DIR_ENV, super::user_dirs::BaseDir::State, "")
 }
 
 /// The recovery file on disk.

@@ -168,24 +168,43 @@ fn material_file(
     base: &Path,
     material: &Material,
 ) -> std::result::Result<MaterialFile, String> {
-    let mut file = MaterialFile {
-        name: material.name.clone(),
-        model: material.model,
-        variant: material.variant,
-        ..MaterialFile::default()
-    };
-    for param in Param::ALL {
-        file.set(param, material.get(param));
-    }
-    for slot in Param::texture_slots() {
-        let path = texture_reference(scene, base, material, material.texture(slot))?;
-        file.textures.set(slot, path);
-        if material.scale(slot) != slot.spec().default_scale {
-            file.scales
-                .insert(slot.name().to_owned(), material.scale(slot));
+    MaterialFile::of_material(material, &material.name, |_, id| {
+        texture_reference(scene, base, material, id)
+    })
+}
+
+impl MaterialFile {
+    /// The file form of `material` under `name`: model, variant, every value
+    /// and the non-default slot scales; each texture slot's reference comes
+    /// from `reference(slot, its texture id)` (the caller decides the paths:
+    /// a scene file's relative ones, a library's copies).
+    pub fn of_material(
+        material: &Material,
+        name: &str,
+        mut reference: impl FnMut(
+            Param,
+            Option<crate::scene::TextureId>,
+        ) -> std::result::Result<Option<String>, String>,
+    ) -> std::result::Result<MaterialFile, String> {
+        let mut file = MaterialFile {
+            name: name.to_owned(),
+            model: material.model,
+            variant: material.variant,
+            ..MaterialFile::default()
+        };
+        for param in Param::ALL {
+            file.set(param, material.get(param));
         }
+        for slot in Param::texture_slots() {
+            let path = reference(slot, material.texture(slot))?;
+            file.textures.set(slot, path);
+            if material.scale(slot) != slot.spec().default_scale {
+                file.scales
+                    .insert(slot.name().to_owned(), material.scale(slot));
+            }
+        }
+        Ok(file)
     }
-    Ok(file)
 }
 
 fn object_file(object: &crate::scene::SceneObject) -> std::result::Result<ObjectFile, String> {

@@ -39,17 +39,7 @@ pub const LIBRARY_DIR_ENV: &str = "UBERSHADE_LIBRARY_DIR";
 /// The per-user library folder (see the module docs), or `None` when the
 /// platform names none (no home folder).
 pub fn library_dir() -> Option<PathBuf> {
-    if let Some(dir) = std::env::var_os(LIBRARY_DIR_ENV).filter(|d| !d.is_empty()) {
-        return Some(PathBuf::from(dir));
-    }
-    if cfg!(all(unix, not(target_os = "macos"), not(target_os = "ios"))) {
-        return std::env::var_os("XDG_DATA_HOME")
-            .map(PathBuf::from)
-            .filter(|p| p.is_absolute())
-            .or_else(|| std::env::home_dir().map(|home| home.join(".local").join("share")))
-            .map(|data| data.join("ubershade").join("library"));
-    }
-    eframe::storage_dir("ubershade").map(|dir| dir.join("library"))
+    super::user_dirs::user_dir(LIBRARY_DIR_ENV, super::user_dirs::BaseDir::Data, "library")
 }
 
 /// Where an entry comes from.

@@ -135,31 +135,18 @@ pub fn material_file(
     textures: &[TextureImage],
     mut reference: impl FnMut(Param, &TextureImage) -> Result<String, String>,
 ) -> Result<MaterialFile, String> {
-    let mut file = MaterialFile {
-        name: name.to_owned(),
-        model: material.model,
-        variant: material.variant,
-        ..MaterialFile::default()
-    };
-    for param in Param::ALL {
-        file.set(param, material.get(param));
-    }
-    for slot in Param::texture_slots() {
-        if let Some(id) = material.texture(slot) {
-            let image = textures.get(id).ok_or_else(|| {
-                format!(
-                    "material {name:?} names texture {id}, but there are {}",
-                    textures.len()
-                )
-            })?;
-            file.textures.set(slot, Some(reference(slot, image)?));
-        }
-        if material.scale(slot) != slot.spec().default_scale {
-            file.scales
-                .insert(slot.name().to_owned(), material.scale(slot));
-        }
-    }
-    Ok(file)
+    MaterialFile::of_material(material, name, |slot, id| {
+        let Some(id) = id else {
+            return Ok(None);
+        };
+        let image = textures.get(id).ok_or_else(|| {
+            format!(
+                "material {name:?} names texture {id}, but there are {}",
+                textures.len()
+            )
+        })?;
+        reference(slot, image).map(Some)
+    })
 }
 
 /// Pretty RON text of `file`.
