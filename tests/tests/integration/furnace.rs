@@ -324,57 +324,94 @@ fn grazing_plane_scene(material: &str) -> Result<Scene> {
     Ok(scene)
 }
 
-/// The furnace value of the plane pixel nearest n·v = `target`:
-/// (n·v, quadrature, reference mean, σ).
-fn grazing_pixel(
+/// The furnace values of the plane's pixel row nearest n·v = `target`,
+/// averaged over the row: (mean n·v, quadrature, reference mean, σ of the
+/// reference mean). One pixel's σ at grazing is ~3 % at `GRAZING_SPP`
+/// (the integrand's 1/√(n·v)); a row's pixels share n·v within 0.1 % and
+/// are independent samples, so the row's mean is √64 times tighter.
+fn grazing_row(
     context: &ubershade_renderer::gpu::GpuContext,
     material: &str,
     target: f64,
 ) -> Result<(f64, f64, f64, f64)> {
     let scene = grazing_plane_scene(material)?;
-    let (_, gbuffer, sums) = converge(context, &scene, GRAZING_SPP, (64, 256))?;
-    let (_, i) = (0..gbuffer.final_radiance.len())
-        .filter_map(|i| {
-            let s = gbuffer.surface(i);
-            if s.material_id == BACKGROUND_ID {
-                return None;
-            }
-            let nv = s.normal.dot((-s.position).normalize());
-            (nv > 0.0).then_some(((nv - target).abs(), i))
-        })
+    let (width, height) = GRAZING_SIZE;
+    let (_, gbuffer, sums) = converge(context, &scene, GRAZING_SPP, GRAZING_SIZE)?;
+    let plane_nv = |i: usize| -> Option<f64> {
+        let s = gbuffer.surface(i);
+        if s.material_id == BACKGROUND_ID {
+            return None;
+        }
+        let nv = s.normal.dot((-s.position).normalize());
+        (nv > 0.0).then_some(nv)
+    };
+    let (_, nearest) = (0..gbuffer.final_radiance.len())
+        .filter_map(|i| plane_nv(i).map(|nv| ((nv - target).abs(), i)))
         .min_by(|a, b| a.0.total_cmp(&b.0))
         .context("no plane pixel")?;
-    let s = gbuffer.surface(i);
-    let nv = s.normal.dot((-s.position).normalize());
-    let want = directional_albedo_towards(
-        &surface_brdf_params(&s),
-        DVec3::new((1.0 - nv * nv).max(0.0).sqrt(), 0.0, nv),
-        QUADRATURE_NODES,
-    )[1];
-    let (mean, error) = sums.mean_and_error(i as u32 % 64, i as u32 / 64);
-    Ok((nv, want, mean[1], error[1]))
+    let row = nearest as u32 / width;
+    ensure!(row < height, "pixel {nearest} outside the image");
+    let (mut nv_sum, mut want_sum, mut got_sum, mut variance_sum, mut count) =
+        (0.0, 0.0, 0.0, 0.0, 0.0);
+    for x in 0..width {
+        let i = (row * width + x) as usize;
+        let Some(nv) = plane_nv(i) else { continue };
+        let want = directional_albedo_towards(
+            &surface_brdf_params(&gbuffer.surface(i)),
+            DVec3::new((1.0 - nv * nv).max(0.0).sqrt(), 0.0, nv),
+            QUADRATURE_NODES,
+        )[1];
+        let (mean, error) = sums.mean_and_error(x, row);
+        nv_sum += nv;
+        want_sum += want;
+        got_sum += mean[1];
+        variance_sum += error[1] * error[1];
+        count += 1.0;
+    }
+    ensure!(count >= 32.0, "row {row} has only {count} plane pixels");
+    Ok((
+        nv_sum / count,
+        want_sum / count,
+        got_sum / count,
+        variance_sum.sqrt() / count,
+    ))
 }
 
 /// 1992 Ward (α = 0.5, kd = 0, ks = 1) reflects more than it receives at
 /// θ ≈ 89.9° (n·v ≈ 0.0015), on the GPU reference as in the quadrature;
-/// the bounded variant stays below 1 there.
+/// the bounded variant stays below 1 there. The reference's claims are
+/// statistical: "above 1" means above by more than `SIGMAS` σ, "not above
+/// 1" means not above by more than `SIGMAS` σ (the bounded variant's
+/// quadrature, 0.990, is too close to 1 for noise to separate the two).
 #[test]
 fn ward_1992_gains_energy_at_grazing_and_bounded_ward_does_not() -> Result<()> {
     for_each_backend(|backend, context| {
         let specular = "diffuse: (0.0, 0.0, 0.0), specular: (1.0, 1.0, 1.0), alpha: 0.5";
         for (variant, above_one) in [("Ward1992", true), ("Bounded", false)] {
             let material = format!("model: Ward, {specular}, variant: {variant}");
-            let (nv, want, got, sigma) = grazing_pixel(context, &material, GRAZING_COSINE)?;
+            let (nv, want, got, sigma) = grazing_row(context, &material, GRAZING_COSINE)?;
             println!(
-                "{backend}: {variant} α = 0.5 at n·v = {nv:.5}: quadrature {want:.4}, reference {got:.4} ± {sigma:.4}"
+                "{backend}: {variant} α = 0.5 at n·v = {nv:.5} (a row's mean): quadrature {want:.4}, reference {got:.4} ± {sigma:.4}"
+            );
+            let tolerance = GRAZING_TOLERANCE * want;
+            ensure!(
+                SIGMAS * sigma <= tolerance,
+                "{backend} {variant}: the reference's σ {sigma:.4} is too large to test a {:.0} % tolerance",
+                100.0 * GRAZING_TOLERANCE
             );
             ensure!(
-                (got - want).abs() <= GRAZING_TOLERANCE * want,
-                "{backend} {variant} at n·v {nv:.5}: reference {got:.4} vs quadrature {want:.4}"
+                (got - want).abs() <= tolerance,
+                "{backend} {variant} at n·v {nv:.5}: reference {got:.4} ± {sigma:.4} vs quadrature {want:.4}"
             );
+            let significantly_above_one = got - SIGMAS * sigma > 1.0;
+            let holds = if above_one {
+                want > 1.0 && significantly_above_one
+            } else {
+                want < 1.0 && !significantly_above_one
+            };
             ensure!(
-                (got > 1.0) == above_one && (want > 1.0) == above_one,
-                "{backend} {variant} at n·v {nv:.5}: albedo {got:.4} (quadrature {want:.4}) should {} 1",
+                holds,
+                "{backend} {variant} at n·v {nv:.5}: albedo {got:.4} ± {sigma:.4} (quadrature {want:.4}) should {} 1",
                 if above_one { "exceed" } else { "stay below" }
             );
         }
@@ -385,7 +422,11 @@ fn ward_1992_gains_energy_at_grazing_and_bounded_ward_does_not() -> Result<()> {
 /// Samples per pixel at grazing (the integrand's 1/√(n·v) makes it the
 /// hardest place to converge).
 const GRAZING_SPP: u32 = 4096;
-/// The n·v of the grazing pixel: past cos 89.9°, where 1992 Ward passes 1.
+/// The grazing plane's image: its rows are what `grazing_row` averages.
+const GRAZING_SIZE: (u32, u32) = (64, 256);
+/// The n·v of the grazing row: past cos 89.9°, where 1992 Ward passes 1.
 const GRAZING_COSINE: f64 = 1.2e-3;
 /// The reference's tolerance there.
 const GRAZING_TOLERANCE: f64 = 0.03;
+/// How many standard errors a statistical claim about the reference needs.
+const SIGMAS: f64 = 4.0;
