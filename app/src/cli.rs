@@ -158,6 +158,11 @@ pub struct BenchArgs {
     /// charts and summary then cover every run.
     #[arg(long)]
     pub append: bool,
+    /// Also measure the floor: per precision, a fullscreen pass that only
+    /// writes the g-buffer's bytes and one that only reads them (bench.json
+    /// "floor"; the summary states each pass as a ratio to it).
+    #[arg(long)]
+    pub floor: bool,
     /// Measure nothing: redraw the charts and summary from DIR/bench.json.
     #[arg(long)]
     pub replot: bool,

@@ -134,6 +134,9 @@ pub struct PassProfiler {
     timed: bool,
     /// Timestamps are asked for (see [`PassProfiler::set_enabled`]).
     enabled: bool,
+    /// Every frame is timed, not one in [`PASS_TIMING_INTERVAL`] (the
+    /// bench's pass-timed frames: [`PassProfiler::set_every_frame`]).
+    every_frame: bool,
     /// The newest read-back frame's passes, in the order they ran.
     latest: Vec<PassTiming>,
     /// The last prefilter build's time (it runs in one frame only).
@@ -159,6 +162,7 @@ impl PassProfiler {
             sampled: false,
             timed,
             enabled: true,
+            every_frame: false,
             latest: Vec::new(),
             last_prefilter: None,
             measured: 0,
@@ -176,10 +180,16 @@ impl PassProfiler {
             .map_err(|e| RendererError::Gpu(format!("pass profiler settings: {e}")))
     }
 
-    /// Starts a frame: timed if it is one in [`PASS_TIMING_INTERVAL`] (call
-    /// before any scope of the frame is opened).
+    /// Times every frame (`true`) or one in [`PASS_TIMING_INTERVAL`] (the
+    /// default): the bench's pass-timed frames want a figure for each.
+    pub fn set_every_frame(&mut self, every_frame: bool) {
+        self.every_frame = every_frame;
+    }
+
+    /// Starts a frame: timed if it is one in [`PASS_TIMING_INTERVAL`], or
+    /// every frame (call before any scope of the frame is opened).
     pub fn begin_frame(&mut self) {
-        self.sampled = self.frames.is_multiple_of(PASS_TIMING_INTERVAL);
+        self.sampled = self.every_frame || self.frames.is_multiple_of(PASS_TIMING_INTERVAL);
         self.frames += 1;
     }
 

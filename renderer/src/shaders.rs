@@ -69,6 +69,7 @@ pub const IBL_PREFILTERED_WGSL: &str = include_str!("../../shaders/ibl_prefilter
 pub const UBERSHADER_PREFILTERED_WGSL: &str =
     include_str!("../../shaders/ubershader_prefiltered.wgsl");
 pub const UBERSHADER_IBL_ERROR_WGSL: &str = include_str!("../../shaders/ubershader_ibl_error.wgsl");
+pub const FLOOR_WGSL: &str = include_str!("../../shaders/floor.wgsl");
 
 /// Bits of `MaterialUniform::texture_flags`: a slot's `has_texture` flag.
 pub const TEXTURE_FLAG_DIFFUSE: u32 = 1;
@@ -300,10 +301,13 @@ pub enum Program {
     /// The `ibl-error` view's ubershader: prefiltered minus reference
     /// (entry `fs_ibl_error`).
     UbershaderIblError,
+    /// The floor microbenchmark's write and read passes (entries
+    /// `fs_floor_write`, `fs_floor_read`; `bench --floor` only).
+    Floor,
 }
 
 impl Program {
-    pub const ALL: [Program; 13] = [
+    pub const ALL: [Program; 14] = [
         Program::Geometry,
         Program::Ubershader,
         Program::View,
@@ -317,6 +321,7 @@ impl Program {
         Program::IblPrefilter,
         Program::UbershaderPrefiltered,
         Program::UbershaderIblError,
+        Program::Floor,
     ];
 
     /// The module whose imports make up this program (after the prelude).
@@ -335,6 +340,7 @@ impl Program {
             Program::UbershaderPrefiltered => "ubershader_prefiltered",
             Program::UbershaderIblError => "ubershader_ibl_error",
             Program::Forward => "forward",
+            Program::Floor => "floor",
         }
     }
 
@@ -349,7 +355,7 @@ impl Program {
 
 /// Every WGSL module of `shaders/`, by import name (the file name without
 /// `.wgsl`).
-pub const MODULES: [(&str, &str); 29] = [
+pub const MODULES: [(&str, &str); 30] = [
     ("gbuffer", GBUFFER_WGSL),
     ("brdf", BRDF_WGSL),
     ("lighting", LIGHTING_WGSL),
@@ -379,6 +385,7 @@ pub const MODULES: [(&str, &str); 29] = [
     ("ibl_prefiltered", IBL_PREFILTERED_WGSL),
     ("ubershader_prefiltered", UBERSHADER_PREFILTERED_WGSL),
     ("ubershader_ibl_error", UBERSHADER_IBL_ERROR_WGSL),
+    ("floor", FLOOR_WGSL),
 ];
 
 /// The source of module `name`: a file of `shaders/`, or one the

@@ -89,6 +89,7 @@ fn record(lighting: &str, spp: Option<u32>, frames: usize, times: Vec<f64>) -> B
         flip_mean: f64::NAN,
         lighting: lighting.into(),
         spp,
+        passes: None,
     }
 }
 

@@ -9,6 +9,7 @@
 //! poll(wait). Error: RMSE and max abs over the linear RGB of pixels both
 //! paths cover, and the mean FLIP of the sRGB images.
 
+use std::collections::BTreeMap;
 use std::time::Instant;
 
 use anyhow::{Context, Result, bail};
@@ -49,6 +50,8 @@ pub struct Sweep {
     pub warmup: usize,
     pub width: u32,
     pub height: u32,
+    /// Measure the floor of each precision too (`--floor`, [`super::floor`]).
+    pub floor: bool,
 }
 
 /// The bench's own scenes: many-lights (DESIGN.md §6) and stacked-panels,
@@ -70,6 +73,7 @@ impl Sweep {
             warmup: 3,
             width,
             height,
+            floor: false,
         }
     }
 
@@ -87,6 +91,7 @@ impl Sweep {
             warmup: 2,
             width,
             height,
+            floor: false,
         }
     }
 
@@ -124,6 +129,71 @@ pub(super) fn timed(
         }
     }
 }
+
+/// Pass-timed frames after a configuration's `frames` frame-timed ones: a
+/// quarter as many, at least 3 (their medians are a breakdown of the frame,
+/// not its time, so fewer serve).
+pub fn pass_timed_frames(frames: usize) -> usize {
+    (frames / 4).max(3)
+}
+
+/// The median GPU time of each pass over `frames` frames rendered by
+/// `frame` with every pass timed (`Renderer::set_pass_timing_every_frame`),
+/// by the pass's bench.json key; `None` where the device has no
+/// timestamps between passes. The per-pass timestamps are off again after
+/// (they would cost the frame-timed frames about 2 %).
+pub fn pass_medians(
+    renderer: &mut Renderer,
+    frames: usize,
+    mut frame: impl FnMut(&mut Renderer) -> Result<()>,
+) -> Result<Option<BTreeMap<String, f64>>> {
+    renderer.set_pass_timing(true)?;
+    renderer.set_pass_timing_every_frame(true);
+    let samples = pass_samples(renderer, frames, &mut frame);
+    let timed = renderer.pass_timings().is_some();
+    renderer.set_pass_timing_every_frame(false);
+    renderer.set_pass_timing(false)?;
+    let samples = samples?;
+    Ok(timed.then(|| {
+        samples
+            .into_iter()
+            .map(|(key, times)| (key, summarize(times).0))
+            .collect()
+    }))
+}
+
+/// Each pass's times over `frames` read-back frames (see [`pass_medians`]).
+fn pass_samples(
+    renderer: &mut Renderer,
+    frames: usize,
+    frame: &mut impl FnMut(&mut Renderer) -> Result<()>,
+) -> Result<BTreeMap<String, Vec<f64>>> {
+    let mut samples: BTreeMap<String, Vec<f64>> = BTreeMap::new();
+    let mut measured = 0;
+    // Read-backs lag a frame or two: a few extra frames bring the last in.
+    for _ in 0..frames + PASS_TIMING_LAG_FRAMES {
+        let before = renderer.pass_timing_frames();
+        frame(renderer)?;
+        renderer.finish_frame_gpu_ms()?;
+        if renderer.pass_timing_frames() == before {
+            continue;
+        }
+        for timing in renderer.pass_timings().unwrap_or_default() {
+            samples
+                .entry(timing.pass.key().to_owned())
+                .or_default()
+                .push(f64::from(timing.ms));
+        }
+        measured += 1;
+        if measured == frames {
+            break;
+        }
+    }
+    Ok(samples)
+}
+
+/// Frames past the last pass-timed one that its read-back may take.
+const PASS_TIMING_LAG_FRAMES: usize = 3;
 
 /// Error of a deferred final buffer against the forward reference.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -308,6 +378,8 @@ pub fn measure_scene(
             flip_mean: 0.0,
             lighting: crate::bench::record::LIGHTING_POINT.into(),
             spp: None,
+            // The forward frame is one pass.
+            passes: None,
         });
     }
     for &precision in &configurations.precisions {
@@ -332,6 +404,10 @@ pub fn measure_scene(
                         times.push(ms);
                     }
                 }
+                let passes = pass_medians(&mut renderer, pass_timed_frames(frames), |r| {
+                    r.render(&scene.camera, &view)?;
+                    Ok(())
+                })?;
                 let layout = renderer.layout();
                 let image = renderer.read_gbuffer(GbufferSlot::Final)?;
                 let test = GbufferReadback::texels(&layout, GbufferSlot::Final, &image)?;
@@ -360,6 +436,7 @@ pub fn measure_scene(
                     flip_mean: error.flip_mean,
                     lighting: crate::bench::record::LIGHTING_POINT.into(),
                     spp: None,
+                    passes,
                 });
             }
         }
@@ -394,6 +471,18 @@ pub fn run(gpu: &GpuContext, sweep: &Sweep, mut progress: impl FnMut(&str)) -> R
             )?;
         }
     }
+    let floor = match sweep.scenes.first() {
+        Some(scene_name) if sweep.floor => super::floor::measure_floor(
+            &gpu.render_device(),
+            &bench_scene(scene_name, 1)?,
+            (sweep.width, sweep.height),
+            &sweep.precisions,
+            (sweep.warmup, sweep.frames),
+            &mut timing,
+            &mut progress,
+        )?,
+        _ => Vec::new(),
+    };
     let info = gpu.adapter.get_info();
     Ok(BenchReport {
         adapter: info.name,
@@ -401,6 +490,7 @@ pub fn run(gpu: &GpuContext, sweep: &Sweep, mut progress: impl FnMut(&str)) -> R
         size: [sweep.width, sweep.height],
         records,
         timing: timing.name().into(),
+        floor,
     })
 }
 

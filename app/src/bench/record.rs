@@ -6,6 +6,7 @@
 //! A time or an error that could not be measured is `NaN` in memory and
 //! `null` in the JSON (JSON has no NaN), and comes back as `NaN`.
 
+use std::collections::BTreeMap;
 use std::path::Path;
 
 use anyhow::{Context, Result};
@@ -27,6 +28,32 @@ pub struct BenchReport {
     pub timing: String,
     /// One entry per configuration of the sweep.
     pub records: Vec<BenchRecord>,
+    /// The floor microbenchmark (`bench --floor`), one entry per precision
+    /// measured. Not in the DESIGN.md schema, hence optional on load.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub floor: Vec<FloorRecord>,
+}
+
+/// The floor of one g-buffer precision (`crate::bench::floor`): the GPU
+/// time of a fullscreen pass that only writes the bytes the geometry pass
+/// writes, and of one that only reads the bytes the lighting pass reads,
+/// at the report's size and on the bench scene's layout.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct FloorRecord {
+    /// G-buffer precision: `f32`, `f16` or `compact`.
+    pub precision: String,
+    /// Frames timed per pass (after warm-up).
+    pub frames: u32,
+    /// Bytes per pixel the write pass writes (colour slots and depth).
+    pub write_bytes_per_pixel: u32,
+    /// Median GPU time of the write pass, milliseconds.
+    #[serde(with = "nan_as_null")]
+    pub write_ms: f64,
+    /// Bytes per pixel the read pass reads (slots 1–4 and depth).
+    pub read_bytes_per_pixel: u32,
+    /// Median GPU time of the read pass, milliseconds.
+    #[serde(with = "nan_as_null")]
+    pub read_ms: f64,
 }
 
 /// One configuration of the sweep and what it measured.
@@ -72,6 +99,12 @@ pub struct BenchRecord {
     /// Samples per pixel of a reference-path record.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub spp: Option<u32>,
+    /// Median GPU time of each pass, milliseconds, by its DESIGN.md §6 key
+    /// (`geometry`, `culling`, `lighting`, `view`, ...), from frames timed
+    /// pass by pass after the frame-timed ones; absent where the adapter
+    /// has no timestamps between passes.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub passes: Option<BTreeMap<String, f64>>,
 }
 
 /// [`BenchRecord::lighting`] values.
@@ -212,6 +245,7 @@ mod tests {
             flip_mean: rmse * 2.0,
             lighting: LIGHTING_POINT.into(),
             spp: None,
+            passes: None,
         }
     }
 
@@ -221,6 +255,7 @@ mod tests {
             backend: "vulkan".into(),
             size: [1280, 720],
             timing: "cpu-submit-poll".into(),
+            floor: Vec::new(),
             records,
         }
     }

@@ -117,6 +117,44 @@ pub(crate) fn surface_pipeline(
     })
 }
 
+/// The colour targets of the g-buffer slots the geometry pass writes (at
+/// their `geometry_location`s; a slot the layout does not allocate gets no
+/// target, and the shader's output there is discarded). The floor's write
+/// pass (`passes/floor.rs`) writes the same ones.
+pub(crate) fn gbuffer_colour_targets(
+    layout: &GbufferLayout,
+) -> Vec<Option<wgpu::ColorTargetState>> {
+    GbufferSlot::ALL
+        .into_iter()
+        .filter(|s| s.geometry_location().is_some())
+        .map(|s| {
+            layout.allocates(s).then_some(wgpu::ColorTargetState {
+                format: layout.format(s),
+                blend: None,
+                write_mask: wgpu::ColorWrites::ALL,
+            })
+        })
+        .collect()
+}
+
+/// The attachments of [`gbuffer_colour_targets`] in `targets`, cleared to
+/// zero (material id 0: the background).
+pub(crate) fn gbuffer_colour_attachments(
+    targets: &RenderTargets,
+) -> Vec<Option<wgpu::RenderPassColorAttachment<'_>>> {
+    GbufferSlot::ALL
+        .into_iter()
+        .filter(|s| s.geometry_location().is_some())
+        .map(|s| {
+            if targets.layout.allocates(s) {
+                cleared_colour(targets.view(s), wgpu::Color::TRANSPARENT)
+            } else {
+                None
+            }
+        })
+        .collect()
+}
+
 /// The frame, object and material layouts at their `GEOMETRY_GROUP_*`
 /// indices: the first bind groups of every [`surface_pipeline`].
 pub(crate) fn surface_groups(frame: &FrameResources) -> [Option<&wgpu::BindGroupLayout>; 3] {
@@ -186,19 +224,7 @@ impl GeometryPass {
         let device = pipelines.device();
         let shader = create_shader(device, Program::Geometry, layout)?;
         let groups = surface_groups(frame);
-        let targets: Vec<Option<wgpu::ColorTargetState>> = GbufferSlot::ALL
-            .into_iter()
-            .filter(|s| s.geometry_location().is_some())
-            .map(|s| {
-                // A slot the layout does not allocate gets no target: the
-                // shader's output there is discarded.
-                layout.allocates(s).then_some(wgpu::ColorTargetState {
-                    format: layout.format(s),
-                    blend: None,
-                    write_mask: wgpu::ColorWrites::ALL,
-                })
-            })
-            .collect();
+        let targets = gbuffer_colour_targets(layout);
         let pipeline = surface_pipeline(
             pipelines, layout, "geometry", &shader, &groups, "fs_main", &targets,
         )?;
@@ -217,22 +243,10 @@ impl GeometryPass {
     ) {
         // Clearing to zero writes material id 0: the background.
         const _: () = assert!(crate::scene::BACKGROUND_ID == 0);
-        let attachments: Vec<Option<wgpu::RenderPassColorAttachment>> = GbufferSlot::ALL
-            .into_iter()
-            .filter(|s| s.geometry_location().is_some())
-            .map(|s| {
-                // A slot the layout does not allocate gets no attachment.
-                if targets.layout.allocates(s) {
-                    cleared_colour(targets.view(s), wgpu::Color::TRANSPARENT)
-                } else {
-                    None
-                }
-            })
-            .collect();
         let mut pass = begin_render_pass(
             encoder,
             "geometry",
-            &attachments,
+            &gbuffer_colour_attachments(targets),
             depth_attachment(&targets.depth.1, wgpu::LoadOp::Clear(DEPTH_CLEAR)),
         );
         pass.set_pipeline(&self.pipeline);

@@ -5,6 +5,7 @@
 //! [`crate::renderer::Renderer::render`] calls them in order.
 
 pub mod depth_copy;
+pub mod floor;
 pub mod forward;
 pub mod frame_resources;
 pub mod fullscreen;

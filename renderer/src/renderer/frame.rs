@@ -182,6 +182,13 @@ impl Renderer {
         self.profiler.set_enabled(enabled)
     }
 
+    /// Times the passes of every frame (`true`) rather than one frame in
+    /// [`crate::pass_timing::PASS_TIMING_INTERVAL`]: the bench's pass-timed
+    /// frames, where each frame's figures are collected.
+    pub fn set_pass_timing_every_frame(&mut self, every_frame: bool) {
+        self.profiler.set_every_frame(every_frame);
+    }
+
     /// The GPU time of the last environment prefilter (which runs in one
     /// frame only), where timestamps measured it.
     pub fn last_prefilter_timing(&self) -> Option<PassTiming> {

@@ -33,6 +33,7 @@ mod edit;
 mod environment_frame;
 #[cfg(test)]
 mod fault_tests;
+mod floor_frame;
 mod forward_frame;
 mod frame;
 mod layout;

@@ -5,6 +5,7 @@
 //! ([`summary`]).
 
 pub mod charts;
+pub mod passes_table;
 pub mod summary;
 
 use std::str::FromStr;
@@ -98,6 +99,7 @@ pub fn sweep(args: &BenchArgs) -> Result<Sweep> {
             measure::BENCH_SCENES.contains(&s).then(|| s.to_string())
         })?;
     }
+    sweep.floor = args.floor;
     if let Some(frames) = args.frames {
         if frames == 0 {
             bail!("--frames must be at least 1");
@@ -147,9 +149,17 @@ pub fn append(earlier: BenchReport, newer: BenchReport) -> Result<BenchReport> {
     } else {
         format!("{} and {}", earlier.timing, newer.timing)
     };
+    // The floor likewise: a precision measured again keeps the newer one.
+    let mut floor: Vec<record::FloorRecord> = earlier
+        .floor
+        .into_iter()
+        .filter(|old| !newer.floor.iter().any(|new| new.precision == old.precision))
+        .collect();
+    floor.extend(newer.floor);
     Ok(BenchReport {
         records,
         timing,
+        floor,
         ..newer
     })
 }
@@ -255,6 +265,7 @@ fn run_ibl(args: &BenchArgs, sweep: &Sweep, gpu: &GpuContext) -> Result<()> {
         size: [sweep.width, sweep.height],
         records,
         timing: timing.name().into(),
+        floor: Vec::new(),
     };
     save_report(args, report)
 }

@@ -125,6 +125,22 @@ pub fn targets(report: &BenchReport) -> Vec<TargetCheck> {
         bound: 2.0,
         at_least: true,
     });
+    // Issue 15: the floor of a frame, deferred against forward at 1 light.
+    let one_light_deferred = ["naive", "tiled"]
+        .iter()
+        .filter_map(|culling| find(r, "many-lights", 1, culling, "f32"))
+        .map(|d| d.ms_median)
+        .reduce(f64::min);
+    out.push(TargetCheck {
+        name:
+            "1-light deferred (faster of naive and tiled, f32) vs forward, many-lights (time ratio)"
+                .into(),
+        measured: one_light_deferred
+            .zip(find(r, "many-lights", 1, FORWARD_CULLING, "f32"))
+            .map(|(deferred, forward)| deferred / forward.ms_median),
+        bound: 1.3,
+        at_least: false,
+    });
     // Issue 13: the environment paths against one point light.
     let baseline = ibl_record(r, LIGHTING_POINT, None);
     let ratio = |lighting: &str, spp: Option<u32>| {
@@ -226,6 +242,7 @@ pub fn markdown(report: &BenchReport) -> String {
             r.flip_mean
         );
     }
+    out += &super::passes_table::markdown(report);
     out
 }
 
@@ -261,6 +278,7 @@ mod tests {
             flip_mean: 0.0,
             lighting: crate::bench::record::LIGHTING_POINT.into(),
             spp: None,
+            passes: None,
         }
     }
 
@@ -281,6 +299,7 @@ mod tests {
             backend: "test".into(),
             size: [1, 1],
             timing: String::new(),
+            floor: Vec::new(),
             records: vec![
                 ibl(LIGHTING_POINT, None, 10.0, f64::NAN),
                 ibl(LIGHTING_REFERENCE, Some(1), 25.0, 0.5),
@@ -312,6 +331,7 @@ mod tests {
             backend: "Vulkan".into(),
             size: [1280, 720],
             timing: "gpu-timestamps".into(),
+            floor: Vec::new(),
             records: vec![
                 record("many-lights", 1024, "naive", "f32", 1000.0, 1e-7),
                 record("many-lights", 1024, "tiled", "f32", 10.0, 1e-7),
@@ -320,6 +340,9 @@ mod tests {
                 record("many-lights", 1024, "naive", "f16", 600.0, 1e-3),
                 record("many-lights", 256, "naive", "f32", 100.0, 1e-7),
                 record("many-lights", 256, "tiled", "f32", 10.0, 1e-7),
+                record("many-lights", 1, FORWARD_CULLING, "f32", 4.0, 0.0),
+                record("many-lights", 1, "naive", "f32", 6.0, 1e-7),
+                record("many-lights", 1, "tiled", "f32", 5.0, 1e-7),
             ],
         };
         let checks = targets(&report);
@@ -336,6 +359,8 @@ mod tests {
         assert_eq!(error.met(), Some(true));
         let forward = by("deferred").unwrap_or_else(|| panic!("{checks:?}"));
         assert_eq!(forward.met(), None, "no stacked-panels records");
+        let floor = by("1-light deferred").unwrap_or_else(|| panic!("{checks:?}"));
+        assert_eq!((floor.measured, floor.met()), (Some(1.25), Some(true)));
         let text = markdown(&report);
         assert!(
             text.contains(

@@ -30,6 +30,7 @@ fn record(lights: u32, culling: &str, precision: &str, encoding: &str) -> BenchR
         flip_mean: 1e-3,
         lighting: crate::bench::record::LIGHTING_POINT.into(),
         spp: None,
+        passes: None,
     }
 }
 
@@ -39,6 +40,7 @@ fn report(records: Vec<BenchRecord>) -> BenchReport {
         backend: "vulkan".into(),
         size: [1280, 720],
         timing: "cpu-submit-poll".into(),
+        floor: Vec::new(),
         records,
     }
 }
