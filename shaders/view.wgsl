@@ -44,8 +44,16 @@
 // IBL_ERROR_MAX_RELATIVE (white); the reference's luminance is floored at
 // IBL_ERROR_REFERENCE_FLOOR so black surfaces do not divide by zero.
 
+// The view mode this pipeline draws (VIEW_*): a pipeline-overridable
+// constant, fixed when the pipeline is built (renderer/src/passes/view.rs
+// builds one per mode, on the mode's first frame). Not a uniform or storage
+// value: llvmpipe runs both sides of every branch on a value it cannot see
+// at compile time, so a runtime mode cost the pass every mode's work (3×
+// the final view's time, docs/performance-floor.md); and a uniform is what
+// lavapipe inlines into the variants it leaks (docs/reliability-gpu.md).
+override VIEW_MODE: u32;
+
 struct ViewUniform {
-    mode: u32,
     // Linear multiplier on radiance (the final view): 2^EV.
     exposure: f32,
     // The position view shows 0.5 + 0.5 · p / position_scale.
@@ -55,9 +63,6 @@ struct ViewUniform {
     // 1 where the final texel holds the ibl-error view's terms (the
     // Compare layout), else 0.
     ibl_error_valid: u32,
-    _pad0: u32,
-    _pad1: u32,
-    _pad2: u32,
 }
 
 @group(FULLSCREEN_GROUP) @binding(GBUFFER_BINDING_SILHOUETTE) var gbuffer_silhouette: texture_2d<f32>;
@@ -155,7 +160,7 @@ fn legend_colour(pixel: vec2<i32>) -> vec3<f32> {
     if p.x < 0 || p.y < 0 || p.y >= VIEW_LEGEND_BOX_PX {
         return vec3<f32>(0.0);
     }
-    if view.mode == VIEW_QUANTIZATION_ERROR || view.mode == VIEW_IBL_ERROR {
+    if VIEW_MODE == VIEW_QUANTIZATION_ERROR || VIEW_MODE == VIEW_IBL_ERROR {
         let ramp = VIEW_LEGEND_WIDTH_PX - 2 * VIEW_LEGEND_MARGIN_PX;
         if p.x >= ramp {
             return vec3<f32>(0.0);
@@ -176,20 +181,26 @@ fn legend_colour(pixel: vec2<i32>) -> vec3<f32> {
     }
 }
 
+// The output texel of `colour`.
+fn view_output(colour: vec3<f32>) -> vec4<f32> {
+    return vec4<f32>(clamp(colour, vec3<f32>(0.0), vec3<f32>(1.0)), 1.0);
+}
+
 @fragment
 fn fs_main(@builtin(position) frag_coord: vec4<f32>) -> @location(0) vec4<f32> {
     let pixel = vec2<i32>(frag_coord.xy);
+    // The final views read the final slot alone.
+    if VIEW_MODE == VIEW_FINAL {
+        return view_output(linear_to_srgb(tonemap(load(gbuffer_final, pixel).rgb * view.exposure, view.tonemap)));
+    }
+    if VIEW_MODE == VIEW_FINAL_BUFFER {
+        return view_output(linear_to_srgb(load(gbuffer_final, pixel).rgb));
+    }
     let s = gbuffer_load(pixel);
     let background = s.material_id == MATERIAL_BACKGROUND;
 
     var colour = vec3<f32>(0.0);
-    switch view.mode {
-        case VIEW_FINAL: {
-            colour = linear_to_srgb(tonemap(load(gbuffer_final, pixel).rgb * view.exposure, view.tonemap));
-        }
-        case VIEW_FINAL_BUFFER: {
-            colour = linear_to_srgb(load(gbuffer_final, pixel).rgb);
-        }
+    switch VIEW_MODE {
         // Diffuse is a linear colour: show it as that colour.
         case VIEW_DIFFUSE: { colour = linear_to_srgb(s.diffuse); }
         case VIEW_POSITION: {
@@ -236,5 +247,5 @@ fn fs_main(@builtin(position) frag_coord: vec4<f32>) -> @location(0) vec4<f32> {
         }
         default: { colour = neutral_pattern(pixel); }
     }
-    return vec4<f32>(clamp(colour, vec3<f32>(0.0), vec3<f32>(1.0)), 1.0);
+    return view_output(colour);
 }

@@ -131,14 +131,12 @@ pub struct ShadingUniform {
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Pod, Zeroable)]
 pub struct ViewUniform {
-    pub mode: u32,
     pub exposure: f32,
     pub position_scale: f32,
     /// [`crate::tonemap::ToneMap::id`] of the final view.
     pub tonemap: u32,
     /// 1 where g-buffer 6 holds the ibl-error view's terms.
     pub ibl_error_valid: u32,
-    pub _pad: [u32; 3],
 }
 
 /// `PointLight` of lighting.wgsl: an eye-space light.

@@ -36,6 +36,26 @@ pub fn fullscreen_pipeline_with_entry(
     target: wgpu::TextureFormat,
     fragment_entry: &str,
 ) -> Result<wgpu::RenderPipeline> {
+    fullscreen_pipeline_with_constants(
+        pipelines,
+        label,
+        shader,
+        bind_group_layout,
+        target,
+        (fragment_entry, &[]),
+    )
+}
+
+/// [`fullscreen_pipeline_with_entry`] with the fragment stage's
+/// pipeline-overridable constants (`override` in WGSL) set to `constants`.
+pub fn fullscreen_pipeline_with_constants(
+    pipelines: &PipelineFactory<'_>,
+    label: &str,
+    shader: &wgpu::ShaderModule,
+    bind_group_layout: &wgpu::BindGroupLayout,
+    target: wgpu::TextureFormat,
+    (fragment_entry, constants): (&str, &[(&str, f64)]),
+) -> Result<wgpu::RenderPipeline> {
     let device = pipelines.device();
     checked(device, &format!("{label} pipeline"), || {
         let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
@@ -58,7 +78,10 @@ pub fn fullscreen_pipeline_with_entry(
             fragment: Some(wgpu::FragmentState {
                 module: shader,
                 entry_point: Some(fragment_entry),
-                compilation_options: Default::default(),
+                compilation_options: wgpu::PipelineCompilationOptions {
+                    constants,
+                    ..Default::default()
+                },
                 targets: &[Some(wgpu::ColorTargetState {
                     format: target,
                     blend: None,

@@ -4,15 +4,21 @@
 //! Reads: all six g-buffer textures, depth (compact layout) and, for the quantization-error view,
 //! the forward pass's normal target (a 1×1 placeholder otherwise). Writes:
 //! output.
+//!
+//! One pipeline per view mode, the mode a pipeline-overridable constant
+//! (`VIEW_MODE`), built on the mode's first frame and kept: a mode the
+//! shader reads at run time made llvmpipe run every mode's code for every
+//! pixel (docs/performance-floor.md).
 
 use crate::error::Result;
 use crate::gbuffer::{F32_STORAGE_FORMAT, GbufferLayout, GbufferSlot, OUTPUT_FORMAT};
 use crate::passes::frame_resources::FrameResources;
-use crate::passes::fullscreen::{draw_fullscreen, fullscreen_pipeline};
+use crate::passes::fullscreen::{draw_fullscreen, fullscreen_pipeline_with_constants};
 use crate::passes::gbuffer_read::GbufferRead;
 use crate::passes::{constants_entry, create_shader, gbuffer_sample_type, gbuffer_texture_entry};
 use crate::pipelines::PipelineFactory;
-use crate::shaders::{Program, slots};
+use crate::scene::ViewMode;
+use crate::shaders::{Program, slots, view_mode_number};
 use crate::targets::RenderTargets;
 
 /// The slots the view pass binds itself (the rest come from [`GbufferRead`]).
@@ -21,7 +27,11 @@ const OWN_SLOTS: [GbufferSlot; 2] = [GbufferSlot::Silhouette, GbufferSlot::Final
 pub struct ViewPass {
     /// The g-buffer inputs (slots 1–4, depth, reconstruction constants).
     gbuffer: GbufferRead,
-    pipeline: wgpu::RenderPipeline,
+    shader: wgpu::ShaderModule,
+    /// The pipelines built so far, by the mode they draw.
+    pipelines: Vec<(ViewMode, wgpu::RenderPipeline)>,
+    /// The mode [`ViewPass::encode`] draws ([`ViewPass::set_mode`]).
+    mode: ViewMode,
     bind_group_layout: wgpu::BindGroupLayout,
     bind_group: Option<wgpu::BindGroup>,
     /// Bound as the reference normal until the forward pass provides one.
@@ -51,13 +61,6 @@ impl ViewPass {
             label: Some("view"),
             entries: &entries,
         });
-        let pipeline = fullscreen_pipeline(
-            pipelines,
-            "view",
-            &shader,
-            &bind_group_layout,
-            OUTPUT_FORMAT,
-        )?;
         let texture = device.create_texture(&wgpu::TextureDescriptor {
             label: Some("view reference normal placeholder"),
             size: wgpu::Extent3d {
@@ -75,7 +78,9 @@ impl ViewPass {
         let view = texture.create_view(&wgpu::TextureViewDescriptor::default());
         Ok(ViewPass {
             gbuffer,
-            pipeline,
+            shader,
+            pipelines: Vec::new(),
+            mode: ViewMode::Final,
             bind_group_layout,
             bind_group: None,
             placeholder: (texture, view),
@@ -133,8 +138,32 @@ impl ViewPass {
         }));
     }
 
+    /// Draws `mode` from now on, building its pipeline if this is its
+    /// first frame (through `pipelines`, which counts it).
+    pub fn set_mode(&mut self, pipelines: &PipelineFactory<'_>, mode: ViewMode) -> Result<()> {
+        if !self.pipelines.iter().any(|(built, _)| *built == mode) {
+            let pipeline = fullscreen_pipeline_with_constants(
+                pipelines,
+                "view",
+                &self.shader,
+                &self.bind_group_layout,
+                OUTPUT_FORMAT,
+                (
+                    "fs_main",
+                    &[("VIEW_MODE", f64::from(view_mode_number(mode)))],
+                ),
+            )?;
+            self.pipelines.push((mode, pipeline));
+        }
+        self.mode = mode;
+        Ok(())
+    }
+
     pub fn encode(&self, encoder: &mut wgpu::CommandEncoder, targets: &RenderTargets) {
         let Some(bind_group) = &self.bind_group else {
+            return;
+        };
+        let Some((_, pipeline)) = self.pipelines.iter().find(|(mode, _)| *mode == self.mode) else {
             return;
         };
         draw_fullscreen(
@@ -142,7 +171,7 @@ impl ViewPass {
             "view",
             &targets.output.1,
             wgpu::Color::BLACK,
-            &self.pipeline,
+            pipeline,
             bind_group,
         );
     }

@@ -21,6 +21,7 @@ impl Renderer {
         if quantization {
             self.ensure_forward()?;
         }
+        self.ensure_view_mode(view.mode)?;
         let size = self.size();
         let radius = self.write_frame_uniforms(
             camera,
@@ -34,14 +35,12 @@ impl Renderer {
         self.frame.write_view(
             &self.queue,
             &ViewUniform {
-                mode: crate::shaders::view_mode_number(view.mode),
                 exposure: view.exposure,
                 position_scale: radius * 2.0 + camera.distance,
                 tonemap: view.tonemap.id(),
                 ibl_error_valid: u32::from(
                     passes.layout.environment == crate::gbuffer::EnvironmentLighting::Compare,
                 ),
-                _pad: [0; 3],
             },
         );
 

@@ -161,4 +161,13 @@ impl Renderer {
             .as_ref()
             .map(|fault| fault.message.as_str())
     }
+
+    /// The view pass draws `mode` (its pipeline built on the mode's first
+    /// frame, counted in [`super::RendererStats::pipeline_creations`]).
+    pub(super) fn ensure_view_mode(&mut self, mode: crate::scene::ViewMode) -> Result<()> {
+        let pipelines = PipelineFactory::new(&self.device);
+        let set = self.passes.view.set_mode(&pipelines, mode);
+        self.stats.pipeline_creations += pipelines.created();
+        set
+    }
 }

@@ -8,6 +8,7 @@ mod culling;
 mod editing;
 mod encodings;
 mod environment;
+mod floor;
 mod forward;
 mod furnace;
 mod goldens;

@@ -96,9 +96,8 @@ pub fn markdown(report: &BenchReport) -> String {
         let other: f64 = passes
             .iter()
             .filter(|(key, _)| !PASS_COLUMNS.iter().any(|(k, _)| k == key))
-            .map(|(_, ms)| ms)
-            .sum();
-        let sum: f64 = passes.values().sum();
+            .fold(0.0, |total, (_, ms)| total + ms);
+        let sum = passes.values().fold(0.0, |total, ms| total + ms);
         let _ = writeln!(out, " {other:.1} | {sum:.1} | {:.1} |", r.ms_median);
     }
     out
