@@ -143,6 +143,12 @@ impl Renderer {
         Ok(&self.targets.output.0)
     }
 
+    /// Whether the last frame was culled in tiles (`--culling tiled`, or
+    /// `auto` with enough lights).
+    pub fn frame_tiled(&self) -> bool {
+        self.frame_tiled
+    }
+
     /// Waits for the last submitted frame (deferred or forward) and returns
     /// its GPU time from timestamp queries, where the device has them
     /// (blocking: for benchmarks; the status bar uses [`Renderer::gpu_frame_ms`]).

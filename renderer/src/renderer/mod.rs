@@ -573,12 +573,6 @@ impl Renderer {
         radius
     }
 
-    /// Whether the last frame was culled in tiles (`--culling tiled`, or
-    /// `auto` with enough lights).
-    pub fn frame_tiled(&self) -> bool {
-        self.frame_tiled
-    }
-
     /// Waits for the GPU to finish submitted work.
     pub fn wait_idle(&self) -> Result<()> {
         self.watch.check_lost("waiting for the GPU")?;
