@@ -15,7 +15,7 @@ bin="${UBERSHADE_BIN:-target/release/ubershade}"
 out=docs/bench
 rm -rf "$out"
 # many-lights: every light count up to 1024 × culling × precision (octahedral).
-"$bin" bench --out "$out" --scenes many-lights --lights 1,16,64,256,1024 \
+"$bin" bench --floor --out "$out" --scenes many-lights --lights 1,16,64,256,1024 \
     --culling forward,naive,tiled,auto --precision f32,f16,compact --encoding octahedral
 # 4096 lights: the culled strategies only (naive and forward take 16–25 s a frame here).
 "$bin" bench --append --out "$out" --scenes many-lights --lights 4096 \

@@ -23,6 +23,9 @@ pub enum ShaderFault {
 
 /// The replacement source of [`ShaderFault::GlUntranslatable`].
 const FLAT_FIRST_WGSL: &str = "
+// The view pass's pipeline constant (unused here).
+override VIEW_MODE: u32 = 0u;
+
 struct Varyings {
     @builtin(position) position: vec4<f32>,
     @location(0) @interpolate(flat, first) tint: vec4<f32>,

@@ -39,7 +39,13 @@ pub struct ViewPass {
 }
 
 impl ViewPass {
-    pub fn new(pipelines: &PipelineFactory<'_>, layout: &GbufferLayout) -> Result<Self> {
+    /// The pass for `layout`, with `mode`'s pipeline built (so a layout
+    /// whose view pipeline fails fails as a whole).
+    pub fn new(
+        pipelines: &PipelineFactory<'_>,
+        layout: &GbufferLayout,
+        mode: ViewMode,
+    ) -> Result<Self> {
         let device = pipelines.device();
         let shader = create_shader(device, Program::View, layout)?;
         let gbuffer = GbufferRead::new(layout);
@@ -76,15 +82,17 @@ impl ViewPass {
             view_formats: &[],
         });
         let view = texture.create_view(&wgpu::TextureViewDescriptor::default());
-        Ok(ViewPass {
+        let mut pass = ViewPass {
             gbuffer,
             shader,
             pipelines: Vec::new(),
-            mode: ViewMode::Final,
+            mode,
             bind_group_layout,
             bind_group: None,
             placeholder: (texture, view),
-        })
+        };
+        pass.set_mode(pipelines, mode)?;
+        Ok(pass)
     }
 
     /// Rebuilds the bind group for new targets (with the placeholder as

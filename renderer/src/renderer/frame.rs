@@ -143,6 +143,16 @@ impl Renderer {
         Ok(&self.targets.output.0)
     }
 
+    /// The output texture of the last frame.
+    pub fn output_texture(&self) -> &wgpu::Texture {
+        &self.targets.output.0
+    }
+
+    /// A view of the output texture (sRGB-encoded bytes, what egui expects).
+    pub fn display_view(&self) -> &wgpu::TextureView {
+        &self.targets.output.1
+    }
+
     /// Whether the last frame was culled in tiles (`--culling tiled`, or
     /// `auto` with enough lights).
     pub fn frame_tiled(&self) -> bool {

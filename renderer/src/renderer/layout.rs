@@ -90,7 +90,7 @@ impl Renderer {
         {
             Ok(())
         } else {
-            self.switch_layout(wanted)
+            self.switch_layout(wanted, view.mode)
         };
         let has_tangents = self.passes.layout.has_tangents();
         if let Some(scene) = &mut self.scene {
@@ -101,9 +101,10 @@ impl Renderer {
         result
     }
 
-    /// Builds targets and passes for `layout` and replaces the current ones
-    /// only once both exist: a failed build keeps the current layout working.
-    fn switch_layout(&mut self, layout: GbufferLayout) -> Result<()> {
+    /// Builds targets and passes for `layout` (the view pass for `mode`)
+    /// and replaces the current ones only once both exist: a failed build
+    /// keeps the current layout working.
+    fn switch_layout(&mut self, layout: GbufferLayout, mode: ViewMode) -> Result<()> {
         let (width, height) = self.size();
         let pipelines = PipelineFactory::new(&self.device);
         let built = error_scoped(&self.device, "allocating the g-buffer", || {
@@ -113,7 +114,7 @@ impl Renderer {
             Ok((
                 Passes::new(
                     &pipelines,
-                    layout,
+                    (layout, mode),
                     &targets,
                     &self.frame,
                     self.environment.as_ref(),
@@ -164,7 +165,7 @@ impl Renderer {
 
     /// The view pass draws `mode` (its pipeline built on the mode's first
     /// frame, counted in [`super::RendererStats::pipeline_creations`]).
-    pub(super) fn ensure_view_mode(&mut self, mode: crate::scene::ViewMode) -> Result<()> {
+    pub(super) fn ensure_view_mode(&mut self, mode: ViewMode) -> Result<()> {
         let pipelines = PipelineFactory::new(&self.device);
         let set = self.passes.view.set_mode(&pipelines, mode);
         self.stats.pipeline_creations += pipelines.created();

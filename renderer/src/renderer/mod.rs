@@ -113,11 +113,12 @@ struct Passes {
 }
 
 impl Passes {
-    /// Builds every pass of `layout`; the pipelines go through
-    /// `pipelines` (counted there, also when a later pass fails).
+    /// Builds every pass of `layout`, the view pass for `mode`; the
+    /// pipelines go through `pipelines` (counted there, also when a later
+    /// pass fails).
     fn new(
         pipelines: &PipelineFactory<'_>,
-        layout: GbufferLayout,
+        (layout, mode): (GbufferLayout, crate::scene::ViewMode),
         targets: &RenderTargets,
         frame: &FrameResources,
         environment: Option<&EnvironmentBuffers>,
@@ -125,7 +126,7 @@ impl Passes {
         let device = pipelines.device();
         let geometry = GeometryPass::new(pipelines, &layout, frame)?;
         let ubershader = UbershaderPass::new(pipelines, &layout)?;
-        let mut view = ViewPass::new(pipelines, &layout)?;
+        let mut view = ViewPass::new(pipelines, &layout, mode)?;
         let wireframe = WireframePass::new(pipelines, &layout, frame)?;
         let light_culling = LightCullingPass::new(pipelines, &layout)?;
         let ibl = if layout.environment.reference() {
@@ -265,7 +266,13 @@ impl Renderer {
         })?;
         let frame = FrameResources::new(&device);
         let pipelines = PipelineFactory::new(&device);
-        let passes = Passes::new(&pipelines, layout, &targets, &frame, None)?;
+        let passes = Passes::new(
+            &pipelines,
+            (layout, config.view.mode),
+            &targets,
+            &frame,
+            None,
+        )?;
         let pipeline_creations = pipelines.created();
         let timer = GpuTimer::new(&device, &queue);
         let profiler = PassProfiler::new(&device)?;
@@ -581,15 +588,5 @@ impl Renderer {
             wgpu::PollType::wait_indefinitely(),
             "waiting for the GPU failed",
         )
-    }
-
-    /// The output texture of the last frame.
-    pub fn output_texture(&self) -> &wgpu::Texture {
-        &self.targets.output.0
-    }
-
-    /// A view of the output texture (sRGB-encoded bytes, what egui expects).
-    pub fn display_view(&self) -> &wgpu::TextureView {
-        &self.targets.output.1
     }
 }
