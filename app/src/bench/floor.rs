@@ -7,11 +7,9 @@
 //! frame's passes as ratios to them.
 
 use anyhow::Result;
-use ubershade_renderer::gbuffer::ModelSet;
 use ubershade_renderer::gpu_faults::RenderDevice;
 use ubershade_renderer::passes::floor::FloorKind;
 use ubershade_renderer::scene::{Precision, Scene, ViewSettings};
-use ubershade_renderer::{Renderer, RendererConfig};
 
 use super::measure::{Timing, summarize, timed};
 use super::record::FloorRecord;
@@ -27,14 +25,7 @@ pub fn measure_floor(
     timing: &mut Timing,
     progress: &mut dyn FnMut(&str),
 ) -> Result<Vec<FloorRecord>> {
-    let config = RendererConfig {
-        width,
-        height,
-        view: scene.view,
-    };
-    let mut renderer = Renderer::on_device(gpu, config, ModelSet::of_materials(&scene.materials))?;
-    renderer.set_pass_timing(false)?;
-    renderer.upload(scene)?;
+    let mut renderer = super::ibl::renderer_for(gpu, scene, scene.view, (width, height))?;
     let mut records = Vec::new();
     for &precision in precisions {
         let view = ViewSettings {

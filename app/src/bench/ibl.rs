@@ -93,8 +93,9 @@ fn record(lighting: &str, spp: Option<u32>, frames: usize, times: Vec<f64>) -> B
     }
 }
 
-/// A renderer on `gpu` at `size` with `scene` uploaded.
-fn renderer_for(
+/// A renderer on `gpu` at `size` with `scene` uploaded, per-pass timestamps
+/// off (the floor's renderer too).
+pub(super) fn renderer_for(
     gpu: &RenderDevice,
     scene: &Scene,
     view: ViewSettings,

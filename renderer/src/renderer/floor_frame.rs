@@ -29,16 +29,9 @@ impl Renderer {
             .create_command_encoder(&wgpu::CommandEncoderDescriptor {
                 label: Some("floor"),
             });
-        if let Some(timer) = &mut self.timer {
-            timer.collect(&self.device);
-            timer.start(&mut encoder);
-        }
+        self.start_frame_timer(&mut encoder);
         pass.encode(&mut encoder, &self.targets, kind);
-        let timed = self.timer.as_ref().is_some_and(|t| t.end(&mut encoder));
-        self.queue.submit([encoder.finish()]);
-        if let Some(timer) = &mut self.timer {
-            timer.after_submit(timed);
-        }
+        self.submit_with_frame_timer(encoder);
         if let Some(error) = pollster::block_on(scope.pop()) {
             return Err(RendererError::Gpu(error.to_string()));
         }

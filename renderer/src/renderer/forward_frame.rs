@@ -57,20 +57,17 @@ impl Renderer {
         );
         let (_, background) = self.ambient_and_background();
         let size = self.size();
-        let passes = &mut self.passes;
         let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
         let mut encoder = self
             .device
             .create_command_encoder(&wgpu::CommandEncoderDescriptor {
                 label: Some("forward frame"),
             });
+        self.start_frame_timer(&mut encoder);
+        let passes = &mut self.passes;
         let Some(forward) = passes.forward.as_mut() else {
             return Err(RendererError::Gpu("the forward pass was not built".into()));
         };
-        if let Some(timer) = &mut self.timer {
-            timer.collect(&self.device);
-            timer.start(&mut encoder);
-        }
         let empty = Vec::new();
         let (scene_objects, meshes) = match &self.scene {
             Some(s) => (&s.objects, &s.meshes),
@@ -90,11 +87,7 @@ impl Renderer {
             );
         }
         encoder.pop_debug_group();
-        let timed = self.timer.as_ref().is_some_and(|t| t.end(&mut encoder));
-        self.queue.submit([encoder.finish()]);
-        if let Some(timer) = &mut self.timer {
-            timer.after_submit(timed);
-        }
+        self.submit_with_frame_timer(encoder);
         if let Some(error) = pollster::block_on(scope.pop()) {
             return Err(RendererError::Gpu(error.to_string()));
         }

@@ -159,6 +159,26 @@ impl Renderer {
         self.frame_tiled
     }
 
+    /// Reads the frame timer's last result and writes its start timestamp
+    /// into `encoder` (the forward frame and the floor passes; the deferred
+    /// frame does the same around its profiler scopes).
+    pub(super) fn start_frame_timer(&mut self, encoder: &mut wgpu::CommandEncoder) {
+        if let Some(timer) = &mut self.timer {
+            timer.collect(&self.device);
+            timer.start(encoder);
+        }
+    }
+
+    /// Writes the frame timer's end timestamp into `encoder`, submits it
+    /// and starts the timer's read-back.
+    pub(super) fn submit_with_frame_timer(&mut self, mut encoder: wgpu::CommandEncoder) {
+        let timed = self.timer.as_ref().is_some_and(|t| t.end(&mut encoder));
+        self.queue.submit([encoder.finish()]);
+        if let Some(timer) = &mut self.timer {
+            timer.after_submit(timed);
+        }
+    }
+
     /// Waits for the last submitted frame (deferred or forward) and returns
     /// its GPU time from timestamp queries, where the device has them
     /// (blocking: for benchmarks; the status bar uses [`Renderer::gpu_frame_ms`]).
