@@ -22,6 +22,7 @@ impl Renderer {
             self.ensure_forward()?;
         }
         self.ensure_view_mode(view.mode)?;
+        self.ensure_surface_pipelines()?;
         let size = self.size();
         let radius = self.write_frame_uniforms(
             camera,
