@@ -193,4 +193,17 @@ impl Renderer {
         self.stats.pipeline_creations += pipelines.created();
         built
     }
+
+    /// Builds the light-culling pipeline of this frame's tile culling mode
+    /// if it is not built yet (on the mode's first frame, counted in
+    /// [`super::RendererStats::pipeline_creations`]).
+    pub(super) fn ensure_culling_pipeline(&mut self) -> Result<()> {
+        let Some(mode) = self.frame_culling else {
+            return Ok(());
+        };
+        let pipelines = PipelineFactory::new(&self.device);
+        let built = self.passes.light_culling.prepare(&pipelines, mode);
+        self.stats.pipeline_creations += pipelines.created();
+        built
+    }
 }
