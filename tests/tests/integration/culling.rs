@@ -34,6 +34,10 @@ const TILED: [(Culling, TileCulling); 2] = [
     (Culling::Tiled25D, TileCulling::DepthMask),
 ];
 
+/// A frame's final buffer, how it culled its tiles (if it did), and its
+/// per-tile light counts when it did.
+type CulledFrame = (Vec<[f32; 4]>, Option<TileCulling>, Vec<u32>);
+
 /// The final buffer of `scene` with `culling`, how the frame culled its
 /// tiles (if it did), and its per-tile light counts when it did.
 fn final_buffer(
@@ -41,7 +45,7 @@ fn final_buffer(
     scene: &Scene,
     precision: Precision,
     culling: Culling,
-) -> Result<(Vec<[f32; 4]>, Option<TileCulling>, Vec<u32>)> {
+) -> Result<CulledFrame> {
     let view = ViewSettings {
         precision,
         culling,

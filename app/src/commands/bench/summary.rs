@@ -380,11 +380,9 @@ mod tests {
         let floor = by("1-light deferred").unwrap_or_else(|| panic!("{checks:?}"));
         assert_eq!((floor.measured, floor.met()), (Some(1.25), Some(true)));
         let text = markdown(&report);
-        assert!(
-            text.contains(
-                "| many-lights | 1024 | point | — | tiled-2.5d | f32 | octahedral | 20 | 10.0 |"
-            )
-        );
+        assert!(text.contains(
+            "| many-lights | 1024 | point | — | tiled-2.5d | f32 | octahedral | 20 | 10.0 |"
+        ));
         assert!(text.contains("not in this run"));
     }
 }
