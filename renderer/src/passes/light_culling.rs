@@ -70,11 +70,6 @@ pub fn tile_culling(culling: Culling, light_count: usize) -> Option<TileCulling>
     }
 }
 
-/// Whether a frame with `light_count` lights is culled in tiles.
-pub fn uses_tiles(culling: Culling, light_count: usize) -> bool {
-    tile_culling(culling, light_count).is_some()
-}
-
 /// Tiles across and down a `width × height` viewport.
 pub fn tile_grid(width: u32, height: u32) -> (u32, u32) {
     (width.div_ceil(TILE_SIZE_PX), height.div_ceil(TILE_SIZE_PX))
