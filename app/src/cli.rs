@@ -61,8 +61,7 @@ pub struct RenderArgs {
     /// G-buffer precision.
     #[arg(long)]
     pub precision: Option<String>,
-    /// Light culling strategy: naive, tiled, tiled-2.5d (tiles with depth
-    /// masks) or auto.
+    /// Light culling strategy.
     #[arg(long)]
     pub culling: Option<String>,
     /// Environment light: uniform[:R,G,B] (uniform alone: the white
@@ -139,7 +138,7 @@ pub struct BenchArgs {
     /// Narrow the sweep: comma-separated light counts.
     #[arg(long)]
     pub lights: Option<String>,
-    /// Narrow the sweep: comma-separated culling strategies (naive, tiled, tiled-2.5d, auto;
+    /// Narrow the sweep: comma-separated culling strategies (naive, tiled, auto;
     /// forward times the forward reference too).
     #[arg(long)]
     pub culling: Option<String>,

@@ -6,7 +6,6 @@
 use super::{FrameOptions, Renderer};
 use crate::error::{RendererError, Result};
 use crate::pass_timing::{FramePass, PassTiming};
-use crate::passes::light_culling::TileCulling;
 use crate::scene::{OrbitCamera, ViewMode, ViewSettings};
 use crate::uniforms::ViewUniform;
 
@@ -23,7 +22,6 @@ impl Renderer {
             self.ensure_forward()?;
         }
         self.ensure_view_mode(view.mode)?;
-        self.ensure_surface_pipelines()?;
         let size = self.size();
         let radius = self.write_frame_uniforms(
             camera,
@@ -33,7 +31,6 @@ impl Renderer {
                 environment_only: view.environment_only,
             },
         );
-        self.ensure_culling_pipeline()?;
         let passes = &mut self.passes;
         self.frame.write_view(
             &self.queue,
@@ -82,11 +79,9 @@ impl Renderer {
                 .geometry
                 .clear_silhouette(&mut encoder, &self.targets);
         }
-        if let Some(mode) = self.frame_culling {
+        if self.frame_tiled {
             let mut encoder = profiler.scope(FramePass::LightCulling, &mut encoder);
-            passes
-                .light_culling
-                .encode(&mut encoder, &self.targets, mode);
+            passes.light_culling.encode(&mut encoder, &self.targets);
         }
         if let Some(ibl) = &passes.ibl
             && self.environment_progress.frame_samples > 0
@@ -158,15 +153,10 @@ impl Renderer {
         &self.targets.output.1
     }
 
-    /// Whether the last frame was culled in tiles (`--culling tiled` or
-    /// `tiled-2.5d`, or `auto` with enough lights).
+    /// Whether the last frame was culled in tiles (`--culling tiled`, or
+    /// `auto` with enough lights).
     pub fn frame_tiled(&self) -> bool {
-        self.frame_culling.is_some()
-    }
-
-    /// How the last frame culled its tiles' lights, if it did.
-    pub fn frame_tile_culling(&self) -> Option<TileCulling> {
-        self.frame_culling
+        self.frame_tiled
     }
 
     /// Reads the frame timer's last result and writes its start timestamp

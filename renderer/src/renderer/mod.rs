@@ -19,9 +19,7 @@ use crate::passes::depth_copy::DepthCopyPass;
 use crate::passes::forward::ForwardPass;
 use crate::passes::frame_resources::{FrameResources, ShadingConstants, TileSettings};
 use crate::passes::geometry::GeometryPass;
-use crate::passes::light_culling::{
-    LightCullingPass, TileCulling, tile_capacity, tile_culling, tile_grid,
-};
+use crate::passes::light_culling::{LightCullingPass, tile_capacity, tile_grid, uses_tiles};
 use crate::passes::ubershader::UbershaderPass;
 use crate::passes::view::ViewPass;
 use crate::passes::wireframe::WireframePass;
@@ -201,8 +199,8 @@ pub struct Renderer {
     profiler: PassProfiler,
     /// See [`Renderer::output_generation`].
     output_generation: u64,
-    /// See [`Renderer::frame_tile_culling`].
-    frame_culling: Option<TileCulling>,
+    /// See [`Renderer::frame_tiled`].
+    frame_tiled: bool,
     /// The scene's environment on the GPU (scenes with one only).
     environment: Option<EnvironmentBuffers>,
     environment_progress: environment_frame::EnvironmentProgress,
@@ -296,7 +294,7 @@ impl Renderer {
             timer,
             profiler,
             output_generation: 0,
-            frame_culling: None,
+            frame_tiled: false,
             environment: None,
             environment_progress: environment_frame::EnvironmentProgress {
                 samples_per_frame: DEFAULT_SAMPLES_PER_FRAME,
@@ -544,8 +542,7 @@ impl Renderer {
         self.frame
             .transforms
             .write(&self.device, &self.queue, &frame, &objects);
-        let tile_mode = tile_culling(culling, lights.len());
-        let tiled = tile_mode.is_some();
+        let tiled = uses_tiles(culling, lights.len());
         let capacity = tile_capacity(tiled, lights.len());
         let tiles = tile_grid(self.targets.width, self.targets.height);
         self.frame.ensure_tile_lists(&self.device, tiles, capacity);
@@ -579,7 +576,7 @@ impl Renderer {
                 self.environment.as_ref(),
             );
         }
-        self.frame_culling = tile_mode;
+        self.frame_tiled = tiled;
         radius
     }
 

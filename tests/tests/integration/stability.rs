@@ -20,7 +20,6 @@ use glam::{Mat3, Vec3};
 use ubershade_renderer::brdf_guards::MIN_COSINE;
 use ubershade_renderer::builtin::builtin_scene;
 use ubershade_renderer::gbuffer::GbufferLayout;
-use ubershade_renderer::passes::surface_pipelines::pipelines_per_pass;
 use ubershade_renderer::scene::{
     BACKGROUND_ID, MaterialModel, NormalEncoding, Precision, Scene, ViewMode, ViewSettings,
 };
@@ -187,12 +186,11 @@ fn quantization_error_is_zero_for_octahedral_f32_and_large_for_reconstruct_z() -
             };
             let mut renderer = render(context, &scene, view, WIDTH, HEIGHT)?;
             let after_first = renderer.stats().pipeline_creations;
-            // Four deferred pipelines (light culling included) plus a
-            // geometry and a forward pipeline per texture set.
-            let expected = 4 + 2 * pipelines_per_pass(&scene.materials);
+            // Five deferred pipelines (light culling included) plus the
+            // forward pass's one.
             ensure!(
-                after_first == expected,
-                "{after_first} pipelines after the first frame, not {expected}"
+                after_first == 6,
+                "{after_first} pipelines after the first frame"
             );
             renderer.render(&scene.camera, &view)?;
             ensure!(
