@@ -13,15 +13,21 @@ if [ -z "${UBERSHADE_BIN:-}" ]; then
 fi
 bin="${UBERSHADE_BIN:-target/release/ubershade}"
 out=docs/bench
-rm -rf "$out"
+# The IBL sweep's own directory (docs/bench/ibl) is kept.
+mkdir -p "$out"
+rm -f "$out"/bench.json "$out"/summary.md "$out"/*.png
+# 5 timed frames a configuration: the naive and forward frames at 1024
+# lights take 20-30 s each on this project's 2-core machine.
+frames=5
 # many-lights: every light count up to 1024 × culling × precision (octahedral).
-"$bin" bench --floor --out "$out" --scenes many-lights --lights 1,16,64,256,1024 \
-    --culling forward,naive,tiled,auto --precision f32,f16,compact --encoding octahedral
-# 4096 lights: the culled strategies only (naive and forward take 16–25 s a frame here).
-"$bin" bench --append --out "$out" --scenes many-lights --lights 4096 \
-    --culling tiled,auto --precision f32 --encoding octahedral
+"$bin" bench --floor --frames "$frames" --out "$out" --scenes many-lights \
+    --lights 1,16,64,256,1024 --culling forward,naive,tiled,tiled-2.5d,auto \
+    --precision f32,f16,compact --encoding octahedral
+# 4096 lights: the culled strategies only (naive and forward take over a minute a frame).
+"$bin" bench --append --frames "$frames" --out "$out" --scenes many-lights --lights 4096 \
+    --culling tiled,tiled-2.5d,auto --precision f32 --encoding octahedral
 # Overdraw: deferred against forward at depth complexity 6.
-"$bin" bench --append --out "$out" --scenes stacked-panels --lights 256 \
+"$bin" bench --append --frames "$frames" --out "$out" --scenes stacked-panels --lights 256 \
     --culling forward,naive,tiled --precision f32,compact --encoding octahedral
 python3 - "$out/summary.md" <<'PY'
 import re, sys

@@ -21,9 +21,16 @@
 //      in `tile_lights`: [tile count × u32 counts][tile count × capacity
 //      indices]; a tile with more hits than capacity stores
 //      TILE_LIGHTS_OVERFLOW and the ubershader loops over every light there.
+// With CULLING_DEPTH_MASK (`--culling tiled-2.5d`; Harada, Kaku, Kazakov,
+// "2.5D Culling for Forward+", SIGGRAPH Asia 2012 Technical Briefs), step 1
+// also splits the tile's depth range into DEPTH_MASK_CELLS equal cells and
+// sets the bit of every cell a covered pixel lies in; a light must then
+// also overlap an occupied cell. A tile that spans a near object and the
+// ground behind it no longer lists the lights of the empty space between.
 // A light contributes exactly nothing at distance ≥ r (lighting.wgsl), so a
 // conservative test and the same order make the tiled image equal the
-// naive loop's bit for bit.
+// naive loop's bit for bit (the cells are conservative too: see
+// depth_cell).
 //
 // Position slack: the ubershader shades the position the g-buffer stores
 // (f16 in the f16 layout: < 2^-10 relative per component), while the bounds
@@ -37,10 +44,30 @@
 @group(CULLING_GROUP) @binding(CULLING_BINDING_RECONSTRUCT) var<uniform> reconstruct: ReconstructUniform;
 @group(CULLING_GROUP) @binding(CULLING_BINDING_TILE_LIGHTS) var<storage, read_write> tile_lights: array<u32>;
 
+// The culling mode, fixed per pipeline (passes/light_culling.rs): the
+// bounds alone, or the bounds and the 2.5D depth mask.
+override CULLING_DEPTH_MASK: bool;
+
 var<workgroup> depth_min_bits: atomic<u32>;
 var<workgroup> depth_max_bits: atomic<u32>;
+// Bit k: a covered pixel of the tile lies in depth cell k (CULLING_DEPTH_MASK).
+var<workgroup> depth_cells: atomic<u32>;
 // Bit i % 32 of word i / 32: light i reaches the tile.
 var<workgroup> hit_mask: array<atomic<u32>, CULLING_HIT_WORDS>;
+
+// The cell of distance `d` (= −z) among DEPTH_MASK_CELLS equal cells from
+// `near` (scale = cells per unit distance), clamped to the first and last.
+// Monotonic in d (each step rounds monotonically), so a light's distance
+// interval [lo, hi] covers the cells of every distance inside it: the mask
+// test is as conservative as the bounds.
+fn depth_cell(d: f32, near: f32, scale: f32) -> u32 {
+    return u32(clamp((d - near) * scale, 0.0, f32(DEPTH_MASK_CELLS - 1u)));
+}
+
+// Cells lo..=hi as bits (lo ≤ hi < 32).
+fn depth_cell_span(lo: u32, hi: u32) -> u32 {
+    return (0xffffffffu >> (31u - hi)) & (0xffffffffu << lo);
+}
 
 // A plane through the eye with inward unit normal `n`.
 fn sphere_inside_plane(n: vec3<f32>, centre: vec3<f32>, radius: f32) -> bool {
@@ -57,6 +84,7 @@ fn cs_main(
     if local_index == 0u {
         atomicStore(&depth_min_bits, 0xffffffffu);
         atomicStore(&depth_max_bits, 0u);
+        atomicStore(&depth_cells, 0u);
     }
     for (var w = local_index; w < CULLING_HIT_WORDS; w += invocations) {
         atomicStore(&hit_mask[w], 0u);
@@ -91,6 +119,29 @@ fn cs_main(
     // Reversed-Z: the largest depth is the nearest surface.
     let z_near = eye_z_from_depth(reconstruct, bitcast<f32>(d_max_bits));
     let z_far = eye_z_from_depth(reconstruct, bitcast<f32>(d_min_bits));
+    // The depth mask over −z in [−z_near, −z_far] (a second look at the
+    // tile's pixels, now that the bounds are known).
+    let cell_near = -z_near;
+    let cell_scale = f32(DEPTH_MASK_CELLS) / max(z_near - z_far, DEPTH_MASK_MIN_SPAN);
+    var tile_cells = 0xffffffffu;
+    if CULLING_DEPTH_MASK {
+        var cells = 0u;
+        for (var dy = 0u; covered && dy < per_side; dy++) {
+            for (var dx = 0u; dx < per_side; dx++) {
+                let pixel = tile.xy * TILE_SIZE_PX + local.xy * per_side + vec2<u32>(dx, dy);
+                if all(pixel < size) {
+                    let d = textureLoad(depth_buffer, vec2<i32>(pixel), 0).r;
+                    if d > DEPTH_CLEAR {
+                        let z = eye_z_from_depth(reconstruct, d);
+                        cells |= 1u << depth_cell(-z, cell_near, cell_scale);
+                    }
+                }
+            }
+        }
+        atomicOr(&depth_cells, cells);
+        workgroupBarrier();
+        tile_cells = atomicLoad(&depth_cells);
+    }
 
     // The tile's pixel edges in NDC, then as eye-space slopes x/−z, y/−z.
     let lo = vec2<f32>(tile.xy * TILE_SIZE_PX);
@@ -128,7 +179,12 @@ fn cs_main(
             }
             let c = light.position;
             let r = light.range + slack;
+            let light_cells = depth_cell_span(
+                depth_cell(-(c.z + r), cell_near, cell_scale),
+                depth_cell(-(c.z - r), cell_near, cell_scale),
+            );
             let hit = c.z - r <= z_near && c.z + r >= z_far
+                && (light_cells & tile_cells) != 0u
                 && sphere_inside_plane(left, c, r) && sphere_inside_plane(right, c, r)
                 && sphere_inside_plane(bottom, c, r) && sphere_inside_plane(top, c, r);
             if hit {

@@ -59,10 +59,17 @@ fn light_irradiance(light: PointLight, position: vec3<f32>) -> vec3<f32> {
 // radiance at `position` (eye space; v unit, towards the eye). A light
 // contributes only where n·l > 0: the test on the unnormalized direction also
 // rejects a light at the point itself (no direction, d² = 0), so l is only
-// normalized when its length is > 0.
+// normalized when its length is > 0. The per-pixel range test comes first:
+// a light a tile lists (or the naive loop visits) that cannot reach this
+// point costs one distance test, not a BRDF. It changes no value: at d² ≥ r²
+// the window of light_irradiance is exactly 0 (and a range that is not > 0,
+// or NaN, fails the test as it lights nothing there).
 fn light_contribution(p: BrdfParams, light: PointLight, position: vec3<f32>, n: vec3<f32>, t: vec3<f32>, b: vec3<f32>, v: vec3<f32>) -> vec3<f32> {
     let to_light = light.position - position;
     let d2 = dot(to_light, to_light);
+    if !(d2 < light.range * light.range) {
+        return vec3<f32>(0.0);
+    }
     if !(dot(n, to_light) > 0.0) || !(d2 > 0.0) {
         return vec3<f32>(0.0);
     }

@@ -12,6 +12,12 @@
 //
 // Needs the generated prelude and transforms.wgsl (frame, object) before it.
 
+// The bound material's texture set: its `texture_flags` (TEXTURE_FLAG_*
+// bits), fixed per pipeline (renderer/src/passes/surface_pipelines.rs: one
+// pipeline per set, so the compiler drops the samples of unset slots;
+// llvmpipe would otherwise run every slot's sample whatever the flags).
+override MATERIAL_TEXTURE_FLAGS: u32;
+
 struct MaterialUniform {
     // rgb: diffuse reflectance (the colour, for Unshaded).
     diffuse: vec4<f32>,
@@ -21,6 +27,7 @@ struct MaterialUniform {
     scalars: vec4<f32>,
     model_id: i32,
     variant: u32,
+    // The same as MATERIAL_TEXTURE_FLAGS (which the shader reads).
     texture_flags: u32,
     _pad: u32,
 }
@@ -78,7 +85,7 @@ fn any_perpendicular(n: vec3<f32>) -> vec3<f32> {
 }
 
 fn has_texture(flag: u32) -> bool {
-    return (material.texture_flags & flag) != 0u;
+    return (MATERIAL_TEXTURE_FLAGS & flag) != 0u;
 }
 
 // The surface at one fragment after the material's textures, in eye space.
@@ -106,12 +113,25 @@ struct ResolvedSurface {
 // Applies the bound material to the interpolated vertex outputs. Must be
 // called from uniform control flow (it samples with implicit derivatives).
 fn resolve_surface(in: VertexOutput, front_facing: bool) -> ResolvedSurface {
-    // Sample every slot unconditionally (unbound slots hold a 1×1 white
-    // texture) so sampling stays in uniform control flow.
-    let diffuse_sample = textureSample(diffuse_texture, material_sampler, in.uv).rgb;
-    let specular_sample = textureSample(specular_texture, material_sampler, in.uv).rgb;
-    let scalar0_sample = textureSample(scalar0_texture, material_sampler, in.uv).r;
-    let scalar1_sample = textureSample(scalar1_texture, material_sampler, in.uv).r;
+    // Only the set's slots are sampled (an unset slot holds a 1×1 white
+    // texture, never read); the condition is a pipeline constant, so the
+    // samples stay in uniform control flow.
+    var diffuse_sample = vec3<f32>(1.0);
+    var specular_sample = vec3<f32>(1.0);
+    var scalar0_sample = 0.0;
+    var scalar1_sample = 0.0;
+    if has_texture(TEXTURE_FLAG_DIFFUSE) {
+        diffuse_sample = textureSample(diffuse_texture, material_sampler, in.uv).rgb;
+    }
+    if has_texture(TEXTURE_FLAG_SPECULAR) {
+        specular_sample = textureSample(specular_texture, material_sampler, in.uv).rgb;
+    }
+    if has_texture(TEXTURE_FLAG_SCALAR0) {
+        scalar0_sample = textureSample(scalar0_texture, material_sampler, in.uv).r;
+    }
+    if has_texture(TEXTURE_FLAG_SCALAR1) {
+        scalar1_sample = textureSample(scalar1_texture, material_sampler, in.uv).r;
+    }
 
     // Two-sided: a back face is shaded with the flipped normal. A mirroring
     // transform makes outside faces clockwise, so it swaps the test.

@@ -61,7 +61,8 @@ pub struct RenderArgs {
     /// G-buffer precision.
     #[arg(long)]
     pub precision: Option<String>,
-    /// Light culling strategy.
+    /// Light culling strategy: naive, tiled, tiled-2.5d (tiles with depth
+    /// masks) or auto.
     #[arg(long)]
     pub culling: Option<String>,
     /// Environment light: uniform[:R,G,B] (uniform alone: the white
@@ -138,7 +139,7 @@ pub struct BenchArgs {
     /// Narrow the sweep: comma-separated light counts.
     #[arg(long)]
     pub lights: Option<String>,
-    /// Narrow the sweep: comma-separated culling strategies (naive, tiled, auto;
+    /// Narrow the sweep: comma-separated culling strategies (naive, tiled, tiled-2.5d, auto;
     /// forward times the forward reference too).
     #[arg(long)]
     pub culling: Option<String>,

@@ -25,14 +25,22 @@ pub const CULLING_HIT_WORDS: u32 = 64;
 /// Light spheres are inflated by this × the tile's largest |p| (see
 /// light_culling.wgsl): 2× the f16 layout's 2^-10 relative position error.
 pub const TILED_CULLING_POSITION_SLACK: f32 = 2e-3;
+/// Depth cells of a tile's 2.5D depth mask (`--culling tiled-2.5d`): one
+/// bit each of a `u32`.
+pub const DEPTH_MASK_CELLS: u32 = 32;
+const _: () = assert!(DEPTH_MASK_CELLS <= u32::BITS);
+/// The least depth span (eye-space units) the mask's cells divide: a tile
+/// whose pixels all lie at one depth puts them all in cell 0.
+pub const DEPTH_MASK_MIN_SPAN: f32 = 1e-6;
 /// `--culling auto` culls in tiles from this many lights on (measured by
 /// `ubershade bench`, see README.md).
 pub const AUTO_TILED_MIN_LIGHTS: usize = 16;
 
 /// The tile grid's integer constants, as injected into WGSL (`const NAME: u32`).
-pub fn wgsl_u32_constants() -> [(&'static str, u32); 4] {
+pub fn wgsl_u32_constants() -> [(&'static str, u32); 5] {
     [
         ("TILE_SIZE_PX", TILE_SIZE_PX),
+        ("DEPTH_MASK_CELLS", DEPTH_MASK_CELLS),
         ("CULLING_GROUP_SIDE", CULLING_GROUP_SIDE),
         ("TILE_LIGHTS_OVERFLOW", TILE_LIGHTS_OVERFLOW),
         ("CULLING_HIT_WORDS", CULLING_HIT_WORDS),
@@ -40,6 +48,9 @@ pub fn wgsl_u32_constants() -> [(&'static str, u32); 4] {
 }
 
 /// The tile grid's float constants, as injected into WGSL (`const NAME: f32`).
-pub fn wgsl_f32_constants() -> [(&'static str, f32); 1] {
-    [("TILED_CULLING_POSITION_SLACK", TILED_CULLING_POSITION_SLACK)]
+pub fn wgsl_f32_constants() -> [(&'static str, f32); 2] {
+    [
+        ("TILED_CULLING_POSITION_SLACK", TILED_CULLING_POSITION_SLACK),
+        ("DEPTH_MASK_MIN_SPAN", DEPTH_MASK_MIN_SPAN),
+    ]
 }

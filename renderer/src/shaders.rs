@@ -76,6 +76,9 @@ pub const TEXTURE_FLAG_DIFFUSE: u32 = 1;
 pub const TEXTURE_FLAG_SPECULAR: u32 = 2;
 pub const TEXTURE_FLAG_SCALAR0: u32 = 4;
 pub const TEXTURE_FLAG_SCALAR1: u32 = 8;
+/// How many texture sets the flags can name (every subset of the four
+/// slots): the mesh passes' pipelines per set (`passes/surface_pipelines.rs`).
+pub const TEXTURE_FLAG_SETS: usize = (TEXTURE_FLAG_SCALAR1 << 1) as usize;
 
 /// Binding and location numbers shared by Rust and WGSL (`shaders/slots.rs`).
 pub mod slots;

@@ -2,7 +2,7 @@
 //! `UBERSHADE_SOAK_FRAMES`; `.ci/run` sets 10,000) on a small target while a seeded
 //! random schedule edits every material model's parameters through the
 //! renderer's edit path (Ward's alpha_x / alpha_y included), switches
-//! between every view (wireframe on and off), and loads and unloads models:
+//! between every view (wireframe on and off) and culling mode, and loads and unloads models:
 //! the built-in scenes and an OBJ read from disk (the corpus bunny where
 //! `UBERSHADE_CORPUS` has one, else a generated torus written as OBJ).
 //!
@@ -28,7 +28,7 @@ use ubershade_renderer::builtin::{builtin_scene, obj_scene};
 use ubershade_renderer::gpu::GpuContext;
 use ubershade_renderer::primitives::torus;
 use ubershade_renderer::scene::{
-    Material, MaterialModel, Scene, ViewMode, ViewSettings, WardVariant,
+    Culling, Material, MaterialModel, Scene, ViewMode, ViewSettings, WardVariant,
 };
 use ubershade_renderer::{Edit, Renderer};
 use ubershade_tests::{corpus_dir, for_each_backend};
@@ -242,6 +242,9 @@ fn soak(backend: &str, context: &GpuContext, sources: &[SceneSource]) -> Result<
         if frame % FRAMES_PER_VIEW == 0 {
             view.mode = ViewMode::ALL[rng.index(ViewMode::ALL.len())];
             view.wireframe = rng.unit() < 0.5;
+            // Every culling mode, so each one's pipeline (tiled-2.5d's is
+            // built on its first frame) is under the memory bound too.
+            view.culling = Culling::ALL[rng.index(Culling::ALL.len())];
             counts.view_changes += 1;
         }
         let index = rng.index(scene.materials.len());

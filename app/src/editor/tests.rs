@@ -13,7 +13,9 @@ use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
 use ubershade_renderer::builtin::builtin_scene;
 use ubershade_renderer::gpu::{GpuContext, backends_required, test_contexts};
-use ubershade_renderer::scene::{MaterialModel, NormalEncoding, Precision, ToneMap, ViewMode};
+use ubershade_renderer::scene::{
+    Culling, MaterialModel, NormalEncoding, Precision, ToneMap, ViewMode,
+};
 use ubershade_renderer::{Renderer, RendererConfig};
 
 use super::EditorApp;
@@ -495,7 +497,11 @@ fn performance_panel_measures(mut harness: Harness<'static, EditorApp>, gl: bool
         harness.run();
         let records = harness.state().performance.records().to_vec();
         // The forward reference plus every culling × precision.
-        assert_eq!(records.len(), 1 + 3 * 3, "{records:?}");
+        assert_eq!(
+            records.len(),
+            1 + Culling::ALL.len() * Precision::ALL.len(),
+            "{records:?}"
+        );
         assert!(
             records
                 .iter()

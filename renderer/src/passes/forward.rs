@@ -6,7 +6,7 @@
 //! It is the accuracy reference of every deferred configuration. Everything
 //! that could differ from the deferred path is shared with it instead: the
 //! vertex stage, texture resolve and mesh draw (`shaders/surface.wgsl` and
-//! `geometry.rs`'s `surface_pipeline` / `draw_surfaces`, also used by the
+//! `surface_pipelines.rs` and `geometry.rs`'s `draw_surfaces`, also used by the
 //! geometry pass), the scene's vertex buffers, and the frame's transforms,
 //! material layout, light storage buffer and shading constants
 //! ([`FrameResources`]).
@@ -22,7 +22,8 @@ use crate::error::Result;
 use crate::gbuffer::{DEPTH_CLEAR, DEPTH_FORMAT, F32_STORAGE_FORMAT, GbufferLayout};
 use crate::gpu_scene::{GpuMaterials, GpuMesh};
 use crate::passes::frame_resources::FrameResources;
-use crate::passes::geometry::{draw_surfaces, surface_groups, surface_pipeline};
+use crate::passes::geometry::{draw_surfaces, surface_groups};
+use crate::passes::surface_pipelines::SurfacePipelines;
 use crate::passes::{begin_render_pass, cleared_colour, create_shader, depth_attachment};
 use crate::pipelines::PipelineFactory;
 use crate::scene::SceneObject;
@@ -54,7 +55,7 @@ impl ForwardTargets {
 
 /// The forward f32 reference pass.
 pub struct ForwardPass {
-    pipeline: wgpu::RenderPipeline,
+    pipelines: SurfacePipelines,
     shading_layout: wgpu::BindGroupLayout,
     /// The lights and shading constants, and the [`FrameResources::generation`]
     /// it was built at.
@@ -92,33 +93,33 @@ impl ForwardPass {
         groups[slots::FORWARD_GROUP_SHADING as usize] = Some(&shading_layout);
         // Radiance at location 0, the normal at
         // slots::FORWARD_LOCATION_NORMAL (= 1, its index here).
-        let targets = [
-            Some(wgpu::ColorTargetState {
-                format: F32_STORAGE_FORMAT,
-                blend: None,
-                write_mask: wgpu::ColorWrites::ALL,
-            }),
-            Some(wgpu::ColorTargetState {
-                format: F32_STORAGE_FORMAT,
-                blend: None,
-                write_mask: wgpu::ColorWrites::ALL,
-            }),
-        ];
-        let pipeline = surface_pipeline(
+        let target = Some(wgpu::ColorTargetState {
+            format: F32_STORAGE_FORMAT,
+            blend: None,
+            write_mask: wgpu::ColorWrites::ALL,
+        });
+        let pipelines = SurfacePipelines::new(
             pipelines,
-            layout,
-            "forward",
-            &shader,
+            ("forward", layout),
+            shader,
             &groups,
-            "fs_forward",
-            &targets,
+            ("fs_forward", vec![target.clone(), target]),
         )?;
         Ok(ForwardPass {
-            pipeline,
+            pipelines,
             shading_layout,
             shading: None,
             targets: None,
         })
+    }
+
+    /// Builds the pipelines of `materials`' texture sets not built yet.
+    pub fn prepare(
+        &mut self,
+        pipelines: &PipelineFactory<'_>,
+        materials: &GpuMaterials,
+    ) -> Result<()> {
+        self.pipelines.prepare(pipelines, materials)
     }
 
     /// The colour target of the last [`ForwardPass::encode`], if any.
@@ -197,8 +198,14 @@ impl ForwardPass {
             ],
             depth_attachment(&targets.depth.1, wgpu::LoadOp::Clear(DEPTH_CLEAR)),
         );
-        pass.set_pipeline(&self.pipeline);
         pass.set_bind_group(slots::FORWARD_GROUP_SHADING, shading, &[]);
-        draw_surfaces(&mut pass, &frame.transforms, objects, meshes, materials);
+        draw_surfaces(
+            &mut pass,
+            &self.pipelines,
+            &frame.transforms,
+            objects,
+            meshes,
+            materials,
+        );
     }
 }

@@ -5,10 +5,11 @@
 //! material 1, material 2, depth.
 
 use crate::error::Result;
-use crate::gbuffer::{DEPTH_CLEAR, DEPTH_COMPARE, DEPTH_FORMAT, GbufferLayout, GbufferSlot};
+use crate::gbuffer::{DEPTH_CLEAR, GbufferLayout, GbufferSlot};
 use crate::gpu_scene::{GpuMaterials, GpuMesh};
 use crate::passes::frame_resources::{FrameResources, TransformBindings};
-use crate::passes::{begin_render_pass, checked, cleared_colour, create_shader, depth_attachment};
+use crate::passes::surface_pipelines::SurfacePipelines;
+use crate::passes::{begin_render_pass, cleared_colour, create_shader, depth_attachment};
 use crate::pipelines::PipelineFactory;
 use crate::scene::SceneObject;
 use crate::shaders::{Program, slots};
@@ -63,60 +64,6 @@ pub(crate) fn vertex_layouts(
     streams
 }
 
-/// A pipeline that rasterizes meshes as the geometry pass does — the
-/// `surface.wgsl` vertex stage over [`vertex_layouts`], two-sided, depth
-/// `Less` and written — with its own fragment entry point and targets. The
-/// forward pass uses it too, so both passes cover exactly the same fragments.
-pub(crate) fn surface_pipeline(
-    pipelines: &PipelineFactory<'_>,
-    layout: &GbufferLayout,
-    label: &str,
-    shader: &wgpu::ShaderModule,
-    groups: &[Option<&wgpu::BindGroupLayout>],
-    fragment_entry: &str,
-    targets: &[Option<wgpu::ColorTargetState>],
-) -> Result<wgpu::RenderPipeline> {
-    let device = pipelines.device();
-    checked(device, &format!("{label} pipeline"), || {
-        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-            label: Some(label),
-            bind_group_layouts: groups,
-            immediate_size: 0,
-        });
-        pipelines.render(&wgpu::RenderPipelineDescriptor {
-            label: Some(label),
-            layout: Some(&pipeline_layout),
-            vertex: wgpu::VertexState {
-                module: shader,
-                entry_point: Some("vs_main"),
-                compilation_options: Default::default(),
-                buffers: &vertex_layouts(layout),
-            },
-            // Two-sided: back faces are shaded with the flipped normal.
-            primitive: wgpu::PrimitiveState {
-                cull_mode: None,
-                ..Default::default()
-            },
-            depth_stencil: Some(wgpu::DepthStencilState {
-                format: DEPTH_FORMAT,
-                depth_write_enabled: Some(true),
-                depth_compare: Some(DEPTH_COMPARE),
-                stencil: Default::default(),
-                bias: Default::default(),
-            }),
-            multisample: wgpu::MultisampleState::default(),
-            fragment: Some(wgpu::FragmentState {
-                module: shader,
-                entry_point: Some(fragment_entry),
-                compilation_options: Default::default(),
-                targets,
-            }),
-            multiview_mask: None,
-            cache: None,
-        })
-    })
-}
-
 /// The colour targets of the g-buffer slots the geometry pass writes (at
 /// their `geometry_location`s; a slot the layout does not allocate gets no
 /// target, and the shader's output there is discarded). The floor's write
@@ -156,7 +103,7 @@ pub(crate) fn gbuffer_colour_attachments(
 }
 
 /// The frame, object and material layouts at their `GEOMETRY_GROUP_*`
-/// indices: the first bind groups of every [`surface_pipeline`].
+/// indices: the first bind groups of every [`SurfacePipelines`].
 pub(crate) fn surface_groups(frame: &FrameResources) -> [Option<&wgpu::BindGroupLayout>; 3] {
     let mut groups = [None; 3];
     groups[slots::GEOMETRY_GROUP_FRAME as usize] = Some(&frame.transforms.frame_layout);
@@ -166,11 +113,15 @@ pub(crate) fn surface_groups(frame: &FrameResources) -> [Option<&wgpu::BindGroup
 }
 
 /// Binds the frame uniforms and draws every object with its transform and
-/// material: the mesh draw of the geometry pass and the forward pass (the
-/// same streams, bind groups and order, so both cover the same fragments). Objects whose mesh or material
-/// is missing, or whose mesh is empty, are skipped.
+/// material, each with the pipeline of its material's texture set: the mesh
+/// draw of the geometry pass and the forward pass (the same streams, bind
+/// groups and order, so both cover the same fragments). Objects whose mesh
+/// or material is missing, or whose mesh is empty, are skipped; so are those
+/// whose texture set has no pipeline (none, after
+/// [`SurfacePipelines::prepare`] on `materials`).
 pub(crate) fn draw_surfaces(
     pass: &mut wgpu::RenderPass<'_>,
+    pipelines: &SurfacePipelines,
     transforms: &TransformBindings,
     objects: &[SceneObject],
     meshes: &[GpuMesh],
@@ -181,15 +132,25 @@ pub(crate) fn draw_surfaces(
         &transforms.frame_bind_group,
         &[],
     );
+    let mut bound_texture_set = None;
     for (index, object) in objects.iter().enumerate() {
-        let (Some(mesh), Some(material)) = (
+        let (Some(mesh), Some(material), Some(uniform)) = (
             meshes.get(object.mesh),
             materials.bind_groups.get(object.material),
+            materials.uniforms.get(object.material),
         ) else {
             continue;
         };
         if mesh.index_count == 0 {
             continue;
+        }
+        let texture_set = uniform.texture_flags;
+        if bound_texture_set != Some(texture_set) {
+            let Some(pipeline) = pipelines.get(texture_set) else {
+                continue;
+            };
+            pass.set_pipeline(pipeline);
+            bound_texture_set = Some(texture_set);
         }
         pass.set_bind_group(
             slots::GEOMETRY_GROUP_OBJECT,
@@ -211,7 +172,7 @@ pub(crate) fn draw_surfaces(
 
 /// The geometry pass.
 pub struct GeometryPass {
-    pipeline: wgpu::RenderPipeline,
+    pipelines: SurfacePipelines,
 }
 
 impl GeometryPass {
@@ -223,12 +184,23 @@ impl GeometryPass {
     ) -> Result<Self> {
         let device = pipelines.device();
         let shader = create_shader(device, Program::Geometry, layout)?;
-        let groups = surface_groups(frame);
-        let targets = gbuffer_colour_targets(layout);
-        let pipeline = surface_pipeline(
-            pipelines, layout, "geometry", &shader, &groups, "fs_main", &targets,
+        let pipelines = SurfacePipelines::new(
+            pipelines,
+            ("geometry", layout),
+            shader,
+            &surface_groups(frame),
+            ("fs_main", gbuffer_colour_targets(layout)),
         )?;
-        Ok(GeometryPass { pipeline })
+        Ok(GeometryPass { pipelines })
+    }
+
+    /// Builds the pipelines of `materials`' texture sets not built yet.
+    pub fn prepare(
+        &mut self,
+        pipelines: &PipelineFactory<'_>,
+        materials: &GpuMaterials,
+    ) -> Result<()> {
+        self.pipelines.prepare(pipelines, materials)
     }
 
     /// Clears the g-buffer (material id 0 = background) and draws every object.
@@ -249,8 +221,14 @@ impl GeometryPass {
             &gbuffer_colour_attachments(targets),
             depth_attachment(&targets.depth.1, wgpu::LoadOp::Clear(DEPTH_CLEAR)),
         );
-        pass.set_pipeline(&self.pipeline);
-        draw_surfaces(&mut pass, &frame.transforms, objects, meshes, materials);
+        draw_surfaces(
+            &mut pass,
+            &self.pipelines,
+            &frame.transforms,
+            objects,
+            meshes,
+            materials,
+        );
     }
 
     /// Clears the silhouette texture (unused in the classic layout) to black.

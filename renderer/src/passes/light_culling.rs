@@ -6,6 +6,11 @@
 //! image is bit-equal to the naive one); the ubershader then loops over its
 //! tile's list only.
 //!
+//! Two modes, one pipeline each ([`TileCulling`], the `CULLING_DEPTH_MASK`
+//! override): the tile's depth bounds alone (`tiled`), or the bounds and
+//! a 2.5D depth mask of [`DEPTH_MASK_CELLS`] cells (`tiled-2.5d`), built on
+//! its first frame.
+//!
 //! Writes the frame's tile lists ([`FrameResources::tile_lights`], bound by
 //! the ubershader too): per-tile counts, then per-tile index lists of
 //! `tile_capacity` entries. The capacity follows the light count, up to
@@ -25,16 +30,43 @@ use crate::shaders::{Program, slots};
 use crate::targets::RenderTargets;
 
 pub use crate::light_tiles::{
-    AUTO_TILED_MIN_LIGHTS, CULLING_GROUP_SIDE, CULLING_HIT_WORDS, MAX_LIGHTS_PER_TILE,
-    TILE_LIGHTS_OVERFLOW, TILE_SIZE_PX, TILED_CULLING_POSITION_SLACK,
+    AUTO_TILED_MIN_LIGHTS, CULLING_GROUP_SIDE, CULLING_HIT_WORDS, DEPTH_MASK_CELLS,
+    MAX_LIGHTS_PER_TILE, TILE_LIGHTS_OVERFLOW, TILE_SIZE_PX, TILED_CULLING_POSITION_SLACK,
 };
 
-/// Whether a frame with `light_count` lights is culled in tiles.
-pub fn uses_tiles(culling: Culling, light_count: usize) -> bool {
+/// How a tiled frame culls its tiles' lights.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum TileCulling {
+    /// The tile's frustum between its depth bounds.
+    Bounds,
+    /// The bounds and the tile's 2.5D depth mask.
+    DepthMask,
+}
+
+impl TileCulling {
+    const ALL: [TileCulling; 2] = [TileCulling::Bounds, TileCulling::DepthMask];
+
+    fn index(self) -> usize {
+        self as usize
+    }
+
+    fn depth_mask(self) -> bool {
+        self == TileCulling::DepthMask
+    }
+}
+
+/// How a frame with `light_count` lights is culled in tiles, if it is.
+/// `auto` follows the crossovers `ubershade bench` measured: naive below
+/// [`AUTO_TILED_MIN_LIGHTS`], the bounds from there on. The depth mask
+/// never beat the bounds by more than the noise at any light count
+/// measured (docs/performance-floor.md), so `auto` does not pick it.
+pub fn tile_culling(culling: Culling, light_count: usize) -> Option<TileCulling> {
     match culling {
-        Culling::Naive => false,
-        Culling::Tiled => true,
-        Culling::Auto => light_count >= AUTO_TILED_MIN_LIGHTS,
+        Culling::Naive => None,
+        Culling::Tiled => Some(TileCulling::Bounds),
+        Culling::Tiled25D => Some(TileCulling::DepthMask),
+        Culling::Auto if light_count >= AUTO_TILED_MIN_LIGHTS => Some(TileCulling::Bounds),
+        Culling::Auto => None,
     }
 }
 
@@ -54,7 +86,10 @@ pub fn tile_capacity(tiled: bool, light_count: usize) -> u32 {
 }
 
 pub struct LightCullingPass {
-    pipeline: wgpu::ComputePipeline,
+    shader: wgpu::ShaderModule,
+    pipeline_layout: wgpu::PipelineLayout,
+    /// By [`TileCulling::index`]; the bounds' built with the pass.
+    pipelines: [Option<wgpu::ComputePipeline>; TileCulling::ALL.len()],
     bind_group_layout: wgpu::BindGroupLayout,
     bind_group: Option<wgpu::BindGroup>,
 }
@@ -81,26 +116,44 @@ impl LightCullingPass {
                 storage(slots::CULLING_BINDING_TILE_LIGHTS, false),
             ],
         });
+        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("light culling"),
+            bind_group_layouts: &[Some(&bind_group_layout)],
+            immediate_size: 0,
+        });
+        let mut pass = LightCullingPass {
+            shader,
+            pipeline_layout,
+            pipelines: Default::default(),
+            bind_group_layout,
+            bind_group: None,
+        };
+        pass.prepare(pipelines, TileCulling::Bounds)?;
+        Ok(pass)
+    }
+
+    /// Builds `mode`'s pipeline if it is not built yet.
+    pub fn prepare(&mut self, pipelines: &PipelineFactory<'_>, mode: TileCulling) -> Result<()> {
+        if self.pipelines[mode.index()].is_some() {
+            return Ok(());
+        }
+        let device = pipelines.device();
+        let constants = [("CULLING_DEPTH_MASK", f64::from(u8::from(mode.depth_mask())))];
         let pipeline = checked(device, "light culling", || {
-            let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-                label: Some("light culling"),
-                bind_group_layouts: &[Some(&bind_group_layout)],
-                immediate_size: 0,
-            });
             pipelines.compute(&wgpu::ComputePipelineDescriptor {
                 label: Some("light culling"),
-                layout: Some(&pipeline_layout),
-                module: &shader,
+                layout: Some(&self.pipeline_layout),
+                module: &self.shader,
                 entry_point: Some("cs_main"),
-                compilation_options: Default::default(),
+                compilation_options: wgpu::PipelineCompilationOptions {
+                    constants: &constants,
+                    ..Default::default()
+                },
                 cache: None,
             })
         })?;
-        Ok(LightCullingPass {
-            pipeline,
-            bind_group_layout,
-            bind_group: None,
-        })
+        self.pipelines[mode.index()] = Some(pipeline);
+        Ok(())
     }
 
     /// Rebuilds the bind group for new targets (after a resize) or new
@@ -134,10 +187,17 @@ impl LightCullingPass {
         }));
     }
 
-    /// Culls the frame's lights into the tile lists (after the geometry
-    /// pass, before the ubershader).
-    pub fn encode(&self, encoder: &mut wgpu::CommandEncoder, targets: &RenderTargets) {
-        let Some(bind_group) = &self.bind_group else {
+    /// Culls the frame's lights into the tile lists with `mode` (after the
+    /// geometry pass, before the ubershader; `mode`'s pipeline built by
+    /// [`LightCullingPass::prepare`], else nothing is encoded).
+    pub fn encode(
+        &self,
+        encoder: &mut wgpu::CommandEncoder,
+        targets: &RenderTargets,
+        mode: TileCulling,
+    ) {
+        let (Some(bind_group), Some(pipeline)) = (&self.bind_group, &self.pipelines[mode.index()])
+        else {
             return;
         };
         let (tiles_x, tiles_y) = tile_grid(targets.width, targets.height);
@@ -145,7 +205,7 @@ impl LightCullingPass {
             label: Some("light culling"),
             timestamp_writes: None,
         });
-        pass.set_pipeline(&self.pipeline);
+        pass.set_pipeline(pipeline);
         pass.set_bind_group(slots::CULLING_GROUP, bind_group, &[]);
         pass.dispatch_workgroups(tiles_x, tiles_y, 1);
     }

@@ -14,6 +14,7 @@ pub mod geometry;
 pub mod ibl_prefilter;
 pub mod ibl_reference;
 pub mod light_culling;
+pub mod surface_pipelines;
 pub mod ubershader;
 pub mod view;
 pub mod wireframe;

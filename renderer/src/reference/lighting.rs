@@ -32,7 +32,9 @@ pub fn light_irradiance(light: &PointLight, position: DVec3) -> DVec3 {
     light.intensity * light.color * (window * window) / d2.max(MIN_DISTANCE_SQUARED)
 }
 
-/// f(l, v) · E · max(n·l, 0) for one light; 0 unless n·l > 0.
+/// f(l, v) · E · max(n·l, 0) for one light; 0 unless n·l > 0 and the
+/// point is within the light's range (the range test comes before the
+/// BRDF, as in lighting.wgsl: beyond it the window is 0 anyway).
 pub fn light_contribution(
     p: &BrdfParams,
     light: &PointLight,
@@ -44,7 +46,7 @@ pub fn light_contribution(
 ) -> DVec3 {
     let to_light = light.position - position;
     let d2 = to_light.dot(to_light);
-    if !(n.dot(to_light) > 0.0) || !(d2 > 0.0) {
+    if !(n.dot(to_light) > 0.0) || !(d2 > 0.0) || !(d2 < light.range * light.range) {
         return DVec3::ZERO;
     }
     let l = to_light / d2.sqrt();

@@ -18,7 +18,7 @@ impl Renderer {
             self.stats.pipeline_creations += pipelines.created();
             self.passes.forward = Some(forward?);
         }
-        Ok(())
+        self.ensure_surface_pipelines()
     }
 
     /// Renders the uploaded scene from `camera` with the forward f32

@@ -6,6 +6,7 @@
 use super::{FrameOptions, Renderer};
 use crate::error::{RendererError, Result};
 use crate::pass_timing::{FramePass, PassTiming};
+use crate::passes::light_culling::TileCulling;
 use crate::scene::{OrbitCamera, ViewMode, ViewSettings};
 use crate::uniforms::ViewUniform;
 
@@ -22,6 +23,7 @@ impl Renderer {
             self.ensure_forward()?;
         }
         self.ensure_view_mode(view.mode)?;
+        self.ensure_surface_pipelines()?;
         let size = self.size();
         let radius = self.write_frame_uniforms(
             camera,
@@ -31,6 +33,7 @@ impl Renderer {
                 environment_only: view.environment_only,
             },
         );
+        self.ensure_culling_pipeline()?;
         let passes = &mut self.passes;
         self.frame.write_view(
             &self.queue,
@@ -79,9 +82,11 @@ impl Renderer {
                 .geometry
                 .clear_silhouette(&mut encoder, &self.targets);
         }
-        if self.frame_tiled {
+        if let Some(mode) = self.frame_culling {
             let mut encoder = profiler.scope(FramePass::LightCulling, &mut encoder);
-            passes.light_culling.encode(&mut encoder, &self.targets);
+            passes
+                .light_culling
+                .encode(&mut encoder, &self.targets, mode);
         }
         if let Some(ibl) = &passes.ibl
             && self.environment_progress.frame_samples > 0
@@ -153,10 +158,15 @@ impl Renderer {
         &self.targets.output.1
     }
 
-    /// Whether the last frame was culled in tiles (`--culling tiled`, or
-    /// `auto` with enough lights).
+    /// Whether the last frame was culled in tiles (`--culling tiled` or
+    /// `tiled-2.5d`, or `auto` with enough lights).
     pub fn frame_tiled(&self) -> bool {
-        self.frame_tiled
+        self.frame_culling.is_some()
+    }
+
+    /// How the last frame culled its tiles' lights, if it did.
+    pub fn frame_tile_culling(&self) -> Option<TileCulling> {
+        self.frame_culling
     }
 
     /// Reads the frame timer's last result and writes its start timestamp

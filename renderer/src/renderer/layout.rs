@@ -171,4 +171,39 @@ impl Renderer {
         self.stats.pipeline_creations += pipelines.created();
         set
     }
+
+    /// Builds the pipelines of the uploaded materials' texture sets that
+    /// the geometry pass (and the forward pass, once built) has not built
+    /// yet: one per set, on its first frame, counted in
+    /// [`super::RendererStats::pipeline_creations`]
+    /// (`passes/surface_pipelines.rs`).
+    pub(super) fn ensure_surface_pipelines(&mut self) -> Result<()> {
+        let Some(scene) = &self.scene else {
+            return Ok(());
+        };
+        let pipelines = PipelineFactory::new(&self.device);
+        let built = self
+            .passes
+            .geometry
+            .prepare(&pipelines, &scene.materials)
+            .and_then(|()| match &mut self.passes.forward {
+                Some(forward) => forward.prepare(&pipelines, &scene.materials),
+                None => Ok(()),
+            });
+        self.stats.pipeline_creations += pipelines.created();
+        built
+    }
+
+    /// Builds the light-culling pipeline of this frame's tile culling mode
+    /// if it is not built yet (on the mode's first frame, counted in
+    /// [`super::RendererStats::pipeline_creations`]).
+    pub(super) fn ensure_culling_pipeline(&mut self) -> Result<()> {
+        let Some(mode) = self.frame_culling else {
+            return Ok(());
+        };
+        let pipelines = PipelineFactory::new(&self.device);
+        let built = self.passes.light_culling.prepare(&pipelines, mode);
+        self.stats.pipeline_creations += pipelines.created();
+        built
+    }
 }

@@ -19,7 +19,9 @@ use crate::passes::depth_copy::DepthCopyPass;
 use crate::passes::forward::ForwardPass;
 use crate::passes::frame_resources::{FrameResources, ShadingConstants, TileSettings};
 use crate::passes::geometry::GeometryPass;
-use crate::passes::light_culling::{LightCullingPass, tile_capacity, tile_grid, uses_tiles};
+use crate::passes::light_culling::{
+    LightCullingPass, TileCulling, tile_capacity, tile_culling, tile_grid,
+};
 use crate::passes::ubershader::UbershaderPass;
 use crate::passes::view::ViewPass;
 use crate::passes::wireframe::WireframePass;
@@ -199,8 +201,8 @@ pub struct Renderer {
     profiler: PassProfiler,
     /// See [`Renderer::output_generation`].
     output_generation: u64,
-    /// See [`Renderer::frame_tiled`].
-    frame_tiled: bool,
+    /// See [`Renderer::frame_tile_culling`].
+    frame_culling: Option<TileCulling>,
     /// The scene's environment on the GPU (scenes with one only).
     environment: Option<EnvironmentBuffers>,
     environment_progress: environment_frame::EnvironmentProgress,
@@ -294,7 +296,7 @@ impl Renderer {
             timer,
             profiler,
             output_generation: 0,
-            frame_tiled: false,
+            frame_culling: None,
             environment: None,
             environment_progress: environment_frame::EnvironmentProgress {
                 samples_per_frame: DEFAULT_SAMPLES_PER_FRAME,
@@ -542,7 +544,8 @@ impl Renderer {
         self.frame
             .transforms
             .write(&self.device, &self.queue, &frame, &objects);
-        let tiled = uses_tiles(culling, lights.len());
+        let tile_mode = tile_culling(culling, lights.len());
+        let tiled = tile_mode.is_some();
         let capacity = tile_capacity(tiled, lights.len());
         let tiles = tile_grid(self.targets.width, self.targets.height);
         self.frame.ensure_tile_lists(&self.device, tiles, capacity);
@@ -576,7 +579,7 @@ impl Renderer {
                 self.environment.as_ref(),
             );
         }
-        self.frame_tiled = tiled;
+        self.frame_culling = tile_mode;
         radius
     }
 

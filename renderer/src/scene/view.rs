@@ -182,19 +182,29 @@ pub enum Culling {
     /// Every pixel loops over every light.
     #[default]
     Naive,
-    /// 16×16 tiles with per-tile light lists.
+    /// 16×16 tiles with per-tile light lists (each tile's depth bounds).
     Tiled,
-    /// Picks one by light count.
+    /// Tiled, and each tile's depth range split into cells (2.5D culling,
+    /// Harada 2012): a light must reach a cell the tile's pixels occupy.
+    #[serde(rename = "Tiled25D")]
+    Tiled25D,
+    /// Picks one by light count (measured crossovers).
     Auto,
 }
 
 impl Culling {
-    pub const ALL: [Culling; 3] = [Culling::Naive, Culling::Tiled, Culling::Auto];
+    pub const ALL: [Culling; 4] = [
+        Culling::Naive,
+        Culling::Tiled,
+        Culling::Tiled25D,
+        Culling::Auto,
+    ];
 
     pub const fn cli_name(self) -> &'static str {
         match self {
             Culling::Naive => "naive",
             Culling::Tiled => "tiled",
+            Culling::Tiled25D => "tiled-2.5d",
             Culling::Auto => "auto",
         }
     }

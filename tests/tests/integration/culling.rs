@@ -1,7 +1,9 @@
 //! Tiled light culling (issue 5, item 1; DESIGN.md §3.4): lights have a
-//! finite range, so the tiled image equals the naive loop's.
+//! finite range, so the tiled image equals the naive loop's. The same holds
+//! for the 2.5D depth masks (`tiled-2.5d`, issue 15), which list a subset of
+//! the bounds' lights.
 //!
-//! many-lights is rendered with naive and tiled culling, same camera and
+//! many-lights is rendered with naive and both tiled cullings, same camera and
 //! light cloud, in every precision, on both backends; the final buffers
 //! must be bit-equal on every channel (alpha included) of every pixel, dark
 //! ones included. A light outside a tile contributes exactly zero there
@@ -17,21 +19,33 @@
 use anyhow::{Result, bail, ensure};
 use ubershade_renderer::builtin::builtin_scene;
 use ubershade_renderer::gbuffer::GbufferSlot;
-use ubershade_renderer::passes::light_culling::{MAX_LIGHTS_PER_TILE, TILE_LIGHTS_OVERFLOW};
+use ubershade_renderer::passes::light_culling::{
+    AUTO_TILED_MIN_LIGHTS, MAX_LIGHTS_PER_TILE, TILE_LIGHTS_OVERFLOW, TileCulling,
+};
 use ubershade_renderer::scene::{Culling, Precision, Scene, ViewSettings};
 use ubershade_tests::{for_each_backend, render, texels};
 
 const WIDTH: u32 = 320;
 const HEIGHT: u32 = 180;
 
-/// The final buffer of `scene` with `culling`, and whether the frame was
-/// tiled, and its per-tile light counts when it was.
+/// The tiled cullings, each with the mode its frames must use.
+const TILED: [(Culling, TileCulling); 2] = [
+    (Culling::Tiled, TileCulling::Bounds),
+    (Culling::Tiled25D, TileCulling::DepthMask),
+];
+
+/// A frame's final buffer, how it culled its tiles (if it did), and its
+/// per-tile light counts when it did.
+type CulledFrame = (Vec<[f32; 4]>, Option<TileCulling>, Vec<u32>);
+
+/// The final buffer of `scene` with `culling`, how the frame culled its
+/// tiles (if it did), and its per-tile light counts when it did.
 fn final_buffer(
     context: &ubershade_renderer::gpu::GpuContext,
     scene: &Scene,
     precision: Precision,
     culling: Culling,
-) -> Result<(Vec<[f32; 4]>, bool, Vec<u32>)> {
+) -> Result<CulledFrame> {
     let view = ViewSettings {
         precision,
         culling,
@@ -47,7 +61,7 @@ fn final_buffer(
     };
     Ok((
         texels(&layout, GbufferSlot::Final, &image)?,
-        renderer.frame_tiled(),
+        renderer.frame_tile_culling(),
         counts,
     ))
 }
@@ -115,15 +129,15 @@ impl Difference {
     }
 }
 
-/// `scene` in f32 with naive and with tiled culling: their difference, the
-/// tiled frame's per-tile light counts, and whether it was tiled.
+/// `scene` in f32 with naive and with `culling`: their difference, the
+/// tiled frame's per-tile light counts, and how it culled its tiles.
 fn naive_against_tiled_f32(
     context: &ubershade_renderer::gpu::GpuContext,
     scene: &Scene,
-) -> Result<(Difference, Vec<u32>, bool)> {
+    culling: Culling,
+) -> Result<(Difference, Vec<u32>, Option<TileCulling>)> {
     let (naive, _, _) = final_buffer(context, scene, Precision::F32, Culling::Naive)?;
-    let (tiled, tiled_frame, counts) =
-        final_buffer(context, scene, Precision::F32, Culling::Tiled)?;
+    let (tiled, tiled_frame, counts) = final_buffer(context, scene, Precision::F32, culling)?;
     Ok((Difference::of(&naive, &tiled)?, counts, tiled_frame))
 }
 
@@ -138,44 +152,75 @@ fn overflowed_tiles(counts: &[u32]) -> usize {
 #[test]
 fn tiled_culling_equals_the_naive_loop() -> Result<()> {
     let mut scene = builtin_scene("many-lights")?;
+    if let Some(cloud) = &mut scene.light_cloud {
+        // As the bench does: ranges shrink with √(64 / N).
+        cloud.light_range *= (64.0f32 / 256.0).sqrt();
+    }
     scene.set_light_cloud_count(256);
     let light_count = scene.all_lights().len();
     ensure!(light_count == 256, "{light_count} lights");
     for_each_backend(|backend, context| {
         for precision in Precision::ALL {
             let (naive, naive_tiled, _) = final_buffer(context, &scene, precision, Culling::Naive)?;
-            let (tiled, tiled_tiled, counts) =
-                final_buffer(context, &scene, precision, Culling::Tiled)?;
-            ensure!(
-                !naive_tiled && tiled_tiled,
-                "culling modes were not applied"
-            );
-            let difference = Difference::of(&naive, &tiled)?;
-            let listed: Vec<u32> = counts
-                .iter()
-                .copied()
-                .filter(|c| *c != TILE_LIGHTS_OVERFLOW)
-                .collect();
-            let mean =
-                listed.iter().map(|c| f64::from(*c)).sum::<f64>() / listed.len().max(1) as f64;
-            let max = listed.iter().copied().max().unwrap_or(0);
+            ensure!(naive_tiled.is_none(), "naive culled in tiles");
+            let mut listed_per_mode = Vec::new();
+            for (culling, mode) in TILED {
+                let what = format!("{backend} {} {}", precision.cli_name(), culling.cli_name());
+                let (tiled, tiled_mode, counts) =
+                    final_buffer(context, &scene, precision, culling)?;
+                ensure!(
+                    tiled_mode == Some(mode),
+                    "{what}: the frame culled as {tiled_mode:?}"
+                );
+                let difference = Difference::of(&naive, &tiled)?;
+                let listed: Vec<u32> = counts
+                    .iter()
+                    .copied()
+                    .filter(|c| *c != TILE_LIGHTS_OVERFLOW)
+                    .collect();
+                let mean =
+                    listed.iter().map(|c| f64::from(*c)).sum::<f64>() / listed.len().max(1) as f64;
+                let max = listed.iter().copied().max().unwrap_or(0);
+                eprintln!(
+                    "{what}: {} values, {} differ, max abs difference {:e}; \
+                     lights per tile mean {mean:.2}, max {max} of {light_count} ({} tiles)",
+                    difference.compared,
+                    difference.differing,
+                    difference.max_abs,
+                    counts.len()
+                );
+                difference.check(&what)?;
+                ensure!(
+                    listed.len() == counts.len(),
+                    "{what}: no tile should overflow at 256 lights"
+                );
+                ensure!(
+                    mean * 8.0 < light_count as f64,
+                    "{what}: culling keeps {mean} of {light_count} lights per tile on average"
+                );
+                listed_per_mode.push(listed);
+            }
+            // The depth mask only removes lights: no tile lists more than
+            // with the bounds alone, and many-lights' tiles that span a
+            // sphere and the ground behind it list fewer.
+            let (bounds, masked) = (&listed_per_mode[0], &listed_per_mode[1]);
+            let what = format!("{backend} {}", precision.cli_name());
+            if let Some(tile) = bounds.iter().zip(masked).position(|(b, m)| m > b) {
+                bail!(
+                    "{what}: tile {tile} lists {} lights with the depth mask, {} without",
+                    masked[tile],
+                    bounds[tile]
+                );
+            }
+            let (bounds_sum, masked_sum): (u32, u32) = (bounds.iter().sum(), masked.iter().sum());
             eprintln!(
-                "{backend} {}: {} values, {} differ, max abs difference {:e}; \
-                 lights per tile mean {mean:.1}, max {max} of {light_count} ({} tiles)",
-                precision.cli_name(),
-                difference.compared,
-                difference.differing,
-                difference.max_abs,
-                counts.len()
-            );
-            difference.check(&format!("{backend} {}", precision.cli_name()))?;
-            ensure!(
-                listed.len() == counts.len(),
-                "no tile should overflow at 256 lights"
+                "{what}: light-tile pairs: bounds {bounds_sum}, depth mask {masked_sum} ({:.1} % fewer)",
+                100.0 * (1.0 - f64::from(masked_sum) / f64::from(bounds_sum.max(1)))
             );
             ensure!(
-                mean * 4.0 < light_count as f64,
-                "culling keeps {mean} of {light_count} lights per tile on average"
+                masked_sum < bounds_sum,
+                "{what}: the depth mask lists {masked_sum} lights over all tiles, the bounds {bounds_sum}: \
+                 it removed none"
             );
         }
         Ok(())
@@ -194,36 +239,40 @@ fn overflowing_tiles_fall_back_to_every_light_and_stay_exact() -> Result<()> {
     }
     scene.set_light_cloud_count(count as u32);
     for_each_backend(|backend, context| {
-        let (difference, counts, _) = naive_against_tiled_f32(context, &scene)?;
-        let overflowed = overflowed_tiles(&counts);
-        eprintln!(
-            "{backend}: {overflowed} of {} tiles overflowed; {} values, {} differ, max abs difference {:e}",
-            counts.len(),
-            difference.compared,
-            difference.differing,
-            difference.max_abs
-        );
-        ensure!(overflowed > 0, "no tile overflowed");
-        difference.check(&format!("{backend} overflowing tiles"))?;
+        for (culling, _) in TILED {
+            let what = format!("{backend} {}", culling.cli_name());
+            let (difference, counts, _) = naive_against_tiled_f32(context, &scene, culling)?;
+            let overflowed = overflowed_tiles(&counts);
+            eprintln!(
+                "{what}: {overflowed} of {} tiles overflowed; {} values, {} differ, max abs difference {:e}",
+                counts.len(),
+                difference.compared,
+                difference.differing,
+                difference.max_abs
+            );
+            ensure!(overflowed > 0, "{what}: no tile overflowed");
+            difference.check(&format!("{what} overflowing tiles"))?;
+        }
         Ok(())
     })
 }
 
 #[test]
-fn auto_culls_in_tiles_only_with_many_lights() -> Result<()> {
+fn auto_follows_the_measured_crossovers() -> Result<()> {
     let mut scene = builtin_scene("many-lights")?;
     for_each_backend(|_, context| {
         for (count, expected) in [
-            (1u32, false),
-            (
-                ubershade_renderer::passes::light_culling::AUTO_TILED_MIN_LIGHTS as u32,
-                true,
-            ),
-            (256, true),
+            (1, None),
+            (AUTO_TILED_MIN_LIGHTS - 1, None),
+            (AUTO_TILED_MIN_LIGHTS, Some(TileCulling::Bounds)),
+            (1024, Some(TileCulling::Bounds)),
         ] {
-            scene.set_light_cloud_count(count);
-            let (_, tiled, _) = final_buffer(context, &scene, Precision::F32, Culling::Auto)?;
-            ensure!(tiled == expected, "{count} lights: tiled {tiled}");
+            scene.set_light_cloud_count(count as u32);
+            let (_, culled, _) = final_buffer(context, &scene, Precision::F32, Culling::Auto)?;
+            ensure!(
+                culled == expected,
+                "{count} lights: auto culled as {culled:?}, not {expected:?}"
+            );
         }
         Ok(())
     })
@@ -247,21 +296,29 @@ fn lights_beyond_one_mask_chunk_stay_bit_equal() -> Result<()> {
     }
     scene.set_light_cloud_count(count);
     for_each_backend(|backend, context| {
-        let (difference, counts, tiled_frame) = naive_against_tiled_f32(context, &scene)?;
-        ensure!(tiled_frame, "the frame was not tiled");
-        let overflowed = overflowed_tiles(&counts);
-        eprintln!(
-            "{backend}: {count} lights, {overflowed} of {} tiles overflowed, max {} lights in a tile; {} values, {} differ",
-            counts.len(),
-            counts
-                .iter()
-                .filter(|c| **c != TILE_LIGHTS_OVERFLOW)
-                .max()
-                .unwrap_or(&0),
-            difference.compared,
-            difference.differing
-        );
-        ensure!(overflowed == 0, "{overflowed} tiles overflowed");
-        difference.check(&format!("{backend} {count} lights"))
+        for (culling, mode) in TILED {
+            let backend = format!("{backend} {}", culling.cli_name());
+            let (difference, counts, tiled_frame) =
+                naive_against_tiled_f32(context, &scene, culling)?;
+            ensure!(
+                tiled_frame == Some(mode),
+                "{backend}: culled as {tiled_frame:?}"
+            );
+            let overflowed = overflowed_tiles(&counts);
+            eprintln!(
+                "{backend}: {count} lights, {overflowed} of {} tiles overflowed, max {} lights in a tile; {} values, {} differ",
+                counts.len(),
+                counts
+                    .iter()
+                    .filter(|c| **c != TILE_LIGHTS_OVERFLOW)
+                    .max()
+                    .unwrap_or(&0),
+                difference.compared,
+                difference.differing
+            );
+            ensure!(overflowed == 0, "{backend}: {overflowed} tiles overflowed");
+            difference.check(&format!("{backend} {count} lights"))?;
+        }
+        Ok(())
     })
 }

@@ -40,6 +40,7 @@
 use anyhow::{Result, ensure};
 use ubershade_renderer::builtin::{builtin_names, builtin_scene};
 use ubershade_renderer::gbuffer::GbufferSlot;
+use ubershade_renderer::passes::surface_pipelines::pipelines_per_pass;
 use ubershade_renderer::scene::{NormalEncoding, Precision, ViewSettings};
 use ubershade_tests::{ChannelComparison, RELATIVE_ERROR_FLOOR, for_each_backend, render, texels};
 
@@ -78,13 +79,16 @@ fn deferred_f32_octahedral_equals_forward_on_every_builtin_scene() -> Result<()>
                 GbufferSlot::Final,
                 &renderer.render_forward(&scene.camera)?,
             )?;
+            // One forward pipeline per texture set of the scene.
+            let forward_pipelines = pipelines_per_pass(&scene.materials);
             ensure!(
-                renderer.stats().pipeline_creations == before + 1,
-                "the forward pipeline is counted once"
+                renderer.stats().pipeline_creations == before + forward_pipelines,
+                "the forward frame built {} pipelines, not {forward_pipelines}",
+                renderer.stats().pipeline_creations - before
             );
             let _ = renderer.render_forward(&scene.camera)?;
             ensure!(
-                renderer.stats().pipeline_creations == before + 1,
+                renderer.stats().pipeline_creations == before + forward_pipelines,
                 "a second forward frame builds no pipeline"
             );
             ensure!(deferred.len() == forward.len(), "size mismatch");

@@ -20,6 +20,7 @@ use glam::{Mat3, Vec3};
 use ubershade_renderer::brdf_guards::MIN_COSINE;
 use ubershade_renderer::builtin::builtin_scene;
 use ubershade_renderer::gbuffer::GbufferLayout;
+use ubershade_renderer::passes::surface_pipelines::pipelines_per_pass;
 use ubershade_renderer::scene::{
     BACKGROUND_ID, MaterialModel, NormalEncoding, Precision, Scene, ViewMode, ViewSettings,
 };
@@ -186,11 +187,12 @@ fn quantization_error_is_zero_for_octahedral_f32_and_large_for_reconstruct_z() -
             };
             let mut renderer = render(context, &scene, view, WIDTH, HEIGHT)?;
             let after_first = renderer.stats().pipeline_creations;
-            // Five deferred pipelines (light culling included) plus the
-            // forward pass's one.
+            // Four deferred pipelines (light culling included) plus a
+            // geometry and a forward pipeline per texture set.
+            let expected = 4 + 2 * pipelines_per_pass(&scene.materials);
             ensure!(
-                after_first == 6,
-                "{after_first} pipelines after the first frame"
+                after_first == expected,
+                "{after_first} pipelines after the first frame, not {expected}"
             );
             renderer.render(&scene.camera, &view)?;
             ensure!(

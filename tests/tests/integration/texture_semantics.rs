@@ -219,3 +219,56 @@ fn colour_textures_multiply_and_scalar_textures_replace_times_scale() -> Result<
         Ok(())
     })
 }
+
+/// The mesh passes draw each texture set with its own pipeline
+/// (renderer/src/passes/surface_pipelines.rs): texturing a slot of an
+/// untextured material builds that set's geometry pipeline on the next
+/// frame, once, and the frame shows the texture; untexturing it again
+/// builds nothing and shows the uniform.
+#[test]
+fn a_new_texture_set_builds_one_geometry_pipeline_and_shows_its_texture() -> Result<()> {
+    let mut plain = Material::new("plain", MaterialModel::Lambertian);
+    plain.diffuse = [0.5, 0.8, 1.0];
+    let mut textured = plain.clone();
+    textured.set_texture(Param::Diffuse, Some(0));
+    let scene = quad_scene(plain.clone(), vec![constant_texture("colour", COLOUR)]);
+    let (w, h) = (64, 48);
+    let centre = (h / 2 * w + w / 2) as usize;
+    for_each_backend(|backend, context| {
+        let mut renderer = render(context, &scene, scene.view, w, h)?;
+        let diffuse_at_centre = |renderer: &ubershade_renderer::Renderer| -> Result<[f32; 4]> {
+            let gbuffer = renderer.read_gbuffer_all()?;
+            gbuffer.diffuse.get(centre).copied().context("centre pixel")
+        };
+        let before = renderer.stats().pipeline_creations;
+        for (step, material, pipelines, colour) in [
+            ("texturing the diffuse slot", &textured, 1, true),
+            ("the next frame", &textured, 1, true),
+            ("untexturing it", &plain, 1, false),
+            ("texturing it again", &textured, 1, true),
+        ] {
+            renderer.apply(ubershade_renderer::Edit::Material {
+                index: 0,
+                material: Box::new(material.clone()),
+            })?;
+            renderer.render(&scene.camera, &scene.view)?;
+            let built = renderer.stats().pipeline_creations - before;
+            ensure!(
+                built == pipelines,
+                "{backend}: after {step}, {built} pipelines were built since the untextured frame, not {pipelines}"
+            );
+            let diffuse = diffuse_at_centre(&renderer)?;
+            let texture = if colour {
+                srgb_to_linear(COLOUR[0])
+            } else {
+                1.0
+            };
+            close(
+                diffuse[0],
+                plain.diffuse[0] * texture,
+                &format!("{backend}, {step}: diffuse red"),
+            )?;
+        }
+        Ok(())
+    })
+}

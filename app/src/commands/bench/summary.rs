@@ -50,7 +50,11 @@ fn find<'a>(
     })
 }
 
-/// Issue 5's targets, from `report`.
+/// The tiled culling modes (`--culling` names) the speed-up targets take
+/// the best of.
+const TILED_CULLINGS: [&str; 2] = ["tiled", "tiled-2.5d"];
+
+/// Issue 5's and issue 15's targets, from `report`.
 pub fn targets(report: &BenchReport) -> Vec<TargetCheck> {
     let r = &report.records;
     let speedup = |scene: &str, lights: u32, slow: &str, fast: &str, precision: &str| {
@@ -58,32 +62,44 @@ pub fn targets(report: &BenchReport) -> Vec<TargetCheck> {
         let fast = find(r, scene, lights, fast, precision)?;
         Some(slow.ms_median / fast.ms_median)
     };
+    // The fastest of `cullings` at a configuration, ms.
+    let fastest = |scene: &str, lights: u32, cullings: &[&str], precision: &str| {
+        cullings
+            .iter()
+            .filter_map(|culling| find(r, scene, lights, culling, precision))
+            .map(|x| x.ms_median)
+            .reduce(f64::min)
+    };
+    let best_culled_speedup = |lights: u32| {
+        let naive = find(r, "many-lights", lights, "naive", "f32")?;
+        Some(naive.ms_median / fastest("many-lights", lights, &TILED_CULLINGS, "f32")?)
+    };
     let mut out = vec![
         TargetCheck {
-            name: "tiled vs naive, many-lights, 1024 lights, f32 (speed-up)".into(),
-            measured: speedup("many-lights", 1024, "naive", "tiled", "f32"),
+            name: "best tiled culling vs naive, many-lights, 1024 lights, f32 (speed-up)".into(),
+            measured: best_culled_speedup(1024),
             bound: 50.0,
             at_least: true,
         },
         TargetCheck {
-            name: "tiled vs naive, many-lights, 256 lights, f32 (speed-up)".into(),
-            measured: speedup("many-lights", 256, "naive", "tiled", "f32"),
+            name: "best tiled culling vs naive, many-lights, 256 lights, f32 (speed-up)".into(),
+            measured: best_culled_speedup(256),
             bound: 20.0,
             at_least: true,
         },
     ];
-    // auto against the faster of naive and tiled, at every light count.
+    // auto against the fastest mode measured, at every light count.
     let mut worst_auto: Option<f64> = None;
     for auto in r.iter().filter(|x| x.culling == "auto") {
-        let naive = find(r, &auto.scene, auto.lights, "naive", &auto.precision);
-        let tiled = find(r, &auto.scene, auto.lights, "tiled", &auto.precision);
-        if let (Some(n), Some(t)) = (naive, tiled) {
-            let ratio = auto.ms_median / n.ms_median.min(t.ms_median);
+        let mut modes = vec!["naive"];
+        modes.extend(TILED_CULLINGS);
+        if let Some(best) = fastest(&auto.scene, auto.lights, &modes, &auto.precision) {
+            let ratio = auto.ms_median / best;
             worst_auto = Some(worst_auto.map_or(ratio, |w: f64| w.max(ratio)));
         }
     }
     out.push(TargetCheck {
-        name: "auto vs the faster of naive and tiled, worst light count (time ratio)".into(),
+        name: "auto vs the fastest culling mode, worst light count (time ratio)".into(),
         measured: worst_auto,
         bound: 1.10,
         at_least: false,
@@ -126,11 +142,7 @@ pub fn targets(report: &BenchReport) -> Vec<TargetCheck> {
         at_least: true,
     });
     // Issue 15: the floor of a frame, deferred against forward at 1 light.
-    let one_light_deferred = ["naive", "tiled"]
-        .iter()
-        .filter_map(|culling| find(r, "many-lights", 1, culling, "f32"))
-        .map(|d| d.ms_median)
-        .reduce(f64::min);
+    let one_light_deferred = fastest("many-lights", 1, &["naive", "tiled"], "f32");
     out.push(TargetCheck {
         name:
             "1-light deferred (faster of naive and tiled, f32) vs forward, many-lights (time ratio)"
@@ -334,8 +346,10 @@ mod tests {
             floor: Vec::new(),
             records: vec![
                 record("many-lights", 1024, "naive", "f32", 1000.0, 1e-7),
-                record("many-lights", 1024, "tiled", "f32", 10.0, 1e-7),
+                record("many-lights", 1024, "tiled", "f32", 20.0, 1e-7),
+                record("many-lights", 1024, "tiled-2.5d", "f32", 10.0, 1e-7),
                 record("many-lights", 1024, "auto", "f32", 10.5, 1e-7),
+                record("many-lights", 256, "auto", "f32", 12.0, 1e-7),
                 record("many-lights", 1024, "naive", "compact", 500.0, 1e-4),
                 record("many-lights", 1024, "naive", "f16", 600.0, 1e-3),
                 record("many-lights", 256, "naive", "f32", 100.0, 1e-7),
@@ -347,12 +361,16 @@ mod tests {
         };
         let checks = targets(&report);
         let by = |prefix: &str| checks.iter().find(|c| c.name.starts_with(prefix)).cloned();
-        let t1024 = by("tiled vs naive, many-lights, 1024").unwrap_or_else(|| panic!("{checks:?}"));
+        // The best of tiled (20 ms) and tiled-2.5d (10 ms).
+        let t1024 = by("best tiled culling vs naive, many-lights, 1024")
+            .unwrap_or_else(|| panic!("{checks:?}"));
         assert_eq!((t1024.measured, t1024.met()), (Some(100.0), Some(true)));
-        let t256 = by("tiled vs naive, many-lights, 256").unwrap_or_else(|| panic!("{checks:?}"));
+        let t256 = by("best tiled culling vs naive, many-lights, 256")
+            .unwrap_or_else(|| panic!("{checks:?}"));
         assert_eq!((t256.measured, t256.met()), (Some(10.0), Some(false)));
+        // The worst light count: 256, where auto takes 12 ms against tiled's 10.
         let auto = by("auto").unwrap_or_else(|| panic!("{checks:?}"));
-        assert_eq!(auto.met(), Some(true));
+        assert_eq!((auto.measured, auto.met()), (Some(1.2), Some(false)));
         let compact = by("compact vs f32").unwrap_or_else(|| panic!("{checks:?}"));
         assert_eq!(compact.measured, Some(2.0));
         let error = by("compact RMSE").unwrap_or_else(|| panic!("{checks:?}"));
@@ -362,11 +380,9 @@ mod tests {
         let floor = by("1-light deferred").unwrap_or_else(|| panic!("{checks:?}"));
         assert_eq!((floor.measured, floor.met()), (Some(1.25), Some(true)));
         let text = markdown(&report);
-        assert!(
-            text.contains(
-                "| many-lights | 1024 | point | — | tiled | f32 | octahedral | 20 | 10.0 |"
-            )
-        );
+        assert!(text.contains(
+            "| many-lights | 1024 | point | — | tiled-2.5d | f32 | octahedral | 20 | 10.0 |"
+        ));
         assert!(text.contains("not in this run"));
     }
 }

@@ -15,15 +15,18 @@ pub(super) enum Marker {
     Circle,
     Triangle,
     Square,
+    Diamond,
     Cross,
 }
 
 impl Marker {
-    /// naive: circle, tiled: triangle, auto: square, anything else: cross.
+    /// naive: circle, tiled: triangle, tiled-2.5d: diamond, auto: square,
+    /// anything else (forward, the IBL reference): cross.
     pub(super) fn of_culling(culling: &str) -> Marker {
         match culling {
             "naive" => Marker::Circle,
             "tiled" => Marker::Triangle,
+            "tiled-2.5d" => Marker::Diamond,
             "auto" | "prefiltered" => Marker::Square,
             _ => Marker::Cross,
         }
@@ -79,6 +82,19 @@ impl<C, DB: DrawingBackend> Drawable<DB> for MarkerElement<C> {
                         y + (sin * size).round() as i32,
                     )
                 });
+                if style.filled {
+                    backend.fill_polygon(corners, style)
+                } else {
+                    backend.draw_path(corners.into_iter().chain([corners[0]]), style)
+                }
+            }
+            Marker::Diamond => {
+                let corners = [
+                    (x, y - r - 1),
+                    (x + r + 1, y),
+                    (x, y + r + 1),
+                    (x - r - 1, y),
+                ];
                 if style.filled {
                     backend.fill_polygon(corners, style)
                 } else {

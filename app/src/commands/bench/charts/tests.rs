@@ -437,3 +437,19 @@ fn log_ticks_are_dense_over_few_decades_and_powers_over_many() {
     let exponents: Vec<i32> = labelled.iter().map(|v| v.log10().round() as i32).collect();
     assert_eq!(exponents, [-7, -6, -5, -4, -3, -2]);
 }
+
+#[test]
+fn every_culling_mode_and_the_forward_reference_have_their_own_marker() {
+    use ubershade_renderer::scene::Culling;
+    let mut names: Vec<&str> = Culling::ALL.iter().map(|c| c.cli_name()).collect();
+    names.push(crate::bench::measure::FORWARD_CULLING);
+    for (i, a) in names.iter().enumerate() {
+        for b in &names[i + 1..] {
+            assert_ne!(
+                Marker::of_culling(a),
+                Marker::of_culling(b),
+                "{a} and {b} share a marker"
+            );
+        }
+    }
+}
