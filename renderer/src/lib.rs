@@ -36,4 +36,4 @@ pub mod targets;
 pub mod timing;
 pub mod uniforms;
 
-pub use renderer::{Edit, KEPT_LAYOUTS, Renderer, RendererConfig, RendererStats};
+pub use renderer::{Edit, Renderer, RendererConfig, RendererStats};

@@ -122,12 +122,6 @@ impl ForwardPass {
         self.pipelines.prepare(pipelines, materials)
     }
 
-    /// Drops the targets (the next [`ForwardPass::encode`] allocates
-    /// them again), for a pass kept while its layout is not in use.
-    pub fn release_targets(&mut self) {
-        self.targets = None;
-    }
-
     /// The colour target of the last [`ForwardPass::encode`], if any.
     pub fn colour_texture(&self) -> Option<&wgpu::Texture> {
         self.targets.as_ref().map(|t| &t.colour.0)

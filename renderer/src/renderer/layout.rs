@@ -1,13 +1,9 @@
 //! The g-buffer layout in use and how it changes: a frame asking for
 //! another precision, encoding or set of material models re-specializes the
 //! passes once, and a layout whose passes fail to build is reported while
-//! the last good passes stay in use. The passes of the last
-//! [`KEPT_LAYOUTS`] layouts left stay built ([`KeptPasses`]), so switching
-//! back (a material's model toggled back, f32 and f16 compared) builds no
-//! pipeline.
+//! the last good passes stay in use.
 
-use super::Renderer;
-use super::pass_set::Passes;
+use super::{Passes, Renderer};
 use crate::environment::IblPath;
 use crate::error::{RendererError, Result};
 use crate::gbuffer::{EnvironmentLighting, GbufferLayout, ModelSet};
@@ -23,44 +19,6 @@ use crate::targets::RenderTargets;
 pub(super) struct LayoutFault {
     layout: GbufferLayout,
     message: String,
-}
-
-/// How many left layouts keep their passes. Each holds only pipelines,
-/// bind group layouts and 1×1 targets; on lavapipe every pipeline rebuilt
-/// is also compiled again, which the 10,000-frame soak's model switches
-/// (tests/tests/soak.rs) turned into memory growth.
-pub const KEPT_LAYOUTS: usize = 3;
-
-/// The passes of the layouts left most recently, the newest last, each
-/// bound to 1×1 targets of its layout so that no full-size texture stays
-/// alive with them.
-#[derive(Default)]
-pub(super) struct KeptPasses(Vec<Passes>);
-
-impl KeptPasses {
-    /// Takes the kept passes of `layout`, if there are any.
-    fn take(&mut self, layout: &GbufferLayout) -> Option<Passes> {
-        let index = self.0.iter().position(|p| p.layout == *layout)?;
-        Some(self.0.remove(index))
-    }
-
-    /// Keeps `passes`, dropping the oldest beyond [`KEPT_LAYOUTS`].
-    fn keep(
-        &mut self,
-        mut passes: Passes,
-        device: &wgpu::Device,
-        frame: &crate::passes::frame_resources::FrameResources,
-    ) {
-        let small = RenderTargets::new(device, passes.layout, 1, 1);
-        passes.bind_targets(device, &small, frame, None);
-        if let Some(forward) = &mut passes.forward {
-            forward.release_targets();
-        }
-        self.0.push(passes);
-        if self.0.len() > KEPT_LAYOUTS {
-            self.0.remove(0);
-        }
-    }
 }
 
 /// "f16 octahedral (lambertian, ward)": a layout in a message.
@@ -143,41 +101,33 @@ impl Renderer {
         result
     }
 
-    /// Builds targets and passes for `layout` (the view pass for `mode`),
-    /// or takes its kept passes and binds them to the new targets, and
-    /// replaces the current ones only once both exist: a failed build
-    /// keeps the current layout working. The passes left are kept.
+    /// Builds targets and passes for `layout` (the view pass for `mode`)
+    /// and replaces the current ones only once both exist: a failed build
+    /// keeps the current layout working.
     fn switch_layout(&mut self, layout: GbufferLayout, mode: ViewMode) -> Result<()> {
         let (width, height) = self.size();
         let pipelines = PipelineFactory::new(&self.device);
-        let kept = self.kept_passes.take(&layout);
         let built = error_scoped(&self.device, "allocating the g-buffer", || {
             RenderTargets::new(&self.device, layout, width, height)
         })
         .and_then(|targets| {
-            let environment = self.environment.as_ref();
-            let passes = match kept {
-                Some(mut passes) => {
-                    passes.bind_targets(&self.device, &targets, &self.frame, environment);
-                    passes
-                }
-                None => Passes::new(
+            Ok((
+                Passes::new(
                     &pipelines,
                     (layout, mode),
                     &targets,
                     &self.frame,
-                    environment,
+                    self.environment.as_ref(),
                 )?,
-            };
-            Ok((passes, targets))
+                targets,
+            ))
         });
         // What was created counts, also the pipelines of a build that
         // failed part-way (they were made, then dropped).
         self.stats.pipeline_creations += pipelines.created();
         match built {
             Ok((passes, targets)) => {
-                let left = std::mem::replace(&mut self.passes, passes);
-                self.kept_passes.keep(left, &self.device, &self.frame);
+                self.passes = passes;
                 self.targets = targets;
                 self.layout_fault = None;
                 self.stats.target_allocations += 1;
@@ -202,12 +152,6 @@ impl Renderer {
                 Err(RendererError::Gpu(message))
             }
         }
-    }
-
-    /// The layouts left whose passes are kept for a switch back, the
-    /// oldest first (at most [`KEPT_LAYOUTS`]).
-    pub fn kept_layouts(&self) -> Vec<GbufferLayout> {
-        self.kept_passes.0.iter().map(|p| p.layout).collect()
     }
 
     /// Why the last g-buffer layout switch failed, while the renderer keeps

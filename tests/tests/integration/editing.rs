@@ -1,13 +1,11 @@
 //! Editing stays cheap (issue 5, item 5): a material edit writes at most
 //! 1 KiB to the GPU and creates no pipeline, and a resize reallocates the
-//! size-dependent targets only — no pipeline, no scene upload. A switch
-//! back to a g-buffer layout left recently (issue 15) takes its kept passes
-//! and builds no pipeline either.
+//! size-dependent targets only — no pipeline, no scene upload.
 
 use anyhow::{Context, Result, ensure};
+use ubershade_renderer::Edit;
 use ubershade_renderer::builtin::builtin_scene;
-use ubershade_renderer::scene::{MaterialModel, NormalEncoding, Precision, ViewMode, ViewSettings};
-use ubershade_renderer::{Edit, KEPT_LAYOUTS};
+use ubershade_renderer::scene::MaterialModel;
 use ubershade_tests::{for_each_backend, render};
 
 /// DESIGN/issue bound on the bytes one material edit writes.
@@ -88,86 +86,6 @@ fn a_resize_reallocates_only_the_size_dependent_targets() -> Result<()> {
             after.target_allocations == before.target_allocations + 3,
             "{backend}: {} target allocations for 3 resizes",
             after.target_allocations - before.target_allocations
-        );
-        Ok(())
-    })
-}
-
-/// A switch back to a layout left recently builds no pipeline, and its
-/// frame, after a resize in between, is byte for byte a fresh renderer's
-/// (final and quantization-error views: the kept forward pass too). A
-/// layout left more than [`KEPT_LAYOUTS`] layouts ago is built again.
-#[test]
-fn a_switch_back_to_a_recent_layout_builds_no_pipeline() -> Result<()> {
-    let scene = builtin_scene("material-test")?;
-    let start = scene.view;
-    let quantization = ViewSettings {
-        mode: ViewMode::QuantizationError,
-        ..start
-    };
-    let other = |precision, encoding| ViewSettings {
-        precision,
-        encoding,
-        ..start
-    };
-    let away = [
-        other(Precision::F16, NormalEncoding::Octahedral),
-        other(Precision::F32, NormalEncoding::Spheremap),
-        other(Precision::F16, NormalEncoding::Spheremap),
-        other(Precision::F32, NormalEncoding::ReconstructZ),
-    ];
-    assert!(
-        away.len() > KEPT_LAYOUTS,
-        "the test must outrun the kept layouts"
-    );
-    for_each_backend(|backend, context| {
-        let (width, height) = (200, 120);
-        let mut fresh = render(context, &scene, start, width, height)?;
-        let fresh_final = fresh.read_output()?.bytes;
-        fresh.render(&scene.camera, &quantization)?;
-        let fresh_quantization = fresh.read_output()?.bytes;
-        drop(fresh);
-
-        let mut renderer = render(context, &scene, start, 160, 90)?;
-        renderer.render(&scene.camera, &quantization)?;
-        renderer.render(&scene.camera, &away[0])?;
-        renderer.resize(width, height);
-        let built = renderer.stats().pipeline_creations;
-        for view in [start, quantization] {
-            renderer.render(&scene.camera, &view)?;
-            ensure!(
-                renderer.stats().pipeline_creations == built,
-                "{backend}: switching back to {:?} {:?} built {} pipelines; its passes were kept",
-                view.precision,
-                view.encoding,
-                renderer.stats().pipeline_creations - built
-            );
-        }
-        renderer.render(&scene.camera, &start)?;
-        ensure!(
-            renderer.read_output()?.bytes == fresh_final,
-            "{backend}: the kept passes' final frame differs from a fresh renderer's"
-        );
-        renderer.render(&scene.camera, &quantization)?;
-        ensure!(
-            renderer.read_output()?.bytes == fresh_quantization,
-            "{backend}: the kept passes' quantization-error frame differs from a fresh renderer's"
-        );
-
-        for view in &away {
-            renderer.render(&scene.camera, view)?;
-        }
-        ensure!(
-            renderer.kept_layouts().len() == KEPT_LAYOUTS,
-            "{backend}: {} layouts kept, not {KEPT_LAYOUTS}",
-            renderer.kept_layouts().len()
-        );
-        let before = renderer.stats().pipeline_creations;
-        renderer.render(&scene.camera, &start)?;
-        ensure!(
-            renderer.stats().pipeline_creations > before,
-            "{backend}: a layout left {} layouts ago was not built again",
-            away.len()
         );
         Ok(())
     })
