@@ -11,8 +11,9 @@
 //!
 //! It asserts that no frame, edit or read-back fails, that the device
 //! reported no uncaptured (validation) error and was not lost, and that the
-//! process's resident memory (VmRSS) grows by at most [`RSS_GROWTH_BOUND`]
-//! between the warm-up frame and the last one. It prints one summary line
+//! process's resident memory in use (VmRSS after the allocator's free
+//! pages are returned: [`resident_in_use_bytes`]) grows by at most
+//! [`RSS_GROWTH_BOUND`] between the warm-up frame and the last one. It prints one summary line
 //! per backend; docs/reliability-gpu.md records the figures.
 //!
 //! A test binary of its own, with this one test: VmRSS is the process's,
@@ -103,8 +104,20 @@ impl SplitMix64 {
     }
 }
 
-/// VmRSS of this process in bytes (Linux `/proc/self/status`).
-fn resident_bytes() -> Result<u64> {
+/// VmRSS of this process in bytes (Linux `/proc/self/status`), after
+/// handing the C allocator's free pages back to the kernel (glibc's
+/// `malloc_trim(0)`): memory in use, not heap that glibc keeps free for
+/// later. Untrimmed, the samples measured the allocator's history: at frame
+/// 500, 68 MiB of the 212 MiB resident was free heap, and the same binary
+/// "grew" 8 MiB in one 10,000-frame run and 36 MiB in another
+/// (docs/reliability-gpu.md). A leak is in use, so it still counts.
+fn resident_in_use_bytes() -> Result<u64> {
+    #[cfg(all(target_os = "linux", target_env = "gnu"))]
+    // SAFETY: malloc_trim only returns free pages of glibc's heap to the
+    // kernel; it reads no pointer of ours and frees nothing in use.
+    unsafe {
+        libc::malloc_trim(0);
+    }
     status_bytes("VmRSS:")
 }
 
@@ -212,13 +225,13 @@ struct Counts {
 }
 
 /// Loads the first scene, renders its default view once and returns the
-/// scene and the RSS then: the same state at both samples.
+/// scene and the memory in use then: the same state at both samples.
 fn sample_rss(renderer: &mut Renderer, sources: &[SceneSource]) -> Result<(Scene, u64)> {
     let scene = sources[0].load()?;
     renderer.upload(&scene)?;
     renderer.render(&scene.camera, &scene.view)?;
     renderer.wait_idle()?;
-    Ok((scene, resident_bytes()?))
+    Ok((scene, resident_in_use_bytes()?))
 }
 
 /// Runs the schedule on one device and prints its summary.
