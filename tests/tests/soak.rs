@@ -62,14 +62,19 @@ const FRAMES_PER_VIEW: u64 = 7;
 const FRAMES_PER_READBACK: u64 = 250;
 /// Seed of the schedule: a failure replays exactly.
 const SEED: u64 = 0x5eed_2024_0006;
-/// Allowed VmRSS growth from the warm-up sample to the last one, in bytes.
-/// Both samples are taken in the same state (the first scene just loaded,
-/// its default view rendered), so scene sizes do not enter. Measured growth
-/// is below 1 MiB on both software backends (docs/reliability-gpu.md); over
-/// the measured 9,500 frames of CI's 10,000 the bound catches a leak of
-/// 1.8 KiB per frame, 170 KiB per scene load or 11 KiB per pipeline (over
-/// the default run's 1,500: 11 KiB per frame, 1.1 MiB per load). Before
-/// the storage-buffer fix lavapipe leaked 2–6 MB per frame.
+/// Allowed growth of the memory in use ([`resident_in_use_bytes`]) from
+/// the warm-up sample to the last one, in bytes. Both samples are taken in
+/// the same state (the first scene just loaded, its default view rendered),
+/// so scene sizes do not enter. Measured over CI's 10,000 frames
+/// (docs/reliability-gpu.md): 1.0 MiB with this schedule less its culling
+/// switches, 8.9–12.3 MiB with them, on both backends: memory that grows
+/// with the shader variants first compiled after the warm-up (the model
+/// subsets a seed happens to reach) and stops when they have all been met
+/// (a loop over all 63 subsets of six models: +8.7, +3.4, +1.8, −0.7 MiB a
+/// round). The bound catches a leak of 1 KiB blocks of 1 MiB per scene load
+/// within the default 2,000 frames (broken on purpose: 20.6 MiB), or of
+/// 1.8 KiB per frame over CI's 9,500 measured frames. Before the
+/// storage-buffer fix lavapipe leaked 2–6 MB per frame.
 const RSS_GROWTH_BOUND: u64 = 16 << 20;
 
 /// SplitMix64 (Steele et al. 2014): a tiny seeded generator, enough for a
@@ -323,7 +328,7 @@ fn soak(backend: &str, context: &GpuContext, sources: &[SceneSource]) -> Result<
     let growth = end_rss.saturating_sub(warm_rss);
     println!(
         "soak {backend} ({}): {frames} frames at {WIDTH}x{HEIGHT} in {:.1} s ({:.2} ms/frame); \
-         RSS {:.1} MiB at frame {WARM_UP_FRAMES}, {:.1} MiB at the end, growth {:.2} MiB \
+         in use {:.1} MiB at frame {WARM_UP_FRAMES}, {:.1} MiB at the end, growth {:.2} MiB \
          (bound {:.0} MiB, process peak {:.1} MiB); {} loads, {} unloads, {} material edits, \
          {} view changes, {} read-backs; {} pipelines created; {} uncaptured errors",
         context.describe(),
@@ -352,7 +357,7 @@ fn soak(backend: &str, context: &GpuContext, sources: &[SceneSource]) -> Result<
     }
     ensure!(
         growth <= RSS_GROWTH_BOUND,
-        "{backend}: RSS grew by {:.1} MiB over {} frames (bound {:.0} MiB)",
+        "{backend}: the memory in use grew by {:.1} MiB over {} frames (bound {:.0} MiB)",
         mib(growth),
         frames - WARM_UP_FRAMES,
         mib(RSS_GROWTH_BOUND)
