@@ -55,24 +55,26 @@ struct VertexOutput {
     @location(4) eye_bitangent: vec3<f32>,
     // 1 at a flagged vertex, 0 elsewhere: > 0 inside any triangle with one.
     @location(5) tangent_flag: f32,
+    // The object's winding (EyeTransform::winding), the same at every vertex.
+    @location(6) @interpolate(flat) winding: f32,
 }
 
 @vertex
 fn vs_main(in: VertexInput) -> VertexOutput {
-    let eye = object.model_view * vec4<f32>(in.position, 1.0);
-    let normal_matrix = mat3x3<f32>(object.normal_matrix[0].xyz, object.normal_matrix[1].xyz, object.normal_matrix[2].xyz);
-    let model_view = mat3x3<f32>(object.model_view[0].xyz, object.model_view[1].xyz, object.model_view[2].xyz);
+    let object = eye_transform(in.object + in.instance);
+    let eye = object.position * vec4<f32>(in.position, 1.0);
     var out: VertexOutput;
     out.clip_position = frame.projection * eye;
     out.eye_position = eye.xyz;
-    out.eye_normal = normal_matrix * in.normal;
+    out.eye_normal = object.normal * in.normal;
     out.uv = in.uv;
     // Tangent and bitangent are surface directions: they transform with model_view.
     let tangent = vertex_tangent(in);
-    out.eye_tangent = model_view * tangent.xyz;
+    out.eye_tangent = object.direction * tangent.xyz;
     let handedness = select(-1.0, 1.0, tangent.w >= 0.0);
-    out.eye_bitangent = model_view * (handedness * cross(in.normal, tangent.xyz));
+    out.eye_bitangent = object.direction * (handedness * cross(in.normal, tangent.xyz));
     out.tangent_flag = select(0.0, 1.0, abs(tangent.w) >= TANGENT_FLAGGED_W);
+    out.winding = object.winding;
     return out;
 }
 
@@ -137,7 +139,7 @@ fn resolve_surface(in: VertexOutput, front_facing: bool) -> ResolvedSurface {
     // transform makes outside faces clockwise, so it swaps the test.
     let normal_length = length(in.eye_normal);
     var n = select(vec3<f32>(0.0, 0.0, 1.0), in.eye_normal / normal_length, normal_length > 1e-20);
-    if front_facing != (object.winding.x > 0.0) {
+    if front_facing != (in.winding > 0.0) {
         n = -n;
     }
 

@@ -5,8 +5,12 @@
 // visible edges win over their own faces.
 
 @vertex
-fn vs_main(@location(VERTEX_LOCATION_POSITION) position: vec3<f32>) -> @builtin(position) vec4<f32> {
-    var clip = frame.projection * object.model_view * vec4<f32>(position, 1.0);
+fn vs_main(
+    @location(VERTEX_LOCATION_POSITION) position: vec3<f32>,
+    @location(VERTEX_LOCATION_OBJECT) object: u32,
+    @location(VERTEX_LOCATION_INSTANCE) instance: u32,
+) -> @builtin(position) vec4<f32> {
+    var clip = frame.projection * eye_transform(object + instance).position * vec4<f32>(position, 1.0);
     // Reversed-Z: nearer is larger.
     clip.z = clip.z + WIREFRAME_DEPTH_PULL * clip.w;
     return clip;

@@ -84,10 +84,26 @@ pub fn place_obj_with(
     path: &Path,
     limits: &loading::TextureLimits,
 ) -> Result<Vec<String>> {
-    let model = loading::load_obj_with(path, limits)?;
+    place_obj_progress(scene, path, limits, &loading::LoadProgress::new())
+}
+
+/// [`place_obj_with`], reporting to `progress` (the OBJ's load, then the
+/// tangent frames) and stopping when it is cancelled.
+pub fn place_obj_progress(
+    scene: &mut Scene,
+    path: &Path,
+    limits: &loading::TextureLimits,
+    progress: &loading::LoadProgress,
+) -> Result<Vec<String>> {
+    let model = loading::load_obj_progress(path, limits, progress)?;
     let mut meshes = model.meshes;
+    let total: u64 = meshes.iter().map(|m| m.triangle_count() as u64).sum();
+    let mut done = 0u64;
     for mesh in &mut meshes {
         tangents::compute_seed(mesh);
+        done += mesh.triangle_count() as u64;
+        progress.report(loading::LoadStage::TANGENTS, done, total);
+        progress.check()?;
     }
     let mut bounds: Option<(glam::Vec3, glam::Vec3)> = None;
     for (lo, hi) in meshes.iter().filter_map(|m| m.bounds()) {
@@ -141,13 +157,22 @@ pub fn obj_scene_with(
     path: &Path,
     limits: &loading::TextureLimits,
 ) -> Result<(Scene, Vec<String>)> {
+    obj_scene_progress(path, limits, &loading::LoadProgress::new())
+}
+
+/// [`obj_scene_with`], reporting to `progress` and stopping when it is cancelled.
+pub fn obj_scene_progress(
+    path: &Path,
+    limits: &loading::TextureLimits,
+    progress: &loading::LoadProgress,
+) -> Result<(Scene, Vec<String>)> {
     let mut scene = Scene {
         name: "studio".into(),
         ambient: [0.03, 0.03, 0.035],
         background: [0.045, 0.05, 0.065],
         ..Scene::default()
     };
-    let warnings = place_obj_with(&mut scene, path, limits)?;
+    let warnings = place_obj_progress(&mut scene, path, limits, progress)?;
     Ok((scene, warnings))
 }
 

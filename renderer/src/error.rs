@@ -21,6 +21,9 @@ pub enum RendererError {
     /// A parameter value is out of its domain.
     #[error("invalid parameter: {0}")]
     InvalidParameter(String),
+    /// The load was cancelled ([`crate::loading::LoadProgress::cancel`]).
+    #[error("cancelled")]
+    Cancelled,
     /// Writing an output file failed.
     #[error("{path}: {reason}")]
     Output { path: PathBuf, reason: String },

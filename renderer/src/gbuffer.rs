@@ -453,7 +453,9 @@ impl GbufferLayout {
         out += "struct VertexInput {\n\
                 @location(VERTEX_LOCATION_POSITION) position: vec3<f32>,\n\
                 @location(VERTEX_LOCATION_NORMAL) normal: vec3<f32>,\n\
-                @location(VERTEX_LOCATION_UV) uv: vec2<f32>,\n";
+                @location(VERTEX_LOCATION_UV) uv: vec2<f32>,\n\
+                @location(VERTEX_LOCATION_OBJECT) object: u32,\n\
+                @location(VERTEX_LOCATION_INSTANCE) instance: u32,\n";
         if self.has_tangents() {
             out += "@location(VERTEX_LOCATION_TANGENT) tangent: vec4<f32>,\n\
                     }\n\

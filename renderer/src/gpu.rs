@@ -171,6 +171,14 @@ pub fn required_limits(adapter: &wgpu::Adapter) -> Result<wgpu::Limits> {
             "storage buffers in fragment shaders (the light list) are not supported".into(),
         ));
     }
+    if !downlevel
+        .flags
+        .contains(wgpu::DownlevelFlags::VERTEX_STORAGE)
+    {
+        return Err(missing(
+            "storage buffers in vertex shaders (the object table) are not supported".into(),
+        ));
+    }
     let needed_bytes = Precision::ALL
         .into_iter()
         .map(|p| GbufferLayout::classic(p).geometry_attachment_bytes_per_sample())

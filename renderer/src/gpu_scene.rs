@@ -1,35 +1,42 @@
-//! A scene's GPU resources: vertex streams, index and edge buffers per mesh,
-//! textures with mipmaps, and the material table (one buffer, one aligned
-//! entry per material). Editing a material rewrites its entry; it never
-//! rebuilds a pipeline or re-uploads a mesh.
+//! A scene's GPU resources: every mesh merged into one set of vertex streams
+//! with the index segments of its batched draws ([`GpuGeometry`], planned
+//! by [`crate::draw_batches`]), textures with mipmaps, and the material
+//! table (one buffer, one aligned entry per material). Editing a material
+//! rewrites its entry; it never rebuilds a pipeline or re-uploads a mesh.
 
-use std::collections::{BTreeSet, HashMap};
+use std::collections::HashMap;
 
 use wgpu::util::DeviceExt;
 
+use crate::draw_batches::{DrawPlan, IndexedDraw, triangle_edges};
 use crate::error::{RendererError, Result};
 use crate::loading::mip_levels_below;
 use crate::material_models::Place;
-use crate::scene::{Material, MeshData, Scene, TextureId, TextureImage};
+use crate::scene::{Material, MeshData, Scene, SceneObject, TextureId, TextureImage};
 use crate::shaders::{TANGENT_FLAGGED_W, slots};
 use crate::uniforms::{MaterialUniform, align_up};
 
-/// One mesh on the GPU. Each vertex attribute is its own stream.
-pub struct GpuMesh {
+/// Every mesh of a scene on the GPU, merged into one set of vertex streams
+/// (the arena of [`DrawPlan`]), with the index segments and instance table
+/// of the plan's draws. Each vertex attribute is its own stream.
+pub struct GpuGeometry {
     pub positions: wgpu::Buffer,
     pub normals: wgpu::Buffer,
     pub uvs: wgpu::Buffer,
-    /// The tangent stream, allocated only while the layout needs tangents
-    /// (a scene with anisotropic Ward): see [`GpuMesh::ensure_tangents`].
-    pub tangents: Option<wgpu::Buffer>,
-    /// The tangent stream's data, kept on the CPU so that the stream can be
-    /// created when a material switches to anisotropic Ward.
-    pub tangent_data: Vec<[f32; 4]>,
+    /// Per vertex: the object of a merged mesh, else 0 (see [`DrawPlan`]).
+    pub objects: wgpu::Buffer,
+    /// Per instance: an object index (entry 0 is 0, for merged draws).
+    pub instances: wgpu::Buffer,
+    /// Every index segment of the plan (surfaces and edges).
     pub indices: wgpu::Buffer,
-    pub index_count: u32,
-    /// Unique triangle edges as a line list, for the wireframe overlay.
-    pub edges: wgpu::Buffer,
-    pub edge_index_count: u32,
+    /// The tangent stream, allocated only while the layout needs tangents
+    /// (a scene with anisotropic Ward): see [`GpuGeometry::ensure_tangents`].
+    pub tangents: Option<wgpu::Buffer>,
+    /// The tangent stream's data in arena order, kept on the CPU so that
+    /// the stream can be created when a material switches to anisotropic Ward.
+    pub tangent_data: Vec<[f32; 4]>,
+    /// The draws and each mesh's place in the arena.
+    pub plan: DrawPlan,
 }
 
 fn stream<T: bytemuck::Pod>(
@@ -48,35 +55,8 @@ fn stream<T: bytemuck::Pod>(
     })
 }
 
-/// Unique undirected edges of a triangle list.
-pub fn triangle_edges(indices: &[u32]) -> Vec<u32> {
-    let mut edges = BTreeSet::new();
-    for triangle in indices.chunks_exact(3) {
-        for (a, b) in [
-            (triangle[0], triangle[1]),
-            (triangle[1], triangle[2]),
-            (triangle[2], triangle[0]),
-        ] {
-            edges.insert((a.min(b), a.max(b)));
-        }
-    }
-    edges.into_iter().flat_map(|(a, b)| [a, b]).collect()
-}
-
-/// Checks that a mesh fits the device: every stream within
-/// `max_buffer_size`, and indices addressable as u32.
-fn check_mesh_fits(device: &wgpu::Device, mesh: &MeshData) -> Result<()> {
-    let limit = device.limits().max_buffer_size;
-    let largest = (mesh.vertex_count() * size_of::<[f32; 4]>())
-        .max(mesh.indices.len() * 2 * size_of::<u32>());
-    if largest as u64 > limit || u32::try_from(mesh.indices.len() * 2).is_err() {
-        return Err(RendererError::InvalidParameter(format!(
-            "mesh {:?} ({} vertices, {} triangles) exceeds the GPU's buffer size limit of {limit} bytes",
-            mesh.name,
-            mesh.vertex_count(),
-            mesh.triangle_count()
-        )));
-    }
+/// Checks that a mesh's indices are within its vertices.
+fn check_mesh_indices(mesh: &MeshData) -> Result<()> {
     if let Some(bad) = mesh
         .indices
         .iter()
@@ -91,45 +71,84 @@ fn check_mesh_fits(device: &wgpu::Device, mesh: &MeshData) -> Result<()> {
     Ok(())
 }
 
-impl GpuMesh {
-    /// Uploads `mesh`; its tangent stream only when `with_tangents`.
-    pub fn new(device: &wgpu::Device, mesh: &MeshData, with_tangents: bool) -> Result<Self> {
-        check_mesh_fits(device, mesh)?;
+/// Checks that the merged streams fit the device: each within
+/// `max_buffer_size`, and vertices addressable as u32.
+fn check_geometry_fits(device: &wgpu::Device, meshes: &[MeshData], plan: &DrawPlan) -> Result<()> {
+    let limit = device.limits().max_buffer_size;
+    let vertices: u64 = meshes.iter().map(|m| m.vertex_count() as u64).sum();
+    let largest = (vertices * size_of::<[f32; 4]>() as u64).max(plan.index_bytes.len() as u64);
+    if largest > limit || vertices > u64::from(u32::MAX) {
+        return Err(RendererError::InvalidParameter(format!(
+            "the scene's meshes ({vertices} vertices, {} bytes of indices) exceed the GPU's buffer size limit of {limit} bytes",
+            plan.index_bytes.len()
+        )));
+    }
+    Ok(())
+}
+
+impl GpuGeometry {
+    /// Plans the draws of `objects` over `meshes` and uploads the merged
+    /// streams; the tangent stream only when `with_tangents`.
+    pub fn new(
+        device: &wgpu::Device,
+        meshes: &[MeshData],
+        objects: &[SceneObject],
+        with_tangents: bool,
+    ) -> Result<Self> {
+        for mesh in meshes {
+            check_mesh_indices(mesh)?;
+        }
+        let edges: Vec<Vec<u32>> = meshes.iter().map(|m| triangle_edges(&m.indices)).collect();
+        let plan = DrawPlan::new(meshes, &edges, objects);
+        drop(edges);
+        check_geometry_fits(device, meshes, &plan)?;
+        let count = plan.vertex_count as usize;
+        let (mut positions, mut normals, mut uvs, mut tangents) = (
+            Vec::<[f32; 3]>::with_capacity(count),
+            Vec::<[f32; 3]>::with_capacity(count),
+            Vec::<[f32; 2]>::with_capacity(count),
+            Vec::<[f32; 4]>::with_capacity(count),
+        );
+        for &index in &plan.arena_order {
+            let mesh = &meshes[index];
+            let n = mesh.vertex_count();
+            positions.extend(mesh.positions.iter().map(|p| p.to_array()));
+            // Streams a mesh lacks are filled so every stream has one entry per vertex.
+            if mesh.normals.len() == n {
+                normals.extend(mesh.normals.iter().map(|v| v.to_array()));
+            } else {
+                normals.extend(std::iter::repeat_n([0.0, 1.0, 0.0], n));
+            }
+            if mesh.uvs.len() == n {
+                uvs.extend(mesh.uvs.iter().map(|u| u.to_array()));
+            } else {
+                uvs.extend(std::iter::repeat_n([0.0; 2], n));
+            }
+            if mesh.tangents.len() == n {
+                tangents.extend(tangent_stream(&mesh.tangents, &mesh.tangent_flags));
+            } else {
+                tangents.extend(std::iter::repeat_n([0.0; 4], n));
+            }
+        }
         let vertex = wgpu::BufferUsages::VERTEX;
-        let count = mesh.vertex_count();
-        // Streams a mesh lacks are filled so every stream has one entry per vertex.
-        let normals: Vec<[f32; 3]> = if mesh.normals.len() == count {
-            mesh.normals.iter().map(|n| n.to_array()).collect()
-        } else {
-            vec![[0.0, 1.0, 0.0]; count]
-        };
-        let uvs: Vec<[f32; 2]> = if mesh.uvs.len() == count {
-            mesh.uvs.iter().map(|u| u.to_array()).collect()
-        } else {
-            vec![[0.0; 2]; count]
-        };
-        let tangents: Vec<[f32; 4]> = if mesh.tangents.len() == count {
-            tangent_stream(&mesh.tangents, &mesh.tangent_flags)
-        } else {
-            vec![[0.0; 4]; count]
-        };
-        let positions: Vec<[f32; 3]> = mesh.positions.iter().map(|p| p.to_array()).collect();
-        let edges = triangle_edges(&mesh.indices);
-        Ok(GpuMesh {
+        Ok(GpuGeometry {
             positions: stream(device, "positions", &positions, vertex),
             normals: stream(device, "normals", &normals, vertex),
             uvs: stream(device, "uvs", &uvs, vertex),
+            objects: stream(device, "object of vertex", &plan.object_of_vertex, vertex),
+            instances: stream(device, "instances", &plan.instances, vertex),
+            indices: stream(
+                device,
+                "indices",
+                &plan.index_bytes,
+                wgpu::BufferUsages::INDEX,
+            ),
             tangents: with_tangents.then(|| tangent_buffer(device, &tangents)),
             tangent_data: tangents,
-            indices: stream(device, "indices", &mesh.indices, wgpu::BufferUsages::INDEX),
-            index_count: mesh.indices.len() as u32,
-            edges: stream(device, "edges", &edges, wgpu::BufferUsages::INDEX),
-            edge_index_count: edges.len() as u32,
+            plan,
         })
     }
-}
 
-impl GpuMesh {
     /// Creates or drops the tangent stream to match `with_tangents`;
     /// returns the bytes uploaded.
     pub fn ensure_tangents(&mut self, device: &wgpu::Device, with_tangents: bool) -> u64 {
@@ -144,6 +163,41 @@ impl GpuMesh {
             }
             _ => 0,
         }
+    }
+
+    /// Binds the vertex streams every draw of the plan reads (all but the
+    /// instance stream, which [`GpuGeometry::draw`] binds per draw).
+    pub fn bind_streams(&self, pass: &mut wgpu::RenderPass<'_>, with_attributes: bool) {
+        use crate::passes::geometry::{
+            STREAM_NORMAL, STREAM_OBJECT, STREAM_POSITION, STREAM_TANGENT, STREAM_UV,
+        };
+        pass.set_vertex_buffer(STREAM_POSITION, self.positions.slice(..));
+        pass.set_vertex_buffer(STREAM_OBJECT, self.objects.slice(..));
+        if with_attributes {
+            pass.set_vertex_buffer(STREAM_NORMAL, self.normals.slice(..));
+            pass.set_vertex_buffer(STREAM_UV, self.uvs.slice(..));
+            // Present exactly when the layout has tangents (Renderer::ensure_layout).
+            if let Some(tangents) = &self.tangents {
+                pass.set_vertex_buffer(STREAM_TANGENT, tangents.slice(..));
+            }
+        }
+    }
+
+    /// Encodes one draw of the plan (its index segment and instances).
+    pub fn draw(&self, pass: &mut wgpu::RenderPass<'_>, draw: &IndexedDraw) {
+        use crate::passes::geometry::STREAM_INSTANCE;
+        let instance_offset = u64::from(draw.first_instance) * size_of::<u32>() as u64;
+        pass.set_vertex_buffer(STREAM_INSTANCE, self.instances.slice(instance_offset..));
+        pass.set_index_buffer(
+            self.indices
+                .slice(draw.byte_offset..draw.byte_offset + draw.byte_len()),
+            draw.format,
+        );
+        pass.draw_indexed(
+            0..draw.index_count,
+            draw.base_vertex as i32,
+            0..draw.instance_count,
+        );
     }
 }
 

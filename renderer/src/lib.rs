@@ -7,6 +7,7 @@ pub mod brdf_guards;
 pub mod brdf_params;
 pub mod builtin;
 pub mod color;
+pub mod draw_batches;
 pub mod environment;
 pub mod error;
 pub mod light_tiles;

@@ -329,6 +329,18 @@ impl SceneFile {
         origin: &Path,
         limits: &TextureLimits,
     ) -> Result<(Scene, Vec<String>)> {
+        self.build_progress(base, origin, limits, &loading::LoadProgress::new())
+    }
+
+    /// [`SceneFile::build_with`], reporting the meshes built (and the OBJs'
+    /// loads) to `progress`, and stopping when it is cancelled.
+    pub fn build_progress(
+        &self,
+        base: &Path,
+        origin: &Path,
+        limits: &TextureLimits,
+        progress: &loading::LoadProgress,
+    ) -> Result<(Scene, Vec<String>)> {
         self.camera
             .validate()
             .map_err(|e| RendererError::load(origin, e))?;
@@ -366,14 +378,26 @@ impl SceneFile {
         let mut obj_cache: HashMap<PathBuf, Vec<MeshData>> = HashMap::new();
         let mut warnings = Vec::new();
         let mut vertices = 0usize;
-        for source in &self.meshes {
+        for (built, source) in self.meshes.iter().enumerate() {
+            progress.report(
+                loading::LoadStage::MESHES,
+                built as u64,
+                self.meshes.len() as u64,
+            );
+            progress.check()?;
             let mesh = match source {
                 MeshSource::Obj { path, index } => {
                     let full = base.join(path);
                     if !obj_cache.contains_key(&full) {
-                        let model = loading::load_obj_with(&full, limits).map_err(|e| {
-                            RendererError::load(origin, format!("mesh source {path:?}: {}", e))
-                        })?;
+                        let model = loading::load_obj_progress(&full, limits, progress).map_err(
+                            |e| match e {
+                                RendererError::Cancelled => e,
+                                e => RendererError::load(
+                                    origin,
+                                    format!("mesh source {path:?}: {e}"),
+                                ),
+                            },
+                        )?;
                         warnings.extend(model.warnings);
                         let mut model_meshes = model.meshes;
                         for mesh in &mut model_meshes {
@@ -401,6 +425,14 @@ impl SceneFile {
             }
             meshes.push(mesh);
         }
+        // Instances × triangles, before anything is built per object.
+        let drawn: u64 = self
+            .objects
+            .iter()
+            .filter_map(|o| meshes.get(o.mesh))
+            .map(|m| m.triangle_count() as u64)
+            .sum();
+        crate::scene::check_drawn_triangles(drawn).map_err(|e| RendererError::load(origin, e))?;
         let mut textures = TextureTable {
             base,
             images: Vec::new(),
@@ -508,10 +540,19 @@ pub fn load_scene(path: &Path) -> Result<Scene> {
 /// the loads' warnings. Only a regular file of at most
 /// [`MAX_SCENE_FILE_BYTES`] is read; text that is not UTF-8 is an error.
 pub fn load_scene_with(path: &Path, limits: &TextureLimits) -> Result<(Scene, Vec<String>)> {
+    load_scene_progress(path, limits, &loading::LoadProgress::new())
+}
+
+/// [`load_scene_with`], reporting to `progress` and stopping when it is cancelled.
+pub fn load_scene_progress(
+    path: &Path,
+    limits: &TextureLimits,
+    progress: &loading::LoadProgress,
+) -> Result<(Scene, Vec<String>)> {
     let bytes = loading::read_limited(path, MAX_SCENE_FILE_BYTES)
         .map_err(|cause| RendererError::load(path, cause))?;
     let text = String::from_utf8(bytes)
         .map_err(|e| RendererError::load(path, format!("not UTF-8 text: {e}")))?;
     let base = path.parent().unwrap_or(Path::new("."));
-    SceneFile::parse(&text, path)?.build_with(base, path, limits)
+    SceneFile::parse(&text, path)?.build_progress(base, path, limits, progress)
 }

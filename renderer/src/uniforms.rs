@@ -11,41 +11,54 @@ use crate::shaders::{
     TEXTURE_FLAG_DIFFUSE, TEXTURE_FLAG_SCALAR0, TEXTURE_FLAG_SCALAR1, TEXTURE_FLAG_SPECULAR,
 };
 
-/// `FrameUniform` of geometry.wgsl / wireframe.wgsl.
+/// `FrameUniform` of transforms.wgsl: the camera of the mesh passes.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Pod, Zeroable)]
 pub struct FrameUniform {
     pub projection: [[f32; 4]; 4],
+    pub view: [[f32; 4]; 4],
+    /// Inverse transpose of the view's upper 3×3, columns padded.
+    pub view_normal: [[f32; 4]; 4],
+    /// x: sign of det(view) (−1 for a mirroring view).
+    pub view_winding: [f32; 4],
 }
 
-/// `ObjectUniform` of geometry.wgsl / wireframe.wgsl.
-#[repr(C)]
-#[derive(Clone, Copy, Debug, Pod, Zeroable)]
-pub struct ObjectUniform {
-    pub model_view: [[f32; 4]; 4],
-    pub normal_matrix: [[f32; 4]; 4],
-    /// x: sign of det(model_view) (−1 for a mirroring transform).
-    pub winding: [f32; 4],
-}
-
-impl ObjectUniform {
-    /// From object → eye.
-    pub fn new(model_view: Mat4) -> Self {
-        let normal = Mat3::from_mat4(model_view).inverse().transpose();
+impl FrameUniform {
+    /// From world → eye and eye → clip.
+    pub fn new(view: Mat4, projection: Mat4) -> Self {
+        let rotation = Mat3::from_mat4(view);
+        let normal = rotation.inverse().transpose();
         let normal = if normal.is_finite() {
             normal
         } else {
             Mat3::IDENTITY
         };
-        let winding = if Mat3::from_mat4(model_view).determinant() < 0.0 {
+        let winding = if rotation.determinant() < 0.0 {
             -1.0
         } else {
             1.0
         };
-        ObjectUniform {
-            model_view: model_view.to_cols_array_2d(),
-            normal_matrix: Mat4::from_mat3(normal).to_cols_array_2d(),
-            winding: [winding, 0.0, 0.0, 0.0],
+        FrameUniform {
+            projection: projection.to_cols_array_2d(),
+            view: view.to_cols_array_2d(),
+            view_normal: Mat4::from_mat3(normal).to_cols_array_2d(),
+            view_winding: [winding, 0.0, 0.0, 0.0],
+        }
+    }
+}
+
+/// `ObjectTransform` of transforms.wgsl: one entry of the object table.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
+pub struct ObjectTransform {
+    /// Object → world.
+    pub model: [[f32; 4]; 4],
+}
+
+impl ObjectTransform {
+    pub fn new(model: Mat4) -> Self {
+        ObjectTransform {
+            model: model.to_cols_array_2d(),
         }
     }
 }

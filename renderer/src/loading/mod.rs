@@ -24,10 +24,15 @@
 //!   UTF-8 is decoded lossily and NUL bytes removed (each with a warning),
 //!   UTF-16 is an error saying so. MTL files are decoded the same way.
 //! - **Size limits**, checked before anything is allocated for the mesh: the
-//!   file at most [`MAX_OBJ_BYTES`], at most [`MAX_OBJ_VERTICES`] `v` records
-//!   and [`MAX_OBJ_TRIANGLES`] triangles (counted from the face statements
-//!   before tobj parses). Larger models are refused with an error naming the
-//!   limit. At the limits a load stays well under 2 GiB of memory.
+//!   file at most [`MAX_OBJ_BYTES`], at most [`MAX_OBJ_VERTICES`] `v` records,
+//!   [`MAX_OBJ_TRIANGLES`] triangles and [`MAX_OBJ_OBJECTS`] objects and
+//!   groups (counted from the statements before tobj parses). Larger models
+//!   are refused with an error naming the limit. At the limits a load stays
+//!   well under 2 GiB of memory.
+//! - **Progress and cancel** (`loading/progress.rs`): [`load_obj_progress`]
+//!   reports the bytes checked and parsed and the meshes built to a
+//!   [`LoadProgress`], and stops with `RendererError::Cancelled` when it is
+//!   cancelled, in the parse too (tobj reads through a [`ProgressReader`]).
 //!
 //! # Materials and textures
 //! Material libraries and textures are resolved **inside the OBJ's folder**
@@ -47,6 +52,7 @@ mod mtl;
 mod normals;
 mod obj;
 mod paths;
+mod progress;
 mod text;
 pub(crate) mod texture;
 
@@ -56,9 +62,11 @@ mod corpus_tests;
 pub use mtl::texture_file_name;
 pub use normals::{FALLBACK_NORMAL, smooth_normals};
 pub use obj::{
-    MAX_OBJ_BYTES, MAX_OBJ_TRIANGLES, MAX_OBJ_VERTICES, OBJ_LOAD_OPTIONS, load_obj, load_obj_with,
+    MAX_OBJ_BYTES, MAX_OBJ_OBJECTS, MAX_OBJ_TRIANGLES, MAX_OBJ_VERTICES, OBJ_LOAD_OPTIONS,
+    load_obj, load_obj_progress, load_obj_with,
 };
 pub use paths::{Resolved, resolve_inside, texture_candidates};
+pub use progress::{LoadProgress, LoadStage, ProgressReader};
 pub use texture::{
     MAX_DOWNSCALE_FACTOR, MAX_TEXTURE_ALLOC, MAX_TEXTURE_TEXELS, MipLevel, TextureLimits,
     decode_texture, load_texture, mip_chain, mip_levels_below,

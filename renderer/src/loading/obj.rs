@@ -14,6 +14,7 @@ use crate::scene::{Material, MaterialModel, MeshData};
 use super::mtl::{TextureCache, drop_malformed_statements, map_material};
 use super::normals::smooth_normals;
 use super::paths::{Resolved, resolve_inside, texture_candidates};
+use super::progress::{LoadProgress, LoadStage, ProgressReader};
 use super::text::decode_text;
 use super::texture::TextureLimits;
 use super::{LoadedModel, read_limited};
@@ -28,6 +29,10 @@ pub const MAX_OBJ_VERTICES: usize = 4_000_000;
 /// Most triangles the faces and lines of an OBJ may make (a face of `k`
 /// corners makes `k − 2`); more are refused before parsing.
 pub const MAX_OBJ_TRIANGLES: usize = 8_000_000;
+/// Most objects and groups (`o` and `g` statements) an OBJ may have; more
+/// are refused before parsing. Each becomes an outline row and an object
+/// of the scene (drawn in batches, not one by one).
+pub const MAX_OBJ_OBJECTS: usize = 1 << 18;
 
 /// The tobj options [`load_obj`] parses with: faces triangulated, one index
 /// per vertex; points and lines are kept so their degenerate triangles are
@@ -54,6 +59,17 @@ pub fn load_obj(path: &Path) -> Result<LoadedModel> {
 /// vertex position, or no triangle left at all. Everything else that is
 /// wrong becomes an entry of [`LoadedModel::warnings`].
 pub fn load_obj_with(path: &Path, limits: &TextureLimits) -> Result<LoadedModel> {
+    load_obj_progress(path, limits, &LoadProgress::new())
+}
+
+/// [`load_obj_with`], reporting to `progress` (bytes checked and parsed,
+/// meshes built) and stopping with [`RendererError::Cancelled`] when it is
+/// cancelled, also in the middle of the parse.
+pub fn load_obj_progress(
+    path: &Path,
+    limits: &TextureLimits,
+    progress: &LoadProgress,
+) -> Result<LoadedModel> {
     let bytes =
         read_limited(path, MAX_OBJ_BYTES).map_err(|cause| RendererError::load(path, cause))?;
     let decoded = decode_text(&bytes).map_err(|cause| RendererError::load(path, cause))?;
@@ -63,7 +79,11 @@ pub fn load_obj_with(path: &Path, limits: &TextureLimits) -> Result<LoadedModel>
         .map(|repair| format!("{}: {repair}", path.display()))
         .collect();
     let text = decoded.text;
-    prescan(&text).map_err(|cause| RendererError::load(path, cause))?;
+    match prescan(&text, progress) {
+        Err(_) if progress.is_cancelled() => return Err(RendererError::Cancelled),
+        Err(cause) => return Err(RendererError::load(path, cause)),
+        Ok(()) => {}
+    }
     // A bare file name's folder is the current one.
     let obj_dir = path
         .parent()
@@ -72,9 +92,13 @@ pub fn load_obj_with(path: &Path, limits: &TextureLimits) -> Result<LoadedModel>
         .to_path_buf();
 
     let mtl_log = MtlLog::default();
-    let parsed = tobj::load_obj_buf(&mut text.as_bytes(), &OBJ_LOAD_OPTIONS, |name| {
+    let mut reader = ProgressReader::new(text.as_bytes(), progress, LoadStage::PARSE);
+    let parsed = tobj::load_obj_buf(&mut reader, &OBJ_LOAD_OPTIONS, |name| {
         mtl_log.load(path, &obj_dir, name)
     });
+    progress.check()?;
+    drop(text);
+    drop(bytes);
     let (models, tobj_materials) =
         parsed.map_err(|e| RendererError::load(path, format!("cannot parse OBJ: {e}")))?;
     let MtlLog {
@@ -107,6 +131,7 @@ pub fn load_obj_with(path: &Path, limits: &TextureLimits) -> Result<LoadedModel>
     // materials per face would otherwise make one object per face).
     let mut by_name_and_material: HashMap<(String, usize), usize> = HashMap::new();
     for (i, model) in models.iter().enumerate() {
+        progress.step(LoadStage::MESHES, i as u64, models.len() as u64, 256)?;
         let Some(mesh) = convert_mesh(path, model, i, &mut warnings)? else {
             continue;
         };
@@ -183,17 +208,24 @@ const CORNER_ATTRIBUTES: [&str; 3] = ["vertex", "texture coordinate", "normal"];
 /// (against the file's total `n`) or `-n..=-1` (relative, against the count
 /// so far). tobj ignores `vt` and `vn` indices when the file has no `vt` or
 /// no `vn` at all, and so does this check. `Err` names the limit or the line.
-fn prescan(text: &str) -> Result<(), String> {
-    let (mut vertices, mut triangles) = (0usize, 0usize);
+fn prescan(text: &str, progress: &LoadProgress) -> Result<(), String> {
+    let (mut vertices, mut triangles, mut objects) = (0usize, 0usize, 0usize);
+    let mut scanned = 0u64;
     // Counts of v, vt, vn so far, the largest positive index of each, and
     // the first bad index of each (reported only if the attribute exists).
     let mut counts = [0usize; 3];
     let mut largest = [(0usize, 0usize); 3];
     let mut first_bad: [Option<String>; 3] = [None, None, None];
     for (number, line) in text.lines().enumerate() {
+        scanned += line.len() as u64 + 1;
+        if number % 65_536 == 0 {
+            progress.report(LoadStage::SCAN, scanned, text.len() as u64);
+            progress.check().map_err(|e| e.to_string())?;
+        }
         let mut tokens = line.split_whitespace();
         let keyword = tokens.next();
         match keyword {
+            Some("o" | "g") => objects += 1,
             Some("v") => {
                 vertices += 1;
                 counts[0] += 1;
@@ -251,6 +283,11 @@ fn prescan(text: &str) -> Result<(), String> {
         if triangles > MAX_OBJ_TRIANGLES {
             return Err(format!(
                 "more than {MAX_OBJ_TRIANGLES} triangles, the limit for one model"
+            ));
+        }
+        if objects > MAX_OBJ_OBJECTS {
+            return Err(format!(
+                "more than {MAX_OBJ_OBJECTS} objects and groups (o and g statements), the limit for one model"
             ));
         }
     }
@@ -552,7 +589,11 @@ mod tests {
     #[test]
     fn prescan_rejects_indices_tobj_would_overflow_on() {
         let base = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\n";
-        assert_eq!(prescan(&format!("{base}f 1 2 3\nf -1 -2 -3\n")), Ok(()));
+        let none = LoadProgress::new();
+        assert_eq!(
+            prescan(&format!("{base}f 1 2 3\nf -1 -2 -3\n"), &none),
+            Ok(())
+        );
         for (face, needle) in [
             ("f 1/-9 2/1 3/1", "relative texture coordinate index -9"),
             (
@@ -571,15 +612,21 @@ mod tests {
                 "vertex index 99999999999999999999 is too large",
             ),
         ] {
-            match prescan(&format!("{base}{face}\n")) {
+            match prescan(&format!("{base}{face}\n"), &LoadProgress::new()) {
                 Ok(()) => panic!("{face} accepted"),
                 Err(e) => assert!(e.contains(needle) && e.contains("line "), "{face}: {e}"),
             }
         }
         // Normal indices without any `vn` are ignored, as tobj does.
-        assert_eq!(prescan(&format!("{base}f 1//9 2//-7 3//0\n")), Ok(()));
+        assert_eq!(
+            prescan(&format!("{base}f 1//9 2//-7 3//0\n"), &none),
+            Ok(())
+        );
         // A forward reference to a vertex defined later is allowed (tobj resolves it).
-        assert_eq!(prescan("f 1 2 3\nv 0 0 0\nv 1 0 0\nv 0 1 0\n"), Ok(()));
+        assert_eq!(
+            prescan("f 1 2 3\nv 0 0 0\nv 1 0 0\nv 0 1 0\n", &none),
+            Ok(())
+        );
     }
 
     #[test]

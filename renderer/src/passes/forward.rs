@@ -20,13 +20,12 @@
 
 use crate::error::Result;
 use crate::gbuffer::{DEPTH_CLEAR, DEPTH_FORMAT, F32_STORAGE_FORMAT, GbufferLayout};
-use crate::gpu_scene::{GpuMaterials, GpuMesh};
+use crate::gpu_scene::{GpuGeometry, GpuMaterials};
 use crate::passes::frame_resources::FrameResources;
 use crate::passes::geometry::{draw_surfaces, surface_groups};
 use crate::passes::surface_pipelines::SurfacePipelines;
 use crate::passes::{begin_render_pass, cleared_colour, create_shader, depth_attachment};
 use crate::pipelines::PipelineFactory;
-use crate::scene::SceneObject;
 use crate::shaders::{Program, slots};
 
 /// The forward pass's colour and depth targets at one size.
@@ -144,8 +143,7 @@ impl ForwardPass {
         (width, height): (u32, u32),
         frame: &FrameResources,
         background: [f32; 3],
-        objects: &[SceneObject],
-        meshes: &[GpuMesh],
+        geometry: &GpuGeometry,
         materials: &GpuMaterials,
     ) {
         if self
@@ -203,8 +201,7 @@ impl ForwardPass {
             &mut pass,
             &self.pipelines,
             &frame.transforms,
-            objects,
-            meshes,
+            geometry,
             materials,
         );
     }

@@ -13,14 +13,13 @@
 //! groups. A buffer that must grow (the lights, the tile lists) is replaced,
 //! and then [`FrameResources::generation`] moves on: a pass whose bind group
 //! holds one of them rebuilds it when the generation differs from the one
-//! it was built at. (The object uniforms grow too, but their bind group
-//! lives with them, in [`TransformBindings`].)
+//! it was built at. (The object table grows too, but its bind group lives
+//! with it, in [`TransformBindings`].)
 
 use crate::passes::{CONTROL_FLOW_CONSTANTS_USAGE, constants_entry, uniform_entry};
 use crate::shaders::slots;
 use crate::uniforms::{
-    FrameUniform, GpuLight, ObjectUniform, ReconstructUniform, ShadingUniform, ViewUniform,
-    align_up,
+    FrameUniform, GpuLight, ObjectTransform, ReconstructUniform, ShadingUniform, ViewUniform,
 };
 
 /// The frame's shading constants besides the lights.
@@ -52,8 +51,13 @@ pub struct TileSettings {
     pub capacity: u32,
 }
 
-/// The frame and per-object uniforms (geometry, forward and wireframe
+/// The frame uniform and the object table (geometry, forward and wireframe
 /// passes), with their layouts and bind groups.
+///
+/// The object table holds each object's object → world transform, indexed
+/// by the object streams of `crate::draw_batches`; it is written at upload
+/// and per moved object, never per frame (the frame uniform carries the
+/// camera).
 pub struct TransformBindings {
     pub frame_layout: wgpu::BindGroupLayout,
     pub object_layout: wgpu::BindGroupLayout,
@@ -61,8 +65,7 @@ pub struct TransformBindings {
     pub frame_bind_group: wgpu::BindGroup,
     pub object_buffer: wgpu::Buffer,
     pub object_bind_group: wgpu::BindGroup,
-    /// Byte stride between object entries (dynamic offsets).
-    pub object_stride: u64,
+    /// Entries the object table has room for.
     pub object_capacity: usize,
 }
 
@@ -74,12 +77,8 @@ impl TransformBindings {
             entries: &[uniform_entry(slots::FRAME_BINDING_UNIFORM, vertex, false)],
         });
         let object_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("object"),
-            entries: &[uniform_entry(
-                slots::OBJECT_BINDING_UNIFORM,
-                vertex | wgpu::ShaderStages::FRAGMENT,
-                true,
-            )],
+            label: Some("object table"),
+            entries: &[constants_entry(slots::OBJECT_BINDING_TRANSFORMS, vertex)],
         });
         let frame_buffer = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("frame uniform"),
@@ -95,12 +94,7 @@ impl TransformBindings {
                 resource: frame_buffer.as_entire_binding(),
             }],
         });
-        let object_stride = align_up(
-            std::mem::size_of::<ObjectUniform>() as u64,
-            u64::from(device.limits().min_uniform_buffer_offset_alignment),
-        );
-        let (object_buffer, object_bind_group) =
-            Self::object_storage(device, &object_layout, object_stride, 1);
+        let (object_buffer, object_bind_group) = Self::object_table(device, &object_layout, 1);
         TransformBindings {
             frame_layout,
             object_layout,
@@ -108,67 +102,68 @@ impl TransformBindings {
             frame_bind_group,
             object_buffer,
             object_bind_group,
-            object_stride,
             object_capacity: 1,
         }
     }
 
-    fn object_storage(
+    fn object_table(
         device: &wgpu::Device,
         layout: &wgpu::BindGroupLayout,
-        stride: u64,
         capacity: usize,
     ) -> (wgpu::Buffer, wgpu::BindGroup) {
         let buffer = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("object uniforms"),
-            size: stride * capacity.max(1) as u64,
-            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            label: Some("object table"),
+            size: (std::mem::size_of::<ObjectTransform>() * capacity.max(1)) as u64,
+            usage: CONTROL_FLOW_CONSTANTS_USAGE,
             mapped_at_creation: false,
         });
         let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("object"),
+            label: Some("object table"),
             layout,
             entries: &[wgpu::BindGroupEntry {
-                binding: slots::OBJECT_BINDING_UNIFORM,
-                resource: wgpu::BindingResource::Buffer(wgpu::BufferBinding {
-                    buffer: &buffer,
-                    offset: 0,
-                    size: wgpu::BufferSize::new(std::mem::size_of::<ObjectUniform>() as u64),
-                }),
+                binding: slots::OBJECT_BINDING_TRANSFORMS,
+                resource: buffer.as_entire_binding(),
             }],
         });
         (buffer, bind_group)
     }
 
-    /// Writes this frame's projection and per-object transforms.
-    pub fn write(
+    /// Writes this frame's camera.
+    pub fn write_frame(&self, queue: &wgpu::Queue, frame: &FrameUniform) {
+        queue.write_buffer(&self.frame_buffer, 0, bytemuck::bytes_of(frame));
+    }
+
+    /// Writes the whole object table (growing it to fit).
+    pub fn write_objects(
         &mut self,
         device: &wgpu::Device,
         queue: &wgpu::Queue,
-        frame: &FrameUniform,
-        objects: &[ObjectUniform],
+        objects: &[ObjectTransform],
     ) {
-        queue.write_buffer(&self.frame_buffer, 0, bytemuck::bytes_of(frame));
         if objects.len() > self.object_capacity {
             let capacity = objects.len().next_power_of_two();
             (self.object_buffer, self.object_bind_group) =
-                Self::object_storage(device, &self.object_layout, self.object_stride, capacity);
+                Self::object_table(device, &self.object_layout, capacity);
             self.object_capacity = capacity;
         }
-        let mut bytes = vec![0u8; self.object_stride as usize * objects.len()];
-        for (i, object) in objects.iter().enumerate() {
-            let start = i * self.object_stride as usize;
-            bytes[start..start + std::mem::size_of::<ObjectUniform>()]
-                .copy_from_slice(bytemuck::bytes_of(object));
-        }
-        if !bytes.is_empty() {
-            queue.write_buffer(&self.object_buffer, 0, &bytes);
+        if !objects.is_empty() {
+            queue.write_buffer(&self.object_buffer, 0, bytemuck::cast_slice(objects));
         }
     }
 
-    /// Dynamic offset of object `index`.
-    pub fn object_offset(&self, index: usize) -> u32 {
-        (index as u64 * self.object_stride) as u32
+    /// Rewrites object `index`'s entry (it must be within the table);
+    /// returns the bytes written.
+    pub fn write_object(&self, queue: &wgpu::Queue, index: usize, object: &ObjectTransform) -> u64 {
+        if index >= self.object_capacity {
+            return 0;
+        }
+        let size = std::mem::size_of::<ObjectTransform>();
+        queue.write_buffer(
+            &self.object_buffer,
+            (index * size) as u64,
+            bytemuck::bytes_of(object),
+        );
+        size as u64
     }
 }
 

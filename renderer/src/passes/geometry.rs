@@ -6,12 +6,11 @@
 
 use crate::error::Result;
 use crate::gbuffer::{DEPTH_CLEAR, GbufferLayout, GbufferSlot};
-use crate::gpu_scene::{GpuMaterials, GpuMesh};
+use crate::gpu_scene::{GpuGeometry, GpuMaterials};
 use crate::passes::frame_resources::{FrameResources, TransformBindings};
 use crate::passes::surface_pipelines::SurfacePipelines;
 use crate::passes::{begin_render_pass, cleared_colour, create_shader, depth_attachment};
 use crate::pipelines::PipelineFactory;
-use crate::scene::SceneObject;
 use crate::shaders::{Program, slots};
 use crate::targets::RenderTargets;
 
@@ -19,47 +18,64 @@ use crate::targets::RenderTargets;
 pub(crate) const STREAM_POSITION: u32 = 0;
 pub(crate) const STREAM_NORMAL: u32 = 1;
 pub(crate) const STREAM_UV: u32 = 2;
-pub(crate) const STREAM_TANGENT: u32 = 3;
+/// Per vertex: the object of a merged mesh (`crate::draw_batches`).
+pub(crate) const STREAM_OBJECT: u32 = 3;
+/// Per instance: the object of an instanced mesh's instance.
+pub(crate) const STREAM_INSTANCE: u32 = 4;
+pub(crate) const STREAM_TANGENT: u32 = 5;
 
 /// The vertex stream layouts, one buffer per attribute, in stream-slot
-/// order; the tangent stream only where `layout` has tangents.
+/// order: position and the object streams always; normal, UV and (where
+/// `layout` has tangents) tangent only `with_attributes` (the wireframe
+/// reads positions alone).
 pub(crate) fn vertex_layouts(
     layout: &GbufferLayout,
+    with_attributes: bool,
 ) -> Vec<Option<wgpu::VertexBufferLayout<'static>>> {
-    const POSITION: [wgpu::VertexAttribute; 1] = [wgpu::VertexAttribute {
-        format: wgpu::VertexFormat::Float32x3,
-        offset: 0,
-        shader_location: slots::VERTEX_LOCATION_POSITION,
-    }];
-    const NORMAL: [wgpu::VertexAttribute; 1] = [wgpu::VertexAttribute {
-        format: wgpu::VertexFormat::Float32x3,
-        offset: 0,
-        shader_location: slots::VERTEX_LOCATION_NORMAL,
-    }];
-    const UV: [wgpu::VertexAttribute; 1] = [wgpu::VertexAttribute {
-        format: wgpu::VertexFormat::Float32x2,
-        offset: 0,
-        shader_location: slots::VERTEX_LOCATION_UV,
-    }];
-    const TANGENT: [wgpu::VertexAttribute; 1] = [wgpu::VertexAttribute {
-        format: wgpu::VertexFormat::Float32x4,
-        offset: 0,
-        shader_location: slots::VERTEX_LOCATION_TANGENT,
-    }];
-    let stream = |stride: u64, attributes: &'static [wgpu::VertexAttribute]| {
+    const fn attribute(
+        format: wgpu::VertexFormat,
+        shader_location: u32,
+    ) -> [wgpu::VertexAttribute; 1] {
+        [wgpu::VertexAttribute {
+            format,
+            offset: 0,
+            shader_location,
+        }]
+    }
+    const POSITION: [wgpu::VertexAttribute; 1] = attribute(
+        wgpu::VertexFormat::Float32x3,
+        slots::VERTEX_LOCATION_POSITION,
+    );
+    const NORMAL: [wgpu::VertexAttribute; 1] =
+        attribute(wgpu::VertexFormat::Float32x3, slots::VERTEX_LOCATION_NORMAL);
+    const UV: [wgpu::VertexAttribute; 1] =
+        attribute(wgpu::VertexFormat::Float32x2, slots::VERTEX_LOCATION_UV);
+    const OBJECT: [wgpu::VertexAttribute; 1] =
+        attribute(wgpu::VertexFormat::Uint32, slots::VERTEX_LOCATION_OBJECT);
+    const INSTANCE: [wgpu::VertexAttribute; 1] =
+        attribute(wgpu::VertexFormat::Uint32, slots::VERTEX_LOCATION_INSTANCE);
+    const TANGENT: [wgpu::VertexAttribute; 1] = attribute(
+        wgpu::VertexFormat::Float32x4,
+        slots::VERTEX_LOCATION_TANGENT,
+    );
+    let stream = |stride: usize, step_mode, attributes: &'static [wgpu::VertexAttribute]| {
         Some(wgpu::VertexBufferLayout {
-            array_stride: stride,
-            step_mode: wgpu::VertexStepMode::Vertex,
+            array_stride: stride as u64,
+            step_mode,
             attributes,
         })
     };
+    let vertex = wgpu::VertexStepMode::Vertex;
+    let attributes = |stream| if with_attributes { stream } else { None };
     let mut streams = vec![
-        stream(size_of::<[f32; 3]>() as u64, &POSITION),
-        stream(size_of::<[f32; 3]>() as u64, &NORMAL),
-        stream(size_of::<[f32; 2]>() as u64, &UV),
+        stream(size_of::<[f32; 3]>(), vertex, &POSITION),
+        attributes(stream(size_of::<[f32; 3]>(), vertex, &NORMAL)),
+        attributes(stream(size_of::<[f32; 2]>(), vertex, &UV)),
+        stream(size_of::<u32>(), vertex, &OBJECT),
+        stream(size_of::<u32>(), wgpu::VertexStepMode::Instance, &INSTANCE),
     ];
-    if layout.has_tangents() {
-        streams.push(stream(size_of::<[f32; 4]>() as u64, &TANGENT));
+    if with_attributes && layout.has_tangents() {
+        streams.push(stream(size_of::<[f32; 4]>(), vertex, &TANGENT));
     }
     streams
 }
@@ -112,38 +128,42 @@ pub(crate) fn surface_groups(frame: &FrameResources) -> [Option<&wgpu::BindGroup
     groups
 }
 
-/// Binds the frame uniforms and draws every object with its transform and
-/// material, each with the pipeline of its material's texture set: the mesh
+/// Binds the frame uniforms and the object table and encodes every surface
+/// draw of `geometry`'s plan (one per material batch and per instanced
+/// mesh), each with the pipeline of its material's texture set: the mesh
 /// draw of the geometry pass and the forward pass (the same streams, bind
-/// groups and order, so both cover the same fragments). Objects whose mesh
-/// or material is missing, or whose mesh is empty, are skipped; so are those
-/// whose texture set has no pipeline (none, after
-/// [`SurfacePipelines::prepare`] on `materials`).
+/// groups and order, so both cover the same fragments). Draws whose
+/// material is missing are skipped; so are those whose texture set has no
+/// pipeline (none, after [`SurfacePipelines::prepare`] on `materials`).
+/// Returns the draw calls encoded.
 pub(crate) fn draw_surfaces(
     pass: &mut wgpu::RenderPass<'_>,
     pipelines: &SurfacePipelines,
     transforms: &TransformBindings,
-    objects: &[SceneObject],
-    meshes: &[GpuMesh],
+    geometry: &GpuGeometry,
     materials: &GpuMaterials,
-) {
+) -> u32 {
     pass.set_bind_group(
         slots::GEOMETRY_GROUP_FRAME,
         &transforms.frame_bind_group,
         &[],
     );
+    pass.set_bind_group(
+        slots::GEOMETRY_GROUP_OBJECT,
+        &transforms.object_bind_group,
+        &[],
+    );
+    geometry.bind_streams(pass, true);
     let mut bound_texture_set = None;
-    for (index, object) in objects.iter().enumerate() {
-        let (Some(mesh), Some(material), Some(uniform)) = (
-            meshes.get(object.mesh),
-            materials.bind_groups.get(object.material),
-            materials.uniforms.get(object.material),
+    let mut bound_material = None;
+    let mut draws = 0;
+    for surface in &geometry.plan.surfaces {
+        let (Some(material), Some(uniform)) = (
+            materials.bind_groups.get(surface.material),
+            materials.uniforms.get(surface.material),
         ) else {
             continue;
         };
-        if mesh.index_count == 0 {
-            continue;
-        }
         let texture_set = uniform.texture_flags;
         if bound_texture_set != Some(texture_set) {
             let Some(pipeline) = pipelines.get(texture_set) else {
@@ -152,22 +172,14 @@ pub(crate) fn draw_surfaces(
             pass.set_pipeline(pipeline);
             bound_texture_set = Some(texture_set);
         }
-        pass.set_bind_group(
-            slots::GEOMETRY_GROUP_OBJECT,
-            &transforms.object_bind_group,
-            &[transforms.object_offset(index)],
-        );
-        pass.set_bind_group(slots::GEOMETRY_GROUP_MATERIAL, material, &[]);
-        pass.set_vertex_buffer(STREAM_POSITION, mesh.positions.slice(..));
-        pass.set_vertex_buffer(STREAM_NORMAL, mesh.normals.slice(..));
-        pass.set_vertex_buffer(STREAM_UV, mesh.uvs.slice(..));
-        // Present exactly when the layout has tangents (Renderer::ensure_layout).
-        if let Some(tangents) = &mesh.tangents {
-            pass.set_vertex_buffer(STREAM_TANGENT, tangents.slice(..));
+        if bound_material != Some(surface.material) {
+            pass.set_bind_group(slots::GEOMETRY_GROUP_MATERIAL, material, &[]);
+            bound_material = Some(surface.material);
         }
-        pass.set_index_buffer(mesh.indices.slice(..), wgpu::IndexFormat::Uint32);
-        pass.draw_indexed(0..mesh.index_count, 0, 0..1);
+        geometry.draw(pass, &surface.draw);
+        draws += 1;
     }
+    draws
 }
 
 /// The geometry pass.
@@ -203,16 +215,16 @@ impl GeometryPass {
         self.pipelines.prepare(pipelines, materials)
     }
 
-    /// Clears the g-buffer (material id 0 = background) and draws every object.
+    /// Clears the g-buffer (material id 0 = background) and draws every
+    /// object; returns the draw calls.
     pub fn encode(
         &self,
         encoder: &mut wgpu::CommandEncoder,
         targets: &RenderTargets,
         frame: &FrameResources,
-        objects: &[SceneObject],
-        meshes: &[GpuMesh],
+        geometry: &GpuGeometry,
         materials: &GpuMaterials,
-    ) {
+    ) -> u32 {
         // Clearing to zero writes material id 0: the background.
         const _: () = assert!(crate::scene::BACKGROUND_ID == 0);
         let mut pass = begin_render_pass(
@@ -225,10 +237,9 @@ impl GeometryPass {
             &mut pass,
             &self.pipelines,
             &frame.transforms,
-            objects,
-            meshes,
+            geometry,
             materials,
-        );
+        )
     }
 
     /// Clears the silhouette texture (unused in the classic layout) to black.

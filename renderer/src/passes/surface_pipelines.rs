@@ -132,7 +132,7 @@ impl SurfacePipelines {
                     module: &self.shader,
                     entry_point: Some("vs_main"),
                     compilation_options: compilation_options.clone(),
-                    buffers: &vertex_layouts(&self.layout),
+                    buffers: &vertex_layouts(&self.layout, true),
                 },
                 // Two-sided: back faces are shaded with the flipped normal.
                 primitive: wgpu::PrimitiveState {

@@ -1,17 +1,18 @@
 //! The wireframe overlay: draws every mesh's unique edges as a line list
+//! (the edge draws of `crate::draw_batches`, batched like the surfaces)
 //! over the output texture, depth-tested against the geometry pass's depth
 //! (`shaders/wireframe.wgsl`). Line lists work on every backend, unlike
 //! POLYGON_MODE_LINE.
 
 use crate::error::Result;
 use crate::gbuffer::{DEPTH_FORMAT, GbufferLayout, OUTPUT_FORMAT};
-use crate::gpu_scene::GpuMesh;
+use crate::gpu_scene::GpuGeometry;
 use crate::passes::frame_resources::FrameResources;
+use crate::passes::geometry::vertex_layouts;
 use crate::passes::{
     begin_render_pass, checked, colour_attachment, create_shader, depth_attachment,
 };
 use crate::pipelines::PipelineFactory;
-use crate::scene::SceneObject;
 use crate::shaders::{Program, slots};
 use crate::targets::RenderTargets;
 
@@ -44,15 +45,7 @@ impl WireframePass {
                     module: &shader,
                     entry_point: Some("vs_main"),
                     compilation_options: Default::default(),
-                    buffers: &[Some(wgpu::VertexBufferLayout {
-                        array_stride: size_of::<[f32; 3]>() as u64,
-                        step_mode: wgpu::VertexStepMode::Vertex,
-                        attributes: &[wgpu::VertexAttribute {
-                            format: wgpu::VertexFormat::Float32x3,
-                            offset: 0,
-                            shader_location: slots::VERTEX_LOCATION_POSITION,
-                        }],
-                    })],
+                    buffers: &vertex_layouts(layout, false),
                 },
                 primitive: wgpu::PrimitiveState {
                     topology: wgpu::PrimitiveTopology::LineList,
@@ -89,8 +82,7 @@ impl WireframePass {
         encoder: &mut wgpu::CommandEncoder,
         targets: &RenderTargets,
         frame: &FrameResources,
-        objects: &[SceneObject],
-        meshes: &[GpuMesh],
+        geometry: &GpuGeometry,
     ) {
         let mut pass = begin_render_pass(
             encoder,
@@ -105,21 +97,14 @@ impl WireframePass {
             &transforms.frame_bind_group,
             &[],
         );
-        for (index, object) in objects.iter().enumerate() {
-            let Some(mesh) = meshes.get(object.mesh) else {
-                continue;
-            };
-            if mesh.edge_index_count == 0 {
-                continue;
-            }
-            pass.set_bind_group(
-                slots::GEOMETRY_GROUP_OBJECT,
-                &transforms.object_bind_group,
-                &[transforms.object_offset(index)],
-            );
-            pass.set_vertex_buffer(0, mesh.positions.slice(..));
-            pass.set_index_buffer(mesh.edges.slice(..), wgpu::IndexFormat::Uint32);
-            pass.draw_indexed(0..mesh.edge_index_count, 0, 0..1);
+        pass.set_bind_group(
+            slots::GEOMETRY_GROUP_OBJECT,
+            &transforms.object_bind_group,
+            &[],
+        );
+        geometry.bind_streams(&mut pass, false);
+        for draw in &geometry.plan.edges {
+            geometry.draw(&mut pass, draw);
         }
     }
 }

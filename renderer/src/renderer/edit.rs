@@ -11,6 +11,7 @@ use crate::gbuffer::ModelSet;
 use crate::gpu_scene::tangent_stream;
 use crate::passes::ibl_reference::EnvironmentBuffers;
 use crate::scene::{Light, LightCloud, Material, TextureId, TextureImage};
+use crate::uniforms::ObjectTransform;
 
 /// A small change to an uploaded scene.
 #[derive(Clone, Debug)]
@@ -163,6 +164,11 @@ impl Renderer {
             Edit::Transform { object, transform } => {
                 if let Some(o) = scene.objects.get_mut(object) {
                     o.transform = transform;
+                    written += self.frame.transforms.write_object(
+                        &self.queue,
+                        object,
+                        &ObjectTransform::new(transform),
+                    );
                 }
             }
             Edit::MeshTangents {
@@ -170,26 +176,28 @@ impl Renderer {
                 tangents,
                 flags,
             } => {
-                let Some(gpu_mesh) = scene.meshes.get(mesh) else {
+                let geometry = &mut scene.geometry;
+                let Some(placement) = geometry.plan.placements.get(mesh).copied() else {
                     return Err(RendererError::InvalidParameter(format!("no mesh {mesh}")));
                 };
                 let stream = tangent_stream(&tangents, &flags);
-                if stream.len() != gpu_mesh.tangent_data.len() {
+                if stream.len() != placement.vertex_count as usize {
                     return Err(RendererError::InvalidParameter(format!(
                         "mesh {mesh}: {} tangents for a mesh of {} vertices",
                         tangents.len(),
-                        gpu_mesh.tangent_data.len()
+                        placement.vertex_count
                     )));
                 }
+                let range = placement.base_vertex as usize
+                    ..(placement.base_vertex + placement.vertex_count) as usize;
                 // The GPU stream exists only while the layout has tangents.
-                if let Some(buffer) = &gpu_mesh.tangents {
+                if let Some(buffer) = &geometry.tangents {
                     let bytes: &[u8] = bytemuck::cast_slice(&stream);
-                    self.queue.write_buffer(buffer, 0, bytes);
+                    let offset = (range.start * size_of::<[f32; 4]>()) as u64;
+                    self.queue.write_buffer(buffer, offset, bytes);
                     written += bytes.len() as u64;
                 }
-                if let Some(gpu_mesh) = scene.meshes.get_mut(mesh) {
-                    gpu_mesh.tangent_data = stream;
-                }
+                geometry.tangent_data[range].copy_from_slice(&stream);
             }
             // Applied above, before the scene is borrowed.
             Edit::Environment(_) | Edit::EnvironmentSettings(_) => {}

@@ -68,11 +68,6 @@ impl Renderer {
         let Some(forward) = passes.forward.as_mut() else {
             return Err(RendererError::Gpu("the forward pass was not built".into()));
         };
-        let empty = Vec::new();
-        let (scene_objects, meshes) = match &self.scene {
-            Some(s) => (&s.objects, &s.meshes),
-            None => (&empty, &Vec::new()),
-        };
         encoder.push_debug_group("forward");
         if let Some(scene) = &self.scene {
             forward.encode(
@@ -81,8 +76,7 @@ impl Renderer {
                 size,
                 &self.frame,
                 background,
-                scene_objects,
-                meshes,
+                &scene.geometry,
                 &scene.materials,
             );
         }

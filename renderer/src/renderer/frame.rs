@@ -55,11 +55,6 @@ impl Renderer {
             .create_command_encoder(&wgpu::CommandEncoderDescriptor {
                 label: Some("frame"),
             });
-        let empty = Vec::new();
-        let (scene_objects, meshes) = match &self.scene {
-            Some(s) => (&s.objects, &s.meshes),
-            None => (&empty, &Vec::new()),
-        };
         if let Some(timer) = &mut self.timer {
             timer.collect(&self.device);
             timer.start(&mut encoder);
@@ -68,16 +63,16 @@ impl Renderer {
         let profiler = &self.profiler;
         {
             let mut encoder = profiler.scope(FramePass::Geometry, &mut encoder);
-            if let Some(scene) = &self.scene {
-                passes.geometry.encode(
+            self.stats.geometry_draw_calls = match &self.scene {
+                Some(scene) => passes.geometry.encode(
                     &mut encoder,
                     &self.targets,
                     &self.frame,
-                    &scene.objects,
-                    &scene.meshes,
+                    &scene.geometry,
                     &scene.materials,
-                );
-            }
+                ),
+                None => 0,
+            };
             passes
                 .geometry
                 .clear_silhouette(&mut encoder, &self.targets);
@@ -106,8 +101,7 @@ impl Renderer {
                 size,
                 &self.frame,
                 scene.background,
-                &scene.objects,
-                &scene.meshes,
+                &scene.geometry,
                 &scene.materials,
             );
             if let Some(normal) = forward.normal_view() {
@@ -120,13 +114,14 @@ impl Renderer {
             let mut encoder = profiler.scope(FramePass::View, &mut encoder);
             passes.view.encode(&mut encoder, &self.targets);
         }
-        if view.wireframe {
+        if view.wireframe
+            && let Some(scene) = &self.scene
+        {
             passes.wireframe.encode(
                 &mut profiler.scope(FramePass::Wireframe, &mut encoder),
                 &self.targets,
                 &self.frame,
-                scene_objects,
-                meshes,
+                &scene.geometry,
             );
         }
         let timed = self.timer.as_ref().is_some_and(|t| t.end(&mut encoder));

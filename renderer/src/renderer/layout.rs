@@ -94,9 +94,8 @@ impl Renderer {
         };
         let has_tangents = self.passes.layout.has_tangents();
         if let Some(scene) = &mut self.scene {
-            for mesh in &mut scene.meshes {
-                self.stats.edit_upload_bytes += mesh.ensure_tangents(&self.device, has_tangents);
-            }
+            self.stats.edit_upload_bytes +=
+                scene.geometry.ensure_tangents(&self.device, has_tangents);
         }
         result
     }

@@ -14,7 +14,7 @@ use std::sync::Arc;
 use crate::error::{RendererError, Result};
 use crate::gbuffer::{GbufferLayout, ModelSet};
 use crate::gpu_faults::{DeviceWatch, RenderDevice, error_scoped, poll};
-use crate::gpu_scene::{GpuMaterials, GpuMesh};
+use crate::gpu_scene::{GpuGeometry, GpuMaterials};
 use crate::passes::depth_copy::DepthCopyPass;
 use crate::passes::forward::ForwardPass;
 use crate::passes::frame_resources::{FrameResources, ShadingConstants, TileSettings};
@@ -44,7 +44,7 @@ use crate::pass_timing::PassProfiler;
 use crate::passes::ibl_reference::{EnvironmentBuffers, IblReferencePass};
 use crate::timing::GpuTimer;
 use crate::uniforms::{
-    FrameUniform, GpuLight, ObjectUniform, ReconstructUniform, eye_space_lights,
+    FrameUniform, GpuLight, ObjectTransform, ReconstructUniform, eye_space_lights,
 };
 pub use edit::Edit;
 pub use environment_frame::{DEFAULT_SAMPLES_PER_FRAME, EnvironmentSums, MAX_SAMPLES_PER_FRAME};
@@ -60,7 +60,8 @@ pub struct RendererConfig {
 /// What the renderer keeps of the uploaded scene.
 struct UploadedScene {
     objects: Vec<SceneObject>,
-    meshes: Vec<GpuMesh>,
+    /// Every mesh, merged, with the batched draws of the objects.
+    geometry: GpuGeometry,
     materials: GpuMaterials,
     material_values: Vec<Material>,
     textures: Vec<TextureImage>,
@@ -88,6 +89,9 @@ pub struct RendererStats {
     pub edit_upload_bytes: u64,
     /// Times the size-dependent targets were (re)allocated.
     pub target_allocations: u32,
+    /// Draw calls of the last frame's geometry pass (one per material
+    /// batch and instanced mesh, not per object: `crate::draw_batches`).
+    pub geometry_draw_calls: u32,
 }
 
 /// The set of passes built for one g-buffer layout.
@@ -290,6 +294,7 @@ impl Renderer {
                 frames: 0,
                 edit_upload_bytes: 0,
                 target_allocations: 1,
+                geometry_draw_calls: 0,
             },
             watch,
             layout_fault: None,
@@ -381,12 +386,23 @@ impl Renderer {
             }
         }
         check_light_count(scene.all_lights().len())?;
+        crate::scene::check_drawn_triangles(scene.drawn_triangles())
+            .map_err(RendererError::InvalidParameter)?;
         let models = ModelSet::of_materials(&scene.materials);
-        let meshes = scene
-            .meshes
+        let geometry = GpuGeometry::new(
+            &self.device,
+            &scene.meshes,
+            &scene.objects,
+            models.needs_tangents(),
+        )?;
+        let transforms: Vec<ObjectTransform> = scene
+            .objects
             .iter()
-            .map(|m| GpuMesh::new(&self.device, m, models.needs_tangents()))
-            .collect::<Result<Vec<_>>>()?;
+            .map(|o| ObjectTransform::new(o.transform))
+            .collect();
+        self.frame
+            .transforms
+            .write_objects(&self.device, &self.queue, &transforms);
         let materials = GpuMaterials::new(
             &self.device,
             &self.queue,
@@ -414,7 +430,7 @@ impl Renderer {
         self.layout_fault = None;
         self.scene = Some(UploadedScene {
             objects: scene.objects.clone(),
-            meshes,
+            geometry,
             materials,
             material_values: scene.materials.clone(),
             textures: scene.textures.clone(),
@@ -502,7 +518,7 @@ impl Renderer {
             .map_or(([0.0; 3], [0.0; 3]), |s| (s.ambient, s.background))
     }
 
-    /// Writes the frame's projection, per-object transforms, eye-space lights
+    /// Writes the frame's camera, eye-space lights
     /// and shading constants, and decides whether `culling` culls this
     /// frame in tiles ([`Renderer::frame_tiled`]); returns the scene radius
     /// (for the position view).
@@ -514,24 +530,18 @@ impl Renderer {
         } = frame;
         let view_matrix = camera.view_matrix();
         let projection = camera.projection_matrix(self.targets.aspect());
-        let frame = FrameUniform {
-            projection: projection.to_cols_array_2d(),
-        };
+        self.frame
+            .transforms
+            .write_frame(&self.queue, &FrameUniform::new(view_matrix, projection));
         let reconstruct =
             ReconstructUniform::new(projection, self.targets.width, self.targets.height);
         self.frame.write_reconstruct(&self.queue, &reconstruct);
-        let (objects, lights, radius): (Vec<ObjectUniform>, Vec<GpuLight>, f32) = match &self.scene
-        {
+        let (lights, radius): (Vec<GpuLight>, f32) = match &self.scene {
             Some(scene) => (
-                scene
-                    .objects
-                    .iter()
-                    .map(|o| ObjectUniform::new(view_matrix * o.transform))
-                    .collect(),
                 eye_space_lights(&scene.all_lights, view_matrix),
                 scene.radius,
             ),
-            None => (Vec::new(), Vec::new(), 1.0),
+            None => (Vec::new(), 1.0),
         };
         let (ambient, background) = self.ambient_and_background();
         // The environment alone (the white furnace view): no point light
@@ -541,9 +551,6 @@ impl Renderer {
         } else {
             (lights, ambient)
         };
-        self.frame
-            .transforms
-            .write(&self.device, &self.queue, &frame, &objects);
         let tile_mode = tile_culling(culling, lights.len());
         let tiled = tile_mode.is_some();
         let capacity = tile_capacity(tiled, lights.len());

@@ -100,6 +100,25 @@ pub struct SceneObject {
     pub transform: Mat4,
 }
 
+/// Most triangles one frame may draw (every object's mesh, instances
+/// counted): a scene past it is refused at load, with the count and this
+/// limit. Picked from a measurement on lavapipe (docs/scale.md): a frame of
+/// 16 M instanced triangles at 64×48 took about 1.3 s, so a scene at the
+/// budget loads and shows its first frame well within 10 s.
+pub const MAX_DRAWN_TRIANGLES: u64 = 16_000_000;
+
+/// `Err` (the count and the limit) when a frame would draw more than
+/// [`MAX_DRAWN_TRIANGLES`].
+pub fn check_drawn_triangles(drawn: u64) -> Result<(), String> {
+    if drawn > MAX_DRAWN_TRIANGLES {
+        Err(format!(
+            "the objects would draw {drawn} triangles per frame (instances × triangles), more than the limit of {MAX_DRAWN_TRIANGLES}"
+        ))
+    } else {
+        Ok(())
+    }
+}
+
 /// A complete scene, ready to upload.
 #[derive(Clone, Debug, Default)]
 pub struct Scene {
@@ -143,12 +162,24 @@ impl Scene {
         self.light_cloud = Some(cloud);
     }
 
-    /// World-space bounds of all objects.
+    /// Triangles one frame draws: each object's mesh, once per object.
+    pub fn drawn_triangles(&self) -> u64 {
+        self.objects
+            .iter()
+            .filter_map(|o| self.meshes.get(o.mesh))
+            .map(|m| m.triangle_count() as u64)
+            .sum()
+    }
+
+    /// World-space bounds of all objects (each mesh's bounds computed once,
+    /// however many objects share it).
     pub fn bounds(&self) -> Option<(Vec3, Vec3)> {
+        let mesh_bounds: Vec<Option<(Vec3, Vec3)>> =
+            self.meshes.iter().map(MeshData::bounds).collect();
         self.objects
             .iter()
             .filter_map(|object| {
-                let (lo, hi) = self.meshes.get(object.mesh)?.bounds()?;
+                let (lo, hi) = (*mesh_bounds.get(object.mesh)?)?;
                 let corners = (0..8).map(|i| {
                     Vec3::new(
                         if i & 1 == 0 { lo.x } else { hi.x },
