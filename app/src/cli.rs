@@ -91,6 +91,10 @@ pub struct RenderArgs {
     /// tone mapping, within ±20 EV.
     #[arg(long, allow_negative_numbers = true)]
     pub exposure: Option<f32>,
+    /// Print one line of frame statistics to stdout: objects, triangles
+    /// drawn per frame and the geometry pass's draw calls.
+    #[arg(long)]
+    pub stats: bool,
     /// Output file: .png (what the screen shows) or .exr (linear radiance,
     /// 32-bit float RGBA, before exposure and tone mapping).
     #[arg(long)]

@@ -7,7 +7,11 @@
 //!   [`builtin::obj_scene`] (parse, repair, tangents);
 //! - **scene files**: the RON of every built-in scene with its numbers
 //!   replaced by hostile ones and bytes mutated, through
-//!   [`SceneFile::parse`] and [`SceneFile::build`].
+//!   [`SceneFile::parse`] and [`SceneFile::build`];
+//! - **scenes at scale** (issue 16): OBJs of up to 40,000 one-triangle
+//!   objects, and scene files of up to 40,000 instances of a sphere of up
+//!   to 2 M triangles: each loads within the drawn-triangle budget or fails
+//!   naming the file and the budget.
 //!
 //! Each input must load or fail with an error naming the file, never panic;
 //! what loads must be well formed (indices in range, finite unit normals,
@@ -36,7 +40,8 @@ use ubershade_renderer::scene_file::SceneFile;
 #[path = "fuzz/generators.rs"]
 mod generators;
 use generators::{
-    hostile_number, mtl_line, mutate, mutations, obj_file, replace_numbers, text_file,
+    hostile_number, instanced_scene, mtl_line, mutate, mutations, obj_file, parts_obj,
+    replace_numbers, text_file,
 };
 
 /// Seconds per target when `UBERSHADE_FUZZ_SECS` is not set.
@@ -376,6 +381,75 @@ fn fuzz_scene_files() {
                 Ok(Ok(scene)) => {
                     count(&LOADED);
                     check_scene(&scene, "fuzzed.ron")
+                }
+            }
+        },
+    );
+}
+
+/// Scenes at scale (issue 16): OBJs of many one-triangle objects and scene
+/// files of many instances of a big mesh. What loads must stay within the
+/// drawn-triangle budget and the object limit; what fails must name the
+/// file (an instanced scene past the budget, with the count and the limit).
+#[test]
+fn fuzz_scenes_at_scale() {
+    use ubershade_renderer::loading::MAX_OBJ_OBJECTS;
+    use ubershade_renderer::scene::MAX_DRAWN_TRIANGLES;
+    let strategy = (
+        any::<bool>(),
+        prop_oneof![1usize..64, 64usize..4096, 4096usize..40_000],
+        0usize..4,
+        prop_oneof![Just(0usize), 2usize..50],
+        (8u32..1100, 8u32..1100),
+    );
+    fuzz(
+        "scenes at scale",
+        strategy,
+        |(instanced, n, materials, degenerate_every, (segments, rings))| {
+            if !instanced {
+                let dir = TempDir::new();
+                let path = dir.0.join("model/parts.obj");
+                let _ = std::fs::write(&path, parts_obj(n, materials, degenerate_every));
+                return load_and_check(&path).and_then(|()| {
+                    // What loaded: one object per kept part, within the limits.
+                    match builtin::obj_scene(&path) {
+                        Ok((scene, _)) => {
+                            prop_assert!(scene.objects.len() <= MAX_OBJ_OBJECTS);
+                            prop_assert!(scene.drawn_triangles() <= MAX_DRAWN_TRIANGLES);
+                            Ok(())
+                        }
+                        Err(_) => Ok(()),
+                    }
+                });
+            }
+            let text = instanced_scene(n, segments, rings);
+            let origin = Path::new("instances.ron");
+            let outcome = std::panic::catch_unwind(AssertUnwindSafe(|| {
+                SceneFile::parse(&text, origin).and_then(|file| file.build(Path::new("."), origin))
+            }));
+            match outcome {
+                Err(_) => Err(TestCaseError::fail(format!(
+                    "panicked on {n} instances of a {segments}×{rings} sphere"
+                ))),
+                Ok(Err(e)) => {
+                    count(&FAILED);
+                    let e = e.to_string();
+                    prop_assert!(e.contains("instances.ron"), "error names no file: {e}");
+                    prop_assert!(
+                        e.contains(&MAX_DRAWN_TRIANGLES.to_string()),
+                        "{n} instances failed without naming the budget: {e}"
+                    );
+                    Ok(())
+                }
+                Ok(Ok(scene)) => {
+                    count(&LOADED);
+                    prop_assert_eq!(scene.objects.len(), n);
+                    prop_assert!(
+                        scene.drawn_triangles() <= MAX_DRAWN_TRIANGLES,
+                        "{} triangles drawn, over the budget, loaded",
+                        scene.drawn_triangles()
+                    );
+                    check_scene(&scene, "instances.ron")
                 }
             }
         },

@@ -3,6 +3,7 @@
 pub mod bench;
 mod brdf;
 mod info;
+mod load_bar;
 mod render;
 mod tangents;
 
@@ -10,9 +11,10 @@ use std::path::Path;
 
 use anyhow::{Context, Result, bail};
 use ubershade_renderer::builtin;
-use ubershade_renderer::loading::TextureLimits;
+use ubershade_renderer::loading::{LoadProgress, TextureLimits};
+
 use ubershade_renderer::scene::Scene;
-use ubershade_renderer::scene_file::load_scene_with;
+use ubershade_renderer::scene_file::load_scene_progress;
 
 use crate::cli::{Cli, Command};
 
@@ -42,13 +44,13 @@ pub fn open_file(path: &Path) -> Result<Scene> {
     match extension.as_deref() {
         Some("obj") => {
             let (scene, warnings) = builtin::obj_scene(path)?;
-            for warning in warnings {
-                eprintln!("ubershade: warning: {warning}");
-            }
+            print_warnings(&warnings);
             Ok(scene)
         }
         Some("ron") => {
-            let mut scene = load_scene_printing_warnings(path)?;
+            let (mut scene, warnings) =
+                load_scene_progress(path, &TextureLimits::default(), &LoadProgress::new())?;
+            print_warnings(&warnings);
             // OBJ paths relative to the scene's folder become absolute, so
             // the editor can save and autosave the scene anywhere.
             let base = path.parent().unwrap_or(Path::new("."));
@@ -60,23 +62,26 @@ pub fn open_file(path: &Path) -> Result<Scene> {
 }
 
 /// Loads a `.ron` scene, printing its warnings to stderr.
-fn load_scene_printing_warnings(path: &Path) -> Result<Scene> {
-    let (scene, warnings) = load_scene_with(path, &TextureLimits::default())?;
+/// Prints load warnings, one line each.
+pub fn print_warnings(warnings: &[String]) {
     for warning in warnings {
         eprintln!("ubershade: warning: {warning}");
     }
-    Ok(scene)
 }
 
-/// `--scene NAME|FILE.ron`: a built-in name, or a scene file.
-pub fn resolve_scene(scene: Option<&str>) -> Result<Scene> {
+/// `--scene NAME|FILE.ron`: a built-in name, or a scene file, whose load
+/// reports to `progress`; the load's warnings are returned, not printed.
+pub fn resolve_scene_progress(
+    scene: Option<&str>,
+    progress: &LoadProgress,
+) -> Result<(Scene, Vec<String>)> {
     match scene {
-        None => Ok(builtin::builtin_scene("default")?),
-        Some(name) if name.ends_with(".ron") || Path::new(name).is_file() => {
-            load_scene_printing_warnings(Path::new(name))
-                .with_context(|| format!("loading scene {name}"))
-        }
-        Some(name) => Ok(builtin::builtin_scene(name)?),
+        None => Ok((builtin::builtin_scene("default")?, Vec::new())),
+        Some(name) if name.ends_with(".ron") || Path::new(name).is_file() => Ok(
+            load_scene_progress(Path::new(name), &TextureLimits::default(), progress)
+                .with_context(|| format!("loading scene {name}"))?,
+        ),
+        Some(name) => Ok((builtin::builtin_scene(name)?, Vec::new())),
     }
 }
 

@@ -5,18 +5,19 @@
 
 use anyhow::{Result, bail};
 use ubershade_renderer::Renderer;
-use ubershade_renderer::builtin::place_obj_with;
+use ubershade_renderer::builtin::place_obj_progress;
 use ubershade_renderer::environment::{
     Environment, EnvironmentSource, IblPath, MAX_ENVIRONMENT_INTENSITY,
 };
 use ubershade_renderer::gpu::GpuContext;
-use ubershade_renderer::loading::TextureLimits;
+use ubershade_renderer::loading::{LoadStage, TextureLimits};
 use ubershade_renderer::renderer::MAX_SAMPLES_PER_FRAME;
 use ubershade_renderer::scene::{Culling, NormalEncoding, Precision, ToneMap, ViewMode};
 use ubershade_renderer::scene::{Scene, ViewSettings};
 use ubershade_renderer::tonemap::{MAX_EXPOSURE_EV, exposure_scale};
 
-use super::{parse_size, resolve_scene};
+use super::load_bar::LoadBar;
+use super::{parse_size, print_warnings, resolve_scene_progress};
 use crate::cli::RenderArgs;
 use crate::editor::screenshot::{ImageFormat, write_exr, write_png};
 
@@ -45,14 +46,19 @@ pub fn run(args: &RenderArgs) -> Result<()> {
     }
     let format = ImageFormat::of_path(&args.out)?;
     let (width, height) = parse_size(&args.size)?;
-    let mut scene = resolve_scene(args.scene.as_deref())?;
+    // The bar (on a terminal only) runs until the scene is uploaded.
+    let mut bar = LoadBar::start();
+    let (mut scene, mut warnings) = resolve_scene_progress(args.scene.as_deref(), bar.progress())?;
     // The device comes first, so the OBJ's textures are decoded to its limits.
     let gpu = GpuContext::headless_from_env()?;
     if let Some(obj) = &args.obj {
         let limits = TextureLimits::for_device(&gpu.device.limits());
-        for warning in place_obj_with(&mut scene, obj, &limits)? {
-            eprintln!("ubershade: warning: {warning}");
-        }
+        warnings.extend(place_obj_progress(
+            &mut scene,
+            obj,
+            &limits,
+            bar.progress(),
+        )?);
     }
     if let Some(count) = args.lights {
         if count > ubershade_renderer::scene::MAX_LIGHTS {
@@ -92,9 +98,21 @@ pub fn run(args: &RenderArgs) -> Result<()> {
 
     apply_environment_args(args, &mut scene, &mut view)?;
 
+    bar.progress().report(LoadStage::UPLOAD, 0, 1);
     let mut renderer = Renderer::for_scene(&gpu, &scene, view, width, height)?;
+    bar.progress().report(LoadStage::UPLOAD, 1, 1);
+    bar.finish();
+    print_warnings(&warnings);
     renderer.set_environment_samples_per_frame(MAX_SAMPLES_PER_FRAME);
     renderer.render(&scene.camera, &view)?;
+    if args.stats {
+        println!(
+            "objects: {}; triangles drawn per frame: {}; geometry-pass draw calls: {}",
+            scene.objects.len(),
+            scene.drawn_triangles(),
+            renderer.stats().geometry_draw_calls
+        );
+    }
     // The reference path accumulates over frames up to --spp.
     while renderer.environment_needs_samples(&view) {
         renderer.render(&scene.camera, &view)?;

@@ -294,6 +294,7 @@ impl Files {
                     .extension()
                     .is_some_and(|e| e.eq_ignore_ascii_case("ron"));
                 state.replace_scene(scene, is_scene_file.then(|| path.clone()));
+                state.first_frame_clock = self.loader.last_started();
                 state.toast(now, format!("Opened {}", path.display()), false);
                 for warning in warnings.into_iter().take(5) {
                     state.toast(now, warning, true);
@@ -422,11 +423,15 @@ impl Files {
         }
     }
 
-    /// Status-bar indicator: a spinner, what is loading, and Cancel.
+    /// Status-bar indicator: what is loading, a progress bar, and Cancel.
     pub fn busy_indicator(&mut self, ui: &mut egui::Ui) {
-        if let Some((label, _progress)) = self.loader.busy() {
-            ui.spinner();
+        if let Some((label, fraction)) = self.loader.busy() {
             ui.label(label);
+            ui.add(
+                egui::ProgressBar::new(fraction)
+                    .desired_width(160.0)
+                    .show_percentage(),
+            );
             if ui.small_button("Cancel").clicked() {
                 self.loader.cancel();
             }

@@ -23,7 +23,7 @@ use std::sync::mpsc::{self, Receiver, TryRecvError};
 use std::time::{Duration, Instant};
 
 use eframe::egui;
-use ubershade_renderer::loading::TextureLimits;
+use ubershade_renderer::loading::{LoadProgress, TextureLimits};
 use ubershade_renderer::scene::{Scene, TextureImage};
 
 use super::inspector::TextureSlotRef;
@@ -111,12 +111,16 @@ struct Job {
     receiver: Receiver<LoadOutcome>,
     /// Set on cancel or replace; the thread then drops its result.
     cancelled: Arc<AtomicBool>,
+    /// What the load reports; cancelling it stops the load's thread at its
+    /// next cancel point (also in the middle of an OBJ's parse).
+    progress: Arc<LoadProgress>,
+    started: Instant,
 }
 
 /// Runs one load at a time on a background thread.
 ///
-/// The loaders cannot be interrupted mid-file, so a cancelled or replaced
-/// job's thread runs to its end in the background and its result is dropped.
+/// A cancelled or replaced job's thread stops at the load's next cancel
+/// point ([`LoadProgress::check`]) and its result is dropped.
 #[derive(Default)]
 pub struct Loader {
     /// What textures are decoded within: the editor sets the GPU's limits
@@ -125,6 +129,8 @@ pub struct Loader {
     job: Option<Job>,
     /// An outcome to hand out on the next [`Loader::poll`] (cancel, spawn failure).
     pending: Option<LoadOutcome>,
+    /// When the job of the last outcome [`Loader::poll`] gave started.
+    last_started: Option<Instant>,
 }
 
 impl Loader {
@@ -138,11 +144,15 @@ impl Loader {
         let label = request.label();
         let path = request.path().to_path_buf();
         let limits = self.limits;
-        self.start_job(label, path, move || run_request(request, &limits));
+        let progress = Arc::new(LoadProgress::new());
+        let reported = progress.clone();
+        self.start_job(label, path, progress, move || {
+            run_request_progress(request, &limits, &reported)
+        });
     }
 
     /// Starts `work` on a thread; a panic in it becomes [`LoadOutcome::Failed`].
-    fn start_job<F>(&mut self, label: String, path: PathBuf, work: F)
+    fn start_job<F>(&mut self, label: String, path: PathBuf, progress: Arc<LoadProgress>, work: F)
     where
         F: FnOnce() -> LoadOutcome + Send + 'static,
     {
@@ -176,6 +186,8 @@ impl Loader {
                     path,
                     receiver,
                     cancelled,
+                    progress,
+                    started: Instant::now(),
                 })
             }
             Err(e) => {
@@ -204,8 +216,14 @@ impl Loader {
                 path: job.path.clone(),
             },
         };
-        self.job = None;
+        self.last_started = self.job.take().map(|job| job.started);
         Some(outcome)
+    }
+
+    /// When the load whose outcome [`Loader::poll`] gave last started (the
+    /// editor reports the time from there to the first frame).
+    pub fn last_started(&self) -> Option<Instant> {
+        self.last_started
     }
 
     /// Cancels the running job: the next [`Loader::poll`] gives
@@ -217,11 +235,18 @@ impl Loader {
         }
     }
 
-    /// What is loading and its progress: a fraction in `0..=1`, or a
-    /// negative number when unknown (show a spinner). The loaders report
-    /// no progress, so it is always negative for now.
+    /// What is loading (with the stage it is in) and its progress, a
+    /// fraction in `0..=1`.
     pub fn busy(&self) -> Option<(String, f32)> {
-        self.job.as_ref().map(|job| (job.label.clone(), -1.0))
+        self.job.as_ref().map(|job| {
+            let stage = job.progress.stage();
+            let label = if stage.is_empty() {
+                job.label.clone()
+            } else {
+                format!("{}: {stage}", job.label)
+            };
+            (label, job.progress.fraction())
+        })
     }
 
     /// Drops the running job, telling its thread; whether there was one.
@@ -229,6 +254,7 @@ impl Loader {
         match self.job.take() {
             Some(job) => {
                 job.cancelled.store(true, Ordering::Release);
+                job.progress.cancel();
                 true
             }
             None => false,
@@ -239,13 +265,23 @@ impl Loader {
 /// The work of one request: what the loader thread runs (the corpus test
 /// calls it directly, so the editor path is the one tested).
 pub fn run_request(request: LoadRequest, limits: &TextureLimits) -> LoadOutcome {
+    run_request_progress(request, limits, &LoadProgress::new())
+}
+
+/// [`run_request`], reporting to `progress` (models and scenes) and
+/// stopping when it is cancelled.
+pub fn run_request_progress(
+    request: LoadRequest,
+    limits: &TextureLimits,
+    progress: &LoadProgress,
+) -> LoadOutcome {
     let failed = |path: PathBuf, error: ubershade_renderer::RendererError| LoadOutcome::Failed {
         path,
         error: error.to_string(),
     };
     match request {
         LoadRequest::Model(path) => {
-            match ubershade_renderer::builtin::obj_scene_with(&path, limits) {
+            match ubershade_renderer::builtin::obj_scene_progress(&path, limits, progress) {
                 Ok((mut scene, warnings)) => {
                     absolutize_mesh_sources(&mut scene, Path::new("."));
                     LoadOutcome::Scene {
@@ -258,7 +294,7 @@ pub fn run_request(request: LoadRequest, limits: &TextureLimits) -> LoadOutcome 
             }
         }
         LoadRequest::Scene(path) => {
-            match ubershade_renderer::scene_file::load_scene_with(&path, limits) {
+            match ubershade_renderer::scene_file::load_scene_progress(&path, limits, progress) {
                 Ok((mut scene, warnings)) => {
                     let base = path.parent().unwrap_or(Path::new("."));
                     absolutize_mesh_sources(&mut scene, base);

@@ -64,7 +64,10 @@ fn a_model_loads_off_thread_with_absolute_mesh_paths() -> TestResult {
     loader.start(LoadRequest::Model(path.clone()));
     let (label, progress) = loader.busy().ok_or("busy while loading")?;
     assert!(label.contains("quad.obj"), "{label}");
-    assert!(progress < 0.0, "no progress is known: spinner");
+    assert!(
+        (0.0..=1.0).contains(&progress),
+        "the progress is a fraction: {progress}"
+    );
     match wait(&mut loader)? {
         LoadOutcome::Scene { scene, path: p, .. } => {
             assert_eq!(p, path);
@@ -159,7 +162,7 @@ fn a_failed_load_names_the_file_and_the_cause() -> TestResult {
 #[test]
 fn a_panicking_job_becomes_a_failure() -> TestResult {
     let mut loader = Loader::new();
-    loader.start_job("boom".into(), "boom.obj".into(), || {
+    loader.start_job("boom".into(), "boom.obj".into(), Default::default(), || {
         panic!("deliberate test panic")
     });
     match wait(&mut loader)? {
@@ -190,7 +193,12 @@ fn held_job(release: &Arc<AtomicBool>) -> impl FnOnce() -> LoadOutcome + Send + 
 fn cancel_gives_cancelled_once_and_drops_the_late_result() -> TestResult {
     let release = Arc::new(AtomicBool::new(false));
     let mut loader = Loader::new();
-    loader.start_job("held".into(), "held".into(), held_job(&release));
+    loader.start_job(
+        "held".into(),
+        "held".into(),
+        Default::default(),
+        held_job(&release),
+    );
     assert!(loader.poll().is_none(), "still running");
     loader.cancel();
     assert!(loader.busy().is_none());
@@ -207,7 +215,12 @@ fn cancel_gives_cancelled_once_and_drops_the_late_result() -> TestResult {
 fn start_replaces_a_running_job() -> TestResult {
     let release = Arc::new(AtomicBool::new(false));
     let mut loader = Loader::new();
-    loader.start_job("held".into(), "held".into(), held_job(&release));
+    loader.start_job(
+        "held".into(),
+        "held".into(),
+        Default::default(),
+        held_job(&release),
+    );
     loader.start(LoadRequest::Model("/nonexistent/second.obj".into()));
     release.store(true, Ordering::Release);
     match wait(&mut loader)? {

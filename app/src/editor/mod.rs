@@ -102,6 +102,8 @@ pub struct EditorApp {
     pub library: library::LibraryPanel,
     /// The Timings window (View → Timings…).
     pub timings: timings::TimingsWindow,
+    /// The outline's object filter.
+    outline_filter: outline::ObjectFilter,
     show_help: bool,
     show_about: bool,
     /// The viewport rectangle and view label for the window test (off
@@ -159,6 +161,7 @@ impl EditorApp {
             history: history_panel::HistoryPanel::default(),
             library: library::LibraryPanel::new(library::library_dir()),
             timings: timings::TimingsWindow::default(),
+            outline_filter: outline::ObjectFilter::default(),
             show_help: false,
             show_about: false,
             ui_report: ui_report::UiReport::default(),
@@ -493,7 +496,9 @@ impl EditorApp {
         egui::Panel::bottom("status").show(ui, |ui| self.status_bar(ui));
         egui::Panel::left("outline")
             .default_size(220.0)
-            .show(ui, |ui| outline::outline(ui, &mut self.state));
+            .show(ui, |ui| {
+                outline::outline(ui, &mut self.state, &mut self.outline_filter)
+            });
         egui::Panel::right("inspector")
             .default_size(330.0)
             .show(ui, |ui| {

@@ -58,6 +58,9 @@ pub struct EditorState {
     pub tangent_methods: Vec<TangentMethod>,
     /// Undo / redo of the document ([`EditorState::record_step`]).
     pub history: History,
+    /// When the load of the scene now shown started, until its first frame
+    /// (the viewport then reports the time between).
+    pub first_frame_clock: Option<std::time::Instant>,
 }
 
 /// How many recent files are kept.
@@ -77,6 +80,7 @@ impl EditorState {
             toasts: Vec::new(),
             recent: Vec::new(),
             tangent_methods: Vec::new(),
+            first_frame_clock: None,
         }
     }
 

@@ -77,6 +77,8 @@ pub struct Viewport {
     pub compare: Compare,
     /// Syncs that changed the renderer's scene (part of the compare key).
     edits_applied: u64,
+    /// Seconds from the start of the last load to its first frame.
+    pub load_to_first_frame: Option<f64>,
     /// Lower resolution during slow drags (`adaptive.rs`).
     pub adaptive: AdaptiveResolution,
 }
@@ -126,6 +128,7 @@ impl Viewport {
             shown_rect: None,
             compare: Compare::default(),
             edits_applied: 0,
+            load_to_first_frame: None,
             adaptive: AdaptiveResolution::default(),
         }
     }
@@ -390,6 +393,16 @@ impl Viewport {
                 self.error = Some(e.to_string());
                 return;
             }
+        }
+        if let Some(clock) = state.first_frame_clock.take() {
+            let seconds = clock.elapsed().as_secs_f64();
+            self.load_to_first_frame = Some(seconds);
+            log::info!("first frame {seconds:.2} s after the load started");
+            state.toast(
+                ctx.input(|i| i.time),
+                format!("First frame {seconds:.2} s after the load started"),
+                false,
+            );
         }
         self.compare.free_textures(render_state);
         self.compare.split_handle(ui, response.rect);

@@ -488,4 +488,62 @@ mod tests {
         );
         Ok(())
     }
+
+    #[test]
+    fn too_many_objects_are_refused_before_parsing() -> TestResult {
+        let dir = TempDir::new("parts")?;
+        let text = "o part\n".repeat(MAX_OBJ_OBJECTS + 1);
+        let path = dir.write("parts.obj", &text)?;
+        match load_obj(&path) {
+            Ok(_) => panic!("a model over the object limit loaded"),
+            Err(e) => {
+                let e = e.to_string();
+                assert!(
+                    e.contains("parts.obj") && e.contains(&MAX_OBJ_OBJECTS.to_string()),
+                    "{e}"
+                );
+            }
+        }
+        Ok(())
+    }
+
+    #[test]
+    fn a_load_cancelled_while_parsing_stops_in_the_parse() -> TestResult {
+        use std::sync::Arc;
+        use std::time::{Duration, Instant};
+        let dir = TempDir::new("cancel")?;
+        // ~10 MB of small objects (within MAX_OBJ_OBJECTS): tobj takes a
+        // while over it.
+        let mut text = String::new();
+        for i in 0..MAX_OBJ_OBJECTS / 2 {
+            text += &format!("o p{i}\nv 0 0 {i}\nv 1 0 {i}\nv 0 1 {i}\nf -3 -2 -1\n");
+        }
+        let path = dir.write("big.obj", &text)?;
+        let progress = Arc::new(LoadProgress::new());
+        let (thread_progress, thread_path) = (progress.clone(), path.clone());
+        let load = std::thread::spawn(move || {
+            load_obj_progress(&thread_path, &TextureLimits::default(), &thread_progress)
+        });
+        let start = Instant::now();
+        while progress.stage() != LoadStage::PARSE.name {
+            assert!(
+                !load.is_finished() && start.elapsed() < Duration::from_secs(60),
+                "the load ended, or never reached the parse"
+            );
+            std::thread::sleep(Duration::from_millis(1));
+        }
+        progress.cancel();
+        let result = load.join().map_err(|_| "the load panicked")?;
+        assert!(
+            matches!(result, Err(crate::RendererError::Cancelled)),
+            "the load went on: {:?}",
+            result.map(|m| m.meshes.len())
+        );
+        assert!(
+            progress.fraction() < LoadStage::PARSE.end,
+            "it stopped after the parse ({}), not in it",
+            progress.fraction()
+        );
+        Ok(())
+    }
 }

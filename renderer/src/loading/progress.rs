@@ -114,11 +114,15 @@ impl LoadProgress {
     }
 }
 
+/// The kind of the read error a cancelled [`ProgressReader`] returns. Not
+/// `Interrupted`: `BufRead::read_line` retries on that one, forever.
+pub const CANCELLED_KIND: std::io::ErrorKind = std::io::ErrorKind::Other;
+
 /// Bytes between two reports of a [`ProgressReader`].
 const REPORT_EVERY_BYTES: usize = 1 << 20;
 
 /// A [`BufRead`] over bytes in memory that reports how many were consumed
-/// as `stage` and fails with [`std::io::ErrorKind::Interrupted`] once the
+/// as `stage` and fails with an error of kind [`CANCELLED_KIND`] once the
 /// load is cancelled (tobj then stops with a read error, and the caller
 /// turns it into [`RendererError::Cancelled`]).
 pub struct ProgressReader<'a> {
@@ -157,10 +161,7 @@ impl BufRead for ProgressReader<'_> {
             self.progress
                 .report(self.stage, self.position as u64, self.bytes.len() as u64);
             if self.progress.is_cancelled() {
-                return Err(std::io::Error::new(
-                    std::io::ErrorKind::Interrupted,
-                    "cancelled",
-                ));
+                return Err(std::io::Error::new(CANCELLED_KIND, "cancelled"));
             }
             self.next_report = self.position + REPORT_EVERY_BYTES;
         }
@@ -198,13 +199,19 @@ mod tests {
         let progress = LoadProgress::new();
         let mut reader = ProgressReader::new(&bytes, &progress, LoadStage::PARSE);
         let mut chunk = vec![0u8; REPORT_EVERY_BYTES];
-        assert_eq!(reader.read(&mut chunk).ok(), Some(REPORT_EVERY_BYTES));
-        assert!(progress.fraction() > LoadStage::PARSE.start);
+        for _ in 0..2 {
+            assert_eq!(reader.read(&mut chunk).ok(), Some(REPORT_EVERY_BYTES));
+        }
+        assert!(
+            progress.fraction() > LoadStage::PARSE.start,
+            "the bytes read were not reported"
+        );
         progress.cancel();
-        let error = reader.read(&mut chunk).err();
+        let mut line = String::new();
+        let error = reader.read_line(&mut line).err();
         assert_eq!(
             error.map(|e| e.kind()),
-            Some(std::io::ErrorKind::Interrupted),
+            Some(CANCELLED_KIND),
             "a read after cancel went on"
         );
         assert!(matches!(progress.check(), Err(RendererError::Cancelled)));

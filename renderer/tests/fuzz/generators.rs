@@ -334,3 +334,46 @@ pub fn hostile_number() -> impl Strategy<Value = String> {
         (-1e6f64..1e6).prop_map(|v| format!("{v}")),
     ]
 }
+
+/// An OBJ like a CAD export: `parts` objects of one triangle each (every
+/// `degenerate_every`-th one degenerate, 0 for none), switching between
+/// `materials` materials of an MTL that does not exist.
+pub fn parts_obj(parts: usize, materials: usize, degenerate_every: usize) -> Vec<u8> {
+    let mut text = String::with_capacity(parts * 64);
+    for i in 0..parts {
+        let (x, z) = ((i % 512) as f32 * 0.01, (i / 512) as f32 * 0.01);
+        let top = if degenerate_every > 0 && i % degenerate_every == 0 {
+            0.0
+        } else {
+            0.008
+        };
+        text += &format!("o part{i}\n");
+        if materials > 0 {
+            text += &format!("usemtl m{}\n", i % materials);
+        }
+        text += &format!(
+            "v {x} 0 {z}\nv {} 0 {z}\nv {x} {top} {z}\nf -3 -2 -1\n",
+            x + 0.008
+        );
+    }
+    text.into_bytes()
+}
+
+/// A scene file of `objects` objects sharing mesh 0, a sphere of
+/// `segments` × `rings` (clamped by the loader), with one material.
+pub fn instanced_scene(objects: usize, segments: u32, rings: u32) -> String {
+    let mut text = format!(
+        "(name: \"instances\", meshes: [Sphere(radius: 0.1, segments: {segments}, rings: {rings})], \
+         materials: [(name: \"m\", model: Lambertian)], objects: [\n"
+    );
+    for i in 0..objects {
+        text += &format!(
+            "(name: \"s{i}\", mesh: 0, material: 0, translation: ({}, 0.0, {})),\n",
+            (i % 256) as f32 * 0.3,
+            (i / 256) as f32 * 0.3
+        );
+    }
+    text += "], lights: [], camera: (target: (0.0, 0.0, 0.0), distance: 8.0, yaw: 0.0, pitch: 0.3, \
+             fov_y_degrees: 40.0, near: 0.1, far: 100.0), ambient: (0.1, 0.1, 0.1), background: (0.0, 0.0, 0.0))\n";
+    text
+}

@@ -8,6 +8,11 @@
 //! longer than [`TIME_LIMIT`], and the `render` process's peak resident
 //! memory (VmHWM, sampled every [`MEMORY_SAMPLE`]) at most [`MEMORY_LIMIT`].
 //!
+//! Two hostile scenes are generated beside them at test time (issue 16,
+//! [`generated_cases`]): 200,000 one-triangle objects, which must load, and
+//! 60,000 instances of a 2-million-triangle sphere, which must be refused
+//! with the drawn-triangle budget; both within the same time and memory.
+//!
 //! The corpus is `$UBERSHADE_CORPUS` (set by `.ci/run`); when it is set and
 //! the folder is missing, the test fails. The outcome table is written to
 //! `target/corpus/corpus.md` (docs/reliability-corpus.md is a copy of it).
@@ -42,6 +47,72 @@ struct Case {
     obj: PathBuf,
     /// Whether the case must load (real and tangent-stress meshes).
     must_load: bool,
+    /// The file is a `.ron` scene (`render --scene`, the editor's scene
+    /// load), not an OBJ.
+    scene_file: bool,
+    /// The case must fail, with an error containing this text.
+    must_fail_with: Option<String>,
+}
+
+/// Objects of the generated CAD-like OBJ (issue 16).
+const GENERATED_PARTS: usize = 200_000;
+/// Instances of the generated instancing scene (issue 16).
+const GENERATED_INSTANCES: usize = 60_000;
+
+/// The hostile scenes of issue 16, generated into `scratch` at test time
+/// (never stored): an OBJ of 200,000 one-triangle objects, which must load,
+/// and a scene of 60,000 instances of a 2-million-triangle sphere, which
+/// must be refused with the drawn-triangle budget.
+fn generated_cases(scratch: &Path) -> Result<Vec<Case>> {
+    let dir = scratch.join("generated");
+    std::fs::create_dir_all(&dir)?;
+    let parts = dir.join(format!("parts-{GENERATED_PARTS}.obj"));
+    let mut text = String::with_capacity(GENERATED_PARTS * 72);
+    for i in 0..GENERATED_PARTS {
+        let (x, z) = ((i % 500) as f32 * 0.01, (i / 500) as f32 * 0.01);
+        let _ = write!(
+            text,
+            "o part{i}\nv {x} 0 {z}\nv {} 0 {z}\nv {x} 0.008 {}\nf -3 -2 -1\n",
+            x + 0.008,
+            z + 0.004
+        );
+    }
+    std::fs::write(&parts, text)?;
+    let instances = dir.join(format!("instances-{GENERATED_INSTANCES}.ron"));
+    let mut text = String::from(
+        "(name: \"instances\", meshes: [Sphere(radius: 0.01, segments: 1024, rings: 1024)], \
+         materials: [(name: \"m\", model: Lambertian)], objects: [\n",
+    );
+    for i in 0..GENERATED_INSTANCES {
+        let _ = writeln!(
+            text,
+            "(name: \"s{i}\", mesh: 0, material: 0, translation: ({}, 0.0, {})),",
+            (i % 250) as f32 * 0.03,
+            (i / 250) as f32 * 0.03
+        );
+    }
+    text += "], lights: [], camera: (target: (3.7, 0.0, 3.7), distance: 12.0, yaw: 0.0, \
+             pitch: 0.6, fov_y_degrees: 40.0, near: 0.1, far: 100.0))\n";
+    std::fs::write(&instances, text)?;
+    let case = |path: PathBuf, scene_file: bool, must_fail_with: Option<String>| Case {
+        name: format!(
+            "generated/{}",
+            path.file_name().unwrap_or_default().to_string_lossy()
+        ),
+        obj: path.clone(),
+        file: path,
+        must_load: must_fail_with.is_none(),
+        scene_file,
+        must_fail_with,
+    };
+    Ok(vec![
+        case(parts, false, None),
+        case(
+            instances,
+            true,
+            Some(ubershade_renderer::scene::MAX_DRAWN_TRIANGLES.to_string()),
+        ),
+    ])
 }
 
 /// Every file under `dir`, recursively, sorted.
@@ -121,6 +192,8 @@ fn cases(corpus: &Path, scratch: &Path) -> Result<Vec<Case>> {
             obj: file.clone(),
             file,
             must_load,
+            scene_file: false,
+            must_fail_with: None,
         });
     }
     for (index, file) in files_under(&corpus.join("images"))?.into_iter().enumerate() {
@@ -129,8 +202,11 @@ fn cases(corpus: &Path, scratch: &Path) -> Result<Vec<Case>> {
             obj: wrap_image(&file, scratch, index)?,
             file,
             must_load: false,
+            scene_file: false,
+            must_fail_with: None,
         });
     }
+    cases.extend(generated_cases(scratch)?);
     Ok(cases)
 }
 
@@ -193,7 +269,7 @@ fn peak_memory(pid: u32) -> Option<u64> {
 fn render_cli(case: &Case, out: &Path) -> Result<(Outcome, u64)> {
     let start = Instant::now();
     let mut child = Command::new(ubershade_bin()?)
-        .args(["render", "--obj"])
+        .args(["render", if case.scene_file { "--scene" } else { "--obj" }])
         .arg(&case.obj)
         .args(["--size", RENDER_SIZE, "--out"])
         .arg(out)
@@ -303,12 +379,14 @@ fn loaded_summary(warnings: usize) -> String {
 /// The editor's loader on `case`, on its own thread; a panic or timeout fails.
 fn editor_load(case: &Case) -> Result<Outcome> {
     let (sender, receiver) = mpsc::channel();
-    let obj = case.obj.clone();
+    let request = if case.scene_file {
+        LoadRequest::Scene(case.obj.clone())
+    } else {
+        LoadRequest::Model(case.obj.clone())
+    };
     let start = Instant::now();
     std::thread::spawn(move || {
-        let result = std::panic::catch_unwind(|| {
-            run_request(LoadRequest::Model(obj), &TextureLimits::default())
-        });
+        let result = std::panic::catch_unwind(|| run_request(request, &TextureLimits::default()));
         let _ = sender.send(result);
     });
     let outcome = match receiver.recv_timeout(TIME_LIMIT) {
@@ -418,6 +496,14 @@ fn every_corpus_file_loads_or_fails_cleanly() -> Result<()> {
                 case.name,
                 cli.summary
             );
+            if let Some(needle) = &case.must_fail_with {
+                ensure!(
+                    !cli.loaded && cli.summary.contains(needle.as_str()),
+                    "{} must fail naming {needle}: {}",
+                    case.name,
+                    cli.summary
+                );
+            }
             ensure!(
                 peak <= MEMORY_LIMIT_BYTES,
                 "{}: peak memory {} MiB is over the limit",
