@@ -541,12 +541,14 @@ pub fn path_field(
     take_focus: bool,
 ) -> Option<PathBuf> {
     ui.horizontal(|ui| {
-        ui.label(label);
-        let field = ui.add(
-            egui::TextEdit::singleline(text)
-                .hint_text("path to a file")
-                .desired_width(280.0),
-        );
+        let label = ui.label(label);
+        let field = ui
+            .add(
+                egui::TextEdit::singleline(text)
+                    .hint_text("path to a file")
+                    .desired_width(280.0),
+            )
+            .labelled_by(label.id);
         if take_focus {
             field.request_focus();
         }

@@ -27,6 +27,7 @@ mod compare;
 mod environment;
 mod history;
 mod library;
+mod outline;
 mod recovery;
 use super::viewport::Viewport;
 
@@ -323,9 +324,13 @@ fn open_model_by_path(harness: &mut Harness<'_, EditorApp>, path: &str) {
     harness.run();
     harness.get_by_label("Open model…").click();
     harness.run();
-    harness.get_by_role(Role::TextInput).focus();
+    harness
+        .get_by_role_and_label(Role::TextInput, "Path:")
+        .focus();
     harness.run();
-    harness.get_by_role(Role::TextInput).type_text(path);
+    harness
+        .get_by_role_and_label(Role::TextInput, "Path:")
+        .type_text(path);
     harness.run();
     harness.get_by_label("Open").click();
     harness.run();

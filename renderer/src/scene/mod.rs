@@ -102,10 +102,12 @@ pub struct SceneObject {
 
 /// Most triangles one frame may draw (every object's mesh, instances
 /// counted): a scene past it is refused at load, with the count and this
-/// limit. Picked from a measurement on lavapipe (docs/scale.md): a frame of
-/// 16 M instanced triangles at 64×48 took about 1.3 s, so a scene at the
-/// budget loads and shows its first frame well within 10 s.
-pub const MAX_DRAWN_TRIANGLES: u64 = 16_000_000;
+/// limit. As much as the largest OBJ ([`crate::loading::MAX_OBJ_TRIANGLES`]),
+/// and picked from a measurement on lavapipe (docs/scale.md): each
+/// instance of a 2.1 M-triangle sphere added about 0.85 s to the first
+/// frame, so a scene at this budget shows its first frame in about 6 s,
+/// within the 10 s bound, where 16 M took 9–10 s.
+pub const MAX_DRAWN_TRIANGLES: u64 = 8_000_000;
 
 /// `Err` (the count and the limit) when a frame would draw more than
 /// [`MAX_DRAWN_TRIANGLES`].
