@@ -423,9 +423,13 @@ impl Files {
         }
     }
 
-    /// Status-bar indicator: what is loading, a progress bar, and Cancel.
-    pub fn busy_indicator(&mut self, ui: &mut egui::Ui) {
-        if let Some((label, fraction)) = self.loader.busy() {
+    /// Status-bar indicator: what is loading, a progress bar, and Cancel;
+    /// whether it showed anything.
+    pub fn busy_indicator(&mut self, ui: &mut egui::Ui) -> bool {
+        let Some((label, fraction)) = self.loader.busy() else {
+            return false;
+        };
+        {
             ui.label(label);
             ui.add(
                 egui::ProgressBar::new(fraction)
@@ -437,5 +441,6 @@ impl Files {
             }
             ui.ctx().request_repaint();
         }
+        true
     }
 }

@@ -20,6 +20,10 @@ impl EditorApp {
                 (s, format!("{} B/px", l.bytes_per_pixel()), l.describe())
             });
         ui.horizontal(|ui| {
+            // First, so its Cancel button is never pushed off the window.
+            if self.files.busy_indicator(ui) {
+                ui.separator();
+            }
             if timings::status_label(ui, self.viewport.renderer(), self.viewport.frame_ms) {
                 self.timings.open = true;
             }
@@ -59,8 +63,6 @@ impl EditorApp {
                 ui.separator();
                 ui.label("unsaved changes");
             }
-            ui.separator();
-            self.files.busy_indicator(ui);
         });
     }
 }
