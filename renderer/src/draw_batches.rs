@@ -418,6 +418,22 @@ mod tests {
         out
     }
 
+    /// The plan's surface draws put each object's triangles on screen
+    /// exactly once, with its material.
+    fn assert_surfaces_cover_objects(
+        plan: &DrawPlan,
+        meshes: &[MeshData],
+        objects: &[SceneObject],
+    ) {
+        let surfaces: Vec<(usize, IndexedDraw)> =
+            plan.surfaces.iter().map(|s| (s.material, s.draw)).collect();
+        assert_eq!(
+            drawn(plan, meshes, &surfaces, 3),
+            expected(meshes, objects, |m| meshes[m].indices.clone(), 3),
+            "the batched draws do not cover each object's triangles exactly once"
+        );
+    }
+
     fn scene() -> (Vec<MeshData>, Vec<SceneObject>) {
         let meshes = vec![
             strip("a", 3, 0.0),
@@ -444,13 +460,7 @@ mod tests {
         let (meshes, objects) = scene();
         let edges: Vec<Vec<u32>> = meshes.iter().map(|m| triangle_edges(&m.indices)).collect();
         let plan = DrawPlan::new(&meshes, &edges, &objects);
-        let surfaces: Vec<(usize, IndexedDraw)> =
-            plan.surfaces.iter().map(|s| (s.material, s.draw)).collect();
-        assert_eq!(
-            drawn(&plan, &meshes, &surfaces, 3),
-            expected(&meshes, &objects, |m| meshes[m].indices.clone(), 3),
-            "the batched draws do not cover each object's triangles exactly once"
-        );
+        assert_surfaces_cover_objects(&plan, &meshes, &objects);
         // Two merged batches (materials 0 and 1) and two instanced groups
         // (the shared mesh with material 0 twice, with material 1 once).
         assert_eq!(plan.surfaces.len(), 4, "{:?}", plan.surfaces);
@@ -488,12 +498,7 @@ mod tests {
         let plan = DrawPlan::new(&meshes, &vec![Vec::new(); 1000], &objects);
         assert_eq!(plan.surfaces.len(), 3, "one draw per material");
         assert!(plan.edges.is_empty(), "no edges given, no edge draw");
-        let surfaces: Vec<(usize, IndexedDraw)> =
-            plan.surfaces.iter().map(|s| (s.material, s.draw)).collect();
-        assert_eq!(
-            drawn(&plan, &meshes, &surfaces, 3),
-            expected(&meshes, &objects, |m| meshes[m].indices.clone(), 3)
-        );
+        assert_surfaces_cover_objects(&plan, &meshes, &objects);
     }
 
     #[test]
@@ -514,12 +519,7 @@ mod tests {
         for surface in &plan.surfaces {
             assert_eq!(surface.draw.byte_offset % 4, 0, "segments are 4-aligned");
         }
-        let surfaces: Vec<(usize, IndexedDraw)> =
-            plan.surfaces.iter().map(|s| (s.material, s.draw)).collect();
-        assert_eq!(
-            drawn(&plan, &meshes, &surfaces, 3),
-            expected(&meshes, &objects, |m| meshes[m].indices.clone(), 3)
-        );
+        assert_surfaces_cover_objects(&plan, &meshes, &objects);
     }
 
     #[test]
