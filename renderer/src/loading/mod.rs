@@ -512,11 +512,12 @@ mod tests {
         use std::sync::Arc;
         use std::time::{Duration, Instant};
         let dir = TempDir::new("cancel")?;
-        // ~10 MB of small objects (within MAX_OBJ_OBJECTS): tobj takes a
-        // while over it.
+        // ~20 MB of small objects (within MAX_OBJ_OBJECTS), each with a
+        // comment line: tobj takes a while over it.
         let mut text = String::new();
+        let comment = format!("# {}\n", "x".repeat(80));
         for i in 0..MAX_OBJ_OBJECTS / 2 {
-            text += &format!("o p{i}\nv 0 0 {i}\nv 1 0 {i}\nv 0 1 {i}\nf -3 -2 -1\n");
+            text += &format!("o p{i}\n{comment}v 0 0 {i}\nv 1 0 {i}\nv 0 1 {i}\nf -3 -2 -1\n");
         }
         let path = dir.write("big.obj", &text)?;
         let progress = Arc::new(LoadProgress::new());
@@ -539,10 +540,15 @@ mod tests {
             "the load went on: {:?}",
             result.map(|m| m.meshes.len())
         );
+        // Cancelled at the parse's first report, it reads on to the next
+        // check only (every MiB); allow three.
+        let parse = LoadStage::PARSE;
+        let within = (3 << 20) as f32 / text.len() as f32;
         assert!(
-            progress.fraction() < LoadStage::PARSE.end,
-            "it stopped after the parse ({}), not in it",
-            progress.fraction()
+            progress.fraction() <= parse.start + (parse.end - parse.start) * within,
+            "it parsed on after the cancel: {} of the bar, {} would be 3 MiB into the parse",
+            progress.fraction(),
+            parse.start + (parse.end - parse.start) * within
         );
         Ok(())
     }
