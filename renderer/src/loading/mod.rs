@@ -52,6 +52,7 @@ mod mtl;
 mod normals;
 mod obj;
 mod paths;
+mod prescan;
 mod progress;
 mod text;
 pub(crate) mod texture;

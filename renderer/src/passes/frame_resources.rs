@@ -17,6 +17,7 @@
 //! with it, in [`TransformBindings`].)
 
 use crate::passes::{CONTROL_FLOW_CONSTANTS_USAGE, constants_entry, uniform_entry};
+use crate::scene::SceneObject;
 use crate::shaders::slots;
 use crate::uniforms::{
     FrameUniform, GpuLight, ObjectTransform, ReconstructUniform, ShadingUniform, ViewUniform,
@@ -133,13 +134,18 @@ impl TransformBindings {
         queue.write_buffer(&self.frame_buffer, 0, bytemuck::bytes_of(frame));
     }
 
-    /// Writes the whole object table (growing it to fit).
+    /// Writes the whole object table from `objects`' transforms (growing
+    /// it to fit).
     pub fn write_objects(
         &mut self,
         device: &wgpu::Device,
         queue: &wgpu::Queue,
-        objects: &[ObjectTransform],
+        objects: &[SceneObject],
     ) {
+        let objects: Vec<ObjectTransform> = objects
+            .iter()
+            .map(|o| ObjectTransform::new(o.transform))
+            .collect();
         if objects.len() > self.object_capacity {
             let capacity = objects.len().next_power_of_two();
             (self.object_buffer, self.object_bind_group) =
@@ -147,7 +153,7 @@ impl TransformBindings {
             self.object_capacity = capacity;
         }
         if !objects.is_empty() {
-            queue.write_buffer(&self.object_buffer, 0, bytemuck::cast_slice(objects));
+            queue.write_buffer(&self.object_buffer, 0, bytemuck::cast_slice(&objects));
         }
     }
 

@@ -43,9 +43,7 @@ mod readback;
 use crate::pass_timing::PassProfiler;
 use crate::passes::ibl_reference::{EnvironmentBuffers, IblReferencePass};
 use crate::timing::GpuTimer;
-use crate::uniforms::{
-    FrameUniform, GpuLight, ObjectTransform, ReconstructUniform, eye_space_lights,
-};
+use crate::uniforms::{FrameUniform, GpuLight, ReconstructUniform, eye_space_lights};
 pub use edit::Edit;
 pub use environment_frame::{DEFAULT_SAMPLES_PER_FRAME, EnvironmentSums, MAX_SAMPLES_PER_FRAME};
 
@@ -395,14 +393,9 @@ impl Renderer {
             &scene.objects,
             models.needs_tangents(),
         )?;
-        let transforms: Vec<ObjectTransform> = scene
-            .objects
-            .iter()
-            .map(|o| ObjectTransform::new(o.transform))
-            .collect();
         self.frame
             .transforms
-            .write_objects(&self.device, &self.queue, &transforms);
+            .write_objects(&self.device, &self.queue, &scene.objects);
         let materials = GpuMaterials::new(
             &self.device,
             &self.queue,

@@ -1,0 +1,167 @@
+//! The checks on an OBJ's text before tobj parses it ([`prescan`]): the
+//! size limits of [`super::obj`] counted from the statements, and every
+//! face, line and point index, which tobj would otherwise turn into
+//! arithmetic that overflows. Part of the rules in the
+//! [module docs](super).
+
+use super::obj::{MAX_OBJ_OBJECTS, MAX_OBJ_TRIANGLES, MAX_OBJ_VERTICES};
+use super::progress::{LoadProgress, LoadStage};
+
+/// The attribute an index of a face corner refers to (`v/vt/vn`).
+const CORNER_ATTRIBUTES: [&str; 3] = ["vertex", "texture coordinate", "normal"];
+
+/// Checks the file before tobj parses it: the size limits (vertices and
+/// triangles counted from the statements) and every face, line and point
+/// index. tobj turns an index outside the attribute arrays into arithmetic
+/// that overflows (`f 1/-9/1` with three `vt`), so each index must be `1..=n`
+/// (against the file's total `n`) or `-n..=-1` (relative, against the count
+/// so far). tobj ignores `vt` and `vn` indices when the file has no `vt` or
+/// no `vn` at all, and so does this check. `Err` names the limit or the line.
+pub(super) fn prescan(text: &str, progress: &LoadProgress) -> Result<(), String> {
+    let (mut vertices, mut triangles, mut objects) = (0usize, 0usize, 0usize);
+    let mut scanned = 0u64;
+    // Counts of v, vt, vn so far, the largest positive index of each, and
+    // the first bad index of each (reported only if the attribute exists).
+    let mut counts = [0usize; 3];
+    let mut largest = [(0usize, 0usize); 3];
+    let mut first_bad: [Option<String>; 3] = [None, None, None];
+    for (number, line) in text.lines().enumerate() {
+        scanned += line.len() as u64 + 1;
+        if number % 65_536 == 0 {
+            progress.report(LoadStage::SCAN, scanned, text.len() as u64);
+            progress.check().map_err(|e| e.to_string())?;
+        }
+        let mut tokens = line.split_whitespace();
+        let keyword = tokens.next();
+        match keyword {
+            Some("o" | "g") => objects += 1,
+            Some("v") => {
+                vertices += 1;
+                counts[0] += 1;
+            }
+            Some("vt") => counts[1] += 1,
+            Some("vn") => counts[2] += 1,
+            Some("f" | "l" | "p") => {
+                let mut corners = 0usize;
+                for corner in tokens {
+                    corners += 1;
+                    for (slot, part) in corner.split('/').take(3).enumerate() {
+                        let line_number = number + 1;
+                        let what = CORNER_ATTRIBUTES[slot];
+                        let Ok(index) = part.parse::<i64>() else {
+                            let digits = part.strip_prefix('-').unwrap_or(part);
+                            if !digits.is_empty() && digits.bytes().all(|b| b.is_ascii_digit()) {
+                                return Err(format!(
+                                    "line {line_number}: {what} index {part} is too large"
+                                ));
+                            }
+                            // Not an integer: tobj reports the parse error itself.
+                            continue;
+                        };
+                        if first_bad[slot].is_none() {
+                            if index == 0 {
+                                first_bad[slot] = Some(format!(
+                                    "line {line_number}: {what} index 0 (OBJ indices start at 1)"
+                                ));
+                            } else if index < 0 && index.unsigned_abs() > counts[slot] as u64 {
+                                first_bad[slot] = Some(format!(
+                                    "line {line_number}: relative {what} index {index} is out of range ({} defined so far)",
+                                    counts[slot]
+                                ));
+                            }
+                        }
+                        if index > 0 {
+                            let index = usize::try_from(index).unwrap_or(usize::MAX);
+                            if index > largest[slot].0 {
+                                largest[slot] = (index, line_number);
+                            }
+                        }
+                    }
+                }
+                if keyword == Some("f") || keyword == Some("l") {
+                    triangles += corners.saturating_sub(2).max(1);
+                }
+            }
+            _ => continue,
+        }
+        if vertices > MAX_OBJ_VERTICES {
+            return Err(format!(
+                "more than {MAX_OBJ_VERTICES} vertices, the limit for one model"
+            ));
+        }
+        if triangles > MAX_OBJ_TRIANGLES {
+            return Err(format!(
+                "more than {MAX_OBJ_TRIANGLES} triangles, the limit for one model"
+            ));
+        }
+        if objects > MAX_OBJ_OBJECTS {
+            return Err(format!(
+                "more than {MAX_OBJ_OBJECTS} objects and groups (o and g statements), the limit for one model"
+            ));
+        }
+    }
+    for (slot, &(index, line_number)) in largest.iter().enumerate() {
+        let ignored = slot > 0 && counts[slot] == 0;
+        if ignored {
+            continue;
+        }
+        if let Some(bad) = first_bad[slot].take() {
+            return Err(bad);
+        }
+        if index > counts[slot] {
+            return Err(format!(
+                "line {line_number}: {} index {index} is out of range ({} in the file)",
+                CORNER_ATTRIBUTES[slot], counts[slot]
+            ));
+        }
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn prescan_rejects_indices_tobj_would_overflow_on() {
+        let base = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\n";
+        let none = LoadProgress::new();
+        assert_eq!(
+            prescan(&format!("{base}f 1 2 3\nf -1 -2 -3\n"), &none),
+            Ok(())
+        );
+        for (face, needle) in [
+            ("f 1/-9 2/1 3/1", "relative texture coordinate index -9"),
+            (
+                "f 1/9223372036854775807 2 3",
+                "texture coordinate index 9223372036854775807",
+            ),
+            ("f 1 2 0", "vertex index 0"),
+            ("f 1 2 4", "vertex index 4 is out of range (3 in the file)"),
+            (
+                "vt 1 1\nf 1/3 2/1 3/1",
+                "texture coordinate index 3 is out of range (2 in the file)",
+            ),
+            ("f -4 1 2", "relative vertex index -4"),
+            (
+                "f 1 2 99999999999999999999",
+                "vertex index 99999999999999999999 is too large",
+            ),
+        ] {
+            match prescan(&format!("{base}{face}\n"), &LoadProgress::new()) {
+                Ok(()) => panic!("{face} accepted"),
+                Err(e) => assert!(e.contains(needle) && e.contains("line "), "{face}: {e}"),
+            }
+        }
+        // Normal indices without any `vn` are ignored, as tobj does.
+        assert_eq!(
+            prescan(&format!("{base}f 1//9 2//-7 3//0\n"), &none),
+            Ok(())
+        );
+        // A forward reference to a vertex defined later is allowed (tobj resolves it).
+        assert_eq!(
+            prescan("f 1 2 3\nv 0 0 0\nv 1 0 0\nv 0 1 0\n", &none),
+            Ok(())
+        );
+    }
+}
