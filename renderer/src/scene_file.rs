@@ -426,12 +426,7 @@ impl SceneFile {
             meshes.push(mesh);
         }
         // Instances × triangles, before anything is built per object.
-        let drawn: u64 = self
-            .objects
-            .iter()
-            .filter_map(|o| meshes.get(o.mesh))
-            .map(|m| m.triangle_count() as u64)
-            .sum();
+        let drawn = crate::scene::drawn_triangles(&meshes, self.objects.iter().map(|o| o.mesh));
         crate::scene::check_drawn_triangles(drawn).map_err(|e| RendererError::load(origin, e))?;
         let mut textures = TextureTable {
             base,

@@ -121,6 +121,15 @@ pub fn check_drawn_triangles(drawn: u64) -> Result<(), String> {
     }
 }
 
+/// Triangles one frame draws when objects use the meshes `object_meshes`
+/// (indices into `meshes`; missing ones draw nothing).
+pub fn drawn_triangles(meshes: &[MeshData], object_meshes: impl Iterator<Item = usize>) -> u64 {
+    object_meshes
+        .filter_map(|mesh| meshes.get(mesh))
+        .map(|m| m.triangle_count() as u64)
+        .sum()
+}
+
 /// A complete scene, ready to upload.
 #[derive(Clone, Debug, Default)]
 pub struct Scene {
@@ -166,11 +175,7 @@ impl Scene {
 
     /// Triangles one frame draws: each object's mesh, once per object.
     pub fn drawn_triangles(&self) -> u64 {
-        self.objects
-            .iter()
-            .filter_map(|o| self.meshes.get(o.mesh))
-            .map(|m| m.triangle_count() as u64)
-            .sum()
+        drawn_triangles(&self.meshes, self.objects.iter().map(|o| o.mesh))
     }
 
     /// World-space bounds of all objects (each mesh's bounds computed once,
