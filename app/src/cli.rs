@@ -62,7 +62,7 @@ pub struct RenderArgs {
     #[arg(long)]
     pub precision: Option<String>,
     /// Light culling strategy: naive, tiled, tiled-2.5d (tiles with depth
-    /// masks) or auto.
+    /// masks) or auto (the default: naive below 16 lights, tiled from there).
     #[arg(long)]
     pub culling: Option<String>,
     /// Environment light: uniform[:R,G,B] (uniform alone: the white

@@ -30,7 +30,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .map(PathBuf::from)
         .ok_or("usage: load_scale FILE.obj")?;
     let start = Instant::now();
-    let parsed = tobj::load_obj(&path, &OBJ_LOAD_OPTIONS)?;
+    let parsed = tobj::load_obj(&path, &OBJ_LOAD_OPTIONS)
+        .map_err(|e| format!("{}: cannot parse OBJ: {e}", path.display()))?;
     let tobj_s = start.elapsed().as_secs_f64();
     drop(parsed);
     println!("tobj alone: {tobj_s:.2} s (peak so far {} MiB)", peak_mib());

@@ -36,6 +36,7 @@ use proptest::test_runner::{Config, TestCaseError, TestRunner};
 use ubershade_renderer::builtin::{self, BUILTIN_SCENES};
 use ubershade_renderer::scene::{Param, Scene};
 use ubershade_renderer::scene_file::SceneFile;
+use ubershade_renderer::test_corpus::corpus_dir_for;
 
 #[path = "fuzz/generators.rs"]
 mod generators;
@@ -262,17 +263,9 @@ fn fuzz_obj_and_mtl_to_scene() {
     });
 }
 
-/// The corpus: `UBERSHADE_CORPUS`, else `../shared/testdata` beside the
-/// project (where CI has it too).
-fn corpus_dir() -> PathBuf {
-    std::env::var_os("UBERSHADE_CORPUS")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shared/testdata"))
-}
-
-/// The corpus OBJs under 256 KiB.
-fn corpus_objs() -> Vec<(PathBuf, Vec<u8>)> {
-    let dir = corpus_dir();
+/// The corpus OBJs under 256 KiB (the corpus found by
+/// `ubershade_renderer::test_corpus`).
+fn corpus_objs(dir: &Path) -> Vec<(PathBuf, Vec<u8>)> {
     let mut out = Vec::new();
     let mut stack = vec![dir.join("meshes")];
     while let Some(d) = stack.pop() {
@@ -297,11 +290,16 @@ fn corpus_objs() -> Vec<(PathBuf, Vec<u8>)> {
 
 #[test]
 fn fuzz_mutated_corpus_objs() {
-    let corpus = corpus_objs();
+    let dir = match corpus_dir_for("fuzz_mutated_corpus_objs") {
+        Ok(Some(dir)) => dir,
+        Ok(None) => return,
+        Err(e) => panic!("{e}"),
+    };
+    let corpus = corpus_objs(&dir);
     assert!(
         !corpus.is_empty(),
         "no corpus OBJ to mutate under {} (set UBERSHADE_CORPUS)",
-        corpus_dir().display()
+        dir.display()
     );
     let strategy = (any::<prop::sample::Index>(), mutations());
     fuzz("mutated corpus OBJs", strategy, |(pick, edits)| {

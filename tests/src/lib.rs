@@ -89,11 +89,12 @@ pub fn project_root() -> PathBuf {
         .map_or_else(|| PathBuf::from(".."), Path::to_path_buf)
 }
 
-/// The test corpus: `UBERSHADE_CORPUS`, else `../shared/testdata`.
-pub fn corpus_dir() -> PathBuf {
-    std::env::var_os("UBERSHADE_CORPUS")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| project_root().join("../shared/testdata"))
+/// The test corpus for the test `test`
+/// ([`ubershade_renderer::test_corpus::corpus_dir_for`]): `None` is a skip,
+/// already noted; an error when the corpus is named but absent, or required
+/// (`UBERSHADE_REQUIRE_CORPUS=1`) and missing.
+pub fn corpus_dir_for(test: &str) -> Result<Option<PathBuf>> {
+    ubershade_renderer::test_corpus::corpus_dir_for(test).map_err(anyhow::Error::msg)
 }
 
 /// The built `ubershade` binary, next to the test executable's folder.

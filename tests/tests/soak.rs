@@ -32,7 +32,8 @@ use ubershade_renderer::scene::{
     Culling, Material, MaterialModel, Scene, ViewMode, ViewSettings, WardVariant,
 };
 use ubershade_renderer::{Edit, Renderer};
-use ubershade_tests::{corpus_dir, for_each_backend};
+use ubershade_renderer::test_corpus::corpus_dir_if_present;
+use ubershade_tests::for_each_backend;
 
 /// Frames per backend when `UBERSHADE_SOAK_FRAMES` is not set: a default
 /// `cargo test` stays short; `.ci/run` runs the issue's 10,000.
@@ -149,8 +150,10 @@ fn mib(bytes: u64) -> f64 {
 /// The OBJ the soak loads: the corpus bunny (read only, never removed), or
 /// a torus generated into the temp folder (`true`: the soak removes it).
 fn soak_obj() -> Result<(PathBuf, bool)> {
-    let bunny = corpus_dir().join("meshes/real/bunny.obj");
-    if bunny.is_file() {
+    if let Some(bunny) = corpus_dir_if_present()
+        .map(|dir| dir.join("meshes/real/bunny.obj"))
+        .filter(|bunny| bunny.is_file())
+    {
         return Ok((bunny, false));
     }
     let path = std::env::temp_dir().join(format!("ubershade-soak-{}.obj", std::process::id()));
@@ -229,6 +232,44 @@ struct Counts {
     readbacks: u32,
 }
 
+/// Compiles, before the first memory sample, every shader variant the
+/// schedule can meet: for every non-empty subset of the material models
+/// (63 of six), `material-test` with exactly those models, uploaded and
+/// rendered once in each culling mode. The first compilation of a variant
+/// keeps memory in the driver and the compilers (docs/reliability-gpu.md:
+/// the 63 subsets grew +8.7 MiB in their first round); met after the
+/// warm-up, it would count as growth.
+fn warm_up_every_variant(renderer: &mut Renderer) -> Result<u32> {
+    let base = builtin_scene("material-test")?;
+    let mut frames = 0;
+    for bits in 1u32..(1 << MaterialModel::ALL.len()) {
+        let models: Vec<MaterialModel> = MaterialModel::ALL
+            .into_iter()
+            .enumerate()
+            .filter(|(i, _)| bits & (1 << i) != 0)
+            .map(|(_, model)| model)
+            .collect();
+        let mut scene = base.clone();
+        for (i, material) in scene.materials.iter_mut().enumerate() {
+            material.model = models[i % models.len()];
+        }
+        renderer.upload(&scene)?;
+        for culling in Culling::ALL {
+            let view = ViewSettings {
+                culling,
+                mode: ViewMode::ALL[frames as usize % ViewMode::ALL.len()],
+                ..scene.view
+            };
+            renderer
+                .render(&scene.camera, &view)
+                .with_context(|| format!("warm-up: models {models:?}, culling {culling:?}"))?;
+            renderer.wait_idle()?;
+            frames += 1;
+        }
+    }
+    Ok(frames)
+}
+
 /// Loads the first scene, renders its default view once and returns the
 /// scene and the memory in use then: the same state at both samples.
 fn sample_rss(renderer: &mut Renderer, sources: &[SceneSource]) -> Result<(Scene, u64)> {
@@ -247,8 +288,12 @@ fn soak(backend: &str, context: &GpuContext, sources: &[SceneSource]) -> Result<
     let mut view = scene.view;
     let mut renderer = Renderer::for_scene(context, &scene, view, WIDTH, HEIGHT)?;
     counts.loads += 1;
-    let mut warm_rss = None;
     let start = Instant::now();
+    let warm_up_frames = warm_up_every_variant(&mut renderer)?;
+    let warm_up = start.elapsed();
+    renderer.upload(&scene)?;
+    let start = Instant::now();
+    let mut warm_rss = None;
     let frames = frames();
     for frame in 0..frames {
         if frame > 0 && frame % FRAMES_PER_SCENE == 0 {
@@ -330,7 +375,8 @@ fn soak(backend: &str, context: &GpuContext, sources: &[SceneSource]) -> Result<
         "soak {backend} ({}): {frames} frames at {WIDTH}x{HEIGHT} in {:.1} s ({:.2} ms/frame); \
          in use {:.1} MiB at frame {WARM_UP_FRAMES}, {:.1} MiB at the end, growth {:.2} MiB \
          (bound {:.0} MiB, process peak {:.1} MiB); {} loads, {} unloads, {} material edits, \
-         {} view changes, {} read-backs; {} pipelines created; {} uncaptured errors",
+         {} view changes, {} read-backs; {} pipelines created; {} uncaptured errors; \
+         warm-up of every variant {warm_up_frames} frames in {:.1} s",
         context.describe(),
         wall.as_secs_f64(),
         wall.as_secs_f64() * 1e3 / frames as f64,
@@ -346,6 +392,7 @@ fn soak(backend: &str, context: &GpuContext, sources: &[SceneSource]) -> Result<
         counts.readbacks,
         renderer.stats().pipeline_creations,
         renderer.uncaptured_error_count(),
+        warm_up.as_secs_f64(),
     );
     ensure!(
         renderer.uncaptured_error_count() == 0,

@@ -9,7 +9,7 @@ mod tangents;
 
 use std::path::Path;
 
-use anyhow::{Context, Result, bail};
+use anyhow::{Result, bail};
 use ubershade_renderer::builtin;
 use ubershade_renderer::loading::{LoadProgress, TextureLimits};
 
@@ -77,9 +77,9 @@ pub fn resolve_scene_progress(
 ) -> Result<(Scene, Vec<String>)> {
     match scene {
         None => Ok((builtin::builtin_scene("default")?, Vec::new())),
+        // The load's errors name the file already (once: no context here).
         Some(name) if name.ends_with(".ron") || Path::new(name).is_file() => Ok(
-            load_scene_progress(Path::new(name), &TextureLimits::default(), progress)
-                .with_context(|| format!("loading scene {name}"))?,
+            load_scene_progress(Path::new(name), &TextureLimits::default(), progress)?,
         ),
         Some(name) => Ok((builtin::builtin_scene(name)?, Vec::new())),
     }

@@ -4,6 +4,7 @@
 //! another scene and quitting, and the autosave with its recovery prompt
 //! ([`Recovery`]). A failed load leaves the scene untouched.
 
+use super::windows;
 use std::path::PathBuf;
 
 use eframe::egui;
@@ -378,7 +379,7 @@ impl Files {
         if let Some(prompt) = self.prompt.as_mut() {
             let mut open = true;
             let mut chosen = None;
-            egui::Window::new(prompt.purpose.title())
+            windows::window(ctx, prompt.purpose.title())
                 .open(&mut open)
                 .collapsible(false)
                 .show(ctx, |ui| {
@@ -396,7 +397,7 @@ impl Files {
         }
         if let Some(action) = self.confirm.clone() {
             let mut decision = None;
-            egui::Window::new("Unsaved changes")
+            windows::window(ctx, "Unsaved changes")
                 .collapsible(false)
                 .resizable(false)
                 .show(ctx, |ui| {

@@ -3,6 +3,7 @@
 //! with its legend, what differs between A and B, and the difference's
 //! numbers (RMSE, max abs, mean FLIP). The state is `compare.rs`.
 
+use super::windows;
 use eframe::egui;
 use ubershade_renderer::scene::{Scene, ViewSettings};
 
@@ -75,7 +76,7 @@ pub fn compare_window(ctx: &egui::Context, compare: &mut Compare, scene: &Scene)
     let mut open = compare.open;
     let mut hold = false;
     let mut release = false;
-    egui::Window::new("Compare A/B")
+    windows::window(ctx, "Compare A/B")
         .open(&mut open)
         .default_width(300.0)
         .show(ctx, |ui| {

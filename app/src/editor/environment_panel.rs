@@ -17,6 +17,7 @@
 //! `Edit::Environment` (with the loaded map), setting changes as
 //! `Edit::EnvironmentSettings` (no upload).
 
+use super::windows;
 use std::path::PathBuf;
 
 use eframe::egui;
@@ -114,7 +115,7 @@ impl EnvironmentPanel {
         now: f64,
     ) {
         let mut open = self.open;
-        egui::Window::new("Environment")
+        windows::window(ctx, "Environment")
             .open(&mut open)
             .resizable(false)
             .show(ctx, |ui| self.contents(ui, state, status, restart, now));

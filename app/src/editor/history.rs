@@ -5,7 +5,8 @@
 //! light cloud, ambient, the environment and each mesh's tangent method.
 //! Each step of the history holds the whole document as it was after the
 //! step, sharing everything it did not change with the step before it
-//! (`Arc`s: a slider step costs one material, a light step one light list).
+//! (`Arc`s: a slider step costs one material, a light step one light list,
+//! an object edit one chunk of the object list: [`ObjectChunks`]).
 //! Texture images are never part of a step: a texture is appended to the
 //! scene when it is loaded and stays there, and a step holds only the ids
 //! its materials point at.
@@ -26,6 +27,8 @@ use ubershade_renderer::environment::Environment;
 use ubershade_renderer::scene::{Light, LightCloud, Material, Param, Scene, SceneObject};
 use ubershade_renderer::tangents::TangentMethod;
 
+use super::object_chunks::ObjectChunks;
+
 /// The most steps the history keeps (the oldest are dropped first). The
 /// memory a step takes is measured in `docs/undo.md`.
 pub const HISTORY_LIMIT: usize = 500;
@@ -34,7 +37,7 @@ pub const HISTORY_LIMIT: usize = 500;
 #[derive(Clone, Debug, PartialEq)]
 pub struct Document {
     pub materials: Vec<Arc<Material>>,
-    pub objects: Arc<Vec<SceneObject>>,
+    pub objects: ObjectChunks,
     pub lights: Arc<Vec<Light>>,
     pub light_cloud: Option<LightCloud>,
     pub ambient: [f32; 3],
@@ -65,7 +68,7 @@ impl Document {
         }
         Document {
             materials,
-            objects: share(&scene.objects, previous.map(|p| &p.objects)),
+            objects: ObjectChunks::of(&scene.objects, previous.map(|p| &p.objects)),
             lights: share(&scene.lights, previous.map(|p| &p.lights)),
             light_cloud: scene.light_cloud,
             ambient: scene.ambient,
@@ -85,7 +88,7 @@ impl Document {
                 .iter()
                 .zip(&scene.materials)
                 .all(|(a, b)| **a == *b)
-            && *self.objects == scene.objects
+            && self.objects.matches(&scene.objects)
             && *self.lights == scene.lights
             && self.light_cloud == scene.light_cloud
             && self.ambient == scene.ambient
@@ -216,14 +219,7 @@ impl History {
                     bytes += size_of::<Material>() + material.name.capacity();
                 }
             }
-            if seen.insert(Arc::as_ptr(&document.objects) as usize) {
-                bytes += document.objects.capacity() * size_of::<SceneObject>()
-                    + document
-                        .objects
-                        .iter()
-                        .map(|o| o.name.capacity())
-                        .sum::<usize>();
-            }
+            bytes += document.objects.heap_bytes(&mut seen);
             if seen.insert(Arc::as_ptr(&document.lights) as usize) {
                 bytes += document.lights.capacity() * size_of::<Light>();
             }
@@ -406,6 +402,67 @@ mod tests {
                 )
                 .into());
             }
+        }
+        Ok(())
+    }
+
+    /// At scale (200,000 objects), an object edit stores only what it
+    /// changed: at most `OBJECT_STEP_BOUND` per step, in the figure the
+    /// History window shows. Its undo restores the object and queues one
+    /// transform edit; the step's bytes and the undo's CPU time are printed
+    /// for docs/undo.md (a figure, never a bound: no speed in a test).
+    #[test]
+    fn an_object_step_at_200000_objects_stays_small() -> TestResult {
+        const OBJECT_STEP_BOUND: usize = 1 << 20;
+        let mut scene = builtin_scene("default")?;
+        let template = scene.objects.first().cloned().ok_or("no object")?;
+        scene.objects = (0..200_000)
+            .map(|i| SceneObject {
+                name: format!("part{i}"),
+                transform: glam::Mat4::from_translation(glam::Vec3::new(i as f32, 0.0, 0.0)),
+                ..template.clone()
+            })
+            .collect();
+        let mut state = super::super::state::EditorState::new(scene);
+        let opened = state.history.memory_bytes();
+        let moved = 123_457;
+        let before = state.scene.objects[moved].transform;
+        let after = glam::Mat4::from_translation(glam::Vec3::new(0.0, 5.0, 0.0)) * before;
+        state.scene.objects[moved].transform = after;
+        state.record_step(false);
+        let step = state.history.memory_bytes() - opened;
+        state.pending_edits.clear();
+        let start = std::time::Instant::now();
+        state.undo(0.0);
+        let undo_ms = start.elapsed().as_secs_f64() * 1e3;
+        if state.scene.objects[moved].transform != before {
+            return Err("undo did not put the object back".into());
+        }
+        let start = std::time::Instant::now();
+        state.redo(0.0);
+        let redo_ms = start.elapsed().as_secs_f64() * 1e3;
+        eprintln!(
+            "200000 objects: opened {opened} B, one object step {step} B, undo {undo_ms:.2} ms, redo {redo_ms:.2} ms (CPU)"
+        );
+        if step > OBJECT_STEP_BOUND {
+            return Err(format!(
+                "one object step at 200000 objects takes {step} B, more than {OBJECT_STEP_BOUND} B"
+            )
+            .into());
+        }
+        if step < size_of::<SceneObject>() {
+            return Err(format!("the memory figure ({step} B) does not count the step's object").into());
+        }
+        if state.scene.objects[moved].transform != after {
+            return Err("redo did not bring the move back".into());
+        }
+        let transforms = state
+            .pending_edits
+            .iter()
+            .filter(|e| matches!(e, ubershade_renderer::Edit::Transform { .. }))
+            .count();
+        if transforms != 2 {
+            return Err(format!("undo + redo queued {transforms} transform edits, not 2").into());
         }
         Ok(())
     }

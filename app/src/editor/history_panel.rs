@@ -4,6 +4,7 @@
 //! has the keyboard (it has its own undo). The history itself is
 //! `history.rs`.
 
+use super::windows;
 use eframe::egui;
 
 use super::history::HISTORY_LIMIT;
@@ -63,7 +64,7 @@ impl HistoryPanel {
     pub fn window(&mut self, ctx: &egui::Context, state: &mut EditorState) {
         let now = ctx.input(|i| i.time);
         let mut jump = None;
-        egui::Window::new("History")
+        windows::window(ctx, "History")
             .open(&mut self.open)
             .default_width(260.0)
             .show(ctx, |ui| {

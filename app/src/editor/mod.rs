@@ -11,6 +11,7 @@ pub mod difference;
 pub mod environment_panel;
 pub mod history;
 mod history_panel;
+pub mod object_chunks;
 pub mod inspector;
 pub mod library;
 pub mod loading;
@@ -27,6 +28,7 @@ pub mod timings;
 pub mod ui_report;
 mod user_dirs;
 mod view_menu;
+pub mod windows;
 pub mod viewport;
 
 #[cfg(test)]
@@ -258,7 +260,7 @@ impl EditorApp {
         ) {
             return;
         }
-        egui::Window::new("Legend")
+        windows::window(ctx, "Legend")
             .anchor(egui::Align2::LEFT_BOTTOM, egui::vec2(240.0, -40.0))
             .collapsible(true)
             .resizable(false)
@@ -427,10 +429,10 @@ impl EditorApp {
     }
 
     fn windows(&mut self, ctx: &egui::Context) {
-        egui::Window::new("Keys").open(&mut self.show_help).show(ctx, |ui| {
+        windows::window(ctx, "Keys").open(&mut self.show_help).show(ctx, |ui| {
             ui.label("1–6  g-buffer textures 1–6\n7 8 9  normals, tangents, bitangents\n0  final image\nw  wireframe\nleft drag  orbit · middle drag  pan · wheel  zoom\nright drag  spin the light cloud · double click  frame selection\nCtrl+click  pixel probe · F12  export screenshot\nCtrl+Z  undo · Ctrl+Shift+Z or Ctrl+Y  redo\nCtrl+C / Ctrl+V  copy / paste the selected object's material");
         });
-        egui::Window::new("About ubershade").open(&mut self.show_about).show(ctx, |ui| {
+        windows::window(ctx, "About ubershade").open(&mut self.show_about).show(ctx, |ui| {
             ui.label("A material editor on a deferred renderer, after Cornell CS5625's Shading Models.");
         });
         let now = ctx.input(|i| i.time);
@@ -492,7 +494,8 @@ impl EditorApp {
             &mut self.library.clipboard,
             &limits,
         );
-        egui::Panel::top("menu").show(ui, |ui| self.menu_bar(ui));
+        let menu_bar = egui::Panel::top("menu").show(ui, |ui| self.menu_bar(ui));
+        windows::set_area_below_menu(&ctx, menu_bar.response.rect);
         egui::Panel::bottom("status").show(ui, |ui| self.status_bar(ui));
         egui::Panel::left("outline")
             .default_size(220.0)

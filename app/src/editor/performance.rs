@@ -13,6 +13,7 @@
 //! tabled on their own, since their error is against a converged
 //! reference path, not the forward f32 one.
 
+use super::windows;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex};
 use std::thread::JoinHandle;
@@ -212,7 +213,7 @@ impl PerformancePanel {
     pub fn window(&mut self, ctx: &egui::Context, renderer: Option<&Renderer>, scene: &Scene) {
         self.poll();
         let mut open = self.open;
-        egui::Window::new("Performance")
+        windows::window(ctx, "Performance")
             .open(&mut open)
             .default_size([560.0, 420.0])
             .show(ctx, |ui| self.ui(ui, renderer, scene));

@@ -7,6 +7,7 @@
 //! module only lays a [`PixelProbe`] out as labelled rows ([`probe_rows`],
 //! tested) in a closable [`egui::Window`] ([`probe_window`]).
 
+use super::windows;
 use eframe::egui;
 use ubershade_renderer::brdf_params::BrdfParams;
 use ubershade_renderer::material_models::Place;
@@ -187,7 +188,7 @@ pub fn probe_window(ctx: &egui::Context, probe: &mut Option<PixelProbe>) {
     let rows = probe_rows(current);
     let text = probe_text(current);
     let mut open = true;
-    egui::Window::new("Pixel probe")
+    windows::window(ctx, "Pixel probe")
         .open(&mut open)
         .resizable(false)
         .collapsible(true)

@@ -173,7 +173,7 @@ impl EditorState {
                     });
                 }
             }
-            scene.objects = (*document.objects).clone();
+            document.objects.restore_into(&mut scene.objects);
             // Only transforms have an edit; anything else is a re-upload.
             self.needs_upload |= !same_shape;
         }

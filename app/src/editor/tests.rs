@@ -2,7 +2,7 @@
 //! menus, viewport keys and crash recovery, with a headless renderer
 //! (lavapipe or llvmpipe where there is no GPU) behind the viewport.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::sync::Mutex;
 use std::time::{Duration, Instant};
 
@@ -29,6 +29,7 @@ mod history;
 mod library;
 mod outline;
 mod recovery;
+mod windows;
 use super::viewport::Viewport;
 
 /// A test's result: `?` works on any error, and a failure names it.
@@ -311,13 +312,6 @@ pub(super) fn first_error_toast(app: &EditorApp) -> String {
         .unwrap_or_default()
 }
 
-fn corpus_file(relative: &str) -> PathBuf {
-    std::env::var_os("UBERSHADE_CORPUS")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../shared/testdata"))
-        .join(relative)
-}
-
 /// File → Open model…, typed into the path field (no native dialog here).
 fn open_model_by_path(harness: &mut Harness<'_, EditorApp>, path: &str) {
     harness.get_by_label("File").click();
@@ -338,16 +332,20 @@ fn open_model_by_path(harness: &mut Harness<'_, EditorApp>, path: &str) {
 
 #[test]
 fn an_obj_opens_by_path() -> TestResult {
-    let bunny = corpus_file("meshes/real/bunny.obj");
-    if !bunny.is_file() {
-        eprintln!("note: no corpus at {}; skipped", bunny.display());
-        return Ok(());
-    }
+    // A model of the test's own (a tetrahedron with UVs and normals).
+    let dir = tempfile::tempdir()?;
+    let model = dir.path().join("tetra.obj");
+    std::fs::write(
+        &model,
+        "o tetra\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n\
+         vt 0 0\nvt 1 0\nvt 0 1\nvn 0 0 -1\nvn 0 -1 0\nvn -1 0 0\nvn 0.577 0.577 0.577\n\
+         f 1/1/1 3/3/1 2/2/1\nf 1/1/2 2/2/2 4/3/2\nf 1/1/3 4/3/3 3/2/3\nf 2/1/4 3/2/4 4/3/4\n",
+    )?;
     for_each_editor("default", |mut harness| {
         harness.run();
-        open_model_by_path(&mut harness, &bunny.to_string_lossy());
-        step_until(&mut harness, "the bunny to load", |app| {
-            app.state.scene.name == "bunny.obj"
+        open_model_by_path(&mut harness, &model.to_string_lossy());
+        step_until(&mut harness, "the model to load", |app| {
+            app.state.scene.name == "tetra.obj"
         });
         let app = harness.state();
         assert_eq!(app.state.scene.meshes.len(), 1);

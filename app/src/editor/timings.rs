@@ -5,6 +5,7 @@
 //! adapter has no GPU timestamps (llvmpipe's GL) it says so and shows the
 //! CPU time only.
 
+use super::windows;
 use eframe::egui;
 use ubershade_renderer::Renderer;
 use ubershade_renderer::pass_timing::PassTiming;
@@ -30,7 +31,7 @@ impl TimingsWindow {
             return;
         }
         ctx.request_repaint_after_secs(REFRESH_SECONDS);
-        egui::Window::new("Timings")
+        windows::window(ctx, "Timings")
             .open(&mut self.open)
             .resizable(false)
             .show(ctx, |ui| timings_ui(ui, renderer, cpu_ms));

@@ -297,8 +297,13 @@ fn hdr_and_exr_files_load_and_bad_files_name_the_file_and_cause() -> TestResult 
 
     let png = dir.join("picture.hdr");
     image::RgbImage::new(2, 2).save_with_format(&png, image::ImageFormat::Png)?;
-    let corpus = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../shared/testdata/images/bad/hdr_65535x65535_header.hdr");
+    // A header that claims 65535×65535 texels over 16 bytes of data (the
+    // corpus's `hdr_65535x65535_header.hdr` in kind): refused, never
+    // allocated.
+    let huge = dir.join("huge_header.hdr");
+    let mut bytes = b"#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 65535 +X 65535\n".to_vec();
+    bytes.extend([0u8; 16]);
+    std::fs::write(&huge, bytes)?;
     let empty = dir.join("empty.exr");
     std::fs::write(&empty, b"")?;
     let missing = dir.join("missing.hdr");
@@ -318,14 +323,12 @@ fn hdr_and_exr_files_load_and_bad_files_name_the_file_and_cause() -> TestResult 
             path.display()
         );
     }
-    if corpus.exists() {
-        let error = error_text(EnvironmentMap::load(
-            &corpus,
-            &TextureLimits::default(),
-            &mut Vec::new(),
-        ))?;
-        assert!(error.contains("hdr_65535x65535_header.hdr"), "{error}");
-    }
+    let error = error_text(EnvironmentMap::load(
+        &huge,
+        &TextureLimits::default(),
+        &mut Vec::new(),
+    ))?;
+    assert!(error.contains("huge_header.hdr"), "the error does not name the file: {error}");
     let _ = std::fs::remove_dir_all(&dir);
     Ok(())
 }

@@ -10,7 +10,8 @@ use std::path::{Path, PathBuf};
 use std::sync::mpsc;
 use std::time::{Duration, Instant};
 
-use super::{TextureLimits, corpus_dir, load_obj, load_texture};
+use super::{TextureLimits, load_obj, load_texture};
+use crate::test_corpus::corpus_dir_for;
 
 /// Longest time one file may take to load or fail.
 const TIME_LIMIT: Duration = Duration::from_secs(10);
@@ -116,14 +117,9 @@ fn texture_outcome(path: &Path) -> Outcome {
 
 #[test]
 fn corpus_loads_or_fails_cleanly() {
-    let dir = match corpus_dir() {
+    let dir = match corpus_dir_for("corpus_loads_or_fails_cleanly") {
         Ok(Some(dir)) => dir,
-        Ok(None) => {
-            println!(
-                "corpus not found beside the workspace; set UBERSHADE_CORPUS to run this test"
-            );
-            return;
-        }
+        Ok(None) => return,
         Err(e) => panic!("{e}"),
     };
     let objs = files_under(&dir.join("meshes"), &|p| {

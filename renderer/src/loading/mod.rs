@@ -106,31 +106,6 @@ pub struct LoadedModel {
     pub warnings: Vec<String>,
 }
 
-/// The read-only test corpus (tests only): `UBERSHADE_CORPUS`, else
-/// `../shared/testdata` beside the workspace; `None` when that default is
-/// absent, an error when `UBERSHADE_CORPUS` names no folder.
-#[cfg(test)]
-pub(crate) fn corpus_dir() -> Result<Option<std::path::PathBuf>, String> {
-    use std::path::{Path, PathBuf};
-    if let Some(dir) = std::env::var_os("UBERSHADE_CORPUS") {
-        let dir = PathBuf::from(dir);
-        return if dir.is_dir() {
-            Ok(Some(dir))
-        } else {
-            Err(format!(
-                "UBERSHADE_CORPUS={} is not a folder",
-                dir.display()
-            ))
-        };
-    }
-    let manifest = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let default = manifest
-        .parent()
-        .unwrap_or(manifest)
-        .join("../shared/testdata");
-    Ok(default.is_dir().then_some(default))
-}
-
 #[cfg(test)]
 mod tests {
     use std::path::{Path, PathBuf};

@@ -180,7 +180,6 @@ impl Precision {
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
 pub enum Culling {
     /// Every pixel loops over every light.
-    #[default]
     Naive,
     /// 16×16 tiles with per-tile light lists (each tile's depth bounds).
     Tiled,
@@ -188,7 +187,10 @@ pub enum Culling {
     /// Harada 2012): a light must reach a cell the tile's pixels occupy.
     #[serde(rename = "Tiled25D")]
     Tiled25D,
-    /// Picks one by light count (measured crossovers).
+    /// Picks one by light count (measured crossovers): the default, in
+    /// the editor, `render`, scene files without a culling field and the
+    /// library previews.
+    #[default]
     Auto,
 }
 
@@ -243,7 +245,7 @@ impl Default for ViewSettings {
             wireframe: false,
             encoding: NormalEncoding::Octahedral,
             precision: Precision::F32,
-            culling: Culling::Naive,
+            culling: Culling::default(),
             exposure: 1.0,
             tonemap: ToneMap::Clamp,
             spp: DEFAULT_SPP,

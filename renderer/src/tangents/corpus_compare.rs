@@ -5,16 +5,18 @@
 //! ≤ 1° bound on the meshes with clean UVs, and no NaN anywhere. Plus the
 //! equal-UV triangle: a flagged, stable frame, never NaN.
 //!
-//! The corpus folder is `$UBERSHADE_CORPUS`, or `../shared/testdata` beside
-//! the workspace. When the variable is set and a mesh is missing the test
-//! fails; without it a missing default folder is reported and skipped.
+//! The corpus folder is found by [`crate::test_corpus::corpus_dir_for`]:
+//! when the variable is set and a mesh is missing the test fails; without
+//! it a missing default folder is a skip with a note (a failure under
+//! `UBERSHADE_REQUIRE_CORPUS=1`).
 
 use std::path::{Path, PathBuf};
 
 use glam::{Vec2, Vec3, Vec4};
 
 use super::{TangentMethod, compute, fallback_tangent};
-use crate::loading::{corpus_dir, load_obj};
+use crate::loading::load_obj;
+use crate::test_corpus::corpus_dir_for;
 use crate::scene::MeshData;
 
 type TestResult = std::result::Result<(), Box<dyn std::error::Error>>;
@@ -101,8 +103,7 @@ const MEAN_BOUND_DEG: f64 = 1.0;
 
 #[test]
 fn seed_vs_mikktspace_on_the_corpus() -> TestResult {
-    let Some(dir) = corpus_dir()? else {
-        println!("no corpus folder: skipped");
+    let Some(dir) = corpus_dir_for("seed_vs_mikktspace_on_the_corpus")? else {
         return Ok(());
     };
     let files = corpus_meshes(&dir);

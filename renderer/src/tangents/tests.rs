@@ -1,8 +1,6 @@
 //! Tangents against analytic frames, handedness, degenerate input, MikkTSpace
 //! on the tangent-stress corpus, and the CSV format.
 
-use std::path::PathBuf;
-
 use glam::{Vec2, Vec3};
 
 use super::*;
@@ -284,42 +282,98 @@ fn orthonormal_basis_is_right_handed_everywhere() {
     }
 }
 
-/// The tangent-stress corpus folder (`UBERSHADE_CORPUS` or `../shared/testdata`).
-fn stress_dir() -> PathBuf {
-    std::env::var_os("UBERSHADE_CORPUS")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../shared/testdata"))
-        .join("meshes/tangent-stress")
+/// A mesh from explicit vertices (position, normal, uv) and triangles.
+fn mesh_of(name: &str, vertices: &[(Vec3, Vec3, Vec2)], indices: Vec<u32>) -> MeshData {
+    MeshData {
+        name: name.to_owned(),
+        positions: vertices.iter().map(|v| v.0).collect(),
+        normals: vertices.iter().map(|v| v.1.normalize_or_zero()).collect(),
+        uvs: vertices.iter().map(|v| v.2).collect(),
+        has_uvs: true,
+        indices,
+        ..MeshData::default()
+    }
 }
 
-/// Loads an OBJ as one single-index mesh (the loader module is not used here).
-fn load_obj(path: &std::path::Path) -> std::result::Result<MeshData, Box<dyn std::error::Error>> {
-    let options = tobj::LoadOptions {
-        triangulate: true,
-        single_index: true,
-        ..Default::default()
-    };
-    let (models, _) = tobj::load_obj(path, &options)?;
-    let mut mesh = MeshData {
-        name: path.display().to_string(),
-        has_uvs: true,
-        ..MeshData::default()
-    };
-    for model in models {
-        let m = model.mesh;
-        let base = mesh.positions.len() as u32;
-        let count = m.positions.len() / 3;
-        for i in 0..count {
-            let at3 = |v: &[f32]| Vec3::from_slice(v.get(3 * i..3 * i + 3).unwrap_or(&[0.0; 3]));
-            mesh.positions.push(at3(&m.positions));
-            mesh.normals.push(at3(&m.normals));
-            mesh.uvs.push(Vec2::from_slice(
-                m.texcoords.get(2 * i..2 * i + 2).unwrap_or(&[0.0; 2]),
-            ));
+/// The tangent-stress cube, generated (the corpus's `cube.obj` in kind):
+/// six faces of a unit cube, each a fan of four triangles around its
+/// centre, with corner normals smoothed along the diagonals (so the faces
+/// meet at UV seams with shared positions and normals). The four side
+/// faces are mapped onto the unit square, the +x face mirrored (u runs
+/// backwards: opposite handedness); the top and bottom faces have zero UV
+/// area (every vertex at one UV), so no tangent can be derived there.
+fn seam_cube() -> MeshData {
+    let mut vertices = Vec::new();
+    let mut indices = Vec::new();
+    // (outward normal, the face's up direction, mapped, mirrored)
+    let faces = [
+        (Vec3::X, Vec3::Y, true, true),
+        (-Vec3::X, Vec3::Y, true, false),
+        (Vec3::Z, Vec3::Y, true, false),
+        (-Vec3::Z, Vec3::Y, true, false),
+        (Vec3::Y, -Vec3::Z, false, false),
+        (-Vec3::Y, Vec3::Z, false, false),
+    ];
+    for (normal, up, mapped, mirrored) in faces {
+        let right = up.cross(normal);
+        let base = vertices.len() as u32;
+        for (a, b) in [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)] {
+            let position = (normal + right * a + up * b) * 0.5;
+            let u = if mirrored { 0.5 - 0.5 * a } else { 0.5 + 0.5 * a };
+            let uv = if mapped { Vec2::new(u, 0.5 - 0.5 * b) } else { Vec2::splat(0.5) };
+            vertices.push((position, position, uv));
         }
-        mesh.indices.extend(m.indices.iter().map(|i| i + base));
+        vertices.push((normal * 0.5, normal, Vec2::splat(0.5)));
+        for k in 0..4 {
+            indices.extend([base + k, base + (k + 1) % 4, base + 4]);
+        }
     }
-    Ok(mesh)
+    mesh_of("seam cube", &vertices, indices)
+}
+
+/// A cone with a pole (the corpus's `doomcone.obj` in kind): `segments`
+/// side triangles meeting at one apex vertex whose UV is the top edge's
+/// (every side triangle shares it), a base fan around a centre vertex, and
+/// degenerate triangles: one with two equal corners, one with three
+/// collinear corners, and one with a zero-length normal.
+fn pole_cone(segments: u32) -> MeshData {
+    let mut vertices = vec![(Vec3::Y, Vec3::Y, Vec2::new(0.5, 0.0))];
+    let mut indices = Vec::new();
+    for i in 0..=segments {
+        let angle = i as f32 / segments as f32 * std::f32::consts::TAU;
+        let (sin, cos) = angle.sin_cos();
+        let rim = Vec3::new(sin, -1.0, cos);
+        let side_normal = Vec3::new(sin, 0.5, cos);
+        vertices.push((rim, side_normal, Vec2::new(i as f32 / segments as f32, 1.0)));
+    }
+    for i in 0..segments {
+        indices.extend([0, 1 + i, 2 + i]);
+    }
+    let centre = vertices.len() as u32;
+    vertices.push((-Vec3::Y, -Vec3::Y, Vec2::splat(0.5)));
+    let rim = vertices.len() as u32;
+    for i in 0..segments {
+        let angle = i as f32 / segments as f32 * std::f32::consts::TAU;
+        let (sin, cos) = angle.sin_cos();
+        vertices.push((
+            Vec3::new(sin, -1.0, cos),
+            -Vec3::Y,
+            Vec2::new(0.5 + 0.5 * sin, 0.5 + 0.5 * cos),
+        ));
+    }
+    for i in 0..segments {
+        indices.extend([centre, rim + (i + 1) % segments, rim + i]);
+    }
+    // Degenerate triangles.
+    let d = vertices.len() as u32;
+    vertices.push((Vec3::ZERO, Vec3::X, Vec2::ZERO));
+    vertices.push((Vec3::ZERO, Vec3::X, Vec2::X));
+    vertices.push((Vec3::X, Vec3::X, Vec2::Y));
+    vertices.push((Vec3::splat(2.0), Vec3::ZERO, Vec2::ONE));
+    indices.extend([d, d + 1, d + 2]); // two equal positions
+    indices.extend([d, d + 2, d + 3]); // collinear, zero normal at one corner
+    indices.extend([d + 3, d + 3, d + 3]); // one vertex thrice
+    mesh_of("pole cone", &vertices, indices)
 }
 
 /// Mean angle, in degrees, between the seed's and MikkTSpace's tangents of
@@ -339,39 +393,38 @@ fn seed_vs_mikktspace(mesh: &mut MeshData) -> std::result::Result<(f32, usize), 
 }
 
 #[test]
-fn seed_matches_mikktspace_on_stress_cube() -> TestResult {
-    let mut cube = load_obj(&stress_dir().join("cube.obj"))?;
+fn seed_matches_mikktspace_on_a_seam_cube() -> TestResult {
+    let mut cube = seam_cube();
     assert_eq!(cube.triangle_count(), 24);
     let (mean, count) = seed_vs_mikktspace(&mut cube)?;
-    println!("cube.obj: seed vs MikkTSpace mean {mean:.5}° over {count} vertices");
+    println!("seam cube: seed vs MikkTSpace mean {mean:.5}° over {count} vertices");
     // The top and bottom faces have zero UV area, so their vertices have no
-    // tangent of their own. MikkTSpace welds the bottom face's corners to
-    // side-face twins with equal position, normal and UV and lends them the
-    // twins' tangents; the seed's per-vertex method flags them. So: every
-    // vertex MikkTSpace flags is flagged by the seed too, and the 20 side
-    // vertices are compared.
-    let mikktspace_flags = cube.tangent_flags.clone();
+    // tangent of their own: every vertex MikkTSpace flags is flagged by the
+    // seed too, and the 20 side vertices are compared.
+    let mikktspace = (cube.tangents.clone(), cube.tangent_flags.clone());
     compute(&mut cube, TangentMethod::Seed)?;
-    for (i, flag) in mikktspace_flags.iter().enumerate() {
+    for (i, flag) in mikktspace.1.iter().enumerate() {
         assert!(
             !flag || cube.tangent_flags[i],
             "vertex {i}: flagged by MikkTSpace only"
         );
     }
-    assert_eq!(count, 20);
-    assert!(mean < 1.0, "mean difference {mean}°");
+    assert_eq!(count, 20, "side vertices compared");
+    assert!(mean < 1.0, "mean difference {mean}° between seed and MikkTSpace");
+    // The mirrored +x face (vertices 0..5) has the opposite handedness of
+    // the others, in both methods.
+    for i in 0..20 {
+        let want = if i < 5 { 1.0 } else { -1.0 };
+        assert_eq!(cube.tangents[i].w, want, "seed handedness of vertex {i}");
+        assert_eq!(mikktspace.0[i].w, want, "MikkTSpace handedness of vertex {i}");
+    }
     Ok(())
 }
 
 #[test]
 fn stress_meshes_never_give_nan() -> TestResult {
-    for name in [
-        "doomcone.obj",
-        "doomcone_smooth.obj",
-        "rancid_geometry.obj",
-        "obliterated.obj",
-    ] {
-        let mut mesh = load_obj(&stress_dir().join(name))?;
+    for mut mesh in [seam_cube(), pole_cone(16), pole_cone(3)] {
+        let name = mesh.name.clone();
         let (mean, count) = seed_vs_mikktspace(&mut mesh)?;
         println!(
             "{name}: {} verts, seed vs MikkTSpace mean {mean:.3}° over {count}, {} flagged",
@@ -380,13 +433,19 @@ fn stress_meshes_never_give_nan() -> TestResult {
         );
         for method in TangentMethod::ALL {
             compute(&mut mesh, method)?;
-            assert!(
-                mesh.tangents
-                    .iter()
-                    .all(|t| t.is_finite() && t.w.abs() == 1.0),
-                "{name}"
-            );
+            for (i, t) in mesh.tangents.iter().enumerate() {
+                assert!(
+                    t.is_finite() && t.w.abs() == 1.0,
+                    "{name}, {}: vertex {i} has tangent {t}",
+                    method.name()
+                );
+            }
+            assert_eq!(mesh.tangents.len(), mesh.vertex_count(), "{name}");
         }
+        assert!(
+            mesh.flagged_tangent_count() > 0,
+            "{name}: its degenerate vertices were not flagged"
+        );
     }
     Ok(())
 }

@@ -8,7 +8,7 @@ use std::process::{Command, Output, Stdio};
 
 use anyhow::{Context, Result, ensure};
 use ubershade_renderer::builtin::builtin_scene;
-use ubershade_tests::{corpus_dir, for_each_backend, render, ubershade_bin};
+use ubershade_tests::{corpus_dir_for, for_each_backend, render, ubershade_bin};
 
 fn run(args: &[&str]) -> Result<Output> {
     Ok(Command::new(ubershade_bin()?)
@@ -182,17 +182,12 @@ fn obj_files(folder: &Path) -> Result<Vec<PathBuf>> {
 }
 
 #[test]
-fn render_obj_works_for_real_and_tangent_stress_meshes() -> Result<()> {
-    let corpus = corpus_dir();
-    if !corpus.is_dir() {
-        ensure!(
-            std::env::var_os("UBERSHADE_CORPUS").is_none(),
-            "UBERSHADE_CORPUS={} is missing",
-            corpus.display()
-        );
-        eprintln!("note: no corpus at {}; skipped", corpus.display());
+fn render_obj_works_for_the_corpus_real_and_tangent_stress_meshes() -> Result<()> {
+    let Some(corpus) =
+        corpus_dir_for("render_obj_works_for_the_corpus_real_and_tangent_stress_meshes")?
+    else {
         return Ok(());
-    }
+    };
     let mut files = obj_files(&corpus.join("meshes/real"))?;
     files.extend(obj_files(&corpus.join("meshes/tangent-stress"))?);
     ensure!(
@@ -318,6 +313,101 @@ fn bad_input_fails_with_one_line_naming_the_cause() -> Result<()> {
         ])?,
         "bad.ron",
     )?;
+    Ok(())
+}
+
+/// How often `name` occurs in `line`.
+fn occurrences(line: &str, name: &str) -> usize {
+    line.matches(name).count()
+}
+
+/// Every error and warning names its file once, in one format: a scene
+/// error says the scene's name once (it said it twice behind "loading
+/// scene"), and the warnings of every path (the loader's, the renderer's
+/// log) are `ubershade: warning: <file>: <cause>` lines, never
+/// env_logger's timestamped records.
+#[test]
+fn errors_and_warnings_name_their_file_once_in_one_format() -> Result<()> {
+    let out = temp_path("once.png");
+    let out = out.to_str().context("path")?;
+    let bad_scene = temp_path("bad-parameter.ron");
+    std::fs::write(
+        &bad_scene,
+        "(name: \"bad\", meshes: [Sphere(radius: 1.0, segments: 8, rings: 4)], \
+         materials: [(name: \"m\", model: Ward, alpha: -3.0)], \
+         objects: [(name: \"o\", mesh: 0, material: 0)])",
+    )?;
+    let scene = bad_scene.to_str().context("path")?;
+    let output = run(&["render", "--scene", scene, "--size", "32x24", "--out", out])?;
+    assert_clean_failure(&output, "bad-parameter.ron")?;
+    let text = stderr(&output);
+    let line = text
+        .lines()
+        .find(|l| l.starts_with("ubershade: error"))
+        .unwrap_or_default();
+    ensure!(
+        occurrences(line, "bad-parameter.ron") == 1,
+        "the scene error names the file {} times: {line}",
+        occurrences(line, "bad-parameter.ron")
+    );
+    let missing = "/nonexistent/model.obj";
+    let output = run(&["render", "--obj", missing, "--out", out])?;
+    let text = stderr(&output);
+    ensure!(
+        text.lines()
+            .filter(|l| l.starts_with("ubershade: error"))
+            .all(|l| occurrences(l, missing) == 1),
+        "the OBJ error does not name the file once: {text}"
+    );
+
+    // Warnings: a model whose material library is missing (the loader's
+    // warning) and an environment wider than the renderer keeps (the
+    // renderer logs its downscale).
+    let dir = temp_path("warnings");
+    std::fs::create_dir_all(&dir)?;
+    let obj = dir.join("lonely.obj");
+    std::fs::write(
+        &obj,
+        "mtllib absent.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n",
+    )?;
+    let wide = dir.join("wide.hdr");
+    let image = image::Rgb32FImage::from_pixel(4096, 4, image::Rgb([0.5, 0.5, 0.5]));
+    image::DynamicImage::ImageRgb32F(image).save(&wide)?;
+    let output = run(&[
+        "render",
+        "--obj",
+        obj.to_str().context("path")?,
+        "--environment",
+        wide.to_str().context("path")?,
+        "--ibl",
+        "prefiltered",
+        "--size",
+        "32x24",
+        "--out",
+        out,
+    ])?;
+    let text = stderr(&output);
+    ensure!(output.status.success(), "render failed: {text}");
+    for (file, what) in [("absent.mtl", "the missing library"), ("wide.hdr", "the downscaled environment")] {
+        let lines: Vec<&str> = text.lines().filter(|l| l.contains(file)).collect();
+        ensure!(
+            lines.len() == 1,
+            "{what}: expected one warning naming {file}, got {lines:?} in: {text}"
+        );
+        ensure!(
+            lines[0].starts_with("ubershade: warning: ") && occurrences(lines[0], file) == 1,
+            "{what}: the warning is not `ubershade: warning: …` naming {file} once: {:?}",
+            lines[0]
+        );
+    }
+    // (Mesa's own lines, such as lavapipe's conformance notice, are not
+    // ours to format: the check is that no log record keeps env_logger's
+    // `[time LEVEL module]` form.)
+    ensure!(
+        !text.lines().any(|l| l.starts_with('[') && l.contains(" WARN ")),
+        "a warning on stderr is not in the one format: {text}"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
     Ok(())
 }
 

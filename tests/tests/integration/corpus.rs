@@ -14,7 +14,9 @@
 //! with the drawn-triangle budget; both within the same time and memory.
 //!
 //! The corpus is `$UBERSHADE_CORPUS` (set by `.ci/run`); when it is set and
-//! the folder is missing, the test fails. The outcome table is written to
+//! the folder is missing, the test fails; without it and without the
+//! default folder it is a skip with a note (a failure under
+//! `UBERSHADE_REQUIRE_CORPUS=1`). The outcome table is written to
 //! `target/corpus/corpus.md` (docs/reliability-corpus.md is a copy of it).
 
 use std::fmt::Write as _;
@@ -26,7 +28,7 @@ use std::time::{Duration, Instant};
 use anyhow::{Context, Result, bail, ensure};
 use ubershade::editor::loading::{LoadOutcome, LoadRequest, run_request};
 use ubershade_renderer::loading::TextureLimits;
-use ubershade_tests::{corpus_dir, project_root, ubershade_bin};
+use ubershade_tests::{corpus_dir_for, project_root, ubershade_bin};
 
 /// Longest a file may take to load or fail, in either path.
 const TIME_LIMIT: Duration = Duration::from_secs(10);
@@ -453,16 +455,9 @@ fn cell(text: &str, corpus: &Path, scratch: &Path) -> String {
 
 #[test]
 fn every_corpus_file_loads_or_fails_cleanly() -> Result<()> {
-    let corpus = corpus_dir();
-    if !corpus.is_dir() {
-        ensure!(
-            std::env::var_os("UBERSHADE_CORPUS").is_none(),
-            "UBERSHADE_CORPUS={} is not a folder",
-            corpus.display()
-        );
-        eprintln!("note: no corpus at {}; skipped", corpus.display());
+    let Some(corpus) = corpus_dir_for("every_corpus_file_loads_or_fails_cleanly")? else {
         return Ok(());
-    }
+    };
     let scratch = scratch_dir()?;
     let cases = cases(&corpus, &scratch)?;
     ensure!(

@@ -6,6 +6,7 @@
 //! The library is read when the window first opens and on Refresh; the
 //! files that did not load are listed, one line each, above the grid.
 
+use crate::editor::windows;
 use std::path::PathBuf;
 
 use eframe::egui;
@@ -88,7 +89,7 @@ impl LibraryPanel {
         }
         self.previews.begin_frame();
         let mut open = self.open;
-        egui::Window::new("Library")
+        windows::window(ctx, "Library")
             .open(&mut open)
             .default_size([470.0, 640.0])
             .show(ctx, |ui| self.contents(ui, state, device, limits));
