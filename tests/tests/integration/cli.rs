@@ -334,8 +334,9 @@ fn errors_and_warnings_name_their_file_once_in_one_format() -> Result<()> {
     std::fs::write(
         &bad_scene,
         "(name: \"bad\", meshes: [Sphere(radius: 1.0, segments: 8, rings: 4)], \
-         materials: [(name: \"m\", model: Ward, alpha: -3.0)], \
-         objects: [(name: \"o\", mesh: 0, material: 0)])",
+         materials: [(name: \"m\", model: Ward, alpha: 0.2)], \
+         objects: [(name: \"o\", mesh: 0, material: 0)], \
+         environment: Some((source: Sky, intensity: -2.0)))",
     )?;
     let scene = bad_scene.to_str().context("path")?;
     let output = run(&["render", "--scene", scene, "--size", "32x24", "--out", out])?;

@@ -322,3 +322,67 @@ fn lights_beyond_one_mask_chunk_stay_bit_equal() -> Result<()> {
         Ok(())
     })
 }
+
+/// Frames of the repeat test, per configuration and backend.
+const REPEATED_FRAMES: usize = 50;
+
+/// The configuration that was sometimes wrong on GL (issue 25): a compact
+/// frame culled in tiles, rendered [`REPEATED_FRAMES`] times on one
+/// renderer, must come out bit-equal every time. The camera alternates
+/// between two views (each frame is compared with the first frame of its
+/// view), so a culling pass that read the depth of the frame before, or
+/// depth not yet written, makes other tiles and a visible difference
+/// rather than the same image. At the repro's size and light count (547×389,
+/// 64 lights); `auto` is tiled there. Every precision, on both backends.
+#[test]
+fn a_tiled_frame_repeats_bit_equal_over_many_frames() -> Result<()> {
+    const SIZE: (u32, u32) = (547, 389);
+    let mut scene = builtin_scene("many-lights")?;
+    scene.set_light_cloud_count(64);
+    let mut turned = scene.camera;
+    turned.yaw += 0.7;
+    turned.distance *= 0.8;
+    let cameras = [scene.camera, turned];
+    for_each_backend(|backend, context| {
+        for (precision, culling) in [
+            (Precision::Compact, Culling::Tiled),
+            (Precision::Compact, Culling::Auto),
+            (Precision::F32, Culling::Tiled),
+        ] {
+            let view = ViewSettings {
+                precision,
+                culling,
+                ..scene.view
+            };
+            let mut renderer = ubershade_renderer::Renderer::for_scene(
+                context, &scene, view, SIZE.0, SIZE.1,
+            )?;
+            let mut firsts: Vec<Vec<[f32; 4]>> = Vec::new();
+            for frame in 0..REPEATED_FRAMES {
+                let camera = &cameras[frame % cameras.len()];
+                renderer.render(camera, &view)?;
+                ensure!(renderer.frame_tiled(), "{backend}: {culling:?} did not cull in tiles");
+                let image = renderer.read_gbuffer(GbufferSlot::Final)?;
+                let final_buffer = texels(&renderer.layout(), GbufferSlot::Final, &image)?;
+                let Some(first) = firsts.get(frame % cameras.len()) else {
+                    firsts.push(final_buffer);
+                    continue;
+                };
+                let difference = Difference::of(first, &final_buffer)?;
+                if difference.differing > 0 {
+                    bail!(
+                        "{backend}, {precision:?} {culling:?}: frame {frame} differs from the first \
+                         frame of its view in {} of {} values (max |diff| {:.3e} at {:?}): \
+                         the frame is not deterministic",
+                        difference.differing,
+                        difference.compared,
+                        difference.max_abs,
+                        difference.at
+                    );
+                }
+            }
+            println!("{backend}: {precision:?} {culling:?}: {REPEATED_FRAMES} frames bit-equal");
+        }
+        Ok(())
+    })
+}

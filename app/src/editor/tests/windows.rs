@@ -24,16 +24,22 @@ const MENUS: [(&str, &str); 5] = [
     ("Help", "Keys"),
 ];
 
+/// Runs a few frames (the Library window repaints while its previews
+/// render, so it never settles).
+fn settle(harness: &mut Harness<'_, EditorApp>) {
+    harness.run_steps(6);
+}
+
 /// Clicks the menu `menu` of the bar and runs the frames it needs.
 fn open_menu(harness: &mut Harness<'_, EditorApp>, menu: &str) {
     harness.get_by_label(menu).click();
-    harness.run();
+    settle(harness);
 }
 
 /// Closes any open menu (Escape).
 fn close_menus(harness: &mut Harness<'_, EditorApp>) {
     harness.key_press(egui::Key::Escape);
-    harness.run();
+    settle(harness);
 }
 
 #[test]
@@ -46,12 +52,12 @@ fn every_menu_opens_over_every_window() -> TestResult {
     let mut harness = Harness::builder()
         .with_size(egui::vec2(1100.0, 760.0))
         .build_ui_state(|ui, app: &mut EditorApp| app.show(ui, None), app);
-    harness.run();
+    settle(&mut harness);
     let menu_bottom = harness.get_by_label("File").rect().max.y;
     for (window_menu, item, title) in WINDOWS {
         open_menu(&mut harness, window_menu);
         harness.get_by_label(item).click();
-        harness.run();
+        settle(&mut harness);
         close_menus(&mut harness);
         let window_top = harness.get_by_label(title).rect().min.y;
         if window_top < menu_bottom {
