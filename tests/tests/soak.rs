@@ -234,8 +234,8 @@ struct Counts {
 
 /// Compiles, before the first memory sample, every shader variant the
 /// schedule can meet: for every non-empty subset of the material models
-/// (63 of six), `material-test` with exactly those models, uploaded and
-/// rendered once in each culling mode. The first compilation of a variant
+/// (127 of seven, unshaded included), `material-test` with exactly those
+/// models, uploaded and rendered once with each culling pipeline. The first compilation of a variant
 /// keeps memory in the driver and the compilers (docs/reliability-gpu.md:
 /// the 63 subsets grew +8.7 MiB in their first round); met after the
 /// warm-up, it would count as growth.
@@ -254,7 +254,8 @@ fn warm_up_every_variant(renderer: &mut Renderer) -> Result<u32> {
             material.model = models[i % models.len()];
         }
         renderer.upload(&scene)?;
-        for culling in Culling::ALL {
+        // Auto runs one of the others' pipelines.
+        for culling in [Culling::Naive, Culling::Tiled, Culling::Tiled25D] {
             let view = ViewSettings {
                 culling,
                 mode: ViewMode::ALL[frames as usize % ViewMode::ALL.len()],

@@ -329,10 +329,11 @@ const REPEATED_FRAMES: usize = 50;
 /// The configuration that was sometimes wrong on GL (issue 25): a compact
 /// frame culled in tiles, rendered [`REPEATED_FRAMES`] times on one
 /// renderer, must come out bit-equal every time. The camera alternates
-/// between two views (each frame is compared with the first frame of its
-/// view), so a culling pass that read the depth of the frame before, or
-/// depth not yet written, makes other tiles and a visible difference
-/// rather than the same image. At the repro's size and light count (547×389,
+/// between two views (each read-back is compared with the first of its
+/// view), and one to three frames go back to back before a read-back, so
+/// a culling pass that read the depth of the frame before, or depth not
+/// yet written, makes other tiles and a visible difference rather than the
+/// same image. At the repro's size and light count (547×389,
 /// 64 lights); `auto` is tiled there. Every precision, on both backends.
 #[test]
 fn a_tiled_frame_repeats_bit_equal_over_many_frames() -> Result<()> {
@@ -358,20 +359,28 @@ fn a_tiled_frame_repeats_bit_equal_over_many_frames() -> Result<()> {
                 context, &scene, view, SIZE.0, SIZE.1,
             )?;
             let mut firsts: Vec<Vec<[f32; 4]>> = Vec::new();
-            for frame in 0..REPEATED_FRAMES {
-                let camera = &cameras[frame % cameras.len()];
-                renderer.render(camera, &view)?;
+            let (mut frame, mut read) = (0, 0);
+            while frame < REPEATED_FRAMES {
+                // One to three frames of a view back to back (submitted
+                // without waiting, as an editor's frames are), then the
+                // last is read back.
+                let camera = &cameras[read % cameras.len()];
+                for _ in 0..=read % 3 {
+                    renderer.render(camera, &view)?;
+                    frame += 1;
+                }
                 ensure!(renderer.frame_tiled(), "{backend}: {culling:?} did not cull in tiles");
                 let image = renderer.read_gbuffer(GbufferSlot::Final)?;
                 let final_buffer = texels(&renderer.layout(), GbufferSlot::Final, &image)?;
-                let Some(first) = firsts.get(frame % cameras.len()) else {
+                read += 1;
+                let Some(first) = firsts.get((read - 1) % cameras.len()) else {
                     firsts.push(final_buffer);
                     continue;
                 };
                 let difference = Difference::of(first, &final_buffer)?;
                 if difference.differing > 0 {
                     bail!(
-                        "{backend}, {precision:?} {culling:?}: frame {frame} differs from the first \
+                        "{backend}, {precision:?} {culling:?}: frame {frame} (read-back {read}) differs from the first \
                          frame of its view in {} of {} values (max |diff| {:.3e} at {:?}): \
                          the frame is not deterministic",
                         difference.differing,
