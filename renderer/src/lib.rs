@@ -20,7 +20,7 @@ pub mod reference;
 pub mod scene;
 pub mod scene_file;
 pub mod tangents;
-pub mod test_corpus;
+pub mod testdata;
 pub mod tonemap;
 
 pub use error::{RendererError, Result};

@@ -36,7 +36,7 @@ use proptest::test_runner::{Config, TestCaseError, TestRunner};
 use ubershade_renderer::builtin::{self, BUILTIN_SCENES};
 use ubershade_renderer::scene::{Param, Scene};
 use ubershade_renderer::scene_file::SceneFile;
-use ubershade_renderer::test_corpus::corpus_dir_for;
+use ubershade_renderer::testdata::corpus_dir_for;
 
 #[path = "fuzz/generators.rs"]
 mod generators;
@@ -264,7 +264,7 @@ fn fuzz_obj_and_mtl_to_scene() {
 }
 
 /// The corpus OBJs under 256 KiB (the corpus found by
-/// `ubershade_renderer::test_corpus`).
+/// `ubershade_renderer::testdata`).
 fn corpus_objs(dir: &Path) -> Vec<(PathBuf, Vec<u8>)> {
     let mut out = Vec::new();
     let mut stack = vec![dir.join("meshes")];

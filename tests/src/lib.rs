@@ -90,11 +90,11 @@ pub fn project_root() -> PathBuf {
 }
 
 /// The test corpus for the test `test`
-/// ([`ubershade_renderer::test_corpus::corpus_dir_for`]): `None` is a skip,
+/// ([`ubershade_renderer::testdata::corpus_dir_for`]): `None` is a skip,
 /// already noted; an error when the corpus is named but absent, or required
 /// (`UBERSHADE_REQUIRE_CORPUS=1`) and missing.
 pub fn corpus_dir_for(test: &str) -> Result<Option<PathBuf>> {
-    ubershade_renderer::test_corpus::corpus_dir_for(test).map_err(anyhow::Error::msg)
+    ubershade_renderer::testdata::corpus_dir_for(test).map_err(anyhow::Error::msg)
 }
 
 /// The built `ubershade` binary, next to the test executable's folder.

@@ -32,7 +32,7 @@ use ubershade_renderer::scene::{
     Culling, Material, MaterialModel, Scene, ViewMode, ViewSettings, WardVariant,
 };
 use ubershade_renderer::{Edit, Renderer};
-use ubershade_renderer::test_corpus::corpus_dir_if_present;
+use ubershade_renderer::testdata::corpus_dir_if_present;
 use ubershade_tests::for_each_backend;
 
 /// Frames per backend when `UBERSHADE_SOAK_FRAMES` is not set: a default
@@ -66,17 +66,19 @@ const SEED: u64 = 0x5eed_2024_0006;
 /// Allowed growth of the memory in use ([`resident_in_use_bytes`]) from
 /// the warm-up sample to the last one, in bytes. Both samples are taken in
 /// the same state (the first scene just loaded, its default view rendered),
-/// so scene sizes do not enter. Measured over CI's 10,000 frames
-/// (docs/reliability-gpu.md): 1.0 MiB with this schedule less its culling
-/// switches, 8.9–12.3 MiB with them, on both backends: memory that grows
-/// with the shader variants first compiled after the warm-up (the model
-/// subsets a seed happens to reach) and stops when they have all been met
-/// (a loop over all 63 subsets of six models: +8.7, +3.4, +1.8, −0.7 MiB a
-/// round). The bound catches a leak of 1 KiB blocks of 1 MiB per scene load
-/// within the default 2,000 frames (broken on purpose: 20.6 MiB), or of
-/// 1.8 KiB per frame over CI's 9,500 measured frames. Before the
-/// storage-buffer fix lavapipe leaked 2–6 MB per frame.
-const RSS_GROWTH_BOUND: u64 = 16 << 20;
+/// so scene sizes do not enter. Every shader variant the schedule can meet
+/// is compiled before the first sample ([`warm_up_every_variant`]): their
+/// first compilations grew 8.9–12.3 MiB over CI's 10,000 frames when they
+/// were met after it. With the warm-up, 10,000 frames grew 5.49 MiB on
+/// Vulkan and 1.24 MiB on GL (docs/reliability-gpu.md; what remains grows
+/// with pipeline creations, about 0.7 KiB each, and the view and texture-set
+/// variants the warm-up does not visit). The bound is the worst measured
+/// plus 2.5 MiB (45 %). A leak of 1 KiB a frame adds 9.3 MiB over CI's
+/// 9,500 measured frames and fails it on either backend (broken on
+/// purpose: docs/reliability-gpu.md); the default 2,000 frames catch
+/// 5.5 KiB a frame. Before the storage-buffer fix lavapipe leaked 2–6 MB
+/// per frame.
+const RSS_GROWTH_BOUND: u64 = 8 << 20;
 
 /// SplitMix64 (Steele et al. 2014): a tiny seeded generator, enough for a
 /// reproducible schedule.

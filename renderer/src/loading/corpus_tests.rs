@@ -11,7 +11,7 @@ use std::sync::mpsc;
 use std::time::{Duration, Instant};
 
 use super::{TextureLimits, load_obj, load_texture};
-use crate::test_corpus::corpus_dir_for;
+use crate::testdata::corpus_dir_for;
 
 /// Longest time one file may take to load or fail.
 const TIME_LIMIT: Duration = Duration::from_secs(10);

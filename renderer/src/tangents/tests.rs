@@ -482,3 +482,84 @@ fn method_names_parse() -> TestResult {
     assert!("lengyel".parse::<TangentMethod>().is_err());
     Ok(())
 }
+
+/// Triangle 0-1-2 with all three UVs equal (no UV gradient), beside a
+/// well-mapped triangle 3-4-5 that shares no vertex with it.
+fn equal_uv_mesh(normal: Vec3) -> MeshData {
+    let positions = vec![
+        Vec3::new(0.0, 0.0, 0.0),
+        Vec3::new(1.0, 0.0, 0.0),
+        Vec3::new(0.0, 1.0, 0.0),
+        Vec3::new(2.0, 0.0, 0.0),
+        Vec3::new(3.0, 0.0, 0.0),
+        Vec3::new(2.0, 1.0, 0.0),
+    ];
+    let uvs = vec![
+        Vec2::splat(0.5),
+        Vec2::splat(0.5),
+        Vec2::splat(0.5),
+        Vec2::new(0.0, 0.0),
+        Vec2::new(1.0, 0.0),
+        Vec2::new(0.0, 1.0),
+    ];
+    MeshData {
+        name: "equal-uv".into(),
+        positions,
+        normals: vec![normal.normalize(); 6],
+        uvs,
+        has_uvs: true,
+        indices: vec![0, 1, 2, 3, 4, 5],
+        ..MeshData::default()
+    }
+}
+
+#[test]
+fn equal_uv_triangle_gets_a_flagged_stable_frame() -> TestResult {
+    let n = Vec3::Z;
+    for method in TangentMethod::ALL {
+        let mut mesh = equal_uv_mesh(n);
+        compute(&mut mesh, method)?;
+        for (i, t) in mesh.tangents.iter().enumerate() {
+            assert!(
+                t.is_finite() && t.w.abs() == 1.0,
+                "{method}: vertex {i}: {t}"
+            );
+            assert!(
+                (t.truncate().length() - 1.0).abs() < 1e-6,
+                "{method}: vertex {i}"
+            );
+            assert!(t.truncate().dot(n).abs() < 1e-6, "{method}: vertex {i}");
+        }
+        // The mapped triangle has its tangent +u = +x and is not flagged.
+        for i in 3..6 {
+            assert!(!mesh.tangent_flags[i], "{method}: vertex {i} flagged");
+            assert!(
+                angle_deg(mesh.tangents[i].truncate(), Vec3::X) < 1e-3,
+                "{method}"
+            );
+        }
+        // The equal-UV triangle: flagged, with the documented fallback frame.
+        for i in 0..3 {
+            assert!(mesh.tangent_flags[i], "{method}: vertex {i} not flagged");
+            assert_eq!(
+                mesh.tangents[i],
+                fallback_tangent(n),
+                "{method}: vertex {i}"
+            );
+        }
+        // Stable: the same input gives bit-identical output, and a normal
+        // tilted by 0.01° moves the fallback tangent by no more than about
+        // that much (the fallback basis is continuous away from n.z = 0).
+        let mut again = equal_uv_mesh(n);
+        compute(&mut again, method)?;
+        assert_eq!(again.tangents, mesh.tangents, "{method}: not deterministic");
+        let tilted = Vec3::new(1.7e-4, 0.0, 1.0);
+        let mut moved = equal_uv_mesh(tilted);
+        compute(&mut moved, method)?;
+        for i in 0..3 {
+            let d = angle_deg(moved.tangents[i].truncate(), mesh.tangents[i].truncate());
+            assert!(d < 0.05, "{method}: vertex {i} moved {d}° for a 0.01° tilt");
+        }
+    }
+    Ok(())
+}
