@@ -27,7 +27,12 @@ fn main() -> ExitCode {
         if record.target().starts_with("ubershade") {
             writeln!(out, "ubershade: {level}: {}", record.args())
         } else {
-            writeln!(out, "ubershade: {level}: {}: {}", record.target(), record.args())
+            writeln!(
+                out,
+                "ubershade: {level}: {}: {}",
+                record.target(),
+                record.args()
+            )
         }
     })
     .init();

@@ -31,8 +31,8 @@ use ubershade_renderer::primitives::torus;
 use ubershade_renderer::scene::{
     Culling, Material, MaterialModel, Scene, ViewMode, ViewSettings, WardVariant,
 };
-use ubershade_renderer::{Edit, Renderer};
 use ubershade_renderer::testdata::corpus_dir_if_present;
+use ubershade_renderer::{Edit, Renderer};
 use ubershade_tests::for_each_backend;
 
 /// Frames per backend when `UBERSHADE_SOAK_FRAMES` is not set: a default

@@ -451,7 +451,9 @@ mod tests {
             .into());
         }
         if step < size_of::<SceneObject>() {
-            return Err(format!("the memory figure ({step} B) does not count the step's object").into());
+            return Err(
+                format!("the memory figure ({step} B) does not count the step's object").into(),
+            );
         }
         if state.scene.objects[moved].transform != after {
             return Err("redo did not bring the move back".into());

@@ -11,11 +11,11 @@ pub mod difference;
 pub mod environment_panel;
 pub mod history;
 mod history_panel;
-pub mod object_chunks;
 pub mod inspector;
 pub mod library;
 pub mod loading;
 pub mod lobe_plot;
+pub mod object_chunks;
 pub mod outline;
 pub mod performance;
 pub mod probe;
@@ -28,8 +28,8 @@ pub mod timings;
 pub mod ui_report;
 mod user_dirs;
 mod view_menu;
-pub mod windows;
 pub mod viewport;
+pub mod windows;
 
 #[cfg(test)]
 mod gpu_fault_tests;

@@ -29,6 +29,9 @@ pub fn area_below_menu(ctx: &egui::Context) -> egui::Rect {
 }
 
 /// A window titled `title`, kept below the menu bar.
-pub fn window<'open>(ctx: &egui::Context, title: impl Into<egui::WidgetText>) -> egui::Window<'open> {
+pub fn window<'open>(
+    ctx: &egui::Context,
+    title: impl Into<egui::WidgetText>,
+) -> egui::Window<'open> {
     egui::Window::new(title).constrain_to(area_below_menu(ctx))
 }

@@ -328,7 +328,10 @@ fn hdr_and_exr_files_load_and_bad_files_name_the_file_and_cause() -> TestResult 
         &TextureLimits::default(),
         &mut Vec::new(),
     ))?;
-    assert!(error.contains("huge_header.hdr"), "the error does not name the file: {error}");
+    assert!(
+        error.contains("huge_header.hdr"),
+        "the error does not name the file: {error}"
+    );
     let _ = std::fs::remove_dir_all(&dir);
     Ok(())
 }

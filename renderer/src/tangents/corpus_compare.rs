@@ -16,8 +16,8 @@ use glam::{Vec3, Vec4};
 
 use super::{TangentMethod, compute};
 use crate::loading::load_obj;
-use crate::testdata::corpus_dir_for;
 use crate::scene::MeshData;
+use crate::testdata::corpus_dir_for;
 
 type TestResult = std::result::Result<(), Box<dyn std::error::Error>>;
 

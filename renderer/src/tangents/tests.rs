@@ -319,8 +319,16 @@ fn seam_cube() -> MeshData {
         let base = vertices.len() as u32;
         for (a, b) in [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)] {
             let position = (normal + right * a + up * b) * 0.5;
-            let u = if mirrored { 0.5 - 0.5 * a } else { 0.5 + 0.5 * a };
-            let uv = if mapped { Vec2::new(u, 0.5 - 0.5 * b) } else { Vec2::splat(0.5) };
+            let u = if mirrored {
+                0.5 - 0.5 * a
+            } else {
+                0.5 + 0.5 * a
+            };
+            let uv = if mapped {
+                Vec2::new(u, 0.5 - 0.5 * b)
+            } else {
+                Vec2::splat(0.5)
+            };
             vertices.push((position, position, uv));
         }
         vertices.push((normal * 0.5, normal, Vec2::splat(0.5)));
@@ -410,13 +418,19 @@ fn seed_matches_mikktspace_on_a_seam_cube() -> TestResult {
         );
     }
     assert_eq!(count, 20, "side vertices compared");
-    assert!(mean < 1.0, "mean difference {mean}° between seed and MikkTSpace");
+    assert!(
+        mean < 1.0,
+        "mean difference {mean}° between seed and MikkTSpace"
+    );
     // The mirrored +x face (vertices 0..5) has the opposite handedness of
     // the others, in both methods.
     for i in 0..20 {
         let want = if i < 5 { 1.0 } else { -1.0 };
         assert_eq!(cube.tangents[i].w, want, "seed handedness of vertex {i}");
-        assert_eq!(mikktspace.0[i].w, want, "MikkTSpace handedness of vertex {i}");
+        assert_eq!(
+            mikktspace.0[i].w, want,
+            "MikkTSpace handedness of vertex {i}"
+        );
     }
     Ok(())
 }

@@ -389,7 +389,10 @@ fn errors_and_warnings_name_their_file_once_in_one_format() -> Result<()> {
     ])?;
     let text = stderr(&output);
     ensure!(output.status.success(), "render failed: {text}");
-    for (file, what) in [("absent.mtl", "the missing library"), ("wide.hdr", "the downscaled environment")] {
+    for (file, what) in [
+        ("absent.mtl", "the missing library"),
+        ("wide.hdr", "the downscaled environment"),
+    ] {
         let lines: Vec<&str> = text.lines().filter(|l| l.contains(file)).collect();
         ensure!(
             lines.len() == 1,
@@ -405,7 +408,9 @@ fn errors_and_warnings_name_their_file_once_in_one_format() -> Result<()> {
     // ours to format: the check is that no log record keeps env_logger's
     // `[time LEVEL module]` form.)
     ensure!(
-        !text.lines().any(|l| l.starts_with('[') && l.contains(" WARN ")),
+        !text
+            .lines()
+            .any(|l| l.starts_with('[') && l.contains(" WARN ")),
         "a warning on stderr is not in the one format: {text}"
     );
     let _ = std::fs::remove_dir_all(&dir);

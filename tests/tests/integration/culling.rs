@@ -355,9 +355,8 @@ fn a_tiled_frame_repeats_bit_equal_over_many_frames() -> Result<()> {
                 culling,
                 ..scene.view
             };
-            let mut renderer = ubershade_renderer::Renderer::for_scene(
-                context, &scene, view, SIZE.0, SIZE.1,
-            )?;
+            let mut renderer =
+                ubershade_renderer::Renderer::for_scene(context, &scene, view, SIZE.0, SIZE.1)?;
             let mut firsts: Vec<Vec<[f32; 4]>> = Vec::new();
             let (mut frame, mut read) = (0, 0);
             while frame < REPEATED_FRAMES {
@@ -369,7 +368,10 @@ fn a_tiled_frame_repeats_bit_equal_over_many_frames() -> Result<()> {
                     renderer.render(camera, &view)?;
                     frame += 1;
                 }
-                ensure!(renderer.frame_tiled(), "{backend}: {culling:?} did not cull in tiles");
+                ensure!(
+                    renderer.frame_tiled(),
+                    "{backend}: {culling:?} did not cull in tiles"
+                );
                 let image = renderer.read_gbuffer(GbufferSlot::Final)?;
                 let final_buffer = texels(&renderer.layout(), GbufferSlot::Final, &image)?;
                 read += 1;
