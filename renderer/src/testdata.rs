@@ -13,6 +13,7 @@
 //! Tests whose subject is not the corpus never call this: they generate
 //! their input (see [`crate::primitives`]).
 
+use std::io::Write as _;
 use std::path::{Path, PathBuf};
 
 /// The variable that names the corpus folder.
@@ -65,7 +66,10 @@ pub fn corpus_dir_for(test: &str) -> Result<Option<PathBuf>, String> {
             default.display()
         ));
     }
-    eprintln!(
+    // Straight to stderr, past libtest's capture of `eprintln!`: the note
+    // shows in the run's output although the test passes.
+    let _ = writeln!(
+        std::io::stderr(),
         "note: {test}: skipped: no corpus at {} (set {CORPUS_ENV} to the testdata folder)",
         default.display()
     );
