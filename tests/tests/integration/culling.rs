@@ -22,7 +22,7 @@ use ubershade_renderer::gbuffer::GbufferSlot;
 use ubershade_renderer::passes::light_culling::{
     AUTO_TILED_MIN_LIGHTS, MAX_LIGHTS_PER_TILE, TILE_LIGHTS_OVERFLOW, TileCulling,
 };
-use ubershade_renderer::scene::{Culling, Precision, Scene, ViewSettings};
+use ubershade_renderer::scene::{Culling, Precision, Scene, ViewMode, ViewSettings};
 use ubershade_tests::{for_each_backend, render, texels};
 
 const WIDTH: u32 = 320;
@@ -345,14 +345,18 @@ fn a_tiled_frame_repeats_bit_equal_over_many_frames() -> Result<()> {
     turned.distance *= 0.8;
     let cameras = [scene.camera, turned];
     for_each_backend(|backend, context| {
-        for (precision, culling) in [
-            (Precision::Compact, Culling::Tiled),
-            (Precision::Compact, Culling::Auto),
-            (Precision::F32, Culling::Tiled),
+        for (precision, culling, mode) in [
+            (Precision::Compact, Culling::Tiled, ViewMode::Final),
+            (Precision::Compact, Culling::Auto, ViewMode::Final),
+            (Precision::F32, Culling::Tiled, ViewMode::Final),
+            // A g-buffer view samples depth in the view pass too (compact
+            // rebuilds positions from it), as every view did before d65f6e4.
+            (Precision::Compact, Culling::Tiled, ViewMode::Position),
         ] {
             let view = ViewSettings {
                 precision,
                 culling,
+                mode,
                 ..scene.view
             };
             let mut renderer =
@@ -382,7 +386,7 @@ fn a_tiled_frame_repeats_bit_equal_over_many_frames() -> Result<()> {
                 let difference = Difference::of(first, &final_buffer)?;
                 if difference.differing > 0 {
                     bail!(
-                        "{backend}, {precision:?} {culling:?}: frame {frame} (read-back {read}) differs from the first \
+                        "{backend}, {precision:?} {culling:?} {mode:?}: frame {frame} (read-back {read}) differs from the first \
                          frame of its view in {} of {} values (max |diff| {:.3e} at {:?}): \
                          the frame is not deterministic",
                         difference.differing,
@@ -392,7 +396,9 @@ fn a_tiled_frame_repeats_bit_equal_over_many_frames() -> Result<()> {
                     );
                 }
             }
-            println!("{backend}: {precision:?} {culling:?}: {REPEATED_FRAMES} frames bit-equal");
+            println!(
+                "{backend}: {precision:?} {culling:?} {mode:?}: {REPEATED_FRAMES} frames bit-equal"
+            );
         }
         Ok(())
     })
