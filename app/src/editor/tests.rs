@@ -471,17 +471,15 @@ fn the_gbuffer_layout_switches_from_the_view_menu() -> TestResult {
 #[test]
 fn the_performance_panel_measures_the_current_scene() -> TestResult {
     for_each_backend("the performance panel", |_, context| {
-        let gl = context.adapter.get_info().backend == wgpu::Backend::Gl;
         match editor_on(context, "many-lights", None)? {
-            Some(harness) => performance_panel_measures(harness, gl),
+            Some(harness) => performance_panel_measures(harness),
             None => Ok(()),
         }
     })
 }
 
-/// The body of `the_performance_panel_measures_the_current_scene`; `gl` is
-/// whether the editor runs on wgpu's GL backend.
-fn performance_panel_measures(mut harness: Harness<'static, EditorApp>, gl: bool) -> TestResult {
+/// The body of `the_performance_panel_measures_the_current_scene`.
+fn performance_panel_measures(mut harness: Harness<'static, EditorApp>) -> TestResult {
     {
         harness.run();
         harness.get_by_label("View").click();
@@ -511,26 +509,15 @@ fn performance_panel_measures(mut harness: Harness<'static, EditorApp>, gl: bool
                 .all(|r| r.ms_median.is_finite() && r.ms_median > 0.0)
         );
         // f32 matches the reference to rounding; f16 positions are the
-        // imprecise ones near lights (README, bench), compact in between.
-        // Known defect (docs/reliability-gpu.md, "Compact tiled frames on
-        // GL"): on wgpu's GL backend a compact frame culled in tiles is now
-        // and then off by up to ~0.13 RMSE; there it gets the f16 bound, and
-        // the test says so when it happens.
+        // imprecise ones near lights (README, bench), compact in between,
+        // on every backend and culling mode (the GL compact-tiled race of
+        // docs/reliability-gpu.md is gone since d65f6e4; the repeat test in
+        // tests/integration/culling.rs guards it).
         let bound = |r: &BenchRecord| match r.precision.as_str() {
             "f32" => 1e-5,
-            "compact" if gl && r.culling != "naive" => 1.0,
             "compact" => 1e-2,
             _ => 1.0,
         };
-        for r in records
-            .iter()
-            .filter(|r| r.precision == "compact" && r.rmse >= 1e-2)
-        {
-            eprintln!(
-                "note: GL compact {} frame off by RMSE {:.3e} (the known GL race)",
-                r.culling, r.rmse
-            );
-        }
         assert!(
             records
                 .iter()
