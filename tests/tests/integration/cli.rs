@@ -10,7 +10,7 @@ use anyhow::{Context, Result, ensure};
 use ubershade_renderer::builtin::builtin_scene;
 use ubershade_tests::{corpus_dir_for, for_each_backend, render, ubershade_bin};
 
-fn run(args: &[&str]) -> Result<Output> {
+pub(super) fn run(args: &[&str]) -> Result<Output> {
     Ok(Command::new(ubershade_bin()?)
         .args(args)
         .stdin(Stdio::null())
@@ -32,12 +32,12 @@ fn run_with_stdin(args: &[&str], input: &str) -> Result<Output> {
     Ok(child.wait_with_output()?)
 }
 
-fn stderr(output: &Output) -> String {
+pub(super) fn stderr(output: &Output) -> String {
     String::from_utf8_lossy(&output.stderr).into_owned()
 }
 
 /// A failure must be a non-zero exit with an error line naming `needle`, and never a panic.
-fn assert_clean_failure(output: &Output, needle: &str) -> Result<()> {
+pub(super) fn assert_clean_failure(output: &Output, needle: &str) -> Result<()> {
     let text = stderr(output);
     ensure!(
         !output.status.success(),
@@ -63,7 +63,7 @@ fn assert_clean_failure(output: &Output, needle: &str) -> Result<()> {
     Ok(())
 }
 
-fn temp_path(name: &str) -> PathBuf {
+pub(super) fn temp_path(name: &str) -> PathBuf {
     std::env::temp_dir().join(format!("ubershade-cli-{}-{name}", std::process::id()))
 }
 
@@ -313,107 +313,6 @@ fn bad_input_fails_with_one_line_naming_the_cause() -> Result<()> {
         ])?,
         "bad.ron",
     )?;
-    Ok(())
-}
-
-/// How often `name` occurs in `line`.
-fn occurrences(line: &str, name: &str) -> usize {
-    line.matches(name).count()
-}
-
-/// Every error and warning names its file once, in one format: a scene
-/// error says the scene's name once (it said it twice behind "loading
-/// scene"), and the warnings of every path (the loader's, the renderer's
-/// log) are `ubershade: warning: <file>: <cause>` lines, never
-/// env_logger's timestamped records.
-#[test]
-fn errors_and_warnings_name_their_file_once_in_one_format() -> Result<()> {
-    let out = temp_path("once.png");
-    let out = out.to_str().context("path")?;
-    let bad_scene = temp_path("bad-parameter.ron");
-    std::fs::write(
-        &bad_scene,
-        "(name: \"bad\", meshes: [Sphere(radius: 1.0, segments: 8, rings: 4)], \
-         materials: [(name: \"m\", model: Ward, alpha: 0.2)], \
-         objects: [(name: \"o\", mesh: 0, material: 0)], \
-         environment: Some((source: Sky, intensity: -2.0)))",
-    )?;
-    let scene = bad_scene.to_str().context("path")?;
-    let output = run(&["render", "--scene", scene, "--size", "32x24", "--out", out])?;
-    assert_clean_failure(&output, "bad-parameter.ron")?;
-    let text = stderr(&output);
-    let line = text
-        .lines()
-        .find(|l| l.starts_with("ubershade: error"))
-        .unwrap_or_default();
-    ensure!(
-        occurrences(line, "bad-parameter.ron") == 1,
-        "the scene error names the file {} times: {line}",
-        occurrences(line, "bad-parameter.ron")
-    );
-    let missing = "/nonexistent/model.obj";
-    let output = run(&["render", "--obj", missing, "--out", out])?;
-    let text = stderr(&output);
-    ensure!(
-        text.lines()
-            .filter(|l| l.starts_with("ubershade: error"))
-            .all(|l| occurrences(l, missing) == 1),
-        "the OBJ error does not name the file once: {text}"
-    );
-
-    // Warnings: a model whose material library is missing (the loader's
-    // warning) and an environment wider than the renderer keeps (the
-    // renderer logs its downscale).
-    let dir = temp_path("warnings");
-    std::fs::create_dir_all(&dir)?;
-    let obj = dir.join("lonely.obj");
-    std::fs::write(
-        &obj,
-        "mtllib absent.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n",
-    )?;
-    let wide = dir.join("wide.hdr");
-    let image = image::Rgb32FImage::from_pixel(4096, 4, image::Rgb([0.5, 0.5, 0.5]));
-    image::DynamicImage::ImageRgb32F(image).save(&wide)?;
-    let output = run(&[
-        "render",
-        "--obj",
-        obj.to_str().context("path")?,
-        "--environment",
-        wide.to_str().context("path")?,
-        "--ibl",
-        "prefiltered",
-        "--size",
-        "32x24",
-        "--out",
-        out,
-    ])?;
-    let text = stderr(&output);
-    ensure!(output.status.success(), "render failed: {text}");
-    for (file, what) in [
-        ("absent.mtl", "the missing library"),
-        ("wide.hdr", "the downscaled environment"),
-    ] {
-        let lines: Vec<&str> = text.lines().filter(|l| l.contains(file)).collect();
-        ensure!(
-            lines.len() == 1,
-            "{what}: expected one warning naming {file}, got {lines:?} in: {text}"
-        );
-        ensure!(
-            lines[0].starts_with("ubershade: warning: ") && occurrences(lines[0], file) == 1,
-            "{what}: the warning is not `ubershade: warning: …` naming {file} once: {:?}",
-            lines[0]
-        );
-    }
-    // (Mesa's own lines, such as lavapipe's conformance notice, are not
-    // ours to format: the check is that no log record keeps env_logger's
-    // `[time LEVEL module]` form.)
-    ensure!(
-        !text
-            .lines()
-            .any(|l| l.starts_with('[') && l.contains(" WARN ")),
-        "a warning on stderr is not in the one format: {text}"
-    );
-    let _ = std::fs::remove_dir_all(&dir);
     Ok(())
 }
 

@@ -2,6 +2,7 @@
 
 mod adaptive;
 mod cli;
+mod cli_messages;
 mod compact;
 mod corpus;
 mod culling;
