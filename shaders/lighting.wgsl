@@ -21,8 +21,11 @@ struct ShadingUniform {
     environment_samples: u32,
     // 1 when background pixels show the environment.
     environment_background: u32,
-    _pad0: u32,
-    _pad1: u32,
+    // The environment passes compute radiance divided by this power of two
+    // (EnvironmentMap::radiance_scale; 1 for every map below 2^14), and
+    // f32's largest divided by it: see environment_denormalize.
+    environment_scale: f32,
+    environment_scale_limit: f32,
 }
 
 // A point light with finite range, in eye space.

@@ -65,6 +65,19 @@ fn shade_surface(s: GbufferSurface) -> vec3<f32> {
     return shade_lit(surface_brdf_params(s), s.diffuse, s.position, s.normal, t, b);
 }
 
+// Environment radiance computed in normalized units (the map divided by
+// shading.environment_scale, EnvironmentMap::radiance_scale) as radiance:
+// saturates at f32's largest instead of overflowing. Exact for a scale of 1.
+fn environment_denormalize(x: vec3<f32>) -> vec3<f32> {
+    return min(x, vec3<f32>(shading.environment_scale_limit)) * shading.environment_scale;
+}
+
+// Radiance the g-buffer's radiance slot holds: at most its largest finite
+// value (GBUFFER_RADIANCE_MAX), so a very bright environment never stores +inf.
+fn saturate_radiance(x: vec3<f32>) -> vec3<f32> {
+    return min(x, vec3<f32>(GBUFFER_RADIANCE_MAX));
+}
+
 @fragment
 fn fs_main(@builtin(position) frag_coord: vec4<f32>) -> @location(0) GbufferTexel {
     let pixel = vec2<i32>(frag_coord.xy);

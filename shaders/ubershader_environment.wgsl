@@ -4,7 +4,8 @@
 // in ubershader.wgsl, plus the mean of the reference path's accumulated
 // samples (ibl_reference.wgsl) at the pixel, Σ / shading.environment_samples;
 // background pixels show the environment where shading.environment_background
-// is 1. A scene without an environment never compiles this module.
+// is 1. The mean is in the map's normalized units (environment_denormalize).
+// A scene without an environment never compiles this module.
 
 @group(FULLSCREEN_GROUP) @binding(IBL_BINDING_ACCUMULATION) var<storage, read> environment_accumulation: array<vec4<f32>>;
 
@@ -21,9 +22,10 @@ fn fs_environment(@builtin(position) frag_coord: vec4<f32>) -> @location(0) Gbuf
     select_pixel_lights(pixel);
     if s.material_id == MATERIAL_BACKGROUND {
         if shading.environment_background != 0u {
-            return gbuffer_store(vec4<f32>(environment_mean(pixel), 1.0));
+            return gbuffer_store(vec4<f32>(saturate_radiance(environment_denormalize(environment_mean(pixel))), 1.0));
         }
         return gbuffer_store(vec4<f32>(shading.background.rgb, 1.0));
     }
-    return gbuffer_store(vec4<f32>(shade_surface(s) + environment_mean(pixel), 1.0));
+    let environment_light = environment_denormalize(environment_mean(pixel));
+    return gbuffer_store(vec4<f32>(saturate_radiance(shade_surface(s) + environment_light), 1.0));
 }

@@ -5,7 +5,9 @@
 // path's running mean, written as (luminance of |prefiltered − reference|,
 // luminance of the reference, luminance of the prefiltered, 1) for the view
 // pass to map to a heat ramp (view.wgsl, VIEW_IBL_ERROR). No point light or
-// ambient enters either term. Background and unshaded pixels write 0.
+// ambient enters either term. Both terms are in the map's normalized units
+// (environment_denormalize): the view shows their ratio, which the scale
+// does not change (but for its floor on dark references). Background and unshaded pixels write 0.
 
 @fragment
 fn fs_ibl_error(@builtin(position) frag_coord: vec4<f32>) -> @location(0) GbufferTexel {

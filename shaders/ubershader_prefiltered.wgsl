@@ -12,9 +12,10 @@ fn fs_prefiltered(@builtin(position) frag_coord: vec4<f32>) -> @location(0) Gbuf
     select_pixel_lights(pixel);
     if s.material_id == MATERIAL_BACKGROUND {
         if shading.environment_background != 0u {
-            return gbuffer_store(vec4<f32>(ibl_background(pixel), 1.0));
+            return gbuffer_store(vec4<f32>(saturate_radiance(environment_denormalize(ibl_background(pixel))), 1.0));
         }
         return gbuffer_store(vec4<f32>(shading.background.rgb, 1.0));
     }
-    return gbuffer_store(vec4<f32>(shade_surface(s) + ibl_prefiltered_at(s), 1.0));
+    let environment_light = environment_denormalize(ibl_prefiltered_at(s));
+    return gbuffer_store(vec4<f32>(saturate_radiance(shade_surface(s) + environment_light), 1.0));
 }

@@ -19,6 +19,7 @@ mod sky;
 mod tests;
 
 use std::path::PathBuf;
+use std::sync::Arc;
 
 use serde::{Deserialize, Serialize};
 
@@ -51,36 +52,40 @@ impl EnvironmentSource {
             return Ok(EnvironmentSource::Uniform([1.0; 3]));
         }
         if let Some(rgb) = text.strip_prefix("uniform:") {
-            let values: Vec<&str> = rgb.split(',').collect();
-            let parsed: Vec<f32> = values
-                .iter()
-                .filter_map(|v| v.trim().parse::<f32>().ok())
-                .filter(|v| v.is_finite() && *v >= 0.0)
+            let values: Vec<Option<f32>> = rgb
+                .split(',')
+                .map(|v| v.trim().parse::<f32>().ok())
                 .collect();
-            let [r, g, b] = parsed[..] else {
-                return Err(invalid(
-                    "uniform:R,G,B takes three finite radiances ≥ 0".into(),
-                ));
+            let [Some(r), Some(g), Some(b)] = values[..] else {
+                return Err(invalid(UNIFORM_RADIANCE_EXPECTED.into()));
             };
-            if values.len() != 3 {
-                return Err(invalid(
-                    "uniform:R,G,B takes three finite radiances ≥ 0".into(),
-                ));
-            }
+            check_uniform_radiance([r, g, b]).map_err(invalid)?;
             return Ok(EnvironmentSource::Uniform([r, g, b]));
         }
         if text == "sky" {
             return Ok(EnvironmentSource::Sky);
         }
         let path = PathBuf::from(text);
-        let extension = path
-            .extension()
-            .and_then(|e| e.to_str())
-            .map(str::to_ascii_lowercase);
-        match extension.as_deref() {
-            Some("hdr" | "exr") => Ok(EnvironmentSource::File(path)),
-            _ => Err(invalid(
+        if !has_environment_extension(&path) {
+            return Err(invalid(
                 "expected uniform[:R,G,B], sky, or an equirectangular .hdr or .exr file".into(),
+            ));
+        }
+        Ok(EnvironmentSource::File(path))
+    }
+
+    /// Checks a source read from a scene file as [`EnvironmentSource::parse`]
+    /// checks the command line's: a uniform radiance of three finite values
+    /// ≥ 0, a file ending in `.hdr` or `.exr`. The error names the field.
+    pub fn validate(&self) -> std::result::Result<(), String> {
+        match self {
+            EnvironmentSource::Uniform(rgb) => check_uniform_radiance(*rgb)
+                .map_err(|why| format!("environment source Uniform({rgb:?}): {why}")),
+            EnvironmentSource::Sky => Ok(()),
+            EnvironmentSource::File(path) if has_environment_extension(path) => Ok(()),
+            EnvironmentSource::File(path) => Err(format!(
+                "environment source File({:?}): expected an equirectangular .hdr or .exr file",
+                path.display().to_string()
             )),
         }
     }
@@ -93,6 +98,27 @@ impl EnvironmentSource {
             EnvironmentSource::File(path) => path.display().to_string(),
         }
     }
+}
+
+/// What a uniform radiance must be, in every message that refuses one.
+const UNIFORM_RADIANCE_EXPECTED: &str = "uniform:R,G,B takes three finite radiances ≥ 0";
+
+/// A uniform radiance is three finite values ≥ 0 (any size up to f32's
+/// largest: the passes stay finite, see `EnvironmentMap::radiance_scale`).
+fn check_uniform_radiance(rgb: [f32; 3]) -> std::result::Result<(), String> {
+    if rgb.iter().all(|c| c.is_finite() && *c >= 0.0) {
+        Ok(())
+    } else {
+        Err(UNIFORM_RADIANCE_EXPECTED.into())
+    }
+}
+
+/// Whether `path` ends in `.hdr` or `.exr` (any case).
+fn has_environment_extension(path: &std::path::Path) -> bool {
+    path.extension()
+        .and_then(|e| e.to_str())
+        .map(str::to_ascii_lowercase)
+        .is_some_and(|e| e == "hdr" || e == "exr")
 }
 
 /// How environment light is computed (DESIGN.md §3.8, `--ibl`).
@@ -139,6 +165,54 @@ pub struct Environment {
     pub background: bool,
     /// Reference (Monte Carlo) or prefiltered (split sum).
     pub path: IblPath,
+    /// A file source's map as the scene's load decoded it (not saved).
+    #[serde(skip)]
+    pub decoded: DecodedMap,
+}
+
+/// A file source's radiance map, decoded once when the scene loaded, so the
+/// renderer's upload reuses it instead of decoding the file again and
+/// reporting its warnings a second time. It holds the path it was decoded
+/// from: [`DecodedMap::map_for`] gives it only for that same source, so an
+/// environment whose source changed never shows a stale map. It is not part
+/// of an environment's value: two environments equal in source and
+/// settings are equal whatever their `decoded` holds.
+#[derive(Clone, Default)]
+pub struct DecodedMap(Option<(PathBuf, Arc<EnvironmentMap>)>);
+
+impl DecodedMap {
+    pub fn new(path: PathBuf, map: EnvironmentMap) -> Self {
+        DecodedMap(Some((path, Arc::new(map))))
+    }
+
+    /// The map, if it was decoded from `source`'s file.
+    pub fn map_for(&self, source: &EnvironmentSource) -> Option<&EnvironmentMap> {
+        match (&self.0, source) {
+            (Some((decoded, map)), EnvironmentSource::File(path)) if decoded == path => Some(map),
+            _ => None,
+        }
+    }
+}
+
+impl PartialEq for DecodedMap {
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
+}
+
+impl std::fmt::Debug for DecodedMap {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match &self.0 {
+            Some((path, map)) => write!(
+                f,
+                "DecodedMap({}: {}×{})",
+                path.display(),
+                map.width,
+                map.height
+            ),
+            None => f.write_str("DecodedMap(None)"),
+        }
+    }
 }
 
 impl Default for Environment {
@@ -149,6 +223,7 @@ impl Default for Environment {
             rotation_deg: 0.0,
             background: true,
             path: IblPath::Reference,
+            decoded: DecodedMap::default(),
         }
     }
 }
@@ -163,8 +238,11 @@ impl Environment {
         }
     }
 
-    /// Checks the settings' ranges, naming the one at fault.
+    /// Checks the source and the settings' ranges, naming the one at fault.
     pub fn validate(&self) -> Result<()> {
+        self.source
+            .validate()
+            .map_err(RendererError::InvalidParameter)?;
         if !(0.0..=MAX_ENVIRONMENT_INTENSITY).contains(&self.intensity) {
             return Err(RendererError::InvalidParameter(format!(
                 "environment intensity {}: expected 0 to {MAX_ENVIRONMENT_INTENSITY}",

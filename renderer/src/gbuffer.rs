@@ -475,6 +475,15 @@ impl GbufferLayout {
                     fn gbuffer_store(v: vec4<f32>) -> GbufferTexel { return v; }\n\
                     fn gbuffer_fetch(v: GbufferTexel) -> vec4<f32> { return v; }\n";
         }
+        // The radiance slot's largest finite value: an environment pass
+        // saturates there instead of storing +inf (f16 rounds anything
+        // above to infinity).
+        let radiance_max = if self.stores_bits() {
+            f64::from(f32::MAX)
+        } else {
+            crate::reference::encoding::F16_MAX
+        };
+        out += &format!("const GBUFFER_RADIANCE_MAX: f32 = {radiance_max:?};\n");
         // The position slot: the data texel, or the compact packed normal
         // (its .xy is the encoded normal in [-1, 1]).
         if self.position_from_depth() {

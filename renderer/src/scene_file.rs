@@ -504,8 +504,8 @@ impl SceneFile {
 /// A scene file's environment, checked: its settings in range, a file
 /// source's relative path resolved against the scene's folder `base` (as
 /// textures and meshes are), and the file decoded once, so a bad one fails
-/// the scene's load naming that file (the renderer decodes it again at
-/// upload).
+/// the scene's load naming that file; the map travels in
+/// `Environment::decoded`, so the renderer's upload does not decode it again.
 fn resolve_environment(
     mut environment: crate::environment::Environment,
     base: &Path,
@@ -520,7 +520,8 @@ fn resolve_environment(
         if path.is_relative() {
             *path = base.join(&*path);
         }
-        crate::environment::EnvironmentMap::load(path, limits, warnings)?;
+        let map = crate::environment::EnvironmentMap::load(path, limits, warnings)?;
+        environment.decoded = crate::environment::DecodedMap::new(path.clone(), map);
     }
     Ok(environment)
 }

@@ -137,7 +137,10 @@ pub struct ShadingUniform {
     pub environment_samples: u32,
     /// 1 when background pixels show the environment.
     pub environment_background: u32,
-    pub _pad: [u32; 2],
+    /// The environment's radiance scale and f32's largest ÷ it
+    /// (`passes::ibl_reference::RadianceScale`; 1 and f32::MAX without one).
+    pub environment_scale: f32,
+    pub environment_scale_limit: f32,
 }
 
 /// `ViewUniform` of view.wgsl.

@@ -19,6 +19,13 @@ pub const MAX_ENVIRONMENT_WIDTH: u32 = 2048;
 /// See [`MAX_ENVIRONMENT_WIDTH`].
 pub const MAX_ENVIRONMENT_HEIGHT: u32 = 1024;
 
+/// Largest texel the GPU holds after [`EnvironmentMap::radiance_scale`]:
+/// 2¹⁴, so that the prefiltered path's f16 textures never saturate (the
+/// irradiance map holds E, up to π × the brightest texel, below f16's
+/// 65,504), and the reference path's Σ estimate² stays far inside f32 at any
+/// intensity.
+pub const MAX_NORMALIZED_RADIANCE: f32 = 16_384.0;
+
 /// An equirectangular map of linear radiance.
 #[derive(Clone, Debug, PartialEq)]
 pub struct EnvironmentMap {
@@ -140,6 +147,37 @@ impl EnvironmentMap {
             width: rgb.width(),
             height: rgb.height(),
             texels,
+        }
+    }
+
+    /// The power of two the GPU divides this map's texels by, so that none
+    /// exceeds [`MAX_NORMALIZED_RADIANCE`]: 1 for every map already below
+    /// it (the sky, the furnace; their images are unchanged), else the
+    /// least power of two that brings the brightest texel down to it. A
+    /// power of two divides exactly. The passes multiply their result by it
+    /// at the end, saturating at f32's largest value, so radiance of any
+    /// finite size stays finite (issue 26 part 5).
+    pub fn radiance_scale(&self) -> f32 {
+        let brightest = self
+            .texels
+            .iter()
+            .flatten()
+            .fold(0.0f32, |most, &c| most.max(c));
+        if brightest <= MAX_NORMALIZED_RADIANCE {
+            return 1.0;
+        }
+        let exponent = (f64::from(brightest) / f64::from(MAX_NORMALIZED_RADIANCE))
+            .log2()
+            .ceil() as i32;
+        2.0f32.powi(exponent)
+    }
+
+    /// This map with every texel divided by `scale` (see
+    /// [`EnvironmentMap::radiance_scale`]).
+    pub fn normalized(&self, scale: f32) -> EnvironmentMap {
+        EnvironmentMap {
+            texels: self.texels.iter().map(|t| t.map(|c| c / scale)).collect(),
+            ..self.clone()
         }
     }
 

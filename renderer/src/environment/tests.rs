@@ -355,6 +355,7 @@ fn quadrature_under_a_uniform_environment_is_the_directional_albedo() -> TestRes
         rotation_deg: 30.0,
         background: false,
         path: crate::environment::IblPath::Reference,
+        ..Environment::default()
     };
     let map = EnvironmentMap::uniform([2.0; 3]);
     let theta: f64 = 0.6;
@@ -380,4 +381,35 @@ fn quadrature_under_a_uniform_environment_is_the_directional_albedo() -> TestRes
         "GGX α 0.5 at θ 0.6: quadrature {got:?}, albedo {want:?}"
     );
     Ok(())
+}
+
+/// The GPU's normalization (issue 26, part 5): a map at or below
+/// `MAX_NORMALIZED_RADIANCE` keeps a scale of 1 (its images are unchanged);
+/// a brighter one gets the least power of two that brings its brightest
+/// texel to at most that, up to f32's largest texel, and stays finite.
+#[test]
+fn the_radiance_scale_is_one_below_the_bound_and_a_power_of_two_above() {
+    use super::map::MAX_NORMALIZED_RADIANCE;
+    assert_eq!(super::sky::sky_map().radiance_scale(), 1.0, "the sky");
+    assert_eq!(EnvironmentMap::uniform([1.0; 3]).radiance_scale(), 1.0);
+    let at_bound = EnvironmentMap::uniform([MAX_NORMALIZED_RADIANCE, 0.0, 1.0]);
+    assert_eq!(at_bound.radiance_scale(), 1.0);
+    for brightest in [MAX_NORMALIZED_RADIANCE * 1.001, 1.0e6, 3.0e38, f32::MAX] {
+        let map = EnvironmentMap::uniform([0.5, brightest, 2.0]);
+        let scale = map.radiance_scale();
+        assert!(
+            scale.is_finite() && scale > 1.0,
+            "{brightest}: scale {scale}"
+        );
+        assert_eq!(
+            scale.log2().fract(),
+            0.0,
+            "{brightest}: {scale} is a power of two"
+        );
+        let normalized = map.normalized(scale).texels[0][1];
+        assert!(
+            normalized <= MAX_NORMALIZED_RADIANCE && normalized > MAX_NORMALIZED_RADIANCE / 2.0,
+            "{brightest} / {scale} = {normalized}: not the least power of two"
+        );
+    }
 }

@@ -32,13 +32,26 @@ pub struct ShadingConstants {
     pub environment: EnvironmentShading,
 }
 
-/// The environment as the shading uniform carries it (zero without one).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+/// The environment as the shading uniform carries it (no samples and a
+/// scale of one without one).
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct EnvironmentShading {
     /// Samples per pixel the reference path has accumulated.
     pub samples: u32,
     /// Background pixels show the environment.
     pub background: bool,
+    /// What the environment passes' normalized radiance is multiplied by.
+    pub radiance_scale: crate::passes::ibl_reference::RadianceScale,
+}
+
+impl Default for EnvironmentShading {
+    fn default() -> Self {
+        EnvironmentShading {
+            samples: 0,
+            background: false,
+            radiance_scale: crate::passes::ibl_reference::RadianceScale::ONE,
+        }
+    }
 }
 
 /// How a frame's lights are culled, as the shading uniform carries it.
@@ -295,7 +308,8 @@ impl FrameResources {
             tile_capacity: tiles.capacity,
             environment_samples: environment.samples,
             environment_background: u32::from(environment.background),
-            _pad: [0; 2],
+            environment_scale: environment.radiance_scale.scale,
+            environment_scale_limit: environment.radiance_scale.limit,
         };
         queue.write_buffer(&self.shading, 0, bytemuck::bytes_of(&uniform));
     }

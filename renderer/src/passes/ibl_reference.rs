@@ -71,12 +71,40 @@ pub struct EnvironmentUniform {
     pub _pad: [u32; 3],
 }
 
+/// How the passes turn the normalized radiance they compute back into
+/// radiance (`environment_denormalize` in ubershader.wgsl): × `scale`,
+/// after saturating at `limit` = f32's largest / `scale`, so the product
+/// never overflows.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RadianceScale {
+    pub scale: f32,
+    pub limit: f32,
+}
+
+impl RadianceScale {
+    pub const ONE: RadianceScale = RadianceScale {
+        scale: 1.0,
+        limit: f32::MAX,
+    };
+
+    pub fn new(scale: f32) -> Self {
+        RadianceScale {
+            scale,
+            limit: (f64::from(f32::MAX) / f64::from(scale)) as f32,
+        }
+    }
+}
+
 /// The scene's environment on the GPU, and the reference path's sums.
 pub struct EnvironmentBuffers {
     pub settings: Environment,
-    /// The map, kept to build the prefiltered path's resources when a
-    /// layout first asks for them.
+    /// The map divided by `radiance_scale` (what every buffer holds), kept
+    /// to build the prefiltered path's resources when a layout first asks
+    /// for them.
     map: EnvironmentMap,
+    /// What the passes multiply their result by
+    /// ([`EnvironmentMap::radiance_scale`]).
+    radiance_scale: RadianceScale,
     /// The prefiltered path's resources, once a layout needed them.
     prefiltered: Option<PrefilteredEnvironment>,
     map_size: (u32, u32),
@@ -116,6 +144,8 @@ impl EnvironmentBuffers {
         map: &EnvironmentMap,
         size: (u32, u32),
     ) -> Self {
+        let scale = map.radiance_scale();
+        let map = &map.normalized(scale);
         let distribution = EnvironmentDistribution::new(map);
         let texels: Vec<[f32; 4]> = map.texels.iter().map(|t| [t[0], t[1], t[2], 0.0]).collect();
         let cdf: Vec<f32> = distribution
@@ -127,6 +157,7 @@ impl EnvironmentBuffers {
         EnvironmentBuffers {
             settings: settings.clone(),
             map: map.clone(),
+            radiance_scale: RadianceScale::new(scale),
             prefiltered: None,
             map_size: (map.width, map.height),
             floor: distribution.floor as f32,
@@ -152,6 +183,11 @@ impl EnvironmentBuffers {
             self.accumulation_pixels = size;
             self.generation += 1;
         }
+    }
+
+    /// What the passes multiply their normalized result by.
+    pub fn radiance_scale(&self) -> RadianceScale {
+        self.radiance_scale
     }
 
     pub fn generation(&self) -> u64 {

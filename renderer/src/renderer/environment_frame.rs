@@ -54,8 +54,12 @@ pub struct EnvironmentSums {
     pub height: u32,
     /// Samples per pixel.
     pub samples: u32,
-    /// Per pixel: Σ estimate (rgb) and Σ estimate² (rgb).
+    /// Per pixel: Σ estimate (rgb) and Σ estimate² (rgb), in the map's
+    /// normalized units (radiance ÷ `radiance_scale`).
     pub sums: Vec<([f32; 3], [f32; 3])>,
+    /// What an estimate is multiplied by to be radiance
+    /// (`EnvironmentMap::radiance_scale`; 1 for maps below 2¹⁴).
+    pub radiance_scale: f64,
 }
 
 impl EnvironmentSums {
@@ -67,20 +71,29 @@ impl EnvironmentSums {
         let mean = sum.map(|s| f64::from(s) / n);
         let error = [0, 1, 2].map(|c| {
             let variance = (f64::from(sum_sq[c]) / n - mean[c] * mean[c]).max(0.0);
-            (variance / n).sqrt()
+            (variance / n).sqrt() * self.radiance_scale
         });
-        (mean, error)
+        (mean.map(|m| m * self.radiance_scale), error)
     }
 }
 
 impl Renderer {
-    /// The GPU buffers of `environment` for the current size (the map
-    /// loaded within the device's texture limits; warnings are logged).
+    /// The GPU buffers of `environment` for the current size: the map its
+    /// scene's load decoded, else loaded within the device's texture limits
+    /// (warnings are logged).
     pub(super) fn environment_buffers(
         &self,
         environment: &Environment,
     ) -> Result<EnvironmentBuffers> {
         environment.validate()?;
+        if let Some(map) = environment.decoded.map_for(&environment.source) {
+            return Ok(EnvironmentBuffers::new(
+                &self.device,
+                environment,
+                map,
+                self.size(),
+            ));
+        }
         let limits = TextureLimits::for_device(&self.device.limits());
         let mut warnings = Vec::new();
         let map = EnvironmentMap::from_source(&environment.source, &limits, &mut warnings)?;
@@ -189,6 +202,7 @@ impl Renderer {
         EnvironmentShading {
             samples: progress.samples,
             background: environment.settings.background,
+            radiance_scale: environment.radiance_scale(),
         }
     }
 
@@ -219,6 +233,7 @@ impl Renderer {
             height,
             samples: self.environment_progress.samples,
             sums,
+            radiance_scale: f64::from(environment.radiance_scale().scale),
         }))
     }
 }

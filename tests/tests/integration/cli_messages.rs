@@ -94,6 +94,36 @@ fn errors_and_warnings_name_their_file_once_in_one_format() -> Result<()> {
             lines[0]
         );
     }
+    // A scene file's environment is decoded once, by the scene's load; the
+    // renderer's upload reuses the map, so its warning prints once (issue
+    // 26: it printed twice, once per decode).
+    let lit = dir.join("lit.ron");
+    std::fs::write(
+        &lit,
+        "(name: \"lit\", meshes: [Sphere(radius: 1.0, segments: 8, rings: 4)], \
+         materials: [(name: \"m\", model: Lambertian)], \
+         objects: [(name: \"o\", mesh: 0, material: 0)], \
+         environment: Some((source: File(\"wide.hdr\"))))",
+    )?;
+    let output = run(&[
+        "render",
+        "--scene",
+        lit.to_str().context("path")?,
+        "--spp",
+        "1",
+        "--size",
+        "32x24",
+        "--out",
+        out,
+    ])?;
+    let text = stderr(&output);
+    ensure!(output.status.success(), "render --scene failed: {text}");
+    let lines: Vec<&str> = text.lines().filter(|l| l.contains("wide.hdr")).collect();
+    ensure!(
+        lines.len() == 1,
+        "a scene's environment file: expected one warning naming wide.hdr, got {lines:?}: \
+         was it decoded twice? {text}"
+    );
     // (Mesa's own lines, such as lavapipe's conformance notice, are not
     // ours to format: the check is that no log record keeps env_logger's
     // `[time LEVEL module]` form.)

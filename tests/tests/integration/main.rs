@@ -9,6 +9,7 @@ mod culling;
 mod editing;
 mod encodings;
 mod environment;
+mod environment_bright;
 mod floor;
 mod forward;
 mod furnace;

@@ -100,6 +100,7 @@ fn an_environment_file_round_trips_relative_to_the_scene() -> TestResult {
         background: false,
         // Saved and loaded like the other settings.
         path: crate::environment::IblPath::Prefiltered,
+        ..Environment::default()
     });
     let path = dir.0.join("lit.ron");
     save_scene(&scene, &path)?;
@@ -119,6 +120,73 @@ fn an_environment_file_round_trips_relative_to_the_scene() -> TestResult {
     assert!(
         error.contains("studio.hdr"),
         "the error names the file: {error}"
+    );
+    Ok(())
+}
+
+/// A scene file's environment is checked as `--environment` is: a NaN,
+/// infinite or negative uniform radiance, or a file source that is not
+/// `.hdr` / `.exr`, fails the load naming the file and the field (they
+/// loaded silently before issue 26 and rendered NaN or negative light).
+#[test]
+fn a_bad_environment_in_a_scene_file_names_the_file_and_the_field() -> TestResult {
+    let dir = TempDir::new("bad-environment")?;
+    for (source, field) in [
+        ("Uniform((NaN, 1.0, 1.0))", "Uniform([NaN, 1.0, 1.0])"),
+        ("Uniform((1.0, inf, 1.0))", "Uniform([1.0, inf, 1.0])"),
+        ("Uniform((1.0, 1.0, -0.5))", "Uniform([1.0, 1.0, -0.5])"),
+        ("File(\"studio.png\")", "File(\"studio.png\")"),
+    ] {
+        let path = dir.0.join("lit.ron");
+        std::fs::write(
+            &path,
+            format!("(name: \"lit\", environment: Some((source: {source})))"),
+        )?;
+        let error = match load_scene(&path) {
+            Ok(_) => return Err(format!("a scene with environment source {source} loaded").into()),
+            Err(e) => e.to_string(),
+        };
+        assert!(
+            error.contains("lit.ron") && error.contains(&format!("environment source {field}")),
+            "{source}: the error names the file and the field: {error}"
+        );
+    }
+    Ok(())
+}
+
+/// A scene's environment file is decoded once, by the load: the map
+/// travels with the environment for the renderer's upload, which then
+/// reads no file (its warnings are not printed a second time).
+#[test]
+fn a_loaded_environment_file_carries_its_decoded_map() -> TestResult {
+    use crate::environment::{EnvironmentMap, EnvironmentSource};
+    let dir = TempDir::new("decoded-environment")?;
+    let hdr = dir.0.join("studio.hdr");
+    let pixels = vec![image::Rgb([0.5f32, 1.0, 2.0]); 8];
+    image::codecs::hdr::HdrEncoder::new(std::fs::File::create(&hdr)?).encode(&pixels, 4, 2)?;
+    let path = dir.0.join("lit.ron");
+    std::fs::write(
+        &path,
+        "(name: \"lit\", environment: Some((source: File(\"studio.hdr\"))))",
+    )?;
+    let loaded = load_scene(&path)?;
+    let environment = loaded.environment.ok_or("the environment was lost")?;
+    let decoded = environment
+        .decoded
+        .map_for(&environment.source)
+        .ok_or("the load kept no decoded map")?;
+    let direct = EnvironmentMap::load(
+        &hdr,
+        &crate::loading::TextureLimits::default(),
+        &mut Vec::new(),
+    )?;
+    assert_eq!(decoded, &direct, "the decoded map is the file's");
+    // Another source never sees it.
+    assert!(
+        environment
+            .decoded
+            .map_for(&EnvironmentSource::File(dir.0.join("other.hdr")))
+            .is_none()
     );
     Ok(())
 }
