@@ -103,14 +103,19 @@ fn radiance_up_to_f32_max_stays_finite_on_every_environment_path() -> Result<()>
     result
 }
 
-/// A map 2²⁰ times brighter than 16,384 (so it is normalized by a scale
-/// of 2⁷) adds 2²⁰ times as much light to every pixel as the map itself, on both
-/// paths: the scale is undone exactly where it was applied.
+/// A uniform map 2²⁰ and 2¹²⁵ times brighter than (2, 1, 0.5) (so it is
+/// normalized by a scale of 2⁷ or 2¹¹²; 2¹²⁵ × 2 is 8.5·10³⁷, a quarter of
+/// f32's largest) adds that many times as much light to every pixel as the
+/// dim map, on both paths: the scale is undone exactly where it was
+/// applied, and no sum overflows on the way (saturating at the end would
+/// keep the image finite but wrong).
 #[test]
 fn a_bright_environment_lights_as_its_dim_copy_times_the_scale() -> Result<()> {
-    const FACTOR: f32 = 1_048_576.0;
     for_each_backend(|_, context| {
-        for path in IblPath::ALL {
+        for (path, factor) in IblPath::ALL
+            .into_iter()
+            .flat_map(|path| [(path, 2.0f32.powi(20)), (path, 2.0f32.powi(125))])
+        {
             let dim = render_final(
                 context,
                 EnvironmentSource::Uniform([2.0, 1.0, 0.5]),
@@ -120,7 +125,7 @@ fn a_bright_environment_lights_as_its_dim_copy_times_the_scale() -> Result<()> {
             )?;
             let bright = render_final(
                 context,
-                EnvironmentSource::Uniform([2.0 * FACTOR, FACTOR, 0.5 * FACTOR]),
+                EnvironmentSource::Uniform([2.0 * factor, factor, 0.5 * factor]),
                 path,
                 Precision::F32,
                 false,
@@ -139,7 +144,7 @@ fn a_bright_environment_lights_as_its_dim_copy_times_the_scale() -> Result<()> {
                 for c in 0..3 {
                     let (d, b, z) = (f64::from(d[c]), f64::from(b[c]), f64::from(z[c]));
                     if d - z > 1e-3 {
-                        let ratio = (b - z) / (d - z) / f64::from(FACTOR);
+                        let ratio = (b - z) / (d - z) / f64::from(factor);
                         if (ratio - 1.0).abs() > worst.0 {
                             worst = ((ratio - 1.0).abs(), i);
                         }
@@ -149,7 +154,7 @@ fn a_bright_environment_lights_as_its_dim_copy_times_the_scale() -> Result<()> {
             // f16 textures of the prefiltered path round both alike.
             ensure!(
                 worst.0 < 2e-3,
-                "{} path: bright / dim / {FACTOR} is off by {:.3e} at pixel ({}, {}): \
+                "{} path: bright / dim / {factor:e} is off by {:.3e} at pixel ({}, {}): \
                  dim {:?}, bright {:?}",
                 path.cli_name(),
                 worst.0,
