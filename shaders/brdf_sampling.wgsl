@@ -28,6 +28,27 @@ struct BrdfSamplingFrame {
     n: vec3<f32>,
 }
 
+// An orthonormal frame around unit n (Duff et al. 2017).
+fn brdf_sampling_basis(n: vec3<f32>) -> mat2x3<f32> {
+    let sign = select(-1.0, 1.0, n.z >= 0.0);
+    let a = -1.0 / (sign + n.z);
+    let b = n.x * n.y * a;
+    return mat2x3<f32>(
+        vec3<f32>(1.0 + sign * n.x * n.x * a, sign * b, -sign * n.x),
+        vec3<f32>(b, sign + n.y * n.y * a, -n.y),
+    );
+}
+
+// The BRDF-sampling frame: the surface's tangent frame where the model
+// has one, else any frame about n (the sampled lobes are then isotropic).
+fn brdf_sampling_frame(n: vec3<f32>, t: vec3<f32>, b: vec3<f32>) -> BrdfSamplingFrame {
+    if dot(t, t) > 0.5 && dot(b, b) > 0.5 {
+        return BrdfSamplingFrame(t, b, n);
+    }
+    let basis = brdf_sampling_basis(n);
+    return BrdfSamplingFrame(basis[0], basis[1], n);
+}
+
 // The specular lobe's (αx, αy) for sampling; 0 for a model without one.
 fn brdf_sampling_alpha(p_in: BrdfParams) -> vec2<f32> {
     let p = brdf_clamp_params(p_in);

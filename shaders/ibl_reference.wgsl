@@ -31,36 +31,15 @@ fn ibl_sequence(k: u32, shift: vec4<u32>) -> vec4<f32> {
     return vec4<f32>(x >> vec4<u32>(8u)) * (1.0 / 16777216.0);
 }
 
-// An orthonormal frame around unit n (Duff et al. 2017).
-fn ibl_basis(n: vec3<f32>) -> mat2x3<f32> {
-    let sign = select(-1.0, 1.0, n.z >= 0.0);
-    let a = -1.0 / (sign + n.z);
-    let b = n.x * n.y * a;
-    return mat2x3<f32>(
-        vec3<f32>(1.0 + sign * n.x * n.x * a, sign * b, -sign * n.x),
-        vec3<f32>(b, sign + n.y * n.y * a, -n.y),
-    );
-}
-
 fn ibl_power_heuristic(a: f32, b: f32) -> f32 {
     let a2 = a * a;
     return a2 / (a2 + b * b);
 }
 
-// The BRDF-sampling frame: the surface's tangent frame where the model
-// has one, else any frame about n (the sampled lobes are then isotropic).
-fn ibl_sampling_frame(n: vec3<f32>, t: vec3<f32>, b: vec3<f32>) -> BrdfSamplingFrame {
-    if dot(t, t) > 0.5 && dot(b, b) > 0.5 {
-        return BrdfSamplingFrame(t, b, n);
-    }
-    let basis = ibl_basis(n);
-    return BrdfSamplingFrame(basis[0], basis[1], n);
-}
-
 // One MIS sample at a surface (eye space; v towards the eye).
 fn ibl_surface_sample(p: BrdfParams, n: vec3<f32>, t: vec3<f32>, b: vec3<f32>, v: vec3<f32>, u: vec4<f32>) -> vec3<f32> {
     var radiance = vec3<f32>(0.0);
-    let frame = ibl_sampling_frame(n, t, b);
+    let frame = brdf_sampling_frame(n, t, b);
     // Environment sampling.
     let drawn = environment_sample(u.xy);
     let l_env = world_to_eye(drawn.direction);

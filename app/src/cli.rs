@@ -77,9 +77,15 @@ pub struct RenderArgs {
     #[arg(long, allow_negative_numbers = true)]
     pub env_rotation: Option<f32>,
     /// How environment light is computed: reference (progressive Monte
-    /// Carlo, MIS between environment and BRDF sampling).
+    /// Carlo, MIS between environment and BRDF sampling), prefiltered
+    /// (split sum) or filtered (filtered importance sampling of each
+    /// model's lobe, the sun separated).
     #[arg(long)]
     pub ibl: Option<String>,
+    /// Specular samples per pixel of the filtered path (1 to 1024;
+    /// default 32).
+    #[arg(long)]
+    pub ibl_samples: Option<u32>,
     /// Samples per pixel of the reference path (1 to 65536; default 256).
     #[arg(long)]
     pub spp: Option<u32>,
@@ -173,7 +179,7 @@ pub struct BenchArgs {
     pub replot: bool,
     /// What lights the frames: `point` (the point-light sweep, the default)
     /// or `ibl` (the environment paths on material-test under the sky:
-    /// reference at 1/4/16/64/256 spp and prefiltered, against a converged
+    /// reference at 1/4/16/64/256 spp, prefiltered and filtered at 8/16/32/64 samples, against a converged
     /// 4096-spp reference, and the one-point-light baseline).
     #[arg(long, default_value = "point")]
     pub lighting: String,

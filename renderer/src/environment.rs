@@ -15,6 +15,7 @@ mod map;
 pub mod prefilter;
 mod sampling;
 mod sky;
+pub mod sun;
 #[cfg(test)]
 mod tests;
 
@@ -130,15 +131,20 @@ pub enum IblPath {
     /// Irradiance map + prefiltered radiance × directional-albedo tables
     /// (`passes/ibl_prefilter.rs`).
     Prefiltered,
+    /// Irradiance map + filtered importance sampling of each model's
+    /// specular lobe over the radiance pyramid, with the sun separated
+    /// (`shaders/ibl_filtered.wgsl`, issue 26).
+    Filtered,
 }
 
 impl IblPath {
-    pub const ALL: [IblPath; 2] = [IblPath::Reference, IblPath::Prefiltered];
+    pub const ALL: [IblPath; 3] = [IblPath::Reference, IblPath::Prefiltered, IblPath::Filtered];
 
     pub const fn cli_name(self) -> &'static str {
         match self {
             IblPath::Reference => "reference",
             IblPath::Prefiltered => "prefiltered",
+            IblPath::Filtered => "filtered",
         }
     }
 
@@ -146,6 +152,11 @@ impl IblPath {
         IblPath::ALL.into_iter().find(|p| p.cli_name() == name)
     }
 }
+
+/// Specular samples per pixel of the filtered path by default (`--ibl-samples`).
+pub const DEFAULT_FILTERED_SAMPLES: u32 = 32;
+/// Most specular samples per pixel the filtered path takes.
+pub const MAX_FILTERED_SAMPLES: u32 = 1024;
 
 /// Largest intensity scale accepted (`--env-intensity`, the editor).
 pub const MAX_ENVIRONMENT_INTENSITY: f32 = 1.0e4;
@@ -163,8 +174,11 @@ pub struct Environment {
     /// Whether background pixels show the environment (else the scene's
     /// background colour).
     pub background: bool,
-    /// Reference (Monte Carlo) or prefiltered (split sum).
+    /// Reference (Monte Carlo), prefiltered (split sum) or filtered.
     pub path: IblPath,
+    /// Specular samples per pixel of the filtered path (1 to
+    /// [`MAX_FILTERED_SAMPLES`]).
+    pub filtered_samples: u32,
     /// A file source's map as the scene's load decoded it (not saved).
     #[serde(skip)]
     pub decoded: DecodedMap,
@@ -223,6 +237,7 @@ impl Default for Environment {
             rotation_deg: 0.0,
             background: true,
             path: IblPath::Reference,
+            filtered_samples: DEFAULT_FILTERED_SAMPLES,
             decoded: DecodedMap::default(),
         }
     }
@@ -247,6 +262,12 @@ impl Environment {
             return Err(RendererError::InvalidParameter(format!(
                 "environment intensity {}: expected 0 to {MAX_ENVIRONMENT_INTENSITY}",
                 self.intensity
+            )));
+        }
+        if !(1..=MAX_FILTERED_SAMPLES).contains(&self.filtered_samples) {
+            return Err(RendererError::InvalidParameter(format!(
+                "environment filtered_samples {}: expected 1 to {MAX_FILTERED_SAMPLES}",
+                self.filtered_samples
             )));
         }
         if !self.rotation_deg.is_finite() {

@@ -223,6 +223,10 @@ pub enum EnvironmentLighting {
     Reference,
     /// The split-sum fast path (`--ibl prefiltered`).
     Prefiltered,
+    /// Filtered importance sampling with the sun separated (`--ibl
+    /// filtered`); it reads the prefiltered path's irradiance map and map
+    /// buffers, so it builds the same resources.
+    Filtered,
     /// Both, for the `ibl-error` view: the reference accumulates and the
     /// ubershader writes the prefiltered path's difference from it.
     Compare,
@@ -241,8 +245,15 @@ impl EnvironmentLighting {
     pub const fn prefiltered(self) -> bool {
         matches!(
             self,
-            EnvironmentLighting::Prefiltered | EnvironmentLighting::Compare
+            EnvironmentLighting::Prefiltered
+                | EnvironmentLighting::Filtered
+                | EnvironmentLighting::Compare
         )
+    }
+
+    /// Whether the filtered path shades.
+    pub const fn filtered(self) -> bool {
+        matches!(self, EnvironmentLighting::Filtered)
     }
 
     /// Whether the scene has an environment at all.

@@ -31,7 +31,8 @@
 //! | `ibl_reference.wgsl` | the reference path (compute): MIS samples into per-pixel sums |
 //! | `ibl_prefilter.wgsl` | the prefiltered path's radiance chain (once per environment) |
 //! | `ibl_prefiltered.wgsl` | the prefiltered path at a surface: irradiance map, chain × albedo tables |
-//! | `ubershader_environment.wgsl`, `ubershader_prefiltered.wgsl`, `ubershader_ibl_error.wgsl` | the ubershader variants of scenes with an environment |
+//! | `ibl_filtered.wgsl` | the filtered path at a surface: irradiance map, filtered importance sampling of the specular lobe, the separated sun |
+//! | `ubershader_environment.wgsl`, `ubershader_prefiltered.wgsl`, `ubershader_filtered.wgsl`, `ubershader_ibl_error.wgsl` | the ubershader variants of scenes with an environment |
 //! | `brdf_params` (generated) | `struct BrdfParams`, its clamps, a surface's parameters (material-model table) |
 //! | `material2` (generated) | g-buffer material 2 pack/unpack per model (material-model table) |
 
@@ -69,6 +70,8 @@ pub const IBL_PREFILTERED_WGSL: &str = include_str!("../../shaders/ibl_prefilter
 pub const UBERSHADER_PREFILTERED_WGSL: &str =
     include_str!("../../shaders/ubershader_prefiltered.wgsl");
 pub const UBERSHADER_IBL_ERROR_WGSL: &str = include_str!("../../shaders/ubershader_ibl_error.wgsl");
+pub const IBL_FILTERED_WGSL: &str = include_str!("../../shaders/ibl_filtered.wgsl");
+pub const UBERSHADER_FILTERED_WGSL: &str = include_str!("../../shaders/ubershader_filtered.wgsl");
 pub const FLOOR_WGSL: &str = include_str!("../../shaders/floor.wgsl");
 
 /// Bits of `MaterialUniform::texture_flags`: a slot's `has_texture` flag.
@@ -304,13 +307,15 @@ pub enum Program {
     /// The `ibl-error` view's ubershader: prefiltered minus reference
     /// (entry `fs_ibl_error`).
     UbershaderIblError,
+    /// The ubershader plus the filtered path (entry `fs_filtered`).
+    UbershaderFiltered,
     /// The floor microbenchmark's write and read passes (entries
     /// `fs_floor_write`, `fs_floor_read`; `bench --floor` only).
     Floor,
 }
 
 impl Program {
-    pub const ALL: [Program; 14] = [
+    pub const ALL: [Program; 15] = [
         Program::Geometry,
         Program::Ubershader,
         Program::View,
@@ -324,6 +329,7 @@ impl Program {
         Program::IblPrefilter,
         Program::UbershaderPrefiltered,
         Program::UbershaderIblError,
+        Program::UbershaderFiltered,
         Program::Floor,
     ];
 
@@ -342,6 +348,7 @@ impl Program {
             Program::IblPrefilter => "ibl_prefilter",
             Program::UbershaderPrefiltered => "ubershader_prefiltered",
             Program::UbershaderIblError => "ubershader_ibl_error",
+            Program::UbershaderFiltered => "ubershader_filtered",
             Program::Forward => "forward",
             Program::Floor => "floor",
         }
@@ -358,7 +365,7 @@ impl Program {
 
 /// Every WGSL module of `shaders/`, by import name (the file name without
 /// `.wgsl`).
-pub const MODULES: [(&str, &str); 30] = [
+pub const MODULES: [(&str, &str); 32] = [
     ("gbuffer", GBUFFER_WGSL),
     ("brdf", BRDF_WGSL),
     ("lighting", LIGHTING_WGSL),
@@ -388,6 +395,8 @@ pub const MODULES: [(&str, &str); 30] = [
     ("ibl_prefiltered", IBL_PREFILTERED_WGSL),
     ("ubershader_prefiltered", UBERSHADER_PREFILTERED_WGSL),
     ("ubershader_ibl_error", UBERSHADER_IBL_ERROR_WGSL),
+    ("ibl_filtered", IBL_FILTERED_WGSL),
+    ("ubershader_filtered", UBERSHADER_FILTERED_WGSL),
     ("floor", FLOOR_WGSL),
 ];
 

@@ -7,6 +7,9 @@
 //!   error that image's;
 //! - the prefiltered path: the time of one frame (the prefilter itself runs
 //!   once, in the warm-up, and is reported on its own line);
+//! - the filtered path at each of [`IBL_FILTERED_SAMPLES`] specular samples
+//!   per pixel: the time of one frame (its resources are built with the
+//!   prefiltered path's, in the warm-up);
 //! - the baseline the targets divide by: the same scene with one point
 //!   light and no environment.
 //!
@@ -23,12 +26,16 @@ use ubershade_renderer::scene::{Precision, Scene, ViewSettings};
 use ubershade_renderer::{Renderer, RendererConfig};
 
 use super::measure::{Timing, image_error, summarize, timed};
-use super::record::{BenchRecord, LIGHTING_POINT, LIGHTING_PREFILTERED, LIGHTING_REFERENCE};
+use super::record::{
+    BenchRecord, LIGHTING_FILTERED, LIGHTING_POINT, LIGHTING_PREFILTERED, LIGHTING_REFERENCE,
+};
 
 /// The scene of the IBL sweep.
 pub const IBL_SCENE: &str = "material-test";
 /// Samples per pixel of the reference path's records.
 pub const IBL_REFERENCE_SPP: [u32; 5] = [1, 4, 16, 64, 256];
+/// Specular samples per pixel of the filtered path's records.
+pub const IBL_FILTERED_SAMPLES: [u32; 4] = [8, 16, 32, 64];
 /// Samples per pixel of the converged reference every record is compared with.
 pub const IBL_CONVERGED_SPP: u32 = 4096;
 /// Timed repeats of a reference record that takes many frames (≥ 16 spp):
@@ -259,5 +266,36 @@ pub fn measure_ibl(
         r.ms_median, r.rmse, r.flip_mean, prefilter.gpu_ms, prefilter.cpu_ms, prefilter.table_ms
     ));
     records.push(r);
+
+    // The filtered path, at each sample count (one renderer: a count is a
+    // setting, nothing is rebuilt).
+    let (mut scene, view) = ibl_scene(IblPath::Filtered)?;
+    let mut renderer = renderer_for(gpu, &scene, view, (width, height))?;
+    for samples in IBL_FILTERED_SAMPLES {
+        if cancelled() {
+            bail!("the measurement was cancelled");
+        }
+        let mut environment = scene.environment.clone().context("an IBL scene")?;
+        environment.filtered_samples = samples;
+        scene.environment = Some(environment.clone());
+        renderer.apply(ubershade_renderer::Edit::EnvironmentSettings(Box::new(
+            environment,
+        )))?;
+        let times = timed_frames(
+            &mut renderer,
+            &scene,
+            &view,
+            (sweep.warmup.max(1), frames),
+            timing,
+        )?;
+        let error = image_error(&converged, &final_texels(&renderer)?, width, height)?;
+        let mut r = record(LIGHTING_FILTERED, Some(samples), frames, times);
+        (r.rmse, r.max_abs, r.flip_mean) = (error.rmse, error.max_abs, error.flip_mean);
+        progress(&format!(
+            "{IBL_SCENE} under the sky, filtered {samples} samples: {:.2} ms, rmse {:.2e}, FLIP {:.4}",
+            r.ms_median, r.rmse, r.flip_mean
+        ));
+        records.push(r);
+    }
     Ok(records)
 }

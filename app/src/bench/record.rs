@@ -111,6 +111,8 @@ pub struct BenchRecord {
 pub const LIGHTING_POINT: &str = "point";
 pub const LIGHTING_REFERENCE: &str = "reference";
 pub const LIGHTING_PREFILTERED: &str = "prefiltered";
+/// The filtered path; the record's `spp` is its specular samples per pixel.
+pub const LIGHTING_FILTERED: &str = "filtered";
 
 fn point_lighting() -> String {
     LIGHTING_POINT.into()
@@ -123,6 +125,9 @@ impl BenchRecord {
         match (self.lighting.as_str(), self.spp) {
             (LIGHTING_REFERENCE, Some(spp)) => return format!("IBL reference, {spp} spp"),
             (LIGHTING_PREFILTERED, _) => return "IBL prefiltered".into(),
+            (LIGHTING_FILTERED, Some(samples)) => {
+                return format!("IBL filtered, {samples} samples");
+            }
             _ => {}
         }
         let noun = if self.lights == 1 { "light" } else { "lights" };

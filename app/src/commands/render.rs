@@ -7,7 +7,7 @@ use anyhow::{Result, bail};
 use ubershade_renderer::Renderer;
 use ubershade_renderer::builtin::place_obj_progress;
 use ubershade_renderer::environment::{
-    Environment, EnvironmentSource, IblPath, MAX_ENVIRONMENT_INTENSITY,
+    Environment, EnvironmentSource, IblPath, MAX_ENVIRONMENT_INTENSITY, MAX_FILTERED_SAMPLES,
 };
 use ubershade_renderer::gpu::GpuContext;
 use ubershade_renderer::loading::{LoadStage, TextureLimits};
@@ -167,13 +167,27 @@ fn apply_environment_args(
         environment.rotation_deg = rotation;
     }
     if let Some(name) = args.ibl.as_deref() {
-        let path = IblPath::from_cli_name(name)
-            .ok_or_else(|| anyhow::anyhow!("--ibl {name:?}: expected reference or prefiltered"))?;
+        let path = IblPath::from_cli_name(name).ok_or_else(|| {
+            let names: Vec<&str> = IblPath::ALL.iter().map(|p| p.cli_name()).collect();
+            anyhow::anyhow!("--ibl {name:?}: expected {}", names.join(", "))
+        })?;
         scene
             .environment
             .as_mut()
             .ok_or_else(|| needs("--ibl"))?
             .path = path;
+    }
+    if let Some(samples) = args.ibl_samples {
+        let environment = scene
+            .environment
+            .as_mut()
+            .ok_or_else(|| needs("--ibl-samples"))?;
+        if !(1..=MAX_FILTERED_SAMPLES).contains(&samples) {
+            bail!(
+                "--ibl-samples {samples}: expected 1 to {MAX_FILTERED_SAMPLES} samples per pixel"
+            );
+        }
+        environment.filtered_samples = samples;
     }
     match args.spp {
         Some(spp) if !(1..=MAX_RENDER_SPP).contains(&spp) => {

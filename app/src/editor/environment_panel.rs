@@ -24,6 +24,7 @@ use eframe::egui;
 use ubershade_renderer::Edit;
 use ubershade_renderer::environment::{
     Environment, EnvironmentMap, EnvironmentSource, IblPath, MAX_ENVIRONMENT_INTENSITY,
+    MAX_FILTERED_SAMPLES,
 };
 use ubershade_renderer::passes::ibl_prefilter::PrefilterTimes;
 use ubershade_renderer::scene::ViewMode;
@@ -278,11 +279,23 @@ impl EnvironmentPanel {
                     "Prefiltered (split sum)",
                     "Irradiance map + prefiltered radiance × directional-albedo tables: fast, approximate (View → IBL error shows where)",
                 ),
+                (
+                    IblPath::Filtered,
+                    "Filtered (per-model lobe)",
+                    "Irradiance map + filtered importance sampling of each material's own lobe (anisotropic ones included), the sun as point lights: deterministic, no noise, within a few % of the reference (docs/environment.md)",
+                ),
             ] {
                 ui.radio_value(&mut environment.path, path, label)
                     .on_hover_text(hover);
             }
         });
+        if environment.path == IblPath::Filtered {
+            ui.add(
+                egui::Slider::new(&mut environment.filtered_samples, 1..=MAX_FILTERED_SAMPLES)
+                    .logarithmic(true)
+                    .text("Specular samples per pixel"),
+            );
+        }
         if environment == before {
             return;
         }

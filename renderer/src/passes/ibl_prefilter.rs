@@ -79,7 +79,7 @@ fn f16_bits(texels: &[[f32; 4]]) -> Vec<u16> {
 }
 
 /// An Rgba16Float texture of `levels` (width, height, texels), one mip each.
-fn upload_texture(
+pub(crate) fn upload_texture(
     device: &wgpu::Device,
     queue: &wgpu::Queue,
     label: &str,

@@ -15,6 +15,7 @@ use crate::error::Result;
 use crate::gbuffer::GbufferLayout;
 use crate::passes::frame_resources::FrameResources;
 use crate::passes::gbuffer_read::GbufferRead;
+use crate::passes::ibl_filtered::FilteredEnvironment;
 use crate::passes::ibl_prefilter::{IblPrefilterPass, PrefilteredEnvironment};
 use crate::passes::{CONTROL_FLOW_CONSTANTS_USAGE, checked, create_shader, storage_entry};
 use crate::pipelines::PipelineFactory;
@@ -107,6 +108,8 @@ pub struct EnvironmentBuffers {
     radiance_scale: RadianceScale,
     /// The prefiltered path's resources, once a layout needed them.
     prefiltered: Option<PrefilteredEnvironment>,
+    /// The filtered path's, built with them.
+    filtered: Option<FilteredEnvironment>,
     map_size: (u32, u32),
     floor: f32,
     total: f32,
@@ -159,6 +162,7 @@ impl EnvironmentBuffers {
             map: map.clone(),
             radiance_scale: RadianceScale::new(scale),
             prefiltered: None,
+            filtered: None,
             map_size: (map.width, map.height),
             floor: distribution.floor as f32,
             total: distribution.total as f32,
@@ -199,6 +203,11 @@ impl EnvironmentBuffers {
         self.prefiltered.as_ref()
     }
 
+    /// The filtered path's resources, if built.
+    pub fn filtered(&self) -> Option<&FilteredEnvironment> {
+        self.filtered.as_ref()
+    }
+
     /// Builds the prefiltered path's resources unless they exist (the
     /// prefilter pipeline counts in `pipelines`); a new build bumps the
     /// generation, so the passes bind them.
@@ -219,6 +228,7 @@ impl EnvironmentBuffers {
                 pass.build(device, queue, profiler, &self.map)
             })??;
         self.prefiltered = Some(built);
+        self.filtered = Some(FilteredEnvironment::new(device, queue, &self.map));
         self.generation += 1;
         Ok(())
     }
@@ -265,6 +275,9 @@ impl EnvironmentBuffers {
             _pad: [0; 3],
         };
         queue.write_buffer(&self.uniform, 0, bytemuck::bytes_of(&uniform));
+        if let Some(filtered) = &self.filtered {
+            filtered.write_samples(queue, self.settings.filtered_samples);
+        }
     }
 }
 

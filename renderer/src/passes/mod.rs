@@ -11,6 +11,7 @@ pub mod frame_resources;
 pub mod fullscreen;
 pub mod gbuffer_read;
 pub mod geometry;
+pub mod ibl_filtered;
 pub mod ibl_prefilter;
 pub mod ibl_reference;
 pub mod light_culling;

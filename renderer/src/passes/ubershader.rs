@@ -41,6 +41,7 @@ impl UbershaderPass {
             EnvironmentLighting::Reference => (Program::UbershaderEnvironment, "fs_environment"),
             EnvironmentLighting::Prefiltered => (Program::UbershaderPrefiltered, "fs_prefiltered"),
             EnvironmentLighting::Compare => (Program::UbershaderIblError, "fs_ibl_error"),
+            EnvironmentLighting::Filtered => (Program::UbershaderFiltered, "fs_filtered"),
         };
         let shader = create_shader(device, program, layout)?;
         let gbuffer = GbufferRead::new(layout);
@@ -81,6 +82,10 @@ impl UbershaderPass {
             entries.push(filtering_sampler_entry(
                 slots::IBL_BINDING_PREFILTERED_SAMPLER,
             ));
+        }
+        if layout.environment.filtered() {
+            entries.push(sampled_texture_entry(slots::IBL_BINDING_FILTERED_SOURCE));
+            entries.push(storage_entry(slots::IBL_BINDING_FILTERED, fragment, true));
         }
         let bind_group_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("ubershader"),
@@ -154,6 +159,19 @@ impl UbershaderPass {
                 entries.push(wgpu::BindGroupEntry {
                     binding: slots::IBL_BINDING_PREFILTERED_SAMPLER,
                     resource: wgpu::BindingResource::Sampler(&prefiltered.sampler),
+                });
+            }
+            if self.environment.filtered() {
+                let Some(filtered) = environment.filtered() else {
+                    return;
+                };
+                entries.push(wgpu::BindGroupEntry {
+                    binding: slots::IBL_BINDING_FILTERED_SOURCE,
+                    resource: wgpu::BindingResource::TextureView(&filtered.source_view),
+                });
+                entries.push(wgpu::BindGroupEntry {
+                    binding: slots::IBL_BINDING_FILTERED,
+                    resource: filtered.constants.as_entire_binding(),
                 });
             }
         }

@@ -42,6 +42,7 @@ impl Renderer {
             Some(e) => match e.settings.path {
                 IblPath::Reference => EnvironmentLighting::Reference,
                 IblPath::Prefiltered => EnvironmentLighting::Prefiltered,
+                IblPath::Filtered => EnvironmentLighting::Filtered,
             },
         };
         GbufferLayout::new(view.precision, view.encoding, models).with_environment(environment)

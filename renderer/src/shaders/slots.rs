@@ -56,11 +56,16 @@ pub const IBL_BINDING_IRRADIANCE: u32 = 15;
 pub const IBL_BINDING_PREFILTERED: u32 = 16;
 pub const IBL_BINDING_PREFILTERED_SAMPLER: u32 = 17;
 pub const IBL_BINDING_ALBEDO_TABLE: u32 = 18;
+/// The filtered path's bindings in the fullscreen group: the remainder's
+/// radiance pyramid (the map without its sun) and the path's constants with
+/// the sun's points.
+pub const IBL_BINDING_FILTERED_SOURCE: u32 = 19;
+pub const IBL_BINDING_FILTERED: u32 = 20;
 /// The forward pass's second colour target: the eye-space normal.
 pub const FORWARD_LOCATION_NORMAL: u32 = 1;
 
 /// `(WGSL name, value)` of every slot above.
-pub const ALL: [(&str, u32); 41] = [
+pub const ALL: [(&str, u32); 43] = [
     ("GEOMETRY_GROUP_FRAME", GEOMETRY_GROUP_FRAME),
     ("GEOMETRY_GROUP_OBJECT", GEOMETRY_GROUP_OBJECT),
     ("GEOMETRY_GROUP_MATERIAL", GEOMETRY_GROUP_MATERIAL),
@@ -108,4 +113,6 @@ pub const ALL: [(&str, u32); 41] = [
         IBL_BINDING_PREFILTERED_SAMPLER,
     ),
     ("IBL_BINDING_ALBEDO_TABLE", IBL_BINDING_ALBEDO_TABLE),
+    ("IBL_BINDING_FILTERED_SOURCE", IBL_BINDING_FILTERED_SOURCE),
+    ("IBL_BINDING_FILTERED", IBL_BINDING_FILTERED),
 ];

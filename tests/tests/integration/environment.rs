@@ -12,8 +12,9 @@ use anyhow::{Context, Result, ensure};
 use glam::{DMat3, DVec3};
 use ubershade_renderer::Renderer;
 use ubershade_renderer::builtin::builtin_scene;
-use ubershade_renderer::environment::{Environment, EnvironmentMap};
+use ubershade_renderer::environment::{Environment, EnvironmentMap, IblPath};
 use ubershade_renderer::loading::TextureLimits;
+use ubershade_renderer::readback::GbufferReadback;
 use ubershade_renderer::reference::deferred::surface_brdf_params;
 use ubershade_renderer::reference::environment::{ShadingFrame, reflected_radiance};
 use ubershade_renderer::scene::{BACKGROUND_ID, MaterialModel, Scene, ViewSettings};
@@ -49,6 +50,60 @@ fn converge(renderer: &mut Renderer, scene: &Scene, view: &ViewSettings) -> Resu
     Ok(())
 }
 
+/// `count` pixels of `model` spread over its pixels in the frame.
+fn model_pixels(
+    gbuffer: &GbufferReadback,
+    model: MaterialModel,
+    count: usize,
+) -> Result<Vec<usize>> {
+    let pixels: Vec<usize> = (0..gbuffer.final_radiance.len())
+        .filter(|&i| {
+            let s = gbuffer.surface(i);
+            s.material_id != BACKGROUND_ID && MaterialModel::from_id(s.material_id) == Some(model)
+        })
+        .collect();
+    ensure!(!pixels.is_empty(), "no pixel of {model:?} in the frame");
+    Ok((0..count)
+        .map(|k| pixels[(2 * k + 1) * pixels.len() / (2 * count)])
+        .collect())
+}
+
+/// The CPU f64 quadrature of the environment light reflected at pixel `i`
+/// of `scene`'s frame (its g-buffer surface, in world space).
+fn quadrature_at(
+    gbuffer: &GbufferReadback,
+    i: usize,
+    scene: &Scene,
+    environment: &Environment,
+    map: &EnvironmentMap,
+    subdivisions: u32,
+) -> [f64; 3] {
+    let eye_to_world = DMat3::from_mat4(scene.camera.view_matrix().as_dmat4()).transpose();
+    let s = gbuffer.surface(i);
+    let n = s.normal;
+    let model = MaterialModel::from_id(s.material_id);
+    let (t, b) = if model.is_some_and(|m| m.needs_tangent()) {
+        let t = s.tangent();
+        let sign = if s.material_id < 0 { -1.0 } else { 1.0 };
+        (t, sign * n.cross(t))
+    } else {
+        (DVec3::ZERO, DVec3::ZERO)
+    };
+    let frame = ShadingFrame {
+        n: eye_to_world * n,
+        t: eye_to_world * t,
+        b: eye_to_world * b,
+        v: eye_to_world * (-s.position).normalize(),
+    };
+    reflected_radiance(
+        &surface_brdf_params(&s),
+        frame,
+        environment,
+        map,
+        subdivisions,
+    )
+}
+
 fn check_against_quadrature(
     context: &ubershade_renderer::gpu::GpuContext,
     environment: Environment,
@@ -75,46 +130,15 @@ fn check_against_quadrature(
         &TextureLimits::default(),
         &mut Vec::new(),
     )?;
-    let eye_to_world = DMat3::from_mat4(scene.camera.view_matrix().as_dmat4()).transpose();
     let mut rows = Vec::new();
     let mut worst = 0.0f64;
     for model in MaterialModel::ALL {
         if model == MaterialModel::Unshaded {
             continue;
         }
-        let pixels: Vec<usize> = (0..gbuffer.final_radiance.len())
-            .filter(|&i| {
-                let s = gbuffer.surface(i);
-                s.material_id != BACKGROUND_ID
-                    && MaterialModel::from_id(s.material_id) == Some(model)
-            })
-            .collect();
-        ensure!(!pixels.is_empty(), "no pixel of {model:?} in the frame");
-        for k in 0..PIXELS_PER_MODEL {
-            let i = pixels[(2 * k + 1) * pixels.len() / (2 * PIXELS_PER_MODEL)];
-            let s = gbuffer.surface(i);
+        for i in model_pixels(&gbuffer, model, PIXELS_PER_MODEL)? {
             let (x, y) = (i as u32 % WIDTH, i as u32 / WIDTH);
-            let n = s.normal;
-            let (t, b) = if model.needs_tangent() {
-                let t = s.tangent();
-                let sign = if s.material_id < 0 { -1.0 } else { 1.0 };
-                (t, sign * n.cross(t))
-            } else {
-                (DVec3::ZERO, DVec3::ZERO)
-            };
-            let frame = ShadingFrame {
-                n: eye_to_world * n,
-                t: eye_to_world * t,
-                b: eye_to_world * b,
-                v: eye_to_world * (-s.position).normalize(),
-            };
-            let want = reflected_radiance(
-                &surface_brdf_params(&s),
-                frame,
-                &environment,
-                &map,
-                subdivisions,
-            );
+            let want = quadrature_at(&gbuffer, i, &scene, &environment, &map, subdivisions);
             let (got, error) = sums.mean_and_error(x, y);
             let final_texel = gbuffer.final_radiance[i];
             for c in 0..3 {
@@ -279,6 +303,84 @@ fn each_environment_path_builds_only_its_own_resources() -> Result<()> {
         ensure!(
             renderer.environment_prefilter_times() == Some(times),
             "switching paths prefiltered the same environment again"
+        );
+        Ok(())
+    })
+}
+
+/// Pixels per model the filtered path is checked at.
+const FILTERED_PIXELS_PER_MODEL: usize = 8;
+/// The filtered path's tripwire: the mean relative error (luminance) of a
+/// model's pixels against the CPU quadrature. Looser than issue 26's 3 %
+/// target (measured on spheres against a converged reference, in
+/// `docs/environment.md`); the measured worst here is printed.
+const FILTERED_TRIPWIRE: f64 = 0.06;
+
+/// The filtered path (issue 26) against the CPU f64 quadrature under the
+/// sky, rotated so its sun lights the front: per model the mean relative
+/// error of luminance at 8 pixels is within the tripwire, and the image is
+/// deterministic (two renders are bit-equal: a fixed point set, no noise).
+#[test]
+fn the_filtered_path_agrees_with_the_cpu_quadrature_under_the_sky() -> Result<()> {
+    let environment = Environment {
+        background: false,
+        rotation_deg: 150.0,
+        path: IblPath::Filtered,
+        ..Environment::default()
+    };
+    let scene = environment_only(environment.clone())?;
+    let map = EnvironmentMap::from_source(
+        &environment.source,
+        &TextureLimits::default(),
+        &mut Vec::new(),
+    )?;
+    let luminance = |c: [f64; 3]| 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2];
+    for_each_backend(|_, context| {
+        let mut renderer = Renderer::for_scene(context, &scene, scene.view, WIDTH, HEIGHT)?;
+        renderer.render(&scene.camera, &scene.view)?;
+        let gbuffer = renderer.read_gbuffer_all()?;
+        renderer.render(&scene.camera, &scene.view)?;
+        ensure!(
+            renderer.read_gbuffer_all()?.final_radiance == gbuffer.final_radiance,
+            "the filtered path is not deterministic: two frames differ"
+        );
+        let mut rows = Vec::new();
+        for model in MaterialModel::ALL {
+            if model == MaterialModel::Unshaded {
+                continue;
+            }
+            let mut errors = Vec::new();
+            for i in model_pixels(&gbuffer, model, FILTERED_PIXELS_PER_MODEL)? {
+                let want = luminance(quadrature_at(
+                    &gbuffer,
+                    i,
+                    &scene,
+                    &environment,
+                    &map,
+                    SKY_SUBDIVISIONS,
+                ));
+                let got = luminance(gbuffer.final_radiance[i].map(f64::from)[..3].try_into()?);
+                errors.push((got - want).abs() / want.max(1e-3));
+            }
+            let mean = errors.iter().sum::<f64>() / errors.len() as f64;
+            let worst = errors.iter().copied().fold(0.0, f64::max);
+            rows.push(format!(
+                "| {} | {:.2} % | {:.2} % |",
+                model.spec().cli_name,
+                100.0 * mean,
+                100.0 * worst
+            ));
+            ensure!(
+                mean <= FILTERED_TRIPWIRE,
+                "{model:?}: the filtered path's mean relative error against the quadrature is {:.2} % (> {:.0} %); per pixel: {errors:.3?}",
+                100.0 * mean,
+                100.0 * FILTERED_TRIPWIRE
+            );
+        }
+        println!(
+            "filtered path ({} samples) against the CPU quadrature, sky rotated 150°:\n| model | mean | worst pixel |\n|---|---:|---:|\n{}",
+            environment.filtered_samples,
+            rows.join("\n")
         );
         Ok(())
     })

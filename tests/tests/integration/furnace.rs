@@ -39,6 +39,12 @@ const TARGET_COSINES: [f64; 5] = [0.95, 0.7, 0.45, 0.2, 0.1];
 /// The prefiltered path's largest furnace error (isotropic models, n·v ≥
 /// 0.2) a working fast path stays under: not a target, a tripwire.
 const PREFILTERED_SANITY_BOUND: f64 = 0.05;
+/// The filtered path's tripwire under the furnace (every model,
+/// anisotropic ones included, n·v ≥ 0.2). Its 32 fixed points integrate
+/// the broadest lobes least well: measured worst 16.8 % (Cook-Torrance at
+/// m = 1, n·v 0.45); at most 6 % for widths up to 0.5 but at grazing
+/// (docs/environment.md). A pdf off by a constant factor exceeds it.
+const FILTERED_SANITY_BOUND: f64 = 0.2;
 /// Polar nodes of the CPU quadrature.
 const QUADRATURE_NODES: usize = 256;
 
@@ -220,13 +226,14 @@ fn furnace_pixels(
 fn the_white_furnace_on_spheres_is_the_directional_albedo_of_every_model() -> Result<()> {
     for_each_backend(|backend, context| {
         let mut table = vec![
-            "| model | sphere | n·v | quadrature | reference ± σ | prefiltered | prefiltered error |"
+            "| model | sphere | n·v | quadrature | reference ± σ | prefiltered | prefiltered error | filtered error |"
                 .to_owned(),
-            "|---|---|---|---|---|---|---|".to_owned(),
+            "|---|---|---|---|---|---|---|---|".to_owned(),
         ];
         let mut ggx_rough_normal = f64::NAN;
         let mut worst_reference = 0.0f64;
         let mut worst_prefiltered = 0.0f64;
+        let mut worst_filtered = 0.0f64;
         for (label, materials) in sweeps() {
             let scene = furnace_scene(&materials, IblPath::Reference)?;
             let (view, gbuffer, sums) = converge(context, &scene, FURNACE_SPP, (WIDTH, HEIGHT))?;
@@ -236,6 +243,10 @@ fn the_white_furnace_on_spheres_is_the_directional_albedo_of_every_model() -> Re
             let mut fast = Renderer::for_scene(context, &fast_scene, view, WIDTH, HEIGHT)?;
             fast.render(&fast_scene.camera, &view)?;
             let fast_gbuffer = fast.read_gbuffer_all()?;
+            let filtered_scene = furnace_scene(&materials, IblPath::Filtered)?;
+            let mut filtered = Renderer::for_scene(context, &filtered_scene, view, WIDTH, HEIGHT)?;
+            filtered.render(&filtered_scene.camera, &view)?;
+            let filtered_gbuffer = filtered.read_gbuffer_all()?;
 
             let pixels = furnace_pixels(&gbuffer, &scene, materials.len());
             ensure!(
@@ -276,22 +287,29 @@ fn the_white_furnace_on_spheres_is_the_directional_albedo_of_every_model() -> Re
                 if nv >= 0.2 && label != "ward-aniso" {
                     worst_prefiltered = worst_prefiltered.max(fast_error.abs());
                 }
+                let filtered_error = (f64::from(filtered_gbuffer.final_radiance[i][1]) - want)
+                    / want.abs().max(1e-9);
+                if nv >= 0.2 {
+                    worst_filtered = worst_filtered.max(filtered_error.abs());
+                }
                 if label == "ggx" && sphere == 3 && nv > 0.9 {
                     ggx_rough_normal = got;
                 }
                 table.push(format!(
-                    "| {label} | {} | {nv:.3} | {want:.4} | {got:.4} ± {:.4} | {prefiltered:.4} | {:+.1} % |",
+                    "| {label} | {} | {nv:.3} | {want:.4} | {got:.4} ± {:.4} | {prefiltered:.4} | {:+.1} % | {:+.1} % |",
                     materials[sphere]
                         .split_once("specular: (1.0, 1.0, 1.0), ")
                         .map_or("kd = 1", |(_, roughness)| roughness),
                     error[1],
-                    100.0 * fast_error
+                    100.0 * fast_error,
+                    100.0 * filtered_error
                 ));
             }
         }
         println!(
-            "{backend}: white furnace at {FURNACE_SPP} spp, green channel (worst reference |Δ| / (1 % + 1e-3) = {worst_reference:.2}; worst prefiltered error at n·v ≥ 0.2: {:.1} %)\n{}",
+            "{backend}: white furnace at {FURNACE_SPP} spp, green channel (worst reference |Δ| / (1 % + 1e-3) = {worst_reference:.2}; worst prefiltered error at n·v ≥ 0.2: {:.1} %; worst filtered: {:.1} %)\n{}",
             100.0 * worst_prefiltered,
+            100.0 * worst_filtered,
             table.join("\n")
         );
         ensure!(
@@ -304,6 +322,11 @@ fn the_white_furnace_on_spheres_is_the_directional_albedo_of_every_model() -> Re
             worst_prefiltered < PREFILTERED_SANITY_BOUND,
             "the prefiltered path is off by {:.1} % under the furnace at n·v ≥ 0.2",
             100.0 * worst_prefiltered
+        );
+        ensure!(
+            worst_filtered < FILTERED_SANITY_BOUND,
+            "the filtered path is off by {:.1} % under the furnace at n·v ≥ 0.2",
+            100.0 * worst_filtered
         );
         Ok(())
     })

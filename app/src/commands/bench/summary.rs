@@ -8,8 +8,10 @@ use std::fmt::Write as _;
 use crate::bench::ibl::IBL_SCENE;
 use crate::bench::measure::FORWARD_CULLING;
 use crate::bench::record::{
-    BenchRecord, BenchReport, LIGHTING_POINT, LIGHTING_PREFILTERED, LIGHTING_REFERENCE,
+    BenchRecord, BenchReport, LIGHTING_FILTERED, LIGHTING_POINT, LIGHTING_PREFILTERED,
+    LIGHTING_REFERENCE,
 };
+use ubershade_renderer::environment::DEFAULT_FILTERED_SAMPLES;
 
 /// One target: what it compares, the measured ratio, the bound, and the
 /// direction of the bound.
@@ -168,6 +170,15 @@ pub fn targets(report: &BenchReport) -> Vec<TargetCheck> {
         name: "IBL reference at 1 spp vs one point light, material-test (time ratio)".into(),
         measured: ratio(LIGHTING_REFERENCE, Some(1)),
         bound: 3.0,
+        at_least: false,
+    });
+    // Issue 26: the filtered path at its default sample count.
+    out.push(TargetCheck {
+        name: format!(
+            "IBL filtered ({DEFAULT_FILTERED_SAMPLES} samples) vs one point light, material-test (time ratio)"
+        ),
+        measured: ratio(LIGHTING_FILTERED, Some(DEFAULT_FILTERED_SAMPLES)),
+        bound: 2.0,
         at_least: false,
     });
     out

@@ -1,0 +1,257 @@
+//! Sun separation for the filtered path (issue 26): an environment's small
+//! bright source (the sky's sun, an HDR file's brightest compact region)
+//! taken out of the map as a few point lights ([`SunPoint`]), shaded per
+//! model like the point lights, leaving a smooth remainder for the filtered
+//! lookup (`shaders/ibl_filtered.wgsl`).
+//!
+//! The region is the connected set of texels around the brightest one whose
+//! luminance is at least [`SUN_THRESHOLD`] of the brightest's. Its texels
+//! in the remainder take the mean radiance of the ring of texels around it
+//! (never more than their own), and what they held above that becomes the
+//! sun's power, so remainder + sun is the map exactly. The power is split
+//! over a grid of at most [`SUN_POINTS_PER_SIDE`]² cells of the region, each
+//! a point at its power-weighted mean direction. A region larger than
+//! [`SUN_MAX_SOLID_ANGLE`], or one holding less than [`SUN_MIN_POWER_SHARE`]
+//! of the map's power, is not a sun: the map stays whole.
+
+use std::collections::VecDeque;
+
+use super::map::{EnvironmentMap, uv_to_direction};
+use super::sampling::luminance;
+
+/// A texel belongs to the sun when its luminance is at least this share of
+/// the brightest texel's.
+pub const SUN_THRESHOLD: f64 = 0.05;
+/// Largest solid angle a sun covers (steradians: a disc of about 7°).
+pub const SUN_MAX_SOLID_ANGLE: f64 = 0.05;
+/// Least share of the map's power a sun holds.
+pub const SUN_MIN_POWER_SHARE: f64 = 0.05;
+/// Cells a side of the grid the region is split into (one point each).
+pub const SUN_POINTS_PER_SIDE: u32 = 4;
+/// Most points a sun has.
+pub const MAX_SUN_POINTS: usize = (SUN_POINTS_PER_SIDE * SUN_POINTS_PER_SIDE) as usize;
+
+/// One point of a separated sun: a unit source-map direction and the power
+/// it carries (radiance × solid angle, rgb; before intensity).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SunPoint {
+    pub direction: [f64; 3],
+    pub power: [f64; 3],
+}
+
+/// A map split into its sun and the remainder.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SunSeparation {
+    /// The sun's points (empty: no sun found; the remainder is the map).
+    pub points: Vec<SunPoint>,
+    pub remainder: EnvironmentMap,
+    /// The sun's share of the map's power (luminance), 0 without a sun.
+    pub power_share: f64,
+}
+
+/// Splits `map` into its sun and the remainder (see the module's docs).
+pub fn separate_sun(map: &EnvironmentMap) -> SunSeparation {
+    let whole = SunSeparation {
+        points: Vec::new(),
+        remainder: map.clone(),
+        power_share: 0.0,
+    };
+    let (width, height) = (map.width as usize, map.height as usize);
+    let lum = |i: usize| luminance(map.texels[i].map(f64::from));
+    let Some(brightest) = (0..map.texels.len()).max_by(|a, b| lum(*a).total_cmp(&lum(*b))) else {
+        return whole;
+    };
+    let threshold = SUN_THRESHOLD * lum(brightest);
+    if !(threshold > 0.0) {
+        return whole;
+    }
+    // The region: flood fill over 8-neighbours (columns wrap).
+    let neighbours = |i: usize| {
+        let (x, y) = ((i % width) as i64, (i / width) as i64);
+        let mut out = Vec::with_capacity(8);
+        for dy in -1..=1i64 {
+            for dx in -1..=1i64 {
+                let ny = y + dy;
+                if (dx, dy) == (0, 0) || ny < 0 || ny >= height as i64 {
+                    continue;
+                }
+                let nx = (x + dx).rem_euclid(width as i64);
+                out.push(ny as usize * width + nx as usize);
+            }
+        }
+        out
+    };
+    let mut inside = vec![false; map.texels.len()];
+    let mut region = vec![brightest];
+    let mut queue = VecDeque::from([brightest]);
+    inside[brightest] = true;
+    let mut solid_angle = 0.0;
+    while let Some(i) = queue.pop_front() {
+        solid_angle += map.texel_solid_angle((i / width) as u32);
+        if solid_angle > SUN_MAX_SOLID_ANGLE {
+            return whole;
+        }
+        for j in neighbours(i) {
+            if !inside[j] && lum(j) >= threshold {
+                inside[j] = true;
+                region.push(j);
+                queue.push_back(j);
+            }
+        }
+    }
+    // The ring around it: the remainder's radiance inside.
+    let mut ring = [0.0f64; 3];
+    let mut ring_count = 0usize;
+    let mut seen = vec![false; map.texels.len()];
+    for &i in &region {
+        for j in neighbours(i) {
+            if !inside[j] && !seen[j] {
+                seen[j] = true;
+                let t = map.texel((j % width) as u32, (j / width) as u32);
+                (0..3).for_each(|c| ring[c] += t[c]);
+                ring_count += 1;
+            }
+        }
+    }
+    let fill = ring.map(|c| c / ring_count.max(1) as f64);
+    // Cells of the region's bounding box, columns measured from the
+    // brightest texel so a region across u = 0 stays one box.
+    let column_of = |i: usize| {
+        let dx = (i % width) as i64 - (brightest % width) as i64;
+        let half = width as i64 / 2;
+        (dx + half).rem_euclid(width as i64) - half
+    };
+    let (mut min_x, mut max_x, mut min_y, mut max_y) = (i64::MAX, i64::MIN, usize::MAX, 0usize);
+    for &i in &region {
+        min_x = min_x.min(column_of(i));
+        max_x = max_x.max(column_of(i));
+        min_y = min_y.min(i / width);
+        max_y = max_y.max(i / width);
+    }
+    let side = SUN_POINTS_PER_SIDE as i64;
+    let cell = |value: i64, low: i64, high: i64| ((value - low) * side / (high - low + 1)) as usize;
+    let mut cells = vec![([0.0f64; 3], [0.0f64; 3]); MAX_SUN_POINTS];
+    let mut remainder = map.clone();
+    let mut sun_luminance = 0.0;
+    for &i in &region {
+        let (column, row) = ((i % width) as u32, (i / width) as u32);
+        let omega = map.texel_solid_angle(row);
+        let t = map.texel(column, row);
+        let kept = [0, 1, 2].map(|c| t[c].min(fill[c]));
+        let power = [0, 1, 2].map(|c| (t[c] - kept[c]) * omega);
+        remainder.texels[i] = kept.map(|c| c as f32);
+        let direction = uv_to_direction(
+            (f64::from(column) + 0.5) / width as f64,
+            (f64::from(row) + 0.5) / height as f64,
+        );
+        let k = cell(i64::from(row), min_y as i64, max_y as i64) * SUN_POINTS_PER_SIDE as usize
+            + cell(column_of(i), min_x, max_x);
+        let weight = luminance(power);
+        sun_luminance += weight;
+        let (sum_power, sum_direction) = &mut cells[k];
+        (0..3).for_each(|c| {
+            sum_power[c] += power[c];
+            sum_direction[c] += direction[c] * weight;
+        });
+    }
+    let total: f64 = (0..map.texels.len())
+        .map(|i| lum(i) * map.texel_solid_angle((i / width) as u32))
+        .sum();
+    let power_share = sun_luminance / total;
+    if !(power_share >= SUN_MIN_POWER_SHARE) {
+        return whole;
+    }
+    let points = cells
+        .into_iter()
+        .filter(|(power, _)| luminance(*power) > 0.0)
+        .map(|(power, d)| {
+            let length = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+            SunPoint {
+                direction: d.map(|c| c / length),
+                power,
+            }
+        })
+        .collect();
+    SunSeparation {
+        points,
+        remainder,
+        power_share,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn power(map: &EnvironmentMap) -> [f64; 3] {
+        let mut sum = [0.0; 3];
+        for row in 0..map.height {
+            for column in 0..map.width {
+                let t = map.texel(column, row);
+                (0..3).for_each(|c| sum[c] += t[c] * map.texel_solid_angle(row));
+            }
+        }
+        sum
+    }
+
+    /// The sky's sun is found where the sky puts it, with about half of the
+    /// sky's power; remainder + sun is the map's power exactly, and the
+    /// remainder has no texel near the sun's radiance.
+    #[test]
+    fn the_skys_sun_separates_and_keeps_the_power() {
+        let sky = super::super::sky::sky_map();
+        let split = separate_sun(&sky);
+        assert!(!split.points.is_empty() && split.points.len() <= MAX_SUN_POINTS);
+        assert!(
+            (0.4..0.6).contains(&split.power_share),
+            "the sun's share {}",
+            split.power_share
+        );
+        let (whole, rest) = (power(&sky), power(&split.remainder));
+        for c in 0..3 {
+            let sun: f64 = split.points.iter().map(|p| p.power[c]).sum();
+            assert!(
+                ((rest[c] + sun) / whole[c] - 1.0).abs() < 1e-9,
+                "channel {c}: remainder {} + sun {sun} ≠ map {}",
+                rest[c],
+                whole[c]
+            );
+        }
+        let brightest_left = split
+            .remainder
+            .texels
+            .iter()
+            .map(|t| t[0])
+            .fold(0.0f32, f32::max);
+        assert!(
+            brightest_left < 100.0,
+            "the remainder keeps {brightest_left}"
+        );
+        let d = super::super::SKY_SUN_DIRECTION;
+        for point in &split.points {
+            let cos: f64 = (0..3).map(|c| point.direction[c] * d[c]).sum();
+            assert!(
+                cos > (4.0f64).to_radians().cos(),
+                "a point {cos} off the sun"
+            );
+        }
+    }
+
+    /// A uniform map and a map without a compact bright region have no sun.
+    #[test]
+    fn maps_without_a_compact_bright_source_stay_whole() {
+        let uniform = EnvironmentMap::uniform([1.0; 3]);
+        assert!(separate_sun(&uniform).points.is_empty());
+        let mut gradient = EnvironmentMap {
+            width: 64,
+            height: 32,
+            texels: vec![[0.0; 3]; 64 * 32],
+        };
+        for (i, t) in gradient.texels.iter_mut().enumerate() {
+            *t = [1.0 + (i / 64) as f32; 3];
+        }
+        let split = separate_sun(&gradient);
+        assert!(split.points.is_empty(), "a gradient has no sun");
+        assert_eq!(split.remainder, gradient);
+    }
+}

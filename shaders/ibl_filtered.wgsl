@@ -1,0 +1,108 @@
+// import: ibl_prefiltered
+// ibl_filtered.wgsl — the filtered path of environment light at a g-buffer
+// surface (`--ibl filtered`, issue 26; renderer/src/passes/ibl_prefilter.rs
+// builds its resources with the prefiltered path's):
+//   L ≈ kd/π · E(n)                                  (the irradiance map)
+//     + 1/N Σ_k f_s(l_k, v) L_rem(l_k) (n·l_k) / pdf(l_k)  (the specular lobe)
+//     + Σ_j f_s(s_j, v) Φ_j (n·s_j)                  (the sun's points)
+// - f_s = f − kd/π: the model's specular lobe (every model's f is kd/π plus
+//   its lobe, brdf.wgsl).
+// - l_k: N directions reflected about visible normals of the model's own
+//   sampling lobe (brdf_sampling.wgsl: GGX's, the proxy width of the
+//   others, anisotropic ones included), from one fixed Hammersley set, so
+//   the image is deterministic and without noise. (A mixture with cosine
+//   samples for broad lobes was tried and measured worse under the furnace:
+//   docs/environment.md.)
+// - L_rem: the remainder map (the map without its sun, environment/sun.rs),
+//   read from its box-filtered pyramid at the level whose texel matches the
+//   sample's share of the lobe, 1 / (N · pdf) (filtered importance sampling,
+//   Křivánek & Colbert 2008): few samples, no fireflies.
+// - s_j, Φ_j: the sun's points and their power (radiance × solid angle).
+// Intensity and yaw are applied here, as in the prefiltered path.
+
+struct FilteredSunPoint {
+    // Unit source-map direction (xyz).
+    direction: vec4<f32>,
+    // Power, normalized units (rgb).
+    power: vec4<f32>,
+}
+
+// Rust: passes::ibl_prefilter::FilteredHeader, then the sun's points.
+struct FilteredConstants {
+    samples: u32,
+    sun_points: u32,
+    // Solid angle of one texel of the pyramid's level 0 (4π / (w · h)).
+    texel_solid_angle: f32,
+    // Levels of the pyramid − 1.
+    max_lod: f32,
+    points: array<FilteredSunPoint>,
+}
+
+@group(FULLSCREEN_GROUP) @binding(IBL_BINDING_FILTERED_SOURCE) var filtered_source: texture_2d<f32>;
+@group(FULLSCREEN_GROUP) @binding(IBL_BINDING_FILTERED) var<storage, read> filtered: FilteredConstants;
+
+// Van der Corput radical inverse in base 2 (the Hammersley set's second axis).
+fn filtered_radical_inverse(bits: u32) -> f32 {
+    return f32(reverseBits(bits)) * 2.3283064365386963e-10;
+}
+
+// The specular lobe f − kd/π of clamped parameters p.
+fn filtered_specular(p: BrdfParams, n: vec3<f32>, t: vec3<f32>, b: vec3<f32>, l: vec3<f32>, v: vec3<f32>) -> vec3<f32> {
+    return max(brdf_eval(p, n, t, b, l, v) - brdf_lambertian(p.diffuse), vec3<f32>(0.0));
+}
+
+// Environment light at a surface (eye space; v towards the eye), intensity applied.
+fn ibl_filtered_surface(p_in: BrdfParams, n: vec3<f32>, t: vec3<f32>, b: vec3<f32>, v: vec3<f32>) -> vec3<f32> {
+    if p_in.model == MATERIAL_UNSHADED {
+        return vec3<f32>(0.0);
+    }
+    let p = brdf_clamp_params(p_in);
+    let diffuse = p.diffuse / PI * ibl_irradiance(environment_source_direction(eye_to_world(n)));
+    let alpha = brdf_sampling_alpha(p);
+    let frame = brdf_sampling_frame(n, t, b);
+    let vl = brdf_sampling_local(frame, v);
+    if p.model == MATERIAL_LAMBERTIAN || !(alpha.x > 0.0) || !(vl.z > 0.0) {
+        return environment.intensity * diffuse;
+    }
+    var specular = vec3<f32>(0.0);
+    let count = filtered.samples;
+    for (var k = 0u; k < count; k++) {
+        let u = vec2<f32>((f32(k) + 0.5) / f32(count), filtered_radical_inverse(k));
+        let h = brdf_sampling_visible_normal(vl, alpha, u);
+        let hw = h.x * frame.t + h.y * frame.b + h.z * frame.n;
+        let l = 2.0 * dot(v, hw) * hw - v;
+        let nl = dot(n, l);
+        if !(nl > 0.0) {
+            continue;
+        }
+        let pdf = brdf_sampling_ggx_g1(vl, alpha) * brdf_sampling_ggx_d(h, alpha) / (4.0 * vl.z);
+        if !(pdf > 0.0) {
+            continue;
+        }
+        let lod = clamp(0.5 * log2(1.0 / (f32(count) * pdf * filtered.texel_solid_angle)) + 1.0, 0.0, filtered.max_lod);
+        let uv = equirect_uv(environment_source_direction(eye_to_world(l)));
+        let radiance = textureSampleLevel(filtered_source, prefiltered_sampler, uv, lod).rgb;
+        specular += filtered_specular(p, n, t, b, l, v) * radiance * (nl / pdf);
+    }
+    specular /= f32(max(count, 1u));
+    for (var j = 0u; j < filtered.sun_points; j++) {
+        let point = filtered.points[j];
+        let l = world_to_eye(environment_world_direction(point.direction.xyz));
+        let nl = dot(n, l);
+        if nl > 0.0 {
+            specular += filtered_specular(p, n, t, b, l, v) * point.power.rgb * nl;
+        }
+    }
+    return environment.intensity * (diffuse + specular);
+}
+
+// The filtered environment light of g-buffer surface s.
+fn ibl_filtered_at(s: GbufferSurface) -> vec3<f32> {
+    var t = vec3<f32>(0.0);
+    var b = vec3<f32>(0.0);
+    if surface_has_tangent(s) {
+        t = surface_tangent(s);
+        b = surface_bitangent(s);
+    }
+    return ibl_filtered_surface(surface_brdf_params(s), s.normal, t, b, normalize(-s.position));
+}
