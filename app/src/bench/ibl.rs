@@ -142,7 +142,7 @@ fn timed_frames(
     Ok(times)
 }
 
-fn final_texels(renderer: &Renderer) -> Result<Vec<[f32; 4]>> {
+pub(super) fn final_texels(renderer: &Renderer) -> Result<Vec<[f32; 4]>> {
     let image = renderer.read_gbuffer(GbufferSlot::Final)?;
     Ok(GbufferReadback::texels(
         &renderer.layout(),

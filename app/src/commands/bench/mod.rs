@@ -267,5 +267,45 @@ fn run_ibl(args: &BenchArgs, sweep: &Sweep, gpu: &GpuContext) -> Result<()> {
         timing: timing.name().into(),
         floor: Vec::new(),
     };
-    save_report(args, report)
+    save_report(args, report)?;
+    write_model_table(args, gpu, &mut done)
+}
+
+/// The per-model error table (`ibl-models.md` in `--out`; issue 26):
+/// every model's spheres under the sky and a generated outdoor map
+/// (written beside it as `outdoor.exr`).
+fn write_model_table(args: &BenchArgs, gpu: &GpuContext, done: &mut usize) -> Result<()> {
+    use crate::bench::ibl_models::{
+        MODEL_CONVERGED_SPP, ModelEnvironment, markdown, measure_model_errors, write_outdoor_exr,
+    };
+    use ubershade_renderer::environment::EnvironmentSource;
+    let outdoor = args.out.join("outdoor.exr");
+    write_outdoor_exr(&outdoor)?;
+    let environments = [
+        ModelEnvironment {
+            name: "sky".into(),
+            source: EnvironmentSource::Sky,
+            rotation_deg: 150.0,
+        },
+        ModelEnvironment {
+            name: "outdoor.exr".into(),
+            source: EnvironmentSource::File(outdoor),
+            rotation_deg: 0.0,
+        },
+    ];
+    let rows = measure_model_errors(
+        &gpu.render_device(),
+        &environments,
+        MODEL_CONVERGED_SPP,
+        &mut |line| {
+            *done += 1;
+            eprintln!("[{done}] {line}");
+        },
+        &|| false,
+    )?;
+    let table = markdown(&rows, MODEL_CONVERGED_SPP);
+    let path = args.out.join("ibl-models.md");
+    std::fs::write(&path, &table).with_context(|| format!("writing {}", path.display()))?;
+    println!("{}", path.display());
+    Ok(())
 }

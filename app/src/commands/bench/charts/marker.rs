@@ -20,13 +20,14 @@ pub(super) enum Marker {
 }
 
 impl Marker {
-    /// naive: circle, tiled: triangle, tiled-2.5d: diamond, auto: square,
-    /// anything else (forward, the IBL reference): cross.
+    /// naive: circle, tiled: triangle, tiled-2.5d and the IBL filtered
+    /// path: diamond, auto and the IBL prefiltered path: square, anything
+    /// else (forward, the IBL reference): cross.
     pub(super) fn of_culling(culling: &str) -> Marker {
         match culling {
             "naive" => Marker::Circle,
             "tiled" => Marker::Triangle,
-            "tiled-2.5d" => Marker::Diamond,
+            "tiled-2.5d" | "filtered" => Marker::Diamond,
             "auto" | "prefiltered" => Marker::Square,
             _ => Marker::Cross,
         }
