@@ -293,7 +293,7 @@ pub fn write_outdoor_exr(path: &Path) -> Result<()> {
             (
                 axis.map(|c| c / length),
                 2.0 + 7.0 * next(),
-                6.28 * next(),
+                std::f64::consts::TAU * next(),
                 1.0 / f64::from(k + 1).sqrt(),
             )
         })
