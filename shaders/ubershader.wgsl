@@ -78,6 +78,22 @@ fn saturate_radiance(x: vec3<f32>) -> vec3<f32> {
     return min(x, vec3<f32>(GBUFFER_RADIANCE_MAX));
 }
 
+// The texel of a background pixel of an environment variant: the
+// environment along the view ray (`radiance`, normalized) where
+// shading.environment_background is 1, else the scene's background colour.
+fn environment_background_texel(radiance: vec3<f32>) -> GbufferTexel {
+    if shading.environment_background != 0u {
+        return gbuffer_store(vec4<f32>(saturate_radiance(environment_denormalize(radiance)), 1.0));
+    }
+    return gbuffer_store(vec4<f32>(shading.background.rgb, 1.0));
+}
+
+// The texel of a surface of an environment variant: the point lights and
+// ambient plus `environment_light` (normalized).
+fn environment_surface_texel(s: GbufferSurface, environment_light: vec3<f32>) -> GbufferTexel {
+    return gbuffer_store(vec4<f32>(saturate_radiance(shade_surface(s) + environment_denormalize(environment_light)), 1.0));
+}
+
 @fragment
 fn fs_main(@builtin(position) frag_coord: vec4<f32>) -> @location(0) GbufferTexel {
     let pixel = vec2<i32>(frag_coord.xy);

@@ -11,11 +11,7 @@ fn fs_prefiltered(@builtin(position) frag_coord: vec4<f32>) -> @location(0) Gbuf
     let s = gbuffer_load(pixel);
     select_pixel_lights(pixel);
     if s.material_id == MATERIAL_BACKGROUND {
-        if shading.environment_background != 0u {
-            return gbuffer_store(vec4<f32>(saturate_radiance(environment_denormalize(ibl_background(pixel))), 1.0));
-        }
-        return gbuffer_store(vec4<f32>(shading.background.rgb, 1.0));
+        return environment_background_texel(ibl_background(pixel));
     }
-    let environment_light = environment_denormalize(ibl_prefiltered_at(s));
-    return gbuffer_store(vec4<f32>(saturate_radiance(shade_surface(s) + environment_light), 1.0));
+    return environment_surface_texel(s, ibl_prefiltered_at(s));
 }

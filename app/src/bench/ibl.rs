@@ -175,7 +175,25 @@ fn accumulate(
     }
 }
 
-/// Measures the IBL records (baseline, reference at each spp, prefiltered)
+/// The record of a fast path (one frame per image): its frames timed after
+/// at least one untimed one (which builds its resources), its last image
+/// against `converged`.
+fn fast_path_record(
+    (renderer, scene, view): (&mut Renderer, &Scene, &ViewSettings),
+    (lighting, spp): (&str, Option<u32>),
+    sweep: &IblSweep,
+    converged: &[[f32; 4]],
+    timing: &mut Timing,
+) -> Result<BenchRecord> {
+    let frames = sweep.frames.max(1);
+    let times = timed_frames(renderer, scene, view, (sweep.warmup.max(1), frames), timing)?;
+    let error = image_error(converged, &final_texels(renderer)?, sweep.width, sweep.height)?;
+    let mut r = record(lighting, spp, frames, times);
+    (r.rmse, r.max_abs, r.flip_mean) = (error.rmse, error.max_abs, error.flip_mean);
+    Ok(r)
+}
+
+/// Measures the IBL records (baseline, reference at each spp, prefiltered, filtered)
 /// on `gpu`; `progress` gets a line per record, `cancelled` is checked
 /// between records.
 pub fn measure_ibl(
@@ -247,20 +265,16 @@ pub fn measure_ibl(
     }
     let (scene, view) = ibl_scene(IblPath::Prefiltered)?;
     let mut renderer = renderer_for(gpu, &scene, view, (width, height))?;
-    // The first frame builds the prefiltered resources: never timed.
-    let times = timed_frames(
-        &mut renderer,
-        &scene,
-        &view,
-        (sweep.warmup.max(1), frames),
+    let r = fast_path_record(
+        (&mut renderer, &scene, &view),
+        (LIGHTING_PREFILTERED, None),
+        sweep,
+        &converged,
         timing,
     )?;
     let prefilter = renderer
         .environment_prefilter_times()
         .context("the prefiltered path was built")?;
-    let error = image_error(&converged, &final_texels(&renderer)?, width, height)?;
-    let mut r = record(LIGHTING_PREFILTERED, None, frames, times);
-    (r.rmse, r.max_abs, r.flip_mean) = (error.rmse, error.max_abs, error.flip_mean);
     progress(&format!(
         "{IBL_SCENE} under the sky, prefiltered: {:.2} ms, rmse {:.2e}, FLIP {:.4} (prefilter: chain {:.1} ms GPU, irradiance and mips {:.1} ms CPU, albedo tables {:.0} ms CPU)",
         r.ms_median, r.rmse, r.flip_mean, prefilter.gpu_ms, prefilter.cpu_ms, prefilter.table_ms
@@ -281,16 +295,13 @@ pub fn measure_ibl(
         renderer.apply(ubershade_renderer::Edit::EnvironmentSettings(Box::new(
             environment,
         )))?;
-        let times = timed_frames(
-            &mut renderer,
-            &scene,
-            &view,
-            (sweep.warmup.max(1), frames),
+        let r = fast_path_record(
+            (&mut renderer, &scene, &view),
+            (LIGHTING_FILTERED, Some(samples)),
+            sweep,
+            &converged,
             timing,
         )?;
-        let error = image_error(&converged, &final_texels(&renderer)?, width, height)?;
-        let mut r = record(LIGHTING_FILTERED, Some(samples), frames, times);
-        (r.rmse, r.max_abs, r.flip_mean) = (error.rmse, error.max_abs, error.flip_mean);
         progress(&format!(
             "{IBL_SCENE} under the sky, filtered {samples} samples: {:.2} ms, rmse {:.2e}, FLIP {:.4}",
             r.ms_median, r.rmse, r.flip_mean
