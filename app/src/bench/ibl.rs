@@ -187,7 +187,12 @@ fn fast_path_record(
 ) -> Result<BenchRecord> {
     let frames = sweep.frames.max(1);
     let times = timed_frames(renderer, scene, view, (sweep.warmup.max(1), frames), timing)?;
-    let error = image_error(converged, &final_texels(renderer)?, sweep.width, sweep.height)?;
+    let error = image_error(
+        converged,
+        &final_texels(renderer)?,
+        sweep.width,
+        sweep.height,
+    )?;
     let mut r = record(lighting, spp, frames, times);
     (r.rmse, r.max_abs, r.flip_mean) = (error.rmse, error.max_abs, error.flip_mean);
     Ok(r)

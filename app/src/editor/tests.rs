@@ -561,6 +561,10 @@ fn performance_panel_measures(mut harness: Harness<'static, EditorApp>) -> TestR
                 ("reference", Some(64)),
                 ("reference", Some(256)),
                 ("prefiltered", None),
+                ("filtered", Some(8)),
+                ("filtered", Some(16)),
+                ("filtered", Some(32)),
+                ("filtered", Some(64)),
             ],
             "the IBL rows"
         );
@@ -571,7 +575,7 @@ fn performance_panel_measures(mut harness: Harness<'static, EditorApp>) -> TestR
         // More samples, less error (against a 64-spp reference, 64 spp is that image).
         let rmse = |spp| {
             ibl.iter()
-                .find(|r| r.spp == Some(spp))
+                .find(|r| r.lighting == "reference" && r.spp == Some(spp))
                 .map_or(f64::NAN, |r| r.rmse)
         };
         assert!(rmse(1) > rmse(16) && rmse(64) < 1e-6, "{ibl:?}");
