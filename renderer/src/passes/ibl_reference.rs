@@ -209,8 +209,9 @@ impl EnvironmentBuffers {
     }
 
     /// Builds the prefiltered path's resources unless they exist (the
-    /// prefilter pipeline counts in `pipelines`); a new build bumps the
-    /// generation, so the passes bind them.
+    /// prefilter pipeline counts in `pipelines`), and the filtered path's
+    /// only for a layout that shades with it (a prefiltered scene separates
+    /// no sun); a new build bumps the generation, so the passes bind them.
     pub fn ensure_prefiltered(
         &mut self,
         pipelines: &PipelineFactory<'_>,
@@ -218,18 +219,20 @@ impl EnvironmentBuffers {
         profiler: &crate::pass_timing::PassProfiler,
         layout: &GbufferLayout,
     ) -> Result<()> {
-        if self.prefiltered.is_some() {
-            return Ok(());
-        }
         let device = pipelines.device();
-        let pass = IblPrefilterPass::new(pipelines, layout)?;
-        let built =
-            crate::gpu_faults::error_scoped(device, "prefiltering the environment", || {
-                pass.build(device, queue, profiler, &self.map)
-            })??;
-        self.prefiltered = Some(built);
-        self.filtered = Some(FilteredEnvironment::new(device, queue, &self.map));
-        self.generation += 1;
+        if self.prefiltered.is_none() {
+            let pass = IblPrefilterPass::new(pipelines, layout)?;
+            let built =
+                crate::gpu_faults::error_scoped(device, "prefiltering the environment", || {
+                    pass.build(device, queue, profiler, &self.map)
+                })??;
+            self.prefiltered = Some(built);
+            self.generation += 1;
+        }
+        if layout.environment.filtered() && self.filtered.is_none() {
+            self.filtered = Some(FilteredEnvironment::new(device, queue, &self.map));
+            self.generation += 1;
+        }
         Ok(())
     }
 

@@ -86,24 +86,23 @@ impl Renderer {
         environment: &Environment,
     ) -> Result<EnvironmentBuffers> {
         environment.validate()?;
-        if let Some(map) = environment.decoded.map_for(&environment.source) {
-            return Ok(EnvironmentBuffers::new(
-                &self.device,
-                environment,
-                map,
-                self.size(),
-            ));
-        }
-        let limits = TextureLimits::for_device(&self.device.limits());
-        let mut warnings = Vec::new();
-        let map = EnvironmentMap::from_source(&environment.source, &limits, &mut warnings)?;
-        for warning in warnings {
-            log::warn!("{warning}");
-        }
+        let loaded;
+        let map = match environment.decoded.map_for(&environment.source) {
+            Some(map) => map,
+            None => {
+                let limits = TextureLimits::for_device(&self.device.limits());
+                let mut warnings = Vec::new();
+                loaded = EnvironmentMap::from_source(&environment.source, &limits, &mut warnings)?;
+                for warning in warnings {
+                    log::warn!("{warning}");
+                }
+                &loaded
+            }
+        };
         Ok(EnvironmentBuffers::new(
             &self.device,
             environment,
-            &map,
+            map,
             self.size(),
         ))
     }

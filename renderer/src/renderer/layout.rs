@@ -57,7 +57,9 @@ impl Renderer {
         let Some(environment) = &mut self.environment else {
             return Ok(());
         };
-        if environment.prefiltered().is_some() {
+        if environment.prefiltered().is_some()
+            && (!layout.environment.filtered() || environment.filtered().is_some())
+        {
             return Ok(());
         }
         let pipelines = PipelineFactory::new(&self.device);
