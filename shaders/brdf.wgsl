@@ -1,4 +1,4 @@
-// import: brdf_params
+// import: brdf_params, ggx_energy
 // brdf.wgsl — every BRDF of DESIGN.md §3.4, in one module.
 //
 // Used by the ubershader, the forward pass and the GPU BRDF evaluator. It
@@ -251,7 +251,13 @@ fn brdf_eval(p_in: BrdfParams, n: vec3<f32>, t: vec3<f32>, b: vec3<f32>, l: vec3
         }
         case MATERIAL_GGX: {
             if !MODEL_PRESENT_GGX { return vec3<f32>(0.0); }
-            return diffuse + brdf_ggx_lobe(p.specular, p.alpha_x, p.alpha_y, nh, h, t, b, l, v, nl, nv, vh);
+            var lobe = brdf_ggx_lobe(p.specular, p.alpha_x, p.alpha_y, nh, h, t, b, l, v, nl, nv, vh);
+            // The multiple-scattering compensation (brdf_multiscatter.rs):
+            // a factor of the view alone.
+            if p.variant == GGX_VARIANT_MULTISCATTER {
+                lobe *= ggx_multiscatter_compensation(p.specular, nv, p.alpha_x, p.alpha_y);
+            }
+            return diffuse + lobe;
         }
         default: {
             return vec3<f32>(0.0);

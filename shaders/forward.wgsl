@@ -34,7 +34,7 @@ fn forward_shade(s: ResolvedSurface) -> vec3<f32> {
         t = s.tangent;
         b = s.bitangent_sign * cross(s.normal, t);
     }
-    let p = brdf_params_at(s.model_id, s.diffuse, s.specular, vec2<f32>(s.scalar0, s.scalar1), s.bounded);
+    let p = brdf_params_at(s.model_id, s.diffuse, s.specular, vec2<f32>(s.scalar0, s.scalar1), s.variant_bit);
     return shade_lit(p, s.diffuse, s.position, s.normal, t, b);
 }
 

@@ -16,6 +16,6 @@ fn fs_main(in: VertexOutput, @builtin(front_facing) front_facing: bool) -> Gbuff
     let bitangent_sign = i32(r.bitangent_sign);
     s.material_id = select(r.model_id, r.model_id * bitangent_sign, model_needs_tangent(r.model_id));
     s.tangent_flagged = r.tangent_flagged;
-    s.data = material2_pack(r.model_id, vec2<f32>(r.scalar0, r.scalar1), r.tangent, r.bounded);
+    s.data = material2_pack(r.model_id, vec2<f32>(r.scalar0, r.scalar1), r.tangent, r.variant_bit);
     return gbuffer_pack(s);
 }

@@ -76,7 +76,16 @@ fn ibl_specular_albedo(p: BrdfParams, nv: f32, r: f32) -> vec3<f32> {
         }
         case MATERIAL_GGX: {
             let e = ibl_albedo_slice(ALBEDO_SLICE_GGX, nv, r);
-            return p.specular * e.x + vec3<f32>(e.y);
+            let albedo = p.specular * e.x + vec3<f32>(e.y);
+            if p.variant == GGX_VARIANT_MULTISCATTER {
+                // The compensation with this path's own E (the table at
+                // F0 = 1, scale + bias; Fdez-Agüera 2019), so F0 = 1
+                // reflects exactly what arrives.
+                let single = e.x + e.y;
+                let f0 = clamp(p.specular, vec3<f32>(0.0), vec3<f32>(1.0));
+                return albedo * (vec3<f32>(1.0) + f0 * ((1.0 - single) / single));
+            }
+            return albedo;
         }
         default: { return vec3<f32>(0.0); }
     }

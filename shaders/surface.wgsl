@@ -109,7 +109,7 @@ struct ResolvedSurface {
     // The tangent frame is a fallback: a flagged vertex, or an interpolated
     // tangent parallel to the normal (replaced by any_perpendicular).
     tangent_flagged: bool,
-    bounded: bool,
+    variant_bit: bool,
 }
 
 // Applies the bound material to the interpolated vertex outputs. Must be
@@ -159,6 +159,6 @@ fn resolve_surface(in: VertexOutput, front_facing: bool) -> ResolvedSurface {
     s.tangent = select(t_raw / t_length, any_perpendicular(n), degenerate_tangent);
     s.bitangent_sign = select(-1.0, 1.0, dot(cross(n, s.tangent), in.eye_bitangent) >= 0.0);
     s.tangent_flagged = in.tangent_flag > 0.0 || degenerate_tangent;
-    s.bounded = material.variant == WARD_VARIANT_BOUNDED;
+    s.variant_bit = material.variant == MODEL_VARIANT_ON;
     return s;
 }

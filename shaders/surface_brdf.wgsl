@@ -7,6 +7,6 @@
 fn surface_brdf_params(s: GbufferSurface) -> BrdfParams {
     let model = abs(s.material_id);
     let m2 = material2_unpack(model, s.data);
-    return brdf_params_at(model, s.diffuse, s.specular, m2.scalars, m2.bounded);
+    return brdf_params_at(model, s.diffuse, s.specular, m2.scalars, m2.variant_bit);
 }
 

@@ -131,7 +131,7 @@ fn stability_colour(s: GbufferSurface) -> vec3<f32> {
     let model = abs(s.material_id);
     let nv = dot(s.normal, normalize(-s.position));
     let m2 = material2_unpack(model, s.data);
-    let p = brdf_params_at(model, s.diffuse, s.specular, m2.scalars, m2.bounded);
+    let p = brdf_params_at(model, s.diffuse, s.specular, m2.scalars, m2.variant_bit);
     let shaded = model != MATERIAL_UNSHADED;
     if shaded && !(nv >= BRDF_MIN_COSINE) {
         return STABILITY_COLOUR_NDOTV;

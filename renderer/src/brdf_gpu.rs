@@ -9,6 +9,7 @@
 //! non-finite direction becomes the zero vector (and so gives f = 0 when it
 //! is l). The GPU path reads f32 and returns f32 results widened to f64.
 
+use crate::passes::brdf_tables::BrdfTables;
 use crate::pipelines::PipelineFactory;
 use glam::DVec3;
 
@@ -89,6 +90,8 @@ pub fn evaluate_gpu(
 pub struct GpuBrdfEvaluator {
     pipeline: wgpu::ComputePipeline,
     layout: wgpu::BindGroupLayout,
+    /// The BRDF's tables (GGX's compensation reads one).
+    tables: BrdfTables,
     max_chunk: usize,
 }
 
@@ -117,6 +120,7 @@ impl GpuBrdfEvaluator {
         Ok(GpuBrdfEvaluator {
             pipeline,
             layout,
+            tables: BrdfTables::new(device),
             max_chunk: usize::try_from(max_chunk).unwrap_or(MAX_CHUNK_PAIRS),
         })
     }
@@ -153,6 +157,7 @@ impl GpuBrdfEvaluator {
                 },
                 storage(BINDING_DIRECTIONS, true),
                 storage(BINDING_RESULTS, false),
+                BrdfTables::layout_entry(wgpu::ShaderStages::COMPUTE),
             ],
         });
         let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
@@ -208,7 +213,7 @@ impl GpuBrdfEvaluator {
         }
         let chunk = chunk.clamp(1, self.max_chunk).min(pairs.len());
         with_error_scopes(device, "BRDF evaluator dispatch failed", || {
-            let buffers = ChunkBuffers::new(device, &self.layout, chunk as u64);
+            let buffers = ChunkBuffers::new(device, &self.layout, &self.tables, chunk as u64);
             let mut out = Vec::with_capacity(pairs.len());
             for part in pairs.chunks(chunk) {
                 out.extend(self.dispatch(device, queue, &buffers, params, part)?);
@@ -309,7 +314,12 @@ struct ChunkBuffers {
 }
 
 impl ChunkBuffers {
-    fn new(device: &wgpu::Device, layout: &wgpu::BindGroupLayout, capacity: u64) -> Self {
+    fn new(
+        device: &wgpu::Device,
+        layout: &wgpu::BindGroupLayout,
+        tables: &BrdfTables,
+        capacity: u64,
+    ) -> Self {
         let buffer = |label, size, usage| {
             device.create_buffer(&wgpu::BufferDescriptor {
                 label: Some(label),
@@ -355,6 +365,7 @@ impl ChunkBuffers {
                     binding: BINDING_RESULTS,
                     resource: results.as_entire_binding(),
                 },
+                tables.bind_entry(),
             ],
         });
         ChunkBuffers {

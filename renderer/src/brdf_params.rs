@@ -10,7 +10,7 @@
 use crate::error::{RendererError, Result};
 use crate::impl_param_access;
 use crate::material_models::wgsl::{GPU_BRDF_PARAMS_WORDS, gpu_word_offset};
-use crate::material_models::{Param, ParamKind};
+use crate::material_models::{MODEL_VARIANT_OFF, MODEL_VARIANT_ON, Param, ParamKind};
 use crate::scene::{Material, MaterialModel, WardVariant};
 
 macro_rules! define_brdf_params {
@@ -30,6 +30,8 @@ macro_rules! define_brdf_params {
             )*
             /// Ward normalization (both Ward models).
             pub variant: WardVariant,
+            /// GGX's multiple-scattering compensation (`brdf_multiscatter.rs`).
+            pub multiscatter: bool,
         }
 
         impl BrdfParams {
@@ -39,6 +41,7 @@ macro_rules! define_brdf_params {
                     model,
                     $( $field: Default::default(), )*
                     variant: WardVariant::Ward1992,
+                    multiscatter: false,
                 }
             }
         }
@@ -50,14 +53,16 @@ crate::for_each_param!(impl_param_access(BrdfParams, f64));
 
 /// What `--param` accepts besides the table's parameters.
 pub const VARIANT_PARAM: &str = "variant";
+/// `multiscatter=on|off`: GGX's multiple-scattering compensation.
+pub const MULTISCATTER_PARAM: &str = "multiscatter";
 
 /// The parameter names [`BrdfParams::set_cli_param`] accepts (DESIGN.md §4):
-/// every parameter of the table, then `variant`.
+/// every parameter of the table, then `variant` and `multiscatter`.
 pub fn cli_param_names() -> Vec<&'static str> {
     Param::ALL
         .iter()
         .map(|p| p.name())
-        .chain([VARIANT_PARAM])
+        .chain([VARIANT_PARAM, MULTISCATTER_PARAM])
         .collect()
 }
 
@@ -69,7 +74,14 @@ impl BrdfParams {
             p.set(param, material.get(param).map(f64::from));
         }
         p.variant = material.variant;
+        p.multiscatter = material.multiscatter;
         p
+    }
+
+    /// The model's variant bit ([`crate::material_models::MODEL_VARIANT_ON`]):
+    /// the bounded normalization of a Ward model, the compensation of GGX.
+    pub fn variant_bit(&self) -> bool {
+        variant_bit(self.model, self.variant, self.multiscatter)
     }
 
     /// The defaults of [`Material::new`] for `model`.
@@ -86,7 +98,8 @@ impl BrdfParams {
     /// Sets one parameter from its command-line form `NAME=VALUE`, already
     /// split: colours are `r,g,b` (three finite numbers ≥ 0), scalars one
     /// finite number (out-of-range values are accepted and clamped at
-    /// evaluation, as DESIGN.md §3.4 says), `variant` is `ward1992|bounded`.
+    /// evaluation, as DESIGN.md §3.4 says), `variant` is `ward1992|bounded`,
+    /// `multiscatter` is `on|off`.
     ///
     /// # Errors
     /// [`RendererError::InvalidParameter`] naming the parameter and the cause:
@@ -96,6 +109,14 @@ impl BrdfParams {
         if name == VARIANT_PARAM {
             self.variant = WardVariant::from_cli_name(value.trim())
                 .ok_or_else(|| invalid(name, value, "expected `ward1992` or `bounded`"))?;
+            return Ok(());
+        }
+        if name == MULTISCATTER_PARAM {
+            self.multiscatter = match value.trim() {
+                "on" => true,
+                "off" => false,
+                _ => return Err(invalid(name, value, "expected `on` or `off`")),
+            };
             return Ok(());
         }
         let Some(param) = Param::from_name(name) else {
@@ -116,7 +137,11 @@ impl BrdfParams {
     pub fn to_gpu(&self) -> GpuBrdfParams {
         let mut words = [0u32; GPU_BRDF_PARAMS_WORDS];
         words[0] = self.model.id() as u32;
-        words[1] = self.variant.wgsl_id();
+        words[1] = if self.variant_bit() {
+            MODEL_VARIANT_ON
+        } else {
+            MODEL_VARIANT_OFF
+        };
         for param in Param::ALL {
             let at = gpu_word_offset(param);
             let value = self.get(param);
@@ -127,6 +152,14 @@ impl BrdfParams {
         }
         GpuBrdfParams { words }
     }
+}
+
+/// The variant bit of a `model` with Ward normalization `variant` and
+/// compensation `multiscatter`: each applies only to the models whose table
+/// row says so ([`crate::material_models::MaterialModelSpec`]).
+pub fn variant_bit(model: MaterialModel, variant: WardVariant, multiscatter: bool) -> bool {
+    let spec = model.spec();
+    (spec.ward_variant && variant == WardVariant::Bounded) || (spec.multiscatter && multiscatter)
 }
 
 /// The WGSL `struct BrdfParams` (generated from the material-model table,

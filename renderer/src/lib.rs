@@ -4,6 +4,7 @@
 
 pub mod brdf_gpu;
 pub mod brdf_guards;
+pub mod brdf_multiscatter;
 pub mod brdf_params;
 pub mod builtin;
 pub mod color;

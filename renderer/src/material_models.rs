@@ -470,6 +470,9 @@ pub struct MaterialModelSpec {
     pub params: &'static [(Param, Place)],
     /// Whether the Ward variant (1992 / bounded) applies.
     pub ward_variant: bool,
+    /// Whether the multiple-scattering energy compensation applies
+    /// (`multiscatter`, `brdf_multiscatter.rs`).
+    pub multiscatter: bool,
     /// Whether it reads a tangent frame: then the g-buffer stores the tangent
     /// and the bitangent sign, the mesh needs its tangent stream, and the
     /// tangent views show it.
@@ -493,6 +496,7 @@ pub const MODELS: [MaterialModelSpec; 7] = [
         formula: "L = color (not lit)",
         params: &[(Param::Color, Place::Diffuse)],
         ward_variant: false,
+        multiscatter: false,
         needs_tangent: false,
         material2: [Zero; 4],
         isotropic_lock: None,
@@ -506,6 +510,7 @@ pub const MODELS: [MaterialModelSpec; 7] = [
         formula: "f = kd/π",
         params: &[(Param::Diffuse, Place::Diffuse)],
         ward_variant: false,
+        multiscatter: false,
         needs_tangent: false,
         material2: [Zero; 4],
         isotropic_lock: None,
@@ -523,6 +528,7 @@ pub const MODELS: [MaterialModelSpec; 7] = [
             (Param::Exponent, Place::Scalar0),
         ],
         ward_variant: false,
+        multiscatter: false,
         needs_tangent: false,
         material2: [Scalar(0), Zero, Zero, Zero],
         isotropic_lock: None,
@@ -541,6 +547,7 @@ pub const MODELS: [MaterialModelSpec; 7] = [
             (Param::N, Place::Scalar1),
         ],
         ward_variant: false,
+        multiscatter: false,
         needs_tangent: false,
         material2: [Scalar(0), Scalar(1), Zero, Zero],
         isotropic_lock: None,
@@ -558,6 +565,7 @@ pub const MODELS: [MaterialModelSpec; 7] = [
             (Param::Alpha, Place::Scalar0),
         ],
         ward_variant: true,
+        multiscatter: false,
         needs_tangent: false,
         material2: [VariantSigned(0), Zero, Zero, Zero],
         isotropic_lock: None,
@@ -576,6 +584,7 @@ pub const MODELS: [MaterialModelSpec; 7] = [
             (Param::AlphaY, Place::Scalar1),
         ],
         ward_variant: true,
+        multiscatter: false,
         needs_tangent: true,
         material2: [TangentX, TangentY, Clamped(0), VariantSigned(1)],
         isotropic_lock: Some((Param::AlphaX, Param::AlphaY)),
@@ -594,8 +603,9 @@ pub const MODELS: [MaterialModelSpec; 7] = [
             (Param::AlphaY, Place::Scalar1),
         ],
         ward_variant: false,
+        multiscatter: true,
         needs_tangent: true,
-        material2: [TangentX, TangentY, Scalar(0), Scalar(1)],
+        material2: [TangentX, TangentY, Scalar(0), VariantSigned(1)],
         isotropic_lock: Some((Param::AlphaX, Param::AlphaY)),
         albedo_rule: AlbedoRule::None,
     },
@@ -698,6 +708,17 @@ impl MaterialModel {
         self.params().map(|p| p.spec().texture)
     }
 }
+
+/// A model's one-bit variant as the shaders carry it (`BrdfParams.variant`,
+/// the sign of material 2's [`Material2Channel::VariantSigned`] channel):
+/// for the Ward models the bounded normalization, for GGX the
+/// multiple-scattering compensation.
+pub const MODEL_VARIANT_OFF: u32 = 0;
+pub const MODEL_VARIANT_ON: u32 = 1;
+const _: () = assert!(
+    WardVariant::Ward1992.wgsl_id() == MODEL_VARIANT_OFF
+        && WardVariant::Bounded.wgsl_id() == MODEL_VARIANT_ON
+);
 
 /// The Ward normalization (DESIGN.md §3.4).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]

@@ -109,6 +109,11 @@ impl<'de> Deserialize<'de> for TextureFiles {
     }
 }
 
+/// `skip_serializing_if` of the flags a scene file writes only when set.
+fn is_false(value: &bool) -> bool {
+    !*value
+}
+
 macro_rules! define_material_file {
     ([] $( { $variant:ident, $field:ident, $kind:ident, $spec:expr } ),* $(,)?) => {
         /// A material as written in a scene file: one field per row of the
@@ -121,6 +126,9 @@ macro_rules! define_material_file {
             pub model: MaterialModel,
             $( pub $field: $crate::param_field_type!($kind, f32), )*
             pub variant: WardVariant,
+            /// GGX's multiple-scattering compensation (off unless written).
+            #[serde(skip_serializing_if = "is_false")]
+            pub multiscatter: bool,
             pub textures: TextureFiles,
             /// Scale per texture slot name (`exponent`, `m`, `n`, `alpha`, …).
             pub scales: HashMap<String, f32>,
@@ -134,6 +142,7 @@ macro_rules! define_material_file {
                     model: m.model,
                     $( $field: m.$field, )*
                     variant: m.variant,
+                    multiscatter: m.multiscatter,
                     textures: TextureFiles::default(),
                     scales: HashMap::new(),
                 }
@@ -441,6 +450,7 @@ impl SceneFile {
                 name: file.name.clone(),
                 model: file.model,
                 variant: file.variant,
+                multiscatter: file.multiscatter,
                 ..Material::default()
             };
             for param in Param::ALL {

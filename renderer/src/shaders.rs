@@ -35,6 +35,7 @@
 //! | `ubershader_environment.wgsl`, `ubershader_prefiltered.wgsl`, `ubershader_filtered.wgsl`, `ubershader_ibl_error.wgsl` | the ubershader variants of scenes with an environment |
 //! | `brdf_params` (generated) | `struct BrdfParams`, its clamps, a surface's parameters (material-model table) |
 //! | `material2` (generated) | g-buffer material 2 pack/unpack per model (material-model table) |
+//! | `ggx_energy` (generated) | GGX's single-scattering albedo table and the multiple-scattering compensation (`brdf_multiscatter.rs`) |
 
 use crate::gbuffer::{GbufferLayout, ModelSet};
 use crate::scene::{MaterialModel, NormalEncoding, Precision, ViewMode};
@@ -407,6 +408,9 @@ fn module_text(name: &str) -> Option<String> {
     match name {
         wgsl::BRDF_PARAMS_MODULE => Some(wgsl::brdf_params_module()),
         wgsl::MATERIAL2_MODULE => Some(wgsl::material2_module()),
+        crate::brdf_multiscatter::GGX_ENERGY_MODULE => {
+            Some(crate::brdf_multiscatter::wgsl_module())
+        }
         _ => MODULES
             .iter()
             .find(|(module, _)| *module == name)

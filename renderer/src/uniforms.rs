@@ -5,7 +5,7 @@
 use bytemuck::{Pod, Zeroable};
 use glam::{Mat3, Mat4};
 
-use crate::material_models::Place;
+use crate::material_models::{MODEL_VARIANT_OFF, MODEL_VARIANT_ON, Place};
 use crate::scene::{Light, Material};
 use crate::shaders::{
     TEXTURE_FLAG_DIFFUSE, TEXTURE_FLAG_SCALAR0, TEXTURE_FLAG_SCALAR1, TEXTURE_FLAG_SPECULAR,
@@ -112,7 +112,15 @@ impl MaterialUniform {
                 scale(Place::Scalar1),
             ],
             model_id: model.id(),
-            variant: material.variant.wgsl_id(),
+            variant: if crate::brdf_params::variant_bit(
+                model,
+                material.variant,
+                material.multiscatter,
+            ) {
+                MODEL_VARIANT_ON
+            } else {
+                MODEL_VARIANT_OFF
+            },
             texture_flags: flags,
             _pad: 0,
         }

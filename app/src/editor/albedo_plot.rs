@@ -11,11 +11,20 @@
 //! only when the material's [`BrdfParams`] change (e.g. while a slider is
 //! dragged). Measured in a debug build on the 2-core dev machine: see
 //! [`QUADRATURE`].
+//!
+//! A model with the multiple-scattering compensation (GGX,
+//! `brdf_multiscatter.rs`) is plotted twice, single scattering and
+//! compensated, whichever the material uses drawn bold. The compensation is
+//! a factor of the view alone, so its curve is the albedo seen from θ (the
+//! white furnace's value, `factor(cos θ) · A(θ)` by reciprocity of the
+//! single-scattering lobe): both curves come from one quadrature.
 
 use eframe::egui;
 use egui_plot::{HLine, Line, LineStyle, Plot};
 use glam::DVec3;
+use ubershade_renderer::brdf_multiscatter::compensation;
 use ubershade_renderer::brdf_params::BrdfParams;
+use ubershade_renderer::reference::brdf::brdf_clamp_params;
 use ubershade_renderer::reference::energy::directional_albedo;
 use ubershade_renderer::scene::{Material, MaterialModel, WardVariant};
 
@@ -59,6 +68,9 @@ const PLOT_HEIGHT: f32 = 200.0;
 
 /// Legend name of the line at albedo 1.
 pub const LIMIT_LABEL: &str = "energy conserving limit";
+/// Legend names of a compensated model's two curves.
+pub const SINGLE_SCATTERING_LABEL: &str = "single scattering";
+pub const COMPENSATED_LABEL: &str = "with multiple-scattering compensation";
 
 /// The cached curve and the parameters it was computed for; kept by the
 /// caller between frames (one per inspector).
@@ -68,6 +80,8 @@ pub struct AlbedoPlotState {
     params: Option<BrdfParams>,
     /// `(θi degrees, luminance of A(θi))` for `params`.
     curve: Vec<[f64; 2]>,
+    /// For a model with the compensation: the curve with it toggled.
+    counterpart: Option<Vec<[f64; 2]>>,
     /// How many times the curve was computed (for tests and diagnostics).
     recomputations: u64,
 }
@@ -76,12 +90,29 @@ impl AlbedoPlotState {
     /// The curve of `params`, recomputed only when `params` differs from the
     /// parameters of the cached curve.
     pub fn curve_for(&mut self, params: &BrdfParams) -> &[[f64; 2]] {
+        self.refresh(params);
+        &self.curve
+    }
+
+    /// For a model with the multiple-scattering compensation, the curve of
+    /// `params` with the compensation toggled (from the same quadrature).
+    pub fn counterpart_for(&mut self, params: &BrdfParams) -> Option<&[[f64; 2]]> {
+        self.refresh(params);
+        self.counterpart.as_deref()
+    }
+
+    fn refresh(&mut self, params: &BrdfParams) {
         if self.params.as_ref() != Some(params) {
-            self.curve = albedo_curve(params, THETA_SAMPLES, QUADRATURE);
+            let single = single_scattering_rgb(params, THETA_SAMPLES, QUADRATURE);
+            self.curve = luminance_curve(&single, params, params.multiscatter);
+            self.counterpart = params
+                .model
+                .spec()
+                .multiscatter
+                .then(|| luminance_curve(&single, params, !params.multiscatter));
             self.params = Some(*params);
             self.recomputations += 1;
         }
-        &self.curve
     }
 
     /// How many times the curve has been computed since `default()`.
@@ -94,13 +125,55 @@ impl AlbedoPlotState {
 /// `samples_theta` values of θi evenly spaced over
 /// [0°, [`MAX_THETA_I_DEGREES`]] (at least 2), each a
 /// [`directional_albedo`] of `quadrature` polar nodes.
+/// With `params.multiscatter` set (and a model it applies to), the
+/// compensated albedo seen from θ.
 pub fn albedo_curve(params: &BrdfParams, samples_theta: usize, quadrature: usize) -> Vec<[f64; 2]> {
+    let single = single_scattering_rgb(params, samples_theta, quadrature);
+    luminance_curve(&single, params, params.multiscatter)
+}
+
+/// `(θ degrees, RGB albedo)` of `params` without the compensation.
+fn single_scattering_rgb(
+    params: &BrdfParams,
+    samples_theta: usize,
+    quadrature: usize,
+) -> Vec<(f64, DVec3)> {
+    let single = BrdfParams {
+        multiscatter: false,
+        ..*params
+    };
     let samples_theta = samples_theta.max(2);
     (0..samples_theta)
         .map(|i| {
             let degrees = MAX_THETA_I_DEGREES * i as f64 / (samples_theta - 1) as f64;
-            let rgb = directional_albedo(params, degrees.to_radians(), quadrature);
-            [degrees, luminance(DVec3::from_array(rgb))]
+            let rgb = directional_albedo(&single, degrees.to_radians(), quadrature);
+            (degrees, DVec3::from_array(rgb))
+        })
+        .collect()
+}
+
+/// The luminance curve of `single`, compensated when `compensated` and the
+/// model has the compensation.
+fn luminance_curve(
+    single: &[(f64, DVec3)],
+    params: &BrdfParams,
+    compensated: bool,
+) -> Vec<[f64; 2]> {
+    let compensated = compensated && params.model.spec().multiscatter;
+    let clamped = brdf_clamp_params(params);
+    let kd = DVec3::from_array(clamped.diffuse);
+    let ks = DVec3::from_array(clamped.specular);
+    single
+        .iter()
+        .map(|&(degrees, rgb)| {
+            let mut albedo = rgb;
+            if compensated {
+                // The diffuse term's albedo is kd; the lobe's is the rest.
+                let nv = degrees.to_radians().cos();
+                let factor = compensation(ks, nv, clamped.alpha_x, clamped.alpha_y);
+                albedo = kd + (rgb - kd) * factor;
+            }
+            [degrees, luminance(albedo)]
         })
         .collect()
 }
@@ -159,6 +232,7 @@ pub fn albedo_plot(ui: &mut egui::Ui, material: &Material, state: &mut AlbedoPlo
     }
     let params = BrdfParams::from_material(material);
     let curve = state.curve_for(&params).to_vec();
+    let counterpart = state.counterpart_for(&params).map(<[_]>::to_vec);
     ui.label(format!("directional albedo: {}", caption(&params, &curve)));
     ui.weak(format!(
         "luminance of ∫ f cos θo dω, {THETA_SAMPLES} θi × {QUADRATURE}-node quadrature (±{:.1}%)",
@@ -184,8 +258,26 @@ pub fn albedo_plot(ui: &mut egui::Ui, material: &Material, state: &mut AlbedoPlo
                     .style(LineStyle::dashed_dense())
                     .width(1.0),
             );
+            let (name, other_name) = if params.multiscatter {
+                (COMPENSATED_LABEL, SINGLE_SCATTERING_LABEL)
+            } else {
+                (SINGLE_SCATTERING_LABEL, COMPENSATED_LABEL)
+            };
+            if let Some(other) = counterpart {
+                plot.line(
+                    Line::new(other_name, other)
+                        .color(egui::Color32::from_rgb(90, 150, 220))
+                        .style(LineStyle::dashed_loose())
+                        .width(1.5),
+                );
+            }
+            let name = if params.model.spec().multiscatter {
+                name
+            } else {
+                "A(θi)"
+            };
             plot.line(
-                Line::new("A(θi)", curve)
+                Line::new(name, curve)
                     .color(egui::Color32::from_rgb(230, 140, 40))
                     .width(2.0),
             );
@@ -198,6 +290,50 @@ mod tests {
 
     fn params(model: MaterialModel) -> BrdfParams {
         BrdfParams::from_material(&Material::new("test", model))
+    }
+
+    /// GGX at F0 = 1, α = 1 with the compensation plots at 1 (within the
+    /// quadrature's accuracy and the table's 0.2 %) at every θ below 80°,
+    /// and its counterpart is the single-scattering curve, 1 − ln 2 at 0°.
+    #[test]
+    fn compensated_ggx_plots_both_curves() {
+        let p = BrdfParams {
+            diffuse: [0.0; 3],
+            specular: [1.0; 3],
+            alpha_x: 1.0,
+            alpha_y: 1.0,
+            multiscatter: true,
+            ..params(MaterialModel::Ggx)
+        };
+        let mut state = AlbedoPlotState::default();
+        let curve = state.curve_for(&p).to_vec();
+        let Some(single) = state.counterpart_for(&p).map(<[_]>::to_vec) else {
+            panic!("GGX has no single-scattering counterpart curve");
+        };
+        assert_eq!(
+            state.recomputations(),
+            1,
+            "both curves come from one quadrature"
+        );
+        for ([deg, a], [_, a_single]) in curve.iter().zip(&single) {
+            if *deg <= 80.0 {
+                assert!(
+                    (a - 1.0).abs() < ACCURACY + 2e-3,
+                    "compensated GGX at θ {deg:.1}°: {a:.4}, not 1"
+                );
+            }
+            assert!(
+                a_single < a,
+                "θ {deg:.1}°: single {a_single:.4} ≥ compensated {a:.4}"
+            );
+        }
+        assert!(
+            (single[0][1] - (1.0 - std::f64::consts::LN_2)).abs() < ACCURACY,
+            "single scattering at 0°: {}",
+            single[0][1]
+        );
+        let lambertian = params(MaterialModel::Lambertian);
+        assert!(state.counterpart_for(&lambertian).is_none());
     }
 
     #[test]

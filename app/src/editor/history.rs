@@ -340,6 +340,9 @@ fn describe_material_change(before: &Material, after: &Material) -> String {
     if before.variant != after.variant {
         what.push("Ward variant");
     }
+    if before.multiscatter != after.multiscatter {
+        what.push("multiple-scattering compensation");
+    }
     if before.textures != after.textures {
         what.push("texture");
     }

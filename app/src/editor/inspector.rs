@@ -16,7 +16,7 @@ mod tests;
 use eframe::egui;
 use ubershade_renderer::scene::Param;
 
-pub use material::{clear_slot, material_inspector, slots_of};
+pub use material::{MULTISCATTER_LABEL, clear_slot, material_inspector, slots_of};
 pub use scene_items::{camera_inspector, light_cloud_inspector, light_inspector};
 pub use thumbnails::{THUMBNAIL_SIDE, Thumbnails, downscale_rgba8};
 

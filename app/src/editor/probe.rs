@@ -96,6 +96,10 @@ fn param_rows(params: &BrdfParams, rows: &mut Vec<ProbeRow>) {
         };
         rows.push(ProbeRow::text("Ward variant", variant.to_owned()));
     }
+    if spec.multiscatter {
+        let state = if params.multiscatter { "on" } else { "off" };
+        rows.push(ProbeRow::text("Multiscatter", state.to_owned()));
+    }
 }
 
 /// Every field of `probe` as a labelled row, in display order.

@@ -216,11 +216,14 @@ fn test_param_sets() -> Vec<BrdfParams> {
         (1.0, 1.0),
         (0.005, 1.0),
     ] {
-        sets.push(BrdfParams {
-            alpha_x,
-            alpha_y,
-            ..base(MaterialModel::Ggx)
-        });
+        for multiscatter in [false, true] {
+            sets.push(BrdfParams {
+                alpha_x,
+                alpha_y,
+                multiscatter,
+                ..base(MaterialModel::Ggx)
+            });
+        }
     }
     sets
 }
@@ -406,6 +409,8 @@ fn run_sweep(context: &GpuContext, cases: &[SweepCase]) -> Result<Vec<[f64; 3]>,
         usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
         mapped_at_creation: false,
     });
+    // GGX's compensation reads the BRDF's tables (group 0 of the sweep too).
+    let tables = crate::passes::brdf_tables::BrdfTables::new(device);
     let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
         label: Some("sweep"),
         layout: &pipeline.get_bind_group_layout(0),
@@ -422,6 +427,7 @@ fn run_sweep(context: &GpuContext, cases: &[SweepCase]) -> Result<Vec<[f64; 3]>,
                 binding: 2,
                 resource: out.as_entire_binding(),
             },
+            tables.bind_entry(),
         ],
     });
     let mut encoder = device.create_command_encoder(&Default::default());

@@ -54,7 +54,7 @@ fn every_model_declaration_is_consistent() {
             if let VariantSigned(k) = channel {
                 let lo = scalar_param(&spec, k).map_or(0.0, |p| p.spec().range.0);
                 assert!(
-                    spec.ward_variant && lo > 0.0,
+                    (spec.ward_variant || spec.multiscatter) && lo > 0.0,
                     "{name}: a variant sign needs the variant and a range above 0"
                 );
             }

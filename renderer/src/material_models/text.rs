@@ -47,6 +47,9 @@ pub fn markdown_table() -> String {
                     let name = scalar_param(&spec, k).map_or("?", Param::name);
                     match c {
                         Clamped(_) => format!("clamped {name}"),
+                        VariantSigned(_) if spec.multiscatter => {
+                            format!("±{name} (sign: multiscatter)")
+                        }
                         VariantSigned(_) => format!("±{name} (sign: variant)"),
                         _ => name.to_owned(),
                     }

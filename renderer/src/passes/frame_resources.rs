@@ -16,6 +16,7 @@
 //! it was built at. (The object table grows too, but its bind group lives
 //! with it, in [`TransformBindings`].)
 
+use crate::passes::brdf_tables::BrdfTables;
 use crate::passes::{CONTROL_FLOW_CONSTANTS_USAGE, constants_entry, uniform_entry};
 use crate::scene::SceneObject;
 use crate::shaders::slots;
@@ -84,11 +85,16 @@ pub struct TransformBindings {
 }
 
 impl TransformBindings {
-    fn new(device: &wgpu::Device) -> Self {
+    fn new(device: &wgpu::Device, brdf_tables: &BrdfTables) -> Self {
         let vertex = wgpu::ShaderStages::VERTEX;
+        // The BRDF's tables ride in the frame group for the forward pass's
+        // fragment stage (the other mesh passes leave them unused).
         let frame_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("frame"),
-            entries: &[uniform_entry(slots::FRAME_BINDING_UNIFORM, vertex, false)],
+            entries: &[
+                uniform_entry(slots::FRAME_BINDING_UNIFORM, vertex, false),
+                BrdfTables::layout_entry(wgpu::ShaderStages::FRAGMENT),
+            ],
         });
         let object_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("object table"),
@@ -103,10 +109,13 @@ impl TransformBindings {
         let frame_bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("frame"),
             layout: &frame_layout,
-            entries: &[wgpu::BindGroupEntry {
-                binding: slots::FRAME_BINDING_UNIFORM,
-                resource: frame_buffer.as_entire_binding(),
-            }],
+            entries: &[
+                wgpu::BindGroupEntry {
+                    binding: slots::FRAME_BINDING_UNIFORM,
+                    resource: frame_buffer.as_entire_binding(),
+                },
+                brdf_tables.bind_entry(),
+            ],
         });
         let (object_buffer, object_bind_group) = Self::object_table(device, &object_layout, 1);
         TransformBindings {
@@ -236,6 +245,8 @@ pub struct FrameResources {
     /// The last frame's reconstruction constants (for read-backs).
     reconstruct_values: ReconstructUniform,
     view: wgpu::Buffer,
+    /// The BRDF's tables (also in the frame group, for the forward pass).
+    brdf_tables: BrdfTables,
     generation: u64,
 }
 
@@ -249,8 +260,10 @@ impl FrameResources {
                 mapped_at_creation: false,
             })
         };
+        let brdf_tables = BrdfTables::new(device);
         FrameResources {
-            transforms: TransformBindings::new(device),
+            transforms: TransformBindings::new(device, &brdf_tables),
+            brdf_tables,
             material_layout: material_layout(device),
             lights: light_buffer(device, 1),
             light_capacity: 1,
@@ -267,6 +280,11 @@ impl FrameResources {
             view: constants("view uniform", std::mem::size_of::<ViewUniform>()),
             generation: 0,
         }
+    }
+
+    /// The BRDF's tables, for the passes that evaluate a BRDF.
+    pub fn brdf_tables(&self) -> &BrdfTables {
+        &self.brdf_tables
     }
 
     /// Changes whenever a buffer is replaced (the lights or the tile lists

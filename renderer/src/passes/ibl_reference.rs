@@ -8,6 +8,7 @@
 //! sampling tables, constants) and the sums; only a scene with an
 //! environment creates either.
 
+use crate::passes::brdf_tables::BrdfTables;
 use bytemuck::{Pod, Zeroable};
 
 use crate::environment::{Environment, EnvironmentDistribution, EnvironmentMap};
@@ -309,6 +310,7 @@ impl IblReferencePass {
         entries.push(storage_entry(slots::IBL_BINDING_ENVIRONMENT, compute, true));
         entries.push(storage_entry(slots::IBL_BINDING_TEXELS, compute, true));
         entries.push(storage_entry(slots::IBL_BINDING_CDF, compute, true));
+        entries.push(BrdfTables::layout_entry(compute));
         let bind_group_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("environment reference"),
             entries: &entries,
@@ -356,6 +358,7 @@ impl IblReferencePass {
                 resource: buffer.as_entire_binding(),
             });
         }
+        entries.push(frame.brdf_tables().bind_entry());
         self.bind_group = Some(device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("environment reference"),
             layout: &self.bind_group_layout,

@@ -4,6 +4,7 @@
 //! [`frame_resources::FrameResources`], which the passes take by reference.
 //! [`crate::renderer::Renderer::render`] calls them in order.
 
+pub mod brdf_tables;
 pub mod depth_copy;
 pub mod floor;
 pub mod forward;

@@ -8,6 +8,7 @@
 
 use crate::error::Result;
 use crate::gbuffer::{EnvironmentLighting, GbufferLayout, GbufferSlot};
+use crate::passes::brdf_tables::BrdfTables;
 use crate::passes::frame_resources::FrameResources;
 use crate::passes::fullscreen::{draw_fullscreen, fullscreen_pipeline_with_entry};
 use crate::passes::gbuffer_read::GbufferRead;
@@ -61,6 +62,7 @@ impl UbershaderPass {
             true,
         ));
         let fragment = wgpu::ShaderStages::FRAGMENT;
+        entries.push(BrdfTables::layout_entry(fragment));
         if layout.environment.reference() {
             entries.push(storage_entry(
                 slots::IBL_BINDING_ACCUMULATION,
@@ -122,6 +124,7 @@ impl UbershaderPass {
     ) {
         self.bind_group = None;
         let mut entries = self.gbuffer.bind_entries(targets, frame);
+        entries.push(frame.brdf_tables().bind_entry());
         if self.environment.any() {
             let Some(environment) = environment else {
                 return;

@@ -12,6 +12,7 @@ use std::f64::consts::PI;
 use crate::brdf_guards::{
     MAX_DIRECTION_COMPONENT, MIN_COSINE, MIN_HALF_VECTOR_LENGTH_SQUARED, MIN_LIGHT_COSINE,
 };
+use crate::brdf_multiscatter::compensation;
 use crate::brdf_params::BrdfParams;
 use crate::material_models::Param;
 use crate::scene::{MaterialModel, WardVariant};
@@ -255,7 +256,12 @@ pub fn brdf_eval(p_in: &BrdfParams, n: DVec3, t: DVec3, b: DVec3, l: DVec3, v: D
             diffuse + ks * lobe
         }
         MaterialModel::Ggx => {
-            diffuse + brdf_ggx_lobe(ks, p.alpha_x, p.alpha_y, nh, h, t, b, l, v, nl, nv, vh)
+            let lobe = brdf_ggx_lobe(ks, p.alpha_x, p.alpha_y, nh, h, t, b, l, v, nl, nv, vh);
+            if p.multiscatter {
+                diffuse + lobe * compensation(ks, nv, p.alpha_x, p.alpha_y)
+            } else {
+                diffuse + lobe
+            }
         }
     }
 }

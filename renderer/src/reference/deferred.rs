@@ -155,21 +155,21 @@ impl Surface {
 }
 
 /// Mirror of the generated `material2_unpack` (material-model table): the
-/// model's two scalars and whether the Ward variant is bounded.
+/// model's two scalars and its variant bit (bounded Ward, compensated GGX).
 pub fn material2_unpack(model: MaterialModel, data: [f64; 4]) -> ([f64; 2], bool) {
     let mut scalars = [0.0; 2];
-    let mut bounded = false;
+    let mut variant_bit = false;
     for (channel, x) in model.spec().material2.iter().zip(data) {
         match *channel {
             Material2Channel::Scalar(k) | Material2Channel::Clamped(k) => scalars[k] = x,
             Material2Channel::VariantSigned(k) => {
                 scalars[k] = x.abs();
-                bounded = x < 0.0;
+                variant_bit = x < 0.0;
             }
             Material2Channel::Zero | Material2Channel::TangentX | Material2Channel::TangentY => {}
         }
     }
-    (scalars, bounded)
+    (scalars, variant_bit)
 }
 
 /// Mirror of the generated `brdf_params_at`: each parameter of `model` from
@@ -179,10 +179,11 @@ pub fn brdf_params_at(
     diffuse: DVec3,
     specular: DVec3,
     scalars: [f64; 2],
-    bounded: bool,
+    variant_bit: bool,
 ) -> BrdfParams {
     let mut p = BrdfParams::zero(model);
-    p.variant = if bounded {
+    p.multiscatter = variant_bit && model.spec().multiscatter;
+    p.variant = if variant_bit && model.spec().ward_variant {
         WardVariant::Bounded
     } else {
         WardVariant::Ward1992
@@ -203,8 +204,8 @@ pub fn brdf_params_at(
 /// Mirror of the ubershader's `surface_brdf_params`.
 pub fn surface_brdf_params(s: &Surface) -> BrdfParams {
     let model = MaterialModel::from_id(s.material_id).unwrap_or(MaterialModel::Lambertian);
-    let (scalars, bounded) = material2_unpack(model, s.data);
-    brdf_params_at(model, s.diffuse, s.specular, scalars, bounded)
+    let (scalars, variant_bit) = material2_unpack(model, s.data);
+    brdf_params_at(model, s.diffuse, s.specular, scalars, variant_bit)
 }
 
 /// Mirror of `fs_main` of the ubershader: the final linear radiance.

@@ -113,6 +113,33 @@ pub fn directional_albedo_towards(params: &BrdfParams, l: DVec3, samples: usize)
     (sum * (d_u * d_phi)).to_array()
 }
 
+/// The radiance reflected towards the unit direction `v` of the shading
+/// frame under uniform unit light, `∫ f(l, v) cos θl dω_l`: the white
+/// furnace's value. Every single-scattering lobe is reciprocal, so this is
+/// [`directional_albedo_towards`] of `v`; GGX's multiple-scattering
+/// compensation is a factor of the view alone (`brdf_multiscatter.rs`),
+/// applied to the lobe's part of it (the diffuse term's albedo is kd).
+pub fn furnace_albedo_towards(params: &BrdfParams, v: DVec3, samples: usize) -> [f64; 3] {
+    let single = BrdfParams {
+        multiscatter: false,
+        ..*params
+    };
+    let albedo = DVec3::from_array(directional_albedo_towards(&single, v, samples));
+    if !(params.multiscatter && params.model.spec().multiscatter) {
+        return albedo.to_array();
+    }
+    let clamped = super::brdf::brdf_clamp_params(params);
+    let kd = DVec3::from_array(clamped.diffuse);
+    let ks = DVec3::from_array(clamped.specular);
+    let factor = crate::brdf_multiscatter::compensation(
+        ks,
+        v.z.max(crate::brdf_guards::MIN_COSINE),
+        clamped.alpha_x,
+        clamped.alpha_y,
+    );
+    (kd + (albedo - kd) * factor).to_array()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

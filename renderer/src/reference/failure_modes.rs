@@ -498,6 +498,8 @@ fn arb_params(
         alpha_x: scalars[4],
         alpha_y: scalars[5],
         variant,
+        // The compensation's factor multiplies the lobe: its guards too.
+        multiscatter: true,
     }
 }
 
@@ -566,7 +568,9 @@ proptest! {
         let (l, v) = (world(sphere(ld.0, ld.1)), world(sphere(vd.0, vd.1)));
         prop_assume!(n.dot(l) > MIN_COSINE && n.dot(v) > MIN_COSINE);
         for (model, variant) in all_variants() {
-            let p = arb_params(model, variant, rgb, scalars);
+            // Without GGX's compensation: Turquin's factor is of the view
+            // alone, so the compensated lobe is not reciprocal, by design.
+            let p = BrdfParams { multiscatter: false, ..arb_params(model, variant, rgb, scalars) };
             let f_lv = brdf_eval(&p, n, t, b, l, v);
             let f_vl = brdf_eval(&p, n, t, b, v, l);
             let scale = f_lv.abs().max(f_vl.abs()).max_element();

@@ -242,6 +242,7 @@ fn random_params(rng: &mut SplitMix64, model: MaterialModel, variant: WardVarian
         alpha_x: rng.range(0.02, 1.0),
         alpha_y: rng.range(0.02, 1.0),
         variant,
+        multiscatter: rng.unit() < 0.5,
     }
 }
 
@@ -258,7 +259,12 @@ fn reference_matches_plain_transcription() {
     for (model, variant) in all_variants() {
         let mut nonzero = 0usize;
         for _ in 0..20_000 {
-            let p = random_params(&mut rng, model, variant);
+            // The transcription is of DESIGN.md §3.4's single-scattering
+            // formulas (the compensation is tested in brdf_multiscatter.rs).
+            let p = BrdfParams {
+                multiscatter: false,
+                ..random_params(&mut rng, model, variant)
+            };
             let (n, t, b) = rng.frame();
             let l = rng.sphere_above(n, 0.01);
             let v = rng.sphere_above(n, 0.01);

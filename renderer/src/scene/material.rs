@@ -28,6 +28,9 @@ macro_rules! define_material {
             )*
             /// Ward normalization (both Ward models).
             pub variant: WardVariant,
+            /// GGX's multiple-scattering compensation
+            /// (`brdf_multiscatter.rs`; off by default).
+            pub multiscatter: bool,
             /// The texture of each slot, indexed by [`Param::index`] of the
             /// parameter that owns it ([`crate::material_models::ParamSpec::texture`]).
             pub textures: [Option<TextureId>; Param::COUNT],
@@ -42,6 +45,7 @@ macro_rules! define_material {
                     model: MaterialModel::Lambertian,
                     $( $field: Default::default(), )*
                     variant: WardVariant::Ward1992,
+                    multiscatter: false,
                     textures: [None; Param::COUNT],
                     scales: Param::ALL.map(|p| p.spec().default_scale),
                 };

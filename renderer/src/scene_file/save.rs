@@ -190,6 +190,7 @@ impl MaterialFile {
             name: name.to_owned(),
             model: material.model,
             variant: material.variant,
+            multiscatter: material.multiscatter,
             ..MaterialFile::default()
         };
         for param in Param::ALL {

@@ -61,11 +61,20 @@ pub const IBL_BINDING_ALBEDO_TABLE: u32 = 18;
 /// the sun's points.
 pub const IBL_BINDING_FILTERED_SOURCE: u32 = 19;
 pub const IBL_BINDING_FILTERED: u32 = 20;
+/// The BRDF's tables (GGX's single-scattering albedo,
+/// `brdf_multiscatter.rs`): one binding in group 0 of every program that
+/// evaluates a BRDF (the fullscreen group of the ubershader and the
+/// reference path, the frame group of the forward pass, the BRDF
+/// evaluator's group), numbered past every other binding of those groups.
+pub const BRDF_GROUP_TABLES: u32 = 0;
+pub const BRDF_BINDING_GGX_ENERGY: u32 = 21;
+const _: () =
+    assert!(BRDF_GROUP_TABLES == FULLSCREEN_GROUP && BRDF_GROUP_TABLES == GEOMETRY_GROUP_FRAME);
 /// The forward pass's second colour target: the eye-space normal.
 pub const FORWARD_LOCATION_NORMAL: u32 = 1;
 
 /// `(WGSL name, value)` of every slot above.
-pub const ALL: [(&str, u32); 43] = [
+pub const ALL: [(&str, u32); 45] = [
     ("GEOMETRY_GROUP_FRAME", GEOMETRY_GROUP_FRAME),
     ("GEOMETRY_GROUP_OBJECT", GEOMETRY_GROUP_OBJECT),
     ("GEOMETRY_GROUP_MATERIAL", GEOMETRY_GROUP_MATERIAL),
@@ -115,4 +124,6 @@ pub const ALL: [(&str, u32); 43] = [
     ("IBL_BINDING_ALBEDO_TABLE", IBL_BINDING_ALBEDO_TABLE),
     ("IBL_BINDING_FILTERED_SOURCE", IBL_BINDING_FILTERED_SOURCE),
     ("IBL_BINDING_FILTERED", IBL_BINDING_FILTERED),
+    ("BRDF_GROUP_TABLES", BRDF_GROUP_TABLES),
+    ("BRDF_BINDING_GGX_ENERGY", BRDF_BINDING_GGX_ENERGY),
 ];

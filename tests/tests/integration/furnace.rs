@@ -22,7 +22,7 @@ use glam::DVec3;
 use ubershade_renderer::Renderer;
 use ubershade_renderer::environment::{Environment, IblPath};
 use ubershade_renderer::reference::deferred::surface_brdf_params;
-use ubershade_renderer::reference::energy::directional_albedo_towards;
+use ubershade_renderer::reference::energy::{directional_albedo_towards, furnace_albedo_towards};
 use ubershade_renderer::scene::{BACKGROUND_ID, MaterialModel, Scene, ViewSettings};
 use ubershade_renderer::scene_file::SceneFile;
 use ubershade_tests::for_each_backend;
@@ -270,7 +270,7 @@ fn the_white_furnace_on_spheres_is_the_directional_albedo_of_every_model() -> Re
                 } else {
                     DVec3::new((1.0 - nv * nv).max(0.0).sqrt(), 0.0, nv)
                 };
-                let want = directional_albedo_towards(&params, local, QUADRATURE_NODES)[1];
+                let want = furnace_albedo_towards(&params, local, QUADRATURE_NODES)[1];
                 let (mean, error) = sums.mean_and_error(x, y);
                 let got = mean[1];
                 let off = (got - want).abs();
@@ -326,6 +326,84 @@ fn the_white_furnace_on_spheres_is_the_directional_albedo_of_every_model() -> Re
         ensure!(
             worst_filtered < FILTERED_SANITY_BOUND,
             "the filtered path is off by {:.1} % under the furnace at n·v ≥ 0.2",
+            100.0 * worst_filtered
+        );
+        Ok(())
+    })
+}
+
+/// The α of the compensated GGX spheres.
+const COMPENSATED_ALPHAS: [f64; 4] = [0.1, 0.4, 0.7, 1.0];
+/// The compensated lobe's furnace tolerance (issue 26 part 4: 1.00 ± 1 %).
+const COMPENSATED_TOLERANCE: f64 = 0.01;
+
+/// GGX with F0 = 1 and the multiple-scattering compensation reflects all
+/// the furnace's light at every α, on the reference and the prefiltered
+/// path (1.00 ± 1 % at every compared n·v); the filtered path's value is
+/// printed and held to its tripwire. Without the compensation the same
+/// spheres keep the single-scattering loss (1 − ln 2 at α = 1 is asserted
+/// by the sweep above).
+#[test]
+fn compensated_ggx_reflects_all_the_furnace_light_at_every_roughness() -> Result<()> {
+    for_each_backend(|backend, context| {
+        let materials: Vec<String> = COMPENSATED_ALPHAS
+            .iter()
+            .map(|a| {
+                format!(
+                    "model: Ggx, diffuse: (0.0, 0.0, 0.0), specular: (1.0, 1.0, 1.0), alpha_x: {a}, alpha_y: {a}, multiscatter: true"
+                )
+            })
+            .collect();
+        let scene = furnace_scene(&materials, IblPath::Reference)?;
+        let (view, gbuffer, sums) = converge(context, &scene, FURNACE_SPP, (WIDTH, HEIGHT))?;
+        let mut fast = Vec::new();
+        for path in [IblPath::Prefiltered, IblPath::Filtered] {
+            let fast_scene = furnace_scene(&materials, path)?;
+            let mut renderer = Renderer::for_scene(context, &fast_scene, view, WIDTH, HEIGHT)?;
+            renderer.render(&fast_scene.camera, &view)?;
+            fast.push(renderer.read_gbuffer_all()?);
+        }
+        let mut rows = vec!["| α | n·v | reference ± σ | prefiltered | filtered |".to_owned()];
+        let (mut worst_reference, mut worst_prefiltered, mut worst_filtered) =
+            (0.0f64, 0.0f64, 0.0f64);
+        for (sphere, _target, i) in furnace_pixels(&gbuffer, &scene, materials.len()) {
+            let s = gbuffer.surface(i);
+            let nv = s.normal.dot((-s.position).normalize());
+            let (x, y) = (i as u32 % WIDTH, i as u32 / WIDTH);
+            let (mean, error) = sums.mean_and_error(x, y);
+            let prefiltered = f64::from(fast[0].final_radiance[i][1]);
+            let filtered = f64::from(fast[1].final_radiance[i][1]);
+            let alpha = COMPENSATED_ALPHAS[sphere];
+            rows.push(format!(
+                "| {alpha} | {nv:.3} | {:.4} ± {:.4} | {prefiltered:.4} | {filtered:.4} |",
+                mean[1], error[1]
+            ));
+            worst_reference = worst_reference.max((mean[1] - 1.0).abs());
+            worst_prefiltered = worst_prefiltered.max((prefiltered - 1.0).abs());
+            if nv >= 0.2 {
+                worst_filtered = worst_filtered.max((filtered - 1.0).abs());
+            }
+            ensure!(
+                (mean[1] - 1.0).abs() <= COMPENSATED_TOLERANCE,
+                "{backend}: compensated GGX α {alpha} at n·v {nv:.3}: the reference reflects {:.4} ± {:.4} of the furnace, not 1 ± 1 %",
+                mean[1],
+                error[1]
+            );
+            ensure!(
+                (prefiltered - 1.0).abs() <= COMPENSATED_TOLERANCE,
+                "{backend}: compensated GGX α {alpha} at n·v {nv:.3}: the prefiltered path reflects {prefiltered:.4} of the furnace, not 1 ± 1 %"
+            );
+        }
+        println!(
+            "{backend}: compensated GGX (F0 = 1) under the furnace, green channel: worst |1 − x| reference {:.2} %, prefiltered {:.2} %, filtered {:.2} % (n·v ≥ 0.2)\n{}",
+            100.0 * worst_reference,
+            100.0 * worst_prefiltered,
+            100.0 * worst_filtered,
+            rows.join("\n")
+        );
+        ensure!(
+            worst_filtered < FILTERED_SANITY_BOUND,
+            "{backend}: the filtered path's compensated GGX is off by {:.1} % under the furnace",
             100.0 * worst_filtered
         );
         Ok(())

@@ -1,7 +1,8 @@
 //! The material inspector: name, model, one widget per parameter of the
 //! current model (names, ranges, sliders and slots from the material-model
-//! table, [`ubershade_renderer::material_models`]), the Ward variant and
-//! isotropic lock where the model has them, and every texture slot it binds.
+//! table, [`ubershade_renderer::material_models`]), the Ward variant, GGX's
+//! multiple-scattering compensation and the isotropic lock where the model
+//! has them, and every texture slot it binds.
 
 use std::ops::RangeInclusive;
 
@@ -107,7 +108,8 @@ fn replaced_note(response: egui::Response, material: &Material, param: Param) {
 
 /// One widget per parameter of the model, in its declaration order: a
 /// colour button for colours, a slider for scalars (the two of an isotropic
-/// lock together, with the lock), then the Ward variant where it applies.
+/// lock together, with the lock), then the Ward variant and the
+/// multiple-scattering compensation where they apply.
 fn uniforms(ui: &mut egui::Ui, m: &mut Material) {
     let spec = m.model.spec();
     let locked_pair = spec.isotropic_lock;
@@ -136,7 +138,17 @@ fn uniforms(ui: &mut egui::Ui, m: &mut Material) {
     if spec.ward_variant {
         ward_variant(ui, &mut m.variant);
     }
+    if spec.multiscatter {
+        ui.checkbox(&mut m.multiscatter, MULTISCATTER_LABEL)
+            .on_hover_text(
+                "Turquin 2019: the lobe × (1 + F0 (1 − E) / E), E its single-scattering albedo \
+                 at n·v: restores the energy rough GGX loses (F0 = 1 reflects all of it)",
+            );
+    }
 }
+
+/// The inspector's label of the compensation checkbox.
+pub const MULTISCATTER_LABEL: &str = "Multiple-scattering compensation";
 
 /// The sliders of an isotropic lock's two parameters (alpha_x, alpha_y) and
 /// the lock: while locked, moving one moves the other, and locking copies

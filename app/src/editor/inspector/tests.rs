@@ -141,6 +141,35 @@ fn inspector_ward_variant_switch() {
     }
 }
 
+/// GGX offers the multiple-scattering compensation and the checkbox turns
+/// it on and off (one change each); the other models do not offer it.
+#[test]
+fn inspector_multiscatter_checkbox_is_ggx_only() {
+    let mut harness = material_harness(Material::new("g", MaterialModel::Ggx));
+    assert!(!harness.state().material.multiscatter);
+    harness.get_by_label(MULTISCATTER_LABEL).click();
+    harness.run();
+    assert!(
+        harness.state().material.multiscatter,
+        "the checkbox did not turn it on"
+    );
+    assert_eq!(harness.state().changes, 1);
+    harness.get_by_label(MULTISCATTER_LABEL).click();
+    harness.run();
+    assert!(!harness.state().material.multiscatter);
+    assert_eq!(harness.state().changes, 2);
+    for model in MaterialModel::ALL
+        .into_iter()
+        .filter(|m| !m.spec().multiscatter)
+    {
+        let harness = material_harness(Material::new("m", model));
+        assert!(
+            harness.query_by_label(MULTISCATTER_LABEL).is_none(),
+            "{model:?} offers the GGX compensation"
+        );
+    }
+}
+
 /// Clicks the `n`th widget labelled `label` (in layout order).
 fn click_nth(harness: &Harness<'_, MaterialState>, label: &str, n: usize) {
     match harness.get_all_by_label(label).nth(n) {
