@@ -63,6 +63,12 @@ pub const EXCEED_TOLERANCE: f64 = ACCURACY;
 /// `coarse_quadrature_error_on_the_sharpest_lobes`), times ~2.5.
 pub const ACCURACY: f64 = 5e-3;
 
+/// The compensated curve's extra tolerance: its E table's bilinear error,
+/// measured ≤ 0.2 % for n·v ≥ 0.1 (`brdf_multiscatter.rs`) and 0.5 % at
+/// the plot's θ = 86.6° (n·v 0.06: F0 = 1, α = 1 plotted at 1.005), so a
+/// compensated lobe that conserves energy is not reported as exceeding it.
+pub const COMPENSATION_TOLERANCE: f64 = 0.01;
+
 /// Height of the plot in points.
 const PLOT_HEIGHT: f32 = 200.0;
 
@@ -213,9 +219,14 @@ fn model_violation(params: &BrdfParams) -> Option<&'static str> {
 /// The caption of a curve: its peak and, above `1 + EXCEED_TOLERANCE`, the
 /// violation and its known cause.
 pub fn caption(params: &BrdfParams, curve: &[[f64; 2]]) -> String {
+    let tolerance = if params.multiscatter && params.model.spec().multiscatter {
+        EXCEED_TOLERANCE + COMPENSATION_TOLERANCE
+    } else {
+        EXCEED_TOLERANCE
+    };
     match curve_peak(curve) {
         None => "no albedo".to_owned(),
-        Some([deg, a]) if a > 1.0 + EXCEED_TOLERANCE => format!(
+        Some([deg, a]) if a > 1.0 + tolerance => format!(
             "exceeds the energy conserving limit: A = {a:.3} at θi = {deg:.1}° ({})",
             violation_reason(params)
         ),
@@ -331,6 +342,11 @@ mod tests {
             (single[0][1] - (1.0 - std::f64::consts::LN_2)).abs() < ACCURACY,
             "single scattering at 0°: {}",
             single[0][1]
+        );
+        assert!(
+            !caption(&p, &curve).contains("exceeds"),
+            "compensated GGX reported as a violation: {}",
+            caption(&p, &curve)
         );
         let lambertian = params(MaterialModel::Lambertian);
         assert!(state.counterpart_for(&lambertian).is_none());
