@@ -220,36 +220,42 @@ mod tests {
     use crate::reference::energy::directional_albedo;
     use crate::scene::MaterialModel;
 
+    /// The largest `error(α, μ)` over `points`, with where it is; printed
+    /// under `label`.
+    fn worst_case(
+        label: &str,
+        points: impl Iterator<Item = (f64, f64)>,
+        error: impl Fn(f64, f64) -> f64,
+    ) -> (f64, f64, f64) {
+        let worst = points
+            .map(|(alpha, mu)| (error(alpha, mu), alpha, mu))
+            .fold((0.0, 0.0, 0.0), |a, b| if b.0 > a.0 { b } else { a });
+        println!(
+            "worst {label} {:.2e} at α {:.3} μ {:.2}",
+            worst.0, worst.1, worst.2
+        );
+        worst
+    }
+
     /// The visible-normal quadrature agrees with the half-vector quadrature
     /// of the reference BRDF (`reference/energy.rs`, 256 nodes) at every
     /// width, grazing views included.
     #[test]
     fn the_table_quadrature_matches_the_reference_albedo() {
-        let mut worst = (0.0, 0.0, 0.0);
-        for alpha in [0.005, 0.05, 0.2, 0.5, 0.8, 1.0] {
-            for mu in [1.0, 0.7, 0.4, 0.2, 0.1, 0.05] {
-                let mut p = BrdfParams::zero(MaterialModel::Ggx);
-                p.specular = [1.0; 3];
-                p.alpha_x = alpha;
-                p.alpha_y = alpha;
-                let want = directional_albedo(&p, f64::acos(mu), 256)[0];
-                let got = single_scatter_albedo(mu, alpha);
-                let error = (got - want).abs();
-                if error > worst.0 {
-                    worst = (error, alpha, mu);
-                }
-            }
-        }
-        println!(
-            "worst |E − reference| {:.2e} at α {} μ {}",
-            worst.0, worst.1, worst.2
-        );
+        let points = [0.005, 0.05, 0.2, 0.5, 0.8, 1.0]
+            .into_iter()
+            .flat_map(|a| [1.0, 0.7, 0.4, 0.2, 0.1, 0.05].map(|mu| (a, mu)));
+        let (error, alpha, mu) = worst_case("|E − reference|", points, |alpha, mu| {
+            let mut p = BrdfParams::zero(MaterialModel::Ggx);
+            p.specular = [1.0; 3];
+            p.alpha_x = alpha;
+            p.alpha_y = alpha;
+            let want = directional_albedo(&p, f64::acos(mu), 256)[0];
+            (single_scatter_albedo(mu, alpha) - want).abs()
+        });
         assert!(
-            worst.0 <= 2e-3,
-            "GGX E quadrature off by {:.2e} at α {} μ {}",
-            worst.0,
-            worst.1,
-            worst.2
+            error <= 2e-3,
+            "GGX E quadrature off by {error:.2e} at α {alpha} μ {mu}"
         );
     }
 
@@ -258,28 +264,17 @@ mod tests {
     /// its nodes (n·v ≥ 0.1).
     #[test]
     fn the_lookup_between_nodes_stays_close_to_the_exact_albedo() {
-        let mut worst = (0.0, 0.0, 0.0);
-        for a in 0..23 {
+        let points = (0..23).flat_map(|a| {
             let alpha = (0.02 + a as f64 * 0.043).min(1.0);
-            for m in 0..19 {
-                let mu = 0.1 + m as f64 * 0.05;
-                let exact = single_scatter_albedo(mu, alpha);
-                let ratio = exact / single_scatter_albedo_lookup(mu, alpha);
-                if (ratio - 1.0).abs() > worst.0 {
-                    worst = ((ratio - 1.0).abs(), alpha, mu);
-                }
-            }
-        }
-        println!(
-            "worst |E/lookup − 1| {:.2e} at α {:.3} μ {:.2}",
-            worst.0, worst.1, worst.2
-        );
+            (0..19).map(move |m| (alpha, 0.1 + m as f64 * 0.05))
+        });
+        let (error, alpha, mu) = worst_case("|E/lookup − 1|", points, |alpha, mu| {
+            (single_scatter_albedo(mu, alpha) / single_scatter_albedo_lookup(mu, alpha) - 1.0).abs()
+        });
         assert!(
-            worst.0 <= 5e-3,
-            "the GGX energy table's lookup is off by {:.2} % at α {:.3} μ {:.2}",
-            worst.0 * 100.0,
-            worst.1,
-            worst.2
+            error <= 5e-3,
+            "the GGX energy table's lookup is off by {:.2} % at α {alpha:.3} μ {mu:.2}",
+            error * 100.0
         );
     }
 
