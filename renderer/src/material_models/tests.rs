@@ -107,6 +107,9 @@ fn docs_table_is_the_generated_table() {
 #[test]
 fn cli_help_names_every_model_and_parameter() {
     let help = cli_help();
+    for name in crate::brdf_params::cli_param_names() {
+        assert!(help.contains(name), "--help lacks {name}");
+    }
     for m in MaterialModel::ALL {
         assert!(
             help.contains(m.cli_name()),

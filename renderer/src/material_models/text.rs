@@ -2,7 +2,9 @@
 //! table of `docs/materials.md` and `ubershade brdf --help`.
 
 use super::Material2Channel::{Clamped, Scalar, TangentX, TangentY, VariantSigned, Zero};
-use super::{MODELS, Param, ParamKind, TextureSemantics, WardVariant, scalar_param};
+use super::{
+    MODELS, MaterialModelSpec, Param, ParamKind, TextureSemantics, WardVariant, scalar_param,
+};
 
 /// The docs table of every model (docs/materials.md holds it verbatim
 /// between its `<!-- material table -->` markers; a test checks).
@@ -58,7 +60,7 @@ pub fn markdown_table() -> String {
                 TangentY => "tangent.y".to_owned(),
             })
             .collect();
-        let variant = if spec.ward_variant { ", variant" } else { "" };
+        let variant = variant_names(&spec);
         out += &format!(
             "| {} | {} | `{}` | {}{variant} | {} | {} | {} |\n",
             spec.id,
@@ -80,7 +82,7 @@ pub fn cli_help() -> String {
     let mut out = String::from("Models (--material) and the parameters each reads:\n");
     for spec in MODELS {
         let params: Vec<&str> = spec.params.iter().map(|(p, _)| p.name()).collect();
-        let variant = if spec.ward_variant { ", variant" } else { "" };
+        let variant = variant_names(&spec);
         out += &format!(
             "  {:<14} {}: {}{variant}\n",
             spec.cli_name,
@@ -109,5 +111,20 @@ pub fn cli_help() -> String {
         variants.join("|"),
         WardVariant::default().cli_name()
     );
+    out +=
+        "  multiscatter on|off  (GGX; default off) the multiple-scattering energy compensation\n";
+    out
+}
+
+/// The non-numeric settings a model reads after its parameters: the Ward
+/// variant, GGX's multiple-scattering compensation.
+fn variant_names(spec: &MaterialModelSpec) -> String {
+    let mut out = String::new();
+    if spec.ward_variant {
+        out += ", variant";
+    }
+    if spec.multiscatter {
+        out += ", multiscatter";
+    }
     out
 }
