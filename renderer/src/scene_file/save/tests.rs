@@ -191,6 +191,32 @@ fn a_loaded_environment_file_carries_its_decoded_map() -> TestResult {
     Ok(())
 }
 
+/// GGX's compensation survives a save and a load, and a material without
+/// it writes no `multiscatter` field (files of before it read the same).
+#[test]
+fn the_multiscatter_flag_round_trips_and_is_written_only_when_set() -> TestResult {
+    let mut scene = builtin_scene("default")?;
+    let mut ggx = Material::new("rough gold", crate::scene::MaterialModel::Ggx);
+    ggx.multiscatter = true;
+    scene.materials.push(ggx);
+    let file = SceneFile::from_scene(&scene, Path::new("."))?;
+    let text = ron::ser::to_string_pretty(&file, ron::ser::PrettyConfig::default())?;
+    assert_eq!(
+        text.matches("multiscatter: true").count(),
+        1,
+        "one material has the compensation:\n{text}"
+    );
+    assert!(
+        !text.contains("multiscatter: false"),
+        "an unset flag was written"
+    );
+    let rebuilt =
+        SceneFile::parse(&text, Path::new("test"))?.build(Path::new("."), Path::new("test"))?;
+    assert_same_scene(&scene, &rebuilt);
+    assert!(rebuilt.materials.last().is_some_and(|m| m.multiscatter));
+    Ok(())
+}
+
 #[test]
 fn rotated_and_scaled_objects_round_trip() -> TestResult {
     let mut scene = builtin_scene("default")?;
