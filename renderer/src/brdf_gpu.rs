@@ -212,6 +212,9 @@ impl GpuBrdfEvaluator {
             return Ok(Vec::new());
         }
         let chunk = chunk.clamp(1, self.max_chunk).min(pairs.len());
+        if params.variant_bit() && params.model.spec().multiscatter {
+            self.tables.write_ggx_energy(queue);
+        }
         with_error_scopes(device, "BRDF evaluator dispatch failed", || {
             let buffers = ChunkBuffers::new(device, &self.layout, &self.tables, chunk as u64);
             let mut out = Vec::with_capacity(pairs.len());

@@ -411,6 +411,7 @@ fn run_sweep(context: &GpuContext, cases: &[SweepCase]) -> Result<Vec<[f64; 3]>,
     });
     // GGX's compensation reads the BRDF's tables (group 0 of the sweep too).
     let tables = crate::passes::brdf_tables::BrdfTables::new(device);
+    tables.write_ggx_energy(&context.queue);
     let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
         label: Some("sweep"),
         layout: &pipeline.get_bind_group_layout(0),

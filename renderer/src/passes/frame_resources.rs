@@ -287,6 +287,11 @@ impl FrameResources {
         &self.brdf_tables
     }
 
+    /// The BRDF's tables, to fill one when a material first needs it.
+    pub fn brdf_tables_mut(&mut self) -> &mut BrdfTables {
+        &mut self.brdf_tables
+    }
+
     /// Changes whenever a buffer is replaced (the lights or the tile lists
     /// grew): a bind group built at another generation holds a stale buffer.
     pub fn generation(&self) -> u64 {

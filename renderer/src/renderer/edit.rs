@@ -111,6 +111,9 @@ impl Renderer {
                     &material,
                     &scene.textures,
                 );
+                self.frame
+                    .brdf_tables_mut()
+                    .ensure_ggx_energy(&self.queue, material.uses_multiscatter());
                 scene.material_values[index] = *material;
                 // A model the layout does not serve yet re-specializes it
                 // once, at the next frame (Renderer::ensure_layout). The set

@@ -402,6 +402,10 @@ impl Renderer {
             &self.frame.material_layout,
             scene,
         )?;
+        self.frame.brdf_tables_mut().ensure_ggx_energy(
+            &self.queue,
+            scene.materials.iter().any(Material::uses_multiscatter),
+        );
         let radius = scene
             .bounds()
             .map_or(1.0, |(lo, hi)| ((hi - lo).length() * 0.5).max(1e-3));

@@ -62,6 +62,12 @@ crate::for_each_param!(define_material);
 crate::for_each_param!(impl_param_access(Material, f32));
 
 impl Material {
+    /// Whether it shades with GGX's multiple-scattering compensation (the
+    /// flag set on a model that has it).
+    pub fn uses_multiscatter(&self) -> bool {
+        self.multiscatter && self.model.spec().multiscatter
+    }
+
     /// A material of `model` with default values.
     pub fn new(name: impl Into<String>, model: MaterialModel) -> Self {
         Material {

@@ -363,6 +363,28 @@ fn compensated_ggx_reflects_all_the_furnace_light_at_every_roughness() -> Result
             renderer.render(&fast_scene.camera, &view)?;
             fast.push(renderer.read_gbuffer_all()?);
         }
+        // The compensation turned on by an edit (the inspector's checkbox)
+        // lights exactly as uploaded with it: the renderer fills its table
+        // when a material first needs it.
+        let single: Vec<String> = materials
+            .iter()
+            .map(|m| m.replace(", multiscatter: true", ""))
+            .collect();
+        let edited_scene = furnace_scene(&single, IblPath::Filtered)?;
+        let mut edited = Renderer::for_scene(context, &edited_scene, view, WIDTH, HEIGHT)?;
+        edited.render(&edited_scene.camera, &view)?;
+        let compensated = furnace_scene(&materials, IblPath::Filtered)?;
+        for (index, material) in compensated.materials.iter().enumerate() {
+            edited.apply(ubershade_renderer::renderer::Edit::Material {
+                index,
+                material: Box::new(material.clone()),
+            })?;
+        }
+        edited.render(&edited_scene.camera, &view)?;
+        ensure!(
+            edited.read_gbuffer_all()?.final_radiance == fast[1].final_radiance,
+            "{backend}: compensated GGX turned on by an edit does not light as uploaded with it"
+        );
         let mut rows = vec!["| α | n·v | reference ± σ | prefiltered | filtered |".to_owned()];
         let (mut worst_reference, mut worst_prefiltered, mut worst_filtered) =
             (0.0f64, 0.0f64, 0.0f64);
