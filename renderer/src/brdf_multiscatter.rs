@@ -23,9 +23,10 @@
 //! on a midpoint grid of [`QUADRATURE_SIDE`]² points crowded towards the
 //! disc's rim, where a narrow lobe's long tail lies: the integrand
 //! `G2/G1(v)` is smooth and bounded). It is
-//! computed once per process, uploaded once per device as a storage buffer
-//! that every program evaluating a BRDF binds (`passes/brdf_tables.rs`; the
-//! generated module `ggx_energy` declares it), and read back bilinearly by
+//! computed once per process when first needed, written into a uniform
+//! buffer that every program evaluating a BRDF binds (`passes/brdf_tables.rs`,
+//! filled when a material first turns the compensation on; the generated
+//! module `ggx_energy` declares it), and read back bilinearly by
 //! [`single_scatter_albedo_lookup`], the CPU mirror of the shader's lookup.
 
 use std::f64::consts::PI;
