@@ -212,7 +212,7 @@ impl GpuBrdfEvaluator {
             return Ok(Vec::new());
         }
         let chunk = chunk.clamp(1, self.max_chunk).min(pairs.len());
-        if params.variant_bit() && params.model.spec().multiscatter {
+        if params.uses_multiscatter() {
             self.tables.write_ggx_energy(queue);
         }
         with_error_scopes(device, "BRDF evaluator dispatch failed", || {

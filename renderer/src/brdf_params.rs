@@ -78,6 +78,12 @@ impl BrdfParams {
         p
     }
 
+    /// Whether it shades with GGX's multiple-scattering compensation (the
+    /// flag set on a model that has it; [`Material::uses_multiscatter`]).
+    pub fn uses_multiscatter(&self) -> bool {
+        self.multiscatter && self.model.spec().multiscatter
+    }
+
     /// The model's variant bit ([`crate::material_models::MODEL_VARIANT_ON`]):
     /// the bounded normalization of a Ward model, the compensation of GGX.
     pub fn variant_bit(&self) -> bool {

@@ -219,7 +219,7 @@ fn model_violation(params: &BrdfParams) -> Option<&'static str> {
 /// The caption of a curve: its peak and, above `1 + EXCEED_TOLERANCE`, the
 /// violation and its known cause.
 pub fn caption(params: &BrdfParams, curve: &[[f64; 2]]) -> String {
-    let tolerance = if params.multiscatter && params.model.spec().multiscatter {
+    let tolerance = if params.uses_multiscatter() {
         EXCEED_TOLERANCE + COMPENSATION_TOLERANCE
     } else {
         EXCEED_TOLERANCE

@@ -125,7 +125,7 @@ pub fn furnace_albedo_towards(params: &BrdfParams, v: DVec3, samples: usize) -> 
         ..*params
     };
     let albedo = DVec3::from_array(directional_albedo_towards(&single, v, samples));
-    if !(params.multiscatter && params.model.spec().multiscatter) {
+    if !params.uses_multiscatter() {
         return albedo.to_array();
     }
     let clamped = super::brdf::brdf_clamp_params(params);
