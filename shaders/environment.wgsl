@@ -16,8 +16,9 @@ struct EnvironmentUniform {
     // Map size in texels.
     width: u32,
     height: u32,
-    // Index of this frame's first sample, and samples per pixel this frame.
-    sample_start: u32,
+    // The first workgroup row this dispatch covers, and samples it adds
+    // per pixel (ibl_reference.wgsl).
+    row_start: u32,
     samples: u32,
     // Radiance scale, and cos / sin of the yaw.
     intensity: f32,
@@ -26,9 +27,12 @@ struct EnvironmentUniform {
     // EnvironmentDistribution::floor and ::total.
     pdf_floor: f32,
     pdf_total: f32,
-    _pad0: u32,
-    _pad1: u32,
-    _pad2: u32,
+    // A pixel whose estimated display error is at most this stops
+    // sampling (0: never), the display being the view's exposure (times
+    // the radiance scale) and tone map (ibl_reference.wgsl).
+    error_target: f32,
+    display_scale: f32,
+    tonemap: u32,
 }
 
 @group(FULLSCREEN_GROUP) @binding(IBL_BINDING_ENVIRONMENT) var<storage, read> environment: EnvironmentUniform;

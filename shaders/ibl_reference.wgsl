@@ -1,20 +1,40 @@
-// import: gbuffer_read, surface_brdf, brdf_sampling, environment
+// import: gbuffer_read, surface_brdf, brdf_sampling, environment, color, tonemap
 // ibl_reference.wgsl — the reference path of environment light (DESIGN.md
-// §3.8; renderer/src/passes/ibl_reference.rs): per pixel, `environment.samples`
-// more Monte Carlo samples of L_o = ∫ f(l, v) L_env(l) max(n·l, 0) dl, each
-// one environment-sampled and one BRDF-sampled direction combined by
-// multiple importance sampling (power heuristic), added to the pixel's sums
-// in `accumulation`: per pixel two vec4, Σ estimate (rgb) and Σ estimate²
-// (rgb), so the mean and its variance can be read back. Sample k of a
-// pixel uses the k-th point of a 4-D additive recurrence (Roberts' R4:
-// fractional parts of k·α, α_i = φ₄^−i), shifted per pixel by a hash of its
-// coordinates: deterministic and low-discrepancy. The first frame after a
-// reset (sample_start 0) overwrites the sums.
+// §3.8; renderer/src/passes/ibl_reference.rs): per pixel of the workgroup
+// rows this dispatch covers (from `environment.row_start`),
+// `environment.samples` more Monte Carlo samples of
+// L_o = ∫ f(l, v) L_env(l) max(n·l, 0) dl, each one environment-sampled and
+// one BRDF-sampled direction combined by multiple importance sampling
+// (power heuristic), added to the pixel's sums in `accumulation`: per pixel
+// two vec4, (Σ estimate (rgb), N) and (Σ estimate² (rgb), Σ luminance²), so
+// the mean, its variance and the pixel's own sample count N are kept (the
+// sums start at zero: a restart clears the buffer). Sample k of a pixel
+// uses the k-th point of a 4-D additive recurrence (Roberts' R4: fractional
+// parts of k·α, α_i = φ₄^−i), shifted per pixel by a hash of its
+// coordinates: deterministic and low-discrepancy.
+//
+// Adaptive stopping: a lit pixel with at least IBL_ADAPTIVE_MIN_SAMPLES
+// samples whose estimated error is at most `environment.error_target` adds
+// none (a target of 0 never stops). The error is where the eye sees it: the
+// standard error of the mean luminance, carried through the view's
+// exposure, tone map and sRGB encoding (half the display difference of
+// mean ± one standard error, in [0, 1]), so a clipped highlight or a dark
+// pixel stops sooner than a mid-grey one of the same relative noise. Each
+// workgroup writes to `statistics` the sum of its lit pixels' errors, how
+// many are lit and how many still sample: the renderer reads them back for
+// the estimate the editor shows and stops on.
 //
 // Background pixels get the environment's radiance along their view ray,
 // the same every sample, so the mean is exact.
 
 @group(FULLSCREEN_GROUP) @binding(IBL_BINDING_ACCUMULATION) var<storage, read_write> accumulation: array<vec4<f32>>;
+// Per workgroup of the whole viewport (row-major): (Σ error, lit pixels,
+// pixels still sampling, 0).
+@group(FULLSCREEN_GROUP) @binding(IBL_BINDING_STATISTICS) var<storage, read_write> statistics: array<vec4<f32>>;
+
+var<workgroup> group_error: atomic<u32>;
+var<workgroup> group_lit: atomic<u32>;
+var<workgroup> group_active: atomic<u32>;
 
 // PCG hash (O'Neill), for the per-pixel shift of the sequence.
 fn ibl_hash(x: u32) -> u32 {
@@ -61,46 +81,108 @@ fn ibl_surface_sample(p: BrdfParams, n: vec3<f32>, t: vec3<f32>, b: vec3<f32>, v
     return radiance;
 }
 
-@compute @workgroup_size(IBL_WORKGROUP_SIZE, IBL_WORKGROUP_SIZE)
-fn ibl_main(@builtin(global_invocation_id) id: vec3<u32>) {
-    let size = vec2<u32>(reconstruct.viewport.xy);
-    if id.x >= size.x || id.y >= size.y {
-        return;
+// A luminance (normalized units) as the view shows it, in [0, 1].
+fn ibl_displayed(luminance: f32) -> f32 {
+    let shown = tonemap_channel(luminance * environment.display_scale, environment.tonemap);
+    return linear_to_srgb(vec3<f32>(shown)).x;
+}
+
+// The estimated display error of a pixel's mean from its sums (`sums` =
+// (Σ rgb, N), `squares` = (Σ rgb², Σ luminance²)): half the displayed
+// difference of mean ± one standard error; 1 below two samples.
+fn ibl_displayed_error(sums: vec4<f32>, squares: vec4<f32>) -> f32 {
+    let n = sums.w;
+    if n < 2.0 {
+        return 1.0;
     }
-    let pixel = vec2<i32>(id.xy);
-    let index = 2u * (id.y * size.x + id.x);
+    let mean = brdf_sampling_luminance(sums.rgb) / n;
+    let variance = max(squares.w / n - mean * mean, 0.0) * n / (n - 1.0);
+    let error = sqrt(variance / n);
+    return 0.5 * (ibl_displayed(mean + error) - ibl_displayed(max(mean - error, 0.0)));
+}
+
+// Adds this dispatch's samples to pixel `id`; returns (its error, 1 if it
+// is lit, 1 if it still samples).
+fn ibl_pixel(id: vec2<u32>, width: u32) -> vec3<f32> {
+    let pixel = vec2<i32>(id);
+    let index = 2u * (id.y * width + id.x);
+    var sums = accumulation[index];
+    var squares = accumulation[index + 1u];
+    let samples = environment.samples;
     let s = gbuffer_load(pixel);
-    var sum = vec3<f32>(0.0);
-    var sum_sq = vec3<f32>(0.0);
     let model = abs(s.material_id);
     if s.material_id == MATERIAL_BACKGROUND {
         let ndc = ndc_from_pixel(reconstruct, vec2<f32>(pixel) + 0.5);
         let ray = normalize(eye_from_ndc(reconstruct, ndc, -1.0));
         let radiance = environment_radiance(eye_to_world(ray));
-        sum = radiance * f32(environment.samples);
-        sum_sq = radiance * radiance * f32(environment.samples);
-    } else if model != MATERIAL_UNSHADED {
-        let p = surface_brdf_params(s);
-        var t = vec3<f32>(0.0);
-        var b = vec3<f32>(0.0);
-        if surface_has_tangent(s) {
-            t = surface_tangent(s);
-            b = surface_bitangent(s);
-        }
-        let v = normalize(-s.position);
-        let seed = ibl_hash(id.x + ibl_hash(id.y));
-        let shift = vec4<u32>(seed, ibl_hash(seed), ibl_hash(seed + 1u), ibl_hash(seed + 2u));
-        for (var k = 0u; k < environment.samples; k++) {
-            let estimate = ibl_surface_sample(p, s.normal, t, b, v, ibl_sequence(environment.sample_start + k, shift));
-            sum += estimate;
-            sum_sq += estimate * estimate;
-        }
+        sums += vec4<f32>(radiance, 1.0) * f32(samples);
+        squares += vec4<f32>(radiance * radiance, 0.0) * f32(samples);
+        accumulation[index] = sums;
+        accumulation[index + 1u] = squares;
+        return vec3<f32>(0.0);
     }
-    if environment.sample_start == 0u {
-        accumulation[index] = vec4<f32>(sum, 0.0);
-        accumulation[index + 1u] = vec4<f32>(sum_sq, 0.0);
-    } else {
-        accumulation[index] += vec4<f32>(sum, 0.0);
-        accumulation[index + 1u] += vec4<f32>(sum_sq, 0.0);
+    if model == MATERIAL_UNSHADED {
+        accumulation[index] = sums + vec4<f32>(0.0, 0.0, 0.0, f32(samples));
+        return vec3<f32>(0.0);
+    }
+    let target_error = environment.error_target;
+    let stops = target_error > 0.0 && sums.w >= f32(IBL_ADAPTIVE_MIN_SAMPLES);
+    if stops && ibl_displayed_error(sums, squares) <= target_error {
+        return vec3<f32>(ibl_displayed_error(sums, squares), 1.0, 0.0);
+    }
+    let p = surface_brdf_params(s);
+    var t = vec3<f32>(0.0);
+    var b = vec3<f32>(0.0);
+    if surface_has_tangent(s) {
+        t = surface_tangent(s);
+        b = surface_bitangent(s);
+    }
+    let v = normalize(-s.position);
+    let seed = ibl_hash(id.x + ibl_hash(id.y));
+    let shift = vec4<u32>(seed, ibl_hash(seed), ibl_hash(seed + 1u), ibl_hash(seed + 2u));
+    let first = u32(sums.w);
+    for (var k = 0u; k < samples; k++) {
+        let estimate = ibl_surface_sample(p, s.normal, t, b, v, ibl_sequence(first + k, shift));
+        let luminance = brdf_sampling_luminance(estimate);
+        sums += vec4<f32>(estimate, 1.0);
+        squares += vec4<f32>(estimate * estimate, luminance * luminance);
+    }
+    accumulation[index] = sums;
+    accumulation[index + 1u] = squares;
+    let error = ibl_displayed_error(sums, squares);
+    let converged = target_error > 0.0 && sums.w >= f32(IBL_ADAPTIVE_MIN_SAMPLES) && error <= target_error;
+    return vec3<f32>(error, 1.0, select(1.0, 0.0, converged));
+}
+
+@compute @workgroup_size(IBL_WORKGROUP_SIZE, IBL_WORKGROUP_SIZE)
+fn ibl_main(
+    @builtin(local_invocation_index) local: u32,
+    @builtin(workgroup_id) group: vec3<u32>,
+    @builtin(local_invocation_id) within: vec3<u32>,
+) {
+    if local == 0u {
+        atomicStore(&group_error, 0u);
+        atomicStore(&group_lit, 0u);
+        atomicStore(&group_active, 0u);
+    }
+    workgroupBarrier();
+    let size = vec2<u32>(reconstruct.viewport.xy);
+    let group_row = group.y + environment.row_start;
+    let id = vec2<u32>(group.x, group_row) * IBL_WORKGROUP_SIZE + within.xy;
+    if id.x < size.x && id.y < size.y {
+        let result = ibl_pixel(id, size.x);
+        atomicAdd(&group_error, u32(round(result.x * IBL_ERROR_FIXED_POINT)));
+        atomicAdd(&group_lit, u32(result.y));
+        atomicAdd(&group_active, u32(result.z));
+    }
+    workgroupBarrier();
+    if local == 0u {
+        let groups_x = (size.x + IBL_WORKGROUP_SIZE - 1u) / IBL_WORKGROUP_SIZE;
+        statistics[group_row * groups_x + group.x] = vec4<f32>(
+            f32(atomicLoad(&group_error)) / IBL_ERROR_FIXED_POINT,
+            f32(atomicLoad(&group_lit)),
+            f32(atomicLoad(&group_active)),
+            0.0,
+        );
     }
 }

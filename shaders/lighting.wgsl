@@ -16,9 +16,7 @@ struct ShadingUniform {
     tiles_x: u32,
     // Light indices each tile's list has room for.
     tile_capacity: u32,
-    // Environment samples accumulated per pixel (ubershader_environment.wgsl
-    // divides the reference path's sums by it; 0 without an environment).
-    environment_samples: u32,
+    _pad: u32,
     // 1 when background pixels show the environment.
     environment_background: u32,
     // The environment passes compute radiance divided by this power of two

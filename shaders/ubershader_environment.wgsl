@@ -2,7 +2,8 @@
 // ubershader_environment.wgsl — the ubershader of a scene with an
 // environment (entry point fs_environment): the point lights and ambient as
 // in ubershader.wgsl, plus the mean of the reference path's accumulated
-// samples (ibl_reference.wgsl) at the pixel, Σ / shading.environment_samples;
+// samples (ibl_reference.wgsl) at the pixel, Σ / N with the pixel's own
+// count N (refinement slices and adaptive stopping give pixels different N);
 // background pixels show the environment where shading.environment_background
 // is 1. The mean is in the map's normalized units (environment_denormalize).
 // A scene without an environment never compiles this module.
@@ -12,7 +13,8 @@
 fn environment_mean(pixel: vec2<i32>) -> vec3<f32> {
     let width = u32(reconstruct.viewport.x);
     let index = 2u * (u32(pixel.y) * width + u32(pixel.x));
-    return environment_accumulation[index].rgb / f32(max(shading.environment_samples, 1u));
+    let sums = environment_accumulation[index];
+    return sums.rgb / max(sums.w, 1.0);
 }
 
 @fragment

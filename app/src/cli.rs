@@ -180,7 +180,10 @@ pub struct BenchArgs {
     /// What lights the frames: `point` (the point-light sweep, the default)
     /// or `ibl` (the environment paths on material-test under the sky:
     /// reference at 1/4/16/64/256 spp, prefiltered and filtered at 8/16/32/64 samples, against a converged
-    /// 4096-spp reference, and the one-point-light baseline).
+    /// 4096-spp reference, and the one-point-light baseline) or `convergence` (the editor's
+    /// reference path on material-test under the sky at --size, before and after its scheduler:
+    /// seconds until the shown image is within mean FLIP 0.01 of a 1024-spp reference;
+    /// convergence.json and convergence.md).
     #[arg(long, default_value = "point")]
     pub lighting: String,
 }

@@ -140,9 +140,7 @@ pub struct ShadingUniform {
     pub tiles_x: u32,
     /// Light indices each tile's list has room for.
     pub tile_capacity: u32,
-    /// Environment samples accumulated per pixel (the reference path's
-    /// divisor; 0 without an environment).
-    pub environment_samples: u32,
+    pub _pad: u32,
     /// 1 when background pixels show the environment.
     pub environment_background: u32,
     /// The environment's radiance scale and f32's largest ÷ it

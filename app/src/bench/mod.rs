@@ -1,11 +1,13 @@
 //! The measurement behind `ubershade bench` (`commands/bench/`) and the
 //! editor's Performance window (`editor/performance.rs`): the measuring
 //! loops ([`measure`]: point lights; [`ibl`]: environment light, with the
-//! per-model error table of [`ibl_models`]; [`floor`]:
+//! per-model error table of [`ibl_models`]; [`convergence`]: the editor's
+//! reference path until it converges; [`floor`]:
 //! the g-buffer's physical limit) and the
 //! report they fill (`bench.json`, [`record`]).
 //! Shared by both, so it imports from neither.
 
+pub mod convergence;
 pub mod floor;
 pub mod ibl;
 pub mod ibl_models;

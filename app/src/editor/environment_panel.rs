@@ -27,6 +27,7 @@ use ubershade_renderer::environment::{
     MAX_FILTERED_SAMPLES,
 };
 use ubershade_renderer::passes::ibl_prefilter::PrefilterTimes;
+use ubershade_renderer::renderer::ReferenceEstimate;
 use ubershade_renderer::scene::ViewMode;
 
 use super::loading::{DialogResult, pick_environment};
@@ -37,8 +38,38 @@ use super::state::EditorState;
 pub struct EnvironmentStatus {
     /// Reference samples per pixel accumulated.
     pub samples: u32,
+    /// The reference path's estimate of its error, once it refined.
+    pub estimate: Option<ReferenceEstimate>,
+    /// Whether the reference path is still refining.
+    pub refining: bool,
     /// The prefiltered path's build times, once built.
     pub prefilter: Option<PrefilterTimes>,
+}
+
+/// What the window's reference controls change.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct ReferenceControls {
+    /// Reset was clicked: restart the accumulation.
+    pub restart: bool,
+    /// The relative error the reference path stops at (0: at the sample
+    /// target only).
+    pub error_target: f32,
+}
+
+/// The status text of the reference path's estimate: "±0.8 %", and
+/// whether it still refines or stopped under `target`.
+pub fn estimate_label(estimate: &ReferenceEstimate, refining: bool, target: f32) -> String {
+    let error = format!("±{:.1} %", estimate.mean_error * 100.0);
+    if refining {
+        format!(
+            "{error}, refining ({} px sampling)",
+            estimate.sampling_pixels
+        )
+    } else if estimate.converged(target) {
+        format!("{error}, converged")
+    } else {
+        format!("{error}, stopped at the sample target")
+    }
 }
 
 /// The window's state between frames.
@@ -112,14 +143,14 @@ impl EnvironmentPanel {
         ctx: &egui::Context,
         state: &mut EditorState,
         status: EnvironmentStatus,
-        restart: &mut bool,
+        controls: &mut ReferenceControls,
         now: f64,
     ) {
         let mut open = self.open;
         windows::window(ctx, "Environment")
             .open(&mut open)
             .resizable(false)
-            .show(ctx, |ui| self.contents(ui, state, status, restart, now));
+            .show(ctx, |ui| self.contents(ui, state, status, controls, now));
         self.open = open;
     }
 
@@ -128,7 +159,7 @@ impl EnvironmentPanel {
         ui: &mut egui::Ui,
         state: &mut EditorState,
         status: EnvironmentStatus,
-        restart: &mut bool,
+        controls: &mut ReferenceControls,
         now: f64,
     ) {
         let current = state.scene.environment.clone();
@@ -212,8 +243,37 @@ impl EnvironmentPanel {
                 )
                 .labelled_by(label.id);
                 if ui.button("Reset").clicked() {
-                    *restart = true;
+                    controls.restart = true;
                 }
+            });
+            ui.horizontal(|ui| {
+                let label = ui.label("Stop at estimated error");
+                let mut percent = controls.error_target * 100.0;
+                let changed = ui
+                    .add(
+                        egui::DragValue::new(&mut percent)
+                            .range(0.0..=10.0)
+                            .speed(0.05)
+                            .max_decimals(2)
+                            .prefix("±")
+                            .suffix(" %"),
+                    )
+                    .labelled_by(label.id)
+                    .on_hover_text(
+                        "Each pixel stops sampling once the standard error of its mean is under this \
+                         fraction of it, and the image once the mean error is: 0 samples to the target",
+                    )
+                    .changed();
+                if changed {
+                    controls.error_target = (percent / 100.0).clamp(0.0, 0.1);
+                }
+            });
+            ui.label(match &status.estimate {
+                Some(estimate) => format!(
+                    "Estimated error {}",
+                    estimate_label(estimate, status.refining, controls.error_target)
+                ),
+                None => "Estimated error: after the first refinement".to_owned(),
             });
         }
         if environment.path == IblPath::Prefiltered || comparing {

@@ -539,15 +539,29 @@ impl EditorApp {
                     .viewport
                     .renderer()
                     .map_or(0, ubershade_renderer::Renderer::environment_samples),
+                estimate: self
+                    .viewport
+                    .renderer()
+                    .and_then(ubershade_renderer::Renderer::environment_estimate),
+                refining: self
+                    .viewport
+                    .renderer()
+                    .is_some_and(|r| r.environment_refining(&self.state.scene.view)),
                 prefilter: self
                     .viewport
                     .renderer()
                     .and_then(ubershade_renderer::Renderer::environment_prefilter_times),
             };
-            let mut restart = false;
+            let mut controls = environment_panel::ReferenceControls {
+                restart: false,
+                error_target: self.viewport.error_target,
+            };
             self.environment
-                .window(&ctx, &mut self.state, status, &mut restart, now);
-            if restart && let Some(renderer) = self.viewport.renderer_mut() {
+                .window(&ctx, &mut self.state, status, &mut controls, now);
+            self.viewport.error_target = controls.error_target;
+            if controls.restart
+                && let Some(renderer) = self.viewport.renderer_mut()
+            {
                 renderer.restart_environment();
             }
         }

@@ -2,7 +2,8 @@
 //! viewport's size and whether adaptive resolution is active, the adapter,
 //! device-loss and layout-fault notes, light count, g-buffer bytes per
 //! pixel, flagged tangents, the view, the unsaved flag and the loader's
-//! progress.
+//! progress, and the reference path's samples and estimated error while
+//! it lights the view.
 
 use eframe::egui;
 
@@ -46,6 +47,26 @@ impl EditorApp {
                     "g-buffer layout failed: previous in use",
                 )
                 .on_hover_text(fault);
+            }
+            if let Some(renderer) = self.viewport.renderer()
+                && renderer.layout().environment.reference()
+                && let Some(estimate) = renderer.environment_estimate()
+            {
+                ui.separator();
+                let refining = renderer.environment_refining(&scene.view);
+                ui.label(format!(
+                    "reference {} spp {}",
+                    renderer.environment_samples(),
+                    super::environment_panel::estimate_label(
+                        &estimate,
+                        refining,
+                        self.viewport.error_target
+                    )
+                ))
+                .on_hover_text(
+                    "The reference path's estimated error: the mean over the lit pixels of \
+                     each pixel's standard error relative to its mean",
+                );
             }
             ui.separator();
             ui.label(format!("{lights} lights"));

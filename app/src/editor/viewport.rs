@@ -17,7 +17,7 @@
 //!   still works, else on a fresh device from [`GpuContext::headless`],
 //!   whose image reaches egui as a CPU-uploaded texture.
 
-use std::time::Instant;
+use std::time::{Duration, Instant};
 
 use eframe::egui;
 use eframe::egui_wgpu::{self, wgpu};
@@ -25,6 +25,9 @@ use ubershade_renderer::gbuffer::ModelSet;
 use ubershade_renderer::gpu::{GpuContext, required_limits};
 use ubershade_renderer::gpu_faults::RenderDevice;
 use ubershade_renderer::readback::ReadbackImage;
+use ubershade_renderer::renderer::{
+    DEFAULT_ERROR_TARGET, DisplaySchedule, REFINE_BUDGET_PER_UI_FRAME_S,
+};
 use ubershade_renderer::scene::ViewMode;
 use ubershade_renderer::{Renderer, RendererConfig};
 
@@ -81,6 +84,11 @@ pub struct Viewport {
     pub load_to_first_frame: Option<f64>,
     /// Lower resolution during slow drags (`adaptive.rs`).
     pub adaptive: AdaptiveResolution,
+    /// When the reference path's refined sums are drawn next.
+    display_schedule: DisplaySchedule,
+    /// The relative error at which the reference path stops (the
+    /// Environment window sets it; 0: at the sample target).
+    pub error_target: f32,
 }
 
 impl Viewport {
@@ -130,6 +138,8 @@ impl Viewport {
             edits_applied: 0,
             load_to_first_frame: None,
             adaptive: AdaptiveResolution::default(),
+            display_schedule: DisplaySchedule::default(),
+            error_target: DEFAULT_ERROR_TARGET,
         }
     }
 
@@ -379,6 +389,30 @@ impl Viewport {
             ctx.request_repaint();
         }
         renderer.resize(width, height);
+        renderer.set_environment_refinement(true);
+        renderer.set_environment_error_target(self.error_target);
+        let now = ctx.input(|i| i.time);
+        let (camera, view) = (&state.scene.camera, &state.scene.view);
+        let current = renderer.frame_is_current(camera, view);
+        // The reference path refines between frames; the frame is drawn
+        // again only at the display schedule's times (or on any change).
+        if self.compare.held().is_none()
+            && current
+            && renderer.environment_refining(view)
+            && !self.display_schedule.due(now)
+        {
+            let budget = Duration::from_secs_f64(REFINE_BUDGET_PER_UI_FRAME_S);
+            // A lost device is rebuilt by the next frame (check_device).
+            if let Err(e) = renderer.refine_environment(view, budget)
+                && renderer.device_lost().is_none()
+            {
+                self.error = Some(e.to_string());
+                return;
+            }
+            ctx.request_repaint_after(REFINE_REPAINT_DELAY);
+            self.paint(ui, response.rect, render_state);
+            return;
+        }
         let start = Instant::now();
         if let Err(e) = renderer.render(&state.scene.camera, &state.scene.view) {
             if renderer.layout_fault().is_some() {
@@ -418,9 +452,26 @@ impl Viewport {
         }
         // Both sides' cost while comparing (adaptive resolution reads it).
         self.frame_ms = start.elapsed().as_secs_f32() * 1e3;
-        let Some(render_state) = render_state else {
+        if renderer.environment_refining(&state.scene.view) {
+            self.display_schedule.displayed(now, !current);
+            ctx.request_repaint_after(REFINE_REPAINT_DELAY);
+        }
+        self.paint(ui, response.rect, render_state);
+    }
+
+    /// Shows the renderer's last output in `rect` (through the compare
+    /// split while comparing).
+    fn paint(
+        &mut self,
+        ui: &mut egui::Ui,
+        rect: egui::Rect,
+        render_state: Option<&egui_wgpu::RenderState>,
+    ) {
+        let (Some(render_state), Some(renderer)) = (render_state, self.renderer.as_ref()) else {
             return;
         };
+        let ctx = ui.ctx().clone();
+        let native = matches!(self.display, Display::Native(_));
         let id = match &mut self.display {
             Display::Native(texture) => native_texture(render_state, renderer, texture),
             Display::Cpu(texture) => match renderer.read_output() {
@@ -431,20 +482,21 @@ impl Viewport {
                 }
             },
         };
-        if !(native
-            && self
-                .compare
-                .paint(ui, response.rect, Some(render_state), id))
-        {
+        if !(native && self.compare.paint(ui, rect, Some(render_state), id)) {
             ui.painter().image(
                 id,
-                response.rect,
+                rect,
                 egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0)),
                 egui::Color32::WHITE,
             );
         }
     }
 }
+
+/// The pause between two UI frames of a refinement: the event loop reads
+/// input in it (and a test harness settles: it waits only for immediate
+/// repaints).
+const REFINE_REPAINT_DELAY: Duration = Duration::from_millis(1);
 
 /// The renderer's configuration for the document at `size`.
 fn renderer_config((width, height): (u32, u32), state: &EditorState) -> RendererConfig {

@@ -33,12 +33,10 @@ pub struct ShadingConstants {
     pub environment: EnvironmentShading,
 }
 
-/// The environment as the shading uniform carries it (no samples and a
-/// scale of one without one).
+/// The environment as the shading uniform carries it (a scale of one
+/// without one).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct EnvironmentShading {
-    /// Samples per pixel the reference path has accumulated.
-    pub samples: u32,
     /// Background pixels show the environment.
     pub background: bool,
     /// What the environment passes' normalized radiance is multiplied by.
@@ -48,7 +46,6 @@ pub struct EnvironmentShading {
 impl Default for EnvironmentShading {
     fn default() -> Self {
         EnvironmentShading {
-            samples: 0,
             background: false,
             radiance_scale: crate::passes::ibl_reference::RadianceScale::ONE,
         }
@@ -329,7 +326,7 @@ impl FrameResources {
             tiled: u32::from(tiles.tiled),
             tiles_x: tiles.tiles_x,
             tile_capacity: tiles.capacity,
-            environment_samples: environment.samples,
+            _pad: 0,
             environment_background: u32::from(environment.background),
             environment_scale: environment.radiance_scale.scale,
             environment_scale_limit: environment.radiance_scale.limit,

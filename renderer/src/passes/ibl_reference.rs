@@ -28,9 +28,18 @@ pub const IBL_WORKGROUP_SIZE: u32 = 8;
 /// Roberts' R4 sequence: α_i = φ₄^−(i+1) (φ₄ = 1.16730397826, the
 /// positive root of x⁵ = x + 1) as 32-bit fixed-point fractions.
 pub const IBL_R4_ALPHA: [u32; 4] = [3_679_390_609, 3_152_041_523, 2_700_274_806, 2_313_257_605];
-/// Bytes of accumulated sums per pixel: Σ estimate and Σ estimate², each
-/// an RGBA f32 vector.
+/// Bytes of accumulated sums per pixel: (Σ estimate (rgb), N) and
+/// (Σ estimate² (rgb), Σ luminance²), each an RGBA f32 vector.
 pub const ACCUMULATION_BYTES_PER_PIXEL: u64 = 32;
+/// Bytes of statistics per workgroup: (Σ relative error, lit pixels,
+/// pixels still sampling, 0) as f32.
+pub const STATISTICS_BYTES_PER_WORKGROUP: u64 = 16;
+/// Samples a pixel takes before its own variance may stop it (fewer give
+/// an estimate of the error too rough to trust: a sun not yet drawn).
+pub const IBL_ADAPTIVE_MIN_SAMPLES: u32 = 16;
+/// Fixed-point scale of the per-pixel errors a workgroup sums with
+/// integer atomics (64 pixels × an error of at most 1 × 2²⁰ fits in u32).
+pub const IBL_ERROR_FIXED_POINT: f32 = 1_048_576.0;
 
 /// The least probability either lobe of the BRDF-sampling mixture gets
 /// when both exist (`shaders/brdf_sampling.wgsl`): a faint diffuse or
@@ -38,17 +47,21 @@ pub const ACCUMULATION_BYTES_PER_PIXEL: u64 = 32;
 pub const BRDF_SAMPLING_MIN_LOBE_PROBABILITY: f32 = 0.1;
 
 /// `(WGSL name, value)` of the f32 constants.
-pub fn wgsl_f32_constants() -> [(&'static str, f32); 1] {
-    [(
-        "BRDF_SAMPLING_MIN_LOBE_PROBABILITY",
-        BRDF_SAMPLING_MIN_LOBE_PROBABILITY,
-    )]
+pub fn wgsl_f32_constants() -> [(&'static str, f32); 2] {
+    [
+        (
+            "BRDF_SAMPLING_MIN_LOBE_PROBABILITY",
+            BRDF_SAMPLING_MIN_LOBE_PROBABILITY,
+        ),
+        ("IBL_ERROR_FIXED_POINT", IBL_ERROR_FIXED_POINT),
+    ]
 }
 
 /// `(WGSL name, value)` of the u32 constants above.
-pub fn wgsl_u32_constants() -> [(&'static str, u32); 5] {
+pub fn wgsl_u32_constants() -> [(&'static str, u32); 6] {
     [
         ("IBL_WORKGROUP_SIZE", IBL_WORKGROUP_SIZE),
+        ("IBL_ADAPTIVE_MIN_SAMPLES", IBL_ADAPTIVE_MIN_SAMPLES),
         ("IBL_R4_ALPHA_0", IBL_R4_ALPHA[0]),
         ("IBL_R4_ALPHA_1", IBL_R4_ALPHA[1]),
         ("IBL_R4_ALPHA_2", IBL_R4_ALPHA[2]),
@@ -63,14 +76,16 @@ pub struct EnvironmentUniform {
     pub eye_to_world: [[f32; 4]; 3],
     pub width: u32,
     pub height: u32,
-    pub sample_start: u32,
+    pub row_start: u32,
     pub samples: u32,
     pub intensity: f32,
     pub rotation_cos: f32,
     pub rotation_sin: f32,
     pub pdf_floor: f32,
     pub pdf_total: f32,
-    pub _pad: [u32; 3],
+    pub error_target: f32,
+    pub display_scale: f32,
+    pub tonemap: u32,
 }
 
 /// How the passes turn the normalized radiance they compute back into
@@ -118,6 +133,7 @@ pub struct EnvironmentBuffers {
     cdf: wgpu::Buffer,
     uniform: wgpu::Buffer,
     accumulation: wgpu::Buffer,
+    statistics: wgpu::Buffer,
     accumulation_pixels: (u32, u32),
     /// Changes when a buffer is replaced (the sums after a resize).
     generation: u64,
@@ -132,13 +148,41 @@ fn storage_buffer(device: &wgpu::Device, label: &str, bytes: &[u8]) -> wgpu::Buf
     })
 }
 
-fn accumulation_buffer(device: &wgpu::Device, (width, height): (u32, u32)) -> wgpu::Buffer {
+/// Workgroups of the reference pass across and down a `size` viewport.
+pub fn workgroup_grid((width, height): (u32, u32)) -> (u32, u32) {
+    (
+        width.div_ceil(IBL_WORKGROUP_SIZE),
+        height.div_ceil(IBL_WORKGROUP_SIZE),
+    )
+}
+
+/// A zeroed buffer of sums the reference pass adds to and the CPU reads.
+fn sums_buffer(device: &wgpu::Device, label: &str, size: u64) -> wgpu::Buffer {
     device.create_buffer(&wgpu::BufferDescriptor {
-        label: Some("environment sums"),
-        size: (u64::from(width) * u64::from(height) * ACCUMULATION_BYTES_PER_PIXEL).max(32),
-        usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC,
+        label: Some(label),
+        size: size.max(32),
+        usage: wgpu::BufferUsages::STORAGE
+            | wgpu::BufferUsages::COPY_SRC
+            | wgpu::BufferUsages::COPY_DST,
         mapped_at_creation: false,
     })
+}
+
+/// The per-pixel sums and per-workgroup statistics of a `size` viewport.
+fn accumulation_buffers(device: &wgpu::Device, size: (u32, u32)) -> (wgpu::Buffer, wgpu::Buffer) {
+    let (groups_x, groups_y) = workgroup_grid(size);
+    (
+        sums_buffer(
+            device,
+            "environment sums",
+            u64::from(size.0) * u64::from(size.1) * ACCUMULATION_BYTES_PER_PIXEL,
+        ),
+        sums_buffer(
+            device,
+            "environment statistics",
+            u64::from(groups_x) * u64::from(groups_y) * STATISTICS_BYTES_PER_WORKGROUP,
+        ),
+    )
 }
 
 impl EnvironmentBuffers {
@@ -152,6 +196,7 @@ impl EnvironmentBuffers {
         let map = &map.normalized(scale);
         let distribution = EnvironmentDistribution::new(map);
         let texels: Vec<[f32; 4]> = map.texels.iter().map(|t| [t[0], t[1], t[2], 0.0]).collect();
+        let (accumulation, statistics) = accumulation_buffers(device, size);
         let cdf: Vec<f32> = distribution
             .row_cdf
             .iter()
@@ -175,7 +220,8 @@ impl EnvironmentBuffers {
                 usage: CONTROL_FLOW_CONSTANTS_USAGE,
                 mapped_at_creation: false,
             }),
-            accumulation: accumulation_buffer(device, size),
+            accumulation,
+            statistics,
             accumulation_pixels: size,
             generation: 0,
         }
@@ -184,7 +230,7 @@ impl EnvironmentBuffers {
     /// Sizes the sums for a `size` viewport (replacing them on a change).
     pub fn ensure_size(&mut self, device: &wgpu::Device, size: (u32, u32)) {
         if self.accumulation_pixels != size {
-            self.accumulation = accumulation_buffer(device, size);
+            (self.accumulation, self.statistics) = accumulation_buffers(device, size);
             self.accumulation_pixels = size;
             self.generation += 1;
         }
@@ -253,15 +299,25 @@ impl EnvironmentBuffers {
         &self.accumulation
     }
 
-    /// Writes this frame's constants: `samples` more per pixel starting at
-    /// sample `sample_start`, with the eye → world rotation `eye_to_world`
-    /// (columns).
+    /// The per-workgroup statistics.
+    pub fn statistics(&self) -> &wgpu::Buffer {
+        &self.statistics
+    }
+
+    /// Zeroes the sums and statistics (a restart), before this frame's pass.
+    pub fn clear(&self, encoder: &mut wgpu::CommandEncoder) {
+        encoder.clear_buffer(&self.accumulation, 0, None);
+        encoder.clear_buffer(&self.statistics, 0, None);
+    }
+
+    /// Writes a dispatch's constants: `samples` more per pixel of the rows
+    /// `dispatch` covers, pixels at or under `error_target` stopping (0:
+    /// none), with the eye → world rotation `eye_to_world` (columns).
     pub fn write(
         &self,
         queue: &wgpu::Queue,
         eye_to_world: [[f32; 3]; 3],
-        sample_start: u32,
-        samples: u32,
+        dispatch: ReferenceDispatch,
     ) {
         let (sin, cos) = self.settings.rotation_deg.to_radians().sin_cos();
         let column = |c: [f32; 3]| [c[0], c[1], c[2], 0.0];
@@ -269,18 +325,66 @@ impl EnvironmentBuffers {
             eye_to_world: eye_to_world.map(column),
             width: self.map_size.0,
             height: self.map_size.1,
-            sample_start,
-            samples,
+            row_start: dispatch.row_start,
+            samples: dispatch.samples,
             intensity: self.settings.intensity,
             rotation_cos: cos,
             rotation_sin: sin,
             pdf_floor: self.floor,
             pdf_total: self.total,
-            _pad: [0; 3],
+            error_target: dispatch.error_target,
+            display_scale: (f64::from(dispatch.display.exposure)
+                * f64::from(self.radiance_scale.scale))
+            .min(f64::from(f32::MAX)) as f32,
+            tonemap: dispatch.display.tonemap.id(),
         };
         queue.write_buffer(&self.uniform, 0, bytemuck::bytes_of(&uniform));
         if let Some(filtered) = &self.filtered {
             filtered.write_samples(queue, self.settings.filtered_samples);
+        }
+    }
+}
+
+/// How the view shows radiance: what a pixel's display error is measured
+/// through.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DisplayMapping {
+    /// 2^EV.
+    pub exposure: f32,
+    pub tonemap: crate::tonemap::ToneMap,
+}
+
+impl Default for DisplayMapping {
+    fn default() -> Self {
+        DisplayMapping {
+            exposure: 1.0,
+            tonemap: crate::tonemap::ToneMap::default(),
+        }
+    }
+}
+
+/// What one dispatch of the reference pass does: `samples` more per pixel
+/// in the workgroup rows `row_start .. row_start + rows`, a pixel whose
+/// estimated display error (through `display`) is at most `error_target`
+/// adding none (0: every pixel samples).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ReferenceDispatch {
+    pub row_start: u32,
+    pub rows: u32,
+    pub samples: u32,
+    pub error_target: f32,
+    pub display: DisplayMapping,
+}
+
+impl ReferenceDispatch {
+    /// `samples` more for every pixel of a `size` viewport, none stopping.
+    pub fn whole(size: (u32, u32), samples: u32) -> Self {
+        ReferenceDispatch {
+            row_start: 0,
+            rows: workgroup_grid(size).1,
+            samples,
+            error_target: 0.0,
+            display: DisplayMapping::default(),
         }
     }
 }
@@ -310,6 +414,7 @@ impl IblReferencePass {
         entries.push(storage_entry(slots::IBL_BINDING_ENVIRONMENT, compute, true));
         entries.push(storage_entry(slots::IBL_BINDING_TEXELS, compute, true));
         entries.push(storage_entry(slots::IBL_BINDING_CDF, compute, true));
+        entries.push(storage_entry(slots::IBL_BINDING_STATISTICS, compute, false));
         entries.push(BrdfTables::layout_entry(compute));
         let bind_group_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("environment reference"),
@@ -352,6 +457,7 @@ impl IblReferencePass {
             (slots::IBL_BINDING_ENVIRONMENT, &environment.uniform),
             (slots::IBL_BINDING_TEXELS, &environment.texels),
             (slots::IBL_BINDING_CDF, &environment.cdf),
+            (slots::IBL_BINDING_STATISTICS, &environment.statistics),
         ] {
             entries.push(wgpu::BindGroupEntry {
                 binding,
@@ -366,9 +472,14 @@ impl IblReferencePass {
         }));
     }
 
-    /// Adds this frame's samples to the sums (after the geometry pass,
-    /// before the ubershader).
-    pub fn encode(&self, encoder: &mut wgpu::CommandEncoder, targets: &RenderTargets) {
+    /// Adds the samples of `dispatch` (whose constants were written) to the
+    /// sums (after the geometry pass, before the ubershader).
+    pub fn encode(
+        &self,
+        encoder: &mut wgpu::CommandEncoder,
+        targets: &RenderTargets,
+        dispatch: ReferenceDispatch,
+    ) {
         let Some(bind_group) = &self.bind_group else {
             return;
         };
@@ -378,10 +489,12 @@ impl IblReferencePass {
         });
         pass.set_pipeline(&self.pipeline);
         pass.set_bind_group(slots::FULLSCREEN_GROUP, bind_group, &[]);
-        pass.dispatch_workgroups(
-            targets.width.div_ceil(IBL_WORKGROUP_SIZE),
-            targets.height.div_ceil(IBL_WORKGROUP_SIZE),
-            1,
-        );
+        let (groups_x, groups_y) = workgroup_grid((targets.width, targets.height));
+        let rows = dispatch
+            .rows
+            .min(groups_y.saturating_sub(dispatch.row_start));
+        if rows > 0 {
+            pass.dispatch_workgroups(groups_x, rows, 1);
+        }
     }
 }

@@ -12,7 +12,9 @@ use crate::error::Result;
 use crate::gbuffer::EnvironmentLighting;
 use crate::loading::TextureLimits;
 use crate::passes::frame_resources::EnvironmentShading;
-use crate::passes::ibl_reference::{ACCUMULATION_BYTES_PER_PIXEL, EnvironmentBuffers};
+use crate::passes::ibl_reference::{
+    ACCUMULATION_BYTES_PER_PIXEL, EnvironmentBuffers, ReferenceDispatch,
+};
 use crate::scene::OrbitCamera;
 
 /// Samples per pixel a frame adds by default (the editor's pace: on
@@ -37,14 +39,31 @@ pub(super) struct AccumulationKey {
 /// The reference path's progress.
 #[derive(Clone, Copy, Debug, Default)]
 pub(super) struct EnvironmentProgress {
-    /// Samples per pixel accumulated (after this frame's).
-    pub samples: u32,
-    /// Samples this frame adds (0: converged to the target, nothing to do).
-    pub frame_samples: u32,
+    /// Samples dispatched since the restart, summed over the pixels (a
+    /// refinement slice covers only some rows; a converged pixel that adds
+    /// none still counts its dispatch).
+    pub pixel_samples: u64,
+    /// What this frame's pass adds (`None`: nothing to do).
+    pub frame_dispatch: Option<ReferenceDispatch>,
+    /// The sums must be zeroed before this frame's pass (a restart).
+    pub clear: bool,
     pub key: Option<AccumulationKey>,
     /// Bumped by every edit and upload.
     pub epoch: u64,
     pub samples_per_frame: u32,
+    /// The last frame's eye → world rotation (columns), which refinement
+    /// slices between frames sample under too.
+    pub eye_to_world: [[f32; 3]; 3],
+    /// Refinement between frames (`environment_refine.rs`).
+    pub refinement: super::environment_refine::Refinement,
+}
+
+impl EnvironmentProgress {
+    /// Samples per pixel dispatched to the whole viewport of `pixels`
+    /// pixels (rounded down).
+    pub fn samples(&self, pixels: u64) -> u32 {
+        u32::try_from(self.pixel_samples / pixels.max(1)).unwrap_or(u32::MAX)
+    }
 }
 
 /// The per-pixel statistics of the reference path, read back.
@@ -52,11 +71,12 @@ pub(super) struct EnvironmentProgress {
 pub struct EnvironmentSums {
     pub width: u32,
     pub height: u32,
-    /// Samples per pixel.
+    /// Samples per pixel dispatched to the whole viewport.
     pub samples: u32,
-    /// Per pixel: Σ estimate (rgb) and Σ estimate² (rgb), in the map's
-    /// normalized units (radiance ÷ `radiance_scale`).
-    pub sums: Vec<([f32; 3], [f32; 3])>,
+    /// Per pixel: Σ estimate (rgb), Σ estimate² (rgb) and the pixel's own
+    /// sample count, in the map's normalized units (radiance ÷
+    /// `radiance_scale`).
+    pub sums: Vec<([f32; 3], [f32; 3], u32)>,
     /// What an estimate is multiplied by to be radiance
     /// (`EnvironmentMap::radiance_scale`; 1 for maps below 2¹⁴).
     pub radiance_scale: f64,
@@ -66,8 +86,8 @@ impl EnvironmentSums {
     /// Mean radiance of pixel (x, y) and the standard error of that mean
     /// per channel (√(sample variance / N)).
     pub fn mean_and_error(&self, x: u32, y: u32) -> ([f64; 3], [f64; 3]) {
-        let (sum, sum_sq) = self.sums[(y * self.width + x) as usize];
-        let n = f64::from(self.samples.max(1));
+        let (sum, sum_sq, count) = self.sums[(y * self.width + x) as usize];
+        let n = f64::from(count.max(1));
         let mean = sum.map(|s| f64::from(s) / n);
         let error = [0, 1, 2].map(|c| {
             let variance = (f64::from(sum_sq[c]) / n - mean[c] * mean[c]).max(0.0);
@@ -107,14 +127,19 @@ impl Renderer {
         ))
     }
 
-    /// Samples per pixel each frame adds (clamped to 1..=[`MAX_SAMPLES_PER_FRAME`]).
+    /// Samples per pixel each frame adds (clamped to 1..=[`MAX_SAMPLES_PER_FRAME`];
+    /// with refinement between frames, only the first frame after a restart
+    /// adds them).
     pub fn set_environment_samples_per_frame(&mut self, samples: u32) {
         self.environment_progress.samples_per_frame = samples.clamp(1, MAX_SAMPLES_PER_FRAME);
     }
 
     /// Restarts the reference path's accumulation at the next frame.
     pub fn restart_environment(&mut self) {
-        self.environment_progress.epoch += 1;
+        let progress = &mut self.environment_progress;
+        progress.epoch += 1;
+        progress.pixel_samples = 0;
+        progress.refinement.restart();
     }
 
     /// Whether a frame with `view` would add reference samples: the scene
@@ -123,7 +148,7 @@ impl Renderer {
     pub fn environment_needs_samples(&self, view: &crate::scene::ViewSettings) -> bool {
         self.environment.is_some()
             && self.layout_for(view).environment.reference()
-            && self.environment_progress.samples < view.spp
+            && self.environment_samples() < view.spp
     }
 
     /// The environment the renderer lights with (its settings), if any.
@@ -144,9 +169,10 @@ impl Renderer {
     /// Samples per pixel the reference path has accumulated (0 without an
     /// environment).
     pub fn environment_samples(&self) -> u32 {
-        self.environment
-            .as_ref()
-            .map_or(0, |_| self.environment_progress.samples)
+        self.environment.as_ref().map_or(0, |_| {
+            self.environment_progress
+                .samples(u64::from(self.targets.width) * u64::from(self.targets.height))
+        })
     }
 
     /// Advances the reference path for a frame from `camera` towards
@@ -159,47 +185,52 @@ impl Renderer {
         target_spp: u32,
     ) -> EnvironmentShading {
         let Some(environment) = &self.environment else {
-            self.environment_progress.frame_samples = 0;
+            self.environment_progress.frame_dispatch = None;
             return EnvironmentShading::default();
         };
         let view = camera.view_matrix();
+        let size = (self.targets.width, self.targets.height);
+        let pixels = u64::from(size.0) * u64::from(size.1);
         let progress = &mut self.environment_progress;
         let key = AccumulationKey {
             view: view.to_cols_array(),
             projection: projection.to_cols_array(),
-            size: (self.targets.width, self.targets.height),
+            size,
             epoch: progress.epoch,
             environment_layout: self.passes.layout.environment,
         };
         if progress.key != Some(key) {
             progress.key = Some(key);
-            progress.samples = 0;
+            progress.pixel_samples = 0;
+            progress.clear = true;
+            progress.refinement.restart();
         }
-        let per_frame = progress.samples_per_frame.max(1);
         // A target of 0 (the forward reference frame) adds no sample, nor
-        // does a layout without the reference path.
-        let target_spp = if key.environment_layout.reference() {
+        // does a layout without the reference path; with refinement between
+        // frames only a restart's frame samples (so it shows an image).
+        let target_spp = if key.environment_layout.reference()
+            && (!progress.refinement.enabled || progress.pixel_samples == 0)
+        {
             target_spp
         } else {
             0
         };
-        let samples = per_frame.min(target_spp.saturating_sub(progress.samples));
+        let samples = progress
+            .samples_per_frame
+            .max(1)
+            .min(target_spp.saturating_sub(progress.samples(pixels)));
         let eye_to_world = Mat3::from_mat4(view).transpose();
-        environment.write(
-            &self.queue,
-            [
-                eye_to_world.x_axis,
-                eye_to_world.y_axis,
-                eye_to_world.z_axis,
-            ]
-            .map(|c| c.to_array()),
-            progress.samples,
-            samples,
-        );
-        progress.frame_samples = samples;
-        progress.samples += samples;
+        progress.eye_to_world = [
+            eye_to_world.x_axis,
+            eye_to_world.y_axis,
+            eye_to_world.z_axis,
+        ]
+        .map(|c| c.to_array());
+        let dispatch = ReferenceDispatch::whole(size, samples);
+        environment.write(&self.queue, progress.eye_to_world, dispatch);
+        progress.frame_dispatch = (samples > 0).then_some(dispatch);
+        progress.pixel_samples += pixels * u64::from(samples);
         EnvironmentShading {
-            samples: progress.samples,
             background: environment.settings.background,
             radiance_scale: environment.radiance_scale(),
         }
@@ -225,12 +256,12 @@ impl Renderer {
             .collect();
         let sums = floats
             .chunks_exact(8)
-            .map(|p| ([p[0], p[1], p[2]], [p[4], p[5], p[6]]))
+            .map(|p| ([p[0], p[1], p[2]], [p[4], p[5], p[6]], p[3] as u32))
             .collect();
         Ok(Some(EnvironmentSums {
             width,
             height,
-            samples: self.environment_progress.samples,
+            samples: self.environment_samples(),
             sums,
             radiance_scale: f64::from(environment.radiance_scale().scale),
         }))

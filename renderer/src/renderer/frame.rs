@@ -83,11 +83,16 @@ impl Renderer {
                 .light_culling
                 .encode(&mut encoder, &self.targets, mode);
         }
+        if let Some(environment) = &self.environment
+            && std::mem::take(&mut self.environment_progress.clear)
+        {
+            environment.clear(&mut encoder);
+        }
         if let Some(ibl) = &passes.ibl
-            && self.environment_progress.frame_samples > 0
+            && let Some(dispatch) = self.environment_progress.frame_dispatch
         {
             let mut encoder = profiler.scope(FramePass::EnvironmentReference, &mut encoder);
-            ibl.encode(&mut encoder, &self.targets);
+            ibl.encode(&mut encoder, &self.targets, dispatch);
         }
         {
             let mut encoder = profiler.scope(FramePass::Lighting, &mut encoder);
@@ -140,6 +145,7 @@ impl Renderer {
         if let Some(error) = self.watch.take_error() {
             return Err(RendererError::Gpu(error));
         }
+        self.record_frame_inputs(camera, view);
         Ok(&self.targets.output.0)
     }
 

@@ -33,6 +33,7 @@ use crate::targets::RenderTargets;
 
 mod edit;
 mod environment_frame;
+mod environment_refine;
 #[cfg(test)]
 mod fault_tests;
 mod floor_frame;
@@ -46,6 +47,10 @@ use crate::timing::GpuTimer;
 use crate::uniforms::{FrameUniform, GpuLight, ReconstructUniform, eye_space_lights};
 pub use edit::Edit;
 pub use environment_frame::{DEFAULT_SAMPLES_PER_FRAME, EnvironmentSums, MAX_SAMPLES_PER_FRAME};
+pub use environment_refine::{
+    DEFAULT_ERROR_TARGET, DisplaySchedule, REFINE_BUDGET_PER_UI_FRAME_S, ReferenceEstimate,
+    plan_slice,
+};
 
 /// How the renderer starts.
 #[derive(Clone, Copy, Debug)]

@@ -68,13 +68,17 @@ pub const IBL_BINDING_FILTERED: u32 = 20;
 /// evaluator's group), numbered past every other binding of those groups.
 pub const BRDF_GROUP_TABLES: u32 = 0;
 pub const BRDF_BINDING_GGX_ENERGY: u32 = 21;
+/// The reference path's per-workgroup statistics (estimated error, lit and
+/// still-sampling pixels), in its fullscreen group, read back for the
+/// adaptive stop (`renderer/environment_refine.rs`).
+pub const IBL_BINDING_STATISTICS: u32 = 22;
 const _: () =
     assert!(BRDF_GROUP_TABLES == FULLSCREEN_GROUP && BRDF_GROUP_TABLES == GEOMETRY_GROUP_FRAME);
 /// The forward pass's second colour target: the eye-space normal.
 pub const FORWARD_LOCATION_NORMAL: u32 = 1;
 
 /// `(WGSL name, value)` of every slot above.
-pub const ALL: [(&str, u32); 45] = [
+pub const ALL: [(&str, u32); 46] = [
     ("GEOMETRY_GROUP_FRAME", GEOMETRY_GROUP_FRAME),
     ("GEOMETRY_GROUP_OBJECT", GEOMETRY_GROUP_OBJECT),
     ("GEOMETRY_GROUP_MATERIAL", GEOMETRY_GROUP_MATERIAL),
@@ -126,4 +130,5 @@ pub const ALL: [(&str, u32); 45] = [
     ("IBL_BINDING_FILTERED", IBL_BINDING_FILTERED),
     ("BRDF_GROUP_TABLES", BRDF_GROUP_TABLES),
     ("BRDF_BINDING_GGX_ENERGY", BRDF_BINDING_GGX_ENERGY),
+    ("IBL_BINDING_STATISTICS", IBL_BINDING_STATISTICS),
 ];

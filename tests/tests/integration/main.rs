@@ -10,6 +10,7 @@ mod editing;
 mod encodings;
 mod environment;
 mod environment_bright;
+mod environment_refine;
 mod floor;
 mod forward;
 mod furnace;

@@ -189,7 +189,8 @@ pub fn run(args: &BenchArgs) -> Result<()> {
     let ibl = match args.lighting.as_str() {
         "point" => false,
         "ibl" => true,
-        other => bail!("--lighting {other:?}: expected point or ibl"),
+        "convergence" => return run_convergence(args),
+        other => bail!("--lighting {other:?}: expected point, ibl or convergence"),
     };
     let sweep = sweep(args)?;
     std::fs::create_dir_all(&args.out)
@@ -225,6 +226,34 @@ fn save_report(args: &BenchArgs, mut report: BenchReport) -> Result<()> {
     report.write(&json)?;
     write_outputs(&report, &args.out)?;
     println!("{}", json.display());
+    Ok(())
+}
+
+/// `--lighting convergence`: the editor's reference path until its image
+/// converges, before and after the scheduler ([`crate::bench::convergence`]),
+/// at `--size`.
+fn run_convergence(args: &BenchArgs) -> Result<()> {
+    use crate::bench::convergence::{measure_convergence, write_report};
+    let sweep = sweep(args)?;
+    std::fs::create_dir_all(&args.out)
+        .with_context(|| format!("{}: cannot create the output folder", args.out.display()))?;
+    let gpu = GpuContext::headless_from_env()?;
+    eprintln!(
+        "ubershade bench --lighting convergence: {} at {}x{}",
+        gpu.describe(),
+        sweep.width,
+        sweep.height
+    );
+    let report = measure_convergence(
+        &gpu.render_device(),
+        (sweep.width, sweep.height),
+        &mut |line| eprintln!("{line}"),
+    )?;
+    write_report(&report, &args.out)?;
+    if let Some(ratio) = report.ratio() {
+        eprintln!("scheduled ÷ one sample per frame: {ratio:.3}");
+    }
+    println!("{}", args.out.join("convergence.json").display());
     Ok(())
 }
 

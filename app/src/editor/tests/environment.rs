@@ -2,7 +2,8 @@
 //! environment passes and accumulates samples, a bad file is a toast that
 //! names it and keeps the environment, the prefiltered path is one click
 //! (and reports its build time), White furnace is one click, None drops the
-//! environment passes again.
+//! environment passes again; the reference path refines between frames
+//! and stops under its error target.
 
 use super::*;
 use ubershade_renderer::environment::{EnvironmentSource, IblPath};
@@ -191,4 +192,58 @@ fn dropping_an_hdr_or_exr_sets_the_environment() -> TestResult {
     });
     let _ = std::fs::remove_dir_all(&dir);
     result
+}
+
+/// The reference path refines between frames with no input (it used to add
+/// a sample only when an event woke the editor), the status bar and the
+/// window show its estimated error, and it stops under the window's target.
+#[test]
+fn the_reference_refines_between_frames_and_stops_under_its_target() -> TestResult {
+    for_each_editor("material-test", |mut harness| {
+        harness.run();
+        harness.get_by_label("View").click();
+        harness.run();
+        harness.get_by_label("Environment…").click();
+        harness.run();
+        harness.get_by_label("Sky").click();
+        harness.run();
+        step_until(&mut harness, "a refined estimate", |app| {
+            app.viewport.renderer().is_some_and(|r| {
+                r.environment_estimate().is_some() && r.environment_samples() >= 4
+            })
+        });
+        assert!(
+            harness.query_by_label_contains("spp ±").is_some(),
+            "the status bar shows the reference's estimated error"
+        );
+        assert!(
+            harness
+                .query_by_label_contains("Estimated error ±")
+                .is_some(),
+            "the Environment window shows the estimated error"
+        );
+        // A loose target: the estimate is soon under it and sampling stops.
+        harness.state_mut().viewport.error_target = 0.2;
+        step_until(&mut harness, "the reference under a ±20 % target", |app| {
+            app.viewport
+                .renderer()
+                .is_some_and(|r| !r.environment_refining(&app.state.scene.view))
+        });
+        harness.run();
+        let samples = renderer_of(&harness).environment_samples();
+        for _ in 0..3 {
+            harness.step();
+        }
+        assert_eq!(
+            renderer_of(&harness).environment_samples(),
+            samples,
+            "a converged reference still adds samples"
+        );
+        assert_eq!(
+            harness.query_all_by_label_contains("converged").count(),
+            2,
+            "the status bar and the window say the reference converged"
+        );
+        Ok(())
+    })
 }

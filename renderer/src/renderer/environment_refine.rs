@@ -1,0 +1,425 @@
+//! Refinement of the reference path between frames (issue 26 part 3): a
+//! time-budgeted scheduler in the manner of Blender Cycles' viewport, and
+//! the estimate it stops on.
+//!
+//! - [`Renderer::refine_environment`] spends a time budget adding samples
+//!   to the current frame's sums without drawing a frame: slices of
+//!   workgroup rows (or whole passes of several samples, once one pass fits
+//!   the budget), sized from the measured seconds per pixel-sample, each
+//!   submitted and waited for, so the caller's UI frame keeps its budget.
+//! - Pixels stop on their own variance, measured where the eye sees it (`shaders/ibl_reference.wgsl`,
+//!   [`Renderer::set_environment_error_target`]); every slice's statistics
+//!   give the [`ReferenceEstimate`] (mean display error of the lit
+//!   pixels, and how many still sample), and refinement ends once it is
+//!   under the target or no pixel samples.
+//! - [`DisplaySchedule`] says when the caller should draw the refined sums:
+//!   at intervals growing from [`FIRST_DISPLAY_INTERVAL_S`] to
+//!   [`LAST_DISPLAY_INTERVAL_S`], so that the early noisy images come fast
+//!   and a long refinement spends its time sampling, not drawing.
+//!
+//! The editor's viewport and `bench --lighting ibl`'s convergence record
+//! drive it the same way.
+
+use std::time::{Duration, Instant};
+
+use super::Renderer;
+use crate::error::Result;
+use crate::passes::ibl_reference::{
+    DisplayMapping, IBL_WORKGROUP_SIZE, ReferenceDispatch, STATISTICS_BYTES_PER_WORKGROUP,
+    workgroup_grid,
+};
+use crate::scene::{OrbitCamera, ViewSettings};
+
+use super::environment_frame::MAX_SAMPLES_PER_FRAME;
+
+/// The first interval between two displays of a refinement, seconds.
+pub const FIRST_DISPLAY_INTERVAL_S: f64 = 0.1;
+/// The longest interval between two displays, seconds.
+pub const LAST_DISPLAY_INTERVAL_S: f64 = 2.0;
+/// Each display's interval is the previous one's times this.
+pub const DISPLAY_INTERVAL_GROWTH: f64 = 1.5;
+/// The sampling an editor frame spends between two UI frames, seconds:
+/// short enough that the UI answers at once, long enough that the UI's own
+/// drawing is a small part of the time.
+pub const REFINE_BUDGET_PER_UI_FRAME_S: f64 = 0.06;
+/// The editor's default stop: the mean estimated display error of the lit
+/// pixels (a fraction of the display's range), and the target each pixel
+/// stops at.
+pub const DEFAULT_ERROR_TARGET: f32 = 0.005;
+
+/// The reference path's estimate of its own error, from the per-workgroup
+/// statistics of the last refinement.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ReferenceEstimate {
+    /// Mean over the lit pixels of each pixel's estimated display error:
+    /// the standard error of its mean luminance through the view's
+    /// exposure, tone map and sRGB encoding, as a fraction of the display's
+    /// range (`shaders/ibl_reference.wgsl`).
+    pub mean_error: f64,
+    pub lit_pixels: u64,
+    /// Lit pixels not yet under the target.
+    pub sampling_pixels: u64,
+}
+
+impl ReferenceEstimate {
+    /// Sums the statistics read back (per workgroup: Σ error, lit,
+    /// still sampling, 0).
+    pub fn from_statistics(statistics: &[f32]) -> Self {
+        let (mut error, mut lit, mut sampling) = (0.0f64, 0u64, 0u64);
+        for group in statistics.chunks_exact(4) {
+            error += f64::from(group[0]);
+            lit += group[1] as u64;
+            sampling += group[2] as u64;
+        }
+        ReferenceEstimate {
+            mean_error: if lit > 0 { error / lit as f64 } else { 0.0 },
+            lit_pixels: lit,
+            sampling_pixels: sampling,
+        }
+    }
+
+    /// Whether refinement towards `target` is done.
+    pub fn converged(&self, target: f32) -> bool {
+        self.sampling_pixels == 0 || (target > 0.0 && self.mean_error <= f64::from(target))
+    }
+}
+
+/// The renderer's refinement state (in `EnvironmentProgress`).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Refinement {
+    /// Set by [`Renderer::set_environment_refinement`].
+    pub enabled: bool,
+    pub error_target: f32,
+    /// The next slice's first workgroup row.
+    cursor_row: u32,
+    /// Measured seconds per pixel-sample dispatched.
+    seconds_per_pixel_sample: Option<f64>,
+    pub estimate: Option<ReferenceEstimate>,
+    /// The inputs of the last frame drawn.
+    last_frame: Option<(OrbitCamera, ViewSettings, u64)>,
+}
+
+impl Refinement {
+    /// A restart: the sums are new (the measured rate is kept).
+    pub fn restart(&mut self) {
+        self.cursor_row = 0;
+        self.estimate = None;
+    }
+}
+
+/// The next slice of a refinement of a viewport of `size` pixels with
+/// `remaining_s` of its budget left, from workgroup row `cursor_row`, at
+/// most `samples_left` per pixel; `rate` is the measured seconds per
+/// pixel-sample (`None` before the first slice: an eighth of the rows).
+pub fn plan_slice(
+    size: (u32, u32),
+    cursor_row: u32,
+    remaining_s: f64,
+    rate: Option<f64>,
+    samples_left: u32,
+    error_target: f32,
+) -> ReferenceDispatch {
+    let (_, groups_y) = workgroup_grid(size);
+    let rows_left = groups_y.saturating_sub(cursor_row).max(1);
+    let row_pixels = f64::from(size.0) * f64::from(IBL_WORKGROUP_SIZE);
+    let fit = rate.map(|r| remaining_s / r.max(1e-15));
+    let (rows, samples) = match fit {
+        None => ((groups_y / 8).clamp(1, rows_left), 1),
+        Some(fit) => {
+            let passes = fit / (row_pixels * f64::from(groups_y));
+            if cursor_row == 0 && passes >= 2.0 {
+                let samples = (passes.floor() as u32)
+                    .min(samples_left)
+                    .min(MAX_SAMPLES_PER_FRAME);
+                (groups_y, samples.max(1))
+            } else {
+                (((fit / row_pixels).floor() as u32).clamp(1, rows_left), 1)
+            }
+        }
+    };
+    ReferenceDispatch {
+        row_start: cursor_row,
+        rows,
+        samples: samples.min(samples_left),
+        error_target,
+        display: DisplayMapping::default(),
+    }
+}
+
+/// When a refinement's sums should be drawn: intervals growing by
+/// [`DISPLAY_INTERVAL_GROWTH`] from [`FIRST_DISPLAY_INTERVAL_S`] to
+/// [`LAST_DISPLAY_INTERVAL_S`] since the restart.
+#[derive(Clone, Copy, Debug)]
+pub struct DisplaySchedule {
+    interval_s: f64,
+    last_display_s: f64,
+}
+
+impl Default for DisplaySchedule {
+    fn default() -> Self {
+        DisplaySchedule {
+            interval_s: FIRST_DISPLAY_INTERVAL_S,
+            last_display_s: 0.0,
+        }
+    }
+}
+
+impl DisplaySchedule {
+    /// A frame was drawn at `now_s`; `restarted` when it started new sums.
+    pub fn displayed(&mut self, now_s: f64, restarted: bool) {
+        self.interval_s = if restarted {
+            FIRST_DISPLAY_INTERVAL_S
+        } else {
+            (self.interval_s * DISPLAY_INTERVAL_GROWTH).min(LAST_DISPLAY_INTERVAL_S)
+        };
+        self.last_display_s = now_s;
+    }
+
+    /// Whether the refined sums should be drawn at `now_s`.
+    pub fn due(&self, now_s: f64) -> bool {
+        now_s - self.last_display_s >= self.interval_s
+    }
+
+    /// The interval until the next display, seconds.
+    pub fn interval_s(&self) -> f64 {
+        self.interval_s
+    }
+}
+
+impl Renderer {
+    /// Refinement between frames on or off: when on, a frame adds samples
+    /// only after a restart (so it shows an image) and
+    /// [`Renderer::refine_environment`] adds the rest.
+    pub fn set_environment_refinement(&mut self, enabled: bool) {
+        self.environment_progress.refinement.enabled = enabled;
+    }
+
+    /// The relative error at which a pixel stops sampling and a refinement
+    /// ends (0: none stops; [`DEFAULT_ERROR_TARGET`] in the editor).
+    pub fn set_environment_error_target(&mut self, target: f32) {
+        let target = if target.is_finite() {
+            target.clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        self.environment_progress.refinement.error_target = target;
+    }
+
+    /// The estimate of the last refinement (none since the restart: none).
+    pub fn environment_estimate(&self) -> Option<ReferenceEstimate> {
+        self.environment_progress.refinement.estimate
+    }
+
+    /// Records the inputs of a frame just drawn.
+    pub(super) fn record_frame_inputs(&mut self, camera: &OrbitCamera, view: &ViewSettings) {
+        let epoch = self.environment_progress.epoch;
+        self.environment_progress.refinement.last_frame = Some((*camera, *view, epoch));
+    }
+
+    /// Whether the last frame drawn had these inputs and no edit since (a
+    /// refinement adds to its sums; anything else needs a new frame).
+    pub fn frame_is_current(&self, camera: &OrbitCamera, view: &ViewSettings) -> bool {
+        self.environment_progress.refinement.last_frame
+            == Some((*camera, *view, self.environment_progress.epoch))
+    }
+
+    /// Whether [`Renderer::refine_environment`] has work for `view`: the
+    /// last frame ran the reference path, fewer than `view.spp` samples are
+    /// dispatched and the estimate is not yet under the target.
+    pub fn environment_refining(&self, view: &ViewSettings) -> bool {
+        let refinement = &self.environment_progress.refinement;
+        refinement.enabled
+            && self.environment_progress.key.is_some()
+            && self.environment_needs_samples(view)
+            && !refinement
+                .estimate
+                .is_some_and(|e| e.converged(refinement.error_target))
+    }
+
+    /// Spends about `budget` adding samples (towards `view.spp`) to the
+    /// last frame's sums, in slices each waited for (at least one, of at
+    /// least a workgroup row); returns the estimate after them. Nothing
+    /// happens unless [`Renderer::environment_refining`].
+    pub fn refine_environment(
+        &mut self,
+        view: &ViewSettings,
+        budget: Duration,
+    ) -> Result<Option<ReferenceEstimate>> {
+        if !self.environment_refining(view) {
+            return Ok(self.environment_estimate());
+        }
+        let (Some(environment), Some(pass)) = (&self.environment, &self.passes.ibl) else {
+            return Ok(None);
+        };
+        let size = (self.targets.width, self.targets.height);
+        let pixels = u64::from(size.0) * u64::from(size.1);
+        let (_, groups_y) = workgroup_grid(size);
+        let start = Instant::now();
+        let budget_s = budget.as_secs_f64();
+        let mut sliced = false;
+        loop {
+            let progress = &mut self.environment_progress;
+            let samples_left = view.spp.saturating_sub(progress.samples(pixels));
+            let remaining = budget_s - start.elapsed().as_secs_f64();
+            let refinement = &mut progress.refinement;
+            if samples_left == 0 || (sliced && remaining <= 0.0) {
+                break;
+            }
+            sliced = true;
+            let mut dispatch = plan_slice(
+                size,
+                refinement.cursor_row,
+                remaining,
+                refinement.seconds_per_pixel_sample,
+                samples_left,
+                refinement.error_target,
+            );
+            dispatch.display = DisplayMapping {
+                exposure: view.exposure,
+                tonemap: view.tonemap,
+            };
+            environment.write(&self.queue, progress.eye_to_world, dispatch);
+            let slice_start = Instant::now();
+            let mut encoder = self
+                .device
+                .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                    label: Some("environment refinement"),
+                });
+            pass.encode(&mut encoder, &self.targets, dispatch);
+            self.queue.submit([encoder.finish()]);
+            self.wait_idle()?;
+            let first_row = dispatch.row_start * IBL_WORKGROUP_SIZE;
+            let rows = (dispatch.rows * IBL_WORKGROUP_SIZE).min(size.1.saturating_sub(first_row));
+            let covered = u64::from(rows) * u64::from(size.0) * u64::from(dispatch.samples);
+            let progress = &mut self.environment_progress;
+            progress.pixel_samples += covered;
+            let refinement = &mut progress.refinement;
+            let measured = slice_start.elapsed().as_secs_f64() / covered.max(1) as f64;
+            refinement.seconds_per_pixel_sample = Some(
+                refinement
+                    .seconds_per_pixel_sample
+                    .map_or(measured, |rate| 0.5 * (rate + measured)),
+            );
+            refinement.cursor_row = (dispatch.row_start + dispatch.rows) % groups_y.max(1);
+            // The next slice would not fit: the rest of the budget is the UI's.
+            let next = refinement.seconds_per_pixel_sample.unwrap_or(0.0)
+                * f64::from(size.0)
+                * f64::from(IBL_WORKGROUP_SIZE);
+            if start.elapsed().as_secs_f64() + next > budget_s {
+                break;
+            }
+        }
+        let estimate = self.read_environment_estimate()?;
+        self.environment_progress.refinement.estimate = estimate;
+        Ok(estimate)
+    }
+
+    /// Reads the per-workgroup statistics back into an estimate.
+    fn read_environment_estimate(&self) -> Result<Option<ReferenceEstimate>> {
+        let Some(environment) = &self.environment else {
+            return Ok(None);
+        };
+        let (groups_x, groups_y) = workgroup_grid(self.size());
+        let bytes = self.checked_read("reading back the environment statistics", || {
+            crate::readback::read_buffer(
+                &self.device,
+                &self.queue,
+                environment.statistics(),
+                u64::from(groups_x) * u64::from(groups_y) * STATISTICS_BYTES_PER_WORKGROUP,
+            )
+        })?;
+        let floats: Vec<f32> = bytemuck::pod_collect_to_vec(&bytes);
+        Ok(Some(ReferenceEstimate::from_statistics(&floats)))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn display_intervals_grow_from_the_first_to_the_last_and_restart() {
+        let mut schedule = DisplaySchedule::default();
+        let mut intervals = Vec::new();
+        let mut now = 0.0;
+        for _ in 0..12 {
+            intervals.push(schedule.interval_s());
+            now += schedule.interval_s() * 1.000_001;
+            assert!(schedule.due(now), "not due after its interval at {now} s");
+            assert!(!schedule.due(now - 0.01 * schedule.interval_s()));
+            schedule.displayed(now, false);
+        }
+        assert_eq!(intervals[0], FIRST_DISPLAY_INTERVAL_S);
+        assert!(
+            intervals.windows(2).all(|w| w[1] >= w[0]),
+            "display intervals shrink: {intervals:?}"
+        );
+        assert_eq!(
+            intervals.last().copied().unwrap_or_default(),
+            LAST_DISPLAY_INTERVAL_S,
+            "the display interval does not grow to the last: {intervals:?}"
+        );
+        schedule.displayed(now, true);
+        assert_eq!(
+            schedule.interval_s(),
+            FIRST_DISPLAY_INTERVAL_S,
+            "a restart keeps the long interval"
+        );
+    }
+
+    #[test]
+    fn slices_follow_the_measured_rate() {
+        let size = (800, 640); // 80 workgroup rows of 6 400 pixels
+        // Before any measurement: an eighth of the rows, one sample.
+        let first = plan_slice(size, 0, 0.06, None, 1000, 0.01);
+        assert_eq!((first.rows, first.samples), (10, 1));
+        // 1 µs per pixel-sample and 60 ms: 60 000 pixel-samples = 9 rows.
+        let slow = plan_slice(size, 10, 0.06, Some(1e-6), 1000, 0.01);
+        assert_eq!(
+            (slow.row_start, slow.rows, slow.samples),
+            (10, 9, 1),
+            "a slice does not follow the rate from the cursor"
+        );
+        // Near the bottom the slice stops at the last row.
+        let bottom = plan_slice(size, 78, 0.06, Some(1e-6), 1000, 0.01);
+        assert_eq!(bottom.rows, 2);
+        // 10 ns per pixel-sample: 6 million in 60 ms = 11.7 passes of 512 000.
+        let fast = plan_slice(size, 0, 0.06, Some(1e-8), 1000, 0.01);
+        assert_eq!(
+            (fast.rows, fast.samples),
+            (80, 11),
+            "a budget of many passes is not spent on whole passes"
+        );
+        // Never past the samples left, nor past one frame's most.
+        assert_eq!(plan_slice(size, 0, 0.06, Some(1e-8), 3, 0.0).samples, 3);
+        assert_eq!(
+            plan_slice(size, 0, 100.0, Some(1e-8), 100_000, 0.0).samples,
+            MAX_SAMPLES_PER_FRAME
+        );
+        // Always at least a row.
+        assert_eq!(plan_slice(size, 0, 1e-9, Some(1e-3), 10, 0.0).rows, 1);
+    }
+
+    #[test]
+    fn the_estimate_sums_the_workgroups() {
+        let estimate = ReferenceEstimate::from_statistics(&[
+            2.0, 40.0, 10.0, 0.0, //
+            1.0, 20.0, 0.0, 0.0, //
+            0.0, 0.0, 0.0, 0.0,
+        ]);
+        assert_eq!(estimate.lit_pixels, 60);
+        assert_eq!(estimate.sampling_pixels, 10);
+        assert!((estimate.mean_error - 0.05).abs() < 1e-12);
+        assert!(estimate.converged(0.05));
+        assert!(!estimate.converged(0.04));
+        assert!(
+            !estimate.converged(0.0),
+            "a target of 0 stops only with no pixel sampling"
+        );
+        let done = ReferenceEstimate {
+            sampling_pixels: 0,
+            ..estimate
+        };
+        assert!(done.converged(0.0), "no pixel sampling is not converged");
+    }
+}

@@ -1,0 +1,183 @@
+//! Refinement of the reference path between frames (issue 26 part 3,
+//! `renderer/src/renderer/environment_refine.rs`):
+//! - slices of rows and whole passes add to the frame's sums exactly as
+//!   whole frames of samples would (each pixel's own count and sequence);
+//! - with a target, pixels stop on their own variance (never before the
+//!   minimum), the estimate falls, and refinement ends under the target;
+//! - any camera move or edit makes the frame stale and restarts.
+
+use std::time::Duration;
+
+use anyhow::{Context, Result, ensure};
+use ubershade_renderer::Renderer;
+use ubershade_renderer::builtin::builtin_scene;
+use ubershade_renderer::environment::Environment;
+use ubershade_renderer::passes::ibl_reference::IBL_ADAPTIVE_MIN_SAMPLES;
+use ubershade_renderer::scene::{Scene, ViewSettings};
+use ubershade_tests::for_each_backend;
+
+const WIDTH: u32 = 64;
+/// Not a multiple of the workgroup side: the last row of slices is partial.
+const HEIGHT: u32 = 45;
+
+fn sky_scene() -> Result<Scene> {
+    let mut scene = builtin_scene("material-test")?;
+    scene.environment = Some(Environment::default());
+    Ok(scene)
+}
+
+/// Refines until `done` or the sample target, at most 2 000 slices' worth.
+fn refine_until(
+    renderer: &mut Renderer,
+    view: &ViewSettings,
+    budget: Duration,
+    done: impl Fn(&Renderer) -> bool,
+) -> Result<()> {
+    for _ in 0..2_000 {
+        if done(renderer) || !renderer.environment_refining(view) {
+            return Ok(());
+        }
+        renderer.refine_environment(view, budget)?;
+    }
+    anyhow::bail!("refinement did not finish in 2 000 calls")
+}
+
+#[test]
+fn refined_sums_equal_whole_frames_of_the_same_samples() -> Result<()> {
+    for_each_backend(|backend, context| {
+        let scene = sky_scene()?;
+        let view = ViewSettings {
+            spp: 12,
+            ..scene.view
+        };
+        // Whole frames of 4 samples.
+        let mut frames = Renderer::for_scene(context, &scene, view, WIDTH, HEIGHT)?;
+        frames.set_environment_samples_per_frame(4);
+        while frames.environment_needs_samples(&view) {
+            frames.render(&scene.camera, &view)?;
+        }
+        let want = frames.read_environment_sums()?.context("sums")?;
+        // One frame of one sample, then slices of a few rows (a tiny
+        // budget) and, as the rate is learnt, whole passes.
+        let mut refined = Renderer::for_scene(context, &scene, view, WIDTH, HEIGHT)?;
+        refined.set_environment_refinement(true);
+        refined.set_environment_error_target(0.0);
+        refined.render(&scene.camera, &view)?;
+        ensure!(
+            refined.frame_is_current(&scene.camera, &view),
+            "{backend}: the frame just drawn is current"
+        );
+        ensure!(
+            refined.environment_samples() == 1,
+            "{backend}: with refinement a frame adds its samples only after a restart: {}",
+            refined.environment_samples()
+        );
+        // Row slices (a budget too small for more than one), then passes.
+        refine_until(&mut refined, &view, Duration::from_micros(1), |r| {
+            r.environment_samples() >= 4
+        })?;
+        refine_until(&mut refined, &view, Duration::from_millis(200), |_| false)?;
+        ensure!(
+            refined.environment_samples() == view.spp,
+            "{backend}: refinement stopped at {} spp, not the target {}",
+            refined.environment_samples(),
+            view.spp
+        );
+        // Drawing the refined sums adds none.
+        refined.render(&scene.camera, &view)?;
+        let got = refined.read_environment_sums()?.context("sums")?;
+        ensure!(got.samples == view.spp, "{backend}: {} spp", got.samples);
+        let mut worst = 0.0f64;
+        for (i, (w, g)) in want.sums.iter().zip(&got.sums).enumerate() {
+            ensure!(
+                w.2 == g.2,
+                "{backend}: pixel {i} holds {} samples refined, {} from whole frames",
+                g.2,
+                w.2
+            );
+            for c in 0..3 {
+                let off = f64::from((w.0[c] - g.0[c]).abs()) / f64::from(w.0[c].abs()).max(1e-3);
+                worst = worst.max(off);
+            }
+        }
+        ensure!(
+            worst < 1e-4,
+            "{backend}: refined sums differ from whole frames' by {worst:.2e} (relative): the slices do not continue each pixel's sequence"
+        );
+        Ok(())
+    })
+}
+
+#[test]
+fn pixels_stop_on_their_own_variance_and_refinement_ends_under_the_target() -> Result<()> {
+    for_each_backend(|backend, context| {
+        let scene = sky_scene()?;
+        let view = ViewSettings {
+            spp: 4096,
+            ..scene.view
+        };
+        let target = 0.02;
+        let mut renderer = Renderer::for_scene(context, &scene, view, WIDTH, HEIGHT)?;
+        renderer.set_environment_refinement(true);
+        renderer.set_environment_error_target(target);
+        renderer.render(&scene.camera, &view)?;
+        ensure!(renderer.environment_estimate().is_none());
+        let budget = Duration::from_millis(20);
+        renderer.refine_environment(&view, budget)?;
+        let first = renderer
+            .environment_estimate()
+            .context("an estimate after a refinement")?;
+        ensure!(
+            first.lit_pixels > 0 && first.sampling_pixels > 0,
+            "{backend}: {first:?}"
+        );
+        refine_until(&mut renderer, &view, budget, |_| false)?;
+        let last = renderer.environment_estimate().context("estimate")?;
+        ensure!(
+            !renderer.environment_refining(&view),
+            "{backend}: refinement goes on: {last:?}"
+        );
+        ensure!(
+            last.mean_error <= f64::from(target) && last.mean_error < first.mean_error,
+            "{backend}: the estimate went from {first:?} to {last:?}, not under the target {target}"
+        );
+        ensure!(
+            renderer.environment_samples() < view.spp,
+            "{backend}: nothing stopped before the sample target"
+        );
+        let sums = renderer.read_environment_sums()?.context("sums")?;
+        let counts: Vec<u32> = sums.sums.iter().map(|s| s.2).collect();
+        let (least, most) = (
+            counts.iter().copied().min().unwrap_or(0),
+            counts.iter().copied().max().unwrap_or(0),
+        );
+        ensure!(
+            least >= IBL_ADAPTIVE_MIN_SAMPLES,
+            "{backend}: a pixel stopped at {least} samples, under the minimum {IBL_ADAPTIVE_MIN_SAMPLES}"
+        );
+        ensure!(
+            most > least + IBL_ADAPTIVE_MIN_SAMPLES,
+            "{backend}: every pixel took {least}..{most} samples: none stopped on its own"
+        );
+        // A camera move makes the frame stale; the next frame restarts.
+        let mut moved = scene.camera;
+        moved.yaw += 0.05;
+        ensure!(!renderer.frame_is_current(&moved, &view));
+        renderer.render(&moved, &view)?;
+        ensure!(
+            renderer.environment_samples() == 1 && renderer.environment_estimate().is_none(),
+            "{backend}: a camera move did not restart: {} spp",
+            renderer.environment_samples()
+        );
+        // So does an edit.
+        renderer.apply(ubershade_renderer::Edit::Material {
+            index: 0,
+            material: Box::new(scene.materials[0].clone()),
+        })?;
+        ensure!(
+            !renderer.frame_is_current(&moved, &view),
+            "{backend}: an edit leaves the frame current"
+        );
+        Ok(())
+    })
+}
