@@ -236,24 +236,30 @@ impl Renderer {
         }
     }
 
+    /// The first `bytes` of `buffer` as f32s (`doing` names a failure).
+    pub(super) fn read_floats(
+        &self,
+        doing: &str,
+        buffer: &wgpu::Buffer,
+        bytes: u64,
+    ) -> Result<Vec<f32>> {
+        let data = self.checked_read(doing, || {
+            crate::readback::read_buffer(&self.device, &self.queue, buffer, bytes)
+        })?;
+        Ok(bytemuck::pod_collect_to_vec(&data))
+    }
+
     /// Reads back the reference path's per-pixel sums.
     pub fn read_environment_sums(&self) -> Result<Option<EnvironmentSums>> {
         let Some(environment) = &self.environment else {
             return Ok(None);
         };
         let (width, height) = self.size();
-        let bytes = self.checked_read("reading back the environment sums", || {
-            crate::readback::read_buffer(
-                &self.device,
-                &self.queue,
-                environment.accumulation(),
-                u64::from(width) * u64::from(height) * ACCUMULATION_BYTES_PER_PIXEL,
-            )
-        })?;
-        let floats: Vec<f32> = bytes
-            .chunks_exact(4)
-            .map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]]))
-            .collect();
+        let floats = self.read_floats(
+            "reading back the environment sums",
+            environment.accumulation(),
+            u64::from(width) * u64::from(height) * ACCUMULATION_BYTES_PER_PIXEL,
+        )?;
         let sums = floats
             .chunks_exact(8)
             .map(|p| ([p[0], p[1], p[2]], [p[4], p[5], p[6]], p[3] as u32))

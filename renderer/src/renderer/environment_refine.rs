@@ -320,15 +320,11 @@ impl Renderer {
             return Ok(None);
         };
         let (groups_x, groups_y) = workgroup_grid(self.size());
-        let bytes = self.checked_read("reading back the environment statistics", || {
-            crate::readback::read_buffer(
-                &self.device,
-                &self.queue,
-                environment.statistics(),
-                u64::from(groups_x) * u64::from(groups_y) * STATISTICS_BYTES_PER_WORKGROUP,
-            )
-        })?;
-        let floats: Vec<f32> = bytemuck::pod_collect_to_vec(&bytes);
+        let floats = self.read_floats(
+            "reading back the environment statistics",
+            environment.statistics(),
+            u64::from(groups_x) * u64::from(groups_y) * STATISTICS_BYTES_PER_WORKGROUP,
+        )?;
         Ok(Some(ReferenceEstimate::from_statistics(&floats)))
     }
 }

@@ -208,9 +208,9 @@ fn the_reference_refines_between_frames_and_stops_under_its_target() -> TestResu
         harness.get_by_label("Sky").click();
         harness.run();
         step_until(&mut harness, "a refined estimate", |app| {
-            app.viewport.renderer().is_some_and(|r| {
-                r.environment_estimate().is_some() && r.environment_samples() >= 4
-            })
+            app.viewport
+                .renderer()
+                .is_some_and(|r| r.environment_estimate().is_some() && r.environment_samples() >= 4)
         });
         assert!(
             harness.query_by_label_contains("spp ±").is_some(),
