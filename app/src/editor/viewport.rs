@@ -25,9 +25,7 @@ use ubershade_renderer::gbuffer::ModelSet;
 use ubershade_renderer::gpu::{GpuContext, required_limits};
 use ubershade_renderer::gpu_faults::RenderDevice;
 use ubershade_renderer::readback::ReadbackImage;
-use ubershade_renderer::renderer::{
-    DEFAULT_ERROR_TARGET, DisplaySchedule, REFINE_BUDGET_PER_UI_FRAME_S,
-};
+use ubershade_renderer::renderer::{DEFAULT_ERROR_TARGET, DisplaySchedule, refine_budget};
 use ubershade_renderer::scene::ViewMode;
 use ubershade_renderer::{Renderer, RendererConfig};
 
@@ -86,6 +84,9 @@ pub struct Viewport {
     pub adaptive: AdaptiveResolution,
     /// When the reference path's refined sums are drawn next.
     display_schedule: DisplaySchedule,
+    /// When the last refinement ended (the UI's own frame is the time
+    /// from there to the next).
+    refined_at: Option<Instant>,
     /// The relative error at which the reference path stops (the
     /// Environment window sets it; 0: at the sample target).
     pub error_target: f32,
@@ -139,6 +140,7 @@ impl Viewport {
             load_to_first_frame: None,
             adaptive: AdaptiveResolution::default(),
             display_schedule: DisplaySchedule::default(),
+            refined_at: None,
             error_target: DEFAULT_ERROR_TARGET,
         }
     }
@@ -401,9 +403,12 @@ impl Viewport {
             && renderer.environment_refining(view)
             && !self.display_schedule.due(now)
         {
-            let budget = Duration::from_secs_f64(REFINE_BUDGET_PER_UI_FRAME_S);
+            // The UI's own cost since the last refinement sets the budget.
+            let ui_frame_s = self.refined_at.map_or(0.0, |at| at.elapsed().as_secs_f64());
+            let result = renderer.refine_environment(view, refine_budget(ui_frame_s));
+            self.refined_at = Some(Instant::now());
             // A lost device is rebuilt by the next frame (check_device).
-            if let Err(e) = renderer.refine_environment(view, budget)
+            if let Err(e) = result
                 && renderer.device_lost().is_none()
             {
                 self.error = Some(e.to_string());
@@ -454,6 +459,8 @@ impl Viewport {
         self.frame_ms = start.elapsed().as_secs_f32() * 1e3;
         if renderer.environment_refining(&state.scene.view) {
             self.display_schedule.displayed(now, !current);
+            // A drawn frame is not the UI's cost.
+            self.refined_at = None;
             ctx.request_repaint_after(REFINE_REPAINT_DELAY);
         }
         self.paint(ui, response.rect, render_state);

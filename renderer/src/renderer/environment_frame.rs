@@ -58,6 +58,13 @@ pub(super) struct EnvironmentProgress {
     pub refinement: super::environment_refine::Refinement,
 }
 
+impl AccumulationKey {
+    /// The viewport the sums were taken at.
+    pub fn size(&self) -> (u32, u32) {
+        self.size
+    }
+}
+
 impl EnvironmentProgress {
     /// Samples per pixel dispatched to the whole viewport of `pixels`
     /// pixels (rounded down).
@@ -139,7 +146,9 @@ impl Renderer {
         let progress = &mut self.environment_progress;
         progress.epoch += 1;
         progress.pixel_samples = 0;
+        progress.key = None;
         progress.refinement.restart();
+        progress.refinement.forget_frame();
     }
 
     /// Whether a frame with `view` would add reference samples: the scene

@@ -38,10 +38,27 @@ pub const FIRST_DISPLAY_INTERVAL_S: f64 = 0.1;
 pub const LAST_DISPLAY_INTERVAL_S: f64 = 2.0;
 /// Each display's interval is the previous one's times this.
 pub const DISPLAY_INTERVAL_GROWTH: f64 = 1.5;
-/// The sampling an editor frame spends between two UI frames, seconds:
-/// short enough that the UI answers at once, long enough that the UI's own
-/// drawing is a small part of the time.
+/// The least sampling an editor frame spends between two UI frames,
+/// seconds (what `bench --lighting convergence` spends, with no UI).
 pub const REFINE_BUDGET_PER_UI_FRAME_S: f64 = 0.06;
+/// The most, seconds: the UI answers within this.
+pub const MAX_REFINE_BUDGET_S: f64 = 0.25;
+/// Sampling time per second of the UI's own frame (its layout, drawing and
+/// present), so that most of the time samples: on lavapipe an egui frame
+/// of the whole window costs about 60 ms, as much as the least budget.
+pub const REFINE_PER_UI_TIME: f64 = 3.0;
+
+/// The sampling budget between two UI frames whose own cost is
+/// `ui_frame_s` (measured between refinements).
+pub fn refine_budget(ui_frame_s: f64) -> Duration {
+    let budget =
+        (ui_frame_s * REFINE_PER_UI_TIME).clamp(REFINE_BUDGET_PER_UI_FRAME_S, MAX_REFINE_BUDGET_S);
+    Duration::from_secs_f64(if budget.is_finite() {
+        budget
+    } else {
+        REFINE_BUDGET_PER_UI_FRAME_S
+    })
+}
 /// The editor's default stop: the mean estimated display error of the lit
 /// pixels (a fraction of the display's range), and the target each pixel
 /// stops at.
@@ -96,7 +113,7 @@ pub struct Refinement {
     seconds_per_pixel_sample: Option<f64>,
     pub estimate: Option<ReferenceEstimate>,
     /// The inputs of the last frame drawn.
-    last_frame: Option<(OrbitCamera, ViewSettings, u64)>,
+    last_frame: Option<(OrbitCamera, ViewSettings, u64, (u32, u32))>,
 }
 
 impl Refinement {
@@ -104,6 +121,11 @@ impl Refinement {
     pub fn restart(&mut self) {
         self.cursor_row = 0;
         self.estimate = None;
+    }
+
+    /// The last frame's targets or inputs are gone: the next needs drawing.
+    pub fn forget_frame(&mut self) {
+        self.last_frame = None;
     }
 }
 
@@ -213,14 +235,16 @@ impl Renderer {
     /// Records the inputs of a frame just drawn.
     pub(super) fn record_frame_inputs(&mut self, camera: &OrbitCamera, view: &ViewSettings) {
         let epoch = self.environment_progress.epoch;
-        self.environment_progress.refinement.last_frame = Some((*camera, *view, epoch));
+        self.environment_progress.refinement.last_frame =
+            Some((*camera, *view, epoch, self.size()));
     }
 
-    /// Whether the last frame drawn had these inputs and no edit since (a
-    /// refinement adds to its sums; anything else needs a new frame).
+    /// Whether the last frame drawn had these inputs at this size and no
+    /// edit since (a refinement adds to its sums; anything else, a resize
+    /// included, needs a new frame).
     pub fn frame_is_current(&self, camera: &OrbitCamera, view: &ViewSettings) -> bool {
         self.environment_progress.refinement.last_frame
-            == Some((*camera, *view, self.environment_progress.epoch))
+            == Some((*camera, *view, self.environment_progress.epoch, self.size()))
     }
 
     /// Whether [`Renderer::refine_environment`] has work for `view`: the
@@ -229,7 +253,10 @@ impl Renderer {
     pub fn environment_refining(&self, view: &ViewSettings) -> bool {
         let refinement = &self.environment_progress.refinement;
         refinement.enabled
-            && self.environment_progress.key.is_some()
+            && self
+                .environment_progress
+                .key
+                .is_some_and(|key| key.size() == self.size())
             && self.environment_needs_samples(view)
             && !refinement
                 .estimate
@@ -394,6 +421,27 @@ mod tests {
         );
         // Always at least a row.
         assert_eq!(plan_slice(size, 0, 1e-9, Some(1e-3), 10, 0.0).rows, 1);
+    }
+
+    #[test]
+    fn the_budget_follows_the_ui_frame_within_its_bounds() {
+        let least = Duration::from_secs_f64(REFINE_BUDGET_PER_UI_FRAME_S);
+        assert_eq!(
+            refine_budget(0.001),
+            least,
+            "a cheap UI frame gets the least budget"
+        );
+        assert_eq!(refine_budget(f64::NAN), least);
+        let mid = refine_budget(0.05).as_secs_f64();
+        assert!(
+            (mid - 0.05 * REFINE_PER_UI_TIME).abs() < 1e-9,
+            "a 50 ms UI frame gets {mid} s of sampling"
+        );
+        assert_eq!(
+            refine_budget(10.0),
+            Duration::from_secs_f64(MAX_REFINE_BUDGET_S),
+            "the UI waits at most the largest budget"
+        );
     }
 
     #[test]

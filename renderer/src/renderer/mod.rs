@@ -49,7 +49,7 @@ pub use edit::Edit;
 pub use environment_frame::{DEFAULT_SAMPLES_PER_FRAME, EnvironmentSums, MAX_SAMPLES_PER_FRAME};
 pub use environment_refine::{
     DEFAULT_ERROR_TARGET, DisplaySchedule, REFINE_BUDGET_PER_UI_FRAME_S, ReferenceEstimate,
-    plan_slice,
+    plan_slice, refine_budget,
 };
 
 /// How the renderer starts.
@@ -460,6 +460,9 @@ impl Renderer {
         if let Some(environment) = &mut self.environment {
             environment.ensure_size(&self.device, (width, height));
         }
+        // New targets and sums: nothing of the last frame is left to refine,
+        // and a size that comes back (adaptive resolution) starts again.
+        self.restart_environment();
         self.passes.bind_lighting(
             &self.device,
             &self.targets,

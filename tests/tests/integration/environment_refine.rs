@@ -159,6 +159,26 @@ fn pixels_stop_on_their_own_variance_and_refinement_ends_under_the_target() -> R
             most > least + IBL_ADAPTIVE_MIN_SAMPLES,
             "{backend}: every pixel took {least}..{most} samples: none stopped on its own"
         );
+        // A resize makes the frame stale and stops refinement until a frame
+        // at the new size (the sums are of the old one).
+        renderer.resize(WIDTH + 8, HEIGHT);
+        ensure!(
+            !renderer.frame_is_current(&scene.camera, &view)
+                && !renderer.environment_refining(&view),
+            "{backend}: a resize leaves the frame current or refining"
+        );
+        renderer.resize(WIDTH, HEIGHT);
+        ensure!(
+            !renderer.frame_is_current(&scene.camera, &view)
+                && !renderer.environment_refining(&view),
+            "{backend}: a size that comes back leaves the new, empty targets current"
+        );
+        renderer.render(&scene.camera, &view)?;
+        ensure!(
+            renderer.environment_samples() == 1,
+            "{backend}: a resize and back did not restart: {} spp",
+            renderer.environment_samples()
+        );
         // A camera move makes the frame stale; the next frame restarts.
         let mut moved = scene.camera;
         moved.yaw += 0.05;
