@@ -391,18 +391,17 @@ impl Viewport {
             ctx.request_repaint();
         }
         renderer.resize(width, height);
-        renderer.set_environment_refinement(true);
+        // While comparing, both sides take a sample per frame (A's renderer
+        // is drawn every frame beside B's), else B refines between frames.
+        let comparing = self.compare.held().is_some();
+        renderer.set_environment_refinement(!comparing);
         renderer.set_environment_error_target(self.error_target);
         let now = ctx.input(|i| i.time);
         let (camera, view) = (&state.scene.camera, &state.scene.view);
         let current = renderer.frame_is_current(camera, view);
         // The reference path refines between frames; the frame is drawn
         // again only at the display schedule's times (or on any change).
-        if self.compare.held().is_none()
-            && current
-            && renderer.environment_refining(view)
-            && !self.display_schedule.due(now)
-        {
+        if current && renderer.environment_refining(view) && !self.display_schedule.due(now) {
             // The UI's own cost since the last refinement sets the budget.
             let ui_frame_s = self.refined_at.map_or(0.0, |at| at.elapsed().as_secs_f64());
             let result = renderer.refine_environment(view, refine_budget(ui_frame_s));
@@ -461,6 +460,8 @@ impl Viewport {
             self.display_schedule.displayed(now, !current);
             // A drawn frame is not the UI's cost.
             self.refined_at = None;
+            ctx.request_repaint_after(REFINE_REPAINT_DELAY);
+        } else if comparing && renderer.environment_needs_samples(&state.scene.view) {
             ctx.request_repaint_after(REFINE_REPAINT_DELAY);
         }
         self.paint(ui, response.rect, render_state);

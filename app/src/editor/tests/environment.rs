@@ -247,3 +247,46 @@ fn the_reference_refines_between_frames_and_stops_under_its_target() -> TestResu
         Ok(())
     })
 }
+
+/// While comparing A/B under the sky, B (the live side) still gains a
+/// sample each frame without input, in step with A (both drawn every
+/// frame: neither side's noise is ahead of the other's).
+#[test]
+fn while_comparing_the_reference_still_accumulates() -> TestResult {
+    for_each_editor("material-test", |mut harness| {
+        harness.run();
+        harness.get_by_label("View").click();
+        harness.run();
+        harness.get_by_label("Environment…").click();
+        harness.run();
+        harness.get_by_label("Sky").click();
+        harness.run();
+        harness.get_by_label("View").click();
+        harness.run();
+        harness.get_by_label("Compare A/B…").click();
+        harness.run();
+        harness.get_by_label("Hold A").click();
+        harness.run();
+        assert!(
+            harness.state().viewport.compare.held().is_some(),
+            "A is held"
+        );
+        step_until(&mut harness, "B accumulating while comparing", |app| {
+            app.viewport
+                .renderer()
+                .is_some_and(|r| r.environment_samples() >= 6)
+        });
+        let app = harness.state();
+        let b = renderer_of(&harness).environment_samples();
+        let a = app
+            .viewport
+            .compare
+            .renderer_a()
+            .map_or(0, Renderer::environment_samples);
+        assert!(
+            a + 2 >= b && b + 2 >= a,
+            "A has {a} spp and B {b}: the sides do not sample in step while comparing"
+        );
+        Ok(())
+    })
+}
