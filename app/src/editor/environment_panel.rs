@@ -260,8 +260,10 @@ impl EnvironmentPanel {
                     )
                     .labelled_by(label.id)
                     .on_hover_text(
-                        "Each pixel stops sampling once the standard error of its mean is under this \
-                         fraction of it, and the image once the mean error is: 0 samples to the target",
+                        "Each pixel stops sampling once its estimated error as the view shows it (the \
+                         standard error of its mean through exposure, tone map and sRGB, as a share of \
+                         the display's range) is under this, and the image once the mean is: 0 samples \
+                         to the target",
                     )
                     .changed();
                 if changed {
