@@ -14,7 +14,7 @@ use ubershade_renderer::gbuffer::{GbufferLayout, GbufferSlot};
 use ubershade_renderer::readback::GbufferReadback;
 
 /// Opens the Compare window from the View menu and holds A.
-fn hold_a(harness: &mut Harness<'_, EditorApp>) {
+pub(super) fn hold_a(harness: &mut Harness<'_, EditorApp>) {
     harness.get_by_label("View").click();
     harness.run();
     harness.get_by_label("Compare A/B…").click();

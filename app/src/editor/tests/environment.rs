@@ -194,19 +194,24 @@ fn dropping_an_hdr_or_exr_sets_the_environment() -> TestResult {
     result
 }
 
+/// View → Environment… → Sky, from a fresh editor.
+fn open_sky(harness: &mut Harness<'_, EditorApp>) {
+    harness.run();
+    harness.get_by_label("View").click();
+    harness.run();
+    harness.get_by_label("Environment…").click();
+    harness.run();
+    harness.get_by_label("Sky").click();
+    harness.run();
+}
+
 /// The reference path refines between frames with no input (it used to add
 /// a sample only when an event woke the editor), the status bar and the
 /// window show its estimated error, and it stops under the window's target.
 #[test]
 fn the_reference_refines_between_frames_and_stops_under_its_target() -> TestResult {
     for_each_editor("material-test", |mut harness| {
-        harness.run();
-        harness.get_by_label("View").click();
-        harness.run();
-        harness.get_by_label("Environment…").click();
-        harness.run();
-        harness.get_by_label("Sky").click();
-        harness.run();
+        open_sky(&mut harness);
         step_until(&mut harness, "a refined estimate", |app| {
             app.viewport
                 .renderer()
@@ -254,19 +259,8 @@ fn the_reference_refines_between_frames_and_stops_under_its_target() -> TestResu
 #[test]
 fn while_comparing_the_reference_still_accumulates() -> TestResult {
     for_each_editor("material-test", |mut harness| {
-        harness.run();
-        harness.get_by_label("View").click();
-        harness.run();
-        harness.get_by_label("Environment…").click();
-        harness.run();
-        harness.get_by_label("Sky").click();
-        harness.run();
-        harness.get_by_label("View").click();
-        harness.run();
-        harness.get_by_label("Compare A/B…").click();
-        harness.run();
-        harness.get_by_label("Hold A").click();
-        harness.run();
+        open_sky(&mut harness);
+        super::compare::hold_a(&mut harness);
         assert!(
             harness.state().viewport.compare.held().is_some(),
             "A is held"
