@@ -399,7 +399,7 @@ impl Compare {
             (APath::Forward, Some(texture)) => texture.id(),
             (APath::Forward, None) => return false,
             (APath::Deferred, _) => {
-                super::viewport::native_texture(render_state, renderer, &mut held.texture)
+                super::viewport_texture::native_texture(render_state, renderer, &mut held.texture)
             }
         };
         let full = egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0));

@@ -29,6 +29,7 @@ pub mod ui_report;
 mod user_dirs;
 mod view_menu;
 pub mod viewport;
+mod viewport_texture;
 pub mod windows;
 
 #[cfg(test)]

@@ -24,7 +24,6 @@ use eframe::egui_wgpu::{self, wgpu};
 use ubershade_renderer::gbuffer::ModelSet;
 use ubershade_renderer::gpu::{GpuContext, required_limits};
 use ubershade_renderer::gpu_faults::RenderDevice;
-use ubershade_renderer::readback::ReadbackImage;
 use ubershade_renderer::renderer::{DEFAULT_ERROR_TARGET, DisplaySchedule, refine_budget};
 use ubershade_renderer::scene::ViewMode;
 use ubershade_renderer::{Renderer, RendererConfig};
@@ -32,6 +31,7 @@ use ubershade_renderer::{Renderer, RendererConfig};
 use super::adaptive::{AdaptiveResolution, FrameCost};
 use super::compare::{Compare, CompareView};
 use super::state::{EditorState, Selection};
+use super::viewport_texture::{cpu_texture, native_texture};
 
 /// Radians of orbit per point of drag.
 const ORBIT_SPEED: f32 = 0.01;
@@ -532,59 +532,6 @@ pub fn render_size(size: egui::Vec2, pixels_per_point: f32) -> Option<(u32, u32)
     );
     // `>=` is false for NaN too.
     (width >= 1.0 && height >= 1.0).then_some((width as u32, height as u32))
-}
-
-/// The egui id of the renderer's output texture on eframe's device,
-/// registered again whenever the output was reallocated (a resize or a
-/// g-buffer layout switch).
-pub(super) fn native_texture(
-    render_state: &egui_wgpu::RenderState,
-    renderer: &Renderer,
-    texture: &mut Option<(egui::TextureId, u64)>,
-) -> egui::TextureId {
-    let generation = renderer.output_generation();
-    let mut egui_renderer = render_state.renderer.write();
-    let id = match *texture {
-        Some((id, registered)) if registered == generation => id,
-        Some((id, _)) => {
-            egui_renderer.update_egui_texture_from_wgpu_texture(
-                &render_state.device,
-                renderer.display_view(),
-                wgpu::FilterMode::Linear,
-                id,
-            );
-            id
-        }
-        None => egui_renderer.register_native_texture(
-            &render_state.device,
-            renderer.display_view(),
-            wgpu::FilterMode::Linear,
-        ),
-    };
-    *texture = Some((id, generation));
-    id
-}
-
-/// The egui id of a CPU copy of the output (`image`, sRGB RGBA8), for a
-/// renderer on a device egui does not own.
-fn cpu_texture(
-    ctx: &egui::Context,
-    texture: &mut Option<egui::TextureHandle>,
-    image: &ReadbackImage,
-) -> egui::TextureId {
-    let pixels = egui::ColorImage::from_rgba_unmultiplied(
-        [image.width as usize, image.height as usize],
-        &image.bytes,
-    );
-    match texture {
-        Some(handle) => {
-            handle.set(pixels, egui::TextureOptions::LINEAR);
-            handle.id()
-        }
-        None => texture
-            .insert(ctx.load_texture("viewport (CPU copy)", pixels, egui::TextureOptions::LINEAR))
-            .id(),
-    }
 }
 
 /// Points the camera at the selected object (or the whole scene).
