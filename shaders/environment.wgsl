@@ -2,10 +2,16 @@
 // environment.wgsl — the environment map on the GPU (renderer/src/environment):
 // the radiance of a world direction (nearest texel, intensity and yaw applied),
 // importance sampling by the tables of environment/sampling.rs and its
-// density. Mirrors EnvironmentMap::radiance, Environment::source_direction
-// and EnvironmentDistribution::{sample, pdf} (f64 there). Declares the
-// environment's bindings; imported by the reference path (ibl_reference.wgsl)
-// and the prefiltered path's shading (ibl_prefiltered.wgsl).
+// density, and of the separated sun by those of environment/sun_sampling.rs.
+// Mirrors EnvironmentMap::radiance, Environment::source_direction,
+// EnvironmentDistribution::{sample, pdf} and SunTexels (f64 there). Declares
+// the environment's bindings; imported by the reference path
+// (ibl_reference.wgsl) and the prefiltered and filtered paths' shading.
+//
+// The map as the reference path integrates it is the remainder plus the
+// sun's excess over it, texel by texel: `environment_sample` draws from the
+// remainder's table (the whole map's when it has no sun), and
+// `environment_sun_sample` from the sun's.
 
 // Rust: passes::ibl_reference::EnvironmentUniform.
 struct EnvironmentUniform {
@@ -33,12 +39,20 @@ struct EnvironmentUniform {
     error_target: f32,
     display_scale: f32,
     tonemap: u32,
+    // Texels of the separated sun (0: none), and SunTexels::total.
+    sun_texels: u32,
+    sun_total: f32,
+    pad0: u32,
+    pad1: u32,
 }
 
 @group(FULLSCREEN_GROUP) @binding(IBL_BINDING_ENVIRONMENT) var<storage, read> environment: EnvironmentUniform;
-// width × height texels (rgb, 0), top row first.
+// width × height texels (rgb, slot), top row first, slot being 1 + the
+// texel's place among the sun's texels (0 off the sun); then the sun's
+// `sun_texels` entries (excess rgb over the remainder, map texel index).
 @group(FULLSCREEN_GROUP) @binding(IBL_BINDING_TEXELS) var<storage, read> environment_texels: array<vec4<f32>>;
-// The row CDF (height + 1 entries), then each row's column CDF (width + 1 each).
+// The remainder's row CDF (height + 1 entries), each row's column CDF
+// (width + 1 each), then the sun's CDF (sun_texels + 1).
 @group(FULLSCREEN_GROUP) @binding(IBL_BINDING_CDF) var<storage, read> environment_cdf: array<f32>;
 
 fn eye_to_world(d: vec3<f32>) -> vec3<f32> {
@@ -85,10 +99,34 @@ fn environment_radiance(w: vec3<f32>) -> vec3<f32> {
     return environment.intensity * texel;
 }
 
-// Density (per steradian) of drawing world direction w.
-fn environment_pdf(w: vec3<f32>) -> f32 {
-    let texel = environment_texels[environment_texel_index(environment_source_direction(w))].rgb;
-    return max(environment_luminance(texel), environment.pdf_floor) / environment.pdf_total;
+// What each sampling strategy of the reference path integrates along a
+// direction, and the densities (per steradian) of drawing it.
+struct EnvironmentSplit {
+    // The remainder's radiance and the sun's excess (intensity applied).
+    remainder: vec3<f32>,
+    sun: vec3<f32>,
+    remainder_pdf: f32,
+    sun_pdf: f32,
+}
+
+// The split at map texel `index`.
+fn environment_split_at(index: u32) -> EnvironmentSplit {
+    let texel = environment_texels[index];
+    var sun = vec3<f32>(0.0);
+    var sun_pdf = 0.0;
+    let slot = u32(texel.w);
+    if slot > 0u {
+        sun = environment_texels[environment.width * environment.height + slot - 1u].rgb;
+        sun_pdf = environment_luminance(sun) / environment.sun_total;
+    }
+    let remainder = max(texel.rgb - sun, vec3<f32>(0.0));
+    let remainder_pdf = max(environment_luminance(remainder), environment.pdf_floor) / environment.pdf_total;
+    return EnvironmentSplit(environment.intensity * remainder, environment.intensity * sun, remainder_pdf, sun_pdf);
+}
+
+// The split along world direction w.
+fn environment_split(w: vec3<f32>) -> EnvironmentSplit {
+    return environment_split_at(environment_texel_index(environment_source_direction(w)));
 }
 
 // The last i in [first, first + count − 1) with cdf[i] ≤ x (binary search).
@@ -119,10 +157,24 @@ struct EnvironmentSample {
     // World direction, unit.
     direction: vec3<f32>,
     pdf: f32,
+    // The radiance the drawing strategy integrates there (intensity applied).
+    radiance: vec3<f32>,
 }
 
-// Draws a world direction from u ∈ [0, 1)²: a texel by the tables, then a
-// direction uniform in solid angle inside it.
+// The world direction at (t_row, t_column) ∈ [0, 1]² inside map texel
+// (row, column), uniform in solid angle.
+fn environment_texel_direction(row: u32, column: u32, t_row: f32, t_column: f32) -> vec3<f32> {
+    let top = cos(PI * f32(row) / f32(environment.height));
+    let bottom = cos(PI * f32(row + 1u) / f32(environment.height));
+    let cos_theta = top + (bottom - top) * t_row;
+    let sin_theta = sqrt(max(1.0 - cos_theta * cos_theta, 0.0));
+    let phi = 2.0 * PI * ((f32(column) + t_column) / f32(environment.width) - 0.5);
+    let source = vec3<f32>(sin_theta * sin(phi), cos_theta, -sin_theta * cos(phi));
+    return environment_world_direction(source);
+}
+
+// Draws a world direction of the remainder from u ∈ [0, 1)²: a texel by the
+// tables, then a direction uniform in solid angle inside it.
 fn environment_sample(u: vec2<f32>) -> EnvironmentSample {
     let w = environment.width;
     let h = environment.height;
@@ -131,12 +183,20 @@ fn environment_sample(u: vec2<f32>) -> EnvironmentSample {
     let columns = h + 1u + row * (w + 1u);
     let column = environment_cdf_bin(columns, w + 1u, u.y);
     let t_column = environment_bin_fraction(columns, column, u.y);
-    let top = cos(PI * f32(row) / f32(h));
-    let bottom = cos(PI * f32(row + 1u) / f32(h));
-    let cos_theta = top + (bottom - top) * t_row;
-    let sin_theta = sqrt(max(1.0 - cos_theta * cos_theta, 0.0));
-    let phi = 2.0 * PI * ((f32(column) + t_column) / f32(w) - 0.5);
-    let source = vec3<f32>(sin_theta * sin(phi), cos_theta, -sin_theta * cos(phi));
-    let direction = environment_world_direction(source);
-    return EnvironmentSample(direction, environment_pdf(direction));
+    let split = environment_split_at(row * w + column);
+    return EnvironmentSample(environment_texel_direction(row, column, t_row, t_column), split.remainder_pdf, split.remainder);
+}
+
+// Draws a world direction of the sun from u ∈ [0, 1)² (the map must have
+// one: environment.sun_texels > 0): one of its texels by its table, then a
+// direction uniform in solid angle inside it.
+fn environment_sun_sample(u: vec2<f32>) -> EnvironmentSample {
+    let w = environment.width;
+    let h = environment.height;
+    let first = h + 1u + h * (w + 1u);
+    let slot = environment_cdf_bin(first, environment.sun_texels + 1u, u.x);
+    let t_row = environment_bin_fraction(first, slot, u.x);
+    let index = u32(environment_texels[w * h + slot].w);
+    let split = environment_split_at(index);
+    return EnvironmentSample(environment_texel_direction(index / w, index % w, t_row, u.y), split.sun_pdf, split.sun);
 }

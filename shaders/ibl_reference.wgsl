@@ -3,9 +3,11 @@
 // §3.8; renderer/src/passes/ibl_reference.rs): per pixel of the workgroup
 // rows this dispatch covers (from `environment.row_start`),
 // `environment.samples` more Monte Carlo samples of
-// L_o = ∫ f(l, v) L_env(l) max(n·l, 0) dl, each one environment-sampled and
-// one BRDF-sampled direction combined by multiple importance sampling
-// (power heuristic), added to the pixel's sums in `accumulation`: per pixel
+// L_o = ∫ f(l, v) L_env(l) max(n·l, 0) dl, each one environment-sampled
+// direction of the map's remainder, one sun-sampled direction of its
+// separated sun (environment/sun_sampling.rs; none without a sun) and one
+// BRDF-sampled direction, combined by multiple importance sampling (power
+// heuristic) within each of the two integrals, added to the pixel's sums in `accumulation`: per pixel
 // two vec4, (Σ estimate (rgb), N) and (Σ estimate² (rgb), Σ luminance²), so
 // the mean, its variance and the pixel's own sample count N are kept (the
 // sums start at zero: a restart clears the buffer). Sample k of a pixel
@@ -13,9 +15,10 @@
 // parts of k·α, α_i = φ₄^−i), shifted per pixel by a hash of its
 // coordinates: deterministic and low-discrepancy.
 //
-// Adaptive stopping: a lit pixel with at least IBL_ADAPTIVE_MIN_SAMPLES
-// samples whose estimated error is at most `environment.error_target` adds
-// none (a target of 0 never stops). The error is where the eye sees it: the
+// Adaptive stopping, by tiles (a workgroup's 8 × 8 pixels): a tile whose
+// lit pixels all have at least IBL_ADAPTIVE_MIN_SAMPLES samples and an
+// estimated error at most `environment.error_target` adds none (a target of
+// 0 never stops). The error is where the eye sees it: the
 // standard error of the mean luminance, carried through the view's
 // exposure, tone map and sRGB encoding (half the display difference of
 // mean ± one standard error, in [0, 1]), so a clipped highlight or a dark
@@ -35,6 +38,7 @@
 var<workgroup> group_error: atomic<u32>;
 var<workgroup> group_lit: atomic<u32>;
 var<workgroup> group_active: atomic<u32>;
+var<workgroup> group_open: atomic<u32>;
 
 // PCG hash (O'Neill), for the per-pixel shift of the sequence.
 fn ibl_hash(x: u32) -> u32 {
@@ -56,27 +60,38 @@ fn ibl_power_heuristic(a: f32, b: f32) -> f32 {
     return a2 / (a2 + b * b);
 }
 
-// One MIS sample at a surface (eye space; v towards the eye).
-fn ibl_surface_sample(p: BrdfParams, n: vec3<f32>, t: vec3<f32>, b: vec3<f32>, v: vec3<f32>, u: vec4<f32>) -> vec3<f32> {
-    var radiance = vec3<f32>(0.0);
-    let frame = brdf_sampling_frame(n, t, b);
-    // Environment sampling.
-    let drawn = environment_sample(u.xy);
-    let l_env = world_to_eye(drawn.direction);
-    let nl_env = dot(n, l_env);
-    if nl_env > 0.0 && drawn.pdf > 0.0 {
-        let f = brdf_eval(p, n, t, b, l_env, v);
-        let weight = ibl_power_heuristic(drawn.pdf, brdf_pdf(p, frame, v, l_env));
-        radiance += f * environment_radiance(drawn.direction) * (nl_env * weight / drawn.pdf);
+// The share of an environment-drawn direction `drawn` (eye-space `l`) at
+// a surface, its MIS weight against BRDF sampling applied.
+fn ibl_light_sample(p: BrdfParams, n: vec3<f32>, t: vec3<f32>, b: vec3<f32>, v: vec3<f32>, frame: BrdfSamplingFrame, drawn: EnvironmentSample) -> vec3<f32> {
+    let l = world_to_eye(drawn.direction);
+    let nl = dot(n, l);
+    if nl <= 0.0 || drawn.pdf <= 0.0 {
+        return vec3<f32>(0.0);
     }
-    // BRDF sampling.
+    let f = brdf_eval(p, n, t, b, l, v);
+    let weight = ibl_power_heuristic(drawn.pdf, brdf_pdf(p, frame, v, l));
+    return f * drawn.radiance * (nl * weight / drawn.pdf);
+}
+
+// One sample at a surface (eye space; v towards the eye): the remainder
+// environment-sampled, the sun (when the map has one) sun-sampled, and one
+// BRDF-sampled direction that counts towards both, each pair combined by
+// MIS.
+fn ibl_surface_sample(p: BrdfParams, n: vec3<f32>, t: vec3<f32>, b: vec3<f32>, v: vec3<f32>, u: vec4<f32>) -> vec3<f32> {
+    let frame = brdf_sampling_frame(n, t, b);
+    var radiance = ibl_light_sample(p, n, t, b, v, frame, environment_sample(u.xy));
+    if environment.sun_texels > 0u {
+        // The same two numbers, shifted: still uniform, and spread.
+        radiance += ibl_light_sample(p, n, t, b, v, frame, environment_sun_sample(fract(u.xy + 0.5)));
+    }
     let sampled = brdf_sample(p, frame, v, u.zw);
     let nl = dot(n, sampled.l);
     if nl > 0.0 && sampled.pdf > 0.0 {
-        let world = eye_to_world(sampled.l);
+        let split = environment_split(eye_to_world(sampled.l));
+        let light = split.remainder * ibl_power_heuristic(sampled.pdf, split.remainder_pdf)
+            + split.sun * ibl_power_heuristic(sampled.pdf, split.sun_pdf);
         let f = brdf_eval(p, n, t, b, sampled.l, v);
-        let weight = ibl_power_heuristic(sampled.pdf, environment_pdf(world));
-        radiance += f * environment_radiance(world) * (nl * weight / sampled.pdf);
+        radiance += f * light * (nl / sampled.pdf);
     }
     return radiance;
 }
@@ -101,9 +116,25 @@ fn ibl_displayed_error(sums: vec4<f32>, squares: vec4<f32>) -> f32 {
     return 0.5 * (ibl_displayed(mean + error) - ibl_displayed(max(mean - error, 0.0)));
 }
 
-// Adds this dispatch's samples to pixel `id`; returns (its error, 1 if it
-// is lit, 1 if it still samples).
-fn ibl_pixel(id: vec2<u32>, width: u32) -> vec3<f32> {
+// Whether pixel `id` is lit and not yet under the target: fewer than
+// IBL_ADAPTIVE_MIN_SAMPLES samples, or an error above it (always, without
+// a target).
+fn ibl_pixel_open(id: vec2<u32>, width: u32) -> bool {
+    let s = gbuffer_load(vec2<i32>(id));
+    if s.material_id == MATERIAL_BACKGROUND || abs(s.material_id) == MATERIAL_UNSHADED {
+        return false;
+    }
+    let target_error = environment.error_target;
+    let index = 2u * (id.y * width + id.x);
+    let sums = accumulation[index];
+    return !(target_error > 0.0) || sums.w < f32(IBL_ADAPTIVE_MIN_SAMPLES)
+        || ibl_displayed_error(sums, accumulation[index + 1u]) > target_error;
+}
+
+// Adds this dispatch's samples to pixel `id` (a lit one only while its
+// tile is open); returns (its error, 1 if it is lit, 1 if it still
+// samples).
+fn ibl_pixel(id: vec2<u32>, width: u32, tile_open: bool) -> vec3<f32> {
     let pixel = vec2<i32>(id);
     let index = 2u * (id.y * width + id.x);
     var sums = accumulation[index];
@@ -126,8 +157,7 @@ fn ibl_pixel(id: vec2<u32>, width: u32) -> vec3<f32> {
         return vec3<f32>(0.0);
     }
     let target_error = environment.error_target;
-    let stops = target_error > 0.0 && sums.w >= f32(IBL_ADAPTIVE_MIN_SAMPLES);
-    if stops && ibl_displayed_error(sums, squares) <= target_error {
+    if !tile_open {
         return vec3<f32>(ibl_displayed_error(sums, squares), 1.0, 0.0);
     }
     let p = surface_brdf_params(s);
@@ -164,13 +194,23 @@ fn ibl_main(
         atomicStore(&group_error, 0u);
         atomicStore(&group_lit, 0u);
         atomicStore(&group_active, 0u);
+        atomicStore(&group_open, 0u);
     }
     workgroupBarrier();
     let size = vec2<u32>(reconstruct.viewport.xy);
     let group_row = group.y + environment.row_start;
     let id = vec2<u32>(group.x, group_row) * IBL_WORKGROUP_SIZE + within.xy;
-    if id.x < size.x && id.y < size.y {
-        let result = ibl_pixel(id, size.x);
+    let inside = id.x < size.x && id.y < size.y;
+    if inside && ibl_pixel_open(id, size.x) {
+        atomicAdd(&group_open, 1u);
+    }
+    workgroupBarrier();
+    // The tile stops only once every one of its lit pixels is under the
+    // target: a pixel whose few samples have not yet met a rare bright
+    // direction (and so look converged) samples on with its neighbours.
+    let tile_open = atomicLoad(&group_open) > 0u;
+    if inside {
+        let result = ibl_pixel(id, size.x, tile_open);
         atomicAdd(&group_error, u32(round(result.x * IBL_ERROR_FIXED_POINT)));
         atomicAdd(&group_lit, u32(result.y));
         atomicAdd(&group_active, u32(result.z));

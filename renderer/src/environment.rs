@@ -16,6 +16,7 @@ pub mod prefilter;
 mod sampling;
 mod sky;
 pub mod sun;
+pub mod sun_sampling;
 #[cfg(test)]
 mod tests;
 

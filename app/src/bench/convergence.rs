@@ -292,8 +292,8 @@ fn scheduled(
     let mut clock = Clock::new();
     let mut first = true;
     loop {
-        let refining = renderer.environment_refining(view);
-        if refining && !first && !schedule.due(clock.seconds()) {
+        // A restart leaves no frame to refine: the first is always drawn.
+        if renderer.environment_refining(view) && !first && !schedule.due(clock.seconds()) {
             renderer.refine_environment(view, budget)?;
             continue;
         }
@@ -313,7 +313,8 @@ fn scheduled(
             policy.seconds_to_converge = Some(clock.seconds());
             break;
         }
-        if !refining || clock.seconds() >= GIVE_UP_S {
+        // Asked after the frame: the one after a restart makes it refine.
+        if !renderer.environment_refining(view) || clock.seconds() >= GIVE_UP_S {
             break;
         }
         clock.resume();

@@ -12,7 +12,7 @@ use bytemuck::{Pod, Zeroable};
 
 use crate::environment::EnvironmentMap;
 use crate::environment::prefilter::source_mips;
-use crate::environment::sun::{MAX_SUN_POINTS, separate_sun};
+use crate::environment::sun::{MAX_SUN_POINTS, SunSeparation};
 use crate::passes::ibl_prefilter::upload_texture;
 
 /// `FilteredConstants` of ibl_filtered.wgsl, before its points.
@@ -47,11 +47,15 @@ pub struct FilteredEnvironment {
 }
 
 impl FilteredEnvironment {
-    /// Separates `map`'s sun and uploads the remainder's pyramid and the
-    /// sun's points (`map` is what the GPU holds: normalized).
-    pub fn new(device: &wgpu::Device, queue: &wgpu::Queue, map: &EnvironmentMap) -> Self {
+    /// Uploads the pyramid of `split`, `map`'s remainder, and its sun's
+    /// points (`map` is what the GPU holds: normalized).
+    pub fn new(
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        map: &EnvironmentMap,
+        split: &SunSeparation,
+    ) -> Self {
         use wgpu::util::DeviceExt as _;
-        let split = separate_sun(map);
         let mips = source_mips(&split.remainder);
         let levels: Vec<(u32, u32, &[[f32; 4]])> = mips
             .iter()

@@ -11,6 +11,8 @@
 use crate::passes::brdf_tables::BrdfTables;
 use bytemuck::{Pod, Zeroable};
 
+use crate::environment::sun::{SunSeparation, separate_sun};
+use crate::environment::sun_sampling::SunTexels;
 use crate::environment::{Environment, EnvironmentDistribution, EnvironmentMap};
 use crate::error::Result;
 use crate::gbuffer::GbufferLayout;
@@ -86,6 +88,9 @@ pub struct EnvironmentUniform {
     pub error_target: f32,
     pub display_scale: f32,
     pub tonemap: u32,
+    pub sun_texels: u32,
+    pub sun_total: f32,
+    pub pad: [u32; 2],
 }
 
 /// How the passes turn the normalized radiance they compute back into
@@ -126,9 +131,16 @@ pub struct EnvironmentBuffers {
     prefiltered: Option<PrefilteredEnvironment>,
     /// The filtered path's, built with them.
     filtered: Option<FilteredEnvironment>,
+    /// The map's sun and remainder (separated once: the reference path
+    /// samples them apart, the filtered path shades them apart).
+    sun: SunSeparation,
     map_size: (u32, u32),
+    /// The remainder's sampling table's floor and total, the sun's
+    /// texels and total.
     floor: f32,
     total: f32,
+    sun_texels: u32,
+    sun_total: f32,
     texels: wgpu::Buffer,
     cdf: wgpu::Buffer,
     uniform: wgpu::Buffer,
@@ -194,13 +206,24 @@ impl EnvironmentBuffers {
     ) -> Self {
         let scale = map.radiance_scale();
         let map = &map.normalized(scale);
-        let distribution = EnvironmentDistribution::new(map);
-        let texels: Vec<[f32; 4]> = map.texels.iter().map(|t| [t[0], t[1], t[2], 0.0]).collect();
+        let split = separate_sun(map);
+        let sun = SunTexels::new(map, &split.remainder);
+        let distribution = EnvironmentDistribution::new(&split.remainder);
+        let mut texels: Vec<[f32; 4]> =
+            map.texels.iter().map(|t| [t[0], t[1], t[2], 0.0]).collect();
+        for (slot, texel) in sun.texels.iter().enumerate() {
+            texels[texel.index as usize][3] = (slot + 1) as f32;
+        }
+        texels.extend(sun.texels.iter().map(|t| {
+            let e = t.excess.map(|c| c as f32);
+            [e[0], e[1], e[2], t.index as f32]
+        }));
         let (accumulation, statistics) = accumulation_buffers(device, size);
         let cdf: Vec<f32> = distribution
             .row_cdf
             .iter()
             .chain(&distribution.column_cdf)
+            .chain(&sun.cdf)
             .map(|c| *c as f32)
             .collect();
         EnvironmentBuffers {
@@ -212,6 +235,9 @@ impl EnvironmentBuffers {
             map_size: (map.width, map.height),
             floor: distribution.floor as f32,
             total: distribution.total as f32,
+            sun_texels: sun.texels.len() as u32,
+            sun_total: sun.total as f32,
+            sun: split,
             texels: storage_buffer(device, "environment texels", bytemuck::cast_slice(&texels)),
             cdf: storage_buffer(device, "environment tables", bytemuck::cast_slice(&cdf)),
             uniform: device.create_buffer(&wgpu::BufferDescriptor {
@@ -277,7 +303,9 @@ impl EnvironmentBuffers {
             self.generation += 1;
         }
         if layout.environment.filtered() && self.filtered.is_none() {
-            self.filtered = Some(FilteredEnvironment::new(device, queue, &self.map));
+            self.filtered = Some(FilteredEnvironment::new(
+                device, queue, &self.map, &self.sun,
+            ));
             self.generation += 1;
         }
         Ok(())
@@ -337,6 +365,9 @@ impl EnvironmentBuffers {
                 * f64::from(self.radiance_scale.scale))
             .min(f64::from(f32::MAX)) as f32,
             tonemap: dispatch.display.tonemap.id(),
+            sun_texels: self.sun_texels,
+            sun_total: self.sun_total,
+            pad: [0; 2],
         };
         queue.write_buffer(&self.uniform, 0, bytemuck::bytes_of(&uniform));
         if let Some(filtered) = &self.filtered {

@@ -25,8 +25,8 @@ use std::time::{Duration, Instant};
 use super::Renderer;
 use crate::error::Result;
 use crate::passes::ibl_reference::{
-    DisplayMapping, IBL_WORKGROUP_SIZE, ReferenceDispatch, STATISTICS_BYTES_PER_WORKGROUP,
-    workgroup_grid,
+    DisplayMapping, IBL_ADAPTIVE_MIN_SAMPLES, IBL_WORKGROUP_SIZE, ReferenceDispatch,
+    STATISTICS_BYTES_PER_WORKGROUP, workgroup_grid,
 };
 use crate::scene::{OrbitCamera, ViewSettings};
 
@@ -60,9 +60,12 @@ pub fn refine_budget(ui_frame_s: f64) -> Duration {
     })
 }
 /// The editor's default stop: the mean estimated display error of the lit
-/// pixels (a fraction of the display's range), and the target each pixel
-/// stops at.
-pub const DEFAULT_ERROR_TARGET: f32 = 0.005;
+/// pixels (a fraction of the display's range), and the target each tile's
+/// pixels stop at. Measured (`bench --lighting convergence`, 372 × 375):
+/// ±0.25 % reaches mean FLIP 0.01 soonest; ±0.5 % stops tiles whose few
+/// samples understate their noise and took twice as long, and no stop
+/// (0) a quarter longer.
+pub const DEFAULT_ERROR_TARGET: f32 = 0.0025;
 
 /// The reference path's estimate of its own error, from the per-workgroup
 /// statistics of the last refinement.
@@ -249,7 +252,8 @@ impl Renderer {
 
     /// Whether [`Renderer::refine_environment`] has work for `view`: the
     /// last frame ran the reference path, fewer than `view.spp` samples are
-    /// dispatched and the estimate is not yet under the target.
+    /// dispatched and the estimate is not yet under the target (it never
+    /// is before every pixel has [`IBL_ADAPTIVE_MIN_SAMPLES`]).
     pub fn environment_refining(&self, view: &ViewSettings) -> bool {
         let refinement = &self.environment_progress.refinement;
         refinement.enabled
@@ -258,9 +262,10 @@ impl Renderer {
                 .key
                 .is_some_and(|key| key.size() == self.size())
             && self.environment_needs_samples(view)
-            && !refinement
-                .estimate
-                .is_some_and(|e| e.converged(refinement.error_target))
+            && !(self.environment_samples() >= IBL_ADAPTIVE_MIN_SAMPLES
+                && refinement
+                    .estimate
+                    .is_some_and(|e| e.converged(refinement.error_target)))
     }
 
     /// Spends about `budget` adding samples (towards `view.spp`) to the

@@ -17,6 +17,7 @@ use ubershade_renderer::loading::TextureLimits;
 use ubershade_renderer::readback::GbufferReadback;
 use ubershade_renderer::reference::deferred::surface_brdf_params;
 use ubershade_renderer::reference::environment::{ShadingFrame, reflected_radiance};
+use ubershade_renderer::renderer::EnvironmentSums;
 use ubershade_renderer::scene::{BACKGROUND_ID, MaterialModel, Scene, ViewSettings};
 use ubershade_tests::for_each_backend;
 
@@ -104,22 +105,29 @@ fn quadrature_at(
     )
 }
 
+/// `scene`'s g-buffer and reference sums after `spp` samples per pixel.
+fn converged_sums(
+    context: &ubershade_renderer::gpu::GpuContext,
+    scene: &Scene,
+    spp: u32,
+) -> Result<(GbufferReadback, EnvironmentSums)> {
+    let view = ViewSettings { spp, ..scene.view };
+    let mut renderer = Renderer::for_scene(context, scene, view, WIDTH, HEIGHT)?;
+    converge(&mut renderer, scene, &view)?;
+    let gbuffer = renderer.read_gbuffer_all()?;
+    let sums = renderer
+        .read_environment_sums()?
+        .context("a scene with an environment has sums")?;
+    Ok((gbuffer, sums))
+}
+
 fn check_against_quadrature(
     context: &ubershade_renderer::gpu::GpuContext,
     environment: Environment,
     subdivisions: u32,
 ) -> Result<()> {
     let scene = environment_only(environment.clone())?;
-    let view = ViewSettings {
-        spp: SPP,
-        ..scene.view
-    };
-    let mut renderer = Renderer::for_scene(context, &scene, view, WIDTH, HEIGHT)?;
-    converge(&mut renderer, &scene, &view)?;
-    let gbuffer = renderer.read_gbuffer_all()?;
-    let sums = renderer
-        .read_environment_sums()?
-        .context("a scene with an environment has sums")?;
+    let (gbuffer, sums) = converged_sums(context, &scene, SPP)?;
     ensure!(
         sums.samples == SPP,
         "{} samples accumulated, not {SPP}",
@@ -188,6 +196,55 @@ fn reference_path_agrees_with_the_cpu_quadrature_under_the_sky() -> Result<()> {
             },
             SKY_SUBDIVISIONS,
         )
+    })
+}
+
+/// Mean relative standard error (green) of the diffuse pixels under the
+/// sky at [`NOISE_SPP`] samples that the reference path must stay under.
+/// The sun sampled in every sample gives 0.0128 on both backends; drawn by
+/// one table over the whole map, in about half the samples, 0.0702.
+const DIFFUSE_NOISE_LIMIT: f64 = 0.03;
+const NOISE_SPP: u32 = 64;
+
+/// The reference path samples the sky's sun apart from the rest of the sky
+/// (environment/sun_sampling.rs): the diffuse pixels' noise stays low.
+#[test]
+fn the_reference_path_samples_the_sun_apart() -> Result<()> {
+    for_each_backend(|_, context| {
+        let scene = environment_only(Environment {
+            background: false,
+            rotation_deg: 40.0,
+            ..Environment::default()
+        })?;
+        let (gbuffer, sums) = converged_sums(context, &scene, NOISE_SPP)?;
+        let mut relative = Vec::new();
+        for i in 0..gbuffer.final_radiance.len() {
+            let s = gbuffer.surface(i);
+            if s.material_id == BACKGROUND_ID
+                || MaterialModel::from_id(s.material_id) != Some(MaterialModel::Lambertian)
+            {
+                continue;
+            }
+            let (mean, error) = sums.mean_and_error(i as u32 % WIDTH, i as u32 / WIDTH);
+            if mean[1] > 1e-3 {
+                relative.push(error[1] / mean[1]);
+            }
+        }
+        ensure!(
+            relative.len() > 100,
+            "{} lit diffuse pixels",
+            relative.len()
+        );
+        let mean = relative.iter().sum::<f64>() / relative.len() as f64;
+        println!(
+            "diffuse pixels under the sky at {NOISE_SPP} spp: mean relative standard error {mean:.4} over {} pixels",
+            relative.len()
+        );
+        ensure!(
+            mean <= DIFFUSE_NOISE_LIMIT,
+            "the diffuse pixels' mean relative standard error at {NOISE_SPP} spp is {mean:.4} > {DIFFUSE_NOISE_LIMIT}: is the sun still drawn by the whole map's table, or counted unweighted by the BRDF sample?"
+        );
+        Ok(())
     })
 }
 

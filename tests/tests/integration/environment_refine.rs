@@ -2,8 +2,9 @@
 //! `renderer/src/renderer/environment_refine.rs`):
 //! - slices of rows and whole passes add to the frame's sums exactly as
 //!   whole frames of samples would (each pixel's own count and sequence);
-//! - with a target, pixels stop on their own variance (never before the
-//!   minimum), the estimate falls, and refinement ends under the target;
+//! - with a target, tiles of pixels stop on their own variance (never
+//!   before the minimum), the estimate falls, and refinement ends under
+//!   the target;
 //! - any camera move or edit makes the frame stale and restarts.
 
 use std::time::Duration;
@@ -116,7 +117,7 @@ fn pixels_stop_on_their_own_variance_and_refinement_ends_under_the_target() -> R
             spp: 4096,
             ..scene.view
         };
-        let target = 0.02;
+        let target = 0.005;
         let mut renderer = Renderer::for_scene(context, &scene, view, WIDTH, HEIGHT)?;
         renderer.set_environment_refinement(true);
         renderer.set_environment_error_target(target);
@@ -200,4 +201,55 @@ fn pixels_stop_on_their_own_variance_and_refinement_ends_under_the_target() -> R
         );
         Ok(())
     })
+}
+
+/// `bench --lighting convergence` measures both policies to the end: each
+/// reaches the FLIP target, and the scheduled one refines between the
+/// images it shows (it once stopped after the first, which a restart
+/// leaves with nothing to refine).
+#[test]
+fn the_convergence_bench_measures_both_policies() -> Result<()> {
+    let out = std::env::temp_dir().join(format!("ubershade-convergence-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&out);
+    let output = std::process::Command::new(ubershade_tests::ubershade_bin()?)
+        .args([
+            "bench",
+            "--lighting",
+            "convergence",
+            "--size",
+            "48x36",
+            "--out",
+        ])
+        .arg(&out)
+        .stdin(std::process::Stdio::null())
+        .output()?;
+    ensure!(
+        output.status.success(),
+        "bench --lighting convergence failed: {}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let report: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("convergence.json"))?)?;
+    let policies = report["policies"]
+        .as_array()
+        .context("convergence.json has no policies")?;
+    ensure!(policies.len() == 2, "{} policies", policies.len());
+    for policy in policies {
+        let name = &policy["name"];
+        let points = policy["points"].as_array().map_or(0, Vec::len);
+        let spp = |i: usize| policy["points"][i]["spp"].as_u64().unwrap_or(0);
+        ensure!(
+            policy["seconds_to_converge"].is_number(),
+            "{name}: never within the FLIP target ({points} images, last at {} spp)",
+            spp(points.saturating_sub(1))
+        );
+        ensure!(
+            points > 1 && spp(points - 1) > spp(0),
+            "{name}: {points} images, {} spp at the first and {} at the last: it stopped sampling",
+            spp(0),
+            spp(points.saturating_sub(1))
+        );
+    }
+    let _ = std::fs::remove_dir_all(&out);
+    Ok(())
 }
