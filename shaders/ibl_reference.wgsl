@@ -116,31 +116,29 @@ fn ibl_displayed_error(sums: vec4<f32>, squares: vec4<f32>) -> f32 {
     return 0.5 * (ibl_displayed(mean + error) - ibl_displayed(max(mean - error, 0.0)));
 }
 
-// Whether pixel `id` is lit and not yet under the target: fewer than
-// IBL_ADAPTIVE_MIN_SAMPLES samples, or an error above it (always, without
+// Whether a pixel's sums are under the target: at least
+// IBL_ADAPTIVE_MIN_SAMPLES samples and an error at most it (never, without
 // a target).
-fn ibl_pixel_open(id: vec2<u32>, width: u32) -> bool {
-    let s = gbuffer_load(vec2<i32>(id));
-    if s.material_id == MATERIAL_BACKGROUND || abs(s.material_id) == MATERIAL_UNSHADED {
-        return false;
-    }
+fn ibl_converged(sums: vec4<f32>, squares: vec4<f32>) -> bool {
     let target_error = environment.error_target;
-    let index = 2u * (id.y * width + id.x);
-    let sums = accumulation[index];
-    return !(target_error > 0.0) || sums.w < f32(IBL_ADAPTIVE_MIN_SAMPLES)
-        || ibl_displayed_error(sums, accumulation[index + 1u]) > target_error;
+    return target_error > 0.0 && sums.w >= f32(IBL_ADAPTIVE_MIN_SAMPLES)
+        && ibl_displayed_error(sums, squares) <= target_error;
 }
 
-// Adds this dispatch's samples to pixel `id` (a lit one only while its
-// tile is open); returns (its error, 1 if it is lit, 1 if it still
-// samples).
-fn ibl_pixel(id: vec2<u32>, width: u32, tile_open: bool) -> vec3<f32> {
+// Whether surface `s` takes environment samples (not the background, not
+// unshaded).
+fn ibl_lit(s: GbufferSurface) -> bool {
+    return s.material_id != MATERIAL_BACKGROUND && abs(s.material_id) != MATERIAL_UNSHADED;
+}
+
+// Adds this dispatch's samples to pixel `id` (surface `s`, sums `sums_in`
+// and `squares_in` at `index`; a lit one only while its tile is open);
+// returns (its error, 1 if it is lit, 1 if it still samples).
+fn ibl_pixel(id: vec2<u32>, index: u32, s: GbufferSurface, sums_in: vec4<f32>, squares_in: vec4<f32>, tile_open: bool) -> vec3<f32> {
     let pixel = vec2<i32>(id);
-    let index = 2u * (id.y * width + id.x);
-    var sums = accumulation[index];
-    var squares = accumulation[index + 1u];
+    var sums = sums_in;
+    var squares = squares_in;
     let samples = environment.samples;
-    let s = gbuffer_load(pixel);
     let model = abs(s.material_id);
     if s.material_id == MATERIAL_BACKGROUND {
         let ndc = ndc_from_pixel(reconstruct, vec2<f32>(pixel) + 0.5);
@@ -156,7 +154,6 @@ fn ibl_pixel(id: vec2<u32>, width: u32, tile_open: bool) -> vec3<f32> {
         accumulation[index] = sums + vec4<f32>(0.0, 0.0, 0.0, f32(samples));
         return vec3<f32>(0.0);
     }
-    let target_error = environment.error_target;
     if !tile_open {
         return vec3<f32>(ibl_displayed_error(sums, squares), 1.0, 0.0);
     }
@@ -179,9 +176,7 @@ fn ibl_pixel(id: vec2<u32>, width: u32, tile_open: bool) -> vec3<f32> {
     }
     accumulation[index] = sums;
     accumulation[index + 1u] = squares;
-    let error = ibl_displayed_error(sums, squares);
-    let converged = target_error > 0.0 && sums.w >= f32(IBL_ADAPTIVE_MIN_SAMPLES) && error <= target_error;
-    return vec3<f32>(error, 1.0, select(1.0, 0.0, converged));
+    return vec3<f32>(ibl_displayed_error(sums, squares), 1.0, select(1.0, 0.0, ibl_converged(sums, squares)));
 }
 
 @compute @workgroup_size(IBL_WORKGROUP_SIZE, IBL_WORKGROUP_SIZE)
@@ -201,8 +196,17 @@ fn ibl_main(
     let group_row = group.y + environment.row_start;
     let id = vec2<u32>(group.x, group_row) * IBL_WORKGROUP_SIZE + within.xy;
     let inside = id.x < size.x && id.y < size.y;
-    if inside && ibl_pixel_open(id, size.x) {
-        atomicAdd(&group_open, 1u);
+    let index = 2u * (id.y * size.x + id.x);
+    var s: GbufferSurface;
+    var sums = vec4<f32>(0.0);
+    var squares = vec4<f32>(0.0);
+    if inside {
+        s = gbuffer_load(vec2<i32>(id));
+        sums = accumulation[index];
+        squares = accumulation[index + 1u];
+        if ibl_lit(s) && !ibl_converged(sums, squares) {
+            atomicAdd(&group_open, 1u);
+        }
     }
     workgroupBarrier();
     // The tile stops only once every one of its lit pixels is under the
@@ -210,7 +214,7 @@ fn ibl_main(
     // direction (and so look converged) samples on with its neighbours.
     let tile_open = atomicLoad(&group_open) > 0u;
     if inside {
-        let result = ibl_pixel(id, size.x, tile_open);
+        let result = ibl_pixel(id, index, s, sums, squares, tile_open);
         atomicAdd(&group_error, u32(round(result.x * IBL_ERROR_FIXED_POINT)));
         atomicAdd(&group_lit, u32(result.y));
         atomicAdd(&group_active, u32(result.z));
