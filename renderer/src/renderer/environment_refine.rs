@@ -112,11 +112,15 @@ pub struct Refinement {
     pub error_target: f32,
     /// The next slice's first workgroup row.
     cursor_row: u32,
+    /// Samples per pixel of every slice of the current sweep.
+    sweep_samples: u32,
     /// Measured seconds per pixel-sample dispatched.
     seconds_per_pixel_sample: Option<f64>,
     pub estimate: Option<ReferenceEstimate>,
-    /// The inputs of the last frame drawn.
+    /// The inputs of the last frame drawn, and the renderer's target
+    /// allocations then (new targets hold no g-buffer).
     last_frame: Option<(OrbitCamera, ViewSettings, u64, (u32, u32))>,
+    last_frame_targets: u32,
 }
 
 impl Refinement {
@@ -132,42 +136,81 @@ impl Refinement {
     }
 }
 
-/// The next slice of a refinement of a viewport of `size` pixels with
-/// `remaining_s` of its budget left, from workgroup row `cursor_row`, at
-/// most `samples_left` per pixel; `rate` is the measured seconds per
-/// pixel-sample (`None` before the first slice: an eighth of the rows).
-pub fn plan_slice(
-    size: (u32, u32),
-    cursor_row: u32,
-    remaining_s: f64,
-    rate: Option<f64>,
-    samples_left: u32,
-    error_target: f32,
-) -> ReferenceDispatch {
-    let (_, groups_y) = workgroup_grid(size);
-    let rows_left = groups_y.saturating_sub(cursor_row).max(1);
-    let row_pixels = f64::from(size.0) * f64::from(IBL_WORKGROUP_SIZE);
-    let fit = rate.map(|r| remaining_s / r.max(1e-15));
-    let (rows, samples) = match fit {
-        None => ((groups_y / 8).clamp(1, rows_left), 1),
-        Some(fit) => {
-            let passes = fit / (row_pixels * f64::from(groups_y));
-            if cursor_row == 0 && passes >= 2.0 {
-                let samples = (passes.floor() as u32)
-                    .min(samples_left)
-                    .min(MAX_SAMPLES_PER_FRAME);
-                (groups_y, samples.max(1))
-            } else {
-                (((fit / row_pixels).floor() as u32).clamp(1, rows_left), 1)
+/// A slice of rows adds at most 1/this of the samples its pixels have
+/// (and at least one), so that the rows a display shows ahead of the others
+/// are no more than a quarter less noisy.
+pub const SLICE_SAMPLE_SHARE: u32 = 4;
+/// The most samples a slice of rows adds per pixel.
+pub const MAX_SLICE_SAMPLES: u32 = 16;
+
+/// Samples per pixel of a sweep of row slices when the viewport has `done`.
+///
+/// One sample per slice spent much of each on what a dispatch does once
+/// per pixel whatever its samples (the g-buffer's decode, the sums' load
+/// and store, the tile's check): measured at 372 × 375 on lavapipe, 15.6
+/// spp/s in slices of one sample, 25.5 in slices of this many.
+pub fn slice_samples(done: u32) -> u32 {
+    (done / SLICE_SAMPLE_SHARE).clamp(1, MAX_SLICE_SAMPLES)
+}
+
+impl Refinement {
+    /// The next slice of a refinement of a viewport of `size` pixels with
+    /// `remaining_s` of its budget of `budget_s` left, from the cursor's
+    /// workgroup row;
+    /// the viewport has `samples_done` per pixel and may take
+    /// `samples_left` more.
+    ///
+    /// Slices sweep the rows top to bottom. Every slice of a sweep adds the
+    /// same samples per pixel, chosen at its first row (an eighth of the
+    /// rows and one sample before the rate is measured; whole passes of
+    /// several once two fit what is left of the budget; else
+    /// [`slice_samples`], within what one row fits of the whole budget and
+    /// the samples left), so after a sweep every
+    /// pixel has the same count and none passes `samples_left`.
+    pub fn plan_slice(
+        &mut self,
+        size: (u32, u32),
+        (remaining_s, budget_s): (f64, f64),
+        (samples_done, samples_left): (u32, u32),
+    ) -> ReferenceDispatch {
+        let (_, groups_y) = workgroup_grid(size);
+        let cursor_row = self.cursor_row;
+        let rows_left = groups_y.saturating_sub(cursor_row).max(1);
+        let row_pixels = f64::from(size.0) * f64::from(IBL_WORKGROUP_SIZE);
+        let (rows, samples) = match self.seconds_per_pixel_sample {
+            None => {
+                self.sweep_samples = 1;
+                ((groups_y / 8).clamp(1, rows_left), 1)
             }
+            Some(rate) => {
+                let fit = remaining_s / rate.max(1e-15);
+                let passes = fit / (row_pixels * f64::from(groups_y));
+                if cursor_row == 0 && passes >= 2.0 {
+                    let most = samples_left.clamp(1, MAX_SAMPLES_PER_FRAME);
+                    let samples = (passes.floor() as u32).clamp(1, most);
+                    self.sweep_samples = samples;
+                    (groups_y, samples)
+                } else {
+                    if cursor_row == 0 {
+                        // From the whole budget: a sweep may start late in one.
+                        let whole = budget_s.max(remaining_s) / rate.max(1e-15);
+                        self.sweep_samples = slice_samples(samples_done)
+                            .min((whole / row_pixels).floor().max(1.0) as u32)
+                            .min(samples_left.max(1));
+                    }
+                    let samples = self.sweep_samples.max(1);
+                    let rows = (fit / (row_pixels * f64::from(samples))).floor() as u32;
+                    (rows.clamp(1, rows_left), samples)
+                }
+            }
+        };
+        ReferenceDispatch {
+            row_start: cursor_row,
+            rows,
+            samples,
+            error_target: self.error_target,
+            display: DisplayMapping::default(),
         }
-    };
-    ReferenceDispatch {
-        row_start: cursor_row,
-        rows,
-        samples: samples.min(samples_left),
-        error_target,
-        display: DisplayMapping::default(),
     }
 }
 
@@ -240,6 +283,18 @@ impl Renderer {
         let epoch = self.environment_progress.epoch;
         self.environment_progress.refinement.last_frame =
             Some((*camera, *view, epoch, self.size()));
+        self.environment_progress.refinement.last_frame_targets = self.stats.target_allocations;
+    }
+
+    /// Whether a refining frame for these inputs may keep the g-buffer and
+    /// light tiles of the last frame: refinement is on, the last frame had
+    /// these inputs with no edit since ([`Renderer::frame_is_current`]) and
+    /// the targets it drew into are still the renderer's.
+    pub(super) fn gbuffer_is_current(&self, camera: &OrbitCamera, view: &ViewSettings) -> bool {
+        let refinement = &self.environment_progress.refinement;
+        refinement.enabled
+            && self.frame_is_current(camera, view)
+            && refinement.last_frame_targets == self.stats.target_allocations
     }
 
     /// Whether the last frame drawn had these inputs at this size and no
@@ -291,21 +346,16 @@ impl Renderer {
         let mut sliced = false;
         loop {
             let progress = &mut self.environment_progress;
-            let samples_left = view.spp.saturating_sub(progress.samples(pixels));
+            let samples_done = progress.samples(pixels);
+            let samples_left = view.spp.saturating_sub(samples_done);
             let remaining = budget_s - start.elapsed().as_secs_f64();
             let refinement = &mut progress.refinement;
             if samples_left == 0 || (sliced && remaining <= 0.0) {
                 break;
             }
             sliced = true;
-            let mut dispatch = plan_slice(
-                size,
-                refinement.cursor_row,
-                remaining,
-                refinement.seconds_per_pixel_sample,
-                samples_left,
-                refinement.error_target,
-            );
+            let mut dispatch =
+                refinement.plan_slice(size, (remaining, budget_s), (samples_done, samples_left));
             dispatch.display = DisplayMapping {
                 exposure: view.exposure,
                 tonemap: view.tonemap,
@@ -335,6 +385,7 @@ impl Renderer {
             refinement.cursor_row = (dispatch.row_start + dispatch.rows) % groups_y.max(1);
             // The next slice would not fit: the rest of the budget is the UI's.
             let next = refinement.seconds_per_pixel_sample.unwrap_or(0.0)
+                * f64::from(refinement.sweep_samples.max(1))
                 * f64::from(size.0)
                 * f64::from(IBL_WORKGROUP_SIZE);
             if start.elapsed().as_secs_f64() + next > budget_s {
@@ -398,34 +449,91 @@ mod tests {
     #[test]
     fn slices_follow_the_measured_rate() {
         let size = (800, 640); // 80 workgroup rows of 6 400 pixels
+        // A refinement at the cursor with a measured rate.
+        let at = |cursor_row: u32, rate: Option<f64>| Refinement {
+            cursor_row,
+            seconds_per_pixel_sample: rate,
+            error_target: 0.01,
+            ..Refinement::default()
+        };
         // Before any measurement: an eighth of the rows, one sample.
-        let first = plan_slice(size, 0, 0.06, None, 1000, 0.01);
+        let first = at(0, None).plan_slice(size, (0.06, 0.06), (0, 1000));
         assert_eq!((first.rows, first.samples), (10, 1));
         // 1 µs per pixel-sample and 60 ms: 60 000 pixel-samples = 9 rows.
-        let slow = plan_slice(size, 10, 0.06, Some(1e-6), 1000, 0.01);
+        let slow = at(10, Some(1e-6)).plan_slice(size, (0.06, 0.06), (1, 1000));
         assert_eq!(
             (slow.row_start, slow.rows, slow.samples),
             (10, 9, 1),
             "a slice does not follow the rate from the cursor"
         );
         // Near the bottom the slice stops at the last row.
-        let bottom = plan_slice(size, 78, 0.06, Some(1e-6), 1000, 0.01);
+        let bottom = at(78, Some(1e-6)).plan_slice(size, (0.06, 0.06), (1, 1000));
         assert_eq!(bottom.rows, 2);
         // 10 ns per pixel-sample: 6 million in 60 ms = 11.7 passes of 512 000.
-        let fast = plan_slice(size, 0, 0.06, Some(1e-8), 1000, 0.01);
+        let fast = at(0, Some(1e-8)).plan_slice(size, (0.06, 0.06), (1, 1000));
         assert_eq!(
             (fast.rows, fast.samples),
             (80, 11),
             "a budget of many passes is not spent on whole passes"
         );
         // Never past the samples left, nor past one frame's most.
-        assert_eq!(plan_slice(size, 0, 0.06, Some(1e-8), 3, 0.0).samples, 3);
         assert_eq!(
-            plan_slice(size, 0, 100.0, Some(1e-8), 100_000, 0.0).samples,
+            at(0, Some(1e-8))
+                .plan_slice(size, (0.06, 0.06), (1, 3))
+                .samples,
+            3
+        );
+        assert_eq!(
+            at(0, Some(1e-8))
+                .plan_slice(size, (100.0, 100.0), (1, 100_000))
+                .samples,
             MAX_SAMPLES_PER_FRAME
         );
+        // Once the pixels have samples, a sweep's slices add several to
+        // fewer rows: a quarter of the count at most, within 16, and what
+        // one row fits of the budget.
+        let deep = at(0, Some(1e-6)).plan_slice(size, (0.06, 0.06), (40, 1000));
+        assert_eq!(
+            (deep.rows, deep.samples),
+            (1, 9),
+            "a slice at 40 spp adds one sample to many rows, not several to few"
+        );
+        let roomy = at(0, Some(1e-6)).plan_slice(size, (0.6, 0.6), (40, 1000));
+        assert_eq!((roomy.rows, roomy.samples), (9, 10));
+        let mut sweep = at(0, Some(1e-6));
+        let later = sweep.plan_slice(size, (0.6, 0.6), (400, 1000));
+        assert_eq!((later.rows, later.samples), (5, MAX_SLICE_SAMPLES));
+        assert_eq!(
+            at(0, Some(1e-6))
+                .plan_slice(size, (0.6, 0.6), (400, 3))
+                .samples,
+            3,
+            "a sweep adds more than the samples left"
+        );
+        // A sweep that starts late in a budget takes its samples from the
+        // whole budget.
+        let late = at(0, Some(1e-6)).plan_slice(size, (0.006, 0.6), (400, 1000));
+        assert_eq!(
+            (late.rows, late.samples),
+            (1, MAX_SLICE_SAMPLES),
+            "a sweep started at the end of a budget adds few samples"
+        );
+        // Every slice of a sweep adds its first slice's samples, whatever
+        // the budget, so a finished sweep leaves every pixel the same count.
+        sweep.cursor_row = 5;
+        let next = sweep.plan_slice(size, (0.06, 0.06), (400, 1000));
+        assert_eq!(
+            (next.row_start, next.rows, next.samples),
+            (5, 1, MAX_SLICE_SAMPLES),
+            "a slice within a sweep changes its samples"
+        );
         // Always at least a row.
-        assert_eq!(plan_slice(size, 0, 1e-9, Some(1e-3), 10, 0.0).rows, 1);
+        assert_eq!(
+            at(0, Some(1e-3))
+                .plan_slice(size, (1e-9, 1e-9), (1, 10))
+                .rows,
+            1
+        );
     }
 
     #[test]

@@ -31,6 +31,8 @@ impl Renderer {
             });
         self.start_frame_timer(&mut encoder);
         pass.encode(&mut encoder, &self.targets, kind);
+        // It overwrites the g-buffer: the next frame draws it again.
+        self.environment_progress.refinement.forget_frame();
         self.submit_with_frame_timer(encoder);
         if let Some(error) = pollster::block_on(scope.pop()) {
             return Err(RendererError::Gpu(error.to_string()));

@@ -34,6 +34,10 @@ impl Renderer {
             },
         );
         self.ensure_culling_pipeline()?;
+        // Redrawing refined sums of an unchanged frame: the g-buffer and the
+        // light tiles already hold it (two thirds of such a frame's time at
+        // the editor's size on lavapipe: 165 ms → 47 ms).
+        let gbuffer_current = self.gbuffer_is_current(camera, view);
         let passes = &mut self.passes;
         self.frame.write_view(
             &self.queue,
@@ -61,7 +65,9 @@ impl Renderer {
         }
         self.profiler.collect(self.queue.get_timestamp_period());
         let profiler = &self.profiler;
-        {
+        if gbuffer_current {
+            self.stats.geometry_draw_calls = 0;
+        } else {
             let mut encoder = profiler.scope(FramePass::Geometry, &mut encoder);
             self.stats.geometry_draw_calls = match &self.scene {
                 Some(scene) => passes.geometry.encode(
@@ -77,7 +83,9 @@ impl Renderer {
                 .geometry
                 .clear_silhouette(&mut encoder, &self.targets);
         }
-        if let Some(mode) = self.frame_culling {
+        if let Some(mode) = self.frame_culling
+            && !gbuffer_current
+        {
             let mut encoder = profiler.scope(FramePass::LightCulling, &mut encoder);
             passes
                 .light_culling

@@ -49,7 +49,7 @@ pub use edit::Edit;
 pub use environment_frame::{DEFAULT_SAMPLES_PER_FRAME, EnvironmentSums, MAX_SAMPLES_PER_FRAME};
 pub use environment_refine::{
     DEFAULT_ERROR_TARGET, DisplaySchedule, REFINE_BUDGET_PER_UI_FRAME_S, ReferenceEstimate,
-    plan_slice, refine_budget,
+    refine_budget,
 };
 
 /// How the renderer starts.
@@ -93,7 +93,8 @@ pub struct RendererStats {
     /// Times the size-dependent targets were (re)allocated.
     pub target_allocations: u32,
     /// Draw calls of the last frame's geometry pass (one per material
-    /// batch and instanced mesh, not per object: `crate::draw_batches`).
+    /// batch and instanced mesh, not per object: `crate::draw_batches`); 0
+    /// for a refining frame that kept the last g-buffer.
     pub geometry_draw_calls: u32,
 }
 

@@ -1,7 +1,10 @@
 //! Refinement of the reference path between frames (issue 26 part 3,
 //! `renderer/src/renderer/environment_refine.rs`):
-//! - slices of rows and whole passes add to the frame's sums exactly as
-//!   whole frames of samples would (each pixel's own count and sequence);
+//! - slices of rows (of one sample or of several) and whole passes add to
+//!   the frame's sums exactly as whole frames of samples would (each
+//!   pixel's own count and sequence);
+//! - a frame that only draws refined sums keeps the g-buffer, and any
+//!   change (camera, edit, new targets, a floor pass) draws it again;
 //! - with a target, tiles of pixels stop on their own variance (never
 //!   before the minimum), the estimate falls, and refinement ends under
 //!   the target;
@@ -13,6 +16,7 @@ use anyhow::{Context, Result, ensure};
 use ubershade_renderer::Renderer;
 use ubershade_renderer::builtin::builtin_scene;
 use ubershade_renderer::environment::Environment;
+use ubershade_renderer::passes::floor::FloorKind;
 use ubershade_renderer::passes::ibl_reference::IBL_ADAPTIVE_MIN_SAMPLES;
 use ubershade_renderer::scene::{Scene, ViewSettings};
 use ubershade_tests::for_each_backend;
@@ -48,7 +52,7 @@ fn refined_sums_equal_whole_frames_of_the_same_samples() -> Result<()> {
     for_each_backend(|backend, context| {
         let scene = sky_scene()?;
         let view = ViewSettings {
-            spp: 12,
+            spp: 48,
             ..scene.view
         };
         // Whole frames of 4 samples.
@@ -73,10 +77,36 @@ fn refined_sums_equal_whole_frames_of_the_same_samples() -> Result<()> {
             "{backend}: with refinement a frame adds its samples only after a restart: {}",
             refined.environment_samples()
         );
-        // Row slices (a budget too small for more than one), then passes.
+        // Row slices of one sample (a budget too small for more than one),
+        // then sweeps of slices of several (a budget of a few rows), then
+        // whole passes.
         refine_until(&mut refined, &view, Duration::from_micros(1), |r| {
-            r.environment_samples() >= 4
+            r.environment_samples() >= 8
         })?;
+        // A call whose budget fits less than a sweep of two samples but
+        // more than a row of them ends within such a sweep: its rows then
+        // hold counts two apart. The budgets climb until one does (the rate
+        // each is planned with is measured, so the one that does varies).
+        let mut uneven = 0;
+        'ladder: for _ in 0..3 {
+            for budget_us in [
+                100, 200, 500, 1_000, 2_000, 5_000, 10_000, 20_000, 50_000, 100_000,
+            ] {
+                refined.refine_environment(&view, Duration::from_micros(budget_us))?;
+                let counts = refined.read_environment_sums()?.context("sums")?;
+                let counts: Vec<u32> = counts.sums.iter().map(|s| s.2).collect();
+                let least = counts.iter().copied().min().unwrap_or(0);
+                let most = counts.iter().copied().max().unwrap_or(0);
+                uneven = uneven.max(most - least);
+                if uneven >= 2 || refined.environment_samples() + 8 >= view.spp {
+                    break 'ladder;
+                }
+            }
+        }
+        ensure!(
+            uneven >= 2,
+            "{backend}: no sweep added several samples a slice (counts at most {uneven} apart)"
+        );
         refine_until(&mut refined, &view, Duration::from_millis(200), |_| false)?;
         ensure!(
             refined.environment_samples() == view.spp,
@@ -198,6 +228,75 @@ fn pixels_stop_on_their_own_variance_and_refinement_ends_under_the_target() -> R
         ensure!(
             !renderer.frame_is_current(&moved, &view),
             "{backend}: an edit leaves the frame current"
+        );
+        Ok(())
+    })
+}
+
+/// A refining frame of unchanged inputs draws no geometry and shows what a
+/// whole frame of the same sums shows, bit for bit; a camera move, an
+/// edit, new targets or a floor pass make the next frame draw it.
+#[test]
+fn a_refining_frame_keeps_the_gbuffer_until_anything_changes() -> Result<()> {
+    for_each_backend(|backend, context| {
+        let scene = sky_scene()?;
+        let view = ViewSettings {
+            spp: 4,
+            ..scene.view
+        };
+        let mut renderer = Renderer::for_scene(context, &scene, view, WIDTH, HEIGHT)?;
+        renderer.set_environment_refinement(true);
+        renderer.set_environment_error_target(0.0);
+        let draws = |renderer: &mut Renderer, camera| -> Result<u32> {
+            renderer.render(camera, &view)?;
+            Ok(renderer.stats().geometry_draw_calls)
+        };
+        ensure!(
+            draws(&mut renderer, &scene.camera)? > 0,
+            "{backend}: the first frame drew nothing"
+        );
+        refine_until(&mut renderer, &view, Duration::from_millis(200), |_| false)?;
+        ensure!(
+            draws(&mut renderer, &scene.camera)? == 0,
+            "{backend}: a frame of refined sums drew the g-buffer again"
+        );
+        let kept = renderer.read_gbuffer(ubershade_renderer::gbuffer::GbufferSlot::Final)?;
+        // Without refinement every frame draws: the same sums, the same image.
+        renderer.set_environment_refinement(false);
+        ensure!(draws(&mut renderer, &scene.camera)? > 0);
+        let drawn = renderer.read_gbuffer(ubershade_renderer::gbuffer::GbufferSlot::Final)?;
+        ensure!(
+            kept.bytes == drawn.bytes,
+            "{backend}: the frame that kept the g-buffer differs from one that drew it"
+        );
+        renderer.set_environment_refinement(true);
+        let mut moved = scene.camera;
+        moved.yaw += 0.05;
+        ensure!(
+            draws(&mut renderer, &moved)? > 0,
+            "{backend}: a camera move kept the g-buffer"
+        );
+        ensure!(draws(&mut renderer, &moved)? == 0);
+        renderer.apply(ubershade_renderer::Edit::Material {
+            index: 0,
+            material: Box::new(scene.materials[0].clone()),
+        })?;
+        ensure!(
+            draws(&mut renderer, &moved)? > 0,
+            "{backend}: an edit kept the g-buffer"
+        );
+        renderer.resize(WIDTH + 8, HEIGHT);
+        renderer.resize(WIDTH, HEIGHT);
+        ensure!(
+            draws(&mut renderer, &moved)? > 0,
+            "{backend}: new targets kept the old g-buffer"
+        );
+        ensure!(draws(&mut renderer, &moved)? == 0);
+        let floor = renderer.floor_pass()?;
+        renderer.render_floor(&floor, FloorKind::Write)?;
+        ensure!(
+            draws(&mut renderer, &moved)? > 0,
+            "{backend}: a floor pass overwrote the g-buffer and the next frame kept it"
         );
         Ok(())
     })
