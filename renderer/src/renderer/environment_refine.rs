@@ -287,12 +287,19 @@ impl Renderer {
     }
 
     /// Whether a refining frame for these inputs may keep the g-buffer and
-    /// light tiles of the last frame: refinement is on, the last frame had
-    /// these inputs with no edit since ([`Renderer::frame_is_current`]) and
-    /// the targets it drew into are still the renderer's.
+    /// light tiles of the last frame: refinement is on, the frame runs the
+    /// reference path on sums of this size (a frame without it always
+    /// draws, and its passes are timed as drawn), the last frame had these
+    /// inputs with no edit since ([`Renderer::frame_is_current`]) and the
+    /// targets it drew into are still the renderer's.
     pub(super) fn gbuffer_is_current(&self, camera: &OrbitCamera, view: &ViewSettings) -> bool {
         let refinement = &self.environment_progress.refinement;
         refinement.enabled
+            && self.passes.ibl.is_some()
+            && self
+                .environment_progress
+                .key
+                .is_some_and(|key| key.size() == self.size())
             && self.frame_is_current(camera, view)
             && refinement.last_frame_targets == self.stats.target_allocations
     }

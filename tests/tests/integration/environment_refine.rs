@@ -235,7 +235,8 @@ fn pixels_stop_on_their_own_variance_and_refinement_ends_under_the_target() -> R
 
 /// A refining frame of unchanged inputs draws no geometry and shows what a
 /// whole frame of the same sums shows, bit for bit; a camera move, an
-/// edit, new targets or a floor pass make the next frame draw it.
+/// edit, new targets or a floor pass make the next frame draw it, and a
+/// frame without an environment always draws.
 #[test]
 fn a_refining_frame_keeps_the_gbuffer_until_anything_changes() -> Result<()> {
     for_each_backend(|backend, context| {
@@ -297,6 +298,16 @@ fn a_refining_frame_keeps_the_gbuffer_until_anything_changes() -> Result<()> {
         ensure!(
             draws(&mut renderer, &moved)? > 0,
             "{backend}: a floor pass overwrote the g-buffer and the next frame kept it"
+        );
+        // Without an environment nothing refines: every frame draws (and its
+        // passes are timed as drawn).
+        let plain = builtin_scene("material-test")?;
+        let mut renderer = Renderer::for_scene(context, &plain, view, WIDTH, HEIGHT)?;
+        renderer.set_environment_refinement(true);
+        draws(&mut renderer, &plain.camera)?;
+        ensure!(
+            draws(&mut renderer, &plain.camera)? > 0,
+            "{backend}: a frame without an environment kept the g-buffer"
         );
         Ok(())
     })
