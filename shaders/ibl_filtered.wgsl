@@ -20,6 +20,14 @@
 // - s_j, Φ_j: the sun's points and their power (radiance × solid angle).
 // Intensity and yaw are applied here, as in the prefiltered path.
 
+// Levels added to the lod each sample's pdf implies (Křivánek & Colbert's
+// footprint). 1 (their suggestion) blurred a compact bright source left in
+// the remainder: the outdoor map's two 6° windows of radiance 40 took
+// bounded anisotropic Ward 0.4 / 0.06 to 5.2 % mean error at 32 samples
+// (1.3 % without the windows); at 0 it is 2.5 %, and every model under the
+// sky and the outdoor map is within 2.9 % (docs/environment.md).
+const FILTERED_LOD_BIAS: f32 = 0.0;
+
 struct FilteredSunPoint {
     // Unit source-map direction (xyz).
     direction: vec4<f32>,
@@ -79,7 +87,7 @@ fn ibl_filtered_surface(p_in: BrdfParams, n: vec3<f32>, t: vec3<f32>, b: vec3<f3
         if !(pdf > 0.0) {
             continue;
         }
-        let lod = clamp(0.5 * log2(1.0 / (f32(count) * pdf * filtered.texel_solid_angle)) + 1.0, 0.0, filtered.max_lod);
+        let lod = clamp(0.5 * log2(1.0 / (f32(count) * pdf * filtered.texel_solid_angle)) + FILTERED_LOD_BIAS, 0.0, filtered.max_lod);
         let uv = equirect_uv(environment_source_direction(eye_to_world(l)));
         let radiance = textureSampleLevel(filtered_source, prefiltered_sampler, uv, lod).rgb;
         specular += filtered_specular(p, n, t, b, l, v) * radiance * (nl / pdf);
