@@ -42,17 +42,22 @@ struct EnvironmentUniform {
     // Texels of the separated sun (0: none), and SunTexels::total.
     sun_texels: u32,
     sun_total: f32,
-    pad0: u32,
-    pad1: u32,
+    // Where the tables' guides start in `environment_cdf`.
+    cdf_guide_offset: u32,
+    pad: u32,
 }
 
 @group(FULLSCREEN_GROUP) @binding(IBL_BINDING_ENVIRONMENT) var<storage, read> environment: EnvironmentUniform;
-// width × height texels (rgb, slot), top row first, slot being 1 + the
-// texel's place among the sun's texels (0 off the sun); then the sun's
-// `sun_texels` entries (excess rgb over the remainder, map texel index).
+// width × height texels (remainder rgb, slot), top row first, slot being
+// 1 + the texel's place among the sun's texels (0 off the sun; the
+// remainder is the map less the sun's excess, so the map itself off the
+// sun); then the sun's `sun_texels` entries (excess rgb over the
+// remainder, map texel index).
 @group(FULLSCREEN_GROUP) @binding(IBL_BINDING_TEXELS) var<storage, read> environment_texels: array<vec4<f32>>;
 // The remainder's row CDF (height + 1 entries), each row's column CDF
-// (width + 1 each), then the sun's CDF (sun_texels + 1).
+// (width + 1 each), then the sun's CDF (sun_texels + 1); then the guide of
+// each (environment/cdf_guide.rs), in the same layout from
+// `environment.cdf_guide_offset`.
 @group(FULLSCREEN_GROUP) @binding(IBL_BINDING_CDF) var<storage, read> environment_cdf: array<f32>;
 
 fn eye_to_world(d: vec3<f32>) -> vec3<f32> {
@@ -93,10 +98,16 @@ fn environment_texel_index(d: vec3<f32>) -> u32 {
     return u32(row * w + column);
 }
 
-// Radiance arriving from world direction w (intensity applied).
+// Radiance arriving from world direction w (intensity applied): the
+// remainder plus, on the sun, its excess.
 fn environment_radiance(w: vec3<f32>) -> vec3<f32> {
-    let texel = environment_texels[environment_texel_index(environment_source_direction(w))].rgb;
-    return environment.intensity * texel;
+    let texel = environment_texels[environment_texel_index(environment_source_direction(w))];
+    var radiance = texel.rgb;
+    let slot = u32(texel.w);
+    if slot > 0u {
+        radiance += environment_texels[environment.width * environment.height + slot - 1u].rgb;
+    }
+    return environment.intensity * radiance;
 }
 
 // What each sampling strategy of the reference path integrates along a
@@ -109,6 +120,16 @@ struct EnvironmentSplit {
     sun_pdf: f32,
 }
 
+// The remainder's density (per steradian) where it is `remainder`.
+fn environment_remainder_pdf(remainder: vec3<f32>) -> f32 {
+    return max(environment_luminance(remainder), environment.pdf_floor) / environment.pdf_total;
+}
+
+// The sun's density where its excess is `sun`.
+fn environment_sun_pdf(sun: vec3<f32>) -> f32 {
+    return environment_luminance(sun) / environment.sun_total;
+}
+
 // The split at map texel `index`.
 fn environment_split_at(index: u32) -> EnvironmentSplit {
     let texel = environment_texels[index];
@@ -117,11 +138,9 @@ fn environment_split_at(index: u32) -> EnvironmentSplit {
     let slot = u32(texel.w);
     if slot > 0u {
         sun = environment_texels[environment.width * environment.height + slot - 1u].rgb;
-        sun_pdf = environment_luminance(sun) / environment.sun_total;
+        sun_pdf = environment_sun_pdf(sun);
     }
-    let remainder = max(texel.rgb - sun, vec3<f32>(0.0));
-    let remainder_pdf = max(environment_luminance(remainder), environment.pdf_floor) / environment.pdf_total;
-    return EnvironmentSplit(environment.intensity * remainder, environment.intensity * sun, remainder_pdf, sun_pdf);
+    return EnvironmentSplit(environment.intensity * texel.rgb, environment.intensity * sun, environment_remainder_pdf(texel.rgb), sun_pdf);
 }
 
 // The split along world direction w.
@@ -129,10 +148,16 @@ fn environment_split(w: vec3<f32>) -> EnvironmentSplit {
     return environment_split_at(environment_texel_index(environment_source_direction(w)));
 }
 
-// The last i in [first, first + count − 1) with cdf[i] ≤ x (binary search).
+// The last i in [first, first + count − 1) with cdf[i] ≤ x: a binary
+// search between the bins its guide gives for the cells either side of
+// x's (environment/cdf_guide.rs, which mirrors it), the same bin as a
+// search over the whole table.
 fn environment_cdf_bin(first: u32, count: u32, x: f32) -> u32 {
-    var lo = 0u;
-    var hi = count - 1u;
+    let cells = count - 1u;
+    let cell = min(u32(max(x, 0.0) * f32(cells)), cells - 1u);
+    let guide = first + environment.cdf_guide_offset;
+    var lo = u32(environment_cdf[guide + max(cell, 1u) - 1u]);
+    var hi = min(u32(environment_cdf[guide + min(cell + 2u, cells)]) + 1u, cells);
     while hi - lo > 1u {
         let mid = (lo + hi) / 2u;
         if environment_cdf[first + mid] <= x {
@@ -183,8 +208,8 @@ fn environment_sample(u: vec2<f32>) -> EnvironmentSample {
     let columns = h + 1u + row * (w + 1u);
     let column = environment_cdf_bin(columns, w + 1u, u.y);
     let t_column = environment_bin_fraction(columns, column, u.y);
-    let split = environment_split_at(row * w + column);
-    return EnvironmentSample(environment_texel_direction(row, column, t_row, t_column), split.remainder_pdf, split.remainder);
+    let remainder = environment_texels[row * w + column].rgb;
+    return EnvironmentSample(environment_texel_direction(row, column, t_row, t_column), environment_remainder_pdf(remainder), environment.intensity * remainder);
 }
 
 // Draws a world direction of the sun from u ∈ [0, 1)² (the map must have
@@ -196,7 +221,7 @@ fn environment_sun_sample(u: vec2<f32>) -> EnvironmentSample {
     let first = h + 1u + h * (w + 1u);
     let slot = environment_cdf_bin(first, environment.sun_texels + 1u, u.x);
     let t_row = environment_bin_fraction(first, slot, u.x);
-    let index = u32(environment_texels[w * h + slot].w);
-    let split = environment_split_at(index);
-    return EnvironmentSample(environment_texel_direction(index / w, index % w, t_row, u.y), split.sun_pdf, split.sun);
+    let entry = environment_texels[w * h + slot];
+    let index = u32(entry.w);
+    return EnvironmentSample(environment_texel_direction(index / w, index % w, t_row, u.y), environment_sun_pdf(entry.rgb), environment.intensity * entry.rgb);
 }

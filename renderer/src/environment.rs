@@ -11,6 +11,7 @@
 //! u = 0.5 + atan2(ω.x, −ω.z) / 2π, v = acos(ω.y) / π; row 0 is the zenith.
 
 pub mod albedo_table;
+pub mod cdf_guide;
 mod map;
 pub mod prefilter;
 mod sampling;

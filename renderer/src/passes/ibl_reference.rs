@@ -11,6 +11,7 @@
 use crate::passes::brdf_tables::BrdfTables;
 use bytemuck::{Pod, Zeroable};
 
+use crate::environment::cdf_guide::cdf_guides;
 use crate::environment::sun::{SunSeparation, separate_sun};
 use crate::environment::sun_sampling::SunTexels;
 use crate::environment::{Environment, EnvironmentDistribution, EnvironmentMap};
@@ -90,7 +91,10 @@ pub struct EnvironmentUniform {
     pub tonemap: u32,
     pub sun_texels: u32,
     pub sun_total: f32,
-    pub pad: [u32; 2],
+    /// Where the tables' guides start in the tables' buffer
+    /// (environment/cdf_guide.rs): their own length.
+    pub cdf_guide_offset: u32,
+    pub pad: u32,
 }
 
 /// How the passes turn the normalized radiance they compute back into
@@ -141,6 +145,7 @@ pub struct EnvironmentBuffers {
     total: f32,
     sun_texels: u32,
     sun_total: f32,
+    cdf_guide_offset: u32,
     texels: wgpu::Buffer,
     cdf: wgpu::Buffer,
     uniform: wgpu::Buffer,
@@ -209,23 +214,37 @@ impl EnvironmentBuffers {
         let split = separate_sun(map);
         let sun = SunTexels::new(map, &split.remainder);
         let distribution = EnvironmentDistribution::new(&split.remainder);
+        // Each texel holds what the remainder's strategy integrates there
+        // (the map less the sun's excess) and its sun slot, so drawing from
+        // the remainder reads one entry; the map itself (the background) is
+        // the remainder plus the excess (environment.wgsl).
         let mut texels: Vec<[f32; 4]> =
             map.texels.iter().map(|t| [t[0], t[1], t[2], 0.0]).collect();
         for (slot, texel) in sun.texels.iter().enumerate() {
-            texels[texel.index as usize][3] = (slot + 1) as f32;
+            let entry = &mut texels[texel.index as usize];
+            for (c, excess) in texel.excess.iter().enumerate() {
+                entry[c] = (entry[c] - *excess as f32).max(0.0);
+            }
+            entry[3] = (slot + 1) as f32;
         }
         texels.extend(sun.texels.iter().map(|t| {
             let e = t.excess.map(|c| c as f32);
             [e[0], e[1], e[2], t.index as f32]
         }));
         let (accumulation, statistics) = accumulation_buffers(device, size);
-        let cdf: Vec<f32> = distribution
+        let mut cdf: Vec<f32> = distribution
             .row_cdf
             .iter()
             .chain(&distribution.column_cdf)
             .chain(&sun.cdf)
             .map(|c| *c as f32)
             .collect();
+        let (width, height) = (map.width as usize, map.height as usize);
+        let lengths = std::iter::once(height + 1)
+            .chain(std::iter::repeat_n(width + 1, height))
+            .chain((!sun.cdf.is_empty()).then_some(sun.cdf.len()));
+        let cdf_guide_offset = cdf.len() as u32;
+        cdf.extend(cdf_guides(&cdf, lengths));
         EnvironmentBuffers {
             settings: settings.clone(),
             map: map.clone(),
@@ -237,6 +256,7 @@ impl EnvironmentBuffers {
             total: distribution.total as f32,
             sun_texels: sun.texels.len() as u32,
             sun_total: sun.total as f32,
+            cdf_guide_offset,
             sun: split,
             texels: storage_buffer(device, "environment texels", bytemuck::cast_slice(&texels)),
             cdf: storage_buffer(device, "environment tables", bytemuck::cast_slice(&cdf)),
@@ -367,7 +387,8 @@ impl EnvironmentBuffers {
             tonemap: dispatch.display.tonemap.id(),
             sun_texels: self.sun_texels,
             sun_total: self.sun_total,
-            pad: [0; 2],
+            cdf_guide_offset: self.cdf_guide_offset,
+            pad: 0,
         };
         queue.write_buffer(&self.uniform, 0, bytemuck::bytes_of(&uniform));
         if let Some(filtered) = &self.filtered {
