@@ -59,6 +59,23 @@ fn filtered_specular(p: BrdfParams, n: vec3<f32>, t: vec3<f32>, b: vec3<f32>, l:
     return max(brdf_eval(p, n, t, b, l, v) - brdf_lambertian(p.diffuse), vec3<f32>(0.0));
 }
 
+// The view direction (sampling frame) the lobe's points are drawn for. At a
+// silhouette an interpolated normal can face slightly away from the eye
+// (n·v ≤ 0), where visible normals cannot be drawn: there v is bent onto
+// the lit side at n·v = BRDF_MIN_COSINE, the BRDF's own clamp of n·v. Each
+// point is still weighted by the density it was drawn with and the lobe
+// evaluated with the true v, so the sum estimates the same integral (the
+// reference path draws such pixels' specular lobe by the cosine instead).
+fn filtered_sampling_view(vl: vec3<f32>) -> vec3<f32> {
+    if vl.z >= BRDF_MIN_COSINE {
+        return vl;
+    }
+    let across = length(vl.xy);
+    let side = select(vec2<f32>(1.0, 0.0), vl.xy / across, across > 0.0);
+    let sine = sqrt(1.0 - BRDF_MIN_COSINE * BRDF_MIN_COSINE);
+    return vec3<f32>(side * sine, BRDF_MIN_COSINE);
+}
+
 // Environment light at a surface (eye space; v towards the eye), intensity applied.
 fn ibl_filtered_surface(p_in: BrdfParams, n: vec3<f32>, t: vec3<f32>, b: vec3<f32>, v: vec3<f32>) -> vec3<f32> {
     if p_in.model == MATERIAL_UNSHADED {
@@ -68,17 +85,20 @@ fn ibl_filtered_surface(p_in: BrdfParams, n: vec3<f32>, t: vec3<f32>, b: vec3<f3
     let diffuse = p.diffuse / PI * ibl_irradiance(environment_source_direction(eye_to_world(n)));
     let alpha = brdf_sampling_alpha(p);
     let frame = brdf_sampling_frame(n, t, b);
-    let vl = brdf_sampling_local(frame, v);
-    if p.model == MATERIAL_LAMBERTIAN || !(alpha.x > 0.0) || !(vl.z > 0.0) {
+    let vl = filtered_sampling_view(brdf_sampling_local(frame, v));
+    if p.model == MATERIAL_LAMBERTIAN || !(alpha.x > 0.0) {
         return environment.intensity * diffuse;
     }
+    // The view the points reflect about: v itself unless it was bent.
+    let bent = vl.x * frame.t + vl.y * frame.b + vl.z * frame.n;
+    let vs = select(bent, v, dot(n, v) >= BRDF_MIN_COSINE);
     var specular = vec3<f32>(0.0);
     let count = filtered.samples;
     for (var k = 0u; k < count; k++) {
         let u = vec2<f32>((f32(k) + 0.5) / f32(count), filtered_radical_inverse(k));
         let h = brdf_sampling_visible_normal(vl, alpha, u);
         let hw = h.x * frame.t + h.y * frame.b + h.z * frame.n;
-        let l = 2.0 * dot(v, hw) * hw - v;
+        let l = 2.0 * dot(vs, hw) * hw - vs;
         let nl = dot(n, l);
         if !(nl > 0.0) {
             continue;

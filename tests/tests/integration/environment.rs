@@ -442,3 +442,61 @@ fn the_filtered_path_agrees_with_the_cpu_quadrature_under_the_sky() -> Result<()
         Ok(())
     })
 }
+
+/// A faceted sphere of compensated GGX (F0 = 1, kd = 0: albedo 1 at every
+/// angle) in the white furnace: its silhouette pixels' interpolated normals
+/// face slightly away from the eye.
+const SILHOUETTE_SCENE: &str = r#"(
+    name: "silhouette",
+    meshes: [Sphere(radius: 1.0, segments: 10, rings: 5)],
+    materials: [(name: "mirror", model: Ggx, diffuse: (0.0, 0.0, 0.0), specular: (1.0, 1.0, 1.0),
+        alpha_x: 0.3, alpha_y: 0.3, multiscatter: true)],
+    objects: [(name: "sphere", mesh: 0, material: 0)],
+    lights: [],
+    camera: (target: (0.0, 0.0, 0.0), distance: 3.2, yaw: 0.3, pitch: 0.2, fov_y_degrees: 42.0, near: 0.1, far: 100.0),
+    ambient: (0.0, 0.0, 0.0),
+)"#;
+
+/// Pixels whose g-buffer normal faces away from the eye (n·v ≤ 0, at a
+/// silhouette) still reflect the furnace on the fast paths, as the
+/// reference's clamp of n·v has them do: the filtered path drew no lobe
+/// there and showed them black (found on a furnace row of GGX spheres).
+#[test]
+fn silhouette_pixels_facing_away_still_reflect_on_the_fast_paths() -> Result<()> {
+    use ubershade_renderer::scene_file::SceneFile;
+    let origin = std::path::Path::new("silhouette.ron");
+    let mut scene = SceneFile::parse(SILHOUETTE_SCENE, origin)?.build(origin, origin)?;
+    for_each_backend(|_, context| {
+        for path in [IblPath::Prefiltered, IblPath::Filtered] {
+            scene.environment = Some(Environment {
+                path,
+                ..Environment::white_furnace()
+            });
+            let mut renderer = Renderer::for_scene(context, &scene, scene.view, WIDTH, HEIGHT)?;
+            renderer.render(&scene.camera, &scene.view)?;
+            let gbuffer = renderer.read_gbuffer_all()?;
+            let mut facing_away = 0;
+            for i in 0..gbuffer.len() {
+                let surface = gbuffer.surface(i);
+                if surface.material_id == BACKGROUND_ID
+                    || surface.normal.dot(-surface.position.normalize()) > 0.0
+                {
+                    continue;
+                }
+                facing_away += 1;
+                let [r, g, b, _] = gbuffer.final_radiance[i];
+                ensure!(
+                    r.min(g).min(b) >= 0.5,
+                    "{path:?}: pixel {i} (n·v {:.4}) shows ({r}, {g}, {b}) in the furnace: a silhouette pixel whose normal faces away reflects nothing",
+                    surface.normal.dot(-surface.position.normalize())
+                );
+            }
+            ensure!(
+                facing_away > 0,
+                "{path:?}: no pixel's normal faces away: the scene no longer tests the silhouette"
+            );
+            println!("{path:?}: {facing_away} silhouette pixels facing away, all lit");
+        }
+        Ok(())
+    })
+}
