@@ -101,13 +101,8 @@ fn environment_texel_index(d: vec3<f32>) -> u32 {
 // Radiance arriving from world direction w (intensity applied): the
 // remainder plus, on the sun, its excess.
 fn environment_radiance(w: vec3<f32>) -> vec3<f32> {
-    let texel = environment_texels[environment_texel_index(environment_source_direction(w))];
-    var radiance = texel.rgb;
-    let slot = u32(texel.w);
-    if slot > 0u {
-        radiance += environment_texels[environment.width * environment.height + slot - 1u].rgb;
-    }
-    return environment.intensity * radiance;
+    let split = environment_split(w);
+    return split.remainder + split.sun;
 }
 
 // What each sampling strategy of the reference path integrates along a

@@ -18,8 +18,7 @@
 /// The last index `i` with `cdf[i] <= x`, never the final entry (the
 /// search over the whole table, as environment.wgsl did without a guide).
 pub fn full_bin(cdf: &[f32], x: f32) -> usize {
-    let last = cdf.len().saturating_sub(2);
-    cdf.partition_point(|c| *c <= x).saturating_sub(1).min(last)
+    super::sampling::bin(cdf, x)
 }
 
 /// The guide of one table (`cdf.len()` ≥ 2 entries; an empty table has an

@@ -49,7 +49,7 @@ pub struct EnvironmentSample {
 }
 
 /// The last index `i` with `cdf[i] <= x` (never the final entry).
-fn bin(cdf: &[f64], x: f64) -> usize {
+pub(super) fn bin<T: PartialOrd>(cdf: &[T], x: T) -> usize {
     let last = cdf.len() - 2;
     cdf.partition_point(|c| *c <= x).saturating_sub(1).min(last)
 }
