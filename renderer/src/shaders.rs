@@ -74,6 +74,7 @@ pub const UBERSHADER_IBL_ERROR_WGSL: &str = include_str!("../../shaders/ubershad
 pub const IBL_FILTERED_WGSL: &str = include_str!("../../shaders/ibl_filtered.wgsl");
 pub const UBERSHADER_FILTERED_WGSL: &str = include_str!("../../shaders/ubershader_filtered.wgsl");
 pub const FLOOR_WGSL: &str = include_str!("../../shaders/floor.wgsl");
+pub const COMPUTE_FENCE_WGSL: &str = include_str!("../../shaders/compute_fence.wgsl");
 
 /// Bits of `MaterialUniform::texture_flags`: a slot's `has_texture` flag.
 pub const TEXTURE_FLAG_DIFFUSE: u32 = 1;
@@ -313,10 +314,13 @@ pub enum Program {
     /// The floor microbenchmark's write and read passes (entries
     /// `fs_floor_write`, `fs_floor_read`; `bench --floor` only).
     Floor,
+    /// The GL fence before a compute pass that reads render targets
+    /// (entry `cs_fence`; GL only).
+    ComputeFence,
 }
 
 impl Program {
-    pub const ALL: [Program; 15] = [
+    pub const ALL: [Program; 16] = [
         Program::Geometry,
         Program::Ubershader,
         Program::View,
@@ -332,6 +336,7 @@ impl Program {
         Program::UbershaderIblError,
         Program::UbershaderFiltered,
         Program::Floor,
+        Program::ComputeFence,
     ];
 
     /// The module whose imports make up this program (after the prelude).
@@ -352,6 +357,7 @@ impl Program {
             Program::UbershaderFiltered => "ubershader_filtered",
             Program::Forward => "forward",
             Program::Floor => "floor",
+            Program::ComputeFence => "compute_fence",
         }
     }
 
@@ -366,7 +372,7 @@ impl Program {
 
 /// Every WGSL module of `shaders/`, by import name (the file name without
 /// `.wgsl`).
-pub const MODULES: [(&str, &str); 32] = [
+pub const MODULES: [(&str, &str); 33] = [
     ("gbuffer", GBUFFER_WGSL),
     ("brdf", BRDF_WGSL),
     ("lighting", LIGHTING_WGSL),
@@ -399,6 +405,7 @@ pub const MODULES: [(&str, &str); 32] = [
     ("ibl_filtered", IBL_FILTERED_WGSL),
     ("ubershader_filtered", UBERSHADER_FILTERED_WGSL),
     ("floor", FLOOR_WGSL),
+    ("compute_fence", COMPUTE_FENCE_WGSL),
 ];
 
 /// The source of module `name`: a file of `shaders/`, or one the

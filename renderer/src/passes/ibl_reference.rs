@@ -9,6 +9,7 @@
 //! environment creates either.
 
 use crate::passes::brdf_tables::BrdfTables;
+use crate::passes::compute_fence::ComputeFence;
 use bytemuck::{Pod, Zeroable};
 
 use crate::environment::cdf_guide::cdf_guides;
@@ -446,6 +447,9 @@ pub struct IblReferencePass {
     pipeline: wgpu::ComputePipeline,
     bind_group_layout: wgpu::BindGroupLayout,
     bind_group: Option<wgpu::BindGroup>,
+    /// GL only: the geometry pass's targets are complete before the
+    /// samples read them.
+    fence: Option<ComputeFence>,
 }
 
 impl IblReferencePass {
@@ -492,6 +496,7 @@ impl IblReferencePass {
             pipeline,
             bind_group_layout,
             bind_group: None,
+            fence: ComputeFence::for_device(pipelines, layout)?,
         })
     }
 
@@ -539,6 +544,9 @@ impl IblReferencePass {
             label: Some("environment reference"),
             timestamp_writes: None,
         });
+        if let Some(fence) = &self.fence {
+            fence.encode(&mut pass);
+        }
         pass.set_pipeline(&self.pipeline);
         pass.set_bind_group(slots::FULLSCREEN_GROUP, bind_group, &[]);
         let (groups_x, groups_y) = workgroup_grid((targets.width, targets.height));

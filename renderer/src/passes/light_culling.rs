@@ -20,6 +20,7 @@
 
 use crate::error::Result;
 use crate::gbuffer::GbufferLayout;
+use crate::passes::compute_fence::ComputeFence;
 use crate::passes::frame_resources::FrameResources;
 use crate::passes::{
     checked, constants_entry, create_shader, gbuffer_texture_entry, storage_entry, uniform_entry,
@@ -92,6 +93,9 @@ pub struct LightCullingPass {
     pipelines: [Option<wgpu::ComputePipeline>; TileCulling::ALL.len()],
     bind_group_layout: wgpu::BindGroupLayout,
     bind_group: Option<wgpu::BindGroup>,
+    /// GL only: the geometry pass's depth is complete before culling
+    /// reads it.
+    fence: Option<ComputeFence>,
 }
 
 impl LightCullingPass {
@@ -127,6 +131,7 @@ impl LightCullingPass {
             pipelines: Default::default(),
             bind_group_layout,
             bind_group: None,
+            fence: ComputeFence::for_device(pipelines, layout)?,
         };
         pass.prepare(pipelines, TileCulling::Bounds)?;
         Ok(pass)
@@ -205,6 +210,9 @@ impl LightCullingPass {
             label: Some("light culling"),
             timestamp_writes: None,
         });
+        if let Some(fence) = &self.fence {
+            fence.encode(&mut pass);
+        }
         pass.set_pipeline(pipeline);
         pass.set_bind_group(slots::CULLING_GROUP, bind_group, &[]);
         pass.dispatch_workgroups(tiles_x, tiles_y, 1);

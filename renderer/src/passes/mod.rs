@@ -5,6 +5,7 @@
 //! [`crate::renderer::Renderer::render`] calls them in order.
 
 pub mod brdf_tables;
+pub mod compute_fence;
 pub mod depth_copy;
 pub mod floor;
 pub mod forward;

@@ -74,11 +74,15 @@ pub const BRDF_BINDING_GGX_ENERGY: u32 = 21;
 pub const IBL_BINDING_STATISTICS: u32 = 22;
 const _: () =
     assert!(BRDF_GROUP_TABLES == FULLSCREEN_GROUP && BRDF_GROUP_TABLES == GEOMETRY_GROUP_FRAME);
+/// The GL compute fence's one bind group and its storage word
+/// (`passes/compute_fence.rs`).
+pub const FENCE_GROUP: u32 = 0;
+pub const FENCE_BINDING_WORD: u32 = 0;
 /// The forward pass's second colour target: the eye-space normal.
 pub const FORWARD_LOCATION_NORMAL: u32 = 1;
 
 /// `(WGSL name, value)` of every slot above.
-pub const ALL: [(&str, u32); 46] = [
+pub const ALL: [(&str, u32); 48] = [
     ("GEOMETRY_GROUP_FRAME", GEOMETRY_GROUP_FRAME),
     ("GEOMETRY_GROUP_OBJECT", GEOMETRY_GROUP_OBJECT),
     ("GEOMETRY_GROUP_MATERIAL", GEOMETRY_GROUP_MATERIAL),
@@ -131,4 +135,6 @@ pub const ALL: [(&str, u32); 46] = [
     ("BRDF_GROUP_TABLES", BRDF_GROUP_TABLES),
     ("BRDF_BINDING_GGX_ENERGY", BRDF_BINDING_GGX_ENERGY),
     ("IBL_BINDING_STATISTICS", IBL_BINDING_STATISTICS),
+    ("FENCE_GROUP", FENCE_GROUP),
+    ("FENCE_BINDING_WORD", FENCE_BINDING_WORD),
 ];

@@ -323,18 +323,26 @@ fn lights_beyond_one_mask_chunk_stay_bit_equal() -> Result<()> {
     })
 }
 
-/// Frames of the repeat test, per configuration and backend.
+/// Frames of the repeat test per configuration and backend, and of its
+/// position-view configuration on GL: that one still raced there until the
+/// light culling fenced its depth read (`passes/compute_fence.rs`). Without
+/// the fence it failed in 4 of 5 runs of 600 frames (at frames 55, 121 and
+/// 331), with it in none of 5.
 const REPEATED_FRAMES: usize = 50;
+const REPEATED_POSITION_FRAMES_GL: usize = 600;
 
-/// The configuration that was sometimes wrong on GL (issue 25): a compact
-/// frame culled in tiles, rendered [`REPEATED_FRAMES`] times on one
+/// The configuration that was sometimes wrong on GL (issues 25 and 26): a
+/// compact frame culled in tiles, rendered [`REPEATED_FRAMES`] times on one
 /// renderer, must come out bit-equal every time. The camera alternates
 /// between two views (each read-back is compared with the first of its
 /// view), and one to three frames go back to back before a read-back, so
 /// a culling pass that read the depth of the frame before, or depth not
 /// yet written, makes other tiles and a visible difference rather than the
 /// same image. At the repro's size and light count (547×389,
-/// 64 lights); `auto` is tiled there. Every precision, on both backends.
+/// 64 lights); `auto` is tiled there. Every precision, on both backends;
+/// the position view (its view pass samples depth, the pending scene that
+/// hid the geometry pass's write from llvmpipe) for
+/// [`REPEATED_POSITION_FRAMES_GL`] on GL.
 #[test]
 fn a_tiled_frame_repeats_bit_equal_over_many_frames() -> Result<()> {
     const SIZE: (u32, u32) = (547, 389);
@@ -345,13 +353,37 @@ fn a_tiled_frame_repeats_bit_equal_over_many_frames() -> Result<()> {
     turned.distance *= 0.8;
     let cameras = [scene.camera, turned];
     for_each_backend(|backend, context| {
-        for (precision, culling, mode) in [
-            (Precision::Compact, Culling::Tiled, ViewMode::Final),
-            (Precision::Compact, Culling::Auto, ViewMode::Final),
-            (Precision::F32, Culling::Tiled, ViewMode::Final),
+        for (precision, culling, mode, frames) in [
+            (
+                Precision::Compact,
+                Culling::Tiled,
+                ViewMode::Final,
+                REPEATED_FRAMES,
+            ),
+            (
+                Precision::Compact,
+                Culling::Auto,
+                ViewMode::Final,
+                REPEATED_FRAMES,
+            ),
+            (
+                Precision::F32,
+                Culling::Tiled,
+                ViewMode::Final,
+                REPEATED_FRAMES,
+            ),
             // A g-buffer view samples depth in the view pass too (compact
             // rebuilds positions from it), as every view did before d65f6e4.
-            (Precision::Compact, Culling::Tiled, ViewMode::Position),
+            (
+                Precision::Compact,
+                Culling::Tiled,
+                ViewMode::Position,
+                if backend == "gl" {
+                    REPEATED_POSITION_FRAMES_GL
+                } else {
+                    REPEATED_FRAMES
+                },
+            ),
         ] {
             let view = ViewSettings {
                 precision,
@@ -363,7 +395,7 @@ fn a_tiled_frame_repeats_bit_equal_over_many_frames() -> Result<()> {
                 ubershade_renderer::Renderer::for_scene(context, &scene, view, SIZE.0, SIZE.1)?;
             let mut firsts: Vec<Vec<[f32; 4]>> = Vec::new();
             let (mut frame, mut read) = (0, 0);
-            while frame < REPEATED_FRAMES {
+            while frame < frames {
                 // One to three frames of a view back to back (submitted
                 // without waiting, as an editor's frames are), then the
                 // last is read back.
@@ -396,9 +428,7 @@ fn a_tiled_frame_repeats_bit_equal_over_many_frames() -> Result<()> {
                     );
                 }
             }
-            println!(
-                "{backend}: {precision:?} {culling:?} {mode:?}: {REPEATED_FRAMES} frames bit-equal"
-            );
+            println!("{backend}: {precision:?} {culling:?} {mode:?}: {frames} frames bit-equal");
         }
         Ok(())
     })
