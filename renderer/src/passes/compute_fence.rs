@@ -1,6 +1,7 @@
 //! The GL compute fence (`shaders/compute_fence.wgsl`): makes the driver
 //! finish every render pass encoded so far before a compute pass of the
-//! frame reads their targets. Built on wgpu's GL backend only.
+//! frame reads their targets. Built on wgpu's GL backend only, once per
+//! renderer ([`crate::passes::frame_resources::FrameResources`] owns it).
 //!
 //! Why: wgpu's GL backend issues no barrier between a render pass's
 //! attachment write and a later compute pass's texture fetch, as GL

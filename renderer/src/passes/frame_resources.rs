@@ -5,7 +5,9 @@
 //! the ubershader reads them), the depth-reconstruction constants
 //! (ubershader, view, light culling), the view constants, and the frame and
 //! per-object transforms with the material bind group layout (geometry,
-//! forward, wireframe).
+//! forward, wireframe); and on GL the compute fence the light culling and
+//! the environment reference pass start with (`compute_fence.rs`), built
+//! once so that a layout switch does not build it again.
 //!
 //! [`crate::renderer::Renderer`] owns one [`FrameResources`] for its whole
 //! life (a g-buffer layout switch keeps it) and writes it once per frame.
@@ -16,8 +18,12 @@
 //! it was built at. (The object table grows too, but its bind group lives
 //! with it, in [`TransformBindings`].)
 
+use crate::error::Result;
+use crate::gbuffer::GbufferLayout;
 use crate::passes::brdf_tables::BrdfTables;
+use crate::passes::compute_fence::ComputeFence;
 use crate::passes::{CONTROL_FLOW_CONSTANTS_USAGE, constants_entry, uniform_entry};
+use crate::pipelines::PipelineFactory;
 use crate::scene::SceneObject;
 use crate::shaders::slots;
 use crate::uniforms::{
@@ -244,11 +250,16 @@ pub struct FrameResources {
     view: wgpu::Buffer,
     /// The BRDF's tables (also in the frame group, for the forward pass).
     brdf_tables: BrdfTables,
+    /// GL only (`None` elsewhere).
+    compute_fence: Option<ComputeFence>,
     generation: u64,
 }
 
 impl FrameResources {
-    pub fn new(device: &wgpu::Device) -> Self {
+    /// The resources of a renderer on `pipelines`' device (`layout`: the
+    /// first layout, for the fence's shader prelude).
+    pub fn new(pipelines: &PipelineFactory<'_>, layout: &GbufferLayout) -> Result<Self> {
+        let device = pipelines.device();
         let constants = |label: &str, size: usize| {
             device.create_buffer(&wgpu::BufferDescriptor {
                 label: Some(label),
@@ -258,7 +269,7 @@ impl FrameResources {
             })
         };
         let brdf_tables = BrdfTables::new(device);
-        FrameResources {
+        Ok(FrameResources {
             transforms: TransformBindings::new(device, &brdf_tables),
             brdf_tables,
             material_layout: material_layout(device),
@@ -275,8 +286,15 @@ impl FrameResources {
             }),
             reconstruct_values: bytemuck::Zeroable::zeroed(),
             view: constants("view uniform", std::mem::size_of::<ViewUniform>()),
+            compute_fence: ComputeFence::for_device(pipelines, layout)?,
             generation: 0,
-        }
+        })
+    }
+
+    /// The fence a compute pass that reads render targets starts with (GL
+    /// only).
+    pub fn compute_fence(&self) -> Option<&ComputeFence> {
+        self.compute_fence.as_ref()
     }
 
     /// The BRDF's tables, for the passes that evaluate a BRDF.

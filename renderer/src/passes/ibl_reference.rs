@@ -9,7 +9,6 @@
 //! environment creates either.
 
 use crate::passes::brdf_tables::BrdfTables;
-use crate::passes::compute_fence::ComputeFence;
 use bytemuck::{Pod, Zeroable};
 
 use crate::environment::cdf_guide::cdf_guides;
@@ -447,9 +446,6 @@ pub struct IblReferencePass {
     pipeline: wgpu::ComputePipeline,
     bind_group_layout: wgpu::BindGroupLayout,
     bind_group: Option<wgpu::BindGroup>,
-    /// GL only: the geometry pass's targets are complete before the
-    /// samples read them.
-    fence: Option<ComputeFence>,
 }
 
 impl IblReferencePass {
@@ -496,7 +492,6 @@ impl IblReferencePass {
             pipeline,
             bind_group_layout,
             bind_group: None,
-            fence: ComputeFence::for_device(pipelines, layout)?,
         })
     }
 
@@ -530,11 +525,14 @@ impl IblReferencePass {
     }
 
     /// Adds the samples of `dispatch` (whose constants were written) to the
-    /// sums (after the geometry pass, before the ubershader).
+    /// sums (after the geometry pass, before the ubershader). On GL the
+    /// pass starts with `frame`'s compute fence, so the g-buffer is
+    /// complete before the samples read it.
     pub fn encode(
         &self,
         encoder: &mut wgpu::CommandEncoder,
         targets: &RenderTargets,
+        frame: &FrameResources,
         dispatch: ReferenceDispatch,
     ) {
         let Some(bind_group) = &self.bind_group else {
@@ -544,7 +542,7 @@ impl IblReferencePass {
             label: Some("environment reference"),
             timestamp_writes: None,
         });
-        if let Some(fence) = &self.fence {
+        if let Some(fence) = frame.compute_fence() {
             fence.encode(&mut pass);
         }
         pass.set_pipeline(&self.pipeline);

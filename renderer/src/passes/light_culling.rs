@@ -20,7 +20,6 @@
 
 use crate::error::Result;
 use crate::gbuffer::GbufferLayout;
-use crate::passes::compute_fence::ComputeFence;
 use crate::passes::frame_resources::FrameResources;
 use crate::passes::{
     checked, constants_entry, create_shader, gbuffer_texture_entry, storage_entry, uniform_entry,
@@ -93,9 +92,6 @@ pub struct LightCullingPass {
     pipelines: [Option<wgpu::ComputePipeline>; TileCulling::ALL.len()],
     bind_group_layout: wgpu::BindGroupLayout,
     bind_group: Option<wgpu::BindGroup>,
-    /// GL only: the geometry pass's depth is complete before culling
-    /// reads it.
-    fence: Option<ComputeFence>,
 }
 
 impl LightCullingPass {
@@ -131,7 +127,6 @@ impl LightCullingPass {
             pipelines: Default::default(),
             bind_group_layout,
             bind_group: None,
-            fence: ComputeFence::for_device(pipelines, layout)?,
         };
         pass.prepare(pipelines, TileCulling::Bounds)?;
         Ok(pass)
@@ -194,11 +189,14 @@ impl LightCullingPass {
 
     /// Culls the frame's lights into the tile lists with `mode` (after the
     /// geometry pass, before the ubershader; `mode`'s pipeline built by
-    /// [`LightCullingPass::prepare`], else nothing is encoded).
+    /// [`LightCullingPass::prepare`], else nothing is encoded). On GL the
+    /// pass starts with `frame`'s compute fence, so the geometry pass's
+    /// depth is complete before culling reads it.
     pub fn encode(
         &self,
         encoder: &mut wgpu::CommandEncoder,
         targets: &RenderTargets,
+        frame: &FrameResources,
         mode: TileCulling,
     ) {
         let (Some(bind_group), Some(pipeline)) = (&self.bind_group, &self.pipelines[mode.index()])
@@ -210,7 +208,7 @@ impl LightCullingPass {
             label: Some("light culling"),
             timestamp_writes: None,
         });
-        if let Some(fence) = &self.fence {
+        if let Some(fence) = frame.compute_fence() {
             fence.encode(&mut pass);
         }
         pass.set_pipeline(pipeline);

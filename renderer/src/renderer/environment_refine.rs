@@ -374,7 +374,7 @@ impl Renderer {
                 .create_command_encoder(&wgpu::CommandEncoderDescriptor {
                     label: Some("environment refinement"),
                 });
-            pass.encode(&mut encoder, &self.targets, dispatch);
+            pass.encode(&mut encoder, &self.targets, &self.frame, dispatch);
             self.queue.submit([encoder.finish()]);
             self.wait_idle()?;
             let first_row = dispatch.row_start * IBL_WORKGROUP_SIZE;

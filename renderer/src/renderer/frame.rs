@@ -89,7 +89,7 @@ impl Renderer {
             let mut encoder = profiler.scope(FramePass::LightCulling, &mut encoder);
             passes
                 .light_culling
-                .encode(&mut encoder, &self.targets, mode);
+                .encode(&mut encoder, &self.targets, &self.frame, mode);
         }
         if let Some(environment) = &self.environment
             && std::mem::take(&mut self.environment_progress.clear)
@@ -100,7 +100,7 @@ impl Renderer {
             && let Some(dispatch) = self.environment_progress.frame_dispatch
         {
             let mut encoder = profiler.scope(FramePass::EnvironmentReference, &mut encoder);
-            ibl.encode(&mut encoder, &self.targets, dispatch);
+            ibl.encode(&mut encoder, &self.targets, &self.frame, dispatch);
         }
         {
             let mut encoder = profiler.scope(FramePass::Lighting, &mut encoder);

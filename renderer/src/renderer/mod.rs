@@ -274,8 +274,8 @@ impl Renderer {
         let targets = error_scoped(&device, "allocating the g-buffer", || {
             RenderTargets::new(&device, layout, config.width, config.height)
         })?;
-        let frame = FrameResources::new(&device);
         let pipelines = PipelineFactory::new(&device);
+        let frame = FrameResources::new(&pipelines, &layout)?;
         let passes = Passes::new(
             &pipelines,
             (layout, config.view.mode),

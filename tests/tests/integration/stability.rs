@@ -188,8 +188,10 @@ fn quantization_error_is_zero_for_octahedral_f32_and_large_for_reconstruct_z() -
             let mut renderer = render(context, &scene, view, WIDTH, HEIGHT)?;
             let after_first = renderer.stats().pipeline_creations;
             // Four deferred pipelines (light culling included) plus a
-            // geometry and a forward pipeline per texture set.
-            let expected = 4 + 2 * pipelines_per_pass(&scene.materials);
+            // geometry and a forward pipeline per texture set, and on GL
+            // the compute fence (passes/compute_fence.rs).
+            let fence = u32::from(backend == "gl");
+            let expected = 4 + fence + 2 * pipelines_per_pass(&scene.materials);
             ensure!(
                 after_first == expected,
                 "{after_first} pipelines after the first frame, not {expected}"
