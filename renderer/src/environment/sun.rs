@@ -27,12 +27,7 @@ pub const SUN_MAX_SOLID_ANGLE: f64 = 0.05;
 /// Least share of the map's power a sun holds.
 pub const SUN_MIN_POWER_SHARE: f64 = 0.05;
 /// Cells a side of the grid the region is split into (one point each).
-/// Each point costs every pixel one evaluation of every model present, as
-/// a point light does. Measured (bench's per-model table, 44 cases under
-/// the sky and the outdoor map, filtered 32 samples): 2 × 2 points are
-/// within 0.1 % of 4 × 4 in every case, one point within 0.3 %; 4 × 4 cost
-/// 12 evaluations a pixel more than 2 × 2 for no visible gain.
-pub const SUN_POINTS_PER_SIDE: u32 = 2;
+pub const SUN_POINTS_PER_SIDE: u32 = 4;
 /// Most points a sun has.
 pub const MAX_SUN_POINTS: usize = (SUN_POINTS_PER_SIDE * SUN_POINTS_PER_SIDE) as usize;
 
