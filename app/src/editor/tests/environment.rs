@@ -1,5 +1,5 @@
 //! The Environment window through the real editor: Sky builds the
-//! environment passes and accumulates samples, a bad file is a toast that
+//! environment passes on the filtered path (the editor's default), a bad file is a toast that
 //! names it and keeps the environment, the prefiltered path is one click
 //! (and reports its build time), White furnace is one click, None drops the
 //! environment passes again; the reference path refines between frames
@@ -32,7 +32,7 @@ fn the_environment_window_sets_sky_furnace_and_none() -> TestResult {
         harness.run();
         let environment = harness.state().state.scene.environment.clone();
         assert_eq!(
-            environment.map(|e| e.source),
+            environment.as_ref().map(|e| e.source.clone()),
             Some(EnvironmentSource::Sky),
             "Sky set the document's environment"
         );
@@ -40,10 +40,15 @@ fn the_environment_window_sets_sky_furnace_and_none() -> TestResult {
             harness.state().state.dirty,
             "an environment change is unsaved"
         );
-        step_until(&mut harness, "samples under the sky", |app| {
+        assert_eq!(
+            environment.map(|e| e.path),
+            Some(IblPath::Filtered),
+            "a new environment starts on the filtered path"
+        );
+        step_until(&mut harness, "the filtered path under the sky", |app| {
             app.viewport
                 .renderer()
-                .is_some_and(|r| r.layout().environment.any() && r.environment_samples() > 0)
+                .is_some_and(|r| r.layout().environment == EnvironmentLighting::Filtered)
         });
 
         // A missing file: a toast names it, the sky stays.
@@ -194,7 +199,7 @@ fn dropping_an_hdr_or_exr_sets_the_environment() -> TestResult {
     result
 }
 
-/// View → Environment… → Sky, from a fresh editor.
+/// View → Environment… → Sky → Reference, from a fresh editor.
 fn open_sky(harness: &mut Harness<'_, EditorApp>) {
     harness.run();
     harness.get_by_label("View").click();
@@ -202,6 +207,8 @@ fn open_sky(harness: &mut Harness<'_, EditorApp>) {
     harness.get_by_label("Environment…").click();
     harness.run();
     harness.get_by_label("Sky").click();
+    harness.run();
+    harness.get_by_label("Reference (Monte Carlo)").click();
     harness.run();
 }
 
@@ -255,7 +262,9 @@ fn the_reference_refines_between_frames_and_stops_under_its_target() -> TestResu
 
 /// While comparing A/B under the sky, B (the live side) still gains a
 /// sample each frame without input, in step with A (both drawn every
-/// frame: neither side's noise is ahead of the other's).
+/// frame: neither side gains samples faster than the other). B keeps the
+/// samples it had before A was held, so the counts are compared from the
+/// hold on.
 #[test]
 fn while_comparing_the_reference_still_accumulates() -> TestResult {
     for_each_editor("material-test", |mut harness| {
@@ -265,21 +274,28 @@ fn while_comparing_the_reference_still_accumulates() -> TestResult {
             harness.state().viewport.compare.held().is_some(),
             "A is held"
         );
+        let samples_of_a = |harness: &Harness<'_, EditorApp>| {
+            harness
+                .state()
+                .viewport
+                .compare
+                .renderer_a()
+                .map_or(0, Renderer::environment_samples)
+        };
+        let (a0, b0) = (
+            samples_of_a(&harness),
+            renderer_of(&harness).environment_samples(),
+        );
         step_until(&mut harness, "B accumulating while comparing", |app| {
             app.viewport
                 .renderer()
-                .is_some_and(|r| r.environment_samples() >= 6)
+                .is_some_and(|r| r.environment_samples() >= b0 + 6)
         });
-        let app = harness.state();
-        let b = renderer_of(&harness).environment_samples();
-        let a = app
-            .viewport
-            .compare
-            .renderer_a()
-            .map_or(0, Renderer::environment_samples);
+        let a = samples_of_a(&harness) - a0;
+        let b = renderer_of(&harness).environment_samples() - b0;
         assert!(
             a + 2 >= b && b + 2 >= a,
-            "A has {a} spp and B {b}: the sides do not sample in step while comparing"
+            "since the hold A gained {a} spp and B {b}: the sides do not sample in step while comparing"
         );
         Ok(())
     })
