@@ -291,10 +291,12 @@ impl FrameResources {
         })
     }
 
-    /// The fence a compute pass that reads render targets starts with (GL
-    /// only).
-    pub fn compute_fence(&self) -> Option<&ComputeFence> {
-        self.compute_fence.as_ref()
+    /// Starts `pass`, a compute pass that reads render targets, with the
+    /// compute fence (GL only; nothing on other backends).
+    pub fn fence(&self, pass: &mut wgpu::ComputePass<'_>) {
+        if let Some(fence) = &self.compute_fence {
+            fence.encode(pass);
+        }
     }
 
     /// The BRDF's tables, for the passes that evaluate a BRDF.

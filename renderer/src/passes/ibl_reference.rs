@@ -542,9 +542,7 @@ impl IblReferencePass {
             label: Some("environment reference"),
             timestamp_writes: None,
         });
-        if let Some(fence) = frame.compute_fence() {
-            fence.encode(&mut pass);
-        }
+        frame.fence(&mut pass);
         pass.set_pipeline(&self.pipeline);
         pass.set_bind_group(slots::FULLSCREEN_GROUP, bind_group, &[]);
         let (groups_x, groups_y) = workgroup_grid((targets.width, targets.height));

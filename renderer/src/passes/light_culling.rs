@@ -208,9 +208,7 @@ impl LightCullingPass {
             label: Some("light culling"),
             timestamp_writes: None,
         });
-        if let Some(fence) = frame.compute_fence() {
-            fence.encode(&mut pass);
-        }
+        frame.fence(&mut pass);
         pass.set_pipeline(pipeline);
         pass.set_bind_group(slots::CULLING_GROUP, bind_group, &[]);
         pass.dispatch_workgroups(tiles_x, tiles_y, 1);
