@@ -11,7 +11,12 @@
 //!   per pixel: the time of one frame (its resources are built with the
 //!   prefiltered path's, in the warm-up);
 //! - the baseline the targets divide by: the same scene with one point
-//!   light and no environment.
+//!   light and no environment, timed on its own first and then again
+//!   alternately with every other record's timed frames (or repeats): each
+//!   record's [`BenchRecord::baseline_ms`] comes from the same seconds as
+//!   its own time. Timed apart, minutes away, the baseline moved 36–57 ms
+//!   between runs on this machine and took the filtered ratio from 1.76 to
+//!   2.41 with the filtered frame unchanged (docs/environment.md).
 //!
 //! Shared by the command and the editor's Performance window.
 
@@ -97,6 +102,7 @@ fn record(lighting: &str, spp: Option<u32>, frames: usize, times: Vec<f64>) -> B
         lighting: lighting.into(),
         spp,
         passes: None,
+        baseline_ms: None,
     }
 }
 
@@ -142,6 +148,42 @@ fn timed_frames(
     Ok(times)
 }
 
+/// ", 1.52× one point light (41.0 ms beside it)" for a record with an
+/// interleaved baseline.
+fn beside_baseline(r: &BenchRecord) -> String {
+    match (r.baseline_ratio(), r.baseline_ms) {
+        (Some(ratio), Some(ms)) => format!(", {ratio:.2}× one point light ({ms:.1} ms beside it)"),
+        _ => String::new(),
+    }
+}
+
+/// The baseline (one point light) kept ready, timed one frame at a time
+/// alternately with another record's timed frames.
+struct Baseline {
+    renderer: Renderer,
+    scene: Scene,
+    /// The frames timed since the last [`Baseline::take`].
+    times: Vec<f64>,
+}
+
+impl Baseline {
+    /// Times one baseline frame (kept until [`Baseline::take`]).
+    fn frame(&mut self, timing: &mut Timing) -> Result<()> {
+        let (scene, view) = (&self.scene, self.scene.view);
+        let ms = timed(&mut self.renderer, &mut timing.gpu, |r| {
+            r.render(&scene.camera, &view)?;
+            Ok(())
+        })?;
+        self.times.push(ms);
+        Ok(())
+    }
+
+    /// The median of the frames timed since the last call.
+    fn take(&mut self) -> f64 {
+        summarize(std::mem::take(&mut self.times)).0
+    }
+}
+
 pub(super) fn final_texels(renderer: &Renderer) -> Result<Vec<[f32; 4]>> {
     let image = renderer.read_gbuffer(GbufferSlot::Final)?;
     Ok(GbufferReadback::texels(
@@ -176,17 +218,22 @@ fn accumulate(
 }
 
 /// The record of a fast path (one frame per image): its frames timed after
-/// at least one untimed one (which builds its resources), its last image
-/// against `converged`.
+/// at least one untimed one (which builds its resources), each after a
+/// baseline frame, its last image against `converged`.
 fn fast_path_record(
     (renderer, scene, view): (&mut Renderer, &Scene, &ViewSettings),
     (lighting, spp): (&str, Option<u32>),
-    sweep: &IblSweep,
+    (sweep, baseline): (&IblSweep, &mut Baseline),
     converged: &[[f32; 4]],
     timing: &mut Timing,
 ) -> Result<BenchRecord> {
     let frames = sweep.frames.max(1);
-    let times = timed_frames(renderer, scene, view, (sweep.warmup.max(1), frames), timing)?;
+    timed_frames(renderer, scene, view, (sweep.warmup.max(1), 0), timing)?;
+    let mut times = Vec::with_capacity(frames);
+    for _ in 0..frames {
+        baseline.frame(timing)?;
+        times.extend(timed_frames(renderer, scene, view, (0, 1), timing)?);
+    }
     let error = image_error(
         converged,
         &final_texels(renderer)?,
@@ -194,6 +241,7 @@ fn fast_path_record(
         sweep.height,
     )?;
     let mut r = record(lighting, spp, frames, times);
+    r.baseline_ms = Some(baseline.take());
     (r.rmse, r.max_abs, r.flip_mean) = (error.rmse, error.max_abs, error.flip_mean);
     Ok(r)
 }
@@ -213,15 +261,20 @@ pub fn measure_ibl(
     let mut records = Vec::new();
 
     // The baseline: one point light, no environment.
-    let baseline = baseline_scene()?;
-    let mut renderer = renderer_for(gpu, &baseline, baseline.view, (width, height))?;
+    let scene = baseline_scene()?;
+    let mut renderer = renderer_for(gpu, &scene, scene.view, (width, height))?;
     let times = timed_frames(
         &mut renderer,
-        &baseline,
-        &baseline.view,
+        &scene,
+        &scene.view,
         (sweep.warmup, frames),
         timing,
     )?;
+    let mut baseline = Baseline {
+        renderer,
+        scene,
+        times: Vec::new(),
+    };
     let point = record(LIGHTING_POINT, None, frames, times);
     progress(&format!(
         "{IBL_SCENE} one point light: {:.2} ms",
@@ -249,17 +302,25 @@ pub fn measure_ibl(
         };
         let mut times = Vec::new();
         for i in 0..sweep.warmup.min(1) + repeats {
+            let timed_repeat = i >= sweep.warmup.min(1);
+            if timed_repeat {
+                baseline.frame(timing)?;
+            }
             let ms = accumulate(&mut renderer, &scene, &view, spp, timing)?;
-            if i >= sweep.warmup.min(1) {
+            if timed_repeat {
                 times.push(ms);
             }
         }
         let error = image_error(&converged, &final_texels(&renderer)?, width, height)?;
         let mut r = record(LIGHTING_REFERENCE, Some(spp), repeats, times);
+        r.baseline_ms = Some(baseline.take());
         (r.rmse, r.max_abs, r.flip_mean) = (error.rmse, error.max_abs, error.flip_mean);
         progress(&format!(
-            "{IBL_SCENE} under the sky, reference {spp} spp: {:.2} ms, rmse {:.2e}, FLIP {:.4}",
-            r.ms_median, r.rmse, r.flip_mean
+            "{IBL_SCENE} under the sky, reference {spp} spp: {:.2} ms, rmse {:.2e}, FLIP {:.4}{}",
+            r.ms_median,
+            r.rmse,
+            r.flip_mean,
+            beside_baseline(&r)
         ));
         records.push(r);
     }
@@ -273,7 +334,7 @@ pub fn measure_ibl(
     let r = fast_path_record(
         (&mut renderer, &scene, &view),
         (LIGHTING_PREFILTERED, None),
-        sweep,
+        (sweep, &mut baseline),
         &converged,
         timing,
     )?;
@@ -281,8 +342,14 @@ pub fn measure_ibl(
         .environment_prefilter_times()
         .context("the prefiltered path was built")?;
     progress(&format!(
-        "{IBL_SCENE} under the sky, prefiltered: {:.2} ms, rmse {:.2e}, FLIP {:.4} (prefilter: chain {:.1} ms GPU, irradiance and mips {:.1} ms CPU, albedo tables {:.0} ms CPU)",
-        r.ms_median, r.rmse, r.flip_mean, prefilter.gpu_ms, prefilter.cpu_ms, prefilter.table_ms
+        "{IBL_SCENE} under the sky, prefiltered: {:.2} ms, rmse {:.2e}, FLIP {:.4}{} (prefilter: chain {:.1} ms GPU, irradiance and mips {:.1} ms CPU, albedo tables {:.0} ms CPU)",
+        r.ms_median,
+        r.rmse,
+        r.flip_mean,
+        beside_baseline(&r),
+        prefilter.gpu_ms,
+        prefilter.cpu_ms,
+        prefilter.table_ms
     ));
     records.push(r);
 
@@ -303,13 +370,16 @@ pub fn measure_ibl(
         let r = fast_path_record(
             (&mut renderer, &scene, &view),
             (LIGHTING_FILTERED, Some(samples)),
-            sweep,
+            (sweep, &mut baseline),
             &converged,
             timing,
         )?;
         progress(&format!(
-            "{IBL_SCENE} under the sky, filtered {samples} samples: {:.2} ms, rmse {:.2e}, FLIP {:.4}",
-            r.ms_median, r.rmse, r.flip_mean
+            "{IBL_SCENE} under the sky, filtered {samples} samples: {:.2} ms, rmse {:.2e}, FLIP {:.4}{}",
+            r.ms_median,
+            r.rmse,
+            r.flip_mean,
+            beside_baseline(&r)
         ));
         records.push(r);
     }

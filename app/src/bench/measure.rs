@@ -380,6 +380,7 @@ pub fn measure_scene(
             spp: None,
             // The forward frame is one pass.
             passes: None,
+            baseline_ms: None,
         });
     }
     for &precision in &configurations.precisions {
@@ -437,6 +438,7 @@ pub fn measure_scene(
                     lighting: crate::bench::record::LIGHTING_POINT.into(),
                     spp: None,
                     passes,
+                    baseline_ms: None,
                 });
             }
         }

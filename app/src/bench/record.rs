@@ -105,6 +105,13 @@ pub struct BenchRecord {
     /// has no timestamps between passes.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub passes: Option<BTreeMap<String, f64>>,
+    /// Median frame time of the IBL sweep's baseline (one point light),
+    /// milliseconds, from frames timed alternately with this record's:
+    /// the denominator of its ratio, measured in the same seconds as its
+    /// numerator (`--lighting ibl`; absent elsewhere and in older reports,
+    /// which divide by the baseline's own record).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub baseline_ms: Option<f64>,
 }
 
 /// [`BenchRecord::lighting`] values.
@@ -119,6 +126,11 @@ fn point_lighting() -> String {
 }
 
 impl BenchRecord {
+    /// Its time over its interleaved baseline's ([`BenchRecord::baseline_ms`]).
+    pub fn baseline_ratio(&self) -> Option<f64> {
+        self.baseline_ms.map(|baseline| self.ms_median / baseline)
+    }
+
     /// The configuration in a few words, as a chart or a table shows it:
     /// `tiled/compact/octahedral, 256 lights`.
     pub fn config_label(&self) -> String {
@@ -251,6 +263,7 @@ mod tests {
             lighting: LIGHTING_POINT.into(),
             spp: None,
             passes: None,
+            baseline_ms: None,
         }
     }
 

@@ -406,7 +406,11 @@ fn ibl_rows(ui: &mut egui::Ui, records: &[BenchRecord]) {
                 ui.label(format!("{:.1}", r.ms_median));
                 ui.label(format!("{:.2e}", r.rmse));
                 ui.label(format!("{:.4}", r.flip_mean));
-                ui.label(baseline.map_or("—".into(), |b| format!("{:.2}", r.ms_median / b)));
+                // The baseline timed beside the row where it was.
+                let ratio = r
+                    .baseline_ratio()
+                    .or_else(|| baseline.map(|b| r.ms_median / b));
+                ui.label(ratio.map_or("—".into(), |ratio| format!("{ratio:.2}")));
                 ui.end_row();
             }
         });

@@ -139,6 +139,7 @@ mod tests {
                 lighting: crate::bench::record::LIGHTING_POINT.into(),
                 spp: None,
                 passes: Some(passes),
+                baseline_ms: None,
             }],
             floor: vec![FloorRecord {
                 precision: "f32".into(),

@@ -155,10 +155,15 @@ pub fn targets(report: &BenchReport) -> Vec<TargetCheck> {
         bound: 1.3,
         at_least: false,
     });
-    // Issue 13: the environment paths against one point light.
+    // Issue 13: the environment paths against one point light: the
+    // baseline timed beside the record where it was (issue 26), else the
+    // baseline's own record (older reports).
     let baseline = ibl_record(r, LIGHTING_POINT, None);
     let ratio = |lighting: &str, spp: Option<u32>| {
-        Some(ibl_record(r, lighting, spp)?.ms_median / baseline?.ms_median)
+        let record = ibl_record(r, lighting, spp)?;
+        record
+            .baseline_ratio()
+            .or_else(|| Some(record.ms_median / baseline?.ms_median))
     };
     out.push(TargetCheck {
         name: "IBL prefiltered vs one point light, material-test (time ratio)".into(),
@@ -302,6 +307,7 @@ mod tests {
             lighting: crate::bench::record::LIGHTING_POINT.into(),
             spp: None,
             passes: None,
+            baseline_ms: None,
         }
     }
 
@@ -329,6 +335,16 @@ mod tests {
                 ibl(LIGHTING_REFERENCE, Some(4), 60.0, 0.2),
                 ibl(LIGHTING_REFERENCE, Some(16), 200.0, 0.05),
                 ibl(LIGHTING_PREFILTERED, None, 12.0, 0.1),
+                // Timed beside its own baseline frames: divided by them.
+                BenchRecord {
+                    baseline_ms: Some(8.0),
+                    ..ibl(
+                        LIGHTING_FILTERED,
+                        Some(DEFAULT_FILTERED_SAMPLES),
+                        14.0,
+                        0.01,
+                    )
+                },
             ],
         };
         let checks = targets(&report);
@@ -340,6 +356,11 @@ mod tests {
         };
         assert_eq!(get("IBL prefiltered vs one point light"), Some(1.2));
         assert_eq!(get("IBL reference at 1 spp"), Some(2.5));
+        assert_eq!(
+            get("IBL filtered"),
+            Some(1.75),
+            "the filtered record divides by the baseline timed beside it (8 ms), not the baseline's record (10 ms)"
+        );
         assert_eq!(
             reference_beats_prefiltered_at(&report, |r| r.rmse),
             Some(16)

@@ -31,6 +31,7 @@ fn record(lights: u32, culling: &str, precision: &str, encoding: &str) -> BenchR
         lighting: crate::bench::record::LIGHTING_POINT.into(),
         spp: None,
         passes: None,
+        baseline_ms: None,
     }
 }
 
