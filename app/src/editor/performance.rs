@@ -244,7 +244,7 @@ impl PerformancePanel {
                     egui::Button::new("Measure IBL paths"),
                 )
                 .on_hover_text(format!(
-                    "material-test under the sky at {}×{}: reference at 1–256 spp and prefiltered against a converged reference, and one point light as the baseline (about a minute on a software GPU)",
+                    "material-test under the sky at {}×{}: reference at 1–256 spp, prefiltered and filtered at 8–64 samples against a converged reference, and one point light as the baseline, timed again beside every row (about a minute on a software GPU)",
                     IBL_PANEL_SIZE.0, IBL_PANEL_SIZE.1
                 ));
             if ibl.clicked()
@@ -369,6 +369,10 @@ fn ibl_rows(ui: &mut egui::Ui, records: &[BenchRecord]) {
             .filter_map(chart_point)
             .collect()
     };
+    let front: Vec<[f64; 2]> = pareto_front(records)
+        .into_iter()
+        .filter_map(|i| records.get(i).and_then(chart_point))
+        .collect();
     Plot::new("performance_ibl_chart")
         .height(180.0)
         .x_axis_label("median time to the image (ms)")
@@ -385,6 +389,14 @@ fn ibl_rows(ui: &mut egui::Ui, records: &[BenchRecord]) {
                     .radius(5.0)
                     .shape(MarkerShape::Square),
             );
+            plot.points(
+                Points::new("filtered (8–64 samples)", points("filtered"))
+                    .radius(5.0)
+                    .shape(MarkerShape::Diamond),
+            );
+            if front.len() > 1 {
+                plot.line(Line::new("Pareto front", front));
+            }
         });
     egui::Grid::new("performance_ibl_table")
         .striped(true)

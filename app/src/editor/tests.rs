@@ -579,8 +579,20 @@ fn performance_panel_measures(mut harness: Harness<'static, EditorApp>) -> TestR
                 .map_or(f64::NAN, |r| r.rmse)
         };
         assert!(rmse(1) > rmse(16) && rmse(64) < 1e-6, "{ibl:?}");
+        // Every row but the baseline's is divided by the baseline timed beside it.
+        assert!(
+            ibl.iter()
+                .all(|r| (r.lighting == "point") == r.baseline_ms.is_none()),
+            "{ibl:?}"
+        );
         harness.get_by_label("IBL reference, 16 spp");
         harness.get_by_label("IBL prefiltered");
+        harness.get_by_label("IBL filtered, 32 samples");
+        // The IBL chart shows the filtered path and its own front (the
+        // scene chart above has the other).
+        harness.get_by_label("filtered (8–64 samples)");
+        let fronts = harness.get_all_by_label("Pareto front").count();
+        assert_eq!(fronts, 2, "Pareto fronts on screen");
         Ok(())
     }
 }
