@@ -151,10 +151,12 @@ fn timed_frames(
 /// ", 1.52× one point light (41.0 ms beside it)" for a record with an
 /// interleaved baseline.
 fn beside_baseline(r: &BenchRecord) -> String {
-    match (r.baseline_ratio(), r.baseline_ms) {
-        (Some(ratio), Some(ms)) => format!(", {ratio:.2}× one point light ({ms:.1} ms beside it)"),
-        _ => String::new(),
-    }
+    r.baseline_ms.map_or(String::new(), |ms| {
+        format!(
+            ", {:.2}× one point light ({ms:.1} ms beside it)",
+            r.ms_median / ms
+        )
+    })
 }
 
 /// The baseline (one point light) kept ready, timed one frame at a time

@@ -126,9 +126,12 @@ fn point_lighting() -> String {
 }
 
 impl BenchRecord {
-    /// Its time over its interleaved baseline's ([`BenchRecord::baseline_ms`]).
-    pub fn baseline_ratio(&self) -> Option<f64> {
-        self.baseline_ms.map(|baseline| self.ms_median / baseline)
+    /// Its time over its interleaved baseline's ([`BenchRecord::baseline_ms`]),
+    /// else over `fallback_ms` (the baseline's own record: older reports).
+    pub fn baseline_ratio(&self, fallback_ms: Option<f64>) -> Option<f64> {
+        self.baseline_ms
+            .or(fallback_ms)
+            .map(|baseline| self.ms_median / baseline)
     }
 
     /// The configuration in a few words, as a chart or a table shows it:

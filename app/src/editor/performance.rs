@@ -312,11 +312,16 @@ pub fn chart_point(record: &BenchRecord) -> Option<[f64; 2]> {
     (record.ms_median.is_finite() && y.is_finite()).then_some([record.ms_median, y])
 }
 
-fn chart(ui: &mut egui::Ui, records: &[BenchRecord]) {
-    let front: Vec<[f64; 2]> = pareto_front(records)
+/// The chart points of `records`' Pareto front, in drawing order.
+fn front_points(records: &[BenchRecord]) -> Vec<[f64; 2]> {
+    pareto_front(records)
         .into_iter()
         .filter_map(|i| records.get(i).and_then(chart_point))
-        .collect();
+        .collect()
+}
+
+fn chart(ui: &mut egui::Ui, records: &[BenchRecord]) {
+    let front = front_points(records);
     let mut groups: Vec<(String, Vec<[f64; 2]>)> = Vec::new();
     for record in records {
         let Some(point) = chart_point(record) else {
@@ -369,10 +374,7 @@ fn ibl_rows(ui: &mut egui::Ui, records: &[BenchRecord]) {
             .filter_map(chart_point)
             .collect()
     };
-    let front: Vec<[f64; 2]> = pareto_front(records)
-        .into_iter()
-        .filter_map(|i| records.get(i).and_then(chart_point))
-        .collect();
+    let front = front_points(records);
     Plot::new("performance_ibl_chart")
         .height(180.0)
         .x_axis_label("median time to the image (ms)")
@@ -419,9 +421,7 @@ fn ibl_rows(ui: &mut egui::Ui, records: &[BenchRecord]) {
                 ui.label(format!("{:.2e}", r.rmse));
                 ui.label(format!("{:.4}", r.flip_mean));
                 // The baseline timed beside the row where it was.
-                let ratio = r
-                    .baseline_ratio()
-                    .or_else(|| baseline.map(|b| r.ms_median / b));
+                let ratio = r.baseline_ratio(baseline);
                 ui.label(ratio.map_or("—".into(), |ratio| format!("{ratio:.2}")));
                 ui.end_row();
             }

@@ -160,10 +160,7 @@ pub fn targets(report: &BenchReport) -> Vec<TargetCheck> {
     // baseline's own record (older reports).
     let baseline = ibl_record(r, LIGHTING_POINT, None);
     let ratio = |lighting: &str, spp: Option<u32>| {
-        let record = ibl_record(r, lighting, spp)?;
-        record
-            .baseline_ratio()
-            .or_else(|| Some(record.ms_median / baseline?.ms_median))
+        ibl_record(r, lighting, spp)?.baseline_ratio(baseline.map(|b| b.ms_median))
     };
     out.push(TargetCheck {
         name: "IBL prefiltered vs one point light, material-test (time ratio)".into(),
