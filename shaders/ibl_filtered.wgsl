@@ -7,7 +7,8 @@
 //     + Σ_j f_s(s_j, v) Φ_j (n·s_j)                  (the sun's points)
 // - f_s = f − kd/π: the model's specular lobe (every model's f is kd/π plus
 //   its lobe, brdf.wgsl).
-// - l_k: N directions reflected about visible normals of the model's own
+// - l_k: N directions (N/2 for a lobe narrower than FILTERED_NARROW_LOBE_ALPHA
+//   both ways) reflected about visible normals of the model's own
 //   sampling lobe (brdf_sampling.wgsl: GGX's, the proxy width of the
 //   others, anisotropic ones included), from one fixed Hammersley set, so
 //   the image is deterministic and without noise. (A mixture with cosine
@@ -17,7 +18,10 @@
 //   read from its box-filtered pyramid at the level whose texel matches the
 //   sample's share of the lobe, 1 / (N · pdf) (filtered importance sampling,
 //   Křivánek & Colbert 2008): few samples, no fireflies.
-// - s_j, Φ_j: the sun's points and their power (radiance × solid angle).
+// - s_j, Φ_j: the sun's points and their power (radiance × solid angle):
+//   its coarse points (2 × 2 cells), or its fine ones (4 × 4) where the
+//   lobe is narrower than half the sun or varies across the coarse points
+//   by more than FILTERED_SUN_TOLERANCE of the pixel's light.
 // Intensity and yaw are applied here, as in the prefiltered path.
 
 // Levels added to the lod each sample's pdf implies (Křivánek & Colbert's
@@ -28,6 +32,15 @@
 // sky and the outdoor map is within 2.9 % (docs/environment.md).
 const FILTERED_LOD_BIAS: f32 = 0.0;
 
+// A lobe whose sampling α is below this both ways takes half the samples:
+// at 16 samples every such lobe of the per-model table is within 2.6 %
+// (the 32-sample default's worst case is a wider anisotropic lobe).
+const FILTERED_NARROW_LOBE_ALPHA: f32 = 0.25;
+
+// The sun is refined to its fine points where the coarse points' spread
+// of f_s·(n·l), times the sun's luminance (a bound of the coarse sum's
+// error), exceeds this share of the pixel's light (docs/environment.md).
+const FILTERED_SUN_TOLERANCE: f32 = 0.02;
 struct FilteredSunPoint {
     // Unit source-map direction (xyz).
     direction: vec4<f32>,
@@ -35,14 +48,21 @@ struct FilteredSunPoint {
     power: vec4<f32>,
 }
 
-// Rust: passes::ibl_prefilter::FilteredHeader, then the sun's points.
+// Rust: passes::ibl_filtered::FilteredHeader, then the sun's points.
 struct FilteredConstants {
     samples: u32,
+    // The sun's coarse points, first in `points`.
+    sun_coarse_points: u32,
+    // The sun's fine points, after the coarse ones.
     sun_points: u32,
     // Solid angle of one texel of the pyramid's level 0 (4π / (w · h)).
     texel_solid_angle: f32,
     // Levels of the pyramid − 1.
     max_lod: f32,
+    // A lobe narrower than this (sampling α) always takes the fine points.
+    sun_refine_alpha: f32,
+    // Luminance of the sun's whole power.
+    sun_luminance: f32,
     points: array<FilteredSunPoint>,
 }
 
@@ -52,6 +72,17 @@ struct FilteredConstants {
 // Van der Corput radical inverse in base 2 (the Hammersley set's second axis).
 fn filtered_radical_inverse(bits: u32) -> f32 {
     return f32(reverseBits(bits)) * 2.3283064365386963e-10;
+}
+
+// f_s(l, v) (n·l) Φ of sun point j, 0 below the horizon.
+fn filtered_sun_point(j: u32, p: BrdfParams, n: vec3<f32>, t: vec3<f32>, b: vec3<f32>, v: vec3<f32>) -> vec3<f32> {
+    let point = filtered.points[j];
+    let l = world_to_eye(environment_world_direction(point.direction.xyz));
+    let nl = dot(n, l);
+    if !(nl > 0.0) {
+        return vec3<f32>(0.0);
+    }
+    return filtered_specular(p, n, t, b, l, v) * point.power.rgb * nl;
 }
 
 // The specular lobe f − kd/π of clamped parameters p.
@@ -93,7 +124,8 @@ fn ibl_filtered_surface(p_in: BrdfParams, n: vec3<f32>, t: vec3<f32>, b: vec3<f3
     let bent = vl.x * frame.t + vl.y * frame.b + vl.z * frame.n;
     let vs = select(bent, v, dot(n, v) >= BRDF_MIN_COSINE);
     var specular = vec3<f32>(0.0);
-    let count = filtered.samples;
+    let narrow = max(alpha.x, alpha.y) < FILTERED_NARROW_LOBE_ALPHA;
+    let count = select(filtered.samples, max(filtered.samples / 2u, 1u), narrow);
     for (var k = 0u; k < count; k++) {
         let u = vec2<f32>((f32(k) + 0.5) / f32(count), filtered_radical_inverse(k));
         let h = brdf_sampling_visible_normal(vl, alpha, u);
@@ -113,15 +145,31 @@ fn ibl_filtered_surface(p_in: BrdfParams, n: vec3<f32>, t: vec3<f32>, b: vec3<f3
         specular += filtered_specular(p, n, t, b, l, v) * radiance * (nl / pdf);
     }
     specular /= f32(max(count, 1u));
-    for (var j = 0u; j < filtered.sun_points; j++) {
-        let point = filtered.points[j];
-        let l = world_to_eye(environment_world_direction(point.direction.xyz));
-        let nl = dot(n, l);
-        if nl > 0.0 {
-            specular += filtered_specular(p, n, t, b, l, v) * point.power.rgb * nl;
-        }
+    // The sun's coarse points, and the spread of f_s·(n·l) over them.
+    var sun = vec3<f32>(0.0);
+    var lobe_low = 3.0e38;
+    var lobe_high = 0.0;
+    let coarse = filtered.sun_coarse_points;
+    for (var j = 0u; j < coarse; j++) {
+        let light = filtered_sun_point(j, p, n, t, b, v);
+        sun += light;
+        let lobe = environment_luminance(light) / max(environment_luminance(filtered.points[j].power.rgb), 1e-30);
+        lobe_low = min(lobe_low, lobe);
+        lobe_high = max(lobe_high, lobe);
     }
-    return environment.intensity * (diffuse + specular);
+    let light = environment_luminance(diffuse + specular + sun);
+    let refine = min(alpha.x, alpha.y) < filtered.sun_refine_alpha
+        || (lobe_high - lobe_low) * filtered.sun_luminance > FILTERED_SUN_TOLERANCE * light;
+    // Where they are not enough, the fine points instead (a loop no pixel
+    // of a group enters costs nothing on llvmpipe).
+    let end = select(coarse, coarse + filtered.sun_points, refine);
+    if refine {
+        sun = vec3<f32>(0.0);
+    }
+    for (var j = coarse; j < end; j++) {
+        sun += filtered_sun_point(j, p, n, t, b, v);
+    }
+    return environment.intensity * (diffuse + specular + sun);
 }
 
 // The filtered environment light of g-buffer surface s.

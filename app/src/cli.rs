@@ -83,7 +83,7 @@ pub struct RenderArgs {
     #[arg(long)]
     pub ibl: Option<String>,
     /// Specular samples per pixel of the filtered path (1 to 1024;
-    /// default 32).
+    /// default 32; a lobe narrow both ways takes half).
     #[arg(long)]
     pub ibl_samples: Option<u32>,
     /// Samples per pixel of the reference path (1 to 65536; default 256).

@@ -179,7 +179,8 @@ pub struct Environment {
     /// Reference (Monte Carlo), prefiltered (split sum) or filtered.
     pub path: IblPath,
     /// Specular samples per pixel of the filtered path (1 to
-    /// [`MAX_FILTERED_SAMPLES`]).
+    /// [`MAX_FILTERED_SAMPLES`]; a lobe narrow both ways takes half,
+    /// `shaders/ibl_filtered.wgsl`).
     pub filtered_samples: u32,
     /// A file source's map as the scene's load decoded it (not saved).
     #[serde(skip)]

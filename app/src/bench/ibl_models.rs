@@ -247,7 +247,7 @@ fn format_errors(row: &ModelErrorRow) -> String {
 pub fn markdown(rows: &[ModelErrorRow], converged_spp: u32) -> String {
     let labels = column_labels();
     let mut out = format!(
-        "Mean per-pixel relative error of luminance over the lit pixels (total energy), against the reference at {converged_spp} spp, {MODEL_IMAGE_SIDE}×{MODEL_IMAGE_SIDE}:\n\n| environment | model | {} |\n|---|---|{}\n",
+        "Mean per-pixel relative error of luminance over the lit pixels (total energy), against the reference at {converged_spp} spp, {MODEL_IMAGE_SIDE}×{MODEL_IMAGE_SIDE} (filtered N: N samples per pixel, half for a lobe narrow both ways):\n\n| environment | model | {} |\n|---|---|{}\n",
         labels.join(" | "),
         "---:|".repeat(labels.len())
     );

@@ -356,7 +356,8 @@ impl EnvironmentPanel {
                 egui::Slider::new(&mut environment.filtered_samples, 1..=MAX_FILTERED_SAMPLES)
                     .logarithmic(true)
                     .text("Specular samples per pixel"),
-            );
+            )
+            .on_hover_text("Samples of each pixel's lobe; a lobe narrow both ways takes half");
         }
         if environment == before {
             return;

@@ -10,7 +10,10 @@
 //! (never more than their own), and what they held above that becomes the
 //! sun's power, so remainder + sun is the map exactly. The power is split
 //! over a grid of at most [`SUN_POINTS_PER_SIDE`]² cells of the region, each
-//! a point at its power-weighted mean direction. A region larger than
+//! a point at its power-weighted mean direction, and again over the coarse
+//! grid of half as many cells a side ([`SunSeparation::coarse`]), which
+//! the filtered path shades first and refines where a lobe varies across
+//! it. A region larger than
 //! [`SUN_MAX_SOLID_ANGLE`], or one holding less than [`SUN_MIN_POWER_SHARE`]
 //! of the map's power, is not a sun: the map stays whole.
 
@@ -30,6 +33,11 @@ pub const SUN_MIN_POWER_SHARE: f64 = 0.05;
 pub const SUN_POINTS_PER_SIDE: u32 = 4;
 /// Most points a sun has.
 pub const MAX_SUN_POINTS: usize = (SUN_POINTS_PER_SIDE * SUN_POINTS_PER_SIDE) as usize;
+/// Cells a side of the coarse grid (each holds 2 × 2 of the fine cells).
+pub const SUN_COARSE_POINTS_PER_SIDE: u32 = SUN_POINTS_PER_SIDE / 2;
+/// Most coarse points a sun has.
+pub const MAX_SUN_COARSE_POINTS: usize =
+    (SUN_COARSE_POINTS_PER_SIDE * SUN_COARSE_POINTS_PER_SIDE) as usize;
 
 /// One point of a separated sun: a unit source-map direction and the power
 /// it carries (radiance × solid angle, rgb; before intensity).
@@ -44,15 +52,31 @@ pub struct SunPoint {
 pub struct SunSeparation {
     /// The sun's points (empty: no sun found; the remainder is the map).
     pub points: Vec<SunPoint>,
+    /// The same power over the coarse grid ([`SUN_COARSE_POINTS_PER_SIDE`]²
+    /// cells, each its fine cells' power at their power-weighted mean
+    /// direction; empty without a sun).
+    pub coarse: Vec<SunPoint>,
+    /// The largest angle (radians) between the sun's power-weighted mean
+    /// direction and its region's edge (0 without a sun).
+    pub radius: f64,
     pub remainder: EnvironmentMap,
     /// The sun's share of the map's power (luminance), 0 without a sun.
     pub power_share: f64,
+}
+
+impl SunSeparation {
+    /// Luminance of the sun's whole power (0 without a sun).
+    pub fn luminance(&self) -> f64 {
+        self.points.iter().map(|p| luminance(p.power)).sum()
+    }
 }
 
 /// Splits `map` into its sun and the remainder (see the module's docs).
 pub fn separate_sun(map: &EnvironmentMap) -> SunSeparation {
     let whole = SunSeparation {
         points: Vec::new(),
+        coarse: Vec::new(),
+        radius: 0.0,
         remainder: map.clone(),
         power_share: 0.0,
     };
@@ -161,22 +185,60 @@ pub fn separate_sun(map: &EnvironmentMap) -> SunSeparation {
     if !(power_share >= SUN_MIN_POWER_SHARE) {
         return whole;
     }
-    let points = cells
-        .into_iter()
-        .filter(|(power, _)| luminance(*power) > 0.0)
-        .map(|(power, d)| {
-            let length = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
-            SunPoint {
-                direction: d.map(|c| c / length),
-                power,
-            }
+    let add = |(p, d): ([f64; 3], [f64; 3]), (cp, cd): &([f64; 3], [f64; 3])| {
+        (
+            [0, 1, 2].map(|c| p[c] + cp[c]),
+            [0, 1, 2].map(|c| d[c] + cd[c]),
+        )
+    };
+    let side = SUN_POINTS_PER_SIDE as usize;
+    let coarse_side = SUN_COARSE_POINTS_PER_SIDE as usize;
+    let mut coarse_cells = vec![([0.0f64; 3], [0.0f64; 3]); MAX_SUN_COARSE_POINTS];
+    for (k, fine) in cells.iter().enumerate() {
+        let (row, column) = (k / side * coarse_side / side, k % side * coarse_side / side);
+        let coarse = row * coarse_side + column;
+        coarse_cells[coarse] = add(coarse_cells[coarse], fine);
+    }
+    let centre = unit(cells.iter().fold(([0.0; 3], [0.0; 3]), add).1);
+    // Half a texel's height past the farthest texel centre: the region's edge.
+    let half_texel = std::f64::consts::PI / (2.0 * height as f64);
+    let radius = region
+        .iter()
+        .map(|&i| {
+            let d = uv_to_direction(
+                ((i % width) as f64 + 0.5) / width as f64,
+                ((i / width) as f64 + 0.5) / height as f64,
+            );
+            let cos: f64 = (0..3).map(|c| d[c] * centre[c]).sum();
+            cos.clamp(-1.0, 1.0).acos()
         })
-        .collect();
+        .fold(0.0, f64::max)
+        + half_texel;
     SunSeparation {
-        points,
+        points: sun_points(cells),
+        coarse: sun_points(coarse_cells),
+        radius,
         remainder,
         power_share,
     }
+}
+
+fn unit(d: [f64; 3]) -> [f64; 3] {
+    let length = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+    d.map(|c| c / length)
+}
+
+/// The points of cells of (power, luminance-weighted direction sum) that
+/// hold power.
+fn sun_points(cells: Vec<([f64; 3], [f64; 3])>) -> Vec<SunPoint> {
+    cells
+        .into_iter()
+        .filter(|(power, _)| luminance(*power) > 0.0)
+        .map(|(power, d)| SunPoint {
+            direction: unit(d),
+            power,
+        })
+        .collect()
 }
 
 #[cfg(test)]
@@ -227,8 +289,27 @@ mod tests {
             brightest_left < 100.0,
             "the remainder keeps {brightest_left}"
         );
+        assert!(
+            !split.coarse.is_empty() && split.coarse.len() <= MAX_SUN_COARSE_POINTS,
+            "{} coarse points",
+            split.coarse.len()
+        );
+        for c in 0..3 {
+            let fine: f64 = split.points.iter().map(|p| p.power[c]).sum();
+            let coarse: f64 = split.coarse.iter().map(|p| p.power[c]).sum();
+            assert!(
+                (coarse / fine - 1.0).abs() < 1e-12,
+                "channel {c}: the coarse points carry {coarse} of the fine points' {fine}"
+            );
+        }
+        let radius = split.radius.to_degrees();
+        let sky_radius = super::super::sky::SKY_SUN_RADIUS_DEG;
+        assert!(
+            (sky_radius..2.0 * sky_radius).contains(&radius),
+            "the sun's radius {radius}° for a disc of {sky_radius}°"
+        );
         let d = super::super::SKY_SUN_DIRECTION;
-        for point in &split.points {
+        for point in split.points.iter().chain(&split.coarse) {
             let cos: f64 = (0..3).map(|c| point.direction[c] * d[c]).sum();
             assert!(
                 cos > (4.0f64).to_radians().cos(),
@@ -242,6 +323,7 @@ mod tests {
     fn maps_without_a_compact_bright_source_stay_whole() {
         let uniform = EnvironmentMap::uniform([1.0; 3]);
         assert!(separate_sun(&uniform).points.is_empty());
+        assert!(separate_sun(&uniform).coarse.is_empty());
         let mut gradient = EnvironmentMap {
             width: 64,
             height: 32,

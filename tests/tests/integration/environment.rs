@@ -57,6 +57,14 @@ fn model_pixels(
     model: MaterialModel,
     count: usize,
 ) -> Result<Vec<usize>> {
+    let pixels = all_model_pixels(gbuffer, model)?;
+    Ok((0..count)
+        .map(|k| pixels[(2 * k + 1) * pixels.len() / (2 * count)])
+        .collect())
+}
+
+/// Every pixel of `model` in the frame (at least one).
+fn all_model_pixels(gbuffer: &GbufferReadback, model: MaterialModel) -> Result<Vec<usize>> {
     let pixels: Vec<usize> = (0..gbuffer.final_radiance.len())
         .filter(|&i| {
             let s = gbuffer.surface(i);
@@ -64,9 +72,7 @@ fn model_pixels(
         })
         .collect();
     ensure!(!pixels.is_empty(), "no pixel of {model:?} in the frame");
-    Ok((0..count)
-        .map(|k| pixels[(2 * k + 1) * pixels.len() / (2 * count)])
-        .collect())
+    Ok(pixels)
 }
 
 /// The CPU f64 quadrature of the environment light reflected at pixel `i`
@@ -437,6 +443,127 @@ fn the_filtered_path_agrees_with_the_cpu_quadrature_under_the_sky() -> Result<()
         println!(
             "filtered path ({} samples) against the CPU quadrature, sky rotated 150°:\n| model | mean | worst pixel |\n|---|---:|---:|\n{}",
             environment.filtered_samples,
+            rows.join("\n")
+        );
+        Ok(())
+    })
+}
+
+/// The glint test's frame: large enough to resolve the sun's glint on the
+/// sharpest lobes (material-test's brushed discs, αx 0.05).
+const GLINT_WIDTH: u32 = 480;
+const GLINT_HEIGHT: u32 = 270;
+/// A model's glint: its pixels at least this share of its brightest.
+const GLINT_SHARE: f64 = 0.1;
+/// Most glint pixels checked per model (the brightest).
+const GLINT_PIXELS: usize = 200;
+/// Relative error of luminance over a model's glint: the mean and the worst
+/// pixel. Measured 0.26 % and 0.75 % (anisotropic Ward); with the coarse
+/// points alone 0.95 % and 2.55 %.
+const GLINT_MEAN_TRIPWIRE: f64 = 0.006;
+const GLINT_WORST_TRIPWIRE: f64 = 0.015;
+
+/// A black map holding only a sun: a disc of `radius_deg` around the sky's
+/// sun direction, of radiance `radiance`.
+fn sun_only_map(radius_deg: f64, radiance: f32) -> EnvironmentMap {
+    let (width, height) = (512u32, 256u32);
+    let sun = ubershade_renderer::environment::SKY_SUN_DIRECTION;
+    let cos_radius = radius_deg.to_radians().cos();
+    let mut texels = vec![[0.0f32; 3]; (width * height) as usize];
+    for row in 0..height {
+        let theta = std::f64::consts::PI * (f64::from(row) + 0.5) / f64::from(height);
+        for column in 0..width {
+            let phi =
+                2.0 * std::f64::consts::PI * ((f64::from(column) + 0.5) / f64::from(width) - 0.5);
+            let d = [
+                theta.sin() * phi.sin(),
+                theta.cos(),
+                -theta.sin() * phi.cos(),
+            ];
+            if d[0] * sun[0] + d[1] * sun[1] + d[2] * sun[2] >= cos_radius {
+                texels[(row * width + column) as usize] = [radiance; 3];
+            }
+        }
+    }
+    EnvironmentMap {
+        width,
+        height,
+        texels,
+    }
+}
+
+/// The filtered path shades the sun with its 2 × 2 coarse points and
+/// refines to the 4 × 4 fine ones where they disagree: under a map that is
+/// only a sun (so the quadrature is quick), over each model's glint (its
+/// pixels at least a tenth of its brightest, where a lobe sharper than the
+/// coarse cells needs the fine ones) it agrees with the CPU quadrature.
+#[test]
+fn the_filtered_paths_sun_glints_agree_with_the_cpu_quadrature() -> Result<()> {
+    use ubershade_renderer::environment::{DecodedMap, EnvironmentSource};
+    let map = sun_only_map(2.5, 2000.0);
+    let origin = std::path::PathBuf::from("sun-only.exr");
+    let environment = Environment {
+        source: EnvironmentSource::File(origin.clone()),
+        decoded: DecodedMap::new(origin, map.clone()),
+        background: false,
+        rotation_deg: 150.0,
+        path: IblPath::Filtered,
+        ..Environment::default()
+    };
+    let scene = environment_only(environment.clone())?;
+    let luminance = |c: [f64; 3]| 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2];
+    for_each_backend(|_, context| {
+        let mut renderer =
+            Renderer::for_scene(context, &scene, scene.view, GLINT_WIDTH, GLINT_HEIGHT)?;
+        renderer.render(&scene.camera, &scene.view)?;
+        let gbuffer = renderer.read_gbuffer_all()?;
+        let shown =
+            |i: usize| luminance([0, 1, 2].map(|c| f64::from(gbuffer.final_radiance[i][c])));
+        let mut rows = Vec::new();
+        for model in MaterialModel::ALL {
+            if matches!(model, MaterialModel::Unshaded | MaterialModel::Lambertian) {
+                continue;
+            }
+            let mut glint = all_model_pixels(&gbuffer, model)?;
+            glint.sort_by(|a, b| shown(*b).total_cmp(&shown(*a)));
+            let brightest = shown(glint[0]);
+            glint.retain(|&i| shown(i) >= GLINT_SHARE * brightest);
+            glint.truncate(GLINT_PIXELS);
+            let errors: Vec<f64> = glint
+                .iter()
+                .map(|&i| {
+                    let want = luminance(quadrature_at(
+                        &gbuffer,
+                        i,
+                        &scene,
+                        &environment,
+                        &map,
+                        SKY_SUBDIVISIONS,
+                    ));
+                    (shown(i) - want).abs() / want.max(1e-3)
+                })
+                .collect();
+            let mean = errors.iter().sum::<f64>() / errors.len() as f64;
+            let worst = errors.iter().copied().fold(0.0, f64::max);
+            rows.push(format!(
+                "| {} | {} | {brightest:.1} | {:.2} % | {:.2} % |",
+                model.spec().cli_name,
+                glint.len(),
+                100.0 * mean,
+                100.0 * worst
+            ));
+            ensure!(
+                mean <= GLINT_MEAN_TRIPWIRE && worst <= GLINT_WORST_TRIPWIRE,
+                "{model:?}: over its glint ({} pixels at least {GLINT_SHARE} of its brightest) the filtered path's relative error against the quadrature is {:.2} % on average (bound {:.1} %) and {:.2} % at worst (bound {:.1} %): the sun is not refined where its coarse points disagree",
+                glint.len(),
+                100.0 * mean,
+                100.0 * GLINT_MEAN_TRIPWIRE,
+                100.0 * worst,
+                100.0 * GLINT_WORST_TRIPWIRE
+            );
+        }
+        println!(
+            "filtered path under a sun alone against the CPU quadrature:\n| model | glint pixels | brightest | mean | worst |\n|---|---:|---:|---:|---:|\n{}",
             rows.join("\n")
         );
         Ok(())
