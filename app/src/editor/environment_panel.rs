@@ -110,9 +110,24 @@ pub fn is_environment_path(path: &std::path::Path) -> bool {
 pub fn drop_environment(state: &mut EditorState, path: PathBuf, now: f64) {
     let environment = Environment {
         source: EnvironmentSource::File(path),
-        ..state.scene.environment.clone().unwrap_or_default()
+        ..state
+            .scene
+            .environment
+            .clone()
+            .unwrap_or_else(new_environment)
     };
     replace_environment(state, Some(environment), now);
+}
+
+/// What an environment chosen where there was none starts from: the
+/// filtered path, which is interactive and within 3 % of the converged
+/// reference for every model (docs/environment.md). The command line's
+/// default stays the reference path.
+fn new_environment() -> Environment {
+    Environment {
+        path: IblPath::Filtered,
+        ..Environment::default()
+    }
 }
 
 /// Sets the document's environment to `environment` (a new source: its map
@@ -164,7 +179,7 @@ impl EnvironmentPanel {
     ) {
         let current = state.scene.environment.clone();
         let kind = kind_of(current.as_ref());
-        let base = current.clone().unwrap_or_default();
+        let base = current.clone().unwrap_or_else(new_environment);
         ui.horizontal(|ui| {
             ui.label("Source");
             if ui.radio(kind == SourceKind::None, "None").clicked() && kind != SourceKind::None {
@@ -344,7 +359,7 @@ impl EnvironmentPanel {
                 (
                     IblPath::Filtered,
                     "Filtered (per-model lobe)",
-                    "Irradiance map + filtered importance sampling of each material's own lobe (anisotropic ones included), the sun as point lights: deterministic, no noise, within a few % of the reference (docs/environment.md)",
+                    "Irradiance map + filtered importance sampling of each material's own lobe (anisotropic ones included), the sun as point lights: deterministic, no noise, within 3 % of the reference for every model (docs/environment.md); the editor's default for a new environment",
                 ),
             ] {
                 ui.radio_value(&mut environment.path, path, label)

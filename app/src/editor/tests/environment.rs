@@ -1,5 +1,5 @@
 //! The Environment window through the real editor: Sky builds the
-//! environment passes and accumulates samples, a bad file is a toast that
+//! environment passes on the filtered path (the editor's default), a bad file is a toast that
 //! names it and keeps the environment, the prefiltered path is one click
 //! (and reports its build time), White furnace is one click, None drops the
 //! environment passes again; the reference path refines between frames
@@ -32,7 +32,7 @@ fn the_environment_window_sets_sky_furnace_and_none() -> TestResult {
         harness.run();
         let environment = harness.state().state.scene.environment.clone();
         assert_eq!(
-            environment.map(|e| e.source),
+            environment.as_ref().map(|e| e.source.clone()),
             Some(EnvironmentSource::Sky),
             "Sky set the document's environment"
         );
@@ -40,10 +40,15 @@ fn the_environment_window_sets_sky_furnace_and_none() -> TestResult {
             harness.state().state.dirty,
             "an environment change is unsaved"
         );
-        step_until(&mut harness, "samples under the sky", |app| {
+        assert_eq!(
+            environment.map(|e| e.path),
+            Some(IblPath::Filtered),
+            "a new environment starts on the filtered path"
+        );
+        step_until(&mut harness, "the filtered path under the sky", |app| {
             app.viewport
                 .renderer()
-                .is_some_and(|r| r.layout().environment.any() && r.environment_samples() > 0)
+                .is_some_and(|r| r.layout().environment == EnvironmentLighting::Filtered)
         });
 
         // A missing file: a toast names it, the sky stays.
@@ -194,7 +199,7 @@ fn dropping_an_hdr_or_exr_sets_the_environment() -> TestResult {
     result
 }
 
-/// View → Environment… → Sky, from a fresh editor.
+/// View → Environment… → Sky → Reference, from a fresh editor.
 fn open_sky(harness: &mut Harness<'_, EditorApp>) {
     harness.run();
     harness.get_by_label("View").click();
@@ -202,6 +207,8 @@ fn open_sky(harness: &mut Harness<'_, EditorApp>) {
     harness.get_by_label("Environment…").click();
     harness.run();
     harness.get_by_label("Sky").click();
+    harness.run();
+    harness.get_by_label("Reference (Monte Carlo)").click();
     harness.run();
 }
 
