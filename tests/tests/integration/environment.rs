@@ -12,7 +12,7 @@ use anyhow::{Context, Result, ensure};
 use glam::{DMat3, DVec3};
 use ubershade_renderer::Renderer;
 use ubershade_renderer::builtin::builtin_scene;
-use ubershade_renderer::environment::{Environment, EnvironmentMap, IblPath};
+use ubershade_renderer::environment::{Environment, EnvironmentMap, IblPath, luminance};
 use ubershade_renderer::loading::TextureLimits;
 use ubershade_renderer::readback::GbufferReadback;
 use ubershade_renderer::reference::deferred::surface_brdf_params;
@@ -109,6 +109,37 @@ fn quadrature_at(
         map,
         subdivisions,
     )
+}
+
+/// Luminance of a pixel's final radiance.
+fn shown_luminance(gbuffer: &GbufferReadback, i: usize) -> f64 {
+    let c = gbuffer.final_radiance[i].map(f64::from);
+    luminance([c[0], c[1], c[2]])
+}
+
+/// The relative error of luminance at each of `pixels` against the CPU
+/// quadrature (`SKY_SUBDIVISIONS`).
+fn errors_against_quadrature(
+    gbuffer: &GbufferReadback,
+    pixels: &[usize],
+    scene: &Scene,
+    environment: &Environment,
+    map: &EnvironmentMap,
+) -> Vec<f64> {
+    pixels
+        .iter()
+        .map(|&i| {
+            let want = luminance(quadrature_at(
+                gbuffer,
+                i,
+                scene,
+                environment,
+                map,
+                SKY_SUBDIVISIONS,
+            ));
+            (shown_luminance(gbuffer, i) - want).abs() / want.max(1e-3)
+        })
+        .collect()
 }
 
 /// `scene`'s g-buffer and reference sums after `spp` samples per pixel.
@@ -397,7 +428,6 @@ fn the_filtered_path_agrees_with_the_cpu_quadrature_under_the_sky() -> Result<()
         &TextureLimits::default(),
         &mut Vec::new(),
     )?;
-    let luminance = |c: [f64; 3]| 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2];
     for_each_backend(|_, context| {
         let mut renderer = Renderer::for_scene(context, &scene, scene.view, WIDTH, HEIGHT)?;
         renderer.render(&scene.camera, &scene.view)?;
@@ -412,19 +442,8 @@ fn the_filtered_path_agrees_with_the_cpu_quadrature_under_the_sky() -> Result<()
             if model == MaterialModel::Unshaded {
                 continue;
             }
-            let mut errors = Vec::new();
-            for i in model_pixels(&gbuffer, model, FILTERED_PIXELS_PER_MODEL)? {
-                let want = luminance(quadrature_at(
-                    &gbuffer,
-                    i,
-                    &scene,
-                    &environment,
-                    &map,
-                    SKY_SUBDIVISIONS,
-                ));
-                let got = luminance(gbuffer.final_radiance[i].map(f64::from)[..3].try_into()?);
-                errors.push((got - want).abs() / want.max(1e-3));
-            }
+            let pixels = model_pixels(&gbuffer, model, FILTERED_PIXELS_PER_MODEL)?;
+            let errors = errors_against_quadrature(&gbuffer, &pixels, &scene, &environment, &map);
             let mean = errors.iter().sum::<f64>() / errors.len() as f64;
             let worst = errors.iter().copied().fold(0.0, f64::max);
             rows.push(format!(
@@ -511,14 +530,12 @@ fn the_filtered_paths_sun_glints_agree_with_the_cpu_quadrature() -> Result<()> {
         ..Environment::default()
     };
     let scene = environment_only(environment.clone())?;
-    let luminance = |c: [f64; 3]| 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2];
     for_each_backend(|_, context| {
         let mut renderer =
             Renderer::for_scene(context, &scene, scene.view, GLINT_WIDTH, GLINT_HEIGHT)?;
         renderer.render(&scene.camera, &scene.view)?;
         let gbuffer = renderer.read_gbuffer_all()?;
-        let shown =
-            |i: usize| luminance([0, 1, 2].map(|c| f64::from(gbuffer.final_radiance[i][c])));
+        let shown = |i: usize| shown_luminance(&gbuffer, i);
         let mut rows = Vec::new();
         for model in MaterialModel::ALL {
             if matches!(model, MaterialModel::Unshaded | MaterialModel::Lambertian) {
@@ -529,20 +546,7 @@ fn the_filtered_paths_sun_glints_agree_with_the_cpu_quadrature() -> Result<()> {
             let brightest = shown(glint[0]);
             glint.retain(|&i| shown(i) >= GLINT_SHARE * brightest);
             glint.truncate(GLINT_PIXELS);
-            let errors: Vec<f64> = glint
-                .iter()
-                .map(|&i| {
-                    let want = luminance(quadrature_at(
-                        &gbuffer,
-                        i,
-                        &scene,
-                        &environment,
-                        &map,
-                        SKY_SUBDIVISIONS,
-                    ));
-                    (shown(i) - want).abs() / want.max(1e-3)
-                })
-                .collect();
+            let errors = errors_against_quadrature(&gbuffer, &glint, &scene, &environment, &map);
             let mean = errors.iter().sum::<f64>() / errors.len() as f64;
             let worst = errors.iter().copied().fold(0.0, f64::max);
             rows.push(format!(
