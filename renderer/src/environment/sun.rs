@@ -71,6 +71,10 @@ impl SunSeparation {
     }
 }
 
+/// A cell's power (rgb) and the luminance-weighted sum of its texels'
+/// directions.
+type Cell = ([f64; 3], [f64; 3]);
+
 /// Splits `map` into its sun and the remainder (see the module's docs).
 pub fn separate_sun(map: &EnvironmentMap) -> SunSeparation {
     let whole = SunSeparation {
@@ -80,42 +84,73 @@ pub fn separate_sun(map: &EnvironmentMap) -> SunSeparation {
         remainder: map.clone(),
         power_share: 0.0,
     };
-    let (width, height) = (map.width as usize, map.height as usize);
-    let lum = |i: usize| luminance(map.texels[i].map(f64::from));
-    let Some(brightest) = (0..map.texels.len()).max_by(|a, b| lum(*a).total_cmp(&lum(*b))) else {
+    let Some((brightest, region)) = sun_region(map) else {
         return whole;
     };
-    let threshold = SUN_THRESHOLD * lum(brightest);
-    if !(threshold > 0.0) {
+    let fill = ring_fill(map, &region);
+    let mut remainder = map.clone();
+    let cells = fine_cells(map, brightest, &region, fill, &mut remainder);
+    let sun_luminance: f64 = cells.iter().map(|(power, _)| luminance(*power)).sum();
+    let width = map.width as usize;
+    let total: f64 = (0..map.texels.len())
+        .map(|i| texel_luminance(map, i) * map.texel_solid_angle((i / width) as u32))
+        .sum();
+    let power_share = sun_luminance / total;
+    if !(power_share >= SUN_MIN_POWER_SHARE) {
         return whole;
     }
-    // The region: flood fill over 8-neighbours (columns wrap).
-    let neighbours = |i: usize| {
-        let (x, y) = ((i % width) as i64, (i / width) as i64);
-        let mut out = Vec::with_capacity(8);
-        for dy in -1..=1i64 {
-            for dx in -1..=1i64 {
-                let ny = y + dy;
-                if (dx, dy) == (0, 0) || ny < 0 || ny >= height as i64 {
-                    continue;
-                }
-                let nx = (x + dx).rem_euclid(width as i64);
-                out.push(ny as usize * width + nx as usize);
+    let centre = unit(cells.iter().fold(([0.0; 3], [0.0; 3]), add_cell).1);
+    SunSeparation {
+        coarse: sun_points(coarse_cells(&cells)),
+        points: sun_points(cells),
+        radius: angular_radius(map, &region, centre),
+        remainder,
+        power_share,
+    }
+}
+
+fn texel_luminance(map: &EnvironmentMap, i: usize) -> f64 {
+    luminance(map.texels[i].map(f64::from))
+}
+
+/// The 8 neighbours of texel `i` (columns wrap; rows stop at the poles).
+fn neighbours(map: &EnvironmentMap, i: usize) -> Vec<usize> {
+    let (width, height) = (i64::from(map.width), i64::from(map.height));
+    let (x, y) = (i as i64 % width, i as i64 / width);
+    let mut out = Vec::with_capacity(8);
+    for dy in -1..=1i64 {
+        for dx in -1..=1i64 {
+            let ny = y + dy;
+            if (dx, dy) == (0, 0) || ny < 0 || ny >= height {
+                continue;
             }
+            out.push((ny * width + (x + dx).rem_euclid(width)) as usize);
         }
-        out
-    };
+    }
+    out
+}
+
+/// The brightest texel and the connected texels around it at least
+/// [`SUN_THRESHOLD`] of its luminance (flood fill over 8-neighbours);
+/// `None` for a black map or a region over [`SUN_MAX_SOLID_ANGLE`].
+fn sun_region(map: &EnvironmentMap) -> Option<(usize, Vec<usize>)> {
+    let lum = |i: usize| texel_luminance(map, i);
+    let brightest = (0..map.texels.len()).max_by(|a, b| lum(*a).total_cmp(&lum(*b)))?;
+    let threshold = SUN_THRESHOLD * lum(brightest);
+    if !(threshold > 0.0) {
+        return None;
+    }
     let mut inside = vec![false; map.texels.len()];
     let mut region = vec![brightest];
     let mut queue = VecDeque::from([brightest]);
     inside[brightest] = true;
     let mut solid_angle = 0.0;
     while let Some(i) = queue.pop_front() {
-        solid_angle += map.texel_solid_angle((i / width) as u32);
+        solid_angle += map.texel_solid_angle(i as u32 / map.width);
         if solid_angle > SUN_MAX_SOLID_ANGLE {
-            return whole;
+            return None;
         }
-        for j in neighbours(i) {
+        for j in neighbours(map, i) {
             if !inside[j] && lum(j) >= threshold {
                 inside[j] = true;
                 region.push(j);
@@ -123,30 +158,48 @@ pub fn separate_sun(map: &EnvironmentMap) -> SunSeparation {
             }
         }
     }
-    // The ring around it: the remainder's radiance inside.
+    Some((brightest, region))
+}
+
+/// The mean radiance of the ring of texels around `region`: what the
+/// remainder keeps inside it.
+fn ring_fill(map: &EnvironmentMap, region: &[usize]) -> [f64; 3] {
+    let mut inside = vec![false; map.texels.len()];
+    region.iter().for_each(|&i| inside[i] = true);
     let mut ring = [0.0f64; 3];
     let mut ring_count = 0usize;
     let mut seen = vec![false; map.texels.len()];
-    for &i in &region {
-        for j in neighbours(i) {
+    for &i in region {
+        for j in neighbours(map, i) {
             if !inside[j] && !seen[j] {
                 seen[j] = true;
-                let t = map.texel((j % width) as u32, (j / width) as u32);
+                let t = map.texel(j as u32 % map.width, j as u32 / map.width);
                 (0..3).for_each(|c| ring[c] += t[c]);
                 ring_count += 1;
             }
         }
     }
-    let fill = ring.map(|c| c / ring_count.max(1) as f64);
-    // Cells of the region's bounding box, columns measured from the
-    // brightest texel so a region across u = 0 stays one box.
+    ring.map(|c| c / ring_count.max(1) as f64)
+}
+
+/// The region's excess over `fill`, taken out of `remainder`, summed over
+/// the [`SUN_POINTS_PER_SIDE`]² cells of its bounding box (columns measured
+/// from the brightest texel, so a region across u = 0 stays one box).
+fn fine_cells(
+    map: &EnvironmentMap,
+    brightest: usize,
+    region: &[usize],
+    fill: [f64; 3],
+    remainder: &mut EnvironmentMap,
+) -> Vec<Cell> {
+    let (width, height) = (map.width as usize, map.height as usize);
     let column_of = |i: usize| {
         let dx = (i % width) as i64 - (brightest % width) as i64;
         let half = width as i64 / 2;
         (dx + half).rem_euclid(width as i64) - half
     };
     let (mut min_x, mut max_x, mut min_y, mut max_y) = (i64::MAX, i64::MIN, usize::MAX, 0usize);
-    for &i in &region {
+    for &i in region {
         min_x = min_x.min(column_of(i));
         max_x = max_x.max(column_of(i));
         min_y = min_y.min(i / width);
@@ -155,9 +208,7 @@ pub fn separate_sun(map: &EnvironmentMap) -> SunSeparation {
     let side = SUN_POINTS_PER_SIDE as i64;
     let cell = |value: i64, low: i64, high: i64| ((value - low) * side / (high - low + 1)) as usize;
     let mut cells = vec![([0.0f64; 3], [0.0f64; 3]); MAX_SUN_POINTS];
-    let mut remainder = map.clone();
-    let mut sun_luminance = 0.0;
-    for &i in &region {
+    for &i in region {
         let (column, row) = ((i % width) as u32, (i / width) as u32);
         let omega = map.texel_solid_angle(row);
         let t = map.texel(column, row);
@@ -171,56 +222,53 @@ pub fn separate_sun(map: &EnvironmentMap) -> SunSeparation {
         let k = cell(i64::from(row), min_y as i64, max_y as i64) * SUN_POINTS_PER_SIDE as usize
             + cell(column_of(i), min_x, max_x);
         let weight = luminance(power);
-        sun_luminance += weight;
         let (sum_power, sum_direction) = &mut cells[k];
         (0..3).for_each(|c| {
             sum_power[c] += power[c];
             sum_direction[c] += direction[c] * weight;
         });
     }
-    let total: f64 = (0..map.texels.len())
-        .map(|i| lum(i) * map.texel_solid_angle((i / width) as u32))
-        .sum();
-    let power_share = sun_luminance / total;
-    if !(power_share >= SUN_MIN_POWER_SHARE) {
-        return whole;
-    }
-    let add = |(p, d): ([f64; 3], [f64; 3]), (cp, cd): &([f64; 3], [f64; 3])| {
-        (
-            [0, 1, 2].map(|c| p[c] + cp[c]),
-            [0, 1, 2].map(|c| d[c] + cd[c]),
-        )
-    };
+    cells
+}
+
+fn add_cell((p, d): Cell, (cp, cd): &Cell) -> Cell {
+    (
+        [0, 1, 2].map(|c| p[c] + cp[c]),
+        [0, 1, 2].map(|c| d[c] + cd[c]),
+    )
+}
+
+/// The fine cells merged 2 × 2 into the coarse grid.
+fn coarse_cells(cells: &[Cell]) -> Vec<Cell> {
     let side = SUN_POINTS_PER_SIDE as usize;
     let coarse_side = SUN_COARSE_POINTS_PER_SIDE as usize;
     let mut coarse_cells = vec![([0.0f64; 3], [0.0f64; 3]); MAX_SUN_COARSE_POINTS];
     for (k, fine) in cells.iter().enumerate() {
         let (row, column) = (k / side * coarse_side / side, k % side * coarse_side / side);
         let coarse = row * coarse_side + column;
-        coarse_cells[coarse] = add(coarse_cells[coarse], fine);
+        coarse_cells[coarse] = add_cell(coarse_cells[coarse], fine);
     }
-    let centre = unit(cells.iter().fold(([0.0; 3], [0.0; 3]), add).1);
-    // Half a texel's height past the farthest texel centre: the region's edge.
-    let half_texel = std::f64::consts::PI / (2.0 * height as f64);
-    let radius = region
+    coarse_cells
+}
+
+/// The largest angle between `centre` and a texel of `region`, plus half a
+/// texel's height: the region's edge.
+fn angular_radius(map: &EnvironmentMap, region: &[usize], centre: [f64; 3]) -> f64 {
+    let (width, height) = (f64::from(map.width), f64::from(map.height));
+    let half_texel = std::f64::consts::PI / (2.0 * height);
+    region
         .iter()
         .map(|&i| {
+            let (column, row) = (i as u32 % map.width, i as u32 / map.width);
             let d = uv_to_direction(
-                ((i % width) as f64 + 0.5) / width as f64,
-                ((i / width) as f64 + 0.5) / height as f64,
+                (f64::from(column) + 0.5) / width,
+                (f64::from(row) + 0.5) / height,
             );
             let cos: f64 = (0..3).map(|c| d[c] * centre[c]).sum();
             cos.clamp(-1.0, 1.0).acos()
         })
         .fold(0.0, f64::max)
-        + half_texel;
-    SunSeparation {
-        points: sun_points(cells),
-        coarse: sun_points(coarse_cells),
-        radius,
-        remainder,
-        power_share,
-    }
+        + half_texel
 }
 
 fn unit(d: [f64; 3]) -> [f64; 3] {
@@ -228,9 +276,8 @@ fn unit(d: [f64; 3]) -> [f64; 3] {
     d.map(|c| c / length)
 }
 
-/// The points of cells of (power, luminance-weighted direction sum) that
-/// hold power.
-fn sun_points(cells: Vec<([f64; 3], [f64; 3])>) -> Vec<SunPoint> {
+/// The points of the cells that hold power.
+fn sun_points(cells: Vec<Cell>) -> Vec<SunPoint> {
     cells
         .into_iter()
         .filter(|(power, _)| luminance(*power) > 0.0)
