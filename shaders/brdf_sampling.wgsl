@@ -49,20 +49,8 @@ fn brdf_sampling_frame(n: vec3<f32>, t: vec3<f32>, b: vec3<f32>) -> BrdfSampling
     return BrdfSamplingFrame(basis[0], basis[1], n);
 }
 
-// The specular lobe's (αx, αy) for sampling; 0 for a model without one.
-fn brdf_sampling_alpha(p_in: BrdfParams) -> vec2<f32> {
-    let p = brdf_clamp_params(p_in);
-    switch p.model {
-        case MATERIAL_BLINN_PHONG: {
-            let a = sqrt(2.0 / (p.exponent + 2.0));
-            return vec2<f32>(a, a);
-        }
-        case MATERIAL_COOK_TORRANCE: { return vec2<f32>(p.m, p.m); }
-        case MATERIAL_WARD: { return vec2<f32>(p.alpha, p.alpha); }
-        case MATERIAL_WARD_ANISO, MATERIAL_GGX: { return vec2<f32>(p.alpha_x, p.alpha_y); }
-        default: { return vec2<f32>(0.0); }
-    }
-}
+// The specular lobe's (αx, αy), brdf_sampling_alpha, is generated from the
+// material-model table (renderer/src/material_models/lobe_width.rs).
 
 fn brdf_sampling_luminance(rgb: vec3<f32>) -> f32 {
     return dot(max(rgb, vec3<f32>(0.0)), vec3<f32>(0.2126, 0.7152, 0.0722));

@@ -23,8 +23,11 @@ use serde::{Deserialize, Serialize};
 
 use crate::brdf_guards::MAX_REFLECTANCE;
 
+mod lobe_width;
 mod text;
 pub mod wgsl;
+
+pub use lobe_width::LobeWidth;
 
 pub use text::{cli_help, markdown_table};
 
@@ -482,6 +485,9 @@ pub struct MaterialModelSpec {
     /// Two parameters the inspector can lock equal (the isotropic lock).
     pub isotropic_lock: Option<(Param, Param)>,
     pub albedo_rule: AlbedoRule,
+    /// Its specular lobe's width α (`lobe_width.rs`): what the BRDF sampler,
+    /// the prefiltered lookup and the filtered path's lobe read.
+    pub lobe_width: LobeWidth,
 }
 
 use Material2Channel::{Clamped, Scalar, TangentX, TangentY, VariantSigned, Zero};
@@ -501,6 +507,7 @@ pub const MODELS: [MaterialModelSpec; 7] = [
         material2: [Zero; 4],
         isotropic_lock: None,
         albedo_rule: AlbedoRule::None,
+        lobe_width: LobeWidth::None,
     },
     MaterialModelSpec {
         model: MaterialModel::Lambertian,
@@ -515,6 +522,7 @@ pub const MODELS: [MaterialModelSpec; 7] = [
         material2: [Zero; 4],
         isotropic_lock: None,
         albedo_rule: AlbedoRule::None,
+        lobe_width: LobeWidth::None,
     },
     MaterialModelSpec {
         model: MaterialModel::BlinnPhong,
@@ -533,6 +541,7 @@ pub const MODELS: [MaterialModelSpec; 7] = [
         material2: [Scalar(0), Zero, Zero, Zero],
         isotropic_lock: None,
         albedo_rule: AlbedoRule::BlinnPhongNearNormal,
+        lobe_width: LobeWidth::BlinnPhongExponent(Param::Exponent),
     },
     MaterialModelSpec {
         model: MaterialModel::CookTorrance,
@@ -552,6 +561,7 @@ pub const MODELS: [MaterialModelSpec; 7] = [
         material2: [Scalar(0), Scalar(1), Zero, Zero],
         isotropic_lock: None,
         albedo_rule: AlbedoRule::CookTorranceFresnel,
+        lobe_width: LobeWidth::Isotropic(Param::M),
     },
     MaterialModelSpec {
         model: MaterialModel::Ward,
@@ -570,6 +580,7 @@ pub const MODELS: [MaterialModelSpec; 7] = [
         material2: [VariantSigned(0), Zero, Zero, Zero],
         isotropic_lock: None,
         albedo_rule: AlbedoRule::Ward1992Grazing,
+        lobe_width: LobeWidth::Isotropic(Param::Alpha),
     },
     MaterialModelSpec {
         model: MaterialModel::WardAniso,
@@ -589,6 +600,7 @@ pub const MODELS: [MaterialModelSpec; 7] = [
         material2: [TangentX, TangentY, Clamped(0), VariantSigned(1)],
         isotropic_lock: Some((Param::AlphaX, Param::AlphaY)),
         albedo_rule: AlbedoRule::Ward1992Grazing,
+        lobe_width: LobeWidth::Anisotropic(Param::AlphaX, Param::AlphaY),
     },
     MaterialModelSpec {
         model: MaterialModel::Ggx,
@@ -608,6 +620,7 @@ pub const MODELS: [MaterialModelSpec; 7] = [
         material2: [TangentX, TangentY, Scalar(0), VariantSigned(1)],
         isotropic_lock: Some((Param::AlphaX, Param::AlphaY)),
         albedo_rule: AlbedoRule::None,
+        lobe_width: LobeWidth::Anisotropic(Param::AlphaX, Param::AlphaY),
     },
 ];
 

@@ -102,31 +102,21 @@ pub fn wgsl_u32_constants() -> [(&'static str, u32); 9] {
 /// The specular-only parameters (kd = 0) of slice `slice` at lobe width
 /// `alpha`; `ks` is the specular reflectance (GGX's F0).
 pub fn lobe_alpha_to_params(slice: u32, alpha: f64, ks: [f64; 3]) -> BrdfParams {
-    let with = |model: MaterialModel, variant: WardVariant| BrdfParams {
-        diffuse: [0.0; 3],
-        specular: ks,
-        variant,
-        ..BrdfParams::defaults(model)
+    // The model at width α (its table row's lobe width, inverted).
+    let with = |model: MaterialModel, variant: WardVariant| {
+        let p = BrdfParams {
+            diffuse: [0.0; 3],
+            specular: ks,
+            variant,
+            ..BrdfParams::defaults(model)
+        };
+        model.spec().lobe_width.with_alpha(p, alpha)
     };
     match slice {
-        ALBEDO_SLICE_BLINN_PHONG => BrdfParams {
-            // The inverse of α = √(2 / (e + 2)).
-            exponent: 2.0 / (alpha * alpha) - 2.0,
-            ..with(MaterialModel::BlinnPhong, WardVariant::Ward1992)
-        },
-        ALBEDO_SLICE_WARD_1992 => BrdfParams {
-            alpha,
-            ..with(MaterialModel::Ward, WardVariant::Ward1992)
-        },
-        ALBEDO_SLICE_WARD_BOUNDED => BrdfParams {
-            alpha,
-            ..with(MaterialModel::Ward, WardVariant::Bounded)
-        },
-        ALBEDO_SLICE_GGX => BrdfParams {
-            alpha_x: alpha,
-            alpha_y: alpha,
-            ..with(MaterialModel::Ggx, WardVariant::Ward1992)
-        },
+        ALBEDO_SLICE_BLINN_PHONG => with(MaterialModel::BlinnPhong, WardVariant::Ward1992),
+        ALBEDO_SLICE_WARD_1992 => with(MaterialModel::Ward, WardVariant::Ward1992),
+        ALBEDO_SLICE_WARD_BOUNDED => with(MaterialModel::Ward, WardVariant::Bounded),
+        ALBEDO_SLICE_GGX => with(MaterialModel::Ggx, WardVariant::Ward1992),
         _ => {
             let index = (slice - ALBEDO_SLICE_COOK_TORRANCE) as usize;
             let f0 = ALBEDO_TABLE_FRESNEL_F0[index.min(ALBEDO_TABLE_FRESNEL_F0.len() - 1)];
@@ -137,7 +127,6 @@ pub fn lobe_alpha_to_params(slice: u32, alpha: f64, ks: [f64; 3]) -> BrdfParams 
                 N_RANGE.1
             };
             BrdfParams {
-                m: alpha,
                 n,
                 ..with(MaterialModel::CookTorrance, WardVariant::Ward1992)
             }

@@ -143,3 +143,58 @@ fn every_texture_slot_is_owned_and_names_are_unique() {
         assert_eq!(MaterialModel::from_id(-m.id()), Some(m));
     }
 }
+
+/// The generated `brdf_sampling_alpha` has one case per model, each
+/// returning its row's lobe width, and no case of its own for the default
+/// (it is the last model's): a model cannot fall through to a width of 0.
+#[test]
+fn every_model_has_its_own_lobe_width_case() {
+    let source = wgsl::brdf_sampling_alpha_fn();
+    for spec in MODELS {
+        let case = format!("case MATERIAL_{}", spec.model.wgsl_name());
+        let line = source
+            .lines()
+            .find(|l| {
+                l.trim_start().starts_with(&format!("{case}:"))
+                    || l.trim_start().starts_with(&format!("{case},"))
+            })
+            .unwrap_or_else(|| {
+                panic!(
+                    "{:?} has no case in brdf_sampling_alpha:\n{source}",
+                    spec.model
+                )
+            });
+        assert!(
+            line.contains(&format!("return {};", spec.lobe_width.wgsl())),
+            "{:?}'s case does not return its lobe width {}: {line}",
+            spec.model,
+            spec.lobe_width.wgsl()
+        );
+    }
+    assert!(
+        !source.lines().any(|l| l.trim_start().starts_with("default")),
+        "brdf_sampling_alpha has a default case of its own:\n{source}"
+    );
+}
+
+/// A width set with `with_alpha` reads back with `alpha`, for every model
+/// with a lobe (the albedo tables rely on it).
+#[test]
+fn lobe_widths_invert() {
+    for spec in MODELS {
+        if spec.lobe_width == LobeWidth::None {
+            continue;
+        }
+        for alpha in [0.05, 0.3, 0.9] {
+            let p = spec
+                .lobe_width
+                .with_alpha(crate::brdf_params::BrdfParams::defaults(spec.model), alpha);
+            let back = spec.lobe_width.alpha(&p);
+            assert!(
+                (back[0] - alpha).abs() < 1e-12 && (back[1] - alpha).abs() < 1e-12,
+                "{:?}: width {alpha} reads back as {back:?}",
+                spec.model
+            );
+        }
+    }
+}

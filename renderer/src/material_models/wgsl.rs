@@ -8,7 +8,8 @@
 //!   constants: every program can take them);
 //! - [`BRDF_PARAMS_MODULE`] (`brdf_params`): `struct BrdfParams`,
 //!   `brdf_clamp_params`, `brdf_params_at` (a surface's places → the
-//!   parameters) and `model_scalars_in_range` (needs brdf.wgsl's clamp);
+//!   parameters), `model_scalars_in_range` and `brdf_sampling_alpha` (each
+//!   model's lobe width, [`super::LobeWidth`]; needs brdf.wgsl's clamp);
 //! - [`MATERIAL2_MODULE`] (`material2`): `struct Material2`,
 //!   `material2_pack` / `material2_unpack` / `material2_encoded_tangent`,
 //!   g-buffer material 2 per model (needs gbuffer.wgsl's encodings).
@@ -161,8 +162,33 @@ pub fn brdf_params_module() -> String {
         brdf_clamp_params_fn(),
         brdf_params_at_fn(),
         model_scalars_in_range_fn(),
+        brdf_sampling_alpha_fn(),
     ]
     .concat()
+}
+
+/// `brdf_sampling_alpha`: every model's lobe width (its table row's
+/// [`super::LobeWidth`]). The last model's case is also the switch's
+/// default (WGSL needs one), so no model falls through to a width of 0.
+pub fn brdf_sampling_alpha_fn() -> String {
+    let mut out = String::from(
+        "\n// The GGX width (αx, αy) each model's lobe is sampled and looked up with\n// (its table row's lobe width; 0: no specular lobe).\nfn brdf_sampling_alpha(p_in: BrdfParams) -> vec2<f32> {\n    let p = brdf_clamp_params(p_in);\n    switch p.model {\n",
+    );
+    for (k, spec) in MODELS.iter().enumerate() {
+        let default = if k + 1 == MODELS.len() {
+            ", default"
+        } else {
+            ""
+        };
+        let _ = writeln!(
+            out,
+            "        case MATERIAL_{}{default}: {{ return {}; }}",
+            spec.model.wgsl_name(),
+            spec.lobe_width.wgsl()
+        );
+    }
+    out += "    }\n}\n";
+    out
 }
 
 /// `struct BrdfParams`: the header, colours (16-byte rows), scalars.
