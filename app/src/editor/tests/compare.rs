@@ -23,6 +23,10 @@ pub(super) fn hold_a(harness: &mut Harness<'_, EditorApp>) {
     harness.run();
 }
 
+/// Frames run after a change that starts a difference job (its numbers
+/// land a frame or more later, so the window is not waited on to settle).
+const DIFFERENCE_FRAMES: usize = 6;
+
 /// Steps until a difference satisfying `done` is shown, then returns it.
 fn difference_where(
     harness: &mut Harness<'_, EditorApp>,
@@ -78,7 +82,11 @@ fn a_equal_to_b_is_no_difference_and_a_known_change_the_cpu_rmse() -> TestResult
         harness
             .get_by_label(CompareView::Difference.display_name())
             .click();
-        harness.run();
+        // The difference is computed on a thread and its numbers fill a grid
+        // when they land, so the window does not settle in a fixed number of
+        // frames (CI: "Harness::run exceeded max_steps (4) … after 6 steps",
+        // a grid's repaint): a few frames, then wait for the job.
+        harness.run_steps(DIFFERENCE_FRAMES);
         let same = difference_where(&mut harness, "the A = B difference", |_| true)?;
         if same.rmse != 0.0 || same.max_abs != 0.0 || same.flip_mean != 0.0 {
             return Err(format!("A = B differs: {same:?}").into());
@@ -93,7 +101,7 @@ fn a_equal_to_b_is_no_difference_and_a_known_change_the_cpu_rmse() -> TestResult
             d.error.rmse > 0.0
         })?;
         // Let any job started before the last frame land.
-        harness.run();
+        harness.run_steps(DIFFERENCE_FRAMES);
         let changed = harness
             .state()
             .viewport
@@ -160,7 +168,7 @@ fn a_precision_compare_is_listed_and_measured_and_the_split_follows_a_drag() -> 
         }
 
         harness.state_mut().viewport.compare.view = CompareView::Difference;
-        harness.run();
+        harness.run_steps(DIFFERENCE_FRAMES);
         let error = difference_where(&mut harness, "f32 against f16", |_| true)?;
         eprintln!(
             "f32 (A) against f16 (B): RMSE {:.3e}, max abs {:.3e}, mean FLIP {:.4}",
@@ -173,10 +181,10 @@ fn a_precision_compare_is_listed_and_measured_and_the_split_follows_a_drag() -> 
         // A on the forward f32 reference path: the bench's comparison of
         // the f16 frame with the forward frame, on B's own renderer.
         harness.state_mut().viewport.compare.a_path = APath::Forward;
-        harness.run();
+        harness.run_steps(DIFFERENCE_FRAMES);
         let before = error;
         let forward = difference_where(&mut harness, "forward against f16", |d| d.error != before)?;
-        harness.run();
+        harness.run_steps(DIFFERENCE_FRAMES);
         let app = harness.state_mut();
         let forward = app
             .viewport
