@@ -1,4 +1,4 @@
-// import: gbuffer_read, surface_brdf, brdf_sampling, environment
+// import: gbuffer_read, surface_brdf, brdf_sampling, environment, ibl_albedo
 // ibl_prefiltered.wgsl — the prefiltered (split-sum) path of environment
 // light at a g-buffer surface (DESIGN.md §3.8; renderer/src/passes/ibl_prefilter.rs):
 //   L ≈ kd/π · E(n) + L_pre(R, r) · (ks · scale(n·v, r) + bias(n·v, r))
@@ -49,46 +49,52 @@ fn ibl_albedo_slice(slice: u32, nv: f32, r: f32) -> vec2<f32> {
     return mix(low, high, fy);
 }
 
-// The specular lobe's directional albedo at n·v and roughness r (clamped p).
-fn ibl_specular_albedo(p: BrdfParams, nv: f32, r: f32) -> vec3<f32> {
-    switch p.model {
-        case MATERIAL_BLINN_PHONG: {
-            return p.specular * ibl_albedo_slice(ALBEDO_SLICE_BLINN_PHONG, nv, r).x;
-        }
-        case MATERIAL_COOK_TORRANCE: {
-            // The slices around F0 (mirror of albedo_table::fresnel_position).
-            let root = (p.n - 1.0) / (p.n + 1.0);
-            let f0s = ALBEDO_TABLE_F0;
-            let last = ALBEDO_TABLE_FRESNEL_SLICES - 1u;
-            let f0 = clamp(root * root, f0s[0], f0s[last]);
-            var k = 0u;
-            for (var i = 1u; i < last; i++) {
-                if f0 >= f0s[i] { k = i; }
-            }
-            let w = (f0 - f0s[k]) / (f0s[k + 1u] - f0s[k]);
-            let scale = mix(ibl_albedo_slice(ALBEDO_SLICE_COOK_TORRANCE + k, nv, r).x,
-                ibl_albedo_slice(ALBEDO_SLICE_COOK_TORRANCE + k + 1u, nv, r).x, w);
-            return p.specular * scale;
-        }
-        case MATERIAL_WARD, MATERIAL_WARD_ANISO: {
-            let slice = select(ALBEDO_SLICE_WARD_1992, ALBEDO_SLICE_WARD_BOUNDED, p.variant == WARD_VARIANT_BOUNDED);
-            return p.specular * ibl_albedo_slice(slice, nv, r).x;
-        }
-        case MATERIAL_GGX: {
-            let e = ibl_albedo_slice(ALBEDO_SLICE_GGX, nv, r);
-            let albedo = p.specular * e.x + vec3<f32>(e.y);
-            if p.variant == GGX_VARIANT_MULTISCATTER {
-                // The compensation with this path's own E (the table at
-                // F0 = 1, scale + bias; Fdez-Agüera 2019), so F0 = 1
-                // reflects exactly what arrives.
-                let single = e.x + e.y;
-                let f0 = clamp(p.specular, vec3<f32>(0.0), vec3<f32>(1.0));
-                return albedo * (vec3<f32>(1.0) + f0 * ((1.0 - single) / single));
-            }
-            return albedo;
-        }
-        default: { return vec3<f32>(0.0); }
+// The albedo lookups of each kind of model (material_models/albedo_slices.rs);
+// ibl_specular_albedo (generated: environment/albedo_table.rs) calls each
+// model's kind on its slices.
+
+// One slice, linear in ks.
+fn ibl_albedo_linear(p: BrdfParams, slice: u32, nv: f32, r: f32) -> vec3<f32> {
+    return p.specular * ibl_albedo_slice(slice, nv, r).x;
+}
+
+// The slices around F0 = ((n − 1)/(n + 1))², interpolated linearly (mirror
+// of albedo_table::fresnel_position).
+fn ibl_albedo_fresnel_f0(p: BrdfParams, slice: u32, nv: f32, r: f32) -> vec3<f32> {
+    let root = (p.n - 1.0) / (p.n + 1.0);
+    let f0s = ALBEDO_TABLE_F0;
+    let last = ALBEDO_TABLE_FRESNEL_SLICES - 1u;
+    let f0 = clamp(root * root, f0s[0], f0s[last]);
+    var k = 0u;
+    for (var i = 1u; i < last; i++) {
+        if f0 >= f0s[i] { k = i; }
     }
+    let w = (f0 - f0s[k]) / (f0s[k + 1u] - f0s[k]);
+    let scale = mix(ibl_albedo_slice(slice + k, nv, r).x,
+        ibl_albedo_slice(slice + k + 1u, nv, r).x, w);
+    return p.specular * scale;
+}
+
+// The 1992 slice, or the bounded one after it.
+fn ibl_albedo_ward_variants(p: BrdfParams, slice: u32, nv: f32, r: f32) -> vec3<f32> {
+    let variant = select(0u, 1u, p.variant == WARD_VARIANT_BOUNDED);
+    return p.specular * ibl_albedo_slice(slice + variant, nv, r).x;
+}
+
+// Schlick's Fresnel: ks · scale + bias, compensated for multiple scattering
+// where the variant says.
+fn ibl_albedo_schlick(p: BrdfParams, slice: u32, nv: f32, r: f32) -> vec3<f32> {
+    let e = ibl_albedo_slice(slice, nv, r);
+    let albedo = p.specular * e.x + vec3<f32>(e.y);
+    if p.variant == GGX_VARIANT_MULTISCATTER {
+        // The compensation with this path's own E (the table at
+        // F0 = 1, scale + bias; Fdez-Agüera 2019), so F0 = 1
+        // reflects exactly what arrives.
+        let single = e.x + e.y;
+        let f0 = clamp(p.specular, vec3<f32>(0.0), vec3<f32>(1.0));
+        return albedo * (vec3<f32>(1.0) + f0 * ((1.0 - single) / single));
+    }
+    return albedo;
 }
 
 // The reflection normal: n, bent for an anisotropic lobe (eye space).

@@ -23,10 +23,12 @@ use serde::{Deserialize, Serialize};
 
 use crate::brdf_guards::MAX_REFLECTANCE;
 
+mod albedo_slices;
 mod lobe_width;
 mod text;
 pub mod wgsl;
 
+pub use albedo_slices::AlbedoSlices;
 pub use lobe_width::LobeWidth;
 
 pub use text::{cli_help, markdown_table};
@@ -488,6 +490,8 @@ pub struct MaterialModelSpec {
     /// Its specular lobe's width α (`lobe_width.rs`): what the BRDF sampler,
     /// the prefiltered lookup and the filtered path's lobe read.
     pub lobe_width: LobeWidth,
+    /// Its slices of the split-sum's albedo tables (`albedo_slices.rs`).
+    pub albedo_slices: AlbedoSlices,
 }
 
 use Material2Channel::{Clamped, Scalar, TangentX, TangentY, VariantSigned, Zero};
@@ -508,6 +512,7 @@ pub const MODELS: [MaterialModelSpec; 7] = [
         isotropic_lock: None,
         albedo_rule: AlbedoRule::None,
         lobe_width: LobeWidth::None,
+        albedo_slices: AlbedoSlices::None,
     },
     MaterialModelSpec {
         model: MaterialModel::Lambertian,
@@ -523,6 +528,7 @@ pub const MODELS: [MaterialModelSpec; 7] = [
         isotropic_lock: None,
         albedo_rule: AlbedoRule::None,
         lobe_width: LobeWidth::None,
+        albedo_slices: AlbedoSlices::None,
     },
     MaterialModelSpec {
         model: MaterialModel::BlinnPhong,
@@ -542,6 +548,7 @@ pub const MODELS: [MaterialModelSpec; 7] = [
         isotropic_lock: None,
         albedo_rule: AlbedoRule::BlinnPhongNearNormal,
         lobe_width: LobeWidth::BlinnPhongExponent(Param::Exponent),
+        albedo_slices: AlbedoSlices::LinearInKs,
     },
     MaterialModelSpec {
         model: MaterialModel::CookTorrance,
@@ -562,6 +569,7 @@ pub const MODELS: [MaterialModelSpec; 7] = [
         isotropic_lock: None,
         albedo_rule: AlbedoRule::CookTorranceFresnel,
         lobe_width: LobeWidth::Isotropic(Param::M),
+        albedo_slices: AlbedoSlices::FresnelF0,
     },
     MaterialModelSpec {
         model: MaterialModel::Ward,
@@ -581,6 +589,7 @@ pub const MODELS: [MaterialModelSpec; 7] = [
         isotropic_lock: None,
         albedo_rule: AlbedoRule::Ward1992Grazing,
         lobe_width: LobeWidth::Isotropic(Param::Alpha),
+        albedo_slices: AlbedoSlices::WardVariants,
     },
     MaterialModelSpec {
         model: MaterialModel::WardAniso,
@@ -601,6 +610,7 @@ pub const MODELS: [MaterialModelSpec; 7] = [
         isotropic_lock: Some((Param::AlphaX, Param::AlphaY)),
         albedo_rule: AlbedoRule::Ward1992Grazing,
         lobe_width: LobeWidth::Anisotropic(Param::AlphaX, Param::AlphaY),
+        albedo_slices: AlbedoSlices::SameAs(MaterialModel::Ward),
     },
     MaterialModelSpec {
         model: MaterialModel::Ggx,
@@ -621,6 +631,7 @@ pub const MODELS: [MaterialModelSpec; 7] = [
         isotropic_lock: Some((Param::AlphaX, Param::AlphaY)),
         albedo_rule: AlbedoRule::None,
         lobe_width: LobeWidth::Anisotropic(Param::AlphaX, Param::AlphaY),
+        albedo_slices: AlbedoSlices::SchlickSplit,
     },
 ];
 

@@ -228,6 +228,11 @@ pub fn prelude_for(models: ModelSet) -> String {
     .iter()
     .map(|(name, value)| format!("const {name}: i32 = {value};\n"))
     .collect();
+    let albedo_constants = crate::environment::albedo_table::wgsl_u32_constants();
+    let albedo_constants: Vec<(&str, u32)> = albedo_constants
+        .iter()
+        .map(|(n, v)| (n.as_str(), *v))
+        .collect();
     let tonemap_ids = crate::tonemap::wgsl_u32_constants();
     let tonemap_ids: Vec<(&str, u32)> = tonemap_ids.iter().map(|(n, v)| (n.as_str(), *v)).collect();
     let [r, g, b] = WIREFRAME_COLOUR.map(|c| wgsl_float(f64::from(c)));
@@ -250,7 +255,7 @@ pub fn prelude_for(models: ModelSet) -> String {
         u32_constants(&crate::light_tiles::wgsl_u32_constants()),
         u32_constants(&crate::passes::ibl_reference::wgsl_u32_constants()),
         f32_constants(&crate::passes::ibl_reference::wgsl_f32_constants()),
-        u32_constants(&crate::environment::albedo_table::wgsl_u32_constants()),
+        u32_constants(&albedo_constants),
         crate::environment::albedo_table::wgsl_f0_array(),
         u32_constants(&crate::environment::prefilter::wgsl_u32_constants()),
         f32_constants(&crate::light_tiles::wgsl_f32_constants()),
@@ -415,6 +420,9 @@ fn module_text(name: &str) -> Option<String> {
     match name {
         wgsl::BRDF_PARAMS_MODULE => Some(wgsl::brdf_params_module()),
         wgsl::MATERIAL2_MODULE => Some(wgsl::material2_module()),
+        crate::environment::albedo_table::IBL_ALBEDO_MODULE => {
+            Some(crate::environment::albedo_table::wgsl_module())
+        }
         crate::brdf_multiscatter::GGX_ENERGY_MODULE => {
             Some(crate::brdf_multiscatter::wgsl_module())
         }
@@ -530,7 +538,11 @@ mod tests {
                 );
             }
         }
-        for generated in [wgsl::BRDF_PARAMS_MODULE, wgsl::MATERIAL2_MODULE] {
+        for generated in [
+            wgsl::BRDF_PARAMS_MODULE,
+            wgsl::MATERIAL2_MODULE,
+            crate::environment::albedo_table::IBL_ALBEDO_MODULE,
+        ] {
             let text = module_text(generated).unwrap_or_default();
             assert!(imports_of(&text).iter().all(|i| module_text(i).is_some()));
         }

@@ -19,7 +19,10 @@
 //! `ks (A₀ − A₁) + A₁` (A₁ the albedo of the `(1 − v·h)⁵` term alone).
 //!
 //! # Slices
-//! One 2-D table per slice: Blinn-Phong; Cook-Torrance at the
+//! Laid out in the material-model table's order, each model taking the
+//! slices its row's [`AlbedoSlices`] says ([`first_slice`]); the WGSL
+//! `ibl_specular_albedo` is generated here ([`wgsl_module`]). Today: one
+//! 2-D table per slice: Blinn-Phong; Cook-Torrance at the
 //! [`ALBEDO_TABLE_FRESNEL_F0`] values of F0 = ((n − 1)/(n + 1))² (its
 //! dielectric Fresnel is linear in nothing, so F0 is a third axis,
 //! interpolated linearly); 1992 Ward; bounded Ward; GGX. Anisotropic Ward
@@ -32,6 +35,7 @@ use std::sync::OnceLock;
 
 use crate::brdf_guards::N_RANGE;
 use crate::brdf_params::BrdfParams;
+use crate::material_models::{AlbedoSlices, MODELS};
 use crate::reference::energy::directional_albedo;
 use crate::scene::{MaterialModel, WardVariant};
 
@@ -51,14 +55,58 @@ pub const ALBEDO_TABLE_FRESNEL_F0: [f64; ALBEDO_TABLE_FRESNEL_SLICES as usize] =
 /// table is interpolated far coarser than this resolves.
 const QUADRATURE_NODES: usize = 32;
 
-/// The first slice of each model's table, in [`AlbedoTable::entries`] order.
-pub const ALBEDO_SLICE_BLINN_PHONG: u32 = 0;
-pub const ALBEDO_SLICE_COOK_TORRANCE: u32 = 1;
-pub const ALBEDO_SLICE_WARD_1992: u32 = ALBEDO_SLICE_COOK_TORRANCE + ALBEDO_TABLE_FRESNEL_SLICES;
-pub const ALBEDO_SLICE_WARD_BOUNDED: u32 = ALBEDO_SLICE_WARD_1992 + 1;
-pub const ALBEDO_SLICE_GGX: u32 = ALBEDO_SLICE_WARD_BOUNDED + 1;
-/// Slices in all.
-pub const ALBEDO_SLICES: u32 = ALBEDO_SLICE_GGX + 1;
+/// Slices a model of `kind` owns (0: none, or another model's).
+const fn slices_of(kind: AlbedoSlices) -> u32 {
+    match kind {
+        AlbedoSlices::None | AlbedoSlices::SameAs(_) => 0,
+        AlbedoSlices::LinearInKs | AlbedoSlices::SchlickSplit => 1,
+        AlbedoSlices::FresnelF0 => ALBEDO_TABLE_FRESNEL_SLICES,
+        AlbedoSlices::WardVariants => 2,
+    }
+}
+
+/// The slices of the models before `MODELS[index]`: its first slice when
+/// it owns any. Slices follow the table's model order.
+const fn slices_before(index: usize) -> u32 {
+    let mut total = 0;
+    let mut k = 0;
+    while k < index {
+        total += slices_of(MODELS[k].albedo_slices);
+        k += 1;
+    }
+    total
+}
+
+/// Slices in all, in [`AlbedoTable::entries`] order.
+pub const ALBEDO_SLICES: u32 = slices_before(MODELS.len());
+
+/// The model whose slices `model` reads (itself, or the one it names with
+/// [`AlbedoSlices::SameAs`]).
+fn slice_owner(model: MaterialModel) -> MaterialModel {
+    match model.spec().albedo_slices {
+        AlbedoSlices::SameAs(owner) => owner,
+        _ => model,
+    }
+}
+
+/// The first slice `model` reads (its owner's; 0 for a model without any).
+pub fn first_slice(model: MaterialModel) -> u32 {
+    slices_before(slice_owner(model) as usize)
+}
+
+/// The model owning `slice` and the slice's index among that model's.
+fn owner_of_slice(slice: u32) -> (MaterialModel, u32) {
+    MODELS
+        .iter()
+        .enumerate()
+        .find(|(k, spec)| {
+            let first = slices_before(*k);
+            (first..first + slices_of(spec.albedo_slices)).contains(&slice)
+        })
+        .map_or((MaterialModel::Ggx, 0), |(k, spec)| {
+            (spec.model, slice - slices_before(k))
+        })
+}
 
 /// The WGSL array `ALBEDO_TABLE_F0` of [`ALBEDO_TABLE_FRESNEL_F0`].
 pub fn wgsl_f0_array() -> String {
@@ -84,24 +132,62 @@ pub fn fresnel_position(f0: f64) -> (u32, f64) {
     (k as u32, (x - f[k]) / (f[k + 1] - f[k]))
 }
 
-/// `(WGSL name, value)` of the table's constants.
-pub fn wgsl_u32_constants() -> [(&'static str, u32); 9] {
-    [
-        ("ALBEDO_TABLE_COSINES", ALBEDO_TABLE_COSINES),
-        ("ALBEDO_TABLE_ROUGHNESSES", ALBEDO_TABLE_ROUGHNESSES),
-        ("ALBEDO_TABLE_FRESNEL_SLICES", ALBEDO_TABLE_FRESNEL_SLICES),
-        ("ALBEDO_SLICE_BLINN_PHONG", ALBEDO_SLICE_BLINN_PHONG),
-        ("ALBEDO_SLICE_COOK_TORRANCE", ALBEDO_SLICE_COOK_TORRANCE),
-        ("ALBEDO_SLICE_WARD_1992", ALBEDO_SLICE_WARD_1992),
-        ("ALBEDO_SLICE_WARD_BOUNDED", ALBEDO_SLICE_WARD_BOUNDED),
-        ("ALBEDO_SLICE_GGX", ALBEDO_SLICE_GGX),
-        ("ALBEDO_SLICES", ALBEDO_SLICES),
-    ]
+/// `(WGSL name, value)` of the table's constants: its axes, each owning
+/// model's first slice (`ALBEDO_SLICE_<MODEL>`) and the slice count.
+pub fn wgsl_u32_constants() -> Vec<(String, u32)> {
+    let mut constants = vec![
+        ("ALBEDO_TABLE_COSINES".to_owned(), ALBEDO_TABLE_COSINES),
+        (
+            "ALBEDO_TABLE_ROUGHNESSES".to_owned(),
+            ALBEDO_TABLE_ROUGHNESSES,
+        ),
+        (
+            "ALBEDO_TABLE_FRESNEL_SLICES".to_owned(),
+            ALBEDO_TABLE_FRESNEL_SLICES,
+        ),
+    ];
+    for (k, spec) in MODELS.iter().enumerate() {
+        if slices_of(spec.albedo_slices) > 0 {
+            let name = format!("ALBEDO_SLICE_{}", spec.model.wgsl_name());
+            constants.push((name, slices_before(k)));
+        }
+    }
+    constants.push(("ALBEDO_SLICES".to_owned(), ALBEDO_SLICES));
+    constants
+}
+
+/// Import name of the generated `ibl_specular_albedo` module.
+pub const IBL_ALBEDO_MODULE: &str = "ibl_albedo";
+
+/// The `ibl_albedo` module: `ibl_specular_albedo(p, nv, r)`, the specular
+/// albedo of clamped parameters `p`, one case per model calling its kind's
+/// lookup (`shaders/ibl_prefiltered.wgsl`) on its owner's slices; the last
+/// case is also the default, so no model falls through to an albedo of 0.
+pub fn wgsl_module() -> String {
+    let mut out = String::from(
+        "// ibl_albedo (generated by renderer/src/environment/albedo_table.rs from the material-model table)\n\
+         // The specular lobe's directional albedo at n·v and roughness r (clamped p).\n\
+         fn ibl_specular_albedo(p: BrdfParams, nv: f32, r: f32) -> vec3<f32> {\n    switch p.model {\n",
+    );
+    out += &crate::material_models::wgsl::model_switch_cases(|spec| {
+        let owner = slice_owner(spec.model);
+        let slice = format!("ALBEDO_SLICE_{}", owner.wgsl_name());
+        match owner.spec().albedo_slices {
+            AlbedoSlices::None | AlbedoSlices::SameAs(_) => "vec3<f32>(0.0)".to_owned(),
+            AlbedoSlices::LinearInKs => format!("ibl_albedo_linear(p, {slice}, nv, r)"),
+            AlbedoSlices::FresnelF0 => format!("ibl_albedo_fresnel_f0(p, {slice}, nv, r)"),
+            AlbedoSlices::WardVariants => format!("ibl_albedo_ward_variants(p, {slice}, nv, r)"),
+            AlbedoSlices::SchlickSplit => format!("ibl_albedo_schlick(p, {slice}, nv, r)"),
+        }
+    });
+    out += "    }\n}\n";
+    out
 }
 
 /// The specular-only parameters (kd = 0) of slice `slice` at lobe width
 /// `alpha`; `ks` is the specular reflectance (GGX's F0).
 pub fn lobe_alpha_to_params(slice: u32, alpha: f64, ks: [f64; 3]) -> BrdfParams {
+    let (model, index) = owner_of_slice(slice);
     // The model at width α (its table row's lobe width, inverted).
     let with = |model: MaterialModel, variant: WardVariant| {
         let p = BrdfParams {
@@ -112,13 +198,10 @@ pub fn lobe_alpha_to_params(slice: u32, alpha: f64, ks: [f64; 3]) -> BrdfParams 
         };
         model.spec().lobe_width.with_alpha(p, alpha)
     };
-    match slice {
-        ALBEDO_SLICE_BLINN_PHONG => with(MaterialModel::BlinnPhong, WardVariant::Ward1992),
-        ALBEDO_SLICE_WARD_1992 => with(MaterialModel::Ward, WardVariant::Ward1992),
-        ALBEDO_SLICE_WARD_BOUNDED => with(MaterialModel::Ward, WardVariant::Bounded),
-        ALBEDO_SLICE_GGX => with(MaterialModel::Ggx, WardVariant::Ward1992),
-        _ => {
-            let index = (slice - ALBEDO_SLICE_COOK_TORRANCE) as usize;
+    match model.spec().albedo_slices {
+        AlbedoSlices::WardVariants if index == 1 => with(model, WardVariant::Bounded),
+        AlbedoSlices::FresnelF0 => {
+            let index = index as usize;
             let f0 = ALBEDO_TABLE_FRESNEL_F0[index.min(ALBEDO_TABLE_FRESNEL_F0.len() - 1)];
             let root = f0.sqrt();
             let n = if root < 1.0 {
@@ -128,9 +211,10 @@ pub fn lobe_alpha_to_params(slice: u32, alpha: f64, ks: [f64; 3]) -> BrdfParams 
             };
             BrdfParams {
                 n,
-                ..with(MaterialModel::CookTorrance, WardVariant::Ward1992)
+                ..with(model, WardVariant::Ward1992)
             }
         }
+        _ => with(model, WardVariant::Ward1992),
     }
 }
 
@@ -156,7 +240,7 @@ pub struct AlbedoTable {
 fn entry(slice: u32, j: u32, i: u32) -> [f32; 2] {
     let alpha = table_alpha(j);
     let theta = table_cosine(i).acos();
-    if slice == ALBEDO_SLICE_GGX {
+    if owner_of_slice(slice).0.spec().albedo_slices == AlbedoSlices::SchlickSplit {
         // R: F = 1 (A₀); G: F = (1 − v·h)⁵ (A₁).
         let a = directional_albedo(
             &lobe_alpha_to_params(slice, alpha, [1.0, 0.0, 0.0]),
@@ -258,9 +342,9 @@ mod tests {
         );
         // A node: GGX at α = (5/15)², n·v of cell 20, against a finer quadrature.
         let (j, i) = (5, 20);
-        let p = lobe_alpha_to_params(ALBEDO_SLICE_GGX, table_alpha(j), [1.0; 3]);
+        let p = lobe_alpha_to_params(first_slice(MaterialModel::Ggx), table_alpha(j), [1.0; 3]);
         let fine = directional_albedo(&p, table_cosine(i).acos(), 256)[0];
-        let [scale, bias] = table.at(ALBEDO_SLICE_GGX, j, i);
+        let [scale, bias] = table.at(first_slice(MaterialModel::Ggx), j, i);
         let got = f64::from(scale + bias);
         assert!(
             (got - fine).abs() < 2e-3,
@@ -269,13 +353,75 @@ mod tests {
         // Between nodes, the interpolation stays within 2 % for a smooth lobe.
         let cosine: f64 = 0.61;
         let r: f64 = 0.55;
-        let p = lobe_alpha_to_params(ALBEDO_SLICE_WARD_BOUNDED, r * r, [1.0; 3]);
+        let p = lobe_alpha_to_params(first_slice(MaterialModel::Ward) + 1, r * r, [1.0; 3]);
         let exact = directional_albedo(&p, cosine.acos(), 128)[0];
-        let [scale, bias] = table.lookup(ALBEDO_SLICE_WARD_BOUNDED, cosine, r);
+        let [scale, bias] = table.lookup(first_slice(MaterialModel::Ward) + 1, cosine, r);
         assert!(
             ((scale + bias) - exact).abs() < 0.02 * exact,
             "bounded Ward between nodes: table {} vs quadrature {exact}",
             scale + bias
+        );
+    }
+
+    /// The slices follow the table's model order, each owning model taking
+    /// its kind's count; anisotropic Ward reads Ward's.
+    #[test]
+    fn slices_are_laid_out_from_the_model_table() {
+        assert_eq!(first_slice(MaterialModel::BlinnPhong), 0);
+        assert_eq!(first_slice(MaterialModel::CookTorrance), 1);
+        assert_eq!(
+            first_slice(MaterialModel::Ward),
+            1 + ALBEDO_TABLE_FRESNEL_SLICES
+        );
+        assert_eq!(
+            first_slice(MaterialModel::WardAniso),
+            first_slice(MaterialModel::Ward)
+        );
+        assert_eq!(
+            first_slice(MaterialModel::Ggx),
+            first_slice(MaterialModel::Ward) + 2
+        );
+        assert_eq!(ALBEDO_SLICES, first_slice(MaterialModel::Ggx) + 1);
+        for slice in 0..ALBEDO_SLICES {
+            let (owner, index) = owner_of_slice(slice);
+            assert_eq!(first_slice(owner) + index, slice, "slice {slice}");
+        }
+    }
+
+    /// The generated `ibl_specular_albedo` has one case per model, each
+    /// calling its kind's lookup on its owner's slices (0 only for a model
+    /// without a lobe), and no default of its own.
+    #[test]
+    fn every_model_has_its_own_albedo_case() {
+        let source = wgsl_module();
+        for spec in MODELS {
+            let case = format!("case MATERIAL_{}", spec.model.wgsl_name());
+            let line = source
+                .lines()
+                .find(|l| {
+                    let l = l.trim_start();
+                    l.starts_with(&format!("{case}:")) || l.starts_with(&format!("{case},"))
+                })
+                .unwrap_or_else(|| {
+                    panic!(
+                        "{:?} has no case in ibl_specular_albedo:\n{source}",
+                        spec.model
+                    )
+                });
+            let owner = slice_owner(spec.model);
+            let lobe = owner.spec().albedo_slices != AlbedoSlices::None;
+            assert_eq!(
+                line.contains(&format!("ALBEDO_SLICE_{}", owner.wgsl_name())),
+                lobe,
+                "{:?}'s case does not read its slices: {line}",
+                spec.model
+            );
+        }
+        assert!(
+            !source
+                .lines()
+                .any(|l| l.trim_start().starts_with("default")),
+            "ibl_specular_albedo has a default case of its own:\n{source}"
         );
     }
 
@@ -284,8 +430,8 @@ mod tests {
         // ks·scale + bias at ks = 0.04 equals the albedo of F0 = 0.04.
         let table = AlbedoTable::shared();
         let (j, i) = (8, 10);
-        let [scale, bias] = table.at(ALBEDO_SLICE_GGX, j, i);
-        let p = lobe_alpha_to_params(ALBEDO_SLICE_GGX, table_alpha(j), [0.04; 3]);
+        let [scale, bias] = table.at(first_slice(MaterialModel::Ggx), j, i);
+        let p = lobe_alpha_to_params(first_slice(MaterialModel::Ggx), table_alpha(j), [0.04; 3]);
         let want = directional_albedo(&p, table_cosine(i).acos(), QUADRATURE_NODES)[0];
         let got = f64::from(0.04 * scale + bias);
         assert!((got - want).abs() < 1e-5, "GGX F0 = 0.04: {got} vs {want}");

@@ -172,7 +172,9 @@ fn every_model_has_its_own_lobe_width_case() {
         );
     }
     assert!(
-        !source.lines().any(|l| l.trim_start().starts_with("default")),
+        !source
+            .lines()
+            .any(|l| l.trim_start().starts_with("default")),
         "brdf_sampling_alpha has a default case of its own:\n{source}"
     );
 }

@@ -174,6 +174,17 @@ pub fn brdf_sampling_alpha_fn() -> String {
     let mut out = String::from(
         "\n// The GGX width (αx, αy) each model's lobe is sampled and looked up with\n// (its table row's lobe width; 0: no specular lobe).\nfn brdf_sampling_alpha(p_in: BrdfParams) -> vec2<f32> {\n    let p = brdf_clamp_params(p_in);\n    switch p.model {\n",
     );
+    out += &model_switch_cases(|spec| spec.lobe_width.wgsl());
+    out += "    }\n}\n";
+    out
+}
+
+/// The cases of a `switch` on the model that returns `value(spec)` for
+/// each model of the table: one case per model, the last also the
+/// default (WGSL needs one), so no model falls through to a value of its
+/// own. Every generated per-model switch is written with it.
+pub fn model_switch_cases(value: impl Fn(&MaterialModelSpec) -> String) -> String {
+    let mut out = String::new();
     for (k, spec) in MODELS.iter().enumerate() {
         let default = if k + 1 == MODELS.len() {
             ", default"
@@ -184,10 +195,9 @@ pub fn brdf_sampling_alpha_fn() -> String {
             out,
             "        case MATERIAL_{}{default}: {{ return {}; }}",
             spec.model.wgsl_name(),
-            spec.lobe_width.wgsl()
+            value(spec)
         );
     }
-    out += "    }\n}\n";
     out
 }
 
