@@ -169,9 +169,6 @@ impl GbufferSlot {
     }
 }
 
-/// Floor of |x| + |y| + |z| in the octahedral encode (a zero vector).
-pub const OCTAHEDRAL_MIN_L1_NORM: f64 = 1e-30;
-
 /// Depth format of the geometry pass.
 pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
 /// Depth is reversed-Z (near = 1, far = 0, see
@@ -184,7 +181,10 @@ pub const DEPTH_CLEAR: f32 = 0.0;
 /// injected into WGSL (`const NAME: f32`).
 pub fn wgsl_constants() -> [(&'static str, f64); 3] {
     [
-        ("OCTAHEDRAL_MIN_L1_NORM", OCTAHEDRAL_MIN_L1_NORM),
+        (
+            "OCTAHEDRAL_MIN_L1_NORM",
+            crate::reference::encoding::OCTAHEDRAL_MIN_L1_NORM,
+        ),
         (
             "SPHEREMAP_MIN_DENOMINATOR",
             crate::reference::encoding::SPHEREMAP_MIN_DENOMINATOR,

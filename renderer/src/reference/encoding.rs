@@ -9,8 +9,11 @@
 
 use glam::{DVec2, DVec3};
 
-use crate::gbuffer::OCTAHEDRAL_MIN_L1_NORM;
 use crate::scene::NormalEncoding;
+
+/// Floor of |x| + |y| + |z| in the octahedral encode (a zero vector).
+/// Injected into WGSL by the shader prelude.
+pub const OCTAHEDRAL_MIN_L1_NORM: f64 = 1e-30;
 
 /// Floor of `8 z + 8` in the spheremap encode: keeps the division finite
 /// at n = (0, 0, −1). Injected into WGSL by the shader prelude.

@@ -17,12 +17,12 @@ use crate::passes::ibl_reference::{
 };
 use crate::scene::OrbitCamera;
 
+use super::environment_refine::MAX_SAMPLES_PER_FRAME;
+
 /// Samples per pixel a frame adds by default (the editor's pace: on
 /// lavapipe a 900 × 800 viewport spends about 200 ms per sample; the
 /// command line takes more per frame, [`Renderer::set_environment_samples_per_frame`]).
 pub const DEFAULT_SAMPLES_PER_FRAME: u32 = 1;
-/// Most samples per pixel one frame adds (one dispatch must stay short).
-pub const MAX_SAMPLES_PER_FRAME: u32 = 64;
 
 /// What the accumulated samples were taken under: a frame with another key
 /// restarts the accumulation.

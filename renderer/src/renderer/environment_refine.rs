@@ -30,7 +30,10 @@ use crate::passes::ibl_reference::{
 };
 use crate::scene::{OrbitCamera, ViewSettings};
 
-use super::environment_frame::MAX_SAMPLES_PER_FRAME;
+/// Most samples per pixel one frame adds (one dispatch must stay short):
+/// the most a refinement's pass plans, and the clamp of
+/// [`Renderer::set_environment_samples_per_frame`].
+pub const MAX_SAMPLES_PER_FRAME: u32 = 64;
 
 /// The first interval between two displays of a refinement, seconds.
 pub const FIRST_DISPLAY_INTERVAL_S: f64 = 0.1;

@@ -46,7 +46,8 @@ use crate::passes::ibl_reference::{EnvironmentBuffers, IblReferencePass};
 use crate::timing::GpuTimer;
 use crate::uniforms::{FrameUniform, GpuLight, ReconstructUniform, eye_space_lights};
 pub use edit::Edit;
-pub use environment_frame::{DEFAULT_SAMPLES_PER_FRAME, EnvironmentSums, MAX_SAMPLES_PER_FRAME};
+pub use environment_frame::{DEFAULT_SAMPLES_PER_FRAME, EnvironmentSums};
+pub use environment_refine::MAX_SAMPLES_PER_FRAME;
 pub use environment_refine::{
     DEFAULT_ERROR_TARGET, DisplaySchedule, REFINE_BUDGET_PER_UI_FRAME_S, ReferenceEstimate,
     refine_budget,
