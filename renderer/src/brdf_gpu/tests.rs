@@ -228,6 +228,20 @@ fn test_param_sets() -> Vec<BrdfParams> {
     sets
 }
 
+/// Every model of the material-model table has parameter sets in the
+/// GPU-against-CPU comparison: a new model left out fails here, naming it.
+#[test]
+fn the_gpu_parameter_sets_cover_every_model_of_the_table() {
+    let sets = test_param_sets();
+    for spec in crate::material_models::MODELS {
+        assert!(
+            sets.iter().any(|p| p.model == spec.model),
+            "{:?} has no parameter set in the GPU-against-CPU comparison",
+            spec.model
+        );
+    }
+}
+
 /// Relative tolerance of f32 against f64 over these parameter ranges.
 const RELATIVE_TOLERANCE: f64 = 1e-4;
 /// Absolute floor of the comparison: f32 underflow. The GPU forms exp(−x)

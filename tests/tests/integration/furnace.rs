@@ -48,6 +48,25 @@ const FILTERED_SANITY_BOUND: f64 = 0.2;
 /// Polar nodes of the CPU quadrature.
 const QUADRATURE_NODES: usize = 256;
 
+/// Every model of the material-model table with light to reflect (all but
+/// Unshaded) has spheres in the furnace's sweeps: a new model left out of
+/// them fails here, naming it (no GPU).
+#[test]
+fn the_furnace_sweeps_cover_every_model_of_the_table() {
+    let materials: Vec<String> = sweeps().into_iter().flat_map(|(_, m)| m).collect();
+    for spec in ubershade_renderer::material_models::MODELS {
+        if spec.model == MaterialModel::Unshaded {
+            continue;
+        }
+        let field = format!("model: {:?},", spec.model);
+        assert!(
+            materials.iter().any(|m| m.contains(&field)),
+            "{:?} has no sphere in the white furnace's sweeps",
+            spec.model
+        );
+    }
+}
+
 /// One model's four spheres: (label, RON material fields).
 fn sweeps() -> Vec<(&'static str, Vec<String>)> {
     let specular = "diffuse: (0.0, 0.0, 0.0), specular: (1.0, 1.0, 1.0)";
