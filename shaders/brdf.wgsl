@@ -1,4 +1,4 @@
-// import: brdf_params, ggx_energy
+// import: brdf_params, brdf_lobes, ggx_energy
 // brdf.wgsl — every BRDF of DESIGN.md §3.4, in one module.
 //
 // Used by the ubershader, the forward pass and the GPU BRDF evaluator. It
@@ -9,7 +9,10 @@
 //
 // The CPU reference (renderer/src/reference/brdf.rs) mirrors this file
 // function by function, in f64, with the same names, the same guard order and
-// the same clamps. Change both together.
+// the same clamps (each brdf_lobe_<name> below is one arm of its brdf_eval's
+// match). Change both together. The per-model switch that calls the lobes,
+// brdf_model_f, is generated from the material-model table (module
+// brdf_lobes, renderer/src/material_models/brdf_lobe.rs).
 //
 // Conventions: n, t, b, l, v are unit vectors in eye space; n is the normal,
 // t and b the tangent and bitangent (only the tangent models read them), l
@@ -225,42 +228,51 @@ fn brdf_eval(p_in: BrdfParams, n: vec3<f32>, t: vec3<f32>, b: vec3<f32>, l: vec3
     let nh = min(max(dot(n, h), BRDF_MIN_COSINE), 1.0);
     let vh = max(dot(v, h), BRDF_MIN_COSINE);
     let diffuse = brdf_lambertian(p.diffuse);
-    switch p.model {
-        case MATERIAL_LAMBERTIAN: {
-            return diffuse;
-        }
-        // A program specialized to a scene (MODEL_PRESENT_* from the
-        // layout's model set) compiles only the lobes of its models.
-        case MATERIAL_BLINN_PHONG: {
-            if !MODEL_PRESENT_BLINN_PHONG { return vec3<f32>(0.0); }
-            return diffuse + p.specular * brdf_blinn_phong_lobe(nh, p.exponent);
-        }
-        case MATERIAL_COOK_TORRANCE: {
-            if !MODEL_PRESENT_COOK_TORRANCE { return vec3<f32>(0.0); }
-            let tan2 = brdf_tan2_half(n, h, nh);
-            return diffuse + p.specular * brdf_cook_torrance_lobe(nh, nv, nl, vh, tan2, p.m, p.n);
-        }
-        case MATERIAL_WARD: {
-            if !MODEL_PRESENT_WARD { return vec3<f32>(0.0); }
-            let tan2 = brdf_tan2_half(n, h, nh);
-            return diffuse + p.specular * brdf_ward_lobe(p.variant, p.alpha, tan2, n, l, v, nl, nv);
-        }
-        case MATERIAL_WARD_ANISO: {
-            if !MODEL_PRESENT_WARD_ANISO { return vec3<f32>(0.0); }
-            return diffuse + p.specular * brdf_ward_aniso_lobe(p.variant, p.alpha_x, p.alpha_y, nh, h, n, t, b, l, v, nl, nv);
-        }
-        case MATERIAL_GGX: {
-            if !MODEL_PRESENT_GGX { return vec3<f32>(0.0); }
-            var lobe = brdf_ggx_lobe(p.specular, p.alpha_x, p.alpha_y, nh, h, t, b, l, v, nl, nv, vh);
-            // The multiple-scattering compensation (brdf_multiscatter.rs):
-            // a factor of the view alone.
-            if p.variant == GGX_VARIANT_MULTISCATTER {
-                lobe *= ggx_multiscatter_compensation(p.specular, nv, p.alpha_x, p.alpha_y);
-            }
-            return diffuse + lobe;
-        }
-        default: {
-            return vec3<f32>(0.0);
-        }
+    return brdf_model_f(p, BrdfGeometry(n, t, b, l, v, h, nl, nv, nh, vh), diffuse);
+}
+
+// The geometry of one evaluation, as brdf_eval guards and clamps it: the
+// unit vectors and the clamped cosines every lobe reads.
+struct BrdfGeometry {
+    n: vec3<f32>,
+    t: vec3<f32>,
+    b: vec3<f32>,
+    l: vec3<f32>,
+    v: vec3<f32>,
+    h: vec3<f32>,
+    nl: f32,
+    nv: f32,
+    nh: f32,
+    vh: f32,
+}
+
+// Each model's specular lobe, called by the generated per-model switch
+// brdf_model_f (module brdf_lobes, from the material-model table): one
+// function brdf_lobe_<name> per model whose row says it has one.
+fn brdf_lobe_blinn_phong(p: BrdfParams, g: BrdfGeometry) -> vec3<f32> {
+    return p.specular * brdf_blinn_phong_lobe(g.nh, p.exponent);
+}
+
+fn brdf_lobe_cook_torrance(p: BrdfParams, g: BrdfGeometry) -> vec3<f32> {
+    let tan2 = brdf_tan2_half(g.n, g.h, g.nh);
+    return p.specular * brdf_cook_torrance_lobe(g.nh, g.nv, g.nl, g.vh, tan2, p.m, p.n);
+}
+
+fn brdf_lobe_ward(p: BrdfParams, g: BrdfGeometry) -> vec3<f32> {
+    let tan2 = brdf_tan2_half(g.n, g.h, g.nh);
+    return p.specular * brdf_ward_lobe(p.variant, p.alpha, tan2, g.n, g.l, g.v, g.nl, g.nv);
+}
+
+fn brdf_lobe_ward_aniso(p: BrdfParams, g: BrdfGeometry) -> vec3<f32> {
+    return p.specular * brdf_ward_aniso_lobe(p.variant, p.alpha_x, p.alpha_y, g.nh, g.h, g.n, g.t, g.b, g.l, g.v, g.nl, g.nv);
+}
+
+fn brdf_lobe_ggx(p: BrdfParams, g: BrdfGeometry) -> vec3<f32> {
+    var lobe = brdf_ggx_lobe(p.specular, p.alpha_x, p.alpha_y, g.nh, g.h, g.t, g.b, g.l, g.v, g.nl, g.nv, g.vh);
+    // The multiple-scattering compensation (brdf_multiscatter.rs):
+    // a factor of the view alone.
+    if p.variant == GGX_VARIANT_MULTISCATTER {
+        lobe *= ggx_multiscatter_compensation(p.specular, g.nv, p.alpha_x, p.alpha_y);
     }
+    return lobe;
 }

@@ -117,7 +117,8 @@ fn ibl_filtered_surface(p_in: BrdfParams, n: vec3<f32>, t: vec3<f32>, b: vec3<f3
     let alpha = brdf_sampling_alpha(p);
     let frame = brdf_sampling_frame(n, t, b);
     let vl = filtered_sampling_view(brdf_sampling_local(frame, v));
-    if p.model == MATERIAL_LAMBERTIAN || !(alpha.x > 0.0) {
+    // A model without a specular lobe has width 0 (its table row).
+    if !(alpha.x > 0.0) {
         return environment.intensity * diffuse;
     }
     // The view the points reflect about: v itself unless it was bent.

@@ -121,10 +121,11 @@ fn ibl_prefiltered_surface(p_in: BrdfParams, n: vec3<f32>, t: vec3<f32>, b: vec3
     }
     let p = brdf_clamp_params(p_in);
     let diffuse = p.diffuse / PI * ibl_irradiance(environment_source_direction(eye_to_world(n)));
-    if p.model == MATERIAL_LAMBERTIAN {
+    let alpha = brdf_sampling_alpha(p);
+    // A model without a specular lobe has width 0 (its table row).
+    if !(alpha.x > 0.0) {
         return environment.intensity * diffuse;
     }
-    let alpha = brdf_sampling_alpha(p);
     // The RMS width (see albedo_table.rs); r = √α.
     let r = clamp(sqrt(sqrt(0.5 * (alpha.x * alpha.x + alpha.y * alpha.y))), 0.0, 1.0);
     let nv = max(dot(n, v), BRDF_MIN_COSINE);

@@ -12,9 +12,15 @@
 
 use crate::scene::{Material, MaterialModel, NormalEncoding, Precision};
 
-/// A set of material models (the models a scene's materials use).
+/// A set of material models (the models a scene's materials use): one bit
+/// per model id, room for 32 models.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub struct ModelSet(u8);
+pub struct ModelSet(u32);
+
+const _: () = assert!(
+    MaterialModel::ALL.len() <= u32::BITS as usize,
+    "ModelSet holds one bit per model"
+);
 
 impl ModelSet {
     /// Every model: what a renderer without a scene, and the BRDF
@@ -22,7 +28,7 @@ impl ModelSet {
     pub const ALL: ModelSet = ModelSet((1 << MaterialModel::ALL.len()) - 1);
     pub const EMPTY: ModelSet = ModelSet(0);
 
-    const fn bit(model: MaterialModel) -> u8 {
+    const fn bit(model: MaterialModel) -> u32 {
         1 << (model.id() - 1)
     }
 

@@ -38,6 +38,7 @@
 //! | `ggx_energy` (generated) | GGX's single-scattering albedo table and the multiple-scattering compensation (`brdf_multiscatter.rs`) |
 
 use crate::gbuffer::{GbufferLayout, ModelSet};
+use crate::material_models::{MODELS, MaterialModelSpec};
 use crate::scene::{MaterialModel, NormalEncoding, Precision, ViewMode};
 
 pub const GBUFFER_WGSL: &str = include_str!("../../shaders/gbuffer.wgsl");
@@ -238,7 +239,7 @@ pub fn prelude_for(models: ModelSet) -> String {
     let [r, g, b] = WIREFRAME_COLOUR.map(|c| wgsl_float(f64::from(c)));
     let sections = [
         f32_constants(&[("PI", std::f64::consts::PI)]),
-        crate::material_models::wgsl::prelude_constants(|m| models.contains(m)),
+        crate::material_models::wgsl::prelude_constants(&MODELS, |m| models.contains(m.model)),
         f32_constants(&crate::brdf_guards::wgsl_constants()),
         u32_constants(&[
             ("TEXTURE_FLAG_DIFFUSE", TEXTURE_FLAG_DIFFUSE),
@@ -413,24 +414,45 @@ pub const MODULES: [(&str, &str); 33] = [
     ("compute_fence", COMPUTE_FENCE_WGSL),
 ];
 
-/// The source of module `name`: a file of `shaders/`, or one the
-/// material-model table generates.
-fn module_text(name: &str) -> Option<String> {
+/// Every module the material-model table generates, by import name: each
+/// holds per-model functions (one case per model of the table).
+pub const MODEL_TABLE_MODULES: [&str; 4] = [
+    crate::material_models::wgsl::BRDF_PARAMS_MODULE,
+    crate::material_models::wgsl::MATERIAL2_MODULE,
+    crate::material_models::BRDF_LOBES_MODULE,
+    crate::environment::albedo_table::IBL_ALBEDO_MODULE,
+];
+
+/// The source of [`MODEL_TABLE_MODULES`]' module `name` generated from the
+/// table `models` ([`MODELS`] in every program; a longer table in the test
+/// that adds a throwaway model).
+pub fn model_table_module(name: &str, models: &[MaterialModelSpec]) -> Option<String> {
     use crate::material_models::wgsl;
     match name {
-        wgsl::BRDF_PARAMS_MODULE => Some(wgsl::brdf_params_module()),
-        wgsl::MATERIAL2_MODULE => Some(wgsl::material2_module()),
+        wgsl::BRDF_PARAMS_MODULE => Some(wgsl::brdf_params_module(models)),
+        wgsl::MATERIAL2_MODULE => Some(wgsl::material2_module(models)),
+        crate::material_models::BRDF_LOBES_MODULE => {
+            Some(crate::material_models::brdf_lobes_module(models))
+        }
         crate::environment::albedo_table::IBL_ALBEDO_MODULE => {
-            Some(crate::environment::albedo_table::wgsl_module())
+            Some(crate::environment::albedo_table::wgsl_module(models))
         }
-        crate::brdf_multiscatter::GGX_ENERGY_MODULE => {
-            Some(crate::brdf_multiscatter::wgsl_module())
-        }
-        _ => MODULES
+        _ => None,
+    }
+}
+
+/// The source of module `name`: a file of `shaders/`, or one generated
+/// (from the material-model table, or the GGX energy table).
+fn module_text(name: &str) -> Option<String> {
+    if name == crate::brdf_multiscatter::GGX_ENERGY_MODULE {
+        return Some(crate::brdf_multiscatter::wgsl_module());
+    }
+    model_table_module(name, &MODELS).or_else(|| {
+        MODULES
             .iter()
             .find(|(module, _)| *module == name)
-            .map(|(_, text)| (*text).to_owned()),
-    }
+            .map(|(_, text)| (*text).to_owned())
+    })
 }
 
 /// The imports a module states: every line `// import: a, b` (names

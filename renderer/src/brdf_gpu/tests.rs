@@ -165,20 +165,35 @@ fn random_pairs(seed: u64, count: usize) -> Vec<([f64; 3], [f64; 3])> {
         .collect()
 }
 
-/// Parameter sets in the typical range of each model: Blinn-Phong e ≤ 200
-/// (pow multiplies the f32 error of n·h by e), Beckmann m ≥ 0.1 and Ward
-/// α ≥ 0.1 (the exponent tan²θh/α² grows as 1/α², and with it its f32 error).
-/// kd has a zero blue channel, so blue checks the specular lobe alone.
+/// Parameter sets: every model of the material-model table at its
+/// defaults, in each of its variants (so a new row is compared without a
+/// line here), then more of each model in its typical range: Blinn-Phong
+/// e ≤ 200 (pow multiplies the f32 error of n·h by e), Beckmann m ≥ 0.1 and
+/// Ward α ≥ 0.1 (the exponent tan²θh/α² grows as 1/α², and with it its f32
+/// error). kd has a zero blue channel, so blue checks the specular lobe
+/// alone.
 fn test_param_sets() -> Vec<BrdfParams> {
     let base = |model| BrdfParams {
         diffuse: [0.5, 0.2, 0.0],
         specular: [0.3, 0.6, 1.0],
         ..BrdfParams::defaults(model)
     };
-    let mut sets = vec![
-        base(MaterialModel::Unshaded),
-        base(MaterialModel::Lambertian),
-    ];
+    let mut sets = Vec::new();
+    for spec in crate::material_models::MODELS {
+        sets.push(base(spec.model));
+        if spec.ward_variant {
+            sets.push(BrdfParams {
+                variant: WardVariant::Bounded,
+                ..base(spec.model)
+            });
+        }
+        if spec.multiscatter {
+            sets.push(BrdfParams {
+                multiscatter: true,
+                ..base(spec.model)
+            });
+        }
+    }
     for exponent in [1.0, 16.0, 64.0, 200.0] {
         sets.push(BrdfParams {
             exponent,
@@ -226,20 +241,6 @@ fn test_param_sets() -> Vec<BrdfParams> {
         }
     }
     sets
-}
-
-/// Every model of the material-model table has parameter sets in the
-/// GPU-against-CPU comparison: a new model left out fails here, naming it.
-#[test]
-fn the_gpu_parameter_sets_cover_every_model_of_the_table() {
-    let sets = test_param_sets();
-    for spec in crate::material_models::MODELS {
-        assert!(
-            sets.iter().any(|p| p.model == spec.model),
-            "{:?} has no parameter set in the GPU-against-CPU comparison",
-            spec.model
-        );
-    }
 }
 
 /// Relative tolerance of f32 against f64 over these parameter ranges.
@@ -294,10 +295,7 @@ fn gpu_matches_cpu_reference_on(context: &GpuContext) -> TestResult {
             "set {set} {:?}/{:?}: worst relative error {:.2e} (pair {}), {lit} pairs with a visible lobe",
             params.model, params.variant, worst.0, worst.1
         );
-        if !matches!(
-            params.model,
-            MaterialModel::Unshaded | MaterialModel::Lambertian
-        ) {
+        if params.model.spec().lobe == crate::material_models::BrdfLobe::DiffuseAndSpecular {
             assert!(
                 lit > 500,
                 "set {set}: only {lit} pairs exercise the specular lobe"

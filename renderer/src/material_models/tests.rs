@@ -2,6 +2,7 @@
 //! help against it.
 
 use super::*;
+use Material2Channel::{Clamped, Scalar, TangentX, TangentY, VariantSigned};
 
 #[test]
 fn models_are_in_id_order_and_the_enum_order() {
@@ -149,21 +150,14 @@ fn every_texture_slot_is_owned_and_names_are_unique() {
 /// (it is the last model's): a model cannot fall through to a width of 0.
 #[test]
 fn every_model_has_its_own_lobe_width_case() {
-    let source = wgsl::brdf_sampling_alpha_fn();
+    let source = wgsl::brdf_sampling_alpha_fn(&MODELS);
     for spec in MODELS {
-        let case = format!("case MATERIAL_{}", spec.model.wgsl_name());
-        let line = source
-            .lines()
-            .find(|l| {
-                l.trim_start().starts_with(&format!("{case}:"))
-                    || l.trim_start().starts_with(&format!("{case},"))
-            })
-            .unwrap_or_else(|| {
-                panic!(
-                    "{:?} has no case in brdf_sampling_alpha:\n{source}",
-                    spec.model
-                )
-            });
+        let line = wgsl::case_line(&source, &spec).unwrap_or_else(|| {
+            panic!(
+                "{:?} has no case in brdf_sampling_alpha:\n{source}",
+                spec.model
+            )
+        });
         assert!(
             line.contains(&format!("return {};", spec.lobe_width.wgsl())),
             "{:?}'s case does not return its lobe width {}: {line}",
@@ -196,6 +190,92 @@ fn lobe_widths_invert() {
                 (back[0] - alpha).abs() < 1e-12 && (back[1] - alpha).abs() < 1e-12,
                 "{:?}: width {alpha} reads back as {back:?}",
                 spec.model
+            );
+        }
+    }
+}
+
+/// Whether `text` names `word` as a whole identifier.
+fn names_identifier(text: &str, word: &str) -> bool {
+    text.match_indices(word).any(|(at, _)| {
+        let part_of_name = |c: char| c.is_ascii_alphanumeric() || c == '_';
+        let before = text[..at].chars().next_back();
+        let after = text[at + word.len()..].chars().next();
+        !before.is_some_and(part_of_name) && !after.is_some_and(part_of_name)
+    })
+}
+
+/// The WGSL functions of a generated source: (name, text up to the next
+/// function).
+fn wgsl_functions(source: &str) -> Vec<(&str, &str)> {
+    let starts: Vec<usize> = source.match_indices("fn ").map(|(at, _)| at).collect();
+    starts
+        .iter()
+        .enumerate()
+        .map(|(k, &at)| {
+            let end = starts.get(k + 1).copied().unwrap_or(source.len());
+            let text = &source[at..end];
+            let name = text[3..].split('(').next().unwrap_or("").trim();
+            (name, text)
+        })
+        .collect()
+}
+
+/// A throwaway model, a copy of GGX's row under a new id and name, added
+/// to a test-only table: every per-model function the table generates
+/// (the prelude's and each of `shaders::MODEL_TABLE_MODULES`) names it
+/// wherever it names GGX, so a new row reaches every per-model switch
+/// without a hand-written case; its f calls its own WGSL lobe.
+#[test]
+fn a_throwaway_model_reaches_every_generated_switch() {
+    let throwaway = MaterialModelSpec {
+        id: MODELS.len() as i32 + 1,
+        cli_name: "throwaway",
+        display_name: "Throwaway",
+        ..*MaterialModel::Ggx.spec()
+    };
+    let mut table = MODELS.to_vec();
+    table.push(throwaway);
+    let mut sources = vec![("prelude", wgsl::prelude_constants(&table, |_| true))];
+    for module in crate::shaders::MODEL_TABLE_MODULES {
+        let source = crate::shaders::model_table_module(module, &table)
+            .unwrap_or_else(|| panic!("{module} is not generated from the table"));
+        sources.push((module, source));
+    }
+    let mut reached = 0;
+    for (module, source) in &sources {
+        for (function, text) in wgsl_functions(source) {
+            if names_identifier(text, "MATERIAL_GGX") {
+                assert!(
+                    names_identifier(text, "MATERIAL_THROWAWAY"),
+                    "{module}'s {function} names GGX but has no case for a new model of the table:\n{text}"
+                );
+                reached += 1;
+            }
+        }
+    }
+    assert!(
+        reached >= 10,
+        "only {reached} generated per-model functions found"
+    );
+    let lobes = crate::shaders::model_table_module(BRDF_LOBES_MODULE, &table).unwrap_or_default();
+    let case = wgsl::case_line(&lobes, &throwaway).unwrap_or_default();
+    assert!(
+        case.contains("brdf_lobe_throwaway(p, g)") && case.contains("MODEL_PRESENT_THROWAWAY"),
+        "the throwaway model's f does not call its own lobe: {case}"
+    );
+}
+
+/// The hand-written WGSL of `shaders/` names no model but the unshaded one
+/// (which is not lit): every per-model decision is a generated switch.
+#[test]
+fn no_hand_written_shader_names_a_lit_model() {
+    for (module, text) in crate::shaders::MODULES {
+        for spec in MODELS.iter().filter(|m| m.lobe != BrdfLobe::Unlit) {
+            let name = format!("MATERIAL_{}", spec.wgsl_name());
+            assert!(
+                !names_identifier(text, &name),
+                "shaders/{module}.wgsl names {name}: a per-model case belongs to a generated switch of the material-model table"
             );
         }
     }

@@ -18,8 +18,8 @@ use std::fmt::Write as _;
 
 use super::{
     AlbedoRule, BACKGROUND_ID, BLINN_PHONG_NORMAL_COSINE, COOK_TORRANCE_ALBEDO_FACTOR,
-    MODEL_VARIANT_OFF, MODEL_VARIANT_ON, MODELS, Material2Channel, MaterialModel,
-    MaterialModelSpec, Param, ParamKind, Place, WARD_GRAZING_COSINE, WardVariant, scalar_param,
+    MODEL_VARIANT_OFF, MODEL_VARIANT_ON, Material2Channel, MaterialModelSpec, Param, ParamKind,
+    Place, WARD_GRAZING_COSINE, WardVariant, scalar_param,
 };
 
 /// Import name of the generated `BrdfParams` module.
@@ -74,18 +74,17 @@ pub fn wgsl_float(value: f64) -> String {
 
 /// Constants and constant-only functions of the table, for every program.
 /// `present` says which models the program serves (`MODEL_PRESENT_*`).
-pub fn prelude_constants(present: impl Fn(MaterialModel) -> bool) -> String {
+pub fn prelude_constants(
+    models: &[MaterialModelSpec],
+    present: impl Fn(&MaterialModelSpec) -> bool,
+) -> String {
     let mut out = format!("const MATERIAL_BACKGROUND: i32 = {BACKGROUND_ID};\n");
-    for model in MaterialModel::ALL {
-        let name = model.wgsl_name();
-        let _ = writeln!(out, "const MATERIAL_{name}: i32 = {};", model.id());
-        let _ = writeln!(
-            out,
-            "const MODEL_PRESENT_{name}: bool = {};",
-            present(model)
-        );
+    for spec in models {
+        let name = spec.wgsl_name();
+        let _ = writeln!(out, "const MATERIAL_{name}: i32 = {};", spec.id);
+        let _ = writeln!(out, "const MODEL_PRESENT_{name}: bool = {};", present(spec));
     }
-    let max_id = MODELS.iter().map(|m| m.id).max().unwrap_or(0);
+    let max_id = models.iter().map(|m| m.id).max().unwrap_or(0);
     let _ = writeln!(out, "const MATERIAL_ID_MAX: i32 = {max_id};");
     let _ = writeln!(
         out,
@@ -111,10 +110,10 @@ pub fn prelude_constants(present: impl Fn(MaterialModel) -> bool) -> String {
     ] {
         let _ = writeln!(out, "const {name}: f32 = {};", wgsl_float(f64::from(value)));
     }
-    let tangent_models: Vec<String> = MODELS
+    let tangent_models: Vec<String> = models
         .iter()
         .filter(|m| m.needs_tangent)
-        .map(|m| format!("model == MATERIAL_{}", m.model.wgsl_name()))
+        .map(|m| format!("model == MATERIAL_{}", m.wgsl_name()))
         .collect();
     let condition = if tangent_models.is_empty() {
         "false".to_owned()
@@ -126,7 +125,7 @@ pub fn prelude_constants(present: impl Fn(MaterialModel) -> bool) -> String {
         "// Whether the model reads a tangent frame (the g-buffer stores its tangent and bitangent sign).\nfn model_needs_tangent(model: i32) -> bool {{\n    return {condition};\n}}"
     );
     out += "// The model's albedo rule (ALBEDO_RULE_*), for the stability view.\nfn model_albedo_rule(model: i32) -> u32 {\n    switch model {\n";
-    for spec in MODELS {
+    for spec in models {
         let index = AlbedoRule::ALL
             .iter()
             .position(|r| *r == spec.albedo_rule)
@@ -134,7 +133,7 @@ pub fn prelude_constants(present: impl Fn(MaterialModel) -> bool) -> String {
         let _ = writeln!(
             out,
             "        case MATERIAL_{}: {{ return {index}u; }}",
-            spec.model.wgsl_name()
+            spec.wgsl_name()
         );
     }
     out += "        default: { return ALBEDO_RULE_NONE; }\n    }\n}\n";
@@ -156,13 +155,13 @@ fn scalar_component(name: &str, k: usize) -> String {
 }
 
 /// The `brdf_params` module (see the module docs).
-pub fn brdf_params_module() -> String {
+pub fn brdf_params_module(models: &[MaterialModelSpec]) -> String {
     [
         brdf_params_struct(),
         brdf_clamp_params_fn(),
-        brdf_params_at_fn(),
-        model_scalars_in_range_fn(),
-        brdf_sampling_alpha_fn(),
+        brdf_params_at_fn(models),
+        model_scalars_in_range_fn(models),
+        brdf_sampling_alpha_fn(models),
     ]
     .concat()
 }
@@ -170,23 +169,26 @@ pub fn brdf_params_module() -> String {
 /// `brdf_sampling_alpha`: every model's lobe width (its table row's
 /// [`super::LobeWidth`]). The last model's case is also the switch's
 /// default (WGSL needs one), so no model falls through to a width of 0.
-pub fn brdf_sampling_alpha_fn() -> String {
+pub fn brdf_sampling_alpha_fn(models: &[MaterialModelSpec]) -> String {
     let mut out = String::from(
         "\n// The GGX width (αx, αy) each model's lobe is sampled and looked up with\n// (its table row's lobe width; 0: no specular lobe).\nfn brdf_sampling_alpha(p_in: BrdfParams) -> vec2<f32> {\n    let p = brdf_clamp_params(p_in);\n    switch p.model {\n",
     );
-    out += &model_switch_cases(|spec| spec.lobe_width.wgsl());
+    out += &model_switch_cases(models, |spec| spec.lobe_width.wgsl());
     out += "    }\n}\n";
     out
 }
 
 /// The cases of a `switch` on the model that returns `value(spec)` for
-/// each model of the table: one case per model, the last also the
+/// each model of the table `models`: one case per model, the last also the
 /// default (WGSL needs one), so no model falls through to a value of its
 /// own. Every generated per-model switch is written with it.
-pub fn model_switch_cases(value: impl Fn(&MaterialModelSpec) -> String) -> String {
+pub fn model_switch_cases(
+    models: &[MaterialModelSpec],
+    value: impl Fn(&MaterialModelSpec) -> String,
+) -> String {
     let mut out = String::new();
-    for (k, spec) in MODELS.iter().enumerate() {
-        let default = if k + 1 == MODELS.len() {
+    for (k, spec) in models.iter().enumerate() {
+        let default = if k + 1 == models.len() {
             ", default"
         } else {
             ""
@@ -194,11 +196,22 @@ pub fn model_switch_cases(value: impl Fn(&MaterialModelSpec) -> String) -> Strin
         let _ = writeln!(
             out,
             "        case MATERIAL_{}{default}: {{ return {}; }}",
-            spec.model.wgsl_name(),
+            spec.wgsl_name(),
             value(spec)
         );
     }
     out
+}
+
+/// The line of the generated `source` that opens `spec`'s case (`case
+/// MATERIAL_<NAME>:` or `case MATERIAL_<NAME>, default:`), for the tests
+/// that read a generated switch.
+pub fn case_line<'a>(source: &'a str, spec: &MaterialModelSpec) -> Option<&'a str> {
+    let case = format!("case MATERIAL_{}", spec.wgsl_name());
+    source.lines().find(|l| {
+        let l = l.trim_start();
+        l.starts_with(&format!("{case}:")) || l.starts_with(&format!("{case},"))
+    })
 }
 
 /// `struct BrdfParams`: the header, colours (16-byte rows), scalars.
@@ -250,11 +263,11 @@ fn brdf_clamp_params_fn() -> String {
 }
 
 /// `brdf_params_at`: each model's parameters from their places.
-fn brdf_params_at_fn() -> String {
+fn brdf_params_at_fn(models: &[MaterialModelSpec]) -> String {
     let mut out = String::from(
         "// The parameters of a surface of `model` from its places: the colour of\n// g-buffer 1 (`diffuse`), material 1's (`specular`), the two scalars and the\n// model's variant bit (MODEL_VARIANT_ON: bounded Ward, compensated GGX).\n// Parameters the model does not read are 0.\nfn brdf_params_at(model: i32, diffuse: vec3<f32>, specular: vec3<f32>, scalars: vec2<f32>, variant_bit: bool) -> BrdfParams {\n    var p: BrdfParams;\n    p.model = model;\n    p.variant = select(MODEL_VARIANT_OFF, MODEL_VARIANT_ON, variant_bit);\n    switch model {\n",
     );
-    for spec in MODELS {
+    for spec in models {
         let mut body = String::new();
         for (param, place) in spec.params {
             let value = match place {
@@ -269,7 +282,7 @@ fn brdf_params_at_fn() -> String {
         let _ = writeln!(
             out,
             "        case MATERIAL_{}: {{{body} }}",
-            spec.model.wgsl_name()
+            spec.wgsl_name()
         );
     }
     out += "        default: {}\n    }\n    return p;\n}\n\n";
@@ -277,14 +290,14 @@ fn brdf_params_at_fn() -> String {
 }
 
 /// `model_scalars_in_range`: the stability view's parameter-clamp rule.
-fn model_scalars_in_range_fn() -> String {
+fn model_scalars_in_range_fn(models: &[MaterialModelSpec]) -> String {
     let mut out = String::from(
         "// Whether both scalars of `model` lie inside their documented ranges\n// (the stability view's parameter-clamp rule; a NaN is out of range).\nfn model_scalars_in_range(model: i32, scalars: vec2<f32>) -> bool {\n    switch model {\n",
     );
-    for spec in MODELS {
+    for spec in models {
         let tests: Vec<String> = (0..2)
             .filter_map(|k| {
-                let p = scalar_param(&spec, k)?;
+                let p = scalar_param(spec, k)?;
                 let (lo, hi) = p.spec().range;
                 let x = scalar_component("scalars", k);
                 Some(format!(
@@ -298,7 +311,7 @@ fn model_scalars_in_range_fn() -> String {
             let _ = writeln!(
                 out,
                 "        case MATERIAL_{}: {{ return {}; }}",
-                spec.model.wgsl_name(),
+                spec.wgsl_name(),
                 tests.join(" && ")
             );
         }
@@ -335,17 +348,17 @@ fn pack_channel(spec: &MaterialModelSpec, channel: Material2Channel) -> String {
 const CHANNELS: [char; 4] = ['x', 'y', 'z', 'w'];
 
 /// The `material2` module (see the module docs).
-pub fn material2_module() -> String {
+pub fn material2_module(models: &[MaterialModelSpec]) -> String {
     [
-        material2_pack_fn(),
-        material2_unpack_fn(),
-        material2_tangent_fn(),
+        material2_pack_fn(models),
+        material2_unpack_fn(models),
+        material2_tangent_fn(models),
     ]
     .concat()
 }
 
 /// `struct Material2` and `material2_pack`.
-fn material2_pack_fn() -> String {
+fn material2_pack_fn(models: &[MaterialModelSpec]) -> String {
     let mut out = String::from(
         "// material2 (generated by renderer/src/material_models/wgsl.rs from the material-model table)\n\
          // G-buffer material 2 per model. A model's two scalars are stored after\n\
@@ -355,7 +368,7 @@ fn material2_pack_fn() -> String {
          struct Material2 {\n    scalars: vec2<f32>,\n    variant_bit: bool,\n}\n\n\
          fn material2_pack(model: i32, scalars: vec2<f32>, tangent: vec3<f32>, variant_bit: bool) -> vec4<f32> {\n    let variant_sign = select(1.0, -1.0, variant_bit);\n    switch model {\n",
     );
-    for spec in MODELS.iter().filter(|m| m.model.needs_material2()) {
+    for spec in models.iter().filter(|m| m.needs_material2()) {
         let channels: Vec<String> = spec
             .material2
             .iter()
@@ -369,7 +382,7 @@ fn material2_pack_fn() -> String {
         let _ = writeln!(
             out,
             "        case MATERIAL_{}: {{{tangent} return vec4<f32>({}); }}",
-            spec.model.wgsl_name(),
+            spec.wgsl_name(),
             channels.join(", ")
         );
     }
@@ -378,11 +391,11 @@ fn material2_pack_fn() -> String {
 }
 
 /// `material2_unpack`: the model's scalars and the variant sign.
-fn material2_unpack_fn() -> String {
+fn material2_unpack_fn(models: &[MaterialModelSpec]) -> String {
     let mut out = String::from(
         "// The inverse of material2_pack (the tangent: material2_encoded_tangent).\nfn material2_unpack(model: i32, data: vec4<f32>) -> Material2 {\n    var out = Material2(vec2<f32>(0.0), false);\n    switch model {\n",
     );
-    for spec in MODELS.iter().filter(|m| m.model.needs_material2()) {
+    for spec in models.iter().filter(|m| m.needs_material2()) {
         let mut body = String::new();
         for (c, channel) in spec.material2.iter().enumerate() {
             let data = format!("data.{}", CHANNELS[c]);
@@ -403,7 +416,7 @@ fn material2_unpack_fn() -> String {
         let _ = writeln!(
             out,
             "        case MATERIAL_{}: {{{body} }}",
-            spec.model.wgsl_name()
+            spec.wgsl_name()
         );
     }
     out += "        default: {}\n    }\n    return out;\n}\n\n";
@@ -411,11 +424,11 @@ fn material2_unpack_fn() -> String {
 }
 
 /// `material2_encoded_tangent`: where each tangent model keeps its tangent.
-fn material2_tangent_fn() -> String {
+fn material2_tangent_fn(models: &[MaterialModelSpec]) -> String {
     let mut out = String::from(
         "// The encoded tangent a tangent model stores (0 for the others).\nfn material2_encoded_tangent(model: i32, data: vec4<f32>) -> vec2<f32> {\n    switch model {\n",
     );
-    for spec in MODELS.iter().filter(|m| m.needs_tangent) {
+    for spec in models.iter().filter(|m| m.needs_tangent) {
         let at = |wanted: Material2Channel| {
             let c = spec
                 .material2
@@ -427,7 +440,7 @@ fn material2_tangent_fn() -> String {
         let _ = writeln!(
             out,
             "        case MATERIAL_{}: {{ return vec2<f32>({}, {}); }}",
-            spec.model.wgsl_name(),
+            spec.wgsl_name(),
             at(Material2Channel::TangentX),
             at(Material2Channel::TangentY)
         );
@@ -439,6 +452,7 @@ fn material2_tangent_fn() -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::material_models::MODELS;
 
     /// The WGSL struct's member offsets, measured by naga's layouter, equal
     /// the Rust offsets that fill `GpuBrdfParams`.
@@ -446,8 +460,8 @@ mod tests {
     fn gpu_layout_matches_the_generated_struct() {
         let source = format!(
             "fn brdf_clamp_scalar(x: f32, lo: f32, hi: f32) -> f32 {{ return x; }}\n{}{}",
-            prelude_constants(|_| true),
-            brdf_params_module()
+            prelude_constants(&MODELS, |_| true),
+            brdf_params_module(&MODELS)
         );
         let module = match naga::front::wgsl::parse_str(&source) {
             Ok(module) => module,

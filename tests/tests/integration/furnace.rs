@@ -1,8 +1,9 @@
 //! The white furnace on spheres (issue 13, item 4): under uniform radiance
 //! 1 with no point light and ambient 0, a pixel of the reference path is
-//! the directional albedo of its material at its n·v. For every model at
-//! four roughnesses (kd = 0, ks = 1: the specular lobe alone; Lambertian
-//! with kd = 1), pixels at n·v from 0.95 down to 0.1 are compared with the
+//! the directional albedo of its material at its n·v. For every model of
+//! the material-model table (`MODELS`, and each Ward variant) at four
+//! widths of its lobe's kind (kd = 0, ks = 1: the specular lobe alone; a
+//! model without a lobe with kd = 1), pixels at n·v from 0.95 down to 0.1 are compared with the
 //! CPU quadrature of `reference/energy.rs` (at the pixel's own view
 //! direction in its tangent frame, so anisotropic lobes are measured at
 //! their azimuth). The reference must agree within 1 % (+ 1e-3 absolute)
@@ -21,6 +22,7 @@ use anyhow::{Context, Result, ensure};
 use glam::DVec3;
 use ubershade_renderer::Renderer;
 use ubershade_renderer::environment::{Environment, IblPath};
+use ubershade_renderer::material_models::{BrdfLobe, LobeWidth, MODELS};
 use ubershade_renderer::reference::deferred::surface_brdf_params;
 use ubershade_renderer::reference::energy::{directional_albedo_towards, furnace_albedo_towards};
 use ubershade_renderer::scene::{BACKGROUND_ID, MaterialModel, Scene, ViewSettings};
@@ -48,107 +50,67 @@ const FILTERED_SANITY_BOUND: f64 = 0.2;
 /// Polar nodes of the CPU quadrature.
 const QUADRATURE_NODES: usize = 256;
 
-/// Every model of the material-model table with light to reflect (all but
-/// Unshaded) has spheres in the furnace's sweeps: a new model left out of
-/// them fails here, naming it (no GPU).
-#[test]
-fn the_furnace_sweeps_cover_every_model_of_the_table() {
-    let materials: Vec<String> = sweeps().into_iter().flat_map(|(_, m)| m).collect();
-    for spec in ubershade_renderer::material_models::MODELS {
-        if spec.model == MaterialModel::Unshaded {
-            continue;
+/// The four widths each sphere row takes, by the kind of the model's lobe
+/// width (its row of the material-model table): RON fields of the width
+/// parameters.
+fn sweep_widths(width: LobeWidth) -> [String; 4] {
+    match width {
+        LobeWidth::None => std::array::from_fn(|_| String::new()),
+        LobeWidth::BlinnPhongExponent(e) => {
+            [1000.0, 100.0, 10.0, 1.0].map(|v| format!("{}: {v:?}", e.name()))
         }
-        let field = format!("model: {:?},", spec.model);
-        assert!(
-            materials.iter().any(|m| m.contains(&field)),
-            "{:?} has no sphere in the white furnace's sweeps",
-            spec.model
-        );
+        LobeWidth::Isotropic(a) => [0.05, 0.2, 0.5, 1.0].map(|v| format!("{}: {v:?}", a.name())),
+        LobeWidth::Anisotropic(x, y) => [(0.05, 0.5), (0.5, 0.05), (0.2, 0.2), (1.0, 1.0)]
+            .map(|(vx, vy)| format!("{}: {vx:?}, {}: {vy:?}", x.name(), y.name())),
     }
 }
 
-/// One model's four spheres: (label, RON material fields).
-fn sweeps() -> Vec<(&'static str, Vec<String>)> {
-    let specular = "diffuse: (0.0, 0.0, 0.0), specular: (1.0, 1.0, 1.0)";
-    let four = |model: &str, fields: [&str; 4]| -> Vec<String> {
-        fields
-            .iter()
-            .map(|f| format!("model: {model}, {specular}, {f}"))
-            .collect()
+/// The sphere rows, from the material-model table: (label, RON material
+/// fields) per model and Ward variant. A model with a specular lobe gets
+/// four spheres of the lobe alone (kd = 0, ks = 1) at the widths of its
+/// kind; one without gets one sphere of kd = 1; the unshaded model, which
+/// reflects nothing, none.
+fn sweeps() -> Vec<(String, Vec<String>)> {
+    let mut rows = Vec::new();
+    for spec in MODELS {
+        let model = format!("{:?}", spec.model);
+        match spec.lobe {
+            BrdfLobe::Unlit => {}
+            BrdfLobe::DiffuseOnly => rows.push((
+                spec.cli_name.to_owned(),
+                vec![format!("model: {model}, diffuse: (1.0, 1.0, 1.0)")],
+            )),
+            BrdfLobe::DiffuseAndSpecular => {
+                let variants: &[(&str, &str)] = if spec.ward_variant {
+                    &[("", ""), (" bounded", ", variant: Bounded")]
+                } else {
+                    &[("", "")]
+                };
+                for (suffix, variant) in variants {
+                    let spheres = sweep_widths(spec.lobe_width).map(|width| {
+                        format!(
+                            "model: {model}, diffuse: (0.0, 0.0, 0.0), specular: (1.0, 1.0, 1.0), {width}{variant}"
+                        )
+                    });
+                    rows.push((format!("{}{suffix}", spec.cli_name), spheres.to_vec()));
+                }
+            }
+        }
+    }
+    rows
+}
+
+/// Whether a sphere's material is anisotropic (its two widths differ).
+fn is_anisotropic(material: &str) -> bool {
+    let value = |name: &str| {
+        material
+            .split(&format!("{name}: "))
+            .nth(1)
+            .and_then(|rest| rest.split([',', ' ']).next())
+            .map(str::to_owned)
     };
-    vec![
-        (
-            "lambertian",
-            vec!["model: Lambertian, diffuse: (1.0, 1.0, 1.0)".to_owned()],
-        ),
-        (
-            "blinn-phong",
-            four(
-                "BlinnPhong",
-                [
-                    "exponent: 1000.0",
-                    "exponent: 100.0",
-                    "exponent: 10.0",
-                    "exponent: 1.0",
-                ],
-            ),
-        ),
-        (
-            "cook-torrance",
-            four(
-                "CookTorrance",
-                [
-                    "m: 0.05, n: 1.5",
-                    "m: 0.2, n: 1.5",
-                    "m: 0.5, n: 1.5",
-                    "m: 1.0, n: 1.5",
-                ],
-            ),
-        ),
-        (
-            "ward",
-            four(
-                "Ward",
-                ["alpha: 0.05", "alpha: 0.2", "alpha: 0.5", "alpha: 1.0"],
-            ),
-        ),
-        (
-            "ward bounded",
-            four(
-                "Ward",
-                [
-                    "alpha: 0.05, variant: Bounded",
-                    "alpha: 0.2, variant: Bounded",
-                    "alpha: 0.5, variant: Bounded",
-                    "alpha: 1.0, variant: Bounded",
-                ],
-            ),
-        ),
-        (
-            "ward-aniso",
-            four(
-                "WardAniso",
-                [
-                    "alpha_x: 0.05, alpha_y: 0.5",
-                    "alpha_x: 0.5, alpha_y: 0.05",
-                    "alpha_x: 0.2, alpha_y: 0.2",
-                    "alpha_x: 1.0, alpha_y: 0.3",
-                ],
-            ),
-        ),
-        (
-            "ggx",
-            four(
-                "Ggx",
-                [
-                    "alpha_x: 0.05, alpha_y: 0.05",
-                    "alpha_x: 0.2, alpha_y: 0.2",
-                    "alpha_x: 0.5, alpha_y: 0.5",
-                    "alpha_x: 1.0, alpha_y: 1.0",
-                ],
-            ),
-        ),
-    ]
+    let (x, y) = (value("alpha_x"), value("alpha_y"));
+    x.is_some() && x != y
 }
 
 /// The spheres of `materials` in a row under the white furnace.
@@ -303,7 +265,7 @@ fn the_white_furnace_on_spheres_is_the_directional_albedo_of_every_model() -> Re
                 );
                 let prefiltered = f64::from(fast_gbuffer.final_radiance[i][1]);
                 let fast_error = (prefiltered - want) / want.abs().max(1e-9);
-                if nv >= 0.2 && label != "ward-aniso" {
+                if nv >= 0.2 && !is_anisotropic(&materials[sphere]) {
                     worst_prefiltered = worst_prefiltered.max(fast_error.abs());
                 }
                 let filtered_error = (f64::from(filtered_gbuffer.final_radiance[i][1]) - want)
@@ -311,7 +273,7 @@ fn the_white_furnace_on_spheres_is_the_directional_albedo_of_every_model() -> Re
                 if nv >= 0.2 {
                     worst_filtered = worst_filtered.max(filtered_error.abs());
                 }
-                if label == "ggx" && sphere == 3 && nv > 0.9 {
+                if label == MaterialModel::Ggx.cli_name() && sphere == 3 && nv > 0.9 {
                     ggx_rough_normal = got;
                 }
                 table.push(format!(
