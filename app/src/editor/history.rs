@@ -361,6 +361,46 @@ mod tests {
 
     /// One slider step shares everything but the edited material, and the
     /// measured bytes per step stay small (printed for docs/undo.md).
+    /// Every field the one list of scene fields says the history undoes
+    /// (`SCENE_FIELDS`, `Undoable::Yes`), changed on material-test, makes a
+    /// step; undo puts it back and redo brings the change back. A field the
+    /// document leaves out fails naming it.
+    #[test]
+    fn every_undoable_scene_field_is_undone_and_redone() -> TestResult {
+        use ubershade_renderer::scene::{SCENE_FIELDS, Undoable};
+        let base = builtin_scene("material-test")?;
+        let mut checked = 0;
+        for field in SCENE_FIELDS.iter().filter(|f| f.undoable == Undoable::Yes) {
+            let mut state = super::super::state::EditorState::new(base.clone());
+            (field.change)(&mut state.scene);
+            let changed = (field.text)(&state.scene);
+            if changed == (field.text)(&base) {
+                return Err(
+                    format!("changing {} changes nothing in material-test", field.name).into(),
+                );
+            }
+            state.record_step(false);
+            if state.history.position() != 1 {
+                return Err(format!("the history does not see a change of {}", field.name).into());
+            }
+            state.undo(0.0);
+            if (field.text)(&state.scene) != (field.text)(&base) {
+                return Err(format!("undo does not put {} back", field.name).into());
+            }
+            state.redo(0.0);
+            if (field.text)(&state.scene) != changed {
+                return Err(
+                    format!("redo does not bring the change of {} back", field.name).into(),
+                );
+            }
+            checked += 1;
+        }
+        if checked < 6 {
+            return Err(format!("only {checked} undoable fields").into());
+        }
+        Ok(())
+    }
+
     #[test]
     fn a_value_step_costs_one_material_and_the_limit_bounds_the_steps() -> TestResult {
         for name in ["default", "material-test", "many-lights"] {

@@ -393,7 +393,10 @@ mod tests {
             next += count;
         }
         assert_eq!(ALBEDO_SLICES, next, "slices in all");
-        assert_eq!(slices_of(AlbedoSlices::FresnelF0), ALBEDO_TABLE_FRESNEL_SLICES);
+        assert_eq!(
+            slices_of(AlbedoSlices::FresnelF0),
+            ALBEDO_TABLE_FRESNEL_SLICES
+        );
         assert_eq!(slices_of(AlbedoSlices::WardVariants), 2);
         for slice in 0..ALBEDO_SLICES {
             let (owner, index) = owner_of_slice(slice);

@@ -2,6 +2,7 @@
 //! settings. This is the runtime form; [`crate::scene_file`] is the RON form.
 
 mod camera;
+mod fields;
 mod light;
 mod material;
 mod mesh;
@@ -9,6 +10,7 @@ mod view;
 
 pub use crate::tonemap::ToneMap;
 pub use camera::OrbitCamera;
+pub use fields::{SCENE_FIELDS, Saved, SceneField, Undoable, Uploaded, scene_field};
 pub use light::{Light, LightCloud, MAX_LIGHTS};
 pub use material::{BACKGROUND_ID, Material, MaterialModel, Param, TextureId, WardVariant};
 pub use mesh::MeshData;

@@ -17,6 +17,7 @@ mod furnace;
 mod goldens;
 mod gpu_vs_cpu;
 mod pass_timings;
+mod scene_fields;
 mod stability;
 mod texture_semantics;
 mod tonemap;

@@ -413,3 +413,44 @@ fn a_failed_save_leaves_the_file_and_its_backup_as_they_were() -> TestResult {
     assert_eq!(names_in(&dir.0)?, ["scene.ron"]);
     Ok(())
 }
+
+/// The scene's RON text and the scene built back from it (no file).
+fn through_ron(scene: &Scene) -> std::result::Result<Scene, Box<dyn std::error::Error>> {
+    let file = SceneFile::from_scene(scene, Path::new("."))?;
+    let text = ron::ser::to_string_pretty(&file, ron::ser::PrettyConfig::default())?;
+    let origin = Path::new(&scene.name);
+    Ok(SceneFile::parse(&text, origin)?.build(Path::new("."), origin)?)
+}
+
+/// Every field the one list of scene fields says the scene file keeps
+/// (`SCENE_FIELDS`, `Saved::Yes`) keeps a change through the RON text: the
+/// changed scene built back differs, in that field, from the unchanged
+/// one built back (both pass the same rounding). A field the file drops
+/// fails naming it.
+#[test]
+fn every_saved_scene_field_keeps_a_change_through_the_file() -> TestResult {
+    use crate::scene::{SCENE_FIELDS, Saved};
+    let base = builtin_scene("material-test")?;
+    let base_back = through_ron(&base)?;
+    let mut checked = 0;
+    for field in SCENE_FIELDS.iter().filter(|f| f.saved == Saved::Yes) {
+        let mut changed = base.clone();
+        (field.change)(&mut changed);
+        assert_ne!(
+            (field.text)(&changed),
+            (field.text)(&base),
+            "changing {} changes nothing in material-test",
+            field.name
+        );
+        let back = through_ron(&changed)?;
+        assert_ne!(
+            (field.text)(&back),
+            (field.text)(&base_back),
+            "the scene file loses {}: changed, saved and loaded, it is as it was",
+            field.name
+        );
+        checked += 1;
+    }
+    assert!(checked >= 9, "only {checked} saved fields");
+    Ok(())
+}
