@@ -217,9 +217,6 @@ fn ggx_multiscatter_compensation(f0: vec3<f32>, nv: f32, alpha_x: f32, alpha_y: 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::brdf_params::BrdfParams;
-    use crate::reference::energy::directional_albedo;
-    use crate::scene::MaterialModel;
 
     /// The largest `error(α, μ)` over `points`, with where it is; printed
     /// under `label`.
@@ -236,28 +233,6 @@ mod tests {
             worst.0, worst.1, worst.2
         );
         worst
-    }
-
-    /// The visible-normal quadrature agrees with the half-vector quadrature
-    /// of the reference BRDF (`reference/energy.rs`, 256 nodes) at every
-    /// width, grazing views included.
-    #[test]
-    fn the_table_quadrature_matches_the_reference_albedo() {
-        let points = [0.005, 0.05, 0.2, 0.5, 0.8, 1.0]
-            .into_iter()
-            .flat_map(|a| [1.0, 0.7, 0.4, 0.2, 0.1, 0.05].map(|mu| (a, mu)));
-        let (error, alpha, mu) = worst_case("|E − reference|", points, |alpha, mu| {
-            let mut p = BrdfParams::zero(MaterialModel::Ggx);
-            p.specular = [1.0; 3];
-            p.alpha_x = alpha;
-            p.alpha_y = alpha;
-            let want = directional_albedo(&p, f64::acos(mu), 256)[0];
-            (single_scatter_albedo(mu, alpha) - want).abs()
-        });
-        assert!(
-            error <= 2e-3,
-            "GGX E quadrature off by {error:.2e} at α {alpha} μ {mu}"
-        );
     }
 
     /// With F0 = 1 the compensated albedo is 1 wherever the lookup is

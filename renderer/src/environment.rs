@@ -14,6 +14,7 @@ pub mod albedo_table;
 pub mod cdf_guide;
 mod map;
 pub mod prefilter;
+pub mod reference_constants;
 mod sampling;
 mod sky;
 pub mod sun;

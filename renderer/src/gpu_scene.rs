@@ -168,7 +168,7 @@ impl GpuGeometry {
     /// Binds the vertex streams every draw of the plan reads (all but the
     /// instance stream, which [`GpuGeometry::draw`] binds per draw).
     pub fn bind_streams(&self, pass: &mut wgpu::RenderPass<'_>, with_attributes: bool) {
-        use crate::passes::geometry::{
+        use crate::vertex_streams::{
             STREAM_NORMAL, STREAM_OBJECT, STREAM_POSITION, STREAM_TANGENT, STREAM_UV,
         };
         pass.set_vertex_buffer(STREAM_POSITION, self.positions.slice(..));
@@ -185,7 +185,7 @@ impl GpuGeometry {
 
     /// Encodes one draw of the plan (its index segment and instances).
     pub fn draw(&self, pass: &mut wgpu::RenderPass<'_>, draw: &IndexedDraw) {
-        use crate::passes::geometry::STREAM_INSTANCE;
+        use crate::vertex_streams::STREAM_INSTANCE;
         let instance_offset = u64::from(draw.first_instance) * size_of::<u32>() as u64;
         pass.set_vertex_buffer(STREAM_INSTANCE, self.instances.slice(instance_offset..));
         pass.set_index_buffer(

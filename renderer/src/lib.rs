@@ -38,5 +38,6 @@ pub mod shaders;
 pub mod targets;
 pub mod timing;
 pub mod uniforms;
+pub mod vertex_streams;
 
 pub use renderer::{Edit, Renderer, RendererConfig, RendererStats};

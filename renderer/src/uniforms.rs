@@ -144,7 +144,7 @@ pub struct ShadingUniform {
     /// 1 when background pixels show the environment.
     pub environment_background: u32,
     /// The environment's radiance scale and f32's largest ÷ it
-    /// (`passes::ibl_reference::RadianceScale`; 1 and f32::MAX without one).
+    /// (`passes::environment_buffers::RadianceScale`; 1 and f32::MAX without one).
     pub environment_scale: f32,
     pub environment_scale_limit: f32,
 }

@@ -11,8 +11,8 @@ use ubershade_renderer::gpu_faults::RenderDevice;
 use ubershade_renderer::passes::floor::FloorKind;
 use ubershade_renderer::scene::{Precision, Scene, ViewSettings};
 
-use super::measure::{Timing, summarize, timed};
 use super::record::FloorRecord;
+use super::timing::{Timing, renderer_for, summarize, timed};
 
 /// Measures the floor of each of `precisions` on `scene`'s layout at
 /// `width × height`: `frames` timed passes of each kind after `warmup`.
@@ -25,7 +25,7 @@ pub fn measure_floor(
     timing: &mut Timing,
     progress: &mut dyn FnMut(&str),
 ) -> Result<Vec<FloorRecord>> {
-    let mut renderer = super::ibl::renderer_for(gpu, scene, scene.view, (width, height))?;
+    let mut renderer = renderer_for(gpu, scene, scene.view, (width, height))?;
     let mut records = Vec::new();
     for &precision in precisions {
         let view = ViewSettings {

@@ -21,19 +21,20 @@
 //! Shared by the command and the editor's Performance window.
 
 use anyhow::{Context, Result, bail};
+use ubershade_renderer::Renderer;
 use ubershade_renderer::builtin::builtin_scene;
 use ubershade_renderer::environment::{Environment, IblPath};
-use ubershade_renderer::gbuffer::{GbufferSlot, ModelSet};
+use ubershade_renderer::gbuffer::GbufferSlot;
 use ubershade_renderer::gpu_faults::RenderDevice;
 use ubershade_renderer::readback::GbufferReadback;
 use ubershade_renderer::renderer::MAX_SAMPLES_PER_FRAME;
 use ubershade_renderer::scene::{Precision, Scene, ViewSettings};
-use ubershade_renderer::{Renderer, RendererConfig};
 
-use super::measure::{Timing, image_error, summarize, timed};
+use super::image_error::image_error;
 use super::record::{
     BenchRecord, LIGHTING_FILTERED, LIGHTING_POINT, LIGHTING_PREFILTERED, LIGHTING_REFERENCE,
 };
+use super::timing::{Timing, renderer_for, summarize, timed};
 
 /// The scene of the IBL sweep.
 pub const IBL_SCENE: &str = "material-test";
@@ -104,27 +105,6 @@ fn record(lighting: &str, spp: Option<u32>, frames: usize, times: Vec<f64>) -> B
         passes: None,
         baseline_ms: None,
     }
-}
-
-/// A renderer on `gpu` at `size` with `scene` uploaded, per-pass timestamps
-/// off (the floor's renderer too).
-pub(super) fn renderer_for(
-    gpu: &RenderDevice,
-    scene: &Scene,
-    view: ViewSettings,
-    (width, height): (u32, u32),
-) -> Result<Renderer> {
-    let config = RendererConfig {
-        width,
-        height,
-        view,
-    };
-    let mut renderer = Renderer::on_device(gpu, config, ModelSet::of_materials(&scene.materials))?;
-    // The frame's two timestamps only, as the bench has always measured:
-    // the per-pass ones cost lavapipe about 2 % (docs/performance-editor.md).
-    renderer.set_pass_timing(false)?;
-    renderer.upload(scene)?;
-    Ok(renderer)
 }
 
 /// `frames` timed frames of `scene` after `warmup` untimed ones, in ms.

@@ -17,7 +17,7 @@ use ubershade_renderer::renderer::MAX_SAMPLES_PER_FRAME;
 use ubershade_renderer::scene::{Scene, ViewSettings};
 use ubershade_renderer::scene_file::SceneFile;
 
-use super::ibl::renderer_for;
+use super::timing::renderer_for;
 
 /// Side of each sphere's image.
 pub const MODEL_IMAGE_SIDE: u32 = 128;

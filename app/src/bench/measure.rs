@@ -4,17 +4,15 @@
 //! the deferred renderer, each timed over `frames` frames after warm-up and
 //! compared with the reference.
 //!
-//! Timing: GPU timestamps where the adapter has them
-//! (`Renderer::finish_frame_gpu_ms`), otherwise CPU time around submit and
-//! poll(wait). Error: RMSE and max abs over the linear RGB of pixels both
-//! paths cover, and the mean FLIP of the sRGB images.
+//! Timing: [`super::timing`] (GPU timestamps where the adapter has them,
+//! otherwise CPU time around submit and poll). Error:
+//! [`super::image_error`] (RMSE and max abs over the linear RGB of pixels
+//! both paths cover, and the mean FLIP of the sRGB images).
 
 use std::collections::BTreeMap;
-use std::time::Instant;
 
 use anyhow::{Context, Result, bail};
 use ubershade_renderer::builtin::builtin_scene;
-use ubershade_renderer::color::linear_to_srgb;
 use ubershade_renderer::gbuffer::ModelSet;
 use ubershade_renderer::gbuffer::{GbufferLayout, GbufferSlot};
 use ubershade_renderer::gpu::GpuContext;
@@ -23,16 +21,15 @@ use ubershade_renderer::readback::GbufferReadback;
 use ubershade_renderer::scene::{Culling, NormalEncoding, Precision, Scene, ViewSettings};
 use ubershade_renderer::{Renderer, RendererConfig};
 
+pub use super::image_error::{ImageError, image_difference, image_error};
 use super::record::{BenchRecord, BenchReport};
+pub use super::timing::{TIMING_CPU, TIMING_GPU, Timing};
+use super::timing::{summarize, timed};
 
 /// The forward reference's row in bench.json: culling "forward".
 pub const FORWARD_CULLING: &str = "forward";
 /// The forward reference's encoding (it stores no normals).
 pub const FORWARD_ENCODING: &str = "none";
-/// Timing source names (`BenchReport::timing`).
-pub const TIMING_GPU: &str = "gpu-timestamps";
-pub const TIMING_CPU: &str = "cpu-submit-poll";
-
 /// What one `ubershade bench` run measures.
 #[derive(Clone, Debug)]
 pub struct Sweep {
@@ -102,34 +99,6 @@ impl Sweep {
     }
 }
 
-/// Median, min and max of frame times, ms.
-pub(super) fn summarize(mut times: Vec<f64>) -> (f64, f64, f64) {
-    times.sort_by(f64::total_cmp);
-    match (times.first(), times.last()) {
-        (Some(&min), Some(&max)) => (times[times.len() / 2], min, max),
-        _ => (f64::NAN, f64::NAN, f64::NAN),
-    }
-}
-
-/// One frame's time: GPU where measured, else the CPU time of the call.
-pub(super) fn timed(
-    renderer: &mut Renderer,
-    gpu_times: &mut bool,
-    frame: impl FnOnce(&mut Renderer) -> Result<()>,
-) -> Result<f64> {
-    let start = Instant::now();
-    frame(renderer)?;
-    let gpu = renderer.finish_frame_gpu_ms()?;
-    let cpu = start.elapsed().as_secs_f64() * 1e3;
-    match gpu {
-        Some(ms) if *gpu_times => Ok(f64::from(ms)),
-        _ => {
-            *gpu_times = false;
-            Ok(cpu)
-        }
-    }
-}
-
 /// Pass-timed frames after a configuration's `frames` frame-timed ones: a
 /// quarter as many, at least 3 (their medians are a breakdown of the frame,
 /// not its time, so fewer serve).
@@ -195,80 +164,6 @@ fn pass_samples(
 /// Frames past the last pass-timed one that its read-back may take.
 const PASS_TIMING_LAG_FRAMES: usize = 3;
 
-/// Error of a deferred final buffer against the forward reference.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct ImageError {
-    pub rmse: f64,
-    pub max_abs: f64,
-    pub flip_mean: f64,
-}
-
-/// RMSE and max abs over the linear RGB of pixels the reference covers
-/// (alpha 1), and the mean FLIP of both images sRGB-encoded.
-pub fn image_error(
-    reference: &[[f32; 4]],
-    test: &[[f32; 4]],
-    width: u32,
-    height: u32,
-) -> Result<ImageError> {
-    image_difference(reference, test, width, height).map(|(error, _)| error)
-}
-
-/// [`image_error`] and the per-pixel FLIP map it averaged.
-pub fn image_difference(
-    reference: &[[f32; 4]],
-    test: &[[f32; 4]],
-    width: u32,
-    height: u32,
-) -> Result<(ImageError, nv_flip::FlipImageFloat)> {
-    if reference.len() != test.len() || reference.len() != (width * height) as usize {
-        bail!(
-            "image sizes differ: reference {} pixels, test {}, expected {width}x{height}",
-            reference.len(),
-            test.len()
-        );
-    }
-    let (mut sum, mut max_abs, mut count) = (0.0f64, 0.0f64, 0usize);
-    for (r, t) in reference.iter().zip(test) {
-        if r[3] < 0.5 {
-            continue;
-        }
-        for c in 0..3 {
-            let d = f64::from(t[c]) - f64::from(r[c]);
-            sum += d * d;
-            max_abs = max_abs.max(d.abs());
-            count += 1;
-        }
-    }
-    let rmse = if count == 0 {
-        0.0
-    } else {
-        (sum / count as f64).sqrt()
-    };
-    let srgb = |image: &[[f32; 4]]| -> Vec<u8> {
-        image
-            .iter()
-            .flat_map(|p| [p[0], p[1], p[2]])
-            .map(|c| (linear_to_srgb(c.clamp(0.0, 1.0)) * 255.0).round() as u8)
-            .collect()
-    };
-    let flip = nv_flip::flip(
-        nv_flip::FlipImageRgb8::with_data(width, height, &srgb(reference)),
-        nv_flip::FlipImageRgb8::with_data(width, height, &srgb(test)),
-        nv_flip::DEFAULT_PIXELS_PER_DEGREE,
-    );
-    let values = flip.to_vec();
-    let flip_mean = values.iter().map(|v| f64::from(*v)).sum::<f64>() / values.len().max(1) as f64;
-    Ok((
-        ImageError {
-            rmse,
-            max_abs,
-            flip_mean,
-        },
-        flip,
-    ))
-}
-
 /// A bench scene with `lights` lights: its light cloud resized, and each
 /// light's range scaled by √(scene's count / lights), so that the lights'
 /// combined footprint (count × range²) and the image's brightness stay
@@ -297,24 +192,6 @@ pub struct Configurations {
     pub time_forward: bool,
     pub frames: usize,
     pub warmup: usize,
-}
-
-/// Where timing came from so far (GPU timestamps until a frame lacks one).
-pub struct Timing {
-    pub(super) gpu: bool,
-}
-
-impl Default for Timing {
-    fn default() -> Self {
-        Timing { gpu: true }
-    }
-}
-
-impl Timing {
-    /// `bench.json`'s timing name.
-    pub fn name(&self) -> &'static str {
-        if self.gpu { TIMING_GPU } else { TIMING_CPU }
-    }
 }
 
 /// Measures one scene (`name` in the records; its lights as they are) at

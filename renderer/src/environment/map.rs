@@ -60,6 +60,46 @@ impl EnvironmentMap {
         }
     }
 
+    /// A `width` × `height` map of the radiance function `radiance` of
+    /// unit world directions: each texel the mean of `supersamples` ×
+    /// `supersamples` evaluations inside it (the procedural sky's).
+    pub fn from_radiance(
+        (width, height): (u32, u32),
+        supersamples: u32,
+        radiance: impl Fn([f64; 3]) -> [f64; 3],
+    ) -> Self {
+        let mut texels = Vec::with_capacity((width * height) as usize);
+        let n = f64::from(supersamples);
+        for row in 0..height {
+            for column in 0..width {
+                let mut sum = [0.0; 3];
+                for sy in 0..supersamples {
+                    for sx in 0..supersamples {
+                        let u = (f64::from(column) + (f64::from(sx) + 0.5) / n) / f64::from(width);
+                        let v = (f64::from(row) + (f64::from(sy) + 0.5) / n) / f64::from(height);
+                        let l = radiance(uv_to_direction(u, v));
+                        (0..3).for_each(|i| sum[i] += l[i]);
+                    }
+                }
+                texels.push(sum.map(|s| (s / (n * n)) as f32));
+            }
+        }
+        EnvironmentMap {
+            width,
+            height,
+            texels,
+        }
+    }
+
+    /// The built-in procedural sky's map (`sky.rs`).
+    pub fn sky() -> Self {
+        EnvironmentMap::from_radiance(
+            (super::sky::SKY_WIDTH, super::sky::SKY_HEIGHT),
+            super::sky::SKY_SUPERSAMPLES,
+            super::sky::sky_radiance,
+        )
+    }
+
     /// The map of `source` (a file through `limits`, like a texture). A
     /// downscaled file adds a warning naming it.
     pub fn from_source(
@@ -69,7 +109,7 @@ impl EnvironmentMap {
     ) -> Result<Self> {
         match source {
             EnvironmentSource::Uniform(rgb) => Ok(EnvironmentMap::uniform(*rgb)),
-            EnvironmentSource::Sky => Ok(super::sky::sky_map()),
+            EnvironmentSource::Sky => Ok(EnvironmentMap::sky()),
             EnvironmentSource::File(path) => EnvironmentMap::load(path, limits, warnings),
         }
     }

@@ -322,7 +322,7 @@ mod sky_tests {
     /// normals up, sideways and down.
     #[test]
     fn the_irradiance_map_matches_the_quadrature_under_the_sky() {
-        let map = super::super::sky::sky_map();
+        let map = crate::environment::EnvironmentMap::sky();
         let environment = Environment::default();
         let e_map = IrradianceMap::convolve(&map);
         let lambert = BrdfParams {

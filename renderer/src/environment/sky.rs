@@ -16,9 +16,8 @@
 //!   hard edge.
 //!
 //! Each texel is the mean of 4 × 4 evaluations inside it, so the sun's
-//! rim is antialiased and its power on the map is the disc's power.
-
-use super::map::{EnvironmentMap, uv_to_direction};
+//! rim is antialiased and its power on the map is the disc's power (the
+//! map is made by `EnvironmentMap::from_radiance` from [`sky_radiance`]).
 
 /// Map size of the sky: 0.7° per texel, about 25 texels in the sun.
 pub const SKY_WIDTH: u32 = 512;
@@ -41,8 +40,8 @@ pub const SKY_GLOW_WIDTH: f64 = 0.12;
 pub const SKY_GROUND: [f64; 3] = [0.22, 0.2, 0.18];
 /// Width in ω·y of the blend from ground to sky.
 pub const SKY_HORIZON_BLEND: f64 = 0.02;
-/// Evaluations per texel side.
-const SUPERSAMPLES: u32 = 4;
+/// Evaluations per texel side (`EnvironmentMap::from_radiance`).
+pub const SKY_SUPERSAMPLES: u32 = 4;
 
 fn mix(a: [f64; 3], b: [f64; 3], t: f64) -> [f64; 3] {
     [0, 1, 2].map(|i| a[i] + (b[i] - a[i]) * t)
@@ -61,29 +60,4 @@ pub fn sky_radiance(w: [f64; 3]) -> [f64; 3] {
     let sky = [0, 1, 2].map(|i| gradient[i] + SKY_SUN_GLOW[i] * glow);
     let t = ((w[1] + SKY_HORIZON_BLEND) / SKY_HORIZON_BLEND).clamp(0.0, 1.0);
     mix(SKY_GROUND, sky, t)
-}
-
-/// The sky as a map.
-pub(super) fn sky_map() -> EnvironmentMap {
-    let mut texels = Vec::with_capacity((SKY_WIDTH * SKY_HEIGHT) as usize);
-    let n = f64::from(SUPERSAMPLES);
-    for row in 0..SKY_HEIGHT {
-        for column in 0..SKY_WIDTH {
-            let mut sum = [0.0; 3];
-            for sy in 0..SUPERSAMPLES {
-                for sx in 0..SUPERSAMPLES {
-                    let u = (f64::from(column) + (f64::from(sx) + 0.5) / n) / f64::from(SKY_WIDTH);
-                    let v = (f64::from(row) + (f64::from(sy) + 0.5) / n) / f64::from(SKY_HEIGHT);
-                    let l = sky_radiance(uv_to_direction(u, v));
-                    (0..3).for_each(|i| sum[i] += l[i]);
-                }
-            }
-            texels.push(sum.map(|s| (s / (n * n)) as f32));
-        }
-    }
-    EnvironmentMap {
-        width: SKY_WIDTH,
-        height: SKY_HEIGHT,
-        texels,
-    }
 }

@@ -308,7 +308,7 @@ mod tests {
     /// remainder has no texel near the sun's radiance.
     #[test]
     fn the_skys_sun_separates_and_keeps_the_power() {
-        let sky = super::super::sky::sky_map();
+        let sky = crate::environment::EnvironmentMap::sky();
         let split = separate_sun(&sky);
         assert!(!split.points.is_empty() && split.points.len() <= MAX_SUN_POINTS);
         assert!(

@@ -80,7 +80,7 @@ mod tests {
     /// remainder is the map, and whose density integrates to 1.
     #[test]
     fn the_sun_table_is_the_map_minus_the_remainder() {
-        let map = crate::environment::sky::sky_map();
+        let map = crate::environment::EnvironmentMap::sky();
         let split = separate_sun(&map);
         let sun = SunTexels::new(&map, &split.remainder);
         assert!(

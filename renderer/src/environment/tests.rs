@@ -390,7 +390,11 @@ fn quadrature_under_a_uniform_environment_is_the_directional_albedo() -> TestRes
 #[test]
 fn the_radiance_scale_is_one_below_the_bound_and_a_power_of_two_above() {
     use super::map::MAX_NORMALIZED_RADIANCE;
-    assert_eq!(super::sky::sky_map().radiance_scale(), 1.0, "the sky");
+    assert_eq!(
+        crate::environment::EnvironmentMap::sky().radiance_scale(),
+        1.0,
+        "the sky"
+    );
     assert_eq!(EnvironmentMap::uniform([1.0; 3]).radiance_scale(), 1.0);
     let at_bound = EnvironmentMap::uniform([MAX_NORMALIZED_RADIANCE, 0.0, 1.0]);
     assert_eq!(at_bound.radiance_scale(), 1.0);

@@ -15,6 +15,7 @@ use super::mtl::{TextureCache, drop_malformed_statements, map_material};
 use super::normals::smooth_normals;
 use super::paths::{Resolved, resolve_inside, texture_candidates};
 use super::prescan::prescan;
+pub use super::prescan::{MAX_OBJ_OBJECTS, MAX_OBJ_TRIANGLES, MAX_OBJ_VERTICES};
 use super::progress::{LoadProgress, LoadStage, ProgressReader};
 use super::text::decode_text;
 use super::texture::TextureLimits;
@@ -25,15 +26,6 @@ const MAX_MTL_BYTES: u64 = 64 * 1024 * 1024;
 
 /// Largest OBJ file read, in bytes; larger ones are refused before reading.
 pub const MAX_OBJ_BYTES: u64 = 512 * 1024 * 1024;
-/// Most `v` records an OBJ may have; more are refused before parsing.
-pub const MAX_OBJ_VERTICES: usize = 4_000_000;
-/// Most triangles the faces and lines of an OBJ may make (a face of `k`
-/// corners makes `k − 2`); more are refused before parsing.
-pub const MAX_OBJ_TRIANGLES: usize = 8_000_000;
-/// Most objects and groups (`o` and `g` statements) an OBJ may have; more
-/// are refused before parsing. Each becomes an outline row and an object
-/// of the scene (drawn in batches, not one by one).
-pub const MAX_OBJ_OBJECTS: usize = 1 << 18;
 
 /// The tobj options [`load_obj`] parses with: faces triangulated, one index
 /// per vertex; points and lines are kept so their degenerate triangles are

@@ -1,11 +1,20 @@
 //! The checks on an OBJ's text before tobj parses it ([`prescan`]): the
-//! size limits of [`super::obj`] counted from the statements, and every
+//! OBJ size limits it enforces, counted from the statements, and every
 //! face, line and point index, which tobj would otherwise turn into
 //! arithmetic that overflows. Part of the rules in the
 //! [module docs](super).
 
-use super::obj::{MAX_OBJ_OBJECTS, MAX_OBJ_TRIANGLES, MAX_OBJ_VERTICES};
 use super::progress::{LoadProgress, LoadStage};
+
+/// Most `v` records an OBJ may have; more are refused before parsing.
+pub const MAX_OBJ_VERTICES: usize = 4_000_000;
+/// Most triangles the faces and lines of an OBJ may make (a face of `k`
+/// corners makes `k − 2`); more are refused before parsing.
+pub const MAX_OBJ_TRIANGLES: usize = 8_000_000;
+/// Most objects and groups (`o` and `g` statements) an OBJ may have; more
+/// are refused before parsing. Each becomes an outline row and an object
+/// of the scene (drawn in batches, not one by one).
+pub const MAX_OBJ_OBJECTS: usize = 1 << 18;
 
 /// The attribute an index of a face corner refers to (`v/vt/vn`).
 const CORNER_ATTRIBUTES: [&str; 3] = ["vertex", "texture coordinate", "normal"];

@@ -46,14 +46,14 @@ pub struct EnvironmentShading {
     /// Background pixels show the environment.
     pub background: bool,
     /// What the environment passes' normalized radiance is multiplied by.
-    pub radiance_scale: crate::passes::ibl_reference::RadianceScale,
+    pub radiance_scale: crate::passes::environment_buffers::RadianceScale,
 }
 
 impl Default for EnvironmentShading {
     fn default() -> Self {
         EnvironmentShading {
             background: false,
-            radiance_scale: crate::passes::ibl_reference::RadianceScale::ONE,
+            radiance_scale: crate::passes::environment_buffers::RadianceScale::ONE,
         }
     }
 }

@@ -7,6 +7,7 @@
 pub mod brdf_tables;
 pub mod compute_fence;
 pub mod depth_copy;
+pub mod environment_buffers;
 pub mod floor;
 pub mod forward;
 pub mod frame_resources;

@@ -16,11 +16,11 @@ use crate::error::Result;
 use crate::gbuffer::{DEPTH_COMPARE, DEPTH_FORMAT, GbufferLayout};
 use crate::gpu_scene::GpuMaterials;
 use crate::passes::checked;
-use crate::passes::geometry::vertex_layouts;
 use crate::pipelines::PipelineFactory;
 use crate::scene::Material;
 use crate::shaders::TEXTURE_FLAG_SETS;
 use crate::uniforms::MaterialUniform;
+use crate::vertex_streams::vertex_layouts;
 
 /// How many pipelines each mesh pass builds for `materials`: the
 /// untextured set's (built with the pass) and one per other texture set

@@ -9,10 +9,10 @@
 use crate::error::Result;
 use crate::gbuffer::{EnvironmentLighting, GbufferLayout, GbufferSlot};
 use crate::passes::brdf_tables::BrdfTables;
+use crate::passes::environment_buffers::EnvironmentBuffers;
 use crate::passes::frame_resources::FrameResources;
 use crate::passes::fullscreen::{draw_fullscreen, fullscreen_pipeline_with_entry};
 use crate::passes::gbuffer_read::GbufferRead;
-use crate::passes::ibl_reference::EnvironmentBuffers;
 use crate::passes::{
     constants_entry, create_shader, filtering_sampler_entry, sampled_texture_entry, storage_entry,
 };

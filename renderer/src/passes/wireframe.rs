@@ -8,13 +8,13 @@ use crate::error::Result;
 use crate::gbuffer::{DEPTH_FORMAT, GbufferLayout, OUTPUT_FORMAT};
 use crate::gpu_scene::GpuGeometry;
 use crate::passes::frame_resources::FrameResources;
-use crate::passes::geometry::vertex_layouts;
 use crate::passes::{
     begin_render_pass, checked, colour_attachment, create_shader, depth_attachment,
 };
 use crate::pipelines::PipelineFactory;
 use crate::shaders::{Program, slots};
 use crate::targets::RenderTargets;
+use crate::vertex_streams::vertex_layouts;
 
 pub struct WireframePass {
     pipeline: wgpu::RenderPipeline,

@@ -145,6 +145,35 @@ mod tests {
     use super::*;
     use crate::scene::{MaterialModel, WardVariant};
 
+    /// The GGX energy table's visible-normal quadrature
+    /// (`brdf_multiscatter::single_scatter_albedo`) agrees with this
+    /// half-vector quadrature of the reference BRDF (256 nodes) at every
+    /// width, grazing views included.
+    #[test]
+    fn the_ggx_energy_quadrature_matches_the_reference_albedo() {
+        let mut worst = (0.0, 0.0, 0.0);
+        for alpha in [0.005, 0.05, 0.2, 0.5, 0.8, 1.0] {
+            for mu in [1.0, 0.7, 0.4, 0.2, 0.1, 0.05] {
+                let mut p = BrdfParams::zero(MaterialModel::Ggx);
+                p.specular = [1.0; 3];
+                p.alpha_x = alpha;
+                p.alpha_y = alpha;
+                let want = directional_albedo(&p, f64::acos(mu), 256)[0];
+                let error =
+                    (crate::brdf_multiscatter::single_scatter_albedo(mu, alpha) - want).abs();
+                if error > worst.0 {
+                    worst = (error, alpha, mu);
+                }
+            }
+        }
+        let (error, alpha, mu) = worst;
+        println!("worst |E − reference| {error:.2e} at α {alpha:.3} μ {mu:.2}");
+        assert!(
+            error <= 2e-3,
+            "GGX E quadrature off by {error:.2e} at α {alpha} μ {mu}"
+        );
+    }
+
     #[test]
     fn lambertian_albedo_is_kd() {
         // kd/π · ∫ cos θv dω_v = kd exactly: the quadrature's own error.

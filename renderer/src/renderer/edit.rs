@@ -9,7 +9,7 @@ use crate::environment::{Environment, EnvironmentMap};
 use crate::error::{RendererError, Result};
 use crate::gbuffer::ModelSet;
 use crate::gpu_scene::tangent_stream;
-use crate::passes::ibl_reference::EnvironmentBuffers;
+use crate::passes::environment_buffers::EnvironmentBuffers;
 use crate::scene::{Light, LightCloud, Material, TextureId, TextureImage};
 use crate::uniforms::ObjectTransform;
 

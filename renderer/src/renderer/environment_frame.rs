@@ -11,10 +11,10 @@ use crate::environment::{Environment, EnvironmentMap};
 use crate::error::Result;
 use crate::gbuffer::EnvironmentLighting;
 use crate::loading::TextureLimits;
-use crate::passes::frame_resources::EnvironmentShading;
-use crate::passes::ibl_reference::{
+use crate::passes::environment_buffers::{
     ACCUMULATION_BYTES_PER_PIXEL, EnvironmentBuffers, ReferenceDispatch,
 };
+use crate::passes::frame_resources::EnvironmentShading;
 use crate::scene::OrbitCamera;
 
 use super::environment_refine::MAX_SAMPLES_PER_FRAME;

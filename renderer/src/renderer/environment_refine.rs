@@ -23,10 +23,10 @@
 use std::time::{Duration, Instant};
 
 use super::Renderer;
+use crate::environment::reference_constants::{IBL_ADAPTIVE_MIN_SAMPLES, IBL_WORKGROUP_SIZE};
 use crate::error::Result;
-use crate::passes::ibl_reference::{
-    DisplayMapping, IBL_ADAPTIVE_MIN_SAMPLES, IBL_WORKGROUP_SIZE, ReferenceDispatch,
-    STATISTICS_BYTES_PER_WORKGROUP, workgroup_grid,
+use crate::passes::environment_buffers::{
+    DisplayMapping, ReferenceDispatch, STATISTICS_BYTES_PER_WORKGROUP, workgroup_grid,
 };
 use crate::scene::{OrbitCamera, ViewSettings};
 

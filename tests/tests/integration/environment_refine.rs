@@ -16,8 +16,8 @@ use anyhow::{Context, Result, ensure};
 use ubershade_renderer::Renderer;
 use ubershade_renderer::builtin::builtin_scene;
 use ubershade_renderer::environment::Environment;
+use ubershade_renderer::environment::reference_constants::IBL_ADAPTIVE_MIN_SAMPLES;
 use ubershade_renderer::passes::floor::FloorKind;
-use ubershade_renderer::passes::ibl_reference::IBL_ADAPTIVE_MIN_SAMPLES;
 use ubershade_renderer::scene::{Scene, ViewSettings};
 use ubershade_tests::for_each_backend;
 
