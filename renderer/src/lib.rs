@@ -26,6 +26,7 @@ pub mod tonemap;
 
 pub use error::{RendererError, Result};
 pub mod gbuffer;
+pub mod generation;
 pub mod gpu;
 pub mod gpu_faults;
 pub mod gpu_scene;

@@ -12,6 +12,9 @@ pub struct RenderTargets {
     pub gbuffer: Vec<(wgpu::Texture, wgpu::TextureView)>,
     pub depth: (wgpu::Texture, wgpu::TextureView),
     pub output: (wgpu::Texture, wgpu::TextureView),
+    /// Taken at creation (`crate::generation`): bind groups of these
+    /// textures are rebuilt when it differs.
+    pub generation: u64,
 }
 
 /// A sampled, copyable render target of one mip level.
@@ -73,6 +76,7 @@ impl RenderTargets {
             gbuffer,
             depth: render_target(device, "depth", DEPTH_FORMAT, width, height),
             output,
+            generation: crate::generation::next_generation(),
         }
     }
 

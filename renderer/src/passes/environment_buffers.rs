@@ -14,11 +14,12 @@ use crate::environment::sun::{SunSeparation, separate_sun};
 use crate::environment::sun_sampling::SunTexels;
 use crate::environment::{Environment, EnvironmentDistribution, EnvironmentMap};
 use crate::error::Result;
-use crate::gbuffer::GbufferLayout;
+use crate::gbuffer::{EnvironmentLighting, GbufferLayout};
 use crate::passes::CONTROL_FLOW_CONSTANTS_USAGE;
 use crate::passes::ibl_filtered::FilteredEnvironment;
 use crate::passes::ibl_prefilter::{IblPrefilterPass, PrefilteredEnvironment};
 use crate::pipelines::PipelineFactory;
+use crate::shaders::slots;
 
 /// Bytes of accumulated sums per pixel: (Σ estimate (rgb), N) and
 /// (Σ estimate² (rgb), Σ luminance²), each an RGBA f32 vector.
@@ -223,7 +224,7 @@ impl EnvironmentBuffers {
             accumulation,
             statistics,
             accumulation_pixels: size,
-            generation: 0,
+            generation: crate::generation::next_generation(),
         }
     }
 
@@ -232,7 +233,7 @@ impl EnvironmentBuffers {
         if self.accumulation_pixels != size {
             (self.accumulation, self.statistics) = accumulation_buffers(device, size);
             self.accumulation_pixels = size;
-            self.generation += 1;
+            self.generation = crate::generation::next_generation();
         }
     }
 
@@ -274,13 +275,13 @@ impl EnvironmentBuffers {
                     pass.build(device, queue, profiler, &self.map)
                 })??;
             self.prefiltered = Some(built);
-            self.generation += 1;
+            self.generation = crate::generation::next_generation();
         }
         if layout.environment.filtered() && self.filtered.is_none() {
             self.filtered = Some(FilteredEnvironment::new(
                 device, queue, &self.map, &self.sun,
             ));
-            self.generation += 1;
+            self.generation = crate::generation::next_generation();
         }
         Ok(())
     }
@@ -288,6 +289,55 @@ impl EnvironmentBuffers {
     /// Bytes of the map's texels and tables (what a new environment uploads).
     pub fn uploaded_bytes(&self) -> u64 {
         self.texels.size() + self.cdf.size()
+    }
+
+    /// The bind group entries of what a program lit by `lighting` reads
+    /// (the reference path's sums; the prefiltered path's map, tables,
+    /// chains and sampler; the filtered path's source and constants), or
+    /// `None` while a resource it needs is not built yet.
+    pub fn bind_entries(
+        &self,
+        lighting: EnvironmentLighting,
+    ) -> Option<Vec<wgpu::BindGroupEntry<'_>>> {
+        fn buffer(binding: u32, buffer: &wgpu::Buffer) -> wgpu::BindGroupEntry<'_> {
+            wgpu::BindGroupEntry {
+                binding,
+                resource: buffer.as_entire_binding(),
+            }
+        }
+        fn view(binding: u32, view: &wgpu::TextureView) -> wgpu::BindGroupEntry<'_> {
+            wgpu::BindGroupEntry {
+                binding,
+                resource: wgpu::BindingResource::TextureView(view),
+            }
+        }
+        let mut entries = Vec::new();
+        if lighting.reference() {
+            entries.push(buffer(slots::IBL_BINDING_ACCUMULATION, &self.accumulation));
+        }
+        if lighting.prefiltered() {
+            let prefiltered = self.prefiltered.as_ref()?;
+            entries.extend([
+                buffer(slots::IBL_BINDING_ENVIRONMENT, &self.uniform),
+                buffer(slots::IBL_BINDING_TEXELS, &self.texels),
+                buffer(slots::IBL_BINDING_CDF, &self.cdf),
+                buffer(slots::IBL_BINDING_ALBEDO_TABLE, &prefiltered.albedo_table),
+                view(slots::IBL_BINDING_PREFILTERED, &prefiltered.radiance_view),
+                view(slots::IBL_BINDING_IRRADIANCE, &prefiltered.irradiance_view),
+                wgpu::BindGroupEntry {
+                    binding: slots::IBL_BINDING_PREFILTERED_SAMPLER,
+                    resource: wgpu::BindingResource::Sampler(&prefiltered.sampler),
+                },
+            ]);
+        }
+        if lighting.filtered() {
+            let filtered = self.filtered.as_ref()?;
+            entries.extend([
+                view(slots::IBL_BINDING_FILTERED_SOURCE, &filtered.source_view),
+                buffer(slots::IBL_BINDING_FILTERED, &filtered.constants),
+            ]);
+        }
+        Some(entries)
     }
 
     /// The map's constants, texels and sampling tables (bound by the

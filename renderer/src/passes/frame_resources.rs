@@ -287,7 +287,7 @@ impl FrameResources {
             reconstruct_values: bytemuck::Zeroable::zeroed(),
             view: constants("view uniform", std::mem::size_of::<ViewUniform>()),
             compute_fence: ComputeFence::for_device(pipelines, layout)?,
-            generation: 0,
+            generation: crate::generation::next_generation(),
         })
     }
 
@@ -334,7 +334,7 @@ impl FrameResources {
         if lights.len() > self.light_capacity {
             self.light_capacity = lights.len();
             self.lights = light_buffer(device, self.light_capacity);
-            self.generation += 1;
+            self.generation = crate::generation::next_generation();
         }
         if !lights.is_empty() {
             queue.write_buffer(&self.lights, 0, bytemuck::cast_slice(lights));
@@ -361,7 +361,7 @@ impl FrameResources {
         if self.tiles_sized_for != wanted {
             self.tile_lights = tile_buffer(device, wanted);
             self.tiles_sized_for = wanted;
-            self.generation += 1;
+            self.generation = crate::generation::next_generation();
         }
     }
 

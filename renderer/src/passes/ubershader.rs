@@ -126,57 +126,10 @@ impl UbershaderPass {
         let mut entries = self.gbuffer.bind_entries(targets, frame);
         entries.push(frame.brdf_tables().bind_entry());
         if self.environment.any() {
-            let Some(environment) = environment else {
+            let Some(bound) = environment.and_then(|e| e.bind_entries(self.environment)) else {
                 return;
             };
-            if self.environment.reference() {
-                entries.push(wgpu::BindGroupEntry {
-                    binding: slots::IBL_BINDING_ACCUMULATION,
-                    resource: environment.accumulation().as_entire_binding(),
-                });
-            }
-            if self.environment.prefiltered() {
-                let Some(prefiltered) = environment.prefiltered() else {
-                    return;
-                };
-                let (uniform, texels, cdf) = environment.map_buffers();
-                for (binding, buffer) in [
-                    (slots::IBL_BINDING_ENVIRONMENT, uniform),
-                    (slots::IBL_BINDING_TEXELS, texels),
-                    (slots::IBL_BINDING_CDF, cdf),
-                    (slots::IBL_BINDING_ALBEDO_TABLE, &prefiltered.albedo_table),
-                ] {
-                    entries.push(wgpu::BindGroupEntry {
-                        binding,
-                        resource: buffer.as_entire_binding(),
-                    });
-                }
-                entries.push(wgpu::BindGroupEntry {
-                    binding: slots::IBL_BINDING_PREFILTERED,
-                    resource: wgpu::BindingResource::TextureView(&prefiltered.radiance_view),
-                });
-                entries.push(wgpu::BindGroupEntry {
-                    binding: slots::IBL_BINDING_IRRADIANCE,
-                    resource: wgpu::BindingResource::TextureView(&prefiltered.irradiance_view),
-                });
-                entries.push(wgpu::BindGroupEntry {
-                    binding: slots::IBL_BINDING_PREFILTERED_SAMPLER,
-                    resource: wgpu::BindingResource::Sampler(&prefiltered.sampler),
-                });
-            }
-            if self.environment.filtered() {
-                let Some(filtered) = environment.filtered() else {
-                    return;
-                };
-                entries.push(wgpu::BindGroupEntry {
-                    binding: slots::IBL_BINDING_FILTERED_SOURCE,
-                    resource: wgpu::BindingResource::TextureView(&filtered.source_view),
-                });
-                entries.push(wgpu::BindGroupEntry {
-                    binding: slots::IBL_BINDING_FILTERED,
-                    resource: filtered.constants.as_entire_binding(),
-                });
-            }
+            entries.extend(bound);
         }
         entries.push(wgpu::BindGroupEntry {
             binding: slots::SHADING_BINDING_LIGHTS,

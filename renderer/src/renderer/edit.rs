@@ -229,12 +229,6 @@ impl Renderer {
             .as_ref()
             .map_or(0, EnvironmentBuffers::uploaded_bytes);
         self.environment = buffers;
-        self.passes.bind_lighting(
-            &self.device,
-            &self.targets,
-            &self.frame,
-            self.environment.as_ref(),
-        );
         Ok(written)
     }
 

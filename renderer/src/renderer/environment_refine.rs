@@ -345,6 +345,12 @@ impl Renderer {
         if !self.environment_refining(view) {
             return Ok(self.environment_estimate());
         }
+        self.passes.follow(
+            &self.device,
+            &self.targets,
+            &self.frame,
+            self.environment.as_ref(),
+        );
         let (Some(environment), Some(pass)) = (&self.environment, &self.passes.ibl) else {
             return Ok(None);
         };

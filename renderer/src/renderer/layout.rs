@@ -3,7 +3,8 @@
 //! passes once, and a layout whose passes fail to build is reported while
 //! the last good passes stay in use.
 
-use super::{Passes, Renderer};
+use super::Renderer;
+use super::pass_set::Passes;
 use crate::environment::IblPath;
 use crate::error::{RendererError, Result};
 use crate::gbuffer::{EnvironmentLighting, GbufferLayout, ModelSet};

@@ -15,16 +15,8 @@ use crate::error::{RendererError, Result};
 use crate::gbuffer::{GbufferLayout, ModelSet};
 use crate::gpu_faults::{DeviceWatch, RenderDevice, error_scoped, poll};
 use crate::gpu_scene::{GpuGeometry, GpuMaterials};
-use crate::passes::depth_copy::DepthCopyPass;
-use crate::passes::forward::ForwardPass;
 use crate::passes::frame_resources::{FrameResources, ShadingConstants, TileSettings};
-use crate::passes::geometry::GeometryPass;
-use crate::passes::light_culling::{
-    LightCullingPass, TileCulling, tile_capacity, tile_culling, tile_grid,
-};
-use crate::passes::ubershader::UbershaderPass;
-use crate::passes::view::ViewPass;
-use crate::passes::wireframe::WireframePass;
+use crate::passes::light_culling::{TileCulling, tile_capacity, tile_culling, tile_grid};
 use crate::scene::{
     Culling, Light, LightCloud, MAX_LIGHTS, Material, OrbitCamera, Scene, SceneObject,
     TextureImage, ViewSettings,
@@ -40,10 +32,11 @@ mod floor_frame;
 mod forward_frame;
 mod frame;
 mod layout;
+mod pass_set;
+use pass_set::Passes;
 mod readback;
 use crate::pass_timing::PassProfiler;
 use crate::passes::environment_buffers::EnvironmentBuffers;
-use crate::passes::ibl_reference::IblReferencePass;
 use crate::timing::GpuTimer;
 use crate::uniforms::{FrameUniform, GpuLight, ReconstructUniform, eye_space_lights};
 pub use edit::Edit;
@@ -98,95 +91,6 @@ pub struct RendererStats {
     /// batch and instanced mesh, not per object: `crate::draw_batches`); 0
     /// for a refining frame that kept the last g-buffer.
     pub geometry_draw_calls: u32,
-}
-
-/// The set of passes built for one g-buffer layout.
-struct Passes {
-    layout: GbufferLayout,
-    geometry: GeometryPass,
-    ubershader: UbershaderPass,
-    view: ViewPass,
-    wireframe: WireframePass,
-    light_culling: LightCullingPass,
-    /// The environment's reference path (layouts of scenes with an
-    /// environment only).
-    ibl: Option<IblReferencePass>,
-    /// The forward f32 reference pass, built on first
-    /// [`Renderer::render_forward`] (its pipeline counts then).
-    forward: Option<ForwardPass>,
-    /// Depth read-backs; built only for layouts that rebuild position from
-    /// depth (the CPU needs the depth to decode them).
-    depth_copy: Option<DepthCopyPass>,
-    /// The [`FrameResources::generation`] the ubershader's and light
-    /// culling's bind groups were built at.
-    bound_generation: u64,
-    /// The [`EnvironmentBuffers::generation`] they were built at.
-    bound_environment: Option<u64>,
-}
-
-impl Passes {
-    /// Builds every pass of `layout`, the view pass for `mode`; the
-    /// pipelines go through `pipelines` (counted there, also when a later
-    /// pass fails).
-    fn new(
-        pipelines: &PipelineFactory<'_>,
-        (layout, mode): (GbufferLayout, crate::scene::ViewMode),
-        targets: &RenderTargets,
-        frame: &FrameResources,
-        environment: Option<&EnvironmentBuffers>,
-    ) -> Result<Self> {
-        let device = pipelines.device();
-        let geometry = GeometryPass::new(pipelines, &layout, frame)?;
-        let ubershader = UbershaderPass::new(pipelines, &layout)?;
-        let mut view = ViewPass::new(pipelines, &layout, mode)?;
-        let wireframe = WireframePass::new(pipelines, &layout, frame)?;
-        let light_culling = LightCullingPass::new(pipelines, &layout)?;
-        let ibl = if layout.environment.reference() {
-            Some(IblReferencePass::new(pipelines, &layout)?)
-        } else {
-            None
-        };
-        view.resize(device, targets, frame);
-        let depth_copy = if layout.position_from_depth() {
-            Some(DepthCopyPass::new(pipelines, &layout)?)
-        } else {
-            None
-        };
-        let mut passes = Passes {
-            layout,
-            geometry,
-            ubershader,
-            view,
-            wireframe,
-            light_culling,
-            ibl,
-            forward: None,
-            depth_copy,
-            bound_generation: frame.generation(),
-            bound_environment: None,
-        };
-        passes.bind_lighting(device, targets, frame, environment);
-        Ok(passes)
-    }
-
-    /// Rebuilds the bind groups that hold the frame's light buffer, shading
-    /// constants and tile lists (ubershader, light culling): after new
-    /// targets, or when `frame` replaced a buffer (a new generation).
-    fn bind_lighting(
-        &mut self,
-        device: &wgpu::Device,
-        targets: &RenderTargets,
-        frame: &FrameResources,
-        environment: Option<&EnvironmentBuffers>,
-    ) {
-        self.ubershader.bind(device, targets, frame, environment);
-        self.light_culling.bind(device, targets, frame);
-        if let (Some(ibl), Some(environment)) = (&mut self.ibl, environment) {
-            ibl.bind(device, targets, frame, environment);
-        }
-        self.bound_generation = frame.generation();
-        self.bound_environment = environment.map(EnvironmentBuffers::generation);
-    }
 }
 
 /// The deferred renderer.
@@ -424,13 +328,6 @@ impl Renderer {
             .transpose()?;
         self.environment = environment;
         self.environment_progress.epoch += 1;
-        // The passes' bind groups hold the previous environment's buffers.
-        self.passes.bind_lighting(
-            &self.device,
-            &self.targets,
-            &self.frame,
-            self.environment.as_ref(),
-        );
         // A new scene may retry a layout that failed before.
         self.layout_fault = None;
         self.scene = Some(UploadedScene {
@@ -466,12 +363,6 @@ impl Renderer {
         // New targets and sums: nothing of the last frame is left to refine,
         // and a size that comes back (adaptive resolution) starts again.
         self.restart_environment();
-        self.passes.bind_lighting(
-            &self.device,
-            &self.targets,
-            &self.frame,
-            self.environment.as_ref(),
-        );
         self.passes
             .view
             .resize(&self.device, &self.targets, &self.frame);
@@ -580,20 +471,12 @@ impl Renderer {
                 environment,
             },
         );
-        if self.passes.bound_generation != self.frame.generation()
-            || self.passes.bound_environment
-                != self
-                    .environment
-                    .as_ref()
-                    .map(EnvironmentBuffers::generation)
-        {
-            self.passes.bind_lighting(
-                &self.device,
-                &self.targets,
-                &self.frame,
-                self.environment.as_ref(),
-            );
-        }
+        self.passes.follow(
+            &self.device,
+            &self.targets,
+            &self.frame,
+            self.environment.as_ref(),
+        );
         self.frame_culling = tile_mode;
         radius
     }

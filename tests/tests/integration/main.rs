@@ -10,6 +10,7 @@ mod editing;
 mod encodings;
 mod environment;
 mod environment_bright;
+mod environment_fast_paths;
 mod environment_refine;
 mod floor;
 mod forward;
