@@ -69,142 +69,185 @@ impl Renderer {
     }
 
     /// [`Renderer::apply`]; returns the bytes written outside the material
-    /// table (the tangent stream).
+    /// table (an object's transform, the tangent stream).
     fn apply_edit(&mut self, edit: Edit) -> Result<u64> {
-        let edit = match edit {
-            Edit::Environment(replacement) => return self.replace_environment(replacement),
-            Edit::EnvironmentSettings(settings) => {
-                settings.validate()?;
-                let Some(environment) = self.environment.as_mut() else {
-                    return Err(RendererError::InvalidParameter(
-                        "no environment to change the settings of".into(),
-                    ));
-                };
-                if environment.settings.source != settings.source {
-                    return Err(RendererError::InvalidParameter(format!(
-                        "the environment's source is {}, not {}: replace it with Edit::Environment",
-                        environment.settings.source.describe(),
-                        settings.source.describe()
-                    )));
-                }
-                environment.settings = *settings;
-                return Ok(0);
-            }
-            other => other,
-        };
-        let Some(scene) = self.scene.as_mut() else {
-            return Err(RendererError::InvalidParameter("no scene uploaded".into()));
-        };
-        let mut written = 0;
         match edit {
-            Edit::Material { index, material } => {
-                if index >= scene.material_values.len() {
-                    return Err(RendererError::InvalidParameter(format!(
-                        "no material {index}"
-                    )));
-                }
-                scene.materials.update(
-                    &self.device,
-                    &self.queue,
-                    &self.frame.material_layout,
-                    index,
-                    &material,
-                    &scene.textures,
-                );
-                self.frame
-                    .brdf_tables_mut()
-                    .ensure_ggx_energy(&self.queue, material.uses_multiscatter());
-                scene.material_values[index] = *material;
-                // A model the layout does not serve yet re-specializes it
-                // once, at the next frame (Renderer::ensure_layout). The set
-                // only grows while editing, so switching a model back and
-                // forth rebuilds nothing; the next upload specializes anew.
-                scene.models = scene
-                    .models
-                    .union(ModelSet::of_materials(&scene.material_values));
-            }
-            Edit::Texture { id, image } => {
-                let max = self.device.limits().max_texture_dimension_2d;
-                if image.width > max || image.height > max {
-                    return Err(RendererError::Texture {
-                        path: image.source.to_string(),
-                        reason: format!(
-                            "{}×{} exceeds the GPU's maximum texture size {max}",
-                            image.width, image.height
-                        ),
-                    });
-                }
-                if id < scene.textures.len() {
-                    scene.textures[id] = image;
-                    scene.materials.replace_texture(
-                        &self.device,
-                        &self.queue,
-                        &self.frame.material_layout,
-                        id,
-                        &scene.textures,
-                    );
-                } else if id == scene.textures.len() {
-                    scene.textures.push(image);
-                } else {
-                    return Err(RendererError::InvalidParameter(format!(
-                        "texture id {id} skips ids"
-                    )));
-                }
-            }
+            Edit::Environment(replacement) => self.replace_environment(replacement),
+            Edit::EnvironmentSettings(settings) => self.change_environment_settings(*settings),
+            Edit::Material { index, material } => self.replace_material(index, *material),
+            Edit::Texture { id, image } => self.replace_texture(id, image),
             Edit::Lights(lights) => {
+                let scene = self.uploaded_mut()?;
                 check_light_count(
                     lights.len() + scene.light_cloud.map_or(0, |c| c.count as usize),
                 )?;
                 scene.lights = lights;
                 scene.all_lights = Self::combined_lights(&scene.lights, &scene.light_cloud);
+                Ok(0)
             }
             Edit::LightCloud(cloud) => {
+                let scene = self.uploaded_mut()?;
                 check_light_count(scene.lights.len() + cloud.map_or(0, |c| c.count as usize))?;
                 scene.light_cloud = cloud;
                 scene.all_lights = Self::combined_lights(&scene.lights, &scene.light_cloud);
+                Ok(0)
             }
-            Edit::Ambient(ambient) => scene.ambient = ambient,
-            Edit::Transform { object, transform } => {
-                if let Some(o) = scene.objects.get_mut(object) {
-                    o.transform = transform;
-                    written += self.frame.transforms.write_object(
-                        &self.queue,
-                        object,
-                        &ObjectTransform::new(transform),
-                    );
-                }
+            Edit::Ambient(ambient) => {
+                self.uploaded_mut()?.ambient = ambient;
+                Ok(0)
             }
+            Edit::Transform { object, transform } => self.move_object(object, transform),
             Edit::MeshTangents {
                 mesh,
                 tangents,
                 flags,
-            } => {
-                let geometry = &mut scene.geometry;
-                let Some(placement) = geometry.plan.placements.get(mesh).copied() else {
-                    return Err(RendererError::InvalidParameter(format!("no mesh {mesh}")));
-                };
-                let stream = tangent_stream(&tangents, &flags);
-                if stream.len() != placement.vertex_count as usize {
-                    return Err(RendererError::InvalidParameter(format!(
-                        "mesh {mesh}: {} tangents for a mesh of {} vertices",
-                        tangents.len(),
-                        placement.vertex_count
-                    )));
-                }
-                let range = placement.base_vertex as usize
-                    ..(placement.base_vertex + placement.vertex_count) as usize;
-                // The GPU stream exists only while the layout has tangents.
-                if let Some(buffer) = &geometry.tangents {
-                    let bytes: &[u8] = bytemuck::cast_slice(&stream);
-                    let offset = (range.start * size_of::<[f32; 4]>()) as u64;
-                    self.queue.write_buffer(buffer, offset, bytes);
-                    written += bytes.len() as u64;
-                }
-                geometry.tangent_data[range].copy_from_slice(&stream);
-            }
-            // Applied above, before the scene is borrowed.
-            Edit::Environment(_) | Edit::EnvironmentSettings(_) => {}
+            } => self.replace_mesh_tangents(mesh, &tangents, &flags),
         }
+    }
+
+    /// The uploaded scene, or the error of an edit without one.
+    fn uploaded_mut(&mut self) -> Result<&mut super::UploadedScene> {
+        self.scene
+            .as_mut()
+            .ok_or_else(|| RendererError::InvalidParameter("no scene uploaded".into()))
+    }
+
+    /// [`Edit::EnvironmentSettings`]: the same source, other settings.
+    fn change_environment_settings(&mut self, settings: Environment) -> Result<u64> {
+        settings.validate()?;
+        let Some(environment) = self.environment.as_mut() else {
+            return Err(RendererError::InvalidParameter(
+                "no environment to change the settings of".into(),
+            ));
+        };
+        if environment.settings.source != settings.source {
+            return Err(RendererError::InvalidParameter(format!(
+                "the environment's source is {}, not {}: replace it with Edit::Environment",
+                environment.settings.source.describe(),
+                settings.source.describe()
+            )));
+        }
+        environment.settings = settings;
+        Ok(0)
+    }
+
+    /// [`Edit::Material`]: its table entry (and bind group when its
+    /// textures changed).
+    fn replace_material(&mut self, index: usize, material: Material) -> Result<u64> {
+        let Some(scene) = self.scene.as_mut() else {
+            return Err(RendererError::InvalidParameter("no scene uploaded".into()));
+        };
+        if index >= scene.material_values.len() {
+            return Err(RendererError::InvalidParameter(format!(
+                "no material {index}"
+            )));
+        }
+        scene.materials.update(
+            &self.device,
+            &self.queue,
+            &self.frame.material_layout,
+            index,
+            &material,
+            &scene.textures,
+        );
+        self.frame
+            .brdf_tables_mut()
+            .ensure_ggx_energy(&self.queue, material.uses_multiscatter());
+        scene.material_values[index] = material;
+        // A model the layout does not serve yet re-specializes it once, at
+        // the next frame (Renderer::ensure_layout). The set only grows while
+        // editing, so switching a model back and forth rebuilds nothing; the
+        // next upload specializes anew.
+        scene.models = scene
+            .models
+            .union(ModelSet::of_materials(&scene.material_values));
+        Ok(0)
+    }
+
+    /// [`Edit::Texture`]: a new texture id, or an existing one replaced
+    /// (its materials' bind groups rebuilt).
+    fn replace_texture(&mut self, id: TextureId, image: TextureImage) -> Result<u64> {
+        let Some(scene) = self.scene.as_mut() else {
+            return Err(RendererError::InvalidParameter("no scene uploaded".into()));
+        };
+        let max = self.device.limits().max_texture_dimension_2d;
+        if image.width > max || image.height > max {
+            return Err(RendererError::Texture {
+                path: image.source.to_string(),
+                reason: format!(
+                    "{}×{} exceeds the GPU's maximum texture size {max}",
+                    image.width, image.height
+                ),
+            });
+        }
+        if id < scene.textures.len() {
+            scene.textures[id] = image;
+            scene.materials.replace_texture(
+                &self.device,
+                &self.queue,
+                &self.frame.material_layout,
+                id,
+                &scene.textures,
+            );
+        } else if id == scene.textures.len() {
+            scene.textures.push(image);
+        } else {
+            return Err(RendererError::InvalidParameter(format!(
+                "texture id {id} skips ids"
+            )));
+        }
+        Ok(0)
+    }
+
+    /// [`Edit::Transform`]: the object's transform entry.
+    fn move_object(&mut self, object: usize, transform: Mat4) -> Result<u64> {
+        let Some(scene) = self.scene.as_mut() else {
+            return Err(RendererError::InvalidParameter("no scene uploaded".into()));
+        };
+        let Some(o) = scene.objects.get_mut(object) else {
+            return Ok(0);
+        };
+        o.transform = transform;
+        Ok(self.frame.transforms.write_object(
+            &self.queue,
+            object,
+            &ObjectTransform::new(transform),
+        ))
+    }
+
+    /// [`Edit::MeshTangents`]: the mesh's range of the tangent stream.
+    fn replace_mesh_tangents(
+        &mut self,
+        mesh: usize,
+        tangents: &[glam::Vec4],
+        flags: &[bool],
+    ) -> Result<u64> {
+        let Some(scene) = self.scene.as_mut() else {
+            return Err(RendererError::InvalidParameter("no scene uploaded".into()));
+        };
+        let geometry = &mut scene.geometry;
+        let Some(placement) = geometry.plan.placements.get(mesh).copied() else {
+            return Err(RendererError::InvalidParameter(format!("no mesh {mesh}")));
+        };
+        let stream = tangent_stream(tangents, flags);
+        if stream.len() != placement.vertex_count as usize {
+            return Err(RendererError::InvalidParameter(format!(
+                "mesh {mesh}: {} tangents for a mesh of {} vertices",
+                tangents.len(),
+                placement.vertex_count
+            )));
+        }
+        let range = placement.base_vertex as usize
+            ..(placement.base_vertex + placement.vertex_count) as usize;
+        let mut written = 0;
+        // The GPU stream exists only while the layout has tangents.
+        if let Some(buffer) = &geometry.tangents {
+            let bytes: &[u8] = bytemuck::cast_slice(&stream);
+            let offset = (range.start * size_of::<[f32; 4]>()) as u64;
+            self.queue.write_buffer(buffer, offset, bytes);
+            written += bytes.len() as u64;
+        }
+        geometry.tangent_data[range].copy_from_slice(&stream);
         Ok(written)
     }
 

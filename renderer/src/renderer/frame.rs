@@ -17,40 +17,7 @@ impl Renderer {
     pub fn render(&mut self, camera: &OrbitCamera, view: &ViewSettings) -> Result<&wgpu::Texture> {
         self.check_device("rendering a frame")?;
         self.profiler.begin_frame();
-        self.ensure_layout(view)?;
-        let quantization = view.mode == ViewMode::QuantizationError;
-        if quantization {
-            self.ensure_forward()?;
-        }
-        self.ensure_view_mode(view.mode)?;
-        self.ensure_surface_pipelines()?;
-        let size = self.size();
-        let radius = self.write_frame_uniforms(
-            camera,
-            FrameOptions {
-                culling: view.culling,
-                spp: view.spp.max(1),
-                environment_only: view.environment_only,
-            },
-        );
-        self.ensure_culling_pipeline()?;
-        // Redrawing refined sums of an unchanged frame: the g-buffer and the
-        // light tiles already hold it (two thirds of such a frame's time at
-        // the editor's size on lavapipe: 165 ms → 47 ms).
-        let gbuffer_current = self.gbuffer_is_current(camera, view);
-        let passes = &mut self.passes;
-        self.frame.write_view(
-            &self.queue,
-            &ViewUniform {
-                exposure: view.exposure,
-                position_scale: radius * 2.0 + camera.distance,
-                tonemap: view.tonemap.id(),
-                ibl_error_valid: u32::from(
-                    passes.layout.environment == crate::gbuffer::EnvironmentLighting::Compare,
-                ),
-            },
-        );
-
+        let gbuffer_current = self.prepare_frame(camera, view)?;
         // The frame's own validation errors are caught here, whoever owns the
         // device's uncaptured-error handler (eframe's device is shared).
         let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
@@ -64,79 +31,7 @@ impl Renderer {
             timer.start(&mut encoder);
         }
         self.profiler.collect(self.queue.get_timestamp_period());
-        let profiler = &self.profiler;
-        if gbuffer_current {
-            self.stats.geometry_draw_calls = 0;
-        } else {
-            let mut encoder = profiler.scope(FramePass::Geometry, &mut encoder);
-            self.stats.geometry_draw_calls = match &self.scene {
-                Some(scene) => passes.geometry.encode(
-                    &mut encoder,
-                    &self.targets,
-                    &self.frame,
-                    &scene.geometry,
-                    &scene.materials,
-                ),
-                None => 0,
-            };
-            passes
-                .geometry
-                .clear_silhouette(&mut encoder, &self.targets);
-        }
-        if let Some(mode) = self.frame_culling
-            && !gbuffer_current
-        {
-            let mut encoder = profiler.scope(FramePass::LightCulling, &mut encoder);
-            passes
-                .light_culling
-                .encode(&mut encoder, &self.targets, &self.frame, mode);
-        }
-        if let Some(environment) = &self.environment
-            && std::mem::take(&mut self.environment_progress.clear)
-        {
-            environment.clear(&mut encoder);
-        }
-        if let Some(ibl) = &passes.ibl
-            && let Some(dispatch) = self.environment_progress.frame_dispatch
-        {
-            let mut encoder = profiler.scope(FramePass::EnvironmentReference, &mut encoder);
-            ibl.encode(&mut encoder, &self.targets, &self.frame, dispatch);
-        }
-        {
-            let mut encoder = profiler.scope(FramePass::Lighting, &mut encoder);
-            passes.ubershader.encode(&mut encoder, &self.targets);
-        }
-        if quantization && let (Some(forward), Some(scene)) = (passes.forward.as_mut(), &self.scene)
-        {
-            forward.encode(
-                &self.device,
-                &mut profiler.scope(FramePass::Forward, &mut encoder),
-                size,
-                &self.frame,
-                scene.background,
-                &scene.geometry,
-                &scene.materials,
-            );
-            if let Some(normal) = forward.normal_view() {
-                passes
-                    .view
-                    .bind_reference_normal(&self.device, &self.targets, &self.frame, normal);
-            }
-        }
-        {
-            let mut encoder = profiler.scope(FramePass::View, &mut encoder);
-            passes.view.encode(&mut encoder, &self.targets);
-        }
-        if view.wireframe
-            && let Some(scene) = &self.scene
-        {
-            passes.wireframe.encode(
-                &mut profiler.scope(FramePass::Wireframe, &mut encoder),
-                &self.targets,
-                &self.frame,
-                &scene.geometry,
-            );
-        }
+        self.encode_passes(&mut encoder, view, gbuffer_current);
         let timed = self.timer.as_ref().is_some_and(|t| t.end(&mut encoder));
         self.profiler.resolve(&mut encoder);
         self.queue.submit([encoder.finish()]);
@@ -155,6 +50,139 @@ impl Renderer {
         }
         self.record_frame_inputs(camera, view);
         Ok(&self.targets.output.0)
+    }
+
+    /// Everything a frame needs before its passes are encoded: the layout,
+    /// pipelines and bind groups `view` asks for, and the frame's and the
+    /// view's uniforms. Returns whether the g-buffer (and the light tiles)
+    /// already hold this frame: redrawing refined sums of an unchanged
+    /// frame skips them (two thirds of such a frame's time at the editor's
+    /// size on lavapipe: 165 ms → 47 ms).
+    fn prepare_frame(&mut self, camera: &OrbitCamera, view: &ViewSettings) -> Result<bool> {
+        self.ensure_layout(view)?;
+        if view.mode == ViewMode::QuantizationError {
+            self.ensure_forward()?;
+        }
+        self.ensure_view_mode(view.mode)?;
+        self.ensure_surface_pipelines()?;
+        let radius = self.write_frame_uniforms(
+            camera,
+            FrameOptions {
+                culling: view.culling,
+                spp: view.spp.max(1),
+                environment_only: view.environment_only,
+            },
+        );
+        self.ensure_culling_pipeline()?;
+        let gbuffer_current = self.gbuffer_is_current(camera, view);
+        self.frame.write_view(
+            &self.queue,
+            &ViewUniform {
+                exposure: view.exposure,
+                position_scale: radius * 2.0 + camera.distance,
+                tonemap: view.tonemap.id(),
+                ibl_error_valid: u32::from(
+                    self.passes.layout.environment == crate::gbuffer::EnvironmentLighting::Compare,
+                ),
+            },
+        );
+        Ok(gbuffer_current)
+    }
+
+    /// The frame's passes, in order, each in its profiler scope: geometry
+    /// with the silhouette clear and light culling (unless the g-buffer is
+    /// `gbuffer_current`), the environment's reference samples, lighting,
+    /// the forward reference (quantization-error view), view, wireframe.
+    fn encode_passes(
+        &mut self,
+        encoder: &mut wgpu::CommandEncoder,
+        view: &ViewSettings,
+        gbuffer_current: bool,
+    ) {
+        if gbuffer_current {
+            self.stats.geometry_draw_calls = 0;
+        } else {
+            self.encode_gbuffer(encoder);
+        }
+        let size = self.size();
+        let passes = &mut self.passes;
+        let profiler = &self.profiler;
+        if let Some(environment) = &self.environment
+            && std::mem::take(&mut self.environment_progress.clear)
+        {
+            environment.clear(encoder);
+        }
+        if let Some(ibl) = &passes.ibl
+            && let Some(dispatch) = self.environment_progress.frame_dispatch
+        {
+            let mut encoder = profiler.scope(FramePass::EnvironmentReference, encoder);
+            ibl.encode(&mut encoder, &self.targets, &self.frame, dispatch);
+        }
+        {
+            let mut encoder = profiler.scope(FramePass::Lighting, encoder);
+            passes.ubershader.encode(&mut encoder, &self.targets);
+        }
+        if view.mode == ViewMode::QuantizationError
+            && let (Some(forward), Some(scene)) = (passes.forward.as_mut(), &self.scene)
+        {
+            forward.encode(
+                &self.device,
+                &mut profiler.scope(FramePass::Forward, encoder),
+                size,
+                &self.frame,
+                scene.background,
+                &scene.geometry,
+                &scene.materials,
+            );
+            if let Some(normal) = forward.normal_view() {
+                passes
+                    .view
+                    .bind_reference_normal(&self.device, &self.targets, &self.frame, normal);
+            }
+        }
+        {
+            let mut encoder = profiler.scope(FramePass::View, encoder);
+            passes.view.encode(&mut encoder, &self.targets);
+        }
+        if view.wireframe
+            && let Some(scene) = &self.scene
+        {
+            passes.wireframe.encode(
+                &mut profiler.scope(FramePass::Wireframe, encoder),
+                &self.targets,
+                &self.frame,
+                &scene.geometry,
+            );
+        }
+    }
+
+    /// The g-buffer's passes: geometry with the silhouette clear, then the
+    /// light culling of the frame's tiles.
+    fn encode_gbuffer(&mut self, encoder: &mut wgpu::CommandEncoder) {
+        let passes = &mut self.passes;
+        let profiler = &self.profiler;
+        {
+            let mut encoder = profiler.scope(FramePass::Geometry, encoder);
+            self.stats.geometry_draw_calls = match &self.scene {
+                Some(scene) => passes.geometry.encode(
+                    &mut encoder,
+                    &self.targets,
+                    &self.frame,
+                    &scene.geometry,
+                    &scene.materials,
+                ),
+                None => 0,
+            };
+            passes
+                .geometry
+                .clear_silhouette(&mut encoder, &self.targets);
+        }
+        if let Some(mode) = self.frame_culling {
+            let mut encoder = profiler.scope(FramePass::LightCulling, encoder);
+            passes
+                .light_culling
+                .encode(&mut encoder, &self.targets, &self.frame, mode);
+        }
     }
 
     /// The output texture of the last frame.
