@@ -422,6 +422,12 @@ impl GbufferLayout {
     /// WGSL declarations for this layout: slot locations and bindings,
     /// and the storage type with its pack/unpack functions.
     pub fn wgsl_constants(&self) -> String {
+        self.wgsl_slot_constants() + &self.wgsl_vertex_input() + &self.wgsl_texels()
+    }
+
+    /// The slots' bindings and locations, the normal encoding and storage,
+    /// and which slots the layout allocates.
+    fn wgsl_slot_constants(&self) -> String {
         let mut out = String::new();
         for slot in GbufferSlot::ALL {
             out += &format!(
@@ -465,14 +471,20 @@ impl GbufferLayout {
             "const GBUFFER_HAS_MATERIAL2: bool = {};\n",
             self.allocates(GbufferSlot::Material2)
         );
-        // The mesh vertex input: the tangent stream only where a model
-        // needs it (surface.wgsl reads it through `vertex_tangent`).
-        out += "struct VertexInput {\n\
+        out
+    }
+
+    /// The mesh vertex input: the tangent stream only where a model needs
+    /// it (surface.wgsl reads it through `vertex_tangent`).
+    fn wgsl_vertex_input(&self) -> String {
+        let mut out = String::from(
+            "struct VertexInput {\n\
                 @location(VERTEX_LOCATION_POSITION) position: vec3<f32>,\n\
                 @location(VERTEX_LOCATION_NORMAL) normal: vec3<f32>,\n\
                 @location(VERTEX_LOCATION_UV) uv: vec2<f32>,\n\
                 @location(VERTEX_LOCATION_OBJECT) object: u32,\n\
-                @location(VERTEX_LOCATION_INSTANCE) instance: u32,\n";
+                @location(VERTEX_LOCATION_INSTANCE) instance: u32,\n",
+        );
         if self.has_tangents() {
             out += "@location(VERTEX_LOCATION_TANGENT) tangent: vec4<f32>,\n\
                     }\n\
@@ -481,6 +493,13 @@ impl GbufferLayout {
             out += "}\n\
                     fn vertex_tangent(in: VertexInput) -> vec4<f32> { return vec4<f32>(0.0); }\n";
         }
+        out
+    }
+
+    /// The storage type of a texel with its store and fetch, the radiance
+    /// slot's largest value and the position slot's texel.
+    fn wgsl_texels(&self) -> String {
+        let mut out = String::new();
         if self.stores_bits() {
             out += "alias GbufferTexel = vec4<u32>;\n\
                     alias GbufferScalar = u32;\n\

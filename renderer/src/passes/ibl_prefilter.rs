@@ -170,6 +170,57 @@ impl IblPrefilterPass {
         })
     }
 
+    /// Draws level `level` of `chain` from the source (its view and
+    /// sampler) with the level's constants.
+    fn draw_level(
+        &self,
+        device: &wgpu::Device,
+        encoder: &mut wgpu::CommandEncoder,
+        (chain, level): (&wgpu::Texture, u32),
+        (source_view, sampler): (&wgpu::TextureView, &wgpu::Sampler),
+        uniform: &PrefilterLevelUniform,
+    ) {
+        use wgpu::util::DeviceExt as _;
+        let buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("environment prefilter level"),
+            contents: bytemuck::bytes_of(uniform),
+            usage: wgpu::BufferUsages::UNIFORM,
+        });
+        let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("environment prefilter"),
+            layout: &self.bind_group_layout,
+            entries: &[
+                wgpu::BindGroupEntry {
+                    binding: 0,
+                    resource: wgpu::BindingResource::TextureView(source_view),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 1,
+                    resource: wgpu::BindingResource::Sampler(sampler),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 2,
+                    resource: buffer.as_entire_binding(),
+                },
+            ],
+        });
+        let target = chain.create_view(&wgpu::TextureViewDescriptor {
+            label: Some("environment prefiltered level"),
+            base_mip_level: level,
+            mip_level_count: Some(1),
+            ..Default::default()
+        });
+        let mut pass = begin_render_pass(
+            encoder,
+            "environment prefilter",
+            &[cleared_colour(&target, wgpu::Color::TRANSPARENT)],
+            None,
+        );
+        pass.set_pipeline(&self.pipeline);
+        pass.set_bind_group(0, &bind_group, &[]);
+        pass.draw(0..3, 0..1);
+    }
+
     /// Builds the prefiltered resources of `map` (waits for the GPU, so
     /// the time it reports is the chain's). The draws are one scope of
     /// `profiler` (timestamps read back with the next frame's timings).
@@ -196,78 +247,21 @@ impl IblPrefilterPass {
             .collect();
         let source = upload_texture(device, queue, "environment source", &levels);
         let source_view = source.create_view(&wgpu::TextureViewDescriptor::default());
-        let (base_width, base_height) = level_size(0);
-        let chain = device.create_texture(&wgpu::TextureDescriptor {
-            label: Some("environment prefiltered radiance"),
-            size: wgpu::Extent3d {
-                width: base_width,
-                height: base_height,
-                depth_or_array_layers: 1,
-            },
-            mip_level_count: PREFILTER_LEVELS,
-            sample_count: 1,
-            dimension: wgpu::TextureDimension::D2,
-            format: PREFILTER_FORMAT,
-            usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::RENDER_ATTACHMENT,
-            view_formats: &[],
-        });
+        let chain = chain_texture(device);
         let sampler = equirect_sampler(device);
-        let source_texel_solid_angle =
-            (4.0 * std::f64::consts::PI / (f64::from(map.width) * f64::from(map.height))) as f32;
         let mut frame_encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
             label: Some("environment prefilter"),
         });
         let mut encoder = profiler.scope(FramePass::EnvironmentPrefilter, &mut frame_encoder);
         for level in 0..PREFILTER_LEVELS {
-            let (width, height) = level_size(level);
-            let roughness = level_roughness(level);
-            let uniform = PrefilterLevelUniform {
-                alpha: roughness * roughness,
-                mirror_lod: (map.width as f32 / width as f32).log2().max(0.0),
-                source_texel_solid_angle,
-                source_max_lod: (mips.len() - 1) as f32,
-                width: width as f32,
-                height: height as f32,
-                _pad: [0.0; 2],
-            };
-            let buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-                label: Some("environment prefilter level"),
-                contents: bytemuck::bytes_of(&uniform),
-                usage: wgpu::BufferUsages::UNIFORM,
-            });
-            let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-                label: Some("environment prefilter"),
-                layout: &self.bind_group_layout,
-                entries: &[
-                    wgpu::BindGroupEntry {
-                        binding: 0,
-                        resource: wgpu::BindingResource::TextureView(&source_view),
-                    },
-                    wgpu::BindGroupEntry {
-                        binding: 1,
-                        resource: wgpu::BindingResource::Sampler(&sampler),
-                    },
-                    wgpu::BindGroupEntry {
-                        binding: 2,
-                        resource: buffer.as_entire_binding(),
-                    },
-                ],
-            });
-            let target = chain.create_view(&wgpu::TextureViewDescriptor {
-                label: Some("environment prefiltered level"),
-                base_mip_level: level,
-                mip_level_count: Some(1),
-                ..Default::default()
-            });
-            let mut pass = begin_render_pass(
+            let uniform = PrefilterLevelUniform::of_level(level, map, mips.len());
+            self.draw_level(
+                device,
                 &mut encoder,
-                "environment prefilter",
-                &[cleared_colour(&target, wgpu::Color::TRANSPARENT)],
-                None,
+                (&chain, level),
+                (&source_view, &sampler),
+                &uniform,
             );
-            pass.set_pipeline(&self.pipeline);
-            pass.set_bind_group(0, &bind_group, &[]);
-            pass.draw(0..3, 0..1);
         }
         drop(encoder);
         let started = Instant::now();
@@ -279,12 +273,6 @@ impl IblPrefilterPass {
         )?;
         let gpu_ms = started.elapsed().as_secs_f64() * 1e3;
 
-        let bytes: u64 = (0..PREFILTER_LEVELS)
-            .map(|l| {
-                let (w, h) = level_size(l);
-                u64::from(w) * u64::from(h) * 8
-            })
-            .sum();
         let times = PrefilterTimes {
             cpu_ms,
             gpu_ms,
@@ -313,7 +301,56 @@ impl IblPrefilterPass {
                 usage: wgpu::BufferUsages::STORAGE,
             }),
             times,
-            bytes,
+            bytes: chain_bytes(),
         })
     }
+}
+
+/// Bytes of the prefiltered chain, every level (8 bytes a texel).
+fn chain_bytes() -> u64 {
+    (0..PREFILTER_LEVELS)
+        .map(|l| {
+            let (w, h) = level_size(l);
+            u64::from(w) * u64::from(h) * 8
+        })
+        .sum()
+}
+
+impl PrefilterLevelUniform {
+    /// The constants of chain level `level` drawn from `map` and its
+    /// `source_levels` mips.
+    fn of_level(level: u32, map: &EnvironmentMap, source_levels: usize) -> Self {
+        let (width, height) = level_size(level);
+        let roughness = level_roughness(level);
+        let source_texel_solid_angle =
+            (4.0 * std::f64::consts::PI / (f64::from(map.width) * f64::from(map.height))) as f32;
+        PrefilterLevelUniform {
+            alpha: roughness * roughness,
+            mirror_lod: (map.width as f32 / width as f32).log2().max(0.0),
+            source_texel_solid_angle,
+            source_max_lod: (source_levels - 1) as f32,
+            width: width as f32,
+            height: height as f32,
+            _pad: [0.0; 2],
+        }
+    }
+}
+
+/// The prefiltered radiance chain: every level, each drawn into.
+fn chain_texture(device: &wgpu::Device) -> wgpu::Texture {
+    let (base_width, base_height) = level_size(0);
+    device.create_texture(&wgpu::TextureDescriptor {
+        label: Some("environment prefiltered radiance"),
+        size: wgpu::Extent3d {
+            width: base_width,
+            height: base_height,
+            depth_or_array_layers: 1,
+        },
+        mip_level_count: PREFILTER_LEVELS,
+        sample_count: 1,
+        dimension: wgpu::TextureDimension::D2,
+        format: PREFILTER_FORMAT,
+        usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::RENDER_ATTACHMENT,
+        view_formats: &[],
+    })
 }
