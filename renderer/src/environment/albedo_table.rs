@@ -80,18 +80,18 @@ const fn slices_before(index: usize) -> u32 {
 /// Slices in all, in [`AlbedoTable::entries`] order.
 pub const ALBEDO_SLICES: u32 = slices_before(MODELS.len());
 
-/// The model whose slices `model` reads (itself, or the one it names with
+/// The model whose slices `spec` reads (itself, or the one it names with
 /// [`AlbedoSlices::SameAs`]).
-fn slice_owner(model: MaterialModel) -> MaterialModel {
-    match model.spec().albedo_slices {
-        AlbedoSlices::SameAs(owner) => owner,
-        _ => model,
+fn slice_owner(spec: &MaterialModelSpec) -> &MaterialModelSpec {
+    match spec.albedo_slices {
+        AlbedoSlices::SameAs(owner) => owner.spec(),
+        _ => spec,
     }
 }
 
 /// The first slice `model` reads (its owner's; 0 for a model without any).
 pub fn first_slice(model: MaterialModel) -> u32 {
-    slices_before(slice_owner(model) as usize)
+    slices_before(slice_owner(model.spec()).model as usize)
 }
 
 /// The model owning `slice` and the slice's index among that model's.
@@ -170,10 +170,7 @@ pub fn wgsl_module(models: &[MaterialModelSpec]) -> String {
          fn ibl_specular_albedo(p: BrdfParams, nv: f32, r: f32) -> vec3<f32> {\n    switch p.model {\n",
     );
     out += &crate::material_models::wgsl::model_switch_cases(models, |spec| {
-        let owner = match spec.albedo_slices {
-            AlbedoSlices::SameAs(owner) => owner.spec(),
-            _ => spec,
-        };
+        let owner = slice_owner(spec);
         let slice = format!("ALBEDO_SLICE_{}", owner.wgsl_name());
         match owner.albedo_slices {
             AlbedoSlices::None | AlbedoSlices::SameAs(_) => "vec3<f32>(0.0)".to_owned(),
@@ -418,8 +415,8 @@ mod tests {
                         spec.model
                     )
                 });
-            let owner = slice_owner(spec.model);
-            let lobe = owner.spec().albedo_slices != AlbedoSlices::None;
+            let owner = slice_owner(&spec);
+            let lobe = owner.albedo_slices != AlbedoSlices::None;
             assert_eq!(
                 line.contains(&format!("ALBEDO_SLICE_{}", owner.wgsl_name())),
                 lobe,

@@ -107,9 +107,7 @@ impl Renderer {
 
     /// The uploaded scene, or the error of an edit without one.
     fn uploaded_mut(&mut self) -> Result<&mut super::UploadedScene> {
-        self.scene
-            .as_mut()
-            .ok_or_else(|| RendererError::InvalidParameter("no scene uploaded".into()))
+        self.scene.as_mut().ok_or_else(no_scene)
     }
 
     /// [`Edit::EnvironmentSettings`]: the same source, other settings.
@@ -134,9 +132,7 @@ impl Renderer {
     /// [`Edit::Material`]: its table entry (and bind group when its
     /// textures changed).
     fn replace_material(&mut self, index: usize, material: Material) -> Result<u64> {
-        let Some(scene) = self.scene.as_mut() else {
-            return Err(RendererError::InvalidParameter("no scene uploaded".into()));
-        };
+        let scene = self.scene.as_mut().ok_or_else(no_scene)?;
         if index >= scene.material_values.len() {
             return Err(RendererError::InvalidParameter(format!(
                 "no material {index}"
@@ -167,9 +163,7 @@ impl Renderer {
     /// [`Edit::Texture`]: a new texture id, or an existing one replaced
     /// (its materials' bind groups rebuilt).
     fn replace_texture(&mut self, id: TextureId, image: TextureImage) -> Result<u64> {
-        let Some(scene) = self.scene.as_mut() else {
-            return Err(RendererError::InvalidParameter("no scene uploaded".into()));
-        };
+        let scene = self.scene.as_mut().ok_or_else(no_scene)?;
         let max = self.device.limits().max_texture_dimension_2d;
         if image.width > max || image.height > max {
             return Err(RendererError::Texture {
@@ -201,9 +195,7 @@ impl Renderer {
 
     /// [`Edit::Transform`]: the object's transform entry.
     fn move_object(&mut self, object: usize, transform: Mat4) -> Result<u64> {
-        let Some(scene) = self.scene.as_mut() else {
-            return Err(RendererError::InvalidParameter("no scene uploaded".into()));
-        };
+        let scene = self.scene.as_mut().ok_or_else(no_scene)?;
         let Some(o) = scene.objects.get_mut(object) else {
             return Ok(0);
         };
@@ -222,9 +214,7 @@ impl Renderer {
         tangents: &[glam::Vec4],
         flags: &[bool],
     ) -> Result<u64> {
-        let Some(scene) = self.scene.as_mut() else {
-            return Err(RendererError::InvalidParameter("no scene uploaded".into()));
-        };
+        let scene = self.scene.as_mut().ok_or_else(no_scene)?;
         let geometry = &mut scene.geometry;
         let Some(placement) = geometry.plan.placements.get(mesh).copied() else {
             return Err(RendererError::InvalidParameter(format!("no mesh {mesh}")));
@@ -282,4 +272,9 @@ impl Renderer {
         }
         all
     }
+}
+
+/// The error of an edit to a renderer without an uploaded scene.
+fn no_scene() -> RendererError {
+    RendererError::InvalidParameter("no scene uploaded".into())
 }
