@@ -7,6 +7,7 @@
 //! (scene, size; `WGPU_BACKEND` picks the backend as in `frame_time`).
 
 use std::time::Instant;
+use ubershade_renderer::RendererOptions;
 
 use ubershade_renderer::Renderer;
 use ubershade_renderer::builtin::builtin_scene;
@@ -61,10 +62,14 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     phases.mark("builtin scene");
     let gpu = GpuContext::headless_from_env()?;
     phases.mark("GpuContext::headless");
-    let mut renderer = Renderer::for_scene(&gpu, &scene, scene.view, width, height)?;
-    phases.mark("Renderer::for_scene");
+    let mut renderer = Renderer::new(
+        &gpu.render_device(),
+        RendererOptions::for_scene(&scene, scene.view, width, height),
+    )?;
+    renderer.upload(&scene)?;
+    phases.mark("Renderer::new + upload");
     renderer.render(&scene.camera, &scene.view)?;
-    renderer.wait_idle()?;
+    renderer.gpu().wait_idle()?;
     phases.mark("first render + wait_idle");
     phases.total();
     println!("{} | {scene_name} | {width}x{height}", gpu.describe());

@@ -6,6 +6,7 @@
 //! (scene, light count — 0 keeps the scene's lights —, size, frames).
 
 use std::time::Instant;
+use ubershade_renderer::RendererOptions;
 
 use ubershade_renderer::Renderer;
 use ubershade_renderer::builtin::builtin_scene;
@@ -27,16 +28,20 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         scene.set_light_cloud_count(lights);
     }
     let gpu = GpuContext::headless_from_env()?;
-    let mut renderer = Renderer::for_scene(&gpu, &scene, scene.view, width, height)?;
+    let mut renderer = Renderer::new(
+        &gpu.render_device(),
+        RendererOptions::for_scene(&scene, scene.view, width, height),
+    )?;
+    renderer.upload(&scene)?;
     for _ in 0..3 {
         renderer.render(&scene.camera, &scene.view)?;
-        renderer.wait_idle()?;
+        renderer.gpu().wait_idle()?;
     }
     let mut times = Vec::with_capacity(frames);
     for _ in 0..frames {
         let start = Instant::now();
         renderer.render(&scene.camera, &scene.view)?;
-        renderer.wait_idle()?;
+        renderer.gpu().wait_idle()?;
         times.push(start.elapsed().as_secs_f64() * 1e3);
     }
     times.sort_by(f64::total_cmp);

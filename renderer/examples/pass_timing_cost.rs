@@ -1,5 +1,5 @@
 //! What the per-pass timestamps cost (not a test): renders a built-in
-//! scene headless with `Renderer::set_pass_timing` on and off, alternating
+//! scene headless with `FrameTiming::set_pass_timing` on and off, alternating
 //! every `BATCH` frames so that a machine's changing load falls on both,
 //! and prints the median wall time of a frame (render + wait for the GPU)
 //! and the median whole-frame GPU time (`GpuTimer`) of each, and the last
@@ -9,6 +9,7 @@
 //! (scene, size, rounds of `BATCH` frames on and `BATCH` off).
 
 use std::time::Instant;
+use ubershade_renderer::RendererOptions;
 
 use ubershade_renderer::Renderer;
 use ubershade_renderer::builtin::builtin_scene;
@@ -34,21 +35,25 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
 
     let scene = builtin_scene(scene_name)?;
     let gpu = GpuContext::headless_from_env()?;
-    let mut renderer = Renderer::for_scene(&gpu, &scene, scene.view, width, height)?;
+    let mut renderer = Renderer::new(
+        &gpu.render_device(),
+        RendererOptions::for_scene(&scene, scene.view, width, height),
+    )?;
+    renderer.upload(&scene)?;
     for _ in 0..3 {
         renderer.render(&scene.camera, &scene.view)?;
-        renderer.finish_frame_gpu_ms()?;
+        renderer.timing_mut().finish_frame_gpu_ms()?;
     }
     // [off, on]: wall ms, GPU frame ms.
     let mut wall = [Vec::new(), Vec::new()];
     let mut frame_gpu = [Vec::new(), Vec::new()];
     for _ in 0..rounds {
         for on in [false, true] {
-            renderer.set_pass_timing(on)?;
+            renderer.timing_mut().set_pass_timing(on)?;
             for _ in 0..BATCH {
                 let start = Instant::now();
                 renderer.render(&scene.camera, &scene.view)?;
-                let gpu_ms = renderer.finish_frame_gpu_ms()?;
+                let gpu_ms = renderer.timing_mut().finish_frame_gpu_ms()?;
                 wall[usize::from(on)].push(start.elapsed().as_secs_f64() * 1e3);
                 if let Some(ms) = gpu_ms {
                     frame_gpu[usize::from(on)].push(f64::from(ms));
@@ -57,6 +62,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         }
     }
     let passes = renderer
+        .timing()
         .pass_timings()
         .map(|t| {
             t.iter()

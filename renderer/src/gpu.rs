@@ -94,7 +94,7 @@ impl GpuContext {
         GpuContext::headless(wgpu::Backends::from_env().unwrap_or(wgpu::Backends::all()))
     }
 
-    /// The device, queue and watch, for [`crate::Renderer::on_device`].
+    /// The device, queue and watch, for [`crate::Renderer::new`].
     pub fn render_device(&self) -> RenderDevice {
         RenderDevice {
             device: self.device.clone(),

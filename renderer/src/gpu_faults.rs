@@ -182,4 +182,40 @@ impl RenderDevice {
             watch,
         }
     }
+
+    /// Why the device was lost, once it was. A lost device cannot be used
+    /// again: rebuild the renderer on a new device (the editor does, from
+    /// the scene it keeps).
+    pub fn device_lost(&self) -> Option<String> {
+        // The device-lost callback runs from a poll; a poll that fails is
+        // itself a sign of a lost device.
+        let polled = poll(&self.device, wgpu::PollType::Poll, "polling the GPU");
+        self.watch
+            .lost()
+            .or_else(|| polled.err().map(|e| e.to_string()))
+    }
+
+    /// Polls the device (which runs its device-lost callback) and fails,
+    /// naming `doing`, if it was lost.
+    pub(crate) fn check_device(&self, doing: &str) -> Result<()> {
+        poll(&self.device, wgpu::PollType::Poll, doing)?;
+        self.watch.check_lost(doing)
+    }
+
+    /// How many uncaptured wgpu errors (outside the renderer's error
+    /// scopes) the device has reported since its watch was installed: 0 in
+    /// a healthy run.
+    pub fn uncaptured_error_count(&self) -> u64 {
+        self.watch.error_count()
+    }
+
+    /// Waits for the GPU to finish submitted work.
+    pub fn wait_idle(&self) -> Result<()> {
+        self.watch.check_lost("waiting for the GPU")?;
+        poll(
+            &self.device,
+            wgpu::PollType::wait_indefinitely(),
+            "waiting for the GPU failed",
+        )
+    }
 }

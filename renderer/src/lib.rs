@@ -41,4 +41,7 @@ pub mod timing;
 pub mod uniforms;
 pub mod vertex_streams;
 
-pub use renderer::{Edit, Renderer, RendererConfig, RendererStats};
+pub use renderer::{
+    Edit, EnvironmentProgress, EnvironmentStatus, FrameTiming, Readback, Renderer, RendererOptions,
+    RendererStats, UploadedScene,
+};

@@ -3,7 +3,7 @@
 //! and two encoder timestamps) around each pass of [`crate::Renderer::render`]
 //! and around the environment prefilter's draws, resolves the queries at the
 //! end of the frame and reads them back without blocking: the figures
-//! [`crate::Renderer::pass_timings`] returns are one to three frames old.
+//! [`crate::FrameTiming::pass_timings`] returns are one to three frames old.
 //! The frame's total stays with [`crate::timing::GpuTimer`] (the bench's
 //! number).
 //!

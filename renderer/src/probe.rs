@@ -76,7 +76,7 @@ pub fn probe_pixel(renderer: &Renderer, x: u32, y: u32) -> Result<PixelProbe> {
             "pixel probe at ({x}, {y}) lies outside the {width}x{height} viewport"
         )));
     }
-    let gbuffer = renderer.read_gbuffer_all()?;
+    let gbuffer = renderer.readback().gbuffer_all()?;
     let i = y as usize * gbuffer.width as usize + x as usize;
     if i >= gbuffer.len() {
         return Err(RendererError::Gpu(format!(
@@ -122,6 +122,7 @@ fn decode(x: u32, y: u32, surface: Surface, final_texel: [f32; 4]) -> PixelProbe
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::RendererOptions;
     use crate::builtin::builtin_scene;
     use crate::gpu::GpuContext;
     use crate::reference::deferred::{shade, unpack};
@@ -184,8 +185,13 @@ mod tests {
         camera: &crate::scene::OrbitCamera,
         probe: &PixelProbe,
     ) -> TestResult {
-        let lights = renderer.eye_space_lights(camera);
-        let (ambient, background) = renderer.ambient_and_background();
+        let lights = renderer
+            .scene()
+            .map(|s| s.eye_space_lights(camera))
+            .unwrap_or_default();
+        let (ambient, background) = renderer
+            .scene()
+            .map_or(([0.0; 3], [0.0; 3]), |s| s.ambient_and_background());
         let expected = shade(&probe.surface, &lights, ambient, background);
         for c in 0..3 {
             let (got, want) = (f64::from(probe.final_radiance[c]), expected[c]);
@@ -206,9 +212,13 @@ mod tests {
         let scene = builtin_scene("material-test")?;
         let (width, height) = (320, 180);
         for context in test_devices()? {
-            let mut renderer = Renderer::for_scene(&context, &scene, scene.view, width, height)?;
+            let mut renderer = Renderer::new(
+                &context.render_device(),
+                RendererOptions::for_scene(&scene, scene.view, width, height),
+            )?;
+            renderer.upload(&scene)?;
             renderer.render(&scene.camera, &scene.view)?;
-            renderer.wait_idle()?;
+            renderer.gpu().wait_idle()?;
 
             let centre = probe_pixel(&renderer, width / 2, height / 2)?;
             assert_eq!((centre.x, centre.y), (width / 2, height / 2));

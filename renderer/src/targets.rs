@@ -1,7 +1,21 @@
 //! The render targets at viewport size: the six g-buffer textures, depth,
-//! and the sRGB output texture. Any size works, powers of two or not.
+//! the sRGB output texture and, once the forward reference runs, its own
+//! targets ([`ForwardTargets`]: the forward pass writes them, the view pass
+//! and the read-back read them). Any size works, powers of two or not.
 
-use crate::gbuffer::{DEPTH_FORMAT, GbufferLayout, GbufferSlot, OUTPUT_FORMAT};
+use crate::gbuffer::{DEPTH_FORMAT, F32_STORAGE_FORMAT, GbufferLayout, GbufferSlot, OUTPUT_FORMAT};
+
+/// The forward reference pass's targets (`crate::passes::forward`), at the
+/// g-buffer's size.
+pub struct ForwardTargets {
+    /// Radiance as f32 bits, alpha 1 where covered, the background with
+    /// alpha 0 elsewhere.
+    pub colour: (wgpu::Texture, wgpu::TextureView),
+    /// The resolved eye-space normal as f32 bits, alpha 1 where covered:
+    /// the quantization-error view's reference.
+    pub normal: (wgpu::Texture, wgpu::TextureView),
+    pub depth: (wgpu::Texture, wgpu::TextureView),
+}
 
 /// Every texture a frame renders into.
 pub struct RenderTargets {
@@ -12,6 +26,9 @@ pub struct RenderTargets {
     pub gbuffer: Vec<(wgpu::Texture, wgpu::TextureView)>,
     pub depth: (wgpu::Texture, wgpu::TextureView),
     pub output: (wgpu::Texture, wgpu::TextureView),
+    /// The forward reference's targets, once it ran at this size
+    /// ([`RenderTargets::ensure_forward`]).
+    pub forward: Option<ForwardTargets>,
     /// Taken at creation (`crate::generation`): bind groups of these
     /// textures are rebuilt when it differs.
     pub generation: u64,
@@ -76,8 +93,25 @@ impl RenderTargets {
             gbuffer,
             depth: render_target(device, "depth", DEPTH_FORMAT, width, height),
             output,
+            forward: None,
             generation: crate::generation::next_generation(),
         }
+    }
+
+    /// Allocates the forward reference's targets unless they are (a new
+    /// generation then: the view pass binds the new normal target).
+    pub fn ensure_forward(&mut self, device: &wgpu::Device) {
+        if self.forward.is_some() {
+            return;
+        }
+        let texture =
+            |label: &str, format| render_target(device, label, format, self.width, self.height);
+        self.forward = Some(ForwardTargets {
+            colour: texture("forward colour", F32_STORAGE_FORMAT),
+            normal: texture("forward normal", F32_STORAGE_FORMAT),
+            depth: texture("forward depth", DEPTH_FORMAT),
+        });
+        self.generation = crate::generation::next_generation();
     }
 
     /// The texture and view of a g-buffer slot.

@@ -11,6 +11,7 @@
 
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
+use ubershade_renderer::RendererOptions;
 
 use anyhow::{Context, Result, bail};
 use ubershade_renderer::Renderer;
@@ -59,7 +60,11 @@ pub fn render(
     width: u32,
     height: u32,
 ) -> Result<Renderer> {
-    let mut renderer = Renderer::for_scene(context, scene, view, width, height)?;
+    let mut renderer = Renderer::new(
+        &context.render_device(),
+        RendererOptions::for_scene(scene, view, width, height),
+    )?;
+    renderer.upload(scene)?;
     renderer.render(&scene.camera, &view)?;
     Ok(renderer)
 }
@@ -78,7 +83,7 @@ pub fn texels(
 
 /// The read-back sRGB output as an image.
 pub fn output_image(renderer: &Renderer) -> Result<image::RgbaImage> {
-    let out = renderer.read_output()?;
+    let out = renderer.readback().output()?;
     image::RgbaImage::from_raw(out.width, out.height, out.bytes).context("output size mismatch")
 }
 

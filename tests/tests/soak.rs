@@ -23,6 +23,7 @@
 
 use std::path::{Path, PathBuf};
 use std::time::Instant;
+use ubershade_renderer::RendererOptions;
 
 use anyhow::{Context, Result, bail, ensure};
 use ubershade_renderer::builtin::{builtin_scene, obj_scene};
@@ -266,7 +267,7 @@ fn warm_up_every_variant(renderer: &mut Renderer) -> Result<u32> {
             renderer
                 .render(&scene.camera, &view)
                 .with_context(|| format!("warm-up: models {models:?}, culling {culling:?}"))?;
-            renderer.wait_idle()?;
+            renderer.gpu().wait_idle()?;
             frames += 1;
         }
     }
@@ -279,7 +280,7 @@ fn sample_rss(renderer: &mut Renderer, sources: &[SceneSource]) -> Result<(Scene
     let scene = sources[0].load()?;
     renderer.upload(&scene)?;
     renderer.render(&scene.camera, &scene.view)?;
-    renderer.wait_idle()?;
+    renderer.gpu().wait_idle()?;
     Ok((scene, resident_in_use_bytes()?))
 }
 
@@ -289,7 +290,11 @@ fn soak(backend: &str, context: &GpuContext, sources: &[SceneSource]) -> Result<
     let mut counts = Counts::default();
     let mut scene = sources[0].load()?;
     let mut view = scene.view;
-    let mut renderer = Renderer::for_scene(context, &scene, view, WIDTH, HEIGHT)?;
+    let mut renderer = Renderer::new(
+        &context.render_device(),
+        RendererOptions::for_scene(&scene, view, WIDTH, HEIGHT),
+    )?;
+    renderer.upload(&scene)?;
     counts.loads += 1;
     let start = Instant::now();
     let warm_up_frames = warm_up_every_variant(&mut renderer)?;
@@ -336,7 +341,7 @@ fn soak(backend: &str, context: &GpuContext, sources: &[SceneSource]) -> Result<
             .with_context(|| format!("frame {frame} ({:?})", view.mode))?;
         // A frame loop waits for its frames (eframe through presenting);
         // so does the soak, or submissions would queue without bound.
-        renderer.wait_idle()?;
+        renderer.gpu().wait_idle()?;
         if frame % FRAMES_PER_READBACK == 0 {
             // The final image, whatever view the schedule is on: some views
             // are one flat colour by design (the silhouette, material 2 of
@@ -347,7 +352,7 @@ fn soak(backend: &str, context: &GpuContext, sources: &[SceneSource]) -> Result<
                 ..view
             };
             renderer.render(&scene.camera, &final_view)?;
-            let out = renderer.read_output()?;
+            let out = renderer.readback().output()?;
             ensure!(
                 out.bytes.len() == (WIDTH * HEIGHT * 4) as usize,
                 "frame {frame}: read-back of {} bytes",
@@ -394,15 +399,15 @@ fn soak(backend: &str, context: &GpuContext, sources: &[SceneSource]) -> Result<
         counts.view_changes,
         counts.readbacks,
         renderer.stats().pipeline_creations,
-        renderer.uncaptured_error_count(),
+        renderer.gpu().uncaptured_error_count(),
         warm_up.as_secs_f64(),
     );
     ensure!(
-        renderer.uncaptured_error_count() == 0,
+        renderer.gpu().uncaptured_error_count() == 0,
         "{backend}: the device reported {} uncaptured errors",
-        renderer.uncaptured_error_count()
+        renderer.gpu().uncaptured_error_count()
     );
-    if let Some(reason) = renderer.device_lost() {
+    if let Some(reason) = renderer.gpu().device_lost() {
         bail!("{backend}: the device was lost: {reason}");
     }
     ensure!(

@@ -164,17 +164,19 @@ pub fn measure_convergence(
     let (scene, view) = convergence_scene()?;
     let mut renderer = renderer_for(gpu, &scene, view, size)?;
     // The converged reference: whole passes of many samples, none stopping.
-    renderer.set_environment_refinement(false);
-    renderer.set_environment_samples_per_frame(MAX_SAMPLES_PER_FRAME);
+    renderer.environment_mut().set_refinement(false);
+    renderer
+        .environment_mut()
+        .set_samples_per_frame(MAX_SAMPLES_PER_FRAME);
     let start = Instant::now();
-    while renderer.environment_needs_samples(&view) {
+    while renderer.environment().needs_samples(&view) {
         renderer.render(&scene.camera, &view)?;
     }
-    renderer.wait_idle()?;
+    renderer.gpu().wait_idle()?;
     let converged = final_texels(&renderer)?;
     progress(&format!(
         "converged reference: {} spp in {:.1} s",
-        renderer.environment_samples(),
+        renderer.environment().samples(),
         start.elapsed().as_secs_f64()
     ));
     let compare = |renderer: &Renderer| -> Result<f64> {
@@ -238,10 +240,10 @@ fn one_sample_per_frame(
     (scene, view): (&Scene, &ViewSettings),
     compare: &dyn Fn(&Renderer) -> Result<f64>,
 ) -> Result<ConvergencePolicy> {
-    renderer.set_environment_refinement(false);
-    renderer.set_environment_error_target(0.0);
-    renderer.set_environment_samples_per_frame(1);
-    renderer.restart_environment();
+    renderer.environment_mut().set_refinement(false);
+    renderer.environment_mut().set_error_target(0.0);
+    renderer.environment_mut().set_samples_per_frame(1);
+    renderer.environment_mut().restart();
     let mut policy = ConvergencePolicy {
         name: ONE_PER_FRAME.into(),
         seconds_to_converge: None,
@@ -249,10 +251,10 @@ fn one_sample_per_frame(
     };
     let mut next_check = 1.0f64;
     let mut clock = Clock::new();
-    while clock.seconds() < GIVE_UP_S && renderer.environment_needs_samples(view) {
+    while clock.seconds() < GIVE_UP_S && renderer.environment().needs_samples(view) {
         renderer.render(&scene.camera, view)?;
-        renderer.wait_idle()?;
-        let spp = renderer.environment_samples();
+        renderer.gpu().wait_idle()?;
+        let spp = renderer.environment().samples();
         if f64::from(spp) < next_check {
             continue;
         }
@@ -279,10 +281,12 @@ fn scheduled(
     (scene, view): (&Scene, &ViewSettings),
     compare: &dyn Fn(&Renderer) -> Result<f64>,
 ) -> Result<ConvergencePolicy> {
-    renderer.set_environment_refinement(true);
-    renderer.set_environment_error_target(DEFAULT_ERROR_TARGET);
-    renderer.set_environment_samples_per_frame(1);
-    renderer.restart_environment();
+    renderer.environment_mut().set_refinement(true);
+    renderer
+        .environment_mut()
+        .set_error_target(DEFAULT_ERROR_TARGET);
+    renderer.environment_mut().set_samples_per_frame(1);
+    renderer.environment_mut().restart();
     let mut policy = ConvergencePolicy {
         name: SCHEDULED.into(),
         seconds_to_converge: None,
@@ -294,33 +298,33 @@ fn scheduled(
     let mut first = true;
     loop {
         // A restart leaves no frame to refine: the first is always drawn.
-        if renderer.environment_refining(view) && !first && !schedule.due(clock.seconds()) {
+        if renderer.environment().refining(view) && !first && !schedule.due(clock.seconds()) {
             renderer.refine_environment(view, budget)?;
             continue;
         }
         renderer.render(&scene.camera, view)?;
-        renderer.wait_idle()?;
+        renderer.gpu().wait_idle()?;
         schedule.displayed(clock.seconds(), first);
         first = false;
         clock.pause();
         let flip_mean = compare(renderer)?;
         policy.points.push(ConvergencePoint {
             seconds: clock.seconds(),
-            spp: renderer.environment_samples(),
+            spp: renderer.environment().samples(),
             flip_mean,
-            estimated_error: renderer.environment_estimate().map(|e| e.mean_error),
+            estimated_error: renderer.environment().estimate().map(|e| e.mean_error),
         });
         if flip_mean <= CONVERGED_FLIP {
             policy.seconds_to_converge = Some(clock.seconds());
             break;
         }
         // Asked after the frame: the one after a restart makes it refine.
-        if !renderer.environment_refining(view) || clock.seconds() >= GIVE_UP_S {
+        if !renderer.environment().refining(view) || clock.seconds() >= GIVE_UP_S {
             break;
         }
         clock.resume();
     }
-    renderer.set_environment_refinement(false);
+    renderer.environment_mut().set_refinement(false);
     Ok(policy)
 }
 

@@ -34,15 +34,16 @@ pub fn measure_floor(
         };
         // One frame builds the precision's layout and targets.
         renderer.render(&scene.camera, &view)?;
-        let floor = renderer.floor_pass()?;
         let layout = renderer.layout();
         let mut medians = [f64::NAN; 2];
         for (kind, median) in FloorKind::ALL.into_iter().zip(&mut medians) {
             let mut times = Vec::with_capacity(frames);
             for i in 0..warmup + frames.max(1) {
-                let ms = timed(&mut renderer, &mut timing.gpu, |r| {
-                    Ok(r.render_floor(&floor, kind)?)
-                })?;
+                let ms = timed(
+                    &mut renderer,
+                    &mut timing.gpu,
+                    |r| Ok(r.render_floor(kind)?),
+                )?;
                 if i >= warmup {
                     times.push(ms);
                 }

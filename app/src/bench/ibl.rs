@@ -167,7 +167,7 @@ impl Baseline {
 }
 
 pub(super) fn final_texels(renderer: &Renderer) -> Result<Vec<[f32; 4]>> {
-    let image = renderer.read_gbuffer(GbufferSlot::Final)?;
+    let image = renderer.readback().gbuffer(GbufferSlot::Final)?;
     Ok(GbufferReadback::texels(
         &renderer.layout(),
         GbufferSlot::Final,
@@ -185,15 +185,17 @@ fn accumulate(
     timing: &mut Timing,
 ) -> Result<f64> {
     let view = ViewSettings { spp, ..*view };
-    renderer.set_environment_samples_per_frame(spp.min(MAX_SAMPLES_PER_FRAME));
-    renderer.restart_environment();
+    renderer
+        .environment_mut()
+        .set_samples_per_frame(spp.min(MAX_SAMPLES_PER_FRAME));
+    renderer.environment_mut().restart();
     let mut total = 0.0;
     loop {
         total += timed(renderer, &mut timing.gpu, |r| {
             r.render(&scene.camera, &view)?;
             Ok(())
         })?;
-        if renderer.environment_samples() >= spp {
+        if renderer.environment().samples() >= spp {
             return Ok(total);
         }
     }
@@ -321,7 +323,8 @@ pub fn measure_ibl(
         timing,
     )?;
     let prefilter = renderer
-        .environment_prefilter_times()
+        .environment()
+        .prefilter_times()
         .context("the prefiltered path was built")?;
     progress(&format!(
         "{IBL_SCENE} under the sky, prefiltered: {:.2} ms, rmse {:.2e}, FLIP {:.4}{} (prefilter: chain {:.1} ms GPU, irradiance and mips {:.1} ms CPU, albedo tables {:.0} ms CPU)",

@@ -153,9 +153,11 @@ fn luminance_image(gpu: &RenderDevice, scene: &Scene, spp: u32) -> Result<Vec<f6
     };
     let side = MODEL_IMAGE_SIDE;
     let mut renderer = renderer_for(gpu, scene, view, (side, side))?;
-    renderer.set_environment_samples_per_frame(spp.clamp(1, MAX_SAMPLES_PER_FRAME));
+    renderer
+        .environment_mut()
+        .set_samples_per_frame(spp.clamp(1, MAX_SAMPLES_PER_FRAME));
     renderer.render(&scene.camera, &view)?;
-    while renderer.environment_needs_samples(&view) {
+    while renderer.environment().needs_samples(&view) {
         renderer.render(&scene.camera, &view)?;
     }
     Ok(super::ibl::final_texels(&renderer)?

@@ -13,13 +13,12 @@ use std::collections::BTreeMap;
 
 use anyhow::{Context, Result, bail};
 use ubershade_renderer::builtin::builtin_scene;
-use ubershade_renderer::gbuffer::ModelSet;
 use ubershade_renderer::gbuffer::{GbufferLayout, GbufferSlot};
 use ubershade_renderer::gpu::GpuContext;
 use ubershade_renderer::gpu_faults::RenderDevice;
 use ubershade_renderer::readback::GbufferReadback;
 use ubershade_renderer::scene::{Culling, NormalEncoding, Precision, Scene, ViewSettings};
-use ubershade_renderer::{Renderer, RendererConfig};
+use ubershade_renderer::{Renderer, RendererOptions};
 
 pub use super::image_error::{ImageError, image_difference, image_error};
 use super::record::{BenchRecord, BenchReport};
@@ -107,7 +106,7 @@ pub fn pass_timed_frames(frames: usize) -> usize {
 }
 
 /// The median GPU time of each pass over `frames` frames rendered by
-/// `frame` with every pass timed (`Renderer::set_pass_timing_every_frame`),
+/// `frame` with every pass timed (`FrameTiming::set_pass_timing_every_frame`),
 /// by the pass's bench.json key; `None` where the device has no
 /// timestamps between passes. The per-pass timestamps are off again after
 /// (they would cost the frame-timed frames about 2 %).
@@ -116,12 +115,12 @@ pub fn pass_medians(
     frames: usize,
     mut frame: impl FnMut(&mut Renderer) -> Result<()>,
 ) -> Result<Option<BTreeMap<String, f64>>> {
-    renderer.set_pass_timing(true)?;
-    renderer.set_pass_timing_every_frame(true);
+    renderer.timing_mut().set_pass_timing(true)?;
+    renderer.timing_mut().set_pass_timing_every_frame(true);
     let samples = pass_samples(renderer, frames, &mut frame);
-    let timed = renderer.pass_timings().is_some();
-    renderer.set_pass_timing_every_frame(false);
-    renderer.set_pass_timing(false)?;
+    let timed = renderer.timing().pass_timings().is_some();
+    renderer.timing_mut().set_pass_timing_every_frame(false);
+    renderer.timing_mut().set_pass_timing(false)?;
     let samples = samples?;
     Ok(timed.then(|| {
         samples
@@ -141,13 +140,13 @@ fn pass_samples(
     let mut measured = 0;
     // Read-backs lag a frame or two: a few extra frames bring the last in.
     for _ in 0..frames + PASS_TIMING_LAG_FRAMES {
-        let before = renderer.pass_timing_frames();
+        let before = renderer.timing().pass_timing_frames();
         frame(renderer)?;
-        renderer.finish_frame_gpu_ms()?;
-        if renderer.pass_timing_frames() == before {
+        renderer.timing_mut().finish_frame_gpu_ms()?;
+        if renderer.timing().pass_timing_frames() == before {
             continue;
         }
-        for timing in renderer.pass_timings().unwrap_or_default() {
+        for timing in renderer.timing().pass_timings().unwrap_or_default() {
             samples
                 .entry(timing.pass.key().to_owned())
                 .or_default()
@@ -209,20 +208,17 @@ pub fn measure_scene(
     progress: &mut dyn FnMut(&str),
     cancelled: &dyn Fn() -> bool,
 ) -> Result<()> {
-    let config = RendererConfig {
-        width,
-        height,
-        view: scene.view,
-    };
-    let mut renderer = Renderer::on_device(gpu, config, ModelSet::of_materials(&scene.materials))?;
+    let config = RendererOptions::for_scene(scene, scene.view, width, height);
+    let mut renderer = Renderer::new(gpu, config)?;
     // The frame's two timestamps only, as the bench has always measured:
     // the per-pass ones cost lavapipe about 2 % (docs/performance-editor.md).
-    renderer.set_pass_timing(false)?;
+    renderer.timing_mut().set_pass_timing(false)?;
     renderer.upload(scene)?;
     let lights = scene.all_lights().len() as u32;
     let frames = configurations.frames.max(1);
     // The forward f32 reference: the image every row is compared with.
-    let reference_image = renderer.render_forward(&scene.camera)?;
+    renderer.render_forward(&scene.camera)?;
+    let reference_image = renderer.readback().forward()?;
     let reference = GbufferReadback::texels(
         &GbufferLayout::classic(Precision::F32),
         GbufferSlot::Final,
@@ -232,7 +228,7 @@ pub fn measure_scene(
         let mut times = Vec::with_capacity(frames);
         for i in 0..configurations.warmup + frames {
             let ms = timed(&mut renderer, &mut timing.gpu, |r| {
-                Ok(r.render_forward_frame(&scene.camera)?)
+                Ok(r.render_forward(&scene.camera)?)
             })?;
             if i >= configurations.warmup {
                 times.push(ms);
@@ -287,7 +283,7 @@ pub fn measure_scene(
                     Ok(())
                 })?;
                 let layout = renderer.layout();
-                let image = renderer.read_gbuffer(GbufferSlot::Final)?;
+                let image = renderer.readback().gbuffer(GbufferSlot::Final)?;
                 let test = GbufferReadback::texels(&layout, GbufferSlot::Final, &image)?;
                 let error = image_error(&reference, &test, width, height)?;
                 let (median, min, max) = summarize(times);

@@ -1,5 +1,5 @@
 //! How the bench times a frame: GPU timestamps where the adapter has them
-//! (`Renderer::finish_frame_gpu_ms`), otherwise the CPU time around submit
+//! (`FrameTiming::finish_frame_gpu_ms`), otherwise the CPU time around submit
 //! and poll(wait) ([`Timing`], [`timed`]); the median, min and max of a
 //! run ([`summarize`]); and the renderer every measuring loop starts from
 //! ([`renderer_for`]). Shared by the loops of [`super::measure`],
@@ -8,10 +8,9 @@
 use std::time::Instant;
 
 use anyhow::Result;
-use ubershade_renderer::gbuffer::ModelSet;
 use ubershade_renderer::gpu_faults::RenderDevice;
 use ubershade_renderer::scene::{Scene, ViewSettings};
-use ubershade_renderer::{Renderer, RendererConfig};
+use ubershade_renderer::{Renderer, RendererOptions};
 
 /// Timing source names (`BenchReport::timing`).
 pub const TIMING_GPU: &str = "gpu-timestamps";
@@ -52,7 +51,7 @@ pub fn timed(
 ) -> Result<f64> {
     let start = Instant::now();
     frame(renderer)?;
-    let gpu = renderer.finish_frame_gpu_ms()?;
+    let gpu = renderer.timing_mut().finish_frame_gpu_ms()?;
     let cpu = start.elapsed().as_secs_f64() * 1e3;
     match gpu {
         Some(ms) if *gpu_times => Ok(f64::from(ms)),
@@ -71,15 +70,11 @@ pub fn renderer_for(
     view: ViewSettings,
     (width, height): (u32, u32),
 ) -> Result<Renderer> {
-    let config = RendererConfig {
-        width,
-        height,
-        view,
-    };
-    let mut renderer = Renderer::on_device(gpu, config, ModelSet::of_materials(&scene.materials))?;
+    let config = RendererOptions::for_scene(scene, view, width, height);
+    let mut renderer = Renderer::new(gpu, config)?;
     // The frame's two timestamps only, as the bench has always measured:
     // the per-pass ones cost lavapipe about 2 % (docs/performance-editor.md).
-    renderer.set_pass_timing(false)?;
+    renderer.timing_mut().set_pass_timing(false)?;
     renderer.upload(scene)?;
     Ok(renderer)
 }

@@ -5,6 +5,7 @@
 
 use anyhow::{Result, bail};
 use ubershade_renderer::Renderer;
+use ubershade_renderer::RendererOptions;
 use ubershade_renderer::builtin::place_obj_progress;
 use ubershade_renderer::environment::{
     Environment, EnvironmentSource, IblPath, MAX_ENVIRONMENT_INTENSITY, MAX_FILTERED_SAMPLES,
@@ -99,11 +100,17 @@ pub fn run(args: &RenderArgs) -> Result<()> {
     apply_environment_args(args, &mut scene, &mut view)?;
 
     bar.progress().report(LoadStage::UPLOAD, 0, 1);
-    let mut renderer = Renderer::for_scene(&gpu, &scene, view, width, height)?;
+    let mut renderer = Renderer::new(
+        &gpu.render_device(),
+        RendererOptions::for_scene(&scene, view, width, height),
+    )?;
+    renderer.upload(&scene)?;
     bar.progress().report(LoadStage::UPLOAD, 1, 1);
     bar.finish();
     print_warnings(&warnings);
-    renderer.set_environment_samples_per_frame(MAX_SAMPLES_PER_FRAME);
+    renderer
+        .environment_mut()
+        .set_samples_per_frame(MAX_SAMPLES_PER_FRAME);
     renderer.render(&scene.camera, &view)?;
     if args.stats {
         println!(
@@ -114,12 +121,12 @@ pub fn run(args: &RenderArgs) -> Result<()> {
         );
     }
     // The reference path accumulates over frames up to --spp.
-    while renderer.environment_needs_samples(&view) {
+    while renderer.environment().needs_samples(&view) {
         renderer.render(&scene.camera, &view)?;
     }
     match format {
-        ImageFormat::Png => write_png(&renderer.read_output()?, &args.out),
-        ImageFormat::Exr => write_exr(&renderer.read_final_radiance()?, &args.out),
+        ImageFormat::Png => write_png(&renderer.readback().output()?, &args.out),
+        ImageFormat::Exr => write_exr(&renderer.readback().final_radiance()?, &args.out),
     }
 }
 

@@ -17,8 +17,7 @@ use std::hash::{DefaultHasher, Hash, Hasher};
 use eframe::egui;
 use eframe::egui_wgpu;
 use ubershade_renderer::Renderer;
-use ubershade_renderer::RendererConfig;
-use ubershade_renderer::gbuffer::ModelSet;
+use ubershade_renderer::RendererOptions;
 use ubershade_renderer::scene::{OrbitCamera, Scene, ViewSettings};
 
 use ubershade_renderer::color::linear_to_srgb;
@@ -241,17 +240,10 @@ impl Compare {
             return;
         };
         if held.renderer.is_none() && held.error.is_none() {
-            let config = RendererConfig {
-                width: size.0,
-                height: size.1,
-                view: Self::view_a(held, live),
-            };
-            let built = Renderer::on_device(
-                &b.render_device(),
-                config,
-                ModelSet::of_materials(&held.scene.materials),
-            )
-            .and_then(|mut renderer| renderer.upload(&held.scene).map(|()| renderer));
+            let config =
+                RendererOptions::for_scene(&held.scene, Self::view_a(held, live), size.0, size.1);
+            let built = Renderer::new(b.gpu(), config)
+                .and_then(|mut renderer| renderer.upload(&held.scene).map(|()| renderer));
             match built {
                 Ok(renderer) => held.renderer = Some(renderer),
                 Err(e) => held.error = Some(format!("A cannot render: {e}")),
@@ -264,7 +256,8 @@ impl Compare {
         renderer.resize(size.0, size.1);
         let rendered = match self.a_path {
             APath::Deferred => renderer.render(camera, &view).map(|_| ()),
-            APath::Forward => renderer.render_forward(camera).and_then(|image| {
+            APath::Forward => renderer.render_forward(camera).and_then(|()| {
+                let image = renderer.readback().forward()?;
                 let rgba = GbufferReadback::texels(
                     &GbufferLayout::classic(Precision::F32),
                     GbufferSlot::Final,
@@ -302,7 +295,10 @@ impl Compare {
         let held = self.held.as_ref()?;
         match self.a_path {
             APath::Forward => held.forward_image.clone().map(Ok),
-            APath::Deferred => held.renderer.as_ref().map(Renderer::read_final_radiance),
+            APath::Deferred => held
+                .renderer
+                .as_ref()
+                .map(|r| r.readback().final_radiance()),
         }
     }
 
@@ -346,7 +342,7 @@ impl Compare {
         let Some(a) = self.radiance_a() else {
             return;
         };
-        match (a, b.read_final_radiance()) {
+        match (a, b.readback().final_radiance()) {
             (Ok(a), Ok(b)) if (a.width, a.height) == (b.width, b.height) => {
                 self.job = Some(DifferenceJob::start(key, self.metric, self.abs_top, a, b));
                 ctx.request_repaint();

@@ -25,7 +25,7 @@ fn a_lost_device_is_noticed_and_the_viewport_is_rebuilt_from_the_scene() -> Test
             .state()
             .viewport
             .renderer()
-            .map(|r| r.device().clone())
+            .map(|r| r.gpu().device.clone())
         else {
             panic!("the viewport has no renderer");
         };
@@ -39,7 +39,7 @@ fn a_lost_device_is_noticed_and_the_viewport_is_rebuilt_from_the_scene() -> Test
         let Some(renderer) = app.viewport.renderer() else {
             panic!("no renderer after the rebuild");
         };
-        assert_eq!(renderer.device_lost(), None, "the new device works");
+        assert_eq!(renderer.gpu().device_lost(), None, "the new device works");
         let notice = app.viewport.device_notice.clone().unwrap_or_default();
         assert!(notice.contains("lost"), "the status bar says so: {notice}");
         assert!(
@@ -55,7 +55,7 @@ fn a_lost_device_is_noticed_and_the_viewport_is_rebuilt_from_the_scene() -> Test
         );
         for (index, material) in materials.iter().enumerate() {
             assert_eq!(
-                renderer.material(index),
+                renderer.scene().and_then(|s| s.material(index)),
                 Some(material),
                 "material {index} reached the new renderer with its edit"
             );

@@ -148,8 +148,9 @@ impl EditorApp {
         let mut files = actions::Files::default();
         if let Some(renderer) = viewport.renderer() {
             // Textures are decoded (and downscaled) to what this GPU takes.
-            files.loader.limits =
-                ubershade_renderer::loading::TextureLimits::for_device(&renderer.device().limits());
+            files.loader.limits = ubershade_renderer::loading::TextureLimits::for_device(
+                &renderer.gpu().device.limits(),
+            );
         }
         EditorApp {
             state,
@@ -271,7 +272,7 @@ impl EditorApp {
                     ui,
                     self.viewport
                         .renderer()
-                        .map_or(0, ubershade_renderer::Renderer::environment_samples),
+                        .map_or(0, |r| r.environment().samples()),
                     self.state.scene.environment.is_some(),
                 ),
                 _ => stability::quantization_error_legend(ui),
@@ -539,19 +540,19 @@ impl EditorApp {
                 samples: self
                     .viewport
                     .renderer()
-                    .map_or(0, ubershade_renderer::Renderer::environment_samples),
+                    .map_or(0, |r| r.environment().samples()),
                 estimate: self
                     .viewport
                     .renderer()
-                    .and_then(ubershade_renderer::Renderer::environment_estimate),
+                    .and_then(|r| r.environment().estimate()),
                 refining: self
                     .viewport
                     .renderer()
-                    .is_some_and(|r| r.environment_refining(&self.state.scene.view)),
+                    .is_some_and(|r| r.environment().refining(&self.state.scene.view)),
                 prefilter: self
                     .viewport
                     .renderer()
-                    .and_then(ubershade_renderer::Renderer::environment_prefilter_times),
+                    .and_then(|r| r.environment().prefilter_times()),
             };
             let mut controls = environment_panel::ReferenceControls {
                 restart: false,
@@ -563,7 +564,7 @@ impl EditorApp {
             if controls.restart
                 && let Some(renderer) = self.viewport.renderer_mut()
             {
-                renderer.restart_environment();
+                renderer.environment_mut().restart();
             }
         }
         if self.viewport.compare.open {

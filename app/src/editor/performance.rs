@@ -107,7 +107,7 @@ impl PerformancePanel {
         if self.running() {
             return;
         }
-        let gpu = renderer.render_device();
+        let gpu = renderer.gpu().clone();
         let progress = Arc::new(Mutex::new(Vec::new()));
         let cancel = Arc::new(AtomicBool::new(false));
         let (thread_progress, thread_cancel) = (progress.clone(), cancel.clone());
@@ -144,7 +144,7 @@ impl PerformancePanel {
             return;
         }
         // The viewport's device, sharing its fault watch.
-        let gpu = renderer.render_device();
+        let gpu = renderer.gpu().clone();
         let scene = scene.clone();
         let progress = Arc::new(Mutex::new(Vec::new()));
         let cancel = Arc::new(AtomicBool::new(false));

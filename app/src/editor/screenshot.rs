@@ -11,11 +11,10 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, anyhow, bail};
 use image::ImageEncoder;
-use ubershade_renderer::gbuffer::ModelSet;
 use ubershade_renderer::readback::{RadianceImage, ReadbackImage};
 use ubershade_renderer::scene::Scene;
 use ubershade_renderer::scene_file::write_atomic;
-use ubershade_renderer::{Renderer, RendererConfig};
+use ubershade_renderer::{Renderer, RendererOptions};
 
 /// What a screenshot file holds, from its extension.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -79,13 +78,15 @@ pub fn export_screenshot(
     match format {
         ImageFormat::Png => {
             let image = source
-                .read_output()
+                .readback()
+                .output()
                 .with_context(|| format!("{}: cannot read the frame back", path.display()))?;
             write_png(&image, &path)?;
         }
         ImageFormat::Exr => {
             let image = source
-                .read_final_radiance()
+                .readback()
+                .final_radiance()
                 .with_context(|| format!("{}: cannot read the radiance back", path.display()))?;
             write_exr(&image, &path)?;
         }
@@ -140,14 +141,9 @@ fn render_offscreen(
     width: u32,
     height: u32,
 ) -> Result<Renderer> {
-    let config = RendererConfig {
-        width,
-        height,
-        view: scene.view,
-    };
+    let config = RendererOptions::for_scene(scene, scene.view, width, height);
     // The viewport's device, sharing its fault watch.
-    let models = ModelSet::of_materials(&scene.materials);
-    let mut offscreen = Renderer::on_device(&renderer.render_device(), config, models)?;
+    let mut offscreen = Renderer::new(renderer.gpu(), config)?;
     offscreen.upload(scene)?;
     offscreen.render(&scene.camera, &scene.view)?;
     Ok(offscreen)
@@ -219,10 +215,14 @@ mod tests {
             let dir = temp_dir()?;
             let scene = builtin_scene("default")?;
             // The "viewport": 80x60, already showing a frame.
-            let mut viewport = Renderer::for_scene(gpu, &scene, scene.view, 80, 60)?;
+            let mut viewport = Renderer::new(
+                &gpu.render_device(),
+                RendererOptions::for_scene(&scene, scene.view, 80, 60),
+            )?;
+            viewport.upload(&scene)?;
             viewport.render(&scene.camera, &scene.view)?;
-            let shown = viewport.read_output()?;
-            let shown_radiance = viewport.read_final_radiance()?;
+            let shown = viewport.readback().output()?;
+            let shown_radiance = viewport.readback().final_radiance()?;
 
             let sized = export_screenshot(
                 &mut viewport,
@@ -232,9 +232,13 @@ mod tests {
             )?;
             let decoded = image::open(&sized)?.to_rgba8();
             assert_eq!(decoded.dimensions(), (64, 48));
-            let mut reference = Renderer::for_scene(gpu, &scene, scene.view, 64, 48)?;
+            let mut reference = Renderer::new(
+                &gpu.render_device(),
+                RendererOptions::for_scene(&scene, scene.view, 64, 48),
+            )?;
+            reference.upload(&scene)?;
             reference.render(&scene.camera, &scene.view)?;
-            let expected = reference.read_output()?;
+            let expected = reference.readback().output()?;
             assert!(
                 decoded.as_raw() == &expected.bytes,
                 "the offscreen export equals a plain render of the same view"
@@ -245,7 +249,7 @@ mod tests {
                 Some((64, 48)),
                 &dir.join("sized.EXR"),
             )?;
-            assert_exr_equals(&sized_exr, &reference.read_final_radiance()?)?;
+            assert_exr_equals(&sized_exr, &reference.readback().final_radiance()?)?;
 
             let current = export_screenshot(&mut viewport, &scene, None, &dir.join("current"))?;
             assert_eq!(current.extension().and_then(|e| e.to_str()), Some("png"));

@@ -50,13 +50,13 @@ impl EditorApp {
             }
             if let Some(renderer) = self.viewport.renderer()
                 && renderer.layout().environment.reference()
-                && let Some(estimate) = renderer.environment_estimate()
+                && let Some(estimate) = renderer.environment().estimate()
             {
                 ui.separator();
-                let refining = renderer.environment_refining(&scene.view);
+                let refining = renderer.environment().refining(&scene.view);
                 ui.label(format!(
                     "reference {} spp {}",
-                    renderer.environment_samples(),
+                    renderer.environment().samples(),
                     super::environment_panel::estimate_label(
                         &estimate,
                         refining,

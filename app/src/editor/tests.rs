@@ -16,7 +16,7 @@ use ubershade_renderer::gpu::{GpuContext, backends_required, test_contexts};
 use ubershade_renderer::scene::{
     Culling, MaterialModel, NormalEncoding, Precision, ToneMap, ViewMode,
 };
-use ubershade_renderer::{Renderer, RendererConfig};
+use ubershade_renderer::{Renderer, RendererOptions};
 
 use super::EditorApp;
 use super::recovery::Recovery;
@@ -95,12 +95,8 @@ fn editor_of_size(
 ) -> Result<Option<Harness<'static, EditorApp>>, Box<dyn std::error::Error>> {
     let scene =
         builtin_scene(scene_name).map_err(|e| format!("the scene {scene_name} must build: {e}"))?;
-    let config = RendererConfig {
-        width: 320,
-        height: 240,
-        view: scene.view,
-    };
-    let renderer = match Renderer::new(context.device.clone(), context.queue.clone(), config) {
+    let config = RendererOptions::new(320, 240, scene.view);
+    let renderer = match Renderer::new(&context.render_device(), config) {
         Ok(renderer) => renderer,
         Err(e) if backends_required() => {
             return Err(format!("the renderer must build on {}: {e}", context.describe()).into());
@@ -148,7 +144,7 @@ pub(super) fn output(harness: &Harness<'_, EditorApp>) -> Vec<u8> {
         .state()
         .viewport
         .renderer()
-        .and_then(|r| r.read_output().ok())
+        .and_then(|r| r.readback().output().ok())
         .map(|image| image.bytes)
         .unwrap_or_default()
 }
@@ -207,7 +203,7 @@ fn model_switch_and_alpha_drag_reach_the_renderer_without_pipelines() -> TestRes
         let in_renderer = app
             .viewport
             .renderer()
-            .and_then(|r| r.material(material))
+            .and_then(|r| r.scene()?.material(material))
             .cloned();
         let Some(in_renderer) = in_renderer else {
             panic!("the renderer has no material {material}");

@@ -1,6 +1,6 @@
 //! The Timings window (View → Timings…) and the status bar's frame-time
 //! label: the whole frame's GPU time, each pass's GPU time from
-//! [`Renderer::pass_timings`] (a bar per pass, to scale), the last
+//! [`FrameTiming::pass_timings`] (a bar per pass, to scale), the last
 //! environment prefilter, and the CPU time of the render call. Where the
 //! adapter has no GPU timestamps (llvmpipe's GL) it says so and shows the
 //! CPU time only.
@@ -43,14 +43,14 @@ fn timings_ui(ui: &mut egui::Ui, renderer: Option<&Renderer>, cpu_ms: f32) {
         ui.label("no renderer");
         return;
     };
-    let Some(passes) = renderer.pass_timings() else {
+    let Some(passes) = renderer.timing().pass_timings() else {
         ui.label(NO_TIMESTAMPS);
         ui.label(format!(
             "CPU (render call, submit included): {cpu_ms:.2} ms"
         ));
         return;
     };
-    if let Some(gpu) = renderer.gpu_frame_ms() {
+    if let Some(gpu) = renderer.timing().gpu_frame_ms() {
         ui.label(format!("GPU frame: {gpu:.2} ms"));
     }
     ui.label(format!("CPU (render call): {cpu_ms:.2} ms"));
@@ -76,7 +76,7 @@ fn timings_ui(ui: &mut egui::Ui, renderer: Option<&Renderer>, cpu_ms: f32) {
                 ui.end_row();
             }
         });
-    if let Some(prefilter) = renderer.last_prefilter_timing() {
+    if let Some(prefilter) = renderer.timing().last_prefilter_timing() {
         ui.separator();
         ui.label(format!(
             "{} (last build): {:.3} ms",
@@ -104,8 +104,8 @@ fn bar(ui: &mut egui::Ui, ms: f32, largest: f32) {
 /// timestamps exist (every pass on hover; a click opens the window), else
 /// the CPU time. Returns whether it was clicked.
 pub fn status_label(ui: &mut egui::Ui, renderer: Option<&Renderer>, cpu_ms: f32) -> bool {
-    let gpu = renderer.and_then(Renderer::gpu_frame_ms);
-    let passes = renderer.and_then(Renderer::pass_timings);
+    let gpu = renderer.and_then(|r| r.timing().gpu_frame_ms());
+    let passes = renderer.and_then(|r| r.timing().pass_timings());
     let text = match (gpu, passes) {
         (Some(gpu), passes) => {
             let costliest = passes

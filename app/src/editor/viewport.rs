@@ -10,7 +10,7 @@
 //!   panel squeezed out) renders nothing; the renderer keeps its size.
 //! - A g-buffer layout switch that fails to build is a toast and a status
 //!   bar note; the previous layout keeps rendering.
-//! - A lost device is noticed every frame ([`Renderer::device_lost`]), said
+//! - A lost device is noticed every frame ([`RenderDevice::device_lost`]), said
 //!   in a toast, the status bar (and the window title when eframe's own
 //!   device is gone), and the renderer is rebuilt from the scene the
 //!   editor keeps in memory, every edit included: on eframe's device if it
@@ -21,12 +21,11 @@ use std::time::{Duration, Instant};
 
 use eframe::egui;
 use eframe::egui_wgpu::{self, wgpu};
-use ubershade_renderer::gbuffer::ModelSet;
 use ubershade_renderer::gpu::{GpuContext, required_limits};
 use ubershade_renderer::gpu_faults::RenderDevice;
 use ubershade_renderer::renderer::{DEFAULT_ERROR_TARGET, DisplaySchedule, refine_budget};
 use ubershade_renderer::scene::ViewMode;
-use ubershade_renderer::{Renderer, RendererConfig};
+use ubershade_renderer::{Renderer, RendererOptions};
 
 use super::adaptive::{AdaptiveResolution, FrameCost};
 use super::compare::{Compare, CompareView};
@@ -103,9 +102,8 @@ impl Viewport {
         let info = render_state.adapter.get_info();
         viewport.adapter = format!("{} ({:?})", info.name, info.backend);
         let gpu = RenderDevice::new(render_state.device.clone(), render_state.queue.clone());
-        let renderer = required_limits(&render_state.adapter).and_then(|_| {
-            Renderer::on_device(&gpu, renderer_config(INITIAL_SIZE, state), models(state))
-        });
+        let renderer = required_limits(&render_state.adapter)
+            .and_then(|_| Renderer::new(&gpu, renderer_options(INITIAL_SIZE, state)));
         match renderer {
             Ok(renderer) => viewport.renderer = Some(renderer),
             Err(e) => viewport.error = Some(e.to_string()),
@@ -165,12 +163,12 @@ impl Viewport {
         state: &mut EditorState,
         render_state: Option<&egui_wgpu::RenderState>,
     ) {
-        let Some(reason) = self.renderer.as_ref().and_then(Renderer::device_lost) else {
+        let Some(reason) = self.renderer.as_ref().and_then(|r| r.gpu().device_lost()) else {
             return;
         };
         let now = ctx.input(|i| i.time);
         let (size, backend) = self.renderer.take().map_or((INITIAL_SIZE, None), |old| {
-            (old.size(), Some(old.device().adapter_info().backend))
+            (old.size(), Some(old.gpu().device.adapter_info().backend))
         });
         self.release_texture(render_state);
         let eframe_lost = self
@@ -218,16 +216,13 @@ impl Viewport {
         size: (u32, u32),
         backend: Option<wgpu::Backend>,
     ) -> ubershade_renderer::Result<String> {
-        let config = renderer_config(size, state);
+        let config = renderer_options(size, state);
         let eframe_gpu = self
             .eframe_gpu
             .as_ref()
             .filter(|gpu| gpu.watch.lost().is_none());
         let (renderer, display) = match eframe_gpu {
-            Some(gpu) => (
-                Renderer::on_device(gpu, config, models(state))?,
-                Display::Native(None),
-            ),
+            Some(gpu) => (Renderer::new(gpu, config)?, Display::Native(None)),
             None => {
                 let context = match backend {
                     Some(backend) => GpuContext::headless(wgpu::Backends::from(backend))
@@ -236,7 +231,7 @@ impl Viewport {
                 }?;
                 self.adapter = context.describe();
                 (
-                    Renderer::on_device(&context.render_device(), config, models(state))?,
+                    Renderer::new(&context.render_device(), config)?,
                     Display::Cpu(None),
                 )
             }
@@ -382,7 +377,7 @@ impl Viewport {
         let interacting = ctx.dragged_id().is_some() || response.is_pointer_button_down_on();
         let last = FrameCost {
             cpu_ms: self.frame_ms,
-            gpu_ms: renderer.gpu_frame_ms(),
+            gpu_ms: renderer.timing().gpu_frame_ms(),
         };
         let (width, height) = self
             .adaptive
@@ -394,21 +389,23 @@ impl Viewport {
         // While comparing, both sides take a sample per frame (A's renderer
         // is drawn every frame beside B's), else B refines between frames.
         let comparing = self.compare.held().is_some();
-        renderer.set_environment_refinement(!comparing);
-        renderer.set_environment_error_target(self.error_target);
+        renderer.environment_mut().set_refinement(!comparing);
+        renderer
+            .environment_mut()
+            .set_error_target(self.error_target);
         let now = ctx.input(|i| i.time);
         let (camera, view) = (&state.scene.camera, &state.scene.view);
-        let current = renderer.frame_is_current(camera, view);
+        let current = renderer.environment().frame_is_current(camera, view);
         // The reference path refines between frames; the frame is drawn
         // again only at the display schedule's times (or on any change).
-        if current && renderer.environment_refining(view) && !self.display_schedule.due(now) {
+        if current && renderer.environment().refining(view) && !self.display_schedule.due(now) {
             // The UI's own cost since the last refinement sets the budget.
             let ui_frame_s = self.refined_at.map_or(0.0, |at| at.elapsed().as_secs_f64());
             let result = renderer.refine_environment(view, refine_budget(ui_frame_s));
             self.refined_at = Some(Instant::now());
             // A lost device is rebuilt by the next frame (check_device).
             if let Err(e) = result
-                && renderer.device_lost().is_none()
+                && renderer.gpu().device_lost().is_none()
             {
                 self.error = Some(e.to_string());
                 return;
@@ -423,7 +420,7 @@ impl Viewport {
                 // Reported once; the previous layout renders from the next frame.
                 state.toast(ctx.input(|i| i.time), e.to_string(), true);
                 ctx.request_repaint();
-            } else if renderer.device_lost().is_some() {
+            } else if renderer.gpu().device_lost().is_some() {
                 // The next frame rebuilds (check_device).
                 ctx.request_repaint();
                 return;
@@ -456,12 +453,12 @@ impl Viewport {
         }
         // Both sides' cost while comparing (adaptive resolution reads it).
         self.frame_ms = start.elapsed().as_secs_f32() * 1e3;
-        if renderer.environment_refining(&state.scene.view) {
+        if renderer.environment().refining(&state.scene.view) {
             self.display_schedule.displayed(now, !current);
             // A drawn frame is not the UI's cost.
             self.refined_at = None;
             ctx.request_repaint_after(REFINE_REPAINT_DELAY);
-        } else if comparing && renderer.environment_needs_samples(&state.scene.view) {
+        } else if comparing && renderer.environment().needs_samples(&state.scene.view) {
             ctx.request_repaint_after(REFINE_REPAINT_DELAY);
         }
         self.paint(ui, response.rect, render_state);
@@ -482,7 +479,7 @@ impl Viewport {
         let native = matches!(self.display, Display::Native(_));
         let id = match &mut self.display {
             Display::Native(texture) => native_texture(render_state, renderer, texture),
-            Display::Cpu(texture) => match renderer.read_output() {
+            Display::Cpu(texture) => match renderer.readback().output() {
                 Ok(image) => cpu_texture(&ctx, texture, &image),
                 Err(e) => {
                     self.error = Some(e.to_string());
@@ -506,18 +503,10 @@ impl Viewport {
 /// repaints).
 const REFINE_REPAINT_DELAY: Duration = Duration::from_millis(1);
 
-/// The renderer's configuration for the document at `size`.
-fn renderer_config((width, height): (u32, u32), state: &EditorState) -> RendererConfig {
-    RendererConfig {
-        width,
-        height,
-        view: state.scene.view,
-    }
-}
-
-/// The material models the document's passes are specialized to.
-fn models(state: &EditorState) -> ModelSet {
-    ModelSet::of_materials(&state.scene.materials)
+/// The renderer's options for the document at `size` (its passes
+/// specialized to the document's material models).
+fn renderer_options((width, height): (u32, u32), state: &EditorState) -> RendererOptions {
+    RendererOptions::for_scene(&state.scene, state.scene.view, width, height)
 }
 
 /// The renderer's size for a panel of `size` points: physical pixels, or

@@ -15,7 +15,7 @@ pub(crate) fn native_texture(
     renderer: &Renderer,
     texture: &mut Option<(egui::TextureId, u64)>,
 ) -> egui::TextureId {
-    let generation = renderer.output_generation();
+    let generation = renderer.stats().output_generation;
     let mut egui_renderer = render_state.renderer.write();
     let id = match *texture {
         Some((id, registered)) if registered == generation => id,

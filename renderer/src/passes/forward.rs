@@ -12,14 +12,13 @@
 //! ([`FrameResources`]).
 //!
 //! Reads: vertex streams, the material table, frame and object uniforms, the
-//! lights. Writes: its own colour target (f32 bits in
+//! lights. Writes: the renderer's [`ForwardTargets`] (colour as f32 bits in
 //! [`F32_STORAGE_FORMAT`], alpha 1 where covered, the background with alpha
-//! 0 elsewhere), a second target with the resolved eye-space normal (f32
-//! bits, alpha 1 where covered: the quantization-error view's reference,
-//! [`ForwardPass::normal_view`]) and its own depth.
+//! 0 elsewhere; the resolved eye-space normal, f32 bits, alpha 1 where
+//! covered, which the quantization-error view reads; and depth).
 
 use crate::error::Result;
-use crate::gbuffer::{DEPTH_CLEAR, DEPTH_FORMAT, F32_STORAGE_FORMAT, GbufferLayout};
+use crate::gbuffer::{DEPTH_CLEAR, F32_STORAGE_FORMAT, GbufferLayout};
 use crate::gpu_scene::{GpuGeometry, GpuMaterials};
 use crate::passes::frame_resources::FrameResources;
 use crate::passes::geometry::{draw_surfaces, surface_groups};
@@ -27,30 +26,7 @@ use crate::passes::surface_pipelines::SurfacePipelines;
 use crate::passes::{begin_render_pass, cleared_colour, create_shader, depth_attachment};
 use crate::pipelines::PipelineFactory;
 use crate::shaders::{Program, slots};
-
-/// The forward pass's colour and depth targets at one size.
-struct ForwardTargets {
-    width: u32,
-    height: u32,
-    colour: (wgpu::Texture, wgpu::TextureView),
-    normal: (wgpu::Texture, wgpu::TextureView),
-    depth: (wgpu::Texture, wgpu::TextureView),
-}
-
-impl ForwardTargets {
-    fn new(device: &wgpu::Device, width: u32, height: u32) -> Self {
-        let texture = |label: &str, format| {
-            crate::targets::render_target(device, label, format, width, height)
-        };
-        ForwardTargets {
-            width,
-            height,
-            colour: texture("forward colour", F32_STORAGE_FORMAT),
-            normal: texture("forward normal", F32_STORAGE_FORMAT),
-            depth: texture("forward depth", DEPTH_FORMAT),
-        }
-    }
-}
+use crate::targets::ForwardTargets;
 
 /// The forward f32 reference pass.
 pub struct ForwardPass {
@@ -59,12 +35,10 @@ pub struct ForwardPass {
     /// The lights and shading constants, and the [`FrameResources::generation`]
     /// it was built at.
     shading: Option<(u64, wgpu::BindGroup)>,
-    targets: Option<ForwardTargets>,
 }
 
 impl ForwardPass {
-    /// Builds the pipeline on `frame`'s transform and material layouts (the
-    /// targets are allocated on first use).
+    /// Builds the pipeline on `frame`'s transform and material layouts.
     pub fn new(
         pipelines: &PipelineFactory<'_>,
         layout: &GbufferLayout,
@@ -108,7 +82,6 @@ impl ForwardPass {
             pipelines,
             shading_layout,
             shading: None,
-            targets: None,
         })
     }
 
@@ -121,38 +94,19 @@ impl ForwardPass {
         self.pipelines.prepare(pipelines, materials)
     }
 
-    /// The colour target of the last [`ForwardPass::encode`], if any.
-    pub fn colour_texture(&self) -> Option<&wgpu::Texture> {
-        self.targets.as_ref().map(|t| &t.colour.0)
-    }
-
-    /// The normal target of the last [`ForwardPass::encode`] (eye-space
-    /// normal as f32 bits, alpha 1 where covered, 0 elsewhere), if any.
-    pub fn normal_view(&self) -> Option<&wgpu::TextureView> {
-        self.targets.as_ref().map(|t| &t.normal.1)
-    }
-
-    /// Clears its `width × height` targets (reallocated when the size
-    /// changes) and draws every object. `frame`'s transforms and lights must
-    /// have been written for this frame.
+    /// Clears `targets` and draws every object into them. `frame`'s
+    /// transforms and lights must have been written for this frame.
     #[allow(clippy::too_many_arguments)]
     pub fn encode(
         &mut self,
         device: &wgpu::Device,
         encoder: &mut wgpu::CommandEncoder,
-        (width, height): (u32, u32),
+        targets: &ForwardTargets,
         frame: &FrameResources,
         background: [f32; 3],
         geometry: &GpuGeometry,
         materials: &GpuMaterials,
     ) {
-        if self
-            .targets
-            .as_ref()
-            .is_none_or(|t| (t.width, t.height) != (width, height))
-        {
-            self.targets = Some(ForwardTargets::new(device, width, height));
-        }
         // Rebuilt when the frame's light buffer was replaced.
         if self
             .shading
@@ -175,7 +129,7 @@ impl ForwardPass {
             });
             self.shading = Some((frame.generation(), bind_group));
         }
-        let (Some(targets), Some((_, shading))) = (&self.targets, &self.shading) else {
+        let Some((_, shading)) = &self.shading else {
             return;
         };
         // An integer target clears to integer values: the f32 bits of the

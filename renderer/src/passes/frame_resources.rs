@@ -22,6 +22,7 @@ use crate::error::Result;
 use crate::gbuffer::GbufferLayout;
 use crate::passes::brdf_tables::BrdfTables;
 use crate::passes::compute_fence::ComputeFence;
+use crate::passes::environment_buffers::EnvironmentBuffers;
 use crate::passes::{CONTROL_FLOW_CONSTANTS_USAGE, constants_entry, uniform_entry};
 use crate::pipelines::PipelineFactory;
 use crate::scene::SceneObject;
@@ -252,6 +253,9 @@ pub struct FrameResources {
     brdf_tables: BrdfTables,
     /// GL only (`None` elsewhere).
     compute_fence: Option<ComputeFence>,
+    /// The scene's environment on the GPU (scenes with one only; made at
+    /// upload, resized with the targets).
+    pub environment: Option<EnvironmentBuffers>,
     generation: u64,
 }
 
@@ -287,6 +291,7 @@ impl FrameResources {
             reconstruct_values: bytemuck::Zeroable::zeroed(),
             view: constants("view uniform", std::mem::size_of::<ViewUniform>()),
             compute_fence: ComputeFence::for_device(pipelines, layout)?,
+            environment: None,
             generation: crate::generation::next_generation(),
         })
     }

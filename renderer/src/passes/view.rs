@@ -95,37 +95,12 @@ impl ViewPass {
         Ok(pass)
     }
 
-    /// Rebuilds the bind group for new targets (with the placeholder as
-    /// the reference normal).
-    pub fn resize(
-        &mut self,
-        device: &wgpu::Device,
-        targets: &RenderTargets,
-        frame: &FrameResources,
-    ) {
-        self.bind(device, targets, frame, None);
-    }
-
-    /// Rebuilds the bind group with `reference` (the forward pass's normal
-    /// target, at the targets' size) as the quantization-error view's
-    /// reference normal.
-    pub fn bind_reference_normal(
-        &mut self,
-        device: &wgpu::Device,
-        targets: &RenderTargets,
-        frame: &FrameResources,
-        reference: &wgpu::TextureView,
-    ) {
-        self.bind(device, targets, frame, Some(reference));
-    }
-
-    fn bind(
-        &mut self,
-        device: &wgpu::Device,
-        targets: &RenderTargets,
-        frame: &FrameResources,
-        reference: Option<&wgpu::TextureView>,
-    ) {
+    /// Builds the bind group of `targets` and `frame` (the forward
+    /// reference's normal where `targets` has it, else the placeholder):
+    /// called through the renderer's pass set whenever their generations
+    /// move on.
+    pub fn bind(&mut self, device: &wgpu::Device, targets: &RenderTargets, frame: &FrameResources) {
+        let reference = targets.forward.as_ref().map(|f| &f.normal.1);
         let mut entries = self.gbuffer.bind_entries(targets, frame);
         entries.extend(OWN_SLOTS.iter().map(|s| wgpu::BindGroupEntry {
             binding: s.index(),

@@ -113,7 +113,7 @@ impl Renderer {
     /// [`Edit::EnvironmentSettings`]: the same source, other settings.
     fn change_environment_settings(&mut self, settings: Environment) -> Result<u64> {
         settings.validate()?;
-        let Some(environment) = self.environment.as_mut() else {
+        let Some(environment) = self.frame.environment.as_mut() else {
             return Err(RendererError::InvalidParameter(
                 "no environment to change the settings of".into(),
             ));
@@ -139,8 +139,8 @@ impl Renderer {
             )));
         }
         scene.materials.update(
-            &self.device,
-            &self.queue,
+            &self.gpu.device,
+            &self.gpu.queue,
             &self.frame.material_layout,
             index,
             &material,
@@ -148,7 +148,7 @@ impl Renderer {
         );
         self.frame
             .brdf_tables_mut()
-            .ensure_ggx_energy(&self.queue, material.uses_multiscatter());
+            .ensure_ggx_energy(&self.gpu.queue, material.uses_multiscatter());
         scene.material_values[index] = material;
         // A model the layout does not serve yet re-specializes it once, at
         // the next frame (Renderer::ensure_layout). The set only grows while
@@ -164,7 +164,7 @@ impl Renderer {
     /// (its materials' bind groups rebuilt).
     fn replace_texture(&mut self, id: TextureId, image: TextureImage) -> Result<u64> {
         let scene = self.scene.as_mut().ok_or_else(no_scene)?;
-        let max = self.device.limits().max_texture_dimension_2d;
+        let max = self.gpu.device.limits().max_texture_dimension_2d;
         if image.width > max || image.height > max {
             return Err(RendererError::Texture {
                 path: image.source.to_string(),
@@ -177,8 +177,8 @@ impl Renderer {
         if id < scene.textures.len() {
             scene.textures[id] = image;
             scene.materials.replace_texture(
-                &self.device,
-                &self.queue,
+                &self.gpu.device,
+                &self.gpu.queue,
                 &self.frame.material_layout,
                 id,
                 &scene.textures,
@@ -201,7 +201,7 @@ impl Renderer {
         };
         o.transform = transform;
         Ok(self.frame.transforms.write_object(
-            &self.queue,
+            &self.gpu.queue,
             object,
             &ObjectTransform::new(transform),
         ))
@@ -234,7 +234,7 @@ impl Renderer {
         if let Some(buffer) = &geometry.tangents {
             let bytes: &[u8] = bytemuck::cast_slice(&stream);
             let offset = (range.start * size_of::<[f32; 4]>()) as u64;
-            self.queue.write_buffer(buffer, offset, bytes);
+            self.gpu.queue.write_buffer(buffer, offset, bytes);
             written += bytes.len() as u64;
         }
         geometry.tangent_data[range].copy_from_slice(&stream);
@@ -250,7 +250,7 @@ impl Renderer {
             Some((settings, map)) => {
                 settings.validate()?;
                 Some(EnvironmentBuffers::new(
-                    &self.device,
+                    &self.gpu.device,
                     settings,
                     map,
                     self.size(),
@@ -261,7 +261,7 @@ impl Renderer {
         let written = buffers
             .as_ref()
             .map_or(0, EnvironmentBuffers::uploaded_bytes);
-        self.environment = buffers;
+        self.frame.environment = buffers;
         Ok(written)
     }
 

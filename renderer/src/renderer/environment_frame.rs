@@ -7,6 +7,7 @@
 use glam::Mat3;
 
 use super::Renderer;
+use super::readback::Readback;
 use crate::environment::{Environment, EnvironmentMap};
 use crate::error::Result;
 use crate::gbuffer::EnvironmentLighting;
@@ -15,13 +16,14 @@ use crate::passes::environment_buffers::{
     ACCUMULATION_BYTES_PER_PIXEL, EnvironmentBuffers, ReferenceDispatch,
 };
 use crate::passes::frame_resources::EnvironmentShading;
-use crate::scene::OrbitCamera;
+use crate::scene::{OrbitCamera, ViewSettings};
 
-use super::environment_refine::MAX_SAMPLES_PER_FRAME;
+use super::environment_refine::{MAX_SAMPLES_PER_FRAME, ReferenceEstimate};
+use crate::environment::reference_constants::IBL_ADAPTIVE_MIN_SAMPLES;
 
 /// Samples per pixel a frame adds by default (the editor's pace: on
 /// lavapipe a 900 × 800 viewport spends about 200 ms per sample; the
-/// command line takes more per frame, [`Renderer::set_environment_samples_per_frame`]).
+/// command line takes more per frame, [`EnvironmentProgress::set_samples_per_frame`]).
 pub const DEFAULT_SAMPLES_PER_FRAME: u32 = 1;
 
 /// What the accumulated samples were taken under: a frame with another key
@@ -36,40 +38,158 @@ pub(super) struct AccumulationKey {
     environment_layout: EnvironmentLighting,
 }
 
-/// The reference path's progress.
+/// The reference path's progress and its controls
+/// ([`Renderer::environment_mut`]).
 #[derive(Clone, Copy, Debug, Default)]
-pub(super) struct EnvironmentProgress {
+pub struct EnvironmentProgress {
     /// Samples dispatched since the restart, summed over the pixels (a
     /// refinement slice covers only some rows; a converged pixel that adds
     /// none still counts its dispatch).
-    pub pixel_samples: u64,
+    pub(super) pixel_samples: u64,
     /// What this frame's pass adds (`None`: nothing to do).
-    pub frame_dispatch: Option<ReferenceDispatch>,
+    pub(super) frame_dispatch: Option<ReferenceDispatch>,
     /// The sums must be zeroed before this frame's pass (a restart).
-    pub clear: bool,
-    pub key: Option<AccumulationKey>,
+    pub(super) clear: bool,
+    pub(super) key: Option<AccumulationKey>,
     /// Bumped by every edit and upload.
-    pub epoch: u64,
-    pub samples_per_frame: u32,
+    pub(super) epoch: u64,
+    pub(super) samples_per_frame: u32,
     /// The last frame's eye → world rotation (columns), which refinement
     /// slices between frames sample under too.
-    pub eye_to_world: [[f32; 3]; 3],
+    pub(super) eye_to_world: [[f32; 3]; 3],
     /// Refinement between frames (`environment_refine.rs`).
-    pub refinement: super::environment_refine::Refinement,
+    pub(super) refinement: super::environment_refine::Refinement,
+}
+
+impl EnvironmentProgress {
+    /// Samples per pixel each frame adds (clamped to 1..=[`MAX_SAMPLES_PER_FRAME`];
+    /// with refinement between frames, only the first frame after a restart
+    /// adds them).
+    pub fn set_samples_per_frame(&mut self, samples: u32) {
+        self.samples_per_frame = samples.clamp(1, MAX_SAMPLES_PER_FRAME);
+    }
+
+    /// Restarts the reference path's accumulation at the next frame.
+    pub fn restart(&mut self) {
+        self.epoch += 1;
+        self.pixel_samples = 0;
+        self.key = None;
+        self.refinement.restart();
+        self.refinement.forget_frame();
+    }
+
+    /// Samples per pixel dispatched to the whole viewport of `pixels`
+    /// pixels (rounded down).
+    pub(super) fn samples(&self, pixels: u64) -> u32 {
+        u32::try_from(self.pixel_samples / pixels.max(1)).unwrap_or(u32::MAX)
+    }
+}
+
+/// What the renderer's environment shows now ([`Renderer::environment`]).
+pub struct EnvironmentStatus<'a> {
+    pub(super) renderer: &'a Renderer,
+}
+
+impl EnvironmentStatus<'_> {
+    /// Whether a frame with `view` would add reference samples: the scene
+    /// has an environment, the layout `view` asks for runs the reference
+    /// path and fewer than `view.spp` samples are accumulated.
+    pub fn needs_samples(&self, view: &crate::scene::ViewSettings) -> bool {
+        self.renderer.frame.environment.is_some()
+            && self.renderer.layout_for(view).environment.reference()
+            && self.samples() < view.spp
+    }
+
+    /// The environment the renderer lights with (its settings), if any.
+    pub fn settings(&self) -> Option<&crate::environment::Environment> {
+        self.renderer
+            .frame
+            .environment
+            .as_ref()
+            .map(|e| &e.settings)
+    }
+
+    /// The prefiltered path's build times, once it was built.
+    pub fn prefilter_times(&self) -> Option<crate::passes::ibl_prefilter::PrefilterTimes> {
+        self.renderer
+            .frame
+            .environment
+            .as_ref()
+            .and_then(|e| e.prefiltered())
+            .map(|p| p.times)
+    }
+
+    /// Samples per pixel the reference path has accumulated (0 without an
+    /// environment).
+    pub fn samples(&self) -> u32 {
+        let r = self.renderer;
+        r.frame.environment.as_ref().map_or(0, |_| {
+            r.environment_progress
+                .samples(u64::from(r.targets.width) * u64::from(r.targets.height))
+        })
+    }
+}
+
+// Refinement between frames (`environment_refine.rs`): its switches and
+// what it reports.
+impl EnvironmentProgress {
+    /// Refinement between frames on or off: when on, a frame adds samples
+    /// only after a restart (so it shows an image) and
+    /// [`Renderer::refine_environment`] adds the rest.
+    pub fn set_refinement(&mut self, enabled: bool) {
+        self.refinement.enabled = enabled;
+    }
+
+    /// The relative error at which a pixel stops sampling and a refinement
+    /// ends (0: none stops; [`DEFAULT_ERROR_TARGET`] in the editor).
+    pub fn set_error_target(&mut self, target: f32) {
+        let target = if target.is_finite() {
+            target.clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        self.refinement.error_target = target;
+    }
+}
+
+impl EnvironmentStatus<'_> {
+    /// The estimate of the last refinement (none since the restart: none).
+    pub fn estimate(&self) -> Option<ReferenceEstimate> {
+        self.renderer.environment_progress.refinement.estimate
+    }
+
+    /// Whether the last frame drawn had these inputs at this size and no
+    /// edit since (a refinement adds to its sums; anything else, a resize
+    /// included, needs a new frame).
+    pub fn frame_is_current(&self, camera: &OrbitCamera, view: &ViewSettings) -> bool {
+        let r = self.renderer;
+        r.environment_progress.refinement.last_frame
+            == Some((*camera, *view, r.environment_progress.epoch, r.size()))
+    }
+
+    /// Whether [`Renderer::refine_environment`] has work for `view`: the
+    /// last frame ran the reference path, fewer than `view.spp` samples are
+    /// dispatched and the estimate is not yet under the target (it never
+    /// is before every pixel has [`IBL_ADAPTIVE_MIN_SAMPLES`]).
+    pub fn refining(&self, view: &ViewSettings) -> bool {
+        let r = self.renderer;
+        let refinement = &r.environment_progress.refinement;
+        refinement.enabled
+            && r.environment_progress
+                .key
+                .is_some_and(|key| key.size() == r.size())
+            && self.needs_samples(view)
+            && !(self.samples() >= IBL_ADAPTIVE_MIN_SAMPLES
+                && refinement
+                    .estimate
+                    .is_some_and(|e| e.converged(refinement.error_target)))
+    }
 }
 
 impl AccumulationKey {
     /// The viewport the sums were taken at.
     pub fn size(&self) -> (u32, u32) {
         self.size
-    }
-}
-
-impl EnvironmentProgress {
-    /// Samples per pixel dispatched to the whole viewport of `pixels`
-    /// pixels (rounded down).
-    pub fn samples(&self, pixels: u64) -> u32 {
-        u32::try_from(self.pixel_samples / pixels.max(1)).unwrap_or(u32::MAX)
     }
 }
 
@@ -117,7 +237,7 @@ impl Renderer {
         let map = match environment.decoded.map_for(&environment.source) {
             Some(map) => map,
             None => {
-                let limits = TextureLimits::for_device(&self.device.limits());
+                let limits = TextureLimits::for_device(&self.gpu.device.limits());
                 let mut warnings = Vec::new();
                 loaded = EnvironmentMap::from_source(&environment.source, &limits, &mut warnings)?;
                 for warning in warnings {
@@ -127,63 +247,24 @@ impl Renderer {
             }
         };
         Ok(EnvironmentBuffers::new(
-            &self.device,
+            &self.gpu.device,
             environment,
             map,
             self.size(),
         ))
     }
 
-    /// Samples per pixel each frame adds (clamped to 1..=[`MAX_SAMPLES_PER_FRAME`];
-    /// with refinement between frames, only the first frame after a restart
-    /// adds them).
-    pub fn set_environment_samples_per_frame(&mut self, samples: u32) {
-        self.environment_progress.samples_per_frame = samples.clamp(1, MAX_SAMPLES_PER_FRAME);
+    /// What the renderer's environment shows now (settings, samples,
+    /// refinement).
+    pub fn environment(&self) -> EnvironmentStatus<'_> {
+        EnvironmentStatus { renderer: self }
     }
 
-    /// Restarts the reference path's accumulation at the next frame.
-    pub fn restart_environment(&mut self) {
-        let progress = &mut self.environment_progress;
-        progress.epoch += 1;
-        progress.pixel_samples = 0;
-        progress.key = None;
-        progress.refinement.restart();
-        progress.refinement.forget_frame();
+    /// The reference path's controls: samples per frame, restarts,
+    /// refinement between frames and its error target.
+    pub fn environment_mut(&mut self) -> &mut EnvironmentProgress {
+        &mut self.environment_progress
     }
-
-    /// Whether a frame with `view` would add reference samples: the scene
-    /// has an environment, the layout `view` asks for runs the reference
-    /// path and fewer than `view.spp` samples are accumulated.
-    pub fn environment_needs_samples(&self, view: &crate::scene::ViewSettings) -> bool {
-        self.environment.is_some()
-            && self.layout_for(view).environment.reference()
-            && self.environment_samples() < view.spp
-    }
-
-    /// The environment the renderer lights with (its settings), if any.
-    pub fn environment_settings(&self) -> Option<&crate::environment::Environment> {
-        self.environment.as_ref().map(|e| &e.settings)
-    }
-
-    /// The prefiltered path's build times, once it was built.
-    pub fn environment_prefilter_times(
-        &self,
-    ) -> Option<crate::passes::ibl_prefilter::PrefilterTimes> {
-        self.environment
-            .as_ref()
-            .and_then(|e| e.prefiltered())
-            .map(|p| p.times)
-    }
-
-    /// Samples per pixel the reference path has accumulated (0 without an
-    /// environment).
-    pub fn environment_samples(&self) -> u32 {
-        self.environment.as_ref().map_or(0, |_| {
-            self.environment_progress
-                .samples(u64::from(self.targets.width) * u64::from(self.targets.height))
-        })
-    }
-
     /// Advances the reference path for a frame from `camera` towards
     /// `target_spp` samples per pixel and writes its constants; returns
     /// what the shading constants carry.
@@ -193,7 +274,7 @@ impl Renderer {
         projection: glam::Mat4,
         target_spp: u32,
     ) -> EnvironmentShading {
-        let Some(environment) = &self.environment else {
+        let Some(environment) = &self.frame.environment else {
             self.environment_progress.frame_dispatch = None;
             return EnvironmentShading::default();
         };
@@ -236,7 +317,7 @@ impl Renderer {
         ]
         .map(|c| c.to_array());
         let dispatch = ReferenceDispatch::whole(size, samples);
-        environment.write(&self.queue, progress.eye_to_world, dispatch);
+        environment.write(&self.gpu.queue, progress.eye_to_world, dispatch);
         progress.frame_dispatch = (samples > 0).then_some(dispatch);
         progress.pixel_samples += pixels * u64::from(samples);
         EnvironmentShading {
@@ -253,18 +334,22 @@ impl Renderer {
         bytes: u64,
     ) -> Result<Vec<f32>> {
         let data = self.checked_read(doing, || {
-            crate::readback::read_buffer(&self.device, &self.queue, buffer, bytes)
+            crate::readback::read_buffer(&self.gpu.device, &self.gpu.queue, buffer, bytes)
         })?;
         Ok(bytemuck::pod_collect_to_vec(&data))
     }
+}
 
-    /// Reads back the reference path's per-pixel sums.
-    pub fn read_environment_sums(&self) -> Result<Option<EnvironmentSums>> {
-        let Some(environment) = &self.environment else {
+impl Readback<'_> {
+    /// Reads back the reference path's per-pixel sums (`None` without an
+    /// environment).
+    pub fn environment_sums(&self) -> Result<Option<EnvironmentSums>> {
+        let r = self.renderer();
+        let Some(environment) = &r.frame.environment else {
             return Ok(None);
         };
-        let (width, height) = self.size();
-        let floats = self.read_floats(
+        let (width, height) = r.size();
+        let floats = r.read_floats(
             "reading back the environment sums",
             environment.accumulation(),
             u64::from(width) * u64::from(height) * ACCUMULATION_BYTES_PER_PIXEL,
@@ -276,7 +361,7 @@ impl Renderer {
         Ok(Some(EnvironmentSums {
             width,
             height,
-            samples: self.environment_samples(),
+            samples: r.environment().samples(),
             sums,
             radiance_scale: f64::from(environment.radiance_scale().scale),
         }))

@@ -8,7 +8,7 @@
 //!   the budget), sized from the measured seconds per pixel-sample, each
 //!   submitted and waited for, so the caller's UI frame keeps its budget.
 //! - Pixels stop on their own variance, measured where the eye sees it (`shaders/ibl_reference.wgsl`,
-//!   [`Renderer::set_environment_error_target`]); every slice's statistics
+//!   [`EnvironmentProgress::set_error_target`]); every slice's statistics
 //!   give the [`ReferenceEstimate`] (mean display error of the lit
 //!   pixels, and how many still sample), and refinement ends once it is
 //!   under the target or no pixel samples.
@@ -23,7 +23,7 @@
 use std::time::{Duration, Instant};
 
 use super::Renderer;
-use crate::environment::reference_constants::{IBL_ADAPTIVE_MIN_SAMPLES, IBL_WORKGROUP_SIZE};
+use crate::environment::reference_constants::IBL_WORKGROUP_SIZE;
 use crate::error::Result;
 use crate::passes::environment_buffers::{
     DisplayMapping, ReferenceDispatch, STATISTICS_BYTES_PER_WORKGROUP, workgroup_grid,
@@ -32,7 +32,7 @@ use crate::scene::{OrbitCamera, ViewSettings};
 
 /// Most samples per pixel one frame adds (one dispatch must stay short):
 /// the most a refinement's pass plans, and the clamp of
-/// [`Renderer::set_environment_samples_per_frame`].
+/// [`EnvironmentProgress::set_samples_per_frame`].
 pub const MAX_SAMPLES_PER_FRAME: u32 = 64;
 
 /// The first interval between two displays of a refinement, seconds.
@@ -110,7 +110,7 @@ impl ReferenceEstimate {
 /// The renderer's refinement state (in `EnvironmentProgress`).
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Refinement {
-    /// Set by [`Renderer::set_environment_refinement`].
+    /// Set by [`EnvironmentProgress::set_refinement`].
     pub enabled: bool,
     pub error_target: f32,
     /// The next slice's first workgroup row.
@@ -122,7 +122,7 @@ pub struct Refinement {
     pub estimate: Option<ReferenceEstimate>,
     /// The inputs of the last frame drawn, and the renderer's target
     /// allocations then (new targets hold no g-buffer).
-    last_frame: Option<(OrbitCamera, ViewSettings, u64, (u32, u32))>,
+    pub(super) last_frame: Option<(OrbitCamera, ViewSettings, u64, (u32, u32))>,
     last_frame_targets: u32,
 }
 
@@ -258,29 +258,6 @@ impl DisplaySchedule {
 }
 
 impl Renderer {
-    /// Refinement between frames on or off: when on, a frame adds samples
-    /// only after a restart (so it shows an image) and
-    /// [`Renderer::refine_environment`] adds the rest.
-    pub fn set_environment_refinement(&mut self, enabled: bool) {
-        self.environment_progress.refinement.enabled = enabled;
-    }
-
-    /// The relative error at which a pixel stops sampling and a refinement
-    /// ends (0: none stops; [`DEFAULT_ERROR_TARGET`] in the editor).
-    pub fn set_environment_error_target(&mut self, target: f32) {
-        let target = if target.is_finite() {
-            target.clamp(0.0, 1.0)
-        } else {
-            0.0
-        };
-        self.environment_progress.refinement.error_target = target;
-    }
-
-    /// The estimate of the last refinement (none since the restart: none).
-    pub fn environment_estimate(&self) -> Option<ReferenceEstimate> {
-        self.environment_progress.refinement.estimate
-    }
-
     /// Records the inputs of a frame just drawn.
     pub(super) fn record_frame_inputs(&mut self, camera: &OrbitCamera, view: &ViewSettings) {
         let epoch = self.environment_progress.epoch;
@@ -293,7 +270,7 @@ impl Renderer {
     /// light tiles of the last frame: refinement is on, the frame runs the
     /// reference path on sums of this size (a frame without it always
     /// draws, and its passes are timed as drawn), the last frame had these
-    /// inputs with no edit since ([`Renderer::frame_is_current`]) and the
+    /// inputs with no edit since ([`EnvironmentStatus::frame_is_current`]) and the
     /// targets it drew into are still the renderer's.
     pub(super) fn gbuffer_is_current(&self, camera: &OrbitCamera, view: &ViewSettings) -> bool {
         let refinement = &self.environment_progress.refinement;
@@ -303,55 +280,25 @@ impl Renderer {
                 .environment_progress
                 .key
                 .is_some_and(|key| key.size() == self.size())
-            && self.frame_is_current(camera, view)
+            && self.environment().frame_is_current(camera, view)
             && refinement.last_frame_targets == self.stats.target_allocations
-    }
-
-    /// Whether the last frame drawn had these inputs at this size and no
-    /// edit since (a refinement adds to its sums; anything else, a resize
-    /// included, needs a new frame).
-    pub fn frame_is_current(&self, camera: &OrbitCamera, view: &ViewSettings) -> bool {
-        self.environment_progress.refinement.last_frame
-            == Some((*camera, *view, self.environment_progress.epoch, self.size()))
-    }
-
-    /// Whether [`Renderer::refine_environment`] has work for `view`: the
-    /// last frame ran the reference path, fewer than `view.spp` samples are
-    /// dispatched and the estimate is not yet under the target (it never
-    /// is before every pixel has [`IBL_ADAPTIVE_MIN_SAMPLES`]).
-    pub fn environment_refining(&self, view: &ViewSettings) -> bool {
-        let refinement = &self.environment_progress.refinement;
-        refinement.enabled
-            && self
-                .environment_progress
-                .key
-                .is_some_and(|key| key.size() == self.size())
-            && self.environment_needs_samples(view)
-            && !(self.environment_samples() >= IBL_ADAPTIVE_MIN_SAMPLES
-                && refinement
-                    .estimate
-                    .is_some_and(|e| e.converged(refinement.error_target)))
     }
 
     /// Spends about `budget` adding samples (towards `view.spp`) to the
     /// last frame's sums, in slices each waited for (at least one, of at
     /// least a workgroup row); returns the estimate after them. Nothing
-    /// happens unless [`Renderer::environment_refining`].
+    /// happens unless [`EnvironmentStatus::refining`].
     pub fn refine_environment(
         &mut self,
         view: &ViewSettings,
         budget: Duration,
     ) -> Result<Option<ReferenceEstimate>> {
-        if !self.environment_refining(view) {
-            return Ok(self.environment_estimate());
+        if !self.environment().refining(view) {
+            return Ok(self.environment().estimate());
         }
-        self.passes.follow(
-            &self.device,
-            &self.targets,
-            &self.frame,
-            self.environment.as_ref(),
-        );
-        let (Some(environment), Some(pass)) = (&self.environment, &self.passes.ibl) else {
+        self.passes
+            .follow(&self.gpu.device, &self.targets, &self.frame);
+        let (Some(environment), Some(pass)) = (&self.frame.environment, &self.passes.ibl) else {
             return Ok(None);
         };
         let size = (self.targets.width, self.targets.height);
@@ -376,16 +323,17 @@ impl Renderer {
                 exposure: view.exposure,
                 tonemap: view.tonemap,
             };
-            environment.write(&self.queue, progress.eye_to_world, dispatch);
+            environment.write(&self.gpu.queue, progress.eye_to_world, dispatch);
             let slice_start = Instant::now();
-            let mut encoder = self
-                .device
-                .create_command_encoder(&wgpu::CommandEncoderDescriptor {
-                    label: Some("environment refinement"),
-                });
+            let mut encoder =
+                self.gpu
+                    .device
+                    .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                        label: Some("environment refinement"),
+                    });
             pass.encode(&mut encoder, &self.targets, &self.frame, dispatch);
-            self.queue.submit([encoder.finish()]);
-            self.wait_idle()?;
+            self.gpu.queue.submit([encoder.finish()]);
+            self.gpu.wait_idle()?;
             let first_row = dispatch.row_start * IBL_WORKGROUP_SIZE;
             let rows = (dispatch.rows * IBL_WORKGROUP_SIZE).min(size.1.saturating_sub(first_row));
             let covered = u64::from(rows) * u64::from(size.0) * u64::from(dispatch.samples);
@@ -415,7 +363,7 @@ impl Renderer {
 
     /// Reads the per-workgroup statistics back into an estimate.
     fn read_environment_estimate(&self) -> Result<Option<ReferenceEstimate>> {
-        let Some(environment) = &self.environment else {
+        let Some(environment) = &self.frame.environment else {
             return Ok(None);
         };
         let (groups_x, groups_y) = workgroup_grid(self.size());

@@ -7,6 +7,7 @@
 //! loss, and nothing panics.
 
 use super::*;
+use crate::RendererOptions;
 use crate::builtin::builtin_scene;
 use crate::gpu::test_contexts;
 use crate::passes::fault_injection::{ShaderFault, inject};
@@ -23,7 +24,7 @@ const HEIGHT: u32 = 48;
 /// Renders one frame and reads its sRGB output back.
 fn frame(renderer: &mut Renderer, scene: &Scene, view: &ViewSettings) -> Result<Vec<u8>> {
     renderer.render(&scene.camera, view)?;
-    Ok(renderer.read_output()?.bytes)
+    Ok(renderer.readback().output()?.bytes)
 }
 
 /// `view` at another precision than its own.
@@ -41,11 +42,15 @@ fn a_broken_variant_is_reported_and_the_last_good_passes_keep_rendering() -> Tes
     let scene = builtin_scene("default")?;
     for (backend, context) in test_contexts("the broken-variant test")? {
         let view = scene.view;
-        let mut renderer = Renderer::for_scene(&context, &scene, view, WIDTH, HEIGHT)?;
+        let mut renderer = Renderer::new(
+            &context.render_device(),
+            RendererOptions::for_scene(&scene, view, WIDTH, HEIGHT),
+        )?;
+        renderer.upload(&scene)?;
         let good = frame(&mut renderer, &scene, &view)?;
         let layout = renderer.layout();
         let pipelines = renderer.stats().pipeline_creations;
-        let errors = renderer.uncaptured_error_count();
+        let errors = renderer.gpu().uncaptured_error_count();
         let switched = other_precision(view);
         {
             let _fault = inject(Program::Ubershader, ShaderFault::Syntax);
@@ -84,7 +89,7 @@ fn a_broken_variant_is_reported_and_the_last_good_passes_keep_rendering() -> Tes
             );
         }
         assert_eq!(
-            renderer.uncaptured_error_count(),
+            renderer.gpu().uncaptured_error_count(),
             errors,
             "{backend}: the error scopes caught the broken shader"
         );
@@ -115,7 +120,11 @@ fn a_scene_switch_to_a_broken_variant_keeps_the_previous_models() -> TestResult 
     );
     for (backend, context) in test_contexts("the scene-switch fault test")? {
         let view = first.view;
-        let mut renderer = Renderer::for_scene(&context, &first, view, WIDTH, HEIGHT)?;
+        let mut renderer = Renderer::new(
+            &context.render_device(),
+            RendererOptions::for_scene(&first, view, WIDTH, HEIGHT),
+        )?;
+        renderer.upload(&first)?;
         frame(&mut renderer, &first, &view)?;
         {
             let _fault = inject(Program::Geometry, ShaderFault::Syntax);
@@ -134,7 +143,7 @@ fn a_scene_switch_to_a_broken_variant_keeps_the_previous_models() -> TestResult 
         renderer.upload(&second)?;
         frame(&mut renderer, &second, &second.view)?;
         assert_eq!(renderer.layout().models, second_models, "{backend}");
-        assert_eq!(renderer.uncaptured_error_count(), 0, "{backend}");
+        assert_eq!(renderer.gpu().uncaptured_error_count(), 0, "{backend}");
     }
     Ok(())
 }
@@ -144,7 +153,11 @@ fn a_pipeline_gl_cannot_translate_is_caught_by_the_internal_scope() -> TestResul
     let scene = builtin_scene("default")?;
     for (backend, context) in test_contexts("the internal-error scope test")? {
         let view = scene.view;
-        let mut renderer = Renderer::for_scene(&context, &scene, view, WIDTH, HEIGHT)?;
+        let mut renderer = Renderer::new(
+            &context.render_device(),
+            RendererOptions::for_scene(&scene, view, WIDTH, HEIGHT),
+        )?;
+        renderer.upload(&scene)?;
         let good = frame(&mut renderer, &scene, &view)?;
         let layout = renderer.layout();
         let switched = other_precision(view);
@@ -165,13 +178,13 @@ fn a_pipeline_gl_cannot_translate_is_caught_by_the_internal_scope() -> TestResul
             // Elsewhere the variant is valid: it builds and draws its tint.
             result?;
             assert_eq!(renderer.layout().precision, switched.precision);
-            let image = renderer.read_output()?.bytes;
+            let image = renderer.readback().output()?.bytes;
             assert!(
                 image.chunks_exact(4).all(|p| p == [255, 0, 255, 255]),
                 "{backend}: the injected variant draws magenta"
             );
         }
-        assert_eq!(renderer.uncaptured_error_count(), 0, "{backend}");
+        assert_eq!(renderer.gpu().uncaptured_error_count(), 0, "{backend}");
     }
     Ok(())
 }
@@ -180,24 +193,31 @@ fn a_pipeline_gl_cannot_translate_is_caught_by_the_internal_scope() -> TestResul
 fn a_destroyed_device_is_reported_and_nothing_panics() -> TestResult {
     let scene = builtin_scene("default")?;
     for (backend, context) in test_contexts("the device-lost test")? {
-        let mut renderer = Renderer::for_scene(&context, &scene, scene.view, WIDTH, HEIGHT)?;
+        let mut renderer = Renderer::new(
+            &context.render_device(),
+            RendererOptions::for_scene(&scene, scene.view, WIDTH, HEIGHT),
+        )?;
+        renderer.upload(&scene)?;
         frame(&mut renderer, &scene, &scene.view)?;
-        assert_eq!(renderer.device_lost(), None);
+        assert_eq!(renderer.gpu().device_lost(), None);
         context.device.destroy();
-        let lost = renderer.device_lost().ok_or("the loss was not noticed")?;
+        let lost = renderer
+            .gpu()
+            .device_lost()
+            .ok_or("the loss was not noticed")?;
         assert!(lost.contains("destroyed"), "{backend}: {lost}");
         for result in [
             renderer.render(&scene.camera, &scene.view).map(|_| ()),
-            renderer.read_output().map(|_| ()),
-            renderer.read_gbuffer_all().map(|_| ()),
-            renderer.wait_idle(),
+            renderer.readback().output().map(|_| ()),
+            renderer.readback().gbuffer_all().map(|_| ()),
+            renderer.gpu().wait_idle(),
         ] {
             let error = result.err().ok_or("a lost device did work")?.to_string();
             assert!(error.contains("lost"), "{backend}: {error}");
         }
         // The bare read-back (no renderer watch in front of it) fails too:
         // its map request fails or is dropped, and it does not block.
-        let bare = read_texture(&context.device, &context.queue, renderer.output_texture());
+        let bare = read_texture(&context.device, &context.queue, &renderer.targets.output.0);
         eprintln!(
             "{backend}: bare read-back after destroy: {:?}",
             bare.as_ref().err()

@@ -1,42 +1,70 @@
 //! The floor microbenchmark on the renderer's own g-buffer
-//! ([`crate::passes::floor`]): [`Renderer::floor_pass`] builds the passes
-//! for the current layout and targets; [`Renderer::render_floor`] submits
-//! one of them between the frame's two timestamps, so
-//! [`Renderer::finish_frame_gpu_ms`] times it as it times a frame.
+//! ([`crate::passes::floor`]): [`Renderer::render_floor`] submits one of
+//! its passes between the frame's two timestamps, so
+//! [`super::FrameTiming::finish_frame_gpu_ms`] times it as it times a
+//! frame. The passes are built on first use for the current layout and
+//! targets, and again whenever their generations move on (a resize or a
+//! layout switch).
 
 use super::Renderer;
 use crate::error::{RendererError, Result};
 use crate::passes::floor::{FloorKind, FloorPass};
 use crate::pipelines::PipelineFactory;
 
-impl Renderer {
-    /// The floor passes of the current layout and targets (render a frame
-    /// of the layout first; rebuild after a resize or a layout change).
-    pub fn floor_pass(&mut self) -> Result<FloorPass> {
-        self.check_device("building the floor passes")?;
-        let pipelines = PipelineFactory::new(&self.device);
-        let pass = FloorPass::new(&pipelines, &self.targets, &self.frame);
-        self.stats.pipeline_creations += pipelines.created();
-        pass
-    }
+/// The floor passes and the generations (targets, frame resources) they
+/// were bound at.
+pub(super) struct FloorPasses {
+    generations: (u64, u64),
+    pass: FloorPass,
+}
 
-    /// Submits one `kind` floor pass, timed like a frame.
-    pub fn render_floor(&mut self, pass: &FloorPass, kind: FloorKind) -> Result<()> {
+impl Renderer {
+    /// Submits one `kind` floor pass over the current g-buffer (render a
+    /// frame of the layout first), timed like a frame.
+    pub fn render_floor(&mut self, kind: FloorKind) -> Result<()> {
         self.check_device("running a floor pass")?;
-        let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
+        self.ensure_floor()?;
+        let Some(floor) = &self.floor else {
+            return Err(RendererError::Gpu("the floor passes were not built".into()));
+        };
+        let scope = self
+            .gpu
+            .device
+            .push_error_scope(wgpu::ErrorFilter::Validation);
         let mut encoder = self
+            .gpu
             .device
             .create_command_encoder(&wgpu::CommandEncoderDescriptor {
                 label: Some("floor"),
             });
-        self.start_frame_timer(&mut encoder);
-        pass.encode(&mut encoder, &self.targets, kind);
+        self.timing.start(&mut encoder);
+        floor.pass.encode(&mut encoder, &self.targets, kind);
         // It overwrites the g-buffer: the next frame draws it again.
         self.environment_progress.refinement.forget_frame();
-        self.submit_with_frame_timer(encoder);
+        self.timing.submit(encoder, false);
         if let Some(error) = pollster::block_on(scope.pop()) {
             return Err(RendererError::Gpu(error.to_string()));
         }
-        self.watch.check_lost("running a floor pass")
+        self.gpu.watch.check_lost("running a floor pass")
+    }
+
+    /// Builds the floor passes for the current targets unless they are.
+    fn ensure_floor(&mut self) -> Result<()> {
+        let generations = (self.targets.generation, self.frame.generation());
+        if self
+            .floor
+            .as_ref()
+            .is_some_and(|f| f.generations == generations)
+        {
+            return Ok(());
+        }
+        let pipelines = PipelineFactory::new(&self.gpu.device);
+        let pass = FloorPass::new(&pipelines, &self.targets, &self.frame);
+        self.stats.pipeline_creations += pipelines.created();
+        self.floor = Some(FloorPasses {
+            generations,
+            pass: pass?,
+        });
+        Ok(())
     }
 }

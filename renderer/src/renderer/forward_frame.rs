@@ -7,13 +7,17 @@ use crate::error::{RendererError, Result};
 use crate::passes::forward::ForwardPass;
 use crate::pipelines::PipelineFactory;
 use crate::readback::{ReadbackImage, read_texture};
+
+use super::readback::Readback;
 use crate::scene::{Culling, OrbitCamera};
 
 impl Renderer {
-    /// Builds the forward pass on first use (its pipeline counts then).
+    /// Builds the forward pass on first use (its pipeline counts then) and
+    /// its targets at this size.
     pub(super) fn ensure_forward(&mut self) -> Result<()> {
+        self.targets.ensure_forward(&self.gpu.device);
         if self.passes.forward.is_none() {
-            let pipelines = PipelineFactory::new(&self.device);
+            let pipelines = PipelineFactory::new(&self.gpu.device);
             let forward = ForwardPass::new(&pipelines, &self.passes.layout, &self.frame);
             self.stats.pipeline_creations += pipelines.created();
             self.passes.forward = Some(forward?);
@@ -24,27 +28,13 @@ impl Renderer {
     /// Renders the uploaded scene from `camera` with the forward f32
     /// reference pass ([`ForwardPass`]): straight to a linear f32 radiance
     /// target (f32 bits in `Rgba32Uint`, as the f32 g-buffer; alpha 1 where
-    /// covered, 0 on the background) with its own depth, and reads it back
-    /// at the renderer's size. Shares the deferred path's transforms, scene
-    /// resources, lights and BRDFs, but no g-buffer. Builds the pass's
-    /// pipeline on first call (counted in [`RendererStats::pipeline_creations`]).
-    pub fn render_forward(&mut self, camera: &OrbitCamera) -> Result<ReadbackImage> {
-        self.render_forward_frame(camera)?;
-        match self
-            .passes
-            .forward
-            .as_ref()
-            .and_then(|f| f.colour_texture())
-        {
-            Some(texture) => read_texture(&self.device, &self.queue, texture),
-            None => Err(RendererError::InvalidParameter("no scene uploaded".into())),
-        }
-    }
-
-    /// Submits one forward reference frame (as [`Renderer::render_forward`],
-    /// without the read-back), timed like a deferred frame: the speed
-    /// baseline of `ubershade bench`.
-    pub fn render_forward_frame(&mut self, camera: &OrbitCamera) -> Result<()> {
+    /// covered, 0 on the background) with its own depth, at the renderer's
+    /// size ([`Readback::forward`] reads it back). Shares the deferred
+    /// path's transforms, scene resources, lights and BRDFs, but no
+    /// g-buffer. Timed like a deferred frame: the speed baseline of
+    /// `ubershade bench`. Builds the pass's pipeline on first call
+    /// (counted in [`super::RendererStats::pipeline_creations`]).
+    pub fn render_forward(&mut self, camera: &OrbitCamera) -> Result<()> {
         self.ensure_forward()?;
         // The reference loops over every light.
         self.write_frame_uniforms(
@@ -56,24 +46,27 @@ impl Renderer {
             },
         );
         let (_, background) = self.ambient_and_background();
-        let size = self.size();
-        let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let scope = self
+            .gpu
+            .device
+            .push_error_scope(wgpu::ErrorFilter::Validation);
         let mut encoder = self
+            .gpu
             .device
             .create_command_encoder(&wgpu::CommandEncoderDescriptor {
                 label: Some("forward frame"),
             });
-        self.start_frame_timer(&mut encoder);
-        let passes = &mut self.passes;
-        let Some(forward) = passes.forward.as_mut() else {
+        self.timing.start(&mut encoder);
+        let (Some(forward), Some(targets)) = (self.passes.forward.as_mut(), &self.targets.forward)
+        else {
             return Err(RendererError::Gpu("the forward pass was not built".into()));
         };
         encoder.push_debug_group("forward");
         if let Some(scene) = &self.scene {
             forward.encode(
-                &self.device,
+                &self.gpu.device,
                 &mut encoder,
-                size,
+                targets,
                 &self.frame,
                 background,
                 &scene.geometry,
@@ -81,14 +74,32 @@ impl Renderer {
             );
         }
         encoder.pop_debug_group();
-        self.submit_with_frame_timer(encoder);
+        self.timing.submit(encoder, false);
         if let Some(error) = pollster::block_on(scope.pop()) {
             return Err(RendererError::Gpu(error.to_string()));
         }
-        self.watch.check_lost("rendering the forward reference")?;
-        if let Some(error) = self.watch.take_error() {
+        self.gpu
+            .watch
+            .check_lost("rendering the forward reference")?;
+        if let Some(error) = self.gpu.watch.take_error() {
             return Err(RendererError::Gpu(error));
         }
         Ok(())
+    }
+}
+
+impl Readback<'_> {
+    /// Reads back the last forward reference frame's radiance
+    /// ([`Renderer::render_forward`]).
+    pub fn forward(&self) -> Result<ReadbackImage> {
+        let r = self.renderer();
+        match &r.targets.forward {
+            Some(targets) => r.checked_read("reading back the forward reference", || {
+                read_texture(&r.gpu.device, &r.gpu.queue, &targets.colour.0)
+            }),
+            None => Err(RendererError::InvalidParameter(
+                "no forward reference frame was rendered".into(),
+            )),
+        }
     }
 }

@@ -3,10 +3,9 @@
 //! has them: `crate::pass_timing`), between the whole frame's two
 //! timestamps (`crate::timing::GpuTimer`); and the frame's times.
 
-use super::{FrameOptions, Renderer};
+use super::{FrameOptions, FrameTiming, Renderer};
 use crate::error::{RendererError, Result};
-use crate::pass_timing::{FramePass, PassTiming};
-use crate::passes::light_culling::TileCulling;
+use crate::pass_timing::FramePass;
 use crate::scene::{OrbitCamera, ViewMode, ViewSettings};
 use crate::uniforms::ViewUniform;
 
@@ -16,36 +15,33 @@ impl Renderer {
     /// use, counted in [`RendererStats::pipeline_creations`]).
     pub fn render(&mut self, camera: &OrbitCamera, view: &ViewSettings) -> Result<&wgpu::Texture> {
         self.check_device("rendering a frame")?;
-        self.profiler.begin_frame();
+        self.timing.profiler.begin_frame();
         let gbuffer_current = self.prepare_frame(camera, view)?;
         // The frame's own validation errors are caught here, whoever owns the
         // device's uncaptured-error handler (eframe's device is shared).
-        let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let scope = self
+            .gpu
+            .device
+            .push_error_scope(wgpu::ErrorFilter::Validation);
         let mut encoder = self
+            .gpu
             .device
             .create_command_encoder(&wgpu::CommandEncoderDescriptor {
                 label: Some("frame"),
             });
-        if let Some(timer) = &mut self.timer {
-            timer.collect(&self.device);
-            timer.start(&mut encoder);
-        }
-        self.profiler.collect(self.queue.get_timestamp_period());
+        self.timing.start(&mut encoder);
+        self.timing
+            .profiler
+            .collect(self.gpu.queue.get_timestamp_period());
         self.encode_passes(&mut encoder, view, gbuffer_current);
-        let timed = self.timer.as_ref().is_some_and(|t| t.end(&mut encoder));
-        self.profiler.resolve(&mut encoder);
-        self.queue.submit([encoder.finish()]);
-        self.profiler.end_frame();
-        if let Some(timer) = &mut self.timer {
-            timer.after_submit(timed);
-        }
+        self.timing.submit(encoder, true);
         self.stats.frames += 1;
         if let Some(error) = pollster::block_on(scope.pop()) {
             return Err(RendererError::Gpu(error.to_string()));
         }
         // A lost device drops its errors: only the watch knows.
-        self.watch.check_lost("rendering a frame")?;
-        if let Some(error) = self.watch.take_error() {
+        self.gpu.watch.check_lost("rendering a frame")?;
+        if let Some(error) = self.gpu.watch.take_error() {
             return Err(RendererError::Gpu(error));
         }
         self.record_frame_inputs(camera, view);
@@ -76,7 +72,7 @@ impl Renderer {
         self.ensure_culling_pipeline()?;
         let gbuffer_current = self.gbuffer_is_current(camera, view);
         self.frame.write_view(
-            &self.queue,
+            &self.gpu.queue,
             &ViewUniform {
                 exposure: view.exposure,
                 position_scale: radius * 2.0 + camera.distance,
@@ -104,10 +100,9 @@ impl Renderer {
         } else {
             self.encode_gbuffer(encoder);
         }
-        let size = self.size();
         let passes = &mut self.passes;
-        let profiler = &self.profiler;
-        if let Some(environment) = &self.environment
+        let profiler = &self.timing.profiler;
+        if let Some(environment) = &self.frame.environment
             && std::mem::take(&mut self.environment_progress.clear)
         {
             environment.clear(encoder);
@@ -123,22 +118,18 @@ impl Renderer {
             passes.ubershader.encode(&mut encoder, &self.targets);
         }
         if view.mode == ViewMode::QuantizationError
-            && let (Some(forward), Some(scene)) = (passes.forward.as_mut(), &self.scene)
+            && let (Some(forward), Some(forward_targets), Some(scene)) =
+                (passes.forward.as_mut(), &self.targets.forward, &self.scene)
         {
             forward.encode(
-                &self.device,
+                &self.gpu.device,
                 &mut profiler.scope(FramePass::Forward, encoder),
-                size,
+                forward_targets,
                 &self.frame,
                 scene.background,
                 &scene.geometry,
                 &scene.materials,
             );
-            if let Some(normal) = forward.normal_view() {
-                passes
-                    .view
-                    .bind_reference_normal(&self.device, &self.targets, &self.frame, normal);
-            }
         }
         {
             let mut encoder = profiler.scope(FramePass::View, encoder);
@@ -160,7 +151,7 @@ impl Renderer {
     /// light culling of the frame's tiles.
     fn encode_gbuffer(&mut self, encoder: &mut wgpu::CommandEncoder) {
         let passes = &mut self.passes;
-        let profiler = &self.profiler;
+        let profiler = &self.timing.profiler;
         {
             let mut encoder = profiler.scope(FramePass::Geometry, encoder);
             self.stats.geometry_draw_calls = match &self.scene {
@@ -177,7 +168,7 @@ impl Renderer {
                 .geometry
                 .clear_silhouette(&mut encoder, &self.targets);
         }
-        if let Some(mode) = self.frame_culling {
+        if let Some(mode) = self.stats.tile_culling {
             let mut encoder = profiler.scope(FramePass::LightCulling, encoder);
             passes
                 .light_culling
@@ -185,100 +176,19 @@ impl Renderer {
         }
     }
 
-    /// The output texture of the last frame.
-    pub fn output_texture(&self) -> &wgpu::Texture {
-        &self.targets.output.0
+    /// The GPU frame and pass times.
+    pub fn timing(&self) -> &FrameTiming {
+        &self.timing
+    }
+
+    /// The GPU timing's switches ([`FrameTiming::set_pass_timing`]) and its
+    /// blocking read ([`FrameTiming::finish_frame_gpu_ms`]).
+    pub fn timing_mut(&mut self) -> &mut FrameTiming {
+        &mut self.timing
     }
 
     /// A view of the output texture (sRGB-encoded bytes, what egui expects).
     pub fn display_view(&self) -> &wgpu::TextureView {
         &self.targets.output.1
-    }
-
-    /// Whether the last frame was culled in tiles (`--culling tiled` or
-    /// `tiled-2.5d`, or `auto` with enough lights).
-    pub fn frame_tiled(&self) -> bool {
-        self.frame_culling.is_some()
-    }
-
-    /// How the last frame culled its tiles' lights, if it did.
-    pub fn frame_tile_culling(&self) -> Option<TileCulling> {
-        self.frame_culling
-    }
-
-    /// Reads the frame timer's last result and writes its start timestamp
-    /// into `encoder` (the forward frame and the floor passes; the deferred
-    /// frame does the same around its profiler scopes).
-    pub(super) fn start_frame_timer(&mut self, encoder: &mut wgpu::CommandEncoder) {
-        if let Some(timer) = &mut self.timer {
-            timer.collect(&self.device);
-            timer.start(encoder);
-        }
-    }
-
-    /// Writes the frame timer's end timestamp into `encoder`, submits it
-    /// and starts the timer's read-back.
-    pub(super) fn submit_with_frame_timer(&mut self, mut encoder: wgpu::CommandEncoder) {
-        let timed = self.timer.as_ref().is_some_and(|t| t.end(&mut encoder));
-        self.queue.submit([encoder.finish()]);
-        if let Some(timer) = &mut self.timer {
-            timer.after_submit(timed);
-        }
-    }
-
-    /// Waits for the last submitted frame (deferred or forward) and returns
-    /// its GPU time from timestamp queries, where the device has them
-    /// (blocking: for benchmarks; the status bar uses [`Renderer::gpu_frame_ms`]).
-    pub fn finish_frame_gpu_ms(&mut self) -> Result<Option<f32>> {
-        self.wait_idle()?;
-        // The wait ran the map callbacks: the pass timings are in too.
-        self.profiler.collect(self.queue.get_timestamp_period());
-        Ok(self.timer.as_mut().and_then(|timer| {
-            let before = timer.frames_measured();
-            timer.collect(&self.device);
-            (timer.frames_measured() > before)
-                .then_some(timer.last_ms)
-                .flatten()
-        }))
-    }
-
-    /// GPU time of a recent frame in ms, where the device has timestamp
-    /// queries (the whole frame, read back one or two frames late).
-    pub fn gpu_frame_ms(&self) -> Option<f32> {
-        self.timer.as_ref().and_then(|t| t.last_ms)
-    }
-
-    /// The GPU time of each pass of a recent frame ([`PassTiming`], in the
-    /// order they ran; one to three frames old, read back without
-    /// waiting), or `None` where the device has no timestamps between
-    /// passes (`TIMESTAMP_QUERY_INSIDE_ENCODERS`; llvmpipe's GL). Empty
-    /// until the first frame is read back.
-    pub fn pass_timings(&self) -> Option<&[PassTiming]> {
-        self.profiler.timings()
-    }
-
-    /// Turns the per-pass timestamps on (the default) or off (the scopes
-    /// stay as debug groups; [`Renderer::pass_timings`] says `None`): to
-    /// measure what they cost (`examples/pass_timing_cost.rs`).
-    pub fn set_pass_timing(&mut self, enabled: bool) -> Result<()> {
-        self.profiler.set_enabled(enabled)
-    }
-
-    /// Times the passes of every frame (`true`) rather than one frame in
-    /// [`crate::pass_timing::PASS_TIMING_INTERVAL`]: the bench's pass-timed
-    /// frames, where each frame's figures are collected.
-    pub fn set_pass_timing_every_frame(&mut self, every_frame: bool) {
-        self.profiler.set_every_frame(every_frame);
-    }
-
-    /// The GPU time of the last environment prefilter (which runs in one
-    /// frame only), where timestamps measured it.
-    pub fn last_prefilter_timing(&self) -> Option<PassTiming> {
-        self.profiler.last_prefilter()
-    }
-
-    /// Frames whose pass timings were read back so far.
-    pub fn pass_timing_frames(&self) -> u64 {
-        self.profiler.frames_measured()
     }
 }

@@ -35,9 +35,9 @@ fn layout_name(layout: &GbufferLayout) -> String {
 impl Renderer {
     /// The layout a frame with `view` needs: its precision and encoding,
     /// specialized to the uploaded scene's models (every model without one).
-    pub fn layout_for(&self, view: &ViewSettings) -> GbufferLayout {
+    pub(crate) fn layout_for(&self, view: &ViewSettings) -> GbufferLayout {
         let models = self.scene.as_ref().map_or(ModelSet::ALL, |s| s.models);
-        let environment = match &self.environment {
+        let environment = match &self.frame.environment {
             None => EnvironmentLighting::None,
             Some(_) if view.mode == ViewMode::IblError => EnvironmentLighting::Compare,
             Some(e) => match e.settings.path {
@@ -55,7 +55,7 @@ impl Renderer {
         if !layout.environment.prefiltered() {
             return Ok(());
         }
-        let Some(environment) = &mut self.environment else {
+        let Some(environment) = &mut self.frame.environment else {
             return Ok(());
         };
         if environment.prefiltered().is_some()
@@ -63,10 +63,15 @@ impl Renderer {
         {
             return Ok(());
         }
-        let pipelines = PipelineFactory::new(&self.device);
+        let pipelines = PipelineFactory::new(&self.gpu.device);
         // The build runs once: time it whatever the frame's number.
-        self.profiler.time_this_frame();
-        let built = environment.ensure_prefiltered(&pipelines, &self.queue, &self.profiler, layout);
+        self.timing.profiler.time_this_frame();
+        let built = environment.ensure_prefiltered(
+            &pipelines,
+            &self.gpu.queue,
+            &self.timing.profiler,
+            layout,
+        );
         self.stats.pipeline_creations += pipelines.created();
         built
     }
@@ -98,8 +103,9 @@ impl Renderer {
         };
         let has_tangents = self.passes.layout.has_tangents();
         if let Some(scene) = &mut self.scene {
-            self.stats.edit_upload_bytes +=
-                scene.geometry.ensure_tangents(&self.device, has_tangents);
+            self.stats.edit_upload_bytes += scene
+                .geometry
+                .ensure_tangents(&self.gpu.device, has_tangents);
         }
         result
     }
@@ -109,19 +115,13 @@ impl Renderer {
     /// keeps the current layout working.
     fn switch_layout(&mut self, layout: GbufferLayout, mode: ViewMode) -> Result<()> {
         let (width, height) = self.size();
-        let pipelines = PipelineFactory::new(&self.device);
-        let built = error_scoped(&self.device, "allocating the g-buffer", || {
-            RenderTargets::new(&self.device, layout, width, height)
+        let pipelines = PipelineFactory::new(&self.gpu.device);
+        let built = error_scoped(&self.gpu.device, "allocating the g-buffer", || {
+            RenderTargets::new(&self.gpu.device, layout, width, height)
         })
         .and_then(|targets| {
             Ok((
-                Passes::new(
-                    &pipelines,
-                    (layout, mode),
-                    &targets,
-                    &self.frame,
-                    self.environment.as_ref(),
-                )?,
+                Passes::new(&pipelines, (layout, mode), &targets, &self.frame)?,
                 targets,
             ))
         });
@@ -134,7 +134,7 @@ impl Renderer {
                 self.targets = targets;
                 self.layout_fault = None;
                 self.stats.target_allocations += 1;
-                self.output_generation += 1;
+                self.stats.output_generation += 1;
                 Ok(())
             }
             Err(error) => {
@@ -169,7 +169,7 @@ impl Renderer {
     /// The view pass draws `mode` (its pipeline built on the mode's first
     /// frame, counted in [`super::RendererStats::pipeline_creations`]).
     pub(super) fn ensure_view_mode(&mut self, mode: ViewMode) -> Result<()> {
-        let pipelines = PipelineFactory::new(&self.device);
+        let pipelines = PipelineFactory::new(&self.gpu.device);
         let set = self.passes.view.set_mode(&pipelines, mode);
         self.stats.pipeline_creations += pipelines.created();
         set
@@ -184,7 +184,7 @@ impl Renderer {
         let Some(scene) = &self.scene else {
             return Ok(());
         };
-        let pipelines = PipelineFactory::new(&self.device);
+        let pipelines = PipelineFactory::new(&self.gpu.device);
         let built = self
             .passes
             .geometry
@@ -201,10 +201,10 @@ impl Renderer {
     /// if it is not built yet (on the mode's first frame, counted in
     /// [`super::RendererStats::pipeline_creations`]).
     pub(super) fn ensure_culling_pipeline(&mut self) -> Result<()> {
-        let Some(mode) = self.frame_culling else {
+        let Some(mode) = self.stats.tile_culling else {
             return Ok(());
         };
-        let pipelines = PipelineFactory::new(&self.device);
+        let pipelines = PipelineFactory::new(&self.gpu.device);
         let built = self.passes.light_culling.prepare(&pipelines, mode);
         self.stats.pipeline_creations += pipelines.created();
         built

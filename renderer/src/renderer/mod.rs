@@ -2,18 +2,17 @@
 //! [`Renderer::upload`], small [`Edit`]s with [`Renderer::apply`], and
 //! renders a frame with a plain ordered list of passes inside debug groups:
 //! geometry → silhouette clear → ubershader → view → wireframe (in
-//! `frame.rs`, each pass timed on its own: [`Renderer::pass_timings`]).
+//! `frame.rs`, each pass timed on its own: [`FrameTiming::pass_timings`]).
 //! [`Renderer::render_forward`] renders the same scene through the forward
 //! f32 reference pass instead (no g-buffer), the accuracy reference. The
 //! quantization-error view runs the forward pass in the same frame, after
 //! the ubershader, and the view pass compares its normals.
 
 use crate::pipelines::PipelineFactory;
-use std::sync::Arc;
 
 use crate::error::{RendererError, Result};
 use crate::gbuffer::{GbufferLayout, ModelSet};
-use crate::gpu_faults::{DeviceWatch, RenderDevice, error_scoped, poll};
+use crate::gpu_faults::{RenderDevice, error_scoped};
 use crate::gpu_scene::{GpuGeometry, GpuMaterials};
 use crate::passes::frame_resources::{FrameResources, ShadingConstants, TileSettings};
 use crate::passes::light_culling::{TileCulling, tile_capacity, tile_culling, tile_grid};
@@ -31,32 +30,58 @@ mod fault_tests;
 mod floor_frame;
 mod forward_frame;
 mod frame;
+mod frame_timing;
+pub use frame_timing::FrameTiming;
 mod layout;
 mod pass_set;
 use pass_set::Passes;
 mod readback;
-use crate::pass_timing::PassProfiler;
-use crate::passes::environment_buffers::EnvironmentBuffers;
-use crate::timing::GpuTimer;
 use crate::uniforms::{FrameUniform, GpuLight, ReconstructUniform, eye_space_lights};
 pub use edit::Edit;
 pub use environment_frame::{DEFAULT_SAMPLES_PER_FRAME, EnvironmentSums};
+pub use environment_frame::{EnvironmentProgress, EnvironmentStatus};
 pub use environment_refine::MAX_SAMPLES_PER_FRAME;
 pub use environment_refine::{
     DEFAULT_ERROR_TARGET, DisplaySchedule, REFINE_BUDGET_PER_UI_FRAME_S, ReferenceEstimate,
     refine_budget,
 };
+pub use readback::Readback;
 
-/// How the renderer starts.
+/// How the renderer starts: [`Renderer::new`]'s options.
 #[derive(Clone, Copy, Debug)]
-pub struct RendererConfig {
+pub struct RendererOptions {
     pub width: u32,
     pub height: u32,
     pub view: ViewSettings,
+    /// The models the passes are specialized to from the start (a scene
+    /// uploaded later with other models re-specializes them at its first
+    /// frame).
+    pub models: ModelSet,
 }
 
-/// What the renderer keeps of the uploaded scene.
-struct UploadedScene {
+impl RendererOptions {
+    /// `width × height` for `view`, specialized to every model.
+    pub fn new(width: u32, height: u32, view: ViewSettings) -> Self {
+        RendererOptions {
+            width,
+            height,
+            view,
+            models: ModelSet::ALL,
+        }
+    }
+
+    /// `width × height` for `view`, specialized to `scene`'s models: the
+    /// usual start of a headless render (then [`Renderer::upload`] it).
+    pub fn for_scene(scene: &Scene, view: ViewSettings, width: u32, height: u32) -> Self {
+        RendererOptions {
+            models: ModelSet::of_materials(&scene.materials),
+            ..RendererOptions::new(width, height, view)
+        }
+    }
+}
+
+/// What the renderer keeps of the uploaded scene ([`Renderer::scene`]).
+pub struct UploadedScene {
     objects: Vec<SceneObject>,
     /// Every mesh, merged, with the batched draws of the objects.
     geometry: GpuGeometry,
@@ -75,6 +100,28 @@ struct UploadedScene {
     models: ModelSet,
 }
 
+impl UploadedScene {
+    /// The values the material table holds for material `index`.
+    pub fn material(&self, index: usize) -> Option<&Material> {
+        self.material_values.get(index)
+    }
+
+    /// Every light the renderer shines (explicit, then the cloud's).
+    pub fn all_lights(&self) -> &[Light] {
+        &self.all_lights
+    }
+
+    /// The eye-space lights a frame from `camera` shades with.
+    pub fn eye_space_lights(&self, camera: &OrbitCamera) -> Vec<GpuLight> {
+        eye_space_lights(&self.all_lights, camera.view_matrix())
+    }
+
+    /// Ambient and background radiance.
+    pub fn ambient_and_background(&self) -> ([f32; 3], [f32; 3]) {
+        (self.ambient, self.background)
+    }
+}
+
 /// Counters a UI or test can watch.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct RendererStats {
@@ -91,35 +138,36 @@ pub struct RendererStats {
     /// batch and instanced mesh, not per object: `crate::draw_batches`); 0
     /// for a refining frame that kept the last g-buffer.
     pub geometry_draw_calls: u32,
+    /// How the last frame culled its tiles' lights, if it was culled in
+    /// tiles (`--culling tiled` or `tiled-2.5d`, or `auto` with enough
+    /// lights).
+    pub tile_culling: Option<TileCulling>,
+    /// Changes whenever the output texture is reallocated (a resize or a
+    /// g-buffer layout switch): whoever registered
+    /// [`Renderer::display_view`] elsewhere (the editor's egui texture)
+    /// must register it again.
+    pub output_generation: u64,
 }
 
 /// The deferred renderer.
 pub struct Renderer {
-    device: wgpu::Device,
-    queue: wgpu::Queue,
+    /// The device, its queue and its watch (the lost flag and uncaptured
+    /// errors, shared with every renderer on the device).
+    gpu: RenderDevice,
     targets: RenderTargets,
     /// The buffers the passes share (kept across layout switches).
     frame: FrameResources,
     passes: Passes,
     scene: Option<UploadedScene>,
     stats: RendererStats,
-    /// The device's lost flag and uncaptured errors (shared with every
-    /// renderer on the device).
-    watch: Arc<DeviceWatch>,
     /// The last layout switch that failed, while the previous passes stay
     /// in use (see [`Renderer::layout_fault`]).
     layout_fault: Option<layout::LayoutFault>,
-    /// GPU frame timing, where the device has timestamp queries.
-    timer: Option<GpuTimer>,
-    /// Per-pass scopes and their GPU times (`crate::pass_timing`).
-    profiler: PassProfiler,
-    /// See [`Renderer::output_generation`].
-    output_generation: u64,
-    /// See [`Renderer::frame_tile_culling`].
-    frame_culling: Option<TileCulling>,
-    /// The scene's environment on the GPU (scenes with one only).
-    environment: Option<EnvironmentBuffers>,
+    /// GPU frame and pass timing (`frame_timing.rs`).
+    timing: FrameTiming,
     environment_progress: environment_frame::EnvironmentProgress,
+    /// The floor microbenchmark's passes, once used (`floor_frame.rs`).
+    floor: Option<floor_frame::FloorPasses>,
 }
 
 /// What a frame's uniforms depend on besides the camera.
@@ -143,31 +191,13 @@ fn check_light_count(count: usize) -> Result<()> {
 }
 
 impl Renderer {
-    /// Builds every pass for the configured layout. The device must have been
-    /// created with [`crate::gpu::required_limits`]. Installs a new
-    /// [`DeviceWatch`] on the device: build further renderers on the same
-    /// device with [`Renderer::on_device`] and [`Renderer::render_device`]
-    /// so that they share it.
-    pub fn new(device: wgpu::Device, queue: wgpu::Queue, config: RendererConfig) -> Result<Self> {
-        Self::with_models(device, queue, config, ModelSet::ALL)
-    }
-
-    /// [`Renderer::new`] with passes specialized to `models` from the
-    /// start (a scene uploaded later with other models re-specializes them
-    /// at its first frame).
-    pub fn with_models(
-        device: wgpu::Device,
-        queue: wgpu::Queue,
-        config: RendererConfig,
-        models: ModelSet,
-    ) -> Result<Self> {
-        Self::on_device(&RenderDevice::new(device, queue), config, models)
-    }
-
-    /// [`Renderer::with_models`] on a device whose watch is already
-    /// installed (shared with the other renderers on it).
-    pub fn on_device(gpu: &RenderDevice, config: RendererConfig, models: ModelSet) -> Result<Self> {
-        let (device, queue, watch) = (gpu.device.clone(), gpu.queue.clone(), gpu.watch.clone());
+    /// Builds every pass for the configured layout on `gpu`, whose
+    /// device must have been created with [`crate::gpu::required_limits`]
+    /// and whose watch is shared by every renderer on the device
+    /// ([`RenderDevice::new`] installs it once; then clone it, or take
+    /// [`Renderer::gpu`]).
+    pub fn new(gpu: &RenderDevice, config: RendererOptions) -> Result<Self> {
+        let device = &gpu.device;
         let max = device.limits().max_texture_dimension_2d;
         if config.width == 0 || config.height == 0 || config.width > max || config.height > max {
             return Err(RendererError::InvalidParameter(format!(
@@ -175,26 +205,18 @@ impl Renderer {
                 config.width, config.height
             )));
         }
-        watch.check_lost("creating the renderer")?;
-        let layout = GbufferLayout::new(config.view.precision, config.view.encoding, models);
-        let targets = error_scoped(&device, "allocating the g-buffer", || {
-            RenderTargets::new(&device, layout, config.width, config.height)
+        gpu.watch.check_lost("creating the renderer")?;
+        let layout = GbufferLayout::new(config.view.precision, config.view.encoding, config.models);
+        let targets = error_scoped(device, "allocating the g-buffer", || {
+            RenderTargets::new(device, layout, config.width, config.height)
         })?;
-        let pipelines = PipelineFactory::new(&device);
+        let pipelines = PipelineFactory::new(device);
         let frame = FrameResources::new(&pipelines, &layout)?;
-        let passes = Passes::new(
-            &pipelines,
-            (layout, config.view.mode),
-            &targets,
-            &frame,
-            None,
-        )?;
+        let passes = Passes::new(&pipelines, (layout, config.view.mode), &targets, &frame)?;
         let pipeline_creations = pipelines.created();
-        let timer = GpuTimer::new(&device, &queue);
-        let profiler = PassProfiler::new(&device)?;
+        let timing = FrameTiming::new(gpu)?;
         Ok(Renderer {
-            device,
-            queue,
+            gpu: gpu.clone(),
             targets,
             frame,
             passes,
@@ -205,70 +227,29 @@ impl Renderer {
                 edit_upload_bytes: 0,
                 target_allocations: 1,
                 geometry_draw_calls: 0,
+                tile_culling: None,
+                output_generation: 0,
             },
-            watch,
             layout_fault: None,
-            timer,
-            profiler,
-            output_generation: 0,
-            frame_culling: None,
-            environment: None,
+            timing,
             environment_progress: environment_frame::EnvironmentProgress {
                 samples_per_frame: DEFAULT_SAMPLES_PER_FRAME,
                 ..Default::default()
             },
+            floor: None,
         })
     }
 
-    /// A `width × height` renderer for `view`, with `scene` uploaded: the
-    /// usual start of a headless render.
-    pub fn for_scene(
-        context: &crate::gpu::GpuContext,
-        scene: &Scene,
-        view: ViewSettings,
-        width: u32,
-        height: u32,
-    ) -> Result<Self> {
-        let config = RendererConfig {
-            width,
-            height,
-            view,
-        };
-        let mut renderer = Renderer::on_device(
-            &context.render_device(),
-            config,
-            ModelSet::of_materials(&scene.materials),
-        )?;
-        renderer.upload(scene)?;
-        Ok(renderer)
+    /// What the renderer keeps of the uploaded scene (none before the
+    /// first upload).
+    pub fn scene(&self) -> Option<&UploadedScene> {
+        self.scene.as_ref()
     }
 
-    /// The values the material table holds for material `index`.
-    pub fn material(&self, index: usize) -> Option<&Material> {
-        self.scene.as_ref()?.material_values.get(index)
-    }
-
-    /// Every light the renderer shines (explicit, then the cloud's).
-    pub fn lights(&self) -> Option<&[crate::scene::Light]> {
-        self.scene.as_ref().map(|s| s.all_lights.as_slice())
-    }
-
-    pub fn device(&self) -> &wgpu::Device {
-        &self.device
-    }
-
-    /// The device, queue and watch, to build another renderer on the same
-    /// device ([`Renderer::on_device`]).
-    pub fn render_device(&self) -> RenderDevice {
-        RenderDevice {
-            device: self.device.clone(),
-            queue: self.queue.clone(),
-            watch: self.watch.clone(),
-        }
-    }
-
-    pub fn queue(&self) -> &wgpu::Queue {
-        &self.queue
+    /// The device, queue and watch: to build another renderer on the
+    /// same device, wait for it or ask whether it was lost.
+    pub fn gpu(&self) -> &RenderDevice {
+        &self.gpu
     }
 
     pub fn stats(&self) -> RendererStats {
@@ -300,22 +281,22 @@ impl Renderer {
             .map_err(RendererError::InvalidParameter)?;
         let models = ModelSet::of_materials(&scene.materials);
         let geometry = GpuGeometry::new(
-            &self.device,
+            &self.gpu.device,
             &scene.meshes,
             &scene.objects,
             models.needs_tangents(),
         )?;
         self.frame
             .transforms
-            .write_objects(&self.device, &self.queue, &scene.objects);
+            .write_objects(&self.gpu.device, &self.gpu.queue, &scene.objects);
         let materials = GpuMaterials::new(
-            &self.device,
-            &self.queue,
+            &self.gpu.device,
+            &self.gpu.queue,
             &self.frame.material_layout,
             scene,
         )?;
         self.frame.brdf_tables_mut().ensure_ggx_energy(
-            &self.queue,
+            &self.gpu.queue,
             scene.materials.iter().any(Material::uses_multiscatter),
         );
         let radius = scene
@@ -326,7 +307,7 @@ impl Renderer {
             .as_ref()
             .map(|e| self.environment_buffers(e))
             .transpose()?;
-        self.environment = environment;
+        self.frame.environment = environment;
         self.environment_progress.epoch += 1;
         // A new scene may retry a layout that failed before.
         self.layout_fault = None;
@@ -350,76 +331,38 @@ impl Renderer {
     /// Reallocates the targets at a new size (no pipeline is rebuilt). Each
     /// side is clamped into 1..=the GPU's maximum texture size.
     pub fn resize(&mut self, width: u32, height: u32) {
-        let max = self.device.limits().max_texture_dimension_2d;
+        let max = self.gpu.device.limits().max_texture_dimension_2d;
         let (width, height) = (width.clamp(1, max), height.clamp(1, max));
         if (width, height) == self.size() {
             return;
         }
-        self.targets = RenderTargets::new(&self.device, self.passes.layout, width, height);
+        self.targets = RenderTargets::new(&self.gpu.device, self.passes.layout, width, height);
         self.stats.target_allocations += 1;
-        if let Some(environment) = &mut self.environment {
-            environment.ensure_size(&self.device, (width, height));
+        if let Some(environment) = &mut self.frame.environment {
+            environment.ensure_size(&self.gpu.device, (width, height));
         }
         // New targets and sums: nothing of the last frame is left to refine,
         // and a size that comes back (adaptive resolution) starts again.
-        self.restart_environment();
-        self.passes
-            .view
-            .resize(&self.device, &self.targets, &self.frame);
-        self.output_generation += 1;
+        self.environment_progress.restart();
+        self.stats.output_generation += 1;
     }
 
-    /// Changes whenever the output texture is reallocated (a resize or a
-    /// g-buffer layout switch): whoever registered [`Renderer::display_view`]
-    /// elsewhere (the editor's egui texture) must register it again.
-    pub fn output_generation(&self) -> u64 {
-        self.output_generation
-    }
-
-    /// Why the renderer's device was lost, once it was. A lost device
-    /// cannot be used again: rebuild the renderer on a new device (the
-    /// editor does, from the scene it keeps).
-    pub fn device_lost(&self) -> Option<String> {
-        // The device-lost callback runs from a poll; a poll that fails is
-        // itself a sign of a lost device.
-        let polled = poll(&self.device, wgpu::PollType::Poll, "polling the GPU");
-        self.watch
-            .lost()
-            .or_else(|| polled.err().map(|e| e.to_string()))
-    }
-
-    /// Polls the device (which runs its device-lost callback) and fails,
-    /// naming `doing`, if it was lost.
+    /// Polls the device and fails, naming `doing`, if it was lost.
     fn check_device(&self, doing: &str) -> Result<()> {
-        poll(&self.device, wgpu::PollType::Poll, doing)?;
-        self.watch.check_lost(doing)
+        self.gpu.check_device(doing)
     }
 
-    /// How many uncaptured wgpu errors (outside the renderer's error
-    /// scopes) the device has reported since its watch was installed: 0 in
-    /// a healthy run.
-    pub fn uncaptured_error_count(&self) -> u64 {
-        self.watch.error_count()
-    }
-
-    /// The eye-space lights a frame from `camera` shades with.
-    pub fn eye_space_lights(&self, camera: &OrbitCamera) -> Vec<GpuLight> {
+    /// Ambient and background radiance of the uploaded scene (black
+    /// without one).
+    fn ambient_and_background(&self) -> ([f32; 3], [f32; 3]) {
         self.scene
             .as_ref()
-            .map(|s| eye_space_lights(&s.all_lights, camera.view_matrix()))
-            .unwrap_or_default()
-    }
-
-    /// Ambient and background radiance of the uploaded scene.
-    pub fn ambient_and_background(&self) -> ([f32; 3], [f32; 3]) {
-        self.scene
-            .as_ref()
-            .map_or(([0.0; 3], [0.0; 3]), |s| (s.ambient, s.background))
+            .map_or(([0.0; 3], [0.0; 3]), UploadedScene::ambient_and_background)
     }
 
     /// Writes the frame's camera, eye-space lights
     /// and shading constants, and decides whether `culling` culls this
-    /// frame in tiles ([`Renderer::frame_tiled`]); returns the scene radius
+    /// frame in tiles ([`RendererStats::tile_culling`]); returns the scene radius
     /// (for the position view).
     fn write_frame_uniforms(&mut self, camera: &OrbitCamera, frame: FrameOptions) -> f32 {
         let FrameOptions {
@@ -431,10 +374,10 @@ impl Renderer {
         let projection = camera.projection_matrix(self.targets.aspect());
         self.frame
             .transforms
-            .write_frame(&self.queue, &FrameUniform::new(view_matrix, projection));
+            .write_frame(&self.gpu.queue, &FrameUniform::new(view_matrix, projection));
         let reconstruct =
             ReconstructUniform::new(projection, self.targets.width, self.targets.height);
-        self.frame.write_reconstruct(&self.queue, &reconstruct);
+        self.frame.write_reconstruct(&self.gpu.queue, &reconstruct);
         let (lights, radius): (Vec<GpuLight>, f32) = match &self.scene {
             Some(scene) => (
                 eye_space_lights(&scene.all_lights, view_matrix),
@@ -454,11 +397,12 @@ impl Renderer {
         let tiled = tile_mode.is_some();
         let capacity = tile_capacity(tiled, lights.len());
         let tiles = tile_grid(self.targets.width, self.targets.height);
-        self.frame.ensure_tile_lists(&self.device, tiles, capacity);
+        self.frame
+            .ensure_tile_lists(&self.gpu.device, tiles, capacity);
         let environment = self.step_environment(camera, projection, spp);
         self.frame.write_lights(
-            &self.device,
-            &self.queue,
+            &self.gpu.device,
+            &self.gpu.queue,
             &lights,
             ShadingConstants {
                 ambient,
@@ -471,23 +415,9 @@ impl Renderer {
                 environment,
             },
         );
-        self.passes.follow(
-            &self.device,
-            &self.targets,
-            &self.frame,
-            self.environment.as_ref(),
-        );
-        self.frame_culling = tile_mode;
+        self.passes
+            .follow(&self.gpu.device, &self.targets, &self.frame);
+        self.stats.tile_culling = tile_mode;
         radius
-    }
-
-    /// Waits for the GPU to finish submitted work.
-    pub fn wait_idle(&self) -> Result<()> {
-        self.watch.check_lost("waiting for the GPU")?;
-        poll(
-            &self.device,
-            wgpu::PollType::wait_indefinitely(),
-            "waiting for the GPU failed",
-        )
     }
 }

@@ -48,15 +48,14 @@ struct Generations {
 }
 
 impl Generations {
-    fn of(
-        targets: &RenderTargets,
-        frame: &FrameResources,
-        environment: Option<&EnvironmentBuffers>,
-    ) -> Self {
+    fn of(targets: &RenderTargets, frame: &FrameResources) -> Self {
         Generations {
             targets: targets.generation,
             frame: frame.generation(),
-            environment: environment.map(EnvironmentBuffers::generation),
+            environment: frame
+                .environment
+                .as_ref()
+                .map(EnvironmentBuffers::generation),
         }
     }
 }
@@ -70,12 +69,11 @@ impl Passes {
         (layout, mode): (GbufferLayout, crate::scene::ViewMode),
         targets: &RenderTargets,
         frame: &FrameResources,
-        environment: Option<&EnvironmentBuffers>,
     ) -> Result<Self> {
         let device = pipelines.device();
         let geometry = GeometryPass::new(pipelines, &layout, frame)?;
         let ubershader = UbershaderPass::new(pipelines, &layout)?;
-        let mut view = ViewPass::new(pipelines, &layout, mode)?;
+        let view = ViewPass::new(pipelines, &layout, mode)?;
         let wireframe = WireframePass::new(pipelines, &layout, frame)?;
         let light_culling = LightCullingPass::new(pipelines, &layout)?;
         let ibl = if layout.environment.reference() {
@@ -83,7 +81,6 @@ impl Passes {
         } else {
             None
         };
-        view.resize(device, targets, frame);
         let depth_copy = if layout.position_from_depth() {
             Some(DepthCopyPass::new(pipelines, &layout)?)
         } else {
@@ -99,9 +96,9 @@ impl Passes {
             ibl,
             forward: None,
             depth_copy,
-            bound: Generations::of(targets, frame, environment),
+            bound: Generations::of(targets, frame),
         };
-        passes.bind_lighting(device, targets, frame, environment);
+        passes.bind_lighting(device, targets, frame);
         Ok(passes)
     }
 
@@ -116,10 +113,9 @@ impl Passes {
         device: &wgpu::Device,
         targets: &RenderTargets,
         frame: &FrameResources,
-        environment: Option<&EnvironmentBuffers>,
     ) {
-        if self.bound != Generations::of(targets, frame, environment) {
-            self.bind_lighting(device, targets, frame, environment);
+        if self.bound != Generations::of(targets, frame) {
+            self.bind_lighting(device, targets, frame);
         }
     }
 
@@ -128,13 +124,14 @@ impl Passes {
         device: &wgpu::Device,
         targets: &RenderTargets,
         frame: &FrameResources,
-        environment: Option<&EnvironmentBuffers>,
     ) {
-        self.ubershader.bind(device, targets, frame, environment);
+        self.ubershader
+            .bind(device, targets, frame, frame.environment.as_ref());
+        self.view.bind(device, targets, frame);
         self.light_culling.bind(device, targets, frame);
-        if let (Some(ibl), Some(environment)) = (&mut self.ibl, environment) {
+        if let (Some(ibl), Some(environment)) = (&mut self.ibl, &frame.environment) {
             ibl.bind(device, targets, frame, environment);
         }
-        self.bound = Generations::of(targets, frame, environment);
+        self.bound = Generations::of(targets, frame);
     }
 }

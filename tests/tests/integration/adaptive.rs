@@ -40,7 +40,7 @@ fn a_lambert_only_scene_has_no_material2_texture_and_no_tangent_stream() -> Resu
             full.bytes_per_pixel()
         );
         // The placeholder is not the viewport's size.
-        let material2 = renderer.read_gbuffer(GbufferSlot::Material2)?;
+        let material2 = renderer.readback().gbuffer(GbufferSlot::Material2)?;
         ensure!(
             (material2.width, material2.height) == (1, 1),
             "material 2 is {}x{}",

@@ -444,7 +444,7 @@ fn render_writes_the_final_radiance_as_float_exr() -> Result<()> {
             decoded.dimensions()
         );
         let renderer = render(context, &scene, scene.view, width, height)?;
-        let expected = renderer.read_final_radiance()?;
+        let expected = renderer.readback().final_radiance()?;
         let (mut worst, mut compared, mut above_one) = (0.0f64, 0usize, 0usize);
         for (got, want) in decoded.as_raw().iter().zip(expected.rgba.iter().flatten()) {
             let (got, want) = (f64::from(*got), f64::from(*want));

@@ -71,7 +71,7 @@ fn read(
     };
     let renderer = render(context, &scene, view, WIDTH, HEIGHT)?;
     ensure!(renderer.layout().precision == precision);
-    Ok(renderer.read_gbuffer_all()?)
+    Ok(renderer.readback().gbuffer_all()?)
 }
 
 #[test]
@@ -155,10 +155,10 @@ fn a_layout_switch_is_announced_and_the_probe_reads_compact_pixels() -> Result<(
     let scene = builtin_scene("material-test")?;
     for_each_backend(|backend, context| {
         let mut renderer = render(context, &scene, scene.view, WIDTH, HEIGHT)?;
-        let generation = renderer.output_generation();
+        let generation = renderer.stats().output_generation;
         renderer.render(&scene.camera, &scene.view)?;
         ensure!(
-            renderer.output_generation() == generation,
+            renderer.stats().output_generation == generation,
             "a frame keeps the output"
         );
         let f32_probe = ubershade_renderer::probe::probe_pixel(&renderer, WIDTH / 2, HEIGHT / 2)?;
@@ -168,7 +168,7 @@ fn a_layout_switch_is_announced_and_the_probe_reads_compact_pixels() -> Result<(
         };
         renderer.render(&scene.camera, &compact)?;
         ensure!(
-            renderer.output_generation() != generation,
+            renderer.stats().output_generation != generation,
             "{backend}: the layout switch reallocated the output without saying so"
         );
         let compact_probe =
@@ -187,10 +187,10 @@ fn a_layout_switch_is_announced_and_the_probe_reads_compact_pixels() -> Result<(
             compact_probe.position,
             f32_probe.position
         );
-        let before = renderer.output_generation();
+        let before = renderer.stats().output_generation;
         renderer.resize(WIDTH / 2, HEIGHT / 2);
         ensure!(
-            renderer.output_generation() != before,
+            renderer.stats().output_generation != before,
             "a resize is announced"
         );
         Ok(())

@@ -53,15 +53,15 @@ fn final_buffer(
     };
     let renderer = render(context, scene, view, WIDTH, HEIGHT)?;
     let layout = renderer.layout();
-    let image = renderer.read_gbuffer(GbufferSlot::Final)?;
-    let counts = if renderer.frame_tiled() {
-        renderer.read_tile_light_counts()?
+    let image = renderer.readback().gbuffer(GbufferSlot::Final)?;
+    let counts = if renderer.stats().tile_culling.is_some() {
+        renderer.readback().tile_light_counts()?
     } else {
         Vec::new()
     };
     Ok((
         texels(&layout, GbufferSlot::Final, &image)?,
-        renderer.frame_tile_culling(),
+        renderer.stats().tile_culling,
         counts,
     ))
 }
@@ -391,8 +391,11 @@ fn a_tiled_frame_repeats_bit_equal_over_many_frames() -> Result<()> {
                 mode,
                 ..scene.view
             };
-            let mut renderer =
-                ubershade_renderer::Renderer::for_scene(context, &scene, view, SIZE.0, SIZE.1)?;
+            let mut renderer = ubershade_renderer::Renderer::new(
+                &context.render_device(),
+                ubershade_renderer::RendererOptions::for_scene(&scene, view, SIZE.0, SIZE.1),
+            )?;
+            renderer.upload(&scene)?;
             let mut firsts: Vec<Vec<[f32; 4]>> = Vec::new();
             let (mut frame, mut read) = (0, 0);
             while frame < frames {
@@ -405,10 +408,10 @@ fn a_tiled_frame_repeats_bit_equal_over_many_frames() -> Result<()> {
                     frame += 1;
                 }
                 ensure!(
-                    renderer.frame_tiled(),
+                    renderer.stats().tile_culling.is_some(),
                     "{backend}: {culling:?} did not cull in tiles"
                 );
-                let image = renderer.read_gbuffer(GbufferSlot::Final)?;
+                let image = renderer.readback().gbuffer(GbufferSlot::Final)?;
                 let final_buffer = texels(&renderer.layout(), GbufferSlot::Final, &image)?;
                 read += 1;
                 let Some(first) = firsts.get((read - 1) % cameras.len()) else {

@@ -69,7 +69,7 @@ fn a_resize_reallocates_only_the_size_dependent_targets() -> Result<()> {
                 renderer.size()
             );
             ensure!(
-                renderer.read_output()?.width == w,
+                renderer.readback().output()?.width == w,
                 "{backend}: output not resized"
             );
         }

@@ -213,10 +213,15 @@ fn every_supported_encoding_and_precision_matches_its_cpu_decode() -> Result<()>
                 (layout.precision, layout.encoding) == (precision, encoding),
                 "renderer built {layout:?}"
             );
-            let gbuffer = renderer.read_gbuffer_all()?;
+            let gbuffer = renderer.readback().gbuffer_all()?;
             let fin = &gbuffer.final_radiance;
-            let lights = renderer.eye_space_lights(&scene.camera);
-            let (ambient, background) = renderer.ambient_and_background();
+            let lights = renderer
+                .scene()
+                .map(|s| s.eye_space_lights(&scene.camera))
+                .unwrap_or_default();
+            let (ambient, background) = renderer
+                .scene()
+                .map_or(([0.0; 3], [0.0; 3]), |s| s.ambient_and_background());
             let bound = relative_bound(precision);
             let mut comparison = ChannelComparison::new(width as usize, RELATIVE_ERROR_FLOOR);
             let mut models = std::collections::BTreeSet::new();
@@ -246,7 +251,7 @@ fn every_supported_encoding_and_precision_matches_its_cpu_decode() -> Result<()>
                 let view = ViewSettings { mode, ..view };
                 renderer.render(&scene.camera, &view)?;
             }
-            renderer.wait_idle()?;
+            renderer.gpu().wait_idle()?;
         }
         Ok(())
     })
@@ -274,12 +279,12 @@ fn f16_positions_are_within_half_rounding_of_f32() -> Result<()> {
                 texels(
                     &layout,
                     GbufferSlot::Position,
-                    &renderer.read_gbuffer(GbufferSlot::Position)?,
+                    &renderer.readback().gbuffer(GbufferSlot::Position)?,
                 )?,
                 texels(
                     &layout,
                     GbufferSlot::Material1,
-                    &renderer.read_gbuffer(GbufferSlot::Material1)?,
+                    &renderer.readback().gbuffer(GbufferSlot::Material1)?,
                 )?,
             ))
         };

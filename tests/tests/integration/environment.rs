@@ -11,6 +11,7 @@
 use anyhow::{Context, Result, ensure};
 use glam::{DMat3, DVec3};
 use ubershade_renderer::Renderer;
+use ubershade_renderer::RendererOptions;
 use ubershade_renderer::builtin::builtin_scene;
 use ubershade_renderer::environment::{Environment, EnvironmentMap, luminance};
 use ubershade_renderer::loading::TextureLimits;
@@ -44,8 +45,8 @@ pub(crate) fn environment_only(environment: Environment) -> Result<Scene> {
 
 /// Renders until the reference path holds `SPP` samples per pixel.
 fn converge(renderer: &mut Renderer, scene: &Scene, view: &ViewSettings) -> Result<()> {
-    renderer.set_environment_samples_per_frame(64);
-    while renderer.environment_samples() < view.spp {
+    renderer.environment_mut().set_samples_per_frame(64);
+    while renderer.environment().samples() < view.spp {
         renderer.render(&scene.camera, view)?;
     }
     Ok(())
@@ -152,11 +153,16 @@ fn converged_sums(
     spp: u32,
 ) -> Result<(GbufferReadback, EnvironmentSums)> {
     let view = ViewSettings { spp, ..scene.view };
-    let mut renderer = Renderer::for_scene(context, scene, view, WIDTH, HEIGHT)?;
+    let mut renderer = Renderer::new(
+        &context.render_device(),
+        RendererOptions::for_scene(scene, view, WIDTH, HEIGHT),
+    )?;
+    renderer.upload(scene)?;
     converge(&mut renderer, scene, &view)?;
-    let gbuffer = renderer.read_gbuffer_all()?;
+    let gbuffer = renderer.readback().gbuffer_all()?;
     let sums = renderer
-        .read_environment_sums()?
+        .readback()
+        .environment_sums()?
         .context("a scene with an environment has sums")?;
     Ok((gbuffer, sums))
 }
@@ -306,29 +312,33 @@ fn accumulation_restarts_on_changes_and_stops_at_the_target() -> Result<()> {
             spp: 8,
             ..scene.view
         };
-        let mut renderer = Renderer::for_scene(context, &scene, view, 32, 24)?;
-        renderer.set_environment_samples_per_frame(3);
+        let mut renderer = Renderer::new(
+            &context.render_device(),
+            RendererOptions::for_scene(&scene, view, 32, 24),
+        )?;
+        renderer.upload(&scene)?;
+        renderer.environment_mut().set_samples_per_frame(3);
         renderer.render(&scene.camera, &view)?;
         ensure!(
-            renderer.environment_samples() == 3,
+            renderer.environment().samples() == 3,
             "first frame: {}",
-            renderer.environment_samples()
+            renderer.environment().samples()
         );
         renderer.render(&scene.camera, &view)?;
         renderer.render(&scene.camera, &view)?;
         renderer.render(&scene.camera, &view)?;
         ensure!(
-            renderer.environment_samples() == 8,
+            renderer.environment().samples() == 8,
             "stops at the target: {}",
-            renderer.environment_samples()
+            renderer.environment().samples()
         );
         let mut moved = scene.camera;
         moved.yaw += 0.1;
         renderer.render(&moved, &view)?;
         ensure!(
-            renderer.environment_samples() == 3,
+            renderer.environment().samples() == 3,
             "a camera move restarts: {}",
-            renderer.environment_samples()
+            renderer.environment().samples()
         );
         renderer.apply(ubershade_renderer::Edit::Material {
             index: 0,
@@ -336,16 +346,21 @@ fn accumulation_restarts_on_changes_and_stops_at_the_target() -> Result<()> {
         })?;
         renderer.render(&moved, &view)?;
         ensure!(
-            renderer.environment_samples() == 3,
+            renderer.environment().samples() == 3,
             "an edit restarts: {}",
-            renderer.environment_samples()
+            renderer.environment().samples()
         );
 
         let plain = builtin_scene("material-test")?;
-        let mut renderer = Renderer::for_scene(context, &plain, plain.view, 32, 24)?;
+        let mut renderer = Renderer::new(
+            &context.render_device(),
+            RendererOptions::for_scene(&plain, plain.view, 32, 24),
+        )?;
+        renderer.upload(&plain)?;
         renderer.render(&plain.camera, &plain.view)?;
         ensure!(
-            renderer.read_environment_sums()?.is_none() && !renderer.layout().environment.any(),
+            renderer.readback().environment_sums()?.is_none()
+                && !renderer.layout().environment.any(),
             "a scene without an environment has no sums and no environment passes"
         );
         Ok(())
@@ -366,11 +381,15 @@ fn each_environment_path_builds_only_its_own_resources() -> Result<()> {
             spp: 4,
             ..scene.view
         };
-        let mut renderer = Renderer::for_scene(context, &scene, view, 32, 24)?;
+        let mut renderer = Renderer::new(
+            &context.render_device(),
+            RendererOptions::for_scene(&scene, view, 32, 24),
+        )?;
+        renderer.upload(&scene)?;
         renderer.render(&scene.camera, &view)?;
         ensure!(
             renderer.layout().environment == EnvironmentLighting::Reference
-                && renderer.environment_prefilter_times().is_none(),
+                && renderer.environment().prefilter_times().is_none(),
             "the reference path built prefiltered resources"
         );
         let prefiltered = Environment {
@@ -382,14 +401,15 @@ fn each_environment_path_builds_only_its_own_resources() -> Result<()> {
         )))?;
         renderer.render(&scene.camera, &view)?;
         let times = renderer
-            .environment_prefilter_times()
+            .environment()
+            .prefilter_times()
             .context("the prefiltered path was not built")?;
         ensure!(
             renderer.layout().environment == EnvironmentLighting::Prefiltered
-                && renderer.environment_samples() == 0
-                && !renderer.environment_needs_samples(&view),
+                && renderer.environment().samples() == 0
+                && !renderer.environment().needs_samples(&view),
             "the prefiltered path takes reference samples ({})",
-            renderer.environment_samples()
+            renderer.environment().samples()
         );
         renderer.apply(ubershade_renderer::Edit::EnvironmentSettings(Box::default()))?;
         renderer.render(&scene.camera, &view)?;
@@ -398,7 +418,7 @@ fn each_environment_path_builds_only_its_own_resources() -> Result<()> {
         )))?;
         renderer.render(&scene.camera, &view)?;
         ensure!(
-            renderer.environment_prefilter_times() == Some(times),
+            renderer.environment().prefilter_times() == Some(times),
             "switching paths prefiltered the same environment again"
         );
         Ok(())

@@ -7,6 +7,7 @@
 
 use anyhow::{Result, ensure};
 use ubershade_renderer::Renderer;
+use ubershade_renderer::RendererOptions;
 use ubershade_renderer::builtin::builtin_scene;
 use ubershade_renderer::environment::{Environment, EnvironmentSource, IblPath};
 use ubershade_renderer::scene::{Precision, Scene, ViewSettings};
@@ -49,10 +50,14 @@ fn render_final(
         precision,
         ..scene.view
     };
-    let mut renderer = Renderer::for_scene(context, &scene, view, WIDTH, HEIGHT)?;
-    renderer.set_environment_samples_per_frame(SPP);
+    let mut renderer = Renderer::new(
+        &context.render_device(),
+        RendererOptions::for_scene(&scene, view, WIDTH, HEIGHT),
+    )?;
+    renderer.upload(&scene)?;
+    renderer.environment_mut().set_samples_per_frame(SPP);
     renderer.render(&scene.camera, &view)?;
-    Ok(renderer.read_final_radiance()?.rgba)
+    Ok(renderer.readback().final_radiance()?.rgba)
 }
 
 #[test]

@@ -6,6 +6,7 @@
 
 use anyhow::{Result, ensure};
 use ubershade_renderer::Renderer;
+use ubershade_renderer::RendererOptions;
 use ubershade_renderer::environment::{Environment, EnvironmentMap, IblPath};
 use ubershade_renderer::loading::TextureLimits;
 use ubershade_renderer::scene::{BACKGROUND_ID, MaterialModel};
@@ -43,12 +44,16 @@ fn the_filtered_path_agrees_with_the_cpu_quadrature_under_the_sky() -> Result<()
         &mut Vec::new(),
     )?;
     for_each_backend(|_, context| {
-        let mut renderer = Renderer::for_scene(context, &scene, scene.view, WIDTH, HEIGHT)?;
+        let mut renderer = Renderer::new(
+            &context.render_device(),
+            RendererOptions::for_scene(&scene, scene.view, WIDTH, HEIGHT),
+        )?;
+        renderer.upload(&scene)?;
         renderer.render(&scene.camera, &scene.view)?;
-        let gbuffer = renderer.read_gbuffer_all()?;
+        let gbuffer = renderer.readback().gbuffer_all()?;
         renderer.render(&scene.camera, &scene.view)?;
         ensure!(
-            renderer.read_gbuffer_all()?.final_radiance == gbuffer.final_radiance,
+            renderer.readback().gbuffer_all()?.final_radiance == gbuffer.final_radiance,
             "the filtered path is not deterministic: two frames differ"
         );
         let mut rows = Vec::new();
@@ -145,10 +150,13 @@ fn the_filtered_paths_sun_glints_agree_with_the_cpu_quadrature() -> Result<()> {
     };
     let scene = environment_only(environment.clone())?;
     for_each_backend(|_, context| {
-        let mut renderer =
-            Renderer::for_scene(context, &scene, scene.view, GLINT_WIDTH, GLINT_HEIGHT)?;
+        let mut renderer = Renderer::new(
+            &context.render_device(),
+            RendererOptions::for_scene(&scene, scene.view, GLINT_WIDTH, GLINT_HEIGHT),
+        )?;
+        renderer.upload(&scene)?;
         renderer.render(&scene.camera, &scene.view)?;
-        let gbuffer = renderer.read_gbuffer_all()?;
+        let gbuffer = renderer.readback().gbuffer_all()?;
         let shown = |i: usize| shown_luminance(&gbuffer, i);
         let mut rows = Vec::new();
         for model in MaterialModel::ALL {
@@ -217,9 +225,13 @@ fn silhouette_pixels_facing_away_still_reflect_on_the_fast_paths() -> Result<()>
                 path,
                 ..Environment::white_furnace()
             });
-            let mut renderer = Renderer::for_scene(context, &scene, scene.view, WIDTH, HEIGHT)?;
+            let mut renderer = Renderer::new(
+                &context.render_device(),
+                RendererOptions::for_scene(&scene, scene.view, WIDTH, HEIGHT),
+            )?;
+            renderer.upload(&scene)?;
             renderer.render(&scene.camera, &scene.view)?;
-            let gbuffer = renderer.read_gbuffer_all()?;
+            let gbuffer = renderer.readback().gbuffer_all()?;
             let mut facing_away = 0;
             for i in 0..gbuffer.len() {
                 let surface = gbuffer.surface(i);

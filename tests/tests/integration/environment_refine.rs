@@ -11,6 +11,7 @@
 //! - any camera move or edit makes the frame stale and restarts.
 
 use std::time::Duration;
+use ubershade_renderer::RendererOptions;
 
 use anyhow::{Context, Result, ensure};
 use ubershade_renderer::Renderer;
@@ -39,7 +40,7 @@ fn refine_until(
     done: impl Fn(&Renderer) -> bool,
 ) -> Result<()> {
     for _ in 0..2_000 {
-        if done(renderer) || !renderer.environment_refining(view) {
+        if done(renderer) || !renderer.environment().refining(view) {
             return Ok(());
         }
         renderer.refine_environment(view, budget)?;
@@ -56,32 +57,40 @@ fn refined_sums_equal_whole_frames_of_the_same_samples() -> Result<()> {
             ..scene.view
         };
         // Whole frames of 4 samples.
-        let mut frames = Renderer::for_scene(context, &scene, view, WIDTH, HEIGHT)?;
-        frames.set_environment_samples_per_frame(4);
-        while frames.environment_needs_samples(&view) {
+        let mut frames = Renderer::new(
+            &context.render_device(),
+            RendererOptions::for_scene(&scene, view, WIDTH, HEIGHT),
+        )?;
+        frames.upload(&scene)?;
+        frames.environment_mut().set_samples_per_frame(4);
+        while frames.environment().needs_samples(&view) {
             frames.render(&scene.camera, &view)?;
         }
-        let want = frames.read_environment_sums()?.context("sums")?;
+        let want = frames.readback().environment_sums()?.context("sums")?;
         // One frame of one sample, then slices of a few rows (a tiny
         // budget) and, as the rate is learnt, whole passes.
-        let mut refined = Renderer::for_scene(context, &scene, view, WIDTH, HEIGHT)?;
-        refined.set_environment_refinement(true);
-        refined.set_environment_error_target(0.0);
+        let mut refined = Renderer::new(
+            &context.render_device(),
+            RendererOptions::for_scene(&scene, view, WIDTH, HEIGHT),
+        )?;
+        refined.upload(&scene)?;
+        refined.environment_mut().set_refinement(true);
+        refined.environment_mut().set_error_target(0.0);
         refined.render(&scene.camera, &view)?;
         ensure!(
-            refined.frame_is_current(&scene.camera, &view),
+            refined.environment().frame_is_current(&scene.camera, &view),
             "{backend}: the frame just drawn is current"
         );
         ensure!(
-            refined.environment_samples() == 1,
+            refined.environment().samples() == 1,
             "{backend}: with refinement a frame adds its samples only after a restart: {}",
-            refined.environment_samples()
+            refined.environment().samples()
         );
         // Row slices of one sample (a budget too small for more than one),
         // then sweeps of slices of several (a budget of a few rows), then
         // whole passes.
         refine_until(&mut refined, &view, Duration::from_micros(1), |r| {
-            r.environment_samples() >= 8
+            r.environment().samples() >= 8
         })?;
         // A call whose budget fits less than a sweep of two samples but
         // more than a row of them ends within such a sweep: its rows then
@@ -93,12 +102,12 @@ fn refined_sums_equal_whole_frames_of_the_same_samples() -> Result<()> {
                 100, 200, 500, 1_000, 2_000, 5_000, 10_000, 20_000, 50_000, 100_000,
             ] {
                 refined.refine_environment(&view, Duration::from_micros(budget_us))?;
-                let counts = refined.read_environment_sums()?.context("sums")?;
+                let counts = refined.readback().environment_sums()?.context("sums")?;
                 let counts: Vec<u32> = counts.sums.iter().map(|s| s.2).collect();
                 let least = counts.iter().copied().min().unwrap_or(0);
                 let most = counts.iter().copied().max().unwrap_or(0);
                 uneven = uneven.max(most - least);
-                if uneven >= 2 || refined.environment_samples() + 8 >= view.spp {
+                if uneven >= 2 || refined.environment().samples() + 8 >= view.spp {
                     break 'ladder;
                 }
             }
@@ -109,14 +118,14 @@ fn refined_sums_equal_whole_frames_of_the_same_samples() -> Result<()> {
         );
         refine_until(&mut refined, &view, Duration::from_millis(200), |_| false)?;
         ensure!(
-            refined.environment_samples() == view.spp,
+            refined.environment().samples() == view.spp,
             "{backend}: refinement stopped at {} spp, not the target {}",
-            refined.environment_samples(),
+            refined.environment().samples(),
             view.spp
         );
         // Drawing the refined sums adds none.
         refined.render(&scene.camera, &view)?;
-        let got = refined.read_environment_sums()?.context("sums")?;
+        let got = refined.readback().environment_sums()?.context("sums")?;
         ensure!(got.samples == view.spp, "{backend}: {} spp", got.samples);
         let mut worst = 0.0f64;
         for (i, (w, g)) in want.sums.iter().zip(&got.sums).enumerate() {
@@ -148,24 +157,29 @@ fn pixels_stop_on_their_own_variance_and_refinement_ends_under_the_target() -> R
             ..scene.view
         };
         let target = 0.005;
-        let mut renderer = Renderer::for_scene(context, &scene, view, WIDTH, HEIGHT)?;
-        renderer.set_environment_refinement(true);
-        renderer.set_environment_error_target(target);
+        let mut renderer = Renderer::new(
+            &context.render_device(),
+            RendererOptions::for_scene(&scene, view, WIDTH, HEIGHT),
+        )?;
+        renderer.upload(&scene)?;
+        renderer.environment_mut().set_refinement(true);
+        renderer.environment_mut().set_error_target(target);
         renderer.render(&scene.camera, &view)?;
-        ensure!(renderer.environment_estimate().is_none());
+        ensure!(renderer.environment().estimate().is_none());
         let budget = Duration::from_millis(20);
         renderer.refine_environment(&view, budget)?;
         let first = renderer
-            .environment_estimate()
+            .environment()
+            .estimate()
             .context("an estimate after a refinement")?;
         ensure!(
             first.lit_pixels > 0 && first.sampling_pixels > 0,
             "{backend}: {first:?}"
         );
         refine_until(&mut renderer, &view, budget, |_| false)?;
-        let last = renderer.environment_estimate().context("estimate")?;
+        let last = renderer.environment().estimate().context("estimate")?;
         ensure!(
-            !renderer.environment_refining(&view),
+            !renderer.environment().refining(&view),
             "{backend}: refinement goes on: {last:?}"
         );
         ensure!(
@@ -173,10 +187,10 @@ fn pixels_stop_on_their_own_variance_and_refinement_ends_under_the_target() -> R
             "{backend}: the estimate went from {first:?} to {last:?}, not under the target {target}"
         );
         ensure!(
-            renderer.environment_samples() < view.spp,
+            renderer.environment().samples() < view.spp,
             "{backend}: nothing stopped before the sample target"
         );
-        let sums = renderer.read_environment_sums()?.context("sums")?;
+        let sums = renderer.readback().environment_sums()?.context("sums")?;
         let counts: Vec<u32> = sums.sums.iter().map(|s| s.2).collect();
         let (least, most) = (
             counts.iter().copied().min().unwrap_or(0),
@@ -194,31 +208,35 @@ fn pixels_stop_on_their_own_variance_and_refinement_ends_under_the_target() -> R
         // at the new size (the sums are of the old one).
         renderer.resize(WIDTH + 8, HEIGHT);
         ensure!(
-            !renderer.frame_is_current(&scene.camera, &view)
-                && !renderer.environment_refining(&view),
+            !renderer
+                .environment()
+                .frame_is_current(&scene.camera, &view)
+                && !renderer.environment().refining(&view),
             "{backend}: a resize leaves the frame current or refining"
         );
         renderer.resize(WIDTH, HEIGHT);
         ensure!(
-            !renderer.frame_is_current(&scene.camera, &view)
-                && !renderer.environment_refining(&view),
+            !renderer
+                .environment()
+                .frame_is_current(&scene.camera, &view)
+                && !renderer.environment().refining(&view),
             "{backend}: a size that comes back leaves the new, empty targets current"
         );
         renderer.render(&scene.camera, &view)?;
         ensure!(
-            renderer.environment_samples() == 1,
+            renderer.environment().samples() == 1,
             "{backend}: a resize and back did not restart: {} spp",
-            renderer.environment_samples()
+            renderer.environment().samples()
         );
         // A camera move makes the frame stale; the next frame restarts.
         let mut moved = scene.camera;
         moved.yaw += 0.05;
-        ensure!(!renderer.frame_is_current(&moved, &view));
+        ensure!(!renderer.environment().frame_is_current(&moved, &view));
         renderer.render(&moved, &view)?;
         ensure!(
-            renderer.environment_samples() == 1 && renderer.environment_estimate().is_none(),
+            renderer.environment().samples() == 1 && renderer.environment().estimate().is_none(),
             "{backend}: a camera move did not restart: {} spp",
-            renderer.environment_samples()
+            renderer.environment().samples()
         );
         // So does an edit.
         renderer.apply(ubershade_renderer::Edit::Material {
@@ -226,7 +244,7 @@ fn pixels_stop_on_their_own_variance_and_refinement_ends_under_the_target() -> R
             material: Box::new(scene.materials[0].clone()),
         })?;
         ensure!(
-            !renderer.frame_is_current(&moved, &view),
+            !renderer.environment().frame_is_current(&moved, &view),
             "{backend}: an edit leaves the frame current"
         );
         Ok(())
@@ -245,9 +263,13 @@ fn a_refining_frame_keeps_the_gbuffer_until_anything_changes() -> Result<()> {
             spp: 4,
             ..scene.view
         };
-        let mut renderer = Renderer::for_scene(context, &scene, view, WIDTH, HEIGHT)?;
-        renderer.set_environment_refinement(true);
-        renderer.set_environment_error_target(0.0);
+        let mut renderer = Renderer::new(
+            &context.render_device(),
+            RendererOptions::for_scene(&scene, view, WIDTH, HEIGHT),
+        )?;
+        renderer.upload(&scene)?;
+        renderer.environment_mut().set_refinement(true);
+        renderer.environment_mut().set_error_target(0.0);
         let draws = |renderer: &mut Renderer, camera| -> Result<u32> {
             renderer.render(camera, &view)?;
             Ok(renderer.stats().geometry_draw_calls)
@@ -261,16 +283,20 @@ fn a_refining_frame_keeps_the_gbuffer_until_anything_changes() -> Result<()> {
             draws(&mut renderer, &scene.camera)? == 0,
             "{backend}: a frame of refined sums drew the g-buffer again"
         );
-        let kept = renderer.read_gbuffer(ubershade_renderer::gbuffer::GbufferSlot::Final)?;
+        let kept = renderer
+            .readback()
+            .gbuffer(ubershade_renderer::gbuffer::GbufferSlot::Final)?;
         // Without refinement every frame draws: the same sums, the same image.
-        renderer.set_environment_refinement(false);
+        renderer.environment_mut().set_refinement(false);
         ensure!(draws(&mut renderer, &scene.camera)? > 0);
-        let drawn = renderer.read_gbuffer(ubershade_renderer::gbuffer::GbufferSlot::Final)?;
+        let drawn = renderer
+            .readback()
+            .gbuffer(ubershade_renderer::gbuffer::GbufferSlot::Final)?;
         ensure!(
             kept.bytes == drawn.bytes,
             "{backend}: the frame that kept the g-buffer differs from one that drew it"
         );
-        renderer.set_environment_refinement(true);
+        renderer.environment_mut().set_refinement(true);
         let mut moved = scene.camera;
         moved.yaw += 0.05;
         ensure!(
@@ -293,8 +319,7 @@ fn a_refining_frame_keeps_the_gbuffer_until_anything_changes() -> Result<()> {
             "{backend}: new targets kept the old g-buffer"
         );
         ensure!(draws(&mut renderer, &moved)? == 0);
-        let floor = renderer.floor_pass()?;
-        renderer.render_floor(&floor, FloorKind::Write)?;
+        renderer.render_floor(FloorKind::Write)?;
         ensure!(
             draws(&mut renderer, &moved)? > 0,
             "{backend}: a floor pass overwrote the g-buffer and the next frame kept it"
@@ -302,8 +327,12 @@ fn a_refining_frame_keeps_the_gbuffer_until_anything_changes() -> Result<()> {
         // Without an environment nothing refines: every frame draws (and its
         // passes are timed as drawn).
         let plain = builtin_scene("material-test")?;
-        let mut renderer = Renderer::for_scene(context, &plain, view, WIDTH, HEIGHT)?;
-        renderer.set_environment_refinement(true);
+        let mut renderer = Renderer::new(
+            &context.render_device(),
+            RendererOptions::for_scene(&plain, view, WIDTH, HEIGHT),
+        )?;
+        renderer.upload(&plain)?;
+        renderer.environment_mut().set_refinement(true);
         draws(&mut renderer, &plain.camera)?;
         ensure!(
             draws(&mut renderer, &plain.camera)? > 0,

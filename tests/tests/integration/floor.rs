@@ -31,22 +31,22 @@ fn the_floor_passes_write_every_geometry_slot_and_read_without_writing() -> Resu
             };
             let mut renderer = render(context, &scene, view, WIDTH, HEIGHT)?;
             let layout = renderer.layout();
-            let floor = renderer.floor_pass()?;
 
             // The read pass leaves the final slot as the frame wrote it.
-            let before = renderer.read_gbuffer(GbufferSlot::Final)?;
-            renderer.render_floor(&floor, FloorKind::Read)?;
-            renderer.finish_frame_gpu_ms()?;
+            let before = renderer.readback().gbuffer(GbufferSlot::Final)?;
+            renderer.render_floor(FloorKind::Read)?;
+            renderer.timing_mut().finish_frame_gpu_ms()?;
             ensure!(
-                renderer.read_gbuffer(GbufferSlot::Final)?.bytes == before.bytes,
+                renderer.readback().gbuffer(GbufferSlot::Final)?.bytes == before.bytes,
                 "{backend} {precision:?}: the read floor wrote the final slot"
             );
 
             // The write pass leaves (x + ½, y + ½, ½, 1) in every slot it writes.
-            renderer.render_floor(&floor, FloorKind::Write)?;
-            renderer.finish_frame_gpu_ms()?;
+            renderer.render_floor(FloorKind::Write)?;
+            renderer.timing_mut().finish_frame_gpu_ms()?;
             for slot in [GbufferSlot::Diffuse, GbufferSlot::Material1] {
-                let texels = GbufferReadback::texels(&layout, slot, &renderer.read_gbuffer(slot)?)?;
+                let texels =
+                    GbufferReadback::texels(&layout, slot, &renderer.readback().gbuffer(slot)?)?;
                 for (i, texel) in texels.iter().enumerate() {
                     let (x, y) = ((i as u32 % WIDTH) as f32, (i as u32 / WIDTH) as f32);
                     let want = [x + 0.5, y + 0.5, 0.5, 1.0];
@@ -193,9 +193,9 @@ fn each_view_mode_builds_its_view_pipeline_once() -> Result<()> {
     let scene = builtin_scene("default")?;
     for_each_backend(|backend, context| {
         let mut renderer = render(context, &scene, scene.view, WIDTH, HEIGHT)?;
-        let final_image = renderer.read_gbuffer(GbufferSlot::Final)?.bytes;
+        let final_image = renderer.readback().gbuffer(GbufferSlot::Final)?.bytes;
         let output = |renderer: &ubershade_renderer::Renderer| -> Result<Vec<u8>> {
-            Ok(renderer.read_output()?.bytes)
+            Ok(renderer.readback().output()?.bytes)
         };
         let first_output = output(&renderer)?;
         let after_first = renderer.stats().pipeline_creations;
@@ -221,7 +221,7 @@ fn each_view_mode_builds_its_view_pipeline_once() -> Result<()> {
         );
         ensure!(
             output(&renderer)? == first_output
-                && renderer.read_gbuffer(GbufferSlot::Final)?.bytes == final_image,
+                && renderer.readback().gbuffer(GbufferSlot::Final)?.bytes == final_image,
             "{backend}: the final view changed after a round trip"
         );
         Ok(())

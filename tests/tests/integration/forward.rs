@@ -66,19 +66,16 @@ fn deferred_f32_octahedral_equals_forward_on_every_builtin_scene() -> Result<()>
             let deferred = texels(
                 &layout,
                 GbufferSlot::Final,
-                &renderer.read_gbuffer(GbufferSlot::Final)?,
+                &renderer.readback().gbuffer(GbufferSlot::Final)?,
             )?;
             let material1 = texels(
                 &layout,
                 GbufferSlot::Material1,
-                &renderer.read_gbuffer(GbufferSlot::Material1)?,
+                &renderer.readback().gbuffer(GbufferSlot::Material1)?,
             )?;
             let before = renderer.stats().pipeline_creations;
-            let forward = texels(
-                &layout,
-                GbufferSlot::Final,
-                &renderer.render_forward(&scene.camera)?,
-            )?;
+            renderer.render_forward(&scene.camera)?;
+            let forward = texels(&layout, GbufferSlot::Final, &renderer.readback().forward()?)?;
             // One forward pipeline per texture set of the scene.
             let forward_pipelines = pipelines_per_pass(&scene.materials);
             ensure!(
@@ -86,7 +83,7 @@ fn deferred_f32_octahedral_equals_forward_on_every_builtin_scene() -> Result<()>
                 "the forward frame built {} pipelines, not {forward_pipelines}",
                 renderer.stats().pipeline_creations - before
             );
-            let _ = renderer.render_forward(&scene.camera)?;
+            renderer.render_forward(&scene.camera)?;
             ensure!(
                 renderer.stats().pipeline_creations == before + forward_pipelines,
                 "a second forward frame builds no pipeline"

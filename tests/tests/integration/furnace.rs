@@ -17,6 +17,7 @@
 //! (`ward_1992_gains_energy_at_grazing_and_bounded_ward_does_not`).
 
 use std::path::Path;
+use ubershade_renderer::RendererOptions;
 
 use anyhow::{Context, Result, ensure};
 use glam::DVec3;
@@ -160,14 +161,19 @@ fn converge(
         environment_only: true,
         ..scene.view
     };
-    let mut renderer = Renderer::for_scene(context, scene, view, width, height)?;
-    renderer.set_environment_samples_per_frame(64);
-    while renderer.environment_needs_samples(&view) {
+    let mut renderer = Renderer::new(
+        &context.render_device(),
+        RendererOptions::for_scene(scene, view, width, height),
+    )?;
+    renderer.upload(scene)?;
+    renderer.environment_mut().set_samples_per_frame(64);
+    while renderer.environment().needs_samples(&view) {
         renderer.render(&scene.camera, &view)?;
     }
-    let gbuffer = renderer.read_gbuffer_all()?;
+    let gbuffer = renderer.readback().gbuffer_all()?;
     let sums = renderer
-        .read_environment_sums()?
+        .readback()
+        .environment_sums()?
         .context("the furnace has an environment")?;
     Ok((view, gbuffer, sums))
 }
@@ -221,13 +227,21 @@ fn the_white_furnace_on_spheres_is_the_directional_albedo_of_every_model() -> Re
             ensure!(sums.samples == FURNACE_SPP, "{} samples", sums.samples);
 
             let fast_scene = furnace_scene(&materials, IblPath::Prefiltered)?;
-            let mut fast = Renderer::for_scene(context, &fast_scene, view, WIDTH, HEIGHT)?;
+            let mut fast = Renderer::new(
+                &context.render_device(),
+                RendererOptions::for_scene(&fast_scene, view, WIDTH, HEIGHT),
+            )?;
+            fast.upload(&fast_scene)?;
             fast.render(&fast_scene.camera, &view)?;
-            let fast_gbuffer = fast.read_gbuffer_all()?;
+            let fast_gbuffer = fast.readback().gbuffer_all()?;
             let filtered_scene = furnace_scene(&materials, IblPath::Filtered)?;
-            let mut filtered = Renderer::for_scene(context, &filtered_scene, view, WIDTH, HEIGHT)?;
+            let mut filtered = Renderer::new(
+                &context.render_device(),
+                RendererOptions::for_scene(&filtered_scene, view, WIDTH, HEIGHT),
+            )?;
+            filtered.upload(&filtered_scene)?;
             filtered.render(&filtered_scene.camera, &view)?;
-            let filtered_gbuffer = filtered.read_gbuffer_all()?;
+            let filtered_gbuffer = filtered.readback().gbuffer_all()?;
 
             let pixels = furnace_pixels(&gbuffer, &scene, materials.len());
             ensure!(
@@ -340,9 +354,13 @@ fn compensated_ggx_reflects_all_the_furnace_light_at_every_roughness() -> Result
         let mut fast = Vec::new();
         for path in [IblPath::Prefiltered, IblPath::Filtered] {
             let fast_scene = furnace_scene(&materials, path)?;
-            let mut renderer = Renderer::for_scene(context, &fast_scene, view, WIDTH, HEIGHT)?;
+            let mut renderer = Renderer::new(
+                &context.render_device(),
+                RendererOptions::for_scene(&fast_scene, view, WIDTH, HEIGHT),
+            )?;
+            renderer.upload(&fast_scene)?;
             renderer.render(&fast_scene.camera, &view)?;
-            fast.push(renderer.read_gbuffer_all()?);
+            fast.push(renderer.readback().gbuffer_all()?);
         }
         // The compensation turned on by an edit (the inspector's checkbox)
         // lights exactly as uploaded with it: the renderer fills its table
@@ -352,7 +370,11 @@ fn compensated_ggx_reflects_all_the_furnace_light_at_every_roughness() -> Result
             .map(|m| m.replace(", multiscatter: true", ""))
             .collect();
         let edited_scene = furnace_scene(&single, IblPath::Filtered)?;
-        let mut edited = Renderer::for_scene(context, &edited_scene, view, WIDTH, HEIGHT)?;
+        let mut edited = Renderer::new(
+            &context.render_device(),
+            RendererOptions::for_scene(&edited_scene, view, WIDTH, HEIGHT),
+        )?;
+        edited.upload(&edited_scene)?;
         edited.render(&edited_scene.camera, &view)?;
         let compensated = furnace_scene(&materials, IblPath::Filtered)?;
         for (index, material) in compensated.materials.iter().enumerate() {
@@ -363,7 +385,7 @@ fn compensated_ggx_reflects_all_the_furnace_light_at_every_roughness() -> Result
         }
         edited.render(&edited_scene.camera, &view)?;
         ensure!(
-            edited.read_gbuffer_all()?.final_radiance == fast[1].final_radiance,
+            edited.readback().gbuffer_all()?.final_radiance == fast[1].final_radiance,
             "{backend}: compensated GGX turned on by an edit does not light as uploaded with it"
         );
         let mut rows = vec!["| α | n·v | reference ± σ | prefiltered | filtered |".to_owned()];

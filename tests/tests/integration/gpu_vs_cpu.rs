@@ -26,10 +26,15 @@ fn ubershader_matches_cpu_reference_on_material_test() -> Result<()> {
     let scene = builtin_scene("material-test")?;
     for_each_backend(|_, context| {
         let renderer = render(context, &scene, scene.view, 480, 270)?;
-        let gbuffer = renderer.read_gbuffer_all()?;
+        let gbuffer = renderer.readback().gbuffer_all()?;
         let fin = &gbuffer.final_radiance;
-        let lights = renderer.eye_space_lights(&scene.camera);
-        let (ambient, background) = renderer.ambient_and_background();
+        let lights = renderer
+            .scene()
+            .map(|s| s.eye_space_lights(&scene.camera))
+            .unwrap_or_default();
+        let (ambient, background) = renderer
+            .scene()
+            .map_or(([0.0; 3], [0.0; 3]), |s| s.ambient_and_background());
         let mut comparison = ChannelComparison::new(480, RELATIVE_ERROR_FLOOR);
         let mut models_seen = std::collections::BTreeSet::new();
         for (i, texel) in fin.iter().enumerate() {

@@ -1,5 +1,5 @@
 //! Per-pass GPU timings (issue 14, part 4): after a few frames,
-//! `Renderer::pass_timings` lists the passes the frame ran, each with a
+//! `FrameTiming::pass_timings` lists the passes the frame ran, each with a
 //! finite, non-negative time, where the device has timestamps between
 //! passes (lavapipe's Vulkan, and llvmpipe's GL on this machine image:
 //! Mesa 22.3 exposes GL timer queries); on a device without them (made
@@ -8,6 +8,7 @@
 
 use anyhow::{Context, Result, ensure};
 use ubershade_renderer::Renderer;
+use ubershade_renderer::RendererOptions;
 use ubershade_renderer::builtin::builtin_scene;
 use ubershade_renderer::environment::{Environment, IblPath};
 use ubershade_renderer::gpu::GpuContext;
@@ -38,13 +39,17 @@ fn timings_after_frames(
     scene: &Scene,
     view: ViewSettings,
 ) -> Result<(Renderer, Option<Vec<PassTiming>>)> {
-    let mut renderer = Renderer::for_scene(context, scene, view, WIDTH, HEIGHT)?;
+    let mut renderer = Renderer::new(
+        &context.render_device(),
+        RendererOptions::for_scene(scene, view, WIDTH, HEIGHT),
+    )?;
+    renderer.upload(scene)?;
     for _ in 0..FRAMES {
         renderer.render(&scene.camera, &view)?;
     }
-    renderer.wait_idle()?;
+    renderer.gpu().wait_idle()?;
     renderer.render(&scene.camera, &view)?;
-    let timings = renderer.pass_timings().map(<[PassTiming]>::to_vec);
+    let timings = renderer.timing().pass_timings().map(<[PassTiming]>::to_vec);
     Ok((renderer, timings))
 }
 
@@ -95,7 +100,10 @@ fn material_test_with_tiled_culling_times_every_pass_culling_included() -> Resul
     };
     for_each_backend(|backend, context| {
         let (renderer, timings) = timings_after_frames(context, &scene, view)?;
-        ensure!(renderer.frame_tiled(), "the frame culled in tiles");
+        ensure!(
+            renderer.stats().tile_culling.is_some(),
+            "the frame culled in tiles"
+        );
         check(
             backend,
             context,
@@ -146,7 +154,7 @@ fn an_environment_scene_times_the_ibl_passes() -> Result<()> {
             timings,
             &[FramePass::Geometry, FramePass::Lighting, FramePass::View],
         )?;
-        let prefilter = renderer.last_prefilter_timing();
+        let prefilter = renderer.timing().last_prefilter_timing();
         if has_pass_timestamps(context) {
             let prefilter = prefilter.context("the prefilter's build was timed")?;
             ensure!(
@@ -177,7 +185,8 @@ fn a_device_without_timestamps_reports_no_pass_timings_and_renders() -> Result<(
             "on {backend} without timestamps the pass timings are None, got {timings:?}"
         );
         ensure!(
-            renderer.gpu_frame_ms().is_none() && renderer.last_prefilter_timing().is_none(),
+            renderer.timing().gpu_frame_ms().is_none()
+                && renderer.timing().last_prefilter_timing().is_none(),
             "no timestamps, no GPU times"
         );
         ensure!(renderer.stats().frames > 0, "the frames rendered");

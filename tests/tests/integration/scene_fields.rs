@@ -6,6 +6,7 @@
 
 use anyhow::{Result, ensure};
 use ubershade_renderer::Renderer;
+use ubershade_renderer::RendererOptions;
 use ubershade_renderer::builtin::builtin_scene;
 use ubershade_renderer::scene::{SCENE_FIELDS, Scene, Uploaded};
 use ubershade_tests::for_each_backend;
@@ -18,9 +19,13 @@ fn render_final(
     context: &ubershade_renderer::gpu::GpuContext,
     scene: &Scene,
 ) -> Result<Vec<[f32; 4]>> {
-    let mut renderer = Renderer::for_scene(context, scene, scene.view, WIDTH, HEIGHT)?;
+    let mut renderer = Renderer::new(
+        &context.render_device(),
+        RendererOptions::for_scene(scene, scene.view, WIDTH, HEIGHT),
+    )?;
+    renderer.upload(scene)?;
     renderer.render(&scene.camera, &scene.view)?;
-    Ok(renderer.read_final_radiance()?.rgba)
+    Ok(renderer.readback().final_radiance()?.rgba)
 }
 
 #[test]

@@ -66,7 +66,7 @@ fn in_legend(x: u32, y: u32) -> bool {
 /// Fails unless every channel of every pixel of `renderer`'s final buffer
 /// (the linear radiance read back) is finite: no NaN, no Inf.
 fn assert_final_is_finite(renderer: &ubershade_renderer::Renderer, what: &str) -> Result<()> {
-    let radiance = renderer.read_final_radiance()?;
+    let radiance = renderer.readback().final_radiance()?;
     ensure!(
         radiance.rgba.len() == (radiance.width * radiance.height) as usize,
         "{what}: read back {} pixels",
@@ -114,7 +114,7 @@ fn stability_view_flags_n_dot_v_exactly_where_it_is_below_the_clamp() -> Result<
     for_each_backend(|backend, context| {
         let renderer = render(context, &scene, view, WIDTH, HEIGHT)?;
         let image = output_image(&renderer)?;
-        let gbuffer = renderer.read_gbuffer_all()?;
+        let gbuffer = renderer.readback().gbuffer_all()?;
         ensure!(
             gbuffer.layout == layout,
             "renderer built {:?}",
@@ -334,7 +334,7 @@ fn stability_view_shows_flagged_tangents_where_the_frame_is_a_fallback() -> Resu
                 &format!("{backend} {} flagged tangents", precision.cli_name()),
             )?;
             let image = output_image(&renderer)?;
-            let gbuffer = renderer.read_gbuffer_all()?;
+            let gbuffer = renderer.readback().gbuffer_all()?;
             let (mut flagged, mut shown) = (0usize, 0usize);
             for (x, y, pixel) in image.enumerate_pixels() {
                 if in_legend(x, y) {

@@ -62,7 +62,7 @@ fn centre_texels(
     let (w, h) = (64, 48);
     let renderer = render(context, scene, scene.view, w, h)?;
     let centre = (h / 2 * w + w / 2) as usize;
-    let gbuffer = renderer.read_gbuffer_all()?;
+    let gbuffer = renderer.readback().gbuffer_all()?;
     let at = |slot: &[[f32; 4]]| slot.get(centre).copied().context("centre pixel read back");
     Ok([
         at(&gbuffer.diffuse)?,
@@ -237,7 +237,7 @@ fn a_new_texture_set_builds_one_geometry_pipeline_and_shows_its_texture() -> Res
     for_each_backend(|backend, context| {
         let mut renderer = render(context, &scene, scene.view, w, h)?;
         let diffuse_at_centre = |renderer: &ubershade_renderer::Renderer| -> Result<[f32; 4]> {
-            let gbuffer = renderer.read_gbuffer_all()?;
+            let gbuffer = renderer.readback().gbuffer_all()?;
             gbuffer.diffuse.get(centre).copied().context("centre pixel")
         };
         let before = renderer.stats().pipeline_creations;

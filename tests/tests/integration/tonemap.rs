@@ -30,8 +30,8 @@ fn every_tone_map_matches_its_cpu_mirror_on_the_frame_radiance() -> Result<()> {
                 ..scene.view
             };
             let renderer = render(context, &scene, view, WIDTH, HEIGHT)?;
-            let radiance = renderer.read_final_radiance()?;
-            let output = renderer.read_output()?;
+            let radiance = renderer.readback().final_radiance()?;
+            let output = renderer.readback().output()?;
             let mut worst = (0u8, 0usize, 0usize);
             let mut above_one = 0usize;
             for (pixel, texel) in radiance.rgba.iter().enumerate() {

@@ -12,12 +12,11 @@ use std::collections::HashMap;
 
 use eframe::egui;
 use glam::{Mat4, Vec3};
-use ubershade_renderer::gbuffer::ModelSet;
 use ubershade_renderer::scene::{
     Light, Material, MeshSource, OrbitCamera, Scene, SceneObject, TextureImage, ViewSettings,
 };
 use ubershade_renderer::scene_file::primitive_mesh;
-use ubershade_renderer::{Renderer, RendererConfig};
+use ubershade_renderer::{Renderer, RendererOptions};
 
 /// The side of a preview image, pixels.
 pub const PREVIEW_SIZE: u32 = 96;
@@ -190,12 +189,9 @@ impl Previews {
             Some(renderer) => renderer,
             None => {
                 let device = device.ok_or("no GPU renderer in this editor")?;
-                let config = RendererConfig {
-                    width: PREVIEW_SIZE,
-                    height: PREVIEW_SIZE,
-                    view: ViewSettings::default(),
-                };
-                let built = Renderer::on_device(&device.render_device(), config, ModelSet::ALL)
+                let config =
+                    RendererOptions::new(PREVIEW_SIZE, PREVIEW_SIZE, ViewSettings::default());
+                let built = Renderer::new(device.gpu(), config)
                     .map_err(|e| format!("the preview renderer did not build: {e}"))?;
                 self.renderer.insert(built)
             }
@@ -208,7 +204,8 @@ impl Previews {
             .render(&scene.camera, &ViewSettings::default())
             .map_err(|e| format!("preview render: {e}"))?;
         let image = renderer
-            .read_output()
+            .readback()
+            .output()
             .map_err(|e| format!("preview read-back: {e}"))?;
         let size = [image.width as usize, image.height as usize];
         if image.bytes.len() != size[0] * size[1] * 4 {

@@ -159,13 +159,13 @@ fn the_timings_window_lists_the_frames_passes() -> TestResult {
             .state()
             .viewport
             .renderer()
-            .and_then(Renderer::pass_timings)
+            .and_then(|r| r.timing().pass_timings())
             .is_some();
         if timed {
             step_until(&mut harness, "the first pass timings", |app| {
                 app.viewport
                     .renderer()
-                    .and_then(Renderer::pass_timings)
+                    .and_then(|r| r.timing().pass_timings())
                     .is_some_and(|t| !t.is_empty())
             });
             harness.get_by_label("Geometry");
@@ -204,7 +204,7 @@ fn drag_frame_ms(
         let began = Instant::now();
         harness.step();
         if let Some(renderer) = harness.state().viewport.renderer() {
-            renderer.wait_idle()?;
+            renderer.gpu().wait_idle()?;
         }
         if frame >= MEASURE_WARMUP {
             times.push(began.elapsed().as_secs_f64() * 1e3);

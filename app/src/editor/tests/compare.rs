@@ -55,14 +55,19 @@ fn cpu_rmse(app: &EditorApp) -> Result<f64, Box<dyn std::error::Error>> {
     let b = app.viewport.renderer().ok_or("no renderer")?;
     let camera = &app.state.scene.camera;
     let shade_all = |renderer: &Renderer| -> Result<Vec<glam::DVec3>, Box<dyn std::error::Error>> {
-        let gbuffer = renderer.read_gbuffer_all()?;
-        let lights = renderer.eye_space_lights(camera);
-        let (ambient, background) = renderer.ambient_and_background();
+        let gbuffer = renderer.readback().gbuffer_all()?;
+        let lights = renderer
+            .scene()
+            .map(|s| s.eye_space_lights(camera))
+            .unwrap_or_default();
+        let (ambient, background) = renderer
+            .scene()
+            .map_or(([0.0; 3], [0.0; 3]), |s| s.ambient_and_background());
         Ok((0..gbuffer.final_radiance.len())
             .map(|i| shade(&gbuffer.surface(i), &lights, ambient, background))
             .collect())
     };
-    let covered = a.read_final_radiance()?.rgba;
+    let covered = a.readback().final_radiance()?.rgba;
     let (a, b) = (shade_all(a)?, shade_all(b)?);
     let (mut sum, mut count) = (0.0, 0usize);
     for ((p, q), mask) in a.iter().zip(&b).zip(&covered) {
@@ -193,8 +198,9 @@ fn a_precision_compare_is_listed_and_measured_and_the_split_follows_a_drag() -> 
             .map_or(forward, |d| d.error);
         let camera = app.state.scene.camera;
         let b = app.viewport.renderer_mut().ok_or("no renderer")?;
-        let deferred = b.read_final_radiance()?;
-        let reference = b.render_forward(&camera)?;
+        let deferred = b.readback().final_radiance()?;
+        b.render_forward(&camera)?;
+        let reference = b.readback().forward()?;
         let reference = GbufferReadback::texels(
             &GbufferLayout::classic(Precision::F32),
             GbufferSlot::Final,

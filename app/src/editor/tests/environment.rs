@@ -92,7 +92,7 @@ fn the_environment_window_sets_sky_furnace_and_none() -> TestResult {
             |app| {
                 app.viewport.renderer().is_some_and(|r| {
                     r.layout().environment == EnvironmentLighting::Prefiltered
-                        && r.environment_prefilter_times().is_some()
+                        && r.environment().prefilter_times().is_some()
                 })
             },
         );
@@ -127,7 +127,7 @@ fn the_environment_window_sets_sky_furnace_and_none() -> TestResult {
         step_until(&mut harness, "the environment passes dropped", |app| {
             app.viewport
                 .renderer()
-                .is_some_and(|r| !r.layout().environment.any() && r.environment_samples() == 0)
+                .is_some_and(|r| !r.layout().environment.any() && r.environment().samples() == 0)
         });
         Ok(())
     })
@@ -220,9 +220,9 @@ fn the_reference_refines_between_frames_and_stops_under_its_target() -> TestResu
     for_each_editor("material-test", |mut harness| {
         open_sky(&mut harness);
         step_until(&mut harness, "a refined estimate", |app| {
-            app.viewport
-                .renderer()
-                .is_some_and(|r| r.environment_estimate().is_some() && r.environment_samples() >= 4)
+            app.viewport.renderer().is_some_and(|r| {
+                r.environment().estimate().is_some() && r.environment().samples() >= 4
+            })
         });
         assert!(
             harness.query_by_label_contains("spp ±").is_some(),
@@ -239,15 +239,15 @@ fn the_reference_refines_between_frames_and_stops_under_its_target() -> TestResu
         step_until(&mut harness, "the reference under a ±20 % target", |app| {
             app.viewport
                 .renderer()
-                .is_some_and(|r| !r.environment_refining(&app.state.scene.view))
+                .is_some_and(|r| !r.environment().refining(&app.state.scene.view))
         });
         harness.run();
-        let samples = renderer_of(&harness).environment_samples();
+        let samples = renderer_of(&harness).environment().samples();
         for _ in 0..3 {
             harness.step();
         }
         assert_eq!(
-            renderer_of(&harness).environment_samples(),
+            renderer_of(&harness).environment().samples(),
             samples,
             "a converged reference still adds samples"
         );
@@ -280,19 +280,19 @@ fn while_comparing_the_reference_still_accumulates() -> TestResult {
                 .viewport
                 .compare
                 .renderer_a()
-                .map_or(0, Renderer::environment_samples)
+                .map_or(0, |r| r.environment().samples())
         };
         let (a0, b0) = (
             samples_of_a(&harness),
-            renderer_of(&harness).environment_samples(),
+            renderer_of(&harness).environment().samples(),
         );
         step_until(&mut harness, "B accumulating while comparing", |app| {
             app.viewport
                 .renderer()
-                .is_some_and(|r| r.environment_samples() >= b0 + 6)
+                .is_some_and(|r| r.environment().samples() >= b0 + 6)
         });
         let a = samples_of_a(&harness) - a0;
-        let b = renderer_of(&harness).environment_samples() - b0;
+        let b = renderer_of(&harness).environment().samples() - b0;
         assert!(
             a + 2 >= b && b + 2 >= a,
             "since the hold A gained {a} spp and B {b}: the sides do not sample in step while comparing"

@@ -57,7 +57,11 @@ fn same_document(what: &str, got: &Document, want: &Document) -> TestResult {
 /// The renderer holds the document's materials and lights.
 fn renderer_follows(what: &str, harness: &Harness<'_, EditorApp>) -> TestResult {
     let app = harness.state();
-    let renderer = app.viewport.renderer().ok_or("no renderer")?;
+    let renderer = app
+        .viewport
+        .renderer()
+        .and_then(|r| r.scene())
+        .ok_or("no renderer with a scene")?;
     for (index, material) in app.state.scene.materials.iter().enumerate() {
         if renderer.material(index) != Some(material) {
             return Err(format!(
@@ -67,7 +71,7 @@ fn renderer_follows(what: &str, harness: &Harness<'_, EditorApp>) -> TestResult 
             .into());
         }
     }
-    if renderer.lights() != Some(app.state.scene.all_lights().as_slice()) {
+    if renderer.all_lights() != app.state.scene.all_lights().as_slice() {
         return Err(format!("{what}: the renderer's lights are not the document's").into());
     }
     Ok(())
@@ -417,8 +421,7 @@ fn environment_steps_undo_and_redo_through_the_renderer() -> TestResult {
                 .state()
                 .viewport
                 .renderer()
-                .and_then(Renderer::environment_settings)
-                .cloned()
+                .and_then(|r| r.environment().settings().cloned())
         };
         undo(&mut harness);
         harness.run();

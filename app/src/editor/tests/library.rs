@@ -51,7 +51,7 @@ fn document_and_renderer(
     let renderer = app
         .viewport
         .renderer()
-        .and_then(|r| r.material(index))
+        .and_then(|r| r.scene()?.material(index))
         .cloned();
     document
         .zip(renderer)

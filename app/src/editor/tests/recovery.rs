@@ -77,7 +77,9 @@ fn an_autosave_is_offered_and_recovered_by_the_next_editor() -> TestResult {
         let app = next.state();
         assert!(app.viewport.error.is_none(), "{:?}", app.viewport.error);
         assert_eq!(
-            app.viewport.renderer().and_then(|r| r.material(material)),
+            app.viewport
+                .renderer()
+                .and_then(|r| r.scene()?.material(material)),
             Some(&edited),
             "the renderer shows the recovered material"
         );
