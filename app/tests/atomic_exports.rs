@@ -2,7 +2,7 @@
 //! temporary file behind, and a failed export leaves the old file as it
 //! was (docs/reliability-files.md). `tangents --out` needs no GPU; the
 //! PNG writers (`render --out`, the editor's screenshot) share
-//! `editor::screenshot::write_png`, tested with a device in the lib tests.
+//! `editor::files::screenshot::write_png`, tested with a device in the lib tests.
 
 use std::path::Path;
 use std::process::{Command, Output};

@@ -20,7 +20,7 @@ use ubershade_renderer::tonemap::{MAX_EXPOSURE_EV, exposure_scale};
 use super::load_bar::LoadBar;
 use super::{parse_size, print_warnings, resolve_scene_progress};
 use crate::cli::RenderArgs;
-use crate::editor::screenshot::{ImageFormat, write_exr, write_png};
+use crate::editor::files::screenshot::{ImageFormat, write_exr, write_png};
 
 /// Parses a setting by its command-line name, listing the choices on error.
 fn parse_choice<T: Copy>(

@@ -5,8 +5,8 @@
 
 use eframe::egui;
 
-use super::tests::{TestResult, for_each_editor, output, step_until};
-use super::viewport::render_size;
+use crate::editor::tests::{TestResult, for_each_editor, output, step_until};
+use crate::editor::viewport::render_size;
 
 #[test]
 fn a_lost_device_is_noticed_and_the_viewport_is_rebuilt_from_the_scene() -> TestResult {
@@ -89,7 +89,7 @@ fn a_panel_without_pixels_renders_nothing_and_keeps_the_renderer_size() -> TestR
         // A window minimized to 0×0 (eframe still runs the UI then).
         harness.set_size(egui::vec2(0.0, 0.0));
         harness.run();
-        let stats = |harness: &egui_kittest::Harness<'_, super::EditorApp>| {
+        let stats = |harness: &egui_kittest::Harness<'_, crate::editor::EditorApp>| {
             harness
                 .state()
                 .viewport

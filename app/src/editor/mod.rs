@@ -2,34 +2,12 @@
 //! top, the scene outline on the left, the inspector on the right, a status
 //! bar at the bottom, and the viewport in the middle.
 
-pub mod actions;
-pub mod adaptive;
-pub mod albedo_plot;
 pub mod compare;
-mod compare_window;
-pub mod difference;
-pub mod environment_panel;
-pub mod history;
-mod history_panel;
+pub mod document;
+pub mod files;
 pub mod inspector;
-pub mod library;
-pub mod loading;
-pub mod lobe_plot;
-pub mod object_chunks;
-pub mod outline;
-pub mod performance;
-pub mod probe;
-pub mod recovery;
-pub mod screenshot;
-pub mod stability;
-pub mod state;
-mod status_bar;
-pub mod timings;
-pub mod ui_report;
-mod user_dirs;
-mod view_menu;
+pub mod shell;
 pub mod viewport;
-mod viewport_texture;
 pub mod windows;
 
 #[cfg(test)]
@@ -46,7 +24,7 @@ use ubershade_renderer::gpu::{instance_flags, required_limits};
 use ubershade_renderer::scene::{Scene, ViewMode};
 use ubershade_renderer::tangents::TangentMethod;
 
-use state::{EditorState, Selection};
+use document::state::{EditorState, Selection};
 use viewport::Viewport;
 
 /// eframe storage key of the recent-files list.
@@ -91,27 +69,27 @@ pub struct EditorApp {
     pub state: EditorState,
     pub viewport: Viewport,
     thumbnails: inspector::Thumbnails,
-    files: actions::Files,
-    lobe: lobe_plot::LobePlotState,
-    albedo: albedo_plot::AlbedoPlotState,
+    files: files::actions::Files,
+    lobe: inspector::lobe_plot::LobePlotState,
+    albedo: inspector::albedo_plot::AlbedoPlotState,
     probe: Option<ubershade_renderer::probe::PixelProbe>,
     /// The Performance panel (View → Performance…).
-    pub performance: performance::PerformancePanel,
+    pub performance: windows::performance::PerformancePanel,
     /// The Environment window (View → Environment…).
-    pub environment: environment_panel::EnvironmentPanel,
+    pub environment: windows::environment::EnvironmentPanel,
     /// The History window (Edit → History…).
-    pub history: history_panel::HistoryPanel,
+    pub history: windows::history::HistoryPanel,
     /// The Library window (View → Library…) and the material clipboard.
-    pub library: library::LibraryPanel,
+    pub library: windows::library::LibraryPanel,
     /// The Timings window (View → Timings…).
-    pub timings: timings::TimingsWindow,
+    pub timings: windows::timings::TimingsWindow,
     /// The outline's object filter.
-    outline_filter: outline::ObjectFilter,
+    outline_filter: windows::outline::ObjectFilter,
     show_help: bool,
     show_about: bool,
     /// The viewport rectangle and view label for the window test (off
     /// unless `UBERSHADE_UI_REPORT` is set).
-    ui_report: ui_report::UiReport,
+    ui_report: shell::ui_report::UiReport,
 }
 
 impl EditorApp {
@@ -132,20 +110,20 @@ impl EditorApp {
         let mut viewport = Viewport::new(cc.wgpu_render_state.as_ref(), &state);
         if let Some(enabled) = cc
             .storage
-            .and_then(|s| eframe::get_value::<bool>(s, adaptive::ADAPTIVE_KEY))
+            .and_then(|s| eframe::get_value::<bool>(s, viewport::adaptive::ADAPTIVE_KEY))
         {
             viewport.adaptive.enabled = enabled;
         }
         let mut app = EditorApp::with_viewport(state, viewport);
-        app.files.recovery = recovery::Recovery::from_environment();
-        app.ui_report = ui_report::UiReport::from_environment();
+        app.files.recovery = document::recovery::Recovery::from_environment();
+        app.ui_report = shell::ui_report::UiReport::from_environment();
         app
     }
 
     /// An editor around a given viewport (tests build one headless), with
     /// no autosave: tests give it a recovery folder of their own.
     pub fn with_viewport(state: EditorState, viewport: Viewport) -> Self {
-        let mut files = actions::Files::default();
+        let mut files = files::actions::Files::default();
         if let Some(renderer) = viewport.renderer() {
             // Textures are decoded (and downscaled) to what this GPU takes.
             files.loader.limits = ubershade_renderer::loading::TextureLimits::for_device(
@@ -157,18 +135,18 @@ impl EditorApp {
             viewport,
             thumbnails: inspector::Thumbnails::new(),
             files,
-            lobe: lobe_plot::LobePlotState::default(),
-            albedo: albedo_plot::AlbedoPlotState::default(),
+            lobe: inspector::lobe_plot::LobePlotState::default(),
+            albedo: inspector::albedo_plot::AlbedoPlotState::default(),
             probe: None,
-            performance: performance::PerformancePanel::default(),
-            environment: environment_panel::EnvironmentPanel::default(),
-            history: history_panel::HistoryPanel::default(),
-            library: library::LibraryPanel::new(library::library_dir()),
-            timings: timings::TimingsWindow::default(),
-            outline_filter: outline::ObjectFilter::default(),
+            performance: windows::performance::PerformancePanel::default(),
+            environment: windows::environment::EnvironmentPanel::default(),
+            history: windows::history::HistoryPanel::default(),
+            library: windows::library::LibraryPanel::new(windows::library::library_dir()),
+            timings: windows::timings::TimingsWindow::default(),
+            outline_filter: windows::outline::ObjectFilter::default(),
             show_help: false,
             show_about: false,
-            ui_report: ui_report::UiReport::default(),
+            ui_report: shell::ui_report::UiReport::default(),
         }
     }
 
@@ -177,9 +155,9 @@ impl EditorApp {
         egui::MenuBar::new().ui(ui, |ui| {
             ui.menu_button("File", |ui| self.file_menu(ui, now));
             ui.menu_button("Edit", |ui| {
-                history_panel::edit_menu(ui, &mut self.state, &mut self.history)
+                windows::history::edit_menu(ui, &mut self.state, &mut self.history)
             });
-            ui.menu_button("View", |ui| view_menu::view_menu(self, ui, now));
+            ui.menu_button("View", |ui| shell::view_menu::view_menu(self, ui, now));
             ui.menu_button("Scene", |ui| {
                 for name in ubershade_renderer::builtin::builtin_names() {
                     if ui.button(name).clicked() {
@@ -199,7 +177,7 @@ impl EditorApp {
     }
 
     fn file_menu(&mut self, ui: &mut egui::Ui, now: f64) {
-        use actions::PathPurpose;
+        use files::actions::PathPurpose;
         let (state, viewport) = (&mut self.state, &mut self.viewport);
         if ui.button("Open model…").clicked() {
             self.files.ask(PathPurpose::OpenModel, state, viewport, now);
@@ -267,15 +245,15 @@ impl EditorApp {
             .collapsible(true)
             .resizable(false)
             .show(ctx, |ui| match mode {
-                ViewMode::Stability => stability::stability_legend(ui),
-                ViewMode::IblError => stability::ibl_error_legend(
+                ViewMode::Stability => viewport::legends::stability_legend(ui),
+                ViewMode::IblError => viewport::legends::ibl_error_legend(
                     ui,
                     self.viewport
                         .renderer()
                         .map_or(0, |r| r.environment().samples()),
                     self.state.scene.environment.is_some(),
                 ),
-                _ => stability::quantization_error_legend(ui),
+                _ => viewport::legends::quantization_error_legend(ui),
             });
     }
 
@@ -300,7 +278,7 @@ impl EditorApp {
         let now = ctx.input(|i| i.time);
         if ctx.input(|i| i.key_pressed(egui::Key::F12)) {
             self.files.ask(
-                actions::PathPurpose::Screenshot,
+                files::actions::PathPurpose::Screenshot,
                 &mut self.state,
                 &mut self.viewport,
                 now,
@@ -317,8 +295,8 @@ impl EditorApp {
         for path in dropped {
             // An equirectangular .hdr / .exr is an environment (a texture
             // takes an .hdr through the inspector's file dialog).
-            if environment_panel::is_environment_path(&path) {
-                environment_panel::drop_environment(&mut self.state, path, now);
+            if windows::environment::is_environment_path(&path) {
+                windows::environment::drop_environment(&mut self.state, path, now);
                 self.environment.open = true;
             } else {
                 self.files.open_path(path, &mut self.state, now);
@@ -382,19 +360,19 @@ impl EditorApp {
                 egui::CollapsingHeader::new("BRDF lobe")
                     .default_open(true)
                     .show(ui, |ui| {
-                        lobe_plot::lobe_plot(ui, &material, &mut self.lobe);
+                        inspector::lobe_plot::lobe_plot(ui, &material, &mut self.lobe);
                     });
                 egui::CollapsingHeader::new("Directional albedo")
                     .default_open(false)
                     .show(ui, |ui| {
-                        albedo_plot::albedo_plot(ui, &material, &mut self.albedo)
+                        inspector::albedo_plot::albedo_plot(ui, &material, &mut self.albedo)
                     });
                 if response.changed {
                     state.set_material(index, material);
                 }
                 if let Some(slot) = response.load_texture {
                     let now = ui.input(|i| i.time);
-                    let purpose = actions::PathPurpose::Texture {
+                    let purpose = files::actions::PathPurpose::Texture {
                         material: index,
                         slot,
                     };
@@ -465,7 +443,7 @@ impl eframe::App for EditorApp {
         eframe::set_value(storage, RECENT_KEY, &self.state.recent);
         eframe::set_value(
             storage,
-            adaptive::ADAPTIVE_KEY,
+            viewport::adaptive::ADAPTIVE_KEY,
             &self.viewport.adaptive.enabled,
         );
     }
@@ -487,10 +465,10 @@ impl EditorApp {
             ctx.request_repaint_after_secs(seconds as f32);
         }
         self.global_input(&ctx);
-        history_panel::undo_shortcuts(&ctx, &mut self.state);
+        windows::history::undo_shortcuts(&ctx, &mut self.state);
         Viewport::handle_keys(&ctx, &mut self.state);
         let limits = self.files.loader.limits;
-        library::clipboard::handle_events(
+        windows::library::clipboard::handle_events(
             &ctx,
             &mut self.state,
             &mut self.library.clipboard,
@@ -502,7 +480,7 @@ impl EditorApp {
         egui::Panel::left("outline")
             .default_size(220.0)
             .show(ui, |ui| {
-                outline::outline(ui, &mut self.state, &mut self.outline_filter)
+                windows::outline::outline(ui, &mut self.state, &mut self.outline_filter)
             });
         egui::Panel::right("inspector")
             .default_size(330.0)
@@ -517,14 +495,14 @@ impl EditorApp {
         self.ui_report.record(
             self.viewport.shown_rect,
             ctx.pixels_per_point(),
-            &ui_report::view_label(&self.state.scene.view),
+            &shell::ui_report::view_label(&self.state.scene.view),
         );
         self.windows(&ctx);
         self.legend(&ctx);
         self.files
             .windows(&ctx, &mut self.state, &mut self.viewport);
         self.probe_pixel(now);
-        probe::probe_window(&ctx, &mut self.probe);
+        viewport::probe::probe_window(&ctx, &mut self.probe);
         if self.performance.open || self.performance.running() {
             self.performance
                 .window(&ctx, self.viewport.renderer(), &self.state.scene);
@@ -536,7 +514,7 @@ impl EditorApp {
         self.timings
             .window(&ctx, self.viewport.renderer(), self.viewport.frame_ms);
         if self.environment.open {
-            let status = environment_panel::EnvironmentStatus {
+            let status = windows::environment::EnvironmentStatus {
                 samples: self
                     .viewport
                     .renderer()
@@ -554,7 +532,7 @@ impl EditorApp {
                     .renderer()
                     .and_then(|r| r.environment().prefilter_times()),
             };
-            let mut controls = environment_panel::ReferenceControls {
+            let mut controls = windows::environment::ReferenceControls {
                 restart: false,
                 error_target: self.viewport.error_target,
             };
@@ -568,7 +546,7 @@ impl EditorApp {
             }
         }
         if self.viewport.compare.open {
-            compare_window::compare_window(&ctx, &mut self.viewport.compare, &self.state.scene);
+            compare::window::compare_window(&ctx, &mut self.viewport.compare, &self.state.scene);
         }
         if self.history.open {
             self.history.window(&ctx, &mut self.state);

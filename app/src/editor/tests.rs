@@ -18,9 +18,9 @@ use ubershade_renderer::scene::{
 };
 use ubershade_renderer::{Renderer, RendererOptions};
 
-use super::EditorApp;
-use super::recovery::Recovery;
-use super::state::EditorState;
+use crate::editor::EditorApp;
+use crate::editor::document::recovery::Recovery;
+use crate::editor::document::state::EditorState;
 
 mod adaptive;
 mod compare;
@@ -30,7 +30,7 @@ mod library;
 mod outline;
 mod recovery;
 mod windows;
-use super::viewport::Viewport;
+use crate::editor::viewport::Viewport;
 
 /// A test's result: `?` works on any error, and a failure names it.
 pub(super) type TestResult = Result<(), Box<dyn std::error::Error>>;
@@ -382,7 +382,7 @@ fn the_tangent_method_switches_per_mesh() -> TestResult {
         harness.get_by_label("brushed disc · aniso brushed").click();
         harness.run();
         let object = match harness.state().state.selection {
-            super::state::Selection::Object(object) => object,
+            crate::editor::document::state::Selection::Object(object) => object,
             other => panic!("selection is {other:?}"),
         };
         let mesh = harness.state().state.scene.objects[object].mesh;

@@ -1,7 +1,7 @@
 //! The hostile-file corpus (issue 6): every OBJ under `meshes/` and every
 //! image under `images/` (wrapped in an OBJ + MTL that references it) goes
 //! through `ubershade render --obj` and through the editor's loader
-//! ([`ubershade::editor::loading::run_request`]).
+//! ([`ubershade::editor::files::loading::run_request`]).
 //!
 //! Each one must either load (exit 0, every warning line naming a file) or
 //! fail with exactly one error line naming the file; never a panic, never
@@ -26,7 +26,7 @@ use std::sync::mpsc;
 use std::time::{Duration, Instant};
 
 use anyhow::{Context, Result, bail, ensure};
-use ubershade::editor::loading::{LoadOutcome, LoadRequest, run_request};
+use ubershade::editor::files::loading::{LoadOutcome, LoadRequest, run_request};
 use ubershade_renderer::loading::TextureLimits;
 use ubershade_tests::{corpus_dir_for, project_root, ubershade_bin};
 

@@ -13,8 +13,10 @@ use ubershade_renderer::scene::{
     Material, MaterialModel, Param, TextureId, TextureImage, TextureSource, WardVariant,
 };
 
-use super::thumbnails::{THUMBNAIL_SIDE, Thumbnails};
-use super::{MaterialResponse, TextureSlotRef, differs, labelled, linear_colour};
+use crate::editor::inspector::thumbnails::{THUMBNAIL_SIDE, Thumbnails};
+use crate::editor::inspector::{
+    MaterialResponse, TextureSlotRef, differs, labelled, linear_colour,
+};
 
 /// Salt of the per-material isotropic-lock flag in egui's temp data.
 const ISOTROPIC_LOCK_SALT: &str = "ward_isotropic_lock";

@@ -13,7 +13,7 @@ use egui::{DragValue, Slider, SliderClamping};
 use glam::Vec3;
 use ubershade_renderer::scene::{Light, LightCloud, MAX_LIGHTS, OrbitCamera};
 
-use super::{differs, labelled, linear_colour};
+use crate::editor::inspector::{differs, labelled, linear_colour};
 
 /// Intensity range of the light sliders (logarithmic; 0 is allowed).
 const INTENSITY_RANGE: RangeInclusive<f32> = 0.0..=1e4;

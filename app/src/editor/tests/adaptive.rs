@@ -6,7 +6,7 @@
 //! says the adapter has no GPU timestamps.
 
 use super::*;
-use crate::editor::timings::NO_TIMESTAMPS;
+use crate::editor::windows::timings::NO_TIMESTAMPS;
 
 fn renderer_size(harness: &Harness<'_, EditorApp>) -> (u32, u32) {
     harness

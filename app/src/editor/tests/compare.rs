@@ -8,8 +8,8 @@ use ubershade_renderer::scene::Precision;
 
 use super::*;
 use crate::bench::measure::image_error;
+use crate::editor::compare::difference::Difference;
 use crate::editor::compare::{APath, CompareView};
-use crate::editor::difference::Difference;
 use ubershade_renderer::gbuffer::{GbufferLayout, GbufferSlot};
 use ubershade_renderer::readback::GbufferReadback;
 

@@ -269,7 +269,7 @@ fn the_reference_refines_between_frames_and_stops_under_its_target() -> TestResu
 fn while_comparing_the_reference_still_accumulates() -> TestResult {
     for_each_editor("material-test", |mut harness| {
         open_sky(&mut harness);
-        super::compare::hold_a(&mut harness);
+        crate::editor::tests::compare::hold_a(&mut harness);
         assert!(
             harness.state().viewport.compare.held().is_some(),
             "A is held"

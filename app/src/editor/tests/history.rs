@@ -9,7 +9,7 @@ use ubershade_renderer::scene::{Light, Material, Param};
 use ubershade_renderer::tangents::TangentMethod;
 
 use super::*;
-use crate::editor::history::Document;
+use crate::editor::document::history::Document;
 
 fn document(harness: &Harness<'_, EditorApp>) -> Document {
     let state = &harness.state().state;
@@ -386,7 +386,7 @@ fn environment_steps_undo_and_redo_through_the_renderer() -> TestResult {
     for_each_editor("default", |mut harness| {
         harness.run();
         let state = &mut harness.state_mut().state;
-        crate::editor::environment_panel::replace_environment(
+        crate::editor::windows::environment::replace_environment(
             state,
             Some(Environment::default()),
             0.0,

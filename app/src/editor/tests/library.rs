@@ -6,8 +6,8 @@
 //! not while a text field has the keyboard.
 
 use super::*;
-use crate::editor::library::preview::{Preview, Previews};
-use crate::editor::library::{Origin, stored_from_scene};
+use crate::editor::windows::library::preview::{Preview, Previews};
+use crate::editor::windows::library::{Origin, stored_from_scene};
 
 /// Opens View → Library… on the library folder `dir` and steps until
 /// every preview is rendered.

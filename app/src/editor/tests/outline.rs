@@ -60,7 +60,7 @@ fn the_filter_box_narrows_the_object_list_and_rows_are_virtualized() -> TestResu
     harness.run();
     assert_eq!(
         harness.state().state.selection,
-        super::super::state::Selection::Object(19_999),
+        crate::editor::document::state::Selection::Object(19_999),
         "a click on a filtered row selects that object"
     );
     Ok(())

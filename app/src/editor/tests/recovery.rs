@@ -3,7 +3,7 @@
 //! prompt, and removed by a confirmed discard.
 
 use super::*;
-use crate::editor::recovery::{AUTOSAVE_INTERVAL_S, RECOVERY_FILE_NAME};
+use crate::editor::document::recovery::{AUTOSAVE_INTERVAL_S, RECOVERY_FILE_NAME};
 
 /// Sets egui's clock: kittest keeps `RawInput::time` from step to step, so
 /// time stays at `seconds` until set again.

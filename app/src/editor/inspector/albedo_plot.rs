@@ -28,7 +28,7 @@ use ubershade_renderer::reference::brdf::brdf_clamp_params;
 use ubershade_renderer::reference::energy::directional_albedo;
 use ubershade_renderer::scene::{Material, MaterialModel, WardVariant};
 
-use super::lobe_plot::luminance;
+use crate::editor::inspector::lobe_plot::luminance;
 
 /// The largest θi of the curve, degrees (issue 4: "0° to 89.5°"; at 90° no
 /// light arrives).

@@ -45,7 +45,7 @@ use serde::{Deserialize, Serialize};
 use ubershade_renderer::scene::Scene;
 use ubershade_renderer::scene_file::{SceneFile, write_atomic};
 
-use super::state::EditorState;
+use crate::editor::document::state::EditorState;
 use crate::scene_paths::absolutize_mesh_sources;
 
 /// Seconds between autosaves while there are unsaved changes.
@@ -60,7 +60,11 @@ pub const RECOVERY_FILE_NAME: &str = "recovery.ron";
 /// The per-user folder of the recovery file (see the module docs), or
 /// `None` when the platform names none (no home folder).
 pub fn recovery_dir() -> Option<PathBuf> {
-    super::user_dirs::user_dir(RECOVERY_DIR_ENV, super::user_dirs::BaseDir::State, "")
+    crate::editor::files::user_dirs::user_dir(
+        RECOVERY_DIR_ENV,
+        crate::editor::files::user_dirs::BaseDir::State,
+        "",
+    )
 }
 
 /// The recovery file on disk.

@@ -3,12 +3,12 @@
 //! with its legend, what differs between A and B, and the difference's
 //! numbers (RMSE, max abs, mean FLIP). The state is `compare.rs`.
 
-use super::windows;
+use crate::editor::windows;
 use eframe::egui;
 use ubershade_renderer::scene::{Scene, ViewSettings};
 
-use super::compare::{APath, Compare, CompareView};
-use super::difference::{DifferenceMetric, heat_ramp};
+use crate::editor::compare::difference::{DifferenceMetric, heat_ramp};
+use crate::editor::compare::{APath, Compare, CompareView};
 
 /// Swatches in a legend ramp.
 const LEGEND_STEPS: usize = 16;

@@ -16,9 +16,9 @@ use eframe::egui;
 use ubershade_renderer::loading::TextureLimits;
 use ubershade_renderer::scene::TextureSource;
 
-use super::store::{self, StoredMaterial};
-use super::{apply_stored, stored_from_scene};
-use crate::editor::state::EditorState;
+use crate::editor::document::state::EditorState;
+use crate::editor::windows::library::store::{self, StoredMaterial};
+use crate::editor::windows::library::{apply_stored, stored_from_scene};
 
 /// The last material copied in this editor.
 #[derive(Clone, Debug)]

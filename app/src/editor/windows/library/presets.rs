@@ -9,7 +9,7 @@ use ubershade_renderer::builtin::BUILTIN_SCENES;
 use ubershade_renderer::loading::TextureLimits;
 use ubershade_renderer::scene_file::SceneFile;
 
-use super::store::{self, StoredMaterial};
+use crate::editor::windows::library::store::{self, StoredMaterial};
 
 /// The seed scenes whose materials are presets (DESIGN.md §3.7).
 const SEED_SCENES: [&str; 3] = ["default", "many-lights", "material-test"];

@@ -9,8 +9,8 @@ use ubershade_renderer::loading::TextureLimits;
 use ubershade_renderer::material_models::Param;
 use ubershade_renderer::scene::{Material, MaterialModel, TextureImage, TextureSource};
 
-use super::store::{self, StoredMaterial};
-use super::{Library, Origin, presets};
+use crate::editor::windows::library::store::{self, StoredMaterial};
+use crate::editor::windows::library::{Library, Origin, presets};
 
 type TestResult = anyhow::Result<()>;
 

@@ -17,7 +17,7 @@
 //! `Edit::Environment` (with the loaded map), setting changes as
 //! `Edit::EnvironmentSettings` (no upload).
 
-use super::windows;
+use crate::editor::windows;
 use std::path::PathBuf;
 
 use eframe::egui;
@@ -30,8 +30,8 @@ use ubershade_renderer::passes::ibl_prefilter::PrefilterTimes;
 use ubershade_renderer::renderer::ReferenceEstimate;
 use ubershade_renderer::scene::ViewMode;
 
-use super::loading::{DialogResult, pick_environment};
-use super::state::EditorState;
+use crate::editor::document::state::EditorState;
+use crate::editor::files::loading::{DialogResult, pick_environment};
 
 /// What the renderer reports for the window.
 #[derive(Clone, Copy, Debug, Default)]

@@ -12,6 +12,9 @@
 //! side shows changes (the key: camera, view, size, the document's edits,
 //! A's settings).
 
+pub mod difference;
+pub mod window;
+
 use std::hash::{DefaultHasher, Hash, Hasher};
 
 use eframe::egui;
@@ -26,8 +29,8 @@ use ubershade_renderer::readback::{GbufferReadback, RadianceImage};
 use ubershade_renderer::scene::Precision;
 use ubershade_renderer::tonemap::exposure_scale;
 
-use super::difference::{Difference, DifferenceJob, DifferenceMetric};
-use super::history::Document;
+use crate::editor::compare::difference::{Difference, DifferenceJob, DifferenceMetric};
+use crate::editor::document::history::Document;
 
 /// `radiance` as the view pass shows a final image: exposed, tone mapped,
 /// sRGB-encoded (the forward path has no view pass).
@@ -394,9 +397,11 @@ impl Compare {
         let a_texture = match (self.a_path, &held.forward_texture) {
             (APath::Forward, Some(texture)) => texture.id(),
             (APath::Forward, None) => return false,
-            (APath::Deferred, _) => {
-                super::viewport_texture::native_texture(render_state, renderer, &mut held.texture)
-            }
+            (APath::Deferred, _) => crate::editor::viewport::texture::native_texture(
+                render_state,
+                renderer,
+                &mut held.texture,
+            ),
         };
         let full = egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0));
         let painter = ui.painter_at(rect);

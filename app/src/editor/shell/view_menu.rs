@@ -6,10 +6,11 @@
 use eframe::egui;
 use ubershade_renderer::scene::{Culling, NormalEncoding, Precision, ViewMode};
 
-use super::{EditorApp, environment_panel, viewport};
+use crate::editor::windows::environment;
+use crate::editor::{EditorApp, viewport};
 
 /// The View menu's contents.
-pub(super) fn view_menu(app: &mut EditorApp, ui: &mut egui::Ui, now: f64) {
+pub(in crate::editor) fn view_menu(app: &mut EditorApp, ui: &mut egui::Ui, now: f64) {
     for mode in ViewMode::ALL {
         ui.radio_value(&mut app.state.scene.view.mode, mode, mode.display_name());
     }
@@ -58,7 +59,7 @@ pub(super) fn view_menu(app: &mut EditorApp, ui: &mut egui::Ui, now: f64) {
             app.library.open = true;
         }
         if ui.button("White furnace").clicked() {
-            environment_panel::white_furnace(&mut app.state, now);
+            environment::white_furnace(&mut app.state, now);
         }
     });
     ui.checkbox(

@@ -26,7 +26,7 @@ use eframe::egui;
 use ubershade_renderer::loading::{LoadProgress, TextureLimits};
 use ubershade_renderer::scene::{Scene, TextureImage};
 
-use super::inspector::TextureSlotRef;
+use crate::editor::inspector::TextureSlotRef;
 use crate::scene_paths::absolutize_mesh_sources;
 
 /// What to load.
@@ -307,7 +307,7 @@ pub fn run_request_progress(
                 Err(e) => failed(path, e),
             }
         }
-        LoadRequest::Recovery(path) => match super::recovery::load(&path) {
+        LoadRequest::Recovery(path) => match crate::editor::document::recovery::load(&path) {
             Ok((scene, scene_path)) => LoadOutcome::Recovered {
                 scene,
                 scene_path,

@@ -4,11 +4,11 @@
 //! has the keyboard (it has its own undo). The history itself is
 //! `history.rs`.
 
-use super::windows;
+use crate::editor::windows;
 use eframe::egui;
 
-use super::history::HISTORY_LIMIT;
-use super::state::EditorState;
+use crate::editor::document::history::HISTORY_LIMIT;
+use crate::editor::document::state::EditorState;
 
 /// Whether the History window is open.
 #[derive(Default)]

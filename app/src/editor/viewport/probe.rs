@@ -7,7 +7,7 @@
 //! module only lays a [`PixelProbe`] out as labelled rows ([`probe_rows`],
 //! tested) in a closable [`egui::Window`] ([`probe_window`]).
 
-use super::windows;
+use crate::editor::windows;
 use eframe::egui;
 use ubershade_renderer::brdf_params::BrdfParams;
 use ubershade_renderer::material_models::Place;

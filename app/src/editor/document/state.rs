@@ -11,7 +11,7 @@ use ubershade_renderer::loading::TextureLimits;
 use ubershade_renderer::scene::{Material, OrbitCamera, Scene, TextureId, TextureImage};
 use ubershade_renderer::tangents::{self, TangentMethod};
 
-use super::history::{Document, History};
+use crate::editor::document::history::{Document, History};
 
 /// What the inspector shows.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]

@@ -13,10 +13,10 @@ use eframe::egui;
 use ubershade_renderer::Renderer;
 use ubershade_renderer::loading::TextureLimits;
 
-use super::clipboard::Copied;
-use super::preview::Previews;
-use super::{Library, Origin, apply_stored, store};
-use crate::editor::state::EditorState;
+use crate::editor::document::state::EditorState;
+use crate::editor::windows::library::clipboard::Copied;
+use crate::editor::windows::library::preview::Previews;
+use crate::editor::windows::library::{Library, Origin, apply_stored, store};
 
 /// Grid columns of the entries.
 const COLUMNS: usize = 4;
@@ -138,7 +138,7 @@ impl LibraryPanel {
     ) {
         let selected = state
             .selected_material()
-            .and_then(|index| super::stored_from_scene(state, index));
+            .and_then(|index| crate::editor::windows::library::stored_from_scene(state, index));
         ui.horizontal(|ui| {
             let Some(selected) = selected else {
                 ui.label("Select an object to save or apply a material.");
@@ -299,5 +299,5 @@ impl LibraryPanel {
 }
 
 fn preview_width() -> f32 {
-    super::preview::PREVIEW_SIZE as f32
+    crate::editor::windows::library::preview::PREVIEW_SIZE as f32
 }

@@ -5,7 +5,7 @@
 //! adapter has no GPU timestamps (llvmpipe's GL) it says so and shows the
 //! CPU time only.
 
-use super::windows;
+use crate::editor::windows;
 use eframe::egui;
 use ubershade_renderer::Renderer;
 use ubershade_renderer::pass_timing::PassTiming;

@@ -6,6 +6,9 @@
 //! report what changed, and never touch the renderer. The caller turns a
 //! change into one renderer edit and a Load… request into a file dialog.
 
+pub mod albedo_plot;
+pub mod lobe_plot;
+
 mod material;
 mod scene_items;
 mod thumbnails;

@@ -31,7 +31,7 @@ use ubershade_renderer::scene::TextureImage;
 pub use panel::LibraryPanel;
 use store::StoredMaterial;
 
-use super::state::EditorState;
+use crate::editor::document::state::EditorState;
 
 /// Overrides [`library_dir`].
 pub const LIBRARY_DIR_ENV: &str = "UBERSHADE_LIBRARY_DIR";
@@ -39,7 +39,11 @@ pub const LIBRARY_DIR_ENV: &str = "UBERSHADE_LIBRARY_DIR";
 /// The per-user library folder (see the module docs), or `None` when the
 /// platform names none (no home folder).
 pub fn library_dir() -> Option<PathBuf> {
-    super::user_dirs::user_dir(LIBRARY_DIR_ENV, super::user_dirs::BaseDir::Data, "library")
+    crate::editor::files::user_dirs::user_dir(
+        LIBRARY_DIR_ENV,
+        crate::editor::files::user_dirs::BaseDir::Data,
+        "library",
+    )
 }
 
 /// Where an entry comes from.

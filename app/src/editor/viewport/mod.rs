@@ -17,6 +17,11 @@
 //!   still works, else on a fresh device from [`GpuContext::headless`],
 //!   whose image reaches egui as a CPU-uploaded texture.
 
+pub mod adaptive;
+pub mod legends;
+pub mod probe;
+pub mod texture;
+
 use std::time::{Duration, Instant};
 
 use eframe::egui;
@@ -27,10 +32,10 @@ use ubershade_renderer::renderer::{DEFAULT_ERROR_TARGET, DisplaySchedule, refine
 use ubershade_renderer::scene::ViewMode;
 use ubershade_renderer::{Renderer, RendererOptions};
 
-use super::adaptive::{AdaptiveResolution, FrameCost};
-use super::compare::{Compare, CompareView};
-use super::state::{EditorState, Selection};
-use super::viewport_texture::{cpu_texture, native_texture};
+use crate::editor::compare::{Compare, CompareView};
+use crate::editor::document::state::{EditorState, Selection};
+use crate::editor::viewport::adaptive::{AdaptiveResolution, FrameCost};
+use crate::editor::viewport::texture::{cpu_texture, native_texture};
 
 /// Radians of orbit per point of drag.
 const ORBIT_SPEED: f32 = 0.01;

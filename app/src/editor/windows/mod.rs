@@ -4,6 +4,13 @@
 //! records that area once a frame, right after it lays out the menu bar
 //! ([`set_area_below_menu`]).
 
+pub mod environment;
+pub mod history;
+pub mod library;
+pub mod outline;
+pub mod performance;
+pub mod timings;
+
 use eframe::egui;
 
 /// Where the area below the menu bar is kept in egui's memory.

@@ -11,7 +11,7 @@
 use eframe::egui;
 use ubershade_renderer::scene::{Light, SceneObject};
 
-use super::state::{EditorState, Selection};
+use crate::editor::document::state::{EditorState, Selection};
 
 /// Height of the object list before it scrolls, in points.
 const OBJECT_LIST_HEIGHT: f32 = 320.0;

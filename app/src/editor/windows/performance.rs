@@ -13,7 +13,7 @@
 //! tabled on their own, since their error is against a converged
 //! reference path, not the forward f32 one.
 
-use super::windows;
+use crate::editor::windows;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex};
 use std::thread::JoinHandle;

@@ -7,10 +7,12 @@
 
 use eframe::egui;
 
-use super::{EditorApp, timings, ui_report};
+use crate::editor::EditorApp;
+use crate::editor::shell::ui_report;
+use crate::editor::windows::timings;
 
 impl EditorApp {
-    pub(super) fn status_bar(&mut self, ui: &mut egui::Ui) {
+    pub(in crate::editor) fn status_bar(&mut self, ui: &mut egui::Ui) {
         let scene = &self.state.scene;
         let lights = scene.lights.len() + scene.light_cloud.map_or(0, |c| c.count as usize);
         let (size, layout, layout_details) = self
@@ -57,7 +59,7 @@ impl EditorApp {
                 ui.label(format!(
                     "reference {} spp {}",
                     renderer.environment().samples(),
-                    super::environment_panel::estimate_label(
+                    crate::editor::windows::environment::estimate_label(
                         &estimate,
                         refining,
                         self.viewport.error_target

@@ -4,7 +4,7 @@
 //! another scene and quitting, and the autosave with its recovery prompt
 //! ([`Recovery`]). A failed load leaves the scene untouched.
 
-use super::windows;
+use crate::editor::windows;
 use std::path::PathBuf;
 
 use eframe::egui;
@@ -13,12 +13,12 @@ use ubershade_renderer::builtin::builtin_scene;
 use ubershade_renderer::scene::{Material, TextureId};
 use ubershade_renderer::scene_file::save_scene;
 
-use super::inspector::TextureSlotRef;
-use super::loading::{self, DialogResult, LoadOutcome, LoadRequest, Loader};
-use super::recovery::{Answer, Recovery};
-use super::screenshot::export_screenshot;
-use super::state::EditorState;
-use super::viewport::Viewport;
+use crate::editor::document::recovery::{Answer, Recovery};
+use crate::editor::document::state::EditorState;
+use crate::editor::files::loading::{self, DialogResult, LoadOutcome, LoadRequest, Loader};
+use crate::editor::files::screenshot::export_screenshot;
+use crate::editor::inspector::TextureSlotRef;
+use crate::editor::viewport::Viewport;
 
 /// What a path is for.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
