@@ -1,5 +1,5 @@
 //! The measurement behind `ubershade bench` (`commands/bench/`) and the
-//! editor's Performance window (`editor/performance.rs`): the measuring
+//! editor's Performance window (`editor/windows/performance.rs`): the measuring
 //! loops ([`measure`]: point lights; [`ibl`]: environment light, with the
 //! per-model error table of [`ibl_models`]; [`convergence`]: the editor's
 //! reference path until it converges; [`floor`]:

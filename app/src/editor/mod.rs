@@ -25,6 +25,7 @@ use ubershade_renderer::scene::{Scene, ViewMode};
 use ubershade_renderer::tangents::TangentMethod;
 
 use document::state::{EditorState, Selection};
+use shell::commands::Command;
 use viewport::Viewport;
 
 /// eframe storage key of the recent-files list.
@@ -150,87 +151,6 @@ impl EditorApp {
         }
     }
 
-    fn menu_bar(&mut self, ui: &mut egui::Ui) {
-        let now = ui.input(|i| i.time);
-        egui::MenuBar::new().ui(ui, |ui| {
-            ui.menu_button("File", |ui| self.file_menu(ui, now));
-            ui.menu_button("Edit", |ui| {
-                windows::history::edit_menu(ui, &mut self.state, &mut self.history)
-            });
-            ui.menu_button("View", |ui| shell::view_menu::view_menu(self, ui, now));
-            ui.menu_button("Scene", |ui| {
-                for name in ubershade_renderer::builtin::builtin_names() {
-                    if ui.button(name).clicked() {
-                        self.files.open_builtin(name, &mut self.state);
-                    }
-                }
-            });
-            ui.menu_button("Help", |ui| {
-                if ui.button("Keys").clicked() {
-                    self.show_help = true;
-                }
-                if ui.button("About").clicked() {
-                    self.show_about = true;
-                }
-            });
-        });
-    }
-
-    fn file_menu(&mut self, ui: &mut egui::Ui, now: f64) {
-        use files::actions::PathPurpose;
-        let (state, viewport) = (&mut self.state, &mut self.viewport);
-        if ui.button("Open model…").clicked() {
-            self.files.ask(PathPurpose::OpenModel, state, viewport, now);
-        }
-        if ui.button("Open scene…").clicked() {
-            self.files.ask(PathPurpose::OpenScene, state, viewport, now);
-        }
-        if ui.button("Save scene").clicked() {
-            self.files.save_or_ask(state, viewport, now);
-        }
-        if ui.button("Save scene as…").clicked() {
-            self.files.ask(PathPurpose::SaveScene, state, viewport, now);
-        }
-        ui.separator();
-        if ui.button("Export screenshot… (F12)").clicked() {
-            self.files
-                .ask(PathPurpose::Screenshot, state, viewport, now);
-        }
-        ui.horizontal(|ui| {
-            let mut custom = self.files.screenshot_size.is_some();
-            ui.checkbox(&mut custom, "at");
-            let (mut w, mut h) = self
-                .files
-                .screenshot_size
-                .unwrap_or_else(|| viewport.renderer().map_or((1920, 1080), |r| r.size()));
-            ui.add_enabled(
-                custom,
-                egui::DragValue::new(&mut w).range(1..=16384).suffix(" px"),
-            );
-            ui.label("×");
-            ui.add_enabled(
-                custom,
-                egui::DragValue::new(&mut h).range(1..=16384).suffix(" px"),
-            );
-            self.files.screenshot_size = custom.then_some((w, h));
-        });
-        ui.separator();
-        ui.menu_button("Recent", |ui| {
-            if state.recent.is_empty() {
-                ui.label("(none)");
-            }
-            for path in state.recent.clone() {
-                if ui.button(path.display().to_string()).clicked() {
-                    self.files.open_path(path, state, now);
-                }
-            }
-        });
-        ui.separator();
-        if ui.button("Quit").clicked() {
-            ui.ctx().send_viewport_cmd(egui::ViewportCommand::Close);
-        }
-    }
-
     /// The legend of the stability, quantization-error and IBL-error views.
     fn legend(&self, ctx: &egui::Context) {
         let mode = self.state.scene.view.mode;
@@ -273,17 +193,47 @@ impl EditorApp {
         }
     }
 
-    /// Keyboard shortcuts, dropped files and the close request.
+    /// Whether `command` can run now (Undo and Redo need a step).
+    pub fn enabled(&self, command: Command) -> bool {
+        match command {
+            Command::Undo => self.state.history.undo_label().is_some(),
+            Command::Redo => self.state.history.redo_label().is_some(),
+            _ => true,
+        }
+    }
+
+    /// Does what `command` asks, from a menu or its keys
+    /// (`shell/commands.rs`). Copy and paste come as the platform's
+    /// clipboard events, with the clipboard's text, and are answered by
+    /// the library's clipboard instead.
+    pub fn run_command(&mut self, ctx: &egui::Context, command: Command) {
+        use files::actions::PathPurpose;
+        let now = ctx.input(|i| i.time);
+        let (state, viewport) = (&mut self.state, &mut self.viewport);
+        match command {
+            Command::OpenModel => self.files.ask(PathPurpose::OpenModel, state, viewport, now),
+            Command::OpenScene => self.files.ask(PathPurpose::OpenScene, state, viewport, now),
+            Command::SaveScene => self.files.save_or_ask(state, viewport, now),
+            Command::SaveSceneAs => self.files.ask(PathPurpose::SaveScene, state, viewport, now),
+            Command::ExportScreenshot => {
+                self.files
+                    .ask(PathPurpose::Screenshot, state, viewport, now)
+            }
+            Command::Quit => ctx.send_viewport_cmd(egui::ViewportCommand::Close),
+            Command::Undo => state.undo(now),
+            Command::Redo => state.redo(now),
+            Command::ShowHistory => self.history.open = true,
+            Command::ShowView(mode) => state.scene.view.mode = mode,
+            Command::ToggleWireframe => state.scene.view.wireframe = !state.scene.view.wireframe,
+            Command::CopyMaterial | Command::PasteMaterial => {}
+            Command::ShowKeys => self.show_help = true,
+            Command::ShowAbout => self.show_about = true,
+        }
+    }
+
+    /// Dropped files and the close request.
     fn global_input(&mut self, ctx: &egui::Context) {
         let now = ctx.input(|i| i.time);
-        if ctx.input(|i| i.key_pressed(egui::Key::F12)) {
-            self.files.ask(
-                files::actions::PathPurpose::Screenshot,
-                &mut self.state,
-                &mut self.viewport,
-                now,
-            );
-        }
         let dropped: Vec<std::path::PathBuf> = ctx.input(|i| {
             i.raw
                 .dropped_files
@@ -409,9 +359,11 @@ impl EditorApp {
     }
 
     fn windows(&mut self, ctx: &egui::Context) {
-        windows::window(ctx, "Keys").open(&mut self.show_help).show(ctx, |ui| {
-            ui.label("1–6  g-buffer textures 1–6\n7 8 9  normals, tangents, bitangents\n0  final image\nw  wireframe\nleft drag  orbit · middle drag  pan · wheel  zoom\nright drag  spin the light cloud · double click  frame selection\nCtrl+click  pixel probe · F12  export screenshot\nCtrl+Z  undo · Ctrl+Shift+Z or Ctrl+Y  redo\nCtrl+C / Ctrl+V  copy / paste the selected object's material");
-        });
+        windows::window(ctx, "Keys")
+            .open(&mut self.show_help)
+            .show(ctx, |ui| {
+                shell::commands::key_help_grid(ui);
+            });
         windows::window(ctx, "About ubershade").open(&mut self.show_about).show(ctx, |ui| {
             ui.label("A material editor on a deferred renderer, after Cornell CS5625's Shading Models.");
         });
@@ -465,8 +417,9 @@ impl EditorApp {
             ctx.request_repaint_after_secs(seconds as f32);
         }
         self.global_input(&ctx);
-        windows::history::undo_shortcuts(&ctx, &mut self.state);
-        Viewport::handle_keys(&ctx, &mut self.state);
+        for command in shell::commands::pressed(&ctx) {
+            self.run_command(&ctx, command);
+        }
         let limits = self.files.loader.limits;
         windows::library::clipboard::handle_events(
             &ctx,

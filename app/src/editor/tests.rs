@@ -23,6 +23,7 @@ use crate::editor::document::recovery::Recovery;
 use crate::editor::document::state::EditorState;
 
 mod adaptive;
+mod commands;
 mod compare;
 mod environment;
 mod history;

@@ -11,7 +11,7 @@
 //! frame time, so a whole-window comparison changes every frame whatever a
 //! key did. The editor writes its viewport rectangle and the status bar's
 //! view label to the file `UBERSHADE_UI_REPORT` names
-//! (`app/src/editor/ui_report.rs`); the crop stays [`CROP_MARGIN`] pixels
+//! (`app/src/editor/shell/ui_report.rs`); the crop stays [`CROP_MARGIN`] pixels
 //! inside it.
 //!
 //! Runs when `UBERSHADE_WINDOW_TEST=1` (`.ci/run` starts Xvfb for it and

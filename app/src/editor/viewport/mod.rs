@@ -1,6 +1,6 @@
 //! The viewport: the renderer's output texture registered with egui and
 //! re-rendered every frame at the panel's size in physical pixels, and the
-//! viewport's input — keys 0–9 and w (only while no text field has focus),
+//! viewport's pointer input (its keys are commands, `shell/commands.rs`):
 //! left drag orbit, middle drag pan, wheel zoom, right drag spins the light
 //! cloud, double click frames the selection. During a slow drag it renders
 //! at a fraction of that size ([`AdaptiveResolution`]).
@@ -29,7 +29,6 @@ use eframe::egui_wgpu::{self, wgpu};
 use ubershade_renderer::gpu::{GpuContext, required_limits};
 use ubershade_renderer::gpu_faults::RenderDevice;
 use ubershade_renderer::renderer::{DEFAULT_ERROR_TARGET, DisplaySchedule, refine_budget};
-use ubershade_renderer::scene::ViewMode;
 use ubershade_renderer::{Renderer, RendererOptions};
 
 use crate::editor::compare::{Compare, CompareView};
@@ -276,32 +275,6 @@ impl Viewport {
         for edit in state.pending_edits.drain(..) {
             if let Err(e) = renderer.apply(edit) {
                 self.error = Some(e.to_string());
-            }
-        }
-    }
-
-    /// The viewport's keys: 0–9 pick the view, w toggles the wireframe.
-    /// Ignored while a text field has focus.
-    pub fn handle_keys(ctx: &egui::Context, state: &mut EditorState) {
-        if ctx.egui_wants_keyboard_input() {
-            return;
-        }
-        let typed: Vec<char> = ctx.input(|input| {
-            input
-                .events
-                .iter()
-                .filter_map(|e| match e {
-                    egui::Event::Text(text) => Some(text.chars().collect::<Vec<_>>()),
-                    _ => None,
-                })
-                .flatten()
-                .collect()
-        });
-        for c in typed {
-            if let Some(mode) = ViewMode::from_key(c) {
-                state.scene.view.mode = mode;
-            } else if c == 'w' || c == 'W' {
-                state.scene.view.wireframe = !state.scene.view.wireframe;
             }
         }
     }
