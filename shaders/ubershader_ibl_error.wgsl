@@ -1,4 +1,4 @@
-// import: ubershader_environment, ibl_prefiltered
+// import: ubershader, environment_accumulation, ibl_prefiltered
 // ubershader_ibl_error.wgsl — the ubershader of the ibl-error view (entry
 // point fs_ibl_error; layout EnvironmentLighting::Compare): at each surface
 // pixel the environment light of the prefiltered path and the reference

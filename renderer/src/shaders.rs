@@ -32,7 +32,9 @@
 //! | `ibl_prefilter.wgsl` | the prefiltered path's radiance chain (once per environment) |
 //! | `ibl_prefiltered.wgsl` | the prefiltered path at a surface: irradiance map, chain × albedo tables |
 //! | `ibl_filtered.wgsl` | the filtered path at a surface: irradiance map, filtered importance sampling of the specular lobe, the separated sun |
-//! | `ubershader_environment.wgsl`, `ubershader_prefiltered.wgsl`, `ubershader_filtered.wgsl`, `ubershader_ibl_error.wgsl` | the ubershader variants of scenes with an environment |
+//! | `environment_accumulation.wgsl` | the reference path's accumulated samples as the ubershader reads them (`environment_mean`) |
+//! | `ubershader_environment`, `ubershader_prefiltered`, `ubershader_filtered` (generated) | the ubershader's environment variants: one entry each, generated from `environment_variants.rs`'s table (they differ only in where the environment's light comes from) |
+//! | `ubershader_ibl_error.wgsl` | the ibl-error view's ubershader (prefiltered minus reference) |
 //! | `brdf_params` (generated) | `struct BrdfParams`, its clamps, a surface's parameters (material-model table) |
 //! | `material2` (generated) | g-buffer material 2 pack/unpack per model (material-model table) |
 //! | `ggx_energy` (generated) | GGX's single-scattering albedo table and the multiple-scattering compensation (`brdf_multiscatter.rs`) |
@@ -64,16 +66,13 @@ pub const SURFACE_BRDF_WGSL: &str = include_str!("../../shaders/surface_brdf.wgs
 pub const ENVIRONMENT_WGSL: &str = include_str!("../../shaders/environment.wgsl");
 pub const BRDF_SAMPLING_WGSL: &str = include_str!("../../shaders/brdf_sampling.wgsl");
 pub const IBL_REFERENCE_WGSL: &str = include_str!("../../shaders/ibl_reference.wgsl");
-pub const UBERSHADER_ENVIRONMENT_WGSL: &str =
-    include_str!("../../shaders/ubershader_environment.wgsl");
+pub const ENVIRONMENT_ACCUMULATION_WGSL: &str =
+    include_str!("../../shaders/environment_accumulation.wgsl");
 pub const EQUIRECT_WGSL: &str = include_str!("../../shaders/equirect.wgsl");
 pub const IBL_PREFILTER_WGSL: &str = include_str!("../../shaders/ibl_prefilter.wgsl");
 pub const IBL_PREFILTERED_WGSL: &str = include_str!("../../shaders/ibl_prefiltered.wgsl");
-pub const UBERSHADER_PREFILTERED_WGSL: &str =
-    include_str!("../../shaders/ubershader_prefiltered.wgsl");
 pub const UBERSHADER_IBL_ERROR_WGSL: &str = include_str!("../../shaders/ubershader_ibl_error.wgsl");
 pub const IBL_FILTERED_WGSL: &str = include_str!("../../shaders/ibl_filtered.wgsl");
-pub const UBERSHADER_FILTERED_WGSL: &str = include_str!("../../shaders/ubershader_filtered.wgsl");
 pub const FLOOR_WGSL: &str = include_str!("../../shaders/floor.wgsl");
 pub const COMPUTE_FENCE_WGSL: &str = include_str!("../../shaders/compute_fence.wgsl");
 
@@ -87,7 +86,11 @@ pub const TEXTURE_FLAG_SCALAR1: u32 = 8;
 pub const TEXTURE_FLAG_SETS: usize = (TEXTURE_FLAG_SCALAR1 << 1) as usize;
 
 /// Binding and location numbers shared by Rust and WGSL (`shaders/slots.rs`).
+mod environment_variants;
+#[cfg(test)]
+mod layout_tests;
 pub mod slots;
+pub use environment_variants::{ENVIRONMENT_VARIANTS, EnvironmentVariant, environment_variant};
 
 /// |w| of a vertex in the GPU tangent stream whose tangent frame is a
 /// fallback (handedness ±1 otherwise; `gpu_scene::tangent_stream`).
@@ -353,7 +356,10 @@ impl Program {
     ];
 
     /// The module whose imports make up this program (after the prelude).
-    pub const fn entry_module(self) -> &'static str {
+    pub fn entry_module(self) -> &'static str {
+        if let Some(variant) = environment_variant(self) {
+            return variant.module;
+        }
         match self {
             Program::Geometry => "geometry",
             Program::Ubershader => "ubershader",
@@ -363,11 +369,12 @@ impl Program {
             Program::DepthCopy => "depth_copy",
             Program::LightCulling => "light_culling",
             Program::IblReference => "ibl_reference",
-            Program::UbershaderEnvironment => "ubershader_environment",
             Program::IblPrefilter => "ibl_prefilter",
-            Program::UbershaderPrefiltered => "ubershader_prefiltered",
             Program::UbershaderIblError => "ubershader_ibl_error",
-            Program::UbershaderFiltered => "ubershader_filtered",
+            // The environment variants (above).
+            Program::UbershaderEnvironment
+            | Program::UbershaderPrefiltered
+            | Program::UbershaderFiltered => "ubershader",
             Program::Forward => "forward",
             Program::Floor => "floor",
             Program::ComputeFence => "compute_fence",
@@ -385,7 +392,7 @@ impl Program {
 
 /// Every WGSL module of `shaders/`, by import name (the file name without
 /// `.wgsl`).
-pub const MODULES: [(&str, &str); 33] = [
+pub const MODULES: [(&str, &str); 31] = [
     ("gbuffer", GBUFFER_WGSL),
     ("brdf", BRDF_WGSL),
     ("lighting", LIGHTING_WGSL),
@@ -409,14 +416,12 @@ pub const MODULES: [(&str, &str); 33] = [
     ("environment", ENVIRONMENT_WGSL),
     ("brdf_sampling", BRDF_SAMPLING_WGSL),
     ("ibl_reference", IBL_REFERENCE_WGSL),
-    ("ubershader_environment", UBERSHADER_ENVIRONMENT_WGSL),
+    ("environment_accumulation", ENVIRONMENT_ACCUMULATION_WGSL),
     ("equirect", EQUIRECT_WGSL),
     ("ibl_prefilter", IBL_PREFILTER_WGSL),
     ("ibl_prefiltered", IBL_PREFILTERED_WGSL),
-    ("ubershader_prefiltered", UBERSHADER_PREFILTERED_WGSL),
     ("ubershader_ibl_error", UBERSHADER_IBL_ERROR_WGSL),
     ("ibl_filtered", IBL_FILTERED_WGSL),
-    ("ubershader_filtered", UBERSHADER_FILTERED_WGSL),
     ("floor", FLOOR_WGSL),
     ("compute_fence", COMPUTE_FENCE_WGSL),
 ];
@@ -453,6 +458,9 @@ pub fn model_table_module(name: &str, models: &[MaterialModelSpec]) -> Option<St
 fn module_text(name: &str) -> Option<String> {
     if name == crate::brdf_multiscatter::GGX_ENERGY_MODULE {
         return Some(crate::brdf_multiscatter::wgsl_module());
+    }
+    if let Some(text) = environment_variants::environment_variant_module(name) {
+        return Some(text);
     }
     model_table_module(name, &MODELS).or_else(|| {
         MODULES
@@ -571,8 +579,15 @@ mod tests {
             wgsl::BRDF_PARAMS_MODULE,
             wgsl::MATERIAL2_MODULE,
             crate::environment::albedo_table::IBL_ALBEDO_MODULE,
-        ] {
+        ]
+        .into_iter()
+        .chain(ENVIRONMENT_VARIANTS.iter().map(|v| v.module))
+        {
             let text = module_text(generated).unwrap_or_default();
+            assert!(
+                !text.is_empty(),
+                "the generated module {generated} is empty"
+            );
             assert!(imports_of(&text).iter().all(|i| module_text(i).is_some()));
         }
     }

@@ -2,8 +2,6 @@
 //! WGSL layouts and bindings match the Rust side, and on a real adapter it
 //! equals the f64 reference (run with `WGPU_BACKEND=vulkan` and `=gl`).
 
-use std::mem::offset_of;
-
 use super::*;
 use crate::brdf_params::BrdfParams;
 use crate::gpu::GpuContext;
@@ -76,23 +74,8 @@ fn wgsl_struct_layouts_match_rust() -> TestResult {
     );
     assert_eq!(span as usize, size_of::<GpuBrdfParams>());
 
-    let (members, span) = wgsl_struct(&module, "EvalUniforms").ok_or("no struct EvalUniforms")?;
-    assert_eq!(
-        members,
-        vec![
-            ("params".to_owned(), offset_of!(EvalUniforms, params) as u32),
-            ("count".to_owned(), offset_of!(EvalUniforms, count) as u32),
-        ]
-    );
-    assert_eq!(span as usize, size_of::<EvalUniforms>());
-
-    // PointLight: 32 bytes, like a #[repr(C)] ([f32; 3], f32, [f32; 3], f32).
-    let source = crate::shaders::compose(ModelSet::ALL, &["lighting"]);
-    let module = parse_and_validate(&source)?;
-    let (members, span) = wgsl_struct(&module, "PointLight").ok_or("no struct PointLight")?;
-    let offsets: Vec<u32> = members.iter().map(|m| m.1).collect();
-    assert_eq!(offsets, vec![0, 12, 16, 28]);
-    assert_eq!(span, 32);
+    // EvalUniforms, PointLight and every other struct shared with WGSL:
+    // `shaders/layout_tests.rs`.
     Ok(())
 }
 

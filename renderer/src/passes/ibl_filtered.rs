@@ -38,9 +38,9 @@ pub struct FilteredHeader {
 /// `FilteredSunPoint` of ibl_filtered.wgsl.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Pod, Zeroable)]
-struct FilteredSunPoint {
-    direction: [f32; 4],
-    power: [f32; 4],
+pub(crate) struct FilteredSunPoint {
+    pub(crate) direction: [f32; 4],
+    pub(crate) power: [f32; 4],
 }
 
 /// The filtered path's resources on the GPU.

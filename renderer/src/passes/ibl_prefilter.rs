@@ -39,14 +39,14 @@ pub const PREFILTER_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba16Flo
 /// `PrefilterLevel` of ibl_prefilter.wgsl.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Pod, Zeroable)]
-struct PrefilterLevelUniform {
-    alpha: f32,
-    mirror_lod: f32,
-    source_texel_solid_angle: f32,
-    source_max_lod: f32,
-    width: f32,
-    height: f32,
-    _pad: [f32; 2],
+pub(crate) struct PrefilterLevelUniform {
+    pub(crate) alpha: f32,
+    pub(crate) mirror_lod: f32,
+    pub(crate) source_texel_solid_angle: f32,
+    pub(crate) source_max_lod: f32,
+    pub(crate) width: f32,
+    pub(crate) height: f32,
+    pub(crate) _pad: [f32; 2],
 }
 
 /// How long building a [`PrefilteredEnvironment`] took, in milliseconds.

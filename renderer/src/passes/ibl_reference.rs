@@ -3,7 +3,7 @@
 //! `samples` Monte Carlo samples per pixel of the environment's reflected
 //! radiance, MIS between environment sampling and BRDF sampling, to
 //! per-pixel sums kept across frames; the environment ubershader
-//! (`shaders/ubershader_environment.wgsl`) adds their mean to the point
+//! (`shaders/environment_accumulation.wgsl`, in the generated `fs_environment`) adds their mean to the point
 //! lights. It reads the scene's map and adds to the sums that
 //! [`EnvironmentBuffers`] (`environment_buffers.rs`) holds; its constants
 //! shared with WGSL are `environment/reference_constants.rs`.

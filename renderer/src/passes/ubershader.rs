@@ -17,7 +17,7 @@ use crate::passes::{
     constants_entry, create_shader, filtering_sampler_entry, sampled_texture_entry, storage_entry,
 };
 use crate::pipelines::PipelineFactory;
-use crate::shaders::{Program, slots};
+use crate::shaders::{Program, environment_variant, slots};
 use crate::targets::RenderTargets;
 
 pub struct UbershaderPass {
@@ -34,15 +34,20 @@ pub struct UbershaderPass {
 impl UbershaderPass {
     pub fn new(pipelines: &PipelineFactory<'_>, layout: &GbufferLayout) -> Result<Self> {
         let device = pipelines.device();
-        // A scene with an environment: the variant of its path
-        // (shaders/ubershader_environment.wgsl, ubershader_prefiltered.wgsl,
-        // ubershader_ibl_error.wgsl).
-        let (program, entry) = match layout.environment {
-            EnvironmentLighting::None => (Program::Ubershader, "fs_main"),
-            EnvironmentLighting::Reference => (Program::UbershaderEnvironment, "fs_environment"),
-            EnvironmentLighting::Prefiltered => (Program::UbershaderPrefiltered, "fs_prefiltered"),
-            EnvironmentLighting::Compare => (Program::UbershaderIblError, "fs_ibl_error"),
-            EnvironmentLighting::Filtered => (Program::UbershaderFiltered, "fs_filtered"),
+        // A scene with an environment: the variant of its path (generated
+        // entries, `shaders/environment_variants.rs`; the ibl-error view's
+        // in ubershader_ibl_error.wgsl).
+        let program = match layout.environment {
+            EnvironmentLighting::None => Program::Ubershader,
+            EnvironmentLighting::Reference => Program::UbershaderEnvironment,
+            EnvironmentLighting::Prefiltered => Program::UbershaderPrefiltered,
+            EnvironmentLighting::Compare => Program::UbershaderIblError,
+            EnvironmentLighting::Filtered => Program::UbershaderFiltered,
+        };
+        let entry = match (program, environment_variant(program)) {
+            (_, Some(variant)) => variant.entry_point,
+            (Program::UbershaderIblError, None) => "fs_ibl_error",
+            _ => "fs_main",
         };
         let shader = create_shader(device, program, layout)?;
         let gbuffer = GbufferRead::new(layout);
