@@ -7,9 +7,7 @@
 //! (scene, size; `WGPU_BACKEND` picks the backend as in `frame_time`).
 
 use std::time::Instant;
-use ubershade_renderer::RendererOptions;
 
-use ubershade_renderer::Renderer;
 use ubershade_renderer::builtin::builtin_scene;
 use ubershade_renderer::gpu::GpuContext;
 
@@ -62,11 +60,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     phases.mark("builtin scene");
     let gpu = GpuContext::headless_from_env()?;
     phases.mark("GpuContext::headless");
-    let mut renderer = Renderer::new(
-        &gpu.render_device(),
-        RendererOptions::for_scene(&scene, scene.view, width, height),
-    )?;
-    renderer.upload(&scene)?;
+    let mut renderer = gpu.uploaded_renderer(&scene, scene.view, width, height)?;
     phases.mark("Renderer::new + upload");
     renderer.render(&scene.camera, &scene.view)?;
     renderer.gpu().wait_idle()?;

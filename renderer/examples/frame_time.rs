@@ -6,9 +6,7 @@
 //! (scene, light count — 0 keeps the scene's lights —, size, frames).
 
 use std::time::Instant;
-use ubershade_renderer::RendererOptions;
 
-use ubershade_renderer::Renderer;
 use ubershade_renderer::builtin::builtin_scene;
 use ubershade_renderer::gpu::GpuContext;
 
@@ -28,11 +26,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         scene.set_light_cloud_count(lights);
     }
     let gpu = GpuContext::headless_from_env()?;
-    let mut renderer = Renderer::new(
-        &gpu.render_device(),
-        RendererOptions::for_scene(&scene, scene.view, width, height),
-    )?;
-    renderer.upload(&scene)?;
+    let mut renderer = gpu.uploaded_renderer(&scene, scene.view, width, height)?;
     for _ in 0..3 {
         renderer.render(&scene.camera, &scene.view)?;
         renderer.gpu().wait_idle()?;

@@ -9,9 +9,7 @@
 //! (scene, size, rounds of `BATCH` frames on and `BATCH` off).
 
 use std::time::Instant;
-use ubershade_renderer::RendererOptions;
 
-use ubershade_renderer::Renderer;
 use ubershade_renderer::builtin::builtin_scene;
 use ubershade_renderer::gpu::GpuContext;
 
@@ -35,11 +33,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
 
     let scene = builtin_scene(scene_name)?;
     let gpu = GpuContext::headless_from_env()?;
-    let mut renderer = Renderer::new(
-        &gpu.render_device(),
-        RendererOptions::for_scene(&scene, scene.view, width, height),
-    )?;
-    renderer.upload(&scene)?;
+    let mut renderer = gpu.uploaded_renderer(&scene, scene.view, width, height)?;
     for _ in 0..3 {
         renderer.render(&scene.camera, &scene.view)?;
         renderer.timing_mut().finish_frame_gpu_ms()?;

@@ -103,6 +103,23 @@ impl GpuContext {
         }
     }
 
+    /// A `width × height` renderer for `view` on this device with `scene`
+    /// uploaded ([`crate::Renderer::new`] with
+    /// [`crate::RendererOptions::for_scene`], then
+    /// [`crate::Renderer::upload`]): the usual start of a headless render.
+    pub fn uploaded_renderer(
+        &self,
+        scene: &crate::scene::Scene,
+        view: crate::scene::ViewSettings,
+        width: u32,
+        height: u32,
+    ) -> Result<crate::Renderer> {
+        let options = crate::RendererOptions::for_scene(scene, view, width, height);
+        let mut renderer = crate::Renderer::new(&self.render_device(), options)?;
+        renderer.upload(scene)?;
+        Ok(renderer)
+    }
+
     /// `"<adapter name> (<backend>)"`.
     pub fn describe(&self) -> String {
         let info = self.adapter.get_info();

@@ -209,6 +209,41 @@ impl RenderDevice {
         self.watch.error_count()
     }
 
+    /// A command encoder labelled `label` inside a validation error scope of
+    /// its own: how every frame the renderer submits starts, so that the
+    /// frame's validation errors are caught whoever owns the device's
+    /// uncaptured-error handler (eframe's device is shared). End it with
+    /// [`RenderDevice::end_frame_scope`] once the frame is submitted.
+    pub(crate) fn scoped_encoder(
+        &self,
+        label: &str,
+    ) -> (wgpu::ErrorScopeGuard, wgpu::CommandEncoder) {
+        let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let encoder = self
+            .device
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some(label) });
+        (scope, encoder)
+    }
+
+    /// Ends a submitted frame's scope: fails on the validation error it
+    /// caught, then (naming `doing`) on a lost device, which drops its
+    /// errors, and where `with_uncaptured`, on an uncaptured error.
+    pub(crate) fn end_frame_scope(
+        &self,
+        scope: wgpu::ErrorScopeGuard,
+        doing: &str,
+        with_uncaptured: bool,
+    ) -> Result<()> {
+        if let Some(error) = pollster::block_on(scope.pop()) {
+            return Err(RendererError::Gpu(error.to_string()));
+        }
+        self.watch.check_lost(doing)?;
+        match with_uncaptured.then(|| self.watch.take_error()).flatten() {
+            Some(error) => Err(RendererError::Gpu(error)),
+            None => Ok(()),
+        }
+    }
+
     /// Waits for the GPU to finish submitted work.
     pub fn wait_idle(&self) -> Result<()> {
         self.watch.check_lost("waiting for the GPU")?;

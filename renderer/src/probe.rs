@@ -122,7 +122,7 @@ fn decode(x: u32, y: u32, surface: Surface, final_texel: [f32; 4]) -> PixelProbe
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::RendererOptions;
+
     use crate::builtin::builtin_scene;
     use crate::gpu::GpuContext;
     use crate::reference::deferred::{shade, unpack};
@@ -212,11 +212,7 @@ mod tests {
         let scene = builtin_scene("material-test")?;
         let (width, height) = (320, 180);
         for context in test_devices()? {
-            let mut renderer = Renderer::new(
-                &context.render_device(),
-                RendererOptions::for_scene(&scene, scene.view, width, height),
-            )?;
-            renderer.upload(&scene)?;
+            let mut renderer = context.uploaded_renderer(&scene, scene.view, width, height)?;
             renderer.render(&scene.camera, &scene.view)?;
             renderer.gpu().wait_idle()?;
 

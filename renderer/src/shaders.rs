@@ -88,7 +88,7 @@ pub const TEXTURE_FLAG_SETS: usize = (TEXTURE_FLAG_SCALAR1 << 1) as usize;
 /// Binding and location numbers shared by Rust and WGSL (`shaders/slots.rs`).
 mod environment_variants;
 #[cfg(test)]
-mod layout_tests;
+pub(crate) mod layout_tests;
 pub mod slots;
 pub use environment_variants::{ENVIRONMENT_VARIANTS, EnvironmentVariant, environment_variant};
 

@@ -11,7 +11,6 @@
 
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
-use ubershade_renderer::RendererOptions;
 
 use anyhow::{Context, Result, bail};
 use ubershade_renderer::Renderer;
@@ -60,11 +59,7 @@ pub fn render(
     width: u32,
     height: u32,
 ) -> Result<Renderer> {
-    let mut renderer = Renderer::new(
-        &context.render_device(),
-        RendererOptions::for_scene(scene, view, width, height),
-    )?;
-    renderer.upload(scene)?;
+    let mut renderer = context.uploaded_renderer(scene, view, width, height)?;
     renderer.render(&scene.camera, &view)?;
     Ok(renderer)
 }

@@ -23,7 +23,6 @@
 
 use std::path::{Path, PathBuf};
 use std::time::Instant;
-use ubershade_renderer::RendererOptions;
 
 use anyhow::{Context, Result, bail, ensure};
 use ubershade_renderer::builtin::{builtin_scene, obj_scene};
@@ -290,11 +289,7 @@ fn soak(backend: &str, context: &GpuContext, sources: &[SceneSource]) -> Result<
     let mut counts = Counts::default();
     let mut scene = sources[0].load()?;
     let mut view = scene.view;
-    let mut renderer = Renderer::new(
-        &context.render_device(),
-        RendererOptions::for_scene(&scene, view, WIDTH, HEIGHT),
-    )?;
-    renderer.upload(&scene)?;
+    let mut renderer = context.uploaded_renderer(&scene, view, WIDTH, HEIGHT)?;
     counts.loads += 1;
     let start = Instant::now();
     let warm_up_frames = warm_up_every_variant(&mut renderer)?;

@@ -4,8 +4,6 @@
 //! (encoded in memory, then temporary file and rename).
 
 use anyhow::{Result, bail};
-use ubershade_renderer::Renderer;
-use ubershade_renderer::RendererOptions;
 use ubershade_renderer::builtin::place_obj_progress;
 use ubershade_renderer::environment::{
     Environment, EnvironmentSource, IblPath, MAX_ENVIRONMENT_INTENSITY, MAX_FILTERED_SAMPLES,
@@ -100,11 +98,7 @@ pub fn run(args: &RenderArgs) -> Result<()> {
     apply_environment_args(args, &mut scene, &mut view)?;
 
     bar.progress().report(LoadStage::UPLOAD, 0, 1);
-    let mut renderer = Renderer::new(
-        &gpu.render_device(),
-        RendererOptions::for_scene(&scene, view, width, height),
-    )?;
-    renderer.upload(&scene)?;
+    let mut renderer = gpu.uploaded_renderer(&scene, view, width, height)?;
     bar.progress().report(LoadStage::UPLOAD, 1, 1);
     bar.finish();
     print_warnings(&warnings);

@@ -9,6 +9,7 @@ use crate::material_models::Param;
 use crate::material_models::wgsl::gpu_word_offset;
 use crate::reference::test_support::SplitMix64;
 use crate::scene::{MaterialModel, WardVariant};
+use crate::shaders::layout_tests::wgsl_layout;
 
 type TestResult = std::result::Result<(), Box<dyn std::error::Error>>;
 
@@ -35,27 +36,10 @@ fn evaluator_program_parses_and_validates() {
     }
 }
 
-/// `(name, offset)` of every member of the WGSL struct `name`, and its size.
-fn wgsl_struct(module: &naga::Module, name: &str) -> Option<(Vec<(String, u32)>, u32)> {
-    module
-        .types
-        .iter()
-        .find_map(|(_, ty)| match (&ty.name, &ty.inner) {
-            (Some(n), naga::TypeInner::Struct { members, span }) if n == name => Some((
-                members
-                    .iter()
-                    .map(|m| (m.name.clone().unwrap_or_default(), m.offset))
-                    .collect(),
-                *span,
-            )),
-            _ => None,
-        })
-}
-
 #[test]
 fn wgsl_struct_layouts_match_rust() -> TestResult {
-    let module = parse_and_validate(&program_source())?;
-    let (members, span) = wgsl_struct(&module, "BrdfParams").ok_or("no struct BrdfParams")?;
+    let (members, span) =
+        wgsl_layout(&program_source(), "BrdfParams").ok_or("no struct BrdfParams")?;
     let mut rust: Vec<(String, u32)> = vec![("model".to_owned(), 0), ("variant".to_owned(), 4)];
     rust.extend(
         Param::ALL
@@ -64,6 +48,7 @@ fn wgsl_struct_layouts_match_rust() -> TestResult {
     );
     let mut members: Vec<(String, u32)> = members
         .into_iter()
+        .map(|(name, offset, _)| (name, offset))
         .filter(|(name, _)| !name.ends_with("_pad") && !name.starts_with("header_pad"))
         .collect();
     members.sort_by_key(|(_, offset)| *offset);

@@ -7,7 +7,6 @@
 //! loss, and nothing panics.
 
 use super::*;
-use crate::RendererOptions;
 use crate::builtin::builtin_scene;
 use crate::gpu::test_contexts;
 use crate::passes::fault_injection::{ShaderFault, inject};
@@ -42,11 +41,7 @@ fn a_broken_variant_is_reported_and_the_last_good_passes_keep_rendering() -> Tes
     let scene = builtin_scene("default")?;
     for (backend, context) in test_contexts("the broken-variant test")? {
         let view = scene.view;
-        let mut renderer = Renderer::new(
-            &context.render_device(),
-            RendererOptions::for_scene(&scene, view, WIDTH, HEIGHT),
-        )?;
-        renderer.upload(&scene)?;
+        let mut renderer = context.uploaded_renderer(&scene, view, WIDTH, HEIGHT)?;
         let good = frame(&mut renderer, &scene, &view)?;
         let layout = renderer.layout();
         let pipelines = renderer.stats().pipeline_creations;
@@ -120,11 +115,7 @@ fn a_scene_switch_to_a_broken_variant_keeps_the_previous_models() -> TestResult 
     );
     for (backend, context) in test_contexts("the scene-switch fault test")? {
         let view = first.view;
-        let mut renderer = Renderer::new(
-            &context.render_device(),
-            RendererOptions::for_scene(&first, view, WIDTH, HEIGHT),
-        )?;
-        renderer.upload(&first)?;
+        let mut renderer = context.uploaded_renderer(&first, view, WIDTH, HEIGHT)?;
         frame(&mut renderer, &first, &view)?;
         {
             let _fault = inject(Program::Geometry, ShaderFault::Syntax);
@@ -153,11 +144,7 @@ fn a_pipeline_gl_cannot_translate_is_caught_by_the_internal_scope() -> TestResul
     let scene = builtin_scene("default")?;
     for (backend, context) in test_contexts("the internal-error scope test")? {
         let view = scene.view;
-        let mut renderer = Renderer::new(
-            &context.render_device(),
-            RendererOptions::for_scene(&scene, view, WIDTH, HEIGHT),
-        )?;
-        renderer.upload(&scene)?;
+        let mut renderer = context.uploaded_renderer(&scene, view, WIDTH, HEIGHT)?;
         let good = frame(&mut renderer, &scene, &view)?;
         let layout = renderer.layout();
         let switched = other_precision(view);
@@ -193,11 +180,7 @@ fn a_pipeline_gl_cannot_translate_is_caught_by_the_internal_scope() -> TestResul
 fn a_destroyed_device_is_reported_and_nothing_panics() -> TestResult {
     let scene = builtin_scene("default")?;
     for (backend, context) in test_contexts("the device-lost test")? {
-        let mut renderer = Renderer::new(
-            &context.render_device(),
-            RendererOptions::for_scene(&scene, scene.view, WIDTH, HEIGHT),
-        )?;
-        renderer.upload(&scene)?;
+        let mut renderer = context.uploaded_renderer(&scene, scene.view, WIDTH, HEIGHT)?;
         frame(&mut renderer, &scene, &scene.view)?;
         assert_eq!(renderer.gpu().device_lost(), None);
         context.device.destroy();

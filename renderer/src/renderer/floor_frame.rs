@@ -27,25 +27,14 @@ impl Renderer {
         let Some(floor) = &self.floor else {
             return Err(RendererError::Gpu("the floor passes were not built".into()));
         };
-        let scope = self
-            .gpu
-            .device
-            .push_error_scope(wgpu::ErrorFilter::Validation);
-        let mut encoder = self
-            .gpu
-            .device
-            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
-                label: Some("floor"),
-            });
+        let (scope, mut encoder) = self.gpu.scoped_encoder("floor");
         self.timing.start(&mut encoder);
         floor.pass.encode(&mut encoder, &self.targets, kind);
         // It overwrites the g-buffer: the next frame draws it again.
         self.environment_progress.refinement.forget_frame();
         self.timing.submit(encoder, false);
-        if let Some(error) = pollster::block_on(scope.pop()) {
-            return Err(RendererError::Gpu(error.to_string()));
-        }
-        self.gpu.watch.check_lost("running a floor pass")
+        self.gpu
+            .end_frame_scope(scope, "running a floor pass", false)
     }
 
     /// Builds the floor passes for the current targets unless they are.

@@ -46,16 +46,7 @@ impl Renderer {
             },
         );
         let (_, background) = self.ambient_and_background();
-        let scope = self
-            .gpu
-            .device
-            .push_error_scope(wgpu::ErrorFilter::Validation);
-        let mut encoder = self
-            .gpu
-            .device
-            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
-                label: Some("forward frame"),
-            });
+        let (scope, mut encoder) = self.gpu.scoped_encoder("forward frame");
         self.timing.start(&mut encoder);
         let (Some(forward), Some(targets)) = (self.passes.forward.as_mut(), &self.targets.forward)
         else {
@@ -75,16 +66,8 @@ impl Renderer {
         }
         encoder.pop_debug_group();
         self.timing.submit(encoder, false);
-        if let Some(error) = pollster::block_on(scope.pop()) {
-            return Err(RendererError::Gpu(error.to_string()));
-        }
         self.gpu
-            .watch
-            .check_lost("rendering the forward reference")?;
-        if let Some(error) = self.gpu.watch.take_error() {
-            return Err(RendererError::Gpu(error));
-        }
-        Ok(())
+            .end_frame_scope(scope, "rendering the forward reference", true)
     }
 }
 

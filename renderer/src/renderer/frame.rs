@@ -4,7 +4,7 @@
 //! timestamps (`crate::timing::GpuTimer`); and the frame's times.
 
 use super::{FrameOptions, FrameTiming, Renderer};
-use crate::error::{RendererError, Result};
+use crate::error::Result;
 use crate::pass_timing::FramePass;
 use crate::scene::{OrbitCamera, ViewMode, ViewSettings};
 use crate::uniforms::ViewUniform;
@@ -17,18 +17,7 @@ impl Renderer {
         self.check_device("rendering a frame")?;
         self.timing.profiler.begin_frame();
         let gbuffer_current = self.prepare_frame(camera, view)?;
-        // The frame's own validation errors are caught here, whoever owns the
-        // device's uncaptured-error handler (eframe's device is shared).
-        let scope = self
-            .gpu
-            .device
-            .push_error_scope(wgpu::ErrorFilter::Validation);
-        let mut encoder = self
-            .gpu
-            .device
-            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
-                label: Some("frame"),
-            });
+        let (scope, mut encoder) = self.gpu.scoped_encoder("frame");
         self.timing.start(&mut encoder);
         self.timing
             .profiler
@@ -36,14 +25,7 @@ impl Renderer {
         self.encode_passes(&mut encoder, view, gbuffer_current);
         self.timing.submit(encoder, true);
         self.stats.frames += 1;
-        if let Some(error) = pollster::block_on(scope.pop()) {
-            return Err(RendererError::Gpu(error.to_string()));
-        }
-        // A lost device drops its errors: only the watch knows.
-        self.gpu.watch.check_lost("rendering a frame")?;
-        if let Some(error) = self.gpu.watch.take_error() {
-            return Err(RendererError::Gpu(error));
-        }
+        self.gpu.end_frame_scope(scope, "rendering a frame", true)?;
         self.record_frame_inputs(camera, view);
         Ok(&self.targets.output.0)
     }

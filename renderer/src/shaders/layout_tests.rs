@@ -208,11 +208,11 @@ fn is_padding(name: &str) -> bool {
 }
 
 /// A WGSL member: name, offset, whether it is a runtime array.
-type WgslMember = (String, u32, bool);
+pub(crate) type WgslMember = (String, u32, bool);
 
 /// naga's layout of the WGSL struct `name` in `source`: its members and
 /// its span.
-fn wgsl_layout(source: &str, name: &str) -> Option<(Vec<WgslMember>, u32)> {
+pub(crate) fn wgsl_layout(source: &str, name: &str) -> Option<(Vec<WgslMember>, u32)> {
     let module = naga::front::wgsl::parse_str(source).ok()?;
     module
         .types

@@ -391,11 +391,7 @@ fn a_tiled_frame_repeats_bit_equal_over_many_frames() -> Result<()> {
                 mode,
                 ..scene.view
             };
-            let mut renderer = ubershade_renderer::Renderer::new(
-                &context.render_device(),
-                ubershade_renderer::RendererOptions::for_scene(&scene, view, SIZE.0, SIZE.1),
-            )?;
-            renderer.upload(&scene)?;
+            let mut renderer = context.uploaded_renderer(&scene, view, SIZE.0, SIZE.1)?;
             let mut firsts: Vec<Vec<[f32; 4]>> = Vec::new();
             let (mut frame, mut read) = (0, 0);
             while frame < frames {

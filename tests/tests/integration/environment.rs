@@ -11,7 +11,6 @@
 use anyhow::{Context, Result, ensure};
 use glam::{DMat3, DVec3};
 use ubershade_renderer::Renderer;
-use ubershade_renderer::RendererOptions;
 use ubershade_renderer::builtin::builtin_scene;
 use ubershade_renderer::environment::{Environment, EnvironmentMap, luminance};
 use ubershade_renderer::loading::TextureLimits;
@@ -153,11 +152,7 @@ fn converged_sums(
     spp: u32,
 ) -> Result<(GbufferReadback, EnvironmentSums)> {
     let view = ViewSettings { spp, ..scene.view };
-    let mut renderer = Renderer::new(
-        &context.render_device(),
-        RendererOptions::for_scene(scene, view, WIDTH, HEIGHT),
-    )?;
-    renderer.upload(scene)?;
+    let mut renderer = context.uploaded_renderer(scene, view, WIDTH, HEIGHT)?;
     converge(&mut renderer, scene, &view)?;
     let gbuffer = renderer.readback().gbuffer_all()?;
     let sums = renderer
@@ -312,11 +307,7 @@ fn accumulation_restarts_on_changes_and_stops_at_the_target() -> Result<()> {
             spp: 8,
             ..scene.view
         };
-        let mut renderer = Renderer::new(
-            &context.render_device(),
-            RendererOptions::for_scene(&scene, view, 32, 24),
-        )?;
-        renderer.upload(&scene)?;
+        let mut renderer = context.uploaded_renderer(&scene, view, 32, 24)?;
         renderer.environment_mut().set_samples_per_frame(3);
         renderer.render(&scene.camera, &view)?;
         ensure!(
@@ -352,11 +343,7 @@ fn accumulation_restarts_on_changes_and_stops_at_the_target() -> Result<()> {
         );
 
         let plain = builtin_scene("material-test")?;
-        let mut renderer = Renderer::new(
-            &context.render_device(),
-            RendererOptions::for_scene(&plain, plain.view, 32, 24),
-        )?;
-        renderer.upload(&plain)?;
+        let mut renderer = context.uploaded_renderer(&plain, plain.view, 32, 24)?;
         renderer.render(&plain.camera, &plain.view)?;
         ensure!(
             renderer.readback().environment_sums()?.is_none()
@@ -381,11 +368,7 @@ fn each_environment_path_builds_only_its_own_resources() -> Result<()> {
             spp: 4,
             ..scene.view
         };
-        let mut renderer = Renderer::new(
-            &context.render_device(),
-            RendererOptions::for_scene(&scene, view, 32, 24),
-        )?;
-        renderer.upload(&scene)?;
+        let mut renderer = context.uploaded_renderer(&scene, view, 32, 24)?;
         renderer.render(&scene.camera, &view)?;
         ensure!(
             renderer.layout().environment == EnvironmentLighting::Reference

@@ -6,8 +6,6 @@
 //! map's normalized units, `EnvironmentMap::radiance_scale`).
 
 use anyhow::{Result, ensure};
-use ubershade_renderer::Renderer;
-use ubershade_renderer::RendererOptions;
 use ubershade_renderer::builtin::builtin_scene;
 use ubershade_renderer::environment::{Environment, EnvironmentSource, IblPath};
 use ubershade_renderer::scene::{Precision, Scene, ViewSettings};
@@ -50,11 +48,7 @@ fn render_final(
         precision,
         ..scene.view
     };
-    let mut renderer = Renderer::new(
-        &context.render_device(),
-        RendererOptions::for_scene(&scene, view, WIDTH, HEIGHT),
-    )?;
-    renderer.upload(&scene)?;
+    let mut renderer = context.uploaded_renderer(&scene, view, WIDTH, HEIGHT)?;
     renderer.environment_mut().set_samples_per_frame(SPP);
     renderer.render(&scene.camera, &view)?;
     Ok(renderer.readback().final_radiance()?.rgba)

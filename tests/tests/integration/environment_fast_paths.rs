@@ -5,8 +5,6 @@
 //! (`environment.rs`).
 
 use anyhow::{Result, ensure};
-use ubershade_renderer::Renderer;
-use ubershade_renderer::RendererOptions;
 use ubershade_renderer::environment::{Environment, EnvironmentMap, IblPath};
 use ubershade_renderer::loading::TextureLimits;
 use ubershade_renderer::scene::{BACKGROUND_ID, MaterialModel};
@@ -44,11 +42,7 @@ fn the_filtered_path_agrees_with_the_cpu_quadrature_under_the_sky() -> Result<()
         &mut Vec::new(),
     )?;
     for_each_backend(|_, context| {
-        let mut renderer = Renderer::new(
-            &context.render_device(),
-            RendererOptions::for_scene(&scene, scene.view, WIDTH, HEIGHT),
-        )?;
-        renderer.upload(&scene)?;
+        let mut renderer = context.uploaded_renderer(&scene, scene.view, WIDTH, HEIGHT)?;
         renderer.render(&scene.camera, &scene.view)?;
         let gbuffer = renderer.readback().gbuffer_all()?;
         renderer.render(&scene.camera, &scene.view)?;
@@ -150,11 +144,8 @@ fn the_filtered_paths_sun_glints_agree_with_the_cpu_quadrature() -> Result<()> {
     };
     let scene = environment_only(environment.clone())?;
     for_each_backend(|_, context| {
-        let mut renderer = Renderer::new(
-            &context.render_device(),
-            RendererOptions::for_scene(&scene, scene.view, GLINT_WIDTH, GLINT_HEIGHT),
-        )?;
-        renderer.upload(&scene)?;
+        let mut renderer =
+            context.uploaded_renderer(&scene, scene.view, GLINT_WIDTH, GLINT_HEIGHT)?;
         renderer.render(&scene.camera, &scene.view)?;
         let gbuffer = renderer.readback().gbuffer_all()?;
         let shown = |i: usize| shown_luminance(&gbuffer, i);
@@ -225,11 +216,7 @@ fn silhouette_pixels_facing_away_still_reflect_on_the_fast_paths() -> Result<()>
                 path,
                 ..Environment::white_furnace()
             });
-            let mut renderer = Renderer::new(
-                &context.render_device(),
-                RendererOptions::for_scene(&scene, scene.view, WIDTH, HEIGHT),
-            )?;
-            renderer.upload(&scene)?;
+            let mut renderer = context.uploaded_renderer(&scene, scene.view, WIDTH, HEIGHT)?;
             renderer.render(&scene.camera, &scene.view)?;
             let gbuffer = renderer.readback().gbuffer_all()?;
             let mut facing_away = 0;

@@ -11,7 +11,6 @@
 //! - any camera move or edit makes the frame stale and restarts.
 
 use std::time::Duration;
-use ubershade_renderer::RendererOptions;
 
 use anyhow::{Context, Result, ensure};
 use ubershade_renderer::Renderer;
@@ -57,11 +56,7 @@ fn refined_sums_equal_whole_frames_of_the_same_samples() -> Result<()> {
             ..scene.view
         };
         // Whole frames of 4 samples.
-        let mut frames = Renderer::new(
-            &context.render_device(),
-            RendererOptions::for_scene(&scene, view, WIDTH, HEIGHT),
-        )?;
-        frames.upload(&scene)?;
+        let mut frames = context.uploaded_renderer(&scene, view, WIDTH, HEIGHT)?;
         frames.environment_mut().set_samples_per_frame(4);
         while frames.environment().needs_samples(&view) {
             frames.render(&scene.camera, &view)?;
@@ -69,11 +64,7 @@ fn refined_sums_equal_whole_frames_of_the_same_samples() -> Result<()> {
         let want = frames.readback().environment_sums()?.context("sums")?;
         // One frame of one sample, then slices of a few rows (a tiny
         // budget) and, as the rate is learnt, whole passes.
-        let mut refined = Renderer::new(
-            &context.render_device(),
-            RendererOptions::for_scene(&scene, view, WIDTH, HEIGHT),
-        )?;
-        refined.upload(&scene)?;
+        let mut refined = context.uploaded_renderer(&scene, view, WIDTH, HEIGHT)?;
         refined.environment_mut().set_refinement(true);
         refined.environment_mut().set_error_target(0.0);
         refined.render(&scene.camera, &view)?;
@@ -157,11 +148,7 @@ fn pixels_stop_on_their_own_variance_and_refinement_ends_under_the_target() -> R
             ..scene.view
         };
         let target = 0.005;
-        let mut renderer = Renderer::new(
-            &context.render_device(),
-            RendererOptions::for_scene(&scene, view, WIDTH, HEIGHT),
-        )?;
-        renderer.upload(&scene)?;
+        let mut renderer = context.uploaded_renderer(&scene, view, WIDTH, HEIGHT)?;
         renderer.environment_mut().set_refinement(true);
         renderer.environment_mut().set_error_target(target);
         renderer.render(&scene.camera, &view)?;
@@ -263,11 +250,7 @@ fn a_refining_frame_keeps_the_gbuffer_until_anything_changes() -> Result<()> {
             spp: 4,
             ..scene.view
         };
-        let mut renderer = Renderer::new(
-            &context.render_device(),
-            RendererOptions::for_scene(&scene, view, WIDTH, HEIGHT),
-        )?;
-        renderer.upload(&scene)?;
+        let mut renderer = context.uploaded_renderer(&scene, view, WIDTH, HEIGHT)?;
         renderer.environment_mut().set_refinement(true);
         renderer.environment_mut().set_error_target(0.0);
         let draws = |renderer: &mut Renderer, camera| -> Result<u32> {
@@ -327,11 +310,7 @@ fn a_refining_frame_keeps_the_gbuffer_until_anything_changes() -> Result<()> {
         // Without an environment nothing refines: every frame draws (and its
         // passes are timed as drawn).
         let plain = builtin_scene("material-test")?;
-        let mut renderer = Renderer::new(
-            &context.render_device(),
-            RendererOptions::for_scene(&plain, view, WIDTH, HEIGHT),
-        )?;
-        renderer.upload(&plain)?;
+        let mut renderer = context.uploaded_renderer(&plain, view, WIDTH, HEIGHT)?;
         renderer.environment_mut().set_refinement(true);
         draws(&mut renderer, &plain.camera)?;
         ensure!(

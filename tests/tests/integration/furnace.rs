@@ -17,11 +17,9 @@
 //! (`ward_1992_gains_energy_at_grazing_and_bounded_ward_does_not`).
 
 use std::path::Path;
-use ubershade_renderer::RendererOptions;
 
 use anyhow::{Context, Result, ensure};
 use glam::DVec3;
-use ubershade_renderer::Renderer;
 use ubershade_renderer::environment::{Environment, IblPath};
 use ubershade_renderer::material_models::{BrdfLobe, LobeWidth, MODELS};
 use ubershade_renderer::reference::deferred::surface_brdf_params;
@@ -161,11 +159,7 @@ fn converge(
         environment_only: true,
         ..scene.view
     };
-    let mut renderer = Renderer::new(
-        &context.render_device(),
-        RendererOptions::for_scene(scene, view, width, height),
-    )?;
-    renderer.upload(scene)?;
+    let mut renderer = context.uploaded_renderer(scene, view, width, height)?;
     renderer.environment_mut().set_samples_per_frame(64);
     while renderer.environment().needs_samples(&view) {
         renderer.render(&scene.camera, &view)?;
@@ -227,19 +221,11 @@ fn the_white_furnace_on_spheres_is_the_directional_albedo_of_every_model() -> Re
             ensure!(sums.samples == FURNACE_SPP, "{} samples", sums.samples);
 
             let fast_scene = furnace_scene(&materials, IblPath::Prefiltered)?;
-            let mut fast = Renderer::new(
-                &context.render_device(),
-                RendererOptions::for_scene(&fast_scene, view, WIDTH, HEIGHT),
-            )?;
-            fast.upload(&fast_scene)?;
+            let mut fast = context.uploaded_renderer(&fast_scene, view, WIDTH, HEIGHT)?;
             fast.render(&fast_scene.camera, &view)?;
             let fast_gbuffer = fast.readback().gbuffer_all()?;
             let filtered_scene = furnace_scene(&materials, IblPath::Filtered)?;
-            let mut filtered = Renderer::new(
-                &context.render_device(),
-                RendererOptions::for_scene(&filtered_scene, view, WIDTH, HEIGHT),
-            )?;
-            filtered.upload(&filtered_scene)?;
+            let mut filtered = context.uploaded_renderer(&filtered_scene, view, WIDTH, HEIGHT)?;
             filtered.render(&filtered_scene.camera, &view)?;
             let filtered_gbuffer = filtered.readback().gbuffer_all()?;
 
@@ -354,11 +340,7 @@ fn compensated_ggx_reflects_all_the_furnace_light_at_every_roughness() -> Result
         let mut fast = Vec::new();
         for path in [IblPath::Prefiltered, IblPath::Filtered] {
             let fast_scene = furnace_scene(&materials, path)?;
-            let mut renderer = Renderer::new(
-                &context.render_device(),
-                RendererOptions::for_scene(&fast_scene, view, WIDTH, HEIGHT),
-            )?;
-            renderer.upload(&fast_scene)?;
+            let mut renderer = context.uploaded_renderer(&fast_scene, view, WIDTH, HEIGHT)?;
             renderer.render(&fast_scene.camera, &view)?;
             fast.push(renderer.readback().gbuffer_all()?);
         }
@@ -370,11 +352,7 @@ fn compensated_ggx_reflects_all_the_furnace_light_at_every_roughness() -> Result
             .map(|m| m.replace(", multiscatter: true", ""))
             .collect();
         let edited_scene = furnace_scene(&single, IblPath::Filtered)?;
-        let mut edited = Renderer::new(
-            &context.render_device(),
-            RendererOptions::for_scene(&edited_scene, view, WIDTH, HEIGHT),
-        )?;
-        edited.upload(&edited_scene)?;
+        let mut edited = context.uploaded_renderer(&edited_scene, view, WIDTH, HEIGHT)?;
         edited.render(&edited_scene.camera, &view)?;
         let compensated = furnace_scene(&materials, IblPath::Filtered)?;
         for (index, material) in compensated.materials.iter().enumerate() {

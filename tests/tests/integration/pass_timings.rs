@@ -8,7 +8,6 @@
 
 use anyhow::{Context, Result, ensure};
 use ubershade_renderer::Renderer;
-use ubershade_renderer::RendererOptions;
 use ubershade_renderer::builtin::builtin_scene;
 use ubershade_renderer::environment::{Environment, IblPath};
 use ubershade_renderer::gpu::GpuContext;
@@ -39,11 +38,7 @@ fn timings_after_frames(
     scene: &Scene,
     view: ViewSettings,
 ) -> Result<(Renderer, Option<Vec<PassTiming>>)> {
-    let mut renderer = Renderer::new(
-        &context.render_device(),
-        RendererOptions::for_scene(scene, view, WIDTH, HEIGHT),
-    )?;
-    renderer.upload(scene)?;
+    let mut renderer = context.uploaded_renderer(scene, view, WIDTH, HEIGHT)?;
     for _ in 0..FRAMES {
         renderer.render(&scene.camera, &view)?;
     }

@@ -5,8 +5,6 @@
 //! side: `scene_file/save/tests.rs`, the editor's `history` tests.)
 
 use anyhow::{Result, ensure};
-use ubershade_renderer::Renderer;
-use ubershade_renderer::RendererOptions;
 use ubershade_renderer::builtin::builtin_scene;
 use ubershade_renderer::scene::{SCENE_FIELDS, Scene, Uploaded};
 use ubershade_tests::for_each_backend;
@@ -19,11 +17,7 @@ fn render_final(
     context: &ubershade_renderer::gpu::GpuContext,
     scene: &Scene,
 ) -> Result<Vec<[f32; 4]>> {
-    let mut renderer = Renderer::new(
-        &context.render_device(),
-        RendererOptions::for_scene(scene, scene.view, WIDTH, HEIGHT),
-    )?;
-    renderer.upload(scene)?;
+    let mut renderer = context.uploaded_renderer(scene, scene.view, WIDTH, HEIGHT)?;
     renderer.render(&scene.camera, &scene.view)?;
     Ok(renderer.readback().final_radiance()?.rgba)
 }

@@ -215,11 +215,7 @@ mod tests {
             let dir = temp_dir()?;
             let scene = builtin_scene("default")?;
             // The "viewport": 80x60, already showing a frame.
-            let mut viewport = Renderer::new(
-                &gpu.render_device(),
-                RendererOptions::for_scene(&scene, scene.view, 80, 60),
-            )?;
-            viewport.upload(&scene)?;
+            let mut viewport = gpu.uploaded_renderer(&scene, scene.view, 80, 60)?;
             viewport.render(&scene.camera, &scene.view)?;
             let shown = viewport.readback().output()?;
             let shown_radiance = viewport.readback().final_radiance()?;
@@ -232,11 +228,7 @@ mod tests {
             )?;
             let decoded = image::open(&sized)?.to_rgba8();
             assert_eq!(decoded.dimensions(), (64, 48));
-            let mut reference = Renderer::new(
-                &gpu.render_device(),
-                RendererOptions::for_scene(&scene, scene.view, 64, 48),
-            )?;
-            reference.upload(&scene)?;
+            let mut reference = gpu.uploaded_renderer(&scene, scene.view, 64, 48)?;
             reference.render(&scene.camera, &scene.view)?;
             let expected = reference.readback().output()?;
             assert!(
