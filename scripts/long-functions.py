@@ -4,7 +4,7 @@
     scripts/long-functions.py [LINES]     (from the repository root)
 
 Reads every `.rs` file of the crates' `src/` folders. Test code is left
-out: files named `tests.rs` or under a `tests/` folder, `#[cfg(test)]`
+out: files named `tests.rs` or `*_tests.rs` or under a `tests/` folder, `#[cfg(test)]`
 modules and `#[test]` functions. A function runs from its `fn` line to its
 closing brace (comments, strings and character literals are blanked first,
 so their braces do not count); a nested function is counted inside its
@@ -98,7 +98,7 @@ def main():
             if "tests" in folder.split(os.sep):
                 continue
             for file_name in names:
-                if not file_name.endswith(".rs") or file_name == "tests.rs":
+                if not file_name.endswith(".rs") or file_name == "tests.rs" or file_name.endswith("_tests.rs"):
                     continue
                 path = os.path.join(folder, file_name)
                 with open(path, encoding="utf-8") as source:

@@ -31,24 +31,30 @@ pub struct UbershaderPass {
     bind_group: Option<wgpu::BindGroup>,
 }
 
+/// The ubershader program of `layout` and its fragment entry: a scene with
+/// an environment takes the variant of its path (generated entries,
+/// `shaders/environment_variants.rs`; the ibl-error view's in
+/// ubershader_ibl_error.wgsl).
+fn program_and_entry(layout: &GbufferLayout) -> (Program, &'static str) {
+    let program = match layout.environment {
+        EnvironmentLighting::None => Program::Ubershader,
+        EnvironmentLighting::Reference => Program::UbershaderEnvironment,
+        EnvironmentLighting::Prefiltered => Program::UbershaderPrefiltered,
+        EnvironmentLighting::Compare => Program::UbershaderIblError,
+        EnvironmentLighting::Filtered => Program::UbershaderFiltered,
+    };
+    let entry = match (program, environment_variant(program)) {
+        (_, Some(variant)) => variant.entry_point,
+        (Program::UbershaderIblError, None) => "fs_ibl_error",
+        _ => "fs_main",
+    };
+    (program, entry)
+}
+
 impl UbershaderPass {
     pub fn new(pipelines: &PipelineFactory<'_>, layout: &GbufferLayout) -> Result<Self> {
         let device = pipelines.device();
-        // A scene with an environment: the variant of its path (generated
-        // entries, `shaders/environment_variants.rs`; the ibl-error view's
-        // in ubershader_ibl_error.wgsl).
-        let program = match layout.environment {
-            EnvironmentLighting::None => Program::Ubershader,
-            EnvironmentLighting::Reference => Program::UbershaderEnvironment,
-            EnvironmentLighting::Prefiltered => Program::UbershaderPrefiltered,
-            EnvironmentLighting::Compare => Program::UbershaderIblError,
-            EnvironmentLighting::Filtered => Program::UbershaderFiltered,
-        };
-        let entry = match (program, environment_variant(program)) {
-            (_, Some(variant)) => variant.entry_point,
-            (Program::UbershaderIblError, None) => "fs_ibl_error",
-            _ => "fs_main",
-        };
+        let (program, entry) = program_and_entry(layout);
         let shader = create_shader(device, program, layout)?;
         let gbuffer = GbufferRead::new(layout);
         let mut entries = gbuffer.layout_entries();
