@@ -164,11 +164,19 @@ impl SegmentWriter {
     }
 }
 
-impl DrawPlan {
-    /// Plans `objects` over `meshes`. Objects whose mesh does not exist, or
-    /// whose mesh is empty, draw nothing. `edges` is each mesh's
-    /// [`triangle_edges`] (an empty list for none).
-    pub fn new(meshes: &[MeshData], edges: &[Vec<u32>], objects: &[SceneObject]) -> Self {
+/// Which objects draw merged and which instanced.
+struct ObjectGroups {
+    /// By material: (mesh, object) of each object whose mesh no other
+    /// object uses; their meshes are merged into one draw per material.
+    merged: BTreeMap<usize, Vec<(usize, u32)>>,
+    /// By (mesh, material): the objects sharing a mesh, one instanced draw.
+    instanced: BTreeMap<(usize, usize), Vec<u32>>,
+}
+
+impl ObjectGroups {
+    /// Groups the `objects` that draw something (their mesh exists and
+    /// has triangles).
+    fn of(meshes: &[MeshData], objects: &[SceneObject]) -> Self {
         let mut users = vec![0u32; meshes.len()];
         for object in objects {
             if let Some(count) = users.get_mut(object.mesh) {
@@ -176,27 +184,49 @@ impl DrawPlan {
             }
         }
         let drawable = |mesh: usize| meshes.get(mesh).is_some_and(|m| !m.indices.is_empty());
-        // Merged meshes by material, and instanced (mesh, material) groups.
-        let mut merged: BTreeMap<usize, Vec<(usize, u32)>> = BTreeMap::new();
-        let mut instanced: BTreeMap<(usize, usize), Vec<u32>> = BTreeMap::new();
+        let mut groups = ObjectGroups {
+            merged: BTreeMap::new(),
+            instanced: BTreeMap::new(),
+        };
         for (index, object) in objects.iter().enumerate() {
             if !drawable(object.mesh) {
                 continue;
             }
             if users[object.mesh] == 1 {
-                merged
+                groups
+                    .merged
                     .entry(object.material)
                     .or_default()
                     .push((object.mesh, index as u32));
             } else {
-                instanced
+                groups
+                    .instanced
                     .entry((object.mesh, object.material))
                     .or_default()
                     .push(index as u32);
             }
         }
+        groups
+    }
+}
 
-        // Arena: merged meshes batch by batch, then instanced and unused ones.
+impl DrawPlan {
+    /// Plans `objects` over `meshes`. Objects whose mesh does not exist, or
+    /// whose mesh is empty, draw nothing. `edges` is each mesh's
+    /// [`triangle_edges`] (an empty list for none).
+    pub fn new(meshes: &[MeshData], edges: &[Vec<u32>], objects: &[SceneObject]) -> Self {
+        let groups = ObjectGroups::of(meshes, objects);
+        let mut plan = DrawPlan::arena(meshes, &groups);
+        let mut writer = SegmentWriter { bytes: Vec::new() };
+        plan.plan_surfaces(&mut writer, meshes, &groups);
+        plan.plan_edges(&mut writer, edges, &groups);
+        plan.index_bytes = writer.bytes;
+        plan
+    }
+
+    /// The vertex arena: merged meshes batch by batch, then instanced and
+    /// unused ones.
+    fn arena(meshes: &[MeshData], groups: &ObjectGroups) -> Self {
         let mut plan = DrawPlan {
             placements: vec![MeshPlacement::default(); meshes.len()],
             instances: vec![0],
@@ -218,21 +248,32 @@ impl DrawPlan {
                 .extend(std::iter::repeat_n(object, count as usize));
             plan.vertex_count += count;
         };
-        for batch in merged.values() {
+        for batch in groups.merged.values() {
             for &(mesh, object) in batch {
                 place(&mut plan, mesh, object);
             }
         }
-        for &(mesh, _) in instanced.keys() {
+        for &(mesh, _) in groups.instanced.keys() {
             place(&mut plan, mesh, 0);
         }
         for mesh in 0..meshes.len() {
             place(&mut plan, mesh, 0);
         }
 
-        let mut writer = SegmentWriter { bytes: Vec::new() };
+        plan
+    }
+
+    /// One draw per material of merged meshes, one instanced draw per
+    /// (mesh, material) group, in material order.
+    fn plan_surfaces(
+        &mut self,
+        writer: &mut SegmentWriter,
+        meshes: &[MeshData],
+        groups: &ObjectGroups,
+    ) {
+        let plan = self;
         let placements = plan.placements.clone();
-        for (&material, batch) in &merged {
+        for (&material, batch) in &groups.merged {
             let base = placements[batch[0].0].base_vertex;
             let last = placements[batch[batch.len() - 1].0];
             let span = last.base_vertex + last.vertex_count - base;
@@ -246,7 +287,7 @@ impl DrawPlan {
             plan.drawn_triangles += u64::from(draw.index_count / 3);
             plan.surfaces.push(SurfaceDraw { material, draw });
         }
-        for (&(mesh, material), group) in &instanced {
+        for (&(mesh, material), group) in &groups.instanced {
             let first_instance = plan.instances.len() as u32;
             plan.instances.extend_from_slice(group);
             let placement = placements[mesh];
@@ -261,10 +302,20 @@ impl DrawPlan {
             plan.surfaces.push(SurfaceDraw { material, draw });
         }
         plan.surfaces.sort_by_key(|s| s.material);
+    }
 
-        // Edges: every merged mesh in one draw, each instanced mesh once.
+    /// Edges: every merged mesh in one draw, each instanced mesh once.
+    fn plan_edges(
+        &mut self,
+        writer: &mut SegmentWriter,
+        edges: &[Vec<u32>],
+        groups: &ObjectGroups,
+    ) {
+        let plan = self;
+        let placements = plan.placements.clone();
         let edge_list = |mesh: usize| edges.get(mesh).map_or(&[][..], Vec::as_slice);
-        let merged_meshes: Vec<usize> = merged
+        let merged_meshes: Vec<usize> = groups
+            .merged
             .values()
             .flat_map(|batch| batch.iter().map(|&(mesh, _)| mesh))
             .collect();
@@ -280,7 +331,7 @@ impl DrawPlan {
             }
         }
         let mut instanced_meshes: BTreeMap<usize, Vec<u32>> = BTreeMap::new();
-        for (&(mesh, _), group) in &instanced {
+        for (&(mesh, _), group) in &groups.instanced {
             instanced_meshes.entry(mesh).or_default().extend(group);
         }
         for (mesh, group) in instanced_meshes {
@@ -297,8 +348,6 @@ impl DrawPlan {
                 plan.edges.push(draw);
             }
         }
-        plan.index_bytes = writer.bytes;
-        plan
     }
 }
 

@@ -350,6 +350,47 @@ impl SceneFile {
         limits: &TextureLimits,
         progress: &loading::LoadProgress,
     ) -> Result<(Scene, Vec<String>)> {
+        self.check_limits(origin)?;
+        let mut warnings = Vec::new();
+        let meshes = self.build_meshes((base, origin), limits, progress, &mut warnings)?;
+        // Instances × triangles, before anything is built per object.
+        let drawn = crate::scene::drawn_triangles(&meshes, self.objects.iter().map(|o| o.mesh));
+        crate::scene::check_drawn_triangles(drawn).map_err(|e| RendererError::load(origin, e))?;
+        let mut textures = TextureTable {
+            base,
+            images: Vec::new(),
+            by_reference: HashMap::new(),
+            limits: *limits,
+            warnings: Vec::new(),
+        };
+        let materials = self.build_materials(&mut textures, origin)?;
+        let objects = self.build_objects((meshes.len(), materials.len()), origin)?;
+        warnings.append(&mut textures.warnings);
+        let environment = self
+            .environment
+            .clone()
+            .map(|e| resolve_environment(e, base, origin, limits, &mut warnings))
+            .transpose()?;
+        let scene = Scene {
+            name: self.name.clone(),
+            meshes,
+            mesh_sources: self.meshes.clone(),
+            materials,
+            textures: textures.images,
+            objects,
+            lights: self.lights.clone(),
+            light_cloud: self.light_cloud,
+            camera: self.camera,
+            ambient: self.ambient,
+            background: self.background,
+            environment,
+            view: self.view,
+        };
+        Ok((scene, warnings))
+    }
+
+    /// The file's camera, and its counts against the scene limits.
+    fn check_limits(&self, origin: &Path) -> Result<()> {
         self.camera
             .validate()
             .map_err(|e| RendererError::load(origin, e))?;
@@ -383,9 +424,21 @@ impl SceneFile {
                 ),
             ));
         }
+        Ok(())
+    }
+
+    /// Every mesh source, each OBJ loaded once (with seed tangents), within
+    /// the scene's vertex limit; `base` resolves relative paths, `origin`
+    /// names the file in errors.
+    fn build_meshes(
+        &self,
+        (base, origin): (&Path, &Path),
+        limits: &TextureLimits,
+        progress: &loading::LoadProgress,
+        warnings: &mut Vec<String>,
+    ) -> Result<Vec<MeshData>> {
         let mut meshes = Vec::with_capacity(self.meshes.len());
         let mut obj_cache: HashMap<PathBuf, Vec<MeshData>> = HashMap::new();
-        let mut warnings = Vec::new();
         let mut vertices = 0usize;
         for (built, source) in self.meshes.iter().enumerate() {
             progress.report(
@@ -434,16 +487,15 @@ impl SceneFile {
             }
             meshes.push(mesh);
         }
-        // Instances × triangles, before anything is built per object.
-        let drawn = crate::scene::drawn_triangles(&meshes, self.objects.iter().map(|o| o.mesh));
-        crate::scene::check_drawn_triangles(drawn).map_err(|e| RendererError::load(origin, e))?;
-        let mut textures = TextureTable {
-            base,
-            images: Vec::new(),
-            by_reference: HashMap::new(),
-            limits: *limits,
-            warnings: Vec::new(),
-        };
+        Ok(meshes)
+    }
+
+    /// The materials, their textures resolved through `textures`.
+    fn build_materials(
+        &self,
+        textures: &mut TextureTable<'_>,
+        origin: &Path,
+    ) -> Result<Vec<Material>> {
         let mut materials = Vec::with_capacity(self.materials.len());
         for file in &self.materials {
             let mut material = Material {
@@ -468,9 +520,19 @@ impl SceneFile {
             }
             materials.push(material);
         }
+        Ok(materials)
+    }
+
+    /// The objects, each naming one of `meshes` meshes and `materials`
+    /// materials.
+    fn build_objects(
+        &self,
+        (meshes, materials): (usize, usize),
+        origin: &Path,
+    ) -> Result<Vec<SceneObject>> {
         let mut objects = Vec::with_capacity(self.objects.len());
         for object in &self.objects {
-            if object.mesh >= meshes.len() || object.material >= materials.len() {
+            if object.mesh >= meshes || object.material >= materials {
                 return Err(RendererError::load(
                     origin,
                     format!(
@@ -486,28 +548,7 @@ impl SceneFile {
                 transform: object.transform(),
             });
         }
-        warnings.append(&mut textures.warnings);
-        let environment = self
-            .environment
-            .clone()
-            .map(|e| resolve_environment(e, base, origin, limits, &mut warnings))
-            .transpose()?;
-        let scene = Scene {
-            name: self.name.clone(),
-            meshes,
-            mesh_sources: self.meshes.clone(),
-            materials,
-            textures: textures.images,
-            objects,
-            lights: self.lights.clone(),
-            light_cloud: self.light_cloud,
-            camera: self.camera,
-            ambient: self.ambient,
-            background: self.background,
-            environment,
-            view: self.view,
-        };
-        Ok((scene, warnings))
+        Ok(objects)
     }
 }
 

@@ -12,7 +12,7 @@ use ubershade_renderer::passes::floor::FloorKind;
 use ubershade_renderer::scene::{Precision, Scene, ViewSettings};
 
 use super::record::FloorRecord;
-use super::timing::{Timing, renderer_for, summarize, timed};
+use super::timing::{Timing, renderer_for, summarize, time_frames};
 
 /// Measures the floor of each of `precisions` on `scene`'s layout at
 /// `width × height`: `frames` timed passes of each kind after `warmup`.
@@ -37,17 +37,12 @@ pub fn measure_floor(
         let layout = renderer.layout();
         let mut medians = [f64::NAN; 2];
         for (kind, median) in FloorKind::ALL.into_iter().zip(&mut medians) {
-            let mut times = Vec::with_capacity(frames);
-            for i in 0..warmup + frames.max(1) {
-                let ms = timed(
-                    &mut renderer,
-                    &mut timing.gpu,
-                    |r| Ok(r.render_floor(kind)?),
-                )?;
-                if i >= warmup {
-                    times.push(ms);
-                }
-            }
+            let times = time_frames(
+                &mut renderer,
+                &mut timing.gpu,
+                (warmup, frames.max(1)),
+                |r| Ok(r.render_floor(kind)?),
+            )?;
             *median = summarize(times).0;
             progress(&format!(
                 "floor {} {}: {:.2} ms for {} B/px",

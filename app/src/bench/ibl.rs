@@ -230,6 +230,125 @@ fn fast_path_record(
     Ok(r)
 }
 
+/// The reference path's record at `spp`: its accumulations from a
+/// restart timed (fewer repeats from 16 spp), each beside a baseline frame,
+/// and its error against the `converged` image.
+fn reference_record(
+    (renderer, scene, view): (&mut Renderer, &Scene, &ViewSettings),
+    spp: u32,
+    (sweep, baseline): (&IblSweep, &mut Baseline),
+    converged: &[[f32; 4]],
+    timing: &mut Timing,
+) -> Result<BenchRecord> {
+    let frames = sweep.frames.max(1);
+    let repeats = if spp >= 16 {
+        frames.min(LONG_REPEATS)
+    } else {
+        frames
+    };
+    let mut times = Vec::new();
+    for i in 0..sweep.warmup.min(1) + repeats {
+        let timed_repeat = i >= sweep.warmup.min(1);
+        if timed_repeat {
+            baseline.frame(timing)?;
+        }
+        let ms = accumulate(renderer, scene, view, spp, timing)?;
+        if timed_repeat {
+            times.push(ms);
+        }
+    }
+    let error = image_error(
+        converged,
+        &final_texels(renderer)?,
+        sweep.width,
+        sweep.height,
+    )?;
+    let mut r = record(LIGHTING_REFERENCE, Some(spp), repeats, times);
+    r.baseline_ms = Some(baseline.take());
+    (r.rmse, r.max_abs, r.flip_mean) = (error.rmse, error.max_abs, error.flip_mean);
+    Ok(r)
+}
+
+/// The prefiltered path's record, with its prefilter's times in the
+/// progress line.
+fn prefiltered_record(
+    gpu: &RenderDevice,
+    (sweep, baseline): (&IblSweep, &mut Baseline),
+    converged: &[[f32; 4]],
+    timing: &mut Timing,
+    progress: &mut dyn FnMut(&str),
+) -> Result<BenchRecord> {
+    let (scene, view) = ibl_scene(IblPath::Prefiltered)?;
+    let mut renderer = renderer_for(gpu, &scene, view, (sweep.width, sweep.height))?;
+    let r = fast_path_record(
+        (&mut renderer, &scene, &view),
+        (LIGHTING_PREFILTERED, None),
+        (sweep, baseline),
+        converged,
+        timing,
+    )?;
+    let prefilter = renderer
+        .environment()
+        .prefilter_times()
+        .context("the prefiltered path was built")?;
+    progress(&format!(
+        "{IBL_SCENE} under the sky, prefiltered: {:.2} ms, rmse {:.2e}, FLIP {:.4}{} (prefilter: chain {:.1} ms GPU, irradiance and mips {:.1} ms CPU, albedo tables {:.0} ms CPU)",
+        r.ms_median,
+        r.rmse,
+        r.flip_mean,
+        beside_baseline(&r),
+        prefilter.gpu_ms,
+        prefilter.cpu_ms,
+        prefilter.table_ms
+    ));
+    Ok(r)
+}
+
+/// The filtered path's records, at each sample count of
+/// `IBL_FILTERED_SAMPLES` (one renderer: a count is a setting, nothing is
+/// rebuilt); `cancelled` is checked between them.
+fn filtered_records(
+    gpu: &RenderDevice,
+    (sweep, baseline): (&IblSweep, &mut Baseline),
+    converged: &[[f32; 4]],
+    timing: &mut Timing,
+    progress: &mut dyn FnMut(&str),
+    cancelled: &dyn Fn() -> bool,
+) -> Result<Vec<BenchRecord>> {
+    // The filtered path, at each sample count (one renderer: a count is a
+    // setting, nothing is rebuilt).
+    let (mut scene, view) = ibl_scene(IblPath::Filtered)?;
+    let mut renderer = renderer_for(gpu, &scene, view, (sweep.width, sweep.height))?;
+    let mut records = Vec::new();
+    for samples in IBL_FILTERED_SAMPLES {
+        if cancelled() {
+            bail!("the measurement was cancelled");
+        }
+        let mut environment = scene.environment.clone().context("an IBL scene")?;
+        environment.filtered_samples = samples;
+        scene.environment = Some(environment.clone());
+        renderer.apply(ubershade_renderer::Edit::EnvironmentSettings(Box::new(
+            environment,
+        )))?;
+        let r = fast_path_record(
+            (&mut renderer, &scene, &view),
+            (LIGHTING_FILTERED, Some(samples)),
+            (sweep, &mut *baseline),
+            converged,
+            timing,
+        )?;
+        progress(&format!(
+            "{IBL_SCENE} under the sky, filtered {samples} samples: {:.2} ms, rmse {:.2e}, FLIP {:.4}{}",
+            r.ms_median,
+            r.rmse,
+            r.flip_mean,
+            beside_baseline(&r)
+        ));
+        records.push(r);
+    }
+    Ok(records)
+}
+
 /// Measures the IBL records (baseline, reference at each spp, prefiltered, filtered)
 /// on `gpu`; `progress` gets a line per record, `cancelled` is checked
 /// between records.
@@ -243,7 +362,6 @@ pub fn measure_ibl(
     let (width, height) = (sweep.width, sweep.height);
     let frames = sweep.frames.max(1);
     let mut records = Vec::new();
-
     // The baseline: one point light, no environment.
     let scene = baseline_scene()?;
     let mut renderer = renderer_for(gpu, &scene, scene.view, (width, height))?;
@@ -279,26 +397,13 @@ pub fn measure_ibl(
         if cancelled() {
             bail!("the measurement was cancelled");
         }
-        let repeats = if spp >= 16 {
-            frames.min(LONG_REPEATS)
-        } else {
-            frames
-        };
-        let mut times = Vec::new();
-        for i in 0..sweep.warmup.min(1) + repeats {
-            let timed_repeat = i >= sweep.warmup.min(1);
-            if timed_repeat {
-                baseline.frame(timing)?;
-            }
-            let ms = accumulate(&mut renderer, &scene, &view, spp, timing)?;
-            if timed_repeat {
-                times.push(ms);
-            }
-        }
-        let error = image_error(&converged, &final_texels(&renderer)?, width, height)?;
-        let mut r = record(LIGHTING_REFERENCE, Some(spp), repeats, times);
-        r.baseline_ms = Some(baseline.take());
-        (r.rmse, r.max_abs, r.flip_mean) = (error.rmse, error.max_abs, error.flip_mean);
+        let r = reference_record(
+            (&mut renderer, &scene, &view),
+            spp,
+            (sweep, &mut baseline),
+            &converged,
+            timing,
+        )?;
         progress(&format!(
             "{IBL_SCENE} under the sky, reference {spp} spp: {:.2} ms, rmse {:.2e}, FLIP {:.4}{}",
             r.ms_median,
@@ -313,60 +418,17 @@ pub fn measure_ibl(
     if cancelled() {
         bail!("the measurement was cancelled");
     }
-    let (scene, view) = ibl_scene(IblPath::Prefiltered)?;
-    let mut renderer = renderer_for(gpu, &scene, view, (width, height))?;
-    let r = fast_path_record(
-        (&mut renderer, &scene, &view),
-        (LIGHTING_PREFILTERED, None),
+    let r = prefiltered_record(gpu, (sweep, &mut baseline), &converged, timing, progress)?;
+    records.push(r);
+
+    // The filtered path, at each sample count.
+    records.extend(filtered_records(
+        gpu,
         (sweep, &mut baseline),
         &converged,
         timing,
-    )?;
-    let prefilter = renderer
-        .environment()
-        .prefilter_times()
-        .context("the prefiltered path was built")?;
-    progress(&format!(
-        "{IBL_SCENE} under the sky, prefiltered: {:.2} ms, rmse {:.2e}, FLIP {:.4}{} (prefilter: chain {:.1} ms GPU, irradiance and mips {:.1} ms CPU, albedo tables {:.0} ms CPU)",
-        r.ms_median,
-        r.rmse,
-        r.flip_mean,
-        beside_baseline(&r),
-        prefilter.gpu_ms,
-        prefilter.cpu_ms,
-        prefilter.table_ms
-    ));
-    records.push(r);
-
-    // The filtered path, at each sample count (one renderer: a count is a
-    // setting, nothing is rebuilt).
-    let (mut scene, view) = ibl_scene(IblPath::Filtered)?;
-    let mut renderer = renderer_for(gpu, &scene, view, (width, height))?;
-    for samples in IBL_FILTERED_SAMPLES {
-        if cancelled() {
-            bail!("the measurement was cancelled");
-        }
-        let mut environment = scene.environment.clone().context("an IBL scene")?;
-        environment.filtered_samples = samples;
-        scene.environment = Some(environment.clone());
-        renderer.apply(ubershade_renderer::Edit::EnvironmentSettings(Box::new(
-            environment,
-        )))?;
-        let r = fast_path_record(
-            (&mut renderer, &scene, &view),
-            (LIGHTING_FILTERED, Some(samples)),
-            (sweep, &mut baseline),
-            &converged,
-            timing,
-        )?;
-        progress(&format!(
-            "{IBL_SCENE} under the sky, filtered {samples} samples: {:.2} ms, rmse {:.2e}, FLIP {:.4}{}",
-            r.ms_median,
-            r.rmse,
-            r.flip_mean,
-            beside_baseline(&r)
-        ));
-        records.push(r);
-    }
+        progress,
+        cancelled,
+    )?);
     Ok(records)
 }

@@ -12,18 +12,18 @@
 use std::collections::BTreeMap;
 
 use anyhow::{Context, Result, bail};
+use ubershade_renderer::Renderer;
 use ubershade_renderer::builtin::builtin_scene;
 use ubershade_renderer::gbuffer::{GbufferLayout, GbufferSlot};
 use ubershade_renderer::gpu::GpuContext;
 use ubershade_renderer::gpu_faults::RenderDevice;
 use ubershade_renderer::readback::GbufferReadback;
 use ubershade_renderer::scene::{Culling, NormalEncoding, Precision, Scene, ViewSettings};
-use ubershade_renderer::{Renderer, RendererOptions};
 
 pub use super::image_error::{ImageError, image_difference, image_error};
 use super::record::{BenchRecord, BenchReport};
 pub use super::timing::{TIMING_CPU, TIMING_GPU, Timing};
-use super::timing::{summarize, timed};
+use super::timing::{renderer_for, summarize, time_frames};
 
 /// The forward reference's row in bench.json: culling "forward".
 pub const FORWARD_CULLING: &str = "forward";
@@ -208,12 +208,7 @@ pub fn measure_scene(
     progress: &mut dyn FnMut(&str),
     cancelled: &dyn Fn() -> bool,
 ) -> Result<()> {
-    let config = RendererOptions::for_scene(scene, scene.view, width, height);
-    let mut renderer = Renderer::new(gpu, config)?;
-    // The frame's two timestamps only, as the bench has always measured:
-    // the per-pass ones cost lavapipe about 2 % (docs/performance-editor.md).
-    renderer.timing_mut().set_pass_timing(false)?;
-    renderer.upload(scene)?;
+    let mut renderer = renderer_for(gpu, scene, scene.view, (width, height))?;
     let lights = scene.all_lights().len() as u32;
     let frames = configurations.frames.max(1);
     // The forward f32 reference: the image every row is compared with.
@@ -225,36 +220,12 @@ pub fn measure_scene(
         &reference_image,
     )?;
     if configurations.time_forward {
-        let mut times = Vec::with_capacity(frames);
-        for i in 0..configurations.warmup + frames {
-            let ms = timed(&mut renderer, &mut timing.gpu, |r| {
-                Ok(r.render_forward(&scene.camera)?)
-            })?;
-            if i >= configurations.warmup {
-                times.push(ms);
-            }
-        }
-        let (median, min, max) = summarize(times);
-        progress(&format!("{name} {lights} lights forward: {median:.2} ms"));
-        records.push(BenchRecord {
-            scene: name.into(),
-            lights,
-            culling: FORWARD_CULLING.into(),
-            precision: Precision::F32.cli_name().into(),
-            encoding: FORWARD_ENCODING.into(),
-            frames: frames as u32,
-            ms_median: median,
-            ms_min: min,
-            ms_max: max,
-            rmse: 0.0,
-            max_abs: 0.0,
-            flip_mean: 0.0,
-            lighting: crate::bench::record::LIGHTING_POINT.into(),
-            spp: None,
-            // The forward frame is one pass.
-            passes: None,
-            baseline_ms: None,
-        });
+        let record = forward_record(&mut renderer, (name, scene), configurations, timing)?;
+        progress(&format!(
+            "{name} {lights} lights forward: {:.2} ms",
+            record.ms_median
+        ));
+        records.push(record);
     }
     for &precision in &configurations.precisions {
         for &encoding in &configurations.encodings {
@@ -268,24 +239,17 @@ pub fn measure_scene(
                     culling,
                     ..ViewSettings::default()
                 };
-                let mut times = Vec::with_capacity(frames);
-                for i in 0..configurations.warmup + frames {
-                    let ms = timed(&mut renderer, &mut timing.gpu, |r| {
-                        r.render(&scene.camera, &view)?;
-                        Ok(())
-                    })?;
-                    if i >= configurations.warmup {
-                        times.push(ms);
-                    }
-                }
+                let times = time_frames(
+                    &mut renderer,
+                    &mut timing.gpu,
+                    (configurations.warmup, frames),
+                    |r| Ok(r.render(&scene.camera, &view).map(|_| ())?),
+                )?;
                 let passes = pass_medians(&mut renderer, pass_timed_frames(frames), |r| {
                     r.render(&scene.camera, &view)?;
                     Ok(())
                 })?;
-                let layout = renderer.layout();
-                let image = renderer.readback().gbuffer(GbufferSlot::Final)?;
-                let test = GbufferReadback::texels(&layout, GbufferSlot::Final, &image)?;
-                let error = image_error(&reference, &test, width, height)?;
+                let error = final_error(&renderer, &reference, (width, height))?;
                 let (median, min, max) = summarize(times);
                 progress(&format!(
                     "{name} {lights} lights {}/{}/{}: {median:.2} ms, rmse {:.2e}, FLIP {:.4}",
@@ -295,28 +259,95 @@ pub fn measure_scene(
                     error.rmse,
                     error.flip_mean
                 ));
-                records.push(BenchRecord {
-                    scene: name.into(),
-                    lights,
-                    culling: culling.cli_name().into(),
-                    precision: precision.cli_name().into(),
-                    encoding: encoding.cli_name().into(),
-                    frames: frames as u32,
-                    ms_median: median,
-                    ms_min: min,
-                    ms_max: max,
-                    rmse: error.rmse,
-                    max_abs: error.max_abs,
-                    flip_mean: error.flip_mean,
-                    lighting: crate::bench::record::LIGHTING_POINT.into(),
-                    spp: None,
+                records.push(point_light_record(
+                    (name, lights),
+                    [
+                        culling.cli_name(),
+                        precision.cli_name(),
+                        encoding.cli_name(),
+                    ],
+                    (frames, (median, min, max)),
+                    error,
                     passes,
-                    baseline_ms: None,
-                });
+                ));
             }
         }
     }
     Ok(())
+}
+
+/// The last frame's final radiance against `reference` (`size`).
+fn final_error(
+    renderer: &Renderer,
+    reference: &[[f32; 4]],
+    (width, height): (u32, u32),
+) -> Result<ImageError> {
+    let image = renderer.readback().gbuffer(GbufferSlot::Final)?;
+    let test = GbufferReadback::texels(&renderer.layout(), GbufferSlot::Final, &image)?;
+    image_error(reference, &test, width, height)
+}
+
+/// The forward f32 reference's record: its frames of `scene` timed.
+fn forward_record(
+    renderer: &mut Renderer,
+    (name, scene): (&str, &Scene),
+    configurations: &Configurations,
+    timing: &mut Timing,
+) -> Result<BenchRecord> {
+    let frames = configurations.frames.max(1);
+    let times = time_frames(
+        renderer,
+        &mut timing.gpu,
+        (configurations.warmup, frames),
+        |r| Ok(r.render_forward(&scene.camera)?),
+    )?;
+    let (median, min, max) = summarize(times);
+    let lights = scene.all_lights().len() as u32;
+    let exact = ImageError {
+        rmse: 0.0,
+        max_abs: 0.0,
+        flip_mean: 0.0,
+    };
+    let configuration = [FORWARD_CULLING, Precision::F32.cli_name(), FORWARD_ENCODING];
+    // The forward frame is one pass.
+    let passes = None;
+    Ok(point_light_record(
+        (name, lights),
+        configuration,
+        (frames, (median, min, max)),
+        exact,
+        passes,
+    ))
+}
+
+/// A point-light record of scene `name` with `lights`: the configuration
+/// ([culling, precision, encoding] names), its frames' (median, min, max)
+/// times, its error and its passes.
+fn point_light_record(
+    (name, lights): (&str, u32),
+    [culling, precision, encoding]: [&str; 3],
+    (frames, (median, min, max)): (usize, (f64, f64, f64)),
+    error: ImageError,
+    passes: Option<std::collections::BTreeMap<String, f64>>,
+) -> BenchRecord {
+    BenchRecord {
+        scene: name.into(),
+        lights,
+        culling: culling.into(),
+        precision: precision.into(),
+        encoding: encoding.into(),
+        frames: frames as u32,
+        ms_median: median,
+        ms_min: min,
+        ms_max: max,
+        rmse: error.rmse,
+        max_abs: error.max_abs,
+        flip_mean: error.flip_mean,
+        lighting: crate::bench::record::LIGHTING_POINT.into(),
+        spp: None,
+        passes,
+        baseline_ms: None,
+    }
 }
 
 /// Runs `sweep`, reporting progress lines through `progress`.

@@ -62,6 +62,24 @@ pub fn timed(
     }
 }
 
+/// The times of `frames` frames of `frame`, ms, after `warmup` untimed
+/// ones (each through [`timed`]).
+pub fn time_frames(
+    renderer: &mut Renderer,
+    gpu_times: &mut bool,
+    (warmup, frames): (usize, usize),
+    mut frame: impl FnMut(&mut Renderer) -> Result<()>,
+) -> Result<Vec<f64>> {
+    let mut times = Vec::with_capacity(frames);
+    for i in 0..warmup + frames {
+        let ms = timed(renderer, gpu_times, &mut frame)?;
+        if i >= warmup {
+            times.push(ms);
+        }
+    }
+    Ok(times)
+}
+
 /// A renderer on `gpu` at `size` with `scene` uploaded, per-pass timestamps
 /// off (the floor's renderer too).
 pub fn renderer_for(

@@ -68,33 +68,7 @@ pub fn run(args: &RenderArgs) -> Result<()> {
         }
         scene.set_light_cloud_count(count);
     }
-    let mut view = scene.view;
-    view.mode = parse_choice("--view", &args.view, &ViewMode::ALL, ViewMode::cli_name)?;
-    view.wireframe |= args.wireframe;
-    if let Some(e) = &args.encoding {
-        view.encoding = parse_choice(
-            "--encoding",
-            e,
-            &NormalEncoding::ALL,
-            NormalEncoding::cli_name,
-        )?;
-    }
-    if let Some(p) = &args.precision {
-        view.precision = parse_choice("--precision", p, &Precision::ALL, Precision::cli_name)?;
-    }
-    if let Some(c) = &args.culling {
-        view.culling = parse_choice("--culling", c, &Culling::ALL, Culling::cli_name)?;
-    }
-    if let Some(t) = &args.tonemap {
-        view.tonemap = parse_choice("--tonemap", t, &ToneMap::ALL, ToneMap::cli_name)?;
-    }
-    if let Some(ev) = args.exposure {
-        if !(ev.abs() <= MAX_EXPOSURE_EV) {
-            bail!("--exposure {ev}: an exposure in stops within ±{MAX_EXPOSURE_EV} EV");
-        }
-        view.exposure = exposure_scale(ev);
-    }
-
+    let mut view = view_from_args(args, scene.view)?;
     apply_environment_args(args, &mut scene, &mut view)?;
 
     bar.progress().report(LoadStage::UPLOAD, 0, 1);
@@ -122,6 +96,38 @@ pub fn run(args: &RenderArgs) -> Result<()> {
         ImageFormat::Png => write_png(&renderer.readback().output()?, &args.out),
         ImageFormat::Exr => write_exr(&renderer.readback().final_radiance()?, &args.out),
     }
+}
+
+/// The scene's `view` with what the arguments set: the view mode and
+/// wireframe, the g-buffer encoding and precision, the culling, the tone
+/// map and the exposure.
+fn view_from_args(args: &RenderArgs, mut view: ViewSettings) -> Result<ViewSettings> {
+    view.mode = parse_choice("--view", &args.view, &ViewMode::ALL, ViewMode::cli_name)?;
+    view.wireframe |= args.wireframe;
+    if let Some(e) = &args.encoding {
+        view.encoding = parse_choice(
+            "--encoding",
+            e,
+            &NormalEncoding::ALL,
+            NormalEncoding::cli_name,
+        )?;
+    }
+    if let Some(p) = &args.precision {
+        view.precision = parse_choice("--precision", p, &Precision::ALL, Precision::cli_name)?;
+    }
+    if let Some(c) = &args.culling {
+        view.culling = parse_choice("--culling", c, &Culling::ALL, Culling::cli_name)?;
+    }
+    if let Some(t) = &args.tonemap {
+        view.tonemap = parse_choice("--tonemap", t, &ToneMap::ALL, ToneMap::cli_name)?;
+    }
+    if let Some(ev) = args.exposure {
+        if !(ev.abs() <= MAX_EXPOSURE_EV) {
+            bail!("--exposure {ev}: an exposure in stops within ±{MAX_EXPOSURE_EV} EV");
+        }
+        view.exposure = exposure_scale(ev);
+    }
+    Ok(view)
 }
 
 /// Samples per pixel of `render` with an environment when `--spp` is not

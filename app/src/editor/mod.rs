@@ -271,64 +271,10 @@ impl EditorApp {
                 let Some(index) = state.selected_material() else {
                     return;
                 };
-                if let Selection::Object(object) = state.selection
-                    && let Some(object) = state.scene.objects.get(object)
-                {
-                    ui.label(format!("Object: {}", object.name));
-                    let mesh = object.mesh;
-                    let flagged = state
-                        .scene
-                        .meshes
-                        .get(mesh)
-                        .map_or(0, |m| m.flagged_tangent_count());
-                    let mut method = state.tangent_method(mesh);
-                    ui.horizontal(|ui| {
-                        ui.label("Tangents");
-                        for choice in TangentMethod::ALL {
-                            ui.radio_value(&mut method, choice, choice.name());
-                        }
-                        ui.label(format!("({flagged} flagged)"));
-                    });
-                    if method != state.tangent_method(mesh)
-                        && let Err(e) = state.set_tangent_method(mesh, method)
-                    {
-                        let now = ui.input(|i| i.time);
-                        state.toast(now, e, true);
-                    }
+                if let Selection::Object(object) = state.selection {
+                    object_tangents_row(ui, state, object);
                 }
-                let mut material = state.scene.materials[index].clone();
-                let response = ui
-                    .push_id(("material", index), |ui| {
-                        inspector::material_inspector(
-                            ui,
-                            &mut material,
-                            &state.scene.textures,
-                            &mut self.thumbnails,
-                        )
-                    })
-                    .inner;
-                egui::CollapsingHeader::new("BRDF lobe")
-                    .default_open(true)
-                    .show(ui, |ui| {
-                        inspector::lobe_plot::lobe_plot(ui, &material, &mut self.lobe);
-                    });
-                egui::CollapsingHeader::new("Directional albedo")
-                    .default_open(false)
-                    .show(ui, |ui| {
-                        inspector::albedo_plot::albedo_plot(ui, &material, &mut self.albedo)
-                    });
-                if response.changed {
-                    state.set_material(index, material);
-                }
-                if let Some(slot) = response.load_texture {
-                    let now = ui.input(|i| i.time);
-                    let purpose = files::actions::PathPurpose::Texture {
-                        material: index,
-                        slot,
-                    };
-                    self.files
-                        .ask(purpose, &mut self.state, &mut self.viewport, now);
-                }
+                self.material_sections(ui, index);
             }
             Selection::Light(index) => {
                 if let Some(light) = state.scene.lights.get_mut(index)
@@ -355,6 +301,80 @@ impl EditorApp {
                     viewport::frame_selection(state);
                 }
             }
+        }
+    }
+
+    /// The selected material's inspector, its BRDF lobe and directional
+    /// albedo plots; a texture slot's Load asks for a file.
+    fn material_sections(&mut self, ui: &mut egui::Ui, index: usize) {
+        let state = &mut self.state;
+        let mut material = state.scene.materials[index].clone();
+        let response = ui
+            .push_id(("material", index), |ui| {
+                inspector::material_inspector(
+                    ui,
+                    &mut material,
+                    &state.scene.textures,
+                    &mut self.thumbnails,
+                )
+            })
+            .inner;
+        egui::CollapsingHeader::new("BRDF lobe")
+            .default_open(true)
+            .show(ui, |ui| {
+                inspector::lobe_plot::lobe_plot(ui, &material, &mut self.lobe);
+            });
+        egui::CollapsingHeader::new("Directional albedo")
+            .default_open(false)
+            .show(ui, |ui| {
+                inspector::albedo_plot::albedo_plot(ui, &material, &mut self.albedo)
+            });
+        if response.changed {
+            state.set_material(index, material);
+        }
+        if let Some(slot) = response.load_texture {
+            let now = ui.input(|i| i.time);
+            let purpose = files::actions::PathPurpose::Texture {
+                material: index,
+                slot,
+            };
+            self.files
+                .ask(purpose, &mut self.state, &mut self.viewport, now);
+        }
+    }
+
+    /// The Environment window, with what the renderer's reference path
+    /// and prefilter report, and its Reset and error target.
+    fn environment_window(&mut self, ctx: &egui::Context, now: f64) {
+        let status = windows::environment::EnvironmentStatus {
+            samples: self
+                .viewport
+                .renderer()
+                .map_or(0, |r| r.environment().samples()),
+            estimate: self
+                .viewport
+                .renderer()
+                .and_then(|r| r.environment().estimate()),
+            refining: self
+                .viewport
+                .renderer()
+                .is_some_and(|r| r.environment().refining(&self.state.scene.view)),
+            prefilter: self
+                .viewport
+                .renderer()
+                .and_then(|r| r.environment().prefilter_times()),
+        };
+        let mut controls = windows::environment::ReferenceControls {
+            restart: false,
+            error_target: self.viewport.error_target,
+        };
+        self.environment
+            .window(ctx, &mut self.state, status, &mut controls, now);
+        self.viewport.error_target = controls.error_target;
+        if controls.restart
+            && let Some(renderer) = self.viewport.renderer_mut()
+        {
+            renderer.environment_mut().restart();
         }
     }
 
@@ -467,36 +487,7 @@ impl EditorApp {
         self.timings
             .window(&ctx, self.viewport.renderer(), self.viewport.frame_ms);
         if self.environment.open {
-            let status = windows::environment::EnvironmentStatus {
-                samples: self
-                    .viewport
-                    .renderer()
-                    .map_or(0, |r| r.environment().samples()),
-                estimate: self
-                    .viewport
-                    .renderer()
-                    .and_then(|r| r.environment().estimate()),
-                refining: self
-                    .viewport
-                    .renderer()
-                    .is_some_and(|r| r.environment().refining(&self.state.scene.view)),
-                prefilter: self
-                    .viewport
-                    .renderer()
-                    .and_then(|r| r.environment().prefilter_times()),
-            };
-            let mut controls = windows::environment::ReferenceControls {
-                restart: false,
-                error_target: self.viewport.error_target,
-            };
-            self.environment
-                .window(&ctx, &mut self.state, status, &mut controls, now);
-            self.viewport.error_target = controls.error_target;
-            if controls.restart
-                && let Some(renderer) = self.viewport.renderer_mut()
-            {
-                renderer.environment_mut().restart();
-            }
+            self.environment_window(&ctx, now);
         }
         if self.viewport.compare.open {
             compare::window::compare_window(&ctx, &mut self.viewport.compare, &self.state.scene);
@@ -508,5 +499,34 @@ impl EditorApp {
         // (a drag, a text field) is over.
         let interacting = ctx.input(|i| i.pointer.any_down()) || ctx.egui_wants_keyboard_input();
         self.state.record_step(interacting);
+    }
+}
+
+/// The selected object's name and its mesh's tangent method (with the
+/// count of flagged tangents); a failed switch is a toast.
+fn object_tangents_row(ui: &mut egui::Ui, state: &mut EditorState, object: usize) {
+    let Some(object) = state.scene.objects.get(object) else {
+        return;
+    };
+    ui.label(format!("Object: {}", object.name));
+    let mesh = object.mesh;
+    let flagged = state
+        .scene
+        .meshes
+        .get(mesh)
+        .map_or(0, |m| m.flagged_tangent_count());
+    let mut method = state.tangent_method(mesh);
+    ui.horizontal(|ui| {
+        ui.label("Tangents");
+        for choice in TangentMethod::ALL {
+            ui.radio_value(&mut method, choice, choice.name());
+        }
+        ui.label(format!("({flagged} flagged)"));
+    });
+    if method != state.tangent_method(mesh)
+        && let Err(e) = state.set_tangent_method(mesh, method)
+    {
+        let now = ui.input(|i| i.time);
+        state.toast(now, e, true);
     }
 }

@@ -304,21 +304,8 @@ pub(super) fn map_material(
         m.alpha_y = m.alpha;
     }
     m.model = if let Some(aniso) = aniso {
-        let r = roughness.unwrap_or(m.alpha);
-        let aspect = (1.0 - 0.9 * aniso.min(1.0)).sqrt();
-        let (mut ax, mut ay) = (r / aspect, r * aspect);
-        if let Some(rot) = param(src, "anisor", &label, warnings) {
-            let quarters = (rot * 4.0).round();
-            if (rot * 4.0 - quarters).abs() > 1e-3 {
-                warnings.push(format!(
-                    "{label}: anisor {rot} is not a multiple of a quarter turn; rounded to {}",
-                    quarters / 4.0
-                ));
-            }
-            if quarters.rem_euclid(2.0) == 1.0 {
-                std::mem::swap(&mut ax, &mut ay);
-            }
-        }
+        let roughness = roughness.unwrap_or(m.alpha);
+        let (ax, ay) = anisotropic_alphas(src, (roughness, aniso), &label, warnings);
         m.alpha_x = clamped(Param::AlphaX, ax);
         m.alpha_y = clamped(Param::AlphaY, ay);
         MaterialModel::WardAniso
@@ -335,26 +322,63 @@ pub(super) fn map_material(
             None => MaterialModel::Lambertian,
         }
     };
+    map_textures(src, &mut m, (mtl, &label), textures, warnings);
+    m
+}
 
+/// Ward's (αx, αy) from a roughness and the `aniso` strength (αx / αy =
+/// 1 / (1 − 0.9 aniso)), swapped by an `anisor` of an odd quarter turn
+/// (others are rounded to one, with a warning).
+fn anisotropic_alphas(
+    src: &tobj::Material,
+    (roughness, aniso): (f32, f32),
+    label: &str,
+    warnings: &mut Vec<String>,
+) -> (f32, f32) {
+    let aspect = (1.0 - 0.9 * aniso.min(1.0)).sqrt();
+    let (mut ax, mut ay) = (roughness / aspect, roughness * aspect);
+    if let Some(rot) = param(src, "anisor", label, warnings) {
+        let quarters = (rot * 4.0).round();
+        if (rot * 4.0 - quarters).abs() > 1e-3 {
+            warnings.push(format!(
+                "{label}: anisor {rot} is not a multiple of a quarter turn; rounded to {}",
+                quarters / 4.0
+            ));
+        }
+        if quarters.rem_euclid(2.0) == 1.0 {
+            std::mem::swap(&mut ax, &mut ay);
+        }
+    }
+    (ax, ay)
+}
+
+/// `m`'s texture maps from `src` (of file `mtl`, named `label` in
+/// warnings): map_Kd, map_Ks, map_Ns, and map_Pr for Cook-Torrance.
+fn map_textures(
+    src: &tobj::Material,
+    m: &mut Material,
+    (mtl, label): (&Path, &str),
+    textures: &mut TextureCache,
+    warnings: &mut Vec<String>,
+) {
     if let Some(raw) = &src.diffuse_texture {
-        let id = textures.get(raw, "map_Kd", mtl, &label, warnings);
+        let id = textures.get(raw, "map_Kd", mtl, label, warnings);
         m.set_texture(Param::Diffuse, id);
     }
     if let Some(raw) = &src.specular_texture {
-        let id = textures.get(raw, "map_Ks", mtl, &label, warnings);
+        let id = textures.get(raw, "map_Ks", mtl, label, warnings);
         m.set_texture(Param::Specular, id);
     }
     if let Some(raw) = &src.shininess_texture {
-        let id = textures.get(raw, "map_Ns", mtl, &label, warnings);
+        let id = textures.get(raw, "map_Ns", mtl, label, warnings);
         m.set_texture(Param::Exponent, id);
     }
     if m.model == MaterialModel::CookTorrance
         && let Some(raw) = src.unknown_param.get("map_Pr")
     {
-        let id = textures.get(raw, "map_Pr", mtl, &label, warnings);
+        let id = textures.get(raw, "map_Pr", mtl, label, warnings);
         m.set_texture(Param::M, id);
     }
-    m
 }
 
 #[cfg(test)]

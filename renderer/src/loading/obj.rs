@@ -101,21 +101,59 @@ pub fn load_obj_progress(
     warnings.extend(mtl_warnings.into_inner());
     let loaded = loaded.into_inner();
 
-    // Materials, each with the MTL file it came from (tobj appends every
-    // successfully loaded library in order, so `loaded` gives the ranges).
-    let tobj_materials = tobj_materials.unwrap_or_default();
+    let mut cache = TextureCache::new(&obj_dir, *limits);
+    let mut materials = obj_materials(
+        path,
+        &tobj_materials.unwrap_or_default(),
+        &loaded,
+        &mut cache,
+        &mut warnings,
+    );
+    let (meshes, mesh_materials) =
+        merged_meshes(path, &models, &mut materials, progress, &mut warnings)?;
+    if meshes.is_empty() {
+        return Err(RendererError::load(path, "no triangles"));
+    }
+    Ok(LoadedModel {
+        meshes,
+        materials,
+        textures: cache.textures,
+        mesh_materials,
+        warnings: collapse_repeats(warnings),
+    })
+}
+
+/// The file's materials, each with the MTL file it came from (tobj appends
+/// every successfully loaded library in order, so `loaded`, (file,
+/// materials) per library, gives the ranges).
+fn obj_materials(
+    path: &Path,
+    tobj_materials: &[tobj::Material],
+    loaded: &[(PathBuf, usize)],
+    cache: &mut TextureCache,
+    warnings: &mut Vec<String>,
+) -> Vec<Material> {
     let mut sources = loaded
         .iter()
         .flat_map(|(file, count)| std::iter::repeat_n(file.as_path(), *count));
-    let mut cache = TextureCache::new(&obj_dir, *limits);
-    let mut materials: Vec<Material> = tobj_materials
+    tobj_materials
         .iter()
         .map(|src| {
             let mtl = sources.next().unwrap_or(path);
-            map_material(src, mtl, &mut cache, &mut warnings)
+            map_material(src, mtl, cache, warnings)
         })
-        .collect();
+        .collect()
+}
 
+/// The meshes of tobj's `models` and each one's material (a model without
+/// a valid one gets a Lambertian "default", added to `materials` once).
+fn merged_meshes(
+    path: &Path,
+    models: &[tobj::Model],
+    materials: &mut Vec<Material>,
+    progress: &LoadProgress,
+    warnings: &mut Vec<String>,
+) -> Result<(Vec<MeshData>, Vec<usize>)> {
     let mut meshes: Vec<MeshData> = Vec::new();
     let mut mesh_materials = Vec::new();
     let mut default_material = None;
@@ -125,7 +163,7 @@ pub fn load_obj_progress(
     let mut by_name_and_material: HashMap<(String, usize), usize> = HashMap::new();
     for (i, model) in models.iter().enumerate() {
         progress.step(LoadStage::MESHES, i as u64, models.len() as u64, 256)?;
-        let Some(mesh) = convert_mesh(path, model, i, &mut warnings)? else {
+        let Some(mesh) = convert_mesh(path, model, i, warnings)? else {
             continue;
         };
         let material = match model.mesh.material_id {
@@ -144,16 +182,7 @@ pub fn load_obj_progress(
             }
         }
     }
-    if meshes.is_empty() {
-        return Err(RendererError::load(path, "no triangles"));
-    }
-    Ok(LoadedModel {
-        meshes,
-        materials,
-        textures: cache.textures,
-        mesh_materials,
-        warnings: collapse_repeats(warnings),
-    })
+    Ok((meshes, mesh_materials))
 }
 
 /// Appends `part`'s vertices and triangles to `mesh` (same object, same
@@ -330,122 +359,27 @@ fn convert_mesh(
         .chunks_exact(3)
         .map(Vec3::from_slice)
         .collect();
-    let n = positions.len();
-    if let Some(bad) = positions.iter().position(|p| !p.is_finite()) {
-        return Err(RendererError::load(
-            path,
-            format!(
-                "mesh '{name}': vertex {bad} has a NaN or infinite coordinate ({})",
-                positions[bad]
-            ),
-        ));
-    }
-    if let Some(&bad) = src.indices.iter().find(|&&i| i as usize >= n) {
-        return Err(RendererError::load(
-            path,
-            format!("mesh '{name}': face index {bad} is out of range ({n} vertices)"),
-        ));
-    }
+    check_faces(path, &name, &positions, &src.indices)?;
     if !src.indices.len().is_multiple_of(3) {
         warnings.push(format!(
             "{label}: index count {} is not a multiple of 3; the rest is ignored",
             src.indices.len()
         ));
     }
-
-    let mut normals: Option<Vec<Vec3>> = None;
-    if src.normals.len() == 3 * n {
-        normals = Some(src.normals.chunks_exact(3).map(Vec3::from_slice).collect());
-    } else if !src.normals.is_empty() {
-        warnings.push(format!(
-            "{label}: {} normal values for {n} vertices; normals regenerated",
-            src.normals.len()
-        ));
-    }
-    let mut uvs: Option<Vec<Vec2>> = None;
-    if src.texcoords.len() == 2 * n {
-        // OBJ's v axis points up; our textures are stored top row first.
-        let flipped: Vec<Vec2> = src
-            .texcoords
-            .chunks_exact(2)
-            .map(|t| Vec2::new(t[0], 1.0 - t[1]))
-            .collect();
-        if flipped.iter().all(|t| t.is_finite()) {
-            uvs = Some(flipped);
-        } else {
-            warnings.push(format!(
-                "{label}: non-finite texture coordinates; UVs dropped"
-            ));
-        }
-    } else if !src.texcoords.is_empty() {
-        warnings.push(format!(
-            "{label}: {} texture coordinate values for {n} vertices; UVs dropped",
-            src.texcoords.len()
-        ));
-    }
-
-    // Drop degenerate triangles (repeated index or zero area).
-    let mut indices = Vec::with_capacity(src.indices.len());
-    let mut degenerate = 0usize;
-    for tri in src.indices.chunks_exact(3) {
-        let (a, b, c) = (tri[0], tri[1], tri[2]);
-        let area = (positions[b as usize] - positions[a as usize])
-            .cross(positions[c as usize] - positions[a as usize]);
-        if a == b || b == c || a == c || area.length_squared() == 0.0 {
-            degenerate += 1;
-        } else {
-            indices.extend_from_slice(tri);
-        }
-    }
-    if degenerate > 0 {
-        warnings.push(format!(
-            "{label}: skipped {degenerate} degenerate triangle(s)"
-        ));
-    }
+    let normals = given_normals(src, positions.len(), &label, warnings);
+    let uvs = given_uvs(src, positions.len(), &label, warnings);
+    let indices = without_degenerate_triangles(&positions, &src.indices, &label, warnings);
     if indices.is_empty() {
         warnings.push(format!("{label}: no triangles; mesh dropped"));
         return Ok(None);
     }
-
-    // Keep only the vertices the remaining triangles use, in their original order.
-    let mut remap = vec![u32::MAX; n];
-    let mut kept = Vec::new();
-    for &i in &indices {
-        if remap[i as usize] == u32::MAX {
-            kept.push(i as usize);
-        }
-        remap[i as usize] = 0;
-    }
-    kept.sort_unstable();
-    for (new, &old) in kept.iter().enumerate() {
-        remap[old] = new as u32;
-    }
-    let indices: Vec<u32> = indices.iter().map(|&i| remap[i as usize]).collect();
+    let (kept, indices) = used_vertices(positions.len(), &indices);
     let positions: Vec<Vec3> = kept.iter().map(|&i| positions[i]).collect();
     let pick = |v: &Vec<Vec3>| kept.iter().map(|&i| v[i]).collect::<Vec<_>>();
-
     let smooth = smooth_normals(&positions, &indices);
     let normals = match normals.as_ref().map(pick) {
         None => smooth,
-        Some(given) => {
-            let mut replaced = 0usize;
-            let fixed = given
-                .iter()
-                .zip(&smooth)
-                .map(|(g, s)| {
-                    g.try_normalize().unwrap_or_else(|| {
-                        replaced += 1;
-                        *s
-                    })
-                })
-                .collect();
-            if replaced > 0 {
-                warnings.push(format!(
-                    "{label}: {replaced} zero or non-finite normal(s) replaced by smooth ones"
-                ));
-            }
-            fixed
-        }
+        Some(given) => repaired_normals(&given, &smooth, &label, warnings),
     };
     let has_uvs = uvs.is_some();
     let uvs = match uvs {
@@ -462,6 +396,151 @@ fn convert_mesh(
         tangent_flags: Vec::new(),
         indices,
     }))
+}
+
+/// Refuses a non-finite vertex or a face index past the vertices.
+fn check_faces(path: &Path, name: &str, positions: &[Vec3], indices: &[u32]) -> Result<()> {
+    let n = positions.len();
+    if let Some(bad) = positions.iter().position(|p| !p.is_finite()) {
+        return Err(RendererError::load(
+            path,
+            format!(
+                "mesh '{name}': vertex {bad} has a NaN or infinite coordinate ({})",
+                positions[bad]
+            ),
+        ));
+    }
+    if let Some(&bad) = indices.iter().find(|&&i| i as usize >= n) {
+        return Err(RendererError::load(
+            path,
+            format!("mesh '{name}': face index {bad} is out of range ({n} vertices)"),
+        ));
+    }
+    Ok(())
+}
+
+/// The file's normals, one per vertex of `n`, else `None` (a warning when
+/// it has some, but not one each).
+fn given_normals(
+    src: &tobj::Mesh,
+    n: usize,
+    label: &str,
+    warnings: &mut Vec<String>,
+) -> Option<Vec<Vec3>> {
+    if src.normals.len() == 3 * n {
+        return Some(src.normals.chunks_exact(3).map(Vec3::from_slice).collect());
+    }
+    if !src.normals.is_empty() {
+        warnings.push(format!(
+            "{label}: {} normal values for {n} vertices; normals regenerated",
+            src.normals.len()
+        ));
+    }
+    None
+}
+
+/// The file's texture coordinates (v flipped), one per vertex of `n` and
+/// all finite, else `None` with a warning where it has some.
+fn given_uvs(
+    src: &tobj::Mesh,
+    n: usize,
+    label: &str,
+    warnings: &mut Vec<String>,
+) -> Option<Vec<Vec2>> {
+    if src.texcoords.len() == 2 * n {
+        // OBJ's v axis points up; our textures are stored top row first.
+        let flipped: Vec<Vec2> = src
+            .texcoords
+            .chunks_exact(2)
+            .map(|t| Vec2::new(t[0], 1.0 - t[1]))
+            .collect();
+        if flipped.iter().all(|t| t.is_finite()) {
+            return Some(flipped);
+        }
+        warnings.push(format!(
+            "{label}: non-finite texture coordinates; UVs dropped"
+        ));
+    } else if !src.texcoords.is_empty() {
+        warnings.push(format!(
+            "{label}: {} texture coordinate values for {n} vertices; UVs dropped",
+            src.texcoords.len()
+        ));
+    }
+    None
+}
+
+/// The triangles of `indices` without the degenerate ones (a repeated
+/// index or zero area), with a warning counting them.
+fn without_degenerate_triangles(
+    positions: &[Vec3],
+    indices: &[u32],
+    label: &str,
+    warnings: &mut Vec<String>,
+) -> Vec<u32> {
+    let mut kept = Vec::with_capacity(indices.len());
+    let mut degenerate = 0usize;
+    for tri in indices.chunks_exact(3) {
+        let (a, b, c) = (tri[0], tri[1], tri[2]);
+        let area = (positions[b as usize] - positions[a as usize])
+            .cross(positions[c as usize] - positions[a as usize]);
+        if a == b || b == c || a == c || area.length_squared() == 0.0 {
+            degenerate += 1;
+        } else {
+            kept.extend_from_slice(tri);
+        }
+    }
+    if degenerate > 0 {
+        warnings.push(format!(
+            "{label}: skipped {degenerate} degenerate triangle(s)"
+        ));
+    }
+    kept
+}
+
+/// The vertices of `n` that `indices` use, in their original order, and
+/// `indices` renumbered to them.
+fn used_vertices(n: usize, indices: &[u32]) -> (Vec<usize>, Vec<u32>) {
+    let mut remap = vec![u32::MAX; n];
+    let mut kept = Vec::new();
+    for &i in indices {
+        if remap[i as usize] == u32::MAX {
+            kept.push(i as usize);
+        }
+        remap[i as usize] = 0;
+    }
+    kept.sort_unstable();
+    for (new, &old) in kept.iter().enumerate() {
+        remap[old] = new as u32;
+    }
+    let indices = indices.iter().map(|&i| remap[i as usize]).collect();
+    (kept, indices)
+}
+
+/// The file's normals, each zero or non-finite one replaced by its smooth
+/// normal (with a warning counting them).
+fn repaired_normals(
+    given: &[Vec3],
+    smooth: &[Vec3],
+    label: &str,
+    warnings: &mut Vec<String>,
+) -> Vec<Vec3> {
+    let mut replaced = 0usize;
+    let fixed = given
+        .iter()
+        .zip(smooth)
+        .map(|(g, s)| {
+            g.try_normalize().unwrap_or_else(|| {
+                replaced += 1;
+                *s
+            })
+        })
+        .collect();
+    if replaced > 0 {
+        warnings.push(format!(
+            "{label}: {replaced} zero or non-finite normal(s) replaced by smooth ones"
+        ));
+    }
+    fixed
 }
 
 #[cfg(test)]

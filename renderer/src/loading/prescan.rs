@@ -27,13 +27,9 @@ const CORNER_ATTRIBUTES: [&str; 3] = ["vertex", "texture coordinate", "normal"];
 /// so far). tobj ignores `vt` and `vn` indices when the file has no `vt` or
 /// no `vn` at all, and so does this check. `Err` names the limit or the line.
 pub(super) fn prescan(text: &str, progress: &LoadProgress) -> Result<(), String> {
-    let (mut vertices, mut triangles, mut objects) = (0usize, 0usize, 0usize);
+    let mut size = ModelSize::default();
+    let mut indices = IndexScan::default();
     let mut scanned = 0u64;
-    // Counts of v, vt, vn so far, the largest positive index of each, and
-    // the first bad index of each (reported only if the attribute exists).
-    let mut counts = [0usize; 3];
-    let mut largest = [(0usize, 0usize); 3];
-    let mut first_bad: [Option<String>; 3] = [None, None, None];
     for (number, line) in text.lines().enumerate() {
         scanned += line.len() as u64 + 1;
         if number % 65_536 == 0 {
@@ -43,88 +39,126 @@ pub(super) fn prescan(text: &str, progress: &LoadProgress) -> Result<(), String>
         let mut tokens = line.split_whitespace();
         let keyword = tokens.next();
         match keyword {
-            Some("o" | "g") => objects += 1,
+            Some("o" | "g") => size.objects += 1,
             Some("v") => {
-                vertices += 1;
-                counts[0] += 1;
+                size.vertices += 1;
+                indices.counts[0] += 1;
             }
-            Some("vt") => counts[1] += 1,
-            Some("vn") => counts[2] += 1,
+            Some("vt") => indices.counts[1] += 1,
+            Some("vn") => indices.counts[2] += 1,
             Some("f" | "l" | "p") => {
                 let mut corners = 0usize;
                 for corner in tokens {
                     corners += 1;
-                    for (slot, part) in corner.split('/').take(3).enumerate() {
-                        let line_number = number + 1;
-                        let what = CORNER_ATTRIBUTES[slot];
-                        let Ok(index) = part.parse::<i64>() else {
-                            let digits = part.strip_prefix('-').unwrap_or(part);
-                            if !digits.is_empty() && digits.bytes().all(|b| b.is_ascii_digit()) {
-                                return Err(format!(
-                                    "line {line_number}: {what} index {part} is too large"
-                                ));
-                            }
-                            // Not an integer: tobj reports the parse error itself.
-                            continue;
-                        };
-                        if first_bad[slot].is_none() {
-                            if index == 0 {
-                                first_bad[slot] = Some(format!(
-                                    "line {line_number}: {what} index 0 (OBJ indices start at 1)"
-                                ));
-                            } else if index < 0 && index.unsigned_abs() > counts[slot] as u64 {
-                                first_bad[slot] = Some(format!(
-                                    "line {line_number}: relative {what} index {index} is out of range ({} defined so far)",
-                                    counts[slot]
-                                ));
-                            }
-                        }
-                        if index > 0 {
-                            let index = usize::try_from(index).unwrap_or(usize::MAX);
-                            if index > largest[slot].0 {
-                                largest[slot] = (index, line_number);
-                            }
-                        }
-                    }
+                    indices.corner(number + 1, corner)?;
                 }
                 if keyword == Some("f") || keyword == Some("l") {
-                    triangles += corners.saturating_sub(2).max(1);
+                    size.triangles += corners.saturating_sub(2).max(1);
                 }
             }
             _ => continue,
         }
-        if vertices > MAX_OBJ_VERTICES {
+        size.check()?;
+    }
+    indices.finish()
+}
+
+/// What the statements so far make, against the OBJ limits.
+#[derive(Default)]
+struct ModelSize {
+    vertices: usize,
+    triangles: usize,
+    objects: usize,
+}
+
+impl ModelSize {
+    fn check(&self) -> Result<(), String> {
+        if self.vertices > MAX_OBJ_VERTICES {
             return Err(format!(
                 "more than {MAX_OBJ_VERTICES} vertices, the limit for one model"
             ));
         }
-        if triangles > MAX_OBJ_TRIANGLES {
+        if self.triangles > MAX_OBJ_TRIANGLES {
             return Err(format!(
                 "more than {MAX_OBJ_TRIANGLES} triangles, the limit for one model"
             ));
         }
-        if objects > MAX_OBJ_OBJECTS {
+        if self.objects > MAX_OBJ_OBJECTS {
             return Err(format!(
                 "more than {MAX_OBJ_OBJECTS} objects and groups (o and g statements), the limit for one model"
             ));
         }
+        Ok(())
     }
-    for (slot, &(index, line_number)) in largest.iter().enumerate() {
-        let ignored = slot > 0 && counts[slot] == 0;
-        if ignored {
-            continue;
+}
+
+/// Counts of v, vt, vn so far, the largest positive index of each (and its
+/// line), and the first bad index of each (reported only if the attribute
+/// exists).
+#[derive(Default)]
+struct IndexScan {
+    counts: [usize; 3],
+    largest: [(usize, usize); 3],
+    first_bad: [Option<String>; 3],
+}
+
+impl IndexScan {
+    /// One face corner (`v/vt/vn`) of line `line_number`.
+    fn corner(&mut self, line_number: usize, corner: &str) -> Result<(), String> {
+        for (slot, part) in corner.split('/').take(3).enumerate() {
+            let what = CORNER_ATTRIBUTES[slot];
+            let Ok(index) = part.parse::<i64>() else {
+                let digits = part.strip_prefix('-').unwrap_or(part);
+                if !digits.is_empty() && digits.bytes().all(|b| b.is_ascii_digit()) {
+                    return Err(format!(
+                        "line {line_number}: {what} index {part} is too large"
+                    ));
+                }
+                // Not an integer: tobj reports the parse error itself.
+                continue;
+            };
+            if self.first_bad[slot].is_none() {
+                if index == 0 {
+                    self.first_bad[slot] = Some(format!(
+                        "line {line_number}: {what} index 0 (OBJ indices start at 1)"
+                    ));
+                } else if index < 0 && index.unsigned_abs() > self.counts[slot] as u64 {
+                    self.first_bad[slot] = Some(format!(
+                        "line {line_number}: relative {what} index {index} is out of range ({} defined so far)",
+                        self.counts[slot]
+                    ));
+                }
+            }
+            if index > 0 {
+                let index = usize::try_from(index).unwrap_or(usize::MAX);
+                if index > self.largest[slot].0 {
+                    self.largest[slot] = (index, line_number);
+                }
+            }
         }
-        if let Some(bad) = first_bad[slot].take() {
-            return Err(bad);
-        }
-        if index > counts[slot] {
-            return Err(format!(
-                "line {line_number}: {} index {index} is out of range ({} in the file)",
-                CORNER_ATTRIBUTES[slot], counts[slot]
-            ));
-        }
+        Ok(())
     }
-    Ok(())
+
+    /// The first bad index of an attribute the file has, or a positive one
+    /// past its total.
+    fn finish(mut self) -> Result<(), String> {
+        for (slot, &(index, line_number)) in self.largest.iter().enumerate() {
+            let ignored = slot > 0 && self.counts[slot] == 0;
+            if ignored {
+                continue;
+            }
+            if let Some(bad) = self.first_bad[slot].take() {
+                return Err(bad);
+            }
+            if index > self.counts[slot] {
+                return Err(format!(
+                    "line {line_number}: {} index {index} is out of range ({} in the file)",
+                    CORNER_ATTRIBUTES[slot], self.counts[slot]
+                ));
+            }
+        }
+        Ok(())
+    }
 }
 
 #[cfg(test)]

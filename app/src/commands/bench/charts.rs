@@ -282,41 +282,14 @@ where
         .draw()?;
 
     if let Some(floor) = plot.zero_floor {
-        let x = &plot.x_axis.range;
-        chart.draw_series(DashedLineSeries::new(
-            [(x.start, floor), (x.end, floor)],
-            6,
-            4,
-            BLACK.mix(0.4).stroke_width(1),
-        ))?;
-        // Right-aligned above the line, clear of the fast points on the left.
-        chart.draw_series(std::iter::once(
-            EmptyElement::at((x.end, floor))
-                + Text::new(
-                    format!("error 0, drawn at {}", format_tick(floor)),
-                    (-(MARGIN_PX as i32), -4),
-                    text_style(NOTE_FONT_PX).pos(Pos::new(HPos::Right, VPos::Bottom)),
-                ),
-        ))?;
+        draw_zero_floor(&mut chart, &plot.x_axis.range, floor)?;
     }
 
     // The fronts first, so the points draw over their step lines.
     let front_line = FRONT_COLOR
         .mix(FRONT_LINE_OPACITY)
         .stroke_width(LINE_WIDTH_PX);
-    for (_, front) in &plot.fronts {
-        let steps = front.windows(2).flat_map(|pair| {
-            let ((x0, y0), (x1, _)) = (pair[0], pair[1]);
-            [(x0, y0), (x1, y0)]
-        });
-        let path: Vec<(f64, f64)> = steps.chain(front.last().copied()).collect();
-        chart.draw_series(LineSeries::new(path, front_line))?;
-        chart.draw_series(
-            front
-                .iter()
-                .map(|&at| Circle::new(at, FRONT_RING_PX, FRONT_COLOR.stroke_width(2))),
-        )?;
-    }
+    draw_fronts(&mut chart, &plot.fronts, front_line)?;
     if plot.fronts.len() > 1 {
         label_fronts(&chart, &plot.fronts)?;
     }
@@ -329,6 +302,61 @@ where
                 .points
                 .iter()
                 .map(|&at| MarkerElement::new(at, shape, color.filled())),
+        )?;
+    }
+    Ok(())
+}
+
+/// The dashed line errors of 0 are drawn at (`floor`, over the x range
+/// `x`), and its note.
+fn draw_zero_floor<X, Y>(
+    chart: &mut ChartContext<'_, BitMapBackend<'_>, Cartesian2d<X, Y>>,
+    x: &std::ops::Range<f64>,
+    floor: f64,
+) -> Result<()>
+where
+    X: Ranged<ValueType = f64>,
+    Y: Ranged<ValueType = f64>,
+{
+    chart.draw_series(DashedLineSeries::new(
+        [(x.start, floor), (x.end, floor)],
+        6,
+        4,
+        BLACK.mix(0.4).stroke_width(1),
+    ))?;
+    // Right-aligned above the line, clear of the fast points on the left.
+    chart.draw_series(std::iter::once(
+        EmptyElement::at((x.end, floor))
+            + Text::new(
+                format!("error 0, drawn at {}", format_tick(floor)),
+                (-(MARGIN_PX as i32), -4),
+                text_style(NOTE_FONT_PX).pos(Pos::new(HPos::Right, VPos::Bottom)),
+            ),
+    ))?;
+    Ok(())
+}
+
+/// Each Pareto front's step line (`front_line`) and rings.
+fn draw_fronts<X, Y>(
+    chart: &mut ChartContext<'_, BitMapBackend<'_>, Cartesian2d<X, Y>>,
+    fronts: &[(u32, Vec<(f64, f64)>)],
+    front_line: ShapeStyle,
+) -> Result<()>
+where
+    X: Ranged<ValueType = f64>,
+    Y: Ranged<ValueType = f64>,
+{
+    for (_, front) in fronts {
+        let steps = front.windows(2).flat_map(|pair| {
+            let ((x0, y0), (x1, _)) = (pair[0], pair[1]);
+            [(x0, y0), (x1, y0)]
+        });
+        let path: Vec<(f64, f64)> = steps.chain(front.last().copied()).collect();
+        chart.draw_series(LineSeries::new(path, front_line))?;
+        chart.draw_series(
+            front
+                .iter()
+                .map(|&at| Circle::new(at, FRONT_RING_PX, FRONT_COLOR.stroke_width(2))),
         )?;
     }
     Ok(())

@@ -59,22 +59,33 @@ const TILED_CULLINGS: [&str; 2] = ["tiled", "tiled-2.5d"];
 /// Issue 5's and issue 15's targets, from `report`.
 pub fn targets(report: &BenchReport) -> Vec<TargetCheck> {
     let r = &report.records;
-    let speedup = |scene: &str, lights: u32, slow: &str, fast: &str, precision: &str| {
-        let slow = find(r, scene, lights, slow, precision)?;
-        let fast = find(r, scene, lights, fast, precision)?;
-        Some(slow.ms_median / fast.ms_median)
-    };
-    // The fastest of `cullings` at a configuration, ms.
-    let fastest = |scene: &str, lights: u32, cullings: &[&str], precision: &str| {
-        cullings
-            .iter()
-            .filter_map(|culling| find(r, scene, lights, culling, precision))
-            .map(|x| x.ms_median)
-            .reduce(f64::min)
-    };
+    let mut out = culling_targets(r);
+    out.extend(precision_targets(r));
+    out.extend(frame_targets(r));
+    out.extend(ibl_targets(r));
+    out
+}
+
+/// The fastest of `cullings` at a configuration, ms.
+fn fastest(
+    r: &[BenchRecord],
+    (scene, lights): (&str, u32),
+    cullings: &[&str],
+    precision: &str,
+) -> Option<f64> {
+    cullings
+        .iter()
+        .filter_map(|culling| find(r, scene, lights, culling, precision))
+        .map(|x| x.ms_median)
+        .reduce(f64::min)
+}
+
+/// Tiled culling against naive at 1024 and 256 lights, and auto against
+/// the fastest mode.
+fn culling_targets(r: &[BenchRecord]) -> Vec<TargetCheck> {
     let best_culled_speedup = |lights: u32| {
         let naive = find(r, "many-lights", lights, "naive", "f32")?;
-        Some(naive.ms_median / fastest("many-lights", lights, &TILED_CULLINGS, "f32")?)
+        Some(naive.ms_median / fastest(r, ("many-lights", lights), &TILED_CULLINGS, "f32")?)
     };
     let mut out = vec![
         TargetCheck {
@@ -95,7 +106,7 @@ pub fn targets(report: &BenchReport) -> Vec<TargetCheck> {
     for auto in r.iter().filter(|x| x.culling == "auto") {
         let mut modes = vec!["naive"];
         modes.extend(TILED_CULLINGS);
-        if let Some(best) = fastest(&auto.scene, auto.lights, &modes, &auto.precision) {
+        if let Some(best) = fastest(r, (&auto.scene, auto.lights), &modes, &auto.precision) {
             let ratio = auto.ms_median / best;
             worst_auto = Some(worst_auto.map_or(ratio, |w: f64| w.max(ratio)));
         }
@@ -106,6 +117,12 @@ pub fn targets(report: &BenchReport) -> Vec<TargetCheck> {
         bound: 1.10,
         at_least: false,
     });
+    out
+}
+
+/// Compact against f32 classic: its speed-up and its error against f16.
+fn precision_targets(r: &[BenchRecord]) -> Vec<TargetCheck> {
+    let mut out = Vec::new();
     // compact against f32 classic (naive: the shading cost is the same, the
     // g-buffer traffic differs), at the largest light count measured.
     let compact_speedup = r
@@ -137,6 +154,18 @@ pub fn targets(report: &BenchReport) -> Vec<TargetCheck> {
         bound: 1.0,
         at_least: false,
     });
+    out
+}
+
+/// The deferred frame against the forward reference: with depth
+/// complexity, and at one light (issue 15's floor).
+fn frame_targets(r: &[BenchRecord]) -> Vec<TargetCheck> {
+    let speedup = |scene: &str, lights: u32, slow: &str, fast: &str, precision: &str| {
+        let slow = find(r, scene, lights, slow, precision)?;
+        let fast = find(r, scene, lights, fast, precision)?;
+        Some(slow.ms_median / fast.ms_median)
+    };
+    let mut out = Vec::new();
     out.push(TargetCheck {
         name: "deferred (naive, f32) vs forward, stacked-panels (depth complexity 6), 256 lights (speed-up)".into(),
         measured: speedup("stacked-panels", 256, FORWARD_CULLING, "naive", "f32"),
@@ -144,7 +173,7 @@ pub fn targets(report: &BenchReport) -> Vec<TargetCheck> {
         at_least: true,
     });
     // Issue 15: the floor of a frame, deferred against forward at 1 light.
-    let one_light_deferred = fastest("many-lights", 1, &["naive", "tiled"], "f32");
+    let one_light_deferred = fastest(r, ("many-lights", 1), &["naive", "tiled"], "f32");
     out.push(TargetCheck {
         name:
             "1-light deferred (faster of naive and tiled, f32) vs forward, many-lights (time ratio)"
@@ -155,6 +184,12 @@ pub fn targets(report: &BenchReport) -> Vec<TargetCheck> {
         bound: 1.3,
         at_least: false,
     });
+    out
+}
+
+/// The environment paths against one point light.
+fn ibl_targets(r: &[BenchRecord]) -> Vec<TargetCheck> {
+    let mut out = Vec::new();
     // Issue 13: the environment paths against one point light: the
     // baseline timed beside the record where it was (issue 26), else the
     // baseline's own record (older reports).

@@ -171,6 +171,13 @@ pub fn lobe_plot(ui: &mut egui::Ui, material: &Material, state: &mut LobePlotSta
     ui.weak("dashed: light l · dotted: its mirror · grey: the surface");
     // Guide lines reach as far as the lobe does, so they stay in view.
     let reach = peak.map_or(1.0, |(_, v)| v).max(1e-6);
+    draw_lobes(ui, &curves, theta_i, reach);
+}
+
+/// The lobe `curves` (name, (θo, f·cos θo) samples) in polar form, with
+/// guides out to `reach`: the surface, the light at `theta_i` and its
+/// mirror.
+fn draw_lobes(ui: &mut egui::Ui, curves: &[(String, Vec<(f64, f64)>)], theta_i: f64, reach: f64) {
     let colours = [
         egui::Color32::from_rgb(230, 140, 40),
         egui::Color32::from_rgb(70, 150, 230),

@@ -326,25 +326,8 @@ impl Viewport {
         state: &mut EditorState,
         render_state: Option<&egui_wgpu::RenderState>,
     ) {
-        let response = ui.allocate_rect(ui.max_rect(), egui::Sense::click_and_drag());
-        self.shown_rect = Some(response.rect);
-        if let Some(error) = &self.error {
-            ui.painter().text(
-                response.rect.center(),
-                egui::Align2::CENTER_CENTER,
-                error,
-                egui::FontId::proportional(15.0),
-                egui::Color32::LIGHT_RED,
-            );
-            return;
-        }
         let ctx = ui.ctx().clone();
-        self.handle_pointer(&ctx, &response, state);
-        self.check_device(&ctx, state, render_state);
-        self.sync(state);
-        // Nothing to render into a panel without pixels.
-        let Some((width, height)) = render_size(response.rect.size(), ctx.pixels_per_point())
-        else {
+        let Some((response, (width, height))) = self.take_input(ui, state, render_state) else {
             return;
         };
         let Some(renderer) = self.renderer.as_mut() else {
@@ -353,39 +336,26 @@ impl Viewport {
         // The one hook of adaptive resolution: a smaller size during a slow
         // drag (egui stretches the image over the panel).
         let interacting = ctx.dragged_id().is_some() || response.is_pointer_button_down_on();
-        let last = FrameCost {
-            cpu_ms: self.frame_ms,
-            gpu_ms: renderer.timing().gpu_frame_ms(),
-        };
-        let (width, height) = self
-            .adaptive
-            .render_size((width, height), interacting, last);
-        if self.adaptive.needs_repaint() {
-            ctx.request_repaint();
-        }
-        renderer.resize(width, height);
+        let (width, height) = resize_adaptively(
+            (&mut self.adaptive, renderer),
+            (width, height),
+            (interacting, self.frame_ms),
+            &ctx,
+        );
         // While comparing, both sides take a sample per frame (A's renderer
         // is drawn every frame beside B's), else B refines between frames.
         let comparing = self.compare.held().is_some();
-        renderer.environment_mut().set_refinement(!comparing);
-        renderer
-            .environment_mut()
-            .set_error_target(self.error_target);
+        let controls = renderer.environment_mut();
+        controls.set_refinement(!comparing);
+        controls.set_error_target(self.error_target);
         let now = ctx.input(|i| i.time);
         let (camera, view) = (&state.scene.camera, &state.scene.view);
         let current = renderer.environment().frame_is_current(camera, view);
         // The reference path refines between frames; the frame is drawn
         // again only at the display schedule's times (or on any change).
         if current && renderer.environment().refining(view) && !self.display_schedule.due(now) {
-            // The UI's own cost since the last refinement sets the budget.
-            let ui_frame_s = self.refined_at.map_or(0.0, |at| at.elapsed().as_secs_f64());
-            let result = renderer.refine_environment(view, refine_budget(ui_frame_s));
-            self.refined_at = Some(Instant::now());
-            // A lost device is rebuilt by the next frame (check_device).
-            if let Err(e) = result
-                && renderer.gpu().device_lost().is_none()
-            {
-                self.error = Some(e.to_string());
+            if let Err(e) = refine_between_frames(renderer, view, &mut self.refined_at) {
+                self.error = Some(e);
                 return;
             }
             ctx.request_repaint_after(REFINE_REPAINT_DELAY);
@@ -393,41 +363,23 @@ impl Viewport {
             return;
         }
         let start = Instant::now();
-        if let Err(e) = renderer.render(&state.scene.camera, &state.scene.view) {
-            if renderer.layout_fault().is_some() {
-                // Reported once; the previous layout renders from the next frame.
-                state.toast(ctx.input(|i| i.time), e.to_string(), true);
-                ctx.request_repaint();
-            } else if renderer.gpu().device_lost().is_some() {
-                // The next frame rebuilds (check_device).
-                ctx.request_repaint();
-                return;
-            } else {
-                self.error = Some(e.to_string());
-                return;
-            }
+        if let Err(e) = renderer.render(&state.scene.camera, &state.scene.view)
+            && stop_after_failed_frame(renderer, e, state, &ctx, &mut self.error)
+        {
+            return;
         }
-        if let Some(clock) = state.first_frame_clock.take() {
-            let seconds = clock.elapsed().as_secs_f64();
-            self.load_to_first_frame = Some(seconds);
-            log::info!("first frame {seconds:.2} s after the load started");
-            state.toast(
-                ctx.input(|i| i.time),
-                format!("First frame {seconds:.2} s after the load started"),
-                false,
-            );
-        }
+        note_first_frame(&mut self.load_to_first_frame, state, &ctx);
         self.compare.free_textures(render_state);
         self.compare.split_handle(ui, response.rect);
-        let native = matches!(self.display, Display::Native(_));
-        if self.compare.held().is_some() && native {
-            let (camera, view) = (&state.scene.camera, &state.scene.view);
-            self.compare
-                .render_a(&ctx, renderer, (width, height), camera, view);
-            if self.compare.view == CompareView::Difference {
-                let key = self.compare.key(camera, view, self.edits_applied);
-                self.compare.update_difference(&ctx, renderer, key);
-            }
+        if matches!(self.display, Display::Native(_)) {
+            let a = &mut self.compare;
+            draw_a_side(
+                a,
+                (&ctx, renderer),
+                (width, height),
+                state,
+                self.edits_applied,
+            );
         }
         // Both sides' cost while comparing (adaptive resolution reads it).
         self.frame_ms = start.elapsed().as_secs_f32() * 1e3;
@@ -440,6 +392,31 @@ impl Viewport {
             ctx.request_repaint_after(REFINE_REPAINT_DELAY);
         }
         self.paint(ui, response.rect, render_state);
+    }
+
+    /// The panel's response to this frame's input (orbit, pan, zoom, the
+    /// probe's click), after a lost device is rebuilt and the document's
+    /// edits are sent, and the size to render at; `None` shows nothing
+    /// (an error instead, or a panel without pixels).
+    fn take_input(
+        &mut self,
+        ui: &mut egui::Ui,
+        state: &mut EditorState,
+        render_state: Option<&egui_wgpu::RenderState>,
+    ) -> Option<(egui::Response, (u32, u32))> {
+        let response = ui.allocate_rect(ui.max_rect(), egui::Sense::click_and_drag());
+        self.shown_rect = Some(response.rect);
+        if let Some(error) = &self.error {
+            paint_error(ui, response.rect, error);
+            return None;
+        }
+        let ctx = ui.ctx().clone();
+        self.handle_pointer(&ctx, &response, state);
+        self.check_device(&ctx, state, render_state);
+        self.sync(state);
+        // Nothing to render into a panel without pixels.
+        let size = render_size(response.rect.size(), ctx.pixels_per_point())?;
+        Some((response, size))
     }
 
     /// Shows the renderer's last output in `rect` (through the compare
@@ -516,4 +493,118 @@ pub fn frame_selection(state: &mut EditorState) {
     if let Some((lo, hi)) = bounds {
         state.scene.camera.frame_bounds(lo, hi);
     }
+}
+
+/// Refines the reference path between frames for about the UI's own cost
+/// since the last refinement (`refined_at`, set to now); `Err` says why it
+/// failed, unless the device was lost (the next frame rebuilds it).
+fn refine_between_frames(
+    renderer: &mut Renderer,
+    view: &ubershade_renderer::scene::ViewSettings,
+    refined_at: &mut Option<Instant>,
+) -> Result<(), String> {
+    let ui_frame_s = refined_at.map_or(0.0, |at| at.elapsed().as_secs_f64());
+    let result = renderer.refine_environment(view, refine_budget(ui_frame_s));
+    *refined_at = Some(Instant::now());
+    match result {
+        Err(e) if renderer.gpu().device_lost().is_none() => Err(e.to_string()),
+        _ => Ok(()),
+    }
+}
+
+/// The first frame after a load: its time since the load started, logged,
+/// kept (`load_to_first_frame`) and said in a toast.
+fn note_first_frame(
+    load_to_first_frame: &mut Option<f64>,
+    state: &mut EditorState,
+    ctx: &egui::Context,
+) {
+    if let Some(clock) = state.first_frame_clock.take() {
+        let seconds = clock.elapsed().as_secs_f64();
+        *load_to_first_frame = Some(seconds);
+        log::info!("first frame {seconds:.2} s after the load started");
+        state.toast(
+            ctx.input(|i| i.time),
+            format!("First frame {seconds:.2} s after the load started"),
+            false,
+        );
+    }
+}
+
+/// While comparing, renders A beside `renderer`'s B at `size` and, in the
+/// difference view, keeps the difference current (`edits` counts the
+/// edits applied, part of its key).
+fn draw_a_side(
+    compare: &mut Compare,
+    (ctx, renderer): (&egui::Context, &Renderer),
+    size: (u32, u32),
+    state: &EditorState,
+    edits: u64,
+) {
+    if compare.held().is_none() {
+        return;
+    }
+    let (camera, view) = (&state.scene.camera, &state.scene.view);
+    compare.render_a(ctx, renderer, size, camera, view);
+    if compare.view == CompareView::Difference {
+        let key = compare.key(camera, view, edits);
+        compare.update_difference(ctx, renderer, key);
+    }
+}
+
+/// `error` across the viewport, in place of its image.
+fn paint_error(ui: &egui::Ui, rect: egui::Rect, error: &str) {
+    ui.painter().text(
+        rect.center(),
+        egui::Align2::CENTER_CENTER,
+        error,
+        egui::FontId::proportional(15.0),
+        egui::Color32::LIGHT_RED,
+    );
+}
+
+/// What a failed frame does; whether the viewport stops this frame: a
+/// failed layout switch is a toast (the previous layout renders from the
+/// next frame), a lost device waits for the next frame's rebuild, any
+/// other failure becomes the viewport's `error`.
+fn stop_after_failed_frame(
+    renderer: &Renderer,
+    e: ubershade_renderer::RendererError,
+    state: &mut EditorState,
+    ctx: &egui::Context,
+    error: &mut Option<String>,
+) -> bool {
+    if renderer.layout_fault().is_some() {
+        state.toast(ctx.input(|i| i.time), e.to_string(), true);
+        ctx.request_repaint();
+        false
+    } else if renderer.gpu().device_lost().is_some() {
+        ctx.request_repaint();
+        true
+    } else {
+        *error = Some(e.to_string());
+        true
+    }
+}
+
+/// Resizes `renderer` to the size `adaptive` gives the panel's `size`
+/// (smaller during a slow drag: `interacting`, and the last frame's
+/// `cpu_ms` and GPU time) and returns it; asks for a repaint while a step
+/// is pending.
+fn resize_adaptively(
+    (adaptive, renderer): (&mut AdaptiveResolution, &mut Renderer),
+    size: (u32, u32),
+    (interacting, cpu_ms): (bool, f32),
+    ctx: &egui::Context,
+) -> (u32, u32) {
+    let last = FrameCost {
+        cpu_ms,
+        gpu_ms: renderer.timing().gpu_frame_ms(),
+    };
+    let (width, height) = adaptive.render_size(size, interacting, last);
+    if adaptive.needs_repaint() {
+        ctx.request_repaint();
+    }
+    renderer.resize(width, height);
+    (width, height)
 }

@@ -178,52 +178,8 @@ impl EnvironmentPanel {
         now: f64,
     ) {
         let current = state.scene.environment.clone();
-        let kind = kind_of(current.as_ref());
         let base = current.clone().unwrap_or_else(new_environment);
-        ui.horizontal(|ui| {
-            ui.label("Source");
-            if ui.radio(kind == SourceKind::None, "None").clicked() && kind != SourceKind::None {
-                replace_environment(state, None, now);
-            }
-            for (wanted, label, source) in [
-                (
-                    SourceKind::Uniform,
-                    "Uniform",
-                    EnvironmentSource::Uniform([1.0; 3]),
-                ),
-                (SourceKind::Sky, "Sky", EnvironmentSource::Sky),
-            ] {
-                if ui.radio(kind == wanted, label).clicked() && kind != wanted {
-                    let environment = Environment {
-                        source,
-                        ..base.clone()
-                    };
-                    replace_environment(state, Some(environment), now);
-                }
-            }
-            if ui.radio(kind == SourceKind::File, "File…").clicked() {
-                match pick_environment() {
-                    DialogResult::Picked(path) => self.load_file(state, &base, path, now),
-                    DialogResult::Cancelled => {}
-                    DialogResult::Unavailable(reason) => {
-                        state.toast(now, format!("{reason}; type the file's path below"), false);
-                    }
-                }
-            }
-        });
-        ui.horizontal(|ui| {
-            let label = ui.label("Environment file");
-            ui.add(
-                egui::TextEdit::singleline(&mut self.path_text)
-                    .hint_text(".hdr or .exr")
-                    .desired_width(200.0),
-            )
-            .labelled_by(label.id);
-            if ui.button("Load").clicked() && !self.path_text.trim().is_empty() {
-                let path = PathBuf::from(self.path_text.trim());
-                self.load_file(state, &base, path, now);
-            }
-        });
+        self.source_rows(ui, state, (current.as_ref(), &base), now);
         if ui
             .button("White furnace")
             .on_hover_text("Uniform radiance 1, no background, point lights and ambient off in the frame: each pixel shows its material's directional albedo")
@@ -248,66 +204,66 @@ impl EnvironmentPanel {
         // The ibl-error view runs both paths.
         let comparing = state.scene.view.mode == ViewMode::IblError;
         if environment.path == IblPath::Reference || comparing {
-            ui.horizontal(|ui| {
-                ui.label(format!("Samples {} of", status.samples));
-                let label = ui.label("target");
-                ui.add(
-                    egui::DragValue::new(&mut state.scene.view.spp)
-                        .range(1..=65_536)
-                        .suffix(" spp"),
-                )
-                .labelled_by(label.id);
-                if ui.button("Reset").clicked() {
-                    controls.restart = true;
-                }
-            });
-            ui.horizontal(|ui| {
-                let label = ui.label("Stop at estimated error");
-                let mut percent = controls.error_target * 100.0;
-                let changed = ui
-                    .add(
-                        egui::DragValue::new(&mut percent)
-                            .range(0.0..=10.0)
-                            .speed(0.05)
-                            .max_decimals(2)
-                            .prefix("±")
-                            .suffix(" %"),
-                    )
-                    .labelled_by(label.id)
-                    .on_hover_text(
-                        "Each pixel stops sampling once its estimated error as the view shows it (the \
-                         standard error of its mean through exposure, tone map and sRGB, as a share of \
-                         the display's range) is under this, and the image once the mean is: 0 samples \
-                         to the target",
-                    )
-                    .changed();
-                if changed {
-                    controls.error_target = (percent / 100.0).clamp(0.0, 0.1);
-                }
-            });
-            ui.label(match &status.estimate {
-                Some(estimate) => format!(
-                    "Estimated error {}",
-                    estimate_label(estimate, status.refining, controls.error_target)
-                ),
-                None => "Estimated error: after the first refinement".to_owned(),
-            });
+            reference_rows(ui, &mut state.scene.view.spp, status, controls);
         }
         if environment.path == IblPath::Prefiltered || comparing {
-            ui.label(match status.prefilter {
-                Some(times) => format!(
-                    "Prefiltered in {:.1} ms on the GPU (chain) + {:.1} ms on the CPU (irradiance, source mips){}",
-                    times.gpu_ms,
-                    times.cpu_ms,
-                    if times.table_ms > 0.5 {
-                        format!(", albedo tables {:.0} ms", times.table_ms)
-                    } else {
-                        String::new()
-                    }
-                ),
-                None => "Prefiltering at the next frame".to_owned(),
-            });
+            ui.label(prefilter_label(status.prefilter));
         }
+    }
+
+    /// The source (None, Uniform, Sky, File…) and the file's path field.
+    fn source_rows(
+        &mut self,
+        ui: &mut egui::Ui,
+        state: &mut EditorState,
+        (current, base): (Option<&Environment>, &Environment),
+        now: f64,
+    ) {
+        let kind = kind_of(current);
+        ui.horizontal(|ui| {
+            ui.label("Source");
+            if ui.radio(kind == SourceKind::None, "None").clicked() && kind != SourceKind::None {
+                replace_environment(state, None, now);
+            }
+            for (wanted, label, source) in [
+                (
+                    SourceKind::Uniform,
+                    "Uniform",
+                    EnvironmentSource::Uniform([1.0; 3]),
+                ),
+                (SourceKind::Sky, "Sky", EnvironmentSource::Sky),
+            ] {
+                if ui.radio(kind == wanted, label).clicked() && kind != wanted {
+                    let environment = Environment {
+                        source,
+                        ..base.clone()
+                    };
+                    replace_environment(state, Some(environment), now);
+                }
+            }
+            if ui.radio(kind == SourceKind::File, "File…").clicked() {
+                match pick_environment() {
+                    DialogResult::Picked(path) => self.load_file(state, base, path, now),
+                    DialogResult::Cancelled => {}
+                    DialogResult::Unavailable(reason) => {
+                        state.toast(now, format!("{reason}; type the file's path below"), false);
+                    }
+                }
+            }
+        });
+        ui.horizontal(|ui| {
+            let label = ui.label("Environment file");
+            ui.add(
+                egui::TextEdit::singleline(&mut self.path_text)
+                    .hint_text(".hdr or .exr")
+                    .desired_width(200.0),
+            )
+            .labelled_by(label.id);
+            if ui.button("Load").clicked() && !self.path_text.trim().is_empty() {
+                let path = PathBuf::from(self.path_text.trim());
+                self.load_file(state, base, path, now);
+            }
+        });
     }
 
     /// Intensity, rotation and background of the current environment.
@@ -343,37 +299,7 @@ impl EnvironmentPanel {
                 .text("Rotation"),
         );
         ui.checkbox(&mut environment.background, "Show as background");
-        ui.horizontal(|ui| {
-            ui.label("Lighting path");
-            for (path, label, hover) in [
-                (
-                    IblPath::Reference,
-                    "Reference (Monte Carlo)",
-                    "Progressive per-pixel Monte Carlo with MIS: exact in the limit",
-                ),
-                (
-                    IblPath::Prefiltered,
-                    "Prefiltered (split sum)",
-                    "Irradiance map + prefiltered radiance × directional-albedo tables: fast, approximate (View → IBL error shows where)",
-                ),
-                (
-                    IblPath::Filtered,
-                    "Filtered (per-model lobe)",
-                    "Irradiance map + filtered importance sampling of each material's own lobe (anisotropic ones included), the sun as point lights: deterministic, no noise, within 3 % of the reference for every model (docs/environment.md); the editor's default for a new environment",
-                ),
-            ] {
-                ui.radio_value(&mut environment.path, path, label)
-                    .on_hover_text(hover);
-            }
-        });
-        if environment.path == IblPath::Filtered {
-            ui.add(
-                egui::Slider::new(&mut environment.filtered_samples, 1..=MAX_FILTERED_SAMPLES)
-                    .logarithmic(true)
-                    .text("Specular samples per pixel"),
-            )
-            .on_hover_text("Samples of each pixel's lobe; a lobe narrow both ways takes half");
-        }
+        lighting_path_rows(ui, &mut environment);
         if environment == before {
             return;
         }
@@ -402,5 +328,112 @@ impl EnvironmentPanel {
             ..base.clone()
         };
         replace_environment(state, Some(environment), now);
+    }
+}
+
+/// The reference path's samples (of the target, with Reset), its error
+/// target and its estimate.
+fn reference_rows(
+    ui: &mut egui::Ui,
+    spp: &mut u32,
+    status: EnvironmentStatus,
+    controls: &mut ReferenceControls,
+) {
+    ui.horizontal(|ui| {
+        ui.label(format!("Samples {} of", status.samples));
+        let label = ui.label("target");
+        ui.add(
+            egui::DragValue::new(&mut *spp)
+                .range(1..=65_536)
+                .suffix(" spp"),
+        )
+        .labelled_by(label.id);
+        if ui.button("Reset").clicked() {
+            controls.restart = true;
+        }
+    });
+    ui.horizontal(|ui| {
+        let label = ui.label("Stop at estimated error");
+        let mut percent = controls.error_target * 100.0;
+        let changed = ui
+            .add(
+                egui::DragValue::new(&mut percent)
+                    .range(0.0..=10.0)
+                    .speed(0.05)
+                    .max_decimals(2)
+                    .prefix("±")
+                    .suffix(" %"),
+            )
+            .labelled_by(label.id)
+            .on_hover_text(
+                "Each pixel stops sampling once its estimated error as the view shows it (the \
+                 standard error of its mean through exposure, tone map and sRGB, as a share of \
+                 the display's range) is under this, and the image once the mean is: 0 samples \
+                 to the target",
+            )
+            .changed();
+        if changed {
+            controls.error_target = (percent / 100.0).clamp(0.0, 0.1);
+        }
+    });
+    ui.label(match &status.estimate {
+        Some(estimate) => format!(
+            "Estimated error {}",
+            estimate_label(estimate, status.refining, controls.error_target)
+        ),
+        None => "Estimated error: after the first refinement".to_owned(),
+    });
+}
+
+/// What the prefiltered path's build took, once it was built.
+fn prefilter_label(prefilter: Option<PrefilterTimes>) -> String {
+    match prefilter {
+        Some(times) => format!(
+            "Prefiltered in {:.1} ms on the GPU (chain) + {:.1} ms on the CPU (irradiance, source mips){}",
+            times.gpu_ms,
+            times.cpu_ms,
+            if times.table_ms > 0.5 {
+                format!(", albedo tables {:.0} ms", times.table_ms)
+            } else {
+                String::new()
+            }
+        ),
+        None => "Prefiltering at the next frame".to_owned(),
+    }
+}
+
+/// The lighting path (reference, prefiltered, filtered) and the filtered
+/// path's samples.
+fn lighting_path_rows(ui: &mut egui::Ui, environment: &mut Environment) {
+    ui.horizontal(|ui| {
+        ui.label("Lighting path");
+        for (path, label, hover) in [
+            (
+                IblPath::Reference,
+                "Reference (Monte Carlo)",
+                "Progressive per-pixel Monte Carlo with MIS: exact in the limit",
+            ),
+            (
+                IblPath::Prefiltered,
+                "Prefiltered (split sum)",
+                "Irradiance map + prefiltered radiance × directional-albedo tables: fast, approximate (View → IBL error shows where)",
+            ),
+            (
+                IblPath::Filtered,
+                "Filtered (per-model lobe)",
+                "Irradiance map + filtered importance sampling of each material's own lobe (anisotropic ones included), the sun as point lights: deterministic, no noise, within 3 % of the reference for every model (docs/environment.md); the editor's default for a new environment",
+            ),
+        ] {
+            ui.radio_value(&mut environment.path, path, label)
+                .on_hover_text(hover);
+        }
+    });
+    if environment.path == IblPath::Filtered {
+        ui.add(
+            egui::Slider::new(&mut environment.filtered_samples, 1..=MAX_FILTERED_SAMPLES)
+                .logarithmic(true)
+                .text("Specular samples per pixel"),
+        )
+        .on_hover_text("Samples of each pixel's lobe; a lobe narrow both ways takes half");
     }
 }

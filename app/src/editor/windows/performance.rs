@@ -277,33 +277,38 @@ impl PerformancePanel {
         }
         ui.label(format!("Measured on {}", self.measured));
         chart(ui, &self.records);
-        egui::Grid::new("performance_table")
-            .striped(true)
-            .show(ui, |ui| {
-                for heading in [
-                    "culling",
-                    "precision",
-                    "median ms",
-                    "min",
-                    "max",
-                    "RMSE",
-                    "FLIP",
-                ] {
-                    ui.strong(heading);
-                }
-                ui.end_row();
-                for r in &self.records {
-                    ui.label(&r.culling);
-                    ui.label(&r.precision);
-                    ui.label(format!("{:.1}", r.ms_median));
-                    ui.label(format!("{:.1}", r.ms_min));
-                    ui.label(format!("{:.1}", r.ms_max));
-                    ui.label(format!("{:.2e}", r.rmse));
-                    ui.label(format!("{:.4}", r.flip_mean));
-                    ui.end_row();
-                }
-            });
+        records_table(ui, &self.records);
     }
+}
+
+/// The records as a table: culling, precision, times, RMSE, FLIP.
+fn records_table(ui: &mut egui::Ui, records: &[BenchRecord]) {
+    egui::Grid::new("performance_table")
+        .striped(true)
+        .show(ui, |ui| {
+            for heading in [
+                "culling",
+                "precision",
+                "median ms",
+                "min",
+                "max",
+                "RMSE",
+                "FLIP",
+            ] {
+                ui.strong(heading);
+            }
+            ui.end_row();
+            for r in records {
+                ui.label(&r.culling);
+                ui.label(&r.precision);
+                ui.label(format!("{:.1}", r.ms_median));
+                ui.label(format!("{:.1}", r.ms_min));
+                ui.label(format!("{:.1}", r.ms_max));
+                ui.label(format!("{:.2e}", r.rmse));
+                ui.label(format!("{:.4}", r.flip_mean));
+                ui.end_row();
+            }
+        });
 }
 
 /// (ms, log10 RMSE) of a record, or `None` where either is not finite.

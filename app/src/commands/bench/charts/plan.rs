@@ -186,44 +186,8 @@ impl SpeedPlot {
         let y_axis = Axis::over(&errors, LOG_ERROR_MIN_DECADES, floor);
         let place = |r: &BenchRecord| (x_axis.place(r.ms_median), y_axis.place(r.rmse));
 
-        let cullings = ordered(drawn.iter().map(|r| r.method()), &CULLING_ORDER);
-        let precisions = ordered(drawn.iter().map(|r| r.precision.as_str()), &PRECISION_ORDER);
-        let mut series = Vec::new();
-        for (culling, _) in &cullings {
-            for (precision, color) in &precisions {
-                let points: Vec<(f64, f64)> = drawn
-                    .iter()
-                    .filter(|r| r.method() == culling && &r.precision == precision)
-                    .map(|r| place(r))
-                    .collect();
-                if !points.is_empty() {
-                    series.push(SpeedSeries {
-                        culling: culling.clone(),
-                        precision: precision.clone(),
-                        color: *color,
-                        points,
-                    });
-                }
-            }
-        }
-
-        let light_counts: BTreeSet<u32> = drawn.iter().map(|r| r.lights).collect();
-        let fronts = light_counts
-            .into_iter()
-            .map(|lights| {
-                let group: Vec<BenchRecord> = drawn
-                    .iter()
-                    .filter(|r| r.lights == lights)
-                    .map(|r| (*r).clone())
-                    .collect();
-                let front = pareto_front(&group)
-                    .into_iter()
-                    .map(|i| place(&group[i]))
-                    .collect();
-                (lights, front)
-            })
-            .collect();
-
+        let series = speed_series(&drawn, &place);
+        let fronts = pareto_fronts(&drawn, &place);
         let zero_floor = (y_axis.log && errors.contains(&0.0)).then(|| y_axis.place(0.0));
         Ok(SpeedPlot {
             x_axis,
@@ -234,6 +198,60 @@ impl SpeedPlot {
             skipped: records.len() - drawn.len(),
         })
     }
+}
+
+/// One series per (culling, precision) with points, cullings and
+/// precisions in their chart order, each point placed by `place`.
+fn speed_series(
+    drawn: &[&BenchRecord],
+    place: &impl Fn(&BenchRecord) -> (f64, f64),
+) -> Vec<SpeedSeries> {
+    let cullings = ordered(drawn.iter().map(|r| r.method()), &CULLING_ORDER);
+    let precisions = ordered(drawn.iter().map(|r| r.precision.as_str()), &PRECISION_ORDER);
+    let mut series = Vec::new();
+    for (culling, _) in &cullings {
+        for (precision, color) in &precisions {
+            let points: Vec<(f64, f64)> = drawn
+                .iter()
+                .filter(|r| r.method() == culling && &r.precision == precision)
+                .map(|r| place(r))
+                .collect();
+            if !points.is_empty() {
+                series.push(SpeedSeries {
+                    culling: culling.clone(),
+                    precision: precision.clone(),
+                    color: *color,
+                    points,
+                });
+            }
+        }
+    }
+
+    series
+}
+
+/// Per light count (ascending), its Pareto front's points placed by
+/// `place`, fastest first.
+fn pareto_fronts(
+    drawn: &[&BenchRecord],
+    place: &impl Fn(&BenchRecord) -> (f64, f64),
+) -> Vec<(u32, Vec<(f64, f64)>)> {
+    let light_counts: BTreeSet<u32> = drawn.iter().map(|r| r.lights).collect();
+    light_counts
+        .into_iter()
+        .map(|lights| {
+            let group: Vec<BenchRecord> = drawn
+                .iter()
+                .filter(|r| r.lights == lights)
+                .map(|r| (*r).clone())
+                .collect();
+            let front = pareto_front(&group)
+                .into_iter()
+                .map(|i| place(&group[i]))
+                .collect();
+            (lights, front)
+        })
+        .collect()
 }
 
 /// One line of the scaling chart.
