@@ -20,17 +20,18 @@ use crate::impl_param_access;
 use crate::loading::{self, TextureLimits};
 use crate::material_models::Param;
 use crate::primitives;
-use crate::procedural;
 use crate::scene::MAX_LIGHTS;
 use crate::scene::{
     Light, LightCloud, Material, MaterialModel, MeshData, OrbitCamera, Scene, SceneObject,
-    TextureId, TextureImage, ViewSettings, WardVariant,
+    ViewSettings, WardVariant,
 };
 use crate::tangents;
 
 pub use crate::scene::MeshSource;
 
+mod references;
 mod save;
+use references::{TextureTable, resolve_environment, texture_in_scene};
 pub use save::{relative_path, save_scene, write_atomic};
 
 /// Texture paths of a material's slots, keyed by the parameter that owns
@@ -270,51 +271,6 @@ pub const MAX_SCENE_VERTICES: usize = loading::MAX_OBJ_VERTICES;
 /// Most meshes, materials or objects a scene file may list.
 pub const MAX_SCENE_MESHES: usize = 65_536;
 
-/// Resolves texture references to decoded images, each decoded once.
-struct TextureTable<'a> {
-    base: &'a Path,
-    images: Vec<TextureImage>,
-    by_reference: HashMap<String, TextureId>,
-    limits: TextureLimits,
-    warnings: Vec<String>,
-}
-
-impl TextureTable<'_> {
-    fn resolve(&mut self, reference: &Option<String>) -> Result<Option<TextureId>> {
-        let Some(reference) = reference else {
-            return Ok(None);
-        };
-        if let Some(id) = self.by_reference.get(reference) {
-            return Ok(Some(*id));
-        }
-        let image = match reference.strip_prefix("builtin:") {
-            Some(name) => {
-                procedural::builtin_texture(name).ok_or_else(|| RendererError::Texture {
-                    path: reference.clone(),
-                    reason: format!(
-                        "no built-in texture named {name:?} (known: {})",
-                        procedural::BUILTIN_TEXTURES.join(", ")
-                    ),
-                })?
-            }
-            None => {
-                loading::load_texture(&self.base.join(reference), &self.limits, &mut self.warnings)?
-            }
-        };
-        let id = self.images.len();
-        self.images.push(image);
-        self.by_reference.insert(reference.clone(), id);
-        Ok(Some(id))
-    }
-}
-
-/// A texture error of scene file `origin`: names the scene file and the
-/// reference as written (`{:?}`, so control characters are escaped).
-fn texture_in_scene(origin: &Path, reference: &Option<String>, e: RendererError) -> RendererError {
-    let reference = reference.as_deref().unwrap_or_default();
-    RendererError::load(origin, format!("texture {reference:?}: {e}"))
-}
-
 impl SceneFile {
     /// Parses RON text; `origin` names the file in errors.
     pub fn parse(text: &str, origin: &Path) -> Result<SceneFile> {
@@ -550,31 +506,6 @@ impl SceneFile {
         }
         Ok(objects)
     }
-}
-
-/// A scene file's environment, checked: its settings in range, a file
-/// source's relative path resolved against the scene's folder `base` (as
-/// textures and meshes are), and the file decoded once, so a bad one fails
-/// the scene's load naming that file; the map travels in
-/// `Environment::decoded`, so the renderer's upload does not decode it again.
-fn resolve_environment(
-    mut environment: crate::environment::Environment,
-    base: &Path,
-    origin: &Path,
-    limits: &TextureLimits,
-    warnings: &mut Vec<String>,
-) -> Result<crate::environment::Environment> {
-    environment
-        .validate()
-        .map_err(|e| RendererError::load(origin, e))?;
-    if let crate::environment::EnvironmentSource::File(path) = &mut environment.source {
-        if path.is_relative() {
-            *path = base.join(&*path);
-        }
-        let map = crate::environment::EnvironmentMap::load(path, limits, warnings)?;
-        environment.decoded = crate::environment::DecodedMap::new(path.clone(), map);
-    }
-    Ok(environment)
 }
 
 /// Loads a `.ron` scene file with the default [`TextureLimits`]; warnings

@@ -18,6 +18,7 @@
 //!   whose image reaches egui as a CPU-uploaded texture.
 
 pub mod adaptive;
+mod frame_steps;
 pub mod legends;
 pub mod probe;
 pub mod texture;
@@ -28,13 +29,17 @@ use eframe::egui;
 use eframe::egui_wgpu::{self, wgpu};
 use ubershade_renderer::gpu::{GpuContext, required_limits};
 use ubershade_renderer::gpu_faults::RenderDevice;
-use ubershade_renderer::renderer::{DEFAULT_ERROR_TARGET, DisplaySchedule, refine_budget};
+use ubershade_renderer::renderer::{DEFAULT_ERROR_TARGET, DisplaySchedule};
 use ubershade_renderer::{Renderer, RendererOptions};
 
-use crate::editor::compare::{Compare, CompareView};
+use crate::editor::compare::Compare;
 use crate::editor::document::state::{EditorState, Selection};
-use crate::editor::viewport::adaptive::{AdaptiveResolution, FrameCost};
+use crate::editor::viewport::adaptive::AdaptiveResolution;
 use crate::editor::viewport::texture::{cpu_texture, native_texture};
+use frame_steps::{
+    draw_a_side, note_first_frame, paint_error, refine_between_frames, resize_adaptively,
+    stop_after_failed_frame,
+};
 
 /// Radians of orbit per point of drag.
 const ORBIT_SPEED: f32 = 0.01;
@@ -493,118 +498,4 @@ pub fn frame_selection(state: &mut EditorState) {
     if let Some((lo, hi)) = bounds {
         state.scene.camera.frame_bounds(lo, hi);
     }
-}
-
-/// Refines the reference path between frames for about the UI's own cost
-/// since the last refinement (`refined_at`, set to now); `Err` says why it
-/// failed, unless the device was lost (the next frame rebuilds it).
-fn refine_between_frames(
-    renderer: &mut Renderer,
-    view: &ubershade_renderer::scene::ViewSettings,
-    refined_at: &mut Option<Instant>,
-) -> Result<(), String> {
-    let ui_frame_s = refined_at.map_or(0.0, |at| at.elapsed().as_secs_f64());
-    let result = renderer.refine_environment(view, refine_budget(ui_frame_s));
-    *refined_at = Some(Instant::now());
-    match result {
-        Err(e) if renderer.gpu().device_lost().is_none() => Err(e.to_string()),
-        _ => Ok(()),
-    }
-}
-
-/// The first frame after a load: its time since the load started, logged,
-/// kept (`load_to_first_frame`) and said in a toast.
-fn note_first_frame(
-    load_to_first_frame: &mut Option<f64>,
-    state: &mut EditorState,
-    ctx: &egui::Context,
-) {
-    if let Some(clock) = state.first_frame_clock.take() {
-        let seconds = clock.elapsed().as_secs_f64();
-        *load_to_first_frame = Some(seconds);
-        log::info!("first frame {seconds:.2} s after the load started");
-        state.toast(
-            ctx.input(|i| i.time),
-            format!("First frame {seconds:.2} s after the load started"),
-            false,
-        );
-    }
-}
-
-/// While comparing, renders A beside `renderer`'s B at `size` and, in the
-/// difference view, keeps the difference current (`edits` counts the
-/// edits applied, part of its key).
-fn draw_a_side(
-    compare: &mut Compare,
-    (ctx, renderer): (&egui::Context, &Renderer),
-    size: (u32, u32),
-    state: &EditorState,
-    edits: u64,
-) {
-    if compare.held().is_none() {
-        return;
-    }
-    let (camera, view) = (&state.scene.camera, &state.scene.view);
-    compare.render_a(ctx, renderer, size, camera, view);
-    if compare.view == CompareView::Difference {
-        let key = compare.key(camera, view, edits);
-        compare.update_difference(ctx, renderer, key);
-    }
-}
-
-/// `error` across the viewport, in place of its image.
-fn paint_error(ui: &egui::Ui, rect: egui::Rect, error: &str) {
-    ui.painter().text(
-        rect.center(),
-        egui::Align2::CENTER_CENTER,
-        error,
-        egui::FontId::proportional(15.0),
-        egui::Color32::LIGHT_RED,
-    );
-}
-
-/// What a failed frame does; whether the viewport stops this frame: a
-/// failed layout switch is a toast (the previous layout renders from the
-/// next frame), a lost device waits for the next frame's rebuild, any
-/// other failure becomes the viewport's `error`.
-fn stop_after_failed_frame(
-    renderer: &Renderer,
-    e: ubershade_renderer::RendererError,
-    state: &mut EditorState,
-    ctx: &egui::Context,
-    error: &mut Option<String>,
-) -> bool {
-    if renderer.layout_fault().is_some() {
-        state.toast(ctx.input(|i| i.time), e.to_string(), true);
-        ctx.request_repaint();
-        false
-    } else if renderer.gpu().device_lost().is_some() {
-        ctx.request_repaint();
-        true
-    } else {
-        *error = Some(e.to_string());
-        true
-    }
-}
-
-/// Resizes `renderer` to the size `adaptive` gives the panel's `size`
-/// (smaller during a slow drag: `interacting`, and the last frame's
-/// `cpu_ms` and GPU time) and returns it; asks for a repaint while a step
-/// is pending.
-fn resize_adaptively(
-    (adaptive, renderer): (&mut AdaptiveResolution, &mut Renderer),
-    size: (u32, u32),
-    (interacting, cpu_ms): (bool, f32),
-    ctx: &egui::Context,
-) -> (u32, u32) {
-    let last = FrameCost {
-        cpu_ms,
-        gpu_ms: renderer.timing().gpu_frame_ms(),
-    };
-    let (width, height) = adaptive.render_size(size, interacting, last);
-    if adaptive.needs_repaint() {
-        ctx.request_repaint();
-    }
-    renderer.resize(width, height);
-    (width, height)
 }
