@@ -5,7 +5,8 @@ the `crate::` / `super::` paths its code names.
     scripts/import-cycles.py            (from the repository root)
 
 Each `.rs` file under a crate's `src/` is one module (`a.rs` and `a/mod.rs`
-are `a`; `lib.rs` and `main.rs` the root). A `use` line (`use crate::…`,
+are `a`; `lib.rs` and `main.rs` the root; a file named by a
+`#[path = "…"] mod name;` declaration is the declaring module's `name`). A `use` line (`use crate::…`,
 `use super::…`, `use self::…`, braces expanded) or a path in code
 (`crate::a::f()`, outside comments) names the deepest module it reaches;
 `#[cfg(test)]` code counts as its file's. An edge A → B is kept
@@ -139,6 +140,20 @@ def main():
                 if file_name.endswith(".rs"):
                     path = os.path.join(folder, file_name)
                     files[module_of(root, path)] = path
+        # A `#[path = "…"] mod name;` declaration puts its file at the
+        # declaring module's `name`, wherever the file lies (the tests of a
+        # file, in its folder's `tests/`).
+        for module, path in list(files.items()):
+            with open(path, encoding="utf-8") as source:
+                text = source.read()
+            for match in re.finditer(
+                r'#\[path\s*=\s*"([^"]+)"\]\s*(?:pub(?:\([^)]*\))?\s+)?mod\s+(\w+)\s*;', text
+            ):
+                target = os.path.normpath(os.path.join(os.path.dirname(path), match.group(1)))
+                for other, other_path in list(files.items()):
+                    if os.path.normpath(other_path) == target:
+                        del files[other]
+                        files[module + (match.group(2),)] = other_path
         modules = set(files)
         edges = {}
         for module, path in files.items():

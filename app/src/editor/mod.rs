@@ -11,8 +11,6 @@ pub mod viewport;
 pub mod windows;
 
 #[cfg(test)]
-mod gpu_fault_tests;
-#[cfg(test)]
 mod tests;
 
 use std::sync::Arc;

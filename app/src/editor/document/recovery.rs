@@ -438,5 +438,5 @@ fn write_file(dir: &Path, path: &Path, text: &str) -> Result<(), String> {
 }
 
 #[cfg(test)]
-#[path = "recovery_tests.rs"]
+#[path = "tests/recovery.rs"]
 mod tests;

@@ -564,5 +564,5 @@ pub fn path_field(
 }
 
 #[cfg(test)]
-#[path = "loading_tests.rs"]
+#[path = "tests/loading.rs"]
 mod tests;

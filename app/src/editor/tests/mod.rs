@@ -26,6 +26,7 @@ mod adaptive;
 mod commands;
 mod compare;
 mod environment;
+mod gpu_faults;
 mod history;
 mod library;
 mod outline;

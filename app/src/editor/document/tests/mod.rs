@@ -1,0 +1,3 @@
+//! The document's tests across its files.
+
+mod history;
