@@ -382,4 +382,5 @@ impl ChunkBuffers {
 }
 
 #[cfg(test)]
+#[path = "tests/brdf_gpu.rs"]
 mod tests;

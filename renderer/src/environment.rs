@@ -20,6 +20,7 @@ mod sky;
 pub mod sun;
 pub mod sun_sampling;
 #[cfg(test)]
+#[path = "tests/environment.rs"]
 mod tests;
 
 use std::path::PathBuf;

@@ -49,6 +49,7 @@ pub use table::MODELS;
 pub use text::{cli_help, markdown_table};
 
 #[cfg(test)]
+#[path = "tests/material_models.rs"]
 mod tests;
 
 /// The reflectance model of a material; what the g-buffer stores is its

@@ -317,4 +317,5 @@ impl Builder {
 }
 
 #[cfg(test)]
+#[path = "tests/primitives.rs"]
 mod tests;

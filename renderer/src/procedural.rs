@@ -15,6 +15,7 @@
 
 mod noise;
 #[cfg(test)]
+#[path = "tests/procedural.rs"]
 mod tests;
 
 use crate::scene::{TextureImage, TextureSource};

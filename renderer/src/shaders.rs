@@ -88,6 +88,7 @@ pub const TEXTURE_FLAG_SETS: usize = (TEXTURE_FLAG_SCALAR1 << 1) as usize;
 /// Binding and location numbers shared by Rust and WGSL (`shaders/slots.rs`).
 mod environment_variants;
 #[cfg(test)]
+#[path = "tests/shader_layouts.rs"]
 pub(crate) mod layout_tests;
 pub mod slots;
 pub use environment_variants::{ENVIRONMENT_VARIANTS, EnvironmentVariant, environment_variant};
@@ -536,4 +537,5 @@ pub fn all_variants() -> Vec<(Program, GbufferLayout)> {
 }
 
 #[cfg(test)]
+#[path = "tests/shaders.rs"]
 mod tests;

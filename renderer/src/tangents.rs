@@ -19,9 +19,11 @@
 //!   Nothing here ever writes NaN or Inf.
 
 #[cfg(test)]
+#[path = "tests/tangents_corpus.rs"]
 mod corpus_compare;
 mod mikktspace;
 #[cfg(test)]
+#[path = "tests/tangents.rs"]
 mod tests;
 
 use glam::{Vec2, Vec3, Vec4};

@@ -315,8 +315,6 @@ fn filtered_records(
     progress: &mut dyn FnMut(&str),
     cancelled: &dyn Fn() -> bool,
 ) -> Result<Vec<BenchRecord>> {
-    // The filtered path, at each sample count (one renderer: a count is a
-    // setting, nothing is rebuilt).
     let (mut scene, view) = ibl_scene(IblPath::Filtered)?;
     let mut renderer = renderer_for(gpu, &scene, view, (sweep.width, sweep.height))?;
     let mut records = Vec::new();

@@ -544,13 +544,5 @@ fn repaired_normals(
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn mtllib_names_split_at_unescaped_spaces() {
-        assert_eq!(split_mtllib("a.mtl  b\\ c.mtl"), vec!["a.mtl", "b c.mtl"]);
-        assert_eq!(split_mtllib("dir\\x.mtl"), vec!["dir\\x.mtl"]);
-        assert_eq!(unescape_spaces("my\\ lib.mtl"), "my lib.mtl");
-    }
-}
+#[path = "tests/obj.rs"]
+mod tests;

@@ -364,4 +364,5 @@ pub fn mip_levels_below(image: &TextureImage, srgb: bool) -> Vec<MipLevel> {
 }
 
 #[cfg(test)]
+#[path = "tests/texture.rs"]
 mod tests;

@@ -446,4 +446,5 @@ impl ReferenceDispatch {
 }
 
 #[cfg(test)]
+#[path = "tests/environment_buffers.rs"]
 mod tests;

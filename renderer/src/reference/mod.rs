@@ -16,6 +16,7 @@ pub mod environment;
 pub mod lighting;
 
 #[cfg(test)]
+#[path = "tests/failure_modes.rs"]
 mod failure_modes;
 #[cfg(test)]
 pub(crate) mod test_support;

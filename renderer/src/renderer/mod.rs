@@ -26,6 +26,7 @@ mod edit;
 mod environment_frame;
 mod environment_refine;
 #[cfg(test)]
+#[path = "tests/faults.rs"]
 mod fault_tests;
 mod floor_frame;
 mod forward_frame;

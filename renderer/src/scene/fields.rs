@@ -6,7 +6,7 @@
 //! not here fails to compile, naming it. Each "yes" is
 //! checked by a test that changes the field ([`SceneField::change`]) and
 //! looks for the change on the other side, naming the field when it is
-//! lost: the scene file's round trip (`scene_file/save/tests.rs`), undo and
+//! lost: the scene file's round trip (`tests/save.rs`), undo and
 //! redo (the editor's `history` tests) and the rendered image
 //! (`tests/integration/scene_fields.rs`).
 

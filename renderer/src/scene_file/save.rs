@@ -291,4 +291,5 @@ fn scene_file_of(scene: &Scene, base: &Path) -> std::result::Result<SceneFile, S
 }
 
 #[cfg(test)]
+#[path = "tests/save.rs"]
 mod tests;

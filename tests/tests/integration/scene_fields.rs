@@ -2,7 +2,7 @@
 //! field it says the renderer uploads (`Uploaded::Yes`), changed on
 //! material-test, changes the rendered image on each backend. A field the
 //! upload leaves out fails naming it. (The scene file's and the history's
-//! side: `scene_file/save/tests.rs`, the editor's `history` tests.)
+//! side: `tests/save.rs`, the editor's `history` tests.)
 
 use anyhow::{Result, ensure};
 use ubershade_renderer::builtin::builtin_scene;

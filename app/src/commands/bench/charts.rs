@@ -555,4 +555,5 @@ fn render_png(path: &Path, title: &str, draw: impl FnOnce(&Area<'_>) -> Result<(
 }
 
 #[cfg(test)]
+#[path = "tests/charts.rs"]
 mod tests;

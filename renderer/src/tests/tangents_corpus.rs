@@ -3,7 +3,7 @@
 //! the real loader ([`crate::loading::load_obj`]): the mean and max angular
 //! difference per mesh (the table of `docs/accuracy-tangents.md`), the mean
 //! ≤ 1° bound on the meshes with clean UVs, and no NaN anywhere. (The
-//! equal-UV triangle, which needs no corpus, is in `tangents/tests.rs`.)
+//! equal-UV triangle, which needs no corpus, is in `tests/tangents.rs`.)
 //!
 //! The corpus folder is found by [`crate::testdata::corpus_dir_for`]:
 //! when the variable is set and a mesh is missing the test fails; without

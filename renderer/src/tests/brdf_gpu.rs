@@ -60,7 +60,7 @@ fn wgsl_struct_layouts_match_rust() -> TestResult {
     assert_eq!(span as usize, size_of::<GpuBrdfParams>());
 
     // EvalUniforms, PointLight and every other struct shared with WGSL:
-    // `shaders/layout_tests.rs`.
+    // `tests/shader_layouts.rs`.
     Ok(())
 }
 

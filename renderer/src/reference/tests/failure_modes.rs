@@ -3,7 +3,7 @@
 //! asserting the guarded behaviour (finite, ≥ 0, and the documented value
 //! or bound), plus property tests (proptest) of non-negativity, finiteness,
 //! Helmholtz reciprocity and the isotropic limit of anisotropic Ward
-//! (`failure_modes/properties.rs`).
+//! (`reference/tests/failure_mode_properties.rs`).
 //!
 //! The guards themselves are in [`crate::brdf_guards`]; the WGSL twin has the
 //! same guards, so what holds here holds on the GPU up to f32 rounding.
@@ -16,6 +16,7 @@ use crate::brdf_guards::{ALPHA_RANGE, EXPONENT_RANGE, M_RANGE, MIN_COSINE, N_RAN
 use crate::brdf_params::BrdfParams;
 use crate::scene::{MaterialModel, WardVariant};
 
+#[path = "failure_mode_properties.rs"]
 mod properties;
 
 /// The shading frame of every named test.
