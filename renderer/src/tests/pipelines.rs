@@ -18,13 +18,17 @@ fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) -> std::io::Result<()> {
 #[test]
 fn every_pipeline_is_created_through_the_factory() -> std::io::Result<()> {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let this = root.join("src/pipelines.rs");
+    // The factory itself, and this test, which names the calls it looks for.
+    let exempt = [
+        root.join("src/pipelines.rs"),
+        root.join("src/tests/pipelines.rs"),
+    ];
     let mut files = Vec::new();
     rust_files(&root.join("src"), &mut files)?;
     rust_files(&root.join("../app/src"), &mut files)?;
     assert!(files.len() > 50, "found only {} source files", files.len());
     let mut offenders = Vec::new();
-    for file in files.iter().filter(|f| **f != this) {
+    for file in files.iter().filter(|f| !exempt.contains(f)) {
         let text = std::fs::read_to_string(file)?;
         for (number, line) in text.lines().enumerate() {
             if line.contains(".create_render_pipeline(")
