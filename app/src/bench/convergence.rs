@@ -32,8 +32,8 @@ use ubershade_renderer::renderer::{
 };
 use ubershade_renderer::scene::{Scene, ViewSettings};
 
-use super::ibl::final_texels;
 use super::image_error::image_error;
+use super::timing::final_texels;
 use super::timing::renderer_for;
 
 /// The mean FLIP under which the shown image counts as converged.

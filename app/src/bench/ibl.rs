@@ -24,17 +24,15 @@ use anyhow::{Context, Result, bail};
 use ubershade_renderer::Renderer;
 use ubershade_renderer::builtin::builtin_scene;
 use ubershade_renderer::environment::{Environment, IblPath};
-use ubershade_renderer::gbuffer::GbufferSlot;
 use ubershade_renderer::gpu_faults::RenderDevice;
-use ubershade_renderer::readback::GbufferReadback;
 use ubershade_renderer::renderer::MAX_SAMPLES_PER_FRAME;
 use ubershade_renderer::scene::{Precision, Scene, ViewSettings};
 
-use super::image_error::image_error;
+use super::image_error::{ImageError, image_error};
 use super::record::{
     BenchRecord, LIGHTING_FILTERED, LIGHTING_POINT, LIGHTING_PREFILTERED, LIGHTING_REFERENCE,
 };
-use super::timing::{Timing, renderer_for, summarize, timed};
+use super::timing::{Timing, final_texels, renderer_for, summarize, time_frames, timed};
 
 /// The scene of the IBL sweep.
 pub const IBL_SCENE: &str = "material-test";
@@ -115,17 +113,10 @@ fn timed_frames(
     (warmup, frames): (usize, usize),
     timing: &mut Timing,
 ) -> Result<Vec<f64>> {
-    let mut times = Vec::with_capacity(frames);
-    for i in 0..warmup + frames {
-        let ms = timed(renderer, &mut timing.gpu, |r| {
-            r.render(&scene.camera, view)?;
-            Ok(())
-        })?;
-        if i >= warmup {
-            times.push(ms);
-        }
-    }
-    Ok(times)
+    time_frames(renderer, &mut timing.gpu, (warmup, frames), |r| {
+        r.render(&scene.camera, view)?;
+        Ok(())
+    })
 }
 
 /// ", 1.52× one point light (41.0 ms beside it)" for a record with an
@@ -164,15 +155,6 @@ impl Baseline {
     fn take(&mut self) -> f64 {
         summarize(std::mem::take(&mut self.times)).0
     }
-}
-
-pub(super) fn final_texels(renderer: &Renderer) -> Result<Vec<[f32; 4]>> {
-    let image = renderer.readback().gbuffer(GbufferSlot::Final)?;
-    Ok(GbufferReadback::texels(
-        &renderer.layout(),
-        GbufferSlot::Final,
-        &image,
-    )?)
 }
 
 /// Renders from a restart until `spp` samples per pixel; returns the time
@@ -224,10 +206,18 @@ fn fast_path_record(
         sweep.width,
         sweep.height,
     )?;
-    let mut r = record(lighting, spp, frames, times);
+    Ok(scored(
+        record(lighting, spp, frames, times),
+        error,
+        baseline,
+    ))
+}
+
+/// `r` with its `error` and the baseline frames timed beside it.
+fn scored(mut r: BenchRecord, error: ImageError, baseline: &mut Baseline) -> BenchRecord {
     r.baseline_ms = Some(baseline.take());
     (r.rmse, r.max_abs, r.flip_mean) = (error.rmse, error.max_abs, error.flip_mean);
-    Ok(r)
+    r
 }
 
 /// The reference path's record at `spp`: its accumulations from a
@@ -263,10 +253,11 @@ fn reference_record(
         sweep.width,
         sweep.height,
     )?;
-    let mut r = record(LIGHTING_REFERENCE, Some(spp), repeats, times);
-    r.baseline_ms = Some(baseline.take());
-    (r.rmse, r.max_abs, r.flip_mean) = (error.rmse, error.max_abs, error.flip_mean);
-    Ok(r)
+    Ok(scored(
+        record(LIGHTING_REFERENCE, Some(spp), repeats, times),
+        error,
+        baseline,
+    ))
 }
 
 /// The prefiltered path's record, with its prefilter's times in the

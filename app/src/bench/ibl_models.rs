@@ -160,7 +160,7 @@ fn luminance_image(gpu: &RenderDevice, scene: &Scene, spp: u32) -> Result<Vec<f6
     while renderer.environment().needs_samples(&view) {
         renderer.render(&scene.camera, &view)?;
     }
-    Ok(super::ibl::final_texels(&renderer)?
+    Ok(super::timing::final_texels(&renderer)?
         .iter()
         .map(|t| 0.2126 * f64::from(t[0]) + 0.7152 * f64::from(t[1]) + 0.0722 * f64::from(t[2]))
         .collect())

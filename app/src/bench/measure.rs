@@ -23,7 +23,7 @@ use ubershade_renderer::scene::{Culling, NormalEncoding, Precision, Scene, ViewS
 pub use super::image_error::{ImageError, image_difference, image_error};
 use super::record::{BenchRecord, BenchReport};
 pub use super::timing::{TIMING_CPU, TIMING_GPU, Timing};
-use super::timing::{renderer_for, summarize, time_frames};
+use super::timing::{final_texels, renderer_for, summarize, time_frames};
 
 /// The forward reference's row in bench.json: culling "forward".
 pub const FORWARD_CULLING: &str = "forward";
@@ -282,9 +282,7 @@ fn final_error(
     reference: &[[f32; 4]],
     (width, height): (u32, u32),
 ) -> Result<ImageError> {
-    let image = renderer.readback().gbuffer(GbufferSlot::Final)?;
-    let test = GbufferReadback::texels(&renderer.layout(), GbufferSlot::Final, &image)?;
-    image_error(reference, &test, width, height)
+    image_error(reference, &final_texels(renderer)?, width, height)
 }
 
 /// The forward f32 reference's record: its frames of `scene` timed.
