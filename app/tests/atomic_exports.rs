@@ -6,6 +6,7 @@
 
 use std::path::Path;
 use std::process::{Command, Output};
+use ubershade_renderer::testdata::file_names_in;
 
 type TestResult = Result<(), Box<dyn std::error::Error>>;
 
@@ -19,14 +20,6 @@ fn tangents(obj: &Path, out: &Path) -> std::io::Result<Output> {
         .arg("--out")
         .arg(out)
         .output()
-}
-
-fn names_in(dir: &Path) -> std::io::Result<Vec<String>> {
-    let mut names = std::fs::read_dir(dir)?
-        .map(|e| e.map(|e| e.file_name().to_string_lossy().into_owned()))
-        .collect::<std::io::Result<Vec<_>>>()?;
-    names.sort();
-    Ok(names)
 }
 
 #[test]
@@ -46,12 +39,12 @@ fn tangents_out_replaces_the_file_whole_or_not_at_all() -> TestResult {
     let csv = std::fs::read_to_string(&out)?;
     assert!(csv.starts_with("index,tx,ty,tz,w,flag\n"), "{csv}");
     assert_eq!(csv.lines().count(), 1 + 4, "a header and one row a vertex");
-    assert_eq!(names_in(dir.path())?, ["quad.obj", "tangents.csv"]);
+    assert_eq!(file_names_in(dir.path())?, ["quad.obj", "tangents.csv"]);
 
     // A failed run (the model is missing) keeps the previous table.
     let failed = tangents(&dir.path().join("missing.obj"), &out)?;
     assert!(!failed.status.success());
     assert_eq!(std::fs::read_to_string(&out)?, csv, "the old table is kept");
-    assert_eq!(names_in(dir.path())?, ["quad.obj", "tangents.csv"]);
+    assert_eq!(file_names_in(dir.path())?, ["quad.obj", "tangents.csv"]);
     Ok(())
 }

@@ -17,6 +17,7 @@ use crate::brdf_params::{BrdfParams, GpuBrdfParams};
 use crate::error::{RendererError, Result};
 use crate::gbuffer::ModelSet;
 use crate::gpu_faults::error_scoped;
+use crate::passes::buffer_binding;
 use crate::reference::brdf::brdf_eval;
 use crate::shaders::Program;
 
@@ -160,22 +161,12 @@ impl GpuBrdfEvaluator {
                 BrdfTables::layout_entry(wgpu::ShaderStages::COMPUTE),
             ],
         });
-        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-            label: Some("brdf_eval"),
-            bind_group_layouts: &[Some(&layout)],
-            immediate_size: 0,
-        });
-        let pipeline = PipelineFactory::new(device).compute(&wgpu::ComputePipelineDescriptor {
-            label: Some("brdf_eval"),
-            layout: Some(&pipeline_layout),
-            module: &module,
-            entry_point: Some("eval_main"),
-            compilation_options: wgpu::PipelineCompilationOptions {
-                constants: &[("BRDF_EVAL_WORKGROUP_SIZE", f64::from(WORKGROUP_SIZE))],
-                ..Default::default()
-            },
-            cache: None,
-        });
+        let pipeline = PipelineFactory::new(device).compute_entry(
+            "brdf_eval",
+            &layout,
+            (&module, "eval_main"),
+            &[("BRDF_EVAL_WORKGROUP_SIZE", f64::from(WORKGROUP_SIZE))],
+        );
         (pipeline, layout)
     }
 
@@ -356,18 +347,9 @@ impl ChunkBuffers {
             label: Some("brdf_eval"),
             layout,
             entries: &[
-                wgpu::BindGroupEntry {
-                    binding: BINDING_UNIFORMS,
-                    resource: uniforms.as_entire_binding(),
-                },
-                wgpu::BindGroupEntry {
-                    binding: BINDING_DIRECTIONS,
-                    resource: directions.as_entire_binding(),
-                },
-                wgpu::BindGroupEntry {
-                    binding: BINDING_RESULTS,
-                    resource: results.as_entire_binding(),
-                },
+                buffer_binding(BINDING_UNIFORMS, &uniforms),
+                buffer_binding(BINDING_DIRECTIONS, &directions),
+                buffer_binding(BINDING_RESULTS, &results),
                 tables.bind_entry(),
             ],
         });

@@ -14,6 +14,7 @@ use crate::loading::mip_levels_below;
 use crate::material_models::Place;
 use crate::scene::{Material, MeshData, Scene, SceneObject, TextureId, TextureImage};
 use crate::shaders::{TANGENT_FLAGGED_W, slots};
+use crate::textures::{TextureSpec, texture_2d, write_mips};
 use crate::uniforms::{MaterialUniform, align_up};
 
 /// Every mesh of a scene on the GPU, merged into one set of vertex streams
@@ -242,47 +243,20 @@ pub fn upload_texture(
     } else {
         wgpu::TextureFormat::Rgba8Unorm
     };
-    let texture = device.create_texture(&wgpu::TextureDescriptor {
-        label: Some(&image.source.to_string()),
-        size: wgpu::Extent3d {
-            width: image.width.max(1),
-            height: image.height.max(1),
-            depth_or_array_layers: 1,
-        },
-        mip_level_count: below.len() as u32 + 1,
-        sample_count: 1,
-        dimension: wgpu::TextureDimension::D2,
+    let spec = TextureSpec {
         format,
+        size: (image.width, image.height),
+        mips: below.len() as u32 + 1,
         usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
-        view_formats: &[],
-    });
+    };
+    let texture = texture_2d(device, &image.source.to_string(), spec);
     // Level 0 is the image itself, uploaded without a copy.
     let levels = std::iter::once((image.width, image.height, image.rgba8.as_slice())).chain(
         below
             .iter()
             .map(|m| (m.width, m.height, m.rgba8.as_slice())),
     );
-    for (level, (width, height, rgba8)) in levels.enumerate() {
-        queue.write_texture(
-            wgpu::TexelCopyTextureInfo {
-                texture: &texture,
-                mip_level: level as u32,
-                origin: wgpu::Origin3d::ZERO,
-                aspect: wgpu::TextureAspect::All,
-            },
-            rgba8,
-            wgpu::TexelCopyBufferLayout {
-                offset: 0,
-                bytes_per_row: Some(4 * width),
-                rows_per_image: Some(height),
-            },
-            wgpu::Extent3d {
-                width,
-                height,
-                depth_or_array_layers: 1,
-            },
-        );
-    }
+    write_mips(queue, &texture, 4, levels);
     texture.create_view(&wgpu::TextureViewDescriptor::default())
 }
 

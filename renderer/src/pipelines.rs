@@ -44,6 +44,35 @@ impl<'a> PipelineFactory<'a> {
         self.device.create_compute_pipeline(descriptor)
     }
 
+    /// The compute pipeline of `module`'s `entry` over one bind-group
+    /// layout, with the override `constants`; counted.
+    pub fn compute_entry(
+        &self,
+        label: &str,
+        bind_group_layout: &wgpu::BindGroupLayout,
+        (module, entry): (&wgpu::ShaderModule, &str),
+        constants: &[(&str, f64)],
+    ) -> wgpu::ComputePipeline {
+        let layout = self
+            .device
+            .create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+                label: Some(label),
+                bind_group_layouts: &[Some(bind_group_layout)],
+                immediate_size: 0,
+            });
+        self.compute(&wgpu::ComputePipelineDescriptor {
+            label: Some(label),
+            layout: Some(&layout),
+            module,
+            entry_point: Some(entry),
+            compilation_options: wgpu::PipelineCompilationOptions {
+                constants,
+                ..Default::default()
+            },
+            cache: None,
+        })
+    }
+
     /// Pipelines created through this factory so far.
     pub fn created(&self) -> u32 {
         self.created.get()

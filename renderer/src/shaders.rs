@@ -118,32 +118,37 @@ pub struct StabilityCategory {
 /// The stability view's categories, in priority (and legend) order. The
 /// rules are documented in view.wgsl and docs/accuracy-stability.md.
 pub const STABILITY_CATEGORIES: [StabilityCategory; 5] = [
-    StabilityCategory {
-        wgsl_name: "NDOTV",
-        label: "n·v clamp (n·v < BRDF_MIN_COSINE)",
-        colour: [1.0, 0.1, 0.1],
-    },
-    StabilityCategory {
-        wgsl_name: "ENCODING",
-        label: "encoding error above threshold",
-        colour: [0.0, 0.9, 1.0],
-    },
-    StabilityCategory {
-        wgsl_name: "PARAMETER",
-        label: "parameter clamp",
-        colour: [1.0, 0.85, 0.0],
-    },
-    StabilityCategory {
-        wgsl_name: "TANGENT",
-        label: "flagged tangent (fallback frame, anisotropic Ward)",
-        colour: [0.2, 1.0, 0.2],
-    },
-    StabilityCategory {
-        wgsl_name: "ALBEDO",
-        label: "albedo > 1 (analytic estimate)",
-        colour: [1.0, 0.2, 1.0],
-    },
+    stability(
+        "NDOTV",
+        "n·v clamp (n·v < BRDF_MIN_COSINE)",
+        [1.0, 0.1, 0.1],
+    ),
+    stability(
+        "ENCODING",
+        "encoding error above threshold",
+        [0.0, 0.9, 1.0],
+    ),
+    stability("PARAMETER", "parameter clamp", [1.0, 0.85, 0.0]),
+    stability(
+        "TANGENT",
+        "flagged tangent (fallback frame, anisotropic Ward)",
+        [0.2, 1.0, 0.2],
+    ),
+    stability("ALBEDO", "albedo > 1 (analytic estimate)", [1.0, 0.2, 1.0]),
 ];
+
+/// One row of [`STABILITY_CATEGORIES`]: WGSL name, legend label, colour.
+const fn stability(
+    wgsl_name: &'static str,
+    label: &'static str,
+    colour: [f32; 3],
+) -> StabilityCategory {
+    StabilityCategory {
+        wgsl_name,
+        label,
+        colour,
+    }
+}
 
 /// Stability view: a re-encode of the decoded normal (quantized as the
 /// storage quantizes) that moves it by more than this many degrees flags an

@@ -4,6 +4,7 @@
 //! and the read-back read them). Any size works, powers of two or not.
 
 use crate::gbuffer::{DEPTH_FORMAT, F32_STORAGE_FORMAT, GbufferLayout, GbufferSlot, OUTPUT_FORMAT};
+use crate::textures::{TextureSpec, texture_2d};
 
 /// The forward reference pass's targets (`crate::passes::forward`), at the
 /// g-buffer's size.
@@ -42,22 +43,15 @@ pub(crate) fn render_target(
     width: u32,
     height: u32,
 ) -> (wgpu::Texture, wgpu::TextureView) {
-    let texture = device.create_texture(&wgpu::TextureDescriptor {
-        label: Some(label),
-        size: wgpu::Extent3d {
-            width,
-            height,
-            depth_or_array_layers: 1,
-        },
-        mip_level_count: 1,
-        sample_count: 1,
-        dimension: wgpu::TextureDimension::D2,
+    let spec = TextureSpec {
         format,
+        size: (width, height),
+        mips: 1,
         usage: wgpu::TextureUsages::RENDER_ATTACHMENT
             | wgpu::TextureUsages::TEXTURE_BINDING
             | wgpu::TextureUsages::COPY_SRC,
-        view_formats: &[],
-    });
+    };
+    let texture = texture_2d(device, label, spec);
     let view = texture.create_view(&wgpu::TextureViewDescriptor::default());
     (texture, view)
 }

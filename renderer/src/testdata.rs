@@ -12,6 +12,9 @@
 //!
 //! Tests whose subject is not the corpus never call this: they generate
 //! their input (see [`crate::primitives`]).
+//!
+//! It also holds the two folder listings the workspace's tests share:
+//! [`files_under`] (a corpus walk) and [`file_names_in`].
 
 use std::io::Write as _;
 use std::path::{Path, PathBuf};
@@ -74,6 +77,38 @@ pub fn corpus_dir_for(test: &str) -> Result<Option<PathBuf>, String> {
         default.display()
     );
     Ok(None)
+}
+
+/// Every file under `dir` (recursively) accepted by `keep`, sorted: how a
+/// test walks a corpus folder.
+pub fn files_under(dir: &Path, keep: &dyn Fn(&Path) -> bool) -> Vec<PathBuf> {
+    let mut out = Vec::new();
+    let mut stack = vec![dir.to_path_buf()];
+    while let Some(d) = stack.pop() {
+        let Ok(entries) = std::fs::read_dir(&d) else {
+            continue;
+        };
+        for entry in entries.flatten() {
+            let path = entry.path();
+            if path.is_dir() {
+                stack.push(path);
+            } else if keep(&path) {
+                out.push(path);
+            }
+        }
+    }
+    out.sort();
+    out
+}
+
+/// The names of the entries of `dir`, sorted: what a test compares to
+/// see that an atomic write left no temporary file behind.
+pub fn file_names_in(dir: &Path) -> std::io::Result<Vec<String>> {
+    let mut names = std::fs::read_dir(dir)?
+        .map(|e| e.map(|e| e.file_name().to_string_lossy().into_owned()))
+        .collect::<std::io::Result<Vec<_>>>()?;
+    names.sort();
+    Ok(names)
 }
 
 #[cfg(test)]

@@ -36,7 +36,7 @@ use proptest::test_runner::{Config, TestCaseError, TestRunner};
 use ubershade_renderer::builtin::{self, BUILTIN_SCENES};
 use ubershade_renderer::scene::{Param, Scene};
 use ubershade_renderer::scene_file::SceneFile;
-use ubershade_renderer::testdata::corpus_dir_for;
+use ubershade_renderer::testdata::{corpus_dir_for, files_under};
 
 #[path = "fuzz/generators.rs"]
 mod generators;
@@ -119,27 +119,11 @@ where
     cases
 }
 
-/// A fresh folder under the system temp dir, removed on drop.
-struct TempDir(PathBuf);
-
-impl TempDir {
-    fn new() -> TempDir {
-        use std::sync::atomic::{AtomicUsize, Ordering};
-        static COUNTER: AtomicUsize = AtomicUsize::new(0);
-        let dir = std::env::temp_dir().join(format!(
-            "ubershade-fuzz-{}-{}",
-            std::process::id(),
-            COUNTER.fetch_add(1, Ordering::Relaxed)
-        ));
-        let _ = std::fs::create_dir_all(dir.join("model/tex"));
-        TempDir(dir)
-    }
-}
-
-impl Drop for TempDir {
-    fn drop(&mut self) {
-        let _ = std::fs::remove_dir_all(&self.0);
-    }
+/// A fresh folder (removed on drop) with an empty `model/tex` inside.
+fn model_dir() -> tempfile::TempDir {
+    let dir = tempfile::tempdir().unwrap_or_else(|e| panic!("no temporary folder: {e}"));
+    let _ = std::fs::create_dir_all(dir.path().join("model/tex"));
+    dir
 }
 
 /// A tiny valid PNG for texture references to find.
@@ -245,9 +229,9 @@ fn fuzz_obj_and_mtl_to_scene() {
     let png = tiny_png();
     let strategy = (obj_file(), text_file(mtl_line(), 24), any::<bool>());
     fuzz("obj+mtl", strategy, |(obj, mtl, mtllib_first)| {
-        let dir = TempDir::new();
-        let model = dir.0.join("model");
-        let _ = std::fs::write(dir.0.join("outside.png"), &png);
+        let dir = model_dir();
+        let model = dir.path().join("model");
+        let _ = std::fs::write(dir.path().join("outside.png"), &png);
         let _ = std::fs::write(model.join("t.png"), &png);
         let _ = std::fs::write(model.join("tex/t.png"), &png);
         let _ = std::fs::write(model.join("m.mtl"), &mtl);
@@ -266,26 +250,15 @@ fn fuzz_obj_and_mtl_to_scene() {
 /// The corpus OBJs under 256 KiB (the corpus found by
 /// `ubershade_renderer::testdata`).
 fn corpus_objs(dir: &Path) -> Vec<(PathBuf, Vec<u8>)> {
-    let mut out = Vec::new();
-    let mut stack = vec![dir.join("meshes")];
-    while let Some(d) = stack.pop() {
-        let Ok(entries) = std::fs::read_dir(&d) else {
-            continue;
-        };
-        for entry in entries.flatten() {
-            let path = entry.path();
-            if path.is_dir() {
-                stack.push(path);
-            } else if path.extension().is_some_and(|e| e == "obj")
-                && let Ok(bytes) = std::fs::read(&path)
-                && bytes.len() < 256 * 1024
-            {
-                out.push((path, bytes));
-            }
-        }
-    }
-    out.sort();
-    out
+    files_under(&dir.join("meshes"), &|path| {
+        path.extension().is_some_and(|e| e == "obj")
+    })
+    .into_iter()
+    .filter_map(|path| {
+        let bytes = std::fs::read(&path).ok()?;
+        (bytes.len() < 256 * 1024).then_some((path, bytes))
+    })
+    .collect()
 }
 
 #[test]
@@ -304,8 +277,8 @@ fn fuzz_mutated_corpus_objs() {
     let strategy = (any::<prop::sample::Index>(), mutations());
     fuzz("mutated corpus OBJs", strategy, |(pick, edits)| {
         let (source, bytes) = &corpus[pick.index(corpus.len())];
-        let dir = TempDir::new();
-        let model = dir.0.join("model");
+        let dir = model_dir();
+        let model = dir.path().join("model");
         // The MTL files beside the original come along, so mtllib resolves.
         if let Some(parent) = source.parent()
             && let Ok(entries) = std::fs::read_dir(parent)
@@ -405,8 +378,8 @@ fn fuzz_scenes_at_scale() {
         strategy,
         |(instanced, n, materials, degenerate_every, (segments, rings))| {
             if !instanced {
-                let dir = TempDir::new();
-                let path = dir.0.join("model/parts.obj");
+                let dir = model_dir();
+                let path = dir.path().join("model/parts.obj");
                 let _ = std::fs::write(&path, parts_obj(n, materials, degenerate_every));
                 return load_and_check(&path).and_then(|()| {
                     // What loaded: one object per kept part, within the limits.

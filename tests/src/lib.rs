@@ -97,6 +97,15 @@ pub fn corpus_dir_for(test: &str) -> Result<Option<PathBuf>> {
     ubershade_renderer::testdata::corpus_dir_for(test).map_err(anyhow::Error::msg)
 }
 
+/// [`for_each_backend`] on the built-in scene `name`, built once.
+pub fn for_each_backend_on(
+    name: &str,
+    mut test: impl FnMut(&str, &GpuContext, &Scene) -> Result<()>,
+) -> Result<()> {
+    let scene = ubershade_renderer::builtin::builtin_scene(name)?;
+    for_each_backend(|backend, context| test(backend, context, &scene))
+}
+
 /// The built `ubershade` binary, next to the test executable's folder.
 pub fn ubershade_bin() -> Result<PathBuf> {
     let exe = std::env::current_exe()?;
@@ -112,6 +121,24 @@ pub fn ubershade_bin() -> Result<PathBuf> {
         );
     }
     Ok(bin)
+}
+
+/// Runs the built `ubershade` with `args` (stdin closed) and fails unless
+/// it exits 0, naming the arguments and its stderr; gives its output.
+pub fn run_ubershade<S: AsRef<std::ffi::OsStr>>(args: &[S]) -> Result<std::process::Output> {
+    let output = std::process::Command::new(ubershade_bin()?)
+        .args(args)
+        .stdin(std::process::Stdio::null())
+        .output()?;
+    if !output.status.success() {
+        let shown: Vec<_> = args.iter().map(|a| a.as_ref().to_string_lossy()).collect();
+        bail!(
+            "ubershade {} failed: {}",
+            shown.join(" "),
+            String::from_utf8_lossy(&output.stderr)
+        );
+    }
+    Ok(output)
 }
 
 /// FLIP statistics of a test image against a reference.
@@ -267,4 +294,46 @@ impl ChannelComparison {
             self.max_abs
         )
     }
+}
+
+/// Compares every pixel of `renderer`'s last frame, seen from `camera`,
+/// with the CPU reference shading of its own g-buffer (f64,
+/// [`ubershade_renderer::reference::deferred`]); prints the comparison and
+/// fails, naming `what`, beyond `bound` relative, unless every channel of
+/// every pixel was compared, or unless the frame shows the background and
+/// every material model.
+pub fn check_against_cpu_shading(
+    renderer: &Renderer,
+    camera: &ubershade_renderer::scene::OrbitCamera,
+    (what, bound): (&str, f64),
+) -> Result<()> {
+    let gbuffer = renderer.readback().gbuffer_all()?;
+    let lighting = renderer
+        .scene()
+        .map(|s| s.lighting(camera))
+        .unwrap_or_default();
+    let mut comparison = ChannelComparison::new(gbuffer.width as usize, RELATIVE_ERROR_FLOOR);
+    let mut models = std::collections::BTreeSet::new();
+    for (i, texel) in gbuffer.final_radiance.iter().enumerate() {
+        let surface = gbuffer.surface(i);
+        models.insert(surface.material_id.abs());
+        let expected = lighting.shade(&surface);
+        for c in 0..3 {
+            comparison.add(i, c, f64::from(texel[c]), expected[c])?;
+        }
+    }
+    eprintln!("{what}: {}, material ids {models:?}", comparison.summary());
+    comparison.check(what, bound)?;
+    let all_models = ubershade_renderer::scene::MaterialModel::ALL.len();
+    if models.len() != all_models + 1 {
+        bail!("{what}: the frame must show the background and every model, saw {models:?}");
+    }
+    let pixels = gbuffer.final_radiance.len();
+    if comparison.compared != pixels * 3 {
+        bail!(
+            "{what}: {} values compared, expected every channel of {pixels} pixels",
+            comparison.compared
+        );
+    }
+    Ok(())
 }

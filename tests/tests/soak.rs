@@ -28,6 +28,7 @@ use anyhow::{Context, Result, bail, ensure};
 use ubershade_renderer::builtin::{builtin_scene, obj_scene};
 use ubershade_renderer::gpu::GpuContext;
 use ubershade_renderer::primitives::torus;
+use ubershade_renderer::random::SplitMix64;
 use ubershade_renderer::scene::{
     Culling, Material, MaterialModel, Scene, ViewMode, ViewSettings, WardVariant,
 };
@@ -80,35 +81,20 @@ const SEED: u64 = 0x5eed_2024_0006;
 /// per frame.
 const RSS_GROWTH_BOUND: u64 = 8 << 20;
 
-/// SplitMix64 (Steele et al. 2014): a tiny seeded generator, enough for a
-/// reproducible schedule.
-struct SplitMix64(u64);
-
-impl SplitMix64 {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^ (z >> 31)
-    }
-
-    /// Uniform in [0, 1).
-    fn unit(&mut self) -> f32 {
-        (self.next() >> 40) as f32 / (1u64 << 24) as f32
-    }
-
+/// The soak's draws from the shared generator.
+trait SoakDraws {
     /// Uniform in [lo, hi).
-    fn range(&mut self, lo: f32, hi: f32) -> f32 {
-        lo + (hi - lo) * self.unit()
-    }
+    fn range(&mut self, lo: f32, hi: f32) -> f32;
+    fn colour(&mut self) -> [f32; 3];
+}
 
-    fn index(&mut self, len: usize) -> usize {
-        (self.next() % len.max(1) as u64) as usize
+impl SoakDraws for SplitMix64 {
+    fn range(&mut self, lo: f32, hi: f32) -> f32 {
+        lo + (hi - lo) * self.next_f32()
     }
 
     fn colour(&mut self) -> [f32; 3] {
-        [self.unit(), self.unit(), self.unit()]
+        [self.next_f32(), self.next_f32(), self.next_f32()]
     }
 }
 
@@ -216,7 +202,7 @@ fn random_material(rng: &mut SplitMix64, base: &Material, model: MaterialModel) 
     material.alpha = rng.range(0.0, 1.1);
     material.alpha_x = rng.range(0.0, 1.1);
     material.alpha_y = rng.range(0.0, 1.1);
-    material.variant = if rng.unit() < 0.5 {
+    material.variant = if rng.next_f32() < 0.5 {
         WardVariant::Ward1992
     } else {
         WardVariant::Bounded
@@ -307,7 +293,7 @@ fn soak(backend: &str, context: &GpuContext, sources: &[SceneSource]) -> Result<
         }
         if frame % FRAMES_PER_VIEW == 0 {
             view.mode = ViewMode::ALL[rng.index(ViewMode::ALL.len())];
-            view.wireframe = rng.unit() < 0.5;
+            view.wireframe = rng.next_f32() < 0.5;
             // Every culling mode, so each one's pipeline (tiled-2.5d's is
             // built on its first frame) is under the memory bound too.
             view.culling = Culling::ALL[rng.index(Culling::ALL.len())];
@@ -317,7 +303,7 @@ fn soak(backend: &str, context: &GpuContext, sources: &[SceneSource]) -> Result<
         if let Some(current) = scene.materials.get(index) {
             // Mostly parameter edits of the material's model; every tenth
             // edit switches the model too (every model is reached).
-            let model = if rng.unit() < 0.1 {
+            let model = if rng.next_f32() < 0.1 {
                 MaterialModel::ALL[rng.index(MaterialModel::ALL.len())]
             } else {
                 current.model

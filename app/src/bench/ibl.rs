@@ -28,7 +28,7 @@ use ubershade_renderer::gpu_faults::RenderDevice;
 use ubershade_renderer::renderer::MAX_SAMPLES_PER_FRAME;
 use ubershade_renderer::scene::{Precision, Scene, ViewSettings};
 
-use super::image_error::{ImageError, image_error};
+use super::image_error::image_error;
 use super::record::{
     BenchRecord, LIGHTING_FILTERED, LIGHTING_POINT, LIGHTING_PREFILTERED, LIGHTING_REFERENCE,
 };
@@ -200,24 +200,27 @@ fn fast_path_record(
         baseline.frame(timing)?;
         times.extend(timed_frames(renderer, scene, view, (0, 1), timing)?);
     }
+    let record = record(lighting, spp, frames, times);
+    scored(record, renderer, (converged, sweep), baseline)
+}
+
+/// `r` with the error of `renderer`'s last frame against the `converged`
+/// image and the baseline frames timed beside it.
+fn scored(
+    mut r: BenchRecord,
+    renderer: &Renderer,
+    (converged, sweep): (&[[f32; 4]], &IblSweep),
+    baseline: &mut Baseline,
+) -> Result<BenchRecord> {
     let error = image_error(
         converged,
         &final_texels(renderer)?,
         sweep.width,
         sweep.height,
     )?;
-    Ok(scored(
-        record(lighting, spp, frames, times),
-        error,
-        baseline,
-    ))
-}
-
-/// `r` with its `error` and the baseline frames timed beside it.
-fn scored(mut r: BenchRecord, error: ImageError, baseline: &mut Baseline) -> BenchRecord {
     r.baseline_ms = Some(baseline.take());
     (r.rmse, r.max_abs, r.flip_mean) = (error.rmse, error.max_abs, error.flip_mean);
-    r
+    Ok(r)
 }
 
 /// The reference path's record at `spp`: its accumulations from a
@@ -247,17 +250,8 @@ fn reference_record(
             times.push(ms);
         }
     }
-    let error = image_error(
-        converged,
-        &final_texels(renderer)?,
-        sweep.width,
-        sweep.height,
-    )?;
-    Ok(scored(
-        record(LIGHTING_REFERENCE, Some(spp), repeats, times),
-        error,
-        baseline,
-    ))
+    let record = record(LIGHTING_REFERENCE, Some(spp), repeats, times);
+    scored(record, renderer, (converged, sweep), baseline)
 }
 
 /// The prefiltered path's record, with its prefilter's times in the

@@ -14,10 +14,8 @@ use std::collections::BTreeMap;
 use anyhow::{Context, Result, bail};
 use ubershade_renderer::Renderer;
 use ubershade_renderer::builtin::builtin_scene;
-use ubershade_renderer::gbuffer::{GbufferLayout, GbufferSlot};
 use ubershade_renderer::gpu::GpuContext;
 use ubershade_renderer::gpu_faults::RenderDevice;
-use ubershade_renderer::readback::GbufferReadback;
 use ubershade_renderer::scene::{Culling, NormalEncoding, Precision, Scene, ViewSettings};
 
 pub use super::image_error::{ImageError, image_difference, image_error};
@@ -34,16 +32,8 @@ pub const FORWARD_ENCODING: &str = "none";
 pub struct Sweep {
     pub scenes: Vec<String>,
     pub lights: Vec<u32>,
-    pub cullings: Vec<Culling>,
-    pub precisions: Vec<Precision>,
-    pub encodings: Vec<NormalEncoding>,
-    /// Whether the forward reference is timed too (its image is always
-    /// rendered, once, as the error reference).
-    pub time_forward: bool,
-    /// Timed frames per configuration.
-    pub frames: usize,
-    /// Untimed frames first (layout rebuild, tile lists, caches).
-    pub warmup: usize,
+    /// What is measured on each (scene, light count).
+    pub configurations: Configurations,
     pub width: u32,
     pub height: u32,
     /// Measure the floor of each precision too (`--floor`, [`super::floor`]).
@@ -61,12 +51,14 @@ impl Sweep {
         Sweep {
             scenes: BENCH_SCENES.iter().map(|s| s.to_string()).collect(),
             lights: vec![1, 16, 64, 256, 1024, 4096],
-            cullings: Culling::ALL.to_vec(),
-            precisions: Precision::ALL.to_vec(),
-            encodings: NormalEncoding::ALL.to_vec(),
-            time_forward: true,
-            frames: 20,
-            warmup: 3,
+            configurations: Configurations {
+                cullings: Culling::ALL.to_vec(),
+                precisions: Precision::ALL.to_vec(),
+                encodings: NormalEncoding::ALL.to_vec(),
+                time_forward: true,
+                frames: 20,
+                warmup: 3,
+            },
             width,
             height,
             floor: false,
@@ -79,22 +71,18 @@ impl Sweep {
         Sweep {
             scenes: vec!["many-lights".into()],
             lights: vec![1, 256, 1024],
-            cullings: vec![Culling::Naive, Culling::Tiled],
-            precisions: vec![Precision::F32, Precision::Compact],
-            encodings: vec![NormalEncoding::Octahedral],
-            time_forward: true,
-            frames: 5,
-            warmup: 2,
+            configurations: Configurations {
+                cullings: vec![Culling::Naive, Culling::Tiled],
+                precisions: vec![Precision::F32, Precision::Compact],
+                encodings: vec![NormalEncoding::Octahedral],
+                time_forward: true,
+                frames: 5,
+                warmup: 2,
+            },
             width,
             height,
             floor: false,
         }
-    }
-
-    /// Configurations per (scene, light count), forward reference included.
-    pub fn configurations(&self) -> usize {
-        usize::from(self.time_forward)
-            + self.cullings.len() * self.precisions.len() * self.encodings.len()
     }
 }
 
@@ -187,10 +175,21 @@ pub struct Configurations {
     pub cullings: Vec<Culling>,
     pub precisions: Vec<Precision>,
     pub encodings: Vec<NormalEncoding>,
-    /// Time the forward reference (and record it) too.
+    /// Whether the forward reference is timed too (its image is always
+    /// rendered, once, as the error reference).
     pub time_forward: bool,
+    /// Timed frames per configuration.
     pub frames: usize,
+    /// Untimed frames first (layout rebuild, tile lists, caches).
     pub warmup: usize,
+}
+
+impl Configurations {
+    /// How many there are, the forward reference included.
+    pub fn count(&self) -> usize {
+        usize::from(self.time_forward)
+            + self.cullings.len() * self.precisions.len() * self.encodings.len()
+    }
 }
 
 /// Measures one scene (`name` in the records; its lights as they are) at
@@ -213,12 +212,7 @@ pub fn measure_scene(
     let frames = configurations.frames.max(1);
     // The forward f32 reference: the image every row is compared with.
     renderer.render_forward(&scene.camera)?;
-    let reference_image = renderer.readback().forward()?;
-    let reference = GbufferReadback::texels(
-        &GbufferLayout::classic(Precision::F32),
-        GbufferSlot::Final,
-        &reference_image,
-    )?;
+    let reference = renderer.readback().forward()?.rgba;
     if configurations.time_forward {
         let record = forward_record(&mut renderer, (name, scene), configurations, timing)?;
         progress(&format!(
@@ -350,14 +344,7 @@ fn point_light_record(
 
 /// Runs `sweep`, reporting progress lines through `progress`.
 pub fn run(gpu: &GpuContext, sweep: &Sweep, mut progress: impl FnMut(&str)) -> Result<BenchReport> {
-    let configurations = Configurations {
-        cullings: sweep.cullings.clone(),
-        precisions: sweep.precisions.clone(),
-        encodings: sweep.encodings.clone(),
-        time_forward: sweep.time_forward,
-        frames: sweep.frames,
-        warmup: sweep.warmup,
-    };
+    let configurations = &sweep.configurations;
     let mut records = Vec::new();
     let mut timing = Timing::default();
     for scene_name in &sweep.scenes {
@@ -367,7 +354,7 @@ pub fn run(gpu: &GpuContext, sweep: &Sweep, mut progress: impl FnMut(&str)) -> R
                 &gpu.render_device(),
                 (scene_name, &scene),
                 (sweep.width, sweep.height),
-                &configurations,
+                configurations,
                 &mut timing,
                 &mut records,
                 &mut progress,
@@ -380,8 +367,8 @@ pub fn run(gpu: &GpuContext, sweep: &Sweep, mut progress: impl FnMut(&str)) -> R
             &gpu.render_device(),
             &bench_scene(scene_name, 1)?,
             (sweep.width, sweep.height),
-            &sweep.precisions,
-            (sweep.warmup, sweep.frames),
+            &configurations.precisions,
+            (configurations.warmup, configurations.frames),
             &mut timing,
             &mut progress,
         )?,

@@ -243,4 +243,4 @@ mod nan_as_null {
 
 #[cfg(test)]
 #[path = "tests/record.rs"]
-mod tests;
+pub(crate) mod tests;

@@ -130,14 +130,19 @@ pub fn prelude_constants(
             .iter()
             .position(|r| *r == spec.albedo_rule)
             .unwrap_or(0);
-        let _ = writeln!(
-            out,
-            "        case MATERIAL_{}: {{ return {index}u; }}",
-            spec.wgsl_name()
-        );
+        model_case(&mut out, spec, &format!(" return {index}u; "));
     }
     out += "        default: { return ALBEDO_RULE_NONE; }\n    }\n}\n";
     out
+}
+
+/// Appends `spec`'s case of a `switch model` whose body is `body`.
+fn model_case(out: &mut String, spec: &MaterialModelSpec, body: &str) {
+    let _ = writeln!(
+        out,
+        "        case MATERIAL_{}: {{{body}}}",
+        spec.wgsl_name()
+    );
 }
 
 /// The WGSL type of a parameter.
@@ -279,11 +284,7 @@ fn brdf_params_at_fn(models: &[MaterialModelSpec]) -> String {
             };
             let _ = write!(body, " p.{} = {value};", param.name());
         }
-        let _ = writeln!(
-            out,
-            "        case MATERIAL_{}: {{{body} }}",
-            spec.wgsl_name()
-        );
+        model_case(&mut out, spec, &format!("{body} "));
     }
     out += "        default: {}\n    }\n    return p;\n}\n\n";
     out
@@ -308,12 +309,7 @@ fn model_scalars_in_range_fn(models: &[MaterialModelSpec]) -> String {
             })
             .collect();
         if !tests.is_empty() {
-            let _ = writeln!(
-                out,
-                "        case MATERIAL_{}: {{ return {}; }}",
-                spec.wgsl_name(),
-                tests.join(" && ")
-            );
+            model_case(&mut out, spec, &format!(" return {}; ", tests.join(" && ")));
         }
     }
     out += "        default: { return true; }\n    }\n}\n";
@@ -379,11 +375,11 @@ fn material2_pack_fn(models: &[MaterialModelSpec]) -> String {
         } else {
             ""
         };
-        let _ = writeln!(
-            out,
-            "        case MATERIAL_{}: {{{tangent} return vec4<f32>({}); }}",
-            spec.wgsl_name(),
-            channels.join(", ")
+        let channels = channels.join(", ");
+        model_case(
+            &mut out,
+            spec,
+            &format!("{tangent} return vec4<f32>({channels}); "),
         );
     }
     out += "        default: { return vec4<f32>(0.0); }\n    }\n}\n\n";
@@ -413,11 +409,7 @@ fn material2_unpack_fn(models: &[MaterialModelSpec]) -> String {
                 _ => {}
             }
         }
-        let _ = writeln!(
-            out,
-            "        case MATERIAL_{}: {{{body} }}",
-            spec.wgsl_name()
-        );
+        model_case(&mut out, spec, &format!("{body} "));
     }
     out += "        default: {}\n    }\n    return out;\n}\n\n";
     out
@@ -437,13 +429,11 @@ fn material2_tangent_fn(models: &[MaterialModelSpec]) -> String {
                 .unwrap_or(0);
             format!("data.{}", CHANNELS[c])
         };
-        let _ = writeln!(
-            out,
-            "        case MATERIAL_{}: {{ return vec2<f32>({}, {}); }}",
-            spec.wgsl_name(),
+        let (x, y) = (
             at(Material2Channel::TangentX),
-            at(Material2Channel::TangentY)
+            at(Material2Channel::TangentY),
         );
+        model_case(&mut out, spec, &format!(" return vec2<f32>({x}, {y}); "));
     }
     out += "        default: { return vec2<f32>(0.0); }\n    }\n}\n";
     out

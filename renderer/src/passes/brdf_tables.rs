@@ -11,6 +11,7 @@
 //! never reads it (the shader reads it only behind the variant bit).
 
 use crate::brdf_multiscatter::{self, GGX_ENERGY_COSINES, GGX_ENERGY_ROUGHNESSES};
+use crate::passes::buffer_binding;
 use crate::passes::uniform_entry;
 use crate::shaders::slots;
 
@@ -67,9 +68,6 @@ impl BrdfTables {
 
     /// The bind-group entry of the table.
     pub fn bind_entry(&self) -> wgpu::BindGroupEntry<'_> {
-        wgpu::BindGroupEntry {
-            binding: slots::BRDF_BINDING_GGX_ENERGY,
-            resource: self.ggx_energy.as_entire_binding(),
-        }
+        buffer_binding(slots::BRDF_BINDING_GGX_ENERGY, &self.ggx_energy)
     }
 }

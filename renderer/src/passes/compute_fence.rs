@@ -18,6 +18,7 @@
 
 use crate::error::Result;
 use crate::gbuffer::GbufferLayout;
+use crate::passes::buffer_binding;
 use crate::passes::{checked, create_shader, storage_entry};
 use crate::pipelines::PipelineFactory;
 use crate::shaders::{Program, slots};
@@ -47,21 +48,15 @@ impl ComputeFence {
                 false,
             )],
         });
-        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-            label: Some("compute fence"),
-            bind_group_layouts: &[Some(&bind_group_layout)],
-            immediate_size: 0,
-        });
         let pipeline = checked(device, "compute fence", || {
-            pipelines.compute(&wgpu::ComputePipelineDescriptor {
-                label: Some("compute fence"),
-                layout: Some(&pipeline_layout),
-                module: &shader,
-                entry_point: Some("cs_fence"),
-                compilation_options: Default::default(),
-                cache: None,
-            })
+            pipelines.compute_entry(
+                "compute fence",
+                &bind_group_layout,
+                (&shader, "cs_fence"),
+                &[],
+            )
         })?;
+
         let word = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("compute fence word"),
             size: std::mem::size_of::<u32>() as u64,
@@ -71,10 +66,7 @@ impl ComputeFence {
         let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("compute fence"),
             layout: &bind_group_layout,
-            entries: &[wgpu::BindGroupEntry {
-                binding: slots::FENCE_BINDING_WORD,
-                resource: word.as_entire_binding(),
-            }],
+            entries: &[buffer_binding(slots::FENCE_BINDING_WORD, &word)],
         });
         Ok(Some(ComputeFence {
             pipeline,

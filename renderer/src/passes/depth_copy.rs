@@ -6,10 +6,9 @@
 //! for read-backs (tests, the pixel probe), never in the frame loop.
 
 use crate::error::Result;
-use crate::gbuffer::GbufferLayout;
+use crate::passes::PassBuild;
 use crate::passes::fullscreen::{draw_fullscreen, fullscreen_pipeline};
-use crate::passes::{create_shader, gbuffer_texture_entry};
-use crate::pipelines::PipelineFactory;
+use crate::passes::gbuffer_texture_entry;
 use crate::shaders::{Program, slots};
 use crate::targets::{RenderTargets, render_target};
 
@@ -22,9 +21,8 @@ pub struct DepthCopyPass {
 }
 
 impl DepthCopyPass {
-    pub fn new(pipelines: &PipelineFactory<'_>, layout: &GbufferLayout) -> Result<Self> {
-        let device = pipelines.device();
-        let shader = create_shader(device, Program::DepthCopy, layout)?;
+    pub fn new(build: PassBuild<'_>) -> Result<Self> {
+        let (device, shader) = build.program(Program::DepthCopy)?;
         let bind_group_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("depth copy"),
             entries: &[gbuffer_texture_entry(
@@ -34,11 +32,12 @@ impl DepthCopyPass {
             )],
         });
         let pipeline = fullscreen_pipeline(
-            pipelines,
+            build.pipelines,
             "depth copy",
             &shader,
             &bind_group_layout,
             DEPTH_COPY_FORMAT,
+            ("fs_main", &[]),
         )?;
         Ok(DepthCopyPass {
             pipeline,

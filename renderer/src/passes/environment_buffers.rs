@@ -269,7 +269,7 @@ impl EnvironmentBuffers {
     ) -> Result<()> {
         let device = pipelines.device();
         if self.prefiltered.is_none() {
-            let pass = IblPrefilterPass::new(pipelines, layout)?;
+            let pass = IblPrefilterPass::new(crate::passes::PassBuild { pipelines, layout })?;
             let built =
                 crate::gpu_faults::error_scoped(device, "prefiltering the environment", || {
                     pass.build(device, queue, profiler, &self.map)

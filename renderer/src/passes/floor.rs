@@ -9,13 +9,12 @@
 
 use crate::error::Result;
 use crate::gbuffer::{DEPTH_CLEAR, DEPTH_FORMAT, GbufferLayout, GbufferSlot};
+use crate::passes::PassBuild;
 use crate::passes::frame_resources::FrameResources;
-use crate::passes::fullscreen::fullscreen_pipeline_with_entry;
+use crate::passes::fullscreen::fullscreen_pipeline;
 use crate::passes::gbuffer_read::GbufferRead;
 use crate::passes::geometry::{gbuffer_colour_attachments, gbuffer_colour_targets};
-use crate::passes::{
-    begin_render_pass, checked, colour_attachment, create_shader, depth_attachment,
-};
+use crate::passes::{begin_render_pass, checked, colour_attachment, depth_attachment};
 use crate::pipelines::PipelineFactory;
 use crate::shaders::{Program, slots};
 use crate::targets::RenderTargets;
@@ -72,9 +71,12 @@ impl FloorPass {
         targets: &RenderTargets,
         frame: &FrameResources,
     ) -> Result<Self> {
-        let device = pipelines.device();
         let layout = targets.layout;
-        let shader = create_shader(device, Program::Floor, &layout)?;
+        let build = PassBuild {
+            pipelines,
+            layout: &layout,
+        };
+        let (device, shader) = build.program(Program::Floor)?;
         let write = checked(device, "floor write pipeline", || {
             let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
                 label: Some("floor write"),
@@ -114,13 +116,13 @@ impl FloorPass {
             label: Some("floor read"),
             entries: &inputs.layout_entries(),
         });
-        let read = fullscreen_pipeline_with_entry(
+        let read = fullscreen_pipeline(
             pipelines,
             "floor read",
             &shader,
             &bind_group_layout,
             layout.format(GbufferSlot::Final),
-            "fs_floor_read",
+            ("fs_floor_read", &[]),
         )?;
         let read_bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("floor read"),

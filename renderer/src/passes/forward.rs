@@ -18,19 +18,22 @@
 //! covered, which the quantization-error view reads; and depth).
 
 use crate::error::Result;
-use crate::gbuffer::{DEPTH_CLEAR, F32_STORAGE_FORMAT, GbufferLayout};
+use crate::gbuffer::{DEPTH_CLEAR, F32_STORAGE_FORMAT};
 use crate::gpu_scene::{GpuGeometry, GpuMaterials};
+use crate::passes::PassBuild;
+use crate::passes::buffer_binding;
 use crate::passes::frame_resources::FrameResources;
 use crate::passes::geometry::{draw_surfaces, surface_groups};
 use crate::passes::surface_pipelines::SurfacePipelines;
-use crate::passes::{begin_render_pass, cleared_colour, create_shader, depth_attachment};
-use crate::pipelines::PipelineFactory;
+use crate::passes::{begin_render_pass, cleared_colour, depth_attachment};
 use crate::shaders::{Program, slots};
 use crate::targets::ForwardTargets;
 
 /// The forward f32 reference pass.
 pub struct ForwardPass {
-    pipelines: SurfacePipelines,
+    /// One pipeline per texture set; the renderer prepares the scene\'s
+    /// sets ([`SurfacePipelines::prepare`]).
+    pub(crate) surfaces: SurfacePipelines,
     shading_layout: wgpu::BindGroupLayout,
     /// The lights and shading constants, and the [`FrameResources::generation`]
     /// it was built at.
@@ -39,13 +42,8 @@ pub struct ForwardPass {
 
 impl ForwardPass {
     /// Builds the pipeline on `frame`'s transform and material layouts.
-    pub fn new(
-        pipelines: &PipelineFactory<'_>,
-        layout: &GbufferLayout,
-        frame: &FrameResources,
-    ) -> Result<Self> {
-        let device = pipelines.device();
-        let shader = create_shader(device, Program::Forward, layout)?;
+    pub fn new(build: PassBuild<'_>, frame: &FrameResources) -> Result<Self> {
+        let (device, shader) = build.program(Program::Forward)?;
         let storage = crate::passes::storage_entry(
             slots::SHADING_BINDING_LIGHTS,
             wgpu::ShaderStages::FRAGMENT,
@@ -71,27 +69,17 @@ impl ForwardPass {
             blend: None,
             write_mask: wgpu::ColorWrites::ALL,
         });
-        let pipelines = SurfacePipelines::new(
-            pipelines,
-            ("forward", layout),
+        let surfaces = SurfacePipelines::new(
+            (build, "forward"),
             shader,
             &groups,
             ("fs_forward", vec![target.clone(), target]),
         )?;
         Ok(ForwardPass {
-            pipelines,
+            surfaces,
             shading_layout,
             shading: None,
         })
-    }
-
-    /// Builds the pipelines of `materials`' texture sets not built yet.
-    pub fn prepare(
-        &mut self,
-        pipelines: &PipelineFactory<'_>,
-        materials: &GpuMaterials,
-    ) -> Result<()> {
-        self.pipelines.prepare(pipelines, materials)
     }
 
     /// Clears `targets` and draws every object into them. `frame`'s
@@ -117,14 +105,8 @@ impl ForwardPass {
                 label: Some("forward shading"),
                 layout: &self.shading_layout,
                 entries: &[
-                    wgpu::BindGroupEntry {
-                        binding: slots::SHADING_BINDING_LIGHTS,
-                        resource: frame.lights().as_entire_binding(),
-                    },
-                    wgpu::BindGroupEntry {
-                        binding: slots::SHADING_BINDING_UNIFORM,
-                        resource: frame.shading().as_entire_binding(),
-                    },
+                    buffer_binding(slots::SHADING_BINDING_LIGHTS, frame.lights()),
+                    buffer_binding(slots::SHADING_BINDING_UNIFORM, frame.shading()),
                 ],
             });
             self.shading = Some((frame.generation(), bind_group));
@@ -153,10 +135,8 @@ impl ForwardPass {
         pass.set_bind_group(slots::FORWARD_GROUP_SHADING, shading, &[]);
         draw_surfaces(
             &mut pass,
-            &self.pipelines,
-            &frame.transforms,
-            geometry,
-            materials,
+            &self.surfaces,
+            (&frame.transforms, geometry, materials),
         );
     }
 }

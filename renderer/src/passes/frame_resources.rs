@@ -23,7 +23,7 @@ use crate::gbuffer::GbufferLayout;
 use crate::passes::brdf_tables::BrdfTables;
 use crate::passes::compute_fence::ComputeFence;
 use crate::passes::environment_buffers::EnvironmentBuffers;
-use crate::passes::{CONTROL_FLOW_CONSTANTS_USAGE, constants_entry, uniform_entry};
+use crate::passes::{CONTROL_FLOW_CONSTANTS_USAGE, buffer_binding, constants_entry, uniform_entry};
 use crate::pipelines::PipelineFactory;
 use crate::scene::SceneObject;
 use crate::shaders::slots;
@@ -89,6 +89,12 @@ pub struct TransformBindings {
 }
 
 impl TransformBindings {
+    /// Binds the frame and object groups every mesh pass reads.
+    pub fn bind_to(&self, pass: &mut wgpu::RenderPass<'_>) {
+        pass.set_bind_group(slots::GEOMETRY_GROUP_FRAME, &self.frame_bind_group, &[]);
+        pass.set_bind_group(slots::GEOMETRY_GROUP_OBJECT, &self.object_bind_group, &[]);
+    }
+
     fn new(device: &wgpu::Device, brdf_tables: &BrdfTables) -> Self {
         let vertex = wgpu::ShaderStages::VERTEX;
         // The BRDF's tables ride in the frame group for the forward pass's
@@ -114,10 +120,7 @@ impl TransformBindings {
             label: Some("frame"),
             layout: &frame_layout,
             entries: &[
-                wgpu::BindGroupEntry {
-                    binding: slots::FRAME_BINDING_UNIFORM,
-                    resource: frame_buffer.as_entire_binding(),
-                },
+                buffer_binding(slots::FRAME_BINDING_UNIFORM, &frame_buffer),
                 brdf_tables.bind_entry(),
             ],
         });
@@ -147,10 +150,7 @@ impl TransformBindings {
         let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("object table"),
             layout,
-            entries: &[wgpu::BindGroupEntry {
-                binding: slots::OBJECT_BINDING_TRANSFORMS,
-                resource: buffer.as_entire_binding(),
-            }],
+            entries: &[buffer_binding(slots::OBJECT_BINDING_TRANSFORMS, &buffer)],
         });
         (buffer, bind_group)
     }

@@ -9,46 +9,10 @@ use crate::passes::{begin_render_pass, checked, cleared_colour};
 use crate::pipelines::PipelineFactory;
 use crate::shaders::slots;
 
-/// A fullscreen-triangle pipeline (vertex `vs_fullscreen`, fragment `fs_main`).
+/// A fullscreen-triangle pipeline: vertex `vs_fullscreen`, fragment
+/// `fragment_entry` with its pipeline-overridable constants (`override` in
+/// WGSL) set to `constants`.
 pub fn fullscreen_pipeline(
-    pipelines: &PipelineFactory<'_>,
-    label: &str,
-    shader: &wgpu::ShaderModule,
-    bind_group_layout: &wgpu::BindGroupLayout,
-    target: wgpu::TextureFormat,
-) -> Result<wgpu::RenderPipeline> {
-    fullscreen_pipeline_with_entry(
-        pipelines,
-        label,
-        shader,
-        bind_group_layout,
-        target,
-        "fs_main",
-    )
-}
-
-/// [`fullscreen_pipeline`] with the fragment entry point `fragment_entry`.
-pub fn fullscreen_pipeline_with_entry(
-    pipelines: &PipelineFactory<'_>,
-    label: &str,
-    shader: &wgpu::ShaderModule,
-    bind_group_layout: &wgpu::BindGroupLayout,
-    target: wgpu::TextureFormat,
-    fragment_entry: &str,
-) -> Result<wgpu::RenderPipeline> {
-    fullscreen_pipeline_with_constants(
-        pipelines,
-        label,
-        shader,
-        bind_group_layout,
-        target,
-        (fragment_entry, &[]),
-    )
-}
-
-/// [`fullscreen_pipeline_with_entry`] with the fragment stage's
-/// pipeline-overridable constants (`override` in WGSL) set to `constants`.
-pub fn fullscreen_pipeline_with_constants(
     pipelines: &PipelineFactory<'_>,
     label: &str,
     shader: &wgpu::ShaderModule,

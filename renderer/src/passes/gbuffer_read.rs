@@ -5,6 +5,7 @@
 //! one [`GbufferRead`] and adds its entries to its own bind group.
 
 use crate::gbuffer::{GbufferLayout, GbufferSlot};
+use crate::passes::buffer_binding;
 use crate::passes::frame_resources::FrameResources;
 use crate::passes::{gbuffer_sample_type, gbuffer_texture_entry, uniform_entry};
 use crate::shaders::slots;
@@ -64,10 +65,10 @@ impl GbufferRead {
             binding: slots::GBUFFER_BINDING_DEPTH,
             resource: wgpu::BindingResource::TextureView(&targets.depth.1),
         });
-        entries.push(wgpu::BindGroupEntry {
-            binding: slots::GBUFFER_BINDING_RECONSTRUCT,
-            resource: frame.reconstruct_buffer().as_entire_binding(),
-        });
+        entries.push(buffer_binding(
+            slots::GBUFFER_BINDING_RECONSTRUCT,
+            frame.reconstruct_buffer(),
+        ));
         entries
     }
 }

@@ -7,10 +7,10 @@
 use crate::error::Result;
 use crate::gbuffer::{DEPTH_CLEAR, GbufferLayout, GbufferSlot};
 use crate::gpu_scene::{GpuGeometry, GpuMaterials};
+use crate::passes::PassBuild;
 use crate::passes::frame_resources::{FrameResources, TransformBindings};
 use crate::passes::surface_pipelines::SurfacePipelines;
 use crate::passes::{begin_render_pass, cleared_colour, create_shader, depth_attachment};
-use crate::pipelines::PipelineFactory;
 use crate::shaders::{Program, slots};
 use crate::targets::RenderTargets;
 
@@ -73,20 +73,9 @@ pub(crate) fn surface_groups(frame: &FrameResources) -> [Option<&wgpu::BindGroup
 pub(crate) fn draw_surfaces(
     pass: &mut wgpu::RenderPass<'_>,
     pipelines: &SurfacePipelines,
-    transforms: &TransformBindings,
-    geometry: &GpuGeometry,
-    materials: &GpuMaterials,
+    (transforms, geometry, materials): (&TransformBindings, &GpuGeometry, &GpuMaterials),
 ) -> u32 {
-    pass.set_bind_group(
-        slots::GEOMETRY_GROUP_FRAME,
-        &transforms.frame_bind_group,
-        &[],
-    );
-    pass.set_bind_group(
-        slots::GEOMETRY_GROUP_OBJECT,
-        &transforms.object_bind_group,
-        &[],
-    );
+    transforms.bind_to(pass);
     geometry.bind_streams(pass, true);
     let mut bound_texture_set = None;
     let mut bound_material = None;
@@ -118,35 +107,23 @@ pub(crate) fn draw_surfaces(
 
 /// The geometry pass.
 pub struct GeometryPass {
-    pipelines: SurfacePipelines,
+    /// One pipeline per texture set; the renderer prepares the scene\'s
+    /// sets ([`SurfacePipelines::prepare`]).
+    pub(crate) surfaces: SurfacePipelines,
 }
 
 impl GeometryPass {
     /// Builds the pipeline on `frame`'s transform and material layouts.
-    pub fn new(
-        pipelines: &PipelineFactory<'_>,
-        layout: &GbufferLayout,
-        frame: &FrameResources,
-    ) -> Result<Self> {
-        let device = pipelines.device();
-        let shader = create_shader(device, Program::Geometry, layout)?;
-        let pipelines = SurfacePipelines::new(
-            pipelines,
-            ("geometry", layout),
+    pub fn new(build: PassBuild<'_>, frame: &FrameResources) -> Result<Self> {
+        let shader = create_shader(build.device(), Program::Geometry, build.layout)?;
+        let targets = gbuffer_colour_targets(build.layout);
+        let surfaces = SurfacePipelines::new(
+            (build, "geometry"),
             shader,
             &surface_groups(frame),
-            ("fs_main", gbuffer_colour_targets(layout)),
+            ("fs_main", targets),
         )?;
-        Ok(GeometryPass { pipelines })
-    }
-
-    /// Builds the pipelines of `materials`' texture sets not built yet.
-    pub fn prepare(
-        &mut self,
-        pipelines: &PipelineFactory<'_>,
-        materials: &GpuMaterials,
-    ) -> Result<()> {
-        self.pipelines.prepare(pipelines, materials)
+        Ok(GeometryPass { surfaces })
     }
 
     /// Clears the g-buffer (material id 0 = background) and draws every
@@ -169,10 +146,8 @@ impl GeometryPass {
         );
         draw_surfaces(
             &mut pass,
-            &self.pipelines,
-            &frame.transforms,
-            geometry,
-            materials,
+            &self.surfaces,
+            (&frame.transforms, geometry, materials),
         )
     }
 

@@ -22,15 +22,16 @@ use crate::environment::prefilter::{
     IrradianceMap, PREFILTER_LEVELS, level_roughness, level_size, source_mips,
 };
 use crate::error::Result;
-use crate::gbuffer::GbufferLayout;
 use crate::pass_timing::{FramePass, PassProfiler};
-use crate::passes::fullscreen::fullscreen_pipeline_with_entry;
+use crate::passes::PassBuild;
+use crate::passes::buffer_binding;
+use crate::passes::fullscreen::fullscreen_pipeline;
 use crate::passes::{
-    begin_render_pass, cleared_colour, create_shader, filtering_sampler_entry,
-    sampled_texture_entry, uniform_entry,
+    begin_render_pass, cleared_colour, filtering_sampler_entry, sampled_texture_entry,
+    uniform_entry,
 };
-use crate::pipelines::PipelineFactory;
 use crate::shaders::Program;
+use crate::textures::{TextureSpec, texture_2d, write_mips};
 
 /// Format of the source pyramid and of the radiance chain (filterable on
 /// every backend).
@@ -85,42 +86,19 @@ pub(crate) fn upload_texture(
     label: &str,
     levels: &[(u32, u32, &[[f32; 4]])],
 ) -> wgpu::Texture {
-    let (width, height) = levels.first().map_or((1, 1), |l| (l.0, l.1));
-    let texture = device.create_texture(&wgpu::TextureDescriptor {
-        label: Some(label),
-        size: wgpu::Extent3d {
-            width,
-            height,
-            depth_or_array_layers: 1,
-        },
-        mip_level_count: levels.len().max(1) as u32,
-        sample_count: 1,
-        dimension: wgpu::TextureDimension::D2,
+    let spec = TextureSpec {
         format: PREFILTER_FORMAT,
+        size: levels.first().map_or((1, 1), |l| (l.0, l.1)),
+        mips: levels.len() as u32,
         usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
-        view_formats: &[],
-    });
-    for (level, (width, height, texels)) in levels.iter().enumerate() {
-        queue.write_texture(
-            wgpu::TexelCopyTextureInfo {
-                texture: &texture,
-                mip_level: level as u32,
-                origin: wgpu::Origin3d::ZERO,
-                aspect: wgpu::TextureAspect::All,
-            },
-            bytemuck::cast_slice(&f16_bits(texels)),
-            wgpu::TexelCopyBufferLayout {
-                offset: 0,
-                bytes_per_row: Some(8 * width),
-                rows_per_image: Some(*height),
-            },
-            wgpu::Extent3d {
-                width: *width,
-                height: *height,
-                depth_or_array_layers: 1,
-            },
-        );
-    }
+    };
+    let texture = texture_2d(device, label, spec);
+    let halves: Vec<Vec<u16>> = levels.iter().map(|(_, _, t)| f16_bits(t)).collect();
+    let bytes = levels
+        .iter()
+        .zip(&halves)
+        .map(|((w, h, _), bits)| (*w, *h, bytemuck::cast_slice::<u16, u8>(bits)));
+    write_mips(queue, &texture, 8, bytes);
     texture
 }
 
@@ -145,9 +123,8 @@ pub struct IblPrefilterPass {
 }
 
 impl IblPrefilterPass {
-    pub fn new(pipelines: &PipelineFactory<'_>, layout: &GbufferLayout) -> Result<Self> {
-        let device = pipelines.device();
-        let shader = create_shader(device, Program::IblPrefilter, layout)?;
+    pub fn new(build: PassBuild<'_>) -> Result<Self> {
+        let (device, shader) = build.program(Program::IblPrefilter)?;
         let bind_group_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("environment prefilter"),
             entries: &[
@@ -156,13 +133,13 @@ impl IblPrefilterPass {
                 uniform_entry(2, wgpu::ShaderStages::FRAGMENT, false),
             ],
         });
-        let pipeline = fullscreen_pipeline_with_entry(
-            pipelines,
+        let pipeline = fullscreen_pipeline(
+            build.pipelines,
             "environment prefilter",
             &shader,
             &bind_group_layout,
             PREFILTER_FORMAT,
-            "fs_prefilter",
+            ("fs_prefilter", &[]),
         )?;
         Ok(IblPrefilterPass {
             pipeline,
@@ -198,10 +175,7 @@ impl IblPrefilterPass {
                     binding: 1,
                     resource: wgpu::BindingResource::Sampler(sampler),
                 },
-                wgpu::BindGroupEntry {
-                    binding: 2,
-                    resource: buffer.as_entire_binding(),
-                },
+                buffer_binding(2, &buffer),
             ],
         });
         let target = chain.create_view(&wgpu::TextureViewDescriptor {
@@ -338,19 +312,11 @@ impl PrefilterLevelUniform {
 
 /// The prefiltered radiance chain: every level, each drawn into.
 fn chain_texture(device: &wgpu::Device) -> wgpu::Texture {
-    let (base_width, base_height) = level_size(0);
-    device.create_texture(&wgpu::TextureDescriptor {
-        label: Some("environment prefiltered radiance"),
-        size: wgpu::Extent3d {
-            width: base_width,
-            height: base_height,
-            depth_or_array_layers: 1,
-        },
-        mip_level_count: PREFILTER_LEVELS,
-        sample_count: 1,
-        dimension: wgpu::TextureDimension::D2,
+    let spec = TextureSpec {
         format: PREFILTER_FORMAT,
+        size: level_size(0),
+        mips: PREFILTER_LEVELS,
         usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::RENDER_ATTACHMENT,
-        view_formats: &[],
-    })
+    };
+    texture_2d(device, "environment prefiltered radiance", spec)
 }

@@ -9,13 +9,12 @@
 //! shared with WGSL are `environment/reference_constants.rs`.
 
 use crate::error::Result;
-use crate::gbuffer::GbufferLayout;
+use crate::passes::PassBuild;
 use crate::passes::brdf_tables::BrdfTables;
 use crate::passes::environment_buffers::{EnvironmentBuffers, ReferenceDispatch, workgroup_grid};
 use crate::passes::frame_resources::FrameResources;
 use crate::passes::gbuffer_read::GbufferRead;
-use crate::passes::{checked, create_shader, storage_entry};
-use crate::pipelines::PipelineFactory;
+use crate::passes::{checked, storage_entry};
 use crate::shaders::{Program, slots};
 use crate::targets::RenderTargets;
 
@@ -28,11 +27,10 @@ pub struct IblReferencePass {
 }
 
 impl IblReferencePass {
-    pub fn new(pipelines: &PipelineFactory<'_>, layout: &GbufferLayout) -> Result<Self> {
-        let device = pipelines.device();
-        let shader = create_shader(device, Program::IblReference, layout)?;
+    pub fn new(build: PassBuild<'_>) -> Result<Self> {
+        let (device, shader) = build.program(Program::IblReference)?;
         let compute = wgpu::ShaderStages::COMPUTE;
-        let gbuffer = GbufferRead::new(layout);
+        let gbuffer = GbufferRead::new(build.layout);
         let mut entries = gbuffer.layout_entries();
         for entry in &mut entries {
             entry.visibility = compute;
@@ -52,20 +50,14 @@ impl IblReferencePass {
             entries: &entries,
         });
         let pipeline = checked(device, "environment reference", || {
-            let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-                label: Some("environment reference"),
-                bind_group_layouts: &[Some(&bind_group_layout)],
-                immediate_size: 0,
-            });
-            pipelines.compute(&wgpu::ComputePipelineDescriptor {
-                label: Some("environment reference"),
-                layout: Some(&pipeline_layout),
-                module: &shader,
-                entry_point: Some("ibl_main"),
-                compilation_options: Default::default(),
-                cache: None,
-            })
+            build.pipelines.compute_entry(
+                "environment reference",
+                &bind_group_layout,
+                (&shader, "ibl_main"),
+                &[],
+            )
         })?;
+
         Ok(IblReferencePass {
             gbuffer,
             pipeline,

@@ -19,10 +19,11 @@
 //! exact whatever the scene.
 
 use crate::error::Result;
-use crate::gbuffer::GbufferLayout;
+use crate::passes::PassBuild;
+use crate::passes::buffer_binding;
 use crate::passes::frame_resources::FrameResources;
 use crate::passes::{
-    checked, constants_entry, create_shader, gbuffer_texture_entry, storage_entry, uniform_entry,
+    checked, constants_entry, gbuffer_texture_entry, storage_entry, uniform_entry,
 };
 use crate::pipelines::PipelineFactory;
 use crate::scene::Culling;
@@ -87,7 +88,6 @@ pub fn tile_capacity(tiled: bool, light_count: usize) -> u32 {
 
 pub struct LightCullingPass {
     shader: wgpu::ShaderModule,
-    pipeline_layout: wgpu::PipelineLayout,
     /// By [`TileCulling::index`]; the bounds' built with the pass.
     pipelines: [Option<wgpu::ComputePipeline>; TileCulling::ALL.len()],
     bind_group_layout: wgpu::BindGroupLayout,
@@ -95,9 +95,8 @@ pub struct LightCullingPass {
 }
 
 impl LightCullingPass {
-    pub fn new(pipelines: &PipelineFactory<'_>, layout: &GbufferLayout) -> Result<Self> {
-        let device = pipelines.device();
-        let shader = create_shader(device, Program::LightCulling, layout)?;
+    pub fn new(build: PassBuild<'_>) -> Result<Self> {
+        let (device, shader) = build.program(Program::LightCulling)?;
         let compute = wgpu::ShaderStages::COMPUTE;
         let storage = |binding, read_only| storage_entry(binding, compute, read_only);
         let mut depth = gbuffer_texture_entry(
@@ -116,19 +115,13 @@ impl LightCullingPass {
                 storage(slots::CULLING_BINDING_TILE_LIGHTS, false),
             ],
         });
-        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-            label: Some("light culling"),
-            bind_group_layouts: &[Some(&bind_group_layout)],
-            immediate_size: 0,
-        });
         let mut pass = LightCullingPass {
             shader,
-            pipeline_layout,
             pipelines: Default::default(),
             bind_group_layout,
             bind_group: None,
         };
-        pass.prepare(pipelines, TileCulling::Bounds)?;
+        pass.prepare(build.pipelines, TileCulling::Bounds)?;
         Ok(pass)
     }
 
@@ -140,17 +133,12 @@ impl LightCullingPass {
         let device = pipelines.device();
         let constants = [("CULLING_DEPTH_MASK", f64::from(u8::from(mode.depth_mask())))];
         let pipeline = checked(device, "light culling", || {
-            pipelines.compute(&wgpu::ComputePipelineDescriptor {
-                label: Some("light culling"),
-                layout: Some(&self.pipeline_layout),
-                module: &self.shader,
-                entry_point: Some("cs_main"),
-                compilation_options: wgpu::PipelineCompilationOptions {
-                    constants: &constants,
-                    ..Default::default()
-                },
-                cache: None,
-            })
+            pipelines.compute_entry(
+                "light culling",
+                &self.bind_group_layout,
+                (&self.shader, "cs_main"),
+                &constants,
+            )
         })?;
         self.pipelines[mode.index()] = Some(pipeline);
         Ok(())
@@ -167,22 +155,13 @@ impl LightCullingPass {
                     binding: slots::CULLING_BINDING_DEPTH,
                     resource: wgpu::BindingResource::TextureView(&targets.depth.1),
                 },
-                wgpu::BindGroupEntry {
-                    binding: slots::CULLING_BINDING_LIGHTS,
-                    resource: frame.lights().as_entire_binding(),
-                },
-                wgpu::BindGroupEntry {
-                    binding: slots::CULLING_BINDING_SHADING,
-                    resource: frame.shading().as_entire_binding(),
-                },
-                wgpu::BindGroupEntry {
-                    binding: slots::CULLING_BINDING_RECONSTRUCT,
-                    resource: frame.reconstruct_buffer().as_entire_binding(),
-                },
-                wgpu::BindGroupEntry {
-                    binding: slots::CULLING_BINDING_TILE_LIGHTS,
-                    resource: frame.tile_lights().as_entire_binding(),
-                },
+                buffer_binding(slots::CULLING_BINDING_LIGHTS, frame.lights()),
+                buffer_binding(slots::CULLING_BINDING_SHADING, frame.shading()),
+                buffer_binding(
+                    slots::CULLING_BINDING_RECONSTRUCT,
+                    frame.reconstruct_buffer(),
+                ),
+                buffer_binding(slots::CULLING_BINDING_TILE_LIGHTS, frame.tile_lights()),
             ],
         }));
     }

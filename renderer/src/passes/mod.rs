@@ -29,7 +29,31 @@ pub(crate) mod fault_injection;
 use crate::error::Result;
 use crate::gbuffer::{GbufferLayout, GbufferSlot};
 use crate::gpu_faults::error_scoped;
+use crate::pipelines::PipelineFactory;
 use crate::shaders::Program;
+use wgpu::{BindGroupLayoutEntry as LayoutEntry, BufferBindingType, ShaderStages};
+
+/// What every pass is built from: the factory that creates (and counts)
+/// its pipelines, and the g-buffer layout its programs are compiled for.
+#[derive(Clone, Copy)]
+pub struct PassBuild<'a> {
+    pub pipelines: &'a PipelineFactory<'a>,
+    pub layout: &'a GbufferLayout,
+}
+
+impl<'a> PassBuild<'a> {
+    pub fn device(&self) -> &'a wgpu::Device {
+        self.pipelines.device()
+    }
+
+    /// The device, and `program` compiled for this layout ([`create_shader`]).
+    pub fn program(&self, program: Program) -> Result<(&'a wgpu::Device, wgpu::ShaderModule)> {
+        Ok((
+            self.device(),
+            create_shader(self.device(), program, self.layout)?,
+        ))
+    }
+}
 
 /// Compiles one WGSL program inside error scopes
 /// ([`crate::gpu_faults::error_scoped`]), turning a rejected shader into a
@@ -121,38 +145,43 @@ pub fn gbuffer_sample_type(layout: &GbufferLayout, slot: GbufferSlot) -> wgpu::T
 }
 
 /// A storage-buffer layout entry.
-pub fn storage_entry(
+pub fn storage_entry(binding: u32, stages: ShaderStages, read_only: bool) -> LayoutEntry {
+    buffer_layout_entry(
+        binding,
+        stages,
+        BufferBindingType::Storage { read_only },
+        false,
+    )
+}
+
+/// A uniform-buffer layout entry (`dynamic`: with a dynamic offset).
+pub fn uniform_entry(binding: u32, stages: ShaderStages, dynamic: bool) -> LayoutEntry {
+    buffer_layout_entry(binding, stages, BufferBindingType::Uniform, dynamic)
+}
+
+fn buffer_layout_entry(
     binding: u32,
-    visibility: wgpu::ShaderStages,
-    read_only: bool,
-) -> wgpu::BindGroupLayoutEntry {
-    wgpu::BindGroupLayoutEntry {
+    visibility: ShaderStages,
+    ty: BufferBindingType,
+    has_dynamic_offset: bool,
+) -> LayoutEntry {
+    LayoutEntry {
         binding,
         visibility,
         ty: wgpu::BindingType::Buffer {
-            ty: wgpu::BufferBindingType::Storage { read_only },
-            has_dynamic_offset: false,
+            ty,
+            has_dynamic_offset,
             min_binding_size: None,
         },
         count: None,
     }
 }
 
-/// A uniform-buffer layout entry.
-pub fn uniform_entry(
-    binding: u32,
-    visibility: wgpu::ShaderStages,
-    dynamic: bool,
-) -> wgpu::BindGroupLayoutEntry {
-    wgpu::BindGroupLayoutEntry {
+/// The bind-group entry of the whole of `buffer` at `binding`.
+pub fn buffer_binding(binding: u32, buffer: &wgpu::Buffer) -> wgpu::BindGroupEntry<'_> {
+    wgpu::BindGroupEntry {
         binding,
-        visibility,
-        ty: wgpu::BindingType::Buffer {
-            ty: wgpu::BufferBindingType::Uniform,
-            has_dynamic_offset: dynamic,
-            min_binding_size: None,
-        },
-        count: None,
+        resource: buffer.as_entire_binding(),
     }
 }
 

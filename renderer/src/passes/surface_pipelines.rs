@@ -15,6 +15,7 @@
 use crate::error::Result;
 use crate::gbuffer::{DEPTH_COMPARE, DEPTH_FORMAT, GbufferLayout};
 use crate::gpu_scene::GpuMaterials;
+use crate::passes::PassBuild;
 use crate::passes::checked;
 use crate::pipelines::PipelineFactory;
 use crate::scene::Material;
@@ -61,13 +62,12 @@ impl SurfacePipelines {
     /// `targets`. Builds the untextured set's pipeline now, so a shader the
     /// adapter rejects fails here, with its layout.
     pub(crate) fn new(
-        pipelines: &PipelineFactory<'_>,
-        (label, layout): (&'static str, &GbufferLayout),
+        (build, label): (PassBuild<'_>, &'static str),
         shader: wgpu::ShaderModule,
         groups: &[Option<&wgpu::BindGroupLayout>],
         (fragment_entry, targets): (&'static str, Vec<Option<wgpu::ColorTargetState>>),
     ) -> Result<Self> {
-        let device = pipelines.device();
+        let device = build.device();
         let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some(label),
             bind_group_layouts: groups,
@@ -75,14 +75,14 @@ impl SurfacePipelines {
         });
         let mut surface = SurfacePipelines {
             label,
-            layout: *layout,
+            layout: *build.layout,
             shader,
             pipeline_layout,
             fragment_entry,
             targets,
             by_texture_set: Default::default(),
         };
-        surface.ensure(pipelines, 0)?;
+        surface.ensure(build.pipelines, 0)?;
         Ok(surface)
     }
 

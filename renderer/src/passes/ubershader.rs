@@ -8,15 +8,16 @@
 
 use crate::error::Result;
 use crate::gbuffer::{EnvironmentLighting, GbufferLayout, GbufferSlot};
+use crate::passes::PassBuild;
 use crate::passes::brdf_tables::BrdfTables;
+use crate::passes::buffer_binding;
 use crate::passes::environment_buffers::EnvironmentBuffers;
 use crate::passes::frame_resources::FrameResources;
-use crate::passes::fullscreen::{draw_fullscreen, fullscreen_pipeline_with_entry};
+use crate::passes::fullscreen::{draw_fullscreen, fullscreen_pipeline};
 use crate::passes::gbuffer_read::GbufferRead;
 use crate::passes::{
-    constants_entry, create_shader, filtering_sampler_entry, sampled_texture_entry, storage_entry,
+    constants_entry, filtering_sampler_entry, sampled_texture_entry, storage_entry,
 };
-use crate::pipelines::PipelineFactory;
 use crate::shaders::{Program, environment_variant, slots};
 use crate::targets::RenderTargets;
 
@@ -52,11 +53,10 @@ fn program_and_entry(layout: &GbufferLayout) -> (Program, &'static str) {
 }
 
 impl UbershaderPass {
-    pub fn new(pipelines: &PipelineFactory<'_>, layout: &GbufferLayout) -> Result<Self> {
-        let device = pipelines.device();
-        let (program, entry) = program_and_entry(layout);
-        let shader = create_shader(device, program, layout)?;
-        let gbuffer = GbufferRead::new(layout);
+    pub fn new(build: PassBuild<'_>) -> Result<Self> {
+        let (program, entry) = program_and_entry(build.layout);
+        let (device, shader) = build.program(program)?;
+        let gbuffer = GbufferRead::new(build.layout);
         let mut entries = gbuffer.layout_entries();
         entries.push(storage_entry(
             slots::SHADING_BINDING_LIGHTS,
@@ -74,14 +74,14 @@ impl UbershaderPass {
         ));
         let fragment = wgpu::ShaderStages::FRAGMENT;
         entries.push(BrdfTables::layout_entry(fragment));
-        if layout.environment.reference() {
+        if build.layout.environment.reference() {
             entries.push(storage_entry(
                 slots::IBL_BINDING_ACCUMULATION,
                 fragment,
                 true,
             ));
         }
-        if layout.environment.prefiltered() {
+        if build.layout.environment.prefiltered() {
             for binding in [
                 slots::IBL_BINDING_ENVIRONMENT,
                 slots::IBL_BINDING_TEXELS,
@@ -96,7 +96,7 @@ impl UbershaderPass {
                 slots::IBL_BINDING_PREFILTERED_SAMPLER,
             ));
         }
-        if layout.environment.filtered() {
+        if build.layout.environment.filtered() {
             entries.push(sampled_texture_entry(slots::IBL_BINDING_FILTERED_SOURCE));
             entries.push(storage_entry(slots::IBL_BINDING_FILTERED, fragment, true));
         }
@@ -104,17 +104,17 @@ impl UbershaderPass {
             label: Some("ubershader"),
             entries: &entries,
         });
-        let pipeline = fullscreen_pipeline_with_entry(
-            pipelines,
+        let pipeline = fullscreen_pipeline(
+            build.pipelines,
             "ubershader",
             &shader,
             &bind_group_layout,
-            layout.format(GbufferSlot::Final),
-            entry,
+            build.layout.format(GbufferSlot::Final),
+            (entry, &[]),
         )?;
         Ok(UbershaderPass {
             gbuffer,
-            environment: layout.environment,
+            environment: build.layout.environment,
             pipeline,
             bind_group_layout,
             bind_group: None,
@@ -142,18 +142,18 @@ impl UbershaderPass {
             };
             entries.extend(bound);
         }
-        entries.push(wgpu::BindGroupEntry {
-            binding: slots::SHADING_BINDING_LIGHTS,
-            resource: frame.lights().as_entire_binding(),
-        });
-        entries.push(wgpu::BindGroupEntry {
-            binding: slots::SHADING_BINDING_UNIFORM,
-            resource: frame.shading().as_entire_binding(),
-        });
-        entries.push(wgpu::BindGroupEntry {
-            binding: slots::SHADING_BINDING_TILE_LIGHTS,
-            resource: frame.tile_lights().as_entire_binding(),
-        });
+        entries.push(buffer_binding(
+            slots::SHADING_BINDING_LIGHTS,
+            frame.lights(),
+        ));
+        entries.push(buffer_binding(
+            slots::SHADING_BINDING_UNIFORM,
+            frame.shading(),
+        ));
+        entries.push(buffer_binding(
+            slots::SHADING_BINDING_TILE_LIGHTS,
+            frame.tile_lights(),
+        ));
         self.bind_group = Some(device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("ubershader"),
             layout: &self.bind_group_layout,

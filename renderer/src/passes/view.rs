@@ -11,15 +11,18 @@
 //! pixel (docs/performance-floor.md).
 
 use crate::error::Result;
-use crate::gbuffer::{F32_STORAGE_FORMAT, GbufferLayout, GbufferSlot, OUTPUT_FORMAT};
+use crate::gbuffer::{F32_STORAGE_FORMAT, GbufferSlot, OUTPUT_FORMAT};
+use crate::passes::PassBuild;
+use crate::passes::buffer_binding;
 use crate::passes::frame_resources::FrameResources;
-use crate::passes::fullscreen::{draw_fullscreen, fullscreen_pipeline_with_constants};
+use crate::passes::fullscreen::{draw_fullscreen, fullscreen_pipeline};
 use crate::passes::gbuffer_read::GbufferRead;
-use crate::passes::{constants_entry, create_shader, gbuffer_sample_type, gbuffer_texture_entry};
+use crate::passes::{constants_entry, gbuffer_sample_type, gbuffer_texture_entry};
 use crate::pipelines::PipelineFactory;
 use crate::scene::ViewMode;
 use crate::shaders::{Program, slots, view_mode_number};
 use crate::targets::RenderTargets;
+use crate::textures::{TextureSpec, texture_2d};
 
 /// The slots the view pass binds itself (the rest come from [`GbufferRead`]).
 const OWN_SLOTS: [GbufferSlot; 2] = [GbufferSlot::Silhouette, GbufferSlot::Final];
@@ -41,19 +44,14 @@ pub struct ViewPass {
 impl ViewPass {
     /// The pass for `layout`, with `mode`'s pipeline built (so a layout
     /// whose view pipeline fails fails as a whole).
-    pub fn new(
-        pipelines: &PipelineFactory<'_>,
-        layout: &GbufferLayout,
-        mode: ViewMode,
-    ) -> Result<Self> {
-        let device = pipelines.device();
-        let shader = create_shader(device, Program::View, layout)?;
-        let gbuffer = GbufferRead::new(layout);
+    pub fn new(build: PassBuild<'_>, mode: ViewMode) -> Result<Self> {
+        let (device, shader) = build.program(Program::View)?;
+        let gbuffer = GbufferRead::new(build.layout);
         let mut entries = gbuffer.layout_entries();
         entries.extend(
             OWN_SLOTS
                 .iter()
-                .map(|s| gbuffer_texture_entry(s.index(), gbuffer_sample_type(layout, *s))),
+                .map(|s| gbuffer_texture_entry(s.index(), gbuffer_sample_type(build.layout, *s))),
         );
         entries.push(constants_entry(
             slots::VIEW_BINDING_UNIFORM,
@@ -67,20 +65,13 @@ impl ViewPass {
             label: Some("view"),
             entries: &entries,
         });
-        let texture = device.create_texture(&wgpu::TextureDescriptor {
-            label: Some("view reference normal placeholder"),
-            size: wgpu::Extent3d {
-                width: 1,
-                height: 1,
-                depth_or_array_layers: 1,
-            },
-            mip_level_count: 1,
-            sample_count: 1,
-            dimension: wgpu::TextureDimension::D2,
+        let spec = TextureSpec {
             format: F32_STORAGE_FORMAT,
+            size: (1, 1),
+            mips: 1,
             usage: wgpu::TextureUsages::TEXTURE_BINDING,
-            view_formats: &[],
-        });
+        };
+        let texture = texture_2d(device, "view reference normal placeholder", spec);
         let view = texture.create_view(&wgpu::TextureViewDescriptor::default());
         let mut pass = ViewPass {
             gbuffer,
@@ -91,7 +82,7 @@ impl ViewPass {
             bind_group: None,
             placeholder: (texture, view),
         };
-        pass.set_mode(pipelines, mode)?;
+        pass.set_mode(build.pipelines, mode)?;
         Ok(pass)
     }
 
@@ -106,10 +97,10 @@ impl ViewPass {
             binding: s.index(),
             resource: wgpu::BindingResource::TextureView(targets.view(*s)),
         }));
-        entries.push(wgpu::BindGroupEntry {
-            binding: slots::VIEW_BINDING_UNIFORM,
-            resource: frame.view_uniform().as_entire_binding(),
-        });
+        entries.push(buffer_binding(
+            slots::VIEW_BINDING_UNIFORM,
+            frame.view_uniform(),
+        ));
         entries.push(wgpu::BindGroupEntry {
             binding: slots::VIEW_BINDING_REFERENCE_NORMAL,
             resource: wgpu::BindingResource::TextureView(reference.unwrap_or(&self.placeholder.1)),
@@ -125,7 +116,7 @@ impl ViewPass {
     /// first frame (through `pipelines`, which counts it).
     pub fn set_mode(&mut self, pipelines: &PipelineFactory<'_>, mode: ViewMode) -> Result<()> {
         if !self.pipelines.iter().any(|(built, _)| *built == mode) {
-            let pipeline = fullscreen_pipeline_with_constants(
+            let pipeline = fullscreen_pipeline(
                 pipelines,
                 "view",
                 &self.shader,

@@ -5,13 +5,11 @@
 //! POLYGON_MODE_LINE.
 
 use crate::error::Result;
-use crate::gbuffer::{DEPTH_FORMAT, GbufferLayout, OUTPUT_FORMAT};
+use crate::gbuffer::{DEPTH_FORMAT, OUTPUT_FORMAT};
 use crate::gpu_scene::GpuGeometry;
+use crate::passes::PassBuild;
 use crate::passes::frame_resources::FrameResources;
-use crate::passes::{
-    begin_render_pass, checked, colour_attachment, create_shader, depth_attachment,
-};
-use crate::pipelines::PipelineFactory;
+use crate::passes::{begin_render_pass, checked, colour_attachment, depth_attachment};
 use crate::shaders::{Program, slots};
 use crate::targets::RenderTargets;
 use crate::vertex_streams::vertex_layouts;
@@ -21,14 +19,9 @@ pub struct WireframePass {
 }
 
 impl WireframePass {
-    pub fn new(
-        pipelines: &PipelineFactory<'_>,
-        layout: &GbufferLayout,
-        frame: &FrameResources,
-    ) -> Result<Self> {
+    pub fn new(build: PassBuild<'_>, frame: &FrameResources) -> Result<Self> {
         let transforms = &frame.transforms;
-        let device = pipelines.device();
-        let shader = create_shader(device, Program::Wireframe, layout)?;
+        let (device, shader) = build.program(Program::Wireframe)?;
         let mut groups: [Option<&wgpu::BindGroupLayout>; 2] = [None; 2];
         groups[slots::GEOMETRY_GROUP_FRAME as usize] = Some(&transforms.frame_layout);
         groups[slots::GEOMETRY_GROUP_OBJECT as usize] = Some(&transforms.object_layout);
@@ -38,14 +31,14 @@ impl WireframePass {
                 bind_group_layouts: &groups,
                 immediate_size: 0,
             });
-            pipelines.render(&wgpu::RenderPipelineDescriptor {
+            build.pipelines.render(&wgpu::RenderPipelineDescriptor {
                 label: Some("wireframe"),
                 layout: Some(&pipeline_layout),
                 vertex: wgpu::VertexState {
                     module: &shader,
                     entry_point: Some("vs_main"),
                     compilation_options: Default::default(),
-                    buffers: &vertex_layouts(layout, false),
+                    buffers: &vertex_layouts(build.layout, false),
                 },
                 primitive: wgpu::PrimitiveState {
                     topology: wgpu::PrimitiveTopology::LineList,
@@ -92,16 +85,7 @@ impl WireframePass {
         );
         let transforms = &frame.transforms;
         pass.set_pipeline(&self.pipeline);
-        pass.set_bind_group(
-            slots::GEOMETRY_GROUP_FRAME,
-            &transforms.frame_bind_group,
-            &[],
-        );
-        pass.set_bind_group(
-            slots::GEOMETRY_GROUP_OBJECT,
-            &transforms.object_bind_group,
-            &[],
-        );
+        transforms.bind_to(&mut pass);
         geometry.bind_streams(&mut pass, false);
         for draw in &geometry.plan.edges {
             geometry.draw(&mut pass, draw);

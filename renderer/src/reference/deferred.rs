@@ -208,6 +208,23 @@ pub fn surface_brdf_params(s: &Surface) -> BrdfParams {
     brdf_params_at(model, s.diffuse, s.specular, scalars, variant_bit)
 }
 
+/// What [`shade`] reads of a scene besides the surface: the eye-space
+/// lights of one camera, the ambient and the background radiance (none
+/// and black by default: a renderer without a scene).
+#[derive(Clone, Debug, Default)]
+pub struct SceneLighting {
+    pub lights: Vec<GpuLight>,
+    pub ambient: [f32; 3],
+    pub background: [f32; 3],
+}
+
+impl SceneLighting {
+    /// [`shade`] of `s` under this lighting.
+    pub fn shade(&self, s: &Surface) -> DVec3 {
+        shade(s, &self.lights, self.ambient, self.background)
+    }
+}
+
 /// Mirror of `fs_main` of the ubershader: the final linear radiance.
 pub fn shade(s: &Surface, lights: &[GpuLight], ambient: [f32; 3], background: [f32; 3]) -> DVec3 {
     let rgb = |c: [f32; 3]| DVec3::new(c[0].into(), c[1].into(), c[2].into());

@@ -1,26 +1,14 @@
-//! Test helpers shared by the reference and GPU tests: a small deterministic
-//! RNG (SplitMix64) and random directions and frames.
+//! Test helpers shared by the reference and GPU tests: random
+//! directions and frames drawn from the workspace's SplitMix64.
 
 use glam::DVec3;
 
-/// SplitMix64 (Steele, Lea & Flood 2014): tiny, fast, and the same sequence
-/// on every machine, so a failing case can be replayed by its seed.
-pub(crate) struct SplitMix64(pub(crate) u64);
+use crate::scene::{MaterialModel, WardVariant};
 
+pub(crate) use crate::random::SplitMix64;
+
+/// Random directions and frames, for the reference and GPU tests.
 impl SplitMix64 {
-    pub(crate) fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-
-    /// Uniform in [0, 1), 53 random bits.
-    pub(crate) fn unit(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
-    }
-
     /// Uniform in [lo, hi).
     pub(crate) fn range(&mut self, lo: f64, hi: f64) -> f64 {
         lo + (hi - lo) * self.unit()
@@ -54,4 +42,22 @@ impl SplitMix64 {
         let t = t0 * angle.cos() + b0 * angle.sin();
         (n, t, n.cross(t))
     }
+}
+
+/// A unit vector with cosine `c` to +z and azimuth `phi`.
+pub(crate) fn dir(c: f64, phi: f64) -> DVec3 {
+    let s = (1.0 - c * c).max(0.0).sqrt();
+    DVec3::new(s * phi.cos(), s * phi.sin(), c)
+}
+
+/// Every (model, Ward variant) pair; the variant only matters to the Wards.
+pub(crate) fn all_variants() -> Vec<(MaterialModel, WardVariant)> {
+    let mut out = Vec::new();
+    for model in MaterialModel::ALL {
+        out.push((model, WardVariant::Ward1992));
+        if model.spec().ward_variant {
+            out.push((model, WardVariant::Bounded));
+        }
+    }
+    out
 }

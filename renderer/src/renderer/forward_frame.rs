@@ -4,12 +4,14 @@
 
 use super::Renderer;
 use crate::error::{RendererError, Result};
+use crate::gbuffer::{GbufferLayout, GbufferSlot};
+use crate::passes::PassBuild;
 use crate::passes::forward::ForwardPass;
 use crate::pipelines::PipelineFactory;
-use crate::readback::{ReadbackImage, read_texture};
+use crate::readback::{GbufferReadback, RadianceImage, read_texture};
 
 use super::readback::Readback;
-use crate::scene::{Culling, OrbitCamera};
+use crate::scene::{Culling, OrbitCamera, Precision};
 
 impl Renderer {
     /// Builds the forward pass on first use (its pipeline counts then) and
@@ -18,7 +20,11 @@ impl Renderer {
         self.targets.ensure_forward(&self.gpu.device);
         if self.passes.forward.is_none() {
             let pipelines = PipelineFactory::new(&self.gpu.device);
-            let forward = ForwardPass::new(&pipelines, &self.passes.layout, &self.frame);
+            let build = PassBuild {
+                pipelines: &pipelines,
+                layout: &self.passes.layout,
+            };
+            let forward = ForwardPass::new(build, &self.frame);
             self.stats.pipeline_creations += pipelines.created();
             self.passes.forward = Some(forward?);
         }
@@ -72,17 +78,27 @@ impl Renderer {
 }
 
 impl Readback<'_> {
-    /// Reads back the last forward reference frame's radiance
-    /// ([`Renderer::render_forward`]).
-    pub fn forward(&self) -> Result<ReadbackImage> {
+    /// Reads back the last forward reference frame's linear radiance
+    /// ([`Renderer::render_forward`]) as f32 RGBA.
+    pub fn forward(&self) -> Result<RadianceImage> {
         let r = self.renderer();
-        match &r.targets.forward {
-            Some(targets) => r.checked_read("reading back the forward reference", || {
-                read_texture(&r.gpu.device, &r.gpu.queue, &targets.colour.0)
-            }),
-            None => Err(RendererError::InvalidParameter(
+        let Some(targets) = &r.targets.forward else {
+            return Err(RendererError::InvalidParameter(
                 "no forward reference frame was rendered".into(),
-            )),
-        }
+            ));
+        };
+        let image = r.checked_read("reading back the forward reference", || {
+            read_texture(&r.gpu.device, &r.gpu.queue, &targets.colour.0)
+        })?;
+        let rgba = GbufferReadback::texels(
+            &GbufferLayout::classic(Precision::F32),
+            GbufferSlot::Final,
+            &image,
+        )?;
+        Ok(RadianceImage {
+            width: image.width,
+            height: image.height,
+            rgba,
+        })
     }
 }

@@ -188,9 +188,10 @@ impl Renderer {
         let built = self
             .passes
             .geometry
+            .surfaces
             .prepare(&pipelines, &scene.materials)
             .and_then(|()| match &mut self.passes.forward {
-                Some(forward) => forward.prepare(&pipelines, &scene.materials),
+                Some(forward) => forward.surfaces.prepare(&pipelines, &scene.materials),
                 None => Ok(()),
             });
         self.stats.pipeline_creations += pipelines.created();

@@ -9,6 +9,7 @@
 //! the ubershader, and the view pass compares its normals.
 
 use crate::pipelines::PipelineFactory;
+use crate::reference::deferred::SceneLighting;
 
 use crate::error::{RendererError, Result};
 use crate::gbuffer::{GbufferLayout, ModelSet};
@@ -120,6 +121,15 @@ impl UploadedScene {
     /// Ambient and background radiance.
     pub fn ambient_and_background(&self) -> ([f32; 3], [f32; 3]) {
         (self.ambient, self.background)
+    }
+
+    /// What the CPU reference shades a frame from `camera` with.
+    pub fn lighting(&self, camera: &OrbitCamera) -> SceneLighting {
+        SceneLighting {
+            lights: self.eye_space_lights(camera),
+            ambient: self.ambient,
+            background: self.background,
+        }
     }
 }
 

@@ -4,6 +4,7 @@
 
 use crate::error::Result;
 use crate::gbuffer::GbufferLayout;
+use crate::passes::PassBuild;
 use crate::passes::depth_copy::DepthCopyPass;
 use crate::passes::environment_buffers::EnvironmentBuffers;
 use crate::passes::forward::ForwardPass;
@@ -71,18 +72,22 @@ impl Passes {
         frame: &FrameResources,
     ) -> Result<Self> {
         let device = pipelines.device();
-        let geometry = GeometryPass::new(pipelines, &layout, frame)?;
-        let ubershader = UbershaderPass::new(pipelines, &layout)?;
-        let view = ViewPass::new(pipelines, &layout, mode)?;
-        let wireframe = WireframePass::new(pipelines, &layout, frame)?;
-        let light_culling = LightCullingPass::new(pipelines, &layout)?;
+        let build = PassBuild {
+            pipelines,
+            layout: &layout,
+        };
+        let geometry = GeometryPass::new(build, frame)?;
+        let ubershader = UbershaderPass::new(build)?;
+        let view = ViewPass::new(build, mode)?;
+        let wireframe = WireframePass::new(build, frame)?;
+        let light_culling = LightCullingPass::new(build)?;
         let ibl = if layout.environment.reference() {
-            Some(IblReferencePass::new(pipelines, &layout)?)
+            Some(IblReferencePass::new(build)?)
         } else {
             None
         };
         let depth_copy = if layout.position_from_depth() {
-            Some(DepthCopyPass::new(pipelines, &layout)?)
+            Some(DepthCopyPass::new(build)?)
         } else {
             None
         };

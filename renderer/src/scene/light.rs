@@ -1,6 +1,7 @@
 //! Point lights with finite range (DESIGN.md §3.4), and the seeded random
 //! light cloud of the `many-lights` scene.
 
+use crate::random::SplitMix64;
 use glam::Vec3;
 use serde::{Deserialize, Serialize};
 
@@ -65,25 +66,6 @@ impl Default for LightCloud {
             light_range: 2.5,
             light_intensity: 2.0,
         }
-    }
-}
-
-/// SplitMix64: a tiny, well-known deterministic generator, so a seed gives
-/// the same cloud on every machine.
-struct SplitMix64(u64);
-
-impl SplitMix64 {
-    fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-
-    /// Uniform in [0, 1).
-    fn next_f32(&mut self) -> f32 {
-        (self.next_u64() >> 40) as f32 / (1u64 << 24) as f32
     }
 }
 

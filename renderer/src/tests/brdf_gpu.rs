@@ -106,6 +106,25 @@ fn cpu_evaluation_normalizes_directions() {
     assert_eq!(a[2], [0.0; 3], "a NaN l lights nothing");
 }
 
+/// Fails, showing the first `shown` of them, when there are `failures`.
+fn assert_no_mismatches(failures: &[String], shown: usize) {
+    let first: Vec<_> = failures.iter().take(shown).cloned().collect();
+    assert!(
+        failures.is_empty(),
+        "{} mismatches, first ones:\n{}",
+        failures.len(),
+        first.join("\n")
+    );
+}
+
+/// Runs `test` on each device of [`test_devices`], stopping at the first failure.
+fn on_each_device(test: impl Fn(&GpuContext) -> TestResult) -> TestResult {
+    for context in test_devices()? {
+        test(&context)?;
+    }
+    Ok(())
+}
+
 /// A device per backend under test ([`crate::gpu::test_contexts`]).
 fn test_devices() -> Result<Vec<GpuContext>, String> {
     Ok(crate::gpu::test_contexts("BRDF GPU test")?
@@ -224,10 +243,7 @@ const ABSOLUTE_FLOOR: f64 = 1e-30;
 
 #[test]
 fn gpu_matches_cpu_reference() -> TestResult {
-    for context in test_devices()? {
-        gpu_matches_cpu_reference_on(&context)?;
-    }
-    Ok(())
+    on_each_device(gpu_matches_cpu_reference_on)
 }
 
 fn gpu_matches_cpu_reference_on(context: &GpuContext) -> TestResult {
@@ -270,22 +286,13 @@ fn gpu_matches_cpu_reference_on(context: &GpuContext) -> TestResult {
             );
         }
     }
-    let shown: Vec<_> = failures.iter().take(20).cloned().collect();
-    assert!(
-        failures.is_empty(),
-        "{} mismatches, first ones:\n{}",
-        failures.len(),
-        shown.join("\n")
-    );
+    assert_no_mismatches(&failures, 20);
     Ok(())
 }
 
 #[test]
 fn gpu_handles_empty_and_chunked_batches() -> TestResult {
-    for context in test_devices()? {
-        gpu_handles_empty_and_chunked_batches_on(&context)?;
-    }
-    Ok(())
+    on_each_device(gpu_handles_empty_and_chunked_batches_on)
 }
 
 fn gpu_handles_empty_and_chunked_batches_on(context: &GpuContext) -> TestResult {
@@ -525,13 +532,7 @@ fn gpu_nan_and_infinity_sweep_matches_cpu_guards() -> TestResult {
             cases.len(),
             failures.len()
         );
-        let shown: Vec<_> = failures.iter().take(10).cloned().collect();
-        assert!(
-            failures.is_empty(),
-            "{} mismatches, first ones:\n{}",
-            failures.len(),
-            shown.join("\n")
-        );
+        assert_no_mismatches(&failures, 10);
     }
     Ok(())
 }

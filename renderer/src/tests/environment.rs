@@ -243,15 +243,10 @@ fn write_hdr(
     Ok(())
 }
 
-fn temp_dir(name: &str) -> std::io::Result<std::path::PathBuf> {
-    let dir = std::env::temp_dir().join(format!("ubershade-env-{}-{name}", std::process::id()));
-    std::fs::create_dir_all(&dir)?;
-    Ok(dir)
-}
-
 #[test]
 fn hdr_and_exr_files_load_and_bad_files_name_the_file_and_cause() -> TestResult {
-    let dir = temp_dir("files")?;
+    let temp = tempfile::tempdir()?;
+    let dir = temp.path();
     let hdr = dir.join("ramp.hdr");
     write_hdr(&hdr, 8, 4, |x, y| [x as f32, y as f32 * 0.5, 100.0])?;
     let map = EnvironmentMap::from_source(
@@ -332,7 +327,6 @@ fn hdr_and_exr_files_load_and_bad_files_name_the_file_and_cause() -> TestResult 
         error.contains("huge_header.hdr"),
         "the error does not name the file: {error}"
     );
-    let _ = std::fs::remove_dir_all(&dir);
     Ok(())
 }
 

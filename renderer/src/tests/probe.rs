@@ -4,7 +4,7 @@ use super::*;
 
 use crate::builtin::builtin_scene;
 use crate::gpu::GpuContext;
-use crate::reference::deferred::{shade, unpack};
+use crate::reference::deferred::unpack;
 
 type TestResult = std::result::Result<(), Box<dyn std::error::Error>>;
 
@@ -64,14 +64,11 @@ fn assert_matches_reference(
     camera: &crate::scene::OrbitCamera,
     probe: &PixelProbe,
 ) -> TestResult {
-    let lights = renderer
+    let lighting = renderer
         .scene()
-        .map(|s| s.eye_space_lights(camera))
+        .map(|s| s.lighting(camera))
         .unwrap_or_default();
-    let (ambient, background) = renderer
-        .scene()
-        .map_or(([0.0; 3], [0.0; 3]), |s| s.ambient_and_background());
-    let expected = shade(&probe.surface, &lights, ambient, background);
+    let expected = lighting.shade(&probe.surface);
     for c in 0..3 {
         let (got, want) = (f64::from(probe.final_radiance[c]), expected[c]);
         let error = (got - want).abs() / want.abs().max(VALUE_FLOOR);

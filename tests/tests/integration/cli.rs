@@ -7,8 +7,9 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Output, Stdio};
 
 use anyhow::{Context, Result, ensure};
-use ubershade_renderer::builtin::builtin_scene;
-use ubershade_tests::{corpus_dir_for, for_each_backend, render, ubershade_bin};
+use ubershade_tests::{
+    corpus_dir_for, for_each_backend, for_each_backend_on, render, ubershade_bin,
+};
 
 pub(super) fn run(args: &[&str]) -> Result<Output> {
     Ok(Command::new(ubershade_bin()?)
@@ -409,8 +410,7 @@ fn brdf_cpu_and_gpu_backends_agree_through_the_cli() -> Result<()> {
 #[test]
 fn render_writes_the_final_radiance_as_float_exr() -> Result<()> {
     let (width, height) = (240u32, 135u32);
-    let scene = builtin_scene("material-test")?;
-    for_each_backend(|backend, context| {
+    for_each_backend_on("material-test", |backend, context, scene| {
         let out = temp_path(&format!("material-test-{backend}.exr"));
         let output = Command::new(ubershade_bin()?)
             .args([
@@ -443,7 +443,7 @@ fn render_writes_the_final_radiance_as_float_exr() -> Result<()> {
             "size {:?}",
             decoded.dimensions()
         );
-        let renderer = render(context, &scene, scene.view, width, height)?;
+        let renderer = render(context, scene, scene.view, width, height)?;
         let expected = renderer.readback().final_radiance()?;
         let (mut worst, mut compared, mut above_one) = (0.0f64, 0usize, 0usize);
         for (got, want) in decoded.as_raw().iter().zip(expected.rgba.iter().flatten()) {

@@ -26,7 +26,7 @@ use ubershade_renderer::builtin::builtin_scene;
 use ubershade_renderer::readback::GbufferReadback;
 use ubershade_renderer::reference::encoding::angle_between;
 use ubershade_renderer::scene::{BACKGROUND_ID, Precision, ViewSettings};
-use ubershade_tests::{for_each_backend, render};
+use ubershade_tests::{for_each_backend, for_each_backend_on, render};
 
 const WIDTH: u32 = 480;
 const HEIGHT: u32 = 270;
@@ -152,9 +152,8 @@ fn compact_positions_from_depth_beat_stored_f16_positions() -> Result<()> {
 /// pixel to the f32 layout's position and normal.
 #[test]
 fn a_layout_switch_is_announced_and_the_probe_reads_compact_pixels() -> Result<()> {
-    let scene = builtin_scene("material-test")?;
-    for_each_backend(|backend, context| {
-        let mut renderer = render(context, &scene, scene.view, WIDTH, HEIGHT)?;
+    for_each_backend_on("material-test", |backend, context, scene| {
+        let mut renderer = render(context, scene, scene.view, WIDTH, HEIGHT)?;
         let generation = renderer.stats().output_generation;
         renderer.render(&scene.camera, &scene.view)?;
         ensure!(

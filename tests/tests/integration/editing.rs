@@ -6,7 +6,7 @@ use anyhow::{Context, Result, ensure};
 use ubershade_renderer::Edit;
 use ubershade_renderer::builtin::builtin_scene;
 use ubershade_renderer::scene::MaterialModel;
-use ubershade_tests::{for_each_backend, render};
+use ubershade_tests::{for_each_backend, for_each_backend_on, render};
 
 /// DESIGN/issue bound on the bytes one material edit writes.
 const MATERIAL_EDIT_MAX_BYTES: u64 = 1024;
@@ -56,9 +56,8 @@ fn material_edits_write_at_most_a_kibibyte_and_build_no_pipeline() -> Result<()>
 
 #[test]
 fn a_resize_reallocates_only_the_size_dependent_targets() -> Result<()> {
-    let scene = builtin_scene("material-test")?;
-    for_each_backend(|backend, context| {
-        let mut renderer = render(context, &scene, scene.view, 320, 180)?;
+    for_each_backend_on("material-test", |backend, context, scene| {
+        let mut renderer = render(context, scene, scene.view, 320, 180)?;
         let before = renderer.stats();
         for (w, h) in [(200, 120), (333, 77), (320, 180)] {
             renderer.resize(w, h);

@@ -11,17 +11,18 @@
 //! mirror and shades it, and the result equals the ubershader's own final
 //! buffer; f16 positions are compared with f32 ones.
 
-use anyhow::{Result, ensure};
+use anyhow::{Context, Result, ensure};
 use glam::DVec3;
 use ubershade_renderer::builtin::builtin_scene;
 use ubershade_renderer::gbuffer::GbufferSlot;
-use ubershade_renderer::reference::deferred::shade;
 use ubershade_renderer::reference::encoding::{
     ErrorStats, Storage, angle_between, fibonacci_sphere, lowest_visible_z, measure, quantize_f16,
     quantize_f16_toward_zero, round_trip,
 };
-use ubershade_renderer::scene::{MaterialModel, NormalEncoding, Precision, ViewMode, ViewSettings};
-use ubershade_tests::{ChannelComparison, RELATIVE_ERROR_FLOOR, for_each_backend, render, texels};
+use ubershade_renderer::scene::{NormalEncoding, Precision, ViewMode, ViewSettings};
+use ubershade_tests::{
+    check_against_cpu_shading, for_each_backend, for_each_backend_on, render, run_ubershade, texels,
+};
 
 /// Points of the Fibonacci sphere the tables use.
 const SPHERE_POINTS: usize = 1_000_000;
@@ -213,39 +214,12 @@ fn every_supported_encoding_and_precision_matches_its_cpu_decode() -> Result<()>
                 (layout.precision, layout.encoding) == (precision, encoding),
                 "renderer built {layout:?}"
             );
-            let gbuffer = renderer.readback().gbuffer_all()?;
-            let fin = &gbuffer.final_radiance;
-            let lights = renderer
-                .scene()
-                .map(|s| s.eye_space_lights(&scene.camera))
-                .unwrap_or_default();
-            let (ambient, background) = renderer
-                .scene()
-                .map_or(([0.0; 3], [0.0; 3]), |s| s.ambient_and_background());
-            let bound = relative_bound(precision);
-            let mut comparison = ChannelComparison::new(width as usize, RELATIVE_ERROR_FLOOR);
-            let mut models = std::collections::BTreeSet::new();
-            for (i, texel) in fin.iter().enumerate() {
-                let surface = gbuffer.surface(i);
-                models.insert(surface.material_id.abs());
-                let expected = shade(&surface, &lights, ambient, background);
-                for c in 0..3 {
-                    comparison.add(i, c, f64::from(texel[c]), expected[c])?;
-                }
-            }
             let what = format!("{}/{}", precision.cli_name(), encoding.cli_name());
-            eprintln!("{what}: {}", comparison.summary());
-            comparison.check(&what, bound)?;
-            ensure!(
-                models.len() == MaterialModel::ALL.len() + 1,
-                "every model and the background: {models:?}"
-            );
-            ensure!(
-                comparison.compared == fin.len() * 3,
-                "{what}: {} values compared, expected every channel of {} pixels",
-                comparison.compared,
-                fin.len()
-            );
+            check_against_cpu_shading(
+                &renderer,
+                &scene.camera,
+                (&what, relative_bound(precision)),
+            )?;
             // Every view mode renders in every layout.
             for mode in ViewMode::ALL {
                 let view = ViewSettings { mode, ..view };
@@ -266,14 +240,13 @@ type Texels = Vec<[f32; 4]>;
 /// (llvmpipe does; round to nearest would halve it).
 #[test]
 fn f16_positions_are_within_half_rounding_of_f32() -> Result<()> {
-    let scene = builtin_scene("material-test")?;
-    for_each_backend(|_, context| {
+    for_each_backend_on("material-test", |_, context, scene| {
         let positions = |precision| -> Result<(Texels, Texels)> {
             let view = ViewSettings {
                 precision,
                 ..scene.view
             };
-            let renderer = render(context, &scene, view, 480, 270)?;
+            let renderer = render(context, scene, view, 480, 270)?;
             let layout = renderer.layout();
             Ok((
                 texels(
@@ -339,7 +312,6 @@ fn f16_positions_are_within_half_rounding_of_f32() -> Result<()> {
 /// supported pair, with the normals view as well as the lit image.
 #[test]
 fn render_cli_accepts_every_supported_encoding_and_precision() -> Result<()> {
-    let bin = ubershade_tests::ubershade_bin()?;
     for (precision, encoding) in supported_configs() {
         for mode in [ViewMode::Final, ViewMode::Normals] {
             let out = std::env::temp_dir().join(format!(
@@ -349,20 +321,22 @@ fn render_cli_accepts_every_supported_encoding_and_precision() -> Result<()> {
                 encoding.cli_name(),
                 mode.cli_name()
             ));
-            let output = std::process::Command::new(&bin)
-                .args(["render", "--scene", "material-test", "--size", "160x90"])
-                .args(["--precision", precision.cli_name()])
-                .args(["--encoding", encoding.cli_name()])
-                .args(["--view", mode.cli_name()])
-                .arg("--out")
-                .arg(&out)
-                .stdin(std::process::Stdio::null())
-                .output()?;
-            ensure!(
-                output.status.success(),
-                "render {precision:?} {encoding:?} {mode:?} failed: {}",
-                String::from_utf8_lossy(&output.stderr)
-            );
+            let out_arg = out.to_str().context("path")?;
+            run_ubershade(&[
+                "render",
+                "--scene",
+                "material-test",
+                "--size",
+                "160x90",
+                "--precision",
+                precision.cli_name(),
+                "--encoding",
+                encoding.cli_name(),
+                "--view",
+                mode.cli_name(),
+                "--out",
+                out_arg,
+            ])?;
             let image = image::open(&out)?;
             ensure!(
                 (image.width(), image.height()) == (160, 90),

@@ -19,7 +19,7 @@ use ubershade_renderer::environment::Environment;
 use ubershade_renderer::environment::reference_constants::IBL_ADAPTIVE_MIN_SAMPLES;
 use ubershade_renderer::passes::floor::FloorKind;
 use ubershade_renderer::scene::{Scene, ViewSettings};
-use ubershade_tests::for_each_backend;
+use ubershade_tests::{for_each_backend, run_ubershade};
 
 const WIDTH: u32 = 64;
 /// Not a multiple of the workgroup side: the last row of slices is partial.
@@ -327,25 +327,18 @@ fn a_refining_frame_keeps_the_gbuffer_until_anything_changes() -> Result<()> {
 /// leaves with nothing to refine).
 #[test]
 fn the_convergence_bench_measures_both_policies() -> Result<()> {
-    let out = std::env::temp_dir().join(format!("ubershade-convergence-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&out);
-    let output = std::process::Command::new(ubershade_tests::ubershade_bin()?)
-        .args([
-            "bench",
-            "--lighting",
-            "convergence",
-            "--size",
-            "48x36",
-            "--out",
-        ])
-        .arg(&out)
-        .stdin(std::process::Stdio::null())
-        .output()?;
-    ensure!(
-        output.status.success(),
-        "bench --lighting convergence failed: {}",
-        String::from_utf8_lossy(&output.stderr)
-    );
+    let temp = tempfile::tempdir()?;
+    let out = temp.path();
+    let out_arg = out.to_str().context("path")?;
+    run_ubershade(&[
+        "bench",
+        "--lighting",
+        "convergence",
+        "--size",
+        "48x36",
+        "--out",
+        out_arg,
+    ])?;
     let report: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("convergence.json"))?)?;
     let policies = report["policies"]
@@ -368,6 +361,5 @@ fn the_convergence_bench_measures_both_policies() -> Result<()> {
             spp(points.saturating_sub(1))
         );
     }
-    let _ = std::fs::remove_dir_all(&out);
     Ok(())
 }

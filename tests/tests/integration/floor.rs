@@ -5,31 +5,27 @@
 //! writes them to bench.json and summary.md, and the view pass builds one
 //! pipeline per view mode, once.
 
-use std::process::{Command, Stdio};
-
 use anyhow::{Context, Result, ensure};
-use ubershade::bench::measure::{self, Sweep};
+use ubershade::bench::measure::{self, Configurations, Sweep};
 use ubershade::bench::record::BenchReport;
-use ubershade_renderer::builtin::builtin_scene;
 use ubershade_renderer::gbuffer::{GbufferSlot, texel_bytes};
 use ubershade_renderer::passes::floor::FloorKind;
 use ubershade_renderer::readback::GbufferReadback;
 use ubershade_renderer::scene::{Culling, NormalEncoding, Precision, ViewMode, ViewSettings};
-use ubershade_tests::{for_each_backend, render, ubershade_bin};
+use ubershade_tests::{for_each_backend, for_each_backend_on, render, run_ubershade};
 
 const WIDTH: u32 = 64;
 const HEIGHT: u32 = 48;
 
 #[test]
 fn the_floor_passes_write_every_geometry_slot_and_read_without_writing() -> Result<()> {
-    let scene = builtin_scene("material-test")?;
-    for_each_backend(|backend, context| {
+    for_each_backend_on("material-test", |backend, context, scene| {
         for precision in Precision::ALL {
             let view = ViewSettings {
                 precision,
                 ..scene.view
             };
-            let mut renderer = render(context, &scene, view, WIDTH, HEIGHT)?;
+            let mut renderer = render(context, scene, view, WIDTH, HEIGHT)?;
             let layout = renderer.layout();
 
             // The read pass leaves the final slot as the frame wrote it.
@@ -88,12 +84,14 @@ fn bench_records_carry_pass_medians_and_the_floor_on_every_backend() -> Result<(
         let sweep = Sweep {
             scenes: vec!["many-lights".into()],
             lights: vec![16],
-            cullings: vec![Culling::Naive, Culling::Tiled],
-            precisions: vec![Precision::F32, Precision::Compact],
-            encodings: vec![NormalEncoding::Octahedral],
-            time_forward: false,
-            frames: 2,
-            warmup: 1,
+            configurations: Configurations {
+                cullings: vec![Culling::Naive, Culling::Tiled],
+                precisions: vec![Precision::F32, Precision::Compact],
+                encodings: vec![NormalEncoding::Octahedral],
+                time_forward: false,
+                frames: 2,
+                warmup: 1,
+            },
             width: WIDTH,
             height: HEIGHT,
             floor: true,
@@ -145,34 +143,26 @@ fn bench_records_carry_pass_medians_and_the_floor_on_every_backend() -> Result<(
 
 #[test]
 fn bench_floor_writes_the_floor_and_the_per_pass_table() -> Result<()> {
-    let out = std::env::temp_dir().join(format!("ubershade-bench-floor-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&out);
-    let output = Command::new(ubershade_bin()?)
-        .args([
-            "bench",
-            "--floor",
-            "--size",
-            "64x48",
-            "--lights",
-            "1",
-            "--culling",
-            "forward,naive",
-            "--precision",
-            "f16",
-            "--encoding",
-            "octahedral",
-            "--frames",
-            "2",
-            "--out",
-        ])
-        .arg(&out)
-        .stdin(Stdio::null())
-        .output()?;
-    ensure!(
-        output.status.success(),
-        "bench --floor failed: {}",
-        String::from_utf8_lossy(&output.stderr)
-    );
+    let temp = tempfile::tempdir()?;
+    let out = temp.path();
+    run_ubershade(&[
+        "bench",
+        "--floor",
+        "--size",
+        "64x48",
+        "--lights",
+        "1",
+        "--culling",
+        "forward,naive",
+        "--precision",
+        "f16",
+        "--encoding",
+        "octahedral",
+        "--frames",
+        "2",
+        "--out",
+        out.to_str().context("path")?,
+    ])?;
     let report = BenchReport::read(&out.join("bench.json"))?;
     ensure!(
         report.floor.len() == 1 && report.floor[0].precision == "f16",
@@ -184,15 +174,13 @@ fn bench_floor_writes_the_floor_and_the_per_pass_table() -> Result<()> {
         summary.contains("| f16 | ") && summary.contains("Per pass"),
         "summary.md lacks the floor or the per-pass table:\n{summary}"
     );
-    let _ = std::fs::remove_dir_all(&out);
     Ok(())
 }
 
 #[test]
 fn each_view_mode_builds_its_view_pipeline_once() -> Result<()> {
-    let scene = builtin_scene("default")?;
-    for_each_backend(|backend, context| {
-        let mut renderer = render(context, &scene, scene.view, WIDTH, HEIGHT)?;
+    for_each_backend_on("default", |backend, context, scene| {
+        let mut renderer = render(context, scene, scene.view, WIDTH, HEIGHT)?;
         let final_image = renderer.readback().gbuffer(GbufferSlot::Final)?.bytes;
         let output = |renderer: &ubershade_renderer::Renderer| -> Result<Vec<u8>> {
             Ok(renderer.readback().output()?.bytes)

@@ -75,7 +75,7 @@ fn deferred_f32_octahedral_equals_forward_on_every_builtin_scene() -> Result<()>
             )?;
             let before = renderer.stats().pipeline_creations;
             renderer.render_forward(&scene.camera)?;
-            let forward = texels(&layout, GbufferSlot::Final, &renderer.readback().forward()?)?;
+            let forward = renderer.readback().forward()?.rgba;
             // One forward pipeline per texture set of the scene.
             let forward_pipelines = pipelines_per_pass(&scene.materials);
             ensure!(

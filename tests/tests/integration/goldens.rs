@@ -26,19 +26,15 @@ use ubershade_tests::{flip, for_each_backend, output_image, project_root, render
 const WIDTH: u32 = 400;
 const HEIGHT: u32 = 225;
 
-/// The views with goldens: every view except stability (a later issue).
-const VIEWS: [ViewMode; 10] = [
-    ViewMode::Final,
-    ViewMode::Diffuse,
-    ViewMode::Position,
-    ViewMode::Material1,
-    ViewMode::Material2,
-    ViewMode::Silhouette,
-    ViewMode::FinalBuffer,
-    ViewMode::Normals,
-    ViewMode::Tangents,
-    ViewMode::Bitangents,
-];
+/// Whether `view` has goldens: every view except the error views
+/// (stability, quantization error, IBL error), which their own tests check
+/// by value.
+fn has_goldens(view: ViewMode) -> bool {
+    !matches!(
+        view,
+        ViewMode::Stability | ViewMode::QuantizationError | ViewMode::IblError
+    )
+}
 
 /// (mean, p99) FLIP bounds for a view (see the module doc).
 fn bounds(view: ViewMode, wireframe: bool) -> (f32, f32) {
@@ -60,7 +56,11 @@ fn check_scene(name: &str) -> Result<()> {
     let scene = builtin_scene(name)?;
     let bless = std::env::var("UBERSHADE_BLESS").is_ok_and(|v| v == "1");
     let mut blessed = false;
-    let mut cases: Vec<(ViewMode, bool)> = VIEWS.iter().map(|v| (*v, false)).collect();
+    let mut cases: Vec<(ViewMode, bool)> = ViewMode::ALL
+        .into_iter()
+        .filter(|v| has_goldens(*v))
+        .map(|v| (v, false))
+        .collect();
     cases.push((ViewMode::Final, true));
     for_each_backend(|backend, context| {
         let mut failures = Vec::new();

@@ -13,7 +13,7 @@ use ubershade_renderer::environment::{Environment, IblPath};
 use ubershade_renderer::gpu::GpuContext;
 use ubershade_renderer::pass_timing::{FramePass, PassTiming};
 use ubershade_renderer::scene::{Culling, Scene, ViewSettings};
-use ubershade_tests::for_each_backend;
+use ubershade_tests::{for_each_backend, for_each_backend_on};
 
 const WIDTH: u32 = 160;
 const HEIGHT: u32 = 90;
@@ -167,14 +167,13 @@ fn an_environment_scene_times_the_ibl_passes() -> Result<()> {
 
 #[test]
 fn a_device_without_timestamps_reports_no_pass_timings_and_renders() -> Result<()> {
-    let scene = builtin_scene("material-test")?;
-    for_each_backend(|backend, context| {
+    for_each_backend_on("material-test", |backend, context, scene| {
         let bare = context.without_optional_features()?;
         ensure!(
             !has_pass_timestamps(&bare),
             "the bare device has no timestamps"
         );
-        let (renderer, timings) = timings_after_frames(&bare, &scene, scene.view)?;
+        let (renderer, timings) = timings_after_frames(&bare, scene, scene.view)?;
         ensure!(
             timings.is_none(),
             "on {backend} without timestamps the pass timings are None, got {timings:?}"

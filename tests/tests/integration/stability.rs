@@ -28,7 +28,7 @@ use ubershade_renderer::shaders::{
     QUANTIZATION_ERROR_MAX_DEG, STABILITY_CATEGORIES, VIEW_LEGEND_HEIGHT_PX, VIEW_LEGEND_WIDTH_PX,
 };
 use ubershade_renderer::tangents::{self, TangentMethod};
-use ubershade_tests::{for_each_backend, output_image, render};
+use ubershade_tests::{for_each_backend, for_each_backend_on, output_image, render};
 
 /// Small frames: software rasterizers.
 const WIDTH: u32 = 320;
@@ -241,8 +241,7 @@ fn quantization_error_is_zero_for_octahedral_f32_and_large_for_reconstruct_z() -
 /// in every supported g-buffer layout, on every backend.
 #[test]
 fn both_views_render_material_test_in_every_layout() -> Result<()> {
-    let scene = builtin_scene("material-test")?;
-    for_each_backend(|_, context| {
+    for_each_backend_on("material-test", |_, context, scene| {
         for encoding in NormalEncoding::ALL {
             for precision in ubershade_renderer::scene::Precision::ALL {
                 for mode in [ViewMode::Stability, ViewMode::QuantizationError] {
@@ -252,7 +251,7 @@ fn both_views_render_material_test_in_every_layout() -> Result<()> {
                         precision,
                         ..ViewSettings::default()
                     };
-                    let renderer = render(context, &scene, view, WIDTH, HEIGHT)?;
+                    let renderer = render(context, scene, view, WIDTH, HEIGHT)?;
                     output_image(&renderer)?;
                     assert_final_is_finite(
                         &renderer,

@@ -7,11 +7,10 @@
 //! radiance is above 1, or the test would pass with tone mapping ignored.
 
 use anyhow::{Result, ensure};
-use ubershade_renderer::builtin::builtin_scene;
 use ubershade_renderer::color::linear_to_srgb;
 use ubershade_renderer::scene::{ToneMap, ViewSettings};
 use ubershade_renderer::tonemap::exposure_scale;
-use ubershade_tests::{for_each_backend, render};
+use ubershade_tests::{for_each_backend_on, render};
 
 const WIDTH: u32 = 160;
 const HEIGHT: u32 = 120;
@@ -20,8 +19,7 @@ const EXPOSURE_EV: f32 = 2.5;
 
 #[test]
 fn every_tone_map_matches_its_cpu_mirror_on_the_frame_radiance() -> Result<()> {
-    let scene = builtin_scene("material-test")?;
-    for_each_backend(|_, context| {
+    for_each_backend_on("material-test", |_, context, scene| {
         let mut outputs = Vec::new();
         for op in ToneMap::ALL {
             let view = ViewSettings {
@@ -29,7 +27,7 @@ fn every_tone_map_matches_its_cpu_mirror_on_the_frame_radiance() -> Result<()> {
                 tonemap: op,
                 ..scene.view
             };
-            let renderer = render(context, &scene, view, WIDTH, HEIGHT)?;
+            let renderer = render(context, scene, view, WIDTH, HEIGHT)?;
             let radiance = renderer.readback().final_radiance()?;
             let output = renderer.readback().output()?;
             let mut worst = (0u8, 0usize, 0usize);

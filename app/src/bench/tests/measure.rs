@@ -26,11 +26,17 @@ fn image_error_is_zero_for_equal_images_and_measures_a_difference() -> Result<()
 fn the_quick_sweep_is_the_issue_s_subset() {
     let quick = Sweep::quick(1280, 720);
     assert_eq!(quick.lights, [1, 256, 1024]);
-    assert_eq!(quick.cullings, [Culling::Naive, Culling::Tiled]);
-    assert_eq!(quick.precisions, [Precision::F32, Precision::Compact]);
-    assert_eq!(quick.encodings, [NormalEncoding::Octahedral]);
-    assert!(quick.frames >= 5);
+    assert_eq!(
+        quick.configurations.cullings,
+        [Culling::Naive, Culling::Tiled]
+    );
+    assert_eq!(
+        quick.configurations.precisions,
+        [Precision::F32, Precision::Compact]
+    );
+    assert_eq!(quick.configurations.encodings, [NormalEncoding::Octahedral]);
+    assert!(quick.configurations.frames >= 5);
     let full = Sweep::full(1280, 720);
     assert_eq!(full.lights, [1, 16, 64, 256, 1024, 4096]);
-    assert!(full.frames >= 20);
+    assert!(full.configurations.frames >= 20);
 }

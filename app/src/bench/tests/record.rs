@@ -5,14 +5,26 @@ use super::*;
 type TestResult = std::result::Result<(), Box<dyn std::error::Error>>;
 
 /// A record of `culling`/f32/octahedral at 64 lights with the given
-/// median time and RMSE; the other measurements derive from them.
+/// median time and RMSE.
 fn record(culling: &str, ms_median: f64, rmse: f64) -> BenchRecord {
+    sample_record(64, [culling, "f32", "octahedral"], ms_median, rmse)
+}
+
+/// A many-lights record of `lights` lights and `[culling, precision,
+/// encoding]` with the given median time and RMSE; the other measurements
+/// derive from them (also the bench charts' tests' records).
+pub(crate) fn sample_record(
+    lights: u32,
+    [culling, precision, encoding]: [&str; 3],
+    ms_median: f64,
+    rmse: f64,
+) -> BenchRecord {
     BenchRecord {
         scene: "many-lights".into(),
-        lights: 64,
+        lights,
         culling: culling.into(),
-        precision: "f32".into(),
-        encoding: "octahedral".into(),
+        precision: precision.into(),
+        encoding: encoding.into(),
         frames: 20,
         ms_median,
         ms_min: ms_median * 0.9,
@@ -27,7 +39,8 @@ fn record(culling: &str, ms_median: f64, rmse: f64) -> BenchRecord {
     }
 }
 
-fn report(records: Vec<BenchRecord>) -> BenchReport {
+/// A report of `records` as the bench writes it on this machine's llvmpipe.
+pub(crate) fn sample_report(records: Vec<BenchRecord>) -> BenchReport {
     BenchReport {
         adapter: "llvmpipe (LLVM 19.1.7, 256 bits)".into(),
         backend: "vulkan".into(),
@@ -49,7 +62,7 @@ fn temp_path(tag: &str) -> std::path::PathBuf {
 fn json_round_trip_keeps_every_value_and_nan() -> TestResult {
     let mut unmeasured = record("tiled", 2.5, 1e-3);
     unmeasured.flip_mean = f64::NAN;
-    let original = report(vec![record("naive", 1.25, 0.0), unmeasured]);
+    let original = sample_report(vec![record("naive", 1.25, 0.0), unmeasured]);
     let path = temp_path("round-trip");
     original.write(&path)?;
     let loaded = BenchReport::read(&path)?;
@@ -68,7 +81,7 @@ fn json_round_trip_keeps_every_value_and_nan() -> TestResult {
 
 #[test]
 fn serialized_keys_are_the_design_schema() -> TestResult {
-    let json = serde_json::to_value(report(vec![record("naive", 1.0, 0.5)]))?;
+    let json = serde_json::to_value(sample_report(vec![record("naive", 1.0, 0.5)]))?;
     let keys = |value: &serde_json::Value| -> Vec<String> {
         let mut keys: Vec<String> = value
             .as_object()

@@ -62,12 +62,12 @@ pub fn sweep(args: &BenchArgs) -> Result<Sweep> {
     if let Some(text) = &args.culling {
         // "forward" times the forward reference; the rest are deferred cullings.
         let names: Vec<&str> = text.split(',').map(str::trim).collect();
-        sweep.time_forward = names.contains(&measure::FORWARD_CULLING);
+        sweep.configurations.time_forward = names.contains(&measure::FORWARD_CULLING);
         let deferred: Vec<&str> = names
             .into_iter()
             .filter(|n| *n != measure::FORWARD_CULLING && !n.is_empty())
             .collect();
-        sweep.cullings = if deferred.is_empty() {
+        sweep.configurations.cullings = if deferred.is_empty() {
             Vec::new()
         } else {
             parse_list(
@@ -76,19 +76,19 @@ pub fn sweep(args: &BenchArgs) -> Result<Sweep> {
                 by_name(&Culling::ALL, Culling::cli_name),
             )?
         };
-        if sweep.cullings.is_empty() && !sweep.time_forward {
+        if sweep.configurations.cullings.is_empty() && !sweep.configurations.time_forward {
             bail!("--culling: empty list");
         }
     }
     if let Some(text) = &args.precision {
-        sweep.precisions = parse_list(
+        sweep.configurations.precisions = parse_list(
             "--precision",
             text,
             by_name(&Precision::ALL, Precision::cli_name),
         )?;
     }
     if let Some(text) = &args.encoding {
-        sweep.encodings = parse_list(
+        sweep.configurations.encodings = parse_list(
             "--encoding",
             text,
             by_name(&NormalEncoding::ALL, NormalEncoding::cli_name),
@@ -104,7 +104,7 @@ pub fn sweep(args: &BenchArgs) -> Result<Sweep> {
         if frames == 0 {
             bail!("--frames must be at least 1");
         }
-        sweep.frames = frames;
+        sweep.configurations.frames = frames;
     }
     Ok(sweep)
 }
@@ -199,13 +199,13 @@ pub fn run(args: &BenchArgs) -> Result<()> {
     if ibl {
         return run_ibl(args, &sweep, &gpu);
     }
-    let total = sweep.scenes.len() * sweep.lights.len() * sweep.configurations();
+    let total = sweep.scenes.len() * sweep.lights.len() * sweep.configurations.count();
     eprintln!(
         "ubershade bench: {} at {}x{}, {total} configurations × {} frames",
         gpu.describe(),
         sweep.width,
         sweep.height,
-        sweep.frames
+        sweep.configurations.frames
     );
     let mut done = 0;
     let report = measure::run(&gpu, &sweep, |line| {
@@ -263,8 +263,8 @@ fn run_ibl(args: &BenchArgs, sweep: &Sweep, gpu: &GpuContext) -> Result<()> {
     let ibl = IblSweep {
         width: sweep.width,
         height: sweep.height,
-        frames: sweep.frames,
-        warmup: sweep.warmup,
+        frames: sweep.configurations.frames,
+        warmup: sweep.configurations.warmup,
         converged_spp: IBL_CONVERGED_SPP,
     };
     eprintln!(
@@ -273,7 +273,7 @@ fn run_ibl(args: &BenchArgs, sweep: &Sweep, gpu: &GpuContext) -> Result<()> {
         sweep.width,
         sweep.height,
         IBL_REFERENCE_SPP.len() + 2,
-        sweep.frames
+        sweep.configurations.frames
     );
     let mut timing = measure::Timing::default();
     let mut done = 0;

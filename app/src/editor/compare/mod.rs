@@ -24,9 +24,7 @@ use ubershade_renderer::RendererOptions;
 use ubershade_renderer::scene::{OrbitCamera, Scene, ViewSettings};
 
 use ubershade_renderer::color::linear_to_srgb;
-use ubershade_renderer::gbuffer::{GbufferLayout, GbufferSlot};
-use ubershade_renderer::readback::{GbufferReadback, RadianceImage};
-use ubershade_renderer::scene::Precision;
+use ubershade_renderer::readback::RadianceImage;
 use ubershade_renderer::tonemap::exposure_scale;
 
 use crate::editor::compare::difference::{Difference, DifferenceJob, DifferenceMetric};
@@ -260,28 +258,9 @@ impl Compare {
         let rendered = match self.a_path {
             APath::Deferred => renderer.render(camera, &view).map(|_| ()),
             APath::Forward => renderer.render_forward(camera).and_then(|()| {
-                let image = renderer.readback().forward()?;
-                let rgba = GbufferReadback::texels(
-                    &GbufferLayout::classic(Precision::F32),
-                    GbufferSlot::Final,
-                    &image,
-                )?;
-                let radiance = RadianceImage {
-                    width: image.width,
-                    height: image.height,
-                    rgba,
-                };
+                let radiance = renderer.readback().forward()?;
                 let shown = displayed(&radiance, &view);
-                match &mut held.forward_texture {
-                    Some(handle) => handle.set(shown, egui::TextureOptions::LINEAR),
-                    None => {
-                        held.forward_texture = Some(ctx.load_texture(
-                            "A (forward)",
-                            shown,
-                            egui::TextureOptions::LINEAR,
-                        ))
-                    }
-                }
+                set_texture(&mut held.forward_texture, ctx, "A (forward)", shown);
                 held.forward_image = Some(radiance);
                 Ok(())
             }),
@@ -318,16 +297,7 @@ impl Compare {
                         [difference.width as usize, difference.height as usize],
                         &difference.heat_rgb,
                     );
-                    match &mut self.difference_texture {
-                        Some(handle) => handle.set(image, egui::TextureOptions::LINEAR),
-                        None => {
-                            self.difference_texture = Some(ctx.load_texture(
-                                "A/B difference",
-                                image,
-                                egui::TextureOptions::LINEAR,
-                            ))
-                        }
-                    }
+                    set_texture(&mut self.difference_texture, ctx, "A/B difference", image);
                     self.difference = Some(difference);
                     self.difference_error = None;
                 }
@@ -460,5 +430,18 @@ impl Compare {
             },
         }
         true
+    }
+}
+
+/// Shows `image` in the texture `slot` (loaded as `name` the first time).
+fn set_texture(
+    slot: &mut Option<egui::TextureHandle>,
+    ctx: &egui::Context,
+    name: &str,
+    image: egui::ColorImage,
+) {
+    match slot {
+        Some(handle) => handle.set(image, egui::TextureOptions::LINEAR),
+        None => *slot = Some(ctx.load_texture(name, image, egui::TextureOptions::LINEAR)),
     }
 }

@@ -16,42 +16,19 @@ const LEGEND_STEPS: usize = 16;
 /// The render settings in which A and B differ ("precision f32 → f16").
 pub fn settings_differences(a: &ViewSettings, b: &ViewSettings) -> Vec<String> {
     let mut differences = Vec::new();
-    let mut check = |name: &str, a: String, b: String| {
-        if a != b {
-            differences.push(format!("{name}: A {a}, B {b}"));
+    let mut check = |name: &str, describe: &dyn Fn(&ViewSettings) -> String| {
+        let (in_a, in_b) = (describe(a), describe(b));
+        if in_a != in_b {
+            differences.push(format!("{name}: A {in_a}, B {in_b}"));
         }
     };
-    check(
-        "precision",
-        a.precision.cli_name().into(),
-        b.precision.cli_name().into(),
-    );
-    check(
-        "encoding",
-        a.encoding.cli_name().into(),
-        b.encoding.cli_name().into(),
-    );
-    check(
-        "culling",
-        a.culling.cli_name().into(),
-        b.culling.cli_name().into(),
-    );
-    check(
-        "tone map",
-        a.tonemap.cli_name().into(),
-        b.tonemap.cli_name().into(),
-    );
-    check(
-        "exposure",
-        format!("{:+.2} EV", a.exposure),
-        format!("{:+.2} EV", b.exposure),
-    );
-    check("samples", a.spp.to_string(), b.spp.to_string());
-    check(
-        "environment only",
-        a.environment_only.to_string(),
-        b.environment_only.to_string(),
-    );
+    check("precision", &|v| v.precision.cli_name().into());
+    check("encoding", &|v| v.encoding.cli_name().into());
+    check("culling", &|v| v.culling.cli_name().into());
+    check("tone map", &|v| v.tonemap.cli_name().into());
+    check("exposure", &|v| format!("{:+.2} EV", v.exposure));
+    check("samples", &|v| v.spp.to_string());
+    check("environment only", &|v| v.environment_only.to_string());
     differences
 }
 

@@ -27,6 +27,7 @@ use ubershade_renderer::loading::{LoadProgress, TextureLimits};
 use ubershade_renderer::scene::{Scene, TextureImage};
 
 use crate::editor::inspector::TextureSlotRef;
+use crate::editor::windows::text_field::labelled_text_field;
 use crate::scene_paths::absolutize_mesh_sources;
 
 /// What to load.
@@ -541,14 +542,7 @@ pub fn path_field(
     take_focus: bool,
 ) -> Option<PathBuf> {
     ui.horizontal(|ui| {
-        let label = ui.label(label);
-        let field = ui
-            .add(
-                egui::TextEdit::singleline(text)
-                    .hint_text("path to a file")
-                    .desired_width(280.0),
-            )
-            .labelled_by(label.id);
+        let field = labelled_text_field(ui, label, text, ("path to a file", 280.0));
         if take_focus {
             field.request_focus();
         }

@@ -107,8 +107,7 @@ fn a_slow_viewport_drag_renders_smaller_and_the_release_restores_the_size() -> T
 fn with_adaptive_resolution_off_a_slow_drag_keeps_the_size() -> TestResult {
     for_each_editor("default", |mut harness| {
         harness.state_mut().viewport.adaptive.threshold_ms = 0.0;
-        harness.get_by_label("View").click();
-        harness.run();
+        harness.click_label("View");
         harness
             .get_by_label("Adaptive resolution while dragging")
             .click();
@@ -146,14 +145,11 @@ fn with_adaptive_resolution_off_a_slow_drag_keeps_the_size() -> TestResult {
     })
 }
 
-#[test]
-fn the_timings_window_lists_the_frames_passes() -> TestResult {
-    for_each_editor("material-test", |mut harness| {
-        harness.run();
-        harness.get_by_label("View").click();
-        harness.run();
-        harness.get_by_label("Timings…").click();
-        harness.run();
+editor_test!(
+    the_timings_window_lists_the_frames_passes,
+    "material-test",
+    |harness| {
+        harness.menu_item("View", "Timings…");
         assert!(harness.state().timings.open, "View → Timings… opens it");
         let timed = harness
             .state()
@@ -174,9 +170,8 @@ fn the_timings_window_lists_the_frames_passes() -> TestResult {
         } else {
             harness.get_by_label(NO_TIMESTAMPS);
         }
-        Ok(())
-    })
-}
+    }
+);
 
 /// Viewport size of the measurement, physical pixels.
 const MEASURE_SIZE: (f32, f32) = (1280.0, 720.0);
@@ -278,10 +273,7 @@ fn without_gpu_timestamps_the_timings_window_and_status_bar_say_so() -> TestResu
         };
         harness.run();
         harness.get_by_label_contains("ms CPU (no GPU timestamps)");
-        harness.get_by_label("View").click();
-        harness.run();
-        harness.get_by_label("Timings…").click();
-        harness.run();
+        harness.menu_item("View", "Timings…");
         harness.get_by_label(NO_TIMESTAMPS);
         harness.get_by_label_contains("CPU (render call, submit included)");
         Ok(())

@@ -5,10 +5,10 @@
 use super::*;
 use crate::editor::shell::commands::{Command, Keys, key_help};
 
-#[test]
-fn every_typed_key_and_the_screenshot_key_run_their_commands() -> TestResult {
-    for_each_editor("material-test", |mut harness| {
-        harness.run();
+editor_test!(
+    every_typed_key_and_the_screenshot_key_run_their_commands,
+    "material-test",
+    |harness| {
         for command in Command::all() {
             let Keys::Typed(key) = command.info().keys else {
                 continue;
@@ -40,18 +40,14 @@ fn every_typed_key_and_the_screenshot_key_run_their_commands() -> TestResult {
                 .is_some(),
             "F12 asked for no screenshot path"
         );
-        Ok(())
-    })
-}
+    }
+);
 
-#[test]
-fn help_keys_shows_the_command_tables_help() -> TestResult {
-    for_each_editor("material-test", |mut harness| {
-        harness.run();
-        harness.get_by_label("Help").click();
-        harness.run();
-        harness.get_by_label("Keys").click();
-        harness.run();
+editor_test!(
+    help_keys_shows_the_command_tables_help,
+    "material-test",
+    |harness| {
+        harness.menu_item("Help", "Keys");
         for (keys, what) in key_help() {
             for text in [keys.as_str(), what] {
                 assert!(
@@ -60,6 +56,5 @@ fn help_keys_shows_the_command_tables_help() -> TestResult {
                 );
             }
         }
-        Ok(())
-    })
-}
+    }
+);

@@ -3,24 +3,17 @@
 //! from both sides' g-buffers; a configuration compare (f32 against f16)
 //! is listed and measured; the swipe's split follows a drag.
 
-use ubershade_renderer::reference::deferred::shade;
 use ubershade_renderer::scene::Precision;
 
 use super::*;
 use crate::bench::measure::image_error;
 use crate::editor::compare::difference::Difference;
 use crate::editor::compare::{APath, CompareView};
-use ubershade_renderer::gbuffer::{GbufferLayout, GbufferSlot};
-use ubershade_renderer::readback::GbufferReadback;
 
 /// Opens the Compare window from the View menu and holds A.
 pub(super) fn hold_a(harness: &mut Harness<'_, EditorApp>) {
-    harness.get_by_label("View").click();
-    harness.run();
-    harness.get_by_label("Compare A/B…").click();
-    harness.run();
-    harness.get_by_label("Hold A").click();
-    harness.run();
+    harness.menu_item("View", "Compare A/B…");
+    harness.click_label("Hold A");
 }
 
 /// Frames run after a change that starts a difference job (its numbers
@@ -56,15 +49,12 @@ fn cpu_rmse(app: &EditorApp) -> Result<f64, Box<dyn std::error::Error>> {
     let camera = &app.state.scene.camera;
     let shade_all = |renderer: &Renderer| -> Result<Vec<glam::DVec3>, Box<dyn std::error::Error>> {
         let gbuffer = renderer.readback().gbuffer_all()?;
-        let lights = renderer
+        let lighting = renderer
             .scene()
-            .map(|s| s.eye_space_lights(camera))
+            .map(|s| s.lighting(camera))
             .unwrap_or_default();
-        let (ambient, background) = renderer
-            .scene()
-            .map_or(([0.0; 3], [0.0; 3]), |s| s.ambient_and_background());
         Ok((0..gbuffer.final_radiance.len())
-            .map(|i| shade(&gbuffer.surface(i), &lights, ambient, background))
+            .map(|i| lighting.shade(&gbuffer.surface(i)))
             .collect())
     };
     let covered = a.readback().final_radiance()?.rgba;
@@ -79,10 +69,10 @@ fn cpu_rmse(app: &EditorApp) -> Result<f64, Box<dyn std::error::Error>> {
     Ok((sum / count.max(1) as f64).sqrt())
 }
 
-#[test]
-fn a_equal_to_b_is_no_difference_and_a_known_change_the_cpu_rmse() -> TestResult {
-    for_each_editor("material-test", |mut harness| {
-        harness.run();
+editor_test!(
+    a_equal_to_b_is_no_difference_and_a_known_change_the_cpu_rmse,
+    "material-test",
+    |harness| {
         hold_a(&mut harness);
         harness
             .get_by_label(CompareView::Difference.display_name())
@@ -130,14 +120,13 @@ fn a_equal_to_b_is_no_difference_and_a_known_change_the_cpu_rmse() -> TestResult
             return Err("a visible change has zero mean FLIP".into());
         }
         harness.get_by_label_contains("the document (materials, lights, …) was edited");
-        Ok(())
-    })
-}
+    }
+);
 
-#[test]
-fn a_precision_compare_is_listed_and_measured_and_the_split_follows_a_drag() -> TestResult {
-    for_each_editor("material-test", |mut harness| {
-        harness.run();
+editor_test!(
+    a_precision_compare_is_listed_and_measured_and_the_split_follows_a_drag,
+    "material-test",
+    |harness| {
         if harness.state().state.scene.view.precision != Precision::F32 {
             return Err("material-test opens in f32".into());
         }
@@ -200,12 +189,7 @@ fn a_precision_compare_is_listed_and_measured_and_the_split_follows_a_drag() -> 
         let b = app.viewport.renderer_mut().ok_or("no renderer")?;
         let deferred = b.readback().final_radiance()?;
         b.render_forward(&camera)?;
-        let reference = b.readback().forward()?;
-        let reference = GbufferReadback::texels(
-            &GbufferLayout::classic(Precision::F32),
-            GbufferSlot::Final,
-            &reference,
-        )?;
+        let reference = b.readback().forward()?.rgba;
         let expected = image_error(&reference, &deferred.rgba, deferred.width, deferred.height)?;
         eprintln!(
             "forward (A) against f16 (B): RMSE {:.3e} (bench metric {:.3e}), mean FLIP {:.4}",
@@ -218,6 +202,5 @@ fn a_precision_compare_is_listed_and_measured_and_the_split_follows_a_drag() -> 
             )
             .into());
         }
-        Ok(())
-    })
-}
+    }
+);

@@ -17,19 +17,22 @@ fn renderer_of<'a>(harness: &'a Harness<'_, EditorApp>) -> &'a Renderer {
         .unwrap_or_else(|| panic!("the editor has a renderer"))
 }
 
-#[test]
-fn the_environment_window_sets_sky_furnace_and_none() -> TestResult {
-    for_each_editor("material-test", |mut harness| {
-        harness.run();
+/// The document's environment.
+fn environment_of<'h>(
+    harness: &'h Harness<'_, EditorApp>,
+) -> Option<&'h ubershade_renderer::environment::Environment> {
+    harness.state().state.scene.environment.as_ref()
+}
+
+editor_test!(
+    the_environment_window_sets_sky_furnace_and_none,
+    "material-test",
+    |harness| {
         assert!(!renderer_of(&harness).layout().environment.any());
-        harness.get_by_label("View").click();
-        harness.run();
-        harness.get_by_label("Environment…").click();
-        harness.run();
+        harness.menu_item("View", "Environment…");
         assert!(harness.state().environment.open);
 
-        harness.get_by_label("Sky").click();
-        harness.run();
+        harness.click_label("Sky");
         let environment = harness.state().state.scene.environment.clone();
         assert_eq!(
             environment.as_ref().map(|e| e.source.clone()),
@@ -58,8 +61,7 @@ fn the_environment_window_sets_sky_furnace_and_none() -> TestResult {
         harness.run();
         harness.event(egui::Event::Text("/nonexistent/studio.hdr".into()));
         harness.run();
-        harness.get_by_label("Load").click();
-        harness.run();
+        harness.click_label("Load");
         let app = harness.state();
         let error = first_error_toast(app);
         assert!(
@@ -73,16 +75,9 @@ fn the_environment_window_sets_sky_furnace_and_none() -> TestResult {
         );
 
         // The prefiltered path: a setting of the environment, one click.
-        harness.get_by_label("Prefiltered (split sum)").click();
-        harness.run();
+        harness.click_label("Prefiltered (split sum)");
         assert_eq!(
-            harness
-                .state()
-                .state
-                .scene
-                .environment
-                .as_ref()
-                .map(|e| e.path),
+            environment_of(&harness).map(|e| e.path),
             Some(IblPath::Prefiltered),
             "the radio sets the document's path"
         );
@@ -101,18 +96,11 @@ fn the_environment_window_sets_sky_furnace_and_none() -> TestResult {
             harness.query_by_label_contains("Prefiltered in ").is_some(),
             "the window reports the prefilter time"
         );
-        harness.get_by_label("Reference (Monte Carlo)").click();
-        harness.run();
-
-        harness.get_by_label("White furnace").click();
-        harness.run();
+        harness.click_label("Reference (Monte Carlo)");
+        harness.click_label("White furnace");
         let app = harness.state();
         assert_eq!(
-            app.state
-                .scene
-                .environment
-                .as_ref()
-                .map(|e| (&e.source, e.background)),
+            environment_of(&harness).map(|e| (&e.source, e.background)),
             Some((&EnvironmentSource::Uniform([1.0; 3]), false)),
             "White furnace: uniform 1 without background"
         );
@@ -121,17 +109,15 @@ fn the_environment_window_sets_sky_furnace_and_none() -> TestResult {
             "and the environment alone"
         );
 
-        harness.get_by_label("None").click();
-        harness.run();
+        harness.click_label("None");
         assert!(harness.state().state.scene.environment.is_none());
         step_until(&mut harness, "the environment passes dropped", |app| {
             app.viewport
                 .renderer()
                 .is_some_and(|r| !r.layout().environment.any() && r.environment().samples() == 0)
         });
-        Ok(())
-    })
-}
+    }
+);
 
 /// A file dropped on the window, as the integration hands it to egui.
 #[derive(Debug)]
@@ -166,13 +152,7 @@ fn dropping_an_hdr_or_exr_sets_the_environment() -> TestResult {
         };
         drop(&mut harness, &exr);
         assert_eq!(
-            harness
-                .state()
-                .state
-                .scene
-                .environment
-                .as_ref()
-                .map(|e| e.source.clone()),
+            environment_of(&harness).map(|e| e.source.clone()),
             Some(EnvironmentSource::File(exr.clone())),
             "the dropped .exr is the environment"
         );
@@ -185,11 +165,7 @@ fn dropping_an_hdr_or_exr_sets_the_environment() -> TestResult {
         let error = first_error_toast(app);
         assert!(error.contains("/nonexistent/night.hdr"), "{error}");
         assert_eq!(
-            app.state
-                .scene
-                .environment
-                .as_ref()
-                .map(|e| e.source.clone()),
+            environment_of(&harness).map(|e| e.source.clone()),
             Some(EnvironmentSource::File(exr.clone())),
             "a bad drop keeps the environment"
         );
@@ -202,14 +178,9 @@ fn dropping_an_hdr_or_exr_sets_the_environment() -> TestResult {
 /// View → Environment… → Sky → Reference, from a fresh editor.
 fn open_sky(harness: &mut Harness<'_, EditorApp>) {
     harness.run();
-    harness.get_by_label("View").click();
-    harness.run();
-    harness.get_by_label("Environment…").click();
-    harness.run();
-    harness.get_by_label("Sky").click();
-    harness.run();
-    harness.get_by_label("Reference (Monte Carlo)").click();
-    harness.run();
+    harness.menu_item("View", "Environment…");
+    harness.click_label("Sky");
+    harness.click_label("Reference (Monte Carlo)");
 }
 
 /// The reference path refines between frames with no input (it used to add

@@ -8,10 +8,10 @@ use eframe::egui;
 use crate::editor::tests::{TestResult, for_each_editor, output, step_until};
 use crate::editor::viewport::render_size;
 
-#[test]
-fn a_lost_device_is_noticed_and_the_viewport_is_rebuilt_from_the_scene() -> TestResult {
-    for_each_editor("material-test", |mut harness| {
-        harness.run();
+editor_test!(
+    a_lost_device_is_noticed_and_the_viewport_is_rebuilt_from_the_scene,
+    "material-test",
+    |harness| {
         // An edit the renderer has applied: it must survive the rebuild.
         let mut material = harness.state().state.scene.materials[0].clone();
         material.diffuse = [0.9, 0.2, 0.1];
@@ -79,9 +79,8 @@ fn a_lost_device_is_noticed_and_the_viewport_is_rebuilt_from_the_scene() -> Test
             after.chunks_exact(4).any(|p| p != corner),
             "the rebuilt image is not blank"
         );
-        Ok(())
-    })
-}
+    }
+);
 
 #[test]
 fn a_panel_without_pixels_renders_nothing_and_keeps_the_renderer_size() -> TestResult {

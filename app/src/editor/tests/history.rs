@@ -95,13 +95,12 @@ fn redo(harness: &mut Harness<'_, EditorApp>) {
     );
 }
 
-#[test]
-fn an_alpha_x_drag_is_one_step_that_undo_and_redo_restore_exactly() -> TestResult {
-    for_each_editor("default", |mut harness| {
-        harness.run();
+editor_test!(
+    an_alpha_x_drag_is_one_step_that_undo_and_redo_restore_exactly,
+    "default",
+    |harness| {
         let pipelines = stats(&harness).pipeline_creations;
-        harness.get_by_label("brushed disc · brushed steel").click();
-        harness.run();
+        harness.click_label("brushed disc · brushed steel");
         let before = document(&harness);
         drag_slider(&mut harness, "alpha_x", |_| {});
         let after = document(&harness);
@@ -113,8 +112,7 @@ fn an_alpha_x_drag_is_one_step_that_undo_and_redo_restore_exactly() -> TestResul
         if label != "brushed steel: alpha_x" {
             return Err(format!("the step is labelled {label:?}").into());
         }
-        harness.get_by_label("Edit").click();
-        harness.run();
+        harness.click_label("Edit");
         let _ = harness.get_by_label_contains("Undo brushed steel: alpha_x");
         harness.key_press(egui::Key::Escape);
         harness.run();
@@ -151,16 +149,15 @@ fn an_alpha_x_drag_is_one_step_that_undo_and_redo_restore_exactly() -> TestResul
         let entry_bytes = stats(&harness).edit_upload_bytes - bytes;
         if undo_bytes != entry_bytes || redo_bytes != entry_bytes {
             return Err(format!(
-                "undo wrote {undo_bytes} B and redo {redo_bytes} B: one material entry is {entry_bytes} B"
-            )
-            .into());
+            "undo wrote {undo_bytes} B and redo {redo_bytes} B: one material entry is {entry_bytes} B"
+        )
+        .into());
         }
         if stats(&harness).pipeline_creations != pipelines {
             return Err("undo / redo created a pipeline".into());
         }
-        Ok(())
-    })
-}
+    }
+);
 
 /// One edit of the random sequence, replayable on another editor.
 #[derive(Clone, Debug)]
@@ -343,10 +340,10 @@ fn random_edits_undos_and_redos_end_equal_to_a_replay_of_the_surviving_steps() -
     })
 }
 
-#[test]
-fn opening_another_scene_asks_then_clears_the_history() -> TestResult {
-    for_each_editor("default", |mut harness| {
-        harness.run();
+editor_test!(
+    opening_another_scene_asks_then_clears_the_history,
+    "default",
+    |harness| {
         let mut material = harness.state().state.scene.materials[1].clone();
         material.exponent += 10.0;
         harness.state_mut().state.set_material(1, material);
@@ -354,16 +351,12 @@ fn opening_another_scene_asks_then_clears_the_history() -> TestResult {
         if harness.state().state.history.steps().len() != 2 {
             return Err("the edit made no step".into());
         }
-        harness.get_by_label("Scene").click();
-        harness.run();
-        harness.get_by_label("material-test").click();
-        harness.run();
+        harness.menu_item("Scene", "material-test");
         // The unsaved-changes prompt comes first; the history is intact.
         if harness.state().state.history.steps().len() != 2 {
             return Err("the history was cleared before the prompt".into());
         }
-        harness.get_by_label("Discard").click();
-        harness.run();
+        harness.click_label("Discard");
         let state = &harness.state().state;
         if state.scene.name != "material-test" || state.history.steps().len() != 1 {
             return Err(format!(
@@ -376,9 +369,8 @@ fn opening_another_scene_asks_then_clears_the_history() -> TestResult {
         if state.history.undo_label().is_some() {
             return Err("an opened scene has nothing to undo".into());
         }
-        Ok(())
-    })
-}
+    }
+);
 
 #[test]
 fn environment_steps_undo_and_redo_through_the_renderer() -> TestResult {

@@ -13,17 +13,11 @@ use crate::editor::windows::library::{Origin, stored_from_scene};
 /// every preview is rendered.
 fn open_library(harness: &mut Harness<'_, EditorApp>, dir: &Path) {
     harness.state_mut().library.set_dir(Some(dir.to_path_buf()));
-    harness.get_by_label("View").click();
-    harness.run();
+    harness.click_label("View");
     harness.get_by_label("Library…").click();
     step_until(harness, "the library previews", |app| {
         app.library.open && app.library.library().is_some() && !app.library.previews_pending()
     });
-    harness.run();
-}
-
-fn select(harness: &mut Harness<'_, EditorApp>, outline_label: &str) {
-    harness.get_by_label(outline_label).click();
     harness.run();
 }
 
@@ -63,20 +57,13 @@ fn apply_reaches_the_document_and_renderer_without_pipelines() -> TestResult {
     let dir = tempfile::tempdir()?;
     for_each_editor("default", |mut harness| {
         harness.run();
-        select(&mut harness, "gold torus · gold");
-        let target = harness
-            .state()
-            .state
-            .selected_material()
-            .ok_or("a material is selected")?;
+        let target = select_material(&mut harness, "gold torus · gold")?;
         open_library(&mut harness, dir.path());
         let before = pipelines(&harness);
         harness.get_by_label("polished copper").scroll_to_me();
         harness.run();
-        harness.get_by_label("polished copper").click();
-        harness.run();
-        harness.get_by_label("Apply").click();
-        harness.run();
+        harness.click_label("polished copper");
+        harness.click_label("Apply");
         harness.run();
         let (document, renderer) = document_and_renderer(&harness, target)?;
         assert_eq!(
@@ -105,7 +92,7 @@ fn save_selected_lists_the_entry_and_a_bad_file_is_one_line() -> TestResult {
     std::fs::write(&bad, "(name: \"bad\", diffuse: oops)")?;
     for_each_editor("default", |mut harness| {
         harness.run();
-        select(&mut harness, "wooden cube · wood");
+        harness.click_label("wooden cube · wood");
         open_library(&mut harness, dir.path());
         let shown = bad.display().to_string();
         assert!(
@@ -179,12 +166,7 @@ fn the_preview_renders_and_is_redrawn_after_the_material_changes() -> TestResult
     let dir = tempfile::tempdir()?;
     for_each_editor("default", |mut harness| {
         harness.run();
-        select(&mut harness, "satin sphere · blue satin");
-        let index = harness
-            .state()
-            .state
-            .selected_material()
-            .ok_or("selected")?;
+        let index = select_material(&mut harness, "satin sphere · blue satin")?;
         open_library(&mut harness, dir.path());
         let first = preview_pixels(&harness, index)?;
         let distinct: std::collections::HashSet<_> = first.iter().collect();
@@ -214,16 +196,11 @@ fn the_preview_renders_and_is_redrawn_after_the_material_changes() -> TestResult
     })
 }
 
-#[test]
-fn copy_and_paste_copy_a_material_between_objects() -> TestResult {
-    for_each_editor("default", |mut harness| {
-        harness.run();
-        select(&mut harness, "brushed disc · brushed steel");
-        let source = harness
-            .state()
-            .state
-            .selected_material()
-            .ok_or("selected")?;
+editor_test!(
+    copy_and_paste_copy_a_material_between_objects,
+    "default",
+    |harness| {
+        let source = select_material(&mut harness, "brushed disc · brushed steel")?;
         harness.event(egui::Event::Copy);
         harness.run();
         let copied = harness
@@ -248,12 +225,7 @@ fn copy_and_paste_copy_a_material_between_objects() -> TestResult {
 
         // With a text field focused, Paste is the field's (the name may
         // take the text; the material stays Lambertian).
-        select(&mut harness, "wooden cube · wood");
-        let target = harness
-            .state()
-            .state
-            .selected_material()
-            .ok_or("selected")?;
+        let target = select_material(&mut harness, "wooden cube · wood")?;
         harness
             .get_by_role_and_label(Role::TextInput, "Name")
             .focus();
@@ -304,9 +276,8 @@ fn copy_and_paste_copy_a_material_between_objects() -> TestResult {
         assert_eq!(document.model, MaterialModel::Lambertian);
         assert_eq!(renderer, document, "and so does the renderer");
         assert_eq!(pipelines(&harness), before, "the undo creates no pipeline");
-        Ok(())
-    })
-}
+    }
+);
 
 #[test]
 fn a_preview_without_a_renderer_is_a_text_placeholder() {

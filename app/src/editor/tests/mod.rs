@@ -22,6 +22,22 @@ use crate::editor::EditorApp;
 use crate::editor::document::recovery::Recovery;
 use crate::editor::document::state::EditorState;
 
+/// A test of the editor on the built-in scene `scene`, on every backend
+/// ([`for_each_editor`]), after one first frame:
+/// `editor_test!(name, "scene", |harness| { … })`. The body may use `?`.
+macro_rules! editor_test {
+    ($name:ident, $scene:literal, |$harness:ident| $body:block) => {
+        #[test]
+        fn $name() -> TestResult {
+            for_each_editor($scene, |mut $harness| {
+                $harness.run();
+                $body
+                Ok(())
+            })
+        }
+    };
+}
+
 mod adaptive;
 mod commands;
 mod compare;
@@ -31,8 +47,41 @@ mod history;
 mod library;
 mod outline;
 mod recovery;
+mod views;
 mod windows;
 use crate::editor::viewport::Viewport;
+
+/// The two steps every UI test repeats, as one call each.
+pub(crate) trait Clicks {
+    /// Clicks the widget labelled `label` and runs the frames it answers in.
+    fn click_label(&mut self, label: &str);
+    /// Opens `menu` and clicks its `item`.
+    fn menu_item(&mut self, menu: &str, item: &str) {
+        self.click_label(menu);
+        self.click_label(item);
+    }
+}
+
+impl<State> Clicks for Harness<'_, State> {
+    fn click_label(&mut self, label: &str) {
+        self.get_by_label(label).click();
+        self.run();
+    }
+}
+
+/// Clicks the outline row `outline_label` and gives the index of the
+/// material that selects (an error when none is selected).
+pub(super) fn select_material(
+    harness: &mut Harness<'_, EditorApp>,
+    outline_label: &str,
+) -> Result<usize, String> {
+    harness.click_label(outline_label);
+    harness
+        .state()
+        .state
+        .selected_material()
+        .ok_or_else(|| format!("clicking {outline_label:?} selected no material"))
+}
 
 /// A test's result: `?` works on any error, and a failure names it.
 pub(super) type TestResult = Result<(), Box<dyn std::error::Error>>;
@@ -169,10 +218,10 @@ pub(super) fn step_until(
     harness.step();
 }
 
-#[test]
-fn model_switch_and_alpha_drag_reach_the_renderer_without_pipelines() -> TestResult {
-    for_each_editor("default", |mut harness| {
-        harness.run();
+editor_test!(
+    model_switch_and_alpha_drag_reach_the_renderer_without_pipelines,
+    "default",
+    |harness| {
         let before = output(&harness);
         let pipelines = harness
             .state()
@@ -180,17 +229,10 @@ fn model_switch_and_alpha_drag_reach_the_renderer_without_pipelines() -> TestRes
             .renderer()
             .map(|r| r.stats().pipeline_creations);
 
-        harness.get_by_label("satin sphere · blue satin").click();
-        harness.run();
-        let material = harness
-            .state()
-            .state
-            .selected_material()
-            .unwrap_or(usize::MAX);
+        let material = select_material(&mut harness, "satin sphere · blue satin")?;
         harness.get_by_role(Role::ComboBox).click();
         harness.run();
-        harness.get_by_label("Anisotropic Ward").click();
-        harness.run();
+        harness.click_label("Anisotropic Ward");
 
         drag_slider(&mut harness, "alpha_x", |harness| {
             let stats = harness
@@ -233,73 +275,8 @@ fn model_switch_and_alpha_drag_reach_the_renderer_without_pipelines() -> TestRes
         );
         assert!(app.state.dirty, "the edit marks the scene unsaved");
         assert_ne!(output(&harness), before, "the viewport image changed");
-        Ok(())
-    })
-}
-
-#[test]
-fn views_switch_by_key_and_by_selector_but_not_while_typing() -> TestResult {
-    for_each_editor("material-test", |mut harness| {
-        harness.run();
-        harness.event(egui::Event::Text("7".into()));
-        harness.run();
-        assert_eq!(harness.state().state.scene.view.mode, ViewMode::Normals);
-        harness.event(egui::Event::Text("w".into()));
-        harness.run();
-        assert!(harness.state().state.scene.view.wireframe);
-
-        harness.get_by_label("View").click();
-        harness.run();
-        harness
-            .get_by_label(ViewMode::Diffuse.display_name())
-            .click();
-        harness.run();
-        assert_eq!(harness.state().state.scene.view.mode, ViewMode::Diffuse);
-
-        // With a text field focused, digits are text, not view keys.
-        harness.get_by_label("lambertian · lambert bricks").click();
-        harness.run();
-        harness
-            .get_by_role_and_label(Role::TextInput, "Name")
-            .focus();
-        harness.run();
-        harness.event(egui::Event::Text("3".into()));
-        harness.run();
-        assert_eq!(
-            harness.state().state.scene.view.mode,
-            ViewMode::Diffuse,
-            "typing did not switch the view"
-        );
-        Ok(())
-    })
-}
-
-#[test]
-fn the_view_menu_picks_the_tone_map() -> TestResult {
-    for_each_editor("material-test", |mut harness| {
-        harness.run();
-        let before = harness.state().state.scene.view;
-        assert_eq!(before.tonemap, ToneMap::Clamp);
-        harness.get_by_label("View").click();
-        harness.run();
-        harness
-            .get_by_label(ToneMap::Reinhard.display_name())
-            .click();
-        harness.run();
-        let after = harness.state().state.scene.view;
-        assert_eq!(
-            after.tonemap,
-            ToneMap::Reinhard,
-            "the View menu's radio button set the operator"
-        );
-        assert_eq!(
-            after.exposure, before.exposure,
-            "picking an operator left the exposure alone"
-        );
-        Ok(())
-    })
-}
-
+    }
+);
 /// The text of the editor's first error toast ("" without one).
 pub(super) fn first_error_toast(app: &EditorApp) -> String {
     app.state
@@ -312,10 +289,7 @@ pub(super) fn first_error_toast(app: &EditorApp) -> String {
 
 /// File → Open model…, typed into the path field (no native dialog here).
 fn open_model_by_path(harness: &mut Harness<'_, EditorApp>, path: &str) {
-    harness.get_by_label("File").click();
-    harness.run();
-    harness.get_by_label("Open model…").click();
-    harness.run();
+    harness.menu_item("File", "Open model…");
     harness
         .get_by_role_and_label(Role::TextInput, "Path:")
         .focus();
@@ -324,8 +298,7 @@ fn open_model_by_path(harness: &mut Harness<'_, EditorApp>, path: &str) {
         .get_by_role_and_label(Role::TextInput, "Path:")
         .type_text(path);
     harness.run();
-    harness.get_by_label("Open").click();
-    harness.run();
+    harness.click_label("Open");
 }
 
 #[test]
@@ -356,10 +329,10 @@ fn an_obj_opens_by_path() -> TestResult {
     })
 }
 
-#[test]
-fn a_failed_load_keeps_the_scene_and_names_the_file() -> TestResult {
-    for_each_editor("default", |mut harness| {
-        harness.run();
+editor_test!(
+    a_failed_load_keeps_the_scene_and_names_the_file,
+    "default",
+    |harness| {
         let objects = harness.state().state.scene.objects.len();
         open_model_by_path(&mut harness, "/nonexistent/missing-model.obj");
         step_until(&mut harness, "the error", |app| {
@@ -373,16 +346,14 @@ fn a_failed_load_keeps_the_scene_and_names_the_file() -> TestResult {
             error.contains("missing-model.obj"),
             "the error names the file: {error}"
         );
-        Ok(())
-    })
-}
+    }
+);
 
-#[test]
-fn the_tangent_method_switches_per_mesh() -> TestResult {
-    for_each_editor("material-test", |mut harness| {
-        harness.run();
-        harness.get_by_label("brushed disc · aniso brushed").click();
-        harness.run();
+editor_test!(
+    the_tangent_method_switches_per_mesh,
+    "material-test",
+    |harness| {
+        harness.click_label("brushed disc · aniso brushed");
         let object = match harness.state().state.selection {
             crate::editor::document::state::Selection::Object(object) => object,
             other => panic!("selection is {other:?}"),
@@ -394,8 +365,7 @@ fn the_tangent_method_switches_per_mesh() -> TestResult {
             .viewport
             .renderer()
             .map(|r| r.stats().pipeline_creations);
-        harness.get_by_label("mikktspace").click();
-        harness.run();
+        harness.click_label("mikktspace");
         let app = harness.state();
         assert_eq!(
             app.state.tangent_method(mesh),
@@ -413,59 +383,8 @@ fn the_tangent_method_switches_per_mesh() -> TestResult {
                 .map(|r| r.stats().pipeline_creations),
             pipelines
         );
-        Ok(())
-    })
-}
-
-#[test]
-fn the_gbuffer_layout_switches_from_the_view_menu() -> TestResult {
-    for_each_editor("material-test", |mut harness| {
-        harness.run();
-        let before = output(&harness);
-        for (label, precision, encoding) in [
-            ("compact", Precision::Compact, NormalEncoding::Octahedral),
-            ("spheremap", Precision::Compact, NormalEncoding::Spheremap),
-            ("f16", Precision::F16, NormalEncoding::Spheremap),
-        ] {
-            harness.get_by_label("View").click();
-            harness.run();
-            harness.get_by_label(label).click();
-            harness.run();
-            let app = harness.state();
-            assert_eq!(
-                (
-                    app.state.scene.view.precision,
-                    app.state.scene.view.encoding
-                ),
-                (precision, encoding)
-            );
-            let layout = app.viewport.renderer().map(|r| r.layout());
-            assert_eq!(
-                layout.map(|l| (l.precision, l.encoding)),
-                Some((precision, encoding)),
-                "the renderer rebuilt its passes for {label}"
-            );
-            assert!(
-                !output(&harness).is_empty(),
-                "{label}: the viewport renders"
-            );
-        }
-        // The lit image is the same scene in every layout: close to the first.
-        let after = output(&harness);
-        let differing = before
-            .iter()
-            .zip(&after)
-            .filter(|(a, b)| a.abs_diff(**b) > 8)
-            .count();
-        assert!(
-            differing * 100 < before.len(),
-            "{differing} of {} bytes differ after the layout switches",
-            before.len()
-        );
-        Ok(())
-    })
-}
-
+    }
+);
 #[test]
 fn the_performance_panel_measures_the_current_scene() -> TestResult {
     for_each_backend("the performance panel", |_, context| {
@@ -480,10 +399,7 @@ fn the_performance_panel_measures_the_current_scene() -> TestResult {
 fn performance_panel_measures(mut harness: Harness<'static, EditorApp>) -> TestResult {
     {
         harness.run();
-        harness.get_by_label("View").click();
-        harness.run();
-        harness.get_by_label("Performance…").click();
-        harness.run();
+        harness.menu_item("View", "Performance…");
         assert!(harness.state().performance.open);
         harness.get_by_label("Measure this scene").click();
         // The panel repaints while the job runs (spinner): step, not run.

@@ -56,8 +56,7 @@ fn the_filter_box_narrows_the_object_list_and_rows_are_virtualized() -> TestResu
         "a row the filter excludes is still shown"
     );
     assert!(harness.query_by_label("1 of 20000 objects").is_some());
-    harness.get_by_label("part 19999 · ground").click();
-    harness.run();
+    harness.click_label("part 19999 · ground");
     assert_eq!(
         harness.state().state.selection,
         crate::editor::document::state::Selection::Object(19_999),

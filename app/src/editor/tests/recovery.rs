@@ -26,18 +26,11 @@ fn an_autosave_is_offered_and_recovered_by_the_next_editor() -> TestResult {
         );
 
         // Edit a material: switch the satin sphere's model.
-        harness.get_by_label("satin sphere · blue satin").click();
-        harness.run();
-        let material = harness
-            .state()
-            .state
-            .selected_material()
-            .ok_or("the object's material is selected")?;
+        let material = select_material(&mut harness, "satin sphere · blue satin")?;
         let original = harness.state().state.scene.materials[material].clone();
         harness.get_by_role(Role::ComboBox).click();
         harness.run();
-        harness.get_by_label("Anisotropic Ward").click();
-        harness.run();
+        harness.click_label("Anisotropic Ward");
         let edited = harness.state().state.scene.materials[material].clone();
         assert_eq!(edited.model, MaterialModel::WardAniso);
         assert!(harness.state().state.dirty);
@@ -94,8 +87,7 @@ fn an_autosave_is_offered_and_recovered_by_the_next_editor() -> TestResult {
         next.run();
         next.get_by_label("The scene has unsaved changes. Discard them?");
         assert!(file.exists(), "kept until the user decides");
-        next.get_by_label("Discard").click();
-        next.run();
+        next.click_label("Discard");
         assert!(
             !file.exists(),
             "a confirmed discard removes the recovery file"

@@ -32,6 +32,7 @@ use ubershade_renderer::scene::ViewMode;
 
 use crate::editor::document::state::EditorState;
 use crate::editor::files::loading::{DialogResult, pick_environment};
+use crate::editor::windows::text_field::labelled_text_field;
 
 /// What the renderer reports for the window.
 #[derive(Clone, Copy, Debug, Default)]
@@ -252,13 +253,8 @@ impl EnvironmentPanel {
             }
         });
         ui.horizontal(|ui| {
-            let label = ui.label("Environment file");
-            ui.add(
-                egui::TextEdit::singleline(&mut self.path_text)
-                    .hint_text(".hdr or .exr")
-                    .desired_width(200.0),
-            )
-            .labelled_by(label.id);
+            let path_text = &mut self.path_text;
+            labelled_text_field(ui, "Environment file", path_text, (".hdr or .exr", 200.0));
             if ui.button("Load").clicked() && !self.path_text.trim().is_empty() {
                 let path = PathBuf::from(self.path_text.trim());
                 self.load_file(state, base, path, now);

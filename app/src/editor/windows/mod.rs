@@ -9,6 +9,7 @@ pub mod history;
 pub mod library;
 pub mod outline;
 pub mod performance;
+pub mod text_field;
 pub mod timings;
 
 use eframe::egui;

@@ -12,6 +12,7 @@ use eframe::egui;
 use ubershade_renderer::scene::{Light, SceneObject};
 
 use crate::editor::document::state::{EditorState, Selection};
+use crate::editor::windows::text_field::labelled_text_field;
 
 /// Height of the object list before it scrolls, in points.
 const OBJECT_LIST_HEIGHT: f32 = 320.0;
@@ -50,13 +51,7 @@ impl ObjectFilter {
 /// view are laid out).
 fn object_list(ui: &mut egui::Ui, state: &mut EditorState, filter: &mut ObjectFilter) {
     ui.horizontal(|ui| {
-        let label = ui.label("Filter:");
-        ui.add(
-            egui::TextEdit::singleline(&mut filter.text)
-                .hint_text("name contains…")
-                .desired_width(140.0),
-        )
-        .labelled_by(label.id);
+        labelled_text_field(ui, "Filter:", &mut filter.text, ("name contains…", 140.0));
     });
     let total = state.scene.objects.len();
     let filtering = !filter.text.is_empty();

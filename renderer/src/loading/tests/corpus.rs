@@ -6,36 +6,15 @@
 //! the workspace. When the variable is set and the folder is missing the test
 //! fails; without the variable a missing default folder is reported and skipped.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::sync::mpsc;
 use std::time::{Duration, Instant};
 
 use super::{TextureLimits, load_obj, load_texture};
-use crate::testdata::corpus_dir_for;
+use crate::testdata::{corpus_dir_for, files_under};
 
 /// Longest time one file may take to load or fail.
 const TIME_LIMIT: Duration = Duration::from_secs(10);
-
-/// Every file under `dir` (recursively) accepted by `keep`, sorted.
-fn files_under(dir: &Path, keep: &dyn Fn(&Path) -> bool) -> Vec<PathBuf> {
-    let mut out = Vec::new();
-    let mut stack = vec![dir.to_path_buf()];
-    while let Some(d) = stack.pop() {
-        let Ok(entries) = std::fs::read_dir(&d) else {
-            continue;
-        };
-        for entry in entries.flatten() {
-            let path = entry.path();
-            if path.is_dir() {
-                stack.push(path);
-            } else if keep(&path) {
-                out.push(path);
-            }
-        }
-    }
-    out.sort();
-    out
-}
 
 /// What happened to one file.
 enum Outcome {

@@ -4,48 +4,26 @@ use std::path::{Path, PathBuf};
 
 use super::*;
 use crate::scene::{MaterialModel, Param};
+use tempfile::TempDir;
 
 type TestResult = Result<(), Box<dyn std::error::Error>>;
 
-/// A fresh folder under the system temp dir, removed on drop.
-struct TempDir(PathBuf);
-
-impl TempDir {
-    fn new(tag: &str) -> std::io::Result<TempDir> {
-        use std::sync::atomic::{AtomicUsize, Ordering};
-        static COUNTER: AtomicUsize = AtomicUsize::new(0);
-        let unique = format!(
-            "ubershade-loading-{tag}-{}-{}",
-            std::process::id(),
-            COUNTER.fetch_add(1, Ordering::Relaxed)
-        );
-        let dir = std::env::temp_dir().join(unique);
-        std::fs::create_dir_all(&dir)?;
-        Ok(TempDir(dir))
+/// Writes `text` to `name` inside `dir` (making its folders); its path.
+fn write_in(dir: &TempDir, name: &str, text: &str) -> std::io::Result<PathBuf> {
+    let path = dir.path().join(name);
+    if let Some(parent) = path.parent() {
+        std::fs::create_dir_all(parent)?;
     }
-
-    fn write(&self, name: &str, text: &str) -> std::io::Result<PathBuf> {
-        let path = self.0.join(name);
-        if let Some(parent) = path.parent() {
-            std::fs::create_dir_all(parent)?;
-        }
-        std::fs::write(&path, text)?;
-        Ok(path)
-    }
-}
-
-impl Drop for TempDir {
-    fn drop(&mut self) {
-        let _ = std::fs::remove_dir_all(&self.0);
-    }
+    std::fs::write(&path, text)?;
+    Ok(path)
 }
 
 const QUAD: &str = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n";
 
 #[test]
 fn obj_without_normals_or_uvs_gets_smooth_normals() -> TestResult {
-    let dir = TempDir::new("plain")?;
-    let path = dir.write("quad.obj", &format!("{QUAD}f 1 2 3 4\n"))?;
+    let dir = tempfile::tempdir()?;
+    let path = write_in(&dir, "quad.obj", &format!("{QUAD}f 1 2 3 4\n"))?;
     let model = load_obj(&path)?;
     assert_eq!(model.meshes.len(), 1);
     let mesh = &model.meshes[0];
@@ -65,9 +43,9 @@ fn obj_without_normals_or_uvs_gets_smooth_normals() -> TestResult {
 
 #[test]
 fn obj_with_normals_and_uvs_flips_v() -> TestResult {
-    let dir = TempDir::new("full")?;
+    let dir = tempfile::tempdir()?;
     let text = format!("{QUAD}vt 0 0\nvt 1 0\nvt 1 0.25\nvn 0 0 2\nf 1/1/1 2/2/1 3/3/1\n");
-    let model = load_obj(&dir.write("tri.obj", &text)?)?;
+    let model = load_obj(&write_in(&dir, "tri.obj", &text)?)?;
     let mesh = &model.meshes[0];
     assert!(mesh.has_uvs);
     assert_eq!(mesh.vertex_count(), 3);
@@ -84,9 +62,9 @@ fn obj_with_normals_and_uvs_flips_v() -> TestResult {
 
 #[test]
 fn mixed_attributes_and_degenerates_warn() -> TestResult {
-    let dir = TempDir::new("mixed")?;
+    let dir = tempfile::tempdir()?;
     let text = format!("{QUAD}vt 0 0\nvn 0 0 1\nf 1/1/1 2//1 3\nf 1 1 2\nf 1 2 3 4\n");
-    let model = load_obj(&dir.write("mixed.obj", &text)?)?;
+    let model = load_obj(&write_in(&dir, "mixed.obj", &text)?)?;
     let mesh = &model.meshes[0];
     assert_eq!(mesh.normals.len(), mesh.vertex_count());
     assert_eq!(mesh.uvs.len(), mesh.vertex_count());
@@ -109,7 +87,7 @@ fn mixed_attributes_and_degenerates_warn() -> TestResult {
 
 #[test]
 fn bad_files_are_errors_naming_the_file() -> TestResult {
-    let dir = TempDir::new("bad")?;
+    let dir = tempfile::tempdir()?;
     let cases = [
         ("nan.obj", "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n"),
         ("oob.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n"),
@@ -117,12 +95,12 @@ fn bad_files_are_errors_naming_the_file() -> TestResult {
         ("empty.obj", "# nothing\n"),
     ];
     for (name, text) in cases {
-        match load_obj(&dir.write(name, text)?) {
+        match load_obj(&write_in(&dir, name, text)?) {
             Ok(m) => panic!("{name} loaded: {:?}", m.warnings),
             Err(e) => assert!(e.to_string().contains(name), "{name}: {e}"),
         }
     }
-    match load_obj(&dir.0) {
+    match load_obj(dir.path()) {
         Ok(_) => panic!("a folder loaded"),
         Err(e) => assert!(e.to_string().contains("not a regular file"), "{e}"),
     }
@@ -131,10 +109,10 @@ fn bad_files_are_errors_naming_the_file() -> TestResult {
 
 #[test]
 fn missing_mtl_is_a_warning() -> TestResult {
-    let dir = TempDir::new("nomtl")?;
-    std::fs::create_dir_all(dir.0.join("folder.mtl"))?;
+    let dir = tempfile::tempdir()?;
+    std::fs::create_dir_all(dir.path().join("folder.mtl"))?;
     let text = format!("mtllib missing.mtl\nmtllib folder.mtl\nusemtl red\n{QUAD}f 1 2 3\n");
-    let model = load_obj(&dir.write("m.obj", &text)?)?;
+    let model = load_obj(&write_in(&dir, "m.obj", &text)?)?;
     assert_eq!(model.materials.len(), 1);
     assert_eq!(model.materials[0].model, MaterialModel::Lambertian);
     assert_eq!(model.warnings.len(), 2, "{:?}", model.warnings);
@@ -143,9 +121,9 @@ fn missing_mtl_is_a_warning() -> TestResult {
 }
 
 fn load_with_mtl(dir: &TempDir, mtl: &str) -> Result<LoadedModel, Box<dyn std::error::Error>> {
-    dir.write("m.mtl", mtl)?;
+    write_in(dir, "m.mtl", mtl)?;
     let text = format!("mtllib m.mtl\n{QUAD}usemtl a\nf 1 2 3\nusemtl b\nf 1 3 4\n");
-    Ok(load_obj(&dir.write("m.obj", &text)?)?)
+    Ok(load_obj(&write_in(dir, "m.obj", &text)?)?)
 }
 
 fn material<'a>(model: &'a LoadedModel, name: &str) -> Result<&'a Material, String> {
@@ -158,7 +136,7 @@ fn material<'a>(model: &'a LoadedModel, name: &str) -> Result<&'a Material, Stri
 
 #[test]
 fn mtl_illum_maps_to_lambertian_and_blinn_phong() -> TestResult {
-    let dir = TempDir::new("illum")?;
+    let dir = tempfile::tempdir()?;
     let model = load_with_mtl(
         &dir,
         "newmtl a\nillum 1\nKd 0.2 0.4 0.6\nKs 1 1 1\nNs 30\n\nnewmtl b\nillum 2\nKd 0.5 0.5 0.5\nKs 0.3 0.2 0.1\nNs 120\n",
@@ -182,7 +160,7 @@ fn mtl_illum_maps_to_lambertian_and_blinn_phong() -> TestResult {
 
 #[test]
 fn mtl_without_illum_uses_ks_and_ns() -> TestResult {
-    let dir = TempDir::new("noillum")?;
+    let dir = tempfile::tempdir()?;
     let model = load_with_mtl(
         &dir,
         "newmtl a\nKs 0.5 0.5 0.5\nNs 10\nnewmtl b\nKs 0 0 0\nNs 10\n",
@@ -194,7 +172,7 @@ fn mtl_without_illum_uses_ks_and_ns() -> TestResult {
 
 #[test]
 fn mtl_pbr_extension_maps_to_cook_torrance_and_ward() -> TestResult {
-    let dir = TempDir::new("pbr")?;
+    let dir = tempfile::tempdir()?;
     let model = load_with_mtl(
         &dir,
         "newmtl a\nillum 2\nPr 0.0001\nNi 1.8\nnewmtl b\nPr 0.3\naniso 0.8\n",
@@ -227,9 +205,9 @@ fn write_png(path: &Path, rgb: [u8; 3]) -> TestResult {
 
 #[test]
 fn mtl_texture_with_options_and_backslashes_resolves() -> TestResult {
-    let dir = TempDir::new("tex")?;
-    write_png(&dir.0.join("tex/diffuse map.png"), [255, 0, 0])?;
-    write_png(&dir.0.join("gloss.png"), [9, 9, 9])?;
+    let dir = tempfile::tempdir()?;
+    write_png(&dir.path().join("tex/diffuse map.png"), [255, 0, 0])?;
+    write_png(&dir.path().join("gloss.png"), [9, 9, 9])?;
     let mtl = "newmtl a\nillum 2\nmap_Kd -bm 0.5 -s 1 1 1 tex\\diffuse map.png\nmap_Ks C:\\art\\gloss.png\n\
                map_Ns -clamp on gloss.png\nnewmtl b\nmap_Kd tex\\diffuse map.png\nmap_Ks missing.png\n";
     let model = load_with_mtl(&dir, mtl)?;
@@ -254,11 +232,11 @@ fn mtl_texture_with_options_and_backslashes_resolves() -> TestResult {
 
 #[test]
 fn lossy_utf8_bom_and_nul_load_with_warnings() -> TestResult {
-    let dir = TempDir::new("text")?;
+    let dir = tempfile::tempdir()?;
     let mut bytes = b"\xEF\xBB\xBFo caf\xE9\n".to_vec();
     bytes.extend_from_slice(QUAD.as_bytes());
     bytes.extend_from_slice(b"f 1 2 3\0\n");
-    let path = dir.0.join("latin1.obj");
+    let path = dir.path().join("latin1.obj");
     std::fs::write(&path, &bytes)?;
     let model = load_obj(&path)?;
     assert_eq!(model.meshes[0].triangle_count(), 1);
@@ -269,7 +247,7 @@ fn lossy_utf8_bom_and_nul_load_with_warnings() -> TestResult {
         .encode_utf16()
         .flat_map(u16::to_le_bytes)
         .collect();
-    let path = dir.0.join("wide.obj");
+    let path = dir.path().join("wide.obj");
     std::fs::write(&path, utf16)?;
     match load_obj(&path) {
         Ok(_) => panic!("UTF-16 loaded"),
@@ -280,30 +258,33 @@ fn lossy_utf8_bom_and_nul_load_with_warnings() -> TestResult {
     Ok(())
 }
 
-#[test]
-fn too_many_vertices_are_refused_before_parsing() -> TestResult {
-    let dir = TempDir::new("huge")?;
-    let text = "v 0 0 0\n".repeat(MAX_OBJ_VERTICES + 1);
-    let path = dir.write("huge.obj", &text)?;
-    match load_obj(&path) {
-        Ok(_) => panic!("a model over the vertex limit loaded"),
-        Err(e) => {
-            let e = e.to_string();
-            assert!(
-                e.contains("huge.obj") && e.contains(&MAX_OBJ_VERTICES.to_string()),
-                "{e}"
-            );
-        }
-    }
+/// An OBJ of `line` repeated one past `limit` is refused before tobj
+/// parses it, with an error naming the file and the limit.
+fn assert_over_limit_refused(line: &str, limit: usize, what: &str) -> TestResult {
+    let dir = tempfile::tempdir()?;
+    let path = write_in(&dir, "over.obj", &line.repeat(limit + 1))?;
+    let Err(e) = load_obj(&path) else {
+        panic!("a model over the {what} limit loaded");
+    };
+    let e = e.to_string();
+    assert!(
+        e.contains("over.obj") && e.contains(&limit.to_string()),
+        "the {what} refusal names neither the file nor the limit: {e}"
+    );
     Ok(())
 }
 
 #[test]
+fn too_many_vertices_are_refused_before_parsing() -> TestResult {
+    assert_over_limit_refused("v 0 0 0\n", MAX_OBJ_VERTICES, "vertex")
+}
+
+#[test]
 fn references_outside_the_model_folder_are_refused() -> TestResult {
-    let dir = TempDir::new("confine")?;
-    write_png(&dir.0.join("outside.png"), [1, 2, 3])?;
-    dir.write("outside.mtl", "newmtl a\nKd 1 0 0\n")?;
-    let model_dir = dir.0.join("model");
+    let dir = tempfile::tempdir()?;
+    write_png(&dir.path().join("outside.png"), [1, 2, 3])?;
+    write_in(&dir, "outside.mtl", "newmtl a\nKd 1 0 0\n")?;
+    let model_dir = dir.path().join("model");
     write_png(&model_dir.join("ok.png"), [9, 9, 9])?;
     std::fs::write(
         model_dir.join("m.mtl"),
@@ -345,8 +326,8 @@ fn references_outside_the_model_folder_are_refused() -> TestResult {
 
 #[test]
 fn undecodable_texture_is_a_warning() -> TestResult {
-    let dir = TempDir::new("badtex")?;
-    dir.write("junk.png", "this is not a png")?;
+    let dir = tempfile::tempdir()?;
+    write_in(&dir, "junk.png", "this is not a png")?;
     let model = load_with_mtl(&dir, "newmtl a\nmap_Kd junk.png\nnewmtl b\n")?;
     assert_eq!(material(&model, "a")?.texture(Param::Diffuse), None);
     assert!(
@@ -359,27 +340,14 @@ fn undecodable_texture_is_a_warning() -> TestResult {
 
 #[test]
 fn too_many_objects_are_refused_before_parsing() -> TestResult {
-    let dir = TempDir::new("parts")?;
-    let text = "o part\n".repeat(MAX_OBJ_OBJECTS + 1);
-    let path = dir.write("parts.obj", &text)?;
-    match load_obj(&path) {
-        Ok(_) => panic!("a model over the object limit loaded"),
-        Err(e) => {
-            let e = e.to_string();
-            assert!(
-                e.contains("parts.obj") && e.contains(&MAX_OBJ_OBJECTS.to_string()),
-                "{e}"
-            );
-        }
-    }
-    Ok(())
+    assert_over_limit_refused("o part\n", MAX_OBJ_OBJECTS, "object")
 }
 
 #[test]
 fn a_load_cancelled_while_parsing_stops_in_the_parse() -> TestResult {
     use std::sync::Arc;
     use std::time::{Duration, Instant};
-    let dir = TempDir::new("cancel")?;
+    let dir = tempfile::tempdir()?;
     // ~20 MB of small objects (within MAX_OBJ_OBJECTS), each with a
     // comment line: tobj takes a while over it.
     let mut text = String::new();
@@ -387,7 +355,7 @@ fn a_load_cancelled_while_parsing_stops_in_the_parse() -> TestResult {
     for i in 0..MAX_OBJ_OBJECTS / 2 {
         text += &format!("o p{i}\n{comment}v 0 0 {i}\nv 1 0 {i}\nv 0 1 {i}\nf -3 -2 -1\n");
     }
-    let path = dir.write("big.obj", &text)?;
+    let path = write_in(&dir, "big.obj", &text)?;
     let progress = Arc::new(LoadProgress::new());
     let (thread_progress, thread_path) = (progress.clone(), path.clone());
     let load = std::thread::spawn(move || {

@@ -12,6 +12,7 @@ use glam::DVec3;
 use std::f64::consts::PI;
 
 use super::brdf::{brdf_eval, brdf_ward_normalization};
+use super::test_support::{all_variants, dir};
 use crate::brdf_guards::{ALPHA_RANGE, EXPONENT_RANGE, M_RANGE, MIN_COSINE, N_RANGE};
 use crate::brdf_params::BrdfParams;
 use crate::scene::{MaterialModel, WardVariant};
@@ -23,24 +24,6 @@ mod properties;
 const N: DVec3 = DVec3::Z;
 const T: DVec3 = DVec3::X;
 const B: DVec3 = DVec3::Y;
-
-/// A unit vector with cosine `c` to +z and azimuth `phi`.
-fn dir(c: f64, phi: f64) -> DVec3 {
-    let s = (1.0 - c * c).max(0.0).sqrt();
-    DVec3::new(s * phi.cos(), s * phi.sin(), c)
-}
-
-/// Every (model, Ward variant) pair; the variant only matters to the Wards.
-fn all_variants() -> Vec<(MaterialModel, WardVariant)> {
-    let mut out = Vec::new();
-    for model in MaterialModel::ALL {
-        out.push((model, WardVariant::Ward1992));
-        if model.spec().ward_variant {
-            out.push((model, WardVariant::Bounded));
-        }
-    }
-    out
-}
 
 /// Defaults of `model` with a visible diffuse and specular term.
 fn params(model: MaterialModel, variant: WardVariant) -> BrdfParams {
@@ -91,6 +74,33 @@ fn grazing_light_and_view_stay_finite() {
     }
 }
 
+/// `base` with every roughness α (Ward's α, αx, αy; GGX's αx, αy) = `a`.
+fn with_alpha(base: &BrdfParams, a: f64) -> BrdfParams {
+    BrdfParams {
+        alpha: a,
+        alpha_x: a,
+        alpha_y: a,
+        ..*base
+    }
+}
+
+/// `base` at α = each end of ALPHA_RANGE, checked finite and ≥ 0, and
+/// checked to be what every α past that end (0, tiny, negative, −∞; above
+/// 1, huge, +∞) evaluates as: the clamp.
+fn alpha_clamp_ends(base: &BrdfParams, l: DVec3, v: DVec3, what: &str) -> [DVec3; 2] {
+    let at = |a: f64| brdf_eval(&with_alpha(base, a), N, T, B, l, v);
+    let ends = [at(ALPHA_RANGE.0), at(ALPHA_RANGE.1)];
+    assert_sane(ends[0], &format!("{what}: α at its lower clamp"));
+    assert_sane(ends[1], &format!("{what}: α at its upper clamp"));
+    for a in [0.0, 1e-9, -1.0, 0.001, f64::NEG_INFINITY] {
+        assert_eq!(at(a), ends[0], "{what}: α={a}");
+    }
+    for a in [1.5, 1e6, f64::INFINITY] {
+        assert_eq!(at(a), ends[1], "{what}: α={a}");
+    }
+    ends
+}
+
 #[test]
 fn alpha_to_zero_and_at_its_clamp() {
     // α below ALPHA_RANGE.0 (0, 1e-9, negative) evaluates as α = 0.005; above
@@ -99,22 +109,8 @@ fn alpha_to_zero_and_at_its_clamp() {
     for model in [MaterialModel::Ward, MaterialModel::WardAniso] {
         for variant in [WardVariant::Ward1992, WardVariant::Bounded] {
             let base = params(model, variant);
-            let with = |a: f64| BrdfParams {
-                alpha: a,
-                alpha_x: a,
-                alpha_y: a,
-                ..base
-            };
             let (l, v) = (dir(0.8, 0.0), dir(0.8, PI));
-            let at_min = brdf_eval(&with(ALPHA_RANGE.0), N, T, B, l, v);
-            let at_max = brdf_eval(&with(ALPHA_RANGE.1), N, T, B, l, v);
-            assert_sane(at_min, "α at its lower clamp");
-            for a in [0.0, 1e-9, -1.0, 0.001] {
-                assert_eq!(brdf_eval(&with(a), N, T, B, l, v), at_min, "α={a}");
-            }
-            for a in [1.5, 1e6, f64::INFINITY] {
-                assert_eq!(brdf_eval(&with(a), N, T, B, l, v), at_max, "α={a}");
-            }
+            let [at_min, _] = alpha_clamp_ends(&base, l, v, &format!("{model:?} {variant:?}"));
             let a = ALPHA_RANGE.0;
             let norm = brdf_ward_normalization(variant, a, a, N, l, v, 0.8, 0.8);
             let want = diffuse_of(&base) + DVec3::from_array(base.specular) * norm;
@@ -125,7 +121,7 @@ fn alpha_to_zero_and_at_its_clamp() {
             }
             // Off the mirror direction the lobe at α = 0.005 underflows to 0:
             // only the diffuse term remains.
-            let off = brdf_eval(&with(0.0), N, T, B, l, dir(0.8, 0.5 * PI));
+            let off = brdf_eval(&with_alpha(&base, 0.0), N, T, B, l, dir(0.8, 0.5 * PI));
             assert!((off - diffuse_of(&base)).abs().max_element() < 1e-12);
         }
     }
@@ -137,22 +133,8 @@ fn ggx_alpha_to_zero_and_at_its_clamp() {
     // (h = n) D = 1/(π αx αy): at α = 0.005 a sharp but finite peak, checked
     // here against §3.4 written out for this geometry.
     let base = params(MaterialModel::Ggx, WardVariant::Ward1992);
-    let with = |a: f64| BrdfParams {
-        alpha_x: a,
-        alpha_y: a,
-        ..base
-    };
     let (l, v) = (dir(0.8, 0.0), dir(0.8, PI));
-    let at_min = brdf_eval(&with(ALPHA_RANGE.0), N, T, B, l, v);
-    let at_max = brdf_eval(&with(ALPHA_RANGE.1), N, T, B, l, v);
-    assert_sane(at_min, "GGX α at its lower clamp");
-    assert_sane(at_max, "GGX α at its upper clamp");
-    for a in [0.0, 1e-9, -1.0, 0.001, f64::NEG_INFINITY] {
-        assert_eq!(brdf_eval(&with(a), N, T, B, l, v), at_min, "GGX α={a}");
-    }
-    for a in [1.5, 1e6, f64::INFINITY] {
-        assert_eq!(brdf_eval(&with(a), N, T, B, l, v), at_max, "GGX α={a}");
-    }
+    let [at_min, at_max] = alpha_clamp_ends(&base, l, v, "GGX");
     for (a, got) in [(ALPHA_RANGE.0, at_min), (ALPHA_RANGE.1, at_max)] {
         let tan2 = (1.0 - 0.64) / 0.64;
         let lambda = (-1.0 + (1.0 + a * a * tan2).sqrt()) / 2.0;
@@ -168,7 +150,7 @@ fn ggx_alpha_to_zero_and_at_its_clamp() {
     }
     // Off the mirror direction the α = 0.005 lobe is tiny but finite
     // (GGX's tail is a power law, not Ward's exponential).
-    let off = brdf_eval(&with(0.0), N, T, B, l, dir(0.8, 0.5 * PI));
+    let off = brdf_eval(&with_alpha(&base, 0.0), N, T, B, l, dir(0.8, 0.5 * PI));
     assert_sane(off, "GGX α=0 off the mirror direction");
     assert!((off - diffuse_of(&base)).abs().max_element() < 1e-3);
 }

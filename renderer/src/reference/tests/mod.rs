@@ -8,25 +8,9 @@ use std::f64::consts::PI;
 use super::brdf::brdf_eval;
 use super::lighting::{PointLight, light_contribution, light_irradiance};
 use super::test_support::SplitMix64;
+use super::test_support::{all_variants, dir};
 use crate::brdf_params::BrdfParams;
 use crate::scene::{MaterialModel, WardVariant};
-
-/// A unit vector with cosine `c` to +z and azimuth `phi`.
-fn dir(c: f64, phi: f64) -> DVec3 {
-    let s = (1.0 - c * c).max(0.0).sqrt();
-    DVec3::new(s * phi.cos(), s * phi.sin(), c)
-}
-
-fn all_variants() -> Vec<(MaterialModel, WardVariant)> {
-    let mut out = Vec::new();
-    for model in MaterialModel::ALL {
-        out.push((model, WardVariant::Ward1992));
-        if model.spec().ward_variant {
-            out.push((model, WardVariant::Bounded));
-        }
-    }
-    out
-}
 
 /// Parameter sets at, inside and beyond every clamp, and non-finite ones.
 fn degenerate_params(model: MaterialModel, variant: WardVariant) -> Vec<BrdfParams> {

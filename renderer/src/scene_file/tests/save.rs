@@ -4,26 +4,9 @@
 use super::*;
 use crate::builtin::{builtin_names, builtin_scene, obj_scene};
 use crate::scene_file::load_scene;
+use crate::testdata::file_names_in;
 
 type TestResult = std::result::Result<(), Box<dyn std::error::Error>>;
-
-/// A fresh folder under the system temp dir, removed on drop.
-struct TempDir(PathBuf);
-
-impl TempDir {
-    fn new(tag: &str) -> std::io::Result<TempDir> {
-        let dir = std::env::temp_dir().join(format!("ubershade-save-{tag}-{}", std::process::id()));
-        let _ = std::fs::remove_dir_all(&dir);
-        std::fs::create_dir_all(&dir)?;
-        Ok(TempDir(dir))
-    }
-}
-
-impl Drop for TempDir {
-    fn drop(&mut self) {
-        let _ = std::fs::remove_dir_all(&self.0);
-    }
-}
 
 /// Everything a round trip must keep, compared field by field.
 fn assert_same_scene(a: &Scene, b: &Scene) {
@@ -88,8 +71,8 @@ fn every_builtin_scene_round_trips_through_ron() -> TestResult {
 #[test]
 fn an_environment_file_round_trips_relative_to_the_scene() -> TestResult {
     use crate::environment::{Environment, EnvironmentSource};
-    let dir = TempDir::new("environment")?;
-    let hdr = dir.0.join("studio.hdr");
+    let dir = tempfile::tempdir()?;
+    let hdr = dir.path().join("studio.hdr");
     let pixels = vec![image::Rgb([0.5f32, 1.0, 2.0]); 8];
     image::codecs::hdr::HdrEncoder::new(std::fs::File::create(&hdr)?).encode(&pixels, 4, 2)?;
     let mut scene = builtin_scene("default")?;
@@ -102,7 +85,7 @@ fn an_environment_file_round_trips_relative_to_the_scene() -> TestResult {
         path: crate::environment::IblPath::Prefiltered,
         ..Environment::default()
     });
-    let path = dir.0.join("lit.ron");
+    let path = dir.path().join("lit.ron");
     save_scene(&scene, &path)?;
     let text = std::fs::read_to_string(&path)?;
     assert!(
@@ -130,14 +113,14 @@ fn an_environment_file_round_trips_relative_to_the_scene() -> TestResult {
 /// loaded silently before issue 26 and rendered NaN or negative light).
 #[test]
 fn a_bad_environment_in_a_scene_file_names_the_file_and_the_field() -> TestResult {
-    let dir = TempDir::new("bad-environment")?;
+    let dir = tempfile::tempdir()?;
     for (source, field) in [
         ("Uniform((NaN, 1.0, 1.0))", "Uniform([NaN, 1.0, 1.0])"),
         ("Uniform((1.0, inf, 1.0))", "Uniform([1.0, inf, 1.0])"),
         ("Uniform((1.0, 1.0, -0.5))", "Uniform([1.0, 1.0, -0.5])"),
         ("File(\"studio.png\")", "File(\"studio.png\")"),
     ] {
-        let path = dir.0.join("lit.ron");
+        let path = dir.path().join("lit.ron");
         std::fs::write(
             &path,
             format!("(name: \"lit\", environment: Some((source: {source})))"),
@@ -160,11 +143,11 @@ fn a_bad_environment_in_a_scene_file_names_the_file_and_the_field() -> TestResul
 #[test]
 fn a_loaded_environment_file_carries_its_decoded_map() -> TestResult {
     use crate::environment::{EnvironmentMap, EnvironmentSource};
-    let dir = TempDir::new("decoded-environment")?;
-    let hdr = dir.0.join("studio.hdr");
+    let dir = tempfile::tempdir()?;
+    let hdr = dir.path().join("studio.hdr");
     let pixels = vec![image::Rgb([0.5f32, 1.0, 2.0]); 8];
     image::codecs::hdr::HdrEncoder::new(std::fs::File::create(&hdr)?).encode(&pixels, 4, 2)?;
-    let path = dir.0.join("lit.ron");
+    let path = dir.path().join("lit.ron");
     std::fs::write(
         &path,
         "(name: \"lit\", environment: Some((source: File(\"studio.hdr\"))))",
@@ -185,7 +168,7 @@ fn a_loaded_environment_file_carries_its_decoded_map() -> TestResult {
     assert!(
         environment
             .decoded
-            .map_for(&EnvironmentSource::File(dir.0.join("other.hdr")))
+            .map_for(&EnvironmentSource::File(dir.path().join("other.hdr")))
             .is_none()
     );
     Ok(())
@@ -236,9 +219,9 @@ fn rotated_and_scaled_objects_round_trip() -> TestResult {
 
 #[test]
 fn an_obj_scene_saved_elsewhere_keeps_its_model_and_textures() -> TestResult {
-    let dir = TempDir::new("obj")?;
-    let models = dir.0.join("models");
-    let scenes = dir.0.join("scenes");
+    let dir = tempfile::tempdir()?;
+    let models = dir.path().join("models");
+    let scenes = dir.path().join("scenes");
     std::fs::create_dir_all(&models)?;
     std::fs::create_dir_all(&scenes)?;
     let texture = image::RgbaImage::from_fn(4, 2, |x, y| {
@@ -323,15 +306,6 @@ fn unsaveable_scenes_are_refused_with_a_reason() -> TestResult {
     Ok(())
 }
 
-/// The names in `dir`, sorted.
-fn names_in(dir: &Path) -> std::io::Result<Vec<String>> {
-    let mut names = std::fs::read_dir(dir)?
-        .map(|e| e.map(|e| e.file_name().to_string_lossy().into_owned()))
-        .collect::<std::io::Result<Vec<_>>>()?;
-    names.sort();
-    Ok(names)
-}
-
 /// The default scene with its first material renamed to `name`, so each
 /// version saves to different text.
 fn version(name: &str) -> std::result::Result<Scene, Box<dyn std::error::Error>> {
@@ -342,9 +316,9 @@ fn version(name: &str) -> std::result::Result<Scene, Box<dyn std::error::Error>>
 
 #[test]
 fn saving_over_a_scene_keeps_the_previous_version_as_bak() -> TestResult {
-    let dir = TempDir::new("bak")?;
-    let path = dir.0.join("scene.ron");
-    let bak = dir.0.join("scene.ron.bak");
+    let dir = tempfile::tempdir()?;
+    let path = dir.path().join("scene.ron");
+    let bak = dir.path().join("scene.ron.bak");
 
     save_scene(&version("first")?, &path)?;
     assert!(!bak.exists(), "a first save has nothing to back up");
@@ -366,7 +340,7 @@ fn saving_over_a_scene_keeps_the_previous_version_as_bak() -> TestResult {
     // Saving unchanged content keeps the backup of the version before.
     save_scene(&version("third")?, &path)?;
     assert_eq!(std::fs::read_to_string(&bak)?, second);
-    assert_eq!(names_in(&dir.0)?, ["scene.ron", "scene.ron.bak"]);
+    assert_eq!(file_names_in(dir.path())?, ["scene.ron", "scene.ron.bak"]);
     // The backup is itself a scene file.
     assert_eq!(load_scene(&bak)?.materials[0].name, "second");
     Ok(())
@@ -374,15 +348,17 @@ fn saving_over_a_scene_keeps_the_previous_version_as_bak() -> TestResult {
 
 #[test]
 fn a_failed_save_leaves_the_file_and_its_backup_as_they_were() -> TestResult {
-    let dir = TempDir::new("failed-save")?;
-    let path = dir.0.join("scene.ron");
-    let bak = dir.0.join("scene.ron.bak");
+    let dir = tempfile::tempdir()?;
+    let path = dir.path().join("scene.ron");
+    let bak = dir.path().join("scene.ron.bak");
     save_scene(&version("first")?, &path)?;
     save_scene(&version("second")?, &path)?;
     let (current, backup) = (std::fs::read(&path)?, std::fs::read(&bak)?);
 
     // The temporary file cannot be created: a folder holds its name.
-    let temp = dir.0.join(format!("scene.ron.tmp-{}", std::process::id()));
+    let temp = dir
+        .path()
+        .join(format!("scene.ron.tmp-{}", std::process::id()));
     std::fs::create_dir(&temp)?;
     let error = save_scene(&version("third")?, &path)
         .err()
@@ -402,7 +378,7 @@ fn a_failed_save_leaves_the_file_and_its_backup_as_they_were() -> TestResult {
         .ok_or("a save whose backup cannot be written must fail")?;
     assert!(error.to_string().contains("backup"), "{error}");
     assert_eq!(std::fs::read(&path)?, current, "the scene is untouched");
-    assert_eq!(names_in(&dir.0)?, ["scene.ron", "scene.ron.bak"]);
+    assert_eq!(file_names_in(dir.path())?, ["scene.ron", "scene.ron.bak"]);
     std::fs::remove_dir(&bak)?;
 
     // A scene that cannot be written changes nothing either.
@@ -410,7 +386,7 @@ fn a_failed_save_leaves_the_file_and_its_backup_as_they_were() -> TestResult {
     unsaveable.mesh_sources.pop();
     assert!(save_scene(&unsaveable, &path).is_err());
     assert_eq!(std::fs::read(&path)?, current);
-    assert_eq!(names_in(&dir.0)?, ["scene.ron"]);
+    assert_eq!(file_names_in(dir.path())?, ["scene.ron"]);
     Ok(())
 }
 

@@ -6,6 +6,7 @@ use std::path::PathBuf;
 use super::plan::{ZERO_FLOOR_FACTOR, log_ticks, ordered};
 use super::*;
 use crate::bench::record::BenchRecord;
+use crate::bench::record::tests::{sample_record, sample_report as report};
 
 type TestResult = std::result::Result<(), Box<dyn std::error::Error>>;
 
@@ -15,35 +16,7 @@ const PRECISIONS: [&str; 3] = ["f32", "f16", "compact"];
 const ENCODINGS: [&str; 3] = ["octahedral", "spheremap", "reconstruct-z"];
 
 fn record(lights: u32, culling: &str, precision: &str, encoding: &str) -> BenchRecord {
-    BenchRecord {
-        scene: "many-lights".into(),
-        lights,
-        culling: culling.into(),
-        precision: precision.into(),
-        encoding: encoding.into(),
-        frames: 20,
-        ms_median: 1.0,
-        ms_min: 0.9,
-        ms_max: 1.2,
-        rmse: 1e-3,
-        max_abs: 1e-2,
-        flip_mean: 1e-3,
-        lighting: crate::bench::record::LIGHTING_POINT.into(),
-        spp: None,
-        passes: None,
-        baseline_ms: None,
-    }
-}
-
-fn report(records: Vec<BenchRecord>) -> BenchReport {
-    BenchReport {
-        adapter: "llvmpipe (LLVM 19.1.7, 256 bits)".into(),
-        backend: "vulkan".into(),
-        size: [1280, 720],
-        timing: "cpu-submit-poll".into(),
-        floor: Vec::new(),
-        records,
-    }
+    sample_record(lights, [culling, precision, encoding], 1.0, 1e-3)
 }
 
 /// The full DESIGN.md §6 sweep with made-up but plausible numbers: naive
@@ -93,17 +66,6 @@ fn plausible_report() -> BenchReport {
     report(records)
 }
 
-/// A fresh, empty folder for one test's files.
-fn temp_dir(tag: &str) -> std::io::Result<PathBuf> {
-    let dir = std::env::temp_dir().join(format!(
-        "ubershade-bench-charts-{tag}-{}",
-        std::process::id()
-    ));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir)?;
-    Ok(dir)
-}
-
 /// Decodes the PNG at `path` and checks its size, that it is not one flat
 /// colour, and that it holds pixels of exactly `color` (a series drawn).
 fn check_chart(path: &Path, color: RGBColor) -> TestResult {
@@ -126,28 +88,13 @@ fn check_chart(path: &Path, color: RGBColor) -> TestResult {
 
 #[test]
 fn both_charts_decode_at_their_size_with_the_series_drawn() -> TestResult {
-    let dir = temp_dir("png")?;
+    let temp = tempfile::tempdir()?;
+    let dir = temp.path();
     let report = report(vec![
-        BenchRecord {
-            ms_median: 1.0,
-            rmse: 0.0,
-            ..record(16, "naive", "f32", "octahedral")
-        },
-        BenchRecord {
-            ms_median: 3.0,
-            rmse: 2e-4,
-            ..record(256, "naive", "f32", "octahedral")
-        },
-        BenchRecord {
-            ms_median: 1.8,
-            rmse: 1e-3,
-            ..record(16, "tiled", "f16", "octahedral")
-        },
-        BenchRecord {
-            ms_median: 1.9,
-            rmse: 1e-3,
-            ..record(256, "tiled", "f32", "octahedral")
-        },
+        sample_record(16, ["naive", "f32", "octahedral"], 1.0, 0.0),
+        sample_record(256, ["naive", "f32", "octahedral"], 3.0, 2e-4),
+        sample_record(16, ["tiled", "f16", "octahedral"], 1.8, 1e-3),
+        sample_record(256, ["tiled", "f32", "octahedral"], 1.9, 1e-3),
     ]);
     let speed = dir.join("speed-vs-accuracy.png");
     let scaling = dir.join("lights-scaling.png");
@@ -157,19 +104,18 @@ fn both_charts_decode_at_their_size_with_the_series_drawn() -> TestResult {
     // (scaling chart): both use the first series colour.
     check_chart(&speed, SERIES_COLORS[0])?;
     check_chart(&scaling, SERIES_COLORS[0])?;
-    std::fs::remove_dir_all(&dir)?;
     Ok(())
 }
 
 #[test]
 fn the_plausible_sweep_charts_decode() -> TestResult {
-    let dir = temp_dir("sweep")?;
+    let temp = tempfile::tempdir()?;
+    let dir = temp.path();
     let report = plausible_report();
     write_speed_vs_accuracy(&report, &dir.join("speed-vs-accuracy.png"))?;
     write_lights_scaling(&report, &dir.join("lights-scaling.png"))?;
     check_chart(&dir.join("speed-vs-accuracy.png"), SERIES_COLORS[2])?;
     check_chart(&dir.join("lights-scaling.png"), SERIES_COLORS[1])?;
-    std::fs::remove_dir_all(&dir)?;
     Ok(())
 }
 
@@ -192,7 +138,8 @@ fn write_sample_charts() -> TestResult {
 
 #[test]
 fn an_empty_report_is_an_error_naming_the_file() -> TestResult {
-    let dir = temp_dir("empty")?;
+    let temp = tempfile::tempdir()?;
+    let dir = temp.path();
     let empty = report(Vec::new());
     for (path, result) in [
         (
@@ -212,28 +159,15 @@ fn an_empty_report_is_an_error_naming_the_file() -> TestResult {
             path.display()
         );
     }
-    std::fs::remove_dir_all(&dir)?;
     Ok(())
 }
 
 #[test]
 fn errors_spanning_decades_get_a_log_axis_with_zeros_on_a_floor() -> TestResult {
     let records = [
-        BenchRecord {
-            ms_median: 1.0,
-            rmse: 0.0,
-            ..record(1, "naive", "f32", "octahedral")
-        },
-        BenchRecord {
-            ms_median: 2.0,
-            rmse: 1e-6,
-            ..record(1, "naive", "f32", "spheremap")
-        },
-        BenchRecord {
-            ms_median: 3.0,
-            rmse: 1e-2,
-            ..record(1, "naive", "f16", "octahedral")
-        },
+        sample_record(1, ["naive", "f32", "octahedral"], 1.0, 0.0),
+        sample_record(1, ["naive", "f32", "spheremap"], 2.0, 1e-6),
+        sample_record(1, ["naive", "f16", "octahedral"], 3.0, 1e-2),
     ];
     let plot = SpeedPlot::new(&records)?;
     assert!(plot.y_axis.log);
@@ -256,18 +190,9 @@ fn errors_spanning_decades_get_a_log_axis_with_zeros_on_a_floor() -> TestResult 
 #[test]
 fn errors_within_two_decades_get_a_linear_axis_from_zero() -> TestResult {
     let records = [
-        BenchRecord {
-            rmse: 0.0,
-            ..record(1, "naive", "f32", "octahedral")
-        },
-        BenchRecord {
-            rmse: 1e-3,
-            ..record(1, "naive", "f16", "octahedral")
-        },
-        BenchRecord {
-            rmse: 5e-2,
-            ..record(1, "naive", "compact", "octahedral")
-        },
+        sample_record(1, ["naive", "f32", "octahedral"], 1.0, 0.0),
+        sample_record(1, ["naive", "f16", "octahedral"], 1.0, 1e-3),
+        sample_record(1, ["naive", "compact", "octahedral"], 1.0, 5e-2),
     ];
     let plot = SpeedPlot::new(&records)?;
     // Zero does not count towards the span: 1e-3..5e-2 is 1.7 decades.
@@ -282,32 +207,13 @@ fn errors_within_two_decades_get_a_linear_axis_from_zero() -> TestResult {
 fn nan_records_are_skipped_and_fronts_are_per_light_count() -> TestResult {
     let records = [
         // 16 lights: a fast and an accurate one, and one dominated.
-        BenchRecord {
-            ms_median: 1.0,
-            rmse: 1e-2,
-            ..record(16, "naive", "compact", "octahedral")
-        },
-        BenchRecord {
-            ms_median: 2.0,
-            rmse: 1e-4,
-            ..record(16, "naive", "f32", "octahedral")
-        },
-        BenchRecord {
-            ms_median: 2.5,
-            rmse: 1e-3,
-            ..record(16, "tiled", "f16", "octahedral")
-        },
+        sample_record(16, ["naive", "compact", "octahedral"], 1.0, 1e-2),
+        sample_record(16, ["naive", "f32", "octahedral"], 2.0, 1e-4),
+        sample_record(16, ["tiled", "f16", "octahedral"], 2.5, 1e-3),
         // 256 lights: slower than everything at 16 lights, yet on its own
         // front.
-        BenchRecord {
-            ms_median: 9.0,
-            rmse: 1e-2,
-            ..record(256, "tiled", "f16", "octahedral")
-        },
-        BenchRecord {
-            rmse: f64::NAN,
-            ..record(256, "tiled", "f32", "octahedral")
-        },
+        sample_record(256, ["tiled", "f16", "octahedral"], 9.0, 1e-2),
+        sample_record(256, ["tiled", "f32", "octahedral"], 1.0, f64::NAN),
     ];
     let plot = SpeedPlot::new(&records)?;
     assert_eq!(plot.skipped, 1);
@@ -337,10 +243,12 @@ fn nan_records_are_skipped_and_fronts_are_per_light_count() -> TestResult {
 
 #[test]
 fn a_report_with_only_nan_errors_cannot_be_charted() {
-    let records = [BenchRecord {
-        rmse: f64::NAN,
-        ..record(1, "naive", "f32", "octahedral")
-    }];
+    let records = [sample_record(
+        1,
+        ["naive", "f32", "octahedral"],
+        1.0,
+        f64::NAN,
+    )];
     assert!(SpeedPlot::new(&records).is_err());
 }
 

@@ -29,6 +29,30 @@ fn tick_and_wait(recovery: &mut Recovery, state: &mut EditorState, now: f64) {
     recovery.finish_write(state, now);
 }
 
+/// A tick (waited for) at each of `intervals` autosave intervals.
+fn tick_intervals(
+    recovery: &mut Recovery,
+    state: &mut EditorState,
+    intervals: std::ops::Range<u32>,
+) {
+    for t in intervals {
+        tick_and_wait(recovery, state, f64::from(t) * AUTOSAVE_INTERVAL_S);
+    }
+}
+
+/// The first tick (which only schedules) and the one an interval later
+/// that writes the recovery file, waited for.
+fn autosave(recovery: &mut Recovery, state: &mut EditorState) {
+    tick_and_wait(recovery, state, 0.0);
+    tick_and_wait(recovery, state, AUTOSAVE_INTERVAL_S);
+}
+
+/// [`edit_material`] to `exponent`, then [`autosave`].
+fn edit_and_autosave(recovery: &mut Recovery, state: &mut EditorState, exponent: f32) {
+    edit_material(state, exponent);
+    autosave(recovery, state);
+}
+
 fn error_toasts(state: &EditorState) -> Vec<String> {
     state
         .toasts
@@ -105,8 +129,7 @@ fn an_obj_scene_recovers_its_mesh_and_texture_from_another_folder() -> TestResul
 
     let dir = tempfile::tempdir()?;
     let mut recovery = Recovery::in_dir(dir.path());
-    tick_and_wait(&mut recovery, &mut state, 0.0);
-    tick_and_wait(&mut recovery, &mut state, AUTOSAVE_INTERVAL_S);
+    autosave(&mut recovery, &mut state);
     let (recovered, _) = load(recovery.file()).map_err(|e| e.to_string())?;
     assert_eq!(recovered.materials, state.scene.materials);
     assert_eq!(recovered.mesh_sources, state.scene.mesh_sources);
@@ -140,9 +163,7 @@ fn a_clean_scene_removes_only_this_sessions_file() -> TestResult {
     let dir = tempfile::tempdir()?;
     let mut recovery = Recovery::in_dir(dir.path());
     let mut state = state_on("default")?;
-    edit_material(&mut state, 20.0);
-    tick_and_wait(&mut recovery, &mut state, 0.0);
-    tick_and_wait(&mut recovery, &mut state, AUTOSAVE_INTERVAL_S);
+    edit_and_autosave(&mut recovery, &mut state, 20.0);
     assert!(recovery.file().exists());
 
     // Saved (or discarded): the file goes.
@@ -159,8 +180,7 @@ fn a_clean_scene_removes_only_this_sessions_file() -> TestResult {
     let mut crashed = state_on("default")?;
     edit_material(&mut crashed, 30.0);
     let mut earlier = Recovery::in_dir(dir.path());
-    tick_and_wait(&mut earlier, &mut crashed, 0.0);
-    tick_and_wait(&mut earlier, &mut crashed, AUTOSAVE_INTERVAL_S);
+    autosave(&mut earlier, &mut crashed);
     let before = std::fs::read(&previous)?;
     let mut third = Recovery::in_dir(dir.path());
     assert!(third.is_offering());
@@ -168,9 +188,7 @@ fn a_clean_scene_removes_only_this_sessions_file() -> TestResult {
     tick_and_wait(&mut third, &mut fresh, 0.0);
     third.remove(&mut fresh, 0.0);
     edit_material(&mut fresh, 40.0);
-    for t in 1..4 {
-        tick_and_wait(&mut third, &mut fresh, f64::from(t) * AUTOSAVE_INTERVAL_S);
-    }
+    tick_intervals(&mut third, &mut fresh, 1..4);
     assert_eq!(
         std::fs::read(&previous)?,
         before,
@@ -191,9 +209,7 @@ fn an_unchanged_scene_is_not_rewritten() -> TestResult {
     let dir = tempfile::tempdir()?;
     let mut recovery = Recovery::in_dir(dir.path());
     let mut state = state_on("default")?;
-    edit_material(&mut state, 20.0);
-    tick_and_wait(&mut recovery, &mut state, 0.0);
-    tick_and_wait(&mut recovery, &mut state, AUTOSAVE_INTERVAL_S);
+    edit_and_autosave(&mut recovery, &mut state, 20.0);
     std::fs::remove_file(recovery.file())?;
     tick_and_wait(&mut recovery, &mut state, 2.0 * AUTOSAVE_INTERVAL_S);
     assert!(
@@ -214,13 +230,7 @@ fn a_scene_that_cannot_be_written_is_reported_once() -> TestResult {
     // A mesh without a recorded source (nothing to rebuild it from).
     state.scene.mesh_sources.pop();
     edit_material(&mut state, 20.0);
-    for t in 0..5 {
-        tick_and_wait(
-            &mut recovery,
-            &mut state,
-            f64::from(t) * AUTOSAVE_INTERVAL_S,
-        );
-    }
+    tick_intervals(&mut recovery, &mut state, 0..5);
     let errors = error_toasts(&state);
     assert_eq!(errors.len(), 1, "reported once: {errors:?}");
     assert!(errors[0].contains("mesh sources"), "{errors:?}");
@@ -237,13 +247,7 @@ fn a_failed_write_is_reported_once_and_retried() -> TestResult {
     let mut recovery = Recovery::in_dir(&blocked);
     let mut state = state_on("default")?;
     edit_material(&mut state, 20.0);
-    for t in 0..4 {
-        tick_and_wait(
-            &mut recovery,
-            &mut state,
-            f64::from(t) * AUTOSAVE_INTERVAL_S,
-        );
-    }
+    tick_intervals(&mut recovery, &mut state, 0..4);
     let errors = error_toasts(&state);
     assert_eq!(errors.len(), 1, "reported once: {errors:?}");
     assert!(

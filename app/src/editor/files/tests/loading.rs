@@ -6,27 +6,6 @@ use ubershade_renderer::scene::MeshSource;
 
 type TestResult = Result<(), Box<dyn std::error::Error>>;
 
-/// A fresh folder under the system temp dir, removed on drop.
-struct TempDir(PathBuf);
-
-impl TempDir {
-    fn new(tag: &str) -> std::io::Result<TempDir> {
-        let dir = std::env::temp_dir().join(format!(
-            "ubershade-editor-loading-{tag}-{}",
-            std::process::id()
-        ));
-        let _ = std::fs::remove_dir_all(&dir);
-        std::fs::create_dir_all(&dir)?;
-        Ok(TempDir(dir))
-    }
-}
-
-impl Drop for TempDir {
-    fn drop(&mut self) {
-        let _ = std::fs::remove_dir_all(&self.0);
-    }
-}
-
 /// Polls until an outcome arrives (at most 30 s).
 fn wait(loader: &mut Loader) -> Result<LoadOutcome, String> {
     let start = Instant::now();
@@ -56,8 +35,8 @@ fn paths_open_models_and_scenes_by_extension() {
 
 #[test]
 fn a_model_loads_off_thread_with_absolute_mesh_paths() -> TestResult {
-    let dir = TempDir::new("model")?;
-    let path = dir.0.join("quad.obj");
+    let dir = tempfile::tempdir()?;
+    let path = dir.path().join("quad.obj");
     std::fs::write(&path, QUAD)?;
     let mut loader = Loader::new();
     assert!(loader.busy().is_none());
@@ -88,16 +67,16 @@ fn a_model_loads_off_thread_with_absolute_mesh_paths() -> TestResult {
 
 #[test]
 fn a_scene_and_a_texture_load() -> TestResult {
-    let dir = TempDir::new("scene")?;
-    let obj = dir.0.join("quad.obj");
+    let dir = tempfile::tempdir()?;
+    let obj = dir.path().join("quad.obj");
     std::fs::write(&obj, QUAD)?;
-    let scene_path = dir.0.join("s.ron");
+    let scene_path = dir.path().join("s.ron");
     std::fs::write(
         &scene_path,
         "(name: \"s\", meshes: [Obj(path: \"quad.obj\", index: 0)], \
          materials: [(name: \"m\")], objects: [(mesh: 0, material: 0)])",
     )?;
-    let image_path = dir.0.join("t.png");
+    let image_path = dir.path().join("t.png");
     image::RgbaImage::new(3, 2).save(&image_path)?;
     let mut loader = Loader::new();
     loader.start(LoadRequest::Scene(scene_path));
@@ -133,8 +112,8 @@ fn a_scene_and_a_texture_load() -> TestResult {
 
 #[test]
 fn a_failed_load_names_the_file_and_the_cause() -> TestResult {
-    let dir = TempDir::new("fail")?;
-    let path = dir.0.join("missing.obj");
+    let dir = tempfile::tempdir()?;
+    let path = dir.path().join("missing.obj");
     let mut loader = Loader::new();
     loader.start(LoadRequest::Model(path.clone()));
     match wait(&mut loader)? {
@@ -144,7 +123,7 @@ fn a_failed_load_names_the_file_and_the_cause() -> TestResult {
         }
         other => return Err(format!("expected a failure, got {other:?}").into()),
     }
-    let bad = dir.0.join("bad.ron");
+    let bad = dir.path().join("bad.ron");
     std::fs::write(&bad, "(meshes: [Nonsense])")?;
     loader.start(LoadRequest::Scene(bad));
     match wait(&mut loader)? {
@@ -175,6 +154,19 @@ fn a_panicking_job_becomes_a_failure() -> TestResult {
     Ok(())
 }
 
+/// A loader running a [`held_job`], and the flag that lets it finish.
+fn loader_with_a_held_job() -> (Loader, Arc<AtomicBool>) {
+    let release = Arc::new(AtomicBool::new(false));
+    let mut loader = Loader::new();
+    loader.start_job(
+        "held".into(),
+        "held".into(),
+        Default::default(),
+        held_job(&release),
+    );
+    (loader, release)
+}
+
 /// A job that waits until `release` is set, then loads nothing.
 fn held_job(release: &Arc<AtomicBool>) -> impl FnOnce() -> LoadOutcome + Send + 'static {
     let release = release.clone();
@@ -191,14 +183,7 @@ fn held_job(release: &Arc<AtomicBool>) -> impl FnOnce() -> LoadOutcome + Send + 
 
 #[test]
 fn cancel_gives_cancelled_once_and_drops_the_late_result() -> TestResult {
-    let release = Arc::new(AtomicBool::new(false));
-    let mut loader = Loader::new();
-    loader.start_job(
-        "held".into(),
-        "held".into(),
-        Default::default(),
-        held_job(&release),
-    );
+    let (mut loader, release) = loader_with_a_held_job();
     assert!(loader.poll().is_none(), "still running");
     loader.cancel();
     assert!(loader.busy().is_none());
@@ -213,14 +198,7 @@ fn cancel_gives_cancelled_once_and_drops_the_late_result() -> TestResult {
 
 #[test]
 fn start_replaces_a_running_job() -> TestResult {
-    let release = Arc::new(AtomicBool::new(false));
-    let mut loader = Loader::new();
-    loader.start_job(
-        "held".into(),
-        "held".into(),
-        Default::default(),
-        held_job(&release),
-    );
+    let (mut loader, release) = loader_with_a_held_job();
     loader.start(LoadRequest::Model("/nonexistent/second.obj".into()));
     release.store(true, Ordering::Release);
     match wait(&mut loader)? {

@@ -4,13 +4,6 @@ use super::*;
 use crate::editor::tests::{TestResult, for_each_backend};
 use ubershade_renderer::builtin::builtin_scene;
 
-fn temp_dir() -> std::io::Result<PathBuf> {
-    let dir = std::env::temp_dir().join(format!("ubershade-shot-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir)?;
-    Ok(dir)
-}
-
 /// Every RGBA value of an EXR file against the radiance read back:
 /// within 1e-6 relative (floor 1e-6): f32 written as f32 is exact.
 fn assert_exr_equals(path: &Path, expected: &RadianceImage) -> TestResult {
@@ -39,7 +32,8 @@ fn assert_exr_equals(path: &Path, expected: &RadianceImage) -> TestResult {
 #[test]
 fn exports_match_the_renderer_at_both_sizes() -> TestResult {
     for_each_backend("the screenshot export test", |_, gpu| {
-        let dir = temp_dir()?;
+        let temp = tempfile::tempdir()?;
+        let dir = temp.path();
         let scene = builtin_scene("default")?;
         // The "viewport": 80x60, already showing a frame.
         let mut viewport = gpu.uploaded_renderer(&scene, scene.view, 80, 60)?;
@@ -91,11 +85,10 @@ fn exports_match_the_renderer_at_both_sizes() -> TestResult {
             "the EXR holds linear floats"
         );
 
-        let names: Vec<_> = std::fs::read_dir(&dir)?
+        let names: Vec<_> = std::fs::read_dir(dir)?
             .map(|e| e.map(|e| e.file_name()))
             .collect::<std::result::Result<_, _>>()?;
         assert_eq!(names.len(), 4, "no temporary file is left: {names:?}");
-        let _ = std::fs::remove_dir_all(&dir);
         Ok(())
     })
 }

@@ -14,6 +14,7 @@ use ubershade_renderer::scene::{
 };
 
 use super::*;
+use crate::editor::tests::Clicks as _;
 
 /// What the material harness keeps between frames.
 struct MaterialState {
@@ -111,8 +112,7 @@ fn inspector_model_switch_keeps_diffuse() {
     let mut harness = material_harness(material);
     harness.get_by_role(Role::ComboBox).click();
     harness.run();
-    harness.get_by_label("Anisotropic Ward").click();
-    harness.run();
+    harness.click_label("Anisotropic Ward");
     let state = harness.state();
     assert_eq!(state.material.model, MaterialModel::WardAniso);
     assert_eq!(state.material.diffuse, [0.1, 0.2, 0.3]);
@@ -260,8 +260,7 @@ fn isotropic_lock_moves_alpha_y(model: MaterialModel) {
     assert_eq!(harness.state().material.alpha_y, 0.4);
 
     // Locking makes it isotropic, then alpha_y follows alpha_x and back.
-    harness.get_by_label("Isotropic lock").click();
-    harness.run();
+    harness.click_label("Isotropic lock");
     assert_eq!(harness.state().material.alpha_y, 0.2);
     harness
         .get_by_role_and_label(Role::Slider, "alpha_x")

@@ -1,6 +1,7 @@
 //! Tests of `viewport/probe.rs`.
 
 use super::*;
+use crate::editor::tests::Clicks as _;
 use egui_kittest::kittest::Queryable as _;
 use ubershade_renderer::reference::deferred::unpack;
 
@@ -103,8 +104,7 @@ fn the_window_shows_the_probe_and_closing_it_clears_it() {
         harness.get_by_label(row.label);
     }
     assert!(harness.state().is_some(), "an open window keeps its probe");
-    harness.get_by_label("Close window").click();
-    harness.run();
+    harness.click_label("Close window");
     assert!(
         harness.state().is_none(),
         "closing the window clears the probe"

@@ -1,17 +1,9 @@
 //! Tests of `scene_file/save/atomic.rs`.
 
 use super::*;
+use crate::testdata::file_names_in;
 
 type TestResult = std::result::Result<(), Box<dyn std::error::Error>>;
-
-/// The names in `dir`, sorted.
-fn names_in(dir: &Path) -> std::io::Result<Vec<String>> {
-    let mut names = std::fs::read_dir(dir)?
-        .map(|e| e.map(|e| e.file_name().to_string_lossy().into_owned()))
-        .collect::<std::io::Result<Vec<_>>>()?;
-    names.sort();
-    Ok(names)
-}
 
 #[test]
 fn write_atomic_replaces_the_file_and_names_it_on_failure() -> TestResult {
@@ -51,6 +43,6 @@ fn the_backup_rotates_and_a_blocked_backup_stops_the_replacement() -> TestResult
         .ok_or("a replacement without its backup must fail")?;
     assert!(error.to_string().contains("backup"), "{error}");
     assert_eq!(std::fs::read(&path)?, b"three");
-    assert_eq!(names_in(dir.path())?, ["notes.txt", "notes.txt.bak"]);
+    assert_eq!(file_names_in(dir.path())?, ["notes.txt", "notes.txt.bak"]);
     Ok(())
 }
