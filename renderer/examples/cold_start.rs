@@ -11,6 +11,8 @@ use std::time::Instant;
 use ubershade_renderer::builtin::builtin_scene;
 use ubershade_renderer::gpu::GpuContext;
 
+mod support;
+
 /// Wall time between consecutive marks, each printed with its phase name.
 struct Phases {
     start: Instant,
@@ -48,13 +50,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut phases = Phases::new();
     let args: Vec<String> = std::env::args().skip(1).collect();
     let scene_name = args.first().map_or("default", String::as_str);
-    let (width, height) = match args.get(1) {
-        None => (1280, 720),
-        Some(size) => size
-            .split_once('x')
-            .and_then(|(w, h)| Some((w.parse().ok()?, h.parse().ok()?)))
-            .ok_or_else(|| format!("size '{size}': expected WIDTHxHEIGHT"))?,
-    };
+    let (width, height) = support::size_arg(args.get(1))?;
 
     let scene = builtin_scene(scene_name)?;
     phases.mark("builtin scene");

@@ -10,15 +10,13 @@ use std::time::Instant;
 use ubershade_renderer::builtin::builtin_scene;
 use ubershade_renderer::gpu::GpuContext;
 
+mod support;
+
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let scene_name = args.first().map_or("default", String::as_str);
     let lights: u32 = args.get(1).map_or(Ok(0), |s| s.parse())?;
-    let (width, height) = args
-        .get(2)
-        .and_then(|s| s.split_once('x'))
-        .and_then(|(w, h)| Some((w.parse().ok()?, h.parse().ok()?)))
-        .unwrap_or((1280, 720));
+    let (width, height) = support::size_arg(args.get(2))?;
     let frames: usize = args.get(3).map_or(Ok(20), |s| s.parse::<usize>())?.max(1);
 
     let mut scene = builtin_scene(scene_name)?;

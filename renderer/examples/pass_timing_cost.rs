@@ -13,6 +13,8 @@ use std::time::Instant;
 use ubershade_renderer::builtin::builtin_scene;
 use ubershade_renderer::gpu::GpuContext;
 
+mod support;
+
 /// Frames per setting before switching.
 const BATCH: usize = 5;
 
@@ -24,11 +26,7 @@ fn median(mut v: Vec<f64>) -> f64 {
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let scene_name = args.first().map_or("material-test", String::as_str);
-    let (width, height) = args
-        .get(1)
-        .and_then(|s| s.split_once('x'))
-        .and_then(|(w, h)| Some((w.parse().ok()?, h.parse().ok()?)))
-        .unwrap_or((1280, 720));
+    let (width, height) = support::size_arg(args.get(1))?;
     let rounds: usize = args.get(2).map_or(Ok(6), |s| s.parse::<usize>())?.max(1);
 
     let scene = builtin_scene(scene_name)?;

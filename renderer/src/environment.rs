@@ -119,11 +119,10 @@ fn check_uniform_radiance(rgb: [f32; 3]) -> std::result::Result<(), String> {
 }
 
 /// Whether `path` ends in `.hdr` or `.exr` (any case).
-fn has_environment_extension(path: &std::path::Path) -> bool {
+pub fn has_environment_extension(path: &std::path::Path) -> bool {
     path.extension()
         .and_then(|e| e.to_str())
-        .map(str::to_ascii_lowercase)
-        .is_some_and(|e| e == "hdr" || e == "exr")
+        .is_some_and(|e| e.eq_ignore_ascii_case("hdr") || e.eq_ignore_ascii_case("exr"))
 }
 
 /// How environment light is computed (DESIGN.md §3.8, `--ibl`).

@@ -79,6 +79,13 @@ pub fn corpus_dir_for(test: &str) -> Result<Option<PathBuf>, String> {
     Ok(None)
 }
 
+/// [`corpus_dir_for`] for a test that returns nothing: the folder, or
+/// `None` to skip; a panic naming the cause when the corpus is required
+/// and missing, or `UBERSHADE_CORPUS` names no folder.
+pub fn corpus_dir_or_skip(test: &str) -> Option<PathBuf> {
+    corpus_dir_for(test).unwrap_or_else(|e| panic!("{e}"))
+}
+
 /// Every file under `dir` (recursively) accepted by `keep`, sorted: how a
 /// test walks a corpus folder.
 pub fn files_under(dir: &Path, keep: &dyn Fn(&Path) -> bool) -> Vec<PathBuf> {

@@ -36,7 +36,7 @@ use proptest::test_runner::{Config, TestCaseError, TestRunner};
 use ubershade_renderer::builtin::{self, BUILTIN_SCENES};
 use ubershade_renderer::scene::{Param, Scene};
 use ubershade_renderer::scene_file::SceneFile;
-use ubershade_renderer::testdata::{corpus_dir_for, files_under};
+use ubershade_renderer::testdata::{corpus_dir_or_skip, files_under};
 
 #[path = "fuzz/generators.rs"]
 mod generators;
@@ -263,10 +263,8 @@ fn corpus_objs(dir: &Path) -> Vec<(PathBuf, Vec<u8>)> {
 
 #[test]
 fn fuzz_mutated_corpus_objs() {
-    let dir = match corpus_dir_for("fuzz_mutated_corpus_objs") {
-        Ok(Some(dir)) => dir,
-        Ok(None) => return,
-        Err(e) => panic!("{e}"),
+    let Some(dir) = corpus_dir_or_skip("fuzz_mutated_corpus_objs") else {
+        return;
     };
     let corpus = corpus_objs(&dir);
     assert!(

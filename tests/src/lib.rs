@@ -337,3 +337,13 @@ pub fn check_against_cpu_shading(
     }
     Ok(())
 }
+
+/// Fails, naming `what` and the count, unless `renderer`'s environment
+/// holds `expected` samples per pixel.
+pub fn ensure_samples(renderer: &Renderer, expected: u32, what: &str) -> Result<()> {
+    let samples = renderer.environment().samples();
+    if samples != expected {
+        bail!("{what}: {samples} samples per pixel, expected {expected}");
+    }
+    Ok(())
+}

@@ -37,10 +37,7 @@ pub fn run(cli: Cli) -> Result<()> {
 
 /// Opens an OBJ (into the studio scene) or a RON scene, by extension.
 pub fn open_file(path: &Path) -> Result<Scene> {
-    let extension = path
-        .extension()
-        .and_then(|e| e.to_str())
-        .map(str::to_ascii_lowercase);
+    let extension = ubershade_renderer::loading::lowercase_extension(path);
     match extension.as_deref() {
         Some("obj") => {
             let (scene, warnings) = builtin::obj_scene(path)?;

@@ -150,24 +150,15 @@ fn apply_environment_args(
             ..scene.environment.clone().unwrap_or_default()
         });
     }
-    let needs = |flag: &str| {
-        anyhow::anyhow!("{flag} needs an environment (--environment, or a scene file with one)")
-    };
     if let Some(intensity) = args.env_intensity {
-        let environment = scene
-            .environment
-            .as_mut()
-            .ok_or_else(|| needs("--env-intensity"))?;
+        let environment = environment_for(scene, "--env-intensity")?;
         if !(0.0..=MAX_ENVIRONMENT_INTENSITY).contains(&intensity) {
             bail!("--env-intensity {intensity}: expected 0 to {MAX_ENVIRONMENT_INTENSITY}");
         }
         environment.intensity = intensity;
     }
     if let Some(rotation) = args.env_rotation {
-        let environment = scene
-            .environment
-            .as_mut()
-            .ok_or_else(|| needs("--env-rotation"))?;
+        let environment = environment_for(scene, "--env-rotation")?;
         if !rotation.is_finite() {
             bail!("--env-rotation {rotation}: expected an angle in degrees");
         }
@@ -178,17 +169,10 @@ fn apply_environment_args(
             let names: Vec<&str> = IblPath::ALL.iter().map(|p| p.cli_name()).collect();
             anyhow::anyhow!("--ibl {name:?}: expected {}", names.join(", "))
         })?;
-        scene
-            .environment
-            .as_mut()
-            .ok_or_else(|| needs("--ibl"))?
-            .path = path;
+        environment_for(scene, "--ibl")?.path = path;
     }
     if let Some(samples) = args.ibl_samples {
-        let environment = scene
-            .environment
-            .as_mut()
-            .ok_or_else(|| needs("--ibl-samples"))?;
+        let environment = environment_for(scene, "--ibl-samples")?;
         if !(1..=MAX_FILTERED_SAMPLES).contains(&samples) {
             bail!(
                 "--ibl-samples {samples}: expected 1 to {MAX_FILTERED_SAMPLES} samples per pixel"
@@ -204,4 +188,15 @@ fn apply_environment_args(
         None => view.spp = DEFAULT_RENDER_SPP,
     }
     Ok(())
+}
+
+/// The scene's environment, which `flag` needs (an error saying so when
+/// it has none).
+fn environment_for<'s>(
+    scene: &'s mut Scene,
+    flag: &str,
+) -> Result<&'s mut ubershade_renderer::environment::Environment> {
+    scene.environment.as_mut().ok_or_else(|| {
+        anyhow::anyhow!("{flag} needs an environment (--environment, or a scene file with one)")
+    })
 }

@@ -243,7 +243,7 @@ impl EditorApp {
         for path in dropped {
             // An equirectangular .hdr / .exr is an environment (a texture
             // takes an .hdr through the inspector's file dialog).
-            if windows::environment::is_environment_path(&path) {
+            if ubershade_renderer::environment::has_environment_extension(&path) {
                 windows::environment::drop_environment(&mut self.state, path, now);
                 self.environment.open = true;
             } else {

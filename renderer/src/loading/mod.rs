@@ -67,7 +67,7 @@ pub use obj::{
     MAX_OBJ_BYTES, MAX_OBJ_OBJECTS, MAX_OBJ_TRIANGLES, MAX_OBJ_VERTICES, OBJ_LOAD_OPTIONS,
     load_obj, load_obj_progress, load_obj_with,
 };
-pub use paths::{Resolved, resolve_inside, texture_candidates};
+pub use paths::{Resolved, lowercase_extension, resolve_inside, texture_candidates};
 pub use progress::{LoadProgress, LoadStage, ProgressReader};
 pub use texture::{
     MAX_DOWNSCALE_FACTOR, MAX_TEXTURE_ALLOC, MAX_TEXTURE_TEXELS, MipLevel, TextureLimits,

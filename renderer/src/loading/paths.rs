@@ -112,6 +112,14 @@ pub fn resolve_inside(candidates: &[PathBuf], root: &Path) -> Resolved {
     }
 }
 
+/// `path`'s extension in lower case (`None` without one, or when it is not
+/// UTF-8): what every "open by extension" rule compares.
+pub fn lowercase_extension(path: &Path) -> Option<String> {
+    path.extension()
+        .and_then(|e| e.to_str())
+        .map(str::to_ascii_lowercase)
+}
+
 #[cfg(test)]
 #[path = "tests/paths.rs"]
 mod tests;

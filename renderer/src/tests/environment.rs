@@ -50,6 +50,14 @@ fn texel_centre(map: &EnvironmentMap, column: u32, row: u32) -> [f64; 3] {
     )
 }
 
+/// Fails unless one of `warnings` contains every one of `words`.
+fn assert_warned(warnings: &[String], words: [&str; 2]) {
+    assert!(
+        warnings.iter().any(|w| words.iter().all(|x| w.contains(x))),
+        "no warning says {words:?}: {warnings:?}"
+    );
+}
+
 #[test]
 fn the_equirectangular_mapping_follows_the_design_and_round_trips() -> TestResult {
     let close =
@@ -271,24 +279,14 @@ fn hdr_and_exr_files_load_and_bad_files_name_the_file_and_cause() -> TestResult 
     let map = EnvironmentMap::load(&exr, &TextureLimits::default(), &mut warnings)?;
     assert_eq!(map.texel(1, 0), [0.0, 2.0, 0.0]);
     assert_eq!(map.texel(2, 1), [3.0, 0.0, 0.5]);
-    assert!(
-        warnings
-            .iter()
-            .any(|w| w.contains("nan.exr") && w.contains("3 texel")),
-        "{warnings:?}"
-    );
+    assert_warned(&warnings, ["nan.exr", "3 texel"]);
 
     let wide = dir.join("wide.hdr");
     write_hdr(&wide, 4096, 8, |_, _| [1.0; 3])?;
     let mut warnings = Vec::new();
     let map = EnvironmentMap::load(&wide, &TextureLimits::default(), &mut warnings)?;
     assert_eq!(map.width, MAX_ENVIRONMENT_WIDTH);
-    assert!(
-        warnings
-            .iter()
-            .any(|w| w.contains("wide.hdr") && w.contains("downscaled")),
-        "{warnings:?}"
-    );
+    assert_warned(&warnings, ["wide.hdr", "downscaled"]);
 
     let png = dir.join("picture.hdr");
     image::RgbImage::new(2, 2).save_with_format(&png, image::ImageFormat::Png)?;

@@ -8,7 +8,7 @@ use std::process::{Command, Output, Stdio};
 
 use anyhow::{Context, Result, ensure};
 use ubershade_tests::{
-    corpus_dir_for, for_each_backend, for_each_backend_on, render, ubershade_bin,
+    corpus_dir_for, for_each_backend, for_each_backend_on, render, run_ubershade, ubershade_bin,
 };
 
 pub(super) fn run(args: &[&str]) -> Result<Output> {
@@ -85,7 +85,7 @@ fn render_writes_every_view_of_every_scene() -> Result<()> {
     for scene in ["default", "many-lights", "material-test"] {
         for view in VIEWS {
             let out = temp_path(&format!("{scene}-{view}.png"));
-            let output = run(&[
+            run_ubershade(&[
                 "render",
                 "--scene",
                 scene,
@@ -96,11 +96,6 @@ fn render_writes_every_view_of_every_scene() -> Result<()> {
                 "--out",
                 out.to_str().context("path")?,
             ])?;
-            ensure!(
-                output.status.success(),
-                "{scene} {view}: {}",
-                stderr(&output)
-            );
             let image = image::open(&out)?.to_rgba8();
             ensure!(
                 image.dimensions() == (160, 90),
@@ -198,7 +193,7 @@ fn render_obj_works_for_the_corpus_real_and_tangent_stress_meshes() -> Result<()
     for file in files {
         for view in ["final", "tangents"] {
             let out = temp_path("obj.png");
-            let output = run(&[
+            run_ubershade(&[
                 "render",
                 "--obj",
                 file.to_str().context("path")?,
@@ -209,12 +204,6 @@ fn render_obj_works_for_the_corpus_real_and_tangent_stress_meshes() -> Result<()
                 "--out",
                 out.to_str().context("path")?,
             ])?;
-            ensure!(
-                output.status.success(),
-                "{} {view}: {}",
-                file.display(),
-                stderr(&output)
-            );
             let image = image::open(&out)?.to_rgba8();
             ensure!(
                 image.pixels().any(|p| p.0 != image.get_pixel(0, 0).0),

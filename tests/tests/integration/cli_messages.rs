@@ -5,6 +5,7 @@
 use anyhow::{Context, Result, ensure};
 
 use super::cli::{assert_clean_failure, run, stderr, temp_path};
+use ubershade_tests::run_ubershade;
 
 /// How often `name` occurs in `line`.
 fn occurrences(line: &str, name: &str) -> usize {
@@ -64,7 +65,7 @@ fn errors_and_warnings_name_their_file_once_in_one_format() -> Result<()> {
     let wide = dir.join("wide.hdr");
     let image = image::Rgb32FImage::from_pixel(4096, 4, image::Rgb([0.5, 0.5, 0.5]));
     image::DynamicImage::ImageRgb32F(image).save(&wide)?;
-    let output = run(&[
+    let text = stderr(&run_ubershade(&[
         "render",
         "--obj",
         obj.to_str().context("path")?,
@@ -76,9 +77,7 @@ fn errors_and_warnings_name_their_file_once_in_one_format() -> Result<()> {
         "32x24",
         "--out",
         out,
-    ])?;
-    let text = stderr(&output);
-    ensure!(output.status.success(), "render failed: {text}");
+    ])?);
     for (file, what) in [
         ("absent.mtl", "the missing library"),
         ("wide.hdr", "the downscaled environment"),
@@ -105,7 +104,7 @@ fn errors_and_warnings_name_their_file_once_in_one_format() -> Result<()> {
          objects: [(name: \"o\", mesh: 0, material: 0)], \
          environment: Some((source: File(\"wide.hdr\"))))",
     )?;
-    let output = run(&[
+    let text = stderr(&run_ubershade(&[
         "render",
         "--scene",
         lit.to_str().context("path")?,
@@ -115,9 +114,7 @@ fn errors_and_warnings_name_their_file_once_in_one_format() -> Result<()> {
         "32x24",
         "--out",
         out,
-    ])?;
-    let text = stderr(&output);
-    ensure!(output.status.success(), "render --scene failed: {text}");
+    ])?);
     let lines: Vec<&str> = text.lines().filter(|l| l.contains("wide.hdr")).collect();
     ensure!(
         lines.len() == 1,

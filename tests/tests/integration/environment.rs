@@ -19,7 +19,7 @@ use ubershade_renderer::reference::deferred::surface_brdf_params;
 use ubershade_renderer::reference::environment::{ShadingFrame, reflected_radiance};
 use ubershade_renderer::renderer::EnvironmentSums;
 use ubershade_renderer::scene::{BACKGROUND_ID, MaterialModel, Scene, ViewSettings};
-use ubershade_tests::for_each_backend;
+use ubershade_tests::{ensure_samples, for_each_backend};
 
 pub(crate) const WIDTH: u32 = 96;
 pub(crate) const HEIGHT: u32 = 54;
@@ -310,37 +310,21 @@ fn accumulation_restarts_on_changes_and_stops_at_the_target() -> Result<()> {
         let mut renderer = context.uploaded_renderer(&scene, view, 32, 24)?;
         renderer.environment_mut().set_samples_per_frame(3);
         renderer.render(&scene.camera, &view)?;
-        ensure!(
-            renderer.environment().samples() == 3,
-            "first frame: {}",
-            renderer.environment().samples()
-        );
+        ensure_samples(&renderer, 3, "first frame")?;
         renderer.render(&scene.camera, &view)?;
         renderer.render(&scene.camera, &view)?;
         renderer.render(&scene.camera, &view)?;
-        ensure!(
-            renderer.environment().samples() == 8,
-            "stops at the target: {}",
-            renderer.environment().samples()
-        );
+        ensure_samples(&renderer, 8, "stops at the target")?;
         let mut moved = scene.camera;
         moved.yaw += 0.1;
         renderer.render(&moved, &view)?;
-        ensure!(
-            renderer.environment().samples() == 3,
-            "a camera move restarts: {}",
-            renderer.environment().samples()
-        );
+        ensure_samples(&renderer, 3, "a camera move restarts")?;
         renderer.apply(ubershade_renderer::Edit::Material {
             index: 0,
             material: Box::new(scene.materials[0].clone()),
         })?;
         renderer.render(&moved, &view)?;
-        ensure!(
-            renderer.environment().samples() == 3,
-            "an edit restarts: {}",
-            renderer.environment().samples()
-        );
+        ensure_samples(&renderer, 3, "an edit restarts")?;
 
         let plain = builtin_scene("material-test")?;
         let mut renderer = context.uploaded_renderer(&plain, plain.view, 32, 24)?;

@@ -57,8 +57,7 @@ fn the_filtered_path_agrees_with_the_cpu_quadrature_under_the_sky() -> Result<()
             }
             let pixels = model_pixels(&gbuffer, model, FILTERED_PIXELS_PER_MODEL)?;
             let errors = errors_against_quadrature(&gbuffer, &pixels, &scene, &environment, &map);
-            let mean = errors.iter().sum::<f64>() / errors.len() as f64;
-            let worst = errors.iter().copied().fold(0.0, f64::max);
+            let (mean, worst) = mean_and_worst(&errors);
             rows.push(format!(
                 "| {} | {:.2} % | {:.2} % |",
                 model.spec().cli_name,
@@ -97,6 +96,12 @@ const GLINT_WORST_TRIPWIRE: f64 = 0.015;
 
 /// A black map holding only a sun: a disc of `radius_deg` around the sky's
 /// sun direction, of radiance `radiance`.
+/// The mean and the largest of `errors`.
+fn mean_and_worst(errors: &[f64]) -> (f64, f64) {
+    let mean = errors.iter().sum::<f64>() / errors.len() as f64;
+    (mean, errors.iter().copied().fold(0.0, f64::max))
+}
+
 fn sun_only_map(radius_deg: f64, radiance: f32) -> EnvironmentMap {
     let (width, height) = (512u32, 256u32);
     let sun = ubershade_renderer::environment::SKY_SUN_DIRECTION;
@@ -160,8 +165,7 @@ fn the_filtered_paths_sun_glints_agree_with_the_cpu_quadrature() -> Result<()> {
             glint.retain(|&i| shown(i) >= GLINT_SHARE * brightest);
             glint.truncate(GLINT_PIXELS);
             let errors = errors_against_quadrature(&gbuffer, &glint, &scene, &environment, &map);
-            let mean = errors.iter().sum::<f64>() / errors.len() as f64;
-            let worst = errors.iter().copied().fold(0.0, f64::max);
+            let (mean, worst) = mean_and_worst(&errors);
             rows.push(format!(
                 "| {} | {} | {brightest:.1} | {:.2} % | {:.2} % |",
                 model.spec().cli_name,

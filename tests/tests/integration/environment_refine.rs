@@ -19,7 +19,7 @@ use ubershade_renderer::environment::Environment;
 use ubershade_renderer::environment::reference_constants::IBL_ADAPTIVE_MIN_SAMPLES;
 use ubershade_renderer::passes::floor::FloorKind;
 use ubershade_renderer::scene::{Scene, ViewSettings};
-use ubershade_tests::{for_each_backend, run_ubershade};
+use ubershade_tests::{ensure_samples, for_each_backend, run_ubershade};
 
 const WIDTH: u32 = 64;
 /// Not a multiple of the workgroup side: the last row of slices is partial.
@@ -72,11 +72,11 @@ fn refined_sums_equal_whole_frames_of_the_same_samples() -> Result<()> {
             refined.environment().frame_is_current(&scene.camera, &view),
             "{backend}: the frame just drawn is current"
         );
-        ensure!(
-            refined.environment().samples() == 1,
-            "{backend}: with refinement a frame adds its samples only after a restart: {}",
-            refined.environment().samples()
-        );
+        ensure_samples(
+            &refined,
+            1,
+            &format!("{backend}: with refinement a frame adds its samples only after a restart"),
+        )?;
         // Row slices of one sample (a budget too small for more than one),
         // then sweeps of slices of several (a budget of a few rows), then
         // whole passes.
@@ -210,11 +210,11 @@ fn pixels_stop_on_their_own_variance_and_refinement_ends_under_the_target() -> R
             "{backend}: a size that comes back leaves the new, empty targets current"
         );
         renderer.render(&scene.camera, &view)?;
-        ensure!(
-            renderer.environment().samples() == 1,
-            "{backend}: a resize and back did not restart: {} spp",
-            renderer.environment().samples()
-        );
+        ensure_samples(
+            &renderer,
+            1,
+            &format!("{backend}: a resize and back did not restart"),
+        )?;
         // A camera move makes the frame stale; the next frame restarts.
         let mut moved = scene.camera;
         moved.yaw += 0.05;

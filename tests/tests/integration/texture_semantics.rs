@@ -88,6 +88,16 @@ fn close(got: f32, want: f32, what: &str) -> Result<()> {
 const COLOUR: [u8; 4] = [200, 100, 50, 255];
 const SCALAR: [u8; 4] = [128, 7, 3, 255];
 
+/// Fails unless the material-1 texel `material1` holds `model`'s id.
+fn ensure_model(material1: [f32; 4], model: MaterialModel) -> Result<()> {
+    ensure!(
+        material1[0] == model.id() as f32,
+        "material id {}, expected {model:?}'s",
+        material1[0]
+    );
+    Ok(())
+}
+
 #[test]
 fn colour_textures_multiply_and_scalar_textures_replace_times_scale() -> Result<()> {
     let mut phong = Material::new("phong", MaterialModel::BlinnPhong);
@@ -144,11 +154,7 @@ fn colour_textures_multiply_and_scalar_textures_replace_times_scale() -> Result<
 
     for_each_backend(|_, context| {
         let [diffuse, _, material1, material2] = centre_texels(&textured, context)?;
-        ensure!(
-            material1[0] == MaterialModel::BlinnPhong.id() as f32,
-            "material id {}",
-            material1[0]
-        );
+        ensure_model(material1, MaterialModel::BlinnPhong)?;
         for c in 0..3 {
             close(
                 diffuse[c],
@@ -186,11 +192,7 @@ fn colour_textures_multiply_and_scalar_textures_replace_times_scale() -> Result<
         close(material2[0], 64.0, "untextured exponent = uniform")?;
 
         let [_, _, material1, material2] = centre_texels(&cook, context)?;
-        ensure!(
-            material1[0] == MaterialModel::CookTorrance.id() as f32,
-            "material id {}",
-            material1[0]
-        );
+        ensure_model(material1, MaterialModel::CookTorrance)?;
         close(material2[0], scalar_value, "m = texture × 1")?;
         close(material2[1], 3.0, "n = texture × 255")?;
 
@@ -204,11 +206,7 @@ fn colour_textures_multiply_and_scalar_textures_replace_times_scale() -> Result<
         close(material2[3], scalar_value, "alpha_y = texture × 1")?;
 
         let [diffuse, _, material1, _] = centre_texels(&unshaded, context)?;
-        ensure!(
-            material1[0] == MaterialModel::Unshaded.id() as f32,
-            "material id {}",
-            material1[0]
-        );
+        ensure_model(material1, MaterialModel::Unshaded)?;
         for c in 0..3 {
             close(
                 diffuse[c],

@@ -46,6 +46,7 @@ use ubershade_renderer::scene::Scene;
 use ubershade_renderer::scene_file::{SceneFile, write_atomic};
 
 use crate::editor::document::state::EditorState;
+use crate::editor::files::user_dirs::{BaseDir, user_dir};
 use crate::scene_paths::absolutize_mesh_sources;
 
 /// Seconds between autosaves while there are unsaved changes.
@@ -60,11 +61,7 @@ pub const RECOVERY_FILE_NAME: &str = "recovery.ron";
 /// The per-user folder of the recovery file (see the module docs), or
 /// `None` when the platform names none (no home folder).
 pub fn recovery_dir() -> Option<PathBuf> {
-    crate::editor::files::user_dirs::user_dir(
-        RECOVERY_DIR_ENV,
-        crate::editor::files::user_dirs::BaseDir::State,
-        "",
-    )
+    user_dir(RECOVERY_DIR_ENV, BaseDir::State, "")
 }
 
 /// The recovery file on disk.

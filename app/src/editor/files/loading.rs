@@ -29,6 +29,7 @@ use ubershade_renderer::scene::{Scene, TextureImage};
 use crate::editor::inspector::TextureSlotRef;
 use crate::editor::windows::text_field::labelled_text_field;
 use crate::scene_paths::absolutize_mesh_sources;
+use ubershade_renderer::loading::lowercase_extension;
 
 /// What to load.
 #[derive(Clone, Debug, PartialEq)]
@@ -358,20 +359,14 @@ pub const IMAGE_EXTENSIONS: [&str; 6] = ["png", "jpg", "jpeg", "hdr", "bmp", "tg
 
 /// Whether `path` has one of [`IMAGE_EXTENSIONS`] (any case).
 pub fn is_image_path(path: &Path) -> bool {
-    extension_of(path).is_some_and(|e| IMAGE_EXTENSIONS.contains(&e.as_str()))
-}
-
-fn extension_of(path: &Path) -> Option<String> {
-    path.extension()
-        .and_then(|e| e.to_str())
-        .map(str::to_ascii_lowercase)
+    lowercase_extension(path).is_some_and(|e| IMAGE_EXTENSIONS.contains(&e.as_str()))
 }
 
 /// What a dropped or command-line path opens: `.obj` a model, `.ron` a
 /// scene (any case). Images and anything else give `None`; the caller maps
 /// images ([`is_image_path`]) onto the selected material.
 pub fn request_for_path(path: &Path) -> Option<LoadRequest> {
-    match extension_of(path)?.as_str() {
+    match lowercase_extension(path)?.as_str() {
         "obj" => Some(LoadRequest::Model(path.to_path_buf())),
         "ron" => Some(LoadRequest::Scene(path.to_path_buf())),
         _ => None,

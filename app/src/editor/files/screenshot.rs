@@ -29,10 +29,7 @@ impl ImageFormat {
     /// The format `path` names by its extension (any case). A path without
     /// an extension is a PNG; any other extension is refused by name.
     pub fn of_path(path: &Path) -> Result<ImageFormat> {
-        let extension = path
-            .extension()
-            .and_then(|e| e.to_str())
-            .map(str::to_ascii_lowercase);
+        let extension = ubershade_renderer::loading::lowercase_extension(path);
         match extension.as_deref() {
             None | Some("png") => Ok(ImageFormat::Png),
             Some("exr") => Ok(ImageFormat::Exr),
@@ -75,19 +72,17 @@ pub fn export_screenshot(
             &offscreen
         }
     };
+    let readback = source.readback();
+    let cannot_read = |what: &str| format!("{}: cannot read the {what} back", path.display());
     match format {
         ImageFormat::Png => {
-            let image = source
-                .readback()
-                .output()
-                .with_context(|| format!("{}: cannot read the frame back", path.display()))?;
+            let image = readback.output().with_context(|| cannot_read("frame"))?;
             write_png(&image, &path)?;
         }
         ImageFormat::Exr => {
-            let image = source
-                .readback()
+            let image = readback
                 .final_radiance()
-                .with_context(|| format!("{}: cannot read the radiance back", path.display()))?;
+                .with_context(|| cannot_read("radiance"))?;
             write_exr(&image, &path)?;
         }
     }

@@ -14,7 +14,7 @@ mod scene_items;
 mod thumbnails;
 
 #[cfg(test)]
-mod tests;
+pub(crate) mod tests;
 
 use eframe::egui;
 use ubershade_renderer::scene::Param;

@@ -119,11 +119,7 @@ fn with_adaptive_resolution_off_a_slow_drag_keeps_the_size() -> TestResult {
         harness.key_press(egui::Key::Escape);
         harness.run();
         let full = renderer_size(&harness);
-        let allocations = harness
-            .state()
-            .viewport
-            .renderer()
-            .map(|r| r.stats().target_allocations);
+        let allocations = renderer_stats(&harness).target_allocations;
         let Drag { during, after } = drag_viewport(&mut harness)?;
         assert!(
             during
@@ -133,11 +129,7 @@ fn with_adaptive_resolution_off_a_slow_drag_keeps_the_size() -> TestResult {
         );
         assert_eq!(after, full);
         assert_eq!(
-            harness
-                .state()
-                .viewport
-                .renderer()
-                .map(|r| r.stats().target_allocations),
+            renderer_stats(&harness).target_allocations,
             allocations,
             "no target was reallocated"
         );

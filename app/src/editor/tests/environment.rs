@@ -55,12 +55,7 @@ editor_test!(
         });
 
         // A missing file: a toast names it, the sky stays.
-        harness
-            .get_by_role_and_label(Role::TextInput, "Environment file")
-            .focus();
-        harness.run();
-        harness.event(egui::Event::Text("/nonexistent/studio.hdr".into()));
-        harness.run();
+        harness.type_into("Environment file", "/nonexistent/studio.hdr");
         harness.click_label("Load");
         let app = harness.state();
         let error = first_error_toast(app);

@@ -5,7 +5,7 @@
 
 use eframe::egui;
 
-use crate::editor::tests::{TestResult, for_each_editor, output, step_until};
+use crate::editor::tests::{TestResult, differing_bytes, for_each_editor, output, step_until};
 use crate::editor::viewport::render_size;
 
 editor_test!(
@@ -63,11 +63,7 @@ editor_test!(
         let after = output(&harness);
         assert_eq!(after.len(), before.len(), "same size after the rebuild");
         // The same scene on the same kind of adapter: the same image.
-        let differing = before
-            .iter()
-            .zip(&after)
-            .filter(|(a, b)| a.abs_diff(**b) > 2)
-            .count();
+        let differing = differing_bytes(&before, &after, 2);
         assert!(
             differing * 1000 < before.len(),
             "{differing} of {} bytes differ after the rebuild",

@@ -16,15 +16,6 @@ fn document(harness: &Harness<'_, EditorApp>) -> Document {
     Document::of(&state.scene, &state.tangent_methods, None)
 }
 
-fn stats(harness: &Harness<'_, EditorApp>) -> ubershade_renderer::RendererStats {
-    harness
-        .state()
-        .viewport
-        .renderer()
-        .map(Renderer::stats)
-        .unwrap_or_default()
-}
-
 /// Compares two documents field by field; the error names the first
 /// field that differs.
 fn same_document(what: &str, got: &Document, want: &Document) -> TestResult {
@@ -99,7 +90,7 @@ editor_test!(
     an_alpha_x_drag_is_one_step_that_undo_and_redo_restore_exactly,
     "default",
     |harness| {
-        let pipelines = stats(&harness).pipeline_creations;
+        let pipelines = renderer_stats(&harness).pipeline_creations;
         harness.click_label("brushed disc · brushed steel");
         let before = document(&harness);
         drag_slider(&mut harness, "alpha_x", |_| {});
@@ -117,20 +108,20 @@ editor_test!(
         harness.key_press(egui::Key::Escape);
         harness.run();
 
-        let bytes = stats(&harness).edit_upload_bytes;
+        let bytes = renderer_stats(&harness).edit_upload_bytes;
         undo(&mut harness);
         same_document("after undo", &document(&harness), &before)?;
         renderer_follows("after undo", &harness)?;
-        let undo_bytes = stats(&harness).edit_upload_bytes - bytes;
+        let undo_bytes = renderer_stats(&harness).edit_upload_bytes - bytes;
         if harness.state().state.dirty {
             return Err("undoing back to the opened scene leaves it unsaved".into());
         }
 
-        let bytes = stats(&harness).edit_upload_bytes;
+        let bytes = renderer_stats(&harness).edit_upload_bytes;
         redo(&mut harness);
         same_document("after redo", &document(&harness), &after)?;
         renderer_follows("after redo", &harness)?;
-        let redo_bytes = stats(&harness).edit_upload_bytes - bytes;
+        let redo_bytes = renderer_stats(&harness).edit_upload_bytes - bytes;
         if !harness.state().state.dirty {
             return Err("redo must mark the scene unsaved again".into());
         }
@@ -140,20 +131,20 @@ editor_test!(
         same_document("after Ctrl+Y", &document(&harness), &after)?;
 
         // One material's table entry, as a plain value edit writes.
-        let bytes = stats(&harness).edit_upload_bytes;
+        let bytes = renderer_stats(&harness).edit_upload_bytes;
         let index = harness.state().state.selected_material().ok_or("none")?;
         let mut edited = harness.state().state.scene.materials[index].clone();
         edited.alpha_y *= 0.5;
         harness.state_mut().state.set_material(index, edited);
         harness.run();
-        let entry_bytes = stats(&harness).edit_upload_bytes - bytes;
+        let entry_bytes = renderer_stats(&harness).edit_upload_bytes - bytes;
         if undo_bytes != entry_bytes || redo_bytes != entry_bytes {
             return Err(format!(
             "undo wrote {undo_bytes} B and redo {redo_bytes} B: one material entry is {entry_bytes} B"
         )
         .into());
         }
-        if stats(&harness).pipeline_creations != pipelines {
+        if renderer_stats(&harness).pipeline_creations != pipelines {
             return Err("undo / redo created a pipeline".into());
         }
     }
@@ -284,7 +275,7 @@ fn random_edits_undos_and_redos_end_equal_to_a_replay_of_the_surviving_steps() -
             return Ok(());
         };
         harness.run();
-        let pipelines = stats(&harness).pipeline_creations;
+        let pipelines = renderer_stats(&harness).pipeline_creations;
         let mut random = Random(0x9e37_79b9_7f4a_7c15);
         // The steps the sequence made, and how many of them are applied.
         let (mut changes, mut position) = (Vec::<Change>::new(), 0_usize);
@@ -333,7 +324,7 @@ fn random_edits_undos_and_redos_end_equal_to_a_replay_of_the_surviving_steps() -
         if output(&harness) != output(&replay) {
             return Err("the sequence and the replay render different images".into());
         }
-        if stats(&harness).pipeline_creations != pipelines {
+        if renderer_stats(&harness).pipeline_creations != pipelines {
             return Err("the sequence created a pipeline".into());
         }
         Ok(())

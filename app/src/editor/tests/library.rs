@@ -21,14 +21,6 @@ fn open_library(harness: &mut Harness<'_, EditorApp>, dir: &Path) {
     harness.run();
 }
 
-fn pipelines(harness: &Harness<'_, EditorApp>) -> Option<u32> {
-    harness
-        .state()
-        .viewport
-        .renderer()
-        .map(|r| r.stats().pipeline_creations)
-}
-
 /// Material `index` in the document and in the renderer.
 fn document_and_renderer(
     harness: &Harness<'_, EditorApp>,
@@ -59,7 +51,7 @@ fn apply_reaches_the_document_and_renderer_without_pipelines() -> TestResult {
         harness.run();
         let target = select_material(&mut harness, "gold torus · gold")?;
         open_library(&mut harness, dir.path());
-        let before = pipelines(&harness);
+        let before = renderer_stats(&harness).pipeline_creations;
         harness.get_by_label("polished copper").scroll_to_me();
         harness.run();
         harness.click_label("polished copper");
@@ -76,7 +68,7 @@ fn apply_reaches_the_document_and_renderer_without_pipelines() -> TestResult {
             "the renderer holds the applied material"
         );
         assert_eq!(
-            pipelines(&harness),
+            renderer_stats(&harness).pipeline_creations,
             before,
             "a same-model apply creates no pipeline"
         );
@@ -99,12 +91,7 @@ fn save_selected_lists_the_entry_and_a_bad_file_is_one_line() -> TestResult {
             harness.query_by_label_contains(&shown).is_some(),
             "the window shows an error naming {shown}"
         );
-        harness
-            .get_by_role_and_label(Role::TextInput, "Library name")
-            .focus();
-        harness.run();
-        harness.event(egui::Event::Text("My Wood".into()));
-        harness.run();
+        harness.type_into("Library name", "My Wood");
         harness.get_by_label("Save selected to library").click();
         step_until(&mut harness, "the new entry's preview", |app| {
             !app.library.previews_pending()
@@ -226,12 +213,7 @@ editor_test!(
         // With a text field focused, Paste is the field's (the name may
         // take the text; the material stays Lambertian).
         let target = select_material(&mut harness, "wooden cube · wood")?;
-        harness
-            .get_by_role_and_label(Role::TextInput, "Name")
-            .focus();
-        harness.run();
-        harness.event(egui::Event::Paste(copied.clone()));
-        harness.run();
+        harness.send_to_field("Name", egui::Event::Paste(copied.clone()));
         assert_eq!(
             harness.state().state.scene.materials[target].model,
             MaterialModel::Lambertian,
@@ -243,7 +225,7 @@ editor_test!(
         harness.run();
         assert!(!harness.ctx.egui_wants_keyboard_input(), "the field let go");
         let textures = harness.state().state.scene.textures.len();
-        let before = pipelines(&harness);
+        let before = renderer_stats(&harness).pipeline_creations;
         harness.event(egui::Event::Paste(copied));
         harness.run();
         harness.run();
@@ -256,7 +238,11 @@ editor_test!(
             textures,
             "the equal texture is reused"
         );
-        assert_eq!(pipelines(&harness), before, "a paste creates no pipeline");
+        assert_eq!(
+            renderer_stats(&harness).pipeline_creations,
+            before,
+            "a paste creates no pipeline"
+        );
 
         // The paste is one undoable step.
         // (The wood's name took the text pasted into its field above.)
@@ -275,7 +261,11 @@ editor_test!(
         );
         assert_eq!(document.model, MaterialModel::Lambertian);
         assert_eq!(renderer, document, "and so does the renderer");
-        assert_eq!(pipelines(&harness), before, "the undo creates no pipeline");
+        assert_eq!(
+            renderer_stats(&harness).pipeline_creations,
+            before,
+            "the undo creates no pipeline"
+        );
     }
 );
 

@@ -60,11 +60,39 @@ pub(crate) trait Clicks {
         self.click_label(menu);
         self.click_label(item);
     }
+    /// Sets the slider labelled `label` to `value` (through AccessKit).
+    fn set_slider(&mut self, label: &str, value: f64);
+    /// Sets the widget labelled `label` (a drag value) to `value`.
+    fn set_labelled_value(&mut self, label: &str, value: f64);
+    /// Focuses the text field labelled `label` and sends it `event`.
+    fn send_to_field(&mut self, label: &str, event: egui::Event);
+    /// Types `text` into the text field labelled `label`.
+    fn type_into(&mut self, label: &str, text: &str) {
+        self.send_to_field(label, egui::Event::Text(text.into()));
+    }
 }
 
 impl<State> Clicks for Harness<'_, State> {
     fn click_label(&mut self, label: &str) {
         self.get_by_label(label).click();
+        self.run();
+    }
+
+    fn set_slider(&mut self, label: &str, value: f64) {
+        self.get_by_role_and_label(Role::Slider, label)
+            .set_value_accesskit(value);
+        self.run();
+    }
+
+    fn set_labelled_value(&mut self, label: &str, value: f64) {
+        self.get_by_label(label).set_value_accesskit(value);
+        self.run();
+    }
+
+    fn send_to_field(&mut self, label: &str, event: egui::Event) {
+        self.get_by_role_and_label(Role::TextInput, label).focus();
+        self.run();
+        self.event(event);
         self.run();
     }
 }
@@ -81,6 +109,26 @@ pub(super) fn select_material(
         .state
         .selected_material()
         .ok_or_else(|| format!("clicking {outline_label:?} selected no material"))
+}
+
+/// The viewport renderer's counters (all 0 while it has none).
+pub(super) fn renderer_stats(
+    harness: &Harness<'_, EditorApp>,
+) -> ubershade_renderer::RendererStats {
+    harness
+        .state()
+        .viewport
+        .renderer()
+        .map(Renderer::stats)
+        .unwrap_or_default()
+}
+
+/// How many of the bytes of `a` and `b` differ by more than `tolerance`.
+pub(super) fn differing_bytes(a: &[u8], b: &[u8], tolerance: u8) -> usize {
+    a.iter()
+        .zip(b)
+        .filter(|(x, y)| x.abs_diff(**y) > tolerance)
+        .count()
 }
 
 /// A test's result: `?` works on any error, and a failure names it.
@@ -223,11 +271,7 @@ editor_test!(
     "default",
     |harness| {
         let before = output(&harness);
-        let pipelines = harness
-            .state()
-            .viewport
-            .renderer()
-            .map(|r| r.stats().pipeline_creations);
+        let pipelines = renderer_stats(&harness).pipeline_creations;
 
         let material = select_material(&mut harness, "satin sphere · blue satin")?;
         harness.get_by_role(Role::ComboBox).click();
@@ -235,11 +279,7 @@ editor_test!(
         harness.click_label("Anisotropic Ward");
 
         drag_slider(&mut harness, "alpha_x", |harness| {
-            let stats = harness
-                .state()
-                .viewport
-                .renderer()
-                .map(|r| r.stats().pipeline_creations);
+            let stats = renderer_stats(harness).pipeline_creations;
             assert_eq!(stats, pipelines, "a slider drag must not create pipelines");
         });
 
@@ -267,9 +307,7 @@ editor_test!(
             in_renderer.alpha_x
         );
         assert_eq!(
-            app.viewport
-                .renderer()
-                .map(|r| r.stats().pipeline_creations),
+            renderer_stats(&harness).pipeline_creations,
             pipelines,
             "no pipeline was created"
         );
@@ -290,14 +328,7 @@ pub(super) fn first_error_toast(app: &EditorApp) -> String {
 /// File → Open model…, typed into the path field (no native dialog here).
 fn open_model_by_path(harness: &mut Harness<'_, EditorApp>, path: &str) {
     harness.menu_item("File", "Open model…");
-    harness
-        .get_by_role_and_label(Role::TextInput, "Path:")
-        .focus();
-    harness.run();
-    harness
-        .get_by_role_and_label(Role::TextInput, "Path:")
-        .type_text(path);
-    harness.run();
+    harness.type_into("Path:", path);
     harness.click_label("Open");
 }
 
@@ -360,11 +391,7 @@ editor_test!(
         };
         let mesh = harness.state().state.scene.objects[object].mesh;
         let before = harness.state().state.scene.meshes[mesh].tangents.clone();
-        let pipelines = harness
-            .state()
-            .viewport
-            .renderer()
-            .map(|r| r.stats().pipeline_creations);
+        let pipelines = renderer_stats(&harness).pipeline_creations;
         harness.click_label("mikktspace");
         let app = harness.state();
         assert_eq!(
@@ -377,12 +404,7 @@ editor_test!(
             app.state.pending_edits.is_empty(),
             "the tangent stream reached the renderer"
         );
-        assert_eq!(
-            app.viewport
-                .renderer()
-                .map(|r| r.stats().pipeline_creations),
-            pipelines
-        );
+        assert_eq!(renderer_stats(&harness).pipeline_creations, pipelines);
     }
 );
 #[test]
@@ -396,20 +418,26 @@ fn the_performance_panel_measures_the_current_scene() -> TestResult {
 }
 
 /// The body of `the_performance_panel_measures_the_current_scene`.
+/// Clicks the Performance window's `button`, sees its job start and waits
+/// for it (the panel repaints while the job runs, with a spinner: a step,
+/// not a run, sees it running).
+fn run_measurement(harness: &mut Harness<'_, EditorApp>, button: &str) {
+    harness.get_by_label(button).click();
+    harness.step();
+    assert!(
+        harness.state().performance.running(),
+        "{button}: the measurement did not start"
+    );
+    harness.state_mut().performance.wait();
+    harness.run();
+}
+
 fn performance_panel_measures(mut harness: Harness<'static, EditorApp>) -> TestResult {
     {
         harness.run();
         harness.menu_item("View", "Performance…");
         assert!(harness.state().performance.open);
-        harness.get_by_label("Measure this scene").click();
-        // The panel repaints while the job runs (spinner): step, not run.
-        harness.step();
-        assert!(
-            harness.state().performance.running(),
-            "the measurement started"
-        );
-        harness.state_mut().performance.wait();
-        harness.run();
+        run_measurement(&mut harness, "Measure this scene");
         let records = harness.state().performance.records().to_vec();
         // The forward reference plus every culling × precision.
         assert_eq!(
@@ -454,14 +482,7 @@ fn performance_panel_measures(mut harness: Harness<'static, EditorApp>) -> TestR
 
         // The IBL rows (a 64-spp "converged" reference keeps the test short).
         harness.state_mut().performance.ibl_converged_spp = Some(64);
-        harness.get_by_label("Measure IBL paths").click();
-        harness.step();
-        assert!(
-            harness.state().performance.running(),
-            "the IBL rows started"
-        );
-        harness.state_mut().performance.wait();
-        harness.run();
+        run_measurement(&mut harness, "Measure IBL paths");
         let ibl = harness.state().performance.ibl_records().to_vec();
         let lightings: Vec<(&str, Option<u32>)> =
             ibl.iter().map(|r| (r.lighting.as_str(), r.spp)).collect();

@@ -38,14 +38,7 @@ fn the_filter_box_narrows_the_object_list_and_rows_are_virtualized() -> TestResu
         harness.query_by_label("part 19999 · ground").is_none(),
         "a row far out of view was laid out: the list is not virtualized"
     );
-    harness
-        .get_by_role_and_label(Role::TextInput, "Filter:")
-        .focus();
-    harness.run();
-    harness
-        .get_by_role_and_label(Role::TextInput, "Filter:")
-        .type_text("19999");
-    harness.run();
+    harness.type_into("Filter:", "19999");
     harness.run();
     assert!(
         harness.query_by_label("part 19999 · ground").is_some(),

@@ -23,12 +23,7 @@ editor_test!(
 
         // With a text field focused, digits are text, not view keys.
         harness.click_label("lambertian · lambert bricks");
-        harness
-            .get_by_role_and_label(Role::TextInput, "Name")
-            .focus();
-        harness.run();
-        harness.event(egui::Event::Text("3".into()));
-        harness.run();
+        harness.type_into("Name", "3");
         assert_eq!(
             harness.state().state.scene.view.mode,
             ViewMode::Diffuse,
@@ -95,11 +90,7 @@ editor_test!(
         }
         // The lit image is the same scene in every layout: close to the first.
         let after = output(&harness);
-        let differing = before
-            .iter()
-            .zip(&after)
-            .filter(|(a, b)| a.abs_diff(**b) > 8)
-            .count();
+        let differing = differing_bytes(&before, &after, 8);
         assert!(
             differing * 100 < before.len(),
             "{differing} of {} bytes differ after the layout switches",

@@ -99,13 +99,6 @@ fn kind_of(environment: Option<&Environment>) -> SourceKind {
     }
 }
 
-/// Whether `path` names an environment file (.hdr or .exr, any case).
-pub fn is_environment_path(path: &std::path::Path) -> bool {
-    path.extension()
-        .and_then(|e| e.to_str())
-        .is_some_and(|e| e.eq_ignore_ascii_case("hdr") || e.eq_ignore_ascii_case("exr"))
-}
-
 /// A dropped .hdr / .exr: the environment's source becomes that file (its
 /// other settings kept), or a toast names why it could not.
 pub fn drop_environment(state: &mut EditorState, path: PathBuf, now: f64) {

@@ -338,30 +338,36 @@ fn chart(ui: &mut egui::Ui, records: &[BenchRecord]) {
             None => groups.push((name, vec![point])),
         }
     }
-    Plot::new("performance_chart")
-        .height(220.0)
-        .x_axis_label("median frame time (ms)")
-        .y_axis_label("log10 RMSE vs forward f32")
+    let axes = ("median frame time (ms)", "log10 RMSE vs forward f32");
+    speed_accuracy_plot("performance_chart", 220.0, axes).show(ui, |plot| {
+        let shapes = [
+            MarkerShape::Circle,
+            MarkerShape::Diamond,
+            MarkerShape::Square,
+            MarkerShape::Up,
+            MarkerShape::Cross,
+        ];
+        for (i, (name, points)) in groups.into_iter().enumerate() {
+            plot.points(
+                Points::new(name, points)
+                    .radius(5.0)
+                    .shape(shapes[i % shapes.len()]),
+            );
+        }
+        if front.len() > 1 {
+            plot.line(Line::new("Pareto front", front));
+        }
+    });
+}
+
+/// A speed-against-accuracy plot `id` of `height` points with its axes'
+/// labels (x, y) and a legend.
+fn speed_accuracy_plot(id: &str, height: f32, (x, y): (&str, &str)) -> Plot<'static> {
+    Plot::new(id)
+        .height(height)
+        .x_axis_label(x.to_owned())
+        .y_axis_label(y.to_owned())
         .legend(Legend::default())
-        .show(ui, |plot| {
-            let shapes = [
-                MarkerShape::Circle,
-                MarkerShape::Diamond,
-                MarkerShape::Square,
-                MarkerShape::Up,
-                MarkerShape::Cross,
-            ];
-            for (i, (name, points)) in groups.into_iter().enumerate() {
-                plot.points(
-                    Points::new(name, points)
-                        .radius(5.0)
-                        .shape(shapes[i % shapes.len()]),
-                );
-            }
-            if front.len() > 1 {
-                plot.line(Line::new("Pareto front", front));
-            }
-        });
 }
 
 /// The IBL rows: their chart (log10 RMSE against the converged reference)
@@ -380,31 +386,27 @@ fn ibl_rows(ui: &mut egui::Ui, records: &[BenchRecord]) {
             .collect()
     };
     let front = front_points(records);
-    Plot::new("performance_ibl_chart")
-        .height(180.0)
-        .x_axis_label("median time to the image (ms)")
-        .y_axis_label("log10 RMSE vs converged")
-        .legend(Legend::default())
-        .show(ui, |plot| {
-            plot.points(
-                Points::new("reference (1–256 spp)", points("reference"))
-                    .radius(5.0)
-                    .shape(MarkerShape::Cross),
-            );
-            plot.points(
-                Points::new("prefiltered", points("prefiltered"))
-                    .radius(5.0)
-                    .shape(MarkerShape::Square),
-            );
-            plot.points(
-                Points::new("filtered (8–64 samples)", points("filtered"))
-                    .radius(5.0)
-                    .shape(MarkerShape::Diamond),
-            );
-            if front.len() > 1 {
-                plot.line(Line::new("Pareto front", front));
-            }
-        });
+    let axes = ("median time to the image (ms)", "log10 RMSE vs converged");
+    speed_accuracy_plot("performance_ibl_chart", 180.0, axes).show(ui, |plot| {
+        plot.points(
+            Points::new("reference (1–256 spp)", points("reference"))
+                .radius(5.0)
+                .shape(MarkerShape::Cross),
+        );
+        plot.points(
+            Points::new("prefiltered", points("prefiltered"))
+                .radius(5.0)
+                .shape(MarkerShape::Square),
+        );
+        plot.points(
+            Points::new("filtered (8–64 samples)", points("filtered"))
+                .radius(5.0)
+                .shape(MarkerShape::Diamond),
+        );
+        if front.len() > 1 {
+            plot.line(Line::new("Pareto front", front));
+        }
+    });
     egui::Grid::new("performance_ibl_table")
         .striped(true)
         .show(ui, |ui| {

@@ -11,7 +11,7 @@ use std::sync::mpsc;
 use std::time::{Duration, Instant};
 
 use super::{TextureLimits, load_obj, load_texture};
-use crate::testdata::{corpus_dir_for, files_under};
+use crate::testdata::{corpus_dir_or_skip, files_under};
 
 /// Longest time one file may take to load or fail.
 const TIME_LIMIT: Duration = Duration::from_secs(10);
@@ -96,10 +96,8 @@ fn texture_outcome(path: &Path) -> Outcome {
 
 #[test]
 fn corpus_loads_or_fails_cleanly() {
-    let dir = match corpus_dir_for("corpus_loads_or_fails_cleanly") {
-        Ok(Some(dir)) => dir,
-        Ok(None) => return,
-        Err(e) => panic!("{e}"),
+    let Some(dir) = corpus_dir_or_skip("corpus_loads_or_fails_cleanly") else {
+        return;
     };
     let objs = files_under(&dir.join("meshes"), &|p| {
         p.extension().is_some_and(|e| e.eq_ignore_ascii_case("obj"))

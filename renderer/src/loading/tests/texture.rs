@@ -93,6 +93,21 @@ fn decode_png_roundtrip_and_errors() -> Result<(), Box<dyn std::error::Error>> {
     Ok(())
 }
 
+/// `image` encoded as a PNG and decoded as the texture `name` under
+/// `limits` (warnings dropped).
+fn decode_png(
+    image: &DynamicImage,
+    name: &str,
+    limits: &TextureLimits,
+) -> Result<TextureImage, Box<dyn std::error::Error>> {
+    Ok(decode_texture(
+        &encode(image, ImageFormat::Png)?,
+        source(name),
+        limits,
+        &mut Vec::new(),
+    )?)
+}
+
 fn encode(image: &DynamicImage, format: ImageFormat) -> Result<Vec<u8>, image::ImageError> {
     let mut bytes = Vec::new();
     image.write_to(&mut Cursor::new(&mut bytes), format)?;
@@ -174,12 +189,7 @@ fn oversize_is_downscaled_and_absurd_refused() -> Result<(), Box<dyn std::error:
     assert!(warnings[0].contains("wide") && warnings[0].contains("downscaled to 4×2"));
 
     let absurd = DynamicImage::ImageRgba8(image::RgbaImage::new(4 * MAX_DOWNSCALE_FACTOR + 1, 1));
-    let err = decode_texture(
-        &encode(&absurd, ImageFormat::Png)?,
-        source("absurd"),
-        &limits,
-        &mut Vec::new(),
-    );
+    let err = decode_png(&absurd, "absurd", &limits);
     assert!(
         matches!(&err, Err(e) if e.to_string().contains("absurd")),
         "{err:?}"
@@ -190,12 +200,7 @@ fn oversize_is_downscaled_and_absurd_refused() -> Result<(), Box<dyn std::error:
         max_alloc: 1000,
     };
     let big = DynamicImage::ImageRgba8(image::RgbaImage::new(20, 20));
-    let err = decode_texture(
-        &encode(&big, ImageFormat::Png)?,
-        source("bomb"),
-        &tight,
-        &mut Vec::new(),
-    );
+    let err = decode_png(&big, "bomb", &tight);
     assert!(
         matches!(&err, Err(e) if e.to_string().contains("bomb") && e.to_string().contains("1000")),
         "{err:?}"

@@ -402,12 +402,17 @@ fn zero_length_normals_are_unlit() {
     }
 }
 
+/// A NaN test's parameters of (`model`, `variant`) and its directions:
+/// a light and a view above the surface, and the all-NaN vector.
+fn nan_case(model: MaterialModel, variant: WardVariant) -> (BrdfParams, [DVec3; 3]) {
+    let (l, v) = (dir(0.7, 0.0), dir(0.6, 2.5));
+    (params(model, variant), [l, v, DVec3::splat(f64::NAN)])
+}
+
 #[test]
 fn nan_inputs() {
     for (model, variant) in all_variants() {
-        let p = params(model, variant);
-        let (l, v) = (dir(0.7, 0.0), dir(0.6, 2.5));
-        let nan3 = DVec3::splat(f64::NAN);
+        let (p, [l, v, nan3]) = nan_case(model, variant);
         // NaN normal or light direction: n·l is NaN, fails `n·l > 0`: 0.
         assert_eq!(brdf_eval(&p, nan3, T, B, l, v), DVec3::ZERO);
         assert_eq!(brdf_eval(&p, N, T, B, nan3, v), DVec3::ZERO);
@@ -458,9 +463,7 @@ fn nan_inputs() {
 #[test]
 fn nan_view_or_tangent_direction() {
     for (model, variant) in all_variants() {
-        let p = params(model, variant);
-        let (l, v) = (dir(0.7, 0.0), dir(0.6, 2.5));
-        let nan3 = DVec3::splat(f64::NAN);
+        let (p, [l, v, nan3]) = nan_case(model, variant);
         let what = format!("{model:?}/{variant:?}");
         assert_sane(brdf_eval(&p, N, T, B, l, nan3), &format!("{what} v = NaN"));
         assert_sane(

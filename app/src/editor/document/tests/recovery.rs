@@ -53,6 +53,17 @@ fn edit_and_autosave(recovery: &mut Recovery, state: &mut EditorState, exponent:
     autosave(recovery, state);
 }
 
+/// A session on "default" autosaving into a fresh folder (returned, to
+/// keep it alive), after one edit and its autosave.
+fn autosaved_session()
+-> Result<(tempfile::TempDir, Recovery, EditorState), Box<dyn std::error::Error>> {
+    let dir = tempfile::tempdir()?;
+    let mut recovery = Recovery::in_dir(dir.path());
+    let mut state = state_on("default")?;
+    edit_and_autosave(&mut recovery, &mut state, 20.0);
+    Ok((dir, recovery, state))
+}
+
 fn error_toasts(state: &EditorState) -> Vec<String> {
     state
         .toasts
@@ -160,10 +171,7 @@ fn an_obj_scene_recovers_its_mesh_and_texture_from_another_folder() -> TestResul
 
 #[test]
 fn a_clean_scene_removes_only_this_sessions_file() -> TestResult {
-    let dir = tempfile::tempdir()?;
-    let mut recovery = Recovery::in_dir(dir.path());
-    let mut state = state_on("default")?;
-    edit_and_autosave(&mut recovery, &mut state, 20.0);
+    let (dir, mut recovery, mut state) = autosaved_session()?;
     assert!(recovery.file().exists());
 
     // Saved (or discarded): the file goes.
@@ -206,10 +214,7 @@ fn a_clean_scene_removes_only_this_sessions_file() -> TestResult {
 
 #[test]
 fn an_unchanged_scene_is_not_rewritten() -> TestResult {
-    let dir = tempfile::tempdir()?;
-    let mut recovery = Recovery::in_dir(dir.path());
-    let mut state = state_on("default")?;
-    edit_and_autosave(&mut recovery, &mut state, 20.0);
+    let (_dir, mut recovery, mut state) = autosaved_session()?;
     std::fs::remove_file(recovery.file())?;
     tick_and_wait(&mut recovery, &mut state, 2.0 * AUTOSAVE_INTERVAL_S);
     assert!(

@@ -40,13 +40,11 @@ fn exports_match_the_renderer_at_both_sizes() -> TestResult {
         viewport.render(&scene.camera, &scene.view)?;
         let shown = viewport.readback().output()?;
         let shown_radiance = viewport.readback().final_radiance()?;
+        let export = |viewport: &mut Renderer, size, name: &str| {
+            export_screenshot(viewport, &scene, size, &dir.join(name))
+        };
 
-        let sized = export_screenshot(
-            &mut viewport,
-            &scene,
-            Some((64, 48)),
-            &dir.join("sized.png"),
-        )?;
+        let sized = export(&mut viewport, Some((64, 48)), "sized.png")?;
         let decoded = image::open(&sized)?.to_rgba8();
         assert_eq!(decoded.dimensions(), (64, 48));
         let mut reference = gpu.uploaded_renderer(&scene, scene.view, 64, 48)?;
@@ -56,15 +54,10 @@ fn exports_match_the_renderer_at_both_sizes() -> TestResult {
             decoded.as_raw() == &expected.bytes,
             "the offscreen export equals a plain render of the same view"
         );
-        let sized_exr = export_screenshot(
-            &mut viewport,
-            &scene,
-            Some((64, 48)),
-            &dir.join("sized.EXR"),
-        )?;
+        let sized_exr = export(&mut viewport, Some((64, 48)), "sized.EXR")?;
         assert_exr_equals(&sized_exr, &reference.readback().final_radiance()?)?;
 
-        let current = export_screenshot(&mut viewport, &scene, None, &dir.join("current"))?;
+        let current = export(&mut viewport, None, "current")?;
         assert_eq!(current.extension().and_then(|e| e.to_str()), Some("png"));
         let decoded = image::open(&current)?.to_rgba8();
         assert_eq!(decoded.dimensions(), (80, 60));
@@ -72,7 +65,7 @@ fn exports_match_the_renderer_at_both_sizes() -> TestResult {
             decoded.as_raw() == &shown.bytes,
             "the viewport export is the shown frame"
         );
-        let current_exr = export_screenshot(&mut viewport, &scene, None, &dir.join("current.exr"))?;
+        let current_exr = export(&mut viewport, None, "current.exr")?;
         assert_exr_equals(&current_exr, &shown_radiance)?;
         // Linear radiance, not the sRGB bytes: some value is above the
         // 8-bit range's top or between its steps.
@@ -85,9 +78,7 @@ fn exports_match_the_renderer_at_both_sizes() -> TestResult {
             "the EXR holds linear floats"
         );
 
-        let names: Vec<_> = std::fs::read_dir(dir)?
-            .map(|e| e.map(|e| e.file_name()))
-            .collect::<std::result::Result<_, _>>()?;
+        let names = ubershade_renderer::testdata::file_names_in(dir)?;
         assert_eq!(names.len(), 4, "no temporary file is left: {names:?}");
         Ok(())
     })

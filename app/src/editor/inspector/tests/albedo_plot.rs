@@ -1,6 +1,7 @@
 //! Tests of `inspector/albedo_plot.rs`.
 
 use super::*;
+use crate::editor::inspector::tests::plot_harness;
 
 fn params(model: MaterialModel) -> BrdfParams {
     BrdfParams::from_material(&Material::new("test", model))
@@ -249,12 +250,7 @@ fn curve_cost_fits_a_slider_drag() {
 fn the_plot_draws_every_model() {
     use egui_kittest::kittest::Queryable as _;
     for model in MaterialModel::ALL {
-        let mut harness = egui_kittest::Harness::new_ui_state(
-            |ui, (material, state): &mut (Material, AlbedoPlotState)| {
-                albedo_plot(ui, material, state);
-            },
-            (Material::new("m", model), AlbedoPlotState::default()),
-        );
+        let mut harness = plot_harness(model, albedo_plot);
         harness.run();
         if model == MaterialModel::Unshaded {
             harness.get_by_label_contains("no albedo to plot");

@@ -1,6 +1,7 @@
 //! Tests of `inspector/lobe_plot.rs`.
 
 use super::*;
+use crate::editor::inspector::tests::plot_harness;
 use std::f64::consts::{FRAC_PI_2, PI};
 
 fn params(model: MaterialModel) -> BrdfParams {
@@ -125,12 +126,7 @@ fn every_model_gives_finite_non_negative_lobes() {
 fn the_plot_draws_every_model() {
     use egui_kittest::kittest::Queryable as _;
     for model in MaterialModel::ALL {
-        let mut harness = egui_kittest::Harness::new_ui_state(
-            |ui, (material, state): &mut (Material, LobePlotState)| {
-                lobe_plot(ui, material, state);
-            },
-            (Material::new("m", model), LobePlotState::default()),
-        );
+        let mut harness = plot_harness(model, lobe_plot);
         harness.run();
         if model == MaterialModel::Unshaded {
             assert_eq!(harness.query_all_by_label_contains("θi").count(), 0);

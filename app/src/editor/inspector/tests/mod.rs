@@ -84,6 +84,18 @@ fn anisotropic(model: MaterialModel, alpha_x: f32, alpha_y: f32) -> Material {
     }
 }
 
+/// A harness that shows `plot` of a fresh material of `model`, with the
+/// plot's default state.
+pub(crate) fn plot_harness<S: Default + 'static>(
+    model: MaterialModel,
+    plot: fn(&mut egui::Ui, &Material, &mut S),
+) -> Harness<'static, (Material, S)> {
+    Harness::new_ui_state(
+        move |ui, (material, state): &mut (Material, S)| plot(ui, material, state),
+        (Material::new("m", model), S::default()),
+    )
+}
+
 #[test]
 fn inspector_showing_a_material_changes_nothing() {
     for model in MaterialModel::ALL {
@@ -211,8 +223,7 @@ fn inspector_clear_and_load_texture_slots() {
 #[test]
 fn inspector_scalar_scale_edits() {
     let mut harness = material_harness(Material::new("c", MaterialModel::CookTorrance));
-    harness.get_by_label("n scale").set_value_accesskit(100.0);
-    harness.run();
+    harness.set_labelled_value("n scale", 100.0);
     assert_eq!(harness.state().material.scale(Param::N), 100.0);
     assert_eq!(harness.state().changes, 1);
 }
@@ -252,26 +263,17 @@ fn inspector_isotropic_lock_moves_alpha_y() {
 fn isotropic_lock_moves_alpha_y(model: MaterialModel) {
     let mut harness = material_harness(anisotropic(model, 0.1, 0.4));
     // Unlocked: alpha_x moves alone.
-    harness
-        .get_by_role_and_label(Role::Slider, "alpha_x")
-        .set_value_accesskit(0.2);
-    harness.run();
+    harness.set_slider("alpha_x", 0.2);
     assert_eq!(harness.state().material.alpha_x, 0.2);
     assert_eq!(harness.state().material.alpha_y, 0.4);
 
     // Locking makes it isotropic, then alpha_y follows alpha_x and back.
     harness.click_label("Isotropic lock");
     assert_eq!(harness.state().material.alpha_y, 0.2);
-    harness
-        .get_by_role_and_label(Role::Slider, "alpha_x")
-        .set_value_accesskit(0.35);
-    harness.run();
+    harness.set_slider("alpha_x", 0.35);
     assert_eq!(harness.state().material.alpha_x, 0.35);
     assert_eq!(harness.state().material.alpha_y, 0.35);
-    harness
-        .get_by_role_and_label(Role::Slider, "alpha_y")
-        .set_value_accesskit(0.05);
-    harness.run();
+    harness.set_slider("alpha_y", 0.05);
     assert_eq!(harness.state().material.alpha_x, 0.05);
     assert_eq!(harness.state().material.alpha_y, 0.05);
     assert_eq!(harness.state().changes, 4);
@@ -280,10 +282,7 @@ fn isotropic_lock_moves_alpha_y(model: MaterialModel) {
 #[test]
 fn inspector_slider_set_to_same_value_is_no_change() {
     let mut harness = material_harness(ward_aniso(0.25, 0.4));
-    harness
-        .get_by_role_and_label(Role::Slider, "alpha_x")
-        .set_value_accesskit(0.25);
-    harness.run();
+    harness.set_slider("alpha_x", 0.25);
     assert_eq!(harness.state().changes, 0);
 }
 
@@ -394,12 +393,9 @@ fn inspector_scene_items_shown_unchanged() {
 #[test]
 fn inspector_light_edits() {
     let mut h = value_harness(Light::default(), light_inspector);
-    h.get_by_role_and_label(Role::Slider, "intensity")
-        .set_value_accesskit(12.5);
-    h.run();
+    h.set_slider("intensity", 12.5);
     assert_eq!(h.state().0.intensity, 12.5);
-    h.get_by_label("position y").set_value_accesskit(-2.0);
-    h.run();
+    h.set_labelled_value("position y", -2.0);
     assert_eq!(h.state().0.position, Vec3::new(3.0, -2.0, 4.0));
     assert_eq!(h.state().1, 2);
 }
@@ -407,12 +403,9 @@ fn inspector_light_edits() {
 #[test]
 fn inspector_light_cloud_edits() {
     let mut h = value_harness(LightCloud::default(), light_cloud_inspector);
-    h.get_by_role_and_label(Role::Slider, "count")
-        .set_value_accesskit(1000.0);
-    h.run();
+    h.set_slider("count", 1000.0);
     assert_eq!(h.state().0.count, 1000);
-    h.get_by_label("spin").set_value_accesskit(90.0);
-    h.run();
+    h.set_labelled_value("spin", 90.0);
     assert!((h.state().0.spin - std::f32::consts::FRAC_PI_2).abs() < 1e-6);
     assert_eq!(h.state().1, 2);
 }
@@ -420,20 +413,16 @@ fn inspector_light_cloud_edits() {
 #[test]
 fn inspector_camera_edits() {
     let mut h = value_harness(OrbitCamera::default(), camera_inspector);
-    h.get_by_label("pitch").set_value_accesskit(90.0);
-    h.run();
+    h.set_labelled_value("pitch", 90.0);
     let pitch = h.state().0.pitch.to_degrees();
     assert!(
         (pitch - 89.0).abs() < 1e-3,
         "clamped by the camera: {pitch}"
     );
     // near ≥ far is refused.
-    h.get_by_label("near").set_value_accesskit(500.0);
-    h.run();
+    h.set_labelled_value("near", 500.0);
     assert_eq!(h.state().0.near, OrbitCamera::default().near);
-    h.get_by_role_and_label(Role::Slider, "fov y")
-        .set_value_accesskit(60.0);
-    h.run();
+    h.set_slider("fov y", 60.0);
     assert_eq!(h.state().0.fov_y_degrees, 60.0);
     assert!(h.state().0.validate().is_ok());
     assert_eq!(h.state().1, 2);

@@ -39,32 +39,24 @@ fn value<'a>(rows: &'a [ProbeRow], label: &str) -> Option<&'a str> {
 #[test]
 fn every_field_of_an_aniso_probe_is_labelled() {
     let rows = probe_rows(&aniso_probe());
-    assert_eq!(value(&rows, "pixel"), Some("(10, 20)"));
-    assert_eq!(value(&rows, "material id"), Some("-6"));
-    assert_eq!(value(&rows, "model"), Some("Anisotropic Ward (ward-aniso)"));
-    assert_eq!(value(&rows, "diffuse kd"), Some("[0.5000, 0.2500, 0.1250]"));
-    assert_eq!(
-        value(&rows, "position (eye)"),
-        Some("[0.0000, 0.0000, -3.0000]")
-    );
+    for (label, want) in [
+        ("pixel", "(10, 20)"),
+        ("material id", "-6"),
+        ("model", "Anisotropic Ward (ward-aniso)"),
+        ("diffuse kd", "[0.5000, 0.2500, 0.1250]"),
+        ("position (eye)", "[0.0000, 0.0000, -3.0000]"),
+        ("bitangent sign s", "−1 (mirrored UVs)"),
+        ("bitangent s·(n×t)", "[0.0000, -1.0000, 0.0000]"),
+        ("specular ks", "[0.1000, 0.2000, 0.3000]"),
+        ("alpha_x (t)", "0.1000"),
+        ("alpha_y (b)", "0.3000"),
+        ("Ward variant", "Ward 1992"),
+        ("final radiance", "[0.7500, 0.5000, 0.2500]"),
+    ] {
+        assert_eq!(value(&rows, label), Some(want), "the {label} row");
+    }
     assert!(value(&rows, "normal (eye)").is_some_and(|v| v.contains("|n| = 1.00000")));
     assert!(value(&rows, "tangent (eye)").is_some_and(|v| v.starts_with("[1.0000, 0.0000")));
-    assert_eq!(value(&rows, "bitangent sign s"), Some("−1 (mirrored UVs)"));
-    assert_eq!(
-        value(&rows, "bitangent s·(n×t)"),
-        Some("[0.0000, -1.0000, 0.0000]")
-    );
-    assert_eq!(
-        value(&rows, "specular ks"),
-        Some("[0.1000, 0.2000, 0.3000]")
-    );
-    assert_eq!(value(&rows, "alpha_x (t)"), Some("0.1000"));
-    assert_eq!(value(&rows, "alpha_y (b)"), Some("0.3000"));
-    assert_eq!(value(&rows, "Ward variant"), Some("Ward 1992"));
-    assert_eq!(
-        value(&rows, "final radiance"),
-        Some("[0.7500, 0.5000, 0.2500]")
-    );
     assert!(rows.iter().filter(|r| r.swatch.is_some()).count() == 3);
     let text = probe_text(&aniso_probe());
     assert_eq!(text.lines().count(), rows.len());

@@ -32,6 +32,7 @@ pub use panel::LibraryPanel;
 use store::StoredMaterial;
 
 use crate::editor::document::state::EditorState;
+use crate::editor::files::user_dirs::{BaseDir, user_dir};
 
 /// Overrides [`library_dir`].
 pub const LIBRARY_DIR_ENV: &str = "UBERSHADE_LIBRARY_DIR";
@@ -39,11 +40,7 @@ pub const LIBRARY_DIR_ENV: &str = "UBERSHADE_LIBRARY_DIR";
 /// The per-user library folder (see the module docs), or `None` when the
 /// platform names none (no home folder).
 pub fn library_dir() -> Option<PathBuf> {
-    crate::editor::files::user_dirs::user_dir(
-        LIBRARY_DIR_ENV,
-        crate::editor::files::user_dirs::BaseDir::Data,
-        "library",
-    )
+    user_dir(LIBRARY_DIR_ENV, BaseDir::Data, "library")
 }
 
 /// Where an entry comes from.

@@ -164,60 +164,67 @@ impl Previews {
         self.cache.get(&key(material, textures))
     }
 
-    /// Renders one preview to an egui image.
+    /// Renders one preview to an egui image. A failure drops the preview
+    /// renderer (a lost or broken device): the next preview builds a fresh
+    /// one.
     fn render(
         &mut self,
         device: Option<&Renderer>,
         material: &Material,
         textures: &[TextureImage],
     ) -> Result<egui::ColorImage, String> {
-        let result = self.render_with(device, material, textures);
+        let result = self
+            .preview_renderer(device)
+            .and_then(|renderer| render_preview(renderer, material, textures));
         if result.is_err() {
-            // A lost or broken device: build a fresh renderer next time.
             self.renderer = None;
         }
         result
     }
 
-    fn render_with(
-        &mut self,
-        device: Option<&Renderer>,
-        material: &Material,
-        textures: &[TextureImage],
-    ) -> Result<egui::ColorImage, String> {
-        let renderer = match &mut self.renderer {
-            Some(renderer) => renderer,
-            None => {
-                let device = device.ok_or("no GPU renderer in this editor")?;
-                let config =
-                    RendererOptions::new(PREVIEW_SIZE, PREVIEW_SIZE, ViewSettings::default());
-                let built = Renderer::new(device.gpu(), config)
-                    .map_err(|e| format!("the preview renderer did not build: {e}"))?;
-                self.renderer.insert(built)
-            }
-        };
-        let scene = preview_scene(material, textures)?;
-        renderer
-            .upload(&scene)
-            .map_err(|e| format!("preview upload: {e}"))?;
-        renderer
-            .render(&scene.camera, &ViewSettings::default())
-            .map_err(|e| format!("preview render: {e}"))?;
-        let image = renderer
-            .readback()
-            .output()
-            .map_err(|e| format!("preview read-back: {e}"))?;
-        let size = [image.width as usize, image.height as usize];
-        if image.bytes.len() != size[0] * size[1] * 4 {
-            return Err(format!(
-                "preview read-back of {} bytes for {}x{}",
-                image.bytes.len(),
-                size[0],
-                size[1]
-            ));
+    /// The preview renderer, built on `device`'s GPU the first time.
+    fn preview_renderer(&mut self, device: Option<&Renderer>) -> Result<&mut Renderer, String> {
+        if self.renderer.is_none() {
+            let device = device.ok_or("no GPU renderer in this editor")?;
+            let config = RendererOptions::new(PREVIEW_SIZE, PREVIEW_SIZE, ViewSettings::default());
+            let built = Renderer::new(device.gpu(), config)
+                .map_err(|e| format!("the preview renderer did not build: {e}"))?;
+            self.renderer = Some(built);
         }
-        Ok(egui::ColorImage::from_rgba_unmultiplied(size, &image.bytes))
+        self.renderer
+            .as_mut()
+            .ok_or_else(|| "the preview renderer did not build".to_owned())
     }
+}
+
+/// `material` (with its `textures`) on the preview sphere, rendered by
+/// `renderer` and read back.
+fn render_preview(
+    renderer: &mut Renderer,
+    material: &Material,
+    textures: &[TextureImage],
+) -> Result<egui::ColorImage, String> {
+    let scene = preview_scene(material, textures)?;
+    renderer
+        .upload(&scene)
+        .map_err(|e| format!("preview upload: {e}"))?;
+    renderer
+        .render(&scene.camera, &ViewSettings::default())
+        .map_err(|e| format!("preview render: {e}"))?;
+    let image = renderer
+        .readback()
+        .output()
+        .map_err(|e| format!("preview read-back: {e}"))?;
+    let size = [image.width as usize, image.height as usize];
+    if image.bytes.len() != size[0] * size[1] * 4 {
+        return Err(format!(
+            "preview read-back of {} bytes for {}x{}",
+            image.bytes.len(),
+            size[0],
+            size[1]
+        ));
+    }
+    Ok(egui::ColorImage::from_rgba_unmultiplied(size, &image.bytes))
 }
 
 /// A preview-sized box with `text` in it.
