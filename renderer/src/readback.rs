@@ -32,6 +32,17 @@ pub struct RadianceImage {
     pub rgba: Vec<[f32; 4]>,
 }
 
+impl RadianceImage {
+    /// The final slot of `layout` read back as `image`, decoded to f32 RGBA.
+    pub fn from_final(layout: &GbufferLayout, image: &ReadbackImage) -> Result<Self> {
+        Ok(RadianceImage {
+            width: image.width,
+            height: image.height,
+            rgba: GbufferReadback::texels(layout, GbufferSlot::Final, image)?,
+        })
+    }
+}
+
 /// A read-back texture: tightly packed rows, top row first.
 pub struct ReadbackImage {
     pub width: u32,

@@ -8,9 +8,7 @@
 use std::time::Instant;
 
 use anyhow::Result;
-use ubershade_renderer::gbuffer::GbufferSlot;
 use ubershade_renderer::gpu_faults::RenderDevice;
-use ubershade_renderer::readback::GbufferReadback;
 use ubershade_renderer::scene::{Scene, ViewSettings};
 use ubershade_renderer::{Renderer, RendererOptions};
 
@@ -85,12 +83,7 @@ pub fn time_frames(
 /// The last frame's final buffer (linear radiance), read back and decoded
 /// per pixel: what every measurement compares against its reference.
 pub fn final_texels(renderer: &Renderer) -> Result<Vec<[f32; 4]>> {
-    let image = renderer.readback().gbuffer(GbufferSlot::Final)?;
-    Ok(GbufferReadback::texels(
-        &renderer.layout(),
-        GbufferSlot::Final,
-        &image,
-    )?)
+    Ok(renderer.readback().final_radiance()?.rgba)
 }
 
 /// A renderer on `gpu` at `size` with `scene` uploaded, per-pass timestamps

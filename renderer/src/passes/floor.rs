@@ -15,7 +15,6 @@ use crate::passes::fullscreen::fullscreen_pipeline;
 use crate::passes::gbuffer_read::GbufferRead;
 use crate::passes::geometry::{gbuffer_colour_attachments, gbuffer_colour_targets};
 use crate::passes::{begin_render_pass, checked, colour_attachment, depth_attachment};
-use crate::pipelines::PipelineFactory;
 use crate::shaders::{Program, slots};
 use crate::targets::RenderTargets;
 
@@ -67,15 +66,11 @@ impl FloorPass {
     /// The floor passes of `targets`' layout, reading `targets` (rebuild
     /// after a resize or a layout change).
     pub fn new(
-        pipelines: &PipelineFactory<'_>,
+        build: PassBuild<'_>,
         targets: &RenderTargets,
         frame: &FrameResources,
     ) -> Result<Self> {
-        let layout = targets.layout;
-        let build = PassBuild {
-            pipelines,
-            layout: &layout,
-        };
+        let (pipelines, layout) = (build.pipelines, targets.layout);
         let (device, shader) = build.program(Program::Floor)?;
         let write = checked(device, "floor write pipeline", || {
             let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {

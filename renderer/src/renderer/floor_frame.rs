@@ -8,6 +8,7 @@
 
 use super::Renderer;
 use crate::error::{RendererError, Result};
+use crate::passes::PassBuild;
 use crate::passes::floor::{FloorKind, FloorPass};
 use crate::pipelines::PipelineFactory;
 
@@ -48,7 +49,11 @@ impl Renderer {
             return Ok(());
         }
         let pipelines = PipelineFactory::new(&self.gpu.device);
-        let pass = FloorPass::new(&pipelines, &self.targets, &self.frame);
+        let build = PassBuild {
+            pipelines: &pipelines,
+            layout: &self.targets.layout,
+        };
+        let pass = FloorPass::new(build, &self.targets, &self.frame);
         self.stats.pipeline_creations += pipelines.created();
         self.floor = Some(FloorPasses {
             generations,

@@ -4,11 +4,11 @@
 
 use super::Renderer;
 use crate::error::{RendererError, Result};
-use crate::gbuffer::{GbufferLayout, GbufferSlot};
+use crate::gbuffer::GbufferLayout;
 use crate::passes::PassBuild;
 use crate::passes::forward::ForwardPass;
 use crate::pipelines::PipelineFactory;
-use crate::readback::{GbufferReadback, RadianceImage, read_texture};
+use crate::readback::{RadianceImage, read_texture};
 
 use super::readback::Readback;
 use crate::scene::{Culling, OrbitCamera, Precision};
@@ -90,15 +90,6 @@ impl Readback<'_> {
         let image = r.checked_read("reading back the forward reference", || {
             read_texture(&r.gpu.device, &r.gpu.queue, &targets.colour.0)
         })?;
-        let rgba = GbufferReadback::texels(
-            &GbufferLayout::classic(Precision::F32),
-            GbufferSlot::Final,
-            &image,
-        )?;
-        Ok(RadianceImage {
-            width: image.width,
-            height: image.height,
-            rgba,
-        })
+        RadianceImage::from_final(&GbufferLayout::classic(Precision::F32), &image)
     }
 }

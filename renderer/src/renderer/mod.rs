@@ -113,11 +113,6 @@ impl UploadedScene {
         &self.all_lights
     }
 
-    /// The eye-space lights a frame from `camera` shades with.
-    pub fn eye_space_lights(&self, camera: &OrbitCamera) -> Vec<GpuLight> {
-        eye_space_lights(&self.all_lights, camera.view_matrix())
-    }
-
     /// Ambient and background radiance.
     pub fn ambient_and_background(&self) -> ([f32; 3], [f32; 3]) {
         (self.ambient, self.background)
@@ -126,7 +121,7 @@ impl UploadedScene {
     /// What the CPU reference shades a frame from `camera` with.
     pub fn lighting(&self, camera: &OrbitCamera) -> SceneLighting {
         SceneLighting {
-            lights: self.eye_space_lights(camera),
+            lights: eye_space_lights(&self.all_lights, camera.view_matrix()),
             ambient: self.ambient,
             background: self.background,
         }

@@ -68,14 +68,10 @@ impl<'a> Readback<'a> {
     /// the layout's precision: f32, or halves for f16 and compact) as f32
     /// RGBA: what an EXR export writes.
     pub fn final_radiance(&self) -> Result<RadianceImage> {
-        let image = self.gbuffer(GbufferSlot::Final)?;
-        let rgba =
-            GbufferReadback::texels(&self.renderer.passes.layout, GbufferSlot::Final, &image)?;
-        Ok(RadianceImage {
-            width: image.width,
-            height: image.height,
-            rgba,
-        })
+        RadianceImage::from_final(
+            &self.renderer.passes.layout,
+            &self.gbuffer(GbufferSlot::Final)?,
+        )
     }
 
     /// Reads back the light count of every tile of the last tiled frame

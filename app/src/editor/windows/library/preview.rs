@@ -184,16 +184,17 @@ impl Previews {
 
     /// The preview renderer, built on `device`'s GPU the first time.
     fn preview_renderer(&mut self, device: Option<&Renderer>) -> Result<&mut Renderer, String> {
-        if self.renderer.is_none() {
-            let device = device.ok_or("no GPU renderer in this editor")?;
-            let config = RendererOptions::new(PREVIEW_SIZE, PREVIEW_SIZE, ViewSettings::default());
-            let built = Renderer::new(device.gpu(), config)
-                .map_err(|e| format!("the preview renderer did not build: {e}"))?;
-            self.renderer = Some(built);
-        }
-        self.renderer
-            .as_mut()
-            .ok_or_else(|| "the preview renderer did not build".to_owned())
+        let renderer = match self.renderer.take() {
+            Some(renderer) => renderer,
+            None => {
+                let device = device.ok_or("no GPU renderer in this editor")?;
+                let config =
+                    RendererOptions::new(PREVIEW_SIZE, PREVIEW_SIZE, ViewSettings::default());
+                Renderer::new(device.gpu(), config)
+                    .map_err(|e| format!("the preview renderer did not build: {e}"))?
+            }
+        };
+        Ok(self.renderer.insert(renderer))
     }
 }
 
